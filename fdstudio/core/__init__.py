@@ -1,0 +1,45 @@
+"""The numerical engine of FD Studio: numpy and scipy only, never Qt.
+
+Everything a script or notebook needs::
+
+    from fdstudio.core import descriptors, synthesize, interpolate, preset, match_pair
+"""
+
+from .curves import (
+    MAX_POINTS,
+    Alignment,
+    CurveError,
+    align,
+    apply_alignment,
+    as_complex,
+    clean,
+    insert_pseudo_vertices,
+    match_pair,
+    orientation,
+    perimeter,
+    resample,
+    reverse,
+    signed_area,
+    to_common_n,
+)
+from .descriptors import (
+    descriptors,
+    distance,
+    frequencies,
+    hfs_order,
+    keep_largest,
+    lowpass,
+    synthesize,
+)
+from .interpolate import MODES, default_phases, hfs_frame, interpolate, interpolate_descriptors
+from .laws import LAWS, increments, progress
+from .presets import FIG1_C1, PRESETS, circle, fig1, heart, polygon, preset, star
+
+__all__ = [
+    "MAX_POINTS", "Alignment", "CurveError", "align", "apply_alignment", "as_complex", "clean",
+    "insert_pseudo_vertices", "match_pair", "orientation", "perimeter", "resample", "reverse",
+    "signed_area", "to_common_n", "descriptors", "distance", "frequencies", "hfs_order",
+    "keep_largest", "lowpass", "synthesize", "MODES", "default_phases", "hfs_frame",
+    "interpolate", "interpolate_descriptors", "LAWS", "increments", "progress", "FIG1_C1",
+    "PRESETS", "circle", "fig1", "heart", "polygon", "preset", "star",
+]

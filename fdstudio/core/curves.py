@@ -1,0 +1,272 @@
+"""Closed polygons: validation, resampling, orientation and correspondence (MATH.md §1, §10, §11)."""
+
+from __future__ import annotations
+
+import heapq
+from typing import NamedTuple
+
+import numpy as np
+import scipy.fft as sfft
+
+__all__ = [
+    "MAX_POINTS",
+    "CurveError",
+    "as_complex",
+    "clean",
+    "signed_area",
+    "orientation",
+    "perimeter",
+    "reverse",
+    "resample",
+    "insert_pseudo_vertices",
+    "to_common_n",
+    "Alignment",
+    "align",
+    "apply_alignment",
+    "match_pair",
+]
+
+#: The largest vertex count FD Studio accepts (2**18). Spectra, previews and exports are
+#: interactive up to 65 536; beyond the cap a file is refused with a clear message
+#: rather than freezing the window.
+MAX_POINTS = 262_144
+
+
+class CurveError(ValueError):
+    """A curve that cannot be used; the message is meant for the user."""
+
+
+def as_complex(points) -> np.ndarray:
+    """Complex vertices from a complex (N,) array or a real (N, 2) array / list of pairs."""
+    a = np.asarray(points)
+    if a.dtype == object:
+        raise CurveError("points must be numbers")
+    if np.iscomplexobj(a):
+        if a.ndim != 1:
+            raise CurveError(f"complex points must be one-dimensional, got shape {a.shape}")
+        return a.astype(complex)
+    if a.ndim == 2 and a.shape[1] == 2:
+        a = a.astype(float)
+        return a[:, 0] + 1j * a[:, 1]
+    if a.ndim == 1 and a.size == 0:
+        return a.astype(complex)
+    raise CurveError(f"points must be complex (N,) or real (N, 2), got shape {a.shape}")
+
+
+def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
+    """Validate a closed polygon and drop what would break it.
+
+    An explicit closing vertex equal to the first and consecutive duplicate vertices
+    are removed (peer libraries produce NaN on them); non-finite values, fewer than
+    3 distinct vertices and more than ``max_points`` vertices are refused.
+
+    Returns
+    -------
+    z : complex array (N,), N >= 3.
+
+    Raises
+    ------
+    CurveError with a message for the user.
+    """
+    try:
+        z = as_complex(points)
+    except (TypeError, ValueError) as exc:
+        if isinstance(exc, CurveError):
+            raise
+        raise CurveError(f"points are not numeric: {exc}") from None
+    if z.size > max_points:
+        raise CurveError(f"too many vertices: {z.size:,} (the limit is {max_points:,})")
+    if not np.all(np.isfinite(z)):
+        bad = int(np.count_nonzero(~np.isfinite(z)))
+        raise CurveError(f"{bad} coordinate(s) are not finite (NaN or infinity)")
+    if z.size:
+        # consecutive duplicates, cyclically (this also removes a closing vertex == first)
+        keep = z != np.roll(z, 1)
+        if not keep.any():
+            keep[0] = True
+        z = z[keep]
+    distinct = np.unique(z).size
+    if distinct < 3:
+        raise CurveError(f"a closed curve needs at least 3 distinct vertices, got {distinct}")
+    return z
+
+
+def signed_area(z: np.ndarray) -> float | np.ndarray:
+    """Signed area (shoelace), positive for counter-clockwise. Works on (..., N)."""
+    z = np.asarray(z, dtype=complex)
+    zn = np.roll(z, -1, axis=-1)
+    return 0.5 * np.imag(np.conj(z) * zn).sum(axis=-1)
+
+
+def orientation(z: np.ndarray) -> int:
+    """+1 counter-clockwise, −1 clockwise, 0 degenerate (zero area)."""
+    a = float(signed_area(z))
+    scale = float(np.abs(z - np.mean(z)).max(initial=0.0)) ** 2
+    if abs(a) <= 1e-12 * max(scale, 1e-300):
+        return 0
+    return 1 if a > 0 else -1
+
+
+def perimeter(z: np.ndarray) -> float | np.ndarray:
+    """Length of the closed polygon. Works on (..., N)."""
+    z = np.asarray(z, dtype=complex)
+    return np.abs(np.roll(z, -1, axis=-1) - z).sum(axis=-1)
+
+
+def reverse(z: np.ndarray) -> np.ndarray:
+    """The same polygon run the other way, keeping vertex 0 as the start."""
+    z = np.asarray(z, dtype=complex)
+    return np.roll(z[::-1], 1)
+
+
+def resample(z: np.ndarray, n: int) -> np.ndarray:
+    """``n`` vertices equally spaced by arc length along the closed polygon, from vertex 0."""
+    z = np.asarray(z, dtype=complex)
+    n = int(n)
+    if n < 3:
+        raise CurveError("N must be at least 3")
+    if n > MAX_POINTS:
+        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
+    closed = np.append(z, z[0])
+    seg = np.abs(np.diff(closed))
+    cum = np.concatenate(([0.0], np.cumsum(seg)))
+    total = cum[-1]
+    if total <= 0:
+        raise CurveError("the curve has zero length")
+    t = np.arange(n) * (total / n)
+    xr = np.interp(t, cum, closed.real)
+    yi = np.interp(t, cum, closed.imag)
+    return xr + 1j * yi
+
+
+def insert_pseudo_vertices(z: np.ndarray, n: int) -> np.ndarray:
+    """Bring the polygon to ``n`` vertices by splitting its longest edges (paper §3).
+
+    Every original vertex is kept, in place and in order; each edge is cut into equal
+    parts, the longest pieces first.
+    """
+    z = np.asarray(z, dtype=complex)
+    n = int(n)
+    m = z.size
+    if n < m:
+        raise CurveError(f"cannot insert pseudo-vertices to go from {m} down to {n} vertices")
+    if n > MAX_POINTS:
+        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
+    if n == m:
+        return z.copy()
+    edges = np.roll(z, -1) - z
+    length = np.abs(edges)
+    parts = np.ones(m, dtype=np.int64)
+    heap = [(-float(length[e]), e) for e in range(m)]
+    heapq.heapify(heap)
+    for _ in range(n - m):
+        _, e = heapq.heappop(heap)
+        parts[e] += 1
+        heapq.heappush(heap, (-float(length[e]) / parts[e], e))
+    out = np.empty(n, dtype=complex)
+    starts = np.concatenate(([0], np.cumsum(parts)[:-1]))
+    edge_of = np.repeat(np.arange(m), parts)
+    frac = (np.arange(n) - starts[edge_of]) / parts[edge_of]
+    out[:] = z[edge_of] + frac * edges[edge_of]
+    return out
+
+
+def to_common_n(z: np.ndarray, n: int, method: str = "arclength") -> np.ndarray:
+    """Bring a curve to ``n`` vertices by ``method``: ``"arclength"`` or ``"pseudo"`` (§10).
+
+    ``"pseudo"`` can only add vertices; asked to reduce, it resamples by arc length.
+    """
+    z = np.asarray(z, dtype=complex)
+    if z.size == n:
+        return z.copy()
+    if method == "arclength":
+        return resample(z, n)
+    if method == "pseudo":
+        return insert_pseudo_vertices(z, n) if n > z.size else resample(z, n)
+    raise CurveError(f"unknown resampling method {method!r} (use 'arclength' or 'pseudo')")
+
+
+class Alignment(NamedTuple):
+    """The correspondence that best maps a curve onto a reference (MATH.md §11).
+
+    ``aligned[i] = z'[(i + shift) % N]`` where ``z'`` is ``z`` reversed when
+    ``reversed`` is true; ``cost`` is ``Σ |z_ref − aligned|²`` with both centred.
+    """
+
+    shift: int
+    reversed: bool
+    cost: float
+
+
+def _best_shift(a: np.ndarray, b: np.ndarray) -> tuple[int, float]:
+    # Σ_i |a_i − b_{i+s}|² = |a|² + |b|² − 2 Re r(s),  r(s) = Σ_i conj(a_i) b_{i+s}
+    r = sfft.ifft(np.conj(sfft.fft(a)) * sfft.fft(b))
+    s = int(np.argmax(r.real))
+    cost = float(np.vdot(a, a).real + np.vdot(b, b).real - 2 * r.real[s])
+    return s, max(cost, 0.0)
+
+
+def align(z_ref: np.ndarray, z: np.ndarray, allow_reverse: bool = False) -> Alignment:
+    """Best cyclic start shift (and optionally direction) of ``z`` against ``z_ref``.
+
+    Every shift at once by FFT cross-correlation, O(N log N) (MATH.md §11). Both curves
+    are centred first, so position does not bias the match.
+
+    Parameters
+    ----------
+    z_ref, z : complex arrays of the same length N.
+    allow_reverse : also try ``z`` run the other way and keep the better.
+    """
+    a = np.asarray(z_ref, dtype=complex)
+    b = np.asarray(z, dtype=complex)
+    if a.shape != b.shape or a.ndim != 1:
+        raise CurveError(f"align needs two curves of the same N, got {a.shape} and {b.shape}")
+    a = a - a.mean()
+    b = b - b.mean()
+    s, cost = _best_shift(a, b)
+    best = Alignment(s, False, cost)
+    if allow_reverse:
+        s2, cost2 = _best_shift(a, reverse(b))
+        if cost2 < cost:
+            best = Alignment(s2, True, cost2)
+    return best
+
+
+def apply_alignment(z: np.ndarray, alignment: Alignment) -> np.ndarray:
+    """The curve ``z`` re-indexed as ``alignment`` says."""
+    z = np.asarray(z, dtype=complex)
+    if alignment.reversed:
+        z = reverse(z)
+    return np.roll(z, -int(alignment.shift))
+
+
+def match_pair(
+    z0: np.ndarray,
+    zq: np.ndarray,
+    n: int | None = None,
+    method: str = "arclength",
+    align_start: bool = True,
+    match_orientation: bool = True,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Prepare two shapes for interpolation: one N, one direction, matched start vertices.
+
+    Parameters
+    ----------
+    z0, zq : the start and end shapes (cleaned).
+    n : the common N; by default the larger vertex count (§10).
+    method : ``"arclength"`` or ``"pseudo"`` (§10).
+    align_start : shift the end shape's start vertex to best match the start shape (§11).
+    match_orientation : reverse the end shape when it runs the other way (§11).
+    """
+    z0 = np.asarray(z0, dtype=complex)
+    zq = np.asarray(zq, dtype=complex)
+    n = int(n) if n is not None else max(z0.size, zq.size)
+    a = to_common_n(z0, n, method)
+    b = to_common_n(zq, n, method)
+    if match_orientation:
+        oa, ob = orientation(a), orientation(b)
+        if oa and ob and oa != ob:
+            b = reverse(b)
+    if align_start:
+        b = apply_alignment(b, align(a, b))
+    return a, b

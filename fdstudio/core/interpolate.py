@@ -1,0 +1,366 @@
+"""Shape interpolation through Fourier descriptors (paper §3, MATH.md §5-9).
+
+Modes: ``"linear"`` (eq. 3-4), ``"hfs"`` (high-frequency substitution, §3.2),
+``"cast"`` (casting through low-passed shapes, §3.3) and ``"polar"`` (beyond the
+paper: amplitude and unwrapped phase of each c(k) interpolated apart — the
+frequency-domain cousin of GSAP MorphSVG's "rotational" type).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.fft as sfft
+
+from .descriptors import descriptors, distance, hfs_order, lowpass
+from .laws import progress
+
+__all__ = [
+    "MODES",
+    "interpolate",
+    "interpolate_descriptors",
+    "default_phases",
+    "hfs_frame",
+]
+
+MODES = ("linear", "hfs", "cast", "polar")
+_TRANSLATIONS = ("law", "uniform")
+_ORDERS = ("high-first", "low-first")
+_ALPHAS = ("complex", "real")
+_SYNTHESIS = ("batched", "incremental")
+
+
+@dataclass(frozen=True)
+class _Phase:
+    mode: str
+    law: str
+    ratio: float
+    points: tuple | None
+    translation: str
+    order: str
+    alpha: str
+
+
+def default_phases(frames: int) -> tuple[int, int, int]:
+    """Phase lengths Q1, Q2, Q3 in the paper's Fig. 3 proportion 8 : 3 : 8."""
+    q = int(frames)
+    if q < 3:
+        raise ValueError("casting needs Q >= 3 (three phases of at least one step)")
+    q2 = max(1, round(q * 3 / 19))
+    q1 = max(1, (q - q2) // 2)
+    q3 = q - q1 - q2
+    if q3 < 1:
+        q1, q2, q3 = 1, q - 2, 1
+    return q1, q2, q3
+
+
+def _check_choice(name: str, value, allowed) -> None:
+    if value not in allowed:
+        raise ValueError(f"unknown {name} {value!r}; choose one of {', '.join(allowed)}")
+
+
+def _translation_progress(s: np.ndarray, translation: str) -> np.ndarray:
+    if translation == "law":
+        return s
+    return np.linspace(0.0, 1.0, s.size)
+
+
+def _hfs_plan(c0: np.ndarray, cq: np.ndarray, s: np.ndarray, order: str):
+    """For each frame: how many components of the order are substituted whole, and λ.
+
+    Returns ``order_idx``, ``m`` (Q+1,) and ``lam`` (Q+1,), with ``lam`` meaningful
+    where ``m < len(order_idx)``.
+    """
+    n = c0.size
+    order_idx = hfs_order(n, low_first=(order == "low-first"))
+    d_ord = np.abs(c0[order_idx] - cq[order_idx]) ** 2
+    cum = np.cumsum(d_ord)
+    total = cum[-1] if cum.size else 0.0
+    budget = s * total
+    m = np.searchsorted(cum, budget, side="right")
+    mm = np.minimum(m, order_idx.size - 1)
+    prev = np.where(m > 0, cum[np.maximum(m - 1, 0)], 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lam = np.where(m < order_idx.size, (budget - prev) / d_ord[mm], 0.0)
+    lam = np.clip(np.nan_to_num(lam), 0.0, 1.0)
+    return order_idx, m, lam
+
+
+def _alpha(lam: np.ndarray, kind: str) -> np.ndarray:
+    if kind == "complex":
+        # moves c(k) on the semicircle with diameter [c0(k), cQ(k)] (MATH.md §7)
+        return (1.0 - lam) + 1j * np.sqrt(lam * (1.0 - lam))
+    return (1.0 - lam).astype(complex)
+
+
+def hfs_frame(
+    c0: np.ndarray, cq: np.ndarray, budget: float, order: str = "high-first", alpha: str = "complex"
+) -> np.ndarray:
+    """One HFS spectrum for a cumulative budget B (MATH.md §7), c(0) kept from ``c0``.
+
+    Written as the paper states it, one component at a time; the sequence functions
+    use a vectorised equivalent and tests check the two agree.
+    """
+    c = np.array(c0, dtype=complex)
+    left = float(budget)
+    for k in hfs_order(c.size, low_first=(order == "low-first")):
+        dk = abs(c0[k] - cq[k]) ** 2
+        if dk <= left:
+            c[k] = cq[k]
+            left -= dk
+        else:
+            lam = left / dk
+            a = _alpha(np.array([lam]), alpha)[0]
+            c[k] = a * c0[k] + (1 - a) * cq[k]
+            break
+    return c
+
+
+def _hfs_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
+    """Batched HFS spectra (Q+1, N), multiplied by ``scale``."""
+    n = c0.size
+    order_idx, m, lam = _hfs_plan(c0, cq, s, ph.order)
+    a0 = c0 * scale
+    aq = cq * scale
+    rank = np.full(n, n + 1, dtype=np.int64)
+    rank[order_idx] = np.arange(order_idx.size)
+    out = np.where(rank[None, :] < m[:, None], aq[None, :], a0[None, :])
+    rows = np.nonzero(m < order_idx.size)[0]
+    if rows.size:
+        kk = order_idx[m[rows]]
+        al = _alpha(lam[rows], ph.alpha)
+        out[rows, kk] = al * a0[kk] + (1 - al) * aq[kk]
+    st = _translation_progress(s, ph.translation)
+    out[:, 0] = a0[0] + st * (aq[0] - a0[0])
+    return out
+
+
+def _hfs_incremental(c0, cq, z0, s, ph: _Phase) -> np.ndarray:
+    """HFS vertices by the paper's incremental update (§3.4, MATH.md §9).
+
+    ``z_q = z_{q−1} + Σ_changed (c_q(k) − c_{q−1}(k)) e^{2πi·kn/N}``: O(N·changed) a frame.
+    """
+    n = c0.size
+    order_idx, m, lam = _hfs_plan(c0, cq, s, ph.order)
+    al = _alpha(lam, ph.alpha)
+    st = _translation_progress(s, ph.translation)
+    nvec = np.arange(n)
+    w = np.exp(2j * np.pi * nvec / n)
+    out = np.empty((s.size, n), dtype=complex)
+    out[0] = z0
+    cur = c0.copy()
+    big = order_idx.size
+    for q in range(1, s.size):
+        z = out[q - 1].copy()
+        lo = max(int(m[q - 1]), 0)
+        hi = min(int(m[q]) + 1, big)
+        ks = order_idx[lo:hi]
+        new = cq[ks].copy()
+        if m[q] < big:
+            new[-1] = al[q] * c0[ks[-1]] + (1 - al[q]) * cq[ks[-1]]
+        delta = new - cur[ks]
+        nz = delta != 0
+        if nz.any():
+            ks, delta = ks[nz], delta[nz]
+            z += delta @ w[(ks[:, None] * nvec[None, :]) % n]
+            cur[ks] = new[nz]
+        c00 = c0[0] + st[q] * (cq[0] - c0[0])
+        z += c00 - cur[0]
+        cur[0] = c00
+        out[q] = z
+    return out
+
+
+def _polar_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
+    a0, aq = np.abs(c0), np.abs(cq)
+    th0 = np.angle(c0)
+    # phase turn per k, unwrapped about the shapes' overall rotation so that a rigid
+    # rotation turns every component by the same angle (no half the spectrum going
+    # the other way round at ±π)
+    k = slice(1, None)
+    weight = np.conj(c0[k]) * cq[k]
+    phi = float(np.angle(weight.sum())) if weight.size else 0.0
+    raw = np.angle(cq * np.conj(c0))
+    turn = phi + np.angle(np.exp(1j * (raw - phi)))
+    # where one end is zero the phase is undefined: take the other end's
+    th0 = np.where(a0 > 0, th0, np.angle(cq))
+    turn = np.where((a0 > 0) & (aq > 0), turn, 0.0)
+    amp = (1 - s)[:, None] * a0[None, :] + s[:, None] * aq[None, :]
+    out = (scale * amp) * np.exp(1j * (th0[None, :] + s[:, None] * turn[None, :]))
+    st = _translation_progress(s, ph.translation)
+    out[:, 0] = scale * (c0[0] + st * (cq[0] - c0[0]))
+    return out
+
+
+def _linear_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
+    out = scale * ((1 - s)[:, None] * c0[None, :] + s[:, None] * cq[None, :])
+    st = _translation_progress(s, ph.translation)
+    out[:, 0] = scale * (c0[0] + st * (cq[0] - c0[0]))
+    return out
+
+
+def _phase_spectra(c0, cq, frames, ph: _Phase, scale=1.0) -> np.ndarray:
+    s = progress(frames, ph.law, ph.ratio, ph.points)
+    if ph.mode == "hfs":
+        return _hfs_spectra(c0, cq, s, ph, scale)
+    if ph.mode == "polar":
+        return _polar_spectra(c0, cq, s, ph, scale)
+    return _linear_spectra(c0, cq, s, ph, scale)
+
+
+def _tuple3(value, name, default):
+    if value is None:
+        return (default,) * 3
+    if isinstance(value, str | int | float):
+        return (value,) * 3
+    value = tuple(value)
+    if len(value) != 3:
+        raise ValueError(f"{name} takes three values, one per casting phase")
+    return value
+
+
+_OPTIONS = {
+    "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
+    "phase_modes", "phase_laws", "phase_ratios", "synthesis",
+}
+
+
+def _parse(frames, mode, options):
+    unknown = set(options) - _OPTIONS
+    if unknown:
+        raise TypeError(f"unknown option(s): {', '.join(sorted(unknown))}")
+    _check_choice("mode", mode, MODES)
+    frames = int(frames)
+    if frames < 1:
+        raise ValueError("Q (frames) must be at least 1")
+    base = _Phase(
+        mode=mode,
+        law=options.get("law", "uniform"),
+        ratio=float(options.get("ratio", 3.0)),
+        points=tuple(map(tuple, options["points"])) if options.get("points") is not None else None,
+        translation=options.get("translation", "law"),
+        order=options.get("order", "high-first"),
+        alpha=options.get("alpha", "complex"),
+    )
+    _check_choice("translation", base.translation, _TRANSLATIONS)
+    _check_choice("substitution order", base.order, _ORDERS)
+    _check_choice("alpha", base.alpha, _ALPHAS)
+    _check_choice("synthesis", options.get("synthesis", "batched"), _SYNTHESIS)
+    progress(frames, base.law, base.ratio, base.points)  # validate the law early
+    return frames, base
+
+
+def _cast_plan(c0, cq, frames, base: _Phase, options):
+    nu = int(options.get("nu", 6))
+    if nu < 1:
+        raise ValueError("the cut-off ν must be at least 1")
+    phases = options.get("phases")
+    phases = default_phases(frames) if phases is None else tuple(int(p) for p in phases)
+    if len(phases) != 3 or min(phases) < 1:
+        raise ValueError("casting needs three phase lengths Q1, Q2, Q3, each at least 1")
+    if sum(phases) != frames:
+        raise ValueError(f"Q1 + Q2 + Q3 = {sum(phases)} must equal Q = {frames}")
+    modes = _tuple3(options.get("phase_modes"), "phase_modes", None)
+    if modes == (None,) * 3:
+        modes = ("hfs", "linear", "hfs")
+    laws = _tuple3(options.get("phase_laws"), "phase_laws", base.law)
+    ratios = _tuple3(options.get("phase_ratios"), "phase_ratios", base.ratio)
+    phs = []
+    for md, lw, r in zip(modes, laws, ratios, strict=True):
+        _check_choice("phase mode", md, ("linear", "hfs", "polar"))
+        ph = _Phase(md, lw, float(r), base.points, base.translation, base.order, base.alpha)
+        phs.append(ph)
+    c0c, cqc = lowpass(c0, nu), lowpass(cq, nu)
+    ends = [(c0, c0c), (c0c, cqc), (cqc, cq)]
+    return phases, phs, ends
+
+
+def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> np.ndarray:
+    """Descriptor sequence ``c_q``, q = 0 … Q, shape (Q + 1, N); see :func:`interpolate`."""
+    c0 = np.asarray(c0, dtype=complex)
+    cq = np.asarray(cq, dtype=complex)
+    if c0.shape != cq.shape or c0.ndim != 1:
+        raise ValueError(f"both spectra need the same N, got {c0.shape} and {cq.shape}")
+    frames, base = _parse(frames, mode, options)
+    if mode != "cast":
+        out = _phase_spectra(c0, cq, frames, base)
+    else:
+        phases, phs, ends = _cast_plan(c0, cq, frames, base, options)
+        parts = [
+            _phase_spectra(a, b, qn, ph)[(1 if i else 0):]
+            for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True))
+        ]
+        out = np.concatenate(parts)
+    out[0] = c0
+    out[-1] = cq
+    return out
+
+
+def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndarray:
+    """Interpolate two closed polygons of the same N through their descriptors.
+
+    Parameters
+    ----------
+    z0, zq : complex arrays (N,), the start and end shapes (matched: same N, direction
+        and start vertex — see :func:`fdstudio.core.match_pair`).
+    frames : Q, the number of steps; the result has Q + 1 frames.
+    mode : ``"linear"`` (eq. 3-4), ``"hfs"`` (§3.2), ``"cast"`` (§3.3), ``"polar"``.
+    law, ratio, points : the progress law (MATH.md §4; see :func:`progress`).
+    order : HFS substitution order, ``"high-first"`` (the paper) or ``"low-first"``.
+    alpha : HFS partial-component factor, ``"complex"`` (the paper's semicircle, the
+        default, exact distance law) or ``"real"`` (straight line).
+    translation : how c(0) moves: ``"law"`` (with s(q), MATH.md §5) or ``"uniform"``.
+    nu, phases, phase_modes, phase_laws, phase_ratios : casting's cut-off ν, its
+        (Q1, Q2, Q3), and each phase's mode and law (default HFS, linear, HFS).
+    synthesis : ``"batched"`` (one threaded inverse FFT of all frames, default — it
+        measures faster, see benchmarks) or ``"incremental"`` (the paper's §3.4
+        update, HFS only).
+
+    Returns
+    -------
+    z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` exactly.
+    """
+    z0 = np.asarray(z0, dtype=complex)
+    zq = np.asarray(zq, dtype=complex)
+    if z0.shape != zq.shape or z0.ndim != 1:
+        raise ValueError(
+            f"both shapes need the same number of vertices, got {z0.shape} and {zq.shape}"
+        )
+    frames, base = _parse(frames, mode, options)
+    n = z0.size
+    if mode == "linear" and base.translation == "law":
+        s = progress(frames, base.law, base.ratio, base.points)
+        out = z0[None, :] + s[:, None] * (zq - z0)[None, :]  # eq. (4)
+    elif mode == "hfs" and options.get("synthesis") == "incremental":
+        s = progress(frames, base.law, base.ratio, base.points)
+        out = _hfs_incremental(descriptors(z0), descriptors(zq), z0, s, base)
+    else:
+        c0, cq = descriptors(z0), descriptors(zq)
+        if mode != "cast":
+            spec = _phase_spectra(c0, cq, frames, base, scale=n)
+            out = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+        else:
+            phases, phs, ends = _cast_plan(c0, cq, frames, base, options)
+            out = np.empty((frames + 1, n), dtype=complex)
+            row = 0
+            for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True)):
+                spec = _phase_spectra(a, b, qn, ph, scale=n)
+                part = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+                start = 1 if i else 0
+                out[row : row + qn + 1 - start] = part[start:]
+                row += qn + 1 - start
+            # frames Q1 and Q1+Q2 are exactly the cast replications (MATH.md §8)
+            q1 = phases[0]
+            out[q1] = sfft.ifft(ends[1][0] * n)
+            out[q1 + phases[1]] = sfft.ifft(ends[1][1] * n)
+    out[0] = z0
+    out[-1] = zq
+    return out
+
+
+def phase_bounds(frames: int, phases: Sequence[int] | None) -> tuple[int, int]:
+    """Frame indices of z'0 and z'Q in a casting sequence."""
+    p = default_phases(frames) if phases is None else tuple(phases)
+    return p[0], p[0] + p[1]

@@ -1,0 +1,104 @@
+"""Progress laws (MATH.md §4): every law reduces to ``s(q)``, ``s(0) = 0``, ``s(Q) = 1``.
+
+The paper's distance increments are ``δ(q) = D·(s(q) − s(q−1))``; its Fig. 2 uses the
+increasing linear law ``δ(q) = δ0 + q·δ'``, which we set by ``r = δ(Q)/δ(1)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+__all__ = ["LAWS", "progress", "increments"]
+
+#: Law names accepted everywhere (CLI, project files, timeline).
+LAWS = ("uniform", "linear", "ease", "ease-in", "ease-out", "curve")
+
+
+def _from_increments(w: np.ndarray) -> np.ndarray:
+    s = np.concatenate(([0.0], np.cumsum(w)))
+    s /= s[-1]
+    s[-1] = 1.0
+    return s
+
+
+def progress(
+    frames: int,
+    law: str = "uniform",
+    ratio: float = 3.0,
+    points: Sequence[Sequence[float]] | None = None,
+) -> np.ndarray:
+    """Normalised progress ``s(q)`` for ``q = 0 … Q``.
+
+    Parameters
+    ----------
+    frames : Q >= 1.
+    law : ``"uniform"`` (δ = D/Q); ``"linear"``, the paper's δ(q) = δ0 + q·δ' with
+        ``ratio = δ(Q)/δ(1) > 0`` (r = 1 is uniform); ``"ease"`` (sine ease in and out);
+        ``"ease-in"`` / ``"ease-out"`` (quadratic); ``"curve"``, a user-drawn law given by
+        ``points`` ``[(t, s), …]`` in [0, 1]², non-decreasing in s, joined by a monotone
+        cubic (PCHIP), so every δ(q) >= 0.
+
+    Returns
+    -------
+    s : float array (Q + 1,), non-decreasing, s[0] = 0, s[Q] = 1.
+    """
+    q_total = int(frames)
+    if q_total < 1:
+        raise ValueError("Q (the number of steps) must be at least 1")
+    q = np.arange(q_total + 1, dtype=float)
+    t = q / q_total
+    if law == "uniform":
+        s = t.copy()
+    elif law == "linear":
+        r = float(ratio)
+        if not np.isfinite(r) or r <= 0:
+            raise ValueError("the linear law's ratio r = δ(Q)/δ(1) must be > 0")
+        if q_total == 1:
+            s = t.copy()
+        else:
+            w = 1.0 + (r - 1.0) * (np.arange(q_total) / (q_total - 1))
+            s = _from_increments(w)
+    elif law == "ease":
+        s = 0.5 - 0.5 * np.cos(np.pi * t)
+    elif law == "ease-in":
+        s = t * t
+    elif law == "ease-out":
+        s = 1.0 - (1.0 - t) ** 2
+    elif law == "curve":
+        s = _curve(points, t)
+    else:
+        raise ValueError(f"unknown law {law!r}; choose one of {', '.join(LAWS)}")
+    s[0], s[-1] = 0.0, 1.0
+    return s
+
+
+def _curve(points, t: np.ndarray) -> np.ndarray:
+    from scipy.interpolate import PchipInterpolator
+
+    if points is None:
+        raise ValueError("a user-drawn law needs its points [(t, s), …]")
+    p = np.asarray(points, dtype=float)
+    if p.ndim != 2 or p.shape[1] != 2 or len(p) < 2:
+        raise ValueError("a user-drawn law needs at least two (t, s) points")
+    if not np.all(np.isfinite(p)):
+        raise ValueError("a user-drawn law's points must be finite")
+    p = p[np.argsort(p[:, 0], kind="stable")]
+    if p[0, 0] > 0:
+        p = np.vstack(([0.0, 0.0], p))
+    if p[-1, 0] < 1:
+        p = np.vstack((p, [1.0, 1.0]))
+    p[0] = (0.0, 0.0)
+    p[-1] = (1.0, 1.0)
+    if np.any(np.diff(p[:, 0]) <= 0):
+        raise ValueError("a user-drawn law's t values must be distinct")
+    if np.any(np.diff(p[:, 1]) < 0):
+        raise ValueError("a user-drawn law must not go backwards (s must not decrease)")
+    s = PchipInterpolator(p[:, 0], p[:, 1])(t)
+    return np.maximum.accumulate(np.clip(s, 0.0, 1.0))
+
+
+def increments(s: np.ndarray, total: float = 1.0) -> np.ndarray:
+    """The per-step distance increments ``δ(1..Q) = total · diff(s)``."""
+    return total * np.diff(np.asarray(s, dtype=float))
