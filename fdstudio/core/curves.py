@@ -80,11 +80,13 @@ def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
         bad = int(np.count_nonzero(~np.isfinite(z)))
         raise CurveError(f"{bad} coordinate(s) are not finite (NaN or infinity)")
     if z.size:
-        # consecutive duplicates, cyclically (this also removes a closing vertex == first)
-        keep = z != np.roll(z, 1)
-        if not keep.any():
-            keep[0] = True
+        # consecutive duplicates, keeping the first of each run so vertex 0 stays the
+        # start; then a closing vertex equal to the first (at most one is left)
+        keep = np.ones(z.size, dtype=bool)
+        keep[1:] = z[1:] != z[:-1]
         z = z[keep]
+        if z.size > 1 and z[-1] == z[0]:
+            z = z[:-1]
     distinct = np.unique(z).size
     if distinct < 3:
         raise CurveError(f"a closed curve needs at least 3 distinct vertices, got {distinct}")

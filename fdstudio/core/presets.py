@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .curves import MAX_POINTS, CurveError, resample
 from .descriptors import synthesize
-from .curves import CurveError, resample
 
 __all__ = ["PRESETS", "FIG1_C1", "circle", "polygon", "star", "heart", "fig1", "preset"]
 
@@ -93,11 +93,15 @@ def preset(spec: str, n: int | None = None) -> np.ndarray:
     n = 64 if n is None else int(n)
     if n < 3:
         raise CurveError("N must be at least 3")
+    if n > MAX_POINTS:
+        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
     name, *args = text.split(":")
     try:
         nums = [float(a) for a in args]
     except ValueError:
         raise CurveError(f"bad preset parameters in {spec!r}") from None
+    if not all(np.isfinite(nums)) or any(v <= 0 for v in nums):
+        raise CurveError(f"preset parameters must be finite and positive in {spec!r}")
     if name == "circle":
         return circle(n, *(nums[:1] or [1.0]))
     if name == "polygon":

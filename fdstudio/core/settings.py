@@ -1,0 +1,159 @@
+"""The interpolation settings as one plain, validated value (shared by GUI, CLI and files)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields, replace
+from typing import Any
+
+from .interpolate import MODES, default_phases
+from .laws import LAWS, progress
+
+__all__ = ["MorphSettings", "SettingsError"]
+
+_RESAMPLE = ("arclength", "pseudo")
+
+
+class SettingsError(ValueError):
+    """Settings that cannot be used; the message is meant for the user."""
+
+
+@dataclass(frozen=True)
+class MorphSettings:
+    """Everything that decides the in-between frames (MATH.md §4-8, §10-11).
+
+    ``phases`` None means the Fig. 3 proportion (see :func:`default_phases`);
+    ``phase_laws`` None means every phase uses ``law``; ``common_n`` None means the
+    larger vertex count of the two shapes.
+    """
+
+    mode: str = "hfs"
+    frames: int = 19
+    law: str = "linear"
+    ratio: float = 3.0
+    law_points: tuple[tuple[float, float], ...] | None = None
+    order: str = "high-first"
+    alpha: str = "complex"
+    translation: str = "law"
+    nu: int = 6
+    phases: tuple[int, int, int] | None = None
+    phase_modes: tuple[str, str, str] = ("hfs", "linear", "hfs")
+    phase_laws: tuple[str, str, str] | None = None
+    common_n: int | None = None
+    resample_method: str = "arclength"
+    align: bool = True
+
+    def __post_init__(self) -> None:
+        self.validate()
+
+    # -- validation -------------------------------------------------------------
+    def validate(self) -> None:
+        """Raise :class:`SettingsError` naming the first bad field."""
+        def bad(msg: str):
+            raise SettingsError(msg)
+
+        if self.mode not in MODES:
+            bad(f"unknown mode {self.mode!r}; choose one of {', '.join(MODES)}")
+        if not isinstance(self.frames, int) or isinstance(self.frames, bool):
+            bad("Q (frames) must be a whole number")
+        if not 1 <= self.frames <= 100_000:
+            bad("Q (frames) must be between 1 and 100000")
+        if self.law not in LAWS:
+            bad(f"unknown law {self.law!r}; choose one of {', '.join(LAWS)}")
+        try:
+            progress(max(self.frames, 1), self.law, self.ratio, self.law_points)
+        except (TypeError, ValueError) as exc:
+            bad(str(exc))
+        if self.order not in ("high-first", "low-first"):
+            bad(f"unknown substitution order {self.order!r}")
+        if self.alpha not in ("complex", "real"):
+            bad(f"unknown alpha {self.alpha!r}")
+        if self.translation not in ("law", "uniform"):
+            bad(f"unknown translation {self.translation!r}")
+        if not isinstance(self.nu, int) or self.nu < 1:
+            bad("the cut-off ν must be a whole number >= 1")
+        if self.phases is not None:
+            if len(self.phases) != 3 or any(not isinstance(p, int) or p < 1 for p in self.phases):
+                bad("Q1, Q2, Q3 must be three whole numbers >= 1")
+            if sum(self.phases) != self.frames:
+                bad(f"Q1 + Q2 + Q3 = {sum(self.phases)} must equal Q = {self.frames}")
+        if len(self.phase_modes) != 3 or any(
+            m not in ("linear", "hfs", "polar") for m in self.phase_modes
+        ):
+            bad("each casting phase's mode must be linear, hfs or polar")
+        if self.phase_laws is not None and (
+            len(self.phase_laws) != 3 or any(lw not in LAWS for lw in self.phase_laws)
+        ):
+            bad("each casting phase's law must be a known law")
+        if self.common_n is not None and (not isinstance(self.common_n, int) or self.common_n < 3):
+            bad("the common N must be a whole number >= 3")
+        if self.resample_method not in _RESAMPLE:
+            bad(f"unknown resampling method {self.resample_method!r}")
+        if self.mode == "cast" and self.phases is None and self.frames < 3:
+            bad("casting needs Q >= 3")
+
+    # -- use --------------------------------------------------------------------
+    def effective_phases(self) -> tuple[int, int, int]:
+        """(Q1, Q2, Q3) actually used by casting."""
+        return self.phases if self.phases is not None else default_phases(self.frames)
+
+    def interpolation_options(self) -> dict[str, Any]:
+        """Keyword options for :func:`fdstudio.core.interpolate`."""
+        opts: dict[str, Any] = {
+            "law": self.law,
+            "ratio": self.ratio,
+            "order": self.order,
+            "alpha": self.alpha,
+            "translation": self.translation,
+        }
+        if self.law_points is not None:
+            opts["points"] = self.law_points
+        if self.mode == "cast":
+            opts.update(nu=self.nu, phases=self.effective_phases(), phase_modes=self.phase_modes)
+            if self.phase_laws is not None:
+                opts["phase_laws"] = self.phase_laws
+        return opts
+
+    def replace(self, **changes) -> MorphSettings:
+        """A copy with ``changes`` (validated)."""
+        return replace(self, **changes)
+
+    # -- files ------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        for key in ("law_points", "phases", "phase_modes", "phase_laws"):
+            if d[key] is not None:
+                d[key] = [list(v) if isinstance(v, tuple) else v for v in d[key]]
+        return d
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> MorphSettings:
+        """Settings from a dict (e.g. a project file); unknown keys are refused."""
+        if not isinstance(data, dict):
+            raise SettingsError("settings must be an object")
+        names = {f.name for f in fields(cls)}
+        unknown = set(data) - names
+        if unknown:
+            raise SettingsError(f"unknown setting(s): {', '.join(sorted(unknown))}")
+        kw: dict[str, Any] = {}
+        for key, value in data.items():
+            if key in ("phases", "phase_modes", "phase_laws") and value is not None:
+                if not isinstance(value, list | tuple):
+                    raise SettingsError(f"{key} must be a list of three values")
+                value = tuple(value)
+            elif key == "law_points" and value is not None:
+                if not isinstance(value, list | tuple) or not all(
+                    isinstance(p, list | tuple) and len(p) == 2 for p in value
+                ):
+                    raise SettingsError("law_points must be a list of [t, s] pairs")
+                value = tuple((float(p[0]), float(p[1])) for p in value)
+            elif key == "ratio":
+                if isinstance(value, bool) or not isinstance(value, int | float):
+                    raise SettingsError("ratio must be a number")
+                value = float(value)
+            elif key == "align" and not isinstance(value, bool):
+                raise SettingsError("align must be true or false")
+            kw[key] = value
+        try:
+            return cls(**kw)
+        except TypeError as exc:
+            raise SettingsError(str(exc)) from None

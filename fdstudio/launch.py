@@ -1,0 +1,44 @@
+"""Start the GUI (``make run``, ``fdstudio`` with no subcommand)."""
+
+from __future__ import annotations
+
+import os
+import sys
+
+
+def _no_display() -> bool:
+    if sys.platform != "linux":
+        return False
+    if os.environ.get("QT_QPA_PLATFORM", "").split(":")[0] in ("offscreen", "minimal", "vnc"):
+        return False
+    return not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def launch_gui(args: list[str]) -> int:
+    """Open the main window (on ``args[0]`` if a file is given)."""
+    if _no_display():
+        print(
+            "fdstudio: no display found (DISPLAY/WAYLAND_DISPLAY unset) — the window cannot "
+            "open here; use the headless command instead, e.g. `fdstudio export --help`, "
+            "or run under xvfb-run",
+            file=sys.stderr,
+        )
+        return 2
+    from PySide6.QtWidgets import QApplication
+
+    from fdstudio.ui.main_window import MainWindow
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    app.setApplicationName("FD Studio")
+    app.setOrganizationName("fdstudio")
+    window = MainWindow()
+    window.show()
+    return app.exec()
+
+
+def main() -> int:
+    return launch_gui(sys.argv[1:])
+
+
+if __name__ == "__main__":
+    sys.exit(main())

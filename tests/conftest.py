@@ -1,0 +1,49 @@
+"""Shared test set-up: Qt offscreen, Qt's test-mode paths (no user files touched)."""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _qt_test_paths():
+    """QStandardPaths/QSettings in test mode, so autosave and settings go to a scratch place."""
+    try:
+        from PySide6.QtCore import QStandardPaths
+    except ImportError:  # pragma: no cover - core tests without Qt
+        yield
+        return
+    QStandardPaths.setTestModeEnabled(True)
+    yield
+
+
+@pytest.fixture
+def document(qapp):
+    """A fresh Document (star → heart, default settings)."""
+    from fdstudio.model import Document
+
+    return Document()
+
+
+@pytest.fixture
+def pg_fast_drags(monkeypatch):
+    """pyqtgraph's minimum drag time and mouse rate limit set to zero for synthetic drags
+    (STYLE.md "Plot drags"). Use it before building the widgets; restored afterwards."""
+    import pyqtgraph as pg
+    from pyqtgraph.GraphicsScene import GraphicsScene
+
+    old_rate = pg.getConfigOption("mouseRateLimit")
+    original_init = GraphicsScene.__init__
+
+    def init(self, *args, **kwargs):
+        original_init(self, *args, **kwargs)
+        self.minDragTime = 0.0
+
+    monkeypatch.setattr(GraphicsScene, "__init__", init)
+    pg.setConfigOptions(mouseRateLimit=0)
+    yield
+    pg.setConfigOptions(mouseRateLimit=old_rate)
