@@ -137,6 +137,49 @@ def _hfs_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     return out
 
 
+def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
+    """Batched HFS vertices (Q+1, N), one inverse FFT per *distinct* frame state.
+
+    Between two frames only the partial component moves (MATH.md §9), so a frame is
+    ``z_q = B_m + γ_q·(B_{m+1} − B_m) + c_q(0)``, where ``m = m_q`` components of the
+    order are substituted whole, ``B_m`` is that shape with c(0) = 0 and ``γ_q = 1 − α_q``.
+    Only the few distinct ``B_m`` are transformed; each run of frames sharing ``m`` is
+    then one small matrix product ``[1, γ_q, c_q(0)] @ [B_m, B_{m+1} − B_m, 1]`` that
+    writes the output once — close to the cost of writing the frames at all. When most
+    frames have their own ``m``, a spectrum a frame and one batched FFT is cheaper.
+    """
+    n = c0.size
+    frames = s.size
+    order_idx, m, lam = _hfs_plan(c0, cq, s, ph.order)
+    big = order_idx.size
+    m_next = np.minimum(m + 1, big)
+    groups = np.unique(np.concatenate((m, m_next)))
+    if 2 * groups.size > frames:
+        spec = _hfs_spectra(c0, cq, s, ph, scale=n)
+        return sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+    rank = np.full(n, n + 1, dtype=np.int64)
+    rank[order_idx] = np.arange(big)
+    spec = np.where(rank[None, :] < groups[:, None], cq[None, :], c0[None, :]) * n
+    spec[:, 0] = 0.0
+    shapes = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)  # B_m for m in groups
+    um, ui = np.unique(m, return_inverse=True)
+    ui = ui.reshape(-1)
+    basis = np.empty((um.size, 3, n), dtype=complex)
+    basis[:, 0] = shapes[np.searchsorted(groups, um)]
+    basis[:, 1] = shapes[np.searchsorted(groups, np.minimum(um + 1, big))] - basis[:, 0]
+    basis[:, 2] = 1.0
+    st = _translation_progress(s, ph.translation)
+    coef = np.empty((frames, 3), dtype=complex)
+    coef[:, 0] = 1.0
+    coef[:, 1] = np.where(m < big, 1.0 - _alpha(lam, ph.alpha), 0.0)
+    coef[:, 2] = c0[0] + st * (cq[0] - c0[0])
+    out = np.empty((frames, n), dtype=complex)
+    cuts = np.concatenate(([0], np.flatnonzero(np.diff(ui)) + 1, [frames]))
+    for a, b in zip(cuts[:-1], cuts[1:], strict=True):
+        np.matmul(coef[a:b], basis[ui[a]], out=out[a:b])
+    return out
+
+
 def _hfs_incremental(c0, cq, z0, s, ph: _Phase) -> np.ndarray:
     """HFS vertices by the paper's incremental update (§3.4, MATH.md §9).
 
@@ -338,7 +381,10 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         out = _hfs_incremental(descriptors(z0), descriptors(zq), z0, s, base)
     else:
         c0, cq = descriptors(z0), descriptors(zq)
-        if mode != "cast":
+        if mode == "hfs":
+            s = progress(frames, base.law, base.ratio, base.points)
+            out = _hfs_vertices(c0, cq, s, base)
+        elif mode != "cast":
             spec = _phase_spectra(c0, cq, frames, base, scale=n)
             out = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
         else:
