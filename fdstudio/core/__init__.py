@@ -33,8 +33,8 @@ from .descriptors import (
 )
 from .interpolate import MODES, default_phases, hfs_frame, interpolate, interpolate_descriptors
 from .laws import LAWS, increments, progress
-from .settings import MorphSettings, SettingsError
 from .presets import FIG1_C1, PRESETS, circle, fig1, heart, polygon, preset, star
+from .settings import MorphSettings, SettingsError
 
 __all__ = [
     "MAX_POINTS", "Alignment", "CurveError", "align", "apply_alignment", "as_complex", "clean",
@@ -42,5 +42,6 @@ __all__ = [
     "signed_area", "to_common_n", "descriptors", "distance", "frequencies", "hfs_order",
     "keep_largest", "lowpass", "synthesize", "MODES", "default_phases", "hfs_frame",
     "interpolate", "interpolate_descriptors", "LAWS", "increments", "progress", "FIG1_C1",
-    "PRESETS", "MorphSettings", "SettingsError", "circle", "fig1", "heart", "polygon", "preset", "star",
+    "PRESETS", "MorphSettings", "SettingsError", "circle", "fig1", "heart", "polygon", "preset",
+    "star",
 ]

@@ -1,4 +1,4 @@
-"""Closed polygons: validation, resampling, orientation and correspondence (MATH.md §1, §10, §11)."""
+"""Closed polygons: validation, resampling, orientation, correspondence (MATH.md §1, §10-11)."""
 
 from __future__ import annotations
 

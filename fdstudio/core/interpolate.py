@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.fft as sfft
 
-from .descriptors import descriptors, distance, hfs_order, lowpass
+from .descriptors import descriptors, hfs_order, lowpass
 from .laws import progress
 
 __all__ = [

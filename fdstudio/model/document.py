@@ -147,6 +147,21 @@ class Document(QObject):
             self._cache["seq"] = _frozen(z)
         return self._cache["seq"]
 
+    def cached_sequence(self) -> np.ndarray | None:
+        """The frames if :meth:`sequence` would return them without computing, else None."""
+        return self._cache.get("seq")
+
+    def offer_sequence(self, pair: tuple[np.ndarray, np.ndarray], settings: MorphSettings,
+                       frames: np.ndarray) -> bool:
+        """Cache frames computed elsewhere (the timeline's worker thread) for ``pair`` and
+        ``settings``; kept only if both are still the current ones. Returns whether kept."""
+        if "seq" in self._cache or settings != self._settings:
+            return False
+        if self._cache.get("pair") is not pair:
+            return False
+        self._cache["seq"] = _frozen(frames)
+        return True
+
     def distance_between_shapes(self) -> float:
         """D = d(c0, cQ) of the matched pair (k ≠ 0)."""
         a, b = self.matched_pair()
@@ -240,6 +255,13 @@ class Document(QObject):
         """Take the current spectrum as what "restore" goes back to (on load/import)."""
         for w in SHAPES if which is None else (which,):
             self._reference[w] = _frozen(core.descriptors(self._shapes[w]))
+
+    def apply_reference(self, which: str, descriptors: np.ndarray) -> None:
+        """Set the spectrum "restore" goes back to; the import command's undo puts the
+        previous reference back with this."""
+        if which not in SHAPES:
+            raise ValueError(f"unknown shape {which!r}")
+        self._reference[which] = _frozen(descriptors)
 
     # -- whole-document state (project files, autosave) -------------------------
     def state(self) -> dict[str, Any]:

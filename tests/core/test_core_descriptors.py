@@ -22,7 +22,8 @@ SEEDS = st.integers(0, 2**32 - 1)
 
 def random_z(seed: int, n: int, scale: float = 1.0) -> np.ndarray:
     rng = np.random.default_rng(seed)
-    return scale * (rng.normal(size=n) + 1j * rng.normal(size=n)) + (rng.normal() + 1j * rng.normal())
+    offset = rng.normal() + 1j * rng.normal()
+    return scale * (rng.normal(size=n) + 1j * rng.normal(size=n)) + offset
 
 
 def cyclic_maxima(r: np.ndarray) -> np.ndarray:
@@ -237,7 +238,8 @@ def test_distance_excludes_position_by_default(seed, n, offset):
     shape = distance(c, c2)
     assert shape == pytest.approx(full - abs(c[0] - c2[0]) ** 2, rel=1e-10, abs=1e-12)
     # a translation changes only c(0): no shape distance at all
-    assert distance(c, descriptors(z + offset)) == pytest.approx(0.0, abs=1e-18 * (1 + abs(offset) ** 2) * n)
+    moved = descriptors(z + offset)
+    assert distance(c, moved) == pytest.approx(0.0, abs=1e-18 * (1 + abs(offset) ** 2) * n)
     assert distance(c, descriptors(z + offset), include_position=True) == pytest.approx(
         abs(offset) ** 2, rel=1e-8, abs=1e-20
     )

@@ -1,0 +1,506 @@
+"""The headless command line: ``fdstudio export | pair | info`` over core + io.
+
+``fdstudio export`` interpolates two shapes and writes the Q + 1 frames; ``fdstudio
+pair`` writes the two shapes as matched for interpolation (one N, one direction,
+aligned start vertices); ``fdstudio info`` describes one shape.
+
+Every failure is one line on stderr, ``fdstudio: error: …``, and exit status 2 — no
+traceback, no half-written output (every file goes through
+:func:`fdstudio.io.atomic_write`), and an existing output is kept unless ``--force``.
+Output formats come from the writer registry (:func:`fdstudio.io.register_writer`),
+shapes from the loader registry (:func:`fdstudio.io.register_loader`), so new formats
+need no change here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+
+from fdstudio import __version__
+from fdstudio.core import (
+    MAX_POINTS,
+    MODES,
+    CurveError,
+    descriptors,
+    frequencies,
+    interpolate,
+    interpolate_descriptors,
+    match_pair,
+    orientation,
+    perimeter,
+    signed_area,
+)
+from fdstudio.io import (
+    InputError,
+    check_output,
+    load_shape,
+    progress,
+    spec_kind,
+    terminal_progress,
+    writer_description,
+    writer_extensions,
+    writer_for,
+)
+
+__all__ = ["SUBCOMMANDS", "MAX_SAMPLES", "CLI_LAWS", "build_parser", "run_cli", "main"]
+
+#: The subcommands ``python -m fdstudio`` hands to :func:`run_cli`.
+SUBCOMMANDS = ("export", "pair", "info")
+
+#: Most samples (frames × vertices) one export may hold: 2**26, i.e. 1 GiB for each of
+#: the frames and descriptors arrays; beyond it the export is refused before any work.
+MAX_SAMPLES = 2**26
+
+#: Progress laws the command line offers (a user-drawn curve needs the GUI).
+CLI_LAWS = ("uniform", "linear", "ease", "ease-in", "ease-out")
+
+_PROG = "fdstudio"
+
+
+class CliError(Exception):
+    """A problem to report as one ``fdstudio: error:`` line (exit status 2)."""
+
+
+def _one_line(text: object) -> str:
+    return " ".join(str(text).split()) or "unknown error"
+
+
+def _error(message: object) -> None:
+    sys.stderr.write(f"{_PROG}: error: {_one_line(message)}\n")
+    sys.stderr.flush()
+
+
+def _say(text: str) -> None:
+    """Print to stdout, replacing what its encoding cannot show instead of failing."""
+    out = sys.stdout
+    try:
+        out.write(text + "\n")
+    except UnicodeEncodeError:
+        enc = getattr(out, "encoding", None) or "ascii"
+        out.write(text.encode(enc, "replace").decode(enc) + "\n")
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with errors as one line: ``fdstudio: error: … (see '… --help')``."""
+
+    def error(self, message: str) -> NoReturn:
+        _error(f"{message} (see '{self.prog} --help')")
+        self.exit(2)
+
+
+# -- argument types -------------------------------------------------------------------
+
+
+def _int_in(lo: int, hi: int | None, what: str) -> Callable[[str], int]:
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"{what} must be a whole number, got {text!r}"
+            ) from None
+        if v < lo or (hi is not None and v > hi):
+            top = f" and at most {hi:,}" if hi is not None else ""
+            raise argparse.ArgumentTypeError(f"{what} must be at least {lo}{top}, got {v}")
+        return v
+
+    return parse
+
+
+def _positive_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(v) or v <= 0:
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+    return v
+
+
+def _phases(text: str) -> tuple[int, int, int]:
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) != 3:
+        raise argparse.ArgumentTypeError(
+            f"expected three frame counts Q1,Q2,Q3 (e.g. 8,3,8), got {text!r}"
+        )
+    try:
+        values = tuple(int(p) for p in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected three whole numbers Q1,Q2,Q3, got {text!r}"
+        ) from None
+    if min(values) < 1:
+        raise argparse.ArgumentTypeError(f"each phase needs at least 1 frame, got {text!r}")
+    return values  # type: ignore[return-value]
+
+
+def _phase_modes(text: str) -> tuple[str, str, str]:
+    parts = tuple(p.strip().lower() for p in text.split(","))
+    allowed = ("hfs", "linear", "polar")
+    if len(parts) != 3 or any(p not in allowed for p in parts):
+        raise argparse.ArgumentTypeError(
+            f"expected three of {', '.join(allowed)} (e.g. hfs,linear,hfs), got {text!r}"
+        )
+    return parts  # type: ignore[return-value]
+
+
+def _key_value(text: str) -> tuple[str, Any]:
+    key, sep, value = text.partition("=")
+    key = key.strip()
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
+    try:
+        parsed = json.loads(value)
+    except ValueError:
+        parsed = value
+    return key, parsed
+
+
+# -- the parser -----------------------------------------------------------------------
+
+
+def _formats_epilog() -> str:
+    rows = [f"  {ext:<6} {writer_description(ext)}" for ext in writer_extensions()]
+    return "output formats (by the extension of OUT):\n" + "\n".join(rows)
+
+
+def _add_matching(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("matching the two shapes")
+    g.add_argument(
+        "--points", "-n", type=_int_in(3, MAX_POINTS, "--points"), metavar="N",
+        help="bring both shapes to N vertices (default: the larger vertex count; presets "
+             "are then generated at that N)",
+    )
+    g.add_argument(
+        "--resample", choices=("arclength", "pseudo"), default="arclength",
+        help="how a shape changes its vertex count: resample by arc length (default), or "
+             "insert pseudo-vertices on the longest edges, keeping every original vertex",
+    )
+    g.add_argument(
+        "--align", action=argparse.BooleanOptionalAction, default=True,
+        help="run the end shape the same way as the start shape and shift its start vertex "
+             "to the best match (default: on)",
+    )
+
+
+def _add_output(p: argparse.ArgumentParser) -> None:
+    p.add_argument("-o", "--output", required=True, metavar="OUT",
+                   help="the file to write; its extension picks the format")
+    p.add_argument("--force", "-f", action="store_true", help="overwrite OUT if it exists")
+    p.add_argument("--quiet", "-q", action="store_true", help="print nothing on success")
+    p.add_argument("-O", "--writer-option", type=_key_value, action="append", default=[],
+                   metavar="KEY=VALUE", dest="writer_options",
+                   help="a setting for the output format's writer (repeatable; VALUE is read "
+                        "as JSON when it can be, e.g. -O fps=24 -O size=512)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``fdstudio`` argument parser (subcommands export, pair, info)."""
+    parser = _Parser(
+        prog=_PROG,
+        description="FD Studio: Fourier-descriptor shape interpolation (Bertrand, Queval & "
+                    "Maitre 1981). Without a subcommand, opens the window.",
+    )
+    parser.add_argument("--version", action="version", version=f"{_PROG} {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    shapes_help = ("a preset (circle, polygon:6, star:5, star:5:0.4, heart, fig1a-fig1e, "
+                   "optionally @N) or a file (.csv, .npy, .json, .npz[#FRAME])")
+
+    ex = sub.add_parser(
+        "export", help="interpolate two shapes and write the frames",
+        description="Interpolate START into END through their Fourier descriptors and "
+                    "write the Q + 1 frames.",
+        epilog=_formats_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    ex.add_argument("--start", required=True, metavar="SHAPE", help="start shape: " + shapes_help)
+    ex.add_argument("--end", required=True, metavar="SHAPE", help="end shape, the same kinds")
+    ex.add_argument("--mode", required=True, choices=MODES,
+                    help="linear (eq. 3-4), hfs (high-frequency substitution), cast "
+                         "(casting through low-passed shapes) or polar")
+    ex.add_argument("--frames", "-Q", required=True, type=_int_in(1, None, "--frames"),
+                    metavar="Q", help="number of steps; Q + 1 frames are written")
+    law = ex.add_argument_group("progress law")
+    law.add_argument("--law", choices=CLI_LAWS, default="uniform",
+                     help="how progress s(q) advances (default: uniform)")
+    law.add_argument("--ratio", type=_positive_float, default=3.0, metavar="R",
+                     help="linear law: last step / first step, δ(Q)/δ(1) (default: 3)")
+    law.add_argument("--translation", choices=("law", "uniform"), default="law",
+                     help="how the centroid c(0) moves: with the law (default) or uniformly")
+    hfs = ex.add_argument_group("high-frequency substitution")
+    hfs.add_argument("--order", choices=("high-first", "low-first"), default="high-first",
+                     help="substitution order (default: high-first, as in the paper)")
+    hfs.add_argument("--alpha", choices=("complex", "real"), default="complex",
+                     help="partial component on the semicircle (complex, default) or a line")
+    hfs.add_argument("--synthesis", choices=("batched", "incremental"), default="batched",
+                     help="how HFS frames are synthesised (same result; batched is faster)")
+    cast = ex.add_argument_group("casting (--mode cast)")
+    cast.add_argument("--nu", type=_int_in(1, None, "--nu"), metavar="NU",
+                      help="cut-off frequency ν of the cast shapes (default: 6)")
+    cast.add_argument("--phases", type=_phases, metavar="Q1,Q2,Q3",
+                      help="frames of the three phases, adding up to Q (default: 8:3:8 "
+                           "proportions)")
+    cast.add_argument("--phase-modes", type=_phase_modes, metavar="M1,M2,M3",
+                      help="mode of each phase (default: hfs,linear,hfs)")
+    _add_matching(ex)
+    _add_output(ex)
+    ex.set_defaults(func=_cmd_export)
+
+    pr = sub.add_parser(
+        "pair", help="write the two shapes as matched for interpolation",
+        description="Write START and END as interpolation sees them: one N, one direction, "
+                    "aligned start vertices. Frame 0 is START, frame 1 is END.",
+        epilog=_formats_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    pr.add_argument("--start", required=True, metavar="SHAPE", help="start shape: " + shapes_help)
+    pr.add_argument("--end", required=True, metavar="SHAPE", help="end shape, the same kinds")
+    _add_matching(pr)
+    _add_output(pr)
+    pr.set_defaults(func=_cmd_pair)
+
+    inf = sub.add_parser(
+        "info", help="describe one shape",
+        description="Print N, centroid, signed area, orientation, perimeter and the ten "
+                    "largest Fourier descriptors (k != 0) of a shape.",
+    )
+    inf.add_argument("shape", metavar="SHAPE", help=shapes_help)
+    inf.add_argument("--points", "-n", type=_int_in(3, MAX_POINTS, "--points"), metavar="N",
+                     help="resample to N vertices by arc length first")
+    inf.add_argument("--top", type=_int_in(1, MAX_POINTS, "--top"), default=10, metavar="K",
+                     help="how many descriptors to list (default: 10)")
+    inf.add_argument("--json", action="store_true", help="print the same as JSON")
+    inf.set_defaults(func=_cmd_info)
+    return parser
+
+
+# -- shared steps ---------------------------------------------------------------------
+
+
+def _load_pair(ns: argparse.Namespace) -> tuple[np.ndarray, np.ndarray]:
+    """Both shapes, matched (one N, one direction, aligned start) as ``match_pair`` does."""
+    specs = (ns.start, ns.end)
+    if ns.points is not None:
+        z = [load_shape(s, ns.points, ns.resample) for s in specs]
+    else:
+        # files keep their vertices; a preset is generated at the other shape's N, which
+        # is kinder than resampling a 64-gon
+        z: list[np.ndarray | None] = [None, None]
+        for i, s in enumerate(specs):
+            if spec_kind(s) != "preset" or "@" in s:
+                z[i] = load_shape(s)
+        native = [a.size for a in z if a is not None]
+        n = max(native) if native else None
+        z = [a if a is not None else load_shape(s, n) for a, s in zip(z, specs, strict=True)]
+    return match_pair(
+        z[0], z[1], n=ns.points, method=ns.resample,
+        align_start=ns.align, match_orientation=ns.align,
+    )
+
+
+def _prepare_output(ns: argparse.Namespace) -> tuple[Path, Callable[..., None]]:
+    out = Path(ns.output)
+    _, writer = writer_for(out)
+    check_output(out, ns.force)
+    return out, writer
+
+
+def _write(writer: Callable[..., None], out: Path, frames, descs, options) -> None:
+    try:
+        writer(out, frames, descs, options)
+    except FileExistsError:
+        raise
+    except OSError as exc:
+        raise CliError(f"cannot write {out}: {exc.strerror or exc}") from None
+
+
+def _interp_options(ns: argparse.Namespace) -> dict[str, Any]:
+    opts: dict[str, Any] = {
+        "law": ns.law, "ratio": ns.ratio, "translation": ns.translation,
+        "order": ns.order, "alpha": ns.alpha,
+    }
+    if ns.mode == "cast":
+        opts["nu"] = 6 if ns.nu is None else ns.nu
+        if ns.phases is not None:
+            opts["phases"] = ns.phases
+        if ns.phase_modes is not None:
+            opts["phase_modes"] = ns.phase_modes
+    return opts
+
+
+def _check_export_args(ns: argparse.Namespace) -> None:
+    if ns.mode != "cast":
+        for flag, value in (("--nu", ns.nu), ("--phases", ns.phases),
+                            ("--phase-modes", ns.phase_modes)):
+            if value is not None:
+                raise CliError(f"{flag} only applies to --mode cast (the mode is {ns.mode})")
+    else:
+        if ns.frames < 3:
+            raise CliError(f"--mode cast needs --frames of at least 3, got {ns.frames}")
+        if ns.phases is not None and sum(ns.phases) != ns.frames:
+            q1, q2, q3 = ns.phases
+            raise CliError(
+                f"--phases {q1},{q2},{q3} adds up to {sum(ns.phases)}, but --frames is "
+                f"{ns.frames}"
+            )
+    if ns.synthesis != "batched" and ns.mode != "hfs":
+        raise CliError(f"--synthesis only applies to --mode hfs (the mode is {ns.mode})")
+    if ns.points is not None and (ns.frames + 1) * ns.points > MAX_SAMPLES:
+        _too_many(ns.frames, ns.points)
+
+
+def _too_many(frames: int, n: int) -> NoReturn:
+    raise CliError(
+        f"{frames + 1:,} frames of {n:,} vertices is {(frames + 1) * n:,} samples, above "
+        f"the limit of {MAX_SAMPLES:,}; use fewer --frames or --points"
+    )
+
+
+# -- commands -------------------------------------------------------------------------
+
+
+def _cmd_export(ns: argparse.Namespace) -> int:
+    _check_export_args(ns)
+    out, writer = _prepare_output(ns)
+    z0, zq = _load_pair(ns)
+    n = z0.size
+    if (ns.frames + 1) * n > MAX_SAMPLES:
+        _too_many(ns.frames, n)
+    opts = _interp_options(ns)
+    with progress(2, "interpolating") as bar:
+        synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
+        frames = interpolate(z0, zq, ns.frames, ns.mode, **opts, **synth)
+        bar.update()
+        descs = interpolate_descriptors(descriptors(z0), descriptors(zq), ns.frames, ns.mode,
+                                        **opts)
+        bar.update()
+    meta = {
+        "fdstudio": __version__, "kind": "frames", "start": ns.start, "end": ns.end,
+        "mode": ns.mode, "Q": ns.frames, "N": n, "resample": ns.resample, "align": ns.align,
+        **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()},
+        "writer_options": dict(ns.writer_options),
+    }
+    _write(writer, out, frames, descs, meta)
+    if not ns.quiet:
+        _say(f"wrote {out}: {ns.frames + 1} frames of {n} vertices ({ns.mode})")
+    return 0
+
+
+def _cmd_pair(ns: argparse.Namespace) -> int:
+    out, writer = _prepare_output(ns)
+    z0, zq = _load_pair(ns)
+    frames = np.stack((z0, zq))
+    meta = {
+        "fdstudio": __version__, "kind": "pair", "start": ns.start, "end": ns.end,
+        "N": z0.size, "resample": ns.resample, "align": ns.align,
+        "writer_options": dict(ns.writer_options),
+    }
+    _write(writer, out, frames, descriptors(frames), meta)
+    if not ns.quiet:
+        _say(f"wrote {out}: the matched pair, {z0.size} vertices each (frame 0 start, 1 end)")
+    return 0
+
+
+def shape_info(z: np.ndarray, top: int = 10) -> dict[str, Any]:
+    """What ``fdstudio info`` reports about a polygon, as plain numbers.
+
+    Parameters
+    ----------
+    z : complex (N,), a cleaned closed polygon.
+    top : how many of the largest descriptors (k != 0) to list.
+
+    Returns
+    -------
+    dict with ``N``, ``centroid`` [x, y] (the vertex mean, c(0)), ``signed_area``
+    (shoelace, positive counter-clockwise), ``orientation`` ("CCW", "CW" or
+    "degenerate"), ``perimeter`` and ``descriptors``: ``top`` rows ``[k, |c(k)|, θ°]``
+    by decreasing |c(k)| (ties: the lower |k| first, then the negative k).
+    """
+    c = descriptors(z)
+    k = frequencies(z.size)
+    idx = np.arange(1, z.size)
+    mag = np.abs(c[idx])
+    order = idx[np.lexsort((k[idx] > 0, np.abs(k[idx]), -mag))][:top]
+    rows = [[int(k[j]), float(abs(c[j])), float(np.degrees(np.angle(c[j])))] for j in order]
+    orient = {1: "CCW", -1: "CW", 0: "degenerate"}[orientation(z)]
+    return {
+        "N": int(z.size),
+        "centroid": [float(c[0].real), float(c[0].imag)],
+        "signed_area": float(signed_area(z)),
+        "orientation": orient,
+        "perimeter": float(perimeter(z)),
+        "descriptors": rows,
+    }
+
+
+def _cmd_info(ns: argparse.Namespace) -> int:
+    z = load_shape(ns.shape, ns.points)
+    info = shape_info(z, ns.top)
+    if ns.json:
+        _say(json.dumps({"shape": ns.shape, **info}))
+        return 0
+    cx, cy = info["centroid"]
+    lines = [
+        f"shape        {ns.shape}",
+        f"N            {info['N']}",
+        f"centroid     ({cx:.6g}, {cy:.6g})",
+        f"signed area  {info['signed_area']:+.6g}",
+        f"orientation  {info['orientation']}",
+        f"perimeter    {info['perimeter']:.6g}",
+        "largest descriptors (k != 0, c = fft(z)/N, vertices from 0):",
+        f"  {'k':>7}  {'|c(k)|':>12}  {'theta (deg)':>11}",
+    ]
+    lines += [f"  {kk:>7d}  {mag:>12.6g}  {deg:>11.2f}" for kk, mag, deg in info["descriptors"]]
+    _say("\n".join(lines))
+    return 0
+
+
+# -- entry ----------------------------------------------------------------------------
+
+
+def run_cli(args: Sequence[str]) -> int:
+    """Run one ``fdstudio`` command line; return the exit status (0 ok, 2 error).
+
+    Parameters
+    ----------
+    args : the arguments after the program name, e.g. ``["info", "star:5"]`` (paths and
+        numbers are turned into strings).
+
+    Returns
+    -------
+    int
+        0 on success (also for ``--help`` and ``--version``), 2 for bad arguments or
+        files (one ``fdstudio: error:`` line on stderr), 130 when interrupted.
+    """
+    parser = build_parser()
+    try:
+        ns = parser.parse_args([str(a) for a in args])
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
+    try:
+        with terminal_progress(sys.stderr):
+            return int(ns.func(ns))
+    except (CliError, InputError, CurveError, ValueError, OSError) as exc:
+        _error(exc)
+        return 2
+    except MemoryError:
+        _error("out of memory; use fewer --frames or --points")
+        return 2
+    except KeyboardInterrupt:
+        _error("interrupted")
+        return 130
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m fdstudio.cli``: :func:`run_cli` on ``sys.argv[1:]``."""
+    return run_cli(sys.argv[1:] if argv is None else argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,518 @@
+"""Frame exports — the one code path behind File ▸ Export… and ``fdstudio export``.
+
+Formats (:data:`FORMATS`): PNG and SVG sequences (``frame_0000.png`` …, numbered by
+frame q), animated GIF (Pillow), MP4 (only with the optional ``video`` extra,
+imageio-ffmpeg), a contact sheet of all frames (PNG, SVG, PDF) like the paper's
+Figs. 2–4, vertex data (.npz/.csv/.json, through :mod:`fdstudio.io.points`) and the
+matched pair (the resampled, aligned start and end shapes with their descriptors).
+
+Guarantees: nothing is overwritten unless ``overwrite`` is set (checked before any work
+and again before the files are put in place); every file is written under a temporary
+name in the destination folder and renamed at the end, so a cancel (the progress
+callback returning False) or an error leaves no partial file.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import tempfile
+from collections.abc import Callable, Sequence
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from fdstudio import core
+
+from . import render
+from .atomic import OutputExists, atomic_write
+from .render import FrameRenderer, Style
+
+__all__ = [
+    "FORMATS",
+    "ExportOptions",
+    "ExportError",
+    "ExportCancelled",
+    "OutputExists",
+    "Progress",
+    "detect_format",
+    "frame_indices",
+    "planned_outputs",
+    "export_frames",
+    "export_pair",
+    "video_available",
+]
+
+#: A progress callback: ``progress(done, total)``; returning False cancels.
+Progress = Callable[[int, int], "bool | None"]
+
+#: format key → (description, file name ending). Sequences number their files.
+FORMATS: dict[str, tuple[str, str]] = {
+    "png": ("PNG sequence", ".png"),
+    "svg": ("SVG sequence", ".svg"),
+    "gif": ("animated GIF", ".gif"),
+    "mp4": ("MP4 video (needs imageio-ffmpeg)", ".mp4"),
+    "sheet-png": ("contact sheet, PNG", ".sheet.png"),
+    "sheet-svg": ("contact sheet, SVG", ".sheet.svg"),
+    "sheet-pdf": ("contact sheet, PDF", ".pdf"),
+    "npz": ("vertex data, NumPy .npz", ".npz"),
+    "csv": ("vertex data, CSV", ".csv"),
+    "json": ("vertex data, JSON", ".json"),
+    "pair-npz": ("matched pair, NumPy .npz", ".pair.npz"),
+    "pair-json": ("matched pair, JSON", ".pair.json"),
+}
+
+_SEQUENCES = ("png", "svg")
+_PAIRS = ("pair-npz", "pair-json")
+_SHEET_GAP = 8
+#: PNG frames encoded at once in worker threads while the next ones are drawn.
+_ENCODERS = 2
+
+
+class ExportError(ValueError):
+    """An export that cannot be done; the message is meant for the user."""
+
+
+class ExportCancelled(ExportError):
+    """The progress callback asked to stop; no file was left behind."""
+
+
+@dataclass(frozen=True)
+class ExportOptions:
+    """What to export and how.
+
+    Parameters
+    ----------
+    style : size, margin, stroke width and colour, fill, background (None = transparent).
+    first, last, step : the frame range, inclusive (``last`` None = the last frame).
+    fps : frames per second of GIF and MP4.
+    fixed_view : one view for all frames (the bounding box of the whole range), so
+        nothing jumps; otherwise each frame fills the image.
+    columns : contact-sheet columns (None: a near-square grid).
+    labels : frame numbers under the contact sheet's thumbnails.
+    loop : the GIF repeats forever.
+    overwrite : replace existing files (the CLI's ``--force``, the GUI's "Replace").
+    meta : how the frames were made (settings), stored in vertex data and pair files.
+    """
+
+    style: Style = field(default_factory=Style)
+    first: int = 0
+    last: int | None = None
+    step: int = 1
+    fps: float = 12.0
+    fixed_view: bool = True
+    columns: int | None = None
+    labels: bool = True
+    loop: bool = True
+    overwrite: bool = False
+    meta: dict[str, Any] | None = None
+
+    def __post_init__(self) -> None:
+        if self.step < 1:
+            raise ExportError("the frame step must be at least 1")
+        if not 0 < self.fps <= 240:
+            raise ExportError("fps must be between 0 and 240")
+        if self.columns is not None and self.columns < 1:
+            raise ExportError("a contact sheet needs at least one column")
+
+
+def video_available() -> bool:
+    """True when MP4 can be written (the optional imageio-ffmpeg is importable)."""
+    try:
+        import imageio_ffmpeg  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def detect_format(path: str | os.PathLike[str]) -> str:
+    """The format key a file name asks for: ``x.sheet.png``, ``x.pair.npz``, ``x.gif`` …
+
+    Raises
+    ------
+    ExportError for an ending no format writes.
+    """
+    name = Path(path).name.lower()
+    for key, (_, ending) in sorted(FORMATS.items(), key=lambda kv: -len(kv[1][1])):
+        if name.endswith(ending):
+            return key
+    known = ", ".join(e for _, e in FORMATS.values())
+    raise ExportError(f"cannot tell the export format of {Path(path).name!r}; use one of {known}")
+
+
+def frame_indices(count: int, options: ExportOptions) -> list[int]:
+    """The frames q to export, from ``first`` to ``last`` inclusive by ``step``."""
+    last = count - 1 if options.last is None else options.last
+    if not (0 <= options.first < count and 0 <= last < count):
+        raise ExportError(f"frame range {options.first}–{last} is outside 0–{count - 1}")
+    if last < options.first:
+        raise ExportError(f"the frame range {options.first}–{last} is empty")
+    return list(range(options.first, last + 1, options.step))
+
+
+def _sequence_paths(path: Path, fmt: str, indices: Sequence[int]) -> list[Path]:
+    ending = FORMATS[fmt][1]
+    if path.is_dir() or str(path).endswith(os.sep):
+        folder, stem = path, "frame"
+    else:
+        folder = path.parent
+        stem = path.name[: -len(ending)] if path.name.lower().endswith(ending) else path.name
+    digits = max(4, len(str(max(indices))))
+    return [folder / f"{stem}_{q:0{digits}d}{ending}" for q in indices]
+
+
+def planned_outputs(path: str | os.PathLike[str], fmt: str, indices: Sequence[int]) -> list[Path]:
+    """Every file an export would write (to ask before overwriting)."""
+    if fmt not in FORMATS:
+        raise ExportError(f"unknown export format {fmt!r}; choose one of {', '.join(FORMATS)}")
+    p = Path(path)
+    return _sequence_paths(p, fmt, indices) if fmt in _SEQUENCES else [p]
+
+
+def _refuse_existing(paths: Sequence[Path], overwrite: bool) -> None:
+    if overwrite:
+        return
+    existing = [p for p in paths if p.exists() or p.is_symlink()]
+    if existing:
+        what = (f"{existing[0]} and {len(existing) - 1} more files already exist"
+                if len(existing) > 1 else f"{existing[0]} already exists")
+        raise OutputExists(f"{what}; nothing was overwritten (use --force, or choose "
+                           "Replace)", existing[0])
+    for folder in {p.parent for p in paths}:
+        if not folder.is_dir():
+            raise ExportError(f"cannot write there: the folder {folder} does not exist")
+
+
+class _Ticker:
+    def __init__(self, progress: Progress | None, total: int) -> None:
+        self.progress = progress
+        self.total = total
+        self.done = 0
+        self.tick(0)
+
+    def tick(self, n: int = 1) -> None:
+        self.done += n
+        if self.progress is not None and self.progress(self.done, self.total) is False:
+            raise ExportCancelled("export cancelled; no files were written")
+
+
+def _renderer(frames: np.ndarray, indices: Sequence[int], options: ExportOptions,
+              style: Style | None = None) -> FrameRenderer:
+    view = render.fit_view(frames[list(indices)]) if options.fixed_view else None
+    return FrameRenderer(style or options.style, view)
+
+
+# -- sequences ------------------------------------------------------------------------
+def _write_sequence(frames, indices, targets, fmt, options, ticker) -> list[Path]:
+    renderer = _renderer(frames, indices, options)
+    folder = targets[0].parent
+    tmp = Path(tempfile.mkdtemp(prefix=".fdstudio-export-", dir=folder))
+    pending: list[Future] = []
+    pool = ThreadPoolExecutor(_ENCODERS) if fmt == "png" else None
+    try:
+        for q, target in zip(indices, targets, strict=True):
+            out = tmp / target.name
+            if fmt == "png":
+                pixels = renderer.render_array(frames[q])
+                pending.append(pool.submit(_write_png, out, pixels))  # type: ignore[union-attr]
+                while len(pending) > 2 * _ENCODERS:
+                    pending.pop(0).result()
+                    ticker.tick()
+            else:
+                out.write_text(render.svg_frame(frames[q], renderer, f"frame {q}"),
+                               encoding="utf-8")
+                ticker.tick()
+        for fut in pending:
+            fut.result()
+            ticker.tick()
+        pending.clear()
+        _refuse_existing(targets, options.overwrite)  # a file may have appeared meanwhile
+        for target in targets:
+            os.replace(tmp / target.name, target)
+    finally:
+        for fut in pending:
+            fut.cancel()
+        if pool is not None:
+            pool.shutdown(wait=True)
+        shutil.rmtree(tmp, ignore_errors=True)
+    return list(targets)
+
+
+def _write_png(path: Path, pixels: np.ndarray) -> None:
+    with open(path, "wb") as fh:
+        fh.write(render.encode_png(pixels))
+
+
+# -- animations -----------------------------------------------------------------------
+def _write_gif(frames, indices, target: Path, options, ticker) -> None:
+    from PIL import Image
+
+    renderer = _renderer(frames, indices, options)
+
+    def images():
+        for q in indices[1:]:
+            img = Image.fromarray(renderer.render_array(frames[q]))
+            ticker.tick()
+            yield img
+
+    first = Image.fromarray(renderer.render_array(frames[indices[0]]))
+    ticker.tick()
+    extra: dict[str, Any] = {"loop": 0} if options.loop else {}
+
+    def write(fh) -> None:
+        first.save(fh, format="GIF", save_all=True, append_images=images(),
+                   duration=int(round(1000 / options.fps)), disposal=2, optimize=False, **extra)
+
+    atomic_write(target, write, overwrite=options.overwrite)
+
+
+def _need_video() -> None:
+    if not video_available():
+        raise ExportError(
+            "MP4 export needs imageio-ffmpeg, which is not installed; install the optional "
+            "extra with `pip install fdstudio[video]` (or export a GIF or a PNG sequence)"
+        )
+
+
+def _write_mp4(frames, indices, target: Path, options, ticker) -> None:
+    _need_video()
+    import imageio_ffmpeg
+
+    st = options.style
+    if st.width % 2 or st.height % 2:
+        raise ExportError("MP4 (H.264) needs an even width and height")
+    renderer = _renderer(frames, indices, options)
+    fd, name = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=".mp4", dir=target.parent)
+    os.close(fd)
+    tmp = Path(name)
+    writer = None
+    try:
+        writer = imageio_ffmpeg.write_frames(
+            str(tmp), (st.width, st.height), fps=options.fps, pix_fmt_in="rgb24",
+            codec="libx264", quality=7, macro_block_size=2,
+        )
+        writer.send(None)
+        for q in indices:
+            rgb = render.qimage_to_array(renderer.render(frames[q]), alpha=False)
+            writer.send(np.ascontiguousarray(rgb))
+            ticker.tick()
+        writer.close()
+        writer = None
+        _refuse_existing([target], options.overwrite)
+        os.replace(tmp, target)
+    finally:
+        if writer is not None:
+            with contextlib.suppress(Exception):
+                writer.close()
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+
+
+# -- contact sheets -------------------------------------------------------------------
+def _sheet(frames, indices, options) -> tuple[render.SheetLayout, FrameRenderer]:
+    st = options.style
+    count = len(indices)
+    cols = options.columns or int(np.ceil(np.sqrt(count)))
+    cols = min(max(cols, 1), count)
+    cell = max(int((st.width - _SHEET_GAP * (cols + 1)) / cols), 16)
+    layout = render.sheet_layout(count, cell, cols, options.labels, _SHEET_GAP)
+    margin = min(st.margin, cell * 0.08)
+    cell_style = Style(width=cell, height=cell, margin=margin, stroke_width=st.stroke_width,
+                       stroke=st.stroke, fill=st.fill, background=None,
+                       fill_rule=st.fill_rule, antialias=st.antialias)
+    return layout, _renderer(frames, indices, options, cell_style)
+
+
+def _label_colour(style: Style) -> render.RGBA:
+    bg = style.rgba("background")
+    if bg is not None and bg[3] > 128 and sum(bg[:3]) < 3 * 110:
+        return (220, 220, 220, 255)
+    return (40, 40, 40, 255)
+
+
+def _paint_sheet(device, frames, indices, layout, renderer, style) -> None:
+    from PySide6.QtGui import QPainter
+
+    p = QPainter(device)
+    try:
+        if style.antialias:
+            p.setRenderHint(QPainter.RenderHint.Antialiasing)
+            p.setRenderHint(QPainter.RenderHint.TextAntialiasing)
+        render.draw_sheet(p, frames, indices, layout, renderer, _label_colour(style))
+    finally:
+        p.end()
+
+
+def _write_sheet_png(frames, indices, target, options, ticker) -> None:
+    if options.labels:
+        render.ensure_fonts()
+    layout, renderer = _sheet(frames, indices, options)
+    page = FrameRenderer(options.style.resized(layout.width, layout.height, 0))
+    img = page.new_image()
+    _paint_sheet(img, frames, indices, layout, renderer, options.style)
+    ticker.tick(len(indices))
+    data = render.encode_png(render.qimage_to_array(img, alpha=page.transparent), level=6)
+    atomic_write(target, data, overwrite=options.overwrite)
+
+
+def _write_sheet_svg(frames, indices, target, options, ticker) -> None:
+    layout, renderer = _sheet(frames, indices, options)
+    st = options.style
+    lines = render.svg_open(layout.width, layout.height, st.rgba("background"))
+    attrs = render.svg_style_attrs(renderer.style)
+    label = render.colour_hex(_label_colour(st))
+    font = max(int(layout.label_h * 0.75), 8)
+    for q, (x, y, w, h) in zip(indices, layout.cells, strict=False):
+        z = frames[q]
+        m = renderer.mapping(z, left=x, top=y, width=w, height=h - layout.label_h)
+        lines.append(f'<g id="frame-{q}"><path d="{render.svg_path_data(m.points(z))}" {attrs}/>')
+        if layout.label_h:
+            lines.append(f'<text x="{x + w / 2:g}" y="{y + h - layout.label_h * 0.25:g}" '
+                         f'font-family="sans-serif" font-size="{font}" text-anchor="middle" '
+                         f'fill="{label}">{q}</text>')
+        lines.append("</g>")
+        ticker.tick()
+    lines.append("</svg>")
+    atomic_write(target, ("\n".join(lines) + "\n").encode("utf-8"), overwrite=options.overwrite)
+
+
+def _write_sheet_pdf(frames, indices, target, options, ticker) -> None:
+    from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QSizeF
+    from PySide6.QtGui import QColor, QPageLayout, QPageSize, QPainter, QPdfWriter
+
+    render.ensure_fonts()
+    layout, renderer = _sheet(frames, indices, options)
+    data = QByteArray()
+    buf = QBuffer(data)
+    buf.open(QIODevice.OpenModeFlag.WriteOnly)
+    pdf = QPdfWriter(buf)
+    pdf.setResolution(72)  # one pixel of the layout = one point on the page
+    size = QPageSize(QSizeF(layout.width, layout.height), QPageSize.Unit.Point, "sheet",
+                     QPageSize.SizeMatchPolicy.ExactMatch)
+    pdf.setPageLayout(QPageLayout(size, QPageLayout.Orientation.Portrait, QMarginsF(0, 0, 0, 0)))
+    pdf.setTitle("FD Studio contact sheet")
+    pdf.setCreator("FD Studio")
+    bg = options.style.rgba("background")
+    p = QPainter(pdf)
+    try:
+        if bg is not None:
+            p.fillRect(0, 0, layout.width, layout.height, QColor(*bg))
+        p.setRenderHint(QPainter.RenderHint.Antialiasing)
+        render.draw_sheet(p, frames, indices, layout, renderer, _label_colour(options.style))
+    finally:
+        p.end()
+    buf.close()
+    ticker.tick(len(indices))
+    atomic_write(target, bytes(data.data()), overwrite=options.overwrite)
+
+
+# -- data -----------------------------------------------------------------------------
+def _write_vertex_data(frames, indices, target, fmt, options, ticker) -> None:
+    from . import points
+
+    writer = {"npz": points.write_frames_npz, "csv": points.write_frames_csv,
+              "json": points.write_frames_json}[fmt]
+    meta = dict(options.meta or {})
+    meta["frames_exported"] = [int(q) for q in indices]
+    _refuse_existing([target], options.overwrite)
+    writer(target, np.asarray(frames)[list(indices)], None, meta)
+    ticker.tick(len(indices))
+
+
+def export_frames(
+    frames: np.ndarray,
+    path: str | os.PathLike[str],
+    fmt: str | None = None,
+    options: ExportOptions | None = None,
+    progress: Progress | None = None,
+) -> list[Path]:
+    """Write frames (complex (Q+1, N)) in one of :data:`FORMATS`.
+
+    Parameters
+    ----------
+    frames : the sequence, frame q at row q (``Document.sequence()`` or
+        :func:`fdstudio.core.interpolate`).
+    path : the output: a file, or for sequences a file name ``out/frame.png`` (written
+        as ``out/frame_0000.png`` …) or a folder (``folder/frame_0000.png`` …).
+    fmt : a key of :data:`FORMATS`; None reads it from ``path`` (:func:`detect_format`).
+    options : :class:`ExportOptions`.
+    progress : called as ``progress(done, total)``; return False to cancel.
+
+    Returns
+    -------
+    The files written.
+
+    Raises
+    ------
+    OutputExists : a file exists and ``options.overwrite`` is false (nothing written).
+    ExportCancelled : ``progress`` returned False (nothing left behind).
+    ExportError : anything else the user must fix (range, format, missing encoder).
+    """
+    options = options or ExportOptions()
+    fmt = fmt or detect_format(path)
+    if fmt in _PAIRS:
+        raise ExportError("the matched pair is written by export_pair (it needs both shapes)")
+    z = np.asarray(frames, dtype=complex)
+    if z.ndim != 2 or z.shape[0] < 1 or z.shape[1] < 3:
+        raise ExportError(f"frames must be (Q+1, N) with N >= 3, got shape {z.shape}")
+    indices = frame_indices(z.shape[0], options)
+    targets = planned_outputs(path, fmt, indices)
+    _refuse_existing(targets, options.overwrite)
+    if fmt == "mp4":
+        _need_video()
+    ticker = _Ticker(progress, len(indices))
+    if fmt in _SEQUENCES:
+        return _write_sequence(z, indices, targets, fmt, options, ticker)
+    target = targets[0]
+    if fmt == "gif":
+        _write_gif(z, indices, target, options, ticker)
+    elif fmt == "mp4":
+        _write_mp4(z, indices, target, options, ticker)
+    elif fmt == "sheet-png":
+        _write_sheet_png(z, indices, target, options, ticker)
+    elif fmt == "sheet-svg":
+        _write_sheet_svg(z, indices, target, options, ticker)
+    elif fmt == "sheet-pdf":
+        _write_sheet_pdf(z, indices, target, options, ticker)
+    else:
+        _write_vertex_data(z, indices, target, fmt, options, ticker)
+    return [target]
+
+
+def export_pair(
+    start: np.ndarray,
+    end: np.ndarray,
+    path: str | os.PathLike[str],
+    fmt: str | None = None,
+    overwrite: bool = False,
+    meta: dict[str, Any] | None = None,
+) -> list[Path]:
+    """Write the matched pair: both shapes at one N, aligned, with their descriptors.
+
+    The file is a frames file of two frames — frame 0 the start, frame 1 the end — in
+    the layout of :mod:`fdstudio.io.points` (``.npz``: ``frames``, ``descriptors`` in
+    FFT order, ``k``, ``meta``; ``.json`` the same as lists), exactly what
+    ``fdstudio pair`` writes, so another tool gets the correspondence the interpolation
+    uses (``Document.matched_pair()``) and FD Studio can read either shape back
+    (``file.pair.npz#1``).
+    """
+    from . import points
+
+    fmt = fmt or detect_format(path)
+    if fmt not in _PAIRS:
+        raise ExportError(f"{fmt!r} is not a matched-pair format (use .pair.npz or .pair.json)")
+    a = np.asarray(start, dtype=complex)
+    b = np.asarray(end, dtype=complex)
+    if a.shape != b.shape or a.ndim != 1:
+        raise ExportError("the matched pair must be two shapes of the same N")
+    target = Path(path)
+    _refuse_existing([target], overwrite)
+    frames = np.stack((a, b))
+    info = {"kind": "pair", "N": int(a.size), **(meta or {})}
+    writer = points.write_frames_npz if fmt == "pair-npz" else points.write_frames_json
+    writer(target, frames, core.descriptors(frames), info)
+    return [target]

@@ -1,0 +1,88 @@
+"""The size caps every importer enforces, in one place (docs/robustness.md lists them).
+
+A file past a cap is refused with a one-line message naming the cap, before the work
+that the cap protects is done: bytes are counted before parsing, image dimensions are
+read from the header before any pixel is decoded, and SVG ``<use>`` expansion is counted
+before svgelements walks the tree. The caps are generous for real icons, logos, scans
+and letters, and small enough that a hostile file costs at most a second or two and a
+few hundred megabytes.
+"""
+
+from __future__ import annotations
+
+from fdstudio.core import MAX_POINTS
+
+__all__ = [
+    "MAX_POINTS",
+    "DEFAULT_IMPORT_N",
+    "MAX_SVG_BYTES",
+    "MAX_SVG_ELEMENTS",
+    "MAX_SVG_DEPTH",
+    "MAX_SVG_SEGMENTS",
+    "MAX_SVG_OUTLINES",
+    "SVG_DENSE_SAMPLES",
+    "MAX_IMAGE_BYTES",
+    "MAX_IMAGE_PIXELS",
+    "WORK_IMAGE_PIXELS",
+    "MAX_GLYPH_CHARS",
+    "GLYPH_PIXEL_SIZE",
+    "describe",
+]
+
+#: The vertex count an imported outline gets when the caller names none (the CLI's
+#: ``load_shape`` then brings it to the N asked for).
+DEFAULT_IMPORT_N = 256
+
+# -- SVG ---------------------------------------------------------------------------
+#: Largest SVG file read (bytes). Real icons and logos are kilobytes.
+MAX_SVG_BYTES = 16 * 1024 * 1024
+#: Largest element count after every ``<use>`` is expanded: a "use bomb" (each group
+#: using the previous one ten times) has no DTD but grows exponentially, so the
+#: expanded size is counted on the raw tree before svgelements inlines anything.
+MAX_SVG_ELEMENTS = 100_000
+#: Deepest element nesting, ``<use>`` chains included (svgelements walks the tree
+#: with nested generators; Python's recursion limit is about 1000).
+MAX_SVG_DEPTH = 200
+#: Most path segments over the whole file.
+MAX_SVG_SEGMENTS = 200_000
+#: Most closed outlines offered for picking.
+MAX_SVG_OUTLINES = 10_000
+#: Dense samples per outline on curved segments (lines keep their exact corners),
+#: before the outline is resampled to N by arc length.
+SVG_DENSE_SAMPLES = 8192
+
+# -- raster images -----------------------------------------------------------------
+#: Largest image file read (bytes).
+MAX_IMAGE_BYTES = 64 * 1024 * 1024
+#: Largest image (width × height) decoded. Pillow's own decompression-bomb guard is set
+#: to this value while we open a file and its warning is turned into an error, so a
+#: header claiming 100000 × 100000 is refused before a pixel is decoded.
+MAX_IMAGE_PIXELS = 50_000_000
+#: Images larger than this are reduced (area-averaging, aspect kept) before
+#: thresholding and tracing: a silhouette's outline needs no more, and the contour
+#: stays sub-pixel accurate at the reduced size.
+WORK_IMAGE_PIXELS = 4_194_304
+
+# -- glyphs ------------------------------------------------------------------------
+#: Longest text turned into an outline ("a letter or short word").
+MAX_GLYPH_CHARS = 32
+#: Pixel size the glyph is drawn at: large, so Qt's flattening of the font's Bézier
+#: curves is fine-grained before resampling to N.
+GLYPH_PIXEL_SIZE = 400
+
+
+def describe() -> list[tuple[str, str]]:
+    """The caps as (name, human value) rows, for docs and the About box."""
+    mib = 1024 * 1024
+    return [
+        ("vertices per shape", f"{MAX_POINTS:,}"),
+        ("SVG file size", f"{MAX_SVG_BYTES // mib} MiB"),
+        ("SVG elements after <use> expansion", f"{MAX_SVG_ELEMENTS:,}"),
+        ("SVG nesting depth", f"{MAX_SVG_DEPTH}"),
+        ("SVG path segments", f"{MAX_SVG_SEGMENTS:,}"),
+        ("SVG closed outlines", f"{MAX_SVG_OUTLINES:,}"),
+        ("image file size", f"{MAX_IMAGE_BYTES // mib} MiB"),
+        ("image pixels (width × height)", f"{MAX_IMAGE_PIXELS:,}"),
+        ("image pixels traced (larger are reduced)", f"{WORK_IMAGE_PIXELS:,}"),
+        ("glyph text length", f"{MAX_GLYPH_CHARS} characters"),
+    ]

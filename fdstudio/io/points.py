@@ -1,0 +1,670 @@
+"""Points in, frames out: plain-data readers and writers (.csv, .npy, .json, .npz).
+
+Reading
+-------
+:func:`read_points` takes one closed polygon from
+
+- ``.csv`` — two columns x, y; separated by commas or by whitespace; an optional
+  header line (columns named ``x`` and ``y`` are used wherever they are, otherwise
+  the first two); ``#`` starts a comment. A frames file written by
+  :func:`write_frames_csv` (columns ``frame, vertex, x, y``) gives frame 0, or the
+  frame named by ``#INDEX`` after the file name (see :mod:`fdstudio.io.shapes`).
+- ``.npy`` — a complex array (N,) or a real array (N, 2); read with
+  ``allow_pickle=False``, so object arrays are refused and nothing is executed.
+- ``.json`` — a list of ``[x, y]`` pairs, or ``{"points": [[x, y], …]}``, or a frames
+  file written by :func:`write_frames_json` (``{"frames": …}``, frame 0 or ``#INDEX``).
+- ``.npz`` — a frames file written by :func:`write_frames_npz` (frame 0 or ``#INDEX``).
+
+Every problem is one :class:`InputError` whose message is a single line naming the
+file and the problem: missing file, not UTF-8, malformed, wrong shape, NaN or
+infinity, fewer than 3 distinct points, more than :data:`fdstudio.core.MAX_POINTS`
+points. Caps: a file larger than :data:`MAX_FILE_BYTES` (64 MiB) is refused before
+it is parsed, and an ``.npz`` whose arrays unpack to more than
+:data:`MAX_NPZ_UNPACKED` (256 MiB) before it is unpacked. Points go through
+:func:`fdstudio.core.clean` (closing vertex and consecutive duplicates dropped).
+
+Writing
+-------
+Frame sequences (Q + 1 frames of N vertices) are written through
+:func:`fdstudio.io.atomic.atomic_write`, so a failed write leaves no partial file:
+
+- ``.npz``: arrays ``frames`` complex (Q+1, N), ``descriptors`` complex (Q+1, N) in
+  FFT order, ``k`` = :func:`fdstudio.core.frequencies` (N), and ``meta``, a JSON string
+  of the options that made them;
+- ``.csv``: header ``frame,vertex,x,y``, one row per vertex per frame;
+- ``.json``: ``{"k": [...], "frames": [[[x, y], ...], ...], "descriptors":
+  [[[re, im], ...], ...], ...}``.
+
+Floats are written with Python's shortest round-trip representation, so reading a
+file back gives the very same numbers.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import zipfile
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, BinaryIO
+
+import numpy as np
+
+from fdstudio.core import MAX_POINTS, CurveError, clean, frequencies
+
+from .atomic import atomic_write
+
+__all__ = [
+    "MAX_FILE_BYTES",
+    "MAX_NPZ_UNPACKED",
+    "InputError",
+    "read_points",
+    "read_csv_points",
+    "read_npy_points",
+    "read_json_points",
+    "read_npz_points",
+    "read_frames",
+    "write_frames_npz",
+    "write_frames_csv",
+    "write_frames_json",
+]
+
+#: Largest points or frames file read (bytes): 64 MiB. A CSV of MAX_POINTS vertices
+#: with full-precision coordinates is about 11 MiB.
+MAX_FILE_BYTES = 64 * 1024 * 1024
+
+#: Largest total size the arrays of an ``.npz`` may unpack to (a compressed archive
+#: under 64 MiB could otherwise expand to gigabytes).
+MAX_NPZ_UNPACKED = 256 * 1024 * 1024
+
+_CHUNK_BYTES = 8 * 1024 * 1024
+
+PathLike = str | os.PathLike[str]
+
+
+class InputError(ValueError):
+    """A file or shape spec that cannot be used; ``str(error)`` is one line for the user."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__(" ".join(str(message).split()))
+
+
+def _fail(path: PathLike, problem: str) -> InputError:
+    return InputError(f"{path}: {problem}")
+
+
+# -- reading -----------------------------------------------------------------------
+
+
+def _check_size(path: PathLike, limit: int | None = None) -> None:
+    limit = MAX_FILE_BYTES if limit is None else limit
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+    except FileNotFoundError:
+        raise _fail(path, "no such file") from None
+    except OSError as exc:
+        raise _fail(path, f"cannot read it ({exc.strerror or exc})") from None
+    if p.is_dir():
+        raise _fail(path, "is a folder, not a file")
+    if size > limit:
+        raise _fail(
+            path,
+            f"file is too large ({size / 2**20:.1f} MiB; the limit is {limit / 2**20:.0f} MiB)",
+        )
+
+
+def _read_bytes(path: PathLike, limit: int | None = None) -> bytes:
+    limit = MAX_FILE_BYTES if limit is None else limit
+    _check_size(path, limit)
+    p = Path(path)
+    try:
+        with open(p, "rb") as fh:
+            data = fh.read(limit + 1)
+    except OSError as exc:
+        raise _fail(path, f"cannot read it ({exc.strerror or exc})") from None
+    if len(data) > limit:  # grew while we looked, or not a regular file
+        raise _fail(path, f"file is too large (the limit is {limit / 2**20:.0f} MiB)")
+    return data
+
+
+def _read_text(path: PathLike) -> str:
+    data = _read_bytes(path)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise _fail(path, f"is not UTF-8 text (invalid byte at offset {exc.start})") from None
+
+
+def _finish(path: PathLike, points: Any) -> np.ndarray:
+    try:
+        return clean(points)
+    except CurveError as exc:
+        raise _fail(path, str(exc)) from None
+
+
+def _no_fragment(path: PathLike, fragment: str | None) -> None:
+    if fragment is not None:
+        raise _fail(path, f"this kind of file holds one shape; '#{fragment}' is not understood")
+
+
+def _frame_index(path: PathLike, fragment: str | None, count: int) -> int:
+    if fragment is None or fragment == "":
+        return 0
+    try:
+        q = int(fragment)
+    except ValueError:
+        raise _fail(path, f"'#{fragment}' is not a frame number") from None
+    if not -count <= q < count:
+        raise _fail(path, f"frame {q} does not exist (the file has frames 0 to {count - 1})")
+    return q % count
+
+
+def _split(line: str) -> list[str]:
+    if "," in line:
+        return [f.strip() for f in line.split(",")]
+    return line.split()
+
+
+def _number(path: PathLike, lineno: int, text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        shown = text if len(text) <= 20 else text[:20] + "…"
+        raise _fail(path, f"line {lineno}: {shown!r} is not a number") from None
+    if not np.isfinite(v):
+        raise _fail(path, f"line {lineno}: coordinate {text!r} is not finite")
+    return v
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+class _Table:
+    """The header (or None) and a fresh iterator of data rows of a CSV/whitespace file.
+
+    Rows are produced lazily as ``(line number, fields)``, so a large file is never
+    held as millions of small lists.
+    """
+
+    def __init__(self, path: PathLike) -> None:
+        self.path = path
+        self.text = _read_text(path)
+        self.header: list[str] | None = None
+        self._skip = 0  # line number of the header, if any
+        for lineno, fields in self._lines():
+            numeric = [_is_number(f) for f in fields]
+            if not any(numeric):  # a header names columns; a data line with a typo is an error
+                self.header = [f.strip().strip("\"'").lower() for f in fields]
+                self._skip = lineno
+            break
+
+    def _lines(self):
+        for lineno, raw in enumerate(io.StringIO(self.text), 1):
+            line = raw.split("#", 1)[0].strip()
+            if line:
+                yield lineno, _split(line)
+
+    def rows(self):
+        for lineno, fields in self._lines():
+            if lineno > self._skip:
+                yield lineno, fields
+
+    def column(self, name: str) -> int | None:
+        return self.header.index(name) if self.header and name in self.header else None
+
+
+def _field(path: PathLike, lineno: int, fields: list[str], col: int) -> float:
+    if col >= len(fields):
+        raise _fail(path, f"line {lineno}: expected at least {col + 1} columns, got {len(fields)}")
+    return _number(path, lineno, fields[col])
+
+
+def read_csv_points(
+    path: PathLike, fragment: str | None = None, n: int | None = None
+) -> np.ndarray:
+    """One polygon from a CSV or whitespace-separated file (see the module docstring).
+
+    Parameters
+    ----------
+    path : the file.
+    fragment : for a frames file (columns ``frame, vertex, x, y``), the frame number
+        (negative counts from the end); default the first frame.
+    n : unused (the loader interface passes it; :func:`~fdstudio.io.load_shape`
+        resamples).
+
+    Returns
+    -------
+    complex array (N,), cleaned.
+
+    Raises
+    ------
+    InputError
+    """
+    table = _Table(path)
+    xcol, ycol = 0, 1
+    if table.header is not None:
+        if "x" in table.header and "y" in table.header:
+            xcol, ycol = table.column("x"), table.column("y")
+        elif len(table.header) < 2:
+            raise _fail(path, "the header names fewer than two columns")
+    fcol = table.column("frame")
+    want: int | None = None
+    if fcol is None:
+        _no_fragment(path, fragment)
+    else:
+        ids: set[int] = set()
+        for lineno, fields in table.rows():
+            ids.add(int(_field(path, lineno, fields, fcol)))
+        order = sorted(ids)
+        if order:
+            want = order[_frame_index(path, fragment, len(order))]
+    xs: list[float] = []
+    ys: list[float] = []
+    for lineno, fields in table.rows():
+        if want is not None and int(_field(path, lineno, fields, fcol)) != want:
+            continue
+        if len(xs) >= MAX_POINTS:
+            raise _fail(path, f"too many points: more than {MAX_POINTS:,} (the limit)")
+        xs.append(_field(path, lineno, fields, xcol))
+        ys.append(_field(path, lineno, fields, ycol))
+    if not xs:
+        raise _fail(path, "no points found")
+    return _finish(path, np.column_stack((xs, ys)))
+
+
+def _array_points(path: PathLike, arr: np.ndarray) -> np.ndarray:
+    if arr.dtype.fields is not None or arr.dtype.kind not in "iufc":
+        raise _fail(path, f"holds {arr.dtype} values, not numbers")
+    if arr.dtype.kind == "c":
+        if arr.ndim != 1:
+            raise _fail(path, f"a complex array must have shape (N,), got {arr.shape}")
+    elif arr.ndim != 2 or arr.shape[1] != 2:
+        raise _fail(path, f"expected a complex (N,) or real (N, 2) array, got shape {arr.shape}")
+    if arr.shape[0] > MAX_POINTS:
+        raise _fail(path, f"too many points: {arr.shape[0]:,} (the limit is {MAX_POINTS:,})")
+    return _finish(path, arr)
+
+
+def read_npy_points(
+    path: PathLike, fragment: str | None = None, n: int | None = None
+) -> np.ndarray:
+    """One polygon from a ``.npy`` array: complex (N,) or real (N, 2), no pickles.
+
+    ``fragment`` must be None (one shape a file); ``n`` is unused (loader interface).
+
+    Raises
+    ------
+    InputError
+    """
+    _no_fragment(path, fragment)
+    _check_size(path)
+    try:
+        with open(path, "rb") as fh:
+            magic = fh.read(6)
+    except OSError as exc:
+        raise _fail(path, f"cannot read it ({exc.strerror or exc})") from None
+    if magic.startswith(b"PK"):
+        raise _fail(path, "is an .npz archive, not a .npy array")
+    if magic != b"\x93NUMPY":
+        raise _fail(path, "is not a valid .npy file (no NumPy header)")
+    try:
+        arr = np.load(path, allow_pickle=False)
+    except ValueError as exc:
+        if "pickle" in str(exc).lower() or "object" in str(exc).lower():
+            raise _fail(
+                path, "holds Python objects, which are refused (plain numbers only)"
+            ) from None
+        raise _fail(path, f"is not a valid .npy file ({exc})") from None
+    except (OSError, EOFError) as exc:
+        raise _fail(path, f"is not a valid .npy file ({exc})") from None
+    if not isinstance(arr, np.ndarray):  # an .npz archive under a .npy name
+        arr.close()
+        raise _fail(path, "is an .npz archive, not a .npy array")
+    return _array_points(path, arr)
+
+
+def _json_pairs(path: PathLike, items: Any, what: str) -> np.ndarray:
+    if not isinstance(items, list):
+        raise _fail(path, f"{what} must be a list of [x, y] pairs")
+    if len(items) > MAX_POINTS:
+        raise _fail(path, f"too many points: {len(items):,} (the limit is {MAX_POINTS:,})")
+    pts = np.empty((len(items), 2))
+    for i, item in enumerate(items):
+        if (
+            not isinstance(item, list | tuple)
+            or len(item) != 2
+            or not all(isinstance(v, int | float) and not isinstance(v, bool) for v in item)
+        ):
+            shown = json.dumps(item)
+            shown = shown if len(shown) <= 30 else shown[:30] + "…"
+            raise _fail(path, f"{what}[{i}] is {shown}, expected [x, y] with two numbers")
+        try:
+            pts[i] = item
+        except OverflowError:
+            raise _fail(path, f"{what}[{i}] is too large") from None
+        if not np.all(np.isfinite(pts[i])):
+            raise _fail(path, f"{what}[{i}] is not finite (NaN or infinity)")
+    return pts
+
+
+def _load_json(path: PathLike) -> Any:
+    text = _read_text(path)
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise _fail(
+            path, f"is not valid JSON ({exc.msg} at line {exc.lineno}, column {exc.colno})"
+        ) from None
+    except RecursionError:
+        raise _fail(path, "is not usable JSON (nested too deeply)") from None
+
+
+def read_json_points(
+    path: PathLike, fragment: str | None = None, n: int | None = None
+) -> np.ndarray:
+    """One polygon from JSON: ``[[x, y], …]``, ``{"points": …}`` or a frames file.
+
+    Parameters
+    ----------
+    path : the file.
+    fragment : for a frames file (``{"frames": …}``), the frame number.
+    n : unused (the loader interface passes it).
+
+    Raises
+    ------
+    InputError
+    """
+    doc = _load_json(path)
+    if isinstance(doc, dict) and "frames" in doc and "points" not in doc:
+        frames = doc["frames"]
+        if not isinstance(frames, list) or not frames:
+            raise _fail(path, '"frames" must be a non-empty list of shapes')
+        q = _frame_index(path, fragment, len(frames))
+        return _finish(path, _json_pairs(path, frames[q], f"frames[{q}]"))
+    _no_fragment(path, fragment)
+    if isinstance(doc, dict):
+        if "points" not in doc:
+            raise _fail(path, 'expected a list of [x, y] pairs or an object with "points"')
+        return _finish(path, _json_pairs(path, doc["points"], "points"))
+    return _finish(path, _json_pairs(path, doc, "item"))
+
+
+def _load_npz(path: PathLike) -> dict[str, np.ndarray]:
+    _check_size(path)
+    try:
+        with zipfile.ZipFile(path) as zf:
+            unpacked = sum(info.file_size for info in zf.infolist())
+    except (zipfile.BadZipFile, OSError, EOFError) as exc:
+        raise _fail(path, f"is not a valid .npz file ({exc})") from None
+    if unpacked > MAX_NPZ_UNPACKED:
+        raise _fail(
+            path,
+            f"unpacks to {unpacked / 2**20:.0f} MiB; the limit is "
+            f"{MAX_NPZ_UNPACKED / 2**20:.0f} MiB",
+        )
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            if not hasattr(z, "files"):
+                raise _fail(path, "is a .npy array, not an .npz archive")
+            if "frames" not in z.files:
+                raise _fail(path, "has no 'frames' array (not an FD Studio export)")
+            out = {"frames": z["frames"]}
+            if "descriptors" in z.files:
+                out["descriptors"] = z["descriptors"]
+            return out
+    except InputError:
+        raise
+    except ValueError as exc:
+        if "pickle" in str(exc).lower() or "object" in str(exc).lower():
+            raise _fail(
+                path, "holds Python objects, which are refused (plain numbers only)"
+            ) from None
+        raise _fail(path, f"is not a valid .npz file ({exc})") from None
+    except Exception as exc:  # zipfile.BadZipFile, EOFError, OSError, KeyError …
+        raise _fail(path, f"is not a valid .npz file ({type(exc).__name__}: {exc})") from None
+
+
+def read_npz_points(
+    path: PathLike, fragment: str | None = None, n: int | None = None
+) -> np.ndarray:
+    """One frame (``#INDEX``, default 0) of an ``.npz`` frames file.
+
+    ``fragment`` is the frame number; ``n`` is unused (loader interface).
+
+    Raises
+    ------
+    InputError
+    """
+    frames = _load_npz(path)["frames"]
+    if frames.ndim != 2 or frames.shape[0] < 1:
+        raise _fail(path, f"'frames' must have shape (Q+1, N), got {frames.shape}")
+    q = _frame_index(path, fragment, frames.shape[0])
+    row = frames[q]
+    if not np.iscomplexobj(row):
+        raise _fail(path, "'frames' must be complex")
+    return _array_points(path, row)
+
+
+def read_frames(path: PathLike) -> np.ndarray:
+    """Every frame of a frames file (.npz, .json or .csv), complex (Q+1, N), as written.
+
+    Frames are returned as stored, not cleaned.
+
+    Raises
+    ------
+    InputError
+    """
+    ext = Path(path).suffix.lower()
+    if ext == ".npz":
+        frames = _load_npz(path)["frames"]
+        if frames.ndim != 2:
+            raise _fail(path, f"'frames' must have shape (Q+1, N), got {frames.shape}")
+        return np.asarray(frames, dtype=complex)
+    if ext == ".json":
+        doc = _load_json(path)
+        if not isinstance(doc, dict) or not isinstance(doc.get("frames"), list):
+            raise _fail(path, 'has no "frames" list (not an FD Studio export)')
+        rows = [_json_pairs(path, f, f"frames[{q}]") for q, f in enumerate(doc["frames"])]
+        if not rows or len({r.shape for r in rows}) != 1:
+            raise _fail(path, "frames must all have the same number of vertices")
+        a = np.stack(rows)
+        return a[..., 0] + 1j * a[..., 1]
+    if ext == ".csv":
+        table = _Table(path)
+        cols = [table.column(c) for c in ("frame", "vertex", "x", "y")]
+        if None in cols:
+            raise _fail(path, "expected the header frame,vertex,x,y")
+        data = [[_field(path, ln, f, c) for c in cols] for ln, f in table.rows()]
+        if not data:
+            raise _fail(path, "no frames found")
+        arr = np.asarray(data)
+        q = arr[:, 0].astype(np.int64)
+        v = arr[:, 1].astype(np.int64)
+        nq, nv = int(q.max()) + 1, int(v.max()) + 1
+        if q.min() < 0 or v.min() < 0 or nq * nv != len(arr):
+            raise _fail(path, "frame and vertex numbers do not form a full table")
+        out = np.full((nq, nv), np.nan + 0j)
+        out[q, v] = arr[:, 2] + 1j * arr[:, 3]
+        if np.isnan(out.real).any():
+            raise _fail(path, "frame and vertex numbers do not form a full table")
+        return out
+    raise _fail(path, f"unknown frames file type {ext or '(none)'!r}; use .npz, .json or .csv")
+
+
+def read_points(
+    path: PathLike, fragment: str | None = None, n: int | None = None
+) -> np.ndarray:
+    """One polygon from a ``.csv``, ``.npy``, ``.json`` or ``.npz`` file, by extension.
+
+    Parameters
+    ----------
+    path : the file.
+    fragment : the text after ``#`` in ``file.ext#INDEX`` (frames files only).
+    n : ignored (the points are returned as stored; the loader interface passes it).
+
+    Returns
+    -------
+    complex array (N,), cleaned (:func:`fdstudio.core.clean`), 3 <= N <= MAX_POINTS.
+
+    Raises
+    ------
+    InputError
+        One line naming the file and the problem.
+    """
+    readers = {
+        ".csv": read_csv_points,
+        ".txt": read_csv_points,
+        ".npy": read_npy_points,
+        ".json": read_json_points,
+        ".npz": read_npz_points,
+    }
+    ext = Path(path).suffix.lower()
+    if ext not in readers:
+        known = ", ".join(readers)
+        raise _fail(path, f"unknown points file type {ext or '(none)'!r}; use {known}")
+    return readers[ext](path, fragment)
+
+
+# -- writing -----------------------------------------------------------------------
+
+
+def _check_frames(frames: np.ndarray, descriptors: np.ndarray | None) -> tuple[np.ndarray, ...]:
+    f = np.asarray(frames, dtype=complex)
+    if f.ndim != 2 or f.shape[1] < 1:
+        raise ValueError(f"frames must have shape (Q+1, N), got {f.shape}")
+    if descriptors is None:
+        d = np.fft.fft(f, axis=-1) / f.shape[1]
+    else:
+        d = np.asarray(descriptors, dtype=complex)
+        if d.shape != f.shape:
+            raise ValueError(f"descriptors {d.shape} and frames {f.shape} differ in shape")
+    return f, d
+
+
+def _meta(options: Mapping[str, Any] | None) -> str:
+    return json.dumps(dict(options or {}), default=str, sort_keys=True)
+
+
+def write_frames_npz(
+    path: PathLike,
+    frames: np.ndarray,
+    descriptors: np.ndarray | None = None,
+    options: Mapping[str, Any] | None = None,
+) -> None:
+    """Write ``frames``, ``descriptors``, ``k`` and ``meta`` (JSON) to an ``.npz``, atomically.
+
+    Parameters
+    ----------
+    path : destination.
+    frames : complex (Q+1, N), the vertices of each frame.
+    descriptors : complex (Q+1, N), FFT order; computed from ``frames`` when None.
+    options : how the frames were made (stored as the JSON string ``meta``).
+    """
+    from . import progress
+
+    f, d = _check_frames(frames, descriptors)
+    arrays = {
+        "frames": f,
+        "descriptors": d,
+        "k": frequencies(f.shape[1]),
+        "meta": np.array(_meta(options)),
+    }
+    rows = max(1, _CHUNK_BYTES // (16 * f.shape[1]))
+
+    def write(fh: BinaryIO) -> None:
+        # np.savez's layout (a stored zip of .npy members), written in chunks of rows
+        # so that a long export can report progress
+        with (
+            progress(2 * f.shape[0], f"writing {Path(path).name}") as bar,
+            zipfile.ZipFile(fh, "w", zipfile.ZIP_STORED, allowZip64=True) as zf,
+        ):
+            for name, arr in arrays.items():
+                with zf.open(name + ".npy", "w", force_zip64=True) as out:
+                    if arr.ndim != 2:
+                        np.lib.format.write_array(out, arr, allow_pickle=False)
+                        continue
+                    header = np.lib.format.header_data_from_array_1_0(arr)
+                    np.lib.format.write_array_header_2_0(out, header)
+                    for a in range(0, arr.shape[0], rows):
+                        out.write(np.ascontiguousarray(arr[a : a + rows]).tobytes())
+                        bar.update(min(rows, arr.shape[0] - a))
+
+    atomic_write(path, write)
+
+
+def write_frames_csv(
+    path: PathLike,
+    frames: np.ndarray,
+    descriptors: np.ndarray | None = None,
+    options: Mapping[str, Any] | None = None,
+) -> None:
+    """Write a ``frame,vertex,x,y`` table, one row per vertex per frame, atomically.
+
+    ``descriptors`` and ``options`` are accepted for the writer interface and not stored.
+    """
+    from . import progress
+
+    f, _ = _check_frames(frames, descriptors)
+    n = f.shape[1]
+    vertex = [str(i) for i in range(n)]
+
+    def write(fh: BinaryIO) -> None:
+        fh.write(b"frame,vertex,x,y\n")
+        with progress(f.shape[0], f"writing {Path(path).name}") as bar:
+            for q, row in enumerate(f):
+                xs, ys = row.real.tolist(), row.imag.tolist()
+                lines = [f"{q},{v},{x!r},{y!r}\n" for v, x, y in zip(vertex, xs, ys, strict=True)]
+                fh.write("".join(lines).encode("ascii"))
+                bar.update()
+
+    atomic_write(path, write)
+
+
+def write_frames_json(
+    path: PathLike,
+    frames: np.ndarray,
+    descriptors: np.ndarray | None = None,
+    options: Mapping[str, Any] | None = None,
+) -> None:
+    """Write ``{"k", "frames", "descriptors", "options", …}`` as JSON, atomically.
+
+    Frames are ``[[x, y], …]`` per frame; descriptors ``[[re, im], …]`` per frame, in
+    FFT order, so ``descriptors[q][j]`` is c(k[j]) of frame q.
+    """
+    from . import progress
+
+    f, d = _check_frames(frames, descriptors)
+    if not (np.all(np.isfinite(f)) and np.all(np.isfinite(d))):
+        raise ValueError("frames or descriptors are not finite; JSON cannot hold them")
+    q_total, n = f.shape[0] - 1, f.shape[1]
+
+    def pairs(row: np.ndarray) -> str:
+        return json.dumps(np.stack((row.real, row.imag), axis=1).tolist())
+
+    def write(fh: BinaryIO) -> None:
+        head = {
+            "format": "fdstudio-frames",
+            "version": 1,
+            "N": n,
+            "Q": q_total,
+            "options": json.loads(_meta(options)),
+            "k": frequencies(n).tolist(),
+        }
+        fh.write(json.dumps(head)[:-1].encode())
+        with progress(2 * (q_total + 1), f"writing {Path(path).name}") as bar:
+            for name, arr in (("frames", f), ("descriptors", d)):
+                fh.write(f', "{name}": ['.encode())
+                for q, row in enumerate(arr):
+                    fh.write(((", " if q else "") + pairs(row)).encode())
+                    bar.update()
+                fh.write(b"]")
+        fh.write(b"}\n")
+
+    atomic_write(path, write)

@@ -1,0 +1,383 @@
+"""``.fdstudio`` project files: readable, diff-able JSON, validated on the way in.
+
+A project stores both shapes as ``[x, y]`` pairs (one per line, floats written with
+``repr`` so a save → open round trip is bit-exact), the interpolation settings
+(:meth:`MorphSettings.to_dict`), the shape being edited, the frame, the selected
+frequency and the view state::
+
+    {
+      "format": "fdstudio",
+      "version": 1,
+      "active": "start",
+      "frame": 0,
+      "selected_k": 2,
+      "settings": {"mode": "cast", "frames": 19, …},
+      "view": {"grid": false, …},
+      "shapes": {
+        "start": [
+          [0.0, 1.0],
+          …
+        ],
+        "end": […]
+      }
+    }
+
+Reading checks everything before anything reaches a Document: size, encoding, JSON
+syntax, format name, schema version, every field's type, the shapes through
+:func:`fdstudio.core.clean` and the settings through :meth:`MorphSettings.from_dict`.
+Any problem raises :class:`ProjectError` with a one-line message for the user.
+
+Saving goes through :class:`PySide6.QtCore.QSaveFile`: the text is streamed into a
+temporary file that replaces the old one only when all of it is written (``commit``),
+so a crash or a kill mid-save leaves the previous file intact.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import os
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from PySide6.QtCore import QIODevice, QSaveFile
+
+from fdstudio import core
+from fdstudio.core import MorphSettings, SettingsError
+
+__all__ = [
+    "FORMAT",
+    "VERSION",
+    "SUFFIX",
+    "MAX_PROJECT_BYTES",
+    "ProjectError",
+    "state_to_json",
+    "state_from_json",
+    "load_project",
+    "save_project",
+]
+
+FORMAT = "fdstudio"
+VERSION = 1
+SUFFIX = ".fdstudio"
+#: The largest project file read. Two shapes at the vertex limit (2 × 262 144 points,
+#: about 45 bytes each) take about 24 MiB.
+MAX_PROJECT_BYTES = 64 * 1024 * 1024
+
+_SHAPES = ("start", "end")
+_FIELDS = {"format", "version", "active", "frame", "selected_k", "settings", "view",
+           "shapes", "origin"}
+_CHUNK = 1 << 20
+
+
+class ProjectError(ValueError):
+    """A project that cannot be read or written; the message is one line for the user."""
+
+
+# -- writing ---------------------------------------------------------------------------
+def _points_lines(z: np.ndarray, last: bool) -> Iterator[str]:
+    xs = z.real.tolist()
+    ys = z.imag.tolist()
+    n = len(xs)
+    step = 4096
+    for i in range(0, n, step):
+        j = min(i + step, n)
+        body = ",\n".join(f"      [{x!r}, {y!r}]" for x, y in zip(xs[i:j], ys[i:j], strict=True))
+        yield body + (",\n" if j < n else "\n")
+    yield "    ]\n" if last else "    ],\n"
+
+
+def _json_chunks(state: dict[str, Any]) -> Iterator[str]:
+    """The project text in pieces, so a large save streams instead of building one string."""
+    shapes = {}
+    for which in _SHAPES:
+        try:
+            z = core.as_complex(state[which])
+        except KeyError:
+            raise ProjectError(f"the {which} shape is missing") from None
+        except (core.CurveError, TypeError, ValueError) as exc:
+            raise ProjectError(f"the {which} shape cannot be saved: {exc}") from None
+        if z.ndim != 1 or z.size < 3:
+            raise ProjectError(f"the {which} shape needs at least 3 vertices")
+        if not np.all(np.isfinite(z)):
+            raise ProjectError(f"the {which} shape has coordinates that are not finite")
+        shapes[which] = z
+    settings = state.get("settings") or MorphSettings()
+    if not isinstance(settings, MorphSettings):
+        try:
+            settings = MorphSettings.from_dict(settings)
+        except SettingsError as exc:
+            raise ProjectError(f"settings: {exc}") from None
+    header: dict[str, Any] = {
+        "format": FORMAT,
+        "version": VERSION,
+        "active": state.get("active", "start"),
+        "frame": int(state.get("frame", 0)),
+        "selected_k": int(state.get("selected_k", 2)),
+        "settings": settings.to_dict(),
+        "view": dict(state.get("view") or {}),
+    }
+    if state.get("origin"):
+        header["origin"] = str(state["origin"])
+    try:
+        text = json.dumps(header, indent=2, ensure_ascii=False, allow_nan=False)
+    except (TypeError, ValueError) as exc:
+        raise ProjectError(f"the view state cannot be saved as JSON: {exc}") from None
+    # the header ends with "\n}": the shapes go last so the settings read first
+    yield text[:-2] + ',\n  "shapes": {\n'
+    for which in _SHAPES:
+        yield f'    "{which}": [\n'
+        yield from _points_lines(shapes[which], last=which == _SHAPES[-1])
+    yield "  }\n}\n"
+
+
+def state_to_json(state: dict[str, Any]) -> str:
+    """The project text of a document state (:meth:`Document.state`).
+
+    Parameters
+    ----------
+    state : dict with ``start`` and ``end`` (complex arrays or (N, 2) reals),
+        ``settings`` (MorphSettings or its dict), ``active``, ``frame``, ``selected_k``,
+        ``view`` and optionally ``origin`` (the file an autosave was made from).
+
+    Returns
+    -------
+    str
+        Indented JSON, one ``[x, y]`` vertex per line.
+    """
+    return "".join(_json_chunks(state))
+
+
+def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> None:
+    """Write a project atomically: the old file is replaced only once all is written.
+
+    Raises
+    ------
+    ProjectError
+        The state cannot be saved, or the file cannot be written (the message says why;
+        an existing file is then untouched).
+    """
+    path = os.fspath(path)
+    chunks = _json_chunks(state)
+    first = next(chunks)  # validates the state before any file is touched
+    out = QSaveFile(path)
+    if not out.open(QIODevice.OpenModeFlag.WriteOnly):
+        raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+    try:
+        pending = [first]
+        size = len(first)
+        for piece in chunks:
+            pending.append(piece)
+            size += len(piece)
+            if size >= _CHUNK:
+                _write(out, "".join(pending), path)
+                pending, size = [], 0
+        _write(out, "".join(pending), path)
+    except BaseException:
+        out.cancelWriting()
+        raise
+    if not out.commit():
+        raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+
+
+def _write(out: QSaveFile, text: str, path: str) -> None:
+    data = text.encode("utf-8")
+    if data and out.write(data) != len(data):
+        raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+
+
+# -- reading ---------------------------------------------------------------------------
+def _refuse_constant(name: str) -> float:
+    raise ProjectError(f"the file contains {name}, which is not a number FD Studio can use")
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _shape(value: Any, which: str) -> np.ndarray:
+    pairs = f"the {which} shape must be a list of [x, y] pairs of numbers"
+    if not isinstance(value, list):
+        raise ProjectError(pairs)
+    if len(value) > core.MAX_POINTS:
+        raise ProjectError(f"the {which} shape has {len(value):,} vertices "
+                           f"(the limit is {core.MAX_POINTS:,})")
+    if not all(type(p) is list and len(p) == 2 for p in value):
+        raise ProjectError(pairs)
+    try:
+        xy = np.array(value)
+    except (OverflowError, ValueError):
+        raise ProjectError(pairs) from None
+    # numpy turns true/false mixed with numbers into 1/0 silently: look for them
+    if (xy.ndim != 2 or xy.dtype.kind not in "if"
+            or any(type(v) is bool for v in itertools.chain.from_iterable(value))):
+        raise ProjectError(pairs)
+    try:
+        return core.clean(xy)
+    except core.CurveError as exc:
+        raise ProjectError(f"the {which} shape: {exc}") from None
+
+
+def _parse(data: str | bytes) -> Any:
+    if isinstance(data, bytes | bytearray | memoryview):
+        raw = bytes(data)
+        if len(raw) > MAX_PROJECT_BYTES:
+            raise ProjectError(f"the file is {len(raw) / 2**20:.0f} MiB; projects are at most "
+                               f"{MAX_PROJECT_BYTES // 2**20} MiB")
+        if raw.startswith(b"\xef\xbb\xbf"):
+            raw = raw[3:]
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise ProjectError(
+                f"not an FD Studio project: the file is not UTF-8 text "
+                f"(byte 0x{raw[exc.start]:02x} at offset {exc.start})"
+            ) from None
+    elif isinstance(data, str):
+        if len(data) > MAX_PROJECT_BYTES:
+            raise ProjectError(f"projects are at most {MAX_PROJECT_BYTES // 2**20} MiB")
+        text = data.removeprefix("\ufeff")
+    else:
+        raise ProjectError("a project is text or bytes")
+    if not text.strip():
+        raise ProjectError("the file is empty")
+    try:
+        obj = json.loads(text, parse_constant=_refuse_constant)
+    except ProjectError:
+        raise
+    except json.JSONDecodeError as exc:
+        where = f"line {exc.lineno}, column {exc.colno}"
+        if exc.pos >= len(text.rstrip()) - 1:
+            raise ProjectError(f"the file is truncated or damaged (JSON ends early at {where})"
+                               ) from None
+        raise ProjectError(f"the file is damaged: {exc.msg} at {where}") from None
+    except RecursionError:
+        raise ProjectError("the file is damaged: JSON nested too deeply") from None
+    except ValueError as exc:  # e.g. an integer with too many digits
+        raise ProjectError(f"the file is damaged: {exc}") from None
+    return obj
+
+
+def _check_finite(value: Any, where: str) -> None:
+    """Refuse 1e999-style numbers (JSON reads them as infinity) outside the shapes."""
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ProjectError(f"{where}: a number is too large")
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _check_finite(v, where)
+    elif isinstance(value, list):
+        for v in value:
+            _check_finite(v, where)
+
+
+def state_from_json(data: str | bytes) -> dict[str, Any]:
+    """Parse and validate a project; nothing is trusted.
+
+    Returns
+    -------
+    dict
+        ``start``, ``end`` (complex arrays, cleaned), ``settings`` (MorphSettings),
+        ``active``, ``frame``, ``selected_k``, ``view`` and ``origin`` (``""`` unless
+        the file is an autosave) — what :meth:`Document.load_state` takes.
+
+    Raises
+    ------
+    ProjectError
+        With a one-line message naming the first problem found.
+    """
+    obj = _parse(data)
+    if not isinstance(obj, dict):
+        raise ProjectError("not an FD Studio project (the file is not a JSON object)")
+    fmt = obj.get("format")
+    if fmt != FORMAT:
+        if fmt is None:
+            raise ProjectError("not an FD Studio project (no \"format\" field)")
+        raise ProjectError(f"not an FD Studio project (format {str(fmt)[:40]!r}, "
+                           f"expected {FORMAT!r})")
+    version = obj.get("version")
+    if not _is_int(version) or version < 1:
+        raise ProjectError(f"the schema version must be a whole number >= 1, "
+                           f"not {str(version)[:20]!r}")
+    if version > VERSION:
+        raise ProjectError(f"made by a newer FD Studio (schema v{version}); this version "
+                           f"reads schema v{VERSION} — update FD Studio to open it")
+    unknown = set(obj) - _FIELDS
+    if unknown:
+        names = ", ".join(sorted(str(u)[:30] for u in unknown)[:5])
+        raise ProjectError(f"unknown field(s) in the project: {names}")
+
+    shapes = obj.get("shapes")
+    if not isinstance(shapes, dict):
+        raise ProjectError("the project has no \"shapes\" object")
+    extra = set(shapes) - set(_SHAPES)
+    if extra:
+        raise ProjectError(f"unknown shape(s): {', '.join(sorted(extra))[:60]}")
+    for which in _SHAPES:
+        if which not in shapes:
+            raise ProjectError(f"the {which} shape is missing")
+    start = _shape(shapes["start"], "start")
+    end = _shape(shapes["end"], "end")
+
+    raw_settings = obj.get("settings", {})
+    if not isinstance(raw_settings, dict):
+        raise ProjectError("settings: must be an object")
+    _check_finite(raw_settings, "settings")
+    try:
+        settings = MorphSettings.from_dict(raw_settings)
+    except (SettingsError, TypeError, ValueError, KeyError, AttributeError) as exc:
+        raise ProjectError(f"settings: {exc}") from None
+
+    active = obj.get("active", "start")
+    if active not in _SHAPES:
+        raise ProjectError(f"\"active\" must be \"start\" or \"end\", not {str(active)[:20]!r}")
+    frame = obj.get("frame", 0)
+    if not _is_int(frame) or not 0 <= frame <= settings.frames:
+        raise ProjectError(f"the frame must be a whole number from 0 to Q = {settings.frames}")
+    selected_k = obj.get("selected_k", 2)
+    ks = core.frequencies(start.size if active == "start" else end.size)
+    if not _is_int(selected_k) or not int(ks.min()) <= selected_k <= int(ks.max()):
+        raise ProjectError(f"the selected frequency must be a whole number from "
+                           f"{int(ks.min())} to {int(ks.max())}")
+    view = obj.get("view", {})
+    if not isinstance(view, dict):
+        raise ProjectError("the view state must be an object")
+    _check_finite(view, "the view state")
+    origin = obj.get("origin", "")
+    if not isinstance(origin, str):
+        raise ProjectError("\"origin\" must be a file path")
+    return {
+        "start": start,
+        "end": end,
+        "settings": settings,
+        "active": active,
+        "frame": frame,
+        "selected_k": selected_k,
+        "view": view,
+        "origin": origin,
+    }
+
+
+def load_project(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """Read and validate a project file (see :func:`state_from_json`).
+
+    Raises
+    ------
+    ProjectError
+        The file cannot be read or is not a valid project.
+    """
+    p = Path(path)
+    try:
+        if p.is_dir():
+            raise ProjectError(f"{p.name} is a folder, not a project file")
+        size = p.stat().st_size
+        if size > MAX_PROJECT_BYTES:
+            raise ProjectError(f"the file is {size / 2**20:.0f} MiB; projects are at most "
+                               f"{MAX_PROJECT_BYTES // 2**20} MiB")
+        with p.open("rb") as fh:
+            data = fh.read(MAX_PROJECT_BYTES + 1)
+    except OSError as exc:
+        raise ProjectError(f"cannot read {p.name}: {exc.strerror or exc}") from None
+    return state_from_json(data)

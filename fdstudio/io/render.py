@@ -1,0 +1,433 @@
+"""Drawing frames without widgets: QImage + QPainter (antialiased), SVG text, PNG bytes.
+
+Headless-safe: painting polygons on a QImage needs no application object; only text
+(contact-sheet labels) needs Qt's font database, for which :func:`ensure_fonts` makes an
+offscreen ``QGuiApplication`` when none exists (the CLI case).
+
+Why QPainter: it is antialiased and draws a 4096-vertex filled, stroked polygon into a
+1024² image in a few milliseconds; Pillow's ImageDraw is not antialiased. Why our own
+PNG encoder (:func:`encode_png`): Pillow's PNG writer spends most of its time choosing
+row filters; one fixed filter and zlib's fastest level give the same lossless file
+format at several times the speed, and zlib releases the GIL so encoding overlaps
+drawing in a worker thread (``benchmarks/bench_export.py``).
+"""
+
+from __future__ import annotations
+
+import struct
+import zlib
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+import shiboken6
+from PySide6.QtCore import QCoreApplication, QRectF, Qt
+from PySide6.QtGui import QBrush, QColor, QGuiApplication, QImage, QPainter, QPen, QPolygonF
+
+__all__ = [
+    "Style",
+    "View",
+    "parse_colour",
+    "colour_hex",
+    "fit_view",
+    "Mapping",
+    "polygon_from_points",
+    "FrameRenderer",
+    "qimage_to_array",
+    "encode_png",
+    "svg_path_data",
+    "svg_frame",
+    "ensure_fonts",
+    "sheet_layout",
+]
+
+RGBA = tuple[int, int, int, int]
+
+_NAMED_NONE = ("none", "transparent", "")
+
+
+def parse_colour(value: str | Sequence[int] | None) -> RGBA | None:
+    """A colour as (r, g, b, a) 0-255, or None for "none"/"transparent".
+
+    Accepts ``#rgb``, ``#rrggbb``, ``#rrggbbaa`` (CSS order: alpha last), SVG colour
+    names (``steelblue``) and (r, g, b[, a]) tuples.
+
+    Raises
+    ------
+    ValueError with a message for the user.
+    """
+    if value is None:
+        return None
+    if not isinstance(value, str):
+        v = tuple(int(c) for c in value)
+        if len(v) not in (3, 4) or any(not 0 <= c <= 255 for c in v):
+            raise ValueError(f"a colour needs 3 or 4 values 0-255, got {value!r}")
+        return v + (255,) if len(v) == 3 else v  # type: ignore[return-value]
+    text = value.strip().lower()
+    if text in _NAMED_NONE:
+        return None
+    if text.startswith("#"):
+        h = text[1:]
+        if len(h) in (3, 4):
+            h = "".join(c * 2 for c in h)
+        if len(h) in (6, 8) and all(c in "0123456789abcdef" for c in h):
+            r, g, b = (int(h[i : i + 2], 16) for i in (0, 2, 4))
+            a = int(h[6:8], 16) if len(h) == 8 else 255
+            return (r, g, b, a)
+        raise ValueError(f"bad colour {value!r}: use #rgb, #rrggbb or #rrggbbaa")
+    qc = QColor(text)
+    if not qc.isValid():
+        raise ValueError(f"unknown colour {value!r}")
+    return (qc.red(), qc.green(), qc.blue(), qc.alpha())
+
+
+def colour_hex(rgba: RGBA) -> str:
+    """``#rrggbb`` of a colour (alpha dropped: SVG takes it as an opacity)."""
+    return "#{:02x}{:02x}{:02x}".format(*rgba[:3])
+
+
+def _qcolor(rgba: RGBA) -> QColor:
+    return QColor(rgba[0], rgba[1], rgba[2], rgba[3])
+
+
+@dataclass(frozen=True)
+class Style:
+    """How a frame is drawn. Colours are strings (see :func:`parse_colour`) or None.
+
+    ``margin`` is in pixels on every side; ``background`` None is transparent;
+    ``fill_rule`` "nonzero" or "evenodd" decides how self-crossing frames are filled.
+    """
+
+    width: int = 800
+    height: int = 800
+    margin: float = 24.0
+    stroke_width: float = 2.0
+    stroke: str | None = "#1b1b1b"
+    fill: str | None = None
+    background: str | None = "#ffffff"
+    fill_rule: str = "nonzero"
+    antialias: bool = True
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.width, int) and isinstance(self.height, int)):
+            raise ValueError("width and height must be whole numbers of pixels")
+        if not (1 <= self.width <= 16384 and 1 <= self.height <= 16384):
+            raise ValueError("width and height must be between 1 and 16384 pixels")
+        if self.margin < 0 or 2 * self.margin >= min(self.width, self.height):
+            raise ValueError("the margin must be >= 0 and leave room for the drawing")
+        if self.stroke_width < 0:
+            raise ValueError("the stroke width must be >= 0")
+        if self.fill_rule not in ("nonzero", "evenodd"):
+            raise ValueError("the fill rule must be nonzero or evenodd")
+        for name in ("stroke", "fill", "background"):
+            parse_colour(getattr(self, name))
+
+    def rgba(self, name: str) -> RGBA | None:
+        return parse_colour(getattr(self, name))
+
+    def resized(self, width: int, height: int, margin: float | None = None) -> Style:
+        return replace(self, width=width, height=height,
+                       margin=self.margin if margin is None else margin)
+
+
+@dataclass(frozen=True)
+class View:
+    """A data-space box (y up) shown in every frame, so nothing jumps."""
+
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+
+
+def fit_view(frames: np.ndarray) -> View:
+    """The bounding box of all frames (or one frame), never of zero size."""
+    z = np.asarray(frames, dtype=complex)
+    x0, x1 = float(z.real.min()), float(z.real.max())
+    y0, y1 = float(z.imag.min()), float(z.imag.max())
+    span = max(x1 - x0, y1 - y0, 1e-12)
+    if x1 - x0 < 1e-9 * span:
+        x0, x1 = x0 - span / 2, x1 + span / 2
+    if y1 - y0 < 1e-9 * span:
+        y0, y1 = y0 - span / 2, y1 + span / 2
+    return View(x0, y0, x1, y1)
+
+
+@dataclass(frozen=True)
+class Mapping:
+    """Data → pixel: ``px = ox + s·x``, ``py = oy − s·y`` (equal scale, centred, y up)."""
+
+    scale: float
+    ox: float
+    oy: float
+
+    @classmethod
+    def fit(cls, view: View, left: float, top: float, width: float, height: float,
+            margin: float) -> Mapping:
+        w = max(width - 2 * margin, 1e-9)
+        h = max(height - 2 * margin, 1e-9)
+        s = min(w / (view.x1 - view.x0), h / (view.y1 - view.y0))
+        cx, cy = (view.x0 + view.x1) / 2, (view.y0 + view.y1) / 2
+        return cls(s, left + width / 2 - s * cx, top + height / 2 + s * cy)
+
+    def points(self, z: np.ndarray) -> np.ndarray:
+        """(N, 2) float pixel coordinates of complex vertices."""
+        z = np.asarray(z, dtype=complex)
+        out = np.empty((z.size, 2))
+        np.multiply(z.real, self.scale, out=out[:, 0])
+        out[:, 0] += self.ox
+        np.multiply(z.imag, -self.scale, out=out[:, 1])
+        out[:, 1] += self.oy
+        return out
+
+
+def polygon_from_points(pts: np.ndarray, poly: QPolygonF | None = None) -> QPolygonF:
+    """A QPolygonF filled straight from an (N, 2) array (no per-point Python objects)."""
+    pts = np.asarray(pts, dtype=np.float64)
+    n = pts.shape[0]
+    if poly is None:
+        poly = QPolygonF()
+    poly.resize(n)
+    if n:
+        buf = shiboken6.VoidPtr(poly.data(), n * 16, True)
+        np.frombuffer(buf, np.float64).reshape(n, 2)[:] = pts
+    return poly
+
+
+def qimage_to_array(img: QImage, alpha: bool = True) -> np.ndarray:
+    """(H, W, 4) straight-alpha RGBA (or (H, W, 3) RGB) uint8 copy of a QImage."""
+    fmt = QImage.Format.Format_RGBA8888 if alpha else QImage.Format.Format_RGBX8888
+    if img.format() != fmt:
+        img = img.convertToFormat(fmt)
+    h, w = img.height(), img.width()
+    a = np.frombuffer(img.constBits(), np.uint8).reshape(h, img.bytesPerLine())[:, : 4 * w]
+    a = a.reshape(h, w, 4)
+    return a.copy() if alpha else a[:, :, :3].copy()
+
+
+class FrameRenderer:
+    """Draws frames with one :class:`Style` and one fixed :class:`View`.
+
+    Parameters
+    ----------
+    style : the drawing options.
+    view : the data box every frame is fitted into (:func:`fit_view` of all frames
+        for a fixed view); None fits each frame on its own.
+    """
+
+    def __init__(self, style: Style, view: View | None = None) -> None:
+        self.style = style
+        self.view = view
+        self._stroke = style.rgba("stroke")
+        self._fill = style.rgba("fill")
+        self._background = style.rgba("background")
+        self._poly = QPolygonF()
+        self._pen = (
+            QPen(_qcolor(self._stroke), style.stroke_width, Qt.PenStyle.SolidLine,
+                 Qt.PenCapStyle.RoundCap, Qt.PenJoinStyle.RoundJoin)
+            if self._stroke is not None and style.stroke_width > 0
+            else QPen(Qt.PenStyle.NoPen)
+        )
+        self._brush = (
+            QBrush(_qcolor(self._fill)) if self._fill is not None else QBrush(Qt.BrushStyle.NoBrush)
+        )
+        self._rule = (
+            Qt.FillRule.OddEvenFill if style.fill_rule == "evenodd" else Qt.FillRule.WindingFill
+        )
+
+    @property
+    def transparent(self) -> bool:
+        """True when the background is not fully opaque (the output needs alpha)."""
+        return self._background is None or self._background[3] < 255
+
+    def mapping(self, z: np.ndarray, left: float = 0.0, top: float = 0.0,
+                width: float | None = None, height: float | None = None,
+                margin: float | None = None) -> Mapping:
+        st = self.style
+        view = self.view if self.view is not None else fit_view(z)
+        return Mapping.fit(view, left, top, st.width if width is None else width,
+                           st.height if height is None else height,
+                           st.margin if margin is None else margin)
+
+    def new_image(self, width: int | None = None, height: int | None = None) -> QImage:
+        img = QImage(width or self.style.width, height or self.style.height,
+                     QImage.Format.Format_RGBA8888_Premultiplied)
+        bg = self._background
+        img.fill(_qcolor(bg) if bg is not None else QColor(0, 0, 0, 0))
+        return img
+
+    def draw(self, painter: QPainter, z: np.ndarray, mapping: Mapping) -> None:
+        """Draw one frame with ``painter`` (already set up) at ``mapping``."""
+        poly = polygon_from_points(mapping.points(z), self._poly)
+        painter.setPen(self._pen)
+        painter.setBrush(self._brush)
+        painter.drawPolygon(poly, self._rule)
+
+    def render(self, z: np.ndarray) -> QImage:
+        """One frame as a QImage of the style's size."""
+        img = self.new_image()
+        p = QPainter(img)
+        if self.style.antialias:
+            p.setRenderHint(QPainter.RenderHint.Antialiasing)
+        self.draw(p, z, self.mapping(z))
+        p.end()
+        return img
+
+    def render_array(self, z: np.ndarray) -> np.ndarray:
+        """One frame as RGBA (transparent background) or RGB uint8 pixels."""
+        return qimage_to_array(self.render(z), alpha=self.transparent)
+
+
+# -- PNG -------------------------------------------------------------------------
+def _chunk(tag: bytes, data: bytes) -> bytes:
+    crc = zlib.crc32(data, zlib.crc32(tag)) & 0xFFFFFFFF
+    return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", crc)
+
+
+def encode_png(pixels: np.ndarray, level: int = 1) -> bytes:
+    """A PNG file (8-bit RGB or RGBA, non-interlaced) of ``pixels`` (H, W, 3|4) uint8.
+
+    Every row uses PNG filter 2 ("up"): the difference to the row above, which is
+    almost all zeros for flat-coloured drawings, then zlib's run-length strategy.
+    Lossless; any PNG reader decodes it (tests read it back with Pillow).
+    """
+    a = np.ascontiguousarray(pixels, dtype=np.uint8)
+    if a.ndim != 3 or a.shape[2] not in (3, 4):
+        raise ValueError("pixels must be (H, W, 3) or (H, W, 4) uint8")
+    h, w, c = a.shape
+    flat = a.reshape(h, w * c)
+    raw = np.empty((h, w * c + 1), np.uint8)
+    raw[:, 0] = 2
+    raw[0, 1:] = flat[0]
+    np.subtract(flat[1:], flat[:-1], out=raw[1:, 1:])
+    co = zlib.compressobj(level, zlib.DEFLATED, 15, 9, zlib.Z_RLE)
+    data = co.compress(memoryview(raw).cast("B")) + co.flush()
+    colour_type = 6 if c == 4 else 2
+    header = struct.pack(">IIBBBBB", w, h, 8, colour_type, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", header) + _chunk(b"IDAT", data) + _chunk(
+        b"IEND", b""
+    )
+
+
+# -- SVG -------------------------------------------------------------------------
+def svg_path_data(pts: np.ndarray, decimals: int = 2) -> str:
+    """``M x,y L x,y … Z`` of (N, 2) pixel points."""
+    pts = np.round(np.asarray(pts, dtype=float), decimals)
+    pts[pts == 0] = 0.0  # no "-0"
+    body = " ".join(f"{x:g},{y:g}" for x, y in pts.tolist())
+    return f"M{body.replace(' ', ' L', 1)} Z" if len(pts) else ""
+
+
+def _svg_paint(rgba: RGBA | None, what: str) -> str:
+    if rgba is None:
+        return f'{what}="none"'
+    out = f'{what}="{colour_hex(rgba)}"'
+    if rgba[3] < 255:
+        out += f' {what}-opacity="{rgba[3] / 255:.3g}"'
+    return out
+
+
+def svg_style_attrs(style: Style) -> str:
+    """The fill/stroke attributes of a path drawn in ``style``."""
+    stroke = style.rgba("stroke") if style.stroke_width > 0 else None
+    attrs = [_svg_paint(style.rgba("fill"), "fill"), _svg_paint(stroke, "stroke")]
+    if stroke is not None:
+        attrs.append(f'stroke-width="{style.stroke_width:g}" stroke-linejoin="round" '
+                     'stroke-linecap="round"')
+    attrs.append(f'fill-rule="{style.fill_rule}"')
+    return " ".join(attrs)
+
+
+def svg_open(width: float, height: float, background: RGBA | None) -> list[str]:
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width:g}" height="{height:g}" '
+        f'viewBox="0 0 {width:g} {height:g}">',
+    ]
+    if background is not None:
+        lines.append(f'<rect width="100%" height="100%" {_svg_paint(background, "fill")}/>')
+    return lines
+
+
+def svg_frame(z: np.ndarray, renderer: FrameRenderer, title: str = "") -> str:
+    """One frame as a standalone SVG document, the same geometry as :meth:`render`."""
+    st = renderer.style
+    lines = svg_open(st.width, st.height, st.rgba("background"))
+    if title:
+        lines.append(f"<title>{title}</title>")
+    pts = renderer.mapping(z).points(z)
+    lines.append(f'<path d="{svg_path_data(pts)}" {svg_style_attrs(st)}/>')
+    lines.append("</svg>")
+    return "\n".join(lines) + "\n"
+
+
+# -- contact sheets --------------------------------------------------------------
+@dataclass(frozen=True)
+class SheetLayout:
+    """A grid of cells: ``cell`` boxes (x, y, w, h) and where each label goes."""
+
+    width: int
+    height: int
+    columns: int
+    rows: int
+    cell_w: float
+    cell_h: float
+    label_h: float
+    cells: list[tuple[float, float, float, float]] = field(default_factory=list)
+
+
+def sheet_layout(count: int, cell: int, columns: int | None = None, labels: bool = True,
+                 gap: int = 8) -> SheetLayout:
+    """Grid geometry for ``count`` thumbnails of ``cell`` pixels, like the paper's figures.
+
+    ``columns`` None picks a near-square grid (20 frames → 5 × 4).
+    """
+    count = max(int(count), 1)
+    cols = int(columns) if columns else int(np.ceil(np.sqrt(count)))
+    cols = min(max(cols, 1), count)
+    rows = int(np.ceil(count / cols))
+    label_h = max(12.0, cell * 0.14) if labels else 0.0
+    cw, ch = float(cell), float(cell) + label_h
+    width = int(round(gap + cols * (cw + gap)))
+    height = int(round(gap + rows * (ch + gap)))
+    cells = []
+    for i in range(count):
+        r, c = divmod(i, cols)
+        cells.append((gap + c * (cw + gap), gap + r * (ch + gap), cw, ch))
+    return SheetLayout(width, height, cols, rows, cw, ch, label_h, cells)
+
+
+def draw_sheet(painter: QPainter, frames: np.ndarray, indices: Sequence[int],
+               layout: SheetLayout, renderer: FrameRenderer, label_colour: RGBA) -> None:
+    """Draw thumbnails (and frame-number labels) with ``painter`` on any paint device."""
+    margin = renderer.style.margin
+    font = painter.font()
+    if layout.label_h:
+        font.setPixelSize(max(int(layout.label_h * 0.75), 8))
+        painter.setFont(font)
+    for q, (x, y, w, h) in zip(indices, layout.cells, strict=False):
+        z = frames[q]
+        m = renderer.mapping(z, left=x, top=y, width=w, height=h - layout.label_h,
+                             margin=margin)
+        renderer.draw(painter, z, m)
+        if layout.label_h:
+            painter.setPen(_qcolor(label_colour))
+            painter.drawText(QRectF(x, y + h - layout.label_h, w, layout.label_h),
+                             int(Qt.AlignmentFlag.AlignCenter), str(q))
+
+
+_APP: QGuiApplication | None = None
+
+
+def ensure_fonts() -> None:
+    """Make text drawable: an offscreen QGuiApplication when no Qt application exists.
+
+    Qt's font database needs one (without it Qt aborts the process); widgets in the
+    GUI already have theirs, and the CLI gets an offscreen one, no display needed.
+    """
+    global _APP
+    inst = QCoreApplication.instance()
+    if inst is None:
+        _APP = QGuiApplication(["fdstudio", "-platform", "offscreen"])
+    elif not isinstance(inst, QGuiApplication):
+        raise RuntimeError("drawing text needs a QGuiApplication, not a QCoreApplication")

@@ -1,0 +1,262 @@
+"""One entry point for every shape the user can name: presets, files and schemes.
+
+:func:`load_shape` takes a *shape spec*:
+
+- a preset, as :func:`fdstudio.core.preset` reads it: ``circle``, ``star:5``,
+  ``star:5:0.4``, ``fig1c``, ``star:5@128`` …;
+- a file, by extension, through the loader registered for it: built in are
+  ``.csv``/``.txt``, ``.npy``, ``.json`` and ``.npz`` (:mod:`fdstudio.io.points`).
+  ``file.ext#FRAGMENT`` passes ``FRAGMENT`` to the loader (a frame number for frames
+  files; an outline index for ``.svg`` once that loader exists);
+- ``scheme:ARGUMENT`` for a registered scheme, e.g. ``glyph:A`` once registered.
+
+Extending it (no change to the CLI or the GUI needed)::
+
+    from fdstudio.io.shapes import register_loader, register_scheme
+
+    register_loader(".svg", read_svg_outline)            # fn(path, fragment, n) -> points
+    register_loader(".png", "fdstudio.io.images:trace")  # lazy: imported on first use
+    register_scheme("glyph", glyph_outline)              # fn(argument, n) -> points
+
+A loader returns anything :func:`fdstudio.core.clean` accepts (complex (N,) or real
+(N, 2)) and raises :class:`~fdstudio.io.points.InputError` with a one-line message for
+the user. :func:`load_shape` cleans the result and brings it to ``n`` vertices.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import os
+import re
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from fdstudio.core import MAX_POINTS, PRESETS, CurveError, clean, preset, to_common_n
+
+from .points import (
+    InputError,
+    read_csv_points,
+    read_json_points,
+    read_npy_points,
+    read_npz_points,
+)
+
+__all__ = [
+    "Loader",
+    "SchemeLoader",
+    "register_loader",
+    "register_scheme",
+    "loader_extensions",
+    "scheme_names",
+    "spec_kind",
+    "load_shape",
+]
+
+#: ``fn(path, fragment, n) -> points``; ``fragment`` is the text after ``#`` or None, ``n``
+#: the vertex count asked for or None (a loader that samples curves can use it; the
+#: result is resampled to ``n`` anyway). Two-argument ``fn(path, fragment)`` also works.
+Loader = Callable[..., Any]
+#: ``fn(argument, n) -> points``; ``n`` is the vertex count asked for, or None.
+SchemeLoader = Callable[[str, "int | None"], Any]
+
+_LOADERS: dict[str, Loader | str] = {}
+_SCHEMES: dict[str, SchemeLoader | str] = {}
+
+_SCHEME_RE = re.compile(r"^([A-Za-z][A-Za-z0-9_+-]*):(.*)$", re.DOTALL)
+_EXT_RE = re.compile(r"\.[A-Za-z][A-Za-z0-9]{0,7}$")
+
+
+def _norm_ext(ext: str) -> str:
+    ext = ext.strip().lower()
+    if not ext:
+        raise ValueError("an extension is needed, e.g. '.svg'")
+    return ext if ext.startswith(".") else "." + ext
+
+
+def register_loader(ext: str, fn: Loader | str) -> None:
+    """Read files ending in ``ext`` with ``fn(path, fragment, n) -> points``.
+
+    Parameters
+    ----------
+    ext : the ending, with or without the dot, any case (``".svg"``); several parts are
+        allowed (``".pair.npz"``) and the longest registered ending of a name wins.
+    fn : the loader, or ``"package.module:function"`` to import it on first use (keeps
+        heavy dependencies such as Pillow out of start-up). A later registration for
+        the same extension replaces the earlier one.
+    """
+    _LOADERS[_norm_ext(ext)] = fn
+
+
+def register_scheme(name: str, fn: SchemeLoader | str) -> None:
+    """Make ``name:ARGUMENT`` specs call ``fn(ARGUMENT, n) -> points``.
+
+    Parameters
+    ----------
+    name : the scheme, letters first (``"glyph"``). It must not be a preset name.
+    fn : the loader, or ``"package.module:function"`` to import it on first use.
+    """
+    key = name.strip().lower()
+    if not _SCHEME_RE.match(key + ":"):
+        raise ValueError(f"bad scheme name {name!r}")
+    if key in PRESETS:
+        raise ValueError(f"{name!r} is a preset name")
+    _SCHEMES[key] = fn
+
+
+def loader_extensions() -> tuple[str, ...]:
+    """The file extensions :func:`load_shape` can read, e.g. ``('.csv', '.json', …)``."""
+    return tuple(sorted(_LOADERS))
+
+
+def scheme_names() -> tuple[str, ...]:
+    """The registered ``scheme:`` names."""
+    return tuple(sorted(_SCHEMES))
+
+
+def _resolve(fn: Any) -> Callable[..., Any]:
+    if callable(fn):
+        return fn
+    module, _, attr = str(fn).partition(":")
+    try:
+        return getattr(importlib.import_module(module), attr)
+    except (ImportError, AttributeError) as exc:
+        raise InputError(f"the reader {fn} is not available ({exc})") from None
+
+
+def _ending(name: str, table: dict[str, Any]) -> str:
+    """The longest registered ending of ``name`` (case-insensitive), else its suffix."""
+    low = Path(name).name.lower()
+    hits = [e for e in table if low.endswith(e)]
+    return max(hits, key=len) if hits else Path(low).suffix
+
+
+def _call_loader(fn: Callable[..., Any], path: Path, fragment: str | None, n: int | None):
+    try:
+        params = inspect.signature(fn).parameters.values()
+    except (TypeError, ValueError):
+        return fn(path, fragment)
+    positional = [p for p in params if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    if len(positional) >= 3 or any(p.kind == p.VAR_POSITIONAL for p in params):
+        return fn(path, fragment, n)
+    return fn(path, fragment)
+
+
+def _split_file(spec: str) -> tuple[str, str | None]:
+    if os.path.exists(spec) or "#" not in spec:
+        return spec, None
+    path, _, fragment = spec.rpartition("#")
+    return path, fragment
+
+
+def _preset_name(spec: str) -> str:
+    return spec.strip().lower().partition("@")[0].split(":")[0]
+
+
+def spec_kind(spec: str) -> str:
+    """How :func:`load_shape` reads ``spec``: ``"scheme"``, ``"file"`` or ``"preset"``.
+
+    A name that is neither a registered scheme, an existing file, a file with a known
+    extension nor a path-looking name is taken as a preset (and may then be refused).
+    """
+    text = spec.strip()
+    m = _SCHEME_RE.match(text)
+    if m and m.group(1).lower() in _SCHEMES and not os.path.exists(text):
+        return "scheme"
+    path, _ = _split_file(text)
+    if os.path.exists(path):
+        return "file"
+    if _ending(path, _LOADERS) in _LOADERS:
+        return "file"
+    if _preset_name(text) in PRESETS:
+        return "preset"
+    if os.sep in path or "/" in path or _EXT_RE.search(path):
+        return "file"
+    return "preset"
+
+
+def _check_n(n: int | None) -> int | None:
+    if n is None:
+        return None
+    n = int(n)
+    if n < 3:
+        raise InputError(f"N = {n} is too small (a closed curve needs at least 3 vertices)")
+    if n > MAX_POINTS:
+        raise InputError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
+    return n
+
+
+def load_shape(spec: str, n: int | None = None, method: str = "arclength") -> np.ndarray:
+    """The closed polygon a shape spec names (see the module docstring).
+
+    Parameters
+    ----------
+    spec : a preset (``"star:5@128"``), a file (``"outline.csv"``, ``"run.npz#10"``) or
+        ``scheme:ARGUMENT``.
+    n : the vertex count wanted. Presets are generated at ``n`` (an explicit ``@N`` in
+        the spec is then resampled to ``n``); files keep their own vertices when ``n`` is
+        None and are otherwise brought to ``n`` by ``method``.
+    method : ``"arclength"`` (resample, MATH.md §10) or ``"pseudo"`` (insert
+        pseudo-vertices on the longest edges; reducing falls back to arc length).
+
+    Returns
+    -------
+    complex array (N,), cleaned (:func:`fdstudio.core.clean`).
+
+    Raises
+    ------
+    InputError
+        One line for the user: unknown preset or file type, a file that cannot be read,
+        a bad shape.
+    """
+    n = _check_n(n)
+    text = spec.strip()
+    if not text:
+        raise InputError("empty shape name")
+    kind = spec_kind(text)
+    if kind == "scheme":
+        name, _, arg = text.partition(":")
+        raw = _resolve(_SCHEMES[name.lower()])(arg, n)
+        where = text
+    elif kind == "file":
+        path, fragment = _split_file(text)
+        ext = _ending(path, _LOADERS)
+        if ext not in _LOADERS:
+            known = ", ".join(loader_extensions())
+            if not os.path.exists(path):
+                raise InputError(f"{path}: no such file (and {ext or 'no extension'} files "
+                                 f"cannot be read; readable: {known})")
+            raise InputError(f"{path}: cannot read {ext or 'extension-less'} files "
+                             f"(readable: {known})")
+        raw = _call_loader(_resolve(_LOADERS[ext]), Path(path), fragment, n)
+        where = path
+    else:
+        try:
+            raw = preset(text, n)
+        except CurveError as exc:
+            msg = str(exc)
+            if msg.startswith("unknown shape"):
+                known = ", ".join(loader_extensions())
+                raise InputError(
+                    f"unknown shape {text!r}: not a preset ({', '.join(PRESETS)}) "
+                    f"nor a readable file ({known})"
+                ) from None
+            raise InputError(f"{text}: {msg}") from None
+        where = text
+    try:
+        z = clean(raw)
+        if n is not None and z.size != n:
+            z = to_common_n(z, n, method)
+    except CurveError as exc:
+        raise InputError(f"{where}: {exc}") from None
+    return z
+
+
+register_loader(".csv", read_csv_points)
+register_loader(".txt", read_csv_points)
+register_loader(".npy", read_npy_points)
+register_loader(".json", read_json_points)
+register_loader(".npz", read_npz_points)

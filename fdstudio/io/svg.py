@@ -1,0 +1,320 @@
+"""SVG outlines: every closed outline of a file, the largest by default (issue 6).
+
+Why svgelements (and not svgpathtools or our own parser): it is pure Python (no
+compiled part to package), it implements the whole path grammar — M, L, H, V, C, S, Q,
+T, A and Z, absolute and relative, arcs included — and the basic shapes (rect with
+rounded corners, circle, ellipse, polygon, polyline, line), it applies every transform
+(nested groups, ``viewBox``, units, ``<use>``) and CSS ``display: none``, and it gives
+vectorised ``npoint`` sampling of each segment. svgpathtools parses paths well but
+leaves transforms and shapes to the caller.
+
+Safety. svgelements parses with ``xml.etree.ElementTree.iterparse``, which expands
+internal entities. Before svgelements sees a byte we therefore (1) refuse any file with
+a document type declaration — the carrier of entity-expansion bombs ("billion laughs")
+and of external entities (``<!ENTITY x SYSTEM "file:///etc/passwd">``) — checking both
+the raw bytes and, with an expat parser of our own, whatever encoding the file declares;
+and (2) count the elements the tree becomes once every ``<use>`` is inlined, refusing
+reference cycles, "use bombs" and deep nesting (caps in :mod:`fdstudio.io.limits`).
+This is what defusedxml would do for us, in thirty lines, so no new dependency.
+
+Coordinates. SVG's y axis points down; outlines are returned with y up (y is negated)
+so shapes appear upright in the curve editor, and the direction seen on screen is kept:
+a path drawn clockwise in an SVG viewer is clockwise here (``Outline.orientation``).
+
+Outlines are the closed subpaths of every shape element, in document order, numbered
+from 0 (``file.svg#2`` on the CLI). A subpath is closed when it ends with ``Z`` or
+returns to its first point; polylines are closed only when their last point is their
+first. Open subpaths and zero-area outlines are skipped; a file with none closed is an
+error.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import re
+import xml.etree.ElementTree as ET
+import xml.parsers.expat
+from dataclasses import replace
+
+import numpy as np
+
+from . import limits
+from .outline import Outline, ShapeImportError, display_name, finish, one_line, pick, read_capped
+
+__all__ = ["SvgError", "read_svg_outlines", "load_svg", "check_xml_safe"]
+
+
+class SvgError(ShapeImportError):
+    """An SVG file that cannot be imported; one line, naming the file."""
+
+
+_DTD_RE = re.compile(rb"<!\s*(doctype|entity)", re.IGNORECASE)
+_XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
+
+
+class _Refused(Exception):
+    pass
+
+
+def _refuse(*_args) -> None:
+    raise _Refused("dtd")
+
+
+def check_xml_safe(data: bytes, where: str) -> None:
+    """Refuse DTDs, entity declarations and external entities in ``data``.
+
+    Raises
+    ------
+    SvgError naming ``where``.
+    """
+    message = (f"{where}: refused: the file declares a DTD or entities (<!DOCTYPE>/<!ENTITY>), "
+               "which SVG import does not allow (entity-expansion and external-entity attacks)")
+    if _DTD_RE.search(data[:1_000_000]) or _DTD_RE.search(data):
+        raise SvgError(message)
+    parser = xml.parsers.expat.ParserCreate()
+    parser.StartDoctypeDeclHandler = _refuse
+    parser.EntityDeclHandler = _refuse
+    parser.ExternalEntityRefHandler = _refuse
+    parser.SetParamEntityParsing(xml.parsers.expat.XML_PARAM_ENTITY_PARSING_NEVER)
+    try:
+        parser.Parse(data, True)
+    except _Refused:
+        raise SvgError(message) from None
+    except xml.parsers.expat.ExpatError as exc:
+        raise SvgError(f"{where}: not a well-formed XML file ({one_line(exc)})") from None
+    except (ValueError, UnicodeError, LookupError) as exc:  # unknown encodings
+        raise SvgError(f"{where}: cannot decode the file ({one_line(exc)})") from None
+
+
+def _local(tag: str) -> str:
+    return tag.rsplit("}", 1)[-1] if isinstance(tag, str) else ""
+
+
+def _check_structure(root: ET.Element, where: str) -> None:
+    """Count the elements after ``<use>`` expansion; refuse cycles, bombs and depth."""
+    if _local(root.tag) != "svg":
+        raise SvgError(f"{where}: not an SVG file (the root element is <{_local(root.tag)}>)")
+    by_id: dict[str, ET.Element] = {}
+    for el in root.iter():
+        i = el.get("id")
+        if i is not None:
+            by_id.setdefault(i, el)
+    memo: dict[int, int] = {}
+    active: set[int] = set()
+    cap = limits.MAX_SVG_ELEMENTS
+
+    def size(el: ET.Element, depth: int) -> int:
+        if depth > limits.MAX_SVG_DEPTH:
+            raise SvgError(f"{where}: elements are nested too deeply (more than "
+                           f"{limits.MAX_SVG_DEPTH} levels, <use> included)")
+        key = id(el)
+        if key in memo:
+            return memo[key]
+        if key in active:
+            raise SvgError(f"{where}: a <use> element refers to itself (a reference cycle)")
+        active.add(key)
+        total = 1
+        for child in el:
+            total += size(child, depth + 1)
+            if total > cap:
+                break
+        if _local(el.tag) == "use":
+            href = el.get("href") or el.get(_XLINK_HREF) or ""
+            target = by_id.get(href[1:]) if href.startswith("#") else None
+            if target is not None:
+                total += size(target, depth + 1)
+        active.discard(key)
+        if total > cap:
+            raise SvgError(f"{where}: too many elements once <use> references are expanded "
+                           f"(more than {cap:,})")
+        memo[key] = total
+        return total
+
+    size(root, 0)
+
+
+def _parse(data: bytes, where: str):
+    import svgelements as se
+
+    check_xml_safe(data, where)
+    try:
+        root = ET.fromstring(data)
+    except ET.ParseError as exc:
+        raise SvgError(f"{where}: not a well-formed XML file ({one_line(exc)})") from None
+    _check_structure(root, where)
+    try:
+        return se.SVG.parse(io.BytesIO(data), reify=True)
+    except RecursionError:
+        raise SvgError(f"{where}: elements are nested too deeply") from None
+    except Exception as exc:  # svgelements raises many types on odd attribute values
+        raise SvgError(f"{where}: cannot read the SVG ({type(exc).__name__}: "
+                       f"{one_line(exc)[:200]})") from None
+
+
+def _subpaths(segments):
+    """Split a segment list at Move segments: lists of (non-Move) segments with the
+    subpath's first point."""
+    import svgelements as se
+
+    current: list = []
+    first = None
+    for seg in segments:
+        if isinstance(seg, se.Move):
+            if current:
+                yield first, current
+            current = []
+            first = seg.end
+            continue
+        if first is None:
+            first = seg.start
+        current.append(seg)
+        if isinstance(seg, se.Close):
+            yield first, current
+            current = []
+            first = seg.end  # a segment after Z starts from the subpath's first point
+    if current:
+        yield first, current
+
+
+def _pt(p) -> complex:
+    return complex(float(p[0]), float(p[1]))
+
+
+def _sample(first, segs, dense: int) -> tuple[np.ndarray, bool]:
+    """Dense vertices (y down, as in the file) of one subpath, and whether it is closed."""
+    import svgelements as se
+
+    est = []
+    for seg in segs:
+        if isinstance(seg, se.Linear) or seg.start is None:
+            est.append(abs(_pt(seg.end) - _pt(seg.start)) if seg.start is not None else 0.0)
+        else:
+            p = np.asarray(seg.npoint(np.linspace(0.0, 1.0, 17)), dtype=float)
+            est.append(float(np.abs(np.diff(p[:, 0] + 1j * p[:, 1])).sum()))
+    total = sum(e for e in est if np.isfinite(e))
+    parts = [np.array([_pt(first)])]
+    for seg, length in zip(segs, est, strict=True):
+        if isinstance(seg, se.Linear) or seg.start is None:
+            parts.append(np.array([_pt(seg.end)]))
+            continue
+        k = 8
+        if total > 0 and np.isfinite(length):
+            k = int(min(max(np.ceil(dense * length / total), 8), dense))
+        p = np.asarray(seg.npoint(np.linspace(0.0, 1.0, k + 1)[1:]), dtype=float)
+        parts.append(p[:, 0] + 1j * p[:, 1])
+    z = np.concatenate(parts)
+    closed = isinstance(segs[-1], se.Close)
+    if not closed and z.size > 2:
+        scale = float(np.abs(z - z[0]).max())
+        closed = abs(z[-1] - z[0]) <= 1e-9 * max(scale, 1e-300)
+    return z, closed
+
+
+def _label(el, number: int, count: int) -> str:
+    name = type(el).__name__.lower()
+    name = {"simpleline": "line"}.get(name, name)
+    ident = getattr(el, "id", None)
+    text = f"{name} #{ident}" if ident else name
+    return f"{text}, subpath {number + 1}" if count > 1 else text
+
+
+def _outlines_of(svg, where: str) -> tuple[list[Outline], int]:
+    import svgelements as se
+
+    outlines: list[Outline] = []
+    open_count = 0
+    n_segments = 0
+    for el in svg.elements():
+        if not isinstance(el, se.Shape):
+            continue
+        try:
+            path = se.Path(el)
+            path.reify()
+            segs = list(path.segments(transformed=True))
+        except Exception as exc:
+            raise SvgError(f"{where}: cannot read a <{type(el).__name__.lower()}> "
+                           f"({one_line(exc)[:200]})") from None
+        n_segments += len(segs)
+        if n_segments > limits.MAX_SVG_SEGMENTS:
+            raise SvgError(f"{where}: too many path segments (more than "
+                           f"{limits.MAX_SVG_SEGMENTS:,})")
+        subs = list(_subpaths(segs))
+        for number, (first, sub) in enumerate(subs):
+            if first is None or not sub:
+                continue
+            try:
+                z, closed = _sample(first, sub, limits.SVG_DENSE_SAMPLES)
+            except Exception as exc:
+                raise SvgError(f"{where}: cannot sample a path ({one_line(exc)[:200]})") from None
+            if not closed:
+                open_count += 1
+                continue
+            if not np.all(np.isfinite(z)):
+                raise SvgError(f"{where}: a path has coordinates that are not finite")
+            z = np.conj(z)  # y down (SVG) -> y up, keeping the direction seen on screen
+            o = Outline(z, _label(el, number, len(subs)))
+            if np.unique(z).size < 3 or o.orientation == 0:
+                continue
+            outlines.append(o)
+            if len(outlines) > limits.MAX_SVG_OUTLINES:
+                raise SvgError(f"{where}: too many closed outlines (more than "
+                               f"{limits.MAX_SVG_OUTLINES:,})")
+    return outlines, open_count
+
+
+def read_svg_outlines(source: str | os.PathLike | bytes, name: str | None = None
+                      ) -> list[Outline]:
+    """Every closed outline of an SVG file, in document order (dense vertices, y up).
+
+    Parameters
+    ----------
+    source : a path, or the file's bytes.
+    name : how to name the file in messages (default: the path).
+
+    Raises
+    ------
+    SvgError (a ValueError) with one line naming the file: unreadable, too large, not
+    XML, DTD/entities, use bombs, nothing closed …
+    """
+    where = display_name(source, name)
+    if isinstance(source, bytes | bytearray | memoryview):
+        data = bytes(source)
+        if len(data) > limits.MAX_SVG_BYTES:
+            raise SvgError(f"{where}: file too large ({len(data):,} bytes; the limit for SVG "
+                           f"files is {limits.MAX_SVG_BYTES:,})")
+        if not data:
+            raise SvgError(f"{where}: the file is empty")
+    else:
+        data = read_capped(source, limits.MAX_SVG_BYTES, SvgError, "SVG")
+    svg = _parse(data, where)
+    outlines, open_count = _outlines_of(svg, where)
+    if not outlines:
+        if open_count:
+            raise SvgError(f"{where}: no closed outline: {open_count} path(s) are open (no Z "
+                           "and not returning to their start)")
+        raise SvgError(f"{where}: no closed outline found (no path, rect, circle, ellipse, "
+                       "polygon or closed polyline with an area)")
+    return [replace(o, label=f"#{i}: {o.label}") for i, o in enumerate(outlines)]
+
+
+def load_svg(source: str | os.PathLike | bytes, n: int | None = None,
+             index: int | None = None, normalize: bool = True,
+             name: str | None = None) -> np.ndarray:
+    """One outline of an SVG file as N vertices equally spaced by arc length.
+
+    Parameters
+    ----------
+    source : a path or the file's bytes.
+    n : the vertex count (default ``limits.DEFAULT_IMPORT_N``).
+    index : which closed outline (0-based, document order); None: the largest by area.
+    normalize : centre and scale to unit size (see :mod:`fdstudio.io.outline`).
+    name : how to name the file in messages.
+
+    Returns
+    -------
+    complex array (n,), y up, in the direction seen in the file.
+    """
+    where = display_name(source, name)
+    outline = pick(read_svg_outlines(source, name), index, where, SvgError)
+    return finish(outline.points, n, where, SvgError, normalize)

@@ -1,0 +1,42 @@
+"""The one undoable step an import is: "Import <name>" (issue 6).
+
+It sets the start or the end shape like :class:`SetShapeCommand` and also takes the
+imported spectrum as the reference that "restore" goes back to, as opening a file does;
+undo puts back the previous shape *and* the previous reference, bit for bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .commands import SetShapeCommand
+from .document import Document
+
+__all__ = ["ImportShapeCommand"]
+
+
+class ImportShapeCommand(SetShapeCommand):
+    """Replace ``which`` by an imported outline ("Import star.svg").
+
+    Parameters
+    ----------
+    document, which : the shape to replace ("start" or "end").
+    new : the imported vertices (already sampled to N).
+    name : the file or glyph name shown in the Edit menu.
+    """
+
+    def __init__(self, document: Document, which: str, new: np.ndarray, name: str) -> None:
+        super().__init__(document, which, new, f"Import {name}")
+        self.name = name
+        self.old_reference = np.array(document.reference_descriptors(which), dtype=complex)
+
+    def redo(self) -> None:
+        super().redo()
+        self.document.mark_reference(self.which)
+
+    def undo(self) -> None:
+        super().undo()
+        self.document.apply_reference(self.which, self.old_reference)
+
+    def mergeWith(self, other_cmd) -> bool:  # noqa: N802 - Qt's name
+        return False

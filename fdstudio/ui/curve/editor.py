@@ -1,0 +1,587 @@
+"""The curve editor pane: the shape being edited with its handles, the other one ghosted.
+
+Built as ``CurveEditor(document)``; it redraws from the Document's signals and changes
+the document only by pushing commands (:mod:`fdstudio.model.curve_commands`) or by
+previewing during a drag. It never references another pane; overlays add their items
+to :attr:`CurveEditor.plot_item`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import QEvent, QObject, QPointF, Qt, Signal
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence, QPen
+from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+from fdstudio import core
+from fdstudio.model import SHAPES, Document, SwapShapesCommand
+from fdstudio.model.curve_commands import (
+    PRESET_LABELS,
+    AlignToOtherCommand,
+    DeleteVerticesCommand,
+    InsertVertexCommand,
+    PresetShapeCommand,
+    ResampleCommand,
+    ReverseDirectionCommand,
+    SetStartVertexCommand,
+)
+from fdstudio.model.document import other
+
+from .dialogs import ResampleDialog
+from .gestures import (
+    BoxSelect,
+    EditorViewBox,
+    GestureController,
+    ShapeTransform,
+    Sketch,
+    VertexDrag,
+    make_box_item,
+    make_stroke_item,
+    nearest_edge,
+    nearest_vertex,
+)
+from .items import ShapeGraphics
+from .style import HIT_RADIUS_PX, background_color, foreground_color
+
+__all__ = ["CurveEditor", "TOOLS"]
+
+#: The editor's tools: (name, menu text, shortcut, tooltip).
+TOOLS = (
+    ("vertex", "Edit &Vertices", "V",
+     "Drag a vertex to move it; Shift-click or Shift-drag to select several; "
+     "double-click an edge to insert a vertex; drag empty space to pan"),
+    ("select", "&Select", "S",
+     "Drag a box to select vertices (Shift adds); drag a selected vertex to move them all"),
+    ("sketch", "S&ketch", "D",
+     "Press, draw and release: the stroke becomes the shape, closed and resampled to N "
+     "by arc length"),
+    ("move", "&Move Shape", "M", "Drag anywhere to move the whole shape"),
+    ("rotate", "&Rotate Shape", "R", "Drag around the centre to rotate the whole shape"),
+    ("scale", "S&cale Shape", "Shift+S",
+     "Drag away from or towards the centre to scale the whole shape"),
+)
+
+
+class CurveEditor(QWidget):
+    """Edit the active shape with the mouse; see the other shape as a ghost.
+
+    Signals
+    -------
+    status_message(str) : a sentence for the status bar (hovered vertex, refusals,
+        progress of a drag); "" clears it.
+    cursor_moved(x, y) : the pointer's data coordinates.
+    """
+
+    status_message = Signal(str)
+    cursor_moved = Signal(float, float)
+
+    def __init__(self, document: Document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.selection = np.zeros(0, dtype=np.int64)
+        self.tool = "vertex"
+        self._hover: int | None = None
+
+        self.view_box = EditorViewBox()
+        self.plot_widget = pg.PlotWidget(viewBox=self.view_box)
+        self.plot_widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.plot_widget.setToolTip("")
+        self.plot_item: pg.PlotItem = self.plot_widget.getPlotItem()
+        self.plot_item.setAspectLocked(True, ratio=1.0)
+        self.plot_item.setMenuEnabled(False)
+        self.plot_item.hideButtons()
+        self.view_box.disableAutoRange()
+        self.legend = self.plot_item.addLegend(offset=(10, 10))
+
+        self.shapes = {w: ShapeGraphics(self.plot_item, w) for w in SHAPES}
+        self.hover_item = pg.ScatterPlotItem(pxMode=True, symbol="o", size=17)
+        self.hover_item.setZValue(50)
+        self.plot_item.addItem(self.hover_item, ignoreBounds=True)
+        self.box_item = make_box_item(self.view_box)
+        self.stroke_item = make_stroke_item(self.view_box, document.active)
+        self.gestures = GestureController(self)
+        self.view_box.controller = self.gestures
+
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.plot_widget)
+
+        self._make_actions()
+        self._filter = _EventFilter(self)
+        self.plot_widget.viewport().installEventFilter(self._filter)
+        self.plot_widget.installEventFilter(self._filter)
+        self.plot_widget.scene().sigMouseMoved.connect(self._on_mouse_moved)
+
+        document.shape_changed.connect(self._on_shape_changed)
+        document.active_changed.connect(self._on_active_changed)
+        document.view_changed.connect(self._on_view_changed)
+        document.document_reset.connect(self._on_document_reset)
+        self._restyle()
+        self._on_active_changed(document.active)
+        self._on_view_changed()
+        self.fit()
+
+    # -- actions -------------------------------------------------------------------
+    def _action(self, text: str, slot: Callable[[], object], tip: str,
+                shortcut: str | QKeySequence | QKeySequence.StandardKey | None = None,
+                local: bool = True) -> QAction:
+        a = QAction(text, self)
+        a.setToolTip(tip)
+        a.setStatusTip(tip)
+        if shortcut is not None:
+            a.setShortcut(QKeySequence(shortcut))
+            if local:
+                # only while the editor has focus: Space, arrows and letters stay free
+                # for the spectrum and the timeline
+                a.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
+        a.triggered.connect(lambda _checked=False: slot())
+        self.addAction(a)
+        return a
+
+    def _make_actions(self) -> None:
+        self.tool_group = QActionGroup(self)
+        self.tool_actions: dict[str, QAction] = {}
+        for name, text, key, tip in TOOLS:
+            a = self._action(text, lambda name=name: self.set_tool(name), tip, key)
+            a.setCheckable(True)
+            a.setData(name)
+            self.tool_group.addAction(a)
+            self.tool_actions[name] = a
+        self.tool_actions[self.tool].setChecked(True)
+
+        act = self._action
+        self.reverse_action = act("Re&verse Direction", self.reverse_direction,
+                                  "Run the shape the other way (its start vertex stays)")
+        self.start_action = act("Set S&tart Vertex", self.set_start_vertex,
+                                "Make the selected vertex the start vertex 0")
+        self.resample_action = act("Resample to &N…", self.resample,
+                                   "Bring the shape to N vertices by arc length or "
+                                   "pseudo-vertices (MATH.md §10)")
+        self.align_action = act("&Align to Other Shape", self.align_to_other,
+                                "Run the same way as the other shape and start where it "
+                                "matches it best (FFT start-point alignment)")
+        self.swap_action = act("S&wap Start and End", self.swap_shapes,
+                               "Exchange the start and end shapes")
+        self.delete_action = act("&Delete Vertices", self.delete_selected,
+                                 "Delete the selected vertices (a curve keeps at least 3)",
+                                 QKeySequence.StandardKey.Delete)
+        self.delete_action.setShortcuts([QKeySequence(QKeySequence.StandardKey.Delete),
+                                         QKeySequence(Qt.Key.Key_Backspace)])
+        self.select_all_action = act("Select &All Vertices", self.select_all,
+                                     "Select every vertex of the shape",
+                                     QKeySequence.StandardKey.SelectAll)
+        self.clear_selection_action = act("Clear Selection", self.clear_selection,
+                                          "Select no vertex")
+        self.preset_action_list = [
+            act(label, lambda spec=spec: self.apply_preset(spec),
+                f"Replace the shape being edited by: {label} (undoable)")
+            for spec, label in PRESET_LABELS.items()
+        ]
+        self.fit_action = act("&Fit to View", self.fit, "Show both shapes whole",
+                              "Ctrl+0", local=False)
+        self.grid_action = act("Show &Grid", lambda: None,
+                               "Show a grid; dragged vertices snap to it", "Ctrl+G",
+                               local=False)
+        self.grid_action.setCheckable(True)
+        self.grid_action.toggled.connect(lambda on: self.document.set_view(grid=on))
+        self.ghost_action = act("Show G&host", lambda: None,
+                                "Show the other shape, dashed, behind the one being edited",
+                                "Ctrl+H", local=False)
+        self.ghost_action.setCheckable(True)
+        self.ghost_action.toggled.connect(lambda on: self.document.set_view(ghost=on))
+        self._update_actions()
+
+    def _separator(self) -> QAction:
+        a = QAction(self)
+        a.setSeparator(True)
+        return a
+
+    def menu_actions(self) -> list[QAction]:
+        """The "Shape" menu."""
+        return [*self.tool_actions.values(), self._separator(), self.reverse_action,
+                self.start_action, self.resample_action, self.align_action,
+                self.swap_action, self._separator(), self.select_all_action,
+                self.clear_selection_action, self.delete_action]
+
+    def toolbar_actions(self) -> list[QAction]:
+        return [*self.tool_actions.values(), self._separator(), self.reverse_action,
+                self.start_action, self.resample_action, self.align_action,
+                self.swap_action]
+
+    def view_actions(self) -> list[QAction]:
+        """Entries for the window's "View" menu."""
+        return [self.fit_action, self.grid_action, self.ghost_action]
+
+    def preset_actions(self) -> list[QAction]:
+        """"New shape from preset" entries (they replace the shape being edited)."""
+        return list(self.preset_action_list)
+
+    def _update_actions(self) -> None:
+        sel = self.selection.size
+        self.delete_action.setEnabled(sel > 0)
+        self.start_action.setEnabled(sel == 1 and int(self.selection[0]) != 0)
+        self.clear_selection_action.setEnabled(sel > 0)
+
+    # -- state ---------------------------------------------------------------------
+    @property
+    def which(self) -> str:
+        return self.document.active
+
+    def set_tool(self, name: str) -> None:
+        """Choose the tool the left button uses (see :data:`TOOLS`)."""
+        if name not in self.tool_actions:
+            raise ValueError(f"unknown tool {name!r}")
+        self.gestures.cancel()
+        self.tool = name
+        action = self.tool_actions[name]
+        if not action.isChecked():
+            action.setChecked(True)
+        self.status_message.emit(action.toolTip())
+
+    def set_selection(self, indices) -> None:
+        """Select vertices of the active shape (not an edit: nothing is pushed)."""
+        n = self.document.n()
+        idx = np.unique(np.asarray(indices, dtype=np.int64))
+        self.selection = idx[(idx >= 0) & (idx < n)]
+        self.shapes[self.which].set_selection(self.selection)
+        self._update_actions()
+
+    def select_all(self) -> None:
+        self.set_selection(np.arange(self.document.n()))
+
+    def clear_selection(self) -> None:
+        self.set_selection(np.zeros(0, dtype=np.int64))
+
+    def grid_shown(self) -> bool:
+        return bool(self.document.view.get("grid", False))
+
+    def ghost_shown(self) -> bool:
+        return bool(self.document.view.get("ghost", True))
+
+    # -- snapping ------------------------------------------------------------------
+    def grid_steps(self) -> tuple[float, float]:
+        """The spacing of the finest grid lines drawn now (x, y), from the axes' ticks."""
+        (x0, x1), (y0, y1) = self.view_box.viewRange()
+        steps = []
+        for name, lo, hi, size in (("bottom", x0, x1, self.view_box.width()),
+                                   ("left", y0, y1, self.view_box.height())):
+            levels = self.plot_item.getAxis(name).tickSpacing(lo, hi, max(size, 1.0))
+            steps.append(float(levels[min(1, len(levels) - 1)][0]))
+        return steps[0], steps[1]
+
+    def snap(self, p: complex) -> complex:
+        """``p`` on the nearest grid crossing when the grid is shown."""
+        if not self.grid_shown():
+            return p
+        sx, sy = self.grid_steps()
+        return complex(round(p.real / sx) * sx, round(p.imag / sy) * sy)
+
+    def snap_delta(self, d: complex) -> complex:
+        """An offset in whole grid steps when the grid is shown."""
+        return self.snap(d)
+
+    # -- hit tests -----------------------------------------------------------------
+    def vertex_at(self, pos: QPointF) -> int | None:
+        """The active shape's vertex under ``pos`` (ViewBox pixels), or None."""
+        return nearest_vertex(np.asarray(self.document.shape()),
+                              self.view_box.childTransform(), pos, HIT_RADIUS_PX)
+
+    def data_to_local(self, x: float, y: float) -> QPointF:
+        return self.view_box.mapFromView(QPointF(x, y))
+
+    # -- gestures (called by the controller and the event filter) -------------------
+    def begin_gesture(self, pos: QPointF, p: complex, modifiers) -> object | None:
+        """What a left drag starting at ``pos`` does; None lets the view pan."""
+        if self.tool == "sketch":
+            return Sketch(self, p)
+        if self.tool in ("move", "rotate", "scale"):
+            return ShapeTransform(self, p, self.tool)
+        add = bool(modifiers & (Qt.KeyboardModifier.ShiftModifier
+                                | Qt.KeyboardModifier.ControlModifier))
+        i = self.vertex_at(pos)
+        if i is not None:
+            if i in self.selection:
+                indices = self.selection
+            elif add:
+                indices = np.union1d(self.selection, [i])
+            else:
+                indices = np.array([i])
+            self.set_selection(indices)
+            return VertexDrag(self, p, self.selection.copy(), i)
+        if self.tool == "select" or add:
+            return BoxSelect(self, p, add)
+        return None
+
+    def click(self, pos: QPointF, modifiers) -> None:
+        """A left click: select the vertex under the pointer (Shift/Ctrl toggles)."""
+        if self.tool not in ("vertex", "select"):
+            return
+        toggle = bool(modifiers & (Qt.KeyboardModifier.ShiftModifier
+                                   | Qt.KeyboardModifier.ControlModifier))
+        i = self.vertex_at(pos)
+        if i is None:
+            if not toggle:
+                self.clear_selection()
+            return
+        if toggle:
+            sel = (np.setdiff1d(self.selection, [i]) if i in self.selection
+                   else np.union1d(self.selection, [i]))
+            self.set_selection(sel)
+        else:
+            self.set_selection([i])
+
+    def double_click(self, pos: QPointF) -> bool:
+        """Insert a vertex on the edge under ``pos`` (ViewBox pixels); True if handled."""
+        if self.tool not in ("vertex", "select"):
+            return False
+        if self.vertex_at(pos) is not None:
+            self.status_message.emit("Double-click an edge, between vertices, to insert one")
+            return True
+        z = np.asarray(self.document.shape())
+        hit = nearest_edge(z, self.view_box.childTransform(), pos, HIT_RADIUS_PX)
+        if hit is None:
+            return False
+        i, t = hit
+        point = self.snap(complex(z[i] + t * (z[(i + 1) % z.size] - z[i])))
+        self._push(lambda: InsertVertexCommand(self.document, self.which, i + 1, point))
+        self.set_selection([i + 1])
+        return True
+
+    def cancel_gesture(self) -> bool:
+        """Esc / right-click during a drag: restore and push nothing."""
+        return self.gestures.cancel()
+
+    # -- edits ---------------------------------------------------------------------
+    def _push(self, build: Callable[[], object]) -> bool:
+        try:
+            cmd = build()
+        except core.CurveError as exc:
+            self.status_message.emit(f"Not done: {exc}")
+            return False
+        self.document.undo_stack.push(cmd)
+        return True
+
+    def delete_selected(self) -> bool:
+        """Delete the selected vertices; refused (with a message) below 3 vertices."""
+        if self.selection.size == 0:
+            self.status_message.emit("Select vertices to delete first")
+            return False
+        sel = self.selection.copy()
+        if self._push(lambda: DeleteVerticesCommand(self.document, self.which, sel)):
+            self.clear_selection()
+            return True
+        return False
+
+    def reverse_direction(self) -> None:
+        self._push(lambda: ReverseDirectionCommand(self.document, self.which))
+        n = self.document.n()
+        self.set_selection((n - self.selection) % n)
+
+    def set_start_vertex(self, index: int | None = None) -> bool:
+        """Make ``index`` (default: the one selected vertex) the start vertex."""
+        if index is None:
+            if self.selection.size != 1:
+                self.status_message.emit("Select exactly one vertex to make it the start")
+                return False
+            index = int(self.selection[0])
+        if index % self.document.n() == 0:
+            return False
+        ok = self._push(lambda: SetStartVertexCommand(self.document, self.which, index))
+        if ok:
+            self.set_selection([0])
+        return ok
+
+    def resample(self, n: int | None = None, method: str | None = None) -> bool:
+        """Resample to ``n`` vertices by ``method``; asks for both when ``n`` is None."""
+        if n is None:
+            answer = ResampleDialog.ask(self, self.document.n(),
+                                        method or self.document.settings.resample_method)
+            if answer is None:
+                return False
+            n, method = answer
+        method = method or "arclength"
+        if n == self.document.n():
+            return False
+        ok = self._push(lambda: ResampleCommand(self.document, self.which, n, method))
+        if ok:
+            self.clear_selection()
+        return ok
+
+    def align_to_other(self) -> bool:
+        ok = self._push(lambda: AlignToOtherCommand(self.document, self.which))
+        if ok:
+            self.clear_selection()
+        return ok
+
+    def swap_shapes(self) -> None:
+        self.document.undo_stack.push(SwapShapesCommand(self.document))
+
+    def apply_preset(self, spec: str) -> bool:
+        n = self.document.n()
+        if spec.startswith("fig1") and n < 27:
+            n = 64  # the Fig. 1 spectra use c(−13)
+        ok = self._push(lambda: PresetShapeCommand(self.document, self.which, spec, n))
+        if ok:
+            self.clear_selection()
+            self.fit()
+        return ok
+
+    # -- view ----------------------------------------------------------------------
+    def fit(self) -> None:
+        """Show the shape being edited (and the ghost, when shown) whole."""
+        zs = [np.asarray(self.document.shape())]
+        if self.ghost_shown():
+            zs.append(np.asarray(self.document.shape(other(self.which))))
+        z = np.concatenate(zs)
+        x0, x1 = float(z.real.min()), float(z.real.max())
+        y0, y1 = float(z.imag.min()), float(z.imag.max())
+        pad = 0.06 * max(x1 - x0, y1 - y0, 1e-9)
+        self.view_box.setRange(xRange=(x0 - pad, x1 + pad), yRange=(y0 - pad, y1 + pad),
+                               padding=0)
+
+    def store_view(self) -> None:
+        """Save the visible range into the document's view state (before a save)."""
+        (x0, x1), (y0, y1) = self.view_box.viewRange()
+        self.document.set_view(curve_range=[[x0, x1], [y0, y1]])
+
+    def _restore_range(self) -> None:
+        r = self.document.view.get("curve_range")
+        try:
+            (x0, x1), (y0, y1) = r
+            if not all(np.isfinite([x0, x1, y0, y1])) or x1 <= x0 or y1 <= y0:
+                raise ValueError
+        except (TypeError, ValueError):
+            self.fit()
+            return
+        self.view_box.setRange(xRange=(x0, x1), yRange=(y0, y1), padding=0)
+
+    def _restyle(self) -> None:
+        self.plot_widget.setBackground(background_color())
+        for name in ("left", "bottom"):
+            axis = self.plot_item.getAxis(name)
+            axis.setPen(foreground_color(110))
+            axis.setTextPen(foreground_color(200))
+        self.legend.setLabelTextColor(foreground_color())
+        pen = QPen(foreground_color(220))
+        pen.setWidthF(1.5)
+        pen.setCosmetic(True)
+        self.hover_item.setPen(pen)
+        self.hover_item.setBrush(None)
+        for g in self.shapes.values():
+            g.restyle()
+
+    def changeEvent(self, ev: QEvent) -> None:  # noqa: N802 - Qt's name
+        if ev.type() == QEvent.Type.PaletteChange:
+            self._restyle()
+        super().changeEvent(ev)
+
+    # -- document → view -----------------------------------------------------------
+    def _on_shape_changed(self, which: str) -> None:
+        self.shapes[which].set_shape(np.asarray(self.document.shape(which)))
+        if which == self.which:
+            n = self.document.n()
+            if self.selection.size and self.selection[-1] >= n:
+                self.selection = self.selection[self.selection < n]
+                self._update_actions()
+            self.shapes[which].set_selection(self.selection)
+            self._set_hover(None)
+
+    def _on_active_changed(self, which: str) -> None:
+        self.gestures.abandon()
+        for w, g in self.shapes.items():
+            g.set_active(w == which)
+            g.set_shape(np.asarray(self.document.shape(w)))
+        self.selection = np.zeros(0, dtype=np.int64)
+        for g in self.shapes.values():
+            g.set_selection(self.selection)
+        self.stroke_item.setPen(self.shapes[which].curve.opts["pen"])
+        self._update_actions()
+        self._update_ghost()
+        self._update_legend()
+
+    def _on_view_changed(self) -> None:
+        grid = self.grid_shown()
+        self.plot_item.showGrid(x=grid, y=grid, alpha=0.25)
+        for a, on in ((self.grid_action, grid), (self.ghost_action, self.ghost_shown())):
+            a.blockSignals(True)
+            a.setChecked(on)
+            a.blockSignals(False)
+        self._update_ghost()
+
+    def _on_document_reset(self) -> None:
+        self.gestures.abandon()
+        self._on_active_changed(self.document.active)
+        self._on_view_changed()
+        self._restore_range()
+
+    def _update_ghost(self) -> None:
+        self.shapes[other(self.which)].set_visible(self.ghost_shown())
+        self.shapes[self.which].set_visible(True)
+
+    def _update_legend(self) -> None:
+        self.legend.clear()
+        for w in SHAPES:
+            role = "editing" if w == self.which else "ghost"
+            self.legend.addItem(self.shapes[w].curve, f"{w} shape ({role})")
+
+    # -- hover ---------------------------------------------------------------------
+    def _set_hover(self, i: int | None) -> None:
+        self._hover = i
+        if i is None:
+            self.hover_item.setData([], [])
+        else:
+            v = self.document.shape()[i]
+            self.hover_item.setData([v.real], [v.imag])
+
+    def _on_mouse_moved(self, scene_pos: QPointF) -> None:
+        vb = self.view_box
+        if not vb.sceneBoundingRect().contains(scene_pos):
+            if self._hover is not None:
+                self._set_hover(None)
+                self.status_message.emit("")
+            return
+        p = vb.mapSceneToView(scene_pos)
+        self.cursor_moved.emit(p.x(), p.y())
+        if self.gestures.busy:
+            return
+        i = self.vertex_at(vb.mapFromScene(scene_pos))
+        if i == self._hover:
+            return
+        self._set_hover(i)
+        if i is None:
+            self.status_message.emit("")
+            return
+        v = self.document.shape()[i]
+        start = " (the start vertex)" if i == 0 else ""
+        self.status_message.emit(
+            f"Vertex {i} of {self.document.n()}{start}: x {v.real:.4g}, y {v.imag:.4g} — "
+            f"drag to move, Shift-click to add to the selection")
+
+
+class _EventFilter(QObject):
+    """Esc and right-click cancel a drag; a double-click on an edge inserts a vertex."""
+
+    def __init__(self, editor: CurveEditor) -> None:
+        super().__init__(editor)
+        self.editor = editor
+
+    def eventFilter(self, obj: QObject, ev: QEvent) -> bool:  # noqa: N802 - Qt's name
+        t = ev.type()
+        editor = self.editor
+        if t == QEvent.Type.KeyPress and ev.key() == Qt.Key.Key_Escape:
+            if editor.cancel_gesture():
+                return True
+            if editor.selection.size:
+                editor.clear_selection()
+                return True
+            return False
+        if t == QEvent.Type.MouseButtonPress and ev.button() == Qt.MouseButton.RightButton:
+            return editor.cancel_gesture()
+        if (t == QEvent.Type.MouseButtonDblClick and ev.button() == Qt.MouseButton.LeftButton
+                and not editor.gestures.busy):
+            scene_pos = editor.plot_widget.mapToScene(ev.position().toPoint())
+            return editor.double_click(editor.view_box.mapFromScene(scene_pos))
+        return False

@@ -1,0 +1,355 @@
+"""Mouse gestures of the curve editor, following pyqtgraph's drag protocol.
+
+:class:`EditorViewBox` hands left-button drags and clicks to a :class:`GestureController`,
+which decides at drag start what the drag is — a vertex drag, a box selection, a
+freehand sketch, a move/rotate/scale of the whole shape — or declines it so the view
+pans. A gesture previews through ``Document.preview_shape`` and pushes one command at
+release; :meth:`GestureController.cancel` (Esc, right-click) restores the value at drag
+start and pushes nothing (STYLE.md "A drag is one undo step").
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtGui import QPen, QTransform
+from PySide6.QtWidgets import QGraphicsRectItem
+
+from fdstudio import core
+from fdstudio.model.curve_commands import (
+    MoveShapeCommand,
+    MoveVerticesCommand,
+    RotateShapeCommand,
+    ScaleShapeCommand,
+    SketchShapeCommand,
+    moved,
+    similarity,
+)
+
+from .style import foreground_color, shape_color
+
+if TYPE_CHECKING:
+    from .editor import CurveEditor
+
+__all__ = ["EditorViewBox", "GestureController", "to_pixels", "nearest_vertex", "nearest_edge"]
+
+
+# -- hit tests (pure numpy, in the ViewBox's pixel coordinates) ---------------------------
+def to_pixels(z: np.ndarray, transform: QTransform) -> tuple[np.ndarray, np.ndarray]:
+    """Data points → the ViewBox's local (pixel) coordinates under ``transform``."""
+    x, y = z.real, z.imag
+    px = transform.m11() * x + transform.m21() * y + transform.dx()
+    py = transform.m12() * x + transform.m22() * y + transform.dy()
+    return px, py
+
+
+def nearest_vertex(z: np.ndarray, transform: QTransform, pos: QPointF,
+                   radius: float) -> int | None:
+    """The vertex nearest to ``pos`` within ``radius`` pixels, or None."""
+    if z.size == 0:
+        return None
+    px, py = to_pixels(z, transform)
+    d2 = (px - pos.x()) ** 2 + (py - pos.y()) ** 2
+    i = int(np.argmin(d2))
+    return i if d2[i] <= radius * radius else None
+
+
+def nearest_edge(z: np.ndarray, transform: QTransform, pos: QPointF,
+                 radius: float) -> tuple[int, float] | None:
+    """The closed polygon's edge nearest to ``pos`` within ``radius`` pixels.
+
+    Returns ``(i, t)``: the edge from vertex i to vertex i + 1 (mod N), and where along
+    it (0 … 1) the nearest point lies; None if no edge is that near.
+    """
+    if z.size < 2:
+        return None
+    px, py = to_pixels(z, transform)
+    ax, ay = px, py
+    bx, by = np.roll(px, -1), np.roll(py, -1)
+    dx, dy = bx - ax, by - ay
+    len2 = dx * dx + dy * dy
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = ((pos.x() - ax) * dx + (pos.y() - ay) * dy) / len2
+    t = np.clip(np.nan_to_num(t), 0.0, 1.0)
+    d2 = (ax + t * dx - pos.x()) ** 2 + (ay + t * dy - pos.y()) ** 2
+    i = int(np.argmin(d2))
+    return (i, float(t[i])) if d2[i] <= radius * radius else None
+
+
+def _c(p: QPointF) -> complex:
+    return complex(p.x(), p.y())
+
+
+# -- gestures -----------------------------------------------------------------------------
+class _Gesture:
+    """One drag from press to release (or cancel)."""
+
+    def __init__(self, editor: CurveEditor, p0: complex) -> None:
+        self.editor = editor
+        self.document = editor.document
+        self.which = editor.document.active
+        self.start = np.array(editor.document.shape(self.which))
+        self.p0 = p0
+
+    def update(self, p: complex) -> None:  # pragma: no cover - overridden
+        pass
+
+    def finish(self, p: complex) -> None:
+        self.update(p)
+
+    def cancel(self) -> None:
+        self.document.preview_shape(self.which, self.start)
+
+    def _preview(self, z: np.ndarray) -> None:
+        self.document.preview_shape(self.which, z)
+
+
+class VertexDrag(_Gesture):
+    """Move one vertex, or every selected vertex, by the pointer's offset."""
+
+    def __init__(self, editor: CurveEditor, p0: complex, indices: np.ndarray, grab: int) -> None:
+        super().__init__(editor, p0)
+        self.indices = indices
+        self.grab = grab
+
+    def _delta(self, p: complex) -> complex:
+        target = self.editor.snap(self.start[self.grab] + (p - self.p0))
+        return target - self.start[self.grab]
+
+    def update(self, p: complex) -> None:
+        delta = self._delta(p)
+        self._preview(moved(self.start, self.indices, delta))
+        v = self.start[self.grab] + delta
+        what = "vertex" if self.indices.size == 1 else f"{self.indices.size} vertices"
+        self.editor.status_message.emit(
+            f"Moving {what}: vertex {self.grab} at x {v.real:.4g}, y {v.imag:.4g} "
+            f"(Esc or right-click cancels)")
+
+    def finish(self, p: complex) -> None:
+        delta = self._delta(p)
+        if delta == 0:
+            self.cancel()
+            return
+        self.document.undo_stack.push(MoveVerticesCommand(
+            self.document, self.which, self.indices, delta, old=self.start))
+        self.editor.status_message.emit("")
+
+
+class ShapeTransform(_Gesture):
+    """Move, rotate or scale the whole shape about its centroid c(0)."""
+
+    def __init__(self, editor: CurveEditor, p0: complex, kind: str) -> None:
+        super().__init__(editor, p0)
+        self.kind = kind
+        self.pivot = complex(np.mean(self.start))
+
+    def _params(self, p: complex) -> tuple[complex, complex]:
+        """(factor, offset) of the similarity for pointer position ``p``."""
+        if self.kind == "move":
+            return 1.0, self.editor.snap_delta(p - self.p0)
+        v0, v = self.p0 - self.pivot, p - self.pivot
+        if abs(v0) < 1e-12 or abs(v) < 1e-12:
+            return 1.0, 0.0
+        if self.kind == "rotate":
+            return cmath.exp(1j * cmath.phase(v / v0)), 0.0
+        return min(max(abs(v) / abs(v0), 1e-3), 1e3), 0.0
+
+    def update(self, p: complex) -> None:
+        factor, offset = self._params(p)
+        self._preview(similarity(self.start, factor, offset, self.pivot))
+        if self.kind == "move":
+            text = f"Moving the shape by ({offset.real:.4g}, {offset.imag:.4g})"
+        elif self.kind == "rotate":
+            text = f"Rotating the shape by {math.degrees(cmath.phase(factor)):.1f}°"
+        else:
+            text = f"Scaling the shape by {abs(factor):.3g}×"
+        self.editor.status_message.emit(text + " (Esc or right-click cancels)")
+
+    def finish(self, p: complex) -> None:
+        factor, offset = self._params(p)
+        doc, which, old = self.document, self.which, self.start
+        if factor == 1 and offset == 0:
+            self.cancel()
+            return
+        if self.kind == "move":
+            cmd = MoveShapeCommand(doc, which, offset, old=old)
+        elif self.kind == "rotate":
+            cmd = RotateShapeCommand(doc, which, math.degrees(cmath.phase(factor)),
+                                     pivot=self.pivot, old=old)
+        else:
+            cmd = ScaleShapeCommand(doc, which, abs(factor), pivot=self.pivot, old=old)
+        doc.undo_stack.push(cmd)
+        self.editor.status_message.emit("")
+
+
+class BoxSelect(_Gesture):
+    """Drag a rectangle; the vertices inside become the selection (added with Shift)."""
+
+    def __init__(self, editor: CurveEditor, p0: complex, add: bool) -> None:
+        super().__init__(editor, p0)
+        self.add = add
+        self.box = editor.box_item
+        self.box.setRect(QRectF(p0.real, p0.imag, 0, 0))
+        self.box.show()
+
+    def _rect(self, p: complex) -> QRectF:
+        return QRectF(QPointF(self.p0.real, self.p0.imag), QPointF(p.real, p.imag)).normalized()
+
+    def update(self, p: complex) -> None:
+        self.box.setRect(self._rect(p))
+
+    def finish(self, p: complex) -> None:
+        r = self._rect(p)
+        self.box.hide()
+        z = self.start
+        inside = np.flatnonzero((z.real >= r.left()) & (z.real <= r.right())
+                                & (z.imag >= r.top()) & (z.imag <= r.bottom()))
+        if self.add:
+            inside = np.union1d(self.editor.selection, inside)
+        self.editor.set_selection(inside)
+
+    def cancel(self) -> None:
+        self.box.hide()
+
+
+class Sketch(_Gesture):
+    """Freehand: the stroke from press to release becomes the shape (closed, N by arc length)."""
+
+    def __init__(self, editor: CurveEditor, p0: complex) -> None:
+        super().__init__(editor, p0)
+        self.points = [p0]
+        self.stroke = editor.stroke_item
+        self.stroke.setData([p0.real], [p0.imag])
+        self.stroke.show()
+
+    def update(self, p: complex) -> None:
+        if p != self.points[-1]:
+            self.points.append(p)
+            z = np.asarray(self.points)
+            self.stroke.setData(z.real, z.imag)
+        self.editor.status_message.emit(
+            f"Sketching: {len(self.points)} points; release to close the curve (Esc cancels)")
+
+    def finish(self, p: complex) -> None:
+        self.update(p)
+        self.stroke.hide()
+        n = self.start.size
+        try:
+            cmd = SketchShapeCommand(self.document, self.which, self.points, n=n, old=self.start)
+        except core.CurveError as exc:
+            self.editor.status_message.emit(f"Sketch ignored: {exc}")
+            return
+        self.document.undo_stack.push(cmd)
+        self.editor.set_selection(np.zeros(0, dtype=np.int64))
+        self.editor.status_message.emit(f"Sketched a closed curve of {n} vertices")
+
+    def cancel(self) -> None:
+        self.stroke.hide()
+
+
+# -- the controller and the ViewBox -------------------------------------------------------
+class GestureController:
+    """Turns pyqtgraph drag and click events into gestures of the curve editor."""
+
+    def __init__(self, editor: CurveEditor) -> None:
+        self.editor = editor
+        self.gesture: _Gesture | None = None
+        self._swallow = False  # a cancelled drag eats its remaining events
+
+    @property
+    def busy(self) -> bool:
+        return self.gesture is not None
+
+    def drag_event(self, ev, vb: pg.ViewBox) -> bool:
+        """Handle one MouseDragEvent; False lets the ViewBox pan."""
+        if ev.isStart():
+            self._swallow = False
+            self.gesture = self.editor.begin_gesture(
+                ev.buttonDownPos(), _c(vb.mapToView(ev.buttonDownPos())), ev.modifiers())
+            if self.gesture is None:
+                return False
+        if self.gesture is None:
+            if ev.isFinish():
+                swallow, self._swallow = self._swallow, False
+                return swallow
+            return self._swallow
+        p = _c(vb.mapToView(ev.pos()))
+        if ev.isFinish():
+            gesture, self.gesture = self.gesture, None
+            gesture.finish(p)
+        else:
+            self.gesture.update(p)
+        return True
+
+    def cancel(self) -> bool:
+        """Abandon the gesture under way (restoring the shape); True if there was one."""
+        if self.gesture is None:
+            return False
+        gesture, self.gesture = self.gesture, None
+        self._swallow = True
+        gesture.cancel()
+        self.editor.status_message.emit("Cancelled")
+        return True
+
+    def abandon(self) -> None:
+        """Forget the gesture without restoring (the document was replaced under it)."""
+        if self.gesture is not None:
+            gesture, self.gesture = self.gesture, None
+            self._swallow = True
+            if isinstance(gesture, BoxSelect | Sketch):
+                gesture.cancel()
+
+
+class EditorViewBox(pg.ViewBox):
+    """A ViewBox that offers left drags and clicks to the curve editor's gestures first."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.controller: GestureController | None = None
+
+    def mouseDragEvent(self, ev, axis=None):  # noqa: N802 - pyqtgraph's name
+        if (self.controller is not None and axis is None
+                and ev.button() == Qt.MouseButton.LeftButton
+                and self.controller.drag_event(ev, self)):
+            ev.accept()
+            return
+        super().mouseDragEvent(ev, axis)
+
+    def mouseClickEvent(self, ev):  # noqa: N802
+        if (self.controller is not None and ev.button() == Qt.MouseButton.LeftButton):
+            ev.accept()
+            if not ev.double():  # double-clicks arrive through the editor's event filter
+                self.controller.editor.click(ev.pos(), ev.modifiers())
+            return
+        super().mouseClickEvent(ev)
+
+
+def make_box_item(vb: pg.ViewBox) -> QGraphicsRectItem:
+    """The rubber band of box selection, in data coordinates."""
+    box = QGraphicsRectItem(0, 0, 0, 0)
+    pen = QPen(foreground_color(200))
+    pen.setCosmetic(True)
+    pen.setStyle(Qt.PenStyle.DashLine)
+    box.setPen(pen)
+    box.setBrush(foreground_color(30))
+    box.setZValue(100)
+    box.hide()
+    vb.addItem(box, ignoreBounds=True)
+    return box
+
+
+def make_stroke_item(vb: pg.ViewBox, which: str) -> pg.PlotCurveItem:
+    """The freehand stroke being drawn."""
+    pen = QPen(shape_color(which))
+    pen.setWidthF(2)
+    pen.setCosmetic(True)
+    stroke = pg.PlotCurveItem(pen=pen, skipFiniteCheck=True)
+    stroke.setZValue(100)
+    stroke.hide()
+    vb.addItem(stroke, ignoreBounds=True)
+    return stroke

@@ -1,0 +1,133 @@
+"""The graphics of one shape in the curve editor: outline, handles, start mark, arrow.
+
+One :class:`pyqtgraph.PlotCurveItem` for the outline and one
+:class:`pyqtgraph.ScatterPlotItem` for all the handles (never one item per vertex), so
+N = 4096 redraws in a few milliseconds; data is updated in place with ``setData``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QPen
+
+from .style import HANDLE_SIZE, SELECTED_SIZE, background_color, foreground_color, shape_color
+
+__all__ = ["ShapeGraphics", "arrow_angle"]
+
+_ACTIVE_Z = 20
+_GHOST_Z = 5
+
+
+def arrow_angle(dx: float, dy: float) -> float:
+    """The :class:`pyqtgraph.ArrowItem` angle (degrees) pointing along data direction
+    (dx, dy) with the y axis up: the arrow points left at 0° and turns clockwise on
+    screen, where y runs down."""
+    return math.degrees(math.atan2(dy, -dx))
+
+
+def _cosmetic(color, width: float = 1.0, style=Qt.PenStyle.SolidLine) -> QPen:
+    pen = QPen(color)
+    pen.setWidthF(width)
+    pen.setCosmetic(True)
+    pen.setStyle(style)
+    return pen
+
+
+class ShapeGraphics:
+    """Everything drawn for one shape ("start" or "end") on ``plot_item``.
+
+    The active shape shows handles; the other one is a ghost (dashed, translucent,
+    no handles). Both show their start vertex and their direction, since the
+    correspondence decides the morph.
+    """
+
+    def __init__(self, plot_item: pg.PlotItem, which: str) -> None:
+        self.which = which
+        self.active = False
+        self._visible = True
+        self.z = np.zeros(0, dtype=complex)
+        self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
+        self.handles = pg.ScatterPlotItem(pxMode=True, symbol="o", size=HANDLE_SIZE,
+                                          hoverable=False)
+        self.selected = pg.ScatterPlotItem(pxMode=True, symbol="o", size=SELECTED_SIZE)
+        self.start_mark = pg.ScatterPlotItem(pxMode=True, symbol="o", size=15)
+        self.arrow = pg.ArrowItem(angle=0, headLen=15, tipAngle=40, tailLen=None,
+                                  pxMode=True)
+        self._items = (self.curve, self.handles, self.selected, self.start_mark, self.arrow)
+        for item in self._items:
+            plot_item.addItem(item, ignoreBounds=item is not self.curve)
+        self.restyle()
+
+    # -- style ---------------------------------------------------------------------
+    def restyle(self) -> None:
+        """Apply the colours for the current role and palette."""
+        color = shape_color(self.which)
+        back = background_color()
+        fore = foreground_color()
+        if self.active:
+            self.curve.setPen(_cosmetic(color, 2.2))
+            self.handles.setPen(_cosmetic(color, 1.4))
+            self.handles.setBrush(back)
+            self.selected.setPen(_cosmetic(fore, 1.6))
+            self.selected.setBrush(color)
+            self.start_mark.setPen(_cosmetic(color, 2.5))
+            self.start_mark.setBrush(shape_color(self.which, 90))
+            self.arrow.setStyle(pen=_cosmetic(color, 1), brush=color)
+        else:
+            faded = shape_color(self.which, 150)
+            self.curve.setPen(_cosmetic(faded, 1.6, Qt.PenStyle.DashLine))
+            self.start_mark.setPen(_cosmetic(faded, 2))
+            self.start_mark.setBrush(shape_color(self.which, 40))
+            self.arrow.setStyle(pen=_cosmetic(faded, 1), brush=faded)
+        for item in self._items:
+            item.setZValue((_ACTIVE_Z if self.active else _GHOST_Z) + (item is not self.curve))
+        self.handles.setVisible(self.active and self._visible)
+        self.selected.setVisible(self.active and self._visible)
+
+    def set_active(self, active: bool) -> None:
+        if active != self.active:
+            self.active = active
+            self.restyle()
+            self.set_shape(self.z)
+
+    def set_visible(self, visible: bool) -> None:
+        self._visible = visible
+        for item in (self.curve, self.start_mark, self.arrow):
+            item.setVisible(visible)
+        self.handles.setVisible(visible and self.active)
+        self.selected.setVisible(visible and self.active)
+
+    # -- data ----------------------------------------------------------------------
+    def set_shape(self, z: np.ndarray) -> None:
+        """Redraw from the vertices ``z``."""
+        self.z = z
+        n = z.size
+        if n == 0:
+            return
+        closed = np.empty(n + 1, dtype=complex)
+        closed[:n] = z
+        closed[n] = z[0]
+        self.curve.setData(closed.real, closed.imag)
+        if self.active:
+            self.handles.setSize(HANDLE_SIZE if n <= 1024 else HANDLE_SIZE - 2)
+            self.handles.setData(z.real, z.imag)
+        self.start_mark.setData([z[0].real], [z[0].imag])
+        # the arrow sits a little way along the curve, pointing the way it runs
+        # (its tip halfway along an edge, so it hides no handle)
+        i = min(max(1, round(n / 16)), n - 1)
+        a, b = z[i], z[(i + 1) % n]
+        d = b - z[i - 1]
+        tip = 0.5 * (a + b)
+        self.arrow.setPos(float(tip.real), float(tip.imag))
+        self.arrow.setStyle(angle=arrow_angle(d.real, d.imag))
+
+    def set_selection(self, indices: np.ndarray) -> None:
+        if indices.size and self.z.size:
+            pts = self.z[indices[indices < self.z.size]]
+            self.selected.setData(pts.real, pts.imag)
+        else:
+            self.selected.setData([], [])

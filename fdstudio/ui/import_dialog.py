@@ -1,0 +1,443 @@
+"""File ▸ Import…: an SVG, an image, a points file or a letter becomes the start or the
+end shape, in one undoable step ("Import <name>").
+
+:func:`run_import` asks for a file (unless given one, as drag and drop does), reads it
+with the io layer, and shows :class:`ImportDialog`:
+
+- SVG with several closed outlines: a list with a preview of each, the largest chosen;
+- image: the threshold preview (Otsu's threshold to start, a slider, Invert);
+- always: start or end shape, N, "centre and scale to unit size", and a preview of
+  the result with its start vertex and direction.
+
+A file that cannot be read gives one ``QMessageBox.critical`` and leaves the document
+as it was. The widgets only ask :mod:`fdstudio.io` for outlines; no maths here.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+from PySide6.QtCore import QPointF, QRectF, QSize, Qt, QTimer
+from PySide6.QtGui import QColor, QIcon, QImage, QPainter, QPainterPath, QPen, QPixmap
+from PySide6.QtWidgets import (
+    QButtonGroup,
+    QCheckBox,
+    QDialog,
+    QDialogButtonBox,
+    QFileDialog,
+    QFormLayout,
+    QHBoxLayout,
+    QInputDialog,
+    QLabel,
+    QListWidget,
+    QListWidgetItem,
+    QMessageBox,
+    QPushButton,
+    QRadioButton,
+    QSlider,
+    QSpinBox,
+    QVBoxLayout,
+    QWidget,
+)
+
+from fdstudio.core import MAX_POINTS
+from fdstudio.io import importers, limits
+from fdstudio.io.outline import Outline, ShapeImportError, finish
+from fdstudio.model import Document
+from fdstudio.model.import_commands import ImportShapeCommand
+
+__all__ = ["ImportDialog", "run_import", "run_glyph_import", "FILE_FILTER", "importable"]
+
+FILE_FILTER = ("Shapes (*.svg *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.csv *.txt *.npy *.json);;"
+               "SVG (*.svg);;Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff);;"
+               "Points (*.csv *.txt *.npy *.json);;All files (*)")
+_POINTS = (".csv", ".txt", ".npy", ".json", ".npz")
+_PREVIEW = 220
+_THUMB = 56
+_SLIDER_STEPS = 1000
+
+
+def importable(path: str | os.PathLike) -> bool:
+    """Whether :func:`run_import` knows the file's type (for drag and drop)."""
+    p = str(path)
+    return p.lower().startswith("glyph:") or importers.file_kind(p) is not None or \
+        Path(p).suffix.lower() in _POINTS
+
+
+def _outline_path(z: np.ndarray, rect: QRectF) -> tuple[QPainterPath, Callable[[complex], QPointF]]:
+    """A closed QPainterPath of ``z`` fitted into ``rect`` (y up), and the mapping."""
+    x, y = z.real, z.imag
+    span = max(float(x.max() - x.min()), float(y.max() - y.min()), 1e-12)
+    s = 0.9 * min(rect.width(), rect.height()) / span
+    cx, cy = float(x.max() + x.min()) / 2, float(y.max() + y.min()) / 2
+
+    def to_px(p: complex) -> QPointF:
+        return QPointF(rect.center().x() + (p.real - cx) * s,
+                       rect.center().y() - (p.imag - cy) * s)
+
+    step = max(1, z.size // 2000)
+    pts = z[::step]
+    path = QPainterPath(to_px(pts[0]))
+    for p in pts[1:]:
+        path.lineTo(to_px(p))
+    path.closeSubpath()
+    return path, to_px
+
+
+def draw_outline(z: np.ndarray, size: int, marks: bool = True) -> QPixmap:
+    """A preview of a closed outline: filled, with its start vertex and direction."""
+    pix = QPixmap(size, size)
+    pix.fill(QColor("white"))
+    if z is None or len(z) < 3:
+        return pix
+    painter = QPainter(pix)
+    painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+    path, to_px = _outline_path(np.asarray(z), QRectF(0, 0, size, size))
+    painter.setPen(QPen(QColor(30, 60, 140), 1.5))
+    painter.setBrush(QColor(120, 150, 220, 90))
+    painter.drawPath(path)
+    if marks and size >= 100:
+        a, b = to_px(z[0]), to_px(z[max(1, len(z) // 16)])
+        painter.setBrush(QColor(200, 40, 40))
+        painter.setPen(Qt.PenStyle.NoPen)
+        painter.drawEllipse(a, 4.0, 4.0)
+        painter.setPen(QPen(QColor(200, 40, 40), 2.0))
+        painter.drawLine(a, b)
+        d = b - a
+        length = max((d.x() ** 2 + d.y() ** 2) ** 0.5, 1e-9)
+        u = QPointF(d.x() / length, d.y() / length)
+        nrm = QPointF(-u.y(), u.x())
+        painter.drawLine(b, b - u * 8 + nrm * 5)
+        painter.drawLine(b, b - u * 8 - nrm * 5)
+    painter.end()
+    return pix
+
+
+def _mask_pixmap(mask: np.ndarray, gray: np.ndarray, size: int) -> QPixmap:
+    """The image dimmed, with the foreground tinted: what the threshold selects."""
+    h, w = gray.shape
+    rgb = np.empty((h, w, 3), dtype=np.uint8)
+    g = (gray * 255).astype(np.uint8)
+    rgb[...] = (g // 2 + 127)[..., None]
+    rgb[mask] = (40, 90, 200)
+    rgb = np.ascontiguousarray(rgb)
+    img = QImage(rgb.data, w, h, 3 * w, QImage.Format.Format_RGB888).copy()
+    return QPixmap.fromImage(img).scaled(size, size, Qt.AspectRatioMode.KeepAspectRatio,
+                                         Qt.TransformationMode.SmoothTransformation)
+
+
+class ImportDialog(QDialog):
+    """Options for one import; :meth:`shape` gives the vertices to import.
+
+    Parameters
+    ----------
+    document : where the shape will go (its active shape is the default target and its
+        N the default vertex count).
+    name : the file or glyph name (dialog title, undo text).
+    outlines : the candidate outlines (SVG, glyph, points file); or
+    image : a :class:`fdstudio.io.raster.GrayImage` for the threshold preview.
+    normalize : the initial state of "centre and scale to unit size".
+    """
+
+    def __init__(self, document: Document, name: str, outlines: list[Outline] | None = None,
+                 image=None, normalize: bool = True, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.name = name
+        self.outlines = list(outlines or [])
+        self.image = image
+        self._preview_image = None
+        self._traced: Outline | None = None
+        self.setWindowTitle(f"Import {name}")
+        self._error = QLabel()
+        self._error.setStyleSheet("color: #b00")
+        self._error.setWordWrap(True)
+
+        layout = QVBoxLayout(self)
+        body = QHBoxLayout()
+        layout.addLayout(body)
+        self.source_label = QLabel()
+        self.source_label.setMinimumSize(_PREVIEW, _PREVIEW)
+        self.source_label.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        self.list = QListWidget()
+        self.list.setIconSize(QSize(_THUMB, _THUMB))
+        self.list.setMinimumWidth(240)
+        self.threshold = QSlider(Qt.Orientation.Horizontal)
+        self.threshold.setRange(0, _SLIDER_STEPS)
+        self.threshold.setMinimumWidth(160)
+        self.threshold_label = QLabel()
+        self.otsu_button = QPushButton("Otsu")
+        self.invert = QCheckBox("Invert (the light side is the shape)")
+        left = QVBoxLayout()
+        body.addLayout(left)
+        if image is not None:
+            left.addWidget(self.source_label)
+            row = QHBoxLayout()
+            row.addWidget(QLabel("Threshold"))
+            row.addWidget(self.threshold, 1)
+            row.addWidget(self.threshold_label)
+            row.addWidget(self.otsu_button)
+            left.addLayout(row)
+            left.addWidget(self.invert)
+        elif len(self.outlines) > 1:
+            left.addWidget(QLabel(f"{len(self.outlines)} closed outlines — pick one:"))
+            left.addWidget(self.list)
+
+        right = QVBoxLayout()
+        body.addLayout(right)
+        self.result_label = QLabel()
+        self.result_label.setMinimumSize(_PREVIEW, _PREVIEW)
+        self.result_label.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        right.addWidget(self.result_label)
+        self.info = QLabel()
+        right.addWidget(self.info)
+        form = QFormLayout()
+        right.addLayout(form)
+        self.to_start = QRadioButton("Start shape")
+        self.to_end = QRadioButton("End shape")
+        group = QButtonGroup(self)
+        group.addButton(self.to_start)
+        group.addButton(self.to_end)
+        (self.to_start if document.active == "start" else self.to_end).setChecked(True)
+        target = QHBoxLayout()
+        target.addWidget(self.to_start)
+        target.addWidget(self.to_end)
+        form.addRow("Becomes the", target)
+        self.n_spin = QSpinBox()
+        self.n_spin.setRange(3, MAX_POINTS)
+        self.n_spin.setValue(document.n(document.active))
+        form.addRow("Vertices N", self.n_spin)
+        self.normalize = QCheckBox("Centre and scale to unit size")
+        self.normalize.setChecked(normalize)
+        form.addRow("", self.normalize)
+        layout.addWidget(self._error)
+        self.buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok
+                                        | QDialogButtonBox.StandardButton.Cancel)
+        self.buttons.accepted.connect(self.accept)
+        self.buttons.rejected.connect(self.reject)
+        layout.addWidget(self.buttons)
+
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.setInterval(60)
+        self._timer.timeout.connect(self._retrace)
+        if image is not None:
+            self._setup_image()
+        else:
+            self._setup_outlines()
+        self.n_spin.valueChanged.connect(self._update_result)
+        self.normalize.toggled.connect(self._update_result)
+        self.to_start.toggled.connect(self._on_target)
+        self._update_result()
+
+    # -- set-up -----------------------------------------------------------------
+    def _setup_outlines(self) -> None:
+        for o in self.outlines:
+            item = QListWidgetItem(QIcon(draw_outline(o.points, _THUMB, marks=False)),
+                                   f"{o.label}\n{o.direction}, area {abs(o.area):.4g}")
+            self.list.addItem(item)
+        if self.outlines:
+            best = max(range(len(self.outlines)), key=lambda i: abs(self.outlines[i].area))
+            self.list.setCurrentRow(best)
+        self.list.currentRowChanged.connect(self._update_result)
+
+    def _setup_image(self) -> None:
+        from fdstudio.io import raster
+
+        img = self.image
+        factor = max(1, int(np.ceil(np.sqrt(img.gray.size / 250_000))))
+        self._preview_image = img if factor == 1 else raster.GrayImage(
+            img.gray[::factor, ::factor], img.size, img.scale * factor, img.name, img.format)
+        try:
+            self._otsu = raster.otsu(img)
+        except ShapeImportError as exc:
+            self._otsu = 0.5
+            self._error.setText(str(exc))
+        self.set_threshold(self._otsu)
+        self.invert.setChecked(raster.auto_invert(img, self._otsu))
+        self.threshold.valueChanged.connect(self._on_threshold)
+        self.invert.toggled.connect(lambda _: self._timer.start())
+        self.otsu_button.clicked.connect(lambda: self.set_threshold(self._otsu))
+        self._retrace()
+
+    # -- reading the options ----------------------------------------------------
+    @property
+    def which(self) -> str:
+        return "start" if self.to_start.isChecked() else "end"
+
+    def threshold_value(self) -> float:
+        return self.threshold.value() / _SLIDER_STEPS
+
+    def set_threshold(self, t: float) -> None:
+        self.threshold.setValue(int(round(min(max(t, 0.0), 1.0) * _SLIDER_STEPS)))
+        self._show_threshold()
+
+    def selected_outline(self) -> Outline | None:
+        if self.image is not None:
+            return self._traced
+        if not self.outlines:
+            return None
+        row = self.list.currentRow() if len(self.outlines) > 1 else 0
+        return self.outlines[max(row, 0)]
+
+    def shape(self) -> np.ndarray:
+        """The vertices to import (N by arc length), tracing the full image if needed.
+
+        Raises
+        ------
+        ShapeImportError when the chosen options give no usable outline.
+        """
+        outline = self.selected_outline()
+        if self.image is not None:
+            from fdstudio.io import raster
+
+            outline = raster.trace(self.image, self.threshold_value(), self.invert.isChecked())
+        if outline is None:
+            raise ShapeImportError(f"{self.name}: no outline to import")
+        return finish(outline.points, self.n_spin.value(), self.name, ShapeImportError,
+                      self.normalize.isChecked())
+
+    # -- reacting ---------------------------------------------------------------
+    def _on_target(self) -> None:
+        self.n_spin.setValue(self.document.n(self.which))
+
+    def _show_threshold(self) -> None:
+        t = self.threshold_value()
+        otsu = getattr(self, "_otsu", None)
+        mark = " (Otsu)" if otsu is not None and abs(t - otsu) < 0.6 / _SLIDER_STEPS else ""
+        self.threshold_label.setText(f"{t:.3f}{mark}")
+
+    def _on_threshold(self, _value: int) -> None:
+        self._show_threshold()
+        self._timer.start()
+
+    def _retrace(self) -> None:
+        from fdstudio.io import raster
+
+        img = self._preview_image
+        t, inv = self.threshold_value(), self.invert.isChecked()
+        pix = _mask_pixmap(raster.foreground(img, t, inv), img.gray, _PREVIEW)
+        try:
+            self._traced = raster.trace(img, t, inv)
+            self._error.setText("")
+        except ShapeImportError as exc:
+            self._traced = None
+            self._error.setText(str(exc))
+        if self._traced is not None:  # the traced contour over the mask, in red
+            z = self._traced.points
+            s = pix.width() / (img.gray.shape[1] * img.scale)
+            painter = QPainter(pix)
+            painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+            painter.setPen(QPen(QColor(220, 30, 30), 1.5))
+            step = max(1, z.size // 2000)
+            pts = [QPointF(p.real * s, -p.imag * s) for p in z[::step]]
+            painter.drawPolygon(pts)
+            painter.end()
+        self.source_label.setPixmap(pix)
+        self._update_result()
+
+    def _update_result(self, *_args) -> None:
+        ok = self.buttons.button(QDialogButtonBox.StandardButton.Ok)
+        outline = self.selected_outline()
+        if outline is None:
+            self.result_label.setPixmap(draw_outline(None, _PREVIEW))
+            self.info.setText("no outline")
+            ok.setEnabled(False)
+            return
+        try:
+            z = finish(outline.points, self.n_spin.value(), self.name, ShapeImportError,
+                       self.normalize.isChecked())
+        except ShapeImportError as exc:
+            self._error.setText(str(exc))
+            ok.setEnabled(False)
+            return
+        ok.setEnabled(True)
+        self.result_label.setPixmap(draw_outline(z, _PREVIEW))
+        self.info.setText(f"{z.size} vertices, {outline.direction}")
+
+
+def _read(path: str) -> tuple[str, dict]:
+    """(display name, ImportDialog keyword arguments) for a file or glyph spec."""
+    from fdstudio.io import glyph, raster, svg
+
+    if path.lower().startswith("glyph:"):
+        family, text = glyph.parse_glyph_spec(path)
+        return path, {"outlines": glyph.glyph_outlines(text, family)}
+    name = Path(path).name
+    kind = importers.file_kind(path)
+    if kind == "svg":
+        return name, {"outlines": svg.read_svg_outlines(path)}
+    if kind == "image":
+        return name, {"image": raster.read_gray(path)}
+    if Path(path).suffix.lower() in _POINTS:
+        from fdstudio.io.shapes import load_shape
+
+        z = load_shape(path)
+        return name, {"outlines": [Outline(z, f"{z.size} points")], "normalize": False}
+    raise ShapeImportError(f"{path}: cannot import {Path(path).suffix or 'extension-less'} "
+                           "files (SVG, PNG, JPEG, BMP, TIFF, CSV, NPY, JSON)")
+
+
+def _push(document: Document, dialog: ImportDialog, parent) -> bool:
+    try:
+        z = dialog.shape()
+    except ValueError as exc:
+        QMessageBox.critical(parent, "Import failed", str(exc))
+        return False
+    document.undo_stack.push(ImportShapeCommand(document, dialog.which, z, dialog.name))
+    document.set_active(dialog.which)
+    return True
+
+
+def run_import(parent: QWidget | None, document: Document, path: str | None = None) -> bool:
+    """Import a shape into ``document`` as one undoable command.
+
+    Parameters
+    ----------
+    parent : the dialogs' parent (the main window).
+    document : the Document to change.
+    path : the file (or a ``glyph:`` spec); None asks with a file dialog.
+
+    Returns
+    -------
+    True when a shape was imported; False when cancelled or refused (a refused file
+    shows one critical message and leaves the document untouched).
+    """
+    if path is None:
+        start = str(Path(document.path).parent) if document.path else ""
+        path, _ = QFileDialog.getOpenFileName(parent, "Import shape", start, FILE_FILTER)
+        if not path:
+            return False
+    path = str(path)
+    try:
+        name, kwargs = _read(path)
+    except ValueError as exc:  # InputError and its subclasses, CurveError, SettingsError
+        QMessageBox.critical(parent, "Import failed", str(exc))
+        return False
+    except Exception as exc:  # a loader bug must not take the window down
+        QMessageBox.critical(parent, "Import failed",
+                             f"{path}: unexpected error ({type(exc).__name__}: {exc})")
+        return False
+    dialog = ImportDialog(document, name, parent=parent, **kwargs)
+    try:
+        if dialog.exec() != QDialog.DialogCode.Accepted:
+            return False
+        return _push(document, dialog, parent)
+    finally:
+        dialog.deleteLater()
+
+
+def run_glyph_import(parent: QWidget | None, document: Document, text: str | None = None
+                     ) -> bool:
+    """File ▸ Import Letter…: ask for a letter or short word, then as :func:`run_import`."""
+    if text is None:
+        text, ok = QInputDialog.getText(parent, "Import letter",
+                                        f"Letter or short word (up to {limits.MAX_GLYPH_CHARS}"
+                                        " characters); a font as \"Family\":text")
+        if not ok or not text:
+            return False
+    spec = text if text.lower().startswith("glyph:") else f"glyph:{text}"
+    return run_import(parent, document, spec)

@@ -1,0 +1,138 @@
+"""Teaching overlay over the curve editor: what the selected frequency does (paper §2).
+
+For the selected k of the active shape it draws
+
+- the base circle ``c(0) + c(1)·e^{is}``,
+- the curve made of c(0), c(1) and c(k) alone,
+- markers at the |k − 1| points where c(k) pushes (k ≥ 2) or pulls (k ≤ −1) the circle:
+  the maxima of |z − c(0)| of that three-term curve (MATH.md §2, :mod:`fdstudio.core.teaching`),
+
+and, when the spectrum pane previews a filter through the document's view state
+(``filter_preview_nu`` or ``filter_preview_keep``), the filtered shape as a dashed curve.
+``set_visible(False)`` (the main window) or ``view["teaching_overlay"] = False`` (the
+Frequency menu) hides the teaching items; the filter preview follows the view state only.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import Qt
+
+from fdstudio import core
+from fdstudio.core import teaching
+from fdstudio.model import Document
+from fdstudio.ui.spectrum.colors import ACCENT, shape_color
+
+__all__ = ["TeachingOverlay"]
+
+#: Samples of the drawn three-term curve: enough for |k| bumps, capped for huge k.
+_MIN_SAMPLES, _PER_K, _MAX_SAMPLES = 256, 24, 16384
+
+
+class TeachingOverlay:
+    """Items added to the curve editor's ``plot_item``; redrawn from the Document."""
+
+    def __init__(self, document: Document, plot_item: pg.PlotItem) -> None:
+        self.document = document
+        self.plot_item = plot_item
+        self._visible = True
+        accent = pg.mkColor(ACCENT)
+        faint = pg.mkColor(ACCENT)
+        faint.setAlpha(120)
+        self.circle = pg.PlotCurveItem(pen=pg.mkPen(faint, width=1.5,
+                                                    style=Qt.PenStyle.DashLine))
+        self.curve = pg.PlotCurveItem(pen=pg.mkPen(accent, width=2))
+        self.markers = pg.ScatterPlotItem(size=11, symbol="o", pen=pg.mkPen("w", width=1.5),
+                                          brush=pg.mkBrush(accent))
+        self.centre = pg.ScatterPlotItem(size=9, symbol="+", pen=pg.mkPen(accent, width=2))
+        self.preview = pg.PlotCurveItem(pen=pg.mkPen(shape_color("start"), width=2,
+                                                     style=Qt.PenStyle.DashLine))
+        self._teaching_items = (self.circle, self.curve, self.centre, self.markers)
+        for z, item in enumerate((self.preview, self.circle, self.curve, self.centre,
+                                  self.markers)):
+            item.setZValue(50 + z)
+            item.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
+            item.setAcceptHoverEvents(False)
+            plot_item.addItem(item, ignoreBounds=True)
+        self._points = np.zeros(0, dtype=complex)
+
+        document.shape_changed.connect(self._on_shape_changed)
+        document.active_changed.connect(self._redraw)
+        document.selected_k_changed.connect(self._redraw)
+        document.document_reset.connect(self._redraw)
+        document.view_changed.connect(self._redraw)
+        self._redraw()
+
+    # -- public ---------------------------------------------------------------------
+    def set_visible(self, visible: bool) -> None:
+        """Show or hide the teaching items (the main window's View menu)."""
+        self._visible = bool(visible)
+        self._redraw()
+
+    def is_visible(self) -> bool:
+        return self._visible and bool(self.document.view.get("teaching_overlay", True))
+
+    def marker_positions(self) -> np.ndarray:
+        """The push/pull markers now drawn (complex), empty when hidden or k ∈ {0, 1}."""
+        return self._points.copy() if self.is_visible() else np.zeros(0, dtype=complex)
+
+    def marker_count(self) -> int:
+        return int(self.marker_positions().size)
+
+    def explanation(self) -> str:
+        """The sentence for the selected k (the spectrum pane shows it in the status bar)."""
+        return teaching.frequency_sentence(self._k())
+
+    # -- drawing -----------------------------------------------------------------------
+    def _k(self) -> int:
+        ks = core.frequencies(self.document.n())
+        return int(np.clip(self.document.selected_k, ks.min(), ks.max()))
+
+    def _on_shape_changed(self, which: str) -> None:
+        if which == self.document.active:
+            self._redraw()
+
+    def _redraw(self, *args) -> None:
+        doc = self.document
+        self._draw_preview()
+        show = self.is_visible()
+        for item in self._teaching_items:
+            item.setVisible(show)
+        if not show:
+            return
+        c = doc.descriptors()
+        k = self._k()
+        c0, c1, ck = complex(c[0]), complex(c[1]), complex(c[k])
+        col = pg.mkColor(ACCENT)
+        circ = teaching.base_circle(c0, c1, 256)
+        circ = np.append(circ, circ[:1])
+        self.circle.setData(circ.real, circ.imag)
+        self.centre.setData([c0.real], [c0.imag])
+        if k in (0, 1):
+            self.curve.setData([], [])
+            self.markers.setData([], [])
+            self._points = np.zeros(0, dtype=complex)
+            return
+        m = int(np.clip(_PER_K * abs(k - 1), _MIN_SAMPLES, _MAX_SAMPLES))
+        z3 = teaching.three_term_curve(c0, c1, ck, k, samples=m)
+        z3 = np.append(z3, z3[:1])
+        self.curve.setData(z3.real, z3.imag)
+        self._points = teaching.push_pull_points(c0, c1, ck, k)
+        self.markers.setData(self._points.real, self._points.imag, brush=pg.mkBrush(col))
+
+    def _draw_preview(self) -> None:
+        view = self.document.view
+        nu, keep = view.get("filter_preview_nu"), view.get("filter_preview_keep")
+        if nu is None and keep is None:
+            self.preview.setData([], [])
+            self.preview.hide()
+            return
+        c = self.document.descriptors()
+        kept = core.lowpass(c, int(nu)) if nu is not None else core.keep_largest(c, int(keep))
+        z = core.synthesize(kept)
+        z = np.append(z, z[:1])
+        self.preview.setPen(pg.mkPen(shape_color(self.document.active), width=2,
+                                     style=Qt.PenStyle.DashLine))
+        self.preview.setData(z.real, z.imag)
+        self.preview.show()

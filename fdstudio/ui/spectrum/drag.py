@@ -1,0 +1,70 @@
+"""One coefficient drag = one undo step (architecture.md "Drags").
+
+Remember the shape at drag start, preview every move through ``Document.preview_shape``
+(every vertex moves by ``(value − c(k))·e^{2πi·kn/N}``, O(N), the basis computed once), and
+push one :class:`~fdstudio.model.SetCoefficientCommand` with ``old=`` the start shape at
+release. A cancelled drag previews the start shape again and pushes nothing.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fdstudio.core.teaching import format_k
+from fdstudio.model import Document, SetCoefficientCommand
+
+__all__ = ["CoefficientDrag"]
+
+
+class CoefficientDrag:
+    """The state of a drag of c(k) on one shape."""
+
+    def __init__(self, document: Document) -> None:
+        self.document = document
+        self.active = False
+        self.cancelled = False
+        self.which = "start"
+        self.k = 0
+        self.start_shape = np.zeros(0, dtype=complex)
+        self.start_value = 0j
+        self.value = 0j
+        self._basis = np.zeros(0, dtype=complex)
+
+    def start(self, which: str, k: int) -> None:
+        doc = self.document
+        self.which = which
+        self.k = int(k)
+        self.start_shape = np.array(doc.shape(which))
+        self.start_value = complex(doc.descriptors(which)[self.k])
+        self.value = self.start_value
+        n = self.start_shape.size
+        self._basis = np.exp(2j * np.pi * (self.k * np.arange(n) % n) / n)
+        self.active = True
+        self.cancelled = False
+
+    def move(self, value: complex) -> None:
+        """Preview c(k) = ``value`` (ignored once cancelled)."""
+        if not self.active or self.cancelled:
+            return
+        self.value = complex(value)
+        delta = self.value - self.start_value
+        self.document.preview_shape(self.which, self.start_shape + delta * self._basis)
+
+    def cancel(self) -> None:
+        """Esc: show the start shape again; the release will push nothing."""
+        if self.active and not self.cancelled:
+            self.cancelled = True
+            self.document.preview_shape(self.which, self.start_shape)
+
+    def finish(self) -> bool:
+        """Release: push one command (True) unless cancelled or unchanged."""
+        if not self.active:
+            return False
+        self.active = False
+        if self.cancelled or self.value == self.start_value:
+            self.document.preview_shape(self.which, self.start_shape)
+            return False
+        cmd = SetCoefficientCommand(self.document, self.which, self.k, self.value,
+                                    text=f"Drag c({format_k(self.k)})", old=self.start_shape)
+        self.document.undo_stack.push(cmd)
+        return True

@@ -1,0 +1,584 @@
+"""The spectrum pane: grab a frequency, push or pull the circle (paper §2).
+
+``SpectrumEditor(document)`` shows the active shape's |c(k)| and θ(k), the selected c(k)
+in the complex plane with exact fields, filters and epicycles. Gestures become commands
+on ``document.undo_stack``; drags preview through ``document.preview_shape`` and push one
+command at release (architecture.md). It redraws only from the Document's signals and
+never talks to another pane; its display choices live in ``document.view``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from PySide6.QtCore import QEvent, QObject, Qt, Signal
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QHBoxLayout,
+    QLabel,
+    QSplitter,
+    QTabWidget,
+    QVBoxLayout,
+    QWidget,
+)
+
+from fdstudio import core
+from fdstudio.core.teaching import format_k, frequency_sentence
+from fdstudio.model import Document, SetCoefficientCommand, SetShapeCommand
+from fdstudio.model.document import other
+
+from . import menu
+from .complex_view import ComplexPlaneView
+from .drag import CoefficientDrag
+from .epicycles import EpicycleView
+from .filters import FilterPanel
+from .inspector import CoefficientInspector
+from .plots import SpectrumPlots
+
+__all__ = ["SpectrumEditor", "RANGES", "VIEW_DEFAULTS", "NUDGE_AMPLITUDE", "NUDGE_PHASE_DEG"]
+
+#: Quick k ranges (half-widths); "all" shows every frequency.
+RANGES = ("4", "16", "64", "all")
+#: The pane's display choices, stored in ``document.view`` (saved with the project).
+VIEW_DEFAULTS = {
+    "spectrum_log": False,
+    "spectrum_degrees": True,
+    "spectrum_show_c0": True,
+    "spectrum_ghost": False,
+    "spectrum_range": "16",
+}
+#: Up/Down add this share of the largest |c(k)| (k ≠ 0); Shift+Up/Down turn θ by degrees.
+NUDGE_AMPLITUDE = 0.02
+NUDGE_PHASE_DEG = 5.0
+
+PUSH_PULL_HELP = (
+    "<b>Spectrum: push and pull the circle.</b><br>Each stem is one Fourier descriptor "
+    "c(k) = (1/N)·Σ z[i]·e<sup>−2πi·ik/N</sup> of the active shape (vertices counted from "
+    "0). c(1) alone is a circle. Adding c(k) for k ≥ 2 <i>pushes</i> the circle at k − 1 "
+    "points; c(k) for k ≤ −1 <i>pulls</i> it at 1 − k points, evenly spaced (Bertrand, "
+    "Queval &amp; Maître 1981, §2). Its phase θ(k) rotates the pattern. The markers of the "
+    "teaching overlay in the curve editor sit where |z − c(0)| is largest.<br>Drag a stem "
+    "tip up or down to set |c(k)| (θ kept), a phase point to set θ(k) (|c| kept). Click "
+    "selects k; ←/→ step k, ↑/↓ nudge |c(k)|, Shift+↑/↓ nudge θ(k); Esc cancels a drag.")
+
+
+def _complex_text(v: complex, ks: np.ndarray, c: np.ndarray) -> str:
+    """``a + bi`` with parts below rounding noise of the shape's scale shown as 0."""
+    scale = float(np.abs(c).max()) if c.size else 1.0
+    re = 0.0 if abs(v.real) < 1e-12 * scale else v.real
+    im = 0.0 if abs(v.imag) < 1e-12 * scale else v.imag
+    return f"{re:.4g} {'−' if im < 0 else '+'} {abs(im):.4g}i"
+
+
+class SpectrumEditor(QWidget):
+    """The spectrum pane (menu "Frequency").
+
+    Signals
+    -------
+    status_message(str) : a sentence for the status bar (selection, hover, drags).
+    """
+
+    status_message = Signal(str)
+
+    def __init__(self, document: Document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self._drag = CoefficientDrag(document)
+        self._drag_kind = ""
+        self._press = (0.0, 0.0)
+        self._restore_auto_y = True
+        self._applied: dict[str, object] = {}
+        self._n = 0
+        self._hover_k: int | None = None
+        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.setWhatsThis(PUSH_PULL_HELP)
+
+        # -- controls row
+        self.range_box = QComboBox()
+        for r in RANGES:
+            self.range_box.addItem("all" if r == "all" else f"±{r}", r)
+        self.range_box.setToolTip("Quick k range of the plots (wheel zooms, drag pans).")
+        self.range_box.setWhatsThis("Range: show k from −r to r, or every frequency of the "
+                                    "shape (−N/2+1 … N/2). Zoom with the wheel, pan by dragging "
+                                    "the background.")
+        self.log_box = QCheckBox("log")
+        self.log_box.setToolTip("Logarithmic amplitude axis (small harmonics become visible).")
+        self.log_box.setWhatsThis("Log scale: |c(k)| on a log axis, down to 10⁻¹² of the "
+                                  "largest; dragging a tip then scales |c(k)| by decades.")
+        self.unit_box = QComboBox()
+        self.unit_box.addItem("degrees", True)
+        self.unit_box.addItem("radians", False)
+        self.unit_box.setToolTip("Unit of the phase θ(k), in the plot and the inspector.")
+        self.unit_box.setWhatsThis(self.unit_box.toolTip())
+        self.c0_box = QCheckBox("c(0)")
+        self.c0_box.setToolTip("Show c(0), the position (centroid), apart from the plots.")
+        self.c0_box.setWhatsThis("c(0) is the centroid of the vertices; the interpolation "
+                                 "moves it apart from the shape (MATH.md §5), so it is not a "
+                                 "stem. Select k = 0 (click at 0 or ←/→) to edit it.")
+        self.ghost_box = QCheckBox("ghost other")
+        self.ghost_box.setToolTip("Ghost the other shape's spectrum behind this one.")
+        self.ghost_box.setWhatsThis("Ghost: the other shape's |c(k)| and θ(k), faint, for "
+                                    "comparison; in the complex plane its c(k) is a ring.")
+        self.c0_label = QLabel()
+        self.c0_label.setToolTip("c(0): the position of the shape (its centroid).")
+        self.c0_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        top = QHBoxLayout()
+        top.setContentsMargins(2, 2, 2, 0)
+        for w in (QLabel("range"), self.range_box, self.log_box, QLabel("θ in"), self.unit_box,
+                  self.ghost_box, self.c0_box):
+            top.addWidget(w)
+        top.addStretch(1)
+        top.addWidget(self.c0_label)
+
+        # -- plots, complex plane, inspector, filters, epicycles
+        self.plots = SpectrumPlots()
+        self.plots.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.plots.setWhatsThis(PUSH_PULL_HELP)
+        self.plots.setToolTip("Drag a tip (|c(k)|) or a phase point (θ(k)); click selects k; "
+                              "Shift+F1 for more.")
+        self.complex_view = ComplexPlaneView()
+        self.complex_view.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.complex_view.setWhatsThis(
+            "The selected c(k) as a point of the complex plane: its distance to the origin is "
+            "|c(k)|, its angle θ(k). Drag it to set both at once (one undo step, Esc cancels). "
+            "The square is the value when the shape was loaded (Restore).")
+        self.inspector = CoefficientInspector()
+        self.filters = FilterPanel()
+        self.epicycles = EpicycleView(document)
+        coeff = QWidget()
+        row = QHBoxLayout(coeff)
+        row.setContentsMargins(0, 0, 0, 0)
+        row.addWidget(self.complex_view, 1)
+        row.addWidget(self.inspector, 1)
+        self.tabs = QTabWidget()
+        self.tabs.addTab(coeff, "c(k)")
+        self.tabs.addTab(self.filters, "Filters")
+        self.tabs.addTab(self.epicycles, "Epicycles")
+        self.tabs.setTabToolTip(0, "The selected coefficient: complex plane and exact fields.")
+        self.tabs.setTabToolTip(1, "Low-pass (cast replication) and keep-the-n-largest.")
+        self.tabs.setTabToolTip(2, "The shape drawn by rotating phasors.")
+        split = QSplitter(Qt.Orientation.Vertical)
+        split.addWidget(self.plots)
+        split.addWidget(self.tabs)
+        split.setStretchFactor(0, 3)
+        split.setStretchFactor(1, 2)
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.addLayout(top)
+        lay.addWidget(split, 1)
+
+        self._actions = menu.build_actions(self)
+
+        # -- wiring: widgets → intents
+        self.range_box.currentIndexChanged.connect(
+            lambda *_: document.set_view(spectrum_range=self.range_box.currentData()))
+        self.log_box.toggled.connect(lambda on: document.set_view(spectrum_log=on))
+        self.unit_box.currentIndexChanged.connect(
+            lambda *_: document.set_view(spectrum_degrees=bool(self.unit_box.currentData())))
+        self.c0_box.toggled.connect(lambda on: document.set_view(spectrum_show_c0=on))
+        self.ghost_box.toggled.connect(lambda on: document.set_view(spectrum_ghost=on))
+        for kind, item in (("amp", self.plots.tips), ("phase", self.plots.phase_points),
+                           ("complex", self.complex_view.handle)):
+            item.sigHandleDragStarted.connect(lambda k, p, kind=kind: self._begin_drag(kind, k, p))
+            item.sigHandleDragged.connect(self._drag_to)
+            item.sigHandleDragFinished.connect(self._end_drag)
+        self.plots.scene().sigMouseClicked.connect(self._on_plot_clicked)
+        self.plots.scene().sigMouseMoved.connect(self._on_plot_hover)
+        self.plots.sigViewChanged.connect(self._on_plot_view_changed)
+        self.inspector.value_edited.connect(self._on_field_edited)
+        self.inspector.zero_requested.connect(self.zero_selected)
+        self.inspector.restore_requested.connect(self.restore_selected)
+        self.inspector.copy_requested.connect(self.copy_selected)
+        self.filters.preview_changed.connect(self._sync_filter_preview)
+        self.filters.apply_lowpass.connect(self.apply_lowpass)
+        self.filters.apply_keep.connect(self.apply_keep_largest)
+        self.tabs.currentChanged.connect(self._on_tab_changed)
+        for w in (self.plots, self.complex_view):
+            w.installEventFilter(self)
+            w.viewport().installEventFilter(self)
+
+        # -- wiring: document → redraw
+        document.shape_changed.connect(self._on_shape_changed)
+        document.active_changed.connect(self._on_active_changed)
+        document.selected_k_changed.connect(self._on_selected_k_changed)
+        document.document_reset.connect(self._on_document_reset)
+        document.view_changed.connect(self._on_view_changed)
+        self._apply_view(force=True)
+        self._refresh_all()
+
+    # == reading =====================================================================
+    def menu_actions(self) -> list:
+        """The "Frequency" menu (separators included as separator actions)."""
+        return list(self._actions.values())
+
+    def action(self, name: str):
+        """One menu action by name (``log``, ``show_c0``, ``ghost``, ``range_16``, ``zero``,
+        ``restore``, ``copy``, ``lowpass``, ``keep``, ``epicycles``, ``teaching``)."""
+        return self._actions[name]
+
+    def selected_k(self) -> int:
+        """The document's selected k, clamped to the active shape's frequencies."""
+        k = core.frequencies(self.document.n())
+        return int(np.clip(self.document.selected_k, k.min(), k.max()))
+
+    def _value(self, k: int | None = None) -> complex:
+        return complex(self.document.descriptors()[self.selected_k() if k is None else k])
+
+    def _view_value(self, key: str):
+        return self.document.view.get(key, VIEW_DEFAULTS.get(key))
+
+    # == document → view ================================================================
+    def _on_shape_changed(self, which: str) -> None:
+        if which == self.document.active:
+            self._update_spectrum()
+        else:
+            if self._view_value("spectrum_ghost"):
+                self._update_ghost()
+            self._update_selection()
+
+    def _on_active_changed(self, which: str) -> None:
+        self._refresh_all()
+
+    def _on_selected_k_changed(self, k: int) -> None:
+        self._update_selection()
+        self.status_message.emit(self._sentence(self.selected_k()))
+
+    def _on_document_reset(self) -> None:
+        self._n = 0
+        self._sync_filter_preview()  # a preview saved with a project is not shown by itself
+        self._apply_view(force=True)
+        self._refresh_all()
+
+    def _on_view_changed(self) -> None:
+        self._apply_view()
+
+    def _apply_view(self, force: bool = False) -> None:
+        """Apply the display choices stored in ``document.view`` (only those that changed)."""
+        view = {key: self._view_value(key) for key in VIEW_DEFAULTS}
+        view["filter_preview_nu"] = self.document.view.get("filter_preview_nu")
+        changed = {k: v for k, v in view.items() if force or self._applied.get(k) != v}
+        if not changed:
+            return
+        self._applied.update(changed)
+        widgets = (self.range_box, self.log_box, self.unit_box, self.c0_box, self.ghost_box,
+                   *self._actions.values())
+        for w in widgets:
+            w.blockSignals(True)
+        self.log_box.setChecked(bool(view["spectrum_log"]))
+        self.unit_box.setCurrentIndex(0 if view["spectrum_degrees"] else 1)
+        self.c0_box.setChecked(bool(view["spectrum_show_c0"]))
+        self.ghost_box.setChecked(bool(view["spectrum_ghost"]))
+        i = self.range_box.findData(str(view["spectrum_range"]))
+        self.range_box.setCurrentIndex(i if i >= 0 else 1)
+        menu.sync_actions(self._actions, view, self.document.view)
+        for w in widgets:
+            w.blockSignals(False)
+        if "spectrum_log" in changed:
+            self.plots.set_log(bool(view["spectrum_log"]))
+        if "spectrum_degrees" in changed:
+            self.plots.set_degrees(bool(view["spectrum_degrees"]))
+            self.inspector.set_degrees(bool(view["spectrum_degrees"]))
+        if "spectrum_show_c0" in changed:
+            self.c0_label.setVisible(bool(view["spectrum_show_c0"]))
+        if "spectrum_ghost" in changed:
+            self._update_ghost()
+        if "spectrum_range" in changed:
+            self._apply_range()
+        if "filter_preview_nu" in changed:
+            self.plots.set_filter_nu(view["filter_preview_nu"])
+        if not force:
+            self._update_selection()
+
+    def _apply_range(self) -> None:
+        k = core.frequencies(max(self.document.n(), 1))
+        lo, hi = float(k.min()) - 0.5, float(k.max()) + 0.5
+        r = str(self._view_value("spectrum_range"))
+        if r != "all":
+            half = float(r) + 0.5
+            lo, hi = max(lo, -half), min(hi, half)
+        self.plots.set_x_range(lo, hi)
+
+    def _refresh_all(self) -> None:
+        self.plots.set_shape_color(self.document.active)
+        self.complex_view.set_other_color(other(self.document.active))
+        self._update_spectrum()
+        self._update_ghost()
+        self.status_message.emit(self._sentence(self.selected_k()))
+
+    def _update_spectrum(self) -> None:
+        doc = self.document
+        c = doc.descriptors()
+        n = c.size
+        ks = core.frequencies(n)
+        kmin = int(ks.min())
+        if n != self._n:
+            self._n = n
+            self.plots.set_x_limits(kmin - 1.0, float(ks.max()) + 1.0)
+            self._apply_range()
+        self.plots.set_spectrum(np.arange(kmin, kmin + n), np.roll(c, -kmin))
+        self.c0_label.setText(f"c(0) = {_complex_text(complex(c[0]), ks, c)}")
+        if self.tabs.currentWidget() is self.filters:
+            self.filters.set_spectrum(c)
+        self._update_selection()
+
+    def _update_ghost(self) -> None:
+        if not self._view_value("spectrum_ghost"):
+            self.plots.set_ghost(None, None)
+            return
+        c = self.document.descriptors(other(self.document.active))
+        kmin = int(core.frequencies(c.size).min())
+        self.plots.set_ghost(np.arange(kmin, kmin + c.size), np.roll(c, -kmin))
+
+    def _reference_value(self, k: int) -> complex:
+        ref = self.document.reference_descriptors()
+        ks = core.frequencies(ref.size)
+        return complex(ref[k]) if ks.min() <= k <= ks.max() else 0j
+
+    def _other_value(self, k: int) -> complex | None:
+        """The other shape's c(k): its own if N agrees, else that of the matched pair."""
+        doc = self.document
+        if doc.n(other(doc.active)) == doc.n():
+            return complex(doc.descriptors(other(doc.active))[k])
+        a, b = doc.matched_pair()
+        cm = core.descriptors(b if doc.active == "start" else a)
+        ks = core.frequencies(cm.size)
+        return complex(cm[k]) if ks.min() <= k <= ks.max() else None
+
+    def _update_selection(self) -> None:
+        k = self.selected_k()
+        v = self._value(k)
+        self.plots.set_selected(k)
+        ghost = bool(self._view_value("spectrum_ghost"))
+        other_v = self._other_value(k) if ghost else None
+        self.complex_view.set_values(k, v, self._reference_value(k), other_v)
+        deg = bool(self._view_value("spectrum_degrees"))
+        theta = float(np.angle(v))
+        self.inspector.set_values(k, abs(v), np.degrees(theta) if deg else theta, v.real, v.imag,
+                                  other(self.document.active), True)
+        menu.update_texts(self._actions, format_k(k), other(self.document.active))
+
+    def _sentence(self, k: int) -> str:
+        v = self._value(k)
+        deg = bool(self._view_value("spectrum_degrees"))
+        th = np.degrees(np.angle(v)) if deg else np.angle(v)
+        unit = "°" if deg else " rad"
+        return f"{frequency_sentence(k)}  |c({format_k(k)})| = {abs(v):.4g}, θ = {th:.4g}{unit}"
+
+    # == gestures: selection, hover =======================================================
+    def _k_at_scene(self, pos) -> int | None:
+        for vb in (self.plots.amp_vb, self.plots.phase_vb):
+            if vb.sceneBoundingRect().contains(pos):
+                x = vb.mapSceneToView(pos).x()
+                ks = core.frequencies(self.document.n())
+                return int(np.clip(round(x), ks.min(), ks.max()))
+        return None
+
+    def _on_plot_clicked(self, ev) -> None:
+        if ev.button() != Qt.MouseButton.LeftButton or self._drag.active:
+            return
+        k = self._k_at_scene(ev.scenePos())
+        if k is not None:
+            self.plots.setFocus(Qt.FocusReason.MouseFocusReason)
+            self.document.set_selected_k(k)
+
+    def _on_plot_hover(self, pos) -> None:
+        if self._drag.active:
+            return
+        k = self._k_at_scene(pos)
+        if k is not None and k != self._hover_k:
+            self._hover_k = k
+            self.status_message.emit(self._sentence(k))
+
+    def _on_plot_view_changed(self) -> None:
+        pass  # the plots re-clip themselves; the range combo keeps the user's last choice
+
+    # == gestures: drags =================================================================
+    def _begin_drag(self, kind: str, k: int, pos) -> None:
+        doc = self.document
+        self._drag_kind = kind
+        self._press = (float(pos.x()), float(pos.y()))
+        self._restore_auto_y = self.plots.freeze_y(True)
+        self.complex_view.freeze(True)
+        doc.set_selected_k(k)
+        self._drag.start(doc.active, k)
+        v = self._drag.start_value
+        self._start_theta = float(np.angle(v)) if abs(v) > 0 else 0.0
+        self._start_y = float(self.plots.amp_to_y(abs(v)))
+
+    def _drag_to(self, pos) -> None:
+        if not self._drag.active or self._drag.cancelled:
+            return
+        v0 = self._drag.start_value
+        dy = float(pos.y()) - self._press[1]
+        if self._drag_kind == "amp":
+            a = float(self.plots.y_to_amp(self._start_y + dy))
+            value = a * np.exp(1j * self._start_theta)
+        elif self._drag_kind == "phase":
+            value = abs(v0) * np.exp(1j * (self._start_theta + float(self.plots.y_to_phase(dy))))
+        else:
+            value = v0 + complex(float(pos.x()) - self._press[0], dy)
+        self._drag.move(value)
+        deg = bool(self._view_value("spectrum_degrees"))
+        th = np.degrees(np.angle(value)) if deg else np.angle(value)
+        self.status_message.emit(
+            f"Dragging c({format_k(self._drag.k)}): |c| = {abs(value):.4g}, θ = {th:.4g}"
+            f"{'°' if deg else ' rad'} — Esc cancels")
+
+    def _end_drag(self) -> None:
+        if not self._drag.active:
+            return
+        cancelled = self._drag.cancelled
+        self._drag.finish()
+        if self._restore_auto_y:
+            self.plots.amp_vb.enableAutoRange(axis="y", enable=True)
+        self.complex_view.freeze(False)
+        self._update_selection()
+        if cancelled:
+            self.status_message.emit("Drag cancelled: nothing changed.")
+
+    def cancel_drag(self) -> None:
+        """Esc or right button during a drag: back to the start shape, nothing pushed."""
+        if self._drag.active:
+            self._drag.cancel()
+
+    def is_dragging(self) -> bool:
+        return self._drag.active
+
+    # == gestures: keyboard ==============================================================
+    def eventFilter(self, obj: QObject, ev: QEvent) -> bool:  # noqa: N802 - Qt's name
+        t = ev.type()
+        if t == QEvent.Type.KeyPress and self._key(ev):
+            return True
+        if (t == QEvent.Type.MouseButtonPress and self._drag.active
+                and ev.button() == Qt.MouseButton.RightButton):
+            self.cancel_drag()
+            return True
+        return super().eventFilter(obj, ev)
+
+    def keyPressEvent(self, ev) -> None:  # noqa: N802
+        if not self._key(ev):
+            super().keyPressEvent(ev)
+
+    def _key(self, ev) -> bool:
+        key, mods = ev.key(), ev.modifiers()
+        shift = bool(mods & Qt.KeyboardModifier.ShiftModifier)
+        if key == Qt.Key.Key_Escape:
+            if self._drag.active:
+                self.cancel_drag()
+                return True
+            return False
+        if self._drag.active:
+            return False
+        if key in (Qt.Key.Key_Left, Qt.Key.Key_Right) and not shift:
+            self.document.set_selected_k(self.selected_k() + (1 if key == Qt.Key.Key_Right
+                                                              else -1))
+            return True
+        if key in (Qt.Key.Key_Up, Qt.Key.Key_Down):
+            sign = 1.0 if key == Qt.Key.Key_Up else -1.0
+            if shift:
+                self.nudge_phase(sign * NUDGE_PHASE_DEG)
+            else:
+                self.nudge_amplitude(sign)
+            return True
+        return False
+
+    # == edits (each one command) ===========================================================
+    def _push_value(self, value: complex, text: str, merge: bool = False,
+                    k: int | None = None) -> None:
+        doc = self.document
+        k = self.selected_k() if k is None else k
+        if complex(value) == self._value(k):
+            return
+        doc.undo_stack.push(SetCoefficientCommand(doc, doc.active, k, value, text=text,
+                                                  merge=merge))
+
+    def nudge_amplitude(self, steps: float = 1.0) -> None:
+        """Up/Down: |c(k)| ± NUDGE_AMPLITUDE·max|c| (θ kept); a stream is one undo step."""
+        c = self.document.descriptors()
+        k = self.selected_k()
+        v = complex(c[k])
+        step = NUDGE_AMPLITUDE * float(np.abs(c[1:]).max() if c.size > 1 else 0.0)
+        theta = float(np.angle(v)) if abs(v) > 0 else 0.0
+        a = max(0.0, abs(v) + steps * step)
+        self._push_value(a * np.exp(1j * theta), f"Nudge c({format_k(k)})", merge=True, k=k)
+
+    def nudge_phase(self, degrees: float) -> None:
+        """Shift+Up/Down: θ(k) ± degrees (|c| kept); a stream is one undo step."""
+        k = self.selected_k()
+        v = self._value(k)
+        self._push_value(v * np.exp(1j * np.radians(degrees)), f"Nudge c({format_k(k)})",
+                         merge=True, k=k)
+
+    def _on_field_edited(self, field: str, number: float) -> None:
+        k = self.selected_k()
+        v = self._value(k)
+        theta = float(np.angle(v)) if abs(v) > 0 else 0.0
+        if field == "amplitude":
+            value = max(number, 0.0) * np.exp(1j * theta)
+        elif field == "phase":
+            rad = np.radians(number) if self._view_value("spectrum_degrees") else number
+            value = abs(v) * np.exp(1j * rad)
+        elif field == "real":
+            value = complex(number, v.imag)
+        else:
+            value = complex(v.real, number)
+        self._push_value(value, f"Edit c({format_k(k)})", k=k)
+        self._update_selection()
+
+    def zero_selected(self) -> None:
+        k = self.selected_k()
+        self._push_value(0j, f"Zero c({format_k(k)})", k=k)
+
+    def restore_selected(self) -> None:
+        """c(k) back to its value when the shape was loaded (``reference_descriptors``)."""
+        k = self.selected_k()
+        self._push_value(self._reference_value(k), f"Restore c({format_k(k)})", k=k)
+
+    def copy_selected(self) -> None:
+        """c(k) from the other shape (its own with equal N, else the matched pair's)."""
+        k = self.selected_k()
+        value = self._other_value(k)
+        if value is not None:
+            name = other(self.document.active)
+            self._push_value(value, f"Copy c({format_k(k)}) from {name}", k=k)
+
+    def apply_lowpass(self, nu: int) -> None:
+        """The cast replication as one command: ``synthesize(lowpass(c, ν))`` (§3.3)."""
+        doc = self.document
+        new = core.synthesize(core.lowpass(doc.descriptors(), int(nu)))
+        doc.undo_stack.push(SetShapeCommand(doc, doc.active, new, f"Low-pass ν = {int(nu)}"))
+
+    def apply_keep_largest(self, count: int) -> None:
+        """Keep the ``count`` largest |c(k)| (c(0) kept apart) as one command."""
+        doc = self.document
+        new = core.synthesize(core.keep_largest(doc.descriptors(), int(count)))
+        doc.undo_stack.push(SetShapeCommand(doc, doc.active, new,
+                                            f"Keep the {int(count)} largest"))
+
+    # == filters preview, tabs, visibility ==================================================
+    def _on_tab_changed(self, *args) -> None:
+        if self.tabs.currentWidget() is self.filters:
+            self.filters.set_spectrum(self.document.descriptors())
+        self._sync_filter_preview()
+
+    def _sync_filter_preview(self) -> None:
+        choice = None
+        if self.isVisible() and self.tabs.currentWidget() is self.filters:
+            choice = self.filters.preview()
+        nu = choice[1] if choice and choice[0] == "nu" else None
+        keep = choice[1] if choice and choice[0] == "keep" else None
+        self.document.set_view(filter_preview_nu=nu, filter_preview_keep=keep)
+
+    def show_tab(self, name: str) -> None:
+        """Bring a tab forward: ``"coefficient"``, ``"filters"`` or ``"epicycles"``."""
+        widget = {"coefficient": self.tabs.widget(0), "filters": self.filters,
+                  "epicycles": self.epicycles}[name]
+        self.tabs.setCurrentWidget(widget)
+
+    def showEvent(self, ev) -> None:  # noqa: N802
+        super().showEvent(ev)
+        self._sync_filter_preview()
+
+    def hideEvent(self, ev) -> None:  # noqa: N802
+        super().hideEvent(ev)
+        self.document.set_view(filter_preview_nu=None, filter_preview_keep=None)

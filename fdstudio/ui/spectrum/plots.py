@@ -1,0 +1,309 @@
+"""The amplitude and phase plots of the spectrum pane (one GraphicsLayoutWidget, shared k axis).
+
+Drawing follows STYLE.md: one ``PlotCurveItem(connect="pairs")`` for every stem, one
+scatter for the tips, data updated in place with ``setData``. Only the k inside the view
+are handed to the items (clip to view), and when there are more of them than pixels the
+largest amplitude of each pixel column is kept (peak downsampling) — all with numpy, no
+per-point Python loop. The plots know nothing of the Document: the pane feeds them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import Qt, Signal
+
+from .colors import ACCENT, GHOST_ALPHA, palette_colors, shape_color
+from .handles import DragHandles
+
+__all__ = ["SpectrumPlots", "LOG_DECADES"]
+
+#: How far below the largest |c(k)| the log scale reaches (smaller values sit on the floor).
+LOG_DECADES = 12.0
+
+
+def _stems(x: np.ndarray, y: np.ndarray, base: float) -> tuple[np.ndarray, np.ndarray]:
+    """x, y arrays of 2·n points drawing n vertical segments from ``base`` (connect='pairs')."""
+    x2 = np.repeat(x, 2)
+    y2 = np.empty(x2.size)
+    y2[0::2] = base
+    y2[1::2] = y
+    return x2, y2
+
+
+class SpectrumPlots(pg.GraphicsLayoutWidget):
+    """|c(k)| stems over θ(k) points, with the selected k highlighted in both.
+
+    Signals
+    -------
+    sigViewChanged() : the visible k range changed (pan, zoom, quick range).
+    """
+
+    sigViewChanged = Signal()
+
+    def __init__(self, parent=None) -> None:
+        bg, fg = palette_colors()
+        super().__init__(parent, show=False)
+        self.setBackground(bg)
+        self.ci.setContentsMargins(2, 2, 2, 2)
+        self._log = False
+        self._degrees = True
+        self._which_color = shape_color("start")
+        self._k = np.zeros(0, dtype=int)
+        self._c = np.zeros(0, dtype=complex)
+        self._amp = np.zeros(0)
+        self._ghost_k: np.ndarray | None = None
+        self._ghost_c: np.ndarray | None = None
+        self._selected = 1
+        self._floor = 1e-12
+        self._shown_k = np.zeros(0, dtype=int)
+
+        self.amp_plot = self.addPlot(row=0, col=0)
+        self.phase_plot = self.addPlot(row=1, col=0)
+        self.ci.layout.setRowStretchFactor(0, 3)
+        self.ci.layout.setRowStretchFactor(1, 2)
+        self.phase_plot.setXLink(self.amp_plot)
+        for plot in (self.amp_plot, self.phase_plot):
+            plot.showGrid(x=True, y=True, alpha=0.15)
+            plot.setMenuEnabled(False)
+            plot.hideButtons()
+            for name in ("left", "bottom"):
+                ax = plot.getAxis(name)
+                ax.setPen(fg)
+                ax.setTextPen(fg)
+                ax.enableAutoSIPrefix(False)
+        self.amp_plot.setLabel("left", "|c(k)|")
+        self.phase_plot.setLabel("left", "θ(k)", units="°")
+        self.phase_plot.setLabel("bottom", "k")
+        self.amp_plot.getAxis("left").setWidth(52)
+        self.phase_plot.getAxis("left").setWidth(52)
+        self.phase_plot.setMouseEnabled(x=True, y=False)
+        self.amp_vb = self.amp_plot.getViewBox()
+        self.phase_vb = self.phase_plot.getViewBox()
+        self.amp_vb.setAutoVisible(y=True)
+        self.amp_vb.enableAutoRange(axis="y", enable=True)
+        self.phase_vb.enableAutoRange(enable=False)
+
+        ghost = shape_color("end", GHOST_ALPHA)
+        self.ghost_stems = pg.PlotCurveItem(connect="pairs", pen=pg.mkPen(ghost, width=3),
+                                            skipFiniteCheck=True)
+        self.ghost_tips = pg.ScatterPlotItem(size=7, pen=pg.mkPen(ghost), brush=None)
+        self.ghost_phase = pg.ScatterPlotItem(size=7, pen=pg.mkPen(ghost), brush=None)
+        self.stems = pg.PlotCurveItem(connect="pairs", pen=pg.mkPen(self._which_color, width=1.5),
+                                      skipFiniteCheck=True)
+        self.tips = DragHandles(size=8, pen=pg.mkPen(self._which_color),
+                                brush=pg.mkBrush(self._which_color))
+        self.phase_points = DragHandles(size=8, pen=pg.mkPen(self._which_color),
+                                        brush=pg.mkBrush(self._which_color))
+        accent = pg.mkPen(ACCENT, width=2.5)
+        self.sel_stem = pg.PlotCurveItem(connect="pairs", pen=accent)
+        self.sel_tip = pg.ScatterPlotItem(size=12, pen=pg.mkPen(ACCENT, width=2),
+                                          brush=pg.mkBrush(ACCENT))
+        self.sel_phase = pg.ScatterPlotItem(size=12, pen=pg.mkPen(ACCENT, width=2),
+                                            brush=pg.mkBrush(ACCENT))
+        band = pg.mkPen(ACCENT, width=1, style=Qt.PenStyle.DotLine)
+        self.sel_line_amp = pg.InfiniteLine(angle=90, movable=False, pen=band)
+        self.sel_line_phase = pg.InfiniteLine(angle=90, movable=False, pen=band)
+        nu_pen = pg.mkPen(fg, width=1, style=Qt.PenStyle.DashLine)
+        self.nu_lines = [pg.InfiniteLine(angle=90, movable=False, pen=nu_pen) for _ in range(2)]
+        for item in (self.ghost_stems, self.ghost_tips, self.stems, self.sel_line_amp,
+                     self.sel_stem, self.tips, self.sel_tip, *self.nu_lines):
+            self.amp_plot.addItem(item, ignoreBounds=item in (self.sel_line_amp, *self.nu_lines))
+        for item in (self.ghost_phase, self.sel_line_phase, self.phase_points, self.sel_phase):
+            self.phase_plot.addItem(item, ignoreBounds=item is self.sel_line_phase)
+        # the selection marks sit above the handles but let the drags through
+        for item in (self.sel_tip, self.sel_phase):
+            item.setZValue(5)
+            item.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
+            item.setAcceptHoverEvents(False)
+        self.tips.setZValue(4)
+        self.phase_points.setZValue(4)
+        for line in self.nu_lines:
+            line.hide()
+        self.set_degrees(True)
+        self.amp_vb.sigXRangeChanged.connect(self._on_range)
+        self.amp_vb.sigResized.connect(self._on_range)
+
+    # -- coordinates -----------------------------------------------------------------
+    def amp_to_y(self, a):
+        """View y of an amplitude (log10 on the log scale, clipped to the floor)."""
+        if self._log:
+            return np.log10(np.maximum(a, self._floor))
+        return a
+
+    def y_to_amp(self, y):
+        return 10.0 ** np.asarray(y) if self._log else np.maximum(np.asarray(y), 0.0)
+
+    def phase_to_y(self, theta):
+        return np.degrees(theta) if self._degrees else theta
+
+    def y_to_phase(self, y):
+        return np.radians(y) if self._degrees else np.asarray(y, dtype=float)
+
+    @property
+    def log_scale(self) -> bool:
+        return self._log
+
+    @property
+    def degrees(self) -> bool:
+        return self._degrees
+
+    # -- settings ----------------------------------------------------------------------
+    def set_shape_color(self, which: str) -> None:
+        col = shape_color(which)
+        self.stems.setPen(pg.mkPen(col, width=1.5))
+        for item in (self.tips, self.phase_points):
+            item.setPen(pg.mkPen(col))
+            item.setBrush(pg.mkBrush(col))
+        ghost = shape_color("end" if which == "start" else "start", GHOST_ALPHA)
+        self.ghost_stems.setPen(pg.mkPen(ghost, width=3))
+        self.ghost_tips.setPen(pg.mkPen(ghost))
+        self.ghost_phase.setPen(pg.mkPen(ghost))
+
+    def set_log(self, on: bool) -> None:
+        if bool(on) == self._log:
+            return
+        self._log = bool(on)
+        self.amp_plot.getAxis("left").setLogMode(self._log)
+        self.amp_vb.enableAutoRange(axis="y", enable=True)
+        self.redraw()
+
+    def set_degrees(self, on: bool) -> None:
+        self._degrees = bool(on)
+        half = 180.0 if self._degrees else np.pi
+        self.phase_plot.setLabel("left", "θ(k)", units="°" if self._degrees else "rad")
+        self.phase_vb.setYRange(-half * 1.06, half * 1.06, padding=0)
+        ax = self.phase_plot.getAxis("left")
+        if self._degrees:
+            ax.setTicks([[(v, f"{v:g}") for v in (-180, -90, 0, 90, 180)]])
+        else:
+            ax.setTicks([[(-np.pi, "−π"), (-np.pi / 2, "−π/2"), (0.0, "0"),
+                          (np.pi / 2, "π/2"), (np.pi, "π")]])
+        self.redraw()
+
+    def set_x_range(self, lo: float, hi: float) -> None:
+        self.amp_vb.setXRange(lo, hi, padding=0)
+
+    def set_x_limits(self, lo: float, hi: float) -> None:
+        for vb in (self.amp_vb, self.phase_vb):
+            vb.setLimits(xMin=lo, xMax=hi)
+
+    def set_filter_nu(self, nu: int | None) -> None:
+        """Mark the low-pass cut-off ±ν (None hides the marks)."""
+        for line, x in zip(self.nu_lines, (-1, 1), strict=True):
+            if nu is None:
+                line.hide()
+            else:
+                line.setValue(x * (nu + 0.5))
+                line.show()
+
+    def freeze_y(self, frozen: bool) -> bool:
+        """Stop (or resume) y auto-ranging so a drag maps the cursor steadily.
+
+        Returns whether auto-range was on before (to restore it after the drag)."""
+        was = bool(self.amp_vb.state["autoRange"][1])
+        if frozen:
+            self.amp_vb.disableAutoRange(axis="y")
+        return was
+
+    # -- data ---------------------------------------------------------------------------
+    def set_spectrum(self, k_sorted: np.ndarray, c_sorted: np.ndarray) -> None:
+        """The spectrum to show, sorted by k (ascending)."""
+        self._k = k_sorted
+        self._c = c_sorted
+        self._amp = np.abs(c_sorted)
+        nz = self._amp[k_sorted != 0]
+        top = float(nz.max()) if nz.size else 0.0
+        self._floor = top * 10.0 ** (-LOG_DECADES) if top > 0 else 1e-300
+        self.redraw()
+
+    def set_ghost(self, k_sorted: np.ndarray | None, c_sorted: np.ndarray | None) -> None:
+        self._ghost_k, self._ghost_c = k_sorted, c_sorted
+        self._draw_ghost()
+
+    def set_selected(self, k: int) -> None:
+        self._selected = int(k)
+        self._draw_selection()
+
+    def shown_keys(self) -> np.ndarray:
+        """The k currently drawn (after clipping and downsampling)."""
+        return self._shown_k
+
+    # -- drawing ------------------------------------------------------------------------
+    def _on_range(self, *args) -> None:
+        self.redraw()
+        self.sigViewChanged.emit()
+
+    def _visible(self, k: np.ndarray, amp: np.ndarray, drop_zero: bool = True) -> np.ndarray:
+        """Indices into the sorted arrays of what to draw: in view, peak-downsampled."""
+        if k.size == 0:
+            return np.zeros(0, dtype=int)
+        (x0, x1), _ = self.amp_vb.viewRange()
+        k0 = int(k[0])
+        lo = int(np.clip(np.ceil(x0) - k0, 0, k.size))
+        hi = int(np.clip(np.floor(x1) - k0 + 1, 0, k.size))
+        idx = np.arange(lo, hi)
+        if drop_zero and k0 <= 0 <= k0 + k.size - 1 and lo <= -k0 < hi:
+            idx = np.delete(idx, -k0 - lo)
+        width = max(64, int(self.amp_vb.width()))
+        if idx.size > 2 * width:
+            per = int(np.ceil(idx.size / width))
+            pad = (-idx.size) % per
+            a = np.concatenate([amp[idx], np.full(pad, -1.0)]).reshape(-1, per)
+            pick = np.argmax(a, axis=1) + np.arange(a.shape[0]) * per
+            idx = np.concatenate([idx, np.zeros(pad, dtype=int)])[pick]
+        return idx
+
+    def redraw(self) -> None:
+        """Redraw stems, tips and phase points from the stored spectrum."""
+        idx = self._visible(self._k, self._amp)
+        kx = self._k[idx].astype(float)
+        ya = self.amp_to_y(self._amp[idx])
+        base = float(np.log10(self._floor)) if self._log else 0.0
+        x2, y2 = _stems(kx, ya, base)
+        self.stems.setData(x2, y2)
+        self.tips.set_handles(kx, ya, self._k[idx])
+        # phases of negligible coefficients are rounding noise: not drawn
+        sig = self._amp[idx] > self._floor * 1e3
+        self.phase_points.set_handles(kx[sig], self.phase_to_y(np.angle(self._c[idx][sig])),
+                                      self._k[idx][sig])
+        self._shown_k = self._k[idx]
+        self._draw_ghost()
+        self._draw_selection()
+
+    def _draw_ghost(self) -> None:
+        if self._ghost_k is None or self._ghost_c is None:
+            for item in (self.ghost_stems, self.ghost_tips, self.ghost_phase):
+                item.setData([], [])
+                item.hide()
+            return
+        amp = np.abs(self._ghost_c)
+        idx = self._visible(self._ghost_k, amp)
+        kx = self._ghost_k[idx].astype(float)
+        ya = self.amp_to_y(amp[idx])
+        base = float(np.log10(self._floor)) if self._log else 0.0
+        self.ghost_stems.setData(*_stems(kx, ya, base))
+        self.ghost_tips.setData(kx, ya)
+        sig = amp[idx] > self._floor * 1e3
+        self.ghost_phase.setData(kx[sig], self.phase_to_y(np.angle(self._ghost_c[idx][sig])))
+        for item in (self.ghost_stems, self.ghost_tips, self.ghost_phase):
+            item.show()
+
+    def _draw_selection(self) -> None:
+        k = self._selected
+        self.sel_line_amp.setValue(k)
+        self.sel_line_phase.setValue(k)
+        if self._k.size == 0 or not (self._k[0] <= k <= self._k[-1]) or k == 0:
+            for item in (self.sel_stem, self.sel_tip, self.sel_phase):
+                item.setData([], [])
+            return
+        i = k - int(self._k[0])
+        a = float(self._amp[i])
+        y = float(self.amp_to_y(a))
+        base = float(np.log10(self._floor)) if self._log else 0.0
+        self.sel_stem.setData([k, k], [base, y])
+        self.sel_tip.setData([k], [y])
+        if a > self._floor * 1e3:
+            self.sel_phase.setData([k], [float(self.phase_to_y(np.angle(self._c[i])))])
+        else:
+            self.sel_phase.setData([], [])

@@ -1,0 +1,74 @@
+"""The status bar: N, area and orientation of the shape being edited, D between the shapes,
+the cursor position, and a slot for hover sentences (``showMessage``)."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QTimer
+from PySide6.QtWidgets import QLabel, QStatusBar, QWidget
+
+from fdstudio import core
+from fdstudio.model import Document
+from fdstudio.model.document import other
+
+__all__ = ["StatusBar"]
+
+_ORIENTATION = {1: "counter-clockwise", -1: "clockwise", 0: "no area"}
+
+
+class StatusBar(QStatusBar):
+    """Reads the Document; the panes' sentences arrive through :meth:`show_hover`."""
+
+    def __init__(self, document: Document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.shape_label = QLabel()
+        self.shape_label.setToolTip("The shape being edited: its vertex count N, the way it "
+                                    "runs (sign of its area) and its area")
+        self.distance_label = QLabel()
+        self.distance_label.setToolTip(
+            "D = d(c0, cQ) = Σ|c0(k) − cQ(k)|² over k ≠ 0: the distance between the matched "
+            "start and end shapes that the progress law spends over Q frames")
+        self.cursor_label = QLabel()
+        self.cursor_label.setToolTip("The pointer's position in the curve editor")
+        self.cursor_label.setMinimumWidth(150)
+        for w in (self.shape_label, self.distance_label, self.cursor_label):
+            self.addPermanentWidget(w)
+        # during a drag the shapes change at mouse rate: refresh at most every 60 ms
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.setInterval(60)
+        self._timer.timeout.connect(self.refresh)
+        for sig in (document.shape_changed, document.active_changed, document.settings_changed,
+                    document.document_reset):
+            sig.connect(self._schedule)
+        self.refresh()
+
+    def _schedule(self, *_args) -> None:
+        if not self._timer.isActive():
+            self._timer.start()
+
+    def refresh(self) -> None:
+        doc = self.document
+        which = doc.active
+        z = doc.shape()
+        n, n_other = z.size, doc.n(other(which))
+        count = f"N {n}" if n == n_other else f"N {n} ({other(which)}: {n_other})"
+        orient = _ORIENTATION[core.orientation(z)]
+        area = abs(float(core.signed_area(z)))
+        self.shape_label.setText(f"{count} · {which}: {orient}, area {area:.4g}")
+        try:
+            d = doc.distance_between_shapes()
+            self.distance_label.setText(f"D {d:.4g}")
+        except (core.CurveError, ValueError) as exc:
+            self.distance_label.setText("D —")
+            self.distance_label.setToolTip(str(exc))
+
+    def show_cursor(self, x: float, y: float) -> None:
+        self.cursor_label.setText(f"x {x:.4g}  y {y:.4g}")
+
+    def show_hover(self, text: str) -> None:
+        """A sentence about what is under the mouse; "" clears it."""
+        if text:
+            self.showMessage(text)
+        else:
+            self.clearMessage()

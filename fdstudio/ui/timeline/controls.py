@@ -1,0 +1,275 @@
+"""The interpolation settings of the timeline: mode and each mode's parameters.
+
+Every change is one :class:`~fdstudio.model.SetSettingsCommand` (spin-box streams merge
+into one undo step; choices from a list do not); the widgets show ``document.settings``
+again on every ``settings_changed`` with their signals blocked, and only the parameters
+of the current mode are shown (MATH.md §4–8).
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QDoubleSpinBox,
+    QGridLayout,
+    QHBoxLayout,
+    QLabel,
+    QSpinBox,
+    QWidget,
+)
+
+from fdstudio.core import SettingsError
+from fdstudio.model import SetSettingsCommand
+
+from .law_curve import DEFAULT_POINTS, LawCurveEditor
+
+__all__ = ["SettingsControls", "MODE_LABELS", "LAW_LABELS"]
+
+MODE_LABELS = {"linear": "linear", "hfs": "HFS", "cast": "casting", "polar": "polar"}
+LAW_LABELS = {
+    "uniform": "uniform", "linear": "linear (ratio r)", "ease": "ease in-out",
+    "ease-in": "ease in", "ease-out": "ease out", "curve": "drawn curve",
+}
+_MODE_TIPS = {
+    "linear": "Linear: every descriptor moves in a straight line, c_q = (1−s)c_0 + s·c_Q "
+              "(eq. 3–4) — the same as moving every vertex straight.",
+    "hfs": "High-frequency substitution (§3.2): the components of highest |k| are replaced "
+           "first; d(c_0, c_q) follows the law exactly.",
+    "cast": "Casting (§3.3): low-pass the start to ν, morph the two cast shapes, then "
+            "restore the end's detail — three phases Q1, Q2, Q3.",
+    "polar": "Polar (beyond the paper): each c(k)'s amplitude and phase interpolated apart, "
+             "so rotating shapes turn instead of collapsing.",
+}
+
+
+def _combo(items: dict[str, str], tip: str) -> QComboBox:
+    box = QComboBox()
+    for key, label in items.items():
+        box.addItem(label, key)
+    box.setToolTip(tip)
+    return box
+
+
+def _spin(lo: int, hi: int, tip: str) -> QSpinBox:
+    box = QSpinBox()
+    box.setRange(lo, hi)
+    box.setKeyboardTracking(False)  # one value per Enter/arrow, not one per keystroke
+    box.setToolTip(tip)
+    return box
+
+
+def _set_combo(box: QComboBox, key: str) -> None:
+    i = box.findData(key)
+    if i >= 0:
+        box.setCurrentIndex(i)
+
+
+class _Field(QWidget):
+    """A label and its editor, hidden together."""
+
+    def __init__(self, label: str, *widgets: QWidget) -> None:
+        super().__init__()
+        lay = QHBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(3)
+        if label:
+            text = QLabel(label)
+            text.setToolTip(widgets[0].toolTip())
+            text.setBuddy(widgets[0])
+            lay.addWidget(text)
+        for w in widgets:
+            lay.addWidget(w)
+
+
+class SettingsControls(QWidget):
+    """Mode, Q, law (r or a drawn curve), translation, HFS order and α, casting ν, phases."""
+
+    def __init__(self, document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.mode = _combo(MODE_LABELS, "Interpolation mode")
+        for i, key in enumerate(MODE_LABELS):
+            self.mode.setItemData(i, _MODE_TIPS[key], Qt.ItemDataRole.ToolTipRole)
+        self.frames = _spin(1, 100_000, "Q: the number of steps; the sequence has Q + 1 frames")
+        self.law = _combo(LAW_LABELS, "Progress law s(q): how the distance budget is spent "
+                                      "along the frames (MATH.md §4)")
+        self.ratio = QDoubleSpinBox()
+        self.ratio.setRange(0.05, 100.0)
+        self.ratio.setDecimals(2)
+        self.ratio.setSingleStep(0.25)
+        self.ratio.setKeyboardTracking(False)
+        self.ratio.setToolTip("r = δ(Q)/δ(1): the last step over the first (r > 1 speeds up, "
+                              "as in the paper's Fig. 2; r = 1 is uniform)")
+        self.curve = LawCurveEditor()
+        self.translation = _combo({"law": "with the law", "uniform": "uniform"},
+                                  "How the centroid c(0) moves: with s(q), or uniformly q/Q")
+        self.order = _combo({"high-first": "high |k| first", "low-first": "low |k| first"},
+                            "HFS substitution order: the paper's descending |k|, or reversed")
+        self.alpha = _combo({"complex": "complex α", "real": "real α"},
+                            "Partial component: on the semicircle (complex α, exact distance "
+                            "law) or on the straight line (real α)")
+        self.nu = _spin(1, 100_000, "ν: the cut-off; the cast shapes keep |k| ≤ ν")
+        self.q1 = _spin(1, 100_000, "Q1: frames from the start to its cast z'0")
+        self.q2 = _spin(1, 100_000, "Q2: frames from cast to cast, z'0 → z'Q")
+        self.q3 = _spin(1, 100_000, "Q3: frames from the end's cast z'Q to the end")
+        self.auto_phases = QCheckBox("auto")
+        self.auto_phases.setToolTip("Q1 : Q2 : Q3 in the paper's Fig. 3 proportion 8 : 3 : 8")
+        self.phase_modes = [
+            _combo({"hfs": "HFS", "linear": "linear", "polar": "polar"}, f"Mode of phase {i + 1}")
+            for i in range(3)
+        ]
+        self.message = QLabel()
+        self.message.setStyleSheet("color: #d62728;")
+        self.message.setWordWrap(False)
+
+        self._f_ratio = _Field("r", self.ratio)
+        self._f_curve = _Field("", self.curve)
+        self._f_order = _Field("order", self.order)
+        self._f_alpha = _Field("", self.alpha)
+        self._f_nu = _Field("ν", self.nu)
+        self._f_phases = _Field("Q1/Q2/Q3", self.q1, self.q2, self.q3, self.auto_phases)
+        self._f_phase_modes = _Field("phases", *self.phase_modes)
+
+        grid = QGridLayout(self)
+        grid.setContentsMargins(0, 0, 0, 0)
+        grid.setHorizontalSpacing(10)
+        grid.setVerticalSpacing(4)
+        row1 = QHBoxLayout()
+        for w in (_Field("mode", self.mode), _Field("Q", self.frames), _Field("law", self.law),
+                  self._f_ratio, _Field("translation", self.translation)):
+            row1.addWidget(w)
+        row1.addStretch(1)
+        row2 = QHBoxLayout()
+        for w in (self._f_order, self._f_alpha, self._f_nu, self._f_phases, self._f_phase_modes,
+                  self.message):
+            row2.addWidget(w)
+        row2.addStretch(1)
+        grid.addLayout(row1, 0, 0)
+        grid.addLayout(row2, 1, 0)
+        grid.addWidget(self._f_curve, 0, 1, 2, 1)
+        grid.setColumnStretch(0, 1)
+
+        self.mode.activated.connect(self._on_mode)
+        self.frames.valueChanged.connect(self._on_frames)
+        self.law.activated.connect(self._on_law)
+        self.ratio.valueChanged.connect(
+            lambda v: self._push(None, ratio=float(v)))
+        self.curve.points_edited.connect(
+            lambda pts: self._push("Edit the law curve", merge=False, law_points=tuple(pts)))
+        self.translation.activated.connect(
+            lambda _i: self._push(f"Translation: {self.translation.currentText()}", merge=False,
+                                  translation=self.translation.currentData()))
+        self.order.activated.connect(
+            lambda _i: self._push(f"Order: {self.order.currentText()}", merge=False,
+                                  order=self.order.currentData()))
+        self.alpha.activated.connect(
+            lambda _i: self._push(f"Use {self.alpha.currentText()}", merge=False,
+                                  alpha=self.alpha.currentData()))
+        self.nu.valueChanged.connect(lambda v: self._push(None, nu=int(v)))
+        for box in (self.q1, self.q2, self.q3):
+            box.valueChanged.connect(self._on_phase)
+        self.auto_phases.toggled.connect(self._on_auto_phases)
+        for box in self.phase_modes:
+            box.activated.connect(self._on_phase_modes)
+
+        document.settings_changed.connect(self._on_settings_changed)
+        self._on_settings_changed()
+
+    # -- commands -----------------------------------------------------------------
+    def _push(self, text: str | None, merge: bool = True, **changes) -> bool:
+        doc = self.document
+        try:
+            new = doc.settings.replace(**changes)
+        except SettingsError as exc:
+            self.message.setText(str(exc))
+            self.message.setToolTip(str(exc))
+            self._on_settings_changed(keep_message=True)
+            return False
+        if new == doc.settings:
+            return False
+        doc.undo_stack.push(SetSettingsCommand(doc, new, text=text, merge=merge))
+        return True
+
+    def _on_mode(self, _index: int) -> None:
+        mode = self.mode.currentData()
+        self._push(f"Mode: {MODE_LABELS[mode]}", merge=False, mode=mode)
+
+    def _on_frames(self, value: int) -> None:
+        s = self.document.settings
+        changes: dict = {"frames": int(value)}
+        if s.phases is not None:
+            q1, _, q3 = s.phases
+            q2 = int(value) - q1 - q3
+            # the middle phase takes up the change; past that, back to the Fig. 3 proportion
+            changes["phases"] = (q1, q2, q3) if q2 >= 1 else None
+        self._push(None, **changes)
+
+    def _on_law(self, _index: int) -> None:
+        law = self.law.currentData()
+        changes: dict = {"law": law}
+        if law == "curve" and self.document.settings.law_points is None:
+            changes["law_points"] = DEFAULT_POINTS
+        self._push(f"Law: {LAW_LABELS[law]}", merge=False, **changes)
+
+    def _on_phase(self, _value: int) -> None:
+        phases = (self.q1.value(), self.q2.value(), self.q3.value())
+        self._push(f"Set Q1/Q2/Q3 to {phases[0]}/{phases[1]}/{phases[2]}", phases=phases,
+                   frames=sum(phases))
+
+    def _on_auto_phases(self, auto: bool) -> None:
+        s = self.document.settings
+        self._push("Phases: Fig. 3 proportion" if auto else "Phases: set by hand", merge=False,
+                   phases=None if auto else s.effective_phases())
+
+    def _on_phase_modes(self, _index: int) -> None:
+        modes = tuple(box.currentData() for box in self.phase_modes)
+        self._push(f"Phase modes: {'/'.join(modes)}", merge=False, phase_modes=modes)
+
+    # -- model → widgets ----------------------------------------------------------
+    def _widgets(self) -> list[QWidget]:
+        return [self.mode, self.frames, self.law, self.ratio, self.curve, self.translation,
+                self.order, self.alpha, self.nu, self.q1, self.q2, self.q3, self.auto_phases,
+                *self.phase_modes]
+
+    def _on_settings_changed(self, keep_message: bool = False) -> None:
+        s = self.document.settings
+        if not keep_message:
+            self.message.clear()
+            self.message.setToolTip("")
+        widgets = self._widgets()
+        blocked = [w.blockSignals(True) for w in widgets]
+        try:
+            _set_combo(self.mode, s.mode)
+            self.frames.setValue(s.frames)
+            _set_combo(self.law, s.law)
+            self.ratio.setValue(s.ratio)
+            self.curve.set_points(s.law_points)
+            _set_combo(self.translation, s.translation)
+            _set_combo(self.order, s.order)
+            _set_combo(self.alpha, s.alpha)
+            self.nu.setValue(s.nu)
+            try:
+                q1, q2, q3 = s.effective_phases()
+            except ValueError:
+                q1 = q2 = q3 = 1
+            self.q1.setValue(q1)
+            self.q2.setValue(q2)
+            self.q3.setValue(q3)
+            self.auto_phases.setChecked(s.phases is None)
+            for box, m in zip(self.phase_modes, s.phase_modes, strict=True):
+                _set_combo(box, m)
+        finally:
+            for w, b in zip(widgets, blocked, strict=True):
+                w.blockSignals(b)
+        cast = s.mode == "cast"
+        uses_hfs = s.mode == "hfs" or (cast and "hfs" in s.phase_modes)
+        self._f_ratio.setVisible(s.law == "linear")
+        self._f_curve.setVisible(s.law == "curve")
+        self._f_order.setVisible(uses_hfs)
+        self._f_alpha.setVisible(uses_hfs)
+        self._f_nu.setVisible(cast)
+        self._f_phases.setVisible(cast)
+        self._f_phase_modes.setVisible(cast)
+        self.mode.setToolTip(_MODE_TIPS[s.mode])

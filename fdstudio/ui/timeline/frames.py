@@ -1,0 +1,255 @@
+"""The frames and their quality curves, computed once per change and off the GUI thread.
+
+:class:`SequenceComputer` turns a matched pair and :class:`~fdstudio.core.MorphSettings`
+into the Q + 1 frames (``core.interpolate``) and their :class:`~fdstudio.core.quality.
+FrameQuality`. Small sequences are computed at once; large ones (N·(Q+1) above
+:attr:`SequenceComputer.sync_samples`) in a worker thread (numpy and scipy release the
+GIL, so the window keeps painting). Every request bumps a generation counter; a result
+from an older generation is dropped, and a queued job whose generation is stale never
+starts, so a stream of spin-box changes costs one computation, not one per step.
+
+:func:`frame_store` is the one computer per Document that the timeline, the onion skin
+and the contact sheet share (a data cache, not a pane): it recomputes only on
+``sequence_changed`` and hands results computed off-thread back to the Document
+(``offer_sequence``) so ``Document.sequence()`` returns them without computing again.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from PySide6.QtCore import QCoreApplication, QDeadlineTimer, QObject, QRunnable, QThreadPool, Signal
+
+from fdstudio import core
+from fdstudio.core import MorphSettings
+from fdstudio.core import quality as qual
+
+__all__ = ["SequenceComputer", "FrameStore", "frame_store", "interpolate_settings"]
+
+
+def interpolate_settings(pair: tuple[np.ndarray, np.ndarray], settings: MorphSettings):
+    """``core.interpolate`` of a matched pair under ``settings`` (what Document.sequence does)."""
+    a, b = pair
+    opts = settings.interpolation_options()
+    return core.interpolate(a, b, settings.frames, settings.mode, **opts)
+
+
+class _Relay(QObject):
+    """Lives in the GUI thread; signals emitted from the worker arrive queued."""
+
+    frames_done = Signal(int, object)
+    quality_done = Signal(int, object)
+    failed = Signal(int, str)
+
+
+class _Job(QRunnable):
+    def __init__(self, gen: int, pair, settings: MorphSettings, frames, relay: _Relay,
+                 current: Callable[[int], bool]) -> None:
+        super().__init__()
+        self.gen = gen
+        self.pair = pair
+        self.settings = settings
+        self.frames = frames
+        self.relay = relay
+        self.current = current
+
+    def _emit(self, signal, *args) -> None:
+        try:
+            signal.emit(*args)
+        except RuntimeError:  # the receiver is gone (window closed): nothing to tell
+            pass
+
+    def run(self) -> None:  # noqa: D401 - Qt's name
+        if not self.current(self.gen):
+            return
+        z = self.frames
+        if z is None:
+            try:
+                z = interpolate_settings(self.pair, self.settings)
+            except (ValueError, TypeError) as exc:
+                self._emit(self.relay.failed, self.gen, str(exc))
+                return
+            self._emit(self.relay.frames_done, self.gen, z)
+        if not self.current(self.gen):
+            return
+        self._emit(self.relay.quality_done, self.gen, qual.frame_quality(z))
+
+
+class SequenceComputer(QObject):
+    """Frames and quality of one (pair, settings), in the background when large.
+
+    Signals: ``frames_ready()`` (``frames()`` is the current sequence), ``quality_ready()``,
+    ``busy_changed(bool)``, ``failed(str)`` (settings the shapes cannot take).
+    """
+
+    frames_ready = Signal()
+    quality_ready = Signal()
+    busy_changed = Signal(bool)
+    failed = Signal(str)
+
+    #: Largest N·(Q+1) computed at once in the GUI thread (~1 ms of work).
+    sync_samples = 200_000
+    #: Largest N·(Q+1) whose quality curves are computed at once.
+    sync_quality_samples = 20_000
+
+    def __init__(self, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._gen = 0
+        self._frames: np.ndarray | None = None
+        self._quality: qual.FrameQuality | None = None
+        self._request: tuple | None = None
+        self._error = ""
+        self._busy = False
+        self._pool = QThreadPool(self)
+        self._pool.setMaxThreadCount(1)
+        self._relay = _Relay(self)
+        self._relay.frames_done.connect(self._on_frames_done)
+        self._relay.quality_done.connect(self._on_quality_done)
+        self._relay.failed.connect(self._on_failed)
+
+    # -- reading ------------------------------------------------------------------
+    @property
+    def generation(self) -> int:
+        return self._gen
+
+    def frames(self) -> np.ndarray | None:
+        """The current frames (Q+1, N), or None while they are being computed."""
+        return self._frames
+
+    def quality(self) -> qual.FrameQuality | None:
+        """Area, perimeter, self-crossings, progress of the current frames, or None."""
+        return self._quality
+
+    def error(self) -> str:
+        """Why the last request gave no frames ("" if it did)."""
+        return self._error
+
+    def busy(self) -> bool:
+        return self._busy
+
+    def wait(self, timeout: float = 30.0) -> bool:
+        """Process events until frames and quality are ready (tests, benchmarks, scripts)."""
+        deadline = QDeadlineTimer(int(timeout * 1000))
+        while (self._busy or self._frames is None or self._quality is None) and not self._error:
+            if deadline.hasExpired():
+                return False
+            self._pool.waitForDone(5)
+            QCoreApplication.processEvents()
+        return not self._error
+
+    # -- computing ----------------------------------------------------------------
+    def _is_current(self, gen: int) -> bool:
+        return gen == self._gen
+
+    def _set_busy(self, busy: bool) -> None:
+        if busy != self._busy:
+            self._busy = busy
+            self.busy_changed.emit(busy)
+
+    def request(self, pair: tuple[np.ndarray, np.ndarray], settings: MorphSettings,
+                compute: Callable[[], np.ndarray] | None = None,
+                known: np.ndarray | None = None) -> None:
+        """Compute the frames of ``pair`` under ``settings``.
+
+        ``compute`` replaces how the frames are computed when that is done at once (small
+        sequences); ``known`` gives frames already computed (only quality is left).
+        """
+        self._gen += 1
+        self._frames = None
+        self._quality = None
+        self._error = ""
+        self._request = (pair, settings)
+        z = known
+        if z is None:
+            samples = int(pair[0].size) * (settings.frames + 1)
+            if samples > self.sync_samples:
+                self._set_busy(True)
+                self._pool.start(
+                    _Job(self._gen, pair, settings, None, self._relay, self._is_current)
+                )
+                return
+            try:
+                z = compute() if compute is not None else interpolate_settings(pair, settings)
+            except (ValueError, TypeError) as exc:
+                self._on_failed(self._gen, str(exc))
+                return
+        self._frames = np.asarray(z)
+        if self._frames.size <= self.sync_quality_samples:
+            self._quality = qual.frame_quality(self._frames)
+            self._set_busy(False)
+            self.frames_ready.emit()
+            self.quality_ready.emit()
+        else:
+            self._set_busy(True)
+            self.frames_ready.emit()
+            self._pool.start(
+                _Job(self._gen, pair, settings, self._frames, self._relay, self._is_current)
+            )
+
+    def clear(self) -> None:
+        """Forget the frames (and drop every result still on its way)."""
+        self._gen += 1
+        self._frames = None
+        self._quality = None
+        self._request = None
+        self._set_busy(False)
+
+    def _accepted(self, frames: np.ndarray) -> None:
+        """Hook: frames computed in the worker were accepted (FrameStore shares them)."""
+
+    def _on_frames_done(self, gen: int, frames) -> None:
+        if gen != self._gen:
+            return
+        self._frames = frames
+        self._accepted(frames)
+        self.frames_ready.emit()
+
+    def _on_quality_done(self, gen: int, q) -> None:
+        if gen != self._gen:
+            return
+        self._quality = q
+        self._set_busy(False)
+        self.quality_ready.emit()
+
+    def _on_failed(self, gen: int, message: str) -> None:
+        if gen != self._gen:
+            return
+        self._error = message or "these settings give no frames"
+        self._set_busy(False)
+        self.failed.emit(self._error)
+
+
+class FrameStore(SequenceComputer):
+    """The Document's frames, shared by every view of them; see :func:`frame_store`."""
+
+    def __init__(self, document) -> None:
+        super().__init__(document)
+        self.document = document
+        document.sequence_changed.connect(self.refresh)
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Recompute after ``sequence_changed`` (shapes or settings changed)."""
+        doc = self.document
+        try:
+            pair = doc.matched_pair()
+        except ValueError as exc:
+            self.clear()
+            self._on_failed(self._gen, str(exc))
+            return
+        known = doc.cached_sequence() if hasattr(doc, "cached_sequence") else None
+        self.request(pair, doc.settings, compute=doc.sequence, known=known)
+
+    def _accepted(self, frames: np.ndarray) -> None:
+        if self._request is not None and hasattr(self.document, "offer_sequence"):
+            pair, settings = self._request
+            self.document.offer_sequence(pair, settings, frames)
+
+
+def frame_store(document) -> FrameStore:
+    """The one :class:`FrameStore` of ``document`` (made on first use, lives with it)."""
+    store = document.findChild(FrameStore)
+    if store is None:
+        store = FrameStore(document)
+    return store

@@ -1,0 +1,167 @@
+"""Scrubbing and playing: a slider with frame numbers and crossing flags, and a player.
+
+:func:`next_frame` is the whole playback rule (loop, ping-pong), kept pure so tests can
+walk it; :class:`Player` drives it from a QTimer at the chosen fps; :class:`Scrubber`
+is a slider that marks the frames crossing themselves with coloured ticks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from PySide6.QtCore import QObject, QRect, Qt, QTimer, Signal
+from PySide6.QtGui import QPainter, QPen
+from PySide6.QtWidgets import QSlider, QStyle, QStyleOptionSlider, QWidget
+
+from .palette import CROSSING_COLOR
+
+__all__ = ["next_frame", "Player", "Scrubber"]
+
+
+def next_frame(q: int, last: int, direction: int, loop: bool, pingpong: bool
+               ) -> tuple[int, int, bool]:
+    """The frame after ``q`` in a sequence 0 … ``last``.
+
+    Returns ``(q_next, direction, keep_playing)``. Without loop or ping-pong, play stops
+    on the last frame; loop wraps to 0; ping-pong turns round at each end (and, without
+    loop, stops when it is back at frame 0).
+    """
+    if last <= 0:
+        return 0, 1, False
+    if not pingpong:
+        if q >= last:
+            return (0, 1, True) if loop else (last, 1, False)
+        nq = q + 1
+        return nq, 1, loop or nq < last
+    d = 1 if direction >= 0 else -1
+    nq = q + d
+    if nq > last:
+        d, nq = -1, last - 1
+    elif nq < 0:
+        if not loop:
+            return 0, 1, False
+        d, nq = 1, 1
+    if d < 0 and nq == 0 and not loop:
+        return 0, 1, False
+    if d > 0 and nq == last:
+        d = -1  # turn round on the next tick
+    elif d < 0 and nq == 0:
+        d = 1
+    return nq, d, True
+
+
+class Player(QObject):
+    """Plays the document's frames at ``fps`` (a QTimer; the document keeps the frame)."""
+
+    playing_changed = Signal(bool)
+
+    def __init__(self, document, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.loop = True
+        self.pingpong = False
+        self.direction = 1
+        self._fps = 12.0
+        self._timer = QTimer(self)
+        self._timer.setTimerType(Qt.TimerType.PreciseTimer)
+        self._timer.timeout.connect(self.step)
+        self._timer.setInterval(round(1000 / self._fps))
+
+    @property
+    def fps(self) -> float:
+        return self._fps
+
+    def set_fps(self, fps: float) -> None:
+        self._fps = min(max(float(fps), 0.5), 120.0)
+        self._timer.setInterval(max(1, round(1000 / self._fps)))
+
+    def is_playing(self) -> bool:
+        return self._timer.isActive()
+
+    def play(self) -> None:
+        if self.is_playing():
+            return
+        doc = self.document
+        last = doc.settings.frames
+        if not self.pingpong and doc.frame >= last:
+            doc.set_frame(0)  # play from the start again, as players do
+        self.direction = -1 if (self.pingpong and doc.frame >= last) else 1
+        self._timer.start()
+        self.playing_changed.emit(True)
+
+    def pause(self) -> None:
+        if self.is_playing():
+            self._timer.stop()
+            self.playing_changed.emit(False)
+
+    def toggle(self) -> None:
+        self.pause() if self.is_playing() else self.play()
+
+    def step(self) -> None:
+        """One tick: move to the next frame by the loop/ping-pong rule."""
+        doc = self.document
+        q, self.direction, keep = next_frame(doc.frame, doc.settings.frames, self.direction,
+                                             self.loop, self.pingpong)
+        doc.set_frame(q)
+        if not keep:
+            self.pause()
+
+
+class Scrubber(QSlider):
+    """A frame slider (0 … Q) with tick marks, and red ticks on frames that cross themselves."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(Qt.Orientation.Horizontal, parent)
+        self._flags: list[int] = []
+        self.setTickPosition(QSlider.TickPosition.TicksBelow)
+        self.setPageStep(1)
+        self.setSingleStep(1)
+        self.setMinimumHeight(30)
+        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.setToolTip("Scrub the frames (←/→ step, Space play/pause); red ticks mark "
+                        "frames that cross themselves")
+
+    def set_last(self, last: int) -> None:
+        self.setRange(0, max(int(last), 0))
+        self.setTickInterval(max(1, round(max(last, 1) / 20)))
+
+    def set_flags(self, frames: Iterable[int]) -> None:
+        flags = sorted(int(q) for q in frames)
+        if flags != self._flags:
+            self._flags = flags
+            self.update()
+
+    def flags(self) -> list[int]:
+        return list(self._flags)
+
+    def flag_x(self, q: int) -> int:
+        """The x pixel of frame q's position on the groove."""
+        opt = QStyleOptionSlider()
+        self.initStyleOption(opt)
+        style = self.style()
+        groove = style.subControlRect(QStyle.ComplexControl.CC_Slider, opt,
+                                      QStyle.SubControl.SC_SliderGroove, self)
+        handle = style.subControlRect(QStyle.ComplexControl.CC_Slider, opt,
+                                      QStyle.SubControl.SC_SliderHandle, self)
+        span = max(groove.width() - handle.width(), 1)
+        x = QStyle.sliderPositionFromValue(self.minimum(), self.maximum(), q, span,
+                                           opt.upsideDown)
+        return groove.x() + handle.width() // 2 + x
+
+    def paintEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        super().paintEvent(event)
+        if not self._flags:
+            return
+        p = QPainter(self)
+        pen = QPen(CROSSING_COLOR, 2)
+        p.setPen(pen)
+        h = self.height()
+        top = 1
+        for q in self._flags:
+            if self.minimum() <= q <= self.maximum():
+                x = self.flag_x(q)
+                p.drawLine(x, top, x, top + max(h // 4, 4))
+        p.end()
+
+    def flag_rect(self) -> QRect:
+        return QRect(0, 0, self.width(), max(self.height() // 4, 4) + 2)

@@ -1,0 +1,242 @@
+"""``fdstudio export`` and ``fdstudio pair``: round trips against the core on the same shapes."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+from fdstudio import core
+from fdstudio import io as fio
+from fdstudio.cli import run_cli
+
+
+def run(capsys, *args: str) -> tuple[int, str, str]:
+    code = run_cli([str(a) for a in args])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def matched(start: str, end: str, n: int | None = None, align: bool = True, method="arclength"):
+    z0 = fio.load_shape(start, n)
+    zq = fio.load_shape(end, n)
+    return core.match_pair(z0, zq, n=n, method=method, align_start=align,
+                           match_orientation=align)
+
+
+MODES = [
+    ("linear", {}, []),
+    ("hfs", {"law": "linear", "ratio": 3.0}, ["--law", "linear", "--ratio", "3"]),
+    ("hfs", {"order": "low-first", "alpha": "real"}, ["--order", "low-first", "--alpha", "real"]),
+    ("cast", {"nu": 6, "phases": (8, 3, 8)}, ["--phases", "8,3,8"]),
+    ("cast", {"nu": 4, "phase_modes": ("hfs", "polar", "linear")},
+     ["--nu", "4", "--phase-modes", "hfs,polar,linear"]),
+    ("polar", {"law": "ease"}, ["--law", "ease"]),
+]
+
+
+@pytest.mark.parametrize(("mode", "opts", "flags"), MODES)
+def test_export_npz_matches_core(tmp_path, capsys, mode, opts, flags):
+    out = tmp_path / "run.npz"
+    code, stdout, err = run(capsys, "export", "--start", "fig1c", "--end", "star:5", "--mode", mode,
+                            "--frames", 19, *flags, "-o", out)
+    assert (code, err) == (0, "")
+    assert stdout == f"wrote {out}: 20 frames of 64 vertices ({mode})\n"
+    a, b = matched("fig1c", "star:5")
+    want = core.interpolate(a, b, 19, mode, **opts)
+    want_c = core.interpolate_descriptors(core.descriptors(a), core.descriptors(b), 19, mode,
+                                          **opts)
+    with np.load(out, allow_pickle=False) as z:
+        np.testing.assert_allclose(z["frames"], want, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(z["descriptors"], want_c, rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(z["k"], core.frequencies(64))
+        np.testing.assert_array_equal(z["frames"][0], a)
+        np.testing.assert_array_equal(z["frames"][-1], b)
+        # the stored descriptors are the spectra of the stored frames
+        np.testing.assert_allclose(core.synthesize(z["descriptors"]), z["frames"], atol=1e-12)
+        meta = json.loads(str(z["meta"]))
+    assert meta["mode"] == mode and meta["Q"] == 19 and meta["N"] == 64
+    assert meta["start"] == "fig1c" and meta["end"] == "star:5" and meta["align"] is True
+
+
+def test_hfs_distance_law_holds_in_the_export(tmp_path, capsys):
+    out = tmp_path / "hfs.npz"
+    code, *_ = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
+                   "--frames", 10, "--law", "linear", "--ratio", "2", "-o", out, "-q")
+    assert code == 0
+    with np.load(out) as z:
+        c = z["descriptors"]
+    d_total = core.distance(c[0], c[-1])
+    s = core.progress(10, "linear", 2.0)
+    np.testing.assert_allclose(core.distance(c[0][None, :], c), s * d_total, rtol=1e-9)
+
+
+def test_export_with_points_and_files(tmp_path, capsys):
+    src = tmp_path / "tri.csv"
+    src.write_text("x,y\n0,0\n4,0\n0,3\n")
+    out = tmp_path / "o.npz"
+    code, *_ = run(capsys, "export", "--start", src, "--end", "circle", "--mode", "hfs",
+                   "--frames", 5, "--points", 48, "-o", out)
+    assert code == 0
+    a, b = matched(str(src), "circle", 48)
+    assert a.size == 48
+    with np.load(out) as z:
+        assert z["frames"].shape == (6, 48)
+        np.testing.assert_allclose(z["frames"], core.interpolate(a, b, 5, "hfs"), atol=1e-12)
+
+
+def test_preset_takes_the_files_vertex_count(tmp_path, capsys):
+    src = tmp_path / "shape.npy"
+    np.save(src, core.preset("heart", 100))
+    out = tmp_path / "o.npz"
+    code, *_ = run(capsys, "export", "--start", src, "--end", "circle", "--mode", "linear",
+                   "--frames", 2, "-o", out)
+    assert code == 0
+    with np.load(out) as z:
+        end = z["frames"][-1]
+    assert end.size == 100
+    # the circle was generated at N = 100, every vertex on the unit circle; a 64-gon
+    # resampled to 100 would have vertices inside it (down to cos(pi/64) = 0.9988)
+    np.testing.assert_allclose(np.abs(end), 1.0, atol=1e-12)
+
+
+def test_no_align_and_pseudo(tmp_path, capsys):
+    out = tmp_path / "o.npz"
+    rot = tmp_path / "rot.npy"
+    np.save(rot, np.roll(core.reverse(core.preset("star:5", 40)), 7))
+    for flags, align in ((["--no-align"], False), ([], True)):
+        code, *_ = run(capsys, "export", "--start", "star:5@40", "--end", rot, "--mode", "linear",
+                       "--frames", 3, "--resample", "pseudo", *flags, "-o", out, "--force")
+        assert code == 0
+        a, b = matched("star:5@40", str(rot), align=align, method="pseudo")
+        with np.load(out) as z:
+            np.testing.assert_allclose(z["frames"][-1], b, atol=1e-12)
+    np.testing.assert_allclose(b, core.preset("star:5", 40), atol=1e-12)  # undone by --align
+
+
+def test_export_csv_contents(tmp_path, capsys):
+    out = tmp_path / "o.csv"
+    code, *_ = run(capsys, "export", "--start", "circle@8", "--end", "polygon:4@8", "--mode",
+                   "linear", "--frames", 2, "-o", out)
+    assert code == 0
+    a, b = matched("circle@8", "polygon:4@8")
+    want = core.interpolate(a, b, 2, "linear")
+    lines = out.read_text().splitlines()
+    assert lines[0] == "frame,vertex,x,y"
+    assert len(lines) == 1 + 3 * 8
+    rows = [line.split(",") for line in lines[1:]]
+    assert [(int(r[0]), int(r[1])) for r in rows] == [(q, v) for q in range(3) for v in range(8)]
+    got = np.array([complex(float(r[2]), float(r[3])) for r in rows]).reshape(3, 8)
+    np.testing.assert_allclose(got, want, atol=1e-14)
+
+
+def test_export_json_contents(tmp_path, capsys):
+    out = tmp_path / "o.json"
+    code, *_ = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
+                   "--frames", 4, "--points", 16, "-o", out, "-O", "fps=24", "-O", "title=demo")
+    assert code == 0
+    doc = json.loads(out.read_text())
+    a, b = matched("circle", "heart", 16)
+    assert doc["k"] == core.frequencies(16).tolist()
+    f = np.array(doc["frames"])
+    assert f.shape == (5, 16, 2)
+    np.testing.assert_allclose(f[..., 0] + 1j * f[..., 1], core.interpolate(a, b, 4, "hfs"),
+                               atol=1e-12)
+    assert doc["options"]["writer_options"] == {"fps": 24, "title": "demo"}
+    assert doc["options"]["mode"] == "hfs"
+
+
+def test_incremental_synthesis_same_frames(tmp_path, capsys):
+    outs = []
+    for synth in ("batched", "incremental"):
+        out = tmp_path / f"{synth}.npz"
+        code, *_ = run(capsys, "export", "--start", "star:5", "--end", "heart", "--mode", "hfs",
+                       "--frames", 30, "--synthesis", synth, "-o", out)
+        assert code == 0
+        with np.load(out) as z:
+            outs.append(z["frames"])
+    np.testing.assert_allclose(outs[0], outs[1], atol=1e-10)
+
+
+def test_existing_output_needs_force(tmp_path, capsys):
+    out = tmp_path / "o.npz"
+    out.write_bytes(b"precious")
+    args = ["export", "--start", "circle", "--end", "star:5", "--mode", "hfs", "--frames", 4,
+            "-o", out]
+    code, stdout, err = run(capsys, *args)
+    assert code == 2 and stdout == ""
+    assert err == f"fdstudio: error: {out} already exists (use --force to overwrite)\n"
+    assert out.read_bytes() == b"precious"
+    code, _, err = run(capsys, *args, "--force")
+    assert (code, err) == (0, "")
+    with np.load(out) as z:
+        assert z["frames"].shape == (5, 64)
+
+
+def test_failed_write_leaves_no_file(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(fio, "_WRITERS", dict(fio._WRITERS))
+
+    def failing(path, frames, descriptors, options):
+        def write(fh):
+            fh.write(b"partial data " * 1000)
+            raise OSError(28, "No space left on device")
+
+        fio.atomic_write(path, write)
+
+    fio.register_writer(".bad", failing)
+    old = tmp_path / "old.bad"
+    old.write_bytes(b"old export")
+    for target, force in ((tmp_path / "new.bad", []), (old, ["--force"])):
+        code, _, err = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode",
+                           "linear", "--frames", 3, "-o", target, *force)
+        assert code == 2
+        assert err == f"fdstudio: error: cannot write {target}: No space left on device\n"
+    assert sorted(os.listdir(tmp_path)) == ["old.bad"]
+    assert old.read_bytes() == b"old export"
+
+
+def test_registered_writer_gets_the_sequence(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(fio, "_WRITERS", dict(fio._WRITERS))
+    calls = []
+    fio.register_writer(".sheet.png", lambda *a: calls.append(a), "contact sheet")
+    out = tmp_path / "x.sheet.png"
+    code, *_ = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
+                   "--frames", 6, "-o", out, "-O", "columns=4")
+    assert code == 0
+    (path, frames, descs, options), = calls
+    a, b = matched("circle", "heart")
+    assert path == out
+    np.testing.assert_allclose(frames, core.interpolate(a, b, 6, "hfs"), atol=1e-12)
+    np.testing.assert_allclose(descs, core.descriptors(frames), atol=1e-12)
+    assert options["writer_options"] == {"columns": 4}
+    code, out_help, _ = run(capsys, "export", "--help")
+    assert code == 0 and ".sheet.png contact sheet" in " ".join(out_help.split())
+
+
+def test_pair_npz_and_json(tmp_path, capsys):
+    out = tmp_path / "pair.npz"
+    code, stdout, _ = run(capsys, "pair", "--start", "star:5", "--end", "heart", "--points", 50,
+                          "-o", out)
+    assert code == 0 and "50 vertices each" in stdout
+    a, b = matched("star:5", "heart", 50)
+    with np.load(out) as z:
+        np.testing.assert_array_equal(z["frames"], np.stack((a, b)))
+        np.testing.assert_allclose(z["descriptors"], core.descriptors(np.stack((a, b))),
+                                   atol=1e-15)
+        assert json.loads(str(z["meta"]))["kind"] == "pair"
+    np.testing.assert_array_equal(fio.load_shape(f"{out}#1"), b)
+    js = tmp_path / "pair.json"
+    code, *_ = run(capsys, "pair", "--start", "star:5", "--end", "heart", "-o", js, "-q")
+    assert code == 0
+    doc = json.loads(js.read_text())
+    a, b = matched("star:5", "heart")
+    f = np.array(doc["frames"])
+    np.testing.assert_array_equal(f[..., 0] + 1j * f[..., 1], np.stack((a, b)))
+
+
+def test_export_silent_on_stderr_when_piped(tmp_path, capsys):
+    code, _, err = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
+                       "--frames", 200, "--points", 512, "-o", tmp_path / "o.csv", "-q")
+    assert (code, err) == (0, "")

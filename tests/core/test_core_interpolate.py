@@ -1,0 +1,246 @@
+"""Interpolation in general: exact ends, linear = eq. (4), translation, polar (MATH.md §5-6)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from fdstudio.core import (
+    MODES,
+    descriptors,
+    interpolate,
+    interpolate_descriptors,
+    lowpass,
+    preset,
+    progress,
+    signed_area,
+    synthesize,
+)
+
+SEEDS = st.integers(0, 2**32 - 1)
+CURVE_POINTS = ((0.25, 0.1), (0.6, 0.7))
+
+
+def random_z(seed: int, n: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return rng.normal(size=n) + 1j * rng.normal(size=n) + 4 * (rng.normal() + 1j * rng.normal())
+
+
+@st.composite
+def laws(draw):
+    name = draw(st.sampled_from(["uniform", "linear", "ease", "ease-in", "ease-out", "curve"]))
+    opts: dict = {"law": name}
+    if name == "linear":
+        opts["ratio"] = draw(st.floats(0.1, 10.0))
+    if name == "curve":
+        opts["points"] = CURVE_POINTS
+    return opts
+
+
+def s_of(frames, opts):
+    return progress(frames, opts.get("law", "uniform"), opts.get("ratio", 3.0), opts.get("points"))
+
+
+def test_modes():
+    assert set(MODES) == {"linear", "hfs", "cast", "polar"}
+
+
+# --------------------------------------------------------------------------- exact ends
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    seed=SEEDS,
+    n=st.integers(3, 80),
+    frames=st.integers(3, 25),
+    mode=st.sampled_from(MODES),
+    opts=laws(),
+    translation=st.sampled_from(["law", "uniform"]),
+    synthesis=st.sampled_from(["batched", "incremental"]),
+)
+def test_first_and_last_frames_are_the_key_shapes_exactly(
+    seed, n, frames, mode, opts, translation, synthesis
+):
+    z0, zq = random_z(seed, n), random_z(seed + 1, n)
+    out = interpolate(z0, zq, frames, mode, translation=translation, synthesis=synthesis, **opts)
+    assert out.shape == (frames + 1, n)
+    assert np.array_equal(out[0], z0)
+    assert np.array_equal(out[-1], zq)
+    assert np.all(np.isfinite(out))
+    c0, cq = descriptors(z0), descriptors(zq)
+    spec = interpolate_descriptors(c0, cq, frames, mode, translation=translation, **opts)
+    assert np.array_equal(spec[0], c0)
+    assert np.array_equal(spec[-1], cq)
+
+
+@pytest.mark.parametrize("mode", ["linear", "hfs", "polar"])
+def test_one_step_gives_just_the_two_shapes(mode):
+    z0, zq = random_z(1, 12), random_z(2, 12)
+    out = interpolate(z0, zq, 1, mode)
+    assert out.shape == (2, 12)
+    assert np.array_equal(out[0], z0) and np.array_equal(out[1], zq)
+
+
+# --------------------------------------------------------------------------- linear
+
+
+@settings(max_examples=80, deadline=None)
+@given(seed=SEEDS, n=st.integers(3, 80), frames=st.integers(1, 30), opts=laws())
+def test_linear_mode_is_eq4_for_every_law(seed, n, frames, opts):
+    z0, zq = random_z(seed, n), random_z(seed + 1, n)
+    s = s_of(frames, opts)
+    expected = (1 - s)[:, None] * z0[None, :] + s[:, None] * zq[None, :]
+    out = interpolate(z0, zq, frames, "linear", **opts)
+    np.testing.assert_allclose(out, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+    # eq. (3) on the descriptors is the same sequence (linearity of the transform)
+    spec = interpolate_descriptors(descriptors(z0), descriptors(zq), frames, "linear", **opts)
+    c0, cq = descriptors(z0), descriptors(zq)
+    c_expected = (1 - s)[:, None] * c0[None, :] + s[:, None] * cq[None, :]
+    scale = np.abs(expected).max()
+    np.testing.assert_allclose(spec, c_expected, rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(synthesize(spec), expected, rtol=0, atol=1e-10 * scale)
+    # the spectral path (translation "uniform" with the uniform law) gives eq. (4) too
+    if opts["law"] == "uniform":
+        alt = interpolate(z0, zq, frames, "linear", translation="uniform")
+        np.testing.assert_allclose(alt, expected, rtol=0, atol=1e-10 * np.abs(expected).max())
+
+
+# --------------------------------------------------------------------------- translation
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    seed=SEEDS,
+    n=st.integers(3, 64),
+    frames=st.integers(2, 20),
+    mode=st.sampled_from(["linear", "hfs", "polar"]),
+    law=st.sampled_from(["ease-in", "ease-out", "ease", "linear"]),
+)
+def test_translation_law_vs_uniform(seed, n, frames, mode, law):
+    z0, zq = random_z(seed, n), random_z(seed + 1, n)
+    c0, cq = descriptors(z0), descriptors(zq)
+    s = progress(frames, law, 5.0)
+    t = np.arange(frames + 1) / frames
+    with_law = interpolate(z0, zq, frames, mode, law=law, ratio=5.0, translation="law")
+    uniform = interpolate(z0, zq, frames, mode, law=law, ratio=5.0, translation="uniform")
+    tol = 1e-10 * (np.abs(z0).max() + np.abs(zq).max())
+    np.testing.assert_allclose(with_law.mean(axis=1), c0[0] + s * (cq[0] - c0[0]), atol=tol)
+    np.testing.assert_allclose(uniform.mean(axis=1), c0[0] + t * (cq[0] - c0[0]), atol=tol)
+    # the translation option moves the centroid only: the shapes about it are the same
+    np.testing.assert_allclose(
+        with_law - with_law.mean(axis=1, keepdims=True),
+        uniform - uniform.mean(axis=1, keepdims=True),
+        atol=tol,
+    )
+    spec = interpolate_descriptors(c0, cq, frames, mode, law=law, ratio=5.0, translation="uniform")
+    np.testing.assert_allclose(spec[:, 0], c0[0] + t * (cq[0] - c0[0]), atol=tol)
+
+
+# --------------------------------------------------------------------------- polar
+
+
+def rotated_about_centroid(z: np.ndarray, degrees: float) -> np.ndarray:
+    c = z.mean()
+    return c + np.exp(1j * np.deg2rad(degrees)) * (z - c)
+
+
+@pytest.mark.parametrize("spec", ["heart", "fig1e", "star:5:0.4"])
+@pytest.mark.parametrize("degrees", [170.0, -170.0, 120.0])
+def test_polar_keeps_the_area_of_a_rotating_shape_linear_collapses_it(spec, degrees):
+    z0 = preset(spec) + (2.0 - 1.0j)  # off the origin: rotation about the centroid
+    zq = rotated_about_centroid(z0, degrees)
+    frames = 20
+    area0 = signed_area(z0)
+    polar = interpolate(z0, zq, frames, "polar")
+    areas = signed_area(polar)
+    assert np.all(np.abs(np.abs(areas) - abs(area0)) <= 0.01 * abs(area0))
+    # in fact each frame is z0 turned by s(q)·angle about the fixed centroid
+    for q, frame in enumerate(polar):
+        np.testing.assert_allclose(
+            frame, rotated_about_centroid(z0, degrees * q / frames), atol=1e-10
+        )
+    if abs(degrees) == 170.0:
+        linear = interpolate(z0, zq, frames, "linear")
+        assert abs(signed_area(linear[frames // 2])) < 0.05 * abs(area0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=SEEDS, n=st.integers(3, 64), frames=st.integers(1, 20), opts=laws())
+def test_polar_interpolates_every_amplitude_linearly(seed, n, frames, opts):
+    c0 = descriptors(random_z(seed, n))
+    cq = descriptors(random_z(seed + 1, n))
+    s = s_of(frames, opts)
+    spec = interpolate_descriptors(c0, cq, frames, "polar", **opts)
+    amp = (1 - s)[:, None] * np.abs(c0)[None, :] + s[:, None] * np.abs(cq)[None, :]
+    np.testing.assert_allclose(np.abs(spec[:, 1:]), amp[:, 1:], atol=1e-12 * amp.max())
+    np.testing.assert_allclose(spec[:, 0], c0[0] + s * (cq[0] - c0[0]), atol=1e-12 * amp.max())
+    # each phase turns by at most half a turn away from the overall rotation φ
+    phi = np.angle(np.sum(np.conj(c0[1:]) * cq[1:]))
+    both = (np.abs(c0) > 0) & (np.abs(cq) > 0)
+    both[0] = False
+    if frames >= 2:
+        turn = np.angle(spec[1][both] / c0[both]) if s[1] > 0 else np.zeros(both.sum())
+        assert np.all(np.abs(np.angle(np.exp(1j * (turn - s[1] * phi)))) <= s[1] * np.pi + 1e-9)
+
+
+def test_polar_with_a_zero_component_keeps_the_other_phase():
+    c0 = np.array([0, 1, 0, 0], dtype=complex)
+    cq = np.array([0, 1, 0.5j, 0], dtype=complex)
+    spec = interpolate_descriptors(c0, cq, 4, "polar")
+    # c(2) grows from 0 along the phase of its end value
+    np.testing.assert_allclose(spec[:, 2], 0.5j * np.arange(5) / 4, atol=1e-15)
+    np.testing.assert_allclose(spec[:, 1], 1.0, atol=1e-15)
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def test_interpolate_rejects_mismatched_shapes_and_bad_options():
+    z = random_z(0, 16)
+    with pytest.raises(ValueError):
+        interpolate(z, random_z(1, 17), 5)
+    with pytest.raises(ValueError):
+        interpolate(z[None, :], z[None, :], 5)
+    with pytest.raises(ValueError):
+        interpolate_descriptors(descriptors(z), descriptors(z)[:8], 5)
+    with pytest.raises(ValueError):
+        interpolate(z, z, 5, "morph")
+    with pytest.raises(ValueError):
+        interpolate(z, z, 0)
+    with pytest.raises(TypeError):
+        interpolate(z, z, 5, "hfs", speed=2)
+    for name, bad in [
+        ("translation", "none"),
+        ("order", "random"),
+        ("alpha", "imaginary"),
+        ("synthesis", "gpu"),
+    ]:
+        with pytest.raises(ValueError):
+            interpolate(z, z, 5, "hfs", **{name: bad})
+
+
+@pytest.mark.parametrize("mode", ["linear", "hfs", "polar"])
+@pytest.mark.parametrize("synthesis", ["batched", "incremental"])
+def test_a_pure_translation_moves_the_shape_rigidly(mode, synthesis):
+    """D = 0 (the same shape elsewhere): every frame is the shape, moved by s(q)·Δ."""
+    z0 = preset("heart", 32)
+    move = 3 - 4j
+    frames = 6
+    out = interpolate(z0, z0 + move, frames, mode, law="ease-in", synthesis=synthesis)
+    s = progress(frames, "ease-in")
+    np.testing.assert_allclose(out, z0[None, :] + s[:, None] * move, atol=1e-12)
+
+
+def test_cast_of_a_pure_translation():
+    """Casting the same shape: phase 1 smooths it in place, phase 2 moves the cast rigidly,
+    phase 3 sharpens it again at the end position."""
+    z0 = preset("heart", 32)
+    move = 3 - 4j
+    out = interpolate(z0, z0 + move, 6, "cast", law="ease-in", phases=(2, 1, 3), nu=3)
+    cast = synthesize(lowpass(descriptors(z0), 3))
+    np.testing.assert_allclose(out[2], cast, atol=1e-12)
+    np.testing.assert_allclose(out[3], cast + move, atol=1e-12)
+    s = np.array([0, 0, 0, 1, 1, 1, 1])
+    np.testing.assert_allclose(out.mean(axis=1), z0.mean() + s * move, atol=1e-12)
