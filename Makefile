@@ -8,6 +8,7 @@ STAMP_BENCH := $(VENV)/.stamp-bench
 EXAMPLE ?= resources/examples/fig3-casting.fdstudio
 
 .PHONY: run test bench lint screenshots package package-test clean
+STAMP_PACKAGE := $(VENV)/.stamp-package
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV)
@@ -29,14 +30,28 @@ run: $(STAMP_RUN)
 	$(BIN)/python -m fdstudio.launch $(EXAMPLE)
 
 test: $(STAMP_TEST)
-	$(BIN)/ruff check fdstudio tests benchmarks
+	$(BIN)/ruff check fdstudio tests benchmarks docs resources packaging scripts
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q
 
 bench: $(STAMP_BENCH)
 	QT_QPA_PLATFORM=offscreen $(BIN)/python benchmarks/run.py
 
+$(STAMP_PACKAGE): pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install -q -e ".[package]"
+	touch $@ $(STAMP_RUN)
+
+package: $(STAMP_PACKAGE)
+	PY=$(BIN)/python bash packaging/build.sh
+
+package-test: $(STAMP_RUN)
+	@test -x dist/fdstudio/fdstudio || $(MAKE) package
+	PY=$(BIN)/python bash packaging/package_test.sh
+
+screenshots: $(STAMP_RUN)
+	QT_QPA_PLATFORM=offscreen $(BIN)/python scripts/screenshots.py
+
 lint: $(STAMP_TEST)
-	$(BIN)/ruff check fdstudio tests benchmarks
+	$(BIN)/ruff check fdstudio tests benchmarks docs resources packaging scripts
 
 clean:
 	rm -rf $(VENV) build dist .pytest_cache

@@ -15,7 +15,7 @@ What is drawn (Bertrand, Queval & Maître 1981; ../shared/MATH.md §12):
 - fig2.png: HFS, N = 64, Q = 19, increasing linear law r = δ(Q)/δ(1) = 3, star → heart
   (the app's default pair and settings).
 - fig3.png: casting, N = 64, Q1 = Q3 = 8, Q2 = 3, ν = 6, phases HFS/linear/HFS with the
-  uniform law (the paper's "uniform movement"), Fig. 1(e) → a six-pointed star ×4.
+  uniform law (the paper's "uniform movement"), Fig. 1(e) → a six-pointed star ×5.
 - fig4.png: HFS, N = 64, Q = 19, linear law r = 3, on the same two shapes as Fig. 3.
 
 The paper does not say which shapes its Fig. 2-4 use; ours are named above.
@@ -65,7 +65,7 @@ FIG2_START, FIG2_END = "star:5", "heart"
 #: visibly jars where casting (Fig. 3) stays smooth: Fig. 1(e) into a six-pointed star
 #: scaled by FIG34_END_SCALE to about the same size.
 FIG34_START, FIG34_END = "fig1e", "star:6:0.5"
-FIG34_END_SCALE = 4.0
+FIG34_END_SCALE = 5.0
 
 _INK = (30, 34, 44)
 _MUTED = (150, 156, 168)

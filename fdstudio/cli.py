@@ -42,7 +42,9 @@ from fdstudio.io import (
     InputError,
     check_output,
     load_shape,
+    loader_extensions,
     progress,
+    scheme_names,
     spec_kind,
     terminal_progress,
     writer_description,
@@ -211,8 +213,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"{_PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    schemes = "".join(f", or {name}:..." for name in scheme_names())
     shapes_help = ("a preset (circle, polygon:6, star:5, star:5:0.4, heart, fig1a-fig1e, "
-                   "optionally @N) or a file (.csv, .npy, .json, .npz[#FRAME])")
+                   f"optionally @N), a file ({' '.join(loader_extensions())}; FILE#PART picks "
+                   f"a frame or an outline){schemes}")
 
     ex = sub.add_parser(
         "export", help="interpolate two shapes and write the frames",
@@ -231,7 +235,7 @@ def build_parser() -> argparse.ArgumentParser:
     law.add_argument("--law", choices=CLI_LAWS, default="uniform",
                      help="how progress s(q) advances (default: uniform)")
     law.add_argument("--ratio", type=_positive_float, default=3.0, metavar="R",
-                     help="linear law: last step / first step, δ(Q)/δ(1) (default: 3)")
+                     help="linear law: last step / first step, delta(Q)/delta(1) (default: 3)")
     law.add_argument("--translation", choices=("law", "uniform"), default="law",
                      help="how the centroid c(0) moves: with the law (default) or uniformly")
     hfs = ex.add_argument_group("high-frequency substitution")
@@ -243,7 +247,7 @@ def build_parser() -> argparse.ArgumentParser:
                      help="how HFS frames are synthesised (same result; batched is faster)")
     cast = ex.add_argument_group("casting (--mode cast)")
     cast.add_argument("--nu", type=_int_in(1, None, "--nu"), metavar="NU",
-                      help="cut-off frequency ν of the cast shapes (default: 6)")
+                      help="cut-off frequency nu of the cast shapes (default: 6)")
     cast.add_argument("--phases", type=_phases, metavar="Q1,Q2,Q3",
                       help="frames of the three phases, adding up to Q (default: 8:3:8 "
                            "proportions)")
@@ -291,13 +295,9 @@ def _load_pair(ns: argparse.Namespace) -> tuple[np.ndarray, np.ndarray]:
     else:
         # files keep their vertices; a preset is generated at the other shape's N, which
         # is kinder than resampling a 64-gon
-        z: list[np.ndarray | None] = [None, None]
-        for i, s in enumerate(specs):
-            if spec_kind(s) != "preset" or "@" in s:
-                z[i] = load_shape(s)
-        native = [a.size for a in z if a is not None]
-        n = max(native) if native else None
-        z = [a if a is not None else load_shape(s, n) for a, s in zip(z, specs, strict=True)]
+        native = {s: load_shape(s) for s in specs if spec_kind(s) != "preset" or "@" in s}
+        n = max((a.size for a in native.values()), default=None)
+        z = [native[s] if s in native else load_shape(s, n) for s in specs]
     return match_pair(
         z[0], z[1], n=ns.points, method=ns.resample,
         align_start=ns.align, match_orientation=ns.align,

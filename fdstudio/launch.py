@@ -1,4 +1,4 @@
-"""Start the GUI (``make run``, ``fdstudio`` with no subcommand)."""
+"""Start the GUI (``make run``, ``fdstudio`` with no subcommand, ``fdstudio FILE.fdstudio``)."""
 
 from __future__ import annotations
 
@@ -15,7 +15,11 @@ def _no_display() -> bool:
 
 
 def launch_gui(args: list[str]) -> int:
-    """Open the main window (on ``args[0]`` if a file is given)."""
+    """Open the main window, on ``args[0]`` if a project file is given.
+
+    An autosave left by a crash is offered first; if it is recovered, the file named on
+    the command line is not opened over it.
+    """
     if _no_display():
         print(
             "fdstudio: no display found (DISPLAY/WAYLAND_DISPLAY unset) — the window cannot "
@@ -26,13 +30,18 @@ def launch_gui(args: list[str]) -> int:
         return 2
     from PySide6.QtWidgets import QApplication
 
-    from fdstudio.ui.main_window import MainWindow
-
     app = QApplication.instance() or QApplication(sys.argv[:1])
     app.setApplicationName("FD Studio")
     app.setOrganizationName("fdstudio")
+
+    from fdstudio.ui.main_window import MainWindow
+
     window = MainWindow()
     window.show()
+    recovered = window.offer_recovery()
+    files = [a for a in args if not a.startswith("-")]
+    if files and not recovered:
+        window.open_path(files[0])
     return app.exec()
 
 

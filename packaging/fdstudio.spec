@@ -1,4 +1,4 @@
-# -*- mode: python ; coding: utf-8 -*-
+# -*- mode: python -*-
 """PyInstaller spec for FD Studio: a one-folder build in dist/fdstudio/.
 
 Build with ``make package`` (or ``bash packaging/build.sh``); never by hand-editing
@@ -34,7 +34,7 @@ datas = (
     + tree("resources/examples", ["*"])
     + tree("docs", ["guide.md"])
     + tree("docs/screenshots", ["*.png"])
-    + tree("packaging", ["*.desktop", "*.metainfo.xml"])
+    + tree("packaging", ["*.desktop", "*.metainfo.xml", "*.mime.xml"])
 )
 
 # The main window finds its panes by importlib (a missing pane is a placeholder), and the

@@ -52,6 +52,35 @@ if grep -E "Traceback|could not (load|find) the Qt platform plugin" "$tmp/gui.er
 fi
 echo "ok: window up offscreen for ${WAIT} s"
 
+# 3b. Under Xvfb with the real xcb platform (when the machine has Xvfb): a window titled
+#     "FD Studio" is mapped. Skipped, with the reason, where it cannot run.
+xcb="$internal/PySide6/Qt/plugins/platforms/libqxcb.so"
+if ! command -v xvfb-run >/dev/null || ! command -v xwininfo >/dev/null; then
+  echo "skip: window under Xvfb (xvfb-run or xwininfo missing; apt-get install xvfb x11-utils)"
+elif missing=$(ldd "$xcb" 2>/dev/null | awk '/not found/ {print $1}' | sort -u | tr '\n' ' ') \
+     && [ -n "$missing" ]; then
+  echo "skip: window under Xvfb: Qt's xcb plugin lacks system libraries: $missing(see README)"
+else
+  APP="$APP" HOME="$tmp/home" XDG_RUNTIME_DIR="$tmp" timeout 60 xvfb-run -a bash -c '
+    QT_QPA_PLATFORM=xcb "$APP" >"$0/xcb.out" 2>"$0/xcb.err" & pid=$!
+    for _ in $(seq 30); do
+      sleep 0.5
+      # a top-level window of class ("fdstudio" …) whose title names the app (not the Qt
+      # 1×1 leader window, which exists as soon as the QApplication does)
+      if xwininfo -root -tree 2>/dev/null \
+         | grep -E "\"[^\"]*FD Studio[^\"]*\": \(\"fdstudio\"" | grep -vq " 1x1+"; then
+        kill $pid; exit 0
+      fi
+      kill -0 $pid 2>/dev/null || exit 3
+    done
+    kill $pid; exit 4' "$tmp" && rc=0 || rc=$?
+  case $rc in
+    0) echo "ok: window \"FD Studio\" mapped under Xvfb (xcb)" ;;
+    3) cat "$tmp/xcb.err" >&2; fail "under Xvfb the app exited before showing its window" ;;
+    *) cat "$tmp/xcb.err" >&2; fail "under Xvfb no window titled FD Studio appeared (status $rc)" ;;
+  esac
+fi
+
 # 4. A headless export with the built binary, checked with numpy.
 "$APP" export --start star:5 --end heart --mode hfs --frames 19 -o "$tmp/x.npz" \
   || fail "export exited $?"

@@ -47,3 +47,18 @@ def pg_fast_drags(monkeypatch):
     pg.setConfigOptions(mouseRateLimit=0)
     yield
     pg.setConfigOptions(mouseRateLimit=old_rate)
+
+
+DOCUMENT_SIGNALS = (
+    "shape_changed", "active_changed", "settings_changed", "sequence_changed",
+    "frame_changed", "selected_k_changed", "document_reset", "path_changed", "view_changed",
+)
+
+
+@pytest.fixture
+def signal_log(document):
+    """Every signal the ``document`` fixture emits, as ``(name, args)`` tuples in order."""
+    log: list[tuple[str, tuple]] = []
+    for name in DOCUMENT_SIGNALS:
+        getattr(document, name).connect(lambda *args, _n=name: log.append((_n, args)))
+    return log

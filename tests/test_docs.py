@@ -145,6 +145,18 @@ def test_figures_follow_the_paper():
     c = descriptors(f3)
     assert np.allclose(f3[8], synthesize(lowpass(c[0], 6)))
     assert np.allclose(f3[11], synthesize(lowpass(c[-1], 6)))
+    # the paper's point: HFS in-betweens (Fig. 4) are jarred and entangled, casting's
+    # (Fig. 3) smooth — more frames of Fig. 4 cross themselves, and they turn more
+    from fdstudio.core.quality import self_intersection_counts
+
+    def turning(z):  # total absolute turning, in turns
+        d = np.roll(z, -1, axis=-1) - z
+        return np.abs(np.angle(np.roll(d, -1, axis=-1) / d)).sum(axis=-1) / (2 * np.pi)
+
+    x3 = self_intersection_counts(f3)
+    x4 = self_intersection_counts(figures.fig4_frames())
+    assert (x4 > 0).sum() >= 3 * max((x3 > 0).sum(), 1)
+    assert turning(figures.fig4_frames()[1:-1]).mean() > 1.1 * turning(f3[1:-1]).mean()
     f4 = descriptors(figures.fig4_frames())
     d = distance(f4[0], f4[-1])
     assert np.allclose(distance(f4[0], f4), progress(19, "linear", 3.0) * d)

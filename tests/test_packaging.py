@@ -179,3 +179,20 @@ def test_spec_and_scripts_are_sound():
         assert proc.returncode == 0, proc.stderr
     test = (PKG / "package_test.sh").read_text(encoding="utf-8")
     assert "export --start star:5 --end heart --mode hfs --frames 19" in test
+
+
+def test_install_desktop_puts_everything_in_place(tmp_path):
+    proc = subprocess.run(
+        ["bash", str(PKG / "install-desktop.sh"), "--prefix", str(tmp_path),
+         "--exec", "/opt/fd/fdstudio"],
+        capture_output=True, text=True, env={"PATH": "/usr/bin:/bin", "HOME": str(tmp_path)},
+    )
+    assert proc.returncode == 0, proc.stderr
+    share = tmp_path / "share"
+    desktop = (share / "applications" / DESKTOP.name).read_text(encoding="utf-8")
+    assert "Exec=/opt/fd/fdstudio %f" in desktop
+    assert (share / "metainfo" / METAINFO.name).is_file()
+    assert (share / "mime" / "packages" / f"{APP_ID}.xml").is_file()
+    assert (share / "icons" / "hicolor" / "scalable" / "apps" / f"{APP_ID}.svg").is_file()
+    for size in resources.ICON_SIZES:
+        assert (share / "icons" / "hicolor" / f"{size}x{size}" / "apps" / f"{APP_ID}.png").is_file()

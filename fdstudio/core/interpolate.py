@@ -8,7 +8,10 @@ frequency-domain cousin of GSAP MorphSVG's "rotational" type).
 
 from __future__ import annotations
 
+import os
+import threading
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -137,15 +140,36 @@ def _hfs_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     return out
 
 
+#: Threads that write HFS frames (each runs single-threaded BLAS calls, see _hfs_vertices).
+_WRITERS = max(1, min(4, os.cpu_count() or 1))
+_POOL: ThreadPoolExecutor | None = None
+_POOL_LOCK = threading.Lock()
+#: Below this many samples a sequence is written by the calling thread alone.
+_THREADED_SAMPLES = 1 << 18
+#: OpenBLAS runs a product of m·n·k at most 4·65536 on one thread. Keeping every call
+#: under it avoids BLAS's own spinning worker threads, which collapse when the cores
+#: are busy (a GUI, a test run); we parallelise with plain threads instead.
+_BLAS_SERIAL_MNK = 4 * 65536
+
+
+def _pool() -> ThreadPoolExecutor:
+    global _POOL
+    with _POOL_LOCK:
+        if _POOL is None:
+            _POOL = ThreadPoolExecutor(_WRITERS, thread_name_prefix="fdstudio-hfs")
+        return _POOL
+
+
 def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     """Batched HFS vertices (Q+1, N), one inverse FFT per *distinct* frame state.
 
     Between two frames only the partial component moves (MATH.md §9), so a frame is
     ``z_q = B_m + γ_q·(B_{m+1} − B_m) + c_q(0)``, where ``m = m_q`` components of the
     order are substituted whole, ``B_m`` is that shape with c(0) = 0 and ``γ_q = 1 − α_q``.
-    Only the few distinct ``B_m`` are transformed; each run of frames sharing ``m`` is
-    then one small matrix product ``[1, γ_q, c_q(0)] @ [B_m, B_{m+1} − B_m, 1]`` that
-    writes the output once — close to the cost of writing the frames at all. When most
+    Only the few distinct ``B_m`` are transformed. The frames are then written once, as
+    small real matrix products on the (x, y) view of the output,
+    ``[1, Re γ, Im γ, Re c(0), Im c(0)] @ [B_m, D_m, iD_m, 1, i]`` with
+    ``D_m = B_{m+1} − B_m`` — close to the cost of writing the frames at all. When most
     frames have their own ``m``, a spectrum a frame and one batched FFT is cheaper.
     """
     n = c0.size
@@ -164,19 +188,39 @@ def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     shapes = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)  # B_m for m in groups
     um, ui = np.unique(m, return_inverse=True)
     ui = ui.reshape(-1)
-    basis = np.empty((um.size, 3, n), dtype=complex)
+    basis = np.empty((um.size, 5, n), dtype=complex)
     basis[:, 0] = shapes[np.searchsorted(groups, um)]
     basis[:, 1] = shapes[np.searchsorted(groups, np.minimum(um + 1, big))] - basis[:, 0]
-    basis[:, 2] = 1.0
+    basis[:, 2] = 1j * basis[:, 1]
+    basis[:, 3] = 1.0
+    basis[:, 4] = 1j
+    basis = basis.view(float)
+    gamma = np.where(m < big, 1.0 - _alpha(lam, ph.alpha), 0.0)
     st = _translation_progress(s, ph.translation)
-    coef = np.empty((frames, 3), dtype=complex)
-    coef[:, 0] = 1.0
-    coef[:, 1] = np.where(m < big, 1.0 - _alpha(lam, ph.alpha), 0.0)
-    coef[:, 2] = c0[0] + st * (cq[0] - c0[0])
+    shift = c0[0] + st * (cq[0] - c0[0])
+    coef = np.stack((np.ones(frames), gamma.real, gamma.imag, shift.real, shift.imag), axis=1)
     out = np.empty((frames, n), dtype=complex)
-    cuts = np.concatenate(([0], np.flatnonzero(np.diff(ui)) + 1, [frames]))
-    for a, b in zip(cuts[:-1], cuts[1:], strict=True):
-        np.matmul(coef[a:b], basis[ui[a]], out=out[a:b])
+    flat = out.view(float)
+    run_end = np.concatenate((np.flatnonzero(np.diff(ui)) + 1, [frames]))[ui]
+    rows = max(1, _BLAS_SERIAL_MNK // (5 * 2 * n))
+
+    def write(lo: int, hi: int) -> None:
+        a = lo
+        while a < hi:
+            b = min(a + rows, hi, int(run_end[a]))
+            np.matmul(coef[a:b], basis[ui[a]], out=flat[a:b])
+            a = b
+
+    parts = _WRITERS if frames * n >= _THREADED_SAMPLES else 1
+    if parts == 1:
+        write(0, frames)
+    else:
+        bounds = np.linspace(0, frames, parts + 1).astype(int)
+        pool = _pool()
+        jobs = [pool.submit(write, int(lo), int(hi))
+                for lo, hi in zip(bounds[:-1], bounds[1:], strict=True)]
+        for job in jobs:
+            job.result()
     return out
 
 

@@ -14,13 +14,14 @@ from .descriptors import synthesize
 
 __all__ = ["PRESETS", "FIG1_C1", "circle", "polygon", "star", "heart", "fig1", "preset"]
 
-#: The c(1) shared by every Fig. 1 shape. The paper gives no value; we take c(1) = 3
+#: The c(1) shared by every Fig. 1 shape. The paper gives no value; we take c(1) = 4
 #: against |c(k)| = 1 for the extra harmonic, large enough that the base circle stays
 #: plain and small enough that each push or pull is obvious at a glance. (a) and (b) are
 #: simple curves; in (c) and (d) the harmonic is stronger than 1/|k| of c(1), so each
-#: push or pull turns into a small loop (4 and 14 self-crossings), and (d) runs
-#: clockwise; (e) sums five harmonics and crosses itself.
-FIG1_C1 = 3.0
+#: push or pull turns into a small loop, and (d) still runs
+#: like the others counter-clockwise (area ∝ Σ k|c(k)|² = 16 − 13 > 0); (e) sums five
+#: harmonics and crosses itself.
+FIG1_C1 = 4.0
 
 PRESETS = ("circle", "polygon", "star", "heart", "fig1a", "fig1b", "fig1c", "fig1d", "fig1e")
 

@@ -35,7 +35,14 @@ import numpy as np
 
 from .atomic import OutputExists, atomic_write, check_output
 from .points import InputError, read_frames, read_points
-from .shapes import load_shape, loader_extensions, register_loader, register_scheme, spec_kind
+from .shapes import (
+    load_shape,
+    loader_extensions,
+    register_loader,
+    register_scheme,
+    scheme_names,
+    spec_kind,
+)
 
 __all__ = [
     "InputError",
@@ -49,6 +56,7 @@ __all__ = [
     "register_loader",
     "register_scheme",
     "loader_extensions",
+    "scheme_names",
     "Writer",
     "register_writer",
     "writer_extensions",

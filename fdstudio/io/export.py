@@ -318,10 +318,11 @@ def _sheet(frames, indices, options) -> tuple[render.SheetLayout, FrameRenderer]
     count = len(indices)
     cols = options.columns or int(np.ceil(np.sqrt(count)))
     cols = min(max(cols, 1), count)
-    cell = max(int((st.width - _SHEET_GAP * (cols + 1)) / cols), 16)
+    cell = max((st.width - _SHEET_GAP * (cols + 1)) / cols, 16.0)
     layout = render.sheet_layout(count, cell, cols, options.labels, _SHEET_GAP)
     margin = min(st.margin, cell * 0.08)
-    cell_style = Style(width=cell, height=cell, margin=margin, stroke_width=st.stroke_width,
+    side = max(int(cell), 1)
+    cell_style = Style(width=side, height=side, margin=margin, stroke_width=st.stroke_width,
                        stroke=st.stroke, fill=st.fill, background=None,
                        fill_rule=st.fill_rule, antialias=st.antialias)
     return layout, _renderer(frames, indices, options, cell_style)

@@ -42,7 +42,11 @@ def options_from(options: Mapping[str, Any] | None, single_file: bool):
     from .render import Style
 
     opts = dict(options or {})
-    style = Style(**{k: opts[k] for k in _STYLE_KEYS if k in opts})
+    kw_style = {k: opts[k] for k in _STYLE_KEYS if k in opts}
+    if "margin" not in kw_style:  # 3 % of the smaller side (24 px at the default 800)
+        side = min(int(kw_style.get("width", 800)), int(kw_style.get("height", 800)))
+        kw_style["margin"] = max(1.0, round(0.03 * side))
+    style = Style(**kw_style)
     kw = {k: opts[k] for k in _EXPORT_KEYS if k in opts}
     # a single OUT was checked by the caller (``check_output(out, force)``) before any
     # work; numbered sequence files are checked here and kept unless forced

@@ -21,6 +21,7 @@ __all__ = [
     "MAX_SVG_SEGMENTS",
     "MAX_SVG_OUTLINES",
     "SVG_DENSE_SAMPLES",
+    "MAX_COORDINATE",
     "MAX_IMAGE_BYTES",
     "MAX_IMAGE_PIXELS",
     "WORK_IMAGE_PIXELS",
@@ -47,6 +48,9 @@ MAX_SVG_DEPTH = 200
 MAX_SVG_SEGMENTS = 200_000
 #: Most closed outlines offered for picking.
 MAX_SVG_OUTLINES = 10_000
+#: Largest coordinate magnitude accepted (after transforms). Real drawings stay far
+#: below; beyond it, squares in areas and spectra would overflow double precision.
+MAX_COORDINATE = 1e15
 #: Dense samples per outline on curved segments (lines keep their exact corners),
 #: before the outline is resampled to N by arc length.
 SVG_DENSE_SAMPLES = 8192
@@ -81,6 +85,7 @@ def describe() -> list[tuple[str, str]]:
         ("SVG nesting depth", f"{MAX_SVG_DEPTH}"),
         ("SVG path segments", f"{MAX_SVG_SEGMENTS:,}"),
         ("SVG closed outlines", f"{MAX_SVG_OUTLINES:,}"),
+        ("SVG coordinate magnitude (after transforms)", f"{MAX_COORDINATE:.0e}"),
         ("image file size", f"{MAX_IMAGE_BYTES // mib} MiB"),
         ("image pixels (width × height)", f"{MAX_IMAGE_PIXELS:,}"),
         ("image pixels traced (larger are reduced)", f"{WORK_IMAGE_PIXELS:,}"),

@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import io
 import json
+import math
 import os
 import zipfile
 from collections.abc import Mapping
@@ -292,6 +293,33 @@ def _array_points(path: PathLike, arr: np.ndarray) -> np.ndarray:
     return _finish(path, arr)
 
 
+def _npy_header(path: PathLike) -> tuple[tuple[int, ...], np.dtype]:
+    """Shape and dtype from an .npy header, without reading (or allocating) the data."""
+    fmt = np.lib.format
+    try:
+        with open(path, "rb") as fh:
+            magic = fh.read(6)
+            if magic.startswith(b"PK"):
+                raise _fail(path, "is an .npz archive, not a .npy array")
+            if magic != b"\x93NUMPY":
+                raise _fail(path, "is not a valid .npy file (no NumPy header)")
+            fh.seek(0)
+            version = fmt.read_magic(fh)
+            if version == (1, 0):
+                shape, _, dtype = fmt.read_array_header_1_0(fh)
+            elif version == (2, 0):
+                shape, _, dtype = fmt.read_array_header_2_0(fh)
+            else:
+                raise _fail(path, f"is a .npy file of version {version}, not 1.0 or 2.0")
+    except InputError:
+        raise
+    except OSError as exc:
+        raise _fail(path, f"cannot read it ({exc.strerror or exc})") from None
+    except Exception as exc:  # a damaged header: ValueError, SyntaxError, TokenError …
+        raise _fail(path, f"is not a valid .npy file ({type(exc).__name__}: {exc})") from None
+    return tuple(int(d) for d in shape), np.dtype(dtype)
+
+
 def read_npy_points(
     path: PathLike, fragment: str | None = None, n: int | None = None
 ) -> np.ndarray:
@@ -305,25 +333,18 @@ def read_npy_points(
     """
     _no_fragment(path, fragment)
     _check_size(path)
-    try:
-        with open(path, "rb") as fh:
-            magic = fh.read(6)
-    except OSError as exc:
-        raise _fail(path, f"cannot read it ({exc.strerror or exc})") from None
-    if magic.startswith(b"PK"):
-        raise _fail(path, "is an .npz archive, not a .npy array")
-    if magic != b"\x93NUMPY":
-        raise _fail(path, "is not a valid .npy file (no NumPy header)")
+    shape, dtype = _npy_header(path)
+    if dtype.hasobject:
+        raise _fail(path, "holds Python objects, which are refused (plain numbers only)")
+    if dtype.fields is not None or dtype.kind not in "iufc":
+        raise _fail(path, f"holds {dtype} values, not numbers")
+    count = math.prod(shape)
+    if count > 2 * MAX_POINTS:  # refused before any data is read or allocated
+        raise _fail(path, f"too many values: shape {shape} (the limit is {MAX_POINTS:,} points)")
     try:
         arr = np.load(path, allow_pickle=False)
-    except ValueError as exc:
-        if "pickle" in str(exc).lower() or "object" in str(exc).lower():
-            raise _fail(
-                path, "holds Python objects, which are refused (plain numbers only)"
-            ) from None
-        raise _fail(path, f"is not a valid .npy file ({exc})") from None
-    except (OSError, EOFError) as exc:
-        raise _fail(path, f"is not a valid .npy file ({exc})") from None
+    except Exception as exc:  # ValueError, EOFError, OSError, SyntaxError from the header …
+        raise _fail(path, f"is not a valid .npy file ({type(exc).__name__}: {exc})") from None
     if not isinstance(arr, np.ndarray):  # an .npz archive under a .npy name
         arr.close()
         raise _fail(path, "is an .npz archive, not a .npy array")

@@ -120,6 +120,14 @@ def _json_chunks(state: dict[str, Any]) -> Iterator[str]:
         "settings": settings.to_dict(),
         "view": dict(state.get("view") or {}),
     }
+    if header["active"] not in _SHAPES:
+        raise ProjectError(f"\"active\" must be \"start\" or \"end\", not {header['active']!r}")
+    if not 0 <= header["frame"] <= settings.frames:
+        raise ProjectError(f"the frame must be from 0 to Q = {settings.frames}")
+    ks = core.frequencies(shapes[header["active"]].size)
+    if not int(ks.min()) <= header["selected_k"] <= int(ks.max()):
+        raise ProjectError(f"the selected frequency must be from {int(ks.min())} to "
+                           f"{int(ks.max())}")
     if state.get("origin"):
         header["origin"] = str(state["origin"])
     try:

@@ -213,6 +213,32 @@ def _largest_component(mask: np.ndarray) -> tuple[np.ndarray, int]:
     return labels == best, int(sizes[best])
 
 
+_SQUARE = np.ones((3, 3), bool)
+
+
+def _edge_level(s: np.ndarray, comp: np.ndarray, fallback: float) -> float:
+    """The grey level where the edge lies: a pixel half covered by the shape, i.e.
+    midway between the shape's grey and the background's grey near it.
+
+    Both are medians taken a little away from the edge (anti-aliased pixels span about
+    one pixel): inside, the component eroded twice; outside, the band two to four
+    pixels beyond it. A multi-level image (a dark shape on a grey card on white) thus
+    gets the edge against its own local background.
+    """
+    from scipy.ndimage import binary_dilation, binary_erosion
+
+    inner = binary_erosion(comp, structure=_SQUARE, iterations=2)
+    if not inner.any():
+        inner = comp
+    near = binary_dilation(comp, structure=_SQUARE, iterations=1)
+    band = binary_dilation(comp, structure=_SQUARE, iterations=4) & ~near
+    if not band.any():
+        band = ~comp
+    if not band.any() or not inner.any():
+        return fallback
+    return 0.5 * (float(np.median(s[inner])) + float(np.median(s[band])))
+
+
 def _resolve(image: GrayImage, threshold: float | None, invert: bool | None
              ) -> tuple[float, bool]:
     t = otsu(image) if threshold is None else float(threshold)
@@ -251,17 +277,13 @@ def trace(image: GrayImage, threshold: float | None = None, invert: bool | None 
     comp = binary_fill_holes(comp)
     # the level set of the grey values, restricted to this component: sub-pixel edges
     s = image.gray if inv else 1.0 - image.gray
-    # the edge lies where a pixel is half covered: midway between the shape's and the
-    # background's mean grey, whatever threshold chose the pixels (clamping below keeps
-    # exactly the component's pixels inside)
-    inside = s[mask]
-    outside = s[~mask]
-    level = t if inv else 1.0 - t
-    if inside.size and outside.size:
-        level = 0.5 * (float(inside.mean()) + float(outside.mean()))
+    level = _edge_level(s, comp, t if inv else 1.0 - t)
+    # clamping keeps exactly the component's pixels above the level, so the contour is
+    # this component's whatever the level, and anti-aliased edges keep their sub-pixel
+    # information
     eps = 1e-6
     field = np.where(comp, np.maximum(s, level + eps), np.minimum(s, level - eps))
-    ring = binary_dilation(comp, structure=np.ones((3, 3), bool))
+    ring = binary_dilation(comp, structure=_SQUARE)
     field = np.where(ring, field, level - 1.0)
     field = np.pad(field, 1, constant_values=level - 1.0)
     contours = find_contours(field, level, fully_connected="high")

@@ -376,7 +376,7 @@ class SheetLayout:
     cells: list[tuple[float, float, float, float]] = field(default_factory=list)
 
 
-def sheet_layout(count: int, cell: int, columns: int | None = None, labels: bool = True,
+def sheet_layout(count: int, cell: float, columns: int | None = None, labels: bool = True,
                  gap: int = 8) -> SheetLayout:
     """Grid geometry for ``count`` thumbnails of ``cell`` pixels, like the paper's figures.
 
@@ -416,18 +416,21 @@ def draw_sheet(painter: QPainter, frames: np.ndarray, indices: Sequence[int],
                              int(Qt.AlignmentFlag.AlignCenter), str(q))
 
 
-_APP: QGuiApplication | None = None
+_APP = None
 
 
 def ensure_fonts() -> None:
-    """Make text drawable: an offscreen QGuiApplication when no Qt application exists.
+    """Make text drawable: an offscreen Qt application when none exists (the CLI case).
 
-    Qt's font database needs one (without it Qt aborts the process); widgets in the
-    GUI already have theirs, and the CLI gets an offscreen one, no display needed.
+    Qt's font database needs one (without it Qt aborts the process). A QApplication
+    rather than a bare QGuiApplication, so that widgets made later in the same process
+    (tests, scripts) still work; offscreen, so no display is needed.
     """
     global _APP
     inst = QCoreApplication.instance()
     if inst is None:
-        _APP = QGuiApplication(["fdstudio", "-platform", "offscreen"])
+        from PySide6.QtWidgets import QApplication
+
+        _APP = QApplication(["fdstudio", "-platform", "offscreen"])
     elif not isinstance(inst, QGuiApplication):
         raise RuntimeError("drawing text needs a QGuiApplication, not a QCoreApplication")

@@ -51,6 +51,8 @@ class SvgError(ShapeImportError):
 
 _DTD_RE = re.compile(rb"<!\s*(doctype|entity)", re.IGNORECASE)
 _XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
+_SVG_NS = "http://www.w3.org/2000/svg"
+_SVG_ROOT = "{" + _SVG_NS + "}svg"
 
 
 class _Refused(Exception):
@@ -95,6 +97,10 @@ def _check_structure(root: ET.Element, where: str) -> None:
     """Count the elements after ``<use>`` expansion; refuse cycles, bombs and depth."""
     if _local(root.tag) != "svg":
         raise SvgError(f"{where}: not an SVG file (the root element is <{_local(root.tag)}>)")
+    if root.tag not in ("svg", _SVG_ROOT):
+        ns = str(root.tag)[1:].partition("}")[0]
+        raise SvgError(f"{where}: not an SVG file (the root element is in the namespace "
+                       f"{ns[:60]!r}, not {_SVG_NS!r})")
     by_id: dict[str, ET.Element] = {}
     for el in root.iter():
         i = el.get("id")
@@ -144,12 +150,15 @@ def _parse(data: bytes, where: str):
         raise SvgError(f"{where}: not a well-formed XML file ({one_line(exc)})") from None
     _check_structure(root, where)
     try:
-        return se.SVG.parse(io.BytesIO(data), reify=True)
+        svg = se.SVG.parse(io.BytesIO(data), reify=True)
     except RecursionError:
         raise SvgError(f"{where}: elements are nested too deeply") from None
     except Exception as exc:  # svgelements raises many types on odd attribute values
         raise SvgError(f"{where}: cannot read the SVG ({type(exc).__name__}: "
                        f"{one_line(exc)[:200]})") from None
+    if not isinstance(svg, se.SVG):
+        raise SvgError(f"{where}: not an SVG file (no <svg> root element)")
+    return svg
 
 
 def _subpaths(segments):
@@ -244,7 +253,8 @@ def _outlines_of(svg, where: str) -> tuple[list[Outline], int]:
             if first is None or not sub:
                 continue
             try:
-                z, closed = _sample(first, sub, limits.SVG_DENSE_SAMPLES)
+                with np.errstate(all="ignore"):
+                    z, closed = _sample(first, sub, limits.SVG_DENSE_SAMPLES)
             except Exception as exc:
                 raise SvgError(f"{where}: cannot sample a path ({one_line(exc)[:200]})") from None
             if not closed:
@@ -252,6 +262,9 @@ def _outlines_of(svg, where: str) -> tuple[list[Outline], int]:
                 continue
             if not np.all(np.isfinite(z)):
                 raise SvgError(f"{where}: a path has coordinates that are not finite")
+            if np.abs(z).max() > limits.MAX_COORDINATE:
+                raise SvgError(f"{where}: coordinates too large (beyond ±"
+                               f"{limits.MAX_COORDINATE:.0e} after transforms)")
             z = np.conj(z)  # y down (SVG) -> y up, keeping the direction seen on screen
             o = Outline(z, _label(el, number, len(subs)))
             if np.unique(z).size < 3 or o.orientation == 0:

@@ -68,6 +68,8 @@ class Autosaver(QObject):
         self.timer = QTimer(self)
         self.timer.setInterval(int(interval_ms))
         self.timer.timeout.connect(self._on_timeout)
+        self._alive = True
+        document.destroyed.connect(self._on_document_destroyed)
         stack = document.undo_stack
         stack.indexChanged.connect(self._on_changed)
         stack.cleanChanged.connect(self._on_clean_changed)
@@ -80,15 +82,20 @@ class Autosaver(QObject):
     def stop(self) -> None:
         self.timer.stop()
 
+    def _on_document_destroyed(self, *_: Any) -> None:
+        # the undo stack emits cleanChanged while it is destroyed with the document
+        self._alive = False
+        self.timer.stop()
+
     def _on_changed(self, *_: Any) -> None:
         self._changes += 1
 
     def _on_clean_changed(self, clean: bool) -> None:
-        if clean and not self._is_modified():
+        if self._alive and clean and not self._is_modified():
             self.discard()
 
     def _on_timeout(self) -> None:
-        if self._is_modified() and self._changes != self._written_changes:
+        if self._alive and self._is_modified() and self._changes != self._written_changes:
             self.write_now()
 
     def write_now(self) -> bool:

@@ -27,7 +27,11 @@ def make_action(parent: QObject, text: str, slot: Callable[[], object] | None = 
                 seqs.extend(QKeySequence.keyBindings(k))
             else:
                 seqs.append(QKeySequence(k))
-        a.setShortcuts(seqs)
+        unique: list[QKeySequence] = []
+        for seq in seqs:
+            if not seq.isEmpty() and seq not in unique:
+                unique.append(seq)
+        a.setShortcuts(unique)
     if tip:
         a.setToolTip(tip)
         a.setStatusTip(tip)

@@ -1,19 +1,43 @@
-"""The main window: wires the three panes to one Document and does nothing else."""
+"""The main window: wires the three panes to one Document and does nothing else.
+
+Panes are found by name (docs/architecture.md) and a missing one is a placeholder, so
+the spectrum editor, the timeline, the overlays and the import/export dialogs appear
+as they land. File handling lives in :mod:`fdstudio.ui.project_files`, the status bar
+in :mod:`fdstudio.ui.status_bar`, the curve editor in :mod:`fdstudio.ui.curve`.
+"""
 
 from __future__ import annotations
 
 import importlib
+import os
+from pathlib import Path
 
-from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QLabel, QMainWindow, QSplitter, QWidget
+from PySide6.QtCore import QSettings, Qt
+from PySide6.QtGui import QActionGroup, QCloseEvent, QDragEnterEvent, QDropEvent, QKeySequence
+from PySide6.QtWidgets import QLabel, QMainWindow, QMenu, QMessageBox, QSplitter, QWidget
 
+import fdstudio
+from fdstudio.io.project import SUFFIX
 from fdstudio.model import Document
+from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS
 
-__all__ = ["MainWindow"]
+from .actions import make_action, separator
+from .project_files import ProjectFiles
+from .status_bar import StatusBar
+
+__all__ = ["MainWindow", "PAPER_REFERENCE"]
+
+PAPER_REFERENCE = (
+    "O. Bertrand, R. Queval and H. Maître, “Shape interpolation using Fourier descriptors "
+    "with application to animation graphics”, Signal Processing 3 (1981)."
+)
+
+_Key = QKeySequence.StandardKey
 
 
 def _optional(module: str, name: str):
-    """A pane class if its module exists yet (panes land in separate issues)."""
+    """A pane class (or dialog function) if its module exists yet (they land in
+    separate issues)."""
     try:
         return getattr(importlib.import_module(module), name)
     except (ImportError, AttributeError):
@@ -22,20 +46,33 @@ def _optional(module: str, name: str):
 
 class _Placeholder(QLabel):
     def __init__(self, document: Document, title: str) -> None:
-        super().__init__(title)
+        super().__init__(f"{title}\n(not available in this build yet)")
         self.document = document
         self.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        self.setEnabled(False)
 
     def menu_actions(self):
         return []
 
 
 class MainWindow(QMainWindow):
-    """Curve editor | spectrum editor over the timeline, sharing one Document."""
+    """Curve editor | spectrum editor over the timeline, sharing one Document.
 
-    def __init__(self, document: Document | None = None, parent: QWidget | None = None) -> None:
+    Parameters
+    ----------
+    document : the Document (a new one by default).
+    settings : where geometry, splitter sizes and recent files are kept (default: the
+        application's QSettings; tests pass a scratch file).
+    autosave_path, autosave_interval_ms : the autosave file and period (30 s).
+    """
+
+    def __init__(self, document: Document | None = None, parent: QWidget | None = None, *,
+                 settings: QSettings | None = None,
+                 autosave_path: str | os.PathLike[str] | None = None,
+                 autosave_interval_ms: int = AUTOSAVE_INTERVAL_MS) -> None:
         super().__init__(parent)
         self.document = document or Document(parent=self)
+        self.settings = settings if settings is not None else QSettings("fdstudio", "FD Studio")
         doc = self.document
         curve_cls = _optional("fdstudio.ui.curve_editor", "CurveEditor")
         spectrum_cls = _optional("fdstudio.ui.spectrum", "SpectrumEditor")
@@ -43,15 +80,285 @@ class MainWindow(QMainWindow):
         self.curve_editor = curve_cls(doc) if curve_cls else _Placeholder(doc, "Curve editor")
         self.spectrum = spectrum_cls(doc) if spectrum_cls else _Placeholder(doc, "Spectrum")
         self.timeline = timeline_cls(doc) if timeline_cls else _Placeholder(doc, "Timeline")
+        self.panes = {"curve_editor": self.curve_editor, "spectrum": self.spectrum,
+                      "timeline": self.timeline}
+        self.overlays = self._attach_overlays()
 
-        top = QSplitter(Qt.Orientation.Horizontal)
-        top.addWidget(self.curve_editor)
-        top.addWidget(self.spectrum)
-        top.setSizes([640, 520])
-        outer = QSplitter(Qt.Orientation.Vertical)
-        outer.addWidget(top)
-        outer.addWidget(self.timeline)
-        outer.setSizes([560, 300])
-        self.setCentralWidget(outer)
-        self.resize(1280, 900)
-        self.setWindowTitle("FD Studio")
+        self.top_splitter = QSplitter(Qt.Orientation.Horizontal)
+        self.top_splitter.setObjectName("top_splitter")
+        self.top_splitter.addWidget(self.curve_editor)
+        self.top_splitter.addWidget(self.spectrum)
+        self.top_splitter.setSizes([700, 560])
+        self.outer_splitter = QSplitter(Qt.Orientation.Vertical)
+        self.outer_splitter.setObjectName("outer_splitter")
+        self.outer_splitter.addWidget(self.top_splitter)
+        self.outer_splitter.addWidget(self.timeline)
+        self.outer_splitter.setSizes([600, 300])
+        self.setCentralWidget(self.outer_splitter)
+
+        self.status = StatusBar(doc, self)
+        self.setStatusBar(self.status)
+        self.files = ProjectFiles(self, doc, self.settings, autosave_path=autosave_path,
+                                  autosave_interval_ms=autosave_interval_ms,
+                                  before_save=self._store_views)
+        self.files.autosaver.failed.connect(lambda msg: self.status.showMessage(msg, 8000))
+        self._import = _optional("fdstudio.ui.import_dialog", "run_import")
+        self._export = _optional("fdstudio.ui.export_dialog", "run_export")
+        self._build_menus()
+        self._build_toolbar()
+        for pane in self.panes.values():
+            if hasattr(pane, "status_message"):
+                pane.status_message.connect(self.status.show_hover)
+        if hasattr(self.curve_editor, "cursor_moved"):
+            self.curve_editor.cursor_moved.connect(self.status.show_cursor)
+        self.files.modified_changed.connect(lambda _m: self._update_title())
+        doc.active_changed.connect(self._on_active_changed)
+        self._on_active_changed(doc.active)
+        self.setAcceptDrops(True)
+        self.resize(1400, 950)
+        self._restore_settings()
+        self._update_title()
+
+    # -- building --------------------------------------------------------------------
+    def _attach_overlays(self) -> dict[str, object]:
+        overlays: dict[str, object] = {}
+        plot_item = getattr(self.curve_editor, "plot_item", None)
+        if plot_item is None:
+            return overlays
+        for key, module, name in (("teaching", "fdstudio.ui.overlays.teaching", "TeachingOverlay"),
+                                  ("onion", "fdstudio.ui.overlays.onion", "OnionSkinOverlay")):
+            cls = _optional(module, name)
+            if cls is not None:
+                overlays[key] = cls(self.document, plot_item)
+        return overlays
+
+    def _pane_actions(self, pane: QWidget, method: str) -> list:
+        get = getattr(pane, method, None)
+        return list(get()) if callable(get) else []
+
+    def _fill(self, menu: QMenu, actions: list, empty: str = "Nothing here yet") -> None:
+        if not actions:
+            menu.addAction(make_action(self, empty, enabled=False))
+        for a in actions:
+            menu.addAction(a)
+
+    def _build_menus(self) -> None:
+        bar = self.menuBar()
+        files = self.files
+        stack = self.document.undo_stack
+        # File
+        m = bar.addMenu("&File")
+        m.addAction(make_action(self, "&New", files.new, shortcut=_Key.New,
+                                tip="Start again from the default shapes (asks to save first)"))
+        presets = m.addMenu("New Shape from &Preset")
+        presets.setToolTipsVisible(True)
+        self._fill(presets, self._pane_actions(self.curve_editor, "preset_actions"))
+        m.addSeparator()
+        m.addAction(make_action(self, "&Open…", files.open, shortcut=_Key.Open,
+                                tip="Open an FD Studio project (.fdstudio)"))
+        self.recent_menu = m.addMenu("Open &Recent")
+        self.recent_menu.aboutToShow.connect(self._fill_recent)
+        add_examples = _optional("fdstudio.ui.examples", "add_examples_menu")
+        if add_examples is not None:
+            self.examples_menu = m.addMenu("E&xamples")
+            self.examples_menu.setToolTipsVisible(True)
+            add_examples(self.examples_menu, self.files.open_path)
+        m.addSeparator()
+        self.save_action = make_action(self, "&Save", files.save, shortcut=_Key.Save,
+                                       tip="Save the project")
+        m.addAction(self.save_action)
+        m.addAction(make_action(self, "Save &As…", files.save_as, shortcut=_Key.SaveAs,
+                                tip="Save the project under a new name"))
+        m.addSeparator()
+        m.addAction(make_action(
+            self, "&Import…", self.run_import, shortcut="Ctrl+I", enabled=bool(self._import),
+            tip="Import a shape from points, SVG, an image or a glyph"
+                if self._import else "Import arrives with the import feature"))
+        m.addAction(make_action(
+            self, "&Export…", self.run_export, shortcut="Ctrl+E", enabled=bool(self._export),
+            tip="Export frames, a contact sheet or an animation"
+                if self._export else "Export arrives with the timeline feature"))
+        m.addSeparator()
+        m.addAction(make_action(self, "&Quit", self.close, shortcut=[_Key.Quit, "Ctrl+Q"],
+                                tip="Quit FD Studio (asks to save first)"))
+        # Edit
+        m = bar.addMenu("&Edit")
+        self.undo_action = stack.createUndoAction(self, "&Undo")
+        self.undo_action.setShortcuts(QKeySequence.keyBindings(_Key.Undo))
+        self.redo_action = stack.createRedoAction(self, "&Redo")
+        self.redo_action.setShortcuts(QKeySequence.keyBindings(_Key.Redo))
+        m.addAction(self.undo_action)
+        m.addAction(self.redo_action)
+        m.addSeparator()
+        self.active_group = QActionGroup(self)
+        self.active_actions = {}
+        for which, key in (("start", "Ctrl+1"), ("end", "Ctrl+2")):
+            a = make_action(self, f"Select {which.title()} Shape",
+                            lambda w=which: self.document.set_active(w), shortcut=key,
+                            tip=f"Edit the {which} shape (the other one is shown as a ghost)",
+                            checkable=True)
+            self.active_group.addAction(a)
+            self.active_actions[which] = a
+            m.addAction(a)
+        # View
+        m = bar.addMenu("&View")
+        self._fill(m, self._pane_actions(self.curve_editor, "view_actions"))
+        labels = {"teaching": "Show &Teaching Overlay", "onion": "Show &Onion Skin"}
+        for key, overlay in self.overlays.items():
+            a = make_action(self, labels[key], checkable=True, checked=True,
+                            tip="Draw it over the curve editor")
+            if hasattr(overlay, "set_visible"):
+                a.toggled.connect(overlay.set_visible)
+            m.addAction(a)
+        self.view_menu = m
+        # the panes' own menus
+        m = bar.addMenu("&Shape")
+        m.setToolTipsVisible(True)
+        self._fill(m, self._pane_actions(self.curve_editor, "menu_actions"))
+        preset_sub = m.addMenu("&Preset")
+        self._fill(preset_sub, self._pane_actions(self.curve_editor, "preset_actions"))
+        for title, pane in (("F&requency", self.spectrum), ("&Timeline", self.timeline)):
+            m = bar.addMenu(title)
+            m.setToolTipsVisible(True)
+            self._fill(m, self._pane_actions(pane, "menu_actions"))
+        # Help
+        m = bar.addMenu("&Help")
+        m.addAction(make_action(self, "&About FD Studio", self.show_about))
+        m.addAction(make_action(self, "The &Paper…", self.show_paper,
+                                tip="The 1981 paper FD Studio is built on"))
+
+    def _build_toolbar(self) -> None:
+        tb = self.addToolBar("Tools")
+        tb.setObjectName("tools_toolbar")
+        tb.addAction(self.undo_action)
+        tb.addAction(self.redo_action)
+        for pane in self.panes.values():
+            actions = self._pane_actions(pane, "toolbar_actions")
+            if actions:
+                tb.addSeparator()
+                for a in actions:
+                    tb.addAction(a)
+        self.toolbar = tb
+        self.view_menu.addSeparator()
+        self.view_menu.addAction(tb.toggleViewAction())
+
+    def _fill_recent(self) -> None:
+        menu = self.recent_menu
+        menu.clear()
+        paths = self.files.recent.paths()
+        for p in paths:
+            menu.addAction(make_action(self, Path(p).name, lambda p=p: self.files.open_path(p),
+                                       tip=p))
+        if paths:
+            menu.addSeparator()
+            menu.addAction(make_action(self, "Clear Menu", self.files.recent.clear))
+        else:
+            menu.addAction(make_action(self, "No recent projects", enabled=False))
+
+    # -- behaviour -------------------------------------------------------------------
+    def _on_active_changed(self, which: str) -> None:
+        a = self.active_actions[which]
+        a.blockSignals(True)
+        a.setChecked(True)
+        a.blockSignals(False)
+
+    def _update_title(self) -> None:
+        self.setWindowTitle(self.files.title())
+
+    def _store_views(self) -> None:
+        for pane in self.panes.values():
+            store = getattr(pane, "store_view", None)
+            if callable(store):
+                store()
+
+    def open_path(self, path: str | os.PathLike[str]) -> bool:
+        """Open a project (``fdstudio FILE``, drops, recent files)."""
+        return self.files.open_path(path)
+
+    def offer_recovery(self) -> bool:
+        return self.files.offer_recovery()
+
+    def run_import(self, path: str | None = None) -> bool:
+        if self._import is None:
+            self.status.showMessage("Importing shapes is not available in this build", 8000)
+            return False
+        return bool(self._import(self, self.document, path) if path else
+                    self._import(self, self.document))
+
+    def run_export(self) -> bool:
+        if self._export is None:
+            return False
+        return bool(self._export(self, self.document))
+
+    def show_about(self) -> None:
+        QMessageBox.about(
+            self, "About FD Studio",
+            f"<h3>FD Studio {fdstudio.__version__}</h3>"
+            "<p>Design, teach and animate closed curves through their Fourier "
+            "descriptors: edit a shape or its spectrum, and morph it into another by "
+            "linear interpolation, high-frequency substitution or casting.</p>"
+            f"<p>After {PAPER_REFERENCE}</p>")
+
+    def show_paper(self) -> None:
+        QMessageBox.information(
+            self, "The paper",
+            f"{PAPER_REFERENCE}\n\nFD Studio follows its definitions: c = fft(z)/N, the "
+            "distance d(c, c′) = Σ|c(k) − c′(k)|², progress laws δ(q), high-frequency "
+            "substitution (§3.2), casting with cut-off ν and phases Q1/Q2/Q3 (§3.3) and "
+            "incremental synthesis (§3.4). Vertices are counted from 0.")
+
+    # -- drops -----------------------------------------------------------------------
+    def dragEnterEvent(self, ev: QDragEnterEvent) -> None:  # noqa: N802 - Qt's name
+        if any(u.isLocalFile() for u in ev.mimeData().urls()):
+            ev.acceptProposedAction()
+        else:
+            ev.ignore()
+
+    def dropEvent(self, ev: QDropEvent) -> None:  # noqa: N802
+        paths = [u.toLocalFile() for u in ev.mimeData().urls() if u.isLocalFile()]
+        if not paths:
+            ev.ignore()
+            return
+        ev.acceptProposedAction()
+        self.open_dropped(paths[0])
+
+    def open_dropped(self, path: str) -> bool:
+        """A dropped project opens; any other file goes to the importer."""
+        if path.lower().endswith(SUFFIX):
+            return self.files.open_path(path)
+        if self._import is None:
+            QMessageBox.warning(self, "Cannot import",
+                                f"“{Path(path).name}” is not an FD Studio project, and "
+                                f"importing other files is not available in this build.")
+            return False
+        return self.run_import(path)
+
+    # -- settings and quitting ---------------------------------------------------------
+    def _restore_settings(self) -> None:
+        s = self.settings
+        geometry = s.value("window/geometry")
+        if geometry is not None:
+            self.restoreGeometry(geometry)
+        state = s.value("window/state")
+        if state is not None:
+            self.restoreState(state)
+        for splitter in (self.top_splitter, self.outer_splitter):
+            value = s.value(f"window/{splitter.objectName()}")
+            if value is not None:
+                splitter.restoreState(value)
+
+    def save_settings(self) -> None:
+        s = self.settings
+        s.setValue("window/geometry", self.saveGeometry())
+        s.setValue("window/state", self.saveState())
+        for splitter in (self.top_splitter, self.outer_splitter):
+            s.setValue(f"window/{splitter.objectName()}", splitter.saveState())
+        s.sync()
+
+    def closeEvent(self, ev: QCloseEvent) -> None:  # noqa: N802
+        if not self.files.maybe_save():
+            ev.ignore()
+            return
+        self.save_settings()
+        self.files.shutdown()
+        ev.accept()

@@ -58,12 +58,27 @@ class ProjectFiles(QObject):
         self._last_modified = False
         self.autosaver = Autosaver(document, autosave_path, autosave_interval_ms,
                                    is_modified=self.is_modified, parent=self)
-        document.undo_stack.cleanChanged.connect(lambda _clean: self._emit_modified())
-        document.path_changed.connect(lambda _path: self._emit_modified(force=True))
+        self._alive = True
+        # the stack emits cleanChanged while the document is being destroyed: stop first
+        document.destroyed.connect(self._on_document_destroyed)
+        document.undo_stack.cleanChanged.connect(self._on_clean_changed)
+        document.path_changed.connect(self._on_path_changed)
         self.autosaver.start()
+
+    def _on_document_destroyed(self, *_args) -> None:
+        self._alive = False
+        self.autosaver.stop()
+
+    def _on_clean_changed(self, _clean: bool) -> None:
+        self._emit_modified()
+
+    def _on_path_changed(self, _path: str) -> None:
+        self._emit_modified(force=True)
 
     # -- state -----------------------------------------------------------------------
     def is_modified(self) -> bool:
+        if not self._alive:
+            return False
         return self._recovered or not self.document.undo_stack.isClean()
 
     def display_name(self) -> str:
@@ -75,6 +90,8 @@ class ProjectFiles(QObject):
         return f"{self.display_name()}{mark} — FD Studio"
 
     def _emit_modified(self, force: bool = False) -> None:
+        if not self._alive:
+            return
         m = self.is_modified()
         if force or m != self._last_modified:
             self._last_modified = m

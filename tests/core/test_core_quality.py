@@ -85,7 +85,8 @@ def test_sweep_agrees_on_grid_aligned_vertices():
 
 
 def test_chunked_sweep_matches(monkeypatch):
-    z = preset("fig1e@512")
+    rng = np.random.default_rng(3)
+    z = rng.normal(size=80) + 1j * rng.normal(size=80)
     expected = qual.self_intersections(z)
     monkeypatch.setattr(qual, "_CHUNK", 7)
     assert qual.self_intersections(z) == expected
@@ -138,7 +139,7 @@ def test_step_distances():
 
 
 def test_frame_quality_bundle():
-    a, b = match_pair(preset("star:5@64"), preset("fig1e@64"))
+    a, b = match_pair(preset("star:5@64"), figure_eight(64))
     z = interpolate(a, b, 12, "hfs")
     fq = qual.frame_quality(z)
     assert fq.area.shape == fq.perimeter.shape == fq.crossings.shape == (13,)

@@ -22,7 +22,8 @@ def cyclic_maxima(r: np.ndarray) -> np.ndarray:
 
 def test_core_teaching_imports_without_qt():
     code = ("import sys, fdstudio.core.teaching; "
-            "sys.exit(any(m.split('.')[0] in ('PySide6', 'PyQt6', 'pyqtgraph') for m in sys.modules))")
+            "qt = ('PySide6', 'PyQt6', 'pyqtgraph'); "
+            "sys.exit(any(m.split('.')[0] in qt for m in sys.modules))")
     assert subprocess.run([sys.executable, "-c", code], check=False).returncode == 0
 
 

@@ -214,7 +214,47 @@ def hostile_files() -> dict[str, bytes]:
         "json_not_utf8.json": b'[[0, 0], [1, 0], [1, 1]] "\xff\xfe"',
         "npz_zip_bomb.npz": _npz_bomb(),
     }
+    files.update(project_files())
     return files
+
+
+def _project(**changes) -> dict:
+    """A valid project document (as JSON data) with ``changes`` applied."""
+    square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+    doc = {"format": "fdstudio", "version": 1, "active": "start", "frame": 0,
+           "selected_k": 1, "settings": {"mode": "hfs", "frames": 4}, "view": {},
+           "shapes": {"start": square, "end": square[::-1]}}
+    doc.update(changes)
+    return doc
+
+
+def project_files() -> dict[str, bytes]:
+    def dump(doc) -> bytes:
+        return json.dumps(doc).encode()
+
+    good = dump(_project())
+    square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+    return {
+        "project_unknown_version.fdstudio": dump(_project(version=99)),
+        "project_version_text.fdstudio": dump(_project(version="one")),
+        "project_wrong_format.fdstudio": dump(_project(format="something-else")),
+        "project_empty.fdstudio": b"",
+        "project_truncated.fdstudio": good[: len(good) // 2],
+        "project_not_utf8.fdstudio": good.replace(b'"view": {}', b'"view": {"caf\xe9": 1}'),
+        "project_not_json.fdstudio": b"format = fdstudio\nversion = 1\n",
+        "project_list.fdstudio": b"[1, 2, 3]",
+        "project_nan.fdstudio": good.replace(b"[1.0, 1.0]", b"[NaN, 1.0]", 1),
+        "project_infinity.fdstudio": good.replace(b"[1.0, 1.0]", b"[1e999, 1.0]", 1),
+        "project_two_points.fdstudio": dump(_project(shapes={"start": square[:2] * 3,
+                                                             "end": square})),
+        "project_shapes_text.fdstudio": dump(_project(shapes={"start": "abc", "end": square})),
+        "project_missing_end.fdstudio": dump(_project(shapes={"start": square})),
+        "project_bad_settings.fdstudio": dump(_project(settings={"mode": "warp"})),
+        "project_unknown_field.fdstudio": dump(_project(exec="import os")),
+        "project_deep_nesting.fdstudio": b'{"format": "fdstudio", "view": ' + b"[" * 100_000
+        + b"]" * 100_000 + b"}",
+        "project_binary.fdstudio": bytes(range(256)) * 8,
+    }
 
 
 def _one_pixel() -> Image.Image:

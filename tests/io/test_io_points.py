@@ -53,7 +53,9 @@ def test_csv_exact_float_round_trip(tmp_path):
     np.testing.assert_array_equal(points.read_points(p), z)
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 @given(
     st.lists(
         st.tuples(
@@ -185,6 +187,27 @@ def test_npy_truncated_and_garbage(tmp_path):
     for p in (cut, junk):
         with pytest.raises(InputError, match="is not a valid .npy file"):
             points.read_points(p)
+
+
+def test_npy_huge_header_refused_before_allocation(tmp_path):
+    p = tmp_path / "huge.npy"
+    with open(p, "wb") as fh:
+        header = {"descr": "<c16", "fortran_order": False, "shape": (10**12,)}
+        np.lib.format.write_array_header_1_0(fh, header)
+        fh.write(b"\0" * 64)
+    with pytest.raises(InputError, match=r"too many values: shape \(1000000000000,\)"):
+        points.read_points(p)
+
+
+def test_npy_damaged_header(tmp_path):
+    good = tmp_path / "g.npy"
+    np.save(good, SQUARE)
+    raw = bytearray(good.read_bytes())
+    raw[10:12] = b"(("  # break the header's Python literal
+    bad = tmp_path / "bad.npy"
+    bad.write_bytes(bytes(raw))
+    with pytest.raises(InputError, match="is not a valid .npy file"):
+        points.read_points(bad)
 
 
 def test_npz_under_npy_name(tmp_path):

@@ -43,7 +43,7 @@ from .gestures import (
     nearest_edge,
     nearest_vertex,
 )
-from .items import ShapeGraphics
+from .items import Markers, ShapeGraphics
 from .style import HIT_RADIUS_PX, background_color, foreground_color
 
 __all__ = ["CurveEditor", "TOOLS"]
@@ -83,6 +83,7 @@ class CurveEditor(QWidget):
         self.document = document
         self.selection = np.zeros(0, dtype=np.int64)
         self.tool = "vertex"
+        self.press_modifiers = Qt.KeyboardModifier.NoModifier
         self._hover: int | None = None
 
         self.view_box = EditorViewBox()
@@ -97,7 +98,7 @@ class CurveEditor(QWidget):
         self.legend = self.plot_item.addLegend(offset=(10, 10))
 
         self.shapes = {w: ShapeGraphics(self.plot_item, w) for w in SHAPES}
-        self.hover_item = pg.ScatterPlotItem(pxMode=True, symbol="o", size=17)
+        self.hover_item = Markers(pxMode=True, symbol="o", size=17)
         self.hover_item.setZValue(50)
         self.plot_item.addItem(self.hover_item, ignoreBounds=True)
         self.box_item = make_box_item(self.view_box)
@@ -580,6 +581,10 @@ class _EventFilter(QObject):
             return False
         if t == QEvent.Type.MouseButtonPress and ev.button() == Qt.MouseButton.RightButton:
             return editor.cancel_gesture()
+        if t == QEvent.Type.MouseButtonPress and ev.button() == Qt.MouseButton.LeftButton:
+            # a drag is decided by the keys held when the button went down
+            editor.press_modifiers = ev.modifiers()
+            return False
         if (t == QEvent.Type.MouseButtonDblClick and ev.button() == Qt.MouseButton.LeftButton
                 and not editor.gestures.busy):
             scene_pos = editor.plot_widget.mapToScene(ev.position().toPoint())

@@ -269,8 +269,9 @@ class GestureController:
         """Handle one MouseDragEvent; False lets the ViewBox pan."""
         if ev.isStart():
             self._swallow = False
+            modifiers = ev.modifiers() | self.editor.press_modifiers
             self.gesture = self.editor.begin_gesture(
-                ev.buttonDownPos(), _c(vb.mapToView(ev.buttonDownPos())), ev.modifiers())
+                ev.buttonDownPos(), _c(vb.mapToView(ev.buttonDownPos())), modifiers)
             if self.gesture is None:
                 return False
         if self.gesture is None:

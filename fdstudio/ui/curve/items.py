@@ -16,7 +16,7 @@ from PySide6.QtGui import QPen
 
 from .style import HANDLE_SIZE, SELECTED_SIZE, background_color, foreground_color, shape_color
 
-__all__ = ["ShapeGraphics", "arrow_angle"]
+__all__ = ["ShapeGraphics", "Markers", "arrow_angle"]
 
 _ACTIVE_Z = 20
 _GHOST_Z = 5
@@ -27,6 +27,14 @@ def arrow_angle(dx: float, dy: float) -> float:
     (dx, dy) with the y axis up: the arrow points left at 0° and turns clockwise on
     screen, where y runs down."""
     return math.degrees(math.atan2(dy, -dx))
+
+
+class Markers(pg.ScatterPlotItem):
+    """A ScatterPlotItem that leaves clicks to the editor's ViewBox (pyqtgraph's own one
+    accepts a click on a spot, so the editor would never see it)."""
+
+    def mouseClickEvent(self, ev):  # noqa: N802 - pyqtgraph's name
+        ev.ignore()
 
 
 def _cosmetic(color, width: float = 1.0, style=Qt.PenStyle.SolidLine) -> QPen:
@@ -51,10 +59,9 @@ class ShapeGraphics:
         self._visible = True
         self.z = np.zeros(0, dtype=complex)
         self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
-        self.handles = pg.ScatterPlotItem(pxMode=True, symbol="o", size=HANDLE_SIZE,
-                                          hoverable=False)
-        self.selected = pg.ScatterPlotItem(pxMode=True, symbol="o", size=SELECTED_SIZE)
-        self.start_mark = pg.ScatterPlotItem(pxMode=True, symbol="o", size=15)
+        self.handles = Markers(pxMode=True, symbol="o", size=HANDLE_SIZE, hoverable=False)
+        self.selected = Markers(pxMode=True, symbol="o", size=SELECTED_SIZE)
+        self.start_mark = Markers(pxMode=True, symbol="o", size=15)
         self.arrow = pg.ArrowItem(angle=0, headLen=15, tipAngle=40, tailLen=None,
                                   pxMode=True)
         self._items = (self.curve, self.handles, self.selected, self.start_mark, self.arrow)

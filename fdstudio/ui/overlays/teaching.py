@@ -9,8 +9,8 @@ For the selected k of the active shape it draws
 
 and, when the spectrum pane previews a filter through the document's view state
 (``filter_preview_nu`` or ``filter_preview_keep``), the filtered shape as a dashed curve.
-``set_visible(False)`` (the main window) or ``view["teaching_overlay"] = False`` (the
-Frequency menu) hides the teaching items; the filter preview follows the view state only.
+``set_visible(False)`` (the main window's View menu) hides the teaching items; the filter
+preview follows the view state only (it shows while the spectrum pane's Filters tab is open).
 """
 
 from __future__ import annotations
@@ -71,7 +71,7 @@ class TeachingOverlay:
         self._redraw()
 
     def is_visible(self) -> bool:
-        return self._visible and bool(self.document.view.get("teaching_overlay", True))
+        return self._visible
 
     def marker_positions(self) -> np.ndarray:
         """The push/pull markers now drawn (complex), empty when hidden or k ∈ {0, 1}."""

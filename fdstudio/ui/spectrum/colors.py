@@ -10,8 +10,9 @@ __all__ = ["ACCENT", "SHAPE_COLORS", "GHOST_ALPHA", "shape_color", "palette_colo
 
 #: The selected frequency, everywhere (readable on light and dark backgrounds).
 ACCENT = "#e6007e"
-#: Start and end shapes (the curve editor's hues).
-SHAPE_COLORS = {"start": "#1f77b4", "end": "#ff7f0e"}
+#: Start and end shapes: the curve editor's hues (fdstudio/ui/curve/style.py), repeated here
+#: so the spectrum does not depend on another pane's module.
+SHAPE_COLORS = {"start": "#2f7fd8", "end": "#e8650f"}
 #: Opacity (0-255) of the other shape's ghosted spectrum.
 GHOST_ALPHA = 110
 

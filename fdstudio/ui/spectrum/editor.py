@@ -213,7 +213,7 @@ class SpectrumEditor(QWidget):
 
     def action(self, name: str):
         """One menu action by name (``log``, ``show_c0``, ``ghost``, ``range_16``, ``zero``,
-        ``restore``, ``copy``, ``lowpass``, ``keep``, ``epicycles``, ``teaching``)."""
+        ``restore``, ``copy``, ``lowpass``, ``keep``, ``epicycles``)."""
         return self._actions[name]
 
     def selected_k(self) -> int:
@@ -270,7 +270,7 @@ class SpectrumEditor(QWidget):
         self.ghost_box.setChecked(bool(view["spectrum_ghost"]))
         i = self.range_box.findData(str(view["spectrum_range"]))
         self.range_box.setCurrentIndex(i if i >= 0 else 1)
-        menu.sync_actions(self._actions, view, self.document.view)
+        menu.sync_actions(self._actions, view)
         for w in widgets:
             w.blockSignals(False)
         if "spectrum_log" in changed:
@@ -297,6 +297,7 @@ class SpectrumEditor(QWidget):
             half = float(r) + 0.5
             lo, hi = max(lo, -half), min(hi, half)
         self.plots.set_x_range(lo, hi)
+        self.plots.set_auto_y(True)
 
     def _refresh_all(self) -> None:
         self.plots.set_shape_color(self.document.active)
@@ -315,7 +316,7 @@ class SpectrumEditor(QWidget):
             self._n = n
             self.plots.set_x_limits(kmin - 1.0, float(ks.max()) + 1.0)
             self._apply_range()
-        self.plots.set_spectrum(np.arange(kmin, kmin + n), np.roll(c, -kmin))
+        self.plots.set_spectrum(c)
         self.c0_label.setText(f"c(0) = {_complex_text(complex(c[0]), ks, c)}")
         if self.tabs.currentWidget() is self.filters:
             self.filters.set_spectrum(c)
@@ -323,11 +324,9 @@ class SpectrumEditor(QWidget):
 
     def _update_ghost(self) -> None:
         if not self._view_value("spectrum_ghost"):
-            self.plots.set_ghost(None, None)
+            self.plots.set_ghost(None)
             return
-        c = self.document.descriptors(other(self.document.active))
-        kmin = int(core.frequencies(c.size).min())
-        self.plots.set_ghost(np.arange(kmin, kmin + c.size), np.roll(c, -kmin))
+        self.plots.set_ghost(self.document.descriptors(other(self.document.active)))
 
     def _reference_value(self, k: int) -> complex:
         ref = self.document.reference_descriptors()
@@ -429,8 +428,7 @@ class SpectrumEditor(QWidget):
             return
         cancelled = self._drag.cancelled
         self._drag.finish()
-        if self._restore_auto_y:
-            self.plots.amp_vb.enableAutoRange(axis="y", enable=True)
+        self.plots.set_auto_y(self._restore_auto_y)
         self.complex_view.freeze(False)
         self._update_selection()
         if cancelled:

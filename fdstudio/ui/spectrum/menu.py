@@ -36,7 +36,7 @@ def _separator(editor) -> QAction:
 
 def build_actions(editor: SpectrumEditor) -> dict[str, QAction]:
     """Every Frequency-menu action by name, in menu order."""
-    from .editor import PUSH_PULL_HELP, RANGES
+    from .editor import RANGES
 
     doc = editor.document
     acts: dict[str, QAction] = {}
@@ -87,15 +87,10 @@ def build_actions(editor: SpectrumEditor) -> dict[str, QAction]:
     acts["epicycles"] = _action(editor, "&Epicycles",
                                 "Show the shape as a chain of rotating phasors.")
     acts["epicycles"].triggered.connect(lambda: editor.show_tab("epicycles"))
-    acts["teaching"] = _action(editor, "&Teaching overlay",
-                               "Draw the base circle, the three-term curve and the push/pull "
-                               "points of the selected k over the curve editor.",
-                               PUSH_PULL_HELP, checkable=True)
-    acts["teaching"].toggled.connect(lambda on: doc.set_view(teaching_overlay=on))
     return acts
 
 
-def sync_actions(acts: dict[str, QAction], view: dict, doc_view: dict) -> None:
+def sync_actions(acts: dict[str, QAction], view: dict) -> None:
     """Check states from the pane's view values (signals blocked by the caller)."""
     acts["log"].setChecked(bool(view["spectrum_log"]))
     acts["degrees"].setChecked(bool(view["spectrum_degrees"]))
@@ -104,7 +99,6 @@ def sync_actions(acts: dict[str, QAction], view: dict, doc_view: dict) -> None:
     r = str(view["spectrum_range"])
     if f"range_{r}" in acts:
         acts[f"range_{r}"].setChecked(True)
-    acts["teaching"].setChecked(bool(doc_view.get("teaching_overlay", True)))
 
 
 def update_texts(acts: dict[str, QAction], k: str, other_name: str) -> None:

@@ -49,11 +49,13 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self._log = False
         self._degrees = True
         self._which_color = shape_color("start")
-        self._k = np.zeros(0, dtype=int)
         self._c = np.zeros(0, dtype=complex)
         self._amp = np.zeros(0)
-        self._ghost_k: np.ndarray | None = None
         self._ghost_c: np.ndarray | None = None
+        self._auto_y = True
+        self._y_range = (0.0, 0.0)
+        self._shown_top = 1.0
+        self._ghost_top = -np.inf
         self._selected = 1
         self._floor = 1e-12
         self._shown_k = np.zeros(0, dtype=int)
@@ -80,8 +82,8 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self.phase_plot.setMouseEnabled(x=True, y=False)
         self.amp_vb = self.amp_plot.getViewBox()
         self.phase_vb = self.phase_plot.getViewBox()
-        self.amp_vb.setAutoVisible(y=True)
-        self.amp_vb.enableAutoRange(axis="y", enable=True)
+        # y is fitted here (cheaper than pyqtgraph's auto-range over every item's bounds)
+        self.amp_vb.enableAutoRange(enable=False)
         self.phase_vb.enableAutoRange(enable=False)
 
         ghost = shape_color("end", GHOST_ALPHA)
@@ -123,6 +125,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self.set_degrees(True)
         self.amp_vb.sigXRangeChanged.connect(self._on_range)
         self.amp_vb.sigResized.connect(self._on_range)
+        self.amp_vb.sigRangeChangedManually.connect(self._on_manual_range)
 
     # -- coordinates -----------------------------------------------------------------
     def amp_to_y(self, a):
@@ -165,7 +168,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
             return
         self._log = bool(on)
         self.amp_plot.getAxis("left").setLogMode(self._log)
-        self.amp_vb.enableAutoRange(axis="y", enable=True)
+        self._auto_y = True
         self.redraw()
 
     def set_degrees(self, on: bool) -> None:
@@ -198,27 +201,25 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
                 line.show()
 
     def freeze_y(self, frozen: bool) -> bool:
-        """Stop (or resume) y auto-ranging so a drag maps the cursor steadily.
+        """Stop (or resume) fitting y so a drag maps the cursor steadily.
 
-        Returns whether auto-range was on before (to restore it after the drag)."""
-        was = bool(self.amp_vb.state["autoRange"][1])
-        if frozen:
-            self.amp_vb.disableAutoRange(axis="y")
+        Returns whether fitting was on before (pass it back to resume after the drag)."""
+        was = self._auto_y
+        self._auto_y = False if frozen else was
         return was
 
     # -- data ---------------------------------------------------------------------------
-    def set_spectrum(self, k_sorted: np.ndarray, c_sorted: np.ndarray) -> None:
-        """The spectrum to show, sorted by k (ascending)."""
-        self._k = k_sorted
-        self._c = c_sorted
-        self._amp = np.abs(c_sorted)
-        nz = self._amp[k_sorted != 0]
-        top = float(nz.max()) if nz.size else 0.0
+    def set_spectrum(self, c: np.ndarray) -> None:
+        """The spectrum to show, in FFT order (``c[k]`` is c(k)); not copied."""
+        self._c = c
+        self._amp = np.abs(c)
+        top = float(self._amp[1:].max()) if c.size > 1 else 0.0
         self._floor = top * 10.0 ** (-LOG_DECADES) if top > 0 else 1e-300
         self.redraw()
 
-    def set_ghost(self, k_sorted: np.ndarray | None, c_sorted: np.ndarray | None) -> None:
-        self._ghost_k, self._ghost_c = k_sorted, c_sorted
+    def set_ghost(self, c: np.ndarray | None) -> None:
+        """The other shape's spectrum (FFT order), or None for no ghost."""
+        self._ghost_c = c
         self._draw_ghost()
 
     def set_selected(self, k: int) -> None:
@@ -229,81 +230,118 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         """The k currently drawn (after clipping and downsampling)."""
         return self._shown_k
 
+    def set_auto_y(self, on: bool) -> None:
+        """Fit the amplitude axis to the visible stems after each change (off: the user's
+        own y zoom stays)."""
+        self._auto_y = bool(on)
+        if on:
+            self._fit_y()
+
     # -- drawing ------------------------------------------------------------------------
     def _on_range(self, *args) -> None:
         self.redraw()
         self.sigViewChanged.emit()
 
-    def _visible(self, k: np.ndarray, amp: np.ndarray, drop_zero: bool = True) -> np.ndarray:
-        """Indices into the sorted arrays of what to draw: in view, peak-downsampled."""
-        if k.size == 0:
+    def _on_manual_range(self, mask) -> None:
+        if mask is None or (len(mask) > 1 and mask[1]):
+            self._auto_y = False
+
+    def _visible(self, amp: np.ndarray) -> np.ndarray:
+        """The k to draw (sorted): those in view, k = 0 left out, peak-downsampled to the
+        pixel width when there are more than twice as many as pixels."""
+        n = amp.size
+        if n == 0:
             return np.zeros(0, dtype=int)
+        kmin, kmax = -((n - 1) // 2), n // 2
         (x0, x1), _ = self.amp_vb.viewRange()
-        k0 = int(k[0])
-        lo = int(np.clip(np.ceil(x0) - k0, 0, k.size))
-        hi = int(np.clip(np.floor(x1) - k0 + 1, 0, k.size))
-        idx = np.arange(lo, hi)
-        if drop_zero and k0 <= 0 <= k0 + k.size - 1 and lo <= -k0 < hi:
-            idx = np.delete(idx, -k0 - lo)
+        lo = int(max(np.ceil(x0), kmin))
+        hi = int(min(np.floor(x1), kmax))
+        ks = np.arange(lo, hi + 1)
+        if lo <= 0 <= hi:
+            ks = np.delete(ks, -lo)
         width = max(64, int(self.amp_vb.width()))
-        if idx.size > 2 * width:
-            per = int(np.ceil(idx.size / width))
-            pad = (-idx.size) % per
-            a = np.concatenate([amp[idx], np.full(pad, -1.0)]).reshape(-1, per)
+        if ks.size > 2 * width:
+            per = int(np.ceil(ks.size / width))
+            pad = (-ks.size) % per
+            a = np.concatenate([amp[ks % n], np.full(pad, -1.0)]).reshape(-1, per)
             pick = np.argmax(a, axis=1) + np.arange(a.shape[0]) * per
-            idx = np.concatenate([idx, np.zeros(pad, dtype=int)])[pick]
-        return idx
+            ks = np.concatenate([ks, np.zeros(pad, dtype=int)])[pick]
+            k = self._selected
+            if lo <= k <= hi and k != 0 and k not in ks:  # the selection stays grabbable
+                ks = np.insert(ks, np.searchsorted(ks, k), k)
+        return ks
+
+    def _base(self) -> float:
+        return float(np.log10(self._floor)) if self._log else 0.0
 
     def redraw(self) -> None:
         """Redraw stems, tips and phase points from the stored spectrum."""
-        idx = self._visible(self._k, self._amp)
-        kx = self._k[idx].astype(float)
-        ya = self.amp_to_y(self._amp[idx])
-        base = float(np.log10(self._floor)) if self._log else 0.0
-        x2, y2 = _stems(kx, ya, base)
-        self.stems.setData(x2, y2)
-        self.tips.set_handles(kx, ya, self._k[idx])
+        ks = self._visible(self._amp)
+        idx = ks % max(self._c.size, 1)
+        amp = self._amp[idx]
+        kx = ks.astype(float)
+        ya = self.amp_to_y(amp)
+        self.stems.setData(*_stems(kx, ya, self._base()))
+        self.tips.set_handles(kx, ya, ks)
         # phases of negligible coefficients are rounding noise: not drawn
-        sig = self._amp[idx] > self._floor * 1e3
-        self.phase_points.set_handles(kx[sig], self.phase_to_y(np.angle(self._c[idx][sig])),
-                                      self._k[idx][sig])
-        self._shown_k = self._k[idx]
+        sig = amp > self._floor * 1e3
+        self.phase_points.set_handles(kx[sig], self.phase_to_y(np.angle(self._c[idx[sig]])),
+                                      ks[sig])
+        self._shown_k = ks
+        self._shown_top = float(ya.max()) if ya.size else 1.0
         self._draw_ghost()
         self._draw_selection()
+        if self._auto_y:
+            self._fit_y()
+
+    def _fit_y(self) -> None:
+        """Amplitude axis from the floor (or 0) to the tallest visible stem, ghost included."""
+        top = max(self._shown_top, self._ghost_top if self._ghost_c is not None else -np.inf)
+        base = self._base()
+        if not np.isfinite(top) or top <= base:
+            top = base + 1.0
+        pad = 0.08 * (top - base)
+        lo, hi = base - (0.02 * (top - base) if not self._log else 0.0), top + pad
+        if (lo, hi) != self._y_range:
+            self._y_range = (lo, hi)
+            self.amp_vb.setYRange(lo, hi, padding=0)
 
     def _draw_ghost(self) -> None:
-        if self._ghost_k is None or self._ghost_c is None:
-            for item in (self.ghost_stems, self.ghost_tips, self.ghost_phase):
-                item.setData([], [])
-                item.hide()
+        items = (self.ghost_stems, self.ghost_tips, self.ghost_phase)
+        if self._ghost_c is None:
+            if self.ghost_stems.isVisible():
+                for item in items:
+                    item.setData([], [])
+                    item.hide()
             return
-        amp = np.abs(self._ghost_c)
-        idx = self._visible(self._ghost_k, amp)
-        kx = self._ghost_k[idx].astype(float)
-        ya = self.amp_to_y(amp[idx])
-        base = float(np.log10(self._floor)) if self._log else 0.0
-        self.ghost_stems.setData(*_stems(kx, ya, base))
+        amp_all = np.abs(self._ghost_c)
+        ks = self._visible(amp_all)
+        idx = ks % self._ghost_c.size
+        amp = amp_all[idx]
+        kx = ks.astype(float)
+        ya = self.amp_to_y(amp)
+        self.ghost_stems.setData(*_stems(kx, ya, self._base()))
         self.ghost_tips.setData(kx, ya)
-        sig = amp[idx] > self._floor * 1e3
-        self.ghost_phase.setData(kx[sig], self.phase_to_y(np.angle(self._ghost_c[idx][sig])))
-        for item in (self.ghost_stems, self.ghost_tips, self.ghost_phase):
+        sig = amp > self._floor * 1e3
+        self.ghost_phase.setData(kx[sig], self.phase_to_y(np.angle(self._ghost_c[idx[sig]])))
+        self._ghost_top = float(ya.max()) if ya.size else -np.inf
+        for item in items:
             item.show()
 
     def _draw_selection(self) -> None:
         k = self._selected
         self.sel_line_amp.setValue(k)
         self.sel_line_phase.setValue(k)
-        if self._k.size == 0 or not (self._k[0] <= k <= self._k[-1]) or k == 0:
+        n = self._c.size
+        if n == 0 or not (-((n - 1) // 2) <= k <= n // 2) or k == 0:
             for item in (self.sel_stem, self.sel_tip, self.sel_phase):
                 item.setData([], [])
             return
-        i = k - int(self._k[0])
-        a = float(self._amp[i])
+        a = float(self._amp[k])
         y = float(self.amp_to_y(a))
-        base = float(np.log10(self._floor)) if self._log else 0.0
-        self.sel_stem.setData([k, k], [base, y])
+        self.sel_stem.setData([k, k], [self._base(), y])
         self.sel_tip.setData([k], [y])
         if a > self._floor * 1e3:
-            self.sel_phase.setData([k], [float(self.phase_to_y(np.angle(self._c[i])))])
+            self.sel_phase.setData([k], [float(self.phase_to_y(np.angle(self._c[k])))])
         else:
             self.sel_phase.setData([], [])

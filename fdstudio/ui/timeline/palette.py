@@ -37,3 +37,20 @@ def frame_color(t: float, alpha: int = 255) -> QColor:
     c = QColor.fromHsvF(h, s0 + t * (s1 - s0), v0 + t * (v1 - v0))
     c.setAlpha(alpha)
     return c
+
+
+def plot_colors() -> tuple[QColor, QColor]:
+    """(background, foreground) for plots, from the application palette (light or dark)."""
+    from PySide6.QtGui import QGuiApplication, QPalette
+
+    app = QGuiApplication.instance()
+    pal = app.palette() if app is not None else QPalette()
+    return pal.color(QPalette.ColorRole.Base), pal.color(QPalette.ColorRole.Text)
+
+
+def style_plot(plot, foreground: QColor) -> None:
+    """Axes and title of a pyqtgraph PlotItem in the palette's text colour."""
+    for name in ("left", "bottom"):
+        ax = plot.getAxis(name)
+        ax.setPen(foreground)
+        ax.setTextPen(foreground)

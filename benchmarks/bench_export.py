@@ -1,0 +1,146 @@
+"""PNG export of 200 frames at 1024×1024: FD Studio's exporter against a plain matplotlib loop.
+
+Issue 5 §4: frames per second of ``fdstudio.io.export.export_frames`` (QPainter,
+antialiased, fill + outline, one fixed view; PNG written by our encoder in a worker
+thread while the next frame is drawn) against a plain matplotlib loop on the same frames
+(Agg backend, one figure reused: ``ax.clear(); ax.fill(x, y); fig.savefig(...)`` per
+frame, 1024×1024 pixels, the same fixed view, fill and outline) — target at least 4×.
+A second, naive matplotlib loop (a new figure per frame, ``plt.close`` after) is shown
+for reference. The runs alternate (ours, matplotlib, ours, …) so both see the same
+machine; each number is the median over the repeats. ``BENCH_QUICK=1``: 40 frames.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from fdstudio import core
+
+TITLE = "Export: PNG sequence vs matplotlib"
+QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
+SIZE = 1024
+TARGET = 4.0
+
+
+def _frames(n: int, count: int) -> np.ndarray:
+    a, b = core.match_pair(core.preset(f"star:5@{n}"), core.preset(f"heart@{n}"))
+    return core.interpolate(a, b, count - 1, "hfs", law="linear", ratio=3.0)
+
+
+def _ours(frames: np.ndarray, folder: Path) -> float:
+    from fdstudio.io.export import ExportOptions, export_frames
+    from fdstudio.io.render import Style
+
+    style = Style(width=SIZE, height=SIZE, margin=24, stroke_width=2.0, stroke="#1b1b1b",
+                  fill="#f0a860", background="#ffffff")
+    t0 = time.perf_counter()
+    export_frames(frames, folder / "frame.png", "png", ExportOptions(style=style, overwrite=True))
+    return time.perf_counter() - t0
+
+
+def _mpl_setup():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _limits(frames: np.ndarray):
+    x0, x1 = float(frames.real.min()), float(frames.real.max())
+    y0, y1 = float(frames.imag.min()), float(frames.imag.max())
+    pad = 24 / (SIZE - 48) * max(x1 - x0, y1 - y0)
+    return (x0 - pad, x1 + pad), (y0 - pad, y1 + pad)
+
+
+def _mpl_reused(frames: np.ndarray, folder: Path) -> float:
+    plt = _mpl_setup()
+    xl, yl = _limits(frames)
+    fig = plt.figure(figsize=(SIZE / 100, SIZE / 100), dpi=100)
+    ax = fig.add_axes((0, 0, 1, 1))
+    t0 = time.perf_counter()
+    for q, z in enumerate(frames):
+        ax.clear()
+        ax.set_axis_off()
+        ax.fill(z.real, z.imag, facecolor="#f0a860", edgecolor="#1b1b1b", linewidth=1.5)
+        ax.set_xlim(*xl)
+        ax.set_ylim(*yl)
+        ax.set_aspect("equal")
+        fig.savefig(folder / f"mpl_{q:04d}.png", dpi=100)
+    elapsed = time.perf_counter() - t0
+    plt.close(fig)
+    return elapsed
+
+
+def _mpl_naive(frames: np.ndarray, folder: Path) -> float:
+    plt = _mpl_setup()
+    xl, yl = _limits(frames)
+    t0 = time.perf_counter()
+    for q, z in enumerate(frames):
+        fig, ax = plt.subplots(figsize=(SIZE / 100, SIZE / 100), dpi=100)
+        ax.fill(z.real, z.imag, facecolor="#f0a860", edgecolor="#1b1b1b", linewidth=1.5)
+        ax.set_xlim(*xl)
+        ax.set_ylim(*yl)
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+        fig.savefig(folder / f"naive_{q:04d}.png", dpi=100)
+        plt.close(fig)
+    return time.perf_counter() - t0
+
+
+def _check(folder: Path) -> str:
+    from PIL import Image
+
+    ours = Image.open(folder / "frame_0010.png")
+    theirs = Image.open(folder / "mpl_0010.png")
+    a = np.asarray(ours.convert("L")) < 250
+    b = np.asarray(theirs.convert("L")) < 250
+    iou = float((a & b).sum() / max((a | b).sum(), 1))
+    return f"{ours.size[0]}×{ours.size[1]} vs {theirs.size[0]}×{theirs.size[1]}, ink IoU {iou:.2f}"
+
+
+def run() -> list[dict]:
+    count = 40 if QUICK else 200
+    repeats = 1 if QUICK else 3
+    rows = []
+    for n in (256, 1024, 4096):
+        frames = _frames(n, count)
+        tmp = Path(tempfile.mkdtemp(prefix="fdstudio-bench-export-"))
+        try:
+            ours, mpl = [], []
+            _ours(frames[:5], tmp)  # warm-up: Qt, thread pool
+            for _ in range(repeats):
+                ours.append(_ours(frames, tmp))
+                mpl.append(_mpl_reused(frames, tmp))
+            naive = _mpl_naive(frames, tmp) if n == 1024 and not QUICK else None
+            check = _check(tmp)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+        fps_ours = count / statistics.median(ours)
+        fps_mpl = count / statistics.median(mpl)
+        ratio = fps_ours / fps_mpl
+        row = {
+            "N": n, "frames": count, "size": f"{SIZE}²",
+            "fdstudio fps": round(fps_ours, 1), "matplotlib fps": round(fps_mpl, 1),
+            "speed-up": round(ratio, 2), "target": f"≥ {TARGET:g}×",
+            "met": "yes" if ratio >= TARGET else "NO",
+        }
+        if naive is not None:
+            row["naive mpl fps"] = round(count / naive, 1)
+        row["check"] = check
+        rows.append(row)
+    return rows
+
+
+if __name__ == "__main__":
+    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    for r in run():
+        print(r)

@@ -1,0 +1,360 @@
+"""File ▸ Export…: choose a format and its options, then write with progress and cancel.
+
+The writing itself is :func:`fdstudio.io.export.export_frames` (and ``export_pair``), the
+same code path as ``fdstudio export``. Existing files are replaced only after asking;
+a cancelled or failed export leaves no partial file.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from pathlib import Path
+
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QColor
+from PySide6.QtWidgets import (
+    QApplication,
+    QCheckBox,
+    QColorDialog,
+    QComboBox,
+    QDialog,
+    QDialogButtonBox,
+    QDoubleSpinBox,
+    QFileDialog,
+    QFormLayout,
+    QHBoxLayout,
+    QLineEdit,
+    QMessageBox,
+    QProgressDialog,
+    QPushButton,
+    QSpinBox,
+    QVBoxLayout,
+    QWidget,
+)
+
+from fdstudio.io import export as ex
+from fdstudio.io.render import Style
+
+__all__ = ["ExportDialog", "run_export", "perform_export"]
+
+_IMAGE = ("png", "svg", "gif", "mp4", "sheet-png", "sheet-svg", "sheet-pdf")
+_ANIMATED = ("gif", "mp4")
+_SHEETS = ("sheet-png", "sheet-svg", "sheet-pdf")
+_PAIRS = ("pair-npz", "pair-json")
+
+#: The last choices of this session, so a second export starts where the first ended.
+_last: dict = {}
+
+
+class _ColourButton(QPushButton):
+    def __init__(self, colour: str, tip: str) -> None:
+        super().__init__()
+        self.setToolTip(tip)
+        self.setFixedWidth(64)
+        self.set_colour(colour)
+        self.clicked.connect(self._pick)
+
+    def set_colour(self, colour: str) -> None:
+        self._colour = QColor(colour).name()
+        self.setStyleSheet(f"background-color: {self._colour}; border: 1px solid gray;")
+
+    def colour(self) -> str:
+        return self._colour
+
+    def _pick(self) -> None:
+        c = QColorDialog.getColor(QColor(self._colour), self, self.toolTip())
+        if c.isValid():
+            self.set_colour(c.name())
+
+
+class ExportDialog(QDialog):
+    """The export options; :meth:`request` reads them back."""
+
+    def __init__(self, document, parent: QWidget | None = None, fmt: str | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.setWindowTitle("Export")
+        frames = document.settings.frames
+        self.format = QComboBox()
+        video = ex.video_available()
+        for key, (label, ending) in ex.FORMATS.items():
+            self.format.addItem(f"{label} ({ending})", key)
+            if key == "mp4" and not video:
+                i = self.format.count() - 1
+                self.format.model().item(i).setEnabled(False)
+                self.format.setItemData(i, "Install the optional extra: pip install "
+                                           "fdstudio[video] (imageio-ffmpeg)",
+                                        Qt.ItemDataRole.ToolTipRole)
+        self.path = QLineEdit()
+        self.path.setToolTip("Where to write; a sequence writes NAME_0000.png … next to NAME")
+        browse = QPushButton("Browse…")
+        browse.clicked.connect(self._browse)
+        self.width_ = self._spin(16, 16384, 800, "Image width in pixels (a contact sheet's "
+                                 "whole width)")
+        self.height_ = self._spin(16, 16384, 800, "Image height in pixels")
+        self.margin = self._spin(0, 2000, 24, "Empty border around the drawing, pixels")
+        self.stroke_width = QDoubleSpinBox()
+        self.stroke_width.setRange(0, 100)
+        self.stroke_width.setValue(2.0)
+        self.stroke_width.setToolTip("Outline width in pixels (0: no outline)")
+        self.stroke = _ColourButton("#1b1b1b", "Outline colour")
+        self.fill_on = QCheckBox("fill")
+        self.fill = _ColourButton("#f0a860", "Fill colour")
+        self.background = _ColourButton("#ffffff", "Background colour")
+        self.transparent = QCheckBox("transparent")
+        self.transparent.setToolTip("No background (PNG, GIF and SVG keep the transparency)")
+        self.first = self._spin(0, frames, 0, "First frame exported")
+        self.last = self._spin(0, frames, frames, "Last frame exported")
+        self.step = self._spin(1, max(frames, 1), 1, "Export every n-th frame")
+        self.fps = QDoubleSpinBox()
+        self.fps.setRange(0.5, 120)
+        self.fps.setValue(float(document.view.get("fps", 12.0)))
+        self.fps.setToolTip("Frames per second of the GIF or video")
+        self.fixed_view = QCheckBox("one view for all frames")
+        self.fixed_view.setChecked(True)
+        self.fixed_view.setToolTip("Fit the bounding box of every frame, so nothing jumps")
+        self.columns = self._spin(0, 1000, 0, "Contact sheet columns (0: a near-square grid)")
+        self.columns.setSpecialValueText("auto")
+        self.labels = QCheckBox("frame numbers")
+        self.labels.setChecked(True)
+
+        form = QFormLayout()
+        form.addRow("Format", self.format)
+        row = QHBoxLayout()
+        row.addWidget(self.path, 1)
+        row.addWidget(browse)
+        form.addRow("File", row)
+        form.addRow("Size", self._row(self.width_, self.height_))
+        form.addRow("Margin", self.margin)
+        form.addRow("Outline", self._row(self.stroke_width, self.stroke))
+        form.addRow("Fill", self._row(self.fill_on, self.fill))
+        form.addRow("Background", self._row(self.background, self.transparent))
+        form.addRow("Frames", self._row(self.first, self.last, self.step))
+        form.addRow("Speed", self.fps)
+        form.addRow("View", self.fixed_view)
+        form.addRow("Contact sheet", self._row(self.columns, self.labels))
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok
+                                   | QDialogButtonBox.StandardButton.Cancel)
+        buttons.button(QDialogButtonBox.StandardButton.Ok).setText("Export")
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        lay = QVBoxLayout(self)
+        lay.addLayout(form)
+        lay.addWidget(buttons)
+
+        self._restore(fmt)
+        self.format.currentIndexChanged.connect(self._on_format)
+        self._on_format()
+
+    @staticmethod
+    def _spin(lo: int, hi: int, value: int, tip: str) -> QSpinBox:
+        s = QSpinBox()
+        s.setRange(lo, hi)
+        s.setValue(value)
+        s.setToolTip(tip)
+        return s
+
+    @staticmethod
+    def _row(*widgets: QWidget) -> QHBoxLayout:
+        row = QHBoxLayout()
+        for w in widgets:
+            row.addWidget(w)
+        row.addStretch(1)
+        return row
+
+    def _restore(self, fmt: str | None) -> None:
+        for key, value in _last.items():
+            w = getattr(self, key, None)
+            if isinstance(w, QSpinBox | QDoubleSpinBox) and key not in ("first", "last", "step"):
+                w.setValue(value)
+            elif isinstance(w, QCheckBox):
+                w.setChecked(value)
+            elif isinstance(w, _ColourButton):
+                w.set_colour(value)
+        key = fmt or _last.get("format", "png")
+        i = self.format.findData(key)
+        self.format.setCurrentIndex(max(i, 0))
+        self.path.setText(_last.get("path_" + self.fmt()) or self._default_path())
+
+    def fmt(self) -> str:
+        return self.format.currentData()
+
+    def _default_path(self) -> str:
+        doc_path = self.document.path
+        folder = Path(doc_path).parent if doc_path else Path.home()
+        stem = Path(doc_path).stem if doc_path else "morph"
+        ending = ex.FORMATS[self.fmt()][1]
+        if self.fmt() in ("png", "svg"):
+            return str(folder / f"{stem}-frames" / f"frame{ending}")
+        return str(folder / f"{stem}{ending}")
+
+    def _on_format(self) -> None:
+        fmt = self.fmt()
+        path = Path(self.path.text() or self._default_path())
+        ending = ex.FORMATS[fmt][1]
+        name = path.name
+        for _, e in sorted(ex.FORMATS.values(), key=lambda v: -len(v[1])):
+            if name.lower().endswith(e):
+                name = name[: -len(e)]
+                break
+        self.path.setText(str(path.with_name(name + ending)))
+        image = fmt in _IMAGE
+        for w in (self.width_, self.margin, self.stroke_width, self.stroke, self.fill_on,
+                  self.fill, self.background, self.transparent, self.fixed_view):
+            w.setEnabled(image)
+        self.height_.setEnabled(image and fmt not in _SHEETS)
+        self.fps.setEnabled(fmt in _ANIMATED)
+        self.columns.setEnabled(fmt in _SHEETS)
+        self.labels.setEnabled(fmt in _SHEETS)
+        for w in (self.first, self.last, self.step):
+            w.setEnabled(fmt not in _PAIRS)
+
+    def _browse(self) -> None:
+        fmt = self.fmt()
+        label, ending = ex.FORMATS[fmt]
+        name, _ = QFileDialog.getSaveFileName(self, "Export to", self.path.text(),
+                                              f"{label} (*{ending})",
+                                              options=QFileDialog.Option.DontConfirmOverwrite)
+        if name:
+            if not name.lower().endswith(ending):
+                name += ending
+            self.path.setText(name)
+
+    def request(self) -> tuple[str, str, ex.ExportOptions]:
+        """(format, path, options) as chosen; raises ValueError for impossible choices."""
+        style = Style(
+            width=self.width_.value(), height=self.height_.value(),
+            margin=float(self.margin.value()), stroke_width=self.stroke_width.value(),
+            stroke=self.stroke.colour(), fill=self.fill.colour() if self.fill_on.isChecked()
+            else None,
+            background=None if self.transparent.isChecked() else self.background.colour(),
+        )
+        opts = ex.ExportOptions(
+            style=style, first=self.first.value(), last=self.last.value(),
+            step=self.step.value(), fps=self.fps.value(), fixed_view=self.fixed_view.isChecked(),
+            columns=self.columns.value() or None, labels=self.labels.isChecked(),
+            meta={"settings": self.document.settings.to_dict()},
+        )
+        return self.fmt(), self.path.text().strip(), opts
+
+    def remember(self) -> None:
+        for key in ("width_", "height_", "margin", "stroke_width", "fps", "columns"):
+            _last[key] = getattr(self, key).value()
+        for key in ("fill_on", "transparent", "fixed_view", "labels"):
+            _last[key] = getattr(self, key).isChecked()
+        for key in ("stroke", "fill", "background"):
+            _last[key] = getattr(self, key).colour()
+        _last["format"] = self.fmt()
+        _last["path_" + self.fmt()] = self.path.text()
+
+
+def _frames(document):
+    try:
+        from fdstudio.ui.timeline.frames import frame_store
+
+        z = frame_store(document).frames()
+    except ImportError:  # pragma: no cover
+        z = None
+    return document.sequence() if z is None else z
+
+
+def perform_export(parent: QWidget | None, document, fmt: str, path: str,
+                   options: ex.ExportOptions) -> bool:
+    """Write with a progress dialog; ask before replacing files. Returns True if written."""
+    if not path:
+        QMessageBox.warning(parent, "Export", "Choose a file to export to.")
+        return False
+    frames = None
+    try:
+        if fmt in _PAIRS:
+            targets = [Path(path)]
+        else:
+            frames = _frames(document)
+            targets = ex.planned_outputs(path, fmt, ex.frame_indices(frames.shape[0], options))
+    except (ex.ExportError, ValueError) as exc:
+        QMessageBox.warning(parent, "Export", str(exc))
+        return False
+    existing = [p for p in targets if p.exists()]
+    if existing:
+        what = (f"{existing[0].name} already exists." if len(existing) == 1
+                else f"{len(existing)} of the files (such as {existing[0].name}) already exist.")
+        answer = QMessageBox.question(
+            parent, "Replace files?", f"{what}\nReplace them?",
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+            QMessageBox.StandardButton.No,
+        )
+        if answer != QMessageBox.StandardButton.Yes:
+            return False
+        options = dataclasses.replace(options, overwrite=True)
+    folder = targets[0].parent
+    made_folder = not folder.exists()
+    if made_folder:
+        try:
+            folder.mkdir(parents=True)
+        except OSError as exc:
+            QMessageBox.warning(parent, "Export", f"Cannot make the folder {folder}: {exc}")
+            return False
+    dialog = QProgressDialog("Exporting…", "Cancel", 0, 100, parent)
+    dialog.setWindowTitle("Export")
+    dialog.setWindowModality(Qt.WindowModality.WindowModal)
+    dialog.setMinimumDuration(300)
+    dialog.setAutoClose(False)
+    dialog.setAutoReset(False)
+
+    def progress(done: int, total: int) -> bool:
+        dialog.setMaximum(max(total, 1))
+        dialog.setValue(min(done, total))
+        dialog.setLabelText(f"Exporting {done}/{total}…")
+        QApplication.processEvents()
+        return not dialog.wasCanceled()
+
+    ok = False
+    try:
+        if fmt in _PAIRS:
+            a, b = document.matched_pair()
+            ex.export_pair(a, b, path, fmt, overwrite=options.overwrite, meta=options.meta)
+        else:
+            ex.export_frames(frames, path, fmt, options, progress)
+        ok = True
+    except ex.ExportCancelled:
+        ok = False
+    except (ex.ExportError, ValueError, OSError) as exc:
+        QMessageBox.warning(parent, "Export failed", str(exc))
+    finally:
+        dialog.close()
+        dialog.deleteLater()
+        if not ok and made_folder:
+            try:
+                os.rmdir(folder)  # only if still empty
+            except OSError:
+                pass
+    return ok
+
+
+def run_export(parent: QWidget | None, document, fmt: str | None = None) -> bool:
+    """Show the export dialog and write what it asks for.
+
+    Parameters
+    ----------
+    parent : the window the dialogs belong to.
+    document : the Document whose frames (or matched pair) are written.
+    fmt : a format key of :data:`fdstudio.io.export.FORMATS` to start with.
+
+    Returns
+    -------
+    True when files were written.
+    """
+    dlg = ExportDialog(document, parent, fmt)
+    try:
+        while dlg.exec() == QDialog.DialogCode.Accepted:
+            try:
+                fmt_, path, options = dlg.request()
+            except ValueError as exc:
+                QMessageBox.warning(dlg, "Export", str(exc))
+                continue
+            dlg.remember()
+            return perform_export(parent, document, fmt_, path, options)
+        return False
+    finally:
+        dlg.deleteLater()

@@ -1,0 +1,211 @@
+"""Two modes side by side on the same shapes, playing in sync (e.g. HFS against casting,
+the paper's Fig. 4 against Fig. 3).
+
+The left view shows the document's own frames, the right one the same matched pair under
+the same settings in another mode (and optionally another Q). Both follow
+``document.frame``; with a different Q the other side shows the frame at the same
+progress, ``q' = round(q · Q'/Q)``. The other sequence is computed only while the view
+is shown, off the GUI thread when large.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
+
+from fdstudio.core import SettingsError
+
+from .controls import MODE_LABELS
+from .frames import SequenceComputer, frame_store
+from .palette import CROSSING_COLOR, frame_color, plot_colors
+
+__all__ = ["CompareView", "mapped_frame", "default_compare_mode"]
+
+
+def mapped_frame(q: int, frames: int, other_frames: int) -> int:
+    """The frame of a Q'-step sequence at the progress of frame q of a Q-step one."""
+    if frames <= 0:
+        return 0
+    return int(min(max(round(q * other_frames / frames), 0), other_frames))
+
+
+def default_compare_mode(mode: str) -> str:
+    """What to compare a mode with by default: casting against HFS, anything else
+    against casting (the paper's Figs. 3 and 4)."""
+    return "hfs" if mode == "cast" else "cast"
+
+
+class _Side(pg.PlotWidget):
+    def __init__(self) -> None:
+        bg, self._fg = plot_colors()
+        super().__init__(background=bg)
+        self.setMenuEnabled(False)
+        self.hideButtons()
+        self.setAspectLocked(True)
+        self.hideAxis("left")
+        self.hideAxis("bottom")
+        self.setMouseEnabled(x=False, y=False)
+        self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
+        self.addItem(self.curve)
+        self.setMinimumSize(140, 120)
+
+    def show_frame(self, z: np.ndarray | None, t: float, title: str, crosses: bool) -> None:
+        if z is None:
+            self.curve.setData([], [])
+        else:
+            closed = np.concatenate((z, z[:1]))
+            col = frame_color(t)
+            self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2))
+        colour = CROSSING_COLOR.name() if crosses else self._fg.name()
+        self.setTitle(title, size="9pt", color=colour)
+
+
+class CompareView(QWidget):
+    """The document's mode and another one, at the same frame (or the same progress)."""
+
+    def __init__(self, document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.store = frame_store(document)
+        self.other = SequenceComputer(self)
+        self.mode = QComboBox()
+        for key, label in MODE_LABELS.items():
+            self.mode.addItem(label, key)
+        self.mode.setToolTip("The mode shown on the right, on the same shapes and settings")
+        self.frames = QSpinBox()
+        self.frames.setRange(0, 100_000)
+        self.frames.setSpecialValueText("same Q")
+        self.frames.setKeyboardTracking(False)
+        self.frames.setToolTip("Q of the right-hand sequence (same Q: frame for frame; "
+                               "otherwise the frame at the same progress q/Q)")
+        self.note = QLabel()
+        self.left = _Side()
+        self.right = _Side()
+        self.right.setXLink(self.left)
+        self.right.setYLink(self.left)
+        head = QHBoxLayout()
+        head.addWidget(QLabel("compare with"))
+        head.addWidget(self.mode)
+        head.addWidget(QLabel("Q"))
+        head.addWidget(self.frames)
+        head.addWidget(self.note, 1)
+        sides = QHBoxLayout()
+        sides.addWidget(self.left)
+        sides.addWidget(self.right)
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.addLayout(head)
+        lay.addLayout(sides, 1)
+        self.mode.activated.connect(
+            lambda _i: document.set_view(compare_mode=self.mode.currentData()))
+        self.frames.valueChanged.connect(lambda v: document.set_view(compare_frames=int(v)))
+        self.store.frames_ready.connect(self._on_own_frames)
+        self.store.quality_ready.connect(self._redraw)
+        self.other.frames_ready.connect(self._on_other_frames)
+        self.other.quality_ready.connect(self._redraw)
+        self.other.failed.connect(self._on_failed)
+        document.frame_changed.connect(self._redraw)
+        document.view_changed.connect(self._on_view_changed)
+        document.sequence_changed.connect(self._recompute)
+        self._key = None
+        self._on_view_changed()
+
+    # -- settings of the right-hand side -----------------------------------------
+    def other_mode(self) -> str:
+        view = self.document.view
+        mode = view.get("compare_mode") or default_compare_mode(self.document.settings.mode)
+        return mode if mode in MODE_LABELS else "cast"
+
+    def other_frames(self) -> int:
+        q = int(self.document.view.get("compare_frames") or 0)
+        return q if q > 0 else self.document.settings.frames
+
+    def other_settings(self):
+        s = self.document.settings
+        q = self.other_frames()
+        changes = {"mode": self.other_mode(), "frames": q}
+        if q != s.frames:
+            changes["phases"] = None
+        return s.replace(**changes)
+
+    def _on_view_changed(self) -> None:
+        for w in (self.mode, self.frames):
+            w.blockSignals(True)
+        i = self.mode.findData(self.other_mode())
+        self.mode.setCurrentIndex(max(i, 0))
+        self.frames.setValue(int(self.document.view.get("compare_frames") or 0))
+        for w in (self.mode, self.frames):
+            w.blockSignals(False)
+        self._recompute()
+
+    def showEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        super().showEvent(event)
+        self._recompute()
+
+    def _recompute(self) -> None:
+        if not self.isVisible():
+            self._key = None  # recompute when shown
+            return
+        try:
+            settings = self.other_settings()
+        except SettingsError as exc:
+            self.other.clear()
+            self._on_failed(str(exc))
+            return
+        pair = self.document.matched_pair()
+        key = (id(pair), settings)
+        if key == self._key:
+            return
+        self._key = key
+        self.note.setText("")
+        self.other.request(pair, settings)
+        self._fit()
+        self._redraw()
+
+    def _on_failed(self, message: str) -> None:
+        self.note.setText(message)
+        self.note.setStyleSheet("color: #d62728;")
+        self._redraw()
+
+    # -- drawing ------------------------------------------------------------------
+    def _fit(self) -> None:
+        boxes = [z for z in (self.store.frames(), self.other.frames()) if z is not None]
+        if not boxes:
+            return
+        x0 = min(float(z.real.min()) for z in boxes)
+        x1 = max(float(z.real.max()) for z in boxes)
+        y0 = min(float(z.imag.min()) for z in boxes)
+        y1 = max(float(z.imag.max()) for z in boxes)
+        self.left.setRange(xRange=(x0, x1), yRange=(y0, y1), padding=0.06)
+
+    def _on_own_frames(self) -> None:
+        self._fit()
+        self._redraw()
+
+    def _on_other_frames(self) -> None:
+        self._fit()
+        self._redraw()
+
+    def frame_pair(self) -> tuple[int, int]:
+        """(q, q'): the frames shown left and right."""
+        q = self.document.frame
+        return q, mapped_frame(q, self.document.settings.frames, self.other_frames())
+
+    def _redraw(self, *_args) -> None:
+        if not self.isVisible():
+            return
+        s = self.document.settings
+        q, q2 = self.frame_pair()
+        own, other = self.store.frames(), self.other.frames()
+        qa, qb = self.store.quality(), self.other.quality()
+        z = own[q] if own is not None and q < own.shape[0] else None
+        z2 = other[q2] if other is not None and q2 < other.shape[0] else None
+        c1 = qa is not None and q < qa.crossings.size and qa.crossings[q] > 0
+        c2 = qb is not None and q2 < qb.crossings.size and qb.crossings[q2] > 0
+        qq = self.other_frames()
+        self.left.show_frame(z, q / max(s.frames, 1), f"{MODE_LABELS[s.mode]} · {q}/{s.frames}",
+                             bool(c1))
+        busy = " (computing…)" if other is None and not self.other.error() else ""
+        self.right.show_frame(z2, q2 / max(qq, 1),
+                              f"{MODE_LABELS[self.other_mode()]} · {q2}/{qq}{busy}", bool(c2))

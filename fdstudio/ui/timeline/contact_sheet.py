@@ -1,0 +1,195 @@
+"""All frames in a grid, like the paper's Figs. 2–4; click a thumbnail to show that frame.
+
+Thumbnails are drawn by the exporter's renderer (:mod:`fdstudio.io.render`) in one fixed
+view (the bounding box of every frame, so sizes compare as in the paper), cached, and
+painted only where the widget is exposed: a frame change repaints two cells.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from PySide6.QtCore import QPoint, QRect, QRectF, QSize, Qt
+from PySide6.QtGui import QPainter, QPalette, QPen
+from PySide6.QtWidgets import QScrollArea, QSizePolicy, QWidget
+
+from fdstudio.io.render import FrameRenderer, Style, colour_hex, fit_view
+
+from .frames import frame_store
+from .palette import CROSSING_COLOR, CURRENT_COLOR, frame_color
+
+__all__ = ["ContactSheet"]
+
+_GAP = 6
+_LABEL = 14
+
+
+class _SheetCanvas(QWidget):
+    def __init__(self, sheet: ContactSheet) -> None:
+        super().__init__()
+        self.sheet = sheet
+        self.document = sheet.document
+        self.store = sheet.store
+        self.cell = 92
+        self._cache: dict[int, object] = {}
+        self._view = None
+        self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Minimum)
+        self.setToolTip("Every frame, like the paper's figures; click one to show it "
+                        "(red number: the frame crosses itself)")
+
+    # -- layout -------------------------------------------------------------------
+    def count(self) -> int:
+        z = self.store.frames()
+        return 0 if z is None else int(z.shape[0])
+
+    def columns(self) -> int:
+        return max(1, (self.width() - _GAP) // (self.cell + _GAP))
+
+    def cell_rect(self, q: int) -> QRect:
+        r, c = divmod(int(q), self.columns())
+        return QRect(_GAP + c * (self.cell + _GAP), _GAP + r * (self.cell + _LABEL + _GAP),
+                     self.cell, self.cell + _LABEL)
+
+    def cell_at(self, pos: QPoint) -> int | None:
+        cols = self.columns()
+        c = (pos.x() - _GAP) // (self.cell + _GAP)
+        r = (pos.y() - _GAP) // (self.cell + _LABEL + _GAP)
+        if c < 0 or c >= cols or r < 0:
+            return None
+        q = int(r * cols + c)
+        if q >= self.count() or not self.cell_rect(q).contains(pos):
+            return None
+        return q
+
+    def needed_height(self, width: int | None = None) -> int:
+        w = self.width() if width is None else width
+        cols = max(1, (w - _GAP) // (self.cell + _GAP))
+        rows = -(-max(self.count(), 1) // cols)
+        return _GAP + rows * (self.cell + _LABEL + _GAP)
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        return QSize(5 * (self.cell + _GAP) + _GAP, self.needed_height(5 * (self.cell + _GAP)))
+
+    def relayout(self) -> None:
+        self.setMinimumHeight(self.needed_height())
+        self.update()
+
+    def resizeEvent(self, event) -> None:  # noqa: N802
+        super().resizeEvent(event)
+        if event.oldSize().width() != event.size().width():
+            self.setMinimumHeight(self.needed_height())
+
+    # -- data ---------------------------------------------------------------------
+    def invalidate(self) -> None:
+        self._cache.clear()
+        z = self.store.frames()
+        self._view = fit_view(z) if z is not None else None
+        self.relayout()
+
+    def thumbnail(self, q: int):
+        img = self._cache.get(q)
+        if img is None:
+            z = self.store.frames()
+            last = max(z.shape[0] - 1, 1)
+            col = frame_color(q / last)
+            style = Style(width=self.cell, height=self.cell, margin=5, stroke_width=1.5,
+                          stroke=colour_hex(col.getRgb()),
+                          fill=colour_hex(col.getRgb()) + "32", background=None)
+            img = FrameRenderer(style, self._view).render(np.asarray(z[q]))
+            self._cache[q] = img
+        return img
+
+    # -- painting and clicks ------------------------------------------------------
+    def paintEvent(self, event) -> None:  # noqa: N802
+        p = QPainter(self)
+        pal = self.palette()
+        p.fillRect(event.rect(), pal.color(QPalette.ColorRole.Base))
+        n = self.count()
+        if n == 0:
+            p.setPen(pal.color(QPalette.ColorRole.PlaceholderText))
+            p.drawText(self.rect(), int(Qt.AlignmentFlag.AlignCenter),
+                       self.store.error() or "computing frames…")
+            p.end()
+            return
+        quality = self.store.quality()
+        crossings = quality.crossings if quality is not None else None
+        cols = self.columns()
+        exposed = event.rect()
+        row_h = self.cell + _LABEL + _GAP
+        r0 = max((exposed.top() - _GAP) // row_h, 0)
+        r1 = (exposed.bottom() - _GAP) // row_h
+        current = self.document.frame
+        text = pal.color(QPalette.ColorRole.Text)
+        font = p.font()
+        font.setPixelSize(11)
+        p.setFont(font)
+        for r in range(r0, r1 + 1):
+            for c in range(cols):
+                q = r * cols + c
+                if q >= n:
+                    break
+                rect = self.cell_rect(q)
+                if not rect.intersects(exposed):
+                    continue
+                p.drawImage(rect.topLeft(), self.thumbnail(q))
+                crosses = crossings is not None and q < crossings.size and crossings[q] > 0
+                p.setPen(CROSSING_COLOR if crosses else text)
+                label = QRectF(rect.left(), rect.top() + self.cell, rect.width(), _LABEL)
+                p.drawText(label, int(Qt.AlignmentFlag.AlignCenter),
+                           f"{q}  ×{int(crossings[q])}" if crosses else str(q))
+                if q == current:
+                    p.setPen(QPen(CURRENT_COLOR, 2))
+                    p.setBrush(Qt.BrushStyle.NoBrush)
+                    p.drawRoundedRect(QRectF(rect).adjusted(1, 1, -1, -1), 4, 4)
+        p.end()
+
+    def mousePressEvent(self, event) -> None:  # noqa: N802
+        q = self.cell_at(event.position().toPoint())
+        if q is not None and event.button() == Qt.MouseButton.LeftButton:
+            self.document.set_frame(q)
+            event.accept()
+        else:
+            event.ignore()
+
+    def wheelEvent(self, event) -> None:  # noqa: N802
+        if event.modifiers() & Qt.KeyboardModifier.ControlModifier:
+            step = 12 if event.angleDelta().y() > 0 else -12
+            self.sheet.set_cell_size(self.cell + step)
+            event.accept()
+        else:
+            event.ignore()
+
+
+class ContactSheet(QScrollArea):
+    """A scrollable grid of every frame (Ctrl+wheel changes the thumbnail size)."""
+
+    def __init__(self, document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.store = frame_store(document)
+        self.canvas = _SheetCanvas(self)
+        self.setWidget(self.canvas)
+        self.setWidgetResizable(True)
+        self.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+        self._shown = document.frame
+        self.store.frames_ready.connect(self.canvas.invalidate)
+        self.store.quality_ready.connect(self.canvas.update)
+        self.store.failed.connect(lambda _m: self.canvas.invalidate())
+        document.frame_changed.connect(self._on_frame_changed)
+        self.canvas.invalidate()
+
+    def set_cell_size(self, px: int) -> None:
+        px = int(min(max(px, 40), 320))
+        if px != self.canvas.cell:
+            self.canvas.cell = px
+            self.canvas.invalidate()
+
+    def cell_size(self) -> int:
+        return self.canvas.cell
+
+    def _on_frame_changed(self, q: int) -> None:
+        old, self._shown = self._shown, q
+        self.canvas.update(self.canvas.cell_rect(old))
+        rect = self.canvas.cell_rect(q)
+        self.canvas.update(rect)
+        if self.isVisible():
+            self.ensureVisible(rect.center().x(), rect.center().y(), 0, rect.height() // 2 + _GAP)

@@ -1,0 +1,284 @@
+"""The timeline pane: how one shape becomes the other, played, judged and compared.
+
+Rows (UI.md): the settings of the mode; the transport (first, previous, play/pause, next,
+last, loop, ping-pong, fps), the scrubber with its "frame q/Q" label, the onion-skin
+count and the compare toggle; then the plots along q and the contact sheet, with the
+compare view beside them when it is on. Settings go through commands; the frame, the
+playback choices and the onion count are view state (``document.set_view``).
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtWidgets import (
+    QDoubleSpinBox,
+    QHBoxLayout,
+    QLabel,
+    QSpinBox,
+    QSplitter,
+    QStyle,
+    QTabWidget,
+    QToolButton,
+    QVBoxLayout,
+    QWidget,
+)
+
+from .compare import CompareView
+from .contact_sheet import ContactSheet
+from .controls import SettingsControls
+from .frames import frame_store
+from .player import Player, Scrubber
+from .plots import TimelinePlots
+
+__all__ = ["TimelinePane"]
+
+DEFAULT_ONION = 2
+
+
+class TimelinePane(QWidget):
+    """Mode and parameters, scrubber and player, plots, contact sheet, compare view.
+
+    Parameters
+    ----------
+    document : the shared :class:`~fdstudio.model.Document`.
+    """
+
+    def __init__(self, document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.store = frame_store(document)
+        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.controls = SettingsControls(document)
+        self.player = Player(document, self)
+        self._make_actions()
+
+        self.scrubber = Scrubber()
+        self.frame_label = QLabel()
+        self.frame_label.setMinimumWidth(92)
+        self.frame_label.setToolTip("The frame shown in the curve editor, of Q")
+        self.fps = QDoubleSpinBox()
+        self.fps.setRange(0.5, 120.0)
+        self.fps.setDecimals(1)
+        self.fps.setSuffix(" fps")
+        self.fps.setKeyboardTracking(False)
+        self.fps.setToolTip("Playback speed, frames per second")
+        self.onion = QSpinBox()
+        self.onion.setRange(0, 30)
+        self.onion.setPrefix("onion ±")
+        self.onion.setToolTip("Onion skin: frames drawn, fading, before and after the current "
+                              "one in the curve editor")
+        self.busy = QLabel("computing frames…")
+        self.busy.setStyleSheet("color: gray;")
+        self.busy.setVisible(False)
+
+        transport = QHBoxLayout()
+        transport.setSpacing(3)
+        for act in (self.first_action, self.prev_action, self.play_action, self.next_action,
+                    self.last_action, self.loop_action, self.pingpong_action):
+            transport.addWidget(self._button(act))
+        transport.addWidget(self.fps)
+        transport.addWidget(self.scrubber, 1)
+        transport.addWidget(self.frame_label)
+        transport.addWidget(self.busy)
+        transport.addWidget(self.onion)
+        transport.addWidget(self._button(self.compare_action))
+        transport.addWidget(self._button(self.export_action))
+
+        self.plots = TimelinePlots(document)
+        self.sheet = ContactSheet(document)
+        self.tabs = QTabWidget()
+        self.tabs.setDocumentMode(True)
+        self.tabs.addTab(self.plots, "Plots")
+        self.tabs.addTab(self.sheet, "Contact sheet")
+        self.compare = CompareView(document)
+        self.compare.setVisible(False)
+        self.split = QSplitter(Qt.Orientation.Horizontal)
+        self.split.addWidget(self.tabs)
+        self.split.addWidget(self.compare)
+        self.split.setStretchFactor(0, 3)
+        self.split.setStretchFactor(1, 1)
+
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(6, 4, 6, 4)
+        lay.setSpacing(4)
+        lay.addWidget(self.controls)
+        lay.addLayout(transport)
+        lay.addWidget(self.split, 1)
+
+        self.scrubber.valueChanged.connect(document.set_frame)
+        self.fps.valueChanged.connect(lambda v: document.set_view(fps=float(v)))
+        self.onion.valueChanged.connect(lambda v: document.set_view(onion=int(v)))
+        self.player.playing_changed.connect(self._on_playing_changed)
+        document.frame_changed.connect(self._on_frame_changed)
+        document.settings_changed.connect(self._on_settings_changed)
+        document.view_changed.connect(self._on_view_changed)
+        self.store.quality_ready.connect(self._on_quality)
+        self.store.frames_ready.connect(self._on_quality)
+        self.store.busy_changed.connect(self._on_busy)
+        self.store.failed.connect(self._on_failed)
+        self._on_settings_changed()
+        self._on_view_changed()
+        self._on_quality()
+
+    # -- actions ------------------------------------------------------------------
+    def _action(self, text: str, tip: str, slot, keys=None, icon=None,
+                checkable: bool = False) -> QAction:
+        act = QAction(text, self)
+        act.setToolTip(tip)
+        act.setStatusTip(tip)
+        if icon is not None:
+            act.setIcon(self.style().standardIcon(icon))
+        if keys is not None:
+            act.setShortcut(QKeySequence(keys))
+            act.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
+        act.setCheckable(checkable)
+        (act.toggled if checkable else act.triggered).connect(slot)
+        self.addAction(act)
+        return act
+
+    def _make_actions(self) -> None:
+        sp = QStyle.StandardPixmap
+        doc = self.document
+        self.play_action = self._action("Play", "Play or pause (Space)", self._toggle_play,
+                                        Qt.Key.Key_Space, sp.SP_MediaPlay)
+        self.first_action = self._action("First Frame", "Go to frame 0 (Home)",
+                                         lambda: doc.set_frame(0), Qt.Key.Key_Home,
+                                         sp.SP_MediaSkipBackward)
+        self.last_action = self._action("Last Frame", "Go to frame Q (End)",
+                                        lambda: doc.set_frame(doc.settings.frames),
+                                        Qt.Key.Key_End, sp.SP_MediaSkipForward)
+        self.prev_action = self._action("Previous Frame", "One frame back (←)",
+                                        lambda: self.step_frame(-1), Qt.Key.Key_Left,
+                                        sp.SP_MediaSeekBackward)
+        self.next_action = self._action("Next Frame", "One frame on (→)",
+                                        lambda: self.step_frame(1), Qt.Key.Key_Right,
+                                        sp.SP_MediaSeekForward)
+        self.loop_action = self._action("Loop", "Start again after the last frame",
+                                        lambda on: doc.set_view(loop=bool(on)), checkable=True)
+        self.pingpong_action = self._action("Ping-pong", "Play forwards then backwards",
+                                            lambda on: doc.set_view(pingpong=bool(on)),
+                                            checkable=True)
+        self.compare_action = self._action("Compare Modes", "Show another mode beside this one, "
+                                           "on the same shapes, in sync",
+                                           lambda on: doc.set_view(compare=bool(on)),
+                                           checkable=True)
+        self.export_sheet_action = self._action("Export Contact Sheet…", "Write every frame in "
+                                                "a grid (PNG, SVG or PDF)",
+                                                lambda: self._export("sheet-png"))
+        self.export_action = self._action("Export…", "Write the frames: PNG/SVG sequence, GIF, "
+                                          "MP4, contact sheet, vertex data, matched pair",
+                                          lambda: self._export(None))
+
+    def _button(self, action: QAction) -> QToolButton:
+        b = QToolButton()
+        b.setDefaultAction(action)
+        b.setAutoRaise(True)
+        b.setFocusPolicy(Qt.FocusPolicy.NoFocus)
+        if action.icon().isNull():
+            b.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
+        return b
+
+    def menu_actions(self) -> list[QAction]:
+        """The Timeline menu: transport, loop and ping-pong, compare, exports."""
+        def sep() -> QAction:
+            a = QAction(self)
+            a.setSeparator(True)
+            return a
+
+        return [self.play_action, self.first_action, self.prev_action, self.next_action,
+                self.last_action, sep(), self.loop_action, self.pingpong_action, sep(),
+                self.compare_action, sep(), self.export_sheet_action, self.export_action]
+
+    def toolbar_actions(self) -> list[QAction]:
+        return [self.play_action]
+
+    # -- playing ------------------------------------------------------------------
+    def _toggle_play(self) -> None:
+        self.player.toggle()
+
+    def step_frame(self, delta: int) -> None:
+        self.player.pause()
+        self.document.set_frame(self.document.frame + int(delta))
+
+    def _on_playing_changed(self, playing: bool) -> None:
+        sp = QStyle.StandardPixmap
+        self.play_action.setText("Pause" if playing else "Play")
+        self.play_action.setIcon(self.style().standardIcon(sp.SP_MediaPause if playing
+                                                           else sp.SP_MediaPlay))
+
+    def _export(self, fmt: str | None) -> None:
+        self.player.pause()
+        from fdstudio.ui.export_dialog import run_export
+
+        run_export(self.window(), self.document, fmt=fmt)
+
+    # -- model → widgets ----------------------------------------------------------
+    def _on_frame_changed(self, q: int) -> None:
+        self.scrubber.blockSignals(True)
+        self.scrubber.setValue(q)
+        self.scrubber.blockSignals(False)
+        self.frame_label.setText(f"frame {q}/{self.document.settings.frames}")
+
+    def _on_settings_changed(self) -> None:
+        self.scrubber.blockSignals(True)
+        self.scrubber.set_last(self.document.settings.frames)
+        self.scrubber.blockSignals(False)
+        self._on_frame_changed(self.document.frame)
+
+    def _on_view_changed(self) -> None:
+        view = self.document.view
+        p = self.player
+        p.loop = bool(view.get("loop", True))
+        p.pingpong = bool(view.get("pingpong", False))
+        p.set_fps(float(view.get("fps", 12.0)))
+        compare = bool(view.get("compare", False))
+        widgets = (self.loop_action, self.pingpong_action, self.compare_action, self.fps,
+                   self.onion)
+        blocked = [w.blockSignals(True) for w in widgets]
+        self.loop_action.setChecked(p.loop)
+        self.pingpong_action.setChecked(p.pingpong)
+        self.compare_action.setChecked(compare)
+        self.fps.setValue(p.fps)
+        self.onion.setValue(int(view.get("onion", DEFAULT_ONION)))
+        for w, b in zip(widgets, blocked, strict=True):
+            w.blockSignals(b)
+        if self.compare.isVisibleTo(self) != compare:
+            self.compare.setVisible(compare)
+
+    def _on_quality(self) -> None:
+        q = self.store.quality()
+        flags = [] if q is None else [int(i) for i in (q.crossings > 0).nonzero()[0]]
+        self.scrubber.set_flags(flags)
+        if self.store.frames() is not None:
+            self.busy.setVisible(self.store.busy())
+
+    def _on_busy(self, busy: bool) -> None:
+        self.busy.setText("computing frames…")
+        self.busy.setToolTip("")
+        self.busy.setVisible(busy)
+
+    def _on_failed(self, message: str) -> None:
+        self.busy.setToolTip(message)
+        self.busy.setText(message)
+        self.busy.setVisible(True)
+
+    # -- reading (tests, scripts) -------------------------------------------------
+    def frames(self):
+        """The frames the timeline shows (None while they are computed)."""
+        return self.store.frames()
+
+    def keyPressEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        # the shortcuts above cover the keys whenever focus is inside the pane; this is
+        # for the pane itself having focus on platforms where they do not fire
+        key = event.key()
+        if key == Qt.Key.Key_Space:
+            self._toggle_play()
+        elif key == Qt.Key.Key_Left:
+            self.step_frame(-1)
+        elif key == Qt.Key.Key_Right:
+            self.step_frame(1)
+        else:
+            super().keyPressEvent(event)
+            return
+        event.accept()

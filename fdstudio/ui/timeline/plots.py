@@ -1,0 +1,135 @@
+"""Curves along q: progress, per-frame step, area and perimeter, self-crossings.
+
+- progress: ``d(c_0, c_q)/D`` and ``d(c_q, c_Q)/D`` (for HFS exactly ``s(q)`` and
+  ``1 − s(q)``, MATH.md §7), with the law's ``s(q)`` dashed, so the law is visible;
+- step: ``d(c_{q−1}, c_q)/D`` as bars (the paper's δ(q)/D);
+- shape: area and perimeter relative to frame 0;
+- self-crossings per frame, red where a frame crosses itself.
+
+A vertical line marks the current frame in each; moving it is all a frame change costs.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QFont
+from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+from fdstudio import core
+
+from .frames import frame_store
+from .palette import (
+    CROSSING_COLOR,
+    CURRENT_COLOR,
+    END_COLOR,
+    START_COLOR,
+    plot_colors,
+    style_plot,
+)
+
+__all__ = ["TimelinePlots"]
+
+
+def _relative(values: np.ndarray) -> np.ndarray:
+    ref = values[0] if values.size and abs(values[0]) > 1e-300 else (
+        np.max(np.abs(values)) if values.size else 1.0)
+    return values / (ref if ref else 1.0)
+
+
+class TimelinePlots(QWidget):
+    """Four small plots over q = 0 … Q sharing one x axis."""
+
+    def __init__(self, document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.store = frame_store(document)
+        self.view = pg.GraphicsLayoutWidget()
+        self._bg, self._fg = plot_colors()
+        self.view.setBackground(self._bg)
+        self.view.setToolTip(
+            "Along the frames: progress d(c0,cq)/D and d(cq,cQ)/D (dashed: the law s(q)), "
+            "the step d(c(q−1),cq)/D, area and perimeter relative to frame 0, and "
+            "self-crossings per frame"
+        )
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.addWidget(self.view)
+        self.progress = self._plot("progress", 0)
+        self.step = self._plot("step δ(q)/D", 1)
+        self.shape = self._plot("area, perimeter (÷ frame 0)", 2)
+        self.crossings = self._plot("self-crossings", 3)
+        for p in (self.step, self.shape, self.crossings):
+            p.setXLink(self.progress)
+        pen0 = pg.mkPen(START_COLOR, width=2)
+        pen1 = pg.mkPen(END_COLOR, width=2)
+        self.from_start = self.progress.plot(pen=pen0, name="d(c0,cq)/D")
+        self.to_end = self.progress.plot(pen=pen1, name="d(cq,cQ)/D")
+        dashed = pg.mkPen((128, 128, 128), width=1, style=Qt.PenStyle.DashLine)
+        self.law = self.progress.plot(pen=dashed, name="s(q)")
+        self.step_bars = pg.BarGraphItem(x=[0], height=[0], width=0.8,
+                                         brush=pg.mkBrush(START_COLOR))
+        self.step.addItem(self.step_bars)
+        self.area = self.shape.plot(pen=pg.mkPen(START_COLOR, width=2), name="area")
+        self.perimeter = self.shape.plot(pen=pg.mkPen(END_COLOR, width=2), name="perimeter")
+        self.cross_bars = pg.BarGraphItem(x=[0], height=[0], width=0.8,
+                                          brush=pg.mkBrush(CROSSING_COLOR))
+        self.crossings.addItem(self.cross_bars)
+        self.lines = []
+        for p in (self.progress, self.step, self.shape, self.crossings):
+            line = pg.InfiniteLine(angle=90, movable=False, pen=pg.mkPen(CURRENT_COLOR, width=1))
+            p.addItem(line, ignoreBounds=True)
+            self.lines.append(line)
+        self.store.frames_ready.connect(self._on_data)
+        self.store.quality_ready.connect(self._on_data)
+        document.frame_changed.connect(self._on_frame_changed)
+        self._on_data()
+        self._on_frame_changed(document.frame)
+
+    def _plot(self, title: str, col: int) -> pg.PlotItem:
+        p = self.view.addPlot(row=0, col=col)
+        p.setTitle(title, size="8pt", color=self._fg.name())
+        style_plot(p, self._fg)
+        p.setMenuEnabled(False)
+        p.setMouseEnabled(x=False, y=False)
+        p.hideButtons()
+        p.showGrid(x=False, y=True, alpha=0.25)
+        p.getAxis("left").setWidth(34)
+        p.getAxis("bottom").setHeight(18)
+        for ax in ("left", "bottom"):
+            p.getAxis(ax).setStyle(tickFont=QFont("", 7))
+        return p
+
+    def _on_data(self) -> None:
+        s = self.document.settings
+        qmax = s.frames
+        q = self.store.quality()
+        x = np.arange(qmax + 1, dtype=float)
+        try:
+            law = core.progress(qmax, s.law, s.ratio, s.law_points)
+        except ValueError:
+            law = x / max(qmax, 1)
+        self.law.setData(x, law)
+        if q is None or q.area.size != qmax + 1:
+            for item in (self.from_start, self.to_end, self.area, self.perimeter):
+                item.setData([], [])
+            self.step_bars.setOpts(x=[0], height=[0])
+            self.cross_bars.setOpts(x=[0], height=[0])
+        else:
+            total = q.total if q.total > 0 else 1.0
+            self.from_start.setData(x, q.from_start / total)
+            self.to_end.setData(x, q.to_end / total)
+            self.step_bars.setOpts(x=x[1:], height=q.step / total, width=0.8)
+            self.area.setData(x, _relative(q.area))
+            self.perimeter.setData(x, _relative(q.perimeter))
+            cross = np.maximum(q.crossings, 0)
+            self.cross_bars.setOpts(x=x, height=cross, width=0.8)
+            self.crossings.setYRange(0, max(1, int(cross.max(initial=0))), padding=0.1)
+        for p in (self.progress, self.step, self.shape, self.crossings):
+            p.setXRange(-0.5, qmax + 0.5, padding=0)
+        self.progress.setYRange(0, 1, padding=0.05)
+
+    def _on_frame_changed(self, q: int) -> None:
+        for line in self.lines:
+            line.setValue(q)

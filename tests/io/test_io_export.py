@@ -1,0 +1,398 @@
+"""Frame exports: every format, the right number of frames at the right size, pixels where
+the shape is and nowhere else, transparency, cancel and errors leaving no files, no
+overwriting without being asked."""
+
+from __future__ import annotations
+
+import io
+import json
+import shutil
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from fdstudio import core
+from fdstudio.io import export as ex
+from fdstudio.io import render
+from fdstudio.io.points import read_frames
+from fdstudio.io.render import Style
+
+W, H = 200, 160
+FILL = (255, 136, 0)
+STROKE = (0, 0, 255)
+BG = (255, 255, 255)
+
+
+def circles(count: int = 5, n: int = 128) -> np.ndarray:
+    """Circles of radius 1 centred at the origin: every frame the same disc."""
+    return np.stack([core.circle(n) for _ in range(count)])
+
+
+def style(**kw) -> Style:
+    base = dict(width=W, height=H, margin=10, stroke_width=6, stroke="#0000ff", fill="#ff8800",
+                background="#ffffff")
+    base.update(kw)
+    return Style(**base)
+
+
+def opts(**kw) -> ex.ExportOptions:
+    st = kw.pop("style", None) or style()
+    return ex.ExportOptions(style=st, **kw)
+
+
+def mapping(frames: np.ndarray, st: Style) -> render.Mapping:
+    return render.Mapping.fit(render.fit_view(frames), 0, 0, st.width, st.height, st.margin)
+
+
+def near(pixel, colour, tol=40) -> bool:
+    return all(abs(int(a) - int(b)) <= tol for a, b in zip(pixel, colour, strict=False))
+
+
+def check_disc(img: Image.Image, frames: np.ndarray, st: Style, transparent: bool = False):
+    """Centre is fill, a corner is background, a point on the circle is stroke."""
+    m = mapping(frames, st)
+    rgba = img.convert("RGBA")
+    cx, cy = m.points(np.array([0j]))[0]
+    bx, by = m.points(np.array([1 + 0j]))[0]
+    centre = rgba.getpixel((int(cx), int(cy)))
+    corner = rgba.getpixel((1, 1))
+    edge = rgba.getpixel((int(round(bx)) - 1, int(cy)))
+    assert near(centre[:3], FILL), centre
+    assert centre[3] == 255
+    assert near(edge[:3], STROKE), edge
+    if transparent:
+        assert corner[3] == 0
+    else:
+        assert near(corner[:3], BG) and corner[3] == 255
+    # outside the circle but inside the image: background (beyond the stroke)
+    outside = rgba.getpixel((int(round(bx)) + 8, int(cy)))
+    assert (outside[3] == 0) if transparent else near(outside[:3], BG)
+
+
+def files(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.iterdir())
+
+
+# -- formats --------------------------------------------------------------------------
+def test_png_sequence_count_size_and_pixels(tmp_path):
+    z = circles(5)
+    out = ex.export_frames(z, tmp_path / "frame.png", options=opts())
+    assert [p.name for p in out] == [f"frame_{q:04d}.png" for q in range(5)]
+    assert files(tmp_path) == [p.name for p in out]
+    for p in out:
+        img = Image.open(p)
+        assert img.size == (W, H)
+        check_disc(img, z, style())
+
+
+def test_png_transparent_background(tmp_path):
+    z = circles(2)
+    st = style(background=None)
+    out = ex.export_frames(z, tmp_path / "t.png", options=opts(style=st))
+    img = Image.open(out[0])
+    assert img.mode == "RGBA"
+    for corner in ((0, 0), (W - 1, 0), (0, H - 1), (W - 1, H - 1)):
+        assert img.getpixel(corner)[3] == 0
+    check_disc(img, z, st, transparent=True)
+
+
+def test_png_into_a_folder_and_frame_range(tmp_path):
+    z = circles(12)
+    out = ex.export_frames(z, tmp_path, "png", opts(first=2, last=10, step=4))
+    assert [p.name for p in out] == ["frame_0002.png", "frame_0006.png", "frame_0010.png"]
+
+
+def test_svg_sequence(tmp_path):
+    z = circles(3, n=64)
+    st = style()
+    out = ex.export_frames(z, tmp_path / "f.svg", options=opts(style=st))
+    assert [p.name for p in out] == ["f_0000.svg", "f_0001.svg", "f_0002.svg"]
+    root = ET.parse(out[1]).getroot()
+    assert root.get("width") == str(W) and root.get("height") == str(H)
+    ns = {"s": "http://www.w3.org/2000/svg"}
+    path = root.find("s:path", ns)
+    assert path.get("fill") == "#ff8800" and path.get("stroke") == "#0000ff"
+    nums = [float(v) for v in path.get("d").replace("M", " ").replace("L", " ").replace(
+        "Z", " ").replace(",", " ").split()]
+    pts = np.array(nums).reshape(-1, 2)
+    assert pts.shape == (64, 2)
+    expected = mapping(z, st).points(z[1])
+    np.testing.assert_allclose(pts, expected, atol=0.01)
+    assert root.find("s:rect", ns).get("fill") == "#ffffff"
+
+
+def test_svg_transparent_has_no_background_rect(tmp_path):
+    out = ex.export_frames(circles(1), tmp_path / "f.svg", options=opts(style=style(
+        background=None)))
+    root = ET.parse(out[0]).getroot()
+    assert root.find("{http://www.w3.org/2000/svg}rect") is None
+
+
+def growing(count: int = 4, n: int = 128) -> np.ndarray:
+    """Circles growing from radius 0.7 to 1: every frame differs."""
+    return np.stack([r * core.circle(n) for r in np.linspace(0.7, 1.0, count)])
+
+
+def test_gif(tmp_path):
+    z = growing(4)
+    st = style()
+    out = ex.export_frames(z, tmp_path / "a.gif", options=opts(fps=10))
+    assert out == [tmp_path / "a.gif"]
+    img = Image.open(out[0])
+    assert img.n_frames == 4 and img.size == (W, H)
+    assert img.info["loop"] == 0
+    m = mapping(z, st)
+    for i, r in enumerate(np.linspace(0.7, 1.0, 4)):
+        img.seek(i)
+        assert img.info["duration"] == 100
+        rgb = img.convert("RGB")
+        cx, cy = m.points(np.array([0j]))[0]
+        bx, _ = m.points(np.array([r + 0j]))[0]
+        assert near(rgb.getpixel((int(cx), int(cy))), FILL)
+        assert near(rgb.getpixel((int(round(bx)) - 1, int(cy))), STROKE)
+        assert near(rgb.getpixel((int(round(bx)) + 6, int(cy))), BG)
+        assert near(rgb.getpixel((1, 1)), BG)
+
+
+def test_gif_merges_identical_frames_keeping_the_timing(tmp_path):
+    out = ex.export_frames(circles(3), tmp_path / "a.gif", options=opts(fps=10))
+    img = Image.open(out[0])
+    assert img.n_frames == 1 and img.info["duration"] == 300
+
+
+def test_gif_transparent(tmp_path):
+    z = growing(2)
+    out = ex.export_frames(z, tmp_path / "a.gif", options=opts(style=style(background=None)))
+    img = Image.open(out[0])
+    img.seek(1)
+    rgba = img.convert("RGBA")
+    assert rgba.getpixel((0, 0))[3] == 0
+    m = mapping(z, style())
+    cx, cy = m.points(np.array([0j]))[0]
+    assert rgba.getpixel((int(cx), int(cy)))[3] == 255
+
+
+def test_mp4_needs_the_video_extra(tmp_path):
+    if ex.video_available():
+        out = ex.export_frames(circles(3), tmp_path / "v.mp4", options=opts())
+        assert out[0].stat().st_size > 0
+        return
+    with pytest.raises(ex.ExportError, match="imageio-ffmpeg"):
+        ex.export_frames(circles(3), tmp_path / "v.mp4", options=opts())
+    assert files(tmp_path) == []
+
+
+def _sheet_layout(count: int, st: Style, columns=None, labels=True):
+    cols = columns or int(np.ceil(np.sqrt(count)))
+    cell = (st.width - 8 * (cols + 1)) / cols
+    return render.sheet_layout(count, cell, cols, labels, 8)
+
+
+def test_contact_sheet_png(tmp_path):
+    z = circles(6)
+    st = style(width=320, margin=4)
+    out = ex.export_frames(z, tmp_path / "s.sheet.png", options=opts(style=st, columns=3))
+    layout = _sheet_layout(6, st, 3)
+    img = Image.open(out[0]).convert("RGB")
+    assert img.size == (layout.width, layout.height)
+    assert layout.width == 320  # the sheet is as wide as asked
+    assert (layout.columns, layout.rows) == (3, 2)
+    for x, y, w, h in layout.cells:
+        cx, cy = x + w / 2, y + (h - layout.label_h) / 2
+        assert near(img.getpixel((int(cx), int(cy))), FILL)
+    assert near(img.getpixel((1, 1)), BG)
+
+
+def test_contact_sheet_svg(tmp_path):
+    z = circles(5)
+    out = ex.export_frames(z, tmp_path / "s.sheet.svg", options=opts(style=style(width=400)))
+    root = ET.parse(out[0]).getroot()
+    groups = root.findall("{http://www.w3.org/2000/svg}g")
+    assert [g.get("id") for g in groups] == [f"frame-{q}" for q in range(5)]
+    texts = [t.text for t in root.iter("{http://www.w3.org/2000/svg}text")]
+    assert texts == ["0", "1", "2", "3", "4"]
+
+
+def test_contact_sheet_pdf(tmp_path):
+    z = circles(4)
+    st = style(width=300)
+    out = ex.export_frames(z, tmp_path / "s.pdf", options=opts(style=st))
+    data = out[0].read_bytes()
+    assert data.startswith(b"%PDF")
+    layout = _sheet_layout(4, st)
+    if shutil.which("gs") is None:
+        pytest.skip("ghostscript not installed: PDF not rasterised")
+    png = tmp_path / "check.png"
+    subprocess.run(["gs", "-q", "-dNOPAUSE", "-dBATCH", "-dSAFER", "-sDEVICE=png16m", "-r72",
+                    f"-sOutputFile={png}", str(out[0])], check=True, timeout=60)
+    img = Image.open(png).convert("RGB")
+    assert img.size == (layout.width, layout.height)
+    x, y, w, h = layout.cells[3]
+    assert near(img.getpixel((int(x + w / 2), int(y + (h - layout.label_h) / 2))), FILL)
+    assert near(img.getpixel((2, 2)), BG)
+    png.unlink()
+
+
+@pytest.mark.parametrize("ext", ["npz", "csv", "json"])
+def test_vertex_data(tmp_path, ext):
+    a, b = core.match_pair(core.preset("star:5"), core.preset("heart"))
+    z = core.interpolate(a, b, 9, "hfs")
+    out = ex.export_frames(z, tmp_path / f"d.{ext}", options=opts(first=1, last=7, step=2))
+    back = read_frames(out[0])
+    np.testing.assert_allclose(back, z[[1, 3, 5, 7]], atol=1e-12)
+
+
+@pytest.mark.parametrize("fmt", ["pair-npz", "pair-json"])
+def test_matched_pair(tmp_path, fmt):
+    a, b = core.match_pair(core.preset("star:5"), core.preset("heart@80"))
+    ending = ex.FORMATS[fmt][1]
+    out = ex.export_pair(a, b, tmp_path / f"p{ending}", meta={"settings": {"mode": "hfs"}})
+    back = read_frames(out[0])
+    np.testing.assert_allclose(back, np.stack((a, b)), atol=1e-12)
+    if fmt == "pair-npz":
+        with np.load(out[0]) as f:
+            np.testing.assert_allclose(f["descriptors"][0], core.descriptors(a), atol=1e-12)
+            assert json.loads(str(f["meta"]))["kind"] == "pair"
+    else:
+        doc = json.loads(out[0].read_text())
+        assert doc["options"]["settings"]["mode"] == "hfs"
+
+
+def test_fixed_view_keeps_sizes_comparable(tmp_path):
+    z = np.stack([0.5 * core.circle(64), core.circle(64)])
+    st = style(fill=None, stroke_width=2)
+    fixed = ex.export_frames(z, tmp_path / "fx.png", options=opts(style=st))
+    free = ex.export_frames(z, tmp_path / "fr.png", options=opts(style=st, fixed_view=False))
+
+    def ink_width(p):
+        a = np.asarray(Image.open(p).convert("L")) < 128
+        cols = np.nonzero(a.any(axis=0))[0]
+        return cols.max() - cols.min()
+
+    assert ink_width(fixed[0]) < 0.6 * ink_width(fixed[1])
+    assert abs(ink_width(free[0]) - ink_width(free[1])) <= 2
+
+
+# -- safety ---------------------------------------------------------------------------
+@pytest.mark.parametrize("name", ["f.png", "f.svg", "a.gif", "s.sheet.png", "s.sheet.svg",
+                                  "s.pdf"])
+def test_cancel_leaves_no_files(tmp_path, name):
+    calls = []
+
+    def progress(done, total):
+        calls.append(done)
+        return done < 2
+
+    with pytest.raises(ex.ExportCancelled):
+        ex.export_frames(circles(8), tmp_path / name, options=opts(), progress=progress)
+    assert files(tmp_path) == []
+    assert calls[0] == 0
+
+
+def test_error_midway_leaves_no_files(tmp_path, monkeypatch):
+    real = render.encode_png
+    count = {"n": 0}
+
+    def flaky(pixels, level=1):
+        count["n"] += 1
+        if count["n"] == 4:
+            raise OSError("disk full")
+        return real(pixels, level)
+
+    monkeypatch.setattr(render, "encode_png", flaky)
+    with pytest.raises(OSError, match="disk full"):
+        ex.export_frames(circles(8), tmp_path / "f.png", options=opts())
+    assert files(tmp_path) == []
+
+
+@pytest.mark.parametrize("name, existing", [("f.png", "f_0003.png"), ("a.gif", "a.gif"),
+                                            ("s.pdf", "s.pdf"), ("d.npz", "d.npz")])
+def test_existing_file_not_overwritten_without_force(tmp_path, name, existing):
+    keep = tmp_path / existing
+    keep.write_bytes(b"precious")
+    with pytest.raises(ex.OutputExists):
+        ex.export_frames(circles(6), tmp_path / name, options=opts())
+    assert keep.read_bytes() == b"precious"
+    assert files(tmp_path) == [existing]
+    ex.export_frames(circles(6), tmp_path / name, options=opts(overwrite=True))
+    assert keep.read_bytes() != b"precious"
+
+
+def test_existing_pair_not_overwritten(tmp_path):
+    a, b = core.match_pair(core.preset("circle"), core.preset("heart"))
+    keep = tmp_path / "p.pair.npz"
+    keep.write_bytes(b"x")
+    with pytest.raises(ex.OutputExists):
+        ex.export_pair(a, b, keep)
+    assert keep.read_bytes() == b"x"
+    ex.export_pair(a, b, keep, overwrite=True)
+    assert read_frames(keep).shape == (2, a.size)
+
+
+def test_missing_folder_is_an_error(tmp_path):
+    with pytest.raises(ex.ExportError, match="does not exist"):
+        ex.export_frames(circles(2), tmp_path / "nope" / "f.png", options=opts())
+
+
+def test_bad_range_and_format():
+    with pytest.raises(ex.ExportError, match="outside"):
+        ex.frame_indices(5, opts(first=3, last=9))
+    with pytest.raises(ex.ExportError, match="empty"):
+        ex.frame_indices(5, opts(first=3, last=1))
+    with pytest.raises(ex.ExportError, match="format"):
+        ex.detect_format("x.bmp")
+
+
+@pytest.mark.parametrize("name, fmt", [
+    ("a.png", "png"), ("a.sheet.png", "sheet-png"), ("a.SVG", "svg"), ("a.sheet.svg", "sheet-svg"),
+    ("a.pdf", "sheet-pdf"), ("a.gif", "gif"), ("a.mp4", "mp4"), ("a.npz", "npz"),
+    ("a.pair.npz", "pair-npz"), ("a.pair.json", "pair-json"), ("a.csv", "csv"),
+])
+def test_detect_format(name, fmt):
+    assert ex.detect_format(name) == fmt
+
+
+# -- the pieces -----------------------------------------------------------------------
+@pytest.mark.parametrize("channels", [3, 4])
+def test_png_encoder_round_trips(channels):
+    rng = np.random.default_rng(channels)
+    pixels = rng.integers(0, 256, (37, 53, channels), dtype=np.uint8)
+    pixels[10:20] = 7  # flat rows, as in drawings
+    back = np.asarray(Image.open(io.BytesIO(render.encode_png(pixels))))
+    np.testing.assert_array_equal(back, pixels)
+
+
+def test_parse_colour():
+    assert render.parse_colour("#f80") == (255, 136, 0, 255)
+    assert render.parse_colour("#ff880080") == (255, 136, 0, 128)
+    assert render.parse_colour("steelblue") == (70, 130, 180, 255)
+    assert render.parse_colour("none") is None
+    assert render.parse_colour((1, 2, 3)) == (1, 2, 3, 255)
+    with pytest.raises(ValueError):
+        render.parse_colour("#12")
+    with pytest.raises(ValueError):
+        render.parse_colour("notacolour")
+
+
+def test_style_validation():
+    with pytest.raises(ValueError):
+        Style(width=0)
+    with pytest.raises(ValueError):
+        Style(width=100, height=100, margin=60)
+    with pytest.raises(ValueError):
+        Style(fill_rule="odd")
+
+
+def test_evenodd_leaves_the_middle_of_a_double_loop_empty(tmp_path):
+    # a circle run twice: nonzero fills the middle, even-odd does not
+    z = np.concatenate([core.circle(64)] * 2)[None, :]
+    for rule, filled in (("nonzero", True), ("evenodd", False)):
+        st = style(fill_rule=rule, stroke_width=0)
+        img = render.FrameRenderer(st, render.fit_view(z)).render_array(z[0])
+        m = mapping(z, st)
+        cx, cy = m.points(np.array([0j]))[0]
+        assert near(img[int(cy), int(cx)], FILL if filled else BG)

@@ -1,0 +1,304 @@
+"""Project files: bit-exact round trips, every kind of bad file refused, atomic saves."""
+
+from __future__ import annotations
+
+import json
+import re
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from fdstudio import core
+from fdstudio.core import MorphSettings
+from fdstudio.io.project import (
+    FORMAT,
+    MAX_PROJECT_BYTES,
+    VERSION,
+    ProjectError,
+    load_project,
+    save_project,
+    state_from_json,
+    state_to_json,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def make_state(**changes):
+    state = {
+        "start": core.preset("star:5"),
+        "end": core.preset("heart@80"),
+        "settings": MorphSettings(mode="cast", frames=19, phases=(8, 3, 8), nu=6),
+        "active": "end",
+        "frame": 7,
+        "selected_k": -3,
+        "view": {"grid": True, "curve_range": [[-1.5, 1.5], [-1.2, 1.2]]},
+    }
+    state.update(changes)
+    return state
+
+
+def assert_same(a, b):
+    for w in ("start", "end"):
+        assert a[w].dtype == b[w].dtype == complex
+        np.testing.assert_array_equal(a[w], b[w])  # bit-exact
+    for key in ("settings", "active", "frame", "selected_k", "view"):
+        assert a[key] == b[key]
+
+
+def test_round_trip_is_exact(tmp_path):
+    state = make_state()
+    path = tmp_path / "p.fdstudio"
+    save_project(path, state)
+    assert_same(load_project(path), state)
+
+
+def test_text_is_readable_and_diffable():
+    text = state_to_json(make_state())
+    obj = json.loads(text)
+    assert obj["format"] == FORMAT and obj["version"] == VERSION
+    assert list(obj)[:2] == ["format", "version"]
+    assert list(obj)[-1] == "shapes"  # settings first, the long vertex lists last
+    vertex_lines = [ln for ln in text.splitlines() if re.match(r"^      \[-?\d", ln)]
+    assert len(vertex_lines) == 64 + 80  # one vertex per line
+    assert text.endswith("}\n")
+
+
+finite = st.floats(allow_nan=False, allow_infinity=False, width=64)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(finite, finite), min_size=3, max_size=60, unique=True),
+       st.integers(1, 200), st.sampled_from(["linear", "hfs", "cast", "polar"]),
+       st.floats(0.1, 10))
+def test_round_trip_property(points, frames, mode, ratio):
+    z = np.array([complex(x, y) for x, y in points])
+    if mode == "cast":
+        frames = max(frames, 3)
+    try:
+        z = core.clean(z)
+    except core.CurveError:
+        return
+    state = make_state(start=z, end=z[::-1].copy(), active="start", frame=0, selected_k=1,
+                       settings=MorphSettings(mode=mode, frames=frames, ratio=ratio))
+    assert_same(state_from_json(state_to_json(state)), state)
+
+
+def test_bytes_and_bom_accepted():
+    text = state_to_json(make_state())
+    assert_same(state_from_json(text.encode()), make_state())
+    assert_same(state_from_json(b"\xef\xbb\xbf" + text.encode()), make_state())
+
+
+def _obj():
+    return json.loads(state_to_json(make_state()))
+
+
+def _edit(fn):
+    obj = _obj()
+    fn(obj)
+    return json.dumps(obj)
+
+
+def _set(path, value):
+    def fn(obj):
+        target = obj
+        for key in path[:-1]:
+            target = target[key]
+        target[path[-1]] = value
+    return _edit(fn)
+
+
+def _delete(path):
+    def fn(obj):
+        target = obj
+        for key in path[:-1]:
+            target = target[key]
+        del target[path[-1]]
+    return _edit(fn)
+
+
+GOOD = state_to_json(make_state())
+
+BAD = {
+    "empty": ("", "empty"),
+    "whitespace": ("  \n ", "empty"),
+    "not json": ("hello", "damaged"),
+    "truncated": (GOOD[: len(GOOD) // 2], "truncated"),
+    "truncated at the end": (GOOD[:-3], "truncated"),
+    "non-utf8": (b"\xff\xfe{\x00", "not UTF-8"),
+    "latin-1 text": ('{"format": "fdstudio", "name": "caf\xe9"}'.encode("latin-1"), "UTF-8"),
+    "json array": ("[1, 2, 3]", "not a JSON object"),
+    "json string": ('"fdstudio"', "not a JSON object"),
+    "no format": (_delete(["format"]), "no \"format\""),
+    "wrong format": (_set(["format"], "inkscape"), "not an FD Studio project"),
+    "newer version": (_set(["version"], VERSION + 1), f"newer FD Studio (schema v{VERSION + 1})"),
+    "version zero": (_set(["version"], 0), "schema version"),
+    "version string": (_set(["version"], "1"), "schema version"),
+    "version bool": (_set(["version"], True), "schema version"),
+    "unknown field": (_set(["colour"], "red"), "unknown field"),
+    "no shapes": (_delete(["shapes"]), "shapes"),
+    "shapes list": (_set(["shapes"], []), "shapes"),
+    "missing end": (_delete(["shapes", "end"]), "end shape is missing"),
+    "extra shape": (_set(["shapes", "middle"], [[0, 0]]), "unknown shape"),
+    "shape not list": (_set(["shapes", "start"], "star"), "start shape"),
+    "vertex not pair": (_set(["shapes", "start"], [[0, 0, 0], [1, 0, 0], [0, 1, 0]]), "pairs"),
+    "vertex string": (_set(["shapes", "start"], [[0, 0], ["1", 0], [0, 1]]), "pairs"),
+    "vertex bool": (_set(["shapes", "start"], [[0, 0], [True, 0], [0, 1]]), "pairs"),
+    "vertex null": (_set(["shapes", "start"], [[0, 0], [None, 0], [0, 1]]), "pairs"),
+    "vertex nested": (_set(["shapes", "start"], [[0, 0], [[1], 0], [0, 1]]), "pairs"),
+    "vertex object": (_set(["shapes", "start"], [[0, 0], {"x": 1}, [0, 1]]), "pairs"),
+    "two points": (_set(["shapes", "start"], [[0, 0], [1, 0]]), "at least 3"),
+    "three equal points": (_set(["shapes", "end"], [[1, 1], [1, 1], [1, 1]]), "at least 3"),
+    "NaN coordinate": (GOOD.replace("[6.123233995736766e-17, 1.0]", "[NaN, 1.0]", 1), "NaN"),
+    "Infinity coordinate": (GOOD.replace("[6.123233995736766e-17, 1.0]", "[Infinity, 1.0]",
+                                         1), "Infinity"),
+    "huge coordinate": (GOOD.replace("[6.123233995736766e-17, 1.0]", "[1e999, 1.0]", 1),
+                        "not finite"),
+    "huge integer": (GOOD.replace("[6.123233995736766e-17, 1.0]", f"[{10 ** 400}, 1.0]", 1),
+                     "pairs"),
+    "unknown setting": (_set(["settings", "speed"], 3), "unknown setting"),
+    "bad mode": (_set(["settings", "mode"], "warp"), "unknown mode"),
+    "frames string": (_set(["settings", "frames"], "19"), "whole number"),
+    "frames float": (_set(["settings", "frames"], 19.5), "whole number"),
+    "ratio string": (_set(["settings", "ratio"], "3"), "ratio"),
+    "ratio huge": (GOOD.replace('"ratio": 3.0', '"ratio": 1e999'), "too large"),
+    "ratio infinity": (_set(["settings", "ratio"], 1e999), "Infinity"),
+    "phases not summing": (_set(["settings", "phases"], [8, 3, 9]), "must equal Q"),
+    "phases wrong type": (_set(["settings", "phases"], "8,3,8"), "phases"),
+    "phases strings": (_set(["settings", "phases"], ["8", "3", "8"]), "settings"),
+    "settings list": (_set(["settings"], [1]), "settings"),
+    "active other": (_set(["active"], "middle"), "active"),
+    "frame negative": (_set(["frame"], -1), "frame"),
+    "frame too big": (_set(["frame"], 20), "frame"),
+    "frame string": (_set(["frame"], "0"), "frame"),
+    "selected k out of range": (_set(["selected_k"], 500), "selected frequency"),
+    "selected k float": (_set(["selected_k"], 2.0), "selected frequency"),
+    "view list": (_set(["view"], [1]), "view"),
+    "view huge number": (GOOD.replace('"grid": true', '"grid": 1e999'), "too large"),
+    "origin number": (_set(["origin"], 5), "origin"),
+    "deep nesting": ('{"format": "fdstudio", "version": 1, "view": ' + "[" * 100000
+                     + "]" * 100000 + "}", "nested"),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD))
+def test_bad_project_refused(name):
+    data, fragment = BAD[name]
+    with pytest.raises(ProjectError) as info:
+        state_from_json(data)
+    message = str(info.value)
+    assert fragment.lower() in message.lower(), message
+    assert "\n" not in message  # one line for the dialog
+
+
+def test_bad_files_on_disk(tmp_path):
+    with pytest.raises(ProjectError, match="cannot read"):
+        load_project(tmp_path / "missing.fdstudio")
+    with pytest.raises(ProjectError, match="folder"):
+        load_project(tmp_path)
+    big = tmp_path / "big.fdstudio"
+    with big.open("wb") as fh:  # sparse: costs no disk
+        fh.truncate(MAX_PROJECT_BYTES + 1)
+    with pytest.raises(ProjectError, match="MiB"):
+        load_project(big)
+
+
+def test_oversized_text_refused():
+    with pytest.raises(ProjectError, match="MiB"):
+        state_from_json(b" " * (MAX_PROJECT_BYTES + 1))
+
+
+def test_too_many_vertices_refused():
+    obj = _obj()
+    obj["shapes"]["start"] = [[0, 0]] * (core.MAX_POINTS + 1)
+    with pytest.raises(ProjectError, match="limit"):
+        state_from_json(json.dumps(obj))
+
+
+@pytest.mark.parametrize("bad", [
+    {"start": np.array([0, 1, np.nan])},
+    {"start": np.array([0, 1])},
+    {"view": {"thing": object()}},
+    {"settings": {"mode": "warp"}},
+    {"frame": 20},
+    {"active": "middle"},
+    {"selected_k": 100},
+])
+def test_unsaveable_state_refused_before_touching_the_file(tmp_path, bad):
+    path = tmp_path / "p.fdstudio"
+    save_project(path, make_state())
+    before = path.read_bytes()
+    with pytest.raises(ProjectError):
+        save_project(path, make_state(**bad))
+    assert path.read_bytes() == before
+
+
+def test_save_into_missing_folder(tmp_path):
+    with pytest.raises(ProjectError, match="cannot write"):
+        save_project(tmp_path / "no" / "such" / "p.fdstudio", make_state())
+
+
+def test_save_replaces_and_keeps_no_temporary(tmp_path):
+    path = tmp_path / "p.fdstudio"
+    save_project(path, make_state())
+    save_project(path, make_state(active="start"))
+    assert load_project(path)["active"] == "start"
+    assert os.listdir(tmp_path) == ["p.fdstudio"]
+
+
+def test_save_accepts_settings_dict(tmp_path):
+    path = tmp_path / "p.fdstudio"
+    save_project(path, make_state(settings={"mode": "linear", "frames": 4}, frame=2))
+    assert load_project(path)["settings"] == MorphSettings(mode="linear", frames=4)
+
+
+KILL_SCRIPT = textwrap.dedent("""
+    import sys, time
+    import numpy as np
+    from fdstudio.io import project
+    original = project._write
+    def slow_write(out, text, path):
+        original(out, text, path)
+        print("chunk", flush=True)  # one piece is in the temporary file
+        time.sleep(0.05)
+    project._write = slow_write
+    n = 262_144
+    rng = np.random.default_rng(1)
+    z = np.exp(2j * np.pi * np.arange(n) / n) * (1 + 0.1 * rng.random(n))
+    project.save_project(sys.argv[1], {"start": z, "end": z[::-1].copy()})
+    print("done", flush=True)
+""")
+
+
+@pytest.mark.slow
+def test_save_killed_midway_leaves_the_old_file(tmp_path):
+    path = tmp_path / "work.fdstudio"
+    old = make_state()
+    save_project(path, old)
+    before = path.read_bytes()
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    proc = subprocess.Popen([sys.executable, "-c", KILL_SCRIPT, str(path)], cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        line = proc.stdout.readline()
+        assert line.strip() == "chunk", proc.stderr.read()
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == -signal.SIGKILL
+    assert path.read_bytes() == before
+    assert_same(load_project(path), old)
+    # QSaveFile's temporary is unnamed (O_TMPFILE) or a sibling; never the project itself
+    assert all(p.name == "work.fdstudio" or not p.name.endswith(".fdstudio")
+               for p in tmp_path.iterdir())

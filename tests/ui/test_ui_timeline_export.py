@@ -1,0 +1,138 @@
+"""File ▸ Export…: the dialog writes through the io exporter, asks before replacing files,
+and a cancel leaves nothing behind."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PIL import Image
+from PySide6.QtWidgets import QDialog, QMessageBox, QProgressDialog
+
+from fdstudio.io.points import read_frames
+from fdstudio.ui import export_dialog
+from fdstudio.ui.export_dialog import ExportDialog, run_export
+
+
+@pytest.fixture
+def answer(monkeypatch):
+    """Drive the dialog: ``answer(fmt, path, **fields)`` sets what exec() 'chose'."""
+    export_dialog._last.clear()
+    chosen = {}
+
+    def fake_exec(self):
+        fmt, path, fields = chosen["fmt"], chosen["path"], chosen["fields"]
+        self.format.setCurrentIndex(self.format.findData(fmt))
+        self.path.setText(str(path))
+        for name, value in fields.items():
+            w = getattr(self, name)
+            if hasattr(w, "setChecked") and isinstance(value, bool):
+                w.setChecked(value)
+            else:
+                w.setValue(value)
+        return QDialog.DialogCode.Accepted
+
+    monkeypatch.setattr(ExportDialog, "exec", fake_exec)
+
+    def set_answer(fmt, path, **fields):
+        chosen.update(fmt=fmt, path=path, fields=fields)
+
+    return set_answer
+
+
+@pytest.fixture
+def questions(monkeypatch):
+    asked = []
+
+    def ask(reply):
+        def question(*args, **kwargs):
+            asked.append(args[2] if len(args) > 2 else "")
+            return reply
+        monkeypatch.setattr(QMessageBox, "question", staticmethod(question))
+    monkeypatch.setattr(QMessageBox, "warning", staticmethod(
+        lambda *a, **k: asked.append("warning: " + str(a[2]))))
+    ask(QMessageBox.StandardButton.No)
+    return ask, asked
+
+
+def test_png_sequence(document, answer, questions, tmp_path):
+    answer("png", tmp_path / "out" / "frame.png", width_=120, height_=90)
+    assert run_export(None, document)
+    names = sorted(p.name for p in (tmp_path / "out").iterdir())
+    assert names == [f"frame_{q:04d}.png" for q in range(20)]
+    assert Image.open(tmp_path / "out" / "frame_0007.png").size == (120, 90)
+
+
+def test_gif_transparent_and_range(document, answer, questions, tmp_path):
+    answer("gif", tmp_path / "a.gif", width_=100, height_=100, transparent=True, first=2,
+           last=9)
+    assert run_export(None, document)
+    img = Image.open(tmp_path / "a.gif")
+    assert img.n_frames == 8 and img.size == (100, 100)
+    assert img.convert("RGBA").getpixel((0, 0))[3] == 0
+
+
+def test_contact_sheet_from_the_timeline_menu(document, answer, questions, tmp_path, qtbot):
+    from fdstudio.ui.timeline import TimelinePane
+
+    pane = TimelinePane(document)
+    qtbot.addWidget(pane)
+    answer("sheet-png", tmp_path / "s.sheet.png", width_=500)
+    pane.export_sheet_action.trigger()
+    assert Image.open(tmp_path / "s.sheet.png").size[0] == 500
+
+
+def test_matched_pair_and_vertex_data(document, answer, questions, tmp_path):
+    answer("pair-npz", tmp_path / "p.pair.npz")
+    assert run_export(None, document)
+    np.testing.assert_allclose(read_frames(tmp_path / "p.pair.npz"),
+                               np.stack(document.matched_pair()))
+    answer("csv", tmp_path / "d.csv")
+    assert run_export(None, document)
+    np.testing.assert_allclose(read_frames(tmp_path / "d.csv"), document.sequence())
+
+
+def test_existing_files_are_kept_unless_replace(document, answer, questions, tmp_path):
+    ask, asked = questions
+    keep = tmp_path / "a.gif"
+    keep.write_bytes(b"precious")
+    answer("gif", keep)
+    assert not run_export(None, document)
+    assert keep.read_bytes() == b"precious"
+    assert asked and "a.gif" in asked[0]
+    ask(QMessageBox.StandardButton.Yes)
+    assert run_export(None, document)
+    assert Image.open(keep).n_frames == 20
+
+
+def test_cancel_leaves_no_files(document, answer, questions, tmp_path, monkeypatch):
+    monkeypatch.setattr(QProgressDialog, "wasCanceled", lambda self: True)
+    answer("png", tmp_path / "out" / "frame.png")
+    assert not run_export(None, document)
+    assert not (tmp_path / "out").exists()  # the folder it made is gone too
+    answer("sheet-pdf", tmp_path / "s.pdf")
+    assert not run_export(None, document)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_dialog_rejected(document, monkeypatch):
+    monkeypatch.setattr(ExportDialog, "exec", lambda self: QDialog.DialogCode.Rejected)
+    assert not run_export(None, document)
+
+
+def test_dialog_fields_follow_the_format(document, qtbot):
+    export_dialog._last.clear()
+    dlg = ExportDialog(document)
+    qtbot.addWidget(dlg)
+    dlg.format.setCurrentIndex(dlg.format.findData("gif"))
+    assert dlg.fps.isEnabled() and not dlg.columns.isEnabled()
+    assert dlg.path.text().endswith(".gif")
+    dlg.format.setCurrentIndex(dlg.format.findData("sheet-pdf"))
+    assert dlg.columns.isEnabled() and not dlg.fps.isEnabled()
+    assert dlg.path.text().endswith(".pdf")
+    dlg.format.setCurrentIndex(dlg.format.findData("npz"))
+    assert not dlg.width_.isEnabled()
+    assert dlg.last.value() == document.settings.frames
+    mp4 = dlg.format.findData("mp4")
+    from fdstudio.io.export import video_available
+
+    assert dlg.format.model().item(mp4).isEnabled() == video_available()
