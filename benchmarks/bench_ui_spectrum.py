@@ -4,10 +4,12 @@ Issue 4 §5: median ≤ 8 ms at N = 4096 and ≤ 33 ms at N = 65 536. One step i
 spectrum drag does on each mouse move, entered where the scene hands it to the pane (the
 stem tip's ``sigHandleDragged``): the new c(k), ``CoefficientDrag.move`` (vertices moved by
 ``Δc·e^{2πi·kn/N}``, ``Document.preview_shape``), every connected handler (spectrum pane,
-curve editor, teaching overlay), then a synchronous ``repaint()`` of the curve editor and of
-the spectrum plots, and ``processEvents`` (which paints whatever else became dirty: the
-complex plane, the inspector). The baseline, interleaved in the same run, is the same
-repaint without a change. The curve editor is the real
+curve editor, teaching overlay), then ``processEvents``, which paints every widget the
+change made dirty — the curve editor's plot, both spectrum plots, the complex plane, the
+inspector — once each (a paint counter on the viewports checks that the curve editor and
+the spectrum plots really were painted in every step). The baseline, interleaved in the
+same run, is a bare repaint of the same views without a change (``update()`` on their
+viewports, then ``processEvents``). The curve editor is the real
 ``fdstudio.ui.curve_editor.CurveEditor`` when it imports, else a plain ``pg.PlotWidget``
 drawing the shape; rows are given with each, so the pane's own share is visible.
 Set ``BENCH_QUICK=1`` for fewer repeats.
@@ -33,34 +35,56 @@ def _app():
     return QApplication.instance() or QApplication([])
 
 
-def _curve_editor(document, real: bool = True):
-    """The real curve editor, or a stand-in PlotWidget that redraws the shape."""
-    try:
-        if not real:
-            raise ImportError
-        from fdstudio.ui.curve_editor import CurveEditor
+def _curve_editor(document, mode: str):
+    """(widget, name): the real curve editor ("real", falling back to the stand-in when it
+    does not import), a stand-in PlotWidget redrawing the shape ("standin"), or none."""
+    if mode == "none":
+        return None, "no curve editor (the spectrum pane's own share)"
+    if mode == "real":
+        try:
+            from fdstudio.ui.curve_editor import CurveEditor
 
-        return CurveEditor(document), "CurveEditor"
-    except Exception:  # not written yet, or broken: measure with the stand-in
-        import pyqtgraph as pg
+            return CurveEditor(document), "CurveEditor"
+        except Exception:  # not written yet, or broken: measure with the stand-in
+            pass
+    import pyqtgraph as pg
 
-        w = pg.PlotWidget()
-        curve = w.plot(pen="b")
-        w.plot_item = w.getPlotItem()
+    w = pg.PlotWidget()
+    curve = w.plot(pen="b")
+    w.plot_item = w.getPlotItem()
 
-        def redraw(which: str) -> None:
-            if which == document.active:
-                z = np.asarray(document.shape())
-                curve.setData(z.real, z.imag, skipFiniteCheck=True)
+    def redraw(which: str) -> None:
+        if which == document.active:
+            z = np.asarray(document.shape())
+            curve.setData(z.real, z.imag, skipFiniteCheck=True)
 
-        document.shape_changed.connect(redraw)
-        redraw(document.active)
-        return w, "stand-in pg.PlotWidget"
+    document.shape_changed.connect(redraw)
+    redraw(document.active)
+    return w, "stand-in pg.PlotWidget"
 
 
-def _measure(n: int, spectrum_range: str, repeats: int, real: bool = True) -> dict[str, object]:
+class _PaintCounter:
+    """Counts Paint events on a viewport (proof that a step really repainted it)."""
+
+    def __init__(self, viewport) -> None:
+        from PySide6.QtCore import QEvent, QObject
+
+        counter = self
+
+        class Filter(QObject):
+            def eventFilter(self, obj, ev) -> bool:  # noqa: N802 - Qt's name
+                if ev.type() == QEvent.Type.Paint:
+                    counter.count += 1
+                return False
+
+        self.count = 0
+        self._filter = Filter()
+        viewport.installEventFilter(self._filter)
+
+
+def _measure(n: int, spectrum_range: str, repeats: int, mode: str) -> dict[str, object]:
     from PySide6.QtCore import QPointF
-    from PySide6.QtWidgets import QApplication, QHBoxLayout, QWidget
+    from PySide6.QtWidgets import QApplication, QGraphicsView, QHBoxLayout, QWidget
 
     from fdstudio import core
     from fdstudio.model import Document
@@ -73,11 +97,13 @@ def _measure(n: int, spectrum_range: str, repeats: int, real: bool = True) -> di
     doc.set_selected_k(5)
     top = QWidget()
     lay = QHBoxLayout(top)
-    editor, editor_kind = _curve_editor(doc, real)
+    editor, editor_kind = _curve_editor(doc, mode)
     pane = SpectrumEditor(doc)
-    lay.addWidget(editor)
+    overlay = None
+    if editor is not None:
+        lay.addWidget(editor)
+        overlay = TeachingOverlay(doc, editor.plot_item)
     lay.addWidget(pane)
-    overlay = TeachingOverlay(doc, editor.plot_item)
     top.resize(1280, 800)
     top.show()
     for _ in range(5):
@@ -88,14 +114,25 @@ def _measure(n: int, spectrum_range: str, repeats: int, real: bool = True) -> di
     tips.sigHandleDragStarted.emit(5, QPointF(x, y))  # what a press on the c(5) tip starts
     dy = 0.05 * abs(complex(doc.descriptors()[5]))
 
+    editor_views = []
+    if editor is not None:
+        editor_views = [v for v in editor.findChildren(QGraphicsView) if v.isVisible()]
+        if isinstance(editor, QGraphicsView):
+            editor_views.append(editor)
+    counters = [_PaintCounter(v.viewport()) for v in editor_views[:1] + [pane.plots]]
+    views = editor_views + [pane.plots, pane.complex_view]
+
     def paint() -> None:
-        editor.repaint()
-        pane.plots.repaint()
+        for v in views:
+            v.viewport().update()
         app.processEvents()
 
     def step(i: int) -> None:
+        before = [c.count for c in counters]
         tips.sigHandleDragged.emit(QPointF(x, y + dy * np.sin(0.37 * (i + 1))))
-        paint()
+        app.processEvents()
+        painted = [c.count - b for c, b in zip(counters, before, strict=True)]
+        assert min(painted) >= 1, f"a view was not repainted: {painted}"
 
     for i in range(5):  # warm-up (FFT plans, caches, first paint)
         step(i)
@@ -112,19 +149,19 @@ def _measure(n: int, spectrum_range: str, repeats: int, real: bool = True) -> di
     tips.sigHandleDragFinished.emit()
     assert doc.undo_stack.count() == 0
     med, base = statistics.median(t_step), statistics.median(t_base)
-    limit = LIMITS_MS.get(n)
+    limit = LIMITS_MS.get(n) if mode != "none" and spectrum_range != "all" else None
     label = "all" if spectrum_range == "all" else "±" + spectrum_range
+    stems = pane.plots.shown_keys().size
     top.close()
     del overlay
     return {
         "benchmark": f"drag c(5), N = {n:,}, k range {label}, with {editor_kind}",
         "ours": f"{med * 1e3:.3g} ms",
-        "baseline": f"{base * 1e3:.3g} ms (repaint, no change)",
+        "baseline": f"{base * 1e3:.3g} ms (bare repaint)",
         "ratio": f"{med / base:.2f}×" if base > 0 else "",
-        "target": f"≤ {limit:g} ms" if limit and spectrum_range != "all" else "",
-        "met": ("yes" if med * 1e3 <= limit else "NO") if limit and spectrum_range != "all"
-        else "",
-        "note": f"{repeats} repeats; {pane.plots.shown_keys().size} stems drawn",
+        "target": f"≤ {limit:g} ms" if limit else "",
+        "met": ("yes" if med * 1e3 <= limit else "NO") if limit else "",
+        "note": f"median of {repeats}; {stems} stems drawn",
     }
 
 
@@ -132,13 +169,11 @@ def run() -> list[dict[str, object]]:
     _app()
     repeats = 30 if QUICK else 40
     rows = []
-    for real in (True, False):
-        for n in (4096, 65536):
-            rows.append(_measure(n, "16", repeats, real))
-    for n in (4096, 65536):
-        rows.append(_measure(n, "all", repeats, False))
-    for r in rows:
-        print(r, flush=True)
+    for mode, ranges in (("real", ("16",)), ("none", ("16", "all"))):
+        for spectrum_range in ranges:
+            for n in (4096, 65536):
+                rows.append(_measure(n, spectrum_range, repeats, mode))
+                print(rows[-1], flush=True)
     return rows
 
 

@@ -62,3 +62,35 @@ def signal_log(document):
     for name in DOCUMENT_SIGNALS:
         getattr(document, name).connect(lambda *args, _n=name: log.append((_n, args)))
     return log
+
+
+class MessageBoxes:
+    """Answers QMessageBox's static dialogs (question, critical, warning, information,
+    about) without showing them, and records every call as ``(kind, title, text)``."""
+
+    def __init__(self, monkeypatch):
+        from PySide6.QtWidgets import QMessageBox
+
+        self._ok = QMessageBox.StandardButton.Ok
+        self.calls: list[tuple[str, str, str]] = []
+        #: what ``question`` returns; tests set it (Save, Discard, Cancel, Yes …)
+        self.answer = QMessageBox.StandardButton.Discard
+        for kind in ("question", "critical", "warning", "information"):
+            monkeypatch.setattr(QMessageBox, kind, staticmethod(self._make(kind)))
+        monkeypatch.setattr(QMessageBox, "about", staticmethod(
+            lambda parent, title, text: self.calls.append(("about", title, text))))
+
+    def _make(self, kind):
+        def ask(parent, title, text, *args, **kwargs):
+            self.calls.append((kind, title, text))
+            return self.answer if kind == "question" else self._ok
+        return ask
+
+    def of(self, kind: str) -> list[tuple[str, str, str]]:
+        return [c for c in self.calls if c[0] == kind]
+
+
+@pytest.fixture
+def dialogs(monkeypatch):
+    """Patched QMessageBox statics (see :class:`MessageBoxes`); question answers Discard."""
+    return MessageBoxes(monkeypatch)

@@ -160,6 +160,17 @@ def _pool() -> ThreadPoolExecutor:
         return _POOL
 
 
+def _forget_pool() -> None:
+    # a forked child has none of the parent's threads: start a fresh pool there
+    global _POOL, _POOL_LOCK
+    _POOL = None
+    _POOL_LOCK = threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_pool)
+
+
 def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     """Batched HFS vertices (Q+1, N), one inverse FFT per *distinct* frame state.
 
@@ -183,9 +194,11 @@ def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
         return sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
     rank = np.full(n, n + 1, dtype=np.int64)
     rank[order_idx] = np.arange(big)
-    spec = np.where(rank[None, :] < groups[:, None], cq[None, :], c0[None, :]) * n
+    spec = np.where(rank[None, :] < groups[:, None], (cq * n)[None, :], (c0 * n)[None, :])
     spec[:, 0] = 0.0
-    shapes = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)  # B_m for m in groups
+    # B_m for m in groups: a few rows, not worth waking FFT threads for
+    workers = -1 if spec.size >= _THREADED_SAMPLES else 1
+    shapes = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=workers)
     um, ui = np.unique(m, return_inverse=True)
     ui = ui.reshape(-1)
     basis = np.empty((um.size, 5, n), dtype=complex)

@@ -44,6 +44,7 @@ __all__ = [
     "energy_captured",
     "cumulative_energy",
     "format_k",
+    "frequency_bounds",
 ]
 
 _TAU = 2.0 * np.pi
@@ -53,6 +54,12 @@ def format_k(k: int) -> str:
     """``k`` as the docs write it, with a true minus sign: ``5``, ``−13``."""
     k = int(k)
     return f"−{-k}" if k < 0 else str(k)
+
+
+def frequency_bounds(n: int) -> tuple[int, int]:
+    """(lowest, highest) k of :func:`~fdstudio.core.frequencies` for N, without the array."""
+    n = int(n)
+    return -((n - 1) // 2), n // 2
 
 
 def push_pull_count(k: int) -> int:

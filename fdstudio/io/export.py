@@ -217,8 +217,9 @@ def _write_sequence(frames, indices, targets, fmt, options, ticker) -> list[Path
         for q, target in zip(indices, targets, strict=True):
             out = tmp / target.name
             if fmt == "png":
-                pixels = renderer.render_array(frames[q])
-                pending.append(pool.submit(_write_png, out, pixels))  # type: ignore[union-attr]
+                img = renderer.render(frames[q])
+                pending.append(pool.submit(  # type: ignore[union-attr]
+                    _write_png, out, img, renderer.transparent))
                 while len(pending) > 2 * _ENCODERS:
                     pending.pop(0).result()
                     ticker.tick()
@@ -242,9 +243,11 @@ def _write_sequence(frames, indices, targets, fmt, options, ticker) -> list[Path
     return list(targets)
 
 
-def _write_png(path: Path, pixels: np.ndarray) -> None:
+def _write_png(path: Path, img, alpha: bool) -> None:
+    # runs in a worker thread: conversion, filtering and zlib release the GIL
+    data = render.png_from_qimage(img, alpha)
     with open(path, "wb") as fh:
-        fh.write(render.encode_png(pixels))
+        fh.write(data)
 
 
 # -- animations -----------------------------------------------------------------------
@@ -303,6 +306,9 @@ def _write_mp4(frames, indices, target: Path, options, ticker) -> None:
         writer.close()
         writer = None
         _refuse_existing([target], options.overwrite)
+        mask = os.umask(0o022)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)  # mkstemp made it private; a video is not
         os.replace(tmp, target)
     finally:
         if writer is not None:
@@ -356,7 +362,7 @@ def _write_sheet_png(frames, indices, target, options, ticker) -> None:
     img = page.new_image()
     _paint_sheet(img, frames, indices, layout, renderer, options.style)
     ticker.tick(len(indices))
-    data = render.encode_png(render.qimage_to_array(img, alpha=page.transparent), level=6)
+    data = render.png_from_qimage(img, alpha=page.transparent, level=6)
     atomic_write(target, data, overwrite=options.overwrite)
 
 

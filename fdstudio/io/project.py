@@ -274,7 +274,7 @@ def _check_finite(value: Any, where: str) -> None:
     if isinstance(value, float) and not math.isfinite(value):
         raise ProjectError(f"{where}: a number is too large")
     if isinstance(value, dict):
-        for k, v in value.items():
+        for v in value.values():
             _check_finite(v, where)
     elif isinstance(value, list):
         for v in value:

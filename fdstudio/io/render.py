@@ -34,6 +34,8 @@ __all__ = [
     "polygon_from_points",
     "FrameRenderer",
     "qimage_to_array",
+    "qimage_pixels",
+    "png_from_qimage",
     "encode_png",
     "svg_path_data",
     "svg_frame",
@@ -194,15 +196,33 @@ def polygon_from_points(pts: np.ndarray, poly: QPolygonF | None = None) -> QPoly
     return poly
 
 
-def qimage_to_array(img: QImage, alpha: bool = True) -> np.ndarray:
-    """(H, W, 4) straight-alpha RGBA (or (H, W, 3) RGB) uint8 copy of a QImage."""
-    fmt = QImage.Format.Format_RGBA8888 if alpha else QImage.Format.Format_RGBX8888
+def qimage_pixels(img: QImage, alpha: bool = True) -> tuple[np.ndarray, QImage]:
+    """(H, W, 4) straight-alpha RGBA or (H, W, 3) RGB uint8 *view* of a QImage's pixels.
+
+    Returns the view and the (converted) image that owns the memory: keep the image
+    alive as long as the view is used.
+    """
+    fmt = QImage.Format.Format_RGBA8888 if alpha else QImage.Format.Format_RGB888
     if img.format() != fmt:
         img = img.convertToFormat(fmt)
     h, w = img.height(), img.width()
-    a = np.frombuffer(img.constBits(), np.uint8).reshape(h, img.bytesPerLine())[:, : 4 * w]
-    a = a.reshape(h, w, 4)
-    return a.copy() if alpha else a[:, :, :3].copy()
+    c = 4 if alpha else 3
+    a = np.frombuffer(img.constBits(), np.uint8).reshape(h, img.bytesPerLine())[:, : c * w]
+    return a.reshape(h, w, c), img
+
+
+def qimage_to_array(img: QImage, alpha: bool = True) -> np.ndarray:
+    """(H, W, 4) straight-alpha RGBA or (H, W, 3) RGB uint8 copy of a QImage."""
+    view, _owner = qimage_pixels(img, alpha)
+    return view.copy()
+
+
+def png_from_qimage(img: QImage, alpha: bool = True, level: int = 1) -> bytes:
+    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB), no intermediate copy."""
+    view, owner = qimage_pixels(img, alpha)
+    data = encode_png(view, level)
+    del view, owner
+    return data
 
 
 class FrameRenderer:
@@ -250,8 +270,10 @@ class FrameRenderer:
                            st.margin if margin is None else margin)
 
     def new_image(self, width: int | None = None, height: int | None = None) -> QImage:
-        img = QImage(width or self.style.width, height or self.style.height,
-                     QImage.Format.Format_RGBA8888_Premultiplied)
+        # the formats QPainter draws fastest into (converted once for writing)
+        fmt = (QImage.Format.Format_ARGB32_Premultiplied if self.transparent
+               else QImage.Format.Format_RGB32)
+        img = QImage(width or self.style.width, height or self.style.height, fmt)
         bg = self._background
         img.fill(_qcolor(bg) if bg is not None else QColor(0, 0, 0, 0))
         return img
@@ -291,9 +313,11 @@ def encode_png(pixels: np.ndarray, level: int = 1) -> bytes:
     almost all zeros for flat-coloured drawings, then zlib's run-length strategy.
     Lossless; any PNG reader decodes it (tests read it back with Pillow).
     """
-    a = np.ascontiguousarray(pixels, dtype=np.uint8)
-    if a.ndim != 3 or a.shape[2] not in (3, 4):
+    a = np.asarray(pixels)
+    if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] not in (3, 4):
         raise ValueError("pixels must be (H, W, 3) or (H, W, 4) uint8")
+    if a.strides[2] != 1 or a.strides[1] != a.shape[2]:
+        a = np.ascontiguousarray(a)  # rows may be padded; pixels within a row may not
     h, w, c = a.shape
     flat = a.reshape(h, w * c)
     raw = np.empty((h, w * c + 1), np.uint8)

@@ -154,12 +154,18 @@ class Document(QObject):
     def offer_sequence(self, pair: tuple[np.ndarray, np.ndarray], settings: MorphSettings,
                        frames: np.ndarray) -> bool:
         """Cache frames computed elsewhere (the timeline's worker thread) for ``pair`` and
-        ``settings``; kept only if both are still the current ones. Returns whether kept."""
+        ``settings``; kept only if both are still the current ones. Returns whether kept.
+
+        The array is taken over, not copied (a 1000 × 4096 copy can stall the GUI thread
+        for a good part of a second): it is made read-only here and must not be changed.
+        """
         if "seq" in self._cache or settings != self._settings:
             return False
         if self._cache.get("pair") is not pair:
             return False
-        self._cache["seq"] = _frozen(frames)
+        z = np.asarray(frames, dtype=complex)
+        z.setflags(write=False)
+        self._cache["seq"] = z
         return True
 
     def distance_between_shapes(self) -> float:

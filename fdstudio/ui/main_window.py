@@ -21,7 +21,7 @@ from fdstudio.io.project import SUFFIX
 from fdstudio.model import Document
 from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS
 
-from .actions import make_action, separator
+from .actions import make_action
 from .project_files import ProjectFiles
 from .status_bar import StatusBar
 

@@ -176,13 +176,37 @@ def test_gif_transparent(tmp_path):
     assert rgba.getpixel((int(cx), int(cy)))[3] == 255
 
 
-def test_mp4_needs_the_video_extra(tmp_path):
-    if ex.video_available():
-        out = ex.export_frames(circles(3), tmp_path / "v.mp4", options=opts())
-        assert out[0].stat().st_size > 0
+def test_mp4(tmp_path):
+    if not ex.video_available():
+        with pytest.raises(ex.ExportError, match="imageio-ffmpeg"):
+            ex.export_frames(circles(3), tmp_path / "v.mp4", options=opts())
+        assert files(tmp_path) == []
         return
-    with pytest.raises(ex.ExportError, match="imageio-ffmpeg"):
-        ex.export_frames(circles(3), tmp_path / "v.mp4", options=opts())
+    import imageio_ffmpeg
+
+    z = growing(6)
+    out = ex.export_frames(z, tmp_path / "v.mp4", options=opts(fps=12))
+    assert files(tmp_path) == ["v.mp4"]
+    assert imageio_ffmpeg.count_frames_and_secs(str(out[0]))[0] == 6
+    reader = imageio_ffmpeg.read_frames(str(out[0]))
+    meta = next(reader)
+    assert tuple(meta["size"]) == (W, H)
+    m = mapping(z, style())
+    cx, cy = m.points(np.array([0j]))[0]
+    for raw in reader:
+        frame = np.frombuffer(raw, np.uint8).reshape(H, W, 3)
+        assert near(frame[int(cy), int(cx)], FILL, tol=48)  # H.264 is lossy
+        assert near(frame[2, 2], BG, tol=24)
+    with pytest.raises(ex.ExportError, match="even"):
+        ex.export_frames(z, tmp_path / "odd.mp4", options=opts(style=style(width=201)))
+
+
+def test_mp4_cancel_leaves_no_file(tmp_path):
+    if not ex.video_available():
+        pytest.skip("imageio-ffmpeg not installed")
+    with pytest.raises(ex.ExportCancelled):
+        ex.export_frames(growing(6), tmp_path / "v.mp4", options=opts(),
+                         progress=lambda d, t: d < 3)
     assert files(tmp_path) == []
 
 

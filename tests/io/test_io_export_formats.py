@@ -2,12 +2,26 @@
 
 from __future__ import annotations
 
+import importlib
+
 import numpy as np
 import pytest
 from PIL import Image
 
 from fdstudio import core, io
-from fdstudio.io import export_formats
+
+
+@pytest.fixture(autouse=True)
+def export_formats():
+    """The exporters registered for each test, and the registry put back afterwards (the
+    registry is process-wide; other tests see only what the CLI itself registers)."""
+    saved = dict(io._WRITERS)
+    from fdstudio.io import export_formats as module
+
+    importlib.reload(module)  # (re-)registers its writers
+    yield module
+    io._WRITERS.clear()
+    io._WRITERS.update(saved)
 
 
 def frames(q: int = 5) -> np.ndarray:
@@ -54,7 +68,7 @@ def test_numbered_files_kept_unless_forced(tmp_path):
     assert keep.read_bytes() != b"precious"
 
 
-def test_options_from_reads_drawing_choices():
+def test_options_from_reads_drawing_choices(export_formats):
     o = export_formats.options_from({"mode": "cast", "Q": 19, "width": 320, "height": 200,
                                      "background": "none", "fill": "#ff0000", "fps": 25,
                                      "first": 2}, single_file=True)

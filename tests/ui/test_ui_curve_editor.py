@@ -467,3 +467,24 @@ def test_store_and_restore_view_range(editor, document):
     document.load_state(state)
     (x0, x1), (y0, y1) = editor.view_box.viewRange()
     assert x0 <= r[0][0] + 1e-9 and x1 >= r[0][1] - 1e-9
+
+
+@pytest.mark.parametrize("which", ["start", "end"])
+def test_direction_arrows_point_the_way_the_shape_runs(editor, document, which):
+    g = editor.shapes[which]
+    z = shape(document, which)
+    path = g.arrow.path  # device-aligned (y down), tip at the item's position
+    pts = np.array([(path.elementAt(k).x, path.elementAt(k).y)
+                    for k in range(path.elementCount())])
+    tip_px, body = pts[0], pts.mean(axis=0)
+    pointing = complex(tip_px[0] - body[0], body[1] - tip_px[1])  # y flipped to data
+    i = min(max(1, round(z.size / 16)), z.size - 1)
+    run = z[i + 1] - z[i - 1]
+    assert np.cos(np.angle(pointing / run)) > 0.95
+    beside = complex(tip_px[0], -tip_px[1])  # the arrow sits to the right of travel
+    assert abs(beside) == pytest.approx(9.0)
+    assert np.angle(beside / run) == pytest.approx(-np.pi / 2, abs=0.05)
+    tip = complex(g.arrow.pos().x(), g.arrow.pos().y())
+    assert abs(tip - 0.5 * (z[i] + z[i + 1])) < 1e-12
+    sx, sy = g.start_mark.getData()
+    assert complex(sx[0], sy[0]) == z[0]  # the start vertex is marked

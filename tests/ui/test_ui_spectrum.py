@@ -100,6 +100,24 @@ def test_drag_amplitude_tip_sets_only_that_amplitude(pane, fig1e_doc):
     assert np.allclose(core.descriptors(doc.shape("start")), c1, atol=1e-15)
 
 
+def test_drag_up_a_zero_coefficient_grows_it_at_zero_phase(pane, fig1e_doc):
+    """c(7) of Fig. 1(e) is rounding noise: pulled up, it starts real and positive."""
+    doc, plots = fig1e_doc, pane.plots
+    c0 = core.descriptors(doc.shape("start"))
+    assert abs(c0[7]) < 1e-14
+    p0 = amp_pixel(pane, 7)
+    p1 = p0 + QPoint(0, -60)
+    (_, ya), (_, yb) = to_data(plots, plots.amp_vb, p0), to_data(plots, plots.amp_vb, p1)
+    drag(plots, p0, p1)
+    c1 = core.descriptors(doc.shape("start"))
+    px = plots.amp_vb.viewPixelSize()[1]
+    assert c1[7].real == pytest.approx(yb - ya, abs=1.01 * px)
+    assert abs(c1[7].imag) < 1e-12
+    assert others_unchanged(c0, c1, 7)
+    # its phase point now exists and can be dragged
+    assert 7 in pane.plots.phase_points.handle_keys().tolist()
+
+
 def test_drag_phase_point_sets_only_that_phase(pane, fig1e_doc):
     doc, plots = fig1e_doc, pane.plots
     z0 = np.array(doc.shape("start"))
@@ -308,7 +326,7 @@ def test_zero_restore_copy(pane, fig1e_doc):
     assert np.array_equal(doc.shape("start"), z0)
 
 
-def test_copy_with_different_n_uses_the_matched_pair(qtbot, pg_fast_drags):
+def test_copy_with_different_n_takes_the_other_shapes_own_coefficient(qtbot, pg_fast_drags):
     from fdstudio.ui.spectrum import SpectrumEditor
 
     doc = Document(core.preset("fig1e"), core.preset("heart@100"))
@@ -316,12 +334,20 @@ def test_copy_with_different_n_uses_the_matched_pair(qtbot, pg_fast_drags):
     w = SpectrumEditor(doc)
     qtbot.addWidget(w)
     c0 = doc.descriptors("start").copy()
-    _, b = doc.matched_pair()
+    assert w.inspector.copy_button.isEnabled()
     w.copy_selected()
     c1 = doc.descriptors("start")
-    assert c1[2] == pytest.approx(core.descriptors(b)[2], abs=1e-15)
+    assert c1[2] == pytest.approx(doc.descriptors("end")[2], abs=1e-15)
     assert others_unchanged(c0, c1, 2)
     assert doc.n("start") == 64
+    # a k the other shape does not have: nothing to copy
+    doc.set_active("end")
+    doc.undo_stack.push(SetShapeCommand(doc, "start", core.preset("fig1e@32"), "Resample"))
+    doc.set_selected_k(40)
+    assert not w.inspector.copy_button.isEnabled()
+    count = doc.undo_stack.count()
+    w.copy_selected()
+    assert doc.undo_stack.count() == count
 
 
 # -- vertex edits, undo both ways -------------------------------------------------------
@@ -366,6 +392,11 @@ def test_ranges_log_units_c0_ghost_through_the_view(pane, fig1e_doc):
     settle()
     assert plots.shown_keys().size == 63
     assert pane.range_box.currentData() == "all"
+    checked = [n for n in ("4", "16", "64", "all") if pane.action(f"range_{n}").isChecked()]
+    assert checked == ["all"]
+    pane.range_box.setCurrentIndex(pane.range_box.findData("64"))
+    checked = [n for n in ("4", "16", "64", "all") if pane.action(f"range_{n}").isChecked()]
+    assert checked == ["64"]
     pane.log_box.setChecked(True)
     assert doc.view["spectrum_log"] and pane.action("log").isChecked()
     pane.unit_box.setCurrentIndex(1)
@@ -449,19 +480,21 @@ def test_menu_actions_have_help_and_work(pane, fig1e_doc, monkeypatch):
     assert pane.tabs.currentWidget() is pane.epicycles
 
 
-def test_every_control_has_a_tooltip(pane):
+def test_every_control_has_a_tooltip_and_whats_this(pane):
     from PySide6.QtWidgets import (
         QAbstractButton,
+        QAbstractSpinBox,
         QComboBox,
         QLineEdit,
         QSlider,
-        QSpinBox,
+        QTabWidget,
         QWidget,
     )
 
-    kinds = (QAbstractButton, QComboBox, QLineEdit, QSlider, QSpinBox)
+    kinds = (QAbstractButton, QAbstractSpinBox, QComboBox, QLineEdit, QSlider, QTabWidget)
     missing = [w for w in pane.findChildren(QWidget) if isinstance(w, kinds)
-               and not w.toolTip() and w.objectName() != "qt_spinbox_lineedit"
+               and not (w.toolTip() and w.whatsThis())
+               and w.objectName() != "qt_spinbox_lineedit"
                and w.parent().__class__.__name__ != "QTabBar"]
     assert not missing, [type(w).__name__ + ":" + getattr(w, "text", lambda: "")()
                          for w in missing]

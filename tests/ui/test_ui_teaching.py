@@ -205,3 +205,18 @@ def test_epicycles_follow_shape_changes_only_when_visible(epi, doc):
     assert not epi._dirty
     epi.set_time(0.0)
     assert epi.chain_points()[-1] == pytest.approx(doc.shape()[0], abs=1e-12)
+
+
+def test_overlay_on_the_real_curve_editor(qtbot, doc):
+    """The contract: TeachingOverlay(document, curve_editor.plot_item)."""
+    ce = pytest.importorskip("fdstudio.ui.curve_editor")
+    from fdstudio.ui.overlays.teaching import TeachingOverlay
+
+    editor = ce.CurveEditor(doc)
+    qtbot.addWidget(editor)
+    ov = TeachingOverlay(doc, editor.plot_item)
+    doc.set_selected_k(-13)
+    assert ov.marker_count() == 14
+    assert ov.markers in editor.plot_item.items
+    ov.set_visible(False)
+    assert not ov.curve.isVisible()

@@ -182,5 +182,5 @@ def test_pane_compare_toggle(document, qtbot):
     assert frame_store(document).frames() is not None
 
 
-def view_title(plot_widget) -> str:
-    return plot_widget.getPlotItem().titleLabel.text.replace("&nbsp;", " ")
+def view_title(side) -> str:
+    return side.plot.titleLabel.text.replace("&nbsp;", " ")

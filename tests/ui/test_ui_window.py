@@ -8,39 +8,12 @@ import pytest
 from PySide6.QtCore import QMimeData, QPoint, QPointF, QSettings, Qt, QUrl
 from PySide6.QtGui import QDropEvent, QKeySequence
 from PySide6.QtTest import QTest
-from PySide6.QtWidgets import QMessageBox, QWidget
+from PySide6.QtWidgets import QWidget
 
 from fdstudio import core
 from fdstudio.io.project import save_project
 from fdstudio.model import SwapShapesCommand
 from fdstudio.ui.main_window import MainWindow
-
-
-class Dialogs:
-    """Answers QMessageBox's static calls and records them."""
-
-    def __init__(self, monkeypatch):
-        self.calls: list[tuple[str, str, str]] = []
-        self.answer = QMessageBox.StandardButton.Discard
-        for kind in ("question", "critical", "warning", "information"):
-            monkeypatch.setattr(QMessageBox, kind, staticmethod(self._make(kind)))
-        monkeypatch.setattr(QMessageBox, "about",
-                            staticmethod(lambda parent, title, text: self.calls.append(
-                                ("about", title, text))))
-
-    def _make(self, kind):
-        def ask(parent, title, text, *args, **kwargs):
-            self.calls.append((kind, title, text))
-            return self.answer if kind == "question" else QMessageBox.StandardButton.Ok
-        return ask
-
-    def of(self, kind):
-        return [c for c in self.calls if c[0] == kind]
-
-
-@pytest.fixture
-def dialogs(monkeypatch):
-    return Dialogs(monkeypatch)
 
 
 @pytest.fixture

@@ -18,6 +18,8 @@ __all__ = [
     "HANDLE_SIZE",
     "SELECTED_SIZE",
     "HIT_RADIUS_PX",
+    "LARGE_N",
+    "blend",
 ]
 
 #: The start shape's hue (blue) and the end shape's (orange); in-betweens blend them.
@@ -25,6 +27,8 @@ START_COLOR = QColor("#2f7fd8")
 END_COLOR = QColor("#e8650f")
 
 HANDLE_SIZE = 7
+#: Above this vertex count outlines are drawn with thin solid pens (fast to repaint).
+LARGE_N = 512
 SELECTED_SIZE = 11
 #: How near (in screen pixels) the pointer must be to grab a vertex or an edge.
 HIT_RADIUS_PX = 8.0
@@ -55,3 +59,10 @@ def foreground_color(alpha: int = 255) -> QColor:
     c = QColor(_palette().color(QPalette.ColorRole.Text))
     c.setAlpha(alpha)
     return c
+
+
+def blend(a: QColor, b: QColor, t: float) -> QColor:
+    """The opaque colour ``t`` of the way from ``a`` to ``b``."""
+    return QColor.fromRgbF(a.redF() + (b.redF() - a.redF()) * t,
+                           a.greenF() + (b.greenF() - a.greenF()) * t,
+                           a.blueF() + (b.blueF() - a.blueF()) * t)

@@ -20,9 +20,15 @@ __all__ = ["OnionSkinOverlay", "DEFAULT_ONION"]
 
 DEFAULT_ONION = 2
 _Z = 15
+#: Most vertices an onion-skin ghost is drawn with: faint context needs no more at any
+#: editor size, and it keeps scrubbing a 4096-vertex sequence cheap. The current frame
+#: is always drawn with every vertex.
+GHOST_POINTS = 1024
 
 
-def _closed(z: np.ndarray) -> np.ndarray:
+def _closed(z: np.ndarray, most: int | None = None) -> np.ndarray:
+    if most is not None and z.size > most:
+        z = z[:: -(-z.size // most)]
     out = np.empty(z.size + 1, dtype=complex)
     out[:-1] = z
     out[-1] = z[0]
@@ -109,7 +115,7 @@ class OnionSkinOverlay(QObject):
                     item.setVisible(False)
                 continue
             fade = 1.0 - abs(d) / (n + 1)
-            z = _closed(frames[j])
+            z = _closed(frames[j], GHOST_POINTS)
             item.setData(z.real, z.imag, pen=pg.mkPen(frame_color(j / span, int(40 + 150 * fade)),
                                                       width=1))
             item.setVisible(True)

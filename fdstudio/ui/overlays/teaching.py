@@ -30,6 +30,14 @@ __all__ = ["TeachingOverlay"]
 _MIN_SAMPLES, _PER_K, _MAX_SAMPLES = 256, 24, 16384
 
 
+class _InertScatter(pg.ScatterPlotItem):
+    """A scatter that never takes a click (pyqtgraph's scene ignores acceptedMouseButtons),
+    so the curve editor's vertices under a marker stay clickable."""
+
+    def mouseClickEvent(self, ev) -> None:  # noqa: N802 - pyqtgraph's name
+        ev.ignore()
+
+
 class TeachingOverlay:
     """Items added to the curve editor's ``plot_item``; redrawn from the Document."""
 
@@ -43,9 +51,9 @@ class TeachingOverlay:
         self.circle = pg.PlotCurveItem(pen=pg.mkPen(faint, width=1.5,
                                                     style=Qt.PenStyle.DashLine))
         self.curve = pg.PlotCurveItem(pen=pg.mkPen(accent, width=2))
-        self.markers = pg.ScatterPlotItem(size=11, symbol="o", pen=pg.mkPen("w", width=1.5),
+        self.markers = _InertScatter(size=11, symbol="o", pen=pg.mkPen("w", width=1.5),
                                           brush=pg.mkBrush(accent))
-        self.centre = pg.ScatterPlotItem(size=9, symbol="+", pen=pg.mkPen(accent, width=2))
+        self.centre = _InertScatter(size=9, symbol="+", pen=pg.mkPen(accent, width=2))
         self.preview = pg.PlotCurveItem(pen=pg.mkPen(shape_color("start"), width=2,
                                                      style=Qt.PenStyle.DashLine))
         self._teaching_items = (self.circle, self.curve, self.centre, self.markers)
@@ -86,8 +94,8 @@ class TeachingOverlay:
 
     # -- drawing -----------------------------------------------------------------------
     def _k(self) -> int:
-        ks = core.frequencies(self.document.n())
-        return int(np.clip(self.document.selected_k, ks.min(), ks.max()))
+        lo, hi = teaching.frequency_bounds(self.document.n())
+        return int(min(max(self.document.selected_k, lo), hi))
 
     def _on_shape_changed(self, which: str) -> None:
         if which == self.document.active:

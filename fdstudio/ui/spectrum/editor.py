@@ -22,14 +22,14 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from fdstudio import core
-from fdstudio.core.teaching import format_k, frequency_sentence
-from fdstudio.model import Document, SetCoefficientCommand, SetShapeCommand
+from fdstudio.core.teaching import format_k, frequency_bounds, frequency_sentence
+from fdstudio.model import Document
 from fdstudio.model.document import other
 
 from . import menu
 from .complex_view import ComplexPlaneView
 from .drag import CoefficientDrag
+from .edits import NUDGE_AMPLITUDE, NUDGE_PHASE_DEG, CoefficientEdits
 from .epicycles import EpicycleView
 from .filters import FilterPanel
 from .inspector import CoefficientInspector
@@ -47,9 +47,6 @@ VIEW_DEFAULTS = {
     "spectrum_ghost": False,
     "spectrum_range": "16",
 }
-#: Up/Down add this share of the largest |c(k)| (k ≠ 0); Shift+Up/Down turn θ by degrees.
-NUDGE_AMPLITUDE = 0.02
-NUDGE_PHASE_DEG = 5.0
 
 PUSH_PULL_HELP = (
     "<b>Spectrum: push and pull the circle.</b><br>Each stem is one Fourier descriptor "
@@ -62,15 +59,15 @@ PUSH_PULL_HELP = (
     "selects k; ←/→ step k, ↑/↓ nudge |c(k)|, Shift+↑/↓ nudge θ(k); Esc cancels a drag.")
 
 
-def _complex_text(v: complex, ks: np.ndarray, c: np.ndarray) -> str:
+def _complex_text(v: complex, scale: float) -> str:
     """``a + bi`` with parts below rounding noise of the shape's scale shown as 0."""
-    scale = float(np.abs(c).max()) if c.size else 1.0
+    scale = max(scale, abs(v))
     re = 0.0 if abs(v.real) < 1e-12 * scale else v.real
     im = 0.0 if abs(v.imag) < 1e-12 * scale else v.imag
     return f"{re:.4g} {'−' if im < 0 else '+'} {abs(im):.4g}i"
 
 
-class SpectrumEditor(QWidget):
+class SpectrumEditor(CoefficientEdits, QWidget):
     """The spectrum pane (menu "Frequency").
 
     Signals
@@ -86,6 +83,8 @@ class SpectrumEditor(QWidget):
         self._drag = CoefficientDrag(document)
         self._drag_kind = ""
         self._press = (0.0, 0.0)
+        self._start_theta = 0.0
+        self._start_y = 0.0
         self._restore_auto_y = True
         self._applied: dict[str, object] = {}
         self._n = 0
@@ -157,6 +156,12 @@ class SpectrumEditor(QWidget):
         self.tabs.setTabToolTip(0, "The selected coefficient: complex plane and exact fields.")
         self.tabs.setTabToolTip(1, "Low-pass (cast replication) and keep-the-n-largest.")
         self.tabs.setTabToolTip(2, "The shape drawn by rotating phasors.")
+        self.tabs.setToolTip("The selected c(k), filters and epicycles.")
+        self.tabs.setWhatsThis("c(k): the selected coefficient in the complex plane, with exact "
+                               "fields and Zero / Restore / Copy. Filters: low-pass (the "
+                               "paper's cast replication) and keep the n largest, previewed "
+                               "dashed in the curve editor. Epicycles: the shape drawn by a "
+                               "chain of rotating phasors.")
         split = QSplitter(Qt.Orientation.Vertical)
         split.addWidget(self.plots)
         split.addWidget(self.tabs)
@@ -184,7 +189,6 @@ class SpectrumEditor(QWidget):
             item.sigHandleDragFinished.connect(self._end_drag)
         self.plots.scene().sigMouseClicked.connect(self._on_plot_clicked)
         self.plots.scene().sigMouseMoved.connect(self._on_plot_hover)
-        self.plots.sigViewChanged.connect(self._on_plot_view_changed)
         self.inspector.value_edited.connect(self._on_field_edited)
         self.inspector.zero_requested.connect(self.zero_selected)
         self.inspector.restore_requested.connect(self.restore_selected)
@@ -218,11 +222,8 @@ class SpectrumEditor(QWidget):
 
     def selected_k(self) -> int:
         """The document's selected k, clamped to the active shape's frequencies."""
-        k = core.frequencies(self.document.n())
-        return int(np.clip(self.document.selected_k, k.min(), k.max()))
-
-    def _value(self, k: int | None = None) -> complex:
-        return complex(self.document.descriptors()[self.selected_k() if k is None else k])
+        lo, hi = frequency_bounds(self.document.n())
+        return int(min(max(self.document.selected_k, lo), hi))
 
     def _view_value(self, key: str):
         return self.document.view.get(key, VIEW_DEFAULTS.get(key))
@@ -260,8 +261,10 @@ class SpectrumEditor(QWidget):
         if not changed:
             return
         self._applied.update(changed)
+        # the range actions are left unblocked: their exclusive group needs the signals
+        # (they act on ``triggered``, which setChecked does not send)
         widgets = (self.range_box, self.log_box, self.unit_box, self.c0_box, self.ghost_box,
-                   *self._actions.values())
+                   *(a for name, a in self._actions.items() if not name.startswith("range_")))
         for w in widgets:
             w.blockSignals(True)
         self.log_box.setChecked(bool(view["spectrum_log"]))
@@ -290,8 +293,8 @@ class SpectrumEditor(QWidget):
             self._update_selection()
 
     def _apply_range(self) -> None:
-        k = core.frequencies(max(self.document.n(), 1))
-        lo, hi = float(k.min()) - 0.5, float(k.max()) + 0.5
+        kmin, kmax = frequency_bounds(self.document.n())
+        lo, hi = kmin - 0.5, kmax + 0.5
         r = str(self._view_value("spectrum_range"))
         if r != "all":
             half = float(r) + 0.5
@@ -310,14 +313,13 @@ class SpectrumEditor(QWidget):
         doc = self.document
         c = doc.descriptors()
         n = c.size
-        ks = core.frequencies(n)
-        kmin = int(ks.min())
+        kmin, kmax = frequency_bounds(n)
         if n != self._n:
             self._n = n
-            self.plots.set_x_limits(kmin - 1.0, float(ks.max()) + 1.0)
+            self.plots.set_x_limits(kmin - 1.0, kmax + 1.0)
             self._apply_range()
         self.plots.set_spectrum(c)
-        self.c0_label.setText(f"c(0) = {_complex_text(complex(c[0]), ks, c)}")
+        self.c0_label.setText(f"c(0) = {_complex_text(complex(c[0]), float(self.plots.top()))}")
         if self.tabs.currentWidget() is self.filters:
             self.filters.set_spectrum(c)
         self._update_selection()
@@ -328,32 +330,19 @@ class SpectrumEditor(QWidget):
             return
         self.plots.set_ghost(self.document.descriptors(other(self.document.active)))
 
-    def _reference_value(self, k: int) -> complex:
-        ref = self.document.reference_descriptors()
-        ks = core.frequencies(ref.size)
-        return complex(ref[k]) if ks.min() <= k <= ks.max() else 0j
-
-    def _other_value(self, k: int) -> complex | None:
-        """The other shape's c(k): its own if N agrees, else that of the matched pair."""
-        doc = self.document
-        if doc.n(other(doc.active)) == doc.n():
-            return complex(doc.descriptors(other(doc.active))[k])
-        a, b = doc.matched_pair()
-        cm = core.descriptors(b if doc.active == "start" else a)
-        ks = core.frequencies(cm.size)
-        return complex(cm[k]) if ks.min() <= k <= ks.max() else None
-
     def _update_selection(self) -> None:
         k = self.selected_k()
         v = self._value(k)
         self.plots.set_selected(k)
         ghost = bool(self._view_value("spectrum_ghost"))
-        other_v = self._other_value(k) if ghost else None
-        self.complex_view.set_values(k, v, self._reference_value(k), other_v)
+        other_v = self._other_value(k)
+        self.complex_view.set_values(k, v, self._reference_value(k), other_v if ghost else None)
         deg = bool(self._view_value("spectrum_degrees"))
         theta = float(np.angle(v))
-        self.inspector.set_values(k, abs(v), np.degrees(theta) if deg else theta, v.real, v.imag,
-                                  other(self.document.active), True)
+        noise = 1e-12 * max(self.plots.top(), abs(v))  # FFT rounding: shown as 0, kept exact
+        re, im = (0.0 if abs(x) < noise else x for x in (v.real, v.imag))
+        self.inspector.set_values(k, abs(v), np.degrees(theta) if deg else theta, re, im,
+                                  other(self.document.active), other_v is not None)
         menu.update_texts(self._actions, format_k(k), other(self.document.active))
 
     def _sentence(self, k: int) -> str:
@@ -368,8 +357,8 @@ class SpectrumEditor(QWidget):
         for vb in (self.plots.amp_vb, self.plots.phase_vb):
             if vb.sceneBoundingRect().contains(pos):
                 x = vb.mapSceneToView(pos).x()
-                ks = core.frequencies(self.document.n())
-                return int(np.clip(round(x), ks.min(), ks.max()))
+                lo, hi = frequency_bounds(self.document.n())
+                return int(min(max(round(x), lo), hi))
         return None
 
     def _on_plot_clicked(self, ev) -> None:
@@ -388,9 +377,6 @@ class SpectrumEditor(QWidget):
             self._hover_k = k
             self.status_message.emit(self._sentence(k))
 
-    def _on_plot_view_changed(self) -> None:
-        pass  # the plots re-clip themselves; the range combo keeps the user's last choice
-
     # == gestures: drags =================================================================
     def _begin_drag(self, kind: str, k: int, pos) -> None:
         doc = self.document
@@ -401,7 +387,7 @@ class SpectrumEditor(QWidget):
         doc.set_selected_k(k)
         self._drag.start(doc.active, k)
         v = self._drag.start_value
-        self._start_theta = float(np.angle(v)) if abs(v) > 0 else 0.0
+        self._start_theta = self._phase_of(v)
         self._start_y = float(self.plots.amp_to_y(abs(v)))
 
     def _drag_to(self, pos) -> None:
@@ -479,79 +465,6 @@ class SpectrumEditor(QWidget):
                 self.nudge_amplitude(sign)
             return True
         return False
-
-    # == edits (each one command) ===========================================================
-    def _push_value(self, value: complex, text: str, merge: bool = False,
-                    k: int | None = None) -> None:
-        doc = self.document
-        k = self.selected_k() if k is None else k
-        if complex(value) == self._value(k):
-            return
-        doc.undo_stack.push(SetCoefficientCommand(doc, doc.active, k, value, text=text,
-                                                  merge=merge))
-
-    def nudge_amplitude(self, steps: float = 1.0) -> None:
-        """Up/Down: |c(k)| ± NUDGE_AMPLITUDE·max|c| (θ kept); a stream is one undo step."""
-        c = self.document.descriptors()
-        k = self.selected_k()
-        v = complex(c[k])
-        step = NUDGE_AMPLITUDE * float(np.abs(c[1:]).max() if c.size > 1 else 0.0)
-        theta = float(np.angle(v)) if abs(v) > 0 else 0.0
-        a = max(0.0, abs(v) + steps * step)
-        self._push_value(a * np.exp(1j * theta), f"Nudge c({format_k(k)})", merge=True, k=k)
-
-    def nudge_phase(self, degrees: float) -> None:
-        """Shift+Up/Down: θ(k) ± degrees (|c| kept); a stream is one undo step."""
-        k = self.selected_k()
-        v = self._value(k)
-        self._push_value(v * np.exp(1j * np.radians(degrees)), f"Nudge c({format_k(k)})",
-                         merge=True, k=k)
-
-    def _on_field_edited(self, field: str, number: float) -> None:
-        k = self.selected_k()
-        v = self._value(k)
-        theta = float(np.angle(v)) if abs(v) > 0 else 0.0
-        if field == "amplitude":
-            value = max(number, 0.0) * np.exp(1j * theta)
-        elif field == "phase":
-            rad = np.radians(number) if self._view_value("spectrum_degrees") else number
-            value = abs(v) * np.exp(1j * rad)
-        elif field == "real":
-            value = complex(number, v.imag)
-        else:
-            value = complex(v.real, number)
-        self._push_value(value, f"Edit c({format_k(k)})", k=k)
-        self._update_selection()
-
-    def zero_selected(self) -> None:
-        k = self.selected_k()
-        self._push_value(0j, f"Zero c({format_k(k)})", k=k)
-
-    def restore_selected(self) -> None:
-        """c(k) back to its value when the shape was loaded (``reference_descriptors``)."""
-        k = self.selected_k()
-        self._push_value(self._reference_value(k), f"Restore c({format_k(k)})", k=k)
-
-    def copy_selected(self) -> None:
-        """c(k) from the other shape (its own with equal N, else the matched pair's)."""
-        k = self.selected_k()
-        value = self._other_value(k)
-        if value is not None:
-            name = other(self.document.active)
-            self._push_value(value, f"Copy c({format_k(k)}) from {name}", k=k)
-
-    def apply_lowpass(self, nu: int) -> None:
-        """The cast replication as one command: ``synthesize(lowpass(c, ν))`` (§3.3)."""
-        doc = self.document
-        new = core.synthesize(core.lowpass(doc.descriptors(), int(nu)))
-        doc.undo_stack.push(SetShapeCommand(doc, doc.active, new, f"Low-pass ν = {int(nu)}"))
-
-    def apply_keep_largest(self, count: int) -> None:
-        """Keep the ``count`` largest |c(k)| (c(0) kept apart) as one command."""
-        doc = self.document
-        new = core.synthesize(core.keep_largest(doc.descriptors(), int(count)))
-        doc.undo_stack.push(SetShapeCommand(doc, doc.active, new,
-                                            f"Keep the {int(count)} largest"))
 
     # == filters preview, tabs, visibility ==================================================
     def _on_tab_changed(self, *args) -> None:

@@ -94,9 +94,10 @@ class CoefficientInspector(QGroupBox):
                                          "shape was opened, imported or created.")
         self.copy_button.setToolTip("Take c(k) from the other shape.")
         self.copy_button.setWhatsThis(
-            "Copy: c(k) becomes the other shape's c(k). With the same vertex count it is that "
-            "shape's own coefficient; with different counts, the coefficient of the matched "
-            "pair (both at one N, aligned as the interpolation sees them).")
+            "Copy: c(k) becomes the other shape's c(k), the value its ghost shows. With "
+            "c = fft(z)/N a coefficient means the same harmonic whatever the vertex count, so "
+            "with different counts it is still the other shape's own c(k) (disabled when k is "
+            "beyond its frequencies).")
         self.zero_button.clicked.connect(self.zero_requested)
         self.restore_button.clicked.connect(self.restore_requested)
         self.copy_button.clicked.connect(self.copy_requested)

@@ -72,8 +72,8 @@ def build_actions(editor: SpectrumEditor) -> dict[str, QAction]:
                               "loaded.")
     acts["restore"].triggered.connect(editor.restore_selected)
     acts["copy"] = _action(editor, "&Copy c(k) from the other shape",
-                           "Take the selected c(k) from the other shape (same N: its own; "
-                           "else the matched pair's).")
+                           "Take the selected c(k) from the other shape (its own c(k), "
+                           "whatever its vertex count).")
     acts["copy"].triggered.connect(editor.copy_selected)
     acts["sep3"] = _separator(editor)
     acts["lowpass"] = _action(editor, "&Low-pass…",

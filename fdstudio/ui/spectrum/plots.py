@@ -53,6 +53,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self._amp = np.zeros(0)
         self._ghost_c: np.ndarray | None = None
         self._auto_y = True
+        self._top = 0.0
         self._y_range = (0.0, 0.0)
         self._shown_top = 1.0
         self._ghost_top = -np.inf
@@ -79,6 +80,9 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self.phase_plot.setLabel("bottom", "k")
         self.amp_plot.getAxis("left").setWidth(52)
         self.phase_plot.getAxis("left").setWidth(52)
+        # wheel and drag zoom/pan k; |c| is fitted to the visible stems (log scale for small
+        # ones), θ spans one turn
+        self.amp_plot.setMouseEnabled(x=True, y=False)
         self.phase_plot.setMouseEnabled(x=True, y=False)
         self.amp_vb = self.amp_plot.getViewBox()
         self.phase_vb = self.phase_plot.getViewBox()
@@ -125,7 +129,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self.set_degrees(True)
         self.amp_vb.sigXRangeChanged.connect(self._on_range)
         self.amp_vb.sigResized.connect(self._on_range)
-        self.amp_vb.sigRangeChangedManually.connect(self._on_manual_range)
+
 
     # -- coordinates -----------------------------------------------------------------
     def amp_to_y(self, a):
@@ -214,6 +218,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self._c = c
         self._amp = np.abs(c)
         top = float(self._amp[1:].max()) if c.size > 1 else 0.0
+        self._top = top
         self._floor = top * 10.0 ** (-LOG_DECADES) if top > 0 else 1e-300
         self.redraw()
 
@@ -226,13 +231,17 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self._selected = int(k)
         self._draw_selection()
 
+    def top(self) -> float:
+        """The largest |c(k)|, k ≠ 0, of the spectrum shown."""
+        return self._top
+
     def shown_keys(self) -> np.ndarray:
         """The k currently drawn (after clipping and downsampling)."""
         return self._shown_k
 
     def set_auto_y(self, on: bool) -> None:
-        """Fit the amplitude axis to the visible stems after each change (off: the user's
-        own y zoom stays)."""
+        """Fit the amplitude axis to the visible stems after each change (off during a
+        drag, so the cursor maps steadily)."""
         self._auto_y = bool(on)
         if on:
             self._fit_y()
@@ -241,10 +250,6 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
     def _on_range(self, *args) -> None:
         self.redraw()
         self.sigViewChanged.emit()
-
-    def _on_manual_range(self, mask) -> None:
-        if mask is None or (len(mask) > 1 and mask[1]):
-            self._auto_y = False
 
     def _visible(self, amp: np.ndarray) -> np.ndarray:
         """The k to draw (sorted): those in view, k = 0 left out, peak-downsampled to the

@@ -22,6 +22,9 @@ from .palette import CROSSING_COLOR, frame_color, plot_colors
 
 __all__ = ["CompareView", "mapped_frame", "default_compare_mode"]
 
+#: Most vertices drawn in each small compare view.
+_POINTS = 1024
+
 
 def mapped_frame(q: int, frames: int, other_frames: int) -> int:
     """The frame of a Q'-step sequence at the progress of frame q of a Q-step one."""
@@ -36,29 +39,35 @@ def default_compare_mode(mode: str) -> str:
     return "hfs" if mode == "cast" else "cast"
 
 
-class _Side(pg.PlotWidget):
-    def __init__(self) -> None:
-        bg, self._fg = plot_colors()
-        super().__init__(background=bg)
-        self.setMenuEnabled(False)
-        self.hideButtons()
-        self.setAspectLocked(True)
-        self.hideAxis("left")
-        self.hideAxis("bottom")
-        self.setMouseEnabled(x=False, y=False)
+class _Side:
+    """One side of the compare view: a PlotItem with the frame's curve."""
+
+    def __init__(self, plot: pg.PlotItem, foreground) -> None:
+        self.plot = plot
+        self._fg = foreground
+        plot.setMenuEnabled(False)
+        plot.hideButtons()
+        plot.setAspectLocked(True)
+        plot.hideAxis("left")
+        plot.hideAxis("bottom")
+        plot.setMouseEnabled(x=False, y=False)
         self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
-        self.addItem(self.curve)
-        self.setMinimumSize(140, 120)
+        plot.addItem(self.curve)
+        self._title = None
 
     def show_frame(self, z: np.ndarray | None, t: float, title: str, crosses: bool) -> None:
         if z is None:
             self.curve.setData([], [])
         else:
+            if z.size > _POINTS:
+                z = z[:: -(-z.size // _POINTS)]
             closed = np.concatenate((z, z[:1]))
             col = frame_color(t)
             self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2))
         colour = CROSSING_COLOR.name() if crosses else self._fg.name()
-        self.setTitle(title, size="9pt", color=colour)
+        if (title, colour) != self._title:  # laying out the title text costs; skip repeats
+            self._title = (title, colour)
+            self.plot.setTitle(title, size="9pt", color=colour)
 
 
 class CompareView(QWidget):
@@ -80,23 +89,25 @@ class CompareView(QWidget):
         self.frames.setToolTip("Q of the right-hand sequence (same Q: frame for frame; "
                                "otherwise the frame at the same progress q/Q)")
         self.note = QLabel()
-        self.left = _Side()
-        self.right = _Side()
-        self.right.setXLink(self.left)
-        self.right.setYLink(self.left)
+        bg, fg = plot_colors()
+        # one view for both sides: one scene to paint per frame, not two
+        self.view = pg.GraphicsLayoutWidget()
+        self.view.setBackground(bg)
+        self.view.setMinimumSize(280, 120)
+        self.left = _Side(self.view.addPlot(row=0, col=0), fg)
+        self.right = _Side(self.view.addPlot(row=0, col=1), fg)
+        self.right.plot.setXLink(self.left.plot)
+        self.right.plot.setYLink(self.left.plot)
         head = QHBoxLayout()
         head.addWidget(QLabel("compare with"))
         head.addWidget(self.mode)
         head.addWidget(QLabel("Q"))
         head.addWidget(self.frames)
         head.addWidget(self.note, 1)
-        sides = QHBoxLayout()
-        sides.addWidget(self.left)
-        sides.addWidget(self.right)
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.addLayout(head)
-        lay.addLayout(sides, 1)
+        lay.addWidget(self.view, 1)
         self.mode.activated.connect(
             lambda _i: document.set_view(compare_mode=self.mode.currentData()))
         self.frames.valueChanged.connect(lambda v: document.set_view(compare_frames=int(v)))
@@ -170,14 +181,14 @@ class CompareView(QWidget):
 
     # -- drawing ------------------------------------------------------------------
     def _fit(self) -> None:
-        boxes = [z for z in (self.store.frames(), self.other.frames()) if z is not None]
+        boxes = [b for b in (self.store.bounds(), self.other.bounds()) if b is not None]
         if not boxes:
             return
-        x0 = min(float(z.real.min()) for z in boxes)
-        x1 = max(float(z.real.max()) for z in boxes)
-        y0 = min(float(z.imag.min()) for z in boxes)
-        y1 = max(float(z.imag.max()) for z in boxes)
-        self.left.setRange(xRange=(x0, x1), yRange=(y0, y1), padding=0.06)
+        x0 = min(b[0] for b in boxes)
+        y0 = min(b[1] for b in boxes)
+        x1 = max(b[2] for b in boxes)
+        y1 = max(b[3] for b in boxes)
+        self.left.plot.setRange(xRange=(x0, x1), yRange=(y0, y1), padding=0.06)
 
     def _on_own_frames(self) -> None:
         self._fit()

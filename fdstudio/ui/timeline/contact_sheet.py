@@ -8,19 +8,25 @@ painted only where the widget is exposed: a frame change repaints two cells.
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QPoint, QRect, QRectF, QSize, Qt
+from PySide6.QtCore import QPoint, QRect, QRectF, QSize, Qt, QTimer
 from PySide6.QtGui import QPainter, QPalette, QPen
 from PySide6.QtWidgets import QScrollArea, QSizePolicy, QWidget
 
 from fdstudio.io.render import FrameRenderer, Style, colour_hex, fit_view
 
 from .frames import frame_store
-from .palette import CROSSING_COLOR, CURRENT_COLOR, frame_color
+from .palette import CROSSING_COLOR, frame_color
 
 __all__ = ["ContactSheet"]
 
 _GAP = 6
 _LABEL = 14
+#: Most vertices a thumbnail is drawn with (a 92-pixel cell shows no more); exported
+#: contact sheets draw every vertex.
+THUMB_POINTS = 256
+#: Thumbnails drawn per paint; the rest follow in the next event-loop turns, so a jump
+#: to a far frame never stalls scrubbing.
+_RENDERS_PER_PAINT = 4
 
 
 class _SheetCanvas(QWidget):
@@ -81,8 +87,9 @@ class _SheetCanvas(QWidget):
     # -- data ---------------------------------------------------------------------
     def invalidate(self) -> None:
         self._cache.clear()
-        z = self.store.frames()
-        self._view = fit_view(z) if z is not None else None
+        b = self.store.bounds()
+        self._view = None if b is None else fit_view(np.array([complex(b[0], b[1]),
+                                                               complex(b[2], b[3])]))
         self.relayout()
 
     def thumbnail(self, q: int):
@@ -94,7 +101,10 @@ class _SheetCanvas(QWidget):
             style = Style(width=self.cell, height=self.cell, margin=5, stroke_width=1.5,
                           stroke=colour_hex(col.getRgb()),
                           fill=colour_hex(col.getRgb()) + "32", background=None)
-            img = FrameRenderer(style, self._view).render(np.asarray(z[q]))
+            zq = np.asarray(z[q])
+            if zq.size > THUMB_POINTS:
+                zq = zq[:: -(-zq.size // THUMB_POINTS)]
+            img = FrameRenderer(style, self._view).render(zq)
             self._cache[q] = img
         return img
 
@@ -119,6 +129,8 @@ class _SheetCanvas(QWidget):
         r1 = (exposed.bottom() - _GAP) // row_h
         current = self.document.frame
         text = pal.color(QPalette.ColorRole.Text)
+        budget = _RENDERS_PER_PAINT
+        deferred = False
         font = p.font()
         font.setPixelSize(11)
         p.setFont(font)
@@ -130,17 +142,25 @@ class _SheetCanvas(QWidget):
                 rect = self.cell_rect(q)
                 if not rect.intersects(exposed):
                     continue
-                p.drawImage(rect.topLeft(), self.thumbnail(q))
+                if q in self._cache or budget > 0:
+                    budget -= q not in self._cache
+                    p.drawImage(rect.topLeft(), self.thumbnail(q))
+                else:
+                    deferred = True
+                    p.fillRect(rect.adjusted(4, 4, -4, -_LABEL - 4),
+                               pal.color(QPalette.ColorRole.AlternateBase))
                 crosses = crossings is not None and q < crossings.size and crossings[q] > 0
                 p.setPen(CROSSING_COLOR if crosses else text)
                 label = QRectF(rect.left(), rect.top() + self.cell, rect.width(), _LABEL)
                 p.drawText(label, int(Qt.AlignmentFlag.AlignCenter),
                            f"{q}  ×{int(crossings[q])}" if crosses else str(q))
                 if q == current:
-                    p.setPen(QPen(CURRENT_COLOR, 2))
+                    p.setPen(QPen(pal.color(QPalette.ColorRole.Highlight), 2.5))
                     p.setBrush(Qt.BrushStyle.NoBrush)
                     p.drawRoundedRect(QRectF(rect).adjusted(1, 1, -1, -1), 4, 4)
         p.end()
+        if deferred:
+            QTimer.singleShot(0, self.update)
 
     def mousePressEvent(self, event) -> None:  # noqa: N802
         q = self.cell_at(event.position().toPoint())

@@ -28,6 +28,12 @@ from fdstudio.core import quality as qual
 __all__ = ["SequenceComputer", "FrameStore", "frame_store", "interpolate_settings"]
 
 
+def frame_bounds(frames: np.ndarray) -> tuple[float, float, float, float]:
+    """(x0, y0, x1, y1) of all frames (reductions only: no large temporary)."""
+    re, im = frames.real, frames.imag
+    return float(re.min()), float(im.min()), float(re.max()), float(im.max())
+
+
 def interpolate_settings(pair: tuple[np.ndarray, np.ndarray], settings: MorphSettings):
     """``core.interpolate`` of a matched pair under ``settings`` (what Document.sequence does)."""
     a, b = pair
@@ -70,7 +76,7 @@ class _Job(QRunnable):
             except (ValueError, TypeError) as exc:
                 self._emit(self.relay.failed, self.gen, str(exc))
                 return
-            self._emit(self.relay.frames_done, self.gen, z)
+            self._emit(self.relay.frames_done, self.gen, (z, frame_bounds(z)))
         if not self.current(self.gen):
             return
         self._emit(self.relay.quality_done, self.gen, qual.frame_quality(z))
@@ -97,6 +103,7 @@ class SequenceComputer(QObject):
         super().__init__(parent)
         self._gen = 0
         self._frames: np.ndarray | None = None
+        self._bounds: tuple[float, float, float, float] | None = None
         self._quality: qual.FrameQuality | None = None
         self._request: tuple | None = None
         self._error = ""
@@ -116,6 +123,10 @@ class SequenceComputer(QObject):
     def frames(self) -> np.ndarray | None:
         """The current frames (Q+1, N), or None while they are being computed."""
         return self._frames
+
+    def bounds(self) -> tuple[float, float, float, float] | None:
+        """(x0, y0, x1, y1): the bounding box of every frame (None with no frames)."""
+        return self._bounds
 
     def quality(self) -> qual.FrameQuality | None:
         """Area, perimeter, self-crossings, progress of the current frames, or None."""
@@ -157,6 +168,7 @@ class SequenceComputer(QObject):
         """
         self._gen += 1
         self._frames = None
+        self._bounds = None
         self._quality = None
         self._error = ""
         self._request = (pair, settings)
@@ -175,6 +187,7 @@ class SequenceComputer(QObject):
                 self._on_failed(self._gen, str(exc))
                 return
         self._frames = np.asarray(z)
+        self._bounds = frame_bounds(self._frames)
         if self._frames.size <= self.sync_quality_samples:
             self._quality = qual.frame_quality(self._frames)
             self._set_busy(False)
@@ -191,6 +204,7 @@ class SequenceComputer(QObject):
         """Forget the frames (and drop every result still on its way)."""
         self._gen += 1
         self._frames = None
+        self._bounds = None
         self._quality = None
         self._request = None
         self._set_busy(False)
@@ -198,9 +212,10 @@ class SequenceComputer(QObject):
     def _accepted(self, frames: np.ndarray) -> None:
         """Hook: frames computed in the worker were accepted (FrameStore shares them)."""
 
-    def _on_frames_done(self, gen: int, frames) -> None:
+    def _on_frames_done(self, gen: int, result) -> None:
         if gen != self._gen:
             return
+        frames, self._bounds = result
         self._frames = frames
         self._accepted(frames)
         self.frames_ready.emit()

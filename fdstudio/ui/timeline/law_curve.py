@@ -111,7 +111,7 @@ class LawCurveEditor(QWidget):
         path = QPainterPath(self._to_px(0, 0))
         for j, sv in enumerate(s):
             path.lineTo(self._to_px(j / 64, float(sv)))
-        accent = QColor("#e6007e")
+        accent = pal.color(QPalette.ColorRole.Highlight)
         p.setPen(QPen(accent, 2))
         p.drawPath(path)
         p.setPen(QPen(text, 1))

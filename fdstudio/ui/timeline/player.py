@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from PySide6.QtCore import QObject, QRect, Qt, QTimer, Signal
+import numpy as np
+from PySide6.QtCore import QLineF, QObject, QRect, Qt, QTimer, Signal
 from PySide6.QtGui import QPainter, QPen
 from PySide6.QtWidgets import QSlider, QStyle, QStyleOptionSlider, QWidget
 
@@ -113,6 +114,8 @@ class Scrubber(QSlider):
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(Qt.Orientation.Horizontal, parent)
         self._flags: list[int] = []
+        self._flag_key: tuple | None = None
+        self._lines: list[QLineF] = []
         self.setTickPosition(QSlider.TickPosition.TicksBelow)
         self.setPageStep(1)
         self.setSingleStep(1)
@@ -134,8 +137,8 @@ class Scrubber(QSlider):
     def flags(self) -> list[int]:
         return list(self._flags)
 
-    def flag_x(self, q: int) -> int:
-        """The x pixel of frame q's position on the groove."""
+    def _geometry(self) -> tuple[int, int]:
+        """(x of frame 0's position, pixels from frame 0 to frame Q) on the groove."""
         opt = QStyleOptionSlider()
         self.initStyleOption(opt)
         style = self.style()
@@ -143,24 +146,33 @@ class Scrubber(QSlider):
                                       QStyle.SubControl.SC_SliderGroove, self)
         handle = style.subControlRect(QStyle.ComplexControl.CC_Slider, opt,
                                       QStyle.SubControl.SC_SliderHandle, self)
-        span = max(groove.width() - handle.width(), 1)
-        x = QStyle.sliderPositionFromValue(self.minimum(), self.maximum(), q, span,
-                                           opt.upsideDown)
-        return groove.x() + handle.width() // 2 + x
+        return groove.x() + handle.width() // 2, max(groove.width() - handle.width(), 1)
+
+    def flag_x(self, q: int) -> int:
+        """The x pixel of frame q's position on the groove."""
+        x0, span = self._geometry()
+        lo, hi = self.minimum(), self.maximum()
+        return x0 + QStyle.sliderPositionFromValue(lo, hi, int(q), span, False)
+
+    def _flag_lines(self) -> list[QLineF]:
+        key = (self.width(), self.height(), self.minimum(), self.maximum(), id(self._flags))
+        if key != self._flag_key:
+            x0, span = self._geometry()
+            lo, hi = self.minimum(), self.maximum()
+            q = np.asarray([f for f in self._flags if lo <= f <= hi], dtype=float)
+            xs = x0 + np.floor((q - lo) * span / max(hi - lo, 1) + 0.5)
+            top, bottom = 1.0, 1.0 + max(self.height() // 4, 4)
+            self._lines = [QLineF(x, top, x, bottom) for x in xs.tolist()]
+            self._flag_key = key
+        return self._lines
 
     def paintEvent(self, event) -> None:  # noqa: N802 - Qt's name
         super().paintEvent(event)
         if not self._flags:
             return
         p = QPainter(self)
-        pen = QPen(CROSSING_COLOR, 2)
-        p.setPen(pen)
-        h = self.height()
-        top = 1
-        for q in self._flags:
-            if self.minimum() <= q <= self.maximum():
-                x = self.flag_x(q)
-                p.drawLine(x, top, x, top + max(h // 4, 4))
+        p.setPen(QPen(CROSSING_COLOR, 2))
+        p.drawLines(self._flag_lines())  # one call, positions cached per size and flags
         p.end()
 
     def flag_rect(self) -> QRect:

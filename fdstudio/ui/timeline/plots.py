@@ -56,10 +56,17 @@ class TimelinePlots(QWidget):
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.addWidget(self.view)
-        self.progress = self._plot("progress", 0)
-        self.step = self._plot("step δ(q)/D", 1)
-        self.shape = self._plot("area, perimeter (÷ frame 0)", 2)
-        self.crossings = self._plot("self-crossings", 3)
+        s0, s1 = START_COLOR.name(), END_COLOR.name()
+        self.progress = self._plot(
+            f'<span style="color:{s0}">d(c<sub>0</sub>,c<sub>q</sub>)/D</span> · '
+            f'<span style="color:{s1}">d(c<sub>q</sub>,c<sub>Q</sub>)/D</span> · '
+            "s(q) dashed", 0)
+        self.step = self._plot(
+            f'<span style="color:{s0}">step d(c<sub>q−1</sub>,c<sub>q</sub>)/D</span>', 1)
+        self.shape = self._plot(f'<span style="color:{s0}">area</span> · '
+                                f'<span style="color:{s1}">perimeter</span> (÷ frame 0)', 2)
+        self.crossings = self._plot(f'<span style="color:{CROSSING_COLOR.name()}">'
+                                    "self-crossings</span>", 3)
         for p in (self.step, self.shape, self.crossings):
             p.setXLink(self.progress)
         pen0 = pg.mkPen(START_COLOR, width=2)
@@ -78,7 +85,9 @@ class TimelinePlots(QWidget):
         self.crossings.addItem(self.cross_bars)
         self.lines = []
         for p in (self.progress, self.step, self.shape, self.crossings):
-            line = pg.InfiniteLine(angle=90, movable=False, pen=pg.mkPen(CURRENT_COLOR, width=1))
+            line = pg.InfiniteLine(angle=90, movable=False,
+                                   pen=pg.mkPen(CURRENT_COLOR, width=1.5,
+                                                style=Qt.PenStyle.DashLine))
             p.addItem(line, ignoreBounds=True)
             self.lines.append(line)
         self.store.frames_ready.connect(self._on_data)

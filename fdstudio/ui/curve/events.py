@@ -1,0 +1,42 @@
+"""Keyboard and mouse events the curve editor takes before pyqtgraph sees them."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from PySide6.QtCore import QEvent, QObject, Qt
+
+if TYPE_CHECKING:
+    from .editor import CurveEditor
+
+__all__ = ["EditorEventFilter"]
+
+
+class EditorEventFilter(QObject):
+    """Esc and right-click cancel a drag; a double-click on an edge inserts a vertex."""
+
+    def __init__(self, editor: CurveEditor) -> None:
+        super().__init__(editor)
+        self.editor = editor
+
+    def eventFilter(self, obj: QObject, ev: QEvent) -> bool:  # noqa: N802 - Qt's name
+        t = ev.type()
+        editor = self.editor
+        if t == QEvent.Type.KeyPress and ev.key() == Qt.Key.Key_Escape:
+            if editor.cancel_gesture():
+                return True
+            if editor.selection.size:
+                editor.clear_selection()
+                return True
+            return False
+        if t == QEvent.Type.MouseButtonPress and ev.button() == Qt.MouseButton.RightButton:
+            return editor.cancel_gesture()
+        if t == QEvent.Type.MouseButtonPress and ev.button() == Qt.MouseButton.LeftButton:
+            # a drag is decided by the keys held when the button went down
+            editor.press_modifiers = ev.modifiers()
+            return False
+        if (t == QEvent.Type.MouseButtonDblClick and ev.button() == Qt.MouseButton.LeftButton
+                and not editor.gestures.busy):
+            scene_pos = editor.plot_widget.mapToScene(ev.position().toPoint())
+            return editor.double_click(editor.view_box.mapFromScene(scene_pos))
+        return False

@@ -1,0 +1,396 @@
+"""The window's project handling: save/open, bad files, save prompts, recent files,
+autosave and recovery, and ``fdstudio FILE`` in a subprocess."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QSettings
+from PySide6.QtWidgets import QFileDialog, QMessageBox
+
+from fdstudio import core
+from fdstudio.io.project import load_project, save_project, state_to_json
+from fdstudio.model import SwapShapesCommand
+from fdstudio.model.curve_commands import MoveVerticesCommand
+from fdstudio.ui.main_window import MainWindow
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = ROOT / "resources" / "examples" / "fig3-casting.fdstudio"
+Btn = QMessageBox.StandardButton
+
+
+@pytest.fixture
+def settings(tmp_path):
+    return QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+
+
+@pytest.fixture
+def make_window(qtbot, dialogs, settings, tmp_path):
+    def make(interval_ms=30_000):
+        w = MainWindow(settings=settings, autosave_path=tmp_path / "app" / "autosave.fdstudio",
+                       autosave_interval_ms=interval_ms)
+        qtbot.addWidget(w)
+        return w
+    return make
+
+
+@pytest.fixture
+def window(make_window):
+    return make_window()
+
+
+def edit(window):
+    doc = window.document
+    doc.undo_stack.push(MoveVerticesCommand(doc, doc.active, [3], 0.25 + 0.5j))
+
+
+def snapshot(doc):
+    return (np.array(doc.shape("start")), np.array(doc.shape("end")), doc.settings, doc.path,
+            doc.undo_stack.count(), doc.undo_stack.isClean(), doc.active, doc.frame)
+
+
+def assert_untouched(doc, before):
+    after = snapshot(doc)
+    np.testing.assert_array_equal(after[0], before[0])
+    np.testing.assert_array_equal(after[1], before[1])
+    assert after[2:] == before[2:]
+
+
+def patch_save_dialog(monkeypatch, path):
+    monkeypatch.setattr(QFileDialog, "getSaveFileName",
+                        staticmethod(lambda *a, **k: (str(path), "")))
+
+
+def patch_open_dialog(monkeypatch, path):
+    monkeypatch.setattr(QFileDialog, "getOpenFileName",
+                        staticmethod(lambda *a, **k: (str(path), "")))
+
+
+# -- save / open ------------------------------------------------------------------------------
+def test_save_then_open_round_trip(window, make_window, tmp_path, monkeypatch):
+    doc = window.document
+    edit(window)
+    doc.set_active("end")
+    doc.set_frame(5)
+    doc.set_view(grid=True)
+    path = tmp_path / "work.fdstudio"
+    patch_save_dialog(monkeypatch, path)
+    assert window.files.save()  # untitled: Save goes through Save As
+    assert doc.path == str(path) and doc.undo_stack.isClean()
+    other = make_window()
+    patch_open_dialog(monkeypatch, path)
+    assert other.files.open()
+    d2 = other.document
+    for w in ("start", "end"):
+        np.testing.assert_array_equal(d2.shape(w), doc.shape(w))
+    assert (d2.settings, d2.active, d2.frame) == (doc.settings, "end", 5)
+    assert d2.view["grid"] is True and "curve_range" in d2.view
+    assert other.windowTitle() == "work.fdstudio — FD Studio"
+
+
+def test_save_writes_to_the_current_path(window, tmp_path):
+    path = tmp_path / "a.fdstudio"
+    window.files.save_as(path)
+    edit(window)
+    assert window.files.save()
+    np.testing.assert_array_equal(load_project(path)["start"], window.document.shape("start"))
+
+
+def test_save_failure_keeps_the_document_modified(window, tmp_path, dialogs):
+    edit(window)
+    assert not window.files.save_as(tmp_path / "missing" / "dir" / "a.fdstudio")
+    assert len(dialogs.of("critical")) == 1
+    assert window.files.is_modified()
+    assert window.document.path == ""
+
+
+def test_cancelled_dialogs_do_nothing(window, monkeypatch):
+    before = snapshot(window.document)
+    patch_open_dialog(monkeypatch, "")
+    patch_save_dialog(monkeypatch, "")
+    assert not window.files.open()
+    assert not window.files.save_as()
+    assert_untouched(window.document, before)
+
+
+def _good_obj():
+    return json.loads(state_to_json(__import__("fdstudio.model", fromlist=["Document"])
+                                    .Document().state()))
+
+
+def _bad_files():
+    obj = _good_obj()
+    text = json.dumps(obj)
+    out = {}
+    out["wrong format"] = json.dumps({**obj, "format": "svg"})
+    out["newer version"] = json.dumps({**obj, "version": 99})
+    out["truncated"] = text[: len(text) // 3]
+    out["non-UTF-8"] = b"\x89PNG\r\n\x1a\n\xff\xff"
+    nan = json.loads(text)
+    nan["shapes"]["start"][4] = [0.5, "NaN"]
+    out["NaN coordinates"] = json.dumps(nan).replace('"NaN"', "NaN")
+    few = json.loads(text)
+    few["shapes"]["end"] = [[0, 0], [1, 1]]
+    out["fewer than 3 points"] = json.dumps(few)
+    unknown = json.loads(text)
+    unknown["settings"]["warp_speed"] = 9
+    out["unknown settings"] = json.dumps(unknown)
+    types = json.loads(text)
+    types["settings"]["frames"] = "nineteen"
+    out["wrong types"] = json.dumps(types)
+    return out
+
+
+BAD_FILES = _bad_files()
+
+
+@pytest.mark.parametrize("kind", list(BAD_FILES))
+def test_bad_project_refused_with_one_dialog_and_document_untouched(window, tmp_path, dialogs,
+                                                                    kind):
+    edit(window)  # unsaved work that must survive
+    before = snapshot(window.document)
+    path = tmp_path / "bad.fdstudio"
+    data = BAD_FILES[kind]
+    path.write_bytes(data if isinstance(data, bytes) else data.encode())
+    assert not window.open_path(path)
+    crit = dialogs.of("critical")
+    assert len(crit) == 1
+    assert "bad.fdstudio" in crit[0][2]
+    assert not dialogs.of("question")  # no save prompt for a file that does not open
+    assert_untouched(window.document, before)
+
+
+def test_missing_file_refused_and_dropped_from_recent(window, tmp_path, dialogs):
+    gone = tmp_path / "gone.fdstudio"
+    window.files.recent.add(str(gone))
+    assert not window.open_path(gone)
+    assert str(gone) not in window.files.recent.paths()
+
+
+# -- save prompts -----------------------------------------------------------------------------
+def test_new_asks_to_save_and_cancel_keeps_everything(window, dialogs):
+    edit(window)
+    before = snapshot(window.document)
+    dialogs.answer = Btn.Cancel
+    assert not window.files.new()
+    assert len(dialogs.of("question")) == 1
+    assert_untouched(window.document, before)
+
+
+def test_new_discard_resets(window, dialogs):
+    edit(window)
+    dialogs.answer = Btn.Discard
+    assert window.files.new()
+    assert window.document.undo_stack.count() == 0
+    np.testing.assert_array_equal(window.document.shape(), core.preset("star:5"))
+    assert window.windowTitle() == "Untitled — FD Studio"
+
+
+def test_new_save_saves_first(window, dialogs, tmp_path, monkeypatch):
+    edit(window)
+    moved = np.array(window.document.shape())
+    dialogs.answer = Btn.Save
+    patch_save_dialog(monkeypatch, tmp_path / "kept.fdstudio")
+    assert window.files.new()
+    np.testing.assert_array_equal(load_project(tmp_path / "kept.fdstudio")["start"], moved)
+
+
+def test_no_prompt_when_clean(window, dialogs):
+    assert window.files.new()
+    assert not dialogs.of("question")
+
+
+def test_open_asks_to_save(window, dialogs):
+    edit(window)
+    before = snapshot(window.document)
+    dialogs.answer = Btn.Cancel
+    assert not window.open_path(EXAMPLE)
+    assert_untouched(window.document, before)
+    dialogs.answer = Btn.Discard
+    assert window.open_path(EXAMPLE)
+    assert window.document.path == str(EXAMPLE)
+
+
+def test_quit_asks_to_save(window, dialogs):
+    window.show()
+    edit(window)
+    dialogs.answer = Btn.Cancel
+    assert not window.close()
+    assert window.isVisible()
+    dialogs.answer = Btn.Discard
+    assert window.close()
+
+
+# -- recent files -------------------------------------------------------------------------------
+def test_recent_files(window, tmp_path):
+    paths = []
+    for i in range(3):
+        p = tmp_path / f"p{i}.fdstudio"
+        save_project(p, window.document.state())
+        assert window.open_path(p)
+        paths.append(str(p))
+    assert window.files.recent.paths() == paths[::-1]
+    window._fill_recent()
+    texts = [a.text() for a in window.recent_menu.actions() if not a.isSeparator()]
+    assert texts[:3] == ["p2.fdstudio", "p1.fdstudio", "p0.fdstudio"]
+    next(a for a in window.recent_menu.actions() if a.text() == "p0.fdstudio").trigger()
+    assert window.document.path == paths[0]
+    assert window.files.recent.paths()[0] == paths[0]
+
+
+def test_recent_files_persist_in_settings(window, make_window, tmp_path):
+    p = tmp_path / "r.fdstudio"
+    window.files.save_as(p)
+    assert make_window().files.recent.paths() == [str(p)]
+
+
+# -- autosave and recovery ----------------------------------------------------------------------
+def test_autosave_written_while_modified_and_recovered(make_window, dialogs, qtbot):
+    w = make_window(interval_ms=30)
+    auto = Path(w.files.autosaver.path)
+    qtbot.wait(100)
+    assert not auto.exists()  # clean: nothing to protect
+    edit(w)
+    qtbot.waitUntil(auto.exists, timeout=3000)
+    edited = np.array(w.document.shape("start"))
+    # a crash: the window goes away without a clean quit
+    w.files.autosaver.stop()
+    w2 = make_window()
+    dialogs.answer = Btn.Yes
+    assert w2.offer_recovery()
+    np.testing.assert_array_equal(w2.document.shape("start"), edited)
+    assert w2.files.is_modified()
+    assert w2.windowTitle().endswith("• — FD Studio")
+    assert auto.exists()  # still protected until saved
+
+
+def test_recovery_declined_removes_the_autosave(make_window, dialogs, qtbot):
+    w = make_window()
+    edit(w)
+    assert w.files.autosaver.write_now()
+    w.files.autosaver.stop()
+    w2 = make_window()
+    dialogs.answer = Btn.Discard
+    before = snapshot(w2.document)
+    assert not w2.offer_recovery()
+    assert not Path(w2.files.autosaver.path).exists()
+    assert_untouched(w2.document, before)
+
+
+def test_no_recovery_offered_without_autosave(window, dialogs):
+    assert not window.offer_recovery()
+    assert not dialogs.of("question")
+
+
+def test_damaged_autosave_is_reported_and_removed(make_window, dialogs):
+    w = make_window()
+    auto = Path(w.files.autosaver.path)
+    auto.parent.mkdir(parents=True, exist_ok=True)
+    auto.write_text('{"format": "fdstudio", "vers')
+    dialogs.answer = Btn.Yes
+    assert not w.offer_recovery()
+    assert len(dialogs.of("critical")) == 1
+    assert not auto.exists()
+
+
+def test_clean_quit_removes_the_autosave(window, dialogs):
+    window.show()
+    edit(window)
+    assert window.files.autosaver.write_now()
+    dialogs.answer = Btn.Discard
+    assert window.close()
+    assert not Path(window.files.autosaver.path).exists()
+
+
+def test_saving_removes_the_autosave(window, tmp_path):
+    edit(window)
+    assert window.files.autosaver.write_now()
+    window.files.save_as(tmp_path / "s.fdstudio")
+    assert not Path(window.files.autosaver.path).exists()
+
+
+def test_recovered_origin_becomes_the_path(make_window, dialogs, tmp_path):
+    w = make_window()
+    p = tmp_path / "orig.fdstudio"
+    w.files.save_as(p)
+    w.document.undo_stack.push(SwapShapesCommand(w.document))
+    w.files.autosaver.write_now()
+    w.files.autosaver.stop()
+    w2 = make_window()
+    dialogs.answer = Btn.Yes
+    assert w2.offer_recovery()
+    assert w2.document.path == str(p)
+    assert w2.windowTitle() == "orig.fdstudio • — FD Studio"
+
+
+# -- import / export entry points -------------------------------------------------------------
+def test_import_and_export_entry_points(window):
+    calls = []
+    window._import = lambda parent, doc, path=None: calls.append(("import", path)) or True
+    window._export = lambda parent, doc: calls.append(("export", None)) or True
+    assert window.run_import() and window.run_export()
+    assert calls == [("import", None), ("export", None)]
+
+
+# -- the launcher, in a subprocess ----------------------------------------------------------------
+LAUNCH = textwrap.dedent("""
+    import sys
+    from PySide6.QtCore import QStandardPaths, QTimer
+    from PySide6.QtWidgets import QApplication
+    QStandardPaths.setTestModeEnabled(True)
+    app = QApplication(sys.argv[:1])
+
+    def report():
+        from fdstudio.ui.main_window import MainWindow
+        w = next(t for t in app.topLevelWidgets() if isinstance(t, MainWindow))
+        print("TITLE", w.windowTitle())
+        print("N", w.document.n(), w.document.settings.mode)
+        w.files.shutdown()
+        app.exit(0)
+
+    QTimer.singleShot(300, report)
+    from fdstudio import launch
+    sys.argv = ["fdstudio", *sys.argv[1:]]
+    sys.exit(launch.main())
+""")
+
+
+def _env(**extra):
+    env = dict(os.environ, PYTHONPATH=str(ROOT), QT_QPA_PLATFORM="offscreen")
+    env.update(extra)
+    return env
+
+
+def test_main_opens_the_file_given(tmp_path):
+    out = subprocess.run([sys.executable, "-c", LAUNCH, str(EXAMPLE)], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=120, env=_env())
+    assert out.returncode == 0, out.stderr
+    assert "TITLE fig3-casting.fdstudio — FD Studio" in out.stdout
+    assert "N 64 cast" in out.stdout
+
+
+def test_main_without_a_display_says_so_in_one_line(tmp_path):
+    env = _env()
+    for key in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"):
+        env.pop(key, None)
+    out = subprocess.run([sys.executable, "-m", "fdstudio.launch", str(EXAMPLE)], cwd=ROOT,
+                         capture_output=True, text=True, timeout=60, env=env)
+    if sys.platform != "linux":
+        pytest.skip("the no-display message is for Linux")
+    assert out.returncode == 2
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and "no display" in lines[0]
+
+
+def test_the_make_run_example_opens(window):
+    assert window.open_path(EXAMPLE)
+    s = window.document.settings
+    assert (window.document.n(), s.mode, s.effective_phases(), s.nu) == (64, "cast", (8, 3, 8), 6)
+    assert window.document.sequence().shape == (20, 64)
