@@ -3,10 +3,10 @@
 Issue 5 §4: frames per second of ``fdstudio.io.export.export_frames`` (QPainter,
 antialiased, fill + outline, one fixed view; PNG written by our encoder in a worker
 thread while the next frame is drawn) against a plain matplotlib loop on the same frames
-(Agg backend, one figure reused: ``ax.clear(); ax.fill(x, y); fig.savefig(...)`` per
-frame, 1024×1024 pixels, the same fixed view, fill and outline) — target at least 4×.
-A second, naive matplotlib loop (a new figure per frame, ``plt.close`` after) is shown
-for reference. The runs alternate (ours, matplotlib, ours, …) so both see the same
+(Agg backend, one figure with fixed limits reused: ``ax.fill(x, y)``, ``fig.savefig``,
+remove the patch, per frame — the fastest plain loop we found; 1024×1024 pixels, the same
+fixed view, fill and outline) — target at least 4×. A naive loop (a new figure per
+frame, ``plt.close`` after) is shown for reference. The runs alternate (ours, matplotlib, ours, …) so both see the same
 machine; each number is the median over the repeats. ``BENCH_QUICK=1``: 40 frames.
 """
 
@@ -62,19 +62,23 @@ def _limits(frames: np.ndarray):
 
 
 def _mpl_reused(frames: np.ndarray, folder: Path) -> float:
+    """One figure; per frame ``ax.fill`` the frame, ``savefig``, remove the patch."""
     plt = _mpl_setup()
     xl, yl = _limits(frames)
     fig = plt.figure(figsize=(SIZE / 100, SIZE / 100), dpi=100)
     ax = fig.add_axes((0, 0, 1, 1))
+    ax.set_axis_off()
+    ax.set_xlim(*xl)
+    ax.set_ylim(*yl)
+    ax.set_aspect("equal")
+    ax.set_autoscale_on(False)
     t0 = time.perf_counter()
     for q, z in enumerate(frames):
-        ax.clear()
-        ax.set_axis_off()
-        ax.fill(z.real, z.imag, facecolor="#f0a860", edgecolor="#1b1b1b", linewidth=1.5)
-        ax.set_xlim(*xl)
-        ax.set_ylim(*yl)
-        ax.set_aspect("equal")
+        patches = ax.fill(z.real, z.imag, facecolor="#f0a860", edgecolor="#1b1b1b",
+                          linewidth=1.5)
         fig.savefig(folder / f"mpl_{q:04d}.png", dpi=100)
+        for patch in patches:
+            patch.remove()
     elapsed = time.perf_counter() - t0
     plt.close(fig)
     return elapsed

@@ -115,6 +115,16 @@ def _bare(editor, counter: _PaintCounter) -> tuple[float, int]:
 
 def measure(n: int = 4096, repeats: int = REPEATS) -> list[dict[str, object]]:
     """Time drag steps and bare repaints, interleaved; one row each."""
+    import pyqtgraph as pg
+
+    rate_limit = pg.getConfigOption("mouseRateLimit")
+    try:
+        return _measure(n, repeats)
+    finally:
+        pg.setConfigOptions(mouseRateLimit=rate_limit)
+
+
+def _measure(n: int, repeats: int) -> list[dict[str, object]]:
     from PySide6.QtCore import QPoint, QPointF, Qt
     from PySide6.QtTest import QTest
 

@@ -104,7 +104,7 @@ def _measure(n: int, spectrum_range: str, repeats: int, mode: str) -> dict[str, 
         lay.addWidget(editor)
         overlay = TeachingOverlay(doc, editor.plot_item)
     lay.addWidget(pane)
-    top.resize(1280, 800)
+    top.resize(1280 if editor is not None else 640, 800)  # the pane gets 640 px either way
     top.show()
     for _ in range(5):
         app.processEvents()

@@ -45,6 +45,9 @@ __all__ = [
 
 RGBA = tuple[int, int, int, int]
 
+#: Stroke miter limit (in stroke widths), SVG's default: sharper corners are bevelled.
+MITER_LIMIT = 4.0
+
 _NAMED_NONE = ("none", "transparent", "")
 
 
@@ -242,12 +245,15 @@ class FrameRenderer:
         self._fill = style.rgba("fill")
         self._background = style.rgba("background")
         self._poly = QPolygonF()
-        self._pen = (
-            QPen(_qcolor(self._stroke), style.stroke_width, Qt.PenStyle.SolidLine,
-                 Qt.PenCapStyle.RoundCap, Qt.PenJoinStyle.RoundJoin)
-            if self._stroke is not None and style.stroke_width > 0
-            else QPen(Qt.PenStyle.NoPen)
-        )
+        if self._stroke is not None and style.stroke_width > 0:
+            # mitred joins with SVG's default limit, as the SVG files say: the same look in
+            # both, and about twice as fast as round joins on thousands of short edges
+            self._pen = QPen(_qcolor(self._stroke), style.stroke_width, Qt.PenStyle.SolidLine,
+                             Qt.PenCapStyle.FlatCap, Qt.PenJoinStyle.MiterJoin)
+            # Qt measures the miter from the join point, SVG across the whole corner
+            self._pen.setMiterLimit(MITER_LIMIT / 2)
+        else:
+            self._pen = QPen(Qt.PenStyle.NoPen)
         self._brush = (
             QBrush(_qcolor(self._fill)) if self._fill is not None else QBrush(Qt.BrushStyle.NoBrush)
         )
@@ -356,8 +362,8 @@ def svg_style_attrs(style: Style) -> str:
     stroke = style.rgba("stroke") if style.stroke_width > 0 else None
     attrs = [_svg_paint(style.rgba("fill"), "fill"), _svg_paint(stroke, "stroke")]
     if stroke is not None:
-        attrs.append(f'stroke-width="{style.stroke_width:g}" stroke-linejoin="round" '
-                     'stroke-linecap="round"')
+        attrs.append(f'stroke-width="{style.stroke_width:g}" stroke-linejoin="miter" '
+                     f'stroke-miterlimit="{MITER_LIMIT:g}"')
     attrs.append(f'fill-rule="{style.fill_rule}"')
     return " ".join(attrs)
 

@@ -140,6 +140,27 @@ def _check_structure(root: ET.Element, where: str) -> None:
     size(root, 0)
 
 
+_NUMBER_RE = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
+
+
+def _normalise_points(root: ET.Element) -> bool:
+    """Rewrite polygon/polyline ``points`` as plain "x,y" pairs; True if any was found.
+
+    svgelements reads ``points`` with a regular expression that backtracks cubically on
+    a long run of digits (800 digits: 10 s), so a small file could hang the import. Our
+    number pattern is linear; the pairs it finds are what SVG's grammar gives (an odd
+    last number is dropped, as the specification says).
+    """
+    found = False
+    for el in root.iter():
+        if _local(el.tag) in ("polygon", "polyline") and "points" in el.attrib:
+            nums = _NUMBER_RE.findall(el.attrib["points"])
+            pairs = [f"{nums[i]},{nums[i + 1]}" for i in range(0, len(nums) - 1, 2)]
+            el.set("points", " ".join(pairs))
+            found = True
+    return found
+
+
 def _parse(data: bytes, where: str):
     import svgelements as se
 
@@ -149,6 +170,8 @@ def _parse(data: bytes, where: str):
     except ET.ParseError as exc:
         raise SvgError(f"{where}: not a well-formed XML file ({one_line(exc)})") from None
     _check_structure(root, where)
+    if _normalise_points(root):
+        data = ET.tostring(root, encoding="utf-8")
     try:
         svg = se.SVG.parse(io.BytesIO(data), reify=True)
     except RecursionError:

@@ -230,8 +230,18 @@ class MainWindow(QMainWindow):
     def _build_toolbar(self) -> None:
         tb = self.addToolBar("Tools")
         tb.setObjectName("tools_toolbar")
-        tb.addAction(self.undo_action)
-        tb.addAction(self.redo_action)
+        # fixed labels (the menu's say "Undo Move vertex"; a toolbar button would jump)
+        stack = self.document.undo_stack
+        self.toolbar_undo_action = make_action(self, "Undo", stack.undo, enabled=False,
+                                               tip="Undo")
+        self.toolbar_redo_action = make_action(self, "Redo", stack.redo, enabled=False,
+                                               tip="Redo")
+        stack.canUndoChanged.connect(self.toolbar_undo_action.setEnabled)
+        stack.canRedoChanged.connect(self.toolbar_redo_action.setEnabled)
+        stack.undoTextChanged.connect(self._on_undo_text)
+        stack.redoTextChanged.connect(self._on_redo_text)
+        tb.addAction(self.toolbar_undo_action)
+        tb.addAction(self.toolbar_redo_action)
         for pane in self.panes.values():
             actions = self._pane_actions(pane, "toolbar_actions")
             if actions:
@@ -241,6 +251,12 @@ class MainWindow(QMainWindow):
         self.toolbar = tb
         self.view_menu.addSeparator()
         self.view_menu.addAction(tb.toggleViewAction())
+
+    def _on_undo_text(self, text: str) -> None:
+        self.toolbar_undo_action.setToolTip(f"Undo {text}" if text else "Undo")
+
+    def _on_redo_text(self, text: str) -> None:
+        self.toolbar_redo_action.setToolTip(f"Redo {text}" if text else "Redo")
 
     def _fill_recent(self) -> None:
         menu = self.recent_menu

@@ -179,6 +179,10 @@ def hostile_files() -> dict[str, bytes]:
                                    '<image xlink:href="file:///etc/passwd" width="9" '
                                    'height="9"/></svg>').encode(),
         "svg_no_shapes.svg": f'<svg {SVG_NS}><text x="1" y="1">hello</text></svg>'.encode(),
+        "svg_redos_points.svg": (f'<svg {SVG_NS}><polygon points="0 0 {"9" * 5000} x 5 5"/>'
+                                 '</svg>').encode(),
+        "svg_huge_coordinates.svg": (f'<svg {SVG_NS}><path d="M0 0 L1e200 0 L0 1e200 Z"/>'
+                                     '</svg>').encode(),
         "svg_bad_path_data.svg": f'<svg {SVG_NS}><path d="M 0 0 L Q Z z 9e9999"/></svg>'.encode(),
         # raster
         "png_bomb_100000x100000.png": png_claiming(100_000, 100_000),
@@ -207,6 +211,13 @@ def hostile_files() -> dict[str, bytes]:
         "npy_truncated.npy": _npy_bytes(np.arange(20.0).reshape(10, 2))[:90],
         "npy_wrong_shape.npy": _npy_bytes(np.zeros((4, 3))),
         "npy_strings.npy": _npy_bytes(np.array(["a", "b", "c"])),
+        "npy_bad_header_tokenize.npy": _npy_bad_header(b"{'descr': '<f8', 'fortran_order': "
+                                                       b"False, 'shape': (3, 2), }"),
+        "npy_bad_header_keys.npy": _npy_bad_header(b"{B'descr': '<f8', 'fortran_order': "
+                                                   b"False, 'shape': (3, 2), }"),
+        "npy_bad_header_syntax.npy": _npy_bad_header(b"{'descr': ',f8', 'fortran_order': "
+                                                     b"False, 'shape': (3, 2), }"),
+        "csv_huge_coordinates.csv": b"0,0\n1e200,0\n0,1e200\n",
         "json_nan.json": b"[[0, 0], [1, NaN], [1, 1]]",
         "json_wrong_type.json": b'{"points": "abc"}',
         "json_truncated.json": b'{"points": [[0, 0], [1, 0], [1,',
@@ -254,6 +265,8 @@ def project_files() -> dict[str, bytes]:
         "project_deep_nesting.fdstudio": b'{"format": "fdstudio", "view": ' + b"[" * 100_000
         + b"]" * 100_000 + b"}",
         "project_binary.fdstudio": bytes(range(256)) * 8,
+        "project_huge_coordinates.fdstudio": dump(_project(shapes={
+            "start": [[0, 0], [1e200, 0], [0, 1e200]], "end": square})),
     }
 
 
@@ -267,6 +280,13 @@ def _npy_bytes(a: np.ndarray, allow_pickle: bool = False) -> bytes:
     b = io.BytesIO()
     np.save(b, a, allow_pickle=allow_pickle)
     return b.getvalue()
+
+
+def _npy_bad_header(header: bytes) -> bytes:
+    """A version-1 .npy whose header dict is damaged (numpy's parser then raises
+    tokenize.TokenError, TypeError or SyntaxError rather than ValueError)."""
+    header = header + b" " * (118 - len(header)) + b"\n"
+    return b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header + b"\x00" * 48
 
 
 def _npy_object() -> bytes:

@@ -139,8 +139,12 @@ def test_undo_redo_actions_follow_the_stack(window):
     doc.undo_stack.push(SwapShapesCommand(doc))
     assert window.undo_action.isEnabled()
     assert window.undo_action.text().replace("&", "") == "Undo Swap start and end"
-    window.undo_action.trigger()
-    assert window.redo_action.isEnabled()
+    assert window.toolbar_undo_action.isEnabled()
+    assert window.toolbar_undo_action.toolTip() == "Undo Swap start and end"
+    assert window.toolbar_undo_action.text() == "Undo"
+    window.toolbar_undo_action.trigger()
+    assert window.redo_action.isEnabled() and window.toolbar_redo_action.isEnabled()
+    assert doc.undo_stack.index() == 0
 
 
 def test_select_start_and_end_shape(window):

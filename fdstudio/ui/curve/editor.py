@@ -49,6 +49,7 @@ from .style import HIT_RADIUS_PX, background_color, foreground_color
 
 __all__ = ["CurveEditor", "TOOLS"]
 
+
 class CurveEditor(EditorActions, QWidget):
     """Edit the active shape with the mouse; see the other shape as a ghost.
 
@@ -371,7 +372,8 @@ class CurveEditor(EditorActions, QWidget):
                 self.selection = self.selection[self.selection < n]
                 self._update_actions()
             self.shapes[which].set_selection(self.selection)
-            self._set_hover(None)
+            if self._hover is not None:
+                self._set_hover(None)
 
     def _on_active_changed(self, which: str) -> None:
         self.gestures.abandon()

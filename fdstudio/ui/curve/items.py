@@ -198,8 +198,6 @@ class ShapeGraphics:
         self.arrow.point(d.real, d.imag)
 
     def set_selection(self, indices: np.ndarray) -> None:
-        if indices.size and self.z.size:
-            pts = self.z[indices[indices < self.z.size]]
-            self.selected.setData(pts.real, pts.imag)
-        else:
-            self.selected.setData([], [])
+        pts = self.z[indices[indices < self.z.size]] if self.z.size else self.z
+        if pts.size or len(self.selected.data):
+            self.selected.set_points(pts.real, pts.imag)
