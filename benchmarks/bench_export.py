@@ -6,7 +6,8 @@ thread while the next frame is drawn) against a plain matplotlib loop on the sam
 (Agg backend, one figure with fixed limits reused: ``ax.fill(x, y)``, ``fig.savefig``,
 remove the patch, per frame — the fastest plain loop we found; 1024×1024 pixels, the same
 fixed view, fill and outline) — target at least 4×. A naive loop (a new figure per
-frame, ``plt.close`` after) is shown for reference. The runs alternate (ours, matplotlib, ours, …) so both see the same
+frame, ``plt.close`` after) is shown for reference. PNG deflate: ISA-L's (the optional
+``isal`` package) when installed — then a row with the standard library's zlib too. The runs alternate (ours, matplotlib, ours, …) so both see the same
 machine; each number is the median over the repeats. ``BENCH_QUICK=1``: 40 frames.
 """
 
@@ -17,6 +18,7 @@ import shutil
 import statistics
 import tempfile
 import time
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -111,36 +113,58 @@ def _check(folder: Path) -> str:
     return f"{ours.size[0]}×{ours.size[1]} vs {theirs.size[0]}×{theirs.size[1]}, ink IoU {iou:.2f}"
 
 
+def _deflate_name() -> str:
+    from fdstudio.io import render
+
+    return "isal" if render._deflate is not zlib else "zlib"
+
+
+def _ours_with_zlib(frames: np.ndarray, folder: Path) -> float:
+    from fdstudio.io import render
+
+    saved = render._deflate
+    render._deflate = zlib
+    try:
+        return _ours(frames, folder)
+    finally:
+        render._deflate = saved
+
+
 def run() -> list[dict]:
     count = 40 if QUICK else 200
     repeats = 1 if QUICK else 3
+    accelerated = _deflate_name() == "isal"
     rows = []
     for n in (256, 1024, 4096):
         frames = _frames(n, count)
         tmp = Path(tempfile.mkdtemp(prefix="fdstudio-bench-export-"))
         try:
-            ours, mpl = [], []
+            ours, plain, mpl = [], [], []
             _ours(frames[:5], tmp)  # warm-up: Qt, thread pool
             for _ in range(repeats):
                 ours.append(_ours(frames, tmp))
+                if accelerated:
+                    plain.append(_ours_with_zlib(frames, tmp))
                 mpl.append(_mpl_reused(frames, tmp))
             naive = _mpl_naive(frames, tmp) if n == 1024 and not QUICK else None
             check = _check(tmp)
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
-        fps_ours = count / statistics.median(ours)
         fps_mpl = count / statistics.median(mpl)
-        ratio = fps_ours / fps_mpl
-        row = {
-            "N": n, "frames": count, "size": f"{SIZE}²",
-            "fdstudio fps": round(fps_ours, 1), "matplotlib fps": round(fps_mpl, 1),
-            "speed-up": round(ratio, 2), "target": f"≥ {TARGET:g}×",
-            "met": "yes" if ratio >= TARGET else "NO",
-        }
-        if naive is not None:
-            row["naive mpl fps"] = round(count / naive, 1)
-        row["check"] = check
-        rows.append(row)
+        variants = [(_deflate_name(), ours)] + ([("zlib", plain)] if accelerated else [])
+        for deflate, times in variants:
+            fps = count / statistics.median(times)
+            ratio = fps / fps_mpl
+            row = {
+                "N": n, "frames": count, "size": f"{SIZE}²", "PNG deflate": deflate,
+                "fdstudio fps": round(fps, 1), "matplotlib fps": round(fps_mpl, 1),
+                "speed-up": round(ratio, 2), "target": f"≥ {TARGET:g}×",
+                "met": "yes" if ratio >= TARGET else "NO",
+            }
+            if naive is not None:
+                row["naive mpl fps"] = round(count / naive, 1)
+            row["check"] = check
+            rows.append(row)
     return rows
 
 

@@ -33,6 +33,10 @@ def launch_gui(args: list[str]) -> int:
     app = QApplication.instance() or QApplication(sys.argv[:1])
     app.setApplicationName("FD Studio")
     app.setOrganizationName("fdstudio")
+    from fdstudio.resources import APP_ID, app_icon
+
+    app.setDesktopFileName(APP_ID)
+    app.setWindowIcon(app_icon())
 
     from fdstudio.ui.main_window import MainWindow
 

@@ -7,9 +7,9 @@ offscreen ``QGuiApplication`` when none exists (the CLI case).
 Why QPainter: it is antialiased and draws a 4096-vertex filled, stroked polygon into a
 1024² image in a few milliseconds; Pillow's ImageDraw is not antialiased. Why our own
 PNG encoder (:func:`encode_png`): Pillow's PNG writer spends most of its time choosing
-row filters; one fixed filter and zlib's fastest level give the same lossless file
-format at several times the speed, and zlib releases the GIL so encoding overlaps
-drawing in a worker thread (``benchmarks/bench_export.py``).
+row filters; one fixed filter and a fast deflate give the same lossless file format at
+several times the speed, and deflate releases the GIL so encoding overlaps drawing in a
+worker thread (``benchmarks/bench_export.py``).
 """
 
 from __future__ import annotations
@@ -21,6 +21,11 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 import shiboken6
+
+try:  # ISA-L's deflate: the same zlib stream, about 5× faster (optional)
+    from isal import isal_zlib as _deflate
+except ImportError:  # pragma: no cover - the standard library's zlib
+    _deflate = zlib
 from PySide6.QtCore import QCoreApplication, QRectF, Qt
 from PySide6.QtGui import QBrush, QColor, QGuiApplication, QImage, QPainter, QPen, QPolygonF
 
@@ -316,7 +321,9 @@ def encode_png(pixels: np.ndarray, level: int = 1) -> bytes:
     """A PNG file (8-bit RGB or RGBA, non-interlaced) of ``pixels`` (H, W, 3|4) uint8.
 
     Every row uses PNG filter 2 ("up"): the difference to the row above, which is
-    almost all zeros for flat-coloured drawings, then zlib's run-length strategy.
+    almost all zeros for flat-coloured drawings, then deflate — ISA-L's when the optional
+    ``isal`` package is installed (several times faster), else zlib's run-length
+    strategy.
     Lossless; any PNG reader decodes it (tests read it back with Pillow).
     """
     a = np.asarray(pixels)
@@ -330,7 +337,10 @@ def encode_png(pixels: np.ndarray, level: int = 1) -> bytes:
     raw[:, 0] = 2
     raw[0, 1:] = flat[0]
     np.subtract(flat[1:], flat[:-1], out=raw[1:, 1:])
-    co = zlib.compressobj(level, zlib.DEFLATED, 15, 9, zlib.Z_RLE)
+    if _deflate is zlib:
+        co = zlib.compressobj(level, zlib.DEFLATED, 15, 9, zlib.Z_RLE)
+    else:
+        co = _deflate.compressobj(min(level, 3))
     data = co.compress(memoryview(raw).cast("B")) + co.flush()
     colour_type = 6 if c == 4 else 2
     header = struct.pack(">IIBBBBB", w, h, 8, colour_type, 0, 0, 0)

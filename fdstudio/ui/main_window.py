@@ -223,6 +223,8 @@ class MainWindow(QMainWindow):
             self._fill(m, self._pane_actions(pane, "menu_actions"))
         # Help
         m = bar.addMenu("&Help")
+        m.addAction(make_action(self, "&Guide", self.show_guide, shortcut=_Key.HelpContents,
+                                tip="The user guide: Fourier descriptors taught with the app"))
         m.addAction(make_action(self, "&About FD Studio", self.show_about))
         m.addAction(make_action(self, "The &Paper…", self.show_paper,
                                 tip="The 1981 paper FD Studio is built on"))
@@ -305,6 +307,15 @@ class MainWindow(QMainWindow):
         if self._export is None:
             return False
         return bool(self._export(self, self.document))
+
+    def show_guide(self) -> None:
+        """Open the user guide (docs/guide.md) in a window of its own."""
+        from .guide import GuideWindow
+
+        if getattr(self, "_guide", None) is None:
+            self._guide = GuideWindow(self)
+        self._guide.show()
+        self._guide.raise_()
 
     def show_about(self) -> None:
         QMessageBox.about(

@@ -212,7 +212,7 @@ def hostile_files() -> dict[str, bytes]:
         "npy_wrong_shape.npy": _npy_bytes(np.zeros((4, 3))),
         "npy_strings.npy": _npy_bytes(np.array(["a", "b", "c"])),
         "npy_bad_header_tokenize.npy": _npy_bad_header(b"{'descr': '<f8', 'fortran_order': "
-                                                       b"False, 'shape': (3, 2), }"),
+                                                       b"False, 'shape': (3, 2), "),
         "npy_bad_header_keys.npy": _npy_bad_header(b"{B'descr': '<f8', 'fortran_order': "
                                                    b"False, 'shape': (3, 2), }"),
         "npy_bad_header_syntax.npy": _npy_bad_header(b"{'descr': ',f8', 'fortran_order': "

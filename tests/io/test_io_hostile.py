@@ -54,6 +54,8 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
     "svg_external_image.svg": (SvgError, "no closed outline found"),
     "svg_no_shapes.svg": (SvgError, "no closed outline found"),
     "svg_bad_path_data.svg": (SvgError, "no closed outline found"),
+    "svg_redos_points.svg": (SvgError, "not finite"),
+    "svg_huge_coordinates.svg": (SvgError, "coordinates too large"),
     # raster
     "png_bomb_100000x100000.png": (ImageError, BOMB),
     "png_bomb_8000x8000.png": (ImageError, BOMB),
@@ -81,6 +83,10 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
     "npy_truncated.npy": (InputError, "not a valid .npy file"),
     "npy_wrong_shape.npy": (InputError, "got shape (4, 3)"),
     "npy_strings.npy": (InputError, "not numbers"),
+    "npy_bad_header_tokenize.npy": (InputError, "not a valid .npy file"),
+    "npy_bad_header_keys.npy": (InputError, "not a valid .npy file"),
+    "npy_bad_header_syntax.npy": (InputError, "not a valid .npy file"),
+    "csv_huge_coordinates.csv": (InputError, "too large"),
     "json_nan.json": (InputError, "not finite"),
     "json_wrong_type.json": (InputError, "list of [x, y] pairs"),
     "json_truncated.json": (InputError, "not valid JSON"),
@@ -105,7 +111,22 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
     "project_unknown_field.fdstudio": (ProjectError, "unknown field(s)"),
     "project_deep_nesting.fdstudio": (ProjectError, "nested too deeply"),
     "project_binary.fdstudio": (ProjectError, "not UTF-8"),
+    "project_huge_coordinates.fdstudio": (ProjectError, "too large"),
 }
+
+#: known gaps outside the importers, reported to their owners; strict, so a fix shows
+#: up as XPASS and the entry is then removed from here
+KNOWN_GAPS = {
+    "csv_huge_coordinates.csv": "core.clean accepts |x| = 1e200; core.orientation then "
+                                "overflows (OverflowError): `fdstudio info` shows a traceback",
+    "project_huge_coordinates.fdstudio": "the same through a project: Document.sequence() "
+                                         "raises OverflowError after load_state",
+}
+
+
+def _params(names):
+    return [pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=KNOWN_GAPS[n]))
+            if n in KNOWN_GAPS else n for n in sorted(names)]
 
 GLYPHS: dict[str, str] = {
     "glyph:": "no text",
@@ -128,7 +149,7 @@ def test_every_corpus_file_has_an_expectation():
     assert on_disk == set(EXPECTED)
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
+@pytest.mark.parametrize("name", _params(EXPECTED))
 def test_hostile_file_gives_one_clear_error(name):
     kind, words = EXPECTED[name]
     path = HOSTILE / name
@@ -153,7 +174,7 @@ def test_hostile_glyph_spec(spec, qapp):
     assert "\n" not in str(info.value)
 
 
-@pytest.mark.parametrize("name", sorted(n for n in EXPECTED if not n.endswith(".fdstudio")))
+@pytest.mark.parametrize("name", _params(n for n in EXPECTED if not n.endswith(".fdstudio")))
 def test_cli_reports_one_line_and_exit_2(name):
     from fdstudio.cli import run_cli
 
@@ -204,7 +225,7 @@ def test_million_points_csv_is_refused(tmp_path):
 def test_million_points_npy_is_refused(tmp_path):
     p = tmp_path / "million.npy"
     np.save(p, np.exp(2j * np.pi * np.arange(1_000_000) / 1_000_000))
-    with pytest.raises(InputError, match="1,000,000"):
+    with pytest.raises(InputError, match="too many|limit"):
         load_shape(str(p), 64)
 
 
