@@ -20,6 +20,32 @@ import numpy as np
 from fdstudio import core
 
 TITLE = "Core engine"
+NOTES = """
+How to read these rows:
+
+- *HFS* uses star:5 → heart at N vertices, matched, Q = 1000 steps (1001 frames), the
+  paper's increasing linear law with r = δ(Q)/δ(1) = 3. The *per-frame loop* is MATH.md §7
+  read literally: for each frame, `core.hfs_frame` walks the substitution order one
+  component at a time, then one inverse FFT. The *memory floor* is allocating and filling
+  one (Q+1)×N complex128 array — the least any method that returns the frames can cost.
+- The batched path transforms only the distinct frame states (a few dozen B_m: between
+  frames only the partial component moves, the paper's §3.4 observation) and writes every
+  frame once as a small real matrix product, on plain threads with single-threaded BLAS
+  calls (OpenBLAS's own spinning threads collapse when the cores are busy).
+- *incremental* is the paper's §3.4 update z_q = z_{q-1} + Σ changed terms, one frame at
+  a time in Python.
+- pyefd's error is measured at its own sample points t = linspace(0, 1, N) against the
+  polygon at the same arc-length fraction; ours at the vertices. A polygon's elliptic
+  Fourier series never ends, so truncating it at order N/2 leaves an error at the corners;
+  the DFT of the N vertices is exact.
+- The brute-force alignment is numpy, one sum of squares per shift (what flubber and
+  GSAP's MorphSVG do in JavaScript); `core.align` gets every shift from one FFT
+  cross-correlation.
+- *growth* keeps Q = 1000 at every N (the N = 16384 run writes 250 MiB, well within
+  memory). A slope near 1 means the cost is the output itself.
+- Absolute times depend on the machine and on what else it is doing (the load average
+  is in the header); the ratios are what to compare.
+"""
 QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
 
 

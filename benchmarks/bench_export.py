@@ -3,12 +3,13 @@
 Issue 5 §4: frames per second of ``fdstudio.io.export.export_frames`` (QPainter,
 antialiased, fill + outline, one fixed view; PNG written by our encoder in a worker
 thread while the next frame is drawn) against a plain matplotlib loop on the same frames
-(Agg backend, one figure with fixed limits reused: ``ax.fill(x, y)``, ``fig.savefig``,
-remove the patch, per frame — the fastest plain loop we found; 1024×1024 pixels, the same
-fixed view, fill and outline) — target at least 4×. A naive loop (a new figure per
-frame, ``plt.close`` after) is shown for reference. PNG deflate: ISA-L's (the optional
-``isal`` package) when installed — then a row with the standard library's zlib too. The runs alternate (ours, matplotlib, ours, …) so both see the same
-machine; each number is the median over the repeats. ``BENCH_QUICK=1``: 40 frames.
+(Agg backend, 1024×1024 pixels, the same fixed view, fill and outline), in two forms:
+one figure with fixed limits reused (``ax.fill``, ``fig.savefig``, remove the patch,
+per frame) and a new figure per frame (``plt.close`` after); the baseline is whichever
+is faster. Target: at least 4×. PNG deflate: ISA-L's (the optional ``isal`` package)
+when installed — then a row with the standard library's zlib too. The runs alternate
+(ours, matplotlib, ours, …) so both see the same machine; each number is the median
+over the repeats. ``BENCH_QUICK=1``: 40 frames, one repeat.
 """
 
 from __future__ import annotations
@@ -139,31 +140,33 @@ def run() -> list[dict]:
         frames = _frames(n, count)
         tmp = Path(tempfile.mkdtemp(prefix="fdstudio-bench-export-"))
         try:
-            ours, plain, mpl = [], [], []
+            ours, plain, mpl, naive = [], [], [], []
             _ours(frames[:5], tmp)  # warm-up: Qt, thread pool
             for _ in range(repeats):
                 ours.append(_ours(frames, tmp))
                 if accelerated:
                     plain.append(_ours_with_zlib(frames, tmp))
                 mpl.append(_mpl_reused(frames, tmp))
-            naive = _mpl_naive(frames, tmp) if n == 1024 and not QUICK else None
+                naive.append(_mpl_naive(frames, tmp))
             check = _check(tmp)
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
-        fps_mpl = count / statistics.median(mpl)
+        # the baseline is the faster of the two matplotlib loops
+        fps_reused = count / statistics.median(mpl)
+        fps_naive = count / statistics.median(naive)
+        fps_mpl = max(fps_reused, fps_naive)
         variants = [(_deflate_name(), ours)] + ([("zlib", plain)] if accelerated else [])
         for deflate, times in variants:
             fps = count / statistics.median(times)
             ratio = fps / fps_mpl
             row = {
                 "N": n, "frames": count, "size": f"{SIZE}²", "PNG deflate": deflate,
-                "fdstudio fps": round(fps, 1), "matplotlib fps": round(fps_mpl, 1),
+                "fdstudio fps": round(fps, 1), "matplotlib fps (best)": round(fps_mpl, 1),
                 "speed-up": round(ratio, 2), "target": f"≥ {TARGET:g}×",
                 "met": "yes" if ratio >= TARGET else "NO",
+                "mpl reused / new figure fps": f"{fps_reused:.1f} / {fps_naive:.1f}",
+                "check": check,
             }
-            if naive is not None:
-                row["naive mpl fps"] = round(count / naive, 1)
-            row["check"] = check
             rows.append(row)
     return rows
 

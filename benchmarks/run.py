@@ -9,7 +9,8 @@ Usage (``make bench`` runs it with QT_QPA_PLATFORM=offscreen)::
 A benchmark module is any ``bench_NAME.py`` here with a ``run()`` returning a list of
 rows, each a dict of column -> cell (numbers or text); the columns are the keys in
 order of first appearance. An optional module-level ``TITLE`` names its section,
-otherwise the first line of its docstring does. ``run()`` may instead print its own
+otherwise the first line of its docstring does; an optional ``NOTES`` string (markdown)
+is printed under the table. ``run()`` may instead print its own
 table and return None. Each module's section in RESULTS.md is replaced on its own,
 so running a subset keeps the other modules' last results.
 """
@@ -19,6 +20,7 @@ from __future__ import annotations
 import argparse
 import datetime as _dt
 import importlib.util
+import inspect
 import os
 import platform
 import re
@@ -110,6 +112,11 @@ def machine_info() -> list[tuple[str, str]]:
         ("scipy", scipy.__version__),
         ("platform", platform.platform()),
     ]
+    try:  # other work on the machine skews every number: say how busy it was
+        load = " / ".join(f"{v:.2f}" for v in os.getloadavg())
+        info.append(("load average (1/5/15 min)", load))
+    except (AttributeError, OSError):
+        pass
     for var in ("OPENBLAS_CORETYPE", "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
         if os.environ.get(var):
             info.append((var, os.environ[var]))
@@ -132,6 +139,9 @@ def run_module(path: Path) -> tuple[str, str, float]:
         body = "(no rows)"
     else:
         body = markdown_table(list(rows))
+    notes = getattr(module, "NOTES", "")
+    if notes:
+        body += "\n\n" + inspect.cleandoc(notes)
     return title, body, time.perf_counter() - t0
 
 

@@ -28,7 +28,7 @@ import numpy as np
 
 from fdstudio import core
 
-from . import render
+from . import contact_sheet, render
 from .atomic import OutputExists, atomic_write
 from .render import FrameRenderer, Style
 
@@ -68,7 +68,6 @@ FORMATS: dict[str, tuple[str, str]] = {
 
 _SEQUENCES = ("png", "svg")
 _PAIRS = ("pair-npz", "pair-json")
-_SHEET_GAP = 8
 #: PNG frames encoded at once in worker threads while the next ones are drawn.
 _ENCODERS = 2
 
@@ -200,10 +199,19 @@ class _Ticker:
             raise ExportCancelled("export cancelled; no files were written")
 
 
+def _fixed_view(frames: np.ndarray, indices: Sequence[int],
+                options: ExportOptions) -> render.View | None:
+    """The bounding box of the exported frames (None: each frame fits on its own)."""
+    if not options.fixed_view:
+        return None
+    # the indices are a range: slice it (a view), never copy a long sequence
+    step = indices[1] - indices[0] if len(indices) > 1 else 1
+    return render.fit_view(frames[indices[0] : indices[-1] + 1 : step])
+
+
 def _renderer(frames: np.ndarray, indices: Sequence[int], options: ExportOptions,
               style: Style | None = None) -> FrameRenderer:
-    view = render.fit_view(frames[list(indices)]) if options.fixed_view else None
-    return FrameRenderer(style or options.style, view)
+    return FrameRenderer(style or options.style, _fixed_view(frames, indices, options))
 
 
 # -- sequences ------------------------------------------------------------------------
@@ -318,105 +326,6 @@ def _write_mp4(frames, indices, target: Path, options, ticker) -> None:
             tmp.unlink()
 
 
-# -- contact sheets -------------------------------------------------------------------
-def _sheet(frames, indices, options) -> tuple[render.SheetLayout, FrameRenderer]:
-    st = options.style
-    count = len(indices)
-    cols = options.columns or int(np.ceil(np.sqrt(count)))
-    cols = min(max(cols, 1), count)
-    cell = max((st.width - _SHEET_GAP * (cols + 1)) / cols, 16.0)
-    layout = render.sheet_layout(count, cell, cols, options.labels, _SHEET_GAP)
-    margin = min(st.margin, cell * 0.08)
-    side = max(int(cell), 1)
-    cell_style = Style(width=side, height=side, margin=margin, stroke_width=st.stroke_width,
-                       stroke=st.stroke, fill=st.fill, background=None,
-                       fill_rule=st.fill_rule, antialias=st.antialias)
-    return layout, _renderer(frames, indices, options, cell_style)
-
-
-def _label_colour(style: Style) -> render.RGBA:
-    bg = style.rgba("background")
-    if bg is not None and bg[3] > 128 and sum(bg[:3]) < 3 * 110:
-        return (220, 220, 220, 255)
-    return (40, 40, 40, 255)
-
-
-def _paint_sheet(device, frames, indices, layout, renderer, style) -> None:
-    from PySide6.QtGui import QPainter
-
-    p = QPainter(device)
-    try:
-        if style.antialias:
-            p.setRenderHint(QPainter.RenderHint.Antialiasing)
-            p.setRenderHint(QPainter.RenderHint.TextAntialiasing)
-        render.draw_sheet(p, frames, indices, layout, renderer, _label_colour(style))
-    finally:
-        p.end()
-
-
-def _write_sheet_png(frames, indices, target, options, ticker) -> None:
-    if options.labels:
-        render.ensure_fonts()
-    layout, renderer = _sheet(frames, indices, options)
-    page = FrameRenderer(options.style.resized(layout.width, layout.height, 0))
-    img = page.new_image()
-    _paint_sheet(img, frames, indices, layout, renderer, options.style)
-    ticker.tick(len(indices))
-    data = render.png_from_qimage(img, alpha=page.transparent, level=6)
-    atomic_write(target, data, overwrite=options.overwrite)
-
-
-def _write_sheet_svg(frames, indices, target, options, ticker) -> None:
-    layout, renderer = _sheet(frames, indices, options)
-    st = options.style
-    lines = render.svg_open(layout.width, layout.height, st.rgba("background"))
-    attrs = render.svg_style_attrs(renderer.style)
-    label = render.colour_hex(_label_colour(st))
-    font = max(int(layout.label_h * 0.75), 8)
-    for q, (x, y, w, h) in zip(indices, layout.cells, strict=False):
-        z = frames[q]
-        m = renderer.mapping(z, left=x, top=y, width=w, height=h - layout.label_h)
-        lines.append(f'<g id="frame-{q}"><path d="{render.svg_path_data(m.points(z))}" {attrs}/>')
-        if layout.label_h:
-            lines.append(f'<text x="{x + w / 2:g}" y="{y + h - layout.label_h * 0.25:g}" '
-                         f'font-family="sans-serif" font-size="{font}" text-anchor="middle" '
-                         f'fill="{label}">{q}</text>')
-        lines.append("</g>")
-        ticker.tick()
-    lines.append("</svg>")
-    atomic_write(target, ("\n".join(lines) + "\n").encode("utf-8"), overwrite=options.overwrite)
-
-
-def _write_sheet_pdf(frames, indices, target, options, ticker) -> None:
-    from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QSizeF
-    from PySide6.QtGui import QColor, QPageLayout, QPageSize, QPainter, QPdfWriter
-
-    render.ensure_fonts()
-    layout, renderer = _sheet(frames, indices, options)
-    data = QByteArray()
-    buf = QBuffer(data)
-    buf.open(QIODevice.OpenModeFlag.WriteOnly)
-    pdf = QPdfWriter(buf)
-    pdf.setResolution(72)  # one pixel of the layout = one point on the page
-    size = QPageSize(QSizeF(layout.width, layout.height), QPageSize.Unit.Point, "sheet",
-                     QPageSize.SizeMatchPolicy.ExactMatch)
-    pdf.setPageLayout(QPageLayout(size, QPageLayout.Orientation.Portrait, QMarginsF(0, 0, 0, 0)))
-    pdf.setTitle("FD Studio contact sheet")
-    pdf.setCreator("FD Studio")
-    bg = options.style.rgba("background")
-    p = QPainter(pdf)
-    try:
-        if bg is not None:
-            p.fillRect(0, 0, layout.width, layout.height, QColor(*bg))
-        p.setRenderHint(QPainter.RenderHint.Antialiasing)
-        render.draw_sheet(p, frames, indices, layout, renderer, _label_colour(options.style))
-    finally:
-        p.end()
-    buf.close()
-    ticker.tick(len(indices))
-    atomic_write(target, bytes(data.data()), overwrite=options.overwrite)
-
-
 # -- data -----------------------------------------------------------------------------
 def _write_vertex_data(frames, indices, target, fmt, options, ticker) -> None:
     from . import points
@@ -479,12 +388,11 @@ def export_frames(
         _write_gif(z, indices, target, options, ticker)
     elif fmt == "mp4":
         _write_mp4(z, indices, target, options, ticker)
-    elif fmt == "sheet-png":
-        _write_sheet_png(z, indices, target, options, ticker)
-    elif fmt == "sheet-svg":
-        _write_sheet_svg(z, indices, target, options, ticker)
-    elif fmt == "sheet-pdf":
-        _write_sheet_pdf(z, indices, target, options, ticker)
+    elif fmt.startswith("sheet-"):
+        view = _fixed_view(z, indices, options)
+        writer = {"sheet-png": contact_sheet.write_png, "sheet-svg": contact_sheet.write_svg,
+                  "sheet-pdf": contact_sheet.write_pdf}[fmt]
+        writer(z, indices, target, options, view, ticker.tick)
     else:
         _write_vertex_data(z, indices, target, fmt, options, ticker)
     return [target]

@@ -17,7 +17,7 @@ from __future__ import annotations
 import struct
 import zlib
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 import shiboken6
@@ -26,7 +26,7 @@ try:  # ISA-L's deflate: the same zlib stream, about 5× faster (optional)
     from isal import isal_zlib as _deflate
 except ImportError:  # pragma: no cover - the standard library's zlib
     _deflate = zlib
-from PySide6.QtCore import QCoreApplication, QRectF, Qt
+from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtGui import QBrush, QColor, QGuiApplication, QImage, QPainter, QPen, QPolygonF
 
 __all__ = [
@@ -37,6 +37,7 @@ __all__ = [
     "fit_view",
     "Mapping",
     "polygon_from_points",
+    "thin_points",
     "FrameRenderer",
     "qimage_to_array",
     "qimage_pixels",
@@ -45,7 +46,6 @@ __all__ = [
     "svg_path_data",
     "svg_frame",
     "ensure_fonts",
-    "sheet_layout",
 ]
 
 RGBA = tuple[int, int, int, int]
@@ -191,6 +191,36 @@ class Mapping:
         return out
 
 
+def thin_points(pts: np.ndarray, tol: float = 0.04, passes: int = 4) -> np.ndarray:
+    """Drop vertices of a closed polygon that a raster cannot show (pixel units).
+
+    A vertex goes when it lies within ``tol`` of the chord of its two neighbours (and
+    between them); each pass removes only every other vertex, so the outline moves by at
+    most ``tol`` a pass and ``passes·tol`` (0.16 px by default) in all — invisible, while
+    a smooth 4096-vertex frame keeps a few hundred vertices and strokes several times
+    faster. Corners, cusps and small loops are kept.
+    """
+    p = np.asarray(pts, dtype=float)
+    for _ in range(passes):
+        n = p.shape[0]
+        if n < 16:
+            break
+        prev = np.roll(p, 1, axis=0)
+        chord = np.roll(p, -1, axis=0) - prev
+        rel = p - prev
+        length2 = np.einsum("ij,ij->i", chord, chord)
+        cross = np.abs(rel[:, 0] * chord[:, 1] - rel[:, 1] * chord[:, 0])
+        along = np.einsum("ij,ij->i", rel, chord)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            flat = (cross * cross <= tol * tol * length2) & (along >= 0) & (along <= length2)
+        flat &= length2 > 0
+        flat[::2] = False  # never two neighbours in one pass; vertex 0 stays
+        if not flat.any():
+            break
+        p = p[~flat]
+    return p
+
+
 def polygon_from_points(pts: np.ndarray, poly: QPolygonF | None = None) -> QPolygonF:
     """A QPolygonF filled straight from an (N, 2) array (no per-point Python objects)."""
     pts = np.asarray(pts, dtype=np.float64)
@@ -291,7 +321,7 @@ class FrameRenderer:
 
     def draw(self, painter: QPainter, z: np.ndarray, mapping: Mapping) -> None:
         """Draw one frame with ``painter`` (already set up) at ``mapping``."""
-        poly = polygon_from_points(mapping.points(z), self._poly)
+        poly = polygon_from_points(thin_points(mapping.points(z)), self._poly)
         painter.setPen(self._pen)
         painter.setBrush(self._brush)
         painter.drawPolygon(poly, self._rule)
@@ -399,61 +429,6 @@ def svg_frame(z: np.ndarray, renderer: FrameRenderer, title: str = "") -> str:
     lines.append(f'<path d="{svg_path_data(pts)}" {svg_style_attrs(st)}/>')
     lines.append("</svg>")
     return "\n".join(lines) + "\n"
-
-
-# -- contact sheets --------------------------------------------------------------
-@dataclass(frozen=True)
-class SheetLayout:
-    """A grid of cells: ``cell`` boxes (x, y, w, h) and where each label goes."""
-
-    width: int
-    height: int
-    columns: int
-    rows: int
-    cell_w: float
-    cell_h: float
-    label_h: float
-    cells: list[tuple[float, float, float, float]] = field(default_factory=list)
-
-
-def sheet_layout(count: int, cell: float, columns: int | None = None, labels: bool = True,
-                 gap: int = 8) -> SheetLayout:
-    """Grid geometry for ``count`` thumbnails of ``cell`` pixels, like the paper's figures.
-
-    ``columns`` None picks a near-square grid (20 frames → 5 × 4).
-    """
-    count = max(int(count), 1)
-    cols = int(columns) if columns else int(np.ceil(np.sqrt(count)))
-    cols = min(max(cols, 1), count)
-    rows = int(np.ceil(count / cols))
-    label_h = max(12.0, cell * 0.14) if labels else 0.0
-    cw, ch = float(cell), float(cell) + label_h
-    width = int(round(gap + cols * (cw + gap)))
-    height = int(round(gap + rows * (ch + gap)))
-    cells = []
-    for i in range(count):
-        r, c = divmod(i, cols)
-        cells.append((gap + c * (cw + gap), gap + r * (ch + gap), cw, ch))
-    return SheetLayout(width, height, cols, rows, cw, ch, label_h, cells)
-
-
-def draw_sheet(painter: QPainter, frames: np.ndarray, indices: Sequence[int],
-               layout: SheetLayout, renderer: FrameRenderer, label_colour: RGBA) -> None:
-    """Draw thumbnails (and frame-number labels) with ``painter`` on any paint device."""
-    margin = renderer.style.margin
-    font = painter.font()
-    if layout.label_h:
-        font.setPixelSize(max(int(layout.label_h * 0.75), 8))
-        painter.setFont(font)
-    for q, (x, y, w, h) in zip(indices, layout.cells, strict=False):
-        z = frames[q]
-        m = renderer.mapping(z, left=x, top=y, width=w, height=h - layout.label_h,
-                             margin=margin)
-        renderer.draw(painter, z, m)
-        if layout.label_h:
-            painter.setPen(_qcolor(label_colour))
-            painter.drawText(QRectF(x, y + h - layout.label_h, w, layout.label_h),
-                             int(Qt.AlignmentFlag.AlignCenter), str(q))
 
 
 _APP = None

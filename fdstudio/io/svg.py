@@ -143,7 +143,7 @@ def _check_structure(root: ET.Element, where: str) -> None:
 _NUMBER_RE = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
 
 
-def _normalise_points(root: ET.Element) -> bool:
+def _normalise_points(root: ET.Element, where: str) -> bool:
     """Rewrite polygon/polyline ``points`` as plain "x,y" pairs; True if any was found.
 
     svgelements reads ``points`` with a regular expression that backtracks cubically on
@@ -152,9 +152,14 @@ def _normalise_points(root: ET.Element) -> bool:
     last number is dropped, as the specification says).
     """
     found = False
+    total = 0
     for el in root.iter():
         if _local(el.tag) in ("polygon", "polyline") and "points" in el.attrib:
             nums = _NUMBER_RE.findall(el.attrib["points"])
+            total += len(nums) // 2
+            if total > limits.MAX_SVG_SEGMENTS:
+                raise SvgError(f"{where}: too many path segments (more than "
+                               f"{limits.MAX_SVG_SEGMENTS:,})")
             pairs = [f"{nums[i]},{nums[i + 1]}" for i in range(0, len(nums) - 1, 2)]
             el.set("points", " ".join(pairs))
             found = True
@@ -170,7 +175,7 @@ def _parse(data: bytes, where: str):
     except ET.ParseError as exc:
         raise SvgError(f"{where}: not a well-formed XML file ({one_line(exc)})") from None
     _check_structure(root, where)
-    if _normalise_points(root):
+    if _normalise_points(root, where):
         data = ET.tostring(root, encoding="utf-8")
     try:
         svg = se.SVG.parse(io.BytesIO(data), reify=True)

@@ -371,7 +371,9 @@ def _read(path: str) -> tuple[str, dict]:
     if kind == "svg":
         return name, {"outlines": svg.read_svg_outlines(path)}
     if kind == "image":
-        return name, {"image": raster.read_gray(path)}
+        image = raster.read_gray(path)
+        raster.otsu(image)  # a single-colour image is refused here, before any dialog
+        return name, {"image": image}
     if Path(path).suffix.lower() in _POINTS:
         from fdstudio.io.shapes import load_shape
 

@@ -265,6 +265,7 @@ def project_files() -> dict[str, bytes]:
         "project_deep_nesting.fdstudio": b'{"format": "fdstudio", "view": ' + b"[" * 100_000
         + b"]" * 100_000 + b"}",
         "project_binary.fdstudio": bytes(range(256)) * 8,
+        "project_newline_in_key.fdstudio": dump(_project(settings={"mode\nQ": 1})),
         "project_huge_coordinates.fdstudio": dump(_project(shapes={
             "start": [[0, 0], [1e200, 0], [0, 1e200]], "end": square})),
     }

@@ -16,8 +16,8 @@ import pytest
 from PIL import Image
 
 from fdstudio import core
+from fdstudio.io import contact_sheet, render
 from fdstudio.io import export as ex
-from fdstudio.io import render
 from fdstudio.io.points import read_frames
 from fdstudio.io.render import Style
 
@@ -213,7 +213,7 @@ def test_mp4_cancel_leaves_no_file(tmp_path):
 def _sheet_layout(count: int, st: Style, columns=None, labels=True):
     cols = columns or int(np.ceil(np.sqrt(count)))
     cell = (st.width - 8 * (cols + 1)) / cols
-    return render.sheet_layout(count, cell, cols, labels, 8)
+    return contact_sheet.sheet_layout(count, cell, cols, labels, 8)
 
 
 def test_contact_sheet_png(tmp_path):

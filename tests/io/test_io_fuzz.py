@@ -34,11 +34,11 @@ SCALE = max(1, int(os.environ.get("FDSTUDIO_FUZZ_SCALE", "1")))
 
 #: examples per test; the sum is the "inputs tried" figure of docs/robustness.md
 BUDGET = {
-    "svg_random": 300, "svg_mutated": 400, "svg_tokens": 300,
-    "image_random": 300, "image_mutated": 600, "png_header": 300,
-    "glyph_text": 200,
-    "points_random": 300, "points_mutated": 400,
-    "project_random": 300, "project_mutated": 400, "project_values": 300,
+    "svg_random": 600, "svg_mutated": 800, "svg_tokens": 600,
+    "image_random": 600, "image_mutated": 1000, "png_header": 600,
+    "glyph_text": 400,
+    "points_random": 600, "points_mutated": 800,
+    "project_random": 600, "project_mutated": 800, "project_values": 600,
 }
 
 

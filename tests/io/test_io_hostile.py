@@ -112,6 +112,7 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
     "project_deep_nesting.fdstudio": (ProjectError, "nested too deeply"),
     "project_binary.fdstudio": (ProjectError, "not UTF-8"),
     "project_huge_coordinates.fdstudio": (ProjectError, "too large"),
+    "project_newline_in_key.fdstudio": (ProjectError, "unknown setting(s)"),
 }
 
 #: known gaps outside the importers, reported to their owners; strict, so a fix shows
@@ -121,6 +122,8 @@ KNOWN_GAPS = {
                                 "overflows (OverflowError): `fdstudio info` shows a traceback",
     "project_huge_coordinates.fdstudio": "the same through a project: Document.sequence() "
                                          "raises OverflowError after load_state",
+    "project_newline_in_key.fdstudio": "ProjectError keeps a newline from a settings key in "
+                                       "its message (found by fuzzing at FDSTUDIO_FUZZ_SCALE=10)",
 }
 
 

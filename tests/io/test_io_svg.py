@@ -183,3 +183,22 @@ def test_million_vertex_polygon_is_refused_quickly(tmp_path):
     p.write_bytes(_svg(f'<polygon points="{pts}"/>'))
     with pytest.raises(SvgError, match="too many path segments"):
         read_svg_outlines(p)
+
+
+def test_shape_specs_on_the_cli(capsys):
+    import json
+
+    from fdstudio.cli import run_cli
+
+    assert run_cli(["info", "--json", "-n", "64", f"{VALID / 'shapes.svg'}#4"]) == 0
+    polygon = json.loads(capsys.readouterr().out)
+    assert polygon["N"] == 64 and polygon["orientation"] == "CCW"
+    assert run_cli(["info", "--json", f"{VALID / 'square_cw.svg'}"]) == 0
+    assert json.loads(capsys.readouterr().out)["orientation"] == "CW"
+    assert run_cli(["info", f"{VALID / 'shapes.svg'}#99"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("fdstudio: error:") and "no outline #99" in err
+    assert run_cli(["info", "--json", f"{VALID / 'silhouette_light_on_dark.png'}#t=0.5,light"]) == 0
+    assert json.loads(capsys.readouterr().out)["orientation"] == "CCW"
+    assert run_cli(["info", f"{VALID / 'silhouette.png'}#sideways"]) == 2
+    assert "is not understood" in capsys.readouterr().err

@@ -14,7 +14,7 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QEvent, QPointF, Qt, Signal
 from PySide6.QtGui import QPen
-from PySide6.QtWidgets import QVBoxLayout, QWidget
+from PySide6.QtWidgets import QGraphicsView, QVBoxLayout, QWidget
 
 from fdstudio import core
 from fdstudio.model import SHAPES, Document, SwapShapesCommand
@@ -73,6 +73,10 @@ class CurveEditor(EditorActions, QWidget):
 
         self.view_box = EditorViewBox()
         self.plot_widget = pg.PlotWidget(viewBox=self.view_box)
+        # a solid background is one fill; pyqtgraph's background cache blits a pixmap
+        # instead, which Qt's raster engine splits over its thread pool and waits for
+        # (slower per repaint, and much slower when the cores are busy)
+        self.plot_widget.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)
         self.plot_widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.plot_widget.setToolTip("")
         self.plot_item: pg.PlotItem = self.plot_widget.getPlotItem()

@@ -31,6 +31,7 @@ from fdstudio.model.curve_commands import (
     similarity,
 )
 
+from .screen import to_pixels
 from .style import foreground_color, shape_color
 
 if TYPE_CHECKING:
@@ -40,14 +41,6 @@ __all__ = ["EditorViewBox", "GestureController", "to_pixels", "nearest_vertex", 
 
 
 # -- hit tests (pure numpy, in the ViewBox's pixel coordinates) ---------------------------
-def to_pixels(z: np.ndarray, transform: QTransform) -> tuple[np.ndarray, np.ndarray]:
-    """Data points → the ViewBox's local (pixel) coordinates under ``transform``."""
-    x, y = z.real, z.imag
-    px = transform.m11() * x + transform.m21() * y + transform.dx()
-    py = transform.m12() * x + transform.m22() * y + transform.dy()
-    return px, py
-
-
 def nearest_vertex(z: np.ndarray, transform: QTransform, pos: QPointF,
                    radius: float) -> int | None:
     """The vertex nearest to ``pos`` within ``radius`` pixels, or None."""

@@ -1,8 +1,15 @@
 """The graphics of one shape in the curve editor: outline, handles, start mark, arrow.
 
 One :class:`pyqtgraph.PlotCurveItem` for the outline and one
-:class:`pyqtgraph.ScatterPlotItem` for all the handles (never one item per vertex), so
-N = 4096 redraws in a few milliseconds; data is updated in place with ``setData``.
+:class:`pyqtgraph.ScatterPlotItem` for all the handles (never one item per vertex); data
+is updated in place. What is drawn follows the view (:mod:`.screen`): above
+:data:`~.style.LARGE_N` vertices the outline is clipped to the view and thinned to a
+vertex or two per half pixel, and handles are drawn only while they can be told apart
+(their median spacing on screen at least :data:`~.style.MIN_HANDLE_SPACING_PX`, at most
+:data:`~.style.MAX_HANDLES` in view) — zoom in to see them. Vertices are grabbed by a
+hit test on the shape itself, so a drag works whether or not its handle is drawn, and
+the hovered and the selected vertices are always marked. Markers with nothing to show
+are hidden, so a repaint skips them.
 """
 
 from __future__ import annotations
@@ -14,9 +21,20 @@ import pyqtgraph as pg
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QBrush, QPen, QTransform
 
+from .screen import (
+    CELL_PX,
+    ScreenRect,
+    handle_layout,
+    thin_markers,
+    to_pixels,
+    visible_polyline,
+)
 from .style import (
     HANDLE_SIZE,
     LARGE_N,
+    MAX_HANDLES,
+    MIN_HANDLE_SPACING_PX,
+    SELECTED_CELL_PX,
     SELECTED_SIZE,
     background_color,
     blend,
@@ -39,18 +57,37 @@ def arrow_angle(dx: float, dy: float) -> float:
 
 class Markers(pg.ScatterPlotItem):
     """A ScatterPlotItem that leaves clicks to the editor's ViewBox (pyqtgraph's own one
-    accepts a click on a spot, so the editor would never see it)."""
+    accepts a click on a spot, so the editor would never see it), and that hides itself
+    while it has no spots (an empty scatter still costs a fraction of a millisecond in
+    every repaint)."""
 
     def mouseClickEvent(self, ev):  # noqa: N802 - pyqtgraph's name
         ev.ignore()
 
+    def set_shown(self, shown: bool) -> None:
+        """Whether the markers are wanted; they are visible when wanted and not empty."""
+        self._wanted = bool(shown)
+        self._sync_visible()
+
+    def is_shown(self) -> bool:
+        return getattr(self, "_wanted", True)
+
+    def _sync_visible(self) -> None:
+        data = getattr(self, "data", None)
+        visible = self.is_shown() and data is not None and len(data) > 0
+        if visible != self.isVisible():
+            self.setVisible(visible)
+
+    def setData(self, *args, **kwargs):  # noqa: N802 - pyqtgraph's name
+        super().setData(*args, **kwargs)
+        self._sync_visible()
+
     def set_points(self, x: np.ndarray, y: np.ndarray) -> None:
         """Move the spots in place when their number is unchanged.
 
-        ``setData`` rebuilds every spot's style (Python work per spot, ~10 ms at
-        N = 4096); moving vertices changes only positions, so write those into
-        pyqtgraph's record array and redo just the geometry bookkeeping ``addPoints``
-        does after it.
+        ``setData`` rebuilds every spot's style (Python work per spot, ~1 µs each);
+        moving vertices changes only positions, so write those into pyqtgraph's record
+        array and redo just the geometry bookkeeping ``addPoints`` does after it.
         """
         data = getattr(self, "data", None)
         if data is None or len(data) != len(x) or len(x) == 0:
@@ -63,6 +100,7 @@ class Markers(pg.ScatterPlotItem):
         self.bounds = [None, None]
         self.invalidate()
         self.sigPlotChanged.emit(self)
+        self._sync_visible()
 
 
 class DirectionArrow(pg.ArrowItem):
@@ -100,7 +138,8 @@ class ShapeGraphics:
 
     The active shape shows handles; the other one is a ghost (dashed, translucent,
     no handles). Both show their start vertex and their direction, since the
-    correspondence decides the morph.
+    correspondence decides the morph. What depends on the zoom (the thinned outline,
+    which handles are drawn) is redone when the view changes.
     """
 
     def __init__(self, plot_item: pg.PlotItem, which: str) -> None:
@@ -109,6 +148,8 @@ class ShapeGraphics:
         self._visible = True
         self._styled_large = False
         self.z = np.zeros(0, dtype=complex)
+        self._selection = np.zeros(0, dtype=np.int64)
+        self.view_box: pg.ViewBox = plot_item.getViewBox()
         self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
         self.handles = Markers(pxMode=True, symbol="o", size=HANDLE_SIZE, hoverable=False)
         self.selected = Markers(pxMode=True, symbol="o", size=SELECTED_SIZE)
@@ -118,6 +159,8 @@ class ShapeGraphics:
         self._items = (self.curve, self.handles, self.selected, self.start_mark, self.arrow)
         for item in self._items:
             plot_item.addItem(item, ignoreBounds=item is not self.curve)
+        self.view_box.sigRangeChanged.connect(self._on_view_changed)
+        self.view_box.sigResized.connect(self._on_view_changed)
         self.restyle()
 
     # -- style ---------------------------------------------------------------------
@@ -155,8 +198,9 @@ class ShapeGraphics:
         for item in self._items:
             item.setZValue((_ACTIVE_Z if self.active else _GHOST_Z) + (item is not self.curve))
         self.handles.setSize(HANDLE_SIZE if not large else HANDLE_SIZE - 2)
-        self.handles.setVisible(self.active and self._visible)
-        self.selected.setVisible(self.active and self._visible)
+        self.selected.set_shown(self.active and self._visible)
+        if not self.active:
+            self.handles.set_shown(False)
         self._styled_large = large
 
     def set_active(self, active: bool) -> None:
@@ -169,8 +213,12 @@ class ShapeGraphics:
         self._visible = visible
         for item in (self.curve, self.start_mark, self.arrow):
             item.setVisible(visible)
-        self.handles.setVisible(visible and self.active)
-        self.selected.setVisible(visible and self.active)
+        self._draw_handles()
+        self.selected.set_shown(visible and self.active)
+
+    def handles_drawn(self) -> bool:
+        """Whether vertex handles are drawn now (they are not while they would overlap)."""
+        return self.handles.isVisible()
 
     # -- data ----------------------------------------------------------------------
     def set_shape(self, z: np.ndarray) -> None:
@@ -179,14 +227,8 @@ class ShapeGraphics:
         n = z.size
         if n == 0:
             return
-        closed = np.empty(n + 1, dtype=complex)
-        closed[:n] = z
-        closed[n] = z[0]
-        self.curve.setData(closed.real, closed.imag)
         if self._large() != self._styled_large:
             self.restyle()
-        if self.active:
-            self.handles.set_points(z.real, z.imag)
         self.start_mark.set_points(z.real[:1], z.imag[:1])
         # the arrow sits a little way along the curve, pointing the way it runs
         # (its tip halfway along an edge, so it hides no handle)
@@ -196,8 +238,90 @@ class ShapeGraphics:
         tip = 0.5 * (a + b)
         self.arrow.setPos(float(tip.real), float(tip.imag))
         self.arrow.point(d.real, d.imag)
+        self._draw_screen()
 
     def set_selection(self, indices: np.ndarray) -> None:
-        pts = self.z[indices[indices < self.z.size]] if self.z.size else self.z
+        indices = np.asarray(indices, dtype=np.int64)
+        if indices.shape == self._selection.shape and np.array_equal(indices, self._selection):
+            return  # drawn with the shape already
+        self._selection = indices
+        self._draw_selection(self._pixels())
+
+    # -- what the view shows --------------------------------------------------------
+    def _screen(self) -> tuple[QTransform, ScreenRect, float] | None:
+        """(data → ViewBox pixels, the view's pixel rectangle, thinning cell), or None
+        before the view has a size."""
+        vb = self.view_box
+        w, h = float(vb.width()), float(vb.height())
+        if not (w >= 2 and h >= 2):
+            return None
+        tr = vb.childTransform()
+        if not tr.isInvertible():
+            return None
+        scene = vb.scene()
+        views = scene.views() if scene is not None else []
+        dpr = max(float(views[0].devicePixelRatioF()), 1.0) if views else 1.0
+        return tr, (0.0, 0.0, w, h), CELL_PX / dpr
+
+    def _pixels(self):
+        """(px, py, rect, cell) of the vertices on screen, or None (no view yet)."""
+        screen = self._screen()
+        if screen is None or self.z.size == 0:
+            return None
+        tr, rect, cell = screen
+        px, py = to_pixels(self.z, tr)
+        return px, py, rect, cell
+
+    def _on_view_changed(self, *_args) -> None:
+        if self.z.size > LARGE_N or self.active:
+            self._draw_screen()
+
+    def _draw_screen(self) -> None:
+        """The outline, handles and selection as the view shows them."""
+        z = self.z
+        n = z.size
+        if n == 0:
+            return
+        pixels = self._pixels() if (n > LARGE_N or self.active) else None
+        closed = np.empty(n + 1, dtype=complex)
+        closed[:n] = z
+        closed[n] = z[0]
+        if pixels is not None and n > LARGE_N:
+            px, py, rect, cell = pixels
+            keep = visible_polyline(np.append(px, px[:1]), np.append(py, py[:1]), rect, cell)
+            if keep.size < closed.size:
+                closed = closed[keep]
+        self.curve.setData(closed.real, closed.imag)
+        self._draw_handles(pixels)
+        self._draw_selection(pixels)
+
+    def _draw_handles(self, pixels=False) -> None:
+        if not (self.active and self._visible) or self.z.size == 0:
+            self.handles.set_shown(False)
+            return
+        if pixels is False:
+            pixels = self._pixels()
+        z = self.z
+        if pixels is None:
+            idx = None if z.size > MAX_HANDLES else np.arange(z.size)
+        else:
+            px, py, rect, _cell = pixels
+            idx = handle_layout(px, py, rect, MIN_HANDLE_SPACING_PX, MAX_HANDLES, HANDLE_SIZE)
+        if idx is None:  # they would overlap: none drawn (the data is left as it was)
+            self.handles.set_shown(False)
+            return
+        pts = z if idx.size == z.size else z[idx]
+        self.handles.set_points(pts.real, pts.imag)
+        self.handles.set_shown(True)
+
+    def _draw_selection(self, pixels) -> None:
+        sel = self._selection
+        z = self.z
+        sel = sel[sel < z.size] if z.size else sel[:0]
+        if sel.size > LARGE_N and pixels is not None:
+            # thousands of markers on top of each other: one per pixel shows the same
+            px, py, rect, _cell = pixels
+            sel = sel[thin_markers(px[sel], py[sel], rect, SELECTED_CELL_PX, SELECTED_SIZE)]
+        pts = z[sel]
         if pts.size or len(self.selected.data):
             self.selected.set_points(pts.real, pts.imag)

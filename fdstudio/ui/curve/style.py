@@ -19,6 +19,9 @@ __all__ = [
     "SELECTED_SIZE",
     "HIT_RADIUS_PX",
     "LARGE_N",
+    "MIN_HANDLE_SPACING_PX",
+    "MAX_HANDLES",
+    "SELECTED_CELL_PX",
     "blend",
 ]
 
@@ -27,8 +30,16 @@ START_COLOR = QColor("#2f7fd8")
 END_COLOR = QColor("#e8650f")
 
 HANDLE_SIZE = 7
-#: Above this vertex count outlines are drawn with thin solid pens (fast to repaint).
+#: Above this vertex count outlines are drawn with thin solid pens (fast to repaint),
+#: clipped to the view and thinned on screen (:mod:`fdstudio.ui.curve.screen`).
 LARGE_N = 512
+#: Handles are drawn while neighbouring vertices are at least this far apart on screen
+#: (median, pixels): closer, they overlap into a band nobody can grab one from.
+MIN_HANDLE_SPACING_PX = 3.0
+#: At most this many handles are drawn (those in view); more means zooming in.
+MAX_HANDLES = 2048
+#: A large selection is marked once per cell of this size (pixels).
+SELECTED_CELL_PX = 1.0
 SELECTED_SIZE = 11
 #: How near (in screen pixels) the pointer must be to grab a vertex or an edge.
 HIT_RADIUS_PX = 8.0

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QGraphicsView
 
 from .colors import ACCENT, GHOST_ALPHA, palette_colors, shape_color
 from .handles import DragHandles
@@ -23,6 +24,10 @@ class ComplexPlaneView(pg.PlotWidget):
     def __init__(self, parent=None) -> None:
         bg, fg = palette_colors()
         super().__init__(parent, background=bg)
+        # a solid background is one fill; pyqtgraph's background cache blits a pixmap
+        # instead, which Qt's raster engine splits over its thread pool and waits for
+        # (slower per repaint, and much slower when the cores are busy)
+        self.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)
         self._frozen = False
         self._values: list[complex] = []
         plot = self.getPlotItem()

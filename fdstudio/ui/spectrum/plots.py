@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt, Signal
+from PySide6.QtWidgets import QGraphicsView
 
 from .colors import ACCENT, GHOST_ALPHA, palette_colors, shape_color
 from .handles import DragHandles
@@ -44,6 +45,10 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
     def __init__(self, parent=None) -> None:
         bg, fg = palette_colors()
         super().__init__(parent, show=False)
+        # a solid background is one fill; pyqtgraph's background cache blits a pixmap
+        # instead, which Qt's raster engine splits over its thread pool and waits for
+        # (slower per repaint, and much slower when the cores are busy)
+        self.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)
         self.setBackground(bg)
         self.ci.setContentsMargins(2, 2, 2, 2)
         self._log = False

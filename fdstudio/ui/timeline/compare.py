@@ -165,10 +165,9 @@ class CompareView(QWidget):
             self._on_failed(str(exc))
             return
         pair = self.document.matched_pair()
-        key = (id(pair), settings)
-        if key == self._key:
+        if self._key is not None and self._key[0] is pair and self._key[1] == settings:
             return
-        self._key = key
+        self._key = (pair, settings)
         self.note.setText("")
         self.other.request(pair, settings)
         self._fit()

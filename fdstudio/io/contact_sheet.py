@@ -1,0 +1,183 @@
+"""Contact sheets: every frame in a grid with its number, like the paper's Figs. 2–4.
+
+One layout (:func:`sheet_layout`) and one drawing routine (:func:`draw_sheet`) serve the
+PNG and the PDF page; the SVG is written from the same layout as text. Every cell shows
+its frame in one fixed view (the bounding box of all frames) so sizes compare. The
+writers are called by :func:`fdstudio.io.export.export_frames`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from PySide6.QtCore import QRectF, Qt
+from PySide6.QtGui import QColor, QPainter
+
+from . import render
+from .atomic import atomic_write
+from .render import RGBA, FrameRenderer, Style, View
+
+__all__ = ["SheetLayout", "sheet_layout", "draw_sheet", "GAP", "write_png", "write_svg",
+           "write_pdf"]
+
+#: Pixels between cells and around the grid.
+GAP = 8
+
+
+@dataclass(frozen=True)
+class SheetLayout:
+    """A grid of cells: ``cells`` boxes (x, y, w, h), each with ``label_h`` for its number."""
+
+    width: int
+    height: int
+    columns: int
+    rows: int
+    cell_w: float
+    cell_h: float
+    label_h: float
+    cells: list[tuple[float, float, float, float]] = field(default_factory=list)
+
+
+def sheet_layout(count: int, cell: float, columns: int | None = None, labels: bool = True,
+                 gap: int = GAP) -> SheetLayout:
+    """Grid geometry for ``count`` thumbnails of ``cell`` pixels.
+
+    ``columns`` None picks a near-square grid (20 frames → 5 × 4).
+    """
+    count = max(int(count), 1)
+    cols = int(columns) if columns else int(np.ceil(np.sqrt(count)))
+    cols = min(max(cols, 1), count)
+    rows = int(np.ceil(count / cols))
+    label_h = max(12.0, cell * 0.14) if labels else 0.0
+    cw, ch = float(cell), float(cell) + label_h
+    width = int(round(gap + cols * (cw + gap)))
+    height = int(round(gap + rows * (ch + gap)))
+    cells = []
+    for i in range(count):
+        r, c = divmod(i, cols)
+        cells.append((gap + c * (cw + gap), gap + r * (ch + gap), cw, ch))
+    return SheetLayout(width, height, cols, rows, cw, ch, label_h, cells)
+
+
+def draw_sheet(painter: QPainter, frames: np.ndarray, indices: Sequence[int],
+               layout: SheetLayout, renderer: FrameRenderer, label_colour: RGBA) -> None:
+    """Draw thumbnails (and frame-number labels) with ``painter`` on any paint device."""
+    margin = renderer.style.margin
+    if layout.label_h:
+        font = painter.font()
+        font.setPixelSize(max(int(layout.label_h * 0.75), 8))
+        painter.setFont(font)
+    for q, (x, y, w, h) in zip(indices, layout.cells, strict=False):
+        z = frames[q]
+        m = renderer.mapping(z, left=x, top=y, width=w, height=h - layout.label_h,
+                             margin=margin)
+        renderer.draw(painter, z, m)
+        if layout.label_h:
+            painter.setPen(QColor(*label_colour))
+            painter.drawText(QRectF(x, y + h - layout.label_h, w, layout.label_h),
+                             int(Qt.AlignmentFlag.AlignCenter), str(q))
+
+
+def _sheet(indices: Sequence[int], options, view: View | None
+           ) -> tuple[SheetLayout, FrameRenderer]:
+    """The layout for ``options.style.width`` and a renderer for one cell."""
+    st = options.style
+    count = len(indices)
+    cols = options.columns or int(np.ceil(np.sqrt(count)))
+    cols = min(max(cols, 1), count)
+    cell = max((st.width - GAP * (cols + 1)) / cols, 16.0)
+    layout = sheet_layout(count, cell, cols, options.labels, GAP)
+    side = max(int(cell), 1)
+    cell_style = Style(width=side, height=side, margin=min(st.margin, cell * 0.08),
+                       stroke_width=st.stroke_width, stroke=st.stroke, fill=st.fill,
+                       background=None, fill_rule=st.fill_rule, antialias=st.antialias)
+    return layout, FrameRenderer(cell_style, view)
+
+
+def _label_colour(style: Style) -> RGBA:
+    bg = style.rgba("background")
+    if bg is not None and bg[3] > 128 and sum(bg[:3]) < 3 * 110:
+        return (220, 220, 220, 255)  # a dark background: light numbers
+    return (40, 40, 40, 255)
+
+
+Tick = Callable[[int], None]
+
+
+def write_png(frames: np.ndarray, indices: Sequence[int], target: Path, options,
+              view: View | None, tick: Tick) -> None:
+    """The contact sheet as one PNG (transparent where the background is none)."""
+    if options.labels:
+        render.ensure_fonts()
+    layout, renderer = _sheet(indices, options, view)
+    page = FrameRenderer(options.style.resized(layout.width, layout.height, 0))
+    img = page.new_image()
+    p = QPainter(img)
+    try:
+        if options.style.antialias:
+            p.setRenderHint(QPainter.RenderHint.Antialiasing)
+            p.setRenderHint(QPainter.RenderHint.TextAntialiasing)
+        draw_sheet(p, frames, indices, layout, renderer, _label_colour(options.style))
+    finally:
+        p.end()
+    tick(len(indices))
+    data = render.png_from_qimage(img, alpha=page.transparent, level=6)
+    atomic_write(target, data, overwrite=options.overwrite)
+
+
+def write_svg(frames: np.ndarray, indices: Sequence[int], target: Path, options,
+              view: View | None, tick: Tick) -> None:
+    """The contact sheet as SVG: one ``<g id="frame-q">`` (path and number) per frame."""
+    layout, renderer = _sheet(indices, options, view)
+    st = options.style
+    lines = render.svg_open(layout.width, layout.height, st.rgba("background"))
+    attrs = render.svg_style_attrs(renderer.style)
+    label = render.colour_hex(_label_colour(st))
+    font = max(int(layout.label_h * 0.75), 8)
+    for q, (x, y, w, h) in zip(indices, layout.cells, strict=False):
+        z = frames[q]
+        m = renderer.mapping(z, left=x, top=y, width=w, height=h - layout.label_h)
+        lines.append(f'<g id="frame-{q}"><path d="{render.svg_path_data(m.points(z))}" {attrs}/>')
+        if layout.label_h:
+            lines.append(f'<text x="{x + w / 2:g}" y="{y + h - layout.label_h * 0.25:g}" '
+                         f'font-family="sans-serif" font-size="{font}" text-anchor="middle" '
+                         f'fill="{label}">{q}</text>')
+        lines.append("</g>")
+        tick(1)
+    lines.append("</svg>")
+    atomic_write(target, ("\n".join(lines) + "\n").encode("utf-8"), overwrite=options.overwrite)
+
+
+def write_pdf(frames: np.ndarray, indices: Sequence[int], target: Path, options,
+              view: View | None, tick: Tick) -> None:
+    """The contact sheet as one vector PDF page (1 layout pixel = 1 point)."""
+    from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QSizeF
+    from PySide6.QtGui import QPageLayout, QPageSize, QPdfWriter
+
+    render.ensure_fonts()
+    layout, renderer = _sheet(indices, options, view)
+    data = QByteArray()
+    buf = QBuffer(data)
+    buf.open(QIODevice.OpenModeFlag.WriteOnly)
+    pdf = QPdfWriter(buf)
+    pdf.setResolution(72)
+    size = QPageSize(QSizeF(layout.width, layout.height), QPageSize.Unit.Point, "sheet",
+                     QPageSize.SizeMatchPolicy.ExactMatch)
+    pdf.setPageLayout(QPageLayout(size, QPageLayout.Orientation.Portrait, QMarginsF(0, 0, 0, 0)))
+    pdf.setTitle("FD Studio contact sheet")
+    pdf.setCreator("FD Studio")
+    bg = options.style.rgba("background")
+    p = QPainter(pdf)
+    try:
+        if bg is not None:
+            p.fillRect(0, 0, layout.width, layout.height, QColor(*bg))
+        p.setRenderHint(QPainter.RenderHint.Antialiasing)
+        draw_sheet(p, frames, indices, layout, renderer, _label_colour(options.style))
+    finally:
+        p.end()
+    buf.close()
+    tick(len(indices))
+    atomic_write(target, bytes(data.data()), overwrite=options.overwrite)

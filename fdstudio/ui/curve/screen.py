@@ -1,0 +1,136 @@
+"""Screen-space level of detail for large shapes: what of N vertices is worth drawing.
+
+An outline of 65 536 vertices in a plot a few hundred pixels wide puts dozens of vertices
+in every pixel; building and stroking a path through all of them costs ~10 ms a repaint
+and draws nothing a path through one or two vertices per half-pixel would not. These
+helpers (pure numpy, no per-point Python loop) pick the vertices to hand to pyqtgraph:
+
+- :func:`visible_polyline` clips runs of vertices outside the view (a run beyond one
+  edge of the view becomes the chord between its ends, which lies beyond that edge
+  too, so nothing visible changes) and thins what is left to the first and last vertex
+  of each run inside one ``cell``-sized square of screen pixels; the drawn line moves
+  by less than a cell's diagonal, half a pixel by default;
+- :func:`handle_layout` says whether vertex handles can be told apart at this zoom
+  (their spacing on screen) and which of them are inside the view;
+- :func:`thin_markers` keeps one marker per ``cell`` of screen pixels (for large
+  selections, whose markers would otherwise be drawn on top of each other).
+
+Coordinates are the ViewBox's local pixels (``to_pixels`` with ``childTransform()``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from PySide6.QtGui import QTransform
+
+__all__ = [
+    "ScreenRect",
+    "to_pixels",
+    "visible_polyline",
+    "handle_layout",
+    "thin_markers",
+    "CELL_PX",
+    "CLIP_MARGIN_PX",
+]
+
+#: Thinning cell (screen pixels): the drawn outline moves by under 0.71 px.
+CELL_PX = 0.5
+#: How far outside the view vertices are still drawn (wide pens, line joins).
+CLIP_MARGIN_PX = 8.0
+
+ScreenRect = tuple[float, float, float, float]  # x0, y0, x1, y1 (pixels, x0 < x1, y0 < y1)
+
+
+def to_pixels(z: np.ndarray, transform: QTransform) -> tuple[np.ndarray, np.ndarray]:
+    """Data points → the ViewBox's local (pixel) coordinates under ``transform``."""
+    x, y = z.real, z.imag
+    px = transform.m11() * x + transform.m21() * y + transform.dx()
+    py = transform.m12() * x + transform.m22() * y + transform.dy()
+    return px, py
+
+
+def _grow(rect: ScreenRect, margin: float) -> ScreenRect:
+    x0, y0, x1, y1 = rect
+    return x0 - margin, y0 - margin, x1 + margin, y1 + margin
+
+
+def visible_polyline(px: np.ndarray, py: np.ndarray, rect: ScreenRect,
+                     cell: float = CELL_PX, margin: float = CLIP_MARGIN_PX) -> np.ndarray:
+    """Indices of the vertices of the polyline (px, py) worth drawing in ``rect``.
+
+    The first and last vertices are always kept (a closed outline passes its first vertex
+    again at the end). Every vertex whose neighbours lie beyond the same edge of ``rect``
+    (grown by ``margin``) as itself is dropped, edge by edge, so each chord that replaces
+    dropped vertices lies beyond that edge; then of each run of consecutive vertices in
+    one ``cell`` × ``cell`` pixel square only the first and last are kept.
+
+    Returns
+    -------
+    numpy.ndarray of int, increasing.
+    """
+    n = px.size
+    idx = np.arange(n)
+    if n <= 3 or not cell > 0:
+        return idx
+    x0, y0, x1, y1 = _grow(rect, margin)
+    for coord, beyond in ((px, lambda v: v < x0), (px, lambda v: v > x1),
+                          (py, lambda v: v < y0), (py, lambda v: v > y1)):
+        out = beyond(coord[idx])
+        if idx.size <= 3 or not out.any():
+            continue
+        keep = np.ones(idx.size, dtype=bool)
+        keep[1:-1] = ~(out[:-2] & out[1:-1] & out[2:])
+        idx = idx[keep]
+    if idx.size <= 3:
+        return idx
+    with np.errstate(invalid="ignore"):
+        qx = np.floor(px[idx] / cell)
+        qy = np.floor(py[idx] / cell)
+    same = (qx[1:] == qx[:-1]) & (qy[1:] == qy[:-1])  # vertex j+1 in vertex j's cell
+    keep = np.ones(idx.size, dtype=bool)
+    keep[1:-1] = ~(same[:-1] & same[1:])  # inside a run: neither its first nor its last
+    return idx[keep]
+
+
+def handle_layout(px: np.ndarray, py: np.ndarray, rect: ScreenRect, min_spacing: float,
+                  most: int, margin: float) -> np.ndarray | None:
+    """The handles to draw for a closed outline's vertices (px, py), or None for none.
+
+    Handles are drawn only where they can be told apart and grabbed one by one: when
+    the median on-screen distance between neighbouring vertices in view is at least
+    ``min_spacing`` pixels and at most ``most`` of them are in view. Returns the indices
+    of the vertices inside ``rect`` grown by ``margin`` (possibly empty), or None when
+    the handles would overlap (zoom in to see them).
+    """
+    x0, y0, x1, y1 = _grow(rect, margin)
+    inside = np.flatnonzero((px >= x0) & (px <= x1) & (py >= y0) & (py <= y1))
+    if inside.size > most:
+        return None
+    if inside.size < 2:
+        return inside
+    a, b = inside[:-1], inside[1:]
+    neighbours = b - a == 1
+    if inside[0] == 0 and inside[-1] == px.size - 1:  # the closing edge
+        a = np.append(a[neighbours], inside[-1])
+        b = np.append(b[neighbours], 0)
+    else:
+        a, b = a[neighbours], b[neighbours]
+    if a.size == 0:
+        return inside
+    spacing = float(np.median(np.hypot(px[b] - px[a], py[b] - py[a])))
+    return inside if spacing >= min_spacing else None
+
+
+def thin_markers(px: np.ndarray, py: np.ndarray, rect: ScreenRect, cell: float,
+                 margin: float) -> np.ndarray:
+    """Indices of the markers inside ``rect`` (grown by ``margin``), one per ``cell``
+    × ``cell`` square of pixels (the first in each), in increasing order."""
+    x0, y0, x1, y1 = _grow(rect, margin)
+    inside = np.flatnonzero((px >= x0) & (px <= x1) & (py >= y0) & (py <= y1))
+    if inside.size <= 1 or not cell > 0:
+        return inside
+    qx = np.floor((px[inside] - x0) / cell).astype(np.int64)
+    qy = np.floor((py[inside] - y0) / cell).astype(np.int64)
+    width = int(qx.max()) + 1
+    _, first = np.unique(qy * width + qx, return_index=True)
+    return inside[np.sort(first)]

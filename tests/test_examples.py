@@ -1,0 +1,89 @@
+"""Every example in resources/examples opens through io.project and the Document, and
+plays: Q + 1 finite frames whose ends are the matched shapes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fdstudio.io.project import load_project
+from fdstudio.ui.examples import TITLES, add_examples_menu, example_paths, examples
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "resources" / "examples"
+FILES = sorted(EXAMPLES.glob("*.fdstudio"))
+
+
+def test_every_titled_example_exists_and_is_listed():
+    names = [p.stem for p in example_paths()]
+    assert names[:len(TITLES)] == list(TITLES)
+    assert {p.name for p in FILES} == {f"{s}.fdstudio" for s in names}
+    assert len(FILES) >= 10
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)
+def test_example_opens_and_plays(path, document):
+    state = load_project(path)
+    document.load_state(state, str(path))
+    frames = document.sequence()
+    q = document.settings.frames
+    a, b = document.matched_pair()
+    assert frames.shape == (q + 1, a.size)
+    assert np.all(np.isfinite(frames))
+    np.testing.assert_allclose(frames[0], a, atol=1e-9)
+    np.testing.assert_allclose(frames[-1], b, atol=1e-9)
+    for k in range(q + 1):  # stepping through the timeline
+        document.set_frame(k)
+    assert document.frame == q
+
+
+def test_paper_settings():
+    def settings(stem):
+        return load_project(EXAMPLES / f"{stem}.fdstudio")["settings"]
+
+    s2 = settings("fig2-hfs")
+    assert (s2.mode, s2.frames, s2.law) == ("hfs", 19, "linear") and s2.ratio > 1
+    s3 = settings("fig3-casting")
+    assert (s3.mode, s3.frames, s3.nu, s3.effective_phases()) == ("cast", 19, 6, (8, 3, 8))
+    s4 = settings("fig4-hfs")
+    assert (s4.mode, s4.frames) == ("hfs", 19)
+    st3 = load_project(EXAMPLES / "fig3-casting.fdstudio")
+    st4 = load_project(EXAMPLES / "fig4-hfs.fdstudio")
+    for which in ("start", "end"):
+        np.testing.assert_array_equal(st3[which], st4[which])  # Fig. 4 on Fig. 3's shapes
+        assert st3[which].size == 64
+    for letter in "abcde":
+        st = load_project(EXAMPLES / f"fig1{letter}.fdstudio")
+        assert st["start"].size == 64
+
+
+def test_fig_examples_are_what_the_script_makes(qapp):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("make_examples",
+                                                  EXAMPLES / "make_examples.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    made = mod.examples()
+    assert set(made) == {p.name for p in FILES}
+    for name, state in made.items():
+        saved = load_project(EXAMPLES / name)
+        if name.startswith("fig"):  # pure maths: bit for bit
+            np.testing.assert_array_equal(saved["start"], state["start"])
+            np.testing.assert_array_equal(saved["end"], state["end"])
+        else:  # through fonts and image tracing: the same within font-version noise
+            assert saved["start"].size == state["start"].size
+        assert saved["settings"] == state["settings"]
+
+
+def test_examples_menu(qapp):
+    from PySide6.QtWidgets import QMenu
+
+    menu = QMenu()
+    opened = []
+    actions = add_examples_menu(menu, opened.append)
+    assert len(actions) == len(examples())
+    assert actions[0].text().startswith("Fig. 1(a)")
+    actions[-1].trigger()
+    assert opened == [str(example_paths()[-1])]

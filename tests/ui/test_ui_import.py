@@ -1,0 +1,205 @@
+"""File ▸ Import: one undoable command per import, one critical message per bad file,
+the document untouched when anything goes wrong or the user cancels."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PySide6.QtWidgets import QDialog, QDialogButtonBox, QFileDialog, QMessageBox
+
+from fdstudio import core
+from fdstudio.ui import import_dialog
+from fdstudio.ui.import_dialog import ImportDialog, importable, run_glyph_import, run_import
+
+DATA = Path(__file__).resolve().parent.parent / "data"
+VALID = DATA / "valid"
+HOSTILE = DATA / "hostile"
+
+
+@pytest.fixture
+def errors(monkeypatch):
+    """QMessageBox.critical answered and recorded."""
+    seen = []
+
+    def critical(parent, title, text, *args, **kwargs):
+        seen.append((title, text))
+        return QMessageBox.StandardButton.Ok
+
+    monkeypatch.setattr(QMessageBox, "critical", staticmethod(critical))
+    return seen
+
+
+@pytest.fixture
+def answer(monkeypatch):
+    """Make ImportDialog.exec run ``choose(dialog)`` and return its answer."""
+    shown = []
+
+    def install(choose=None, accept=True):
+        def exec_(self):
+            shown.append(self)
+            if choose is not None:
+                choose(self)
+            return QDialog.DialogCode.Accepted if accept else QDialog.DialogCode.Rejected
+
+        monkeypatch.setattr(ImportDialog, "exec", exec_)
+        return shown
+
+    return install
+
+
+def _snapshot(doc):
+    return (doc.shape("start").tobytes(), doc.shape("end").tobytes(), doc.settings,
+            doc.undo_stack.count())
+
+
+def test_svg_import_is_one_undoable_command(document, answer, errors):
+    shown = answer()
+    before = _snapshot(document)
+    assert run_import(None, document, str(VALID / "shapes.svg")) is True
+    assert errors == [] and len(shown) == 1
+    dialog = shown[0]
+    assert dialog.list.count() == 7 and dialog.list.currentRow() == 0  # the largest
+    stack = document.undo_stack
+    assert stack.count() == 1 and stack.text(0) == "Import shapes.svg"
+    assert document.n("start") == 64  # the target shape's N by default
+    np.testing.assert_array_equal(document.reference_descriptors("start"),
+                                  core.descriptors(document.shape("start")))
+    stack.undo()
+    assert _snapshot(document)[:3] == before[:3]
+
+
+def test_picking_another_outline_the_end_shape_and_n(document, answer, errors):
+    def choose(d):
+        d.list.setCurrentRow(2)  # the circle
+        d.to_end.setChecked(True)
+        d.n_spin.setValue(100)
+
+    answer(choose)
+    start = document.shape("start").tobytes()
+    assert run_import(None, document, str(VALID / "shapes.svg"))
+    assert document.shape("start").tobytes() == start
+    z = document.shape("end")
+    assert z.size == 100
+    r = np.abs(z - z.mean())
+    assert r.std() / r.mean() < 1e-3  # a circle
+    assert document.active == "end"
+
+
+def test_raster_threshold_preview_and_import(document, answer, errors, qtbot):
+    def choose(d):
+        assert d.threshold_label.text().endswith("(Otsu)")
+        assert d.invert.isChecked() is False
+        assert d.source_label.pixmap() is not None and not d.source_label.pixmap().isNull()
+        d.threshold.setValue(900)  # the slider is live: a timer re-traces
+        qtbot.waitUntil(lambda: not d._timer.isActive(), timeout=2000)
+        assert "(Otsu)" not in d.threshold_label.text()
+        d.otsu_button.click()
+        assert d.threshold_label.text().endswith("(Otsu)")
+
+    shown = answer(choose)
+    assert run_import(None, document, str(VALID / "silhouette.png"))
+    assert document.undo_stack.text(0) == "Import silhouette.png"
+    assert core.orientation(document.shape("start")) == 1
+    assert shown[0].info.text().endswith("counter-clockwise")
+
+
+def test_light_on_dark_image_starts_inverted(document, answer, errors):
+    shown = answer(accept=False)
+    assert run_import(None, document, str(VALID / "silhouette_light_on_dark.png")) is False
+    assert shown[0].invert.isChecked() is True
+
+
+def test_a_threshold_that_selects_nothing_disables_ok(document, answer, errors):
+    def choose(d):
+        d.invert.setChecked(True)
+        d.set_threshold(1.0)
+        d._retrace()
+        assert not d.buttons.button(QDialogButtonBox.StandardButton.Ok).isEnabled()
+        assert "nothing is on the light side" in d._error.text()
+
+    answer(choose, accept=False)
+    run_import(None, document, str(VALID / "silhouette.png"))
+    assert document.undo_stack.count() == 0
+
+
+def test_cancel_leaves_the_document_untouched(document, answer, errors):
+    answer(accept=False)
+    before = _snapshot(document)
+    assert run_import(None, document, str(VALID / "ring.svg")) is False
+    assert _snapshot(document) == before and errors == []
+
+
+def test_file_dialog_cancelled_and_chosen(document, answer, errors, monkeypatch):
+    answer()
+    picks = iter([("", ""), (str(VALID / "square_ccw.svg"), "SVG (*.svg)")])
+    monkeypatch.setattr(QFileDialog, "getOpenFileName",
+                        staticmethod(lambda *a, **k: next(picks)))
+    assert run_import(None, document) is False
+    assert run_import(None, document) is True
+    assert document.undo_stack.text(0) == "Import square_ccw.svg"
+
+
+@pytest.mark.parametrize("name", [
+    "svg_billion_laughs.svg", "svg_external_entity.svg", "svg_open_paths_only.svg",
+    "svg_use_bomb.svg", "png_bomb_100000x100000.png", "png_truncated.png", "eps_renamed.png",
+    "png_blank_white.png", "csv_nan.csv", "npy_object_pickle.npy", "json_deep_nesting.json",
+    "svg_empty.svg",
+])
+def test_bad_file_one_critical_message_document_untouched(name, document, answer, errors):
+    shown = answer()
+    before = _snapshot(document)
+    assert run_import(None, document, str(HOSTILE / name)) is False
+    assert len(errors) == 1
+    title, text = errors[0]
+    assert title == "Import failed" and "\n" not in text and name in text
+    assert _snapshot(document) == before
+    assert shown == []  # refused before any dialog
+
+
+def test_unknown_extension_and_missing_file(document, answer, errors, tmp_path):
+    answer()
+    p = tmp_path / "notes.docx"
+    p.write_bytes(b"PK\x03\x04")
+    assert run_import(None, document, str(p)) is False
+    assert run_import(None, document, str(tmp_path / "gone.svg")) is False
+    assert [t for _, t in errors][0].endswith("files (SVG, PNG, JPEG, BMP, TIFF, CSV, NPY, JSON)")
+    assert "no such file" in errors[1][1]
+    assert document.undo_stack.count() == 0
+
+
+def test_glyph_import(document, answer, errors):
+    shown = answer()
+    assert run_glyph_import(None, document, "S") is True
+    assert document.undo_stack.text(0) == "Import glyph:S"
+    assert shown[0].list.count() == 0 or shown[0].list.count() == 1
+    assert run_glyph_import(None, document, '"No Such Font":S') is False
+    assert len(errors) == 1 and "not installed" in errors[0][1]
+
+
+def test_points_file_import_keeps_coordinates(document, answer, errors):
+    def choose(d):
+        assert d.normalize.isChecked() is False
+
+    answer(choose)
+    assert run_import(None, document, str(VALID / "square.csv"))
+    z = document.shape("start")
+    assert z.real.min() == pytest.approx(0.0) and z.real.max() == pytest.approx(1.0)
+
+
+def test_loader_bug_is_a_message_not_a_crash(document, answer, errors, monkeypatch):
+    answer()
+
+    def boom(path):
+        raise RuntimeError("bug")
+
+    monkeypatch.setattr(import_dialog, "_read", boom)
+    assert run_import(None, document, str(VALID / "ring.svg")) is False
+    assert len(errors) == 1 and "unexpected error" in errors[0][1]
+
+
+def test_importable():
+    assert importable("a.SVG") and importable("b.png") and importable("c.tiff")
+    assert importable("d.csv") and importable("glyph:A")
+    assert not importable("e.fdstudio") and not importable("f.docx")
