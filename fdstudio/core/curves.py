@@ -10,6 +10,7 @@ import scipy.fft as sfft
 
 __all__ = [
     "MAX_POINTS",
+    "MAX_COORDINATE",
     "CurveError",
     "as_complex",
     "clean",
@@ -30,6 +31,10 @@ __all__ = [
 #: interactive up to 65 536; beyond the cap a file is refused with a clear message
 #: rather than freezing the window.
 MAX_POINTS = 262_144
+
+#: The largest coordinate magnitude accepted. Squared distances and areas of larger
+#: values overflow float64 (~1.8e308) on the way; 1e15 leaves every sum exact enough.
+MAX_COORDINATE = 1e15
 
 
 class CurveError(ValueError):
@@ -79,6 +84,9 @@ def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
     if not np.all(np.isfinite(z)):
         bad = int(np.count_nonzero(~np.isfinite(z)))
         raise CurveError(f"{bad} coordinate(s) are not finite (NaN or infinity)")
+    big = float(max(np.abs(z.real).max(initial=0.0), np.abs(z.imag).max(initial=0.0)))
+    if big > MAX_COORDINATE:
+        raise CurveError(f"coordinates too large: {big:.3g} (the limit is {MAX_COORDINATE:.0e})")
     if z.size:
         # consecutive duplicates, keeping the first of each run so vertex 0 stays the
         # start; then a closing vertex equal to the first (at most one is left)

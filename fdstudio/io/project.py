@@ -74,7 +74,17 @@ _CHUNK = 1 << 20
 
 
 class ProjectError(ValueError):
-    """A project that cannot be read or written; the message is one line for the user."""
+    """A project that cannot be read or written; the message is one line for the user.
+
+    Control characters taken from a damaged file (a newline in a key, say) are shown
+    escaped, so the message stays one line whatever the file holds.
+    """
+
+    def __init__(self, message: str) -> None:
+        text = str(message)
+        if any(ch < " " for ch in text):
+            text = "".join(ch if ch >= " " else repr(ch)[1:-1] for ch in text)
+        super().__init__(text)
 
 
 # -- writing ---------------------------------------------------------------------------
@@ -388,4 +398,7 @@ def load_project(path: str | os.PathLike[str]) -> dict[str, Any]:
             data = fh.read(MAX_PROJECT_BYTES + 1)
     except OSError as exc:
         raise ProjectError(f"cannot read {p.name}: {exc.strerror or exc}") from None
-    return state_from_json(data)
+    try:
+        return state_from_json(data)
+    except ProjectError as exc:
+        raise ProjectError(f"{p.name}: {exc}") from None

@@ -103,6 +103,7 @@ class MainWindow(QMainWindow):
                                   before_save=self._store_views)
         self.files.autosaver.failed.connect(lambda msg: self.status.showMessage(msg, 8000))
         self._import = _optional("fdstudio.ui.import_dialog", "run_import")
+        self._import_glyph = _optional("fdstudio.ui.import_dialog", "run_glyph_import")
         self._export = _optional("fdstudio.ui.export_dialog", "run_export")
         self._build_menus()
         self._build_toolbar()
@@ -174,6 +175,10 @@ class MainWindow(QMainWindow):
             self, "&Import…", self.run_import, shortcut="Ctrl+I", enabled=bool(self._import),
             tip="Import a shape from points, SVG, an image or a glyph"
                 if self._import else "Import arrives with the import feature"))
+        if self._import_glyph:
+            m.addAction(make_action(
+                self, "Import &Letter…", lambda: self._import_glyph(self, self.document),
+                tip="Import the outline of a letter or short word in an installed font"))
         m.addAction(make_action(
             self, "&Export…", self.run_export, shortcut="Ctrl+E", enabled=bool(self._export),
             tip="Export frames, a contact sheet or an animation"

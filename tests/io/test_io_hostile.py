@@ -117,14 +117,7 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
 
 #: known gaps outside the importers, reported to their owners; strict, so a fix shows
 #: up as XPASS and the entry is then removed from here
-KNOWN_GAPS = {
-    "csv_huge_coordinates.csv": "core.clean accepts |x| = 1e200; core.orientation then "
-                                "overflows (OverflowError): `fdstudio info` shows a traceback",
-    "project_huge_coordinates.fdstudio": "the same through a project: Document.sequence() "
-                                         "raises OverflowError after load_state",
-    "project_newline_in_key.fdstudio": "ProjectError keeps a newline from a settings key in "
-                                       "its message (found by fuzzing at FDSTUDIO_FUZZ_SCALE=10)",
-}
+KNOWN_GAPS: dict[str, str] = {}
 
 
 def _params(names):

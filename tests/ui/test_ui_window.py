@@ -101,7 +101,7 @@ def test_menus(window):
     assert titles == ["File", "Edit", "View", "Shape", "Frequency", "Timeline", "Help"]
     file_entries = entries(menu(window, "File"))
     for e in ("New", "New Shape from Preset", "Open…", "Open Recent", "Save", "Save As…",
-              "Import…", "Export…", "Quit"):
+              "Import…", "Import Letter…", "Export…", "Quit"):
         assert e in file_entries
     edit = entries(menu(window, "Edit"))
     assert edit[0].startswith("Undo") and edit[1].startswith("Redo")
@@ -111,7 +111,7 @@ def test_menus(window):
     shape = entries(menu(window, "Shape"))
     assert {"Edit Vertices", "Sketch", "Reverse Direction", "Resample to N…",
             "Align to Other Shape", "Swap Start and End", "Delete Vertices"} <= set(shape)
-    assert entries(menu(window, "Help")) == ["About FD Studio", "The Paper…"]
+    assert entries(menu(window, "Help")) == ["Guide", "About FD Studio", "The Paper…"]
 
 
 def test_standard_shortcuts(window):
