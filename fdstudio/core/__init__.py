@@ -38,7 +38,8 @@ from .presets import FIG1_C1, PRESETS, circle, fig1, heart, polygon, preset, sta
 from .settings import MorphSettings, SettingsError
 
 __all__ = [
-    "MAX_COORDINATE", "MAX_POINTS", "Alignment", "CurveError", "align", "apply_alignment", "as_complex", "clean",
+    "MAX_COORDINATE", "MAX_POINTS", "Alignment", "CurveError", "align", "apply_alignment",
+    "as_complex", "clean",
     "insert_pseudo_vertices", "match_pair", "orientation", "perimeter", "resample", "reverse",
     "signed_area", "to_common_n", "descriptors", "distance", "frequencies", "hfs_order",
     "keep_largest", "lowpass", "synthesize", "MODES", "default_phases", "hfs_frame",
