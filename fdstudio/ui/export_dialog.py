@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
     QFileDialog,
     QFormLayout,
     QHBoxLayout,
+    QLabel,
     QLineEdit,
     QMessageBox,
     QProgressDialog,
@@ -125,13 +126,14 @@ class ExportDialog(QDialog):
         row.addWidget(self.path, 1)
         row.addWidget(browse)
         form.addRow("File", row)
-        form.addRow("Size", self._row(self.width_, self.height_))
-        form.addRow("Margin", self.margin)
-        form.addRow("Outline", self._row(self.stroke_width, self.stroke))
+        form.addRow("Size", self._row(self.width_, QLabel("×"), self.height_, QLabel("px")))
+        form.addRow("Margin", self._row(self.margin, QLabel("px")))
+        form.addRow("Outline", self._row(self.stroke_width, QLabel("px"), self.stroke))
         form.addRow("Fill", self._row(self.fill_on, self.fill))
         form.addRow("Background", self._row(self.background, self.transparent))
-        form.addRow("Frames", self._row(self.first, self.last, self.step))
-        form.addRow("Speed", self.fps)
+        form.addRow("Frames", self._row(QLabel("from"), self.first, QLabel("to"), self.last,
+                                        QLabel("every"), self.step))
+        form.addRow("Speed", self._row(self.fps, QLabel("frames per second")))
         form.addRow("View", self.fixed_view)
         form.addRow("Contact sheet", self._row(self.columns, self.labels))
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok

@@ -420,3 +420,34 @@ def test_evenodd_leaves_the_middle_of_a_double_loop_empty(tmp_path):
         m = mapping(z, st)
         cx, cy = m.points(np.array([0j]))[0]
         assert near(img[int(cy), int(cx)], FILL if filled else BG)
+
+
+def _deviation(original: np.ndarray, thinned: np.ndarray) -> float:
+    """Largest distance from an original vertex to the thinned closed polyline."""
+    a, b = thinned, np.roll(thinned, -1, axis=0)
+    d = b - a
+    rel = original[:, None, :] - a[None]
+    t = np.clip((rel * d[None]).sum(-1) / np.maximum((d * d).sum(-1), 1e-12)[None], 0, 1)
+    gap = rel - t[..., None] * d[None]
+    return float(np.hypot(gap[..., 0], gap[..., 1]).min(axis=1).max())
+
+
+@pytest.mark.parametrize("spec", ["circle@4096", "heart@4096", "star:5@2048", "polygon:4@1000"])
+def test_thinning_is_invisible(spec):
+    z = core.preset(spec)
+    pts = render.Mapping.fit(render.fit_view(z), 0, 0, 1024, 1024, 20).points(z)
+    thin = render.thin_points(pts)
+    assert len(thin) < len(pts) / 3  # most vertices of a smooth outline go
+    assert _deviation(pts, thin) <= 4 * 0.04 + 1e-9
+    if spec.startswith("polygon"):  # the square's corners stay
+        corners = render.Mapping.fit(render.fit_view(z), 0, 0, 1024, 1024, 20).points(
+            core.polygon(4, 4))
+        for c in corners:
+            assert np.hypot(*(thin - c).T).min() < 1e-6
+
+
+def test_thinning_keeps_small_loops():
+    t = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+    z = np.exp(1j * t) + 0.02 * np.exp(-20j * t)  # twenty tiny wiggles
+    pts = render.Mapping.fit(render.fit_view(z), 0, 0, 800, 800, 10).points(z)
+    assert _deviation(pts, render.thin_points(pts)) <= 0.16 + 1e-9

@@ -18,8 +18,9 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt
-from PySide6.QtGui import QBrush, QPen, QTransform
+from pyqtgraph.graphicsItems.ScatterPlotItem import drawSymbol
+from PySide6.QtCore import QPointF, Qt
+from PySide6.QtGui import QBrush, QPainter, QPen, QTransform
 
 from .screen import (
     CELL_PX,
@@ -46,6 +47,9 @@ __all__ = ["ShapeGraphics", "Markers", "DirectionArrow", "arrow_angle"]
 
 _ACTIVE_Z = 20
 _GHOST_Z = 5
+#: Up to this many markers are painted one by one: pyqtgraph's own scatter paint spends
+#: a tenth of a millisecond per item on culling and fragments, whatever the count.
+_FEW = 8
 
 
 def arrow_angle(dx: float, dy: float) -> float:
@@ -87,11 +91,15 @@ class Markers(pg.ScatterPlotItem):
 
         ``setData`` rebuilds every spot's style (Python work per spot, ~1 µs each);
         moving vertices changes only positions, so write those into pyqtgraph's record
-        array and redo just the geometry bookkeeping ``addPoints`` does after it.
+        array and redo just the geometry bookkeeping ``addPoints`` does after it. Spots
+        that did not move are left alone (and so not repainted).
         """
         data = getattr(self, "data", None)
         if data is None or len(data) != len(x) or len(x) == 0:
-            self.setData(x, y)
+            if data is None or len(data) or len(x):
+                self.setData(x, y)
+            return
+        if len(x) <= _FEW and np.array_equal(data["x"], x) and np.array_equal(data["y"], y):
             return
         data["x"] = x
         data["y"] = y
@@ -101,6 +109,22 @@ class Markers(pg.ScatterPlotItem):
         self.invalidate()
         self.sigPlotChanged.emit(self)
         self._sync_visible()
+
+    def paint(self, p, option, widget):  # noqa: D401 - Qt's name
+        data = self.data
+        opts = self.opts
+        if (len(data) > _FEW or opts["pxMode"] is not True or self._exportOpts is not False
+                or not (data["size"] < 0).all()
+                or any(v is not None for f in ("symbol", "pen", "brush") for v in data[f])):
+            super().paint(p, option, widget)
+            return
+        tr = p.transform()
+        p.setRenderHint(QPainter.RenderHint.Antialiasing, bool(opts["antialias"]))
+        for x, y in zip(data["x"].tolist(), data["y"].tolist(), strict=True):
+            q = tr.map(QPointF(x, y))
+            p.setTransform(QTransform.fromTranslate(q.x(), q.y()))
+            drawSymbol(p, opts["symbol"], opts["size"], opts["pen"], opts["brush"])
+        p.setTransform(tr)
 
 
 class DirectionArrow(pg.ArrowItem):
@@ -113,8 +137,9 @@ class DirectionArrow(pg.ArrowItem):
     def point(self, dx: float, dy: float) -> None:
         """Point along the data direction (dx, dy)."""
         norm = math.hypot(dx, dy)
-        if norm == 0:
+        if norm == 0 or (dx, dy) == getattr(self, "_pointing", None):
             return
+        self._pointing = (dx, dy)
         tr = QTransform()
         tr.rotate(arrow_angle(dx, dy))
         path = tr.map(pg.functions.makeArrowPath(**self.SHAPE))

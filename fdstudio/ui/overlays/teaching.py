@@ -11,6 +11,10 @@ and, when the spectrum pane previews a filter through the document's view state
 (``filter_preview_nu`` or ``filter_preview_keep``), the filtered shape as a dashed curve.
 ``set_visible(False)`` (the main window's View menu) hides the teaching items; the filter
 preview follows the view state only (it shows while the spectrum pane's Filters tab is open).
+
+During a drag this redraws on every step; what did not change (the base circle while c(0)
+and c(1) stay put, the filter preview while none is shown) is left alone, so it is not
+repainted.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from fdstudio import core
 from fdstudio.core import teaching
 from fdstudio.model import Document
 from fdstudio.ui.spectrum.colors import ACCENT, shape_color
+from fdstudio.ui.spectrum.handles import Spots, nearly_equal
 
 __all__ = ["TeachingOverlay"]
 
@@ -30,7 +35,7 @@ __all__ = ["TeachingOverlay"]
 _MIN_SAMPLES, _PER_K, _MAX_SAMPLES = 256, 24, 16384
 
 
-class _InertScatter(pg.ScatterPlotItem):
+class _InertScatter(Spots):
     """A scatter that never takes a click (pyqtgraph's scene ignores acceptedMouseButtons),
     so the curve editor's vertices under a marker stay clickable."""
 
@@ -48,8 +53,9 @@ class TeachingOverlay:
         accent = pg.mkColor(ACCENT)
         faint = pg.mkColor(ACCENT)
         faint.setAlpha(120)
-        self.circle = pg.PlotCurveItem(pen=pg.mkPen(faint, width=1.5,
-                                                    style=Qt.PenStyle.DashLine))
+        # 1 px: Qt strokes 1-px cosmetic lines on a fast path (a 1.5-px dashed circle
+        # costs ~0.5 ms in every repaint of the curve editor, 1 px some 15 µs)
+        self.circle = pg.PlotCurveItem(pen=pg.mkPen(faint, width=1, style=Qt.PenStyle.DashLine))
         self.curve = pg.PlotCurveItem(pen=pg.mkPen(accent, width=2))
         self.markers = _InertScatter(size=11, symbol="o", pen=pg.mkPen("w", width=1.5),
                                           brush=pg.mkBrush(accent))
@@ -64,6 +70,7 @@ class TeachingOverlay:
             item.setAcceptHoverEvents(False)
             plot_item.addItem(item, ignoreBounds=True)
         self._points = np.zeros(0, dtype=complex)
+        self._circle_for: tuple[complex, complex] | None = None
 
         document.shape_changed.connect(self._on_shape_changed)
         document.active_changed.connect(self._redraw)
@@ -106,35 +113,42 @@ class TeachingOverlay:
         self._draw_preview()
         show = self.is_visible()
         for item in self._teaching_items:
-            item.setVisible(show)
+            if isinstance(item, Spots):
+                item.set_shown(show)
+            else:
+                item.setVisible(show)
         if not show:
             return
         c = doc.descriptors()
         k = self._k()
         c0, c1, ck = complex(c[0]), complex(c[1]), complex(c[k])
-        col = pg.mkColor(ACCENT)
-        circ = teaching.base_circle(c0, c1, 256)
-        circ = np.append(circ, circ[:1])
-        self.circle.setData(circ.real, circ.imag)
-        self.centre.setData([c0.real], [c0.imag])
+        last = self._circle_for
+        if last is None or not nearly_equal(np.array(last), np.array([c0, c1])):
+            self._circle_for = (c0, c1)
+            circ = teaching.base_circle(c0, c1, 256)
+            circ = np.append(circ, circ[:1])
+            self.circle.setData(circ.real, circ.imag)
+            self.centre.set_points([c0.real], [c0.imag])
         if k in (0, 1):
-            self.curve.setData([], [])
-            self.markers.setData([], [])
+            if self.curve.xData is None or self.curve.xData.size:
+                self.curve.setData([], [])
             self._points = np.zeros(0, dtype=complex)
+            self.markers.set_points([], [])
             return
         m = int(np.clip(_PER_K * abs(k - 1), _MIN_SAMPLES, _MAX_SAMPLES))
         z3 = teaching.three_term_curve(c0, c1, ck, k, samples=m)
         z3 = np.append(z3, z3[:1])
         self.curve.setData(z3.real, z3.imag)
         self._points = teaching.push_pull_points(c0, c1, ck, k)
-        self.markers.setData(self._points.real, self._points.imag, brush=pg.mkBrush(col))
+        self.markers.set_points(self._points.real, self._points.imag)
 
     def _draw_preview(self) -> None:
         view = self.document.view
         nu, keep = view.get("filter_preview_nu"), view.get("filter_preview_keep")
         if nu is None and keep is None:
-            self.preview.setData([], [])
-            self.preview.hide()
+            if self.preview.isVisible() or self.preview.xData is None or self.preview.xData.size:
+                self.preview.setData([], [])
+                self.preview.hide()
             return
         c = self.document.descriptors()
         kept = core.lowpass(c, int(nu)) if nu is not None else core.keep_largest(c, int(keep))

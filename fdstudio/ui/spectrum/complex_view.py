@@ -11,7 +11,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QGraphicsView
 
 from .colors import ACCENT, GHOST_ALPHA, palette_colors, shape_color
-from .handles import DragHandles
+from .handles import DragHandles, Spots, nearly_equal
 
 __all__ = ["ComplexPlaneView"]
 
@@ -48,10 +48,8 @@ class ComplexPlaneView(pg.PlotWidget):
         self.v_axis = pg.InfiniteLine(pos=0, angle=90, pen=axis_pen)
         self.circle = pg.PlotCurveItem(pen=pg.mkPen(ACCENT, width=1, style=Qt.PenStyle.DashLine))
         self.ray = pg.PlotCurveItem(pen=pg.mkPen(ACCENT, width=2))
-        self.reference = pg.ScatterPlotItem(size=11, pen=pg.mkPen(fg, width=1.5), brush=None,
-                                            symbol="s")
-        self.other = pg.ScatterPlotItem(size=11, pen=pg.mkPen(shape_color("end", 200), width=2),
-                                        brush=None)
+        self.reference = Spots(size=11, pen=pg.mkPen(fg, width=1.5), brush=None, symbol="s")
+        self.other = Spots(size=11, pen=pg.mkPen(shape_color("end", 200), width=2), brush=None)
         self.handle = DragHandles(size=14, hit_radius=10, cursor=Qt.CursorShape.SizeAllCursor,
                                   pen=pg.mkPen(ACCENT, width=2), brush=pg.mkBrush(ACCENT))
         self.handle.setZValue(5)
@@ -71,17 +69,17 @@ class ComplexPlaneView(pg.PlotWidget):
         """Show c(k) = ``value``, the loaded ``reference`` and the ``other`` shape's c(k)."""
         v = complex(value)
         self.handle.set_handles([v.real], [v.imag], np.array([int(k)]))
-        self.ray.setData([0.0, v.real], [0.0, v.imag])
-        circ = abs(v) * _CIRCLE
-        self.circle.setData(circ.real, circ.imag)
-        if reference is None:
-            self.reference.setData([], [])
-        else:
-            self.reference.setData([reference.real], [reference.imag])
-        if other is None:
-            self.other.setData([], [])
-        else:
-            self.other.setData([other.real], [other.imag])
+        ray = np.array([0.0, v.real]), np.array([0.0, v.imag])
+        ox, oy = self.ray.getData()
+        if ox is None or not (nearly_equal(ox, ray[0]) and nearly_equal(oy, ray[1])):
+            self.ray.setData(*ray)
+            circ = abs(v) * _CIRCLE
+            self.circle.setData(circ.real, circ.imag)
+        for item, point in ((self.reference, reference), (self.other, other)):
+            if point is None:
+                item.set_points([], [])
+            else:
+                item.set_points([point.real], [point.imag])
         self._values = [v] + [x for x in (reference, other) if x is not None]
         if not self._frozen:
             self.fit()

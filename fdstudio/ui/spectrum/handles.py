@@ -4,18 +4,111 @@ One :class:`DragHandles` item holds every handle of a plot (stem tips, phase poi
 complex-plane point). A drag that starts on a handle is accepted and reported through
 signals; a drag that starts elsewhere is ignored, so the ViewBox pans as usual.
 Hit-testing is vectorised in pixel space: no per-point Python loop.
+
+Both are :class:`Spots`: a scatter with one style for all its spots that is cheap to
+update many times a second — positions are written in place (pyqtgraph's ``setData``
+rebuilds every spot's style), a change below rounding noise is no change (so the item is
+not repainted), an empty one is hidden, and a handful of spots are painted symbol by
+symbol instead of through pyqtgraph's culling and fragment bookkeeping.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
+from pyqtgraph.graphicsItems.ScatterPlotItem import drawSymbol
 from PySide6.QtCore import QPointF, Qt, Signal
+from PySide6.QtGui import QPainter, QTransform
 
-__all__ = ["DragHandles"]
+__all__ = ["DragHandles", "Spots", "nearly_equal"]
+
+#: Up to this many spots are painted one by one (pyqtgraph's own paint spends tens of
+#: microseconds per item on culling and fragments, whatever the number of spots).
+FEW_SPOTS = 8
+#: Relative change below which new values are the old ones (FFT rounding is ~1e-16).
+RTOL = 1e-12
 
 
-class DragHandles(pg.ScatterPlotItem):
+def nearly_equal(old: np.ndarray, new: np.ndarray, rtol: float = RTOL) -> bool:
+    """Whether ``new`` is ``old`` up to rounding noise (same shape, every difference at
+    most ``rtol`` times the largest magnitude in ``new``)."""
+    old = np.asarray(old)
+    new = np.asarray(new)
+    if old.shape != new.shape:
+        return False
+    if old.size == 0:
+        return True
+    with np.errstate(invalid="ignore", over="ignore"):
+        diff = float(np.abs(new - old).max())
+        scale = float(np.abs(new).max())
+    if not (np.isfinite(diff) and np.isfinite(scale)):
+        return bool(np.array_equal(old, new, equal_nan=True))
+    return diff <= rtol * scale
+
+
+class Spots(pg.ScatterPlotItem):
+    """A scatter whose spots all share the item's style, updated by :meth:`set_points`."""
+
+    def set_points(self, x, y) -> bool:
+        """Show spots at (x, y). Returns False when nothing visible changed (the same
+        number of spots at the same places, up to rounding), so nothing is repainted."""
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        data = self.data
+        if len(data) != x.size:
+            self.setData(x=x, y=y)
+            return True
+        if x.size == 0 or (nearly_equal(data["x"], x) and nearly_equal(data["y"], y)):
+            return False
+        data["x"] = x
+        data["y"] = y
+        # what addPoints does after filling in positions (styles are unchanged)
+        self.prepareGeometryChange()
+        self.informViewBoundsChanged()
+        self.bounds = [None, None]
+        self.invalidate()
+        self.sigPlotChanged.emit(self)
+        return True
+
+    def set_shown(self, shown: bool) -> None:
+        """Whether the spots are wanted; they are visible when wanted and not empty."""
+        self._wanted = bool(shown)
+        self._sync_visible()
+
+    def _sync_visible(self) -> None:
+        data = getattr(self, "data", None)
+        visible = getattr(self, "_wanted", True) and data is not None and len(data) > 0
+        if visible != self.isVisible():
+            self.setVisible(visible)
+
+    def setData(self, *args, **kwargs):  # noqa: N802 - pyqtgraph's name
+        super().setData(*args, **kwargs)
+        self._sync_visible()
+
+    def _uniform(self) -> bool:
+        data = self.data
+        return (bool((data["size"] < 0).all())
+                and all(v is None for v in data["symbol"])
+                and all(v is None for v in data["pen"])
+                and all(v is None for v in data["brush"]))
+
+    def paint(self, p, option, widget) -> None:  # noqa: D401 - Qt's name
+        data = self.data
+        if (len(data) > FEW_SPOTS or self.opts["pxMode"] is not True
+                or self._exportOpts is not False or not self._uniform()):
+            super().paint(p, option, widget)
+            return
+        opts = self.opts
+        tr = p.transform()
+        p.setRenderHint(QPainter.RenderHint.Antialiasing, bool(opts["antialias"]))
+        for x, y in zip(data["x"].tolist(), data["y"].tolist(), strict=True):
+            q = tr.map(QPointF(x, y))
+            p.setTransform(QTransform.fromTranslate(q.x(), q.y()))
+            drawSymbol(p, opts["symbol"], opts["size"], opts["pen"], opts["brush"])
+        p.setTransform(tr)
+
+
+class DragHandles(Spots):
     """A scatter of handles, each tagged with a key (the frequency k).
 
     Signals
@@ -52,7 +145,10 @@ class DragHandles(pg.ScatterPlotItem):
         self._hx = np.asarray(x, dtype=float)
         self._hy = np.asarray(y, dtype=float)
         self._keys = np.asarray(keys)
-        self.setData(x=self._hx, y=self._hy, **kwargs)
+        if kwargs:
+            self.setData(x=self._hx, y=self._hy, **kwargs)
+        else:
+            self.set_points(self._hx, self._hy)
 
     def handle_keys(self) -> np.ndarray:
         return self._keys

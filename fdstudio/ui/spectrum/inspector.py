@@ -126,6 +126,8 @@ class CoefficientInspector(QGroupBox):
                 continue  # do not overwrite what the user is typing
             text = _fmt(v)
             self._shown[name] = text
+            if edit.text() == text and not edit.isModified():
+                continue  # unchanged: no repaint
             edit.blockSignals(True)
             edit.setText(text)
             edit.setModified(False)

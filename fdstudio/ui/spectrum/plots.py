@@ -15,12 +15,22 @@ from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QGraphicsView
 
 from .colors import ACCENT, GHOST_ALPHA, palette_colors, shape_color
-from .handles import DragHandles
+from .handles import DragHandles, Spots, nearly_equal
 
 __all__ = ["SpectrumPlots", "LOG_DECADES"]
 
 #: How far below the largest |c(k)| the log scale reaches (smaller values sit on the floor).
 LOG_DECADES = 12.0
+
+
+def _set_curve(item: pg.PlotCurveItem, x: np.ndarray, y: np.ndarray) -> None:
+    """``item.setData(x, y)`` unless it already shows that (up to rounding noise): an
+    unchanged item is not repainted, so a drag that moves one stem leaves the other
+    plot alone."""
+    ox, oy = item.getData()
+    if ox is not None and nearly_equal(ox, x) and nearly_equal(oy, y):
+        return
+    item.setData(x, y)
 
 
 def _stems(x: np.ndarray, y: np.ndarray, base: float) -> tuple[np.ndarray, np.ndarray]:
@@ -108,10 +118,8 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
                                         brush=pg.mkBrush(self._which_color))
         accent = pg.mkPen(ACCENT, width=2.5)
         self.sel_stem = pg.PlotCurveItem(connect="pairs", pen=accent)
-        self.sel_tip = pg.ScatterPlotItem(size=12, pen=pg.mkPen(ACCENT, width=2),
-                                          brush=pg.mkBrush(ACCENT))
-        self.sel_phase = pg.ScatterPlotItem(size=12, pen=pg.mkPen(ACCENT, width=2),
-                                            brush=pg.mkBrush(ACCENT))
+        self.sel_tip = Spots(size=12, pen=pg.mkPen(ACCENT, width=2), brush=pg.mkBrush(ACCENT))
+        self.sel_phase = Spots(size=12, pen=pg.mkPen(ACCENT, width=2), brush=pg.mkBrush(ACCENT))
         band = pg.mkPen(ACCENT, width=1, style=Qt.PenStyle.DotLine)
         self.sel_line_amp = pg.InfiniteLine(angle=90, movable=False, pen=band)
         self.sel_line_phase = pg.InfiniteLine(angle=90, movable=False, pen=band)
@@ -291,7 +299,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         amp = self._amp[idx]
         kx = ks.astype(float)
         ya = self.amp_to_y(amp)
-        self.stems.setData(*_stems(kx, ya, self._base()))
+        _set_curve(self.stems, *_stems(kx, ya, self._base()))
         self.tips.set_handles(kx, ya, ks)
         # phases of negligible coefficients are rounding noise: not drawn
         sig = amp > self._floor * 1e3
@@ -343,15 +351,17 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self.sel_line_amp.setValue(k)
         self.sel_line_phase.setValue(k)
         n = self._c.size
+        empty = np.zeros(0)
         if n == 0 or not (-((n - 1) // 2) <= k <= n // 2) or k == 0:
-            for item in (self.sel_stem, self.sel_tip, self.sel_phase):
-                item.setData([], [])
+            _set_curve(self.sel_stem, empty, empty)
+            self.sel_tip.set_points(empty, empty)
+            self.sel_phase.set_points(empty, empty)
             return
         a = float(self._amp[k])
         y = float(self.amp_to_y(a))
-        self.sel_stem.setData([k, k], [self._base(), y])
-        self.sel_tip.setData([k], [y])
+        _set_curve(self.sel_stem, np.array([k, k], dtype=float), np.array([self._base(), y]))
+        self.sel_tip.set_points([k], [y])
         if a > self._floor * 1e3:
-            self.sel_phase.setData([k], [float(self.phase_to_y(np.angle(self._c[k])))])
+            self.sel_phase.set_points([k], [float(self.phase_to_y(np.angle(self._c[k])))])
         else:
-            self.sel_phase.setData([], [])
+            self.sel_phase.set_points(empty, empty)
