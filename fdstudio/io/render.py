@@ -5,27 +5,22 @@ Headless-safe: painting polygons on a QImage needs no application object; only t
 offscreen ``QGuiApplication`` when none exists (the CLI case).
 
 Why QPainter: it is antialiased and draws a 4096-vertex filled, stroked polygon into a
-1024² image in a few milliseconds; Pillow's ImageDraw is not antialiased. Why our own
-PNG encoder (:func:`encode_png`): Pillow's PNG writer spends most of its time choosing
-row filters; one fixed filter and a fast deflate give the same lossless file format at
-several times the speed, and deflate releases the GIL so encoding overlaps drawing in a
-worker thread (``benchmarks/bench_export.py``).
+1024² image in a few milliseconds; Pillow's ImageDraw is not antialiased. PNG files are
+written by Pillow (:func:`write_png`, :func:`png_from_qimage`): its encoder works outside
+the GIL, so :mod:`fdstudio.io.export` runs several encoders in worker threads while the
+next frames are drawn (``benchmarks/bench_export.py``).
 """
 
 from __future__ import annotations
 
-import struct
-import zlib
+import io
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import BinaryIO
 
 import numpy as np
 import shiboken6
-
-try:  # ISA-L's deflate: the same zlib stream, about 5× faster (optional)
-    from isal import isal_zlib as _deflate
-except ImportError:  # pragma: no cover - the standard library's zlib
-    _deflate = zlib
+from PIL import Image
 from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtGui import QBrush, QColor, QGuiApplication, QImage, QPainter, QPen, QPolygonF
 
@@ -42,7 +37,7 @@ __all__ = [
     "qimage_to_array",
     "qimage_pixels",
     "png_from_qimage",
-    "encode_png",
+    "write_png",
     "svg_path_data",
     "svg_frame",
     "ensure_fonts",
@@ -255,12 +250,23 @@ def qimage_to_array(img: QImage, alpha: bool = True) -> np.ndarray:
     return view.copy()
 
 
-def png_from_qimage(img: QImage, alpha: bool = True, level: int = 1) -> bytes:
-    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB), no intermediate copy."""
+def write_png(img: QImage, fh: BinaryIO, alpha: bool = True, level: int = 1) -> None:
+    """Write a QImage to an open binary file as PNG (RGBA if ``alpha``, else RGB).
+
+    Pillow encodes it with ``compress_level`` = ``level`` (0-9; 1 is fast and still
+    small for flat-coloured drawings). Its row filtering and deflate run outside the
+    GIL, so worker threads encode frames in parallel.
+    """
     view, owner = qimage_pixels(img, alpha)
-    data = encode_png(view, level)
-    del view, owner
-    return data
+    Image.fromarray(view).save(fh, format="PNG", compress_level=level)
+    del view, owner  # the view reads the owner's memory: both live until here
+
+
+def png_from_qimage(img: QImage, alpha: bool = True, level: int = 1) -> bytes:
+    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB), encoded by Pillow."""
+    buf = io.BytesIO()
+    write_png(img, buf, alpha, level)
+    return buf.getvalue()
 
 
 class FrameRenderer:
@@ -339,44 +345,6 @@ class FrameRenderer:
     def render_array(self, z: np.ndarray) -> np.ndarray:
         """One frame as RGBA (transparent background) or RGB uint8 pixels."""
         return qimage_to_array(self.render(z), alpha=self.transparent)
-
-
-# -- PNG -------------------------------------------------------------------------
-def _chunk(tag: bytes, data: bytes) -> bytes:
-    crc = zlib.crc32(data, zlib.crc32(tag)) & 0xFFFFFFFF
-    return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", crc)
-
-
-def encode_png(pixels: np.ndarray, level: int = 1) -> bytes:
-    """A PNG file (8-bit RGB or RGBA, non-interlaced) of ``pixels`` (H, W, 3|4) uint8.
-
-    Every row uses PNG filter 2 ("up"): the difference to the row above, which is
-    almost all zeros for flat-coloured drawings, then deflate — ISA-L's when the optional
-    ``isal`` package is installed (several times faster), else zlib's run-length
-    strategy.
-    Lossless; any PNG reader decodes it (tests read it back with Pillow).
-    """
-    a = np.asarray(pixels)
-    if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] not in (3, 4):
-        raise ValueError("pixels must be (H, W, 3) or (H, W, 4) uint8")
-    if a.strides[2] != 1 or a.strides[1] != a.shape[2]:
-        a = np.ascontiguousarray(a)  # rows may be padded; pixels within a row may not
-    h, w, c = a.shape
-    flat = a.reshape(h, w * c)
-    raw = np.empty((h, w * c + 1), np.uint8)
-    raw[:, 0] = 2
-    raw[0, 1:] = flat[0]
-    np.subtract(flat[1:], flat[:-1], out=raw[1:, 1:])
-    if _deflate is zlib:
-        co = zlib.compressobj(level, zlib.DEFLATED, 15, 9, zlib.Z_RLE)
-    else:
-        co = _deflate.compressobj(min(level, 3))
-    data = co.compress(memoryview(raw).cast("B")) + co.flush()
-    colour_type = 6 if c == 4 else 2
-    header = struct.pack(">IIBBBBB", w, h, 8, colour_type, 0, 0, 0)
-    return b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", header) + _chunk(b"IDAT", data) + _chunk(
-        b"IEND", b""
-    )
 
 
 # -- SVG -------------------------------------------------------------------------

@@ -1,5 +1,11 @@
 """The status bar: N, area and orientation of the shape being edited, D between the shapes,
-the cursor position, and a slot for hover sentences (``showMessage``)."""
+the cursor position, and a slot for hover sentences (``showMessage``).
+
+During a drag the shapes change at mouse rate. N, area and orientation are cheap (O(N))
+and follow at most every :data:`SHAPE_REFRESH_MS`; D needs the matched pair (resampling
+and aligning both shapes, ~8 ms at N = 65 536), so it is recomputed only once the
+shapes have held still for :data:`DISTANCE_DEBOUNCE_MS` — after the drag, not during it.
+"""
 
 from __future__ import annotations
 
@@ -13,6 +19,10 @@ from fdstudio.model.document import other
 __all__ = ["StatusBar"]
 
 _ORIENTATION = {1: "counter-clockwise", -1: "clockwise", 0: "no area"}
+#: The shape label follows changes at most this often (ms).
+SHAPE_REFRESH_MS = 60
+#: D is recomputed this long (ms) after the last change.
+DISTANCE_DEBOUNCE_MS = 200
 
 
 class StatusBar(QStatusBar):
@@ -25,19 +35,24 @@ class StatusBar(QStatusBar):
         self.shape_label.setToolTip("The shape being edited: its vertex count N, the way it "
                                     "runs (sign of its area) and its area")
         self.distance_label = QLabel()
-        self.distance_label.setToolTip(
+        self._distance_tip = (
             "D = d(c0, cQ) = Σ|c0(k) − cQ(k)|² over k ≠ 0: the distance between the matched "
             "start and end shapes that the progress law spends over Q frames")
+        self.distance_label.setToolTip(self._distance_tip)
         self.cursor_label = QLabel()
         self.cursor_label.setToolTip("The pointer's position in the curve editor")
         self.cursor_label.setMinimumWidth(150)
         for w in (self.shape_label, self.distance_label, self.cursor_label):
             self.addPermanentWidget(w)
-        # during a drag the shapes change at mouse rate: refresh at most every 60 ms
+        # a throttle for the cheap label, a debounce for D (see the module docstring)
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
-        self._timer.setInterval(60)
-        self._timer.timeout.connect(self.refresh)
+        self._timer.setInterval(SHAPE_REFRESH_MS)
+        self._timer.timeout.connect(self.refresh_shape)
+        self._distance_timer = QTimer(self)
+        self._distance_timer.setSingleShot(True)
+        self._distance_timer.setInterval(DISTANCE_DEBOUNCE_MS)
+        self._distance_timer.timeout.connect(self.refresh_distance)
         for sig in (document.shape_changed, document.active_changed, document.settings_changed,
                     document.document_reset):
             sig.connect(self._schedule)
@@ -46,8 +61,14 @@ class StatusBar(QStatusBar):
     def _schedule(self, *_args) -> None:
         if not self._timer.isActive():
             self._timer.start()
+        self._distance_timer.start()  # (re)start: D waits until the changes stop
 
     def refresh(self) -> None:
+        """Recompute every number now."""
+        self.refresh_shape()
+        self.refresh_distance()
+
+    def refresh_shape(self) -> None:
         doc = self.document
         which = doc.active
         z = doc.shape()
@@ -56,9 +77,13 @@ class StatusBar(QStatusBar):
         orient = _ORIENTATION[core.orientation(z)]
         area = abs(float(core.signed_area(z)))
         self.shape_label.setText(f"{count} · {which}: {orient}, area {area:.4g}")
+
+    def refresh_distance(self) -> None:
+        doc = self.document
         try:
             d = doc.distance_between_shapes()
             self.distance_label.setText(f"D {d:.4g}")
+            self.distance_label.setToolTip(self._distance_tip)
         except (core.CurveError, ValueError) as exc:
             self.distance_label.setText("D —")
             self.distance_label.setToolTip(str(exc))

@@ -240,3 +240,36 @@ def test_export_silent_on_stderr_when_piped(tmp_path, capsys):
     code, _, err = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
                        "--frames", 200, "--points", 512, "-o", tmp_path / "o.csv", "-q")
     assert (code, err) == (0, "")
+
+
+class _FakeTTY:
+    def __init__(self):
+        self.parts: list[str] = []
+
+    def write(self, text):
+        self.parts.append(text)
+        return len(text)
+
+    def flush(self):
+        pass
+
+    def isatty(self):
+        return True
+
+
+def test_progress_bar_on_a_terminal(tmp_path, capsys, monkeypatch):
+    class Eager(fio.TerminalProgress):
+        def __init__(self, total, label="", stream=None):
+            super().__init__(total, label, stream, delay=0.0, interval=0.0)
+
+    monkeypatch.setattr(fio, "TerminalProgress", Eager)
+    tty = _FakeTTY()
+    monkeypatch.setattr("sys.stderr", tty)
+    out = tmp_path / "o.csv"
+    assert run_cli(["export", "--start", "circle", "--end", "heart", "--mode", "hfs",
+                    "--frames", "9", "-o", str(out), "-q"]) == 0
+    text = "".join(tty.parts)
+    assert "\rinterpolating [" in text and "2/2" in text
+    assert "\rwriting o.csv [" in text and "100% 10/10" in text
+    assert text.endswith("\r")  # the bar is erased, the terminal line left clean
+    assert "error" not in text

@@ -5,25 +5,44 @@ sequence computed off-thread never blocks a repaint) in the frame's colour — t
 hue at q = 0 turning into the end hue at q = Q — and the ``n`` frames before and after
 it, fading with their distance. ``n`` is ``document.view["onion"]`` (the timeline's
 onion control sets it). A frame change only updates the data of a few curve items.
+
+Cost during edits: a drag previews a new shape on every mouse move, and each new sequence
+the frame store hands over would redraw the skin; new frames are therefore drawn at
+once when none came in the last :data:`THROTTLE_MS`, else once when that time is up
+(the latest frames, at most ~8 times a second while the drag lasts). A frame change
+(scrubbing, playing) redraws at once. The current frame of a large shape is clipped to
+the view and thinned on screen like the editor's own outline
+(:func:`fdstudio.ui.curve.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
+repaint over 65 536 segments, a millisecond or two over the few thousand that show.
 """
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QObject
+from PySide6.QtCore import QObject, QTimer
 
+from fdstudio.ui.curve.screen import to_pixels, visible_polyline
+from fdstudio.ui.curve.style import LARGE_N
 from fdstudio.ui.timeline.frames import frame_store
 from fdstudio.ui.timeline.palette import frame_color
 
-__all__ = ["OnionSkinOverlay", "DEFAULT_ONION"]
+__all__ = ["OnionSkinOverlay", "DEFAULT_ONION", "THROTTLE_MS"]
 
 DEFAULT_ONION = 2
 _Z = 15
 #: Most vertices an onion-skin ghost is drawn with: faint context needs no more at any
 #: editor size, and it keeps scrubbing a 4096-vertex sequence cheap. The current frame
-#: is always drawn with every vertex.
+#: is drawn with every vertex that shows (see the module docstring).
 GHOST_POINTS = 1024
+#: New frames arriving faster than this (ms apart: a drag) are drawn at most this often.
+THROTTLE_MS = 120
+#: The current frame's pen (px) and its thinning cell: a wide pen needs no more than a
+#: vertex or two per pixel.
+CURRENT_WIDTH = 2.5
+_CURRENT_CELL_PX = 1.0
 
 
 def _closed(z: np.ndarray, most: int | None = None) -> np.ndarray:
@@ -52,10 +71,19 @@ class OnionSkinOverlay(QObject):
         self._visible = True
         self.current = self._curve(_Z + 1)
         self.ghosts: list[pg.PlotCurveItem] = []
-        self.store.frames_ready.connect(self.redraw)
+        self._current_z: np.ndarray | None = None  # the frame the current curve shows
+        self._last_data_redraw = -np.inf
+        self._data_timer = QTimer(self)
+        self._data_timer.setSingleShot(True)
+        self._data_timer.setInterval(THROTTLE_MS)
+        self._data_timer.timeout.connect(self._redraw_new_frames)
+        self.store.frames_ready.connect(self._on_frames_ready)
         self.store.failed.connect(lambda _m: self.redraw())
         document.frame_changed.connect(self.redraw)
         document.view_changed.connect(self._on_view_changed)
+        vb = plot_item.getViewBox()
+        vb.sigRangeChanged.connect(self._on_range_changed)
+        vb.sigResized.connect(self._on_range_changed)
         self._count = self.onion_count()
         self.redraw()
 
@@ -80,6 +108,7 @@ class OnionSkinOverlay(QObject):
     def detach(self) -> None:
         """Take every item off the plot (the overlay draws nothing more)."""
         self._visible = False
+        self._data_timer.stop()
         for item in [self.current, *self.ghosts]:
             self.plot_item.removeItem(item)
         self.ghosts = []
@@ -89,6 +118,38 @@ class OnionSkinOverlay(QObject):
         if count != self._count:
             self._count = count
             self.redraw()
+
+    def _on_frames_ready(self) -> None:
+        if self._data_timer.isActive():
+            return  # drawn when the timer is up, with whatever frames are current then
+        if (time.monotonic() - self._last_data_redraw) * 1000.0 >= THROTTLE_MS:
+            self._redraw_new_frames()
+        else:
+            self._data_timer.start()
+
+    def _redraw_new_frames(self) -> None:
+        self._last_data_redraw = time.monotonic()
+        self.redraw()
+
+    def _on_range_changed(self, *_args) -> None:
+        z = self._current_z
+        if z is not None and z.size > LARGE_N and self.current.isVisible():
+            self._set_current(z, self.current.opts["pen"])
+
+    def _set_current(self, frame: np.ndarray, pen) -> None:
+        """The current frame, clipped and thinned to what the view shows when large."""
+        self._current_z = frame
+        z = _closed(frame)
+        if frame.size > LARGE_N:
+            vb = self.plot_item.getViewBox()
+            w, h = float(vb.width()), float(vb.height())
+            tr = vb.childTransform()
+            if w >= 2 and h >= 2 and tr.isInvertible():
+                px, py = to_pixels(z, tr)
+                keep = visible_polyline(px, py, (0.0, 0.0, w, h), _CURRENT_CELL_PX)
+                if keep.size < z.size:
+                    z = z[keep]
+        self.current.setData(z.real, z.imag, pen=pen)
 
     def _hide_all(self) -> None:
         for item in [self.current, *self.ghosts]:
@@ -119,6 +180,6 @@ class OnionSkinOverlay(QObject):
             item.setData(z.real, z.imag, pen=pg.mkPen(frame_color(j / span, int(40 + 150 * fade)),
                                                       width=1))
             item.setVisible(True)
-        z = _closed(frames[q])
-        self.current.setData(z.real, z.imag, pen=pg.mkPen(frame_color(q / span), width=2.5))
+        self._set_current(np.asarray(frames[q]),
+                          pg.mkPen(frame_color(q / span), width=CURRENT_WIDTH))
         self.current.setVisible(True)

@@ -5,19 +5,28 @@ The left view shows the document's own frames, the right one the same matched pa
 the same settings in another mode (and optionally another Q). Both follow
 ``document.frame``; with a different Q the other side shows the frame at the same
 progress, ``q' = round(q · Q'/Q)``. The other sequence is computed only while the view
-is shown, off the GUI thread when large.
+is shown, off the GUI thread when large, and during a drag only once it holds still (as
+the document's own frames, :mod:`.frames`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
+from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
 
 from fdstudio.core import SettingsError
 
 from .controls import MODE_LABELS
-from .frames import SequenceComputer, frame_store
+from .frames import (
+    DRAG_DEBOUNCE_MS,
+    DRAG_LIVE_SAMPLES,
+    SequenceComputer,
+    dragging,
+    frame_store,
+    sequence_samples,
+)
 from .palette import CROSSING_COLOR, frame_color, plot_colors
 
 __all__ = ["CompareView", "mapped_frame", "default_compare_mode"]
@@ -118,7 +127,11 @@ class CompareView(QWidget):
         self.other.failed.connect(self._on_failed)
         document.frame_changed.connect(self._redraw)
         document.view_changed.connect(self._on_view_changed)
-        document.sequence_changed.connect(self._recompute)
+        self._pending = QTimer(self)
+        self._pending.setSingleShot(True)
+        self._pending.setInterval(DRAG_DEBOUNCE_MS)
+        self._pending.timeout.connect(self._recompute)
+        document.sequence_changed.connect(self._on_sequence_changed)
         self._key = None
         self._on_view_changed()
 
@@ -154,7 +167,15 @@ class CompareView(QWidget):
         super().showEvent(event)
         self._recompute()
 
+    def _on_sequence_changed(self) -> None:
+        if (self.isVisible() and dragging()
+                and sequence_samples(self.document) > DRAG_LIVE_SAMPLES):
+            self._pending.start()  # (re)start: once the drag holds still
+            return
+        self._recompute()
+
     def _recompute(self) -> None:
+        self._pending.stop()
         if not self.isVisible():
             self._key = None  # recompute when shown
             return

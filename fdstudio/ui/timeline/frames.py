@@ -12,6 +12,14 @@ starts, so a stream of spin-box changes costs one computation, not one per step.
 and the contact sheet share (a data cache, not a pane): it recomputes only on
 ``sequence_changed`` and hands results computed off-thread back to the Document
 (``offer_sequence``) so ``Document.sequence()`` returns them without computing again.
+
+During a drag (a mouse button held while the shapes or settings change at mouse rate), a
+large sequence (more than :data:`DRAG_LIVE_SAMPLES` vertices in all) is recomputed only
+once the changes have stopped for :data:`DRAG_DEBOUNCE_MS`: each recompute is an
+interpolation plus quality curves (tens of milliseconds at N = 4096, a worker competing
+for the cores at 65 536), which would otherwise run on every mouse move. Meanwhile the
+previous frames stay shown; reading ``frames()``, ``bounds()`` or ``quality()`` brings
+them up to date at once.
 """
 
 from __future__ import annotations
@@ -19,13 +27,41 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-from PySide6.QtCore import QCoreApplication, QDeadlineTimer, QObject, QRunnable, QThreadPool, Signal
+from PySide6.QtCore import (
+    QCoreApplication,
+    QDeadlineTimer,
+    QObject,
+    QRunnable,
+    Qt,
+    QThreadPool,
+    QTimer,
+    Signal,
+)
+from PySide6.QtGui import QGuiApplication
 
 from fdstudio import core
 from fdstudio.core import MorphSettings
 from fdstudio.core import quality as qual
 
-__all__ = ["SequenceComputer", "FrameStore", "frame_store", "interpolate_settings"]
+__all__ = ["SequenceComputer", "FrameStore", "frame_store", "interpolate_settings",
+           "DRAG_DEBOUNCE_MS", "DRAG_LIVE_SAMPLES", "dragging", "sequence_samples"]
+
+#: During a drag, a large sequence is recomputed this long (ms) after the last change.
+DRAG_DEBOUNCE_MS = 150
+#: Sequences of at most this many vertices (N·(Q+1)) follow a drag live (~1 ms each).
+DRAG_LIVE_SAMPLES = 20_000
+
+
+def dragging() -> bool:
+    """Whether a mouse button is held (the changes arriving now are a drag's)."""
+    return QGuiApplication.mouseButtons() != Qt.MouseButton.NoButton
+
+
+def sequence_samples(document) -> int:
+    """Vertices in all the document's frames, N·(Q+1), without matching the pair."""
+    s = document.settings
+    n = s.common_n or max(document.n("start"), document.n("end"))
+    return int(n) * (s.frames + 1)
 
 
 def frame_bounds(frames: np.ndarray) -> tuple[float, float, float, float]:
@@ -241,11 +277,46 @@ class FrameStore(SequenceComputer):
     def __init__(self, document) -> None:
         super().__init__(document)
         self.document = document
-        document.sequence_changed.connect(self.refresh)
+        self._pending = QTimer(self)
+        self._pending.setSingleShot(True)
+        self._pending.setInterval(DRAG_DEBOUNCE_MS)
+        self._pending.timeout.connect(self.refresh)
+        document.sequence_changed.connect(self._on_sequence_changed)
         self.refresh()
+
+    def _on_sequence_changed(self) -> None:
+        if dragging() and sequence_samples(self.document) > DRAG_LIVE_SAMPLES:
+            self._pending.start()  # (re)start: once the drag holds still
+            return
+        self.refresh()
+
+    def pending(self) -> bool:
+        """Whether a recompute waits for a drag to hold still."""
+        return self._pending.isActive()
+
+    def _catch_up(self) -> None:
+        if self._pending.isActive():
+            self.refresh()
+
+    def frames(self) -> np.ndarray | None:
+        self._catch_up()
+        return super().frames()
+
+    def bounds(self) -> tuple[float, float, float, float] | None:
+        self._catch_up()
+        return super().bounds()
+
+    def quality(self) -> qual.FrameQuality | None:
+        self._catch_up()
+        return super().quality()
+
+    def wait(self, timeout: float = 30.0) -> bool:
+        self._catch_up()
+        return super().wait(timeout)
 
     def refresh(self) -> None:
         """Recompute after ``sequence_changed`` (shapes or settings changed)."""
+        self._pending.stop()
         doc = self.document
         try:
             pair = doc.matched_pair()
