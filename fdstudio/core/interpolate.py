@@ -224,7 +224,8 @@ def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
             np.matmul(coef[a:b], basis[ui[a]], out=flat[a:b])
             a = b
 
-    parts = _WRITERS if frames * n >= _THREADED_SAMPLES else 1
+    # several slices a thread, so that a core busy with something else takes fewer
+    parts = 4 * _WRITERS if frames * n >= _THREADED_SAMPLES and _WRITERS > 1 else 1
     if parts == 1:
         write(0, frames)
     else:

@@ -207,3 +207,61 @@ def test_status_bar_distance_waits_for_the_shapes_to_hold_still(qtbot, document)
     assert len(seen) == 1
     assert bar.distance_label.text() == f"D {original():.4g}"
     qtbot.waitUntil(lambda: "area" in bar.shape_label.text())
+
+
+# -- the frame store during a drag ---------------------------------------------------------------
+def _release_all(widget) -> None:
+    from PySide6.QtCore import QPoint, Qt
+    from PySide6.QtGui import QGuiApplication
+
+    for button in (Qt.MouseButton.LeftButton, Qt.MouseButton.RightButton,
+                   Qt.MouseButton.MiddleButton):
+        if QGuiApplication.mouseButtons() & button:
+            QTest.mouseRelease(widget, button, Qt.KeyboardModifier.NoModifier, QPoint(5, 5))
+    assert QGuiApplication.mouseButtons() == Qt.MouseButton.NoButton
+
+
+def test_frame_store_waits_for_a_large_drag_to_hold_still(qtbot):
+    from PySide6.QtCore import QPoint, Qt
+    from PySide6.QtWidgets import QWidget
+
+    from fdstudio.ui.timeline.frames import (
+        DRAG_DEBOUNCE_MS,
+        DRAG_LIVE_SAMPLES,
+        frame_store,
+        sequence_samples,
+    )
+
+    w = QWidget()
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitExposed(w)
+    _release_all(w)  # an earlier test may have left a button down
+    doc = Document(core.preset("fig1e@2048"), core.preset("heart@2048"))
+    assert sequence_samples(doc) > DRAG_LIVE_SAMPLES
+    store = frame_store(doc)
+    assert store.wait(30)
+    computed = []
+    store.frames_ready.connect(lambda: computed.append(1))
+    start = np.array(doc.shape())
+    QTest.mousePress(w, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(5, 5))
+    try:
+        for i in range(5):  # a drag's previews: nothing recomputed yet
+            doc.preview_shape("start", start * (1 + 0.01 * (i + 1)))
+        assert store.pending() and not computed
+        qtbot.waitUntil(lambda: bool(computed), timeout=DRAG_DEBOUNCE_MS * 40)
+        assert len(computed) == 1  # once, when the drag held still
+        assert store.wait(30)
+        np.testing.assert_allclose(store.frames(), doc.sequence())
+        # reading the frames mid-drag brings them up to date at once
+        doc.preview_shape("start", start * 0.5)
+        assert store.pending()
+        frames = store.frames()
+        assert not store.pending()
+        assert store.wait(30)
+        np.testing.assert_allclose(store.frames() if frames is None else frames, doc.sequence())
+    finally:
+        _release_all(w)
+    # without a button held (commands, keys), every change is recomputed at once
+    doc.preview_shape("start", start)
+    assert not store.pending()

@@ -19,7 +19,7 @@ import math
 import numpy as np
 import pyqtgraph as pg
 from pyqtgraph.graphicsItems.ScatterPlotItem import drawSymbol
-from PySide6.QtCore import QPointF, Qt
+from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QBrush, QPainter, QPen, QTransform
 
 from .screen import (
@@ -65,8 +65,32 @@ class Markers(pg.ScatterPlotItem):
     while it has no spots (an empty scatter still costs a fraction of a millisecond in
     every repaint)."""
 
+    _view_generation = 0
+    _rect_cache: tuple | None = None
+
     def mouseClickEvent(self, ev):  # noqa: N802 - pyqtgraph's name
         ev.ignore()
+
+    # Qt asks for the bounding rectangle several times per repaint and pyqtgraph's scatter
+    # works it out each time (pixel vectors, in Python); it changes only with the data
+    # (``bounds``), the spot sizes or the view's transform, so it is kept until then.
+    def _rect_key(self) -> tuple:
+        return (self._view_generation, self.bounds[0], self.bounds[1],
+                self._maxSpotPxWidth, self._maxSpotWidth)
+
+    def boundingRect(self):  # noqa: N802 - Qt's name
+        cache = self._rect_cache
+        if (cache is not None and self._exportOpts is False and self.bounds[0] is not None
+                and self.bounds[1] is not None and cache[0] == self._rect_key()):
+            return QRectF(cache[1])
+        rect = super().boundingRect()
+        self._rect_cache = (self._rect_key(), QRectF(rect)) if self._exportOpts is False else None
+        return rect
+
+    def viewTransformChanged(self):  # noqa: N802 - pyqtgraph's name
+        self._view_generation += 1
+        self._rect_cache = None
+        super().viewTransformChanged()
 
     def set_shown(self, shown: bool) -> None:
         """Whether the markers are wanted; they are visible when wanted and not empty."""

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 from pyqtgraph.graphicsItems.ScatterPlotItem import drawSymbol
-from PySide6.QtCore import QPointF, Qt, Signal
+from PySide6.QtCore import QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QPainter, QTransform
 
 __all__ = ["DragHandles", "Spots", "nearly_equal"]
@@ -38,6 +38,12 @@ def nearly_equal(old: np.ndarray, new: np.ndarray, rtol: float = RTOL) -> bool:
         return False
     if old.size == 0:
         return True
+    if old.size <= 4 and old.dtype.kind == new.dtype.kind == "f":  # a spot or two: no numpy
+        a, b = old.ravel().tolist(), new.ravel().tolist()
+        scale = max(abs(v) for v in b)
+        diff = max(abs(u - v) for u, v in zip(a, b, strict=True))
+        if diff == diff and scale == scale and scale != float("inf"):  # finite
+            return diff <= rtol * scale
     with np.errstate(invalid="ignore", over="ignore"):
         diff = float(np.abs(new - old).max())
         scale = float(np.abs(new).max())
@@ -48,6 +54,31 @@ def nearly_equal(old: np.ndarray, new: np.ndarray, rtol: float = RTOL) -> bool:
 
 class Spots(pg.ScatterPlotItem):
     """A scatter whose spots all share the item's style, updated by :meth:`set_points`."""
+
+    _view_generation = 0
+    _rect_cache: tuple | None = None
+
+    # Qt asks an item for its bounding rectangle several times per repaint; pyqtgraph's
+    # scatter works it out each time (pixel vectors from the device transform, in Python).
+    # It changes only with the data (``bounds``), the spot sizes or the view's transform
+    # (``viewTransformChanged``), so keep it until one of those changes.
+    def _rect_key(self) -> tuple:
+        return (self._view_generation, self.bounds[0], self.bounds[1],
+                self._maxSpotPxWidth, self._maxSpotWidth)
+
+    def boundingRect(self):  # noqa: N802 - Qt's name
+        cache = self._rect_cache
+        if (cache is not None and self._exportOpts is False and self.bounds[0] is not None
+                and self.bounds[1] is not None and cache[0] == self._rect_key()):
+            return QRectF(cache[1])
+        rect = super().boundingRect()
+        self._rect_cache = (self._rect_key(), QRectF(rect)) if self._exportOpts is False else None
+        return rect
+
+    def viewTransformChanged(self):  # noqa: N802 - pyqtgraph's name
+        self._view_generation += 1
+        self._rect_cache = None
+        super().viewTransformChanged()
 
     def set_points(self, x, y) -> bool:
         """Show spots at (x, y). Returns False when nothing visible changed (the same

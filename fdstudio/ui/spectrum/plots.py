@@ -75,6 +75,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self._selected = 1
         self._floor = 1e-12
         self._shown_k = np.zeros(0, dtype=int)
+        self._selection_drawn: tuple | None = None
 
         self.amp_plot = self.addPlot(row=0, col=0)
         self.phase_plot = self.addPlot(row=1, col=0)
@@ -241,8 +242,13 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self._draw_ghost()
 
     def set_selected(self, k: int) -> None:
+        if int(k) == self._selected and self._selection_drawn == self._selection_state():
+            return  # drawn with the spectrum already
         self._selected = int(k)
         self._draw_selection()
+
+    def _selection_state(self) -> tuple:
+        return (self._selected, id(self._c), self._log, self._degrees)
 
     def top(self) -> float:
         """The largest |c(k)|, k ≠ 0, of the spectrum shown."""
@@ -347,6 +353,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
             item.show()
 
     def _draw_selection(self) -> None:
+        self._selection_drawn = self._selection_state()
         k = self._selected
         self.sel_line_amp.setValue(k)
         self.sel_line_phase.setValue(k)

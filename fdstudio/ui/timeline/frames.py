@@ -13,7 +13,7 @@ and the contact sheet share (a data cache, not a pane): it recomputes only on
 ``sequence_changed`` and hands results computed off-thread back to the Document
 (``offer_sequence``) so ``Document.sequence()`` returns them without computing again.
 
-During a drag (a mouse button held while the shapes or settings change at mouse rate), a
+During a drag (the left button held while the shapes or settings change at mouse rate), a
 large sequence (more than :data:`DRAG_LIVE_SAMPLES` vertices in all) is recomputed only
 once the changes have stopped for :data:`DRAG_DEBOUNCE_MS`: each recompute is an
 interpolation plus quality curves (tens of milliseconds at N = 4096, a worker competing
@@ -53,8 +53,9 @@ DRAG_LIVE_SAMPLES = 20_000
 
 
 def dragging() -> bool:
-    """Whether a mouse button is held (the changes arriving now are a drag's)."""
-    return QGuiApplication.mouseButtons() != Qt.MouseButton.NoButton
+    """Whether the left button is held (the changes arriving now are a drag's: every
+    drag that edits is a left drag; the right button only cancels)."""
+    return bool(QGuiApplication.mouseButtons() & Qt.MouseButton.LeftButton)
 
 
 def sequence_samples(document) -> int:
