@@ -13,7 +13,7 @@ once when none came in the last :data:`THROTTLE_MS`, else once when that time is
 (scrubbing, playing) redraws at once. The current frame of a large shape is clipped to
 the view and thinned on screen like the editor's own outline
 (:func:`fdstudio.ui.curve.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
-repaint over 65 536 segments, a millisecond or two over the few thousand that show.
+repaint over 65 536 segments, a few milliseconds over the few thousand that show.
 """
 
 from __future__ import annotations
