@@ -33,7 +33,10 @@ How to read these rows:
   frame once as a small real matrix product, on plain threads with single-threaded BLAS
   calls (OpenBLAS's own spinning threads collapse when the cores are busy).
 - *incremental* is the paper's §3.4 update z_q = z_{q-1} + Σ changed terms, one frame at
-  a time in Python.
+  a time in Python. In that row the batched time is higher than in the rows above: each
+  batched run follows an incremental one, whose allocations leave the next 16 MiB output
+  on freshly mapped pages (page faults are costly in a VM). The floor rows interleave
+  batched runs with the floor instead, so both see the same memory state.
 - pyefd's error is measured at its own sample points t = linspace(0, 1, N) against the
   polygon at the same arc-length fraction; ours at the vertices. A polygon's elliptic
   Fourier series never ends, so truncating it at order N/2 leaves an error at the corners;

@@ -65,8 +65,14 @@ class ComplexPlaneView(pg.PlotWidget):
         self.other.setPen(pg.mkPen(shape_color(which, max(GHOST_ALPHA, 200)), width=2))
 
     def set_values(self, k: int, value: complex, reference: complex | None,
-                   other: complex | None) -> None:
-        """Show c(k) = ``value``, the loaded ``reference`` and the ``other`` shape's c(k)."""
+                   other: complex | None, scale: float = 0.0) -> None:
+        """Show c(k) = ``value``, the loaded ``reference`` and the ``other`` shape's c(k).
+
+        ``scale`` (the spectrum's largest |c(k)|) keeps the view at least a tenth of it
+        wide, so a coefficient that is zero up to rounding is shown at a useful scale
+        rather than magnified to 1e-17.
+        """
+        self._scale = float(scale)
         v = complex(value)
         self.handle.set_handles([v.real], [v.imag], np.array([int(k)]))
         ray = np.array([0.0, v.real]), np.array([0.0, v.imag])
@@ -87,7 +93,8 @@ class ComplexPlaneView(pg.PlotWidget):
     def fit(self) -> None:
         """Frame the origin and every value shown."""
         r = max((abs(x) for x in self._values), default=0.0)
-        r = 1.25 * r if r > 0 else 1.0
+        r = max(1.25 * r, 0.1 * getattr(self, "_scale", 0.0))
+        r = r if r > 0 else 1.0
         self.getPlotItem().getViewBox().setRange(xRange=(-r, r), yRange=(-r, r), padding=0)
 
     def freeze(self, frozen: bool) -> None:

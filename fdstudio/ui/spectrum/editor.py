@@ -336,12 +336,14 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.plots.set_selected(k)
         ghost = bool(self._view_value("spectrum_ghost"))
         other_v = self._other_value(k)
-        self.complex_view.set_values(k, v, self._reference_value(k), other_v if ghost else None)
+        self.complex_view.set_values(k, v, self._reference_value(k), other_v if ghost else None,
+                                     scale=float(self.plots.top()))
         deg = bool(self._view_value("spectrum_degrees"))
-        theta = float(np.angle(v))
         noise = 1e-12 * max(self.plots.top(), abs(v))  # FFT rounding: shown as 0, kept exact
         re, im = (0.0 if abs(x) < noise else x for x in (v.real, v.imag))
-        self.inspector.set_values(k, abs(v), np.degrees(theta) if deg else theta, re, im,
+        amp = abs(v) if abs(v) >= noise else 0.0
+        theta = float(np.angle(v)) if amp else 0.0  # the phase of rounding noise means nothing
+        self.inspector.set_values(k, amp, np.degrees(theta) if deg else theta, re, im,
                                   other(self.document.active), other_v is not None)
         menu.update_texts(self._actions, format_k(k), other(self.document.active))
 
