@@ -1,15 +1,19 @@
 """PNG export of 200 frames at 1024×1024: FD Studio's exporter against a plain matplotlib loop.
 
 Issue 5 §4: frames per second of ``fdstudio.io.export.export_frames`` (QPainter,
-antialiased, fill + outline, one fixed view; PNG written by our encoder in a worker
-thread while the next frame is drawn) against a plain matplotlib loop on the same frames
-(Agg backend, 1024×1024 pixels, the same fixed view, fill and outline), in two forms:
-one figure with fixed limits reused (``ax.fill``, ``fig.savefig``, remove the patch,
-per frame) and a new figure per frame (``plt.close`` after); the baseline is whichever
-is faster. Target: at least 4×. PNG deflate: ISA-L's (the optional ``isal`` package)
-when installed — then a row with the standard library's zlib too. The runs alternate
-(ours, matplotlib, ours, …) so both see the same machine; each number is the median
-over the repeats. ``BENCH_QUICK=1``: 40 frames, one repeat.
+antialiased, fill + outline, one fixed view; each frame drawn on the calling thread and
+written by Qt's PNG writer, libpng at zlib level 1, in a pool of threads while the next
+frames are drawn) against a plain matplotlib loop on the same frames (Agg backend,
+1024×1024 pixels, the same fixed view, fill and outline), in two forms: one figure with
+fixed limits reused (``ax.fill``, ``fig.savefig``, remove the patch, per frame) and a new
+figure per frame (``plt.close`` after); the baseline is whichever is faster. Target: at
+least 4×. A second row per N writes the same export's PNGs with Pillow instead
+(``Image.fromarray(…).save(…, compress_level=1)``), to show the choice of writer.
+The runs alternate (ours, Pillow, matplotlib, …) so all see the same machine; each
+number is the median over the repeats. "cores used" is the export's CPU time over its
+wall time (2.0 = two cores busy throughout); "load" is the 1-minute load average before
+the row's runs (other work on the machine slows every column). ``BENCH_QUICK=1``: 40
+frames, one repeat.
 """
 
 from __future__ import annotations
@@ -19,7 +23,6 @@ import shutil
 import statistics
 import tempfile
 import time
-import zlib
 from pathlib import Path
 
 import numpy as np
@@ -37,15 +40,39 @@ def _frames(n: int, count: int) -> np.ndarray:
     return core.interpolate(a, b, count - 1, "hfs", law="linear", ratio=3.0)
 
 
-def _ours(frames: np.ndarray, folder: Path) -> float:
+def _ours(frames: np.ndarray, folder: Path) -> tuple[float, float]:
+    """(wall seconds, CPU seconds) of one PNG-sequence export into ``folder``."""
     from fdstudio.io.export import ExportOptions, export_frames
     from fdstudio.io.render import Style
 
     style = Style(width=SIZE, height=SIZE, margin=24, stroke_width=2.0, stroke="#1b1b1b",
                   fill="#f0a860", background="#ffffff")
-    t0 = time.perf_counter()
+    folder.mkdir(exist_ok=True)
+    c0, t0 = time.process_time(), time.perf_counter()
     export_frames(frames, folder / "frame.png", "png", ExportOptions(style=style, overwrite=True))
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, time.process_time() - c0
+
+
+def _pillow_write_png(img, target, alpha=True, level=1) -> None:
+    """``render.write_png`` done by Pillow instead of Qt (for the comparison row)."""
+    from PIL import Image
+
+    from fdstudio.io import render
+
+    view, owner = render.qimage_pixels(img, alpha)
+    Image.fromarray(view).save(target, format="PNG", compress_level=level)
+    del view, owner
+
+
+def _ours_with_pillow(frames: np.ndarray, folder: Path) -> tuple[float, float]:
+    from fdstudio.io import render
+
+    saved = render.write_png
+    render.write_png = _pillow_write_png
+    try:
+        return _ours(frames, folder)
+    finally:
+        render.write_png = saved
 
 
 def _mpl_setup():
@@ -106,7 +133,7 @@ def _mpl_naive(frames: np.ndarray, folder: Path) -> float:
 def _check(folder: Path) -> str:
     from PIL import Image
 
-    ours = Image.open(folder / "frame_0010.png")
+    ours = Image.open(folder / "qt" / "frame_0010.png")
     theirs = Image.open(folder / "mpl_0010.png")
     a = np.asarray(ours.convert("L")) < 250
     b = np.asarray(theirs.convert("L")) < 250
@@ -114,60 +141,58 @@ def _check(folder: Path) -> str:
     return f"{ours.size[0]}×{ours.size[1]} vs {theirs.size[0]}×{theirs.size[1]}, ink IoU {iou:.2f}"
 
 
-def _deflate_name() -> str:
-    from fdstudio.io import render
-
-    return "isal" if render._deflate is not zlib else "zlib"
+def _median_kb(folder: Path) -> float:
+    return statistics.median(p.stat().st_size for p in folder.glob("frame_*.png")) / 1024
 
 
-def _ours_with_zlib(frames: np.ndarray, folder: Path) -> float:
-    from fdstudio.io import render
-
-    saved = render._deflate
-    render._deflate = zlib
+def _load() -> str:
     try:
-        return _ours(frames, folder)
-    finally:
-        render._deflate = saved
+        return f"{os.getloadavg()[0]:.2f}"
+    except (AttributeError, OSError):  # pragma: no cover - not Unix
+        return "?"
 
 
 def run() -> list[dict]:
     count = 40 if QUICK else 200
     repeats = 1 if QUICK else 3
-    accelerated = _deflate_name() == "isal"
     rows = []
     for n in (256, 1024, 4096):
         frames = _frames(n, count)
         tmp = Path(tempfile.mkdtemp(prefix="fdstudio-bench-export-"))
         try:
-            ours, plain, mpl, naive = [], [], [], []
-            _ours(frames[:5], tmp)  # warm-up: Qt, thread pool
+            load = _load()
+            runs: dict[str, list[tuple[float, float]]] = {"qt": [], "pillow": []}
+            mpl, naive = [], []
+            _ours(frames[:5], tmp / "warm")  # warm-up: Qt, thread pool
             for _ in range(repeats):
-                ours.append(_ours(frames, tmp))
-                if accelerated:
-                    plain.append(_ours_with_zlib(frames, tmp))
+                runs["qt"].append(_ours(frames, tmp / "qt"))
+                runs["pillow"].append(_ours_with_pillow(frames, tmp / "pillow"))
                 mpl.append(_mpl_reused(frames, tmp))
                 naive.append(_mpl_naive(frames, tmp))
             check = _check(tmp)
+            kb = {k: _median_kb(tmp / k) for k in runs}
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
         # the baseline is the faster of the two matplotlib loops
         fps_reused = count / statistics.median(mpl)
         fps_naive = count / statistics.median(naive)
         fps_mpl = max(fps_reused, fps_naive)
-        variants = [(_deflate_name(), ours)] + ([("zlib", plain)] if accelerated else [])
-        for deflate, times in variants:
-            fps = count / statistics.median(times)
+        writers = {"qt": "Qt QImageWriter (libpng), level 1 — shipped",
+                   "pillow": "Pillow, compress_level=1 — comparison"}
+        for key, times in runs.items():
+            wall = statistics.median(t for t, _ in times)
+            cpu = statistics.median(c / t for t, c in times)
+            fps = count / wall
             ratio = fps / fps_mpl
-            row = {
-                "N": n, "frames": count, "size": f"{SIZE}²", "PNG deflate": deflate,
+            rows.append({
+                "N": n, "frames": count, "size": f"{SIZE}²", "PNG writer": writers[key],
                 "fdstudio fps": round(fps, 1), "matplotlib fps (best)": round(fps_mpl, 1),
                 "speed-up": round(ratio, 2), "target": f"≥ {TARGET:g}×",
                 "met": "yes" if ratio >= TARGET else "NO",
                 "mpl reused / new figure fps": f"{fps_reused:.1f} / {fps_naive:.1f}",
-                "check": check,
-            }
-            rows.append(row)
+                "PNG KB (median)": round(kb[key], 1), "cores used": round(cpu, 2),
+                "load": load, "check": check,
+            })
     return rows
 
 

@@ -5,6 +5,9 @@ frame q), animated GIF (Pillow), MP4 (only with the optional ``video`` extra,
 imageio-ffmpeg), a contact sheet of all frames (PNG, SVG, PDF) like the paper's
 Figs. 2–4, vertex data (.npz/.csv/.json, through :mod:`fdstudio.io.points`) and the
 matched pair (the resampled, aligned start and end shapes with their descriptors).
+PNG frames are drawn on the calling thread and written by Qt's PNG writer
+(:func:`fdstudio.io.render.write_png`) in a pool of threads, one more than the cores, so
+encoding overlaps drawing and uses every core.
 
 Guarantees: nothing is overwritten unless ``overwrite`` is set (checked before any work
 and again before the files are put in place); every file is written under a temporary
@@ -18,6 +21,7 @@ import contextlib
 import os
 import shutil
 import tempfile
+from collections import deque
 from collections.abc import Callable, Sequence
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -68,8 +72,24 @@ FORMATS: dict[str, tuple[str, str]] = {
 
 _SEQUENCES = ("png", "svg")
 _PAIRS = ("pair-npz", "pair-json")
-#: PNG frames encoded at once in worker threads while the next ones are drawn.
-_ENCODERS = 2
+#: Drawn PNG frames held at once (waiting or being encoded), in bytes of pixels: bounds
+#: the memory of big frames (a 1024² frame is 4 MiB).
+_IN_FLIGHT_BYTES = 256 << 20
+
+
+def _encoders() -> int:
+    """PNG encoder threads: one more than the cores (at least 2, at most 8).
+
+    Drawing holds the GIL and runs on the calling thread; encoding does not, so the
+    encoders use every core, and the extra one keeps a core busy while the drawing thread
+    waits for a finished frame (on 2 cores, 1.93 cores used with 3 encoders against 1.86
+    with 2; the frame rates were within the machine's noise).
+    """
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        cores = os.cpu_count() or 1
+    return max(2, min(cores + 1, 8))
 
 
 class ExportError(ValueError):
@@ -219,43 +239,57 @@ def _write_sequence(frames, indices, targets, fmt, options, ticker) -> list[Path
     renderer = _renderer(frames, indices, options)
     folder = targets[0].parent
     tmp = Path(tempfile.mkdtemp(prefix=".fdstudio-export-", dir=folder))
-    pending: list[Future] = []
-    pool = ThreadPoolExecutor(_ENCODERS) if fmt == "png" else None
     try:
-        for q, target in zip(indices, targets, strict=True):
-            out = tmp / target.name
-            if fmt == "png":
-                img = renderer.render(frames[q])
-                pending.append(pool.submit(  # type: ignore[union-attr]
-                    _write_png, out, img, renderer.transparent))
-                while len(pending) > 2 * _ENCODERS:
-                    pending.pop(0).result()
-                    ticker.tick()
-            else:
-                out.write_text(render.svg_frame(frames[q], renderer, f"frame {q}"),
-                               encoding="utf-8")
+        if fmt == "png":
+            _write_png_sequence(frames, indices, targets, renderer, tmp, ticker)
+        else:
+            for q, target in zip(indices, targets, strict=True):
+                (tmp / target.name).write_text(render.svg_frame(frames[q], renderer, f"frame {q}"),
+                                               encoding="utf-8")
                 ticker.tick()
-        for fut in pending:
-            fut.result()
-            ticker.tick()
-        pending.clear()
         _refuse_existing(targets, options.overwrite)  # a file may have appeared meanwhile
         for target in targets:
             os.replace(tmp / target.name, target)
     finally:
-        for fut in pending:
-            fut.cancel()
-        if pool is not None:
-            pool.shutdown(wait=True)
         shutil.rmtree(tmp, ignore_errors=True)
     return list(targets)
 
 
+def _write_png_sequence(frames, indices, targets, renderer: FrameRenderer, tmp: Path,
+                        ticker) -> None:
+    """Draw each frame here, encode it in a pool of threads, all files into ``tmp``.
+
+    A bounded queue: at most ``in_flight`` frames are drawn and not yet written (twice
+    the encoders, fewer for big frames); progress ticks in frame order as each frame's
+    file is written. On a cancel or an error the frames not yet started are dropped and
+    the running ones finish before this returns (the caller then removes ``tmp``), so no
+    thread writes after the export has ended.
+    """
+    st = renderer.style
+    workers = _encoders()
+    in_flight = max(1, min(2 * workers, _IN_FLIGHT_BYTES // (4 * st.width * st.height)))
+    pending: deque[Future] = deque()
+    with ThreadPoolExecutor(workers, thread_name_prefix="fdstudio-png") as pool:
+        try:
+            for q, target in zip(indices, targets, strict=True):
+                img = renderer.render(frames[q])
+                pending.append(pool.submit(_write_png, tmp / target.name, img,
+                                           renderer.transparent))
+                del img  # the worker holds the only reference: freed once written
+                while len(pending) >= in_flight:
+                    pending.popleft().result()
+                    ticker.tick()
+            while pending:
+                pending.popleft().result()
+                ticker.tick()
+        finally:
+            for fut in pending:
+                fut.cancel()
+
+
 def _write_png(path: Path, img, alpha: bool) -> None:
-    # runs in a worker thread: conversion, filtering and zlib release the GIL
-    data = render.png_from_qimage(img, alpha)
-    with open(path, "wb") as fh:
-        fh.write(data)
+    # runs in a worker thread; Qt's PNG writer encodes and writes without the GIL
+    render.write_png(img, path, alpha)
 
 
 # -- animations -----------------------------------------------------------------------

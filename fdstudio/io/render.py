@@ -5,24 +5,38 @@ Headless-safe: painting polygons on a QImage needs no application object; only t
 offscreen ``QGuiApplication`` when none exists (the CLI case).
 
 Why QPainter: it is antialiased and draws a 4096-vertex filled, stroked polygon into a
-1024² image in a few milliseconds; Pillow's ImageDraw is not antialiased. PNG files are
-written by Pillow (:func:`write_png`, :func:`png_from_qimage`): its encoder works outside
-the GIL, so :mod:`fdstudio.io.export` runs several encoders in worker threads while the
-next frames are drawn (``benchmarks/bench_export.py``).
+1024² image in a few milliseconds; Pillow's ImageDraw is not antialiased.
+
+PNG files are written by Qt's PNG writer (``QImageWriter``: libpng and zlib, with
+libpng's adaptive row filters) straight from the drawn QImage (:func:`write_png`,
+:func:`png_from_qimage`). Pillow's writer (adaptive row filters too) gives files of the
+same size within 1 %, but needs the pixels copied out of the QImage first, under the
+GIL; Qt's writer takes the image as drawn and runs, file writing included, without the
+GIL, so :mod:`fdstudio.io.export` encodes frames in several threads while the next ones
+are drawn. Measured on 1024² drawings: Qt about 16 ms a frame, Pillow
+(``Image.fromarray(…).save(…, compress_level=1)``) about 19 ms, both about 50 KB; whole
+exports in ``benchmarks/bench_export.py``.
 """
 
 from __future__ import annotations
 
-import io
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import BinaryIO
 
 import numpy as np
 import shiboken6
-from PIL import Image
-from PySide6.QtCore import QCoreApplication, Qt
-from PySide6.QtGui import QBrush, QColor, QGuiApplication, QImage, QPainter, QPen, QPolygonF
+from PySide6.QtCore import QBuffer, QByteArray, QCoreApplication, QIODevice, Qt
+from PySide6.QtGui import (
+    QBrush,
+    QColor,
+    QGuiApplication,
+    QImage,
+    QImageWriter,
+    QPainter,
+    QPen,
+    QPolygonF,
+)
 
 __all__ = [
     "Style",
@@ -38,6 +52,7 @@ __all__ = [
     "qimage_pixels",
     "png_from_qimage",
     "write_png",
+    "png_quality",
     "svg_path_data",
     "svg_frame",
     "ensure_fonts",
@@ -250,23 +265,54 @@ def qimage_to_array(img: QImage, alpha: bool = True) -> np.ndarray:
     return view.copy()
 
 
-def write_png(img: QImage, fh: BinaryIO, alpha: bool = True, level: int = 1) -> None:
-    """Write a QImage to an open binary file as PNG (RGBA if ``alpha``, else RGB).
+def png_quality(level: int) -> int:
+    """Qt's PNG "quality" (0-100) that makes it deflate at zlib level ``level`` (0-9).
 
-    Pillow encodes it with ``compress_level`` = ``level`` (0-9; 1 is fast and still
-    small for flat-coloured drawings). Its row filtering and deflate run outside the
-    GIL, so worker threads encode frames in parallel.
+    Qt's PNG handler turns quality q into the zlib level ``(100 - q) * 9 // 91`` (100:
+    stored, 0: level 9; -1, its default, is level 6); this is the largest q giving
+    ``level``.
     """
-    view, owner = qimage_pixels(img, alpha)
-    Image.fromarray(view).save(fh, format="PNG", compress_level=level)
-    del view, owner  # the view reads the owner's memory: both live until here
+    if not (isinstance(level, int) and 0 <= level <= 9):
+        raise ValueError(f"the PNG compression level must be 0-9, got {level!r}")
+    return 100 - (91 * level + 8) // 9
+
+
+def write_png(img: QImage, target: str | os.PathLike[str] | QIODevice, alpha: bool = True,
+              level: int = 1) -> None:
+    """Write a QImage as a PNG file (8-bit RGBA if ``alpha``, else RGB) with Qt's writer.
+
+    ``target`` is a file name or an open QIODevice. ``level`` is zlib's (0-9): 1 is fast
+    and, with libpng's row filters, small for flat-coloured drawings (about 50 KB for a
+    1024² frame). Safe in worker threads: the encoding and the writing release the GIL.
+
+    Raises
+    ------
+    OSError when the file cannot be written (the message names it).
+    """
+    quality = png_quality(level)
+    if alpha != img.hasAlphaChannel():
+        img = img.convertToFormat(QImage.Format.Format_ARGB32_Premultiplied if alpha
+                                  else QImage.Format.Format_RGB32)
+    if isinstance(target, QIODevice):
+        writer, name = QImageWriter(target, QByteArray(b"png")), "PNG data"
+    else:
+        name = os.fspath(target)
+        writer = QImageWriter(name, QByteArray(b"png"))
+    writer.setQuality(quality)
+    if not writer.write(img):
+        raise OSError(f"cannot write {name}: {writer.errorString()}")
 
 
 def png_from_qimage(img: QImage, alpha: bool = True, level: int = 1) -> bytes:
-    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB), encoded by Pillow."""
-    buf = io.BytesIO()
-    write_png(img, buf, alpha, level)
-    return buf.getvalue()
+    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB): :func:`write_png` to memory."""
+    data = QByteArray()
+    buf = QBuffer(data)
+    buf.open(QIODevice.OpenModeFlag.WriteOnly)
+    try:
+        write_png(img, buf, alpha, level)
+    finally:
+        buf.close()
+    return bytes(data.data())
 
 
 class FrameRenderer:

@@ -8,12 +8,15 @@ import io
 import json
 import shutil
 import subprocess
+import threading
+import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 import pytest
 from PIL import Image
+from PySide6.QtGui import QImage
 
 from fdstudio import core
 from fdstudio.io import contact_sheet, render
@@ -318,19 +321,67 @@ def test_cancel_leaves_no_files(tmp_path, name):
 
 
 def test_error_midway_leaves_no_files(tmp_path, monkeypatch):
-    real = render.encode_png
-    count = {"n": 0}
+    # the 4th frame's writer leaves half a file behind and fails, as on a full disk
+    real = render.write_png
+    calls = {"n": 0}
+    lock = threading.Lock()
 
-    def flaky(pixels, level=1):
-        count["n"] += 1
-        if count["n"] == 4:
+    def flaky(img, target, alpha=True, level=1):
+        with lock:
+            calls["n"] += 1
+            n = calls["n"]
+        if n == 4:
+            Path(target).write_bytes(render.png_from_qimage(img, alpha, level)[:100])
             raise OSError("disk full")
-        return real(pixels, level)
+        real(img, target, alpha, level)
 
-    monkeypatch.setattr(render, "encode_png", flaky)
+    monkeypatch.setattr(render, "write_png", flaky)
     with pytest.raises(OSError, match="disk full"):
-        ex.export_frames(circles(8), tmp_path / "f.png", options=opts())
+        ex.export_frames(circles(12), tmp_path / "f.png", options=opts())
     assert files(tmp_path) == []
+    assert calls["n"] >= 4
+
+
+def test_png_frames_are_encoded_in_parallel_and_in_order(tmp_path, monkeypatch):
+    # two writes must be running at once to get past the barrier (else it times out)
+    real = render.write_png
+    barrier = threading.Barrier(2, timeout=10)
+    threads = set()
+
+    def writer(img, target, alpha=True, level=1):
+        threads.add(threading.get_ident())
+        if int(Path(target).stem[-4:]) < 2:
+            barrier.wait()
+        real(img, target, alpha, level)
+
+    monkeypatch.setattr(render, "write_png", writer)
+    ticks = []
+    out = ex.export_frames(circles(10), tmp_path / "f.png", options=opts(),
+                           progress=lambda done, total: ticks.append((done, total)))
+    assert threading.get_ident() not in threads and len(threads) >= 2
+    assert ticks == [(k, 10) for k in range(11)]
+    assert files(tmp_path) == [p.name for p in out] == [f"f_{q:04d}.png" for q in range(10)]
+    for p in out:
+        check_disc(Image.open(p), circles(10), style())
+
+
+def test_cancel_while_frames_are_encoding_leaves_no_files(tmp_path, monkeypatch):
+    real = render.write_png
+    started, finished = [], []
+
+    def slow(img, target, alpha=True, level=1):
+        started.append(target)
+        time.sleep(0.05)  # still writing when the cancel comes
+        real(img, target, alpha, level)
+        finished.append(target)
+
+    monkeypatch.setattr(render, "write_png", slow)
+    with pytest.raises(ex.ExportCancelled):
+        ex.export_frames(circles(40), tmp_path / "f.png", options=opts(),
+                         progress=lambda done, total: done < 1)
+    assert files(tmp_path) == []
+    assert 1 < len(started) < 40  # frames were in flight, and the rest never started
+    assert sorted(finished) == sorted(started)  # no thread still writing after the return
 
 
 @pytest.mark.parametrize("name, existing", [("f.png", "f_0003.png"), ("a.gif", "a.gif"),
@@ -382,12 +433,47 @@ def test_detect_format(name, fmt):
 
 # -- the pieces -----------------------------------------------------------------------
 @pytest.mark.parametrize("channels", [3, 4])
-def test_png_encoder_round_trips(channels):
+def test_png_from_qimage_round_trips(channels):
     rng = np.random.default_rng(channels)
-    pixels = rng.integers(0, 256, (37, 53, channels), dtype=np.uint8)
+    pixels = rng.integers(0, 256, (37, 53, channels), dtype=np.uint8)  # rows padded in Qt
     pixels[10:20] = 7  # flat rows, as in drawings
-    back = np.asarray(Image.open(io.BytesIO(render.encode_png(pixels))))
-    np.testing.assert_array_equal(back, pixels)
+    fmt = QImage.Format.Format_RGBA8888 if channels == 4 else QImage.Format.Format_RGB888
+    img = QImage(pixels.tobytes(), 53, 37, 53 * channels, fmt).copy()
+    back = Image.open(io.BytesIO(render.png_from_qimage(img, alpha=channels == 4)))
+    assert back.mode == ("RGBA" if channels == 4 else "RGB")
+    np.testing.assert_array_equal(np.asarray(back), pixels)
+
+
+@pytest.mark.parametrize("background", ["#ffffff", None])
+def test_png_sequence_is_lossless(tmp_path, background):
+    # the files the export path writes hold exactly the pixels the renderer drew
+    z = np.stack([core.preset("star:5@256"), core.preset("heart@256")])
+    st = style(background=background, fill="#ff880080" if background is None else "#ff8800")
+    out = ex.export_frames(z, tmp_path / "f.png", options=opts(style=st))
+    renderer = render.FrameRenderer(st, render.fit_view(z))
+    for q, p in enumerate(out):
+        back = Image.open(p)
+        assert back.mode == ("RGBA" if background is None else "RGB")
+        np.testing.assert_array_equal(np.asarray(back), renderer.render_array(z[q]))
+
+
+def test_png_level_sets_the_size():
+    # level 1 is small for a drawing; level 0 is stored (uncompressed); 9 smallest
+    z = core.preset("heart@1024")
+    img = render.FrameRenderer(style(width=1024, height=1024, margin=24, stroke_width=2),
+                               render.fit_view(z)).render(z)
+    sizes = {level: len(render.png_from_qimage(img, alpha=False, level=level))
+             for level in (0, 1, 9)}
+    assert sizes[0] > 3 * 1024 * 1024
+    assert sizes[9] <= sizes[1] < 150_000
+    with pytest.raises(ValueError):
+        render.png_quality(10)
+
+
+def test_png_write_error_is_an_oserror(tmp_path):
+    img = render.FrameRenderer(style()).render(core.circle(64))
+    with pytest.raises(OSError, match="cannot write"):
+        render.write_png(img, tmp_path / "no" / "such" / "folder.png")
 
 
 def test_parse_colour():
