@@ -30,8 +30,9 @@ How to read these rows:
   one (Q+1)×N complex128 array — the least any method that returns the frames can cost.
 - The batched path transforms only the distinct frame states (a few dozen B_m: between
   frames only the partial component moves, the paper's §3.4 observation) and writes every
-  frame once as a small real matrix product, on plain threads with single-threaded BLAS
-  calls (OpenBLAS's own spinning threads collapse when the cores are busy).
+  frame once as small real matrix products, each small enough for OpenBLAS to run it on
+  one thread (its spinning worker threads collapse when the cores are busy; splitting the
+  calls over plain Python threads measured no faster on this 2-core machine).
 - *incremental* is the paper's §3.4 update z_q = z_{q-1} + Σ changed terms, one frame at
   a time in Python. In that row the batched time is higher than in the rows above: each
   batched run follows an incremental one, whose allocations leave the next 16 MiB output

@@ -8,10 +8,7 @@ frequency-domain cousin of GSAP MorphSVG's "rotational" type).
 
 from __future__ import annotations
 
-import os
-import threading
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -140,35 +137,11 @@ def _hfs_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     return out
 
 
-#: Threads that write HFS frames (each runs single-threaded BLAS calls, see _hfs_vertices).
-_WRITERS = max(1, min(4, os.cpu_count() or 1))
-_POOL: ThreadPoolExecutor | None = None
-_POOL_LOCK = threading.Lock()
-#: Below this many samples a sequence is written by the calling thread alone.
-_THREADED_SAMPLES = 1 << 18
 #: OpenBLAS runs a product of m·n·k at most 4·65536 on one thread. Keeping every call
-#: under it avoids BLAS's own spinning worker threads, which collapse when the cores
-#: are busy (a GUI, a test run); we parallelise with plain threads instead.
+#: under it avoids BLAS's own spinning worker threads, which collapse when the cores are
+#: busy (a GUI, a test run); on the 2-core machine of benchmarks/RESULTS.md, plain threads
+#: over these calls measured no faster than one, so the frames are written serially.
 _BLAS_SERIAL_MNK = 4 * 65536
-
-
-def _pool() -> ThreadPoolExecutor:
-    global _POOL
-    with _POOL_LOCK:
-        if _POOL is None:
-            _POOL = ThreadPoolExecutor(_WRITERS, thread_name_prefix="fdstudio-hfs")
-        return _POOL
-
-
-def _forget_pool() -> None:
-    # a forked child has none of the parent's threads: start a fresh pool there
-    global _POOL, _POOL_LOCK
-    _POOL = None
-    _POOL_LOCK = threading.Lock()
-
-
-if hasattr(os, "register_at_fork"):
-    os.register_at_fork(after_in_child=_forget_pool)
 
 
 def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
@@ -197,7 +170,7 @@ def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     spec = np.where(rank[None, :] < groups[:, None], (cq * n)[None, :], (c0 * n)[None, :])
     spec[:, 0] = 0.0
     # B_m for m in groups: a few rows, not worth waking FFT threads for
-    workers = -1 if spec.size >= _THREADED_SAMPLES else 1
+    workers = -1 if spec.size >= 1 << 18 else 1
     shapes = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=workers)
     um, ui = np.unique(m, return_inverse=True)
     ui = ui.reshape(-1)
@@ -217,24 +190,11 @@ def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     run_end = np.concatenate((np.flatnonzero(np.diff(ui)) + 1, [frames]))[ui]
     rows = max(1, _BLAS_SERIAL_MNK // (5 * 2 * n))
 
-    def write(lo: int, hi: int) -> None:
-        a = lo
-        while a < hi:
-            b = min(a + rows, hi, int(run_end[a]))
-            np.matmul(coef[a:b], basis[ui[a]], out=flat[a:b])
-            a = b
-
-    # several slices a thread, so that a core busy with something else takes fewer
-    parts = 4 * _WRITERS if frames * n >= _THREADED_SAMPLES and _WRITERS > 1 else 1
-    if parts == 1:
-        write(0, frames)
-    else:
-        bounds = np.linspace(0, frames, parts + 1).astype(int)
-        pool = _pool()
-        jobs = [pool.submit(write, int(lo), int(hi))
-                for lo, hi in zip(bounds[:-1], bounds[1:], strict=True)]
-        for job in jobs:
-            job.result()
+    a = 0
+    while a < frames:
+        b = min(a + rows, int(run_end[a]))
+        np.matmul(coef[a:b], basis[ui[a]], out=flat[a:b])
+        a = b
     return out
 
 
