@@ -384,7 +384,7 @@ def _cmd_export(ns: argparse.Namespace) -> int:
         "fdstudio": __version__, "kind": "frames", "start": ns.start, "end": ns.end,
         "mode": ns.mode, "Q": ns.frames, "N": n, "resample": ns.resample, "align": ns.align,
         **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()},
-        "writer_options": dict(ns.writer_options),
+        "writer_options": dict(ns.writer_options), "force": bool(ns.force),
     }
     _write(writer, out, frames, descs, meta)
     if not ns.quiet:

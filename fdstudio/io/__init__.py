@@ -331,6 +331,7 @@ def _register_builtins() -> None:
             raise
     else:
         importers.register_all()  # .svg, raster images and glyph:TEXT, imported lazily
+    from . import export_formats  # noqa: F401  .png/.svg/.gif/.mp4/.pdf (Qt loads on use)
 
 
 _register_builtins()

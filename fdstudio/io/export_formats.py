@@ -42,6 +42,10 @@ def options_from(options: Mapping[str, Any] | None, single_file: bool):
     from .render import Style
 
     opts = dict(options or {})
+    opts.update(opts.pop("writer_options", None) or {})  # the CLI's -O KEY=VALUE settings
+    if "size" in opts:  # -O size=512: a square image
+        opts.setdefault("width", opts["size"])
+        opts.setdefault("height", opts["size"])
     kw_style = {k: opts[k] for k in _STYLE_KEYS if k in opts}
     if "margin" not in kw_style:  # 3 % of the smaller side (24 px at the default 800)
         side = min(int(kw_style.get("width", 800)), int(kw_style.get("height", 800)))
