@@ -32,3 +32,15 @@ def test_rounding_noise_coefficient_reads_zero(qtbot, qapp):
     settle()
     assert float(fields["amplitude"].text()) == float(f"{abs(c[5]):.10g}")
     assert float(fields["phase"].text()) == float(f"{np.degrees(np.angle(c[5])):.10g}")
+
+
+def test_status_sentence_of_a_zero_coefficient(qtbot, qapp):
+    from fdstudio.ui.spectrum import SpectrumEditor
+
+    doc = Document(core.preset("fig1e"), core.preset("heart"))
+    doc.set_selected_k(6)
+    w = SpectrumEditor(doc)
+    qtbot.addWidget(w)
+    text = w._sentence(6)
+    assert "c(6) = 0" in text and "e-1" not in text
+    assert "|c(5)| = 0.3" in w._sentence(5)

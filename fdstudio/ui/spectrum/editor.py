@@ -349,6 +349,8 @@ class SpectrumEditor(CoefficientEdits, QWidget):
 
     def _sentence(self, k: int) -> str:
         v = self._value(k)
+        if abs(v) < 1e-12 * max(self.plots.top(), abs(v)):
+            return f"{frequency_sentence(k)}  c({format_k(k)}) = 0 (drag its tip up to add it)"
         deg = bool(self._view_value("spectrum_degrees"))
         th = np.degrees(np.angle(v)) if deg else np.angle(v)
         unit = "°" if deg else " rad"
