@@ -18,10 +18,11 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from pyqtgraph.graphicsItems.ScatterPlotItem import drawSymbol
-from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QBrush, QPainter, QPen, QTransform
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QBrush, QPen, QTransform
 
+from ..scatter import FEW_SPOTS as _FEW
+from ..scatter import LeanScatter
 from .screen import (
     CELL_PX,
     ScreenRect,
@@ -47,9 +48,6 @@ __all__ = ["ShapeGraphics", "Markers", "DirectionArrow", "arrow_angle"]
 
 _ACTIVE_Z = 20
 _GHOST_Z = 5
-#: Up to this many markers are painted one by one: pyqtgraph's own scatter paint spends
-#: a tenth of a millisecond per item on culling and fragments, whatever the count.
-_FEW = 8
 
 
 def arrow_angle(dx: float, dy: float) -> float:
@@ -59,56 +57,13 @@ def arrow_angle(dx: float, dy: float) -> float:
     return math.degrees(math.atan2(dy, -dx))
 
 
-class Markers(pg.ScatterPlotItem):
-    """A ScatterPlotItem that leaves clicks to the editor's ViewBox (pyqtgraph's own one
-    accepts a click on a spot, so the editor would never see it), and that hides itself
-    while it has no spots (an empty scatter still costs a fraction of a millisecond in
-    every repaint)."""
-
-    _view_generation = 0
-    _rect_cache: tuple | None = None
+class Markers(LeanScatter):
+    """A scatter that leaves clicks to the editor's ViewBox (pyqtgraph's own one accepts a
+    click on a spot, so the editor would never see it); see :class:`LeanScatter` for
+    what else it saves."""
 
     def mouseClickEvent(self, ev):  # noqa: N802 - pyqtgraph's name
         ev.ignore()
-
-    # Qt asks for the bounding rectangle several times per repaint and pyqtgraph's scatter
-    # works it out each time (pixel vectors, in Python); it changes only with the data
-    # (``bounds``), the spot sizes or the view's transform, so it is kept until then.
-    def _rect_key(self) -> tuple:
-        return (self._view_generation, self.bounds[0], self.bounds[1],
-                self._maxSpotPxWidth, self._maxSpotWidth)
-
-    def boundingRect(self):  # noqa: N802 - Qt's name
-        cache = self._rect_cache
-        if (cache is not None and self._exportOpts is False and self.bounds[0] is not None
-                and self.bounds[1] is not None and cache[0] == self._rect_key()):
-            return QRectF(cache[1])
-        rect = super().boundingRect()
-        self._rect_cache = (self._rect_key(), QRectF(rect)) if self._exportOpts is False else None
-        return rect
-
-    def viewTransformChanged(self):  # noqa: N802 - pyqtgraph's name
-        self._view_generation += 1
-        self._rect_cache = None
-        super().viewTransformChanged()
-
-    def set_shown(self, shown: bool) -> None:
-        """Whether the markers are wanted; they are visible when wanted and not empty."""
-        self._wanted = bool(shown)
-        self._sync_visible()
-
-    def is_shown(self) -> bool:
-        return getattr(self, "_wanted", True)
-
-    def _sync_visible(self) -> None:
-        data = getattr(self, "data", None)
-        visible = self.is_shown() and data is not None and len(data) > 0
-        if visible != self.isVisible():
-            self.setVisible(visible)
-
-    def setData(self, *args, **kwargs):  # noqa: N802 - pyqtgraph's name
-        super().setData(*args, **kwargs)
-        self._sync_visible()
 
     def set_points(self, x: np.ndarray, y: np.ndarray) -> None:
         """Move the spots in place when their number is unchanged.
@@ -127,28 +82,8 @@ class Markers(pg.ScatterPlotItem):
             return
         data["x"] = x
         data["y"] = y
-        self.prepareGeometryChange()
-        self.informViewBoundsChanged()
-        self.bounds = [None, None]
-        self.invalidate()
-        self.sigPlotChanged.emit(self)
+        self._moved_in_place()
         self._sync_visible()
-
-    def paint(self, p, option, widget):  # noqa: D401 - Qt's name
-        data = self.data
-        opts = self.opts
-        if (len(data) > _FEW or opts["pxMode"] is not True or self._exportOpts is not False
-                or not (data["size"] < 0).all()
-                or any(v is not None for f in ("symbol", "pen", "brush") for v in data[f])):
-            super().paint(p, option, widget)
-            return
-        tr = p.transform()
-        p.setRenderHint(QPainter.RenderHint.Antialiasing, bool(opts["antialias"]))
-        for x, y in zip(data["x"].tolist(), data["y"].tolist(), strict=True):
-            q = tr.map(QPointF(x, y))
-            p.setTransform(QTransform.fromTranslate(q.x(), q.y()))
-            drawSymbol(p, opts["symbol"], opts["size"], opts["pen"], opts["brush"])
-        p.setTransform(tr)
 
 
 class DirectionArrow(pg.ArrowItem):

@@ -15,16 +15,14 @@ symbol instead of through pyqtgraph's culling and fragment bookkeeping.
 from __future__ import annotations
 
 import numpy as np
-import pyqtgraph as pg
-from pyqtgraph.graphicsItems.ScatterPlotItem import drawSymbol
-from PySide6.QtCore import QPointF, QRectF, Qt, Signal
-from PySide6.QtGui import QPainter, QTransform
+from PySide6.QtCore import QPointF, Qt, Signal
+
+from ..scatter import LeanScatter
 
 __all__ = ["DragHandles", "Spots", "nearly_equal"]
 
 #: Up to this many spots are painted one by one (pyqtgraph's own paint spends tens of
 #: microseconds per item on culling and fragments, whatever the number of spots).
-FEW_SPOTS = 8
 #: Relative change below which new values are the old ones (FFT rounding is ~1e-16).
 RTOL = 1e-12
 
@@ -52,33 +50,8 @@ def nearly_equal(old: np.ndarray, new: np.ndarray, rtol: float = RTOL) -> bool:
     return diff <= rtol * scale
 
 
-class Spots(pg.ScatterPlotItem):
+class Spots(LeanScatter):
     """A scatter whose spots all share the item's style, updated by :meth:`set_points`."""
-
-    _view_generation = 0
-    _rect_cache: tuple | None = None
-
-    # Qt asks an item for its bounding rectangle several times per repaint; pyqtgraph's
-    # scatter works it out each time (pixel vectors from the device transform, in Python).
-    # It changes only with the data (``bounds``), the spot sizes or the view's transform
-    # (``viewTransformChanged``), so keep it until one of those changes.
-    def _rect_key(self) -> tuple:
-        return (self._view_generation, self.bounds[0], self.bounds[1],
-                self._maxSpotPxWidth, self._maxSpotWidth)
-
-    def boundingRect(self):  # noqa: N802 - Qt's name
-        cache = self._rect_cache
-        if (cache is not None and self._exportOpts is False and self.bounds[0] is not None
-                and self.bounds[1] is not None and cache[0] == self._rect_key()):
-            return QRectF(cache[1])
-        rect = super().boundingRect()
-        self._rect_cache = (self._rect_key(), QRectF(rect)) if self._exportOpts is False else None
-        return rect
-
-    def viewTransformChanged(self):  # noqa: N802 - pyqtgraph's name
-        self._view_generation += 1
-        self._rect_cache = None
-        super().viewTransformChanged()
 
     def set_points(self, x, y) -> bool:
         """Show spots at (x, y). Returns False when nothing visible changed (the same
@@ -93,50 +66,8 @@ class Spots(pg.ScatterPlotItem):
             return False
         data["x"] = x
         data["y"] = y
-        # what addPoints does after filling in positions (styles are unchanged)
-        self.prepareGeometryChange()
-        self.informViewBoundsChanged()
-        self.bounds = [None, None]
-        self.invalidate()
-        self.sigPlotChanged.emit(self)
+        self._moved_in_place()
         return True
-
-    def set_shown(self, shown: bool) -> None:
-        """Whether the spots are wanted; they are visible when wanted and not empty."""
-        self._wanted = bool(shown)
-        self._sync_visible()
-
-    def _sync_visible(self) -> None:
-        data = getattr(self, "data", None)
-        visible = getattr(self, "_wanted", True) and data is not None and len(data) > 0
-        if visible != self.isVisible():
-            self.setVisible(visible)
-
-    def setData(self, *args, **kwargs):  # noqa: N802 - pyqtgraph's name
-        super().setData(*args, **kwargs)
-        self._sync_visible()
-
-    def _uniform(self) -> bool:
-        data = self.data
-        return (bool((data["size"] < 0).all())
-                and all(v is None for v in data["symbol"])
-                and all(v is None for v in data["pen"])
-                and all(v is None for v in data["brush"]))
-
-    def paint(self, p, option, widget) -> None:  # noqa: D401 - Qt's name
-        data = self.data
-        if (len(data) > FEW_SPOTS or self.opts["pxMode"] is not True
-                or self._exportOpts is not False or not self._uniform()):
-            super().paint(p, option, widget)
-            return
-        opts = self.opts
-        tr = p.transform()
-        p.setRenderHint(QPainter.RenderHint.Antialiasing, bool(opts["antialias"]))
-        for x, y in zip(data["x"].tolist(), data["y"].tolist(), strict=True):
-            q = tr.map(QPointF(x, y))
-            p.setTransform(QTransform.fromTranslate(q.x(), q.y()))
-            drawSymbol(p, opts["symbol"], opts["size"], opts["pen"], opts["brush"])
-        p.setTransform(tr)
 
 
 class DragHandles(Spots):

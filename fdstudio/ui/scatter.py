@@ -1,0 +1,92 @@
+"""A leaner pyqtgraph scatter, shared by the curve editor's markers and the spectrum's spots.
+
+pyqtgraph's ScatterPlotItem recomputes its bounding rectangle in Python each time Qt
+asks (several times a repaint), costs a fraction of a millisecond even when empty, and
+paints a handful of spots through its symbol atlas machinery. During a drag those add
+up, so this subclass caches the rectangle until the data or the view changes, hides
+itself while empty, and paints up to :data:`FEW_SPOTS` uniformly styled spots directly.
+"""
+
+from __future__ import annotations
+
+import pyqtgraph as pg
+from pyqtgraph.graphicsItems.ScatterPlotItem import drawSymbol
+from PySide6.QtCore import QPointF, QRectF
+from PySide6.QtGui import QPainter, QTransform
+
+__all__ = ["FEW_SPOTS", "LeanScatter"]
+
+#: Up to this many spots sharing the item's style are painted directly.
+FEW_SPOTS = 8
+
+
+class LeanScatter(pg.ScatterPlotItem):
+    """ScatterPlotItem with a cached bounding rectangle, hidden while empty, and a direct
+    paint for a few uniformly styled spots."""
+
+    _view_generation = 0
+    _rect_cache: tuple | None = None
+
+    def _rect_key(self) -> tuple:
+        return (self._view_generation, self.bounds[0], self.bounds[1],
+                self._maxSpotPxWidth, self._maxSpotWidth)
+
+    def boundingRect(self):  # noqa: N802 - Qt's name
+        cache = self._rect_cache
+        if (cache is not None and self._exportOpts is False and self.bounds[0] is not None
+                and self.bounds[1] is not None and cache[0] == self._rect_key()):
+            return QRectF(cache[1])
+        rect = super().boundingRect()
+        self._rect_cache = (self._rect_key(), QRectF(rect)) if self._exportOpts is False else None
+        return rect
+
+    def viewTransformChanged(self):  # noqa: N802 - pyqtgraph's name
+        self._view_generation += 1
+        self._rect_cache = None
+        super().viewTransformChanged()
+
+    def set_shown(self, shown: bool) -> None:
+        """Whether the spots are wanted; they are visible when wanted and not empty."""
+        self._wanted = bool(shown)
+        self._sync_visible()
+
+    def is_shown(self) -> bool:
+        return getattr(self, "_wanted", True)
+
+    def _sync_visible(self) -> None:
+        data = getattr(self, "data", None)
+        visible = self.is_shown() and data is not None and len(data) > 0
+        if visible != self.isVisible():
+            self.setVisible(visible)
+
+    def setData(self, *args, **kwargs):  # noqa: N802 - pyqtgraph's name
+        super().setData(*args, **kwargs)
+        self._sync_visible()
+
+    def _moved_in_place(self) -> None:
+        """What ``addPoints`` does after filling in positions (styles unchanged)."""
+        self.prepareGeometryChange()
+        self.informViewBoundsChanged()
+        self.bounds = [None, None]
+        self.invalidate()
+        self.sigPlotChanged.emit(self)
+
+    def _uniform(self) -> bool:
+        data = self.data
+        return (bool((data["size"] < 0).all())
+                and all(v is None for f in ("symbol", "pen", "brush") for v in data[f]))
+
+    def paint(self, p, option, widget) -> None:  # noqa: D401 - Qt's name
+        data = self.data
+        opts = self.opts
+        if (len(data) > FEW_SPOTS or opts["pxMode"] is not True
+                or self._exportOpts is not False or not self._uniform()):
+            super().paint(p, option, widget)
+            return
+        tr = p.transform()
+        p.setRenderHint(QPainter.RenderHint.Antialiasing, bool(opts["antialias"]))
+        for x, y in zip(data["x"].tolist(), data["y"].tolist(), strict=True):
+            q = tr.map(QPointF(x, y))
+            p.setTransform(QTransform.fromTranslate(q.x(), q.y()))
+            drawSymbol(p, opts["symbol"], opts["size"], opts["pen"], opts["brush"])
+        p.setTransform(tr)
