@@ -27,7 +27,7 @@ $(STAMP_BENCH): pyproject.toml $(STAMP_TEST)
 	touch $@
 
 run: $(STAMP_RUN)
-	$(BIN)/python -m fdstudio.launch $(EXAMPLE)
+	$(BIN)/python -m fdstudio.launch --play $(EXAMPLE)
 
 test: $(STAMP_TEST)
 	$(BIN)/ruff check fdstudio tests benchmarks docs resources packaging scripts

@@ -46,7 +46,18 @@ def launch_gui(args: list[str]) -> int:
     files = [a for a in args if not a.startswith("-")]
     if files and not recovered:
         window.open_path(files[0])
+    if "--play" in args:
+        start_playing(window)
     return app.exec()
+
+
+def start_playing(window) -> bool:
+    """Play the timeline (``make run`` opens on an example that already animates)."""
+    player = getattr(getattr(window, "timeline", None), "player", None)
+    if player is None:
+        return False
+    player.play()
+    return player.is_playing()
 
 
 def main() -> int:
