@@ -50,7 +50,6 @@ SETTINGS = [
 def test_frames_equal_core_interpolate(pane, document, changes):
     document.undo_stack.push(SetSettingsCommand(document, document.settings.replace(**changes)))
     got = pane.frames()
-    assert got is not None
     np.testing.assert_allclose(got, expected(document), atol=1e-12)
     assert pane.scrubber.maximum() == document.settings.frames
 
