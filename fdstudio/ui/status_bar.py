@@ -53,9 +53,16 @@ class StatusBar(QStatusBar):
         self._distance_timer.setSingleShot(True)
         self._distance_timer.setInterval(DISTANCE_DEBOUNCE_MS)
         self._distance_timer.timeout.connect(self.refresh_distance)
-        for sig in (document.shape_changed, document.active_changed, document.settings_changed,
-                    document.document_reset):
+        for sig in (document.shape_changed, document.active_changed, document.settings_changed):
             sig.connect(self._schedule)
+        # a new or opened document is no drag: its numbers are shown at once, never the
+        # previous document's D
+        document.document_reset.connect(self._on_reset)
+        self.refresh()
+
+    def _on_reset(self) -> None:
+        self._timer.stop()
+        self._distance_timer.stop()
         self.refresh()
 
     def _schedule(self, *_args) -> None:
