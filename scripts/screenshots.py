@@ -18,6 +18,7 @@ JOBS = [
     ["docs/figures.py"],                                   # the paper's Figs. 1-4
     ["scripts/screenshot_window.py"],                      # window.png
     ["scripts/screenshot_window.py", "--dark", "--out", str(OUT / "window-dark.png")],
+    ["scripts/screenshot_window.py", "--out", str(OUT / "window-hidpi.png")],  # QT_SCALE_FACTOR=2
     ["scripts/screenshot_spectrum.py"],                    # spectrum*.png
     ["scripts/screenshot_timeline.py"],                    # timeline*.png, contact-sheet.png
 ]
@@ -32,7 +33,8 @@ def main() -> int:
     failed = 0
     for job in JOBS:
         print("→", " ".join(job), flush=True)
-        rc = subprocess.run([sys.executable, *job], cwd=ROOT, env=env).returncode
+        job_env = dict(env, QT_SCALE_FACTOR="2") if "window-hidpi" in " ".join(job) else env
+        rc = subprocess.run([sys.executable, *job], cwd=ROOT, env=job_env).returncode
         if rc:
             print(f"  failed with status {rc}", file=sys.stderr)
             failed += 1

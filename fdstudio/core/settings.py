@@ -84,6 +84,11 @@ class MorphSettings:
             len(self.phase_laws) != 3 or any(lw not in LAWS for lw in self.phase_laws)
         ):
             bad("each casting phase's law must be a known law")
+        for lw in self.phase_laws or ():
+            try:
+                progress(2, lw, self.ratio, self.law_points)
+            except (TypeError, ValueError) as exc:
+                bad(f"phase law {lw!r}: {exc}")
         if self.common_n is not None and (not isinstance(self.common_n, int) or self.common_n < 3):
             bad("the common N must be a whole number >= 3")
         if self.resample_method not in _RESAMPLE:

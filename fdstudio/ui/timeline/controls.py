@@ -120,6 +120,12 @@ class SettingsControls(QWidget):
             _combo({"hfs": "HFS", "linear": "linear", "polar": "polar"}, f"Mode of phase {i + 1}")
             for i in range(3)
         ]
+        same = {"": "= law", **LAW_LABELS}
+        self.phase_laws = [
+            _combo(same, f"Progress law of phase {i + 1} (MATH.md §8: each phase has its own; "
+                         "'= law' follows the main law)")
+            for i in range(3)
+        ]
         self.message = QLabel()
         self.message.setStyleSheet("color: #d62728;")
         self.message.setWordWrap(False)
@@ -131,6 +137,7 @@ class SettingsControls(QWidget):
         self._f_nu = _Field("ν", self.nu)
         self._f_phases = _Field("Q1/Q2/Q3", self.q1, self.q2, self.q3, self.auto_phases)
         self._f_phase_modes = _Field("phases", *self.phase_modes)
+        self._f_phase_laws = _Field("laws", *self.phase_laws)
 
         grid = QGridLayout(self)
         grid.setContentsMargins(0, 0, 0, 0)
@@ -143,7 +150,7 @@ class SettingsControls(QWidget):
         row1.addStretch(1)
         row2 = QHBoxLayout()
         for w in (self._f_order, self._f_alpha, self._f_nu, self._f_phases, self._f_phase_modes,
-                  self.message):
+                  self._f_phase_laws, self.message):
             row2.addWidget(w)
         row2.addStretch(1)
         grid.addLayout(row1, 0, 0)
@@ -173,6 +180,8 @@ class SettingsControls(QWidget):
         self.auto_phases.toggled.connect(self._on_auto_phases)
         for box in self.phase_modes:
             box.activated.connect(self._on_phase_modes)
+        for box in self.phase_laws:
+            box.activated.connect(self._on_phase_laws)
 
         document.settings_changed.connect(self._on_settings_changed)
         self._on_settings_changed()
@@ -227,11 +236,18 @@ class SettingsControls(QWidget):
         modes = tuple(box.currentData() for box in self.phase_modes)
         self._push(f"Phase modes: {'/'.join(modes)}", merge=False, phase_modes=modes)
 
+    def _on_phase_laws(self, _index: int) -> None:
+        chosen = [box.currentData() for box in self.phase_laws]
+        law = self.document.settings.law
+        laws = None if not any(chosen) else tuple(c or law for c in chosen)
+        text = "main law" if laws is None else "/".join(laws)
+        self._push(f"Phase laws: {text}", merge=False, phase_laws=laws)
+
     # -- model → widgets ----------------------------------------------------------
     def _widgets(self) -> list[QWidget]:
         return [self.mode, self.frames, self.law, self.ratio, self.curve, self.translation,
                 self.order, self.alpha, self.nu, self.q1, self.q2, self.q3, self.auto_phases,
-                *self.phase_modes]
+                *self.phase_modes, *self.phase_laws]
 
     def _on_settings_changed(self, keep_message: bool = False) -> None:
         s = self.document.settings
@@ -260,6 +276,8 @@ class SettingsControls(QWidget):
             self.auto_phases.setChecked(s.phases is None)
             for box, m in zip(self.phase_modes, s.phase_modes, strict=True):
                 _set_combo(box, m)
+            for i, box in enumerate(self.phase_laws):
+                _set_combo(box, "" if s.phase_laws is None else s.phase_laws[i])
         finally:
             for w, b in zip(widgets, blocked, strict=True):
                 w.blockSignals(b)
@@ -272,4 +290,5 @@ class SettingsControls(QWidget):
         self._f_nu.setVisible(cast)
         self._f_phases.setVisible(cast)
         self._f_phase_modes.setVisible(cast)
+        self._f_phase_laws.setVisible(cast)
         self.mode.setToolTip(_MODE_TIPS[s.mode])
