@@ -174,6 +174,11 @@ def _formats_epilog() -> str:
     return "output formats (by the extension of OUT):\n" + "\n".join(rows)
 
 
+def _add_shapes(p: argparse.ArgumentParser, shapes_help: str) -> None:
+    p.add_argument("--start", required=True, metavar="SHAPE", help="start shape: " + shapes_help)
+    p.add_argument("--end", required=True, metavar="SHAPE", help="end shape, the same kinds")
+
+
 def _add_matching(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("matching the two shapes")
     g.add_argument(
@@ -224,8 +229,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "write the Q + 1 frames.",
         epilog=_formats_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    ex.add_argument("--start", required=True, metavar="SHAPE", help="start shape: " + shapes_help)
-    ex.add_argument("--end", required=True, metavar="SHAPE", help="end shape, the same kinds")
+    _add_shapes(ex, shapes_help)
     ex.add_argument("--mode", required=True, choices=MODES,
                     help="linear (eq. 3-4), hfs (high-frequency substitution), cast "
                          "(casting through low-passed shapes) or polar")
@@ -263,8 +267,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "aligned start vertices. Frame 0 is START, frame 1 is END.",
         epilog=_formats_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    pr.add_argument("--start", required=True, metavar="SHAPE", help="start shape: " + shapes_help)
-    pr.add_argument("--end", required=True, metavar="SHAPE", help="end shape, the same kinds")
+    _add_shapes(pr, shapes_help)
     _add_matching(pr)
     _add_output(pr)
     pr.set_defaults(func=_cmd_pair)
