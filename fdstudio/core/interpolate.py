@@ -16,6 +16,7 @@ import scipy.fft as sfft
 
 from .descriptors import descriptors, hfs_order, lowpass
 from .laws import progress
+from .modes import MODES, PHASE_MODES
 
 __all__ = [
     "MODES",
@@ -25,7 +26,6 @@ __all__ = [
     "hfs_frame",
 ]
 
-MODES = ("linear", "hfs", "cast", "polar")
 _TRANSLATIONS = ("law", "uniform")
 _ORDERS = ("high-first", "low-first")
 _ALPHAS = ("complex", "real")
@@ -262,13 +262,18 @@ def _linear_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     return out
 
 
+#: The spectra function of every mode that may run a casting phase (``PHASE_MODES`` of
+#: :mod:`fdstudio.core.modes`); a new such mode adds its function here and its row there.
+_PHASE_SPECTRA = {
+    "linear": _linear_spectra,
+    "hfs": _hfs_spectra,
+    "polar": _polar_spectra,
+}
+
+
 def _phase_spectra(c0, cq, frames, ph: _Phase, scale=1.0) -> np.ndarray:
     s = progress(frames, ph.law, ph.ratio, ph.points)
-    if ph.mode == "hfs":
-        return _hfs_spectra(c0, cq, s, ph, scale)
-    if ph.mode == "polar":
-        return _polar_spectra(c0, cq, s, ph, scale)
-    return _linear_spectra(c0, cq, s, ph, scale)
+    return _PHASE_SPECTRA[ph.mode](c0, cq, s, ph, scale)
 
 
 def _tuple3(value, name, default):
@@ -330,7 +335,7 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
     ratios = _tuple3(options.get("phase_ratios"), "phase_ratios", base.ratio)
     phs = []
     for md, lw, r in zip(modes, laws, ratios, strict=True):
-        _check_choice("phase mode", md, ("linear", "hfs", "polar"))
+        _check_choice("phase mode", md, PHASE_MODES)
         ph = _Phase(md, lw, float(r), base.points, base.translation, base.order, base.alpha)
         phs.append(ph)
     c0c, cqc = lowpass(c0, nu), lowpass(cq, nu)

@@ -5,8 +5,9 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
-from .interpolate import MODES, default_phases
+from .interpolate import default_phases
 from .laws import LAWS, progress
+from .modes import MODES, PHASE_MODES, mode_spec
 
 __all__ = ["MorphSettings", "SettingsError"]
 
@@ -76,10 +77,8 @@ class MorphSettings:
                 bad("Q1, Q2, Q3 must be three whole numbers >= 1")
             if sum(self.phases) != self.frames:
                 bad(f"Q1 + Q2 + Q3 = {sum(self.phases)} must equal Q = {self.frames}")
-        if len(self.phase_modes) != 3 or any(
-            m not in ("linear", "hfs", "polar") for m in self.phase_modes
-        ):
-            bad("each casting phase's mode must be linear, hfs or polar")
+        if len(self.phase_modes) != 3 or any(m not in PHASE_MODES for m in self.phase_modes):
+            bad(f"each casting phase's mode must be one of {', '.join(PHASE_MODES)}")
         if self.phase_laws is not None and (
             len(self.phase_laws) != 3 or any(lw not in LAWS for lw in self.phase_laws)
         ):
@@ -93,8 +92,8 @@ class MorphSettings:
             bad("the common N must be a whole number >= 3")
         if self.resample_method not in _RESAMPLE:
             bad(f"unknown resampling method {self.resample_method!r}")
-        if self.mode == "cast" and self.phases is None and self.frames < 3:
-            bad("casting needs Q >= 3")
+        if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
+            bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 
     # -- use --------------------------------------------------------------------
     def effective_phases(self) -> tuple[int, int, int]:
@@ -112,10 +111,16 @@ class MorphSettings:
         }
         if self.law_points is not None:
             opts["points"] = self.law_points
-        if self.mode == "cast":
-            opts.update(nu=self.nu, phases=self.effective_phases(), phase_modes=self.phase_modes)
-            if self.phase_laws is not None:
-                opts["phase_laws"] = self.phase_laws
+        # only the options this mode reads (its row of the mode table)
+        params = mode_spec(self.mode).params
+        if "nu" in params:
+            opts["nu"] = self.nu
+        if "phases" in params:
+            opts["phases"] = self.effective_phases()
+        if "phase_modes" in params:
+            opts["phase_modes"] = self.phase_modes
+        if "phase_laws" in params and self.phase_laws is not None:
+            opts["phase_laws"] = self.phase_laws
         return opts
 
     def replace(self, **changes) -> MorphSettings:

@@ -44,7 +44,7 @@ def s_of(frames, opts):
 
 
 def test_modes():
-    assert set(MODES) == {"linear", "hfs", "cast", "polar"}
+    assert {"linear", "hfs", "cast", "polar"} <= set(MODES)
 
 
 # --------------------------------------------------------------------------- exact ends
