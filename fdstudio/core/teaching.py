@@ -1,20 +1,26 @@
 """What one frequency does to the circle, and epicycles: numpy helpers for the teaching views.
 
-Paper §2, as pinned down by MATH.md §2: a shape made of ``c(0)``, ``c(1)`` and one more
-``c(k) = a·e^{jθ}`` is
+Paper §2, as pinned down by MATH.md §2: a shape made of ``c(0)``, ``c(1) = R·e^{jφ₁}`` and one
+more ``c(k) = a·e^{jθ}`` is
 
     z(s) = c(0) + c(1)·e^{is} + c(k)·e^{iks},    s ∈ [0, 2π),
 
-and ``|z(s) − c(0)|² = |c(1)|² + a² + 2·|c(1)|·a·cos((k − 1)s + θ − arg c(1))``. That has
-exactly ``|k − 1|`` maxima, evenly spaced by ``2π/|k − 1|``: the points where ``c(k)``
-*pushes* the circle (k ≥ 2, at k − 1 points) or *pulls* it (k ≤ −1, at 1 − k points).
-θ rotates the pattern. Vertex ``i`` of an N-gon sits at ``s = 2π·i/N`` (counted from 0).
+and ``|z(s) − c(0)|² = R² + a² + 2Ra·cos((k − 1)s + θ − φ₁)``. The radius has exactly
+``|k − 1|`` maxima — where c(k) *pushes the circle out* — and ``|k − 1|`` minima halfway
+between them — where it *pulls it in*; the paper speaks of pushes for k ≥ 2 (at k − 1
+points) and of pulls for k ≤ −1 (at 1 − k points), but both happen for every k ∉ {0, 1}.
+Vertex ``i`` of an N-gon sits at ``s = 2π·i/N`` (counted from 0), so (p = 0 … |k−1|−1,
+mod N)::
 
-The paper prints the positions as ``i = N/(2(k−1)) + p·N/(k−1) + θN/(2π)``; with θ = 0
-and a real positive c(1) those are the *minima* of ``|z − c(0)|``, half a spacing away
-from the maxima, and its θ term is loose (the pattern turns by −θ/(k−1), not by θ).
-MATH.md fixes the reading used everywhere in FD Studio: the markers sit on the maxima.
-:func:`paper_positions` keeps the printed formula for comparison.
+    maxima (pushed out):  i = N·(p + (φ₁ − θ)/2π) / (k − 1)
+    minima (pulled in):   i = N·(p + ½ + (φ₁ − θ)/2π) / (k − 1)
+
+The paper prints the positions as ``i = N/(2(k−1)) + p·N/(k−1) + θN/(2π)``: at θ = 0 (and a
+real positive c(1)) those are the *minima*, and its θ term lacks the ``1/(k−1)`` and the
+sign (the pattern turns by −θ/(k−1)). :func:`radius_extrema` gives both kinds from the
+corrected formulas; :func:`push_pull_parameters` the maxima alone; :func:`paper_positions`
+keeps the printed formula for comparison only. On the N vertices themselves the count can
+differ from ``|k − 1|`` when ``|k − 1| > N/2`` (aliasing).
 
 Epicycles: ``z(s) = Σ_k c(k)·e^{iks}`` (k over :func:`~fdstudio.core.frequencies`) is a
 chain of phasors, one per k, turning at k turns per turn of s; at ``s = 2π·i/N`` the end
@@ -25,6 +31,8 @@ No Qt here.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .descriptors import frequencies, synthesize
@@ -34,6 +42,10 @@ __all__ = [
     "push_pull_kind",
     "push_pull_parameters",
     "push_pull_points",
+    "RadiusExtrema",
+    "radius_extrema",
+    "extrema_vertices",
+    "extrema_sentence",
     "paper_positions",
     "three_term_curve",
     "base_circle",
@@ -81,11 +93,30 @@ def push_pull_kind(k: int) -> str:
     return "size" if k == 1 else "position"
 
 
+def _phases(c1: complex, ck: complex) -> tuple[float, float]:
+    # the phase of 0 is taken as 0 (the radius is then constant: no extremum is special)
+    phi1 = float(np.angle(c1)) if c1 != 0 else 0.0
+    theta = float(np.angle(ck)) if ck != 0 else 0.0
+    return phi1, theta
+
+
+def _extrema_s(c1: complex, ck: complex, k: int, half: float) -> np.ndarray:
+    count = push_pull_count(k)
+    if count == 0:
+        return np.zeros(0)
+    phi1, theta = _phases(c1, ck)
+    m = np.arange(count) + half
+    s = np.mod((phi1 - theta + _TAU * m) / (int(k) - 1), _TAU)
+    s[s >= _TAU] = 0.0  # mod of a tiny negative value rounds up to 2π
+    return np.sort(s)
+
+
 def push_pull_parameters(c1: complex, ck: complex, k: int) -> np.ndarray:
-    """The parameters s ∈ [0, 2π) where c(k) pushes or pulls the circle (paper §2, MATH.md §2).
+    """The parameters s ∈ [0, 2π) where c(k) pushes the circle out (paper §2, MATH.md §2).
 
     They are the maxima of ``|z(s) − c(0)|`` for ``z = c(0) + c(1)e^{is} + c(k)e^{iks}``:
-    ``s_m = (arg c(1) − θ + 2πm) / (k − 1)``, m = 0 … |k − 1| − 1, θ = arg c(k).
+    ``s_m = (arg c(1) − θ + 2πm) / (k − 1)``, m = 0 … |k − 1| − 1, θ = arg c(k); for the
+    minima as well see :func:`radius_extrema`.
 
     Parameters
     ----------
@@ -99,28 +130,118 @@ def push_pull_parameters(c1: complex, ck: complex, k: int) -> np.ndarray:
     -------
     s : float array (|k − 1|,), sorted, in [0, 2π).
     """
-    count = push_pull_count(k)
-    if count == 0:
-        return np.zeros(0)
-    phi1 = float(np.angle(c1)) if c1 != 0 else 0.0
-    theta = float(np.angle(ck)) if ck != 0 else 0.0
-    m = np.arange(count)
-    s = np.mod((phi1 - theta + _TAU * m) / (int(k) - 1), _TAU)
-    s[s >= _TAU] = 0.0  # mod of a tiny negative value rounds up to 2π
-    return np.sort(s)
+    return _extrema_s(c1, ck, k, 0.0)
 
 
 def push_pull_points(c0: complex, c1: complex, ck: complex, k: int) -> np.ndarray:
-    """The points of the three-term curve at :func:`push_pull_parameters` (marker positions)."""
+    """The points of the three-term curve at :func:`push_pull_parameters` (the maxima)."""
     s = push_pull_parameters(c1, ck, k)
     return three_term_curve(c0, c1, ck, k, s=s)
+
+
+class RadiusExtrema(NamedTuple):
+    """Where c(k) pushes the circle out (maxima of the radius) and pulls it in (minima).
+
+    ``pushed_s`` / ``pulled_s``: parameters in [0, 2π), sorted, ``|k − 1|`` each;
+    ``pushed`` / ``pulled``: the points of the three-term curve there (complex).
+    Vertex ``i`` is at ``s = 2π·i/N``; :func:`extrema_vertices` gives the indices.
+    """
+
+    pushed_s: np.ndarray
+    pulled_s: np.ndarray
+    pushed: np.ndarray
+    pulled: np.ndarray
+
+
+def radius_extrema(c0: complex, c1: complex, ck: complex, k: int) -> RadiusExtrema:
+    """The maxima and minima of ``|z(s) − c(0)|`` for ``c(0) + c(1)e^{is} + c(k)e^{iks}``.
+
+    MATH.md §2, any sign of k, any ``φ₁ = arg c(1)``: maxima at
+    ``s = (φ₁ − θ + 2πp)/(k − 1)`` (radius ``|c(1)| + |c(k)|``, the circle pushed out),
+    minima at ``s = (φ₁ − θ + 2π(p + ½))/(k − 1)`` (radius ``||c(1)| − |c(k)||``, pulled
+    in), p = 0 … |k − 1| − 1, θ = arg c(k). Empty for k = 0 and k = 1.
+
+    Parameters
+    ----------
+    c0, c1, ck : complex
+        c(0), c(1) and c(k). When c(1) or c(k) is 0 the radius is constant; the
+        positions are then where a real positive one would act.
+    k : int
+        The frequency.
+    """
+    up = _extrema_s(c1, ck, k, 0.0)
+    down = _extrema_s(c1, ck, k, 0.5)
+    return RadiusExtrema(up, down, three_term_curve(c0, c1, ck, k, s=up),
+                         three_term_curve(c0, c1, ck, k, s=down))
+
+
+def extrema_vertices(n: int, c1: complex, ck: complex, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """(pushed, pulled) positions as 0-based vertex indices in [0, N), sorted (MATH.md §2).
+
+    ``i = N·(p + (φ₁ − θ)/2π)/(k − 1)`` for the maxima, ``p + ½`` for the minima, mod N.
+    They are positions on the continuous curve, so in general not whole numbers; on the
+    N vertices themselves the count can differ when ``|k − 1| > N/2`` (aliasing).
+    """
+    n = int(n)
+    if n < 1:
+        raise ValueError("N must be at least 1")
+    count = push_pull_count(k)
+    if count == 0:
+        return np.zeros(0), np.zeros(0)
+    phi1, theta = _phases(c1, ck)
+    p = np.arange(count, dtype=float)
+    out = []
+    for half in (0.0, 0.5):
+        i = np.mod(n * (p + half + (phi1 - theta) / _TAU) / (int(k) - 1), n)
+        i[i >= n] = 0.0
+        out.append(np.sort(i))
+    return out[0], out[1]
+
+
+def _vertex_list(i: np.ndarray, most: int = 6) -> str:
+    words = [f"{round(float(v), 1):g}" for v in i[:most]]
+    if i.size > most:
+        words.append("…")
+    return ", ".join(words)
+
+
+def extrema_sentence(n: int, c1: complex, ck: complex, k: int) -> str:
+    """One status-bar sentence saying where c(k) pushes the circle out and pulls it in.
+
+    k ≥ 2 starts with the pushes and k ≤ −1 with the pulls (the paper's words for each);
+    both are said, with the 0-based vertex indices of :func:`extrema_vertices`, e.g.
+    ``"c(5) pushes the circle out at 4 points (vertices 0, 16, 32, 48) and pulls it in
+    between them at 4 points (vertices 8, 24, 40, 56)."`` For k = 0 and 1 it is
+    :func:`frequency_sentence`.
+    """
+    kind = push_pull_kind(k)
+    if kind not in ("push", "pull"):
+        return frequency_sentence(k)
+    count = push_pull_count(k)
+    pts = "point" if count == 1 else "points"
+    vx = "vertex" if count == 1 else "vertices"
+    up, down = extrema_vertices(n, c1, ck, k)
+    name = f"c({format_k(k)})"
+    push = f"at {count} {pts} ({vx} {_vertex_list(up)})"
+    pull = f"at {count} {pts} ({vx} {_vertex_list(down)})"
+    if kind == "push":
+        other = (f"at the opposite point (vertex {_vertex_list(down)})" if count == 1
+                 else f"between them {pull}")
+        text = f"{name} pushes the circle out {push} and pulls it in {other}."
+    else:
+        other = f"between them {push}"  # k ≤ −1 has at least two points
+        text = f"{name} pulls the circle in {pull} and pushes it out {other}."
+    if ck == 0 or c1 == 0:
+        text += f" Now {name if ck == 0 else 'c(1)'} = 0, so the radius is constant."
+    return text
 
 
 def paper_positions(n: int, k: int, theta: float) -> np.ndarray:
     """The paper's printed push/pull positions, as vertex indices counted from 1 (§2).
 
     ``i = N/(2|k−1|) + p·N/|k−1| + θN/(2π)``, p = 1 … |k − 1|, taken modulo N. Kept for
-    comparison only (see the module docstring): FD Studio marks the maxima instead.
+    comparison only (see the module docstring): at θ = 0 these are the minima, and the
+    θ term is wrong; FD Studio marks the extrema of :func:`radius_extrema` instead.
     """
     count = push_pull_count(k)
     if count == 0:

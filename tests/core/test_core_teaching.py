@@ -149,3 +149,101 @@ def test_three_term_curve_on_vertices_is_the_synthesised_polygon():
     assert np.allclose(T.three_term_curve(c[0], c[1], c[k], k, s=s), synthesize(c))
     circ = T.base_circle(c[0], c[1], 100)
     assert np.allclose(np.abs(circ - c[0]), 2.0)
+
+
+# ----------------------------------------------------------- maxima and minima (MATH.md §2)
+
+NONTRIVIAL_K = st.integers(-40, 40).filter(lambda v: v not in (0, 1))
+
+
+@given(k=NONTRIVIAL_K, r=st.floats(0.5, 5.0), a=st.floats(0.01, 0.45),
+       theta=st.floats(-np.pi, np.pi), phi1=st.floats(-np.pi, np.pi),
+       c0=st.complex_numbers(max_magnitude=10))
+@settings(max_examples=120, deadline=None)
+def test_extrema_are_the_radius_maxima_and_minima(k, r, a, theta, phi1, c0):
+    """Both signs of k, any φ₁: |k−1| maxima at R + a and |k−1| minima at R − a."""
+    c1, ck = r * np.exp(1j * phi1), a * r * np.exp(1j * theta)
+    ex = T.radius_extrema(c0, c1, ck, k)
+    m = abs(k - 1)
+    assert ex.pushed_s.size == ex.pulled_s.size == m
+    for s in (ex.pushed_s, ex.pulled_s):
+        assert np.all((s >= 0) & (s < 2 * np.pi))
+        assert np.all(np.diff(s) > 0)
+    tol = 1e-9 * r
+    assert np.allclose(np.abs(ex.pushed - c0), r + abs(ck), atol=tol)
+    assert np.allclose(np.abs(ex.pulled - c0), r - abs(ck), atol=tol)
+    # each is a stationary point: the radius is flat there to second order
+    h = 1e-5
+    for s0 in np.concatenate((ex.pushed_s, ex.pulled_s)):
+        rad = np.abs(T.three_term_curve(c0, c1, ck, k, s=np.array([s0 - h, s0, s0 + h])) - c0)
+        assert abs(rad[2] - rad[0]) <= 1e-6 * r * a
+    # the maxima and minima alternate, half a spacing apart
+    both = np.sort(np.concatenate((ex.pushed_s, ex.pulled_s)))
+    if m > 1:
+        assert np.allclose(np.diff(both), np.pi / m, atol=1e-9)
+    assert np.array_equal(ex.pushed_s, T.push_pull_parameters(c1, ck, k))
+
+
+@pytest.mark.parametrize("k", [2, 3, 5, -1, -4, -13])
+@pytest.mark.parametrize("phi1", [0.0, 1.1, -2.5])
+def test_extrema_found_by_sampling_the_curve(k, phi1):
+    """Against a dense sampling: the sampled maxima and minima, one sample apart at most."""
+    c0, c1, ck = 0.3 - 0.2j, 3.0 * np.exp(1j * phi1), 0.4 * np.exp(0.7j)
+    m = 20_000
+    s = np.arange(m) * (2 * np.pi / m)
+    rad = np.abs(T.three_term_curve(c0, c1, ck, k, s=s) - c0)
+    ex = T.radius_extrema(c0, c1, ck, k)
+    sampled = ((ex.pushed_s, s[cyclic_maxima(rad)]), (ex.pulled_s, s[cyclic_maxima(-rad)]))
+    for ours, found in sampled:
+        assert found.size == abs(k - 1)
+        d = np.abs(np.angle(np.exp(1j * (ours[:, None] - found[None, :]))))
+        assert np.all(d.min(axis=1) <= 2 * np.pi / m + 1e-12)
+
+
+@given(n=st.integers(3, 512), k=NONTRIVIAL_K, theta=st.floats(-np.pi, np.pi),
+       phi1=st.floats(-np.pi, np.pi))
+@settings(max_examples=100, deadline=None)
+def test_extrema_vertices_are_the_math_md_formulas(n, k, theta, phi1):
+    c1, ck = 2.0 * np.exp(1j * phi1), 0.3 * np.exp(1j * theta)
+    up, down = T.extrema_vertices(n, c1, ck, k)
+    p = np.arange(abs(k - 1))
+    want_up = np.mod(n * (p + (phi1 - theta) / (2 * np.pi)) / (k - 1), n)
+    want_down = np.mod(n * (p + 0.5 + (phi1 - theta) / (2 * np.pi)) / (k - 1), n)
+    for got, want in ((up, want_up), (down, want_down)):
+        assert np.all((got >= 0) & (got < n))
+        d = np.abs(np.angle(np.exp(2j * np.pi * (got[:, None] - np.sort(want)[None, :]) / n)))
+        assert np.all(d.min(axis=1) * n / (2 * np.pi) < 1e-9 * n)
+    ex = T.radius_extrema(0, c1, ck, k)
+    d = np.abs(np.angle(np.exp(1j * (2 * np.pi * up / n - ex.pushed_s))))
+    assert np.all(d < 1e-9)
+
+
+@pytest.mark.parametrize("letter, k", [("c", 5), ("d", -13)])
+def test_extrema_on_the_fig1_vertices(letter, k):
+    """On Fig. 1 (c) and (d), the farthest and nearest vertices are the pushed/pulled ones."""
+    z = preset(f"fig1{letter}")
+    c = descriptors(z)
+    n, m = z.size, abs(k - 1)
+    up, down = T.extrema_vertices(n, c[1], c[k], k)
+    rad = np.abs(z - c[0])
+    far = np.sort(np.argsort(-rad)[:m])
+    near = np.sort(np.argsort(rad)[:m])
+    # each marked position is within half a vertex of one of those vertices
+    for marks, verts in ((up, far), (down, near)):
+        d = np.abs((marks[:, None] - verts[None, :] + n / 2) % n - n / 2)
+        assert np.all(d.min(axis=1) <= 0.5 + 1e-9)
+
+
+def test_extrema_sentence_says_both():
+    t = T.extrema_sentence(64, 3.0, 1.0, 5)
+    assert t == ("c(5) pushes the circle out at 4 points (vertices 0, 16, 32, 48) and pulls it "
+                 "in between them at 4 points (vertices 8, 24, 40, 56).")
+    t = T.extrema_sentence(64, 3.0, 1.0, -1)
+    assert t == ("c(−1) pulls the circle in at 2 points (vertices 16, 48) and pushes it out "
+                 "between them at 2 points (vertices 0, 32).")
+    assert T.extrema_sentence(64, 3.0, 1.0, 2).endswith("at the opposite point (vertex 32).")
+    assert "…" in T.extrema_sentence(64, 3.0, 1.0, -13)
+    assert "radius is constant" in T.extrema_sentence(64, 3.0, 0.0, 4)
+    assert T.extrema_sentence(64, 3.0, 1.0, 0) == T.frequency_sentence(0)
+    assert T.radius_extrema(0, 1, 1, 1).pushed.size == 0
+    assert T.extrema_vertices(8, 1, 1, 0)[0].size == 0
