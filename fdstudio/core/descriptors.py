@@ -101,11 +101,13 @@ def keep_largest(c: np.ndarray, count: int, keep_position: bool = True) -> np.nd
 
 
 def distance(a: np.ndarray, b: np.ndarray, include_position: bool = False) -> float | np.ndarray:
-    """Squared Euclidean distance of two spectra, ``d(c, c') = Σ_k |c(k) − c'(k)|²`` (§3).
+    """The shape distance ``d(c, c') = Σ_{k≠0} |c(k) − c'(k)|²`` of two spectra (MATH.md §3).
 
-    With this normalisation Parseval reads ``Σ_i |z[i] − z'[i]|² = N · d(c, c')``.
-    By default c(0), the position, is left out, as the interpolation budgets are
-    (MATH.md §3); pass ``include_position=True`` for the full sum.
+    c(0), the position, is left out, as every interpolation budget (D, δ) is; pass
+    ``include_position=True`` for the full sum ``Σ_k``. Parseval holds for the full sum,
+    ``Σ_i |z[i] − z'[i]|² = N · Σ_k |c(k) − c'(k)|²``, so ``N · d(c, c')`` equals
+    ``Σ_i |z[i] − z'[i]|²`` only when the two centroids coincide (in general it is that
+    sum minus ``N·|c(0) − c'(0)|²``).
     """
     diff = np.abs(np.asarray(a, dtype=complex) - np.asarray(b, dtype=complex)) ** 2
     if not include_position:

@@ -228,6 +228,21 @@ def test_parseval_with_the_factor_n(seed, n):
     assert lhs == pytest.approx(n * distance(c, c2, include_position=True), rel=1e-11)
 
 
+@settings(max_examples=100, deadline=None)
+@given(seed=SEEDS, n=st.integers(3, 256))
+def test_shape_distance_is_parseval_only_for_equal_centroids(seed, n):
+    """d is the k ≠ 0 sum: N·d = Σ|z − z'|² − N|c(0) − c'(0)|², = Σ|z − z'|² when centred."""
+    z = random_z(seed, n, 3.0)
+    z2 = random_z(seed + 1, n, 2.0)
+    c, c2 = descriptors(z), descriptors(z2)
+    lhs = float(np.sum(np.abs(z - z2) ** 2))
+    gap = n * abs(c[0] - c2[0]) ** 2
+    assert n * distance(c, c2) == pytest.approx(lhs - gap, rel=1e-9, abs=1e-9 * lhs)
+    za, zb = z - z.mean(), z2 - z2.mean()
+    centred = float(np.sum(np.abs(za - zb) ** 2))
+    assert n * distance(descriptors(za), descriptors(zb)) == pytest.approx(centred, rel=1e-10)
+
+
 @settings(max_examples=60, deadline=None)
 @given(seed=SEEDS, n=st.integers(3, 128), offset=st.complex_numbers(max_magnitude=1e3))
 def test_distance_excludes_position_by_default(seed, n, offset):
