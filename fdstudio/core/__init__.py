@@ -33,7 +33,7 @@ from .descriptors import (
     synthesize,
 )
 from .interpolate import MODES, default_phases, hfs_frame, interpolate, interpolate_descriptors
-from .laws import LAWS, increments, progress
+from .laws import LAWS, check_ratio, increments, progress
 from .presets import FIG1_C1, PRESETS, circle, fig1, heart, polygon, preset, star
 from .settings import MorphSettings, SettingsError
 
@@ -43,7 +43,8 @@ __all__ = [
     "insert_pseudo_vertices", "match_pair", "orientation", "perimeter", "resample", "reverse",
     "signed_area", "to_common_n", "descriptors", "distance", "frequencies", "hfs_order",
     "keep_largest", "lowpass", "synthesize", "MODES", "default_phases", "hfs_frame",
-    "interpolate", "interpolate_descriptors", "LAWS", "increments", "progress", "FIG1_C1",
+    "interpolate", "interpolate_descriptors", "LAWS", "check_ratio", "increments", "progress",
+    "FIG1_C1",
     "PRESETS", "MorphSettings", "SettingsError", "circle", "fig1", "heart", "polygon", "preset",
     "star",
 ]

@@ -15,7 +15,7 @@ import numpy as np
 import scipy.fft as sfft
 
 from .descriptors import descriptors, hfs_order, lowpass
-from .laws import progress
+from .laws import check_ratio, progress
 from .modes import MODES, PHASE_MODES
 
 __all__ = [
@@ -304,7 +304,7 @@ def _parse(frames, mode, options):
     base = _Phase(
         mode=mode,
         law=options.get("law", "uniform"),
-        ratio=float(options.get("ratio", 3.0)),
+        ratio=check_ratio(options.get("ratio", 3.0)),
         points=tuple(map(tuple, options["points"])) if options.get("points") is not None else None,
         translation=options.get("translation", "law"),
         order=options.get("order", "high-first"),
@@ -336,7 +336,7 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
     phs = []
     for md, lw, r in zip(modes, laws, ratios, strict=True):
         _check_choice("phase mode", md, PHASE_MODES)
-        ph = _Phase(md, lw, float(r), base.points, base.translation, base.order, base.alpha)
+        ph = _Phase(md, lw, check_ratio(r), base.points, base.translation, base.order, base.alpha)
         phs.append(ph)
     c0c, cqc = lowpass(c0, nu), lowpass(cq, nu)
     ends = [(c0, c0c), (c0c, cqc), (cqc, cq)]

@@ -10,10 +10,43 @@ from collections.abc import Sequence
 
 import numpy as np
 
-__all__ = ["LAWS", "progress", "increments"]
+__all__ = ["LAWS", "progress", "increments", "check_ratio"]
 
 #: Law names accepted everywhere (CLI, project files, timeline).
 LAWS = ("uniform", "linear", "ease", "ease-in", "ease-out", "curve")
+
+
+def check_ratio(ratio) -> float:
+    """The linear law's ratio ``r = δ(Q)/δ(1)`` as a float; ``ValueError`` unless finite, > 0.
+
+    Checked whatever the law, so a stored ratio is always usable (MATH.md §4).
+    """
+    if isinstance(ratio, bool):
+        raise ValueError("the linear law's ratio r = δ(Q)/δ(1) must be a number, not true/false")
+    try:
+        r = float(ratio)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"the linear law's ratio r = δ(Q)/δ(1) must be a number, got {ratio!r}"
+        ) from None
+    if not np.isfinite(r) or r <= 0:
+        raise ValueError(
+            f"the linear law's ratio r = δ(Q)/δ(1) must be a finite number > 0, got {ratio!r}"
+        )
+    return r
+
+
+def _linear_weights(q_total: int, r: float) -> np.ndarray:
+    """δ(q) ∝ 1 + (r − 1)(q − 1)/(Q − 1), divided by max(1, r) so no sum overflows.
+
+    For r ≥ 1 that is ``1/r + (1 − 1/r)·t`` (every weight in (0, 1]); for r < 1 the plain
+    ``1 + (r − 1)·t`` is already in (0, 1]. A sum of Q of them cannot overflow.
+    """
+    t = np.arange(q_total) / (q_total - 1)
+    if r >= 1.0:
+        inv = 1.0 / r
+        return inv + (1.0 - inv) * t
+    return 1.0 + (r - 1.0) * t
 
 
 def _from_increments(w: np.ndarray) -> np.ndarray:
@@ -35,7 +68,9 @@ def progress(
     ----------
     frames : Q >= 1.
     law : ``"uniform"`` (δ = D/Q); ``"linear"``, the paper's δ(q) = δ0 + q·δ' with
-        ``ratio = δ(Q)/δ(1) > 0`` (r = 1 is uniform); ``"ease"`` (sine ease in and out);
+        ``ratio = δ(Q)/δ(1)``, finite and > 0 (checked whatever the law; r = 1 is
+        uniform; any finite r works, 1.7e308 too, without overflow); ``"ease"`` (sine
+        ease in and out);
         ``"ease-in"`` / ``"ease-out"`` (quadratic); ``"curve"``, a user-drawn law given by
         ``points`` ``[(t, s), …]`` in [0, 1]², non-decreasing in s, joined by a monotone
         cubic (PCHIP), so every δ(q) >= 0.
@@ -47,19 +82,13 @@ def progress(
     q_total = int(frames)
     if q_total < 1:
         raise ValueError("Q (the number of steps) must be at least 1")
+    r = check_ratio(ratio)
     q = np.arange(q_total + 1, dtype=float)
     t = q / q_total
     if law == "uniform":
         s = t.copy()
     elif law == "linear":
-        r = float(ratio)
-        if not np.isfinite(r) or r <= 0:
-            raise ValueError("the linear law's ratio r = δ(Q)/δ(1) must be > 0")
-        if q_total == 1:
-            s = t.copy()
-        else:
-            w = 1.0 + (r - 1.0) * (np.arange(q_total) / (q_total - 1))
-            s = _from_increments(w)
+        s = t.copy() if q_total == 1 else _from_increments(_linear_weights(q_total, r))
     elif law == "ease":
         s = 0.5 - 0.5 * np.cos(np.pi * t)
     elif law == "ease-in":

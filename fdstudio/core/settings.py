@@ -6,7 +6,7 @@ from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
 from .interpolate import default_phases
-from .laws import LAWS, progress
+from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
 
 __all__ = ["MorphSettings", "SettingsError"]
@@ -60,6 +60,10 @@ class MorphSettings:
             bad("Q (frames) must be between 1 and 100000")
         if self.law not in LAWS:
             bad(f"unknown law {self.law!r}; choose one of {', '.join(LAWS)}")
+        try:
+            check_ratio(self.ratio)
+        except ValueError as exc:
+            bad(str(exc))
         try:
             progress(max(self.frames, 1), self.law, self.ratio, self.law_points)
         except (TypeError, ValueError) as exc:

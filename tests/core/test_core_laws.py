@@ -7,7 +7,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from fdstudio.core import LAWS, increments, interpolate, progress
+from fdstudio.core import LAWS, MorphSettings, SettingsError, increments, interpolate, progress
 
 POINTS = ((0.3, 0.1), (0.7, 0.8))
 
@@ -191,3 +191,55 @@ def test_increments_scale():
     s = np.array([0.0, 0.25, 0.5, 1.0])
     np.testing.assert_allclose(increments(s, 8.0), [2.0, 2.0, 4.0])
     np.testing.assert_allclose(increments(s), [0.25, 0.25, 0.5])
+
+
+# ------------------------------------------------------------- no overflow (MATH.md §4)
+
+
+def _exact_linear(frames: int, ratio: float) -> np.ndarray:
+    """s(q) in exact rational arithmetic from δ(q) ∝ 1 + (r − 1)(q − 1)/(Q − 1)."""
+    from fractions import Fraction
+
+    r = Fraction(ratio)
+    w = [1 + (r - 1) * Fraction(q, frames - 1) for q in range(frames)]
+    total = sum(w)
+    acc, out = Fraction(0), [0.0]
+    for v in w:
+        acc += v
+        out.append(float(acc / total))
+    return np.array(out)
+
+
+@settings(max_examples=150, deadline=None)
+@given(frames=st.integers(2, 60),
+       ratio=st.floats(min_value=5e-324, max_value=1.7976931348623157e308,
+                       allow_nan=False, allow_infinity=False))
+def test_linear_law_never_overflows(frames, ratio):
+    s = progress(frames, "linear", ratio=ratio)
+    assert np.all(np.isfinite(s))
+    assert s[0] == 0.0 and s[-1] == 1.0
+    assert np.all(np.diff(s) >= 0)
+    np.testing.assert_allclose(s, _exact_linear(frames, ratio), rtol=1e-12, atol=1e-15)
+
+
+def test_huge_ratio_gives_the_right_progress():
+    s = progress(5, "linear", ratio=1.7e308)
+    assert not np.array_equal(s, [0, 0, 0, 0, 0, 1])
+    # δ(1) ≈ 0 and δ(q) ∝ q − 1 beyond: s = [0, 0, 0.1, 0.3, 0.6, 1] to rounding
+    np.testing.assert_allclose(s, [0.0, 0.0, 0.1, 0.3, 0.6, 1.0], atol=1e-15)
+    np.testing.assert_allclose(progress(5, "linear", ratio=1.7e308), _exact_linear(5, 1.7e308))
+
+
+@pytest.mark.parametrize("ratio", [0.0, -1.0, -0.0, float("nan"), float("inf"),
+                                   float("-inf"), "abc", None, True])
+@pytest.mark.parametrize("law", ["linear", "uniform", "ease"])
+def test_bad_ratio_is_refused_whatever_the_law(ratio, law):
+    with pytest.raises(ValueError, match="ratio"):
+        progress(10, law, ratio=ratio)
+    z = np.exp(2j * np.pi * np.arange(16) / 16)
+    with pytest.raises(ValueError, match="ratio"):
+        interpolate(z, 2 * z, 6, "hfs", law=law, ratio=ratio)
+    with pytest.raises(ValueError, match="ratio"):
+        interpolate(z, 2 * z, 6, "cast", law=law, phase_ratios=(1.0, ratio, 1.0))
+    with pytest.raises(SettingsError, match="ratio"):
+        MorphSettings(law=law, ratio=ratio)
