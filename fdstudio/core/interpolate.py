@@ -67,11 +67,24 @@ def _translation_progress(s: np.ndarray, translation: str) -> np.ndarray:
     return np.linspace(0.0, 1.0, s.size)
 
 
+#: A budget B within rounding of a component boundary lands on it (MATH.md §7): λ's
+#: √(λ(1 − λ)) would turn an error of ε into √ε (6e-8 relative) on a component that should
+#: be exactly c_Q(k). "Within rounding" is the error bound of a running sum of the N − 1
+#: D_k (one ulp of D a term), times this margin.
+_SNAP_ULPS = 4.0
+
+
+def _snap_tolerance(total: float, terms: int) -> float:
+    return _SNAP_ULPS * max(int(terms), 1) * np.finfo(float).eps * float(total)
+
+
 def _hfs_plan(c0: np.ndarray, cq: np.ndarray, s: np.ndarray, order: str):
     """For each frame: how many components of the order are substituted whole, and λ.
 
     Returns ``order_idx``, ``m`` (Q+1,) and ``lam`` (Q+1,), with ``lam`` meaningful
-    where ``m < len(order_idx)``.
+    where ``m < len(order_idx)``. A budget within rounding of a boundary is snapped onto
+    it, so λ is then exactly 0 (the next component untouched, the previous ones exactly
+    ``c_Q(k)``).
     """
     n = c0.size
     order_idx = hfs_order(n, low_first=(order == "low-first"))
@@ -79,6 +92,10 @@ def _hfs_plan(c0: np.ndarray, cq: np.ndarray, s: np.ndarray, order: str):
     cum = np.cumsum(d_ord)
     total = cum[-1] if cum.size else 0.0
     budget = s * total
+    bounds = np.concatenate(([0.0], cum))
+    j = np.clip(np.searchsorted(bounds, budget), 1, bounds.size - 1)
+    near = np.where(budget - bounds[j - 1] <= bounds[j] - budget, bounds[j - 1], bounds[j])
+    budget = np.where(np.abs(budget - near) <= _snap_tolerance(total, cum.size), near, budget)
     m = np.searchsorted(cum, budget, side="right")
     mm = np.minimum(m, order_idx.size - 1)
     prev = np.where(m > 0, cum[np.maximum(m - 1, 0)], 0.0)
@@ -101,17 +118,21 @@ def hfs_frame(
     """One HFS spectrum for a cumulative budget B (MATH.md §7), c(0) kept from ``c0``.
 
     Written as the paper states it, one component at a time; the sequence functions
-    use a vectorised equivalent and tests check the two agree.
+    use a vectorised equivalent and tests check the two agree. A budget within rounding
+    (N ulps of D) of a component boundary lands on it: that component is exactly
+    ``c_Q(k)`` and the next exactly ``c_0(k)``.
     """
     c = np.array(c0, dtype=complex)
     left = float(budget)
-    for k in hfs_order(c.size, low_first=(order == "low-first")):
-        dk = abs(c0[k] - cq[k]) ** 2
-        if dk <= left:
+    order_idx = hfs_order(c.size, low_first=(order == "low-first"))
+    d = np.abs(c0[order_idx] - cq[order_idx]) ** 2
+    tol = _snap_tolerance(d.sum(), d.size)
+    for k, dk in zip(order_idx, d, strict=True):
+        if dk <= left + tol:
             c[k] = cq[k]
             left -= dk
         else:
-            lam = left / dk
+            lam = left / dk if left > tol else 0.0
             a = _alpha(np.array([lam]), alpha)[0]
             c[k] = a * c0[k] + (1 - a) * cq[k]
             break

@@ -361,3 +361,58 @@ def test_hfs_vertices_for_a_simple_pair_any_q(frames):
     spec = interpolate_descriptors(descriptors(z0), cq + np.eye(n)[0] * 1j, frames, "hfs",
                                    law="ease")
     np.testing.assert_allclose(out, synthesize(spec), rtol=0, atol=1e-12)
+
+
+# ------------------------------------------------------- budgets on a boundary (MATH.md §7)
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    seed=SEEDS,
+    n=st.integers(3, 96),
+    per=st.integers(1, 4),
+    low_first=st.booleans(),
+    alpha=st.sampled_from(["complex", "real"]),
+    synthesis=st.sampled_from(["batched", "incremental"]),
+)
+def test_budget_on_a_component_boundary_substitutes_exactly(
+    seed, n, per, low_first, alpha, synthesis
+):
+    """Q steps of equal D_k, ``per`` components a step: every uniform budget S(q) lands on a
+    boundary to rounding, so each component is exactly c_0(k) or exactly c_Q(k)."""
+    rng = np.random.default_rng(seed)
+    order_name = "low-first" if low_first else "high-first"
+    order = hfs_order(n, low_first=low_first)
+    frames = max(1, (n - 1) // per)
+    used = order[: frames * per]
+    c0 = descriptors(random_z(seed, n))
+    cq = c0.copy()
+    # |c_Q(k) − c_0(k)| the same for every used k, in random directions: equal D_k only
+    # to rounding, as on real shapes
+    cq[used] += rng.uniform(0.1, 3.0) * np.exp(2j * np.pi * rng.uniform(size=used.size))
+    seq = interpolate_descriptors(c0, cq, frames, "hfs", order=order_name, alpha=alpha)
+    for q in range(frames + 1):
+        done = used[: q * per]
+        rest = used[q * per:]
+        assert np.array_equal(seq[q][done], cq[done])
+        assert np.array_equal(seq[q][rest], c0[rest])
+        ref = hfs_frame(c0, cq, q / frames * distance(c0, cq), order=order_name, alpha=alpha)
+        assert np.array_equal(ref[used], seq[q][used])
+    # the vertex path plans on the descriptors of the vertices (one FFT round trip away)
+    z0, zq = synthesize(c0), synthesize(cq)
+    out = interpolate(z0, zq, frames, "hfs", order=order_name, alpha=alpha, synthesis=synthesis)
+    spec = interpolate_descriptors(descriptors(z0), descriptors(zq), frames, "hfs",
+                                   order=order_name, alpha=alpha)
+    scale = np.abs(z0).max() + np.abs(zq).max()
+    np.testing.assert_allclose(out, synthesize(spec), rtol=0, atol=1e-12 * scale * n)
+
+
+def test_snap_only_within_rounding():
+    """A budget one part in 1e9 short of a boundary is still a partial component."""
+    c0 = np.array([0, 1, 0, 0, 0], dtype=complex)
+    cq = np.array([0, 2, 0.5, 1.0, 0], dtype=complex)
+    d = distance(c0, cq)
+    ref = hfs_frame(c0, cq, 1.0 * (1 - 1e-9 / d))
+    assert ref[3] != cq[3] and abs(ref[3] - cq[3]) < 1e-4
+    ref = hfs_frame(c0, cq, 1.0 * (1 - 1e-16))
+    assert ref[3] == cq[3] and ref[2] == c0[2]
