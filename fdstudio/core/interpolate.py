@@ -255,8 +255,22 @@ def _hfs_incremental(c0, cq, z0, s, ph: _Phase) -> np.ndarray:
     return out
 
 
+#: Polar mode: a component below POLAR_TAU·max_k≠0 |c(k)| at one end has no phase of its
+#: own (MATH.md §13); rounding noise there (1e-17 after translating by 1e-15) would
+#: otherwise set the direction it spins in.
+POLAR_TAU = 1e-9
+
+
+def _negligible(a: np.ndarray) -> np.ndarray:
+    top = float(a[1:].max()) if a.size > 1 else 0.0
+    small = a <= POLAR_TAU * top
+    small[0] = False  # c(0) is position, interpolated apart
+    return small
+
+
 def _polar_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     a0, aq = np.abs(c0), np.abs(cq)
+    small0, smallq = _negligible(a0), _negligible(aq)
     th0 = np.angle(c0)
     # phase turn per k, unwrapped about the shapes' overall rotation so that a rigid
     # rotation turns every component by the same angle (no half the spectrum going
@@ -266,9 +280,10 @@ def _polar_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     phi = float(np.angle(weight.sum())) if weight.size else 0.0
     raw = np.angle(cq * np.conj(c0))
     turn = phi + np.angle(np.exp(1j * (raw - phi)))
-    # where one end is zero the phase is undefined: take the other end's
-    th0 = np.where(a0 > 0, th0, np.angle(cq))
-    turn = np.where((a0 > 0) & (aq > 0), turn, 0.0)
+    # where one end is negligible its phase is noise: take the other end's, and grow or
+    # shrink the component without spinning
+    th0 = np.where(small0, np.angle(cq), th0)
+    turn = np.where(small0 | smallq, 0.0, turn)
     amp = (1 - s)[:, None] * a0[None, :] + s[:, None] * aq[None, :]
     out = (scale * amp) * np.exp(1j * (th0[None, :] + s[:, None] * turn[None, :]))
     st = _translation_progress(s, ph.translation)

@@ -244,3 +244,54 @@ def test_cast_of_a_pure_translation():
     np.testing.assert_allclose(out[3], cast + move, atol=1e-12)
     s = np.array([0, 0, 0, 1, 1, 1, 1])
     np.testing.assert_allclose(out.mean(axis=1), z0.mean() + s * move, atol=1e-12)
+
+
+# ----------------------------------------------------- polar: negligible components (§13)
+
+
+@st.composite
+def sparse_shape(draw, n):
+    """A shape whose spectrum has exact zeros (as presets and low-passed shapes do)."""
+    rng = np.random.default_rng(draw(SEEDS))
+    c = np.zeros(n, dtype=complex)
+    live = rng.random(n) < draw(st.floats(0.05, 0.6))
+    live[1] = True
+    c[live] = rng.uniform(0.1, 3.0, live.sum()) * np.exp(2j * np.pi * rng.random(live.sum()))
+    c[0] = 2 * (rng.normal() + 1j * rng.normal())
+    return synthesize(c)
+
+
+@settings(max_examples=100, deadline=None)
+@given(data=st.data(), n=st.integers(3, 128), frames=st.integers(1, 20),
+       shift=st.complex_numbers(max_magnitude=1e-15), which=st.sampled_from([0, 1]))
+def test_polar_translation_by_1e15_moves_no_frame(data, n, frames, shift, which):
+    z0, zq = data.draw(sparse_shape(n)), data.draw(sparse_shape(n))
+    base = interpolate(z0, zq, frames, "polar")
+    moved = (interpolate(z0 + shift, zq, frames, "polar") if which == 0
+             else interpolate(z0, zq + shift, frames, "polar"))
+    assert np.abs(moved - base).max() <= 1e-12
+
+
+@pytest.mark.parametrize(("a", "b"), [("circle@64", "star:5@64"), ("heart@64", "circle@64"),
+                                      ("polygon:6@64", "star:5@64")])
+def test_polar_presets_ignore_a_tiny_translation(a, b):
+    z0, zq = preset(a), preset(b)
+    base = interpolate(z0, zq, 10, "polar")
+    assert np.abs(interpolate(z0 + 1e-15, zq, 10, "polar") - base).max() <= 1e-12
+    assert np.abs(interpolate(z0, zq + 1e-15j, 10, "polar") - base).max() <= 1e-12
+
+
+def test_polar_negligible_component_takes_the_other_ends_phase():
+    n = 16
+    c0 = np.zeros(n, dtype=complex)
+    cq = np.zeros(n, dtype=complex)
+    c0[1] = cq[1] = 2.0
+    c0[3] = 1e-12 * np.exp(2.0j)  # below τ·max|c0| = 2e-9: no phase of its own
+    cq[3] = 0.5 * np.exp(-1.0j)
+    c0[5] = 0.4 * np.exp(0.3j)  # and this one shrinks to (near) nothing without spinning
+    cq[5] = 1e-13 * np.exp(-2.5j)
+    seq = interpolate_descriptors(c0, cq, 8, "polar")
+    np.testing.assert_allclose(np.angle(seq[1:, 3]), -1.0, atol=1e-12)
+    np.testing.assert_allclose(np.angle(seq[:-1, 5]), 0.3, atol=1e-12)
+    np.testing.assert_allclose(np.abs(seq[:, 3]),
+                               np.abs(c0[3]) + np.linspace(0, 1, 9) * (0.5 - np.abs(c0[3])))
