@@ -16,7 +16,7 @@ import scipy.fft as sfft
 
 from .descriptors import descriptors, hfs_order, lowpass
 from .laws import check_ratio, progress
-from .modes import MODES, PHASE_MODES
+from .modes import MODE_TABLE, MODES, PHASE_MODES, mode_spec
 
 __all__ = [
     "MODES",
@@ -329,6 +329,11 @@ _OPTIONS = {
 }
 
 
+def _check_n(n: int, what: str) -> None:
+    if n < 3:
+        raise ValueError(f"{what} need at least 3 vertices (N >= 3, MATH.md §1), got N = {n}")
+
+
 def _parse(frames, mode, options):
     unknown = set(options) - _OPTIONS
     if unknown:
@@ -349,7 +354,14 @@ def _parse(frames, mode, options):
     _check_choice("translation", base.translation, _TRANSLATIONS)
     _check_choice("substitution order", base.order, _ORDERS)
     _check_choice("alpha", base.alpha, _ALPHAS)
-    _check_choice("synthesis", options.get("synthesis", "batched"), _SYNTHESIS)
+    synthesis = options.get("synthesis", "batched")
+    _check_choice("synthesis", synthesis, _SYNTHESIS)
+    if synthesis != "batched" and "synthesis" not in mode_spec(mode).params:
+        able = [m.name for m in MODE_TABLE if "synthesis" in m.params]
+        raise ValueError(
+            f"synthesis={synthesis!r} only applies to mode {' or '.join(map(repr, able))}, "
+            f"not {mode!r}"
+        )
     progress(frames, base.law, base.ratio, base.points)  # validate the law early
     return frames, base
 
@@ -385,6 +397,7 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
     cq = np.asarray(cq, dtype=complex)
     if c0.shape != cq.shape or c0.ndim != 1:
         raise ValueError(f"both spectra need the same N, got {c0.shape} and {cq.shape}")
+    _check_n(c0.size, "the spectra")
     frames, base = _parse(frames, mode, options)
     if mode != "cast":
         out = _phase_spectra(c0, cq, frames, base)
@@ -430,6 +443,7 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         raise ValueError(
             f"both shapes need the same number of vertices, got {z0.shape} and {zq.shape}"
         )
+    _check_n(z0.size, "the shapes")
     frames, base = _parse(frames, mode, options)
     n = z0.size
     if mode == "linear" and base.translation == "law":

@@ -64,6 +64,8 @@ def test_first_and_last_frames_are_the_key_shapes_exactly(
     seed, n, frames, mode, opts, translation, synthesis
 ):
     z0, zq = random_z(seed, n), random_z(seed + 1, n)
+    if mode != "hfs":
+        synthesis = "batched"  # the incremental update is HFS's own
     out = interpolate(z0, zq, frames, mode, translation=translation, synthesis=synthesis, **opts)
     assert out.shape == (frames + 1, n)
     assert np.array_equal(out[0], z0)
@@ -221,8 +223,8 @@ def test_interpolate_rejects_mismatched_shapes_and_bad_options():
             interpolate(z, z, 5, "hfs", **{name: bad})
 
 
-@pytest.mark.parametrize("mode", ["linear", "hfs", "polar"])
-@pytest.mark.parametrize("synthesis", ["batched", "incremental"])
+@pytest.mark.parametrize(("mode", "synthesis"), [("linear", "batched"), ("hfs", "batched"),
+                                                  ("hfs", "incremental"), ("polar", "batched")])
 def test_a_pure_translation_moves_the_shape_rigidly(mode, synthesis):
     """D = 0 (the same shape elsewhere): every frame is the shape, moved by s(q)·Δ."""
     z0 = preset("heart", 32)
@@ -295,3 +297,34 @@ def test_polar_negligible_component_takes_the_other_ends_phase():
     np.testing.assert_allclose(np.angle(seq[:-1, 5]), 0.3, atol=1e-12)
     np.testing.assert_allclose(np.abs(seq[:, 3]),
                                np.abs(c0[3]) + np.linspace(0, 1, 9) * (0.5 - np.abs(c0[3])))
+
+
+# ------------------------------------------------------------------ refused input (§1, §9)
+
+
+@pytest.mark.parametrize("n", [0, 1, 2])
+@pytest.mark.parametrize("mode", ["linear", "hfs", "cast", "polar"])
+def test_fewer_than_three_vertices_are_refused(n, mode):
+    z = np.exp(2j * np.pi * np.arange(n) / max(n, 1))
+    with pytest.raises(ValueError, match="at least 3 vertices"):
+        interpolate(z, 2 * z, 6, mode)
+    with pytest.raises(ValueError, match="at least 3 vertices"):
+        interpolate_descriptors(z, 2 * z, 6, mode)
+
+
+@given(n=st.integers(3, 40), mode=st.sampled_from(["linear", "hfs", "cast", "polar"]))
+@settings(max_examples=30, deadline=None)
+def test_three_vertices_and_more_are_accepted(n, mode):
+    z = np.exp(2j * np.pi * np.arange(n) / n)
+    out = interpolate(z, 2 * z + 1, 6, mode)
+    assert out.shape == (7, n) and np.array_equal(out[-1], 2 * z + 1)
+
+
+@pytest.mark.parametrize("mode", ["linear", "cast", "polar"])
+def test_incremental_synthesis_is_hfs_only(mode):
+    z = preset("circle@16")
+    with pytest.raises(ValueError, match="only applies to mode 'hfs'"):
+        interpolate(z, 2 * z, 6, mode, synthesis="incremental")
+    # the default is accepted everywhere
+    assert interpolate(z, 2 * z, 6, mode, synthesis="batched").shape == (7, 16)
+    assert interpolate(z, 2 * z, 6, "hfs", synthesis="incremental").shape == (7, 16)
