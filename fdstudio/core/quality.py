@@ -5,6 +5,11 @@ that cross themselves. Everything works on a sequence ``frames`` of shape (F, N)
 (complex vertices, one closed polygon a row) and is vectorised over frames where the
 maths allows; :func:`self_intersections` is an x-sweep over segment bounding boxes, so
 a smooth 4096-vertex frame costs a few milliseconds, not the N² of testing every pair.
+
+:func:`sequence_score` rates a whole sequence in one number set (crossing frames, total
+crossings, area deviation, smoothness) — what ``auto`` ranks candidates by. It takes a
+compound layout too: ``offsets`` splits the N columns into contours, and crossings
+between contours count.
 """
 
 from __future__ import annotations
@@ -22,6 +27,9 @@ __all__ = [
     "progress_distances",
     "step_distances",
     "frame_quality",
+    "SequenceScore",
+    "crossing_counts",
+    "sequence_score",
 ]
 
 #: Candidate segment pairs tested at once (bounds memory: ~80 bytes a pair).
@@ -191,3 +199,175 @@ def frame_quality(frames, crossings: bool = True, stride: int = 1) -> FrameQuali
         else np.full(z.shape[0], -1, dtype=np.int64)
     )
     return FrameQuality(areas(z), perimeters(z), cross, d0, d1, total, step_distances(z))
+
+
+# --------------------------------------------------------------------- whole sequences
+
+
+def _layout(n: int, offsets) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(offsets, next vertex, contour of each vertex, contour length of each vertex)."""
+    if offsets is None:
+        off = np.array([0, n], dtype=np.int64)
+    else:
+        raw = np.asarray(offsets)
+        if raw.ndim != 1 or raw.size < 2 or not np.issubdtype(raw.dtype, np.integer):
+            raise ValueError("offsets must be a 1-D array of whole numbers [0, …, N]")
+        off = raw.astype(np.int64)
+        if off[0] != 0 or off[-1] != n or np.any(np.diff(off) < 1):
+            raise ValueError(
+                f"offsets must rise from 0 to N = {n}, each contour at least one vertex"
+            )
+    sizes = np.diff(off)
+    contour = np.repeat(np.arange(sizes.size), sizes)
+    nxt = np.arange(1, n + 1)
+    nxt[off[1:] - 1] = off[:-1]
+    return off, nxt, contour, sizes[contour]
+
+
+def crossing_counts(frames, offsets=None) -> np.ndarray:
+    """Proper crossings of every frame, shape (F,), all frames in one sweep.
+
+    A crossing is a pair of edges that meet, edges half-open ``[z_i, z_next(i))`` as in
+    :func:`self_intersections` (a crossing at a vertex counts once, collinear overlaps and
+    two edges sharing a vertex do not count). Within a contour the two edges must not be
+    neighbours; edges of two different contours (``offsets``, see :func:`sequence_score`)
+    always count. With ``offsets`` None, row ``f`` gives ``self_intersections(frames[f])``.
+
+    One x-sweep over the bounding boxes of every edge of every frame: frame f's boxes are
+    moved to their own slot of the sweep axis (only to find candidate pairs; the exact
+    test uses the vertices themselves), so the whole sequence costs one sort.
+    """
+    z = _frames(frames)
+    nf, n = z.shape
+    out = np.zeros(nf, dtype=np.int64)
+    if n < 2 or nf == 0:
+        return out
+    _, nxt, contour, length = _layout(n, offsets)
+    a = z
+    b = z[:, nxt]
+    x0 = np.minimum(a.real, b.real)
+    x1 = np.maximum(a.real, b.real)
+    y0 = np.minimum(a.imag, b.imag).ravel()
+    y1 = np.maximum(a.imag, b.imag).ravel()
+    if not (np.all(np.isfinite(x0)) and np.all(np.isfinite(x1))):
+        raise ValueError("frames must be finite")
+    lo = x0.min(axis=1, keepdims=True)
+    span = float((x1 - lo).max())
+    width = 2.0 * span + 1.0
+    slot = np.arange(nf, dtype=float)[:, None] * width
+    # the sweep keys carry rounding of about ε·F·width; widen each box by far more, so no
+    # candidate pair is lost (extra candidates are filtered by the exact test)
+    pad = 1e-12 * nf * width
+    k0 = ((x0 - lo) + slot).ravel()
+    k1 = ((x1 - lo) + slot).ravel() + pad
+    total = nf * n
+    order = np.argsort(k0, kind="stable")
+    xs = k0[order]
+    end = np.searchsorted(xs, k1[order], side="right")
+    counts = np.maximum(end - np.arange(1, total + 1), 0)
+    if not counts.any():
+        return out
+    af = a.ravel()
+    bf = b.ravel()
+    cum = np.cumsum(counts)
+    pos = 0
+    while pos < total:
+        base = cum[pos - 1] if pos else 0
+        stop = int(np.searchsorted(cum, base + _CHUNK, side="right"))
+        stop = min(max(stop, pos + 1), total)
+        c = counts[pos:stop]
+        m = int(c.sum())
+        if m:
+            p_pos = np.repeat(np.arange(pos, stop), c)
+            offs = np.arange(m) - np.repeat(np.cumsum(c) - c, c)
+            gi = order[p_pos]
+            gj = order[p_pos + 1 + offs]
+            keep = (y0[gi] <= y1[gj]) & (y0[gj] <= y1[gi])
+            gi, gj = gi[keep], gj[keep]
+            fi, ei = np.divmod(gi, n)
+            fj, ej = np.divmod(gj, n)
+            same = contour[ei] == contour[ej]
+            d = np.abs(ei - ej)
+            neighbour = same & ((d == 1) | (d == length[ei] - 1))
+            keep = (fi == fj) & ~neighbour & (ei != ej)
+            gi, gj, fi = gi[keep], gj[keep], fi[keep]
+            if gi.size:
+                p, r = af[gi], bf[gi] - af[gi]
+                q, sv = af[gj], bf[gj] - af[gj]
+                den = _cross(r, sv)
+                qp = q - p
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    t = _cross(qp, sv) / den
+                    u = _cross(qp, r) / den
+                hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
+                out += np.bincount(fi[hit], minlength=nf)
+        pos = stop
+    return out
+
+
+class SequenceScore(NamedTuple):
+    """How good a sequence of frames is, as ``auto`` ranks it (smaller is better in all).
+
+    crossing_frames : in-between frames (1 … Q − 1) with at least one proper crossing.
+    crossings : the crossings of those in-between frames, summed.
+    area_deviation : ``max_q |A(q) − A_blend(q)| / max(|A(0)|, |A(Q)|, 1e-9·L²)``, where
+        ``A`` is the signed area (all contours summed), ``A_blend(q) = (1 − s)·A(0) +
+        s·A(Q)`` the straight blend of the end areas at the progress ``s`` (q/Q unless
+        given), and ``L`` the largest width or height of any frame (so flat ends, of
+        area 0 to rounding, do not divide by rounding).
+    smoothness : the largest mean vertex step ``mean_i |z_q[i] − z_{q−1}[i]|`` over the
+        mean of those steps; 1 is perfectly even, and 1 when nothing moves.
+    frame_crossings : crossings of every frame, shape (Q + 1,), the ends included.
+    """
+
+    crossing_frames: int
+    crossings: int
+    area_deviation: float
+    smoothness: float
+    frame_crossings: np.ndarray
+
+    def key(self) -> tuple[int, float, float]:
+        """The ranking: crossing frames, then area deviation, then smoothness."""
+        return (self.crossing_frames, self.area_deviation, self.smoothness)
+
+
+def sequence_score(frames, offsets=None, s=None) -> SequenceScore:
+    """Score a sequence of frames (Q + 1, N): crossings, area deviation, smoothness.
+
+    Parameters
+    ----------
+    frames : complex array (Q + 1, N), frame 0 and frame Q the two end shapes.
+    offsets : optional int array ``[0, …, N]``: contour j is columns
+        ``offsets[j]:offsets[j + 1]`` (a compound shape, every frame the same layout).
+        None is one contour. Crossings between contours count as crossings.
+    s : optional progress ``s(q)`` (Q + 1,) for the blend of the end areas; q/Q if None.
+
+    Returns
+    -------
+    SequenceScore ; see its fields. :func:`crossing_counts` does the crossings.
+    """
+    z = _frames(frames)
+    nf, n = z.shape
+    if nf < 2:
+        raise ValueError("a sequence needs at least two frames (Q >= 1)")
+    _, nxt, _, _ = _layout(n, offsets)
+    per = crossing_counts(z, offsets)
+    inner = per[1:-1]
+    w = z[:, nxt]
+    area = 0.5 * (z.real * w.imag - w.real * z.imag).sum(axis=1)
+    if s is None:
+        t = np.linspace(0.0, 1.0, nf)
+    else:
+        t = np.asarray(s, dtype=float)
+        if t.shape != (nf,):
+            raise ValueError(f"s must have one value a frame ({nf}), got shape {t.shape}")
+    blend = (1.0 - t) * area[0] + t * area[-1]
+    extent = max(float(np.ptp(z.real)), float(np.ptp(z.imag)))
+    scale = max(abs(area[0]), abs(area[-1]), 1e-9 * extent * extent)
+    dev = float(np.abs(area - blend).max())
+    if scale > 0:
+        dev /= scale
+    step = np.abs(np.diff(z, axis=0)).mean(axis=1)
+    mean_step = float(step.mean())
+    smooth = float(step.max() / mean_step) if mean_step > 0 else 1.0
+    return SequenceScore(int(np.count_nonzero(inner)), int(inner.sum()), dev, smooth, per)

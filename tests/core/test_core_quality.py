@@ -152,3 +152,138 @@ def test_frame_quality_bundle():
 def test_rejects_bad_shapes():
     with pytest.raises(ValueError):
         qual.areas(np.zeros((2, 3, 4), dtype=complex))
+
+
+# ------------------------------------------------------------- whole-sequence score
+
+
+def _brute_layout_crossings(z: np.ndarray, offsets) -> int:
+    """Every pair of edges of a (compound) frame, one by one; neighbours in a contour skipped."""
+    edges = []
+    for j in range(len(offsets) - 1):
+        lo, hi = offsets[j], offsets[j + 1]
+        m = hi - lo
+        for i in range(m):
+            edges.append((j, i, m, z[lo + i], z[lo + (i + 1) % m]))
+    count = 0
+    for x in range(len(edges)):
+        for y in range(x + 1, len(edges)):
+            ca, ia, ma, pa, pb = edges[x]
+            cb, ib, _, qa, qb = edges[y]
+            if ca == cb and (abs(ia - ib) == 1 or abs(ia - ib) == ma - 1):
+                continue
+            r, s = pb - pa, qb - qa
+            den = r.real * s.imag - r.imag * s.real
+            if den == 0:
+                continue
+            qp = qa - pa
+            t = (qp.real * s.imag - qp.imag * s.real) / den
+            u = (qp.real * r.imag - qp.imag * r.real) / den
+            count += 0 <= t < 1 and 0 <= u < 1
+    return count
+
+
+@st.composite
+def compound_frames(draw):
+    sizes = draw(st.lists(st.integers(1, 12), min_size=1, max_size=4))
+    offsets = np.concatenate(([0], np.cumsum(sizes)))
+    n = int(offsets[-1])
+    nf = draw(st.integers(2, 6))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    if draw(st.booleans()):
+        z = rng.normal(size=(nf, n)) + 1j * rng.normal(size=(nf, n))
+    else:  # small integer grid: ties, touching vertices, collinear edges
+        z = rng.integers(0, 4, (nf, n)) + 1j * rng.integers(0, 4, (nf, n)) + 0.0j
+    return z, offsets
+
+
+@settings(max_examples=200, deadline=None)
+@given(compound_frames())
+def test_crossing_counts_agree_with_brute_force(case):
+    z, offsets = case
+    got = qual.crossing_counts(z, offsets)
+    want = [_brute_layout_crossings(f, offsets) for f in z]
+    np.testing.assert_array_equal(got, want)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.integers(2, 8), st.integers(3, 40), st.integers(0, 2**31 - 1))
+def test_one_contour_is_self_intersections(nf, n, seed):
+    rng = np.random.default_rng(seed)
+    z = rng.normal(size=(nf, n)) + 1j * rng.normal(size=(nf, n))
+    want = [qual.self_intersections(f) for f in z]
+    np.testing.assert_array_equal(qual.crossing_counts(z), want)
+    np.testing.assert_array_equal(qual.crossing_counts(z, [0, n]), want)
+
+
+@settings(max_examples=100, deadline=None)
+@given(compound_frames(), st.booleans())
+def test_sequence_score_against_plain_loops(case, with_s):
+    z, offsets = case
+    nf = z.shape[0]
+    s = np.sort(np.random.default_rng(nf).random(nf)) if with_s else None
+    sc = qual.sequence_score(z, offsets, s=s)
+    per = [_brute_layout_crossings(f, offsets) for f in z]
+    assert sc.crossing_frames == sum(1 for c in per[1:-1] if c > 0)
+    assert sc.crossings == sum(per[1:-1])
+    area = []
+    for f in z:
+        tot = 0.0
+        for j in range(len(offsets) - 1):
+            c = f[offsets[j]:offsets[j + 1]]
+            nx = np.roll(c, -1)
+            tot += 0.5 * sum(c[i].real * nx[i].imag - nx[i].real * c[i].imag
+                             for i in range(c.size))
+        area.append(tot)
+    t = np.linspace(0, 1, nf) if s is None else s
+    dev = max(abs(area[q] - ((1 - t[q]) * area[0] + t[q] * area[-1])) for q in range(nf))
+    extent = max(z.real.max() - z.real.min(), z.imag.max() - z.imag.min())
+    scale = max(abs(area[0]), abs(area[-1]), 1e-9 * extent**2)
+    assert sc.area_deviation == pytest.approx(dev / scale if scale > 0 else dev,
+                                              rel=1e-6, abs=1e-9)
+    steps = [np.mean([abs(z[q, i] - z[q - 1, i]) for i in range(z.shape[1])])
+             for q in range(1, nf)]
+    want = max(steps) / np.mean(steps) if np.mean(steps) > 0 else 1.0
+    assert sc.smoothness == pytest.approx(want, rel=1e-9)
+    assert sc.key() == (sc.crossing_frames, sc.area_deviation, sc.smoothness)
+
+
+def _square(centre, half=1.0):
+    return centre + half * np.array([-1 - 1j, 1 - 1j, 1 + 1j, -1 + 1j])
+
+
+def test_crossings_between_contours_count():
+    off = [0, 4, 8]
+    overlapping = np.concatenate((_square(0), _square(1 + 1j)))
+    disjoint = np.concatenate((_square(0), _square(5)))
+    nested = np.concatenate((_square(0, 2.0), _square(0, 1.0)[::-1]))
+    frames = np.stack((disjoint, overlapping, nested, disjoint))
+    np.testing.assert_array_equal(qual.crossing_counts(frames, off), [0, 2, 0, 0])
+    sc = qual.sequence_score(frames, off)
+    assert sc.crossing_frames == 1 and sc.crossings == 2
+    # as one contour the same vertices are a different polygon
+    assert qual.crossing_counts(frames[1:2])[0] == _brute_crossings(overlapping)
+
+
+def test_linear_blend_of_a_scaled_shape_has_the_area_of_the_law():
+    z0 = preset("circle@64")
+    frames = interpolate(z0, 2 * z0, 10, "linear")
+    sc = qual.sequence_score(frames)
+    # areas go as (1 + s)², not straight: the deviation is the known quadratic bump
+    s = np.linspace(0, 1, 11)
+    a0 = qual.areas(z0)[0]
+    want = np.max(np.abs((1 + s) ** 2 * a0 - ((1 - s) * a0 + s * 4 * a0))) / (4 * a0)
+    assert sc.area_deviation == pytest.approx(want, rel=1e-9)
+    assert sc.smoothness == pytest.approx(1.0)
+    assert sc.crossing_frames == 0
+
+
+@pytest.mark.parametrize("offsets", [[0, 5], [1, 8], [0, 4, 3, 8], [0.0, 8.0], [[0, 8]], [0]])
+def test_bad_offsets_are_refused(offsets):
+    with pytest.raises(ValueError, match="offsets"):
+        qual.sequence_score(np.zeros((3, 8), dtype=complex), offsets)
+
+
+def test_score_needs_two_frames():
+    with pytest.raises(ValueError, match="two frames"):
+        qual.sequence_score(np.zeros((1, 8), dtype=complex))
