@@ -1,0 +1,933 @@
+"""Compound shapes: several closed contours with holes, matched and interpolated (MATH.md §14, §16).
+
+A :class:`Shape` is a list of closed contours filled by the non-zero winding rule, kept in a
+normal form: outer contours run counter-clockwise, holes clockwise, and a hole is a contour
+inside an odd number of others. Interpolating two shapes is done pair by pair: contours are
+matched (:func:`match_contours`), the vertex budget is split by perimeter (:func:`budget`),
+each pair is brought to one N with one direction and a matched start vertex (or resampled
+so that its pins coincide, §16), and every mode of :func:`fdstudio.core.interpolate.interpolate`
+runs per pair. A contour without a partner grows from, or shrinks to, a point.
+
+Frames of a compound shape are one complex array (F, N_total); contour j of every frame is
+``frames[:, offsets[j]:offsets[j + 1]]`` and ``holes[j]`` says whether it is a hole.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import NamedTuple
+
+import numpy as np
+import scipy.fft as sfft
+from scipy.optimize import linear_sum_assignment
+
+from .curves import CurveError, clean, resample, reverse, signed_area
+from .interpolate import interpolate
+
+__all__ = [
+    "MIN_CONTOUR_POINTS",
+    "Shape",
+    "MatchedPair",
+    "CompoundFrames",
+    "CompoundQuality",
+    "match_contours",
+    "pair_weights",
+    "budget",
+    "pin_resample",
+    "match_shapes",
+    "interpolate_matched",
+    "interpolate_shapes",
+    "contour_areas",
+    "filled_areas",
+    "compound_perimeters",
+    "crossings",
+    "crossing_counts",
+    "compound_quality",
+]
+
+#: The fewest vertices a contour gets from the budget (MATH.md §14).
+MIN_CONTOUR_POINTS = 16
+
+#: Vertices of the arc-length resampling used only to compare contours' shapes in matching.
+_MATCH_SAMPLES = 32
+
+#: Vertices of each contour tested for nesting (the majority decides, so one vertex lying
+#: on another contour's outline cannot flip the answer).
+_NEST_SAMPLES = 7
+
+#: Added to a forbidden pairing's cost so the assignment avoids it (a forbidden pair the
+#: assignment still returns is dropped: both contours become unmatched).
+_FORBIDDEN = 1e9
+
+_FILL_RULES = ("nonzero", "evenodd")
+
+
+# -- geometry helpers ------------------------------------------------------------------
+
+
+def _winding(points: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Winding number of closed polygon ``z`` around each of ``points`` (crossing rule)."""
+    p = np.asarray(points, dtype=complex)[:, None]
+    a = z[None, :]
+    b = np.roll(z, -1)[None, :]
+    left = (b.real - a.real) * (p.imag - a.imag) - (p.real - a.real) * (b.imag - a.imag)
+    up = (a.imag <= p.imag) & (b.imag > p.imag) & (left > 0)
+    down = (b.imag <= p.imag) & (a.imag > p.imag) & (left < 0)
+    return up.sum(axis=1) - down.sum(axis=1)
+
+
+def _samples(z: np.ndarray) -> np.ndarray:
+    idx = np.unique(np.linspace(0, z.size, _NEST_SAMPLES, endpoint=False).astype(np.int64))
+    return z[idx]
+
+
+def _mode(values: np.ndarray) -> int:
+    vals, counts = np.unique(values, return_counts=True)
+    return int(vals[np.argmax(counts)])
+
+
+def _bbox(z: np.ndarray) -> tuple[float, float, float, float]:
+    return float(z.real.min()), float(z.imag.min()), float(z.real.max()), float(z.imag.max())
+
+
+def _contains_box(outer, inner) -> bool:
+    return outer[0] <= inner[0] and outer[1] <= inner[1] and outer[2] >= inner[2] and (
+        outer[3] >= inner[3]
+    )
+
+
+def _nesting(contours: Sequence[np.ndarray]) -> tuple[list[list[int]], list[dict[int, int]]]:
+    """For each contour: the others containing it, and their winding numbers around it.
+
+    Contour j contains contour i when most of i's sampled vertices lie inside j (winding
+    number ≠ 0); only j whose bounding box holds i's and whose area is larger are tested.
+    """
+    boxes = [_bbox(z) for z in contours]
+    area = [abs(float(signed_area(z))) for z in contours]
+    samples = [_samples(z) for z in contours]
+    inside: list[list[int]] = [[] for _ in contours]
+    winds: list[dict[int, int]] = [{} for _ in contours]
+    for i in range(len(contours)):
+        for j in range(len(contours)):
+            if i == j or area[j] <= area[i] or not _contains_box(boxes[j], boxes[i]):
+                continue
+            w = _winding(samples[i], contours[j])
+            if np.count_nonzero(w) * 2 > w.size:
+                inside[i].append(j)
+                winds[i][j] = _mode(w[w != 0])
+    return inside, winds
+
+
+def _oriented(z: np.ndarray, hole: bool) -> np.ndarray:
+    a = float(signed_area(z))
+    if (a < 0) != hole and a != 0:
+        z = reverse(z)
+    return z
+
+
+def _area_centroid(z: np.ndarray) -> complex:
+    zn = np.roll(z, -1)
+    cr = np.imag(np.conj(z) * zn)
+    a = cr.sum()
+    scale = float(np.abs(z - z.mean()).max()) ** 2
+    if abs(a) <= 1e-12 * max(scale, 1e-300):
+        return complex(z.mean())
+    return complex(((z + zn) * cr).sum() / (3.0 * a))
+
+
+# -- the shape ---------------------------------------------------------------------------
+
+
+class Shape:
+    """One or more closed contours, filled by the non-zero winding rule (MATH.md §14).
+
+    The contours are kept in normal form: each is cleaned (:func:`fdstudio.core.clean`),
+    outer contours run counter-clockwise and holes clockwise (a contour running the other
+    way is reversed, keeping its vertex 0). ``Shape`` is immutable; its arrays are
+    read-only.
+
+    Parameters
+    ----------
+    contours : sequence of closed polygons (complex (N,) or real (N, 2) each).
+    holes : which contours are holes; by default a contour inside an odd number of others
+        (see :meth:`from_contours` with ``fill_rule="evenodd"``).
+    """
+
+    __slots__ = ("_contours", "_holes", "_cache")
+
+    def __init__(self, contours: Sequence, holes: Sequence[bool] | None = None) -> None:
+        cleaned = [clean(z) for z in contours]
+        if not cleaned:
+            raise CurveError("a shape needs at least one contour")
+        if holes is None:
+            inside, _ = _nesting(cleaned)
+            holes = [len(s) % 2 == 1 for s in inside]
+        holes = tuple(bool(h) for h in holes)
+        if len(holes) != len(cleaned):
+            raise CurveError(f"{len(cleaned)} contours but {len(holes)} hole flags")
+        if all(holes):
+            raise CurveError("a shape needs at least one outer contour (all are holes)")
+        out = []
+        for z, h in zip(cleaned, holes, strict=True):
+            z = np.array(_oriented(z, h), dtype=complex)
+            z.flags.writeable = False
+            out.append(z)
+        object.__setattr__(self, "_contours", tuple(out))
+        object.__setattr__(self, "_holes", holes)
+        object.__setattr__(self, "_cache", {})
+
+    def __setattr__(self, name, value):
+        raise AttributeError("Shape is immutable")
+
+    @classmethod
+    def single(cls, z) -> Shape:
+        """A shape of one outer contour (a clockwise ``z`` is reversed, keeping vertex 0)."""
+        return cls([z], [False])
+
+    @classmethod
+    def from_contours(cls, contours: Sequence, fill_rule: str = "nonzero") -> Shape:
+        """Normalise contours as drawn, with their fill rule, into a :class:`Shape`.
+
+        ``"evenodd"``: a contour inside an odd number of others is a hole, whatever its
+        direction. ``"nonzero"`` (SVG's default): the winding number ``w`` of the other
+        contours just outside a contour and its own direction ``o = ±1`` decide —
+        ``w = 0`` makes it an outer (its inside is filled), ``w + o = 0`` a hole; a
+        contour with the fill on both sides (say a second counter-clockwise contour
+        inside a counter-clockwise one) bounds nothing and is dropped, as it changes
+        nothing in the fill. Containment is decided by most of a contour's sampled
+        vertices, so a vertex touching another outline does not flip it.
+        """
+        if fill_rule not in _FILL_RULES:
+            raise CurveError(f"unknown fill rule {fill_rule!r}; choose nonzero or evenodd")
+        cleaned = [clean(z) for z in contours]
+        if not cleaned:
+            raise CurveError("a shape needs at least one contour")
+        if fill_rule == "evenodd":
+            return cls(cleaned, None)
+        inside, winds = _nesting(cleaned)
+        keep = []
+        for i, z in enumerate(cleaned):
+            o = 1 if float(signed_area(z)) > 0 else -1
+            # one sample point of z: the winding of the contours around it
+            w = sum(winds[i][j] for j in inside[i])
+            if w == 0 or w + o == 0:
+                keep.append(i)
+        if not keep:
+            raise CurveError("no contour bounds a filled region")
+        kept = [cleaned[i] for i in keep]
+        return cls(kept, None)
+
+    # -- properties -----------------------------------------------------------------------
+    @property
+    def contours(self) -> tuple[np.ndarray, ...]:
+        """The contours, each a read-only complex array (N_j,)."""
+        return self._contours
+
+    @property
+    def holes(self) -> tuple[bool, ...]:
+        """Whether each contour is a hole."""
+        return self._holes
+
+    def __len__(self) -> int:
+        return len(self._contours)
+
+    @property
+    def offsets(self) -> np.ndarray:
+        """C + 1 ints: contour j is ``points[offsets[j]:offsets[j + 1]]``."""
+        return np.concatenate(([0], np.cumsum([z.size for z in self._contours]))).astype(np.int64)
+
+    @property
+    def points(self) -> np.ndarray:
+        """Every contour's vertices, one after the other (see :attr:`offsets`)."""
+        return np.concatenate(self._contours)
+
+    @property
+    def areas(self) -> np.ndarray:
+        """Signed area of each contour (positive for outers, negative for holes)."""
+        return np.array([float(signed_area(z)) for z in self._contours])
+
+    @property
+    def filled_area(self) -> float:
+        """The filled area: outers minus holes."""
+        return float(self.areas.sum())
+
+    @property
+    def perimeters(self) -> np.ndarray:
+        """Length of each contour."""
+        return np.array([float(np.abs(np.roll(z, -1) - z).sum()) for z in self._contours])
+
+    def parents(self) -> tuple[int | None, ...]:
+        """For each contour, the innermost contour containing it (None at the top level)."""
+        if "parents" not in self._cache:
+            inside, _ = _nesting(self._contours)
+            area = np.abs(self.areas)
+            self._cache["parents"] = tuple(
+                min(s, key=lambda j: area[j]) if s else None for s in inside
+            )
+        return self._cache["parents"]
+
+    def box(self) -> tuple[complex, float]:
+        """Centre and size (the larger side) of the bounding box of every contour."""
+        pts = self.points
+        x0, y0, x1, y1 = _bbox(pts)
+        size = max(x1 - x0, y1 - y0)
+        return complex((x0 + x1) / 2, (y0 + y1) / 2), (size if size > 0 else 1.0)
+
+    def _features(self):
+        """Centroids and areas in box units, and unit-RMS spectra of each contour."""
+        if "features" not in self._cache:
+            centre, size = self.box()
+            cen = np.array([_area_centroid(z) for z in self._contours])
+            area = np.abs(self.areas) / size**2
+            m = _MATCH_SAMPLES
+            norm = np.empty((len(self), m), dtype=complex)
+            for j, z in enumerate(self._contours):
+                r = resample(z, m)
+                r = r - r.mean()
+                rms = float(np.sqrt(np.mean(np.abs(r) ** 2)))
+                norm[j] = r / rms if rms > 0 else r
+            self._cache["features"] = ((cen - centre) / size, area, sfft.fft(norm, axis=-1))
+        return self._cache["features"]
+
+    def __repr__(self) -> str:
+        sizes = ", ".join(f"{z.size}{'h' if h else ''}" for z, h in zip(self._contours,
+                                                                       self._holes, strict=True))
+        return f"Shape([{sizes}])"
+
+
+# -- matching ----------------------------------------------------------------------------
+
+
+def _cost(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray) -> np.ndarray:
+    """MATH.md §14 cost of pairing contours ``ia`` of A with ``ib`` of B."""
+    ca, aa, fa = a._features()
+    cb, ab, fb = b._features()
+    ca, aa, fa = ca[ia], aa[ia], fa[ia]
+    cb, ab, fb = cb[ib], ab[ib], fb[ib]
+    centroid = np.abs(ca[:, None] - cb[None, :])
+    with np.errstate(divide="ignore"):
+        logratio = np.abs(np.log(np.maximum(aa, 1e-300))[:, None]
+                          - np.log(np.maximum(ab, 1e-300))[None, :])
+    # best cyclic shift of each pair at once: Σ|a − b_{·+s}|² = 2M − 2 Re r(s) for unit-RMS
+    # contours, so the shape distance d (k ≠ 0) is 2 − 2 max_s Re r(s) / M (MATH.md §3, §11)
+    m = _MATCH_SAMPLES
+    r = sfft.ifft(np.conj(fa)[:, None, :] * fb[None, :, :], axis=-1)
+    shape = np.maximum(2.0 - 2.0 * r.real.max(axis=-1) / m, 0.0)
+    return centroid + logratio + shape
+
+
+def _check_pairs(a: Shape, b: Shape, pairs) -> list[tuple[int | None, int | None]]:
+    out: list[tuple[int | None, int | None]] = []
+    used_a: set[int] = set()
+    used_b: set[int] = set()
+    for p in pairs:
+        try:
+            i, j = p
+        except (TypeError, ValueError):
+            raise ValueError(f"a contour pair is (i, j), got {p!r}") from None
+        if i is None and j is None:
+            raise ValueError("a contour pair needs at least one contour")
+        for idx, n, used, side in ((i, len(a), used_a, "start"), (j, len(b), used_b, "end")):
+            if idx is None:
+                continue
+            if not isinstance(idx, int | np.integer) or not 0 <= idx < n:
+                raise ValueError(f"contour {idx!r} of the {side} shape does not exist "
+                                 f"(it has {n})")
+            if idx in used:
+                raise ValueError(f"contour {idx} of the {side} shape is paired twice")
+            used.add(int(idx))
+        if i is not None and j is not None and a.holes[i] != b.holes[j]:
+            raise ValueError(f"cannot pair contour {i} ({'hole' if a.holes[i] else 'outer'}) "
+                             f"with contour {j} ({'hole' if b.holes[j] else 'outer'}): "
+                             "holes pair with holes, outers with outers")
+        out.append((None if i is None else int(i), None if j is None else int(j)))
+    return out
+
+
+def match_contours(
+    a: Shape, b: Shape, pairs: Sequence[tuple[int | None, int | None]] | None = None
+) -> list[tuple[int | None, int | None]]:
+    """Pair the contours of A with those of B (MATH.md §14).
+
+    The cost of a pair adds the distance of the two centroids (each shape mapped to the
+    unit box: its bounding box centred, divided by its larger side), ``|log|`` of the ratio
+    of their areas (in the same units) and the shape distance of the two contours
+    normalised (32 vertices by arc length, centred, unit RMS radius, best start shift).
+    ``scipy.optimize.linear_sum_assignment`` minimises the total, outers with outers,
+    then holes with holes, a hole of A pairing only with a hole of B whose outer
+    (innermost containing contour) is the partner of its own.
+
+    Parameters
+    ----------
+    a, b : the two shapes.
+    pairs : pairs the user fixed, ``(i, j)``, ``(i, None)`` (contour i of A has no
+        partner) or ``(None, j)``; the other contours are matched automatically.
+
+    Returns
+    -------
+    list of ``(i or None, j or None)``: every contour of A once, in order (with its partner
+    or None), then the contours of B left without a partner.
+    """
+    fixed = _check_pairs(a, b, pairs or [])
+    partner_a: dict[int, int | None] = {}
+    partner_b: dict[int, int | None] = {}
+    for i, j in fixed:
+        if i is not None:
+            partner_a[i] = j
+        if j is not None:
+            partner_b[j] = i
+    pa, pb = a.parents(), b.parents()
+    for hole in (False, True):
+        ia = np.array([i for i in range(len(a)) if a.holes[i] == hole and i not in partner_a],
+                      dtype=np.int64)
+        ib = np.array([j for j in range(len(b)) if b.holes[j] == hole and j not in partner_b],
+                      dtype=np.int64)
+        if not ia.size or not ib.size:
+            continue
+        cost = _cost(a, b, ia, ib)
+        if hole:
+            # a hole's partner lies in its outer's partner
+            allowed = np.array([[pa[i] is not None and pb[j] is not None
+                                 and partner_a.get(pa[i]) == pb[j] for j in ib] for i in ia])
+            cost = np.where(allowed, cost, cost + _FORBIDDEN)
+        else:
+            allowed = np.ones(cost.shape, dtype=bool)
+        rows, cols = linear_sum_assignment(cost)
+        for r, c in zip(rows, cols, strict=True):
+            if allowed[r, c]:
+                partner_a[int(ia[r])] = int(ib[c])
+                partner_b[int(ib[c])] = int(ia[r])
+    out: list[tuple[int | None, int | None]] = [(i, partner_a.get(i)) for i in range(len(a))]
+    out += [(None, j) for j in range(len(b)) if partner_b.get(j) is None]
+    return out
+
+
+def matching_place(src: Shape, i: int, dst: Shape, parent_partner: int | None) -> complex:
+    """Where contour ``i`` of ``src`` grows from or shrinks to in ``dst`` (MATH.md §14).
+
+    The matching place is the area centroid of the contour carried from ``src``'s box to
+    ``dst``'s box (same relative place); when the contour's parent (the innermost contour
+    containing it) has a partner in ``dst`` and that place falls outside the partner, the
+    partner's vertex nearest to it is taken instead, so a hole stays within its outer.
+    """
+    ca, sa = src.box()
+    cb, sb = dst.box()
+    p = (_area_centroid(src.contours[i]) - ca) / sa * sb + cb
+    if parent_partner is not None:
+        z = dst.contours[parent_partner]
+        if _winding(np.array([p]), z)[0] == 0:
+            p = complex(z[int(np.argmin(np.abs(z - p)))])
+    return complex(p)
+
+
+# -- vertex budget -----------------------------------------------------------------------
+
+
+def pair_weights(a: Shape, b: Shape, pairs) -> np.ndarray:
+    """Each pair's mean share of the two shapes' total perimeters (a missing contour: 0)."""
+    la, lb = a.perimeters, b.perimeters
+    la, lb = la / la.sum(), lb / lb.sum()
+    return np.array([((la[i] if i is not None else 0.0) + (lb[j] if j is not None else 0.0)) / 2
+                     for i, j in pairs])
+
+
+def budget(weights, total: int, minimum: int = MIN_CONTOUR_POINTS) -> np.ndarray:
+    """Split ``total`` vertices over contour pairs in proportion to ``weights`` (MATH.md §14).
+
+    Each pair gets at least ``minimum``; those whose share would be smaller are set to the
+    minimum and the rest is shared again, then rounded by largest remainders so the counts
+    add up to ``total`` exactly.
+
+    Parameters
+    ----------
+    weights : each pair's perimeter weight, e.g. :func:`pair_weights`.
+    total : the total vertex budget.
+    minimum : the fewest vertices of a contour (16).
+
+    Returns
+    -------
+    int array, one N per pair, summing to ``total``.
+    """
+    w = np.asarray(weights, dtype=float)
+    total = int(total)
+    c = w.size
+    if c == 0:
+        raise ValueError("no contour pairs to share the vertices between")
+    if total < minimum * c:
+        raise ValueError(f"{total} vertices are too few for {c} contour pairs "
+                         f"(at least {minimum} each: {minimum * c})")
+    if not np.all(np.isfinite(w)) or np.any(w < 0):
+        raise ValueError("perimeter weights must be finite and >= 0")
+    w = np.where(w > 0, w, 0.0)
+    if w.sum() == 0:
+        w = np.ones(c)
+    floor = np.zeros(c, dtype=bool)
+    while True:
+        left = total - minimum * floor.sum()
+        free = ~floor
+        share = np.zeros(c)
+        share[free] = left * w[free] / w[free].sum() if w[free].sum() > 0 else left / free.sum()
+        low = free & (share < minimum)
+        if not low.any():
+            break
+        floor |= low
+    share[floor] = minimum
+    n = np.floor(share).astype(np.int64)
+    n[floor] = minimum
+    rest = total - int(n.sum())
+    if rest:
+        frac = np.where(floor, -1.0, share - n)
+        n[np.argsort(-frac, kind="stable")[:rest]] += 1
+    return n
+
+
+# -- pins --------------------------------------------------------------------------------
+
+
+def _arc(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    closed = np.append(z, z[0])
+    cum = np.concatenate(([0.0], np.cumsum(np.abs(np.diff(closed)))))
+    return closed, cum
+
+
+def _snap(z: np.ndarray, p: complex) -> float:
+    """Arc-length position of the point of closed polygon ``z`` nearest ``p``."""
+    closed, cum = _arc(z)
+    a, d = closed[:-1], np.diff(closed)
+    den = np.abs(d) ** 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(den > 0, np.real(np.conj(d) * (p - a)) / den, 0.0)
+    t = np.clip(t, 0.0, 1.0)
+    e = int(np.argmin(np.abs(a + t * d - p)))
+    return float(cum[e] + t[e] * np.sqrt(den[e]))
+
+
+def _at(z: np.ndarray, t: np.ndarray) -> np.ndarray:
+    closed, cum = _arc(z)
+    t = np.mod(t, cum[-1])
+    return np.interp(t, cum, closed.real) + 1j * np.interp(t, cum, closed.imag)
+
+
+def _point(p) -> complex:
+    try:
+        x, y = p
+        return complex(float(x), float(y))
+    except (TypeError, ValueError):
+        raise ValueError(f"a pin point is (x, y), got {p!r}") from None
+
+
+def _check_cyclic(first: np.ndarray, second: np.ndarray) -> np.ndarray:
+    """The pins sorted along ``first``, refused when ``second`` does not keep that order."""
+    order = np.argsort(first, kind="stable")
+    for pos, name in ((first[order], "start"), (np.sort(second), "end")):
+        if pos.size > 1 and np.any(np.diff(pos) <= 0):
+            raise ValueError(f"two pins are at the same point of the {name} outline")
+    seq = second[order]
+    if seq.size > 2:
+        descents = int(np.count_nonzero(np.diff(seq) < 0)) + int(seq[0] < seq[-1])
+        if descents != 1:
+            raise ValueError("pins are crossed: they must keep the same order along both "
+                             "outlines (a, b, c … the same way round on both)")
+    return order
+
+
+def _largest_remainder(share: np.ndarray, n: int, minimum: int = 1) -> np.ndarray:
+    m = share.size
+    if n < minimum * m:
+        raise ValueError(f"{n} vertices are too few for {m} pins")
+    extra = share / share.sum() * (n - minimum * m)
+    counts = np.floor(extra).astype(np.int64) + minimum
+    rest = n - int(counts.sum())
+    if rest:
+        counts[np.argsort(-(extra - np.floor(extra)), kind="stable")[:rest]] += 1
+    return counts
+
+
+def pin_resample(
+    za: np.ndarray,
+    zb: np.ndarray,
+    n: int,
+    pins: Sequence,
+    fixed: str | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Resample a contour pair so each pin lands on the same vertex index (MATH.md §16).
+
+    Parameters
+    ----------
+    za, zb : the two contours, running the same way.
+    n : the vertex count of both results.
+    pins : ``[((x0, y0), (x1, y1)), …]``, a point near each outline (snapped to the
+        nearest point of it). Pin 0 becomes vertex 0 of both.
+    fixed : ``None`` (both are resampled: the arcs between consecutive pins get the same
+        vertex count on both, in proportion to the arc's mean share of the perimeter, and
+        vertices are spread by arc length within each arc); ``"a"`` or ``"b"``: that
+        contour already has ``n`` vertices and is kept as it is (a key fixed by its other
+        segment, MATH.md §15) — its pins snap to its nearest vertices and the other contour
+        is resampled to land on them.
+
+    Raises
+    ------
+    ValueError when the pins are crossed (not in the same cyclic order on both), two
+    pins share a point, or there are more pins than vertices.
+    """
+    if fixed == "b":
+        b2, a2 = pin_resample(zb, za, n, [(q, p) for p, q in pins], fixed="a")
+        return a2, b2
+    za = np.asarray(za, dtype=complex)
+    zb = np.asarray(zb, dtype=complex)
+    n = int(n)
+    pts = [(_point(p), _point(q)) for p, q in pins]
+    if not pts:
+        raise ValueError("no pins given")
+    if len(pts) > n:
+        raise ValueError(f"{len(pts)} pins are more than the {n} vertices")
+    tb = np.array([_snap(zb, q) for _, q in pts])
+    lb = float(_arc(zb)[1][-1])
+    if fixed == "a":
+        if za.size != n:
+            raise ValueError(f"the fixed contour has {za.size} vertices, not {n}")
+        ia = np.array([int(np.argmin(np.abs(za - p))) for p, _ in pts])
+        order = _check_cyclic(ia.astype(float), tb)
+        order = np.roll(order, -int(np.flatnonzero(order == 0)[0]))
+        nxt = np.roll(order, -1)
+        counts = np.mod(ia[nxt] - ia[order], n)
+        counts[counts == 0] = n  # one pin: the whole curve
+        out_b = np.empty(n, dtype=complex)
+        for k, kn, c in zip(order, nxt, counts, strict=True):
+            arc_b = float(np.mod(tb[kn] - tb[k], lb)) if len(pts) > 1 else lb
+            out_b[np.mod(ia[k] + np.arange(c), n)] = _at(zb, tb[k] + np.arange(c) * (arc_b / c))
+        return za.copy(), out_b
+    if fixed is not None:
+        raise ValueError(f"fixed must be None, 'a' or 'b', got {fixed!r}")
+    ta = np.array([_snap(za, p) for p, _ in pts])
+    la = float(_arc(za)[1][-1])
+    order = _check_cyclic(ta, tb)
+    order = np.roll(order, -int(np.flatnonzero(order == 0)[0]))
+    nxt = np.roll(order, -1)
+    arc_a = np.mod(ta[nxt] - ta[order], la)
+    arc_b = np.mod(tb[nxt] - tb[order], lb)
+    if len(pts) == 1:
+        arc_a[:], arc_b[:] = la, lb
+    counts = _largest_remainder(arc_a / la + arc_b / lb, n)
+    out_a = np.empty(n, dtype=complex)
+    out_b = np.empty(n, dtype=complex)
+    row = 0
+    for k, c, sa, sb in zip(order, counts, arc_a, arc_b, strict=True):
+        j = np.arange(c)
+        out_a[row : row + c] = _at(za, ta[k] + j * (sa / c))
+        out_b[row : row + c] = _at(zb, tb[k] + j * (sb / c))
+        row += c
+    return out_a, out_b
+
+
+def _assign_pins(a: Shape, pairs, pins) -> dict[int, list]:
+    """Pins per pair index: a mapping is taken as it is; a flat list goes, pin by pin, to
+    the pair whose start contour passes nearest the pin's first point."""
+    if pins is None:
+        return {}
+    if isinstance(pins, Mapping):
+        out = {int(k): list(v) for k, v in pins.items()}
+        for k in out:
+            if not 0 <= k < len(pairs):
+                raise ValueError(f"pins given for contour pair {k}, which does not exist")
+    else:
+        out = {}
+        for pin in pins:
+            try:
+                p, _ = pin
+            except (TypeError, ValueError):
+                raise ValueError(f"a pin is ((x0, y0), (x1, y1)), got {pin!r}") from None
+            p = _point(p)
+            best, where = np.inf, None
+            for k, (i, _j) in enumerate(pairs):
+                if i is None:
+                    continue
+                z = a.contours[i]
+                d = abs(_at(z, np.array([_snap(z, p)]))[0] - p)
+                if d < best:
+                    best, where = d, k
+            out.setdefault(where, []).append(pin)
+    for k in out:
+        i, j = pairs[k]
+        if i is None or j is None:
+            raise ValueError(f"a pin lies on contour pair {k}, which has no partner "
+                             "(it grows from or shrinks to a point)")
+    return out
+
+
+# -- matched pairs and interpolation -----------------------------------------------------
+
+
+class MatchedPair(NamedTuple):
+    """Two compound shapes ready to interpolate: one polygon pair per contour pair.
+
+    ``z0[j]`` and ``zq[j]`` have the same N, direction and (matched) start vertex; a
+    contour without a partner is the degenerate contour (one point repeated) on its
+    missing side. ``pairs[j]`` is ``(i or None, j or None)`` (see :func:`match_contours`).
+    """
+
+    z0: tuple[np.ndarray, ...]
+    zq: tuple[np.ndarray, ...]
+    pairs: tuple[tuple[int | None, int | None], ...]
+    offsets: np.ndarray
+    holes: tuple[bool, ...]
+
+    @property
+    def start(self) -> np.ndarray:
+        """Every start contour, concatenated (see :attr:`offsets`)."""
+        return np.concatenate(self.z0)
+
+    @property
+    def end(self) -> np.ndarray:
+        """Every end contour, concatenated."""
+        return np.concatenate(self.zq)
+
+
+class CompoundFrames(NamedTuple):
+    """Frames (F, N_total) of a compound morph; contour j is ``frames[:, o[j]:o[j+1]]``."""
+
+    frames: np.ndarray
+    offsets: np.ndarray
+    holes: tuple[bool, ...]
+
+
+def _offsets(ns) -> np.ndarray:
+    return np.concatenate(([0], np.cumsum(ns))).astype(np.int64)
+
+
+def match_shapes(
+    a: Shape,
+    b: Shape,
+    total_points: int | None = None,
+    pins=None,
+    pairs: Sequence[tuple[int | None, int | None]] | None = None,
+    align: bool = True,
+    method: str = "arclength",
+) -> MatchedPair:
+    """Match two compound shapes for interpolation (MATH.md §10, §11, §14, §16).
+
+    Parameters
+    ----------
+    a, b : the start and end shapes.
+    total_points : the total vertex budget, split by perimeter (:func:`budget`); by
+        default each pair takes the larger vertex count of its two contours (§10).
+    pins : ``[((x0, y0), (x1, y1)), …]``, each given to the pair whose start contour
+        passes nearest its first point, or ``{pair index: [pins]}``; a pinned pair is
+        resampled by :func:`pin_resample` and its start vertex is not moved by alignment.
+    pairs : contour pairs fixed by the user (see :func:`match_contours`).
+    align : shift each end contour's start vertex to best match its start contour (§11).
+    method : ``"arclength"`` or ``"pseudo"`` (§10).
+    """
+    from .keyframes import match_chain
+
+    chain = match_chain([a, b], total_points, pairs=[pairs], pins=[pins], align=align,
+                        method=method)
+    return chain.pair(0)
+
+
+def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
+                        **options) -> CompoundFrames:
+    """Interpolate a matched compound pair, every pair by :func:`interpolate` (MATH.md §14).
+
+    Every mode and law applies per pair with the same settings; casting low-passes each
+    contour (it is per pair). With one contour pair the frames are exactly those of
+    :func:`interpolate` on it.
+    """
+    if len(matched.z0) == 1:
+        out = interpolate(matched.z0[0], matched.zq[0], frames, mode, **options)
+        return CompoundFrames(out, matched.offsets, matched.holes)
+    o = matched.offsets
+    out = None
+    for j, (z0, zq) in enumerate(zip(matched.z0, matched.zq, strict=True)):
+        part = interpolate(z0, zq, frames, mode, **options)
+        if out is None:
+            out = np.empty((part.shape[0], int(o[-1])), dtype=complex)
+        out[:, o[j] : o[j + 1]] = part
+    return CompoundFrames(out, matched.offsets, matched.holes)
+
+
+def interpolate_shapes(
+    a: Shape,
+    b: Shape,
+    frames: int,
+    mode: str = "linear",
+    total_points: int | None = None,
+    pins=None,
+    pairs=None,
+    align: bool = True,
+    method: str = "arclength",
+    **options,
+) -> CompoundFrames:
+    """Interpolate two compound shapes: :func:`match_shapes`, then :func:`interpolate_matched`.
+
+    ``options`` are those of :func:`fdstudio.core.interpolate` (law, ratio, nu, phases …).
+
+    Returns
+    -------
+    :class:`CompoundFrames`: frames (Q + 1, N_total), offsets (C + 1), holes (C).
+    """
+    matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
+                           method=method)
+    return interpolate_matched(matched, frames, mode, **options)
+
+
+# -- quality with holes ------------------------------------------------------------------
+
+
+def _frames2d(frames) -> np.ndarray:
+    z = np.asarray(frames, dtype=complex)
+    if z.ndim == 1:
+        z = z[None, :]
+    if z.ndim != 2:
+        raise ValueError(f"frames must be (F, N) complex, got shape {z.shape}")
+    return z
+
+
+def _next_index(offsets) -> np.ndarray:
+    o = np.asarray(offsets, dtype=np.int64)
+    nxt = np.arange(1, int(o[-1]) + 1)
+    nxt[o[1:] - 1] = o[:-1]
+    return nxt
+
+
+def contour_areas(frames, offsets) -> np.ndarray:
+    """Signed area of every contour of every frame, (F, C)."""
+    z = _frames2d(frames)
+    o = np.asarray(offsets, dtype=np.int64)
+    cr = 0.5 * np.imag(np.conj(z) * z[:, _next_index(o)])
+    return np.add.reduceat(cr, o[:-1], axis=1)
+
+
+def filled_areas(frames, offsets, holes=None) -> np.ndarray:
+    """Filled area of each frame, (F,): outers minus holes.
+
+    The sum of the contours' signed areas — the integral of the winding number — which
+    is outers minus holes while outers run counter-clockwise and holes clockwise.
+    ``holes`` is accepted for symmetry and not needed.
+    """
+    return contour_areas(frames, offsets).sum(axis=1)
+
+
+def compound_perimeters(frames, offsets) -> np.ndarray:
+    """Total length of every contour of each frame, (F,)."""
+    z = _frames2d(frames)
+    return np.abs(z[:, _next_index(offsets)] - z).sum(axis=1)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a.real * b.imag - a.imag * b.real
+
+
+_CHUNK = 1 << 21
+
+
+def crossings(z, offsets) -> int:
+    """Crossings of a compound frame: within each contour and between contours.
+
+    Every pair of edges that meet counts once, edges of one contour that are neighbours
+    excepted; edges are half-open ``[z_i, z_{i+1})`` as in
+    :func:`fdstudio.core.quality.self_intersections`, so a hole touching its outer at one
+    point counts 1. The candidates come from the same x-sweep over bounding boxes.
+    """
+    z = np.asarray(z, dtype=complex).ravel()
+    o = np.asarray(offsets, dtype=np.int64)
+    n = z.size
+    if n < 2:
+        return 0
+    sizes = np.diff(o)
+    cid = np.repeat(np.arange(sizes.size), sizes)
+    local = np.arange(n) - o[cid]
+    csize = sizes[cid]
+    a = z
+    b = z[_next_index(o)]
+    x0 = np.minimum(a.real, b.real)
+    x1 = np.maximum(a.real, b.real)
+    y0 = np.minimum(a.imag, b.imag)
+    y1 = np.maximum(a.imag, b.imag)
+    order = np.argsort(x0, kind="stable")
+    xs = x0[order]
+    end = np.searchsorted(xs, x1[order], side="right")
+    counts = np.maximum(end - np.arange(1, n + 1), 0)
+    if not counts.any():
+        return 0
+    cum = np.cumsum(counts)
+    total = 0
+    pos = 0
+    while pos < n:
+        base = cum[pos - 1] if pos else 0
+        stop = int(np.searchsorted(cum, base + _CHUNK, side="right"))
+        stop = min(max(stop, pos + 1), n)
+        c = counts[pos:stop]
+        m = int(c.sum())
+        if m:
+            p_pos = np.repeat(np.arange(pos, stop), c)
+            offs = np.arange(m) - np.repeat(np.cumsum(c) - c, c)
+            si = order[p_pos]
+            sj = order[p_pos + 1 + offs]
+            keep = (y0[si] <= y1[sj]) & (y0[sj] <= y1[si])
+            d = np.abs(local[si] - local[sj])
+            same = cid[si] == cid[sj]
+            keep &= ~(same & ((d == 1) | (d == csize[si] - 1)))
+            si, sj = si[keep], sj[keep]
+            if si.size:
+                p, r = a[si], b[si] - a[si]
+                q, s = a[sj], b[sj] - a[sj]
+                den = _cross(r, s)
+                qp = q - p
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    t = _cross(qp, s) / den
+                    u = _cross(qp, r) / den
+                hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
+                total += int(np.count_nonzero(hit))
+        pos = stop
+    return total
+
+
+def crossing_counts(frames, offsets, stride: int = 1) -> np.ndarray:
+    """:func:`crossings` of every ``stride``-th frame (others −1; first and last always)."""
+    z = _frames2d(frames)
+    f = z.shape[0]
+    out = np.full(f, -1, dtype=np.int64)
+    for i in sorted(set(range(0, f, max(int(stride), 1))) | {f - 1}):
+        out[i] = crossings(z[i], offsets)
+    return out
+
+
+def _contour_distance(dz: np.ndarray, o: np.ndarray) -> np.ndarray:
+    # per contour d (k ≠ 0) = mean |Δz|² − |mean Δz|² (Parseval, MATH.md §3), summed
+    sizes = np.diff(o)
+    ms = np.add.reduceat(np.abs(dz) ** 2, o[:-1], axis=1) / sizes
+    mean = np.add.reduceat(dz, o[:-1], axis=1) / sizes
+    return np.maximum(ms - np.abs(mean) ** 2, 0.0).sum(axis=1)
+
+
+class CompoundQuality(NamedTuple):
+    """Per-frame measures of a compound sequence (F each, ``step`` F − 1)."""
+
+    area: np.ndarray
+    perimeter: np.ndarray
+    crossings: np.ndarray
+    from_start: np.ndarray
+    to_end: np.ndarray
+    total: float
+    step: np.ndarray
+
+
+def compound_quality(frames, offsets, holes=None, crossings: bool = True,
+                     stride: int = 1) -> CompoundQuality:
+    """Filled area, perimeter, crossings and progress of a compound sequence.
+
+    The distances are the sums over contour pairs of each pair's ``d`` (k ≠ 0, its own
+    c(0) left out), so with HFS they follow the law exactly as for one contour.
+    """
+    z = _frames2d(frames)
+    o = np.asarray(offsets, dtype=np.int64)
+    if o[-1] != z.shape[1]:
+        raise ValueError(f"offsets end at {o[-1]} but frames have {z.shape[1]} vertices")
+    d0 = _contour_distance(z - z[0][None, :], o)
+    d1 = _contour_distance(z - z[-1][None, :], o)
+    step = _contour_distance(z[1:] - z[:-1], o) if z.shape[0] > 1 else np.zeros(0)
+    cross = (crossing_counts(z, o, stride) if crossings
+             else np.full(z.shape[0], -1, dtype=np.int64))
+    return CompoundQuality(filled_areas(z, o), compound_perimeters(z, o), cross, d0, d1,
+                           float(d0[-1]), step)

@@ -1,0 +1,437 @@
+"""Keyframes: an animation through many compound shapes, one setting per segment (MATH.md §15).
+
+Keys ``K_0 … K_m`` sit at frames ``0 = f_0 < f_1 < … < f_m``; segment i runs from ``K_i``
+to ``K_{i+1}`` over ``Q_i = f_{i+1} − f_i`` steps with its own mode and law. Matching is
+done once along the chain (:func:`match_chain`): the contours of ``K_{i+1}`` are paired with
+those of ``K_i`` and each is resampled and aligned to its partner *as matched*, so a key
+is the same polygon at the end of one segment and the start of the next. A contour that
+lives through several keys is a *track*: one slot of the frames' layout, with one N for
+the whole animation; where a track's contour is absent (before it appears, after it
+vanishes) the track is the degenerate contour at the matching place.
+
+:class:`KeyChain` caches each segment's frames, so editing one key recomputes only the
+two segments that touch it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from .compound import (
+    MatchedPair,
+    Shape,
+    _assign_pins,
+    _offsets,
+    budget,
+    interpolate_matched,
+    match_contours,
+    matching_place,
+    pin_resample,
+)
+from .curves import match_pair, to_common_n
+
+__all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys"]
+
+
+def _map_box(p: complex, src: Shape, dst: Shape) -> complex:
+    ca, sa = src.box()
+    cb, sb = dst.box()
+    return complex((p - ca) / sa * sb + cb)
+
+
+class MatchedChain:
+    """Keys matched once along the chain: one polygon per track per key (MATH.md §15).
+
+    Attributes
+    ----------
+    keys : the shapes as given.
+    members : ``members[t][k]``, the contour of key k on track t, or None.
+    holes : whether each track is a hole.
+    ns : the vertex count of each track.
+    offsets : C + 1 ints, the layout of every key and frame.
+    loop : whether the last key runs back into the first (one more segment).
+    """
+
+    def __init__(self, keys, members, holes, ns, realised, loop, pins, align, method):
+        self.keys: tuple[Shape, ...] = tuple(keys)
+        self.members: list[list[int | None]] = members
+        self.holes: tuple[bool, ...] = tuple(holes)
+        self.ns = np.asarray(ns, dtype=np.int64)
+        self.offsets = _offsets(self.ns)
+        self.loop = bool(loop)
+        self._real: list[list[np.ndarray]] = realised
+        self._pins = pins
+        self._align = align
+        self._method = method
+
+    @property
+    def segments(self) -> int:
+        """The number of segments: m, or m + 1 with ``loop``."""
+        return len(self.keys) - 1 + int(self.loop)
+
+    def key_points(self, k: int) -> np.ndarray:
+        """Key k as matched: every track's polygon, concatenated (N_total,)."""
+        return np.concatenate(self._real[k])
+
+    def pair(self, i: int) -> MatchedPair:
+        """Segment i's matched pair (key i → key i + 1, or the last key → key 0)."""
+        if not 0 <= i < self.segments:
+            raise ValueError(f"segment {i} does not exist (there are {self.segments})")
+        j = (i + 1) % len(self.keys)
+        pairs = tuple((m[i], m[j]) for m in self.members)
+        return MatchedPair(tuple(self._real[i]), tuple(self._real[j]), pairs, self.offsets,
+                           self.holes)
+
+    def track_of(self, k: int) -> dict[int, int]:
+        """Contour of key k → its track."""
+        return {m[k]: t for t, m in enumerate(self.members) if m[k] is not None}
+
+    # -- realisation of one key ---------------------------------------------------------
+    def _place(self, t: int, k: int) -> complex:
+        """The matching place of track t at key k, where its contour is absent."""
+        m = self.members[t]
+        present = [x for x in range(len(self.keys)) if m[x] is not None]
+        src = max((x for x in present if x < k), default=None)
+        step = -1
+        if src is None:
+            src, step = min(x for x in present if x > k), 1
+        near = k + step  # the neighbour on the side the contour comes from
+        if near == src:
+            key = self.keys[src]
+            parent = key.parents()[m[src]]
+            partner = None
+            if parent is not None:
+                partner = self.members[self.track_of(src)[parent]][k]
+            return matching_place(key, m[src], self.keys[k], partner)
+        return _map_box(complex(self._real[near][t][0]), self.keys[near], self.keys[k])
+
+    def _realise_key(self, k: int, reference: int | None, pins_seg: int | None,
+                     fixed: str) -> None:
+        """Key k's polygons: resampled, and aligned to (or pinned on) key ``reference``."""
+        key = self.keys[k]
+        pins = {}
+        if pins_seg is not None and self._pins[pins_seg] is not None:
+            a_key, b_key = pins_seg, (pins_seg + 1) % len(self.keys)
+            pairs = [(m[a_key], m[b_key]) for m in self.members]
+            pins = _assign_pins(self.keys[a_key], pairs, self._pins[pins_seg])
+        for t, m in enumerate(self.members):
+            c = m[k]
+            if c is None:
+                continue
+            z, n = key.contours[c], int(self.ns[t])
+            ref = self._real[reference][t] if reference is not None else None
+            if ref is not None and self.members[t][reference] is None:
+                ref = None
+            if t in pins and ref is not None:
+                pa, pb = (ref, z) if fixed == "a" else (z, ref)
+                out = pin_resample(pa, pb, n, pins[t], fixed=fixed)
+                self._real[k][t] = out[1] if fixed == "a" else out[0]
+            elif ref is not None:
+                self._real[k][t] = match_pair(ref, z, n, self._method, align_start=self._align)[1]
+            else:
+                self._real[k][t] = to_common_n(z, n, self._method)
+
+    def _realise_absent(self, ks) -> None:
+        # forward for contours that vanished, backward for those not yet born: each place
+        # derives from its neighbour on the side the contour comes from
+        for t, m in enumerate(self.members):
+            present = [x for x in range(len(self.keys)) if m[x] is not None]
+            after = [k for k in ks if k > present[-1]]
+            before = [k for k in ks if k < present[0]]
+            for k in sorted(after) + sorted(before, reverse=True):
+                self._real[k][t] = np.full(int(self.ns[t]), self._place(t, k))
+
+    def replace_key(self, k: int, shape: Shape) -> MatchedChain | None:
+        """This chain with key k replaced, every other key's polygons kept as they are.
+
+        When ``shape`` has as many contours as the old key with the same hole flags,
+        contour c keeps the old contour c's track and N; key k is resampled and aligned
+        to its predecessor (to its successor for key 0; pins of the segment before it,
+        else of the one after, are honoured against that fixed neighbour); its absent
+        tracks' points are placed again. The other keys — including later keys'
+        alignment, which the chain derived from the old key — stay fixed, so only the
+        two segments touching key k change. Returns None when the contour count or hole
+        flags differ: the chain must then be matched again (:func:`match_chain`).
+        """
+        old = self.keys[k]
+        if len(shape) != len(old) or tuple(shape.holes) != tuple(old.holes):
+            return None
+        keys = list(self.keys)
+        keys[k] = shape
+        real = [list(r) for r in self._real]
+        new = MatchedChain(keys, self.members, self.holes, self.ns, real, self.loop,
+                           self._pins, self._align, self._method)
+        last = len(keys) - 1
+        if k > 0:
+            ref, seg = k - 1, k - 1
+            fixed = "a"
+            if self._pins[seg] is None and k < self.segments and self._pins[k] is not None:
+                ref, seg, fixed = (k + 1) % len(keys), k, "b"
+        else:
+            ref, seg, fixed = 1, 0, "b"
+            if self.loop and self._pins[self.segments - 1] is not None:
+                ref, seg, fixed = last, self.segments - 1, "a"
+        new._realise_key(k, ref, seg, fixed)
+        new._realise_absent([k])
+        return new
+
+
+def match_chain(
+    keys: Sequence[Shape],
+    total_points: int | None = None,
+    loop: bool = False,
+    pairs: Sequence | None = None,
+    pins: Sequence | None = None,
+    align: bool = True,
+    method: str = "arclength",
+) -> MatchedChain:
+    """Match keys once along the chain: ``K_{i+1}`` to the matched ``K_i`` (MATH.md §15).
+
+    Parameters
+    ----------
+    keys : two or more shapes.
+    total_points : the total vertex budget, split over the tracks in proportion to their
+        mean share of each key's perimeter (each ≥ 16); by default each track takes the
+        largest vertex count of its contours.
+    loop : the last key runs back into the first: one more segment, whose pairing and
+        start vertices follow from the chain (key 0 is fixed by frame 0).
+    pairs, pins : one entry per segment (None for none): the contour pairs the user fixed
+        (:func:`fdstudio.core.compound.match_contours`) and the pins
+        (:func:`fdstudio.core.compound.match_shapes`). The closing segment of a loop
+        takes neither (both of its keys are fixed by the others). Segment 0's pins
+        resample both keys (MATH.md §16); a later segment's resample only its end key,
+        its start key being fixed by the segment before.
+    align, method : start-vertex alignment and resampling, as in
+        :func:`fdstudio.core.match_pair`.
+    """
+    keys = list(keys)
+    if len(keys) < 2:
+        raise ValueError("an animation needs at least two keys")
+    for i, k in enumerate(keys):
+        if not isinstance(k, Shape):
+            raise ValueError(f"key {i} is not a Shape (use Shape.single(z) for one contour)")
+    segs = len(keys) - 1 + int(loop)
+    pairs = list(pairs) if pairs is not None else [None] * segs
+    pins = list(pins) if pins is not None else [None] * segs
+    if len(pairs) < segs:
+        pairs += [None] * (segs - len(pairs))
+    if len(pins) < segs:
+        pins += [None] * (segs - len(pins))
+    if len(pairs) != segs or len(pins) != segs:
+        raise ValueError(f"pairs and pins take one entry per segment ({segs})")
+    if loop and (pairs[-1] or pins[-1]):
+        raise ValueError("the closing segment of a loop follows the chain: it takes no "
+                         "pairs or pins of its own")
+    # tracks: K_0's contours, then each new contour of K_{i+1} starts one
+    members: list[list[int | None]] = [[c] for c in range(len(keys[0]))]
+    holes = list(keys[0].holes)
+    track_of = list(range(len(keys[0])))
+    for i in range(len(keys) - 1):
+        for m in members:
+            m.append(None)
+        new_track_of: list[int] = [0] * len(keys[i + 1])
+        for a, b in match_contours(keys[i], keys[i + 1], pairs[i]):
+            if b is None:
+                continue
+            if a is not None:
+                t = track_of[a]
+            else:
+                t = len(members)
+                members.append([None] * (i + 1) + [None])
+                holes.append(keys[i + 1].holes[b])
+            members[t][i + 1] = b
+            new_track_of[b] = t
+        track_of = new_track_of
+    # the vertex count of each track
+    if total_points is None:
+        ns = [max(keys[k].contours[c].size for k, c in enumerate(m) if c is not None)
+              for m in members]
+    else:
+        share = np.zeros(len(members))
+        for k, key in enumerate(keys):
+            per = key.perimeters
+            per = per / per.sum()
+            for t, m in enumerate(members):
+                if m[k] is not None:
+                    share[t] += per[m[k]]
+        ns = list(budget(share / len(keys), total_points))
+    real: list[list[np.ndarray]] = [[np.empty(0, complex)] * len(members) for _ in keys]
+    chain = MatchedChain(keys, members, holes, ns, real, loop, pins, align, method)
+    # key 0, then each key against the one before (segment 0's pins resample both)
+    if pins[0] is not None:
+        pin_pairs = [(m[0], m[1]) for m in members]
+        pin_map = _assign_pins(keys[0], pin_pairs, pins[0])
+    else:
+        pin_map = {}
+    for t, m in enumerate(members):
+        if m[0] is None:
+            continue
+        z0 = keys[0].contours[m[0]]
+        if t in pin_map:
+            real[0][t], real[1][t] = pin_resample(z0, keys[1].contours[m[1]], int(ns[t]),
+                                                  pin_map[t])
+        else:
+            real[0][t] = to_common_n(z0, int(ns[t]), method)
+    pinned0 = set(pin_map)
+    for i in range(len(keys) - 1):
+        saved = {t: real[1][t] for t in pinned0} if i == 0 else {}
+        chain._realise_key(i + 1, i, i if i > 0 else None, "a")
+        for t, z in saved.items():
+            real[1][t] = z
+    chain._realise_absent(range(len(keys)))
+    return chain
+
+
+def _segment_options(settings, i: int) -> tuple[str, dict]:
+    if not isinstance(settings, Mapping):
+        raise ValueError(f"segment {i}: settings must be a dict of interpolate options")
+    opts = dict(settings)
+    if "frames" in opts:
+        raise ValueError(f"segment {i}: its frame count comes from the key frames")
+    return opts.pop("mode", "linear"), opts
+
+
+class KeyChain:
+    """An animation through keys, each segment's frames cached (MATH.md §15).
+
+    Parameters
+    ----------
+    keys : two or more :class:`Shape`.
+    key_frames : ``0 = f_0 < f_1 < …``, one per key, plus the frame where key 0 returns
+        when ``loop`` (so the last frame of a loop is key 0 again).
+    segment_settings : one dict per segment of :func:`fdstudio.core.interpolate` options
+        with its ``mode`` (default ``"linear"``), e.g. ``{"mode": "hfs", "law": "linear",
+        "ratio": 3}``; one dict is used for every segment.
+    total_points, loop, pairs, pins, align, method : as :func:`match_chain`.
+
+    ``computed`` counts the segments interpolated so far (a test and a benchmark read it).
+    """
+
+    def __init__(self, keys, key_frames, segment_settings, total_points=None, loop=False,
+                 pairs=None, pins=None, align=True, method="arclength"):
+        self._args = {"total_points": total_points, "loop": loop, "align": align,
+                      "method": method}
+        self._pairs = pairs
+        self._pins = pins
+        self.chain = match_chain(keys, total_points, loop, pairs, pins, align, method)
+        segs = self.chain.segments
+        f = [int(x) for x in key_frames]
+        if len(f) != segs + 1:
+            raise ValueError(f"{len(keys)} keys{' in a loop' if loop else ''} need "
+                             f"{segs + 1} key frames, got {len(f)}")
+        if f[0] != 0:
+            raise ValueError("the first key is at frame 0")
+        if any(b <= a for a, b in zip(f, f[1:], strict=False)):
+            raise ValueError("key frames must increase: each segment has at least one step")
+        self.key_frames = np.array(f, dtype=np.int64)
+        if isinstance(segment_settings, Mapping):
+            segment_settings = [segment_settings] * segs
+        segment_settings = list(segment_settings)
+        if len(segment_settings) != segs:
+            raise ValueError(f"{segs} segments need {segs} settings, got "
+                             f"{len(segment_settings)}")
+        self._settings = [_segment_options(s, i) for i, s in enumerate(segment_settings)]
+        self._cache: list[np.ndarray | None] = [None] * segs
+        self.computed = 0
+
+    @property
+    def segments(self) -> int:
+        return self.chain.segments
+
+    @property
+    def offsets(self) -> np.ndarray:
+        return self.chain.offsets
+
+    @property
+    def holes(self) -> tuple[bool, ...]:
+        return self.chain.holes
+
+    def segment(self, i: int) -> np.ndarray:
+        """Segment i's frames (Q_i + 1, N_total): the interpolation of its matched pair."""
+        if self._cache[i] is None:
+            pair = self.chain.pair(i)
+            mode, opts = self._settings[i]
+            q = int(self.key_frames[i + 1] - self.key_frames[i])
+            try:
+                out = interpolate_matched(pair, q, mode, **opts).frames
+            except (TypeError, ValueError) as exc:
+                raise ValueError(f"segment {i} (key {i} → key "
+                                 f"{(i + 1) % len(self.chain.keys)}): {exc}") from None
+            self._cache[i] = out
+            self.computed += 1
+        return self._cache[i]
+
+    def frames(self) -> np.ndarray:
+        """Every frame of the animation, (f_last + 1, N_total); frame f_i is key i exactly."""
+        out = np.empty((int(self.key_frames[-1]) + 1, int(self.offsets[-1])), dtype=complex)
+        for i in range(self.segments):
+            out[self.key_frames[i] : self.key_frames[i + 1] + 1] = self.segment(i)
+        return out
+
+    def replace_key(self, k: int, shape: Shape) -> list[int]:
+        """Replace key k; returns the segments recomputed on the next :meth:`frames`.
+
+        With the same contour count and hole flags only key k is matched again (see
+        :meth:`MatchedChain.replace_key`): its two segments are invalidated. Otherwise the
+        whole chain is matched again — the user's contour pairs of key k's two segments
+        are dropped, as they named the old contours — and every segment is invalidated.
+        """
+        if not 0 <= k < len(self.chain.keys):
+            raise ValueError(f"key {k} does not exist")
+        new = self.chain.replace_key(k, shape)
+        segs = self.segments
+        if new is None:
+            keys = list(self.chain.keys)
+            keys[k] = shape
+            pairs = list(self._pairs) if self._pairs is not None else [None] * segs
+            for s in (k - 1, k):
+                if 0 <= s < len(pairs):
+                    pairs[s] = None
+            if self.chain.loop and k == 0:
+                pairs[segs - 1] = None
+            self._pairs = pairs
+            a = self._args
+            self.chain = match_chain(keys, a["total_points"], a["loop"], pairs, self._pins,
+                                     a["align"], a["method"])
+            stale = list(range(segs))
+        else:
+            self.chain = new
+            stale = sorted({s % segs for s in (k - 1, k) if self.chain.loop or 0 <= s < segs})
+        for s in stale:
+            self._cache[s] = None
+        return stale
+
+    def set_segment_settings(self, i: int, settings: Mapping) -> None:
+        """Change segment i's settings; only that segment is recomputed."""
+        self._settings[i] = _segment_options(settings, i)
+        self._cache[i] = None
+
+
+def interpolate_keys(
+    keys: Sequence[Shape],
+    key_frames: Sequence[int],
+    segment_settings,
+    loop: bool = False,
+    total_points: int | None = None,
+    **match_options,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[bool, ...]]:
+    """An animation through keys, each segment with its own settings (MATH.md §15).
+
+    Parameters
+    ----------
+    keys, key_frames, segment_settings, loop, total_points : see :class:`KeyChain`.
+    match_options : ``pairs``, ``pins``, ``align``, ``method`` of :func:`match_chain`.
+
+    Returns
+    -------
+    frames : (f_last + 1, N_total) complex; frame ``f_i`` is key i as matched, exactly.
+    key_indices : the key frames.
+    offsets : C + 1 ints, contour j is ``frames[:, offsets[j]:offsets[j + 1]]``.
+    holes : C bools.
+    """
+    chain = KeyChain(keys, key_frames, segment_settings, total_points=total_points, loop=loop,
+                     **match_options)
+    return chain.frames(), chain.key_frames.copy(), chain.offsets.copy(), chain.holes
+
