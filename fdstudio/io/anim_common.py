@@ -1,0 +1,221 @@
+"""What the Lottie, animated-SVG and sprite-sheet writers share.
+
+- :class:`WriterOption` and the option descriptions (:data:`DRAWING_OPTIONS`,
+  :data:`PRECISION_OPTION`, :data:`LAYOUT_OPTIONS`): one row per option, for the format
+  table and the export dialog;
+- :func:`contour_groups`: the compound layout (``offsets``, ``holes``) as groups of
+  contours, an outer contour with its holes, each group drawn as one filled path;
+- :func:`prepare`: the frames, the :class:`~fdstudio.io.export.ExportOptions` and the
+  fixed view of a writer call, decided exactly as the PNG export decides them (so frame q
+  of every format lands on the pixels of ``frames_q.png``);
+- :func:`format_number`: compact numbers for the text formats.
+
+Light to import: numpy only; Qt loads in :func:`prepare` (the notebook helpers use the
+rest without Qt).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "WriterOption",
+    "DRAWING_OPTIONS",
+    "PRECISION_OPTION",
+    "LAYOUT_OPTIONS",
+    "Prepared",
+    "merged_options",
+    "contour_groups",
+    "precision_of",
+    "format_number",
+    "prepare",
+]
+
+
+@dataclass(frozen=True)
+class WriterOption:
+    """One writer option: its ``-O NAME=VALUE`` name, type, range, default and help."""
+
+    name: str
+    type: str
+    default: Any
+    range: str
+    help: str
+
+
+#: The drawing options every image format shares with the PNG export.
+DRAWING_OPTIONS: tuple[WriterOption, ...] = (
+    WriterOption("size", "int", 800, "1-16384", "width and height of a square image, px"),
+    WriterOption("width", "int", 800, "1-16384", "image width, px"),
+    WriterOption("height", "int", 800, "1-16384", "image height, px"),
+    WriterOption("margin", "float", None, ">= 0", "space around the drawing, px "
+                 "(default 3 % of the smaller side)"),
+    WriterOption("fill", "colour", None, "#rgb, #rrggbb, #rrggbbaa, name, none",
+                 "fill colour (none: not filled)"),
+    WriterOption("stroke", "colour", "#1b1b1b", "#rgb, #rrggbb, #rrggbbaa, name, none",
+                 "outline colour"),
+    WriterOption("stroke_width", "float", 2.0, ">= 0", "outline width, px"),
+    WriterOption("background", "colour", "#ffffff", "colour or none",
+                 "background (none: transparent)"),
+    WriterOption("fill_rule", "str", "nonzero", "nonzero, evenodd",
+                 "how crossing outlines fill"),
+    WriterOption("fps", "float", 12.0, "0-240", "frames per second"),
+    WriterOption("first", "int", 0, "0-Q", "first frame exported"),
+    WriterOption("last", "int", None, "0-Q", "last frame exported (default: the last)"),
+    WriterOption("step", "int", 1, ">= 1", "export every step-th frame"),
+)
+
+#: Digits after the decimal point of pixel coordinates (text formats).
+PRECISION_OPTION = WriterOption(
+    "precision", "int", 1, "0-6",
+    "decimals of pixel coordinates; 1 is exact to a tenth of a pixel at the output size")
+
+#: A compound shape: contour j is ``frames[:, offsets[j]:offsets[j+1]]``.
+LAYOUT_OPTIONS: tuple[WriterOption, ...] = (
+    WriterOption("offsets", "list[int]", None, "0 = o0 < o1 < … = N",
+                 "where each contour starts (C + 1 numbers); default one contour"),
+    WriterOption("holes", "list[bool]", None, "C values",
+                 "which contours are holes of the outer contour before them"),
+)
+
+
+def merged_options(options: Mapping[str, Any] | None) -> dict[str, Any]:
+    """The writer's options with the CLI's ``-O KEY=VALUE`` settings merged on top."""
+    opts = dict(options or {})
+    opts.update(opts.pop("writer_options", None) or {})
+    return opts
+
+
+def _error(message: str) -> Exception:
+    from .export import ExportError
+
+    return ExportError(message)
+
+
+def _plain_error(message: str) -> Exception:
+    return ValueError(message)
+
+
+def contour_groups(n: int, offsets: Sequence[int] | None = None,
+                   holes: Sequence[bool] | None = None,
+                   error=_plain_error) -> list[list[tuple[int, int]]]:
+    """Contours grouped for filling: each outer contour with the holes that follow it.
+
+    Parameters
+    ----------
+    n : vertices per frame.
+    offsets : C + 1 increasing ints from 0 to ``n``; None is one contour.
+    holes : C bools; a hole belongs to the nearest outer contour before it (a hole
+        with none before it is drawn as a group of its own).
+
+    Returns
+    -------
+    Groups, each a list of ``(start, stop)`` vertex ranges, the outer contour first.
+
+    Raises
+    ------
+    ValueError (an ``ExportError`` from the writers) for a layout that does not fit.
+    """
+    if offsets is None:
+        if holes is not None and len(holes) not in (0, 1):
+            raise error("holes given without offsets (one contour has one holes value)")
+        return [[(0, n)]]
+    try:
+        off = [int(o) for o in offsets]
+    except (TypeError, ValueError):
+        raise error(f"offsets must be whole numbers, got {offsets!r}") from None
+    if any(float(o) != int(o) for o in offsets):
+        raise error(f"offsets must be whole numbers, got {offsets!r}")
+    if len(off) < 2 or off[0] != 0 or off[-1] != n:
+        raise error(f"offsets must run from 0 to N = {n}, got {off}")
+    if any(b - a < 3 for a, b in zip(off, off[1:], strict=False)):
+        raise error(f"every contour needs at least 3 vertices (offsets {off})")
+    count = len(off) - 1
+    flags = [False] * count if holes is None else list(holes)
+    if len(flags) != count or not all(isinstance(h, bool | np.bool_) for h in flags):
+        raise error(f"holes must be {count} true/false values, got {holes!r}")
+    groups: list[list[tuple[int, int]]] = []
+    for j in range(count):
+        span = (off[j], off[j + 1])
+        if flags[j] and groups:
+            groups[-1].append(span)
+        else:
+            groups.append([span])
+    return groups
+
+
+def precision_of(opts: Mapping[str, Any], error=_plain_error) -> int:
+    """The ``precision`` option: decimals of pixel coordinates, 0-6 (default 1)."""
+    value = opts.get("precision", PRECISION_OPTION.default)
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or not 0 <= value <= 6:
+        raise error(f"precision must be a whole number 0-6, got {value!r}")
+    return int(value)
+
+
+def format_number(value: float, decimals: int) -> str:
+    """``value`` rounded to ``decimals``, with no trailing zeros and no ``-0``."""
+    text = f"{value:.{decimals}f}"
+    if decimals:
+        text = text.rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """One writer call, decided: what to draw, where, and how.
+
+    ``frames`` are the exported frames (``indices`` of the input), ``renderer`` a
+    :class:`~fdstudio.io.render.FrameRenderer` with the export's style and fixed view,
+    ``groups`` the contour groups, ``decimals`` the precision, ``opts`` every option.
+    """
+
+    frames: np.ndarray
+    indices: list[int]
+    export: Any  # fdstudio.io.export.ExportOptions
+    renderer: Any  # fdstudio.io.render.FrameRenderer
+    groups: list[list[tuple[int, int]]]
+    decimals: int
+    opts: dict[str, Any]
+
+    def mapping(self):
+        """Data → pixels for every frame (the fixed view, or each frame's own)."""
+        return self.renderer.mapping(self.frames)
+
+    def pixels(self, k: int) -> np.ndarray:
+        """(N, 2) pixel coordinates of exported frame ``k`` (as the PNG export maps it)."""
+        z = self.frames[k]
+        return self.renderer.mapping(z).points(z)
+
+
+def prepare(frames: np.ndarray, options: Mapping[str, Any] | None) -> Prepared:
+    """Everything a writer needs, chosen exactly as the PNG sequence export chooses it.
+
+    Raises
+    ------
+    ExportError for frames or options that cannot be drawn.
+    """
+    from .export import ExportError, _fixed_view, frame_indices
+    from .export_formats import options_from
+    from .render import FrameRenderer
+
+    z = np.asarray(frames, dtype=complex)
+    if z.ndim != 2 or z.shape[0] < 1 or z.shape[1] < 3:
+        raise ExportError(f"frames must be (Q+1, N) with N >= 3, got shape {z.shape}")
+    if not np.isfinite(z).all():
+        raise ExportError("the frames hold non-finite coordinates (NaN or infinity)")
+    opts = merged_options(options)
+    try:
+        export = options_from(opts, single_file=True)
+    except ExportError:
+        raise
+    except (TypeError, ValueError) as exc:
+        raise ExportError(str(exc)) from None
+    indices = frame_indices(z.shape[0], export)
+    renderer = FrameRenderer(export.style, _fixed_view(z, indices, export))
+    groups = contour_groups(z.shape[1], opts.get("offsets"), opts.get("holes"), _error)
+    decimals = precision_of(opts, _error)
+    return Prepared(z[indices], indices, export, renderer, groups, decimals, opts)
