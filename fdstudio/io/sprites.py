@@ -1,0 +1,163 @@
+"""Sprite sheet: ``OUT.sprites.png`` and ``OUT.sprites.json``, for game engines.
+
+The PNG holds every exported frame in a grid (``columns`` across, ``padding`` pixels
+between frames and around the sheet, transparent); each frame's pixels are exactly those
+of the PNG export's ``frames_q.png`` (the same :class:`~fdstudio.io.render.FrameRenderer`,
+style and fixed view). The JSON is a TexturePacker "JSON (Hash)" atlas, the layout
+Phaser (``load.atlas``), PixiJS (``Spritesheet``) and Godot's TexturePacker importers
+read::
+
+    {"frames": {"OUT_0000": {"frame": {"x": 2, "y": 2, "w": 256, "h": 256},
+                             "rotated": false, "trimmed": false,
+                             "spriteSourceSize": {"x": 0, "y": 0, "w": 256, "h": 256},
+                             "sourceSize": {"w": 256, "h": 256}, "duration": 83}, …},
+     "animations": {"OUT": ["OUT_0000", …]},
+     "meta": {"app": "FD Studio", "version": "…", "image": "OUT.sprites.png",
+              "format": "RGBA8888", "size": {"w": …, "h": …}, "scale": "1", "fps": 12}}
+
+Frames are in order (a JSON object keeps its order, and the names sort in it too);
+``duration`` (ms) is Aseprite's per-frame field; ``animations`` is PixiJS's list of a
+named animation's frames.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, WriterOption
+
+__all__ = ["OPTIONS", "ENDING", "MAX_SHEET", "sheet_grid", "atlas_path", "write_sprites"]
+
+#: The file name ending this writer is for (the atlas is ``…sprites.json`` beside it).
+ENDING = ".sprites.png"
+
+#: The largest sheet side written (GPU texture limits are 8192-16384 px).
+MAX_SHEET = 16384
+
+#: This writer's options (one row each in the format table).
+OPTIONS: tuple[WriterOption, ...] = (
+    *DRAWING_OPTIONS,
+    WriterOption("columns", "int", None, ">= 1",
+                 "frames across the sheet (default: a near-square grid)"),
+    WriterOption("padding", "int", 2, "0-256",
+                 "transparent pixels between frames and around the sheet"),
+    *LAYOUT_OPTIONS,
+)
+
+
+def sheet_grid(count: int, width: int, height: int, columns: int | None,
+               padding: int) -> tuple[int, int, list[tuple[int, int]]]:
+    """Sheet size and each frame's top-left corner: ``(sheet_w, sheet_h, [(x, y), …])``."""
+    cols = columns or max(1, math.ceil(math.sqrt(count)))
+    cols = min(cols, count)
+    rows = math.ceil(count / cols)
+    corners = [(padding + (k % cols) * (width + padding),
+                padding + (k // cols) * (height + padding)) for k in range(count)]
+    return (padding + cols * (width + padding), padding + rows * (height + padding), corners)
+
+
+def atlas_path(path: str | os.PathLike[str]) -> Path:
+    """The atlas written beside the sheet: ``OUT.sprites.png`` → ``OUT.sprites.json``."""
+    p = Path(path)
+    return p.with_name(_stem(p) + ".sprites.json")
+
+
+def _stem(path: Path) -> str:
+    name = path.name
+    return name[: -len(ENDING)] if name.lower().endswith(ENDING) else Path(name).stem
+
+
+def _frame_pixels(prep, k: int) -> np.ndarray:
+    """(h, w, 4) RGBA of exported frame k, drawn as the PNG export draws it."""
+    from PySide6.QtGui import QPainter, QPainterPath
+
+    from .render import polygon_from_points, qimage_to_array, thin_points
+
+    renderer = prep.renderer
+    z = prep.frames[k]
+    if len(prep.groups) == 1 and len(prep.groups[0]) == 1:
+        img = renderer.render(z)  # one contour: the very call of the PNG export
+    else:
+        img = renderer.new_image()
+        painter = QPainter(img)
+        if renderer.style.antialias:
+            painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        pts = renderer.mapping(z).points(z)
+        painter.setPen(renderer._pen)
+        painter.setBrush(renderer._brush)
+        for group in prep.groups:
+            qpath = QPainterPath()
+            qpath.setFillRule(renderer._rule)
+            for a, b in group:
+                qpath.addPolygon(polygon_from_points(thin_points(pts[a:b])))
+                qpath.closeSubpath()
+            painter.drawPath(qpath)
+        painter.end()
+    return qimage_to_array(img, alpha=True)
+
+
+def write_sprites(path: str | os.PathLike[str], frames: np.ndarray, descriptors=None,
+                  options: Mapping[str, Any] | None = None) -> None:
+    """Write ``OUT.sprites.png`` and its atlas ``OUT.sprites.json`` (see the module doc).
+
+    ``descriptors`` is not used. The atlas is written after the image, each file
+    atomically, so an atlas never names a sheet that is not there.
+
+    Raises
+    ------
+    ExportError for frames or options that cannot be drawn, or a sheet above
+    :data:`MAX_SHEET` pixels a side.
+    """
+    from PIL import Image
+
+    from fdstudio import __version__
+
+    from .anim_common import prepare
+    from .atomic import atomic_write
+    from .export import ExportError
+
+    prep = prepare(frames, options)
+    opts = prep.opts
+    padding = opts.get("padding", 2)
+    if isinstance(padding, bool) or not isinstance(padding, int) or not 0 <= padding <= 256:
+        raise ExportError(f"padding must be a whole number of pixels 0-256, got {padding!r}")
+    columns = prep.export.columns
+    st = prep.export.style
+    count = prep.frames.shape[0]
+    sheet_w, sheet_h, corners = sheet_grid(count, st.width, st.height, columns, padding)
+    if max(sheet_w, sheet_h) > MAX_SHEET:
+        raise ExportError(
+            f"the sprite sheet would be {sheet_w}×{sheet_h} px, above {MAX_SHEET} px a side; "
+            "use a smaller size, fewer frames (step) or other columns")
+    sheet = np.zeros((sheet_h, sheet_w, 4), np.uint8)  # transparent padding
+    for k, (x, y) in enumerate(corners):
+        sheet[y : y + st.height, x : x + st.width] = _frame_pixels(prep, k)
+
+    target = Path(path)
+    stem = _stem(target)
+    digits = max(4, len(str(max(prep.indices))))
+    names = [f"{stem}_{q:0{digits}d}" for q in prep.indices]
+    duration = int(round(1000 / prep.export.fps))
+    atlas = {
+        "frames": {
+            name: {"frame": {"x": x, "y": y, "w": st.width, "h": st.height},
+                   "rotated": False, "trimmed": False,
+                   "spriteSourceSize": {"x": 0, "y": 0, "w": st.width, "h": st.height},
+                   "sourceSize": {"w": st.width, "h": st.height}, "duration": duration}
+            for name, (x, y) in zip(names, corners, strict=True)
+        },
+        "animations": {stem: names},
+        "meta": {"app": "FD Studio", "version": __version__, "image": target.name,
+                 "format": "RGBA8888", "size": {"w": sheet_w, "h": sheet_h}, "scale": "1",
+                 "fps": prep.export.fps, "frameIndices": list(prep.indices)},
+    }
+    image = Image.fromarray(sheet, "RGBA")
+    atomic_write(target, lambda fh: image.save(fh, format="PNG", compress_level=6))
+    atomic_write(atlas_path(target), (json.dumps(atlas, indent=1) + "\n").encode("utf-8"))
