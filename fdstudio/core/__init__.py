@@ -11,6 +11,7 @@ from .curves import (
     Alignment,
     CurveError,
     align,
+    align_candidates,
     apply_alignment,
     as_complex,
     clean,
@@ -38,7 +39,8 @@ from .presets import FIG1_C1, PRESETS, circle, fig1, heart, polygon, preset, sta
 from .settings import MorphSettings, SettingsError
 
 __all__ = [
-    "MAX_COORDINATE", "MAX_POINTS", "Alignment", "CurveError", "align", "apply_alignment",
+    "MAX_COORDINATE", "MAX_POINTS", "Alignment", "CurveError", "align", "align_candidates",
+    "apply_alignment",
     "as_complex", "clean",
     "insert_pseudo_vertices", "match_pair", "orientation", "perimeter", "resample", "reverse",
     "signed_area", "to_common_n", "descriptors", "distance", "frequencies", "hfs_order",

@@ -23,6 +23,7 @@ __all__ = [
     "to_common_n",
     "Alignment",
     "align",
+    "align_candidates",
     "apply_alignment",
     "match_pair",
 ]
@@ -240,6 +241,36 @@ def align(z_ref: np.ndarray, z: np.ndarray, allow_reverse: bool = False) -> Alig
         if cost2 < cost:
             best = Alignment(s2, True, cost2)
     return best
+
+
+def align_candidates(
+    z_ref: np.ndarray, z: np.ndarray, count: int = 3, reversed_: bool = False
+) -> list[Alignment]:
+    """The ``count`` best start shifts of ``z`` against ``z_ref``: peaks of the correlation.
+
+    The cost ``Σ_i |z_ref[i] − z[i + s]|²`` (both centred) of every shift s comes from one
+    FFT cross-correlation (MATH.md §11); its cyclic local minima (ties: the first shift)
+    are returned cheapest first, so ``align_candidates(a, b, 1)[0]`` is :func:`align`'s
+    shift (up to exact ties). With ``reversed_`` the shifts are those of ``z`` run the
+    other way (``Alignment.reversed`` true).
+    """
+    a = np.asarray(z_ref, dtype=complex)
+    b = np.asarray(z, dtype=complex)
+    if a.shape != b.shape or a.ndim != 1:
+        raise CurveError(f"align needs two curves of the same N, got {a.shape} and {b.shape}")
+    a = a - a.mean()
+    b = b - b.mean()
+    if reversed_:
+        b = reverse(b)
+    r = sfft.ifft(np.conj(sfft.fft(a)) * sfft.fft(b)).real
+    cost = np.maximum(np.vdot(a, a).real + np.vdot(b, b).real - 2 * r, 0.0)
+    # a peak is at least its left neighbour and above its right one (plateaus count once)
+    peak = (r >= np.roll(r, 1)) & (r > np.roll(r, -1)) if r.size > 1 else np.ones(1, bool)
+    idx = np.flatnonzero(peak)
+    if idx.size == 0:  # a flat correlation (e.g. a point): every shift is the same
+        idx = np.array([0])
+    idx = idx[np.argsort(-r[idx], kind="stable")][: max(int(count), 0)]
+    return [Alignment(int(i), bool(reversed_), float(cost[i])) for i in idx]
 
 
 def apply_alignment(z: np.ndarray, alignment: Alignment) -> np.ndarray:

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.fft as sfft
 
-from .descriptors import descriptors, hfs_order, lowpass
+from .curves import Alignment, apply_alignment
+from .descriptors import descriptors, hfs_order, lowpass, synthesize
 from .laws import check_ratio, progress
 from .modes import MODE_TABLE, MODES, PHASE_MODES, mode_spec
 
@@ -325,8 +326,23 @@ def _tuple3(value, name, default):
 
 _OPTIONS = {
     "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
-    "phase_modes", "phase_laws", "phase_ratios", "synthesis",
+    "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse",
 }
+#: What ``mode="auto"`` takes: the law and how c(0) moves; it chooses everything else.
+AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation"})
+
+
+def _reindex(options) -> Alignment | None:
+    """The end shape's re-indexing asked by ``shift`` / ``reverse`` (None: as given)."""
+    shift = options.get("shift", 0)
+    rev = options.get("reverse", False)
+    if isinstance(shift, bool) or not isinstance(shift, int | np.integer):
+        raise ValueError(f"shift must be a whole number (a start-vertex shift), got {shift!r}")
+    if not isinstance(rev, bool | np.bool_):
+        raise ValueError(f"reverse must be true or false, got {rev!r}")
+    if shift == 0 and not rev:
+        return None
+    return Alignment(int(shift), bool(rev), 0.0)
 
 
 def _check_n(n: int, what: str) -> None:
@@ -339,6 +355,13 @@ def _parse(frames, mode, options):
     if unknown:
         raise TypeError(f"unknown option(s): {', '.join(sorted(unknown))}")
     _check_choice("mode", mode, MODES)
+    if mode == "auto":
+        chosen = set(options) - AUTO_OPTIONS
+        if chosen:
+            raise ValueError(
+                f"mode 'auto' chooses {', '.join(sorted(chosen))} itself; it takes only "
+                f"{', '.join(sorted(AUTO_OPTIONS))}"
+            )
     frames = int(frames)
     if frames < 1:
         raise ValueError("Q (frames) must be at least 1")
@@ -399,6 +422,15 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
         raise ValueError(f"both spectra need the same N, got {c0.shape} and {cq.shape}")
     _check_n(c0.size, "the spectra")
     frames, base = _parse(frames, mode, options)
+    if mode == "auto":
+        # auto scores polygons: choose on the synthesised shapes, then run its choice here
+        from .auto import choose
+
+        chosen = dict(choose(synthesize(c0), synthesize(cq), frames, **options)[1])
+        return interpolate_descriptors(c0, cq, frames, **chosen)
+    align = _reindex(options)
+    if align is not None:
+        cq = descriptors(apply_alignment(synthesize(cq), align))
     if mode != "cast":
         out = _phase_spectra(c0, cq, frames, base)
     else:
@@ -432,10 +464,20 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     synthesis : ``"batched"`` (one threaded inverse FFT of all frames, default — it
         measures faster, see benchmarks) or ``"incremental"`` (the paper's §3.4
         update, HFS only).
+    shift, reverse : re-index the end shape first, ``zq' = apply_alignment(zq,
+        Alignment(shift, reverse, 0))`` (``zq`` run backwards when ``reverse``, then its
+        start vertex moved by ``shift``): the same polygon with another correspondence.
+        Default 0 and False, the shapes as given. ``auto`` chooses among these.
+
+    ``mode="auto"`` (:func:`fdstudio.core.auto.choose`) takes only ``law``, ``ratio``,
+    ``points`` and ``translation``, tries a small fixed set of modes, parameters and
+    start shifts, and returns the best sequence; ``choose`` also gives the settings it
+    picked, which passed back here give the same frames exactly.
 
     Returns
     -------
-    z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` exactly.
+    z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` (re-indexed by
+    ``shift`` / ``reverse`` when given) exactly.
     """
     z0 = np.asarray(z0, dtype=complex)
     zq = np.asarray(zq, dtype=complex)
@@ -445,6 +487,13 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         )
     _check_n(z0.size, "the shapes")
     frames, base = _parse(frames, mode, options)
+    if mode == "auto":
+        from .auto import choose  # auto calls back into this module
+
+        return choose(z0, zq, frames, **options)[0]
+    align = _reindex(options)
+    if align is not None:
+        zq = apply_alignment(zq, align)
     n = z0.size
     if mode == "linear" and base.translation == "law":
         s = progress(frames, base.law, base.ratio, base.points)

@@ -59,6 +59,13 @@ MODE_TABLE: tuple[ModeSpec, ...] = (
         "so rotating shapes turn instead of collapsing.",
         (), True,
     ),
+    ModeSpec(
+        "auto", "auto",
+        "Auto: tries linear, HFS both ways, casting at several ν and phase lengths, polar, "
+        "and a few start vertices, and keeps the sequence with the fewest self-crossing "
+        "frames (then the truest area, then the most even steps).",
+        (), False,
+    ),
 )
 
 MODES: tuple[str, ...] = tuple(m.name for m in MODE_TABLE)

@@ -109,14 +109,16 @@ class MorphSettings:
         opts: dict[str, Any] = {
             "law": self.law,
             "ratio": self.ratio,
-            "order": self.order,
-            "alpha": self.alpha,
             "translation": self.translation,
         }
         if self.law_points is not None:
             opts["points"] = self.law_points
-        # only the options this mode reads (its row of the mode table)
+        # beyond the law, only the options this mode reads (its row of the mode table)
         params = mode_spec(self.mode).params
+        if "order" in params:
+            opts["order"] = self.order
+        if "alpha" in params:
+            opts["alpha"] = self.alpha
         if "nu" in params:
             opts["nu"] = self.nu
         if "phases" in params:

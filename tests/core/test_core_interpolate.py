@@ -9,6 +9,8 @@ from hypothesis import strategies as st
 
 from fdstudio.core import (
     MODES,
+    Alignment,
+    apply_alignment,
     descriptors,
     interpolate,
     interpolate_descriptors,
@@ -18,6 +20,7 @@ from fdstudio.core import (
     signed_area,
     synthesize,
 )
+from fdstudio.core.auto import choose
 
 SEEDS = st.integers(0, 2**32 - 1)
 CURVE_POINTS = ((0.25, 0.1), (0.6, 0.7))
@@ -64,13 +67,19 @@ def test_first_and_last_frames_are_the_key_shapes_exactly(
     seed, n, frames, mode, opts, translation, synthesis
 ):
     z0, zq = random_z(seed, n), random_z(seed + 1, n)
-    if mode != "hfs":
-        synthesis = "batched"  # the incremental update is HFS's own
-    out = interpolate(z0, zq, frames, mode, translation=translation, synthesis=synthesis, **opts)
+    # the incremental update is HFS's own
+    synth = {"synthesis": synthesis} if mode == "hfs" else {}
+    out = interpolate(z0, zq, frames, mode, translation=translation, **synth, **opts)
     assert out.shape == (frames + 1, n)
     assert np.array_equal(out[0], z0)
+    if mode == "auto":  # auto may re-index the end shape: the same polygon, another start
+        chosen = choose(z0, zq, frames, translation=translation, **opts)[1]
+        al = Alignment(chosen.get("shift", 0), chosen.get("reverse", False), 0.0)
+        zq = apply_alignment(zq, al)
     assert np.array_equal(out[-1], zq)
     assert np.all(np.isfinite(out))
+    if mode == "auto":
+        return  # auto's descriptor path: tests/core/test_core_auto.py
     c0, cq = descriptors(z0), descriptors(zq)
     spec = interpolate_descriptors(c0, cq, frames, mode, translation=translation, **opts)
     assert np.array_equal(spec[0], c0)
