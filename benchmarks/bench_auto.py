@@ -40,6 +40,9 @@ How to read these rows:
   given correspondence; the *best fixed per pair* row is the oracle over those fixed mode
   settings (no start shift), which auto can only match or beat since its candidate space
   contains them.
+- *vary_nu* goes past the fixed settings: where the best candidates still cross, a soft
+  cut-off per frame (interpolate's `frame_nu`) smooths just the crossing frames and
+  their neighbours, the end frames untouched.
 """
 QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
 N = 256
@@ -114,6 +117,8 @@ def run() -> list[dict]:
     s = core.progress(Q, **LAW)
     times = []
     auto_frames = []
+    vary_times = []
+    vary_frames = []
     fixed = {name: [] for name, _ in _FIXED}
     ncand = []
     for _, a, b in prs:
@@ -125,6 +130,13 @@ def run() -> list[dict]:
         times.append(statistics.median(runs))
         ncand.append(len(table))
         auto_frames.append(sequence_score(out, s=s).crossing_frames)
+        runs = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            out, _chosen, table = choose(a, b, Q, vary_nu=True, **LAW)
+            runs.append(time.perf_counter() - t0)
+        vary_times.append(statistics.median(runs))
+        vary_frames.append(sequence_score(out, s=s).crossing_frames)
         for name, kw in _FIXED:
             kw = dict(kw)
             z = core.interpolate(a, b, Q, kw.pop("mode"), **kw, **LAW)
@@ -148,6 +160,10 @@ def run() -> list[dict]:
     row(f"auto ({min(ncand)}–{max(ncand)} candidates)", auto_frames, statistics.median(times))
     rows[-1]["time per pair (ms)"] = (
         f"{statistics.median(times) * 1e3:.1f} (max {max(times) * 1e3:.1f})"
+    )
+    row("auto, vary_nu=True", vary_frames)
+    rows[-1]["time per pair (ms)"] = (
+        f"{statistics.median(vary_times) * 1e3:.1f} (max {max(vary_times) * 1e3:.1f})"
     )
     return rows
 

@@ -15,6 +15,12 @@ cross themselves, then the area deviation, then the smoothness (to 9 digits); ti
 the earlier candidate of the fixed order above, so the choice is deterministic.
 The settings returned are plain ``interpolate`` keywords: passed back to
 :func:`~fdstudio.core.interpolate` they give the same frames exactly.
+
+Past the fixed settings (``vary_nu=True``, off by default): where even the best candidates
+still cross, a cut-off that varies along the sequence — interpolate's ``frame_nu`` — smooths
+each crossing frame just enough (the weakest ν of a ladder that uncrosses it), spread
+over its neighbours so the detail fades out and back in, the end frames untouched. The
+result is one more candidate, ranked like the others.
 """
 
 from __future__ import annotations
@@ -24,17 +30,23 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .curves import Alignment, align_candidates
+from .descriptors import frequencies
 from .interpolate import AUTO_OPTIONS, default_phases, interpolate
 from .laws import check_ratio, progress
-from .quality import sequence_score
+from .quality import crossing_counts, sequence_score
 
-__all__ = ["Candidate", "AUTO_NUS", "candidate_settings", "choose"]
+__all__ = ["Candidate", "AUTO_NUS", "VARY_NU_LADDER", "candidate_settings", "choose"]
 
 #: The cut-offs ν casting is tried at (those below N/2; a larger ν keeps every component).
 AUTO_NUS = (2, 4, 6, 10)
 #: Start shifts tried: the shape as given plus the next best peaks, and reversed ones.
 _FORWARD_PEAKS = 3
 _REVERSED_PEAKS = 2
+#: ``vary_nu``: the soft cut-offs tried on a crossing frame, weakest first.
+VARY_NU_LADDER = (48.0, 32.0, 24.0, 16.0, 12.0, 8.0, 6.0, 4.0, 3.0, 2.0)
+#: ``vary_nu``: how many of the best candidates it tries to uncross, and refinement rounds.
+_VARY_TRIES = 3
+_VARY_ROUNDS = 3
 
 
 class Candidate(NamedTuple):
@@ -63,6 +75,7 @@ def _sig(x: float) -> float:
 def _law_options(options: dict[str, Any]) -> dict[str, Any]:
     """The law options, validated and made JSON-friendly (lists, floats, str)."""
     extra = set(options) - AUTO_OPTIONS
+    options = {k: v for k, v in options.items() if k != "vary_nu"}
     if extra:
         raise ValueError(
             f"mode 'auto' chooses {', '.join(sorted(extra))} itself; it takes only "
@@ -175,10 +188,14 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     if q < 1:
         raise ValueError("Q (frames) must be at least 1")
     law = _law_options(options)
+    vary = options.get("vary_nu", False)
+    if not isinstance(vary, bool | np.bool_):
+        raise ValueError(f"vary_nu must be true or false, got {vary!r}")
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
     best = None
     rows: list[tuple[tuple, int, Candidate]] = []
-    for i, (label, settings) in enumerate(candidate_settings(z0, zq, q, **options)):
+    fixed_options = {k: v for k, v in options.items() if k != "vary_nu"}
+    for i, (label, settings) in enumerate(candidate_settings(z0, zq, q, **fixed_options)):
         out = _call(z0, zq, q, settings)
         sc = sequence_score(out, s=s)
         cand = Candidate(label, settings, sc.crossing_frames, sc.crossings,
@@ -189,4 +206,81 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
             best = (rank, out, settings)
     assert best is not None  # there is always the linear candidate
     rows.sort(key=lambda r: (r[0], r[1]))
+    if vary and q >= 2 and rows[0][2].crossing_frames > 0:
+        i = len(rows)
+        for _, _, cand in [r for r in rows if r[2].crossing_frames > 0][:_VARY_TRIES]:
+            nus = _fit_frame_nu(z0, zq, q, cand.settings)
+            if nus is None:
+                continue
+            settings = dict(cand.settings, frame_nu=nus)
+            out = _call(z0, zq, q, settings)
+            sc = sequence_score(out, s=s)
+            new = Candidate(f"{cand.label}, varying ν", settings, sc.crossing_frames,
+                            sc.crossings, sc.area_deviation, sc.smoothness)
+            rows.append((new.key(), i, new))
+            if (new.key(), i) < best[0]:
+                best = ((new.key(), i), out, settings)
+            i += 1
+        rows.sort(key=lambda r: (r[0], r[1]))
     return best[1], dict(best[2]), [r[2] for r in rows]
+
+
+def _smooth(spec: np.ndarray, nus: np.ndarray) -> np.ndarray:
+    """Vertices of spectra ``spec`` (rows, N) smoothed as interpolate's ``frame_nu`` does."""
+    k2 = frequencies(spec.shape[1]).astype(float) ** 2
+    w = np.exp(-np.maximum(k2 - 1.0, 0.0)[None, :] / (2.0 * nus[:, None] ** 2))
+    return np.fft.ifft(spec * w, axis=-1)
+
+
+def _fit_frame_nu(z0, zq, q: int, settings: dict[str, Any]) -> list[float | None] | None:
+    """A ``frame_nu`` list that uncrosses the frames of ``settings``, or None if none helps.
+
+    Each crossing in-between frame gets the weakest ν of :data:`VARY_NU_LADDER` that leaves
+    it crossing-free (the strongest if none does); the strength 1/ν² is then spread over
+    the neighbouring frames, falling linearly to 0 over ``max(1, Q // 6)`` frames, so the
+    detail fades out and back in; the end frames stay untouched. Frames that still cross
+    are pushed one step down the ladder, for a few rounds.
+    """
+    base = _call(z0, zq, q, settings)
+    per = crossing_counts(base)
+    bad = [int(f) for f in np.flatnonzero(per[1:-1]) + 1]
+    if not bad:
+        return None
+    spec = np.fft.fft(base, axis=-1)
+    ladder = np.asarray(VARY_NU_LADDER)
+    step = {}
+    remaining = list(bad)
+    for j, nu in enumerate(ladder):
+        if not remaining:
+            break
+        trial = _smooth(spec[remaining], np.full(len(remaining), nu))
+        ok = crossing_counts(trial) == 0
+        for f, good in zip(list(remaining), ok, strict=True):
+            if good:
+                step[f] = j
+                remaining.remove(f)
+    for f in remaining:
+        step[f] = ladder.size - 1
+    width = max(1, q // 6)
+    frames_idx = np.arange(q + 1)
+
+    def spread() -> np.ndarray:
+        beta = np.zeros(q + 1)
+        for f, j in step.items():
+            bump = np.maximum(0.0, 1.0 - np.abs(frames_idx - f) / (width + 1))
+            beta = np.maximum(beta, bump / ladder[j] ** 2)
+        beta[0] = beta[-1] = 0.0
+        return beta
+
+    nus: list[float | None] = []
+    for _ in range(_VARY_ROUNDS):
+        beta = spread()
+        nus = [None if b == 0 else float(1.0 / np.sqrt(b)) for b in beta]
+        out = _call(z0, zq, q, dict(settings, frame_nu=nus))
+        still = np.flatnonzero(crossing_counts(out)[1:-1]) + 1
+        movable = [int(f) for f in still if step.get(int(f), -1) < ladder.size - 1]
+        if not movable:
+            break
+        for f in movable:
+            step[f] = step.get(f, -1) + 1
+    return nus

@@ -15,7 +15,7 @@ import numpy as np
 import scipy.fft as sfft
 
 from .curves import Alignment, apply_alignment
-from .descriptors import descriptors, hfs_order, lowpass, synthesize
+from .descriptors import descriptors, frequencies, hfs_order, lowpass, synthesize
 from .laws import check_ratio, progress
 from .modes import MODE_TABLE, MODES, PHASE_MODES, mode_spec
 
@@ -326,10 +326,45 @@ def _tuple3(value, name, default):
 
 _OPTIONS = {
     "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
-    "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse",
+    "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse", "frame_nu",
+    "vary_nu",
 }
-#: What ``mode="auto"`` takes: the law and how c(0) moves; it chooses everything else.
-AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation"})
+#: What ``mode="auto"`` takes: the law, how c(0) moves, and whether it may go past its
+#: fixed candidates (``vary_nu``); it chooses everything else.
+AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation", "vary_nu"})
+
+
+def _frame_nu(frames: int, options) -> tuple[np.ndarray, np.ndarray] | None:
+    """(rows, ν of each row) of the ``frame_nu`` option, validated; None when absent."""
+    value = options.get("frame_nu")
+    if value is None:
+        return None
+    try:
+        items = list(value)
+    except TypeError:
+        raise ValueError("frame_nu must be a list of Q + 1 cut-offs (null: untouched)") from None
+    if len(items) != frames + 1:
+        raise ValueError(f"frame_nu needs one entry a frame, Q + 1 = {frames + 1}, got "
+                         f"{len(items)}")
+    if items[0] is not None or items[-1] is not None:
+        raise ValueError("frame_nu must leave the end frames untouched (null first and last)")
+    rows, nus = [], []
+    for q, v in enumerate(items):
+        if v is None:
+            continue
+        if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
+            raise ValueError(f"frame_nu[{q}] must be a number > 0 or null, got {v!r}")
+        if not np.isfinite(v) or v <= 0:
+            raise ValueError(f"frame_nu[{q}] must be a finite number > 0, got {v!r}")
+        rows.append(q)
+        nus.append(float(v))
+    return np.array(rows, dtype=np.int64), np.array(nus)
+
+
+def _frame_nu_weights(n: int, nus: np.ndarray) -> np.ndarray:
+    """exp(−(k² − 1)/(2ν²)) for |k| ≥ 1, 1 at k = 0: c(0) and c(±1) are kept."""
+    k2 = frequencies(n).astype(float) ** 2
+    return np.exp(-np.maximum(k2 - 1.0, 0.0)[None, :] / (2.0 * nus[:, None] ** 2))
 
 
 def _reindex(options) -> Alignment | None:
@@ -355,6 +390,8 @@ def _parse(frames, mode, options):
     if unknown:
         raise TypeError(f"unknown option(s): {', '.join(sorted(unknown))}")
     _check_choice("mode", mode, MODES)
+    if mode != "auto" and "vary_nu" in options:
+        raise ValueError(f"vary_nu only applies to mode 'auto', not {mode!r}")
     if mode == "auto":
         chosen = set(options) - AUTO_OPTIONS
         if chosen:
@@ -440,6 +477,9 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
             for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True))
         ]
         out = np.concatenate(parts)
+    soft = _frame_nu(frames, options)
+    if soft is not None:
+        out[soft[0]] *= _frame_nu_weights(out.shape[1], soft[1])
     out[0] = c0
     out[-1] = cq
     return out
@@ -464,13 +504,18 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     synthesis : ``"batched"`` (one threaded inverse FFT of all frames, default — it
         measures faster, see benchmarks) or ``"incremental"`` (the paper's §3.4
         update, HFS only).
+    frame_nu : optional list of Q + 1 soft cut-offs, ``None`` (JSON null) for a frame left
+        as it is: frame q's components are multiplied by ``exp(−(k² − 1)/(2ν_q²))`` for
+        ``|k| ≥ 1`` (c(0) and c(±1) kept), smoothing that frame's detail above about
+        ν_q. The end frames must be ``None`` (they stay exact). A cut-off that varies
+        along the sequence, beyond any fixed setting; ``auto`` with ``vary_nu`` uses it.
     shift, reverse : re-index the end shape first, ``zq' = apply_alignment(zq,
         Alignment(shift, reverse, 0))`` (``zq`` run backwards when ``reverse``, then its
         start vertex moved by ``shift``): the same polygon with another correspondence.
         Default 0 and False, the shapes as given. ``auto`` chooses among these.
 
     ``mode="auto"`` (:func:`fdstudio.core.auto.choose`) takes only ``law``, ``ratio``,
-    ``points`` and ``translation``, tries a small fixed set of modes, parameters and
+    ``points``, ``translation`` and ``vary_nu``, tries a small fixed set of modes, parameters and
     start shifts, and returns the best sequence; ``choose`` also gives the settings it
     picked, which passed back here give the same frames exactly.
 
@@ -523,6 +568,11 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
             q1 = phases[0]
             out[q1] = sfft.ifft(ends[1][0] * n)
             out[q1 + phases[1]] = sfft.ifft(ends[1][1] * n)
+    soft = _frame_nu(frames, options)
+    if soft is not None and soft[0].size:
+        rows = soft[0]
+        spec = sfft.fft(out[rows], axis=-1, workers=-1) * _frame_nu_weights(n, soft[1])
+        out[rows] = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
     out[0] = z0
     out[-1] = zq
     return out

@@ -16,6 +16,7 @@ from fdstudio.core import (
     align_candidates,
     apply_alignment,
     descriptors,
+    frequencies,
     interpolate,
     interpolate_descriptors,
     match_pair,
@@ -208,3 +209,104 @@ def test_align_candidates_are_the_cheapest_correlation_peaks(seed, n, count, rev
     assert [c.cost for c in cands] == sorted(c.cost for c in cands)
     if not rev:
         assert cands[0].shift == align(a, b).shift
+
+
+# ------------------------------------------------------ past the fixed settings: frame_nu
+
+
+def hard_blob(seed: int, n: int = 128) -> np.ndarray:
+    """Wobbly outlines some of whose pairs cross in every fixed setting (seeds 7 and 18)."""
+    rng = np.random.default_rng(seed)
+    c = np.zeros(n, dtype=complex)
+    c[1] = 1.0
+    for k in range(2, 7):
+        for kk in (k, -k):
+            c[kk] = rng.uniform(0, 0.5) / k * np.exp(2j * np.pi * rng.random())
+    return synthesize(c)
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=SEEDS, n=st.integers(3, 64), frames=st.integers(2, 12),
+       mode=st.sampled_from(["linear", "hfs", "cast", "polar"]), data=st.data())
+def test_frame_nu_smooths_exactly_the_frames_it_names(seed, n, frames, mode, data):
+    if mode == "cast" and frames < 3:
+        mode = "linear"
+    rng = np.random.default_rng(seed)
+    z0 = rng.normal(size=n) + 1j * rng.normal(size=n)
+    zq = rng.normal(size=n) + 1j * rng.normal(size=n)
+    inner = data.draw(st.lists(st.one_of(st.none(), st.floats(0.3, 50.0)),
+                               min_size=frames - 1, max_size=frames - 1))
+    nus = [None, *inner, None]
+    plain = interpolate(z0, zq, frames, mode)
+    got = interpolate(z0, zq, frames, mode, frame_nu=nus)
+    k = frequencies(n)
+    for q, nu in enumerate(nus):
+        if nu is None:
+            assert np.array_equal(got[q], plain[q])
+            continue
+        w = np.exp(-np.maximum(k.astype(float) ** 2 - 1, 0) / (2 * nu * nu))
+        want = synthesize(descriptors(plain[q]) * w)
+        np.testing.assert_allclose(got[q], want, atol=1e-10 * (1 + np.abs(plain).max()))
+        # c(0) and c(±1) are kept: same centroid and base ellipse
+        np.testing.assert_allclose(descriptors(got[q])[[0, 1, -1]],
+                                   descriptors(plain[q])[[0, 1, -1]], atol=1e-10 * n)
+    spec = interpolate_descriptors(descriptors(z0), descriptors(zq), frames, mode, frame_nu=nus)
+    np.testing.assert_allclose(synthesize(spec), got, atol=1e-9 * (1 + np.abs(plain).max()) * n)
+    # null survives JSON
+    assert np.array_equal(interpolate(z0, zq, frames, mode,
+                                      frame_nu=json.loads(json.dumps(nus))), got)
+
+
+@pytest.mark.parametrize(("value", "match"), [
+    ([None, 3.0, 2.0], "Q \\+ 1"),
+    ([2.0, None, None, None], "end frames"),
+    ([None, None, None, 1.0], "end frames"),
+    ([None, 0.0, None, None], "frame_nu\\[1\\]"),
+    ([None, float("nan"), None, None], "frame_nu\\[1\\]"),
+    ([None, "4", None, None], "frame_nu\\[1\\]"),
+    ([None, True, None, None], "frame_nu\\[1\\]"),
+    (5, "list"),
+])
+def test_bad_frame_nu_is_refused(value, match):
+    z = preset("circle@16")
+    with pytest.raises(ValueError, match=match):
+        interpolate(z, 2 * z, 3, "linear", frame_nu=value)
+
+
+def test_vary_nu_uncrosses_where_no_fixed_setting_does():
+    a, b = match_pair(hard_blob(7), hard_blob(18))
+    out, chosen, table = choose(a, b, 12)
+    assert table[0].crossing_frames > 0  # the oracle over the fixed candidates crosses
+    out2, chosen2, table2 = choose(a, b, 12, vary_nu=True)
+    assert table2[0].crossing_frames == 0 and "frame_nu" in chosen2
+    assert sequence_score(out2).crossing_frames == 0
+    # end frames exact, every frame that is not smoothed is the fixed candidate's own
+    base = dict(chosen2)
+    nus = base.pop("frame_nu")
+    assert nus[0] is None and nus[-1] is None
+    plain = call(a, b, 12, base)
+    for q, nu in enumerate(nus):
+        if nu is None:
+            assert np.array_equal(out2[q], plain[q])
+    assert np.array_equal(out2[0], a) and np.array_equal(out2[-1], plain[-1])
+    # reproducible, through JSON and mode="auto"
+    assert np.array_equal(call(a, b, 12, json.loads(json.dumps(chosen2))), out2)
+    assert np.array_equal(interpolate(a, b, 12, "auto", vary_nu=True), out2)
+    # and never worse than the fixed candidates
+    assert table2[0].key() <= min(c.key() for c in table)
+
+
+def test_vary_nu_changes_nothing_when_a_fixed_setting_is_clean():
+    z0, zq = match_pair(preset("star:5@128"), preset("heart@128"))
+    out, chosen, table = choose(z0, zq, 12)
+    assert table[0].crossing_frames == 0
+    out2, chosen2, table2 = choose(z0, zq, 12, vary_nu=True)
+    assert np.array_equal(out, out2) and chosen == chosen2 and len(table) == len(table2)
+
+
+def test_vary_nu_is_auto_only():
+    z = preset("circle@16")
+    with pytest.raises(ValueError, match="vary_nu only applies to mode 'auto'"):
+        interpolate(z, 2 * z, 4, "hfs", vary_nu=True)
+    with pytest.raises(ValueError, match="vary_nu must be true or false"):
+        choose(z, 2 * z, 4, vary_nu="yes")
