@@ -103,17 +103,16 @@ def _mode_candidates(n: int, frames: int) -> list[tuple[str, dict[str, Any]]]:
     if frames >= 3:
         wide_end = max(1, frames // 4)
         proportions = [default_phases(frames), (wide_end, frames - 2 * wide_end, wide_end)]
-        seen = set()
+        seen: set[tuple[int, tuple[int, int, int]]] = set()
         for nu in AUTO_NUS:
             if nu >= n // 2:
                 continue  # nothing to low-pass: the same as a plain morph
             for ph in proportions:
-                ph = tuple(int(p) for p in ph)
                 if (nu, ph) in seen or min(ph) < 1:
                     continue
                 seen.add((nu, ph))
                 out.append((f"casting ν={nu}, phases {ph[0]}:{ph[1]}:{ph[2]}",
-                            {"mode": "cast", "nu": nu, "phases": list(ph),
+                            {"mode": "cast", "nu": nu, "phases": [int(p) for p in ph],
                              "phase_modes": ["hfs", "linear", "hfs"]}))
     out.append(("polar", {"mode": "polar"}))
     return out
