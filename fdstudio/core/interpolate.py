@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.fft as sfft
 
-from .descriptors import descriptors, hfs_order, lowpass
+from .curves import Alignment, apply_alignment
+from .descriptors import descriptors, frequencies, hfs_order, lowpass, synthesize
 from .laws import check_ratio, progress
 from .modes import MODE_TABLE, MODES, PHASE_MODES, mode_spec
 
@@ -325,8 +326,58 @@ def _tuple3(value, name, default):
 
 _OPTIONS = {
     "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
-    "phase_modes", "phase_laws", "phase_ratios", "synthesis",
+    "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse", "frame_nu",
+    "vary_nu",
 }
+#: What ``mode="auto"`` takes: the law, how c(0) moves, and whether it may go past its
+#: fixed candidates (``vary_nu``); it chooses everything else.
+AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation", "vary_nu"})
+
+
+def _frame_nu(frames: int, options) -> tuple[np.ndarray, np.ndarray] | None:
+    """(rows, ν of each row) of the ``frame_nu`` option, validated; None when absent."""
+    value = options.get("frame_nu")
+    if value is None:
+        return None
+    try:
+        items = list(value)
+    except TypeError:
+        raise ValueError("frame_nu must be a list of Q + 1 cut-offs (null: untouched)") from None
+    if len(items) != frames + 1:
+        raise ValueError(f"frame_nu needs one entry a frame, Q + 1 = {frames + 1}, got "
+                         f"{len(items)}")
+    if items[0] is not None or items[-1] is not None:
+        raise ValueError("frame_nu must leave the end frames untouched (null first and last)")
+    rows, nus = [], []
+    for q, v in enumerate(items):
+        if v is None:
+            continue
+        if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
+            raise ValueError(f"frame_nu[{q}] must be a number > 0 or null, got {v!r}")
+        if not np.isfinite(v) or v <= 0:
+            raise ValueError(f"frame_nu[{q}] must be a finite number > 0, got {v!r}")
+        rows.append(q)
+        nus.append(float(v))
+    return np.array(rows, dtype=np.int64), np.array(nus)
+
+
+def _frame_nu_weights(n: int, nus: np.ndarray) -> np.ndarray:
+    """exp(−(k² − 1)/(2ν²)) for |k| ≥ 1, 1 at k = 0: c(0) and c(±1) are kept."""
+    k2 = frequencies(n).astype(float) ** 2
+    return np.exp(-np.maximum(k2 - 1.0, 0.0)[None, :] / (2.0 * nus[:, None] ** 2))
+
+
+def _reindex(options) -> Alignment | None:
+    """The end shape's re-indexing asked by ``shift`` / ``reverse`` (None: as given)."""
+    shift = options.get("shift", 0)
+    rev = options.get("reverse", False)
+    if isinstance(shift, bool) or not isinstance(shift, int | np.integer):
+        raise ValueError(f"shift must be a whole number (a start-vertex shift), got {shift!r}")
+    if not isinstance(rev, bool | np.bool_):
+        raise ValueError(f"reverse must be true or false, got {rev!r}")
+    if shift == 0 and not rev:
+        return None
+    return Alignment(int(shift), bool(rev), 0.0)
 
 
 def _check_n(n: int, what: str) -> None:
@@ -339,6 +390,15 @@ def _parse(frames, mode, options):
     if unknown:
         raise TypeError(f"unknown option(s): {', '.join(sorted(unknown))}")
     _check_choice("mode", mode, MODES)
+    if mode != "auto" and "vary_nu" in options:
+        raise ValueError(f"vary_nu only applies to mode 'auto', not {mode!r}")
+    if mode == "auto":
+        chosen = set(options) - AUTO_OPTIONS
+        if chosen:
+            raise ValueError(
+                f"mode 'auto' chooses {', '.join(sorted(chosen))} itself; it takes only "
+                f"{', '.join(sorted(AUTO_OPTIONS))}"
+            )
     frames = int(frames)
     if frames < 1:
         raise ValueError("Q (frames) must be at least 1")
@@ -399,6 +459,15 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
         raise ValueError(f"both spectra need the same N, got {c0.shape} and {cq.shape}")
     _check_n(c0.size, "the spectra")
     frames, base = _parse(frames, mode, options)
+    if mode == "auto":
+        # auto scores polygons: choose on the synthesised shapes, then run its choice here
+        from .auto import choose
+
+        chosen = dict(choose(synthesize(c0), synthesize(cq), frames, **options)[1])
+        return interpolate_descriptors(c0, cq, frames, **chosen)
+    align = _reindex(options)
+    if align is not None:
+        cq = descriptors(apply_alignment(synthesize(cq), align))
     if mode != "cast":
         out = _phase_spectra(c0, cq, frames, base)
     else:
@@ -408,6 +477,9 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
             for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True))
         ]
         out = np.concatenate(parts)
+    soft = _frame_nu(frames, options)
+    if soft is not None:
+        out[soft[0]] *= _frame_nu_weights(out.shape[1], soft[1])
     out[0] = c0
     out[-1] = cq
     return out
@@ -432,10 +504,25 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     synthesis : ``"batched"`` (one threaded inverse FFT of all frames, default — it
         measures faster, see benchmarks) or ``"incremental"`` (the paper's §3.4
         update, HFS only).
+    frame_nu : optional list of Q + 1 soft cut-offs, ``None`` (JSON null) for a frame left
+        as it is: frame q's components are multiplied by ``exp(−(k² − 1)/(2ν_q²))`` for
+        ``|k| ≥ 1`` (c(0) and c(±1) kept), smoothing that frame's detail above about
+        ν_q. The end frames must be ``None`` (they stay exact). A cut-off that varies
+        along the sequence, beyond any fixed setting; ``auto`` with ``vary_nu`` uses it.
+    shift, reverse : re-index the end shape first, ``zq' = apply_alignment(zq,
+        Alignment(shift, reverse, 0))`` (``zq`` run backwards when ``reverse``, then its
+        start vertex moved by ``shift``): the same polygon with another correspondence.
+        Default 0 and False, the shapes as given. ``auto`` chooses among these.
+
+    ``mode="auto"`` (:func:`fdstudio.core.auto.choose`) takes only ``law``, ``ratio``,
+    ``points``, ``translation`` and ``vary_nu``, tries a small fixed set of modes, parameters and
+    start shifts, and returns the best sequence; ``choose`` also gives the settings it
+    picked, which passed back here give the same frames exactly.
 
     Returns
     -------
-    z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` exactly.
+    z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` (re-indexed by
+    ``shift`` / ``reverse`` when given) exactly.
     """
     z0 = np.asarray(z0, dtype=complex)
     zq = np.asarray(zq, dtype=complex)
@@ -445,6 +532,13 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         )
     _check_n(z0.size, "the shapes")
     frames, base = _parse(frames, mode, options)
+    if mode == "auto":
+        from .auto import choose  # auto calls back into this module
+
+        return choose(z0, zq, frames, **options)[0]
+    align = _reindex(options)
+    if align is not None:
+        zq = apply_alignment(zq, align)
     n = z0.size
     if mode == "linear" and base.translation == "law":
         s = progress(frames, base.law, base.ratio, base.points)
@@ -474,6 +568,11 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
             q1 = phases[0]
             out[q1] = sfft.ifft(ends[1][0] * n)
             out[q1 + phases[1]] = sfft.ifft(ends[1][1] * n)
+    soft = _frame_nu(frames, options)
+    if soft is not None and soft[0].size:
+        rows = soft[0]
+        spec = sfft.fft(out[rows], axis=-1, workers=-1) * _frame_nu_weights(n, soft[1])
+        out[rows] = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
     out[0] = z0
     out[-1] = zq
     return out
