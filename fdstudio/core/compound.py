@@ -15,14 +15,17 @@ Frames of a compound shape are one complex array (F, N_total); contour j of ever
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 import scipy.fft as sfft
 from scipy.optimize import linear_sum_assignment
 
-from .curves import CurveError, clean, resample, reverse, signed_area
-from .interpolate import interpolate
+from .curves import CurveError, clean, reverse, signed_area
+from .descriptors import hfs_order
+from .interpolate import _BLAS_SERIAL_MNK, _parse, interpolate
+from .laws import progress
 
 __all__ = [
     "MIN_CONTOUR_POINTS",
@@ -90,31 +93,25 @@ def _bbox(z: np.ndarray) -> tuple[float, float, float, float]:
     return float(z.real.min()), float(z.imag.min()), float(z.real.max()), float(z.imag.max())
 
 
-def _contains_box(outer, inner) -> bool:
-    return outer[0] <= inner[0] and outer[1] <= inner[1] and outer[2] >= inner[2] and (
-        outer[3] >= inner[3]
-    )
-
-
 def _nesting(contours: Sequence[np.ndarray]) -> tuple[list[list[int]], list[dict[int, int]]]:
     """For each contour: the others containing it, and their winding numbers around it.
 
     Contour j contains contour i when most of i's sampled vertices lie inside j (winding
     number ≠ 0); only j whose bounding box holds i's and whose area is larger are tested.
     """
-    boxes = [_bbox(z) for z in contours]
-    area = [abs(float(signed_area(z))) for z in contours]
-    samples = [_samples(z) for z in contours]
+    boxes = np.array([_bbox(z) for z in contours])
+    area = np.abs([float(signed_area(z)) for z in contours])
+    # candidates by bounding boxes and areas, all pairs at once: cand[i, j] when j may hold i
+    cand = ((boxes[None, :, 0] <= boxes[:, None, 0]) & (boxes[None, :, 1] <= boxes[:, None, 1])
+            & (boxes[None, :, 2] >= boxes[:, None, 2]) & (boxes[None, :, 3] >= boxes[:, None, 3])
+            & (area[None, :] > area[:, None]))
     inside: list[list[int]] = [[] for _ in contours]
     winds: list[dict[int, int]] = [{} for _ in contours]
-    for i in range(len(contours)):
-        for j in range(len(contours)):
-            if i == j or area[j] <= area[i] or not _contains_box(boxes[j], boxes[i]):
-                continue
-            w = _winding(samples[i], contours[j])
-            if np.count_nonzero(w) * 2 > w.size:
-                inside[i].append(j)
-                winds[i][j] = _mode(w[w != 0])
+    for i, j in zip(*np.nonzero(cand), strict=True):
+        w = _winding(_samples(contours[i]), contours[j])
+        if np.count_nonzero(w) * 2 > w.size:
+            inside[i].append(int(j))
+            winds[i][int(j)] = _mode(w[w != 0])
     return inside, winds
 
 
@@ -244,7 +241,7 @@ class Shape:
     @property
     def areas(self) -> np.ndarray:
         """Signed area of each contour (positive for outers, negative for holes)."""
-        return np.array([float(signed_area(z)) for z in self._contours])
+        return contour_areas(self.points, self.offsets)[0]
 
     @property
     def filled_area(self) -> float:
@@ -254,11 +251,14 @@ class Shape:
     @property
     def perimeters(self) -> np.ndarray:
         """Length of each contour."""
-        return np.array([float(np.abs(np.roll(z, -1) - z).sum()) for z in self._contours])
+        pts, o = self.points, self.offsets
+        return np.add.reduceat(np.abs(pts[_next_index(o)] - pts), o[:-1])
 
     def parents(self) -> tuple[int | None, ...]:
         """For each contour, the innermost contour containing it (None at the top level)."""
         if "parents" not in self._cache:
+            if len(self) == 1:
+                return (None,)
             inside, _ = _nesting(self._contours)
             area = np.abs(self.areas)
             self._cache["parents"] = tuple(
@@ -274,19 +274,42 @@ class Shape:
         return complex((x0 + x1) / 2, (y0 + y1) / 2), (size if size > 0 else 1.0)
 
     def _features(self):
-        """Centroids and areas in box units, and unit-RMS spectra of each contour."""
+        """Centroids and areas in box units, and unit-RMS spectra of each contour.
+
+        Every contour at once: the closed contours are laid end to end on one arc-length
+        axis (a gap of one unit between two, never sampled) and resampled by one
+        ``np.interp``.
+        """
         if "features" not in self._cache:
             centre, size = self.box()
-            cen = np.array([_area_centroid(z) for z in self._contours])
-            area = np.abs(self.areas) / size**2
+            pts, o = self.points, self.offsets
+            zn = pts[_next_index(o)]
+            cr = np.imag(np.conj(pts) * zn)
+            a2 = np.add.reduceat(cr, o[:-1])
+            mom = np.add.reduceat((pts + zn) * cr, o[:-1])
+            mean = np.add.reduceat(pts, o[:-1]) / np.diff(o)
+            scale = np.maximum.reduceat(np.abs(pts - np.repeat(mean, np.diff(o))), o[:-1]) ** 2
+            flat = np.abs(a2) <= 2e-12 * np.maximum(scale, 1e-300)
+            cen = np.where(flat, mean, mom / np.where(flat, 1.0, 3.0 * a2))
+            area = np.abs(a2) / 2 / size**2
             m = _MATCH_SAMPLES
-            norm = np.empty((len(self), m), dtype=complex)
-            for j, z in enumerate(self._contours):
-                r = resample(z, m)
-                r = r - r.mean()
-                rms = float(np.sqrt(np.mean(np.abs(r) ** 2)))
-                norm[j] = r / rms if rms > 0 else r
-            self._cache["features"] = ((cen - centre) / size, area, sfft.fft(norm, axis=-1))
+            seg = np.abs(zn - pts)
+            length = np.add.reduceat(seg, o[:-1])
+            cid = np.repeat(np.arange(len(self)), np.diff(o))
+            # vertex i sits at start_j + (arc length before i); contour j closes at
+            # start_j + L_j on a copy of its vertex 0
+            start = np.concatenate(([0.0], np.cumsum(length + 1.0)[:-1]))
+            before = np.cumsum(seg) - seg - np.repeat(np.cumsum(length) - length, np.diff(o))
+            xp = np.concatenate((start[cid] + before, start + length))
+            fp = np.concatenate((pts, pts[o[:-1]]))
+            srt = np.argsort(xp, kind="stable")
+            xp, fp = xp[srt], fp[srt]
+            t = (start[:, None] + np.arange(m)[None, :] * (length / m)[:, None]).ravel()
+            r = (np.interp(t, xp, fp.real) + 1j * np.interp(t, xp, fp.imag)).reshape(-1, m)
+            r -= r.mean(axis=1, keepdims=True)
+            rms = np.sqrt(np.mean(np.abs(r) ** 2, axis=1, keepdims=True))
+            r /= np.where(rms > 0, rms, 1.0)
+            self._cache["features"] = ((cen - centre) / size, area, sfft.fft(r, axis=-1))
         return self._cache["features"]
 
     def __repr__(self) -> str:
@@ -376,7 +399,9 @@ def match_contours(
             partner_a[i] = j
         if j is not None:
             partner_b[j] = i
-    pa, pb = a.parents(), b.parents()
+    any_holes = any(a.holes) and any(b.holes)
+    pa = a.parents() if any_holes else ()
+    pb = b.parents() if any_holes else ()
     for hole in (False, True):
         ia = np.array([i for i in range(len(a)) if a.holes[i] == hole and i not in partner_a],
                       dtype=np.int64)
@@ -725,18 +750,146 @@ def match_shapes(
     return chain.pair(0)
 
 
+@lru_cache(maxsize=256)
+def _order(n: int, low_first: bool) -> np.ndarray:
+    out = hfs_order(n, low_first)
+    out.flags.writeable = False
+    return out
+
+
+#: Options the batched compound paths read; any other option sends every pair through
+#: :func:`interpolate` one by one.
+_BATCHED_OPTIONS = {"law", "ratio", "points", "order", "alpha", "translation"}
+
+
+def _hfs_basis(z0: np.ndarray, zq: np.ndarray, s: np.ndarray, st: np.ndarray, order: str,
+               alpha: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One pair's HFS frames (MATH.md §7, §9) as ``coef (F, 5) @ basis[u] (5, 2n)``.
+
+    The same plan as :func:`fdstudio.core.interpolate.interpolate`: ``m_q`` components of
+    the order substituted whole, the next one partial with λ, so a frame is
+    ``B_m + (1 − α)·(B_{m+1} − B_m) + c_q(0)`` with ``B_m`` the shape of the first m
+    substitutions (c(0) = 0); only the distinct ``B_m`` are transformed.
+    """
+    n = z0.size
+    f = s.size
+    c = sfft.fft(np.stack((z0, zq))) / n
+    c0, cq = c[0], c[1]
+    idx = _order(n, order == "low-first")
+    big = idx.size
+    d_ord = np.abs(c0[idx] - cq[idx]) ** 2
+    cum = np.cumsum(d_ord)
+    budget_q = s * cum[-1]
+    m = np.searchsorted(cum, budget_q, side="right")
+    part = m < big
+    mm = np.minimum(m, big - 1)
+    # where a component is partial, d_ord[m] > cum − budget > 0, so the ratio is finite
+    prev = np.where(m > 0, cum[np.maximum(m - 1, 0)], 0.0)
+    lam = np.where(part, (budget_q - prev) / np.where(part, d_ord[mm], 1.0), 0.0)
+    np.minimum(np.maximum(lam, 0.0, out=lam), 1.0, out=lam)
+    # s is non-decreasing, so m is: its distinct states are the starts of its runs
+    cuts = np.concatenate(([0], np.flatnonzero(m[1:] != m[:-1]) + 1, [f]))
+    um = m[cuts[:-1]]
+    nxt = np.minimum(um + 1, big)
+    need = np.union1d(um, nxt)
+    rank = np.full(n, n + 1, dtype=np.int64)
+    rank[idx] = np.arange(big)
+    spec = np.where(rank[None, :] < need[:, None], (cq * n)[None, :], (c0 * n)[None, :])
+    spec[:, 0] = 0.0
+    shapes = sfft.ifft(spec, axis=-1, overwrite_x=True)
+    basis = np.empty((um.size, 5, n), dtype=complex)
+    basis[:, 0] = shapes[np.searchsorted(need, um)]
+    basis[:, 1] = shapes[np.searchsorted(need, nxt)] - basis[:, 0]
+    basis[:, 2] = 1j * basis[:, 1]
+    basis[:, 3] = 1.0
+    basis[:, 4] = 1j
+    basis = basis.view(float)
+    coef = np.empty((f, 5))
+    coef[:, 0] = 1.0
+    if alpha == "complex":
+        gamma = 1.0 - ((1.0 - lam) + 1j * np.sqrt(lam * (1.0 - lam)))
+    else:
+        gamma = 1.0 - (1.0 - lam).astype(complex)
+    gamma[~part] = 0.0
+    coef[:, 1] = gamma.real
+    coef[:, 2] = gamma.imag
+    shift = c0[0] + st * (cq[0] - c0[0])
+    coef[:, 3] = shift.real
+    coef[:, 4] = shift.imag
+    # each run of frames sharing one state is one small real matrix product written
+    # straight into the output's (x, y) view, as interpolate's batched HFS does
+    return basis, coef, cuts
+
+
+#: Frames written at once by the compound HFS: a block of the output this size stays in
+#: cache while every pair writes its columns, instead of each pair streaming its columns
+#: through every row of a large array (measured 3x slower on 50 contours).
+_BLOCK_BYTES = 1 << 21
+
+
+def _hfs_compound(matched: MatchedPair, s: np.ndarray, st: np.ndarray, order: str,
+                  alpha: str) -> np.ndarray:
+    o = matched.offsets
+    plans = [_hfs_basis(z0, zq, s, st, order, alpha)
+             for z0, zq in zip(matched.z0, matched.zq, strict=True)]
+    f = s.size
+    out = np.empty((f, int(o[-1])), dtype=complex)
+    flat = out.view(float)
+    block = max(1, _BLOCK_BYTES // (16 * int(o[-1])))
+    # each product stays under OpenBLAS's one-thread size (interpolate._BLAS_SERIAL_MNK)
+    block = min(block, max(1, _BLAS_SERIAL_MNK // (10 * int(np.max(np.diff(o))))))
+    pos = [0] * len(plans)  # the run each pair is in
+    for r0 in range(0, f, block):
+        r1 = min(r0 + block, f)
+        for j, (basis, coef, cuts) in enumerate(plans):
+            cols = flat[:, 2 * o[j] : 2 * o[j + 1]]
+            u = pos[j]
+            a = r0
+            while a < r1:
+                while cuts[u + 1] <= a:
+                    u += 1
+                b = min(r1, int(cuts[u + 1]))
+                np.matmul(coef[a:b], basis[u], out=cols[a:b])
+                a = b
+            pos[j] = u
+    return out
+
+
 def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
                         **options) -> CompoundFrames:
-    """Interpolate a matched compound pair, every pair by :func:`interpolate` (MATH.md §14).
+    """Interpolate a matched compound pair, pair by pair (MATH.md §14).
 
     Every mode and law applies per pair with the same settings; casting low-passes each
     contour (it is per pair). With one contour pair the frames are exactly those of
-    :func:`interpolate` on it.
+    :func:`fdstudio.core.interpolate` on it. With several, linear (translation by the
+    law) is eq. (4) on every vertex at once — the same arithmetic as ``interpolate``, so
+    the same frames bit for bit — and HFS writes each pair's frames straight into the
+    output from the few distinct states of its plan (the same plan as ``interpolate``,
+    equal to rounding, ~1e-15 of the shape's size): calling ``interpolate`` 50 times
+    costs a fixed ~0.2 ms a call, four times the memory floor of a 50-contour shape
+    (benchmarks/bench_compound.py). Every other mode and option runs ``interpolate`` per
+    pair.
     """
     if len(matched.z0) == 1:
         out = interpolate(matched.z0[0], matched.zq[0], frames, mode, **options)
         return CompoundFrames(out, matched.offsets, matched.holes)
     o = matched.offsets
+    batched = mode in ("linear", "hfs") and set(options) <= _BATCHED_OPTIONS
+    if batched:
+        frames_, base = _parse(frames, mode, options)  # validates as interpolate does
+        s = progress(frames_, base.law, base.ratio, base.points)
+        if mode == "linear" and base.translation == "law":
+            z0, zq = matched.start, matched.end
+            out = z0[None, :] + s[:, None] * (zq - z0)[None, :]  # eq. (4)
+        elif mode == "hfs":
+            st = s if base.translation == "law" else np.linspace(0.0, 1.0, s.size)
+            out = _hfs_compound(matched, s, st, base.order, base.alpha)
+        else:
+            batched = False
+        if batched:
+            out[0] = matched.start
+            out[-1] = matched.end
+            return CompoundFrames(out, matched.offsets, matched.holes)
     out = None
     for j, (z0, zq) in enumerate(zip(matched.z0, matched.zq, strict=True)):
         part = interpolate(z0, zq, frames, mode, **options)
