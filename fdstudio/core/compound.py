@@ -115,6 +115,18 @@ def _nesting(contours: Sequence[np.ndarray]) -> tuple[list[list[int]], list[dict
     return inside, winds
 
 
+def _clean_all(contours) -> list[np.ndarray]:
+    out = []
+    for j, z in enumerate(contours):
+        try:
+            out.append(clean(z))
+        except CurveError as exc:
+            raise CurveError(f"contour {j}: {exc}") from None
+    if not out:
+        raise CurveError("a shape needs at least one contour")
+    return out
+
+
 def _oriented(z: np.ndarray, hole: bool) -> np.ndarray:
     a = float(signed_area(z))
     if (a < 0) != hole and a != 0:
@@ -153,9 +165,7 @@ class Shape:
     __slots__ = ("_contours", "_holes", "_cache")
 
     def __init__(self, contours: Sequence, holes: Sequence[bool] | None = None) -> None:
-        cleaned = [clean(z) for z in contours]
-        if not cleaned:
-            raise CurveError("a shape needs at least one contour")
+        cleaned = _clean_all(contours)
         if holes is None:
             inside, _ = _nesting(cleaned)
             holes = [len(s) % 2 == 1 for s in inside]
@@ -196,9 +206,7 @@ class Shape:
         """
         if fill_rule not in _FILL_RULES:
             raise CurveError(f"unknown fill rule {fill_rule!r}; choose nonzero or evenodd")
-        cleaned = [clean(z) for z in contours]
-        if not cleaned:
-            raise CurveError("a shape needs at least one contour")
+        cleaned = _clean_all(contours)
         if fill_rule == "evenodd":
             return cls(cleaned, None)
         inside, winds = _nesting(cleaned)
