@@ -759,8 +759,22 @@ def match_shapes(
 
 
 @lru_cache(maxsize=256)
-def _order(n: int, low_first: bool) -> np.ndarray:
-    out = hfs_order(n, low_first)
+def _rank(n: int, low_first: bool) -> np.ndarray:
+    """Position of each FFT slot in the HFS order (c(0) after every other)."""
+    rank = np.full(n, n + 1, dtype=np.int64)
+    rank[hfs_order(n, low_first)] = np.arange(n - 1)
+    rank.flags.writeable = False
+    return rank
+
+
+@lru_cache(maxsize=64)
+def _orders(ns: tuple[int, ...], low_first: bool) -> np.ndarray:
+    """Each pair's HFS order as indices into the concatenated spectra, one row a pair,
+    padded with the index one past the end (a zero slot)."""
+    o = np.concatenate(([0], np.cumsum(ns)))
+    out = np.full((len(ns), max(ns) - 1), o[-1], dtype=np.int64)
+    for j, n in enumerate(ns):
+        out[j, : n - 1] = hfs_order(n, low_first) + o[j]
     out.flags.writeable = False
     return out
 
@@ -769,87 +783,119 @@ def _order(n: int, low_first: bool) -> np.ndarray:
 #: :func:`interpolate` one by one.
 _BATCHED_OPTIONS = {"law", "ratio", "points", "order", "alpha", "translation"}
 
-
-def _hfs_basis(z0: np.ndarray, zq: np.ndarray, s: np.ndarray, st: np.ndarray, order: str,
-               alpha: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """One pair's HFS frames (MATH.md §7, §9) as ``coef (F, 5) @ basis[u] (5, 2n)``.
-
-    The same plan as :func:`fdstudio.core.interpolate.interpolate`: ``m_q`` components of
-    the order substituted whole, the next one partial with λ, so a frame is
-    ``B_m + (1 − α)·(B_{m+1} − B_m) + c_q(0)`` with ``B_m`` the shape of the first m
-    substitutions (c(0) = 0); only the distinct ``B_m`` are transformed.
-    """
-    n = z0.size
-    f = s.size
-    c = sfft.fft(np.stack((z0, zq))) / n
-    c0, cq = c[0], c[1]
-    idx = _order(n, order == "low-first")
-    big = idx.size
-    d_ord = np.abs(c0[idx] - cq[idx]) ** 2
-    cum = np.cumsum(d_ord)
-    budget_q = s * cum[-1]
-    m = np.searchsorted(cum, budget_q, side="right")
-    part = m < big
-    mm = np.minimum(m, big - 1)
-    # where a component is partial, d_ord[m] > cum − budget > 0, so the ratio is finite
-    prev = np.where(m > 0, cum[np.maximum(m - 1, 0)], 0.0)
-    lam = np.where(part, (budget_q - prev) / np.where(part, d_ord[mm], 1.0), 0.0)
-    np.minimum(np.maximum(lam, 0.0, out=lam), 1.0, out=lam)
-    # s is non-decreasing, so m is: its distinct states are the starts of its runs
-    cuts = np.concatenate(([0], np.flatnonzero(m[1:] != m[:-1]) + 1, [f]))
-    um = m[cuts[:-1]]
-    nxt = np.minimum(um + 1, big)
-    need = np.union1d(um, nxt)
-    rank = np.full(n, n + 1, dtype=np.int64)
-    rank[idx] = np.arange(big)
-    spec = np.where(rank[None, :] < need[:, None], (cq * n)[None, :], (c0 * n)[None, :])
-    spec[:, 0] = 0.0
-    shapes = sfft.ifft(spec, axis=-1, overwrite_x=True)
-    basis = np.empty((um.size, 5, n), dtype=complex)
-    basis[:, 0] = shapes[np.searchsorted(need, um)]
-    basis[:, 1] = shapes[np.searchsorted(need, nxt)] - basis[:, 0]
-    basis[:, 2] = 1j * basis[:, 1]
-    basis[:, 3] = 1.0
-    basis[:, 4] = 1j
-    basis = basis.view(float)
-    coef = np.empty((f, 5))
-    coef[:, 0] = 1.0
-    if alpha == "complex":
-        gamma = 1.0 - ((1.0 - lam) + 1j * np.sqrt(lam * (1.0 - lam)))
-    else:
-        gamma = 1.0 - (1.0 - lam).astype(complex)
-    gamma[~part] = 0.0
-    coef[:, 1] = gamma.real
-    coef[:, 2] = gamma.imag
-    shift = c0[0] + st * (cq[0] - c0[0])
-    coef[:, 3] = shift.real
-    coef[:, 4] = shift.imag
-    # each run of frames sharing one state is one small real matrix product written
-    # straight into the output's (x, y) view, as interpolate's batched HFS does
-    return basis, coef, cuts
-
-
 #: Frames written at once by the compound HFS: a block of the output this size stays in
 #: cache while every pair writes its columns, instead of each pair streaming its columns
 #: through every row of a large array (measured 3x slower on 50 contours).
-_BLOCK_BYTES = 1 << 21
+_BLOCK_BYTES = 1 << 22
 
 
 def _hfs_compound(matched: MatchedPair, s: np.ndarray, st: np.ndarray, order: str,
                   alpha: str) -> np.ndarray:
+    """HFS frames of every contour pair (MATH.md §7, §9), the plans of all pairs at once.
+
+    The plan is :func:`fdstudio.core.interpolate.interpolate`'s, step for step: ``m_q``
+    components of the order substituted whole, the next partial with λ, so a frame of a
+    pair is ``B_m + (1 − α)·(B_{m+1} − B_m) + c_q(0)`` with ``B_m`` the shape of its first m
+    substitutions; only the distinct ``B_m`` are transformed, and the frames are written
+    as small real matrix products on the output's (x, y) view. What ``interpolate`` does
+    once per call — distances, budgets, λ, α, translation — is done here on (pairs,
+    frames) arrays, so 50 pairs cost little more than writing their frames.
+    """
     o = matched.offsets
-    plans = [_hfs_basis(z0, zq, s, st, order, alpha)
-             for z0, zq in zip(matched.z0, matched.zq, strict=True)]
-    f = s.size
-    out = np.empty((f, int(o[-1])), dtype=complex)
+    ns = tuple(int(n) for n in np.diff(o))
+    npairs, f, total_n = len(ns), s.size, int(o[-1])
+    low = order == "low-first"
+    # descriptors, one FFT per distinct N; a zero slot at the end for the padded orders
+    c0 = np.zeros(total_n + 1, dtype=complex)
+    cq = np.zeros(total_n + 1, dtype=complex)
+    by_n: dict[int, list[int]] = {}
+    for j, n in enumerate(ns):
+        by_n.setdefault(n, []).append(j)
+    for n, js in by_n.items():
+        c = sfft.fft(np.stack([matched.z0[j] for j in js] + [matched.zq[j] for j in js]),
+                     axis=-1) / n
+        for r, j in enumerate(js):
+            c0[o[j] : o[j + 1]] = c[r]
+            cq[o[j] : o[j + 1]] = c[len(js) + r]
+    big = np.array(ns) - 1
+    idx = _orders(ns, low)
+    d = np.abs(c0[idx] - cq[idx]) ** 2  # (pairs, N − 1), zero-padded
+    cum = np.cumsum(d, axis=1)
+    rows = np.arange(npairs)[:, None]
+    budget_q = s[None, :] * cum[rows[:, 0], big - 1][:, None]
+    m = np.empty((npairs, f), dtype=np.int64)
+    for j in range(npairs):
+        m[j] = np.searchsorted(cum[j, : big[j]], budget_q[j], side="right")
+    part = m < big[:, None]
+    mm = np.minimum(m, (big - 1)[:, None])
+    prev = np.where(m > 0, cum[rows, np.maximum(m - 1, 0)], 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lam = np.where(part, (budget_q - prev) / d[rows, mm], 0.0)
+    lam = np.clip(np.nan_to_num(lam), 0.0, 1.0)
+    if alpha == "complex":
+        al = (1.0 - lam) + 1j * np.sqrt(lam * (1.0 - lam))
+    else:
+        al = (1.0 - lam).astype(complex)
+    gamma = np.where(part, 1.0 - al, 0.0)
+    start0, startq = c0[o[:-1]][:, None], cq[o[:-1]][:, None]
+    shift = start0 + st[None, :] * (startq - start0)
+    coef = np.empty((npairs, f, 5))
+    coef[..., 0] = 1.0
+    coef[..., 1] = gamma.real
+    coef[..., 2] = gamma.imag
+    coef[..., 3] = shift.real
+    coef[..., 4] = shift.imag
+    # s is non-decreasing, so m is: a pair's distinct states start its runs of frames.
+    # Each run needs B_m and B_{m+1}; B_{m+1} is mostly the next run's own B_m, so only
+    # the states not there are transformed as well (all pairs' bookkeeping at once)
+    change = np.ones((npairs, f), dtype=bool)
+    change[:, 1:] = m[:, 1:] != m[:, :-1]
+    run_row, run_q = np.nonzero(change)
+    um = m[run_row, run_q]
+    nxt = np.minimum(um + 1, big[run_row])
+    again = np.zeros(um.size, dtype=bool)
+    again[:-1] = (run_row[1:] == run_row[:-1]) & (nxt[:-1] == um[1:])
+    runs = np.bincount(run_row, minlength=npairs)
+    rstart = np.concatenate(([0], np.cumsum(runs)))
+    ecum = np.cumsum(~again)
+    ebase = np.concatenate(([0], ecum))[rstart[:-1]]
+    nxt_row = np.where(again, np.arange(um.size) - rstart[run_row] + 1,
+                       runs[run_row] + ecum - 1 - ebase[run_row])
+    scale = np.repeat(np.array(ns, dtype=float), ns)
+    a0_all, aq_all = c0[:total_n] * scale, cq[:total_n] * scale
+    plans = []
+    for j, n in enumerate(ns):
+        r0, r1 = rstart[j], rstart[j + 1]
+        states = np.concatenate((um[r0:r1], nxt[r0:r1][~again[r0:r1]]))
+        spec = np.where(_rank(n, low)[None, :] < states[:, None], aq_all[None, o[j] : o[j + 1]],
+                        a0_all[None, o[j] : o[j + 1]])
+        spec[:, 0] = 0.0
+        shapes = sfft.ifft(spec, axis=-1, overwrite_x=True)
+        u = int(r1 - r0)
+        basis = np.empty((u, 5, n), dtype=complex)
+        basis[:, 0] = shapes[:u]
+        np.subtract(shapes[nxt_row[r0:r1]], shapes[:u], out=basis[:, 1])
+        np.multiply(basis[:, 1], 1j, out=basis[:, 2])
+        basis[:, 3] = 1.0
+        basis[:, 4] = 1j
+        plans.append((basis.view(float), coef[j], np.append(run_q[r0:r1], f)))
+    return _write_plans(plans, o, f)
+
+
+def _write_plans(plans, o: np.ndarray, f: int) -> np.ndarray:
+    """Frames (F, N_total) from each pair's ``coef[run] @ basis[run]``, by row blocks."""
+    total_n = int(o[-1])
+    ns = np.diff(o)
+    npairs = len(plans)
+    out = np.empty((f, total_n), dtype=complex)
     flat = out.view(float)
-    block = max(1, _BLOCK_BYTES // (16 * int(o[-1])))
+    block = max(1, _BLOCK_BYTES // (16 * total_n))
     # each product stays under OpenBLAS's one-thread size (interpolate._BLAS_SERIAL_MNK)
-    block = min(block, max(1, _BLAS_SERIAL_MNK // (10 * int(np.max(np.diff(o))))))
-    pos = [0] * len(plans)  # the run each pair is in
+    block = min(block, max(1, _BLAS_SERIAL_MNK // (10 * int(ns.max()))))
+    pos = [0] * npairs  # the run each pair is in
     for r0 in range(0, f, block):
         r1 = min(r0 + block, f)
-        for j, (basis, coef, cuts) in enumerate(plans):
+        for j, (basis, cf, cuts) in enumerate(plans):
             cols = flat[:, 2 * o[j] : 2 * o[j + 1]]
             u = pos[j]
             a = r0
@@ -857,7 +903,7 @@ def _hfs_compound(matched: MatchedPair, s: np.ndarray, st: np.ndarray, order: st
                 while cuts[u + 1] <= a:
                     u += 1
                 b = min(r1, int(cuts[u + 1]))
-                np.matmul(coef[a:b], basis[u], out=cols[a:b])
+                np.matmul(cf[a:b], basis[u], out=cols[a:b])
                 a = b
             pos[j] = u
     return out

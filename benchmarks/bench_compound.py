@@ -1,0 +1,200 @@
+"""Compound shapes and keyframes: matching, many-contour HFS, one-key edits (issues 12, 13).
+
+Run on its own (``python benchmarks/bench_compound.py``) it prints a table of medians;
+``benchmarks/run.py`` also finds it (``run()`` returns the rows). ``BENCH_QUICK=1`` runs
+fewer repeats.
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from fdstudio.core import interpolate, preset  # noqa: E402
+from fdstudio.core.compound import (  # noqa: E402
+    Shape,
+    interpolate_matched,
+    match_contours,
+    match_shapes,
+)
+from fdstudio.core.keyframes import KeyChain  # noqa: E402
+
+TITLE = "Compound shapes and keyframes"
+NOTES = """
+How to read these rows:
+
+- *Matching* pairs the contours of two 200-contour shapes (star-like blobs of 64 vertices
+  on a jittered grid; the end shape a shuffled, moved and rescaled copy), from fresh
+  `Shape` objects, so the per-contour features (area centroids, 32-vertex normalised
+  spectra) are computed inside the timing; building the shapes (cleaning every contour)
+  is not. The baseline is `scipy.optimize.linear_sum_assignment` alone on a random
+  200 × 200 cost.
+- *HFS* is the sequence at Q = 200 for a 50-contour shape of 200 vertices a contour
+  (10 000 in all; 201 × 10 000 complex128 = 31 MiB of output), linear law r = 3. The
+  *memory floor* is `np.empty` + `fill` of that array, as in bench_core; the two are
+  interleaved. *per pair* calls `core.interpolate` once per contour pair and copies each
+  result into place: it pays about 0.2 ms of fixed cost per call.
+- *Keyframes*: 10 keys (two contours each) × 100 frames a segment × 1024 vertices, HFS;
+  editing one key (same contours) recomputes the two segments that touch it.
+"""
+
+QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
+
+
+def _reps(n: int) -> int:
+    return max(3, n // 5) if QUICK else n
+
+
+def ms(seconds: float) -> str:
+    return f"{seconds * 1e3:.3g} ms"
+
+
+def timed(*fns, repeats: int) -> list[float]:
+    """Median seconds of each function, the runs interleaved (a, b, a, b, …)."""
+    samples: list[list[float]] = [[] for _ in fns]
+    for fn in fns:
+        fn()
+    gc.collect()
+    for _ in range(repeats):
+        for i, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            result = fn()
+            samples[i].append(time.perf_counter() - t0)
+            del result
+    return [statistics.median(s) for s in samples]
+
+
+def row(name, ours, baseline, ratio, target="", met="", note="") -> dict[str, str]:
+    return {"benchmark": name, "ours": ours, "baseline": baseline, "ratio": ratio,
+            "target": target, "met": met, "note": note}
+
+
+def blobs(count: int, n: int, seed: int) -> list[np.ndarray]:
+    rng = np.random.default_rng(seed)
+    side = int(np.ceil(np.sqrt(count)))
+    out = []
+    for k in range(count):
+        c = (k % side) * 3.0 + 1j * (k // side) * 3.0 + 0.3 * (rng.random() + 1j * rng.random())
+        z = preset(f"star:{3 + k % 5}:{0.4 + 0.4 * rng.random():.3f}", n)
+        out.append(c + (0.6 + 0.5 * rng.random()) * z * np.exp(1j * rng.random() * 6))
+    return out
+
+
+def bench_matching(count: int = 200) -> list[dict[str, str]]:
+    a_contours = blobs(count, 64, 1)
+    perm = np.random.default_rng(2).permutation(count)
+    b_contours = [1.7 * a_contours[p] + (5 - 2j) for p in perm]
+    flags = [False] * count
+    samples = []
+    pairs = None
+    for _ in range(_reps(21)):
+        a, b = Shape(a_contours, flags), Shape(b_contours, flags)  # not timed
+        gc.collect()
+        t0 = time.perf_counter()
+        pairs = match_contours(a, b)
+        samples.append(time.perf_counter() - t0)
+    t_match = statistics.median(samples)
+    inv = np.argsort(perm)
+    right = sum(1 for i, j in pairs if j == inv[i])
+    from scipy.optimize import linear_sum_assignment
+
+    cost = np.random.default_rng(3).random((count, count))
+    (t_lsa,) = timed(lambda: linear_sum_assignment(cost), repeats=_reps(21))
+    return [row(f"matching {count} contours (features + cost + assignment) vs "
+                "linear_sum_assignment alone", ms(t_match), ms(t_lsa),
+                f"{t_match / t_lsa:.1f}x", "<= 50 ms", "yes" if t_match <= 0.05 else "no",
+                f"{right}/{count} paired back to the shuffled copy")]
+
+
+def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str, str]]:
+    a = Shape(blobs(count, n, 4), [False] * count)
+    b = Shape(blobs(count, n, 5), [False] * count)
+    m = match_shapes(a, b, count * n)
+    total = int(m.offsets[-1])
+    law = {"law": "linear", "ratio": 3.0}
+
+    def ours():
+        return interpolate_matched(m, frames, "hfs", **law).frames
+
+    def per_pair():
+        out = np.empty((frames + 1, total), dtype=complex)
+        o = m.offsets
+        for j, (z0, zq) in enumerate(zip(m.z0, m.zq, strict=True)):
+            out[:, o[j] : o[j + 1]] = interpolate(z0, zq, frames, "hfs", **law)
+        return out
+
+    def floor():
+        x = np.empty((frames + 1, total), dtype=complex)
+        x.fill(1.0)
+        return x
+
+    err = float(np.abs(ours() - per_pair()).max())
+    t_ours, t_floor = timed(ours, floor, repeats=_reps(31))
+    t_ours2, t_pair = timed(ours, per_pair, repeats=_reps(15))
+    label = f"HFS {count} contours x {n} vertices, Q={frames}"
+    mib = (frames + 1) * total * 16 / 2**20
+    return [
+        row(f"{label}: compound vs memory floor (np.empty + fill)", ms(t_ours), ms(t_floor),
+            f"{t_ours / t_floor:.2f}x the floor", "<= 3x",
+            "yes" if t_ours <= 3 * t_floor else "no", f"{mib:.0f} MiB of output"),
+        row(f"{label}: compound vs core.interpolate per pair + copy", ms(t_ours2), ms(t_pair),
+            f"{t_pair / t_ours2:.1f}x faster", "report", "", f"same frames to {err:.1e}"),
+    ]
+
+
+def bench_keys(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[str, str]]:
+    rng = np.random.default_rng(6)
+    specs = ["star:5", "heart", "circle", "polygon:6", "star:7"]
+
+    def key(k):
+        z = preset(specs[k % len(specs)], 512) * (1 + 0.2 * rng.random())
+        return Shape([z, 3 + 0.5 * preset(specs[(k + 2) % len(specs)], 256)], [False, False])
+
+    ks = [key(k) for k in range(keys)]
+    kf = [frames * k for k in range(keys)]
+    settings = {"mode": "hfs", "law": "linear", "ratio": 3.0}
+    edited = key(keys)
+
+    def full():
+        kc = KeyChain(ks, kf, settings, total_points=n)
+        return kc.frames(), kc.computed
+
+    chain = KeyChain(ks, kf, settings, total_points=n)
+    chain.frames()
+
+    def edit():
+        before = chain.computed
+        chain.replace_key(keys // 2, edited)
+        out = chain.frames()
+        return out, chain.computed - before
+
+    _, full_count = full()
+    _, edit_count = edit()
+    t_full, t_edit = timed(full, edit, repeats=_reps(9))
+    return [row(f"keyframes {keys} keys x {frames} frames x {n} vertices: edit one key vs "
+                "full recompute", ms(t_edit), ms(t_full), f"{t_full / t_edit:.1f}x faster",
+                "2 segments, not all", "yes" if edit_count == 2 else "no",
+                f"segments computed: edit {edit_count}, full {full_count}; both times include "
+                "assembling every frame")]
+
+
+def run() -> list[dict[str, str]]:
+    return bench_matching() + bench_hfs() + bench_keys()
+
+
+if __name__ == "__main__":
+    rows = run()
+    cols = list(rows[0])
+    print(" | ".join(cols))
+    for r in rows:
+        print(" | ".join(str(r[c]) for c in cols))
