@@ -319,7 +319,7 @@ def write_frames(
 
 
 def _register_builtins() -> None:
-    from . import points
+    from . import vertex_data as points
 
     register_writer(".npz", points.write_frames_npz, "NumPy archive: frames, descriptors, k")
     register_writer(".csv", points.write_frames_csv, "table frame,vertex,x,y")

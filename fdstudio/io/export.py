@@ -3,7 +3,7 @@
 Formats (:data:`FORMATS`): PNG and SVG sequences (``frame_0000.png`` …, numbered by
 frame q), animated GIF (Pillow), MP4 (only with the optional ``video`` extra,
 imageio-ffmpeg), a contact sheet of all frames (PNG, SVG, PDF) like the paper's
-Figs. 2–4, vertex data (.npz/.csv/.json, through :mod:`fdstudio.io.points`) and the
+Figs. 2–4, vertex data (.npz/.csv/.json, through :mod:`fdstudio.io.vertex_data`) and the
 matched pair (the resampled, aligned start and end shapes with their descriptors).
 PNG frames are drawn on the calling thread and written by Qt's PNG writer
 (:func:`fdstudio.io.render.write_png`) in a pool of threads, one more than the cores, so
@@ -362,7 +362,7 @@ def _write_mp4(frames, indices, target: Path, options, ticker) -> None:
 
 # -- data -----------------------------------------------------------------------------
 def _write_vertex_data(frames, indices, target, fmt, options, ticker) -> None:
-    from . import points
+    from . import vertex_data as points
 
     writer = {"npz": points.write_frames_npz, "csv": points.write_frames_csv,
               "json": points.write_frames_json}[fmt]
@@ -443,13 +443,13 @@ def export_pair(
     """Write the matched pair: both shapes at one N, aligned, with their descriptors.
 
     The file is a frames file of two frames — frame 0 the start, frame 1 the end — in
-    the layout of :mod:`fdstudio.io.points` (``.npz``: ``frames``, ``descriptors`` in
+    the layout of :mod:`fdstudio.io.vertex_data` (``.npz``: ``frames``, ``descriptors`` in
     FFT order, ``k``, ``meta``; ``.json`` the same as lists), exactly what
     ``fdstudio pair`` writes, so another tool gets the correspondence the interpolation
     uses (``Document.matched_pair()``) and FD Studio can read either shape back
     (``file.pair.npz#1``).
     """
-    from . import points
+    from . import vertex_data as points
 
     fmt = fmt or detect_format(path)
     if fmt not in _PAIRS:

@@ -34,7 +34,7 @@ def test_registered_extensions():
         assert ext in io.writer_extensions()
         assert io.writer_description(ext)
     # the vertex-data writers stay the CLI's own
-    assert io.get_writer(".npz").__module__ == "fdstudio.io.points"
+    assert io.get_writer(".npz").__module__ == "fdstudio.io.vertex_data"
 
 
 def test_png_sequence_through_the_registry(tmp_path):
