@@ -43,7 +43,7 @@ def _frames(n: int, count: int) -> np.ndarray:
 def _ours(frames: np.ndarray, folder: Path) -> tuple[float, float]:
     """(wall seconds, CPU seconds) of one PNG-sequence export into ``folder``."""
     from fdstudio.io.export import ExportOptions, export_frames
-    from fdstudio.io.render import Style
+    from fdstudio.io.frame_render import Style
 
     style = Style(width=SIZE, height=SIZE, margin=24, stroke_width=2.0, stroke="#1b1b1b",
                   fill="#f0a860", background="#ffffff")
@@ -57,7 +57,7 @@ def _pillow_write_png(img, target, alpha=True, level=1) -> None:
     """``render.write_png`` done by Pillow instead of Qt (for the comparison row)."""
     from PIL import Image
 
-    from fdstudio.io import render
+    from fdstudio.io import frame_render as render
 
     view, owner = render.qimage_pixels(img, alpha)
     Image.fromarray(view).save(target, format="PNG", compress_level=level)
@@ -65,7 +65,7 @@ def _pillow_write_png(img, target, alpha=True, level=1) -> None:
 
 
 def _ours_with_pillow(frames: np.ndarray, folder: Path) -> tuple[float, float]:
-    from fdstudio.io import render
+    from fdstudio.io import frame_render as render
 
     saved = render.write_png
     render.write_png = _pillow_write_png

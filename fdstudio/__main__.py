@@ -1,7 +1,13 @@
-"""Entry point: ``fdstudio`` opens the GUI; ``fdstudio SUBCOMMAND …`` runs headless."""
+"""Entry point: ``fdstudio`` opens the GUI; ``fdstudio SUBCOMMAND …`` runs headless.
+
+A first argument that is neither a subcommand, an option nor an existing file is a typo
+(``fdstudio exprot …``): one error line with a "did you mean" hint and exit status 2,
+never a window (nor an invisible one without a display).
+"""
 
 from __future__ import annotations
 
+import os
 import sys
 
 
@@ -11,6 +17,11 @@ def main(argv: list[str] | None = None) -> int:
 
     if args and (args[0] in SUBCOMMANDS or args[0] in ("-h", "--help", "--version")):
         return run_cli(args)
+    if args and not args[0].startswith("-") and not os.path.exists(args[0]):
+        from .cli import unknown_command
+
+        sys.stderr.write(f"fdstudio: error: {unknown_command(args[0])}\n")
+        return 2
     from .launch import launch_gui
 
     return launch_gui(args)

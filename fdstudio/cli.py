@@ -5,20 +5,33 @@ pair`` writes the two shapes as matched for interpolation (one N, one direction,
 aligned start vertices); ``fdstudio info`` describes one shape.
 
 Every failure is one line on stderr, ``fdstudio: error: …``, and exit status 2 — no
-traceback, no half-written output (every file goes through
-:func:`fdstudio.io.atomic_write`), and an existing output is kept unless ``--force``.
-Output formats come from the writer registry (:func:`fdstudio.io.register_writer`),
-shapes from the loader registry (:func:`fdstudio.io.register_loader`), so new formats
+traceback, no warning or encoder chatter before it, no half-written output (every file
+goes through :mod:`fdstudio.io.atomic`), and an existing output is kept unless
+``--force``. SIGTERM and SIGHUP stop an export as Ctrl-C does: temporary files are
+removed (exit status 128 + the signal). A stdout that is closed or full does not turn a
+written file into an error.
+
+Output formats and their ``-O KEY=VALUE`` options come from the format table
+(:data:`fdstudio.io.formats.FORMATS`: every value is checked against its option's type
+and range before any work), modes from :data:`fdstudio.core.modes.MODE_TABLE`, shapes
+from the loader registry (:func:`fdstudio.io.register_loader`), so new formats and modes
 need no change here.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import dataclasses
+import difflib
 import json
 import math
+import os
+import signal
 import sys
-from collections.abc import Callable, Sequence
+import textwrap
+import warnings
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -27,7 +40,6 @@ import numpy as np
 from fdstudio import __version__
 from fdstudio.core import (
     MAX_POINTS,
-    MODES,
     CurveError,
     descriptors,
     frequencies,
@@ -38,6 +50,7 @@ from fdstudio.core import (
     perimeter,
     signed_area,
 )
+from fdstudio.core.modes import MODE_TABLE, MODES, PHASE_MODES
 from fdstudio.io import (
     InputError,
     check_output,
@@ -47,12 +60,11 @@ from fdstudio.io import (
     scheme_names,
     spec_kind,
     terminal_progress,
-    writer_description,
-    writer_extensions,
-    writer_for,
 )
+from fdstudio.io.formats import FORMATS, Format, Option, detect_format
 
-__all__ = ["SUBCOMMANDS", "MAX_SAMPLES", "CLI_LAWS", "build_parser", "run_cli", "main"]
+__all__ = ["SUBCOMMANDS", "MAX_SAMPLES", "CLI_LAWS", "build_parser", "run_cli", "main",
+           "unknown_command"]
 
 #: The subcommands ``python -m fdstudio`` hands to :func:`run_cli`.
 SUBCOMMANDS = ("export", "pair", "info")
@@ -81,13 +93,35 @@ def _error(message: object) -> None:
 
 
 def _say(text: str) -> None:
-    """Print to stdout, replacing what its encoding cannot show instead of failing."""
+    """Print to stdout, replacing what its encoding cannot show instead of failing.
+
+    A closed stdout (``>&-``), a full one (``>/dev/full``) or a closed pipe does not make
+    a command that did its work fail: the report is dropped (see :func:`_quiet_stdout`).
+    """
     out = sys.stdout
+    if out is None:  # started with stdout closed
+        return
     try:
-        out.write(text + "\n")
-    except UnicodeEncodeError:
-        enc = getattr(out, "encoding", None) or "ascii"
-        out.write(text.encode(enc, "replace").decode(enc) + "\n")
+        try:
+            out.write(text + "\n")
+        except UnicodeEncodeError:
+            enc = getattr(out, "encoding", None) or "ascii"
+            out.write(text.encode(enc, "replace").decode(enc) + "\n")
+        out.flush()
+    except (OSError, ValueError):
+        _quiet_stdout()
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at /dev/null, so what is still buffered cannot fail at exit."""
+    try:
+        fd = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(fd, 1)
+        os.close(fd)
+    except OSError:
+        pass
+    with contextlib.suppress(Exception):
+        sys.stdout = open(os.devnull, "w")  # for the life of the process
 
 
 class _Parser(argparse.ArgumentParser):
@@ -146,7 +180,7 @@ def _phases(text: str) -> tuple[int, int, int]:
 
 def _phase_modes(text: str) -> tuple[str, str, str]:
     parts = tuple(p.strip().lower() for p in text.split(","))
-    allowed = ("hfs", "linear", "polar")
+    allowed = PHASE_MODES
     if len(parts) != 3 or any(p not in allowed for p in parts):
         raise argparse.ArgumentTypeError(
             f"expected three of {', '.join(allowed)} (e.g. hfs,linear,hfs), got {text!r}"
@@ -154,24 +188,48 @@ def _phase_modes(text: str) -> tuple[str, str, str]:
     return parts  # type: ignore[return-value]
 
 
-def _key_value(text: str) -> tuple[str, Any]:
+def _key_value(text: str) -> tuple[str, str]:
+    # the value stays text: the format table's option says how to read it (and refuses
+    # what does not fit its type and range, naming the option)
     key, sep, value = text.partition("=")
     key = key.strip()
     if not sep or not key:
         raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
-    try:
-        parsed = json.loads(value)
-    except ValueError:
-        parsed = value
-    return key, parsed
+    return key, value
 
 
 # -- the parser -----------------------------------------------------------------------
 
 
-def _formats_epilog() -> str:
-    rows = [f"  {ext:<6} {writer_description(ext)}" for ext in writer_extensions()]
-    return "output formats (by the extension of OUT):\n" + "\n".join(rows)
+def _wrap(text: str, indent: int) -> str:
+    return textwrap.fill(text, 92, initial_indent=" " * indent, subsequent_indent=" " * indent)
+
+
+def _formats_epilog(pair: bool = False) -> str:
+    rows = ["output formats (by the ending of OUT) and their -O options:"]
+    options: dict[str, Option] = {}
+    for f in FORMATS.values():
+        if f.pair and not pair:
+            continue
+        ends = " ".join(f.suffixes)
+        what = f.label + (f" — {f.help}" if f.help else "")
+        rows.append(f"  {ends:<18} {what}")
+        if f.options:
+            rows.append(_wrap("-O " + ", ".join(o.name for o in f.options), 21))
+        options.update({o.name: o for o in f.options})
+    rows.append("options (-O KEY=VALUE):")
+    for o in options.values():
+        rows.append(f"  {o.name:<15} {o.help}")
+        rows.append(_wrap(o.describe() + (f"; default {o.default}" if o.default is not None
+                                          else ""), 18))
+    return "\n".join(rows)
+
+
+def _modes_epilog() -> str:
+    rows = ["modes (--mode):"]
+    for m in MODE_TABLE:
+        rows.append(f"  {m.name:<8} {m.tooltip}")
+    return "\n".join(textwrap.fill(r, 92, subsequent_indent=" " * 11) for r in rows)
 
 
 def _add_shapes(p: argparse.ArgumentParser, shapes_help: str) -> None:
@@ -205,8 +263,9 @@ def _add_output(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", "-q", action="store_true", help="print nothing on success")
     p.add_argument("-O", "--writer-option", type=_key_value, action="append", default=[],
                    metavar="KEY=VALUE", dest="writer_options",
-                   help="a setting for the output format's writer (repeatable; VALUE is read "
-                        "as JSON when it can be, e.g. -O fps=24 -O size=512)")
+                   help="a setting of the output format (repeatable, e.g. -O fps=24 "
+                        "-O size=512); each format's options, types and ranges are listed "
+                        "below")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -227,12 +286,14 @@ def build_parser() -> argparse.ArgumentParser:
         "export", help="interpolate two shapes and write the frames",
         description="Interpolate START into END through their Fourier descriptors and "
                     "write the Q + 1 frames.",
-        epilog=_formats_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=_modes_epilog() + "\n\n" + _formats_epilog(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     _add_shapes(ex, shapes_help)
     ex.add_argument("--mode", required=True, choices=MODES,
-                    help="linear (eq. 3-4), hfs (high-frequency substitution), cast "
-                         "(casting through low-passed shapes) or polar")
+                    help="the interpolation mode: " + ", ".join(
+                        f"{m.name} ({m.label})" if m.label != m.name else m.name
+                        for m in MODE_TABLE) + " (see 'modes' below)")
     ex.add_argument("--frames", "-Q", required=True, type=_int_in(1, None, "--frames"),
                     metavar="Q", help="number of steps; Q + 1 frames are written")
     law = ex.add_argument_group("progress law")
@@ -265,7 +326,8 @@ def build_parser() -> argparse.ArgumentParser:
         "pair", help="write the two shapes as matched for interpolation",
         description="Write START and END as interpolation sees them: one N, one direction, "
                     "aligned start vertices. Frame 0 is START, frame 1 is END.",
-        epilog=_formats_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=_formats_epilog(pair=True),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     _add_shapes(pr, shapes_help)
     _add_matching(pr)
@@ -307,20 +369,52 @@ def _load_pair(ns: argparse.Namespace) -> tuple[np.ndarray, np.ndarray]:
     )
 
 
-def _prepare_output(ns: argparse.Namespace) -> tuple[Path, Callable[..., None]]:
+@dataclasses.dataclass
+class _Output:
+    path: Path
+    format: Format
+    options: Any  # fdstudio.io.export.ExportOptions
+    values: dict[str, Any]  # the -O settings as checked
+
+
+def _prepare_output(ns: argparse.Namespace, count: int | None, pair: bool = False) -> _Output:
+    """The output checked before any work: its format, its -O options, the frame range.
+
+    ``count`` is the number of frames that will be written (None: not known yet).
+    """
+    from fdstudio.io.export import check_request, options_from
+    from fdstudio.io.formats import parse_options
+
     out = Path(ns.output)
-    _, writer = writer_for(out)
-    check_output(out, ns.force)
-    return out, writer
+    row = detect_format(out, pair=pair)
+    if row.pair and not pair:
+        raise CliError(f"{out.name}: a matched-pair file is written by 'fdstudio pair'")
+    if row.kind != "sequence":
+        check_output(out, ns.force)
+    values = parse_options(row, ns.writer_options)
+    options = options_from(row, values, overwrite=bool(ns.force))
+    if count is not None:
+        check_request(row, count, options)
+    return _Output(out, row, options, values)
 
 
-def _write(writer: Callable[..., None], out: Path, frames, descs, options) -> None:
-    try:
-        writer(out, frames, descs, options)
-    except FileExistsError:
-        raise
-    except OSError as exc:
-        raise CliError(f"cannot write {out}: {exc.strerror or exc}") from None
+def _write(target: _Output, frames, descs, meta: dict[str, Any]) -> None:
+    from fdstudio.io.export import export_frames
+
+    options = dataclasses.replace(target.options, meta=meta)
+    label = f"writing {target.path.name}"
+    with progress(int(np.shape(frames)[0]), label) as bar:
+        def tick(done: int, total: int) -> bool:
+            bar.update(done - bar.done)
+            return True
+
+        try:
+            export_frames(frames, target.path, target.format.key, options, tick,
+                          descriptors=descs)
+        except FileExistsError:
+            raise
+        except OSError as exc:
+            raise CliError(f"cannot write {target.path}: {exc.strerror or exc}") from None
 
 
 def _interp_options(ns: argparse.Namespace) -> dict[str, Any]:
@@ -370,7 +464,7 @@ def _too_many(frames: int, n: int) -> NoReturn:
 
 def _cmd_export(ns: argparse.Namespace) -> int:
     _check_export_args(ns)
-    out, writer = _prepare_output(ns)
+    target = _prepare_output(ns, ns.frames + 1)
     z0, zq = _load_pair(ns)
     n = z0.size
     if (ns.frames + 1) * n > MAX_SAMPLES:
@@ -387,26 +481,27 @@ def _cmd_export(ns: argparse.Namespace) -> int:
         "fdstudio": __version__, "kind": "frames", "start": ns.start, "end": ns.end,
         "mode": ns.mode, "Q": ns.frames, "N": n, "resample": ns.resample, "align": ns.align,
         **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()},
-        "writer_options": dict(ns.writer_options), "force": bool(ns.force),
+        "writer_options": target.values,
     }
-    _write(writer, out, frames, descs, meta)
+    _write(target, frames, descs, meta)
     if not ns.quiet:
-        _say(f"wrote {out}: {ns.frames + 1} frames of {n} vertices ({ns.mode})")
+        _say(f"wrote {target.path}: {ns.frames + 1} frames of {n} vertices ({ns.mode})")
     return 0
 
 
 def _cmd_pair(ns: argparse.Namespace) -> int:
-    out, writer = _prepare_output(ns)
+    target = _prepare_output(ns, 2, pair=True)
     z0, zq = _load_pair(ns)
     frames = np.stack((z0, zq))
     meta = {
         "fdstudio": __version__, "kind": "pair", "start": ns.start, "end": ns.end,
         "N": z0.size, "resample": ns.resample, "align": ns.align,
-        "writer_options": dict(ns.writer_options),
+        "writer_options": target.values,
     }
-    _write(writer, out, frames, descriptors(frames), meta)
+    _write(target, frames, descriptors(frames), meta)
     if not ns.quiet:
-        _say(f"wrote {out}: the matched pair, {z0.size} vertices each (frame 0 start, 1 end)")
+        _say(f"wrote {target.path}: the matched pair, {z0.size} vertices each "
+             "(frame 0 start, 1 end)")
     return 0
 
 
@@ -467,6 +562,43 @@ def _cmd_info(ns: argparse.Namespace) -> int:
 # -- entry ----------------------------------------------------------------------------
 
 
+class _Terminated(BaseException):
+    """SIGTERM or SIGHUP arrived: unwind like Ctrl-C, so temporary files are removed."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _raise_terminated(signum: int, frame: object) -> None:
+    raise _Terminated(signum)
+
+
+@contextlib.contextmanager
+def _signals_unwind() -> Iterator[None]:
+    """SIGTERM and SIGHUP raise in the main thread while inside (then restored)."""
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    saved = {}
+    for name in ("SIGTERM", "SIGHUP"):
+        sig = getattr(signal, name, None)
+        if sig is None:
+            continue
+        try:
+            saved[sig] = signal.signal(sig, _raise_terminated)
+        except (OSError, ValueError):
+            pass
+    try:
+        yield
+    finally:
+        for sig, old in saved.items():
+            with contextlib.suppress(OSError, ValueError):
+                signal.signal(sig, old)
+
+
 def run_cli(args: Sequence[str]) -> int:
     """Run one ``fdstudio`` command line; return the exit status (0 ok, 2 error).
 
@@ -479,7 +611,8 @@ def run_cli(args: Sequence[str]) -> int:
     -------
     int
         0 on success (also for ``--help`` and ``--version``), 2 for bad arguments or
-        files (one ``fdstudio: error:`` line on stderr), 130 when interrupted.
+        files (one ``fdstudio: error:`` line on stderr), 130 when interrupted, 128 + the
+        signal for SIGTERM (143) and SIGHUP (129).
     """
     parser = build_parser()
     try:
@@ -487,7 +620,11 @@ def run_cli(args: Sequence[str]) -> int:
     except SystemExit as exc:
         return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
     try:
-        with terminal_progress(sys.stderr):
+        # one line means one: numpy's floating-point warnings are not the user's news
+        # (a result that matters is refused with its own message)
+        with (_signals_unwind(), terminal_progress(sys.stderr), np.errstate(all="ignore"),
+              warnings.catch_warnings()):
+            warnings.simplefilter("ignore", RuntimeWarning)
             return int(ns.func(ns))
     except (CliError, InputError, CurveError, ValueError, OSError) as exc:
         _error(exc)
@@ -495,9 +632,21 @@ def run_cli(args: Sequence[str]) -> int:
     except MemoryError:
         _error("out of memory; use fewer --frames or --points")
         return 2
+    except _Terminated as exc:
+        name = signal.Signals(exc.signum).name
+        _error(f"stopped by {name}; nothing was written")
+        return 128 + exc.signum
     except KeyboardInterrupt:
         _error("interrupted")
         return 130
+
+
+def unknown_command(word: str) -> str:
+    """The message for a first argument that is neither a subcommand nor a file."""
+    hint = difflib.get_close_matches(word, SUBCOMMANDS, n=1, cutoff=0.5)
+    did = f"; did you mean {hint[0]}?" if hint else ""
+    return (f"{word!r} is neither a command ({', '.join(SUBCOMMANDS)}) nor an existing "
+            f"file{did} (see '{_PROG} --help')")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -48,7 +48,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from fdstudio.io.export import ExportOptions, export_frames
     from fdstudio.io.project import load_project
-    from fdstudio.io.render import Style
+    from fdstudio.io.frame_render import Style
     from fdstudio.model import Document
     from fdstudio.ui.timeline import TimelinePane, frame_store
 

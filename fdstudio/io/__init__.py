@@ -4,12 +4,10 @@ Three extension points keep the CLI and the GUI free of per-format code:
 
 - **shape loaders** — :func:`register_loader` (by file extension) and
   :func:`register_scheme` (``glyph:A``-style specs), used by :func:`load_shape`;
-- **frame writers** — :func:`register_writer`, used by :func:`write_frames` and so by
-  ``fdstudio export -o OUT.ext``. A writer is ``fn(path, frames, descriptors,
-  options)``: ``frames`` and ``descriptors`` are complex (Q+1, N) arrays (descriptors in
-  FFT order), ``options`` a JSON-able dict of how they were made (the CLI's
-  ``-O KEY=VALUE`` settings arrive as ``options["writer_options"]``). It must write through
-  :func:`atomic_write` (or, for a folder of files, write each file that way);
+- **output formats** — one table, :data:`fdstudio.io.formats.FORMATS` (key, label,
+  suffixes, kind, writer, options with their types and ranges), read by the CLI, the
+  export dialog and :func:`fdstudio.io.export.export_frames`; :func:`write_frames` is
+  the short way to use it. Its module docstring has the "add a format" checklist;
 - **progress** — a writer with a long loop calls ``with progress(total, label) as bar:
   … bar.update()``. Nothing is shown unless a front end installed a display: the CLI
   does with :func:`terminal_progress` when stderr is a terminal; a dialog can install
@@ -23,7 +21,6 @@ that exists when overwriting was not asked for.
 from __future__ import annotations
 
 import contextlib
-import importlib
 import os
 import sys
 import time
@@ -34,6 +31,7 @@ from typing import Any, TextIO
 import numpy as np
 
 from .atomic import OutputExists, atomic_write, check_output
+from .formats import FORMATS
 from .points import InputError, read_frames, read_points
 from .shapes import (
     load_shape,
@@ -57,12 +55,7 @@ __all__ = [
     "register_scheme",
     "loader_extensions",
     "scheme_names",
-    "Writer",
-    "register_writer",
-    "writer_extensions",
-    "writer_description",
-    "get_writer",
-    "writer_for",
+    "FORMATS",
     "write_frames",
     "Progress",
     "TerminalProgress",
@@ -200,130 +193,51 @@ def terminal_progress(stream: TextIO | None = None) -> Iterator[bool]:
 
 # -- frame writers -----------------------------------------------------------------
 
-#: ``fn(path, frames, descriptors, options) -> None``.
-Writer = Callable[[Path, np.ndarray, np.ndarray, Mapping[str, Any]], None]
-
-_WRITERS: dict[str, tuple[Writer | str, str]] = {}
-
-
-def _norm_ext(ext: str) -> str:
-    ext = ext.strip().lower()
-    if not ext:
-        raise ValueError("an extension is needed, e.g. '.png'")
-    return ext if ext.startswith(".") else "." + ext
-
-
-def register_writer(ext: str, fn: Writer | str, description: str = "") -> None:
-    """Write frame sequences to files ending in ``ext`` with ``fn``.
-
-    Parameters
-    ----------
-    ext : the ending, with or without the dot, any case (``".gif"``); several parts are
-        allowed (``".sheet.png"``) and the longest registered ending of a name wins. A
-        later registration for the same ending replaces the earlier one.
-    fn : ``fn(path, frames, descriptors, options)``, or ``"package.module:function"`` to
-        import it on first use (keeps Pillow or imageio out of start-up).
-    description : one line for ``--help`` and file dialogs ("animated GIF").
-    """
-    _WRITERS[_norm_ext(ext)] = (fn, description)
-
-
-def writer_extensions() -> tuple[str, ...]:
-    """The output extensions :func:`write_frames` knows, sorted."""
-    return tuple(sorted(_WRITERS))
-
-
-def writer_description(ext: str) -> str:
-    """The one-line description registered with a writer ("" if none)."""
-    return _WRITERS.get(_norm_ext(ext), (None, ""))[1]
-
-
-def _resolve_writer(key: str) -> Writer:
-    fn, _ = _WRITERS[key]
-    if callable(fn):
-        return fn
-    module, _, attr = fn.partition(":")
-    try:
-        return getattr(importlib.import_module(module), attr)
-    except (ImportError, AttributeError) as exc:
-        raise InputError(f"the {key} writer is not available ({exc})") from None
-
-
-def get_writer(ext: str) -> Writer:
-    """The writer registered for exactly the ending ``ext``, importing a lazy one.
-
-    Raises
-    ------
-    InputError
-        No writer for ``ext``, or its module cannot be imported.
-    """
-    key = _norm_ext(ext)
-    if key not in _WRITERS:
-        known = ", ".join(writer_extensions())
-        raise InputError(f"cannot write {key} files (known: {known})")
-    return _resolve_writer(key)
-
-
-def writer_for(path: str | os.PathLike[str]) -> tuple[str, Writer]:
-    """The writer for a file name, by its longest registered ending.
-
-    ``frames.sheet.png`` picks ``.sheet.png`` when one is registered, else ``.png``.
-
-    Returns
-    -------
-    (ending, writer)
-
-    Raises
-    ------
-    InputError
-        The name has no ending any writer is registered for.
-    """
-    name = Path(path).name.lower()
-    hits = [e for e in _WRITERS if name.endswith(e) and len(name) > len(e)]
-    if not hits:
-        known = ", ".join(writer_extensions())
-        ext = Path(name).suffix
-        what = f"{ext} files" if ext else "a file without an extension"
-        raise InputError(f"{Path(path)}: cannot write {what} (known: {known})")
-    key = max(hits, key=len)
-    return key, _resolve_writer(key)
-
 
 def write_frames(
     path: str | os.PathLike[str],
     frames: np.ndarray,
     descriptors: np.ndarray | None = None,
     options: Mapping[str, Any] | None = None,
-) -> Path:
-    """Write a frame sequence with the writer registered for ``path``'s extension.
+    *,
+    overwrite: bool = False,
+    meta: Mapping[str, Any] | None = None,
+) -> list[Path]:
+    """Write a frame sequence in the format its file name asks for (:data:`FORMATS`).
 
     Parameters
     ----------
-    path : destination; its extension picks the writer.
+    path : destination; its suffix picks the format (``.png`` a sequence
+        ``stem_0000.png`` …, ``.sheet.png`` a contact sheet, ``.gif``, ``.npz`` …).
     frames : complex (Q+1, N).
-    descriptors : complex (Q+1, N) in FFT order; ``fft(frames)/N`` when None.
-    options : JSON-able description of how the frames were made (stored where the
-        format can hold it).
+    descriptors : complex (Q+1, N) in FFT order, stored by the vertex-data formats;
+        ``fft(frames)/N`` when None.
+    options : the format's options by name (``{"width": 320, "fps": 24}``), checked
+        against its table.
+    overwrite : replace existing files.
+    meta : how the frames were made, stored where the format can hold it.
 
     Returns
     -------
-    Path
-        The path written.
+    list of Path
+        The files written.
+
+    Raises
+    ------
+    InputError
+        An unknown suffix or option, a value out of range (one line).
+    OutputExists
+        A file exists and ``overwrite`` is false.
     """
-    p = Path(path)
-    _, writer = writer_for(p)
-    f = np.asarray(frames, dtype=complex)
-    d = np.fft.fft(f, axis=-1) / f.shape[-1] if descriptors is None else descriptors
-    writer(p, f, np.asarray(d, dtype=complex), dict(options or {}))
-    return p
+    from .export import export_frames, options_from
+    from .formats import detect_format
+
+    row = detect_format(path)
+    opts = options_from(row, options or {}, overwrite=overwrite, meta=dict(meta or {}))
+    return export_frames(frames, path, row.key, opts, descriptors=descriptors)
 
 
 def _register_builtins() -> None:
-    from . import vertex_data as points
-
-    register_writer(".npz", points.write_frames_npz, "NumPy archive: frames, descriptors, k")
-    register_writer(".csv", points.write_frames_csv, "table frame,vertex,x,y")
-    register_writer(".json", points.write_frames_json, "JSON: k, frames, descriptors")
     try:
         from . import importers
     except ModuleNotFoundError as exc:  # pragma: no cover - a build without the importers
@@ -331,7 +245,6 @@ def _register_builtins() -> None:
             raise
     else:
         importers.register_all()  # .svg, raster images and glyph:TEXT, imported lazily
-    from . import export_formats  # noqa: F401  .png/.svg/.gif/.mp4/.pdf (Qt loads on use)
 
 
 _register_builtins()

@@ -28,8 +28,6 @@ __all__ = ["GlyphError", "parse_glyph_spec", "parse_glyph_argument", "glyph_outl
 
 PREFIX = "glyph:"
 
-_app = None  # the QGuiApplication we created, kept alive
-
 
 class GlyphError(ShapeImportError):
     """Text that cannot be turned into an outline; one line."""
@@ -37,18 +35,14 @@ class GlyphError(ShapeImportError):
 
 def ensure_gui_app():
     """The running QGuiApplication, or a new offscreen one when there is none."""
-    global _app
-    from PySide6.QtCore import QCoreApplication
-    from PySide6.QtGui import QGuiApplication
+    from .qt_offscreen import NotAGuiApplication
+    from .qt_offscreen import ensure_gui_app as _shared
 
-    inst = QCoreApplication.instance()
-    if inst is not None:
-        if not isinstance(inst, QGuiApplication):
-            raise GlyphError("glyph outlines need a GUI application (a QCoreApplication is "
-                             "running)")
-        return inst
-    _app = QGuiApplication(["fdstudio", "-platform", "offscreen"])
-    return _app
+    try:
+        return _shared()
+    except NotAGuiApplication:
+        raise GlyphError("glyph outlines need a GUI application (a QCoreApplication is "
+                         "running)") from None
 
 
 def parse_glyph_argument(argument: str) -> tuple[str | None, str]:

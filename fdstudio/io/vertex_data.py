@@ -29,7 +29,8 @@ from fdstudio.core import frequencies
 
 from .atomic import atomic_write
 
-__all__ = ["write_frames_npz", "write_frames_csv", "write_frames_json"]
+__all__ = ["write_frames_npz", "write_frames_csv", "write_frames_json", "write_npz", "write_csv",
+           "write_json"]
 
 _CHUNK_BYTES = 8 * 1024 * 1024
 
@@ -169,3 +170,34 @@ def write_frames_json(
         fh.write(b"}\n")
 
     atomic_write(path, write)
+
+
+# -- the rows of fdstudio.io.formats ---------------------------------------------------
+
+
+def _job_data(job) -> tuple[np.ndarray, np.ndarray | None, dict[str, Any]]:
+    idx = list(job.indices)
+    frames = np.asarray(job.frames)[idx]
+    descs = None if job.descriptors is None else np.asarray(job.descriptors)[idx]
+    meta = dict(job.options.meta or {})
+    if not job.format.pair:
+        meta["frames_exported"] = [int(q) for q in idx]
+    return frames, descs, meta
+
+
+def write_npz(job) -> None:
+    """The ``npz`` (and ``pair-npz``) row: :func:`write_frames_npz` of the job's frames."""
+    write_frames_npz(job.paths[0], *_job_data(job))
+    job.tick(len(job.indices))
+
+
+def write_csv(job) -> None:
+    """The ``csv`` row: :func:`write_frames_csv` of the job's frames."""
+    write_frames_csv(job.paths[0], *_job_data(job))
+    job.tick(len(job.indices))
+
+
+def write_json(job) -> None:
+    """The ``json`` (and ``pair-json``) row: :func:`write_frames_json` of the job's frames."""
+    write_frames_json(job.paths[0], *_job_data(job))
+    job.tick(len(job.indices))

@@ -1,8 +1,12 @@
 """File ▸ Export…: choose a format and its options, then write with progress and cancel.
 
-The writing itself is :func:`fdstudio.io.export.export_frames` (and ``export_pair``), the
-same code path as ``fdstudio export``. Existing files are replaced only after asking;
-a cancelled or failed export leaves no partial file.
+The formats, their suffixes and which options apply come from the format table
+(:data:`fdstudio.io.formats.FORMATS`); the writing itself is
+:func:`fdstudio.io.export.export_frames` (and ``export_pair``), the same code path as
+``fdstudio export``. The file name and the format combo stay in sync both ways: picking
+a format changes the name's suffix, typing a name with a known suffix picks its format,
+so a GIF is never written under a ``.png`` name. Existing files are replaced only after
+asking; a cancelled or failed export leaves no partial file.
 """
 
 from __future__ import annotations
@@ -35,14 +39,12 @@ from PySide6.QtWidgets import (
 )
 
 from fdstudio.io import export as ex
-from fdstudio.io.render import Style
+from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
+from fdstudio.io.frame_render import Style
 
 __all__ = ["ExportDialog", "run_export", "perform_export"]
 
-_IMAGE = ("png", "svg", "gif", "mp4", "sheet-png", "sheet-svg", "sheet-pdf")
-_ANIMATED = ("gif", "mp4")
-_SHEETS = ("sheet-png", "sheet-svg", "sheet-pdf")
-_PAIRS = ("pair-npz", "pair-json")
+_PAIRS = tuple(k for k, f in FORMATS.items() if f.pair)
 
 #: The last choices of this session, so a second export starts where the first ended.
 _last: dict = {}
@@ -79,8 +81,8 @@ class ExportDialog(QDialog):
         frames = document.settings.frames
         self.format = QComboBox()
         video = ex.video_available()
-        for key, (label, ending) in ex.FORMATS.items():
-            self.format.addItem(f"{label} ({ending})", key)
+        for key, row in FORMATS.items():
+            self.format.addItem(f"{row.label} ({row.suffix})", key)
             if key == "mp4" and not video:
                 i = self.format.count() - 1
                 self.format.model().item(i).setEnabled(False)
@@ -147,6 +149,7 @@ class ExportDialog(QDialog):
 
         self._restore(fmt)
         self.format.currentIndexChanged.connect(self._on_format)
+        self.path.textChanged.connect(self._on_path)
         self._on_format()
 
     @staticmethod
@@ -186,42 +189,82 @@ class ExportDialog(QDialog):
         doc_path = self.document.path
         folder = Path(doc_path).parent if doc_path else Path.home()
         stem = Path(doc_path).stem if doc_path else "morph"
-        ending = ex.FORMATS[self.fmt()][1]
-        if self.fmt() in ("png", "svg"):
-            return str(folder / f"{stem}-frames" / f"frame{ending}")
-        return str(folder / f"{stem}{ending}")
+        row = FORMATS[self.fmt()]
+        if row.kind == "sequence":
+            return str(folder / f"{stem}-frames" / f"frame{row.suffix}")
+        return str(folder / f"{stem}{row.suffix}")
+
+    @staticmethod
+    def _strip_suffix(name: str) -> str:
+        for e in suffixes():
+            if name.lower().endswith(e) and len(name) > len(e):
+                return name[: -len(e)]
+        return name
 
     def _on_format(self) -> None:
+        """The format changed: give the file name its suffix; enable the options that apply."""
         fmt = self.fmt()
-        path = Path(self.path.text() or self._default_path())
-        ending = ex.FORMATS[fmt][1]
-        name = path.name
-        for _, e in sorted(ex.FORMATS.values(), key=lambda v: -len(v[1])):
-            if name.lower().endswith(e):
-                name = name[: -len(e)]
-                break
-        self.path.setText(str(path.with_name(name + ending)))
-        image = fmt in _IMAGE
+        row = FORMATS[fmt]
+        text = self.path.text() or self._default_path()
+        path = Path(text)
+        if not (row.kind == "sequence" and path.is_dir()):
+            new = str(path.with_name(self._strip_suffix(path.name) + row.suffix))
+            if new != text:
+                self.path.blockSignals(True)
+                self.path.setText(new)
+                self.path.blockSignals(False)
+        names = {o.name for o in row.options}
         for w in (self.width_, self.margin, self.stroke_width, self.stroke, self.fill_on,
                   self.fill, self.background, self.transparent, self.fixed_view):
-            w.setEnabled(image)
-        self.height_.setEnabled(image and fmt not in _SHEETS)
-        self.fps.setEnabled(fmt in _ANIMATED)
-        self.columns.setEnabled(fmt in _SHEETS)
-        self.labels.setEnabled(fmt in _SHEETS)
+            w.setEnabled("width" in names)
+        # a contact sheet's height follows from its width and its grid
+        self.height_.setEnabled("height" in names and "columns" not in names)
+        self.fps.setEnabled("fps" in names)
+        self.columns.setEnabled("columns" in names)
+        self.labels.setEnabled("labels" in names)
         for w in (self.first, self.last, self.step):
-            w.setEnabled(fmt not in _PAIRS)
+            w.setEnabled("first" in names)
+
+    def _on_path(self, text: str) -> None:
+        """The file name changed: a known suffix picks its format (the combo follows)."""
+        try:
+            key = detect_format(text.strip()).key
+        except InputError:
+            return  # no suffix yet (still typing, or a folder): the format stays
+        if key != self.fmt():
+            i = self.format.findData(key)
+            if i >= 0:
+                self.format.setCurrentIndex(i)  # _on_format: the name has that suffix
 
     def _browse(self) -> None:
-        fmt = self.fmt()
-        label, ending = ex.FORMATS[fmt]
+        row = FORMATS[self.fmt()]
+        pattern = " ".join(f"*{e}" for e in row.suffixes)
         name, _ = QFileDialog.getSaveFileName(self, "Export to", self.path.text(),
-                                              f"{label} (*{ending})",
+                                              f"{row.label} ({pattern})",
                                               options=QFileDialog.Option.DontConfirmOverwrite)
         if name:
-            if not name.lower().endswith(ending):
-                name += ending
+            if not any(name.lower().endswith(e) for e in row.suffixes):
+                name = self._strip_suffix(name) + row.suffix
             self.path.setText(name)
+
+    def checked_path(self) -> str:
+        """The file name, matching the chosen format (raises ValueError if it cannot)."""
+        fmt = self.fmt()
+        row = FORMATS[fmt]
+        text = self.path.text().strip()
+        if not text:
+            return text
+        if row.kind == "sequence" and Path(text).is_dir():
+            return text
+        try:
+            key = detect_format(text).key
+        except InputError:
+            text += row.suffix  # no suffix: the format's
+            key = fmt
+        if key != fmt:
+            raise ValueError(f"The file name {Path(text).name} is for {FORMATS[key].label}, "
+                             f"but the format is {row.label}.")
+        return text
 
     def request(self) -> tuple[str, str, ex.ExportOptions]:
         """(format, path, options) as chosen; raises ValueError for impossible choices."""
@@ -238,7 +281,7 @@ class ExportDialog(QDialog):
             columns=self.columns.value() or None, labels=self.labels.isChecked(),
             meta={"settings": self.document.settings.to_dict()},
         )
-        return self.fmt(), self.path.text().strip(), opts
+        return self.fmt(), self.checked_path(), opts
 
     def remember(self) -> None:
         for key in ("width_", "height_", "margin", "stroke_width", "fps", "columns"):

@@ -11,6 +11,7 @@ import pytest
 from fdstudio import core
 from fdstudio import io as fio
 from fdstudio.cli import run_cli
+from fdstudio.io.formats import FORMATS, Format, Option
 
 
 def run(capsys, *args: str) -> tuple[int, str, str]:
@@ -135,7 +136,7 @@ def test_export_csv_contents(tmp_path, capsys):
 def test_export_json_contents(tmp_path, capsys):
     out = tmp_path / "o.json"
     code, *_ = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
-                   "--frames", 4, "--points", 16, "-o", out, "-O", "fps=24", "-O", "title=demo")
+                   "--frames", 4, "--points", 16, "-o", out, "-O", "first=0", "-O", "step=1")
     assert code == 0
     doc = json.loads(out.read_text())
     a, b = matched("circle", "heart", 16)
@@ -144,7 +145,7 @@ def test_export_json_contents(tmp_path, capsys):
     assert f.shape == (5, 16, 2)
     np.testing.assert_allclose(f[..., 0] + 1j * f[..., 1], core.interpolate(a, b, 4, "hfs"),
                                atol=1e-12)
-    assert doc["options"]["writer_options"] == {"fps": 24, "title": "demo"}
+    assert doc["options"]["writer_options"] == {"first": 0, "step": 1}
     assert doc["options"]["mode"] == "hfs"
 
 
@@ -176,16 +177,13 @@ def test_existing_output_needs_force(tmp_path, capsys):
 
 
 def test_failed_write_leaves_no_file(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(fio, "_WRITERS", dict(fio._WRITERS))
-
-    def failing(path, frames, descriptors, options):
-        def write(fh):
+    def failing(job):
+        with open(job.paths[0], "wb") as fh:
             fh.write(b"partial data " * 1000)
-            raise OSError(28, "No space left on device")
+        raise OSError(28, "No space left on device")
 
-        fio.atomic_write(path, write)
-
-    fio.register_writer(".bad", failing)
+    monkeypatch.setitem(FORMATS, "bad", Format("bad", "a failing format", (".bad",), "file",
+                                               failing))
     old = tmp_path / "old.bad"
     old.write_bytes(b"old export")
     for target, force in ((tmp_path / "new.bad", []), (old, ["--force"])):
@@ -197,22 +195,35 @@ def test_failed_write_leaves_no_file(tmp_path, capsys, monkeypatch):
     assert old.read_bytes() == b"old export"
 
 
-def test_registered_writer_gets_the_sequence(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(fio, "_WRITERS", dict(fio._WRITERS))
+def test_a_new_format_row_gets_the_sequence(tmp_path, capsys, monkeypatch):
+    # adding a format is one writer plus one row: the CLI, its help and -O checks follow
     calls = []
-    fio.register_writer(".sheet.png", lambda *a: calls.append(a), "contact sheet")
-    out = tmp_path / "x.sheet.png"
+
+    def record(job):
+        calls.append(job)
+        job.paths[0].write_bytes(b"made")
+
+    cols = Option("cols", "int", 1, 9, None, "how many columns")
+    monkeypatch.setitem(FORMATS, "rec", Format("rec", "a recorded sheet", (".rec.txt",),
+                                               "file", record, (cols,)))
+    out = tmp_path / "x.rec.txt"
     code, *_ = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
-                   "--frames", 6, "-o", out, "-O", "columns=4")
-    assert code == 0
-    (path, frames, descs, options), = calls
+                   "--frames", 6, "-o", out, "-O", "cols=4")
+    assert code == 0 and out.read_bytes() == b"made"
+    (job,) = calls
     a, b = matched("circle", "heart")
-    assert path == out
-    np.testing.assert_allclose(frames, core.interpolate(a, b, 6, "hfs"), atol=1e-12)
-    np.testing.assert_allclose(descs, core.descriptors(frames), atol=1e-12)
-    assert options["writer_options"] == {"columns": 4}
+    assert job.targets == [out] and job.indices == list(range(7))
+    np.testing.assert_allclose(job.frames, core.interpolate(a, b, 6, "hfs"), atol=1e-12)
+    np.testing.assert_allclose(job.descriptors, core.descriptors(job.frames), atol=1e-12)
+    assert job.options.extra == {"cols": 4}
+    assert job.options.meta["writer_options"] == {"cols": 4}
+    code, _, err = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode",
+                       "hfs", "--frames", 6, "-o", tmp_path / "y.rec.txt", "-O", "cols=10")
+    assert code == 2
+    assert err == ("fdstudio: error: option cols must be a whole number from 1 to 9, got "
+                   "'10'\n")
     code, out_help, _ = run(capsys, "export", "--help")
-    assert code == 0 and ".sheet.png contact sheet" in " ".join(out_help.split())
+    assert code == 0 and ".rec.txt a recorded sheet" in " ".join(out_help.split())
 
 
 def test_pair_npz_and_json(tmp_path, capsys):

@@ -30,7 +30,7 @@ def main() -> int:
     app.setApplicationName("FD Studio e2e")
     from fdstudio import core
     from fdstudio.io.export import ExportOptions
-    from fdstudio.io.render import Style
+    from fdstudio.io.frame_render import Style
     from fdstudio.ui.export_dialog import perform_export
     from fdstudio.ui.main_window import MainWindow
 

@@ -19,10 +19,11 @@ from PIL import Image
 from PySide6.QtGui import QImage
 
 from fdstudio import core
-from fdstudio.io import contact_sheet, render
 from fdstudio.io import export as ex
+from fdstudio.io import frame_render as render
+from fdstudio.io import sheet_render as contact_sheet
+from fdstudio.io.frame_render import Style
 from fdstudio.io.points import read_frames
-from fdstudio.io.render import Style
 
 W, H = 200, 160
 FILL = (255, 136, 0)
@@ -276,7 +277,7 @@ def test_vertex_data(tmp_path, ext):
 @pytest.mark.parametrize("fmt", ["pair-npz", "pair-json"])
 def test_matched_pair(tmp_path, fmt):
     a, b = core.match_pair(core.preset("star:5"), core.preset("heart@80"))
-    ending = ex.FORMATS[fmt][1]
+    ending = ex.FORMATS[fmt].suffix
     out = ex.export_pair(a, b, tmp_path / f"p{ending}", meta={"settings": {"mode": "hfs"}})
     back = read_frames(out[0])
     np.testing.assert_allclose(back, np.stack((a, b)), atol=1e-12)
@@ -472,7 +473,7 @@ def test_png_level_sets_the_size():
 
 def test_png_write_error_is_an_oserror(tmp_path):
     img = render.FrameRenderer(style()).render(core.circle(64))
-    with pytest.raises(OSError, match="cannot write"):
+    with pytest.raises(OSError, match="No such file"):
         render.write_png(img, tmp_path / "no" / "such" / "folder.png")
 
 

@@ -582,34 +582,6 @@ def test_spec_kind():
     assert shapes.spec_kind("dir/whatever") == "file"
 
 
-# -- writer registry ---------------------------------------------------------------
-
-
-def test_writer_registry(tmp_path, monkeypatch, sequence):
-    monkeypatch.setattr(fio, "_WRITERS", dict(fio._WRITERS))
-    assert {".npz", ".csv", ".json"} <= set(fio.writer_extensions())
-    got = []
-    fio.register_writer(".sheet.png", lambda *a: got.append(("sheet",) + a), "contact sheet")
-    fio.register_writer("PNG", lambda *a: got.append(("png",) + a))
-    frames, descs = sequence
-    assert fio.writer_for(tmp_path / "a.sheet.png")[0] == ".sheet.png"
-    assert fio.writer_for(tmp_path / "A.PNG")[0] == ".png"
-    fio.write_frames(tmp_path / "x.sheet.png", frames, descs, {"a": 1})
-    fio.write_frames(tmp_path / "x.png", frames)
-    assert [g[0] for g in got] == ["sheet", "png"]
-    assert got[0][1] == tmp_path / "x.sheet.png" and got[0][4] == {"a": 1}
-    np.testing.assert_allclose(got[1][3], core.descriptors(frames), atol=1e-14)
-    assert fio.writer_description(".sheet.png") == "contact sheet"
-    with pytest.raises(InputError, match=r"cannot write .xyz files \(known: "):
-        fio.writer_for(tmp_path / "a.xyz")
-    with pytest.raises(InputError, match="without an extension"):
-        fio.write_frames(tmp_path / "noext", frames)
-    fio.register_writer(".lazy", "fdstudio.io.points:write_frames_npz")
-    fio.write_frames(tmp_path / "f.lazy", frames)
-    with np.load(tmp_path / "f.lazy") as z:
-        np.testing.assert_array_equal(z["frames"], frames)
-
-
 # -- progress ----------------------------------------------------------------------
 
 

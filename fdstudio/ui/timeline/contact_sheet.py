@@ -1,6 +1,6 @@
 """All frames in a grid, like the paper's Figs. 2–4; click a thumbnail to show that frame.
 
-Thumbnails are drawn by the exporter's renderer (:mod:`fdstudio.io.render`) in one fixed
+Thumbnails are drawn by the exporter's renderer (:mod:`fdstudio.io.frame_render`) in one fixed
 view (the bounding box of every frame, so sizes compare as in the paper), cached, and
 painted only where the widget is exposed: a frame change repaints two cells.
 """
@@ -12,7 +12,7 @@ from PySide6.QtCore import QPoint, QRect, QRectF, QSize, Qt, QTimer
 from PySide6.QtGui import QPainter, QPalette, QPen
 from PySide6.QtWidgets import QScrollArea, QSizePolicy, QWidget
 
-from fdstudio.io.render import FrameRenderer, Style, colour_hex, fit_view
+from fdstudio.io.frame_render import FrameRenderer, Style, colour_hex, fit_view
 
 from .frames import frame_store
 from .palette import CROSSING_COLOR, frame_color

@@ -2,13 +2,16 @@
 
 One layout (:func:`sheet_layout`) and one drawing routine (:func:`draw_sheet`) serve the
 PNG and the PDF page; the SVG is written from the same layout as text. Every cell shows
-its frame in one fixed view (the bounding box of all frames) so sizes compare. The
-writers are called by :func:`fdstudio.io.export.export_frames`.
+its frame in one fixed view (the bounding box of all frames) so sizes compare. These are
+the ``sheet-*`` rows of :data:`fdstudio.io.formats.FORMATS` (at most
+:data:`~fdstudio.io.formats.MAX_SHEET_CELLS` frames, and a page of at most
+:data:`MAX_SHEET_PIXELS`), written by :func:`fdstudio.io.export.export_frames`. (The
+timeline's contact-sheet widget is :mod:`fdstudio.ui.timeline.contact_sheet`.)
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -16,12 +19,14 @@ import numpy as np
 from PySide6.QtCore import QRectF, Qt
 from PySide6.QtGui import QColor, QPainter
 
-from . import render
-from .atomic import atomic_write
-from .render import RGBA, FrameRenderer, Style, View
+from . import frame_render as render
+from .frame_render import RGBA, FrameRenderer, Style, View
 
-__all__ = ["SheetLayout", "sheet_layout", "draw_sheet", "GAP", "write_png", "write_svg",
-           "write_pdf"]
+__all__ = ["SheetLayout", "sheet_layout", "draw_sheet", "GAP", "MAX_SHEET_PIXELS", "write_png",
+           "write_svg", "write_pdf", "verify_png", "verify_pdf"]
+
+#: Largest contact-sheet page, in pixels (as the largest single frame, 16384²: 1 GiB).
+MAX_SHEET_PIXELS = 16384 * 16384
 
 #: Pixels between cells and around the grid.
 GAP = 8
@@ -83,18 +88,33 @@ def draw_sheet(painter: QPainter, frames: np.ndarray, indices: Sequence[int],
 
 def _sheet(indices: Sequence[int], options, view: View | None
            ) -> tuple[SheetLayout, FrameRenderer]:
-    """The layout for ``options.style.width`` and a renderer for one cell."""
+    """The layout for ``options.style.width`` and a renderer for one cell.
+
+    Raises
+    ------
+    ValueError
+        The page would be larger than :data:`MAX_SHEET_PIXELS`.
+    """
     st = options.style
     count = len(indices)
     cols = options.columns or int(np.ceil(np.sqrt(count)))
     cols = min(max(cols, 1), count)
     cell = max((st.width - GAP * (cols + 1)) / cols, 16.0)
     layout = sheet_layout(count, cell, cols, options.labels, GAP)
+    if layout.width * layout.height > MAX_SHEET_PIXELS or layout.height > 4 * 16384:
+        raise ValueError(f"the contact sheet would be {layout.width:,} × {layout.height:,} "
+                         "pixels, too large; use fewer frames, more columns or a smaller "
+                         "width")
     side = max(int(cell), 1)
     cell_style = Style(width=side, height=side, margin=min(st.margin, cell * 0.08),
                        stroke_width=st.stroke_width, stroke=st.stroke, fill=st.fill,
                        background=None, fill_rule=st.fill_rule, antialias=st.antialias)
     return layout, FrameRenderer(cell_style, view)
+
+
+def check(indices: Sequence[int], options) -> None:
+    """Refuse, before any work, a sheet whose page would be too large (ValueError)."""
+    _sheet(indices, options, None)
 
 
 def _label_colour(style: Style) -> RGBA:
@@ -104,12 +124,10 @@ def _label_colour(style: Style) -> RGBA:
     return (40, 40, 40, 255)
 
 
-Tick = Callable[[int], None]
-
-
-def write_png(frames: np.ndarray, indices: Sequence[int], target: Path, options,
-              view: View | None, tick: Tick) -> None:
+def write_png(job) -> None:
     """The contact sheet as one PNG (transparent where the background is none)."""
+    frames, indices, options, tick = job.frames, job.indices, job.options, job.tick
+    view = job.view()
     if options.labels:
         render.ensure_fonts()
     layout, renderer = _sheet(indices, options, view)
@@ -124,13 +142,13 @@ def write_png(frames: np.ndarray, indices: Sequence[int], target: Path, options,
     finally:
         p.end()
     tick(len(indices))
-    data = render.png_from_qimage(img, alpha=page.transparent, level=6)
-    atomic_write(target, data, overwrite=options.overwrite)
+    render.write_png(img, job.paths[0], alpha=page.transparent, level=6)
 
 
-def write_svg(frames: np.ndarray, indices: Sequence[int], target: Path, options,
-              view: View | None, tick: Tick) -> None:
+def write_svg(job) -> None:
     """The contact sheet as SVG: one ``<g id="frame-q">`` (path and number) per frame."""
+    frames, indices, options, tick = job.frames, job.indices, job.options, job.tick
+    view = job.view()
     layout, renderer = _sheet(indices, options, view)
     st = options.style
     lines = render.svg_open(layout.width, layout.height, st.rgba("background"))
@@ -148,12 +166,14 @@ def write_svg(frames: np.ndarray, indices: Sequence[int], target: Path, options,
         lines.append("</g>")
         tick(1)
     lines.append("</svg>")
-    atomic_write(target, ("\n".join(lines) + "\n").encode("utf-8"), overwrite=options.overwrite)
+    with open(job.paths[0], "w", encoding="utf-8") as fh:
+        fh.write("\n".join(lines) + "\n")
 
 
-def write_pdf(frames: np.ndarray, indices: Sequence[int], target: Path, options,
-              view: View | None, tick: Tick) -> None:
+def write_pdf(job) -> None:
     """The contact sheet as one vector PDF page (1 layout pixel = 1 point)."""
+    frames, indices, options, tick = job.frames, job.indices, job.options, job.tick
+    view = job.view()
     from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QSizeF
     from PySide6.QtGui import QPageLayout, QPageSize, QPdfWriter
 
@@ -180,4 +200,29 @@ def write_pdf(frames: np.ndarray, indices: Sequence[int], target: Path, options,
         p.end()
     buf.close()
     tick(len(indices))
-    atomic_write(target, bytes(data.data()), overwrite=options.overwrite)
+    with open(job.paths[0], "wb") as fh:
+        fh.write(bytes(data.data()))
+
+
+def verify_png(path: Path, job) -> None:
+    """The finished PNG is whole: the signature first, the IEND chunk last."""
+    with open(path, "rb") as fh:
+        head = fh.read(8)
+        fh.seek(0, 2)
+        size = fh.tell()
+        fh.seek(max(0, size - 12))
+        tail = fh.read()
+    if head != b"\x89PNG\r\n\x1a\n" or tail[-8:-4] != b"IEND":
+        raise OSError(f"the PNG written is incomplete ({size:,} bytes)")
+
+
+def verify_pdf(path: Path, job) -> None:
+    """The finished PDF is whole: ``%PDF-`` first, ``%%EOF`` at the end."""
+    with open(path, "rb") as fh:
+        head = fh.read(5)
+        fh.seek(0, 2)
+        size = fh.tell()
+        fh.seek(max(0, size - 64))
+        tail = fh.read()
+    if head != b"%PDF-" or b"%%EOF" not in tail:
+        raise OSError(f"the PDF written is incomplete ({size:,} bytes)")

@@ -26,11 +26,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 import shiboken6
-from PySide6.QtCore import QBuffer, QByteArray, QCoreApplication, QIODevice, Qt
+from PySide6.QtCore import QBuffer, QByteArray, QIODevice, Qt
 from PySide6.QtGui import (
     QBrush,
     QColor,
-    QGuiApplication,
     QImage,
     QImageWriter,
     QPainter,
@@ -289,27 +288,34 @@ def write_png(img: QImage, target: str | os.PathLike[str] | QIODevice, alpha: bo
     ------
     OSError when the file cannot be written (the message names it).
     """
+    if not isinstance(target, QIODevice):
+        # encoded in memory (cannot fail half-way, so libpng never prints a write error),
+        # written by Python, whose errors (a full disk) raise OSError with the errno
+        data = png_from_qimage(img, alpha, level)
+        with open(target, "wb") as fh:
+            fh.write(data)
+        return
+    _encode_png(img, target, alpha, level)
+
+
+def _encode_png(img: QImage, device: QIODevice, alpha: bool, level: int) -> None:
     quality = png_quality(level)
     if alpha != img.hasAlphaChannel():
         img = img.convertToFormat(QImage.Format.Format_ARGB32_Premultiplied if alpha
                                   else QImage.Format.Format_RGB32)
-    if isinstance(target, QIODevice):
-        writer, name = QImageWriter(target, QByteArray(b"png")), "PNG data"
-    else:
-        name = os.fspath(target)
-        writer = QImageWriter(name, QByteArray(b"png"))
+    writer = QImageWriter(device, QByteArray(b"png"))
     writer.setQuality(quality)
     if not writer.write(img):
-        raise OSError(f"cannot write {name}: {writer.errorString()}")
+        raise OSError(f"cannot encode PNG data: {writer.errorString()}")
 
 
 def png_from_qimage(img: QImage, alpha: bool = True, level: int = 1) -> bytes:
-    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB): :func:`write_png` to memory."""
+    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB), encoded by Qt's writer."""
     data = QByteArray()
     buf = QBuffer(data)
     buf.open(QIODevice.OpenModeFlag.WriteOnly)
     try:
-        write_png(img, buf, alpha, level)
+        _encode_png(img, buf, alpha, level)
     finally:
         buf.close()
     return bytes(data.data())
@@ -445,21 +451,11 @@ def svg_frame(z: np.ndarray, renderer: FrameRenderer, title: str = "") -> str:
     return "\n".join(lines) + "\n"
 
 
-_APP = None
-
-
 def ensure_fonts() -> None:
     """Make text drawable: an offscreen Qt application when none exists (the CLI case).
 
-    Qt's font database needs one (without it Qt aborts the process). A QApplication
-    rather than a bare QGuiApplication, so that widgets made later in the same process
-    (tests, scripts) still work; offscreen, so no display is needed.
+    See :mod:`fdstudio.io.qt_offscreen`.
     """
-    global _APP
-    inst = QCoreApplication.instance()
-    if inst is None:
-        from PySide6.QtWidgets import QApplication
+    from .qt_offscreen import ensure_gui_app
 
-        _APP = QApplication(["fdstudio", "-platform", "offscreen"])
-    elif not isinstance(inst, QGuiApplication):
-        raise RuntimeError("drawing text needs a QGuiApplication, not a QCoreApplication")
+    ensure_gui_app()
