@@ -643,7 +643,7 @@ def run_cli(args: Sequence[str]) -> int:
 
 def unknown_command(word: str) -> str:
     """The message for a first argument that is neither a subcommand nor a file."""
-    hint = difflib.get_close_matches(word, SUBCOMMANDS, n=1, cutoff=0.5)
+    hint = difflib.get_close_matches(word.lower(), SUBCOMMANDS, n=1, cutoff=0.5)
     did = f"; did you mean {hint[0]}?" if hint else ""
     return (f"{word!r} is neither a command ({', '.join(SUBCOMMANDS)}) nor an existing "
             f"file{did} (see '{_PROG} --help')")

@@ -24,8 +24,10 @@ video with exit status 0.
 from __future__ import annotations
 
 import contextlib
+import errno
 import hashlib
 import io
+import os
 import struct
 import subprocess
 import tempfile
@@ -210,9 +212,14 @@ def _ffmpeg() -> str:
 
 
 def _last_message(log: BinaryIO) -> str:
+    """ffmpeg's message to quote: the one naming a system error, else its last line."""
     log.seek(0)
-    lines = [ln.strip() for ln in log.read()[-4096:].decode("utf-8", "replace").splitlines()]
+    lines = [ln.strip() for ln in log.read()[-8192:].decode("utf-8", "replace").splitlines()]
     lines = [ln for ln in lines if ln]
+    for cause in (errno.ENOSPC, errno.EDQUOT, errno.EACCES, errno.EROFS, errno.EIO):
+        text = os.strerror(cause)
+        if any(text in ln for ln in lines):
+            return text
     return lines[-1] if lines else "no message"
 
 
