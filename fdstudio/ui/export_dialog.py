@@ -207,7 +207,11 @@ class ExportDialog(QDialog):
         row = FORMATS[fmt]
         text = self.path.text() or self._default_path()
         path = Path(text)
-        if not (row.kind == "sequence" and path.is_dir()):
+        try:
+            matches = detect_format(text).key == fmt  # already its suffix (any case)
+        except InputError:
+            matches = False
+        if not matches and not (row.kind == "sequence" and path.is_dir()):
             new = str(path.with_name(self._strip_suffix(path.name) + row.suffix))
             if new != text:
                 self.path.blockSignals(True)

@@ -8,6 +8,7 @@ import pytest
 from PIL import Image
 from PySide6.QtWidgets import QDialog, QMessageBox, QProgressDialog
 
+from fdstudio.io.formats import FORMATS
 from fdstudio.io.points import read_frames
 from fdstudio.ui import export_dialog
 from fdstudio.ui.export_dialog import ExportDialog, run_export
@@ -136,3 +137,71 @@ def test_dialog_fields_follow_the_format(document, qtbot):
     from fdstudio.io.export import video_available
 
     assert dlg.format.model().item(mp4).isEnabled() == video_available()
+
+
+# -- the file name and the format combo stay in sync both ways ---------------------------
+
+
+@pytest.mark.parametrize("fmt, name, want", [
+    ("gif", "frame.png", "png"), ("png", "anim.gif", "gif"), ("png", "s.sheet.png", "sheet-png"),
+    ("sheet-png", "f.png", "png"), ("gif", "page.pdf", "sheet-pdf"), ("npz", "v.MP4", "mp4"),
+    ("png", "d.pair.json", "pair-json"), ("gif", "data.csv", "csv"),
+])
+def test_typing_a_suffix_picks_its_format(document, qtbot, fmt, name, want):
+    export_dialog._last.clear()
+    dlg = ExportDialog(document, fmt=fmt)
+    qtbot.addWidget(dlg)
+    dlg.path.clear()
+    qtbot.keyClicks(dlg.path, name)
+    assert dlg.fmt() == want
+    assert dlg.path.text() == name  # the name typed is kept as typed
+    assert dlg.checked_path() == name
+
+
+@pytest.mark.parametrize("key", [k for k in FORMATS])
+def test_picking_a_format_gives_the_name_its_suffix(document, qtbot, key):
+    export_dialog._last.clear()
+    dlg = ExportDialog(document, fmt="png")
+    qtbot.addWidget(dlg)
+    dlg.path.setText("/tmp/out/frame.png")
+    dlg.format.setCurrentIndex(dlg.format.findData(key))
+    assert dlg.path.text() == "/tmp/out/frame" + FORMATS[key].suffix
+    assert dlg.fmt() == key
+    assert ex_detect(dlg.path.text()) == key
+
+
+def ex_detect(path: str) -> str:
+    from fdstudio.io.formats import detect_format
+
+    return detect_format(path).key
+
+
+def test_gif_chosen_then_png_name_never_writes_gif_bytes_into_png(document, answer,
+                                                                   questions, tmp_path):
+    # the reported case: Format = GIF, then the file named frame.png
+    answer("gif", tmp_path / "frame.png")
+    assert run_export(None, document)
+    written = sorted(tmp_path.iterdir())
+    assert written and all(p.suffix == ".png" for p in written)
+    for p in written:
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"  # PNG bytes, never GIF89a
+
+
+def test_name_without_suffix_gets_the_formats(document, qtbot):
+    export_dialog._last.clear()
+    dlg = ExportDialog(document, fmt="gif")
+    qtbot.addWidget(dlg)
+    dlg.path.setText("/tmp/anim")
+    assert dlg.fmt() == "gif" and dlg.checked_path() == "/tmp/anim.gif"
+
+
+def test_browse_adds_the_formats_suffix(document, qtbot, monkeypatch):
+    from PySide6.QtWidgets import QFileDialog
+
+    export_dialog._last.clear()
+    dlg = ExportDialog(document, fmt="gif")
+    qtbot.addWidget(dlg)
+    monkeypatch.setattr(QFileDialog, "getSaveFileName",
+                        staticmethod(lambda *a, **k: ("/tmp/picked", "")))
+    dlg._browse()
+    assert dlg.path.text() == "/tmp/picked.gif" and dlg.fmt() == "gif"
