@@ -80,30 +80,21 @@ def display_name(source: str | os.PathLike | bytes | None, name: str | None = No
 
 def read_capped(path: str | os.PathLike, cap: int, error: type[ShapeImportError],
                 what: str) -> bytes:
-    """The bytes of ``path``, refusing a missing, unreadable, empty or oversized file."""
+    """The bytes of ``path``, refusing a missing, unreadable, special, empty or oversized
+    file (through :func:`fdstudio.io.reading.read_file`: a FIFO or a device is refused
+    before it is opened, so nothing blocks)."""
+    from .reading import ReadError, read_file
+
     p = Path(path)
     try:
-        if p.is_dir():
-            raise error(f"{p}: is a folder, not a{'n' if what[0] in 'aeiou' else ''} {what} file")
-        size = p.stat().st_size
-        if size > cap:
-            raise error(f"{p}: file too large ({size:,} bytes; the limit for {what} files is "
-                        f"{cap:,})")
-        with p.open("rb") as fh:
-            data = fh.read(cap + 1)
-    except ShapeImportError:
-        raise
-    except FileNotFoundError:
-        raise error(f"{p}: no such file") from None
-    except PermissionError:
-        raise error(f"{p}: permission denied") from None
-    except OSError as exc:
-        raise error(f"{p}: cannot read ({one_line(exc.strerror or exc)})") from None
-    if len(data) > cap:  # grew while we read, or a special file
-        raise error(f"{p}: file too large (the limit for {what} files is {cap:,} bytes)")
-    if not data:
-        raise error(f"{p}: the file is empty")
-    return data
+        return read_file(p, cap, allow_empty=False)
+    except ReadError as exc:
+        problem = exc.problem
+        if exc.kind == "folder":
+            problem = f"is a folder, not a{'n' if what[0] in 'aeiou' else ''} {what} file"
+        elif exc.kind == "too-large":
+            problem = f"{problem} for {what} files"
+        raise error(f"{p}: {problem}") from None
 
 
 def pick(outlines: list[Outline], index: int | None, where: str,

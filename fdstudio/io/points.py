@@ -86,36 +86,15 @@ def _fail(path: PathLike, problem: str) -> InputError:
 # -- reading -----------------------------------------------------------------------
 
 
-def _check_size(path: PathLike, limit: int | None = None) -> None:
-    limit = MAX_FILE_BYTES if limit is None else limit
-    p = Path(path)
-    try:
-        size = p.stat().st_size
-    except FileNotFoundError:
-        raise _fail(path, "no such file") from None
-    except OSError as exc:
-        raise _fail(path, f"cannot read it ({exc.strerror or exc})") from None
-    if p.is_dir():
-        raise _fail(path, "is a folder, not a file")
-    if size > limit:
-        raise _fail(
-            path,
-            f"file is too large ({size / 2**20:.1f} MiB; the limit is {limit / 2**20:.0f} MiB)",
-        )
-
-
 def _read_bytes(path: PathLike, limit: int | None = None) -> bytes:
-    limit = MAX_FILE_BYTES if limit is None else limit
-    _check_size(path, limit)
-    p = Path(path)
+    """The file's bytes through the one capped reader (regular files only, see
+    :mod:`fdstudio.io.reading`): a FIFO or a device is refused before it is opened."""
+    from .reading import ReadError, read_file
+
     try:
-        with open(p, "rb") as fh:
-            data = fh.read(limit + 1)
-    except OSError as exc:
-        raise _fail(path, f"cannot read it ({exc.strerror or exc})") from None
-    if len(data) > limit:  # grew while we looked, or not a regular file
-        raise _fail(path, f"file is too large (the limit is {limit / 2**20:.0f} MiB)")
-    return data
+        return read_file(path, MAX_FILE_BYTES if limit is None else limit)
+    except ReadError as exc:
+        raise _fail(path, exc.problem) from None
 
 
 def _read_text(path: PathLike) -> str:
@@ -281,11 +260,11 @@ def _array_points(path: PathLike, arr: np.ndarray) -> np.ndarray:
     return _finish(path, arr)
 
 
-def _npy_header(path: PathLike) -> tuple[tuple[int, ...], np.dtype]:
-    """Shape and dtype from an .npy header, without reading (or allocating) the data."""
+def _npy_header(path: PathLike, data: bytes) -> tuple[tuple[int, ...], np.dtype]:
+    """Shape and dtype from an .npy header, without allocating the data."""
     fmt = np.lib.format
     try:
-        with open(path, "rb") as fh:
+        with io.BytesIO(data) as fh:
             magic = fh.read(6)
             if magic.startswith(b"PK"):
                 raise _fail(path, "is an .npz archive, not a .npy array")
@@ -320,8 +299,8 @@ def read_npy_points(
     InputError
     """
     _no_fragment(path, fragment)
-    _check_size(path)
-    shape, dtype = _npy_header(path)
+    data = _read_bytes(path)
+    shape, dtype = _npy_header(path, data)
     if dtype.hasobject:
         raise _fail(path, "holds Python objects, which are refused (plain numbers only)")
     if dtype.fields is not None or dtype.kind not in "iufc":
@@ -330,7 +309,7 @@ def read_npy_points(
     if count > 2 * MAX_POINTS:  # refused before any data is read or allocated
         raise _fail(path, f"too many values: shape {shape} (the limit is {MAX_POINTS:,} points)")
     try:
-        arr = np.load(path, allow_pickle=False)
+        arr = np.load(io.BytesIO(data), allow_pickle=False)
     except Exception as exc:  # ValueError, EOFError, OSError, SyntaxError from the header …
         raise _fail(path, f"is not a valid .npy file ({type(exc).__name__}: {exc})") from None
     if not isinstance(arr, np.ndarray):  # an .npz archive under a .npy name
@@ -406,9 +385,9 @@ def read_json_points(
 
 
 def _load_npz(path: PathLike) -> dict[str, np.ndarray]:
-    _check_size(path)
+    data = _read_bytes(path)
     try:
-        with zipfile.ZipFile(path) as zf:
+        with zipfile.ZipFile(io.BytesIO(data)) as zf:
             unpacked = sum(info.file_size for info in zf.infolist())
     except (zipfile.BadZipFile, OSError, EOFError) as exc:
         raise _fail(path, f"is not a valid .npz file ({exc})") from None
@@ -419,7 +398,7 @@ def _load_npz(path: PathLike) -> dict[str, np.ndarray]:
             f"{MAX_NPZ_UNPACKED / 2**20:.0f} MiB",
         )
     try:
-        with np.load(path, allow_pickle=False) as z:
+        with np.load(io.BytesIO(data), allow_pickle=False) as z:
             if not hasattr(z, "files"):
                 raise _fail(path, "is a .npy array, not an .npz archive")
             if "frames" not in z.files:

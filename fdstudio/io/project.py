@@ -34,6 +34,7 @@ so a crash or a kill mid-save leaves the previous file intact.
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 import json
 import math
@@ -48,6 +49,8 @@ from PySide6.QtCore import QIODevice, QSaveFile
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
 
+from .reading import FileSignature, ReadError, read_file_signed
+
 __all__ = [
     "FORMAT",
     "VERSION",
@@ -57,6 +60,7 @@ __all__ = [
     "state_to_json",
     "state_from_json",
     "load_project",
+    "read_project",
     "save_project",
 ]
 
@@ -169,8 +173,14 @@ def state_to_json(state: dict[str, Any]) -> str:
     return "".join(_json_chunks(state))
 
 
-def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> None:
+def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> FileSignature:
     """Write a project atomically: the old file is replaced only once all is written.
+
+    Returns
+    -------
+    FileSignature
+        Size, mtime and SHA-256 of the file just written (to notice, at the next save,
+        that someone else wrote it meanwhile).
 
     Raises
     ------
@@ -184,6 +194,7 @@ def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> None:
     out = QSaveFile(path)
     if not out.open(QIODevice.OpenModeFlag.WriteOnly):
         raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+    digest = hashlib.sha256()
     try:
         pending = [first]
         size = len(first)
@@ -191,18 +202,24 @@ def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> None:
             pending.append(piece)
             size += len(piece)
             if size >= _CHUNK:
-                _write(out, "".join(pending), path)
+                _write(out, "".join(pending), path, digest)
                 pending, size = [], 0
-        _write(out, "".join(pending), path)
+        _write(out, "".join(pending), path, digest)
     except BaseException:
         out.cancelWriting()
         raise
     if not out.commit():
         raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+    try:
+        st = os.stat(path)
+    except OSError as exc:
+        raise ProjectError(f"cannot read {Path(path).name} back: {exc.strerror}") from None
+    return FileSignature(st.st_size, st.st_mtime_ns, digest.hexdigest())
 
 
-def _write(out: QSaveFile, text: str, path: str) -> None:
+def _write(out: QSaveFile, text: str, path: str, digest: Any) -> None:
     data = text.encode("utf-8")
+    digest.update(data)
     if data and out.write(data) != len(data):
         raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
 
@@ -386,19 +403,32 @@ def load_project(path: str | os.PathLike[str]) -> dict[str, Any]:
     ProjectError
         The file cannot be read or is not a valid project.
     """
+    return read_project(path)[0]
+
+
+def read_project(path: str | os.PathLike[str]) -> tuple[dict[str, Any], FileSignature]:
+    """:func:`load_project`, with the :class:`~fdstudio.io.reading.FileSignature` of the
+    bytes read (the window compares it before saving, to notice a lost update).
+
+    The file goes through :func:`fdstudio.io.reading.read_file`: a FIFO, a device or a
+    socket is refused before it is opened (nothing blocks), and so is a file past
+    :data:`MAX_PROJECT_BYTES`.
+
+    Raises
+    ------
+    ProjectError
+    """
     p = Path(path)
     try:
-        if p.is_dir():
-            raise ProjectError(f"{p.name} is a folder, not a project file")
-        size = p.stat().st_size
-        if size > MAX_PROJECT_BYTES:
-            raise ProjectError(f"the file is {size / 2**20:.0f} MiB; projects are at most "
-                               f"{MAX_PROJECT_BYTES // 2**20} MiB")
-        with p.open("rb") as fh:
-            data = fh.read(MAX_PROJECT_BYTES + 1)
-    except OSError as exc:
-        raise ProjectError(f"cannot read {p.name}: {exc.strerror or exc}") from None
+        data, signature = read_file_signed(p, MAX_PROJECT_BYTES)
+    except ReadError as exc:
+        if exc.kind == "folder":
+            raise ProjectError(f"{p.name} is a folder, not a project file") from None
+        if exc.kind == "too-large":
+            raise ProjectError(f"{p.name}: {exc.problem}; projects are at most "
+                               f"{MAX_PROJECT_BYTES // 2**20} MiB") from None
+        raise ProjectError(f"cannot read {p.name}: {exc.problem}") from None
     try:
-        return state_from_json(data)
+        return state_from_json(data), signature
     except ProjectError as exc:
         raise ProjectError(f"{p.name}: {exc}") from None

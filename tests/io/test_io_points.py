@@ -123,7 +123,8 @@ def test_too_large_file_refused_before_reading(tmp_path):
     p = tmp_path / "huge.csv"
     with open(p, "wb") as fh:
         fh.truncate(points.MAX_FILE_BYTES + 1)  # sparse: costs nothing
-    with pytest.raises(InputError, match=r"file is too large \(64\.0 MiB; the limit is 64 MiB\)"):
+    with pytest.raises(InputError,
+                       match=r"file too large \(67,108,865 bytes; the limit is 64 MiB\)"):
         points.read_points(p)
 
 

@@ -266,8 +266,8 @@ KILL_SCRIPT = textwrap.dedent("""
     import numpy as np
     from fdstudio.io import project
     original = project._write
-    def slow_write(out, text, path):
-        original(out, text, path)
+    def slow_write(out, text, path, digest):
+        original(out, text, path, digest)
         print("chunk", flush=True)  # one piece is in the temporary file
         time.sleep(0.05)
     project._write = slow_write
