@@ -215,7 +215,7 @@ def test_open_asks_to_save(window, dialogs):
     assert_untouched(window.document, before)
     dialogs.answer = Btn.Discard
     assert window.open_path(EXAMPLE)
-    assert window.document.path == str(EXAMPLE)
+    assert window.document.path == ""  # an example opens as an untitled copy
 
 
 def test_quit_asks_to_save(window, dialogs):
@@ -260,26 +260,33 @@ def test_autosave_written_while_modified_and_recovered(make_window, dialogs, qtb
     edit(w)
     qtbot.waitUntil(auto.exists, timeout=3000)
     edited = np.array(w.document.shape("start"))
-    # a crash: the window goes away without a clean quit
-    w.files.autosaver.stop()
+    # a crash: the window goes away without a clean quit (file kept, lock gone)
+    w.files.autosaver.abandon()
     w2 = make_window()
+    assert w2.files.autosaver.path != str(auto)  # the orphan's name is not reused
     dialogs.answer = Btn.Yes
     assert w2.offer_recovery()
     np.testing.assert_array_equal(w2.document.shape("start"), edited)
     assert w2.files.is_modified()
     assert w2.windowTitle().endswith("• — FD Studio")
-    assert auto.exists()  # still protected until saved
+    # still protected until saved: by w2's own autosave, which took over
+    assert not auto.exists()
+    own = Path(w2.files.autosaver.path)
+    assert own.exists()
+    np.testing.assert_array_equal(load_project(own)["start"], edited)
 
 
 def test_recovery_declined_removes_the_autosave(make_window, dialogs, qtbot):
     w = make_window()
     edit(w)
     assert w.files.autosaver.write_now()
-    w.files.autosaver.stop()
+    auto = Path(w.files.autosaver.path)
+    w.files.autosaver.abandon()
     w2 = make_window()
     dialogs.answer = Btn.Discard
     before = snapshot(w2.document)
     assert not w2.offer_recovery()
+    assert not auto.exists()
     assert not Path(w2.files.autosaver.path).exists()
     assert_untouched(w2.document, before)
 
@@ -289,11 +296,11 @@ def test_no_recovery_offered_without_autosave(window, dialogs):
     assert not dialogs.of("question")
 
 
-def test_damaged_autosave_is_reported_and_removed(make_window, dialogs):
-    w = make_window()
-    auto = Path(w.files.autosaver.path)
+def test_damaged_autosave_is_reported_and_removed(make_window, dialogs, tmp_path):
+    auto = tmp_path / "app" / "autosave.fdstudio"  # left by a crashed session
     auto.parent.mkdir(parents=True, exist_ok=True)
     auto.write_text('{"format": "fdstudio", "vers')
+    w = make_window()
     dialogs.answer = Btn.Yes
     assert not w.offer_recovery()
     assert len(dialogs.of("critical")) == 1
@@ -322,7 +329,7 @@ def test_recovered_origin_becomes_the_path(make_window, dialogs, tmp_path):
     w.files.save_as(p)
     w.document.undo_stack.push(SwapShapesCommand(w.document))
     w.files.autosaver.write_now()
-    w.files.autosaver.stop()
+    w.files.autosaver.abandon()
     w2 = make_window()
     dialogs.answer = Btn.Yes
     assert w2.offer_recovery()
@@ -372,7 +379,7 @@ def test_main_opens_the_file_given(tmp_path):
     out = subprocess.run([sys.executable, "-c", LAUNCH, str(EXAMPLE)], cwd=tmp_path,
                          capture_output=True, text=True, timeout=120, env=_env())
     assert out.returncode == 0, out.stderr
-    assert "TITLE fig3-casting.fdstudio — FD Studio" in out.stdout
+    assert "TITLE fig3-casting (example copy) — FD Studio" in out.stdout
     assert "N 64 cast" in out.stdout
 
 
