@@ -401,3 +401,199 @@ def test_the_make_run_example_opens(window):
     s = window.document.settings
     assert (window.document.n(), s.mode, s.effective_phases(), s.nu) == (64, "cast", (8, 3, 8), 6)
     assert window.document.sequence().shape == (20, 64)
+
+
+# -- two windows: autosaves of their own, lost updates ----------------------------------------
+def test_two_windows_keep_their_own_autosaves(make_window, dialogs):
+    a, b = make_window(), make_window()
+    assert a.files.autosaver.path != b.files.autosaver.path
+    edit(a)
+    edit(b)
+    assert a.files.autosaver.write_now() and b.files.autosaver.write_now()
+    # a third window starting now is offered nothing: both owners are alive
+    c = make_window()
+    assert not c.offer_recovery()
+    assert not dialogs.of("question")
+    # a clean quit of one removes its own autosave only
+    b.files.shutdown()
+    assert not Path(b.files.autosaver.path).exists()
+    assert Path(a.files.autosaver.path).exists()
+
+
+def _two_windows_on(make_window, path):
+    a, b = make_window(), make_window()
+    save_project(path, a.document.state())
+    assert a.open_path(path) and b.open_path(path)
+    return a, b
+
+
+@pytest.mark.parametrize("choice", ["overwrite", "save_as", "reload", "cancel"])
+def test_lost_update_is_detected_and_asked(make_window, dialogs, tmp_path, monkeypatch, choice):
+    path = tmp_path / "shared.fdstudio"
+    a, b = _two_windows_on(make_window, path)
+    edit(a)
+    assert a.files.save()
+    first = path.read_bytes()
+    b.document.undo_stack.push(SwapShapesCommand(b.document))
+    mine = np.array(b.document.shape("start"))
+    asked = []
+    monkeypatch.setattr(b.files, "ask_changed_on_disk", lambda: asked.append(1) or choice)
+    elsewhere = tmp_path / "elsewhere.fdstudio"
+    patch_save_dialog(monkeypatch, elsewhere)
+    result = b.files.save()
+    assert asked == [1]
+    on_disk = load_project(path)
+    if choice == "overwrite":
+        assert result
+        np.testing.assert_array_equal(on_disk["start"], mine)
+    elif choice == "save_as":
+        assert result and path.read_bytes() == first
+        np.testing.assert_array_equal(load_project(elsewhere)["start"], mine)
+        assert b.document.path == str(elsewhere)
+    elif choice == "reload":
+        assert result and path.read_bytes() == first
+        np.testing.assert_array_equal(b.document.shape("start"), a.document.shape("start"))
+        assert not b.files.is_modified()
+    else:
+        assert not result and path.read_bytes() == first
+        assert b.files.is_modified()  # nothing lost on either side
+    # after any save the next one is not questioned again
+    if result and choice != "reload":
+        b.document.undo_stack.push(SwapShapesCommand(b.document))
+        assert b.files.save() and asked == [1]
+
+
+@pytest.mark.parametrize("change", ["touch", "same bytes rewritten", "deleted"])
+def test_no_question_when_nothing_would_be_lost(make_window, dialogs, tmp_path, monkeypatch,
+                                                 change):
+    path = tmp_path / "p.fdstudio"
+    w = make_window()
+    w.files.save_as(path)
+    data = path.read_bytes()
+    if change == "touch":
+        os.utime(path, ns=(1, 1))
+    elif change == "same bytes rewritten":
+        path.unlink()
+        path.write_bytes(data)
+    else:
+        path.unlink()
+    edit(w)
+    monkeypatch.setattr(w.files, "ask_changed_on_disk",
+                        lambda: pytest.fail("asked though nothing would be lost"))
+    assert w.files.save()
+    assert load_project(path)["start"].size == w.document.n("start")
+
+
+def test_change_of_one_byte_is_a_change(make_window, dialogs, tmp_path, monkeypatch):
+    path = tmp_path / "p.fdstudio"
+    w = make_window()
+    w.files.save_as(path)
+    st = path.stat()
+    data = bytearray(path.read_bytes())
+    data[data.index(b"1")] = ord("2")  # same size; the mtime put back as it was
+    path.write_bytes(bytes(data))
+    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns + 1))
+    edit(w)
+    asked = []
+    monkeypatch.setattr(w.files, "ask_changed_on_disk", lambda: asked.append(1) or "cancel")
+    assert not w.files.save()
+    assert asked == [1]
+
+
+# -- Save As: the suffix goes in before the overwrite check -----------------------------------
+@pytest.mark.parametrize("answer, replaced", [(Btn.Cancel, False), (Btn.Yes, True)])
+def test_save_as_without_suffix_asks_before_replacing(window, dialogs, tmp_path, monkeypatch,
+                                                      answer, replaced):
+    target = tmp_path / "proj.fdstudio"
+    target.write_text("precious")
+    patch_save_dialog(monkeypatch, tmp_path / "proj")  # typed without the suffix
+    dialogs.answer = answer
+    assert window.files.save_as() is replaced
+    assert [c[1] for c in dialogs.of("question")] == ["Replace file?"]
+    assert (target.read_text() != "precious") is replaced
+    assert not (tmp_path / "proj").exists()
+
+
+@pytest.mark.parametrize("typed", ["fresh", "fresh.fdstudio", "notes.txt"])
+def test_save_as_new_names_need_no_question(window, dialogs, tmp_path, monkeypatch, typed):
+    patch_save_dialog(monkeypatch, tmp_path / typed)
+    assert window.files.save_as()
+    expected = tmp_path / (typed if Path(typed).suffix else typed + ".fdstudio")
+    assert window.document.path == str(expected) and expected.exists()
+    assert not dialogs.of("question")
+
+
+# -- examples open as untitled copies; dialogs never suggest the install -----------------------
+@pytest.fixture
+def documents(tmp_path, monkeypatch):
+    docs = tmp_path / "Documents"
+    docs.mkdir()
+    monkeypatch.setattr("fdstudio.ui.folders.documents_folder", lambda: str(docs))
+    return docs
+
+
+def _capture_save_dialog(monkeypatch, answer):
+    seen = []
+
+    def fake(parent, caption, suggested, *a, **k):
+        seen.append(suggested)
+        return (str(answer) if answer else "", "")
+    monkeypatch.setattr(QFileDialog, "getSaveFileName", staticmethod(fake))
+    return seen
+
+
+def test_saving_an_example_asks_where_in_the_documents_folder(window, dialogs, documents,
+                                                              monkeypatch):
+    before = EXAMPLE.read_bytes()
+    assert window.open_path(EXAMPLE)
+    assert window.document.path == "" and "example copy" in window.windowTitle()
+    assert str(EXAMPLE) not in window.files.recent.paths()
+    edit(window)
+    seen = _capture_save_dialog(monkeypatch, "")
+    assert not window.files.save()  # Save asks where; cancelled
+    assert seen == [str(documents / "fig3-casting.fdstudio")]
+    target = documents / "mine.fdstudio"
+    _capture_save_dialog(monkeypatch, target)
+    assert window.files.save()
+    assert window.document.path == str(target)
+    assert EXAMPLE.read_bytes() == before
+
+
+def test_an_example_is_never_written_even_when_chosen(window, dialogs, documents, monkeypatch):
+    before = EXAMPLE.read_bytes()
+    assert window.open_path(EXAMPLE)
+    edit(window)
+    _capture_save_dialog(monkeypatch, EXAMPLE)
+    assert not window.files.save_as()
+    assert len(dialogs.of("warning")) == 1
+    assert EXAMPLE.read_bytes() == before and window.files.is_modified()
+
+
+def test_save_as_starts_in_the_last_folder_used(window, make_window, dialogs, documents,
+                                                tmp_path, monkeypatch):
+    from fdstudio.ui.folders import default_save_folder
+
+    assert default_save_folder("", window.settings) == str(documents)
+    assert default_save_folder(str(EXAMPLE), window.settings) == str(documents)
+    work = tmp_path / "work"
+    work.mkdir()
+    window.files.save_as(work / "a.fdstudio")
+    other = make_window()  # a new window, same settings
+    assert other.open_path(EXAMPLE)
+    seen = _capture_save_dialog(monkeypatch, "")
+    other.files.save_as()
+    assert seen == [str(work / "fig3-casting.fdstudio")]
+    assert default_save_folder("", other.settings) == str(work)
+
+
+def test_recovered_example_stays_untitled(make_window, dialogs, documents):
+    w = make_window()
+    assert w.open_path(EXAMPLE)
+    edit(w)
+    w.document.set_path(str(EXAMPLE))  # an autosave from 0.1 named the example as origin
+    assert w.files.autosaver.write_now()
+    w.files.autosaver.abandon()
+    w2 = make_window()
+    dialogs.answer = Btn.Yes
+    assert w2.offer_recovery()
+    assert w2.document.path == ""
