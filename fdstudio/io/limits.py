@@ -14,6 +14,9 @@ from fdstudio.core import MAX_POINTS
 
 __all__ = [
     "MAX_POINTS",
+    "MAX_SAMPLES",
+    "frame_budget_problem",
+    "largest_frames",
     "DEFAULT_IMPORT_N",
     "MAX_SVG_BYTES",
     "MAX_SVG_ELEMENTS",
@@ -29,6 +32,12 @@ __all__ = [
     "GLYPH_PIXEL_SIZE",
     "describe",
 ]
+
+#: Most samples (frames × vertices, Q + 1 times N) any sequence may hold: 2**26, i.e.
+#: 1 GiB for each complex array of frames or descriptors. The CLI's ``MAX_SAMPLES`` is
+#: this value (a test keeps them equal); a project, an autosave or an example asking for
+#: more is refused when it is read, before anything is allocated.
+MAX_SAMPLES = 2**26
 
 #: The vertex count an imported outline gets when the caller names none (the CLI's
 #: ``load_shape`` then brings it to the N asked for).
@@ -75,11 +84,28 @@ MAX_GLYPH_CHARS = 32
 GLYPH_PIXEL_SIZE = 400
 
 
+def largest_frames(n: int) -> int:
+    """The largest Q such that (Q + 1) frames of ``n`` vertices fit in :data:`MAX_SAMPLES`."""
+    return max(MAX_SAMPLES // max(int(n), 1) - 1, 0)
+
+
+def frame_budget_problem(frames: int, n: int) -> str | None:
+    """None if Q = ``frames`` steps of ``n`` vertices fit in the budget, else one line
+    saying by how much and what would fit (for dialogs, the CLI and project errors)."""
+    samples = (int(frames) + 1) * int(n)
+    if samples <= MAX_SAMPLES:
+        return None
+    return (f"Q = {frames:,} frames of N = {n:,} vertices is {samples:,} samples, above the "
+            f"budget of {MAX_SAMPLES:,} (frames × vertices); at N = {n:,} at most "
+            f"Q = {largest_frames(n):,} fits")
+
+
 def describe() -> list[tuple[str, str]]:
     """The caps as (name, human value) rows, for docs and the About box."""
     mib = 1024 * 1024
     return [
         ("vertices per shape", f"{MAX_POINTS:,}"),
+        ("samples per sequence ((Q + 1) × N)", f"{MAX_SAMPLES:,}"),
         ("SVG file size", f"{MAX_SVG_BYTES // mib} MiB"),
         ("SVG elements after <use> expansion", f"{MAX_SVG_ELEMENTS:,}"),
         ("SVG nesting depth", f"{MAX_SVG_DEPTH}"),

@@ -43,6 +43,8 @@ import numpy as np
 
 from fdstudio.core import MAX_POINTS, CurveError, clean
 
+from .reading import HugeInt, json_int
+
 # the writers moved to vertex_data; re-exported so `points.write_frames_*` keeps working
 from .vertex_data import write_frames_csv, write_frames_json, write_frames_npz
 
@@ -325,6 +327,10 @@ def _json_pairs(path: PathLike, items: Any, what: str) -> np.ndarray:
         raise _fail(path, f"too many points: {len(items):,} (the limit is {MAX_POINTS:,})")
     pts = np.empty((len(items), 2))
     for i, item in enumerate(items):
+        if isinstance(item, list) and any(isinstance(v, HugeInt) for v in item):
+            big = next(v for v in item if isinstance(v, HugeInt))
+            raise _fail(path, f"{what}[{i}] holds a whole number of {big.digits:,} digits "
+                              "(far too large)")
         if (
             not isinstance(item, list | tuple)
             or len(item) != 2
@@ -345,7 +351,9 @@ def _json_pairs(path: PathLike, items: Any, what: str) -> np.ndarray:
 def _load_json(path: PathLike) -> Any:
     text = _read_text(path)
     try:
-        return json.loads(text)
+        # long integers become HugeInt markers, named with their field by _json_pairs,
+        # instead of Python's digit-limit ValueError
+        return json.loads(text, parse_int=json_int)
     except json.JSONDecodeError as exc:
         raise _fail(
             path, f"is not valid JSON ({exc.msg} at line {exc.lineno}, column {exc.colno})"

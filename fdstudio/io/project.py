@@ -49,13 +49,16 @@ from PySide6.QtCore import QIODevice, QSaveFile
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
 
-from .reading import FileSignature, ReadError, read_file_signed
+from . import limits
+from .reading import FileSignature, HugeInt, ReadError, find_huge_int, json_int, read_file_signed
 
 __all__ = [
     "FORMAT",
     "VERSION",
     "SUFFIX",
     "MAX_PROJECT_BYTES",
+    "SETTING_BOUNDS",
+    "VIEW_BOUNDS",
     "ProjectError",
     "state_to_json",
     "state_from_json",
@@ -70,6 +73,27 @@ SUFFIX = ".fdstudio"
 #: The largest project file read. Two shapes at the vertex limit (2 × 262 144 points,
 #: about 45 bytes each) take about 24 MiB.
 MAX_PROJECT_BYTES = 64 * 1024 * 1024
+
+#: The range of every setting and view value that reaches a Qt widget: the widget's own
+#: range (tests/io/test_io_project.py checks them against the widgets). A value outside
+#: overflows the widget (``nu = 1e30``: OverflowError) or breaks a plot (``ratio =
+#: 1e308``: "Cannot set range [nan, nan]"), so it is refused when the project is read.
+SETTING_BOUNDS: dict[str, tuple[float, float]] = {
+    "frames": (1, 100_000),
+    "ratio": (0.05, 100.0),
+    "nu": (1, 100_000),
+    "phases": (1, 100_000),
+    "common_n": (3, core.MAX_POINTS),
+}
+VIEW_BOUNDS: dict[str, tuple[float, float]] = {
+    "fps": (0.5, 120.0),
+    "onion": (0, 30),
+    "compare_frames": (0, 100_000),
+    "filter_preview_nu": (1, core.MAX_POINTS),
+    "filter_preview_keep": (1, core.MAX_POINTS),
+}
+#: Any other number in the view state (plot ranges): finite and at most this in size.
+VIEW_MAGNITUDE = core.MAX_COORDINATE
 
 _SHAPES = ("start", "end")
 _FIELDS = {"format", "version", "active", "frame", "selected_k", "settings", "view",
@@ -279,8 +303,16 @@ def _parse(data: str | bytes) -> Any:
         raise ProjectError("a project is text or bytes")
     if not text.strip():
         raise ProjectError("the file is empty")
+    huge: list[HugeInt] = []
+
+    def parse_int(digits: str) -> int | HugeInt:
+        value = json_int(digits)
+        if isinstance(value, HugeInt):
+            huge.append(value)
+        return value
+
     try:
-        obj = json.loads(text, parse_constant=_refuse_constant)
+        obj = json.loads(text, parse_constant=_refuse_constant, parse_int=parse_int)
     except ProjectError:
         raise
     except json.JSONDecodeError as exc:
@@ -291,8 +323,12 @@ def _parse(data: str | bytes) -> Any:
         raise ProjectError(f"the file is damaged: {exc.msg} at {where}") from None
     except RecursionError:
         raise ProjectError("the file is damaged: JSON nested too deeply") from None
-    except ValueError as exc:  # e.g. an integer with too many digits
+    except ValueError as exc:
         raise ProjectError(f"the file is damaged: {exc}") from None
+    if huge:  # walked only when there is one to find: a project is large
+        where, value = find_huge_int(obj) or ("a field", huge[0])
+        raise ProjectError(f"{where}: a whole number of {value.digits:,} digits is far too "
+                           f"large")
     return obj
 
 
@@ -306,6 +342,40 @@ def _check_finite(value: Any, where: str) -> None:
     elif isinstance(value, list):
         for v in value:
             _check_finite(v, where)
+
+
+def _number_in(value: Any, lo: float, hi: float, where: str) -> None:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return  # the type is the settings' or the pane's business
+    if not lo <= value <= hi:
+        shown = f"{value:.6g}" if isinstance(value, float) else f"{value:,}"
+        raise ProjectError(f"{where} = {shown} is out of range (from {lo:g} to {hi:g})")
+
+
+def _check_setting_bounds(raw: dict[str, Any]) -> None:
+    for key, (lo, hi) in SETTING_BOUNDS.items():
+        value = raw.get(key)
+        if key == "phases" and isinstance(value, list):
+            for i, v in enumerate(value):
+                _number_in(v, lo, hi, f"settings: phases[{i}]")
+        elif value is not None:
+            _number_in(value, lo, hi, f"settings: {key}")
+
+
+def _check_view_bounds(view: dict[str, Any]) -> None:
+    for key, (lo, hi) in VIEW_BOUNDS.items():
+        if view.get(key) is not None:
+            _number_in(view[key], lo, hi, f"the view state: {key}")
+    stack = [(str(k), v) for k, v in reversed(view.items())]
+    while stack:  # depth first, in the file's order
+        where, v = stack.pop()
+        if isinstance(v, float | int) and not isinstance(v, bool) and abs(v) > VIEW_MAGNITUDE:
+            raise ProjectError(f"the view state: {where} holds {v:.3g}, beyond ±"
+                               f"{VIEW_MAGNITUDE:.0e}")
+        if isinstance(v, list):
+            stack.extend((f"{where}[{i}]", x) for i, x in reversed(list(enumerate(v))))
+        elif isinstance(v, dict):
+            stack.extend((f"{where}.{k}", x) for k, x in reversed(v.items()))
 
 
 def state_from_json(data: str | bytes) -> dict[str, Any]:
@@ -360,10 +430,17 @@ def state_from_json(data: str | bytes) -> dict[str, Any]:
     if not isinstance(raw_settings, dict):
         raise ProjectError("settings: must be an object")
     _check_finite(raw_settings, "settings")
+    _check_setting_bounds(raw_settings)
     try:
         settings = MorphSettings.from_dict(raw_settings)
     except (SettingsError, TypeError, ValueError, KeyError, AttributeError) as exc:
         raise ProjectError(f"settings: {exc}") from None
+    # the frames the document will allocate: refused here, before anything is built
+    n = settings.common_n or max(start.size, end.size)
+    problem = limits.frame_budget_problem(settings.frames, n)
+    if problem:
+        fields = "frames and common_n" if settings.common_n else "frames (and the shapes' N)"
+        raise ProjectError(f"settings: {fields}: {problem}")
 
     active = obj.get("active", "start")
     if active not in _SHAPES:
@@ -380,6 +457,7 @@ def state_from_json(data: str | bytes) -> dict[str, Any]:
     if not isinstance(view, dict):
         raise ProjectError("the view state must be an object")
     _check_finite(view, "the view state")
+    _check_view_bounds(view)
     origin = obj.get("origin", "")
     if not isinstance(origin, str):
         raise ProjectError("\"origin\" must be a file path")

@@ -26,8 +26,13 @@ import os
 import stat
 from dataclasses import dataclass
 
-__all__ = ["ReadError", "FileSignature", "file_kind", "read_file", "read_file_signed",
-           "signature_of"]
+__all__ = ["ReadError", "FileSignature", "HugeInt", "MAX_JSON_INT_DIGITS", "file_kind",
+           "read_file", "read_file_signed", "signature_of", "json_int", "find_huge_int"]
+
+#: Longest whole number a JSON reader converts. Longer ones become :class:`HugeInt`
+#: markers, so the reader can name the field instead of Python's digit-limit error
+#: ("use sys.set_int_max_str_digits()"); no value FD Studio reads needs more than 20.
+MAX_JSON_INT_DIGITS = 40
 
 _OPEN_FLAGS = (os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
                | getattr(os, "O_NOCTTY", 0) | getattr(os, "O_BINARY", 0))
@@ -189,3 +194,39 @@ def signature_of(path: str | os.PathLike[str], limit: int) -> FileSignature | No
         return read_file_signed(path, limit)[1]
     except ReadError:
         return None
+
+
+class HugeInt:
+    """A JSON whole number too long to convert; ``digits`` is its length."""
+
+    __slots__ = ("digits",)
+
+    def __init__(self, digits: int) -> None:
+        self.digits = digits
+
+    def __repr__(self) -> str:
+        return f"<a whole number of {self.digits:,} digits>"
+
+
+def json_int(text: str) -> int | HugeInt:
+    """``parse_int`` for :func:`json.loads`: an int, or a :class:`HugeInt` marker."""
+    digits = len(text.lstrip("-"))
+    if digits > MAX_JSON_INT_DIGITS:
+        return HugeInt(digits)
+    return int(text)
+
+
+def find_huge_int(value: object, where: str = "") -> tuple[str, HugeInt] | None:
+    """The first :class:`HugeInt` in a parsed JSON value, with its path (``settings.nu``,
+    ``shapes.start[3][0]``), or None."""
+    stack: list[tuple[str, object]] = [(where, value)]
+    while stack:
+        path, v = stack.pop()
+        if isinstance(v, HugeInt):
+            return path or "the value", v
+        if isinstance(v, dict):
+            stack.extend((f"{path}.{k}" if path else str(k), x)
+                         for k, x in reversed(list(v.items())))
+        elif isinstance(v, list):
+            stack.extend((f"{path}[{i}]", x) for i, x in reversed(list(enumerate(v))))
+    return None

@@ -164,7 +164,7 @@ BAD = {
     "huge coordinate": (GOOD.replace("[6.123233995736766e-17, 1.0]", "[1e999, 1.0]", 1),
                         "not finite"),
     "huge integer": (GOOD.replace("[6.123233995736766e-17, 1.0]", f"[{10 ** 400}, 1.0]", 1),
-                     "pairs"),
+                     "shapes.start[0][0]: a whole number of 401 digits"),
     "unknown setting": (_set(["settings", "speed"], 3), "unknown setting"),
     "bad mode": (_set(["settings", "mode"], "warp"), "unknown mode"),
     "frames string": (_set(["settings", "frames"], "19"), "whole number"),
@@ -302,3 +302,122 @@ def test_save_killed_midway_leaves_the_old_file(tmp_path):
     # QSaveFile's temporary is unnamed (O_TMPFILE) or a sibling; never the project itself
     assert all(p.name == "work.fdstudio" or not p.name.endswith(".fdstudio")
                for p in tmp_path.iterdir())
+
+
+# -- no size is trusted: budgets and widget ranges, refused when the project is read ----------
+def _digits(n):
+    return "9" * n
+
+
+UNTRUSTED = {
+    # the frames a document would allocate: (Q + 1) × N against limits.MAX_SAMPLES
+    "common_n 262144, frames 100000": (
+        {"settings": {"mode": "hfs", "frames": 100_000, "common_n": 262_144}},
+        "settings: frames and common_n: Q = 100,000 frames of N = 262,144"),
+    "frames 100000, common_n 2048": (
+        {"settings": {"mode": "hfs", "frames": 100_000, "common_n": 2048}},
+        "at most Q = 32,767 fits"),
+    "frames 100000 with large shapes": (
+        {"settings": {"mode": "linear", "frames": 100_000}, "n": 4096},
+        "settings: frames (and the shapes' N)"),
+    "common_n above the vertex limit": (
+        {"settings": {"mode": "hfs", "frames": 2, "common_n": 10**7}},
+        "settings: common_n = 10,000,000 is out of range"),
+    # values that overflow the widgets showing them
+    "nu 1e30 (an integer)": ({"settings": {"nu": 10**30}}, "settings: nu = 1,000,000,000"),
+    "nu 2**31": ({"settings": {"nu": 2**31}}, "settings: nu"),
+    "ratio 1e308": ({"settings": {"ratio": 1e308}}, "settings: ratio = 1e+308 is out of range"),
+    "ratio tiny": ({"settings": {"ratio": 1e-300}}, "settings: ratio"),
+    "phases huge": ({"settings": {"mode": "cast", "frames": 19, "phases": [2**40, 3, 8]}},
+                    "settings: phases[0]"),
+    "fps 1e9": ({"view": {"fps": 1e9}}, "the view state: fps"),
+    "onion 10**6": ({"view": {"onion": 10**6}}, "the view state: onion"),
+    "compare_frames huge": ({"view": {"compare_frames": 2**40}}, "compare_frames"),
+    "filter preview nu negative": ({"view": {"filter_preview_nu": -5}}, "filter_preview_nu"),
+    "curve_range 1e308": ({"view": {"curve_range": [[-1e308, 1e308], [-1, 1]]}},
+                          "the view state: curve_range[0][0]"),
+    "spectrum_range 1e300": ({"view": {"spectrum_range": [0, 1e300]}}, "spectrum_range[1]"),
+    # 5,000-digit integers name the field, not sys.set_int_max_str_digits
+    "5000-digit nu": ({"raw": ("\"nu\": 6", f"\"nu\": {_digits(5000)}")},
+                      "settings.nu: a whole number of 5,000 digits"),
+    "5000-digit frame": ({"raw": ("\"frame\": 7", f"\"frame\": -{_digits(5000)}")},
+                         "frame: a whole number of 5,000 digits"),
+    "5000-digit vertex": ({"raw": ("[6.123233995736766e-17, 1.0]", f"[{_digits(5000)}, 1]")},
+                          "shapes.start[0][0]: a whole number of 5,000 digits"),
+    "5000-digit view value": ({"raw": ('"grid": true', f'"grid": {_digits(5000)}')},
+                              "view.grid: a whole number of 5,000 digits"),
+}
+
+
+def _untrusted_text(case):
+    if "raw" in case:
+        old, new = case["raw"]
+        text = state_to_json(make_state(start=core.preset("star:5@64"), active="start",
+                                        selected_k=2))
+        assert old in text
+        return text.replace(old, new, 1)
+    n = case.get("n", 64)
+    obj = json.loads(state_to_json(make_state(start=core.preset(f"star:5@{n}"),
+                                              end=core.preset(f"heart@{n}"), frame=0,
+                                              active="start", selected_k=2,
+                                              settings=MorphSettings())))
+    obj["settings"].update(case.get("settings", {}))
+    obj["view"].update(case.get("view", {}))
+    return json.dumps(obj)
+
+
+@pytest.mark.parametrize("name", list(UNTRUSTED))
+def test_untrusted_sizes_refused_when_read(name, tmp_path):
+    import time
+
+    text = _untrusted_text(UNTRUSTED[name][0])
+    path = tmp_path / "p.fdstudio"
+    path.write_text(text)
+    t0 = time.perf_counter()
+    with pytest.raises(ProjectError) as info:
+        load_project(path)
+    assert time.perf_counter() - t0 < 2.0  # refused before anything is built
+    message = str(info.value)
+    assert message.startswith("p.fdstudio: ") and "\n" not in message
+    assert UNTRUSTED[name][1] in message, message
+    assert "set_int_max_str_digits" not in message
+
+
+def test_the_largest_sequence_that_fits_opens():
+    from fdstudio.io import limits
+
+    n = 2048
+    q = limits.largest_frames(n)
+    assert (q + 1) * n <= limits.MAX_SAMPLES < (q + 2) * n
+    obj = json.loads(state_to_json(make_state(frame=0, settings=MorphSettings())))
+    obj["settings"].update(frames=q, common_n=n)
+    assert state_from_json(json.dumps(obj))["settings"].frames == q
+    obj["settings"].update(frames=q + 1)
+    with pytest.raises(ProjectError, match=f"at most Q = {q:,} fits"):
+        state_from_json(json.dumps(obj))
+
+
+def test_cli_budget_is_the_one_budget():
+    from fdstudio import cli
+    from fdstudio.io import limits
+
+    assert cli.MAX_SAMPLES == limits.MAX_SAMPLES
+
+
+def test_bounds_are_the_widgets_ranges(qapp):
+    """SETTING_BOUNDS / VIEW_BOUNDS are declared once, as the widgets' own ranges."""
+    from fdstudio.io.project import SETTING_BOUNDS, VIEW_BOUNDS
+    from fdstudio.model import Document
+    from fdstudio.ui.timeline.controls import SettingsControls
+    from fdstudio.ui.timeline.pane import TimelinePane
+
+    doc = Document()
+    controls = SettingsControls(doc)
+    for name, box in (("frames", controls.frames), ("nu", controls.nu),
+                      ("ratio", controls.ratio), ("phases", controls.q1)):
+        assert (box.minimum(), box.maximum()) == SETTING_BOUNDS[name], name
+    pane = TimelinePane(doc)
+    assert (pane.fps.minimum(), pane.fps.maximum()) == VIEW_BOUNDS["fps"]
+    assert (pane.onion.minimum(), pane.onion.maximum()) == VIEW_BOUNDS["onion"]
+    pane.deleteLater()
+    controls.deleteLater()
