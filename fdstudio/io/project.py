@@ -34,6 +34,7 @@ so a crash or a kill mid-save leaves the previous file intact.
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 import json
 import math
@@ -48,15 +49,21 @@ from PySide6.QtCore import QIODevice, QSaveFile
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
 
+from . import limits
+from .reading import FileSignature, HugeInt, ReadError, find_huge_int, json_int, read_file_signed
+
 __all__ = [
     "FORMAT",
     "VERSION",
     "SUFFIX",
     "MAX_PROJECT_BYTES",
+    "SETTING_BOUNDS",
+    "VIEW_BOUNDS",
     "ProjectError",
     "state_to_json",
     "state_from_json",
     "load_project",
+    "read_project",
     "save_project",
 ]
 
@@ -66,6 +73,27 @@ SUFFIX = ".fdstudio"
 #: The largest project file read. Two shapes at the vertex limit (2 × 262 144 points,
 #: about 45 bytes each) take about 24 MiB.
 MAX_PROJECT_BYTES = 64 * 1024 * 1024
+
+#: The range of every setting and view value that reaches a Qt widget: the widget's own
+#: range (tests/io/test_io_project.py checks them against the widgets). A value outside
+#: overflows the widget (``nu = 1e30``: OverflowError) or breaks a plot (``ratio =
+#: 1e308``: "Cannot set range [nan, nan]"), so it is refused when the project is read.
+SETTING_BOUNDS: dict[str, tuple[float, float]] = {
+    "frames": (1, 100_000),
+    "ratio": (0.05, 100.0),
+    "nu": (1, 100_000),
+    "phases": (1, 100_000),
+    "common_n": (3, core.MAX_POINTS),
+}
+VIEW_BOUNDS: dict[str, tuple[float, float]] = {
+    "fps": (0.5, 120.0),
+    "onion": (0, 30),
+    "compare_frames": (0, 100_000),
+    "filter_preview_nu": (1, core.MAX_POINTS),
+    "filter_preview_keep": (1, core.MAX_POINTS),
+}
+#: Any other number in the view state (plot ranges): finite and at most this in size.
+VIEW_MAGNITUDE = core.MAX_COORDINATE
 
 _SHAPES = ("start", "end")
 _FIELDS = {"format", "version", "active", "frame", "selected_k", "settings", "view",
@@ -169,8 +197,14 @@ def state_to_json(state: dict[str, Any]) -> str:
     return "".join(_json_chunks(state))
 
 
-def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> None:
+def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> FileSignature:
     """Write a project atomically: the old file is replaced only once all is written.
+
+    Returns
+    -------
+    FileSignature
+        Size, mtime and SHA-256 of the file just written (to notice, at the next save,
+        that someone else wrote it meanwhile).
 
     Raises
     ------
@@ -184,6 +218,7 @@ def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> None:
     out = QSaveFile(path)
     if not out.open(QIODevice.OpenModeFlag.WriteOnly):
         raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+    digest = hashlib.sha256()
     try:
         pending = [first]
         size = len(first)
@@ -191,18 +226,24 @@ def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> None:
             pending.append(piece)
             size += len(piece)
             if size >= _CHUNK:
-                _write(out, "".join(pending), path)
+                _write(out, "".join(pending), path, digest)
                 pending, size = [], 0
-        _write(out, "".join(pending), path)
+        _write(out, "".join(pending), path, digest)
     except BaseException:
         out.cancelWriting()
         raise
     if not out.commit():
         raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+    try:
+        st = os.stat(path)
+    except OSError as exc:
+        raise ProjectError(f"cannot read {Path(path).name} back: {exc.strerror}") from None
+    return FileSignature(st.st_size, st.st_mtime_ns, digest.hexdigest())
 
 
-def _write(out: QSaveFile, text: str, path: str) -> None:
+def _write(out: QSaveFile, text: str, path: str, digest: Any) -> None:
     data = text.encode("utf-8")
+    digest.update(data)
     if data and out.write(data) != len(data):
         raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
 
@@ -262,8 +303,16 @@ def _parse(data: str | bytes) -> Any:
         raise ProjectError("a project is text or bytes")
     if not text.strip():
         raise ProjectError("the file is empty")
+    huge: list[HugeInt] = []
+
+    def parse_int(digits: str) -> int | HugeInt:
+        value = json_int(digits)
+        if isinstance(value, HugeInt):
+            huge.append(value)
+        return value
+
     try:
-        obj = json.loads(text, parse_constant=_refuse_constant)
+        obj = json.loads(text, parse_constant=_refuse_constant, parse_int=parse_int)
     except ProjectError:
         raise
     except json.JSONDecodeError as exc:
@@ -274,8 +323,12 @@ def _parse(data: str | bytes) -> Any:
         raise ProjectError(f"the file is damaged: {exc.msg} at {where}") from None
     except RecursionError:
         raise ProjectError("the file is damaged: JSON nested too deeply") from None
-    except ValueError as exc:  # e.g. an integer with too many digits
+    except ValueError as exc:
         raise ProjectError(f"the file is damaged: {exc}") from None
+    if huge:  # walked only when there is one to find: a project is large
+        where, value = find_huge_int(obj) or ("a field", huge[0])
+        raise ProjectError(f"{where}: a whole number of {value.digits:,} digits is far too "
+                           f"large")
     return obj
 
 
@@ -289,6 +342,40 @@ def _check_finite(value: Any, where: str) -> None:
     elif isinstance(value, list):
         for v in value:
             _check_finite(v, where)
+
+
+def _number_in(value: Any, lo: float, hi: float, where: str) -> None:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return  # the type is the settings' or the pane's business
+    if not lo <= value <= hi:
+        shown = f"{value:.6g}" if isinstance(value, float) else f"{value:,}"
+        raise ProjectError(f"{where} = {shown} is out of range (from {lo:g} to {hi:g})")
+
+
+def _check_setting_bounds(raw: dict[str, Any]) -> None:
+    for key, (lo, hi) in SETTING_BOUNDS.items():
+        value = raw.get(key)
+        if key == "phases" and isinstance(value, list):
+            for i, v in enumerate(value):
+                _number_in(v, lo, hi, f"settings: phases[{i}]")
+        elif value is not None:
+            _number_in(value, lo, hi, f"settings: {key}")
+
+
+def _check_view_bounds(view: dict[str, Any]) -> None:
+    for key, (lo, hi) in VIEW_BOUNDS.items():
+        if view.get(key) is not None:
+            _number_in(view[key], lo, hi, f"the view state: {key}")
+    stack = [(str(k), v) for k, v in reversed(view.items())]
+    while stack:  # depth first, in the file's order
+        where, v = stack.pop()
+        if isinstance(v, float | int) and not isinstance(v, bool) and abs(v) > VIEW_MAGNITUDE:
+            raise ProjectError(f"the view state: {where} holds {v:.3g}, beyond ±"
+                               f"{VIEW_MAGNITUDE:.0e}")
+        if isinstance(v, list):
+            stack.extend((f"{where}[{i}]", x) for i, x in reversed(list(enumerate(v))))
+        elif isinstance(v, dict):
+            stack.extend((f"{where}.{k}", x) for k, x in reversed(v.items()))
 
 
 def state_from_json(data: str | bytes) -> dict[str, Any]:
@@ -343,10 +430,17 @@ def state_from_json(data: str | bytes) -> dict[str, Any]:
     if not isinstance(raw_settings, dict):
         raise ProjectError("settings: must be an object")
     _check_finite(raw_settings, "settings")
+    _check_setting_bounds(raw_settings)
     try:
         settings = MorphSettings.from_dict(raw_settings)
     except (SettingsError, TypeError, ValueError, KeyError, AttributeError) as exc:
         raise ProjectError(f"settings: {exc}") from None
+    # the frames the document will allocate: refused here, before anything is built
+    n = settings.common_n or max(start.size, end.size)
+    problem = limits.frame_budget_problem(settings.frames, n)
+    if problem:
+        fields = "frames and common_n" if settings.common_n else "frames (and the shapes' N)"
+        raise ProjectError(f"settings: {fields}: {problem}")
 
     active = obj.get("active", "start")
     if active not in _SHAPES:
@@ -363,6 +457,7 @@ def state_from_json(data: str | bytes) -> dict[str, Any]:
     if not isinstance(view, dict):
         raise ProjectError("the view state must be an object")
     _check_finite(view, "the view state")
+    _check_view_bounds(view)
     origin = obj.get("origin", "")
     if not isinstance(origin, str):
         raise ProjectError("\"origin\" must be a file path")
@@ -386,19 +481,32 @@ def load_project(path: str | os.PathLike[str]) -> dict[str, Any]:
     ProjectError
         The file cannot be read or is not a valid project.
     """
+    return read_project(path)[0]
+
+
+def read_project(path: str | os.PathLike[str]) -> tuple[dict[str, Any], FileSignature]:
+    """:func:`load_project`, with the :class:`~fdstudio.io.reading.FileSignature` of the
+    bytes read (the window compares it before saving, to notice a lost update).
+
+    The file goes through :func:`fdstudio.io.reading.read_file`: a FIFO, a device or a
+    socket is refused before it is opened (nothing blocks), and so is a file past
+    :data:`MAX_PROJECT_BYTES`.
+
+    Raises
+    ------
+    ProjectError
+    """
     p = Path(path)
     try:
-        if p.is_dir():
-            raise ProjectError(f"{p.name} is a folder, not a project file")
-        size = p.stat().st_size
-        if size > MAX_PROJECT_BYTES:
-            raise ProjectError(f"the file is {size / 2**20:.0f} MiB; projects are at most "
-                               f"{MAX_PROJECT_BYTES // 2**20} MiB")
-        with p.open("rb") as fh:
-            data = fh.read(MAX_PROJECT_BYTES + 1)
-    except OSError as exc:
-        raise ProjectError(f"cannot read {p.name}: {exc.strerror or exc}") from None
+        data, signature = read_file_signed(p, MAX_PROJECT_BYTES)
+    except ReadError as exc:
+        if exc.kind == "folder":
+            raise ProjectError(f"{p.name} is a folder, not a project file") from None
+        if exc.kind == "too-large":
+            raise ProjectError(f"{p.name}: {exc.problem}; projects are at most "
+                               f"{MAX_PROJECT_BYTES // 2**20} MiB") from None
+        raise ProjectError(f"cannot read {p.name}: {exc.problem}") from None
     try:
-        return state_from_json(data)
+        return state_from_json(data), signature
     except ProjectError as exc:
         raise ProjectError(f"{p.name}: {exc}") from None
