@@ -84,8 +84,9 @@ def run() -> list[dict]:
     from fdstudio import core
     from fdstudio.core import MorphSettings
     from fdstudio.model import Document
+    from fdstudio.model.frames import frame_store
     from fdstudio.ui.overlays.onion import OnionSkinOverlay
-    from fdstudio.ui.timeline import TimelinePane, frame_store
+    from fdstudio.ui.timeline import TimelinePane
 
     doc = Document(core.preset(f"star:5@{N}"), core.preset(f"heart@{N}"),
                    MorphSettings(mode="hfs", frames=19))

@@ -50,7 +50,8 @@ def main(argv: list[str] | None = None) -> int:
     from fdstudio.io.project import load_project
     from fdstudio.io.render import Style
     from fdstudio.model import Document
-    from fdstudio.ui.timeline import TimelinePane, frame_store
+    from fdstudio.model.frames import frame_store
+    from fdstudio.ui.timeline import TimelinePane
 
     example = ROOT / "resources" / "examples" / f"{args.example}.fdstudio"
     state = load_project(example)

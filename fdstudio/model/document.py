@@ -47,6 +47,10 @@ class Document(QObject):
     - ``document_reset()`` — everything was replaced (New, Open, recovery).
     - ``path_changed(path)`` — the file the document is saved to changed.
     - ``view_changed()`` — the stored view state (grid, ghost, …) changed.
+    - ``preview_started(which)`` / ``preview_ended(which)`` — a drag of ``which`` began
+      (its moves arrive through :meth:`preview_shape` at mouse rate) / ended (released,
+      cancelled or abandoned). Caches that are costly to refresh wait for the drag to
+      hold still in between (:mod:`fdstudio.model.frames`).
     """
 
     shape_changed = Signal(str)
@@ -58,6 +62,8 @@ class Document(QObject):
     document_reset = Signal()
     path_changed = Signal(str)
     view_changed = Signal()
+    preview_started = Signal(str)
+    preview_ended = Signal(str)
 
     def __init__(
         self,
@@ -77,6 +83,7 @@ class Document(QObject):
         self._selected_k = 2
         self._view: dict[str, Any] = {}
         self._path = ""
+        self._previews: set[str] = set()
         z0 = core.preset("star:5") if start is None else core.clean(start)
         z1 = core.preset("heart") if end is None else core.clean(end)
         self._shapes = {"start": _frozen(z0), "end": _frozen(z1)}
@@ -109,6 +116,11 @@ class Document(QObject):
     @property
     def path(self) -> str:
         return self._path
+
+    @property
+    def previewing(self) -> bool:
+        """Whether a drag is under way (between ``begin_preview`` and ``end_preview``)."""
+        return bool(self._previews)
 
     @property
     def view(self) -> dict[str, Any]:
@@ -203,6 +215,20 @@ class Document(QObject):
         previews the start value again and pushes nothing).
         """
         self.apply_shape(which, z)
+
+    def begin_preview(self, which: str) -> None:
+        """A drag of ``which`` starts: its moves will arrive through :meth:`preview_shape`."""
+        if which not in SHAPES:
+            raise ValueError(f"unknown shape {which!r}")
+        if which not in self._previews:
+            self._previews.add(which)
+            self.preview_started.emit(which)
+
+    def end_preview(self, which: str) -> None:
+        """The drag of ``which`` is over (call it before pushing the drag's command)."""
+        if which in self._previews:
+            self._previews.discard(which)
+            self.preview_ended.emit(which)
 
     def apply_settings(self, settings: MorphSettings) -> None:
         if settings == self._settings:
@@ -299,6 +325,8 @@ class Document(QObject):
         self._frame = int(min(max(int(state.get("frame", 0)), 0), settings.frames))
         self._selected_k = int(state.get("selected_k", 2))
         self._view = dict(state.get("view", {}))
+        for which in sorted(self._previews):  # a drag under way is abandoned
+            self.end_preview(which)
         self._cache.clear()
         self.mark_reference()
         self.undo_stack.clear()

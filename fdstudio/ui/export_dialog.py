@@ -36,6 +36,7 @@ from PySide6.QtWidgets import (
 
 from fdstudio.io import export as ex
 from fdstudio.io.render import Style
+from fdstudio.model.frames import frame_store
 
 __all__ = ["ExportDialog", "run_export", "perform_export"]
 
@@ -252,12 +253,7 @@ class ExportDialog(QDialog):
 
 
 def _frames(document):
-    try:
-        from fdstudio.ui.timeline.frames import frame_store
-
-        z = frame_store(document).frames()
-    except ImportError:  # pragma: no cover
-        z = None
+    z = frame_store(document).frames()
     return document.sequence() if z is None else z
 
 

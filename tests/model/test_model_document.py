@@ -159,3 +159,20 @@ class _Nothing:
         from PySide6.QtGui import QUndoCommand
 
         return QUndoCommand("nothing")
+
+
+def test_preview_brackets_are_signalled_once(document, signal_log):
+    seen = []
+    document.preview_started.connect(lambda w: seen.append(("started", w)))
+    document.preview_ended.connect(lambda w: seen.append(("ended", w)))
+    assert not document.previewing
+    document.end_preview("start")  # no drag under way: nothing to say
+    document.begin_preview("end")
+    document.begin_preview("end")
+    assert document.previewing
+    document.end_preview("end")
+    document.end_preview("end")
+    assert seen == [("started", "end"), ("ended", "end")] and not document.previewing
+    assert signal_log == []  # a drag's brackets change nothing else
+    with pytest.raises(ValueError):
+        document.begin_preview("middle")

@@ -118,15 +118,20 @@ def test_large_shape_vertex_drag_without_visible_handles(big_editor):
     vp = ed.plot_widget.viewport()
     scene = ed.view_box.mapViewToScene(pg.QtCore.QPointF(z[i].real, z[i].imag))
     p0 = ed.plot_widget.mapFromScene(scene)
+    seen = []
+    doc.preview_started.connect(lambda w: seen.append(("started", w)))
+    doc.preview_ended.connect(lambda w: seen.append(("ended", w)))
     QTest.mousePress(vp, pg.QtCore.Qt.MouseButton.LeftButton, pg.QtCore.Qt.KeyboardModifier(0),
                      p0)
     for dy in range(1, 21, 4):
         QTest.mouseMove(vp, p0 + pg.QtCore.QPoint(0, -dy))
     assert ed.shapes["start"].selected.isVisible()  # the dragged vertex is marked
+    assert doc.previewing and seen == [("started", "start")]
     QTest.mouseRelease(vp, pg.QtCore.Qt.MouseButton.LeftButton,
                        pg.QtCore.Qt.KeyboardModifier(0), p0 + pg.QtCore.QPoint(0, -20))
     moved = np.flatnonzero(np.asarray(doc.shape()) != z)
     assert moved.size == 1 and doc.undo_stack.count() == 1
+    assert not doc.previewing and seen == [("started", "start"), ("ended", "start")]
 
 
 def test_empty_markers_are_hidden(big_editor):
@@ -210,33 +215,14 @@ def test_status_bar_distance_waits_for_the_shapes_to_hold_still(qtbot, document)
 
 
 # -- the frame store during a drag ---------------------------------------------------------------
-def _release_all(widget) -> None:
-    from PySide6.QtCore import QPoint, Qt
-    from PySide6.QtGui import QGuiApplication
-
-    for button in (Qt.MouseButton.LeftButton, Qt.MouseButton.RightButton,
-                   Qt.MouseButton.MiddleButton):
-        if QGuiApplication.mouseButtons() & button:
-            QTest.mouseRelease(widget, button, Qt.KeyboardModifier.NoModifier, QPoint(5, 5))
-    assert QGuiApplication.mouseButtons() == Qt.MouseButton.NoButton
-
-
 def test_frame_store_waits_for_a_large_drag_to_hold_still(qtbot):
-    from PySide6.QtCore import QPoint, Qt
-    from PySide6.QtWidgets import QWidget
-
-    from fdstudio.ui.timeline.frames import (
+    from fdstudio.model.frames import (
         DRAG_DEBOUNCE_MS,
         DRAG_LIVE_SAMPLES,
         frame_store,
         sequence_samples,
     )
 
-    w = QWidget()
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitExposed(w)
-    _release_all(w)  # an earlier test may have left a button down
     doc = Document(core.preset("fig1e@2048"), core.preset("heart@2048"))
     assert sequence_samples(doc) > DRAG_LIVE_SAMPLES
     store = frame_store(doc)
@@ -244,24 +230,63 @@ def test_frame_store_waits_for_a_large_drag_to_hold_still(qtbot):
     computed = []
     store.frames_ready.connect(lambda: computed.append(1))
     start = np.array(doc.shape())
-    QTest.mousePress(w, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(5, 5))
-    try:
-        for i in range(5):  # a drag's previews: nothing recomputed yet
-            doc.preview_shape("start", start * (1 + 0.01 * (i + 1)))
-        assert store.pending() and not computed
-        qtbot.waitUntil(lambda: bool(computed), timeout=DRAG_DEBOUNCE_MS * 40)
-        assert len(computed) == 1  # once, when the drag held still
-        assert store.wait(30)
-        np.testing.assert_allclose(store.frames(), doc.sequence())
-        # reading the frames mid-drag brings them up to date at once
-        doc.preview_shape("start", start * 0.5)
-        assert store.pending()
-        frames = store.frames()
-        assert not store.pending()
-        assert store.wait(30)
-        np.testing.assert_allclose(store.frames() if frames is None else frames, doc.sequence())
-    finally:
-        _release_all(w)
-    # without a button held (commands, keys), every change is recomputed at once
+    seen = []
+    doc.preview_started.connect(lambda w: seen.append(("started", w)))
+    doc.preview_ended.connect(lambda w: seen.append(("ended", w)))
+    doc.begin_preview("start")
+    doc.begin_preview("start")  # said twice: one signal
+    assert doc.previewing and seen == [("started", "start")]
+    for i in range(5):  # a drag's previews: nothing recomputed yet
+        doc.preview_shape("start", start * (1 + 0.01 * (i + 1)))
+    assert store.pending() and not computed
+    qtbot.waitUntil(lambda: bool(computed), timeout=DRAG_DEBOUNCE_MS * 40)
+    assert len(computed) == 1  # once, when the drag held still
+    assert store.wait(30)
+    np.testing.assert_allclose(store.frames(), doc.sequence())
+    # reading the frames mid-drag brings them up to date at once
+    doc.preview_shape("start", start * 0.5)
+    assert store.pending()
+    frames = store.frames()
+    assert not store.pending()
+    assert store.wait(30)
+    np.testing.assert_allclose(store.frames() if frames is None else frames, doc.sequence())
+    # the end of the drag brings the last position up at once, without waiting
+    doc.preview_shape("start", start * 0.75)
+    assert store.pending()
+    doc.end_preview("start")
+    assert not doc.previewing and seen[-1] == ("ended", "start")
+    assert not store.pending()
+    assert store.wait(30)
+    np.testing.assert_allclose(store.frames(), doc.sequence())
+    # outside a drag (commands, keys), every change is recomputed at once
     doc.preview_shape("start", start)
     assert not store.pending()
+
+
+def test_real_drags_bracket_their_previews(qtbot):
+    """A coefficient drag says when it starts and ends, once, cancelled or not."""
+    from fdstudio.ui.spectrum.drag import CoefficientDrag
+
+    doc = Document()
+    seen = []
+    doc.preview_started.connect(lambda w: seen.append(("started", w, doc.previewing)))
+    doc.preview_ended.connect(lambda w: seen.append(("ended", w, doc.previewing)))
+    drag = CoefficientDrag(doc)
+    drag.start("end", 3)
+    drag.move(drag.start_value + 0.1)
+    assert seen == [("started", "end", True)]
+    drag.finish()
+    assert seen == [("started", "end", True), ("ended", "end", False)]
+    assert doc.undo_stack.count() == 1
+    # a cancelled drag ends its preview too
+    seen.clear()
+    drag.start("start", 2)
+    drag.move(drag.start_value * 2)
+    drag.cancel()
+    assert doc.previewing
+    drag.finish()
+    assert seen == [("started", "start", True), ("ended", "start", False)]
+    # a document replaced under a drag ends it
+    doc.begin_preview("start")
+    doc.load_state(doc.state())
+    assert not doc.previewing

@@ -10,8 +10,8 @@ from PySide6.QtCore import QPoint, Qt
 from fdstudio import core
 from fdstudio.core import MorphSettings
 from fdstudio.model import Document, SetSettingsCommand
-from fdstudio.ui.timeline import TimelinePane, frame_store
-from fdstudio.ui.timeline.frames import SequenceComputer
+from fdstudio.model.frames import SequenceComputer, frame_store
+from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline.player import next_frame
 
 

@@ -9,8 +9,9 @@ from PySide6.QtCore import Qt
 
 from fdstudio import core
 from fdstudio.model import SetSettingsCommand
+from fdstudio.model.frames import frame_store
 from fdstudio.ui.overlays.onion import OnionSkinOverlay
-from fdstudio.ui.timeline import TimelinePane, frame_store
+from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline.compare import CompareView, default_compare_mode, mapped_frame
 from fdstudio.ui.timeline.contact_sheet import ContactSheet
 from fdstudio.ui.timeline.palette import END_COLOR, START_COLOR, frame_color

@@ -267,6 +267,7 @@ class GestureController:
                 ev.buttonDownPos(), _c(vb.mapToView(ev.buttonDownPos())), modifiers)
             if self.gesture is None:
                 return False
+            self.editor.document.begin_preview(self.gesture.which)
         if self.gesture is None:
             if ev.isFinish():
                 swallow, self._swallow = self._swallow, False
@@ -275,6 +276,8 @@ class GestureController:
         p = _c(vb.mapToView(ev.pos()))
         if ev.isFinish():
             gesture, self.gesture = self.gesture, None
+            # the drag is over before its command: the command's change is shown at once
+            self.editor.document.end_preview(gesture.which)
             gesture.finish(p)
         else:
             self.gesture.update(p)
@@ -287,6 +290,7 @@ class GestureController:
         gesture, self.gesture = self.gesture, None
         self._swallow = True
         gesture.cancel()
+        self.editor.document.end_preview(gesture.which)
         self.editor.status_message.emit("Cancelled")
         return True
 
@@ -297,6 +301,7 @@ class GestureController:
             self._swallow = True
             if isinstance(gesture, BoxSelect | Sketch):
                 gesture.cancel()
+            self.editor.document.end_preview(gesture.which)
 
 
 class EditorViewBox(pg.ViewBox):

@@ -24,9 +24,9 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QObject, QTimer
 
+from fdstudio.model.frames import frame_store
 from fdstudio.ui.curve.screen import to_pixels, visible_polyline
 from fdstudio.ui.curve.style import LARGE_N
-from fdstudio.ui.timeline.frames import frame_store
 from fdstudio.ui.timeline.palette import frame_color
 
 __all__ = ["OnionSkinOverlay", "DEFAULT_ONION", "THROTTLE_MS"]

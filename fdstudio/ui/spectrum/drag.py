@@ -3,7 +3,9 @@
 Remember the shape at drag start, preview every move through ``Document.preview_shape``
 (every vertex moves by ``(value − c(k))·e^{2πi·kn/N}``, O(N), the basis computed once), and
 push one :class:`~fdstudio.model.SetCoefficientCommand` with ``old=`` the start shape at
-release. A cancelled drag previews the start shape again and pushes nothing.
+release. A cancelled drag previews the start shape again and pushes nothing. The drag is
+bracketed by ``Document.begin_preview``/``end_preview`` so that costly caches (the frame
+store) wait for it to hold still.
 """
 
 from __future__ import annotations
@@ -41,6 +43,7 @@ class CoefficientDrag:
         self._basis = np.exp(2j * np.pi * (self.k * np.arange(n) % n) / n)
         self.active = True
         self.cancelled = False
+        doc.begin_preview(which)
 
     def move(self, value: complex) -> None:
         """Preview c(k) = ``value`` (ignored once cancelled)."""
@@ -63,7 +66,9 @@ class CoefficientDrag:
         self.active = False
         if self.cancelled or self.value == self.start_value:
             self.document.preview_shape(self.which, self.start_shape)
+            self.document.end_preview(self.which)
             return False
+        self.document.end_preview(self.which)
         cmd = SetCoefficientCommand(self.document, self.which, self.k, self.value,
                                     text=f"Drag c({format_k(self.k)})", old=self.start_shape)
         self.document.undo_stack.push(cmd)

@@ -6,7 +6,7 @@ the same settings in another mode (and optionally another Q). Both follow
 ``document.frame``; with a different Q the other side shows the frame at the same
 progress, ``q' = round(q · Q'/Q)``. The other sequence is computed only while the view
 is shown, off the GUI thread when large, and during a drag only once it holds still (as
-the document's own frames, :mod:`.frames`).
+the document's own frames, :mod:`fdstudio.model.frames`).
 """
 
 from __future__ import annotations
@@ -17,16 +17,15 @@ from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
 
 from fdstudio.core import SettingsError
-
-from .controls import MODE_LABELS
-from .frames import (
+from fdstudio.model.frames import (
     DRAG_DEBOUNCE_MS,
     DRAG_LIVE_SAMPLES,
     SequenceComputer,
-    dragging,
     frame_store,
     sequence_samples,
 )
+
+from .controls import MODE_LABELS
 from .palette import CROSSING_COLOR, frame_color, plot_colors
 
 __all__ = ["CompareView", "mapped_frame", "default_compare_mode"]
@@ -132,6 +131,7 @@ class CompareView(QWidget):
         self._pending.setInterval(DRAG_DEBOUNCE_MS)
         self._pending.timeout.connect(self._recompute)
         document.sequence_changed.connect(self._on_sequence_changed)
+        document.preview_ended.connect(self._on_preview_ended)
         self._key = None
         self._on_view_changed()
 
@@ -168,11 +168,15 @@ class CompareView(QWidget):
         self._recompute()
 
     def _on_sequence_changed(self) -> None:
-        if (self.isVisible() and dragging()
+        if (self.isVisible() and self.document.previewing
                 and sequence_samples(self.document) > DRAG_LIVE_SAMPLES):
             self._pending.start()  # (re)start: once the drag holds still
             return
         self._recompute()
+
+    def _on_preview_ended(self, _which: str) -> None:
+        if self._pending.isActive():
+            self._recompute()
 
     def _recompute(self) -> None:
         self._pending.stop()

@@ -13,8 +13,8 @@ from PySide6.QtGui import QPainter, QPalette, QPen
 from PySide6.QtWidgets import QScrollArea, QSizePolicy, QWidget
 
 from fdstudio.io.render import FrameRenderer, Style, colour_hex, fit_view
+from fdstudio.model.frames import frame_store
 
-from .frames import frame_store
 from .palette import CROSSING_COLOR, frame_color
 
 __all__ = ["ContactSheet"]

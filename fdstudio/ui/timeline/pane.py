@@ -24,10 +24,11 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from fdstudio.model.frames import frame_store
+
 from .compare import CompareView
 from .contact_sheet import ContactSheet
 from .controls import SettingsControls
-from .frames import frame_store
 from .player import Player, Scrubber
 from .plots import TimelinePlots
 

@@ -18,8 +18,8 @@ from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 from fdstudio import core
+from fdstudio.model.frames import frame_store
 
-from .frames import frame_store
 from .palette import (
     CROSSING_COLOR,
     CURRENT_COLOR,

@@ -13,13 +13,17 @@ and the contact sheet share (a data cache, not a pane): it recomputes only on
 ``sequence_changed`` and hands results computed off-thread back to the Document
 (``offer_sequence``) so ``Document.sequence()`` returns them without computing again.
 
-During a drag (the left button held while the shapes or settings change at mouse rate), a
-large sequence (more than :data:`DRAG_LIVE_SAMPLES` vertices in all) is recomputed only
-once the changes have stopped for :data:`DRAG_DEBOUNCE_MS`: each recompute is an
+During a drag (between the Document's ``preview_started`` and ``preview_ended``, while a
+shape changes at mouse rate), a large sequence (more than :data:`DRAG_LIVE_SAMPLES`
+vertices in all) is recomputed only once the changes have stopped for
+:data:`DRAG_DEBOUNCE_MS`: each recompute is an
 interpolation plus quality curves (tens of milliseconds at N = 4096, a worker competing
 for the cores at 65 536), which would otherwise run on every mouse move. Meanwhile the
 previous frames stay shown; reading ``frames()``, ``bounds()`` or ``quality()`` brings
-them up to date at once.
+them up to date at once, and so does the end of the drag.
+
+This is a data cache beside the Document (QtCore only, no widget): the timeline, the onion
+skin, the contact sheet and the export dialog read the same frames from it.
 """
 
 from __future__ import annotations
@@ -32,19 +36,19 @@ from PySide6.QtCore import (
     QDeadlineTimer,
     QObject,
     QRunnable,
-    Qt,
     QThreadPool,
     QTimer,
     Signal,
 )
-from PySide6.QtGui import QGuiApplication
 
 from fdstudio import core
 from fdstudio.core import MorphSettings
 from fdstudio.core import quality as qual
 
+from .document import Document
+
 __all__ = ["SequenceComputer", "FrameStore", "frame_store", "interpolate_settings",
-           "DRAG_DEBOUNCE_MS", "DRAG_LIVE_SAMPLES", "dragging", "sequence_samples"]
+           "DRAG_DEBOUNCE_MS", "DRAG_LIVE_SAMPLES", "sequence_samples"]
 
 #: During a drag, a large sequence is recomputed this long (ms) after the last change.
 DRAG_DEBOUNCE_MS = 150
@@ -52,13 +56,7 @@ DRAG_DEBOUNCE_MS = 150
 DRAG_LIVE_SAMPLES = 20_000
 
 
-def dragging() -> bool:
-    """Whether the left button is held (the changes arriving now are a drag's: every
-    drag that edits is a left drag; the right button only cancels)."""
-    return bool(QGuiApplication.mouseButtons() & Qt.MouseButton.LeftButton)
-
-
-def sequence_samples(document) -> int:
+def sequence_samples(document: Document) -> int:
     """Vertices in all the document's frames, N·(Q+1), without matching the pair."""
     s = document.settings
     n = s.common_n or max(document.n("start"), document.n("end"))
@@ -275,7 +273,7 @@ class SequenceComputer(QObject):
 class FrameStore(SequenceComputer):
     """The Document's frames, shared by every view of them; see :func:`frame_store`."""
 
-    def __init__(self, document) -> None:
+    def __init__(self, document: Document) -> None:
         super().__init__(document)
         self.document = document
         self._pending = QTimer(self)
@@ -283,13 +281,17 @@ class FrameStore(SequenceComputer):
         self._pending.setInterval(DRAG_DEBOUNCE_MS)
         self._pending.timeout.connect(self.refresh)
         document.sequence_changed.connect(self._on_sequence_changed)
+        document.preview_ended.connect(self._on_preview_ended)
         self.refresh()
 
     def _on_sequence_changed(self) -> None:
-        if dragging() and sequence_samples(self.document) > DRAG_LIVE_SAMPLES:
+        if self.document.previewing and sequence_samples(self.document) > DRAG_LIVE_SAMPLES:
             self._pending.start()  # (re)start: once the drag holds still
             return
         self.refresh()
+
+    def _on_preview_ended(self, _which: str) -> None:
+        self._catch_up()  # the drag is over: its last position is shown at once
 
     def pending(self) -> bool:
         """Whether a recompute waits for a drag to hold still."""
@@ -325,16 +327,15 @@ class FrameStore(SequenceComputer):
             self.clear()
             self._on_failed(self._gen, str(exc))
             return
-        known = doc.cached_sequence() if hasattr(doc, "cached_sequence") else None
-        self.request(pair, doc.settings, compute=doc.sequence, known=known)
+        self.request(pair, doc.settings, compute=doc.sequence, known=doc.cached_sequence())
 
     def _accepted(self, frames: np.ndarray) -> None:
-        if self._request is not None and hasattr(self.document, "offer_sequence"):
+        if self._request is not None:
             pair, settings = self._request
             self.document.offer_sequence(pair, settings, frames)
 
 
-def frame_store(document) -> FrameStore:
+def frame_store(document: Document) -> FrameStore:
     """The one :class:`FrameStore` of ``document`` (made on first use, lives with it)."""
     store = document.findChild(FrameStore)
     if store is None:
