@@ -39,7 +39,7 @@ def _app():
 
 def _editor(document):
     try:
-        from fdstudio.ui.curve_editor import CurveEditor
+        from fdstudio.ui.curve import CurveEditor
 
         editor = CurveEditor(document)
         return editor, editor.plot_item, "CurveEditor"

@@ -44,7 +44,7 @@ def _build(n: int):
 
     from fdstudio import core
     from fdstudio.model import Document
-    from fdstudio.ui.curve_editor import CurveEditor
+    from fdstudio.ui.curve import CurveEditor
 
     pg.setConfigOptions(mouseRateLimit=0)
     doc = Document(core.preset(f"circle@{n}"), core.preset(f"heart@{n}"))

@@ -10,7 +10,7 @@ inspector — once each (a paint counter on the viewports checks that the curve 
 the spectrum plots really were painted in every step). The baseline, interleaved in the
 same run, is a bare repaint of the same views without a change (``update()`` on their
 viewports, then ``processEvents``). The curve editor is the real
-``fdstudio.ui.curve_editor.CurveEditor`` when it imports, else a plain ``pg.PlotWidget``
+``fdstudio.ui.curve.CurveEditor`` when it imports, else a plain ``pg.PlotWidget``
 drawing the shape; rows are given with each, so the pane's own share is visible.
 Set ``BENCH_QUICK=1`` for fewer repeats.
 """
@@ -42,7 +42,7 @@ def _curve_editor(document, mode: str):
         return None, "no curve editor (the spectrum pane's own share)"
     if mode == "real":
         try:
-            from fdstudio.ui.curve_editor import CurveEditor
+            from fdstudio.ui.curve import CurveEditor
 
             return CurveEditor(document), "CurveEditor"
         except Exception:  # not written yet, or broken: measure with the stand-in

@@ -74,7 +74,7 @@ class MainWindow(QMainWindow):
         self.document = document or Document(parent=self)
         self.settings = settings if settings is not None else QSettings("fdstudio", "FD Studio")
         doc = self.document
-        curve_cls = _optional("fdstudio.ui.curve_editor", "CurveEditor")
+        curve_cls = _optional("fdstudio.ui.curve", "CurveEditor")
         spectrum_cls = _optional("fdstudio.ui.spectrum", "SpectrumEditor")
         timeline_cls = _optional("fdstudio.ui.timeline", "TimelinePane")
         self.curve_editor = curve_cls(doc) if curve_cls else _Placeholder(doc, "Curve editor")

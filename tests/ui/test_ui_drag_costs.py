@@ -11,9 +11,9 @@ from PySide6.QtTest import QTest
 from fdstudio import core
 from fdstudio.model import Document
 from fdstudio.ui.curve import CurveEditor
-from fdstudio.ui.curve.screen import handle_layout, thin_markers, visible_polyline
-from fdstudio.ui.curve.style import LARGE_N, MIN_HANDLE_SPACING_PX
-from fdstudio.ui.spectrum.handles import Spots, nearly_equal
+from fdstudio.ui.items.scatter import Spots, nearly_equal
+from fdstudio.ui.items.screen import handle_layout, thin_markers, visible_polyline
+from fdstudio.ui.theme import LARGE_N, MIN_HANDLE_SPACING_PX
 
 
 # -- screen-space helpers (pure numpy) ---------------------------------------------------------

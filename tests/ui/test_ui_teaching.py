@@ -209,10 +209,10 @@ def test_epicycles_follow_shape_changes_only_when_visible(epi, doc):
 
 def test_overlay_on_the_real_curve_editor(qtbot, doc):
     """The contract: TeachingOverlay(document, curve_editor.plot_item)."""
-    ce = pytest.importorskip("fdstudio.ui.curve_editor")
+    from fdstudio.ui.curve import CurveEditor
     from fdstudio.ui.overlays.teaching import TeachingOverlay
 
-    editor = ce.CurveEditor(doc)
+    editor = CurveEditor(doc)
     qtbot.addWidget(editor)
     ov = TeachingOverlay(doc, editor.plot_item)
     doc.set_selected_k(-13)

@@ -11,10 +11,10 @@ from fdstudio import core
 from fdstudio.model import SetSettingsCommand
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.overlays.onion import OnionSkinOverlay
+from fdstudio.ui.theme import END_COLOR, START_COLOR, frame_color
 from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline.compare import CompareView, default_compare_mode, mapped_frame
 from fdstudio.ui.timeline.contact_sheet import ContactSheet
-from fdstudio.ui.timeline.palette import END_COLOR, START_COLOR, frame_color
 
 
 def curve_points(item) -> np.ndarray:

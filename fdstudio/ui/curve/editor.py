@@ -29,6 +29,7 @@ from fdstudio.model.curve_commands import (
 )
 from fdstudio.model.document import other
 
+from ..theme import HIT_RADIUS_PX, background_color, foreground_color
 from .actions import TOOLS, EditorActions
 from .dialogs import ResampleDialog
 from .events import EditorEventFilter
@@ -45,7 +46,6 @@ from .gestures import (
     nearest_vertex,
 )
 from .items import Markers, ShapeGraphics
-from .style import HIT_RADIUS_PX, background_color, foreground_color
 
 __all__ = ["CurveEditor", "TOOLS"]
 

@@ -31,8 +31,8 @@ from fdstudio.model.curve_commands import (
     similarity,
 )
 
-from .screen import to_pixels
-from .style import foreground_color, shape_color
+from ..items.screen import to_pixels
+from ..theme import foreground_color, shape_color
 
 if TYPE_CHECKING:
     from .editor import CurveEditor

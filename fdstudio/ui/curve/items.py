@@ -2,11 +2,12 @@
 
 One :class:`pyqtgraph.PlotCurveItem` for the outline and one
 :class:`pyqtgraph.ScatterPlotItem` for all the handles (never one item per vertex); data
-is updated in place. What is drawn follows the view (:mod:`.screen`): above
-:data:`~.style.LARGE_N` vertices the outline is clipped to the view and thinned to a
-vertex or two per half pixel, and handles are drawn only while they can be told apart
-(their median spacing on screen at least :data:`~.style.MIN_HANDLE_SPACING_PX`, at most
-:data:`~.style.MAX_HANDLES` in view) — zoom in to see them. Vertices are grabbed by a
+is updated in place. What is drawn follows the view (:mod:`fdstudio.ui.items.screen`):
+above :data:`~fdstudio.ui.theme.LARGE_N` vertices the outline is clipped to the view and
+thinned to a vertex or two per half pixel, and handles are drawn only while they can be
+told apart (their median spacing on screen at least
+:data:`~fdstudio.ui.theme.MIN_HANDLE_SPACING_PX`, at most
+:data:`~fdstudio.ui.theme.MAX_HANDLES` in view) — zoom in to see them. Vertices are grabbed by a
 hit test on the shape itself, so a drag works whether or not its handle is drawn, and
 the hovered and the selected vertices are always marked. Markers with nothing to show
 are hidden, so a repaint skips them.
@@ -21,9 +22,9 @@ import pyqtgraph as pg
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QBrush, QPen, QTransform
 
-from ..scatter import FEW_SPOTS as _FEW
-from ..scatter import LeanScatter
-from .screen import (
+from ..items.scatter import FEW_SPOTS as _FEW
+from ..items.scatter import LeanScatter
+from ..items.screen import (
     CELL_PX,
     ScreenRect,
     handle_layout,
@@ -31,7 +32,7 @@ from .screen import (
     to_pixels,
     visible_polyline,
 )
-from .style import (
+from ..theme import (
     HANDLE_SIZE,
     LARGE_N,
     MAX_HANDLES,

@@ -12,7 +12,7 @@ once when none came in the last :data:`THROTTLE_MS`, else once when that time is
 (the latest frames, at most ~8 times a second while the drag lasts). A frame change
 (scrubbing, playing) redraws at once. The current frame of a large shape is clipped to
 the view and thinned on screen like the editor's own outline
-(:func:`fdstudio.ui.curve.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
+(:func:`fdstudio.ui.items.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
 repaint over 65 536 segments, a few milliseconds over the few thousand that show.
 """
 
@@ -25,9 +25,8 @@ import pyqtgraph as pg
 from PySide6.QtCore import QObject, QTimer
 
 from fdstudio.model.frames import frame_store
-from fdstudio.ui.curve.screen import to_pixels, visible_polyline
-from fdstudio.ui.curve.style import LARGE_N
-from fdstudio.ui.timeline.palette import frame_color
+from fdstudio.ui.items.screen import to_pixels, visible_polyline
+from fdstudio.ui.theme import LARGE_N, frame_color
 
 __all__ = ["OnionSkinOverlay", "DEFAULT_ONION", "THROTTLE_MS"]
 

@@ -26,8 +26,8 @@ from PySide6.QtCore import Qt
 from fdstudio import core
 from fdstudio.core import teaching
 from fdstudio.model import Document
-from fdstudio.ui.spectrum.colors import ACCENT, shape_color
-from fdstudio.ui.spectrum.handles import Spots, nearly_equal
+from fdstudio.ui.items.scatter import Spots, nearly_equal
+from fdstudio.ui.theme import ACCENT, shape_color
 
 __all__ = ["TeachingOverlay"]
 

@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
 from fdstudio.core import teaching
 from fdstudio.model import Document
 
-from .colors import ACCENT, palette_colors, shape_color
+from ..theme import ACCENT, plot_colors, shape_color
 
 __all__ = ["EpicycleView", "MAX_CIRCLES"]
 
@@ -48,7 +48,7 @@ class EpicycleView(QWidget):
         self._cum = np.ones(2)
         self._dirty = True
         self._last_tick = 0.0
-        bg, fg = palette_colors()
+        bg, fg = plot_colors()
 
         self.plot = pg.PlotWidget(background=bg)
         pi = self.plot.getPlotItem()

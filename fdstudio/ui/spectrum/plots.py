@@ -14,8 +14,9 @@ import pyqtgraph as pg
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QGraphicsView
 
-from .colors import ACCENT, GHOST_ALPHA, palette_colors, shape_color
-from .handles import DragHandles, Spots, nearly_equal
+from ..items.handles import DragHandles
+from ..items.scatter import Spots, nearly_equal
+from ..theme import ACCENT, GHOST_ALPHA, plot_colors, shape_color
 
 __all__ = ["SpectrumPlots", "LOG_DECADES"]
 
@@ -53,7 +54,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
     sigViewChanged = Signal()
 
     def __init__(self, parent=None) -> None:
-        bg, fg = palette_colors()
+        bg, fg = plot_colors()
         super().__init__(parent, show=False)
         # a solid background is one fill; pyqtgraph's background cache blits a pixmap
         # instead, which Qt's raster engine splits over its thread pool and waits for

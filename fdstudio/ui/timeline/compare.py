@@ -25,8 +25,8 @@ from fdstudio.model.frames import (
     sequence_samples,
 )
 
+from ..theme import CROSSING_COLOR, frame_color, plot_colors
 from .controls import MODE_LABELS
-from .palette import CROSSING_COLOR, frame_color, plot_colors
 
 __all__ = ["CompareView", "mapped_frame", "default_compare_mode"]
 

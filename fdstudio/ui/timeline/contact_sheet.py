@@ -15,7 +15,7 @@ from PySide6.QtWidgets import QScrollArea, QSizePolicy, QWidget
 from fdstudio.io.render import FrameRenderer, Style, colour_hex, fit_view
 from fdstudio.model.frames import frame_store
 
-from .palette import CROSSING_COLOR, frame_color
+from ..theme import CROSSING_COLOR, frame_color
 
 __all__ = ["ContactSheet"]
 

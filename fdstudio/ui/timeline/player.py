@@ -14,7 +14,7 @@ from PySide6.QtCore import QLineF, QObject, QRect, Qt, QTimer, Signal
 from PySide6.QtGui import QPainter, QPen
 from PySide6.QtWidgets import QSlider, QStyle, QStyleOptionSlider, QWidget
 
-from .palette import CROSSING_COLOR
+from ..theme import CROSSING_COLOR
 
 __all__ = ["next_frame", "Player", "Scrubber"]
 

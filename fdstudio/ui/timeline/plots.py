@@ -20,7 +20,7 @@ from PySide6.QtWidgets import QVBoxLayout, QWidget
 from fdstudio import core
 from fdstudio.model.frames import frame_store
 
-from .palette import (
+from ..theme import (
     CROSSING_COLOR,
     CURRENT_COLOR,
     END_COLOR,

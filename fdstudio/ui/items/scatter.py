@@ -1,20 +1,27 @@
-"""A leaner pyqtgraph scatter, shared by the curve editor's markers and the spectrum's spots.
+"""Lean pyqtgraph scatters, shared by the curve editor's markers, the spectrum's spots and
+the teaching overlay.
 
 pyqtgraph's ScatterPlotItem recomputes its bounding rectangle in Python each time Qt
 asks (several times a repaint), costs a fraction of a millisecond even when empty, and
 paints a handful of spots through its symbol atlas machinery. During a drag those add
-up, so this subclass caches the rectangle until the data or the view changes, hides
+up, so :class:`LeanScatter` caches the rectangle until the data or the view changes, hides
 itself while empty, and paints up to :data:`FEW_SPOTS` uniformly styled spots directly.
+
+:class:`Spots` is a LeanScatter with one style for all its spots that is cheap to update
+many times a second: positions are written in place (pyqtgraph's ``setData`` rebuilds
+every spot's style), and a change below rounding noise is no change (:func:`nearly_equal`),
+so the item is not repainted.
 """
 
 from __future__ import annotations
 
+import numpy as np
 import pyqtgraph as pg
 from pyqtgraph.graphicsItems.ScatterPlotItem import drawSymbol
 from PySide6.QtCore import QPointF, QRectF
 from PySide6.QtGui import QPainter, QTransform
 
-__all__ = ["FEW_SPOTS", "LeanScatter"]
+__all__ = ["FEW_SPOTS", "LeanScatter", "Spots", "nearly_equal"]
 
 #: Up to this many spots sharing the item's style are painted directly.
 FEW_SPOTS = 8
@@ -90,3 +97,50 @@ class LeanScatter(pg.ScatterPlotItem):
             p.setTransform(QTransform.fromTranslate(q.x(), q.y()))
             drawSymbol(p, opts["symbol"], opts["size"], opts["pen"], opts["brush"])
         p.setTransform(tr)
+
+
+#: Relative change below which new values are the old ones (FFT rounding is ~1e-16).
+RTOL = 1e-12
+
+
+def nearly_equal(old: np.ndarray, new: np.ndarray, rtol: float = RTOL) -> bool:
+    """Whether ``new`` is ``old`` up to rounding noise (same shape, every difference at
+    most ``rtol`` times the largest magnitude in ``new``)."""
+    old = np.asarray(old)
+    new = np.asarray(new)
+    if old.shape != new.shape:
+        return False
+    if old.size == 0:
+        return True
+    if old.size <= 4 and old.dtype.kind == new.dtype.kind == "f":  # a spot or two: no numpy
+        a, b = old.ravel().tolist(), new.ravel().tolist()
+        scale = max(abs(v) for v in b)
+        diff = max(abs(u - v) for u, v in zip(a, b, strict=True))
+        if diff == diff and scale == scale and scale != float("inf"):  # finite
+            return diff <= rtol * scale
+    with np.errstate(invalid="ignore", over="ignore"):
+        diff = float(np.abs(new - old).max())
+        scale = float(np.abs(new).max())
+    if not (np.isfinite(diff) and np.isfinite(scale)):
+        return bool(np.array_equal(old, new, equal_nan=True))
+    return diff <= rtol * scale
+
+
+class Spots(LeanScatter):
+    """A scatter whose spots all share the item's style, updated by :meth:`set_points`."""
+
+    def set_points(self, x, y) -> bool:
+        """Show spots at (x, y). Returns False when nothing visible changed (the same
+        number of spots at the same places, up to rounding), so nothing is repainted."""
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        data = self.data
+        if len(data) != x.size:
+            self.setData(x=x, y=y)
+            return True
+        if x.size == 0 or (nearly_equal(data["x"], x) and nearly_equal(data["y"], y)):
+            return False
+        data["x"] = x
+        data["y"] = y
+        self._moved_in_place()
+        return True

@@ -3,13 +3,8 @@
 One :class:`DragHandles` item holds every handle of a plot (stem tips, phase points, the
 complex-plane point). A drag that starts on a handle is accepted and reported through
 signals; a drag that starts elsewhere is ignored, so the ViewBox pans as usual.
-Hit-testing is vectorised in pixel space: no per-point Python loop.
-
-Both are :class:`Spots`: a scatter with one style for all its spots that is cheap to
-update many times a second — positions are written in place (pyqtgraph's ``setData``
-rebuilds every spot's style), a change below rounding noise is no change (so the item is
-not repainted), an empty one is hidden, and a handful of spots are painted symbol by
-symbol instead of through pyqtgraph's culling and fragment bookkeeping.
+Hit-testing is vectorised in pixel space: no per-point Python loop. The handles are
+:class:`~fdstudio.ui.items.scatter.Spots` (cheap to move many times a second).
 """
 
 from __future__ import annotations
@@ -17,57 +12,9 @@ from __future__ import annotations
 import numpy as np
 from PySide6.QtCore import QPointF, Qt, Signal
 
-from ..scatter import LeanScatter
+from .scatter import Spots
 
-__all__ = ["DragHandles", "Spots", "nearly_equal"]
-
-#: Up to this many spots are painted one by one (pyqtgraph's own paint spends tens of
-#: microseconds per item on culling and fragments, whatever the number of spots).
-#: Relative change below which new values are the old ones (FFT rounding is ~1e-16).
-RTOL = 1e-12
-
-
-def nearly_equal(old: np.ndarray, new: np.ndarray, rtol: float = RTOL) -> bool:
-    """Whether ``new`` is ``old`` up to rounding noise (same shape, every difference at
-    most ``rtol`` times the largest magnitude in ``new``)."""
-    old = np.asarray(old)
-    new = np.asarray(new)
-    if old.shape != new.shape:
-        return False
-    if old.size == 0:
-        return True
-    if old.size <= 4 and old.dtype.kind == new.dtype.kind == "f":  # a spot or two: no numpy
-        a, b = old.ravel().tolist(), new.ravel().tolist()
-        scale = max(abs(v) for v in b)
-        diff = max(abs(u - v) for u, v in zip(a, b, strict=True))
-        if diff == diff and scale == scale and scale != float("inf"):  # finite
-            return diff <= rtol * scale
-    with np.errstate(invalid="ignore", over="ignore"):
-        diff = float(np.abs(new - old).max())
-        scale = float(np.abs(new).max())
-    if not (np.isfinite(diff) and np.isfinite(scale)):
-        return bool(np.array_equal(old, new, equal_nan=True))
-    return diff <= rtol * scale
-
-
-class Spots(LeanScatter):
-    """A scatter whose spots all share the item's style, updated by :meth:`set_points`."""
-
-    def set_points(self, x, y) -> bool:
-        """Show spots at (x, y). Returns False when nothing visible changed (the same
-        number of spots at the same places, up to rounding), so nothing is repainted."""
-        x = np.asarray(x, dtype=float)
-        y = np.asarray(y, dtype=float)
-        data = self.data
-        if len(data) != x.size:
-            self.setData(x=x, y=y)
-            return True
-        if x.size == 0 or (nearly_equal(data["x"], x) and nearly_equal(data["y"], y)):
-            return False
-        data["x"] = x
-        data["y"] = y
-        self._moved_in_place()
-        return True
+__all__ = ["DragHandles"]
 
 
 class DragHandles(Spots):
