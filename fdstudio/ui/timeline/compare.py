@@ -14,9 +14,10 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QTimer
-from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
 
 from fdstudio.core import SettingsError
+from fdstudio.core.modes import MODES, mode_spec
 from fdstudio.model.frames import (
     DRAG_DEBOUNCE_MS,
     DRAG_LIVE_SAMPLES,
@@ -26,7 +27,7 @@ from fdstudio.model.frames import (
 )
 
 from ..theme import CROSSING_COLOR, frame_color, plot_colors
-from .controls import MODE_LABELS
+from .controls import mode_combo
 
 __all__ = ["CompareView", "mapped_frame", "default_compare_mode"]
 
@@ -86,10 +87,7 @@ class CompareView(QWidget):
         self.document = document
         self.store = frame_store(document)
         self.other = SequenceComputer(self)
-        self.mode = QComboBox()
-        for key, label in MODE_LABELS.items():
-            self.mode.addItem(label, key)
-        self.mode.setToolTip("The mode shown on the right, on the same shapes and settings")
+        self.mode = mode_combo("The mode shown on the right, on the same shapes and settings")
         self.frames = QSpinBox()
         self.frames.setRange(0, 100_000)
         self.frames.setSpecialValueText("same Q")
@@ -139,7 +137,7 @@ class CompareView(QWidget):
     def other_mode(self) -> str:
         view = self.document.view
         mode = view.get("compare_mode") or default_compare_mode(self.document.settings.mode)
-        return mode if mode in MODE_LABELS else "cast"
+        return mode if mode in MODES else "cast"
 
     def other_frames(self) -> int:
         q = int(self.document.view.get("compare_frames") or 0)
@@ -239,8 +237,8 @@ class CompareView(QWidget):
         c1 = qa is not None and q < qa.crossings.size and qa.crossings[q] > 0
         c2 = qb is not None and q2 < qb.crossings.size and qb.crossings[q2] > 0
         qq = self.other_frames()
-        self.left.show_frame(z, q / max(s.frames, 1), f"{MODE_LABELS[s.mode]} · {q}/{s.frames}",
+        self.left.show_frame(z, q / max(s.frames, 1), f"{mode_spec(s.mode).label} · {q}/{s.frames}",
                              bool(c1))
         busy = " (computing…)" if other is None and not self.other.error() else ""
         self.right.show_frame(z2, q2 / max(qq, 1),
-                              f"{MODE_LABELS[self.other_mode()]} · {q2}/{qq}{busy}", bool(c2))
+                              f"{mode_spec(self.other_mode()).label} · {q2}/{qq}{busy}", bool(c2))

@@ -4,6 +4,10 @@ Every change is one :class:`~fdstudio.model.SetSettingsCommand` (spin-box stream
 into one undo step; choices from a list do not); the widgets show ``document.settings``
 again on every ``settings_changed`` with their signals blocked, and only the parameters
 of the current mode are shown (MATH.md §4–8).
+
+The modes, their labels and tooltips, which parameters each one reads and which may run a
+casting phase all come from the table :data:`fdstudio.core.modes.MODE_TABLE`: adding a mode
+adds its combo entry here without a change to this module.
 """
 
 from __future__ import annotations
@@ -21,27 +25,49 @@ from PySide6.QtWidgets import (
 )
 
 from fdstudio.core import SettingsError
+from fdstudio.core.modes import MODE_TABLE, PHASE_MODES, mode_spec
 from fdstudio.model import SetSettingsCommand
 
 from .law_curve import DEFAULT_POINTS, LawCurveEditor
 
-__all__ = ["SettingsControls", "MODE_LABELS", "LAW_LABELS"]
+__all__ = ["SettingsControls", "LAW_LABELS", "mode_combo", "mode_tooltip", "shown_params"]
 
-MODE_LABELS = {"linear": "linear", "hfs": "HFS", "cast": "casting", "polar": "polar"}
 LAW_LABELS = {
     "uniform": "uniform", "linear": "linear (ratio r)", "ease": "ease in-out",
     "ease-in": "ease in", "ease-out": "ease out", "curve": "drawn curve",
 }
-_MODE_TIPS = {
-    "linear": "Linear: every descriptor moves in a straight line, c_q = (1−s)c_0 + s·c_Q "
-              "(eq. 3–4) — the same as moving every vertex straight.",
-    "hfs": "High-frequency substitution (§3.2): the components of highest |k| are replaced "
-           "first; d(c_0, c_q) follows the law exactly.",
-    "cast": "Casting (§3.3): low-pass the start to ν, morph the two cast shapes, then "
-            "restore the end's detail — three phases Q1, Q2, Q3.",
-    "polar": "Polar (beyond the paper): each c(k)'s amplitude and phase interpolated apart, "
-             "so rotating shapes turn instead of collapsing.",
-}
+
+
+def mode_tooltip(name: str) -> str:
+    """The tooltip of mode ``name`` from the table (its label when the row has none)."""
+    spec = mode_spec(name)
+    return spec.tooltip or spec.label
+
+
+def mode_combo(tip: str, names: tuple[str, ...] | None = None) -> QComboBox:
+    """A combo of the modes ``names`` (default: every mode in the table, in its order),
+    each entry with the table's label, its name as data, and its tooltip."""
+    box = QComboBox()
+    for name in (names if names is not None else tuple(m.name for m in MODE_TABLE)):
+        box.addItem(mode_spec(name).label, name)
+        box.setItemData(box.count() - 1, mode_tooltip(name), Qt.ItemDataRole.ToolTipRole)
+    box.setToolTip(tip)
+    return box
+
+
+def shown_params(mode: str, phase_modes: tuple[str, ...] = ()) -> frozenset[str]:
+    """The ``MorphSettings`` fields that ``mode`` reads, so the controls show only these.
+
+    A mode that runs phases (``"phase_modes"`` among its parameters) reads a parameter it
+    shares with a phase mode only when one of its phases uses that mode: casting with three
+    linear phases has no HFS order to set.
+    """
+    own = set(mode_spec(mode).params)
+    if "phase_modes" not in own:
+        return frozenset(own)
+    shared = own & {p for m in PHASE_MODES for p in mode_spec(m).params}
+    used = {p for m in phase_modes for p in mode_spec(m).params}
+    return frozenset((own - shared) | (shared & used))
 
 
 def _combo(items: dict[str, str], tip: str) -> QComboBox:
@@ -89,9 +115,7 @@ class SettingsControls(QWidget):
     def __init__(self, document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.document = document
-        self.mode = _combo(MODE_LABELS, "Interpolation mode")
-        for i, key in enumerate(MODE_LABELS):
-            self.mode.setItemData(i, _MODE_TIPS[key], Qt.ItemDataRole.ToolTipRole)
+        self.mode = mode_combo("Interpolation mode")
         self.frames = _spin(1, 100_000, "Q: the number of steps; the sequence has Q + 1 frames")
         self.law = _combo(LAW_LABELS, "Progress law s(q): how the distance budget is spent "
                                       "along the frames (MATH.md §4)")
@@ -116,10 +140,7 @@ class SettingsControls(QWidget):
         self.q3 = _spin(1, 100_000, "Q3: frames from the end's cast z'Q to the end")
         self.auto_phases = QCheckBox("auto")
         self.auto_phases.setToolTip("Q1 : Q2 : Q3 in the paper's Fig. 3 proportion 8 : 3 : 8")
-        self.phase_modes = [
-            _combo({"hfs": "HFS", "linear": "linear", "polar": "polar"}, f"Mode of phase {i + 1}")
-            for i in range(3)
-        ]
+        self.phase_modes = [mode_combo(f"Mode of phase {i + 1}", PHASE_MODES) for i in range(3)]
         same = {"": "= law", **LAW_LABELS}
         self.phase_laws = [
             _combo(same, f"Progress law of phase {i + 1} (MATH.md §8: each phase has its own; "
@@ -203,7 +224,7 @@ class SettingsControls(QWidget):
 
     def _on_mode(self, _index: int) -> None:
         mode = self.mode.currentData()
-        self._push(f"Mode: {MODE_LABELS[mode]}", merge=False, mode=mode)
+        self._push(f"Mode: {mode_spec(mode).label}", merge=False, mode=mode)
 
     def _on_frames(self, value: int) -> None:
         s = self.document.settings
@@ -281,14 +302,13 @@ class SettingsControls(QWidget):
         finally:
             for w, b in zip(widgets, blocked, strict=True):
                 w.blockSignals(b)
-        cast = s.mode == "cast"
-        uses_hfs = s.mode == "hfs" or (cast and "hfs" in s.phase_modes)
+        shown = shown_params(s.mode, s.phase_modes)
         self._f_ratio.setVisible(s.law == "linear")
         self._f_curve.setVisible(s.law == "curve")
-        self._f_order.setVisible(uses_hfs)
-        self._f_alpha.setVisible(uses_hfs)
-        self._f_nu.setVisible(cast)
-        self._f_phases.setVisible(cast)
-        self._f_phase_modes.setVisible(cast)
-        self._f_phase_laws.setVisible(cast)
-        self.mode.setToolTip(_MODE_TIPS[s.mode])
+        self._f_order.setVisible("order" in shown)
+        self._f_alpha.setVisible("alpha" in shown)
+        self._f_nu.setVisible("nu" in shown)
+        self._f_phases.setVisible("phases" in shown)
+        self._f_phase_modes.setVisible("phase_modes" in shown)
+        self._f_phase_laws.setVisible("phase_laws" in shown)
+        self.mode.setToolTip(mode_tooltip(s.mode))
