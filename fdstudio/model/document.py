@@ -16,6 +16,8 @@ from PySide6.QtGui import QUndoStack
 from fdstudio import core
 from fdstudio.core import MorphSettings
 
+from .view_state import ViewState
+
 __all__ = ["SHAPES", "Document", "other"]
 
 SHAPES = ("start", "end")
@@ -46,7 +48,9 @@ class Document(QObject):
     - ``selected_k_changed(k)`` — the selected frequency changed.
     - ``document_reset()`` — everything was replaced (New, Open, recovery).
     - ``path_changed(path)`` — the file the document is saved to changed.
-    - ``view_changed()`` — the stored view state (grid, ghost, …) changed.
+    - ``view_changed(name)`` — the field ``name`` of the saved :class:`ViewState` changed
+      (once per field that really changed).
+    - ``filter_preview_changed()`` — the transient filter preview changed (not saved).
     - ``preview_started(which)`` / ``preview_ended(which)`` — a drag of ``which`` began
       (its moves arrive through :meth:`preview_shape` at mouse rate) / ended (released,
       cancelled or abandoned). Caches that are costly to refresh wait for the drag to
@@ -61,7 +65,8 @@ class Document(QObject):
     selected_k_changed = Signal(int)
     document_reset = Signal()
     path_changed = Signal(str)
-    view_changed = Signal()
+    view_changed = Signal(str)
+    filter_preview_changed = Signal()
     preview_started = Signal(str)
     preview_ended = Signal(str)
 
@@ -81,7 +86,8 @@ class Document(QObject):
         self._settings = settings or MorphSettings()
         self._frame = 0
         self._selected_k = 2
-        self._view: dict[str, Any] = {}
+        self._view = ViewState()
+        self._filter_preview: tuple[str, int] | None = None
         self._path = ""
         self._previews: set[str] = set()
         z0 = core.preset("star:5") if start is None else core.clean(start)
@@ -123,9 +129,15 @@ class Document(QObject):
         return bool(self._previews)
 
     @property
-    def view(self) -> dict[str, Any]:
-        """View state saved with the project (grid, ghost, ranges …); a copy."""
-        return dict(self._view)
+    def view(self) -> ViewState:
+        """The view choices saved with the project (grid, ghost, onion, compare …)."""
+        return self._view
+
+    @property
+    def filter_preview(self) -> tuple[str, int] | None:
+        """The filter previewed now, ``("nu", ν)`` or ``("keep", n)``, or None. Transient:
+        never saved, cleared when the document is replaced."""
+        return self._filter_preview
 
     def descriptors(self, which: str | None = None) -> np.ndarray:
         """c = fft(z)/N of ``which`` (cached, read-only)."""
@@ -271,12 +283,26 @@ class Document(QObject):
             self._selected_k = k
             self.selected_k_changed.emit(k)
 
-    def set_view(self, **values: Any) -> None:
-        """Update stored view state (not an undoable edit)."""
-        changed = {k: v for k, v in values.items() if self._view.get(k) != v}
-        if changed:
-            self._view.update(changed)
-            self.view_changed.emit()
+    def set_view(self, **fields: Any) -> None:
+        """Change view fields (not an undoable edit); ``view_changed(name)`` once for each
+        field that really changed. ``ValueError`` for an unknown field or a bad value."""
+        self._replace_view(self._view.replace(**fields))
+
+    def _replace_view(self, view: ViewState) -> None:
+        old, self._view = self._view, view
+        for name in old.changed_fields(view):
+            self.view_changed.emit(name)
+
+    def set_filter_preview(self, preview: tuple[str, int] | None) -> None:
+        """Preview a filter (``("nu", ν)`` low-pass, ``("keep", n)`` largest n) or none."""
+        if preview is not None:
+            kind, value = preview
+            if kind not in ("nu", "keep"):
+                raise ValueError(f"unknown filter preview {kind!r}; choose nu or keep")
+            preview = (str(kind), int(value))
+        if preview != self._filter_preview:
+            self._filter_preview = preview
+            self.filter_preview_changed.emit()
 
     def set_path(self, path: str) -> None:
         if path != self._path:
@@ -305,7 +331,7 @@ class Document(QObject):
             "settings": self._settings,
             "frame": self._frame,
             "selected_k": self._selected_k,
-            "view": dict(self._view),
+            "view": self._view.to_dict(),
         }
 
     def load_state(self, state: dict[str, Any], path: str = "") -> None:
@@ -324,7 +350,10 @@ class Document(QObject):
         self._active = state.get("active", "start") if state.get("active") in SHAPES else "start"
         self._frame = int(min(max(int(state.get("frame", 0)), 0), settings.frames))
         self._selected_k = int(state.get("selected_k", 2))
-        self._view = dict(state.get("view", {}))
+        view = state.get("view")
+        old_view, had_preview = self._view, self._filter_preview is not None
+        self._view = view if isinstance(view, ViewState) else ViewState.from_dict(view or {})
+        self._filter_preview = None  # transient: a replaced document previews nothing
         for which in sorted(self._previews):  # a drag under way is abandoned
             self.end_preview(which)
         self._cache.clear()
@@ -340,3 +369,7 @@ class Document(QObject):
         self.frame_changed.emit(self._frame)
         self.selected_k_changed.emit(self._selected_k)
         self.active_changed.emit(self._active)
+        for name in old_view.changed_fields(self._view):  # every pane hears of the view
+            self.view_changed.emit(name)
+        if had_preview:
+            self.filter_preview_changed.emit()

@@ -111,7 +111,7 @@ class ExportDialog(QDialog):
         self.step = self._spin(1, max(frames, 1), 1, "Export every n-th frame")
         self.fps = QDoubleSpinBox()
         self.fps.setRange(0.5, 120)
-        self.fps.setValue(float(document.view.get("fps", 12.0)))
+        self.fps.setValue(document.view.fps)
         self.fps.setToolTip("Frames per second of the GIF or video")
         self.fixed_view = QCheckBox("one view for all frames")
         self.fixed_view.setChecked(True)

@@ -91,7 +91,7 @@ def test_view_choices_emit_only_on_change(document, signal_log):
     assert names(signal_log) == ["active_changed", "frame_changed", "frame_changed",
                                  "selected_k_changed", "view_changed", "path_changed"]
     assert document.frame == document.settings.frames
-    assert document.view == {"grid": True}
+    assert document.view.grid is True
 
 
 def test_set_active_refuses_unknown(document):
@@ -126,7 +126,7 @@ def test_state_round_trip_and_reset(document, signal_log):
     other.load_state(state, "/tmp/p.fdstudio")
     for w in SHAPES:
         np.testing.assert_array_equal(other.shape(w), document.shape(w))
-    assert other.view == {"ghost": False}
+    assert other.view.ghost is False
     assert other.path == "/tmp/p.fdstudio"
     assert other.undo_stack.count() == 0 and other.undo_stack.isClean()
     signal_log.clear()

@@ -433,7 +433,7 @@ def test_active_shape_has_the_handles(editor, document):
 def test_ghost_and_grid_follow_the_view_state(editor, document):
     assert editor.shapes["end"].curve.isVisible()
     editor.ghost_action.trigger()
-    assert document.view["ghost"] is False
+    assert document.view.ghost is False
     assert not editor.shapes["end"].curve.isVisible()
     document.set_view(ghost=True, grid=True)
     assert editor.shapes["end"].curve.isVisible()
@@ -461,7 +461,7 @@ def test_hover_reports_the_vertex(editor, document, qtbot):
 def test_store_and_restore_view_range(editor, document):
     editor.view_box.setRange(xRange=(-3, 3), yRange=(-3, 3), padding=0)
     editor.store_view()
-    r = document.view["curve_range"]
+    r = document.view.curve_range
     state = document.state()
     editor.fit()
     document.load_state(state)

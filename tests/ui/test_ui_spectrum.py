@@ -386,7 +386,7 @@ def test_ranges_log_units_c0_ghost_through_the_view(pane, fig1e_doc):
     doc, plots = fig1e_doc, pane.plots
     pane.range_box.setCurrentIndex(pane.range_box.findData("4"))
     settle()
-    assert doc.view["spectrum_range"] == "4"
+    assert doc.view.spectrum_range == "4"
     assert plots.shown_keys().tolist() == [-4, -3, -2, -1, 1, 2, 3, 4]
     pane.action("range_all").trigger()
     settle()
@@ -398,11 +398,11 @@ def test_ranges_log_units_c0_ghost_through_the_view(pane, fig1e_doc):
     checked = [n for n in ("4", "16", "64", "all") if pane.action(f"range_{n}").isChecked()]
     assert checked == ["64"]
     pane.log_box.setChecked(True)
-    assert doc.view["spectrum_log"] and pane.action("log").isChecked()
+    assert doc.view.spectrum_log and pane.action("log").isChecked()
     pane.unit_box.setCurrentIndex(1)
     assert plots.sel_phase.data["y"][0] == pytest.approx(-np.pi / 2)
     pane.action("show_c0").trigger()
-    assert not doc.view["spectrum_show_c0"] and not pane.c0_label.isVisible()
+    assert not doc.view.spectrum_show_c0 and not pane.c0_label.isVisible()
     assert not plots.ghost_stems.isVisible()
     pane.ghost_box.setChecked(True)
     assert plots.ghost_stems.isVisible()
@@ -441,13 +441,13 @@ def test_lowpass_apply_equals_core_lowpass(pane, fig1e_doc):
     c = doc.descriptors("start").copy()
     pane.show_tab("filters")
     pane.filters.nu_spin.setValue(4)
-    assert doc.view["filter_preview_nu"] == 4
+    assert doc.filter_preview == ("nu", 4)
     assert pane.plots.nu_lines[0].isVisible()
     pane.filters.nu_apply.click()
     assert doc.undo_stack.undoText() == "Low-pass ν = 4"
     np.testing.assert_array_equal(doc.shape("start"), core.synthesize(core.lowpass(c, 4)))
     pane.filters.keep_spin.setValue(3)
-    assert doc.view["filter_preview_keep"] == 3 and doc.view["filter_preview_nu"] is None
+    assert doc.filter_preview == ("keep", 3)
     pane.filters.keep_apply.click()
     c4 = core.lowpass(c, 4)
     np.testing.assert_array_equal(
@@ -455,7 +455,7 @@ def test_lowpass_apply_equals_core_lowpass(pane, fig1e_doc):
             core.synthesize(c4)), 3)))
     assert doc.undo_stack.count() == 2
     pane.show_tab("coefficient")
-    assert doc.view["filter_preview_nu"] is None and doc.view["filter_preview_keep"] is None
+    assert doc.filter_preview is None
 
 
 def test_menu_actions_have_help_and_work(pane, fig1e_doc, monkeypatch):

@@ -100,24 +100,24 @@ def test_set_visible(overlay, doc):
     assert overlay.marker_count() == 14
 
 
-def test_filter_preview_is_drawn_from_the_view_state(overlay, doc):
+def test_filter_preview_is_drawn_from_the_document(overlay, doc):
     z0 = np.array(doc.shape())
     assert not overlay.preview.isVisible()
-    doc.set_view(filter_preview_nu=3)
+    doc.set_filter_preview(("nu", 3))
     x, y = overlay.preview.getData()
     want = core.synthesize(core.lowpass(doc.descriptors(), 3))
     assert np.allclose(x[:-1] + 1j * y[:-1], want)
-    doc.set_view(filter_preview_nu=None, filter_preview_keep=2)
+    doc.set_filter_preview(("keep", 2))
     x, y = overlay.preview.getData()
     assert np.allclose(x[:-1] + 1j * y[:-1], core.synthesize(core.keep_largest(
         doc.descriptors(), 2)))
-    doc.set_view(filter_preview_keep=None)
+    doc.set_filter_preview(None)
     assert not overlay.preview.isVisible()
     assert np.array_equal(doc.shape(), z0)  # a preview never changes the document
 
 
 def test_pane_and_overlay_through_the_document(qtbot, doc, pg_fast_drags):
-    """The pane's filter tab drives the overlay's preview via document.view only."""
+    """The pane's filter tab drives the overlay's preview via the document only."""
     from fdstudio.ui.overlays.teaching import TeachingOverlay
     from fdstudio.ui.spectrum import SpectrumEditor
 

@@ -279,11 +279,11 @@ def test_next_frame_rule(loop, pingpong, walk, stops):
 
 def test_loop_and_fps_are_view_state(pane, document):
     pane.loop_action.setChecked(False)
-    assert document.view["loop"] is False and not pane.player.loop
+    assert document.view.loop is False and not pane.player.loop
     pane.fps.setValue(24.0)
-    assert document.view["fps"] == 24.0 and pane.player.fps == 24.0
+    assert document.view.fps == 24.0 and pane.player.fps == 24.0
     pane.onion.setValue(4)
-    assert document.view["onion"] == 4
+    assert document.view.onion == 4
     assert document.undo_stack.count() == 0  # view choices are not edits
 
 
@@ -331,7 +331,7 @@ def test_menu_actions(pane, document):
     acts["Next Frame"].trigger()
     assert document.frame == 1
     acts["Compare Modes"].trigger()
-    assert document.view["compare"] is True and pane.compare.isVisible()
+    assert document.view.compare is True and pane.compare.isVisible()
     acts["Compare Modes"].trigger()
     assert not pane.compare.isVisible()
 

@@ -147,7 +147,7 @@ def test_compare_plays_the_other_mode_in_sync(document, qtbot):
     # another mode
     view.mode.setCurrentIndex(view.mode.findData("linear"))
     view.mode.activated.emit(view.mode.currentIndex())
-    assert document.view["compare_mode"] == "linear"
+    assert document.view.compare_mode == "linear"
     s2 = document.settings.replace(mode="linear", frames=38)
     np.testing.assert_allclose(view.other.frames(),
                                core.interpolate(a, b, 38, "linear",
@@ -177,7 +177,7 @@ def test_pane_compare_toggle(document, qtbot):
     pane.show()
     assert not pane.compare.isVisible()
     pane.compare_action.setChecked(True)
-    assert pane.compare.isVisible() and document.view["compare"] is True
+    assert pane.compare.isVisible() and document.view.compare is True
     document.set_frame(5)
     assert view_title(pane.compare.right).startswith("casting · 5/19")
     assert frame_store(document).frames() is not None

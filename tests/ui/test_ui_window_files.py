@@ -91,8 +91,34 @@ def test_save_then_open_round_trip(window, make_window, tmp_path, monkeypatch):
     for w in ("start", "end"):
         np.testing.assert_array_equal(d2.shape(w), doc.shape(w))
     assert (d2.settings, d2.active, d2.frame) == (doc.settings, "end", 5)
-    assert d2.view["grid"] is True and "curve_range" in d2.view
+    assert d2.view.grid is True and d2.view.curve_range is not None
     assert other.windowTitle() == "work.fdstudio — FD Studio"
+
+
+def test_saved_view_comes_back_in_every_pane(window, make_window, tmp_path, qtbot):
+    """Onion skin, compare view, selected frequency and the spectrum's choices survive a
+    save and an open, in the panes and not only in the document."""
+    doc = window.document
+    doc.set_selected_k(7)
+    doc.set_view(onion=5, compare=True, compare_mode="polar", compare_frames=9,
+                 spectrum_log=True, spectrum_range="4", loop=False)
+    path = tmp_path / "view.fdstudio"
+    assert window.files.save_as(path)
+    saved = json.loads(path.read_text())["view"]
+    assert (saved["onion"], saved["compare"], saved["compare_mode"]) == (5, True, "polar")
+    other = make_window()
+    other.show()
+    qtbot.waitExposed(other)
+    assert other.files.open_path(path, ask=False)
+    d2, tl, sp = other.document, other.timeline, other.spectrum
+    assert (d2.view.onion, d2.view.compare, d2.view.compare_mode) == (5, True, "polar")
+    assert d2.selected_k == 7 and sp.selected_k() == 7
+    assert tl.onion.value() == 5 and other.overlays["onion"].onion_count() == 5
+    assert tl.compare_action.isChecked() and tl.compare.isVisible()
+    assert tl.compare.mode.currentData() == "polar" and tl.compare.frames.value() == 9
+    assert not tl.loop_action.isChecked() and not tl.player.loop
+    assert sp.log_box.isChecked() and sp.range_box.currentData() == "4"
+    assert sp.plots.shown_keys().tolist() == [-4, -3, -2, -1, 1, 2, 3, 4]
 
 
 def test_save_writes_to_the_current_path(window, tmp_path):

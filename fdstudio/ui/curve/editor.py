@@ -145,10 +145,10 @@ class CurveEditor(EditorActions, QWidget):
         self.set_selection(np.zeros(0, dtype=np.int64))
 
     def grid_shown(self) -> bool:
-        return bool(self.document.view.get("grid", False))
+        return self.document.view.grid
 
     def ghost_shown(self) -> bool:
-        return bool(self.document.view.get("ghost", True))
+        return self.document.view.ghost
 
     # -- snapping ------------------------------------------------------------------
     def grid_steps(self) -> tuple[float, float]:
@@ -334,10 +334,11 @@ class CurveEditor(EditorActions, QWidget):
     def store_view(self) -> None:
         """Save the visible range into the document's view state (before a save)."""
         (x0, x1), (y0, y1) = self.view_box.viewRange()
-        self.document.set_view(curve_range=[[x0, x1], [y0, y1]])
+        if x1 > x0 and y1 > y0 and np.isfinite([x0, x1, y0, y1]).all():
+            self.document.set_view(curve_range=((float(x0), float(x1)), (float(y0), float(y1))))
 
     def _restore_range(self) -> None:
-        r = self.document.view.get("curve_range")
+        r = self.document.view.curve_range
         try:
             (x0, x1), (y0, y1) = r
             if not all(np.isfinite([x0, x1, y0, y1])) or x1 <= x0 or y1 <= y0:
@@ -392,7 +393,7 @@ class CurveEditor(EditorActions, QWidget):
         self._update_ghost()
         self._update_legend()
 
-    def _on_view_changed(self) -> None:
+    def _on_view_changed(self, _name: str = "") -> None:
         grid = self.grid_shown()
         self.plot_item.showGrid(x=grid, y=grid, alpha=0.25)
         for a, on in ((self.grid_action, grid), (self.ghost_action, self.ghost_shown())):

@@ -3,7 +3,7 @@
 Draws ``document.sequence()[document.frame]`` (through the shared frame store, so a large
 sequence computed off-thread never blocks a repaint) in the frame's colour — the start
 hue at q = 0 turning into the end hue at q = Q — and the ``n`` frames before and after
-it, fading with their distance. ``n`` is ``document.view["onion"]`` (the timeline's
+it, fading with their distance. ``n`` is ``document.view.onion`` (the timeline's
 onion control sets it). A frame change only updates the data of a few curve items.
 
 Cost during edits: a drag previews a new shape on every mouse move, and each new sequence
@@ -28,9 +28,8 @@ from fdstudio.model.frames import frame_store
 from fdstudio.ui.items.screen import to_pixels, visible_polyline
 from fdstudio.ui.theme import LARGE_N, frame_color
 
-__all__ = ["OnionSkinOverlay", "DEFAULT_ONION", "THROTTLE_MS"]
+__all__ = ["OnionSkinOverlay", "THROTTLE_MS"]
 
-DEFAULT_ONION = 2
 _Z = 15
 #: Most vertices an onion-skin ghost is drawn with: faint context needs no more at any
 #: editor size, and it keeps scrubbing a 4096-vertex sequence cheap. The current frame
@@ -94,7 +93,7 @@ class OnionSkinOverlay(QObject):
 
     def onion_count(self) -> int:
         """Frames drawn before and after the current one."""
-        return max(int(self.document.view.get("onion", DEFAULT_ONION)), 0)
+        return self.document.view.onion
 
     def set_visible(self, visible: bool) -> None:
         """Show or hide the current frame and its onion skin."""
@@ -112,7 +111,7 @@ class OnionSkinOverlay(QObject):
             self.plot_item.removeItem(item)
         self.ghosts = []
 
-    def _on_view_changed(self) -> None:
+    def _on_view_changed(self, _name: str = "") -> None:
         count = self.onion_count()
         if count != self._count:
             self._count = count

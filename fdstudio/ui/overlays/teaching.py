@@ -76,7 +76,7 @@ class TeachingOverlay:
         document.active_changed.connect(self._redraw)
         document.selected_k_changed.connect(self._redraw)
         document.document_reset.connect(self._redraw)
-        document.view_changed.connect(self._redraw)
+        document.filter_preview_changed.connect(self._redraw)
         self._redraw()
 
     # -- public ---------------------------------------------------------------------
@@ -143,15 +143,15 @@ class TeachingOverlay:
         self.markers.set_points(self._points.real, self._points.imag)
 
     def _draw_preview(self) -> None:
-        view = self.document.view
-        nu, keep = view.get("filter_preview_nu"), view.get("filter_preview_keep")
-        if nu is None and keep is None:
+        preview = self.document.filter_preview
+        if preview is None:
             if self.preview.isVisible() or self.preview.xData is None or self.preview.xData.size:
                 self.preview.setData([], [])
                 self.preview.hide()
             return
         c = self.document.descriptors()
-        kept = core.lowpass(c, int(nu)) if nu is not None else core.keep_largest(c, int(keep))
+        kind, value = preview
+        kept = core.lowpass(c, value) if kind == "nu" else core.keep_largest(c, value)
         z = core.synthesize(kept)
         z = np.append(z, z[:1])
         self.preview.setPen(pg.mkPen(shape_color(self.document.active), width=2,

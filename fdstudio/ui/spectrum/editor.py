@@ -4,7 +4,9 @@
 in the complex plane with exact fields, filters and epicycles. Gestures become commands
 on ``document.undo_stack``; drags preview through ``document.preview_shape`` and push one
 command at release (architecture.md). It redraws only from the Document's signals and
-never talks to another pane; its display choices live in ``document.view``.
+never talks to another pane; its display choices live in ``document.view`` (a
+:class:`~fdstudio.model.view_state.ViewState`), its filter preview in
+``document.filter_preview`` (transient, not saved).
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from PySide6.QtWidgets import (
 from fdstudio.core.teaching import format_k, frequency_bounds, frequency_sentence
 from fdstudio.model import Document
 from fdstudio.model.document import other
+from fdstudio.model.view_state import SPECTRUM_RANGES
 
 from . import menu
 from .complex_view import ComplexPlaneView
@@ -35,18 +38,11 @@ from .filters import FilterPanel
 from .inspector import CoefficientInspector
 from .plots import SpectrumPlots
 
-__all__ = ["SpectrumEditor", "RANGES", "VIEW_DEFAULTS", "NUDGE_AMPLITUDE", "NUDGE_PHASE_DEG"]
+__all__ = ["SpectrumEditor", "VIEW_FIELDS", "NUDGE_AMPLITUDE", "NUDGE_PHASE_DEG"]
 
-#: Quick k ranges (half-widths); "all" shows every frequency.
-RANGES = ("4", "16", "64", "all")
-#: The pane's display choices, stored in ``document.view`` (saved with the project).
-VIEW_DEFAULTS = {
-    "spectrum_log": False,
-    "spectrum_degrees": True,
-    "spectrum_show_c0": True,
-    "spectrum_ghost": False,
-    "spectrum_range": "16",
-}
+#: The pane's display choices: fields of the document's saved view state.
+VIEW_FIELDS = ("spectrum_log", "spectrum_degrees", "spectrum_show_c0", "spectrum_ghost",
+               "spectrum_range")
 
 PUSH_PULL_HELP = (
     "<b>Spectrum: push and pull the circle.</b><br>Each stem is one Fourier descriptor "
@@ -94,7 +90,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
 
         # -- controls row
         self.range_box = QComboBox()
-        for r in RANGES:
+        for r in SPECTRUM_RANGES:
             self.range_box.addItem("all" if r == "all" else f"±{r}", r)
         self.range_box.setToolTip("Quick k range of the plots (wheel zooms, drag pans).")
         self.range_box.setWhatsThis("Range: show k from −r to r, or every frequency of the "
@@ -207,7 +203,9 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         document.selected_k_changed.connect(self._on_selected_k_changed)
         document.document_reset.connect(self._on_document_reset)
         document.view_changed.connect(self._on_view_changed)
+        document.filter_preview_changed.connect(self._on_filter_preview_changed)
         self._apply_view(force=True)
+        self._on_filter_preview_changed()
         self._refresh_all()
 
     # == reading =====================================================================
@@ -226,7 +224,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         return int(min(max(self.document.selected_k, lo), hi))
 
     def _view_value(self, key: str):
-        return self.document.view.get(key, VIEW_DEFAULTS.get(key))
+        return getattr(self.document.view, key)
 
     # == document → view ================================================================
     def _on_shape_changed(self, which: str) -> None:
@@ -250,13 +248,19 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self._apply_view(force=True)
         self._refresh_all()
 
-    def _on_view_changed(self) -> None:
+    def _on_view_changed(self, _name: str = "") -> None:
         self._apply_view()
+
+    def _on_filter_preview_changed(self) -> None:
+        preview = self.document.filter_preview
+        nu = preview[1] if preview is not None and preview[0] == "nu" else None
+        if ("filter_nu", nu) not in self._applied.items():
+            self._applied["filter_nu"] = nu
+            self.plots.set_filter_nu(nu)
 
     def _apply_view(self, force: bool = False) -> None:
         """Apply the display choices stored in ``document.view`` (only those that changed)."""
-        view = {key: self._view_value(key) for key in VIEW_DEFAULTS}
-        view["filter_preview_nu"] = self.document.view.get("filter_preview_nu")
+        view = {key: self._view_value(key) for key in VIEW_FIELDS}
         changed = {k: v for k, v in view.items() if force or self._applied.get(k) != v}
         if not changed:
             return
@@ -287,8 +291,6 @@ class SpectrumEditor(CoefficientEdits, QWidget):
             self._update_ghost()
         if "spectrum_range" in changed:
             self._apply_range()
-        if "filter_preview_nu" in changed:
-            self.plots.set_filter_nu(view["filter_preview_nu"])
         if not force:
             self._update_selection()
 
@@ -480,9 +482,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         choice = None
         if self.isVisible() and self.tabs.currentWidget() is self.filters:
             choice = self.filters.preview()
-        nu = choice[1] if choice and choice[0] == "nu" else None
-        keep = choice[1] if choice and choice[0] == "keep" else None
-        self.document.set_view(filter_preview_nu=nu, filter_preview_keep=keep)
+        self.document.set_filter_preview(choice)
 
     def show_tab(self, name: str) -> None:
         """Bring a tab forward: ``"coefficient"``, ``"filters"`` or ``"epicycles"``."""
@@ -496,4 +496,4 @@ class SpectrumEditor(CoefficientEdits, QWidget):
 
     def hideEvent(self, ev) -> None:  # noqa: N802
         super().hideEvent(ev)
-        self.document.set_view(filter_preview_nu=None, filter_preview_keep=None)
+        self.document.set_filter_preview(None)

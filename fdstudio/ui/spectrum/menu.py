@@ -12,6 +12,7 @@ from PySide6.QtGui import QAction, QActionGroup
 from PySide6.QtWidgets import QInputDialog
 
 from fdstudio import core
+from fdstudio.model.view_state import SPECTRUM_RANGES
 
 if TYPE_CHECKING:  # pragma: no cover
     from .editor import SpectrumEditor
@@ -36,7 +37,6 @@ def _separator(editor) -> QAction:
 
 def build_actions(editor: SpectrumEditor) -> dict[str, QAction]:
     """Every Frequency-menu action by name, in menu order."""
-    from .editor import RANGES
 
     doc = editor.document
     acts: dict[str, QAction] = {}
@@ -57,7 +57,7 @@ def build_actions(editor: SpectrumEditor) -> dict[str, QAction]:
     acts["sep1"] = _separator(editor)
     group = QActionGroup(editor)
     group.setExclusive(True)
-    for r in RANGES:
+    for r in SPECTRUM_RANGES:
         label = "Range: all frequencies" if r == "all" else f"Range: k = ±{r}"
         a = _action(editor, label, f"Show {'every k' if r == 'all' else f'k from −{r} to {r}'} "
                     "in the spectrum plots.", checkable=True)

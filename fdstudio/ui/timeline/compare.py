@@ -17,7 +17,7 @@ from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
 
 from fdstudio.core import SettingsError
-from fdstudio.core.modes import MODES, mode_spec
+from fdstudio.core.modes import mode_spec
 from fdstudio.model.frames import (
     DRAG_DEBOUNCE_MS,
     DRAG_LIVE_SAMPLES,
@@ -25,6 +25,7 @@ from fdstudio.model.frames import (
     frame_store,
     sequence_samples,
 )
+from fdstudio.model.view_state import MAX_COMPARE_FRAMES
 
 from ..theme import CROSSING_COLOR, frame_color, plot_colors
 from .controls import mode_combo
@@ -89,7 +90,7 @@ class CompareView(QWidget):
         self.other = SequenceComputer(self)
         self.mode = mode_combo("The mode shown on the right, on the same shapes and settings")
         self.frames = QSpinBox()
-        self.frames.setRange(0, 100_000)
+        self.frames.setRange(0, MAX_COMPARE_FRAMES)
         self.frames.setSpecialValueText("same Q")
         self.frames.setKeyboardTracking(False)
         self.frames.setToolTip("Q of the right-hand sequence (same Q: frame for frame; "
@@ -135,12 +136,10 @@ class CompareView(QWidget):
 
     # -- settings of the right-hand side -----------------------------------------
     def other_mode(self) -> str:
-        view = self.document.view
-        mode = view.get("compare_mode") or default_compare_mode(self.document.settings.mode)
-        return mode if mode in MODES else "cast"
+        return self.document.view.compare_mode or default_compare_mode(self.document.settings.mode)
 
     def other_frames(self) -> int:
-        q = int(self.document.view.get("compare_frames") or 0)
+        q = self.document.view.compare_frames
         return q if q > 0 else self.document.settings.frames
 
     def other_settings(self):
@@ -151,12 +150,12 @@ class CompareView(QWidget):
             changes["phases"] = None
         return s.replace(**changes)
 
-    def _on_view_changed(self) -> None:
+    def _on_view_changed(self, _name: str = "") -> None:
         for w in (self.mode, self.frames):
             w.blockSignals(True)
         i = self.mode.findData(self.other_mode())
         self.mode.setCurrentIndex(max(i, 0))
-        self.frames.setValue(int(self.document.view.get("compare_frames") or 0))
+        self.frames.setValue(self.document.view.compare_frames)
         for w in (self.mode, self.frames):
             w.blockSignals(False)
         self._recompute()

@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
 )
 
 from fdstudio.model.frames import frame_store
+from fdstudio.model.view_state import FPS_RANGE, MAX_ONION
 
 from .compare import CompareView
 from .contact_sheet import ContactSheet
@@ -34,7 +35,6 @@ from .plots import TimelinePlots
 
 __all__ = ["TimelinePane"]
 
-DEFAULT_ONION = 2
 
 
 class TimelinePane(QWidget):
@@ -59,13 +59,13 @@ class TimelinePane(QWidget):
         self.frame_label.setMinimumWidth(92)
         self.frame_label.setToolTip("The frame shown in the curve editor, of Q")
         self.fps = QDoubleSpinBox()
-        self.fps.setRange(0.5, 120.0)
+        self.fps.setRange(*FPS_RANGE)
         self.fps.setDecimals(1)
         self.fps.setSuffix(" fps")
         self.fps.setKeyboardTracking(False)
         self.fps.setToolTip("Playback speed, frames per second")
         self.onion = QSpinBox()
-        self.onion.setRange(0, 30)
+        self.onion.setRange(0, MAX_ONION)
         self.onion.setPrefix("onion ±")
         self.onion.setToolTip("Onion skin: frames drawn, fading, before and after the current "
                               "one in the curve editor")
@@ -227,13 +227,13 @@ class TimelinePane(QWidget):
         self.scrubber.blockSignals(False)
         self._on_frame_changed(self.document.frame)
 
-    def _on_view_changed(self) -> None:
+    def _on_view_changed(self, _name: str = "") -> None:
         view = self.document.view
         p = self.player
-        p.loop = bool(view.get("loop", True))
-        p.pingpong = bool(view.get("pingpong", False))
-        p.set_fps(float(view.get("fps", 12.0)))
-        compare = bool(view.get("compare", False))
+        p.loop = view.loop
+        p.pingpong = view.pingpong
+        p.set_fps(view.fps)
+        compare = view.compare
         widgets = (self.loop_action, self.pingpong_action, self.compare_action, self.fps,
                    self.onion)
         blocked = [w.blockSignals(True) for w in widgets]
@@ -241,7 +241,7 @@ class TimelinePane(QWidget):
         self.pingpong_action.setChecked(p.pingpong)
         self.compare_action.setChecked(compare)
         self.fps.setValue(p.fps)
-        self.onion.setValue(int(view.get("onion", DEFAULT_ONION)))
+        self.onion.setValue(view.onion)
         for w, b in zip(widgets, blocked, strict=True):
             w.blockSignals(b)
         if self.compare.isVisibleTo(self) != compare:
