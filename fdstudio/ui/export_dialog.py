@@ -41,6 +41,7 @@ from PySide6.QtWidgets import (
 from fdstudio.io import export as ex
 from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
 from fdstudio.io.frame_render import Style
+from fdstudio.model.frames import frame_store
 
 __all__ = ["ExportDialog", "run_export", "perform_export"]
 
@@ -112,7 +113,7 @@ class ExportDialog(QDialog):
         self.step = self._spin(1, max(frames, 1), 1, "Export every n-th frame")
         self.fps = QDoubleSpinBox()
         self.fps.setRange(0.5, 120)
-        self.fps.setValue(float(document.view.get("fps", 12.0)))
+        self.fps.setValue(document.view.fps)
         self.fps.setToolTip("Frames per second of the GIF or video")
         self.fixed_view = QCheckBox("one view for all frames")
         self.fixed_view.setChecked(True)
@@ -299,12 +300,7 @@ class ExportDialog(QDialog):
 
 
 def _frames(document):
-    try:
-        from fdstudio.ui.timeline.frames import frame_store
-
-        z = frame_store(document).frames()
-    except ImportError:  # pragma: no cover
-        z = None
+    z = frame_store(document).frames()
     return document.sequence() if z is None else z
 
 

@@ -10,8 +10,8 @@ from PySide6.QtCore import QPoint, Qt
 from fdstudio import core
 from fdstudio.core import MorphSettings
 from fdstudio.model import Document, SetSettingsCommand
-from fdstudio.ui.timeline import TimelinePane, frame_store
-from fdstudio.ui.timeline.frames import SequenceComputer
+from fdstudio.model.frames import SequenceComputer, frame_store
+from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline.player import next_frame
 
 
@@ -279,11 +279,11 @@ def test_next_frame_rule(loop, pingpong, walk, stops):
 
 def test_loop_and_fps_are_view_state(pane, document):
     pane.loop_action.setChecked(False)
-    assert document.view["loop"] is False and not pane.player.loop
+    assert document.view.loop is False and not pane.player.loop
     pane.fps.setValue(24.0)
-    assert document.view["fps"] == 24.0 and pane.player.fps == 24.0
+    assert document.view.fps == 24.0 and pane.player.fps == 24.0
     pane.onion.setValue(4)
-    assert document.view["onion"] == 4
+    assert document.view.onion == 4
     assert document.undo_stack.count() == 0  # view choices are not edits
 
 
@@ -331,7 +331,7 @@ def test_menu_actions(pane, document):
     acts["Next Frame"].trigger()
     assert document.frame == 1
     acts["Compare Modes"].trigger()
-    assert document.view["compare"] is True and pane.compare.isVisible()
+    assert document.view.compare is True and pane.compare.isVisible()
     acts["Compare Modes"].trigger()
     assert not pane.compare.isVisible()
 
