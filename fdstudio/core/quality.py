@@ -36,6 +36,8 @@ __all__ = [
 _CHUNK = 1 << 21
 #: Frames processed at once by the vectorised per-frame measures.
 _FRAME_CHUNK = 64
+#: Edges of one sweep of :func:`crossing_counts`: small frames are grouped up to this many.
+_GROUP_EDGES = 4096
 
 
 def _frames(frames) -> np.ndarray:
@@ -80,55 +82,13 @@ def self_intersections(z) -> int:
 
     Candidate pairs come from a sweep along x: with edges sorted by their smallest x,
     edge p can only meet the edges after it whose smallest x does not pass p's largest
-    x (one ``searchsorted``); those are then filtered by y-overlap and tested exactly.
+    x (one ``searchsorted``); those are then filtered by y-overlap and tested exactly
+    (:func:`crossing_counts` of one frame).
     """
     z = np.asarray(z, dtype=complex).ravel()
-    n = z.size
-    if n < 4:
+    if z.size < 4:
         return 0
-    a = z
-    b = np.roll(z, -1)
-    x0 = np.minimum(a.real, b.real)
-    x1 = np.maximum(a.real, b.real)
-    y0 = np.minimum(a.imag, b.imag)
-    y1 = np.maximum(a.imag, b.imag)
-    order = np.argsort(x0, kind="stable")
-    xs = x0[order]
-    end = np.searchsorted(xs, x1[order], side="right")
-    counts = np.maximum(end - np.arange(1, n + 1), 0)
-    if not counts.any():
-        return 0
-    cum = np.cumsum(counts)
-    total = 0
-    pos = 0
-    while pos < n:
-        # take sorted positions [pos, stop) holding about _CHUNK candidate pairs
-        base = cum[pos - 1] if pos else 0
-        stop = int(np.searchsorted(cum, base + _CHUNK, side="right"))
-        stop = min(max(stop, pos + 1), n)
-        c = counts[pos:stop]
-        m = int(c.sum())
-        if m:
-            p_pos = np.repeat(np.arange(pos, stop), c)
-            offs = np.arange(m) - np.repeat(np.cumsum(c) - c, c)
-            si = order[p_pos]
-            sj = order[p_pos + 1 + offs]
-            keep = (y0[si] <= y1[sj]) & (y0[sj] <= y1[si])
-            d = np.abs(si - sj)
-            keep &= (d != 1) & (d != n - 1)
-            si, sj = si[keep], sj[keep]
-            if si.size:
-                p, r = a[si], b[si] - a[si]
-                q, s = a[sj], b[sj] - a[sj]
-                den = _cross(r, s)
-                qp = q - p
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    t = _cross(qp, s) / den
-                    u = _cross(qp, r) / den
-                hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
-                total += int(np.count_nonzero(hit))
-        pos = stop
-    return total
+    return int(crossing_counts(z[None, :])[0])
 
 
 def self_intersection_counts(frames, stride: int = 1) -> np.ndarray:
@@ -140,9 +100,13 @@ def self_intersection_counts(frames, stride: int = 1) -> np.ndarray:
     z = _frames(frames)
     f = z.shape[0]
     out = np.full(f, -1, dtype=np.int64)
-    idx = set(range(0, f, max(int(stride), 1))) | {f - 1}
-    for i in sorted(idx):
-        out[i] = self_intersections(z[i])
+    if f == 0:
+        return out
+    idx = np.array(sorted(set(range(0, f, max(int(stride), 1))) | {f - 1}))
+    if z.shape[1] < 4:
+        out[idx] = 0
+        return out
+    out[idx] = crossing_counts(z[idx])
     return out
 
 
@@ -225,7 +189,7 @@ def _layout(n: int, offsets) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
 
 
 def crossing_counts(frames, offsets=None) -> np.ndarray:
-    """Proper crossings of every frame, shape (F,), all frames in one sweep.
+    """Proper crossings of every frame, shape (F,), several frames a sweep.
 
     A crossing is a pair of edges that meet, edges half-open ``[z_i, z_next(i))`` as in
     :func:`self_intersections` (a crossing at a vertex counts once, collinear overlaps and
@@ -233,24 +197,35 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
     neighbours; edges of two different contours (``offsets``, see :func:`sequence_score`)
     always count. With ``offsets`` None, row ``f`` gives ``self_intersections(frames[f])``.
 
-    One x-sweep over the bounding boxes of every edge of every frame: frame f's boxes are
-    moved to their own slot of the sweep axis (only to find candidate pairs; the exact
-    test uses the vertices themselves), so the whole sequence costs one sort.
+    An x-sweep over the bounding boxes of the edges of a group of frames: each frame's
+    boxes are moved to their own slot of the sweep axis (only to find candidate pairs; the
+    exact test uses the vertices themselves), so a group costs one pass of numpy calls.
+    Groups hold about :data:`_GROUP_EDGES` edges: small frames share a sweep (per-call
+    overhead dominates them), large ones go alone (their arrays then stay in cache).
     """
     z = _frames(frames)
     nf, n = z.shape
     out = np.zeros(nf, dtype=np.int64)
     if n < 2 or nf == 0:
         return out
-    _, nxt, contour, length = _layout(n, offsets)
+    if not np.all(np.isfinite(z)):
+        raise ValueError("frames must be finite")
+    off, nxt, contour, length = _layout(n, offsets)
+    per = max(1, _GROUP_EDGES // n)
+    for a in range(0, nf, per):
+        out[a : a + per] = _sweep(z[a : a + per], nxt, contour, length, off.size == 2)
+    return out
+
+
+def _sweep(z, nxt, contour, length, single: bool) -> np.ndarray:
+    nf, n = z.shape
+    out = np.zeros(nf, dtype=np.int64)
     a = z
     b = z[:, nxt]
     x0 = np.minimum(a.real, b.real)
     x1 = np.maximum(a.real, b.real)
     y0 = np.minimum(a.imag, b.imag).ravel()
     y1 = np.maximum(a.imag, b.imag).ravel()
-    if not (np.all(np.isfinite(x0)) and np.all(np.isfinite(x1))):
-        raise ValueError("frames must be finite")
     lo = x0.min(axis=1, keepdims=True)
     span = float((x1 - lo).max())
     width = 2.0 * span + 1.0
@@ -261,7 +236,8 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
     k0 = ((x0 - lo) + slot).ravel()
     k1 = ((x1 - lo) + slot).ravel() + pad
     total = nf * n
-    order = np.argsort(k0, kind="stable")
+    # each frame sorted on its own; with the slots the rows in order are one sorted run
+    order = (np.argsort(x0, axis=1, kind="stable") + (np.arange(nf) * n)[:, None]).ravel()
     xs = k0[order]
     end = np.searchsorted(xs, k1[order], side="right")
     counts = np.maximum(end - np.arange(1, total + 1), 0)
@@ -282,15 +258,17 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
             offs = np.arange(m) - np.repeat(np.cumsum(c) - c, c)
             gi = order[p_pos]
             gj = order[p_pos + 1 + offs]
+            # the slots keep frames apart, so both edges are of one frame and gi − gj is
+            # the difference of their indices in it
+            d = np.abs(gi - gj)
             keep = (y0[gi] <= y1[gj]) & (y0[gj] <= y1[gi])
+            if single:
+                keep &= (d != 1) & (d != n - 1)
+            else:
+                ei = gi % n
+                ej = gj % n
+                keep &= ~((contour[ei] == contour[ej]) & ((d == 1) | (d == length[ei] - 1)))
             gi, gj = gi[keep], gj[keep]
-            fi, ei = np.divmod(gi, n)
-            fj, ej = np.divmod(gj, n)
-            same = contour[ei] == contour[ej]
-            d = np.abs(ei - ej)
-            neighbour = same & ((d == 1) | (d == length[ei] - 1))
-            keep = (fi == fj) & ~neighbour & (ei != ej)
-            gi, gj, fi = gi[keep], gj[keep], fi[keep]
             if gi.size:
                 p, r = af[gi], bf[gi] - af[gi]
                 q, sv = af[gj], bf[gj] - af[gj]
@@ -300,7 +278,10 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
                     t = _cross(qp, sv) / den
                     u = _cross(qp, r) / den
                 hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
-                out += np.bincount(fi[hit], minlength=nf)
+                if nf == 1:
+                    out[0] += int(np.count_nonzero(hit))
+                else:
+                    out += np.bincount(gi[hit] // n, minlength=nf)
         pos = stop
     return out
 

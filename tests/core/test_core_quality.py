@@ -287,3 +287,22 @@ def test_bad_offsets_are_refused(offsets):
 def test_score_needs_two_frames():
     with pytest.raises(ValueError, match="two frames"):
         qual.sequence_score(np.zeros((1, 8), dtype=complex))
+
+
+@pytest.mark.parametrize("group", [1, 7, 64, 1 << 20])
+def test_grouping_of_frames_does_not_change_the_counts(monkeypatch, group):
+    rng = np.random.default_rng(11)
+    z = rng.normal(size=(9, 12)) + 1j * rng.normal(size=(9, 12))
+    want = [_brute_crossings(f) for f in z]
+    monkeypatch.setattr(qual, "_GROUP_EDGES", group)
+    np.testing.assert_array_equal(qual.crossing_counts(z), want)
+    np.testing.assert_array_equal(qual.self_intersection_counts(z), want)
+    np.testing.assert_array_equal(qual.crossing_counts(z, [0, 5, 12]),
+                                  [_brute_layout_crossings(f, [0, 5, 12]) for f in z])
+
+
+def test_crossing_counts_refuse_non_finite_frames():
+    z = np.zeros((3, 8), dtype=complex)
+    z[1, 2] = np.nan
+    with pytest.raises(ValueError, match="finite"):
+        qual.crossing_counts(z)
