@@ -165,6 +165,17 @@ def run() -> list[dict]:
     rows[-1]["time per pair (ms)"] = (
         f"{statistics.median(vary_times) * 1e3:.1f} (max {max(vary_times) * 1e3:.1f})"
     )
+    # the score alone, on one 21-frame sequence of 256 vertices (issue: about 1 ms)
+    _, a, b = prs[0]
+    z = core.interpolate(a, b, Q, "hfs", **LAW)
+    runs = []
+    for _ in range(10 if QUICK else 50):
+        t0 = time.perf_counter()
+        sequence_score(z, s=s)
+        runs.append(time.perf_counter() - t0)
+    rows.append({"setting": "sequence_score alone (21 frames × 256)", "pairs": 1,
+                 "crossing-free": "", "mean crossing frames": "",
+                 "time per pair (ms)": round(statistics.median(runs) * 1e3, 2)})
     return rows
 
 

@@ -21,8 +21,16 @@ __all__ = [
 ]
 
 
-def fft_workers() -> int:
-    """Threads for batched FFTs: all cores (scipy.fft releases the GIL)."""
+#: Below this many samples a batched FFT runs on one thread: waking scipy's workers costs
+#: more than the transform (measured 0.17 ms for 21 × 256 on a busy 2-core machine).
+_THREADED_SAMPLES = 1 << 16
+
+
+def fft_workers(size: int | None = None) -> int:
+    """Threads for a batched FFT of ``size`` samples: all cores (scipy.fft releases the
+    GIL), or one for a small batch (``size`` below 65 536)."""
+    if size is not None and size < _THREADED_SAMPLES:
+        return 1
     return -1
 
 
@@ -41,7 +49,7 @@ def descriptors(z: np.ndarray) -> np.ndarray:
     """
     z = np.asarray(z, dtype=complex)
     n = z.shape[-1]
-    return sfft.fft(z, axis=-1, workers=fft_workers()) / n
+    return sfft.fft(z, axis=-1, workers=fft_workers(z.size)) / n
 
 
 def synthesize(c: np.ndarray) -> np.ndarray:
@@ -51,7 +59,7 @@ def synthesize(c: np.ndarray) -> np.ndarray:
     """
     c = np.asarray(c, dtype=complex)
     n = c.shape[-1]
-    return sfft.ifft(c, axis=-1, workers=fft_workers()) * n
+    return sfft.ifft(c, axis=-1, workers=fft_workers(c.size)) * n
 
 
 def frequencies(n: int) -> np.ndarray:

@@ -1,9 +1,10 @@
 """Shape interpolation through Fourier descriptors (paper §3, MATH.md §5-9).
 
-Modes: ``"linear"`` (eq. 3-4), ``"hfs"`` (high-frequency substitution, §3.2),
-``"cast"`` (casting through low-passed shapes, §3.3) and ``"polar"`` (beyond the
-paper: amplitude and unwrapped phase of each c(k) interpolated apart — the
-frequency-domain cousin of GSAP MorphSVG's "rotational" type).
+Modes (the rows of :data:`fdstudio.core.modes.MODE_TABLE`): ``"linear"`` (eq. 3-4),
+``"hfs"`` (high-frequency substitution, §3.2), ``"cast"`` (casting through low-passed
+shapes, §3.3), ``"polar"`` (beyond the paper: amplitude and unwrapped phase of each c(k)
+interpolated apart — the frequency-domain cousin of GSAP MorphSVG's "rotational" type)
+and ``"auto"`` (:mod:`fdstudio.core.auto`: the best of a fixed set of settings).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import numpy as np
 import scipy.fft as sfft
 
 from .curves import Alignment, apply_alignment
-from .descriptors import descriptors, frequencies, hfs_order, lowpass, synthesize
+from .descriptors import descriptors, fft_workers, frequencies, hfs_order, lowpass, synthesize
 from .laws import check_ratio, progress
 from .modes import MODE_TABLE, MODES, PHASE_MODES, mode_spec
 
@@ -186,7 +187,7 @@ def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     groups = np.unique(np.concatenate((m, m_next)))
     if 2 * groups.size > frames:
         spec = _hfs_spectra(c0, cq, s, ph, scale=n)
-        return sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+        return sfft.ifft(spec, axis=-1, overwrite_x=True, workers=fft_workers(spec.size))
     rank = np.full(n, n + 1, dtype=np.int64)
     rank[order_idx] = np.arange(big)
     spec = np.where(rank[None, :] < groups[:, None], (cq * n)[None, :], (c0 * n)[None, :])
@@ -493,7 +494,8 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     z0, zq : complex arrays (N,), the start and end shapes (matched: same N, direction
         and start vertex — see :func:`fdstudio.core.match_pair`).
     frames : Q, the number of steps; the result has Q + 1 frames.
-    mode : ``"linear"`` (eq. 3-4), ``"hfs"`` (§3.2), ``"cast"`` (§3.3), ``"polar"``.
+    mode : ``"linear"`` (eq. 3-4), ``"hfs"`` (§3.2), ``"cast"`` (§3.3), ``"polar"``
+        (MATH.md §13) or ``"auto"`` (see below); :data:`MODES`.
     law, ratio, points : the progress law (MATH.md §4; see :func:`progress`).
     order : HFS substitution order, ``"high-first"`` (the paper) or ``"low-first"``.
     alpha : HFS partial-component factor, ``"complex"`` (the paper's semicircle, the
@@ -553,14 +555,15 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
             out = _hfs_vertices(c0, cq, s, base)
         elif mode != "cast":
             spec = _phase_spectra(c0, cq, frames, base, scale=n)
-            out = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+            out = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=fft_workers(spec.size))
         else:
             phases, phs, ends = _cast_plan(c0, cq, frames, base, options)
             out = np.empty((frames + 1, n), dtype=complex)
             row = 0
             for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True)):
                 spec = _phase_spectra(a, b, qn, ph, scale=n)
-                part = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+                part = sfft.ifft(spec, axis=-1, overwrite_x=True,
+                                 workers=fft_workers(spec.size))
                 start = 1 if i else 0
                 out[row : row + qn + 1 - start] = part[start:]
                 row += qn + 1 - start
@@ -571,8 +574,9 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     soft = _frame_nu(frames, options)
     if soft is not None and soft[0].size:
         rows = soft[0]
-        spec = sfft.fft(out[rows], axis=-1, workers=-1) * _frame_nu_weights(n, soft[1])
-        out[rows] = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+        workers = fft_workers(rows.size * n)
+        spec = sfft.fft(out[rows], axis=-1, workers=workers) * _frame_nu_weights(n, soft[1])
+        out[rows] = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=workers)
     out[0] = z0
     out[-1] = zq
     return out
