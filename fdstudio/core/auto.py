@@ -166,6 +166,9 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     frames : Q, the number of steps.
     law, ratio, points, translation : the progress law every candidate uses (see
         :func:`~fdstudio.core.interpolate`); nothing else — auto chooses the rest.
+    vary_nu : bool, default False. Past the fixed settings: when the best candidates
+        still cross, also try each with a soft cut-off per frame (``frame_nu``) fitted to
+        uncross it; those are extra rows, labelled "…, varying ν", ranked like the others.
 
     Returns
     -------
