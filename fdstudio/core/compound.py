@@ -163,6 +163,9 @@ class Shape:
     """
 
     __slots__ = ("_contours", "_holes", "_cache")
+    _contours: tuple[np.ndarray, ...]
+    _holes: tuple[bool, ...]
+    _cache: dict
 
     def __init__(self, contours: Sequence, holes: Sequence[bool] | None = None) -> None:
         cleaned = _clean_all(contours)
@@ -679,6 +682,8 @@ def _assign_pins(a: Shape, pairs, pins) -> dict[int, list]:
                 d = abs(_at(z, np.array([_snap(z, p)]))[0] - p)
                 if d < best:
                     best, where = d, k
+            if where is None:
+                raise ValueError("no contour to pin")
             out.setdefault(where, []).append(pin)
     for k in out:
         i, j = pairs[k]
@@ -944,12 +949,12 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
             out[0] = matched.start
             out[-1] = matched.end
             return CompoundFrames(out, matched.offsets, matched.holes)
-    out = None
-    for j, (z0, zq) in enumerate(zip(matched.z0, matched.zq, strict=True)):
-        part = interpolate(z0, zq, frames, mode, **options)
-        if out is None:
-            out = np.empty((part.shape[0], int(o[-1])), dtype=complex)
-        out[:, o[j] : o[j + 1]] = part
+    first = interpolate(matched.z0[0], matched.zq[0], frames, mode, **options)
+    out = np.empty((first.shape[0], int(o[-1])), dtype=complex)
+    out[:, o[0] : o[1]] = first
+    for j in range(1, len(matched.z0)):
+        out[:, o[j] : o[j + 1]] = interpolate(matched.z0[j], matched.zq[j], frames, mode,
+                                              **options)
     return CompoundFrames(out, matched.offsets, matched.holes)
 
 

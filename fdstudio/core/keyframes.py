@@ -86,7 +86,7 @@ class MatchedChain:
 
     def track_of(self, k: int) -> dict[int, int]:
         """Contour of key k → its track."""
-        return {m[k]: t for t, m in enumerate(self.members) if m[k] is not None}
+        return {c: t for t, m in enumerate(self.members) if (c := m[k]) is not None}
 
     # -- realisation of one key ---------------------------------------------------------
     def _place(self, t: int, k: int) -> complex:
@@ -99,12 +99,13 @@ class MatchedChain:
             src, step = min(x for x in present if x > k), 1
         near = k + step  # the neighbour on the side the contour comes from
         if near == src:
-            key = self.keys[src]
-            parent = key.parents()[m[src]]
+            key, c = self.keys[src], m[src]
+            assert c is not None
+            parent = key.parents()[c]
             partner = None
             if parent is not None:
                 partner = self.members[self.track_of(src)[parent]][k]
-            return matching_place(key, m[src], self.keys[k], partner)
+            return matching_place(key, c, self.keys[k], partner)
         return _map_box(complex(self._real[near][t][0]), self.keys[near], self.keys[k])
 
     def _realise_key(self, k: int, reference: int | None, pins_seg: int | None,
@@ -121,9 +122,9 @@ class MatchedChain:
             if c is None:
                 continue
             z, n = key.contours[c], int(self.ns[t])
-            ref = self._real[reference][t] if reference is not None else None
-            if ref is not None and self.members[t][reference] is None:
-                ref = None
+            ref = None
+            if reference is not None and self.members[t][reference] is not None:
+                ref = self._real[reference][t]
             if t in pins and ref is not None:
                 pa, pb = (ref, z) if fixed == "a" else (z, ref)
                 out = pin_resample(pa, pb, n, pins[t], fixed=fixed)
@@ -209,8 +210,8 @@ def match_chain(
     keys = list(keys)
     if len(keys) < 2:
         raise ValueError("an animation needs at least two keys")
-    for i, k in enumerate(keys):
-        if not isinstance(k, Shape):
+    for i, shape in enumerate(keys):
+        if not isinstance(shape, Shape):
             raise ValueError(f"key {i} is not a Shape (use Shape.single(z) for one contour)")
     segs = len(keys) - 1 + int(loop)
     pairs = list(pairs) if pairs is not None else [None] * segs
@@ -239,7 +240,8 @@ def match_chain(
                 t = track_of[a]
             else:
                 t = len(members)
-                members.append([None] * (i + 1) + [None])
+                fresh: list[int | None] = [None] * (i + 2)
+                members.append(fresh)
                 holes.append(keys[i + 1].holes[b])
             members[t][i + 1] = b
             new_track_of[b] = t
@@ -269,8 +271,9 @@ def match_chain(
         if m[0] is None:
             continue
         z0 = keys[0].contours[m[0]]
-        if t in pin_map:
-            real[0][t], real[1][t] = pin_resample(z0, keys[1].contours[m[1]], int(ns[t]),
+        c1 = m[1]
+        if t in pin_map and c1 is not None:
+            real[0][t], real[1][t] = pin_resample(z0, keys[1].contours[c1], int(ns[t]),
                                                   pin_map[t])
         else:
             real[0][t] = to_common_n(z0, int(ns[t]), method)
@@ -355,13 +358,15 @@ class KeyChain:
             mode, opts = self._settings[i]
             q = int(self.key_frames[i + 1] - self.key_frames[i])
             try:
-                out = interpolate_matched(pair, q, mode, **opts).frames
+                fresh = interpolate_matched(pair, q, mode, **opts).frames
             except (TypeError, ValueError) as exc:
                 raise ValueError(f"segment {i} (key {i} → key "
                                  f"{(i + 1) % len(self.chain.keys)}): {exc}") from None
-            self._cache[i] = out
+            self._cache[i] = fresh
             self.computed += 1
-        return self._cache[i]
+        out = self._cache[i]
+        assert out is not None
+        return out
 
     def frames(self) -> np.ndarray:
         """Every frame of the animation, (f_last + 1, N_total); frame f_i is key i exactly."""
