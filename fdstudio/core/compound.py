@@ -191,7 +191,13 @@ class Shape:
 
     @classmethod
     def single(cls, z) -> Shape:
-        """A shape of one outer contour (a clockwise ``z`` is reversed, keeping vertex 0)."""
+        """A shape of one outer contour (a clockwise ``z`` is reversed, keeping vertex 0).
+
+        For a counter-clockwise ``z`` the compound functions give exactly today's
+        single-contour frames: ``interpolate_shapes(Shape.single(a), Shape.single(b), Q,
+        mode)`` is ``interpolate(*match_pair(a, b), Q, mode)`` bit for bit (for a clockwise
+        ``a``, the same with ``reverse(a)``).
+        """
         return cls([z], [False])
 
     @classmethod
@@ -400,7 +406,10 @@ def match_contours(
     Returns
     -------
     list of ``(i or None, j or None)``: every contour of A once, in order (with its partner
-    or None), then the contours of B left without a partner.
+    or None), then the contours of B left without a partner. A contour without a partner
+    morphs to or from a point, its *matching place* in the other shape
+    (:func:`matching_place`: its area centroid carried through the two boxes, kept inside
+    its parent's partner).
     """
     fixed = _check_pairs(a, b, pairs or [])
     partner_a: dict[int, int | None] = {}

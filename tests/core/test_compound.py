@@ -418,6 +418,13 @@ def test_single_contour_bit_for_bit(mode, opts):
                                                           **opts))
 
 
+def test_single_clockwise_contour_is_reversed_then_bit_for_bit():
+    z0, zq = reverse(preset("star:5", 64)), preset("heart", 80)
+    got = interpolate_shapes(Shape.single(z0), Shape.single(zq), 19, "hfs")
+    np.testing.assert_array_equal(got.frames,
+                                  interpolate(*match_pair(reverse(z0), zq), 19, "hfs"))
+
+
 def compound_pair():
     a = Shape.from_contours(
         [rect(0, 0, 3, 5, 100), rect(0.8, 0.7, 2.2, 2.2, 40), rect(0.8, 2.8, 2.2, 4.3, 40)],
