@@ -875,15 +875,22 @@ def _hfs_compound(matched: MatchedPair, s: np.ndarray, st: np.ndarray, order: st
     ebase = np.concatenate(([0], ecum))[rstart[:-1]]
     nxt_row = np.where(again, np.arange(um.size) - rstart[run_row] + 1,
                        runs[run_row] + ecum - 1 - ebase[run_row])
+    # every pair's states in one array, pair by pair: its runs' B_m, then the B_{m+1} left
+    extra = ~again
+    st_pair = np.concatenate((run_row, run_row[extra]))
+    st_all = np.concatenate((um, nxt[extra]))[np.argsort(st_pair, kind="stable")]
+    st_start = np.concatenate(([0], np.cumsum(np.bincount(st_pair, minlength=npairs))))
+    # N·c with c(0) = 0: the shapes B_m are centred, the translation is in the coefficients
     scale = np.repeat(np.array(ns, dtype=float), ns)
     a0_all, aq_all = c0[:total_n] * scale, cq[:total_n] * scale
+    a0_all[o[:-1]] = 0.0
+    aq_all[o[:-1]] = 0.0
     plans = []
     for j, n in enumerate(ns):
         r0, r1 = rstart[j], rstart[j + 1]
-        states = np.concatenate((um[r0:r1], nxt[r0:r1][~again[r0:r1]]))
+        states = st_all[st_start[j] : st_start[j + 1]]
         spec = np.where(_rank(n, low)[None, :] < states[:, None], aq_all[None, o[j] : o[j + 1]],
                         a0_all[None, o[j] : o[j + 1]])
-        spec[:, 0] = 0.0
         shapes = sfft.ifft(spec, axis=-1, overwrite_x=True)
         u = int(r1 - r0)
         basis = np.empty((u, 5, n), dtype=complex)
