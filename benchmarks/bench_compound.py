@@ -36,8 +36,9 @@ How to read these rows:
 - *Matching* pairs the contours of two 200-contour shapes (star-like blobs of 64 vertices
   on a jittered grid; the end shape a shuffled, moved and rescaled copy), from fresh
   `Shape` objects, so the per-contour features (area centroids, 32-vertex normalised
-  spectra) are computed inside the timing; building the shapes (cleaning every contour)
-  is not. The baseline is `scipy.optimize.linear_sum_assignment` alone on a random
+  spectra) are computed inside the timing, and with holes the nesting (which outer holds
+  each hole) too; building the shapes (cleaning every contour) is not. The baseline is
+  `scipy.optimize.linear_sum_assignment` alone on a random
   200 × 200 cost.
 - *HFS* is the sequence at Q = 200 for a 50-contour shape of 200 vertices a contour
   (10 000 in all; 201 × 10 000 complex128 = 31 MiB of output), linear law r = 3. The
@@ -90,15 +91,22 @@ def blobs(count: int, n: int, seed: int) -> list[np.ndarray]:
     return out
 
 
-def bench_matching(count: int = 200) -> list[dict[str, str]]:
-    a_contours = blobs(count, 64, 1)
+def bench_matching(count: int = 200, holes: bool = False) -> list[dict[str, str]]:
+    if holes:  # half the contours are holes, one in each blob
+        outers = blobs(count // 2, 64, 1)
+        centre = [complex(z.mean()) for z in outers]
+        a_contours = outers + [c + 0.2 * preset("circle", 32)[::-1] for c in centre]
+        flags = [False] * (count // 2) + [True] * (count // 2)
+    else:
+        a_contours = blobs(count, 64, 1)
+        flags = [False] * count
     perm = np.random.default_rng(2).permutation(count)
     b_contours = [1.7 * a_contours[p] + (5 - 2j) for p in perm]
-    flags = [False] * count
+    b_flags = [flags[p] for p in perm]
     samples = []
     pairs = None
     for _ in range(_reps(21)):
-        a, b = Shape(a_contours, flags), Shape(b_contours, flags)  # not timed
+        a, b = Shape(a_contours, flags), Shape(b_contours, b_flags)  # not timed
         gc.collect()
         t0 = time.perf_counter()
         pairs = match_contours(a, b)
@@ -110,7 +118,8 @@ def bench_matching(count: int = 200) -> list[dict[str, str]]:
 
     cost = np.random.default_rng(3).random((count, count))
     (t_lsa,) = timed(lambda: linear_sum_assignment(cost), repeats=_reps(21))
-    return [row(f"matching {count} contours (features + cost + assignment) vs "
+    what = f"{count // 2} outers + {count // 2} holes" if holes else f"{count} contours"
+    return [row(f"matching {what} (features + nesting + cost + assignment) vs "
                 "linear_sum_assignment alone", ms(t_match), ms(t_lsa),
                 f"{t_match / t_lsa:.1f}x", "<= 50 ms", "yes" if t_match <= 0.05 else "no",
                 f"{right}/{count} paired back to the shuffled copy")]
@@ -189,7 +198,7 @@ def bench_keys(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[st
 
 
 def run() -> list[dict[str, str]]:
-    return bench_matching() + bench_hfs() + bench_keys()
+    return bench_matching() + bench_matching(holes=True) + bench_hfs() + bench_keys()
 
 
 if __name__ == "__main__":

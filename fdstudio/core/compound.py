@@ -22,7 +22,7 @@ import numpy as np
 import scipy.fft as sfft
 from scipy.optimize import linear_sum_assignment
 
-from .curves import CurveError, clean, reverse, signed_area
+from .curves import CurveError, as_complex, clean, reverse, signed_area
 from .descriptors import hfs_order
 from .interpolate import _BLAS_SERIAL_MNK, _parse, interpolate
 from .laws import progress
@@ -79,9 +79,8 @@ def _winding(points: np.ndarray, z: np.ndarray) -> np.ndarray:
     return up.sum(axis=1) - down.sum(axis=1)
 
 
-def _samples(z: np.ndarray) -> np.ndarray:
-    idx = np.unique(np.linspace(0, z.size, _NEST_SAMPLES, endpoint=False).astype(np.int64))
-    return z[idx]
+def _bbox(z: np.ndarray) -> tuple[float, float, float, float]:
+    return float(z.real.min()), float(z.imag.min()), float(z.real.max()), float(z.imag.max())
 
 
 def _mode(values: np.ndarray) -> int:
@@ -89,29 +88,38 @@ def _mode(values: np.ndarray) -> int:
     return int(vals[np.argmax(counts)])
 
 
-def _bbox(z: np.ndarray) -> tuple[float, float, float, float]:
-    return float(z.real.min()), float(z.imag.min()), float(z.real.max()), float(z.imag.max())
-
-
 def _nesting(contours: Sequence[np.ndarray]) -> tuple[list[list[int]], list[dict[int, int]]]:
     """For each contour: the others containing it, and their winding numbers around it.
 
-    Contour j contains contour i when most of i's sampled vertices lie inside j (winding
-    number ≠ 0); only j whose bounding box holds i's and whose area is larger are tested.
+    Contour j contains contour i when most of i's sampled vertices (7, spread along it) lie
+    inside j (winding number ≠ 0); only j whose bounding box holds i's and whose area is
+    larger are tested, and each j is tested against all its candidates at once.
     """
-    boxes = np.array([_bbox(z) for z in contours])
-    area = np.abs([float(signed_area(z)) for z in contours])
+    sizes = np.array([z.size for z in contours])
+    o = np.concatenate(([0], np.cumsum(sizes)))
+    pts = np.concatenate(contours)
+    starts = o[:-1]
+    boxes = np.stack([np.minimum.reduceat(pts.real, starts), np.minimum.reduceat(pts.imag, starts),
+                      np.maximum.reduceat(pts.real, starts),
+                      np.maximum.reduceat(pts.imag, starts)], axis=1)
+    area = np.abs(contour_areas(pts, o)[0])
     # candidates by bounding boxes and areas, all pairs at once: cand[i, j] when j may hold i
     cand = ((boxes[None, :, 0] <= boxes[:, None, 0]) & (boxes[None, :, 1] <= boxes[:, None, 1])
             & (boxes[None, :, 2] >= boxes[:, None, 2]) & (boxes[None, :, 3] >= boxes[:, None, 3])
             & (area[None, :] > area[:, None]))
+    sample = starts[:, None] + (np.arange(_NEST_SAMPLES)[None, :] * sizes[:, None]) // _NEST_SAMPLES
     inside: list[list[int]] = [[] for _ in contours]
     winds: list[dict[int, int]] = [{} for _ in contours]
-    for i, j in zip(*np.nonzero(cand), strict=True):
-        w = _winding(_samples(contours[i]), contours[j])
-        if np.count_nonzero(w) * 2 > w.size:
-            inside[i].append(int(j))
-            winds[i][int(j)] = _mode(w[w != 0])
+    holders = np.flatnonzero(cand.any(axis=0))
+    for j in holders:
+        held = np.flatnonzero(cand[:, j])
+        w = _winding(pts[sample[held].ravel()], contours[j]).reshape(held.size, -1)
+        for i, wi in zip(held, w, strict=True):
+            if np.count_nonzero(wi) * 2 > wi.size:
+                inside[int(i)].append(int(j))
+                winds[int(i)][int(j)] = _mode(wi[wi != 0])
+    for lst in inside:
+        lst.sort()
     return inside, winds
 
 
@@ -230,6 +238,19 @@ class Shape:
             raise CurveError("no contour bounds a filled region")
         kept = [cleaned[i] for i in keep]
         return cls(kept, None)
+
+    @classmethod
+    def from_layout(cls, points, offsets, holes: Sequence[bool] | None = None) -> Shape:
+        """The shape stored as one array with its layout (the ``.npz`` form of issue 12).
+
+        Contour j is ``points[offsets[j]:offsets[j + 1]]``; ``holes`` as in :class:`Shape`.
+        """
+        z = as_complex(points)
+        o = np.asarray(offsets, dtype=np.int64).ravel()
+        if o.size < 2 or o[0] != 0 or o[-1] != z.size or np.any(np.diff(o) < 1):
+            raise CurveError(f"offsets must rise from 0 to {z.size} (the number of points), "
+                             f"got {o.tolist()[:8]}")
+        return cls([z[o[j] : o[j + 1]] for j in range(o.size - 1)], holes)
 
     # -- properties -----------------------------------------------------------------------
     @property
@@ -351,7 +372,10 @@ def _cost(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray) -> np.ndarray:
     # best cyclic shift of each pair at once: Σ|a − b_{·+s}|² = 2M − 2 Re r(s) for unit-RMS
     # contours, so the shape distance d (k ≠ 0) is 2 − 2 max_s Re r(s) / M (MATH.md §3, §11)
     m = _MATCH_SAMPLES
-    r = sfft.ifft(np.conj(fa)[:, None, :] * fb[None, :, :], axis=-1)
+    # (single precision: the cost needs a few digits, and the (A, B, M) array is the bulk
+    # of matching's time)
+    fa32, fb32 = np.conj(fa).astype(np.complex64), fb.astype(np.complex64)
+    r = sfft.ifft(fa32[:, None, :] * fb32[None, :, :], axis=-1, overwrite_x=True)
     shape = np.maximum(2.0 - 2.0 * r.real.max(axis=-1) / m, 0.0)
     return centroid + logratio + shape
 
@@ -432,8 +456,13 @@ def match_contours(
         cost = _cost(a, b, ia, ib)
         if hole:
             # a hole's partner lies in its outer's partner
-            allowed = np.array([[pa[i] is not None and pb[j] is not None
-                                 and partner_a.get(pa[i]) == pb[j] for j in ib] for i in ia])
+            partner_of = np.full(len(a) + 1, -2, dtype=np.int64)  # the last: no parent
+            for i, j in partner_a.items():
+                if j is not None:
+                    partner_of[i] = j
+            par_a = np.array([len(a) if pa[i] is None else pa[i] for i in ia])
+            par_b = np.array([-1 if pb[j] is None else pb[j] for j in ib])
+            allowed = partner_of[par_a][:, None] == par_b[None, :]
             cost = np.where(allowed, cost, cost + _FORBIDDEN)
         else:
             allowed = np.ones(cost.shape, dtype=bool)

@@ -178,6 +178,17 @@ def test_shape_is_immutable_and_read_only():
     assert list(s.offsets) == [0, 16]
 
 
+def test_layout_round_trip():
+    ring = Shape.from_contours([ellipse(0, 0, 2, 2, 64), ellipse(0, 0, 1, 1, 32)], "evenodd")
+    back = Shape.from_layout(ring.points, ring.offsets, ring.holes)
+    assert back.holes == ring.holes
+    np.testing.assert_array_equal(back.points, ring.points)
+    xy = np.column_stack((ring.points.real, ring.points.imag))
+    np.testing.assert_array_equal(Shape.from_layout(xy, ring.offsets).points, ring.points)
+    with pytest.raises(CurveError, match="offsets must rise"):
+        Shape.from_layout(ring.points, [0, 64, 90])
+
+
 def test_shape_refusals():
     with pytest.raises(CurveError, match="at least one contour"):
         Shape([])
