@@ -113,7 +113,7 @@ def _nesting(contours: Sequence[np.ndarray]) -> tuple[list[list[int]], list[dict
     holders = np.flatnonzero(cand.any(axis=0))
     for j in holders:
         held = np.flatnonzero(cand[:, j])
-        w = _winding(pts[sample[held].ravel()], contours[j]).reshape(held.size, -1)
+        w = _winding(pts[sample[held].ravel()], contours[int(j)]).reshape(held.size, -1)
         for i, wi in zip(held, w, strict=True):
             if np.count_nonzero(wi) * 2 > wi.size:
                 inside[int(i)].append(int(j))
