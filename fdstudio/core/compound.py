@@ -10,22 +10,36 @@ runs per pair. A contour without a partner grows from, or shrinks to, a point.
 
 Frames of a compound shape are one complex array (F, N_total); contour j of every frame is
 ``frames[:, offsets[j]:offsets[j + 1]]`` and ``holes[j]`` says whether it is a hole.
+
+Siblings: :mod:`.pins` (MATH.md §16), :mod:`.compound_hfs` (HFS for many pairs at once),
+:mod:`.compound_quality` (area with holes, crossings; re-exported here) and
+:mod:`.keyframes` (chains of keys, §15).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 import scipy.fft as sfft
 from scipy.optimize import linear_sum_assignment
 
+from .compound_hfs import hfs_frames
+from .compound_quality import (
+    CompoundQuality,
+    _next_index,
+    compound_perimeters,
+    compound_quality,
+    contour_areas,
+    crossing_counts,
+    crossings,
+    filled_areas,
+)
 from .curves import CurveError, as_complex, clean, reverse, signed_area
-from .descriptors import hfs_order
-from .interpolate import _BLAS_SERIAL_MNK, _parse, interpolate
+from .interpolate import _parse, interpolate
 from .laws import progress
+from .pins import _at, _point, _snap, pin_resample
 
 __all__ = [
     "MIN_CONTOUR_POINTS",
@@ -555,145 +569,6 @@ def budget(weights, total: int, minimum: int = MIN_CONTOUR_POINTS) -> np.ndarray
     return n
 
 
-# -- pins --------------------------------------------------------------------------------
-
-
-def _arc(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    closed = np.append(z, z[0])
-    cum = np.concatenate(([0.0], np.cumsum(np.abs(np.diff(closed)))))
-    return closed, cum
-
-
-def _snap(z: np.ndarray, p: complex) -> float:
-    """Arc-length position of the point of closed polygon ``z`` nearest ``p``."""
-    closed, cum = _arc(z)
-    a, d = closed[:-1], np.diff(closed)
-    den = np.abs(d) ** 2
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where(den > 0, np.real(np.conj(d) * (p - a)) / den, 0.0)
-    t = np.clip(t, 0.0, 1.0)
-    e = int(np.argmin(np.abs(a + t * d - p)))
-    return float(cum[e] + t[e] * np.sqrt(den[e]))
-
-
-def _at(z: np.ndarray, t: np.ndarray) -> np.ndarray:
-    closed, cum = _arc(z)
-    t = np.mod(t, cum[-1])
-    return np.interp(t, cum, closed.real) + 1j * np.interp(t, cum, closed.imag)
-
-
-def _point(p) -> complex:
-    try:
-        x, y = p
-        return complex(float(x), float(y))
-    except (TypeError, ValueError):
-        raise ValueError(f"a pin point is (x, y), got {p!r}") from None
-
-
-def _check_cyclic(first: np.ndarray, second: np.ndarray) -> np.ndarray:
-    """The pins sorted along ``first``, refused when ``second`` does not keep that order."""
-    order = np.argsort(first, kind="stable")
-    for pos, name in ((first[order], "start"), (np.sort(second), "end")):
-        if pos.size > 1 and np.any(np.diff(pos) <= 0):
-            raise ValueError(f"two pins are at the same point of the {name} outline")
-    seq = second[order]
-    if seq.size > 2:
-        descents = int(np.count_nonzero(np.diff(seq) < 0)) + int(seq[0] < seq[-1])
-        if descents != 1:
-            raise ValueError("pins are crossed: they must keep the same order along both "
-                             "outlines (a, b, c … the same way round on both)")
-    return order
-
-
-def _largest_remainder(share: np.ndarray, n: int, minimum: int = 1) -> np.ndarray:
-    m = share.size
-    if n < minimum * m:
-        raise ValueError(f"{n} vertices are too few for {m} pins")
-    extra = share / share.sum() * (n - minimum * m)
-    counts = np.floor(extra).astype(np.int64) + minimum
-    rest = n - int(counts.sum())
-    if rest:
-        counts[np.argsort(-(extra - np.floor(extra)), kind="stable")[:rest]] += 1
-    return counts
-
-
-def pin_resample(
-    za: np.ndarray,
-    zb: np.ndarray,
-    n: int,
-    pins: Sequence,
-    fixed: str | None = None,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Resample a contour pair so each pin lands on the same vertex index (MATH.md §16).
-
-    Parameters
-    ----------
-    za, zb : the two contours, running the same way.
-    n : the vertex count of both results.
-    pins : ``[((x0, y0), (x1, y1)), …]``, a point near each outline (snapped to the
-        nearest point of it). Pin 0 becomes vertex 0 of both.
-    fixed : ``None`` (both are resampled: the arcs between consecutive pins get the same
-        vertex count on both, in proportion to the arc's mean share of the perimeter, and
-        vertices are spread by arc length within each arc); ``"a"`` or ``"b"``: that
-        contour already has ``n`` vertices and is kept as it is (a key fixed by its other
-        segment, MATH.md §15) — its pins snap to its nearest vertices and the other contour
-        is resampled to land on them.
-
-    Raises
-    ------
-    ValueError when the pins are crossed (not in the same cyclic order on both), two
-    pins share a point, or there are more pins than vertices.
-    """
-    if fixed == "b":
-        b2, a2 = pin_resample(zb, za, n, [(q, p) for p, q in pins], fixed="a")
-        return a2, b2
-    za = np.asarray(za, dtype=complex)
-    zb = np.asarray(zb, dtype=complex)
-    n = int(n)
-    pts = [(_point(p), _point(q)) for p, q in pins]
-    if not pts:
-        raise ValueError("no pins given")
-    if len(pts) > n:
-        raise ValueError(f"{len(pts)} pins are more than the {n} vertices")
-    tb = np.array([_snap(zb, q) for _, q in pts])
-    lb = float(_arc(zb)[1][-1])
-    if fixed == "a":
-        if za.size != n:
-            raise ValueError(f"the fixed contour has {za.size} vertices, not {n}")
-        ia = np.array([int(np.argmin(np.abs(za - p))) for p, _ in pts])
-        order = _check_cyclic(ia.astype(float), tb)
-        order = np.roll(order, -int(np.flatnonzero(order == 0)[0]))
-        nxt = np.roll(order, -1)
-        counts = np.mod(ia[nxt] - ia[order], n)
-        counts[counts == 0] = n  # one pin: the whole curve
-        out_b = np.empty(n, dtype=complex)
-        for k, kn, c in zip(order, nxt, counts, strict=True):
-            arc_b = float(np.mod(tb[kn] - tb[k], lb)) if len(pts) > 1 else lb
-            out_b[np.mod(ia[k] + np.arange(c), n)] = _at(zb, tb[k] + np.arange(c) * (arc_b / c))
-        return za.copy(), out_b
-    if fixed is not None:
-        raise ValueError(f"fixed must be None, 'a' or 'b', got {fixed!r}")
-    ta = np.array([_snap(za, p) for p, _ in pts])
-    la = float(_arc(za)[1][-1])
-    order = _check_cyclic(ta, tb)
-    order = np.roll(order, -int(np.flatnonzero(order == 0)[0]))
-    nxt = np.roll(order, -1)
-    arc_a = np.mod(ta[nxt] - ta[order], la)
-    arc_b = np.mod(tb[nxt] - tb[order], lb)
-    if len(pts) == 1:
-        arc_a[:], arc_b[:] = la, lb
-    counts = _largest_remainder(arc_a / la + arc_b / lb, n)
-    out_a = np.empty(n, dtype=complex)
-    out_b = np.empty(n, dtype=complex)
-    row = 0
-    for k, c, sa, sb in zip(order, counts, arc_a, arc_b, strict=True):
-        j = np.arange(c)
-        out_a[row : row + c] = _at(za, ta[k] + j * (sa / c))
-        out_b[row : row + c] = _at(zb, tb[k] + j * (sb / c))
-        row += c
-    return out_a, out_b
-
-
 def _assign_pins(a: Shape, pairs, pins) -> dict[int, list]:
     """Pins per pair index: a mapping is taken as it is; a flat list goes, pin by pin, to
     the pair whose start contour passes nearest the pin's first point."""
@@ -801,162 +676,9 @@ def match_shapes(
     return chain.pair(0)
 
 
-@lru_cache(maxsize=256)
-def _rank(n: int, low_first: bool) -> np.ndarray:
-    """Position of each FFT slot in the HFS order (c(0) after every other)."""
-    rank = np.full(n, n + 1, dtype=np.int64)
-    rank[hfs_order(n, low_first)] = np.arange(n - 1)
-    rank.flags.writeable = False
-    return rank
-
-
-@lru_cache(maxsize=64)
-def _orders(ns: tuple[int, ...], low_first: bool) -> np.ndarray:
-    """Each pair's HFS order as indices into the concatenated spectra, one row a pair,
-    padded with the index one past the end (a zero slot)."""
-    o = np.concatenate(([0], np.cumsum(ns)))
-    out = np.full((len(ns), max(ns) - 1), o[-1], dtype=np.int64)
-    for j, n in enumerate(ns):
-        out[j, : n - 1] = hfs_order(n, low_first) + o[j]
-    out.flags.writeable = False
-    return out
-
-
 #: Options the batched compound paths read; any other option sends every pair through
 #: :func:`interpolate` one by one.
 _BATCHED_OPTIONS = {"law", "ratio", "points", "order", "alpha", "translation"}
-
-#: Frames written at once by the compound HFS: a block of the output this size stays in
-#: cache while every pair writes its columns, instead of each pair streaming its columns
-#: through every row of a large array (measured 3x slower on 50 contours).
-_BLOCK_BYTES = 1 << 22
-
-
-def _hfs_compound(matched: MatchedPair, s: np.ndarray, st: np.ndarray, order: str,
-                  alpha: str) -> np.ndarray:
-    """HFS frames of every contour pair (MATH.md §7, §9), the plans of all pairs at once.
-
-    The plan is :func:`fdstudio.core.interpolate.interpolate`'s, step for step: ``m_q``
-    components of the order substituted whole, the next partial with λ, so a frame of a
-    pair is ``B_m + (1 − α)·(B_{m+1} − B_m) + c_q(0)`` with ``B_m`` the shape of its first m
-    substitutions; only the distinct ``B_m`` are transformed, and the frames are written
-    as small real matrix products on the output's (x, y) view. What ``interpolate`` does
-    once per call — distances, budgets, λ, α, translation — is done here on (pairs,
-    frames) arrays, so 50 pairs cost little more than writing their frames.
-    """
-    o = matched.offsets
-    ns = tuple(int(n) for n in np.diff(o))
-    npairs, f, total_n = len(ns), s.size, int(o[-1])
-    low = order == "low-first"
-    # descriptors, one FFT per distinct N; a zero slot at the end for the padded orders
-    c0 = np.zeros(total_n + 1, dtype=complex)
-    cq = np.zeros(total_n + 1, dtype=complex)
-    by_n: dict[int, list[int]] = {}
-    for j, n in enumerate(ns):
-        by_n.setdefault(n, []).append(j)
-    for n, js in by_n.items():
-        c = sfft.fft(np.stack([matched.z0[j] for j in js] + [matched.zq[j] for j in js]),
-                     axis=-1) / n
-        for r, j in enumerate(js):
-            c0[o[j] : o[j + 1]] = c[r]
-            cq[o[j] : o[j + 1]] = c[len(js) + r]
-    big = np.array(ns) - 1
-    idx = _orders(ns, low)
-    d = np.abs(c0[idx] - cq[idx]) ** 2  # (pairs, N − 1), zero-padded
-    cum = np.cumsum(d, axis=1)
-    rows = np.arange(npairs)[:, None]
-    budget_q = s[None, :] * cum[rows[:, 0], big - 1][:, None]
-    m = np.empty((npairs, f), dtype=np.int64)
-    for j in range(npairs):
-        m[j] = np.searchsorted(cum[j, : big[j]], budget_q[j], side="right")
-    part = m < big[:, None]
-    mm = np.minimum(m, (big - 1)[:, None])
-    prev = np.where(m > 0, cum[rows, np.maximum(m - 1, 0)], 0.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        lam = np.where(part, (budget_q - prev) / d[rows, mm], 0.0)
-    lam = np.clip(np.nan_to_num(lam), 0.0, 1.0)
-    if alpha == "complex":
-        al = (1.0 - lam) + 1j * np.sqrt(lam * (1.0 - lam))
-    else:
-        al = (1.0 - lam).astype(complex)
-    gamma = np.where(part, 1.0 - al, 0.0)
-    start0, startq = c0[o[:-1]][:, None], cq[o[:-1]][:, None]
-    shift = start0 + st[None, :] * (startq - start0)
-    coef = np.empty((npairs, f, 5))
-    coef[..., 0] = 1.0
-    coef[..., 1] = gamma.real
-    coef[..., 2] = gamma.imag
-    coef[..., 3] = shift.real
-    coef[..., 4] = shift.imag
-    # s is non-decreasing, so m is: a pair's distinct states start its runs of frames.
-    # Each run needs B_m and B_{m+1}; B_{m+1} is mostly the next run's own B_m, so only
-    # the states not there are transformed as well (all pairs' bookkeeping at once)
-    change = np.ones((npairs, f), dtype=bool)
-    change[:, 1:] = m[:, 1:] != m[:, :-1]
-    run_row, run_q = np.nonzero(change)
-    um = m[run_row, run_q]
-    nxt = np.minimum(um + 1, big[run_row])
-    again = np.zeros(um.size, dtype=bool)
-    again[:-1] = (run_row[1:] == run_row[:-1]) & (nxt[:-1] == um[1:])
-    runs = np.bincount(run_row, minlength=npairs)
-    rstart = np.concatenate(([0], np.cumsum(runs)))
-    ecum = np.cumsum(~again)
-    ebase = np.concatenate(([0], ecum))[rstart[:-1]]
-    nxt_row = np.where(again, np.arange(um.size) - rstart[run_row] + 1,
-                       runs[run_row] + ecum - 1 - ebase[run_row])
-    # every pair's states in one array, pair by pair: its runs' B_m, then the B_{m+1} left
-    extra = ~again
-    st_pair = np.concatenate((run_row, run_row[extra]))
-    st_all = np.concatenate((um, nxt[extra]))[np.argsort(st_pair, kind="stable")]
-    st_start = np.concatenate(([0], np.cumsum(np.bincount(st_pair, minlength=npairs))))
-    # N·c with c(0) = 0: the shapes B_m are centred, the translation is in the coefficients
-    scale = np.repeat(np.array(ns, dtype=float), ns)
-    a0_all, aq_all = c0[:total_n] * scale, cq[:total_n] * scale
-    a0_all[o[:-1]] = 0.0
-    aq_all[o[:-1]] = 0.0
-    plans = []
-    for j, n in enumerate(ns):
-        r0, r1 = rstart[j], rstart[j + 1]
-        states = st_all[st_start[j] : st_start[j + 1]]
-        spec = np.where(_rank(n, low)[None, :] < states[:, None], aq_all[None, o[j] : o[j + 1]],
-                        a0_all[None, o[j] : o[j + 1]])
-        shapes = sfft.ifft(spec, axis=-1, overwrite_x=True)
-        u = int(r1 - r0)
-        basis = np.empty((u, 5, n), dtype=complex)
-        basis[:, 0] = shapes[:u]
-        np.subtract(shapes[nxt_row[r0:r1]], shapes[:u], out=basis[:, 1])
-        np.multiply(basis[:, 1], 1j, out=basis[:, 2])
-        basis[:, 3] = 1.0
-        basis[:, 4] = 1j
-        plans.append((basis.view(float), coef[j], np.append(run_q[r0:r1], f)))
-    return _write_plans(plans, o, f)
-
-
-def _write_plans(plans, o: np.ndarray, f: int) -> np.ndarray:
-    """Frames (F, N_total) from each pair's ``coef[run] @ basis[run]``, by row blocks."""
-    total_n = int(o[-1])
-    ns = np.diff(o)
-    npairs = len(plans)
-    out = np.empty((f, total_n), dtype=complex)
-    flat = out.view(float)
-    block = max(1, _BLOCK_BYTES // (16 * total_n))
-    # each product stays under OpenBLAS's one-thread size (interpolate._BLAS_SERIAL_MNK)
-    block = min(block, max(1, _BLAS_SERIAL_MNK // (10 * int(ns.max()))))
-    pos = [0] * npairs  # the run each pair is in
-    for r0 in range(0, f, block):
-        r1 = min(r0 + block, f)
-        for j, (basis, cf, cuts) in enumerate(plans):
-            cols = flat[:, 2 * o[j] : 2 * o[j + 1]]
-            u = pos[j]
-            a = r0
-            while a < r1:
-                while cuts[u + 1] <= a:
-                    u += 1
-                b = min(r1, int(cuts[u + 1]))
-                np.matmul(cf[a:b], basis[u], out=cols[a:b])
-                a = b
-            pos[j] = u
-    return out
 
 
 def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
@@ -968,9 +690,10 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
     :func:`fdstudio.core.interpolate` on it. With several, linear (translation by the
     law) is eq. (4) on every vertex at once — the same arithmetic as ``interpolate``, so
     the same frames bit for bit — and HFS writes each pair's frames straight into the
-    output from the few distinct states of its plan (the same plan as ``interpolate``,
-    equal to rounding, ~1e-15 of the shape's size): calling ``interpolate`` 50 times
-    costs a fixed ~0.2 ms a call, four times the memory floor of a 50-contour shape
+    output from the few distinct states of its plan
+    (:func:`fdstudio.core.compound_hfs.hfs_frames`: ``interpolate``'s plan and arithmetic,
+    so equal to it to rounding, bit for bit where ``interpolate`` takes the same
+    few-states path), since calling ``interpolate`` 50 times costs a fixed ~0.2 ms a call
     (benchmarks/bench_compound.py). Every other mode and option runs ``interpolate`` per
     pair.
     """
@@ -987,7 +710,7 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
             out = z0[None, :] + s[:, None] * (zq - z0)[None, :]  # eq. (4)
         elif mode == "hfs":
             st = s if base.translation == "law" else np.linspace(0.0, 1.0, s.size)
-            out = _hfs_compound(matched, s, st, base.order, base.alpha)
+            out = hfs_frames(matched.z0, matched.zq, o, s, st, base.order, base.alpha)
         else:
             batched = False
         if batched:
@@ -1028,163 +751,3 @@ def interpolate_shapes(
     return interpolate_matched(matched, frames, mode, **options)
 
 
-# -- quality with holes ------------------------------------------------------------------
-
-
-def _frames2d(frames) -> np.ndarray:
-    z = np.asarray(frames, dtype=complex)
-    if z.ndim == 1:
-        z = z[None, :]
-    if z.ndim != 2:
-        raise ValueError(f"frames must be (F, N) complex, got shape {z.shape}")
-    return z
-
-
-def _next_index(offsets) -> np.ndarray:
-    o = np.asarray(offsets, dtype=np.int64)
-    nxt = np.arange(1, int(o[-1]) + 1)
-    nxt[o[1:] - 1] = o[:-1]
-    return nxt
-
-
-def contour_areas(frames, offsets) -> np.ndarray:
-    """Signed area of every contour of every frame, (F, C)."""
-    z = _frames2d(frames)
-    o = np.asarray(offsets, dtype=np.int64)
-    cr = 0.5 * np.imag(np.conj(z) * z[:, _next_index(o)])
-    return np.add.reduceat(cr, o[:-1], axis=1)
-
-
-def filled_areas(frames, offsets, holes=None) -> np.ndarray:
-    """Filled area of each frame, (F,): outers minus holes.
-
-    The sum of the contours' signed areas — the integral of the winding number — which
-    is outers minus holes while outers run counter-clockwise and holes clockwise.
-    ``holes`` is accepted for symmetry and not needed.
-    """
-    return contour_areas(frames, offsets).sum(axis=1)
-
-
-def compound_perimeters(frames, offsets) -> np.ndarray:
-    """Total length of every contour of each frame, (F,)."""
-    z = _frames2d(frames)
-    return np.abs(z[:, _next_index(offsets)] - z).sum(axis=1)
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return a.real * b.imag - a.imag * b.real
-
-
-_CHUNK = 1 << 21
-
-
-def crossings(z, offsets) -> int:
-    """Crossings of a compound frame: within each contour and between contours.
-
-    Every pair of edges that meet counts once, edges of one contour that are neighbours
-    excepted; edges are half-open ``[z_i, z_{i+1})`` as in
-    :func:`fdstudio.core.quality.self_intersections`, so a hole touching its outer at one
-    point counts 1. The candidates come from the same x-sweep over bounding boxes.
-    """
-    z = np.asarray(z, dtype=complex).ravel()
-    o = np.asarray(offsets, dtype=np.int64)
-    n = z.size
-    if n < 2:
-        return 0
-    sizes = np.diff(o)
-    cid = np.repeat(np.arange(sizes.size), sizes)
-    local = np.arange(n) - o[cid]
-    csize = sizes[cid]
-    a = z
-    b = z[_next_index(o)]
-    x0 = np.minimum(a.real, b.real)
-    x1 = np.maximum(a.real, b.real)
-    y0 = np.minimum(a.imag, b.imag)
-    y1 = np.maximum(a.imag, b.imag)
-    order = np.argsort(x0, kind="stable")
-    xs = x0[order]
-    end = np.searchsorted(xs, x1[order], side="right")
-    counts = np.maximum(end - np.arange(1, n + 1), 0)
-    if not counts.any():
-        return 0
-    cum = np.cumsum(counts)
-    total = 0
-    pos = 0
-    while pos < n:
-        base = cum[pos - 1] if pos else 0
-        stop = int(np.searchsorted(cum, base + _CHUNK, side="right"))
-        stop = min(max(stop, pos + 1), n)
-        c = counts[pos:stop]
-        m = int(c.sum())
-        if m:
-            p_pos = np.repeat(np.arange(pos, stop), c)
-            offs = np.arange(m) - np.repeat(np.cumsum(c) - c, c)
-            si = order[p_pos]
-            sj = order[p_pos + 1 + offs]
-            keep = (y0[si] <= y1[sj]) & (y0[sj] <= y1[si])
-            d = np.abs(local[si] - local[sj])
-            same = cid[si] == cid[sj]
-            keep &= ~(same & ((d == 1) | (d == csize[si] - 1)))
-            si, sj = si[keep], sj[keep]
-            if si.size:
-                p, r = a[si], b[si] - a[si]
-                q, s = a[sj], b[sj] - a[sj]
-                den = _cross(r, s)
-                qp = q - p
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    t = _cross(qp, s) / den
-                    u = _cross(qp, r) / den
-                hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
-                total += int(np.count_nonzero(hit))
-        pos = stop
-    return total
-
-
-def crossing_counts(frames, offsets, stride: int = 1) -> np.ndarray:
-    """:func:`crossings` of every ``stride``-th frame (others −1; first and last always)."""
-    z = _frames2d(frames)
-    f = z.shape[0]
-    out = np.full(f, -1, dtype=np.int64)
-    for i in sorted(set(range(0, f, max(int(stride), 1))) | {f - 1}):
-        out[i] = crossings(z[i], offsets)
-    return out
-
-
-def _contour_distance(dz: np.ndarray, o: np.ndarray) -> np.ndarray:
-    # per contour d (k ≠ 0) = mean |Δz|² − |mean Δz|² (Parseval, MATH.md §3), summed
-    sizes = np.diff(o)
-    ms = np.add.reduceat(np.abs(dz) ** 2, o[:-1], axis=1) / sizes
-    mean = np.add.reduceat(dz, o[:-1], axis=1) / sizes
-    return np.maximum(ms - np.abs(mean) ** 2, 0.0).sum(axis=1)
-
-
-class CompoundQuality(NamedTuple):
-    """Per-frame measures of a compound sequence (F each, ``step`` F − 1)."""
-
-    area: np.ndarray
-    perimeter: np.ndarray
-    crossings: np.ndarray
-    from_start: np.ndarray
-    to_end: np.ndarray
-    total: float
-    step: np.ndarray
-
-
-def compound_quality(frames, offsets, holes=None, crossings: bool = True,
-                     stride: int = 1) -> CompoundQuality:
-    """Filled area, perimeter, crossings and progress of a compound sequence.
-
-    The distances are the sums over contour pairs of each pair's ``d`` (k ≠ 0, its own
-    c(0) left out), so with HFS they follow the law exactly as for one contour.
-    """
-    z = _frames2d(frames)
-    o = np.asarray(offsets, dtype=np.int64)
-    if o[-1] != z.shape[1]:
-        raise ValueError(f"offsets end at {o[-1]} but frames have {z.shape[1]} vertices")
-    d0 = _contour_distance(z - z[0][None, :], o)
-    d1 = _contour_distance(z - z[-1][None, :], o)
-    step = _contour_distance(z[1:] - z[:-1], o) if z.shape[0] > 1 else np.zeros(0)
-    cross = (crossing_counts(z, o, stride) if crossings
-             else np.full(z.shape[0], -1, dtype=np.int64))
-    return CompoundQuality(filled_areas(z, o), compound_perimeters(z, o), cross, d0, d1,
-                           float(d0[-1]), step)

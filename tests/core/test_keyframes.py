@@ -10,12 +10,11 @@ from hypothesis import strategies as st
 from fdstudio.core import align, circle, preset
 from fdstudio.core.compound import (
     Shape,
-    _at,
-    _snap,
     interpolate_matched,
     interpolate_shapes,
 )
 from fdstudio.core.keyframes import KeyChain, interpolate_keys, match_chain
+from fdstudio.core.pins import snap
 
 SETTINGS = [
     {"mode": "hfs", "law": "linear", "ratio": 3.0},
@@ -235,7 +234,7 @@ def test_pins_along_a_chain():
     assert np.min(np.abs(k2 - pc)) > 1e-3  # pc is not on the new outline
     # the pinned vertex is the new outline's point nearest the pin
     z = c2.contours[0]
-    assert k2[i] == pytest.approx(_at(z, np.array([_snap(z, pc)]))[0], abs=1e-12)
+    assert k2[i] == pytest.approx(snap(z, pc), abs=1e-12)
     np.testing.assert_array_equal(kc.chain.key_points(1), k1)
 
 
