@@ -533,3 +533,23 @@ def test_crossings_of_one_contour_match_quality(seed, n):
     rng = np.random.default_rng(seed)
     z = rng.normal(size=n) + 1j * rng.normal(size=n)
     assert crossings(z, [0, n]) == self_intersections(z)
+
+
+def test_point_at_and_snap():
+    from fdstudio.core.pins import point_at, snap
+
+    square = np.array([0, 1, 1 + 1j, 1j])
+    np.testing.assert_allclose(point_at(square, [0.5, 1.5, 4.25]), [0.5, 1 + 0.5j, 0.25])
+    assert snap(square, (0.3, -2.0)) == pytest.approx(0.3)
+    assert snap(square, 2 + 2j) == pytest.approx(1 + 1j)
+
+
+def test_quality_stride_and_layout_check():
+    a, b = compound_pair()
+    m = match_shapes(a, b, total_points=400)
+    f = interpolate_matched(m, 10, "hfs").frames
+    q = compound_quality(f, m.offsets, stride=4)
+    assert list(np.flatnonzero(q.crossings >= 0)) == [0, 4, 8, 10]
+    assert q.crossings[0] == crossings(f[0], m.offsets)
+    with pytest.raises(ValueError, match="offsets end at"):
+        compound_quality(f, m.offsets[:-1])
