@@ -137,6 +137,11 @@ def _nesting(contours: Sequence[np.ndarray]) -> tuple[list[list[int]], list[dict
     return inside, winds
 
 
+def _parents(inside: list[list[int]], areas: np.ndarray) -> tuple[int | None, ...]:
+    area = np.abs(areas)
+    return tuple(min(s, key=lambda j: area[j]) if s else None for s in inside)
+
+
 def _clean_all(contours) -> list[np.ndarray]:
     out = []
     for j, z in enumerate(contours):
@@ -191,6 +196,7 @@ class Shape:
 
     def __init__(self, contours: Sequence, holes: Sequence[bool] | None = None) -> None:
         cleaned = _clean_all(contours)
+        inside = None
         if holes is None:
             inside, _ = _nesting(cleaned)
             holes = [len(s) % 2 == 1 for s in inside]
@@ -207,6 +213,8 @@ class Shape:
         object.__setattr__(self, "_contours", tuple(out))
         object.__setattr__(self, "_holes", holes)
         object.__setattr__(self, "_cache", {})
+        if inside is not None:  # nesting does not depend on direction: keep it
+            self._cache["parents"] = _parents(inside, self.areas)
 
     def __setattr__(self, name, value):
         raise AttributeError("Shape is immutable")
@@ -312,10 +320,7 @@ class Shape:
             if len(self) == 1:
                 return (None,)
             inside, _ = _nesting(self._contours)
-            area = np.abs(self.areas)
-            self._cache["parents"] = tuple(
-                min(s, key=lambda j: area[j]) if s else None for s in inside
-            )
+            self._cache["parents"] = _parents(inside, self.areas)
         return self._cache["parents"]
 
     def box(self) -> tuple[complex, float]:
