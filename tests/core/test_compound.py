@@ -553,3 +553,22 @@ def test_quality_stride_and_layout_check():
     assert q.crossings[0] == crossings(f[0], m.offsets)
     with pytest.raises(ValueError, match="offsets end at"):
         compound_quality(f, m.offsets[:-1])
+
+
+@given(nested(), SEEDS, st.sampled_from(["nonzero", "evenodd"]))
+@settings(max_examples=60, deadline=None)
+def test_normal_form_keeps_the_fill(case, seed, rule):
+    """Any point is filled by the normalised shape (non-zero winding) exactly when the
+    drawing fills it under its own fill rule."""
+    contours, _ = case
+    s = Shape.from_contours(contours, rule)
+    pts = np.concatenate(contours)
+    rng = np.random.default_rng(seed)
+    p = (rng.uniform(pts.real.min(), pts.real.max(), 400)
+         + 1j * rng.uniform(pts.imag.min(), pts.imag.max(), 400))
+    w = sum(_winding(p, z) for z in contours)
+    drawn = (w != 0) if rule == "nonzero" else (sum(_winding(p, z) != 0 for z in contours)
+                                                 % 2 == 1)
+    norm = sum(_winding(p, z) for z in s.contours)
+    assert set(np.unique(norm)) <= {0, 1}  # outers +1, holes −1: never 2 deep
+    np.testing.assert_array_equal(norm != 0, drawn)
