@@ -178,6 +178,17 @@ def test_shape_is_immutable_and_read_only():
     assert list(s.offsets) == [0, 16]
 
 
+def test_layout_round_trip():
+    ring = Shape.from_contours([ellipse(0, 0, 2, 2, 64), ellipse(0, 0, 1, 1, 32)], "evenodd")
+    back = Shape.from_layout(ring.points, ring.offsets, ring.holes)
+    assert back.holes == ring.holes
+    np.testing.assert_array_equal(back.points, ring.points)
+    xy = np.column_stack((ring.points.real, ring.points.imag))
+    np.testing.assert_array_equal(Shape.from_layout(xy, ring.offsets).points, ring.points)
+    with pytest.raises(CurveError, match="offsets must rise"):
+        Shape.from_layout(ring.points, [0, 64, 90])
+
+
 def test_shape_refusals():
     with pytest.raises(CurveError, match="at least one contour"):
         Shape([])
@@ -418,6 +429,13 @@ def test_single_contour_bit_for_bit(mode, opts):
                                                           **opts))
 
 
+def test_single_clockwise_contour_is_reversed_then_bit_for_bit():
+    z0, zq = reverse(preset("star:5", 64)), preset("heart", 80)
+    got = interpolate_shapes(Shape.single(z0), Shape.single(zq), 19, "hfs")
+    np.testing.assert_array_equal(got.frames,
+                                  interpolate(*match_pair(reverse(z0), zq), 19, "hfs"))
+
+
 def compound_pair():
     a = Shape.from_contours(
         [rect(0, 0, 3, 5, 100), rect(0.8, 0.7, 2.2, 2.2, 40), rect(0.8, 2.8, 2.2, 4.3, 40)],
@@ -515,3 +533,42 @@ def test_crossings_of_one_contour_match_quality(seed, n):
     rng = np.random.default_rng(seed)
     z = rng.normal(size=n) + 1j * rng.normal(size=n)
     assert crossings(z, [0, n]) == self_intersections(z)
+
+
+def test_point_at_and_snap():
+    from fdstudio.core.pins import point_at, snap
+
+    square = np.array([0, 1, 1 + 1j, 1j])
+    np.testing.assert_allclose(point_at(square, [0.5, 1.5, 4.25]), [0.5, 1 + 0.5j, 0.25])
+    assert snap(square, (0.3, -2.0)) == pytest.approx(0.3)
+    assert snap(square, 2 + 2j) == pytest.approx(1 + 1j)
+
+
+def test_quality_stride_and_layout_check():
+    a, b = compound_pair()
+    m = match_shapes(a, b, total_points=400)
+    f = interpolate_matched(m, 10, "hfs").frames
+    q = compound_quality(f, m.offsets, stride=4)
+    assert list(np.flatnonzero(q.crossings >= 0)) == [0, 4, 8, 10]
+    assert q.crossings[0] == crossings(f[0], m.offsets)
+    with pytest.raises(ValueError, match="offsets end at"):
+        compound_quality(f, m.offsets[:-1])
+
+
+@given(nested(), SEEDS, st.sampled_from(["nonzero", "evenodd"]))
+@settings(max_examples=60, deadline=None)
+def test_normal_form_keeps_the_fill(case, seed, rule):
+    """Any point is filled by the normalised shape (non-zero winding) exactly when the
+    drawing fills it under its own fill rule."""
+    contours, _ = case
+    s = Shape.from_contours(contours, rule)
+    pts = np.concatenate(contours)
+    rng = np.random.default_rng(seed)
+    p = (rng.uniform(pts.real.min(), pts.real.max(), 400)
+         + 1j * rng.uniform(pts.imag.min(), pts.imag.max(), 400))
+    w = sum(_winding(p, z) for z in contours)
+    drawn = (w != 0) if rule == "nonzero" else (sum(_winding(p, z) != 0 for z in contours)
+                                                 % 2 == 1)
+    norm = sum(_winding(p, z) for z in s.contours)
+    assert set(np.unique(norm)) <= {0, 1}  # outers +1, holes −1: never 2 deep
+    np.testing.assert_array_equal(norm != 0, drawn)
