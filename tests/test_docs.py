@@ -61,8 +61,10 @@ def test_guide_doctests_pass():
         "c = fft(z) / N",
         "z = N · ifft(c)",
         "e^{−2πik/N}",  # the paper's 1-based count, MATH.md §2
-        "d(c, c') = Σ_k |c(k) − c'(k)|²",
-        "Σ_i |z[i] − z'[i]|² = N · d(c, c')",
+        "d(c, c') = Σ_{k≠0} |c(k) − c'(k)|²",  # MATH.md §3 as corrected
+        "Σ_i |z[i] − z'[i]|² = N · Σ_k |c(k) − c'(k)|²",
+        "i_p = N·(p + (φ₁ − θ)/2π) / (k − 1)",  # MATH.md §2: the maxima, pushed out
+        "i_p = N·(p + ½ + (φ₁ − θ)/2π) / (k − 1)",  # the minima, pulled in
         "r = δ(Q)/δ(1)",
         "δ(q) ∝ 1 + (r − 1)(q − 1)/(Q − 1)",
         "c_q(0) = c_0(0) + s(q)·(c_Q(0) − c_0(0))",
