@@ -42,6 +42,9 @@ def launch_gui(args: list[str]) -> int:
 
     window = MainWindow()
     window.show()
+    from fdstudio.ui.file_open import install_file_open_handler
+
+    install_file_open_handler(app, window.open_path)  # macOS: double-clicked .fdstudio files
     recovered = window.offer_recovery()
     files = [a for a in args if not a.startswith("-")]
     if files and not recovered:

@@ -1,10 +1,12 @@
 """Where FD Studio's bundled files are: icons, examples and the user guide.
 
-The same call works from a source checkout (``resources/`` and ``docs/`` beside the
-package) and from a PyInstaller bundle, where they are unpacked under
-``sys._MEIPASS`` (see ``packaging/fdstudio.spec``, which puts them at the same relative
-places). ``FDSTUDIO_DATA`` names another root holding ``resources/`` and ``docs/``, for
-installs that keep data elsewhere.
+The same call works from an installed wheel (the build copies ``resources/`` and
+``docs/`` into the package as ``fdstudio/_data/``, see ``setup.py``), from a source
+checkout or editable install (``resources/`` and ``docs/`` beside the package) and from
+a PyInstaller bundle, where they are unpacked under ``sys._MEIPASS`` (see
+``packaging/fdstudio.spec``, which puts them at the same relative places).
+``FDSTUDIO_DATA`` names another root holding ``resources/`` and ``docs/``, for installs
+that keep data elsewhere.
 
 Qt is imported only by :func:`app_icon`, so the path helpers are safe in the CLI.
 """
@@ -44,7 +46,13 @@ def data_roots() -> list[Path]:
     bundle = getattr(sys, "_MEIPASS", None)
     if bundle:
         roots.append(Path(bundle))
-    roots.append(Path(__file__).resolve().parent.parent)  # source checkout / editable install
+    package = Path(__file__).resolve().parent
+    if (package / "_data").is_dir():
+        roots.append(package / "_data")  # an installed wheel (package data)
+    else:
+        # a source checkout or editable install; never site-packages of a wheel, where
+        # another distribution's top-level docs/ could be taken for ours
+        roots.append(package.parent)
     return roots
 
 

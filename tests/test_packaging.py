@@ -196,3 +196,83 @@ def test_install_desktop_puts_everything_in_place(tmp_path):
     assert (share / "icons" / "hicolor" / "scalable" / "apps" / f"{APP_ID}.svg").is_file()
     for size in resources.ICON_SIZES:
         assert (share / "icons" / "hicolor" / f"{size}x{size}" / "apps" / f"{APP_ID}.png").is_file()
+
+
+def test_entry_points_console_and_gui():
+    import tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+    assert project["scripts"]["fdstudio"] == "fdstudio.__main__:main"
+    assert project["gui-scripts"]["fdstudio-gui"] == "fdstudio.launch:main"
+    assert project["license"] == "MIT"  # an SPDX string (no setuptools deprecation)
+    from fdstudio import launch
+
+    assert callable(launch.main)
+    # the PyInstaller spec builds the windowed program from the same function
+    spec = (PKG / "fdstudio.spec").read_text(encoding="utf-8")
+    assert '"fdstudio_gui_entry.py"' in spec and "console=False" in spec
+    entry = (PKG / "fdstudio_gui_entry.py").read_text(encoding="utf-8")
+    assert "from fdstudio.launch import main" in entry
+    compile(entry, "fdstudio_gui_entry.py", "exec")
+
+
+def test_wheel_build_copies_the_data_files():
+    """setup.py's list of data files: the examples, icons, guide and screenshots."""
+    import runpy
+
+    build = runpy.run_path(str(ROOT / "setup.py"), run_name="fdstudio_setup")  # no setup()
+    files = {p.as_posix() for p in build["data_files"]()}
+    assert "docs/guide.md" in files
+    assert "resources/examples/fig3-casting.fdstudio" in files
+    assert "resources/icons/fdstudio-64.png" in files
+    assert {f"docs/screenshots/{p.name}" for p in (ROOT / "docs" / "screenshots").glob("*.png")
+            } <= files
+    assert not any(f.endswith(".py") for f in files)  # build scripts stay in the checkout
+
+
+def test_resources_prefer_the_package_data(tmp_path, monkeypatch):
+    """An installed wheel's fdstudio/_data is where resources are looked for."""
+    package = tmp_path / "site" / "fdstudio"
+    (package / "_data" / "docs").mkdir(parents=True)
+    (package / "_data" / "docs" / "guide.md").write_text("# installed guide")
+    monkeypatch.setattr(resources, "__file__", str(package / "resources.py"))
+    monkeypatch.delenv("FDSTUDIO_DATA", raising=False)
+    assert resources.data_roots() == [package / "_data"]
+    assert resources.guide_path() == package / "_data" / "docs" / "guide.md"
+
+
+def test_file_open_event_opens_the_file(qapp, tmp_path):
+    from PySide6.QtCore import QEvent, QUrl
+    from PySide6.QtGui import QFileOpenEvent
+    from PySide6.QtWidgets import QApplication
+
+    from fdstudio.ui.file_open import install_file_open_handler
+
+    opened = []
+    handler = install_file_open_handler(qapp, opened.append)
+    try:
+        target = tmp_path / "shape.fdstudio"
+        assert QApplication.sendEvent(qapp, QFileOpenEvent(str(target))) is True
+        assert QApplication.sendEvent(qapp, QFileOpenEvent(QUrl.fromLocalFile(str(target))))
+        assert opened == [str(target), str(target)] == handler.opened
+        # other events pass through untouched
+        assert not handler.eventFilter(qapp, QEvent(QEvent.Type.User))
+        assert opened == [str(target), str(target)]
+    finally:
+        qapp.removeEventFilter(handler)
+        handler.deleteLater()
+
+
+def test_launch_wires_the_file_open_handler():
+    source = (ROOT / "fdstudio" / "launch.py").read_text(encoding="utf-8")
+    assert "install_file_open_handler(app, window.open_path)" in source
+
+
+def test_desktop_file_declares_the_installed_mime_type():
+    root = ET.parse(PKG / f"{APP_ID}.mime.xml").getroot()
+    ns = {"m": "http://www.freedesktop.org/standards/shared-mime-info"}
+    declared = root.find("m:mime-type", ns).get("type")
+    assert _desktop_entry()["MimeType"] == declared + ";"
+    assert "%f" in _desktop_entry()["Exec"]  # the double-clicked file is passed on
+    script = (PKG / "install-desktop.sh").read_text(encoding="utf-8")
+    assert "packaging/$id.mime.xml" in script and "update-mime-database" in script

@@ -1,0 +1,168 @@
+"""The wheel is the whole app: build it, install it into a fresh venv, use it elsewhere.
+
+Slow (about half a minute with a warm pip cache: the build needs setuptools from PyPI,
+the install PySide6, numpy, scipy …), so marked ``slow``; it runs in ``make test``.
+Skipped with the reason when the build or the install cannot reach a package index.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+
+import fdstudio
+
+ROOT = Path(__file__).resolve().parent.parent
+pytestmark = pytest.mark.slow
+
+#: What the build needs of the checkout (a copy, so the checkout gets no build/ folder).
+SOURCES = ("pyproject.toml", "setup.py", "MANIFEST.in", "README.md", "fdstudio", "resources",
+           "docs")
+
+GUI_CHECK = r"""
+import sys
+from pathlib import Path
+from PySide6.QtCore import QStandardPaths
+from PySide6.QtWidgets import QApplication
+
+QStandardPaths.setTestModeEnabled(True)
+app = QApplication(["fdstudio"])
+import fdstudio
+from fdstudio import resources
+from fdstudio.ui.main_window import MainWindow
+
+package = Path(fdstudio.__file__).resolve().parent
+assert "site-packages" in package.parts, package
+assert resources.guide_path().is_relative_to(package / "_data"), resources.guide_path()
+w = MainWindow()
+w.show()
+app.processEvents()
+menus = {a.text().replace("&", ""): a.menu() for a in w.menuBar().actions() if a.menu()}
+guide = [a for a in menus["Help"].actions() if a.text().replace("&", "") == "Guide"]
+guide[0].trigger()
+app.processEvents()
+text = w._guide.browser.toPlainText()
+assert "not found" not in text and "Fourier" in text and len(text) > 5000, text[:200]
+doc = w._guide.browser.document()
+images = [f for f in (package / "_data" / "docs" / "screenshots").glob("*.png")]
+assert images, "no screenshots installed"
+examples = [a for a in w.examples_menu.actions() if a.isEnabled() and a.toolTip()]
+assert len(examples) >= 10, [a.text() for a in w.examples_menu.actions()]
+fig3 = [a for a in examples if Path(a.toolTip()).stem == "fig3-casting"][0]
+assert Path(fig3.toolTip()).is_relative_to(package / "_data"), fig3.toolTip()
+fig3.trigger()
+app.processEvents()
+assert "fig3-casting" in w.windowTitle(), w.windowTitle()
+w.document.undo_stack.clear()
+w.close()
+print("GUI OK", len(examples), "examples")
+"""
+
+
+def _run(cmd, cwd, env, timeout=600) -> subprocess.CompletedProcess:
+    return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def installed(tmp_path_factory):
+    """(venv bin folder, a scratch folder outside the checkout, the environment)."""
+    top = tmp_path_factory.mktemp("wheel")
+    src = top / "src"
+    src.mkdir()
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "_data", "*.egg-info")
+    for name in SOURCES:
+        path = ROOT / name
+        if path.is_dir():
+            shutil.copytree(path, src / name, ignore=ignore)
+        else:
+            shutil.copy2(path, src / name)
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("PYTHONPATH", "VIRTUAL_ENV", "PYTHONHOME")}
+    env.update(HOME=str(top / "home"), QT_QPA_PLATFORM="offscreen",
+               XDG_RUNTIME_DIR=str(top), PIP_DISABLE_PIP_VERSION_CHECK="1")
+    if "PIP_CACHE_DIR" not in env and (Path.home() / ".cache" / "pip").is_dir():
+        env["PIP_CACHE_DIR"] = str(Path.home() / ".cache" / "pip")  # reuse downloads
+    (top / "home").mkdir()
+    dist = top / "dist"
+    build = _run([sys.executable, "-m", "pip", "wheel", "-v", "--no-deps", "-w", str(dist),
+                  str(src)], top, env)
+    if build.returncode != 0:
+        if "No matching distribution" in build.stdout + build.stderr:
+            pytest.skip("the build backend (setuptools>=77) cannot be fetched from an index")
+        pytest.fail(f"the wheel did not build:\n{build.stdout[-3000:]}\n{build.stderr[-3000:]}")
+    log = build.stdout + build.stderr
+    assert "Deprecat" not in log and "deprecated" not in log.lower(), [
+        line for line in log.splitlines() if "eprecat" in line]
+    (wheel,) = dist.glob("fdstudio-*.whl")
+    venv = top / "venv"
+    made = _run([sys.executable, "-m", "venv", str(venv)], top, env)
+    assert made.returncode == 0, made.stderr
+    bin_dir = venv / ("Scripts" if os.name == "nt" else "bin")
+    inst = _run([str(bin_dir / "python"), "-m", "pip", "install", "-q", str(wheel)], top, env,
+                timeout=1200)
+    if inst.returncode != 0:
+        if "No matching distribution" in inst.stderr or "Could not find" in inst.stderr:
+            pytest.skip(f"the dependencies cannot be installed: {inst.stderr[-300:]}")
+        pytest.fail(f"pip install of the wheel failed:\n{inst.stderr[-3000:]}")
+    work = top / "elsewhere"
+    work.mkdir()
+    return wheel, bin_dir, work, env
+
+
+def test_wheel_carries_the_data(installed):
+    wheel = installed[0]
+    names = set(zipfile.ZipFile(wheel).namelist())
+    for name in ("fdstudio/_data/docs/guide.md",
+                 "fdstudio/_data/docs/screenshots/window.png",
+                 "fdstudio/_data/resources/examples/fig3-casting.fdstudio",
+                 "fdstudio/_data/resources/examples/sources/cat.png",
+                 "fdstudio/_data/resources/icons/fdstudio-256.png",
+                 "fdstudio/py.typed"):
+        assert name in names, name
+    for shot in (ROOT / "docs" / "screenshots").glob("*.png"):
+        assert f"fdstudio/_data/docs/screenshots/{shot.name}" in names
+    entry_points = zipfile.ZipFile(wheel).read(
+        f"fdstudio-{fdstudio.__version__}.dist-info/entry_points.txt").decode()
+    assert "[gui_scripts]\nfdstudio-gui = fdstudio.launch:main" in entry_points
+    assert "[console_scripts]\nfdstudio = fdstudio.__main__:main" in entry_points
+    metadata = zipfile.ZipFile(wheel).read(
+        f"fdstudio-{fdstudio.__version__}.dist-info/METADATA").decode()
+    assert "License-Expression: MIT" in metadata
+
+
+def test_installed_cli_from_another_folder(installed):
+    _, bin_dir, work, env = installed
+    assert (bin_dir / "fdstudio-gui").exists()
+    version = _run([str(bin_dir / "fdstudio"), "--version"], work, env)
+    assert version.returncode == 0 and fdstudio.__version__ in version.stdout + version.stderr
+    exp = _run([str(bin_dir / "fdstudio"), "export", "--start", "star:5", "--end", "heart",
+                "--mode", "hfs", "--frames", "5", "-o", "x.gif"], work, env)
+    assert exp.returncode == 0, exp.stderr
+    check = _run([str(bin_dir / "python"), "-c",
+                  "from PIL import Image; im = Image.open('x.gif'); print(im.n_frames)"],
+                 work, env)
+    assert check.stdout.strip() == "6", check.stderr
+    # the render subcommand (issue 13), once it exists; asked through Python, since an
+    # unknown first word would start the window instead
+    has_render = _run([str(bin_dir / "python"), "-c",
+                       "import sys; from fdstudio.cli import SUBCOMMANDS; "
+                       "sys.exit('render' not in SUBCOMMANDS)"], work, env)
+    if has_render.returncode == 0:
+        ren = _run([str(bin_dir / "fdstudio"), "render", "example:fig3-casting", "-o",
+                    "fig3.gif"], work, env)
+        assert ren.returncode == 0, ren.stderr
+        assert (work / "fig3.gif").stat().st_size > 1000
+
+
+def test_installed_window_guide_and_examples(installed):
+    _, bin_dir, work, env = installed
+    gui = _run([str(bin_dir / "python"), "-c", GUI_CHECK], work, env, timeout=300)
+    assert gui.returncode == 0, gui.stdout + gui.stderr
+    assert "GUI OK" in gui.stdout
