@@ -28,11 +28,13 @@ __all__ = [
     "PRECISION_OPTION",
     "LAYOUT_OPTIONS",
     "Prepared",
+    "render_module",
+    "prepare",
+    "prepare_job",
     "merged_options",
     "contour_groups",
     "precision_of",
     "format_number",
-    "prepare",
 ]
 
 
@@ -164,26 +166,38 @@ def format_number(value: float, decimals: int) -> str:
     return "0" if text in ("-0", "") else text
 
 
+def render_module():
+    """The frame-drawing module: :mod:`fdstudio.io.render` (named ``frame_render`` on the
+    format-table branch; either is taken, so these writers merge with both)."""
+    try:
+        from . import frame_render as module  # type: ignore[attr-defined]
+    except ImportError:
+        from . import render as module
+    return module
+
+
 @dataclass(frozen=True)
 class Prepared:
     """One writer call, decided: what to draw, where, and how.
 
-    ``frames`` are the exported frames (``indices`` of the input), ``renderer`` a
-    :class:`~fdstudio.io.render.FrameRenderer` with the export's style and fixed view,
-    ``groups`` the contour groups, ``decimals`` the precision, ``opts`` every option.
+    ``frames`` are the exported frames (``indices`` of the input); ``style`` the
+    :class:`~fdstudio.io.render.Style`; ``renderer`` a
+    :class:`~fdstudio.io.render.FrameRenderer` with that style and the export's fixed
+    view (the bounding box of the exported frames, as the PNG export fits them);
+    ``fps``, ``loop``, ``columns`` the timing and grid; ``groups`` the contour groups;
+    ``decimals`` the precision; ``opts`` the format's own options.
     """
 
     frames: np.ndarray
     indices: list[int]
-    export: Any  # fdstudio.io.export.ExportOptions
-    renderer: Any  # fdstudio.io.render.FrameRenderer
+    style: Any
+    renderer: Any
+    fps: float
+    loop: bool
+    columns: int | None
     groups: list[list[tuple[int, int]]]
     decimals: int
     opts: dict[str, Any]
-
-    def mapping(self):
-        """Data → pixels for every frame (the fixed view, or each frame's own)."""
-        return self.renderer.mapping(self.frames)
 
     def pixels(self, k: int) -> np.ndarray:
         """(N, 2) pixel coordinates of exported frame ``k`` (as the PNG export maps it)."""
@@ -191,31 +205,100 @@ class Prepared:
         return self.renderer.mapping(z).points(z)
 
 
+_STYLE_KEYS = ("width", "height", "margin", "stroke", "stroke_width", "fill", "background",
+               "fill_rule", "antialias")
+
+
+def _check_frames(frames: np.ndarray) -> np.ndarray:
+    z = np.asarray(frames, dtype=complex)
+    if z.ndim != 2 or z.shape[0] < 1 or z.shape[1] < 3:
+        raise _error(f"frames must be (Q+1, N) with N >= 3, got shape {z.shape}")
+    if not np.isfinite(z).all():
+        raise _error("the frames hold non-finite coordinates (NaN or infinity)")
+    return z
+
+
+def _whole(opts: Mapping[str, Any], name: str, default, lo: int) -> Any:
+    value = opts.get(name, default)
+    if value is None and default is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < lo:
+        raise _error(f"{name} must be a whole number of at least {lo}, got {value!r}")
+    return int(value)
+
+
+def _indices(count: int, first: int, last: int | None, step: int) -> list[int]:
+    last = count - 1 if last is None else last
+    if not (0 <= first < count and 0 <= last < count):
+        raise _error(f"frame range {first}–{last} is outside 0–{count - 1}")
+    if last < first:
+        raise _error(f"the frame range {first}–{last} is empty")
+    return list(range(first, last + 1, step))
+
+
+def _finish(z: np.ndarray, indices: list[int], style, view, fps: float, loop: bool,
+            columns: int | None, opts: dict[str, Any]) -> Prepared:
+    render = render_module()
+    groups = contour_groups(z.shape[1], opts.get("offsets"), opts.get("holes"), _error)
+    decimals = precision_of(opts, _error)
+    return Prepared(z[indices], indices, style, render.FrameRenderer(style, view), fps, loop,
+                    columns, groups, decimals, opts)
+
+
 def prepare(frames: np.ndarray, options: Mapping[str, Any] | None) -> Prepared:
-    """Everything a writer needs, chosen exactly as the PNG sequence export chooses it.
+    """Everything a ``write_x(path, frames, descriptors, options)`` call needs, chosen as
+    the PNG sequence export chooses it: ``size`` sets width and height, the margin
+    defaults to 3 % of the smaller side, the view is the bounding box of the exported
+    frames (``fixed_view``, the default), the range is ``first``–``last`` by ``step``.
 
     Raises
     ------
     ExportError for frames or options that cannot be drawn.
     """
-    from .export import ExportError, _fixed_view, frame_indices
-    from .export_formats import options_from
-    from .render import FrameRenderer
-
-    z = np.asarray(frames, dtype=complex)
-    if z.ndim != 2 or z.shape[0] < 1 or z.shape[1] < 3:
-        raise ExportError(f"frames must be (Q+1, N) with N >= 3, got shape {z.shape}")
-    if not np.isfinite(z).all():
-        raise ExportError("the frames hold non-finite coordinates (NaN or infinity)")
+    render = render_module()
+    z = _check_frames(frames)
     opts = merged_options(options)
+    if "size" in opts:  # a square image
+        opts.setdefault("width", opts["size"])
+        opts.setdefault("height", opts["size"])
+    kw = {k: opts[k] for k in _STYLE_KEYS if k in opts}
+    if "margin" not in kw:  # 3 % of the smaller side (24 px at the default 800)
+        try:
+            side = min(int(kw.get("width", 800)), int(kw.get("height", 800)))
+        except (TypeError, ValueError):
+            side = 800  # Style refuses the bad size below, with its own message
+        kw["margin"] = max(1.0, round(0.03 * side))
     try:
-        export = options_from(opts, single_file=True)
-    except ExportError:
-        raise
+        style = render.Style(**kw)
     except (TypeError, ValueError) as exc:
-        raise ExportError(str(exc)) from None
-    indices = frame_indices(z.shape[0], export)
-    renderer = FrameRenderer(export.style, _fixed_view(z, indices, export))
-    groups = contour_groups(z.shape[1], opts.get("offsets"), opts.get("holes"), _error)
-    decimals = precision_of(opts, _error)
-    return Prepared(z[indices], indices, export, renderer, groups, decimals, opts)
+        raise _error(str(exc)) from None
+    fps = opts.get("fps", 12.0)
+    if isinstance(fps, bool) or not isinstance(fps, int | float) or not 0 < fps <= 240:
+        raise _error(f"fps must be a number between 0 and 240, got {fps!r}")
+    loop = opts.get("loop", True)
+    if not isinstance(loop, bool):
+        raise _error(f"loop must be true or false, got {loop!r}")
+    fixed = opts.get("fixed_view", True)
+    if not isinstance(fixed, bool):
+        raise _error(f"fixed_view must be true or false, got {fixed!r}")
+    indices = _indices(z.shape[0], _whole(opts, "first", 0, 0), _whole(opts, "last", None, 0),
+                       _whole(opts, "step", 1, 1))
+    columns = _whole(opts, "columns", None, 1)
+    view = render.fit_view(z[indices]) if fixed else None
+    return _finish(z, indices, style, view, float(fps), loop, columns, opts)
+
+
+def prepare_job(job) -> Prepared:
+    """The same from an export driver's job (``fdstudio.io.export.Job`` of the format
+    table: ``frames``, ``indices``, ``options`` with ``style``, ``fps``, ``loop``,
+    ``columns`` and the format's own options in ``options.extra``; a compound layout as
+    ``offsets``/``holes`` in ``extra`` or ``meta``).
+    """
+    z = _check_frames(job.frames)
+    options = job.options
+    opts = {**(getattr(options, "meta", None) or {}), **(getattr(options, "extra", None) or {})}
+    opts = {k: v for k, v in opts.items()
+            if k in ("offsets", "holes") or k in getattr(options, "extra", {})}
+    indices = list(job.indices)
+    return _finish(z, indices, options.style, job.view(), float(options.fps),
+                   bool(options.loop), options.columns, opts)

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -32,7 +33,7 @@ import numpy as np
 from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, PRECISION_OPTION, WriterOption
 
 __all__ = ["OPTIONS", "ENDING", "path_data", "anim_svg_text", "build_anim_svg",
-           "write_anim_svg"]
+           "write_anim_svg", "write_job"]
 
 #: The file name ending this writer is for.
 ENDING = ".anim.svg"
@@ -151,6 +152,26 @@ def _escape(text: str) -> str:
     return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
 
+def _document(prep) -> str:
+    from .anim_common import render_module
+    from .export import ExportError
+
+    render = render_module()
+    calc = prep.opts.get("calc", "discrete")
+    if calc not in ("discrete", "linear"):
+        raise ExportError(f"calc must be discrete or linear, got {calc!r}")
+    st = prep.style
+    paths: list[list[str]] = [[] for _ in prep.groups]
+    for k in range(prep.frames.shape[0]):
+        pts = prep.pixels(k)
+        for g, group in enumerate(prep.groups):
+            paths[g].append(path_data([pts[a:b] for a, b in group], prep.decimals))
+    bg = st.rgba("background")
+    background = None if bg is None else render._svg_paint(bg, "fill")
+    return anim_svg_text(paths, st.width, st.height, fps=prep.fps, calc=calc, loop=prep.loop,
+                         paint=render.svg_style_attrs(st), background=background)
+
+
 def build_anim_svg(frames: np.ndarray, options: Mapping[str, Any] | None = None) -> str:
     """The animated SVG of complex (Q+1, N) frames with the writer's options, as text.
 
@@ -159,30 +180,8 @@ def build_anim_svg(frames: np.ndarray, options: Mapping[str, Any] | None = None)
     ExportError for frames or options that cannot be drawn.
     """
     from .anim_common import prepare
-    from .export import ExportError
-    from .render import svg_style_attrs
 
-    prep = prepare(frames, options)
-    calc = prep.opts.get("calc", "discrete")
-    if calc not in ("discrete", "linear"):
-        raise ExportError(f"calc must be discrete or linear, got {calc!r}")
-    loop = prep.opts.get("loop", True)
-    if not isinstance(loop, bool):
-        raise ExportError(f"loop must be true or false, got {loop!r}")
-    st = prep.export.style
-    paths: list[list[str]] = [[] for _ in prep.groups]
-    for k in range(prep.frames.shape[0]):
-        pts = prep.pixels(k)
-        for g, group in enumerate(prep.groups):
-            paths[g].append(path_data([pts[a:b] for a, b in group], prep.decimals))
-    bg = st.rgba("background")
-    background = None
-    if bg is not None:
-        from .render import _svg_paint
-
-        background = _svg_paint(bg, "fill")
-    return anim_svg_text(paths, st.width, st.height, fps=prep.export.fps, calc=calc,
-                         loop=loop, paint=svg_style_attrs(st), background=background)
+    return _document(prepare(frames, options))
 
 
 def write_anim_svg(path: str | os.PathLike[str], frames: np.ndarray, descriptors=None,
@@ -195,3 +194,14 @@ def write_anim_svg(path: str | os.PathLike[str], frames: np.ndarray, descriptors
 
     text = build_anim_svg(frames, options)
     atomic_write(path, text.encode("utf-8"))
+
+
+def write_job(job) -> None:
+    """The writer for the format table's export driver: ``job.paths[0]`` (a staged name
+    the driver puts in place), options from ``job.options`` (``calc``, ``precision`` in
+    ``extra``)."""
+    from .anim_common import prepare_job
+
+    prep = prepare_job(job)
+    Path(job.paths[0]).write_bytes(_document(prep).encode("utf-8"))
+    job.tick(len(prep.indices))

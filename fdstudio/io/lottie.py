@@ -31,7 +31,7 @@ import numpy as np
 from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, PRECISION_OPTION, WriterOption
 
 __all__ = ["OPTIONS", "ENDING", "LOTTIE_VERSION", "build_lottie", "lottie_text",
-           "write_lottie"]
+           "write_lottie", "write_job"]
 
 #: The file name ending this writer is for.
 ENDING = ".lottie.json"
@@ -119,8 +119,11 @@ def build_lottie(frames: np.ndarray, options: Mapping[str, Any] | None = None) -
     """
     from .anim_common import prepare
 
-    prep = prepare(frames, options)
-    st = prep.export.style
+    return _animation(prepare(frames, options))
+
+
+def _animation(prep) -> dict[str, Any]:
+    st = prep.style
     count = prep.frames.shape[0]
     pixels = [prep.pixels(k) for k in range(count)]
     groups = []
@@ -148,14 +151,18 @@ def build_lottie(frames: np.ndarray, options: Mapping[str, Any] | None = None) -
         layers.append(_layer(2, "background", count,
                              [{"ty": "gr", "nm": "background", "it": [rect, fill,
                                                                      _shape_transform()]}]))
-    return {"v": LOTTIE_VERSION, "nm": "FD Studio", "fr": _num(prep.export.fps), "ip": 0,
+    return {"v": LOTTIE_VERSION, "nm": "FD Studio", "fr": _num(prep.fps), "ip": 0,
             "op": count, "w": st.width, "h": st.height, "ddd": 0, "assets": [],
             "layers": layers}
 
 
+def _text(doc: dict[str, Any]) -> str:
+    return json.dumps(doc, separators=(",", ":"), allow_nan=False)
+
+
 def lottie_text(frames: np.ndarray, options: Mapping[str, Any] | None = None) -> str:
     """:func:`build_lottie` as compact JSON text."""
-    return json.dumps(build_lottie(frames, options), separators=(",", ":"), allow_nan=False)
+    return _text(build_lottie(frames, options))
 
 
 def write_lottie(path: str | os.PathLike[str], frames: np.ndarray, descriptors=None,
@@ -164,3 +171,15 @@ def write_lottie(path: str | os.PathLike[str], frames: np.ndarray, descriptors=N
     from .atomic import atomic_write
 
     atomic_write(path, lottie_text(frames, options).encode("utf-8"))
+
+
+def write_job(job) -> None:
+    """The writer for the format table's export driver: ``job.paths[0]`` (a staged name
+    the driver puts in place), options from ``job.options`` (``precision`` in ``extra``)."""
+    from pathlib import Path
+
+    from .anim_common import prepare_job
+
+    prep = prepare_job(job)
+    Path(job.paths[0]).write_bytes(_text(_animation(prep)).encode("utf-8"))
+    job.tick(len(prep.indices))

@@ -33,7 +33,8 @@ import numpy as np
 
 from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, WriterOption
 
-__all__ = ["OPTIONS", "ENDING", "MAX_SHEET", "sheet_grid", "atlas_path", "write_sprites"]
+__all__ = ["OPTIONS", "ENDING", "MAX_SHEET", "sheet_grid", "atlas_path", "build_sheet",
+           "write_sprites", "write_job"]
 
 #: The file name ending this writer is for (the atlas is ``…sprites.json`` beside it).
 ENDING = ".sprites.png"
@@ -78,7 +79,11 @@ def _frame_pixels(prep, k: int) -> np.ndarray:
     """(h, w, 4) RGBA of exported frame k, drawn as the PNG export draws it."""
     from PySide6.QtGui import QPainter, QPainterPath
 
-    from .render import polygon_from_points, qimage_to_array, thin_points
+    from .anim_common import render_module
+
+    render = render_module()
+    polygon_from_points, thin_points = render.polygon_from_points, render.thin_points
+    qimage_to_array = render.qimage_to_array
 
     renderer = prep.renderer
     z = prep.frames[k]
@@ -103,6 +108,48 @@ def _frame_pixels(prep, k: int) -> np.ndarray:
     return qimage_to_array(img, alpha=True)
 
 
+def build_sheet(prep, image_name: str, stem: str) -> tuple[np.ndarray, dict[str, Any]]:
+    """The sheet's RGBA pixels and its atlas, for sheet file ``image_name``."""
+    from fdstudio import __version__
+
+    from .export import ExportError
+
+    padding = prep.opts.get("padding", 2)
+    if isinstance(padding, bool) or not isinstance(padding, int) or not 0 <= padding <= 256:
+        raise ExportError(f"padding must be a whole number of pixels 0-256, got {padding!r}")
+    st = prep.style
+    count = prep.frames.shape[0]
+    sheet_w, sheet_h, corners = sheet_grid(count, st.width, st.height, prep.columns, padding)
+    if max(sheet_w, sheet_h) > MAX_SHEET:
+        raise ExportError(
+            f"the sprite sheet would be {sheet_w}×{sheet_h} px, above {MAX_SHEET} px a side; "
+            "use a smaller size, fewer frames (step) or other columns")
+    sheet = np.zeros((sheet_h, sheet_w, 4), np.uint8)  # transparent padding
+    for k, (x, y) in enumerate(corners):
+        sheet[y : y + st.height, x : x + st.width] = _frame_pixels(prep, k)
+    digits = max(4, len(str(max(prep.indices))))
+    names = [f"{stem}_{q:0{digits}d}" for q in prep.indices]
+    duration = int(round(1000 / prep.fps))
+    atlas = {
+        "frames": {
+            name: {"frame": {"x": x, "y": y, "w": st.width, "h": st.height},
+                   "rotated": False, "trimmed": False,
+                   "spriteSourceSize": {"x": 0, "y": 0, "w": st.width, "h": st.height},
+                   "sourceSize": {"w": st.width, "h": st.height}, "duration": duration}
+            for name, (x, y) in zip(names, corners, strict=True)
+        },
+        "animations": {stem: names},
+        "meta": {"app": "FD Studio", "version": __version__, "image": image_name,
+                 "format": "RGBA8888", "size": {"w": sheet_w, "h": sheet_h}, "scale": "1",
+                 "fps": prep.fps, "frameIndices": list(prep.indices)},
+    }
+    return sheet, atlas
+
+
+def _atlas_bytes(atlas: dict[str, Any]) -> bytes:
+    return (json.dumps(atlas, indent=1) + "\n").encode("utf-8")
+
+
 def write_sprites(path: str | os.PathLike[str], frames: np.ndarray, descriptors=None,
                   options: Mapping[str, Any] | None = None) -> None:
     """Write ``OUT.sprites.png`` and its atlas ``OUT.sprites.json`` (see the module doc).
@@ -117,47 +164,28 @@ def write_sprites(path: str | os.PathLike[str], frames: np.ndarray, descriptors=
     """
     from PIL import Image
 
-    from fdstudio import __version__
-
     from .anim_common import prepare
     from .atomic import atomic_write
-    from .export import ExportError
-
-    prep = prepare(frames, options)
-    opts = prep.opts
-    padding = opts.get("padding", 2)
-    if isinstance(padding, bool) or not isinstance(padding, int) or not 0 <= padding <= 256:
-        raise ExportError(f"padding must be a whole number of pixels 0-256, got {padding!r}")
-    columns = prep.export.columns
-    st = prep.export.style
-    count = prep.frames.shape[0]
-    sheet_w, sheet_h, corners = sheet_grid(count, st.width, st.height, columns, padding)
-    if max(sheet_w, sheet_h) > MAX_SHEET:
-        raise ExportError(
-            f"the sprite sheet would be {sheet_w}×{sheet_h} px, above {MAX_SHEET} px a side; "
-            "use a smaller size, fewer frames (step) or other columns")
-    sheet = np.zeros((sheet_h, sheet_w, 4), np.uint8)  # transparent padding
-    for k, (x, y) in enumerate(corners):
-        sheet[y : y + st.height, x : x + st.width] = _frame_pixels(prep, k)
 
     target = Path(path)
-    stem = _stem(target)
-    digits = max(4, len(str(max(prep.indices))))
-    names = [f"{stem}_{q:0{digits}d}" for q in prep.indices]
-    duration = int(round(1000 / prep.export.fps))
-    atlas = {
-        "frames": {
-            name: {"frame": {"x": x, "y": y, "w": st.width, "h": st.height},
-                   "rotated": False, "trimmed": False,
-                   "spriteSourceSize": {"x": 0, "y": 0, "w": st.width, "h": st.height},
-                   "sourceSize": {"w": st.width, "h": st.height}, "duration": duration}
-            for name, (x, y) in zip(names, corners, strict=True)
-        },
-        "animations": {stem: names},
-        "meta": {"app": "FD Studio", "version": __version__, "image": target.name,
-                 "format": "RGBA8888", "size": {"w": sheet_w, "h": sheet_h}, "scale": "1",
-                 "fps": prep.export.fps, "frameIndices": list(prep.indices)},
-    }
+    sheet, atlas = build_sheet(prepare(frames, options), target.name, _stem(target))
     image = Image.fromarray(sheet, "RGBA")
     atomic_write(target, lambda fh: image.save(fh, format="PNG", compress_level=6))
-    atomic_write(atlas_path(target), (json.dumps(atlas, indent=1) + "\n").encode("utf-8"))
+    atomic_write(atlas_path(target), _atlas_bytes(atlas))
+
+
+def write_job(job) -> None:
+    """The writer for the format table's export driver: the sheet into ``job.paths[0]``
+    (a staged name the driver puts in place), the atlas beside the final target
+    (``job.targets[0]``), written atomically (the table knows one file a format)."""
+    from PIL import Image
+
+    from .anim_common import prepare_job
+    from .atomic import atomic_write
+
+    target = Path(job.targets[0])
+    prep = prepare_job(job)
+    sheet, atlas = build_sheet(prep, target.name, _stem(target))
+    Image.fromarray(sheet, "RGBA").save(job.paths[0], format="PNG", compress_level=6)
+    atomic_write(atlas_path(target), _atlas_bytes(atlas))
+    job.tick(len(prep.indices))
