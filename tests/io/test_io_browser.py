@@ -40,7 +40,7 @@ from PIL import Image
 from scipy import ndimage
 
 from fdstudio import core
-from fdstudio.io import anim_svg, export_formats
+from fdstudio.io import anim_svg
 from fdstudio.io import lottie as lottie_writer
 
 SIZE = 256
@@ -49,6 +49,23 @@ OPTIONS = {"size": SIZE, "fill": "#4682b4", "stroke": "#1b1b1b", "stroke_width":
            "fps": FPS}
 FRAMES_CHECKED = (0, 3, 6, 9, 12)
 BROWSER = shutil.which("chromium") or shutil.which("chromium-browser")
+
+#: The options the PNG export shares with this format (the reference takes no others).
+DRAWING = ("size", "width", "height", "margin", "fill", "stroke", "stroke_width", "background",
+           "fill_rule", "fps", "first", "last", "step")
+
+
+def png_reference(path, frames, options) -> None:
+    """The PNG sequence export of the same frames and drawing options (``path_0000.png``…),
+    through the writer registry, as ``fdstudio export -o path`` writes it."""
+    try:  # before the format table, importing the exporters registers them
+        from fdstudio.io import export_formats  # noqa: F401
+    except ImportError:
+        pass
+    from fdstudio import io
+
+    io.write_frames(path, frames, options={k: v for k, v in options.items() if k in DRAWING})
+
 
 pytestmark = pytest.mark.skipif(
     BROWSER is None, reason="Chromium is not installed (Debian package chromium; .ci/run "
@@ -64,7 +81,7 @@ def frames() -> np.ndarray:
 @pytest.fixture(scope="module")
 def pngs(frames, tmp_path_factory) -> list[np.ndarray]:
     folder = tmp_path_factory.mktemp("png")
-    export_formats.write_png(folder / "frames.png", frames, None, OPTIONS)
+    png_reference(folder / "frames.png", frames, OPTIONS)
     return [np.asarray(Image.open(folder / f"frames_{q:04d}.png").convert("RGB"))
             for q in range(frames.shape[0])]
 

@@ -9,13 +9,30 @@ import pytest
 from PIL import Image
 
 from fdstudio import core
-from fdstudio.io import export_formats, sprites
+from fdstudio.io import sprites
 from fdstudio.io.export import ExportError
 
 
 def star_heart(q: int = 12) -> np.ndarray:
     a, b = core.match_pair(core.preset("star:5"), core.preset("heart"))
     return core.interpolate(a, b, q, "hfs")
+
+
+#: The options the PNG export shares with this format (the reference takes no others).
+DRAWING = ("size", "width", "height", "margin", "fill", "stroke", "stroke_width", "background",
+           "fill_rule", "fps", "first", "last", "step")
+
+
+def png_reference(path, frames, options) -> None:
+    """The PNG sequence export of the same frames and drawing options (``path_0000.png``…),
+    through the writer registry, as ``fdstudio export -o path`` writes it."""
+    try:  # before the format table, importing the exporters registers them
+        from fdstudio.io import export_formats  # noqa: F401
+    except ImportError:
+        pass
+    from fdstudio import io
+
+    io.write_frames(path, frames, options={k: v for k, v in options.items() if k in DRAWING})
 
 
 @pytest.mark.parametrize("options", [
@@ -27,7 +44,7 @@ def test_frames_are_the_png_exports_pixels(tmp_path, options):
     z = star_heart(12)
     sprites.write_sprites(tmp_path / "m.sprites.png", z, None, options)
     (tmp_path / "png").mkdir()
-    export_formats.write_png(tmp_path / "png" / "f.png", z, None, options)
+    png_reference(tmp_path / "png" / "f.png", z, options)
     atlas = json.loads((tmp_path / "m.sprites.json").read_text())
     sheet = np.asarray(Image.open(tmp_path / "m.sprites.png").convert("RGBA"))
     assert list(atlas["frames"]) == [f"m_{q:04d}" for q in range(13)]
