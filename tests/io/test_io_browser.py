@@ -52,7 +52,7 @@ BROWSER = shutil.which("chromium") or shutil.which("chromium-browser")
 
 #: The options the PNG export shares with this format (the reference takes no others).
 DRAWING = ("size", "width", "height", "margin", "fill", "stroke", "stroke_width", "background",
-           "fill_rule", "fps", "first", "last", "step")
+           "fill_rule", "first", "last", "step")
 
 
 def png_reference(path, frames, options) -> None:

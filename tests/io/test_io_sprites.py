@@ -20,7 +20,7 @@ def star_heart(q: int = 12) -> np.ndarray:
 
 #: The options the PNG export shares with this format (the reference takes no others).
 DRAWING = ("size", "width", "height", "margin", "fill", "stroke", "stroke_width", "background",
-           "fill_rule", "fps", "first", "last", "step")
+           "fill_rule", "first", "last", "step")
 
 
 def png_reference(path, frames, options) -> None:
