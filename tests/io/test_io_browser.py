@@ -40,7 +40,7 @@ from PIL import Image
 from scipy import ndimage
 
 from fdstudio import core
-from fdstudio.io import anim_svg
+from fdstudio.io import anim_svg, sprites
 from fdstudio.io import lottie as lottie_writer
 
 SIZE = 256
@@ -128,33 +128,44 @@ def check_against_pngs(shots: dict[int, np.ndarray], pngs: list[np.ndarray]) -> 
         assert wrong_iou < 0.97 and wrong_far > 0, f"frame {q} also matches frame {other}"
 
 
+def svg_page(page: Path, svg: str, t: float) -> Path:
+    """A page showing ``svg`` inline with its SMIL clock paused at ``t`` seconds."""
+    body = svg.split("?>", 1)[1]  # inline: drop the XML declaration
+    page.write_text(
+        "<!doctype html><html><head><style>html,body{margin:0;padding:0;overflow:hidden}"
+        "svg{display:block}</style></head><body>" + body +
+        "<script>const s=document.querySelector('svg');s.pauseAnimations();"
+        f"s.setCurrentTime({t});</script></body></html>", encoding="utf-8")
+    return page
+
+
+def lottie_page(page: Path, data: str, player: Path, q: int) -> Path:
+    """A page playing the Lottie JSON ``data`` with lottie-web, stopped at frame ``q``."""
+    page.write_text(
+        "<!doctype html><html><head><style>html,body{margin:0;padding:0;overflow:hidden}"
+        f"#a{{width:{SIZE}px;height:{SIZE}px}}</style>"
+        f'<script src="{player.as_uri()}"></script></head><body><div id="a"></div>'
+        f"<script>const anim=lottie.loadAnimation({{container:document.getElementById('a'),"
+        f"renderer:'svg',loop:false,autoplay:false,animationData:{data}}});"
+        f"anim.goToAndStop({q},true);</script></body></html>", encoding="utf-8")
+    return page
+
+
 def test_animated_svg_in_chromium(frames, pngs, tmp_path):
     svg = anim_svg.build_anim_svg(frames, OPTIONS)
-    body = svg.split("?>", 1)[1]  # inline: drop the XML declaration
     shots = {}
     for q in FRAMES_CHECKED:
         t = (q + 0.5) / FPS  # discrete: frame q is shown from q/fps to (q+1)/fps
-        page = tmp_path / f"svg{q}.html"
-        page.write_text(
-            "<!doctype html><html><head><style>html,body{margin:0;padding:0;overflow:hidden}"
-            "svg{display:block}</style></head><body>" + body +
-            "<script>const s=document.querySelector('svg');s.pauseAnimations();"
-            f"s.setCurrentTime({t});</script></body></html>", encoding="utf-8")
+        page = svg_page(tmp_path / f"svg{q}.html", svg, t)
         shots[q] = screenshot(page, tmp_path / f"svg{q}.png", tmp_path / "profile")
     check_against_pngs(shots, pngs)
 
 
 def test_linear_animated_svg_passes_through_the_frames(frames, pngs, tmp_path):
     svg = anim_svg.build_anim_svg(frames, {**OPTIONS, "calc": "linear"})
-    body = svg.split("?>", 1)[1]
     shots = {}
     for q in (2, 7):
-        page = tmp_path / f"lin{q}.html"
-        page.write_text(
-            "<!doctype html><html><head><style>html,body{margin:0;padding:0;overflow:hidden}"
-            "svg{display:block}</style></head><body>" + body +
-            "<script>const s=document.querySelector('svg');s.pauseAnimations();"
-            f"s.setCurrentTime({q / FPS});</script></body></html>", encoding="utf-8")
+        page = svg_page(tmp_path / f"lin{q}.html", svg, q / FPS)  # linear: frame q at q/fps
         shots[q] = screenshot(page, tmp_path / f"lin{q}.png", tmp_path / "profile")
     check_against_pngs(shots, pngs)
 
@@ -183,13 +194,54 @@ def test_lottie_in_lottie_web(frames, pngs, lottie_web, tmp_path):
     assert json.loads(data)["op"] == 13
     shots = {}
     for q in FRAMES_CHECKED:
-        page = tmp_path / f"lottie{q}.html"
-        page.write_text(
-            "<!doctype html><html><head><style>html,body{margin:0;padding:0;overflow:hidden}"
-            f"#a{{width:{SIZE}px;height:{SIZE}px}}</style>"
-            f'<script src="{lottie_web.as_uri()}"></script></head><body><div id="a"></div>'
-            f"<script>const anim=lottie.loadAnimation({{container:document.getElementById('a'),"
-            f"renderer:'svg',loop:false,autoplay:false,animationData:{data}}});"
-            f"anim.goToAndStop({q},true);</script></body></html>", encoding="utf-8")
+        page = lottie_page(tmp_path / f"lottie{q}.html", data, lottie_web, q)
         shots[q] = screenshot(page, tmp_path / f"lottie{q}.png", tmp_path / "profile")
     check_against_pngs(shots, pngs)
+
+
+# -- a compound shape: holes ---------------------------------------------------------
+def compound_frames() -> tuple[np.ndarray, dict]:
+    """A ring (outer counter-clockwise, hole clockwise) beside a disc, the hole growing
+    and the disc moving over 7 frames; the layout as the writers take it."""
+    t = np.arange(7)[:, None] / 6
+    outer = 2.0 * np.exp(2j * np.pi * np.arange(64) / 64)
+    hole = (0.6 + 0.8 * t) * np.exp(-2j * np.pi * np.arange(48) / 48) + 0.3j * t
+    disc = 4.0 + 2j * t + 0.8 * np.exp(2j * np.pi * np.arange(40) / 40)
+    z = np.concatenate([np.broadcast_to(outer, (7, 64)), hole, disc], axis=1)
+    return z, {"offsets": [0, 64, 112, 152], "holes": [False, True, False]}
+
+
+@pytest.fixture(scope="module")
+def compound_refs(tmp_path_factory) -> list[np.ndarray]:
+    """The compound frames drawn by Qt (the sprite sheet's frames, non-zero rule)."""
+    z, layout = compound_frames()
+    folder = tmp_path_factory.mktemp("compound")
+    sprites.write_sprites(folder / "c.sprites.png", z, None,
+                          {**OPTIONS, **layout, "padding": 0, "columns": 1})
+    sheet = np.asarray(Image.open(folder / "c.sprites.png").convert("RGB"))
+    return [sheet[q * SIZE : (q + 1) * SIZE] for q in range(z.shape[0])]
+
+
+def test_compound_holes_stay_empty(compound_refs):
+    """The reference itself: the hole shows the background, the ring is filled."""
+    ref = compound_refs[3]
+    assert filled(ref).mean() > 0.1
+    centre = SIZE // 2
+    hole_centre = ref[centre - 5 : centre + 5]  # the hole (radius 1.0 at q = 3) is empty
+    assert not filled(hole_centre[:, 70:80]).any()
+
+
+def test_compound_animated_svg_in_chromium(compound_refs, tmp_path):
+    z, layout = compound_frames()
+    svg = anim_svg.build_anim_svg(z, {**OPTIONS, **layout})
+    shots = {q: screenshot(svg_page(tmp_path / f"c{q}.html", svg, (q + 0.5) / FPS),
+                           tmp_path / f"c{q}.png", tmp_path / "profile") for q in (0, 3, 6)}
+    check_against_pngs(shots, compound_refs)
+
+
+def test_compound_lottie_in_lottie_web(compound_refs, lottie_web, tmp_path):
+    z, layout = compound_frames()
+    data = lottie_writer.lottie_text(z, {**OPTIONS, **layout})
+    shots = {q: screenshot(lottie_page(tmp_path / f"c{q}.html", data, lottie_web, q),
+                           tmp_path / f"c{q}.png", tmp_path / "profile") for q in (0, 3, 6)}
+    check_against_pngs(shots, compound_refs)
