@@ -26,6 +26,10 @@ for f in resources/icons/fdstudio-64.png resources/icons/fdstudio.svg docs/guide
   [ -f "$internal/$f" ] || fail "the bundle lacks $f"
 done
 echo "ok: bundled data"
+# the windowed program (no console on Windows) beside the console one
+gui="$(dirname "$APP")/fdstudio-gui"
+[ -x "$gui" ] || [ -x "$gui.exe" ] || fail "the bundle lacks the windowed program fdstudio-gui"
+echo "ok: fdstudio-gui"
 
 # 2. --version prints the package version.
 want=$("$PY" -c "import fdstudio; print(fdstudio.__version__)")
