@@ -40,48 +40,73 @@ __all__ = [
 
 @dataclass(frozen=True)
 class WriterOption:
-    """One writer option: its ``-O NAME=VALUE`` name, type, range, default and help."""
+    """One writer option, with the fields of the format table's ``Option``
+    (``fdstudio.io.formats``), so a row is ``Option(o.name, o.type, o.lo, o.hi,
+    o.default, o.help, o.choices)``.
+
+    ``type`` is ``"int"``, ``"float"``, ``"bool"``, ``"colour"``, ``"choice"`` or
+    ``"list"`` (the compound layout, which comes from the shape, not from ``-O``);
+    ``lo``/``hi`` the inclusive range of numbers.
+    """
 
     name: str
     type: str
-    default: Any
-    range: str
-    help: str
+    lo: float | None = None
+    hi: float | None = None
+    default: Any = None
+    help: str = ""
+    choices: tuple[str, ...] = ()
 
+    @property
+    def range(self) -> str:
+        """The accepted values in a few words (for a table)."""
+        if self.type == "choice":
+            return ", ".join(self.choices)
+        if self.type == "bool":
+            return "true, false"
+        if self.type == "colour":
+            return "#rrggbb, #rrggbbaa, a name, none"
+        lo = "" if self.lo is None else f"{self.lo:g}"
+        hi = "" if self.hi is None else f"{self.hi:g}"
+        return f"{lo}-{hi}" if lo or hi else "any"
+
+
+_SIDE = 16384
 
 #: The drawing options every image format shares with the PNG export.
 DRAWING_OPTIONS: tuple[WriterOption, ...] = (
-    WriterOption("size", "int", 800, "1-16384", "width and height of a square image, px"),
-    WriterOption("width", "int", 800, "1-16384", "image width, px"),
-    WriterOption("height", "int", 800, "1-16384", "image height, px"),
-    WriterOption("margin", "float", None, ">= 0", "space around the drawing, px "
-                 "(default 3 % of the smaller side)"),
-    WriterOption("fill", "colour", None, "#rgb, #rrggbb, #rrggbbaa, name, none",
-                 "fill colour (none: not filled)"),
-    WriterOption("stroke", "colour", "#1b1b1b", "#rgb, #rrggbb, #rrggbbaa, name, none",
-                 "outline colour"),
-    WriterOption("stroke_width", "float", 2.0, ">= 0", "outline width, px"),
-    WriterOption("background", "colour", "#ffffff", "colour or none",
-                 "background (none: transparent)"),
-    WriterOption("fill_rule", "str", "nonzero", "nonzero, evenodd",
-                 "how crossing outlines fill"),
-    WriterOption("fps", "float", 12.0, "0-240", "frames per second"),
-    WriterOption("first", "int", 0, "0-Q", "first frame exported"),
-    WriterOption("last", "int", None, "0-Q", "last frame exported (default: the last)"),
-    WriterOption("step", "int", 1, ">= 1", "export every step-th frame"),
+    WriterOption("size", "int", 1, _SIDE, None, "width and height of a square image, px"),
+    WriterOption("width", "int", 1, _SIDE, 800, "image width, px"),
+    WriterOption("height", "int", 1, _SIDE, 800, "image height, px"),
+    WriterOption("margin", "float", 0, _SIDE / 2, None,
+                 "space around the drawing, px (default 3 % of the smaller side)"),
+    WriterOption("fill", "colour", default=None, help="fill colour (none: not filled)"),
+    WriterOption("stroke", "colour", default="#1b1b1b", help="outline colour"),
+    WriterOption("stroke_width", "float", 0, 1000, 2.0, "outline width, px"),
+    WriterOption("background", "colour", default="#ffffff",
+                 help="background (none: transparent)"),
+    WriterOption("fill_rule", "choice", default="nonzero", choices=("nonzero", "evenodd"),
+                 help="how crossing outlines fill"),
+    WriterOption("fixed_view", "bool", default=True,
+                 help="one view for all frames (false: each frame fills the image)"),
+    WriterOption("fps", "float", 0.1, 240, 12.0, "frames per second"),
+    WriterOption("first", "int", 0, None, 0, "first frame exported"),
+    WriterOption("last", "int", 0, None, None, "last frame exported (default: the last)"),
+    WriterOption("step", "int", 1, None, 1, "export every step-th frame"),
 )
 
 #: Digits after the decimal point of pixel coordinates (text formats).
 PRECISION_OPTION = WriterOption(
-    "precision", "int", 1, "0-6",
+    "precision", "int", 0, 6, 1,
     "decimals of pixel coordinates; 1 is exact to a tenth of a pixel at the output size")
 
 #: A compound shape: contour j is ``frames[:, offsets[j]:offsets[j+1]]``.
 LAYOUT_OPTIONS: tuple[WriterOption, ...] = (
-    WriterOption("offsets", "list[int]", None, "0 = o0 < o1 < … = N",
-                 "where each contour starts (C + 1 numbers); default one contour"),
-    WriterOption("holes", "list[bool]", None, "C values",
-                 "which contours are holes of the outer contour before them"),
+    WriterOption("offsets", "list", default=None,
+                 help="where each contour starts: C + 1 increasing ints from 0 to N "
+                      "(default: one contour)"),
+    WriterOption("holes", "list", default=None,
+                 help="C true/false: which contours are holes of the outer one before them"),
 )
 
 

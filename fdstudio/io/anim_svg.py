@@ -32,21 +32,22 @@ import numpy as np
 
 from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, PRECISION_OPTION, WriterOption
 
-__all__ = ["OPTIONS", "ENDING", "path_data", "anim_svg_text", "build_anim_svg",
+__all__ = ["OPTIONS", "FORMAT_OPTIONS", "ENDING", "path_data", "anim_svg_text", "build_anim_svg",
            "write_anim_svg", "write_job"]
 
 #: The file name ending this writer is for.
 ENDING = ".anim.svg"
 
-#: This writer's options (one row each in the format table).
-OPTIONS: tuple[WriterOption, ...] = (
-    *DRAWING_OPTIONS,
+#: This format's own options (beyond the drawing options and the layout).
+FORMAT_OPTIONS: tuple[WriterOption, ...] = (
     PRECISION_OPTION,
-    WriterOption("calc", "str", "discrete", "discrete, linear",
-                 "discrete: each frame held 1/fps; linear: morph between frames"),
-    WriterOption("loop", "bool", True, "true, false", "repeat forever (else stop on the last)"),
-    *LAYOUT_OPTIONS,
+    WriterOption("calc", "choice", default="discrete", choices=("discrete", "linear"),
+                 help="discrete: each frame held 1/fps; linear: morph between frames"),
+    WriterOption("loop", "bool", default=True, help="repeat forever (else stop on the last)"),
 )
+
+#: Every option this writer reads (one row each in the format table).
+OPTIONS: tuple[WriterOption, ...] = (*DRAWING_OPTIONS, *FORMAT_OPTIONS, *LAYOUT_OPTIONS)
 
 
 def _coords(pts: np.ndarray, decimals: int) -> list[str]:

@@ -30,7 +30,7 @@ import numpy as np
 
 from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, PRECISION_OPTION, WriterOption
 
-__all__ = ["OPTIONS", "ENDING", "LOTTIE_VERSION", "build_lottie", "lottie_text",
+__all__ = ["OPTIONS", "FORMAT_OPTIONS", "ENDING", "LOTTIE_VERSION", "build_lottie", "lottie_text",
            "write_lottie", "write_job"]
 
 #: The file name ending this writer is for.
@@ -39,8 +39,11 @@ ENDING = ".lottie.json"
 #: The Bodymovin version the files declare (the features used are all older than it).
 LOTTIE_VERSION = "5.7.0"
 
-#: This writer's options (one row each in the format table).
-OPTIONS: tuple[WriterOption, ...] = (*DRAWING_OPTIONS, PRECISION_OPTION, *LAYOUT_OPTIONS)
+#: This format's own options (beyond the drawing options and the layout).
+FORMAT_OPTIONS: tuple[WriterOption, ...] = (PRECISION_OPTION,)
+
+#: Every option this writer reads (one row each in the format table).
+OPTIONS: tuple[WriterOption, ...] = (*DRAWING_OPTIONS, *FORMAT_OPTIONS, *LAYOUT_OPTIONS)
 
 #: Lottie's line cap and join codes: butt cap, miter join (what the PNG export draws).
 _BUTT_CAP, _MITER_JOIN = 1, 1

@@ -33,8 +33,8 @@ import numpy as np
 
 from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, WriterOption
 
-__all__ = ["OPTIONS", "ENDING", "MAX_SHEET", "sheet_grid", "atlas_path", "build_sheet",
-           "write_sprites", "write_job"]
+__all__ = ["OPTIONS", "FORMAT_OPTIONS", "ENDING", "MAX_SHEET", "sheet_grid", "atlas_path",
+           "build_sheet", "write_sprites", "write_job"]
 
 #: The file name ending this writer is for (the atlas is ``…sprites.json`` beside it).
 ENDING = ".sprites.png"
@@ -42,15 +42,16 @@ ENDING = ".sprites.png"
 #: The largest sheet side written (GPU texture limits are 8192-16384 px).
 MAX_SHEET = 16384
 
-#: This writer's options (one row each in the format table).
-OPTIONS: tuple[WriterOption, ...] = (
-    *DRAWING_OPTIONS,
-    WriterOption("columns", "int", None, ">= 1",
+#: This format's own options (beyond the drawing options and the layout).
+FORMAT_OPTIONS: tuple[WriterOption, ...] = (
+    WriterOption("columns", "int", 1, 1000, None,
                  "frames across the sheet (default: a near-square grid)"),
-    WriterOption("padding", "int", 2, "0-256",
+    WriterOption("padding", "int", 0, 256, 2,
                  "transparent pixels between frames and around the sheet"),
-    *LAYOUT_OPTIONS,
 )
+
+#: Every option this writer reads (one row each in the format table).
+OPTIONS: tuple[WriterOption, ...] = (*DRAWING_OPTIONS, *FORMAT_OPTIONS, *LAYOUT_OPTIONS)
 
 
 def sheet_grid(count: int, width: int, height: int, columns: int | None,

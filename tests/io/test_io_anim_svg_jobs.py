@@ -24,21 +24,24 @@ if not hasattr(formats, "register_format"):  # pragma: no cover - another format
 from fdstudio.io import anim_svg, export, sprites  # noqa: E402
 from fdstudio.io import lottie as lottie_writer  # noqa: E402
 
-Option = formats.Option
-PRECISION = Option("precision", "int", 0, 6, 1, "decimals of pixel coordinates")
-CALC = Option("calc", "choice", default="discrete", choices=("discrete", "linear"),
-              help="discrete or linear")
-PADDING = Option("padding", "int", 0, 256, 2, "pixels between frames")
-BASE = (*formats.STYLE, *formats.RANGE, formats.FPS, formats.LOOP)
+BASE = (*formats.STYLE, *formats.RANGE, formats.FPS)
+
+
+def table_options(module):
+    """A writer's own options as rows of the format table (the fields are the same)."""
+    return tuple(formats.Option(o.name, o.type, o.lo, o.hi, o.default, o.help, o.choices)
+                 for o in module.FORMAT_OPTIONS)
+
 
 ROWS = {
     "anim-svg": formats.Format("anim-svg", "animated SVG", (".anim.svg",), "file",
-                               "fdstudio.io.anim_svg:write_job", (*BASE, PRECISION, CALC)),
+                               "fdstudio.io.anim_svg:write_job",
+                               (*BASE, *table_options(anim_svg))),
     "lottie": formats.Format("lottie", "Lottie", (".lottie.json",), "file",
-                             "fdstudio.io.lottie:write_job", (*BASE, PRECISION)),
+                             "fdstudio.io.lottie:write_job",
+                             (*BASE, *table_options(lottie_writer))),
     "sprites": formats.Format("sprites", "sprite sheet", (".sprites.png",), "file",
-                              "fdstudio.io.sprites:write_job",
-                              (*BASE, *formats.SHEET, PADDING)),
+                              "fdstudio.io.sprites:write_job", (*BASE, *table_options(sprites))),
 }
 
 
