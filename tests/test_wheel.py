@@ -1,7 +1,9 @@
 """The wheel is the whole app: build it, install it into a fresh venv, use it elsewhere.
 
-Slow (about half a minute with a warm pip cache: the build needs setuptools from PyPI,
-the install PySide6, numpy, scipy …), so marked ``slow``; it runs in ``make test``.
+Slow — measured 37-97 s here with a warm pip cache, depending on the machine's load (the
+build fetches setuptools, the install PySide6, numpy, scipy …; a plain fresh venv, no
+system site-packages: the install itself took 19 s) — so marked ``slow``; it runs in
+``make test``.
 Skipped with the reason when the build or the install cannot reach a package index.
 """
 
@@ -49,9 +51,16 @@ guide[0].trigger()
 app.processEvents()
 text = w._guide.browser.toPlainText()
 assert "not found" not in text and "Fourier" in text and len(text) > 5000, text[:200]
-doc = w._guide.browser.document()
-images = [f for f in (package / "_data" / "docs" / "screenshots").glob("*.png")]
-assert images, "no screenshots installed"
+# the guide's screenshots load from the installed package data
+import re
+from PySide6.QtCore import QUrl
+from PySide6.QtGui import QTextDocument
+names = sorted(set(re.findall(r"screenshots/[\w.-]+\.png", resources.guide_path().read_text())))
+assert names, "the guide shows no screenshots"
+kind = int(QTextDocument.ResourceType.ImageResource.value)
+for name in names:
+    data = w._guide.browser.loadResource(kind, QUrl(name))
+    assert data is not None and data.size() > 1000, name
 examples = [a for a in w.examples_menu.actions() if a.isEnabled() and a.toolTip()]
 assert len(examples) >= 10, [a.text() for a in w.examples_menu.actions()]
 fig3 = [a for a in examples if Path(a.toolTip()).stem == "fig3-casting"][0]
@@ -61,7 +70,7 @@ app.processEvents()
 assert "fig3-casting" in w.windowTitle(), w.windowTitle()
 w.document.undo_stack.clear()
 w.close()
-print("GUI OK", len(examples), "examples")
+print("GUI OK", len(examples), "examples", len(names), "screenshots")
 """
 
 
