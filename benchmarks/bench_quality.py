@@ -6,7 +6,8 @@ Run on its own::
 
 or through ``benchmarks/run.py quality`` (``run()`` returns the rows). It installs a
 public icon set and flubber from npm into ``benchmarks/.cache/`` (git-ignored) on the
-first run, so it needs ``node`` and ``npm``. ``BENCH_QUICK=1`` runs 20 pairs.
+first run, so it needs ``node`` and ``npm``. ``BENCH_QUICK=1`` runs 20 pairs and
+writes no results file.
 
 The pipeline, per icon: FD Studio's own SVG reader (:func:`fdstudio.io.svg.read_svg_outlines`,
 the largest closed outline), :func:`fdstudio.core.resample` to N = 256 vertices by arc
@@ -394,6 +395,7 @@ def measure(pairs: int = PAIRS, flubber: bool = True, log=print
         if (k + 1) % 25 == 0:
             log(f"  FD Studio: {k + 1}/{len(prs)} pairs, {time.perf_counter() - t0:.0f} s")
     facts: dict[str, Any] = {"skipped": skipped, "fd_seconds": time.perf_counter() - t0}
+    facts["slowest"] = {name: max(r.seconds for r in results[name]) for name, _ in AUTO}
     if flubber:
         t0 = time.perf_counter()
         seqs, version = flubber_frames([(a, b) for _, a, b in prs], modules)
@@ -413,7 +415,9 @@ def _facts_text(facts: dict[str, Any]) -> str:
     sk = facts["skipped"]
     text = (f"Icons skipped: {sk['unreadable']} unreadable, {sk['crosses itself']} whose "
             f"resampled outline crosses itself. FD Studio rows: {facts['fd_seconds']:.0f} s "
-            "for all pairs, serial.")
+            "for all pairs, serial. Slowest pair: "
+            + ", ".join(f"{name} {t * 1e3:.0f} ms" for name, t in facts["slowest"].items())
+            + ".")
     if "flubber_version" in facts:
         text += (f" flubber {facts['flubber_version']}: {facts['flubber_seconds']:.0f} s "
                  f"with node's start and the JSON; its frames equal FD Studio's linear "
@@ -441,10 +445,14 @@ def write_results(table: str, facts: dict[str, Any], path: Path = RESULTS_FILE) 
 
 
 def run(pairs: int = PAIRS, write: bool = True) -> list[dict[str, str]]:
-    """What ``benchmarks/run.py`` calls: the rows as text, RESULTS-quality.md refreshed."""
+    """What ``benchmarks/run.py`` calls: the rows as text, RESULTS-quality.md refreshed.
+
+    A ``BENCH_QUICK`` smoke run leaves RESULTS-quality.md alone (its 20 pairs would
+    replace the published 200).
+    """
     rows, facts = measure(pairs)
     table_rows = display_rows(rows)
-    if write:
+    if write and not QUICK:
         write_results(markdown(table_rows), facts)
     global NOTES
     NOTES = _NOTES.rstrip() + "\n\n" + _facts_text(facts) + "\n"
@@ -459,9 +467,13 @@ def main(argv: list[str] | None = None) -> int:
     ns = parser.parse_args(argv)
     if ns.pairs < 1:
         parser.error("--pairs must be at least 1")
-    rows = run(ns.pairs, write=not ns.no_write)
+    try:
+        rows = run(ns.pairs, write=not ns.no_write)
+    except (RuntimeError, subprocess.CalledProcessError) as exc:  # no npm/node, no network
+        print(f"bench_quality: {exc}", file=sys.stderr)
+        return 2
     print("\n" + markdown(rows) + "\n\n" + NOTES.strip())
-    if not ns.no_write:
+    if not ns.no_write and not QUICK:
         print(f"\nwrote {RESULTS_FILE}")
     return 0
 
