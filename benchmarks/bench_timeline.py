@@ -43,7 +43,7 @@ def _editor(document):
 
         editor = CurveEditor(document)
         return editor, editor.plot_item, "CurveEditor"
-    except Exception:  # noqa: BLE001 - any failure: fall back to a plain plot
+    except Exception:
         import pyqtgraph as pg
 
         w = pg.PlotWidget()

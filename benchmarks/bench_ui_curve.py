@@ -74,7 +74,7 @@ class _PaintCounter:
         counter = self
 
         class Filter(QObject):
-            def eventFilter(self, obj, ev):  # noqa: N802 - Qt's name
+            def eventFilter(self, obj, ev):
                 if ev.type() == QEvent.Type.Paint:
                     counter.count += 1
                 return False

@@ -72,7 +72,7 @@ class _PaintCounter:
         counter = self
 
         class Filter(QObject):
-            def eventFilter(self, obj, ev) -> bool:  # noqa: N802 - Qt's name
+            def eventFilter(self, obj, ev) -> bool:
                 if ev.type() == QEvent.Type.Paint:
                     counter.count += 1
                 return False

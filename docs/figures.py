@@ -34,7 +34,7 @@ from PIL import Image, ImageDraw, ImageFont
 if __package__ in (None, ""):  # run as a script from a checkout: find the package beside docs/
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from fdstudio.core import (  # noqa: E402
+from fdstudio.core import (
     FIG1_C1,
     descriptors,
     fig1,

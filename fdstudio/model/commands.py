@@ -57,10 +57,10 @@ class SetShapeCommand(QUndoCommand):
     def undo(self) -> None:
         self.document.apply_shape(self.which, self.old)
 
-    def id(self) -> int:  # noqa: A003 - Qt's name
+    def id(self) -> int:
         return MERGE_SHAPE if self.merge_key else -1
 
-    def mergeWith(self, other_cmd: QUndoCommand) -> bool:  # noqa: N802 - Qt's name
+    def mergeWith(self, other_cmd: QUndoCommand) -> bool:
         if not isinstance(other_cmd, SetShapeCommand):
             return False
         if other_cmd.which != self.which or other_cmd.merge_key != self.merge_key:
@@ -84,7 +84,7 @@ class SetCoefficientCommand(SetShapeCommand):
         self.k = int(k)
         self.value = complex(value)
 
-    def id(self) -> int:  # noqa: A003
+    def id(self) -> int:
         return MERGE_COEFF if self.merge_key else -1
 
 
@@ -109,10 +109,10 @@ class SetSettingsCommand(QUndoCommand):
     def undo(self) -> None:
         self.document.apply_settings(self.old)
 
-    def id(self) -> int:  # noqa: A003
+    def id(self) -> int:
         return MERGE_SETTINGS if self.merge else -1
 
-    def mergeWith(self, other_cmd: QUndoCommand) -> bool:  # noqa: N802
+    def mergeWith(self, other_cmd: QUndoCommand) -> bool:
         if not isinstance(other_cmd, SetSettingsCommand) or other_cmd.fields != self.fields:
             return False
         self.new = other_cmd.new

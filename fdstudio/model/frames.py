@@ -101,7 +101,7 @@ class _Job(QRunnable):
         except RuntimeError:  # the receiver is gone (window closed): nothing to tell
             pass
 
-    def run(self) -> None:  # noqa: D401 - Qt's name
+    def run(self) -> None:
         if not self.current(self.gen):
             return
         z = self.frames

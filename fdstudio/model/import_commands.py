@@ -1,4 +1,4 @@
-"""The one undoable step an import is: "Import <name>" (issue 6).
+"""The one undoable step an import is: "Import <name>".
 
 It sets the start or the end shape like :class:`SetShapeCommand` and also takes the
 imported spectrum as the reference that "restore" goes back to, as opening a file does;
@@ -38,5 +38,5 @@ class ImportShapeCommand(SetShapeCommand):
         super().undo()
         self.document.apply_reference(self.which, self.old_reference)
 
-    def mergeWith(self, other_cmd) -> bool:  # noqa: N802 - Qt's name
+    def mergeWith(self, other_cmd) -> bool:
         return False

@@ -1,20 +1,20 @@
 """The main window: wires the three panes to one Document and does nothing else.
 
-Panes are found by name (docs/architecture.md) and a missing one is a placeholder, so
-the spectrum editor, the timeline, the overlays and the import/export dialogs appear
-as they land. File handling lives in :mod:`fdstudio.ui.project_files`, the status bar
-in :mod:`fdstudio.ui.status_bar`, the curve editor in :mod:`fdstudio.ui.curve`.
+The panes (:mod:`fdstudio.ui.curve`, :mod:`fdstudio.ui.spectrum`,
+:mod:`fdstudio.ui.timeline`), the overlays over the curve editor
+(:mod:`fdstudio.ui.overlays`) and the import/export dialogs are imported directly: a
+broken one fails loudly. File handling lives in :mod:`fdstudio.ui.project_files`, the
+status bar in :mod:`fdstudio.ui.status_bar`.
 """
 
 from __future__ import annotations
 
-import importlib
 import os
 from pathlib import Path
 
 from PySide6.QtCore import QSettings, Qt
 from PySide6.QtGui import QActionGroup, QCloseEvent, QDragEnterEvent, QDropEvent, QKeySequence
-from PySide6.QtWidgets import QLabel, QMainWindow, QMenu, QMessageBox, QSplitter, QWidget
+from PySide6.QtWidgets import QMainWindow, QMenu, QMessageBox, QSplitter, QWidget
 
 import fdstudio
 from fdstudio.io.project import SUFFIX
@@ -22,8 +22,17 @@ from fdstudio.model import Document
 from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS
 
 from .actions import make_action
+from .curve import CurveEditor
+from .examples import add_examples_menu
+from .export_dialog import run_export
+from .guide import GuideWindow
+from .import_dialog import run_glyph_import, run_import
+from .overlays.onion import OnionSkinOverlay
+from .overlays.teaching import TeachingOverlay
 from .project_files import ProjectFiles
+from .spectrum import SpectrumEditor
 from .status_bar import StatusBar
+from .timeline import TimelinePane
 
 __all__ = ["MainWindow", "PAPER_REFERENCE"]
 
@@ -33,26 +42,6 @@ PAPER_REFERENCE = (
 )
 
 _Key = QKeySequence.StandardKey
-
-
-def _optional(module: str, name: str):
-    """A pane class (or dialog function) if its module exists yet (they land in
-    separate issues)."""
-    try:
-        return getattr(importlib.import_module(module), name)
-    except (ImportError, AttributeError):
-        return None
-
-
-class _Placeholder(QLabel):
-    def __init__(self, document: Document, title: str) -> None:
-        super().__init__(f"{title}\n(not available in this build yet)")
-        self.document = document
-        self.setAlignment(Qt.AlignmentFlag.AlignCenter)
-        self.setEnabled(False)
-
-    def menu_actions(self):
-        return []
 
 
 class MainWindow(QMainWindow):
@@ -72,17 +61,17 @@ class MainWindow(QMainWindow):
                  autosave_interval_ms: int = AUTOSAVE_INTERVAL_MS) -> None:
         super().__init__(parent)
         self.document = document or Document(parent=self)
+        self._guide: GuideWindow | None = None
         self.settings = settings if settings is not None else QSettings("fdstudio", "FD Studio")
         doc = self.document
-        curve_cls = _optional("fdstudio.ui.curve", "CurveEditor")
-        spectrum_cls = _optional("fdstudio.ui.spectrum", "SpectrumEditor")
-        timeline_cls = _optional("fdstudio.ui.timeline", "TimelinePane")
-        self.curve_editor = curve_cls(doc) if curve_cls else _Placeholder(doc, "Curve editor")
-        self.spectrum = spectrum_cls(doc) if spectrum_cls else _Placeholder(doc, "Spectrum")
-        self.timeline = timeline_cls(doc) if timeline_cls else _Placeholder(doc, "Timeline")
+        self.curve_editor = CurveEditor(doc)
+        self.spectrum = SpectrumEditor(doc)
+        self.timeline = TimelinePane(doc)
         self.panes = {"curve_editor": self.curve_editor, "spectrum": self.spectrum,
                       "timeline": self.timeline}
-        self.overlays = self._attach_overlays()
+        plot_item = self.curve_editor.plot_item
+        self.overlays = {"teaching": TeachingOverlay(doc, plot_item),
+                         "onion": OnionSkinOverlay(doc, plot_item)}
 
         self.top_splitter = QSplitter(Qt.Orientation.Horizontal)
         self.top_splitter.setObjectName("top_splitter")
@@ -102,16 +91,11 @@ class MainWindow(QMainWindow):
                                   autosave_interval_ms=autosave_interval_ms,
                                   before_save=self._store_views)
         self.files.autosaver.failed.connect(lambda msg: self.status.showMessage(msg, 8000))
-        self._import = _optional("fdstudio.ui.import_dialog", "run_import")
-        self._import_glyph = _optional("fdstudio.ui.import_dialog", "run_glyph_import")
-        self._export = _optional("fdstudio.ui.export_dialog", "run_export")
         self._build_menus()
         self._build_toolbar()
-        for pane in self.panes.values():
-            if hasattr(pane, "status_message"):
-                pane.status_message.connect(self.status.show_hover)
-        if hasattr(self.curve_editor, "cursor_moved"):
-            self.curve_editor.cursor_moved.connect(self.status.show_cursor)
+        for pane in (self.curve_editor, self.spectrum):
+            pane.status_message.connect(self.status.show_hover)
+        self.curve_editor.cursor_moved.connect(self.status.show_cursor)
         self.files.modified_changed.connect(lambda _m: self._update_title())
         doc.active_changed.connect(self._on_active_changed)
         self._on_active_changed(doc.active)
@@ -121,25 +105,7 @@ class MainWindow(QMainWindow):
         self._update_title()
 
     # -- building --------------------------------------------------------------------
-    def _attach_overlays(self) -> dict[str, object]:
-        overlays: dict[str, object] = {}
-        plot_item = getattr(self.curve_editor, "plot_item", None)
-        if plot_item is None:
-            return overlays
-        for key, module, name in (("teaching", "fdstudio.ui.overlays.teaching", "TeachingOverlay"),
-                                  ("onion", "fdstudio.ui.overlays.onion", "OnionSkinOverlay")):
-            cls = _optional(module, name)
-            if cls is not None:
-                overlays[key] = cls(self.document, plot_item)
-        return overlays
-
-    def _pane_actions(self, pane: QWidget, method: str) -> list:
-        get = getattr(pane, method, None)
-        return list(get()) if callable(get) else []
-
-    def _fill(self, menu: QMenu, actions: list, empty: str = "Nothing here yet") -> None:
-        if not actions:
-            menu.addAction(make_action(self, empty, enabled=False))
+    def _fill(self, menu: QMenu, actions: list) -> None:
         for a in actions:
             menu.addAction(a)
 
@@ -153,17 +119,15 @@ class MainWindow(QMainWindow):
                                 tip="Start again from the default shapes (asks to save first)"))
         presets = m.addMenu("New Shape from &Preset")
         presets.setToolTipsVisible(True)
-        self._fill(presets, self._pane_actions(self.curve_editor, "preset_actions"))
+        self._fill(presets, self.curve_editor.preset_actions())
         m.addSeparator()
         m.addAction(make_action(self, "&Open…", files.open, shortcut=_Key.Open,
                                 tip="Open an FD Studio project (.fdstudio)"))
         self.recent_menu = m.addMenu("Open &Recent")
         self.recent_menu.aboutToShow.connect(self._fill_recent)
-        add_examples = _optional("fdstudio.ui.examples", "add_examples_menu")
-        if add_examples is not None:
-            self.examples_menu = m.addMenu("E&xamples")
-            self.examples_menu.setToolTipsVisible(True)
-            add_examples(self.examples_menu, self.files.open_path)
+        self.examples_menu = m.addMenu("E&xamples")
+        self.examples_menu.setToolTipsVisible(True)
+        add_examples_menu(self.examples_menu, self.files.open_path)
         m.addSeparator()
         self.save_action = make_action(self, "&Save", files.save, shortcut=_Key.Save,
                                        tip="Save the project")
@@ -172,17 +136,14 @@ class MainWindow(QMainWindow):
                                 tip="Save the project under a new name"))
         m.addSeparator()
         m.addAction(make_action(
-            self, "&Import…", self.run_import, shortcut="Ctrl+I", enabled=bool(self._import),
-            tip="Import a shape from points, SVG, an image or a glyph"
-                if self._import else "Import arrives with the import feature"))
-        if self._import_glyph:
-            m.addAction(make_action(
-                self, "Import &Letter…", lambda: self._import_glyph(self, self.document),
-                tip="Import the outline of a letter or short word in an installed font"))
+            self, "&Import…", self.run_import, shortcut="Ctrl+I",
+            tip="Import a shape from points, SVG, an image or a glyph"))
         m.addAction(make_action(
-            self, "&Export…", self.run_export, shortcut="Ctrl+E", enabled=bool(self._export),
-            tip="Export frames, a contact sheet or an animation"
-                if self._export else "Export arrives with the timeline feature"))
+            self, "Import &Letter…", lambda: run_glyph_import(self, self.document),
+            tip="Import the outline of a letter or short word in an installed font"))
+        m.addAction(make_action(
+            self, "&Export…", self.run_export, shortcut="Ctrl+E",
+            tip="Export frames, a contact sheet or an animation"))
         m.addSeparator()
         m.addAction(make_action(self, "&Quit", self.close, shortcut=[_Key.Quit, "Ctrl+Q"],
                                 tip="Quit FD Studio (asks to save first)"))
@@ -207,25 +168,24 @@ class MainWindow(QMainWindow):
             m.addAction(a)
         # View
         m = bar.addMenu("&View")
-        self._fill(m, self._pane_actions(self.curve_editor, "view_actions"))
+        self._fill(m, self.curve_editor.view_actions())
         labels = {"teaching": "Show &Teaching Overlay", "onion": "Show &Onion Skin"}
         for key, overlay in self.overlays.items():
             a = make_action(self, labels[key], checkable=True, checked=True,
                             tip="Draw it over the curve editor")
-            if hasattr(overlay, "set_visible"):
-                a.toggled.connect(overlay.set_visible)
+            a.toggled.connect(overlay.set_visible)
             m.addAction(a)
         self.view_menu = m
         # the panes' own menus
         m = bar.addMenu("&Shape")
         m.setToolTipsVisible(True)
-        self._fill(m, self._pane_actions(self.curve_editor, "menu_actions"))
+        self._fill(m, self.curve_editor.menu_actions())
         preset_sub = m.addMenu("&Preset")
-        self._fill(preset_sub, self._pane_actions(self.curve_editor, "preset_actions"))
+        self._fill(preset_sub, self.curve_editor.preset_actions())
         for title, pane in (("F&requency", self.spectrum), ("&Timeline", self.timeline)):
             m = bar.addMenu(title)
             m.setToolTipsVisible(True)
-            self._fill(m, self._pane_actions(pane, "menu_actions"))
+            self._fill(m, pane.menu_actions())
         # Help
         m = bar.addMenu("&Help")
         m.addAction(make_action(self, "&Guide", self.show_guide, shortcut=_Key.HelpContents,
@@ -249,12 +209,10 @@ class MainWindow(QMainWindow):
         stack.redoTextChanged.connect(self._on_redo_text)
         tb.addAction(self.toolbar_undo_action)
         tb.addAction(self.toolbar_redo_action)
-        for pane in self.panes.values():
-            actions = self._pane_actions(pane, "toolbar_actions")
-            if actions:
-                tb.addSeparator()
-                for a in actions:
-                    tb.addAction(a)
+        for pane in (self.curve_editor, self.timeline):
+            tb.addSeparator()
+            for a in pane.toolbar_actions():
+                tb.addAction(a)
         self.toolbar = tb
         self.view_menu.addSeparator()
         self.view_menu.addAction(tb.toggleViewAction())
@@ -289,10 +247,7 @@ class MainWindow(QMainWindow):
         self.setWindowTitle(self.files.title())
 
     def _store_views(self) -> None:
-        for pane in self.panes.values():
-            store = getattr(pane, "store_view", None)
-            if callable(store):
-                store()
+        self.curve_editor.store_view()  # its zoom is kept only when a file is written
 
     def open_path(self, path: str | os.PathLike[str]) -> bool:
         """Open a project (``fdstudio FILE``, drops, recent files)."""
@@ -302,22 +257,15 @@ class MainWindow(QMainWindow):
         return self.files.offer_recovery()
 
     def run_import(self, path: str | None = None) -> bool:
-        if self._import is None:
-            self.status.showMessage("Importing shapes is not available in this build", 8000)
-            return False
-        return bool(self._import(self, self.document, path) if path else
-                    self._import(self, self.document))
+        return bool(run_import(self, self.document, path) if path else
+                    run_import(self, self.document))
 
     def run_export(self) -> bool:
-        if self._export is None:
-            return False
-        return bool(self._export(self, self.document))
+        return bool(run_export(self, self.document))
 
     def show_guide(self) -> None:
         """Open the user guide (docs/guide.md) in a window of its own."""
-        from .guide import GuideWindow
-
-        if getattr(self, "_guide", None) is None:
+        if self._guide is None:
             self._guide = GuideWindow(self)
         self._guide.show()
         self._guide.raise_()
@@ -340,13 +288,13 @@ class MainWindow(QMainWindow):
             "incremental synthesis (§3.4). Vertices are counted from 0.")
 
     # -- drops -----------------------------------------------------------------------
-    def dragEnterEvent(self, ev: QDragEnterEvent) -> None:  # noqa: N802 - Qt's name
+    def dragEnterEvent(self, ev: QDragEnterEvent) -> None:
         if any(u.isLocalFile() for u in ev.mimeData().urls()):
             ev.acceptProposedAction()
         else:
             ev.ignore()
 
-    def dropEvent(self, ev: QDropEvent) -> None:  # noqa: N802
+    def dropEvent(self, ev: QDropEvent) -> None:
         paths = [u.toLocalFile() for u in ev.mimeData().urls() if u.isLocalFile()]
         if not paths:
             ev.ignore()
@@ -358,11 +306,6 @@ class MainWindow(QMainWindow):
         """A dropped project opens; any other file goes to the importer."""
         if path.lower().endswith(SUFFIX):
             return self.files.open_path(path)
-        if self._import is None:
-            QMessageBox.warning(self, "Cannot import",
-                                f"“{Path(path).name}” is not an FD Studio project, and "
-                                f"importing other files is not available in this build.")
-            return False
         return self.run_import(path)
 
     # -- settings and quitting ---------------------------------------------------------
@@ -387,7 +330,7 @@ class MainWindow(QMainWindow):
             s.setValue(f"window/{splitter.objectName()}", splitter.saveState())
         s.sync()
 
-    def closeEvent(self, ev: QCloseEvent) -> None:  # noqa: N802
+    def closeEvent(self, ev: QCloseEvent) -> None:
         if not self.files.maybe_save():
             ev.ignore()
             return

@@ -111,7 +111,7 @@ def render_png(svg_text: str, size: int, path: Path) -> None:
     from PySide6.QtSvg import QSvgRenderer
 
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    _app = QGuiApplication.instance() or QGuiApplication([])  # noqa: F841 (kept alive)
+    _app = QGuiApplication.instance() or QGuiApplication([])
     renderer = QSvgRenderer(QByteArray(svg_text.encode()))
     if not renderer.isValid():
         raise RuntimeError("the icon SVG does not parse")

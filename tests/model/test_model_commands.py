@@ -1,4 +1,4 @@
-"""The lead's commands (fdstudio.model.commands): apply, undo, redo, merge, signals."""
+"""The document's commands (fdstudio.model.commands): apply, undo, redo, merge, signals."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The spectrum pane: real drags on each plot, keyboard, inspector, filters (issue 4)."""
+"""The spectrum pane: real drags on each plot, keyboard, inspector, filters."""
 
 from __future__ import annotations
 

@@ -313,7 +313,7 @@ def test_scrubber_flags_frames_that_cross_themselves(pane, document):
     assert x > pane.scrubber.flag_x(0)
 
 
-def SetShapeEnd(document, z):  # noqa: N802 - reads like the command it makes
+def SetShapeEnd(document, z):
     from fdstudio.model import SetShapeCommand
 
     return SetShapeCommand(document, "end", z, "Set end")

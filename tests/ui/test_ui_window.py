@@ -3,6 +3,10 @@ shortcuts, status bar, title, settings, drops."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from PySide6.QtCore import QMimeData, QPoint, QPointF, QSettings, Qt, QUrl
@@ -82,17 +86,28 @@ def test_panes_are_in_splitters(window):
     assert top > bottom > 0
 
 
-def test_missing_panes_become_placeholders(qtbot, dialogs, settings, tmp_path, monkeypatch):
+def test_a_broken_pane_fails_loudly(qtbot, dialogs, settings, tmp_path, monkeypatch):
+    """No placeholder hides a pane that cannot be built: its error reaches the caller."""
     import fdstudio.ui.main_window as mw
 
-    real = mw._optional
-    monkeypatch.setattr(mw, "_optional", lambda module, name: None
-                        if module in ("fdstudio.ui.spectrum", "fdstudio.ui.timeline")
-                        else real(module, name))
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "a.fdstudio")
-    qtbot.addWidget(w)
-    assert isinstance(w.spectrum, mw._Placeholder)
-    assert entries(menu(w, "Frequency")) == ["Nothing here yet"]
+    class Broken(QWidget):
+        def __init__(self, document):
+            raise RuntimeError("the spectrum pane is broken")
+
+    monkeypatch.setattr(mw, "SpectrumEditor", Broken)
+    with pytest.raises(RuntimeError, match="spectrum pane is broken"):
+        MainWindow(settings=settings, autosave_path=tmp_path / "a.fdstudio")
+
+
+def test_a_pane_that_cannot_be_imported_fails_loudly():
+    """An import error in a pane stops the window's module from importing."""
+    code = ("import sys; sys.modules['fdstudio.ui.timeline'] = None\n"
+            "try:\n    import fdstudio.ui.main_window\n"
+            "except ImportError as exc:\n    print('ImportError', exc)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=120, env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("ImportError") and "fdstudio.ui.timeline" in out.stdout
 
 
 # -- menus and shortcuts ------------------------------------------------------------------
@@ -246,21 +261,27 @@ def test_dropping_a_project_opens_it(window, tmp_path):
     assert window.document.path == str(path)
 
 
-def test_dropping_another_file_goes_to_the_importer(window, tmp_path):
+def test_dropping_another_file_goes_to_the_importer(window, tmp_path, monkeypatch):
+    import fdstudio.ui.main_window as mw
+
     seen = []
-    window._import = lambda parent, doc, path=None: seen.append((parent, doc, path)) or True
+    monkeypatch.setattr(mw, "run_import",
+                        lambda parent, doc, path=None: seen.append((parent, doc, path)) or True)
     img = tmp_path / "shape.svg"
     img.write_text("<svg/>")
     _drop(window, img)
     assert seen == [(window, window.document, str(img))]
 
 
-def test_dropping_without_importer_says_so(window, tmp_path, dialogs):
-    window._import = None
+def test_dropping_an_unreadable_file_says_so(window, tmp_path, dialogs):
+    before = np.array(window.document.shape())
     img = tmp_path / "shape.png"
     img.write_bytes(b"x")
     _drop(window, img)
-    assert dialogs.of("warning")
+    [(kind, title, text)] = dialogs.calls  # the importer says why, once
+    assert kind == "critical" and "shape.png" in text and "not an image" in text
+    np.testing.assert_array_equal(window.document.shape(), before)
+    assert window.document.undo_stack.count() == 0
 
 
 def test_window_is_a_qwidget(window):

@@ -357,12 +357,17 @@ def test_recovered_origin_becomes_the_path(make_window, dialogs, tmp_path):
 
 
 # -- import / export entry points -------------------------------------------------------------
-def test_import_and_export_entry_points(window):
+def test_import_and_export_entry_points(window, monkeypatch):
+    import fdstudio.ui.main_window as mw
+
     calls = []
-    window._import = lambda parent, doc, path=None: calls.append(("import", path)) or True
-    window._export = lambda parent, doc: calls.append(("export", None)) or True
+    monkeypatch.setattr(mw, "run_import", lambda parent, doc, path=None:
+                        calls.append(("import", parent, doc, path)) or True)
+    monkeypatch.setattr(mw, "run_export", lambda parent, doc:
+                        calls.append(("export", parent, doc, None)) or True)
     assert window.run_import() and window.run_export()
-    assert calls == [("import", None), ("export", None)]
+    doc = window.document
+    assert calls == [("import", window, doc, None), ("export", window, doc, None)]
 
 
 # -- the launcher, in a subprocess ----------------------------------------------------------------

@@ -363,7 +363,7 @@ class CurveEditor(EditorActions, QWidget):
         for g in self.shapes.values():
             g.restyle()
 
-    def changeEvent(self, ev: QEvent) -> None:  # noqa: N802 - Qt's name
+    def changeEvent(self, ev: QEvent) -> None:
         if ev.type() == QEvent.Type.PaletteChange:
             self._restyle()
         super().changeEvent(ev)

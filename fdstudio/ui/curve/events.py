@@ -19,7 +19,7 @@ class EditorEventFilter(QObject):
         super().__init__(editor)
         self.editor = editor
 
-    def eventFilter(self, obj: QObject, ev: QEvent) -> bool:  # noqa: N802 - Qt's name
+    def eventFilter(self, obj: QObject, ev: QEvent) -> bool:
         t = ev.type()
         editor = self.editor
         if t == QEvent.Type.KeyPress and ev.key() == Qt.Key.Key_Escape:

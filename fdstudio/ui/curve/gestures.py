@@ -311,7 +311,7 @@ class EditorViewBox(pg.ViewBox):
         super().__init__(**kwargs)
         self.controller: GestureController | None = None
 
-    def mouseDragEvent(self, ev, axis=None):  # noqa: N802 - pyqtgraph's name
+    def mouseDragEvent(self, ev, axis=None):
         if (self.controller is not None and axis is None
                 and ev.button() == Qt.MouseButton.LeftButton
                 and self.controller.drag_event(ev, self)):
@@ -319,7 +319,7 @@ class EditorViewBox(pg.ViewBox):
             return
         super().mouseDragEvent(ev, axis)
 
-    def mouseClickEvent(self, ev):  # noqa: N802
+    def mouseClickEvent(self, ev):
         if (self.controller is not None and ev.button() == Qt.MouseButton.LeftButton):
             ev.accept()
             if not ev.double():  # double-clicks arrive through the editor's event filter

@@ -63,7 +63,7 @@ class Markers(LeanScatter):
     click on a spot, so the editor would never see it); see :class:`LeanScatter` for
     what else it saves."""
 
-    def mouseClickEvent(self, ev):  # noqa: N802 - pyqtgraph's name
+    def mouseClickEvent(self, ev):
         ev.ignore()
 
     def set_points(self, x: np.ndarray, y: np.ndarray) -> None:

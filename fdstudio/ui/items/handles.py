@@ -92,7 +92,7 @@ class DragHandles(Spots):
         return self._keys[i].item() if d2[i] <= self._hit_radius ** 2 else None
 
     # -- pyqtgraph's mouse protocol ----------------------------------------------
-    def mouseDragEvent(self, ev) -> None:  # noqa: N802 - pyqtgraph's name
+    def mouseDragEvent(self, ev) -> None:
         if ev.button() != Qt.MouseButton.LeftButton:
             ev.ignore()
             return
@@ -115,11 +115,11 @@ class DragHandles(Spots):
             self._drag_key = None
             self.sigHandleDragFinished.emit()
 
-    def mouseClickEvent(self, ev) -> None:  # noqa: N802
+    def mouseClickEvent(self, ev) -> None:
         # Selection by click is handled by the pane over the whole plot (by x).
         ev.ignore()
 
-    def hoverEvent(self, ev) -> None:  # noqa: N802
+    def hoverEvent(self, ev) -> None:
         key = None
         if not ev.isExit():
             key = self.key_at(ev.pos())

@@ -38,7 +38,7 @@ class LeanScatter(pg.ScatterPlotItem):
         return (self._view_generation, self.bounds[0], self.bounds[1],
                 self._maxSpotPxWidth, self._maxSpotWidth)
 
-    def boundingRect(self):  # noqa: N802 - Qt's name
+    def boundingRect(self):
         cache = self._rect_cache
         if (cache is not None and self._exportOpts is False and self.bounds[0] is not None
                 and self.bounds[1] is not None and cache[0] == self._rect_key()):
@@ -47,7 +47,7 @@ class LeanScatter(pg.ScatterPlotItem):
         self._rect_cache = (self._rect_key(), QRectF(rect)) if self._exportOpts is False else None
         return rect
 
-    def viewTransformChanged(self):  # noqa: N802 - pyqtgraph's name
+    def viewTransformChanged(self):
         self._view_generation += 1
         self._rect_cache = None
         super().viewTransformChanged()
@@ -66,7 +66,7 @@ class LeanScatter(pg.ScatterPlotItem):
         if visible != self.isVisible():
             self.setVisible(visible)
 
-    def setData(self, *args, **kwargs):  # noqa: N802 - pyqtgraph's name
+    def setData(self, *args, **kwargs):
         super().setData(*args, **kwargs)
         self._sync_visible()
 
@@ -83,7 +83,7 @@ class LeanScatter(pg.ScatterPlotItem):
         return (bool((data["size"] < 0).all())
                 and all(v is None for f in ("symbol", "pen", "brush") for v in data[f]))
 
-    def paint(self, p, option, widget) -> None:  # noqa: D401 - Qt's name
+    def paint(self, p, option, widget) -> None:
         data = self.data
         opts = self.opts
         if (len(data) > FEW_SPOTS or opts["pxMode"] is not True

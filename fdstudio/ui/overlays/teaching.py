@@ -39,7 +39,7 @@ class _InertScatter(Spots):
     """A scatter that never takes a click (pyqtgraph's scene ignores acceptedMouseButtons),
     so the curve editor's vertices under a marker stay clickable."""
 
-    def mouseClickEvent(self, ev) -> None:  # noqa: N802 - pyqtgraph's name
+    def mouseClickEvent(self, ev) -> None:
         ev.ignore()
 
 

@@ -435,7 +435,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         return self._drag.active
 
     # == gestures: keyboard ==============================================================
-    def eventFilter(self, obj: QObject, ev: QEvent) -> bool:  # noqa: N802 - Qt's name
+    def eventFilter(self, obj: QObject, ev: QEvent) -> bool:
         t = ev.type()
         if t == QEvent.Type.KeyPress and self._key(ev):
             return True
@@ -445,7 +445,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
             return True
         return super().eventFilter(obj, ev)
 
-    def keyPressEvent(self, ev) -> None:  # noqa: N802
+    def keyPressEvent(self, ev) -> None:
         if not self._key(ev):
             super().keyPressEvent(ev)
 
@@ -490,10 +490,10 @@ class SpectrumEditor(CoefficientEdits, QWidget):
                   "epicycles": self.epicycles}[name]
         self.tabs.setCurrentWidget(widget)
 
-    def showEvent(self, ev) -> None:  # noqa: N802
+    def showEvent(self, ev) -> None:
         super().showEvent(ev)
         self._sync_filter_preview()
 
-    def hideEvent(self, ev) -> None:  # noqa: N802
+    def hideEvent(self, ev) -> None:
         super().hideEvent(ev)
         self.document.set_filter_preview(None)

@@ -231,7 +231,7 @@ class EpicycleView(QWidget):
         self._draw_chain()
 
     # -- visibility: no work while hidden ----------------------------------------------
-    def showEvent(self, ev) -> None:  # noqa: N802 - Qt's name
+    def showEvent(self, ev) -> None:
         super().showEvent(ev)
         if self._dirty:
             self._refresh()
@@ -239,6 +239,6 @@ class EpicycleView(QWidget):
             self._last_tick = time.perf_counter()
             self.timer.start()
 
-    def hideEvent(self, ev) -> None:  # noqa: N802
+    def hideEvent(self, ev) -> None:
         self.timer.stop()
         super().hideEvent(ev)

@@ -160,7 +160,7 @@ class CompareView(QWidget):
             w.blockSignals(False)
         self._recompute()
 
-    def showEvent(self, event) -> None:  # noqa: N802 - Qt's name
+    def showEvent(self, event) -> None:
         super().showEvent(event)
         self._recompute()
 

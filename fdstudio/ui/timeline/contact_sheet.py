@@ -72,14 +72,14 @@ class _SheetCanvas(QWidget):
         rows = -(-max(self.count(), 1) // cols)
         return _GAP + rows * (self.cell + _LABEL + _GAP)
 
-    def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+    def sizeHint(self) -> QSize:
         return QSize(5 * (self.cell + _GAP) + _GAP, self.needed_height(5 * (self.cell + _GAP)))
 
     def relayout(self) -> None:
         self.setMinimumHeight(self.needed_height())
         self.update()
 
-    def resizeEvent(self, event) -> None:  # noqa: N802
+    def resizeEvent(self, event) -> None:
         super().resizeEvent(event)
         if event.oldSize().width() != event.size().width():
             self.setMinimumHeight(self.needed_height())
@@ -109,7 +109,7 @@ class _SheetCanvas(QWidget):
         return img
 
     # -- painting and clicks ------------------------------------------------------
-    def paintEvent(self, event) -> None:  # noqa: N802
+    def paintEvent(self, event) -> None:
         p = QPainter(self)
         pal = self.palette()
         p.fillRect(event.rect(), pal.color(QPalette.ColorRole.Base))
@@ -162,7 +162,7 @@ class _SheetCanvas(QWidget):
         if deferred:
             QTimer.singleShot(0, self.update)
 
-    def mousePressEvent(self, event) -> None:  # noqa: N802
+    def mousePressEvent(self, event) -> None:
         q = self.cell_at(event.position().toPoint())
         if q is not None and event.button() == Qt.MouseButton.LeftButton:
             self.document.set_frame(q)
@@ -170,7 +170,7 @@ class _SheetCanvas(QWidget):
         else:
             event.ignore()
 
-    def wheelEvent(self, event) -> None:  # noqa: N802
+    def wheelEvent(self, event) -> None:
         if event.modifiers() & Qt.KeyboardModifier.ControlModifier:
             step = 12 if event.angleDelta().y() > 0 else -12
             self.sheet.set_cell_size(self.cell + step)

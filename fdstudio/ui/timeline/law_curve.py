@@ -91,7 +91,7 @@ class LawCurveEditor(QWidget):
         return [t, s]
 
     # -- painting -----------------------------------------------------------------
-    def paintEvent(self, event) -> None:  # noqa: N802 - Qt's name
+    def paintEvent(self, event) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
         pal = self.palette()
@@ -122,7 +122,7 @@ class LawCurveEditor(QWidget):
         p.end()
 
     # -- gestures -----------------------------------------------------------------
-    def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+    def mousePressEvent(self, event: QMouseEvent) -> None:
         i = self._hit(event.position())
         if event.button() == Qt.MouseButton.LeftButton and i is not None:
             self._drag = i
@@ -139,7 +139,7 @@ class LawCurveEditor(QWidget):
             return
         event.ignore()
 
-    def mouseMoveEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:
         if self._drag is None:
             hit = self._hit(event.position()) is not None
             self.setCursor(Qt.CursorShape.PointingHandCursor if hit else Qt.CursorShape.ArrowCursor)
@@ -148,7 +148,7 @@ class LawCurveEditor(QWidget):
         self._points[self._drag] = self._clamp(self._drag, t, s)
         self.update()
 
-    def mouseReleaseEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+    def mouseReleaseEvent(self, event: QMouseEvent) -> None:
         if self._drag is None or event.button() != Qt.MouseButton.LeftButton:
             return
         changed = self._drag_start != self._points
@@ -158,7 +158,7 @@ class LawCurveEditor(QWidget):
         if changed:
             self.points_edited.emit(self.points())
 
-    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:
         if event.button() != Qt.MouseButton.LeftButton or self._hit(event.position()) is not None:
             return
         t, s = self._to_ts(event.position())
@@ -172,7 +172,7 @@ class LawCurveEditor(QWidget):
         self.update()
         self.points_edited.emit(self.points())
 
-    def keyPressEvent(self, event) -> None:  # noqa: N802
+    def keyPressEvent(self, event) -> None:
         if event.key() == Qt.Key.Key_Escape and self._drag is not None:
             self._points = self._drag_start or self._points
             self._drag = None

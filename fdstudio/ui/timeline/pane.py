@@ -269,7 +269,7 @@ class TimelinePane(QWidget):
         """The frames the timeline shows (None while they are computed)."""
         return self.store.frames()
 
-    def keyPressEvent(self, event) -> None:  # noqa: N802 - Qt's name
+    def keyPressEvent(self, event) -> None:
         # the shortcuts above cover the keys whenever focus is inside the pane; this is
         # for the pane itself having focus on platforms where they do not fire
         key = event.key()

@@ -166,7 +166,7 @@ class Scrubber(QSlider):
             self._flag_key = key
         return self._lines
 
-    def paintEvent(self, event) -> None:  # noqa: N802 - Qt's name
+    def paintEvent(self, event) -> None:
         super().paintEvent(event)
         if not self._flags:
             return
