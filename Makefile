@@ -6,6 +6,7 @@ STAMP_RUN  := $(VENV)/.stamp-run
 STAMP_TEST := $(VENV)/.stamp-test
 STAMP_BENCH := $(VENV)/.stamp-bench
 EXAMPLE ?= resources/examples/fig3-casting.fdstudio
+LINT_DIRS := fdstudio tests benchmarks docs resources packaging scripts
 
 .PHONY: run test bench lint screenshots package package-test clean
 STAMP_PACKAGE := $(VENV)/.stamp-package
@@ -29,8 +30,8 @@ $(STAMP_BENCH): pyproject.toml $(STAMP_TEST)
 run: $(STAMP_RUN)
 	$(BIN)/python -m fdstudio.launch --play $(EXAMPLE)
 
-test: $(STAMP_TEST)
-	$(BIN)/ruff check fdstudio tests benchmarks docs resources packaging scripts
+# make lint's checks first (ruff, the import contracts, the type check), then the tests
+test: lint
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q
 
 bench: $(STAMP_BENCH)
@@ -50,8 +51,12 @@ package-test: $(STAMP_RUN)
 screenshots: $(STAMP_RUN)
 	QT_QPA_PLATFORM=offscreen $(BIN)/python scripts/screenshots.py
 
+# ruff (with RUF100: no unused noqa), the layer contracts (.importlinter), mypy over
+# fdstudio/core and fdstudio/model in basic mode (mypy.ini)
 lint: $(STAMP_TEST)
-	$(BIN)/ruff check fdstudio tests benchmarks docs resources packaging scripts
+	$(BIN)/ruff check $(LINT_DIRS)
+	$(BIN)/lint-imports
+	$(BIN)/mypy
 
 clean:
-	rm -rf $(VENV) build dist .pytest_cache
+	rm -rf $(VENV) build dist .pytest_cache .mypy_cache .import_linter_cache
