@@ -1,7 +1,9 @@
 """End to end in a real window: Xvfb + Qt's xcb platform (not offscreen).
 
 Imports an SVG, drags a frequency in the spectrum, previews HFS, exports a GIF and
-checks the GIF's frames. Skipped, with the reason, only where Xvfb cannot run.
+checks the GIF's frames. Skipped, with the reason, only where Xvfb cannot run or Qt's
+xcb platform cannot load on it (missing xcb libraries: probed in a subprocess, since a
+platform plugin that fails to load aborts the process).
 """
 
 from __future__ import annotations
@@ -49,7 +51,39 @@ def xvfb():
         err = proc.stderr.read().decode(errors="replace")[-300:] if proc.stderr else ""
         proc.kill()
         pytest.skip(f"Xvfb could not start here: {err.strip() or 'no socket'}")
-    yield f":{n}"
+    try:
+        reason = _xcb_unusable(f":{n}")
+        if reason:
+            pytest.skip(f"Xvfb runs but Qt's xcb platform cannot load: {reason}")
+        yield f":{n}"
+    finally:
+        _stop(proc)
+
+
+XCB_PROBE = ("import sys\n"
+             "from PySide6.QtGui import QGuiApplication\n"
+             "app = QGuiApplication(sys.argv[:1])\n"
+             "print('PLATFORM', app.platformName())\n")
+
+
+def _xcb_unusable(display: str) -> str:
+    """Why a Qt application cannot start on ``display`` with the xcb platform ("" if it
+    can). In a subprocess: Qt aborts the process when a platform plugin fails to load."""
+    env = {**os.environ, "DISPLAY": display, "QT_QPA_PLATFORM": "xcb"}
+    try:
+        out = subprocess.run([sys.executable, "-c", XCB_PROBE], env=env, capture_output=True,
+                             text=True, timeout=120)
+    except subprocess.TimeoutExpired:
+        return "a Qt application did not start within 120 s"
+    if out.returncode == 0 and "PLATFORM xcb" in out.stdout:
+        return ""
+    lines = [ln.strip() for ln in out.stderr.splitlines() if ln.strip()]
+    # Qt's own message names the plugin and the missing library; keep it, in one line
+    said = next((ln for ln in lines if "xcb" in ln), lines[-1] if lines else "")
+    return said[:300] or f"exit status {out.returncode}"
+
+
+def _stop(proc: subprocess.Popen) -> None:
     proc.terminate()
     try:
         proc.wait(5)
@@ -97,3 +131,10 @@ def test_import_edit_preview_export_in_a_real_window(xvfb, tmp_path):
         assert not dark[:5].any() and not dark[-5:].any()
         assert not dark[:, :5].any() and not dark[:, -5:].any()
     assert any(not np.array_equal(frames[0], f) for f in frames[1:])
+
+
+def test_the_xcb_probe_says_why_qt_cannot_start():
+    """The reason the end-to-end test would be skipped with: Qt's own words, one line."""
+    reason = _xcb_unusable(f":{_free_display()}")  # a display nobody serves
+    assert reason and "\n" not in reason
+    assert "xcb" in reason or "display" in reason.lower()
