@@ -1,4 +1,5 @@
-"""The shared document model and its undoable commands (QtCore/QtGui only, no widgets)."""
+"""The shared document model: the Document, its undoable commands, its typed view state
+(QtCore/QtGui only, no widgets). The frames cache is :mod:`fdstudio.model.frames`."""
 
 from .commands import (
     SetCoefficientCommand,
@@ -7,6 +8,7 @@ from .commands import (
     SwapShapesCommand,
 )
 from .document import SHAPES, Document
+from .view_state import ViewState
 
 __all__ = [
     "SHAPES",
@@ -15,4 +17,5 @@ __all__ = [
     "SetSettingsCommand",
     "SetShapeCommand",
     "SwapShapesCommand",
+    "ViewState",
 ]

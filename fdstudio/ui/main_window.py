@@ -67,8 +67,6 @@ class MainWindow(QMainWindow):
         self.curve_editor = CurveEditor(doc)
         self.spectrum = SpectrumEditor(doc)
         self.timeline = TimelinePane(doc)
-        self.panes = {"curve_editor": self.curve_editor, "spectrum": self.spectrum,
-                      "timeline": self.timeline}
         plot_item = self.curve_editor.plot_item
         self.overlays = {"teaching": TeachingOverlay(doc, plot_item),
                          "onion": OnionSkinOverlay(doc, plot_item)}
