@@ -24,6 +24,11 @@ __all__ = [
     "MAX_SVG_SEGMENTS",
     "MAX_SVG_OUTLINES",
     "SVG_DENSE_SAMPLES",
+    "SVG_DENSE_TOTAL",
+    "SVG_MIN_DENSE_SAMPLES",
+    "MAX_SVG_TRANSFORM_CHARS",
+    "MAX_SVG_CSS_CHARS",
+    "SVG_TIME_BUDGET_S",
     "MAX_COORDINATE",
     "MAX_IMAGE_BYTES",
     "MAX_IMAGE_PIXELS",
@@ -53,8 +58,9 @@ MAX_SVG_ELEMENTS = 100_000
 #: Deepest element nesting, ``<use>`` chains included (svgelements walks the tree
 #: with nested generators; Python's recursion limit is about 1000).
 MAX_SVG_DEPTH = 200
-#: Most path segments over the whole file.
-MAX_SVG_SEGMENTS = 200_000
+#: Most path segments over the whole file, counted on the raw ``d`` text before
+#: svgelements parses it (its parse costs about 25 µs a segment: 100,000 take 2.5 s).
+MAX_SVG_SEGMENTS = 100_000
 #: Most closed outlines offered for picking.
 MAX_SVG_OUTLINES = 10_000
 #: Largest coordinate magnitude accepted (after transforms). Real drawings stay far
@@ -63,6 +69,21 @@ MAX_COORDINATE = 1e15
 #: Dense samples per outline on curved segments (lines keep their exact corners),
 #: before the outline is resampled to N by arc length.
 SVG_DENSE_SAMPLES = 8192
+#: Dense samples over the whole file: with many outlines each gets a share of this
+#: (never fewer than SVG_MIN_DENSE_SAMPLES), so 9,000 circles cost tens of megabytes,
+#: not 9,000 × 8,192 complex samples (1.2 GB).
+SVG_DENSE_TOTAL = 2_097_152
+SVG_MIN_DENSE_SAMPLES = 256
+#: Longest ``transform`` (and gradient/pattern transform) attribute: svgelements parses
+#: nested ``matrix(matrix(…`` superlinearly (140 KB took 18 s); real ones are short.
+MAX_SVG_TRANSFORM_CHARS = 2048
+#: Most CSS text (all ``<style>`` elements, and each ``style`` attribute): svgelements'
+#: CSS parsing is superlinear (a 7 MB ``<style>`` took more than 90 s).
+MAX_SVG_CSS_CHARS = 256 * 1024
+#: CPU-time budget of one SVG import (``time.thread_time``, so a busy machine or an
+#: import in a worker thread is not penalised): the caps above keep svgelements' parse
+#: short; this bounds whatever they do not foresee, in seconds.
+SVG_TIME_BUDGET_S = 10.0
 
 # -- raster images -----------------------------------------------------------------
 #: Largest image file read (bytes).
@@ -111,6 +132,10 @@ def describe() -> list[tuple[str, str]]:
         ("SVG nesting depth", f"{MAX_SVG_DEPTH}"),
         ("SVG path segments", f"{MAX_SVG_SEGMENTS:,}"),
         ("SVG closed outlines", f"{MAX_SVG_OUTLINES:,}"),
+        ("SVG transform attribute", f"{MAX_SVG_TRANSFORM_CHARS:,} characters"),
+        ("SVG CSS (<style> and style=)", f"{MAX_SVG_CSS_CHARS // 1024} KiB"),
+        ("SVG dense samples, whole file", f"{SVG_DENSE_TOTAL:,}"),
+        ("SVG import time", f"{SVG_TIME_BUDGET_S:g} s"),
         ("SVG coordinate magnitude (after transforms)", f"{MAX_COORDINATE:.0e}"),
         ("image file size", f"{MAX_IMAGE_BYTES // mib} MiB"),
         ("image pixels (width × height)", f"{MAX_IMAGE_PIXELS:,}"),

@@ -51,6 +51,7 @@ from .vertex_data import write_frames_csv, write_frames_json, write_frames_npz
 __all__ = [
     "MAX_FILE_BYTES",
     "MAX_NPZ_UNPACKED",
+    "MAX_LINE_CHARS",
     "InputError",
     "read_points",
     "read_csv_points",
@@ -70,6 +71,10 @@ MAX_FILE_BYTES = 64 * 1024 * 1024
 #: Largest total size the arrays of an ``.npz`` may unpack to (a compressed archive
 #: under 64 MiB could otherwise expand to gigabytes).
 MAX_NPZ_UNPACKED = 256 * 1024 * 1024
+
+#: Longest line of a CSV or whitespace-separated file: a row of a few numbers (or a
+#: header) is far shorter.
+MAX_LINE_CHARS = 4096
 
 PathLike = str | os.PathLike[str]
 
@@ -176,8 +181,21 @@ class _Table:
             break
 
     def _lines(self):
-        for lineno, raw in enumerate(io.StringIO(self.text), 1):
-            line = raw.split("#", 1)[0].strip()
+        # a line is cut out of the text one at a time (no StringIO copy of the file), and
+        # a line longer than any row of numbers is refused before it is split: a 63 MB
+        # line of commas once became 63 million strings (1.5 GB)
+        text = self.text
+        start, end, lineno = 0, len(text), 0
+        while start < end:
+            stop = text.find("\n", start)
+            if stop < 0:
+                stop = end
+            lineno += 1
+            if stop - start > MAX_LINE_CHARS:
+                raise _fail(self.path, f"line {lineno} is {stop - start:,} characters long "
+                                       f"(the limit is {MAX_LINE_CHARS:,})")
+            line = text[start:stop].split("#", 1)[0].strip()
+            start = stop + 1
             if line:
                 yield lineno, _split(line)
 

@@ -35,7 +35,15 @@ from typing import Any
 
 import numpy as np
 
-from fdstudio.core import MAX_POINTS, PRESETS, CurveError, clean, preset, to_common_n
+from fdstudio.core import (
+    MAX_COORDINATE,
+    MAX_POINTS,
+    PRESETS,
+    CurveError,
+    clean,
+    preset,
+    to_common_n,
+)
 
 from .points import (
     InputError,
@@ -54,6 +62,8 @@ __all__ = [
     "scheme_names",
     "spec_kind",
     "load_shape",
+    "check_preset_spec",
+    "PRESET_PARAMETERS",
 ]
 
 #: ``fn(path, fragment, n) -> points``; ``fragment`` is the text after ``#`` or None, ``n``
@@ -189,6 +199,54 @@ def _check_n(n: int | None) -> int | None:
     return n
 
 
+#: What each preset parameter may be, checked on the spec's text before anything is
+#: built (``polygon:1e8`` once took 5.4 GB and 21 s): (name, whole number?, lo, hi).
+#: A polygon or star with more corners than the vertex limit could not show them.
+PRESET_PARAMETERS: dict[str, tuple[tuple[str, bool, float, float], ...]] = {
+    "circle": (("radius", False, 1e-12, MAX_COORDINATE),),
+    "polygon": (("sides", True, 3, MAX_POINTS),),
+    "star": (("points", True, 2, MAX_POINTS // 2), ("inner radius", False, 1e-9, 1.0)),
+    "heart": (),
+}
+
+
+def check_preset_spec(text: str) -> None:
+    """Refuse a preset spec whose parameters are out of range, before it is built.
+
+    Raises
+    ------
+    InputError
+        One line naming the spec, the parameter and its range.
+    """
+    body, _, count = text.strip().lower().partition("@")
+    name, *args = body.split(":")
+    if count:
+        try:
+            n = int(count)
+        except ValueError:
+            raise InputError(f"{text}: bad vertex count {count[:20]!r} after '@' (a whole "
+                             f"number from 3 to {MAX_POINTS:,})") from None
+        _check_n(n)
+    table = PRESET_PARAMETERS.get(name)
+    if table is None:
+        if args and name.startswith("fig1"):
+            raise InputError(f"{text}: the Fig. 1 shapes take no parameters")
+        return  # unknown names are core.preset's to refuse
+    if len(args) > len(table):
+        raise InputError(f"{text}: {name} takes at most {len(table)} parameter(s)")
+    for arg, (what, whole, lo, hi) in zip(args, table, strict=False):
+        try:
+            value = float(arg)
+        except ValueError:
+            raise InputError(f"{text}: the {name}'s {what} {arg[:20]!r} is not a number"
+                             ) from None
+        if whole and value.is_integer() is False:
+            raise InputError(f"{text}: the {name}'s {what} must be a whole number")
+        if not (lo <= value <= hi):  # NaN fails this too
+            shown = f"{hi:,.0f}" if whole else f"{hi:g}"
+            raise InputError(f"{text}: the {name}'s {what} must be from {lo:g} to {shown}")
+
+
 def load_shape(spec: str, n: int | None = None, method: str = "arclength") -> np.ndarray:
     """The closed polygon a shape spec names (see the module docstring).
 
@@ -234,6 +292,7 @@ def load_shape(spec: str, n: int | None = None, method: str = "arclength") -> np
         raw = _call_loader(_resolve(_LOADERS[ext]), Path(path), fragment, n)
         where = path
     else:
+        check_preset_spec(text)
         try:
             raw = preset(text, n)
         except CurveError as exc:

@@ -33,6 +33,7 @@ from __future__ import annotations
 import io
 import os
 import re
+import time
 import xml.etree.ElementTree as ET
 import xml.parsers.expat
 from dataclasses import replace
@@ -141,6 +142,58 @@ def _check_structure(root: ET.Element, where: str) -> None:
 
 
 _NUMBER_RE = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
+_DRAW_RE = re.compile(r"[ZzLlHhVvCcSsQqTtAa]")
+_MOVE_RE = re.compile(r"[Mm]")
+_TRANSFORMS = ("transform", "gradientTransform", "patternTransform")
+_SHAPES = ("path", "rect", "circle", "ellipse", "line", "polyline", "polygon")
+
+
+def _count(pattern: re.Pattern[str], text: str) -> int:
+    return sum(1 for _ in pattern.finditer(text))
+
+
+def _check_costs(root: ET.Element, where: str) -> int:
+    """Refuse what would make svgelements slow, before it sees the file; return the
+    number of outlines the file may hold (for the dense-sampling share).
+
+    Counted on the raw attribute text (linear regular expressions): transform lengths,
+    CSS size, and path segments — a lower bound per ``d``: each drawing command is at
+    least one segment, and implicit repeats need at least one number each (an arc, the
+    longest, seven)."""
+    css = 0
+    segments = 0
+    outlines = 0
+    cap = limits.MAX_SVG_SEGMENTS
+    for el in root.iter():
+        tag = _local(el.tag)
+        if tag == "style":
+            css += len("".join(el.itertext()))
+        for name in _TRANSFORMS:
+            value = el.get(name)
+            if value is not None and len(value) > limits.MAX_SVG_TRANSFORM_CHARS:
+                raise SvgError(f"{where}: a {name} attribute is too long ({len(value):,} "
+                               f"characters; the limit is {limits.MAX_SVG_TRANSFORM_CHARS:,})")
+        style = el.get("style")
+        if style is not None:
+            css_attr = len(style)
+            if css_attr > limits.MAX_SVG_CSS_CHARS:
+                raise SvgError(f"{where}: a style attribute is too long ({css_attr:,} "
+                               f"characters; the limit is {limits.MAX_SVG_CSS_CHARS:,})")
+        if tag in _SHAPES:
+            outlines += 1
+        d = el.get("d") if tag == "path" else None
+        if d:
+            draws = _count(_DRAW_RE, d)
+            if draws <= cap:  # the number count only matters when the letters are few
+                draws = max(draws, _count(_NUMBER_RE, d) // 7)
+            segments += draws
+            outlines += _count(_MOVE_RE, d)
+            if segments > cap:
+                raise SvgError(f"{where}: too many path segments (more than {cap:,})")
+    if css > limits.MAX_SVG_CSS_CHARS:
+        raise SvgError(f"{where}: the <style> CSS is too large ({css:,} characters; the "
+                       f"limit is {limits.MAX_SVG_CSS_CHARS:,})")
+    return outlines
 
 
 def _normalise_points(root: ET.Element, where: str) -> bool:
@@ -175,6 +228,7 @@ def _parse(data: bytes, where: str):
     except ET.ParseError as exc:
         raise SvgError(f"{where}: not a well-formed XML file ({one_line(exc)})") from None
     _check_structure(root, where)
+    shapes = _check_costs(root, where)
     if _normalise_points(root, where):
         data = ET.tostring(root, encoding="utf-8")
     try:
@@ -186,7 +240,7 @@ def _parse(data: bytes, where: str):
                        f"{one_line(exc)[:200]})") from None
     if not isinstance(svg, se.SVG):
         raise SvgError(f"{where}: not an SVG file (no <svg> root element)")
-    return svg
+    return svg, shapes
 
 
 def _subpaths(segments):
@@ -256,13 +310,32 @@ def _label(el, number: int, count: int) -> str:
     return f"{text}, subpath {number + 1}" if count > 1 else text
 
 
-def _outlines_of(svg, where: str) -> tuple[list[Outline], int]:
+def _three_distinct(z: np.ndarray) -> bool:
+    """At least three distinct vertices, in linear time (np.unique sorts: half the cost
+    of a file of many small shapes)."""
+    others = z[z != z[0]]
+    return others.size > 0 and bool(np.any(others != others[0]))
+
+
+def _dense_share(shapes: int) -> int:
+    """Dense samples per outline when the file may hold ``shapes`` outlines."""
+    share = limits.SVG_DENSE_TOTAL // max(shapes, 1)
+    return int(min(max(share, limits.SVG_MIN_DENSE_SAMPLES), limits.SVG_DENSE_SAMPLES))
+
+
+def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None
+                 ) -> tuple[list[Outline], int]:
     import svgelements as se
 
     outlines: list[Outline] = []
     open_count = 0
     n_segments = 0
+    dense = _dense_share(shapes)
+    budget = limits.SVG_TIME_BUDGET_S
     for el in svg.elements():
+        if deadline is not None and time.thread_time() > deadline:
+            raise SvgError(f"{where}: the import takes too long (more than {budget:g} s); "
+                           "simplify the drawing or keep fewer shapes")
         if not isinstance(el, se.Shape):
             continue
         try:
@@ -282,7 +355,7 @@ def _outlines_of(svg, where: str) -> tuple[list[Outline], int]:
                 continue
             try:
                 with np.errstate(all="ignore"):
-                    z, closed = _sample(first, sub, limits.SVG_DENSE_SAMPLES)
+                    z, closed = _sample(first, sub, dense)
             except Exception as exc:
                 raise SvgError(f"{where}: cannot sample a path ({one_line(exc)[:200]})") from None
             if not closed:
@@ -295,7 +368,7 @@ def _outlines_of(svg, where: str) -> tuple[list[Outline], int]:
                                f"{limits.MAX_COORDINATE:.0e} after transforms)")
             z = np.conj(z)  # y down (SVG) -> y up, keeping the direction seen on screen
             o = Outline(z, _label(el, number, len(subs)))
-            if np.unique(z).size < 3 or o.orientation == 0:
+            if not _three_distinct(z) or o.orientation == 0:
                 continue
             outlines.append(o)
             if len(outlines) > limits.MAX_SVG_OUTLINES:
@@ -328,8 +401,9 @@ def read_svg_outlines(source: str | os.PathLike | bytes, name: str | None = None
             raise SvgError(f"{where}: the file is empty")
     else:
         data = read_capped(source, limits.MAX_SVG_BYTES, SvgError, "SVG")
-    svg = _parse(data, where)
-    outlines, open_count = _outlines_of(svg, where)
+    deadline = time.thread_time() + limits.SVG_TIME_BUDGET_S
+    svg, shapes = _parse(data, where)
+    outlines, open_count = _outlines_of(svg, where, shapes, deadline)
     if not outlines:
         if open_count:
             raise SvgError(f"{where}: no closed outline: {open_count} path(s) are open (no Z "

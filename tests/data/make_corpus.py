@@ -226,7 +226,55 @@ def hostile_files() -> dict[str, bytes]:
         "npz_zip_bomb.npz": _npz_bomb(),
     }
     files.update(project_files())
+    files.update(second_round_files())
     return files
+
+
+def second_round_files() -> dict[str, bytes]:
+    """Issue 11: superlinear SVG parsing, untrusted sizes, long integers (small enough to
+    commit; the multi-megabyte cases are made at test time by tests/io/test_io_hostile.py)."""
+    tri = 'd="M0 0 L10 0 L0 10 Z"'
+    nine = "9" * 5000
+    square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+
+    def svg(body: str) -> bytes:
+        return f"<svg {SVG_NS}>{body}</svg>\n".encode()
+
+    def dump(doc) -> bytes:
+        return json.dumps(doc).encode()
+
+    return {
+        "svg_nested_matrix_transform.svg": svg(f'<path transform="{"matrix(" * 20_000}" '
+                                               f"{tri}/>"),
+        "svg_long_transform_chain.svg": svg(f'<path transform="{"rotate(1) " * 1000}" {tri}/>'),
+        "svg_long_gradient_transform.svg": svg(
+            f'<linearGradient id="g" gradientTransform="{"scale(1) " * 500}"/>'
+            f'<path fill="url(#g)" {tri}/>'),
+        "svg_style_300k.svg": svg("<style>" + "a{fill:red}" * 28_000 + f"</style><path {tri}/>"),
+        "svg_style_attribute_300k.svg": svg(f'<path style="{"fill:red;" * 33_000}" {tri}/>'),
+        "json_huge_integer.json": f"[[0, 0], [{nine}, 0], [0, 1]]".encode(),
+        "json_frames_huge_integer.json": f'{{"frames": [[[0, 0], [1, 0], [0, {nine}]]]}}'
+        .encode(),
+        "csv_long_line.csv": b"x,y\n0,0\n1,0\n" + b"," * 100_000 + b"\n0,1\n",
+        "project_frames_budget.fdstudio": dump(_project(
+            settings={"mode": "hfs", "frames": 100_000, "common_n": 262_144})),
+        "project_frames_budget_shapes.fdstudio": dump(_project(
+            settings={"mode": "linear", "frames": 100_000, "common_n": 2048})),
+        "project_common_n_huge.fdstudio": dump(_project(
+            settings={"mode": "hfs", "frames": 4, "common_n": 10**9})),
+        "project_nu_1e30.fdstudio": dump(_project(settings={"mode": "cast", "frames": 4,
+                                                            "nu": 10**30})),
+        "project_ratio_1e308.fdstudio": dump(_project(settings={"mode": "hfs", "frames": 4,
+                                                                "ratio": 1e308})),
+        "project_fps_huge.fdstudio": dump(_project(view={"fps": 1e12})),
+        "project_curve_range_huge.fdstudio": dump(_project(view={"curve_range": [[-1e300, 1],
+                                                                                 [0, 1]]})),
+        "project_huge_integer.fdstudio": dump(_project()).replace(
+            b'"frames": 4', b'"frames": ' + nine.encode()),
+        "project_huge_integer_vertex.fdstudio": dump(_project(shapes={
+            "start": square, "end": square})).replace(b"[1.0, 0.0]", f"[{nine}, 0]".encode(),
+                                                      1),
+    }
 
 
 def _project(**changes) -> dict:

@@ -9,6 +9,7 @@ import io
 import os
 import subprocess
 import sys
+import textwrap
 import time
 from contextlib import redirect_stderr, redirect_stdout
 from pathlib import Path
@@ -113,6 +114,30 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
     "project_binary.fdstudio": (ProjectError, "not UTF-8"),
     "project_huge_coordinates.fdstudio": (ProjectError, "too large"),
     "project_newline_in_key.fdstudio": (ProjectError, "unknown setting(s)"),
+    # -- issue 11: superlinear SVG parsing, untrusted sizes, long integers ----------------
+    "svg_nested_matrix_transform.svg": (SvgError, "a transform attribute is too long"),
+    "svg_long_transform_chain.svg": (SvgError, "a transform attribute is too long"),
+    "svg_long_gradient_transform.svg": (SvgError, "a gradientTransform attribute is too long"),
+    "svg_style_300k.svg": (SvgError, "the <style> CSS is too large"),
+    "svg_style_attribute_300k.svg": (SvgError, "a style attribute is too long"),
+    "json_huge_integer.json": (InputError, "item[1] holds a whole number of 5,000 digits"),
+    "json_frames_huge_integer.json": (InputError,
+                                      "frames[0][2] holds a whole number of 5,000 digits"),
+    "csv_long_line.csv": (InputError, "line 4 is 100,000 characters long"),
+    "project_frames_budget.fdstudio": (
+        ProjectError, "settings: frames and common_n: Q = 100,000 frames of N = 262,144"),
+    "project_frames_budget_shapes.fdstudio": (ProjectError, "at most Q = 32,767 fits"),
+    "project_common_n_huge.fdstudio": (ProjectError,
+                                       "settings: common_n = 1,000,000,000 is out of range"),
+    "project_nu_1e30.fdstudio": (ProjectError, "settings: nu = 1,000,000,000,000"),
+    "project_ratio_1e308.fdstudio": (ProjectError, "settings: ratio = 1e+308 is out of range"),
+    "project_fps_huge.fdstudio": (ProjectError, "the view state: fps = 1e+12 is out of range"),
+    "project_curve_range_huge.fdstudio": (ProjectError,
+                                          "the view state: curve_range[0][0] holds -1e+300"),
+    "project_huge_integer.fdstudio": (ProjectError,
+                                      "settings.frames: a whole number of 5,000 digits"),
+    "project_huge_integer_vertex.fdstudio": (
+        ProjectError, "shapes.start[1][0]: a whole number of 5,000 digits"),
 }
 
 #: known gaps outside the importers, reported to their owners; strict, so a fix shows
@@ -264,3 +289,250 @@ def test_the_open_document_stays_as_it_was(name, document):
         assert np.array_equal(before[key], after[key])
     assert before["settings"] == after["settings"]
     assert document.undo_stack.count() == 0
+
+
+# -- issue 11 §2: nothing hangs -------------------------------------------------------------
+SUFFIXES = [".csv", ".txt", ".json", ".npy", ".npz", ".svg", ".png", ".jpg", ".tif",
+            ".fdstudio"]
+
+
+def _special(kind: str, path: Path):
+    """Make ``path`` a FIFO, a socket, a device (a link to /dev/zero or /dev/null) or a
+    folder; return what must be closed afterwards."""
+    import socket
+
+    if kind == "fifo":
+        os.mkfifo(path)
+    elif kind == "socket":
+        sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        sock.bind(str(path))
+        return sock
+    elif kind == "device":
+        path.symlink_to("/dev/zero")
+    elif kind == "null device":
+        path.symlink_to("/dev/null")
+    elif kind == "link to a fifo":
+        os.mkfifo(path.with_name("target"))
+        path.symlink_to(path.with_name("target"))
+    else:
+        path.mkdir()
+    return None
+
+
+@pytest.fixture
+def alarm():
+    """Fail instead of hanging: a blocking open() is interrupted after 5 s."""
+    import signal
+
+    def boom(*_):
+        raise TimeoutError("the reader blocked")
+    old = signal.signal(signal.SIGALRM, boom)
+    signal.alarm(5)
+    yield
+    signal.alarm(0)
+    signal.signal(signal.SIGALRM, old)
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="FIFOs and sockets are POSIX")
+@pytest.mark.parametrize("suffix", SUFFIXES)
+@pytest.mark.parametrize("kind", ["fifo", "socket", "device", "null device", "link to a fifo",
+                                  "folder"])
+def test_special_files_are_refused_without_blocking(tmp_path, alarm, kind, suffix):
+    path = tmp_path / f"p{suffix}"
+    held = _special(kind, path)
+    try:
+        t0 = time.perf_counter()
+        with pytest.raises(ValueError) as info:
+            _load(path)
+        assert time.perf_counter() - t0 < 2.0
+    finally:
+        if held is not None:
+            held.close()
+    msg = str(info.value)
+    assert "\n" not in msg
+    if kind == "folder":
+        assert "folder" in msg
+    else:
+        assert "not a regular file" in msg and "could block" in msg, msg
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="FIFOs are POSIX")
+def test_a_file_swapped_for_a_fifo_after_the_check_is_refused(tmp_path, alarm, monkeypatch):
+    """The race: stat says "regular file", then the path is a FIFO when it is opened. The
+    open cannot block (O_NONBLOCK) and fstat on the open descriptor refuses it."""
+    from fdstudio.io import reading
+
+    regular = tmp_path / "regular.csv"
+    regular.write_text("0,0\n1,0\n0,1\n")
+    fifo = tmp_path / "swapped.csv"
+    os.mkfifo(fifo)
+    real_stat = os.stat
+    monkeypatch.setattr(reading.os, "stat",
+                        lambda p, *a, **k: real_stat(regular if str(p) == str(fifo) else p))
+    with pytest.raises(reading.ReadError, match="FIFO") as info:
+        reading.read_file(fifo, 1024)
+    assert info.value.kind == "special"
+
+
+def test_the_reader_refuses_a_file_that_grows(tmp_path, monkeypatch):
+    from fdstudio.io import reading
+
+    p = tmp_path / "grows.csv"
+    p.write_bytes(b"0" * 100)
+    real_fstat = os.fstat
+
+    def shrunk(fd):  # fstat says 100 bytes; the file then has 5,000 when read
+        st = real_fstat(fd)
+        p.write_bytes(b"0" * 5000)
+        return st
+    monkeypatch.setattr(reading.os, "fstat", shrunk)
+    with pytest.raises(reading.ReadError, match="too large"):
+        reading.read_file(p, 1000)
+
+
+# -- issue 11 §2: SVG costs refused before the expensive work -------------------------------
+def _svg(body: str) -> str:
+    return f'<svg xmlns="http://www.w3.org/2000/svg">{body}</svg>'
+
+
+TRI = 'd="M0 0 L10 0 L0 10 Z"'
+#: name → (SVG text made at test time, words of the refusal)
+SVG_COSTS = {
+    "nested matrix( 140 KB": (_svg(f'<path transform="{"matrix(" * 20_000}" {TRI}/>'),
+                              "transform attribute is too long"),
+    "nested matrix( in a group": (_svg(f'<g transform="{"matrix(1,0,0,1,0,0 " * 500}">'
+                                       f"<path {TRI}/></g>"),
+                                  "transform attribute is too long"),
+    "pattern transform": (_svg(f'<pattern id="p" patternTransform="{"skewX(1)" * 400}"/>'
+                               f"<path {TRI}/>"), "patternTransform attribute is too long"),
+    "7 MB <style>": (_svg("<style>" + "a{fill:red}" * 640_000 + f"</style><path {TRI}/>"),
+                     "the <style> CSS is too large"),
+    "many small <style>s": (_svg("".join("<style>b{fill:blue}</style>" for _ in range(25_000))
+                                 + f"<path {TRI}/>"), "the <style> CSS is too large"),
+    "a million path commands": (_svg('<path d="M0 0' + " L1 1" * 1_000_000 + ' Z"/>'),
+                                "too many path segments"),
+    "a million implicit line-tos": (_svg('<path d="M0 0 ' + "1 1 " * 1_000_000 + 'Z"/>'),
+                                    "too many path segments"),
+    "commands spread over paths": (_svg("".join(f'<path d="M0 0{" L1 1" * 1000}"/>'
+                                                for _ in range(120))), "too many path segments"),
+    "a million polygon points": (_svg('<polygon points="' + "1,2 " * 1_000_000 + '"/>'),
+                                 "too many path segments"),
+}
+
+
+@pytest.mark.parametrize("name", list(SVG_COSTS))
+def test_svg_costs_are_refused_fast(tmp_path, name):
+    text, words = SVG_COSTS[name]
+    path = tmp_path / "costly.svg"
+    path.write_text(text)
+    t0 = time.perf_counter()
+    with pytest.raises(SvgError, match=words.replace("(", r"\(")) as info:
+        load_shape(str(path), 64)
+    assert time.perf_counter() - t0 < 2.0, name  # a hang guard, not a benchmark
+    assert "\n" not in str(info.value) and str(path) in str(info.value)
+
+
+def test_svg_time_budget_refuses_what_the_caps_do_not_foresee(tmp_path, monkeypatch):
+    from fdstudio.io import limits
+
+    monkeypatch.setattr(limits, "SVG_TIME_BUDGET_S", 0.0)
+    path = tmp_path / "two.svg"
+    path.write_text(_svg(f"<path {TRI}/><path {TRI}/>"))
+    with pytest.raises(SvgError, match="takes too long"):
+        load_shape(str(path), 64)
+
+
+def test_many_outlines_share_the_dense_samples(tmp_path):
+    from fdstudio.io import limits
+    from fdstudio.io.svg import read_svg_outlines
+
+    path = tmp_path / "circles.svg"
+    path.write_text(_svg("".join(f'<circle cx="{3 * i}" cy="1" r="1"/>' for i in range(600))))
+    outlines = read_svg_outlines(path)
+    assert len(outlines) == 600
+    total = sum(o.points.size for o in outlines)
+    assert total <= limits.SVG_DENSE_TOTAL + 600 * 16
+    # each circle is still sampled finely enough to be a circle at N = 64
+    z = load_shape(f"{path}#5", 64)
+    r = np.abs(z - z.mean())
+    assert r.max() / r.min() < 1.001
+
+
+# -- issue 11 §3: presets checked against the caps before they are built --------------------
+PRESET_SPECS = {
+    "polygon:1e8": "the polygon's sides must be from 3 to 262,144",
+    "polygon:262145": "the polygon's sides must be from 3 to 262,144",
+    "polygon:5.5": "must be a whole number",
+    "polygon:nan": "must be a whole number",
+    "polygon:inf": "the polygon's sides must be a whole number",
+    "polygon:2": "the polygon's sides must be from 3",
+    "polygon:6:2": "polygon takes at most 1 parameter",
+    "star:1e9": "the star's points must be from 2 to 131,072",
+    "star:5:1e300": "the star's inner radius must be from",
+    "star:5:0": "the star's inner radius must be from",
+    "star:5:abc": "is not a number",
+    "circle:1e300": "the circle's radius must be from",
+    "circle:-1": "the circle's radius must be from",
+    "circle@1e9": "bad vertex count '1e9'",
+    "circle@99999999999": "above the limit of 262,144",
+    "heart:3": "heart takes at most 0 parameter",
+    "fig1c:3": "the Fig. 1 shapes take no parameters",
+}
+
+
+@pytest.mark.parametrize("spec", list(PRESET_SPECS))
+def test_preset_parameters_checked_before_building(spec):
+    t0 = time.perf_counter()
+    with pytest.raises(InputError) as info:
+        load_shape(spec, 64)
+    assert time.perf_counter() - t0 < 1.0
+    assert PRESET_SPECS[spec] in str(info.value), str(info.value)
+
+
+@pytest.mark.parametrize("spec", ["polygon:262144", "star:131072:0.5", "circle:1e15",
+                                  "star:5:0.999", "polygon:3@262144"])
+def test_presets_at_the_caps_still_build(spec):
+    z = load_shape(spec, None if "@" in spec else 64)
+    assert np.all(np.isfinite(z)) and z.size >= 3
+
+
+# -- issue 11 §3: memory stays bounded (peak RSS of a child process) ------------------------
+PEAK = textwrap.dedent("""
+    import resource, sys
+    from fdstudio.io import load_shape
+    try:
+        load_shape(sys.argv[1], 64)
+        print("loaded")
+    except ValueError as exc:
+        print("refused", exc)
+    print("peak_kib", resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+""")
+
+
+def _peak(path: Path) -> tuple[str, int]:
+    env = dict(os.environ, PYTHONPATH=str(ROOT), QT_QPA_PLATFORM="offscreen")
+    out = subprocess.run([sys.executable, "-c", PEAK, str(path)], capture_output=True,
+                         text=True, cwd=ROOT, env=env, timeout=300)
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.strip().splitlines()
+    return lines[0], int(lines[-1].split()[1])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", ["9,000 circles", "63 MB line of commas",
+                                  "64 MB of short lines", "a million path commands"])
+def test_peak_memory_is_bounded(tmp_path, case):
+    if case == "9,000 circles":
+        path = tmp_path / "circles.svg"
+        path.write_text(_svg("".join(f'<circle cx="{i}" cy="1" r="5"/>' for i in range(9000))))
+    elif case == "63 MB line of commas":
+        path = tmp_path / "commas.csv"
+        path.write_bytes(b"x,y\n0,0\n1,0\n" + b"," * 63_000_000 + b"\n0,1\n")
+    elif case == "64 MB of short lines":
+        path = tmp_path / "lines.csv"
+        path.write_bytes(b"0,0\n1,0\n0,1\n" + b"#\n" * 32_000_000)
+    else:
+        path = tmp_path / "commands.svg"
+        path.write_text(_svg('<path d="M0 0' + " L1 1" * 1_000_000 + ' Z"/>'))
+    outcome, peak_kib = _peak(path)
+    assert peak_kib < 400 * 1024, f"{case}: {outcome}; peak {peak_kib / 1024:.0f} MiB"
