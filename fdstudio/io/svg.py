@@ -33,6 +33,7 @@ from __future__ import annotations
 import io
 import os
 import re
+import threading
 import time
 import xml.etree.ElementTree as ET
 import xml.parsers.expat
@@ -43,11 +44,15 @@ import numpy as np
 from . import limits
 from .outline import Outline, ShapeImportError, display_name, finish, one_line, pick, read_capped
 
-__all__ = ["SvgError", "read_svg_outlines", "load_svg", "check_xml_safe"]
+__all__ = ["SvgError", "ImportCancelled", "read_svg_outlines", "load_svg", "check_xml_safe"]
 
 
 class SvgError(ShapeImportError):
     """An SVG file that cannot be imported; one line, naming the file."""
+
+
+class ImportCancelled(SvgError):
+    """The user cancelled the import (``cancel`` was set)."""
 
 
 _DTD_RE = re.compile(rb"<!\s*(doctype|entity)", re.IGNORECASE)
@@ -323,8 +328,8 @@ def _dense_share(shapes: int) -> int:
     return int(min(max(share, limits.SVG_MIN_DENSE_SAMPLES), limits.SVG_DENSE_SAMPLES))
 
 
-def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None
-                 ) -> tuple[list[Outline], int]:
+def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None,
+                 cancel: threading.Event | None = None) -> tuple[list[Outline], int]:
     import svgelements as se
 
     outlines: list[Outline] = []
@@ -333,6 +338,8 @@ def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None
     dense = _dense_share(shapes)
     budget = limits.SVG_TIME_BUDGET_S
     for el in svg.elements():
+        if cancel is not None and cancel.is_set():
+            raise ImportCancelled(f"{where}: the import was cancelled")
         if deadline is not None and time.thread_time() > deadline:
             raise SvgError(f"{where}: the import takes too long (more than {budget:g} s); "
                            "simplify the drawing or keep fewer shapes")
@@ -377,19 +384,22 @@ def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None
     return outlines, open_count
 
 
-def read_svg_outlines(source: str | os.PathLike | bytes, name: str | None = None
-                      ) -> list[Outline]:
+def read_svg_outlines(source: str | os.PathLike | bytes, name: str | None = None,
+                      cancel: threading.Event | None = None) -> list[Outline]:
     """Every closed outline of an SVG file, in document order (dense vertices, y up).
 
     Parameters
     ----------
     source : a path, or the file's bytes.
     name : how to name the file in messages (default: the path).
+    cancel : set from another thread to stop the import between shapes (the GUI runs
+        it off its thread with a Cancel button); raises :class:`ImportCancelled`.
 
     Raises
     ------
     SvgError (a ValueError) with one line naming the file: unreadable, too large, not
-    XML, DTD/entities, use bombs, nothing closed …
+    XML, DTD/entities, use bombs, too costly (transforms, CSS, segments, time), nothing
+    closed …
     """
     where = display_name(source, name)
     if isinstance(source, bytes | bytearray | memoryview):
@@ -403,7 +413,7 @@ def read_svg_outlines(source: str | os.PathLike | bytes, name: str | None = None
         data = read_capped(source, limits.MAX_SVG_BYTES, SvgError, "SVG")
     deadline = time.thread_time() + limits.SVG_TIME_BUDGET_S
     svg, shapes = _parse(data, where)
-    outlines, open_count = _outlines_of(svg, where, shapes, deadline)
+    outlines, open_count = _outlines_of(svg, where, shapes, deadline, cancel)
     if not outlines:
         if open_count:
             raise SvgError(f"{where}: no closed outline: {open_count} path(s) are open (no Z "

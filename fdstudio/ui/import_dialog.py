@@ -11,16 +11,24 @@ with the io layer, and shows :class:`ImportDialog`:
 
 A file that cannot be read gives one ``QMessageBox.critical`` and leaves the document
 as it was. The widgets only ask :mod:`fdstudio.io` for outlines; no maths here.
+
+Reading runs off the GUI thread (a worker thread of :mod:`concurrent.futures`, polled
+by a QTimer) behind a progress dialog with a Cancel button, so a slow SVG never
+freezes the window; Cancel stops an SVG import between shapes and leaves the document
+untouched. The io caps bound the worker's time and memory either way. Glyphs are read
+on the GUI thread (Qt's fonts belong to it; the text is at most a short word).
 """
 
 from __future__ import annotations
 
 import os
+import threading
 from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
-from PySide6.QtCore import QPointF, QRectF, QSize, Qt, QTimer
+from PySide6.QtCore import QEventLoop, QPointF, QRectF, QSize, Qt, QTimer
 from PySide6.QtGui import QColor, QIcon, QImage, QPainter, QPainterPath, QPen, QPixmap
 from PySide6.QtWidgets import (
     QButtonGroup,
@@ -35,6 +43,7 @@ from PySide6.QtWidgets import (
     QListWidget,
     QListWidgetItem,
     QMessageBox,
+    QProgressDialog,
     QPushButton,
     QRadioButton,
     QSlider,
@@ -359,8 +368,11 @@ class ImportDialog(QDialog):
         self.info.setText(f"{z.size} vertices, {outline.direction}")
 
 
-def _read(path: str) -> tuple[str, dict]:
-    """(display name, ImportDialog keyword arguments) for a file or glyph spec."""
+def _read(path: str, cancel: threading.Event | None = None) -> tuple[str, dict]:
+    """(display name, ImportDialog keyword arguments) for a file or glyph spec.
+
+    Runs in a worker thread for files (no Qt object is touched), on the GUI thread for
+    glyphs; ``cancel`` stops an SVG import between shapes."""
     from fdstudio.io import glyph, raster, svg
 
     if path.lower().startswith("glyph:"):
@@ -369,7 +381,7 @@ def _read(path: str) -> tuple[str, dict]:
     name = Path(path).name
     kind = importers.file_kind(path)
     if kind == "svg":
-        return name, {"outlines": svg.read_svg_outlines(path)}
+        return name, {"outlines": svg.read_svg_outlines(path, cancel=cancel)}
     if kind == "image":
         image = raster.read_gray(path)
         raster.otsu(image)  # a single-colour image is refused here, before any dialog
@@ -381,6 +393,60 @@ def _read(path: str) -> tuple[str, dict]:
         return name, {"outlines": [Outline(z, f"{z.size} points")], "normalize": False}
     raise ShapeImportError(f"{path}: cannot import {Path(path).suffix or 'extension-less'} "
                            "files (SVG, PNG, JPEG, BMP, TIFF, CSV, NPY, JSON)")
+
+
+#: How long a read may take before its progress dialog appears (ms): quick reads show
+#: nothing; and how often the GUI thread looks at the worker (ms).
+PROGRESS_DELAY_MS = 400
+POLL_MS = 20
+
+_CANCELLED = object()
+
+
+def _progress_dialog(parent: QWidget | None, name: str) -> QProgressDialog:
+    """The "Reading …" dialog with its Cancel button (tests replace it)."""
+    box = QProgressDialog(f"Reading “{name}”…", "Cancel", 0, 0, parent)
+    box.setWindowTitle("Import shape")
+    box.setWindowModality(Qt.WindowModality.WindowModal)
+    box.setMinimumDuration(PROGRESS_DELAY_MS)
+    box.setAutoClose(False)
+    box.setAutoReset(False)
+    return box
+
+
+def read_in_background(parent: QWidget | None, path: str) -> tuple[str, dict] | object:
+    """:func:`_read` in a worker thread while the GUI stays live; the result, or
+    ``_CANCELLED`` when the user pressed Cancel. The worker's exception is re-raised
+    here, on the GUI thread."""
+    if path.lower().startswith("glyph:"):
+        return _read(path)
+    cancel = threading.Event()
+    pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="fdstudio-import")
+    future: Future = pool.submit(_read, path, cancel)
+    pool.shutdown(wait=False)  # the thread ends with its read; nothing waits for it
+    progress = _progress_dialog(parent, Path(path).name)
+    loop = QEventLoop()
+    timer = QTimer()
+    timer.setInterval(POLL_MS)
+
+    def poll() -> None:
+        if future.done() or progress.wasCanceled():
+            loop.quit()
+
+    timer.timeout.connect(poll)
+    progress.canceled.connect(loop.quit)
+    timer.start()
+    progress.setValue(0)  # starts the minimum-duration clock
+    if not future.done():
+        loop.exec()
+    timer.stop()
+    cancelled = progress.wasCanceled()
+    progress.reset()
+    progress.deleteLater()
+    if cancelled:
+        cancel.set()  # an SVG stops between shapes; anything else just finishes unseen
+        return _CANCELLED
+    return future.result()
 
 
 def _push(document: Document, dialog: ImportDialog, parent) -> bool:
@@ -415,7 +481,10 @@ def run_import(parent: QWidget | None, document: Document, path: str | None = No
             return False
     path = str(path)
     try:
-        name, kwargs = _read(path)
+        result = read_in_background(parent, path)
+        if result is _CANCELLED:
+            return False
+        name, kwargs = result
     except ValueError as exc:  # InputError and its subclasses, CurveError, SettingsError
         QMessageBox.critical(parent, "Import failed", str(exc))
         return False

@@ -3,11 +3,19 @@ the document untouched when anything goes wrong or the user cancels."""
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
-from PySide6.QtWidgets import QDialog, QDialogButtonBox, QFileDialog, QMessageBox
+from PySide6.QtCore import QTimer
+from PySide6.QtWidgets import (
+    QDialog,
+    QDialogButtonBox,
+    QFileDialog,
+    QMessageBox,
+    QProgressDialog,
+)
 
 from fdstudio import core
 from fdstudio.ui import import_dialog
@@ -191,7 +199,7 @@ def test_points_file_import_keeps_coordinates(document, answer, errors):
 def test_loader_bug_is_a_message_not_a_crash(document, answer, errors, monkeypatch):
     answer()
 
-    def boom(path):
+    def boom(path, cancel=None):
         raise RuntimeError("bug")
 
     monkeypatch.setattr(import_dialog, "_read", boom)
@@ -203,3 +211,83 @@ def test_importable():
     assert importable("a.SVG") and importable("b.png") and importable("c.tiff")
     assert importable("d.csv") and importable("glyph:A")
     assert not importable("e.fdstudio") and not importable("f.docx")
+
+
+# -- issue 11: reading off the GUI thread, with Cancel; special files never hang -------------
+def test_a_slow_read_keeps_the_gui_live_and_cancel_stops_it(document, answer, errors,
+                                                            monkeypatch, qtbot):
+    import threading
+    import time
+
+    from fdstudio.io import svg
+
+    shown = answer()
+    started = threading.Event()
+    seen_cancel = []
+
+    def slow(path, name=None, cancel=None):  # a costly SVG: ends only when cancelled
+        started.set()
+        while not cancel.wait(0.01):
+            if threading.current_thread() is threading.main_thread():
+                raise AssertionError("read on the GUI thread")
+        seen_cancel.append(True)
+        raise svg.ImportCancelled(f"{path}: the import was cancelled")
+
+    monkeypatch.setattr(svg, "read_svg_outlines", slow)
+    ticks = []
+    ticker = QTimer()
+    ticker.timeout.connect(lambda: ticks.append(time.perf_counter()))
+    ticker.start(10)
+    boxes = []
+
+    def progress(parent, name):
+        box = QProgressDialog(f"Reading {name}", "Cancel", 0, 0, parent)
+        boxes.append(box)
+        QTimer.singleShot(300, box.cancel)  # the user presses Cancel
+        return box
+
+    monkeypatch.setattr(import_dialog, "_progress_dialog", progress)
+    before = _snapshot(document)
+    t0 = time.perf_counter()
+    assert run_import(None, document, str(VALID / "shapes.svg")) is False
+    ticker.stop()
+    assert time.perf_counter() - t0 < 5.0
+    assert started.is_set() and boxes
+    assert len(ticks) >= 10  # the event loop ran all along: the window did not freeze
+    qtbot.waitUntil(lambda: seen_cancel == [True], timeout=3000)  # the worker stopped
+    assert _snapshot(document) == before
+    assert errors == [] and shown == []
+
+
+def test_svg_read_happens_in_a_worker_thread(document, answer, errors, monkeypatch):
+    import threading
+
+    from fdstudio.io import svg
+
+    answer()
+    threads = []
+    real = svg.read_svg_outlines
+
+    def spy(path, name=None, cancel=None):
+        threads.append(threading.current_thread())
+        return real(path, name, cancel=cancel)
+
+    monkeypatch.setattr(svg, "read_svg_outlines", spy)
+    assert run_import(None, document, str(VALID / "shapes.svg")) is True
+    assert threads and threads[0] is not threading.main_thread()
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="FIFOs are POSIX")
+@pytest.mark.parametrize("suffix", [".svg", ".png", ".csv", ".json", ".npy", ".tif"])
+def test_a_fifo_is_refused_without_hanging(document, answer, errors, tmp_path, suffix):
+    import os
+    import time
+
+    path = tmp_path / f"pipe{suffix}"
+    os.mkfifo(path)
+    before = _snapshot(document)
+    t0 = time.perf_counter()
+    assert run_import(None, document, str(path)) is False
+    assert time.perf_counter() - t0 < 3.0
+    assert len(errors) == 1 and "not a regular file" in errors[0][1]
+    assert _snapshot(document) == before

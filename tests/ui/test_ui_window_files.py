@@ -597,3 +597,34 @@ def test_recovered_example_stays_untitled(make_window, dialogs, documents):
     dialogs.answer = Btn.Yes
     assert w2.offer_recovery()
     assert w2.document.path == ""
+
+
+# -- nothing hangs: a FIFO opened, dropped or offered as an autosave -----------------------------
+@pytest.mark.skipif(sys.platform == "win32", reason="FIFOs are POSIX")
+@pytest.mark.parametrize("how", ["open", "drop project", "drop svg", "drop png"])
+def test_a_fifo_never_hangs_the_window(window, dialogs, tmp_path, how):
+    import time
+
+    suffix = {"drop svg": ".svg", "drop png": ".png"}.get(how, ".fdstudio")
+    fifo = tmp_path / f"pipe{suffix}"
+    os.mkfifo(fifo)
+    before = snapshot(window.document)
+    t0 = time.perf_counter()
+    if how == "open":
+        assert not window.open_path(fifo)
+    else:
+        assert not window.open_dropped(str(fifo))
+    assert time.perf_counter() - t0 < 3.0
+    assert len(dialogs.of("critical")) == 1
+    assert "not a regular file" in dialogs.of("critical")[0][2]
+    assert_untouched(window.document, before)
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="FIFOs are POSIX")
+def test_a_fifo_in_the_autosave_folder_is_not_offered_as_work(make_window, dialogs, tmp_path):
+    folder = tmp_path / "app"
+    folder.mkdir()
+    os.mkfifo(folder / "autosave.fdstudio")
+    w = make_window()
+    assert not w.offer_recovery()
+    assert not dialogs.of("question")
