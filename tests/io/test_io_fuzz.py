@@ -39,6 +39,7 @@ BUDGET = {
     "glyph_text": 400,
     "points_random": 600, "points_mutated": 800,
     "project_random": 600, "project_mutated": 800, "project_values": 600,
+    "project_sizes": 600, "preset_specs": 600,
 }
 
 
@@ -277,3 +278,60 @@ def test_project_field_of_any_type(field, value):
            "shapes": {"start": [[0, 0], [1, 0], [0, 1]], "end": [[0, 0], [2, 0], [0, 2]]}}
     doc[field] = value
     _project(json.dumps(doc, allow_nan=True))
+
+
+# -- issue 11: no size is trusted ------------------------------------------------------------
+_HUGE = (st.integers(-10**40, 10**40) | st.floats(allow_nan=False, allow_infinity=False)
+         | st.sampled_from([2**31, 2**63, 10**30, 1e308, -1e308, 5e-324, 262_145, 100_001])
+         | st.integers(1, 300_000))
+
+
+@budget("project_sizes")
+@given(st.dictionaries(st.sampled_from(["frames", "nu", "ratio", "common_n", "phases"]),
+                       _HUGE | st.lists(_HUGE, min_size=3, max_size=3), max_size=4),
+       st.dictionaries(st.sampled_from(["fps", "onion", "compare_frames", "filter_preview_nu",
+                                        "curve_range"]),
+                       _HUGE | st.lists(st.lists(_HUGE, max_size=2), max_size=2), max_size=3))
+def test_project_sizes_within_the_widgets_and_the_budget(setting, view):
+    """Whatever numbers a project holds, what is accepted fits the widgets and the frame
+    budget; everything else is one ProjectError."""
+    from fdstudio.io import limits
+    from fdstudio.io.project import SETTING_BOUNDS, VIEW_BOUNDS
+
+    doc = {"format": "fdstudio", "version": 1, "active": "start", "frame": 0,
+           "selected_k": 1, "settings": {"mode": "cast", **setting}, "view": view,
+           "shapes": {"start": [[0, 0], [1, 0], [0, 1]], "end": [[0, 0], [2, 0], [0, 2]]}}
+    try:
+        state = state_from_json(json.dumps(doc))
+    except ProjectError as exc:
+        assert "\n" not in str(exc)
+        return
+    s = state["settings"]
+    for name in ("frames", "nu", "ratio"):
+        lo, hi = SETTING_BOUNDS[name]
+        assert lo <= getattr(s, name) <= hi
+    n = s.common_n or 3
+    assert (s.frames + 1) * n <= limits.MAX_SAMPLES
+    for name, (lo, hi) in VIEW_BOUNDS.items():
+        v = state["view"].get(name)
+        if isinstance(v, int | float) and not isinstance(v, bool):
+            assert lo <= v <= hi
+
+
+@budget("preset_specs")
+@given(st.sampled_from(["circle", "polygon", "star", "heart", "fig1c"]),
+       st.lists(st.one_of(st.floats().map(repr), st.integers(-10**12, 10**12).map(str),
+                          st.text("0123456789.e+-naif", max_size=8)), max_size=3),
+       st.one_of(st.none(), st.integers(-10, 10**7).map(str), st.text(max_size=5)))
+def test_preset_specs_never_build_past_the_caps(name, args, count):
+    import time
+
+    spec = ":".join([name, *args]) + (f"@{count}" if count is not None else "")
+    t0 = time.perf_counter()
+    try:
+        z = load_shape(spec, 64)
+    except InputError as exc:
+        assert "\n" not in str(exc)
+    else:
+        assert z.size == 64 and np.all(np.isfinite(z))
+    assert time.perf_counter() - t0 < 2.0, spec
