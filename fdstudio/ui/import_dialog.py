@@ -455,6 +455,16 @@ def _push(document: Document, dialog: ImportDialog, parent) -> bool:
     except ValueError as exc:
         QMessageBox.critical(parent, "Import failed", str(exc))
         return False
+    # the sequence the document would then hold must fit the one frame budget
+    other = "end" if dialog.which == "start" else "start"
+    s = document.settings
+    n = s.common_n or max(z.size, document.n(other))
+    problem = limits.frame_budget_problem(s.frames, n)
+    if problem:
+        QMessageBox.critical(parent, "Import refused",
+                             f"{dialog.name}: with this shape, {problem}. Choose a smaller "
+                             f"N or fewer frames.")
+        return False
     document.undo_stack.push(ImportShapeCommand(document, dialog.which, z, dialog.name))
     document.set_active(dialog.which)
     return True

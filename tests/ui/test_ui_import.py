@@ -291,3 +291,18 @@ def test_a_fifo_is_refused_without_hanging(document, answer, errors, tmp_path, s
     assert time.perf_counter() - t0 < 3.0
     assert len(errors) == 1 and "not a regular file" in errors[0][1]
     assert _snapshot(document) == before
+
+
+def test_an_import_that_would_exceed_the_frame_budget_is_refused(document, answer, errors):
+    from fdstudio.io import limits
+
+    document.apply_settings(document.settings.replace(frames=100_000))
+
+    def big_n(dialog):
+        dialog.n_spin.setValue(4096)  # 100,001 frames × 4,096 vertices: past 2**26
+
+    answer(big_n)
+    before = _snapshot(document)
+    assert run_import(None, document, str(VALID / "shapes.svg")) is False
+    assert len(errors) == 1 and f"budget of {limits.MAX_SAMPLES:,}" in errors[0][1]
+    assert _snapshot(document) == before
