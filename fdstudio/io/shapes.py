@@ -238,8 +238,7 @@ def check_preset_spec(text: str) -> None:
         try:
             value = float(arg)
         except ValueError:
-            raise InputError(f"{text}: the {name}'s {what} {arg[:20]!r} is not a number"
-                             ) from None
+            return  # not a number: core.preset's own message says so
         if whole and value.is_integer() is False:
             raise InputError(f"{text}: the {name}'s {what} must be a whole number")
         if not (lo <= value <= hi):  # NaN fails this too

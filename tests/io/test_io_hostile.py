@@ -470,7 +470,7 @@ PRESET_SPECS = {
     "star:1e9": "the star's points must be from 2 to 131,072",
     "star:5:1e300": "the star's inner radius must be from",
     "star:5:0": "the star's inner radius must be from",
-    "star:5:abc": "is not a number",
+    "star:5:abc": "bad preset parameters",
     "circle:1e300": "the circle's radius must be from",
     "circle:-1": "the circle's radius must be from",
     "circle@1e9": "bad vertex count '1e9'",
