@@ -497,6 +497,8 @@ def test_presets_at_the_caps_still_build(spec):
 
 
 # -- issue 11 §3: memory stays bounded (peak RSS of a child process) ------------------------
+# the peak of this process's own memory: VmHWM (ru_maxrss is inherited through fork, so
+# under pytest it reports the parent's size)
 PEAK = textwrap.dedent("""
     import resource, sys
     from fdstudio.io import load_shape
@@ -505,7 +507,12 @@ PEAK = textwrap.dedent("""
         print("loaded")
     except ValueError as exc:
         print("refused", exc)
-    print("peak_kib", resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+    try:
+        with open("/proc/self/status") as fh:
+            peak = next(int(line.split()[1]) for line in fh if line.startswith("VmHWM:"))
+    except OSError:
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    print("peak_kib", peak)
 """)
 
 

@@ -31,7 +31,8 @@ def _window(qtbot):
 def test_make_run_example_opens_and_plays(qtbot):
     w = _window(qtbot)
     w.open_path(str(EXAMPLE))
-    assert w.document.path == str(EXAMPLE)
+    assert w.document.path == ""  # examples open as untitled copies (issue 11)
+    assert "example copy" in w.windowTitle()
     assert w.document.settings.mode == "cast"
     assert start_playing(w)
     seen = {w.document.frame}

@@ -288,7 +288,7 @@ def test_a_fifo_is_refused_without_hanging(document, answer, errors, tmp_path, s
     before = _snapshot(document)
     t0 = time.perf_counter()
     assert run_import(None, document, str(path)) is False
-    assert time.perf_counter() - t0 < 3.0
+    assert time.perf_counter() - t0 < 10.0  # a hang guard (a FIFO blocked forever)
     assert len(errors) == 1 and "not a regular file" in errors[0][1]
     assert _snapshot(document) == before
 

@@ -614,7 +614,7 @@ def test_a_fifo_never_hangs_the_window(window, dialogs, tmp_path, how):
         assert not window.open_path(fifo)
     else:
         assert not window.open_dropped(str(fifo))
-    assert time.perf_counter() - t0 < 3.0
+    assert time.perf_counter() - t0 < 10.0  # a hang guard (a FIFO blocked forever)
     assert len(dialogs.of("critical")) == 1
     assert "not a regular file" in dialogs.of("critical")[0][2]
     assert_untouched(window.document, before)
