@@ -628,3 +628,26 @@ def test_a_fifo_in_the_autosave_folder_is_not_offered_as_work(make_window, dialo
     w = make_window()
     assert not w.offer_recovery()
     assert not dialogs.of("question")
+
+
+# -- the settings controls share the one frame budget ------------------------------------------
+def test_frames_past_the_budget_are_refused_by_the_controls(window, qtbot):
+    from fdstudio.core import preset
+    from fdstudio.io import limits
+    from fdstudio.model import SetShapeCommand
+
+    doc = window.document
+    doc.undo_stack.push(SetShapeCommand(doc, "start", preset("circle", 4096), "big"))
+    controls = window.timeline.controls
+    before = doc.settings
+    controls.frames.setValue(20_000)  # 20,001 × 4,096 > 2**26
+    assert doc.settings == before
+    text = controls.message.text()
+    assert f"budget of {limits.MAX_SAMPLES:,}" in text
+    assert f"at most Q = {limits.largest_frames(4096):,} fits" in text
+    assert controls.frames.value() == before.frames  # the spin box shows the real Q again
+    controls.frames.setValue(100)
+    assert doc.settings.frames == 100
+    assert limits.frame_budget_problem(limits.largest_frames(4096), 4096) is None
+    # let the timeline's worker finish before the window goes
+    qtbot.waitUntil(lambda: doc.cached_sequence() is not None, timeout=20_000)

@@ -21,6 +21,7 @@ from PySide6.QtWidgets import (
 )
 
 from fdstudio.core import SettingsError
+from fdstudio.io.limits import frame_budget_problem
 from fdstudio.model import SetSettingsCommand
 
 from .law_curve import DEFAULT_POINTS, LawCurveEditor
@@ -197,6 +198,14 @@ class SettingsControls(QWidget):
             self._on_settings_changed(keep_message=True)
             return False
         if new == doc.settings:
+            return False
+        # one frame budget for every path (io.limits.MAX_SAMPLES, as project files and the CLI)
+        n = new.common_n or max(doc.n("start"), doc.n("end"))
+        problem = frame_budget_problem(new.frames, n)
+        if problem:
+            self.message.setText(problem)
+            self.message.setToolTip(problem)
+            self._on_settings_changed(keep_message=True)
             return False
         doc.undo_stack.push(SetSettingsCommand(doc, new, text=text, merge=merge))
         return True
