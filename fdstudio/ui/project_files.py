@@ -350,13 +350,26 @@ class ProjectFiles(QObject):
             return False
         origin = state.get("origin", "")
         keep = bool(origin) and Path(origin).parent.is_dir() and not is_in_install(origin)
-        self._load(state, origin if keep else "", recovered=True)
+        self._load(state, origin if keep else "", recovered=True,
+                   signature=self._origin_signature(origin, orphan.mtime) if keep else None)
         # this window's own autosave takes over before the old one goes
         if self.autosaver.write_now():
             orphan.discard()
         else:
             orphan.release()
         return True
+
+    @staticmethod
+    def _origin_signature(origin: str, autosaved: float) -> FileSignature | None:
+        """What the recovered work's file is taken to be: as it is now, unless it was
+        written after the last autosave (another window saved it since the crash) —
+        then a signature that matches nothing, so the next Save asks first."""
+        now = signature_of(origin, MAX_PROJECT_BYTES)
+        if now is None:
+            return None
+        if now.mtime_ns > int(autosaved * 1e9):
+            return FileSignature(-1, -1, "")
+        return now
 
     def shutdown(self) -> None:
         """A clean quit: stop autosaving and remove this window's autosave (only)."""

@@ -651,3 +651,26 @@ def test_frames_past_the_budget_are_refused_by_the_controls(window, qtbot):
     assert limits.frame_budget_problem(limits.largest_frames(4096), 4096) is None
     # let the timeline's worker finish before the window goes
     qtbot.waitUntil(lambda: doc.cached_sequence() is not None, timeout=20_000)
+
+
+@pytest.mark.parametrize("changed_since", [False, True])
+def test_recovered_work_asks_before_overwriting_a_newer_origin(make_window, dialogs, tmp_path,
+                                                               monkeypatch, changed_since):
+    p = tmp_path / "orig.fdstudio"
+    w = make_window()
+    w.files.save_as(p)
+    edit(w)
+    assert w.files.autosaver.write_now()
+    auto = Path(w.files.autosaver.path)
+    os.utime(auto, ns=(3 * 10**18, 3 * 10**18))  # the autosave time, after the save
+    w.files.autosaver.abandon()  # the crash
+    if changed_since:  # someone saved the origin after the last autosave
+        save_project(p, w.document.state())
+        os.utime(p, ns=(4 * 10**18, 4 * 10**18))
+    w2 = make_window()
+    dialogs.answer = Btn.Yes
+    assert w2.offer_recovery()
+    asked = []
+    monkeypatch.setattr(w2.files, "ask_changed_on_disk", lambda: asked.append(1) or "cancel")
+    assert w2.files.save() is (not changed_since)
+    assert asked == ([1] if changed_since else [])
