@@ -175,6 +175,8 @@ class Autosaver(QObject):
         self.document = document
         wanted = Path(os.fspath(path) if path is not None else default_autosave_path())
         self.folder = str(wanted.parent)
+        # FD Studio 0.1 kept one autosave.fdstudio directly in the app-data folder
+        self._legacy_folder = str(wanted.parent.parent) if path is None else None
         self._stem, self._suffix = wanted.stem, wanted.suffix or ".fdstudio"
         self._lock: QLockFile | None = None
         self.path = self._claim(wanted)
@@ -223,8 +225,14 @@ class Autosaver(QObject):
         return self._lock is not None and self._lock.isLocked()
 
     def orphans(self) -> list[Orphan]:
-        """Autosaves beside ours whose owner is dead, newest first, locked by us."""
-        return find_orphans(self.folder, self._stem, self._suffix, exclude=self.path)
+        """Autosaves beside ours whose owner is dead, newest first, locked by us (and,
+        for the default location, one left by FD Studio 0.1 in the app-data folder)."""
+        found = find_orphans(self.folder, self._stem, self._suffix, exclude=self.path)
+        if self._legacy_folder is not None:
+            legacy = Path(self._legacy_folder) / AUTOSAVE_NAME
+            found += [o for o in find_orphans(self._legacy_folder) if o.path == str(legacy)]
+            found.sort(key=lambda o: o.mtime, reverse=True)
+        return found
 
     # -- the timer -----------------------------------------------------------------
     def start(self) -> None:

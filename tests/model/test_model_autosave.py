@@ -255,3 +255,21 @@ def test_stale_lock_without_a_file_is_cleaned(make_doc, tmp_path):
     lock = QLockFile(str(wanted) + LOCK_SUFFIX)
     assert not Path(lock.fileName()).exists()
     assert find_orphans(tmp_path) == []
+
+
+def test_the_default_location_also_offers_a_0_1_autosave(make_doc):
+    from fdstudio.io.project import save_project
+
+    legacy = Path(default_autosave_path()).parent.parent / AUTOSAVE_NAME
+    legacy.parent.mkdir(parents=True, exist_ok=True)
+    save_project(legacy, make_doc().state())
+    try:
+        saver = Autosaver(make_doc())
+        assert Path(saver.path).parent.name == "autosave"
+        found = saver.orphans()
+        assert str(legacy) in [o.path for o in found]
+        for o in found:
+            o.release()
+        saver.shutdown()
+    finally:
+        legacy.unlink(missing_ok=True)
