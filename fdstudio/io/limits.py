@@ -27,6 +27,7 @@ __all__ = [
     "SVG_DENSE_TOTAL",
     "SVG_MIN_DENSE_SAMPLES",
     "MAX_SVG_TRANSFORM_CHARS",
+    "MAX_SVG_TRANSFORM_TOTAL",
     "MAX_SVG_CSS_CHARS",
     "SVG_TIME_BUDGET_S",
     "MAX_COORDINATE",
@@ -77,6 +78,9 @@ SVG_MIN_DENSE_SAMPLES = 256
 #: Longest ``transform`` (and gradient/pattern transform) attribute: svgelements parses
 #: nested ``matrix(matrix(…`` superlinearly (140 KB took 18 s); real ones are short.
 MAX_SVG_TRANSFORM_CHARS = 2048
+#: Most transform text over the whole file (attributes and CSS ``transform:`` values):
+#: 2,000 elements of 2 KB nested ``matrix(`` each took 5 s of parsing.
+MAX_SVG_TRANSFORM_TOTAL = 1024 * 1024
 #: Most CSS text (all ``<style>`` elements, and each ``style`` attribute): svgelements'
 #: CSS parsing is superlinear (a 7 MB ``<style>`` took more than 90 s).
 MAX_SVG_CSS_CHARS = 256 * 1024
@@ -133,6 +137,7 @@ def describe() -> list[tuple[str, str]]:
         ("SVG path segments", f"{MAX_SVG_SEGMENTS:,}"),
         ("SVG closed outlines", f"{MAX_SVG_OUTLINES:,}"),
         ("SVG transform attribute", f"{MAX_SVG_TRANSFORM_CHARS:,} characters"),
+        ("SVG transforms, whole file", f"{MAX_SVG_TRANSFORM_TOTAL // 1024} KiB"),
         ("SVG CSS (<style> and style=)", f"{MAX_SVG_CSS_CHARS // 1024} KiB"),
         ("SVG dense samples, whole file", f"{SVG_DENSE_TOTAL:,}"),
         ("SVG import time", f"{SVG_TIME_BUDGET_S:g} s"),

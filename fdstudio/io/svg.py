@@ -150,6 +150,8 @@ _NUMBER_RE = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]
 _DRAW_RE = re.compile(r"[ZzLlHhVvCcSsQqTtAa]")
 _MOVE_RE = re.compile(r"[Mm]")
 _TRANSFORMS = ("transform", "gradientTransform", "patternTransform")
+#: a CSS ``transform:`` declaration's value (svgelements parses it like the attribute)
+_CSS_TRANSFORM_RE = re.compile(r"transform\s*:([^;}]*)", re.IGNORECASE)
 _SHAPES = ("path", "rect", "circle", "ellipse", "line", "polyline", "polygon")
 
 
@@ -166,24 +168,47 @@ def _check_costs(root: ET.Element, where: str) -> int:
     least one segment, and implicit repeats need at least one number each (an arc, the
     longest, seven)."""
     css = 0
+    transforms = 0
     segments = 0
     outlines = 0
     cap = limits.MAX_SVG_SEGMENTS
+    one = limits.MAX_SVG_TRANSFORM_CHARS
+
+    def css_transforms(text: str, what: str) -> int:
+        total = 0
+        for m in _CSS_TRANSFORM_RE.finditer(text):
+            size = len(m.group(1))
+            if size > one:
+                raise SvgError(f"{where}: a CSS transform in {what} is too long ({size:,} "
+                               f"characters; the limit is {one:,})")
+            total += size
+        return total
+
     for el in root.iter():
         tag = _local(el.tag)
         if tag == "style":
-            css += len("".join(el.itertext()))
+            text = "".join(el.itertext())
+            css += len(text)
+            if css > limits.MAX_SVG_CSS_CHARS:
+                break
+            transforms += css_transforms(text, "<style>")
         for name in _TRANSFORMS:
             value = el.get(name)
-            if value is not None and len(value) > limits.MAX_SVG_TRANSFORM_CHARS:
-                raise SvgError(f"{where}: a {name} attribute is too long ({len(value):,} "
-                               f"characters; the limit is {limits.MAX_SVG_TRANSFORM_CHARS:,})")
+            if value is not None:
+                if len(value) > one:
+                    raise SvgError(f"{where}: a {name} attribute is too long ({len(value):,} "
+                                   f"characters; the limit is {one:,})")
+                transforms += len(value)
         style = el.get("style")
         if style is not None:
             css_attr = len(style)
             if css_attr > limits.MAX_SVG_CSS_CHARS:
                 raise SvgError(f"{where}: a style attribute is too long ({css_attr:,} "
                                f"characters; the limit is {limits.MAX_SVG_CSS_CHARS:,})")
+            transforms += css_transforms(style, "a style attribute")
+        if transforms > limits.MAX_SVG_TRANSFORM_TOTAL:
+            raise SvgError(f"{where}: too much transform text (more than "
+                           f"{limits.MAX_SVG_TRANSFORM_TOTAL:,} characters in all)")
         if tag in _SHAPES:
             outlines += 1
         d = el.get("d") if tag == "path" else None

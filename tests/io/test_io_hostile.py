@@ -405,6 +405,15 @@ SVG_COSTS = {
                                   "transform attribute is too long"),
     "pattern transform": (_svg(f'<pattern id="p" patternTransform="{"skewX(1)" * 400}"/>'
                                f"<path {TRI}/>"), "patternTransform attribute is too long"),
+    "transform: in a style attribute": (
+        _svg(f'<path style="fill:red;transform:{"matrix(" * 20_000}" {TRI}/>'),
+        "a CSS transform in a style attribute is too long"),
+    "transform: in a <style>": (
+        _svg(f"<style>path {{transform: {'matrix(' * 5_000}}}</style><path {TRI}/>"),
+        "a CSS transform in <style> is too long"),
+    "2,000 elements of 2 KB transforms": (
+        _svg("".join(f'<path transform="{"matrix(" * 290}" d="M{i} 0 l1 0 l0 1 z"/>'
+                     for i in range(2000))), "too much transform text"),
     "7 MB <style>": (_svg("<style>" + "a{fill:red}" * 640_000 + f"</style><path {TRI}/>"),
                      "the <style> CSS is too large"),
     "many small <style>s": (_svg("".join("<style>b{fill:blue}</style>" for _ in range(25_000))
