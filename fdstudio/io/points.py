@@ -35,6 +35,7 @@ import io
 import json
 import math
 import os
+import re
 import zipfile
 from pathlib import Path
 from typing import Any
@@ -75,6 +76,9 @@ MAX_NPZ_UNPACKED = 256 * 1024 * 1024
 #: Longest line of a CSV or whitespace-separated file: a row of a few numbers (or a
 #: header) is far shorter.
 MAX_LINE_CHARS = 4096
+
+#: A line holding something other than blanks and a comment.
+_CONTENT_LINE = re.compile(r"^[ \t\r\f\v]*[^#\s][^\n]*", re.MULTILINE)
 
 PathLike = str | os.PathLike[str]
 
@@ -181,21 +185,20 @@ class _Table:
             break
 
     def _lines(self):
-        # a line is cut out of the text one at a time (no StringIO copy of the file), and
-        # a line longer than any row of numbers is refused before it is split: a 63 MB
-        # line of commas once became 63 million strings (1.5 GB)
+        # Lines with content are found by one regular expression over the text (blank
+        # and comment-only lines are skipped in C: 64 MB of them took 20 s line by line),
+        # without copying the file; a line longer than any row of numbers is refused
+        # before it is split (a 63 MB line of commas once became 63 million strings).
         text = self.text
-        start, end, lineno = 0, len(text), 0
-        while start < end:
-            stop = text.find("\n", start)
-            if stop < 0:
-                stop = end
-            lineno += 1
-            if stop - start > MAX_LINE_CHARS:
-                raise _fail(self.path, f"line {lineno} is {stop - start:,} characters long "
+        lineno, last = 1, 0
+        for m in _CONTENT_LINE.finditer(text):
+            start = m.start()
+            lineno += text.count("\n", last, start)
+            last = start
+            if m.end() - start > MAX_LINE_CHARS:
+                raise _fail(self.path, f"line {lineno} is {m.end() - start:,} characters long "
                                        f"(the limit is {MAX_LINE_CHARS:,})")
-            line = text[start:stop].split("#", 1)[0].strip()
-            start = stop + 1
+            line = m.group().split("#", 1)[0].strip()
             if line:
                 yield lineno, _split(line)
 

@@ -552,3 +552,15 @@ def test_peak_memory_is_bounded(tmp_path, case):
         path.write_text(_svg('<path d="M0 0' + " L1 1" * 1_000_000 + ' Z"/>'))
     outcome, peak_kib = _peak(path)
     assert peak_kib < 400 * 1024, f"{case}: {outcome}; peak {peak_kib / 1024:.0f} MiB"
+
+
+@pytest.mark.parametrize("filler", [b"\n", b"#\n", b"   \t\n", b"# a comment\n"])
+def test_64_mb_of_empty_lines_read_quickly(tmp_path, filler):
+    """Blank and comment-only lines are skipped in C (line by line they took 20 s)."""
+    path = tmp_path / "padded.csv"
+    count = (60 * 1024 * 1024) // len(filler)
+    path.write_bytes(b"0,0\n1,0\n" + filler * count + b"0,1\nbad,1\n")
+    t0 = time.process_time()
+    with pytest.raises(InputError, match=f"line {count + 4}: 'bad' is not a number"):
+        load_shape(str(path), 64)
+    assert time.process_time() - t0 < 8.0  # a hang guard (CPU time: the machine is shared)
