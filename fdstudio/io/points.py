@@ -53,6 +53,7 @@ __all__ = [
     "MAX_FILE_BYTES",
     "MAX_NPZ_UNPACKED",
     "MAX_LINE_CHARS",
+    "MAX_JSON_ARRAYS",
     "InputError",
     "read_points",
     "read_csv_points",
@@ -76,6 +77,10 @@ MAX_NPZ_UNPACKED = 256 * 1024 * 1024
 #: Longest line of a CSV or whitespace-separated file: a row of a few numbers (or a
 #: header) is far shorter.
 MAX_LINE_CHARS = 4096
+
+#: Most JSON arrays (``[``, one per point) a points or frames JSON file may hold: about
+#: four shapes at the vertex limit; past it, json.loads alone would take gigabytes.
+MAX_JSON_ARRAYS = 4 * MAX_POINTS + 10_000
 
 #: A line holding something other than blanks and a comment.
 _CONTENT_LINE = re.compile(r"^[ \t\r\f\v]*[^#\s][^\n]*", re.MULTILINE)
@@ -371,6 +376,13 @@ def _json_pairs(path: PathLike, items: Any, what: str) -> np.ndarray:
 
 def _load_json(path: PathLike) -> Any:
     text = _read_text(path)
+    # every point is a JSON array: counted in C before json builds millions of lists
+    # (64 MB of "[0,1]" pairs once took 1.2 GB and 12 s before the point cap refused it)
+    arrays = text.count("[")
+    if arrays > MAX_JSON_ARRAYS:
+        raise _fail(path, f"holds {arrays:,} JSON arrays, more than the {MAX_JSON_ARRAYS:,} "
+                          f"read (a shape has at most {MAX_POINTS:,} points; use .npz for "
+                          "large frame files)")
     try:
         # long integers become HugeInt markers, named with their field by _json_pairs,
         # instead of Python's digit-limit ValueError

@@ -57,6 +57,7 @@ __all__ = [
     "VERSION",
     "SUFFIX",
     "MAX_PROJECT_BYTES",
+    "MAX_PROJECT_ARRAYS",
     "SETTING_BOUNDS",
     "VIEW_BOUNDS",
     "ProjectError",
@@ -73,6 +74,9 @@ SUFFIX = ".fdstudio"
 #: The largest project file read. Two shapes at the vertex limit (2 × 262 144 points,
 #: about 45 bytes each) take about 24 MiB.
 MAX_PROJECT_BYTES = 64 * 1024 * 1024
+#: The most JSON arrays (``[``) a project may hold: one per vertex of two shapes at the
+#: vertex limit, and room for the settings and the view state.
+MAX_PROJECT_ARRAYS = 2 * core.MAX_POINTS + 10_000
 
 #: The range of every setting and view value that reaches a Qt widget: the widget's own
 #: range (tests/io/test_io_project.py checks them against the widgets). A value outside
@@ -303,6 +307,12 @@ def _parse(data: str | bytes) -> Any:
         raise ProjectError("a project is text or bytes")
     if not text.strip():
         raise ProjectError("the file is empty")
+    # every vertex is a JSON array: counted in C before json builds millions of lists
+    # (64 MB of "[0,1]" pairs once took 1.3 GB and 13 s before the vertex cap refused it)
+    arrays = text.count("[")
+    if arrays > MAX_PROJECT_ARRAYS:
+        raise ProjectError(f"the file holds {arrays:,} JSON arrays; a project holds at most "
+                           f"two shapes of {core.MAX_POINTS:,} vertices")
     huge: list[HugeInt] = []
 
     def parse_int(digits: str) -> int | HugeInt:

@@ -255,7 +255,7 @@ def test_million_points_project_is_refused(tmp_path):
     pts = ",".join("[1.0, 2.0]" for _ in range(1_000_000))
     p.write_text('{"format": "fdstudio", "version": 1, "shapes": {"start": [' + pts
                  + '], "end": [[0, 0], [1, 0], [0, 1]]}}')
-    with pytest.raises(ProjectError, match="1,000,000 vertices"):
+    with pytest.raises(ProjectError, match="holds 1,000,005 JSON arrays"):
         load_project(p)
 
 
@@ -564,3 +564,35 @@ def test_64_mb_of_empty_lines_read_quickly(tmp_path, filler):
     with pytest.raises(InputError, match=f"line {count + 4}: 'bad' is not a number"):
         load_shape(str(path), 64)
     assert time.process_time() - t0 < 8.0  # a hang guard (CPU time: the machine is shared)
+
+
+def _pairs(n: int, pair: str = "[0,1]") -> str:
+    return "[" + ",".join([pair] * n) + "]"
+
+
+#: name → (file name, text maker, words): 64 MB of tiny JSON arrays
+JSON_FLOODS = {
+    "points file of tiny pairs": ("pairs.json", lambda: _pairs(11_000_000), "JSON arrays"),
+    "points file of float pairs": ("floats.json", lambda: _pairs(6_500_000, "[0.5,1.5]"),
+                                   "JSON arrays"),
+    "frames file": ("frames.json", lambda: '{"frames": [' + ",".join(
+        [_pairs(1000)] * 6000) + "]}", "JSON arrays"),
+    "nested empty arrays": ("nest.json", lambda: "[" + "[]," * 20_000_000 + "[]]",
+                            "JSON arrays"),
+    "project shapes": ("p.fdstudio", lambda: '{"format": "fdstudio", "version": 1, '
+                       '"shapes": {"start": ' + _pairs(11_000_000) + ', "end": []}}',
+                       "JSON arrays; a project holds at most two shapes"),
+    "project view": ("v.fdstudio", lambda: '{"format": "fdstudio", "version": 1, '
+                     '"view": {"x": ' + _pairs(5_000_000, "[]") + "}}", "JSON arrays"),
+}
+
+
+@pytest.mark.parametrize("name", list(JSON_FLOODS))
+def test_json_floods_refused_before_parsing(tmp_path, name):
+    file_name, make, words = JSON_FLOODS[name]
+    path = tmp_path / file_name
+    path.write_text(make())
+    t0 = time.process_time()
+    with pytest.raises(ValueError, match=words):
+        _load(path)
+    assert time.process_time() - t0 < 2.0
