@@ -35,6 +35,7 @@ import io
 import json
 import math
 import os
+import re
 import zipfile
 from pathlib import Path
 from typing import Any
@@ -51,6 +52,8 @@ from .vertex_data import write_frames_csv, write_frames_json, write_frames_npz
 __all__ = [
     "MAX_FILE_BYTES",
     "MAX_NPZ_UNPACKED",
+    "MAX_LINE_CHARS",
+    "MAX_JSON_ARRAYS",
     "InputError",
     "read_points",
     "read_csv_points",
@@ -70,6 +73,17 @@ MAX_FILE_BYTES = 64 * 1024 * 1024
 #: Largest total size the arrays of an ``.npz`` may unpack to (a compressed archive
 #: under 64 MiB could otherwise expand to gigabytes).
 MAX_NPZ_UNPACKED = 256 * 1024 * 1024
+
+#: Longest line of a CSV or whitespace-separated file: a row of a few numbers (or a
+#: header) is far shorter.
+MAX_LINE_CHARS = 4096
+
+#: Most JSON arrays (``[``, one per point) a points or frames JSON file may hold: about
+#: four shapes at the vertex limit; past it, json.loads alone would take gigabytes.
+MAX_JSON_ARRAYS = 4 * MAX_POINTS + 10_000
+
+#: A line holding something other than blanks and a comment.
+_CONTENT_LINE = re.compile(r"^[ \t\r\f\v]*[^#\s][^\n]*", re.MULTILINE)
 
 PathLike = str | os.PathLike[str]
 
@@ -176,8 +190,20 @@ class _Table:
             break
 
     def _lines(self):
-        for lineno, raw in enumerate(io.StringIO(self.text), 1):
-            line = raw.split("#", 1)[0].strip()
+        # Lines with content are found by one regular expression over the text (blank
+        # and comment-only lines are skipped in C: 64 MB of them took 20 s line by line),
+        # without copying the file; a line longer than any row of numbers is refused
+        # before it is split (a 63 MB line of commas once became 63 million strings).
+        text = self.text
+        lineno, last = 1, 0
+        for m in _CONTENT_LINE.finditer(text):
+            start = m.start()
+            lineno += text.count("\n", last, start)
+            last = start
+            if m.end() - start > MAX_LINE_CHARS:
+                raise _fail(self.path, f"line {lineno} is {m.end() - start:,} characters long "
+                                       f"(the limit is {MAX_LINE_CHARS:,})")
+            line = m.group().split("#", 1)[0].strip()
             if line:
                 yield lineno, _split(line)
 
@@ -350,6 +376,13 @@ def _json_pairs(path: PathLike, items: Any, what: str) -> np.ndarray:
 
 def _load_json(path: PathLike) -> Any:
     text = _read_text(path)
+    # every point is a JSON array: counted in C before json builds millions of lists
+    # (64 MB of "[0,1]" pairs once took 1.2 GB and 12 s before the point cap refused it)
+    arrays = text.count("[")
+    if arrays > MAX_JSON_ARRAYS:
+        raise _fail(path, f"holds {arrays:,} JSON arrays, more than the {MAX_JSON_ARRAYS:,} "
+                          f"read (a shape has at most {MAX_POINTS:,} points; use .npz for "
+                          "large frame files)")
     try:
         # long integers become HugeInt markers, named with their field by _json_pairs,
         # instead of Python's digit-limit ValueError

@@ -628,3 +628,80 @@ def test_recovered_example_stays_untitled(make_window, dialogs, documents):
     dialogs.answer = Btn.Yes
     assert w2.offer_recovery()
     assert w2.document.path == ""
+
+
+# -- nothing hangs: a FIFO opened, dropped or offered as an autosave -----------------------------
+@pytest.mark.skipif(sys.platform == "win32", reason="FIFOs are POSIX")
+@pytest.mark.parametrize("how", ["open", "drop project", "drop svg", "drop png"])
+def test_a_fifo_never_hangs_the_window(window, dialogs, tmp_path, how):
+    import time
+
+    suffix = {"drop svg": ".svg", "drop png": ".png"}.get(how, ".fdstudio")
+    fifo = tmp_path / f"pipe{suffix}"
+    os.mkfifo(fifo)
+    before = snapshot(window.document)
+    t0 = time.perf_counter()
+    if how == "open":
+        assert not window.open_path(fifo)
+    else:
+        assert not window.open_dropped(str(fifo))
+    assert time.perf_counter() - t0 < 10.0  # a hang guard (a FIFO blocked forever)
+    assert len(dialogs.of("critical")) == 1
+    assert "not a regular file" in dialogs.of("critical")[0][2]
+    assert_untouched(window.document, before)
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="FIFOs are POSIX")
+def test_a_fifo_in_the_autosave_folder_is_not_offered_as_work(make_window, dialogs, tmp_path):
+    folder = tmp_path / "app"
+    folder.mkdir()
+    os.mkfifo(folder / "autosave.fdstudio")
+    w = make_window()
+    assert not w.offer_recovery()
+    assert not dialogs.of("question")
+
+
+# -- the settings controls share the one frame budget ------------------------------------------
+def test_frames_past_the_budget_are_refused_by_the_controls(window, qtbot):
+    from fdstudio.core import preset
+    from fdstudio.io import limits
+    from fdstudio.model import SetShapeCommand
+
+    doc = window.document
+    doc.undo_stack.push(SetShapeCommand(doc, "start", preset("circle", 4096), "big"))
+    controls = window.timeline.controls
+    before = doc.settings
+    controls.frames.setValue(20_000)  # 20,001 × 4,096 > 2**26
+    assert doc.settings == before
+    text = controls.message.text()
+    assert f"budget of {limits.MAX_SAMPLES:,}" in text
+    assert f"at most Q = {limits.largest_frames(4096):,} fits" in text
+    assert controls.frames.value() == before.frames  # the spin box shows the real Q again
+    controls.frames.setValue(100)
+    assert doc.settings.frames == 100
+    assert limits.frame_budget_problem(limits.largest_frames(4096), 4096) is None
+    # let the timeline's worker finish before the window goes
+    qtbot.waitUntil(lambda: doc.cached_sequence() is not None, timeout=20_000)
+
+
+@pytest.mark.parametrize("changed_since", [False, True])
+def test_recovered_work_asks_before_overwriting_a_newer_origin(make_window, dialogs, tmp_path,
+                                                               monkeypatch, changed_since):
+    p = tmp_path / "orig.fdstudio"
+    w = make_window()
+    w.files.save_as(p)
+    edit(w)
+    assert w.files.autosaver.write_now()
+    auto = Path(w.files.autosaver.path)
+    os.utime(auto, ns=(3 * 10**18, 3 * 10**18))  # the autosave time, after the save
+    w.files.autosaver.abandon()  # the crash
+    if changed_since:  # someone saved the origin after the last autosave
+        save_project(p, w.document.state())
+        os.utime(p, ns=(4 * 10**18, 4 * 10**18))
+    w2 = make_window()
+    dialogs.answer = Btn.Yes
+    assert w2.offer_recovery()
+    asked = []
+    monkeypatch.setattr(w2.files, "ask_changed_on_disk", lambda: asked.append(1) or "cancel")
+    assert w2.files.save() is (not changed_since)
+    assert asked == ([1] if changed_since else [])
