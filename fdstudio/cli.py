@@ -83,8 +83,16 @@ class CliError(Exception):
     """A problem to report as one ``fdstudio: error:`` line (exit status 2)."""
 
 
+def _shown(text: str, limit: int = 40) -> str:
+    """A value as quoted in a message: repr, cut to ``limit`` characters."""
+    r = repr(text)
+    return r if len(r) <= limit else r[: limit - 1] + "…"
+
+
 def _one_line(text: object) -> str:
-    return " ".join(str(text).split()) or "unknown error"
+    # one line, and a readable one: a pasted 5,000-digit value is not echoed whole
+    line = " ".join(str(text).split()) or "unknown error"
+    return line if len(line) <= 400 else line[:399] + "…"
 
 
 def _error(message: object) -> None:
@@ -138,10 +146,13 @@ class _Parser(argparse.ArgumentParser):
 def _int_in(lo: int, hi: int | None, what: str) -> Callable[[str], int]:
     def parse(text: str) -> int:
         try:
+            if len(text.strip()) > 19:  # beyond any count we take (and int()'s digit limit)
+                raise ValueError
             v = int(text)
         except ValueError:
+            top = f" from {lo} to {hi:,}" if hi is not None else f" of at least {lo}"
             raise argparse.ArgumentTypeError(
-                f"{what} must be a whole number, got {text!r}"
+                f"{what} must be a whole number{top}, got {_shown(text)}"
             ) from None
         if v < lo or (hi is not None and v > hi):
             top = f" and at most {hi:,}" if hi is not None else ""
@@ -155,9 +166,9 @@ def _positive_float(text: str) -> float:
     try:
         v = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"expected a number, got {_shown(text)}") from None
     if not math.isfinite(v) or v <= 0:
-        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {_shown(text)}")
     return v
 
 
@@ -168,10 +179,12 @@ def _phases(text: str) -> tuple[int, int, int]:
             f"expected three frame counts Q1,Q2,Q3 (e.g. 8,3,8), got {text!r}"
         )
     try:
+        if any(len(p) > 19 for p in parts):
+            raise ValueError
         values = tuple(int(p) for p in parts)
     except ValueError:
         raise argparse.ArgumentTypeError(
-            f"expected three whole numbers Q1,Q2,Q3, got {text!r}"
+            f"expected three whole numbers Q1,Q2,Q3, got {_shown(text)}"
         ) from None
     if min(values) < 1:
         raise argparse.ArgumentTypeError(f"each phase needs at least 1 frame, got {text!r}")
@@ -382,7 +395,7 @@ def _prepare_output(ns: argparse.Namespace, count: int | None, pair: bool = Fals
 
     ``count`` is the number of frames that will be written (None: not known yet).
     """
-    from fdstudio.io.export import check_request, options_from
+    from fdstudio.io.export import check_request, check_targets, options_from
     from fdstudio.io.formats import parse_options
 
     out = Path(ns.output)
@@ -394,7 +407,8 @@ def _prepare_output(ns: argparse.Namespace, count: int | None, pair: bool = Fals
     values = parse_options(row, ns.writer_options)
     options = options_from(row, values, overwrite=bool(ns.force))
     if count is not None:
-        check_request(row, count, options)
+        indices = check_request(row, count, options)
+        check_targets(out, row.key, indices, options.overwrite)  # numbered files too
     return _Output(out, row, options, values)
 
 

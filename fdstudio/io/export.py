@@ -47,6 +47,7 @@ __all__ = [
     "planned_outputs",
     "options_from",
     "check_request",
+    "check_targets",
     "export_frames",
     "export_pair",
     "video_available",
@@ -248,6 +249,21 @@ def _refuse_existing(paths: Sequence[Path], overwrite: bool) -> None:
                 if len(existing) > 1 else f"{existing[0]} already exists")
         raise OutputExists(f"{what}; nothing was overwritten (use --force, or choose "
                            "Replace)", existing[0])
+
+
+def check_targets(path: str | os.PathLike[str], fmt: str, indices: Sequence[int],
+                  overwrite: bool = False) -> list[Path]:
+    """The files an export would write, refused early if one exists (or their folder not).
+
+    The binding check is made again as each file is put in place.
+
+    Raises
+    ------
+    OutputExists, ExportError
+    """
+    targets = planned_outputs(path, fmt, indices)
+    _refuse_existing(targets, overwrite)
+    return targets
 
 
 def check_request(row: Format, count: int, options: ExportOptions) -> list[int]:

@@ -7,20 +7,22 @@ offscreen ``QGuiApplication`` when none exists (the CLI case).
 Why QPainter: it is antialiased and draws a 4096-vertex filled, stroked polygon into a
 1024² image in a few milliseconds; Pillow's ImageDraw is not antialiased.
 
-PNG files are written by Qt's PNG writer (``QImageWriter``: libpng and zlib, with
-libpng's adaptive row filters) straight from the drawn QImage (:func:`write_png`,
-:func:`png_from_qimage`). Pillow's writer (adaptive row filters too) gives files of the
-same size within 1 %, but needs the pixels copied out of the QImage first, under the
-GIL; Qt's writer takes the image as drawn and runs, file writing included, without the
-GIL, so :mod:`fdstudio.io.export` encodes frames in several threads while the next ones
-are drawn. Measured on 1024² drawings: Qt about 16 ms a frame, Pillow
-(``Image.fromarray(…).save(…, compress_level=1)``) about 19 ms, both about 50 KB; whole
-exports in ``benchmarks/bench_export.py``.
+PNG files are encoded by :func:`png_encode`: each row is stored with PNG's "Up" filter
+(its difference from the row above, computed by numpy) and deflated by zlib at level 1
+with the run-length strategy. For drawings — flat colours, most rows equal to the one
+above — that is 2–3 times faster than libpng's adaptive filters (Qt's writer: about
+16–22 ms for a 1024² frame, against 7 ms) and smaller (37 KB against 48 KB), with the
+very same pixels; numpy and zlib release the GIL, so :mod:`fdstudio.io.image_sequence`
+encodes frames in several threads while the next ones are drawn. Qt's writer
+(:func:`png_from_qimage_qt`) stays for writing to a Qt device; the measurements are in
+``benchmarks/bench_png_sequence.py``.
 """
 
 from __future__ import annotations
 
 import os
+import struct
+import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
@@ -50,6 +52,8 @@ __all__ = [
     "qimage_to_array",
     "qimage_pixels",
     "png_from_qimage",
+    "png_from_qimage_qt",
+    "png_encode",
     "write_png",
     "png_quality",
     "svg_path_data",
@@ -276,26 +280,61 @@ def png_quality(level: int) -> int:
     return 100 - (91 * level + 8) // 9
 
 
-def write_png(img: QImage, target: str | os.PathLike[str] | QIODevice, alpha: bool = True,
-              level: int = 1) -> None:
-    """Write a QImage as a PNG file (8-bit RGBA if ``alpha``, else RGB) with Qt's writer.
+def png_encode(pixels: np.ndarray, level: int = 1) -> bytes:
+    """PNG bytes of (H, W, 3) RGB or (H, W, 4) straight-alpha RGBA uint8 pixels, lossless.
 
-    ``target`` is a file name or an open QIODevice. ``level`` is zlib's (0-9): 1 is fast
-    and, with libpng's row filters, small for flat-coloured drawings (about 50 KB for a
-    1024² frame). Safe in worker threads: the encoding and the writing release the GIL.
+    Rows use the "Up" filter (row 0: none) and zlib's run-length strategy at ``level``
+    (0: stored, 9: smallest); see the module docstring for why.
 
     Raises
     ------
-    OSError when the file cannot be written (the message names it).
+    ValueError
+        Pixels of another shape or type, or a level outside 0-9.
     """
-    if not isinstance(target, QIODevice):
-        # encoded in memory (cannot fail half-way, so libpng never prints a write error),
-        # written by Python, whose errors (a full disk) raise OSError with the errno
-        data = png_from_qimage(img, alpha, level)
-        with open(target, "wb") as fh:
-            fh.write(data)
+    if not (isinstance(level, int) and 0 <= level <= 9):
+        raise ValueError(f"the PNG compression level must be 0-9, got {level!r}")
+    a = np.asarray(pixels)
+    if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] not in (3, 4) or 0 in a.shape:
+        raise ValueError(f"PNG pixels must be uint8 (H, W, 3 or 4), got {a.dtype} {a.shape}")
+    h, w, c = a.shape
+    rows = a.reshape(h, w * c)
+    filtered = np.empty((h, w * c + 1), np.uint8)
+    filtered[0, 0] = 0
+    filtered[0, 1:] = rows[0]
+    filtered[1:, 0] = 2  # Up: each byte minus the one above, modulo 256
+    np.subtract(rows[1:], rows[:-1], out=filtered[1:, 1:])
+    deflate = zlib.compressobj(level, zlib.DEFLATED, 15, 9, zlib.Z_RLE)
+    data = deflate.compress(memoryview(filtered).cast("B")) + deflate.flush()
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return (struct.pack(">I", len(body)) + kind + body
+                + struct.pack(">I", zlib.crc32(body, zlib.crc32(kind))))
+
+    header = struct.pack(">IIBBBBB", w, h, 8, 6 if c == 4 else 2, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", data)
+            + chunk(b"IEND", b""))
+
+
+def write_png(img: QImage, target: str | os.PathLike[str] | QIODevice, alpha: bool = True,
+              level: int = 1) -> None:
+    """Write a QImage as a PNG file (8-bit RGBA if ``alpha``, else RGB).
+
+    ``target`` is a file name (encoded by :func:`png_encode`) or an open QIODevice (Qt's
+    writer). ``level`` is zlib's (0-9): 1 is fast and small for flat-coloured drawings
+    (about 40 KB for a 1024² frame). Safe in worker threads: the encoding and the writing
+    release the GIL. The whole file is encoded in memory first, so a write error never
+    leaves libpng messages on the terminal.
+
+    Raises
+    ------
+    OSError when the file cannot be written (with its errno: a full disk, …).
+    """
+    if isinstance(target, QIODevice):
+        _encode_png(img, target, alpha, level)
         return
-    _encode_png(img, target, alpha, level)
+    data = png_from_qimage(img, alpha, level)
+    with open(target, "wb") as fh:
+        fh.write(data)
 
 
 def _encode_png(img: QImage, device: QIODevice, alpha: bool, level: int) -> None:
@@ -310,7 +349,13 @@ def _encode_png(img: QImage, device: QIODevice, alpha: bool, level: int) -> None
 
 
 def png_from_qimage(img: QImage, alpha: bool = True, level: int = 1) -> bytes:
-    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB), encoded by Qt's writer."""
+    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB): :func:`png_encode` of its pixels."""
+    view, _owner = qimage_pixels(img, alpha)
+    return png_encode(view, level)
+
+
+def png_from_qimage_qt(img: QImage, alpha: bool = True, level: int = 1) -> bytes:
+    """The same PNG image by Qt's writer (libpng, adaptive filters): for comparison."""
     data = QByteArray()
     buf = QBuffer(data)
     buf.open(QIODevice.OpenModeFlag.WriteOnly)

@@ -64,7 +64,7 @@ CASES = [
     ("cast short", dict(mode="cast", frames=2), [], "--mode cast needs --frames of at least 3"),
     ("phase modes", dict(mode="cast"), ["--phase-modes", "hfs,cast,hfs"], "expected three of"),
     ("frames zero", dict(frames=0), [], "--frames must be at least 1, got 0"),
-    ("frames word", dict(frames="many"), [], "--frames must be a whole number, got 'many'"),
+    ("frames word", dict(frames="many"), [], "--frames must be a whole number of at least 1, got 'many'"),
     ("points", {}, ["--points", "2"], "--points must be at least 3 and at most 262,144"),
     ("ratio", {}, ["--law", "linear", "--ratio", "-1"], "must be a finite number > 0"),
     ("ratio nan", {}, ["--ratio", "nan"], "must be a finite number > 0"),

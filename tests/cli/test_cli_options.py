@@ -102,3 +102,27 @@ def test_mode_choices_and_help_come_from_the_mode_table(capsys):
     code, _, err = run(capsys, *EXPORT[:-4], "--mode", "bogus", "--frames", "4", "-o", "x.npz")
     assert code == 2 and err.count("\n") == 1
     assert all(m.name in err for m in MODE_TABLE)
+
+
+@pytest.mark.parametrize("args", [
+    ["--frames", "9" * 5000], ["--frames", "4", "--points", "9" * 5000],
+    ["--frames", "4", "--ratio", "9" * 5000], ["--mode", "x" * 5000],
+    ["--frames", "4", "-O", "fps=" + "9" * 5000],
+])
+def test_a_huge_value_is_not_echoed_whole(tmp_path, capsys, args):
+    base = ["export", "--start", "star:5", "--end", "heart", "-o", str(tmp_path / "a.gif")]
+    if "--mode" not in args:
+        base += ["--mode", "hfs"]
+    code, _, err = run(capsys, *base, *args)
+    assert code == 2 and err.count("\n") == 1 and len(err) <= 420
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_existing_numbered_frames_are_refused_before_the_work(tmp_path, capsys, monkeypatch):
+    import fdstudio.cli as cli
+
+    (tmp_path / "f_0002.png").write_bytes(b"mine")
+    monkeypatch.setattr(cli, "interpolate", lambda *a, **k: pytest.fail("work was done"))
+    code, _, err = run(capsys, *EXPORT, "-o", tmp_path / "f.png")
+    assert code == 2 and "already exists" in err and err.count("\n") == 1
+    assert (tmp_path / "f_0002.png").read_bytes() == b"mine"

@@ -538,3 +538,36 @@ def test_thinning_keeps_small_loops():
     z = np.exp(1j * t) + 0.02 * np.exp(-20j * t)  # twenty tiny wiggles
     pts = render.Mapping.fit(render.fit_view(z), 0, 0, 800, 800, 10).points(z)
     assert _deviation(pts, render.thin_points(pts)) <= 0.16 + 1e-9
+
+
+@pytest.mark.parametrize("background, fill", [("#ffffff", "#ff8800"), (None, "#ff880080"),
+                                              ("#00000000", None), ("#123456", "#abcdef")])
+@pytest.mark.parametrize("n", [256, 4096])
+def test_png_encoder_gives_the_same_pixels_as_qts(background, fill, n):
+    # the fast encoder (Up filter + zlib RLE) against Qt's libpng writer: identical images
+    z = core.interpolate(*core.match_pair(core.preset(f"star:5@{n}"), core.preset("heart")),
+                         4, "hfs")
+    st = style(width=300, height=220, background=background, fill=fill)
+    renderer = render.FrameRenderer(st, render.fit_view(z))
+    for q in range(z.shape[0]):
+        img = renderer.render(z[q])
+        ours = Image.open(io.BytesIO(render.png_from_qimage(img, renderer.transparent)))
+        qts = Image.open(io.BytesIO(render.png_from_qimage_qt(img, renderer.transparent)))
+        assert ours.mode == qts.mode == ("RGBA" if renderer.transparent else "RGB")
+        np.testing.assert_array_equal(np.asarray(ours), np.asarray(qts))
+
+
+@pytest.mark.parametrize("shape", [(1, 1, 3), (1, 7, 4), (5, 1, 3), (64, 33, 4)])
+@pytest.mark.parametrize("level", [0, 1, 9])
+def test_png_encode_round_trips(shape, level):
+    rng = np.random.default_rng(sum(shape) + level)
+    pixels = rng.integers(0, 256, shape, dtype=np.uint8)
+    back = np.asarray(Image.open(io.BytesIO(render.png_encode(pixels, level))))
+    np.testing.assert_array_equal(back.reshape(shape), pixels)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((4, 4), np.uint8), np.zeros((4, 4, 2), np.uint8),
+                                 np.zeros((4, 4, 3), np.float32), np.zeros((0, 4, 3), np.uint8)])
+def test_png_encode_refuses_other_arrays(bad):
+    with pytest.raises(ValueError):
+        render.png_encode(bad)
