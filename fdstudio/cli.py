@@ -419,12 +419,14 @@ def _write(target: _Output, frames, descs, meta: dict[str, Any]) -> None:
     label = f"writing {target.path.name}"
     with progress(int(np.shape(frames)[0]), label) as bar:
         def tick(done: int, total: int) -> bool:
+            _checkpoint()  # a signal noted while the last frame was drawn
             bar.update(done - bar.done)
             return True
 
         try:
-            export_frames(frames, target.path, target.format.key, options, tick,
-                          descriptors=descs)
+            with _signals_deferred():
+                export_frames(frames, target.path, target.format.key, options, tick,
+                              descriptors=descs)
         except FileExistsError:
             raise
         except OSError as exc:
@@ -584,32 +586,70 @@ class _Terminated(BaseException):
         self.signum = signum
 
 
-def _raise_terminated(signum: int, frame: object) -> None:
+# While frames are drawn and encoded, a signal is only noted and acted on at the next
+# frame (_checkpoint, from the progress callback): an exception raised in the middle of
+# a Qt call leaves Qt's objects half-used (a QImage freed while painted crashes the
+# process; PySide reports a SystemError). Elsewhere (loading, interpolating) it raises
+# at once.
+_deferring = False
+_pending: list[int] = []
+
+
+def _raise_for(signum: int) -> NoReturn:
+    if signum == signal.SIGINT:
+        raise KeyboardInterrupt
     raise _Terminated(signum)
+
+
+def _on_signal(signum: int, frame: object) -> None:
+    if _deferring:
+        _pending.append(signum)
+        return
+    _raise_for(signum)
+
+
+def _checkpoint() -> None:
+    """Act on a signal noted while drawing (called between frames)."""
+    if _pending:
+        signum = _pending[0]
+        _pending.clear()
+        _raise_for(signum)
+
+
+@contextlib.contextmanager
+def _signals_deferred() -> Iterator[None]:
+    global _deferring
+    _deferring = True
+    try:
+        yield
+    finally:
+        _deferring = False
+    _checkpoint()
 
 
 @contextlib.contextmanager
 def _signals_unwind() -> Iterator[None]:
-    """SIGTERM and SIGHUP raise in the main thread while inside (then restored)."""
+    """SIGINT, SIGTERM and SIGHUP unwind the main thread while inside (then restored)."""
     import threading
 
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     saved = {}
-    for name in ("SIGTERM", "SIGHUP"):
+    for name in ("SIGINT", "SIGTERM", "SIGHUP"):
         sig = getattr(signal, name, None)
         if sig is None:
             continue
         try:
-            saved[sig] = signal.signal(sig, _raise_terminated)
+            saved[sig] = signal.signal(sig, _on_signal)
         except (OSError, ValueError):
             pass
+    _pending.clear()
     try:
         yield
     finally:
         for sig, old in saved.items():
-            with contextlib.suppress(OSError, ValueError):
+            with contextlib.suppress(OSError, ValueError, TypeError):
                 signal.signal(sig, old)
 
 

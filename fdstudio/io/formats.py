@@ -328,8 +328,8 @@ def detect_format(path: str | os.PathLike[str], pair: bool | None = None) -> For
     """The format a file name asks for, by its longest known suffix.
 
     ``x.sheet.png`` is the PNG contact sheet, ``x.png`` the PNG sequence, ``x.pair.npz``
-    the matched pair. ``pair`` False skips the matched-pair rows (``fdstudio export``),
-    True keeps only the vertex-data ones (``fdstudio pair``).
+    the matched pair. ``pair`` False skips the matched-pair rows (``fdstudio export``:
+    ``x.pair.npz`` is then plain vertex data); None or True includes them.
 
     Raises
     ------

@@ -432,11 +432,17 @@ class FrameRenderer:
     def render(self, z: np.ndarray) -> QImage:
         """One frame as a QImage of the style's size."""
         img = self.new_image()
-        p = QPainter(img)
-        if self.style.antialias:
-            p.setRenderHint(QPainter.RenderHint.Antialiasing)
-        self.draw(p, z, self.mapping(z))
-        p.end()
+        p = QPainter()
+        try:
+            p.begin(img)
+            if self.style.antialias:
+                p.setRenderHint(QPainter.RenderHint.Antialiasing)
+            self.draw(p, z, self.mapping(z))
+        finally:
+            # always ended, also when Ctrl-C or SIGTERM interrupts the drawing: a QImage
+            # freed while a painter is still active on it crashes the process
+            if p.isActive():
+                p.end()
         return img
 
     def render_array(self, z: np.ndarray) -> np.ndarray:
