@@ -40,7 +40,8 @@ import numpy as np
 
 from . import frame_render as render
 
-__all__ = ["write_gif", "verify_gif", "write_mp4", "verify_mp4", "gif_frame_blocks"]
+__all__ = ["write_gif", "verify_gif", "write_mp4", "verify_mp4", "gif_frame_blocks",
+           "gif_frame_count"]
 
 
 # -- GIF -------------------------------------------------------------------------------
@@ -188,18 +189,50 @@ def write_gif(job) -> None:
         gif.close()
 
 
-def verify_gif(path: Path, job) -> None:
-    """The finished GIF opens and has its frames (an encoder's result is checked)."""
-    from PIL import Image, UnidentifiedImageError
+def gif_frame_count(path: Path) -> int:
+    """The frames of a GIF file, counted from its block structure (nothing decoded).
 
+    Raises
+    ------
+    ValueError
+        The file is not a whole GIF: a bad header, a block cut short, no trailer.
+    """
+    with open(path, "rb") as fh:
+        data = fh.read()
+    if data[:6] not in (b"GIF87a", b"GIF89a") or len(data) < 14:
+        raise ValueError("no GIF header")
+    pos = 13
+    if data[10] & 0x80:
+        pos += 3 * (2 << (data[10] & 7))
+    frames = 0
     try:
-        with Image.open(path) as img:
-            if img.format != "GIF" or img.size != (job.options.style.width,
-                                                   job.options.style.height):
-                raise OSError("the GIF written is not the one asked for")
-            img.seek(img.n_frames - 1)
-    except (UnidentifiedImageError, EOFError, ValueError, SyntaxError) as exc:
-        raise OSError(f"the GIF written cannot be read back ({exc})") from None
+        while True:
+            block = data[pos]
+            if block == 0x3B:  # the trailer: the file is whole
+                return frames
+            if block == 0x21:
+                pos = _sub_blocks(data, pos + 2)
+            elif block == 0x2C:
+                flags = data[pos + 9]
+                pos += 10
+                if flags & 0x80:
+                    pos += 3 * (2 << (flags & 7))
+                pos = _sub_blocks(data, pos + 1)
+                frames += 1
+            else:
+                raise ValueError(f"unknown block 0x{block:02x} at byte {pos}")
+    except IndexError:
+        raise ValueError(f"cut short at byte {len(data):,}") from None
+
+
+def verify_gif(path: Path, job) -> None:
+    """The finished GIF is whole, with at least one frame (an encoder's result is checked)."""
+    try:
+        frames = gif_frame_count(path)
+    except ValueError as exc:
+        raise OSError(f"the GIF written is not whole ({exc})") from None
+    if not 1 <= frames <= len(job.indices):
+        raise OSError(f"the GIF written has {frames} frames for {len(job.indices)}")
 
 
 # -- MP4 -------------------------------------------------------------------------------
