@@ -233,7 +233,8 @@ def _formats_epilog(pair: bool = False) -> str:
     rows.append("options (-O KEY=VALUE):")
     for o in options.values():
         rows.append(f"  {o.name:<15} {o.help}")
-        rows.append(_wrap(o.describe() + (f"; default {o.default}" if o.default is not None
+        default = str(o.default).lower() if isinstance(o.default, bool) else o.default
+        rows.append(_wrap(o.describe() + (f"; default {default}" if o.default is not None
                                           else ""), 18))
     return "\n".join(rows)
 

@@ -114,7 +114,7 @@ class Option:
         return what
 
     def _refuse(self, value: object) -> OptionError:
-        shown = repr(value) if not isinstance(value, str) else repr(value)
+        shown = repr(value)
         if len(shown) > 40:
             shown = shown[:40] + "…"
         return OptionError(f"option {self.name} must be {self.describe()}, got {shown}")
@@ -257,6 +257,8 @@ RANGE: tuple[Option, ...] = (
 )
 FPS = Option("fps", "float", 0.1, 240, 12.0, "frames per second")
 LOOP = Option("loop", "bool", default=True, help="repeat forever")
+#: a contact sheet's height follows from its width, its grid and its frame count
+SHEET_STYLE: tuple[Option, ...] = tuple(o for o in STYLE if o.name != "height")
 SHEET: tuple[Option, ...] = (
     Option("columns", "int", 1, 1000, None, "columns of the grid (default: near-square)"),
     Option("labels", "bool", default=True, help="frame numbers under the thumbnails"),
@@ -281,14 +283,14 @@ _ROWS: tuple[Format, ...] = (
            "fdstudio.io.animation:write_mp4", (*STYLE, *RANGE, FPS),
            verify="fdstudio.io.animation:verify_mp4", needs=_VIDEO),
     Format("sheet-png", "contact sheet, PNG", (".sheet.png",), "file",
-           "fdstudio.io.sheet_render:write_png", (*STYLE, *RANGE, *SHEET),
+           "fdstudio.io.sheet_render:write_png", (*SHEET_STYLE, *RANGE, *SHEET),
            verify="fdstudio.io.sheet_render:verify_png", max_frames=MAX_SHEET_CELLS,
            check="fdstudio.io.sheet_render:check"),
     Format("sheet-svg", "contact sheet, SVG", (".sheet.svg",), "file",
-           "fdstudio.io.sheet_render:write_svg", (*STYLE, *RANGE, *SHEET),
+           "fdstudio.io.sheet_render:write_svg", (*SHEET_STYLE, *RANGE, *SHEET),
            max_frames=MAX_SHEET_CELLS, check="fdstudio.io.sheet_render:check"),
     Format("sheet-pdf", "contact sheet, PDF", (".pdf", ".sheet.pdf"), "file",
-           "fdstudio.io.sheet_render:write_pdf", (*STYLE, *RANGE, *SHEET),
+           "fdstudio.io.sheet_render:write_pdf", (*SHEET_STYLE, *RANGE, *SHEET),
            verify="fdstudio.io.sheet_render:verify_pdf", max_frames=MAX_SHEET_CELLS,
            check="fdstudio.io.sheet_render:check"),
     Format("npz", "vertex data, NumPy .npz", (".npz",), "data",
