@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from PIL import Image
 
 from fdstudio import core, io
@@ -191,3 +193,57 @@ def test_cli_refusals_exit_2(tmp_path, capsys):
     assert cli.run_cli(seq) == 0
     assert cli.run_cli(seq) == 2  # numbered frames exist
     assert "already exist" in capsys.readouterr().err
+
+
+# -- fuzzing: any -O text, any Python value, for every option of every format ------------
+
+ALL_OPTIONS = sorted({(o.name, o) for f in FORMATS.values() for o in f.options},
+                     key=lambda t: t[0])
+VALUES = st.one_of(
+    st.text(max_size=30), st.from_regex(r"[+-]?[0-9.eE]{1,12}", fullmatch=True),
+    st.integers(), st.floats(allow_nan=True, allow_infinity=True), st.booleans(), st.none(),
+    st.lists(st.integers(), max_size=3), st.sampled_from(["nan", "inf", "1e999", "0x1f",
+                                                          "#fff", "none", "true", " 7 "]),
+)
+
+
+def _in_range(opt: Option, v) -> bool:
+    if opt.type == "int":
+        return type(v) is int and (opt.lo is None or v >= opt.lo) and (
+            opt.hi is None or v <= opt.hi)
+    if opt.type == "float":
+        return type(v) is float and math.isfinite(v) and (opt.lo is None or v >= opt.lo) and (
+            opt.hi is None or v <= opt.hi)
+    if opt.type == "bool":
+        return type(v) is bool
+    if opt.type == "choice":
+        return v in opt.choices
+    return v is None or isinstance(v, str)
+
+
+@settings(max_examples=400, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(pick=st.sampled_from(ALL_OPTIONS), value=VALUES)
+def test_fuzz_option_parse_is_a_value_in_range_or_one_line(pick, value):
+    _, opt = pick
+    try:
+        v = opt.parse(value)
+    except OptionError as exc:
+        assert "\n" not in str(exc) and str(exc).startswith(f"option {opt.name} must be ")
+    else:
+        assert _in_range(opt, v), (value, v)
+
+
+@settings(max_examples=200, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(key=st.sampled_from([k for k, f in FORMATS.items() if not f.pair]),
+       values=st.dictionaries(st.sampled_from([n for n, _ in ALL_OPTIONS] + ["bogus"]),
+                              VALUES, max_size=5))
+def test_fuzz_options_from_gives_options_or_one_error(key, values):
+    try:
+        o = options_from(key, values)
+    except io.InputError as exc:  # OptionError or ExportError: one line for the user
+        assert "\n" not in str(exc)
+    else:
+        assert 1 <= o.style.width <= 16384 and 0 <= o.style.margin
+        assert 0.1 <= o.fps <= 240
