@@ -37,7 +37,7 @@ import math
 import os
 import re
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
@@ -205,10 +205,6 @@ class Format:
     #: only the matched pair (two frames) is written in it (``fdstudio pair``)
     pair: bool = False
     help: str = ""
-    _options: dict[str, Option] = field(default_factory=dict, compare=False, repr=False)
-
-    def __post_init__(self) -> None:
-        self._options.update({o.name: o for o in self.options})
 
     @property
     def suffix(self) -> str:
@@ -216,7 +212,8 @@ class Format:
         return self.suffixes[0]
 
     def option(self, name: str) -> Option | None:
-        return self._options.get(name)
+        """The option called ``name`` (None if the format has none of that name)."""
+        return next((o for o in self.options if o.name == name), None)
 
     def available(self) -> str | None:
         """None when the format can be written here, else why not (one sentence)."""

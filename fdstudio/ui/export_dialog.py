@@ -299,12 +299,9 @@ class ExportDialog(QDialog):
 
 
 def _frames(document):
-    try:
-        from fdstudio.ui.timeline.frames import frame_store
+    from fdstudio.ui.timeline.frames import frame_store
 
-        z = frame_store(document).frames()
-    except ImportError:  # pragma: no cover
-        z = None
+    z = frame_store(document).frames()  # the sequence the timeline already holds, if any
     return document.sequence() if z is None else z
 
 

@@ -9,6 +9,7 @@ otherwise.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import shutil
 import signal
@@ -348,8 +349,7 @@ def test_truncated_encoder_output_is_refused(tmp_path, monkeypatch, name, broken
         job.paths[0].write_bytes(broken)
 
     monkeypatch.setitem(formats.FORMATS, row.key,
-                        formats.Format(**{**row.__dict__, "writer": truncating,
-                                          "_options": {}}))
+                        dataclasses.replace(row, writer=truncating))
     with pytest.raises(OSError):
         ex.export_frames(frames(), tmp_path / name, options=opts())
     assert listing(tmp_path) == []
