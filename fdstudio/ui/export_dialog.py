@@ -15,7 +15,7 @@ import dataclasses
 import os
 from pathlib import Path
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QStandardPaths, Qt
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (
     QApplication,
@@ -42,7 +42,7 @@ from fdstudio.io import export as ex
 from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
 from fdstudio.io.frame_render import Style
 
-__all__ = ["ExportDialog", "run_export", "perform_export"]
+__all__ = ["ExportDialog", "run_export", "perform_export", "default_folder"]
 
 _PAIRS = tuple(k for k, f in FORMATS.items() if f.pair)
 
@@ -187,7 +187,7 @@ class ExportDialog(QDialog):
 
     def _default_path(self) -> str:
         doc_path = self.document.path
-        folder = Path(doc_path).parent if doc_path else Path.home()
+        folder = default_folder(self.document)
         stem = Path(doc_path).stem if doc_path else "morph"
         row = FORMATS[self.fmt()]
         if row.kind == "sequence":
@@ -288,6 +288,10 @@ class ExportDialog(QDialog):
         return self.fmt(), self.checked_path(), opts
 
     def remember(self) -> None:
+        text = self.path.text().strip()
+        if text:
+            p = Path(text)
+            _last["folder"] = str(p if p.is_dir() else p.parent)
         for key in ("width_", "height_", "margin", "stroke_width", "fps", "columns"):
             _last[key] = getattr(self, key).value()
         for key in ("fill_on", "transparent", "fixed_view", "labels"):
@@ -296,6 +300,34 @@ class ExportDialog(QDialog):
             _last[key] = getattr(self, key).colour()
         _last["format"] = self.fmt()
         _last["path_" + self.fmt()] = self.path.text()
+
+
+def _inside_install(folder: Path) -> bool:
+    """True for a folder of FD Studio itself (the package, its bundled resources)."""
+    import fdstudio
+    from fdstudio.resources import data_roots
+
+    roots = [Path(fdstudio.__file__).resolve().parent]
+    roots += [r.resolve() / "resources" for r in data_roots()]
+    return any(folder == r or r in folder.parents for r in roots)
+
+
+def default_folder(document) -> Path:
+    """Where a new export goes: never into FD Studio's install.
+
+    The folder last exported to in this session; else the project's folder, unless it is
+    inside the install (a bundled example) or not writable; else the user's documents
+    folder (the home folder if the system names none).
+    """
+    last = _last.get("folder")
+    if last and Path(last).is_dir() and not _inside_install(Path(last).resolve()):
+        return Path(last)
+    if document.path:
+        folder = Path(document.path).resolve().parent
+        if folder.is_dir() and not _inside_install(folder) and os.access(folder, os.W_OK):
+            return folder
+    docs = QStandardPaths.writableLocation(QStandardPaths.StandardLocation.DocumentsLocation)
+    return Path(docs) if docs else Path.home()
 
 
 def _frames(document):

@@ -3,6 +3,8 @@ and a cancel leaves nothing behind."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from PIL import Image
@@ -205,3 +207,36 @@ def test_browse_adds_the_formats_suffix(document, qtbot, monkeypatch):
                         staticmethod(lambda *a, **k: ("/tmp/picked", "")))
     dlg._browse()
     assert dlg.path.text() == "/tmp/picked.gif" and dlg.fmt() == "gif"
+
+
+# -- exports never default into FD Studio's install ----------------------------------------
+
+
+def test_export_of_a_bundled_example_defaults_to_the_documents_folder(document, qtbot):
+    from PySide6.QtCore import QStandardPaths
+
+    from fdstudio.resources import resource_path
+
+    export_dialog._last.clear()
+    example = next(resource_path("examples").glob("*.fdstudio"))
+    document.set_path(str(example))
+    dlg = ExportDialog(document, fmt="gif")
+    qtbot.addWidget(dlg)
+    docs = QStandardPaths.writableLocation(QStandardPaths.StandardLocation.DocumentsLocation)
+    assert Path(dlg.path.text()).parent == Path(docs)
+    assert Path(dlg.path.text()).name == example.stem + ".gif"
+
+
+def test_export_defaults_to_the_projects_folder_then_the_last_used(document, qtbot, tmp_path):
+    export_dialog._last.clear()
+    (tmp_path / "proj").mkdir()
+    (tmp_path / "elsewhere").mkdir()
+    document.set_path(str(tmp_path / "proj" / "p.fdstudio"))
+    dlg = ExportDialog(document, fmt="gif")
+    qtbot.addWidget(dlg)
+    assert Path(dlg.path.text()) == tmp_path / "proj" / "p.gif"
+    dlg.path.setText(str(tmp_path / "elsewhere" / "x.gif"))
+    dlg.remember()
+    other = ExportDialog(document, fmt="npz")
+    qtbot.addWidget(other)
+    assert Path(other.path.text()).parent == tmp_path / "elsewhere"
