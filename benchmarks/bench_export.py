@@ -2,8 +2,9 @@
 
 Issue 5 §4: frames per second of ``fdstudio.io.export.export_frames`` (QPainter,
 antialiased, fill + outline, one fixed view; each frame drawn on the calling thread and
-written by Qt's PNG writer, libpng at zlib level 1, in a pool of threads while the next
-frames are drawn) against a plain matplotlib loop on the same frames (Agg backend,
+encoded by ``frame_render.png_encode`` — PNG's Up filter and zlib level 1, run-length —
+in a pool of threads while the next frames are drawn; ``bench_png_sequence.py`` compares
+it with Qt's libpng writer) against a plain matplotlib loop on the same frames (Agg backend,
 1024×1024 pixels, the same fixed view, fill and outline), in two forms: one figure with
 fixed limits reused (``ax.fill``, ``fig.savefig``, remove the patch, per frame) and a new
 figure per frame (``plt.close`` after); the baseline is whichever is faster. Target: at
@@ -177,7 +178,7 @@ def run() -> list[dict]:
         fps_reused = count / statistics.median(mpl)
         fps_naive = count / statistics.median(naive)
         fps_mpl = max(fps_reused, fps_naive)
-        writers = {"qt": "Qt QImageWriter (libpng), level 1 — shipped",
+        writers = {"qt": "png_encode (Up filter, zlib RLE), level 1 — shipped",
                    "pillow": "Pillow, compress_level=1 — comparison"}
         for key, times in runs.items():
             wall = statistics.median(t for t, _ in times)

@@ -1,9 +1,10 @@
 """PNG and SVG sequences: one numbered file a frame (the ``png`` and ``svg`` rows of
 :data:`fdstudio.io.formats.FORMATS`).
 
-PNG frames are drawn on the calling thread and encoded by Qt's PNG writer
-(:func:`fdstudio.io.frame_render.write_png`) in a pool of threads, one more than the
-cores, so encoding overlaps drawing and uses every core. The files go into the staging
+PNG frames are drawn on the calling thread and encoded
+(:func:`fdstudio.io.frame_render.write_png`: numpy and zlib, which release the GIL) in a
+pool of threads, one more than the cores, so encoding overlaps drawing and uses every
+core. The files go into the staging
 folder the export driver gives (``job.paths``) and are put in place by it.
 """
 
@@ -71,7 +72,7 @@ def write_png(job) -> None:
 
 
 def _write_png(path: Path, img, alpha: bool, level: int) -> None:
-    # runs in a worker thread; Qt's PNG writer encodes without the GIL
+    # runs in a worker thread; the encoding (numpy, zlib) and the writing release the GIL
     render.write_png(img, path, alpha, level)
 
 
