@@ -183,3 +183,61 @@ def test_autosave_recovers_after_sigkill(tmp_path, document):
     np.testing.assert_array_equal(state["start"], core.clean(core.preset("star:7", 64 + 4)))
     document.load_state(state)
     assert document.n("start") == 68
+
+
+EXPORT = ["export", "--start", "star:5", "--end", "heart", "--mode", "hfs", "--frames", "40",
+          "-O", "size=256"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["a.gif", "f.png", "d.npz"])
+def test_sigkill_during_export_never_leaves_half_a_file(tmp_path, name):
+    """Exports killed at random moments: each output is absent or whole; what a kill
+    leaves is named as a leftover, and the next export into the folder removes it."""
+    from fdstudio.io import atomic
+    from fdstudio.io.animation import gif_frame_count
+    from fdstudio.io.points import read_frames
+
+    env = dict(os.environ, PYTHONPATH=str(ROOT), QT_QPA_PLATFORM="offscreen")
+    cmd = [sys.executable, "-m", "fdstudio", *EXPORT, "-o", str(tmp_path / name)]
+    if name.endswith(".npz"):
+        cmd = [c for c in cmd if c not in ("-O", "size=256")] + ["-n", "20000"]
+    t0 = time.perf_counter()
+    assert subprocess.run(cmd, env=env, capture_output=True).returncode == 0
+    full = time.perf_counter() - t0
+
+    def whole(folder: Path) -> None:
+        outs = sorted(p for p in folder.iterdir() if not p.name.startswith(".fdstudio-"))
+        if name.endswith(".gif"):
+            assert outs in ([], [folder / name])
+            if outs:
+                assert gif_frame_count(outs[0]) == 41
+        elif name.endswith(".png"):
+            assert len(outs) in (0, 41)  # a sequence is put in place all together
+        else:
+            assert outs in ([], [folder / name])
+            if outs:
+                assert read_frames(outs[0]).shape == (41, 20000)
+
+    rng = np.random.default_rng(7)
+    kills = left = 0
+    for trial in range(8):
+        folder = tmp_path / f"t{trial}"
+        folder.mkdir()
+        run = [c.replace(str(tmp_path / name), str(folder / name)) for c in cmd]
+        proc = subprocess.Popen(run, env=env, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        time.sleep(float(rng.uniform(0.3 * full, full)))
+        proc.kill()
+        proc.wait(timeout=30)
+        kills += proc.returncode == -signal.SIGKILL
+        whole(folder)
+        leftovers = [p for p in folder.iterdir() if p.name.startswith(".fdstudio-")]
+        assert all(p.name.startswith((f"{atomic.STAGE_PREFIX}{proc.pid}-",
+                                      f"{atomic.TMP_PREFIX}{proc.pid}-")) for p in leftovers)
+        left += bool(leftovers)
+        atomic.sweep_leftovers(folder)  # what the next export there does first
+        assert not any(p.name.startswith(".fdstudio-") for p in folder.iterdir())
+        whole(folder)
+    print(f"\nexport kill trials ({name}): 8, killed mid-run: {kills}, left a temporary: {left}")
+    assert kills >= 4 and left >= 1
