@@ -6,8 +6,10 @@ on the same frames, with exactly the same pixels as before. Three exports of eac
 sequence, alternating so they see the same machine:
 
 - **shipped**: frames drawn by QPainter, encoded by :func:`fdstudio.io.frame_render.png_encode`
-  (PNG's "Up" row filter by numpy, zlib level 1 with the run-length strategy) in a pool
-  of threads while the next frames are drawn;
+  (PNG's "Up" row filter by numpy, deflate level 1 with the run-length strategy, by
+  zlib-ng when installed — the ``fast`` extra) in a pool of threads while the next
+  frames are drawn; "shipped, zlib" is the same with the standard zlib (an install
+  without the extra);
 - **Qt writer**: the same export with Qt's PNG writer (libpng's adaptive row filters,
   zlib level 1) — what FD Studio shipped before;
 - **matplotlib**: the faster of two loops (one figure reused with fixed limits, or a new
@@ -54,8 +56,12 @@ def _frames(n: int, count: int) -> np.ndarray:
     return core.interpolate(a, b, count - 1, "hfs", law="linear", ratio=3.0)
 
 
-def _export(frames: np.ndarray, folder: Path, qt_writer: bool) -> tuple[float, float]:
-    """(wall s, CPU s) of one PNG-sequence export; ``qt_writer``: Qt's libpng encoder."""
+def _export(frames: np.ndarray, folder: Path, qt_writer: bool,
+            stdlib_zlib: bool = False) -> tuple[float, float]:
+    """(wall s, CPU s) of one PNG-sequence export; ``qt_writer``: Qt's libpng encoder;
+    ``stdlib_zlib``: the shipped encoder with the standard zlib."""
+    import zlib
+
     from fdstudio.io import frame_render as render
     from fdstudio.io.export import ExportOptions, export_frames
     from fdstudio.io.frame_render import Style
@@ -63,16 +69,18 @@ def _export(frames: np.ndarray, folder: Path, qt_writer: bool) -> tuple[float, f
     style = Style(width=SIZE, height=SIZE, margin=24, stroke_width=2.0, stroke="#1b1b1b",
                   fill="#f0a860", background="#ffffff")
     folder.mkdir(exist_ok=True)
-    saved = render.png_from_qimage
+    saved, saved_deflate = render.png_from_qimage, render._deflate
     if qt_writer:
         render.png_from_qimage = render.png_from_qimage_qt
+    if stdlib_zlib:
+        render._deflate = zlib
     try:
         c0, t0 = time.process_time(), time.perf_counter()
         export_frames(frames, folder / "frame.png", "png",
                       ExportOptions(style=style, overwrite=True))
         return time.perf_counter() - t0, time.process_time() - c0
     finally:
-        render.png_from_qimage = saved
+        render.png_from_qimage, render._deflate = saved, saved_deflate
 
 
 def _same_pixels(a: Path, b: Path) -> str:
@@ -109,14 +117,17 @@ def run() -> list[dict]:
         try:
             load = _load()
             _export(frames[:5], tmp / "warm", False)  # warm-up: Qt, the thread pool
-            runs: dict[str, list[tuple[float, float]]] = {"shipped": [], "qt": []}
+            runs: dict[str, list[tuple[float, float]]] = {"shipped": [], "zlib": [], "qt": []}
             reused, naive = [], []
             for _ in range(repeats):
                 runs["shipped"].append(_export(frames, tmp / "shipped", False))
+                runs["zlib"].append(_export(frames, tmp / "zlib", False, True))
                 runs["qt"].append(_export(frames, tmp / "qt", True))
                 reused.append(mpl._mpl_reused(frames, tmp))
                 naive.append(mpl._mpl_naive(frames, tmp))
             same = _same_pixels(tmp / "shipped", tmp / "qt")
+            if _same_pixels(tmp / "zlib", tmp / "qt") != same:
+                same += "; NO with zlib"
             kb = {k: _kb(tmp / k) for k in runs}
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
@@ -124,9 +135,13 @@ def run() -> list[dict]:
         fps = {k: count / statistics.median(t for t, _ in v) for k, v in runs.items()}
         cores = {k: statistics.median(c / t for t, c in v) for k, v in runs.items()}
         ratio = fps["shipped"] / fps_mpl
+        from fdstudio.io import frame_render
+
         rows.append({
             "N": n, "frames": count, "size": f"{SIZE}²",
-            "shipped fps": round(fps["shipped"], 1), "Qt writer fps": round(fps["qt"], 1),
+            "deflate": frame_render._deflate.__name__.split(".")[0],
+            "shipped fps": round(fps["shipped"], 1), "shipped, zlib fps": round(fps["zlib"], 1),
+            "Qt writer fps": round(fps["qt"], 1),
             "matplotlib fps (best)": round(fps_mpl, 1), "speed-up": round(ratio, 2),
             "target": f"≥ {TARGET:g}×", "met": "yes" if ratio >= TARGET else "NO",
             "vs Qt writer": round(fps["shipped"] / fps["qt"], 2), "same pixels": same,

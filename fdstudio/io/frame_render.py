@@ -8,11 +8,12 @@ Why QPainter: it is antialiased and draws a 4096-vertex filled, stroked polygon 
 1024² image in a few milliseconds; Pillow's ImageDraw is not antialiased.
 
 PNG files are encoded by :func:`png_encode`: each row is stored with PNG's "Up" filter
-(its difference from the row above, computed by numpy) and deflated by zlib at level 1
-with the run-length strategy. For drawings — flat colours, most rows equal to the one
-above — that is 2–3 times faster than libpng's adaptive filters (Qt's writer: about
-16–22 ms for a 1024² frame, against 7 ms) and smaller (37 KB against 48 KB), with the
-very same pixels; numpy and zlib release the GIL, so :mod:`fdstudio.io.image_sequence`
+(its difference from the row above, computed by numpy) and deflated at level 1 with the
+run-length strategy — by zlib-ng when it is installed (the ``fast`` extra: about 2 ms
+for a 1024² frame), else by the standard zlib (about 6 ms). For drawings — flat colours,
+most rows equal to the one above — that is 2–8 times faster than libpng's adaptive
+filters (Qt's writer: about 16 ms) and smaller (37 KB against 48 KB), with the very same
+pixels; numpy and zlib release the GIL, so :mod:`fdstudio.io.image_sequence`
 encodes frames in several threads while the next ones are drawn. Qt's writer
 (:func:`png_from_qimage_qt`) stays for writing to a Qt device; the measurements are in
 ``benchmarks/bench_png_sequence.py``.
@@ -38,6 +39,13 @@ from PySide6.QtGui import (
     QPen,
     QPolygonF,
 )
+
+try:  # zlib-ng, when installed, deflates drawings several times faster (the same format)
+    from zlib_ng import zlib_ng as _deflate
+except ModuleNotFoundError as exc:  # the optional `fast` extra is not installed
+    if exc.name not in ("zlib_ng", "zlib_ng.zlib_ng"):
+        raise
+    _deflate = zlib
 
 __all__ = [
     "Style",
@@ -303,7 +311,7 @@ def png_encode(pixels: np.ndarray, level: int = 1) -> bytes:
     filtered[0, 1:] = rows[0]
     filtered[1:, 0] = 2  # Up: each byte minus the one above, modulo 256
     np.subtract(rows[1:], rows[:-1], out=filtered[1:, 1:])
-    deflate = zlib.compressobj(level, zlib.DEFLATED, 15, 9, zlib.Z_RLE)
+    deflate = _deflate.compressobj(level, _deflate.DEFLATED, 15, 9, _deflate.Z_RLE)
     data = deflate.compress(memoryview(filtered).cast("B")) + deflate.flush()
 
     def chunk(kind: bytes, body: bytes) -> bytes:

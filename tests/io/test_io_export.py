@@ -543,7 +543,7 @@ def test_thinning_keeps_small_loops():
 @pytest.mark.parametrize("background, fill", [("#ffffff", "#ff8800"), (None, "#ff880080"),
                                               ("#00000000", None), ("#123456", "#abcdef")])
 @pytest.mark.parametrize("n", [256, 4096])
-def test_png_encoder_gives_the_same_pixels_as_qts(background, fill, n):
+def test_png_encoder_gives_the_same_pixels_as_qts(background, fill, n, deflate):
     # the fast encoder (Up filter + zlib RLE) against Qt's libpng writer: identical images
     z = core.interpolate(*core.match_pair(core.preset(f"star:5@{n}"), core.preset("heart")),
                          4, "hfs")
@@ -557,9 +557,22 @@ def test_png_encoder_gives_the_same_pixels_as_qts(background, fill, n):
         np.testing.assert_array_equal(np.asarray(ours), np.asarray(qts))
 
 
+@pytest.fixture(params=["zlib", "zlib_ng"])
+def deflate(request, monkeypatch):
+    """Both deflaters png_encode may use: the standard zlib and, if installed, zlib-ng."""
+    import zlib
+
+    if request.param == "zlib_ng":
+        mod = pytest.importorskip("zlib_ng.zlib_ng")
+    else:
+        mod = zlib
+    monkeypatch.setattr(render, "_deflate", mod)
+    return mod
+
+
 @pytest.mark.parametrize("shape", [(1, 1, 3), (1, 7, 4), (5, 1, 3), (64, 33, 4)])
 @pytest.mark.parametrize("level", [0, 1, 9])
-def test_png_encode_round_trips(shape, level):
+def test_png_encode_round_trips(shape, level, deflate):
     rng = np.random.default_rng(sum(shape) + level)
     pixels = rng.integers(0, 256, shape, dtype=np.uint8)
     back = np.asarray(Image.open(io.BytesIO(render.png_encode(pixels, level))))
