@@ -114,7 +114,10 @@ class Option:
         return what
 
     def _refuse(self, value: object) -> OptionError:
-        shown = repr(value)
+        try:
+            shown = repr(value)
+        except ValueError:  # an int beyond Python's digit limit for str()
+            shown = "a number of more than 4,300 digits"
         if len(shown) > 40:
             shown = shown[:40] + "…"
         return OptionError(f"option {self.name} must be {self.describe()}, got {shown}")

@@ -101,6 +101,12 @@ def test_option_refuses_with_its_range(opt, value):
     assert message.startswith(f"option {opt.name} must be {opt.describe()}, got ")
 
 
+@pytest.mark.parametrize("opt", [INT, FLOAT])
+def test_an_int_beyond_the_digit_limit_is_refused_in_one_line(opt):
+    with pytest.raises(OptionError, match=r"got a number of more than 4,300 digits$"):
+        opt.parse(10**5000)
+
+
 def test_unknown_option_lists_the_formats_options():
     with pytest.raises(OptionError, match=r"^columns is not an option of animated GIF "
                                           r"\(its options: width, height"):
