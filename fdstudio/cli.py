@@ -83,8 +83,16 @@ class CliError(Exception):
     """A problem to report as one ``fdstudio: error:`` line (exit status 2)."""
 
 
+def _shown(text: str, limit: int = 40) -> str:
+    """A value as quoted in a message: repr, cut to ``limit`` characters."""
+    r = repr(text)
+    return r if len(r) <= limit else r[: limit - 1] + "…"
+
+
 def _one_line(text: object) -> str:
-    return " ".join(str(text).split()) or "unknown error"
+    # one line, and a readable one: a pasted 5,000-digit value is not echoed whole
+    line = " ".join(str(text).split()) or "unknown error"
+    return line if len(line) <= 400 else line[:399] + "…"
 
 
 def _error(message: object) -> None:
@@ -138,10 +146,13 @@ class _Parser(argparse.ArgumentParser):
 def _int_in(lo: int, hi: int | None, what: str) -> Callable[[str], int]:
     def parse(text: str) -> int:
         try:
+            if len(text.strip()) > 19:  # beyond any count we take (and int()'s digit limit)
+                raise ValueError
             v = int(text)
         except ValueError:
+            top = f" from {lo} to {hi:,}" if hi is not None else f" of at least {lo}"
             raise argparse.ArgumentTypeError(
-                f"{what} must be a whole number, got {text!r}"
+                f"{what} must be a whole number{top}, got {_shown(text)}"
             ) from None
         if v < lo or (hi is not None and v > hi):
             top = f" and at most {hi:,}" if hi is not None else ""
@@ -155,9 +166,9 @@ def _positive_float(text: str) -> float:
     try:
         v = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"expected a number, got {_shown(text)}") from None
     if not math.isfinite(v) or v <= 0:
-        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {_shown(text)}")
     return v
 
 
@@ -168,10 +179,12 @@ def _phases(text: str) -> tuple[int, int, int]:
             f"expected three frame counts Q1,Q2,Q3 (e.g. 8,3,8), got {text!r}"
         )
     try:
+        if any(len(p) > 19 for p in parts):
+            raise ValueError
         values = tuple(int(p) for p in parts)
     except ValueError:
         raise argparse.ArgumentTypeError(
-            f"expected three whole numbers Q1,Q2,Q3, got {text!r}"
+            f"expected three whole numbers Q1,Q2,Q3, got {_shown(text)}"
         ) from None
     if min(values) < 1:
         raise argparse.ArgumentTypeError(f"each phase needs at least 1 frame, got {text!r}")
@@ -220,7 +233,8 @@ def _formats_epilog(pair: bool = False) -> str:
     rows.append("options (-O KEY=VALUE):")
     for o in options.values():
         rows.append(f"  {o.name:<15} {o.help}")
-        rows.append(_wrap(o.describe() + (f"; default {o.default}" if o.default is not None
+        default = str(o.default).lower() if isinstance(o.default, bool) else o.default
+        rows.append(_wrap(o.describe() + (f"; default {default}" if o.default is not None
                                           else ""), 18))
     return "\n".join(rows)
 
@@ -382,7 +396,7 @@ def _prepare_output(ns: argparse.Namespace, count: int | None, pair: bool = Fals
 
     ``count`` is the number of frames that will be written (None: not known yet).
     """
-    from fdstudio.io.export import check_request, options_from
+    from fdstudio.io.export import check_request, check_targets, options_from
     from fdstudio.io.formats import parse_options
 
     out = Path(ns.output)
@@ -394,7 +408,8 @@ def _prepare_output(ns: argparse.Namespace, count: int | None, pair: bool = Fals
     values = parse_options(row, ns.writer_options)
     options = options_from(row, values, overwrite=bool(ns.force))
     if count is not None:
-        check_request(row, count, options)
+        indices = check_request(row, count, options)
+        check_targets(out, row.key, indices, options.overwrite)  # numbered files too
     return _Output(out, row, options, values)
 
 
@@ -405,12 +420,14 @@ def _write(target: _Output, frames, descs, meta: dict[str, Any]) -> None:
     label = f"writing {target.path.name}"
     with progress(int(np.shape(frames)[0]), label) as bar:
         def tick(done: int, total: int) -> bool:
+            _checkpoint()  # a signal noted while the last frame was drawn
             bar.update(done - bar.done)
             return True
 
         try:
-            export_frames(frames, target.path, target.format.key, options, tick,
-                          descriptors=descs)
+            with _signals_deferred():
+                export_frames(frames, target.path, target.format.key, options, tick,
+                              descriptors=descs)
         except FileExistsError:
             raise
         except OSError as exc:
@@ -570,32 +587,70 @@ class _Terminated(BaseException):
         self.signum = signum
 
 
-def _raise_terminated(signum: int, frame: object) -> None:
+# While frames are drawn and encoded, a signal is only noted and acted on at the next
+# frame (_checkpoint, from the progress callback): an exception raised in the middle of
+# a Qt call leaves Qt's objects half-used (a QImage freed while painted crashes the
+# process; PySide reports a SystemError). Elsewhere (loading, interpolating) it raises
+# at once.
+_deferring = False
+_pending: list[int] = []
+
+
+def _raise_for(signum: int) -> NoReturn:
+    if signum == signal.SIGINT:
+        raise KeyboardInterrupt
     raise _Terminated(signum)
+
+
+def _on_signal(signum: int, frame: object) -> None:
+    if _deferring:
+        _pending.append(signum)
+        return
+    _raise_for(signum)
+
+
+def _checkpoint() -> None:
+    """Act on a signal noted while drawing (called between frames)."""
+    if _pending:
+        signum = _pending[0]
+        _pending.clear()
+        _raise_for(signum)
+
+
+@contextlib.contextmanager
+def _signals_deferred() -> Iterator[None]:
+    global _deferring
+    _deferring = True
+    try:
+        yield
+    finally:
+        _deferring = False
+    _checkpoint()
 
 
 @contextlib.contextmanager
 def _signals_unwind() -> Iterator[None]:
-    """SIGTERM and SIGHUP raise in the main thread while inside (then restored)."""
+    """SIGINT, SIGTERM and SIGHUP unwind the main thread while inside (then restored)."""
     import threading
 
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     saved = {}
-    for name in ("SIGTERM", "SIGHUP"):
+    for name in ("SIGINT", "SIGTERM", "SIGHUP"):
         sig = getattr(signal, name, None)
         if sig is None:
             continue
         try:
-            saved[sig] = signal.signal(sig, _raise_terminated)
+            saved[sig] = signal.signal(sig, _on_signal)
         except (OSError, ValueError):
             pass
+    _pending.clear()
     try:
         yield
     finally:
         for sig, old in saved.items():
-            with contextlib.suppress(OSError, ValueError):
+            with contextlib.suppress(OSError, ValueError, TypeError):
                 signal.signal(sig, old)
 
 

@@ -21,6 +21,17 @@ def _qt_test_paths():
     yield
 
 
+@pytest.fixture(autouse=True)
+def _no_remembered_folder():
+    """Each test starts with no "last folder used" (Save As and Export remember one)."""
+    yield
+    try:
+        from PySide6.QtCore import QSettings
+    except ImportError:  # pragma: no cover - core tests without Qt
+        return
+    QSettings("fdstudio", "FD Studio").remove("files/last_folder")
+
+
 @pytest.fixture
 def document(qapp):
     """A fresh Document (star → heart, default settings)."""

@@ -37,7 +37,7 @@ import math
 import os
 import re
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
@@ -114,7 +114,10 @@ class Option:
         return what
 
     def _refuse(self, value: object) -> OptionError:
-        shown = repr(value) if not isinstance(value, str) else repr(value)
+        try:
+            shown = repr(value)
+        except ValueError:  # an int beyond Python's digit limit for str()
+            shown = "a number of more than 4,300 digits"
         if len(shown) > 40:
             shown = shown[:40] + "…"
         return OptionError(f"option {self.name} must be {self.describe()}, got {shown}")
@@ -205,10 +208,6 @@ class Format:
     #: only the matched pair (two frames) is written in it (``fdstudio pair``)
     pair: bool = False
     help: str = ""
-    _options: dict[str, Option] = field(default_factory=dict, compare=False, repr=False)
-
-    def __post_init__(self) -> None:
-        self._options.update({o.name: o for o in self.options})
 
     @property
     def suffix(self) -> str:
@@ -216,7 +215,8 @@ class Format:
         return self.suffixes[0]
 
     def option(self, name: str) -> Option | None:
-        return self._options.get(name)
+        """The option called ``name`` (None if the format has none of that name)."""
+        return next((o for o in self.options if o.name == name), None)
 
     def available(self) -> str | None:
         """None when the format can be written here, else why not (one sentence)."""
@@ -257,6 +257,8 @@ RANGE: tuple[Option, ...] = (
 )
 FPS = Option("fps", "float", 0.1, 240, 12.0, "frames per second")
 LOOP = Option("loop", "bool", default=True, help="repeat forever")
+#: a contact sheet's height follows from its width, its grid and its frame count
+SHEET_STYLE: tuple[Option, ...] = tuple(o for o in STYLE if o.name != "height")
 SHEET: tuple[Option, ...] = (
     Option("columns", "int", 1, 1000, None, "columns of the grid (default: near-square)"),
     Option("labels", "bool", default=True, help="frame numbers under the thumbnails"),
@@ -281,14 +283,14 @@ _ROWS: tuple[Format, ...] = (
            "fdstudio.io.animation:write_mp4", (*STYLE, *RANGE, FPS),
            verify="fdstudio.io.animation:verify_mp4", needs=_VIDEO),
     Format("sheet-png", "contact sheet, PNG", (".sheet.png",), "file",
-           "fdstudio.io.sheet_render:write_png", (*STYLE, *RANGE, *SHEET),
+           "fdstudio.io.sheet_render:write_png", (*SHEET_STYLE, *RANGE, *SHEET),
            verify="fdstudio.io.sheet_render:verify_png", max_frames=MAX_SHEET_CELLS,
            check="fdstudio.io.sheet_render:check"),
     Format("sheet-svg", "contact sheet, SVG", (".sheet.svg",), "file",
-           "fdstudio.io.sheet_render:write_svg", (*STYLE, *RANGE, *SHEET),
+           "fdstudio.io.sheet_render:write_svg", (*SHEET_STYLE, *RANGE, *SHEET),
            max_frames=MAX_SHEET_CELLS, check="fdstudio.io.sheet_render:check"),
     Format("sheet-pdf", "contact sheet, PDF", (".pdf", ".sheet.pdf"), "file",
-           "fdstudio.io.sheet_render:write_pdf", (*STYLE, *RANGE, *SHEET),
+           "fdstudio.io.sheet_render:write_pdf", (*SHEET_STYLE, *RANGE, *SHEET),
            verify="fdstudio.io.sheet_render:verify_pdf", max_frames=MAX_SHEET_CELLS,
            check="fdstudio.io.sheet_render:check"),
     Format("npz", "vertex data, NumPy .npz", (".npz",), "data",
@@ -328,8 +330,8 @@ def detect_format(path: str | os.PathLike[str], pair: bool | None = None) -> For
     """The format a file name asks for, by its longest known suffix.
 
     ``x.sheet.png`` is the PNG contact sheet, ``x.png`` the PNG sequence, ``x.pair.npz``
-    the matched pair. ``pair`` False skips the matched-pair rows (``fdstudio export``),
-    True keeps only the vertex-data ones (``fdstudio pair``).
+    the matched pair. ``pair`` False skips the matched-pair rows (``fdstudio export``:
+    ``x.pair.npz`` is then plain vertex data); None or True includes them.
 
     Raises
     ------

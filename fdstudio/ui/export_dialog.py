@@ -42,8 +42,9 @@ from fdstudio.io import export as ex
 from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
 from fdstudio.io.frame_render import Style
 from fdstudio.model.frames import frame_store
+from fdstudio.ui.folders import default_save_folder, remember_folder
 
-__all__ = ["ExportDialog", "run_export", "perform_export"]
+__all__ = ["ExportDialog", "run_export", "perform_export", "default_folder"]
 
 _PAIRS = tuple(k for k, f in FORMATS.items() if f.pair)
 
@@ -188,7 +189,7 @@ class ExportDialog(QDialog):
 
     def _default_path(self) -> str:
         doc_path = self.document.path
-        folder = Path(doc_path).parent if doc_path else Path.home()
+        folder = default_folder(self.document)
         stem = Path(doc_path).stem if doc_path else "morph"
         row = FORMATS[self.fmt()]
         if row.kind == "sequence":
@@ -289,6 +290,10 @@ class ExportDialog(QDialog):
         return self.fmt(), self.checked_path(), opts
 
     def remember(self) -> None:
+        text = self.path.text().strip()
+        if text:
+            p = Path(text)
+            remember_folder(p / "_" if p.is_dir() else p)  # the folder of what was written
         for key in ("width_", "height_", "margin", "stroke_width", "fps", "columns"):
             _last[key] = getattr(self, key).value()
         for key in ("fill_on", "transparent", "fixed_view", "labels"):
@@ -299,8 +304,13 @@ class ExportDialog(QDialog):
         _last["path_" + self.fmt()] = self.path.text()
 
 
+def default_folder(document) -> Path:
+    """Where a new export goes: never into FD Studio's install (see :mod:`fdstudio.ui.folders`)."""
+    return Path(default_save_folder(document.path or ""))
+
+
 def _frames(document):
-    z = frame_store(document).frames()
+    z = frame_store(document).frames()  # the sequence the timeline already holds, if any
     return document.sequence() if z is None else z
 
 
