@@ -5,11 +5,28 @@ Everything a script or notebook needs::
     from fdstudio.core import descriptors, synthesize, interpolate, preset, match_pair
 
 ``interpolate(z0, zq, Q, "auto")`` picks the best of a fixed set of settings; its sibling
-:func:`fdstudio.core.auto.choose` also returns the settings it chose and every score.
+:func:`choose` (:mod:`fdstudio.core.auto`) also returns the settings it chose and every score.
+
+Compound shapes (several contours, holes; MATH.md §14, §16) and keyframes (§15)::
+
+    from fdstudio.core import Shape, interpolate_shapes, KeyChain, interpolate_keys
 """
 
 # modules reached by name (core.auto.choose, core.quality.areas, core.teaching…)
 from . import auto, quality, teaching
+from .auto import choose
+from .compound import (
+    CompoundFrames,
+    MatchedPair,
+    Shape,
+    budget,
+    compound_quality,
+    filled_areas,
+    interpolate_matched,
+    interpolate_shapes,
+    match_contours,
+    match_shapes,
+)
 from .curves import (
     MAX_COORDINATE,
     MAX_POINTS,
@@ -39,20 +56,77 @@ from .descriptors import (
     synthesize,
 )
 from .interpolate import MODES, default_phases, hfs_frame, interpolate, interpolate_descriptors
+from .keyframes import KeyChain, MatchedChain, interpolate_keys, match_chain
 from .laws import LAWS, check_ratio, increments, progress
+from .pins import pin_resample
 from .presets import FIG1_C1, PRESETS, circle, fig1, heart, polygon, preset, star
 from .quality import SequenceScore, crossing_counts, sequence_score
 from .settings import MorphSettings, SettingsError
 
 __all__ = [
-    "MAX_COORDINATE", "MAX_POINTS", "Alignment", "CurveError", "align", "align_candidates",
-    "apply_alignment",
-    "as_complex", "clean",
-    "insert_pseudo_vertices", "match_pair", "orientation", "perimeter", "resample", "reverse",
-    "signed_area", "to_common_n", "descriptors", "distance", "frequencies", "hfs_order",
-    "keep_largest", "lowpass", "synthesize", "MODES", "default_phases", "hfs_frame",
-    "interpolate", "interpolate_descriptors", "LAWS", "check_ratio", "increments", "progress",
     "FIG1_C1",
-    "PRESETS", "MorphSettings", "SettingsError", "circle", "fig1", "heart", "polygon", "preset",
-    "star", "SequenceScore", "crossing_counts", "sequence_score", "auto", "quality", "teaching",
+    "LAWS",
+    "MAX_COORDINATE",
+    "MAX_POINTS",
+    "MODES",
+    "PRESETS",
+    "Alignment",
+    "CompoundFrames",
+    "CurveError",
+    "KeyChain",
+    "MatchedChain",
+    "MatchedPair",
+    "MorphSettings",
+    "SequenceScore",
+    "SettingsError",
+    "Shape",
+    "align",
+    "align_candidates",
+    "apply_alignment",
+    "as_complex",
+    "auto",
+    "budget",
+    "check_ratio",
+    "choose",
+    "circle",
+    "clean",
+    "compound_quality",
+    "crossing_counts",
+    "default_phases",
+    "descriptors",
+    "distance",
+    "fig1",
+    "filled_areas",
+    "frequencies",
+    "heart",
+    "hfs_frame",
+    "hfs_order",
+    "increments",
+    "insert_pseudo_vertices",
+    "interpolate",
+    "interpolate_descriptors",
+    "interpolate_keys",
+    "interpolate_matched",
+    "interpolate_shapes",
+    "keep_largest",
+    "lowpass",
+    "match_chain",
+    "match_contours",
+    "match_pair",
+    "match_shapes",
+    "orientation",
+    "perimeter",
+    "pin_resample",
+    "polygon",
+    "preset",
+    "progress",
+    "quality",
+    "resample",
+    "reverse",
+    "sequence_score",
+    "signed_area",
+    "star",
+    "synthesize",
+    "teaching",
+    "to_common_n",
 ]
