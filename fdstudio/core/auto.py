@@ -8,7 +8,10 @@ fixed setting avoids that depends on the pair, so :func:`choose` searches:
   HFS), and polar;
 - correspondences: the end shape as given, its next best start shifts (the peaks of the
   cross-correlation of :func:`~fdstudio.core.align_candidates`), and the best shifts of
-  the end shape run the other way;
+  the end shape run the other way — or the end shape as given only (``reindex=False``,
+  what compound shapes and keyframes use: their correspondence belongs to the matching,
+  its alignment and pins, and a key must stay the same polygon from one segment to the
+  next);
 
 and ranks every candidate by :meth:`Candidate.key`: the number of in-between frames that
 cross themselves, then the area deviation, then the smoothness (to 9 digits); ties go to
@@ -75,7 +78,7 @@ def _sig(x: float) -> float:
 def _law_options(options: dict[str, Any]) -> dict[str, Any]:
     """The law options, validated and made JSON-friendly (lists, floats, str)."""
     extra = set(options) - AUTO_OPTIONS
-    options = {k: v for k, v in options.items() if k != "vary_nu"}
+    options = {k: v for k, v in options.items() if k not in ("vary_nu", "reindex")}
     if extra:
         raise ValueError(
             f"mode 'auto' chooses {', '.join(sorted(extra))} itself; it takes only "
@@ -118,9 +121,18 @@ def _mode_candidates(n: int, frames: int) -> list[tuple[str, dict[str, Any]]]:
     return out
 
 
-def _alignments(z0: np.ndarray, zq: np.ndarray) -> list[Alignment]:
+def _flag(options: dict[str, Any], name: str, default: bool) -> bool:
+    value = options.get(name, default)
+    if not isinstance(value, bool | np.bool_):
+        raise ValueError(f"{name} must be true or false, got {value!r}")
+    return bool(value)
+
+
+def _alignments(z0: np.ndarray, zq: np.ndarray, reindex: bool = True) -> list[Alignment]:
     """The end shape as given first, then the next best forward and reversed shifts."""
     out = [Alignment(0, False, 0.0)]
+    if not reindex:
+        return out
     for al in align_candidates(z0, zq, _FORWARD_PEAKS):
         if al.shift != 0 and len(out) < _FORWARD_PEAKS:
             out.append(al)
@@ -140,7 +152,7 @@ def candidate_settings(z0, zq, frames: int, **options) -> list[tuple[str, dict[s
     zq = np.asarray(zq, dtype=complex)
     law = _law_options(options)
     out = []
-    for al in _alignments(z0, zq):
+    for al in _alignments(z0, zq, _flag(options, "reindex", True)):
         for label, kw in _mode_candidates(z0.size, int(frames)):
             settings = dict(kw)
             if al.shift or al.reversed:
@@ -169,6 +181,9 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     vary_nu : bool, default False. Past the fixed settings: when the best candidates
         still cross, also try each with a soft cut-off per frame (``frame_nu``) fitted to
         uncross it; those are extra rows, labelled "…, varying ν", ranked like the others.
+    reindex : bool, default True. Whether to try other start vertices and the reversed
+        end shape (``shift`` / ``reverse``); False keeps the end shape's vertices as
+        given, so frame Q is ``zq`` exactly.
 
     Returns
     -------
@@ -190,9 +205,8 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     if q < 1:
         raise ValueError("Q (frames) must be at least 1")
     law = _law_options(options)
-    vary = options.get("vary_nu", False)
-    if not isinstance(vary, bool | np.bool_):
-        raise ValueError(f"vary_nu must be true or false, got {vary!r}")
+    vary = _flag(options, "vary_nu", False)
+    _flag(options, "reindex", True)
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
     best = None
     rows: list[tuple[tuple, int, Candidate]] = []

@@ -19,12 +19,13 @@ Siblings: :mod:`.pins` (MATH.md §16), :mod:`.compound_hfs` (HFS for many pairs 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 import scipy.fft as sfft
 from scipy.optimize import linear_sum_assignment
 
+from .auto import Candidate, choose
 from .compound_hfs import hfs_frames
 from .compound_quality import (
     CompoundQuality,
@@ -37,7 +38,7 @@ from .compound_quality import (
     filled_areas,
 )
 from .curves import CurveError, as_complex, clean, reverse, signed_area
-from .interpolate import _parse, interpolate
+from .interpolate import AUTO_OPTIONS, _parse, interpolate
 from .laws import progress
 from .pins import _at, _point, _snap, pin_resample
 
@@ -54,6 +55,8 @@ __all__ = [
     "match_shapes",
     "interpolate_matched",
     "interpolate_shapes",
+    "choose_matched",
+    "choose_shapes",
     "contour_areas",
     "filled_areas",
     "compound_perimeters",
@@ -226,7 +229,8 @@ class Shape:
         For a counter-clockwise ``z`` the compound functions give exactly today's
         single-contour frames: ``interpolate_shapes(Shape.single(a), Shape.single(b), Q,
         mode)`` is ``interpolate(*match_pair(a, b), Q, mode)`` bit for bit (for a clockwise
-        ``a``, the same with ``reverse(a)``).
+        ``a``, the same with ``reverse(a)``). ``mode="auto"`` keeps the matched
+        correspondence: it is ``interpolate(…, "auto", reindex=False)``.
         """
         return cls([z], [False])
 
@@ -640,11 +644,17 @@ class MatchedPair(NamedTuple):
 
 
 class CompoundFrames(NamedTuple):
-    """Frames (F, N_total) of a compound morph; contour j is ``frames[:, o[j]:o[j+1]]``."""
+    """Frames (F, N_total) of a compound morph; contour j is ``frames[:, o[j]:o[j+1]]``.
+
+    ``settings`` is None for a fixed mode; for ``mode="auto"`` it holds, per contour pair,
+    the :func:`fdstudio.core.interpolate` keywords (``mode`` included) that pair chose:
+    ``interpolate(z0[j], zq[j], Q, **settings[j])`` is its columns bit for bit.
+    """
 
     frames: np.ndarray
     offsets: np.ndarray
     holes: tuple[bool, ...]
+    settings: tuple[dict[str, Any], ...] | None = None
 
 
 def _offsets(ns) -> np.ndarray:
@@ -686,6 +696,59 @@ def match_shapes(
 _BATCHED_OPTIONS = {"law", "ratio", "points", "order", "alpha", "translation"}
 
 
+def _auto_options(options) -> dict[str, Any]:
+    """The options of compound ``auto``: auto's own, without re-indexing the end shape."""
+    extra = set(options) - AUTO_OPTIONS
+    if extra:
+        raise ValueError(f"mode 'auto' chooses {', '.join(sorted(extra))} itself; it takes "
+                         f"only {', '.join(sorted(AUTO_OPTIONS))}")
+    if options.get("reindex", False):
+        raise ValueError("compound shapes and keyframes keep the matched correspondence "
+                         "(alignment, pins, the keys of a chain): auto cannot re-index "
+                         "their end contours (reindex must be false)")
+    return dict(options, reindex=False)
+
+
+def choose_matched(
+    matched: MatchedPair, frames: int, **options
+) -> tuple[CompoundFrames, tuple[dict[str, Any], ...], tuple[list[Candidate], ...]]:
+    """``auto`` on a matched compound pair: each contour pair chooses its own settings.
+
+    Every contour pair runs :func:`fdstudio.core.auto.choose` on its two polygons with
+    ``reindex=False``: the matching owns the correspondence (its alignment, pins, and a
+    key shared by two segments of a chain), so auto picks among modes and parameters
+    only, and each pair's end frames are its matched contours exactly. Pairs choose
+    independently: crossings between two contours are not part of a pair's score.
+
+    Parameters
+    ----------
+    matched : from :func:`match_shapes` (or a segment of a chain).
+    frames : Q.
+    law, ratio, points, translation, vary_nu : as :func:`fdstudio.core.auto.choose`.
+
+    Returns
+    -------
+    frames : :class:`CompoundFrames` with ``settings`` (one dict a pair).
+    settings : per pair, the ``interpolate`` keywords it chose (the same dicts).
+    tables : per pair, every candidate it tried, best first.
+    """
+    opts = _auto_options(options)
+    o = matched.offsets
+    out: np.ndarray | None = None
+    chosen: list[dict[str, Any]] = []
+    tables: list[list[Candidate]] = []
+    for j, (z0, zq) in enumerate(zip(matched.z0, matched.zq, strict=True)):
+        part, settings, table = choose(z0, zq, frames, **opts)
+        if out is None:
+            out = np.empty((part.shape[0], int(o[-1])), dtype=complex)
+        out[:, o[j] : o[j + 1]] = part
+        chosen.append(settings)
+        tables.append(table)
+    assert out is not None  # a matched pair has at least one contour pair
+    result = CompoundFrames(out, matched.offsets, matched.holes, tuple(chosen))
+    return result, result.settings or (), tuple(tables)
+
+
 def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
                         **options) -> CompoundFrames:
     """Interpolate a matched compound pair, pair by pair (MATH.md §14).
@@ -701,7 +764,12 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
     few-states path), since calling ``interpolate`` 50 times costs a fixed ~0.2 ms a call
     (benchmarks/bench_compound.py). Every other mode and option runs ``interpolate`` per
     pair.
+
+    ``mode="auto"`` chooses per contour pair (:func:`choose_matched`, the end contours
+    kept as matched); the settings each pair chose are in the result's ``settings``.
     """
+    if mode == "auto":
+        return choose_matched(matched, frames, **options)[0]
     if len(matched.z0) == 1:
         out = interpolate(matched.z0[0], matched.zq[0], frames, mode, **options)
         return CompoundFrames(out, matched.offsets, matched.holes)
@@ -746,13 +814,37 @@ def interpolate_shapes(
     """Interpolate two compound shapes: :func:`match_shapes`, then :func:`interpolate_matched`.
 
     ``options`` are those of :func:`fdstudio.core.interpolate` (law, ratio, nu, phases …).
+    ``mode="auto"`` chooses per contour pair (see :func:`choose_shapes` for the scores).
 
     Returns
     -------
-    :class:`CompoundFrames`: frames (Q + 1, N_total), offsets (C + 1), holes (C).
+    :class:`CompoundFrames`: frames (Q + 1, N_total), offsets (C + 1), holes (C), and with
+    ``mode="auto"`` the settings each contour pair chose.
     """
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
                            method=method)
     return interpolate_matched(matched, frames, mode, **options)
 
 
+
+
+def choose_shapes(
+    a: Shape,
+    b: Shape,
+    frames: int,
+    total_points: int | None = None,
+    pins=None,
+    pairs=None,
+    align: bool = True,
+    method: str = "arclength",
+    **options,
+) -> tuple[CompoundFrames, tuple[dict[str, Any], ...], tuple[list[Candidate], ...]]:
+    """``auto`` on two compound shapes: :func:`match_shapes`, then :func:`choose_matched`.
+
+    ``options``: ``law``, ``ratio``, ``points``, ``translation``, ``vary_nu``. Returns the
+    frames (with ``settings``), the settings each contour pair chose, and each pair's
+    table of candidates (best first).
+    """
+    matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
+                           method=method)
+    return choose_matched(matched, frames, **options)

@@ -328,11 +328,14 @@ def _tuple3(value, name, default):
 _OPTIONS = {
     "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
     "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse", "frame_nu",
-    "vary_nu",
+    "vary_nu", "reindex",
 }
-#: What ``mode="auto"`` takes: the law, how c(0) moves, and whether it may go past its
-#: fixed candidates (``vary_nu``); it chooses everything else.
-AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation", "vary_nu"})
+#: What ``mode="auto"`` takes: the law, how c(0) moves, whether it may go past its fixed
+#: candidates (``vary_nu``) and whether it may re-index the end shape (``reindex``); it
+#: chooses everything else.
+AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation", "vary_nu", "reindex"})
+#: The options only ``mode="auto"`` reads.
+_AUTO_ONLY = ("vary_nu", "reindex")
 
 
 def _frame_nu(frames: int, options) -> tuple[np.ndarray, np.ndarray] | None:
@@ -391,8 +394,10 @@ def _parse(frames, mode, options):
     if unknown:
         raise TypeError(f"unknown option(s): {', '.join(sorted(unknown))}")
     _check_choice("mode", mode, MODES)
-    if mode != "auto" and "vary_nu" in options:
-        raise ValueError(f"vary_nu only applies to mode 'auto', not {mode!r}")
+    if mode != "auto":
+        for name in _AUTO_ONLY:
+            if name in options:
+                raise ValueError(f"{name} only applies to mode 'auto', not {mode!r}")
     if mode == "auto":
         chosen = set(options) - AUTO_OPTIONS
         if chosen:
@@ -517,9 +522,10 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         Default 0 and False, the shapes as given. ``auto`` chooses among these.
 
     ``mode="auto"`` (:func:`fdstudio.core.auto.choose`) takes only ``law``, ``ratio``,
-    ``points``, ``translation`` and ``vary_nu``, tries a small fixed set of modes, parameters and
-    start shifts, and returns the best sequence; ``choose`` also gives the settings it
-    picked, which passed back here give the same frames exactly.
+    ``points``, ``translation``, ``vary_nu`` and ``reindex``, tries a small fixed set of
+    modes, parameters and start shifts (none with ``reindex=False``: the end shape kept as
+    given, as compound shapes and keyframes do), and returns the best sequence; ``choose``
+    also gives the settings it picked, which passed back here give the same frames exactly.
 
     Returns
     -------

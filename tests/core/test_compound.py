@@ -25,6 +25,8 @@ from fdstudio.core.compound import (
     Shape,
     _winding,
     budget,
+    choose_matched,
+    choose_shapes,
     compound_perimeters,
     compound_quality,
     contour_areas,
@@ -418,15 +420,18 @@ LAW_OPTIONS = [{}, {"law": "linear", "ratio": 3.0}, {"law": "ease"}]
 def test_single_contour_bit_for_bit(mode, opts):
     z0, zq = preset("star:5", 64), preset("heart", 80)
     assert signed_area(z0) > 0 and signed_area(zq) > 0
+    # auto on shapes keeps the matched correspondence (see choose_matched)
+    extra = {"reindex": False} if mode == "auto" else {}
     got = interpolate_shapes(Shape.single(z0), Shape.single(zq), 19, mode, **opts)
-    want = interpolate(*match_pair(z0, zq), 19, mode, **opts)
+    want = interpolate(*match_pair(z0, zq), 19, mode, **opts, **extra)
     np.testing.assert_array_equal(got.frames, want)
     assert list(got.offsets) == [0, 80] and got.holes == (False,)
+    np.testing.assert_array_equal(got.frames[-1], match_pair(z0, zq)[1])
     # a total budget is the single pair's N
     got = interpolate_shapes(Shape.single(z0), Shape.single(zq), 19, mode, total_points=100,
                              **opts)
     np.testing.assert_array_equal(got.frames, interpolate(*match_pair(z0, zq, 100), 19, mode,
-                                                          **opts))
+                                                          **opts, **extra))
 
 
 def test_single_clockwise_contour_is_reversed_then_bit_for_bit():
@@ -456,6 +461,22 @@ def test_all_modes_on_compound_shapes(mode, opts):
     assert f.shape == (13, 400)
     np.testing.assert_array_equal(f[0], m.start)
     np.testing.assert_array_equal(f[-1], m.end)
+    if mode == "auto":
+        # auto chooses per contour pair, keeping the matched correspondence: each pair's
+        # columns are interpolate() with the settings that pair reports, bit for bit
+        assert out.settings is not None and len(out.settings) == len(m.z0)
+        for j, (z0, zq) in enumerate(zip(m.z0, m.zq, strict=True)):
+            chosen = out.settings[j]
+            assert "shift" not in chosen and "reverse" not in chosen
+            for key, value in opts.items():
+                assert chosen[key] == value
+            cols = f[:, out.offsets[j] : out.offsets[j + 1]]
+            np.testing.assert_array_equal(cols, interpolate(z0, zq, 12, **chosen))
+            np.testing.assert_array_equal(cols, interpolate(z0, zq, 12, "auto",
+                                                            reindex=False, **opts))
+        assert out.holes == m.holes
+        return
+    assert out.settings is None
     # each contour pair is interpolate() on it (HFS and linear are batched: to rounding)
     for j, (z0, zq) in enumerate(zip(m.z0, m.zq, strict=True)):
         part = interpolate(z0, zq, 12, mode, **opts)
@@ -572,3 +593,77 @@ def test_normal_form_keeps_the_fill(case, seed, rule):
     norm = sum(_winding(p, z) for z in s.contours)
     assert set(np.unique(norm)) <= {0, 1}  # outers +1, holes −1: never 2 deep
     np.testing.assert_array_equal(norm != 0, drawn)
+
+
+# -- auto per contour pair (issue 16) ----------------------------------------------------
+
+
+def test_choose_shapes_reports_per_pair_settings_and_tables():
+    a, b = compound_pair()
+    out, chosen, tables = choose_shapes(a, b, 12, total_points=400, law="ease")
+    m = match_shapes(a, b, total_points=400)
+    assert out.settings == chosen and len(chosen) == len(tables) == len(m.z0)
+    np.testing.assert_array_equal(out.frames, interpolate_matched(m, 12, "auto",
+                                                                  law="ease").frames)
+    for j, (kw, table) in enumerate(zip(chosen, tables, strict=True)):
+        # the pair's choice is the best row of its own table, every row on the matched ends
+        assert table[0].settings == kw
+        assert all("shift" not in c.settings and "reverse" not in c.settings for c in table)
+        assert all(c.settings["law"] == "ease" for c in table)
+        best = min(c.key() for c in table)
+        assert table[0].key() == best
+        z0, zq = m.z0[j], m.zq[j]
+        np.testing.assert_array_equal(out.frames[:, m.offsets[j] : m.offsets[j + 1]],
+                                      interpolate(z0, zq, 12, **kw))
+
+
+def test_compound_auto_refusals():
+    a, b = compound_pair()
+    m = match_shapes(a, b, total_points=400)
+    with pytest.raises(ValueError, match="chooses nu itself"):
+        interpolate_matched(m, 12, "auto", nu=4)
+    with pytest.raises(ValueError, match="cannot re-index"):
+        interpolate_matched(m, 12, "auto", reindex=True)
+    with pytest.raises(ValueError, match="vary_nu must be true or false"):
+        interpolate_matched(m, 12, "auto", vary_nu="yes")
+    with pytest.raises(ValueError, match="reindex only applies to mode 'auto'"):
+        interpolate_matched(m, 12, "cast", reindex=False)
+
+
+@st.composite
+def compound_shapes(draw):
+    """Two shapes of 1-3 blobs each, some with a hole: contours pair, appear and vanish."""
+    rng = np.random.default_rng(draw(SEEDS))
+    out = []
+    for _ in range(2):
+        contours, holes = [], []
+        for g in range(draw(st.integers(1, 3))):
+            n = int(rng.integers(16, 48))
+            t = 2 * np.pi * np.arange(n) / n
+            r = 1.0 + 0.4 * rng.random(n)
+            c = 3.0 * g + 0.2 * (rng.random() + 1j * rng.random())
+            contours.append(c + r * np.exp(1j * t))
+            holes.append(False)
+            if draw(st.booleans()):
+                contours.append(c + 0.3 * np.exp(-1j * t[::2]))
+                holes.append(True)
+        out.append(Shape(contours, holes))
+    return out[0], out[1]
+
+
+@given(compound_shapes(), st.integers(3, 10), st.sampled_from([{}, {"law": "ease"}]))
+@settings(max_examples=20, deadline=None)
+def test_compound_auto_exact_ends_and_reproducible(shapes, q, law):
+    a, b = shapes
+    m = match_shapes(a, b)
+    out, chosen, tables = choose_matched(m, q, **law)
+    np.testing.assert_array_equal(out.frames[0], m.start)
+    np.testing.assert_array_equal(out.frames[-1], m.end)
+    again = interpolate_matched(m, q, "auto", **law)
+    np.testing.assert_array_equal(again.frames, out.frames)  # deterministic
+    assert again.settings == chosen
+    for j, kw in enumerate(chosen):
+        cols = out.frames[:, m.offsets[j] : m.offsets[j + 1]]
+        np.testing.assert_array_equal(cols, interpolate(m.z0[j], m.zq[j], q, **kw))
+        # never worse than any of its own candidates
+        assert tables[j][0].key() == min(c.key() for c in tables[j])

@@ -310,3 +310,27 @@ def test_vary_nu_is_auto_only():
         interpolate(z, 2 * z, 4, "hfs", vary_nu=True)
     with pytest.raises(ValueError, match="vary_nu must be true or false"):
         choose(z, 2 * z, 4, vary_nu="yes")
+
+
+@given(SEEDS, st.integers(16, 64), st.integers(3, 12))
+@settings(max_examples=15, deadline=None)
+def test_reindex_false_keeps_the_end_shape_as_given(seed, n, q):
+    a, b = blob(seed, n), blob(seed + 1, n)
+    every = candidate_settings(a, b, q)
+    given_only = candidate_settings(a, b, q, reindex=False)
+    # the candidates without a shift or reversal, in the same order
+    assert given_only == [c for c in every if "shift" not in c[1] and "reverse" not in c[1]]
+    out, chosen, table = choose(a, b, q, reindex=False)
+    assert len(table) == len(given_only)
+    np.testing.assert_array_equal(out[-1], b)
+    np.testing.assert_array_equal(out[0], a)
+    np.testing.assert_array_equal(interpolate(a, b, q, "auto", reindex=False), out)
+    np.testing.assert_array_equal(interpolate(a, b, q, **chosen), out)
+
+
+def test_reindex_is_auto_only_and_a_flag():
+    z = preset("circle@32")
+    with pytest.raises(ValueError, match="reindex only applies to mode 'auto'"):
+        interpolate(z, 2 * z, 4, "hfs", reindex=True)
+    with pytest.raises(ValueError, match="reindex must be true or false"):
+        choose(z, 2 * z, 4, reindex="no")
