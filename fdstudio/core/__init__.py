@@ -57,7 +57,7 @@ from .descriptors import (
     synthesize,
 )
 from .interpolate import MODES, default_phases, hfs_frame, interpolate, interpolate_descriptors
-from .keyframes import KeyChain, MatchedChain, interpolate_keys, match_chain
+from .keyframes import KeyChain, MatchedChain, choose_keys, interpolate_keys, match_chain
 from .laws import LAWS, check_ratio, increments, progress
 from .pins import pin_resample
 from .presets import FIG1_C1, PRESETS, circle, fig1, heart, polygon, preset, star
@@ -89,6 +89,7 @@ __all__ = [
     "budget",
     "check_ratio",
     "choose",
+    "choose_keys",
     "choose_shapes",
     "circle",
     "clean",

@@ -16,6 +16,7 @@ two segments that touch it.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -32,7 +33,7 @@ from .compound import (
 )
 from .curves import match_pair, to_common_n
 
-__all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys"]
+__all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys", "choose_keys"]
 
 
 def _map_box(p: complex, src: Shape, dst: Shape) -> complex:
@@ -306,7 +307,11 @@ class KeyChain:
         when ``loop`` (so the last frame of a loop is key 0 again).
     segment_settings : one dict per segment of :func:`fdstudio.core.interpolate` options
         with its ``mode`` (default ``"linear"``), e.g. ``{"mode": "hfs", "law": "linear",
-        "ratio": 3}``; one dict is used for every segment.
+        "ratio": 3}``; one dict is used for every segment. ``{"mode": "auto", …}`` (with
+        only auto's options: law, ratio, points, translation, vary_nu) lets each contour
+        pair of that segment choose its settings
+        (:func:`fdstudio.core.compound.choose_matched`: the keys stay exact); what they
+        chose is :meth:`chosen`.
     total_points, loop, pairs, pins, align, method : as :func:`match_chain`.
 
     ``computed`` counts the segments interpolated so far (a test and a benchmark read it).
@@ -337,6 +342,7 @@ class KeyChain:
                              f"{len(segment_settings)}")
         self._settings = [_segment_options(s, i) for i, s in enumerate(segment_settings)]
         self._cache: list[np.ndarray | None] = [None] * segs
+        self._chosen: list[tuple[dict[str, Any], ...] | None] = [None] * segs
         self.computed = 0
 
     @property
@@ -358,15 +364,30 @@ class KeyChain:
             mode, opts = self._settings[i]
             q = int(self.key_frames[i + 1] - self.key_frames[i])
             try:
-                fresh = interpolate_matched(pair, q, mode, **opts).frames
+                fresh = interpolate_matched(pair, q, mode, **opts)
             except (TypeError, ValueError) as exc:
                 raise ValueError(f"segment {i} (key {i} → key "
                                  f"{(i + 1) % len(self.chain.keys)}): {exc}") from None
-            self._cache[i] = fresh
+            self._cache[i] = fresh.frames
+            self._chosen[i] = fresh.settings
             self.computed += 1
         out = self._cache[i]
         assert out is not None
         return out
+
+    def chosen(self, i: int) -> tuple[dict[str, Any], ...] | None:
+        """What segment i's ``auto`` chose: per contour pair (track), its ``interpolate``
+        keywords — ``interpolate(pair.z0[j], pair.zq[j], Q_i, **chosen(i)[j])`` is track
+        j's columns of the segment bit for bit; None for a segment of a fixed mode.
+        Computes the segment if it is not cached."""
+        if not 0 <= i < self.segments:
+            raise ValueError(f"segment {i} does not exist (there are {self.segments})")
+        self.segment(i)
+        return self._chosen[i]
+
+    def chosen_settings(self) -> list[tuple[dict[str, Any], ...] | None]:
+        """:meth:`chosen` of every segment, in order."""
+        return [self.chosen(i) for i in range(self.segments)]
 
     def frames(self) -> np.ndarray:
         """Every frame of the animation, (f_last + 1, N_total); frame f_i is key i exactly."""
@@ -406,12 +427,14 @@ class KeyChain:
             stale = sorted({s % segs for s in (k - 1, k) if self.chain.loop or 0 <= s < segs})
         for s in stale:
             self._cache[s] = None
+            self._chosen[s] = None
         return stale
 
     def set_segment_settings(self, i: int, settings: Mapping) -> None:
         """Change segment i's settings; only that segment is recomputed."""
         self._settings[i] = _segment_options(settings, i)
         self._cache[i] = None
+        self._chosen[i] = None
 
 
 def interpolate_keys(
@@ -435,8 +458,32 @@ def interpolate_keys(
     key_indices : the key frames.
     offsets : C + 1 ints, contour j is ``frames[:, offsets[j]:offsets[j + 1]]``.
     holes : C bools.
+
+    A segment of mode ``"auto"`` chooses per contour pair; :func:`choose_keys` (or
+    :meth:`KeyChain.chosen`) also returns what it chose.
     """
     chain = KeyChain(keys, key_frames, segment_settings, total_points=total_points, loop=loop,
                      **match_options)
     return chain.frames(), chain.key_frames.copy(), chain.offsets.copy(), chain.holes
 
+
+
+def choose_keys(
+    keys: Sequence[Shape],
+    key_frames: Sequence[int],
+    segment_settings,
+    loop: bool = False,
+    total_points: int | None = None,
+    **match_options,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[bool, ...],
+           list[tuple[dict[str, Any], ...] | None]]:
+    """:func:`interpolate_keys`, and what each ``auto`` segment chose.
+
+    Returns the four values of :func:`interpolate_keys` and, per segment, the settings
+    each contour pair chose (:meth:`KeyChain.chosen`; None for a fixed-mode segment).
+    """
+    chain = KeyChain(keys, key_frames, segment_settings, total_points=total_points, loop=loop,
+                     **match_options)
+    frames = chain.frames()
+    return (frames, chain.key_frames.copy(), chain.offsets.copy(), chain.holes,
+            chain.chosen_settings())

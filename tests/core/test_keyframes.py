@@ -7,13 +7,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from fdstudio.core import align, circle, preset
+from fdstudio.core import align, circle, interpolate, preset
 from fdstudio.core.compound import (
     Shape,
     interpolate_matched,
     interpolate_shapes,
 )
-from fdstudio.core.keyframes import KeyChain, interpolate_keys, match_chain
+from fdstudio.core.keyframes import KeyChain, choose_keys, interpolate_keys, match_chain
 from fdstudio.core.pins import snap
 
 SETTINGS = [
@@ -245,3 +245,84 @@ def test_replaced_key_is_aligned_to_its_predecessor():
     kc.replace_key(1, rotated)
     p = kc.chain.pair(0)
     assert align(p.z0[0], p.zq[0]).shift == 0
+
+
+# -- auto per segment (issue 16) -----------------------------------------------------------
+
+
+def test_auto_per_segment_and_pair_reports_what_it_chose():
+    ks = keys()
+    kf = [0, 8, 14, 20, 27]
+    sets = [{"mode": "auto"}, {"mode": "hfs"}, {"mode": "auto", "law": "ease"},
+            {"mode": "auto", "vary_nu": True}]
+    kc = KeyChain(ks, kf, sets, total_points=320, loop=True)
+    frames = kc.frames()
+    chosen = kc.chosen_settings()
+    assert kc.computed == 4  # reporting does not recompute
+    assert chosen[1] is None
+    for k in range(len(ks)):
+        np.testing.assert_array_equal(frames[kf[k]], kc.chain.key_points(k))
+    np.testing.assert_array_equal(frames[-1], frames[0])
+    for i in (0, 2, 3):
+        pair, q = kc.chain.pair(i), kf[i + 1] - kf[i]
+        seg = frames[kf[i] : kf[i + 1] + 1]
+        opts = {k: v for k, v in sets[i].items() if k != "mode"}
+        np.testing.assert_array_equal(seg, interpolate_matched(pair, q, "auto", **opts).frames)
+        assert chosen[i] is not None and len(chosen[i]) == len(pair.z0)
+        for j, kw in enumerate(chosen[i]):
+            assert "shift" not in kw and "reverse" not in kw
+            if "law" in opts:
+                assert kw["law"] == opts["law"]
+            cols = seg[:, pair.offsets[j] : pair.offsets[j + 1]]
+            np.testing.assert_array_equal(cols, interpolate(pair.z0[j], pair.zq[j], q, **kw))
+    # choose_keys returns the same
+    f2, idx, offsets, holes, chosen2 = choose_keys(ks, kf, sets, total_points=320, loop=True)
+    np.testing.assert_array_equal(f2, frames)
+    assert chosen2 == chosen
+
+
+def test_auto_choices_follow_edits():
+    ks = keys()
+    kc = KeyChain(ks, [0, 8, 16, 24], {"mode": "auto"}, total_points=400)
+    kc.frames()
+    first = kc.chosen_settings()
+    edited = Shape([-2 + circle(48, 1.3), 2.5 + preset("star:4", 50)], [False, False])
+    assert kc.replace_key(2, edited) == [1, 2]
+    assert kc.computed == 3
+    again = kc.chosen_settings()  # computes the two stale segments, not the first
+    assert kc.computed == 5
+    assert again[0] == first[0]
+    for i in (1, 2):
+        pair = kc.chain.pair(i)
+        want = interpolate_matched(pair, 8, "auto")
+        assert again[i] == want.settings
+    kc.set_segment_settings(0, {"mode": "linear"})
+    assert kc.chosen(0) is None
+    with pytest.raises(ValueError, match="segment 1 .*chooses nu itself"):
+        kc.set_segment_settings(1, {"mode": "auto", "nu": 3})
+        kc.segment(1)
+    with pytest.raises(ValueError, match="segment 5 does not exist"):
+        kc.chosen(5)
+
+
+@given(st.integers(2, 4), st.integers(0, 2**32 - 1))
+@settings(max_examples=10, deadline=None)
+def test_random_auto_chains_keep_keys_exact_and_reproduce(count, seed):
+    rng = np.random.default_rng(seed)
+    pool = keys()
+    ks = [pool[int(i)] for i in rng.integers(0, len(pool), count)]
+    kf = np.concatenate(([0], np.cumsum(rng.integers(1, 7, count - 1))))
+    sets = [{"mode": "auto"} if rng.random() < 0.7 else {"mode": "linear"}
+            for _ in range(count - 1)]
+    frames, idx, offsets, _, chosen = choose_keys(ks, kf, sets, total_points=48 * 6)
+    chain = match_chain(ks, 48 * 6)
+    for k, f in enumerate(idx):
+        np.testing.assert_array_equal(frames[f], chain.key_points(k))
+    for i, per_pair in enumerate(chosen):
+        assert (per_pair is None) == (sets[i]["mode"] != "auto")
+        if per_pair is None:
+            continue
+        pair, q = chain.pair(i), int(kf[i + 1] - kf[i])
+        for j, kw in enumerate(per_pair):
+            cols = frames[kf[i] : kf[i + 1] + 1, offsets[j] : offsets[j + 1]]
+            np.testing.assert_array_equal(cols, interpolate(pair.z0[j], pair.zq[j], q, **kw))
