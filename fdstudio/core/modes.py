@@ -23,7 +23,7 @@ class ModeSpec:
         the user never sees).
     params : the names of the ``MorphSettings`` fields that this mode reads beyond the
         law (``"order"``, ``"alpha"``, ``"nu"``, ``"phases"``, ``"phase_modes"``,
-        ``"phase_laws"``, ``"synthesis"``); the GUI enables only these.
+        ``"phase_laws"``, ``"synthesis"``, ``"vary_nu"``); the GUI enables only these.
     casting_phase : whether the mode may run one phase of casting.
     """
 
@@ -64,7 +64,7 @@ MODE_TABLE: tuple[ModeSpec, ...] = (
         "Auto: tries linear, HFS both ways, casting at several ν and phase lengths, polar, "
         "and a few start vertices, and keeps the sequence with the fewest self-crossing "
         "frames (then the truest area, then the most even steps).",
-        (), False,
+        ("vary_nu",), False,
     ),
 )
 

@@ -24,7 +24,10 @@ class MorphSettings:
 
     ``phases`` None means the Fig. 3 proportion (see :func:`default_phases`);
     ``phase_laws`` None means every phase uses ``law``; ``common_n`` None means the
-    larger vertex count of the two shapes.
+    larger vertex count of the two shapes. ``vary_nu`` (mode ``"auto"`` only) lets auto
+    go past its fixed candidates with a cut-off varying along the sequence
+    (:func:`fdstudio.core.auto.choose`); a file without it (written before it existed)
+    reads as False.
     """
 
     mode: str = "hfs"
@@ -42,6 +45,7 @@ class MorphSettings:
     common_n: int | None = None
     resample_method: str = "arclength"
     align: bool = True
+    vary_nu: bool = False
 
     def __post_init__(self) -> None:
         self.validate()
@@ -96,6 +100,12 @@ class MorphSettings:
             bad("the common N must be a whole number >= 3")
         if self.resample_method not in _RESAMPLE:
             bad(f"unknown resampling method {self.resample_method!r}")
+        if not isinstance(self.vary_nu, bool):
+            bad("vary_nu must be true or false")
+        if self.vary_nu and "vary_nu" not in mode_spec(self.mode).params:
+            able = " or ".join(repr(m) for m in MODES if "vary_nu" in mode_spec(m).params)
+            bad(f"a varying cut-off (vary_nu) is chosen by mode {able}; it does not apply "
+                f"to mode {self.mode!r}")
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 
@@ -127,10 +137,20 @@ class MorphSettings:
             opts["phase_modes"] = self.phase_modes
         if "phase_laws" in params and self.phase_laws is not None:
             opts["phase_laws"] = self.phase_laws
+        if "vary_nu" in params:
+            opts["vary_nu"] = self.vary_nu
         return opts
 
     def replace(self, **changes) -> MorphSettings:
-        """A copy with ``changes`` (validated)."""
+        """A copy with ``changes`` (validated).
+
+        Changing ``mode`` to one that does not read ``vary_nu`` turns it off unless
+        ``changes`` sets it: leaving auto (a combo in the GUI) must not fail on a field
+        that only auto reads.
+        """
+        mode = changes.get("mode", self.mode)
+        if "vary_nu" not in changes and mode in MODES and "vary_nu" not in mode_spec(mode).params:
+            changes["vary_nu"] = False
         return replace(self, **changes)
 
     # -- files ------------------------------------------------------------------
@@ -166,8 +186,8 @@ class MorphSettings:
                 if isinstance(value, bool) or not isinstance(value, int | float):
                     raise SettingsError("ratio must be a number")
                 value = float(value)
-            elif key == "align" and not isinstance(value, bool):
-                raise SettingsError("align must be true or false")
+            elif key in ("align", "vary_nu") and not isinstance(value, bool):
+                raise SettingsError(f"{key} must be true or false")
             kw[key] = value
         try:
             return cls(**kw)
