@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import lru_cache
+from itertools import accumulate
 
 import numpy as np
 import scipy.fft as sfft
@@ -51,11 +52,36 @@ _BLOCK_BYTES = 1 << 22
 def hfs_frames(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np.ndarray,
                s: np.ndarray, st: np.ndarray, order: str = "high-first",
                alpha: str = "complex") -> np.ndarray:
-    """HFS frames of every contour pair (MATH.md §7, §9), the plans of all pairs at once.
+    """HFS frames of every contour pair (MATH.md §7, §9), the plans of many pairs at once.
 
     ``z0s[j]``, ``zqs[j]``: pair j's matched contours, laid out by ``offsets``; ``s`` the
     progress s(q) and ``st`` the translation's (``s`` itself, or uniform). Returns
     (F, N_total), frames 0 and Q not yet replaced by the exact ends.
+
+    The plans of every pair are made at once (:func:`_plan_runs`), then the frames are
+    written by row blocks (:func:`_write_runs`).
+    """
+    o = np.asarray(offsets, dtype=np.int64)
+    ns = np.diff(o)
+    f, total_n = s.size, int(o[-1])
+    plan = _plan_runs(z0s, zqs, o, s, st, order, alpha)
+    block = max(1, _BLOCK_BYTES // (16 * total_n))
+    # each product stays under OpenBLAS's one-thread size (interpolate._BLAS_SERIAL_MNK)
+    block = min(block, max(1, _BLAS_SERIAL_MNK // (10 * int(ns.max()))))
+    out = np.empty((f, total_n), dtype=complex)
+    _write_runs(out, o[:-1], block, *plan)
+    return out
+
+
+def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np.ndarray,
+               s: np.ndarray, st: np.ndarray, order: str = "high-first",
+               alpha: str = "complex"):
+    """The runs of HFS frames of contour pairs (MATH.md §7, §9), the plans of all at once.
+
+    ``z0s[j]``, ``zqs[j]``: pair j's matched contours, laid out by ``offsets``; ``s`` the
+    progress s(q) and ``st`` the translation's. (MATH.md §7, §9), the plans of all pairs at once.
+
+    Returns what :func:`_write_runs` needs.
 
     The plan is :func:`fdstudio.core.interpolate.interpolate`'s, step for step: ``m_q``
     components of the order substituted whole, the next partial with λ, so a frame of a
@@ -135,46 +161,80 @@ def hfs_frames(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     a0_all, aq_all = c0[:total_n] * scale, cq[:total_n] * scale
     a0_all[o[:-1]] = 0.0
     aq_all[o[:-1]] = 0.0
-    plans = []
-    for j, n in enumerate(ns):
-        r0, r1 = rstart[j], rstart[j + 1]
-        states = st_all[st_start[j] : st_start[j + 1]]
-        spec = np.where(_rank(n, low)[None, :] < states[:, None], aq_all[None, o[j] : o[j + 1]],
-                        a0_all[None, o[j] : o[j + 1]])
-        shapes = sfft.ifft(spec, axis=-1, overwrite_x=True)
-        u = int(r1 - r0)
-        basis = np.empty((u, 5, n), dtype=complex)
-        basis[:, 0] = shapes[:u]
-        np.subtract(shapes[nxt_row[r0:r1]], shapes[:u], out=basis[:, 1])
-        np.multiply(basis[:, 1], 1j, out=basis[:, 2])
-        basis[:, 3] = 1.0
-        basis[:, 4] = 1j
-        plans.append((basis.view(float), coef[j], np.append(run_q[r0:r1], f)))
-    return _write_plans(plans, o, f)
+    # B_m of every pair, one inverse FFT per distinct N (pocketfft keeps 16 plans: with
+    # more distinct N than that, a plan a call is rebuilt, 0.1-0.4 ms for a prime N; the
+    # groups run in the reverse order of the forward pass so the last plans built are hit)
+    basis_of: list[np.ndarray] = [np.empty(0)] * npairs
+    run_base = np.zeros(npairs, dtype=np.int64)  # first run of pair j in its group's basis
+    # B_m of every pair, one inverse FFT per distinct N, in the reverse order of the
+    # forward pass (pocketfft keeps the last plans it built)
+    for n in reversed(list(by_n)):
+        js = by_n[n]
+        rank = _rank(n, low)
+        specs = [np.where(rank[None, :] < st_all[st_start[j] : st_start[j + 1], None],
+                          aq_all[None, o[j] : o[j + 1]], a0_all[None, o[j] : o[j + 1]])
+                 for j in js]
+        shapes = sfft.ifft(specs[0] if len(js) == 1 else np.concatenate(specs), axis=-1,
+                           overwrite_x=True)
+        # each run: its B_m (the pair's first u states) and B_{m+1} (nxt_row)
+        if len(js) == 1:
+            j = js[0]
+            u = int(rstart[j + 1] - rstart[j])
+            basis_of[j] = _basis(shapes, slice(0, u), nxt_row[rstart[j] : rstart[j + 1]], u)
+            continue
+        first = [0, *accumulate(int(st_start[j + 1] - st_start[j]) for j in js)]
+        us = [int(rstart[j + 1] - rstart[j]) for j in js]
+        b_idx = np.concatenate([first[t] + np.arange(us[t]) for t in range(len(js))])
+        n_idx = np.concatenate([first[t] + nxt_row[rstart[j] : rstart[j + 1]]
+                                for t, j in enumerate(js)])
+        flat = _basis(shapes, b_idx, n_idx, b_idx.size)
+        for j, ub in zip(js, accumulate(us, initial=0), strict=False):
+            basis_of[j] = flat
+            run_base[j] = ub
+    return basis_of, run_base, coef, run_row, run_q, rstart
 
 
-def _write_plans(plans, o: np.ndarray, f: int) -> np.ndarray:
-    """Frames (F, N_total) from each pair's ``coef[run] @ basis[run]``, by row blocks."""
-    total_n = int(o[-1])
-    ns = np.diff(o)
-    npairs = len(plans)
-    out = np.empty((f, total_n), dtype=complex)
+def _basis(shapes: np.ndarray, b_idx, n_idx, u: int) -> np.ndarray:
+    """The (x, y) view of ``[B_m, D_m, iD_m, 1, i]`` of u runs: ``shapes[b_idx]`` and the
+    difference to ``shapes[n_idx]`` (interpolate's basis, the same operations)."""
+    basis = np.empty((u, 5, shapes.shape[1]), dtype=complex)
+    basis[:, 0] = shapes[b_idx]
+    np.subtract(shapes[n_idx], basis[:, 0], out=basis[:, 1])
+    np.multiply(basis[:, 1], 1j, out=basis[:, 2])
+    basis[:, 3] = 1.0
+    basis[:, 4] = 1j
+    return basis.view(float)
+
+
+def _write_runs(out: np.ndarray, cols0: np.ndarray, block: int, basis_of, run_base, coef,
+                run_row, run_q, rstart) -> None:
+    """Write ``coef[rows] @ basis[run]`` of every run into ``out``, by row blocks.
+
+    Pair j's columns start at ``cols0[j]``. The output is written a block of rows at a
+    time (a block stays in cache while every pair writes its columns, instead of each pair
+    streaming its columns through the whole array: measured 3x slower on 50 contours),
+    each run cut at the block edges; the cuts are computed at once and the products made
+    in one flat loop (a product costs ~3 µs of call overhead, about its arithmetic here).
+    The block size is also what OpenBLAS's rounding sees, so it is the same for every
+    chunk of pairs: the frames do not depend on how the pairs were planned.
+    """
+    f = out.shape[0]
     flat = out.view(float)
-    block = max(1, _BLOCK_BYTES // (16 * total_n))
-    # each product stays under OpenBLAS's one-thread size (interpolate._BLAS_SERIAL_MNK)
-    block = min(block, max(1, _BLAS_SERIAL_MNK // (10 * int(ns.max()))))
-    pos = [0] * npairs  # the run each pair is in
-    for r0 in range(0, f, block):
-        r1 = min(r0 + block, f)
-        for j, (basis, cf, cuts) in enumerate(plans):
-            cols = flat[:, 2 * o[j] : 2 * o[j + 1]]
-            u = pos[j]
-            a = r0
-            while a < r1:
-                while cuts[u + 1] <= a:
-                    u += 1
-                b = min(r1, int(cuts[u + 1]))
-                np.matmul(cf[a:b], basis[u], out=cols[a:b])
-                a = b
-            pos[j] = u
-    return out
+    ns = np.array([b.shape[-1] // 2 for b in basis_of])
+    ends = np.empty(run_q.size, dtype=np.int64)
+    ends[:-1] = run_q[1:]
+    ends[rstart[1:] - 1] = f  # the last run of each pair ends at the last frame
+    # cut each run at the block edges: piece k of a run lies in block first + k
+    first = run_q // block
+    pieces = (ends - 1) // block - first + 1
+    which = np.repeat(np.arange(run_q.size), pieces)
+    blk = first[which] + np.arange(which.size) - np.repeat(np.cumsum(pieces) - pieces, pieces)
+    rows_a = np.maximum(run_q[which], blk * block)
+    rows_b = np.minimum(ends[which], (blk + 1) * block)
+    pair = run_row[which]
+    order = np.lexsort((rows_a, pair, blk))  # block by block, pair by pair
+    run = which - rstart[pair] + run_base[pair]
+    cols = [flat[:, 2 * int(c) : 2 * (int(c) + int(n))] for c, n in zip(cols0, ns, strict=True)]
+    for j, u, a, b in zip(pair[order].tolist(), run[order].tolist(), rows_a[order].tolist(),
+                          rows_b[order].tolist(), strict=True):
+        np.matmul(coef[j, a:b], basis_of[j][u], out=cols[j][a:b])
