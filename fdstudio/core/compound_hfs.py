@@ -17,7 +17,7 @@ import numpy as np
 import scipy.fft as sfft
 
 from .descriptors import hfs_order
-from .interpolate import _BLAS_SERIAL_MNK
+from .interpolate import _BLAS_SERIAL_MNK, _snap_tolerance
 
 __all__ = ["hfs_frames"]
 
@@ -83,7 +83,8 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
 
     Returns what :func:`_write_runs` needs.
 
-    The plan is :func:`fdstudio.core.interpolate.interpolate`'s, step for step: ``m_q``
+    The plan is :func:`fdstudio.core.interpolate.interpolate`'s, step for step (budgets
+    within rounding of a component boundary snapped onto it, as there): ``m_q``
     components of the order substituted whole, the next partial with λ, so a frame of a
     pair is ``B_m + (1 − α)·(B_{m+1} − B_m) + c_q(0)`` with ``B_m`` the shape of its first m
     substitutions; only the distinct ``B_m`` are transformed, and the frames are written
@@ -115,7 +116,16 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     budget_q = s[None, :] * cum[rows[:, 0], big - 1][:, None]
     m = np.empty((npairs, f), dtype=np.int64)
     for j in range(npairs):
-        m[j] = np.searchsorted(cum[j, : big[j]], budget_q[j], side="right")
+        # interpolate's plan (_hfs_plan) exactly: a budget within rounding of a component
+        # boundary lands on it, so λ is 0 there instead of √ε
+        c = cum[j, : big[j]]
+        bq = budget_q[j]
+        bounds = np.concatenate(([0.0], c))
+        k = np.clip(np.searchsorted(bounds, bq), 1, bounds.size - 1)
+        near = np.where(bq - bounds[k - 1] <= bounds[k] - bq, bounds[k - 1], bounds[k])
+        bq = np.where(np.abs(bq - near) <= _snap_tolerance(c[-1], c.size), near, bq)
+        budget_q[j] = bq
+        m[j] = np.searchsorted(c, bq, side="right")
     part = m < big[:, None]
     mm = np.minimum(m, (big - 1)[:, None])
     prev = np.where(m > 0, cum[rows, np.maximum(m - 1, 0)], 0.0)
