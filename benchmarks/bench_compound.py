@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from fdstudio.core import interpolate, preset  # noqa: E402
+from fdstudio.core import compound_hfs, interpolate, preset, progress  # noqa: E402
 from fdstudio.core.compound import (  # noqa: E402
     Shape,
     interpolate_matched,
@@ -147,8 +147,12 @@ def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str
         x.fill(1.0)
         return x
 
+    def planning():  # the plans, states' inverse FFTs and bases, without the frames
+        s = progress(frames, "linear", 3.0)
+        return compound_hfs._plan_runs(m.z0, m.zq, m.offsets, s, s)
+
     err = float(np.abs(ours() - per_pair()).max())
-    t_ours, t_floor = timed(ours, floor, repeats=_reps(31))
+    t_ours, t_floor, t_plan = timed(ours, floor, planning, repeats=_reps(31))
     t_ours2, t_pair = timed(ours, per_pair, repeats=_reps(15))
     label = f"HFS {count} contours x {n} vertices, Q={frames}"
     mib = (frames + 1) * total * 16 / 2**20
@@ -156,6 +160,10 @@ def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str
         row(f"{label}: compound vs memory floor (np.empty + fill)", ms(t_ours), ms(t_floor),
             f"{t_ours / t_floor:.2f}x the floor", "<= 3x",
             "yes" if t_ours <= 3 * t_floor else "no", f"{mib:.0f} MiB of output"),
+        row(f"{label}: of which planning (states' inverse FFTs, bases) vs memory floor",
+            ms(t_plan), ms(t_floor), f"{t_plan / t_floor:.2f}x the floor", "report", "",
+            f"{len(set(np.diff(m.offsets).tolist()))} distinct N; writing the frames is the "
+            "rest"),
         row(f"{label}: compound vs core.interpolate per pair + copy", ms(t_ours2), ms(t_pair),
             f"{t_pair / t_ours2:.1f}x faster", "report", "", f"same frames to {err:.1e}"),
     ]
