@@ -270,6 +270,13 @@ _VIDEO = ("imageio_ffmpeg", "MP4 export needs imageio-ffmpeg, which is not insta
           "install the optional extra with `pip install fdstudio[video]` (or export a GIF "
           "or a PNG sequence)")
 
+def _own(module: str) -> tuple[Option, ...]:
+    """A writer module's own options (its ``FORMAT_OPTIONS``) as rows of this table."""
+    mod = importlib.import_module(f"fdstudio.io.{module}")
+    return tuple(Option(o.name, o.type, o.lo, o.hi, o.default, o.help, o.choices)
+                 for o in mod.FORMAT_OPTIONS)
+
+
 _ROWS: tuple[Format, ...] = (
     Format("png", "PNG sequence", (".png",), "sequence",
            "fdstudio.io.image_sequence:write_png", (*STYLE, *RANGE, PNG_LEVEL),
@@ -293,6 +300,15 @@ _ROWS: tuple[Format, ...] = (
            "fdstudio.io.sheet_render:write_pdf", (*SHEET_STYLE, *RANGE, *SHEET),
            verify="fdstudio.io.sheet_render:verify_pdf", max_frames=MAX_SHEET_CELLS,
            check="fdstudio.io.sheet_render:check"),
+    Format("anim-svg", "animated SVG (SMIL)", (".anim.svg",), "file",
+           "fdstudio.io.anim_svg:write_job", (*STYLE, *RANGE, FPS, *_own("anim_svg")),
+           help="one SVG whose path data is animated; plays in a browser with no script"),
+    Format("lottie", "Lottie animation", (".lottie.json",), "file",
+           "fdstudio.io.lottie:write_job", (*STYLE, *RANGE, FPS, *_own("lottie")),
+           help="a Lottie file (lottie-web, After Effects' Bodymovin, Android/iOS players)"),
+    Format("sprites", "sprite sheet + atlas", (".sprites.png",), "file",
+           "fdstudio.io.sprites:write_job", (*STYLE, *RANGE, FPS, *_own("sprites")),
+           help="OUT.sprites.png and a TexturePacker-style OUT.sprites.json atlas"),
     Format("npz", "vertex data, NumPy .npz", (".npz",), "data",
            "fdstudio.io.vertex_data:write_npz", RANGE,
            help="frames, descriptors, k and how they were made"),
