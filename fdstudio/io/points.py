@@ -54,6 +54,7 @@ __all__ = [
     "MAX_NPZ_UNPACKED",
     "MAX_LINE_CHARS",
     "MAX_JSON_ARRAYS",
+    "MAX_NPZ_MEMBERS",
     "InputError",
     "read_points",
     "read_csv_points",
@@ -73,6 +74,9 @@ MAX_FILE_BYTES = 64 * 1024 * 1024
 #: Largest total size the arrays of an ``.npz`` may unpack to (a compressed archive
 #: under 64 MiB could otherwise expand to gigabytes).
 MAX_NPZ_UNPACKED = 256 * 1024 * 1024
+
+#: Most members an ``.npz`` may have (ours have frames, descriptors, k and meta).
+MAX_NPZ_MEMBERS = 64
 
 #: Longest line of a CSV or whitespace-separated file: a row of a few numbers (or a
 #: header) is far shorter.
@@ -427,6 +431,12 @@ def read_json_points(
 
 def _load_npz(path: PathLike) -> dict[str, np.ndarray]:
     data = _read_bytes(path)
+    # an FD Studio .npz has four members; zipfile would build an object for each of a
+    # hostile archive's hundreds of thousands (200,000 empty members: 300 MB, 3.5 s)
+    members = data.count(b"PK\x01\x02")  # central-directory entries, counted in C
+    if members > MAX_NPZ_MEMBERS:
+        raise _fail(path, f"is an archive of {members:,} members; an .npz frames file has "
+                          f"at most {MAX_NPZ_MEMBERS}")
     try:
         with zipfile.ZipFile(io.BytesIO(data)) as zf:
             unpacked = sum(info.file_size for info in zf.infolist())

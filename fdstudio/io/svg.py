@@ -99,8 +99,9 @@ def _local(tag: str) -> str:
     return tag.rsplit("}", 1)[-1] if isinstance(tag, str) else ""
 
 
-def _check_structure(root: ET.Element, where: str) -> None:
-    """Count the elements after ``<use>`` expansion; refuse cycles, bombs and depth."""
+def _check_structure(root: ET.Element, where: str) -> int:
+    """Count the elements after ``<use>`` expansion; refuse cycles, bombs, depth and more
+    shapes than outlines are offered. Returns the shape count after expansion."""
     if _local(root.tag) != "svg":
         raise SvgError(f"{where}: not an SVG file (the root element is <{_local(root.tag)}>)")
     if root.tag not in ("svg", _SVG_ROOT):
@@ -112,11 +113,13 @@ def _check_structure(root: ET.Element, where: str) -> None:
         i = el.get("id")
         if i is not None:
             by_id.setdefault(i, el)
-    memo: dict[int, int] = {}
+    memo: dict[int, tuple[int, int]] = {}
     active: set[int] = set()
     cap = limits.MAX_SVG_ELEMENTS
+    shape_cap = limits.MAX_SVG_OUTLINES
 
-    def size(el: ET.Element, depth: int) -> int:
+    def size(el: ET.Element, depth: int) -> tuple[int, int]:
+        """(elements, shape elements) under ``el`` once every <use> is inlined."""
         if depth > limits.MAX_SVG_DEPTH:
             raise SvgError(f"{where}: elements are nested too deeply (more than "
                            f"{limits.MAX_SVG_DEPTH} levels, <use> included)")
@@ -126,24 +129,32 @@ def _check_structure(root: ET.Element, where: str) -> None:
         if key in active:
             raise SvgError(f"{where}: a <use> element refers to itself (a reference cycle)")
         active.add(key)
-        total = 1
+        total, shapes = 1, int(_local(el.tag) in _SHAPES)
         for child in el:
-            total += size(child, depth + 1)
+            t, n = size(child, depth + 1)
+            total += t
+            shapes += n
             if total > cap:
                 break
         if _local(el.tag) == "use":
             href = el.get("href") or el.get(_XLINK_HREF) or ""
             target = by_id.get(href[1:]) if href.startswith("#") else None
             if target is not None:
-                total += size(target, depth + 1)
+                t, n = size(target, depth + 1)
+                total += t
+                shapes += n
         active.discard(key)
         if total > cap:
             raise SvgError(f"{where}: too many elements once <use> references are expanded "
                            f"(more than {cap:,})")
-        memo[key] = total
-        return total
+        if shapes > shape_cap:
+            # svgelements would build every one (49,000 <use>d circles: 1 GB, 10 s)
+            raise SvgError(f"{where}: too many shapes (more than {shape_cap:,}, <use> "
+                           "references expanded)")
+        memo[key] = (total, shapes)
+        return total, shapes
 
-    size(root, 0)
+    return size(root, 0)[1]
 
 
 _NUMBER_RE = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
@@ -161,7 +172,7 @@ def _count(pattern: re.Pattern[str], text: str) -> int:
 
 def _check_costs(root: ET.Element, where: str) -> int:
     """Refuse what would make svgelements slow, before it sees the file; return the
-    number of outlines the file may hold (for the dense-sampling share).
+    number of subpaths beyond each path's first (for the dense-sampling share).
 
     Counted on the raw attribute text (linear regular expressions): transform lengths,
     CSS size, and path segments — a lower bound per ``d``: each drawing command is at
@@ -209,15 +220,13 @@ def _check_costs(root: ET.Element, where: str) -> int:
         if transforms > limits.MAX_SVG_TRANSFORM_TOTAL:
             raise SvgError(f"{where}: too much transform text (more than "
                            f"{limits.MAX_SVG_TRANSFORM_TOTAL:,} characters in all)")
-        if tag in _SHAPES:
-            outlines += 1
         d = el.get("d") if tag == "path" else None
         if d:
             draws = _count(_DRAW_RE, d)
             if draws <= cap:  # the number count only matters when the letters are few
                 draws = max(draws, _count(_NUMBER_RE, d) // 7)
             segments += draws
-            outlines += _count(_MOVE_RE, d)
+            outlines += max(_count(_MOVE_RE, d) - 1, 0)  # subpaths beyond the first
             if segments > cap:
                 raise SvgError(f"{where}: too many path segments (more than {cap:,})")
     if css > limits.MAX_SVG_CSS_CHARS:
@@ -257,8 +266,7 @@ def _parse(data: bytes, where: str):
         root = ET.fromstring(data)
     except ET.ParseError as exc:
         raise SvgError(f"{where}: not a well-formed XML file ({one_line(exc)})") from None
-    _check_structure(root, where)
-    shapes = _check_costs(root, where)
+    shapes = _check_structure(root, where) + _check_costs(root, where)
     if _normalise_points(root, where):
         data = ET.tostring(root, encoding="utf-8")
     try:

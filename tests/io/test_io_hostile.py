@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -424,6 +425,13 @@ SVG_COSTS = {
                                     "too many path segments"),
     "commands spread over paths": (_svg("".join(f'<path d="M0 0{" L1 1" * 1000}"/>'
                                                 for _ in range(120))), "too many path segments"),
+    "49,000 <use>d circles": (
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">'
+        '<defs><circle id="c" r="1"/></defs>'
+        + "".join(f'<use xlink:href="#c" x="{3 * i}"/>' for i in range(49_000)) + "</svg>",
+        "too many shapes (more than 10,000, <use> references expanded)"),
+    "20,000 circles": (_svg("".join(f'<circle cx="{3 * i}" r="1"/>' for i in range(20_000))),
+                       "too many shapes"),
     "a million polygon points": (_svg('<polygon points="' + "1,2 " * 1_000_000 + '"/>'),
                                  "too many path segments"),
 }
@@ -435,7 +443,7 @@ def test_svg_costs_are_refused_fast(tmp_path, name):
     path = tmp_path / "costly.svg"
     path.write_text(text)
     t0 = time.perf_counter()
-    with pytest.raises(SvgError, match=words.replace("(", r"\(")) as info:
+    with pytest.raises(SvgError, match=re.escape(words)) as info:
         load_shape(str(path), 64)
     assert time.perf_counter() - t0 < 2.0, name  # a hang guard, not a benchmark
     assert "\n" not in str(info.value) and str(path) in str(info.value)
@@ -596,3 +604,16 @@ def test_json_floods_refused_before_parsing(tmp_path, name):
     with pytest.raises(ValueError, match=words):
         _load(path)
     assert time.process_time() - t0 < 2.0
+
+
+def test_an_npz_of_many_members_is_refused_before_unzipping(tmp_path):
+    import zipfile
+
+    path = tmp_path / "members.npz"
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_STORED) as zf:
+        for i in range(100_000):
+            zf.writestr(f"{i}.npy", b"")
+    t0 = time.process_time()
+    with pytest.raises(InputError, match="an archive of 100,000 members"):
+        load_shape(str(path), 64)
+    assert time.process_time() - t0 < 1.0
