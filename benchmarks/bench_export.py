@@ -2,8 +2,9 @@
 
 Issue 5 §4: frames per second of ``fdstudio.io.export.export_frames`` (QPainter,
 antialiased, fill + outline, one fixed view; each frame drawn on the calling thread and
-written by Qt's PNG writer, libpng at zlib level 1, in a pool of threads while the next
-frames are drawn) against a plain matplotlib loop on the same frames (Agg backend,
+encoded by ``frame_render.png_encode`` — PNG's Up filter and zlib level 1, run-length —
+in a pool of threads while the next frames are drawn; ``bench_png_sequence.py`` compares
+it with Qt's libpng writer) against a plain matplotlib loop on the same frames (Agg backend,
 1024×1024 pixels, the same fixed view, fill and outline), in two forms: one figure with
 fixed limits reused (``ax.fill``, ``fig.savefig``, remove the patch, per frame) and a new
 figure per frame (``plt.close`` after); the baseline is whichever is faster. Target: at
@@ -43,7 +44,7 @@ def _frames(n: int, count: int) -> np.ndarray:
 def _ours(frames: np.ndarray, folder: Path) -> tuple[float, float]:
     """(wall seconds, CPU seconds) of one PNG-sequence export into ``folder``."""
     from fdstudio.io.export import ExportOptions, export_frames
-    from fdstudio.io.render import Style
+    from fdstudio.io.frame_render import Style
 
     style = Style(width=SIZE, height=SIZE, margin=24, stroke_width=2.0, stroke="#1b1b1b",
                   fill="#f0a860", background="#ffffff")
@@ -57,7 +58,7 @@ def _pillow_write_png(img, target, alpha=True, level=1) -> None:
     """``render.write_png`` done by Pillow instead of Qt (for the comparison row)."""
     from PIL import Image
 
-    from fdstudio.io import render
+    from fdstudio.io import frame_render as render
 
     view, owner = render.qimage_pixels(img, alpha)
     Image.fromarray(view).save(target, format="PNG", compress_level=level)
@@ -65,7 +66,7 @@ def _pillow_write_png(img, target, alpha=True, level=1) -> None:
 
 
 def _ours_with_pillow(frames: np.ndarray, folder: Path) -> tuple[float, float]:
-    from fdstudio.io import render
+    from fdstudio.io import frame_render as render
 
     saved = render.write_png
     render.write_png = _pillow_write_png
@@ -177,7 +178,7 @@ def run() -> list[dict]:
         fps_reused = count / statistics.median(mpl)
         fps_naive = count / statistics.median(naive)
         fps_mpl = max(fps_reused, fps_naive)
-        writers = {"qt": "Qt QImageWriter (libpng), level 1 — shipped",
+        writers = {"qt": "png_encode (Up filter, zlib RLE), level 1 — shipped",
                    "pillow": "Pillow, compress_level=1 — comparison"}
         for key, times in runs.items():
             wall = statistics.median(t for t, _ in times)

@@ -44,7 +44,7 @@ def _build(n: int):
 
     from fdstudio import core
     from fdstudio.model import Document
-    from fdstudio.ui.curve_editor import CurveEditor
+    from fdstudio.ui.curve import CurveEditor
 
     pg.setConfigOptions(mouseRateLimit=0)
     doc = Document(core.preset(f"circle@{n}"), core.preset(f"heart@{n}"))
@@ -74,7 +74,7 @@ class _PaintCounter:
         counter = self
 
         class Filter(QObject):
-            def eventFilter(self, obj, ev):  # noqa: N802 - Qt's name
+            def eventFilter(self, obj, ev):
                 if ev.type() == QEvent.Type.Paint:
                     counter.count += 1
                 return False

@@ -6,7 +6,7 @@ import os
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
-import pytest  # noqa: E402
+import pytest
 
 
 @pytest.fixture(autouse=True, scope="session")
@@ -19,6 +19,17 @@ def _qt_test_paths():
         return
     QStandardPaths.setTestModeEnabled(True)
     yield
+
+
+@pytest.fixture(autouse=True)
+def _no_remembered_folder():
+    """Each test starts with no "last folder used" (Save As and Export remember one)."""
+    yield
+    try:
+        from PySide6.QtCore import QSettings
+    except ImportError:  # pragma: no cover - core tests without Qt
+        return
+    QSettings("fdstudio", "FD Studio").remove("files/last_folder")
 
 
 @pytest.fixture

@@ -1,9 +1,10 @@
 """Shape interpolation through Fourier descriptors (paper §3, MATH.md §5-9).
 
-Modes: ``"linear"`` (eq. 3-4), ``"hfs"`` (high-frequency substitution, §3.2),
-``"cast"`` (casting through low-passed shapes, §3.3) and ``"polar"`` (beyond the
-paper: amplitude and unwrapped phase of each c(k) interpolated apart — the
-frequency-domain cousin of GSAP MorphSVG's "rotational" type).
+Modes (the rows of :data:`fdstudio.core.modes.MODE_TABLE`): ``"linear"`` (eq. 3-4),
+``"hfs"`` (high-frequency substitution, §3.2), ``"cast"`` (casting through low-passed
+shapes, §3.3), ``"polar"`` (beyond the paper: amplitude and unwrapped phase of each c(k)
+interpolated apart — the frequency-domain cousin of GSAP MorphSVG's "rotational" type)
+and ``"auto"`` (:mod:`fdstudio.core.auto`: the best of a fixed set of settings).
 """
 
 from __future__ import annotations
@@ -14,8 +15,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.fft as sfft
 
-from .descriptors import descriptors, hfs_order, lowpass
-from .laws import progress
+from .curves import Alignment, apply_alignment
+from .descriptors import descriptors, fft_workers, frequencies, hfs_order, lowpass, synthesize
+from .laws import check_ratio, progress
+from .modes import MODE_TABLE, MODES, PHASE_MODES, mode_spec
 
 __all__ = [
     "MODES",
@@ -25,7 +28,6 @@ __all__ = [
     "hfs_frame",
 ]
 
-MODES = ("linear", "hfs", "cast", "polar")
 _TRANSLATIONS = ("law", "uniform")
 _ORDERS = ("high-first", "low-first")
 _ALPHAS = ("complex", "real")
@@ -67,11 +69,24 @@ def _translation_progress(s: np.ndarray, translation: str) -> np.ndarray:
     return np.linspace(0.0, 1.0, s.size)
 
 
+#: A budget B within rounding of a component boundary lands on it (MATH.md §7): λ's
+#: √(λ(1 − λ)) would turn an error of ε into √ε (6e-8 relative) on a component that should
+#: be exactly c_Q(k). "Within rounding" is the error bound of a running sum of the N − 1
+#: D_k (one ulp of D a term), times this margin.
+_SNAP_ULPS = 4.0
+
+
+def _snap_tolerance(total: float, terms: int) -> float:
+    return _SNAP_ULPS * max(int(terms), 1) * np.finfo(float).eps * float(total)
+
+
 def _hfs_plan(c0: np.ndarray, cq: np.ndarray, s: np.ndarray, order: str):
     """For each frame: how many components of the order are substituted whole, and λ.
 
     Returns ``order_idx``, ``m`` (Q+1,) and ``lam`` (Q+1,), with ``lam`` meaningful
-    where ``m < len(order_idx)``.
+    where ``m < len(order_idx)``. A budget within rounding of a boundary is snapped onto
+    it, so λ is then exactly 0 (the next component untouched, the previous ones exactly
+    ``c_Q(k)``).
     """
     n = c0.size
     order_idx = hfs_order(n, low_first=(order == "low-first"))
@@ -79,6 +94,10 @@ def _hfs_plan(c0: np.ndarray, cq: np.ndarray, s: np.ndarray, order: str):
     cum = np.cumsum(d_ord)
     total = cum[-1] if cum.size else 0.0
     budget = s * total
+    bounds = np.concatenate(([0.0], cum))
+    j = np.clip(np.searchsorted(bounds, budget), 1, bounds.size - 1)
+    near = np.where(budget - bounds[j - 1] <= bounds[j] - budget, bounds[j - 1], bounds[j])
+    budget = np.where(np.abs(budget - near) <= _snap_tolerance(total, cum.size), near, budget)
     m = np.searchsorted(cum, budget, side="right")
     mm = np.minimum(m, order_idx.size - 1)
     prev = np.where(m > 0, cum[np.maximum(m - 1, 0)], 0.0)
@@ -101,17 +120,21 @@ def hfs_frame(
     """One HFS spectrum for a cumulative budget B (MATH.md §7), c(0) kept from ``c0``.
 
     Written as the paper states it, one component at a time; the sequence functions
-    use a vectorised equivalent and tests check the two agree.
+    use a vectorised equivalent and tests check the two agree. A budget within rounding
+    (N ulps of D) of a component boundary lands on it: that component is exactly
+    ``c_Q(k)`` and the next exactly ``c_0(k)``.
     """
     c = np.array(c0, dtype=complex)
     left = float(budget)
-    for k in hfs_order(c.size, low_first=(order == "low-first")):
-        dk = abs(c0[k] - cq[k]) ** 2
-        if dk <= left:
+    order_idx = hfs_order(c.size, low_first=(order == "low-first"))
+    d = np.abs(c0[order_idx] - cq[order_idx]) ** 2
+    tol = _snap_tolerance(d.sum(), d.size)
+    for k, dk in zip(order_idx, d, strict=True):
+        if dk <= left + tol:
             c[k] = cq[k]
             left -= dk
         else:
-            lam = left / dk
+            lam = left / dk if left > tol else 0.0
             a = _alpha(np.array([lam]), alpha)[0]
             c[k] = a * c0[k] + (1 - a) * cq[k]
             break
@@ -164,7 +187,7 @@ def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     groups = np.unique(np.concatenate((m, m_next)))
     if 2 * groups.size > frames:
         spec = _hfs_spectra(c0, cq, s, ph, scale=n)
-        return sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+        return sfft.ifft(spec, axis=-1, overwrite_x=True, workers=fft_workers(spec.size))
     rank = np.full(n, n + 1, dtype=np.int64)
     rank[order_idx] = np.arange(big)
     spec = np.where(rank[None, :] < groups[:, None], (cq * n)[None, :], (c0 * n)[None, :])
@@ -234,8 +257,22 @@ def _hfs_incremental(c0, cq, z0, s, ph: _Phase) -> np.ndarray:
     return out
 
 
+#: Polar mode: a component below POLAR_TAU·max_k≠0 |c(k)| at one end has no phase of its
+#: own (MATH.md §13); rounding noise there (1e-17 after translating by 1e-15) would
+#: otherwise set the direction it spins in.
+POLAR_TAU = 1e-9
+
+
+def _negligible(a: np.ndarray) -> np.ndarray:
+    top = float(a[1:].max()) if a.size > 1 else 0.0
+    small = a <= POLAR_TAU * top
+    small[0] = False  # c(0) is position, interpolated apart
+    return small
+
+
 def _polar_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     a0, aq = np.abs(c0), np.abs(cq)
+    small0, smallq = _negligible(a0), _negligible(aq)
     th0 = np.angle(c0)
     # phase turn per k, unwrapped about the shapes' overall rotation so that a rigid
     # rotation turns every component by the same angle (no half the spectrum going
@@ -245,9 +282,10 @@ def _polar_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     phi = float(np.angle(weight.sum())) if weight.size else 0.0
     raw = np.angle(cq * np.conj(c0))
     turn = phi + np.angle(np.exp(1j * (raw - phi)))
-    # where one end is zero the phase is undefined: take the other end's
-    th0 = np.where(a0 > 0, th0, np.angle(cq))
-    turn = np.where((a0 > 0) & (aq > 0), turn, 0.0)
+    # where one end is negligible its phase is noise: take the other end's, and grow or
+    # shrink the component without spinning
+    th0 = np.where(small0, np.angle(cq), th0)
+    turn = np.where(small0 | smallq, 0.0, turn)
     amp = (1 - s)[:, None] * a0[None, :] + s[:, None] * aq[None, :]
     out = (scale * amp) * np.exp(1j * (th0[None, :] + s[:, None] * turn[None, :]))
     st = _translation_progress(s, ph.translation)
@@ -262,13 +300,18 @@ def _linear_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
     return out
 
 
+#: The spectra function of every mode that may run a casting phase (``PHASE_MODES`` of
+#: :mod:`fdstudio.core.modes`); a new such mode adds its function here and its row there.
+_PHASE_SPECTRA = {
+    "linear": _linear_spectra,
+    "hfs": _hfs_spectra,
+    "polar": _polar_spectra,
+}
+
+
 def _phase_spectra(c0, cq, frames, ph: _Phase, scale=1.0) -> np.ndarray:
     s = progress(frames, ph.law, ph.ratio, ph.points)
-    if ph.mode == "hfs":
-        return _hfs_spectra(c0, cq, s, ph, scale)
-    if ph.mode == "polar":
-        return _polar_spectra(c0, cq, s, ph, scale)
-    return _linear_spectra(c0, cq, s, ph, scale)
+    return _PHASE_SPECTRA[ph.mode](c0, cq, s, ph, scale)
 
 
 def _tuple3(value, name, default):
@@ -284,8 +327,66 @@ def _tuple3(value, name, default):
 
 _OPTIONS = {
     "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
-    "phase_modes", "phase_laws", "phase_ratios", "synthesis",
+    "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse", "frame_nu",
+    "vary_nu", "reindex",
 }
+#: What ``mode="auto"`` takes: the law, how c(0) moves, whether it may go past its fixed
+#: candidates (``vary_nu``) and whether it may re-index the end shape (``reindex``); it
+#: chooses everything else.
+AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation", "vary_nu", "reindex"})
+#: The options only ``mode="auto"`` reads.
+_AUTO_ONLY = ("vary_nu", "reindex")
+
+
+def _frame_nu(frames: int, options) -> tuple[np.ndarray, np.ndarray] | None:
+    """(rows, ν of each row) of the ``frame_nu`` option, validated; None when absent."""
+    value = options.get("frame_nu")
+    if value is None:
+        return None
+    try:
+        items = list(value)
+    except TypeError:
+        raise ValueError("frame_nu must be a list of Q + 1 cut-offs (null: untouched)") from None
+    if len(items) != frames + 1:
+        raise ValueError(f"frame_nu needs one entry a frame, Q + 1 = {frames + 1}, got "
+                         f"{len(items)}")
+    if items[0] is not None or items[-1] is not None:
+        raise ValueError("frame_nu must leave the end frames untouched (null first and last)")
+    rows, nus = [], []
+    for q, v in enumerate(items):
+        if v is None:
+            continue
+        if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
+            raise ValueError(f"frame_nu[{q}] must be a number > 0 or null, got {v!r}")
+        if not np.isfinite(v) or v <= 0:
+            raise ValueError(f"frame_nu[{q}] must be a finite number > 0, got {v!r}")
+        rows.append(q)
+        nus.append(float(v))
+    return np.array(rows, dtype=np.int64), np.array(nus)
+
+
+def _frame_nu_weights(n: int, nus: np.ndarray) -> np.ndarray:
+    """exp(−(k² − 1)/(2ν²)) for |k| ≥ 1, 1 at k = 0: c(0) and c(±1) are kept."""
+    k2 = frequencies(n).astype(float) ** 2
+    return np.exp(-np.maximum(k2 - 1.0, 0.0)[None, :] / (2.0 * nus[:, None] ** 2))
+
+
+def _reindex(options) -> Alignment | None:
+    """The end shape's re-indexing asked by ``shift`` / ``reverse`` (None: as given)."""
+    shift = options.get("shift", 0)
+    rev = options.get("reverse", False)
+    if isinstance(shift, bool) or not isinstance(shift, int | np.integer):
+        raise ValueError(f"shift must be a whole number (a start-vertex shift), got {shift!r}")
+    if not isinstance(rev, bool | np.bool_):
+        raise ValueError(f"reverse must be true or false, got {rev!r}")
+    if shift == 0 and not rev:
+        return None
+    return Alignment(int(shift), bool(rev), 0.0)
+
+
+def _check_n(n: int, what: str) -> None:
+    if n < 3:
+        raise ValueError(f"{what} need at least 3 vertices (N >= 3, MATH.md §1), got N = {n}")
 
 
 def _parse(frames, mode, options):
@@ -293,13 +394,24 @@ def _parse(frames, mode, options):
     if unknown:
         raise TypeError(f"unknown option(s): {', '.join(sorted(unknown))}")
     _check_choice("mode", mode, MODES)
+    if mode != "auto":
+        for name in _AUTO_ONLY:
+            if name in options:
+                raise ValueError(f"{name} only applies to mode 'auto', not {mode!r}")
+    if mode == "auto":
+        chosen = set(options) - AUTO_OPTIONS
+        if chosen:
+            raise ValueError(
+                f"mode 'auto' chooses {', '.join(sorted(chosen))} itself; it takes only "
+                f"{', '.join(sorted(AUTO_OPTIONS))}"
+            )
     frames = int(frames)
     if frames < 1:
         raise ValueError("Q (frames) must be at least 1")
     base = _Phase(
         mode=mode,
         law=options.get("law", "uniform"),
-        ratio=float(options.get("ratio", 3.0)),
+        ratio=check_ratio(options.get("ratio", 3.0)),
         points=tuple(map(tuple, options["points"])) if options.get("points") is not None else None,
         translation=options.get("translation", "law"),
         order=options.get("order", "high-first"),
@@ -308,7 +420,14 @@ def _parse(frames, mode, options):
     _check_choice("translation", base.translation, _TRANSLATIONS)
     _check_choice("substitution order", base.order, _ORDERS)
     _check_choice("alpha", base.alpha, _ALPHAS)
-    _check_choice("synthesis", options.get("synthesis", "batched"), _SYNTHESIS)
+    synthesis = options.get("synthesis", "batched")
+    _check_choice("synthesis", synthesis, _SYNTHESIS)
+    if synthesis != "batched" and "synthesis" not in mode_spec(mode).params:
+        able = [m.name for m in MODE_TABLE if "synthesis" in m.params]
+        raise ValueError(
+            f"synthesis={synthesis!r} only applies to mode {' or '.join(map(repr, able))}, "
+            f"not {mode!r}"
+        )
     progress(frames, base.law, base.ratio, base.points)  # validate the law early
     return frames, base
 
@@ -330,8 +449,8 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
     ratios = _tuple3(options.get("phase_ratios"), "phase_ratios", base.ratio)
     phs = []
     for md, lw, r in zip(modes, laws, ratios, strict=True):
-        _check_choice("phase mode", md, ("linear", "hfs", "polar"))
-        ph = _Phase(md, lw, float(r), base.points, base.translation, base.order, base.alpha)
+        _check_choice("phase mode", md, PHASE_MODES)
+        ph = _Phase(md, lw, check_ratio(r), base.points, base.translation, base.order, base.alpha)
         phs.append(ph)
     c0c, cqc = lowpass(c0, nu), lowpass(cq, nu)
     ends = [(c0, c0c), (c0c, cqc), (cqc, cq)]
@@ -344,7 +463,17 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
     cq = np.asarray(cq, dtype=complex)
     if c0.shape != cq.shape or c0.ndim != 1:
         raise ValueError(f"both spectra need the same N, got {c0.shape} and {cq.shape}")
+    _check_n(c0.size, "the spectra")
     frames, base = _parse(frames, mode, options)
+    if mode == "auto":
+        # auto scores polygons: choose on the synthesised shapes, then run its choice here
+        from .auto import choose
+
+        chosen = dict(choose(synthesize(c0), synthesize(cq), frames, **options)[1])
+        return interpolate_descriptors(c0, cq, frames, **chosen)
+    align = _reindex(options)
+    if align is not None:
+        cq = descriptors(apply_alignment(synthesize(cq), align))
     if mode != "cast":
         out = _phase_spectra(c0, cq, frames, base)
     else:
@@ -354,6 +483,9 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
             for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True))
         ]
         out = np.concatenate(parts)
+    soft = _frame_nu(frames, options)
+    if soft is not None:
+        out[soft[0]] *= _frame_nu_weights(out.shape[1], soft[1])
     out[0] = c0
     out[-1] = cq
     return out
@@ -367,7 +499,8 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     z0, zq : complex arrays (N,), the start and end shapes (matched: same N, direction
         and start vertex — see :func:`fdstudio.core.match_pair`).
     frames : Q, the number of steps; the result has Q + 1 frames.
-    mode : ``"linear"`` (eq. 3-4), ``"hfs"`` (§3.2), ``"cast"`` (§3.3), ``"polar"``.
+    mode : ``"linear"`` (eq. 3-4), ``"hfs"`` (§3.2), ``"cast"`` (§3.3), ``"polar"``
+        (MATH.md §13) or ``"auto"`` (see below); :data:`MODES`.
     law, ratio, points : the progress law (MATH.md §4; see :func:`progress`).
     order : HFS substitution order, ``"high-first"`` (the paper) or ``"low-first"``.
     alpha : HFS partial-component factor, ``"complex"`` (the paper's semicircle, the
@@ -378,10 +511,26 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     synthesis : ``"batched"`` (one threaded inverse FFT of all frames, default — it
         measures faster, see benchmarks) or ``"incremental"`` (the paper's §3.4
         update, HFS only).
+    frame_nu : optional list of Q + 1 soft cut-offs, ``None`` (JSON null) for a frame left
+        as it is: frame q's components are multiplied by ``exp(−(k² − 1)/(2ν_q²))`` for
+        ``|k| ≥ 1`` (c(0) and c(±1) kept), smoothing that frame's detail above about
+        ν_q. The end frames must be ``None`` (they stay exact). A cut-off that varies
+        along the sequence, beyond any fixed setting; ``auto`` with ``vary_nu`` uses it.
+    shift, reverse : re-index the end shape first, ``zq' = apply_alignment(zq,
+        Alignment(shift, reverse, 0))`` (``zq`` run backwards when ``reverse``, then its
+        start vertex moved by ``shift``): the same polygon with another correspondence.
+        Default 0 and False, the shapes as given. ``auto`` chooses among these.
+
+    ``mode="auto"`` (:func:`fdstudio.core.auto.choose`) takes only ``law``, ``ratio``,
+    ``points``, ``translation``, ``vary_nu`` and ``reindex``, tries a small fixed set of
+    modes, parameters and start shifts (none with ``reindex=False``: the end shape kept as
+    given, as compound shapes and keyframes do), and returns the best sequence; ``choose``
+    also gives the settings it picked, which passed back here give the same frames exactly.
 
     Returns
     -------
-    z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` exactly.
+    z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` (re-indexed by
+    ``shift`` / ``reverse`` when given) exactly.
     """
     z0 = np.asarray(z0, dtype=complex)
     zq = np.asarray(zq, dtype=complex)
@@ -389,7 +538,15 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         raise ValueError(
             f"both shapes need the same number of vertices, got {z0.shape} and {zq.shape}"
         )
+    _check_n(z0.size, "the shapes")
     frames, base = _parse(frames, mode, options)
+    if mode == "auto":
+        from .auto import choose  # auto calls back into this module
+
+        return choose(z0, zq, frames, **options)[0]
+    align = _reindex(options)
+    if align is not None:
+        zq = apply_alignment(zq, align)
     n = z0.size
     if mode == "linear" and base.translation == "law":
         s = progress(frames, base.law, base.ratio, base.points)
@@ -404,14 +561,15 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
             out = _hfs_vertices(c0, cq, s, base)
         elif mode != "cast":
             spec = _phase_spectra(c0, cq, frames, base, scale=n)
-            out = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+            out = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=fft_workers(spec.size))
         else:
             phases, phs, ends = _cast_plan(c0, cq, frames, base, options)
             out = np.empty((frames + 1, n), dtype=complex)
             row = 0
             for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True)):
                 spec = _phase_spectra(a, b, qn, ph, scale=n)
-                part = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=-1)
+                part = sfft.ifft(spec, axis=-1, overwrite_x=True,
+                                 workers=fft_workers(spec.size))
                 start = 1 if i else 0
                 out[row : row + qn + 1 - start] = part[start:]
                 row += qn + 1 - start
@@ -419,6 +577,12 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
             q1 = phases[0]
             out[q1] = sfft.ifft(ends[1][0] * n)
             out[q1 + phases[1]] = sfft.ifft(ends[1][1] * n)
+    soft = _frame_nu(frames, options)
+    if soft is not None and soft[0].size:
+        rows = soft[0]
+        workers = fft_workers(rows.size * n)
+        spec = sfft.fft(out[rows], axis=-1, workers=workers) * _frame_nu_weights(n, soft[1])
+        out[rows] = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=workers)
     out[0] = z0
     out[-1] = zq
     return out

@@ -23,7 +23,7 @@ class ModeSpec:
         the user never sees).
     params : the names of the ``MorphSettings`` fields that this mode reads beyond the
         law (``"order"``, ``"alpha"``, ``"nu"``, ``"phases"``, ``"phase_modes"``,
-        ``"phase_laws"``, ``"synthesis"``); the GUI enables only these.
+        ``"phase_laws"``, ``"synthesis"``, ``"vary_nu"``); the GUI enables only these.
     casting_phase : whether the mode may run one phase of casting.
     """
 
@@ -58,6 +58,13 @@ MODE_TABLE: tuple[ModeSpec, ...] = (
         "Polar (beyond the paper): each c(k)'s amplitude and phase are interpolated apart, "
         "so rotating shapes turn instead of collapsing.",
         (), True,
+    ),
+    ModeSpec(
+        "auto", "auto",
+        "Auto: tries linear, HFS both ways, casting at several ν and phase lengths, polar, "
+        "and a few start vertices, and keeps the sequence with the fewest self-crossing "
+        "frames (then the truest area, then the most even steps).",
+        ("vary_nu",), False,
     ),
 )
 

@@ -5,8 +5,9 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
-from .interpolate import MODES, default_phases
-from .laws import LAWS, progress
+from .interpolate import default_phases
+from .laws import LAWS, check_ratio, progress
+from .modes import MODES, PHASE_MODES, mode_spec
 
 __all__ = ["MorphSettings", "SettingsError"]
 
@@ -23,7 +24,10 @@ class MorphSettings:
 
     ``phases`` None means the Fig. 3 proportion (see :func:`default_phases`);
     ``phase_laws`` None means every phase uses ``law``; ``common_n`` None means the
-    larger vertex count of the two shapes.
+    larger vertex count of the two shapes. ``vary_nu`` (mode ``"auto"`` only) lets auto
+    go past its fixed candidates with a cut-off varying along the sequence
+    (:func:`fdstudio.core.auto.choose`); a file without it (written before it existed)
+    reads as False.
     """
 
     mode: str = "hfs"
@@ -41,6 +45,7 @@ class MorphSettings:
     common_n: int | None = None
     resample_method: str = "arclength"
     align: bool = True
+    vary_nu: bool = False
 
     def __post_init__(self) -> None:
         self.validate()
@@ -60,6 +65,10 @@ class MorphSettings:
         if self.law not in LAWS:
             bad(f"unknown law {self.law!r}; choose one of {', '.join(LAWS)}")
         try:
+            check_ratio(self.ratio)
+        except ValueError as exc:
+            bad(str(exc))
+        try:
             progress(max(self.frames, 1), self.law, self.ratio, self.law_points)
         except (TypeError, ValueError) as exc:
             bad(str(exc))
@@ -76,10 +85,8 @@ class MorphSettings:
                 bad("Q1, Q2, Q3 must be three whole numbers >= 1")
             if sum(self.phases) != self.frames:
                 bad(f"Q1 + Q2 + Q3 = {sum(self.phases)} must equal Q = {self.frames}")
-        if len(self.phase_modes) != 3 or any(
-            m not in ("linear", "hfs", "polar") for m in self.phase_modes
-        ):
-            bad("each casting phase's mode must be linear, hfs or polar")
+        if len(self.phase_modes) != 3 or any(m not in PHASE_MODES for m in self.phase_modes):
+            bad(f"each casting phase's mode must be one of {', '.join(PHASE_MODES)}")
         if self.phase_laws is not None and (
             len(self.phase_laws) != 3 or any(lw not in LAWS for lw in self.phase_laws)
         ):
@@ -93,8 +100,14 @@ class MorphSettings:
             bad("the common N must be a whole number >= 3")
         if self.resample_method not in _RESAMPLE:
             bad(f"unknown resampling method {self.resample_method!r}")
-        if self.mode == "cast" and self.phases is None and self.frames < 3:
-            bad("casting needs Q >= 3")
+        if not isinstance(self.vary_nu, bool):
+            bad("vary_nu must be true or false")
+        if self.vary_nu and "vary_nu" not in mode_spec(self.mode).params:
+            able = " or ".join(repr(m) for m in MODES if "vary_nu" in mode_spec(m).params)
+            bad(f"a varying cut-off (vary_nu) is chosen by mode {able}; it does not apply "
+                f"to mode {self.mode!r}")
+        if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
+            bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 
     # -- use --------------------------------------------------------------------
     def effective_phases(self) -> tuple[int, int, int]:
@@ -106,20 +119,38 @@ class MorphSettings:
         opts: dict[str, Any] = {
             "law": self.law,
             "ratio": self.ratio,
-            "order": self.order,
-            "alpha": self.alpha,
             "translation": self.translation,
         }
         if self.law_points is not None:
             opts["points"] = self.law_points
-        if self.mode == "cast":
-            opts.update(nu=self.nu, phases=self.effective_phases(), phase_modes=self.phase_modes)
-            if self.phase_laws is not None:
-                opts["phase_laws"] = self.phase_laws
+        # beyond the law, only the options this mode reads (its row of the mode table)
+        params = mode_spec(self.mode).params
+        if "order" in params:
+            opts["order"] = self.order
+        if "alpha" in params:
+            opts["alpha"] = self.alpha
+        if "nu" in params:
+            opts["nu"] = self.nu
+        if "phases" in params:
+            opts["phases"] = self.effective_phases()
+        if "phase_modes" in params:
+            opts["phase_modes"] = self.phase_modes
+        if "phase_laws" in params and self.phase_laws is not None:
+            opts["phase_laws"] = self.phase_laws
+        if "vary_nu" in params:
+            opts["vary_nu"] = self.vary_nu
         return opts
 
     def replace(self, **changes) -> MorphSettings:
-        """A copy with ``changes`` (validated)."""
+        """A copy with ``changes`` (validated).
+
+        Changing ``mode`` to one that does not read ``vary_nu`` turns it off unless
+        ``changes`` sets it: leaving auto (a combo in the GUI) must not fail on a field
+        that only auto reads.
+        """
+        mode = changes.get("mode", self.mode)
+        if "vary_nu" not in changes and mode in MODES and "vary_nu" not in mode_spec(mode).params:
+            changes["vary_nu"] = False
         return replace(self, **changes)
 
     # -- files ------------------------------------------------------------------
@@ -155,8 +186,8 @@ class MorphSettings:
                 if isinstance(value, bool) or not isinstance(value, int | float):
                     raise SettingsError("ratio must be a number")
                 value = float(value)
-            elif key == "align" and not isinstance(value, bool):
-                raise SettingsError("align must be true or false")
+            elif key in ("align", "vary_nu") and not isinstance(value, bool):
+                raise SettingsError(f"{key} must be true or false")
             kw[key] = value
         try:
             return cls(**kw)

@@ -9,6 +9,8 @@ from hypothesis import strategies as st
 
 from fdstudio.core import (
     MODES,
+    Alignment,
+    apply_alignment,
     descriptors,
     interpolate,
     interpolate_descriptors,
@@ -18,6 +20,7 @@ from fdstudio.core import (
     signed_area,
     synthesize,
 )
+from fdstudio.core.auto import choose
 
 SEEDS = st.integers(0, 2**32 - 1)
 CURVE_POINTS = ((0.25, 0.1), (0.6, 0.7))
@@ -44,7 +47,7 @@ def s_of(frames, opts):
 
 
 def test_modes():
-    assert set(MODES) == {"linear", "hfs", "cast", "polar"}
+    assert {"linear", "hfs", "cast", "polar"} <= set(MODES)
 
 
 # --------------------------------------------------------------------------- exact ends
@@ -64,11 +67,19 @@ def test_first_and_last_frames_are_the_key_shapes_exactly(
     seed, n, frames, mode, opts, translation, synthesis
 ):
     z0, zq = random_z(seed, n), random_z(seed + 1, n)
-    out = interpolate(z0, zq, frames, mode, translation=translation, synthesis=synthesis, **opts)
+    # the incremental update is HFS's own
+    synth = {"synthesis": synthesis} if mode == "hfs" else {}
+    out = interpolate(z0, zq, frames, mode, translation=translation, **synth, **opts)
     assert out.shape == (frames + 1, n)
     assert np.array_equal(out[0], z0)
+    if mode == "auto":  # auto may re-index the end shape: the same polygon, another start
+        chosen = choose(z0, zq, frames, translation=translation, **opts)[1]
+        al = Alignment(chosen.get("shift", 0), chosen.get("reverse", False), 0.0)
+        zq = apply_alignment(zq, al)
     assert np.array_equal(out[-1], zq)
     assert np.all(np.isfinite(out))
+    if mode == "auto":
+        return  # auto's descriptor path: tests/core/test_core_auto.py
     c0, cq = descriptors(z0), descriptors(zq)
     spec = interpolate_descriptors(c0, cq, frames, mode, translation=translation, **opts)
     assert np.array_equal(spec[0], c0)
@@ -221,8 +232,8 @@ def test_interpolate_rejects_mismatched_shapes_and_bad_options():
             interpolate(z, z, 5, "hfs", **{name: bad})
 
 
-@pytest.mark.parametrize("mode", ["linear", "hfs", "polar"])
-@pytest.mark.parametrize("synthesis", ["batched", "incremental"])
+@pytest.mark.parametrize(("mode", "synthesis"), [("linear", "batched"), ("hfs", "batched"),
+                                                  ("hfs", "incremental"), ("polar", "batched")])
 def test_a_pure_translation_moves_the_shape_rigidly(mode, synthesis):
     """D = 0 (the same shape elsewhere): every frame is the shape, moved by s(q)·Δ."""
     z0 = preset("heart", 32)
@@ -244,3 +255,85 @@ def test_cast_of_a_pure_translation():
     np.testing.assert_allclose(out[3], cast + move, atol=1e-12)
     s = np.array([0, 0, 0, 1, 1, 1, 1])
     np.testing.assert_allclose(out.mean(axis=1), z0.mean() + s * move, atol=1e-12)
+
+
+# ----------------------------------------------------- polar: negligible components (§13)
+
+
+@st.composite
+def sparse_shape(draw, n):
+    """A shape whose spectrum has exact zeros (as presets and low-passed shapes do)."""
+    rng = np.random.default_rng(draw(SEEDS))
+    c = np.zeros(n, dtype=complex)
+    live = rng.random(n) < draw(st.floats(0.05, 0.6))
+    live[1] = True
+    c[live] = rng.uniform(0.1, 3.0, live.sum()) * np.exp(2j * np.pi * rng.random(live.sum()))
+    c[0] = 2 * (rng.normal() + 1j * rng.normal())
+    return synthesize(c)
+
+
+@settings(max_examples=100, deadline=None)
+@given(data=st.data(), n=st.integers(3, 128), frames=st.integers(1, 20),
+       shift=st.complex_numbers(max_magnitude=1e-15), which=st.sampled_from([0, 1]))
+def test_polar_translation_by_1e15_moves_no_frame(data, n, frames, shift, which):
+    z0, zq = data.draw(sparse_shape(n)), data.draw(sparse_shape(n))
+    base = interpolate(z0, zq, frames, "polar")
+    moved = (interpolate(z0 + shift, zq, frames, "polar") if which == 0
+             else interpolate(z0, zq + shift, frames, "polar"))
+    assert np.abs(moved - base).max() <= 1e-12
+
+
+@pytest.mark.parametrize(("a", "b"), [("circle@64", "star:5@64"), ("heart@64", "circle@64"),
+                                      ("polygon:6@64", "star:5@64")])
+def test_polar_presets_ignore_a_tiny_translation(a, b):
+    z0, zq = preset(a), preset(b)
+    base = interpolate(z0, zq, 10, "polar")
+    assert np.abs(interpolate(z0 + 1e-15, zq, 10, "polar") - base).max() <= 1e-12
+    assert np.abs(interpolate(z0, zq + 1e-15j, 10, "polar") - base).max() <= 1e-12
+
+
+def test_polar_negligible_component_takes_the_other_ends_phase():
+    n = 16
+    c0 = np.zeros(n, dtype=complex)
+    cq = np.zeros(n, dtype=complex)
+    c0[1] = cq[1] = 2.0
+    c0[3] = 1e-12 * np.exp(2.0j)  # below τ·max|c0| = 2e-9: no phase of its own
+    cq[3] = 0.5 * np.exp(-1.0j)
+    c0[5] = 0.4 * np.exp(0.3j)  # and this one shrinks to (near) nothing without spinning
+    cq[5] = 1e-13 * np.exp(-2.5j)
+    seq = interpolate_descriptors(c0, cq, 8, "polar")
+    np.testing.assert_allclose(np.angle(seq[1:, 3]), -1.0, atol=1e-12)
+    np.testing.assert_allclose(np.angle(seq[:-1, 5]), 0.3, atol=1e-12)
+    np.testing.assert_allclose(np.abs(seq[:, 3]),
+                               np.abs(c0[3]) + np.linspace(0, 1, 9) * (0.5 - np.abs(c0[3])))
+
+
+# ------------------------------------------------------------------ refused input (§1, §9)
+
+
+@pytest.mark.parametrize("n", [0, 1, 2])
+@pytest.mark.parametrize("mode", ["linear", "hfs", "cast", "polar"])
+def test_fewer_than_three_vertices_are_refused(n, mode):
+    z = np.exp(2j * np.pi * np.arange(n) / max(n, 1))
+    with pytest.raises(ValueError, match="at least 3 vertices"):
+        interpolate(z, 2 * z, 6, mode)
+    with pytest.raises(ValueError, match="at least 3 vertices"):
+        interpolate_descriptors(z, 2 * z, 6, mode)
+
+
+@given(n=st.integers(3, 40), mode=st.sampled_from(["linear", "hfs", "cast", "polar"]))
+@settings(max_examples=30, deadline=None)
+def test_three_vertices_and_more_are_accepted(n, mode):
+    z = np.exp(2j * np.pi * np.arange(n) / n)
+    out = interpolate(z, 2 * z + 1, 6, mode)
+    assert out.shape == (7, n) and np.array_equal(out[-1], 2 * z + 1)
+
+
+@pytest.mark.parametrize("mode", ["linear", "cast", "polar"])
+def test_incremental_synthesis_is_hfs_only(mode):
+    z = preset("circle@16")
+    with pytest.raises(ValueError, match="only applies to mode 'hfs'"):
+        interpolate(z, 2 * z, 6, mode, synthesis="incremental")
+    # the default is accepted everywhere
+    assert interpolate(z, 2 * z, 6, mode, synthesis="batched").shape == (7, 16)
+    assert interpolate(z, 2 * z, 6, "hfs", synthesis="incremental").shape == (7, 16)

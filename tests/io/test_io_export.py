@@ -19,10 +19,11 @@ from PIL import Image
 from PySide6.QtGui import QImage
 
 from fdstudio import core
-from fdstudio.io import contact_sheet, render
 from fdstudio.io import export as ex
+from fdstudio.io import frame_render as render
+from fdstudio.io import sheet_render as contact_sheet
+from fdstudio.io.frame_render import Style
 from fdstudio.io.points import read_frames
-from fdstudio.io.render import Style
 
 W, H = 200, 160
 FILL = (255, 136, 0)
@@ -276,7 +277,7 @@ def test_vertex_data(tmp_path, ext):
 @pytest.mark.parametrize("fmt", ["pair-npz", "pair-json"])
 def test_matched_pair(tmp_path, fmt):
     a, b = core.match_pair(core.preset("star:5"), core.preset("heart@80"))
-    ending = ex.FORMATS[fmt][1]
+    ending = ex.FORMATS[fmt].suffix
     out = ex.export_pair(a, b, tmp_path / f"p{ending}", meta={"settings": {"mode": "hfs"}})
     back = read_frames(out[0])
     np.testing.assert_allclose(back, np.stack((a, b)), atol=1e-12)
@@ -472,7 +473,7 @@ def test_png_level_sets_the_size():
 
 def test_png_write_error_is_an_oserror(tmp_path):
     img = render.FrameRenderer(style()).render(core.circle(64))
-    with pytest.raises(OSError, match="cannot write"):
+    with pytest.raises(OSError, match="No such file"):
         render.write_png(img, tmp_path / "no" / "such" / "folder.png")
 
 
@@ -537,3 +538,49 @@ def test_thinning_keeps_small_loops():
     z = np.exp(1j * t) + 0.02 * np.exp(-20j * t)  # twenty tiny wiggles
     pts = render.Mapping.fit(render.fit_view(z), 0, 0, 800, 800, 10).points(z)
     assert _deviation(pts, render.thin_points(pts)) <= 0.16 + 1e-9
+
+
+@pytest.mark.parametrize("background, fill", [("#ffffff", "#ff8800"), (None, "#ff880080"),
+                                              ("#00000000", None), ("#123456", "#abcdef")])
+@pytest.mark.parametrize("n", [256, 4096])
+def test_png_encoder_gives_the_same_pixels_as_qts(background, fill, n, deflate):
+    # the fast encoder (Up filter + zlib RLE) against Qt's libpng writer: identical images
+    z = core.interpolate(*core.match_pair(core.preset(f"star:5@{n}"), core.preset("heart")),
+                         4, "hfs")
+    st = style(width=300, height=220, background=background, fill=fill)
+    renderer = render.FrameRenderer(st, render.fit_view(z))
+    for q in range(z.shape[0]):
+        img = renderer.render(z[q])
+        ours = Image.open(io.BytesIO(render.png_from_qimage(img, renderer.transparent)))
+        qts = Image.open(io.BytesIO(render.png_from_qimage_qt(img, renderer.transparent)))
+        assert ours.mode == qts.mode == ("RGBA" if renderer.transparent else "RGB")
+        np.testing.assert_array_equal(np.asarray(ours), np.asarray(qts))
+
+
+@pytest.fixture(params=["zlib", "zlib_ng"])
+def deflate(request, monkeypatch):
+    """Both deflaters png_encode may use: the standard zlib and, if installed, zlib-ng."""
+    import zlib
+
+    if request.param == "zlib_ng":
+        mod = pytest.importorskip("zlib_ng.zlib_ng")
+    else:
+        mod = zlib
+    monkeypatch.setattr(render, "_deflate", mod)
+    return mod
+
+
+@pytest.mark.parametrize("shape", [(1, 1, 3), (1, 7, 4), (5, 1, 3), (64, 33, 4)])
+@pytest.mark.parametrize("level", [0, 1, 9])
+def test_png_encode_round_trips(shape, level, deflate):
+    rng = np.random.default_rng(sum(shape) + level)
+    pixels = rng.integers(0, 256, shape, dtype=np.uint8)
+    back = np.asarray(Image.open(io.BytesIO(render.png_encode(pixels, level))))
+    np.testing.assert_array_equal(back.reshape(shape), pixels)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((4, 4), np.uint8), np.zeros((4, 4, 2), np.uint8),
+                                 np.zeros((4, 4, 3), np.float32), np.zeros((0, 4, 3), np.uint8)])
+def test_png_encode_refuses_other_arrays(bad):
+    with pytest.raises(ValueError):
+        render.png_encode(bad)

@@ -9,11 +9,12 @@ from PySide6.QtCore import Qt
 
 from fdstudio import core
 from fdstudio.model import SetSettingsCommand
+from fdstudio.model.frames import frame_store
 from fdstudio.ui.overlays.onion import OnionSkinOverlay
-from fdstudio.ui.timeline import TimelinePane, frame_store
+from fdstudio.ui.theme import END_COLOR, START_COLOR, frame_color
+from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline.compare import CompareView, default_compare_mode, mapped_frame
 from fdstudio.ui.timeline.contact_sheet import ContactSheet
-from fdstudio.ui.timeline.palette import END_COLOR, START_COLOR, frame_color
 
 
 def curve_points(item) -> np.ndarray:
@@ -146,7 +147,7 @@ def test_compare_plays_the_other_mode_in_sync(document, qtbot):
     # another mode
     view.mode.setCurrentIndex(view.mode.findData("linear"))
     view.mode.activated.emit(view.mode.currentIndex())
-    assert document.view["compare_mode"] == "linear"
+    assert document.view.compare_mode == "linear"
     s2 = document.settings.replace(mode="linear", frames=38)
     np.testing.assert_allclose(view.other.frames(),
                                core.interpolate(a, b, 38, "linear",
@@ -176,7 +177,7 @@ def test_pane_compare_toggle(document, qtbot):
     pane.show()
     assert not pane.compare.isVisible()
     pane.compare_action.setChecked(True)
-    assert pane.compare.isVisible() and document.view["compare"] is True
+    assert pane.compare.isVisible() and document.view.compare is True
     document.set_frame(5)
     assert view_title(pane.compare.right).startswith("casting · 5/19")
     assert frame_store(document).frames() is not None

@@ -31,8 +31,8 @@ from fdstudio.model.curve_commands import (
     similarity,
 )
 
-from .screen import to_pixels
-from .style import foreground_color, shape_color
+from ..items.screen import to_pixels
+from ..theme import foreground_color, shape_color
 
 if TYPE_CHECKING:
     from .editor import CurveEditor
@@ -267,6 +267,7 @@ class GestureController:
                 ev.buttonDownPos(), _c(vb.mapToView(ev.buttonDownPos())), modifiers)
             if self.gesture is None:
                 return False
+            self.editor.document.begin_preview(self.gesture.which)
         if self.gesture is None:
             if ev.isFinish():
                 swallow, self._swallow = self._swallow, False
@@ -275,6 +276,8 @@ class GestureController:
         p = _c(vb.mapToView(ev.pos()))
         if ev.isFinish():
             gesture, self.gesture = self.gesture, None
+            # the drag is over before its command: the command's change is shown at once
+            self.editor.document.end_preview(gesture.which)
             gesture.finish(p)
         else:
             self.gesture.update(p)
@@ -287,6 +290,7 @@ class GestureController:
         gesture, self.gesture = self.gesture, None
         self._swallow = True
         gesture.cancel()
+        self.editor.document.end_preview(gesture.which)
         self.editor.status_message.emit("Cancelled")
         return True
 
@@ -297,6 +301,7 @@ class GestureController:
             self._swallow = True
             if isinstance(gesture, BoxSelect | Sketch):
                 gesture.cancel()
+            self.editor.document.end_preview(gesture.which)
 
 
 class EditorViewBox(pg.ViewBox):
@@ -306,7 +311,7 @@ class EditorViewBox(pg.ViewBox):
         super().__init__(**kwargs)
         self.controller: GestureController | None = None
 
-    def mouseDragEvent(self, ev, axis=None):  # noqa: N802 - pyqtgraph's name
+    def mouseDragEvent(self, ev, axis=None):
         if (self.controller is not None and axis is None
                 and ev.button() == Qt.MouseButton.LeftButton
                 and self.controller.drag_event(ev, self)):
@@ -314,7 +319,7 @@ class EditorViewBox(pg.ViewBox):
             return
         super().mouseDragEvent(ev, axis)
 
-    def mouseClickEvent(self, ev):  # noqa: N802
+    def mouseClickEvent(self, ev):
         if (self.controller is not None and ev.button() == Qt.MouseButton.LeftButton):
             ev.accept()
             if not ev.double():  # double-clicks arrive through the editor's event filter

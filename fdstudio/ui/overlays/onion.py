@@ -3,7 +3,7 @@
 Draws ``document.sequence()[document.frame]`` (through the shared frame store, so a large
 sequence computed off-thread never blocks a repaint) in the frame's colour — the start
 hue at q = 0 turning into the end hue at q = Q — and the ``n`` frames before and after
-it, fading with their distance. ``n`` is ``document.view["onion"]`` (the timeline's
+it, fading with their distance. ``n`` is ``document.view.onion`` (the timeline's
 onion control sets it). A frame change only updates the data of a few curve items.
 
 Cost during edits: a drag previews a new shape on every mouse move, and each new sequence
@@ -12,7 +12,7 @@ once when none came in the last :data:`THROTTLE_MS`, else once when that time is
 (the latest frames, at most ~8 times a second while the drag lasts). A frame change
 (scrubbing, playing) redraws at once. The current frame of a large shape is clipped to
 the view and thinned on screen like the editor's own outline
-(:func:`fdstudio.ui.curve.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
+(:func:`fdstudio.ui.items.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
 repaint over 65 536 segments, a few milliseconds over the few thousand that show.
 """
 
@@ -24,14 +24,12 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QObject, QTimer
 
-from fdstudio.ui.curve.screen import to_pixels, visible_polyline
-from fdstudio.ui.curve.style import LARGE_N
-from fdstudio.ui.timeline.frames import frame_store
-from fdstudio.ui.timeline.palette import frame_color
+from fdstudio.model.frames import frame_store
+from fdstudio.ui.items.screen import to_pixels, visible_polyline
+from fdstudio.ui.theme import LARGE_N, frame_color
 
-__all__ = ["OnionSkinOverlay", "DEFAULT_ONION", "THROTTLE_MS"]
+__all__ = ["OnionSkinOverlay", "THROTTLE_MS"]
 
-DEFAULT_ONION = 2
 _Z = 15
 #: Most vertices an onion-skin ghost is drawn with: faint context needs no more at any
 #: editor size, and it keeps scrubbing a 4096-vertex sequence cheap. The current frame
@@ -95,7 +93,7 @@ class OnionSkinOverlay(QObject):
 
     def onion_count(self) -> int:
         """Frames drawn before and after the current one."""
-        return max(int(self.document.view.get("onion", DEFAULT_ONION)), 0)
+        return self.document.view.onion
 
     def set_visible(self, visible: bool) -> None:
         """Show or hide the current frame and its onion skin."""
@@ -113,7 +111,7 @@ class OnionSkinOverlay(QObject):
             self.plot_item.removeItem(item)
         self.ghosts = []
 
-    def _on_view_changed(self) -> None:
+    def _on_view_changed(self, _name: str = "") -> None:
         count = self.onion_count()
         if count != self._count:
             self._count = count

@@ -6,7 +6,7 @@ the same settings in another mode (and optionally another Q). Both follow
 ``document.frame``; with a different Q the other side shows the frame at the same
 progress, ``q' = round(q · Q'/Q)``. The other sequence is computed only while the view
 is shown, off the GUI thread when large, and during a drag only once it holds still (as
-the document's own frames, :mod:`.frames`).
+the document's own frames, :mod:`fdstudio.model.frames`).
 """
 
 from __future__ import annotations
@@ -14,20 +14,21 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QTimer
-from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
 
 from fdstudio.core import SettingsError
-
-from .controls import MODE_LABELS
-from .frames import (
+from fdstudio.core.modes import mode_spec
+from fdstudio.model.frames import (
     DRAG_DEBOUNCE_MS,
     DRAG_LIVE_SAMPLES,
     SequenceComputer,
-    dragging,
     frame_store,
     sequence_samples,
 )
-from .palette import CROSSING_COLOR, frame_color, plot_colors
+from fdstudio.model.view_state import MAX_COMPARE_FRAMES
+
+from ..theme import CROSSING_COLOR, frame_color, plot_colors
+from .controls import mode_combo
 
 __all__ = ["CompareView", "mapped_frame", "default_compare_mode"]
 
@@ -87,12 +88,9 @@ class CompareView(QWidget):
         self.document = document
         self.store = frame_store(document)
         self.other = SequenceComputer(self)
-        self.mode = QComboBox()
-        for key, label in MODE_LABELS.items():
-            self.mode.addItem(label, key)
-        self.mode.setToolTip("The mode shown on the right, on the same shapes and settings")
+        self.mode = mode_combo("The mode shown on the right, on the same shapes and settings")
         self.frames = QSpinBox()
-        self.frames.setRange(0, 100_000)
+        self.frames.setRange(0, MAX_COMPARE_FRAMES)
         self.frames.setSpecialValueText("same Q")
         self.frames.setKeyboardTracking(False)
         self.frames.setToolTip("Q of the right-hand sequence (same Q: frame for frame; "
@@ -132,17 +130,16 @@ class CompareView(QWidget):
         self._pending.setInterval(DRAG_DEBOUNCE_MS)
         self._pending.timeout.connect(self._recompute)
         document.sequence_changed.connect(self._on_sequence_changed)
+        document.preview_ended.connect(self._on_preview_ended)
         self._key = None
         self._on_view_changed()
 
     # -- settings of the right-hand side -----------------------------------------
     def other_mode(self) -> str:
-        view = self.document.view
-        mode = view.get("compare_mode") or default_compare_mode(self.document.settings.mode)
-        return mode if mode in MODE_LABELS else "cast"
+        return self.document.view.compare_mode or default_compare_mode(self.document.settings.mode)
 
     def other_frames(self) -> int:
-        q = int(self.document.view.get("compare_frames") or 0)
+        q = self.document.view.compare_frames
         return q if q > 0 else self.document.settings.frames
 
     def other_settings(self):
@@ -153,26 +150,30 @@ class CompareView(QWidget):
             changes["phases"] = None
         return s.replace(**changes)
 
-    def _on_view_changed(self) -> None:
+    def _on_view_changed(self, _name: str = "") -> None:
         for w in (self.mode, self.frames):
             w.blockSignals(True)
         i = self.mode.findData(self.other_mode())
         self.mode.setCurrentIndex(max(i, 0))
-        self.frames.setValue(int(self.document.view.get("compare_frames") or 0))
+        self.frames.setValue(self.document.view.compare_frames)
         for w in (self.mode, self.frames):
             w.blockSignals(False)
         self._recompute()
 
-    def showEvent(self, event) -> None:  # noqa: N802 - Qt's name
+    def showEvent(self, event) -> None:
         super().showEvent(event)
         self._recompute()
 
     def _on_sequence_changed(self) -> None:
-        if (self.isVisible() and dragging()
+        if (self.isVisible() and self.document.previewing
                 and sequence_samples(self.document) > DRAG_LIVE_SAMPLES):
             self._pending.start()  # (re)start: once the drag holds still
             return
         self._recompute()
+
+    def _on_preview_ended(self, _which: str) -> None:
+        if self._pending.isActive():
+            self._recompute()
 
     def _recompute(self) -> None:
         self._pending.stop()
@@ -235,8 +236,8 @@ class CompareView(QWidget):
         c1 = qa is not None and q < qa.crossings.size and qa.crossings[q] > 0
         c2 = qb is not None and q2 < qb.crossings.size and qb.crossings[q2] > 0
         qq = self.other_frames()
-        self.left.show_frame(z, q / max(s.frames, 1), f"{MODE_LABELS[s.mode]} · {q}/{s.frames}",
+        self.left.show_frame(z, q / max(s.frames, 1), f"{mode_spec(s.mode).label} · {q}/{s.frames}",
                              bool(c1))
         busy = " (computing…)" if other is None and not self.other.error() else ""
         self.right.show_frame(z2, q2 / max(qq, 1),
-                              f"{MODE_LABELS[self.other_mode()]} · {q2}/{qq}{busy}", bool(c2))
+                              f"{mode_spec(self.other_mode()).label} · {q2}/{qq}{busy}", bool(c2))

@@ -1,0 +1,250 @@
+"""Batched HFS for many contour pairs (MATH.md §7, §9, §14): one plan for all of them.
+
+Calling :func:`fdstudio.core.interpolate.interpolate` once per contour pair costs a fixed
+~0.2 ms a call — for 50 contours four times writing the frames at all
+(benchmarks/bench_compound.py). Here the plans of every pair are made at once on (pairs,
+frames) arrays, with ``interpolate``'s arithmetic step for step, and the frames written by
+row blocks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import lru_cache
+from itertools import accumulate
+
+import numpy as np
+import scipy.fft as sfft
+
+from .descriptors import hfs_order
+from .interpolate import _BLAS_SERIAL_MNK, _snap_tolerance
+
+__all__ = ["hfs_frames"]
+
+
+@lru_cache(maxsize=256)
+def _rank(n: int, low_first: bool) -> np.ndarray:
+    """Position of each FFT slot in the HFS order (c(0) after every other)."""
+    rank = np.full(n, n + 1, dtype=np.int64)
+    rank[hfs_order(n, low_first)] = np.arange(n - 1)
+    rank.flags.writeable = False
+    return rank
+
+
+@lru_cache(maxsize=64)
+def _orders(ns: tuple[int, ...], low_first: bool) -> np.ndarray:
+    """Each pair's HFS order as indices into the concatenated spectra, one row a pair,
+    padded with the index one past the end (a zero slot)."""
+    o = np.concatenate(([0], np.cumsum(ns)))
+    out = np.full((len(ns), max(ns) - 1), o[-1], dtype=np.int64)
+    for j, n in enumerate(ns):
+        out[j, : n - 1] = hfs_order(n, low_first) + o[j]
+    out.flags.writeable = False
+    return out
+
+
+#: Frames written at once by the compound HFS: a block of the output this size stays in
+#: cache while every pair writes its columns, instead of each pair streaming its columns
+#: through every row of a large array (measured 3x slower on 50 contours).
+_BLOCK_BYTES = 1 << 22
+
+
+def hfs_frames(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np.ndarray,
+               s: np.ndarray, st: np.ndarray, order: str = "high-first",
+               alpha: str = "complex") -> np.ndarray:
+    """HFS frames of every contour pair (MATH.md §7, §9), the plans of many pairs at once.
+
+    ``z0s[j]``, ``zqs[j]``: pair j's matched contours, laid out by ``offsets``; ``s`` the
+    progress s(q) and ``st`` the translation's (``s`` itself, or uniform). Returns
+    (F, N_total), frames 0 and Q not yet replaced by the exact ends.
+
+    The plans of every pair are made at once (:func:`_plan_runs`), then the frames are
+    written by row blocks (:func:`_write_runs`).
+    """
+    o = np.asarray(offsets, dtype=np.int64)
+    ns = np.diff(o)
+    f, total_n = s.size, int(o[-1])
+    plan = _plan_runs(z0s, zqs, o, s, st, order, alpha)
+    block = max(1, _BLOCK_BYTES // (16 * total_n))
+    # each product stays under OpenBLAS's one-thread size (interpolate._BLAS_SERIAL_MNK)
+    block = min(block, max(1, _BLAS_SERIAL_MNK // (10 * int(ns.max()))))
+    out = np.empty((f, total_n), dtype=complex)
+    _write_runs(out, o[:-1], block, *plan)
+    return out
+
+
+def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np.ndarray,
+               s: np.ndarray, st: np.ndarray, order: str = "high-first",
+               alpha: str = "complex"):
+    """The runs of HFS frames of contour pairs (MATH.md §7, §9), the plans of all at once.
+
+    ``z0s[j]``, ``zqs[j]``: pair j's matched contours, laid out by ``offsets``; ``s`` the
+    progress s(q) and ``st`` the translation's. (MATH.md §7, §9), the plans of all pairs at once.
+
+    Returns what :func:`_write_runs` needs.
+
+    The plan is :func:`fdstudio.core.interpolate.interpolate`'s, step for step (budgets
+    within rounding of a component boundary snapped onto it, as there): ``m_q``
+    components of the order substituted whole, the next partial with λ, so a frame of a
+    pair is ``B_m + (1 − α)·(B_{m+1} − B_m) + c_q(0)`` with ``B_m`` the shape of its first m
+    substitutions; only the distinct ``B_m`` are transformed, and the frames are written
+    as small real matrix products on the output's (x, y) view. What ``interpolate`` does
+    once per call — distances, budgets, λ, α, translation — is done here on (pairs,
+    frames) arrays, so 50 pairs cost little more than writing their frames.
+    """
+    o = np.asarray(offsets, dtype=np.int64)
+    ns = tuple(int(n) for n in np.diff(o))
+    npairs, f, total_n = len(ns), s.size, int(o[-1])
+    low = order == "low-first"
+    # descriptors, one FFT per distinct N; a zero slot at the end for the padded orders
+    c0 = np.zeros(total_n + 1, dtype=complex)
+    cq = np.zeros(total_n + 1, dtype=complex)
+    by_n: dict[int, list[int]] = {}
+    for j, n in enumerate(ns):
+        by_n.setdefault(n, []).append(j)
+    for n, js in by_n.items():
+        c = sfft.fft(np.stack([z0s[j] for j in js] + [zqs[j] for j in js]),
+                     axis=-1) / n
+        for r, j in enumerate(js):
+            c0[o[j] : o[j + 1]] = c[r]
+            cq[o[j] : o[j + 1]] = c[len(js) + r]
+    big = np.array(ns) - 1
+    idx = _orders(ns, low)
+    d = np.abs(c0[idx] - cq[idx]) ** 2  # (pairs, N − 1), zero-padded
+    cum = np.cumsum(d, axis=1)
+    rows = np.arange(npairs)[:, None]
+    budget_q = s[None, :] * cum[rows[:, 0], big - 1][:, None]
+    m = np.empty((npairs, f), dtype=np.int64)
+    for j in range(npairs):
+        # interpolate's plan (_hfs_plan) exactly: a budget within rounding of a component
+        # boundary lands on it, so λ is 0 there instead of √ε
+        c = cum[j, : big[j]]
+        bq = budget_q[j]
+        bounds = np.concatenate(([0.0], c))
+        k = np.clip(np.searchsorted(bounds, bq), 1, bounds.size - 1)
+        near = np.where(bq - bounds[k - 1] <= bounds[k] - bq, bounds[k - 1], bounds[k])
+        bq = np.where(np.abs(bq - near) <= _snap_tolerance(c[-1], c.size), near, bq)
+        budget_q[j] = bq
+        m[j] = np.searchsorted(c, bq, side="right")
+    part = m < big[:, None]
+    mm = np.minimum(m, (big - 1)[:, None])
+    prev = np.where(m > 0, cum[rows, np.maximum(m - 1, 0)], 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lam = np.where(part, (budget_q - prev) / d[rows, mm], 0.0)
+    lam = np.clip(np.nan_to_num(lam), 0.0, 1.0)
+    if alpha == "complex":
+        al = (1.0 - lam) + 1j * np.sqrt(lam * (1.0 - lam))
+    else:
+        al = (1.0 - lam).astype(complex)
+    gamma = np.where(part, 1.0 - al, 0.0)
+    start0, startq = c0[o[:-1]][:, None], cq[o[:-1]][:, None]
+    shift = start0 + st[None, :] * (startq - start0)
+    coef = np.empty((npairs, f, 5))
+    coef[..., 0] = 1.0
+    coef[..., 1] = gamma.real
+    coef[..., 2] = gamma.imag
+    coef[..., 3] = shift.real
+    coef[..., 4] = shift.imag
+    # s is non-decreasing, so m is: a pair's distinct states start its runs of frames.
+    # Each run needs B_m and B_{m+1}; B_{m+1} is mostly the next run's own B_m, so only
+    # the states not there are transformed as well (all pairs' bookkeeping at once)
+    change = np.ones((npairs, f), dtype=bool)
+    change[:, 1:] = m[:, 1:] != m[:, :-1]
+    run_row, run_q = np.nonzero(change)
+    um = m[run_row, run_q]
+    nxt = np.minimum(um + 1, big[run_row])
+    again = np.zeros(um.size, dtype=bool)
+    again[:-1] = (run_row[1:] == run_row[:-1]) & (nxt[:-1] == um[1:])
+    runs = np.bincount(run_row, minlength=npairs)
+    rstart = np.concatenate(([0], np.cumsum(runs)))
+    ecum = np.cumsum(~again)
+    ebase = np.concatenate(([0], ecum))[rstart[:-1]]
+    nxt_row = np.where(again, np.arange(um.size) - rstart[run_row] + 1,
+                       runs[run_row] + ecum - 1 - ebase[run_row])
+    # every pair's states in one array, pair by pair: its runs' B_m, then the B_{m+1} left
+    extra = ~again
+    st_pair = np.concatenate((run_row, run_row[extra]))
+    st_all = np.concatenate((um, nxt[extra]))[np.argsort(st_pair, kind="stable")]
+    st_start = np.concatenate(([0], np.cumsum(np.bincount(st_pair, minlength=npairs))))
+    # N·c with c(0) = 0: the shapes B_m are centred, the translation is in the coefficients
+    scale = np.repeat(np.array(ns, dtype=float), ns)
+    a0_all, aq_all = c0[:total_n] * scale, cq[:total_n] * scale
+    a0_all[o[:-1]] = 0.0
+    aq_all[o[:-1]] = 0.0
+    # B_m of every pair, one inverse FFT per distinct N (pocketfft keeps 16 plans: with
+    # more distinct N than that, a plan a call is rebuilt, 0.1-0.4 ms for a prime N; the
+    # groups run in the reverse order of the forward pass so the last plans built are hit)
+    basis_of: list[np.ndarray] = [np.empty(0)] * npairs
+    run_base = np.zeros(npairs, dtype=np.int64)  # first run of pair j in its group's basis
+    # B_m of every pair, one inverse FFT per distinct N, in the reverse order of the
+    # forward pass (pocketfft keeps the last plans it built)
+    for n in reversed(list(by_n)):
+        js = by_n[n]
+        rank = _rank(n, low)
+        specs = [np.where(rank[None, :] < st_all[st_start[j] : st_start[j + 1], None],
+                          aq_all[None, o[j] : o[j + 1]], a0_all[None, o[j] : o[j + 1]])
+                 for j in js]
+        shapes = sfft.ifft(specs[0] if len(js) == 1 else np.concatenate(specs), axis=-1,
+                           overwrite_x=True)
+        # each run: its B_m (the pair's first u states) and B_{m+1} (nxt_row)
+        if len(js) == 1:
+            j = js[0]
+            u = int(rstart[j + 1] - rstart[j])
+            basis_of[j] = _basis(shapes, slice(0, u), nxt_row[rstart[j] : rstart[j + 1]], u)
+            continue
+        first = [0, *accumulate(int(st_start[j + 1] - st_start[j]) for j in js)]
+        us = [int(rstart[j + 1] - rstart[j]) for j in js]
+        b_idx = np.concatenate([first[t] + np.arange(us[t]) for t in range(len(js))])
+        n_idx = np.concatenate([first[t] + nxt_row[rstart[j] : rstart[j + 1]]
+                                for t, j in enumerate(js)])
+        flat = _basis(shapes, b_idx, n_idx, b_idx.size)
+        for j, ub in zip(js, accumulate(us, initial=0), strict=False):
+            basis_of[j] = flat
+            run_base[j] = ub
+    return basis_of, run_base, coef, run_row, run_q, rstart
+
+
+def _basis(shapes: np.ndarray, b_idx, n_idx, u: int) -> np.ndarray:
+    """The (x, y) view of ``[B_m, D_m, iD_m, 1, i]`` of u runs: ``shapes[b_idx]`` and the
+    difference to ``shapes[n_idx]`` (interpolate's basis, the same operations)."""
+    basis = np.empty((u, 5, shapes.shape[1]), dtype=complex)
+    basis[:, 0] = shapes[b_idx]
+    np.subtract(shapes[n_idx], basis[:, 0], out=basis[:, 1])
+    np.multiply(basis[:, 1], 1j, out=basis[:, 2])
+    basis[:, 3] = 1.0
+    basis[:, 4] = 1j
+    return basis.view(float)
+
+
+def _write_runs(out: np.ndarray, cols0: np.ndarray, block: int, basis_of, run_base, coef,
+                run_row, run_q, rstart) -> None:
+    """Write ``coef[rows] @ basis[run]`` of every run into ``out``, by row blocks.
+
+    Pair j's columns start at ``cols0[j]``. The output is written a block of rows at a
+    time (a block stays in cache while every pair writes its columns, instead of each pair
+    streaming its columns through the whole array: measured 3x slower on 50 contours),
+    each run cut at the block edges; the cuts are computed at once and the products made
+    in one flat loop (a product costs ~3 µs of call overhead, about its arithmetic here).
+    The block size is also what OpenBLAS's rounding sees, so it is the same for every
+    chunk of pairs: the frames do not depend on how the pairs were planned.
+    """
+    f = out.shape[0]
+    flat = out.view(float)
+    ns = np.array([b.shape[-1] // 2 for b in basis_of])
+    ends = np.empty(run_q.size, dtype=np.int64)
+    ends[:-1] = run_q[1:]
+    ends[rstart[1:] - 1] = f  # the last run of each pair ends at the last frame
+    # cut each run at the block edges: piece k of a run lies in block first + k
+    first = run_q // block
+    pieces = (ends - 1) // block - first + 1
+    which = np.repeat(np.arange(run_q.size), pieces)
+    blk = first[which] + np.arange(which.size) - np.repeat(np.cumsum(pieces) - pieces, pieces)
+    rows_a = np.maximum(run_q[which], blk * block)
+    rows_b = np.minimum(ends[which], (blk + 1) * block)
+    pair = run_row[which]
+    order = np.lexsort((rows_a, pair, blk))  # block by block, pair by pair
+    run = which - rstart[pair] + run_base[pair]
+    cols = [flat[:, 2 * int(c) : 2 * (int(c) + int(n))] for c, n in zip(cols0, ns, strict=True)]
+    for j, u, a, b in zip(pair[order].tolist(), run[order].tolist(), rows_a[order].tolist(),
+                          rows_b[order].tolist(), strict=True):
+        np.matmul(coef[j, a:b], basis_of[j][u], out=cols[j][a:b])
