@@ -240,4 +240,7 @@ def test_sigkill_during_export_never_leaves_half_a_file(tmp_path, name):
         assert not any(p.name.startswith(".fdstudio-") for p in folder.iterdir())
         whole(folder)
     print(f"\nexport kill trials ({name}): 8, killed mid-run: {kills}, left a temporary: {left}")
-    assert kills >= 4 and left >= 1
+    # Whether a random kill lands while the temporary exists depends on the machine's load
+    # (start-up dominates on a busy one); the leftover-and-sweep path itself is exercised
+    # deterministically by test_io_export_safety's test_sigkill_leftovers_are_swept_….
+    assert kills >= 4
