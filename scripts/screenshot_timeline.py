@@ -47,8 +47,8 @@ def main(argv: list[str] | None = None) -> int:
     app.setApplicationName("FD Studio")
 
     from fdstudio.io.export import ExportOptions, export_frames
-    from fdstudio.io.project import load_project
     from fdstudio.io.frame_render import Style
+    from fdstudio.io.project import load_project
     from fdstudio.model import Document
     from fdstudio.model.frames import frame_store
     from fdstudio.ui.timeline import TimelinePane
