@@ -119,6 +119,8 @@ def run() -> list[dict]:
     auto_frames = []
     vary_times = []
     vary_frames = []
+    kept_times = []
+    kept_frames = []
     fixed = {name: [] for name, _ in _FIXED}
     ncand = []
     for _, a, b in prs:
@@ -137,6 +139,13 @@ def run() -> list[dict]:
             runs.append(time.perf_counter() - t0)
         vary_times.append(statistics.median(runs))
         vary_frames.append(sequence_score(out, s=s).crossing_frames)
+        runs = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            out, _chosen, table = choose(a, b, Q, reindex=False, **LAW)
+            runs.append(time.perf_counter() - t0)
+        kept_times.append(statistics.median(runs))
+        kept_frames.append(sequence_score(out, s=s).crossing_frames)
         for name, kw in _FIXED:
             kw = dict(kw)
             z = core.interpolate(a, b, Q, kw.pop("mode"), **kw, **LAW)
@@ -164,6 +173,11 @@ def run() -> list[dict]:
     row("auto, vary_nu=True", vary_frames)
     rows[-1]["time per pair (ms)"] = (
         f"{statistics.median(vary_times) * 1e3:.1f} (max {max(vary_times) * 1e3:.1f})"
+    )
+    # what compound shapes and keyframes run per contour pair: the matching's start vertex
+    row("auto, end shape as matched (reindex=False: per contour pair, per key)", kept_frames)
+    rows[-1]["time per pair (ms)"] = (
+        f"{statistics.median(kept_times) * 1e3:.1f} (max {max(kept_times) * 1e3:.1f})"
     )
     # the score alone, on one 21-frame sequence of 256 vertices (issue: about 1 ms)
     _, a, b = prs[0]
