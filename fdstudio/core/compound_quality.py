@@ -12,6 +12,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .quality import crossing_counts as _sweep_counts
+
 __all__ = [
     "CompoundQuality",
     "contour_areas",
@@ -63,73 +65,18 @@ def compound_perimeters(frames, offsets) -> np.ndarray:
     return np.abs(z[:, _next_index(offsets)] - z).sum(axis=1)
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return a.real * b.imag - a.imag * b.real
-
-
-_CHUNK = 1 << 21
-
-
 def crossings(z, offsets) -> int:
     """Crossings of a compound frame: within each contour and between contours.
 
     Every pair of edges that meet counts once, edges of one contour that are neighbours
     excepted; edges are half-open ``[z_i, z_{i+1})`` as in
     :func:`fdstudio.core.quality.self_intersections`, so a hole touching its outer at one
-    point counts 1. The candidates come from the same x-sweep over bounding boxes.
+    point counts 1. One sweep serves both: :func:`fdstudio.core.quality.crossing_counts`.
     """
     z = np.asarray(z, dtype=complex).ravel()
-    o = np.asarray(offsets, dtype=np.int64)
-    n = z.size
-    if n < 2:
+    if z.size < 2:
         return 0
-    sizes = np.diff(o)
-    cid = np.repeat(np.arange(sizes.size), sizes)
-    local = np.arange(n) - o[cid]
-    csize = sizes[cid]
-    a = z
-    b = z[_next_index(o)]
-    x0 = np.minimum(a.real, b.real)
-    x1 = np.maximum(a.real, b.real)
-    y0 = np.minimum(a.imag, b.imag)
-    y1 = np.maximum(a.imag, b.imag)
-    order = np.argsort(x0, kind="stable")
-    xs = x0[order]
-    end = np.searchsorted(xs, x1[order], side="right")
-    counts = np.maximum(end - np.arange(1, n + 1), 0)
-    if not counts.any():
-        return 0
-    cum = np.cumsum(counts)
-    total = 0
-    pos = 0
-    while pos < n:
-        base = cum[pos - 1] if pos else 0
-        stop = int(np.searchsorted(cum, base + _CHUNK, side="right"))
-        stop = min(max(stop, pos + 1), n)
-        c = counts[pos:stop]
-        m = int(c.sum())
-        if m:
-            p_pos = np.repeat(np.arange(pos, stop), c)
-            offs = np.arange(m) - np.repeat(np.cumsum(c) - c, c)
-            si = order[p_pos]
-            sj = order[p_pos + 1 + offs]
-            keep = (y0[si] <= y1[sj]) & (y0[sj] <= y1[si])
-            d = np.abs(local[si] - local[sj])
-            same = cid[si] == cid[sj]
-            keep &= ~(same & ((d == 1) | (d == csize[si] - 1)))
-            si, sj = si[keep], sj[keep]
-            if si.size:
-                p, r = a[si], b[si] - a[si]
-                q, s = a[sj], b[sj] - a[sj]
-                den = _cross(r, s)
-                qp = q - p
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    t = _cross(qp, s) / den
-                    u = _cross(qp, r) / den
-                hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
-                total += int(np.count_nonzero(hit))
-        pos = stop
-    return total
+    return int(_sweep_counts(z[None, :], np.asarray(offsets, dtype=np.int64))[0])
 
 
 def crossing_counts(frames, offsets, stride: int = 1) -> np.ndarray:
@@ -137,8 +84,11 @@ def crossing_counts(frames, offsets, stride: int = 1) -> np.ndarray:
     z = _frames2d(frames)
     f = z.shape[0]
     out = np.full(f, -1, dtype=np.int64)
-    for i in sorted(set(range(0, f, max(int(stride), 1))) | {f - 1}):
-        out[i] = crossings(z[i], offsets)
+    rows = sorted(set(range(0, f, max(int(stride), 1))) | {f - 1})
+    if z.shape[1] >= 2:
+        out[rows] = _sweep_counts(z[rows], np.asarray(offsets, dtype=np.int64))
+    else:
+        out[rows] = 0
     return out
 
 
