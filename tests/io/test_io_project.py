@@ -64,7 +64,7 @@ def test_round_trip_is_exact(tmp_path):
 def test_text_is_readable_and_diffable():
     text = state_to_json(make_state())
     obj = json.loads(text)
-    assert obj["format"] == FORMAT and obj["version"] == VERSION
+    assert obj["format"] == FORMAT and obj["version"] == 1  # a state of two shapes: v1
     assert list(obj)[:2] == ["format", "version"]
     assert list(obj)[-1] == "shapes"  # settings first, the long vertex lists last
     vertex_lines = [ln for ln in text.splitlines() if re.match(r"^      \[-?\d", ln)]
@@ -421,3 +421,193 @@ def test_bounds_are_the_widgets_ranges(qapp):
     assert (pane.onion.minimum(), pane.onion.maximum()) == VIEW_BOUNDS["onion"]
     pane.deleteLater()
     controls.deleteLater()
+
+
+# -- version 2: keys and segments -------------------------------------------------------
+EXAMPLES = sorted((ROOT / "resources" / "examples").glob("*.fdstudio"))
+
+
+def _ring():
+    outer = core.preset("circle@48")
+    return [outer, 0.5 * outer[::-1].copy()]
+
+
+def make_keys_state(**changes):
+    s = MorphSettings
+    state = {
+        "keys": [
+            {"contours": [core.preset("circle@64")], "holes": (False,), "frame": 0},
+            {"contours": _ring(), "holes": (False, True), "frame": 12},
+            {"contours": [core.preset("heart@80")], "holes": (False,), "frame": 31},
+        ],
+        "segments": [
+            {"settings": s(mode="linear", frames=12), "pairs": [(0, 0), (None, 1)],
+             "pins": [((0.0, 1.0), (0.0, 1.0))]},
+            {"settings": s(mode="cast", frames=19, phases=(8, 3, 8)), "pairs": [],
+             "pins": []},
+            {"settings": s(mode="hfs", frames=7), "pairs": [], "pins": []},
+        ],
+        "loop": True,
+        "current_key": 1,
+        "active": "start",
+        "frame": 20,
+        "selected_k": -3,
+        "view": {"grid": True},
+    }
+    state.update(changes)
+    return state
+
+
+def test_v2_round_trip_is_exact(tmp_path):
+    state = make_keys_state()
+    path = tmp_path / "k.fdstudio"
+    save_project(path, state)
+    assert json.loads(path.read_text())["version"] == VERSION == 2
+    back = load_project(path)
+    assert len(back["keys"]) == 3 and back["loop"] is True
+    for a, b in zip(back["keys"], state["keys"], strict=True):
+        assert a["frame"] == b["frame"] and tuple(a["holes"]) == tuple(b["holes"])
+        shape = core.Shape(b["contours"], b["holes"])
+        want = b["contours"] if len(b["contours"]) == 1 else shape.contours
+        for za, zb in zip(a["contours"], want, strict=True):
+            np.testing.assert_array_equal(za, zb)  # bit-exact
+    for a, b in zip(back["segments"], state["segments"], strict=True):
+        assert a["settings"] == b["settings"]
+        assert a["pairs"] == list(b["pairs"]) and a["pins"] == list(b["pins"])
+    # the current pair as the two-shape fields, for readers of version 1
+    assert back["settings"] == state["segments"][1]["settings"]
+    np.testing.assert_array_equal(back["end"], core.preset("heart@80"))
+    for key in ("current_key", "active", "frame", "selected_k", "view"):
+        assert back[key] == state[key]
+    # saved again: the same text
+    assert state_to_json(back) == path.read_text()
+
+
+@pytest.mark.parametrize("path", EXAMPLES + sorted((ROOT / "tests" / "data").rglob("*.fdstudio")),
+                         ids=lambda p: p.stem)
+def test_every_v1_file_reads_as_two_keys(path):
+    from fdstudio.io.project import read_animation
+
+    try:
+        state = load_project(path)
+    except ProjectError:
+        assert "hostile" in path.parts  # the hostile corpus is refused as before
+        return
+    assert json.loads(path.read_text())["version"] == 1
+    anim = read_animation(path)
+    q = state["settings"].frames
+    assert anim.key_frames == (0, q) and anim.loop is False
+    assert anim.segments == (state["settings"],)
+    frames, keys, offsets, holes = anim.frames()
+    assert keys.tolist() == [0, q] and holes == (False,)
+    a, b = core.match_pair(state["start"], state["end"], n=state["settings"].common_n)
+    want = core.interpolate(a, b, q, state["settings"].mode,
+                            **state["settings"].interpolation_options())
+    np.testing.assert_array_equal(frames, want)
+    # saved again it is a version-2 file of the same two keys
+    again = state_from_json(state_to_json(state))
+    for which in ("start", "end"):
+        np.testing.assert_array_equal(again[which], state[which])
+    assert json.loads(state_to_json(state))["version"] == 2
+
+
+def test_read_animation_of_keys(tmp_path):
+    from fdstudio.io.project import Animation, read_animation
+
+    path = tmp_path / "k.fdstudio"
+    save_project(path, make_keys_state())
+    anim = read_animation(path)
+    assert isinstance(anim, Animation)
+    assert anim.key_frames == (0, 12, 31, 38) and anim.loop
+    assert [s.mode for s in anim.segments] == ["linear", "cast", "hfs"]
+    assert [len(k) for k in anim.keys] == [1, 2, 1] and anim.keys[1].holes == (False, True)
+    frames, keys, offsets, holes = anim.frames()
+    chain = core.KeyChain(anim.keys, anim.key_frames,
+                          [{"mode": s.mode, **s.interpolation_options()} for s in anim.segments],
+                          loop=True, pairs=[list(p) or None for p in anim.pairs],
+                          pins=[list(p) or None for p in anim.pins])
+    np.testing.assert_array_equal(frames, chain.frames())
+    assert frames.shape[0] == 39 and keys.tolist() == [0, 12, 31, 38]
+    np.testing.assert_array_equal(frames[38], frames[0])  # the loop closes on key 0
+
+
+def _v2(edit):
+    obj = json.loads(state_to_json(make_keys_state()))
+    edit(obj)
+    return json.dumps(obj)
+
+
+def _setv2(path, value):
+    def fn(obj):
+        target = obj
+        for key in path[:-1]:
+            target = target[key]
+        target[path[-1]] = value
+    return _v2(fn)
+
+
+BAD_V2 = {
+    "no keys": (_setv2(["keys"], None), "no \"keys\""),
+    "one key": (_v2(lambda o: o.update(keys=o["keys"][:1], segments=o["segments"][:1],
+                                       loop=False, current_key=0)), "from 2"),
+    "too many keys": (_v2(lambda o: o.update(keys=o["keys"] * 400)), "from 2 to 1,000"),
+    "first frame": (_setv2(["keys", 0, "frame"], 1), "keys[0].frame must be 0"),
+    "frames decrease": (_setv2(["keys", 2, "frame"], 12), "keys[2].frame = 12 must be after"),
+    "frame not int": (_setv2(["keys", 1, "frame"], 1.5), "keys[1].frame must be a whole"),
+    "frame bool": (_setv2(["keys", 1, "frame"], True), "keys[1].frame must be a whole"),
+    "Q disagrees": (_setv2(["keys", 2, "frame"], 30), "segments[1].settings: Q = 19"),
+    "segment count": (_v2(lambda o: o["segments"].pop()), "need a list of 3 segments"),
+    "bad setting": (_setv2(["segments", 2, "settings", "mode"], "warp"),
+                    "segments[2].settings: unknown mode"),
+    "setting out of range": (_setv2(["segments", 2, "settings", "nu"], 10**9),
+                             "segments[2].settings: nu = 1,000,000,000 is out of range"),
+    "segment field": (_setv2(["segments", 0, "extra"], 1), "segments[0]: unknown field"),
+    "pairs": (_setv2(["segments", 0, "pairs"], [[0, 5]]), "segments[0].pairs: 5 is not"),
+    "pins": (_setv2(["segments", 0, "pins"], [[0, 1]]), "segments[0].pins must be"),
+    "pin too far": (_setv2(["segments", 0, "pins"], [[[0, 1e300], [0, 0]]]),
+                     "segments[0].pins: a pin's coordinates"),
+    "loop pins": (_setv2(["segments", 2, "pins"], [[[0, 1], [0, 1]]]), "closing segment"),
+    "loop flag": (_setv2(["loop"], "yes"), "\"loop\" must be true or false"),
+    "holes": (_setv2(["keys", 1, "holes"], [False]), "keys[1].holes must be one"),
+    "all holes": (_setv2(["keys", 0, "holes"], [True]), "keys[0]: a shape needs at least"),
+    "contour": (_setv2(["keys", 1, "contours", 1], [[0, 0], [1]]),
+                "keys[1].contours[1] shape must be a list"),
+    "no contours": (_setv2(["keys", 1, "contours"], []), "keys[1].contours must be a list"),
+    "key field": (_setv2(["keys", 1, "name"], "x"), "keys[1]: unknown field"),
+    "current key": (_setv2(["current_key"], 7), "\"current_key\" must be"),
+    "frame": (_setv2(["frame"], 39), "the frame must be a whole number from 0 to 38"),
+    "budget": (_v2(lambda o: (o["segments"][0]["settings"].update(common_n=2048),
+                              o["segments"][2]["settings"].update(frames=100_000))),
+               "the whole animation: Q = 100,031 frames of N = 2,048"),
+    "unknown field": (_setv2(["shapes"], {}), "unknown field(s) in the project: shapes"),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD_V2))
+def test_bad_v2_refused_with_the_field_named(name):
+    text, message = BAD_V2[name]
+    with pytest.raises(ProjectError) as info:
+        state_from_json(text)
+    assert message in str(info.value), str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_v2_vertex_cap_per_key():
+    obj = json.loads(state_to_json(make_keys_state()))
+    obj["keys"][1]["contours"][0] = [[0, 0]] * (core.MAX_POINTS + 1)
+    with pytest.raises(ProjectError, match=r"keys\[1\].contours\[0\].*limit"):
+        state_from_json(json.dumps(obj))
+
+
+@pytest.mark.parametrize("bad", [
+    {"loop": False},  # four segments for three keys
+    {"current_key": 5},
+    {"frame": 100},
+])
+def test_unsaveable_v2_state_refused_before_touching_the_file(tmp_path, bad):
+    path = tmp_path / "k.fdstudio"
+    save_project(path, make_keys_state())
+    before = path.read_bytes()
+    with pytest.raises(ProjectError):
+        save_project(path, make_keys_state(**bad))
+    assert path.read_bytes() == before
