@@ -77,6 +77,7 @@ __all__ = [
     "is_two_shapes",
     "two_shape_frames",
     "pair_of",
+    "reconcile_pair",
 ]
 
 FORMAT = "fdstudio"
@@ -360,8 +361,10 @@ def state_to_json(state: dict[str, Any]) -> str:
         ``view`` and optionally ``origin`` (the file an autosave was made from) — written
         as version 1; or, with ``keys`` (each ``{"contours": [z, …], "holes": [bool, …],
         "frame": f}``), ``segments`` (each ``{"settings", "pairs", "pins"}``), ``loop``
-        and ``current_key`` — written as version 2 (``start``/``end``/``settings`` are
-        then ignored).
+        and ``current_key`` — written as version 2 (``start``/``end``/``settings``, the
+        current pair, update the keys where they differ: :func:`reconcile_pair`), unless
+        it is two single-contour keys without loop, pairs or pins: that is version 1,
+        as FD Studio always wrote it.
 
     Returns
     -------
@@ -373,8 +376,93 @@ def state_to_json(state: dict[str, Any]) -> str:
 
 def _chunks(state: dict[str, Any]) -> Iterator[str]:
     if state.get("keys") is not None:
-        return _json_chunks_v2(state)
+        state = reconcile_pair(state)
+        v1 = _as_two_shapes(state)
+        return _json_chunks_v2(state) if v1 is None else _json_chunks(v1)
     return _json_chunks(state)
+
+
+def _as_two_shapes(state: dict[str, Any]) -> dict[str, Any] | None:
+    """The version-1 state of an animation that is two shapes (see :func:`is_two_shapes`):
+    such a project is written as FD Studio always wrote it, so any version opens it."""
+    keys, segs = state["keys"], state.get("segments") or []
+    try:
+        counts = [len(k["contours"]) for k in keys]
+        holes = [tuple(k.get("holes", (False,) * len(k["contours"]))) for k in keys]
+        loop = bool(state.get("loop", False))
+        if len(segs) != 1 or not is_two_shapes(counts, holes, loop,
+                                                 [s.get("pairs") for s in segs],
+                                                 [s.get("pins") for s in segs]):
+            return None
+        if int(keys[0]["frame"]) != 0:
+            return None
+        settings = segs[0].get("settings") or MorphSettings()
+        if not isinstance(settings, MorphSettings):
+            settings = MorphSettings.from_dict(settings)
+        if int(keys[1]["frame"]) != settings.frames:
+            return None  # the v2 writer names the disagreement
+    except (KeyError, TypeError, AttributeError, SettingsError):
+        return None
+    return {**state, "start": keys[0]["contours"][0], "end": keys[1]["contours"][0],
+            "settings": settings, "active": "start" if int(state.get("current_key", 0)) == 0
+            else "end"}
+
+
+def reconcile_pair(state: dict[str, Any]) -> dict[str, Any]:
+    """A state whose keys follow its ``start``, ``end`` and ``settings``.
+
+    A state with keys also carries its current pair as the two-shape fields (for code
+    written for version 1); where a caller changed those (``state["start"] = …``), the
+    pair's keys and segment take the change — a segment's new Q moves the later keys.
+    Returns ``state`` itself when nothing differs.
+    """
+    keys = state["keys"]
+    if not isinstance(keys, list | tuple) or len(keys) < 2:
+        return state
+    loop = bool(state.get("loop", False))
+    pair = pair_of(int(state.get("current_key", 0)), state.get("active", "start"), len(keys),
+                   loop)
+    if pair is None:
+        return state
+    new_keys, new_segments = list(keys), list(state.get("segments") or [])
+    changed = False
+    for which, idx in (("start", pair), ("end", (pair + 1) % len(keys))):
+        if which not in state or not isinstance(keys[idx], dict):
+            continue
+        try:
+            z = core.as_complex(state[which])
+            contours = [core.as_complex(c) for c in keys[idx]["contours"]]
+        except (core.CurveError, TypeError, ValueError, KeyError):
+            continue  # the save's own checks name the problem
+        points = np.concatenate(contours)
+        if z.shape == points.shape and np.array_equal(z, points):
+            continue
+        changed = True
+        if len(contours) > 1 and z.size == points.size:
+            cuts = np.cumsum([c.size for c in contours])[:-1]
+            new_keys[idx] = {**keys[idx], "contours": np.split(z, cuts)}
+        else:
+            new_keys[idx] = {**keys[idx], "contours": [z], "holes": (False,)}
+    settings = state.get("settings")
+    if settings is not None and pair < len(new_segments):
+        if not isinstance(settings, MorphSettings):
+            try:
+                settings = MorphSettings.from_dict(settings)
+            except SettingsError as exc:
+                raise ProjectError(f"settings: {exc}") from None
+        seg = new_segments[pair]
+        old = seg.get("settings") if isinstance(seg, dict) else None
+        if isinstance(old, dict):
+            old = MorphSettings.from_dict(old)
+        if old is not None and settings != old:
+            changed = True
+            new_segments[pair] = {**seg, "settings": settings}
+            delta = settings.frames - old.frames
+            for j in range(pair + 1, len(new_keys)):
+                new_keys[j] = {**new_keys[j], "frame": int(new_keys[j]["frame"]) + delta}
+    if not changed:
+        return state
+    return {**state, "keys": new_keys, "segments": new_segments}
 
 
 def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> FileSignature:

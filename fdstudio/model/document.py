@@ -1,4 +1,10 @@
-"""The one shared state of the studio: two shapes, the settings, the frame, the selection.
+"""The one shared state of the studio: an animation through keys, the frame, the selection.
+
+The Document holds an ordered list of keys (each a shape, compound allowed) and one
+:class:`~fdstudio.model.keyframes.Segment` (settings, contour pairs, pins) per segment
+(MATH.md §15). Two keys is the two-shape document FD Studio always had: the panes read
+and edit the *current pair* — keys ``i`` and ``i + 1`` of the current segment — as the
+``"start"`` and ``"end"`` shapes, with that segment's settings as :attr:`Document.settings`.
 
 Panes observe its past-tense signals and change it only through commands pushed on
 ``document.undo_stack``; drags preview through :meth:`Document.preview_shape` and push
@@ -7,7 +13,9 @@ one command at release (STYLE.md).
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Callable
+from dataclasses import replace
+from typing import Any, NamedTuple
 
 import numpy as np
 from PySide6.QtCore import QObject, Signal
@@ -15,10 +23,12 @@ from PySide6.QtGui import QUndoStack
 
 from fdstudio import core
 from fdstudio.core import MorphSettings
+from fdstudio.io.project import pair_of, reconcile_pair
 
+from .keyframes import ChainCache, Key, Keyframes, Segment, fork
 from .view_state import ViewState
 
-__all__ = ["SHAPES", "Document", "other"]
+__all__ = ["SHAPES", "Document", "SequenceJob", "other"]
 
 SHAPES = ("start", "end")
 
@@ -34,16 +44,29 @@ def _frozen(z: np.ndarray) -> np.ndarray:
     return a
 
 
+class SequenceJob(NamedTuple):
+    """How to compute the document's frames elsewhere (the frame store's worker).
+
+    ``work()`` is safe to run in another thread (it reads a snapshot); ``offer(frames)``,
+    called back in the GUI thread, caches the result if the document has not changed.
+    """
+
+    samples: int
+    work: Callable[[], np.ndarray]
+    offer: Callable[[np.ndarray], bool]
+
+
 class Document(QObject):
-    """Start and end shapes, interpolation settings, current frame and selected k.
+    """Keys and segments, the current pair, the frame and the selected k.
 
     Signals (emitted only when a value really changed):
 
-    - ``shape_changed(which)`` — a shape's vertices changed (edit, preview, undo).
+    - ``shape_changed(which)`` — a shape of the current pair changed (edit, preview, undo,
+      or another pair became current).
     - ``active_changed(which)`` — the shape being edited switched.
-    - ``settings_changed()`` — the interpolation settings changed.
-    - ``sequence_changed()`` — the in-between frames are stale (after a shape or
-      settings change); read them again with :meth:`sequence`.
+    - ``settings_changed()`` — the current segment's settings changed.
+    - ``sequence_changed()`` — the frames are stale (after a shape or settings change);
+      read them again with :meth:`sequence`.
     - ``frame_changed(q)`` — the current frame changed.
     - ``selected_k_changed(k)`` — the selected frequency changed.
     - ``document_reset()`` — everything was replaced (New, Open, recovery).
@@ -55,6 +78,12 @@ class Document(QObject):
       (its moves arrive through :meth:`preview_shape` at mouse rate) / ended (released,
       cancelled or abandoned). Caches that are costly to refresh wait for the drag to
       hold still in between (:mod:`fdstudio.model.frames`).
+    - ``keys_changed()`` — keys were added, deleted, moved in time or reordered, or the
+      loop was switched (the key markers, the frame count).
+    - ``key_shape_changed(i)`` — key i's shape changed (whether in the current pair or not).
+    - ``segment_changed(i)`` — segment i's settings, pairs or pins changed.
+    - ``current_key_changed(i)`` — the current key (the active end of the current pair)
+      changed.
     """
 
     shape_changed = Signal(str)
@@ -69,6 +98,10 @@ class Document(QObject):
     filter_preview_changed = Signal()
     preview_started = Signal(str)
     preview_ended = Signal(str)
+    keys_changed = Signal()
+    key_shape_changed = Signal(int)
+    segment_changed = Signal(int)
+    current_key_changed = Signal(int)
 
     def __init__(
         self,
@@ -79,11 +112,11 @@ class Document(QObject):
     ) -> None:
         super().__init__(parent)
         self.undo_stack = QUndoStack(self)
-        self._shapes: dict[str, np.ndarray] = {}
-        self._reference: dict[str, np.ndarray] = {}
         self._cache: dict[Any, Any] = {}
+        self._chains = ChainCache()
+        self._generation = 0  # bumped whenever the frames change (worker results check it)
         self._active = "start"
-        self._settings = settings or MorphSettings()
+        self._pair = 0
         self._frame = 0
         self._selected_k = 2
         self._view = ViewState()
@@ -92,13 +125,25 @@ class Document(QObject):
         self._previews: set[str] = set()
         z0 = core.preset("star:5") if start is None else core.clean(start)
         z1 = core.preset("heart") if end is None else core.clean(end)
-        self._shapes = {"start": _frozen(z0), "end": _frozen(z1)}
-        self._reference = {w: _frozen(core.descriptors(z)) for w, z in self._shapes.items()}
+        self._kf = Keyframes((Key.single(z0), Key.single(z1)),
+                             (Segment(settings or MorphSettings()),))
+        self._reference: list[np.ndarray] = [_frozen(core.descriptors(k.points))
+                                             for k in self._kf.keys]
+
+    # -- the current pair ---------------------------------------------------------------
+    def _index(self, which: str) -> int:
+        """The key index of ``which`` in the current pair."""
+        if which == "start":
+            return self._pair
+        if which == "end":
+            return (self._pair + 1) % self._kf.count
+        raise ValueError(f"unknown shape {which!r}")
 
     # -- reading ----------------------------------------------------------------
     def shape(self, which: str | None = None) -> np.ndarray:
-        """The vertices of ``which`` (default: the active shape), read-only."""
-        return self._shapes[which or self._active]
+        """The vertices of ``which`` (default: the active shape), read-only: a key of the
+        current pair (a compound key: every contour, one after the other)."""
+        return self._kf.keys[self._index(which or self._active)].points
 
     def n(self, which: str | None = None) -> int:
         return int(self.shape(which).size)
@@ -109,7 +154,8 @@ class Document(QObject):
 
     @property
     def settings(self) -> MorphSettings:
-        return self._settings
+        """The current segment's settings (the only segment of a two-key document)."""
+        return self._kf.segments[self._pair].settings
 
     @property
     def frame(self) -> int:
@@ -139,41 +185,174 @@ class Document(QObject):
         never saved, cleared when the document is replaced."""
         return self._filter_preview
 
+    # -- the animation ------------------------------------------------------------------
+    @property
+    def keyframes(self) -> Keyframes:
+        """Every key and segment, as one frozen value (commands keep it to undo)."""
+        return self._kf
+
+    def key_count(self) -> int:
+        return self._kf.count
+
+    def key(self, i: int) -> Key:
+        """Key i (vertices, contour layout, hole flags)."""
+        return self._kf.keys[i]
+
+    def key_shape(self, i: int) -> core.Shape:
+        """Key i as a :class:`fdstudio.core.Shape`."""
+        return self._kf.keys[i].shape()
+
+    def key_frames(self) -> tuple[int, ...]:
+        """The frame of each key and, with a loop, where key 0 returns."""
+        return self._kf.key_frames()
+
+    def total_frames(self) -> int:
+        """The last frame of the whole animation (Q for two keys)."""
+        return self._kf.total_frames()
+
+    def segment_count(self) -> int:
+        return self._kf.segment_count
+
+    def segment(self, i: int) -> Segment:
+        return self._kf.segments[i]
+
+    @property
+    def loop(self) -> bool:
+        """Whether the last key runs back into the first."""
+        return self._kf.loop
+
+    @property
+    def current_segment(self) -> int:
+        """The segment whose keys are the ``"start"`` and ``"end"`` shapes."""
+        return self._pair
+
+    @property
+    def current_key(self) -> int:
+        """The key being edited: the active end of the current pair."""
+        return self._index(self._active)
+
+    def segment_at(self, q: int) -> int:
+        """The segment frame q belongs to (at a key, the one starting there)."""
+        frames = self._kf.key_frames()  # segment_count + 1 entries, loop or not
+        for i in range(self._kf.segment_count):
+            if q < frames[i + 1]:
+                return i
+        return self._kf.segment_count - 1
+
+    def key_at(self, q: int) -> int:
+        """The key at or before frame q."""
+        frames = self._kf.key_frames()[: self._kf.count]
+        return max(i for i, f in enumerate(frames) if f <= max(q, 0))
+
+    def segment_name(self, i: int) -> str:
+        """"Key 2 → Key 3" (keys counted from 1, as shown to the user)."""
+        return f"Key {i + 1} → Key {(i + 1) % self._kf.count + 1}"
+
+    def key_chain(self) -> core.KeyChain | None:
+        """The :class:`fdstudio.core.KeyChain` the frames come from (None for a two-shape
+        document, computed as FD Studio always has)."""
+        if self._kf.two_shapes():
+            return None
+        return self._chains.chain(self._kf)
+
     def descriptors(self, which: str | None = None) -> np.ndarray:
         """c = fft(z)/N of ``which`` (cached, read-only)."""
-        which = which or self._active
-        key = ("c", which)
+        i = self._index(which or self._active)
+        key = ("c", self._kf.keys[i].digest)
         if key not in self._cache:
-            self._cache[key] = _frozen(core.descriptors(self._shapes[which]))
+            self._cache[key] = _frozen(core.descriptors(self._kf.keys[i].points))
         return self._cache[key]
 
     def reference_descriptors(self, which: str | None = None) -> np.ndarray:
         """The spectrum of ``which`` as it was loaded (what "restore" goes back to)."""
-        return self._reference[which or self._active]
+        return self._reference[self._index(which or self._active)]
 
     def matched_pair(self) -> tuple[np.ndarray, np.ndarray]:
-        """Both shapes at one N, one direction and matched start vertices (§10-11)."""
+        """Both shapes of the current pair at one N, one direction and matched start
+        vertices (§10-11); for an animation of more keys, as matched along the chain."""
         if "pair" not in self._cache:
-            s = self._settings
-            a, b = core.match_pair(
-                self._shapes["start"], self._shapes["end"], n=s.common_n,
-                method=s.resample_method, align_start=s.align, match_orientation=s.align,
-            )
+            chain = self.key_chain()
+            if chain is None:
+                s = self.settings
+                a, b = core.match_pair(
+                    self.shape("start"), self.shape("end"), n=s.common_n,
+                    method=s.resample_method, align_start=s.align, match_orientation=s.align,
+                )
+            else:
+                pair = chain.chain.pair(self._pair)
+                a, b = pair.start, pair.end
             self._cache["pair"] = (_frozen(a), _frozen(b))
         return self._cache["pair"]
 
     def sequence(self) -> np.ndarray:
-        """All Q + 1 frames under the current settings (cached until a change)."""
+        """Every frame of the animation (the Q + 1 frames of two keys), cached until a
+        change; frame ``key_frames()[i]`` is key i as matched."""
         if "seq" not in self._cache:
-            a, b = self.matched_pair()
-            s = self._settings
-            z = core.interpolate(a, b, s.frames, s.mode, **s.interpolation_options())
+            chain = self.key_chain()
+            if chain is None:
+                a, b = self.matched_pair()
+                s = self.settings
+                z = core.interpolate(a, b, s.frames, s.mode, **s.interpolation_options())
+            else:
+                z = chain.frames()
             self._cache["seq"] = _frozen(z)
         return self._cache["seq"]
+
+    def sequence_layout(self) -> tuple[np.ndarray, tuple[bool, ...]]:
+        """(offsets, holes) of the frames: contour j of every frame is
+        ``frames[:, offsets[j]:offsets[j + 1]]``."""
+        chain = self.key_chain()
+        if chain is None:
+            return np.array([0, self.matched_pair()[0].size], dtype=np.int64), (False,)
+        return chain.offsets.copy(), chain.holes
 
     def cached_sequence(self) -> np.ndarray | None:
         """The frames if :meth:`sequence` would return them without computing, else None."""
         return self._cache.get("seq")
+
+    def sequence_job(self) -> SequenceJob:
+        """The frames to compute in another thread (see :class:`SequenceJob`)."""
+        chain = self.key_chain()
+        samples = self.sequence_samples()
+        if chain is None:
+            pair, settings = self.matched_pair(), self.settings
+
+            def work() -> np.ndarray:
+                a, b = pair
+                return core.interpolate(a, b, settings.frames, settings.mode,
+                                        **settings.interpolation_options())
+
+            return SequenceJob(samples, work,
+                               lambda z: self.offer_sequence(pair, settings, z))
+        copy, generation = fork(chain), self._generation
+        return SequenceJob(samples, copy.frames,
+                           lambda z: self._offer_chain(generation, chain, copy, z))
+
+    def sequence_samples(self) -> int:
+        """Vertices in all the frames, about N·(F + 1), without matching."""
+        s = self._kf.segments[0].settings
+        if self._kf.two_shapes():
+            n = s.common_n or max(self.n("start"), self.n("end"))
+        else:
+            n = s.common_n or max(k.points.size for k in self._kf.keys)
+        return int(n) * (self.total_frames() + 1)
+
+    def _offer_chain(self, generation: int, chain: core.KeyChain, copy: core.KeyChain,
+                     frames: np.ndarray) -> bool:
+        if generation != self._generation or "seq" in self._cache:
+            return False
+        if self.key_chain() is not chain:
+            return False
+        # the segments the worker computed are the chain's own from now on
+        for i, seg in enumerate(copy._cache):
+            if chain._cache[i] is None and seg is not None:
+                chain._cache[i] = seg
+                chain._chosen[i] = copy._chosen[i]
+                chain.computed += 1
+        z = np.asarray(frames, dtype=complex)
+        z.setflags(write=False)
+        self._cache["seq"] = z
+        return True
 
     def offer_sequence(self, pair: tuple[np.ndarray, np.ndarray], settings: MorphSettings,
                        frames: np.ndarray) -> bool:
@@ -183,7 +362,7 @@ class Document(QObject):
         The array is taken over, not copied (a 1000 × 4096 copy can stall the GUI thread
         for a good part of a second): it is made read-only here and must not be changed.
         """
-        if "seq" in self._cache or settings != self._settings:
+        if "seq" in self._cache or settings != self.settings or not self._kf.two_shapes():
             return False
         if self._cache.get("pair") is not pair:
             return False
@@ -198,26 +377,104 @@ class Document(QObject):
         return float(core.distance(core.descriptors(a), core.descriptors(b)))
 
     # -- changing (commands and previews call these) ----------------------------
-    def _invalidate(self, which: str | None) -> None:
-        if which is not None:
-            self._cache.pop(("c", which), None)
-        self._cache.pop("pair", None)
+    def apply_keyframes(self, kf: Keyframes, current_key: int | None = None,
+                        active: str | None = None) -> None:
+        """Replace the keys and segments (every key command calls this, and the shape and
+        settings edits through :meth:`apply_shape` / :meth:`apply_settings`).
+
+        ``current_key`` (and ``active``) choose the current pair afterwards; by default
+        the current pair keeps its index, clamped to the segments there are.
+        """
+        old = self._kf
+        old_start, old_end = self.shape("start"), self.shape("end")
+        old_settings, old_current = self.settings, self.current_key
+        old_frames = old.key_frames()
+        if kf == old and current_key in (None, old_current) and active in (None, self._active):
+            return
+        # references ("restore") follow their keys
+        refs = []
+        for i, k in enumerate(kf.keys):
+            if i < old.count and k.same(old.keys[i]):
+                refs.append(self._reference[i])
+                continue
+            j = next((j for j, o in enumerate(old.keys) if o.same(k)), None)
+            if j is not None:  # a key moved (reorder, delete) or copied
+                refs.append(self._reference[j])
+            elif kf.count == old.count:  # edited in place: "restore" still goes back
+                refs.append(self._reference[i])
+            else:  # a new key
+                refs.append(_frozen(core.descriptors(k.points)))
+        self._kf = kf
+        self._reference = refs
+        new_active = active or self._active
+        if current_key is not None:
+            pair = pair_of(current_key, new_active, kf.count, kf.loop)
+            if pair is None:
+                new_active = "start" if new_active == "end" else "end"
+                pair = pair_of(current_key, new_active, kf.count, kf.loop)
+            assert pair is not None
+            self._pair = pair
+        self._pair = min(self._pair, kf.segment_count - 1)
+        changed_frames = kf.key_frames() != old_frames or kf.loop != old.loop
+        edited = [i for i, (a, b) in enumerate(zip(kf.keys, old.keys, strict=False))
+                  if not a.same(b)]
+        matching = (old.segments[0].settings.common_n, old.segments[0].settings.resample_method,
+                    old.segments[0].settings.align) != (
+                    kf.segments[0].settings.common_n, kf.segments[0].settings.resample_method,
+                    kf.segments[0].settings.align)
+        if (kf.count != old.count or edited or matching or not kf.two_shapes()
+                or current_key is not None):
+            self._cache.pop("pair", None)
         self._cache.pop("seq", None)
+        self._generation += 1
+        if self._frame > kf.total_frames():
+            self._frame = kf.total_frames()
+            self.frame_changed.emit(self._frame)
+        # one key's vertices changed is a shape edit; anything else changes the list
+        if kf.count != old.count or changed_frames or len(edited) > 1:
+            self.keys_changed.emit()
+        for i, k in enumerate(kf.keys):
+            if i >= old.count or not k.same(old.keys[i]):
+                self.key_shape_changed.emit(i)
+        for i, seg in enumerate(kf.segments):
+            if i >= old.segment_count or seg != old.segments[i]:
+                self.segment_changed.emit(i)
+        if new_active != self._active:
+            self._active = new_active
+            self.active_changed.emit(new_active)
+        for which, before in (("start", old_start), ("end", old_end)):
+            z = self.shape(which)
+            if z is not before and not (z.shape == before.shape and np.array_equal(z, before)):
+                self.shape_changed.emit(which)
+        if self.current_key != old_current:
+            self.current_key_changed.emit(self.current_key)
+        if self.settings != old_settings:
+            self.settings_changed.emit()
+        self.sequence_changed.emit()
 
     def apply_shape(self, which: str, z: np.ndarray) -> None:
-        """Set a shape's vertices. Commands call this; panes push commands instead."""
-        if which not in SHAPES:
+        """Set a shape's vertices. Commands call this; panes push commands instead.
+
+        On a compound key, as many vertices as the key has keep its contour layout; any
+        other count makes the key one contour.
+        """
+        i = self._index(which) if which in SHAPES else None
+        if i is None:
             raise ValueError(f"unknown shape {which!r}")
         z = np.asarray(z, dtype=complex)
         if z.ndim != 1 or z.size < 3:
             raise core.CurveError("a shape needs at least 3 vertices")
-        old = self._shapes[which]
+        old = self._kf.keys[i].points
         if old.shape == z.shape and np.array_equal(old, z):
             return
-        self._shapes[which] = _frozen(z)
-        self._invalidate(which)
-        self.shape_changed.emit(which)
-        self.sequence_changed.emit()
+        self.apply_key(i, self._kf.keys[i].with_points(z))
+
+    def apply_key(self, i: int, key: Key) -> None:
+        """Set key i (a compound shape allowed); one ``shape_changed`` per end of the
+        current pair it is."""
+        if key.same(self._kf.keys[i]):
+            return
+        self.apply_keyframes(self._kf.replace_key(i, key))
 
     def preview_shape(self, which: str, z: np.ndarray) -> None:
         """Show ``z`` live during a drag, outside the undo stack.
@@ -243,31 +500,57 @@ class Document(QObject):
             self.preview_ended.emit(which)
 
     def apply_settings(self, settings: MorphSettings) -> None:
-        if settings == self._settings:
+        """Set the current segment's settings (a change of the matching settings, common
+        N, resampling or alignment, is made to every segment: matching is done once along
+        the chain)."""
+        self.apply_segment_settings(self._pair, settings)
+
+    def apply_segment_settings(self, i: int, settings: MorphSettings) -> None:
+        """Set segment i's settings (its Q moves every later key by the difference)."""
+        seg = self._kf.segments[i]
+        if settings == seg.settings:
             return
-        pair_keys = ("common_n", "resample_method", "align")
-        pair_changed = any(getattr(settings, k) != getattr(self._settings, k) for k in pair_keys)
-        self._settings = settings
+        self.apply_keyframes(self._kf.replace_segment(i, replace(seg, settings=settings)))
+
+    def set_current_key(self, i: int) -> None:
+        """Make key i the one edited: the current pair is the segment starting at key i
+        (ending there for the last key of an open animation). A view choice."""
+        if not 0 <= i < self._kf.count:
+            raise ValueError(f"key {i} does not exist (there are {self._kf.count})")
+        active = "start" if i < self._kf.segment_count else "end"
+        if i == self.current_key and active == self._active:
+            return
+        pair = pair_of(i, active, self._kf.count, self._kf.loop)
+        assert pair is not None
+        old_start, old_end, old_settings = self.shape("start"), self.shape("end"), self.settings
+        pair_changed = pair != self._pair
+        self._pair = pair
         if pair_changed:
             self._cache.pop("pair", None)
-        self._cache.pop("seq", None)
-        if self._frame > settings.frames:
-            self._frame = settings.frames
-            self.frame_changed.emit(self._frame)
-        self.settings_changed.emit()
-        self.sequence_changed.emit()
+        if active != self._active:
+            self._active = active
+            self.active_changed.emit(active)
+        for which, before in (("start", old_start), ("end", old_end)):
+            if self.shape(which) is not before:
+                self.shape_changed.emit(which)
+        self.current_key_changed.emit(i)
+        if self.settings != old_settings:
+            self.settings_changed.emit()
 
     def set_active(self, which: str) -> None:
         """Choose the shape being edited (a view choice, not an undoable edit)."""
         if which not in SHAPES:
             raise ValueError(f"unknown shape {which!r}")
         if which != self._active:
+            before = self.current_key
             self._active = which
             self.active_changed.emit(which)
+            if self.current_key != before:
+                self.current_key_changed.emit(self.current_key)
 
     def set_frame(self, q: int) -> None:
-        """Show frame q (clamped to 0 … Q)."""
-        q = int(min(max(int(q), 0), self._settings.frames))
+        """Show frame q (clamped to 0 … the last frame of the animation)."""
+        q = int(min(max(int(q), 0), self.total_frames()))
         if q != self._frame:
             self._frame = q
             self.frame_changed.emit(q)
@@ -311,44 +594,73 @@ class Document(QObject):
 
     def mark_reference(self, which: str | None = None) -> None:
         """Take the current spectrum as what "restore" goes back to (on load/import)."""
-        for w in SHAPES if which is None else (which,):
-            self._reference[w] = _frozen(core.descriptors(self._shapes[w]))
+        if which is None:
+            self._reference = [_frozen(core.descriptors(k.points)) for k in self._kf.keys]
+            return
+        i = self._index(which)
+        self._reference[i] = _frozen(core.descriptors(self._kf.keys[i].points))
 
     def apply_reference(self, which: str, descriptors: np.ndarray) -> None:
         """Set the spectrum "restore" goes back to; the import command's undo puts the
         previous reference back with this."""
         if which not in SHAPES:
             raise ValueError(f"unknown shape {which!r}")
-        self._reference[which] = _frozen(descriptors)
+        self._reference[self._index(which)] = _frozen(descriptors)
 
     # -- whole-document state (project files, autosave) -------------------------
     def state(self) -> dict[str, Any]:
-        """A plain snapshot: arrays, settings and view; what project files store."""
+        """A plain snapshot: keys, segments, the current pair, view; what project files
+        store (``start``, ``end`` and ``settings`` are the current pair's)."""
         return {
-            "start": np.array(self._shapes["start"]),
-            "end": np.array(self._shapes["end"]),
+            "start": np.array(self.shape("start")),
+            "end": np.array(self.shape("end")),
             "active": self._active,
-            "settings": self._settings,
+            "settings": self.settings,
             "frame": self._frame,
             "selected_k": self._selected_k,
             "view": self._view.to_dict(),
+            "current_key": self.current_key,
+            **self._kf.state(),
         }
 
     def load_state(self, state: dict[str, Any], path: str = "") -> None:
         """Replace everything (New/Open/recovery); clears undo history.
 
         ``state`` must be valid (io.project validates files before calling this), so a
-        bad file never reaches the open document.
+        bad file never reaches the open document. A state without ``keys`` (two shapes,
+        ``start``/``end``/``settings``) is two keys.
         """
-        start = core.clean(state["start"])
-        end = core.clean(state["end"])
-        settings = state.get("settings") or MorphSettings()
-        if not isinstance(settings, MorphSettings):
-            settings = MorphSettings.from_dict(settings)
-        self._shapes = {"start": _frozen(start), "end": _frozen(end)}
-        self._settings = settings
-        self._active = state.get("active", "start") if state.get("active") in SHAPES else "start"
-        self._frame = int(min(max(int(state.get("frame", 0)), 0), settings.frames))
+        active = state.get("active", "start") if state.get("active") in SHAPES else "start"
+        if state.get("keys") is not None:
+            state = reconcile_pair({**state, "active": active})
+            keys = tuple(Key.from_contours(k["contours"], k["holes"]) for k in state["keys"])
+            segs = []
+            for seg in state["segments"]:
+                s = seg.get("settings") or MorphSettings()
+                if not isinstance(s, MorphSettings):
+                    s = MorphSettings.from_dict(s)
+                segs.append(Segment(s, tuple(tuple(p) for p in seg.get("pairs") or ()),
+                                    tuple(tuple(tuple(x) for x in p)
+                                          for p in seg.get("pins") or ())))
+            kf = Keyframes(keys, tuple(segs), bool(state.get("loop", False)))
+            current = int(state.get("current_key", 0))
+        else:
+            settings = state.get("settings") or MorphSettings()
+            if not isinstance(settings, MorphSettings):
+                settings = MorphSettings.from_dict(settings)
+            kf = Keyframes((Key.single(core.clean(state["start"])),
+                            Key.single(core.clean(state["end"]))), (Segment(settings),))
+            current = 0 if active == "start" else 1
+        pair = pair_of(current, active, kf.count, kf.loop)
+        if pair is None:
+            active = "start" if active == "end" else "end"
+            pair = pair_of(current, active, kf.count, kf.loop) or 0
+        self._kf = kf
+        self._pair = pair
+        self._active = active
+        self._chains.clear()
+        self._generation += 1
+        self._frame = int(min(max(int(state.get("frame", 0)), 0), kf.total_frames()))
         self._selected_k = int(state.get("selected_k", 2))
         view = state.get("view")
         old_view, had_preview = self._view, self._filter_preview is not None
@@ -362,6 +674,7 @@ class Document(QObject):
         self.undo_stack.setClean()
         self.set_path(path)
         self.document_reset.emit()
+        self.keys_changed.emit()
         self.shape_changed.emit("start")
         self.shape_changed.emit("end")
         self.settings_changed.emit()
@@ -369,6 +682,7 @@ class Document(QObject):
         self.frame_changed.emit(self._frame)
         self.selected_k_changed.emit(self._selected_k)
         self.active_changed.emit(self._active)
+        self.current_key_changed.emit(self.current_key)
         for name in old_view.changed_fields(self._view):  # every pane hears of the view
             self.view_changed.emit(name)
         if had_preview:

@@ -57,10 +57,8 @@ DRAG_LIVE_SAMPLES = 20_000
 
 
 def sequence_samples(document: Document) -> int:
-    """Vertices in all the document's frames, N·(Q+1), without matching the pair."""
-    s = document.settings
-    n = s.common_n or max(document.n("start"), document.n("end"))
-    return int(n) * (s.frames + 1)
+    """Vertices in all the document's frames, N·(F+1), without matching the keys."""
+    return document.sequence_samples()
 
 
 def frame_bounds(frames: np.ndarray) -> tuple[float, float, float, float]:
@@ -85,12 +83,11 @@ class _Relay(QObject):
 
 
 class _Job(QRunnable):
-    def __init__(self, gen: int, pair, settings: MorphSettings, frames, relay: _Relay,
+    def __init__(self, gen: int, work: Callable[[], np.ndarray], frames, relay: _Relay,
                  current: Callable[[int], bool]) -> None:
         super().__init__()
         self.gen = gen
-        self.pair = pair
-        self.settings = settings
+        self.work = work
         self.frames = frames
         self.relay = relay
         self.current = current
@@ -107,7 +104,7 @@ class _Job(QRunnable):
         z = self.frames
         if z is None:
             try:
-                z = interpolate_settings(self.pair, self.settings)
+                z = self.work()
             except (ValueError, TypeError) as exc:
                 self._emit(self.relay.failed, self.gen, str(exc))
                 return
@@ -140,7 +137,7 @@ class SequenceComputer(QObject):
         self._frames: np.ndarray | None = None
         self._bounds: tuple[float, float, float, float] | None = None
         self._quality: qual.FrameQuality | None = None
-        self._request: tuple | None = None
+        self._accept: Callable[[np.ndarray], object] | None = None
         self._error = ""
         self._busy = False
         self._pool = QThreadPool(self)
@@ -201,23 +198,32 @@ class SequenceComputer(QObject):
         ``compute`` replaces how the frames are computed when that is done at once (small
         sequences); ``known`` gives frames already computed (only quality is left).
         """
+        samples = int(pair[0].size) * (settings.frames + 1)
+        self.request_work(samples, lambda: interpolate_settings(pair, settings),
+                          compute=compute, known=known)
+
+    def request_work(self, samples: int, work: Callable[[], np.ndarray],
+                     compute: Callable[[], np.ndarray] | None = None,
+                     known: np.ndarray | None = None,
+                     accept: Callable[[np.ndarray], object] | None = None) -> None:
+        """Compute frames by ``work()`` — in the worker thread when ``samples`` is large,
+        so ``work`` must read only a snapshot; ``compute`` is used instead when done at
+        once, ``known`` gives frames already computed, and ``accept(frames)`` hears of
+        frames computed in the worker and accepted."""
         self._gen += 1
         self._frames = None
         self._bounds = None
         self._quality = None
         self._error = ""
-        self._request = (pair, settings)
+        self._accept = accept
         z = known
         if z is None:
-            samples = int(pair[0].size) * (settings.frames + 1)
             if samples > self.sync_samples:
                 self._set_busy(True)
-                self._pool.start(
-                    _Job(self._gen, pair, settings, None, self._relay, self._is_current)
-                )
+                self._pool.start(_Job(self._gen, work, None, self._relay, self._is_current))
                 return
             try:
-                z = compute() if compute is not None else interpolate_settings(pair, settings)
+                z = compute() if compute is not None else work()
             except (ValueError, TypeError) as exc:
                 self._on_failed(self._gen, str(exc))
                 return
@@ -231,9 +237,7 @@ class SequenceComputer(QObject):
         else:
             self._set_busy(True)
             self.frames_ready.emit()
-            self._pool.start(
-                _Job(self._gen, pair, settings, self._frames, self._relay, self._is_current)
-            )
+            self._pool.start(_Job(self._gen, work, self._frames, self._relay, self._is_current))
 
     def clear(self) -> None:
         """Forget the frames (and drop every result still on its way)."""
@@ -241,11 +245,14 @@ class SequenceComputer(QObject):
         self._frames = None
         self._bounds = None
         self._quality = None
-        self._request = None
+        self._accept = None
         self._set_busy(False)
 
     def _accepted(self, frames: np.ndarray) -> None:
-        """Hook: frames computed in the worker were accepted (FrameStore shares them)."""
+        """Frames computed in the worker were accepted: tell whoever asked for them (the
+        FrameStore hands them to the Document)."""
+        if self._accept is not None:
+            self._accept(frames)
 
     def _on_frames_done(self, gen: int, result) -> None:
         if gen != self._gen:
@@ -318,21 +325,18 @@ class FrameStore(SequenceComputer):
         return super().wait(timeout)
 
     def refresh(self) -> None:
-        """Recompute after ``sequence_changed`` (shapes or settings changed)."""
+        """Recompute after ``sequence_changed`` (keys, shapes or settings changed): the
+        whole animation, every segment's frames one after the other."""
         self._pending.stop()
         doc = self.document
         try:
-            pair = doc.matched_pair()
+            job = doc.sequence_job()
         except ValueError as exc:
             self.clear()
             self._on_failed(self._gen, str(exc))
             return
-        self.request(pair, doc.settings, compute=doc.sequence, known=doc.cached_sequence())
-
-    def _accepted(self, frames: np.ndarray) -> None:
-        if self._request is not None:
-            pair, settings = self._request
-            self.document.offer_sequence(pair, settings, frames)
+        self.request_work(job.samples, job.work, compute=doc.sequence,
+                          known=doc.cached_sequence(), accept=job.offer)
 
 
 def frame_store(document: Document) -> FrameStore:

@@ -504,11 +504,11 @@ def test_every_v1_file_reads_as_two_keys(path):
     want = core.interpolate(a, b, q, state["settings"].mode,
                             **state["settings"].interpolation_options())
     np.testing.assert_array_equal(frames, want)
-    # saved again it is a version-2 file of the same two keys
-    again = state_from_json(state_to_json(state))
-    for which in ("start", "end"):
-        np.testing.assert_array_equal(again[which], state[which])
-    assert json.loads(state_to_json(state))["version"] == 2
+    # saved again it is the same version-1 file (two keys are written as FD Studio always
+    # wrote them)
+    assert state_to_json(state) == state_to_json({k: state[k] for k in (
+        "start", "end", "settings", "active", "frame", "selected_k", "view", "origin")})
+    assert json.loads(state_to_json(state))["version"] == 1
 
 
 def test_read_animation_of_keys(tmp_path):
