@@ -1,5 +1,5 @@
 """Every example in resources/examples opens through io.project and the Document, and
-plays: Q + 1 finite frames whose ends are the matched shapes."""
+plays: every frame of the animation finite, each key frame the matched key."""
 
 from __future__ import annotations
 
@@ -27,15 +27,48 @@ def test_example_opens_and_plays(path, document):
     state = load_project(path)
     document.load_state(state, str(path))
     frames = document.sequence()
-    q = document.settings.frames
-    a, b = document.matched_pair()
-    assert frames.shape == (q + 1, a.size)
+    kf = document.key_frames()
+    last = document.total_frames()
+    assert kf[0] == 0 and kf[-1] == last
+    assert frames.shape[0] == last + 1
     assert np.all(np.isfinite(frames))
-    np.testing.assert_allclose(frames[0], a, atol=1e-9)
-    np.testing.assert_allclose(frames[-1], b, atol=1e-9)
-    for k in range(q + 1):  # stepping through the timeline
+    for i in range(document.segment_count()):  # each segment runs between its matched keys
+        document.set_current_key(i)
+        a, b = document.matched_pair()
+        assert frames.shape[1] == a.size
+        np.testing.assert_allclose(frames[kf[i]], a, atol=1e-9)
+        np.testing.assert_allclose(frames[kf[i + 1]], b, atol=1e-9)
+    for k in range(last + 1):  # stepping through the timeline
         document.set_frame(k)
-    assert document.frame == q
+    assert document.frame == last
+
+
+KEY_EXAMPLES = [p for p in FILES if len(load_project(p)["keys"]) >= 3]
+
+
+def test_key_examples():
+    assert len(KEY_EXAMPLES) >= 2
+    loops = [p for p in KEY_EXAMPLES if load_project(p)["loop"]]
+    assert loops
+    modes = {s["settings"].mode for s in load_project(loops[0])["segments"]}
+    assert len(modes) >= 3  # a mode of its own in each segment
+
+
+@pytest.mark.parametrize("path", KEY_EXAMPLES, ids=lambda p: p.stem)
+def test_key_example_plays_in_the_frame_store(path, document):
+    from fdstudio.io.project import read_animation
+    from fdstudio.model.frames import frame_store
+
+    document.load_state(load_project(path), str(path))
+    store = frame_store(document)
+    assert store.wait()
+    frames = store.frames()
+    np.testing.assert_array_equal(frames, document.sequence())
+    np.testing.assert_array_equal(frames, read_animation(path).frames()[0])  # the CLI's
+    quality = store.quality()
+    assert len(quality.area) == frames.shape[0]
+    if document.loop:
+        np.testing.assert_array_equal(frames[-1], frames[0])
 
 
 def test_paper_settings():
@@ -66,7 +99,20 @@ def test_fig_examples_are_what_the_script_makes(qapp):
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     made = mod.examples()
-    assert set(made) == {p.name for p in FILES}
+    spec = importlib.util.spec_from_file_location("make_key_examples",
+                                                  EXAMPLES / "make_key_examples.py")
+    keys = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(keys)
+    made_keys = keys.examples()
+    assert set(made) | set(made_keys) == {p.name for p in FILES}
+    for name, state in made_keys.items():
+        saved = load_project(EXAMPLES / name)
+        assert len(saved["keys"]) == len(state["keys"]) >= 3
+        assert [s["settings"] for s in saved["segments"]] == [
+            s["settings"] for s in state["segments"]]
+        for a, b in zip(saved["keys"], state["keys"], strict=True):
+            assert a["frame"] == b["frame"]
+            assert a["contours"][0].size == b["contours"][0].size
     for name, state in made.items():
         saved = load_project(EXAMPLES / name)
         if name.startswith("fig"):  # pure maths: bit for bit
