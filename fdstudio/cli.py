@@ -41,6 +41,7 @@ from fdstudio import __version__
 from fdstudio.core import (
     MAX_POINTS,
     CurveError,
+    auto,
     descriptors,
     frequencies,
     interpolate,
@@ -318,9 +319,9 @@ def build_parser() -> argparse.ArgumentParser:
     law.add_argument("--translation", choices=("law", "uniform"), default="law",
                      help="how the centroid c(0) moves: with the law (default) or uniformly")
     hfs = ex.add_argument_group("high-frequency substitution")
-    hfs.add_argument("--order", choices=("high-first", "low-first"), default="high-first",
+    hfs.add_argument("--order", choices=("high-first", "low-first"), default=None,
                      help="substitution order (default: high-first, as in the paper)")
-    hfs.add_argument("--alpha", choices=("complex", "real"), default="complex",
+    hfs.add_argument("--alpha", choices=("complex", "real"), default=None,
                      help="partial component on the semicircle (complex, default) or a line")
     hfs.add_argument("--synthesis", choices=("batched", "incremental"), default="batched",
                      help="how HFS frames are synthesised (same result; batched is faster)")
@@ -332,6 +333,10 @@ def build_parser() -> argparse.ArgumentParser:
                            "proportions)")
     cast.add_argument("--phase-modes", type=_phase_modes, metavar="M1,M2,M3",
                       help="mode of each phase (default: hfs,linear,hfs)")
+    auto = ex.add_argument_group("auto (--mode auto)")
+    auto.add_argument("--vary-nu", action="store_true", dest="vary_nu",
+                      help="where every fixed setting still crosses, also try a cut-off nu "
+                           "varying along the sequence (the end frames stay exact)")
     _add_matching(ex)
     _add_output(ex)
     ex.set_defaults(func=_cmd_export)
@@ -435,10 +440,14 @@ def _write(target: _Output, frames, descs, meta: dict[str, Any]) -> None:
 
 
 def _interp_options(ns: argparse.Namespace) -> dict[str, Any]:
-    opts: dict[str, Any] = {
-        "law": ns.law, "ratio": ns.ratio, "translation": ns.translation,
-        "order": ns.order, "alpha": ns.alpha,
-    }
+    opts: dict[str, Any] = {"law": ns.law, "ratio": ns.ratio, "translation": ns.translation}
+    if ns.mode == "auto":
+        # auto takes the law only and chooses the rest itself
+        if ns.vary_nu:
+            opts["vary_nu"] = True
+        return opts
+    opts["order"] = "high-first" if ns.order is None else ns.order
+    opts["alpha"] = "complex" if ns.alpha is None else ns.alpha
     if ns.mode == "cast":
         opts["nu"] = 6 if ns.nu is None else ns.nu
         if ns.phases is not None:
@@ -449,11 +458,19 @@ def _interp_options(ns: argparse.Namespace) -> dict[str, Any]:
 
 
 def _check_export_args(ns: argparse.Namespace) -> None:
+    if ns.mode == "auto":
+        for flag, value in (("--order", ns.order), ("--alpha", ns.alpha)):
+            if value is not None:
+                raise CliError(f"{flag} does not apply to --mode auto (auto chooses it)")
+    elif ns.vary_nu:
+        raise CliError(f"--vary-nu only applies to --mode auto (the mode is {ns.mode})")
     if ns.mode != "cast":
         for flag, value in (("--nu", ns.nu), ("--phases", ns.phases),
                             ("--phase-modes", ns.phase_modes)):
             if value is not None:
-                raise CliError(f"{flag} only applies to --mode cast (the mode is {ns.mode})")
+                what = " (auto chooses it)" if ns.mode == "auto" else ""
+                raise CliError(f"{flag} only applies to --mode cast (the mode is "
+                               f"{ns.mode}){what}")
     else:
         if ns.frames < 3:
             raise CliError(f"--mode cast needs --frames of at least 3, got {ns.frames}")
@@ -487,12 +504,19 @@ def _cmd_export(ns: argparse.Namespace) -> int:
     if (ns.frames + 1) * n > MAX_SAMPLES:
         _too_many(ns.frames, n)
     opts = _interp_options(ns)
+    chosen: dict[str, Any] | None = None
     with progress(2, "interpolating") as bar:
-        synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
-        frames = interpolate(z0, zq, ns.frames, ns.mode, **opts, **synth)
-        bar.update()
-        descs = interpolate_descriptors(descriptors(z0), descriptors(zq), ns.frames, ns.mode,
-                                        **opts)
+        if ns.mode == "auto":
+            # one search; the descriptors are those of the frames it chose
+            frames, chosen, _ = auto.choose(z0, zq, ns.frames, **opts)
+            bar.update()
+            descs = descriptors(frames)
+        else:
+            synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
+            frames = interpolate(z0, zq, ns.frames, ns.mode, **opts, **synth)
+            bar.update()
+            descs = interpolate_descriptors(descriptors(z0), descriptors(zq), ns.frames,
+                                            ns.mode, **opts)
         bar.update()
     meta = {
         "fdstudio": __version__, "kind": "frames", "start": ns.start, "end": ns.end,
@@ -500,8 +524,12 @@ def _cmd_export(ns: argparse.Namespace) -> int:
         **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()},
         "writer_options": target.values,
     }
+    if chosen is not None:
+        meta["settings"] = json.dumps(chosen, sort_keys=True)
     _write(target, frames, descs, meta)
     if not ns.quiet:
+        if chosen is not None:
+            _say(f"auto chose {json.dumps(chosen, sort_keys=True)}")
         _say(f"wrote {target.path}: {ns.frames + 1} frames of {n} vertices ({ns.mode})")
     return 0
 

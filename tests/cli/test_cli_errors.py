@@ -95,7 +95,8 @@ def test_samples_cap_is_checked_after_matching(tmp_path, capsys, monkeypatch):
 
 
 def test_output_refusals(tmp_path, capsys):
-    refuse(capsys, export(tmp_path / "o.xyz"), "cannot write .xyz files (known: .csv, .gif, .json")
+    refuse(capsys, export(tmp_path / "o.xyz"),
+           "cannot write .xyz files (known: .anim.svg, .csv, .gif, .json")
     refuse(capsys, export(tmp_path / "noext"), "cannot write a file without an extension")
     refuse(capsys, export(tmp_path / "missing" / "o.npz"), "the folder")
     d = tmp_path / "d.npz"

@@ -125,11 +125,12 @@ def test_export_csv_contents(tmp_path, capsys):
     a, b = matched("circle@8", "polygon:4@8")
     want = core.interpolate(a, b, 2, "linear")
     lines = out.read_text().splitlines()
-    assert lines[0] == "frame,vertex,x,y"
+    assert lines[0] == "frame,contour,vertex,x,y"
     assert len(lines) == 1 + 3 * 8
     rows = [line.split(",") for line in lines[1:]]
-    assert [(int(r[0]), int(r[1])) for r in rows] == [(q, v) for q in range(3) for v in range(8)]
-    got = np.array([complex(float(r[2]), float(r[3])) for r in rows]).reshape(3, 8)
+    assert [(int(r[0]), int(r[1]), int(r[2])) for r in rows] == [
+        (q, 0, v) for q in range(3) for v in range(8)]
+    got = np.array([complex(float(r[3]), float(r[4])) for r in rows]).reshape(3, 8)
     np.testing.assert_allclose(got, want, atol=1e-14)
 
 

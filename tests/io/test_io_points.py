@@ -288,7 +288,9 @@ def test_npz_writer(tmp_path, sequence):
     p = tmp_path / "out.npz"
     points.write_frames_npz(p, frames, descs, {"mode": "hfs", "Q": 7})
     with np.load(p, allow_pickle=False) as z:
-        assert sorted(z.files) == ["descriptors", "frames", "k", "meta"]
+        assert sorted(z.files) == ["descriptors", "frames", "holes", "k", "meta", "offsets"]
+        np.testing.assert_array_equal(z["offsets"], [0, 32])
+        np.testing.assert_array_equal(z["holes"], [False])
         np.testing.assert_array_equal(z["frames"], frames)
         np.testing.assert_array_equal(z["descriptors"], descs)
         np.testing.assert_array_equal(z["k"], core.frequencies(32))
@@ -310,10 +312,10 @@ def test_csv_writer(tmp_path, sequence):
     p = tmp_path / "out.csv"
     points.write_frames_csv(p, frames, None, {})
     lines = p.read_text().splitlines()
-    assert lines[0] == "frame,vertex,x,y"
+    assert lines[0] == "frame,contour,vertex,x,y"
     assert len(lines) == 1 + 8 * 32
-    q, v, x, y = lines[1 + 3 * 32 + 5].split(",")
-    assert (int(q), int(v)) == (3, 5)
+    q, c, v, x, y = lines[1 + 3 * 32 + 5].split(",")
+    assert (int(q), int(c), int(v)) == (3, 0, 5)
     assert complex(float(x), float(y)) == frames[3, 5]
     np.testing.assert_array_equal(points.read_frames(p), frames)
     np.testing.assert_array_equal(points.read_points(p), core.clean(frames[0]))
