@@ -41,6 +41,8 @@ from fdstudio import __version__
 from fdstudio.core import (
     MAX_POINTS,
     CurveError,
+    KeyChain,
+    Shape,
     auto,
     descriptors,
     frequencies,
@@ -202,6 +204,34 @@ def _phase_modes(text: str) -> tuple[str, str, str]:
     return parts  # type: ignore[return-value]
 
 
+def _frame_counts(text: str) -> tuple[int, ...]:
+    parts = [p.strip() for p in text.split(",")]
+    parse = _int_in(1, None, "--frames")
+    return tuple(parse(p) for p in parts)
+
+
+def _pin(text: str) -> tuple[tuple[float, float], tuple[float, float]]:
+    bad = argparse.ArgumentTypeError(
+        f"a pin is X0,Y0:X1,Y1 (a point on the start shape, one on the end shape), got "
+        f"{_shown(text)}")
+    halves = text.split(":")
+    if len(halves) != 2:
+        raise bad
+    points = []
+    for half in halves:
+        xy = half.split(",")
+        if len(xy) != 2:
+            raise bad
+        try:
+            x, y = (float(v) for v in xy)
+        except ValueError:
+            raise bad from None
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise bad
+        points.append((x, y))
+    return points[0], points[1]
+
+
 def _key_value(text: str) -> tuple[str, str]:
     # the value stays text: the format table's option says how to read it (and refuses
     # what does not fit its type and range, naming the option)
@@ -252,12 +282,13 @@ def _add_shapes(p: argparse.ArgumentParser, shapes_help: str) -> None:
     p.add_argument("--end", required=True, metavar="SHAPE", help="end shape, the same kinds")
 
 
-def _add_matching(p: argparse.ArgumentParser) -> None:
+def _add_matching(p: argparse.ArgumentParser) -> Any:
     g = p.add_argument_group("matching the two shapes")
     g.add_argument(
         "--points", "-n", type=_int_in(3, MAX_POINTS, "--points"), metavar="N",
         help="bring both shapes to N vertices (default: the larger vertex count; presets "
-             "are then generated at that N)",
+             "are then generated at that N); for compound shapes the total budget, split "
+             "over the contours by perimeter (at least 16 each)",
     )
     g.add_argument(
         "--resample", choices=("arclength", "pseudo"), default="arclength",
@@ -269,6 +300,7 @@ def _add_matching(p: argparse.ArgumentParser) -> None:
         help="run the end shape the same way as the start shape and shift its start vertex "
              "to the best match (default: on)",
     )
+    return g
 
 
 def _add_output(p: argparse.ArgumentParser) -> None:
@@ -304,13 +336,22 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=_modes_epilog() + "\n\n" + _formats_epilog(),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    _add_shapes(ex, shapes_help)
+    ex.add_argument("--start", metavar="SHAPE", help="start shape: " + shapes_help + "; a "
+                    "compound shape (several contours, holes) morphs contour by contour")
+    ex.add_argument("--end", metavar="SHAPE", help="end shape, the same kinds")
+    ex.add_argument("--key", action="append", metavar="SHAPE", dest="key",
+                    help="instead of --start/--end: a key of an animation through two or more "
+                         "shapes, in order (repeat --key for each; the other options apply "
+                         "to every segment)")
+    ex.add_argument("--loop", action="store_true",
+                    help="the last key runs back into the first (one more segment)")
     ex.add_argument("--mode", required=True, choices=MODES,
                     help="the interpolation mode: " + ", ".join(
                         f"{m.name} ({m.label})" if m.label != m.name else m.name
                         for m in MODE_TABLE) + " (see 'modes' below)")
-    ex.add_argument("--frames", "-Q", required=True, type=_int_in(1, None, "--frames"),
-                    metavar="Q", help="number of steps; Q + 1 frames are written")
+    ex.add_argument("--frames", "-Q", required=True, type=_frame_counts, metavar="Q",
+                    help="number of steps of every segment (Q + 1 frames for two shapes), or "
+                         "Q1,Q2,… one per segment of a --key animation")
     law = ex.add_argument_group("progress law")
     law.add_argument("--law", choices=CLI_LAWS, default="uniform",
                      help="how progress s(q) advances (default: uniform)")
@@ -337,7 +378,11 @@ def build_parser() -> argparse.ArgumentParser:
     auto.add_argument("--vary-nu", action="store_true", dest="vary_nu",
                       help="where every fixed setting still crosses, also try a cut-off nu "
                            "varying along the sequence (the end frames stay exact)")
-    _add_matching(ex)
+    _add_matching(ex).add_argument(
+        "--pin", action="append", type=_pin, default=[], metavar="X0,Y0:X1,Y1",
+        help="a point of the start outline that must become a point of the end outline "
+             "(repeatable; in each shape's own units, snapped to the nearest outline point "
+             "of the contour pair that holds it; pins must keep one order along both)")
     _add_output(ex)
     ex.set_defaults(func=_cmd_export)
 
@@ -371,9 +416,10 @@ def build_parser() -> argparse.ArgumentParser:
 # -- shared steps ---------------------------------------------------------------------
 
 
-def _load_pair(ns: argparse.Namespace) -> tuple[np.ndarray, np.ndarray]:
+def _load_pair(ns: argparse.Namespace, specs: Sequence[str] | None = None
+               ) -> tuple[np.ndarray, np.ndarray]:
     """Both shapes, matched (one N, one direction, aligned start) as ``match_pair`` does."""
-    specs = (ns.start, ns.end)
+    specs = tuple(specs) if specs is not None else (ns.start, ns.end)
     if ns.points is not None:
         z = [load_shape(s, ns.points, ns.resample) for s in specs]
     else:
@@ -386,6 +432,56 @@ def _load_pair(ns: argparse.Namespace) -> tuple[np.ndarray, np.ndarray]:
         z[0], z[1], n=ns.points, method=ns.resample,
         align_start=ns.align, match_orientation=ns.align,
     )
+
+
+def _layout_file(spec: str) -> tuple[Any, int] | None:
+    """An ``.npz`` frames file of several contours named by ``spec`` (``FILE#INDEX``):
+    its :class:`~fdstudio.io.vertex_data.Layout` and the frame index; None otherwise."""
+    from fdstudio.io.vertex_data import read_layout
+
+    path, sep, part = spec.strip().rpartition("#")
+    if not sep:
+        path, part = spec.strip(), ""
+    if not path.lower().endswith(".npz") or not os.path.isfile(path):
+        return None
+    try:
+        layout = read_layout(path)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+    if layout is None or layout.offsets.size <= 2:
+        return None  # one contour: the plain loader reads it as today
+    count = layout.frames.shape[0]
+    try:
+        q = int(part) if part.strip() else 0
+    except ValueError:
+        raise InputError(f"{spec}: #{part} is not a frame number") from None
+    if not -count <= q < count:
+        raise InputError(f"{spec}: frame {q} is outside 0–{count - 1}")
+    return layout, q % count
+
+
+def load_compound(spec: str, n: int | None = None, method: str = "arclength") -> Shape:
+    """The :class:`~fdstudio.core.Shape` a spec names, every contour kept where known.
+
+    A compound ``.npz`` frames file (with ``offsets`` and ``holes``, as ``fdstudio
+    export`` writes) gives its frame's contours — those shrunk to a point in that frame
+    (an unmatched contour at its end) are left out; every other spec is read by
+    :func:`fdstudio.io.load_shape` as one outline. ``n`` and ``method`` apply to one
+    outline only (a compound shape's budget is split when matching).
+    """
+    found = _layout_file(spec)
+    if found is None:
+        return Shape.single(load_shape(spec, n, method))
+    layout, q = found
+    row, o = layout.frames[q], layout.offsets
+    keep = [j for j in range(o.size - 1) if np.ptp(row[o[j]:o[j + 1]].real) > 0
+            or np.ptp(row[o[j]:o[j + 1]].imag) > 0]
+    if not keep or all(layout.holes[j] for j in keep):
+        raise InputError(f"{spec}: frame {q} has no outer contour")
+    try:
+        return Shape([row[o[j]:o[j + 1]] for j in keep], [layout.holes[j] for j in keep])
+    except CurveError as exc:
+        raise InputError(f"{spec}: {exc}") from None
 
 
 @dataclasses.dataclass
@@ -457,7 +553,32 @@ def _interp_options(ns: argparse.Namespace) -> dict[str, Any]:
     return opts
 
 
-def _check_export_args(ns: argparse.Namespace) -> None:
+def _key_specs(ns: argparse.Namespace) -> list[str]:
+    """The shapes of the export in order: --start/--end, or the --key list."""
+    if ns.key:
+        if ns.start is not None or ns.end is not None:
+            raise CliError("give either --start and --end, or --key for every shape, not both")
+        if len(ns.key) < 2:
+            raise CliError("--key needs two or more shapes (repeat --key), got one")
+        return list(ns.key)
+    if ns.start is None or ns.end is None:
+        missing = "--end" if ns.start is not None else "--start"
+        raise CliError(f"{missing} is missing (give --start and --end, or two or more --key)")
+    return [ns.start, ns.end]
+
+
+def _segment_frames(ns: argparse.Namespace, segments: int) -> list[int]:
+    counts = list(ns.frames)
+    if len(counts) == 1:
+        return counts * segments
+    if len(counts) != segments:
+        raise CliError(f"--frames gives {len(counts)} counts, but there "
+                       f"{'is' if segments == 1 else 'are'} {segments} segment"
+                       f"{'' if segments == 1 else 's'} (give one Q, or one per segment)")
+    return counts
+
+
+def _check_export_args(ns: argparse.Namespace, counts: Sequence[int]) -> None:
     if ns.mode == "auto":
         for flag, value in (("--order", ns.order), ("--alpha", ns.alpha)):
             if value is not None:
@@ -472,18 +593,19 @@ def _check_export_args(ns: argparse.Namespace) -> None:
                 raise CliError(f"{flag} only applies to --mode cast (the mode is "
                                f"{ns.mode}){what}")
     else:
-        if ns.frames < 3:
-            raise CliError(f"--mode cast needs --frames of at least 3, got {ns.frames}")
-        if ns.phases is not None and sum(ns.phases) != ns.frames:
+        if min(counts) < 3:
+            raise CliError(f"--mode cast needs --frames of at least 3, got {min(counts)}")
+        if ns.phases is not None and any(sum(ns.phases) != q for q in counts):
             q1, q2, q3 = ns.phases
+            q = next(q for q in counts if q != sum(ns.phases))
             raise CliError(
-                f"--phases {q1},{q2},{q3} adds up to {sum(ns.phases)}, but --frames is "
-                f"{ns.frames}"
+                f"--phases {q1},{q2},{q3} adds up to {sum(ns.phases)}, but --frames is {q}"
             )
     if ns.synthesis != "batched" and ns.mode != "hfs":
         raise CliError(f"--synthesis only applies to --mode hfs (the mode is {ns.mode})")
-    if ns.points is not None and (ns.frames + 1) * ns.points > MAX_SAMPLES:
-        _too_many(ns.frames, ns.points)
+    total = sum(counts)
+    if ns.points is not None and (total + 1) * ns.points > MAX_SAMPLES:
+        _too_many(total, ns.points)
 
 
 def _too_many(frames: int, n: int) -> NoReturn:
@@ -497,41 +619,108 @@ def _too_many(frames: int, n: int) -> NoReturn:
 
 
 def _cmd_export(ns: argparse.Namespace) -> int:
-    _check_export_args(ns)
-    target = _prepare_output(ns, ns.frames + 1)
-    z0, zq = _load_pair(ns)
-    n = z0.size
-    if (ns.frames + 1) * n > MAX_SAMPLES:
-        _too_many(ns.frames, n)
+    specs = _key_specs(ns)
+    segments = len(specs) - 1 + bool(ns.loop)
+    counts = _segment_frames(ns, segments)
+    if ns.pin and segments != 1:
+        raise CliError(f"--pin applies to an export of two shapes (one segment); this one "
+                       f"has {segments} segments")
+    _check_export_args(ns, counts)
+    total = sum(counts)
+    target = _prepare_output(ns, total + 1)
+    ns.output_format = target.format
+    shapes = [load_compound(s) for s in specs]
+    simple = segments == 1 and not ns.loop and not ns.pin and all(len(s) == 1 for s in shapes)
     opts = _interp_options(ns)
-    chosen: dict[str, Any] | None = None
+    chosen: Any = None
     with progress(2, "interpolating") as bar:
-        if ns.mode == "auto":
-            # one search; the descriptors are those of the frames it chose
-            frames, chosen, _ = auto.choose(z0, zq, ns.frames, **opts)
-            bar.update()
-            descs = descriptors(frames)
+        if simple:
+            # two outlines: exactly today's single-contour path (files keep their vertices,
+            # presets are generated at the other shape's N)
+            frames, descs, chosen = _two_outlines(ns, specs, counts[0], opts, bar)
+            n = frames.shape[1]
+            offsets, holes = np.array([0, n]), (False,)
+            key_frames = np.array([0, counts[0]])
         else:
-            synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
-            frames = interpolate(z0, zq, ns.frames, ns.mode, **opts, **synth)
-            bar.update()
-            descs = interpolate_descriptors(descriptors(z0), descriptors(zq), ns.frames,
-                                            ns.mode, **opts)
+            frames, key_frames, offsets, holes, chosen = _animation(ns, shapes, counts, opts,
+                                                                    bar)
+            n = frames.shape[1]
+            from fdstudio.io.vertex_data import layout_descriptors
+
+            descs = layout_descriptors(frames, offsets)
         bar.update()
-    meta = {
-        "fdstudio": __version__, "kind": "frames", "start": ns.start, "end": ns.end,
-        "mode": ns.mode, "Q": ns.frames, "N": n, "resample": ns.resample, "align": ns.align,
+    meta: dict[str, Any] = {"fdstudio": __version__, "kind": "frames"}
+    if ns.key:
+        meta["keys_given"] = specs
+    else:
+        meta.update(start=ns.start, end=ns.end)
+    meta.update({
+        "mode": ns.mode, "Q": total, "N": n, "resample": ns.resample, "align": ns.align,
         **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()},
         "writer_options": target.values,
-    }
+        "offsets": [int(x) for x in offsets], "holes": [bool(h) for h in holes],
+        "keys": [int(x) for x in key_frames],
+    })
+    if segments > 1 or ns.loop:
+        meta.update(segment_frames=counts, loop=bool(ns.loop))
+    if ns.pin:
+        meta["pins"] = [[list(p), list(q)] for p, q in ns.pin]
     if chosen is not None:
         meta["settings"] = json.dumps(chosen, sort_keys=True)
     _write(target, frames, descs, meta)
     if not ns.quiet:
         if chosen is not None:
             _say(f"auto chose {json.dumps(chosen, sort_keys=True)}")
-        _say(f"wrote {target.path}: {ns.frames + 1} frames of {n} vertices ({ns.mode})")
+        contours = len(holes)
+        layout = "" if contours == 1 else f" in {contours} contours"
+        keys = f", {len(key_frames)} keys" if len(key_frames) > 2 or ns.loop else ""
+        _say(f"wrote {target.path}: {total + 1} frames of {n} vertices{layout} "
+             f"({ns.mode}{keys})")
     return 0
+
+
+def _two_outlines(ns, specs, q, opts, bar):
+    """Frames, descriptors and auto's choice (or None) of two single outlines."""
+    z0, zq = _load_pair(ns, specs)
+    if (q + 1) * z0.size > MAX_SAMPLES:
+        _too_many(q, z0.size)
+    if ns.mode == "auto":
+        # one search; the descriptors are those of the frames it chose
+        frames, chosen, _ = auto.choose(z0, zq, q, **opts)
+        bar.update()
+        return frames, descriptors(frames), chosen
+    synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
+    frames = interpolate(z0, zq, q, ns.mode, **opts, **synth)
+    bar.update()
+    descs = interpolate_descriptors(descriptors(z0), descriptors(zq), q, ns.mode, **opts)
+    return frames, descs, None
+
+
+def _animation(ns, shapes, counts, opts, bar):
+    """Compound shapes, pins or keys: the chain of :class:`fdstudio.core.KeyChain`.
+
+    Returns frames, key frames, offsets, holes and what auto chose (per segment, per
+    contour pair; None for a fixed mode).
+    """
+    settings = {"mode": ns.mode, **opts}
+    if ns.mode == "hfs" and ns.synthesis != "batched":
+        settings["synthesis"] = ns.synthesis
+    key_frames = np.concatenate(([0], np.cumsum(counts)))
+    pins = [list(ns.pin)] if ns.pin else None
+    chain = KeyChain(shapes, key_frames, settings, total_points=ns.points, loop=ns.loop,
+                     pins=pins, align=ns.align, method=ns.resample)
+    from fdstudio.io.export import check_layout
+
+    check_layout(ns.output_format, len(chain.holes))  # before the work
+    n = int(chain.offsets[-1])
+    if (int(key_frames[-1]) + 1) * n > MAX_SAMPLES:
+        _too_many(int(key_frames[-1]), n)
+    frames = chain.frames()
+    bar.update()
+    chosen = None
+    if ns.mode == "auto":
+        chosen = [list(c or ()) for c in chain.chosen_settings()]
+    return frames, chain.key_frames.copy(), chain.offsets.copy(), chain.holes, chosen
 
 
 def _cmd_pair(ns: argparse.Namespace) -> int:
@@ -582,26 +771,71 @@ def shape_info(z: np.ndarray, top: int = 10) -> dict[str, Any]:
     }
 
 
+def compound_info(shape: Shape) -> dict[str, Any]:
+    """The contour layout ``fdstudio info`` reports: counts, each contour, the filled area.
+
+    Returns
+    -------
+    dict with ``contours`` (C), ``holes`` (how many are holes), ``contour_list`` (per
+    contour ``{"N", "signed_area", "hole"}``; outers counter-clockwise, so positive, holes
+    negative) and ``filled_area`` (the outers' areas minus the holes').
+    """
+    areas = shape.areas
+    return {
+        "contours": len(shape),
+        "holes": int(sum(shape.holes)),
+        "contour_list": [{"N": int(z.size), "signed_area": float(a), "hole": bool(h)}
+                         for z, a, h in zip(shape.contours, areas, shape.holes, strict=True)],
+        "filled_area": float(shape.filled_area),
+    }
+
+
 def _cmd_info(ns: argparse.Namespace) -> int:
-    z = load_shape(ns.shape, ns.points)
+    if _project_spec(ns.shape):
+        return _info_project(ns)
+    shape = load_compound(ns.shape, ns.points)
+    if len(shape) > 1 and ns.points is not None:
+        raise CliError(f"--points resamples one outline; {ns.shape} has {len(shape)} contours")
+    layout = compound_info(shape)
+    # the descriptors and the single-outline measures are those of the first contour, the
+    # whole shape for a single outline
+    z = shape.contours[0] if len(shape) > 1 else load_shape(ns.shape, ns.points)
     info = shape_info(z, ns.top)
     if ns.json:
-        _say(json.dumps({"shape": ns.shape, **info}))
+        _say(json.dumps({"shape": ns.shape, **info, **layout}))
         return 0
     cx, cy = info["centroid"]
+    first = " (contour 0)" if len(shape) > 1 else ""
     lines = [
         f"shape        {ns.shape}",
-        f"N            {info['N']}",
-        f"centroid     ({cx:.6g}, {cy:.6g})",
-        f"signed area  {info['signed_area']:+.6g}",
-        f"orientation  {info['orientation']}",
-        f"perimeter    {info['perimeter']:.6g}",
-        "largest descriptors (k != 0, c = fft(z)/N, vertices from 0):",
+        f"contours     {layout['contours']}",
+        f"holes        {layout['holes']}",
+    ]
+    for j, row in enumerate(layout["contour_list"]):
+        kind = "hole" if row["hole"] else "outer"
+        lines.append(f"  contour {j:<3d} N {row['N']:<7d} signed area {row['signed_area']:+.6g}"
+                     f"  {kind}")
+    lines += [
+        f"filled area  {layout['filled_area']:.6g} (outers minus holes)",
+        f"N            {info['N']}{first}",
+        f"centroid     ({cx:.6g}, {cy:.6g}){first}",
+        f"signed area  {info['signed_area']:+.6g}{first}",
+        f"orientation  {info['orientation']}{first}",
+        f"perimeter    {info['perimeter']:.6g}{first}",
+        f"largest descriptors{first} (k != 0, c = fft(z)/N, vertices from 0):",
         f"  {'k':>7}  {'|c(k)|':>12}  {'theta (deg)':>11}",
     ]
     lines += [f"  {kk:>7d}  {mag:>12.6g}  {deg:>11.2f}" for kk, mag, deg in info["descriptors"]]
     _say("\n".join(lines))
     return 0
+
+
+def _project_spec(spec: str) -> bool:
+    return spec.lower().startswith("example:") or spec.lower().endswith(".fdstudio")
+
+
+def _info_project(ns: argparse.Namespace) -> int:
+    raise CliError("project files are read by 'fdstudio render' (not yet)")
 
 
 # -- entry ----------------------------------------------------------------------------

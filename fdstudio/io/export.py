@@ -36,6 +36,8 @@ from .points import InputError
 
 __all__ = [
     "FORMATS",
+    "LAYOUT_FORMATS",
+    "check_layout",
     "ExportOptions",
     "ExportError",
     "ExportCancelled",
@@ -150,6 +152,36 @@ class Job:
 
         ensure_gui_app()
         return FrameRenderer(style or self.options.style, self.view())
+
+
+#: Formats whose writers draw (or store) a compound layout — ``offsets`` and ``holes`` in
+#: ``ExportOptions.meta`` (or ``extra``): the vertex data, and the animated SVG, Lottie and
+#: sprite-sheet writers (:func:`fdstudio.io.anim_common.prepare_job`). The others draw
+#: each frame as one outline, which would join a compound shape's contours into one.
+LAYOUT_FORMATS = frozenset({"npz", "csv", "json", "anim-svg", "lottie", "sprites"})
+
+
+def _contours(options: ExportOptions) -> int:
+    for where in (options.extra, options.meta or {}):
+        offsets = where.get("offsets")
+        if offsets is not None:
+            return max(1, len(offsets) - 1)
+    return 1
+
+
+def check_layout(fmt: str | Format, contours: int) -> None:
+    """Refuse a compound shape (``contours`` > 1) for a format that draws one outline.
+
+    Raises
+    ------
+    ExportError naming the formats that can hold it.
+    """
+    row = fmt if isinstance(fmt, Format) else format_for(fmt)
+    if contours > 1 and row.key not in LAYOUT_FORMATS:
+        can = sorted(f.suffix for k, f in FORMATS.items() if k in LAYOUT_FORMATS)
+        raise ExportError(
+            f"{row.label} draws one outline a frame, and this shape has {contours} contours; "
+            f"write one of {', '.join(can)}")
 
 
 def video_available() -> bool:
@@ -354,6 +386,7 @@ def export_frames(
     if row.pair and z.shape[0] != 2:
         raise ExportError("the matched pair is written by export_pair (it needs both shapes)")
     indices = check_request(row, z.shape[0], options)
+    check_layout(row, _contours(options))
     targets = planned_outputs(path, row.key, indices)
     _refuse_existing(targets, options.overwrite)
     ticker = _Ticker(progress, len(indices))

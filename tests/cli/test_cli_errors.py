@@ -106,7 +106,9 @@ def test_output_refusals(tmp_path, capsys):
 
 def test_missing_arguments_are_one_line(capsys):
     refuse(capsys, ["export", "--start", "circle"],
-           "the following arguments are required: --end, --mode, --frames/-Q, -o/--output")
+           "the following arguments are required: --mode, --frames/-Q, -o/--output")
+    refuse(capsys, ["export", "--start", "circle", "--mode", "linear", "-Q", "3", "-o", "x.npz"],
+           "--end is missing (give --start and --end, or two or more --key)")
     refuse(capsys, ["info"], "the following arguments are required: SHAPE")
     refuse(capsys, [], "the following arguments are required: COMMAND")
     refuse(capsys, ["frobnicate"], "argument COMMAND: invalid choice: 'frobnicate'")

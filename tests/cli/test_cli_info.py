@@ -18,12 +18,16 @@ def info(capsys, *args) -> tuple[dict[str, str], list[list[str]]]:
     assert err == ""
     lines = out.splitlines()
     head = {}
-    for line in lines[:6]:
+    at = next(i for i, line in enumerate(lines) if line.startswith("largest descriptors"))
+    for line in lines[:at]:
+        if line.startswith("  contour "):
+            continue
         key, value = line[:13].strip(), line[13:].strip()
         head[key] = value
-    assert lines[6].startswith("largest descriptors (k != 0")
-    assert lines[7].split() == ["k", "|c(k)|", "theta", "(deg)"]
-    rows = [line.split() for line in lines[8:]]
+    assert lines[at].startswith("largest descriptors")
+    assert "(k != 0" in lines[at]
+    assert lines[at + 1].split() == ["k", "|c(k)|", "theta", "(deg)"]
+    rows = [line.split() for line in lines[at + 2:]]
     return head, rows
 
 
