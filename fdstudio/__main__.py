@@ -1,5 +1,8 @@
 """Entry point: ``fdstudio`` opens the GUI; ``fdstudio SUBCOMMAND …`` runs headless.
 
+``fdstudio FILE.fdstudio`` and ``fdstudio example:NAME`` (a bundled example) open that
+project in the window.
+
 A first argument that is neither a subcommand, an option nor an existing file is a typo
 (``fdstudio exprot …``): one error line with a "did you mean" hint and exit status 2,
 never a window (nor an invisible one without a display).
@@ -17,6 +20,15 @@ def main(argv: list[str] | None = None) -> int:
 
     if args and (args[0] in SUBCOMMANDS or args[0] in ("-h", "--help", "--version")):
         return run_cli(args)
+    if args and args[0].lower().startswith("example:"):
+        # a bundled example opens in the window like any project file
+        from .cli import CliError, resolve_project
+
+        try:
+            args = [str(resolve_project(args[0])), *args[1:]]
+        except CliError as exc:
+            sys.stderr.write(f"fdstudio: error: {exc}\n")
+            return 2
     if args and not args[0].startswith("-") and not os.path.exists(args[0]):
         from .cli import unknown_command
 

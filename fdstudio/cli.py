@@ -1,8 +1,11 @@
-"""The headless command line: ``fdstudio export | pair | info`` over core + io.
+"""The headless command line: ``fdstudio export | pair | info | render`` over core + io.
 
-``fdstudio export`` interpolates two shapes and writes the Q + 1 frames; ``fdstudio
-pair`` writes the two shapes as matched for interpolation (one N, one direction,
-aligned start vertices); ``fdstudio info`` describes one shape.
+``fdstudio export`` interpolates two shapes (compound ones contour by contour, with
+``--pin`` correspondences) or an animation through ``--key`` shapes and writes the
+frames; ``fdstudio pair`` writes the two shapes as matched for interpolation (one N, one
+direction, aligned start vertices); ``fdstudio info`` describes one shape or a project;
+``fdstudio render`` writes a project's animation (a ``.fdstudio`` file or a bundled
+``example:NAME``) with its own settings.
 
 Every failure is one line on stderr, ``fdstudio: error: …``, and exit status 2 — no
 traceback, no warning or encoder chatter before it, no half-written output (every file
@@ -66,11 +69,12 @@ from fdstudio.io import (
 )
 from fdstudio.io.formats import FORMATS, Format, Option, detect_format
 
-__all__ = ["SUBCOMMANDS", "MAX_SAMPLES", "CLI_LAWS", "build_parser", "run_cli", "main",
-           "unknown_command"]
+__all__ = ["SUBCOMMANDS", "MAX_SAMPLES", "CLI_LAWS", "CliError", "build_parser", "run_cli",
+           "main", "unknown_command", "load_compound", "compound_info", "shape_info",
+           "example_names", "resolve_project"]
 
 #: The subcommands ``python -m fdstudio`` hands to :func:`run_cli`.
-SUBCOMMANDS = ("export", "pair", "info")
+SUBCOMMANDS = ("export", "pair", "info", "render")
 
 #: Most samples (frames × vertices) one export may hold: 2**26, i.e. 1 GiB for each of
 #: the frames and descriptors arrays; beyond it the export is refused before any work.
@@ -399,18 +403,39 @@ def build_parser() -> argparse.ArgumentParser:
     pr.set_defaults(func=_cmd_pair)
 
     inf = sub.add_parser(
-        "info", help="describe one shape",
-        description="Print N, centroid, signed area, orientation, perimeter and the ten "
-                    "largest Fourier descriptors (k != 0) of a shape.",
+        "info", help="describe one shape, or a project's animation",
+        description="Print a shape's contours (N, signed area, hole or outer) and filled "
+                    "area, then N, centroid, signed area, orientation, perimeter and the ten "
+                    "largest Fourier descriptors (k != 0) of its outline (of its first "
+                    "contour for a compound shape). For a project (FILE.fdstudio or "
+                    "example:NAME), list its keys and each segment's settings.",
     )
-    inf.add_argument("shape", metavar="SHAPE", help=shapes_help)
+    inf.add_argument("shape", metavar="SHAPE", help=shapes_help + "; or a project, "
+                     "FILE.fdstudio or example:NAME")
     inf.add_argument("--points", "-n", type=_int_in(3, MAX_POINTS, "--points"), metavar="N",
                      help="resample to N vertices by arc length first")
     inf.add_argument("--top", type=_int_in(1, MAX_POINTS, "--top"), default=10, metavar="K",
                      help="how many descriptors to list (default: 10)")
     inf.add_argument("--json", action="store_true", help="print the same as JSON")
     inf.set_defaults(func=_cmd_info)
+
+    ren = sub.add_parser(
+        "render", help="write a project's animation with its own settings",
+        description="Write the animation of a project (FILE.fdstudio, or example:NAME for a "
+                    "bundled example, e.g. example:fig3-casting) with the settings saved in "
+                    "it: every key and segment, in any output format.",
+        epilog=_examples_epilog() + "\n\n" + _formats_epilog(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    ren.add_argument("project", metavar="PROJECT", help="a .fdstudio file or example:NAME")
+    _add_output(ren)
+    ren.set_defaults(func=_cmd_render)
     return parser
+
+
+def _examples_epilog() -> str:
+    names = example_names()
+    return _wrap("bundled examples (example:NAME): " + (", ".join(names) or "none found"), 0)
 
 
 # -- shared steps ---------------------------------------------------------------------
@@ -834,8 +859,114 @@ def _project_spec(spec: str) -> bool:
     return spec.lower().startswith("example:") or spec.lower().endswith(".fdstudio")
 
 
+def example_names() -> list[str]:
+    """The bundled examples' names (``example:NAME``), sorted."""
+    from fdstudio.resources import resource_path
+
+    folder = resource_path("examples")
+    if not folder.is_dir():
+        return []
+    return sorted(p.stem for p in folder.glob("*.fdstudio") if p.is_file())
+
+
+def resolve_project(spec: str) -> Path:
+    """The project file ``spec`` names: a path, or ``example:NAME`` (a bundled example).
+
+    Raises
+    ------
+    CliError : an unknown example (with a "did you mean" hint) or a missing file.
+    """
+    if spec.lower().startswith("example:"):
+        from fdstudio.resources import resource_path
+
+        name = spec[len("example:"):].strip()
+        names = example_names()
+        if name not in names:
+            hint = difflib.get_close_matches(name, names, n=1, cutoff=0.4)
+            did = f"; did you mean example:{hint[0]}?" if hint else ""
+            raise CliError(f"no bundled example {_shown(name)}{did} (examples: "
+                           f"{', '.join(names) or 'none found'})")
+        return resource_path("examples", name + ".fdstudio")
+    path = Path(spec)
+    if not path.is_file():
+        raise CliError(f"{spec}: no such project file")
+    return path
+
+
+def _read_animation(spec: str):
+    from fdstudio.io.project import read_animation
+
+    return read_animation(resolve_project(spec))
+
+
+def _settings_text(settings) -> str:
+    opts = settings.interpolation_options()
+    parts = [f"{k}={','.join(map(str, v)) if isinstance(v, list | tuple) else v}"
+             for k, v in opts.items()]
+    return " ".join(parts)
+
+
 def _info_project(ns: argparse.Namespace) -> int:
-    raise CliError("project files are read by 'fdstudio render' (not yet)")
+    anim = _read_animation(ns.shape)
+    keys = len(anim.keys)
+    segs = len(anim.segments)
+    if ns.json:
+        _say(json.dumps({
+            "project": ns.shape, "loop": anim.loop,
+            "keys": [{"frame": int(f), **compound_info(k)}
+                     for k, f in zip(anim.keys, anim.key_frames, strict=False)],
+            "segments": [{"from": i, "to": (i + 1) % keys, "frames": s.frames,
+                          "settings": s.to_dict()} for i, s in enumerate(anim.segments)],
+        }))
+        return 0
+    looped = " (a loop: the last key runs back into the first)" if anim.loop else ""
+    lines = [
+        f"project      {ns.shape}",
+        f"keys         {keys}",
+        f"segments     {segs}{looped}",
+        f"frames       {anim.key_frames[-1] + 1}",
+    ]
+    for i, k in enumerate(anim.keys):
+        holes = sum(k.holes)
+        lines.append(f"  key {i:<3d} at frame {anim.key_frames[i]:<5d} {len(k)} contour"
+                     f"{'' if len(k) == 1 else 's'}, {holes} hole{'' if holes == 1 else 's'}, "
+                     f"N {int(k.offsets[-1])}, filled area {k.filled_area:.6g}")
+    for i, st in enumerate(anim.segments):
+        lines.append(f"  segment {i:<3d} key {i} -> key {(i + 1) % keys}, {st.frames} frames, "
+                     f"mode {st.mode}: {_settings_text(st)}")
+    _say("\n".join(lines))
+    return 0
+
+
+def _cmd_render(ns: argparse.Namespace) -> int:
+    from fdstudio.io.export import check_layout
+    from fdstudio.io.vertex_data import layout_descriptors
+
+    anim = _read_animation(ns.project)
+    count = int(anim.key_frames[-1]) + 1
+    target = _prepare_output(ns, count)
+    if any(len(k) > 1 for k in anim.keys):
+        check_layout(target.format, 2)  # compound: refused before the work where not drawable
+    with progress(1, "interpolating") as bar:
+        frames, key_frames, offsets, holes = anim.frames()
+        bar.update()
+    n = frames.shape[1]
+    if frames.shape[0] * n > MAX_SAMPLES:
+        _too_many(frames.shape[0] - 1, n)
+    meta = {
+        "fdstudio": __version__, "kind": "frames", "project": ns.project,
+        "Q": count - 1, "N": n, "loop": anim.loop,
+        "segments": [st.to_dict() for st in anim.segments],
+        "writer_options": target.values,
+        "offsets": [int(x) for x in offsets], "holes": [bool(h) for h in holes],
+        "keys": [int(x) for x in key_frames],
+    }
+    _write(target, frames, layout_descriptors(frames, offsets), meta)
+    if not ns.quiet:
+        contours = "" if len(holes) == 1 else f" in {len(holes)} contours"
+        _say(f"wrote {target.path}: {count} frames of {n} vertices{contours} from "
+             f"{ns.project} ({len(anim.keys)} keys)")
+    return 0
 
 
 # -- entry ----------------------------------------------------------------------------
