@@ -265,6 +265,11 @@ def _formats_epilog(pair: bool = False) -> str:
         if f.options:
             rows.append(_wrap("-O " + ", ".join(o.name for o in f.options), 21))
         options.update({o.name: o for o in f.options})
+    from fdstudio.io.export import LAYOUT_FORMATS
+
+    layout = " ".join(FORMATS[k].suffix for k in FORMATS if k in LAYOUT_FORMATS)
+    rows.append(_wrap(f"compound shapes (several contours, holes) are written as {layout}; "
+                      "the other formats draw one outline a frame and refuse them", 2))
     rows.append("options (-O KEY=VALUE):")
     for o in options.values():
         rows.append(f"  {o.name:<15} {o.help}")
@@ -324,7 +329,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog=_PROG,
         description="FD Studio: Fourier-descriptor shape interpolation (Bertrand, Queval & "
-                    "Maitre 1981). Without a subcommand, opens the window.",
+                    "Maitre 1981). Without a subcommand, opens the window; 'fdstudio "
+                    "FILE.fdstudio' or 'fdstudio example:NAME' opens that project in it.",
     )
     parser.add_argument("--version", action="version", version=f"{_PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
@@ -334,14 +340,20 @@ def build_parser() -> argparse.ArgumentParser:
                    f"a frame or an outline){schemes}")
 
     ex = sub.add_parser(
-        "export", help="interpolate two shapes and write the frames",
-        description="Interpolate START into END through their Fourier descriptors and "
-                    "write the Q + 1 frames.",
+        "export", help="interpolate two shapes (or --key shapes) and write the frames",
+        description=_wrap(
+            "Interpolate START into END through their Fourier descriptors and write the "
+            "Q + 1 frames, or an animation through two or more --key shapes (one segment "
+            "between each two, the same settings for every segment). Compound shapes (several "
+            "contours, holes) morph contour by contour; the .npz gains offsets, holes and "
+            "keys (and settings with --mode auto, whose choice is printed unless --quiet).",
+            0),
         epilog=_modes_epilog() + "\n\n" + _formats_epilog(),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    ex.add_argument("--start", metavar="SHAPE", help="start shape: " + shapes_help + "; a "
-                    "compound shape (several contours, holes) morphs contour by contour")
+    ex.add_argument("--start", metavar="SHAPE", help="start shape: " + shapes_help + "; an "
+                    ".npz written by 'fdstudio export' keeps its contours and holes "
+                    "(FILE.npz#FRAME), and a compound shape morphs contour by contour")
     ex.add_argument("--end", metavar="SHAPE", help="end shape, the same kinds")
     ex.add_argument("--key", action="append", metavar="SHAPE", dest="key",
                     help="instead of --start/--end: a key of an animation through two or more "
@@ -386,7 +398,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--pin", action="append", type=_pin, default=[], metavar="X0,Y0:X1,Y1",
         help="a point of the start outline that must become a point of the end outline "
              "(repeatable; in each shape's own units, snapped to the nearest outline point "
-             "of the contour pair that holds it; pins must keep one order along both)")
+             "of the contour pair that holds it; pins must keep one order along both; write "
+             "--pin=-1,0:0,1 for a coordinate with a leading minus)")
     _add_output(ex)
     ex.set_defaults(func=_cmd_export)
 
@@ -421,9 +434,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     ren = sub.add_parser(
         "render", help="write a project's animation with its own settings",
-        description="Write the animation of a project (FILE.fdstudio, or example:NAME for a "
-                    "bundled example, e.g. example:fig3-casting) with the settings saved in "
-                    "it: every key and segment, in any output format.",
+        description=_wrap(
+            "Write the animation of a project (FILE.fdstudio, or example:NAME for a bundled "
+            "example, e.g. example:fig3-casting) with the settings saved in it: every key "
+            "and segment, in any output format.", 0),
         epilog=_examples_epilog() + "\n\n" + _formats_epilog(),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

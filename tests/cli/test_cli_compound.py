@@ -301,3 +301,32 @@ def test_key_refusals(tmp_path, capsys, args, needle):
         args = [*args, "-Q", "4"]
     refuse(capsys, ["export", *args, "--mode", "linear", "-o", tmp_path / "k.npz"], needle)
     assert not (tmp_path / "k.npz").exists()
+
+
+def test_a_contour_shrunk_to_a_point_is_left_out(tmp_path, capsys, ring_file):
+    out = tmp_path / "o.npz"
+    # the ring's hole has no partner in a disc: it shrinks to a point at the last frame
+    assert run(capsys, "export", "--start", ring_file, "--end", "circle", "--mode", "linear",
+               "-Q", 3, "-o", out)[0] == 0
+    first, last = load_compound(f"{out}#0"), load_compound(f"{out}#-1")
+    assert len(first) == 2 and len(last) == 1 and last.holes == (False,)
+    refuse(capsys, ["info", f"{out}#9"], "frame 9 is outside 0–3")
+    refuse(capsys, ["info", f"{out}#x"], "#x is not a frame number")
+
+
+def test_info_points_refused_for_compound(capsys, ring_file):
+    refuse(capsys, ["info", ring_file, "--points", 64], "--points resamples one outline")
+
+
+def test_help_names_the_new_options(capsys):
+    assert run_cli(["export", "--help"]) == 0
+    text = capsys.readouterr().out
+    for needle in ("--key SHAPE", "--loop", "--pin X0,Y0:X1,Y1", "--vary-nu",
+                   "Q1,Q2,… one per segment", "total budget", "--pin=-1,0:0,1",
+                   "compound shapes (several contours, holes) are written as .anim.svg"):
+        assert needle in " ".join(text.split()) or needle in text, needle
+    assert run_cli(["render", "--help"]) == 0
+    text = capsys.readouterr().out
+    assert "example:NAME" in text and "fig3-casting" in text
+    assert run_cli(["--help"]) == 0
+    assert "render" in capsys.readouterr().out

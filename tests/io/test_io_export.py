@@ -584,3 +584,28 @@ def test_png_encode_round_trips(shape, level, deflate):
 def test_png_encode_refuses_other_arrays(bad):
     with pytest.raises(ValueError):
         render.png_encode(bad)
+
+
+def test_compound_layout_refused_where_drawn_as_one_outline(tmp_path):
+    """A compound layout goes to the formats that hold it; the others refuse it."""
+    from fdstudio.io.export import LAYOUT_FORMATS, ExportError, ExportOptions, check_layout
+    from fdstudio.io.export import export_frames as write
+
+    t = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    row = np.concatenate((np.exp(1j * t), 0.5 * np.exp(-1j * t)))
+    frames = np.stack((row, 1.5 * row))
+    meta = {"offsets": [0, 24, 48], "holes": [False, True]}
+    with pytest.raises(ExportError, match="draws one outline a frame, and this shape has 2"):
+        write(frames, tmp_path / "r.gif", options=ExportOptions(meta=meta))
+    assert not (tmp_path / "r.gif").exists()
+    check_layout("gif", 1)  # one contour: every format
+    assert {"npz", "anim-svg", "lottie", "sprites"} <= LAYOUT_FORMATS
+    write(frames, tmp_path / "r.npz", options=ExportOptions(meta=meta))
+    with np.load(tmp_path / "r.npz") as z:
+        np.testing.assert_array_equal(z["offsets"], [0, 24, 48])
+        np.testing.assert_array_equal(z["holes"], [False, True])
+        np.testing.assert_allclose(z["descriptors"][:, 24:], np.fft.fft(frames[:, 24:]) / 24,
+                                   atol=1e-15)
+    write(frames, tmp_path / "r.anim.svg", options=ExportOptions(meta=meta))
+    d = (tmp_path / "r.anim.svg").read_text().split('<path d="', 1)[1].split('"', 1)[0]
+    assert d.count("M") == 2  # the hole is a subpath of its outer's path
