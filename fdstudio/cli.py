@@ -763,6 +763,11 @@ def _animation(ns, shapes, counts, opts, bar):
 
 
 def _cmd_pair(ns: argparse.Namespace) -> int:
+    for spec in (ns.start, ns.end):
+        found = _layout_file(spec)
+        if found is not None:
+            raise CliError(f"{spec} has {found[0].offsets.size - 1} contours; 'fdstudio pair' "
+                           "writes two single outlines (export writes compound shapes)")
     target = _prepare_output(ns, 2, pair=True)
     z0, zq = _load_pair(ns)
     frames = np.stack((z0, zq))
@@ -921,6 +926,8 @@ def _settings_text(settings) -> str:
 
 
 def _info_project(ns: argparse.Namespace) -> int:
+    if ns.points is not None:
+        raise CliError("--points resamples a shape; a project keeps its own vertices")
     anim = _read_animation(ns.shape)
     keys = len(anim.keys)
     segs = len(anim.segments)

@@ -330,3 +330,26 @@ def test_help_names_the_new_options(capsys):
     assert "example:NAME" in text and "fig3-casting" in text
     assert run_cli(["--help"]) == 0
     assert "render" in capsys.readouterr().out
+
+
+def test_compound_auto_settings_reproduce_each_pair(tmp_path, capsys, ring_file):
+    out = tmp_path / "a.npz"
+    code, stdout, err = run(capsys, "export", "--start", ring_file, "--end", "star:5",
+                            "--mode", "auto", "-Q", 6, "--points", 96, "-o", out)
+    assert (code, err) == (0, ""), err
+    with np.load(out) as z:
+        frames, offsets = z["frames"], z["offsets"]
+        chosen = json.loads(str(z["settings"]))
+    assert chosen == json.loads(stdout.splitlines()[0][len("auto chose "):])
+    assert len(chosen) == 1 and len(chosen[0]) == offsets.size - 1  # one segment, per pair
+    matched = core.match_shapes(ring(), core.Shape.single(fio.load_shape("star:5")), 96)
+    for j, settings in enumerate(chosen[0]):
+        settings = dict(settings)
+        mode = settings.pop("mode")
+        want = core.interpolate(matched.z0[j], matched.zq[j], 6, mode, **settings)
+        np.testing.assert_array_equal(frames[:, offsets[j]:offsets[j + 1]], want)
+
+
+def test_pair_refuses_compound_shapes(tmp_path, capsys, ring_file):
+    refuse(capsys, ["pair", "--start", ring_file, "--end", "circle", "-o",
+                    tmp_path / "p.pair.npz"], "has 2 contours; 'fdstudio pair' writes two")
