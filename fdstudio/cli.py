@@ -1,8 +1,11 @@
-"""The headless command line: ``fdstudio export | pair | info`` over core + io.
+"""The headless command line: ``fdstudio export | pair | info | render`` over core + io.
 
-``fdstudio export`` interpolates two shapes and writes the Q + 1 frames; ``fdstudio
-pair`` writes the two shapes as matched for interpolation (one N, one direction,
-aligned start vertices); ``fdstudio info`` describes one shape.
+``fdstudio export`` interpolates two shapes (compound ones contour by contour, with
+``--pin`` correspondences) or an animation through ``--key`` shapes and writes the
+frames; ``fdstudio pair`` writes the two shapes as matched for interpolation (one N, one
+direction, aligned start vertices); ``fdstudio info`` describes one shape or a project;
+``fdstudio render`` writes a project's animation (a ``.fdstudio`` file or a bundled
+``example:NAME``) with its own settings.
 
 Every failure is one line on stderr, ``fdstudio: error: …``, and exit status 2 — no
 traceback, no warning or encoder chatter before it, no half-written output (every file
@@ -41,6 +44,9 @@ from fdstudio import __version__
 from fdstudio.core import (
     MAX_POINTS,
     CurveError,
+    KeyChain,
+    Shape,
+    auto,
     descriptors,
     frequencies,
     interpolate,
@@ -63,11 +69,12 @@ from fdstudio.io import (
 )
 from fdstudio.io.formats import FORMATS, Format, Option, detect_format
 
-__all__ = ["SUBCOMMANDS", "MAX_SAMPLES", "CLI_LAWS", "build_parser", "run_cli", "main",
-           "unknown_command"]
+__all__ = ["SUBCOMMANDS", "MAX_SAMPLES", "CLI_LAWS", "CliError", "build_parser", "run_cli",
+           "main", "unknown_command", "load_compound", "compound_info", "shape_info",
+           "example_names", "resolve_project"]
 
 #: The subcommands ``python -m fdstudio`` hands to :func:`run_cli`.
-SUBCOMMANDS = ("export", "pair", "info")
+SUBCOMMANDS = ("export", "pair", "info", "render")
 
 #: Most samples (frames × vertices) one export may hold: 2**26, i.e. 1 GiB for each of
 #: the frames and descriptors arrays; beyond it the export is refused before any work.
@@ -201,6 +208,34 @@ def _phase_modes(text: str) -> tuple[str, str, str]:
     return parts  # type: ignore[return-value]
 
 
+def _frame_counts(text: str) -> tuple[int, ...]:
+    parts = [p.strip() for p in text.split(",")]
+    parse = _int_in(1, None, "--frames")
+    return tuple(parse(p) for p in parts)
+
+
+def _pin(text: str) -> tuple[tuple[float, float], tuple[float, float]]:
+    bad = argparse.ArgumentTypeError(
+        f"a pin is X0,Y0:X1,Y1 (a point on the start shape, one on the end shape), got "
+        f"{_shown(text)}")
+    halves = text.split(":")
+    if len(halves) != 2:
+        raise bad
+    points = []
+    for half in halves:
+        xy = half.split(",")
+        if len(xy) != 2:
+            raise bad
+        try:
+            x, y = (float(v) for v in xy)
+        except ValueError:
+            raise bad from None
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise bad
+        points.append((x, y))
+    return points[0], points[1]
+
+
 def _key_value(text: str) -> tuple[str, str]:
     # the value stays text: the format table's option says how to read it (and refuses
     # what does not fit its type and range, naming the option)
@@ -230,6 +265,11 @@ def _formats_epilog(pair: bool = False) -> str:
         if f.options:
             rows.append(_wrap("-O " + ", ".join(o.name for o in f.options), 21))
         options.update({o.name: o for o in f.options})
+    from fdstudio.io.export import LAYOUT_FORMATS
+
+    layout = " ".join(FORMATS[k].suffix for k in FORMATS if k in LAYOUT_FORMATS)
+    rows.append(_wrap(f"compound shapes (several contours, holes) are written as {layout}; "
+                      "the other formats draw one outline a frame and refuse them", 2))
     rows.append("options (-O KEY=VALUE):")
     for o in options.values():
         rows.append(f"  {o.name:<15} {o.help}")
@@ -251,12 +291,13 @@ def _add_shapes(p: argparse.ArgumentParser, shapes_help: str) -> None:
     p.add_argument("--end", required=True, metavar="SHAPE", help="end shape, the same kinds")
 
 
-def _add_matching(p: argparse.ArgumentParser) -> None:
+def _add_matching(p: argparse.ArgumentParser) -> Any:
     g = p.add_argument_group("matching the two shapes")
     g.add_argument(
         "--points", "-n", type=_int_in(3, MAX_POINTS, "--points"), metavar="N",
         help="bring both shapes to N vertices (default: the larger vertex count; presets "
-             "are then generated at that N)",
+             "are then generated at that N); for compound shapes the total budget, split "
+             "over the contours by perimeter (at least 16 each)",
     )
     g.add_argument(
         "--resample", choices=("arclength", "pseudo"), default="arclength",
@@ -268,6 +309,7 @@ def _add_matching(p: argparse.ArgumentParser) -> None:
         help="run the end shape the same way as the start shape and shift its start vertex "
              "to the best match (default: on)",
     )
+    return g
 
 
 def _add_output(p: argparse.ArgumentParser) -> None:
@@ -287,7 +329,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog=_PROG,
         description="FD Studio: Fourier-descriptor shape interpolation (Bertrand, Queval & "
-                    "Maitre 1981). Without a subcommand, opens the window.",
+                    "Maitre 1981). Without a subcommand, opens the window; 'fdstudio "
+                    "FILE.fdstudio' or 'fdstudio example:NAME' opens that project in it.",
     )
     parser.add_argument("--version", action="version", version=f"{_PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
@@ -297,19 +340,34 @@ def build_parser() -> argparse.ArgumentParser:
                    f"a frame or an outline){schemes}")
 
     ex = sub.add_parser(
-        "export", help="interpolate two shapes and write the frames",
-        description="Interpolate START into END through their Fourier descriptors and "
-                    "write the Q + 1 frames.",
+        "export", help="interpolate two shapes (or --key shapes) and write the frames",
+        description=_wrap(
+            "Interpolate START into END through their Fourier descriptors and write the "
+            "Q + 1 frames, or an animation through two or more --key shapes (one segment "
+            "between each two, the same settings for every segment). Compound shapes (several "
+            "contours, holes) morph contour by contour; the .npz gains offsets, holes and "
+            "keys (and settings with --mode auto, whose choice is printed unless --quiet).",
+            0),
         epilog=_modes_epilog() + "\n\n" + _formats_epilog(),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    _add_shapes(ex, shapes_help)
+    ex.add_argument("--start", metavar="SHAPE", help="start shape: " + shapes_help + "; an "
+                    ".npz written by 'fdstudio export' keeps its contours and holes "
+                    "(FILE.npz#FRAME), and a compound shape morphs contour by contour")
+    ex.add_argument("--end", metavar="SHAPE", help="end shape, the same kinds")
+    ex.add_argument("--key", action="append", metavar="SHAPE", dest="key",
+                    help="instead of --start/--end: a key of an animation through two or more "
+                         "shapes, in order (repeat --key for each; the other options apply "
+                         "to every segment)")
+    ex.add_argument("--loop", action="store_true",
+                    help="the last key runs back into the first (one more segment)")
     ex.add_argument("--mode", required=True, choices=MODES,
                     help="the interpolation mode: " + ", ".join(
                         f"{m.name} ({m.label})" if m.label != m.name else m.name
                         for m in MODE_TABLE) + " (see 'modes' below)")
-    ex.add_argument("--frames", "-Q", required=True, type=_int_in(1, None, "--frames"),
-                    metavar="Q", help="number of steps; Q + 1 frames are written")
+    ex.add_argument("--frames", "-Q", required=True, type=_frame_counts, metavar="Q",
+                    help="number of steps of every segment (Q + 1 frames for two shapes), or "
+                         "Q1,Q2,… one per segment of a --key animation")
     law = ex.add_argument_group("progress law")
     law.add_argument("--law", choices=CLI_LAWS, default="uniform",
                      help="how progress s(q) advances (default: uniform)")
@@ -318,9 +376,9 @@ def build_parser() -> argparse.ArgumentParser:
     law.add_argument("--translation", choices=("law", "uniform"), default="law",
                      help="how the centroid c(0) moves: with the law (default) or uniformly")
     hfs = ex.add_argument_group("high-frequency substitution")
-    hfs.add_argument("--order", choices=("high-first", "low-first"), default="high-first",
+    hfs.add_argument("--order", choices=("high-first", "low-first"), default=None,
                      help="substitution order (default: high-first, as in the paper)")
-    hfs.add_argument("--alpha", choices=("complex", "real"), default="complex",
+    hfs.add_argument("--alpha", choices=("complex", "real"), default=None,
                      help="partial component on the semicircle (complex, default) or a line")
     hfs.add_argument("--synthesis", choices=("batched", "incremental"), default="batched",
                      help="how HFS frames are synthesised (same result; batched is faster)")
@@ -332,7 +390,16 @@ def build_parser() -> argparse.ArgumentParser:
                            "proportions)")
     cast.add_argument("--phase-modes", type=_phase_modes, metavar="M1,M2,M3",
                       help="mode of each phase (default: hfs,linear,hfs)")
-    _add_matching(ex)
+    auto = ex.add_argument_group("auto (--mode auto)")
+    auto.add_argument("--vary-nu", action="store_true", dest="vary_nu",
+                      help="where every fixed setting still crosses, also try a cut-off nu "
+                           "varying along the sequence (the end frames stay exact)")
+    _add_matching(ex).add_argument(
+        "--pin", action="append", type=_pin, default=[], metavar="X0,Y0:X1,Y1",
+        help="a point of the start outline that must become a point of the end outline "
+             "(repeatable; in each shape's own units, snapped to the nearest outline point "
+             "of the contour pair that holds it; pins must keep one order along both; write "
+             "--pin=-1,0:0,1 for a coordinate with a leading minus)")
     _add_output(ex)
     ex.set_defaults(func=_cmd_export)
 
@@ -349,26 +416,49 @@ def build_parser() -> argparse.ArgumentParser:
     pr.set_defaults(func=_cmd_pair)
 
     inf = sub.add_parser(
-        "info", help="describe one shape",
-        description="Print N, centroid, signed area, orientation, perimeter and the ten "
-                    "largest Fourier descriptors (k != 0) of a shape.",
+        "info", help="describe one shape, or a project's animation",
+        description="Print a shape's contours (N, signed area, hole or outer) and filled "
+                    "area, then N, centroid, signed area, orientation, perimeter and the ten "
+                    "largest Fourier descriptors (k != 0) of its outline (of its first "
+                    "contour for a compound shape). For a project (FILE.fdstudio or "
+                    "example:NAME), list its keys and each segment's settings.",
     )
-    inf.add_argument("shape", metavar="SHAPE", help=shapes_help)
+    inf.add_argument("shape", metavar="SHAPE", help=shapes_help + "; or a project, "
+                     "FILE.fdstudio or example:NAME")
     inf.add_argument("--points", "-n", type=_int_in(3, MAX_POINTS, "--points"), metavar="N",
                      help="resample to N vertices by arc length first")
     inf.add_argument("--top", type=_int_in(1, MAX_POINTS, "--top"), default=10, metavar="K",
                      help="how many descriptors to list (default: 10)")
     inf.add_argument("--json", action="store_true", help="print the same as JSON")
     inf.set_defaults(func=_cmd_info)
+
+    ren = sub.add_parser(
+        "render", help="write a project's animation with its own settings",
+        description=_wrap(
+            "Write the animation of a project (FILE.fdstudio, or example:NAME for a bundled "
+            "example, e.g. example:fig3-casting) with the settings saved in it: every key "
+            "and segment, in any output format.", 0),
+        epilog=_examples_epilog() + "\n\n" + _formats_epilog(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    ren.add_argument("project", metavar="PROJECT", help="a .fdstudio file or example:NAME")
+    _add_output(ren)
+    ren.set_defaults(func=_cmd_render)
     return parser
+
+
+def _examples_epilog() -> str:
+    names = example_names()
+    return _wrap("bundled examples (example:NAME): " + (", ".join(names) or "none found"), 0)
 
 
 # -- shared steps ---------------------------------------------------------------------
 
 
-def _load_pair(ns: argparse.Namespace) -> tuple[np.ndarray, np.ndarray]:
+def _load_pair(ns: argparse.Namespace, specs: Sequence[str] | None = None
+               ) -> tuple[np.ndarray, np.ndarray]:
     """Both shapes, matched (one N, one direction, aligned start) as ``match_pair`` does."""
-    specs = (ns.start, ns.end)
+    specs = tuple(specs) if specs is not None else (ns.start, ns.end)
     if ns.points is not None:
         z = [load_shape(s, ns.points, ns.resample) for s in specs]
     else:
@@ -381,6 +471,56 @@ def _load_pair(ns: argparse.Namespace) -> tuple[np.ndarray, np.ndarray]:
         z[0], z[1], n=ns.points, method=ns.resample,
         align_start=ns.align, match_orientation=ns.align,
     )
+
+
+def _layout_file(spec: str) -> tuple[Any, int] | None:
+    """An ``.npz`` frames file of several contours named by ``spec`` (``FILE#INDEX``):
+    its :class:`~fdstudio.io.vertex_data.Layout` and the frame index; None otherwise."""
+    from fdstudio.io.vertex_data import read_layout
+
+    path, sep, part = spec.strip().rpartition("#")
+    if not sep:
+        path, part = spec.strip(), ""
+    if not path.lower().endswith(".npz") or not os.path.isfile(path):
+        return None
+    try:
+        layout = read_layout(path)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+    if layout is None or layout.offsets.size <= 2:
+        return None  # one contour: the plain loader reads it as today
+    count = layout.frames.shape[0]
+    try:
+        q = int(part) if part.strip() else 0
+    except ValueError:
+        raise InputError(f"{spec}: #{part} is not a frame number") from None
+    if not -count <= q < count:
+        raise InputError(f"{spec}: frame {q} is outside 0–{count - 1}")
+    return layout, q % count
+
+
+def load_compound(spec: str, n: int | None = None, method: str = "arclength") -> Shape:
+    """The :class:`~fdstudio.core.Shape` a spec names, every contour kept where known.
+
+    A compound ``.npz`` frames file (with ``offsets`` and ``holes``, as ``fdstudio
+    export`` writes) gives its frame's contours — those shrunk to a point in that frame
+    (an unmatched contour at its end) are left out; every other spec is read by
+    :func:`fdstudio.io.load_shape` as one outline. ``n`` and ``method`` apply to one
+    outline only (a compound shape's budget is split when matching).
+    """
+    found = _layout_file(spec)
+    if found is None:
+        return Shape.single(load_shape(spec, n, method))
+    layout, q = found
+    row, o = layout.frames[q], layout.offsets
+    keep = [j for j in range(o.size - 1) if np.ptp(row[o[j]:o[j + 1]].real) > 0
+            or np.ptp(row[o[j]:o[j + 1]].imag) > 0]
+    if not keep or all(layout.holes[j] for j in keep):
+        raise InputError(f"{spec}: frame {q} has no outer contour")
+    try:
+        return Shape([row[o[j]:o[j + 1]] for j in keep], [layout.holes[j] for j in keep])
+    except CurveError as exc:
+        raise InputError(f"{spec}: {exc}") from None
 
 
 @dataclasses.dataclass
@@ -435,10 +575,14 @@ def _write(target: _Output, frames, descs, meta: dict[str, Any]) -> None:
 
 
 def _interp_options(ns: argparse.Namespace) -> dict[str, Any]:
-    opts: dict[str, Any] = {
-        "law": ns.law, "ratio": ns.ratio, "translation": ns.translation,
-        "order": ns.order, "alpha": ns.alpha,
-    }
+    opts: dict[str, Any] = {"law": ns.law, "ratio": ns.ratio, "translation": ns.translation}
+    if ns.mode == "auto":
+        # auto takes the law only and chooses the rest itself
+        if ns.vary_nu:
+            opts["vary_nu"] = True
+        return opts
+    opts["order"] = "high-first" if ns.order is None else ns.order
+    opts["alpha"] = "complex" if ns.alpha is None else ns.alpha
     if ns.mode == "cast":
         opts["nu"] = 6 if ns.nu is None else ns.nu
         if ns.phases is not None:
@@ -448,25 +592,59 @@ def _interp_options(ns: argparse.Namespace) -> dict[str, Any]:
     return opts
 
 
-def _check_export_args(ns: argparse.Namespace) -> None:
+def _key_specs(ns: argparse.Namespace) -> list[str]:
+    """The shapes of the export in order: --start/--end, or the --key list."""
+    if ns.key:
+        if ns.start is not None or ns.end is not None:
+            raise CliError("give either --start and --end, or --key for every shape, not both")
+        if len(ns.key) < 2:
+            raise CliError("--key needs two or more shapes (repeat --key), got one")
+        return list(ns.key)
+    if ns.start is None or ns.end is None:
+        missing = "--end" if ns.start is not None else "--start"
+        raise CliError(f"{missing} is missing (give --start and --end, or two or more --key)")
+    return [ns.start, ns.end]
+
+
+def _segment_frames(ns: argparse.Namespace, segments: int) -> list[int]:
+    counts = list(ns.frames)
+    if len(counts) == 1:
+        return counts * segments
+    if len(counts) != segments:
+        raise CliError(f"--frames gives {len(counts)} counts, but there "
+                       f"{'is' if segments == 1 else 'are'} {segments} segment"
+                       f"{'' if segments == 1 else 's'} (give one Q, or one per segment)")
+    return counts
+
+
+def _check_export_args(ns: argparse.Namespace, counts: Sequence[int]) -> None:
+    if ns.mode == "auto":
+        for flag, value in (("--order", ns.order), ("--alpha", ns.alpha)):
+            if value is not None:
+                raise CliError(f"{flag} does not apply to --mode auto (auto chooses it)")
+    elif ns.vary_nu:
+        raise CliError(f"--vary-nu only applies to --mode auto (the mode is {ns.mode})")
     if ns.mode != "cast":
         for flag, value in (("--nu", ns.nu), ("--phases", ns.phases),
                             ("--phase-modes", ns.phase_modes)):
             if value is not None:
-                raise CliError(f"{flag} only applies to --mode cast (the mode is {ns.mode})")
+                what = " (auto chooses it)" if ns.mode == "auto" else ""
+                raise CliError(f"{flag} only applies to --mode cast (the mode is "
+                               f"{ns.mode}){what}")
     else:
-        if ns.frames < 3:
-            raise CliError(f"--mode cast needs --frames of at least 3, got {ns.frames}")
-        if ns.phases is not None and sum(ns.phases) != ns.frames:
+        if min(counts) < 3:
+            raise CliError(f"--mode cast needs --frames of at least 3, got {min(counts)}")
+        if ns.phases is not None and any(sum(ns.phases) != q for q in counts):
             q1, q2, q3 = ns.phases
+            q = next(q for q in counts if q != sum(ns.phases))
             raise CliError(
-                f"--phases {q1},{q2},{q3} adds up to {sum(ns.phases)}, but --frames is "
-                f"{ns.frames}"
+                f"--phases {q1},{q2},{q3} adds up to {sum(ns.phases)}, but --frames is {q}"
             )
     if ns.synthesis != "batched" and ns.mode != "hfs":
         raise CliError(f"--synthesis only applies to --mode hfs (the mode is {ns.mode})")
-    if ns.points is not None and (ns.frames + 1) * ns.points > MAX_SAMPLES:
-        _too_many(ns.frames, ns.points)
+    total = sum(counts)
+    if ns.points is not None and (total + 1) * ns.points > MAX_SAMPLES:
+        _too_many(total, ns.points)
 
 
 def _too_many(frames: int, n: int) -> NoReturn:
@@ -480,33 +658,116 @@ def _too_many(frames: int, n: int) -> NoReturn:
 
 
 def _cmd_export(ns: argparse.Namespace) -> int:
-    _check_export_args(ns)
-    target = _prepare_output(ns, ns.frames + 1)
-    z0, zq = _load_pair(ns)
-    n = z0.size
-    if (ns.frames + 1) * n > MAX_SAMPLES:
-        _too_many(ns.frames, n)
+    specs = _key_specs(ns)
+    segments = len(specs) - 1 + bool(ns.loop)
+    counts = _segment_frames(ns, segments)
+    if ns.pin and segments != 1:
+        raise CliError(f"--pin applies to an export of two shapes (one segment); this one "
+                       f"has {segments} segments")
+    _check_export_args(ns, counts)
+    total = sum(counts)
+    target = _prepare_output(ns, total + 1)
+    ns.output_format = target.format
+    shapes = [load_compound(s) for s in specs]
+    simple = segments == 1 and not ns.loop and not ns.pin and all(len(s) == 1 for s in shapes)
     opts = _interp_options(ns)
+    chosen: Any = None
     with progress(2, "interpolating") as bar:
-        synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
-        frames = interpolate(z0, zq, ns.frames, ns.mode, **opts, **synth)
+        if simple:
+            # two outlines: exactly today's single-contour path (files keep their vertices,
+            # presets are generated at the other shape's N)
+            frames, descs, chosen = _two_outlines(ns, specs, counts[0], opts, bar)
+            n = frames.shape[1]
+            offsets, holes = np.array([0, n]), (False,)
+            key_frames = np.array([0, counts[0]])
+        else:
+            frames, key_frames, offsets, holes, chosen = _animation(ns, shapes, counts, opts,
+                                                                    bar)
+            n = frames.shape[1]
+            from fdstudio.io.vertex_data import layout_descriptors
+
+            descs = layout_descriptors(frames, offsets)
         bar.update()
-        descs = interpolate_descriptors(descriptors(z0), descriptors(zq), ns.frames, ns.mode,
-                                        **opts)
-        bar.update()
-    meta = {
-        "fdstudio": __version__, "kind": "frames", "start": ns.start, "end": ns.end,
-        "mode": ns.mode, "Q": ns.frames, "N": n, "resample": ns.resample, "align": ns.align,
+    meta: dict[str, Any] = {"fdstudio": __version__, "kind": "frames"}
+    if ns.key:
+        meta["keys_given"] = specs
+    else:
+        meta.update(start=ns.start, end=ns.end)
+    meta.update({
+        "mode": ns.mode, "Q": total, "N": n, "resample": ns.resample, "align": ns.align,
         **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()},
         "writer_options": target.values,
-    }
+        "offsets": [int(x) for x in offsets], "holes": [bool(h) for h in holes],
+        "keys": [int(x) for x in key_frames],
+    })
+    if segments > 1 or ns.loop:
+        meta.update(segment_frames=counts, loop=bool(ns.loop))
+    if ns.pin:
+        meta["pins"] = [[list(p), list(q)] for p, q in ns.pin]
+    if chosen is not None:
+        meta["settings"] = json.dumps(chosen, sort_keys=True)
     _write(target, frames, descs, meta)
     if not ns.quiet:
-        _say(f"wrote {target.path}: {ns.frames + 1} frames of {n} vertices ({ns.mode})")
+        if chosen is not None:
+            _say(f"auto chose {json.dumps(chosen, sort_keys=True)}")
+        contours = len(holes)
+        layout = "" if contours == 1 else f" in {contours} contours"
+        keys = f", {len(key_frames)} keys" if len(key_frames) > 2 or ns.loop else ""
+        _say(f"wrote {target.path}: {total + 1} frames of {n} vertices{layout} "
+             f"({ns.mode}{keys})")
     return 0
 
 
+def _two_outlines(ns, specs, q, opts, bar):
+    """Frames, descriptors and auto's choice (or None) of two single outlines."""
+    z0, zq = _load_pair(ns, specs)
+    if (q + 1) * z0.size > MAX_SAMPLES:
+        _too_many(q, z0.size)
+    if ns.mode == "auto":
+        # one search; the descriptors are those of the frames it chose
+        frames, chosen, _ = auto.choose(z0, zq, q, **opts)
+        bar.update()
+        return frames, descriptors(frames), chosen
+    synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
+    frames = interpolate(z0, zq, q, ns.mode, **opts, **synth)
+    bar.update()
+    descs = interpolate_descriptors(descriptors(z0), descriptors(zq), q, ns.mode, **opts)
+    return frames, descs, None
+
+
+def _animation(ns, shapes, counts, opts, bar):
+    """Compound shapes, pins or keys: the chain of :class:`fdstudio.core.KeyChain`.
+
+    Returns frames, key frames, offsets, holes and what auto chose (per segment, per
+    contour pair; None for a fixed mode).
+    """
+    settings = {"mode": ns.mode, **opts}
+    if ns.mode == "hfs" and ns.synthesis != "batched":
+        settings["synthesis"] = ns.synthesis
+    key_frames = np.concatenate(([0], np.cumsum(counts)))
+    pins = [list(ns.pin)] if ns.pin else None
+    chain = KeyChain(shapes, key_frames, settings, total_points=ns.points, loop=ns.loop,
+                     pins=pins, align=ns.align, method=ns.resample)
+    from fdstudio.io.export import check_layout
+
+    check_layout(ns.output_format, len(chain.holes))  # before the work
+    n = int(chain.offsets[-1])
+    if (int(key_frames[-1]) + 1) * n > MAX_SAMPLES:
+        _too_many(int(key_frames[-1]), n)
+    frames = chain.frames()
+    bar.update()
+    chosen = None
+    if ns.mode == "auto":
+        chosen = [list(c or ()) for c in chain.chosen_settings()]
+    return frames, chain.key_frames.copy(), chain.offsets.copy(), chain.holes, chosen
+
+
 def _cmd_pair(ns: argparse.Namespace) -> int:
+    for spec in (ns.start, ns.end):
+        found = _layout_file(spec)
+        if found is not None:
+            raise CliError(f"{spec} has {found[0].offsets.size - 1} contours; 'fdstudio pair' "
+                           "writes two single outlines (export writes compound shapes)")
     target = _prepare_output(ns, 2, pair=True)
     z0, zq = _load_pair(ns)
     frames = np.stack((z0, zq))
@@ -554,25 +815,178 @@ def shape_info(z: np.ndarray, top: int = 10) -> dict[str, Any]:
     }
 
 
+def compound_info(shape: Shape) -> dict[str, Any]:
+    """The contour layout ``fdstudio info`` reports: counts, each contour, the filled area.
+
+    Returns
+    -------
+    dict with ``contours`` (C), ``holes`` (how many are holes), ``contour_list`` (per
+    contour ``{"N", "signed_area", "hole"}``; outers counter-clockwise, so positive, holes
+    negative) and ``filled_area`` (the outers' areas minus the holes').
+    """
+    areas = shape.areas
+    return {
+        "contours": len(shape),
+        "holes": int(sum(shape.holes)),
+        "contour_list": [{"N": int(z.size), "signed_area": float(a), "hole": bool(h)}
+                         for z, a, h in zip(shape.contours, areas, shape.holes, strict=True)],
+        "filled_area": float(shape.filled_area),
+    }
+
+
 def _cmd_info(ns: argparse.Namespace) -> int:
-    z = load_shape(ns.shape, ns.points)
+    if _project_spec(ns.shape):
+        return _info_project(ns)
+    shape = load_compound(ns.shape, ns.points)
+    if len(shape) > 1 and ns.points is not None:
+        raise CliError(f"--points resamples one outline; {ns.shape} has {len(shape)} contours")
+    layout = compound_info(shape)
+    # the descriptors and the single-outline measures are those of the first contour, the
+    # whole shape for a single outline
+    z = shape.contours[0] if len(shape) > 1 else load_shape(ns.shape, ns.points)
     info = shape_info(z, ns.top)
     if ns.json:
-        _say(json.dumps({"shape": ns.shape, **info}))
+        _say(json.dumps({"shape": ns.shape, **info, **layout}))
         return 0
     cx, cy = info["centroid"]
+    first = " (contour 0)" if len(shape) > 1 else ""
     lines = [
         f"shape        {ns.shape}",
-        f"N            {info['N']}",
-        f"centroid     ({cx:.6g}, {cy:.6g})",
-        f"signed area  {info['signed_area']:+.6g}",
-        f"orientation  {info['orientation']}",
-        f"perimeter    {info['perimeter']:.6g}",
-        "largest descriptors (k != 0, c = fft(z)/N, vertices from 0):",
+        f"contours     {layout['contours']}",
+        f"holes        {layout['holes']}",
+    ]
+    for j, row in enumerate(layout["contour_list"]):
+        kind = "hole" if row["hole"] else "outer"
+        lines.append(f"  contour {j:<3d} N {row['N']:<7d} signed area {row['signed_area']:+.6g}"
+                     f"  {kind}")
+    lines += [
+        f"filled area  {layout['filled_area']:.6g} (outers minus holes)",
+        f"N            {info['N']}{first}",
+        f"centroid     ({cx:.6g}, {cy:.6g}){first}",
+        f"signed area  {info['signed_area']:+.6g}{first}",
+        f"orientation  {info['orientation']}{first}",
+        f"perimeter    {info['perimeter']:.6g}{first}",
+        f"largest descriptors{first} (k != 0, c = fft(z)/N, vertices from 0):",
         f"  {'k':>7}  {'|c(k)|':>12}  {'theta (deg)':>11}",
     ]
     lines += [f"  {kk:>7d}  {mag:>12.6g}  {deg:>11.2f}" for kk, mag, deg in info["descriptors"]]
     _say("\n".join(lines))
+    return 0
+
+
+def _project_spec(spec: str) -> bool:
+    return spec.lower().startswith("example:") or spec.lower().endswith(".fdstudio")
+
+
+def example_names() -> list[str]:
+    """The bundled examples' names (``example:NAME``), sorted."""
+    from fdstudio.resources import resource_path
+
+    folder = resource_path("examples")
+    if not folder.is_dir():
+        return []
+    return sorted(p.stem for p in folder.glob("*.fdstudio") if p.is_file())
+
+
+def resolve_project(spec: str) -> Path:
+    """The project file ``spec`` names: a path, or ``example:NAME`` (a bundled example).
+
+    Raises
+    ------
+    CliError : an unknown example (with a "did you mean" hint) or a missing file.
+    """
+    if spec.lower().startswith("example:"):
+        from fdstudio.resources import resource_path
+
+        name = spec[len("example:"):].strip()
+        names = example_names()
+        if name not in names:
+            hint = difflib.get_close_matches(name, names, n=1, cutoff=0.4)
+            did = f"; did you mean example:{hint[0]}?" if hint else ""
+            raise CliError(f"no bundled example {_shown(name)}{did} (examples: "
+                           f"{', '.join(names) or 'none found'})")
+        return resource_path("examples", name + ".fdstudio")
+    path = Path(spec)
+    if not path.is_file():
+        raise CliError(f"{spec}: no such project file")
+    return path
+
+
+def _read_animation(spec: str):
+    from fdstudio.io.project import read_animation
+
+    return read_animation(resolve_project(spec))
+
+
+def _settings_text(settings) -> str:
+    opts = settings.interpolation_options()
+    parts = [f"{k}={','.join(map(str, v)) if isinstance(v, list | tuple) else v}"
+             for k, v in opts.items()]
+    return " ".join(parts)
+
+
+def _info_project(ns: argparse.Namespace) -> int:
+    if ns.points is not None:
+        raise CliError("--points resamples a shape; a project keeps its own vertices")
+    anim = _read_animation(ns.shape)
+    keys = len(anim.keys)
+    segs = len(anim.segments)
+    if ns.json:
+        _say(json.dumps({
+            "project": ns.shape, "loop": anim.loop,
+            "keys": [{"frame": int(f), **compound_info(k)}
+                     for k, f in zip(anim.keys, anim.key_frames, strict=False)],
+            "segments": [{"from": i, "to": (i + 1) % keys, "frames": s.frames,
+                          "settings": s.to_dict()} for i, s in enumerate(anim.segments)],
+        }))
+        return 0
+    looped = " (a loop: the last key runs back into the first)" if anim.loop else ""
+    lines = [
+        f"project      {ns.shape}",
+        f"keys         {keys}",
+        f"segments     {segs}{looped}",
+        f"frames       {anim.key_frames[-1] + 1}",
+    ]
+    for i, k in enumerate(anim.keys):
+        holes = sum(k.holes)
+        lines.append(f"  key {i:<3d} at frame {anim.key_frames[i]:<5d} {len(k)} contour"
+                     f"{'' if len(k) == 1 else 's'}, {holes} hole{'' if holes == 1 else 's'}, "
+                     f"N {int(k.offsets[-1])}, filled area {k.filled_area:.6g}")
+    for i, st in enumerate(anim.segments):
+        lines.append(f"  segment {i:<3d} key {i} -> key {(i + 1) % keys}, {st.frames} frames, "
+                     f"mode {st.mode}: {_settings_text(st)}")
+    _say("\n".join(lines))
+    return 0
+
+
+def _cmd_render(ns: argparse.Namespace) -> int:
+    from fdstudio.io.export import check_layout
+    from fdstudio.io.vertex_data import layout_descriptors
+
+    anim = _read_animation(ns.project)
+    count = int(anim.key_frames[-1]) + 1
+    target = _prepare_output(ns, count)
+    if any(len(k) > 1 for k in anim.keys):
+        check_layout(target.format, 2)  # compound: refused before the work where not drawable
+    with progress(1, "interpolating") as bar:
+        frames, key_frames, offsets, holes = anim.frames()
+        bar.update()
+    n = frames.shape[1]
+    if frames.shape[0] * n > MAX_SAMPLES:
+        _too_many(frames.shape[0] - 1, n)
+    meta = {
+        "fdstudio": __version__, "kind": "frames", "project": ns.project,
+        "Q": count - 1, "N": n, "loop": anim.loop,
+        "segments": [st.to_dict() for st in anim.segments],
+        "writer_options": target.values,
+        "offsets": [int(x) for x in offsets], "holes": [bool(h) for h in holes],
+        "keys": [int(x) for x in key_frames],
+    }
+    _write(target, frames, layout_descriptors(frames, offsets), meta)
+    if not ns.quiet:
+        contours = "" if len(holes) == 1 else f" in {len(holes)} contours"
+        _say(f"wrote {target.path}: {count} frames of {n} vertices{contours} from "
+             f"{ns.project} ({len(anim.keys)} keys)")
     return 0
 
 

@@ -95,7 +95,8 @@ def test_samples_cap_is_checked_after_matching(tmp_path, capsys, monkeypatch):
 
 
 def test_output_refusals(tmp_path, capsys):
-    refuse(capsys, export(tmp_path / "o.xyz"), "cannot write .xyz files (known: .csv, .gif, .json")
+    refuse(capsys, export(tmp_path / "o.xyz"),
+           "cannot write .xyz files (known: .anim.svg, .csv, .gif, .json")
     refuse(capsys, export(tmp_path / "noext"), "cannot write a file without an extension")
     refuse(capsys, export(tmp_path / "missing" / "o.npz"), "the folder")
     d = tmp_path / "d.npz"
@@ -105,7 +106,9 @@ def test_output_refusals(tmp_path, capsys):
 
 def test_missing_arguments_are_one_line(capsys):
     refuse(capsys, ["export", "--start", "circle"],
-           "the following arguments are required: --end, --mode, --frames/-Q, -o/--output")
+           "the following arguments are required: --mode, --frames/-Q, -o/--output")
+    refuse(capsys, ["export", "--start", "circle", "--mode", "linear", "-Q", "3", "-o", "x.npz"],
+           "--end is missing (give --start and --end, or two or more --key)")
     refuse(capsys, ["info"], "the following arguments are required: SHAPE")
     refuse(capsys, [], "the following arguments are required: COMMAND")
     refuse(capsys, ["frobnicate"], "argument COMMAND: invalid choice: 'frobnicate'")
