@@ -12,9 +12,16 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from PySide6.QtCore import QSettings, Qt
+from PySide6.QtCore import QSettings, QSize, Qt
 from PySide6.QtGui import QActionGroup, QCloseEvent, QDragEnterEvent, QDropEvent, QKeySequence
-from PySide6.QtWidgets import QMainWindow, QMenu, QMessageBox, QSplitter, QWidget
+from PySide6.QtWidgets import (
+    QMainWindow,
+    QMenu,
+    QMessageBox,
+    QSplitter,
+    QToolButton,
+    QWidget,
+)
 
 import fdstudio
 from fdstudio.io.project import SUFFIX
@@ -26,6 +33,7 @@ from .curve import CurveEditor
 from .examples import add_examples_menu
 from .export_dialog import run_export
 from .guide import GuideWindow
+from .icons import icon
 from .import_dialog import run_glyph_import, run_import
 from .overlays.onion import OnionSkinOverlay
 from .overlays.teaching import TeachingOverlay
@@ -34,7 +42,7 @@ from .spectrum import SpectrumEditor
 from .status_bar import StatusBar
 from .timeline import TimelinePane
 
-__all__ = ["MainWindow", "PAPER_REFERENCE"]
+__all__ = ["MainWindow", "PAPER_REFERENCE", "DEFAULT_SIZE", "fitted_size"]
 
 PAPER_REFERENCE = (
     "O. Bertrand, R. Queval and H. Maître, “Shape interpolation using Fourier descriptors "
@@ -42,6 +50,25 @@ PAPER_REFERENCE = (
 )
 
 _Key = QKeySequence.StandardKey
+
+
+#: the size the window opens at on a screen with room for it
+DEFAULT_SIZE = QSize(1400, 950)
+
+
+def fitted_size(available: QSize, minimum: QSize, preferred: QSize = DEFAULT_SIZE) -> QSize:
+    """The size to open at: ``preferred``, shrunk to the available screen area (less a
+    margin for the window frame), never below ``minimum``.
+
+    Parameters
+    ----------
+    available : the screen's available geometry (without panels and docks).
+    minimum : the window's minimum size hint.
+    preferred : the size wanted on a large screen.
+    """
+    margin = QSize(16, 40)  # title bar and borders, which the window's size excludes
+    room = (available - margin).expandedTo(QSize(1, 1))
+    return preferred.boundedTo(room).expandedTo(minimum.boundedTo(available))
 
 
 class MainWindow(QMainWindow):
@@ -98,7 +125,12 @@ class MainWindow(QMainWindow):
         doc.active_changed.connect(self._on_active_changed)
         self._on_active_changed(doc.active)
         self.setAcceptDrops(True)
-        self.resize(1400, 950)
+        for splitter in (self.top_splitter, self.outer_splitter):
+            splitter.setChildrenCollapsible(False)  # no pane squashed to nothing
+        self._shown = False
+        self._fitted = fitted_size(self.screen().availableGeometry().size(),
+                                   self.minimumSizeHint())
+        self.resize(self._fitted)
         self._restore_settings()
         self._update_title()
 
@@ -212,8 +244,53 @@ class MainWindow(QMainWindow):
             for a in pane.toolbar_actions():
                 tb.addAction(a)
         self.toolbar = tb
+        ce = self.curve_editor
+        names = {self.toolbar_undo_action: "undo", self.toolbar_redo_action: "redo",
+                 ce.reverse_action: "reverse", ce.start_action: "start",
+                 ce.resample_action: "resample", ce.align_action: "align",
+                 ce.swap_action: "swap", self.timeline.export_action: "export",
+                 **{a: name for name, a in ce.tool_actions.items()}}
+        for a, name in names.items():
+            a.setIcon(icon(name))
+        tb.setIconSize(QSize(20, 20))
+        tb.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonIconOnly)
+        # text beside the icons in this order, as far as the width allows
+        self._toolbar_text_order = [*ce.tool_actions.values(), self.timeline.export_action,
+                                    self.timeline.play_action, ce.swap_action,
+                                    ce.align_action, ce.resample_action, ce.reverse_action,
+                                    ce.start_action]
         self.view_menu.addSeparator()
         self.view_menu.addAction(tb.toggleViewAction())
+
+    def _fit_toolbar(self) -> None:
+        """Text beside the toolbar's icons where the window is wide enough (no » menu)."""
+        tb = self.toolbar
+        icon_only = Qt.ToolButtonStyle.ToolButtonIconOnly
+        beside = Qt.ToolButtonStyle.ToolButtonTextBesideIcon
+        widgets = [tb.widgetForAction(a) for a in tb.actions()]
+        widgets = [w for w in widgets if w is not None]
+        for w in widgets:
+            if isinstance(w, QToolButton):
+                w.setToolButtonStyle(icon_only)
+        spacing = tb.layout().spacing() if tb.layout() is not None else 4
+        # the toolbar's handle and margins, and a little slack so the » never appears
+        used = sum(w.sizeHint().width() + spacing for w in widgets) + 24
+        room = self.width() - used
+        for a in self._toolbar_text_order:
+            b = tb.widgetForAction(a)
+            if not isinstance(b, QToolButton):
+                continue
+            narrow = b.sizeHint().width()
+            b.setToolButtonStyle(beside)
+            extra = b.sizeHint().width() - narrow
+            if extra > room:
+                b.setToolButtonStyle(icon_only)
+                break
+            room -= extra
+
+    def resizeEvent(self, event) -> None:
+        super().resizeEvent(event)
+        self._fit_toolbar()
 
     def _on_undo_text(self, text: str) -> None:
         self.toolbar_undo_action.setToolTip(f"Undo {text}" if text else "Undo")
@@ -311,7 +388,11 @@ class MainWindow(QMainWindow):
         s = self.settings
         geometry = s.value("window/geometry")
         if geometry is not None:
-            self.restoreGeometry(geometry)
+            self._fitted = self.size()
+            # the last size only if it still fits (a smaller screen, a projector …): checked
+            # again at the first show, once every pane's minimum size is known
+            if not self.restoreGeometry(geometry) or not self._fits():
+                self._refit()
         state = s.value("window/state")
         if state is not None:
             self.restoreState(state)
@@ -319,6 +400,26 @@ class MainWindow(QMainWindow):
             value = s.value(f"window/{splitter.objectName()}")
             if value is not None:
                 splitter.restoreState(value)
+
+    def _refit(self) -> None:
+        self.setWindowState(Qt.WindowState.WindowNoState)
+        self.resize(self._fitted)
+        self.move(self.screen().availableGeometry().topLeft())
+
+    def showEvent(self, event) -> None:
+        super().showEvent(event)
+        if not self._shown:
+            self._shown = True
+            if not self._fits():
+                self._fitted = fitted_size(self.screen().availableGeometry().size(),
+                                           self.minimumSizeHint())
+                self._refit()
+
+    def _fits(self) -> bool:
+        """Whether the window's size fits the available geometry of its screen (or is no
+        larger than the window can be made)."""
+        room = self.screen().availableGeometry().size().expandedTo(self.minimumSizeHint())
+        return self.width() <= room.width() and self.height() <= room.height()
 
     def save_settings(self) -> None:
         s = self.settings

@@ -16,8 +16,10 @@ from PySide6.QtCore import QEvent, QObject, Qt, Signal
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
+    QFrame,
     QHBoxLayout,
     QLabel,
+    QScrollArea,
     QSplitter,
     QTabWidget,
     QVBoxLayout,
@@ -61,6 +63,15 @@ def _complex_text(v: complex, scale: float) -> str:
     re = 0.0 if abs(v.real) < 1e-12 * scale else v.real
     im = 0.0 if abs(v.imag) < 1e-12 * scale else v.imag
     return f"{re:.4g} {'−' if im < 0 else '+'} {abs(im):.4g}i"
+
+
+def _scrolled(widget: QWidget) -> QScrollArea:
+    area = QScrollArea()
+    area.setWidget(widget)
+    area.setWidgetResizable(True)
+    area.setFrameShape(QFrame.Shape.NoFrame)
+    area.setMinimumHeight(60)
+    return area
 
 
 class SpectrumEditor(CoefficientEdits, QWidget):
@@ -146,9 +157,10 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         row.addWidget(self.complex_view, 1)
         row.addWidget(self.inspector, 1)
         self.tabs = QTabWidget()
-        self.tabs.addTab(coeff, "c(k)")
-        self.tabs.addTab(self.filters, "Filters")
-        self.tabs.addTab(self.epicycles, "Epicycles")
+        # on a small screen the tabs scroll rather than push the window past it
+        self.tabs.addTab(_scrolled(coeff), "c(k)")
+        self.tabs.addTab(_scrolled(self.filters), "Filters")
+        self.tabs.addTab(_scrolled(self.epicycles), "Epicycles")
         self.tabs.setTabToolTip(0, "The selected coefficient: complex plane and exact fields.")
         self.tabs.setTabToolTip(1, "Low-pass (cast replication) and keep-the-n-largest.")
         self.tabs.setTabToolTip(2, "The shape drawn by rotating phasors.")
@@ -163,6 +175,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         split.addWidget(self.tabs)
         split.setStretchFactor(0, 3)
         split.setStretchFactor(1, 2)
+        split.setChildrenCollapsible(False)
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.addLayout(top)

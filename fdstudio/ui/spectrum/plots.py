@@ -61,6 +61,8 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         # (slower per repaint, and much slower when the cores are busy)
         self.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)
         self.setBackground(bg)
+        # |c(k)| gets 3/5 of it: at least 120 px of plot once the axes are drawn
+        self.setMinimumHeight(230)
         self.ci.setContentsMargins(2, 2, 2, 2)
         self._log = False
         self._degrees = True
@@ -102,6 +104,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self.amp_plot.setMouseEnabled(x=True, y=False)
         self.phase_plot.setMouseEnabled(x=True, y=False)
         self.amp_vb = self.amp_plot.getViewBox()
+        self.amp_vb.setMinimumHeight(120)  # the stems stay readable on a small screen
         self.phase_vb = self.phase_plot.getViewBox()
         # y is fitted here (cheaper than pyqtgraph's auto-range over every item's bounds)
         self.amp_vb.enableAutoRange(enable=False)

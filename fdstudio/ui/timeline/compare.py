@@ -80,6 +80,10 @@ class _Side:
             self.plot.setTitle(title, size="9pt", color=colour)
 
 
+#: the least width and height of each side
+MIN_SIDE = 300
+
+
 class CompareView(QWidget):
     """The document's mode and another one, at the same frame (or the same progress)."""
 
@@ -100,7 +104,8 @@ class CompareView(QWidget):
         # one view for both sides: one scene to paint per frame, not two
         self.view = pg.GraphicsLayoutWidget()
         self.view.setBackground(bg)
-        self.view.setMinimumSize(280, 120)
+        # two sides of at least 300 px each (it has a window of its own)
+        self.view.setMinimumSize(2 * MIN_SIDE + 20, MIN_SIDE)
         self.left = _Side(self.view.addPlot(row=0, col=0), fg)
         self.right = _Side(self.view.addPlot(row=0, col=1), fg)
         self.right.plot.setXLink(self.left.plot)

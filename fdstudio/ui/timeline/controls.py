@@ -20,6 +20,7 @@ from PySide6.QtWidgets import (
     QGridLayout,
     QHBoxLayout,
     QLabel,
+    QSizePolicy,
     QSpinBox,
     QWidget,
 )
@@ -160,23 +161,38 @@ class SettingsControls(QWidget):
         self._f_phase_modes = _Field("phases", *self.phase_modes)
         self._f_phase_laws = _Field("laws", *self.phase_laws)
 
+        # Three short rows, each field at a fixed place: a field the mode does not read is
+        # hidden but keeps its room (retainSizeWhenHidden), so nothing moves when the mode or
+        # the law changes, and the widest mode (casting) still fits a 1024 px window.
+        for f in (self._f_ratio, self._f_curve, self._f_order, self._f_alpha, self._f_nu,
+                  self._f_phases, self._f_phase_modes, self._f_phase_laws):
+            policy = f.sizePolicy()
+            policy.setRetainSizeWhenHidden(True)
+            f.setSizePolicy(policy)
+        # an error never widens the window: the label shrinks, its tooltip has it all
+        self.message.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
+        self.message.setMinimumWidth(40)
         grid = QGridLayout(self)
         grid.setContentsMargins(0, 0, 0, 0)
         grid.setHorizontalSpacing(10)
-        grid.setVerticalSpacing(4)
-        row1 = QHBoxLayout()
-        for w in (_Field("mode", self.mode), _Field("Q", self.frames), _Field("law", self.law),
-                  self._f_ratio, _Field("translation", self.translation)):
-            row1.addWidget(w)
-        row1.addStretch(1)
-        row2 = QHBoxLayout()
-        for w in (self._f_order, self._f_alpha, self._f_nu, self._f_phases, self._f_phase_modes,
-                  self._f_phase_laws, self.message):
-            row2.addWidget(w)
-        row2.addStretch(1)
-        grid.addLayout(row1, 0, 0)
-        grid.addLayout(row2, 1, 0)
-        grid.addWidget(self._f_curve, 0, 1, 2, 1)
+        grid.setVerticalSpacing(2)
+        rows = (
+            (_Field("mode", self.mode), _Field("Q", self.frames), _Field("law", self.law),
+             self._f_ratio, _Field("translation", self.translation)),
+            (self._f_order, self._f_alpha, self._f_nu, self._f_phases),
+            (self._f_phase_modes, self._f_phase_laws),
+        )
+        for i, widgets in enumerate(rows):
+            row = QHBoxLayout()
+            row.setSpacing(10)
+            for w in widgets:
+                row.addWidget(w)
+            if i == 2:
+                row.addWidget(self.message, 1)
+            else:
+                row.addStretch(1)
+            grid.addLayout(row, i, 0)
+        grid.addWidget(self._f_curve, 0, 1, 3, 1)
         grid.setColumnStretch(0, 1)
 
         self.mode.activated.connect(self._on_mode)

@@ -9,14 +9,13 @@ playback choices and the onion count are view state (``document.set_view``).
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
     QDoubleSpinBox,
     QHBoxLayout,
     QLabel,
     QSpinBox,
-    QSplitter,
     QStyle,
     QTabWidget,
     QToolButton,
@@ -33,8 +32,29 @@ from .controls import SettingsControls
 from .player import Player, Scrubber
 from .plots import TimelinePlots
 
-__all__ = ["TimelinePane"]
+__all__ = ["TimelinePane", "CompareWindow"]
 
+
+class CompareWindow(QWidget):
+    """Compare Modes in a window of its own, big enough for both sequences side by side.
+
+    Closing it turns Compare Modes off (``closed``); the window is a child of the pane so it
+    goes with the main window and stays on top of it.
+    """
+
+    closed = Signal()
+
+    def __init__(self, view: QWidget, parent: QWidget) -> None:
+        super().__init__(parent, Qt.WindowType.Window)
+        self.setWindowTitle("FD Studio — Compare Modes")
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(6, 6, 6, 6)
+        lay.addWidget(view)
+        self.resize(820, 480)
+
+    def closeEvent(self, event) -> None:
+        super().closeEvent(event)
+        self.closed.emit()
 
 
 class TimelinePane(QWidget):
@@ -73,18 +93,25 @@ class TimelinePane(QWidget):
         self.busy.setStyleSheet("color: gray;")
         self.busy.setVisible(False)
 
-        transport = QHBoxLayout()
+        # the transport sits in the tab bar's row: one row less on a small screen
+        bar = QWidget()
+        transport = QHBoxLayout(bar)
+        transport.setContentsMargins(8, 0, 0, 0)
         transport.setSpacing(3)
         for act in (self.first_action, self.prev_action, self.play_action, self.next_action,
                     self.last_action, self.loop_action, self.pingpong_action):
             transport.addWidget(self._button(act))
-        transport.addWidget(self.fps)
         transport.addWidget(self.scrubber, 1)
         transport.addWidget(self.frame_label)
         transport.addWidget(self.busy)
-        transport.addWidget(self.onion)
         transport.addWidget(self._button(self.compare_action))
-        transport.addWidget(self._button(self.export_action))
+        # playback speed and onion skin beside the parameters, where there is room; the
+        # scrubber keeps the width (Export is in the toolbar and the File menu)
+        playback = QVBoxLayout()
+        playback.setSpacing(2)
+        playback.addWidget(self.fps)
+        playback.addWidget(self.onion)
+        playback.addStretch(1)
 
         self.plots = TimelinePlots(document)
         self.sheet = ContactSheet(document)
@@ -92,20 +119,25 @@ class TimelinePane(QWidget):
         self.tabs.setDocumentMode(True)
         self.tabs.addTab(self.plots, "Plots")
         self.tabs.addTab(self.sheet, "Contact sheet")
+        self.tabs.setCornerWidget(bar, Qt.Corner.TopRightCorner)
+        self.transport = bar
+        # QTabWidget counts a corner widget only once shown; the window's first size needs it
+        self.tabs.setMinimumWidth(bar.minimumSizeHint().width()
+                                  + self.tabs.tabBar().sizeHint().width() + 8)
+        # the compare view is a window of its own: beside the plots it was a thumbnail
         self.compare = CompareView(document)
-        self.compare.setVisible(False)
-        self.split = QSplitter(Qt.Orientation.Horizontal)
-        self.split.addWidget(self.tabs)
-        self.split.addWidget(self.compare)
-        self.split.setStretchFactor(0, 3)
-        self.split.setStretchFactor(1, 1)
+        self.compare_window = CompareWindow(self.compare, self)
+        self.compare_window.closed.connect(lambda: document.set_view(compare=False))
 
         lay = QVBoxLayout(self)
         lay.setContentsMargins(6, 4, 6, 4)
         lay.setSpacing(4)
-        lay.addWidget(self.controls)
-        lay.addLayout(transport)
-        lay.addWidget(self.split, 1)
+        top = QHBoxLayout()
+        top.setSpacing(10)
+        top.addWidget(self.controls, 1)
+        top.addLayout(playback)
+        lay.addLayout(top)
+        lay.addWidget(self.tabs, 1)
 
         self.scrubber.valueChanged.connect(document.set_frame)
         self.fps.valueChanged.connect(lambda v: document.set_view(fps=float(v)))
@@ -192,7 +224,7 @@ class TimelinePane(QWidget):
                 self.compare_action, sep(), self.export_sheet_action, self.export_action]
 
     def toolbar_actions(self) -> list[QAction]:
-        return [self.play_action]
+        return [self.play_action, self.export_action]
 
     # -- playing ------------------------------------------------------------------
     def _toggle_play(self) -> None:
@@ -244,8 +276,10 @@ class TimelinePane(QWidget):
         self.onion.setValue(view.onion)
         for w, b in zip(widgets, blocked, strict=True):
             w.blockSignals(b)
-        if self.compare.isVisibleTo(self) != compare:
-            self.compare.setVisible(compare)
+        if self.compare_window.isVisible() != compare:
+            self.compare_window.setVisible(compare)
+            if compare:
+                self.compare_window.raise_()
 
     def _on_quality(self) -> None:
         q = self.store.quality()

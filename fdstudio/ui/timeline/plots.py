@@ -29,7 +29,10 @@ from ..theme import (
     style_plot,
 )
 
-__all__ = ["TimelinePlots"]
+__all__ = ["TimelinePlots", "PLOTS_MIN_HEIGHT"]
+
+#: the least height of the plots along q, titles and axes included
+PLOTS_MIN_HEIGHT = 135
 
 
 def _relative(values: np.ndarray) -> np.ndarray:
@@ -48,6 +51,8 @@ class TimelinePlots(QWidget):
         self.view = pg.GraphicsLayoutWidget()
         self._bg, self._fg = plot_colors()
         self.view.setBackground(self._bg)
+        # the four plots stay readable however small the window (UI review: >= 120 px)
+        self.view.setMinimumHeight(PLOTS_MIN_HEIGHT)
         self.view.setToolTip(
             "Along the frames: progress d(c0,cq)/D and d(cq,cQ)/D (dashed: the law s(q)), "
             "the step d(c(q−1),cq)/D, area and perimeter relative to frame 0, and "

@@ -1,0 +1,166 @@
+"""The window fits a 1024×700 screen in every mode: minimum size, no overlapping widgets,
+plots tall enough to read, the toolbar without an overflow, the timeline rows still."""
+
+from __future__ import annotations
+
+import pytest
+from PySide6.QtCore import QRect, QSettings, QSize, Qt
+from PySide6.QtWidgets import (
+    QAbstractButton,
+    QAbstractSpinBox,
+    QComboBox,
+    QGraphicsView,
+    QLabel,
+    QLineEdit,
+    QToolButton,
+    QWidget,
+)
+
+from fdstudio.core.modes import MODES
+from fdstudio.model import SetSettingsCommand
+from fdstudio.ui.main_window import DEFAULT_SIZE, MainWindow, fitted_size
+
+SMALL = QSize(1024, 700)
+
+
+@pytest.fixture
+def window(qtbot, dialogs, tmp_path):
+    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitExposed(w)
+    return w
+
+
+def _set_mode(window, mode: str, **more) -> None:
+    doc = window.document
+    doc.undo_stack.push(SetSettingsCommand(doc, doc.settings.replace(mode=mode, **more)))
+
+
+def _visible_rect(w: QWidget, top: QWidget) -> QRect:
+    """``w``'s rectangle in ``top``'s coordinates, clipped by every ancestor (a widget
+    scrolled out of a scroll area's viewport is not seen)."""
+    rect = QRect(w.mapTo(top, w.rect().topLeft()), w.size())
+    p = w.parentWidget()
+    while p is not None and p is not top:
+        rect = rect.intersected(QRect(p.mapTo(top, p.rect().topLeft()), p.size()))
+        p = p.parentWidget()
+    return rect
+
+
+_LEAVES = (QAbstractButton, QComboBox, QAbstractSpinBox, QLabel, QLineEdit, QGraphicsView)
+
+
+def _overlaps(window) -> list[tuple[str, str]]:
+    leaves = [w for w in window.findChildren(QWidget)
+              if isinstance(w, _LEAVES) and w.isVisible() and w.window() is window]
+    rects = []
+    for w in leaves:
+        r = _visible_rect(w, window)
+        if r.width() > 0 and r.height() > 0:
+            rects.append((w, r))
+    bad = []
+    for i, (a, ra) in enumerate(rects):
+        for b, rb in rects[i + 1:]:
+            if a.isAncestorOf(b) or b.isAncestorOf(a):
+                continue  # a spin box and its line edit
+            inter = ra.intersected(rb)
+            if inter.width() > 1 and inter.height() > 1:
+                bad.append((_name(a), _name(b)))
+    return bad
+
+
+def _name(w: QWidget) -> str:
+    text = getattr(w, "text", lambda: "")()
+    return f"{type(w).__name__}({text!r})" if text else type(w).__name__
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_every_mode_fits_1024_by_700(window, qtbot, mode):
+    _set_mode(window, mode)
+    qtbot.wait(10)
+    hint = window.minimumSizeHint()
+    assert hint.width() <= SMALL.width() and hint.height() <= SMALL.height(), hint
+    window.resize(SMALL)
+    qtbot.wait(20)
+    assert window.size() == SMALL
+    assert _overlaps(window) == []
+    # the plots can be read at that size
+    assert window.spectrum.plots.amp_vb.sceneBoundingRect().height() >= 120
+    assert window.timeline.plots.view.height() >= 120
+    assert window.curve_editor.height() >= 120
+
+
+def test_casting_with_a_drawn_law_and_an_error_fits_too(window, qtbot):
+    _set_mode(window, "cast", law="curve", law_points=((0.3, 0.4), (0.7, 0.6)),
+              phase_modes=("hfs", "linear", "polar"))
+    c = window.timeline.controls
+    c.message.setText("Q1 + Q2 + Q3 must be Q: a long message that once widened the window")
+    qtbot.wait(10)
+    hint = window.minimumSizeHint()
+    assert hint.width() <= SMALL.width() and hint.height() <= SMALL.height(), hint
+    window.resize(SMALL)
+    qtbot.wait(20)
+    assert _overlaps(window) == []
+
+
+def test_timeline_rows_stay_still_when_the_mode_or_law_changes(window, qtbot):
+    window.resize(SMALL)
+    tl = window.timeline
+    places = []
+    for mode, law in (("linear", "uniform"), ("hfs", "linear"), ("cast", "curve"),
+                      ("polar", "ease"), ("auto", "uniform")):
+        more = {"law_points": ((0.3, 0.4), (0.7, 0.6))} if law == "curve" else {}
+        _set_mode(window, mode, law=law, **more)
+        qtbot.wait(10)
+        places.append((tl.tabs.geometry(), tl.controls.mode.geometry(),
+                       tl.controls.law.geometry(), tl.scrubber.mapTo(tl, tl.scrubber.pos())))
+    assert all(p == places[0] for p in places), places
+
+
+@pytest.mark.parametrize("width", [1024, 1280, 1600])
+def test_toolbar_has_no_overflow_and_icons(window, qtbot, width):
+    window.resize(width, 700)
+    qtbot.wait(20)
+    ext = [b for b in window.toolbar.findChildren(QToolButton)
+           if b.objectName() == "qt_toolbar_ext_button"]
+    assert not any(b.isVisible() for b in ext)
+    actions = [a for a in window.toolbar.actions() if not a.isSeparator()]
+    assert all(not a.icon().isNull() for a in actions)
+    beside = [a for a in actions if window.toolbar.widgetForAction(a).toolButtonStyle()
+              == Qt.ToolButtonStyle.ToolButtonTextBesideIcon]
+    if width >= 1280:
+        assert len(beside) >= 6  # the tools at least are named
+
+
+def test_opens_at_a_size_that_fits_the_screen():
+    assert fitted_size(QSize(2560, 1440), QSize(800, 600)) == DEFAULT_SIZE
+    small = fitted_size(SMALL, QSize(843, 690))
+    assert small.width() <= 1024 and small.height() <= 700
+    assert small.width() >= 843 and small.height() >= 660 - 40
+
+
+def test_a_saved_size_larger_than_the_screen_is_not_restored(qtbot, dialogs, tmp_path):
+    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+    big = MainWindow(settings=settings, autosave_path=tmp_path / "a.fdstudio")
+    qtbot.addWidget(big)
+    screen = big.screen().availableGeometry()
+    big.resize(screen.width() + 600, screen.height() + 400)
+    big.save_settings()
+    again = MainWindow(settings=settings, autosave_path=tmp_path / "b.fdstudio")
+    qtbot.addWidget(again)
+    assert again.width() <= max(screen.width(), again.minimumSizeHint().width())
+    assert again.height() <= max(screen.height(), again.minimumSizeHint().height())
+
+
+def test_compare_view_has_room_for_both_sides(window, qtbot):
+    window.document.set_view(compare=True)
+    tl = window.timeline
+    qtbot.waitUntil(tl.compare_window.isVisible)
+    assert tl.compare.isVisible()
+    left = tl.compare.left.plot.sceneBoundingRect()
+    right = tl.compare.right.plot.sceneBoundingRect()
+    assert min(left.width(), right.width()) >= 300 and min(left.height(), right.height()) >= 300
+    tl.compare_window.close()
+    assert window.document.view.compare is False
