@@ -66,10 +66,12 @@ def test_shows_the_active_spectrum_with_one_item_for_all_stems(pane, fig1e_doc):
 def test_status_message_names_the_selected_k(pane, fig1e_doc, qtbot):
     with qtbot.waitSignal(pane.status_message) as blocker:
         fig1e_doc.set_selected_k(-13)
-    assert blocker.args[0].startswith("c(−13) pulls the circle at 14 points")
+    assert blocker.args[0].startswith("c(−13) pulls the circle in at 14 points (vertices")
+    assert "pushes it out between them at 14 points" in blocker.args[0]
     with qtbot.waitSignal(pane.status_message) as blocker:
         fig1e_doc.set_selected_k(5)
-    assert blocker.args[0].startswith("c(5) pushes the circle at 4 points")
+    assert blocker.args[0].startswith("c(5) pushes the circle out at 4 points (vertices")
+    assert "pulls it in between them at 4 points" in blocker.args[0]
 
 
 # -- drags ---------------------------------------------------------------------------
@@ -477,7 +479,7 @@ def test_menu_actions_have_help_and_work(pane, fig1e_doc, monkeypatch):
     pane.action("lowpass").trigger()
     np.testing.assert_array_equal(fig1e_doc.shape(), core.synthesize(core.lowpass(c, 3)))
     pane.action("epicycles").trigger()
-    assert pane.tabs.currentWidget() is pane.epicycles
+    assert pane.current_tab() == "epicycles"
 
 
 def test_every_control_has_a_tooltip_and_whats_this(pane):

@@ -220,3 +220,26 @@ def test_overlay_on_the_real_curve_editor(qtbot, doc):
     assert ov.markers in editor.plot_item.items
     ov.set_visible(False)
     assert not ov.curve.isVisible()
+
+
+@pytest.mark.parametrize("k", [2, 5, -4])
+def test_pushed_and_pulled_points_are_drawn_apart_with_a_legend(overlay, doc, k):
+    """Pushed-out points are the maxima of |z − c(0)|, pulled-in the minima (MATH.md §2),
+    in two differently drawn scatters, each named in the overlay's legend."""
+    doc.set_selected_k(k)
+    c = doc.descriptors()
+    pushed, pulled = overlay.marker_positions(), overlay.pulled_positions()
+    assert pushed.size == pulled.size == abs(k - 1)
+    r_out, r_in = np.abs(pushed - c[0]), np.abs(pulled - c[0])
+    assert np.allclose(r_out, abs(c[1]) + abs(c[k]))
+    assert np.allclose(r_in, abs(abs(c[1]) - abs(c[k])))
+    assert overlay.markers.opts["symbol"] != overlay.pulled.opts["symbol"]
+    assert "o" not in (overlay.markers.opts["symbol"], overlay.pulled.opts["symbol"])
+    entries = overlay.legend_entries()
+    assert entries[0].startswith("base circle") and len(entries) == 4
+    assert any(e.startswith("pushed out") for e in entries)
+    assert any(e.startswith("pulled in") for e in entries)
+    sentence = overlay.explanation()
+    assert "push" in sentence and " out " in sentence and "pull" in sentence and " in " in sentence
+    overlay.set_visible(False)
+    assert overlay.legend_entries() == [] and not overlay.legend.isVisible()

@@ -4,8 +4,10 @@ For the selected k of the active shape it draws
 
 - the base circle ``c(0) + c(1)·e^{is}``,
 - the curve made of c(0), c(1) and c(k) alone,
-- markers at the |k − 1| points where c(k) pushes (k ≥ 2) or pulls (k ≤ −1) the circle:
-  the maxima of |z − c(0)| of that three-term curve (MATH.md §2, :mod:`fdstudio.core.teaching`),
+- filled diamonds at the |k − 1| points where c(k) pushes the circle out (the maxima of
+  |z − c(0)| of that three-term curve) and hollow squares where it pulls it in (the minima),
+  from :func:`fdstudio.core.teaching.radius_extrema` (MATH.md §2),
+- a legend naming each of them (bottom left, apart from the shapes' legend),
 
 and, when the spectrum pane previews a filter through the document's view state
 (``filter_preview_nu`` or ``filter_preview_keep``), the filtered shape as a dashed curve.
@@ -27,7 +29,7 @@ from fdstudio import core
 from fdstudio.core import teaching
 from fdstudio.model import Document
 from fdstudio.ui.items.scatter import Spots, nearly_equal
-from fdstudio.ui.theme import ACCENT, shape_color
+from fdstudio.ui.theme import ACCENT, foreground_color, shape_color
 
 __all__ = ["TeachingOverlay"]
 
@@ -57,20 +59,30 @@ class TeachingOverlay:
         # costs ~0.5 ms in every repaint of the curve editor, 1 px some 15 µs)
         self.circle = pg.PlotCurveItem(pen=pg.mkPen(faint, width=1, style=Qt.PenStyle.DashLine))
         self.curve = pg.PlotCurveItem(pen=pg.mkPen(accent, width=2))
-        self.markers = _InertScatter(size=11, symbol="o", pen=pg.mkPen("w", width=1.5),
-                                          brush=pg.mkBrush(accent))
+        # pushed out and pulled in drawn differently, and neither as a circle: the vertex
+        # handles and the base circle are circles already
+        self.markers = _InertScatter(size=11, symbol="d", pen=pg.mkPen("w", width=1.2),
+                                     brush=pg.mkBrush(accent))
+        self.pulled = _InertScatter(size=9, symbol="s", pen=pg.mkPen(accent, width=1.8),
+                                    brush=pg.mkBrush(0, 0, 0, 0))
         self.centre = _InertScatter(size=9, symbol="+", pen=pg.mkPen(accent, width=2))
         self.preview = pg.PlotCurveItem(pen=pg.mkPen(shape_color("start"), width=2,
                                                      style=Qt.PenStyle.DashLine))
-        self._teaching_items = (self.circle, self.curve, self.centre, self.markers)
+        self._teaching_items = (self.circle, self.curve, self.centre, self.markers,
+                                self.pulled)
         for z, item in enumerate((self.preview, self.circle, self.curve, self.centre,
-                                  self.markers)):
+                                  self.pulled, self.markers)):
             item.setZValue(50 + z)
             item.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
             item.setAcceptHoverEvents(False)
             plot_item.addItem(item, ignoreBounds=True)
         self._points = np.zeros(0, dtype=complex)
+        self._pulled = np.zeros(0, dtype=complex)
         self._circle_for: tuple[complex, complex] | None = None
+        self.legend = pg.LegendItem(offset=(10, -10), labelTextSize="8pt")
+        self.legend.setParentItem(plot_item.getViewBox())
+        self.legend.setLabelTextColor(foreground_color())
+        self._legend_k: int | None = None
 
         document.shape_changed.connect(self._on_shape_changed)
         document.active_changed.connect(self._redraw)
@@ -95,9 +107,19 @@ class TeachingOverlay:
     def marker_count(self) -> int:
         return int(self.marker_positions().size)
 
+    def pulled_positions(self) -> np.ndarray:
+        """The pulled-in markers now drawn (complex; the minima of |z − c(0)|)."""
+        return self._pulled.copy() if self.is_visible() else np.zeros(0, dtype=complex)
+
+    def legend_entries(self) -> list[str]:
+        """The legend's texts, in order (empty while hidden)."""
+        return [label.text for _sample, label in self.legend.items]
+
     def explanation(self) -> str:
-        """The sentence for the selected k (the spectrum pane shows it in the status bar)."""
-        return teaching.frequency_sentence(self._k())
+        """Which points c(k) pushes out and which it pulls in (the status-bar sentence)."""
+        c = self.document.descriptors()
+        k = self._k()
+        return teaching.extrema_sentence(self.document.n(), complex(c[1]), complex(c[k]), k)
 
     # -- drawing -----------------------------------------------------------------------
     def _k(self) -> int:
@@ -118,9 +140,11 @@ class TeachingOverlay:
             else:
                 item.setVisible(show)
         if not show:
+            self._set_legend(None)
             return
         c = doc.descriptors()
         k = self._k()
+        self._set_legend(k)
         c0, c1, ck = complex(c[0]), complex(c[1]), complex(c[k])
         last = self._circle_for
         if last is None or not nearly_equal(np.array(last), np.array([c0, c1])):
@@ -133,14 +157,35 @@ class TeachingOverlay:
             if self.curve.xData is None or self.curve.xData.size:
                 self.curve.setData([], [])
             self._points = np.zeros(0, dtype=complex)
+            self._pulled = np.zeros(0, dtype=complex)
             self.markers.set_points([], [])
+            self.pulled.set_points([], [])
             return
         m = int(np.clip(_PER_K * abs(k - 1), _MIN_SAMPLES, _MAX_SAMPLES))
         z3 = teaching.three_term_curve(c0, c1, ck, k, samples=m)
         z3 = np.append(z3, z3[:1])
         self.curve.setData(z3.real, z3.imag)
-        self._points = teaching.push_pull_points(c0, c1, ck, k)
+        ext = teaching.radius_extrema(c0, c1, ck, k)
+        self._points = np.asarray(ext.pushed, dtype=complex)
+        self._pulled = np.asarray(ext.pulled, dtype=complex)
         self.markers.set_points(self._points.real, self._points.imag)
+        self.pulled.set_points(self._pulled.real, self._pulled.imag)
+
+    def _set_legend(self, k: int | None) -> None:
+        """One entry per drawn item; rebuilt only when k changes (not on every drag step)."""
+        if k == self._legend_k:
+            return
+        self._legend_k = k
+        self.legend.clear()
+        self.legend.setVisible(k is not None)
+        if k is None:
+            return
+        name = f"c({teaching.format_k(k)})"
+        self.legend.addItem(self.circle, "base circle c(0) + c(1)·e^(is)")
+        if k not in (0, 1):
+            self.legend.addItem(self.curve, f"curve of c(0), c(1) and {name} alone")
+            self.legend.addItem(self.markers, f"pushed out by {name}")
+            self.legend.addItem(self.pulled, f"pulled in by {name}")
 
     def _draw_preview(self) -> None:
         preview = self.document.filter_preview

@@ -26,7 +26,12 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from fdstudio.core.teaching import format_k, frequency_bounds, frequency_sentence
+from fdstudio.core.teaching import (
+    extrema_sentence,
+    format_k,
+    frequency_bounds,
+    frequency_sentence,
+)
 from fdstudio.model import Document
 from fdstudio.model.document import other
 from fdstudio.model.view_state import SPECTRUM_RANGES
@@ -63,6 +68,10 @@ def _complex_text(v: complex, scale: float) -> str:
     re = 0.0 if abs(v.real) < 1e-12 * scale else v.real
     im = 0.0 if abs(v.imag) < 1e-12 * scale else v.imag
     return f"{re:.4g} {'−' if im < 0 else '+'} {abs(im):.4g}i"
+
+
+#: the lower tabs, in order (each page is a scroll area around the named widget)
+_TABS = ("coefficient", "filters", "epicycles")
 
 
 def _scrolled(widget: QWidget) -> QScrollArea:
@@ -335,7 +344,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
             self._apply_range()
         self.plots.set_spectrum(c)
         self.c0_label.setText(f"c(0) = {_complex_text(complex(c[0]), float(self.plots.top()))}")
-        if self.tabs.currentWidget() is self.filters:
+        if self.current_tab() == "filters":
             self.filters.set_spectrum(c)
         self._update_selection()
 
@@ -364,12 +373,17 @@ class SpectrumEditor(CoefficientEdits, QWidget):
 
     def _sentence(self, k: int) -> str:
         v = self._value(k)
+        c = self.document.descriptors()
+        if k in (0, 1) or abs(k) >= c.size:
+            said = frequency_sentence(k)
+        else:  # where c(k) pushes the circle out and where it pulls it in (MATH.md §2)
+            said = extrema_sentence(self.document.n(), complex(c[1]), complex(c[k]), k)
         if abs(v) < 1e-12 * max(self.plots.top(), abs(v)):
-            return f"{frequency_sentence(k)}  c({format_k(k)}) = 0 (drag its tip up to add it)"
+            return f"{said}  c({format_k(k)}) = 0 (drag its tip up to add it)"
         deg = bool(self._view_value("spectrum_degrees"))
         th = np.degrees(np.angle(v)) if deg else np.angle(v)
         unit = "°" if deg else " rad"
-        return f"{frequency_sentence(k)}  |c({format_k(k)})| = {abs(v):.4g}, θ = {th:.4g}{unit}"
+        return f"{said}  |c({format_k(k)})| = {abs(v):.4g}, θ = {th:.4g}{unit}"
 
     # == gestures: selection, hover =======================================================
     def _k_at_scene(self, pos) -> int | None:
@@ -487,21 +501,23 @@ class SpectrumEditor(CoefficientEdits, QWidget):
 
     # == filters preview, tabs, visibility ==================================================
     def _on_tab_changed(self, *args) -> None:
-        if self.tabs.currentWidget() is self.filters:
+        if self.current_tab() == "filters":
             self.filters.set_spectrum(self.document.descriptors())
         self._sync_filter_preview()
 
     def _sync_filter_preview(self) -> None:
         choice = None
-        if self.isVisible() and self.tabs.currentWidget() is self.filters:
+        if self.isVisible() and self.current_tab() == "filters":
             choice = self.filters.preview()
         self.document.set_filter_preview(choice)
 
     def show_tab(self, name: str) -> None:
         """Bring a tab forward: ``"coefficient"``, ``"filters"`` or ``"epicycles"``."""
-        widget = {"coefficient": self.tabs.widget(0), "filters": self.filters,
-                  "epicycles": self.epicycles}[name]
-        self.tabs.setCurrentWidget(widget)
+        self.tabs.setCurrentIndex(_TABS.index(name))
+
+    def current_tab(self) -> str:
+        """The tab in front: ``"coefficient"``, ``"filters"`` or ``"epicycles"``."""
+        return _TABS[max(self.tabs.currentIndex(), 0)]
 
     def showEvent(self, ev) -> None:
         super().showEvent(ev)
