@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Callable
 
 from PySide6.QtCore import QObject, QSettings, Signal
 from PySide6.QtGui import QAction, QKeySequence
 
-__all__ = ["make_action", "separator", "RecentFiles"]
+__all__ = ["readable", "make_action", "separator", "RecentFiles"]
 
 Shortcut = str | QKeySequence | QKeySequence.StandardKey
 
@@ -82,3 +83,10 @@ class RecentFiles(QObject):
 
     def clear(self) -> None:
         self._store([])
+
+
+def readable(text: str) -> str:
+    """TeX-like notation from the core's labels made readable in a menu:
+    ``e^{jπ/3}`` → ``e^(jπ/3)``, ``c_{q}`` → ``c_q``."""
+    text = re.sub(r"\^\{([^{}]*)\}", r"^(\1)", text)
+    return re.sub(r"_\{([^{}]*)\}", r"_\1", text)

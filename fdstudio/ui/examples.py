@@ -18,7 +18,7 @@ __all__ = ["TITLES", "examples_folder", "example_paths", "examples", "add_exampl
 #: Menu titles, in menu order; files not listed come after, titled by their name.
 TITLES = {
     "fig1a": "Fig. 1(a): c(2) = 1",
-    "fig1b": "Fig. 1(b): c(2) = e^{jπ/3}",
+    "fig1b": "Fig. 1(b): c(2) = e^(jπ/3)",
     "fig1c": "Fig. 1(c): c(5) = 1",
     "fig1d": "Fig. 1(d): c(−13) = 1",
     "fig1e": "Fig. 1(e): c(2), c(3), c(−4), c(5), c(11)",

@@ -58,7 +58,15 @@ class StatusBar(QStatusBar):
         # a new or opened document is no drag: its numbers are shown at once, never the
         # previous document's D
         document.document_reset.connect(self._on_reset)
+        # a sentence said during a drag ("Dragging c(6)… Esc cancels") ends with the drag
+        self._drag_message = False
+        document.preview_ended.connect(self._on_preview_ended)
         self.refresh()
+
+    def _on_preview_ended(self, _which: str) -> None:
+        if self._drag_message:
+            self._drag_message = False
+            self.clearMessage()
 
     def _on_reset(self) -> None:
         self._timer.stop()
@@ -100,6 +108,7 @@ class StatusBar(QStatusBar):
 
     def show_hover(self, text: str) -> None:
         """A sentence about what is under the mouse; "" clears it."""
+        self._drag_message = bool(text) and self.document.previewing
         if text:
             self.showMessage(text)
         else:

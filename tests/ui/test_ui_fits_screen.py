@@ -164,3 +164,63 @@ def test_compare_view_has_room_for_both_sides(window, qtbot):
     assert min(left.width(), right.width()) >= 300 and min(left.height(), right.height()) >= 300
     tl.compare_window.close()
     assert window.document.view.compare is False
+
+
+def _texts(window):
+    from PySide6.QtGui import QAction
+
+    for a in window.findChildren(QAction):
+        yield f"action {a.text()!r}", (a.text(), a.toolTip(), a.statusTip(), a.whatsThis())
+    for w in window.findChildren(QWidget):
+        yield type(w).__name__, (w.toolTip(), w.whatsThis(), getattr(w, "text", lambda: "")())
+    for box in window.findChildren(QComboBox):
+        for i in range(box.count()):
+            yield "combo item", (box.itemText(i), str(box.itemData(i, Qt.ItemDataRole.ToolTipRole)
+                                                      or ""))
+
+
+def test_what_users_read_has_no_raw_notation_or_doc_references(window):
+    """Unicode math, not TeX (“e^{jπ/3}”); words, not “MATH.md §10”."""
+    bad = []
+    for where, texts in _texts(window):
+        for t in texts:
+            if any(s in t for s in ("MATH.md", "§", "^{", "_{", "\\frac", "\\sum")):
+                bad.append((where, t))
+    assert bad == []
+
+
+# -- readable: the curve editor follows the shape; the status bar forgets a drag ---------------
+def test_curve_editor_refits_after_a_drag_takes_the_shape_out_of_view(window, qtbot):
+    import numpy as np
+
+    from fdstudio.model.commands import SetShapeCommand
+
+    doc, ed = window.document, window.curve_editor
+    assert "Ctrl+0" in ed.fit_action.statusTip()
+    assert ed.follow_action in window.view_menu.actions()
+    ed.fit()
+    z = np.asarray(doc.shape()).copy()
+    doc.begin_preview("start")
+    doc.preview_shape("start", z * 4)
+    qtbot.wait(10)
+    assert not ed.shape_in_view()  # held still under the mouse during the drag
+    doc.end_preview("start")
+    doc.undo_stack.push(SetShapeCommand(doc, "start", z * 4, "grow", old=z))
+    qtbot.waitUntil(ed.shape_in_view, timeout=1000)
+    # with Follow off the view is left as the user set it
+    ed.follow_action.setChecked(False)
+    ed.fit()
+    doc.undo_stack.push(SetShapeCommand(doc, "start", z * 16, "grow more"))
+    qtbot.wait(20)
+    assert not ed.shape_in_view()
+    window.curve_editor.fit_action.trigger()
+    assert ed.shape_in_view()
+
+
+def test_status_bar_is_reset_when_the_drag_ends(window, qtbot):
+    doc, status = window.document, window.status
+    doc.begin_preview("start")
+    status.show_hover("Dragging c(6): |c| = 0.55 — Esc cancels")
+    assert "Esc cancels" in status.currentMessage()
+    doc.end_preview("start")
+    assert "Esc" not in status.currentMessage()

@@ -13,6 +13,8 @@ from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 
 from fdstudio.model.curve_commands import PRESET_LABELS
 
+from ..actions import readable
+
 __all__ = ["TOOLS", "EditorActions"]
 
 #: The editor's tools: (name, menu text, shortcut, tooltip).
@@ -69,7 +71,8 @@ class EditorActions:
                                 "Make the selected vertex the start vertex 0")
         self.resample_action = act("Resample to &N…", self.resample,
                                    "Bring the shape to N vertices by arc length or "
-                                   "pseudo-vertices (MATH.md §10)")
+                                   "pseudo-vertices (points added along the longest edges, so "
+                                   "the outline keeps its corners)")
         self.align_action = act("&Align to Other Shape", self.align_to_other,
                                 "Run the same way as the other shape and start where it "
                                 "matches it best (FFT start-point alignment)")
@@ -86,12 +89,18 @@ class EditorActions:
         self.clear_selection_action = act("Clear Selection", self.clear_selection,
                                           "Select no vertex")
         self.preset_action_list = [
-            act(label, lambda spec=spec: self.apply_preset(spec),
-                f"Replace the shape being edited by: {label} (undoable)")
+            act(readable(label), lambda spec=spec: self.apply_preset(spec),
+                f"Replace the shape being edited by: {readable(label)} (undoable)")
             for spec, label in PRESET_LABELS.items()
         ]
-        self.fit_action = act("&Fit to View", self.fit, "Show both shapes whole",
-                              "Ctrl+0", local=False)
+        self.fit_action = act("&Fit to View", self.fit,
+                              "Zoom so the shape being edited (and the ghost) is seen whole "
+                              "(Ctrl+0)", "Ctrl+0", local=False)
+        self.follow_action = act("F&ollow the Shape", lambda: None,
+                                 "Zoom out again whenever an edit (a spectrum drag, an undo, "
+                                 "a filter) takes the shape out of view", local=False)
+        self.follow_action.setCheckable(True)
+        self.follow_action.setChecked(True)
         self.grid_action = act("Show &Grid", lambda: None,
                                "Show a grid; dragged vertices snap to it", "Ctrl+G",
                                local=False)
@@ -123,7 +132,7 @@ class EditorActions:
 
     def view_actions(self) -> list[QAction]:
         """Entries for the window's "View" menu."""
-        return [self.fit_action, self.grid_action, self.ghost_action]
+        return [self.fit_action, self.follow_action, self.grid_action, self.ghost_action]
 
     def preset_actions(self) -> list[QAction]:
         """"New shape from preset" entries (they replace the shape being edited)."""

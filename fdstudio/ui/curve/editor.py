@@ -12,7 +12,7 @@ from collections.abc import Callable
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QEvent, QPointF, Qt, Signal
+from PySide6.QtCore import QEvent, QPointF, Qt, QTimer, Signal
 from PySide6.QtGui import QPen
 from PySide6.QtWidgets import QGraphicsView, QVBoxLayout, QWidget
 
@@ -109,6 +109,12 @@ class CurveEditor(EditorActions, QWidget):
         document.active_changed.connect(self._on_active_changed)
         document.view_changed.connect(self._on_view_changed)
         document.document_reset.connect(self._on_document_reset)
+        document.preview_ended.connect(lambda _w: self._follow.start())
+        # after an edit the shape may have left the view: look once the edit is over
+        self._follow = QTimer(self)
+        self._follow.setSingleShot(True)
+        self._follow.setInterval(0)
+        self._follow.timeout.connect(self.follow)
         self._restyle()
         self._on_active_changed(document.active)
         self._on_view_changed()
@@ -331,6 +337,20 @@ class CurveEditor(EditorActions, QWidget):
         self.view_box.setRange(xRange=(x0 - pad, x1 + pad), yRange=(y0 - pad, y1 + pad),
                                padding=0)
 
+    def shape_in_view(self) -> bool:
+        """Whether the shape being edited lies wholly inside the visible range."""
+        z = np.asarray(self.document.shape())
+        (x0, x1), (y0, y1) = self.view_box.viewRange()
+        return bool(z.size == 0 or (z.real.min() >= x0 and z.real.max() <= x1
+                                    and z.imag.min() >= y0 and z.imag.max() <= y1))
+
+    def follow(self) -> None:
+        """Refit when View ▸ Follow the Shape is on and an edit took the shape out of view
+        (never during a drag: the view holds still under the mouse)."""
+        if (self.follow_action.isChecked() and not self.document.previewing
+                and not self.shape_in_view()):
+            self.fit()
+
     def store_view(self) -> None:
         """Save the visible range into the document's view state (before a save)."""
         (x0, x1), (y0, y1) = self.view_box.viewRange()
@@ -372,6 +392,8 @@ class CurveEditor(EditorActions, QWidget):
     def _on_shape_changed(self, which: str) -> None:
         self.shapes[which].set_shape(np.asarray(self.document.shape(which)))
         if which == self.which:
+            if not self.document.previewing:
+                self._follow.start()
             n = self.document.n()
             if self.selection.size and self.selection[-1] >= n:
                 self.selection = self.selection[self.selection < n]

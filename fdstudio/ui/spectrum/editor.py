@@ -56,7 +56,7 @@ PUSH_PULL_HELP = (
     "c(k) = (1/N)·Σ z[i]·e<sup>−2πi·ik/N</sup> of the active shape (vertices counted from "
     "0). c(1) alone is a circle. Adding c(k) for k ≥ 2 <i>pushes</i> the circle at k − 1 "
     "points; c(k) for k ≤ −1 <i>pulls</i> it at 1 − k points, evenly spaced (Bertrand, "
-    "Queval &amp; Maître 1981, §2). Its phase θ(k) rotates the pattern. The markers of the "
+    "Queval &amp; Maître 1981, section 2). Its phase θ(k) rotates the pattern. The markers of the "
     "teaching overlay in the curve editor sit where |z − c(0)| is largest.<br>Drag a stem "
     "tip up or down to set |c(k)| (θ kept), a phase point to set θ(k) (|c| kept). Click "
     "selects k; ←/→ step k, ↑/↓ nudge |c(k)|, Shift+↑/↓ nudge θ(k); Esc cancels a drag.")
@@ -128,7 +128,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.c0_box = QCheckBox("c(0)")
         self.c0_box.setToolTip("Show c(0), the position (centroid), apart from the plots.")
         self.c0_box.setWhatsThis("c(0) is the centroid of the vertices; the interpolation "
-                                 "moves it apart from the shape (MATH.md §5), so it is not a "
+                                 "moves it apart from the shape, so it is not a "
                                  "stem. Select k = 0 (click at 0 or ←/→) to edit it.")
         self.ghost_box = QCheckBox("ghost other")
         self.ghost_box.setToolTip("Ghost the other shape's spectrum behind this one.")
@@ -452,6 +452,8 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self._update_selection()
         if cancelled:
             self.status_message.emit("Drag cancelled: nothing changed.")
+        else:  # the sentence of the new value, not the drag's "Esc cancels"
+            self.status_message.emit(self._sentence(self._drag.k))
 
     def cancel_drag(self) -> None:
         """Esc or right button during a drag: back to the start shape, nothing pushed."""

@@ -1,4 +1,4 @@
-"""The epicycle view: the chain of rotating phasors c(k)·e^{iks} drawing the active shape.
+"""The epicycle view: the chain of rotating phasors c(k)·e^(iks) drawing the active shape.
 
 A standalone widget (``EpicycleView(document)``), shown as a tab of the spectrum pane and
 ready for a QDockWidget. It redraws from the Document only while visible, and its QTimer
@@ -95,7 +95,7 @@ class EpicycleView(QWidget):
         self.play.setToolTip("Play or pause the epicycles.")
         for w in (self.order_box, self.speed, self.play, self.energy):
             w.setWhatsThis(self.terms.whatsThis())
-        self.setWhatsThis("Epicycles: the shape as a sum of rotating phasors c(k)·e^{iks}, one "
+        self.setWhatsThis("Epicycles: the shape as a sum of rotating phasors c(k)·e^(iks), one "
                           "per frequency; c(k) turns k times per turn, clockwise for k < 0. "
                           "At s = 2π·i/N the end of the full chain is exactly vertex i.")
 

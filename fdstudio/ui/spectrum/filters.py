@@ -77,7 +77,8 @@ class FilterPanel(QWidget):
         grid.setRowStretch(5, 1)
         grid.setColumnStretch(1, 1)
 
-        nu_tip = ("Cut-off ν of the cast replication (§3.3): keep |k| ≤ ν, zero the rest. "
+        nu_tip = ("Cut-off ν of the cast replication (section 3.3 of the paper): keep |k| ≤ ν, "
+                  "zero the rest. "
                   "The dashed curve in the curve editor previews it.")
         nu_what = ("Low-pass, the paper's cast replication: every c(k) with |k| > ν is set to "
                    "0 and c(0) is kept. A small ν keeps the coarse outline (ν = 1 leaves the "

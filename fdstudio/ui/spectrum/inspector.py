@@ -88,7 +88,7 @@ class CoefficientInspector(QGroupBox):
         self.copy_button = QPushButton("Copy from end")
         self.zero_button.setToolTip("Set c(k) to 0: remove this frequency from the shape.")
         self.zero_button.setWhatsThis("Zero: removes the selected frequency; the vertices move "
-                                      "by −c(k)·e^{2πi·kn/N}. One undo step.")
+                                      "by −c(k)·e^(2πi·kn/N). One undo step.")
         self.restore_button.setToolTip("Set c(k) back to its value when the shape was loaded.")
         self.restore_button.setWhatsThis("Restore: c(k) goes back to the value it had when the "
                                          "shape was opened, imported or created.")

@@ -78,7 +78,7 @@ def build_actions(editor: SpectrumEditor) -> dict[str, QAction]:
     acts["sep3"] = _separator(editor)
     acts["lowpass"] = _action(editor, "&Low-pass…",
                               "Keep |k| ≤ ν, zero the rest: the paper's cast replication "
-                              "(§3.3), one undo step.")
+                              "(section 3.3 of the paper), one undo step.")
     acts["lowpass"].triggered.connect(lambda: ask_lowpass(editor))
     acts["keep"] = _action(editor, "&Keep the n largest…",
                            "Keep the n largest |c(k)| (c(0) kept apart), one undo step.")

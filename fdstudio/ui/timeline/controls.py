@@ -119,7 +119,7 @@ class SettingsControls(QWidget):
         self.mode = mode_combo("Interpolation mode")
         self.frames = _spin(1, 100_000, "Q: the number of steps; the sequence has Q + 1 frames")
         self.law = _combo(LAW_LABELS, "Progress law s(q): how the distance budget is spent "
-                                      "along the frames (MATH.md §4)")
+                                      "along the frames")
         self.ratio = QDoubleSpinBox()
         self.ratio.setRange(0.05, 100.0)
         self.ratio.setDecimals(2)
@@ -144,8 +144,8 @@ class SettingsControls(QWidget):
         self.phase_modes = [mode_combo(f"Mode of phase {i + 1}", PHASE_MODES) for i in range(3)]
         same = {"": "= law", **LAW_LABELS}
         self.phase_laws = [
-            _combo(same, f"Progress law of phase {i + 1} (MATH.md §8: each phase has its own; "
-                         "'= law' follows the main law)")
+            _combo(same, f"Progress law of phase {i + 1}: each phase may spend its distance "
+                         "its own way; '= law' follows the main law")
             for i in range(3)
         ]
         self.message = QLabel()
