@@ -31,6 +31,7 @@ from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS
 from .actions import make_action
 from .curve import CurveEditor
 from .examples import add_examples_menu
+from .focus_frame import PaneFocusFrame
 from .export_dialog import run_export
 from .guide import GuideWindow
 from .icons import icon
@@ -121,6 +122,14 @@ class MainWindow(QMainWindow):
         for pane in (self.curve_editor, self.spectrum):
             pane.status_message.connect(self.status.show_hover)
         self.curve_editor.cursor_moved.connect(self.status.show_cursor)
+        # the pane that has the keys: outlined, and named in the status bar
+        self.focus_frame = PaneFocusFrame(self.outer_splitter, {
+            "curve editor": self.curve_editor, "spectrum": self.spectrum,
+            "timeline": self.timeline})
+        self.focus_frame.pane_changed.connect(self.status.show_keys)
+        # Tab goes curve → spectrum → timeline (the widgets that take ←/→)
+        QWidget.setTabOrder(self.curve_editor.plot_widget, self.spectrum.plots)
+        QWidget.setTabOrder(self.spectrum.plots, self.timeline.scrubber)
         self.files.modified_changed.connect(lambda _m: self._update_title())
         doc.active_changed.connect(self._on_active_changed)
         self._on_active_changed(doc.active)
@@ -182,11 +191,16 @@ class MainWindow(QMainWindow):
         self.undo_action = stack.createUndoAction(self, "&Undo")
         self.undo_action.setShortcuts(QKeySequence.keyBindings(_Key.Undo))
         self.redo_action = stack.createRedoAction(self, "&Redo")
-        self.redo_action.setShortcuts(QKeySequence.keyBindings(_Key.Redo))
+        redo_keys = QKeySequence.keyBindings(_Key.Redo)
+        for extra in ("Ctrl+Y", "Ctrl+Shift+Z"):  # both, on every platform
+            if QKeySequence(extra) not in redo_keys:
+                redo_keys.append(QKeySequence(extra))
+        self.redo_action.setShortcuts(redo_keys)
         m.addAction(self.undo_action)
         m.addAction(self.redo_action)
         m.addSeparator()
         self.active_group = QActionGroup(self)
+        self.active_group.setExclusionPolicy(QActionGroup.ExclusionPolicy.Exclusive)
         self.active_actions = {}
         for which, key in (("start", "Ctrl+1"), ("end", "Ctrl+2")):
             a = make_action(self, f"Select {which.title()} Shape",
@@ -313,10 +327,9 @@ class MainWindow(QMainWindow):
 
     # -- behaviour -------------------------------------------------------------------
     def _on_active_changed(self, which: str) -> None:
-        a = self.active_actions[which]
-        a.blockSignals(True)
-        a.setChecked(True)
-        a.blockSignals(False)
+        # not with signals blocked: the group unchecks the other through them (both kept
+        # their bullet before); the actions act on triggered, which setChecked never emits
+        self.active_actions[which].setChecked(True)
 
     def _update_title(self) -> None:
         self.setWindowTitle(self.files.title())

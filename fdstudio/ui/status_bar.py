@@ -42,7 +42,10 @@ class StatusBar(QStatusBar):
         self.cursor_label = QLabel()
         self.cursor_label.setToolTip("The pointer's position in the curve editor")
         self.cursor_label.setMinimumWidth(150)
-        for w in (self.shape_label, self.distance_label, self.cursor_label):
+        self.keys_label = QLabel()
+        self.keys_label.setToolTip("The pane that the keys (←/→, ↑/↓, Space) act on; Tab "
+                                   "moves on (curve editor → spectrum → timeline)")
+        for w in (self.keys_label, self.shape_label, self.distance_label, self.cursor_label):
             self.addPermanentWidget(w)
         # a throttle for the cheap label, a debounce for D (see the module docstring)
         self._timer = QTimer(self)
@@ -102,6 +105,10 @@ class StatusBar(QStatusBar):
         except (core.CurveError, ValueError) as exc:
             self.distance_label.setText("D —")
             self.distance_label.setToolTip(str(exc))
+
+    def show_keys(self, pane: str) -> None:
+        """Name the pane that has the keyboard ("" when none has it)."""
+        self.keys_label.setText(f"keys: {pane}" if pane else "")
 
     def show_cursor(self, x: float, y: float) -> None:
         self.cursor_label.setText(f"x {x:.4g}  y {y:.4g}")

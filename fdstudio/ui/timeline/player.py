@@ -148,6 +148,24 @@ class Scrubber(QSlider):
                                       QStyle.SubControl.SC_SliderHandle, self)
         return groove.x() + handle.width() // 2, max(groove.width() - handle.width(), 1)
 
+    def frame_at(self, x: float) -> int:
+        """The frame whose position on the groove is nearest to ``x`` (widget pixels)."""
+        x0, span = self._geometry()
+        q = round((float(x) - x0) / span * (self.maximum() - self.minimum())) + self.minimum()
+        return int(min(max(q, self.minimum()), self.maximum()))
+
+    def mousePressEvent(self, ev) -> None:
+        # a click on the trough jumps to that frame (Qt's default steps one page towards it)
+        if ev.button() == Qt.MouseButton.LeftButton:
+            opt = QStyleOptionSlider()
+            self.initStyleOption(opt)
+            hit = self.style().hitTestComplexControl(QStyle.ComplexControl.CC_Slider, opt,
+                                                     ev.position().toPoint(), self)
+            if hit != QStyle.SubControl.SC_SliderHandle:
+                # the handle is now under the pointer, so the press below starts a drag
+                self.setValue(self.frame_at(ev.position().x()))
+        super().mousePressEvent(ev)
+
     def flag_x(self, q: int) -> int:
         """The x pixel of frame q's position on the groove."""
         x0, span = self._geometry()
