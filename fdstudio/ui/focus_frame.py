@@ -21,7 +21,8 @@ class PaneFocusFrame(QWidget):
 
     Parameters
     ----------
-    host : the widget the frame is drawn in (the main window's central widget).
+    host : the widget the frame is drawn in (the main window; not a splitter, which
+        would take it for a pane).
     panes : name → pane; a pane "has the keys" when the focus widget is it or inside it.
 
     Signals

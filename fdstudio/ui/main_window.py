@@ -31,8 +31,8 @@ from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS
 from .actions import make_action
 from .curve import CurveEditor
 from .examples import add_examples_menu
-from .focus_frame import PaneFocusFrame
 from .export_dialog import run_export
+from .focus_frame import PaneFocusFrame
 from .guide import GuideWindow
 from .icons import icon
 from .import_dialog import run_glyph_import, run_import
@@ -123,7 +123,7 @@ class MainWindow(QMainWindow):
             pane.status_message.connect(self.status.show_hover)
         self.curve_editor.cursor_moved.connect(self.status.show_cursor)
         # the pane that has the keys: outlined, and named in the status bar
-        self.focus_frame = PaneFocusFrame(self.outer_splitter, {
+        self.focus_frame = PaneFocusFrame(self, {
             "curve editor": self.curve_editor, "spectrum": self.spectrum,
             "timeline": self.timeline})
         self.focus_frame.pane_changed.connect(self.status.show_keys)

@@ -33,7 +33,7 @@ def test_focused_pane_is_outlined_and_named(window, qtbot):
         widget.setFocus(Qt.FocusReason.TabFocusReason)
         qtbot.waitUntil(lambda n=name: frame.current() == n, timeout=1000)
         assert frame.isVisible()
-        top_left = pane.mapTo(window.outer_splitter, pane.rect().topLeft())
+        top_left = pane.mapTo(window, pane.rect().topLeft())
         assert frame.geometry().topLeft() == top_left and frame.size() == pane.size()
         assert window.status.keys_label.text() == f"keys: {name}"
         # the outline is drawn: an accent pixel on the frame's edge
