@@ -1,17 +1,69 @@
-"""Help ▸ Guide: the user guide (docs/guide.md) rendered in a window of its own."""
+"""Help ▸ Guide: the user guide (docs/guide.md) rendered in a window of its own.
+
+The Markdown source writes formulas in a plain TeX-like notation (``Σ_{i=0}^{N−1}``,
+``e^{−2πi·ik/N}``) that reads well in a text editor; the window shows them in Unicode
+(:func:`readable_formulas`: ``Σ (i = 0 … N−1)``, ``e^(−2πi·ik/N)``, ``Q₁``), and scales
+every figure down to the width of the window so nothing needs scrolling sideways.
+"""
 
 from __future__ import annotations
 
+import re
+
 from PySide6.QtCore import QUrl
+from PySide6.QtGui import QImageReader, QTextCursor, QTextFormat, QTextImageFormat
 from PySide6.QtWidgets import QDialog, QTextBrowser, QVBoxLayout, QWidget
 
 from fdstudio.resources import guide_path
 
-__all__ = ["GuideWindow"]
+__all__ = ["GuideWindow", "readable_formulas"]
+
+_SUPER = str.maketrans("0123456789+−-=()ni", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁻⁼⁽⁾ⁿⁱ")
+_SUB = str.maketrans("0123456789+−-=()aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉₊₋₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")
+_SUPER_OK = set("0123456789+−-=()ni")
+_SUB_OK = set("0123456789+−-=()aehijklmnoprstuvx")
+
+
+def _script(body: str, ok: set[str], table: dict[int, int], mark: str) -> str:
+    if body and set(body) <= ok:
+        return body.translate(table)
+    return f"{mark}({body})"
+
+
+def readable_formulas(text: str) -> str:
+    """The guide's TeX-like notation in Unicode.
+
+    ``Σ_{a}^{b}`` → ``Σ (a … b)`` (a range) and ``Σ_{a}`` → ``Σ (a)``; ``x^{…}`` and
+    ``x_{…}`` become superscript or subscript characters where Unicode has all of them
+    (``2^{10}`` → ``2¹⁰``, ``Q_{1}`` → ``Q₁``), else ``x^(…)`` and ``x_(…)``.
+
+    Parameters
+    ----------
+    text : Markdown of the guide.
+
+    Returns
+    -------
+    str : the same text with no ``^{`` or ``_{`` left.
+    """
+    def sum_range(m: re.Match[str]) -> str:
+        lo, hi = m.group(1), m.group(2)
+        if "=" in lo:
+            var, start = lo.split("=", 1)
+            return f"Σ ({var.strip()} = {start.strip()} … {hi})"
+        return f"Σ ({lo} … {hi})"
+
+    text = re.sub(r"Σ_\{([^{}]*)\}\^\{([^{}]*)\}", sum_range, text)
+    text = re.sub(r"Σ_\{([^{}]*)\}", lambda m: f"Σ ({m.group(1)})", text)
+    text = re.sub(r"\^\{([^{}]*)\}", lambda m: _script(m.group(1), _SUPER_OK, _SUPER, "^"),
+                  text)
+    return re.sub(r"_\{([^{}]*)\}", lambda m: _script(m.group(1), _SUB_OK, _SUB, "_"), text)
 
 
 class GuideWindow(QDialog):
     """A non-modal window showing the guide, with its screenshots and working links."""
+
+    #: pixels left beside a figure (the browser's margins and scroll bar)
+    MARGIN = 40
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -22,11 +74,67 @@ class GuideWindow(QDialog):
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.browser)
+        self._natural: dict[str, int] = {}
         path = guide_path()
         if path.is_file():
             # relative image paths (screenshots/…) resolve against the guide's folder
             self.browser.setSearchPaths([str(path.parent)])
             self.browser.document().setBaseUrl(QUrl.fromLocalFile(str(path.parent) + "/"))
-            self.browser.setMarkdown(path.read_text(encoding="utf-8"))
+            self.browser.setMarkdown(readable_formulas(path.read_text(encoding="utf-8")))
+            self._folder = path.parent
         else:
             self.browser.setPlainText(f"The guide was not found at {path}.")
+            self._folder = None
+        self.fit_images()
+
+    def _natural_width(self, name: str) -> int:
+        if name not in self._natural:
+            size = QImageReader(str(self._folder / name)).size() if self._folder else None
+            self._natural[name] = size.width() if size is not None and size.isValid() else 0
+        return self._natural[name]
+
+    def image_widths(self) -> dict[str, float]:
+        """The width each figure is drawn at (its name → pixels)."""
+        out: dict[str, float] = {}
+        block = self.browser.document().begin()
+        while block.isValid():
+            it = block.begin()
+            while not it.atEnd():
+                fmt = it.fragment().charFormat()
+                if fmt.isImageFormat():
+                    img = fmt.toImageFormat()
+                    out[img.name()] = img.width() or float(self._natural_width(img.name()))
+                it += 1
+            block = block.next()
+        return out
+
+    def fit_images(self) -> None:
+        """Draw every figure at its own width, or the window's when that is narrower."""
+        if self._folder is None:
+            return
+        room = max(self.browser.viewport().width() - self.MARGIN, 120)
+        doc = self.browser.document()
+        block = doc.begin()
+        while block.isValid():
+            it = block.begin()
+            while not it.atEnd():
+                frag = it.fragment()
+                fmt = frag.charFormat()
+                if fmt.isImageFormat():
+                    img = QTextImageFormat(fmt.toImageFormat())
+                    natural = self._natural_width(img.name())
+                    want = float(min(natural, room)) if natural else 0.0
+                    if natural and abs(img.width() - want) > 0.5:
+                        img.setWidth(want)
+                        img.clearProperty(QTextFormat.Property.ImageHeight)  # keep aspect
+                        cursor = QTextCursor(doc)
+                        cursor.setPosition(frag.position())
+                        cursor.setPosition(frag.position() + frag.length(),
+                                           QTextCursor.MoveMode.KeepAnchor)
+                        cursor.setCharFormat(img)
+                it += 1
+            block = block.next()
+
+    def resizeEvent(self, event) -> None:
+        super().resizeEvent(event)
+        self.fit_images()
