@@ -42,7 +42,10 @@ class StatusBar(QStatusBar):
         self.cursor_label = QLabel()
         self.cursor_label.setToolTip("The pointer's position in the curve editor")
         self.cursor_label.setMinimumWidth(150)
-        for w in (self.shape_label, self.distance_label, self.cursor_label):
+        self.keys_label = QLabel()
+        self.keys_label.setToolTip("The pane that the keys (←/→, ↑/↓, Space) act on; Tab "
+                                   "moves on (curve editor → spectrum → timeline)")
+        for w in (self.keys_label, self.shape_label, self.distance_label, self.cursor_label):
             self.addPermanentWidget(w)
         # a throttle for the cheap label, a debounce for D (see the module docstring)
         self._timer = QTimer(self)
@@ -58,7 +61,15 @@ class StatusBar(QStatusBar):
         # a new or opened document is no drag: its numbers are shown at once, never the
         # previous document's D
         document.document_reset.connect(self._on_reset)
+        # a sentence said during a drag ("Dragging c(6)… Esc cancels") ends with the drag
+        self._drag_message = False
+        document.preview_ended.connect(self._on_preview_ended)
         self.refresh()
+
+    def _on_preview_ended(self, _which: str) -> None:
+        if self._drag_message:
+            self._drag_message = False
+            self.clearMessage()
 
     def _on_reset(self) -> None:
         self._timer.stop()
@@ -95,11 +106,16 @@ class StatusBar(QStatusBar):
             self.distance_label.setText("D —")
             self.distance_label.setToolTip(str(exc))
 
+    def show_keys(self, pane: str) -> None:
+        """Name the pane that has the keyboard ("" when none has it)."""
+        self.keys_label.setText(f"keys: {pane}" if pane else "")
+
     def show_cursor(self, x: float, y: float) -> None:
         self.cursor_label.setText(f"x {x:.4g}  y {y:.4g}")
 
     def show_hover(self, text: str) -> None:
         """A sentence about what is under the mouse; "" clears it."""
+        self._drag_message = bool(text) and self.document.previewing
         if text:
             self.showMessage(text)
         else:

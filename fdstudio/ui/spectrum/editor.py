@@ -16,15 +16,22 @@ from PySide6.QtCore import QEvent, QObject, Qt, Signal
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
+    QFrame,
     QHBoxLayout,
     QLabel,
+    QScrollArea,
     QSplitter,
     QTabWidget,
     QVBoxLayout,
     QWidget,
 )
 
-from fdstudio.core.teaching import format_k, frequency_bounds, frequency_sentence
+from fdstudio.core.teaching import (
+    extrema_sentence,
+    format_k,
+    frequency_bounds,
+    frequency_sentence,
+)
 from fdstudio.model import Document
 from fdstudio.model.document import other
 from fdstudio.model.view_state import SPECTRUM_RANGES
@@ -49,7 +56,7 @@ PUSH_PULL_HELP = (
     "c(k) = (1/N)·Σ z[i]·e<sup>−2πi·ik/N</sup> of the active shape (vertices counted from "
     "0). c(1) alone is a circle. Adding c(k) for k ≥ 2 <i>pushes</i> the circle at k − 1 "
     "points; c(k) for k ≤ −1 <i>pulls</i> it at 1 − k points, evenly spaced (Bertrand, "
-    "Queval &amp; Maître 1981, §2). Its phase θ(k) rotates the pattern. The markers of the "
+    "Queval &amp; Maître 1981, section 2). Its phase θ(k) rotates the pattern. The markers of the "
     "teaching overlay in the curve editor sit where |z − c(0)| is largest.<br>Drag a stem "
     "tip up or down to set |c(k)| (θ kept), a phase point to set θ(k) (|c| kept). Click "
     "selects k; ←/→ step k, ↑/↓ nudge |c(k)|, Shift+↑/↓ nudge θ(k); Esc cancels a drag.")
@@ -61,6 +68,19 @@ def _complex_text(v: complex, scale: float) -> str:
     re = 0.0 if abs(v.real) < 1e-12 * scale else v.real
     im = 0.0 if abs(v.imag) < 1e-12 * scale else v.imag
     return f"{re:.4g} {'−' if im < 0 else '+'} {abs(im):.4g}i"
+
+
+#: the lower tabs, in order (each page is a scroll area around the named widget)
+_TABS = ("coefficient", "filters", "epicycles")
+
+
+def _scrolled(widget: QWidget) -> QScrollArea:
+    area = QScrollArea()
+    area.setWidget(widget)
+    area.setWidgetResizable(True)
+    area.setFrameShape(QFrame.Shape.NoFrame)
+    area.setMinimumHeight(60)
+    return area
 
 
 class SpectrumEditor(CoefficientEdits, QWidget):
@@ -108,7 +128,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.c0_box = QCheckBox("c(0)")
         self.c0_box.setToolTip("Show c(0), the position (centroid), apart from the plots.")
         self.c0_box.setWhatsThis("c(0) is the centroid of the vertices; the interpolation "
-                                 "moves it apart from the shape (MATH.md §5), so it is not a "
+                                 "moves it apart from the shape, so it is not a "
                                  "stem. Select k = 0 (click at 0 or ←/→) to edit it.")
         self.ghost_box = QCheckBox("ghost other")
         self.ghost_box.setToolTip("Ghost the other shape's spectrum behind this one.")
@@ -146,9 +166,10 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         row.addWidget(self.complex_view, 1)
         row.addWidget(self.inspector, 1)
         self.tabs = QTabWidget()
-        self.tabs.addTab(coeff, "c(k)")
-        self.tabs.addTab(self.filters, "Filters")
-        self.tabs.addTab(self.epicycles, "Epicycles")
+        # on a small screen the tabs scroll rather than push the window past it
+        self.tabs.addTab(_scrolled(coeff), "c(k)")
+        self.tabs.addTab(_scrolled(self.filters), "Filters")
+        self.tabs.addTab(_scrolled(self.epicycles), "Epicycles")
         self.tabs.setTabToolTip(0, "The selected coefficient: complex plane and exact fields.")
         self.tabs.setTabToolTip(1, "Low-pass (cast replication) and keep-the-n-largest.")
         self.tabs.setTabToolTip(2, "The shape drawn by rotating phasors.")
@@ -163,6 +184,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         split.addWidget(self.tabs)
         split.setStretchFactor(0, 3)
         split.setStretchFactor(1, 2)
+        split.setChildrenCollapsible(False)
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.addLayout(top)
@@ -322,7 +344,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
             self._apply_range()
         self.plots.set_spectrum(c)
         self.c0_label.setText(f"c(0) = {_complex_text(complex(c[0]), float(self.plots.top()))}")
-        if self.tabs.currentWidget() is self.filters:
+        if self.current_tab() == "filters":
             self.filters.set_spectrum(c)
         self._update_selection()
 
@@ -351,12 +373,17 @@ class SpectrumEditor(CoefficientEdits, QWidget):
 
     def _sentence(self, k: int) -> str:
         v = self._value(k)
+        c = self.document.descriptors()
+        if k in (0, 1) or abs(k) >= c.size:
+            said = frequency_sentence(k)
+        else:  # where c(k) pushes the circle out and where it pulls it in (MATH.md §2)
+            said = extrema_sentence(self.document.n(), complex(c[1]), complex(c[k]), k)
         if abs(v) < 1e-12 * max(self.plots.top(), abs(v)):
-            return f"{frequency_sentence(k)}  c({format_k(k)}) = 0 (drag its tip up to add it)"
+            return f"{said}  c({format_k(k)}) = 0 (drag its tip up to add it)"
         deg = bool(self._view_value("spectrum_degrees"))
         th = np.degrees(np.angle(v)) if deg else np.angle(v)
         unit = "°" if deg else " rad"
-        return f"{frequency_sentence(k)}  |c({format_k(k)})| = {abs(v):.4g}, θ = {th:.4g}{unit}"
+        return f"{said}  |c({format_k(k)})| = {abs(v):.4g}, θ = {th:.4g}{unit}"
 
     # == gestures: selection, hover =======================================================
     def _k_at_scene(self, pos) -> int | None:
@@ -425,6 +452,8 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self._update_selection()
         if cancelled:
             self.status_message.emit("Drag cancelled: nothing changed.")
+        else:  # the sentence of the new value, not the drag's "Esc cancels"
+            self.status_message.emit(self._sentence(self._drag.k))
 
     def cancel_drag(self) -> None:
         """Esc or right button during a drag: back to the start shape, nothing pushed."""
@@ -474,21 +503,23 @@ class SpectrumEditor(CoefficientEdits, QWidget):
 
     # == filters preview, tabs, visibility ==================================================
     def _on_tab_changed(self, *args) -> None:
-        if self.tabs.currentWidget() is self.filters:
+        if self.current_tab() == "filters":
             self.filters.set_spectrum(self.document.descriptors())
         self._sync_filter_preview()
 
     def _sync_filter_preview(self) -> None:
         choice = None
-        if self.isVisible() and self.tabs.currentWidget() is self.filters:
+        if self.isVisible() and self.current_tab() == "filters":
             choice = self.filters.preview()
         self.document.set_filter_preview(choice)
 
     def show_tab(self, name: str) -> None:
         """Bring a tab forward: ``"coefficient"``, ``"filters"`` or ``"epicycles"``."""
-        widget = {"coefficient": self.tabs.widget(0), "filters": self.filters,
-                  "epicycles": self.epicycles}[name]
-        self.tabs.setCurrentWidget(widget)
+        self.tabs.setCurrentIndex(_TABS.index(name))
+
+    def current_tab(self) -> str:
+        """The tab in front: ``"coefficient"``, ``"filters"`` or ``"epicycles"``."""
+        return _TABS[max(self.tabs.currentIndex(), 0)]
 
     def showEvent(self, ev) -> None:
         super().showEvent(ev)
