@@ -24,7 +24,7 @@ from . import limits
 from .outline import Outline, ShapeImportError, finish, pick
 
 __all__ = ["GlyphError", "parse_glyph_spec", "parse_glyph_argument", "glyph_outlines",
-           "load_glyph", "default_family", "ensure_gui_app"]
+           "glyph_contours", "load_glyph", "default_family", "ensure_gui_app"]
 
 PREFIX = "glyph:"
 
@@ -137,6 +137,36 @@ def glyph_outlines(text: str, family: str | None = None) -> list[Outline]:
     if not outlines:
         raise GlyphError(f"{where}: the text has no outline in the font {family!r}")
     return outlines
+
+
+def glyph_contours(text: str, family: str | None = None
+                   ) -> tuple[list[np.ndarray], list[bool]]:
+    """Every contour of ``text`` with its holes (issue 12): "B" is one outer and two holes,
+    "i" the stem and the dot, "Hi" three outers.
+
+    ``QPainterPath.simplified()`` merges overlapping contours and gives a path filled by
+    the odd-even rule, so holes are decided by nesting depth
+    (:meth:`fdstudio.core.Shape.from_contours` with ``fill_rule="evenodd"``), whatever
+    direction the font draws them in.
+
+    Returns
+    -------
+    (contours, holes): complex arrays in glyph pixels (y up), outers counter-clockwise,
+    holes clockwise.
+
+    Raises
+    ------
+    GlyphError as :func:`glyph_outlines`.
+    """
+    from fdstudio.core import CurveError, Shape
+
+    where = _where(text, family)
+    outlines = glyph_outlines(text, family)
+    try:
+        shape = Shape.from_contours([o.points for o in outlines], "evenodd")
+    except CurveError as exc:
+        raise GlyphError(f"{where}: {exc}") from None
+    return list(shape.contours), list(shape.holes)
 
 
 def load_glyph(text: str, family: str | None = None, n: int | None = None,

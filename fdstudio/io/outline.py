@@ -44,10 +44,19 @@ class Outline:
     """One closed outline found in a source file (dense vertices, y up).
 
     ``label`` says where it came from ("path #logo, subpath 2", "component of 1 234 px").
+    The compound readers also say which drawing element it belongs to (``element``,
+    numbered from 0 in document order; -1 when unknown), whether that element is filled
+    (``filled``; a stroke without fill is False) with which ``fill_rule`` (``"nonzero"``
+    or ``"evenodd"``), and whether it is a hole (``hole``: known for images, where an
+    inner boundary is one; None where the fill rule decides).
     """
 
     points: np.ndarray
     label: str = ""
+    element: int = -1
+    filled: bool = True
+    fill_rule: str = "nonzero"
+    hole: bool | None = None
 
     @property
     def area(self) -> float:

@@ -38,7 +38,7 @@ import os
 import re
 import zipfile
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -62,6 +62,9 @@ __all__ = [
     "read_json_points",
     "read_npz_points",
     "read_frames",
+    "read_compound_points",
+    "Contours",
+    "MAX_CONTOURS",
     "write_frames_npz",
     "write_frames_csv",
     "write_frames_json",
@@ -86,6 +89,9 @@ MAX_LINE_CHARS = 4096
 #: four shapes at the vertex limit; past it, json.loads alone would take gigabytes.
 MAX_JSON_ARRAYS = 4 * MAX_POINTS + 10_000
 
+#: Most contours a points file may hold (a compound shape's contours, issue 12).
+MAX_CONTOURS = 10_000
+
 #: A line holding something other than blanks and a comment.
 _CONTENT_LINE = re.compile(r"^[ \t\r\f\v]*[^#\s][^\n]*", re.MULTILINE)
 
@@ -97,6 +103,21 @@ class InputError(ValueError):
 
     def __init__(self, message: str) -> None:
         super().__init__(" ".join(str(message).split()))
+
+
+class Contours(NamedTuple):
+    """What a compound reader gives :func:`fdstudio.io.shapes.load_compound`.
+
+    ``contours``: closed polygons (complex (N_j,)), in the source's units; ``holes``: which
+    are holes, or None to decide by nesting (a contour inside an odd number of others);
+    ``imported``: True for drawings sampled densely (SVG, images, glyphs), which are
+    brought to a vertex budget and normalised unless ``keep_units``; False for points
+    files, whose vertices and coordinates are kept as stored (as ``load_shape`` does).
+    """
+
+    contours: list
+    holes: list | None
+    imported: bool = True
 
 
 def _fail(path: PathLike, problem: str) -> InputError:
@@ -248,6 +269,8 @@ def read_csv_points(
     InputError
     """
     table = _Table(path)
+    if table.column("contour") is not None:  # a compound export: its largest contour
+        return _largest(path, _csv_compound(path, fragment, None))
     xcol, ycol = 0, 1
     if table.header is not None:
         if "x" in table.header and "y" in table.header:
@@ -419,6 +442,8 @@ def read_json_points(
         frames = doc["frames"]
         if not isinstance(frames, list) or not frames:
             raise _fail(path, '"frames" must be a non-empty list of shapes')
+        if doc.get("offsets") is not None and len(doc["offsets"]) > 2:
+            return _largest(path, _json_compound(path, fragment, None))
         q = _frame_index(path, fragment, len(frames))
         return _finish(path, _json_pairs(path, frames[q], f"frames[{q}]"))
     _no_fragment(path, fragment)
@@ -455,8 +480,9 @@ def _load_npz(path: PathLike) -> dict[str, np.ndarray]:
             if "frames" not in z.files:
                 raise _fail(path, "has no 'frames' array (not an FD Studio export)")
             out = {"frames": z["frames"]}
-            if "descriptors" in z.files:
-                out["descriptors"] = z["descriptors"]
+            for extra in ("descriptors", "offsets", "holes"):
+                if extra in z.files:
+                    out[extra] = z[extra]
             return out
     except InputError:
         raise
@@ -481,7 +507,10 @@ def read_npz_points(
     ------
     InputError
     """
-    frames = _load_npz(path)["frames"]
+    arrays = _load_npz(path)
+    if np.size(arrays.get("offsets", ())) > 2:  # a compound export: its largest contour
+        return _largest(path, _npz_compound(path, fragment, None))
+    frames = arrays["frames"]
     if frames.ndim != 2 or frames.shape[0] < 1:
         raise _fail(path, f"'frames' must have shape (Q+1, N), got {frames.shape}")
     q = _frame_index(path, fragment, frames.shape[0])
@@ -520,10 +549,20 @@ def read_frames(path: PathLike) -> np.ndarray:
         cols = [table.column(c) for c in ("frame", "vertex", "x", "y")]
         if None in cols:
             raise _fail(path, "expected the header frame,vertex,x,y")
+        ccol = table.column("contour")
         data = [[_field(path, ln, f, c) for c in cols] for ln, f in table.rows()]
         if not data:
             raise _fail(path, "no frames found")
         arr = np.asarray(data)
+        if ccol is not None:  # vertex counts within its contour: make it the column
+            cn = np.asarray([_field(path, ln, f, ccol) for ln, f in table.rows()], np.int64)
+            v = arr[:, 1].astype(np.int64)
+            if cn.min() < 0 or v.min() < 0:
+                raise _fail(path, "frame, contour and vertex numbers do not form a full table")
+            sizes = np.zeros(int(cn.max()) + 1, np.int64)
+            np.maximum.at(sizes, cn, v + 1)
+            start = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+            arr[:, 1] = start[cn] + v
         q = arr[:, 0].astype(np.int64)
         v = arr[:, 1].astype(np.int64)
         nq, nv = int(q.max()) + 1, int(v.max()) + 1
@@ -535,6 +574,197 @@ def read_frames(path: PathLike) -> np.ndarray:
             raise _fail(path, "frame and vertex numbers do not form a full table")
         return out
     raise _fail(path, f"unknown frames file type {ext or '(none)'!r}; use .npz, .json or .csv")
+
+
+# -- compound shapes (issue 12): every contour of a points file --------------------------
+
+
+def _check_layout(path: PathLike, n: int, offsets: Any, holes: Any
+                  ) -> tuple[np.ndarray, list[bool] | None]:
+    """``offsets`` (C + 1 whole numbers rising from 0 to ``n``) and ``holes`` (C bools or
+    None) checked, as :mod:`fdstudio.io.vertex_data` writes them."""
+    o = np.asarray(offsets)
+    if o.ndim != 1 or o.size < 2 or o.dtype.kind not in "iuf" or not np.all(np.isfinite(o)) \
+            or np.any(o != np.round(o)):
+        raise _fail(path, "'offsets' must be C + 1 whole numbers (contour j is "
+                          "frames[:, offsets[j]:offsets[j+1]])")
+    if o.size - 1 > MAX_CONTOURS:
+        raise _fail(path, f"too many contours: {o.size - 1:,} (the limit is {MAX_CONTOURS:,})")
+    o = o.astype(np.int64)
+    if o[0] != 0 or o[-1] != n or np.any(np.diff(o) < 1):
+        raise _fail(path, f"'offsets' must rise from 0 to N = {n}, got "
+                          f"{o[:6].tolist()}{' …' if o.size > 6 else ''}")
+    if holes is None:
+        return o, None
+    h = np.asarray(holes)
+    if h.shape != (o.size - 1,) or not (h.dtype == bool or (h.dtype.kind in "iu"
+                                                           and np.isin(h, (0, 1)).all())):
+        raise _fail(path, f"'holes' must be {o.size - 1} true/false values, one per contour")
+    return o, [bool(x) for x in h]
+
+
+def _split_contours(path: PathLike, row: np.ndarray, offsets: np.ndarray,
+                    holes: list[bool] | None, notes: list[str] | None) -> Contours:
+    """Contour j of a frame row; those shrunk to a point (an unmatched contour at the end
+    of a morph) are left out with a note."""
+    contours, kept = [], []
+    for j in range(offsets.size - 1):
+        z = np.asarray(row[offsets[j]:offsets[j + 1]], dtype=complex)
+        if not np.all(np.isfinite(z)):
+            raise _fail(path, f"contour {j} has coordinates that are not finite")
+        if np.ptp(z.real) == 0 and np.ptp(z.imag) == 0:
+            if notes is not None:
+                notes.append(f"{path}: contour {j} is a single point in this frame; left out")
+            continue
+        contours.append(z)
+        kept.append(j)
+    if not contours:
+        raise _fail(path, "every contour is a single point in this frame")
+    h = None if holes is None else [holes[j] for j in kept]
+    if h is not None and all(h):
+        raise _fail(path, "this frame has no outer contour (every contour is a hole)")
+    return Contours(contours, h, False)
+
+
+def _largest(path: PathLike, got: Contours) -> np.ndarray:
+    """The contour of largest area (what the single-outline readers give, as the SVG and
+    glyph imports do)."""
+    from fdstudio.core import signed_area
+
+    return _finish(path, max(got.contours, key=lambda z: abs(float(signed_area(z)))))
+
+
+def _one_contour(path: PathLike, z: np.ndarray) -> Contours:
+    return Contours([_finish(path, z)], [False], False)
+
+
+def _csv_compound(path: PathLike, fragment: str | None, notes: list[str] | None) -> Contours:
+    table = _Table(path)
+    ccol = table.column("contour")
+    if ccol is None:
+        return _one_contour(path, read_csv_points(path, fragment))
+    xcol, ycol = table.column("x"), table.column("y")
+    if xcol is None or ycol is None:
+        raise _fail(path, "a file with a 'contour' column needs columns named x and y")
+    fcol, vcol = table.column("frame"), table.column("vertex")
+    want: int | None = None
+    if fcol is None:
+        _no_fragment(path, fragment)
+    else:
+        ids = sorted({int(_field(path, ln, f, fcol)) for ln, f in table.rows()})
+        if ids:
+            want = ids[_frame_index(path, fragment, len(ids))]
+    groups: dict[int, list[tuple[float, float, float]]] = {}
+    count = 0
+    for lineno, fields in table.rows():
+        if want is not None and int(_field(path, lineno, fields, fcol)) != want:
+            continue
+        count += 1
+        if count > MAX_POINTS:
+            raise _fail(path, f"too many points: more than {MAX_POINTS:,} (the limit)")
+        c = _field(path, lineno, fields, ccol)
+        if c != int(c) or c < 0:
+            raise _fail(path, f"line {lineno}: the contour number must be a whole number >= 0")
+        if int(c) not in groups and len(groups) >= MAX_CONTOURS:
+            raise _fail(path, f"too many contours (more than {MAX_CONTOURS:,})")
+        v = _field(path, lineno, fields, vcol) if vcol is not None else float(count)
+        groups.setdefault(int(c), []).append(
+            (v, _field(path, lineno, fields, xcol), _field(path, lineno, fields, ycol)))
+    if not groups:
+        raise _fail(path, "no points found")
+    contours = []
+    for c in sorted(groups):
+        rows = np.asarray(sorted(groups[c], key=lambda r: r[0]))  # vertex order
+        contours.append(rows[:, 1] + 1j * rows[:, 2])
+    offsets = np.concatenate(([0], np.cumsum([z.size for z in contours])))
+    return _split_contours(path, np.concatenate(contours), offsets, None, notes)
+
+
+def _json_compound(path: PathLike, fragment: str | None, notes: list[str] | None) -> Contours:
+    doc = _load_json(path)
+    if isinstance(doc, dict) and "frames" in doc and "points" not in doc:
+        frames = doc["frames"]
+        if not isinstance(frames, list) or not frames:
+            raise _fail(path, '"frames" must be a non-empty list of shapes')
+        q = _frame_index(path, fragment, len(frames))
+        pts = _json_pairs(path, frames[q], f"frames[{q}]")
+        row = pts[:, 0] + 1j * pts[:, 1]
+        if doc.get("offsets") is None:
+            return _one_contour(path, row)
+        o, h = _check_layout(path, row.size, doc["offsets"], doc.get("holes"))
+        return _split_contours(path, row, o, h, notes)
+    _no_fragment(path, fragment)
+    items = doc.get("contours") if isinstance(doc, dict) else doc
+    per_contour = (isinstance(items, list) and items and isinstance(items[0], list)
+                   and items[0] and isinstance(items[0][0], list))
+    if not per_contour:
+        return _one_contour(path, read_json_points(path))
+    if len(items) > MAX_CONTOURS:
+        raise _fail(path, f"too many contours: {len(items):,} (the limit is {MAX_CONTOURS:,})")
+    contours, total = [], 0
+    for j, item in enumerate(items):
+        pts = _json_pairs(path, item, f"contours[{j}]")
+        total += len(pts)
+        if total > MAX_POINTS:
+            raise _fail(path, f"too many points: more than {MAX_POINTS:,} (the limit)")
+        contours.append(pts[:, 0] + 1j * pts[:, 1])
+    holes = doc.get("holes") if isinstance(doc, dict) else None
+    offsets = np.concatenate(([0], np.cumsum([z.size for z in contours])))
+    o, h = _check_layout(path, int(offsets[-1]), offsets, holes)
+    return _split_contours(path, np.concatenate(contours), o, h, notes)
+
+
+def _npz_compound(path: PathLike, fragment: str | None, notes: list[str] | None) -> Contours:
+    arrays = _load_npz(path)
+    frames = arrays["frames"]
+    if frames.ndim != 2 or frames.shape[0] < 1:
+        raise _fail(path, f"'frames' must have shape (Q+1, N), got {frames.shape}")
+    q = _frame_index(path, fragment, frames.shape[0])
+    row = frames[q]
+    if not np.iscomplexobj(row):
+        raise _fail(path, "'frames' must be complex")
+    if "offsets" not in arrays:
+        return _one_contour(path, _array_points(path, row))
+    if row.size > MAX_POINTS:
+        raise _fail(path, f"too many points: {row.size:,} (the limit is {MAX_POINTS:,})")
+    o, h = _check_layout(path, row.size, arrays["offsets"], arrays.get("holes"))
+    return _split_contours(path, row, o, h, notes)
+
+
+def read_compound_points(path: PathLike, fragment: str | None = None,
+                         notes: list[str] | None = None) -> Contours:
+    """Every contour of a points or frames file (the layout the exporters write).
+
+    - ``.csv``/``.txt`` with a ``contour`` column (and ``x``, ``y``; optionally ``frame``,
+      picked by ``#INDEX``, and ``vertex``, the order within a contour): one contour per
+      contour number, in increasing order; holes by nesting;
+    - ``.npz`` with ``offsets`` (C + 1 ints: contour j is ``frames[q,
+      offsets[j]:offsets[j+1]]``) and ``holes`` (C bools); frame ``#INDEX`` (default 0);
+    - ``.json``: a frames file with ``offsets``/``holes``, or a list per contour —
+      ``[[[x, y], …], [[x, y], …]]`` or ``{"contours": [...], "holes": [...]}`` (holes
+      optional: by nesting).
+
+    A file without a layout is one contour, as :func:`read_points` reads it. In a frames
+    file a contour shrunk to a single point (unmatched, at the end of a morph) is left out
+    with a note. Every cap of the single readers applies (bytes, points in all, lines,
+    JSON arrays, ``.npz`` members and unpacked size), and at most :data:`MAX_CONTOURS`.
+
+    Returns
+    -------
+    :class:`Contours` (``imported`` False: vertices and coordinates are kept).
+
+    Raises
+    ------
+    InputError
+    """
+    ext = Path(path).suffix.lower()
+    if ext in (".csv", ".txt"):
+        return _csv_compound(path, fragment, notes)
+    if ext == ".json":
+        return _json_compound(path, fragment, notes)
+    if ext == ".npz":
+        return _npz_compound(path, fragment, notes)
+    return _one_contour(path, read_points(path, fragment))
 
 
 def read_points(

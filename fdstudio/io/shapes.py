@@ -21,6 +21,17 @@ Extending it (no change to the CLI or the GUI needed)::
 A loader returns anything :func:`fdstudio.core.clean` accepts (complex (N,) or real
 (N, 2)) and raises :class:`~fdstudio.io.points.InputError` with a one-line message for
 the user. :func:`load_shape` cleans the result and brings it to ``n`` vertices.
+
+Compound shapes (issue 12, MATH.md §14)
+---------------------------------------
+:func:`load_compound` reads the same specs as a :class:`fdstudio.core.Shape`: every
+contour with its holes. Sources with a compound reader (registered with
+:func:`register_compound_loader` / :func:`register_compound_scheme`) give all their
+contours — points files (a CSV ``contour`` column, ``.npz`` ``offsets``/``holes``,
+JSON contours), SVG drawings, images and glyphs once :mod:`fdstudio.io.importers` is
+registered —; any other spec (presets, plug-in loaders) is one outer contour, read by
+:func:`load_shape`. A compound reader is ``fn(path_or_argument, fragment, notes) ->
+Contours``.
 """
 
 from __future__ import annotations
@@ -46,7 +57,9 @@ from fdstudio.core import (
 )
 
 from .points import (
+    Contours,
     InputError,
+    read_compound_points,
     read_csv_points,
     read_json_points,
     read_npy_points,
@@ -62,6 +75,13 @@ __all__ = [
     "scheme_names",
     "spec_kind",
     "load_shape",
+    "load_compound",
+    "Contours",
+    "CompoundLoader",
+    "register_compound_loader",
+    "register_compound_scheme",
+    "compound_extensions",
+    "DEFAULT_COMPOUND_POINTS",
     "check_preset_spec",
     "PRESET_PARAMETERS",
 ]
@@ -75,6 +95,9 @@ SchemeLoader = Callable[[str, "int | None"], Any]
 
 _LOADERS: dict[str, Loader | str] = {}
 _SCHEMES: dict[str, SchemeLoader | str] = {}
+
+_COMPOUND_LOADERS: dict[str, Any] = {}
+_COMPOUND_SCHEMES: dict[str, Any] = {}
 
 _SCHEME_RE = re.compile(r"^([A-Za-z][A-Za-z0-9_+-]*):(.*)$", re.DOTALL)
 _EXT_RE = re.compile(r"\.[A-Za-z][A-Za-z0-9]{0,7}$")
@@ -115,6 +138,37 @@ def register_scheme(name: str, fn: SchemeLoader | str) -> None:
     if key in PRESETS:
         raise ValueError(f"{name!r} is a preset name")
     _SCHEMES[key] = fn
+
+
+#: ``fn(path, fragment, notes) -> Contours`` (a scheme: ``fn(argument, notes)``);
+#: ``notes`` is a list the reader may append one-line remarks to (skipped strokes …).
+CompoundLoader = Callable[..., Contours]
+
+
+def register_compound_loader(ext: str, fn: CompoundLoader | str) -> None:
+    """Read every contour of files ending in ``ext`` with ``fn(path, fragment, notes)``.
+
+    ``fn`` may be ``"package.module:function"``, imported on first use. Files without a
+    compound reader are read by their :func:`register_loader` loader as one contour.
+    """
+    _COMPOUND_LOADERS[_norm_ext(ext)] = fn
+
+
+def register_compound_scheme(name: str, fn: CompoundLoader | str) -> None:
+    """Make :func:`load_compound` read ``name:ARGUMENT`` with ``fn(argument, notes)``.
+
+    The scheme must also be registered with :func:`register_scheme` (for
+    :func:`load_shape` and :func:`spec_kind`).
+    """
+    key = name.strip().lower()
+    if not _SCHEME_RE.match(key + ":"):
+        raise ValueError(f"bad scheme name {name!r}")
+    _COMPOUND_SCHEMES[key] = fn
+
+
+def compound_extensions() -> tuple[str, ...]:
+    """The file extensions :func:`load_compound` reads with every contour."""
+    return tuple(sorted(_COMPOUND_LOADERS))
 
 
 def loader_extensions() -> tuple[str, ...]:
@@ -313,8 +367,120 @@ def load_shape(spec: str, n: int | None = None, method: str = "arclength") -> np
     return z
 
 
+#: The total vertex budget of an imported drawing (SVG, image, glyph) when none is asked
+#: for: the single-outline import's N (``limits.DEFAULT_IMPORT_N``), or 16 per contour
+#: when the contours are many.
+DEFAULT_COMPOUND_POINTS = 256
+
+
+def _budgeted(contours: list[np.ndarray], total: int, method: str, where: str) -> list[np.ndarray]:
+    from fdstudio.core import budget
+
+    per = np.array([np.abs(np.roll(z, -1) - z).sum() for z in contours])
+    try:
+        counts = budget(per, total)
+    except ValueError as exc:
+        raise InputError(f"{where}: {exc}") from None
+    return [to_common_n(z, int(k), method) for z, k in zip(contours, counts, strict=True)]
+
+
+def load_compound(spec: str, total_points: int | None = None, method: str = "arclength",
+                  keep_units: bool = False, notes: list[str] | None = None) -> Any:
+    """The compound shape a spec names: every contour, with its holes (MATH.md §14).
+
+    Parameters
+    ----------
+    spec : as for :func:`load_shape`. ``drawing.svg`` gives every filled element
+        (``drawing.svg#INDEX``: element INDEX only), ``scan.png`` every component above
+        the minimum area with its holes (``#largest``: the largest outline only, holes
+        filled; ``#min=0.5%`` or ``#min=200`` — a fraction of the image or pixels),
+        ``glyph:B`` every contour of the text, a points file every contour it stores
+        (``.npz``/``.json`` frames: ``#FRAME``); other specs give one outer contour.
+    total_points : the total vertex budget, split over the contours in proportion to
+        their perimeters (at least 16 each, :func:`fdstudio.core.budget`). None: imported
+        drawings get :data:`DEFAULT_COMPOUND_POINTS` (16 per contour if that is more);
+        points files keep their vertices; presets are generated at their default N.
+    method : ``"arclength"`` or ``"pseudo"``, as for :func:`load_shape`.
+    keep_units : imported drawings (SVG, images, glyphs) are by default normalised as a
+        whole — centred on the mean of all their vertices and scaled so the farthest is
+        at distance 1, the single-outline import's convention —; True keeps the source's
+        coordinates (SVG user units after transforms, image pixels, glyph pixels at
+        ``limits.GLYPH_PIXEL_SIZE``; y up, i.e. y negated), so two drawings of one
+        artboard keep their relative place and size. Points files and presets always
+        keep their coordinates.
+    notes : if given, a list the readers append one-line remarks to (SVG strokes without
+        fill skipped, contours dropped …); they are also logged on the
+        ``fdstudio.io.shapes`` logger at INFO level.
+
+    Returns
+    -------
+    :class:`fdstudio.core.Shape` (outer contours counter-clockwise, holes clockwise).
+
+    Raises
+    ------
+    InputError
+        One line for the user, as :func:`load_shape` (every reader's caps and refusals
+        apply), or a budget too small for the contours.
+    """
+    import logging
+
+    from fdstudio.core import Shape
+
+    total = _check_n(total_points)
+    text = spec.strip()
+    if not text:
+        raise InputError("empty shape name")
+    kind = spec_kind(text)
+    found: list[str] = []
+    got: Contours | None = None
+    where = text
+    if kind == "scheme":
+        name, _, arg = text.partition(":")
+        fn = _COMPOUND_SCHEMES.get(name.lower())
+        if fn is not None:
+            got = _resolve(fn)(arg, found)
+    elif kind == "file":
+        path, fragment = _split_file(text)
+        ext = _ending(path, _COMPOUND_LOADERS)
+        if ext in _COMPOUND_LOADERS:
+            got = _resolve(_COMPOUND_LOADERS[ext])(Path(path), fragment, found)
+            where = path
+    if got is None:
+        z = load_shape(text, total, method)
+        return Shape.single(z)
+    for line in found:
+        logging.getLogger(__name__).info("%s", line)
+    if notes is not None:
+        notes.extend(found)
+    try:
+        contours = [clean(z) for z in got.contours]
+        if not contours:
+            raise CurveError("no contour found")
+        holes = None if got.holes is None else [bool(h) for h in got.holes]
+        if holes is None:
+            holes = list(Shape(contours).holes)
+        if got.imported and total is None:
+            total = max(DEFAULT_COMPOUND_POINTS, 16 * len(contours))
+            _check_n(total)
+        if total is not None:
+            contours = _budgeted(contours, total, method, where)
+        if got.imported and not keep_units:
+            pts = np.concatenate(contours)
+            centre = pts.mean()
+            r = float(np.abs(pts - centre).max())
+            if not np.isfinite(r) or r <= 0:
+                raise CurveError("the drawing has no extent")
+            contours = [(z - centre) / r for z in contours]
+        return Shape(contours, holes)
+    except CurveError as exc:
+        raise InputError(f"{where}: {exc}") from None
+
+
 register_loader(".csv", read_csv_points)
 register_loader(".txt", read_csv_points)
 register_loader(".npy", read_npy_points)
 register_loader(".json", read_json_points)
 register_loader(".npz", read_npz_points)
+
+for _ext in (".csv", ".txt", ".json", ".npz"):
+    register_compound_loader(_ext, read_compound_points)

@@ -23,9 +23,16 @@ a path drawn clockwise in an SVG viewer is clockwise here (``Outline.orientation
 
 Outlines are the closed subpaths of every shape element, in document order, numbered
 from 0 (``file.svg#2`` on the CLI). A subpath is closed when it ends with ``Z`` or
-returns to its first point; polylines are closed only when their last point is their
-first. Open subpaths and zero-area outlines are skipped; a file with none closed is an
-error.
+returns to its first point; a filled element's open subpath (a path without ``Z``, an
+open polyline) is closed implicitly, as SVG fills it. Open subpaths of elements without
+fill (strokes) and zero-area outlines are skipped; a file with none closed is an error.
+
+Compound import (:func:`read_svg_shape`, issue 12): every filled element of the drawing
+with all its subpaths, each element filled by its own ``fill-rule`` (``evenodd``: holes
+by nesting depth; ``nonzero``: by winding, see :meth:`fdstudio.core.Shape.from_contours`),
+the elements together making one :class:`~fdstudio.core.Shape`. ``file.svg#INDEX`` keeps
+element INDEX only (elements are numbered from 0, in document order, among those with a
+closed outline). Elements without fill (strokes) are skipped with a note.
 """
 
 from __future__ import annotations
@@ -44,7 +51,8 @@ import numpy as np
 from . import limits
 from .outline import Outline, ShapeImportError, display_name, finish, one_line, pick, read_capped
 
-__all__ = ["SvgError", "ImportCancelled", "read_svg_outlines", "load_svg", "check_xml_safe"]
+__all__ = ["SvgError", "ImportCancelled", "read_svg_outlines", "load_svg", "check_xml_safe",
+           "svg_contours", "read_svg_shape"]
 
 
 class SvgError(ShapeImportError):
@@ -361,13 +369,32 @@ def _dense_share(shapes: int) -> int:
     return int(min(max(share, limits.SVG_MIN_DENSE_SAMPLES), limits.SVG_DENSE_SAMPLES))
 
 
+def _fill_of(el) -> tuple[bool, str]:
+    """(filled, fill rule) of a shape element as svgelements computed them (CSS,
+    presentation attributes and inheritance applied): ``fill="none"`` is not filled; a
+    colour, a gradient or a pattern is."""
+    fill = getattr(el, "fill", None)
+    filled = fill is not None and getattr(fill, "value", None) is not None
+    values = getattr(el, "values", None) or {}
+    rule = str(values.get("fill-rule", "nonzero") or "nonzero").strip().lower()
+    return filled, ("evenodd" if rule == "evenodd" else "nonzero")
+
+
 def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None,
                  cancel: threading.Event | None = None) -> tuple[list[Outline], int]:
+    """The outlines of every shape element, and the count of open subpaths left out.
+
+    A subpath is kept when it is closed (``Z``, or back at its first point) or when its
+    element is filled: SVG fills an open subpath as if it were closed, so it is closed
+    implicitly (Material Design Icons' ``octagon.svg`` ends without ``Z``). An open subpath
+    of an element without fill (a stroke) is left out and counted.
+    """
     import svgelements as se
 
     outlines: list[Outline] = []
     open_count = 0
     n_segments = 0
+    element = 0
     dense = _dense_share(shapes)
     budget = limits.SVG_TIME_BUDGET_S
     for el in svg.elements():
@@ -389,7 +416,9 @@ def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None
         if n_segments > limits.MAX_SVG_SEGMENTS:
             raise SvgError(f"{where}: too many path segments (more than "
                            f"{limits.MAX_SVG_SEGMENTS:,})")
+        filled, rule = _fill_of(el)
         subs = list(_subpaths(segs))
+        found = False
         for number, (first, sub) in enumerate(subs):
             if first is None or not sub:
                 continue
@@ -398,7 +427,7 @@ def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None
                     z, closed = _sample(first, sub, dense)
             except Exception as exc:
                 raise SvgError(f"{where}: cannot sample a path ({one_line(exc)[:200]})") from None
-            if not closed:
+            if not closed and not filled:
                 open_count += 1
                 continue
             if not np.all(np.isfinite(z)):
@@ -407,13 +436,15 @@ def _outlines_of(svg, where: str, shapes: int = 1, deadline: float | None = None
                 raise SvgError(f"{where}: coordinates too large (beyond ±"
                                f"{limits.MAX_COORDINATE:.0e} after transforms)")
             z = np.conj(z)  # y down (SVG) -> y up, keeping the direction seen on screen
-            o = Outline(z, _label(el, number, len(subs)))
+            o = Outline(z, _label(el, number, len(subs)), element, filled, rule)
             if not _three_distinct(z) or o.orientation == 0:
                 continue
             outlines.append(o)
+            found = True
             if len(outlines) > limits.MAX_SVG_OUTLINES:
                 raise SvgError(f"{where}: too many closed outlines (more than "
                                f"{limits.MAX_SVG_OUTLINES:,})")
+        element += found  # elements are numbered among those with an outline
     return outlines, open_count
 
 
@@ -434,6 +465,11 @@ def read_svg_outlines(source: str | os.PathLike | bytes, name: str | None = None
     XML, DTD/entities, use bombs, too costly (transforms, CSS, segments, time), nothing
     closed …
     """
+    return _read_outlines(source, name, cancel)[0]
+
+
+def _read_outlines(source: str | os.PathLike | bytes, name: str | None,
+                   cancel: threading.Event | None) -> tuple[list[Outline], int]:
     where = display_name(source, name)
     if isinstance(source, bytes | bytearray | memoryview):
         data = bytes(source)
@@ -449,11 +485,11 @@ def read_svg_outlines(source: str | os.PathLike | bytes, name: str | None = None
     outlines, open_count = _outlines_of(svg, where, shapes, deadline, cancel)
     if not outlines:
         if open_count:
-            raise SvgError(f"{where}: no closed outline: {open_count} path(s) are open (no Z "
-                           "and not returning to their start)")
+            raise SvgError(f"{where}: no closed outline: {open_count} path(s) are open strokes (no "
+                           "fill, no Z and not returning to their start)")
         raise SvgError(f"{where}: no closed outline found (no path, rect, circle, ellipse, "
                        "polygon or closed polyline with an area)")
-    return [replace(o, label=f"#{i}: {o.label}") for i, o in enumerate(outlines)]
+    return [replace(o, label=f"#{i}: {o.label}") for i, o in enumerate(outlines)], open_count
 
 
 def load_svg(source: str | os.PathLike | bytes, n: int | None = None,
@@ -476,3 +512,86 @@ def load_svg(source: str | os.PathLike | bytes, n: int | None = None,
     where = display_name(source, name)
     outline = pick(read_svg_outlines(source, name), index, where, SvgError)
     return finish(outline.points, n, where, SvgError, normalize)
+
+
+def svg_contours(outlines: list[Outline], index: int | None, where: str,
+                 notes: list[str] | None = None, open_strokes: int = 0
+                 ) -> tuple[list[np.ndarray], list[bool]]:
+    """The filled contours of a drawing's outlines, each element by its own fill rule.
+
+    Parameters
+    ----------
+    outlines : from :func:`read_svg_outlines` (they say their element, fill and rule).
+    index : keep element ``index`` only (0-based); None: every filled element.
+    where : the file's name, for messages.
+    notes : a list the skipped elements are described in (one line each), if given.
+    open_strokes : how many open subpaths without fill were left out (noted).
+
+    Returns
+    -------
+    (contours, holes): complex arrays (y up, source units) and which are holes; outer
+    contours counter-clockwise, holes clockwise. Overlapping elements add up under the
+    non-zero rule, so together they fill the union of what each element fills.
+
+    Raises
+    ------
+    SvgError when there is no such element, or no element bounds a filled area.
+    """
+    from fdstudio.core import CurveError, Shape
+
+    elements: dict[int, list[Outline]] = {}
+    for o in outlines:
+        elements.setdefault(o.element, []).append(o)
+    order = sorted(elements)
+    if index is not None:
+        if not 0 <= index < len(order):
+            span = "#0" if len(order) == 1 else f"#0-#{len(order) - 1}"
+            raise SvgError(f"{where}: there is no element #{index}; the drawing has "
+                           f"{len(order)} ({span})")
+        chosen = [order[index]]
+    else:
+        chosen = [e for e in order if any(o.filled for o in elements[e])]
+        strokes = [e for e in order if e not in chosen]
+        if not chosen:
+            chosen = strokes  # line art only: its closed outlines are the drawing
+            if notes is not None and strokes:
+                notes.append(f"{where}: no element is filled; the {len(strokes)} closed "
+                             "stroke outline(s) are used as filled shapes")
+        elif notes is not None:
+            for e in strokes:
+                label = elements[e][0].label.partition(": ")[2] or elements[e][0].label
+                notes.append(f"{where}: element #{order.index(e)} ({label.partition(',')[0]}) "
+                             "is a stroke without fill; skipped")
+    if notes is not None and open_strokes and index is None:
+        notes.append(f"{where}: {open_strokes} open stroke(s) without fill skipped")
+    contours: list[np.ndarray] = []
+    holes: list[bool] = []
+    for e in chosen:
+        group = elements[e]
+        try:
+            part = Shape.from_contours([o.points for o in group], group[0].fill_rule)
+        except CurveError as exc:
+            if notes is not None:
+                notes.append(f"{where}: element #{order.index(e)} skipped ({exc})")
+            continue
+        contours.extend(part.contours)
+        holes.extend(part.holes)
+    if not contours or all(holes):
+        raise SvgError(f"{where}: no element bounds a filled area")
+    return contours, holes
+
+
+def read_svg_shape(source: str | os.PathLike | bytes, index: int | None = None,
+                   name: str | None = None, notes: list[str] | None = None,
+                   cancel: threading.Event | None = None
+                   ) -> tuple[list[np.ndarray], list[bool]]:
+    """Every filled contour of an SVG drawing with its holes, in the file's own units.
+
+    See :func:`svg_contours` (``index``, ``notes``) and :func:`read_svg_outlines`
+    (``source``, ``name``, ``cancel``, and every cap and refusal, which apply unchanged).
+    The contours are dense (each curved subpath sampled finely) with y up; bring them to
+    a vertex budget and normalise them with :func:`fdstudio.io.shapes.load_compound`.
+    """
+    where = display_name(source, name)
+    outlines, open_strokes = _read_outlines(source, name, cancel)
+    return svg_contours(outlines, index, where, notes, open_strokes)

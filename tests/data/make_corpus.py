@@ -161,9 +161,12 @@ def hostile_files() -> dict[str, bytes]:
         "svg_use_bomb.svg": "".join(use_bomb).encode(),
         "svg_use_cycle.svg": cycle.encode(),
         "svg_deep_nesting.svg": deep.encode(),
-        "svg_open_paths_only.svg": (f'<svg {SVG_NS}><path d="M0 0 L10 0 L10 10"/>'
+        # strokes without fill: open, so nothing to import (a filled open path would be
+        # closed implicitly, as SVG fills it)
+        "svg_open_paths_only.svg": (f'<svg {SVG_NS}><g fill="none" stroke="black">'
+                                    '<path d="M0 0 L10 0 L10 10"/>'
                                     '<polyline points="0,0 5,5 9,0"/><line x2="4" y2="4"/>'
-                                    '</svg>').encode(),
+                                    '</g></svg>').encode(),
         "svg_empty.svg": b"",
         "svg_truncated.svg": valid_files()["shapes.svg"][:300],
         "svg_not_utf8.svg": f'<svg {SVG_NS}><title>caf\xe9</title></svg>'.encode("latin-1"),

@@ -76,7 +76,8 @@ def test_every_closed_outline_in_document_order_largest_by_default():
     assert any("rect" in s for s in labels) and any("circle" in s for s in labels)
     assert any("ellipse" in s for s in labels) and any("polygon" in s for s in labels)
     assert any("#tri" in s for s in labels)  # <use> is expanded
-    assert sum("polyline" in s for s in labels) == 1  # the open polyline is skipped
+    # the open polyline is filled (SVG's default fill), so it is closed implicitly
+    assert sum("polyline" in s for s in labels) == 2
     assert all("line" != s.split(": ")[1] for s in labels)
     # display:none hides the huge circle
     largest = max(outlines, key=lambda o: abs(o.area))
@@ -115,7 +116,7 @@ def test_units_and_viewbox_transforms_apply():
 def test_errors_are_svg_errors_and_input_errors():
     assert issubclass(SvgError, InputError) and issubclass(SvgError, ValueError)
     with pytest.raises(SvgError, match="are open"):
-        read_svg_outlines(_svg('<path d="M0 0 L1 1 L2 0"/>'))
+        read_svg_outlines(_svg('<path fill="none" stroke="red" d="M0 0 L1 1 L2 0"/>'))
     with pytest.raises(SvgError, match="no closed outline found"):
         read_svg_outlines(_svg("<text>hi</text>"))
     with pytest.raises(SvgError, match="no such file"):
