@@ -34,6 +34,8 @@ __all__ = [
     "MAX_IMAGE_BYTES",
     "MAX_IMAGE_PIXELS",
     "WORK_IMAGE_PIXELS",
+    "IMAGE_MIN_AREA_FRACTION",
+    "MAX_IMAGE_CONTOURS",
     "MAX_GLYPH_CHARS",
     "GLYPH_PIXEL_SIZE",
     "describe",
@@ -101,6 +103,13 @@ MAX_IMAGE_PIXELS = 50_000_000
 #: stays sub-pixel accurate at the reduced size.
 WORK_IMAGE_PIXELS = 4_194_304
 
+#: The smallest component or hole a compound image import keeps, as a fraction of the
+#: image's area (0.1 %): specks of scanning noise stay out; ``#min=`` changes it.
+IMAGE_MIN_AREA_FRACTION = 0.001
+#: Most contours (components and holes) a compound image import traces: each costs a
+#: contour trace, and a drawing of more is noise (raise the minimum area).
+MAX_IMAGE_CONTOURS = 2_000
+
 # -- glyphs ------------------------------------------------------------------------
 #: Longest text turned into an outline ("a letter or short word").
 MAX_GLYPH_CHARS = 32
@@ -145,5 +154,6 @@ def describe() -> list[tuple[str, str]]:
         ("image file size", f"{MAX_IMAGE_BYTES // mib} MiB"),
         ("image pixels (width × height)", f"{MAX_IMAGE_PIXELS:,}"),
         ("image pixels traced (larger are reduced)", f"{WORK_IMAGE_PIXELS:,}"),
+        ("image contours traced (components and holes)", f"{MAX_IMAGE_CONTOURS:,}"),
         ("glyph text length", f"{MAX_GLYPH_CHARS} characters"),
     ]

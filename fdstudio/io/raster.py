@@ -37,7 +37,7 @@ from . import limits
 from .outline import Outline, ShapeImportError, display_name, finish, one_line, read_capped
 
 __all__ = ["ImageError", "GrayImage", "FORMATS", "read_gray", "otsu", "auto_invert", "foreground",
-           "trace", "load_image"]
+           "trace", "trace_compound", "min_area_pixels", "load_image"]
 
 #: Pillow format names accepted (and no other decoder is tried).
 FORMATS = ("PNG", "JPEG", "BMP", "TIFF")
@@ -248,36 +248,17 @@ def _resolve(image: GrayImage, threshold: float | None, invert: bool | None
     return t, inv
 
 
-def trace(image: GrayImage, threshold: float | None = None, invert: bool | None = None
-          ) -> Outline:
-    """The outer contour of the largest foreground component, sub-pixel, y up, CCW.
+def _outer_contour(s: np.ndarray, comp: np.ndarray, fallback: float) -> np.ndarray | None:
+    """The outer boundary of the region ``comp`` (no holes) at sub-pixel accuracy, as
+    x right, y up pixel coordinates of ``s`` (None when nothing closed is found).
 
-    Parameters
-    ----------
-    image : from :func:`read_gray`.
-    threshold : in [0, 1]; None: Otsu's.
-    invert : False: dark is the shape; True: light is the shape; None: decided from the
-        border (see the module docstring).
-
-    Returns
-    -------
-    Outline in source-pixel units (x right, y up, origin at the top-left corner).
+    ``s`` is the grey field with the shape's side high.
     """
-    from scipy.ndimage import binary_dilation, binary_fill_holes
+    from scipy.ndimage import binary_dilation
     from skimage.measure import find_contours
 
-    t, inv = _resolve(image, threshold, invert)
-    mask = foreground(image, t, inv)
-    comp, pixels = _largest_component(mask)
-    if pixels == 0:
-        raise ImageError(f"{image.name}: nothing is on the {'light' if inv else 'dark'} side "
-                         f"of the threshold {t:.3f}")
-    if pixels < 3:
-        raise ImageError(f"{image.name}: the largest shape is only {pixels} pixel(s)")
-    comp = binary_fill_holes(comp)
     # the level set of the grey values, restricted to this component: sub-pixel edges
-    s = image.gray if inv else 1.0 - image.gray
-    level = _edge_level(s, comp, t if inv else 1.0 - t)
+    level = _edge_level(s, comp, fallback)
     # clamping keeps exactly the component's pixels above the level, so the contour is
     # this component's whatever the level, and anti-aliased edges keep their sub-pixel
     # information
@@ -297,6 +278,39 @@ def trace(image: GrayImage, threshold: float | None = None, invert: bool | None 
         if a > best_area:
             best, best_area = z, a
     if best is None or best_area <= 0:
+        return None
+    return best
+
+
+def trace(image: GrayImage, threshold: float | None = None, invert: bool | None = None
+          ) -> Outline:
+    """The outer contour of the largest foreground component, sub-pixel, y up, CCW.
+
+    Parameters
+    ----------
+    image : from :func:`read_gray`.
+    threshold : in [0, 1]; None: Otsu's.
+    invert : False: dark is the shape; True: light is the shape; None: decided from the
+        border (see the module docstring).
+
+    Returns
+    -------
+    Outline in source-pixel units (x right, y up, origin at the top-left corner).
+    """
+    from scipy.ndimage import binary_fill_holes
+
+    t, inv = _resolve(image, threshold, invert)
+    mask = foreground(image, t, inv)
+    comp, pixels = _largest_component(mask)
+    if pixels == 0:
+        raise ImageError(f"{image.name}: nothing is on the {'light' if inv else 'dark'} side "
+                         f"of the threshold {t:.3f}")
+    if pixels < 3:
+        raise ImageError(f"{image.name}: the largest shape is only {pixels} pixel(s)")
+    comp = binary_fill_holes(comp)
+    s = image.gray if inv else 1.0 - image.gray
+    best = _outer_contour(s, comp, t if inv else 1.0 - t)
+    if best is None:
         raise ImageError(f"{image.name}: no closed outline could be traced")
     z = best
     if z.size > 1 and z[-1] == z[0]:
@@ -308,6 +322,126 @@ def trace(image: GrayImage, threshold: float | None = None, invert: bool | None 
 
         o = Outline(reverse(z), o.label)
     return o
+
+
+def min_area_pixels(image: GrayImage, min_area: tuple[str, float] | None) -> float:
+    """The minimum area of a component or hole in the traced image's pixels.
+
+    ``min_area``: None (the default, ``limits.IMAGE_MIN_AREA_FRACTION`` of the image),
+    ``("fraction", f)`` of the image's area, or ``("px", n)`` source pixels. Never below
+    3 pixels (a smaller speck has no outline).
+    """
+    h, w = image.gray.shape
+    if min_area is None:
+        px = limits.IMAGE_MIN_AREA_FRACTION * h * w
+    else:
+        kind, value = min_area
+        if kind == "fraction":
+            px = float(value) * h * w
+        elif kind == "px":
+            px = float(value) / (image.scale ** 2)  # source pixels -> traced pixels
+        else:
+            raise ValueError(f"unknown minimum-area kind {kind!r}")
+    return max(px, 3.0)
+
+
+def _crop(sl: tuple[slice, slice], shape: tuple[int, ...], margin: int
+          ) -> tuple[slice, slice]:
+    return tuple(slice(max(a.start - margin, 0), min(a.stop + margin, n))
+                 for a, n in zip(sl, shape, strict=True))  # type: ignore[return-value]
+
+
+def trace_compound(image: GrayImage, threshold: float | None = None,
+                   invert: bool | None = None, min_area: tuple[str, float] | None = None,
+                   notes: list[str] | None = None) -> list[Outline]:
+    """Every foreground component above the minimum area, with its holes (issue 12).
+
+    Components are 8-connected foreground regions (``skimage.measure.label``), holes the
+    4-connected background regions each encloses. Each boundary is traced at sub-pixel
+    accuracy as :func:`trace` traces its one outline (the grey level set at the edge's
+    own half level, on the region alone). Components and holes smaller than the minimum
+    area (:func:`min_area_pixels`; default 0.1 % of the image) are left out — with a
+    note counting them — so scanning noise and JPEG specks do not become contours.
+
+    Returns
+    -------
+    Outlines in source-pixel units (x right, y up, origin at the top-left corner), in
+    the order of the components' first pixels (raster order), each component's holes
+    after it; ``hole`` says which are holes; outers counter-clockwise, holes clockwise.
+
+    Raises
+    ------
+    ImageError : nothing on the shape's side, nothing above the minimum area, or more
+        than ``limits.MAX_IMAGE_CONTOURS`` contours.
+    """
+    from scipy.ndimage import binary_fill_holes, find_objects
+    from skimage.measure import label
+
+    from fdstudio.core import reverse
+
+    t, inv = _resolve(image, threshold, invert)
+    mask = foreground(image, t, inv)
+    labels, count = label(mask, connectivity=2, return_num=True)
+    if count == 0:
+        raise ImageError(f"{image.name}: nothing is on the {'light' if inv else 'dark'} side "
+                         f"of the threshold {t:.3f}")
+    least = min_area_pixels(image, min_area)
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    kept = np.flatnonzero(sizes >= least)
+    if kept.size == 0:
+        biggest = int(sizes.max()) * image.scale ** 2
+        raise ImageError(f"{image.name}: no shape reaches the minimum area ({least:,.0f} px; "
+                         f"the largest is {biggest:,.0f} px)")
+    cap = limits.MAX_IMAGE_CONTOURS
+    if kept.size > cap:
+        raise ImageError(f"{image.name}: {kept.size:,} shapes reach the minimum area, more "
+                         f"than the {cap:,} traced; raise the minimum area (e.g. #min=1%)")
+    small = int(count - kept.size)
+    s = image.gray if inv else 1.0 - image.gray
+    fallback = t if inv else 1.0 - t
+    slices = find_objects(labels)
+    out: list[Outline] = []
+    small_holes = 0
+    margin = 6  # the edge level looks up to 4 pixels beyond a region, plus the ring
+    for k in kept:
+        sl = _crop(slices[k - 1], labels.shape, margin)
+        shift = complex(sl[1].start, -sl[0].start)
+        comp = labels[sl] == k
+        filled = binary_fill_holes(comp)
+        z = _outer_contour(s[sl], filled, fallback)
+        if z is None:
+            continue
+        found = [(z, False)]
+        gaps, n_gaps = label(filled & ~comp, connectivity=1, return_num=True)
+        if n_gaps:
+            gap_sizes = np.bincount(gaps.ravel())
+            for g in range(1, n_gaps + 1):
+                if gap_sizes[g] < least:
+                    small_holes += 1
+                    continue
+                hz = _outer_contour(1.0 - s[sl], gaps == g, 1.0 - fallback)
+                if hz is not None:
+                    found.append((hz, True))
+        for zz, hole in found:
+            if zz.size > 1 and zz[-1] == zz[0]:
+                zz = zz[:-1]
+            zz = (zz + shift) * image.scale
+            text = f"hole in a component of {int(sizes[k]):,} px" if hole else \
+                f"component of {int(sizes[k]):,} px"
+            o = Outline(zz, text, hole=hole)
+            if (o.orientation < 0) != hole:
+                o = Outline(reverse(zz), o.label, hole=hole)
+            out.append(o)
+            if len(out) > cap:
+                raise ImageError(f"{image.name}: more than {cap:,} contours (holes "
+                                 "included); raise the minimum area (e.g. #min=1%)")
+    if not out:
+        raise ImageError(f"{image.name}: no closed outline could be traced")
+    if notes is not None and (small or small_holes):
+        notes.append(f"{image.name}: {small:,} shape(s) and {small_holes:,} hole(s) below the "
+                     f"minimum area ({least * image.scale ** 2:,.0f} px) left out")
+    return out
 
 
 def load_image(source: str | os.PathLike | bytes, n: int | None = None,

@@ -227,6 +227,11 @@ def hostile_files() -> dict[str, bytes]:
         "json_deep_nesting.json": b"[" * 100_000 + b"]" * 100_000,
         "json_not_utf8.json": b'[[0, 0], [1, 0], [1, 1]] "\xff\xfe"',
         "npz_zip_bomb.npz": _npz_bomb(),
+        # compound layouts (issue 12): offsets that do not rise, a negative contour number
+        "npz_bad_offsets.npz": _npz_bytes(frames=np.zeros((1, 8), complex) + np.arange(8),
+                                          offsets=np.array([0, 5, 3, 8]),
+                                          holes=np.zeros(3, bool)),
+        "csv_bad_contour.csv": b"contour,x,y\n0,0,0\n0,1,0\n-1,0,1\n",
     }
     files.update(project_files())
     files.update(second_round_files())
@@ -346,6 +351,12 @@ def _npy_object() -> bytes:
     a = np.empty(3, dtype=object)
     a[:] = [1, "two", (3,)]
     return _npy_bytes(a, allow_pickle=True)
+
+
+def _npz_bytes(**arrays) -> bytes:
+    b = io.BytesIO()
+    np.savez(b, **arrays)
+    return b.getvalue()
 
 
 def _npz_bomb() -> bytes:

@@ -95,6 +95,8 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
     "json_deep_nesting.json": (InputError, "nested too deeply"),
     "json_not_utf8.json": (InputError, "not UTF-8"),
     "npz_zip_bomb.npz": (InputError, "unpacks to 300 MiB"),
+    "npz_bad_offsets.npz": (InputError, "'offsets' must rise from 0 to N = 8"),
+    "csv_bad_contour.csv": (InputError, "line 4: the contour number must be a whole number"),
     # projects
     "project_unknown_version.fdstudio": (ProjectError, "newer FD Studio (schema v99)"),
     "project_version_text.fdstudio": (ProjectError, "schema version must be a whole number"),
@@ -187,6 +189,38 @@ def test_hostile_file_gives_one_clear_error(name):
     if kind is not ProjectError:  # the project reader's messages do not name the file
         assert str(path) in msg
     assert elapsed < 5.0
+
+
+#: files whose compound reading says something else than the single-outline reading
+COMPOUND_MESSAGES: dict[str, str] = {
+    "png_one_dark_pixel.png": "no shape reaches the minimum area",
+}
+
+
+@pytest.mark.parametrize("name", _params(n for n in EXPECTED if not n.endswith(".fdstudio")))
+def test_compound_import_keeps_every_cap_and_refusal(name):
+    """load_compound (every contour) reads through the same capped readers: the same
+    error type, the same words, one line naming the file."""
+    from fdstudio.io.shapes import load_compound
+
+    kind, words = EXPECTED[name]
+    path = HOSTILE / name
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError) as info:
+        load_compound(str(path), 64)
+    assert time.perf_counter() - t0 < 5.0
+    assert type(info.value) is kind, f"{type(info.value).__name__}: {info.value}"
+    msg = str(info.value)
+    assert COMPOUND_MESSAGES.get(name, words) in msg
+    assert "\n" not in msg and len(msg) < 300 and str(path) in msg
+
+
+@pytest.mark.parametrize("spec", sorted(GLYPHS))
+def test_hostile_compound_glyph_spec(spec, qapp):
+    from fdstudio.io.shapes import load_compound
+
+    with pytest.raises(GlyphError, match=GLYPHS[spec].replace("(", r"\(")):
+        load_compound(spec, 64)
 
 
 @pytest.mark.parametrize("spec", sorted(GLYPHS))
