@@ -288,7 +288,13 @@ def test_npz_writer(tmp_path, sequence):
     p = tmp_path / "out.npz"
     points.write_frames_npz(p, frames, descs, {"mode": "hfs", "Q": 7})
     with np.load(p, allow_pickle=False) as z:
-        assert sorted(z.files) == ["descriptors", "frames", "k", "meta"]
+        # the one-contour layout (issue 12) is stored as offsets [0, N] and holes [False]
+        # once the writers store layouts; before that, the four arrays alone
+        if "offsets" in z.files:
+            assert sorted(z.files) == ["descriptors", "frames", "holes", "k", "meta", "offsets"]
+            assert z["offsets"].tolist() == [0, 32] and z["holes"].tolist() == [False]
+        else:
+            assert sorted(z.files) == ["descriptors", "frames", "k", "meta"]
         np.testing.assert_array_equal(z["frames"], frames)
         np.testing.assert_array_equal(z["descriptors"], descs)
         np.testing.assert_array_equal(z["k"], core.frequencies(32))
@@ -310,9 +316,13 @@ def test_csv_writer(tmp_path, sequence):
     p = tmp_path / "out.csv"
     points.write_frames_csv(p, frames, None, {})
     lines = p.read_text().splitlines()
-    assert lines[0] == "frame,vertex,x,y"
+    # with the contour column of issue 12 (one contour: all 0) or without
+    assert lines[0] in ("frame,vertex,x,y", "frame,contour,vertex,x,y")
     assert len(lines) == 1 + 8 * 32
-    q, v, x, y = lines[1 + 3 * 32 + 5].split(",")
+    fields = lines[1 + 3 * 32 + 5].split(",")
+    if lines[0].startswith("frame,contour"):
+        assert fields.pop(1) == "0"
+    q, v, x, y = fields
     assert (int(q), int(v)) == (3, 5)
     assert complex(float(x), float(y)) == frames[3, 5]
     np.testing.assert_array_equal(points.read_frames(p), frames)
