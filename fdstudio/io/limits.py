@@ -36,6 +36,7 @@ __all__ = [
     "WORK_IMAGE_PIXELS",
     "IMAGE_MIN_AREA_FRACTION",
     "MAX_IMAGE_CONTOURS",
+    "MAX_IMAGE_TRACE_PIXELS",
     "MAX_GLYPH_CHARS",
     "GLYPH_PIXEL_SIZE",
     "describe",
@@ -109,6 +110,11 @@ IMAGE_MIN_AREA_FRACTION = 0.001
 #: Most contours (components and holes) a compound image import traces: each costs a
 #: contour trace, and a drawing of more is noise (raise the minimum area).
 MAX_IMAGE_CONTOURS = 2_000
+#: Most pixels a compound image import traces, over the bounding boxes of all its
+#: components and holes (each is traced in its own box): nested shapes, rings within
+#: rings, make the boxes overlap; 83 concentric contours of a 1000 × 1000 image took
+#: 5.8 s before boxes were capped. 16 Mpx is a few seconds.
+MAX_IMAGE_TRACE_PIXELS = 4 * WORK_IMAGE_PIXELS
 
 # -- glyphs ------------------------------------------------------------------------
 #: Longest text turned into an outline ("a letter or short word").
@@ -155,5 +161,6 @@ def describe() -> list[tuple[str, str]]:
         ("image pixels (width × height)", f"{MAX_IMAGE_PIXELS:,}"),
         ("image pixels traced (larger are reduced)", f"{WORK_IMAGE_PIXELS:,}"),
         ("image contours traced (components and holes)", f"{MAX_IMAGE_CONTOURS:,}"),
+        ("image pixels traced for contours (their boxes)", f"{MAX_IMAGE_TRACE_PIXELS:,}"),
         ("glyph text length", f"{MAX_GLYPH_CHARS} characters"),
     ]

@@ -17,6 +17,11 @@ Ghostscript call among them — ever runs), scikit-image does the rest:
 5. y flipped up, run counter-clockwise (an image has no direction of its own; this is
    the maths positive sense, as the presets run), resampled to N by arc length.
 
+Compound import (:func:`trace_compound`, issue 12): every component above a minimum area
+(default 0.1 % of the image) with the holes it encloses, each boundary traced as in step
+4 within its own bounding box; the work is capped (``MAX_IMAGE_CONTOURS`` contours,
+``MAX_IMAGE_TRACE_PIXELS`` pixels of boxes) so nested rings cannot make it slow.
+
 Safety: bytes and pixel counts are capped (:mod:`fdstudio.io.limits`); Pillow's
 decompression-bomb guard is set to ``MAX_IMAGE_PIXELS`` while a file is opened and its
 warning is an error, so a header claiming 100000 × 100000 pixels is refused before any
@@ -401,32 +406,43 @@ def trace_compound(image: GrayImage, threshold: float | None = None,
     s = image.gray if inv else 1.0 - image.gray
     fallback = t if inv else 1.0 - t
     slices = find_objects(labels)
+    margin = 6  # the edge level looks up to 4 pixels beyond a region, plus the ring
+    crops = [_crop(slices[k - 1], labels.shape, margin) for k in kept]
+    # each region is traced in its bounding box: nested shapes (rings in rings) make the
+    # boxes overlap, and the work grows with their total area, so it is capped first
+    work_cap = limits.MAX_IMAGE_TRACE_PIXELS
+    work = sum((a.stop - a.start) * (b.stop - b.start) for a, b in crops)
     out: list[Outline] = []
     small_holes = 0
-    margin = 6  # the edge level looks up to 4 pixels beyond a region, plus the ring
-    for k in kept:
-        sl = _crop(slices[k - 1], labels.shape, margin)
-        shift = complex(sl[1].start, -sl[0].start)
+    for k, sl in zip(kept, crops, strict=True):
+        if work > work_cap:
+            raise ImageError(f"{image.name}: the shapes are nested too deeply to trace (their "
+                             f"boxes cover more than {work_cap:,} px); raise the minimum area "
+                             "or use #largest")
         comp = labels[sl] == k
         filled = binary_fill_holes(comp)
         z = _outer_contour(s[sl], filled, fallback)
         if z is None:
             continue
-        found = [(z, False)]
+        found = [(z, False, sl)]
         gaps, n_gaps = label(filled & ~comp, connectivity=1, return_num=True)
         if n_gaps:
             gap_sizes = np.bincount(gaps.ravel())
+            gap_slices = find_objects(gaps)
             for g in range(1, n_gaps + 1):
                 if gap_sizes[g] < least:
                     small_holes += 1
                     continue
-                hz = _outer_contour(1.0 - s[sl], gaps == g, 1.0 - fallback)
+                gs = _crop(gap_slices[g - 1], gaps.shape, margin)
+                work += (gs[0].stop - gs[0].start) * (gs[1].stop - gs[1].start)
+                hz = _outer_contour(1.0 - s[sl][gs], gaps[gs] == g, 1.0 - fallback)
                 if hz is not None:
-                    found.append((hz, True))
-        for zz, hole in found:
+                    hsl = (slice(sl[0].start + gs[0].start, 0), slice(sl[1].start + gs[1].start, 0))
+                    found.append((hz, True, hsl))
+        for zz, hole, at in found:
             if zz.size > 1 and zz[-1] == zz[0]:
                 zz = zz[:-1]
-            zz = (zz + shift) * image.scale
+            zz = (zz + complex(at[1].start, -at[0].start)) * image.scale
             text = f"hole in a component of {int(sizes[k]):,} px" if hole else \
                 f"component of {int(sizes[k]):,} px"
             o = Outline(zz, text, hole=hole)

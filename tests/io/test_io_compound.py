@@ -307,3 +307,19 @@ def test_image_contour_cap(monkeypatch, tmp_path):
     monkeypatch.setattr(limits, "MAX_IMAGE_CONTOURS", 100)
     with pytest.raises(InputError, match="more than the 100 traced"):
         load_compound(str(tmp_path / "dots.png") + "#min=4")
+
+
+def test_nested_rings_are_traced_within_the_work_cap(monkeypatch, tmp_path):
+    from PIL import Image
+
+    n = 300
+    y, x = np.mgrid[:n, :n]
+    r = np.hypot(x - n / 2, y - n / 2)
+    ink = ((r // 10) % 2 == 0) & (r < n / 2 - 5)  # a disc in 7 rings: 8 outers, 7 holes
+    Image.fromarray(np.where(ink, 0, 255).astype(np.uint8)).save(tmp_path / "rings.png")
+    s = load_compound(str(tmp_path / "rings.png") + "#min=4", 2048, keep_units=True)
+    assert sum(not h for h in s.holes) == 8 and sum(s.holes) == 7
+    assert s.filled_area == pytest.approx(ink.sum(), rel=0.02)
+    monkeypatch.setattr(limits, "MAX_IMAGE_TRACE_PIXELS", 100_000)
+    with pytest.raises(InputError, match="nested too deeply to trace"):
+        load_compound(str(tmp_path / "rings.png") + "#min=4")
