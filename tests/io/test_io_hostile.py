@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -94,6 +95,8 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
     "json_deep_nesting.json": (InputError, "nested too deeply"),
     "json_not_utf8.json": (InputError, "not UTF-8"),
     "npz_zip_bomb.npz": (InputError, "unpacks to 300 MiB"),
+    "npz_bad_offsets.npz": (InputError, "'offsets' must rise from 0 to N = 8"),
+    "csv_bad_contour.csv": (InputError, "line 4: the contour number must be a whole number"),
     # projects
     "project_unknown_version.fdstudio": (ProjectError, "newer FD Studio (schema v99)"),
     "project_version_text.fdstudio": (ProjectError, "schema version must be a whole number"),
@@ -186,6 +189,38 @@ def test_hostile_file_gives_one_clear_error(name):
     if kind is not ProjectError:  # the project reader's messages do not name the file
         assert str(path) in msg
     assert elapsed < 5.0
+
+
+#: files whose compound reading says something else than the single-outline reading
+COMPOUND_MESSAGES: dict[str, str] = {
+    "png_one_dark_pixel.png": "no shape reaches the minimum area",
+}
+
+
+@pytest.mark.parametrize("name", _params(n for n in EXPECTED if not n.endswith(".fdstudio")))
+def test_compound_import_keeps_every_cap_and_refusal(name):
+    """load_compound (every contour) reads through the same capped readers: the same
+    error type, the same words, one line naming the file."""
+    from fdstudio.io.shapes import load_compound
+
+    kind, words = EXPECTED[name]
+    path = HOSTILE / name
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError) as info:
+        load_compound(str(path), 64)
+    assert time.perf_counter() - t0 < 5.0
+    assert type(info.value) is kind, f"{type(info.value).__name__}: {info.value}"
+    msg = str(info.value)
+    assert COMPOUND_MESSAGES.get(name, words) in msg
+    assert "\n" not in msg and len(msg) < 300 and str(path) in msg
+
+
+@pytest.mark.parametrize("spec", sorted(GLYPHS))
+def test_hostile_compound_glyph_spec(spec, qapp):
+    from fdstudio.io.shapes import load_compound
+
+    with pytest.raises(GlyphError, match=GLYPHS[spec].replace("(", r"\(")):
+        load_compound(spec, 64)
 
 
 @pytest.mark.parametrize("spec", sorted(GLYPHS))
@@ -424,6 +459,13 @@ SVG_COSTS = {
                                     "too many path segments"),
     "commands spread over paths": (_svg("".join(f'<path d="M0 0{" L1 1" * 1000}"/>'
                                                 for _ in range(120))), "too many path segments"),
+    "49,000 <use>d circles": (
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">'
+        '<defs><circle id="c" r="1"/></defs>'
+        + "".join(f'<use xlink:href="#c" x="{3 * i}"/>' for i in range(49_000)) + "</svg>",
+        "too many shapes (more than 10,000, <use> references expanded)"),
+    "20,000 circles": (_svg("".join(f'<circle cx="{3 * i}" r="1"/>' for i in range(20_000))),
+                       "too many shapes"),
     "a million polygon points": (_svg('<polygon points="' + "1,2 " * 1_000_000 + '"/>'),
                                  "too many path segments"),
 }
@@ -435,7 +477,7 @@ def test_svg_costs_are_refused_fast(tmp_path, name):
     path = tmp_path / "costly.svg"
     path.write_text(text)
     t0 = time.perf_counter()
-    with pytest.raises(SvgError, match=words.replace("(", r"\(")) as info:
+    with pytest.raises(SvgError, match=re.escape(words)) as info:
         load_shape(str(path), 64)
     assert time.perf_counter() - t0 < 2.0, name  # a hang guard, not a benchmark
     assert "\n" not in str(info.value) and str(path) in str(info.value)
@@ -596,3 +638,16 @@ def test_json_floods_refused_before_parsing(tmp_path, name):
     with pytest.raises(ValueError, match=words):
         _load(path)
     assert time.process_time() - t0 < 2.0
+
+
+def test_an_npz_of_many_members_is_refused_before_unzipping(tmp_path):
+    import zipfile
+
+    path = tmp_path / "members.npz"
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_STORED) as zf:
+        for i in range(100_000):
+            zf.writestr(f"{i}.npy", b"")
+    t0 = time.process_time()
+    with pytest.raises(InputError, match="an archive of 100,000 members"):
+        load_shape(str(path), 64)
+    assert time.process_time() - t0 < 1.0
