@@ -394,7 +394,13 @@ def build_parser() -> argparse.ArgumentParser:
     auto.add_argument("--vary-nu", action="store_true", dest="vary_nu",
                       help="where every fixed setting still crosses, also try a cut-off nu "
                            "varying along the sequence (the end frames stay exact)")
-    _add_matching(ex).add_argument(
+    g = _add_matching(ex)
+    g.add_argument(
+        "--keep-units", action="store_true",
+        help="keep imported drawings (SVG, images, glyphs) in their own coordinates, so two "
+             "drawings of one artboard keep their relative place and size (default: each is "
+             "centred and scaled to radius 1 as a whole)")
+    g.add_argument(
         "--pin", action="append", type=_pin, default=[], metavar="X0,Y0:X1,Y1",
         help="a point of the start outline that must become a point of the end outline "
              "(repeatable; in each shape's own units, snapped to the nearest outline point "
@@ -430,6 +436,9 @@ def build_parser() -> argparse.ArgumentParser:
     inf.add_argument("--top", type=_int_in(1, MAX_POINTS, "--top"), default=10, metavar="K",
                      help="how many descriptors to list (default: 10)")
     inf.add_argument("--json", action="store_true", help="print the same as JSON")
+    inf.add_argument("--keep-units", action="store_true",
+                     help="measure an imported drawing in its own coordinates (default: "
+                          "centred and scaled to radius 1)")
     inf.set_defaults(func=_cmd_info)
 
     ren = sub.add_parser(
@@ -499,28 +508,19 @@ def _layout_file(spec: str) -> tuple[Any, int] | None:
     return layout, q % count
 
 
-def load_compound(spec: str, n: int | None = None, method: str = "arclength") -> Shape:
-    """The :class:`~fdstudio.core.Shape` a spec names, every contour kept where known.
+def load_compound(spec: str, n: int | None = None, method: str = "arclength",
+                  keep_units: bool = False, notes: list[str] | None = None) -> Shape:
+    """The :class:`~fdstudio.core.Shape` a spec names, every contour kept.
 
-    A compound ``.npz`` frames file (with ``offsets`` and ``holes``, as ``fdstudio
-    export`` writes) gives its frame's contours — those shrunk to a point in that frame
-    (an unmatched contour at its end) are left out; every other spec is read by
-    :func:`fdstudio.io.load_shape` as one outline. ``n`` and ``method`` apply to one
-    outline only (a compound shape's budget is split when matching).
+    :func:`fdstudio.io.shapes.load_compound`: every filled element of an SVG, every
+    component of an image with its holes, every contour of a glyph, every contour of a
+    compound points file (an ``.npz``/``.csv``/``.json`` as ``fdstudio export`` writes it;
+    contours shrunk to a point in that frame are left out); a preset is one outline.
+    ``n`` is the total vertex budget (None: the reader's default).
     """
-    found = _layout_file(spec)
-    if found is None:
-        return Shape.single(load_shape(spec, n, method))
-    layout, q = found
-    row, o = layout.frames[q], layout.offsets
-    keep = [j for j in range(o.size - 1) if np.ptp(row[o[j]:o[j + 1]].real) > 0
-            or np.ptp(row[o[j]:o[j + 1]].imag) > 0]
-    if not keep or all(layout.holes[j] for j in keep):
-        raise InputError(f"{spec}: frame {q} has no outer contour")
-    try:
-        return Shape([row[o[j]:o[j + 1]] for j in keep], [layout.holes[j] for j in keep])
-    except CurveError as exc:
-        raise InputError(f"{spec}: {exc}") from None
+    from fdstudio.io.shapes import load_compound as read
+
+    return read(spec, n, method, keep_units=keep_units, notes=notes)
 
 
 @dataclasses.dataclass
@@ -668,8 +668,13 @@ def _cmd_export(ns: argparse.Namespace) -> int:
     total = sum(counts)
     target = _prepare_output(ns, total + 1)
     ns.output_format = target.format
-    shapes = [load_compound(s) for s in specs]
-    simple = segments == 1 and not ns.loop and not ns.pin and all(len(s) == 1 for s in shapes)
+    notes: list[str] = []
+    shapes = [load_compound(s, keep_units=ns.keep_units, notes=notes) for s in specs]
+    if not ns.quiet:
+        for line in notes:
+            sys.stderr.write(f"{_PROG}: note: {_one_line(line)}\n")
+    simple = (segments == 1 and not ns.loop and not ns.pin and not ns.keep_units
+              and all(len(s) == 1 for s in shapes))
     opts = _interp_options(ns)
     chosen: Any = None
     with progress(2, "interpolating") as bar:
@@ -837,13 +842,14 @@ def compound_info(shape: Shape) -> dict[str, Any]:
 def _cmd_info(ns: argparse.Namespace) -> int:
     if _project_spec(ns.shape):
         return _info_project(ns)
-    shape = load_compound(ns.shape, ns.points)
+    shape = load_compound(ns.shape, keep_units=ns.keep_units)
     if len(shape) > 1 and ns.points is not None:
         raise CliError(f"--points resamples one outline; {ns.shape} has {len(shape)} contours")
     layout = compound_info(shape)
     # the descriptors and the single-outline measures are those of the first contour, the
-    # whole shape for a single outline
-    z = shape.contours[0] if len(shape) > 1 else load_shape(ns.shape, ns.points)
+    # whole shape for a single outline (as loaded, its direction kept)
+    z = (shape.contours[0] if len(shape) > 1 or ns.keep_units
+         else load_shape(ns.shape, ns.points))
     info = shape_info(z, ns.top)
     if ns.json:
         _say(json.dumps({"shape": ns.shape, **info, **layout}))

@@ -184,6 +184,82 @@ def check_layout(fmt: str | Format, contours: int) -> None:
             f"write one of {', '.join(can)}")
 
 
+#: Writers that fill each outer contour together with the holes that follow it in the
+#: layout (:func:`fdstudio.io.anim_common.contour_groups`).
+_GROUPED_FORMATS = frozenset({"anim-svg", "lottie", "sprites"})
+
+
+def _inside(p: complex, z: np.ndarray) -> bool:
+    """Whether point ``p`` is inside polygon ``z`` (even-odd ray crossing)."""
+    x, y = z.real, z.imag
+    x2, y2 = np.roll(x, -1), np.roll(y, -1)
+    cross = (y > p.imag) != (y2 > p.imag)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        at = x + (p.imag - y) * (x2 - x) / (y2 - y)
+    return bool(np.count_nonzero(cross & (p.real < at)) % 2)
+
+
+def grouped_layout(frames: np.ndarray, offsets, holes) -> list[int] | None:
+    """The contour order that puts each hole right after the outer contour holding it.
+
+    The grouped writers fill an outer contour with the holes that follow it; a compound
+    shape's contours come in the matching's order (a glyph's holes may come first). Each
+    hole goes after the outer containing its vertex mean in the frame where the hole is
+    largest (a hole that grows from a point is a point at one end). None when the
+    order is already grouped (or there are no holes).
+    """
+    o = [int(x) for x in offsets]
+    flags = [bool(h) for h in holes]
+    if not any(flags) or all(flags):
+        return None
+    outers = [j for j, h in enumerate(flags) if not h]
+    parent: dict[int, int] = {}
+    for j, h in enumerate(flags):
+        if not h:
+            continue
+        block = frames[:, o[j]:o[j + 1]]
+        spread = np.ptp(block.real, axis=1) + np.ptp(block.imag, axis=1)
+        q = int(np.argmax(spread))
+        p = complex(block[q].mean())
+        inside = [i for i in outers if _inside(p, frames[q, o[i]:o[i + 1]])]
+        # the innermost containing outer: the smallest; none found: the nearest before it
+        if inside:
+            parent[j] = min(inside, key=lambda i: abs(float(
+                core.signed_area(frames[q, o[i]:o[i + 1]]))))
+        else:
+            before = [i for i in outers if i < j]
+            parent[j] = before[-1] if before else outers[0]
+    order: list[int] = []
+    for i in outers:
+        order.append(i)
+        order.extend(j for j in range(len(flags)) if flags[j] and parent[j] == i)
+    if order == list(range(len(flags))):
+        return None
+    return order
+
+
+def _regroup(z: np.ndarray, options: ExportOptions) -> tuple[np.ndarray, ExportOptions]:
+    """``z`` and ``options`` with the contours reordered for a grouped writer."""
+    for field_name in ("extra", "meta"):
+        where = getattr(options, field_name) or {}
+        if where.get("offsets") is not None:
+            break
+    else:
+        return z, options
+    offsets, holes = where["offsets"], where.get("holes")
+    if holes is None or len(offsets) != len(holes) + 1:
+        return z, options
+    order = grouped_layout(z, offsets, holes)
+    if order is None:
+        return z, options
+    o = [int(x) for x in offsets]
+    cols = np.concatenate([np.arange(o[j], o[j + 1]) for j in order])
+    sizes = [o[j + 1] - o[j] for j in order]
+    new = dict(where, offsets=[0, *np.cumsum(sizes).tolist()],
+               holes=[bool(holes[j]) for j in order])
+    return z[:, cols], replace(options, **{field_name: new})
+
+
 def video_available() -> bool:
     """True when MP4 can be written (the optional imageio-ffmpeg is importable)."""
     return FORMATS["mp4"].available() is None
@@ -387,6 +463,8 @@ def export_frames(
         raise ExportError("the matched pair is written by export_pair (it needs both shapes)")
     indices = check_request(row, z.shape[0], options)
     check_layout(row, _contours(options))
+    if row.key in _GROUPED_FORMATS:
+        z, options = _regroup(z, options)
     targets = planned_outputs(path, row.key, indices)
     _refuse_existing(targets, options.overwrite)
     ticker = _Ticker(progress, len(indices))

@@ -310,8 +310,8 @@ def test_a_contour_shrunk_to_a_point_is_left_out(tmp_path, capsys, ring_file):
                "-Q", 3, "-o", out)[0] == 0
     first, last = load_compound(f"{out}#0"), load_compound(f"{out}#-1")
     assert len(first) == 2 and len(last) == 1 and last.holes == (False,)
-    refuse(capsys, ["info", f"{out}#9"], "frame 9 is outside 0–3")
-    refuse(capsys, ["info", f"{out}#x"], "#x is not a frame number")
+    refuse(capsys, ["info", f"{out}#9"], "frame 9 does not exist (the file has frames 0 to 3)")
+    refuse(capsys, ["info", f"{out}#x"], "'#x' is not a frame number")
 
 
 def test_info_points_refused_for_compound(capsys, ring_file):
@@ -353,3 +353,44 @@ def test_compound_auto_settings_reproduce_each_pair(tmp_path, capsys, ring_file)
 def test_pair_refuses_compound_shapes(tmp_path, capsys, ring_file):
     refuse(capsys, ["pair", "--start", ring_file, "--end", "circle", "-o",
                     tmp_path / "p.pair.npz"], "has 2 contours; 'fdstudio pair' writes two")
+
+
+# -- real compound inputs (fdstudio.io.shapes.load_compound) -----------------------------
+
+
+def test_glyph_b_info_and_units(capsys):
+    code, out, _ = run(capsys, "info", "glyph:B", "--json")
+    doc = json.loads(out)
+    assert (doc["contours"], doc["holes"]) == (3, 2)
+    areas = [c["signed_area"] for c in doc["contour_list"]]
+    holes = [c["hole"] for c in doc["contour_list"]]
+    assert all((a < 0) == h for a, h in zip(areas, holes, strict=True))
+    assert doc["filled_area"] == pytest.approx(sum(areas), rel=1e-12)
+    assert 0 < doc["filled_area"] < sum(a for a in areas if a > 0)
+    code, out, _ = run(capsys, "info", "glyph:B", "--json", "--keep-units")
+    kept = json.loads(out)
+    assert kept["contours"] == 3
+    # the same drawing in glyph pixels: every area scaled by one factor
+    ratio = np.array([c["signed_area"] for c in kept["contour_list"]]) / np.array(areas)
+    assert ratio.min() > 100 and np.ptp(ratio) < 1e-6 * ratio.mean()
+
+
+def test_glyph_b_to_8_round_trips_and_draws_its_holes(tmp_path, capsys):
+    npz, svg = tmp_path / "b8.npz", tmp_path / "b8.anim.svg"
+    for out in (npz, svg):
+        code, _, err = run(capsys, "export", "--start", "glyph:B", "--end", "glyph:8", "--mode",
+                           "hfs", "-Q", 6, "--points", 240, "-o", out)
+        assert (code, err) == (0, ""), err
+    want = core.interpolate_shapes(load_compound("glyph:B"), load_compound("glyph:8"),
+                                   6, "hfs", total_points=240)
+    with np.load(npz) as z:
+        np.testing.assert_array_equal(z["frames"], want.frames)
+        np.testing.assert_array_equal(z["offsets"], want.offsets)
+        assert z["holes"].tolist() == list(want.holes) and sum(want.holes) == 2
+    # the glyph's holes come before its outer contour: the animated SVG still fills the
+    # outer with both holes in one path (three subpaths), not the holes on their own
+    assert want.holes[0]
+    text = svg.read_text()
+    assert text.count("<path") == 1
+    d = text.split('<path d="', 1)[1].split('"', 1)[0]
+    assert d.count("M") == 3

@@ -609,3 +609,19 @@ def test_compound_layout_refused_where_drawn_as_one_outline(tmp_path):
     write(frames, tmp_path / "r.anim.svg", options=ExportOptions(meta=meta))
     d = (tmp_path / "r.anim.svg").read_text().split('<path d="', 1)[1].split('"', 1)[0]
     assert d.count("M") == 2  # the hole is a subpath of its outer's path
+
+
+def test_grouped_layout_puts_each_hole_after_its_outer():
+    from fdstudio.io.export import grouped_layout
+
+    t = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+    ring = np.exp(1j * t)
+    a, b = 3 * ring, 3 * ring + 10  # two outers
+    ha, hb = ring[::-1], ring[::-1] + 10  # a hole in each
+    row = np.concatenate((hb, ha, a, b))
+    frames = np.stack((row, row * 1.1))
+    assert grouped_layout(frames, [0, 16, 32, 48, 64], [True, True, False, False]) == [2, 1, 3, 0]
+    assert grouped_layout(frames, [0, 16, 32, 48, 64], [False] * 4) is None
+    row = np.concatenate((a, ha, b, hb))
+    assert grouped_layout(np.stack((row, row)), [0, 16, 32, 48, 64],
+                          [False, True, False, True]) is None  # already grouped
