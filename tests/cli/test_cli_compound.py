@@ -394,3 +394,26 @@ def test_glyph_b_to_8_round_trips_and_draws_its_holes(tmp_path, capsys):
     assert text.count("<path") == 1
     d = text.split('<path d="', 1)[1].split('"', 1)[0]
     assert d.count("M") == 3
+
+
+def test_a_pin_goes_to_the_contour_pair_that_holds_it(tmp_path, capsys, ring_file):
+    out = tmp_path / "p.npz"
+    # the ring into itself turned: a pin on the hole (radius 0.8 around 0.1) only
+    code, _, err = run(capsys, "export", "--start", ring_file, "--end", ring_file, "--mode",
+                       "linear", "-Q", 4, "--pin=-0.7,0:0.1,0.8", "-o", out)
+    assert (code, err) == (0, ""), err
+    with np.load(out) as z:
+        frames, o = z["frames"], z["offsets"]
+    want = core.interpolate_shapes(ring(), ring(), 4, "linear", pins=[((-0.7, 0), (0.1, 0.8))])
+    np.testing.assert_array_equal(frames, want.frames)
+    j = 1  # the hole: its vertex 0 is the pin on both ends, snapped onto its outline
+    assert abs(frames[0, o[j]] - (-0.7)) < 0.05
+    assert abs(frames[-1, o[j]] - (0.1 + 0.8j)) < 0.05
+    # the outer contour is not pinned: its start vertex stays where alignment put it
+    assert abs(frames[0, 0] - 2) < 1e-9
+
+
+def test_a_pin_on_a_contour_without_partner_is_refused(tmp_path, capsys, ring_file):
+    refuse(capsys, ["export", "--start", ring_file, "--end", "circle", "--mode", "linear",
+                    "-Q", 4, "--pin=-0.7,0:0,0.1", "-o", tmp_path / "p.npz"],
+           "which has no partner")
