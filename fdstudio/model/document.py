@@ -392,18 +392,14 @@ class Document(QObject):
         if kf == old and current_key in (None, old_current) and active in (None, self._active):
             return
         # references ("restore") follow their keys
-        refs = []
-        for i, k in enumerate(kf.keys):
-            if i < old.count and k.same(old.keys[i]):
-                refs.append(self._reference[i])
-                continue
-            j = next((j for j, o in enumerate(old.keys) if o.same(k)), None)
-            if j is not None:  # a key moved (reorder, delete) or copied
-                refs.append(self._reference[j])
-            elif kf.count == old.count:  # edited in place: "restore" still goes back
-                refs.append(self._reference[i])
-            else:  # a new key
-                refs.append(_frozen(core.descriptors(k.points)))
+        if kf.count == old.count:  # keys edited in place: "restore" goes back as before
+            refs = list(self._reference)
+        else:
+            refs = []
+            for k in kf.keys:
+                j = next((j for j, o in enumerate(old.keys) if o.same(k)), None)
+                refs.append(self._reference[j] if j is not None  # a key kept (or copied)
+                            else _frozen(core.descriptors(k.points)))  # a new key
         self._kf = kf
         self._reference = refs
         new_active = active or self._active

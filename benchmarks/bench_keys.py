@@ -1,0 +1,173 @@
+"""The Document as an animation: one key edited, and 50-key projects opened and saved.
+
+Run on its own (``python benchmarks/bench_keys.py``) it prints a table of medians;
+``benchmarks/run.py`` also finds it (``run()`` returns the rows). ``BENCH_QUICK=1`` runs
+fewer repeats.
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+from fdstudio.core import MorphSettings, preset  # noqa: E402
+from fdstudio.io.project import load_project, save_project  # noqa: E402
+
+TITLE = "Keyframes in the Document (issue 13)"
+NOTES = """
+How to read these rows:
+
+- *Edit one key*: a Document of 10 single-contour keys in a loop (10 segments) × 100
+  frames a segment × 1024 vertices, HFS (linear law, r = 3). One `SetShapeCommand` on
+  key 5 (one vertex moved), then `document.sequence()`: the Document's `KeyChain`
+  re-matches key 5 only and recomputes the two segments that touch it; *baseline*: the
+  same keys loaded into a fresh Document and every segment computed. Both times include
+  assembling all 1001 frames (16 MiB). The segment counts come from `KeyChain.computed`.
+- *Open* is `io.project.load_project` (validation included) + `Document.load_state`;
+  *save* is `Document.state()` + `io.project.save_project` (atomic, QSaveFile). 50 keys
+  of 256 vertices (about 12 800 vertex lines, 0.6 MB) and of 1024 vertices.
+"""
+
+QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
+
+
+def _reps(n: int) -> int:
+    return max(3, n // 3) if QUICK else n
+
+
+def ms(seconds: float) -> str:
+    return f"{seconds * 1e3:.3g} ms"
+
+
+def row(name, ours, baseline, ratio, target="", met="", note="") -> dict[str, str]:
+    return {"benchmark": name, "ours": ours, "baseline": baseline, "ratio": ratio,
+            "target": target, "met": met, "note": note}
+
+
+def median_time(fn, repeats: int) -> float:
+    fn()
+    gc.collect()
+    samples = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        samples.append(time.perf_counter() - t0)
+    return statistics.median(samples)
+
+
+def _state(keys: int, frames: int, n: int, loop: bool = False) -> dict:
+    specs = ["star:5", "heart", "circle", "polygon:6", "star:7", "fig1c"]
+    rng = np.random.default_rng(13)
+    zs = [preset(specs[k % len(specs)], n) * (1 + 0.2 * rng.random()) for k in range(keys)]
+    settings = MorphSettings(mode="hfs", frames=frames, law="linear", ratio=3.0)
+    return {"keys": [{"contours": [z], "holes": (False,), "frame": frames * k}
+                     for k, z in enumerate(zs)],
+            "segments": [{"settings": settings, "pairs": [], "pins": []}] * (keys - 1 + loop),
+            "loop": loop, "current_key": 0, "active": "start", "frame": 0,
+            "selected_k": 2, "view": {}}
+
+
+def bench_edit(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[str, str]]:
+    from fdstudio.io.qt_offscreen import ensure_gui_app
+    from fdstudio.model import Document
+    from fdstudio.model.commands import SetShapeCommand
+
+    ensure_gui_app()
+
+    state = _state(keys, frames, n, loop=True)  # a loop: as many segments as keys
+    doc = Document()
+    doc.load_state(state)
+    doc.sequence()
+    k = keys // 2
+    doc.set_current_key(k)
+    counts = []
+    step = [0]
+
+    def edit():
+        z = np.array(doc.shape("start"))
+        step[0] += 1
+        z[7] += 1e-3 * (1 if step[0] % 2 else -1)  # a new shape each time (no memo hit)
+        z[11] += 1e-4 * step[0]
+        before = doc.key_chain().computed
+        doc.undo_stack.push(SetShapeCommand(doc, "start", z, "Move vertex"))
+        out = doc.sequence()
+        counts.append(doc.key_chain().computed - before)
+        return out
+
+    full_counts = []
+
+    def full():
+        fresh = Document()
+        fresh.load_state(state)
+        out = fresh.sequence()
+        full_counts.append(fresh.key_chain().computed)
+        return out
+
+    reps = _reps(9)
+    t_edit = median_time(edit, reps)
+    t_full = median_time(full, reps)
+    ok = set(counts) == {2} and set(full_counts) == {keys}
+    return [row(f"Document: edit one key of {keys} keys (a loop) x {frames} frames x {n} "
+                "vertices vs full recompute", ms(t_edit), ms(t_full),
+                f"{t_full / t_edit:.1f}x faster", f"2 segments, not {keys}",
+                "yes" if ok else "no",
+                f"segments computed per edit: {sorted(set(counts))}, per full: "
+                f"{sorted(set(full_counts))}")]
+
+
+def bench_files(keys: int = 50, n: int = 256) -> list[dict[str, str]]:
+    from fdstudio.io.qt_offscreen import ensure_gui_app
+    from fdstudio.model import Document
+
+    ensure_gui_app()
+
+    doc = Document()
+    doc.load_state(_state(keys, 24, n))
+    folder = Path(tempfile.mkdtemp(prefix="bench_keys_"))
+    path = folder / "keys.fdstudio"
+
+    def save():
+        save_project(path, doc.state())
+
+    def load():
+        other = Document()
+        other.load_state(load_project(path), str(path))
+
+    reps = _reps(15)
+    t_save = median_time(save, reps)
+    size = path.stat().st_size
+    t_load = median_time(load, reps)
+    path.unlink()
+    folder.rmdir()
+    target = 0.200
+    return [
+        row(f"save a {keys}-key project ({n} vertices a key, {size / 1e6:.2f} MB)", ms(t_save),
+            "", "", "≤ 200 ms", "yes" if t_save <= target else "no"),
+        row(f"open a {keys}-key project ({n} vertices a key)", ms(t_load), "", "",
+            "≤ 200 ms", "yes" if t_load <= target else "no",
+            "load_project (validated) + Document.load_state"),
+    ]
+
+
+def run() -> list[dict[str, str]]:
+    return bench_edit() + bench_files(n=256) + bench_files(n=1024)
+
+
+if __name__ == "__main__":
+    rows = run()
+    cols = list(rows[0])
+    print(" | ".join(cols))
+    for r in rows:
+        print(" | ".join(str(r[c]) for c in cols))
