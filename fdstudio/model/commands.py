@@ -47,15 +47,17 @@ class SetShapeCommand(QUndoCommand):
         super().__init__(text)
         self.document = document
         self.which = which
+        #: the key edited (``which`` of the pair current when the command was made)
+        self.key_index = document.key_index(which)
         self.old = np.array(document.shape(which) if old is None else old, dtype=complex)
         self.new = np.array(new, dtype=complex)
         self.merge_key = merge_key
 
     def redo(self) -> None:
-        self.document.apply_shape(self.which, self.new)
+        self.document.apply_key_points(self.key_index, self.new)
 
     def undo(self) -> None:
-        self.document.apply_shape(self.which, self.old)
+        self.document.apply_key_points(self.key_index, self.old)
 
     def id(self) -> int:
         return MERGE_SHAPE if self.merge_key else -1
@@ -63,7 +65,8 @@ class SetShapeCommand(QUndoCommand):
     def mergeWith(self, other_cmd: QUndoCommand) -> bool:
         if not isinstance(other_cmd, SetShapeCommand):
             return False
-        if other_cmd.which != self.which or other_cmd.merge_key != self.merge_key:
+        if (other_cmd.key_index != self.key_index or other_cmd.which != self.which
+                or other_cmd.merge_key != self.merge_key):
             return False
         self.new = other_cmd.new
         return True
@@ -95,6 +98,8 @@ class SetSettingsCommand(QUndoCommand):
     def __init__(self, document: Document, new: MorphSettings, text: str | None = None,
                  merge: bool = True) -> None:
         self.document = document
+        #: the segment changed (the one current when the command was made)
+        self.segment = document.current_segment
         self.old = document.settings
         self.new = new
         self.fields = tuple(
@@ -104,16 +109,24 @@ class SetSettingsCommand(QUndoCommand):
         self.merge = merge
 
     def redo(self) -> None:
-        self.document.apply_settings(self.new)
+        self._focus()
+        self.document.apply_segment_settings(self.segment, self.new)
 
     def undo(self) -> None:
-        self.document.apply_settings(self.old)
+        self._focus()
+        self.document.apply_segment_settings(self.segment, self.old)
+
+    def _focus(self) -> None:
+        # the settings shown are the current segment's: show the one that changes
+        if self.document.current_segment != self.segment:
+            self.document.set_current_key(self.segment)
 
     def id(self) -> int:
         return MERGE_SETTINGS if self.merge else -1
 
     def mergeWith(self, other_cmd: QUndoCommand) -> bool:
-        if not isinstance(other_cmd, SetSettingsCommand) or other_cmd.fields != self.fields:
+        if (not isinstance(other_cmd, SetSettingsCommand) or other_cmd.fields != self.fields
+                or other_cmd.segment != self.segment):
             return False
         self.new = other_cmd.new
         self.setText(other_cmd.text())
@@ -146,12 +159,14 @@ class SwapShapesCommand(QUndoCommand):
     def __init__(self, document: Document) -> None:
         super().__init__("Swap start and end")
         self.document = document
+        self.keys = (document.key_index("start"), document.key_index("end"))
 
     def _swap(self) -> None:
-        a = np.array(self.document.shape("start"))
-        b = np.array(self.document.shape("end"))
-        self.document.apply_shape("start", b)
-        self.document.apply_shape("end", a)
+        i, j = self.keys
+        a, b = self.document.key(i), self.document.key(j)
+        self.document.focus_key(i)
+        self.document.apply_key(i, b)  # whole keys: a compound key keeps its contours
+        self.document.apply_key(j, a)
 
     def redo(self) -> None:
         self._swap()

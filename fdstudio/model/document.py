@@ -139,6 +139,12 @@ class Document(QObject):
             return (self._pair + 1) % self._kf.count
         raise ValueError(f"unknown shape {which!r}")
 
+    def key_index(self, which: str | None = None) -> int:
+        """The key ``which`` ("start" or "end"; default the active one) is now. Commands
+        keep it, so an undo changes the key that was edited even if another pair became
+        current meanwhile."""
+        return self._index(which or self._active)
+
     # -- reading ----------------------------------------------------------------
     def shape(self, which: str | None = None) -> np.ndarray:
         """The vertices of ``which`` (default: the active shape), read-only: a key of the
@@ -253,7 +259,7 @@ class Document(QObject):
         document, computed as FD Studio always has)."""
         if self._kf.two_shapes():
             return None
-        return self._chains.chain(self._kf)
+        return self._chains.chain(self._kf, transient=self.previewing)
 
     def descriptors(self, which: str | None = None) -> np.ndarray:
         """c = fft(z)/N of ``which`` (cached, read-only)."""
@@ -465,6 +471,26 @@ class Document(QObject):
             return
         self.apply_key(i, self._kf.keys[i].with_points(z))
 
+    def apply_key_points(self, i: int, z: np.ndarray) -> None:
+        """:meth:`apply_shape` on key i. When key i is not in the current pair, the pair
+        starting (or, for the last key, ending) at it becomes current first, so the
+        panes show the key that changes (an undo goes back to where the edit was)."""
+        z = np.asarray(z, dtype=complex)
+        if z.ndim != 1 or z.size < 3:
+            raise core.CurveError("a shape needs at least 3 vertices")
+        if not 0 <= i < self._kf.count:
+            raise ValueError(f"key {i} does not exist (there are {self._kf.count})")
+        old = self._kf.keys[i].points
+        if old.shape == z.shape and np.array_equal(old, z):
+            return
+        self.focus_key(i)
+        self.apply_key(i, self._kf.keys[i].with_points(z))
+
+    def focus_key(self, i: int) -> None:
+        """Make key i part of the current pair (nothing changes if it already is)."""
+        if i not in (self._index("start"), self._index("end")):
+            self.set_current_key(i)
+
     def apply_key(self, i: int, key: Key) -> None:
         """Set key i (a compound shape allowed); one ``shape_changed`` per end of the
         current pair it is."""
@@ -587,6 +613,14 @@ class Document(QObject):
         if path != self._path:
             self._path = path
             self.path_changed.emit(path)
+
+    def mark_key_reference(self, i: int) -> None:
+        """Take key i's spectrum as what "restore" goes back to."""
+        self._reference[i] = _frozen(core.descriptors(self._kf.keys[i].points))
+
+    def apply_key_reference(self, i: int, descriptors: np.ndarray) -> None:
+        """Set the spectrum "restore" goes back to for key i."""
+        self._reference[i] = _frozen(descriptors)
 
     def mark_reference(self, which: str | None = None) -> None:
         """Take the current spectrum as what "restore" goes back to (on load/import)."""

@@ -32,11 +32,11 @@ class ImportShapeCommand(SetShapeCommand):
 
     def redo(self) -> None:
         super().redo()
-        self.document.mark_reference(self.which)
+        self.document.mark_key_reference(self.key_index)
 
     def undo(self) -> None:
         super().undo()
-        self.document.apply_reference(self.which, self.old_reference)
+        self.document.apply_key_reference(self.key_index, self.old_reference)
 
     def mergeWith(self, other_cmd) -> bool:
         return False

@@ -21,6 +21,7 @@ from PySide6.QtGui import QUndoCommand
 
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
+from fdstudio.io import limits
 
 from .commands import _settings_text
 from .document import Document
@@ -77,6 +78,10 @@ class _KeyframesCommand(QUndoCommand):
 
     def __init__(self, document: Document, new: Keyframes, text: str,
                  current_key: int | None = None) -> None:
+        n = new.segments[0].settings.common_n or max(k.points.size for k in new.keys)
+        problem = limits.frame_budget_problem(new.total_frames(), n)
+        if problem:
+            raise KeyCommandError(f"the whole animation: {problem}")
         super().__init__(text)
         self.document = document
         self.old = document.keyframes

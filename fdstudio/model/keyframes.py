@@ -229,10 +229,12 @@ class ChainCache:
     """The :class:`fdstudio.core.KeyChain` of a :class:`Keyframes`, updated incrementally.
 
     ``size`` key states are remembered (each chain shares the frames of segments it did
-    not recompute with the one it came from).
+    not recompute with the one it came from). An undo further back than that finds its
+    chain matched afresh: the keys and settings are the same bit for bit, but a key next
+    to one that was edited may then be aligned anew, so its frames can differ slightly.
     """
 
-    def __init__(self, size: int = 16) -> None:
+    def __init__(self, size: int = 32) -> None:
         self._entries: OrderedDict[tuple, _Entry] = OrderedDict()
         self._current: _Entry | None = None
         self._size = size
@@ -241,15 +243,25 @@ class ChainCache:
         self._entries.clear()
         self._current = None
 
-    def chain(self, kf: Keyframes) -> core.KeyChain:
-        """The chain of ``kf``, its settings and key frames brought up to date."""
+    def chain(self, kf: Keyframes, transient: bool = False) -> core.KeyChain:
+        """The chain of ``kf``, its settings and key frames brought up to date.
+
+        ``transient``: a state seen during a drag, not kept among the remembered ones
+        (a drag's hundred moves would push out the states the undo stack goes back to);
+        it is remembered if it is asked for again once the drag is over.
+        """
         sig = kf.matching_signature()
         entry = self._entries.get(sig)
         if entry is None:
-            entry = self._derive(kf) or self._fresh(kf)
-            self._entries[sig] = entry
-            while len(self._entries) > self._size:
-                self._entries.popitem(last=False)
+            cur = self._current
+            if cur is not None and cur.signature == sig:
+                entry = cur
+            else:
+                entry = self._derive(kf) or self._fresh(kf)
+            if not transient:
+                self._entries[sig] = entry
+                while len(self._entries) > self._size:
+                    self._entries.popitem(last=False)
         else:
             self._entries.move_to_end(sig)
         chain = entry.chain

@@ -345,3 +345,95 @@ def test_frame_store_computes_the_whole_animation_in_the_worker(qapp, monkeypatc
     assert store.wait()
     assert doc.key_chain().computed - 4 == 2
     np.testing.assert_array_equal(store.frames(), doc.sequence())
+
+
+def _random_key_edit(doc, rng):
+    kind = rng.choice(["shape", "add", "frame-key", "delete", "move", "reorder", "duplicate",
+                       "segment", "copy", "loop", "current"])
+    count = doc.key_count()
+    i = int(rng.integers(count))
+    try:
+        if kind == "shape":
+            doc.set_current_key(i)
+            z = np.array(doc.shape())
+            z[int(rng.integers(z.size))] += complex(*rng.normal(0, 0.05, 2))
+            return SetShapeCommand(doc, doc.active, z, "Move vertex")
+        if kind == "add":
+            shape = core.preset(str(rng.choice(["circle", "star:5", "heart", "fig1c"])),
+                                int(rng.integers(40, 80)))
+            return AddKeyCommand(doc, shape, after=i)
+        if kind == "frame-key":
+            return AddKeyCommand(doc, at_frame=int(rng.integers(1, doc.total_frames())))
+        if kind == "delete":
+            return DeleteKeyCommand(doc, i)
+        if kind == "move":
+            return MoveKeyCommand(doc, i, int(rng.integers(1, doc.total_frames() + 5)))
+        if kind == "reorder":
+            return ReorderKeysCommand(doc, [int(x) for x in rng.permutation(count)])
+        if kind == "duplicate":
+            return DuplicateKeyCommand(doc, i)
+        if kind == "segment":
+            s = int(rng.integers(doc.segment_count()))
+            mode = str(rng.choice(["linear", "hfs", "polar", "cast"]))
+            return SetSegmentSettingsCommand(doc, s, doc.segment(s).settings.replace(mode=mode))
+        if kind == "copy":
+            return CopySettingsToAllCommand(doc, int(rng.integers(doc.segment_count())))
+        if kind == "loop":
+            return SetLoopCommand(doc, not doc.loop)
+        doc.set_current_key(i)
+    except (KeyCommandError, core.SettingsError):
+        return None
+    return None
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_random_key_edits_undo_and_redo_bit_exactly(seed):
+    rng = np.random.default_rng(seed)
+    doc = animation(3, q=5)
+    stack = doc.undo_stack
+    at_index = {0: snapshot(doc)}
+    pushes = 0
+    for _ in range(150):
+        r = rng.random()
+        if (r < 0.25 or stack.count() >= 25) and stack.canUndo():
+            stack.undo()
+        elif r < 0.35 and stack.canRedo():
+            stack.redo()
+        else:
+            cmd = _random_key_edit(doc, rng)
+            if cmd is None:
+                continue
+            stack.push(cmd)
+            pushes += 1
+            at_index[stack.index()] = snapshot(doc)
+            for k in [k for k in at_index if k > stack.index()]:
+                del at_index[k]
+            continue
+        got = snapshot(doc)
+        want = at_index[stack.index()]
+        assert got[0] == want[0] and got[4] == want[4]
+        np.testing.assert_array_equal(got[3], want[3])
+    assert pushes > 30
+    while stack.canUndo():
+        stack.undo()
+    assert_same(snapshot(doc), at_index[0])
+
+
+def test_undo_changes_the_key_that_was_edited():
+    from fdstudio.model.commands import SetSettingsCommand
+
+    doc = animation(5)
+    doc.set_current_key(1)
+    k1 = np.array(doc.key(1).points)
+    doc.undo_stack.push(SetShapeCommand(doc, "start", k1 * 1.2, "Scale"))
+    doc.undo_stack.push(SetSettingsCommand(doc, doc.settings.replace(mode="linear")))
+    doc.set_current_key(3)  # another pair is current when the user presses undo
+    k3 = np.array(doc.key(3).points)
+    doc.undo_stack.undo()
+    assert doc.segment(1).settings.mode == "hfs" and doc.segment(3).settings.mode == "polar"
+    assert doc.current_segment == 1  # the panes show the segment that changed
+    doc.set_current_key(3)
+    doc.undo_stack.undo()
+    np.testing.assert_array_equal(doc.key(1).points, k1)
+    np.testing.assert_array_equal(doc.key(3).points, k3)
+    assert doc.current_key == 1
