@@ -483,8 +483,24 @@ def test_v2_round_trip_is_exact(tmp_path):
     assert state_to_json(back) == path.read_text()
 
 
-@pytest.mark.parametrize("path", EXAMPLES + sorted((ROOT / "tests" / "data").rglob("*.fdstudio")),
-                         ids=lambda p: p.stem)
+def _version(path):
+    try:
+        return json.loads(path.read_text())["version"]
+    except (ValueError, KeyError, TypeError, UnicodeDecodeError):
+        return None
+
+
+V1_FILES = [p for p in EXAMPLES + sorted((ROOT / "tests" / "data").rglob("*.fdstudio"))
+            if _version(p) in (1, None)]
+
+
+def test_the_shipped_examples_are_v1_or_v2():
+    versions = {p.stem: _version(p) for p in EXAMPLES}
+    assert set(versions.values()) == {1, 2}
+    assert sum(v == 1 for v in versions.values()) >= 10  # every example made before keys
+
+
+@pytest.mark.parametrize("path", V1_FILES, ids=lambda p: p.stem)
 def test_every_v1_file_reads_as_two_keys(path):
     from fdstudio.io.project import read_animation
 
