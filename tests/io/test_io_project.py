@@ -486,7 +486,7 @@ def test_v2_round_trip_is_exact(tmp_path):
 def _version(path):
     try:
         return json.loads(path.read_text())["version"]
-    except (ValueError, KeyError, TypeError, UnicodeDecodeError):
+    except (ValueError, KeyError, TypeError, UnicodeDecodeError, RecursionError):
         return None
 
 
