@@ -22,9 +22,40 @@ frequency and the view state::
       }
     }
 
+Version 2 (issue 13) holds an animation: keys, each a compound shape at a frame number,
+and one record per segment (the settings, the contour pairs and the pins the user fixed),
+with the loop flag and the key being edited::
+
+    {
+      "format": "fdstudio",
+      "version": 2,
+      "current_key": 1, "active": "start", "frame": 20, "selected_k": 2,
+      "loop": true,
+      "view": {…},
+      "segments": [
+        {"settings": {"mode": "linear", "frames": 12, …}, "pairs": [[0, 0], [null, 1]],
+         "pins": [[[x0, y0], [x1, y1]]]},
+        …
+      ],
+      "keys": [
+        {"frame": 0, "holes": [false], "contours": [[[x, y], …]]},
+        {"frame": 12, "holes": [false, true], "contours": [[…], […]]},
+        …
+      ]
+    }
+
+``segments[i].settings.frames`` is the distance from key i to key i + 1 (the closing
+segment of a loop: from the last key back to key 0). Every version-1 file reads as two
+keys; a document of two single-contour keys without loop, pairs or pins is still written
+as version 1, so every FD Studio opens it. :func:`read_animation` gives the animation as
+plain values (:class:`Animation`) for the command line.
+
 Reading checks everything before anything reaches a Document: size, encoding, JSON
 syntax, format name, schema version, every field's type, the shapes through
-:func:`fdstudio.core.clean` and the settings through :meth:`MorphSettings.from_dict`.
+:func:`fdstudio.core.clean` (compound keys through :class:`fdstudio.core.Shape`), the
+settings through :meth:`MorphSettings.from_dict`, and for version 2 the key count
+(:data:`MAX_KEYS`), increasing whole key frames that agree with each segment's Q, pins
+(:data:`MAX_PINS`), contour pairs, and the frame budget of the whole animation.
 Any problem raises :class:`ProjectError` with a one-line message for the user.
 
 Saving goes through :class:`PySide6.QtCore.QSaveFile`: the text is streamed into a
@@ -42,7 +73,7 @@ import os
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeGuard
 
 import numpy as np
 from PySide6.QtCore import QIODevice, QSaveFile
@@ -300,8 +331,8 @@ def _json_chunks_v2(state: dict[str, Any]) -> Iterator[str]:
         seg_json.append({"settings": settings.to_dict(),
                          "pairs": _pairs_json(seg.get("pairs"), f"segment {i}"),
                          "pins": _pins_json(seg.get("pins"), f"segment {i}")})
-    total = frames[-1] + (MorphSettings.from_dict(seg_json[-1]["settings"]).frames
-                          if loop else 0)
+    last_settings: dict[str, Any] = seg_json[-1]["settings"]  # type: ignore[assignment]
+    total = frames[-1] + (MorphSettings.from_dict(last_settings).frames if loop else 0)
     current = int(state.get("current_key", 0))
     if not 0 <= current < len(keys):
         raise ProjectError(f"the current key must be from 0 to {len(keys) - 1}")
@@ -521,7 +552,7 @@ def _refuse_constant(name: str) -> float:
     raise ProjectError(f"the file contains {name}, which is not a number FD Studio can use")
 
 
-def _is_int(value: Any) -> bool:
+def _is_int(value: Any) -> TypeGuard[int]:
     return isinstance(value, int) and not isinstance(value, bool)
 
 
@@ -869,7 +900,7 @@ def _state_v2(obj: dict[str, Any]) -> dict[str, Any]:
         raise ProjectError(f"segments: {len(raw_keys)} keys{' in a loop' if loop else ''} "
                            f"need a list of {count} segments")
     # the cheap checks first: frames and settings, before any vertex is converted
-    frames = []
+    frames: list[int] = []
     for i, k in enumerate(raw_keys):
         f = k.get("frame") if isinstance(k, dict) else None
         if not _is_int(f):

@@ -669,9 +669,9 @@ class Document(QObject):
                 s = seg.get("settings") or MorphSettings()
                 if not isinstance(s, MorphSettings):
                     s = MorphSettings.from_dict(s)
-                segs.append(Segment(s, tuple(tuple(p) for p in seg.get("pairs") or ()),
-                                    tuple(tuple(tuple(x) for x in p)
-                                          for p in seg.get("pins") or ())))
+                pins = tuple(((float(a[0]), float(a[1])), (float(b[0]), float(b[1])))
+                             for a, b in seg.get("pins") or ())
+                segs.append(Segment(s, tuple(tuple(p) for p in seg.get("pairs") or ()), pins))
             kf = Keyframes(keys, tuple(segs), bool(state.get("loop", False)))
             current = int(state.get("current_key", 0))
         else:
