@@ -287,6 +287,7 @@ class FrameStore(SequenceComputer):
         self._pending.setSingleShot(True)
         self._pending.setInterval(DRAG_DEBOUNCE_MS)
         self._pending.timeout.connect(self.refresh)
+        self._keys: tuple[int, ...] = document.key_frames()
         document.sequence_changed.connect(self._on_sequence_changed)
         document.preview_ended.connect(self._on_preview_ended)
         self.refresh()
@@ -335,8 +336,14 @@ class FrameStore(SequenceComputer):
             self.clear()
             self._on_failed(self._gen, str(exc))
             return
+        self._keys = doc.key_frames()
         self.request_work(job.samples, job.work, compute=doc.sequence,
                           known=doc.cached_sequence(), accept=job.offer)
+
+    def key_indices(self) -> tuple[int, ...]:
+        """The frame of each key in :meth:`frames` (and, in a loop, where key 0 returns)."""
+        self._catch_up()
+        return self._keys
 
 
 def frame_store(document: Document) -> FrameStore:

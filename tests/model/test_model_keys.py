@@ -338,6 +338,7 @@ def test_frame_store_computes_the_whole_animation_in_the_worker(qapp, monkeypatc
     want = animation(5).sequence()
     np.testing.assert_array_equal(store.frames(), want)
     assert doc.cached_sequence() is not None  # handed back to the Document
+    assert store.key_indices() == doc.key_frames() == (0, 6, 13, 21, 30)
     chain = doc.key_chain()
     assert chain.computed == 4  # the worker's segments are the chain's own
     doc.set_current_key(2)
