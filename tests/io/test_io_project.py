@@ -627,3 +627,20 @@ def test_unsaveable_v2_state_refused_before_touching_the_file(tmp_path, bad):
     with pytest.raises(ProjectError):
         save_project(path, make_keys_state(**bad))
     assert path.read_bytes() == before
+
+
+def test_read_animation_needs_no_qt_application():
+    """``fdstudio render`` reads a project with no QApplication (a plain script)."""
+    code = textwrap.dedent(f"""
+        from fdstudio.io.project import read_animation
+        from PySide6.QtCore import QCoreApplication
+        anim = read_animation({str(ROOT / "resources" / "examples" /
+                                   "cycle-circle-star-heart.fdstudio")!r})
+        frames, keys, offsets, holes = anim.frames()
+        assert QCoreApplication.instance() is None
+        print(len(anim.keys), frames.shape[0], keys.tolist(), anim.loop)
+    """)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["3", "55", "[0,", "16,", "35,", "54]", "True"]
