@@ -483,8 +483,24 @@ def test_v2_round_trip_is_exact(tmp_path):
     assert state_to_json(back) == path.read_text()
 
 
-@pytest.mark.parametrize("path", EXAMPLES + sorted((ROOT / "tests" / "data").rglob("*.fdstudio")),
-                         ids=lambda p: p.stem)
+def _version(path):
+    try:
+        return json.loads(path.read_text())["version"]
+    except (ValueError, KeyError, TypeError, UnicodeDecodeError, RecursionError):
+        return None
+
+
+V1_FILES = [p for p in EXAMPLES + sorted((ROOT / "tests" / "data").rglob("*.fdstudio"))
+            if _version(p) in (1, None)]
+
+
+def test_the_shipped_examples_are_v1_or_v2():
+    versions = {p.stem: _version(p) for p in EXAMPLES}
+    assert set(versions.values()) == {1, 2}
+    assert sum(v == 1 for v in versions.values()) >= 10  # every example made before keys
+
+
+@pytest.mark.parametrize("path", V1_FILES, ids=lambda p: p.stem)
 def test_every_v1_file_reads_as_two_keys(path):
     from fdstudio.io.project import read_animation
 
@@ -611,3 +627,20 @@ def test_unsaveable_v2_state_refused_before_touching_the_file(tmp_path, bad):
     with pytest.raises(ProjectError):
         save_project(path, make_keys_state(**bad))
     assert path.read_bytes() == before
+
+
+def test_read_animation_needs_no_qt_application():
+    """``fdstudio render`` reads a project with no QApplication (a plain script)."""
+    code = textwrap.dedent(f"""
+        from fdstudio.io.project import read_animation
+        from PySide6.QtCore import QCoreApplication
+        anim = read_animation({str(ROOT / "resources" / "examples" /
+                                   "cycle-circle-star-heart.fdstudio")!r})
+        frames, keys, offsets, holes = anim.frames()
+        assert QCoreApplication.instance() is None
+        print(len(anim.keys), frames.shape[0], keys.tolist(), anim.loop)
+    """)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["3", "55", "[0,", "16,", "35,", "54]", "True"]
