@@ -46,6 +46,7 @@ class CompareWindow(QWidget):
 
     def __init__(self, view: QWidget, parent: QWidget) -> None:
         super().__init__(parent, Qt.WindowType.Window)
+        self.view = view
         self.setWindowTitle("FD Studio — Compare Modes")
         lay = QVBoxLayout(self)
         lay.setContentsMargins(6, 6, 6, 6)
@@ -125,9 +126,8 @@ class TimelinePane(QWidget):
         self.tabs.setMinimumWidth(bar.minimumSizeHint().width()
                                   + self.tabs.tabBar().sizeHint().width() + 8)
         # the compare view is a window of its own: beside the plots it was a thumbnail
-        self.compare = CompareView(document)
-        self.compare_window = CompareWindow(self.compare, self)
-        self.compare_window.closed.connect(lambda: document.set_view(compare=False))
+        # (made on first use: most sessions never open it, and start-up is faster without)
+        self._compare_window: CompareWindow | None = None
 
         lay = QVBoxLayout(self)
         lay.setContentsMargins(6, 4, 6, 4)
@@ -153,6 +153,20 @@ class TimelinePane(QWidget):
         self._on_settings_changed()
         self._on_view_changed()
         self._on_quality()
+
+    @property
+    def compare_window(self) -> CompareWindow:
+        """The Compare Modes window (made on first use)."""
+        if self._compare_window is None:
+            self._compare_window = CompareWindow(CompareView(self.document), self)
+            self._compare_window.closed.connect(
+                lambda: self.document.set_view(compare=False))
+        return self._compare_window
+
+    @property
+    def compare(self) -> CompareView:
+        """The compare view inside :attr:`compare_window`."""
+        return self.compare_window.view
 
     # -- actions ------------------------------------------------------------------
     def _action(self, text: str, tip: str, slot, keys=None, icon=None,
@@ -276,7 +290,9 @@ class TimelinePane(QWidget):
         self.onion.setValue(view.onion)
         for w, b in zip(widgets, blocked, strict=True):
             w.blockSignals(b)
-        if self.compare_window.isVisible() != compare:
+        if compare and self._compare_window is None:
+            self.compare_window  # noqa: B018 - made now, to be shown
+        if self._compare_window is not None and self._compare_window.isVisible() != compare:
             self.compare_window.setVisible(compare)
             if compare:
                 self.compare_window.raise_()
