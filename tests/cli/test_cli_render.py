@@ -25,6 +25,7 @@ def refuse(capsys, args, needle):
     lines = err.splitlines()
     assert len(lines) == 1 and lines[0].startswith("fdstudio: error: "), err
     assert needle in lines[0], lines[0]
+    return lines[0]
 
 
 @pytest.fixture
@@ -137,7 +138,9 @@ def test_unknown_example_has_a_hint(tmp_path, capsys):
     assert "fig3-casting" in example_names()
     refuse(capsys, ["render", "example:fig3-cast", "-o", tmp_path / "x.gif"],
            "no bundled example 'fig3-cast'; did you mean example:fig3-casting?")
-    refuse(capsys, ["info", "example:zzzzzz"], "no bundled example 'zzzzzz' (examples: fig1a")
+    err = refuse(capsys, ["info", "example:zzzzzz"], "no bundled example 'zzzzzz' (examples: ")
+    listed = err.split("(examples: ", 1)[1].rstrip(")\n").split(", ")
+    assert listed == sorted(example_names())
     refuse(capsys, ["render", tmp_path / "nope.fdstudio", "-o", tmp_path / "x.gif"],
            "no such project file")
     bad = tmp_path / "bad.fdstudio"
