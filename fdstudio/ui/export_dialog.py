@@ -15,8 +15,8 @@ import dataclasses
 import os
 from pathlib import Path
 
-from PySide6.QtCore import QStandardPaths, Qt
-from PySide6.QtGui import QColor
+from PySide6.QtCore import QStandardPaths, Qt, QUrl
+from PySide6.QtGui import QColor, QDesktopServices
 from PySide6.QtWidgets import (
     QApplication,
     QCheckBox,
@@ -43,7 +43,8 @@ from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
 from fdstudio.io.frame_render import Style
 from fdstudio.model.frames import frame_store
 
-__all__ = ["ExportDialog", "run_export", "perform_export", "default_folder"]
+__all__ = ["ExportDialog", "run_export", "perform_export", "default_folder", "ask_replace",
+           "show_written", "written_text", "last_notice", "open_folder"]
 
 _PAIRS = tuple(k for k, f in FORMATS.items() if f.pair)
 
@@ -241,6 +242,24 @@ class ExportDialog(QDialog):
             if i >= 0:
                 self.format.setCurrentIndex(i)  # _on_format: the name has that suffix
 
+    def choose_another_name(self) -> None:
+        """After "Choose Another Name": propose a free name (``morph-2.gif``) and select
+        its stem in the path field, ready to type over."""
+        path = Path(self.path.text().strip())
+        stem = self._strip_suffix(path.name)
+        suffix = path.name[len(stem):]
+        base = stem.rsplit("-", 1)[0] if stem.rsplit("-", 1)[-1].isdigit() else stem
+        n = 2
+        while True:
+            candidate = path.with_name(f"{base}-{n}{suffix}")
+            if not candidate.exists() and not any(candidate.parent.glob(f"{base}-{n}_*")):
+                break
+            n += 1
+        self.path.setText(str(candidate))
+        start = len(str(candidate)) - len(candidate.name)
+        self.path.setFocus()
+        self.path.setSelection(start, len(candidate.name) - len(suffix))
+
     def _browse(self) -> None:
         row = FORMATS[self.fmt()]
         pattern = " ".join(f"*{e}" for e in row.suffixes)
@@ -336,12 +355,91 @@ def _frames(document):
     return document.sequence() if z is None else z
 
 
+#: outcomes of one export attempt
+WRITTEN, FAILED, REPLACE, RENAME, CANCEL = "written", "failed", "replace", "rename", "cancel"
+
+_notice: list[QMessageBox] = []  # the last "written" message, kept alive while shown
+
+
+def ask_replace(parent: QWidget | None, what: str, count: int) -> str:
+    """Ask what to do about files that exist: :data:`REPLACE`, :data:`RENAME` (choose
+    another name) or :data:`CANCEL`. Choosing another name is the default."""
+    box = QMessageBox(QMessageBox.Icon.Question, "Replace files?",
+                      f"{what}\nReplace {'it' if count == 1 else 'them'}?",
+                      QMessageBox.StandardButton.NoButton, parent)
+    replace = box.addButton("Replace", QMessageBox.ButtonRole.DestructiveRole)
+    rename = box.addButton("Choose Another Name", QMessageBox.ButtonRole.ActionRole)
+    cancel = box.addButton(QMessageBox.StandardButton.Cancel)
+    box.setDefaultButton(rename)
+    box.setEscapeButton(cancel)
+    box.exec()
+    clicked = box.clickedButton()
+    box.deleteLater()
+    if clicked is replace:
+        return REPLACE
+    return RENAME if clicked is rename else CANCEL
+
+
+def written_text(paths: list[Path]) -> str:
+    """"Wrote morph.gif (1.2 MB) in /home/me/Documents." or "Wrote 20 files, frame_0000.png
+    … frame_0019.png, in …"."""
+    folder = paths[0].parent
+    if len(paths) == 1:
+        size = paths[0].stat().st_size if paths[0].exists() else 0
+        return f"Wrote {paths[0].name} ({_size(size)}) in {folder}."
+    total = sum(p.stat().st_size for p in paths if p.exists())
+    return (f"Wrote {len(paths)} files, {paths[0].name} … {paths[-1].name} ({_size(total)}), "
+            f"in {folder}.")
+
+
+def _size(n: int) -> str:
+    for unit in ("bytes", "kB", "MB", "GB"):
+        if n < 1000 or unit == "GB":
+            return f"{n:.0f} {unit}" if unit == "bytes" else f"{n:.1f} {unit}"
+        n /= 1000
+    return f"{n} bytes"
+
+
+def open_folder(folder: Path) -> bool:
+    """Show ``folder`` in the system's file manager."""
+    return QDesktopServices.openUrl(QUrl.fromLocalFile(str(folder)))
+
+
+def show_written(parent: QWidget | None, paths: list[Path]) -> QMessageBox:
+    """Say what was written, with an "Open Folder" button; not modal (the work goes on)."""
+    box = QMessageBox(QMessageBox.Icon.Information, "Export finished", written_text(paths),
+                      QMessageBox.StandardButton.Ok, parent)
+    box.setObjectName("export_written")
+    button = box.addButton("Open Folder", QMessageBox.ButtonRole.ActionRole)
+    folder = paths[0].parent
+    # ActionRole closes the box too; the folder opens on the click
+    button.clicked.connect(lambda: open_folder(folder))
+    box.setModal(False)
+    box.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+    _notice[:] = [box]
+    box.show()
+    return box
+
+
+def last_notice() -> QMessageBox | None:
+    """The last "Export finished" message (tests, scripts)."""
+    return _notice[-1] if _notice else None
+
+
 def perform_export(parent: QWidget | None, document, fmt: str, path: str,
                    options: ex.ExportOptions) -> bool:
-    """Write with a progress dialog; ask before replacing files. Returns True if written."""
+    """Write with a progress dialog; ask before replacing files. Returns True if written
+    (and then says so, with an "Open Folder" button: :func:`show_written`)."""
+    return _perform(parent, document, fmt, path, options) == WRITTEN
+
+
+def _perform(parent: QWidget | None, document, fmt: str, path: str,
+             options: ex.ExportOptions) -> str:
+    """:data:`WRITTEN`, :data:`FAILED`, or the user's :data:`RENAME` / :data:`CANCEL` at
+    the replace question (the export dialog then stays open)."""
     if not path:
         QMessageBox.warning(parent, "Export", "Choose a file to export to.")
-        return False
+        return FAILED
     frames = None
     try:
         if fmt in _PAIRS:
@@ -351,18 +449,14 @@ def perform_export(parent: QWidget | None, document, fmt: str, path: str,
             targets = ex.planned_outputs(path, fmt, ex.frame_indices(frames.shape[0], options))
     except (ex.ExportError, ValueError) as exc:
         QMessageBox.warning(parent, "Export", str(exc))
-        return False
+        return FAILED
     existing = [p for p in targets if p.exists()]
     if existing:
         what = (f"{existing[0].name} already exists." if len(existing) == 1
                 else f"{len(existing)} of the files (such as {existing[0].name}) already exist.")
-        answer = QMessageBox.question(
-            parent, "Replace files?", f"{what}\nReplace them?",
-            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
-            QMessageBox.StandardButton.No,
-        )
-        if answer != QMessageBox.StandardButton.Yes:
-            return False
+        choice = ask_replace(parent, what, len(existing))
+        if choice != REPLACE:
+            return choice  # RENAME or CANCEL: back to the export dialog
         options = dataclasses.replace(options, overwrite=True)
     folder = targets[0].parent
     made_folder = not folder.exists()
@@ -371,7 +465,7 @@ def perform_export(parent: QWidget | None, document, fmt: str, path: str,
             folder.mkdir(parents=True)
         except OSError as exc:
             QMessageBox.warning(parent, "Export", f"Cannot make the folder {folder}: {exc}")
-            return False
+            return FAILED
     dialog = QProgressDialog("Exporting…", "Cancel", 0, 100, parent)
     dialog.setWindowTitle("Export")
     dialog.setWindowModality(Qt.WindowModality.WindowModal)
@@ -406,7 +500,11 @@ def perform_export(parent: QWidget | None, document, fmt: str, path: str,
                 os.rmdir(folder)  # only if still empty
             except OSError:
                 pass
-    return ok
+    if not ok:
+        return FAILED
+    written = [t for t in targets if t.exists()]
+    show_written(parent, written or targets)
+    return WRITTEN
 
 
 def run_export(parent: QWidget | None, document, fmt: str | None = None) -> bool:
@@ -431,7 +529,13 @@ def run_export(parent: QWidget | None, document, fmt: str | None = None) -> bool
                 QMessageBox.warning(dlg, "Export", str(exc))
                 continue
             dlg.remember()
-            return perform_export(parent, document, fmt_, path, options)
+            result = _perform(parent, document, fmt_, path, options)
+            if result == RENAME:
+                dlg.choose_another_name()
+                continue
+            if result == CANCEL:
+                continue  # the dialog again, as it was
+            return result == WRITTEN
         return False
     finally:
         dlg.deleteLater()

@@ -94,17 +94,91 @@ def test_matched_pair_and_vertex_data(document, answer, questions, tmp_path):
     np.testing.assert_allclose(read_frames(tmp_path / "d.csv"), document.sequence())
 
 
-def test_existing_files_are_kept_unless_replace(document, answer, questions, tmp_path):
-    ask, asked = questions
+@pytest.fixture
+def replies(monkeypatch):
+    """What the replace question answers, in turn; the questions asked are recorded."""
+    queue: list[str] = []
+    asked: list[str] = []
+
+    def ask(parent, what, count):
+        asked.append(what)
+        return queue.pop(0)
+
+    monkeypatch.setattr(export_dialog, "ask_replace", ask)
+    return queue, asked
+
+
+def _execs(monkeypatch, steps):
+    """exec() plays ``steps``: each a (fmt, path) to accept with, or None to close."""
+    seen: list[str] = []
+
+    def fake_exec(self):
+        step = steps.pop(0)
+        seen.append(self.path.text())
+        if step is None:
+            return QDialog.DialogCode.Rejected
+        fmt, path = step
+        self.format.setCurrentIndex(self.format.findData(fmt))
+        if path is not None:
+            self.path.setText(str(path))
+        return QDialog.DialogCode.Accepted
+
+    monkeypatch.setattr(ExportDialog, "exec", fake_exec)
+    return seen
+
+
+def test_replace_writes_over(document, replies, questions, tmp_path, monkeypatch):
+    queue, asked = replies
+    keep = tmp_path / "a.gif"
+    keep.write_bytes(b"old")
+    _execs(monkeypatch, [("gif", keep)])
+    queue.append(export_dialog.REPLACE)
+    assert run_export(None, document)
+    assert asked == ["a.gif already exists."]
+    assert Image.open(keep).n_frames == 20
+
+
+def test_choose_another_name_keeps_the_dialog_on_a_free_name(document, replies, questions,
+                                                              tmp_path, monkeypatch):
+    queue, asked = replies
     keep = tmp_path / "a.gif"
     keep.write_bytes(b"precious")
-    answer("gif", keep)
-    assert not run_export(None, document)
-    assert keep.read_bytes() == b"precious"
-    assert asked and "a.gif" in asked[0]
-    ask(QMessageBox.StandardButton.Yes)
+    seen = _execs(monkeypatch, [("gif", keep), ("gif", None)])
+    queue.append(export_dialog.RENAME)
     assert run_export(None, document)
-    assert Image.open(keep).n_frames == 20
+    assert keep.read_bytes() == b"precious"
+    assert seen[1] == str(tmp_path / "a-2.gif")  # the dialog came back, on a free name
+    assert Image.open(tmp_path / "a-2.gif").n_frames == 20
+
+
+def test_cancel_at_the_question_keeps_the_dialog(document, replies, questions, tmp_path,
+                                                  monkeypatch):
+    queue, asked = replies
+    keep = tmp_path / "a.gif"
+    keep.write_bytes(b"precious")
+    seen = _execs(monkeypatch, [("gif", keep), None])
+    queue.append(export_dialog.CANCEL)
+    assert not run_export(None, document)  # closed at the second showing
+    assert len(seen) == 2 and seen[1] == str(keep)
+    assert keep.read_bytes() == b"precious"
+
+
+def test_export_says_what_it_wrote_with_open_folder(document, answer, questions, tmp_path,
+                                                    monkeypatch, qtbot):
+    opened = []
+    monkeypatch.setattr(export_dialog, "open_folder", lambda folder: opened.append(folder))
+    answer("png", tmp_path / "out" / "frame.png", width_=120, height_=90)
+    assert run_export(None, document)
+    box = export_dialog.last_notice()
+    assert box is not None and box.isVisible() and not box.isModal()
+    assert box.text().startswith("Wrote 20 files, frame_0000.png … frame_0019.png")
+    assert str(tmp_path / "out") in box.text()
+    button = next(b for b in box.buttons() if b.text() == "Open Folder")
+    button.click()
+    assert opened == [tmp_path / "out"]
+    answer("gif", tmp_path / "m.gif", width_=100, height_=100)
+    assert run_export(None, document)
+    assert export_dialog.last_notice().text().startswith("Wrote m.gif (")
 
 
 def test_cancel_leaves_no_files(document, answer, questions, tmp_path, monkeypatch):
