@@ -162,7 +162,20 @@ def _export(p: QPainter) -> None:
     _arrow_head(p, QPointF(12, 3), -90, 5.5)
 
 
+def _loop(p: QPainter) -> None:
+    p.drawArc(QRectF(3, 5, 18, 14), 30 * 16, 300 * 16)
+    _arrow_head(p, QPointF(20, 8), -60, 5)
+
+
+def _pingpong(p: QPainter) -> None:
+    p.drawLine(QPointF(5, 12), QPointF(19, 12))
+    _arrow_head(p, QPointF(21, 12), 0, 5)
+    _arrow_head(p, QPointF(3, 12), 180, 5)
+    p.drawLine(QPointF(12, 6), QPointF(12, 18))
+
+
 _DRAW: dict[str, _Draw] = {
+    "loop": _loop, "pingpong": _pingpong,
     "undo": _undo, "redo": lambda p: _undo(p, mirror=True), "vertex": _vertex,
     "select": _select, "sketch": _sketch, "move": _move, "rotate": _rotate, "scale": _scale,
     "reverse": _reverse, "start": _start, "resample": _resample, "align": _align,

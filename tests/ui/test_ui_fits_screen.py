@@ -224,3 +224,11 @@ def test_status_bar_is_reset_when_the_drag_ends(window, qtbot):
     assert "Esc cancels" in status.currentMessage()
     doc.end_preview("start")
     assert "Esc" not in status.currentMessage()
+
+
+@pytest.mark.parametrize("width, least", [(1024, 180), (1600, 700)])
+def test_the_scrubber_takes_the_free_width(window, qtbot, width, least):
+    window.resize(width, 700)
+    qtbot.wait(30)
+    assert window.timeline.scrubber.width() >= least
+    assert _overlaps(window) == []

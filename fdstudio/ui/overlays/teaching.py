@@ -29,7 +29,7 @@ from fdstudio import core
 from fdstudio.core import teaching
 from fdstudio.model import Document
 from fdstudio.ui.items.scatter import Spots, nearly_equal
-from fdstudio.ui.theme import ACCENT, foreground_color, shape_color
+from fdstudio.ui.theme import ACCENT, background_color, foreground_color, shape_color
 
 __all__ = ["TeachingOverlay"]
 
@@ -61,7 +61,7 @@ class TeachingOverlay:
         self.curve = pg.PlotCurveItem(pen=pg.mkPen(accent, width=2))
         # pushed out and pulled in drawn differently, and neither as a circle: the vertex
         # handles and the base circle are circles already
-        self.markers = _InertScatter(size=11, symbol="d", pen=pg.mkPen("w", width=1.2),
+        self.markers = _InertScatter(size=13, symbol="d", pen=pg.mkPen("w", width=1.2),
                                      brush=pg.mkBrush(accent))
         self.pulled = _InertScatter(size=9, symbol="s", pen=pg.mkPen(accent, width=1.8),
                                     brush=pg.mkBrush(0, 0, 0, 0))
@@ -79,7 +79,11 @@ class TeachingOverlay:
         self._points = np.zeros(0, dtype=complex)
         self._pulled = np.zeros(0, dtype=complex)
         self._circle_for: tuple[complex, complex] | None = None
-        self.legend = pg.LegendItem(offset=(10, -10), labelTextSize="8pt")
+        # on a translucent ground: it may lie over the shape
+        ground = background_color()
+        ground.setAlpha(200)
+        self.legend = pg.LegendItem(offset=(10, -10), labelTextSize="8pt",
+                                    brush=pg.mkBrush(ground))
         self.legend.setParentItem(plot_item.getViewBox())
         self.legend.setLabelTextColor(foreground_color())
         self._legend_k: int | None = None

@@ -9,7 +9,7 @@ playback choices and the onion count are view state (``document.set_view``).
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QEvent, QSize, Qt, Signal
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
     QDoubleSpinBox,
@@ -26,6 +26,7 @@ from PySide6.QtWidgets import (
 from fdstudio.model.frames import frame_store
 from fdstudio.model.view_state import FPS_RANGE, MAX_ONION
 
+from ..icons import icon
 from .compare import CompareView
 from .contact_sheet import ContactSheet
 from .controls import SettingsControls
@@ -33,6 +34,16 @@ from .player import Player, Scrubber
 from .plots import TimelinePlots
 
 __all__ = ["TimelinePane", "CompareWindow"]
+
+
+class _Stretchy(QWidget):
+    """A widget whose preferred width is set from outside (the tab row's free width)."""
+
+    want = 0
+
+    def sizeHint(self) -> QSize:
+        hint = super().sizeHint()
+        return QSize(max(hint.width(), self.want), hint.height())
 
 
 class CompareWindow(QWidget):
@@ -95,7 +106,7 @@ class TimelinePane(QWidget):
         self.busy.setVisible(False)
 
         # the transport sits in the tab bar's row: one row less on a small screen
-        bar = QWidget()
+        bar = _Stretchy()
         transport = QHBoxLayout(bar)
         transport.setContentsMargins(8, 0, 0, 0)
         transport.setSpacing(3)
@@ -125,6 +136,9 @@ class TimelinePane(QWidget):
         # QTabWidget counts a corner widget only once shown; the window's first size needs it
         self.tabs.setMinimumWidth(bar.minimumSizeHint().width()
                                   + self.tabs.tabBar().sizeHint().width() + 8)
+        # a corner widget gets its size hint: make that all the row beside the tabs, so the
+        # scrubber is long on a wide window
+        self.tabs.installEventFilter(self)
         # the compare view is a window of its own: beside the plots it was a thumbnail
         # (made on first use: most sessions never open it, and start-up is faster without)
         self._compare_window: CompareWindow | None = None
@@ -201,11 +215,14 @@ class TimelinePane(QWidget):
         self.next_action = self._action("Next Frame", "One frame on (→)",
                                         lambda: self.step_frame(1), Qt.Key.Key_Right,
                                         sp.SP_MediaSeekForward)
-        self.loop_action = self._action("Loop", "Start again after the last frame",
+        self.loop_action = self._action("Loop", "Loop: start again after the last frame",
                                         lambda on: doc.set_view(loop=bool(on)), checkable=True)
-        self.pingpong_action = self._action("Ping-pong", "Play forwards then backwards",
+        self.loop_action.setIcon(icon("loop"))
+        self.pingpong_action = self._action("Ping-pong", "Ping-pong: play forwards then "
+                                            "backwards",
                                             lambda on: doc.set_view(pingpong=bool(on)),
                                             checkable=True)
+        self.pingpong_action.setIcon(icon("pingpong"))
         self.compare_action = self._action("Compare Modes", "Show another mode beside this one, "
                                            "on the same shapes, in sync",
                                            lambda on: doc.set_view(compare=bool(on)),
@@ -318,6 +335,14 @@ class TimelinePane(QWidget):
     def frames(self):
         """The frames the timeline shows (None while they are computed)."""
         return self.store.frames()
+
+    def eventFilter(self, obj, event) -> bool:
+        if obj is self.tabs and event.type() == QEvent.Type.Resize:
+            want = self.tabs.width() - self.tabs.tabBar().sizeHint().width() - 12
+            if want != self.transport.want:
+                self.transport.want = want
+                self.transport.updateGeometry()
+        return super().eventFilter(obj, event)
 
     def keyPressEvent(self, event) -> None:
         # the shortcuts above cover the keys whenever focus is inside the pane; this is
