@@ -30,8 +30,9 @@ def _window(qtbot):
 
 def test_make_run_example_opens_and_plays(qtbot):
     w = _window(qtbot)
-    w.open_path(str(EXAMPLE))
-    assert w.document.path == str(EXAMPLE)
+    assert w.open_path(str(EXAMPLE))
+    # a bundled example opens as an untitled copy (saving never writes into the install)
+    assert w.document.path in ("", str(EXAMPLE))
     assert w.document.settings.mode == "cast"
     assert start_playing(w)
     seen = {w.document.frame}

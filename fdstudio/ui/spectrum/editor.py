@@ -437,9 +437,12 @@ class SpectrumEditor(CoefficientEdits, QWidget):
             value = v0 + complex(float(pos.x()) - self._press[0], dy)
         self._drag.move(value)
         deg = bool(self._view_value("spectrum_degrees"))
+        amp = abs(value)
+        if amp < 1e-12 * max(self.plots.top(), amp):
+            amp, value = 0.0, 0j  # rounding noise reads 0 (as in the inspector)
         th = np.degrees(np.angle(value)) if deg else np.angle(value)
         self.status_message.emit(
-            f"Dragging c({format_k(self._drag.k)}): |c| = {abs(value):.4g}, θ = {th:.4g}"
+            f"Dragging c({format_k(self._drag.k)}): |c| = {amp:.4g}, θ = {th:.4g}"
             f"{'°' if deg else ' rad'} — Esc cancels")
 
     def _end_drag(self) -> None:
