@@ -644,3 +644,35 @@ def test_read_animation_needs_no_qt_application():
                          env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["3", "55", "[0,", "16,", "35,", "54]", "True"]
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(st.tuples(st.integers(3, 40), st.sampled_from(["circle", "star:5", "heart"]),
+                          st.sampled_from(["linear", "hfs", "polar"]), st.booleans()),
+                min_size=2, max_size=6),
+       st.booleans(), st.floats(0.2, 5.0))
+def test_v2_round_trip_property(keys, loop, scale):
+    frames, f = [], 0
+    for q, *_ in keys:
+        frames.append(f)
+        f += q
+    state = {
+        "keys": [{"contours": ([scale * core.preset(f"{name}@{20 + 3 * i}")] if not hole else
+                               [core.preset("circle@32"), 0.3 * core.preset("circle@24")[::-1]]),
+                  "holes": (False,) if not hole else (False, True), "frame": frames[i]}
+                 for i, (_, name, _, hole) in enumerate(keys)],
+        "segments": [{"settings": MorphSettings(mode=m, frames=q), "pairs": [], "pins": []}
+                     for q, _, m, _ in keys[: len(keys) - 1 + loop]],
+        "loop": loop, "current_key": 0, "active": "start", "frame": 0, "selected_k": 1,
+        "view": {},
+    }
+    back = state_from_json(state_to_json(state))
+    assert back["loop"] == loop and len(back["keys"]) == len(keys)
+    for a, b in zip(back["keys"], state["keys"], strict=True):
+        assert a["frame"] == b["frame"] and tuple(a["holes"]) == tuple(b["holes"])
+        want = (b["contours"] if len(b["contours"]) == 1
+                else core.Shape(b["contours"], b["holes"]).contours)
+        for za, zb in zip(a["contours"], want, strict=True):
+            np.testing.assert_array_equal(za, core.clean(zb))
+    assert [s["settings"] for s in back["segments"]] == [
+        s["settings"] for s in state["segments"]]
