@@ -1,0 +1,366 @@
+"""Version 2 of the project files: keys and segments (issue 13), written and checked.
+
+:mod:`fdstudio.io.project` describes the format and calls these for a file of version 2
+(and a state with keys that is not two plain shapes); the helpers shared by both versions
+(:class:`~fdstudio.io.project.ProjectError`, the vertex and bound checks) live there.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterator, Sequence
+from typing import Any
+
+import numpy as np
+
+from fdstudio import core
+from fdstudio.core import MorphSettings, SettingsError
+
+from . import limits
+from .project import (
+    _FIELDS_V2,
+    _SHAPES,
+    FORMAT,
+    MAX_CONTOURS,
+    MAX_KEYS,
+    MAX_PINS,
+    VERSION,
+    ProjectError,
+    _check_finite,
+    _check_setting_bounds,
+    _check_view_bounds,
+    _is_int,
+    _shape,
+    pair_of,
+)
+
+__all__ = ["json_chunks_v2", "state_v2"]
+
+
+def _key_contours(key: Any, i: int) -> tuple[list[np.ndarray], tuple[bool, ...], int]:
+    """A key of a state (``{"contours", "holes", "frame"}``) checked for saving."""
+    if not isinstance(key, dict):
+        raise ProjectError(f"key {i} must be a dict of contours, holes and frame")
+    contours = key.get("contours")
+    if isinstance(contours, np.ndarray) and contours.ndim == 1:
+        contours = [contours]
+    if not isinstance(contours, list | tuple) or not contours:
+        raise ProjectError(f"key {i} has no contours")
+    if len(contours) > MAX_CONTOURS:
+        raise ProjectError(f"key {i} has {len(contours):,} contours (at most {MAX_CONTOURS:,})")
+    out = []
+    for j, z in enumerate(contours):
+        where = f"key {i} contour {j}"
+        try:
+            z = core.as_complex(z)
+        except (core.CurveError, TypeError, ValueError) as exc:
+            raise ProjectError(f"{where} cannot be saved: {exc}") from None
+        if z.ndim != 1 or z.size < 3:
+            raise ProjectError(f"{where} needs at least 3 vertices")
+        if not np.all(np.isfinite(z)):
+            raise ProjectError(f"{where} has coordinates that are not finite")
+        out.append(z)
+    holes = tuple(bool(h) for h in key.get("holes", [False] * len(out)))
+    if len(holes) != len(out):
+        raise ProjectError(f"key {i}: {len(out)} contours but {len(holes)} hole flags")
+    frame = key.get("frame")
+    if not _is_int(frame) and not isinstance(frame, np.integer):
+        raise ProjectError(f"key {i}: its frame must be a whole number")
+    return out, holes, int(frame)
+
+
+def _pairs_json(pairs: Any, where: str) -> list:
+    out = []
+    for p in pairs or ():
+        a, b = p
+        out.append([None if a is None else int(a), None if b is None else int(b)])
+    return out
+
+
+def _pins_json(pins: Any, where: str) -> list:
+    out = []
+    for p in pins or ():
+        (x0, y0), (x1, y1) = p
+        vals = [float(x0), float(y0), float(x1), float(y1)]
+        if not all(math.isfinite(v) for v in vals):
+            raise ProjectError(f"{where}: a pin's coordinates are not finite")
+        out.append([vals[:2], vals[2:]])
+    return out
+
+
+def _contour_lines(z: np.ndarray, indent: str, last: bool) -> Iterator[str]:
+    xs = z.real.tolist()
+    ys = z.imag.tolist()
+    n = len(xs)
+    yield f"{indent}[\n"
+    for i in range(0, n, 4096):
+        j = min(i + 4096, n)
+        body = ",\n".join(f"{indent}  [{x!r}, {y!r}]"
+                           for x, y in zip(xs[i:j], ys[i:j], strict=True))
+        yield body + (",\n" if j < n else "\n")
+    yield f"{indent}]\n" if last else f"{indent}],\n"
+
+
+def json_chunks_v2(state: dict[str, Any]) -> Iterator[str]:
+    """Version 2: keys (compound shapes at frame numbers) and one record per segment."""
+    keys = state["keys"]
+    if not isinstance(keys, list | tuple) or len(keys) < 2:
+        raise ProjectError("an animation needs at least two keys")
+    if len(keys) > MAX_KEYS:
+        raise ProjectError(f"{len(keys):,} keys; a project holds at most {MAX_KEYS:,}")
+    parsed = [_key_contours(k, i) for i, k in enumerate(keys)]
+    frames = [f for _, _, f in parsed]
+    _check_key_frames(frames)
+    loop = bool(state.get("loop", False))
+    segments = state.get("segments")
+    count = len(keys) - 1 + int(loop)
+    if not isinstance(segments, list | tuple) or len(segments) != count:
+        raise ProjectError(f"{len(keys)} keys{' in a loop' if loop else ''} need {count} "
+                           f"segments")
+    seg_json = []
+    for i, seg in enumerate(segments):
+        settings = seg.get("settings") or MorphSettings()
+        if not isinstance(settings, MorphSettings):
+            try:
+                settings = MorphSettings.from_dict(settings)
+            except SettingsError as exc:
+                raise ProjectError(f"segment {i}: settings: {exc}") from None
+        if i < len(keys) - 1 and settings.frames != frames[i + 1] - frames[i]:
+            raise ProjectError(f"segment {i}: Q = {settings.frames} but keys {i} and {i + 1} "
+                               f"are {frames[i + 1] - frames[i]} frames apart")
+        seg_json.append({"settings": settings.to_dict(),
+                         "pairs": _pairs_json(seg.get("pairs"), f"segment {i}"),
+                         "pins": _pins_json(seg.get("pins"), f"segment {i}")})
+    last_settings: dict[str, Any] = seg_json[-1]["settings"]  # type: ignore[assignment]
+    total = frames[-1] + (MorphSettings.from_dict(last_settings).frames if loop else 0)
+    current = int(state.get("current_key", 0))
+    if not 0 <= current < len(keys):
+        raise ProjectError(f"the current key must be from 0 to {len(keys) - 1}")
+    header: dict[str, Any] = {
+        "format": FORMAT,
+        "version": VERSION,
+        "current_key": current,
+        "active": state.get("active", "start"),
+        "frame": int(state.get("frame", 0)),
+        "selected_k": int(state.get("selected_k", 2)),
+        "loop": loop,
+        "view": dict(state.get("view") or {}),
+        "segments": seg_json,
+    }
+    if header["active"] not in _SHAPES:
+        raise ProjectError(f"\"active\" must be \"start\" or \"end\", not {header['active']!r}")
+    if not 0 <= header["frame"] <= total:
+        raise ProjectError(f"the frame must be from 0 to {total}")
+    n_current = sum(z.size for z in parsed[current][0])
+    ks = core.frequencies(n_current)
+    if not int(ks.min()) <= header["selected_k"] <= int(ks.max()):
+        raise ProjectError(f"the selected frequency must be from {int(ks.min())} to "
+                           f"{int(ks.max())}")
+    if state.get("origin"):
+        header["origin"] = str(state["origin"])
+    try:
+        text = json.dumps(header, indent=2, ensure_ascii=False, allow_nan=False)
+    except (TypeError, ValueError) as exc:
+        raise ProjectError(f"the view state cannot be saved as JSON: {exc}") from None
+    yield text[:-2] + ',\n  "keys": [\n'
+    for i, (contours, holes, frame) in enumerate(parsed):
+        yield (f'    {{\n      "frame": {frame},\n      "holes": '
+               f'{json.dumps(list(holes))},\n      "contours": [\n')
+        for j, z in enumerate(contours):
+            yield from _contour_lines(z, "        ", last=j == len(contours) - 1)
+        yield "      ]\n    }\n" if i == len(parsed) - 1 else "      ]\n    },\n"
+    yield "  ]\n}\n"
+
+
+def _check_key_frames(frames: Sequence[int]) -> None:
+    if frames[0] != 0:
+        raise ProjectError(f"keys[0].frame must be 0 (the first key starts the animation), "
+                           f"not {frames[0]}")
+    for i in range(1, len(frames)):
+        if frames[i] <= frames[i - 1]:
+            raise ProjectError(f"keys[{i}].frame = {frames[i]} must be after keys[{i - 1}]"
+                               f".frame = {frames[i - 1]} (key frames increase)")
+
+
+def _parse_settings(raw: Any, where: str) -> MorphSettings:
+    if not isinstance(raw, dict):
+        raise ProjectError(f"{where}: must be an object")
+    _check_finite(raw, where)
+    try:
+        _check_setting_bounds(raw)
+    except ProjectError as exc:
+        raise ProjectError(f"{where}{str(exc).removeprefix('settings')}") from None
+    try:
+        return MorphSettings.from_dict(raw)
+    except (SettingsError, TypeError, ValueError, KeyError, AttributeError) as exc:
+        raise ProjectError(f"{where}: {exc}") from None
+
+
+def _parse_key(raw: Any, i: int) -> dict[str, Any]:
+    where = f"keys[{i}]"
+    if not isinstance(raw, dict):
+        raise ProjectError(f"{where} must be an object with frame, holes and contours")
+    extra = set(raw) - {"frame", "holes", "contours"}
+    if extra:
+        raise ProjectError(f"{where}: unknown field(s) {', '.join(sorted(map(str, extra)))[:60]}")
+    frame = raw.get("frame")
+    if not _is_int(frame):
+        raise ProjectError(f"{where}.frame must be a whole number")
+    contours = raw.get("contours")
+    if not isinstance(contours, list) or not contours:
+        raise ProjectError(f"{where}.contours must be a list of one or more contours")
+    if len(contours) > MAX_CONTOURS:
+        raise ProjectError(f"{where}.contours: {len(contours):,} contours (at most "
+                           f"{MAX_CONTOURS:,})")
+    holes = raw.get("holes", [False] * len(contours))
+    if (not isinstance(holes, list) or len(holes) != len(contours)
+            or not all(isinstance(h, bool) for h in holes)):
+        raise ProjectError(f"{where}.holes must be one true/false per contour "
+                           f"({len(contours)})")
+    zs = [_shape(c, f"{where}.contours[{j}]") for j, c in enumerate(contours)]
+    total = sum(z.size for z in zs)
+    if total > core.MAX_POINTS:
+        raise ProjectError(f"{where} has {total:,} vertices (the limit is "
+                           f"{core.MAX_POINTS:,})")
+    if len(zs) > 1 or holes[0]:
+        # a compound key is kept in the normal form of core.Shape (outers counter-clockwise,
+        # holes clockwise); a single contour is kept as drawn, as version 1 keeps it
+        try:
+            shape = core.Shape(zs, holes)
+        except core.CurveError as exc:
+            raise ProjectError(f"{where}: {exc}") from None
+        zs = [np.array(z) for z in shape.contours]
+    return {"contours": zs, "holes": tuple(holes), "frame": frame}
+
+
+def _parse_pairs(raw: Any, where: str, a: dict[str, Any], b: dict[str, Any]) -> list:
+    if not isinstance(raw, list):
+        raise ProjectError(f"{where} must be a list of [i, j] contour pairs")
+    out = []
+    for p in raw:
+        if not isinstance(p, list) or len(p) != 2:
+            raise ProjectError(f"{where} must be a list of [i, j] contour pairs")
+        for v, key, side in ((p[0], a, "first"), (p[1], b, "second")):
+            if v is not None and (not _is_int(v) or not 0 <= v < len(key["contours"])):
+                raise ProjectError(f"{where}: {str(v)[:20]} is not a contour of the {side} key")
+        out.append((p[0], p[1]))
+    return out
+
+
+def _parse_pins(raw: Any, where: str) -> list:
+    bad = f"{where} must be a list of [[x0, y0], [x1, y1]] pins"
+    if not isinstance(raw, list):
+        raise ProjectError(bad)
+    if len(raw) > MAX_PINS:
+        raise ProjectError(f"{where}: {len(raw):,} pins (at most {MAX_PINS:,})")
+    out = []
+    for p in raw:
+        if (not isinstance(p, list) or len(p) != 2
+                or not all(isinstance(q, list) and len(q) == 2 for q in p)):
+            raise ProjectError(bad)
+        vals = [v for q in p for v in q]
+        if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in vals):
+            raise ProjectError(bad)
+        if not all(math.isfinite(v) and abs(v) <= core.MAX_COORDINATE for v in vals):
+            raise ProjectError(f"{where}: a pin's coordinates are not finite numbers")
+        out.append(((float(vals[0]), float(vals[1])), (float(vals[2]), float(vals[3]))))
+    return out
+
+
+def state_v2(obj: dict[str, Any]) -> dict[str, Any]:
+    unknown = set(obj) - _FIELDS_V2
+    if unknown:
+        names = ", ".join(sorted(str(u)[:30] for u in unknown)[:5])
+        raise ProjectError(f"unknown field(s) in the project: {names}")
+    raw_keys = obj.get("keys")
+    if not isinstance(raw_keys, list):
+        raise ProjectError("the project has no \"keys\" list")
+    if not 2 <= len(raw_keys) <= MAX_KEYS:
+        raise ProjectError(f"keys: {len(raw_keys):,} keys; a project holds from 2 to "
+                           f"{MAX_KEYS:,}")
+    loop = obj.get("loop", False)
+    if not isinstance(loop, bool):
+        raise ProjectError("\"loop\" must be true or false")
+    raw_segments = obj.get("segments")
+    count = len(raw_keys) - 1 + int(loop)
+    if not isinstance(raw_segments, list) or len(raw_segments) != count:
+        raise ProjectError(f"segments: {len(raw_keys)} keys{' in a loop' if loop else ''} "
+                           f"need a list of {count} segments")
+    # the cheap checks first: frames and settings, before any vertex is converted
+    frames: list[int] = []
+    for i, k in enumerate(raw_keys):
+        f = k.get("frame") if isinstance(k, dict) else None
+        if not _is_int(f):
+            raise ProjectError(f"keys[{i}].frame must be a whole number")
+        frames.append(f)
+    _check_key_frames(frames)
+    settings = []
+    for i, seg in enumerate(raw_segments):
+        where = f"segments[{i}]"
+        if not isinstance(seg, dict):
+            raise ProjectError(f"{where} must be an object with settings, pairs and pins")
+        extra = set(seg) - {"settings", "pairs", "pins"}
+        if extra:
+            raise ProjectError(f"{where}: unknown field(s) "
+                               f"{', '.join(sorted(map(str, extra)))[:60]}")
+        s = _parse_settings(seg.get("settings", {}), f"{where}.settings")
+        if i < len(frames) - 1 and s.frames != frames[i + 1] - frames[i]:
+            raise ProjectError(f"{where}.settings: Q = {s.frames} but keys {i} and {i + 1} "
+                               f"are {frames[i + 1] - frames[i]} frames apart")
+        settings.append(s)
+    total = frames[-1] + (settings[-1].frames if loop else 0)
+    keys = [_parse_key(k, i) for i, k in enumerate(raw_keys)]
+    n = settings[0].common_n or max(sum(z.size for z in k["contours"]) for k in keys)
+    problem = limits.frame_budget_problem(total, n)
+    if problem:
+        raise ProjectError(f"keys and segments: the whole animation: {problem}")
+    segments = []
+    for i, seg in enumerate(raw_segments):
+        a, b = keys[i], keys[(i + 1) % len(keys)]
+        pairs = _parse_pairs(seg.get("pairs", []), f"segments[{i}].pairs", a, b)
+        pins = _parse_pins(seg.get("pins", []), f"segments[{i}].pins")
+        if loop and i == count - 1 and (pairs or pins):
+            raise ProjectError(f"segments[{i}]: the closing segment of a loop follows the "
+                               f"chain and takes no pairs or pins")
+        segments.append({"settings": settings[i], "pairs": pairs, "pins": pins})
+    current = obj.get("current_key", 0)
+    if not _is_int(current) or not 0 <= current < len(keys):
+        raise ProjectError(f"\"current_key\" must be a whole number from 0 to {len(keys) - 1}")
+    active = obj.get("active", "start")
+    if active not in _SHAPES:
+        raise ProjectError(f"\"active\" must be \"start\" or \"end\", not {str(active)[:20]!r}")
+    pair = pair_of(current, active, len(keys), loop)
+    if pair is None:
+        raise ProjectError(f"key {current} is not the {active} of a segment")
+    frame = obj.get("frame", 0)
+    if not _is_int(frame) or not 0 <= frame <= total:
+        raise ProjectError(f"the frame must be a whole number from 0 to {total}")
+    selected_k = obj.get("selected_k", 2)
+    ks = core.frequencies(sum(z.size for z in keys[current]["contours"]))
+    if not _is_int(selected_k) or not int(ks.min()) <= selected_k <= int(ks.max()):
+        raise ProjectError(f"the selected frequency must be a whole number from "
+                           f"{int(ks.min())} to {int(ks.max())}")
+    view = obj.get("view", {})
+    if not isinstance(view, dict):
+        raise ProjectError("the view state must be an object")
+    _check_finite(view, "the view state")
+    _check_view_bounds(view)
+    origin = obj.get("origin", "")
+    if not isinstance(origin, str):
+        raise ProjectError("\"origin\" must be a file path")
+    a, b = keys[pair], keys[(pair + 1) % len(keys)]
+    return {
+        "start": np.concatenate(a["contours"]),
+        "end": np.concatenate(b["contours"]),
+        "settings": settings[pair],
+        "active": active,
+        "frame": frame,
+        "selected_k": selected_k,
+        "view": view,
+        "origin": origin,
+        "keys": keys,
+        "segments": segments,
+        "loop": loop,
+        "current_key": current,
+    }
