@@ -11,7 +11,11 @@ starts, so a stream of spin-box changes costs one computation, not one per step.
 :func:`frame_store` is the one computer per Document that the timeline, the onion skin
 and the contact sheet share (a data cache, not a pane): it recomputes only on
 ``sequence_changed`` and hands results computed off-thread back to the Document
-(``offer_sequence``) so ``Document.sequence()`` returns them without computing again.
+(``Document.sequence_job()``'s ``offer``) so ``Document.sequence()`` returns them without
+computing again. Its frames are the whole animation — every segment's frames one after
+the other, key i at ``key_indices()[i]``; for an animation of more than two keys the
+worker computes a copy of the Document's :class:`fdstudio.core.KeyChain`, and the
+segments it computed become the chain's own, so a later edit of one key recomputes two.
 
 During a drag (between the Document's ``preview_started`` and ``preview_ended``, while a
 shape changes at mouse rate), a large sequence (more than :data:`DRAG_LIVE_SAMPLES`
