@@ -377,6 +377,12 @@ def _budgeted(contours: list[np.ndarray], total: int, method: str, where: str) -
     from fdstudio.core import budget
 
     per = np.array([np.abs(np.roll(z, -1) - z).sum() for z in contours])
+    from fdstudio.core.compound import MIN_CONTOUR_POINTS
+
+    least = MIN_CONTOUR_POINTS * len(contours)
+    if total < least:
+        raise InputError(f"{where}: {total} vertices are too few for {len(contours)} contours "
+                         f"(at least {MIN_CONTOUR_POINTS} each: {least})")
     try:
         counts = budget(per, total)
     except ValueError as exc:
@@ -425,6 +431,7 @@ def load_compound(spec: str, total_points: int | None = None, method: str = "arc
     import logging
 
     from fdstudio.core import Shape
+    from fdstudio.core.compound import MIN_CONTOUR_POINTS
 
     total = _check_n(total_points)
     text = spec.strip()
@@ -460,7 +467,7 @@ def load_compound(spec: str, total_points: int | None = None, method: str = "arc
         if holes is None:
             holes = list(Shape(contours).holes)
         if got.imported and total is None:
-            total = max(DEFAULT_COMPOUND_POINTS, 16 * len(contours))
+            total = max(DEFAULT_COMPOUND_POINTS, MIN_CONTOUR_POINTS * len(contours))
             _check_n(total)
         if total is not None:
             contours = _budgeted(contours, total, method, where)
