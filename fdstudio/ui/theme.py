@@ -22,6 +22,9 @@ __all__ = [
     "CROSSING_COLOR",
     "CURRENT_COLOR",
     "GHOST_ALPHA",
+    "KEY_COLOR",
+    "KEY_MARKER_PX",
+    "KEY_GHOST_ALPHA",
     "HANDLE_SIZE",
     "SELECTED_SIZE",
     "HIT_RADIUS_PX",
@@ -54,6 +57,13 @@ CROSSING_COLOR = QColor("#d62728")
 #: The current frame's marker in the plots and the contact sheet (neutral, not a hue the
 #: shapes or the accent use).
 CURRENT_COLOR = QColor("#555555")
+#: Key markers on the scrubber and key frames marked in the plots and the contact sheet
+#: (a gold apart from both shape hues, the accent and the warning red).
+KEY_COLOR = QColor("#c9a227")
+#: The size of a key marker on the scrubber (pixels, corner to corner).
+KEY_MARKER_PX = 10
+#: Opacity (0-255) of the previous and next keys ghosted in the curve editor.
+KEY_GHOST_ALPHA = 70
 #: Opacity (0-255) of the other shape's ghosted spectrum.
 GHOST_ALPHA = 110
 

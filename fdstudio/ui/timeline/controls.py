@@ -1,7 +1,10 @@
 """The interpolation settings of the timeline: mode and each mode's parameters.
 
-Every change is one :class:`~fdstudio.model.SetSettingsCommand` (spin-box streams merge
-into one undo step; choices from a list do not); the widgets show ``document.settings``
+They are the settings of the document's current segment (``document.settings``: the
+segment under the playhead, which the timeline makes current), named in a label ("Key 2 →
+Key 3") when the animation has more than two keys. Every change is one
+:class:`~fdstudio.model.SetSettingsCommand` on that segment (spin-box streams merge into
+one undo step; choices from a list do not); the widgets show ``document.settings``
 again on every ``settings_changed`` with their signals blocked, and only the parameters
 of the current mode are shown (MATH.md §4–8).
 
@@ -149,6 +152,10 @@ class SettingsControls(QWidget):
                          "its own way; '= law' follows the main law")
             for i in range(3)
         ]
+        self.segment = QLabel()
+        self.segment.setToolTip("The segment whose settings these are: the one under the "
+                                "playhead")
+        self.segment.setStyleSheet("font-weight: bold;")
         self.message = QLabel()
         self.message.setStyleSheet("color: #d62728;")
         self.message.setWordWrap(False)
@@ -178,8 +185,8 @@ class SettingsControls(QWidget):
         grid.setHorizontalSpacing(10)
         grid.setVerticalSpacing(2)
         rows = (
-            (_Field("mode", self.mode), _Field("Q", self.frames), _Field("law", self.law),
-             self._f_ratio, _Field("translation", self.translation)),
+            (self.segment, _Field("mode", self.mode), _Field("Q", self.frames),
+             _Field("law", self.law), self._f_ratio, _Field("translation", self.translation)),
             (self._f_order, self._f_alpha, self._f_nu, self._f_phases),
             (self._f_phase_modes, self._f_phase_laws),
         )
@@ -222,7 +229,20 @@ class SettingsControls(QWidget):
             box.activated.connect(self._on_phase_laws)
 
         document.settings_changed.connect(self._on_settings_changed)
+        document.keys_changed.connect(self._show_segment)
+        document.current_key_changed.connect(self._show_segment)
         self._on_settings_changed()
+
+    def show_message(self, text: str) -> None:
+        """Say ``text`` on the message line (a refusal; cleared by the next change)."""
+        self.message.setText(text)
+        self.message.setToolTip(text)
+
+    def _show_segment(self, *_args) -> None:
+        doc = self.document
+        many = doc.key_count() > 2 or doc.loop
+        self.segment.setVisible(many)
+        self.segment.setText(doc.segment_name(doc.current_segment) if many else "")
 
     # -- commands -----------------------------------------------------------------
     def _push(self, text: str | None, merge: bool = True, **changes) -> bool:
@@ -238,7 +258,9 @@ class SettingsControls(QWidget):
             return False
         # one frame budget for every path (io.limits.MAX_SAMPLES, as project files and the CLI)
         n = new.common_n or max(doc.n("start"), doc.n("end"))
-        problem = frame_budget_problem(new.frames, n)
+        # the whole animation's frames count: this segment's new Q and every other one's
+        total = doc.total_frames() - doc.settings.frames + new.frames
+        problem = frame_budget_problem(total, n)
         if problem:
             self.message.setText(problem)
             self.message.setToolTip(problem)
@@ -297,6 +319,7 @@ class SettingsControls(QWidget):
 
     def _on_settings_changed(self, keep_message: bool = False) -> None:
         s = self.document.settings
+        self._show_segment()
         if not keep_message:
             self.message.clear()
             self.message.setToolTip("")

@@ -29,6 +29,7 @@ from fdstudio.model.view_state import FPS_RANGE, MAX_ONION
 from .compare import CompareView
 from .contact_sheet import ContactSheet
 from .controls import SettingsControls
+from .keys import KeyActions
 from .player import Player, Scrubber
 from .plots import TimelinePlots
 
@@ -64,7 +65,13 @@ class TimelinePane(QWidget):
     Parameters
     ----------
     document : the shared :class:`~fdstudio.model.Document`.
+
+    Signals
+    -------
+    status_message(str) : a sentence for the status bar (a refused key command).
     """
+
+    status_message = Signal(str)
 
     def __init__(self, document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -76,6 +83,9 @@ class TimelinePane(QWidget):
         self._make_actions()
 
         self.scrubber = Scrubber()
+        self.keys = KeyActions(document, self.scrubber, self)
+        self.keys.message.connect(self.status_message)
+        self.keys.message.connect(self.controls.show_message)
         self.frame_label = QLabel()
         self.frame_label.setMinimumWidth(92)
         self.frame_label.setToolTip("The frame shown in the curve editor, of Q")
@@ -145,6 +155,7 @@ class TimelinePane(QWidget):
         self.player.playing_changed.connect(self._on_playing_changed)
         document.frame_changed.connect(self._on_frame_changed)
         document.settings_changed.connect(self._on_settings_changed)
+        document.keys_changed.connect(self._on_settings_changed)
         document.view_changed.connect(self._on_view_changed)
         self.store.quality_ready.connect(self._on_quality)
         self.store.frames_ready.connect(self._on_quality)
@@ -192,8 +203,8 @@ class TimelinePane(QWidget):
         self.first_action = self._action("First Frame", "Go to frame 0 (Home)",
                                          lambda: doc.set_frame(0), Qt.Key.Key_Home,
                                          sp.SP_MediaSkipBackward)
-        self.last_action = self._action("Last Frame", "Go to frame Q (End)",
-                                        lambda: doc.set_frame(doc.settings.frames),
+        self.last_action = self._action("Last Frame", "Go to the last frame (End)",
+                                        lambda: doc.set_frame(doc.total_frames()),
                                         Qt.Key.Key_End, sp.SP_MediaSkipForward)
         self.prev_action = self._action("Previous Frame", "One frame back (←)",
                                         lambda: self.step_frame(-1), Qt.Key.Key_Left,
@@ -265,11 +276,12 @@ class TimelinePane(QWidget):
         self.scrubber.blockSignals(True)
         self.scrubber.setValue(q)
         self.scrubber.blockSignals(False)
-        self.frame_label.setText(f"frame {q}/{self.document.settings.frames}")
+        self.frame_label.setText(f"frame {q}/{self.document.total_frames()}")
 
     def _on_settings_changed(self) -> None:
+        # the scrubber runs over the whole animation (Q for two keys)
         self.scrubber.blockSignals(True)
-        self.scrubber.set_last(self.document.settings.frames)
+        self.scrubber.set_last(self.document.total_frames())
         self.scrubber.blockSignals(False)
         self._on_frame_changed(self.document.frame)
 

@@ -10,11 +10,11 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import numpy as np
-from PySide6.QtCore import QLineF, QObject, QRect, Qt, QTimer, Signal
-from PySide6.QtGui import QPainter, QPen
+from PySide6.QtCore import QLineF, QObject, QPoint, QPointF, QRect, Qt, QTimer, Signal
+from PySide6.QtGui import QBrush, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import QSlider, QStyle, QStyleOptionSlider, QWidget
 
-from ..theme import CROSSING_COLOR
+from ..theme import CROSSING_COLOR, KEY_COLOR, KEY_MARKER_PX
 
 __all__ = ["next_frame", "Player", "Scrubber"]
 
@@ -83,7 +83,7 @@ class Player(QObject):
         if self.is_playing():
             return
         doc = self.document
-        last = doc.settings.frames
+        last = doc.total_frames()  # the whole animation, every key
         if not self.pingpong and doc.frame >= last:
             doc.set_frame(0)  # play from the start again, as players do
         self.direction = -1 if (self.pingpong and doc.frame >= last) else 1
@@ -101,7 +101,7 @@ class Player(QObject):
     def step(self) -> None:
         """One tick: move to the next frame by the loop/ping-pong rule."""
         doc = self.document
-        q, self.direction, keep = next_frame(doc.frame, doc.settings.frames, self.direction,
+        q, self.direction, keep = next_frame(doc.frame, doc.total_frames(), self.direction,
                                              self.loop, self.pingpong)
         doc.set_frame(q)
         if not keep:
@@ -109,17 +109,31 @@ class Player(QObject):
 
 
 class Scrubber(QSlider):
-    """A frame slider (0 … Q) with tick marks, and red ticks on frames that cross themselves."""
+    """A frame slider (0 … Q) with tick marks, red ticks on frames that cross themselves,
+    and a marker per key along its bottom edge.
+
+    A click on a key marker emits ``key_clicked(i)``; a drag of it shows the marker at
+    the frame under the pointer and, at release on another frame, emits
+    ``key_moved(i, frame)`` once (the pane turns it into one command). A right click
+    emits ``menu_requested(frame, key, global_pos)`` (``key`` is -1 off the markers).
+    """
+
+    key_clicked = Signal(int)
+    key_moved = Signal(int, int)
+    menu_requested = Signal(int, int, QPoint)
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(Qt.Orientation.Horizontal, parent)
+        self._keys: list[int] = []
+        self._loop_end: int | None = None
+        self._drag: tuple[int, int] | None = None  # (key index, frame shown now)
         self._flags: list[int] = []
         self._flag_key: tuple | None = None
         self._lines: list[QLineF] = []
         self.setTickPosition(QSlider.TickPosition.TicksBelow)
         self.setPageStep(1)
         self.setSingleStep(1)
-        self.setMinimumHeight(30)
+        self.setMinimumHeight(30 + KEY_MARKER_PX // 2)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setToolTip("Scrub the frames (←/→ step, Space play/pause); red ticks mark "
                         "frames that cross themselves")
@@ -136,6 +150,44 @@ class Scrubber(QSlider):
 
     def flags(self) -> list[int]:
         return list(self._flags)
+
+    # -- key markers ----------------------------------------------------------------------
+    def set_keys(self, frames: Iterable[int], loop_end: int | None = None) -> None:
+        """Mark a key at each of ``frames`` (key i at ``frames[i]``); ``loop_end`` is where
+        a looping animation returns to key 1 (drawn hollow, not draggable)."""
+        keys = [int(q) for q in frames]
+        if keys != self._keys or loop_end != self._loop_end:
+            self._keys = keys
+            self._loop_end = None if loop_end is None else int(loop_end)
+            self._drag = None
+            self.update()
+
+    def shows_keys(self) -> bool:
+        """Whether the key markers are drawn (and take clicks): two keys are frame 0 and
+        Q, the slider's own ends, so markers show for more keys or a loop."""
+        return len(self._keys) > 2 or self._loop_end is not None
+
+    def keys(self) -> list[int]:
+        return list(self._keys)
+
+    def dragging_key(self) -> tuple[int, int] | None:
+        """(key, frame shown) while a key marker is dragged, else None."""
+        return self._drag
+
+    def key_point(self, i: int) -> QPoint:
+        """The centre of key i's marker (widget pixels)."""
+        return QPoint(self.flag_x(self._keys[i]), self._marker_y())
+
+    def _marker_y(self) -> int:
+        return self.height() - KEY_MARKER_PX // 2 - 1
+
+    def key_near(self, pos: QPointF | QPoint) -> int:
+        """The key whose marker is under ``pos`` (the nearest one), or -1."""
+        if not self.shows_keys() or pos.y() < self.height() - KEY_MARKER_PX - 4:
+            return -1
+        xs = [self.flag_x(q) for q in self._keys]
+        i = min(range(len(xs)), key=lambda j: abs(xs[j] - pos.x()))
+        return i if abs(xs[i] - pos.x()) <= KEY_MARKER_PX else -1
 
     def _geometry(self) -> tuple[int, int]:
         """(x of frame 0's position, pixels from frame 0 to frame Q) on the groove."""
@@ -155,6 +207,12 @@ class Scrubber(QSlider):
         return int(min(max(q, self.minimum()), self.maximum()))
 
     def mousePressEvent(self, ev) -> None:
+        if ev.button() == Qt.MouseButton.LeftButton:
+            i = self.key_near(ev.position())
+            if i >= 0:
+                self._drag = (i, self._keys[i])
+                ev.accept()
+                return
         # a click on the trough jumps to that frame (Qt's default steps one page towards it)
         if ev.button() == Qt.MouseButton.LeftButton:
             opt = QStyleOptionSlider()
@@ -165,6 +223,41 @@ class Scrubber(QSlider):
                 # the handle is now under the pointer, so the press below starts a drag
                 self.setValue(self.frame_at(ev.position().x()))
         super().mousePressEvent(ev)
+
+    def mouseMoveEvent(self, ev) -> None:
+        if self._drag is not None:
+            self._drag = (self._drag[0], self.frame_at(ev.position().x()))
+            self.update()
+            ev.accept()
+            return
+        super().mouseMoveEvent(ev)
+
+    def mouseReleaseEvent(self, ev) -> None:
+        if self._drag is not None and ev.button() == Qt.MouseButton.LeftButton:
+            i, _ = self._drag
+            q = self.frame_at(ev.position().x())
+            self._drag = None
+            self.update()
+            ev.accept()
+            if q == self._keys[i]:
+                self.key_clicked.emit(i)
+            else:
+                self.key_moved.emit(i, q)
+            return
+        super().mouseReleaseEvent(ev)
+
+    def keyPressEvent(self, ev) -> None:
+        if self._drag is not None and ev.key() == Qt.Key.Key_Escape:
+            self._drag = None  # a cancelled drag moves nothing
+            self.update()
+            ev.accept()
+            return
+        super().keyPressEvent(ev)
+
+    def contextMenuEvent(self, ev) -> None:
+        self.menu_requested.emit(self.frame_at(ev.pos().x()), self.key_near(ev.pos()),
+                                 ev.globalPos())
+        ev.accept()
 
     def flag_x(self, q: int) -> int:
         """The x pixel of frame q's position on the groove."""
@@ -186,12 +279,32 @@ class Scrubber(QSlider):
 
     def paintEvent(self, event) -> None:
         super().paintEvent(event)
-        if not self._flags:
+        if not self._flags and not self._keys:
             return
         p = QPainter(self)
-        p.setPen(QPen(CROSSING_COLOR, 2))
-        p.drawLines(self._flag_lines())  # one call, positions cached per size and flags
+        if self._flags:
+            p.setPen(QPen(CROSSING_COLOR, 2))
+            p.drawLines(self._flag_lines())  # one call, positions cached per size and flags
+        if self.shows_keys():
+            self._paint_keys(p)
         p.end()
+
+    def _paint_keys(self, p: QPainter) -> None:
+        p.setRenderHint(QPainter.RenderHint.Antialiasing)
+        y, h = self._marker_y(), KEY_MARKER_PX / 2
+        p.setPen(QPen(KEY_COLOR.darker(140), 1))
+        for i, q in enumerate(self._keys):
+            if self._drag is not None and self._drag[0] == i:
+                q = self._drag[1]
+            x = self.flag_x(q)
+            p.setBrush(QBrush(KEY_COLOR))
+            p.drawPolygon(QPolygonF([QPointF(x, y - h), QPointF(x + h, y), QPointF(x, y + h),
+                                     QPointF(x - h, y)]))
+        if self._loop_end is not None:
+            x = self.flag_x(self._loop_end)
+            p.setBrush(Qt.BrushStyle.NoBrush)
+            p.drawPolygon(QPolygonF([QPointF(x, y - h), QPointF(x + h, y), QPointF(x, y + h),
+                                     QPointF(x - h, y)]))
 
     def flag_rect(self) -> QRect:
         return QRect(0, 0, self.width(), max(self.height() // 4, 4) + 2)

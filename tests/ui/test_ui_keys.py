@@ -1,0 +1,156 @@
+"""Keys on the timeline (issue 13 §2): markers on the scrubber (click goes, drag moves one
+undo step, refusals say why), the key menu, the segment under the playhead's settings."""
+
+from __future__ import annotations
+
+import pytest
+from PySide6.QtCore import QPoint, Qt
+
+from fdstudio import core
+from fdstudio.model.key_commands import AddKeyCommand
+from fdstudio.ui.timeline import TimelinePane
+
+
+@pytest.fixture
+def three_keys(document):
+    """star (0) → heart (Q=20) → circle (Q=20 more): three keys at 0, 20, 40."""
+    document.apply_settings(document.settings.replace(frames=20))
+    document.undo_stack.push(AddKeyCommand(document, core.preset("circle"), frames=20))
+    document.undo_stack.clear()
+    assert document.key_frames() == (0, 20, 40)
+    return document
+
+
+@pytest.fixture
+def pane(qtbot, three_keys):
+    p = TimelinePane(three_keys)
+    qtbot.addWidget(p)
+    p.resize(1200, 360)
+    p.show()
+    qtbot.waitExposed(p)
+    return p
+
+
+def test_scrubber_runs_over_the_whole_animation(pane, three_keys):
+    s = pane.scrubber
+    assert s.maximum() == 40
+    assert s.keys() == [0, 20, 40] and s.shows_keys()
+    pane.last_action.trigger()
+    assert three_keys.frame == 40
+    assert pane.frame_label.text() == "frame 40/40"
+
+
+def test_click_on_a_marker_goes_to_its_key(qtbot, pane, three_keys):
+    three_keys.set_frame(3)
+    qtbot.mouseClick(pane.scrubber, Qt.MouseButton.LeftButton, pos=pane.scrubber.key_point(1))
+    assert three_keys.frame == 20
+    assert three_keys.current_key == 1
+
+
+def test_drag_a_marker_moves_the_key_in_one_undo_step(qtbot, pane, three_keys):
+    s = pane.scrubber
+    start, end = s.key_point(1), QPoint(s.flag_x(30), s.key_point(1).y())
+    qtbot.mousePress(s, Qt.MouseButton.LeftButton, pos=start)
+    for x in range(start.x(), end.x(), 7):
+        qtbot.mouseMove(s, QPoint(x, start.y()))
+    qtbot.mouseMove(s, end)
+    assert three_keys.key_frames() == (0, 20, 40)  # nothing moves during the drag
+    assert s.dragging_key() == (1, 30)
+    qtbot.mouseRelease(s, Qt.MouseButton.LeftButton, pos=end)
+    assert three_keys.key_frames() == (0, 30, 40)
+    assert three_keys.undo_stack.count() == 1
+    assert s.keys() == [0, 30, 40]
+    three_keys.undo_stack.undo()
+    assert three_keys.key_frames() == (0, 20, 40) and s.keys() == [0, 20, 40]
+
+
+def test_a_refused_move_says_why_and_changes_nothing(qtbot, pane, three_keys):
+    s = pane.scrubber
+    said = []
+    pane.status_message.connect(said.append)
+    start = s.key_point(1)
+    end = QPoint(s.flag_x(40), start.y())  # onto key 3: keys keep their order
+    qtbot.mousePress(s, Qt.MouseButton.LeftButton, pos=start)
+    qtbot.mouseMove(s, end)
+    qtbot.mouseRelease(s, Qt.MouseButton.LeftButton, pos=end)
+    assert three_keys.key_frames() == (0, 20, 40)
+    assert three_keys.undo_stack.count() == 0
+    assert said and "keys keep their order" in said[-1]
+    assert "keys keep their order" in pane.controls.message.text()
+
+
+def test_settings_follow_the_segment_under_the_playhead(qtbot, pane, three_keys):
+    c = pane.controls
+    three_keys.set_frame(5)
+    assert c.segment.text() == "Key 1 → Key 2" and c.segment.isVisible()
+    three_keys.set_frame(25)
+    assert three_keys.current_segment == 1
+    assert c.segment.text() == "Key 2 → Key 3"
+    # an edit goes to that segment only
+    before = three_keys.segment(0).settings
+    assert before.mode != "linear"
+    c.mode.setCurrentIndex(c.mode.findData("linear"))
+    c.mode.activated.emit(c.mode.currentIndex())
+    assert three_keys.segment(1).settings.mode == "linear"
+    assert three_keys.segment(0).settings == before
+    three_keys.set_frame(5)
+    assert c.mode.currentData() == three_keys.segment(0).settings.mode
+
+
+def test_two_keys_show_no_markers_or_segment_name(qtbot, document):
+    p = TimelinePane(document)
+    qtbot.addWidget(p)
+    p.show()
+    assert not p.scrubber.shows_keys() and p.scrubber.key_near(QPoint(0, 1000)) == -1
+    assert not p.controls.segment.isVisible()
+    document.set_frame(document.settings.frames)
+    assert document.current_segment == 0 and document.active == "start"
+
+
+def test_key_menu_commands(pane, three_keys):
+    keys = pane.keys
+    m = keys.menu(10)
+    assert m.add_key.isEnabled() and m.delete.isEnabled()
+    m.add_key.trigger()  # make key from frame 10
+    assert three_keys.key_frames() == (0, 10, 20, 40)
+    assert three_keys.key_count() == 4
+    assert keys.menu(20, key=2).add_key.isEnabled() is False  # already a key
+    keys.menu(25).duplicate.trigger()  # key 3 (at 20) duplicated: a hold
+    assert three_keys.key_count() == 5
+    assert three_keys.key(3).same(three_keys.key(2))
+    keys.menu(0, key=1).delete.trigger()
+    assert three_keys.key_count() == 4
+    m = keys.menu(5)
+    assert m.loop.isCheckable() and not m.loop.isChecked()
+    m.loop.trigger()
+    assert three_keys.loop
+    assert pane.scrubber.maximum() == three_keys.total_frames() > 40
+    assert keys.menu(5).loop.isChecked()
+    # copy segment 1's settings to all
+    three_keys.set_frame(1)
+    pane.controls.mode.setCurrentIndex(pane.controls.mode.findData("polar"))
+    pane.controls.mode.activated.emit(pane.controls.mode.currentIndex())
+    keys.menu(1).copy.trigger()
+    assert {three_keys.segment(i).settings.mode
+            for i in range(three_keys.segment_count())} == {"polar"}
+    for _ in range(6):
+        three_keys.undo_stack.undo()
+    assert three_keys.key_frames() == (0, 20, 40) and not three_keys.loop
+
+
+def test_delete_disabled_at_two_keys(pane, three_keys):
+    pane.keys.menu(0, key=2).delete.trigger()
+    assert three_keys.key_count() == 2
+    assert not pane.keys.menu(0).delete.isEnabled()
+
+
+def test_play_runs_over_every_segment(pane, three_keys):
+    three_keys.set_view(loop=False, pingpong=False)
+    three_keys.set_frame(0)
+    pane.player.play()
+    seen = set()
+    for _ in range(60):
+        pane.player.step()
+        seen.add(three_keys.current_segment)
+    assert three_keys.frame == 40 and not pane.player.is_playing()
+    assert seen == {0, 1}
