@@ -4,6 +4,15 @@ Built as ``CurveEditor(document)``; it redraws from the Document's signals and c
 the document only by pushing commands (:mod:`fdstudio.model.curve_commands`) or by
 previewing during a drag. It never references another pane; overlays add their items
 to :attr:`CurveEditor.plot_item`.
+
+Compound keys (issue 12 §3): every contour is drawn and the key filled with its holes
+empty; one contour is selected (a click on its vertices, Tab / Shift+Tab) and has the
+handles, and the vertex tools act on it: selection, box selection and drags stay inside
+it. The edits that change a contour's vertex count or order (insert, delete, resample,
+reverse, start vertex, align) need contour-level commands the model does not have yet,
+so on a compound key they are refused with a message rather than merging the contours.
+In an animation of more keys, the keys before and after the current pair are ghosted
+too (:class:`~fdstudio.ui.curve.ghosts.NeighbourKeys`).
 """
 
 from __future__ import annotations
@@ -45,6 +54,7 @@ from .gestures import (
     nearest_edge,
     nearest_vertex,
 )
+from .ghosts import NeighbourKeys
 from .items import Markers, ShapeGraphics
 
 __all__ = ["CurveEditor", "TOOLS"]
@@ -87,6 +97,7 @@ class CurveEditor(EditorActions, QWidget):
         self.legend = self.plot_item.addLegend(offset=(10, 10))
 
         self.shapes = {w: ShapeGraphics(self.plot_item, w) for w in SHAPES}
+        self.neighbours = NeighbourKeys(self.plot_item, document)
         self.hover_item = Markers(pxMode=True, symbol="o", size=17)
         self.hover_item.setZValue(50)
         self.plot_item.addItem(self.hover_item, ignoreBounds=True)
@@ -137,15 +148,76 @@ class CurveEditor(EditorActions, QWidget):
         self.status_message.emit(action.toolTip())
 
     def set_selection(self, indices) -> None:
-        """Select vertices of the active shape (not an edit: nothing is pushed)."""
-        n = self.document.n()
+        """Select vertices of the active shape (not an edit: nothing is pushed); on a
+        compound key, only those of the selected contour."""
+        lo, hi = self.contour_range()
         idx = np.unique(np.asarray(indices, dtype=np.int64))
-        self.selection = idx[(idx >= 0) & (idx < n)]
+        self.selection = idx[(idx >= lo) & (idx < hi)]
         self.shapes[self.which].set_selection(self.selection)
         self._update_actions()
 
     def select_all(self) -> None:
-        self.set_selection(np.arange(self.document.n()))
+        lo, hi = self.contour_range()
+        self.set_selection(np.arange(lo, hi))
+
+    # -- contours of a compound key ------------------------------------------------
+    def layout(self, which: str | None = None) -> tuple[tuple[int, ...], tuple[bool, ...]]:
+        """(offsets, holes) of ``which`` (default the active shape)."""
+        key = self.document.key(self.document.key_index(which))
+        return key.offsets, key.holes
+
+    def contour_count(self) -> int:
+        return len(self.layout()[1])
+
+    def compound(self) -> bool:
+        """Whether the shape being edited has several contours (or is a hole)."""
+        return self.document.key(self.document.key_index()).compound
+
+    @property
+    def contour(self) -> int:
+        """The selected contour of the shape being edited (0 for a simple shape)."""
+        return self.shapes[self.which].contour
+
+    def contour_range(self) -> tuple[int, int]:
+        """(first, last + 1) vertex index of the selected contour."""
+        offsets, _ = self.layout()
+        j = min(self.contour, len(offsets) - 2)
+        return int(offsets[j]), int(offsets[j + 1])
+
+    def contour_of(self, i: int) -> int:
+        """The contour vertex i belongs to."""
+        offsets, _ = self.layout()
+        return int(np.searchsorted(np.asarray(offsets), int(i), side="right") - 1)
+
+    def set_contour(self, j: int) -> None:
+        """Select contour j of the shape being edited: the vertex tools act on it."""
+        offsets, holes = self.layout()
+        j = int(min(max(j, 0), len(holes) - 1))
+        if j == self.contour:
+            return
+        self.shapes[self.which].set_contour(j)
+        self.set_selection(self.selection)  # what was selected elsewhere is dropped
+        kind = "a hole" if holes[j] else "an outer contour"
+        self.status_message.emit(
+            f"Contour {j + 1} of {len(holes)} ({kind}, {offsets[j + 1] - offsets[j]} "
+            f"vertices): the vertex tools act on it — Tab for the next")
+
+    def next_contour(self, step: int = 1) -> bool:
+        """Tab / Shift+Tab: select the next (previous) contour; False past the last (first)
+        one, so Tab then moves the focus on as usual."""
+        j = self.contour + (1 if step > 0 else -1)
+        if not self.compound() or not 0 <= j < self.contour_count():
+            return False
+        self.set_contour(j)
+        return True
+
+    def _refused_on_compound(self, what: str) -> bool:
+        if self.compound():
+            self.status_message.emit(
+                f"Not done: {what} is not available yet on a shape of several contours "
+                "(move, rotate, scale and vertex drags are)")
+            return True
+        return False
 
     def clear_selection(self) -> None:
         self.set_selection(np.zeros(0, dtype=np.int64))
@@ -198,6 +270,8 @@ class CurveEditor(EditorActions, QWidget):
                                 | Qt.KeyboardModifier.ControlModifier))
         i = self.vertex_at(pos)
         if i is not None:
+            if self.compound() and self.contour_of(i) != self.contour:
+                self.set_contour(self.contour_of(i))  # a vertex of another contour
             if i in self.selection:
                 indices = self.selection
             elif add:
@@ -221,6 +295,9 @@ class CurveEditor(EditorActions, QWidget):
             if not toggle:
                 self.clear_selection()
             return
+        if self.compound() and self.contour_of(i) != self.contour:
+            self.set_contour(self.contour_of(i))
+            toggle = False
         if toggle:
             sel = (np.setdiff1d(self.selection, [i]) if i in self.selection
                    else np.union1d(self.selection, [i]))
@@ -234,6 +311,8 @@ class CurveEditor(EditorActions, QWidget):
             return False
         if self.vertex_at(pos) is not None:
             self.status_message.emit("Double-click an edge, between vertices, to insert one")
+            return True
+        if self._refused_on_compound("inserting a vertex"):
             return True
         z = np.asarray(self.document.shape())
         hit = nearest_edge(z, self.view_box.childTransform(), pos, HIT_RADIUS_PX)
@@ -264,6 +343,8 @@ class CurveEditor(EditorActions, QWidget):
         if self.selection.size == 0:
             self.status_message.emit("Select vertices to delete first")
             return False
+        if self._refused_on_compound("deleting vertices"):
+            return False
         sel = self.selection.copy()
         if self._push(lambda: DeleteVerticesCommand(self.document, self.which, sel)):
             self.clear_selection()
@@ -271,6 +352,8 @@ class CurveEditor(EditorActions, QWidget):
         return False
 
     def reverse_direction(self) -> None:
+        if self._refused_on_compound("reversing the direction"):
+            return
         self._push(lambda: ReverseDirectionCommand(self.document, self.which))
         n = self.document.n()
         self.set_selection((n - self.selection) % n)
@@ -282,6 +365,8 @@ class CurveEditor(EditorActions, QWidget):
                 self.status_message.emit("Select exactly one vertex to make it the start")
                 return False
             index = int(self.selection[0])
+        if self._refused_on_compound("moving the start vertex"):
+            return False
         if index % self.document.n() == 0:
             return False
         ok = self._push(lambda: SetStartVertexCommand(self.document, self.which, index))
@@ -291,6 +376,8 @@ class CurveEditor(EditorActions, QWidget):
 
     def resample(self, n: int | None = None, method: str | None = None) -> bool:
         """Resample to ``n`` vertices by ``method``; asks for both when ``n`` is None."""
+        if self._refused_on_compound("resampling"):
+            return False
         if n is None:
             answer = ResampleDialog.ask(self, self.document.n(),
                                         method or self.document.settings.resample_method)
@@ -306,6 +393,9 @@ class CurveEditor(EditorActions, QWidget):
         return ok
 
     def align_to_other(self) -> bool:
+        if self._refused_on_compound("aligning to the other shape (the animation's "
+                                     "matching aligns each contour pair)"):
+            return False
         ok = self._push(lambda: AlignToOtherCommand(self.document, self.which))
         if ok:
             self.clear_selection()
@@ -390,13 +480,14 @@ class CurveEditor(EditorActions, QWidget):
 
     # -- document → view -----------------------------------------------------------
     def _on_shape_changed(self, which: str) -> None:
-        self.shapes[which].set_shape(np.asarray(self.document.shape(which)))
+        self.shapes[which].set_shape(np.asarray(self.document.shape(which)),
+                                     self.layout(which))
         if which == self.which:
             if not self.document.previewing:
                 self._follow.start()
-            n = self.document.n()
-            if self.selection.size and self.selection[-1] >= n:
-                self.selection = self.selection[self.selection < n]
+            lo, hi = self.contour_range()
+            if self.selection.size and (self.selection[-1] >= hi or self.selection[0] < lo):
+                self.selection = self.selection[(self.selection >= lo) & (self.selection < hi)]
                 self._update_actions()
             self.shapes[which].set_selection(self.selection)
             if self._hover is not None:
@@ -406,7 +497,7 @@ class CurveEditor(EditorActions, QWidget):
         self.gestures.abandon()
         for w, g in self.shapes.items():
             g.set_active(w == which)
-            g.set_shape(np.asarray(self.document.shape(w)))
+            g.set_shape(np.asarray(self.document.shape(w)), self.layout(w))
         self.selection = np.zeros(0, dtype=np.int64)
         for g in self.shapes.values():
             g.set_selection(self.selection)
@@ -433,6 +524,7 @@ class CurveEditor(EditorActions, QWidget):
     def _update_ghost(self) -> None:
         self.shapes[other(self.which)].set_visible(self.ghost_shown())
         self.shapes[self.which].set_visible(True)
+        self.neighbours.set_shown(self.ghost_shown())
 
     def _update_legend(self) -> None:
         self.legend.clear()

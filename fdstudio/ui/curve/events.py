@@ -13,7 +13,8 @@ __all__ = ["EditorEventFilter"]
 
 
 class EditorEventFilter(QObject):
-    """Esc and right-click cancel a drag; a double-click on an edge inserts a vertex."""
+    """Esc and right-click cancel a drag; a double-click on an edge inserts a vertex; Tab
+    selects the next contour of a compound key."""
 
     def __init__(self, editor: CurveEditor) -> None:
         super().__init__(editor)
@@ -22,6 +23,12 @@ class EditorEventFilter(QObject):
     def eventFilter(self, obj: QObject, ev: QEvent) -> bool:
         t = ev.type()
         editor = self.editor
+        if (t == QEvent.Type.KeyPress and ev.key() in (Qt.Key.Key_Tab, Qt.Key.Key_Backtab)
+                and not editor.gestures.busy):
+            # Tab walks the contours of a compound key, then moves the focus on
+            back = (ev.key() == Qt.Key.Key_Backtab
+                    or bool(ev.modifiers() & Qt.KeyboardModifier.ShiftModifier))
+            return editor.next_contour(-1 if back else 1)
         if t == QEvent.Type.KeyPress and ev.key() == Qt.Key.Key_Escape:
             if editor.cancel_gesture():
                 return True

@@ -19,8 +19,9 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt
-from PySide6.QtGui import QBrush, QPen, QTransform
+from PySide6.QtCore import QPointF, Qt
+from PySide6.QtGui import QBrush, QColor, QPainterPath, QPen, QPolygonF, QTransform
+from PySide6.QtWidgets import QGraphicsPathItem
 
 from ..items.scatter import FEW_SPOTS as _FEW
 from ..items.scatter import LeanScatter
@@ -45,7 +46,8 @@ from ..theme import (
     shape_color,
 )
 
-__all__ = ["ShapeGraphics", "Markers", "DirectionArrow", "arrow_angle"]
+__all__ = ["ShapeGraphics", "Markers", "DirectionArrow", "arrow_angle", "compound_path",
+           "closed_contours"]
 
 _ACTIVE_Z = 20
 _GHOST_Z = 5
@@ -110,6 +112,34 @@ class DirectionArrow(pg.ArrowItem):
         self.setPath(path)
 
 
+def closed_contours(z: np.ndarray, offsets) -> tuple[np.ndarray, np.ndarray]:
+    """Every contour of ``z`` closed (its first vertex again at its end), one after the
+    other, and pyqtgraph's ``connect`` array that joins each contour's vertices but not
+    one contour to the next."""
+    o = [int(v) for v in offsets]
+    parts, connect = [], []
+    for a, b in zip(o[:-1], o[1:], strict=True):
+        c = z[a:b]
+        parts.append(np.append(c, c[:1]))
+        link = np.ones(b - a + 1, dtype=bool)
+        link[-1] = False
+        connect.append(link)
+    return np.concatenate(parts), np.concatenate(connect)
+
+
+def compound_path(z: np.ndarray, offsets) -> QPainterPath:
+    """One :class:`QPainterPath` of every contour, filled by the non-zero winding rule
+    (outers counter-clockwise, holes clockwise: the holes stay empty)."""
+    path = QPainterPath()
+    path.setFillRule(Qt.FillRule.WindingFill)
+    o = [int(v) for v in offsets]
+    for a, b in zip(o[:-1], o[1:], strict=True):
+        c = z[a:b]
+        path.addPolygon(QPolygonF([QPointF(float(v.real), float(v.imag)) for v in c]))
+        path.closeSubpath()
+    return path
+
+
 def _cosmetic(color, width: float = 1.0, style=Qt.PenStyle.SolidLine) -> QPen:
     pen = QPen(color)
     pen.setWidthF(width)
@@ -133,8 +163,20 @@ class ShapeGraphics:
         self._visible = True
         self._styled_large = False
         self.z = np.zeros(0, dtype=complex)
+        self.offsets: tuple[int, ...] = (0, 0)
+        self.holes: tuple[bool, ...] = (False,)
+        self.contour = 0  # the selected contour: its vertices have handles
         self._selection = np.zeros(0, dtype=np.int64)
         self.view_box: pg.ViewBox = plot_item.getViewBox()
+        # a compound key is filled, holes left empty, as one path item
+        self.fill = QGraphicsPathItem()
+        self.fill.setPen(QPen(Qt.PenStyle.NoPen))
+        self.fill.setVisible(False)
+        plot_item.addItem(self.fill, ignoreBounds=True)
+        # the selected contour of a compound key, drawn over the others
+        self.contour_curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
+        self.contour_curve.setVisible(False)
+        plot_item.addItem(self.contour_curve, ignoreBounds=True)
         self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
         self.handles = Markers(pxMode=True, symbol="o", size=HANDLE_SIZE, hoverable=False)
         self.selected = Markers(pxMode=True, symbol="o", size=SELECTED_SIZE)
@@ -144,6 +186,7 @@ class ShapeGraphics:
         self._items = (self.curve, self.handles, self.selected, self.start_mark, self.arrow)
         for item in self._items:
             plot_item.addItem(item, ignoreBounds=item is not self.curve)
+        self._items = (*self._items, self.contour_curve)
         self.view_box.sigRangeChanged.connect(self._on_view_changed)
         self.view_box.sigResized.connect(self._on_view_changed)
         self.restyle()
@@ -180,8 +223,13 @@ class ShapeGraphics:
             self.start_mark.setBrush(blend(color, back, 0.2))
             self.arrow.setPen(_cosmetic(faded, 1))
             self.arrow.setBrush(QBrush(faded))
+        fill = QColor(color)
+        fill.setAlpha(60 if self.active else 28)
+        self.fill.setBrush(QBrush(fill))
+        self.contour_curve.setPen(_cosmetic(color, 3.2))
         for item in self._items:
             item.setZValue((_ACTIVE_Z if self.active else _GHOST_Z) + (item is not self.curve))
+        self.fill.setZValue((_ACTIVE_Z if self.active else _GHOST_Z) - 1)
         self.handles.setSize(HANDLE_SIZE if not large else HANDLE_SIZE - 2)
         self.selected.set_shown(self.active and self._visible)
         if not self.active:
@@ -192,12 +240,14 @@ class ShapeGraphics:
         if active != self.active:
             self.active = active
             self.restyle()
-            self.set_shape(self.z)
+            self.set_shape(self.z, (self.offsets, self.holes))
 
     def set_visible(self, visible: bool) -> None:
         self._visible = visible
         for item in (self.curve, self.start_mark, self.arrow):
             item.setVisible(visible)
+        self.fill.setVisible(visible and self.compound)
+        self.contour_curve.setVisible(visible and self.compound and self.active)
         self._draw_handles()
         self.selected.set_shown(visible and self.active)
 
@@ -206,20 +256,55 @@ class ShapeGraphics:
         return self.handles.isVisible()
 
     # -- data ----------------------------------------------------------------------
-    def set_shape(self, z: np.ndarray) -> None:
-        """Redraw from the vertices ``z``."""
+    @property
+    def compound(self) -> bool:
+        """Whether the shape has more than one contour (or is one hole)."""
+        return len(self.holes) > 1 or bool(self.holes[0])
+
+    def contour_range(self) -> tuple[int, int]:
+        """(first, last + 1) vertex index of the selected contour (all of a simple shape)."""
+        j = min(self.contour, len(self.offsets) - 2)
+        return int(self.offsets[j]), int(self.offsets[j + 1])
+
+    def set_contour(self, j: int) -> None:
+        """Select contour j: it gets the handles, the arrow and a thicker outline."""
+        j = int(min(max(j, 0), len(self.offsets) - 2))
+        if j != self.contour:
+            self.contour = j
+            self.set_shape(self.z, (self.offsets, self.holes))
+
+    def set_shape(self, z: np.ndarray, layout: tuple | None = None) -> None:
+        """Redraw from the vertices ``z``; ``layout`` is ``(offsets, holes)`` of a compound
+        shape (default: one contour)."""
         self.z = z
         n = z.size
         if n == 0:
             return
+        if layout is None:
+            self.offsets, self.holes = (0, n), (False,)
+        else:
+            self.offsets = tuple(int(o) for o in layout[0])
+            self.holes = tuple(bool(h) for h in layout[1])
+        if self.contour > len(self.offsets) - 2:
+            self.contour = 0
         if self._large() != self._styled_large:
             self.restyle()
-        self.start_mark.set_points(z.real[:1], z.imag[:1])
-        # the arrow sits a little way along the curve, pointing the way it runs
-        # (its tip halfway along an edge, so it hides no handle)
-        i = min(max(1, round(n / 16)), n - 1)
-        a, b = z[i], z[(i + 1) % n]
-        d = b - z[i - 1]
+        compound = self.compound
+        if compound:
+            starts = np.asarray(self.offsets[:-1])
+            self.start_mark.set_points(z.real[starts], z.imag[starts])
+            self.fill.setPath(compound_path(z, self.offsets))
+        else:
+            self.start_mark.set_points(z.real[:1], z.imag[:1])
+        self.fill.setVisible(compound and self._visible)
+        # the arrow sits a little way along the (selected) contour, pointing the way it
+        # runs (its tip halfway along an edge, so it hides no handle)
+        lo, hi = self.contour_range()
+        c = z[lo:hi]
+        m = c.size
+        i = min(max(1, round(m / 16)), m - 1)
+        a, b = c[i], c[(i + 1) % m]
+        d = b - c[i - 1]
         tip = 0.5 * (a + b)
         self.arrow.setPos(float(tip.real), float(tip.imag))
         self.arrow.point(d.real, d.imag)
@@ -268,6 +353,19 @@ class ShapeGraphics:
         if n == 0:
             return
         pixels = self._pixels() if (n > LARGE_N or self.active) else None
+        if self.compound:
+            # each contour closed on itself, none joined to the next; the selected one
+            # drawn again, thicker, for the active shape
+            closed, connect = closed_contours(z, self.offsets)
+            self.curve.setData(closed.real, closed.imag, connect=connect)
+            lo, hi = self.contour_range()
+            sel = np.append(z[lo:hi], z[lo])
+            self.contour_curve.setData(sel.real, sel.imag)
+            self.contour_curve.setVisible(self.active and self._visible)
+            self._draw_handles(pixels)
+            self._draw_selection(pixels)
+            return
+        self.contour_curve.setVisible(False)
         closed = np.empty(n + 1, dtype=complex)
         closed[:n] = z
         closed[n] = z[0]
@@ -276,7 +374,7 @@ class ShapeGraphics:
             keep = visible_polyline(np.append(px, px[:1]), np.append(py, py[:1]), rect, cell)
             if keep.size < closed.size:
                 closed = closed[keep]
-        self.curve.setData(closed.real, closed.imag)
+        self.curve.setData(closed.real, closed.imag, connect="all")
         self._draw_handles(pixels)
         self._draw_selection(pixels)
 
@@ -286,11 +384,14 @@ class ShapeGraphics:
             return
         if pixels is False:
             pixels = self._pixels()
-        z = self.z
+        lo, hi = self.contour_range()  # handles on the selected contour only
+        z = self.z[lo:hi] if (lo, hi) != (0, self.z.size) else self.z
         if pixels is None:
             idx = None if z.size > MAX_HANDLES else np.arange(z.size)
         else:
             px, py, rect, _cell = pixels
+            if z.size != self.z.size:
+                px, py = px[lo:hi], py[lo:hi]
             idx = handle_layout(px, py, rect, MIN_HANDLE_SPACING_PX, MAX_HANDLES, HANDLE_SIZE)
         if idx is None:  # they would overlap: none drawn (the data is left as it was)
             self.handles.set_shown(False)

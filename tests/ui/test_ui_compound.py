@@ -1,0 +1,152 @@
+"""The curve editor on compound keys (issue 12 §3, 13 §2): every contour drawn and filled
+with its hole empty, a contour selected by click or Tab with the vertex tools acting on
+it, edits that would merge contours refused, the neighbouring keys ghosted."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QPoint, QPointF, Qt
+from PySide6.QtGui import QImage
+from PySide6.QtTest import QTest
+
+from fdstudio import core
+from fdstudio.model.key_commands import AddKeyCommand
+from fdstudio.model.keyframes import Key
+from fdstudio.ui.curve import CurveEditor
+
+Left = Qt.MouseButton.LeftButton
+
+
+def ring(n_out: int = 24, n_in: int = 16) -> core.Shape:
+    t = np.linspace(0, 2 * np.pi, n_out, endpoint=False)
+    u = np.linspace(0, 2 * np.pi, n_in, endpoint=False)
+    return core.Shape([np.exp(1j * t), 0.45 * np.exp(-1j * u)], [False, True])
+
+
+@pytest.fixture
+def ring_doc(document):
+    document.apply_key(0, Key.from_shape(ring()))
+    document.undo_stack.clear()
+    assert document.key(0).compound and len(document.key(0).holes) == 2
+    return document
+
+
+@pytest.fixture
+def editor(qtbot, ring_doc, pg_fast_drags):
+    ed = CurveEditor(ring_doc)
+    qtbot.addWidget(ed)
+    ed.resize(600, 600)
+    ed.show()
+    qtbot.waitExposed(ed)
+    ed.fit()
+    QTest.qWait(20)
+    return ed
+
+
+def vp(editor, z: complex) -> QPoint:
+    scene = editor.view_box.mapViewToScene(QPointF(z.real, z.imag))
+    return editor.plot_widget.mapFromScene(scene)
+
+
+def grab(editor) -> QImage:
+    return editor.plot_widget.viewport().grab().toImage()
+
+
+def test_contours_drawn_apart_and_filled_with_the_hole_empty(editor, ring_doc):
+    g = editor.shapes["start"]
+    assert g.compound and g.offsets == ring_doc.key(0).offsets
+    x, _ = g.curve.getData()
+    assert len(x) == ring_doc.n() + 2  # each contour closed on itself, none joined
+    assert g.fill.isVisible()
+    path = g.fill.path()
+    assert path.fillRule() == Qt.FillRule.WindingFill
+    assert path.contains(QPointF(0.7, 0.0))  # between the outline and the hole
+    assert not path.contains(QPointF(0.0, 0.0))  # inside the hole
+    assert not path.contains(QPointF(1.5, 0.0))
+    # on screen: the ring is tinted, its hole is background
+    img = grab(editor)
+    bg = img.pixelColor(vp(editor, 0j))
+    ringc = img.pixelColor(vp(editor, 0.72 + 0j))
+    far = img.pixelColor(vp(editor, 1.05 + 1.05j))
+    assert bg == far
+    assert ringc != bg
+
+
+def test_click_and_tab_select_a_contour_the_tools_act_on(qtbot, editor, ring_doc):
+    n_out = ring_doc.key(0).offsets[1]
+    assert editor.contour == 0 and editor.contour_range() == (0, n_out)
+    editor.select_all()
+    assert editor.selection.tolist() == list(range(n_out))
+    # a click on a vertex of the hole selects the hole and that vertex
+    hole_v = complex(ring_doc.shape()[n_out + 3])
+    QTest.mouseClick(editor.plot_widget.viewport(), Left, Qt.KeyboardModifier.NoModifier,
+                     vp(editor, hole_v))
+    assert editor.contour == 1
+    assert editor.selection.tolist() == [n_out + 3]
+    # handles only on the selected contour
+    hx = editor.shapes["start"].handles.data["x"]
+    assert len(hx) == ring_doc.n() - n_out
+    # Tab walks back to the outer contour (Shift+Tab), then on
+    editor.plot_widget.setFocus()
+    QTest.keyClick(editor.plot_widget, Qt.Key.Key_Backtab)
+    assert editor.contour == 0
+    QTest.keyClick(editor.plot_widget, Qt.Key.Key_Tab)
+    assert editor.contour == 1
+    # the selection never leaves the contour
+    editor.set_selection([0, 1, n_out, n_out + 1])
+    assert editor.selection.tolist() == [n_out, n_out + 1]
+
+
+def test_dragging_a_hole_vertex_moves_only_it_and_keeps_the_layout(editor, ring_doc):
+    key0 = ring_doc.key(0)
+    n_out = key0.offsets[1]
+    i = n_out + 5
+    z0 = np.array(ring_doc.shape())
+    a = complex(z0[i])
+    b = a + 0.1 + 0.05j
+    view = editor.plot_widget.viewport()
+    QTest.mousePress(view, Left, Qt.KeyboardModifier.NoModifier, vp(editor, a))
+    for s in range(1, 7):
+        QTest.mouseMove(view, vp(editor, a + (b - a) * s / 6))
+    QTest.mouseRelease(view, Left, Qt.KeyboardModifier.NoModifier, vp(editor, b))
+    z1 = np.array(ring_doc.shape())
+    moved = np.nonzero(np.abs(z1 - z0) > 1e-12)[0]
+    assert moved.tolist() == [i]
+    assert abs(z1[i] - b) < 2 * max(editor.view_box.viewPixelSize())
+    assert ring_doc.key(0).offsets == key0.offsets and ring_doc.key(0).holes == key0.holes
+    assert ring_doc.undo_stack.count() == 1
+    ring_doc.undo_stack.undo()
+    assert ring_doc.key(0).same(key0)
+
+
+def test_edits_that_would_merge_contours_are_refused(editor, ring_doc):
+    said = []
+    editor.status_message.connect(said.append)
+    before = ring_doc.key(0)
+    editor.set_selection([2])
+    assert not editor.delete_selected()
+    editor.reverse_direction()
+    assert not editor.resample(40)
+    assert not editor.set_start_vertex(3)
+    assert ring_doc.key(0).same(before) and ring_doc.undo_stack.count() == 0
+    assert len([s for s in said if s.startswith("Not done") and "several contours" in s]) == 4
+
+
+def test_neighbour_keys_are_ghosted(qtbot, document):
+    document.undo_stack.push(AddKeyCommand(document, ring()))  # key 3: the ring
+    document.undo_stack.push(AddKeyCommand(document, core.preset("circle")))  # key 4
+    ed = CurveEditor(document)
+    qtbot.addWidget(ed)
+    ed.show()
+    document.set_current_key(1)  # pair 1: keys 2 → 3; key 1 before, key 4 after
+    assert ed.neighbours.keys == (0, 3)
+    x, _ = ed.neighbours.curve.getData()
+    assert len(x) == document.key(0).points.size + document.key(3).points.size + 2
+    # the end of pair 1 is the compound ring: drawn with its two contours
+    g = ed.shapes["end"]
+    assert g.compound and g.fill.isVisible() is ed.ghost_shown()
+    document.set_current_key(0)
+    assert ed.neighbours.keys == (2,)
+    document.set_view(ghost=False)
+    assert not ed.neighbours.curve.isVisible()
