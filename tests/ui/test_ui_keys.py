@@ -154,3 +154,18 @@ def test_play_runs_over_every_segment(pane, three_keys):
         seen.add(three_keys.current_segment)
     assert three_keys.frame == 40 and not pane.player.is_playing()
     assert seen == {0, 1}
+
+
+def test_plots_run_over_the_animation_and_mark_the_keys(qtbot, pane, three_keys):
+    store = pane.store
+    assert store.wait()
+    pane.plots._on_data()
+    x, _ = pane.plots.area.getData()
+    assert x is not None and len(x) == 41  # frames 0 … 40, both segments
+    assert pane.plots.key_frames_marked() == [20.0]
+    lx, ly = pane.plots.law.getData()
+    assert lx[0] == 0 and lx[-1] == 40
+    three_keys.undo_stack.push(AddKeyCommand(three_keys, at_frame=10))
+    assert store.wait()
+    pane.plots._on_data()
+    assert pane.plots.key_frames_marked() == [10.0, 20.0]

@@ -133,7 +133,7 @@ class Scrubber(QSlider):
         self.setTickPosition(QSlider.TickPosition.TicksBelow)
         self.setPageStep(1)
         self.setSingleStep(1)
-        self.setMinimumHeight(30 + KEY_MARKER_PX // 2)
+        self.setMinimumHeight(30)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setToolTip("Scrub the frames (←/→ step, Space play/pause); red ticks mark "
                         "frames that cross themselves")
@@ -179,11 +179,26 @@ class Scrubber(QSlider):
         return QPoint(self.flag_x(self._keys[i]), self._marker_y())
 
     def _marker_y(self) -> int:
-        return self.height() - KEY_MARKER_PX // 2 - 1
+        # on the groove itself: the scrubber sits in the tab bar's row, which clips
+        # anything drawn below the groove
+        opt = QStyleOptionSlider()
+        self.initStyleOption(opt)
+        groove = self.style().subControlRect(QStyle.ComplexControl.CC_Slider, opt,
+                                             QStyle.SubControl.SC_SliderGroove, self)
+        return groove.center().y()
+
+    def _on_handle(self, pos: QPointF | QPoint) -> bool:
+        opt = QStyleOptionSlider()
+        self.initStyleOption(opt)
+        hit = self.style().hitTestComplexControl(QStyle.ComplexControl.CC_Slider, opt,
+                                                 QPoint(round(pos.x()), round(pos.y())), self)
+        return hit == QStyle.SubControl.SC_SliderHandle
 
     def key_near(self, pos: QPointF | QPoint) -> int:
-        """The key whose marker is under ``pos`` (the nearest one), or -1."""
-        if not self.shows_keys() or pos.y() < self.height() - KEY_MARKER_PX - 4:
+        """The key whose marker is under ``pos`` (the nearest one), or -1. The slider's
+        handle comes first: a press on it scrubs, even over a key."""
+        if (not self.shows_keys() or abs(pos.y() - self._marker_y()) > KEY_MARKER_PX
+                or self._on_handle(pos)):
             return -1
         xs = [self.flag_x(q) for q in self._keys]
         i = min(range(len(xs)), key=lambda j: abs(xs[j] - pos.x()))

@@ -7,6 +7,9 @@
 - self-crossings per frame, red where a frame crosses itself.
 
 A vertical line marks the current frame in each; moving it is all a frame change costs.
+In an animation of more keys the plots run over the whole animation, the key frames
+marked by thin lines in the key colour and the dashed law drawn segment by segment (each
+segment's own s(q), from 0 to 1 between its keys).
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ from ..theme import (
     CROSSING_COLOR,
     CURRENT_COLOR,
     END_COLOR,
+    KEY_COLOR,
     START_COLOR,
     plot_colors,
     style_plot,
@@ -95,6 +99,7 @@ class TimelinePlots(QWidget):
                                                 style=Qt.PenStyle.DashLine))
             p.addItem(line, ignoreBounds=True)
             self.lines.append(line)
+        self.key_lines: list[list[pg.InfiniteLine]] = [[] for _ in range(4)]
         self.store.frames_ready.connect(self._on_data)
         self.store.quality_ready.connect(self._on_data)
         document.frame_changed.connect(self._on_frame_changed)
@@ -115,16 +120,51 @@ class TimelinePlots(QWidget):
             p.getAxis(ax).setStyle(tickFont=QFont("", 7))
         return p
 
+    def _law(self) -> tuple[np.ndarray, np.ndarray]:
+        """(x, s) of the dashed law: each segment's s(q) between its keys."""
+        doc = self.document
+        frames = doc.key_frames()
+        xs, ys = [], []
+        for i in range(doc.segment_count()):
+            s = doc.segment(i).settings
+            x = np.arange(s.frames + 1, dtype=float)
+            try:
+                law = core.progress(s.frames, s.law, s.ratio, s.law_points)
+            except ValueError:
+                law = x / max(s.frames, 1)
+            xs.append(x + frames[i])
+            ys.append(np.asarray(law, dtype=float))
+            if i + 1 < doc.segment_count():  # a break between segments
+                xs.append(np.array([np.nan]))
+                ys.append(np.array([np.nan]))
+        return np.concatenate(xs), np.concatenate(ys)
+
+    def key_frames_marked(self) -> list[float]:
+        """The frames marked as keys in the plots (tests)."""
+        return [line.value() for line in self.key_lines[0]]
+
+    def _mark_keys(self) -> None:
+        doc = self.document
+        inner = list(doc.key_frames()[1:-1]) if doc.key_count() > 2 or doc.loop else []
+        pen = pg.mkPen(KEY_COLOR, width=1)
+        for p, lines in zip((self.progress, self.step, self.shape, self.crossings),
+                            self.key_lines, strict=True):
+            while len(lines) > len(inner):
+                p.removeItem(lines.pop())
+            while len(lines) < len(inner):
+                line = pg.InfiniteLine(angle=90, movable=False, pen=pen)
+                line.setZValue(-5)
+                p.addItem(line, ignoreBounds=True)
+                lines.append(line)
+            for line, f in zip(lines, inner, strict=True):
+                line.setValue(f)
+
     def _on_data(self) -> None:
-        s = self.document.settings
-        qmax = s.frames
+        qmax = self.document.total_frames()  # the whole animation (Q for two keys)
         q = self.store.quality()
         x = np.arange(qmax + 1, dtype=float)
-        try:
-            law = core.progress(qmax, s.law, s.ratio, s.law_points)
-        except ValueError:
-            law = x / max(qmax, 1)
-        self.law.setData(x, law)
+        self.law.setData(*self._law(), connect="finite")
+        self._mark_keys()
         if q is None or q.area.size != qmax + 1:
             for item in (self.from_start, self.to_end, self.area, self.perimeter):
                 item.setData([], [])
