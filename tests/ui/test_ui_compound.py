@@ -150,3 +150,53 @@ def test_neighbour_keys_are_ghosted(qtbot, document):
     assert ed.neighbours.keys == (2,)
     document.set_view(ghost=False)
     assert not ed.neighbours.curve.isVisible()
+
+
+def test_contact_sheet_and_onion_draw_every_contour(qtbot, ring_doc):
+    from fdstudio.model.frames import frame_store
+    from fdstudio.ui.overlays.onion import OnionSkinOverlay
+    from fdstudio.ui.timeline.contact_sheet import ContactSheet
+
+    # ring → ring: every frame a ring with its hole
+    ring_doc.apply_key(1, Key.from_shape(ring()))
+    store = frame_store(ring_doc)
+    assert store.wait()
+    offsets, holes = ring_doc.sequence_layout()
+    assert len(holes) == 2 and list(holes) == [False, True]
+    sheet = ContactSheet(ring_doc)
+    qtbot.addWidget(sheet)
+    sheet.resize(600, 400)
+    sheet.show()
+    sheet.canvas.invalidate()
+    img = sheet.canvas.thumbnail(0)
+    w, h = img.width(), img.height()
+    # frame 0 fills the cell's view: its centre is the hole, a point at 0.72 the ring
+    centre = img.pixelColor(w // 2, h // 2)
+    view = sheet.canvas._view
+    scale = (w - 10) / max(view.x1 - view.x0, view.y1 - view.y0)
+    on_ring = img.pixelColor(round(w / 2 + 0.72 * scale), h // 2)
+    assert centre.alpha() == 0  # the hole: nothing drawn
+    assert on_ring.alpha() > 0
+
+    ed = CurveEditor(ring_doc)
+    qtbot.addWidget(ed)
+    onion = OnionSkinOverlay(ring_doc, ed.plot_item)
+    ring_doc.set_view(onion=1)
+    ring_doc.set_frame(3)
+    assert onion.offsets() == tuple(int(o) for o in offsets)
+    x, _ = onion.current.getData()
+    assert len(x) == int(offsets[-1]) + 2  # two contours, each closed on itself
+
+
+def test_contact_sheet_marks_key_frames(qtbot, document):
+    document.apply_settings(document.settings.replace(frames=10))
+    document.undo_stack.push(AddKeyCommand(document, core.preset("circle"), frames=10))
+    from fdstudio.model.frames import frame_store
+    from fdstudio.ui.timeline.contact_sheet import ContactSheet
+
+    assert frame_store(document).wait()
+    sheet = ContactSheet(document)
+    qtbot.addWidget(sheet)
+    sheet.canvas.invalidate()
+    assert sheet.canvas.key_frames == {0, 10, 20}
+    assert sheet.canvas.label(10) == "◆ 10" and sheet.canvas.label(11) == "11"

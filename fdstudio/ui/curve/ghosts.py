@@ -14,8 +14,8 @@ import pyqtgraph as pg
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QColor, QPen
 
+from ..items.contours import closed_contours
 from ..theme import KEY_GHOST_ALPHA, foreground_color
-from .items import closed_contours
 
 __all__ = ["NeighbourKeys", "neighbour_keys"]
 

@@ -19,10 +19,11 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QPointF, Qt
-from PySide6.QtGui import QBrush, QColor, QPainterPath, QPen, QPolygonF, QTransform
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QBrush, QColor, QPen, QTransform
 from PySide6.QtWidgets import QGraphicsPathItem
 
+from ..items.contours import closed_contours, compound_path
 from ..items.scatter import FEW_SPOTS as _FEW
 from ..items.scatter import LeanScatter
 from ..items.screen import (
@@ -110,34 +111,6 @@ class DirectionArrow(pg.ArrowItem):
         self.opts["angle"] = arrow_angle(dx, dy)
         self.path = path
         self.setPath(path)
-
-
-def closed_contours(z: np.ndarray, offsets) -> tuple[np.ndarray, np.ndarray]:
-    """Every contour of ``z`` closed (its first vertex again at its end), one after the
-    other, and pyqtgraph's ``connect`` array that joins each contour's vertices but not
-    one contour to the next."""
-    o = [int(v) for v in offsets]
-    parts, connect = [], []
-    for a, b in zip(o[:-1], o[1:], strict=True):
-        c = z[a:b]
-        parts.append(np.append(c, c[:1]))
-        link = np.ones(b - a + 1, dtype=bool)
-        link[-1] = False
-        connect.append(link)
-    return np.concatenate(parts), np.concatenate(connect)
-
-
-def compound_path(z: np.ndarray, offsets) -> QPainterPath:
-    """One :class:`QPainterPath` of every contour, filled by the non-zero winding rule
-    (outers counter-clockwise, holes clockwise: the holes stay empty)."""
-    path = QPainterPath()
-    path.setFillRule(Qt.FillRule.WindingFill)
-    o = [int(v) for v in offsets]
-    for a, b in zip(o[:-1], o[1:], strict=True):
-        c = z[a:b]
-        path.addPolygon(QPolygonF([QPointF(float(v.real), float(v.imag)) for v in c]))
-        path.closeSubpath()
-    return path
 
 
 def _cosmetic(color, width: float = 1.0, style=Qt.PenStyle.SolidLine) -> QPen:

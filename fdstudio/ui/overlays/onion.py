@@ -14,6 +14,9 @@ once when none came in the last :data:`THROTTLE_MS`, else once when that time is
 the view and thinned on screen like the editor's own outline
 (:func:`fdstudio.ui.items.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
 repaint over 65 536 segments, a few milliseconds over the few thousand that show.
+
+Frames of several contours (compound keys, MATH.md §14) are drawn contour by contour,
+none joined to the next, ghosts thinned contour by contour.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ import pyqtgraph as pg
 from PySide6.QtCore import QObject, QTimer
 
 from fdstudio.model.frames import frame_store
+from fdstudio.ui.items.contours import closed_contours, is_compound, thinned
 from fdstudio.ui.items.screen import to_pixels, visible_polyline
 from fdstudio.ui.theme import LARGE_N, frame_color
 
@@ -70,6 +74,8 @@ class OnionSkinOverlay(QObject):
         self.current = self._curve(_Z + 1)
         self.ghosts: list[pg.PlotCurveItem] = []
         self._current_z: np.ndarray | None = None  # the frame the current curve shows
+        self._layout_for: np.ndarray | None = None  # the frames the layout was read for
+        self._offsets: tuple[int, ...] | None = None
         self._last_data_redraw = -np.inf
         self._data_timer = QTimer(self)
         self._data_timer.setSingleShot(True)
@@ -134,9 +140,26 @@ class OnionSkinOverlay(QObject):
         if z is not None and z.size > LARGE_N and self.current.isVisible():
             self._set_current(z, self.current.opts["pen"])
 
+    def offsets(self, frames: np.ndarray | None = None) -> tuple[int, ...] | None:
+        """Where each contour of the frames starts (None: one contour)."""
+        frames = self.store.frames() if frames is None else frames
+        if frames is None:
+            return None
+        if self._layout_for is not frames:
+            offsets, _holes = self.document.sequence_layout()
+            o = tuple(int(v) for v in offsets)
+            self._offsets = o if is_compound(o) and o[-1] == frames.shape[1] else None
+            self._layout_for = frames
+        return self._offsets
+
     def _set_current(self, frame: np.ndarray, pen) -> None:
         """The current frame, clipped and thinned to what the view shows when large."""
         self._current_z = frame
+        offsets = self.offsets()
+        if offsets is not None:
+            z, connect = closed_contours(frame, offsets)
+            self.current.setData(z.real, z.imag, pen=pen, connect=connect)
+            return
         z = _closed(frame)
         if frame.size > LARGE_N:
             vb = self.plot_item.getViewBox()
@@ -147,7 +170,7 @@ class OnionSkinOverlay(QObject):
                 keep = visible_polyline(px, py, (0.0, 0.0, w, h), _CURRENT_CELL_PX)
                 if keep.size < z.size:
                     z = z[keep]
-        self.current.setData(z.real, z.imag, pen=pen)
+        self.current.setData(z.real, z.imag, pen=pen, connect="all")
 
     def _hide_all(self) -> None:
         for item in [self.current, *self.ghosts]:
@@ -174,9 +197,15 @@ class OnionSkinOverlay(QObject):
                     item.setVisible(False)
                 continue
             fade = 1.0 - abs(d) / (n + 1)
-            z = _closed(frames[j], GHOST_POINTS)
-            item.setData(z.real, z.imag, pen=pg.mkPen(frame_color(j / span, int(40 + 150 * fade)),
-                                                      width=1))
+            pen = pg.mkPen(frame_color(j / span, int(40 + 150 * fade)), width=1)
+            layout = self.offsets(frames)
+            if layout is not None:
+                zt, o = thinned(np.asarray(frames[j]), layout, GHOST_POINTS)
+                z, connect = closed_contours(zt, o)
+                item.setData(z.real, z.imag, pen=pen, connect=connect)
+            else:
+                z = _closed(frames[j], GHOST_POINTS)
+                item.setData(z.real, z.imag, pen=pen, connect="all")
             item.setVisible(True)
         self._set_current(np.asarray(frames[q]),
                           pg.mkPen(frame_color(q / span), width=CURRENT_WIDTH))

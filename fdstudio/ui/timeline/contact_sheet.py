@@ -3,19 +3,30 @@
 Thumbnails are drawn by the exporter's renderer (:mod:`fdstudio.io.frame_render`) in one fixed
 view (the bounding box of every frame, so sizes compare as in the paper), cached, and
 painted only where the widget is exposed: a frame change repaints two cells.
+
+Frames of several contours are drawn as one path filled by the non-zero rule, so holes
+stay empty; in an animation of more keys, the key frames' numbers are in the key colour
+with a diamond ("◆ 24").
 """
 
 from __future__ import annotations
 
 import numpy as np
 from PySide6.QtCore import QPoint, QRect, QRectF, QSize, Qt, QTimer
-from PySide6.QtGui import QPainter, QPalette, QPen
+from PySide6.QtGui import QBrush, QColor, QPainter, QPainterPath, QPalette, QPen
 from PySide6.QtWidgets import QScrollArea, QSizePolicy, QWidget
 
-from fdstudio.io.frame_render import FrameRenderer, Style, colour_hex, fit_view
+from fdstudio.io.frame_render import (
+    FrameRenderer,
+    Style,
+    colour_hex,
+    fit_view,
+    polygon_from_points,
+)
 from fdstudio.model.frames import frame_store
 
-from ..theme import CROSSING_COLOR, frame_color
+from ..items.contours import is_compound, thinned
+from ..theme import CROSSING_COLOR, KEY_COLOR, frame_color
 
 __all__ = ["ContactSheet"]
 
@@ -38,6 +49,8 @@ class _SheetCanvas(QWidget):
         self.cell = 92
         self._cache: dict[int, object] = {}
         self._view = None
+        self._offsets: tuple[int, ...] | None = None
+        self.key_frames: set[int] = set()
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Minimum)
         self.setToolTip("Every frame, like the paper's figures; click one to show it "
                         "(red number: the frame crosses itself)")
@@ -87,6 +100,16 @@ class _SheetCanvas(QWidget):
     # -- data ---------------------------------------------------------------------
     def invalidate(self) -> None:
         self._cache.clear()
+        self._offsets = None
+        z = self.store.frames()
+        if z is not None:
+            offsets, _holes = self.document.sequence_layout()
+            o = tuple(int(v) for v in offsets)
+            if is_compound(o) and o[-1] == z.shape[1]:
+                self._offsets = o
+        doc = self.document
+        self.key_frames = (set(doc.key_frames()) if doc.key_count() > 2 or doc.loop
+                           else set())
         b = self.store.bounds()
         self._view = None if b is None else fit_view(np.array([complex(b[0], b[1]),
                                                                complex(b[2], b[3])]))
@@ -102,10 +125,35 @@ class _SheetCanvas(QWidget):
                           stroke=colour_hex(col.getRgb()),
                           fill=colour_hex(col.getRgb()) + "32", background=None)
             zq = np.asarray(z[q])
-            if zq.size > THUMB_POINTS:
-                zq = zq[:: -(-zq.size // THUMB_POINTS)]
-            img = FrameRenderer(style, self._view).render(zq)
+            if self._offsets is not None:
+                img = self._compound(style, col, *thinned(zq, self._offsets, THUMB_POINTS))
+            else:
+                if zq.size > THUMB_POINTS:
+                    zq = zq[:: -(-zq.size // THUMB_POINTS)]
+                img = FrameRenderer(style, self._view).render(zq)
             self._cache[q] = img
+        return img
+
+    def _compound(self, style: Style, col: QColor, z: np.ndarray, offsets) -> object:
+        """A thumbnail of every contour, one path: the holes stay empty."""
+        renderer = FrameRenderer(style, self._view)
+        mapping = renderer.mapping(z)
+        img = renderer.new_image()
+        path = QPainterPath()
+        path.setFillRule(Qt.FillRule.WindingFill)
+        for a, b in zip(offsets[:-1], offsets[1:], strict=True):
+            path.addPolygon(polygon_from_points(mapping.points(z[a:b])))
+            path.closeSubpath()
+        fill = QColor(col)
+        fill.setAlpha(0x32)
+        p = QPainter(img)
+        try:
+            p.setRenderHint(QPainter.RenderHint.Antialiasing)
+            p.setPen(QPen(col, style.stroke_width))
+            p.setBrush(QBrush(fill))
+            p.drawPath(path)
+        finally:
+            p.end()
         return img
 
     # -- painting and clicks ------------------------------------------------------
@@ -150,10 +198,11 @@ class _SheetCanvas(QWidget):
                     p.fillRect(rect.adjusted(4, 4, -4, -_LABEL - 4),
                                pal.color(QPalette.ColorRole.AlternateBase))
                 crosses = crossings is not None and q < crossings.size and crossings[q] > 0
-                p.setPen(CROSSING_COLOR if crosses else text)
+                key = q in self.key_frames
+                p.setPen(CROSSING_COLOR if crosses else KEY_COLOR if key else text)
                 label = QRectF(rect.left(), rect.top() + self.cell, rect.width(), _LABEL)
                 p.drawText(label, int(Qt.AlignmentFlag.AlignCenter),
-                           f"{q}  ×{int(crossings[q])}" if crosses else str(q))
+                           self.label(q, int(crossings[q]) if crosses else 0))
                 if q == current:
                     p.setPen(QPen(pal.color(QPalette.ColorRole.Highlight), 2.5))
                     p.setBrush(Qt.BrushStyle.NoBrush)
@@ -161,6 +210,11 @@ class _SheetCanvas(QWidget):
         p.end()
         if deferred:
             QTimer.singleShot(0, self.update)
+
+    def label(self, q: int, crossings: int = 0) -> str:
+        """The number under thumbnail q ("◆ 24" for a key, "7  ×2" if it crosses)."""
+        text = f"◆ {q}" if q in self.key_frames else str(q)
+        return f"{text}  ×{crossings}" if crossings else text
 
     def mousePressEvent(self, event) -> None:
         q = self.cell_at(event.position().toPoint())
