@@ -263,6 +263,13 @@ SHEET: tuple[Option, ...] = (
     Option("columns", "int", 1, 1000, None, "columns of the grid (default: near-square)"),
     Option("labels", "bool", default=True, help="frame numbers under the thumbnails"),
 )
+#: digits after the point of an SVG sequence's pixel coordinates (2: a hundredth of a pixel,
+#: as 0.1 wrote; the animated SVG and Lottie default to 1, a tenth)
+PRECISION = Option("precision", "int", 0, 6, 2,
+                   "decimals of pixel coordinates (1 is exact to a tenth of a pixel)")
+#: digits after the point of vertex data (default: every digit, so the file is exact)
+DATA_PRECISION = Option("precision", "int", 0, 17, None,
+                        "decimals of coordinates and descriptors (default: exact)")
 PNG_LEVEL = Option("compress_level", "int", 0, 9, 1,
                    "zlib level 0-9: 1 is fast and small for drawings, 9 smallest")
 
@@ -282,7 +289,7 @@ _ROWS: tuple[Format, ...] = (
            "fdstudio.io.image_sequence:write_png", (*STYLE, *RANGE, PNG_LEVEL),
            help="OUT_0000.png … one file a frame"),
     Format("svg", "SVG sequence", (".svg",), "sequence",
-           "fdstudio.io.image_sequence:write_svg", (*STYLE, *RANGE),
+           "fdstudio.io.image_sequence:write_svg", (*STYLE, *RANGE, PRECISION),
            help="OUT_0000.svg … one file a frame"),
     Format("gif", "animated GIF", (".gif",), "file", "fdstudio.io.animation:write_gif",
            (*STYLE, *RANGE, FPS, LOOP), verify="fdstudio.io.animation:verify_gif"),
@@ -315,7 +322,8 @@ _ROWS: tuple[Format, ...] = (
     Format("csv", "vertex data, CSV", (".csv",), "data", "fdstudio.io.vertex_data:write_csv",
            RANGE, help="a table frame,vertex,x,y"),
     Format("json", "vertex data, JSON", (".json",), "data",
-           "fdstudio.io.vertex_data:write_json", RANGE, help="k, frames, descriptors"),
+           "fdstudio.io.vertex_data:write_json", (*RANGE, DATA_PRECISION),
+           help="k, frames, descriptors"),
     Format("pair-npz", "matched pair, NumPy .npz", (".pair.npz",), "data",
            "fdstudio.io.vertex_data:write_npz", (), pair=True,
            help="the two shapes as matched (frame 0 start, 1 end)"),

@@ -498,14 +498,16 @@ def svg_open(width: float, height: float, background: RGBA | None) -> list[str]:
     return lines
 
 
-def svg_frame(z: np.ndarray, renderer: FrameRenderer, title: str = "") -> str:
-    """One frame as a standalone SVG document, the same geometry as :meth:`render`."""
+def svg_frame(z: np.ndarray, renderer: FrameRenderer, title: str = "",
+              decimals: int = 2) -> str:
+    """One frame as a standalone SVG document, the same geometry as :meth:`render`;
+    pixel coordinates with ``decimals`` digits after the point."""
     st = renderer.style
     lines = svg_open(st.width, st.height, st.rgba("background"))
     if title:
         lines.append(f"<title>{title}</title>")
     pts = renderer.mapping(z).points(z)
-    lines.append(f'<path d="{svg_path_data(pts)}" {svg_style_attrs(st)}/>')
+    lines.append(f'<path d="{svg_path_data(pts, decimals)}" {svg_style_attrs(st)}/>')
     lines.append("</svg>")
     return "\n".join(lines) + "\n"
 

@@ -79,8 +79,10 @@ def _write_png(path: Path, img, alpha: bool, level: int) -> None:
 def write_svg(job) -> None:
     """One standalone SVG document a frame, the same geometry as the PNG frames."""
     renderer = job.renderer()
+    decimals = job.options.extra.get("precision")
+    decimals = 2 if decimals is None else int(decimals)
     for q, path in zip(job.indices, job.paths, strict=True):
-        text = render.svg_frame(job.frames[q], renderer, f"frame {q}")
+        text = render.svg_frame(job.frames[q], renderer, f"frame {q}", decimals)
         with open(path, "w", encoding="utf-8") as fh:
             fh.write(text)
         job.tick(1)

@@ -254,11 +254,14 @@ def write_frames_json(
     frames: np.ndarray,
     descriptors: np.ndarray | None = None,
     options: Mapping[str, Any] | None = None,
+    precision: int | None = None,
 ) -> None:
     """Write ``{"k", "frames", "descriptors", "options", …}`` as JSON, atomically.
 
     Frames are ``[[x, y], …]`` per frame; descriptors ``[[re, im], …]`` per frame, in
-    FFT order, so ``descriptors[q][j]`` is c(k[j]) of frame q.
+    FFT order, so ``descriptors[q][j]`` is c(k[j]) of frame q. ``precision`` None writes
+    every digit (the shortest text that reads back exactly); an int rounds to that many
+    digits after the point, for compact files.
     """
     from . import progress
 
@@ -269,7 +272,10 @@ def write_frames_json(
     offsets, holes = _layout_meta(options, n)
 
     def pairs(row: np.ndarray) -> str:
-        return json.dumps(np.stack((row.real, row.imag), axis=1).tolist())
+        xy = np.stack((row.real, row.imag), axis=1)
+        if precision is not None:
+            xy = np.round(xy, precision) + 0.0  # + 0.0: no "-0.0"
+        return json.dumps(xy.tolist())
 
     def write(fh: BinaryIO) -> None:
         head = {
@@ -326,5 +332,5 @@ def write_csv(job) -> None:
 
 def write_json(job) -> None:
     """The ``json`` (and ``pair-json``) row: :func:`write_frames_json` of the job's frames."""
-    write_frames_json(job.paths[0], *_job_data(job))
+    write_frames_json(job.paths[0], *_job_data(job), precision=job.options.extra.get("precision"))
     job.tick(len(job.indices))

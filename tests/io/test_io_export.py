@@ -625,3 +625,36 @@ def test_grouped_layout_puts_each_hole_after_its_outer():
     row = np.concatenate((a, ha, b, hb))
     assert grouped_layout(np.stack((row, row)), [0, 16, 32, 48, 64],
                           [False, True, False, True]) is None  # already grouped
+
+
+def test_json_precision_rounds_and_default_is_exact(tmp_path):
+    """Vertex data is exact by default; ``precision`` makes it compact (issue 14 §1)."""
+    import json
+
+    from fdstudio.io.export import ExportOptions, export_frames
+
+    z = core.interpolate(*core.match_pair(core.preset("star:5"), core.preset("heart")), 6,
+                         "hfs")
+    exact, short = tmp_path / "e.json", tmp_path / "s.json"
+    export_frames(z, exact, options=ExportOptions())
+    export_frames(z, short, options=ExportOptions(extra={"precision": 3}))
+    back = np.array(json.loads(exact.read_text())["frames"])
+    assert np.array_equal(back[..., 0] + 1j * back[..., 1], z)
+    rounded = np.array(json.loads(short.read_text())["frames"])
+    assert np.abs(rounded[..., 0] + 1j * rounded[..., 1] - z).max() <= 0.5e-3 * np.sqrt(2)
+    assert np.array_equal(rounded, np.round(rounded, 3))
+    assert short.stat().st_size < exact.stat().st_size / 2
+
+
+@pytest.mark.parametrize("precision", [0, 1, 3])
+def test_svg_sequence_precision(tmp_path, precision):
+    import re
+
+    from fdstudio.io.export import ExportOptions, export_frames
+
+    z = core.interpolate(*core.match_pair(core.preset("star:5"), core.preset("heart")), 2,
+                         "linear")
+    export_frames(z, tmp_path / "f.svg", options=ExportOptions(extra={"precision": precision}))
+    d = re.search(r'<path d="([^"]*)"', (tmp_path / "f_0001.svg").read_text()).group(1)
+    decimals = [len(t.split(".")[1]) for t in re.findall(r"-?\d+\.\d+", d)]
+    assert decimals and max(decimals) <= precision if precision else not decimals
