@@ -265,11 +265,9 @@ def _formats_epilog(pair: bool = False) -> str:
         if f.options:
             rows.append(_wrap("-O " + ", ".join(o.name for o in f.options), 21))
         options.update({o.name: o for o in f.options})
-    from fdstudio.io.export import LAYOUT_FORMATS
-
-    layout = " ".join(FORMATS[k].suffix for k in FORMATS if k in LAYOUT_FORMATS)
-    rows.append(_wrap(f"compound shapes (several contours, holes) are written as {layout}; "
-                      "the other formats draw one outline a frame and refuse them", 2))
+    rows.append(_wrap("compound shapes (several contours, holes) are written by every "
+                      "format, the holes left empty (the matched-pair files hold two single "
+                      "outlines)", 2))
     rows.append("options (-O KEY=VALUE):")
     for o in options.values():
         rows.append(f"  {o.name:<15} {o.help}")

@@ -112,6 +112,13 @@ class ExportOptions:
         if self.columns is not None and (not isinstance(self.columns, int) or self.columns < 1):
             raise ExportError("a contact sheet needs at least one column")
 
+    def offsets(self) -> list[int] | None:
+        """A compound shape's layout (``offsets`` in ``extra`` or ``meta``), or None."""
+        for where in (self.extra, self.meta or {}):
+            if where.get("offsets") is not None:
+                return [int(x) for x in where["offsets"]]
+        return None
+
 
 @dataclass
 class Job:
@@ -151,22 +158,19 @@ class Job:
         from .qt_offscreen import ensure_gui_app
 
         ensure_gui_app()
-        return FrameRenderer(style or self.options.style, self.view())
+        return FrameRenderer(style or self.options.style, self.view(), self.options.offsets())
 
 
-#: Formats whose writers draw (or store) a compound layout — ``offsets`` and ``holes`` in
-#: ``ExportOptions.meta`` (or ``extra``): the vertex data, and the animated SVG, Lottie and
-#: sprite-sheet writers (:func:`fdstudio.io.anim_common.prepare_job`). The others draw
-#: each frame as one outline, which would join a compound shape's contours into one.
-LAYOUT_FORMATS = frozenset({"npz", "csv", "json", "anim-svg", "lottie", "sprites"})
+#: Formats that draw (or store) a compound layout — ``offsets`` and ``holes`` in
+#: ``ExportOptions.meta`` (or ``extra``): every format but the matched-pair files, whose
+#: two frames are single outlines. The image formats draw the contours as the subpaths
+#: of one path (:class:`~fdstudio.io.frame_render.FrameRenderer`), so holes stay empty.
+LAYOUT_FORMATS = frozenset(k for k, f in FORMATS.items() if not f.pair)
 
 
 def _contours(options: ExportOptions) -> int:
-    for where in (options.extra, options.meta or {}):
-        offsets = where.get("offsets")
-        if offsets is not None:
-            return max(1, len(offsets) - 1)
-    return 1
+    offsets = options.offsets()
+    return 1 if offsets is None else max(1, len(offsets) - 1)
 
 
 def check_layout(fmt: str | Format, contours: int) -> None:

@@ -36,6 +36,7 @@ from PySide6.QtGui import (
     QImage,
     QImageWriter,
     QPainter,
+    QPainterPath,
     QPen,
     QPolygonF,
 )
@@ -65,6 +66,8 @@ __all__ = [
     "write_png",
     "png_quality",
     "svg_path_data",
+    "svg_shape_data",
+    "contour_bounds",
     "svg_frame",
     "ensure_fonts",
 ]
@@ -382,11 +385,15 @@ class FrameRenderer:
     style : the drawing options.
     view : the data box every frame is fitted into (:func:`fit_view` of all frames
         for a fixed view); None fits each frame on its own.
+    offsets : a compound shape's layout (C + 1 ints: contour j is ``z[offsets[j]:
+        offsets[j + 1]]``); the contours are drawn as the subpaths of one path, filled by
+        the style's rule, so holes (clockwise) stay empty. None: one outline.
     """
 
-    def __init__(self, style: Style, view: View | None = None) -> None:
+    def __init__(self, style: Style, view: View | None = None, offsets=None) -> None:
         self.style = style
         self.view = view
+        self.offsets = contour_bounds(offsets)
         self._stroke = style.rgba("stroke")
         self._fill = style.rgba("fill")
         self._background = style.rgba("background")
@@ -432,10 +439,19 @@ class FrameRenderer:
 
     def draw(self, painter: QPainter, z: np.ndarray, mapping: Mapping) -> None:
         """Draw one frame with ``painter`` (already set up) at ``mapping``."""
-        poly = polygon_from_points(thin_points(mapping.points(z)), self._poly)
         painter.setPen(self._pen)
         painter.setBrush(self._brush)
-        painter.drawPolygon(poly, self._rule)
+        if self.offsets is None:
+            poly = polygon_from_points(thin_points(mapping.points(z)), self._poly)
+            painter.drawPolygon(poly, self._rule)
+            return
+        pts = mapping.points(z)
+        path = QPainterPath()
+        path.setFillRule(self._rule)
+        for a, b in self.offsets:
+            path.addPolygon(polygon_from_points(thin_points(pts[a:b])))
+            path.closeSubpath()
+        painter.drawPath(path)
 
     def render(self, z: np.ndarray) -> QImage:
         """One frame as a QImage of the style's size."""
@@ -498,6 +514,22 @@ def svg_open(width: float, height: float, background: RGBA | None) -> list[str]:
     return lines
 
 
+def contour_bounds(offsets) -> list[tuple[int, int]] | None:
+    """``[(start, stop), …]`` of each contour of a layout; None for one outline."""
+    if offsets is None or len(offsets) <= 2:
+        return None
+    o = [int(x) for x in offsets]
+    return list(zip(o[:-1], o[1:], strict=True))
+
+
+def svg_shape_data(pts: np.ndarray, bounds: list[tuple[int, int]] | None,
+                   decimals: int = 2) -> str:
+    """Path data of a frame's pixel points: one subpath per contour of ``bounds``."""
+    if bounds is None:
+        return svg_path_data(pts, decimals)
+    return " ".join(svg_path_data(pts[a:b], decimals) for a, b in bounds)
+
+
 def svg_frame(z: np.ndarray, renderer: FrameRenderer, title: str = "",
               decimals: int = 2) -> str:
     """One frame as a standalone SVG document, the same geometry as :meth:`render`;
@@ -507,7 +539,8 @@ def svg_frame(z: np.ndarray, renderer: FrameRenderer, title: str = "",
     if title:
         lines.append(f"<title>{title}</title>")
     pts = renderer.mapping(z).points(z)
-    lines.append(f'<path d="{svg_path_data(pts, decimals)}" {svg_style_attrs(st)}/>')
+    d = svg_shape_data(pts, renderer.offsets, decimals)
+    lines.append(f'<path d="{d}" {svg_style_attrs(st)}/>')
     lines.append("</svg>")
     return "\n".join(lines) + "\n"
 

@@ -109,7 +109,7 @@ def _sheet(indices: Sequence[int], options, view: View | None
     cell_style = Style(width=side, height=side, margin=min(st.margin, cell * 0.08),
                        stroke_width=st.stroke_width, stroke=st.stroke, fill=st.fill,
                        background=None, fill_rule=st.fill_rule, antialias=st.antialias)
-    return layout, FrameRenderer(cell_style, view)
+    return layout, FrameRenderer(cell_style, view, options.offsets())
 
 
 def check(indices: Sequence[int], options) -> None:
@@ -158,7 +158,8 @@ def write_svg(job) -> None:
     for q, (x, y, w, h) in zip(indices, layout.cells, strict=False):
         z = frames[q]
         m = renderer.mapping(z, left=x, top=y, width=w, height=h - layout.label_h)
-        lines.append(f'<g id="frame-{q}"><path d="{render.svg_path_data(m.points(z))}" {attrs}/>')
+        d = render.svg_shape_data(m.points(z), renderer.offsets)
+        lines.append(f'<g id="frame-{q}"><path d="{d}" {attrs}/>')
         if layout.label_h:
             lines.append(f'<text x="{x + w / 2:g}" y="{y + h - layout.label_h * 0.25:g}" '
                          f'font-family="sans-serif" font-size="{font}" text-anchor="middle" '

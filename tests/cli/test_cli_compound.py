@@ -168,11 +168,17 @@ def test_compound_animated_svg_has_its_hole(tmp_path, capsys, ring_file):
     assert d.count("M") == 2
 
 
-def test_compound_refused_for_one_outline_formats(tmp_path, capsys, ring_file):
-    refuse(capsys, ["export", "--start", ring_file, "--end", "circle", "--mode", "linear",
-                    "-Q", 3, "-o", tmp_path / "r.gif"],
-           "draws one outline a frame, and this shape has 2 contours")
-    assert not (tmp_path / "r.gif").exists()
+def test_compound_drawn_with_its_hole_in_image_formats(tmp_path, capsys, ring_file):
+    from PIL import Image
+
+    code, _, err = run(capsys, "export", "--start", ring_file, "--end", ring_file, "--mode",
+                       "linear", "-Q", 1, "-O", "size=96", "-O", "fill=#ff0000",
+                       "-O", "stroke=none", "-o", tmp_path / "r.png")
+    assert code == 0, err
+    img = np.asarray(Image.open(tmp_path / "r_0000.png").convert("RGB"))
+    red = (img[..., 0] > 200) & (img[..., 1] < 80)
+    ys, xs = np.nonzero(red)
+    assert red.any() and not red[int(ys.mean()), int(xs.mean())]  # the hole stays empty
 
 
 # -- pins -------------------------------------------------------------------------------
@@ -323,7 +329,7 @@ def test_help_names_the_new_options(capsys):
     text = capsys.readouterr().out
     for needle in ("--key SHAPE", "--loop", "--pin X0,Y0:X1,Y1", "--vary-nu",
                    "Q1,Q2,… one per segment", "total budget", "--pin=-1,0:0,1",
-                   "compound shapes (several contours, holes) are written as .anim.svg"):
+                   "compound shapes (several contours, holes) are written by every format"):
         assert needle in " ".join(text.split()) or needle in text, needle
     assert run_cli(["render", "--help"]) == 0
     text = capsys.readouterr().out

@@ -103,11 +103,10 @@ def test_render_keys_project(tmp_path, capsys, keys_project):
         np.testing.assert_array_equal(got[kf[i]], chain.chain.key_points(i))
     np.testing.assert_array_equal(got[20], got[0])
     assert f"in {len(holes)} contours" in stdout and "(3 keys)" in stdout
-    # drawn with its holes by the animated writers; refused by one-outline formats
+    # drawn with its holes by the animated writers and the image formats alike
     assert run(capsys, "render", keys_project, "-o", tmp_path / "k.anim.svg")[0] == 0
-    refuse(capsys, ["render", keys_project, "-o", tmp_path / "k.gif"],
-           "draws one outline a frame")
-    assert not (tmp_path / "k.gif").exists()
+    assert run(capsys, "render", keys_project, "-o", tmp_path / "k.gif")[0] == 0
+    assert (tmp_path / "k.gif").read_bytes()[:6] == b"GIF89a"
 
 
 def test_info_project(capsys, keys_project):

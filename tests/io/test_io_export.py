@@ -586,29 +586,71 @@ def test_png_encode_refuses_other_arrays(bad):
         render.png_encode(bad)
 
 
-def test_compound_layout_refused_where_drawn_as_one_outline(tmp_path):
-    """A compound layout goes to the formats that hold it; the others refuse it."""
-    from fdstudio.io.export import LAYOUT_FORMATS, ExportError, ExportOptions, check_layout
-    from fdstudio.io.export import export_frames as write
-
+def _ring_frames():
     t = np.linspace(0, 2 * np.pi, 24, endpoint=False)
-    row = np.concatenate((np.exp(1j * t), 0.5 * np.exp(-1j * t)))
-    frames = np.stack((row, 1.5 * row))
-    meta = {"offsets": [0, 24, 48], "holes": [False, True]}
+    row = np.concatenate((np.exp(1j * t), 0.5 * np.exp(-1j * t)))  # outer CCW, hole CW
+    return np.stack((row, 1.5 * row)), {"offsets": [0, 24, 48], "holes": [False, True]}
+
+
+def test_compound_layout_in_every_format(tmp_path):
+    """A compound layout is held by every format but the matched-pair files."""
+    from fdstudio.io.export import LAYOUT_FORMATS, ExportError, check_layout
+    from fdstudio.io.export import export_frames as write
+    from fdstudio.io.formats import FORMATS
+
+    frames, meta = _ring_frames()
+    assert LAYOUT_FORMATS == {k for k, f in FORMATS.items() if not f.pair}
     with pytest.raises(ExportError, match="draws one outline a frame, and this shape has 2"):
-        write(frames, tmp_path / "r.gif", options=ExportOptions(meta=meta))
-    assert not (tmp_path / "r.gif").exists()
-    check_layout("gif", 1)  # one contour: every format
-    assert {"npz", "anim-svg", "lottie", "sprites"} <= LAYOUT_FORMATS
-    write(frames, tmp_path / "r.npz", options=ExportOptions(meta=meta))
+        check_layout("pair-npz", 2)
+    check_layout("gif", 2)
+    write(frames, tmp_path / "r.npz", options=ex.ExportOptions(meta=meta))
     with np.load(tmp_path / "r.npz") as z:
         np.testing.assert_array_equal(z["offsets"], [0, 24, 48])
         np.testing.assert_array_equal(z["holes"], [False, True])
         np.testing.assert_allclose(z["descriptors"][:, 24:], np.fft.fft(frames[:, 24:]) / 24,
                                    atol=1e-15)
-    write(frames, tmp_path / "r.anim.svg", options=ExportOptions(meta=meta))
+    write(frames, tmp_path / "r.anim.svg", options=ex.ExportOptions(meta=meta))
     d = (tmp_path / "r.anim.svg").read_text().split('<path d="', 1)[1].split('"', 1)[0]
     assert d.count("M") == 2  # the hole is a subpath of its outer's path
+
+
+@pytest.mark.parametrize("name", ["r.png", "r.gif", "r.sheet.png"])
+def test_compound_frames_are_drawn_with_their_holes(tmp_path, name):
+    """The ring's hole stays background; the ring itself is filled (pixels)."""
+    frames, meta = _ring_frames()
+    style = Style(width=120, height=120, margin=10, fill="#ff0000", stroke=None,
+                  background="#ffffff")
+    opts = ex.ExportOptions(style=style, meta=meta, fixed_view=True)
+    ex.export_frames(frames, tmp_path / name, options=opts)
+    if name == "r.png":
+        img = np.asarray(Image.open(tmp_path / "r_0001.png").convert("RGB"))
+    elif name == "r.gif":
+        gif = Image.open(tmp_path / name)
+        gif.seek(1)
+        img = np.asarray(gif.convert("RGB"))
+    else:
+        img = np.asarray(Image.open(tmp_path / name).convert("RGB"))
+        # the second cell of the sheet: find the red pixels' box right of the first one
+        red = (img[..., 0] > 200) & (img[..., 1] < 80)
+        cols = np.flatnonzero(red.any(axis=0))
+        split = cols[np.argmax(np.diff(cols))] + 1
+        img = img[:, split:]
+    red = (img[..., 0] > 200) & (img[..., 1] < 80)
+    ys, xs = np.nonzero(red)
+    cy, cx = int(round(ys.mean())), int(round(xs.mean()))
+    r_out = (xs.max() - xs.min()) / 2
+    assert not red[cy, cx]  # the centre is inside the hole: background
+    assert red[cy, int(round(cx + 0.75 * r_out))]  # between hole and outer: filled
+    white = img.min(axis=2) > 240
+    assert white[cy, cx]
+
+
+def test_compound_svg_frame_has_a_subpath_per_contour(tmp_path):
+    frames, meta = _ring_frames()
+    ex.export_frames(frames, tmp_path / "r.svg", options=ex.ExportOptions(meta=meta))
+    text = (tmp_path / "r_0000.svg").read_text()
+    d = text.split('<path d="', 1)[1].split('"', 1)[0]
+    assert d.count("M") == 2 and 'fill-rule="nonzero"' in text
 
 
 def test_grouped_layout_puts_each_hole_after_its_outer():
