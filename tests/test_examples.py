@@ -107,12 +107,14 @@ def test_fig_examples_are_what_the_script_makes(qapp):
     assert set(made) | set(made_keys) == {p.name for p in FILES}
     for name, state in made_keys.items():
         saved = load_project(EXAMPLES / name)
-        assert len(saved["keys"]) == len(state["keys"]) >= 3
+        # the animations have three keys or more; the compound examples are two-key morphs
+        assert len(saved["keys"]) == len(state["keys"]) >= (2 if "compound" in name else 3)
         assert [s["settings"] for s in saved["segments"]] == [
             s["settings"] for s in state["segments"]]
         for a, b in zip(saved["keys"], state["keys"], strict=True):
             assert a["frame"] == b["frame"]
-            assert a["contours"][0].size == b["contours"][0].size
+            assert [c.size for c in a["contours"]] == [c.size for c in b["contours"]]
+            assert tuple(a["holes"]) == tuple(b["holes"])
     for name, state in made.items():
         saved = load_project(EXAMPLES / name)
         if name.startswith("fig"):  # pure maths: bit for bit
@@ -133,3 +135,17 @@ def test_examples_menu(qapp):
     assert actions[0].text().startswith("Fig. 1(a)")
     actions[-1].trigger()
     assert opened == [str(example_paths()[-1])]
+
+
+def test_compound_examples_keep_their_contours_and_holes():
+    """The compound examples are what their names say (MATH.md §14)."""
+    holes = {name: [sum(k["holes"]) for k in load_project(EXAMPLES / name)["keys"]]
+             for name in ("compound-B-to-8.fdstudio", "compound-ring-to-disc.fdstudio",
+                          "compound-two-blobs-to-one.fdstudio")}
+    assert holes["compound-B-to-8.fdstudio"] == [2, 2]
+    assert holes["compound-ring-to-disc.fdstudio"] == [1, 0]
+    blobs = load_project(EXAMPLES / "compound-two-blobs-to-one.fdstudio")["keys"]
+    assert [len(k["contours"]) for k in blobs] == [2, 1]
+    hi = load_project(EXAMPLES / "compound-Hi-to-Oh.fdstudio")["keys"]
+    assert len(hi[0]["contours"]) == 3 and sum(hi[0]["holes"]) == 0  # H, i's stem and dot
+    assert sum(hi[1]["holes"]) >= 1  # O's counter (and h's, if the font closes it)

@@ -27,9 +27,15 @@ TITLES = {
     "fig4-hfs": "Fig. 4: HFS on the shapes of Fig. 3",
     "letters-C-to-S": "Letters: C into S (font glyphs)",
     "fish-to-cat": "Fish icon (SVG) into a cat silhouette (PNG)",
+    "cycle-circle-star-heart": "Keys: circle → star → heart → circle (a loop, three modes)",
+    "letters-S-U-N": "Keys: the letters S → U → N",
+    "compound-B-to-8": "Compound: B into 8 (two holes each)",
+    "compound-ring-to-disc": "Compound: a ring into a disc (the hole vanishes)",
+    "compound-Hi-to-Oh": "Compound: Hi into Oh (contours appear and pair)",
+    "compound-two-blobs-to-one": "Compound: two blobs into one",
 }
 
-_SEPARATE_AFTER = ("fig1e", "fig4-hfs")
+_SEPARATE_AFTER = ("fig1e", "fig4-hfs", "fish-to-cat", "letters-S-U-N")
 
 
 def examples_folder() -> Path:

@@ -9,6 +9,15 @@ Run from the repository root::
 - ``letters-S-U-N.fdstudio``: the letters S, U and N (DejaVu Sans glyphs through the
   studio's glyph importer), casting then HFS.
 
+Compound shapes (several contours, holes; MATH.md §14), two keys each:
+
+- ``compound-B-to-8.fdstudio``: the letters B and 8, each an outer with two holes.
+- ``compound-ring-to-disc.fdstudio``: a ring icon into a filled disc — the hole has no
+  partner and shrinks to a point.
+- ``compound-Hi-to-Oh.fdstudio``: the strings "Hi" and "Oh": contours appear, vanish and
+  pair across the two words (the i's dot, the O's and h's holes).
+- ``compound-two-blobs-to-one.fdstudio``: two blobs merge into one (one shrinks away).
+
 Each is saved with :func:`fdstudio.io.project.save_project` as a version-2 project, so
 each file is an ordinary project (``make_examples.py`` writes the two-shape ones).
 """
@@ -30,13 +39,20 @@ from fdstudio.io.project import save_project  # noqa: E402
 N = 128
 
 
+def _key(shape, frame: int) -> dict:
+    """A key of a state: a single outline (an array) or a compound ``core.Shape``."""
+    if isinstance(shape, np.ndarray):
+        return {"contours": [np.asarray(shape, complex)], "holes": (False,), "frame": frame}
+    return {"contours": [np.asarray(z, complex) for z in shape.contours],
+            "holes": tuple(bool(h) for h in shape.holes), "frame": frame}
+
+
 def _state(keys, segments, loop=False) -> dict:
     frames = [0]
     for s in segments[: len(keys) - 1]:
         frames.append(frames[-1] + s.frames)
     return {
-        "keys": [{"contours": [np.asarray(z, complex)], "holes": (False,), "frame": f}
-                 for z, f in zip(keys, frames, strict=True)],
+        "keys": [_key(z, f) for z, f in zip(keys, frames, strict=True)],
         "segments": [{"settings": s, "pairs": [], "pins": []} for s in segments],
         "loop": loop, "current_key": 0, "active": "start", "frame": 0, "selected_k": 2,
         "view": {"loop": True},
@@ -60,7 +76,34 @@ def examples() -> dict[str, dict]:
         MorphSettings(mode="cast", frames=24, law="ease", nu=6),
         MorphSettings(mode="hfs", frames=24, law="ease"),
     ])
+    out.update(compound_examples())
     return out
+
+
+def compound_examples() -> dict[str, dict]:
+    """File name → project state, for the compound-shape examples."""
+    from fdstudio.core import Shape
+    from fdstudio.io.shapes import load_compound
+
+    def glyphs(text: str):
+        return load_compound(f"glyph:{text}", total_points=4 * N)
+
+    t = np.linspace(0, 2 * np.pi, N, endpoint=False)
+    circle = np.exp(1j * t)
+    ring = Shape([circle, 0.55 * circle[::-1]])
+    disc = Shape([1.1 * circle])
+    blobs = Shape([0.45 * circle - 0.6, 0.3 * circle + 0.65 + 0.2j])
+    one = Shape([np.exp(1j * t) * (1 + 0.15 * np.cos(2 * t)) * 0.9])
+    return {
+        "compound-B-to-8.fdstudio": _state([glyphs("B"), glyphs("8")], [
+            MorphSettings(mode="hfs", frames=20, law="ease")]),
+        "compound-ring-to-disc.fdstudio": _state([ring, disc], [
+            MorphSettings(mode="linear", frames=16, law="ease")]),
+        "compound-Hi-to-Oh.fdstudio": _state([glyphs("Hi"), glyphs("Oh")], [
+            MorphSettings(mode="cast", frames=24, law="ease", nu=6)]),
+        "compound-two-blobs-to-one.fdstudio": _state([blobs, one], [
+            MorphSettings(mode="hfs", frames=20, law="ease")]),
+    }
 
 
 def main() -> None:
