@@ -227,7 +227,8 @@ def test_sigkill_during_export_never_leaves_half_a_file(tmp_path, name):
         run = [c.replace(str(tmp_path / name), str(folder / name)) for c in cmd]
         proc = subprocess.Popen(run, env=env, stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL)
-        time.sleep(float(rng.uniform(0.3 * full, full)))
+        # inside the run even when the machine is busy (one timed run is a noisy yardstick)
+        time.sleep(float(rng.uniform(0.2 * full, 0.7 * full)))
         proc.kill()
         proc.wait(timeout=30)
         kills += proc.returncode == -signal.SIGKILL
