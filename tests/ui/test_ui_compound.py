@@ -200,3 +200,49 @@ def test_contact_sheet_marks_key_frames(qtbot, document):
     sheet.canvas.invalidate()
     assert sheet.canvas.key_frames == {0, 10, 20}
     assert sheet.canvas.label(10) == "◆ 10" and sheet.canvas.label(11) == "11"
+
+
+def test_spectrum_shows_and_edits_the_picked_contour(qtbot, ring_doc):
+    from fdstudio.ui.spectrum import SpectrumEditor
+
+    sp = SpectrumEditor(ring_doc)
+    qtbot.addWidget(sp)
+    sp.resize(700, 600)
+    sp.show()
+    qtbot.waitExposed(sp)
+    box = sp.contour_box
+    assert box.isVisible() and box.count() == 2
+    assert "hole" in box.itemText(1) and "outer" in box.itemText(0)
+    key = ring_doc.key(0)
+    outer, hole = key.contours()
+    np.testing.assert_array_equal(sp.spectrum(), core.descriptors(outer))
+    # pick the hole in the header: its c(k) is shown, at its own N
+    box.setCurrentIndex(1)
+    box.activated.emit(1)
+    assert sp.contour == 1 and sp.spectrum_n() == hole.size
+    np.testing.assert_array_equal(sp.spectrum(), core.descriptors(hole))
+    # ↑ on k = 2 nudges the hole's c(2) only: the outer contour does not move
+    ring_doc.set_selected_k(2)
+    sp.plots.setFocus()
+    QTest.keyClick(sp.plots, Qt.Key.Key_Up)
+    after = ring_doc.key(0)
+    assert after.offsets == key.offsets and after.holes == key.holes
+    np.testing.assert_array_equal(after.contours()[0], outer)
+    c_new = core.descriptors(after.contours()[1])
+    c_old = core.descriptors(hole)
+    assert abs(c_new[2]) > abs(c_old[2])
+    others = np.delete(np.arange(hole.size), 2)
+    np.testing.assert_allclose(c_new[others], c_old[others], atol=1e-12)
+    assert ring_doc.undo_stack.count() == 1
+    ring_doc.undo_stack.undo()
+    assert ring_doc.key(0).same(key)
+
+
+def test_spectrum_has_no_picker_for_one_contour(qtbot, document):
+    from fdstudio.ui.spectrum import SpectrumEditor
+
+    sp = SpectrumEditor(document)
+    qtbot.addWidget(sp)
+    sp.show()
+    assert not sp.contour_box.isVisible()
+    np.testing.assert_array_equal(sp.spectrum(), document.descriptors())

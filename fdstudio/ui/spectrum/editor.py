@@ -7,6 +7,11 @@ command at release (architecture.md). It redraws only from the Document's signal
 never talks to another pane; its display choices live in ``document.view`` (a
 :class:`~fdstudio.model.view_state.ViewState`), its filter preview in
 ``document.filter_preview`` (transient, not saved).
+
+On a compound key (issue 12 §3) a contour picker in the header chooses the contour whose
+c(k) is shown and edited (each contour has its own spectrum, at its own N); edits
+resynthesise that contour only. The other shape's ghost is its contour at the same place
+(its last when it has fewer).
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from fdstudio import core
 from fdstudio.core.teaching import (
     extrema_sentence,
     format_k,
@@ -105,6 +111,8 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self._applied: dict[str, object] = {}
         self._n = 0
         self._hover_k: int | None = None
+        self.contour = 0  # the contour of a compound key whose c(k) is shown
+        self._spectra: dict[tuple, np.ndarray] = {}
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setWhatsThis(PUSH_PULL_HELP)
 
@@ -137,10 +145,18 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.c0_label = QLabel()
         self.c0_label.setToolTip("c(0): the position of the shape (its centroid).")
         self.c0_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.contour_box = QComboBox()
+        self.contour_box.setToolTip("The contour whose c(k) is shown and edited (a shape of "
+                                    "several contours: each has its own spectrum)")
+        self.contour_box.setWhatsThis("Contour: a shape of several contours (a letter with "
+                                      "holes, a logo) has one spectrum per contour; choose "
+                                      "the one shown and edited here. Its N is its own "
+                                      "vertex count.")
+        self.contour_box.setVisible(False)
         top = QHBoxLayout()
         top.setContentsMargins(2, 2, 2, 0)
-        for w in (QLabel("range"), self.range_box, self.log_box, QLabel("θ in"), self.unit_box,
-                  self.ghost_box, self.c0_box):
+        for w in (self.contour_box, QLabel("range"), self.range_box, self.log_box,
+                  QLabel("θ in"), self.unit_box, self.ghost_box, self.c0_box):
             top.addWidget(w)
         top.addStretch(1)
         top.addWidget(self.c0_label)
@@ -160,6 +176,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.inspector = CoefficientInspector()
         self.filters = FilterPanel()
         self.epicycles = EpicycleView(document)
+        self.epicycles.source = self  # draws the selected contour
         coeff = QWidget()
         row = QHBoxLayout(coeff)
         row.setContentsMargins(0, 0, 0, 0)
@@ -195,6 +212,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         # -- wiring: widgets → intents
         self.range_box.currentIndexChanged.connect(
             lambda *_: document.set_view(spectrum_range=self.range_box.currentData()))
+        self.contour_box.activated.connect(lambda i: self.set_contour(i))
         self.log_box.toggled.connect(lambda on: document.set_view(spectrum_log=on))
         self.unit_box.currentIndexChanged.connect(
             lambda *_: document.set_view(spectrum_degrees=bool(self.unit_box.currentData())))
@@ -241,9 +259,98 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         return self._actions[name]
 
     def selected_k(self) -> int:
-        """The document's selected k, clamped to the active shape's frequencies."""
-        lo, hi = frequency_bounds(self.document.n())
+        """The document's selected k, clamped to the shown spectrum's frequencies."""
+        lo, hi = frequency_bounds(self.spectrum_n())
         return int(min(max(self.document.selected_k, lo), hi))
+
+    # == contours of a compound key ========================================================
+    def _shape_key(self, which: str | None = None):
+        return self.document.key(self.document.key_index(which))
+
+    def compound(self, which: str | None = None) -> bool:
+        """Whether ``which`` (default the active shape) has several contours."""
+        return bool(self._shape_key(which).compound)
+
+    def contour_range(self, which: str | None = None) -> tuple[int, int]:
+        """(first, last + 1) vertex of the shown contour of ``which`` (its last contour
+        when it has fewer)."""
+        key = self._shape_key(which)
+        j = min(self.contour, len(key.holes) - 1)
+        return int(key.offsets[j]), int(key.offsets[j + 1])
+
+    def spectrum(self, which: str | None = None) -> np.ndarray:
+        """c = fft(z)/N of the shown contour of ``which`` (the whole shape when simple)."""
+        if not self.compound(which):
+            return self.document.descriptors(which)
+        key = self._shape_key(which)
+        lo, hi = self.contour_range(which)
+        tag = (key.digest, lo, hi)
+        c = self._spectra.get(tag)
+        if c is None:
+            if len(self._spectra) > 8:
+                self._spectra.clear()
+            c = core.descriptors(key.points[lo:hi])
+            c.setflags(write=False)
+            self._spectra[tag] = c
+        return c
+
+    def spectrum_n(self) -> int:
+        """Vertices of the shown contour (the shape's N when simple)."""
+        lo, hi = self.contour_range()
+        return hi - lo
+
+    def contour_points(self) -> np.ndarray:
+        """The shown contour's vertices."""
+        lo, hi = self.contour_range()
+        return np.asarray(self.document.shape())[lo:hi]
+
+    def reference_spectrum(self) -> np.ndarray:
+        """What "restore" goes back to: the shown contour as it was loaded (when the key
+        still has that many vertices), else the shape's reference."""
+        ref = self.document.reference_descriptors()
+        if not self.compound():
+            return ref
+        z0 = core.synthesize(np.asarray(ref))
+        lo, hi = self.contour_range()
+        if z0.size != self.document.n():
+            return core.descriptors(self.contour_points())
+        return core.descriptors(z0[lo:hi])
+
+    def spliced(self, contour: np.ndarray) -> np.ndarray:
+        """The active shape with the shown contour replaced by ``contour`` (as many
+        vertices): what an edit of one contour's spectrum writes."""
+        if not self.compound():
+            return np.asarray(contour)
+        z = np.array(self.document.shape(), dtype=complex)
+        lo, hi = self.contour_range()
+        z[lo:hi] = contour
+        return z
+
+    def set_contour(self, j: int) -> None:
+        """Show (and edit) contour j of the active shape."""
+        key = self._shape_key()
+        j = int(min(max(j, 0), len(key.holes) - 1))
+        if j != self.contour:
+            self.contour = j
+            self._refresh_all()
+        self._sync_contour_box()
+
+    def _sync_contour_box(self) -> None:
+        key = self._shape_key()
+        box = self.contour_box
+        box.blockSignals(True)
+        box.clear()
+        if key.compound:
+            if self.contour >= len(key.holes):
+                self.contour = 0
+            for j, hole in enumerate(key.holes):
+                n = key.offsets[j + 1] - key.offsets[j]
+                box.addItem(f"contour {j + 1} ({'hole' if hole else 'outer'}, N {n})", j)
+            box.setCurrentIndex(self.contour)
+        else:
+            self.contour = 0
+        box.setVisible(key.compound)
+        box.blockSignals(False)
 
     def _view_value(self, key: str):
         return getattr(self.document.view, key)
@@ -251,6 +358,9 @@ class SpectrumEditor(CoefficientEdits, QWidget):
     # == document → view ================================================================
     def _on_shape_changed(self, which: str) -> None:
         if which == self.document.active:
+            shown = len(self._shape_key().holes) if self.compound() else 0
+            if self.contour_box.count() != shown:
+                self._sync_contour_box()  # the key's contours changed
             self._update_spectrum()
         else:
             if self._view_value("spectrum_ghost"):
@@ -317,7 +427,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
             self._update_selection()
 
     def _apply_range(self) -> None:
-        kmin, kmax = frequency_bounds(self.document.n())
+        kmin, kmax = frequency_bounds(self.spectrum_n())
         lo, hi = kmin - 0.5, kmax + 0.5
         r = str(self._view_value("spectrum_range"))
         if r != "all":
@@ -327,6 +437,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.plots.set_auto_y(True)
 
     def _refresh_all(self) -> None:
+        self._sync_contour_box()
         self.plots.set_shape_color(self.document.active)
         self.complex_view.set_other_color(other(self.document.active))
         self._update_spectrum()
@@ -334,8 +445,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.status_message.emit(self._sentence(self.selected_k()))
 
     def _update_spectrum(self) -> None:
-        doc = self.document
-        c = doc.descriptors()
+        c = self.spectrum()
         n = c.size
         kmin, kmax = frequency_bounds(n)
         if n != self._n:
@@ -352,7 +462,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         if not self._view_value("spectrum_ghost"):
             self.plots.set_ghost(None)
             return
-        self.plots.set_ghost(self.document.descriptors(other(self.document.active)))
+        self.plots.set_ghost(self.spectrum(other(self.document.active)))
 
     def _update_selection(self) -> None:
         k = self.selected_k()
@@ -373,11 +483,11 @@ class SpectrumEditor(CoefficientEdits, QWidget):
 
     def _sentence(self, k: int) -> str:
         v = self._value(k)
-        c = self.document.descriptors()
+        c = self.spectrum()
         if k in (0, 1) or abs(k) >= c.size:
             said = frequency_sentence(k)
         else:  # where c(k) pushes the circle out and where it pulls it in (MATH.md §2)
-            said = extrema_sentence(self.document.n(), complex(c[1]), complex(c[k]), k)
+            said = extrema_sentence(c.size, complex(c[1]), complex(c[k]), k)
         if abs(v) < 1e-12 * max(self.plots.top(), abs(v)):
             return f"{said}  c({format_k(k)}) = 0 (drag its tip up to add it)"
         deg = bool(self._view_value("spectrum_degrees"))
@@ -390,7 +500,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         for vb in (self.plots.amp_vb, self.plots.phase_vb):
             if vb.sceneBoundingRect().contains(pos):
                 x = vb.mapSceneToView(pos).x()
-                lo, hi = frequency_bounds(self.document.n())
+                lo, hi = frequency_bounds(self.spectrum_n())
                 return int(min(max(round(x), lo), hi))
         return None
 
@@ -418,7 +528,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self._restore_auto_y = self.plots.freeze_y(True)
         self.complex_view.freeze(True)
         doc.set_selected_k(k)
-        self._drag.start(doc.active, k)
+        self._drag.start(doc.active, k, self.contour_range() if self.compound() else None)
         v = self._drag.start_value
         self._start_theta = self._phase_of(v)
         self._start_y = float(self.plots.amp_to_y(abs(v)))
@@ -504,7 +614,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
     # == filters preview, tabs, visibility ==================================================
     def _on_tab_changed(self, *args) -> None:
         if self.current_tab() == "filters":
-            self.filters.set_spectrum(self.document.descriptors())
+            self.filters.set_spectrum(self.spectrum())
         self._sync_filter_preview()
 
     def _sync_filter_preview(self) -> None:

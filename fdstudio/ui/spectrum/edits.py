@@ -3,7 +3,9 @@
 A mixin of :class:`~fdstudio.ui.spectrum.editor.SpectrumEditor` (it reads the pane's
 ``document``, ``selected_k()`` and ``_view_value()``): keyboard nudges (a stream on one k
 merges into one undo step), the inspector's exact fields, zero / restore / copy, and the
-filters (low-pass, keep the n largest).
+filters (low-pass, keep the n largest). On a compound key they act on the selected
+contour's spectrum (``spectrum()``) and write the key back with that contour resynthesised
+and every other contour as it was (``spliced()``).
 """
 
 from __future__ import annotations
@@ -26,17 +28,17 @@ class CoefficientEdits:
     """Edits of the selected c(k) and whole-spectrum filters (mixed into the pane)."""
 
     def _value(self, k: int | None = None) -> complex:
-        return complex(self.document.descriptors()[self.selected_k() if k is None else k])
+        return complex(self.spectrum()[self.selected_k() if k is None else k])
 
     def _phase_of(self, v: complex) -> float:
         """θ of ``v``, or 0 when |v| is rounding noise (its phase would be random): growing
         a coefficient from nothing starts it at θ = 0."""
-        c = self.document.descriptors()
+        c = self.spectrum()
         top = float(np.abs(c[1:]).max()) if c.size > 1 else 0.0
         return float(np.angle(v)) if abs(v) > 1e-12 * top else 0.0
 
     def _reference_value(self, k: int) -> complex:
-        ref = self.document.reference_descriptors()
+        ref = self.reference_spectrum()
         lo, hi = frequency_bounds(ref.size)
         return complex(ref[k]) if lo <= k <= hi else 0j
 
@@ -48,7 +50,7 @@ class CoefficientEdits:
         pair's, whose resampling and start-vertex alignment would change it unseen); it is
         exactly what the ghost shows.
         """
-        c = self.document.descriptors(other(self.document.active))
+        c = self.spectrum(other(self.document.active))
         lo, hi = frequency_bounds(c.size)
         return complex(c[k]) if lo <= k <= hi else None
 
@@ -58,12 +60,20 @@ class CoefficientEdits:
         k = self.selected_k() if k is None else k
         if complex(value) == self._value(k):
             return
+        if self.compound():
+            # one contour's c(k): that contour resynthesised, the others kept exactly
+            c = np.array(self.spectrum(), dtype=complex)
+            c[k] = complex(value)
+            key = f"coeff:{self.contour}:{k}" if merge else ""
+            doc.undo_stack.push(SetShapeCommand(doc, doc.active, self.spliced(
+                core.synthesize(c)), text, merge_key=key))
+            return
         doc.undo_stack.push(SetCoefficientCommand(doc, doc.active, k, value, text=text,
                                                   merge=merge))
 
     def nudge_amplitude(self, steps: float = 1.0) -> None:
         """Up/Down: |c(k)| ± NUDGE_AMPLITUDE·max|c| (θ kept); a stream is one undo step."""
-        c = self.document.descriptors()
+        c = self.spectrum()
         k = self.selected_k()
         v = complex(c[k])
         step = NUDGE_AMPLITUDE * float(np.abs(c[1:]).max() if c.size > 1 else 0.0)
@@ -114,12 +124,12 @@ class CoefficientEdits:
     def apply_lowpass(self, nu: int) -> None:
         """The cast replication as one command: ``synthesize(lowpass(c, ν))`` (§3.3)."""
         doc = self.document
-        new = core.synthesize(core.lowpass(doc.descriptors(), int(nu)))
+        new = self.spliced(core.synthesize(core.lowpass(self.spectrum(), int(nu))))
         doc.undo_stack.push(SetShapeCommand(doc, doc.active, new, f"Low-pass ν = {int(nu)}"))
 
     def apply_keep_largest(self, count: int) -> None:
         """Keep the ``count`` largest |c(k)| (c(0) kept apart) as one command."""
         doc = self.document
-        new = core.synthesize(core.keep_largest(doc.descriptors(), int(count)))
+        new = self.spliced(core.synthesize(core.keep_largest(self.spectrum(), int(count))))
         doc.undo_stack.push(SetShapeCommand(doc, doc.active, new,
                                             f"Keep the {int(count)} largest"))

@@ -166,7 +166,8 @@ class EpicycleView(QWidget):
 
     def _refresh(self) -> None:
         doc = self.document
-        self._c = np.asarray(doc.descriptors())
+        source = getattr(self, "source", None)  # the spectrum pane: the selected contour
+        self._c = np.asarray(doc.descriptors() if source is None else source.spectrum())
         n = self._c.size
         by = self.order_box.currentData() or "magnitude"
         self._order = teaching.epicycle_order(self._c, by)
@@ -181,7 +182,7 @@ class EpicycleView(QWidget):
         if at_max or count > n - 1:
             self.terms.setValue(n - 1)
         self.terms.blockSignals(False)
-        z = np.asarray(doc.shape())
+        z = np.asarray(doc.shape() if source is None else source.contour_points())
         closed = np.append(z, z[:1])
         self.shape_item.setData(closed.real, closed.imag)
         self._dirty = False

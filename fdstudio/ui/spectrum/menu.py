@@ -110,7 +110,7 @@ def update_texts(acts: dict[str, QAction], k: str, other_name: str) -> None:
 
 def ask_lowpass(editor: SpectrumEditor) -> bool:
     """Ask ν, then apply the low-pass (True when applied)."""
-    kmax = int(abs(core.frequencies(editor.document.n())).max())
+    kmax = int(abs(core.frequencies(editor.spectrum_n())).max())
     nu, ok = QInputDialog.getInt(editor, "Low-pass", "Keep |k| ≤ ν, ν =",
                                  min(editor.filters.nu_spin.value(), kmax), 1, max(1, kmax))
     if ok:
@@ -120,7 +120,7 @@ def ask_lowpass(editor: SpectrumEditor) -> bool:
 
 def ask_keep(editor: SpectrumEditor) -> bool:
     """Ask n, then keep the n largest (True when applied)."""
-    n = editor.document.n()
+    n = editor.spectrum_n()
     count, ok = QInputDialog.getInt(editor, "Keep the n largest", "Keep the n largest |c(k)|, "
                                     "n =", min(editor.filters.keep_spin.value(), n - 1), 1,
                                     max(1, n - 1))
