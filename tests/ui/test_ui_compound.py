@@ -246,3 +246,26 @@ def test_spectrum_has_no_picker_for_one_contour(qtbot, document):
     sp.show()
     assert not sp.contour_box.isVisible()
     np.testing.assert_array_equal(sp.spectrum(), document.descriptors())
+
+
+def test_teaching_overlay_follows_the_spectrum_contour(qtbot, ring_doc):
+    from fdstudio.ui.overlays.teaching import TeachingOverlay
+    from fdstudio.ui.spectrum import SpectrumEditor
+
+    ed = CurveEditor(ring_doc)
+    qtbot.addWidget(ed)
+    overlay = TeachingOverlay(ring_doc, ed.plot_item)
+    sp = SpectrumEditor(ring_doc)
+    qtbot.addWidget(sp)
+    sp.contour_changed.connect(overlay.set_contour)  # the main window's wiring
+    ring_doc.set_selected_k(3)
+
+    def radius() -> float:
+        x, y = overlay.circle.getData()
+        return float(np.max(np.hypot(x, y)))
+
+    # the outer contour: the unit circle's c(1) = 1 gives the base circle of radius 1
+    assert radius() == pytest.approx(1.0, abs=1e-9)
+    sp.set_contour(1)  # the hole runs clockwise: its c(1) is 0, its base circle a point
+    assert overlay.contour == 1
+    assert radius() == pytest.approx(0.0, abs=1e-9)

@@ -14,6 +14,10 @@ and, when the spectrum pane previews a filter through the document's view state
 ``set_visible(False)`` (the main window's View menu) hides the teaching items; the filter
 preview follows the view state only (it shows while the spectrum pane's Filters tab is open).
 
+On a compound key it teaches one contour's spectrum (``set_contour(j)``; the spectrum
+pane's ``contour_changed`` says which one is shown there), by default contour 1, the
+first outer contour.
+
 During a drag this redraws on every step; what did not change (the base circle while c(0)
 and c(1) stay put, the filter preview while none is shown) is left alone, so it is not
 repainted.
@@ -76,6 +80,7 @@ class TeachingOverlay:
             item.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
             item.setAcceptHoverEvents(False)
             plot_item.addItem(item, ignoreBounds=True)
+        self.contour = 0
         self._points = np.zeros(0, dtype=complex)
         self._pulled = np.zeros(0, dtype=complex)
         self._circle_for: tuple[complex, complex] | None = None
@@ -100,6 +105,22 @@ class TeachingOverlay:
     def is_visible(self) -> bool:
         return self._visible
 
+    def set_contour(self, j: int) -> None:
+        """Teach contour j of a compound key (the spectrum pane's choice)."""
+        if int(j) != self.contour:
+            self.contour = int(j)
+            self._circle_for = None
+            self._redraw()
+
+    def descriptors(self) -> np.ndarray:
+        """The spectrum taught: the active shape's, or its chosen contour's."""
+        doc = self.document
+        key = doc.key(doc.key_index())
+        if not key.compound:
+            return doc.descriptors()
+        j = min(self.contour, len(key.holes) - 1)
+        return core.descriptors(key.points[key.offsets[j]:key.offsets[j + 1]])
+
     def marker_positions(self) -> np.ndarray:
         """The push/pull markers now drawn (complex), empty when hidden or k ∈ {0, 1}."""
         return self._points.copy() if self.is_visible() else np.zeros(0, dtype=complex)
@@ -117,13 +138,13 @@ class TeachingOverlay:
 
     def explanation(self) -> str:
         """Which points c(k) pushes out and which it pulls in (the status-bar sentence)."""
-        c = self.document.descriptors()
+        c = self.descriptors()
         k = self._k()
-        return teaching.extrema_sentence(self.document.n(), complex(c[1]), complex(c[k]), k)
+        return teaching.extrema_sentence(c.size, complex(c[1]), complex(c[k]), k)
 
     # -- drawing -----------------------------------------------------------------------
     def _k(self) -> int:
-        lo, hi = teaching.frequency_bounds(self.document.n())
+        lo, hi = teaching.frequency_bounds(self.descriptors().size)
         return int(min(max(self.document.selected_k, lo), hi))
 
     def _on_shape_changed(self, which: str) -> None:
@@ -131,7 +152,6 @@ class TeachingOverlay:
             self._redraw()
 
     def _redraw(self, *args) -> None:
-        doc = self.document
         self._draw_preview()
         show = self.is_visible()
         for item in self._teaching_items:
@@ -142,7 +162,7 @@ class TeachingOverlay:
         if not show:
             self._set_legend(None)
             return
-        c = doc.descriptors()
+        c = self.descriptors()
         k = self._k()
         self._set_legend(k)
         c0, c1, ck = complex(c[0]), complex(c[1]), complex(c[k])
@@ -194,7 +214,7 @@ class TeachingOverlay:
                 self.preview.setData([], [])
                 self.preview.hide()
             return
-        c = self.document.descriptors()
+        c = self.descriptors()
         kind, value = preview
         kept = core.lowpass(c, value) if kind == "nu" else core.keep_largest(c, value)
         z = core.synthesize(kept)

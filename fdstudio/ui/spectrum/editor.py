@@ -95,9 +95,12 @@ class SpectrumEditor(CoefficientEdits, QWidget):
     Signals
     -------
     status_message(str) : a sentence for the status bar (selection, hover, drags).
+    contour_changed(j) : the contour of a compound key shown here changed (the teaching
+        overlay can follow it).
     """
 
     status_message = Signal(str)
+    contour_changed = Signal(int)
 
     def __init__(self, document: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -333,6 +336,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         if j != self.contour:
             self.contour = j
             self._refresh_all()
+            self.contour_changed.emit(j)
         self._sync_contour_box()
 
     def _sync_contour_box(self) -> None:
