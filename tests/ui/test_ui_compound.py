@@ -269,3 +269,21 @@ def test_teaching_overlay_follows_the_spectrum_contour(qtbot, ring_doc):
     sp.set_contour(1)  # the hole runs clockwise: its c(1) is 0, its base circle a point
     assert overlay.contour == 1
     assert radius() == pytest.approx(0.0, abs=1e-9)
+
+
+def test_compare_view_draws_every_contour(qtbot, ring_doc):
+    from fdstudio.model.frames import frame_store
+    from fdstudio.ui.timeline.compare import CompareView
+
+    ring_doc.apply_key(1, Key.from_shape(ring()))
+    view = CompareView(ring_doc)
+    qtbot.addWidget(view)
+    view.show()
+    qtbot.waitExposed(view)
+    assert frame_store(ring_doc).wait() and view.other.wait()
+    view._redraw()
+    offsets, _ = ring_doc.sequence_layout()
+    x, _ = view.left.curve.getData()
+    assert len(x) == int(offsets[-1]) + 2  # two contours, each closed on itself
+    x2, _ = view.right.curve.getData()
+    assert len(x2) == int(offsets[-1]) + 2

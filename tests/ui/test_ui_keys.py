@@ -169,3 +169,17 @@ def test_plots_run_over_the_animation_and_mark_the_keys(qtbot, pane, three_keys)
     assert store.wait()
     pane.plots._on_data()
     assert pane.plots.key_frames_marked() == [10.0, 20.0]
+
+
+def test_compare_view_compares_the_segment_under_the_playhead(qtbot, pane, three_keys):
+    three_keys.set_view(compare=True)
+    view = pane.compare
+    qtbot.waitExposed(pane.compare_window)
+    three_keys.set_frame(25)  # step 5 of segment 2 (frames 20 … 40)
+    assert view.local_frame() == 5
+    assert view.frame_pair() == (25, 5)
+    assert view.other.wait()
+    view._redraw()
+    x, _ = view.right.curve.getData()
+    assert x is not None and len(x) > 0
+    three_keys.set_view(compare=False)

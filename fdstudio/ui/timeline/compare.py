@@ -7,6 +7,10 @@ the same settings in another mode (and optionally another Q). Both follow
 progress, ``q' = round(q · Q'/Q)``. The other sequence is computed only while the view
 is shown, off the GUI thread when large, and during a drag only once it holds still (as
 the document's own frames, :mod:`fdstudio.model.frames`).
+
+In an animation of more keys both sides compare the segment under the playhead (its
+matched pair, its settings; the other mode over that segment only, not the whole
+animation); frames of several contours are drawn contour by contour.
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ from fdstudio.model.frames import (
 )
 from fdstudio.model.view_state import MAX_COMPARE_FRAMES
 
+from ..items.contours import closed_contours, is_compound, thinned
 from ..theme import CROSSING_COLOR, frame_color, plot_colors
 from .controls import mode_combo
 
@@ -65,15 +70,24 @@ class _Side:
         plot.addItem(self.curve)
         self._title = None
 
-    def show_frame(self, z: np.ndarray | None, t: float, title: str, crosses: bool) -> None:
+    def show_frame(self, z: np.ndarray | None, t: float, title: str, crosses: bool,
+                   offsets: tuple[int, ...] | None = None) -> None:
+        """Draw frame ``z`` (its contours kept apart when ``offsets`` names several)."""
         if z is None:
-            self.curve.setData([], [])
+            self.curve.setData([], [], connect="all")
         else:
-            if z.size > _POINTS:
-                z = z[:: -(-z.size // _POINTS)]
-            closed = np.concatenate((z, z[:1]))
             col = frame_color(t)
-            self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2))
+            if offsets is not None and is_compound(offsets) and offsets[-1] == z.size:
+                zt, o = thinned(z, offsets, _POINTS)
+                closed, connect = closed_contours(zt, o)
+                self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2),
+                                   connect=connect)
+            else:
+                if z.size > _POINTS:
+                    z = z[:: -(-z.size // _POINTS)]
+                closed = np.concatenate((z, z[:1]))
+                self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2),
+                                   connect="all")
         colour = CROSSING_COLOR.name() if crosses else self._fg.name()
         if (title, colour) != self._title:  # laying out the title text costs; skip repeats
             self._title = (title, colour)
@@ -224,10 +238,19 @@ class CompareView(QWidget):
         self._fit()
         self._redraw()
 
+    def local_frame(self) -> int:
+        """The playhead's step inside the current segment (the frame for two keys): both
+        sides compare that segment."""
+        doc = self.document
+        start = doc.key_frames()[doc.current_segment]
+        return int(min(max(doc.frame - start, 0), doc.settings.frames))
+
     def frame_pair(self) -> tuple[int, int]:
-        """(q, q'): the frames shown left and right."""
+        """(q, q'): the frames shown left (of the whole animation) and right (of the
+        current segment in the other mode)."""
         q = self.document.frame
-        return q, mapped_frame(q, self.document.settings.frames, self.other_frames())
+        return q, mapped_frame(self.local_frame(), self.document.settings.frames,
+                               self.other_frames())
 
     def _redraw(self, *_args) -> None:
         if not self.isVisible():
@@ -241,8 +264,11 @@ class CompareView(QWidget):
         c1 = qa is not None and q < qa.crossings.size and qa.crossings[q] > 0
         c2 = qb is not None and q2 < qb.crossings.size and qb.crossings[q2] > 0
         qq = self.other_frames()
-        self.left.show_frame(z, q / max(s.frames, 1), f"{mode_spec(s.mode).label} · {q}/{s.frames}",
-                             bool(c1))
+        ql = self.local_frame()
+        offsets = tuple(int(o) for o in self.document.sequence_layout()[0])
+        self.left.show_frame(z, ql / max(s.frames, 1),
+                             f"{mode_spec(s.mode).label} · {ql}/{s.frames}", bool(c1), offsets)
         busy = " (computing…)" if other is None and not self.other.error() else ""
         self.right.show_frame(z2, q2 / max(qq, 1),
-                              f"{mode_spec(self.other_mode()).label} · {q2}/{qq}{busy}", bool(c2))
+                              f"{mode_spec(self.other_mode()).label} · {q2}/{qq}{busy}", bool(c2),
+                              offsets)
