@@ -128,9 +128,22 @@ def test_edits_that_would_merge_contours_are_refused(editor, ring_doc):
     assert not editor.delete_selected()
     editor.reverse_direction()
     assert not editor.resample(40)
-    assert not editor.set_start_vertex(3)
     assert ring_doc.key(0).same(before) and ring_doc.undo_stack.count() == 0
-    assert len([s for s in said if s.startswith("Not done") and "several contours" in s]) == 4
+    assert len([s for s in said if s.startswith("Not done") and "several contours" in s]) == 3
+
+
+def test_start_vertex_rolls_only_its_contour(editor, ring_doc):
+    before = ring_doc.key(0)
+    outer, hole = before.contours()
+    lo = before.offsets[1]
+    assert editor.set_start_vertex(lo + 4)
+    after = ring_doc.key(0)
+    assert after.offsets == before.offsets and after.holes == before.holes
+    np.testing.assert_array_equal(after.contours()[0], outer)
+    np.testing.assert_array_equal(after.contours()[1], np.roll(hole, -4))
+    assert editor.contour == 1 and editor.selection.tolist() == [lo]
+    ring_doc.undo_stack.undo()
+    assert ring_doc.key(0).same(before)
 
 
 def test_neighbour_keys_are_ghosted(qtbot, document):

@@ -8,9 +8,10 @@ to :attr:`CurveEditor.plot_item`.
 Compound keys (issue 12 §3): every contour is drawn and the key filled with its holes
 empty; one contour is selected (a click on its vertices, Tab / Shift+Tab) and has the
 handles, and the vertex tools act on it: selection, box selection and drags stay inside
-it. The edits that change a contour's vertex count or order (insert, delete, resample,
-reverse, start vertex, align) need contour-level commands the model does not have yet,
-so on a compound key they are refused with a message rather than merging the contours.
+it; "make start vertex" rolls the selected contour only. The edits that change a
+contour's vertex count or direction (insert, delete, resample, reverse, align) need a
+whole-key command the model does not have yet, so on a compound key they are refused
+with a message rather than merging the contours into one.
 In an animation of more keys, the keys before and after the current pair are ghosted
 too (:class:`~fdstudio.ui.curve.ghosts.NeighbourKeys`).
 """
@@ -26,7 +27,7 @@ from PySide6.QtGui import QPen
 from PySide6.QtWidgets import QGraphicsView, QVBoxLayout, QWidget
 
 from fdstudio import core
-from fdstudio.model import SHAPES, Document, SwapShapesCommand
+from fdstudio.model import SHAPES, Document, SetShapeCommand, SwapShapesCommand
 from fdstudio.model.curve_commands import (
     AlignToOtherCommand,
     DeleteVerticesCommand,
@@ -365,13 +366,30 @@ class CurveEditor(EditorActions, QWidget):
                 self.status_message.emit("Select exactly one vertex to make it the start")
                 return False
             index = int(self.selection[0])
-        if self._refused_on_compound("moving the start vertex"):
-            return False
+        if self.compound():
+            return self._contour_start(int(index))
         if index % self.document.n() == 0:
             return False
         ok = self._push(lambda: SetStartVertexCommand(self.document, self.which, index))
         if ok:
             self.set_selection([0])
+        return ok
+
+    def _contour_start(self, index: int) -> bool:
+        """Start vertex on a compound key: the contour holding ``index`` starts there (its
+        vertices rolled inside its own range: the layout and direction are kept)."""
+        j = self.contour_of(index)
+        offsets, _ = self.layout()
+        lo, hi = int(offsets[j]), int(offsets[j + 1])
+        if index == lo:
+            return False
+        z = np.array(self.document.shape(), dtype=complex)
+        z[lo:hi] = np.roll(z[lo:hi], lo - index)
+        ok = self._push(lambda: SetShapeCommand(
+            self.document, self.which, z, f"Contour {j + 1} starts at vertex {index - lo}"))
+        if ok:
+            self.set_contour(j)
+            self.set_selection([lo])
         return ok
 
     def resample(self, n: int | None = None, method: str | None = None) -> bool:
