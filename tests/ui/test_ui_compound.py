@@ -128,9 +128,22 @@ def test_edits_that_would_merge_contours_are_refused(editor, ring_doc):
     assert not editor.delete_selected()
     editor.reverse_direction()
     assert not editor.resample(40)
-    assert not editor.set_start_vertex(3)
     assert ring_doc.key(0).same(before) and ring_doc.undo_stack.count() == 0
-    assert len([s for s in said if s.startswith("Not done") and "several contours" in s]) == 4
+    assert len([s for s in said if s.startswith("Not done") and "several contours" in s]) == 3
+
+
+def test_start_vertex_rolls_only_its_contour(editor, ring_doc):
+    before = ring_doc.key(0)
+    outer, hole = before.contours()
+    lo = before.offsets[1]
+    assert editor.set_start_vertex(lo + 4)
+    after = ring_doc.key(0)
+    assert after.offsets == before.offsets and after.holes == before.holes
+    np.testing.assert_array_equal(after.contours()[0], outer)
+    np.testing.assert_array_equal(after.contours()[1], np.roll(hole, -4))
+    assert editor.contour == 1 and editor.selection.tolist() == [lo]
+    ring_doc.undo_stack.undo()
+    assert ring_doc.key(0).same(before)
 
 
 def test_neighbour_keys_are_ghosted(qtbot, document):
@@ -200,3 +213,90 @@ def test_contact_sheet_marks_key_frames(qtbot, document):
     sheet.canvas.invalidate()
     assert sheet.canvas.key_frames == {0, 10, 20}
     assert sheet.canvas.label(10) == "◆ 10" and sheet.canvas.label(11) == "11"
+
+
+def test_spectrum_shows_and_edits_the_picked_contour(qtbot, ring_doc):
+    from fdstudio.ui.spectrum import SpectrumEditor
+
+    sp = SpectrumEditor(ring_doc)
+    qtbot.addWidget(sp)
+    sp.resize(700, 600)
+    sp.show()
+    qtbot.waitExposed(sp)
+    box = sp.contour_box
+    assert box.isVisible() and box.count() == 2
+    assert "hole" in box.itemText(1) and "outer" in box.itemText(0)
+    key = ring_doc.key(0)
+    outer, hole = key.contours()
+    np.testing.assert_array_equal(sp.spectrum(), core.descriptors(outer))
+    # pick the hole in the header: its c(k) is shown, at its own N
+    box.setCurrentIndex(1)
+    box.activated.emit(1)
+    assert sp.contour == 1 and sp.spectrum_n() == hole.size
+    np.testing.assert_array_equal(sp.spectrum(), core.descriptors(hole))
+    # ↑ on k = 2 nudges the hole's c(2) only: the outer contour does not move
+    ring_doc.set_selected_k(2)
+    sp.plots.setFocus()
+    QTest.keyClick(sp.plots, Qt.Key.Key_Up)
+    after = ring_doc.key(0)
+    assert after.offsets == key.offsets and after.holes == key.holes
+    np.testing.assert_array_equal(after.contours()[0], outer)
+    c_new = core.descriptors(after.contours()[1])
+    c_old = core.descriptors(hole)
+    assert abs(c_new[2]) > abs(c_old[2])
+    others = np.delete(np.arange(hole.size), 2)
+    np.testing.assert_allclose(c_new[others], c_old[others], atol=1e-12)
+    assert ring_doc.undo_stack.count() == 1
+    ring_doc.undo_stack.undo()
+    assert ring_doc.key(0).same(key)
+
+
+def test_spectrum_has_no_picker_for_one_contour(qtbot, document):
+    from fdstudio.ui.spectrum import SpectrumEditor
+
+    sp = SpectrumEditor(document)
+    qtbot.addWidget(sp)
+    sp.show()
+    assert not sp.contour_box.isVisible()
+    np.testing.assert_array_equal(sp.spectrum(), document.descriptors())
+
+
+def test_teaching_overlay_follows_the_spectrum_contour(qtbot, ring_doc):
+    from fdstudio.ui.overlays.teaching import TeachingOverlay
+    from fdstudio.ui.spectrum import SpectrumEditor
+
+    ed = CurveEditor(ring_doc)
+    qtbot.addWidget(ed)
+    overlay = TeachingOverlay(ring_doc, ed.plot_item)
+    sp = SpectrumEditor(ring_doc)
+    qtbot.addWidget(sp)
+    sp.contour_changed.connect(overlay.set_contour)  # the main window's wiring
+    ring_doc.set_selected_k(3)
+
+    def radius() -> float:
+        x, y = overlay.circle.getData()
+        return float(np.max(np.hypot(x, y)))
+
+    # the outer contour: the unit circle's c(1) = 1 gives the base circle of radius 1
+    assert radius() == pytest.approx(1.0, abs=1e-9)
+    sp.set_contour(1)  # the hole runs clockwise: its c(1) is 0, its base circle a point
+    assert overlay.contour == 1
+    assert radius() == pytest.approx(0.0, abs=1e-9)
+
+
+def test_compare_view_draws_every_contour(qtbot, ring_doc):
+    from fdstudio.model.frames import frame_store
+    from fdstudio.ui.timeline.compare import CompareView
+
+    ring_doc.apply_key(1, Key.from_shape(ring()))
+    view = CompareView(ring_doc)
+    qtbot.addWidget(view)
+    view.show()
+    qtbot.waitExposed(view)
+    assert frame_store(ring_doc).wait() and view.other.wait()
+    view._redraw()
+    offsets, _ = ring_doc.sequence_layout()
+    x, _ = view.left.curve.getData()
+    assert len(x) == int(offsets[-1]) + 2  # two contours, each closed on itself
+    x2, _ = view.right.curve.getData()
+    assert len(x2) == int(offsets[-1]) + 2
