@@ -119,8 +119,10 @@ class MainWindow(QMainWindow):
         self.files.autosaver.failed.connect(lambda msg: self.status.showMessage(msg, 8000))
         self._build_menus()
         self._build_toolbar()
-        for pane in (self.curve_editor, self.spectrum):
+        for pane in (self.curve_editor, self.spectrum, self.timeline):
             pane.status_message.connect(self.status.show_hover)
+        # the teaching overlay explains the contour the spectrum shows
+        self.spectrum.contour_changed.connect(self.overlays["teaching"].set_contour)
         self.curve_editor.cursor_moved.connect(self.status.show_cursor)
         # the pane that has the keys: outlined, and named in the status bar
         self.focus_frame = PaneFocusFrame(self, {

@@ -287,3 +287,14 @@ def test_dropping_an_unreadable_file_says_so(window, tmp_path, dialogs):
 def test_window_is_a_qwidget(window):
     assert isinstance(window.curve_editor, QWidget)
     assert window.acceptDrops()
+
+
+def test_timeline_messages_reach_the_status_bar(window):
+    """A refused key move says why in the status bar (the timeline's status_message)."""
+    window.timeline.status_message.emit("Not done: a key cannot pass its neighbour")
+    assert window.status.currentMessage() == "Not done: a key cannot pass its neighbour"
+
+
+def test_teaching_overlay_follows_the_spectrum_contour(window):
+    window.spectrum.contour_changed.emit(1)
+    assert window.overlays["teaching"].contour == 1
