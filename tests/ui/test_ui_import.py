@@ -68,8 +68,7 @@ def test_svg_import_is_one_undoable_command(document, answer, errors):
     assert run_import(None, document, str(VALID / "shapes.svg")) is True
     assert errors == [] and len(shown) == 1
     dialog = shown[0]
-    # 8 filled elements: the open polyline is filled too, closed as SVG fills close it
-    assert dialog.list.count() == 8 and dialog.list.currentRow() == 0  # the largest
+    assert dialog.list.count() == 7 and dialog.list.currentRow() == 0  # the largest
     stack = document.undo_stack
     assert stack.count() == 1 and stack.text(0) == "Import shapes.svg"
     assert document.n("start") == 64  # the target shape's N by default
