@@ -35,6 +35,10 @@ How to read these rows:
   re-matches key 5 only and recomputes the two segments that touch it; *baseline*: the
   same keys loaded into a fresh Document and every segment computed. Both times include
   assembling all 1001 frames (16 MiB). The segment counts come from `KeyChain.computed`.
+- *Scrub*: the same 10-key loop in the real main window (offscreen, 1400 × 900): one
+  step is `document.set_frame(q)` at a random q then `processEvents` (Qt paints what
+  changed: curve editor preview and onion skin, scrubber, plots' lines); *baseline*, in
+  the same run, a bare pyqtgraph `PlotWidget` given frame q (`setData` + paint).
 - *Open* is `io.project.load_project` (validation included) + `Document.load_state`;
   *save* is `Document.state()` + `io.project.save_project` (atomic, QSaveFile). 50 keys
   of 256 vertices (about 12 800 vertex lines, 0.6 MB) and of 1024 vertices.
@@ -161,8 +165,87 @@ def bench_files(keys: int = 50, n: int = 256) -> list[dict[str, str]]:
     ]
 
 
+def bench_scrub(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[str, str]]:
+    """Scrubbing the animation in the real main window, against a bare repaint.
+
+    One step: ``document.set_frame(q)`` at a random q (every handler: the key chain's
+    frame lookup, the timeline's segment-following, the scrubber, the plots' lines, the
+    onion skin and the curve editor's preview), then ``processEvents`` — Qt paints what
+    the change made dirty. Baseline, interleaved in the same run: a bare pyqtgraph
+    ``PlotWidget`` given frame q (``setData`` + ``processEvents``).
+    """
+    import random
+    import tempfile as _tempfile
+
+    import pyqtgraph as pg
+    from PySide6.QtCore import QSettings, QStandardPaths
+
+    from fdstudio.io.qt_offscreen import ensure_gui_app
+    from fdstudio.model import Document
+    from fdstudio.model.frames import frame_store
+    from fdstudio.ui.main_window import MainWindow
+
+    app = ensure_gui_app()
+    QStandardPaths.setTestModeEnabled(True)
+    scratch = Path(_tempfile.mkdtemp(prefix="bench_scrub_"))
+    doc = Document()
+    doc.load_state(_state(keys, frames, n, loop=True))
+    win = MainWindow(doc, settings=QSettings(str(scratch / "s.ini"), QSettings.Format.IniFormat),
+                     autosave_path=scratch / "autosave.fdstudio")
+    win.resize(1400, 900)
+    win.show()
+    store = frame_store(doc)
+    store.wait(120)
+    all_frames = store.frames()
+    total = all_frames.shape[0]
+    bare = pg.PlotWidget()
+    bare.resize(640, 560)
+    bare_curve = bare.plot()
+    bare.show()
+    for _ in range(10):
+        app.processEvents()
+
+    def scrub(q: int) -> float:
+        t0 = time.perf_counter()
+        doc.set_frame(q)
+        app.processEvents()
+        return time.perf_counter() - t0
+
+    def baseline(q: int) -> float:
+        z = all_frames[q]
+        t0 = time.perf_counter()
+        bare_curve.setData(z.real, z.imag)
+        app.processEvents()
+        return time.perf_counter() - t0
+
+    rng = random.Random(13)
+    for q in (1, 150, 420):  # warm-up
+        scrub(q)
+        baseline(q)
+    steps = 30 if QUICK else 120
+    rows = []
+    for label, lo, hi in (("anywhere (the segment shown changes)", 0, total),
+                          ("within segment 3 (frames 200-299)", 2 * frames, 3 * frames)):
+        scrub(lo)
+        ours, base = [], []
+        for _ in range(steps):
+            q = rng.randrange(lo, hi)
+            ours.append(scrub(q))
+            base.append(baseline(q))
+        med, bmed = statistics.median(ours), statistics.median(base)
+        p90 = float(np.percentile(ours, 90))
+        rows.append(row(f"scrub {keys} keys (a loop) x {frames} frames x {n} vertices in the "
+                        f"main window, {label}, vs a bare PlotWidget repaint", ms(med),
+                        ms(bmed), f"{med / bmed:.1f}x", "≤ 16 ms a frame",
+                        "yes" if med <= 0.016 else "no",
+                        f"median of {steps} random frames of {total}, p90 {ms(p90)}"))
+    win.close()
+    bare.close()
+    return rows
+
+
 def run() -> list[dict[str, str]]:
-    return bench_edit() + bench_files(n=256) + bench_files(n=1024)
+    return bench_edit() + bench_scrub() + bench_files(n=256) + bench_files(n=1024)
 
 
 if __name__ == "__main__":
