@@ -21,6 +21,7 @@ JOBS = [
     ["scripts/screenshot_window.py", "--out", str(OUT / "window-hidpi.png")],  # QT_SCALE_FACTOR=2
     ["scripts/screenshot_spectrum.py"],                    # spectrum*.png
     ["scripts/screenshot_timeline.py"],                    # timeline*.png, contact-sheet.png
+    ["scripts/screenshot_keys.py"],                        # keys-*.png, compound-B-to-8.png
 ]
 
 
