@@ -38,7 +38,13 @@ How to read these rows:
 - *Scrub*: the same 10-key loop in the real main window (offscreen, 1400 × 900): one
   step is `document.set_frame(q)` at a random q then `processEvents` (Qt paints what
   changed: curve editor preview and onion skin, scrubber, plots' lines); *baseline*, in
-  the same run, a bare pyqtgraph `PlotWidget` given frame q (`setData` + paint).
+  the same run, a bare pyqtgraph `PlotWidget` given frame q (`setData` + paint). Two
+  rows: q anywhere in the 1001 frames (most steps land in another segment, so the
+  segment under the playhead becomes the current pair: the curve editor, the spectrum
+  editor and the settings row show other keys and settings, and about ten plots repaint
+  with their axes — cProfile of 30 such steps: ~36 ms of the ~50 ms in pyqtgraph
+  paintEvents, ~4 ms in `set_current_key`), and q within one segment (only the preview,
+  onion skin, scrubber and plot lines change).
 - *Open* is `io.project.load_project` (validation included) + `Document.load_state`;
   *save* is `Document.state()` + `io.project.save_project` (atomic, QSaveFile). 50 keys
   of 256 vertices (about 12 800 vertex lines, 0.6 MB) and of 1024 vertices.
