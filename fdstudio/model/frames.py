@@ -86,10 +86,23 @@ class _Relay(QObject):
     failed = Signal(int, str)
 
 
+def sequence_quality(z: np.ndarray, layout=None):
+    """The timeline's quality curves of frames ``z``: one outline, or, with a compound
+    ``layout`` (offsets, holes), the filled area with holes, the perimeter of every
+    contour and the crossings within and between contours."""
+    if layout is None or len(layout[0]) <= 2:
+        return qual.frame_quality(z)
+    from fdstudio.core.compound_quality import compound_quality
+
+    offsets, holes = layout
+    return compound_quality(z, offsets, holes)
+
+
 class _Job(QRunnable):
     def __init__(self, gen: int, work: Callable[[], np.ndarray], frames, relay: _Relay,
-                 current: Callable[[int], bool]) -> None:
+                 current: Callable[[int], bool], layout=None) -> None:
         super().__init__()
+        self.layout = layout
         self.gen = gen
         self.work = work
         self.frames = frames
@@ -115,7 +128,7 @@ class _Job(QRunnable):
             self._emit(self.relay.frames_done, self.gen, (z, frame_bounds(z)))
         if not self.current(self.gen):
             return
-        self._emit(self.relay.quality_done, self.gen, qual.frame_quality(z))
+        self._emit(self.relay.quality_done, self.gen, sequence_quality(z, self.layout))
 
 
 class SequenceComputer(QObject):
@@ -141,6 +154,8 @@ class SequenceComputer(QObject):
         self._frames: np.ndarray | None = None
         self._bounds: tuple[float, float, float, float] | None = None
         self._quality: qual.FrameQuality | None = None
+        #: (offsets, holes) of the frames being computed; None: one outline
+        self.layout: tuple[np.ndarray, tuple[bool, ...]] | None = None
         self._accept: Callable[[np.ndarray], object] | None = None
         self._error = ""
         self._busy = False
@@ -224,7 +239,8 @@ class SequenceComputer(QObject):
         if z is None:
             if samples > self.sync_samples:
                 self._set_busy(True)
-                self._pool.start(_Job(self._gen, work, None, self._relay, self._is_current))
+                self._pool.start(_Job(self._gen, work, None, self._relay, self._is_current,
+                                      self.layout))
                 return
             try:
                 z = compute() if compute is not None else work()
@@ -234,14 +250,15 @@ class SequenceComputer(QObject):
         self._frames = np.asarray(z)
         self._bounds = frame_bounds(self._frames)
         if self._frames.size <= self.sync_quality_samples:
-            self._quality = qual.frame_quality(self._frames)
+            self._quality = sequence_quality(self._frames, self.layout)
             self._set_busy(False)
             self.frames_ready.emit()
             self.quality_ready.emit()
         else:
             self._set_busy(True)
             self.frames_ready.emit()
-            self._pool.start(_Job(self._gen, work, self._frames, self._relay, self._is_current))
+            self._pool.start(_Job(self._gen, work, self._frames, self._relay, self._is_current,
+                                  self.layout))
 
     def clear(self) -> None:
         """Forget the frames (and drop every result still on its way)."""
@@ -341,6 +358,7 @@ class FrameStore(SequenceComputer):
             self._on_failed(self._gen, str(exc))
             return
         self._keys = doc.key_frames()
+        self.layout = doc.sequence_layout()
         self.request_work(job.samples, job.work, compute=doc.sequence,
                           known=doc.cached_sequence(), accept=job.offer)
 
