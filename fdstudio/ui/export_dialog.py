@@ -304,7 +304,7 @@ class ExportDialog(QDialog):
             style=style, first=self.first.value(), last=self.last.value(),
             step=self.step.value(), fps=self.fps.value(), fixed_view=self.fixed_view.isChecked(),
             columns=self.columns.value() or None, labels=self.labels.isChecked(),
-            meta={"settings": self.document.settings.to_dict()},
+            meta=_layout_meta(self.document),
         )
         return self.fmt(), self.checked_path(), opts
 
@@ -321,6 +321,16 @@ class ExportDialog(QDialog):
             _last[key] = getattr(self, key).colour()
         _last["format"] = self.fmt()
         _last["path_" + self.fmt()] = self.path.text()
+
+
+def _layout_meta(document) -> dict:
+    """How the frames were made, and a compound animation's layout (so every format
+    draws the contours with their holes, and the data files keep them)."""
+    meta: dict = {"settings": document.settings.to_dict()}
+    offsets, holes = document.sequence_layout()
+    if len(offsets) > 2:
+        meta.update(offsets=[int(x) for x in offsets], holes=[bool(h) for h in holes])
+    return meta
 
 
 def default_folder(document) -> Path:

@@ -314,3 +314,22 @@ def test_export_defaults_to_the_projects_folder_then_the_last_used(document, qtb
     other = ExportDialog(document, fmt="npz")
     qtbot.addWidget(other)
     assert Path(other.path.text()).parent == tmp_path / "elsewhere"
+
+
+def test_export_of_a_compound_animation_keeps_its_layout(qapp, qtbot, tmp_path):
+    """The dialog passes the layout, so the data keeps the contours and images the holes."""
+    from fdstudio.io import export as ex
+    from fdstudio.io.project import load_project
+    from fdstudio.model import Document
+    from fdstudio.resources import resource_path
+
+    doc = Document()
+    doc.load_state(load_project(resource_path("examples") / "compound-B-to-8.fdstudio"))
+    dlg = ExportDialog(doc, fmt="npz")
+    qtbot.addWidget(dlg)
+    _, _, opts = dlg.request()
+    assert len(opts.meta["offsets"]) == 4 and opts.meta["holes"].count(True) == 2
+    ex.export_frames(doc.sequence(), tmp_path / "b.npz", options=opts)
+    with np.load(tmp_path / "b.npz") as z:
+        np.testing.assert_array_equal(z["offsets"], opts.meta["offsets"])
+        np.testing.assert_array_equal(z["holes"], opts.meta["holes"])
