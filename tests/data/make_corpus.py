@@ -86,7 +86,7 @@ def valid_files() -> dict[str, bytes]:
   <ellipse cx="180" cy="80" rx="12" ry="6"/>
   <polygon points="10,90 30,90 20,70"/>
   <polyline points="40,90 60,90 50,75 40,90"/>
-  <polyline points="70,90 90,90 80,75"/>
+  <polyline points="70,90 90,90 80,75" fill="none" stroke="black"/>
   <line x1="0" y1="0" x2="10" y2="10"/>
   <use xlink:href="#tri" transform="translate(150 60) scale(2)"/>
   <g style="display:none"><circle cx="50" cy="50" r="100"/></g>

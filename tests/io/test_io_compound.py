@@ -90,7 +90,7 @@ def test_svg_icons_with_holes_fill_as_qt_renders_them(qapp, name, outers, holes,
     size = 400 if name != "octagon_no_z.svg" else 96
     ref = render_svg(path, size, size)
     ref_area = ref.sum() / scale**2
-    assert s.filled_area == pytest.approx(ref_area, rel=0.02)
+    assert s.filled_area == pytest.approx(ref_area, rel=0.01)
     if exact is not None:
         assert s.filled_area == pytest.approx(exact, rel=0.005)
     ours = filled_mask(s, size, size, scale)
@@ -239,10 +239,10 @@ def test_glyph_contours_and_holes_against_qt_text_raster(family, text, outers, h
     assert sum(not h for h in s.holes) == outers and sum(s.holes) == holes
     for z, h in zip(s.contours, s.holes, strict=True):
         assert (core.signed_area(z) < 0) == h
-    width, height = 300 * len(text) + 100, 600
+    width, height = 400 * len(text) + 100, 600  # wide enough for the widest glyph
     origin = 50 + 480j  # the baseline's start, in pixels (y down)
     ref = render_text(text, family, width, height, origin)
-    assert s.filled_area == pytest.approx(ref.sum(), rel=0.02)
+    assert s.filled_area == pytest.approx(ref.sum(), rel=0.01)
     ours = filled_mask(s, width, height, 1.0, origin)
     assert iou(ours, ref > 0.5) > 0.98
 
@@ -273,7 +273,7 @@ def test_image_components_with_holes_against_the_pixels():
     assert any("1 shape(s) and 0 hole(s) below the minimum area" in n for n in notes)
     ink = _blobs()
     ink[150, 5] = False  # the speck left out
-    assert s.filled_area == pytest.approx(ink.sum(), rel=0.02)
+    assert s.filled_area == pytest.approx(ink.sum(), rel=0.01)
     h, w = ink.shape
     assert iou(filled_mask(s, w, h, 1.0, centre=0.0), ink) > 0.98
     for z, hole in zip(s.contours, s.holes, strict=True):

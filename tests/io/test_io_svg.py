@@ -76,8 +76,7 @@ def test_every_closed_outline_in_document_order_largest_by_default():
     assert any("rect" in s for s in labels) and any("circle" in s for s in labels)
     assert any("ellipse" in s for s in labels) and any("polygon" in s for s in labels)
     assert any("#tri" in s for s in labels)  # <use> is expanded
-    # the open polyline is filled (SVG's default fill), so it is closed implicitly
-    assert sum("polyline" in s for s in labels) == 2
+    assert sum("polyline" in s for s in labels) == 1  # the open stroke polyline is skipped
     assert all("line" != s.split(": ")[1] for s in labels)
     # display:none hides the huge circle
     largest = max(outlines, key=lambda o: abs(o.area))
@@ -105,6 +104,16 @@ def test_resampled_to_n_by_arc_length_and_normalised():
     assert np.abs(z).max() == pytest.approx(1.0, rel=0.02)
     assert abs(z.mean()) < 1e-12
     assert load_svg(VALID / "shapes.svg").size == limits.DEFAULT_IMPORT_N
+
+
+def test_filled_open_subpaths_are_closed_implicitly():
+    # SVG fills an open subpath as if closed: a filled path or polyline without Z is an
+    # outline (Material Design Icons' octagon.svg ends without Z); a stroke is not
+    (tri,) = read_svg_outlines(_svg('<path d="M0 0 L10 0 L10 10"/>'))
+    assert abs(tri.area) == pytest.approx(50.0) and tri.filled
+    (poly,) = read_svg_outlines(_svg('<polyline points="0,0 10,0 10,10" fill="red"/>'
+                                     '<polyline points="0,0 5,5 9,0" fill="none"/>'))
+    assert abs(poly.area) == pytest.approx(50.0)
 
 
 def test_units_and_viewbox_transforms_apply():
