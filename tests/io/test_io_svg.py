@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -207,7 +208,9 @@ def test_shape_specs_on_the_cli(capsys):
     assert json.loads(capsys.readouterr().out)["orientation"] == "CW"
     assert run_cli(["info", f"{VALID / 'shapes.svg'}#99"]) == 2
     err = capsys.readouterr().err.strip()
-    assert err.startswith("fdstudio: error:") and "no outline #99" in err
+    # "outline" through load_shape, "element" once the CLI reads every contour
+    # (load_compound: #INDEX is an element of the drawing)
+    assert err.startswith("fdstudio: error:") and re.search(r"no (outline|element) #99", err)
     assert run_cli(["info", "--json", f"{VALID / 'silhouette_light_on_dark.png'}#t=0.5,light"]) == 0
     assert json.loads(capsys.readouterr().out)["orientation"] == "CCW"
     assert run_cli(["info", f"{VALID / 'silhouette.png'}#sideways"]) == 2
