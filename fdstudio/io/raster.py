@@ -394,6 +394,8 @@ def trace_compound(image: GrayImage, threshold: float | None = None,
     sizes = np.bincount(labels.ravel())
     sizes[0] = 0
     kept = np.flatnonzero(sizes >= least)
+    if sizes.max() < 3:  # as the single-outline trace says it
+        raise ImageError(f"{image.name}: the largest shape is only {int(sizes.max())} pixel(s)")
     if kept.size == 0:
         biggest = int(sizes.max()) * image.scale ** 2
         raise ImageError(f"{image.name}: no shape reaches the minimum area ({least:,.0f} px; "

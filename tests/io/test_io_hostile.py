@@ -191,12 +191,6 @@ def test_hostile_file_gives_one_clear_error(name):
     assert elapsed < 5.0
 
 
-#: files whose compound reading says something else than the single-outline reading
-COMPOUND_MESSAGES: dict[str, str] = {
-    "png_one_dark_pixel.png": "no shape reaches the minimum area",
-}
-
-
 @pytest.mark.parametrize("name", _params(n for n in EXPECTED if not n.endswith(".fdstudio")))
 def test_compound_import_keeps_every_cap_and_refusal(name):
     """load_compound (every contour) reads through the same capped readers: the same
@@ -211,7 +205,7 @@ def test_compound_import_keeps_every_cap_and_refusal(name):
     assert time.perf_counter() - t0 < 5.0
     assert type(info.value) is kind, f"{type(info.value).__name__}: {info.value}"
     msg = str(info.value)
-    assert COMPOUND_MESSAGES.get(name, words) in msg
+    assert words in msg
     assert "\n" not in msg and len(msg) < 300 and str(path) in msg
 
 
