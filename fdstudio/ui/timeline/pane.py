@@ -30,6 +30,7 @@ from ..icons import icon
 from .compare import CompareView
 from .contact_sheet import ContactSheet
 from .controls import SettingsControls
+from .suggest import SuggestController
 from .keys import KeyActions
 from .player import Player, Scrubber
 from .plots import TimelinePlots
@@ -97,6 +98,8 @@ class TimelinePane(QWidget):
         self.keys = KeyActions(document, self.scrubber, self)
         self.keys.message.connect(self.status_message)
         self.keys.message.connect(self.controls.show_message)
+        self.suggest = SuggestController(document, self)  # issue 16 §3
+        self.suggest.message.connect(self.status_message)
         self.frame_label = QLabel()
         self.frame_label.setMinimumWidth(92)
         self.frame_label.setToolTip("The frame shown in the curve editor, of Q")
@@ -127,6 +130,7 @@ class TimelinePane(QWidget):
         transport.addWidget(self.frame_label)
         transport.addWidget(self.busy)
         transport.addWidget(self._button(self.compare_action))
+        transport.addWidget(self.suggest.button)
         # playback speed and onion skin beside the parameters, where there is room; the
         # scrubber keeps the width (Export is in the toolbar and the File menu)
         playback = QVBoxLayout()

@@ -1,0 +1,323 @@
+"""The timeline's "Suggest" button (issue 16 §3): auto's best settings, shown to pick from.
+
+A click runs :func:`fdstudio.core.auto.choose` on the current segment's matched pair in a
+worker thread (polled by a QTimer, as the import dialog does) behind a progress dialog
+whose Cancel throws the result away. The best :data:`SHOWN` candidates then appear as small
+multiples — each an onion of a few frames of its sequence, with its label and scores
+(crossing frames, area deviation), the current setting's scores above for comparison — and
+a click on one applies it as ONE undoable :class:`~fdstudio.model.SetSettingsCommand`.
+
+Only plain :class:`~fdstudio.core.MorphSettings` fields are suggested: auto runs with
+``reindex=False`` (no start shift or reversal, which are not settings of a segment — the
+correspondence belongs to the matching), and Q and the progress law stay as they are.
+A compound key's contours would need a setting each, which one segment cannot hold; for
+them the one suggestion is mode "auto", which chooses per contour pair when the frames
+are computed.
+"""
+
+from __future__ import annotations
+
+import threading
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from PySide6.QtCore import QObject, QPointF, Qt, QTimer, Signal
+from PySide6.QtGui import QColor, QIcon, QImage, QPainter, QPen, QPixmap
+from PySide6.QtWidgets import (
+    QDialog,
+    QGridLayout,
+    QLabel,
+    QProgressDialog,
+    QPushButton,
+    QToolButton,
+    QVBoxLayout,
+    QWidget,
+)
+
+from fdstudio import core
+from fdstudio.core import MorphSettings, auto
+from fdstudio.core import quality as qual
+from fdstudio.core.interpolate import default_phases
+from fdstudio.core.laws import progress
+from fdstudio.io.frame_render import FrameRenderer, Style, fit_view, polygon_from_points
+from fdstudio.model import SetSettingsCommand
+
+__all__ = ["SHOWN", "Suggestion", "SuggestController", "SuggestDialog", "suggestions",
+           "settings_of"]
+
+#: How many of auto's best candidates are shown.
+SHOWN = 6
+#: Thumbnail size (px) and how many frames each onion draws (the two ends included).
+THUMB = 150
+ONION_FRAMES = 5
+#: The worker is polled this often (ms).
+POLL_MS = 30
+#: The progress dialog appears only if the search takes longer than this (ms).
+PROGRESS_DELAY_MS = 300
+COMPOUND_LABEL = "Let auto choose per contour"
+
+
+@dataclass(frozen=True)
+class Suggestion:
+    """One candidate as the dialog shows it: settings to apply, scores, its frames."""
+
+    label: str
+    settings: MorphSettings
+    crossing_frames: int | None
+    area_deviation: float | None
+    frames: np.ndarray | None
+    frame_crossings: np.ndarray | None
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """What the worker hands back: the current setting scored, the best candidates."""
+
+    current: Suggestion
+    candidates: list[Suggestion]
+    thread_id: int  # the worker thread (tests check it is not the GUI's)
+
+
+def settings_of(current: MorphSettings, candidate: dict[str, Any]) -> MorphSettings:
+    """``current`` with a candidate's mode fields (:func:`auto.choose` keywords); Q and the
+    law stay. Casting phases in the Fig. 3 proportion become None ("auto" phases), which is
+    the same frames and keeps the proportion when Q changes later."""
+    mode = candidate["mode"]
+    changes: dict[str, Any] = {"mode": mode}
+    if "order" in candidate:
+        changes["order"] = candidate["order"]
+    if "nu" in candidate:
+        changes["nu"] = int(candidate["nu"])
+    if "phases" in candidate:
+        ph = tuple(int(p) for p in candidate["phases"])
+        changes["phases"] = None if ph == default_phases(current.frames) else ph
+    if "phase_modes" in candidate:
+        changes["phase_modes"] = tuple(candidate["phase_modes"])
+    if "shift" in candidate or "reverse" in candidate or "frame_nu" in candidate:
+        raise ValueError(f"candidate {candidate!r} is not plain settings (reindex must be off)")
+    new = current.replace(**changes)
+    new.validate()
+    return new
+
+
+def _law_options(s: MorphSettings) -> dict[str, Any]:
+    opts: dict[str, Any] = {"law": s.law, "ratio": s.ratio, "translation": s.translation}
+    if s.law_points is not None:
+        opts["points"] = s.law_points
+    return opts
+
+
+def suggestions(pair: tuple[np.ndarray, np.ndarray], current: MorphSettings,
+                shown: int = SHOWN) -> SearchResult:
+    """Score ``current`` and auto's ``shown`` best candidates on a matched single-contour
+    pair (runs in the worker thread; numpy only)."""
+    a, b = pair
+    q = current.frames
+    law = _law_options(current)
+    s = progress(q, current.law, current.ratio, current.law_points)
+    _, _, table = auto.choose(a, b, q, reindex=False, **law)
+    z = core.interpolate(a, b, q, current.mode, **current.interpolation_options())
+    sc = qual.sequence_score(z, s=s)
+    now = Suggestion("current: " + current.mode, current, sc.crossing_frames,
+                     float(sc.area_deviation), z, np.asarray(sc.frame_crossings))
+    out: list[Suggestion] = []
+    for cand in table[:shown]:
+        settings = settings_of(current, cand.settings)
+        frames = core.interpolate(a, b, q, settings.mode, **settings.interpolation_options())
+        out.append(Suggestion(cand.label, settings, cand.crossing_frames,
+                              float(cand.area_deviation), frames,
+                              qual.crossing_counts(frames)))
+    return SearchResult(now, out, threading.get_ident())
+
+
+def _compound_result(current: MorphSettings) -> SearchResult:
+    now = Suggestion("current: " + current.mode, current, None, None, None, None)
+    cand = Suggestion(COMPOUND_LABEL, current.replace(mode="auto"), None, None, None, None)
+    return SearchResult(now, [cand], threading.get_ident())
+
+
+def onion_image(sug: Suggestion, size: int = THUMB) -> QImage:
+    """A few frames of the sequence drawn over each other: the ends dark, the in-betweens
+    grey, a frame that crosses itself red."""
+    style = Style(width=size, height=size, margin=6.0, stroke_width=1.0)
+    img = FrameRenderer(style).new_image()
+    if sug.frames is None:
+        return img
+    frames = sug.frames
+    view = fit_view(frames)
+    mapping = FrameRenderer(style, view).mapping(frames[0])
+    q = frames.shape[0] - 1
+    picks = sorted({round(i * q / (ONION_FRAMES - 1)) for i in range(ONION_FRAMES)})
+    p = QPainter(img)
+    try:
+        p.setRenderHint(QPainter.RenderHint.Antialiasing)
+        for f in picks:
+            crosses = sug.frame_crossings is not None and sug.frame_crossings[f] > 0
+            end = f in (0, q)
+            colour = QColor("#d62728") if crosses else QColor("#1b1b1b" if end else "#9a9a9a")
+            p.setPen(QPen(colour, 1.4 if end else 1.0))
+            p.setBrush(Qt.BrushStyle.NoBrush)
+            p.drawPolygon(polygon_from_points(mapping.points(frames[f])))
+        # every crossing frame, also those between the ones drawn: a red dot per frame
+        if sug.frame_crossings is not None:
+            p.setPen(Qt.PenStyle.NoPen)
+            p.setBrush(QColor("#d62728"))
+            for f in np.flatnonzero(sug.frame_crossings):
+                p.drawEllipse(QPointF(4 + (size - 8) * f / max(q, 1), size - 3), 1.5, 1.5)
+    finally:
+        p.end()
+    return img
+
+
+def score_text(sug: Suggestion) -> str:
+    if sug.crossing_frames is None:
+        return "scored per contour when the frames are computed"
+    return f"{sug.crossing_frames} crossing frames, area dev. {sug.area_deviation:.3g}"
+
+
+class SuggestDialog(QDialog):
+    """The small multiples; ``chosen`` is emitted with the one clicked."""
+
+    chosen = Signal(object)
+
+    def __init__(self, result: SearchResult, compound: bool,
+                 parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setWindowTitle("Suggested settings")
+        self.result = result
+        lay = QVBoxLayout(self)
+        head = QLabel(f"Current ({result.current.settings.mode}): "
+                      f"{score_text(result.current)}")
+        head.setStyleSheet("font-weight: bold;")
+        lay.addWidget(head)
+        if compound:
+            note = QLabel("These keys are compound: one setting per contour pair does not fit "
+                          "a segment, so the suggestion is mode \"auto\", which chooses for "
+                          "each contour pair itself.")
+            note.setWordWrap(True)
+            lay.addWidget(note)
+        grid = QGridLayout()
+        lay.addLayout(grid)
+        self.buttons: list[QToolButton] = []
+        for i, sug in enumerate(result.candidates):
+            btn = QToolButton()
+            btn.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextUnderIcon)
+            if sug.frames is not None:
+                btn.setIcon(QIcon(QPixmap.fromImage(onion_image(sug))))
+                btn.setIconSize(QPixmap.fromImage(onion_image(sug)).size())
+            btn.setText(f"{sug.label}\n{score_text(sug)}")
+            btn.setToolTip(f"Apply {sug.label} to this segment (one undo step)")
+            btn.clicked.connect(lambda _=False, s=sug: self._choose(s))
+            grid.addWidget(btn, i // 3, i % 3)
+            self.buttons.append(btn)
+
+    def _choose(self, sug: Suggestion) -> None:
+        self.chosen.emit(sug)
+        self.accept()
+
+
+class SuggestController(QObject):
+    """The Suggest button and what it starts. ``message`` carries status-bar sentences."""
+
+    message = Signal(str)
+    #: emitted with the dialog once it is shown (tests and callers reach it here)
+    dialog_shown = Signal(object)
+
+    def __init__(self, document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self._parent = parent
+        self.button = QPushButton("Suggest")
+        self.button.setToolTip("Try auto's candidate settings on this segment and show the "
+                               "best, with their crossing frames and area deviation; a click "
+                               "applies one (undoable)")
+        self.button.clicked.connect(self.start)
+        self._future: Future | None = None
+        self._progress: QProgressDialog | None = None
+        self._timer = QTimer(self)
+        self._timer.setInterval(POLL_MS)
+        self._timer.timeout.connect(self._poll)
+        self._compound = False
+        self.dialog: SuggestDialog | None = None
+
+    def running(self) -> bool:
+        return self._future is not None
+
+    def start(self) -> None:
+        """Start the search for the current segment (ignored while one runs)."""
+        if self._future is not None:
+            return
+        doc = self.document
+        kf = doc.keyframes
+        self._compound = any(k.compound for k in kf.keys)
+        settings = doc.settings
+        pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="fdstudio-suggest")
+        if self._compound:
+            self._future = pool.submit(_compound_result, settings)
+        else:
+            pair = doc.matched_pair()
+            self._future = pool.submit(suggestions, pair, settings)
+        pool.shutdown(wait=False)  # the thread ends with its search; nothing waits for it
+        self._segment = doc.current_segment
+        self._settings = settings
+        box = QProgressDialog("Trying auto's candidates…", "Cancel", 0, 0, self._parent)
+        box.setWindowTitle("Suggest")
+        box.setWindowModality(Qt.WindowModality.WindowModal)
+        box.setMinimumDuration(PROGRESS_DELAY_MS)
+        box.setAutoClose(False)
+        box.setAutoReset(False)
+        box.canceled.connect(self.cancel)
+        box.setValue(0)
+        self._progress = box
+        self.button.setEnabled(False)
+        self._timer.start()
+
+    def cancel(self) -> None:
+        """Forget the running search: its result is thrown away, the document untouched."""
+        if self._future is None:
+            return
+        self._finish()
+        self.message.emit("Suggest cancelled")
+
+    def _finish(self) -> None:
+        self._timer.stop()
+        self._future = None
+        if self._progress is not None:
+            self._progress.canceled.disconnect(self.cancel)
+            self._progress.reset()
+            self._progress.deleteLater()
+            self._progress = None
+        self.button.setEnabled(True)
+
+    def _poll(self) -> None:
+        future = self._future
+        if future is None or not future.done():
+            return
+        self._finish()
+        doc = self.document
+        if doc.current_segment != self._segment or doc.settings != self._settings:
+            # the user moved on while it ran: the candidates are for settings gone
+            self.message.emit("Suggest: the segment changed meanwhile; press Suggest again")
+            return
+        try:
+            result = future.result()
+        except ValueError as exc:
+            self.message.emit(f"Suggest failed: {exc}")
+            return
+        dlg = SuggestDialog(result, self._compound, self._parent)
+        dlg.chosen.connect(self.apply)
+        self.dialog = dlg
+        dlg.show()
+        self.dialog_shown.emit(dlg)
+
+    def apply(self, sug: Suggestion) -> None:
+        """Apply a suggestion to the current segment: one undo step."""
+        doc = self.document
+        if sug.settings == doc.settings:
+            self.message.emit(f"{sug.label} is already the setting")
+            return
+        doc.undo_stack.push(SetSettingsCommand(doc, sug.settings,
+                                               text=f"Suggested: {sug.label}", merge=False))
+        self.message.emit(f"Applied {sug.label} ({score_text(sug)})")
