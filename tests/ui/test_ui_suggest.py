@@ -55,6 +55,14 @@ def test_the_current_setting_is_scored_and_crosses_here(qtbot, pane, document):
     dlg = run(qtbot, pane)
     assert dlg.result.current.crossing_frames == sc.crossing_frames
     assert dlg.result.current.area_deviation == pytest.approx(float(sc.area_deviation))
+    # its thumbnail marks the crossing frames red; a crossing-free candidate's has no red
+    def red(img) -> int:
+        return sum(1 for x in range(img.width()) for y in range(img.height())
+                   if (c := img.pixelColor(x, y)).red() > 150 and c.green() < 90)
+
+    assert red(dlg.current_thumb.pixmap().toImage()) > 0
+    assert dlg.result.candidates[0].crossing_frames == 0
+    assert red(sg.onion_image(dlg.result.candidates[0])) == 0
 
 
 def test_candidates_are_auto_best_in_rank_order(qtbot, pane, document):

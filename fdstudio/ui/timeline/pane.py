@@ -30,10 +30,10 @@ from ..icons import icon
 from .compare import CompareView
 from .contact_sheet import ContactSheet
 from .controls import SettingsControls
-from .suggest import SuggestController
 from .keys import KeyActions
 from .player import Player, Scrubber
 from .plots import TimelinePlots
+from .suggest import SuggestController
 
 __all__ = ["TimelinePane", "CompareWindow"]
 

@@ -28,6 +28,7 @@ from PySide6.QtGui import QColor, QIcon, QImage, QPainter, QPen, QPixmap
 from PySide6.QtWidgets import (
     QDialog,
     QGridLayout,
+    QHBoxLayout,
     QLabel,
     QProgressDialog,
     QPushButton,
@@ -191,7 +192,14 @@ class SuggestDialog(QDialog):
         head = QLabel(f"Current ({result.current.settings.mode}): "
                       f"{score_text(result.current)}")
         head.setStyleSheet("font-weight: bold;")
-        lay.addWidget(head)
+        row = QHBoxLayout()
+        if result.current.frames is not None:
+            # the current sequence drawn the same way, its crossing frames red, to compare
+            self.current_thumb = QLabel()
+            self.current_thumb.setPixmap(QPixmap.fromImage(onion_image(result.current, 90)))
+            row.addWidget(self.current_thumb)
+        row.addWidget(head, 1)
+        lay.addLayout(row)
         if compound:
             note = QLabel("These keys are compound: one setting per contour pair does not fit "
                           "a segment, so the suggestion is mode \"auto\", which chooses for "
@@ -205,8 +213,9 @@ class SuggestDialog(QDialog):
             btn = QToolButton()
             btn.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextUnderIcon)
             if sug.frames is not None:
-                btn.setIcon(QIcon(QPixmap.fromImage(onion_image(sug))))
-                btn.setIconSize(QPixmap.fromImage(onion_image(sug)).size())
+                pix = QPixmap.fromImage(onion_image(sug))
+                btn.setIcon(QIcon(pix))
+                btn.setIconSize(pix.size())
             btn.setText(f"{sug.label}\n{score_text(sug)}")
             btn.setToolTip(f"Apply {sug.label} to this segment (one undo step)")
             btn.clicked.connect(lambda _=False, s=sug: self._choose(s))
