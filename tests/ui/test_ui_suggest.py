@@ -12,6 +12,7 @@ from fdstudio import core
 from fdstudio.core import MorphSettings, auto
 from fdstudio.core import quality as qual
 from fdstudio.core.laws import progress
+from fdstudio.model.frames import frame_store
 from fdstudio.model.keyframes import Key
 from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline import suggest as sg
@@ -141,6 +142,25 @@ def test_click_applies_one_undo_step_and_undo_restores(qtbot, pane, document):
     assert after <= crossing_before and after < crossing_before
     document.undo_stack.undo()
     assert document.settings == before
+
+
+def test_the_crossing_plot_marks_what_a_suggestion_fixed(qtbot, pane, document):
+    """After a click the crossings of the replaced setting stay outlined in the plot,
+    until the settings change again (issue 16 §3)."""
+    before = pane.plots.fixed_crossings()
+    assert before is None
+    dlg = run(qtbot, pane)
+    replaced = np.asarray(dlg.result.current.frame_crossings)
+    assert replaced.sum() > 0  # the default HFS crosses itself here
+    dlg.buttons[0].click()
+    frame_store(document).wait()
+    np.testing.assert_array_equal(pane.plots.fixed_crossings(), replaced)
+    x, h = pane.plots.fixed_bars.opts["x"], pane.plots.fixed_bars.opts["height"]
+    np.testing.assert_array_equal(np.asarray(h), np.maximum(replaced, 0))
+    assert len(x) == replaced.size
+    document.undo_stack.undo()  # another setting: the marks go
+    frame_store(document).wait()
+    assert pane.plots.fixed_crossings() is None
 
 
 def test_settings_of_refuses_a_reindexed_candidate():

@@ -140,6 +140,7 @@ class TimelinePane(QWidget):
         playback.addStretch(1)
 
         self.plots = TimelinePlots(document)
+        self.suggest.applied.connect(self.plots.mark_fixed)  # what a Suggest fixed
         self.sheet = ContactSheet(document)
         self.tabs = QTabWidget()
         self.tabs.setDocumentMode(True)

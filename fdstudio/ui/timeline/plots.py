@@ -92,6 +92,13 @@ class TimelinePlots(QWidget):
         self.cross_bars = pg.BarGraphItem(x=[0], height=[0], width=0.8,
                                           brush=pg.mkBrush(CROSSING_COLOR))
         self.crossings.addItem(self.cross_bars)
+        # the crossings a Suggest replaced, outlined, while its settings stay applied
+        self.fixed_bars = pg.BarGraphItem(x=[0], height=[0], width=0.8, brush=pg.mkBrush(None),
+                                          pen=pg.mkPen(CROSSING_COLOR, width=1,
+                                                       style=Qt.PenStyle.DotLine))
+        self.fixed_bars.setZValue(-1)
+        self.crossings.addItem(self.fixed_bars)
+        self._fixed: tuple[object, np.ndarray] | None = None
         self.lines = []
         for p in (self.progress, self.step, self.shape, self.crossings):
             line = pg.InfiniteLine(angle=90, movable=False,
@@ -159,8 +166,30 @@ class TimelinePlots(QWidget):
             for line, f in zip(lines, inner, strict=True):
                 line.setValue(f)
 
+    def mark_fixed(self, settings, before: np.ndarray | None) -> None:
+        """Outline ``before`` (the per-frame crossings of the setting a Suggest replaced)
+        behind the bars while the document's settings are ``settings``."""
+        self._fixed = None if before is None else (settings, np.asarray(before))
+        self._on_data()
+
+    def fixed_crossings(self) -> np.ndarray | None:
+        """The outlined crossings shown now (None when nothing is marked)."""
+        return None if self._fixed is None else self._fixed[1]
+
+    def _draw_fixed(self, qmax: int) -> None:
+        fixed = self._fixed
+        if fixed is not None and (fixed[0] != self.document.settings
+                                  or fixed[1].size != qmax + 1):
+            self._fixed = fixed = None  # another edit since: the marks no longer apply
+        if fixed is None:
+            self.fixed_bars.setOpts(x=[0], height=[0])
+            return
+        before = np.maximum(fixed[1], 0)
+        self.fixed_bars.setOpts(x=np.arange(before.size, dtype=float), height=before)
+
     def _on_data(self) -> None:
         qmax = self.document.total_frames()  # the whole animation (Q for two keys)
+        self._draw_fixed(qmax)
         q = self.store.quality()
         x = np.arange(qmax + 1, dtype=float)
         self.law.setData(*self._law(), connect="finite")
@@ -179,7 +208,10 @@ class TimelinePlots(QWidget):
             self.perimeter.setData(x, _relative(q.perimeter))
             cross = np.maximum(q.crossings, 0)
             self.cross_bars.setOpts(x=x, height=cross, width=0.8)
-            self.crossings.setYRange(0, max(1, int(cross.max(initial=0))), padding=0.1)
+            fixed = self.fixed_crossings()
+            top = max(int(cross.max(initial=0)),
+                      0 if fixed is None else int(np.max(fixed, initial=0)))
+            self.crossings.setYRange(0, max(1, top), padding=0.1)
         for p in (self.progress, self.step, self.shape, self.crossings):
             p.setXRange(-0.5, qmax + 0.5, padding=0)
         self.progress.setYRange(0, 1, padding=0.05)

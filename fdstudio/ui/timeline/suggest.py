@@ -231,6 +231,8 @@ class SuggestController(QObject):
     """The Suggest button and what it starts. ``message`` carries status-bar sentences."""
 
     message = Signal(str)
+    #: (the settings applied, the per-frame crossings of the setting they replaced)
+    applied = Signal(object, object)
     #: emitted with the dialog once it is shown (tests and callers reach it here)
     dialog_shown = Signal(object)
 
@@ -327,6 +329,9 @@ class SuggestController(QObject):
         if sug.settings == doc.settings:
             self.message.emit(f"{sug.label} is already the setting")
             return
+        before = self.dialog.result if self.dialog is not None else None
         doc.undo_stack.push(SetSettingsCommand(doc, sug.settings,
                                                text=f"Suggested: {sug.label}", merge=False))
         self.message.emit(f"Applied {sug.label} ({score_text(sug)})")
+        if before is not None and before.current.frame_crossings is not None:
+            self.applied.emit(sug.settings, before.current.frame_crossings)
