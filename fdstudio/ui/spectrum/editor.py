@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
     QHBoxLayout,
     QLabel,
     QScrollArea,
+    QSizePolicy,
     QSplitter,
     QTabWidget,
     QVBoxLayout,
@@ -148,6 +149,8 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.c0_label = QLabel()
         self.c0_label.setToolTip("c(0): the position of the shape (its centroid).")
         self.c0_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        # its text grows with the digits of c(0): it may be cut, never widen the pane
+        self.c0_label.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
         self.contour_box = QComboBox()
         self.contour_box.setToolTip("The contour whose c(k) is shown and edited (a shape of "
                                     "several contours: each has its own spectrum)")
@@ -156,6 +159,10 @@ class SpectrumEditor(CoefficientEdits, QWidget):
                                       "the one shown and edited here. Its N is its own "
                                       "vertex count.")
         self.contour_box.setVisible(False)
+        # a narrow picker: the header must not widen the pane (the window fits 1024 px)
+        self.contour_box.setSizeAdjustPolicy(
+            QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.contour_box.setMinimumContentsLength(9)
         top = QHBoxLayout()
         top.setContentsMargins(2, 2, 2, 0)
         for w in (self.contour_box, QLabel("range"), self.range_box, self.log_box,
@@ -349,7 +356,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
                 self.contour = 0
             for j, hole in enumerate(key.holes):
                 n = key.offsets[j + 1] - key.offsets[j]
-                box.addItem(f"contour {j + 1} ({'hole' if hole else 'outer'}, N {n})", j)
+                box.addItem(f"{j + 1}: {'hole' if hole else 'outer'}, N {n}", j)
             box.setCurrentIndex(self.contour)
         else:
             self.contour = 0
