@@ -411,6 +411,29 @@ def _refuse_constant(name: str) -> float:
     raise ProjectError(f"the file contains {name}, which is not a number FD Studio can use")
 
 
+def _view_fields(obj: dict, last_frame: int, last_name: str,
+                 n: int) -> tuple[int, int, dict, str]:
+    """The playhead, the selected frequency, the view and the origin of a project (every
+    version), checked: frame in 0 … ``last_frame``, k among the ``n`` frequencies."""
+    frame = obj.get("frame", 0)
+    if not _is_int(frame) or not 0 <= frame <= last_frame:
+        raise ProjectError(f"the frame must be a whole number from 0 to {last_name}")
+    selected_k = obj.get("selected_k", 2)
+    ks = core.frequencies(n)
+    if not _is_int(selected_k) or not int(ks.min()) <= selected_k <= int(ks.max()):
+        raise ProjectError(f"the selected frequency must be a whole number from "
+                           f"{int(ks.min())} to {int(ks.max())}")
+    view = obj.get("view", {})
+    if not isinstance(view, dict):
+        raise ProjectError("the view state must be an object")
+    _check_finite(view, "the view state")
+    _check_view_bounds(view)
+    origin = obj.get("origin", "")
+    if not isinstance(origin, str):
+        raise ProjectError("\"origin\" must be a file path")
+    return frame, selected_k, view, origin
+
+
 def _is_int(value: Any) -> TypeGuard[int]:
     return isinstance(value, int) and not isinstance(value, bool)
 
@@ -615,22 +638,9 @@ def state_from_json(data: str | bytes) -> dict[str, Any]:
     active = obj.get("active", "start")
     if active not in _SHAPES:
         raise ProjectError(f"\"active\" must be \"start\" or \"end\", not {str(active)[:20]!r}")
-    frame = obj.get("frame", 0)
-    if not _is_int(frame) or not 0 <= frame <= settings.frames:
-        raise ProjectError(f"the frame must be a whole number from 0 to Q = {settings.frames}")
-    selected_k = obj.get("selected_k", 2)
-    ks = core.frequencies(start.size if active == "start" else end.size)
-    if not _is_int(selected_k) or not int(ks.min()) <= selected_k <= int(ks.max()):
-        raise ProjectError(f"the selected frequency must be a whole number from "
-                           f"{int(ks.min())} to {int(ks.max())}")
-    view = obj.get("view", {})
-    if not isinstance(view, dict):
-        raise ProjectError("the view state must be an object")
-    _check_finite(view, "the view state")
-    _check_view_bounds(view)
-    origin = obj.get("origin", "")
-    if not isinstance(origin, str):
-        raise ProjectError("\"origin\" must be a file path")
+    frame, selected_k, view, origin = _view_fields(
+        obj, settings.frames, f"Q = {settings.frames}",
+        start.size if active == "start" else end.size)
     return {
         "start": start,
         "end": end,

@@ -29,9 +29,9 @@ from .project import (
     ProjectError,
     _check_finite,
     _check_setting_bounds,
-    _check_view_bounds,
     _is_int,
     _shape,
+    _view_fields,
     pair_of,
 )
 
@@ -333,22 +333,8 @@ def state_v2(obj: dict[str, Any]) -> dict[str, Any]:
     pair = pair_of(current, active, len(keys), loop)
     if pair is None:
         raise ProjectError(f"key {current} is not the {active} of a segment")
-    frame = obj.get("frame", 0)
-    if not _is_int(frame) or not 0 <= frame <= total:
-        raise ProjectError(f"the frame must be a whole number from 0 to {total}")
-    selected_k = obj.get("selected_k", 2)
-    ks = core.frequencies(sum(z.size for z in keys[current]["contours"]))
-    if not _is_int(selected_k) or not int(ks.min()) <= selected_k <= int(ks.max()):
-        raise ProjectError(f"the selected frequency must be a whole number from "
-                           f"{int(ks.min())} to {int(ks.max())}")
-    view = obj.get("view", {})
-    if not isinstance(view, dict):
-        raise ProjectError("the view state must be an object")
-    _check_finite(view, "the view state")
-    _check_view_bounds(view)
-    origin = obj.get("origin", "")
-    if not isinstance(origin, str):
-        raise ProjectError("\"origin\" must be a file path")
+    frame, selected_k, view, origin = _view_fields(
+        obj, total, str(total), sum(z.size for z in keys[current]["contours"]))
     a, b = keys[pair], keys[(pair + 1) % len(keys)]
     return {
         "start": np.concatenate(a["contours"]),
