@@ -43,8 +43,7 @@ def ring_file(tmp_path):
 
 def test_read_layout_and_load_compound(ring_file):
     lay = read_layout(ring_file)
-    assert lay is not None
-    np.testing.assert_array_equal(lay.offsets, [0, 40, 80])
+    np.testing.assert_array_equal(lay.offsets, [0, 40, 80])  # (None would fail here)
     assert lay.holes == (False, True)
     s = load_compound(str(ring_file))
     assert len(s) == 2 and s.holes == (False, True)
