@@ -12,6 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .quality import _frames as _frames2d
 from .quality import crossing_counts as _sweep_counts
 
 __all__ = [
@@ -25,13 +26,6 @@ __all__ = [
 ]
 
 
-def _frames2d(frames) -> np.ndarray:
-    z = np.asarray(frames, dtype=complex)
-    if z.ndim == 1:
-        z = z[None, :]
-    if z.ndim != 2:
-        raise ValueError(f"frames must be (F, N) complex, got shape {z.shape}")
-    return z
 
 
 def _next_index(offsets) -> np.ndarray:

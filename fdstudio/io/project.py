@@ -70,7 +70,7 @@ import itertools
 import json
 import math
 import os
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TypeGuard
@@ -215,20 +215,8 @@ def _json_chunks(state: dict[str, Any]) -> Iterator[str]:
         "settings": settings.to_dict(),
         "view": dict(state.get("view") or {}),
     }
-    if header["active"] not in _SHAPES:
-        raise ProjectError(f"\"active\" must be \"start\" or \"end\", not {header['active']!r}")
-    if not 0 <= header["frame"] <= settings.frames:
-        raise ProjectError(f"the frame must be from 0 to Q = {settings.frames}")
-    ks = core.frequencies(shapes[header["active"]].size)
-    if not int(ks.min()) <= header["selected_k"] <= int(ks.max()):
-        raise ProjectError(f"the selected frequency must be from {int(ks.min())} to "
-                           f"{int(ks.max())}")
-    if state.get("origin"):
-        header["origin"] = str(state["origin"])
-    try:
-        text = json.dumps(header, indent=2, ensure_ascii=False, allow_nan=False)
-    except (TypeError, ValueError) as exc:
-        raise ProjectError(f"the view state cannot be saved as JSON: {exc}") from None
+    text = header_text(header, state, settings.frames, f"Q = {settings.frames}",
+                       lambda: shapes[header["active"]].size)
     # the header ends with "\n}": the shapes go last so the settings read first
     yield text[:-2] + ',\n  "shapes": {\n'
     for which in _SHAPES:
@@ -409,6 +397,28 @@ def _write(out: QSaveFile, text: str, path: str, digest: Any) -> None:
 # -- reading ---------------------------------------------------------------------------
 def _refuse_constant(name: str) -> float:
     raise ProjectError(f"the file contains {name}, which is not a number FD Studio can use")
+
+
+def header_text(header: dict, state: dict, last_frame: int, last_name: str,
+                n_of: Callable[[], int]) -> str:
+    """A project's header (every version) checked and as JSON: the edited end, the
+    playhead in 0 … ``last_frame``, the selected frequency among the frequencies of the
+    edited shape's ``n_of()`` vertices (asked once the edited end is known), the origin
+    from ``state``."""
+    if header["active"] not in _SHAPES:
+        raise ProjectError(f"\"active\" must be \"start\" or \"end\", not {header['active']!r}")
+    if not 0 <= header["frame"] <= last_frame:
+        raise ProjectError(f"the frame must be from 0 to {last_name}")
+    ks = core.frequencies(n_of())
+    if not int(ks.min()) <= header["selected_k"] <= int(ks.max()):
+        raise ProjectError(f"the selected frequency must be from {int(ks.min())} to "
+                           f"{int(ks.max())}")
+    if state.get("origin"):
+        header["origin"] = str(state["origin"])
+    try:
+        return json.dumps(header, indent=2, ensure_ascii=False, allow_nan=False)
+    except (TypeError, ValueError) as exc:
+        raise ProjectError(f"the view state cannot be saved as JSON: {exc}") from None
 
 
 def _view_fields(obj: dict, last_frame: int, last_name: str,

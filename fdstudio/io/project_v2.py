@@ -32,6 +32,7 @@ from .project import (
     _is_int,
     _shape,
     _view_fields,
+    header_text,
     pair_of,
 )
 
@@ -148,21 +149,8 @@ def json_chunks_v2(state: dict[str, Any]) -> Iterator[str]:
         "view": dict(state.get("view") or {}),
         "segments": seg_json,
     }
-    if header["active"] not in _SHAPES:
-        raise ProjectError(f"\"active\" must be \"start\" or \"end\", not {header['active']!r}")
-    if not 0 <= header["frame"] <= total:
-        raise ProjectError(f"the frame must be from 0 to {total}")
-    n_current = sum(z.size for z in parsed[current][0])
-    ks = core.frequencies(n_current)
-    if not int(ks.min()) <= header["selected_k"] <= int(ks.max()):
-        raise ProjectError(f"the selected frequency must be from {int(ks.min())} to "
-                           f"{int(ks.max())}")
-    if state.get("origin"):
-        header["origin"] = str(state["origin"])
-    try:
-        text = json.dumps(header, indent=2, ensure_ascii=False, allow_nan=False)
-    except (TypeError, ValueError) as exc:
-        raise ProjectError(f"the view state cannot be saved as JSON: {exc}") from None
+    text = header_text(header, state, total, str(total),
+                       lambda: sum(z.size for z in parsed[current][0]))
     yield text[:-2] + ',\n  "keys": [\n'
     for i, (contours, holes, frame) in enumerate(parsed):
         yield (f'    {{\n      "frame": {frame},\n      "holes": '
