@@ -21,6 +21,8 @@ from fdstudio import core
 
 from .commands import SetShapeCommand
 from .document import Document, other
+from .key_commands import KeyCommandError
+from .keyframes import Key
 
 __all__ = [
     "moved",
@@ -43,6 +45,17 @@ __all__ = [
     "AlignToOtherCommand",
     "PresetShapeCommand",
     "PRESET_LABELS",
+    "ADDED_CONTOUR_POINTS",
+    "with_contour",
+    "contour_inserted",
+    "contour_deleted",
+    "contour_resampled",
+    "contour_aligned",
+    "with_added_contour",
+    "circle_contour",
+    "without_contour",
+    "reversed_contour",
+    "with_role",
 ]
 
 #: The presets offered by File ▸ New shape and Shape ▸ Preset, with their menu labels.
@@ -294,3 +307,172 @@ class PresetShapeCommand(SetShapeCommand):
         label = PRESET_LABELS.get(spec, spec).split(":")[0]
         super().__init__(document, which, core.preset(spec, n), f"New {label} shape",
                          old=base)
+
+
+# -- contours of a key (issue 12 §3) ---------------------------------------------------
+# Each helper builds a new :class:`~fdstudio.model.keyframes.Key` from a key and is pushed
+# as one :class:`~fdstudio.model.key_commands.SetKeyCommand`. A compound key is kept in
+# the normal form of :class:`fdstudio.core.Shape` (MATH.md §14): outer contours run
+# counter-clockwise, holes clockwise, so a contour handed in the wrong way round is
+# reversed (keeping its vertex 0). A helper that cannot be done raises KeyCommandError
+# with a message for the user.
+
+#: Vertices of a contour added by "Add Contour" (the engine's per-contour minimum is 16).
+ADDED_CONTOUR_POINTS = 32
+
+
+def _key(contours: list[np.ndarray], holes: list[bool]) -> Key:
+    try:
+        return Key.from_contours(contours, holes)
+    except core.CurveError as exc:
+        raise KeyCommandError(str(exc)) from None
+
+
+def _parts(key: Key, j: int) -> tuple[list[np.ndarray], list[bool]]:
+    count = len(key.holes)
+    if not 0 <= j < count:
+        raise KeyCommandError(f"there is no contour {j + 1} (the shape has {count})")
+    return [np.array(c) for c in key.contours()], list(key.holes)
+
+
+def _curve(fn, *args):
+    try:
+        return fn(*args)
+    except core.CurveError as exc:
+        raise KeyCommandError(str(exc)) from None
+
+
+def with_contour(key: Key, j: int, z: np.ndarray) -> Key:
+    """``key`` with contour j's vertices replaced by ``z`` (its role kept; on a compound
+    key ``z`` is oriented as the role says). A single-contour key stays as drawn."""
+    parts, holes = _parts(key, j)
+    if not key.compound:
+        return Key.single(_curve(core.clean, z))
+    parts[j] = np.asarray(z, dtype=complex)
+    return _key(parts, holes)
+
+
+def contour_inserted(key: Key, j: int, index: int, point: complex) -> Key:
+    """A vertex ``point`` inserted into contour j at position ``index`` (1 … N_j; N_j
+    is the closing edge), see :func:`inserted`."""
+    parts, _ = _parts(key, j)
+    return with_contour(key, j, _curve(inserted, parts[j], index, point))
+
+
+def contour_deleted(key: Key, j: int, indices: Iterable[int]) -> Key:
+    """Contour j without its vertices at ``indices`` (counted inside the contour);
+    refused below 3 vertices (delete the contour instead)."""
+    parts, _ = _parts(key, j)
+    try:
+        z = deleted(parts[j], indices)
+    except core.CurveError as exc:
+        what = f"contour {j + 1}: " if key.compound else ""
+        raise KeyCommandError(f"{what}{exc}") from None
+    return with_contour(key, j, z)
+
+
+def contour_resampled(key: Key, j: int, n: int, method: str = "arclength") -> Key:
+    """Contour j brought to ``n`` vertices (arc length, or pseudo-vertices; MATH.md §10)."""
+    parts, _ = _parts(key, j)
+    n = int(n)
+    if n < 3:
+        raise KeyCommandError(f"a contour needs at least 3 vertices, not {n}")
+    if method == "arclength":
+        z = _curve(core.resample, parts[j], n)
+    else:
+        z = _curve(core.to_common_n, parts[j], n, method)
+    return with_contour(key, j, z)
+
+
+def contour_aligned(key: Key, j: int, reference: np.ndarray) -> Key:
+    """Contour j re-indexed to start where it best matches ``reference`` (its partner on
+    the other shape), see :func:`aligned_to`; on a compound key its direction is its
+    role's, so only the start vertex moves."""
+    parts, _ = _parts(key, j)
+    return with_contour(key, j, _curve(aligned_to, parts[j], reference))
+
+
+def circle_contour(centre: complex, radius: float, n: int = ADDED_CONTOUR_POINTS) -> np.ndarray:
+    """A counter-clockwise circle of ``n`` vertices starting on the right of ``centre``."""
+    if not (np.isfinite(radius) and radius > 0 and np.isfinite(complex(centre))):
+        raise KeyCommandError("a new contour needs a finite centre and a positive radius")
+    t = 2 * np.pi * np.arange(int(n)) / int(n)
+    return complex(centre) + float(radius) * np.exp(1j * t)
+
+
+def with_added_contour(key: Key, z: np.ndarray, hole: bool = False) -> Key:
+    """``key`` with a new contour ``z`` after the others (an outer unless ``hole``; a
+    hole must lie inside an outer contour)."""
+    parts, holes = [np.array(c) for c in key.contours()], list(key.holes)
+    new = _key(parts + [np.asarray(z, dtype=complex)], holes + [False])
+    return with_role(new, len(holes), True) if hole else new
+
+
+def _descendants(key: Key, j: int) -> list[int]:
+    parents = key.shape().parents() if len(key.holes) > 1 else (None,)
+    out: list[int] = []
+    todo = [j]
+    while todo:
+        p = todo.pop()
+        kids = [i for i, q in enumerate(parents) if q == p]
+        out += kids
+        todo += kids
+    return sorted(out)
+
+
+def without_contour(key: Key, j: int) -> tuple[Key, list[int]]:
+    """``key`` without contour j and the contours nested inside it (an outer's holes
+    would otherwise be holes of nothing); returns the new key and the indices removed.
+    Refused for the last contour and when only holes would be left."""
+    parts, holes = _parts(key, j)
+    gone = sorted({j, *_descendants(key, j)})
+    if len(gone) == len(holes):
+        raise KeyCommandError("a shape keeps at least one contour: this one cannot be "
+                              "deleted (replace the shape instead)")
+    keep = [i for i in range(len(holes)) if i not in gone]
+    if all(holes[i] for i in keep):
+        raise KeyCommandError("a shape needs at least one outer contour: deleting contour "
+                              f"{j + 1} would leave only holes")
+    return _key([parts[i] for i in keep], [holes[i] for i in keep]), gone
+
+
+def with_role(key: Key, j: int, hole: bool) -> Key:
+    """Contour j made a hole (``hole``) or an outer contour: its vertices reversed
+    (vertex 0 kept) so it runs clockwise as a hole, counter-clockwise as an outer.
+
+    A hole must lie inside an outer contour (the innermost contour around it is an outer)
+    and must not hold other contours; an outer must not be the shape's last one.
+    """
+    parts, holes = _parts(key, j)
+    hole = bool(hole)
+    if holes[j] == hole:
+        raise KeyCommandError(f"contour {j + 1} is already {'a hole' if hole else 'an outer'}")
+    if hole:
+        parents = key.shape().parents() if len(holes) > 1 else (None,)
+        p = parents[j]
+        if p is None or holes[p]:
+            where = ("it lies inside no other contour" if p is None
+                     else f"the contour around it, {p + 1}, is a hole")
+            raise KeyCommandError(f"contour {j + 1} cannot be a hole: a hole must lie inside "
+                                  f"an outer contour, and {where}")
+        inner = _descendants(key, j)
+        if inner:
+            names = ", ".join(str(i + 1) for i in inner)
+            raise KeyCommandError(f"contour {j + 1} cannot be a hole: it holds contour "
+                                  f"{names} (delete them or move them out first)")
+    holes[j] = hole
+    return _key(parts, holes)
+
+
+def reversed_contour(key: Key, j: int) -> Key:
+    """Run contour j the other way, keeping its vertex 0.
+
+    A single-contour key is reversed as drawn (as :class:`ReverseDirectionCommand`). On
+    a compound key a contour's direction is its role — counter-clockwise fills,
+    clockwise cuts a hole (non-zero winding, MATH.md §14) — so reversing contour j turns
+    an outer into a hole and a hole into an outer, with :func:`with_role`'s checks.
+    """
+    parts, holes = _parts(key, j)
+    if not key.compound:
+        return Key.single(core.reverse(parts[0]))
+    return with_role(key, j, not holes[j])

@@ -38,6 +38,7 @@ __all__ = [
     "SetSegmentCommand",
     "CopySettingsToAllCommand",
     "SetLoopCommand",
+    "SetKeyCommand",
     "MERGE_SEGMENT_SETTINGS",
 ]
 
@@ -381,3 +382,45 @@ class SetLoopCommand(_KeyframesCommand):
             segs = kf.segments[:-1]
             text = "Stop looping"
         super().__init__(document, Keyframes(kf.keys, segs, loop), text)
+
+
+def _touching(kf: Keyframes, i: int) -> list[int]:
+    """The segments that start or end at key i."""
+    segs = {(i - 1) % kf.count if kf.loop else i - 1, i}
+    return sorted(s for s in segs if 0 <= s < kf.segment_count)
+
+
+class SetKeyCommand(_KeyframesCommand):
+    """Replace key i whole — its vertices, contour layout and hole flags ("Add contour",
+    "Make contour 2 a hole" …); undo puts back the keys and segments exactly.
+
+    A key whose contours are not the same list of roles as before (a contour added,
+    deleted, made a hole or an outer) drops the contour pairs and pins of the segments
+    starting and ending at it, which named its old contours; the chain matches those
+    segments afresh.
+    """
+
+    def __init__(self, document: Document, i: int, key: Key, text: str) -> None:
+        kf = document.keyframes
+        i = int(i)
+        if not 0 <= i < kf.count:
+            raise KeyCommandError(f"there is no {_name(i)}")
+        try:
+            key.shape()
+        except core.CurveError as exc:
+            raise KeyCommandError(f"{_name(i)}: {exc}") from None
+        old = kf.keys[i]
+        if key.same(old):
+            raise KeyCommandError(f"{text}: nothing would change")
+        new = kf.replace_key(i, key)
+        if key.holes != old.holes:
+            segs = list(new.segments)
+            for s in _touching(kf, i):
+                segs[s] = Segment(segs[s].settings)
+            new = Keyframes(new.keys, tuple(segs), new.loop)
+        super().__init__(document, new, text)
+        self.key_index = i
+
+    def redo(self) -> None:
+        self.document.focus_key(self.key_index)  # the panes show the key that changes
+        super().redo()
