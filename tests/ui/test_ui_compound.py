@@ -1,6 +1,6 @@
 """The curve editor on compound keys (issue 12 §3, 13 §2): every contour drawn and filled
 with its hole empty, a contour selected by click or Tab with the vertex tools acting on
-it, edits that would merge contours refused, the neighbouring keys ghosted."""
+it, vertex edits keeping the other contours, the neighbouring keys ghosted."""
 
 from __future__ import annotations
 
@@ -120,16 +120,19 @@ def test_dragging_a_hole_vertex_moves_only_it_and_keeps_the_layout(editor, ring_
     assert ring_doc.key(0).same(key0)
 
 
-def test_edits_that_would_merge_contours_are_refused(editor, ring_doc):
-    said = []
-    editor.status_message.connect(said.append)
+def test_vertex_edits_change_the_selected_contour_and_never_merge_contours(editor, ring_doc):
+    # (these were refused before SetKeyCommand; the contour edits have their own tests in
+    # test_ui_contour_edits.py)
     before = ring_doc.key(0)
     editor.set_selection([2])
-    assert not editor.delete_selected()
-    editor.reverse_direction()
-    assert not editor.resample(40)
-    assert ring_doc.key(0).same(before) and ring_doc.undo_stack.count() == 0
-    assert len([s for s in said if s.startswith("Not done") and "several contours" in s]) == 3
+    assert editor.delete_selected()
+    assert ring_doc.key(0).offsets == (0, 23, 39) and ring_doc.key(0).holes == before.holes
+    assert editor.resample(40)
+    assert ring_doc.key(0).offsets == (0, 40, 56)
+    assert ring_doc.undo_stack.count() == 2
+    ring_doc.undo_stack.undo()
+    ring_doc.undo_stack.undo()
+    assert ring_doc.key(0).same(before)
 
 
 def test_start_vertex_rolls_only_its_contour(editor, ring_doc):

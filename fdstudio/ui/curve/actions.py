@@ -66,7 +66,9 @@ class EditorActions:
 
         act = self._action
         self.reverse_action = act("Re&verse Direction", self.reverse_direction,
-                                  "Run the shape the other way (its start vertex stays)")
+                                  "Run the shape the other way (its start vertex stays); on "
+                                  "a shape of several contours, the selected contour (which "
+                                  "turns an outer into a hole and a hole into an outer)")
         self.start_action = act("Set S&tart Vertex", self.set_start_vertex,
                                 "Make the selected vertex the start vertex 0")
         self.resample_action = act("Resample to &N…", self.resample,
@@ -88,6 +90,28 @@ class EditorActions:
                                      QKeySequence.StandardKey.SelectAll)
         self.clear_selection_action = act("Clear Selection", self.clear_selection,
                                           "Select no vertex")
+        # contours of a compound key (issue 12 §3)
+        self.add_contour_action = act(
+            "Add &Contour", self.add_contour,
+            "Add a contour to the shape being edited: a circle at the centre of the view, "
+            "selected so a drag moves it (Make Hole cuts it out of the contour around it)")
+        self.delete_contour_action = act(
+            "Delete C&ontour", self.delete_contour,
+            "Delete the selected contour and any holes inside it (a shape keeps at least "
+            "one outer contour)", "Shift+Delete")
+        self.reverse_contour_action = act(
+            "Reverse Co&ntour", self.reverse_contour,
+            "Run the selected contour the other way, keeping its start vertex; outer "
+            "contours run counter-clockwise and holes clockwise, so this turns an outer into "
+            "a hole or a hole into an outer")
+        self.make_hole_action = act(
+            "Make &Hole", self.make_hole,
+            "Make the selected contour a hole: it runs clockwise and cuts its area out of "
+            "the outer contour it lies in (it must lie inside one)")
+        self.make_outer_action = act(
+            "Make O&uter", self.make_outer,
+            "Make the selected hole an outer contour: it runs counter-clockwise and is "
+            "filled")
         self.preset_action_list = [
             act(readable(label), lambda spec=spec: self.apply_preset(spec),
                 f"Replace the shape being edited by: {readable(label)} (undoable)")
@@ -122,8 +146,21 @@ class EditorActions:
         """The "Shape" menu."""
         return [*self.tool_actions.values(), self._separator(), self.reverse_action,
                 self.start_action, self.resample_action, self.align_action,
-                self.swap_action, self._separator(), self.select_all_action,
+                self.swap_action, self._separator(), *self.contour_actions(),
+                self._separator(), self.select_all_action,
                 self.clear_selection_action, self.delete_action]
+
+    def contour_actions(self) -> list[QAction]:
+        """Add, delete and reverse a contour, make it a hole or an outer."""
+        return [self.add_contour_action, self.delete_contour_action,
+                self.reverse_contour_action, self.make_hole_action, self.make_outer_action]
+
+    def context_menu_actions(self) -> list[QAction]:
+        """The editor's right-click menu."""
+        return [self.delete_action, self.start_action, self._separator(),
+                *self.contour_actions(), self._separator(), self.reverse_action,
+                self.resample_action, self.align_action, self._separator(),
+                self.select_all_action, self.fit_action]
 
     def toolbar_actions(self) -> list[QAction]:
         return [*self.tool_actions.values(), self._separator(), self.reverse_action,
@@ -143,3 +180,8 @@ class EditorActions:
         self.delete_action.setEnabled(sel > 0)
         self.start_action.setEnabled(sel == 1 and int(self.selection[0]) != 0)
         self.clear_selection_action.setEnabled(sel > 0)
+        several = self.contour_count() > 1
+        hole = self.contour_is_hole()
+        self.delete_contour_action.setEnabled(several)
+        self.make_hole_action.setEnabled(several and not hole)
+        self.make_outer_action.setEnabled(hole)

@@ -25,7 +25,8 @@ METHODS = (
 class ResampleDialog(QDialog):
     """Choose N and the method that brings the shape to it (MATH.md §10)."""
 
-    def __init__(self, n: int, method: str = "arclength", parent: QWidget | None = None) -> None:
+    def __init__(self, n: int, method: str = "arclength", parent: QWidget | None = None,
+                 subject: str = "The shape has") -> None:
         super().__init__(parent)
         self.setWindowTitle("Resample")
         form = QFormLayout(self)
@@ -43,7 +44,7 @@ class ResampleDialog(QDialog):
             "add vertices: fewer falls back to arc length)")
         form.addRow("N", self.n_box)
         form.addRow("Method", self.method_box)
-        note = QLabel(f"The shape has {n} vertices now.")
+        note = QLabel(f"{subject} {n} vertices now.")
         note.setEnabled(False)
         form.addRow(note)
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok
@@ -56,9 +57,11 @@ class ResampleDialog(QDialog):
         return self.n_box.value(), self.method_box.currentData()
 
     @staticmethod
-    def ask(parent: QWidget | None, n: int, method: str = "arclength") -> tuple[int, str] | None:
-        """Show the dialog; (N, method) if accepted, None if cancelled."""
-        dlg = ResampleDialog(n, method, parent)
+    def ask(parent: QWidget | None, n: int, method: str = "arclength",
+            subject: str = "The shape has") -> tuple[int, str] | None:
+        """Show the dialog; (N, method) if accepted, None if cancelled. ``subject`` names
+        what is resampled ("Contour 2 has")."""
+        dlg = ResampleDialog(n, method, parent, subject)
         if dlg.exec() == QDialog.DialogCode.Accepted:
             return dlg.values()
         return None

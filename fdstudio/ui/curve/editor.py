@@ -8,10 +8,14 @@ to :attr:`CurveEditor.plot_item`.
 Compound keys (issue 12 §3): every contour is drawn and the key filled with its holes
 empty; one contour is selected (a click on its vertices, Tab / Shift+Tab) and has the
 handles, and the vertex tools act on it: selection, box selection and drags stay inside
-it; "make start vertex" rolls the selected contour only. The edits that change a
-contour's vertex count or direction (insert, delete, resample, reverse, align) need a
-whole-key command the model does not have yet, so on a compound key they are refused
-with a message rather than merging the contours into one.
+it; "make start vertex" rolls the selected contour only, and insert, delete, resample
+and align change the selected contour only, each one whole-key undo step
+(:class:`~fdstudio.model.key_commands.SetKeyCommand`). The contour actions add a contour
+(a circle at the centre of the view), delete one (with the holes inside it), and make it
+a hole or an outer. A compound key keeps the normal form of :class:`fdstudio.core.Shape`
+(outer contours counter-clockwise, holes clockwise; MATH.md §14), so on a compound key
+"reverse" runs the selected contour the other way, which is the same as flipping its
+role (an outer becomes a hole, a hole an outer).
 In an animation of more keys, the keys before and after the current pair are ghosted
 too (:class:`~fdstudio.ui.curve.ghosts.NeighbourKeys`).
 """
@@ -24,10 +28,11 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QEvent, QPointF, Qt, QTimer, Signal
 from PySide6.QtGui import QPen
-from PySide6.QtWidgets import QGraphicsView, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QGraphicsView, QMenu, QVBoxLayout, QWidget
 
 from fdstudio import core
 from fdstudio.model import SHAPES, Document, SetShapeCommand, SwapShapesCommand
+from fdstudio.model import curve_commands as cc
 from fdstudio.model.curve_commands import (
     AlignToOtherCommand,
     DeleteVerticesCommand,
@@ -38,6 +43,8 @@ from fdstudio.model.curve_commands import (
     SetStartVertexCommand,
 )
 from fdstudio.model.document import other
+from fdstudio.model.key_commands import KeyCommandError, SetKeyCommand
+from fdstudio.model.keyframes import Key
 
 from ..theme import HIT_RADIUS_PX, background_color, foreground_color
 from .actions import TOOLS, EditorActions
@@ -52,6 +59,7 @@ from .gestures import (
     VertexDrag,
     make_box_item,
     make_stroke_item,
+    nearest_contour_edge,
     nearest_edge,
     nearest_vertex,
 )
@@ -212,13 +220,14 @@ class CurveEditor(EditorActions, QWidget):
         self.set_contour(j)
         return True
 
-    def _refused_on_compound(self, what: str) -> bool:
-        if self.compound():
-            self.status_message.emit(
-                f"Not done: {what} is not available yet on a shape of several contours "
-                "(move, rotate, scale and vertex drags are)")
-            return True
-        return False
+    def contour_is_hole(self) -> bool:
+        """Whether the selected contour is a hole."""
+        _, holes = self.layout()
+        return bool(holes[min(self.contour, len(holes) - 1)])
+
+    def _contour_name(self, j: int | None = None) -> str:
+        j = self.contour if j is None else j
+        return f"contour {j + 1}" if self.contour_count() > 1 else "the contour"
 
     def clear_selection(self) -> None:
         self.set_selection(np.zeros(0, dtype=np.int64))
@@ -313,8 +322,8 @@ class CurveEditor(EditorActions, QWidget):
         if self.vertex_at(pos) is not None:
             self.status_message.emit("Double-click an edge, between vertices, to insert one")
             return True
-        if self._refused_on_compound("inserting a vertex"):
-            return True
+        if self.compound():
+            return self._insert_in_contour(pos)
         z = np.asarray(self.document.shape())
         hit = nearest_edge(z, self.view_box.childTransform(), pos, HIT_RADIUS_PX)
         if hit is None:
@@ -325,6 +334,24 @@ class CurveEditor(EditorActions, QWidget):
         self.set_selection([i + 1])
         return True
 
+    def _insert_in_contour(self, pos: QPointF) -> bool:
+        """Double-click on a compound key: a vertex on the nearest contour's edge (that
+        contour becomes the selected one)."""
+        z = np.asarray(self.document.shape())
+        offsets, _ = self.layout()
+        hit = nearest_contour_edge(z, offsets, self.view_box.childTransform(), pos,
+                                   HIT_RADIUS_PX)
+        if hit is None:
+            return False
+        j, i, t = hit
+        c = z[offsets[j]:offsets[j + 1]]
+        point = self.snap(complex(c[i] + t * (c[(i + 1) % c.size] - c[i])))
+        if self._push_key(lambda key: cc.contour_inserted(key, j, i + 1, point),
+                          "Insert vertex"):
+            self.set_contour(j)
+            self.set_selection([self.layout()[0][j] + i + 1])
+        return True
+
     def cancel_gesture(self) -> bool:
         """Esc / right-click during a drag: restore and push nothing."""
         return self.gestures.cancel()
@@ -333,31 +360,52 @@ class CurveEditor(EditorActions, QWidget):
     def _push(self, build: Callable[[], object]) -> bool:
         try:
             cmd = build()
-        except core.CurveError as exc:
+        except (core.CurveError, KeyCommandError) as exc:
             self.status_message.emit(f"Not done: {exc}")
             return False
         self.document.undo_stack.push(cmd)
         return True
+
+    def _push_key(self, build: Callable[[Key], Key], text: str) -> bool:
+        """Push the key being edited, rebuilt by ``build``, as one whole-key step."""
+        doc = self.document
+        i = doc.key_index(self.which)
+        return self._push(lambda: SetKeyCommand(doc, i, build(doc.key(i)), text))
 
     def delete_selected(self) -> bool:
         """Delete the selected vertices; refused (with a message) below 3 vertices."""
         if self.selection.size == 0:
             self.status_message.emit("Select vertices to delete first")
             return False
-        if self._refused_on_compound("deleting vertices"):
-            return False
         sel = self.selection.copy()
+        if self.compound():
+            j = self.contour
+            lo, hi = self.contour_range()
+            if hi - lo - sel.size < 3:
+                self.status_message.emit(
+                    f"Not done: {self._contour_name()} needs at least 3 vertices: deleting "
+                    f"{sel.size} of {hi - lo} would leave {hi - lo - sel.size} (Delete "
+                    "Contour removes it whole)")
+                return False
+            text = f"Delete {'vertex' if sel.size == 1 else f'{sel.size} vertices'}"
+            if self._push_key(lambda key: cc.contour_deleted(key, j, sel - lo), text):
+                self.clear_selection()
+                return True
+            return False
         if self._push(lambda: DeleteVerticesCommand(self.document, self.which, sel)):
             self.clear_selection()
             return True
         return False
 
-    def reverse_direction(self) -> None:
-        if self._refused_on_compound("reversing the direction"):
-            return
-        self._push(lambda: ReverseDirectionCommand(self.document, self.which))
+    def reverse_direction(self) -> bool:
+        """Run the shape the other way (on a compound key: the selected contour, which
+        flips its role, see :meth:`reverse_contour`)."""
+        if self.compound():
+            return self.reverse_contour()
+        ok = self._push(lambda: ReverseDirectionCommand(self.document, self.which))
         n = self.document.n()
         self.set_selection((n - self.selection) % n)
+        return ok
 
     def set_start_vertex(self, index: int | None = None) -> bool:
         """Make ``index`` (default: the one selected vertex) the start vertex."""
@@ -394,30 +442,159 @@ class CurveEditor(EditorActions, QWidget):
 
     def resample(self, n: int | None = None, method: str | None = None) -> bool:
         """Resample to ``n`` vertices by ``method``; asks for both when ``n`` is None."""
-        if self._refused_on_compound("resampling"):
-            return False
+        compound = self.compound()
+        lo, hi = self.contour_range()
+        now = hi - lo if compound else self.document.n()
         if n is None:
-            answer = ResampleDialog.ask(self, self.document.n(),
-                                        method or self.document.settings.resample_method)
+            subject = (f"{self._contour_name().capitalize()} has" if compound
+                       else "The shape has")
+            answer = ResampleDialog.ask(self, now,
+                                        method or self.document.settings.resample_method,
+                                        subject=subject)
             if answer is None:
                 return False
             n, method = answer
         method = method or "arclength"
-        if n == self.document.n():
+        if n == now:
             return False
+        if compound:
+            j = self.contour
+            text = f"Resample {self._contour_name()} to {n}"
+            ok = self._push_key(lambda key: cc.contour_resampled(key, j, n, method), text)
+            if ok:
+                self.clear_selection()
+            return ok
         ok = self._push(lambda: ResampleCommand(self.document, self.which, n, method))
         if ok:
             self.clear_selection()
         return ok
 
     def align_to_other(self) -> bool:
-        if self._refused_on_compound("aligning to the other shape (the animation's "
-                                     "matching aligns each contour pair)"):
-            return False
+        if self.compound():
+            return self._align_contour()
         ok = self._push(lambda: AlignToOtherCommand(self.document, self.which))
         if ok:
             self.clear_selection()
         return ok
+
+    def _align_contour(self) -> bool:
+        """Align the selected contour to its partner on the other shape (the contour the
+        animation pairs it with): its start vertex moves, its direction is its role's."""
+        doc = self.document
+        j = self.contour
+        key = doc.key(doc.key_index(self.which))
+        theirs = doc.key(doc.key_index(other(self.which)))
+        a, b = (key, theirs) if self.which == "start" else (theirs, key)
+        try:
+            pairs = core.match_contours(a.shape(), b.shape(),
+                                        doc.segment(doc.current_segment).pairs or None)
+        except (core.CurveError, ValueError) as exc:
+            self.status_message.emit(f"Not done: {exc}")
+            return False
+        mine, their = (0, 1) if self.which == "start" else (1, 0)
+        partner = next((p[their] for p in pairs if p[mine] == j), None)
+        if partner is None:
+            self.status_message.emit(
+                f"Not done: {self._contour_name()} has no partner on the {other(self.which)} "
+                "shape (it grows from a point), so there is nothing to align it to")
+            return False
+        ref = np.array(theirs.contours()[partner])
+        text = f"Align {self._contour_name()} to contour {partner + 1} of the {other(self.which)} shape"
+        ok = self._push_key(lambda k: cc.contour_aligned(k, j, ref), text)
+        if ok:
+            self.clear_selection()
+        return ok
+
+    # -- contours ------------------------------------------------------------------
+    def add_contour(self) -> bool:
+        """Add a contour: a circle of :data:`~fdstudio.model.curve_commands.ADDED_CONTOUR_POINTS`
+        vertices at the centre of the view, an eighth of the view across, as an outer.
+        It becomes the selected contour with every vertex selected, so a drag moves it."""
+        (x0, x1), (y0, y1) = self.view_box.viewRange()
+        centre = self.snap(complex((x0 + x1) / 2, (y0 + y1) / 2))
+        radius = min(x1 - x0, y1 - y0) / 16
+        j = self.contour_count()
+        if not self._push_key(lambda key: cc.with_added_contour(
+                key, cc.circle_contour(centre, radius)), "Add contour"):
+            return False
+        self.set_contour(j)
+        self.select_all()
+        self.status_message.emit(
+            f"Contour {j + 1} added, a circle at the centre of the view: drag one of its "
+            "selected vertices to move it; Make Hole cuts it out of the contour around it")
+        return True
+
+    def delete_contour(self) -> bool:
+        """Delete the selected contour and the contours inside it (refused for the last)."""
+        j = self.contour
+        try:
+            new, gone = cc.without_contour(self.document.key(self.document.key_index()), j)
+        except KeyCommandError as exc:
+            self.status_message.emit(f"Not done: {exc}")
+            return False
+        inner = len(gone) - 1
+        text = f"Delete contour {j + 1}" + (
+            f" and the {inner} inside it" if inner > 1 else
+            " and the one inside it" if inner else "")
+        if not self._push_key(lambda _key: new, text):
+            return False
+        self.clear_selection()
+        self.shapes[self.which].set_contour(min(j, self.contour_count() - 1))
+        self.set_selection([])
+        return True
+
+    def reverse_contour(self) -> bool:
+        """Run the selected contour the other way (vertex 0 kept). On a compound key
+        direction is role — counter-clockwise fills, clockwise is a hole — so an outer
+        becomes a hole (it must lie inside an outer) and a hole an outer."""
+        if not self.compound():
+            return self.reverse_direction()
+        j = self.contour
+        becomes = "an outer" if self.contour_is_hole() else "a hole"
+        lo, hi = self.contour_range()
+        sel = self.selection.copy()
+        if not self._push_key(lambda key: cc.reversed_contour(key, j),
+                              f"Reverse contour {j + 1} (now {becomes})"):
+            return False
+        n = hi - lo
+        self.set_selection(lo + (n - (sel - lo)) % n)
+        self.status_message.emit(f"Contour {j + 1} runs the other way: it is now {becomes}")
+        return True
+
+    def set_contour_hole(self, hole: bool) -> bool:
+        """Make the selected contour a hole (``hole``) or an outer contour."""
+        j = self.contour
+        what = "a hole" if hole else "an outer"
+        lo, hi = self.contour_range()
+        sel = self.selection.copy()
+        if not self._push_key(lambda key: cc.with_role(key, j, hole),
+                              f"Make contour {j + 1} {what}"):
+            return False
+        n = hi - lo  # reversed, vertex 0 kept
+        self.set_selection(lo + (n - (sel - lo)) % n)
+        self.status_message.emit(
+            f"Contour {j + 1} is now {what} (it runs {'clockwise' if hole else 'counter-clockwise'})")
+        return True
+
+    def make_hole(self) -> bool:
+        return self.set_contour_hole(True)
+
+    def make_outer(self) -> bool:
+        return self.set_contour_hole(False)
+
+    def context_menu(self, pos: QPointF, screen_pos) -> QMenu:
+        """The right-click menu (a right click on a vertex of another contour selects
+        that contour first). Returns the menu, shown at ``screen_pos``."""
+        i = self.vertex_at(pos)
+        if i is not None and self.compound() and self.contour_of(i) != self.contour:
+            self.set_contour(self.contour_of(i))
+        menu = QMenu(self)
+        menu.setToolTipsVisible(True)
+        for a in self.context_menu_actions():
+            menu.addAction(a)
+        menu.popup(screen_pos)
+        self._menu = menu
+        return menu
 
     def swap_shapes(self) -> None:
         self.document.undo_stack.push(SwapShapesCommand(self.document))
@@ -508,6 +685,7 @@ class CurveEditor(EditorActions, QWidget):
                 self.selection = self.selection[(self.selection >= lo) & (self.selection < hi)]
                 self._update_actions()
             self.shapes[which].set_selection(self.selection)
+            self._update_actions()  # the contours may be others (added, deleted, a hole)
             if self._hover is not None:
                 self._set_hover(None)
 

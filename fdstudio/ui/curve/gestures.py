@@ -37,7 +37,8 @@ from ..theme import foreground_color, shape_color
 if TYPE_CHECKING:
     from .editor import CurveEditor
 
-__all__ = ["EditorViewBox", "GestureController", "to_pixels", "nearest_vertex", "nearest_edge"]
+__all__ = ["EditorViewBox", "GestureController", "to_pixels", "nearest_vertex", "nearest_edge",
+           "nearest_contour_edge"]
 
 
 # -- hit tests (pure numpy, in the ViewBox's pixel coordinates) ---------------------------
@@ -72,6 +73,29 @@ def nearest_edge(z: np.ndarray, transform: QTransform, pos: QPointF,
     d2 = (ax + t * dx - pos.x()) ** 2 + (ay + t * dy - pos.y()) ** 2
     i = int(np.argmin(d2))
     return (i, float(t[i])) if d2[i] <= radius * radius else None
+
+
+def nearest_contour_edge(z: np.ndarray, offsets, transform: QTransform, pos: QPointF,
+                         radius: float) -> tuple[int, int, float] | None:
+    """The edge nearest to ``pos`` within ``radius`` pixels among the closed contours
+    ``z[offsets[j]:offsets[j + 1]]`` (none is joined to the next).
+
+    Returns ``(j, i, t)``: contour j's edge from its vertex i (counted inside the contour)
+    to vertex i + 1 (mod N_j), ``t`` along it (0 … 1); None if no edge is that near.
+    """
+    best: tuple[float, int, int, float] | None = None
+    for j in range(len(offsets) - 1):
+        c = z[offsets[j]:offsets[j + 1]]
+        hit = nearest_edge(c, transform, pos, radius)
+        if hit is None:
+            continue
+        i, t = hit
+        px, py = to_pixels(c[[i, (i + 1) % c.size]], transform)
+        d2 = ((px[0] + t * (px[1] - px[0]) - pos.x()) ** 2
+              + (py[0] + t * (py[1] - py[0]) - pos.y()) ** 2)
+        if best is None or d2 < best[0]:
+            best = (float(d2), j, i, t)
+    return None if best is None else best[1:]
 
 
 def _c(p: QPointF) -> complex:
@@ -324,6 +348,12 @@ class EditorViewBox(pg.ViewBox):
             ev.accept()
             if not ev.double():  # double-clicks arrive through the editor's event filter
                 self.controller.editor.click(ev.pos(), ev.modifiers())
+            return
+        if (self.controller is not None and ev.button() == Qt.MouseButton.RightButton
+                and not self.controller.busy):
+            # a right click (a right drag still zooms): the editor's context menu
+            ev.accept()
+            self.controller.editor.context_menu(ev.pos(), ev.screenPos().toPoint())
             return
         super().mouseClickEvent(ev)
 

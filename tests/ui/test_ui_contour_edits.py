@@ -1,0 +1,322 @@
+"""Contour editing in the curve editor on a compound example (issue 12 §3): the vertex
+tools change the selected contour only; Add Contour, Delete Contour, Reverse Contour,
+Make Hole and Make Outer are each one whole-key undo step, undone bit for bit; refusals
+say why and leave the document as it was."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QPoint, QPointF, Qt
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QApplication, QMenu
+
+from fdstudio import core
+from fdstudio.io.project import load_project
+from fdstudio.model import Document
+from fdstudio.resources import resource_path
+from fdstudio.ui.curve import CurveEditor
+from fdstudio.ui.curve.dialogs import ResampleDialog
+
+Left = Qt.MouseButton.LeftButton
+
+
+def doc_bytes(doc: Document) -> tuple:
+    kf = doc.keyframes
+    return (tuple((k.points.tobytes(), k.offsets, k.holes) for k in kf.keys),
+            kf.segments, kf.loop)
+
+
+def signs(doc: Document, i: int = 0) -> list[int]:
+    return [int(np.sign(core.signed_area(c))) for c in doc.key(i).contours()]
+
+
+def winding(z: np.ndarray, p: complex) -> int:
+    a = np.angle((np.roll(z, -1) - p) / (z - p))
+    return int(round(a.sum() / (2 * np.pi)))
+
+
+@pytest.fixture
+def b_doc(qapp):
+    doc = Document()
+    doc.load_state(load_project(resource_path("examples") / "compound-B-to-8.fdstudio"))
+    doc.undo_stack.clear()
+    # the B: holes 0 and 1 inside the outer 2
+    assert doc.key(0).holes == (True, True, False)
+    return doc
+
+
+@pytest.fixture
+def editor(qtbot, b_doc, pg_fast_drags):
+    ed = CurveEditor(b_doc)
+    qtbot.addWidget(ed)
+    ed.resize(700, 700)
+    ed.show()
+    qtbot.waitExposed(ed)
+    ed.fit()
+    QTest.qWait(20)
+    return ed
+
+
+@pytest.fixture
+def said(editor):
+    out: list[str] = []
+    editor.status_message.connect(out.append)
+    return out
+
+
+def vp(editor, z: complex) -> QPoint:
+    scene = editor.view_box.mapViewToScene(QPointF(z.real, z.imag))
+    return editor.plot_widget.mapFromScene(scene)
+
+
+def undo_redo_exact(doc: Document, before: tuple) -> None:
+    after = doc_bytes(doc)
+    doc.undo_stack.undo()
+    assert doc_bytes(doc) == before
+    doc.undo_stack.redo()
+    assert doc_bytes(doc) == after
+
+
+def filled_point(doc: Document) -> tuple[complex, float]:
+    """A point of the B's filled region and its distance to the nearest vertex."""
+    key = doc.key(0)
+    pts = key.points
+    xs = np.linspace(pts.real.min(), pts.real.max(), 41)[:-1] + 0.0123
+    ys = np.linspace(pts.imag.min(), pts.imag.max(), 41)[:-1] + 0.0117
+    best, room = 0j, -1.0
+    for x in xs:
+        for y in ys:
+            p = complex(x, y)
+            if sum(winding(c, p) for c in key.contours()) == 0:
+                continue
+            d = float(np.abs(pts - p).min())
+            if d > room:
+                best, room = p, d
+    return best, room
+
+
+def test_actions_follow_the_selected_contour(editor, b_doc):
+    editor.set_contour(0)  # a hole
+    assert editor.make_outer_action.isEnabled() and not editor.make_hole_action.isEnabled()
+    assert editor.delete_contour_action.isEnabled()
+    editor.set_contour(2)  # the outer
+    assert editor.make_hole_action.isEnabled() and not editor.make_outer_action.isEnabled()
+    texts = [a.text().replace("&", "") for a in editor.contour_actions()]
+    assert texts == ["Add Contour", "Delete Contour", "Reverse Contour", "Make Hole",
+                     "Make Outer"]
+    for a in editor.contour_actions():
+        assert a.toolTip() and a.statusTip() == a.toolTip() and len(a.toolTip()) > 30
+    shape_menu = [a for a in editor.menu_actions() if not a.isSeparator()]
+    assert all(a in shape_menu for a in editor.contour_actions())
+
+
+def test_make_outer_and_make_hole_flip_orientation_one_step_each(editor, b_doc, said):
+    before = doc_bytes(b_doc)
+    editor.set_contour(0)
+    editor.make_outer_action.trigger()
+    assert b_doc.key(0).holes == (False, True, False)
+    assert signs(b_doc) == [1, -1, 1]
+    assert b_doc.undo_stack.count() == 1
+    assert b_doc.undo_stack.undoText() == "Make contour 1 an outer"
+    assert editor.make_hole_action.isEnabled()  # the actions follow the new role
+    undo_redo_exact(b_doc, before)
+    # and back: a hole again (it lies inside the outer 3)
+    editor.make_hole_action.trigger()
+    assert b_doc.key(0).holes == (True, True, False) and signs(b_doc) == [-1, -1, 1]
+    assert np.array_equal(b_doc.key(0).points, np.frombuffer(before[0][0][0], complex))
+    assert b_doc.undo_stack.count() == 2
+
+
+def test_refusals_leave_the_document_and_say_why(editor, b_doc, said):
+    before = doc_bytes(b_doc)
+    editor.set_contour(2)  # the outer holds both holes
+    editor.make_hole_action.trigger()
+    assert said[-1].startswith("Not done") and "inside no other contour" in said[-1]
+    editor.delete_contour_action.trigger()  # would take its holes: nothing left
+    assert said[-1].startswith("Not done") and "at least one contour" in said[-1]
+    assert doc_bytes(b_doc) == before and b_doc.undo_stack.count() == 0
+    editor.make_outer()  # already an outer (the action is disabled; the slot refuses)
+    assert said[-1].startswith("Not done") and "already an outer" in said[-1]
+    editor.set_contour(0)
+    editor.make_hole()
+    assert "already a hole" in said[-1]
+    # a contour of 3 vertices left: refused, Delete Contour named instead
+    lo, hi = b_doc.key(0).offsets[:2]
+    editor.set_selection(range(lo, hi - 2))
+    assert not editor.delete_selected()
+    assert "at least 3 vertices" in said[-1] and "Delete Contour" in said[-1]
+    assert doc_bytes(b_doc) == before and b_doc.undo_stack.count() == 0
+
+
+def test_reverse_contour_turns_a_hole_into_an_outer(editor, b_doc):
+    before = doc_bytes(b_doc)
+    lo, hi = b_doc.key(0).offsets[1:3]
+    editor.set_contour(1)
+    editor.set_selection([lo + 3])
+    editor.reverse_contour_action.trigger()
+    assert b_doc.key(0).holes == (True, False, False) and signs(b_doc) == [-1, 1, 1]
+    # vertex 0 kept, the selection follows its vertex
+    new = b_doc.key(0).contours()[1]
+    old = np.frombuffer(before[0][0][0], complex)[lo:hi]
+    assert np.array_equal(new, core.reverse(old))
+    assert editor.selection.tolist() == [lo + (hi - lo) - 3]
+    assert new[editor.selection[0] - lo] == old[3]
+    undo_redo_exact(b_doc, before)
+    # the Shape menu's Reverse Direction does the same on a compound key
+    b_doc.undo_stack.undo()
+    editor.reverse_action.trigger()
+    assert b_doc.key(0).holes == (True, False, False)
+
+
+def test_delete_contour_and_add_contour(editor, b_doc, said):
+    before = doc_bytes(b_doc)
+    sizes = np.diff(b_doc.key(0).offsets).tolist()
+    editor.set_contour(0)
+    editor.delete_contour_action.trigger()
+    assert b_doc.key(0).holes == (True, False)
+    assert np.diff(b_doc.key(0).offsets).tolist() == sizes[1:]
+    assert b_doc.undo_stack.undoText() == "Delete contour 1"
+    undo_redo_exact(b_doc, before)
+    b_doc.undo_stack.undo()
+    # a circle at the centre of the view, selected: an outer
+    p, room = filled_point(b_doc)
+    assert room > 0.02
+    half = room * 4  # the circle is 1/16 of the view across: well clear of the outline
+    editor.view_box.setRange(xRange=(p.real - half, p.real + half),
+                             yRange=(p.imag - half, p.imag + half), padding=0)
+    (x0, x1), (y0, y1) = editor.view_box.viewRange()
+    centre = complex((x0 + x1) / 2, (y0 + y1) / 2)
+    editor.add_contour_action.trigger()
+    key = b_doc.key(0)
+    assert key.holes == (True, True, False, False) and len(key.offsets) == 5
+    circle = key.contours()[3]
+    assert circle.size == 32 and signs(b_doc)[3] == 1
+    assert abs(circle.mean() - centre) < 1e-9
+    assert np.allclose(np.abs(circle - centre), min(x1 - x0, y1 - y0) / 16)
+    assert editor.contour == 3 and editor.selection.tolist() == list(range(key.offsets[3],
+                                                                           key.offsets[4]))
+    assert "Contour 4 added" in said[-1]
+    # it lies in the B's filled part: Make Hole cuts it out
+    area = key.shape().filled_area
+    editor.make_hole_action.trigger()
+    assert b_doc.key(0).holes == (True, True, False, True) and signs(b_doc)[3] == -1
+    r = min(x1 - x0, y1 - y0) / 16
+    hole_area = 32 / 2 * r * r * np.sin(2 * np.pi / 32)
+    assert b_doc.key(0).shape().filled_area == pytest.approx(area - 2 * hole_area, rel=1e-9)
+    assert b_doc.undo_stack.count() == 2
+    b_doc.undo_stack.undo()
+    b_doc.undo_stack.undo()
+    assert doc_bytes(b_doc) == before
+    # far outside the B: it cannot be a hole
+    editor.view_box.setRange(xRange=(20, 22), yRange=(20, 22), padding=0)
+    editor.add_contour_action.trigger()
+    editor.make_hole_action.trigger()
+    assert said[-1].startswith("Not done") and "inside no other contour" in said[-1]
+    assert b_doc.key(0).holes == (True, True, False, False)
+
+
+def test_vertex_tools_act_on_the_selected_contour(editor, b_doc, monkeypatch):
+    before = doc_bytes(b_doc)
+    key = b_doc.key(0)
+    lo, hi = key.offsets[1:3]
+    hole = key.contours()[1]
+    # a double-click on an edge of hole 2 inserts a vertex in it
+    mid = 0.5 * (hole[4] + hole[5])
+    half = 6 * abs(hole[5] - hole[4])  # zoomed in: the edge is long on screen
+    editor.view_box.setRange(xRange=(mid.real - half, mid.real + half),
+                             yRange=(mid.imag - half, mid.imag + half), padding=0)
+    QTest.qWait(10)
+    QTest.mouseDClick(editor.plot_widget.viewport(), Left, Qt.KeyboardModifier.NoModifier,
+                      vp(editor, mid))
+    after = b_doc.key(0)
+    assert np.diff(after.offsets).tolist() == [lo, hi - lo + 1, key.offsets[3] - hi]
+    assert after.holes == key.holes
+    assert abs(after.points[lo + 5] - mid) < 3 * max(editor.view_box.viewPixelSize())
+    assert np.array_equal(after.points[:lo], key.points[:lo])
+    assert np.array_equal(after.points[hi + 1:], key.points[hi:])
+    assert editor.contour == 1 and editor.selection.tolist() == [lo + 5]
+    assert b_doc.undo_stack.count() == 1
+    undo_redo_exact(b_doc, before)
+    b_doc.undo_stack.undo()
+    # delete two vertices of the outer
+    editor.set_contour(2)
+    editor.set_selection([hi + 1, hi + 2])
+    editor.delete_action.trigger()
+    assert np.diff(b_doc.key(0).offsets).tolist() == [lo, hi - lo, key.offsets[3] - hi - 2]
+    assert b_doc.undo_stack.undoText() == "Delete 2 vertices"
+    b_doc.undo_stack.undo()
+    # resample hole 1 to 40 by the dialog
+    asked = {}
+
+    def ask(parent, n, method="arclength", subject=""):
+        asked.update(n=n, subject=subject)
+        return 40, "arclength"
+
+    monkeypatch.setattr(ResampleDialog, "ask", staticmethod(ask))
+    editor.set_contour(0)
+    editor.resample_action.trigger()
+    assert asked == {"n": lo, "subject": "Contour 1 has"}
+    assert np.diff(b_doc.key(0).offsets).tolist()[0] == 40
+    assert signs(b_doc) == [-1, -1, 1]
+    assert b_doc.undo_stack.undoText() == "Resample contour 1 to 40"
+    b_doc.undo_stack.undo()
+    assert doc_bytes(b_doc) == before
+
+
+def test_align_contour_moves_only_its_start_vertex(editor, b_doc):
+    key = b_doc.key(0)
+    editor.set_contour(2)  # the B's outer: partner the 8's outer
+    ok = editor.align_action.trigger()
+    del ok
+    new = b_doc.key(0)
+    assert new.offsets == key.offsets and new.holes == key.holes
+    lo, hi = key.offsets[2:4]
+    old_c, new_c = key.points[lo:hi], new.points[lo:hi]
+    # the same vertices counted from another start
+    s = int(np.nonzero(old_c == new_c[0])[0][0])
+    assert np.array_equal(new_c, np.roll(old_c, -s))
+    assert np.array_equal(new.points[:lo], key.points[:lo])
+    if s:
+        assert "Align contour 3" in b_doc.undo_stack.undoText()
+
+
+def test_context_menu_offers_the_contour_actions(qtbot, editor, b_doc):
+    key = b_doc.key(0)
+    v = complex(key.points[key.offsets[1] + 2])  # a vertex of hole 2
+    editor.set_contour(2)
+    view = editor.plot_widget.viewport()
+    QTest.mouseClick(view, Qt.MouseButton.RightButton, Qt.KeyboardModifier.NoModifier,
+                     vp(editor, v))
+    menu = getattr(editor, "_menu", None)
+    qtbot.waitUntil(lambda: isinstance(menu, QMenu) and menu.isVisible(), timeout=2000)
+    assert editor.contour == 1  # the right click chose the contour under it
+    texts = [a.text().replace("&", "") for a in menu.actions() if not a.isSeparator()]
+    for t in ("Add Contour", "Delete Contour", "Reverse Contour", "Make Hole",
+              "Make Outer", "Delete Vertices"):
+        assert t in texts
+    menu.close()
+    QApplication.processEvents()
+    assert doc_bytes(b_doc)[0][0][2] == key.holes and b_doc.undo_stack.count() == 0
+
+
+def test_single_contour_shape_add_contour_makes_it_compound(qtbot, document, pg_fast_drags):
+    ed = CurveEditor(document)
+    qtbot.addWidget(ed)
+    ed.resize(500, 500)
+    ed.show()
+    ed.fit()
+    assert not ed.compound()
+    assert not ed.make_hole_action.isEnabled() and not ed.delete_contour_action.isEnabled()
+    assert not ed.make_outer_action.isEnabled()
+    n = document.n()
+    before = doc_bytes(document)
+    ed.add_contour_action.trigger()
+    assert ed.compound() and document.key(0).holes == (False, False)
+    assert np.diff(document.key(0).offsets).tolist() == [n, 32]
+    assert ed.delete_contour_action.isEnabled()
+    ed.delete_contour_action.trigger()  # the selected, new contour
+    assert not ed.compound() and document.n() == n
+    document.undo_stack.undo()
+    document.undo_stack.undo()
+    assert doc_bytes(document) == before
