@@ -78,8 +78,15 @@ def undo_redo_exact(doc: Document, before: tuple) -> None:
     assert doc_bytes(doc) == after
 
 
+def edge_distance(z: np.ndarray, p: complex) -> float:
+    """The distance from ``p`` to the closed polygon's outline."""
+    d = np.roll(z, -1) - z
+    t = np.clip(((p - z) * np.conj(d)).real / np.maximum(np.abs(d) ** 2, 1e-300), 0, 1)
+    return float(np.abs(z + t * d - p).min())
+
+
 def filled_point(doc: Document) -> tuple[complex, float]:
-    """A point of the B's filled region and its distance to the nearest vertex."""
+    """A point of the B's filled region and its distance to the outline."""
     key = doc.key(0)
     pts = key.points
     xs = np.linspace(pts.real.min(), pts.real.max(), 41)[:-1] + 0.0123
@@ -90,7 +97,7 @@ def filled_point(doc: Document) -> tuple[complex, float]:
             p = complex(x, y)
             if sum(winding(c, p) for c in key.contours()) == 0:
                 continue
-            d = float(np.abs(pts - p).min())
+            d = min(edge_distance(c, p) for c in key.contours())
             if d > room:
                 best, room = p, d
     return best, room
@@ -267,8 +274,8 @@ def test_vertex_tools_act_on_the_selected_contour(editor, b_doc, monkeypatch):
 def test_align_contour_moves_only_its_start_vertex(editor, b_doc):
     key = b_doc.key(0)
     editor.set_contour(2)  # the B's outer: partner the 8's outer
-    ok = editor.align_action.trigger()
-    del ok
+    assert editor.align_to_other()
+    assert b_doc.undo_stack.undoText() == "Align contour 3 to contour 2 of the end shape"
     new = b_doc.key(0)
     assert new.offsets == key.offsets and new.holes == key.holes
     lo, hi = key.offsets[2:4]
@@ -277,8 +284,13 @@ def test_align_contour_moves_only_its_start_vertex(editor, b_doc):
     s = int(np.nonzero(old_c == new_c[0])[0][0])
     assert np.array_equal(new_c, np.roll(old_c, -s))
     assert np.array_equal(new.points[:lo], key.points[:lo])
-    if s:
-        assert "Align contour 3" in b_doc.undo_stack.undoText()
+    assert s != 0
+    # aligned already: nothing pushed, and it says so
+    said = []
+    editor.status_message.connect(said.append)
+    assert not editor.align_to_other()
+    assert "already starts where it best matches" in said[-1]
+    assert b_doc.undo_stack.count() == 1
 
 
 def test_context_menu_offers_the_contour_actions(qtbot, editor, b_doc):

@@ -499,8 +499,15 @@ class CurveEditor(EditorActions, QWidget):
                 "shape (it grows from a point), so there is nothing to align it to")
             return False
         ref = np.array(theirs.contours()[partner])
-        text = f"Align {self._contour_name()} to contour {partner + 1} of the {other(self.which)} shape"
-        ok = self._push_key(lambda k: cc.contour_aligned(k, j, ref), text)
+        new = cc.contour_aligned(key, j, ref)
+        if new.same(key):
+            self.status_message.emit(
+                f"{self._contour_name().capitalize()} already starts where it best matches "
+                f"its partner, contour {partner + 1} of the {other(self.which)} shape")
+            return False
+        text = (f"Align {self._contour_name()} to contour {partner + 1} of the "
+                f"{other(self.which)} shape")
+        ok = self._push_key(lambda _k: new, text)
         if ok:
             self.clear_selection()
         return ok
@@ -573,7 +580,8 @@ class CurveEditor(EditorActions, QWidget):
         n = hi - lo  # reversed, vertex 0 kept
         self.set_selection(lo + (n - (sel - lo)) % n)
         self.status_message.emit(
-            f"Contour {j + 1} is now {what} (it runs {'clockwise' if hole else 'counter-clockwise'})")
+            f"Contour {j + 1} is now {what} (it runs "
+            f"{'clockwise' if hole else 'counter-clockwise'})")
         return True
 
     def make_hole(self) -> bool:
