@@ -256,3 +256,23 @@ def test_redo_shows_the_key_that_changes(qapp):
     doc.set_current_key(0)
     doc.undo_stack.redo()
     assert doc.key(2).same(new) and 2 in (doc.key_index("start"), doc.key_index("end"))
+
+
+def test_in_a_loop_the_closing_segment_into_key_0_loses_its_pairs_too(qapp):
+    from dataclasses import replace
+
+    from fdstudio.model.key_commands import AddKeyCommand, SetLoopCommand, _touching
+
+    doc = Document()
+    doc.undo_stack.push(AddKeyCommand(doc, Key.from_shape(ring())))
+    doc.undo_stack.push(SetLoopCommand(doc, True))
+    kf = doc.keyframes
+    assert _touching(kf, 0) == [0, 2] and _touching(kf, 2) == [1, 2]
+    doc.apply_keyframes(kf.replace_segment(1, replace(kf.segments[1], pairs=((0, 0),))))
+    doc.undo_stack.clear()
+    before = doc_bytes(doc)
+    new = cc.with_role(doc.key(2), 1, False)
+    push_and_check(doc, 2, new, "Make contour 2 an outer")
+    assert doc.segment(1).pairs == ()
+    doc.undo_stack.undo()
+    assert doc_bytes(doc) == before and doc.segment(1).pairs == ((0, 0),)

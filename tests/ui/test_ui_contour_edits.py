@@ -332,3 +332,15 @@ def test_single_contour_shape_add_contour_makes_it_compound(qtbot, document, pg_
     document.undo_stack.undo()
     document.undo_stack.undo()
     assert doc_bytes(document) == before
+
+
+def test_hovering_a_vertex_names_its_contour(qtbot, editor, b_doc, said):
+    key = b_doc.key(0)
+    lo = key.offsets[1]
+    v = complex(key.points[lo + 7])
+    view = editor.plot_widget.viewport()
+    QTest.mouseMove(view, vp(editor, v + 0.3))
+    QTest.mouseMove(view, vp(editor, v))
+    qtbot.waitUntil(lambda: any(m.startswith("Vertex 7 of ") for m in said), timeout=2000)
+    msg = next(m for m in said if m.startswith("Vertex 7 of "))
+    assert msg.startswith(f"Vertex 7 of {key.offsets[2] - lo} of contour 2 (a hole)")

@@ -764,6 +764,16 @@ class CurveEditor(EditorActions, QWidget):
             self.status_message.emit("")
             return
         v = self.document.shape()[i]
+        if self.compound():
+            j = self.contour_of(i)
+            offsets, holes = self.layout()
+            k, n = i - offsets[j], offsets[j + 1] - offsets[j]
+            start = " (its start vertex)" if k == 0 else ""
+            kind = "a hole" if holes[j] else "an outer"
+            self.status_message.emit(
+                f"Vertex {k} of {n} of contour {j + 1} ({kind}){start}: x {v.real:.4g}, "
+                f"y {v.imag:.4g} — drag to move, right-click for the contour menu")
+            return
         start = " (the start vertex)" if i == 0 else ""
         self.status_message.emit(
             f"Vertex {i} of {self.document.n()}{start}: x {v.real:.4g}, y {v.imag:.4g} — "
