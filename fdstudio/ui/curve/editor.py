@@ -89,6 +89,7 @@ class CurveEditor(EditorActions, QWidget):
         self.tool = "vertex"
         self.press_modifiers = Qt.KeyboardModifier.NoModifier
         self._hover: int | None = None
+        self._menu: QMenu | None = None
 
         self.view_box = EditorViewBox()
         self.plot_widget = pg.PlotWidget(viewBox=self.view_box)
@@ -596,13 +597,13 @@ class CurveEditor(EditorActions, QWidget):
         i = self.vertex_at(pos)
         if i is not None and self.compound() and self.contour_of(i) != self.contour:
             self.set_contour(self.contour_of(i))
-        menu = QMenu(self)
-        menu.setToolTipsVisible(True)
-        for a in self.context_menu_actions():
-            menu.addAction(a)
-        menu.popup(screen_pos)
-        self._menu = menu
-        return menu
+        if self._menu is None:  # built once: its actions enable themselves as things change
+            self._menu = QMenu(self)
+            self._menu.setToolTipsVisible(True)
+            for a in self.context_menu_actions():
+                self._menu.addAction(a)
+        self._menu.popup(screen_pos)
+        return self._menu
 
     def swap_shapes(self) -> None:
         self.document.undo_stack.push(SwapShapesCommand(self.document))
