@@ -17,6 +17,11 @@ Compound shapes (several contours, holes; MATH.md §14), two keys each:
 - ``compound-Hi-to-Oh.fdstudio``: the strings "Hi" and "Oh": contours appear, vanish and
   pair across the two words (the i's dot, the O's and h's holes).
 - ``compound-two-blobs-to-one.fdstudio``: two blobs merge into one (one shrinks away).
+- ``compound-pins-untwist.fdstudio``: an arrow pointing right turns to point up. Start
+  vertex alignment alone matches the outlines by place, so the tip slides round to a
+  side and most in-betweens cross themselves; three pins (the tip and the tail's two
+  corners, MATH.md §16, as Flash's shape hints) say what corresponds, and every vertex
+  then turns the same quarter turn — no frame crosses itself.
 
 Each is saved with :func:`fdstudio.io.project.save_project` as a version-2 project, so
 each file is an ordinary project (``make_examples.py`` writes the two-shape ones).
@@ -47,13 +52,15 @@ def _key(shape, frame: int) -> dict:
             "holes": tuple(bool(h) for h in shape.holes), "frame": frame}
 
 
-def _state(keys, segments, loop=False) -> dict:
+def _state(keys, segments, loop=False, pins=None) -> dict:
     frames = [0]
     for s in segments[: len(keys) - 1]:
         frames.append(frames[-1] + s.frames)
+    pins = pins or [[] for _ in segments]
     return {
         "keys": [_key(z, f) for z, f in zip(keys, frames, strict=True)],
-        "segments": [{"settings": s, "pairs": [], "pins": []} for s in segments],
+        "segments": [{"settings": s, "pairs": [], "pins": list(p)}
+                     for s, p in zip(segments, pins, strict=True)],
         "loop": loop, "current_key": 0, "active": "start", "frame": 0, "selected_k": 2,
         "view": {"loop": True},
     }
@@ -103,7 +110,26 @@ def compound_examples() -> dict[str, dict]:
             MorphSettings(mode="cast", frames=24, law="ease", nu=6)]),
         "compound-two-blobs-to-one.fdstudio": _state([blobs, one], [
             MorphSettings(mode="hfs", frames=20, law="ease")]),
+        "compound-pins-untwist.fdstudio": untwist_example(),
     }
+
+
+#: The arrow of ``compound-pins-untwist``: tail corners, the head's corners, the tip.
+ARROW = ((-0.8, -0.15), (0.5, -0.15), (0.5, -0.8), (1.0, 0.0), (0.5, 0.8), (0.5, 0.15),
+         (-0.8, 0.15))
+#: Its pins: the tip and the two tail corners, each to the same point turned a quarter.
+ARROW_PINS = (ARROW[3], ARROW[0], ARROW[6])
+
+
+def untwist_example() -> dict:
+    """An arrow turning a quarter turn, linear, with the three pins that keep it whole."""
+    from fdstudio.core import to_common_n
+
+    right = to_common_n(np.array([complex(x, y) for x, y in ARROW]), N, "arclength")
+    up = 1j * right
+    pins = [((x, y), (-y, x)) for x, y in ARROW_PINS]  # (x, y) turned by 90°
+    return _state([right, up], [MorphSettings(mode="linear", frames=16, law="ease")],
+                  pins=[pins])
 
 
 def main() -> None:

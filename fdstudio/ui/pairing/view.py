@@ -462,7 +462,7 @@ class PairingView(QWidget):
         # key names under each side
         for key, box, shift in ((lay.start_key, _box(lay.start), 0j),
                                 (lay.end_key, _box(lay.end), self.offset)):
-            label = pg.TextItem(f"Key {key + 1}", color=fg, anchor=(0.5, 0.0))
+            label = pg.TextItem(f"Key {key + 1}", color=fg, anchor=(0.5, -0.5))
             label.setPos((box[0] + box[2]) / 2 + shift.real, box[1] + shift.imag)
             self._add(label)
         self._draw_pins()
