@@ -83,6 +83,14 @@ def _box(contours) -> tuple[float, float, float, float]:
     return float(z.real.min()), float(z.imag.min()), float(z.real.max()), float(z.imag.max())
 
 
+class Marks(pg.ScatterPlotItem):
+    """Markers that leave clicks to the view (a plain scatter takes those on its points,
+    before the ViewBox sees them)."""
+
+    def mouseClickEvent(self, ev):
+        ev.ignore()
+
+
 class PairingViewBox(pg.ViewBox):
     """A ViewBox that hands clicks to the view and drags a pin when one is under the
     button (otherwise it pans, as pyqtgraph's drag protocol has it)."""
@@ -153,7 +161,7 @@ class PairingView(QWidget):
         self.contour_items: dict[str, list[QGraphicsPathItem]] = {"start": [], "end": []}
         self.link_items: list[pg.PlotDataItem] = []
         self.note_items: list[pg.TextItem] = []
-        self.place_items: list[pg.ScatterPlotItem] = []
+        self.place_items: list[Marks] = []
         self.pin_letters: list[pg.TextItem] = []
         self._items: list = []
         self._drag: dict | None = None
@@ -444,7 +452,7 @@ class PairingView(QWidget):
                 side, c = ("start", i) if j is None else ("end", j)
                 assert c is not None
                 where = b if side == "start" else a  # the point it goes to / comes from
-                dot = self._add(pg.ScatterPlotItem([where.real], [where.imag], size=8,
+                dot = self._add(Marks([where.real], [where.imag], size=8,
                                                    symbol="o", pen=pg.mkPen(color, width=1.5),
                                                    brush=pg.mkBrush(background_color())))
                 dot.setZValue(4)
@@ -500,7 +508,7 @@ class PairingView(QWidget):
             ys.append(p.imag)
             brushes.append(pg.mkBrush(background_color()))
             pens.append(pg.mkPen(PIN_COLOR, width=2))
-        self.pin_scatter = self._add(pg.ScatterPlotItem(xs, ys, size=PIN_SIZE, symbol="o",
+        self.pin_scatter = self._add(Marks(xs, ys, size=PIN_SIZE, symbol="o",
                                                         brush=brushes, pen=pens))
         self.pin_scatter.setZValue(10)
         for k, (a, b) in enumerate(pts):
