@@ -328,7 +328,10 @@ def test_window_follows_the_current_segment_and_fits(qtbot, document):
 
 def test_ctrl_z_in_the_window_undoes(qtbot, arrow):
     parent = _parent(qtbot)
-    win = open_pairing_window(parent, arrow)
+    said = []
+    win = open_pairing_window(parent, arrow, said.append)
+    win.view.delete_selected_pin()  # nothing selected: a message, nothing else
+    assert said == ["Click a pin to select it first."] and arrow.undo_stack.count() == 0
     arrow.undo_stack.push(edits.delete_pin(arrow, 0))
     assert len(arrow.segment(0).pins) == 2
     assert QKeySequence(QKeySequence.StandardKey.Undo) in win.undo_action.shortcuts()
@@ -344,3 +347,25 @@ def _parent(qtbot):
     w = QWidget()
     qtbot.addWidget(w)
     return w
+
+
+def test_hovering_a_pin_shows_a_hand(qtbot, arrow, pg_fast_drags):
+    view = _view(qtbot, arrow)
+    port = view.plot_widget.viewport()
+    QTest.mouseMove(port, vp(view, -0.3 + 0j))
+    QTest.qWait(30)
+    assert view.view_box.cursor().shape() != Qt.CursorShape.OpenHandCursor
+    QTest.mouseMove(port, vp(view, view.lay.pins[0].b, "end"))
+    QTest.qWait(30)
+    assert view.view_box.cursor().shape() == Qt.CursorShape.OpenHandCursor
+
+
+def test_window_shows_the_document_opened_next(qtbot, arrow):
+    win = PairingWindow(arrow)
+    qtbot.addWidget(win)
+    win.show()
+    assert len(win.view.lay.pins) == 3
+    _open(arrow, "compound-B-to-8.fdstudio")  # File ▸ Open into the same document
+    win.view.flush()
+    assert win.view.lay.pins == () and len(win.view.contour_items["start"]) == 3
+    assert win.windowTitle().endswith("Key 1 → Key 2")

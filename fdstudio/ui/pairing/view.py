@@ -123,6 +123,15 @@ class PairingViewBox(pg.ViewBox):
                 return
         super().mouseDragEvent(ev, axis)
 
+    def hoverEvent(self, ev):
+        over = False
+        if not ev.isExit() and self.grab is not None:
+            over = self.grab(self.mapSceneToView(ev.scenePos()))
+        if over:
+            self.setCursor(Qt.CursorShape.OpenHandCursor)
+        else:
+            self.unsetCursor()
+
     def mouseClickEvent(self, ev):
         if ev.button() in (Left, Right) and not ev.double():
             ev.accept()

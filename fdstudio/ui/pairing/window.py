@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QKeySequence
 from PySide6.QtWidgets import QToolBar, QVBoxLayout, QWidget
@@ -59,11 +61,18 @@ class PairingWindow(QWidget):
         self.setWindowTitle(f"FD Studio — Pairs and Pins: {name}")
 
 
-def open_pairing_window(parent: QWidget, document) -> PairingWindow:
-    """Show the Pairs and Pins window of ``parent`` (made on first use, then raised)."""
+def open_pairing_window(parent: QWidget, document,
+                        on_message: Callable[[str], object] | None = None) -> PairingWindow:
+    """Show the Pairs and Pins window of ``parent`` (made on first use, then raised).
+
+    ``on_message`` (say the main window's status bar) gets the view's hints and refusals,
+    connected once when the window is made.
+    """
     win = parent.findChild(PairingWindow)
     if win is None or win.document is not document:
         win = PairingWindow(document, parent)
+        if on_message is not None:
+            win.view.status_message.connect(on_message)
     win.show()
     win.raise_()
     win.activateWindow()
