@@ -13,8 +13,10 @@ from PySide6.QtCore import QPoint, QPointF, Qt
 from PySide6.QtGui import QKeySequence
 from PySide6.QtTest import QTest
 
+from fdstudio import core
 from fdstudio.core.pins import snap
 from fdstudio.io.project import load_project
+from fdstudio.model.keyframes import Key
 from fdstudio.ui.pairing import PairingView, PairingWindow, edits, open_pairing_window
 from fdstudio.ui.pairing.edits import PairingError
 from fdstudio.ui.pairing.view import NOTE_GROWS, NOTE_SHRINKS
@@ -369,3 +371,18 @@ def test_window_shows_the_document_opened_next(qtbot, arrow):
     win.view.flush()
     assert win.view.lay.pins == () and len(win.view.contour_items["start"]) == 3
     assert win.windowTitle().endswith("Key 1 → Key 2")
+
+
+def test_follows_a_key_edited_elsewhere(qtbot, hi):
+    view = _view(qtbot, hi)
+    shape = hi.key_shape(1)
+    moved = [z + 0.5 for z in shape.contours]  # the end key moved right, as in the editor
+    hi.apply_key(1, Key.from_shape(core.Shape(moved, shape.holes)))
+    qtbot.waitUntil(lambda: not view._dirty, timeout=1000)
+    np.testing.assert_allclose(view.lay.end[0], moved[0])
+    hi.begin_preview("end")  # a drag: redraws come a few times a second, and at its end
+    hi.apply_key(1, Key.from_shape(shape))
+    assert view._dirty
+    hi.end_preview("end")
+    qtbot.waitUntil(lambda: not view._dirty, timeout=1000)
+    np.testing.assert_allclose(view.lay.end[0], shape.contours[0])

@@ -57,10 +57,11 @@ NOTE_SHRINKS = "shrinks to a point"
 NOTE_GROWS = "grows from a point"
 #: Opacity (0-255) of a contour's fill in its pair's colour.
 FILL_ALPHA = 55
-#: The pins' marker colour (dark on the fills, with a white rim).
-PIN_COLOR = QColor("#202020")
+#: The selected pin (the others take the palette's text colour, rimmed with its base).
 PIN_SELECTED = QColor("#e6007e")
 PIN_SIZE = 11
+#: While a drag elsewhere changes a key, the view redraws at most this often (ms).
+DRAG_REDRAW_MS = 120
 
 Left = Qt.MouseButton.LeftButton
 Right = Qt.MouseButton.RightButton
@@ -252,6 +253,7 @@ class PairingView(QWidget):
         d.keys_changed.connect(self._schedule)
         d.current_key_changed.connect(self._schedule)
         d.document_reset.connect(self._on_reset)
+        d.preview_ended.connect(lambda _w: self._dirty and self._timer.start(0))
         self.refresh()
         self.fit()
         self._hint()
@@ -332,9 +334,11 @@ class PairingView(QWidget):
         self.fit()
 
     def _schedule(self, *_args) -> None:
+        # during another pane's drag the keys change at mouse rate: follow, a few times
+        # a second (a redraw of 50 contours costs tens of ms)
         self._dirty = True
-        if self.isVisible():
-            self._timer.start()
+        if self.isVisible() and not self._timer.isActive():
+            self._timer.start(DRAG_REDRAW_MS if self.document.previewing else 0)
 
     def showEvent(self, event) -> None:
         super().showEvent(event)
@@ -502,26 +506,27 @@ class PairingView(QWidget):
         lay = self.lay
         assert lay is not None
         pts = self._pin_points()
+        ink, rim = foreground_color(), background_color()
         xs, ys, brushes, pens = [], [], [], []
         for k, (a, b) in enumerate(pts):
-            col = PIN_SELECTED if k == self.selected_pin else PIN_COLOR
+            col = PIN_SELECTED if k == self.selected_pin else ink
             for p in (a, b):
                 xs.append(p.real)
                 ys.append(p.imag)
                 brushes.append(pg.mkBrush(col))
-                pens.append(pg.mkPen("w", width=1.5))
+                pens.append(pg.mkPen(rim, width=1.5))
         if self.pending is not None:
             side, _c, p = self.pending
             p = p + (self.offset if side == "end" else 0j)
             xs.append(p.real)
             ys.append(p.imag)
-            brushes.append(pg.mkBrush(background_color()))
-            pens.append(pg.mkPen(PIN_COLOR, width=2))
+            brushes.append(pg.mkBrush(rim))
+            pens.append(pg.mkPen(ink, width=2))
         self.pin_scatter = self._add(Marks(xs, ys, size=PIN_SIZE, symbol="o",
                                                         brush=brushes, pen=pens))
         self.pin_scatter.setZValue(10)
         for k, (a, b) in enumerate(pts):
-            col = PIN_SELECTED if k == self.selected_pin else PIN_COLOR
+            col = PIN_SELECTED if k == self.selected_pin else ink
             for p in (a, b):
                 t = pg.TextItem(edits.pin_letter(k), color=col, anchor=(-0.3, 1.1))
                 font = t.textItem.font()
