@@ -18,15 +18,11 @@ the document is unchanged then.
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QPointF, Qt, QTimer, Signal
-from PySide6.QtGui import QBrush, QColor, QPainterPath, QPen, QPolygonF
 from PySide6.QtWidgets import (
     QButtonGroup,
-    QGraphicsPathItem,
     QHBoxLayout,
     QLabel,
     QMenu,
@@ -45,101 +41,17 @@ from fdstudio.ui.theme import (
 )
 
 from . import edits
+from .drawing import PairingDrawing
 from .edits import PairingError, SegmentLayout
+from .items import NOTE_GROWS, NOTE_SHRINKS, PairingViewBox, box, polygon
 
-__all__ = ["PairingView", "PAIR_COLORS", "NOTE_SHRINKS", "NOTE_GROWS"]
+__all__ = ["PairingView", "NOTE_SHRINKS", "NOTE_GROWS"]
 
-#: One colour per contour pair (cycled): distinct hues, readable on light and dark
-#: backgrounds, apart from the accent's magenta.
-PAIR_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#17becf",
-               "#bcbd22", "#d62728", "#7f7f7f", "#393b79")
-NOTE_SHRINKS = "shrinks to a point"
-NOTE_GROWS = "grows from a point"
-#: Opacity (0-255) of a contour's fill in its pair's colour.
-FILL_ALPHA = 55
-#: The selected pin (the others take the palette's text colour, rimmed with its base).
-PIN_SELECTED = QColor("#e6007e")
-PIN_SIZE = 11
 #: While a drag elsewhere changes a key, the view redraws at most this often (ms).
 DRAG_REDRAW_MS = 120
 
 Left = Qt.MouseButton.LeftButton
 Right = Qt.MouseButton.RightButton
-
-
-def pair_color(t: int, alpha: int = 255) -> QColor:
-    """The colour of contour pair ``t``."""
-    c = QColor(PAIR_COLORS[t % len(PAIR_COLORS)])
-    c.setAlpha(alpha)
-    return c
-
-
-def _polygon(z: np.ndarray, offset: complex = 0j) -> QPolygonF:
-    w = np.asarray(z) + offset
-    return QPolygonF([QPointF(float(v.real), float(v.imag)) for v in w])
-
-
-def _box(contours) -> tuple[float, float, float, float]:
-    z = np.concatenate(contours)
-    return float(z.real.min()), float(z.imag.min()), float(z.real.max()), float(z.imag.max())
-
-
-class Marks(pg.ScatterPlotItem):
-    """Markers that leave clicks to the view (a plain scatter takes those on its points,
-    before the ViewBox sees them)."""
-
-    def mouseClickEvent(self, ev):
-        ev.ignore()
-
-
-class PairingViewBox(pg.ViewBox):
-    """A ViewBox that hands clicks to the view and drags a pin when one is under the
-    button (otherwise it pans, as pyqtgraph's drag protocol has it)."""
-
-    sigClicked = Signal(object, object, object)  # view point, button, screen point
-    sigPinDragStarted = Signal(object)
-    sigPinDragged = Signal(object)
-    sigPinDragFinished = Signal(object)
-
-    def __init__(self) -> None:
-        super().__init__(lockAspect=True)
-        self.grab: Callable[[QPointF], bool] | None = None
-        self._dragging = False
-
-    def mouseDragEvent(self, ev, axis=None):
-        if ev.button() == Left:
-            if ev.isStart():
-                p = self.mapSceneToView(ev.buttonDownScenePos())
-                self._dragging = bool(self.grab is not None and self.grab(p))
-                if self._dragging:
-                    self.sigPinDragStarted.emit(p)
-            if self._dragging:
-                ev.accept()
-                p = self.mapSceneToView(ev.scenePos())
-                if ev.isFinish():
-                    self._dragging = False
-                    self.sigPinDragFinished.emit(p)
-                else:
-                    self.sigPinDragged.emit(p)
-                return
-        super().mouseDragEvent(ev, axis)
-
-    def hoverEvent(self, ev):
-        over = False
-        if not ev.isExit() and self.grab is not None:
-            over = self.grab(self.mapSceneToView(ev.scenePos()))
-        if over:
-            self.setCursor(Qt.CursorShape.OpenHandCursor)
-        else:
-            self.unsetCursor()
-
-    def mouseClickEvent(self, ev):
-        if ev.button() in (Left, Right) and not ev.double():
-            ev.accept()
-            self.sigClicked.emit(self.mapSceneToView(ev.scenePos()), ev.button(),
-                                 ev.screenPos())
-            return
-        super().mouseClickEvent(ev)
 
 
 class PairingView(QWidget):
@@ -168,12 +80,6 @@ class PairingView(QWidget):
         self.lay: SegmentLayout | None = None
         self.offset = 0j
         self.divider = 0.0
-        self.contour_items: dict[str, list[QGraphicsPathItem]] = {"start": [], "end": []}
-        self.link_items: list[pg.PlotDataItem] = []
-        self.note_items: list[pg.TextItem] = []
-        self.place_items: list[Marks] = []
-        self.pin_letters: list[pg.TextItem] = []
-        self._items: list = []
         self._drag: dict | None = None
         self._dirty = True
 
@@ -224,6 +130,7 @@ class PairingView(QWidget):
         self.view_box.sigPinDragged.connect(self._drag_move)
         self.view_box.sigPinDragFinished.connect(self._drag_finish)
         self.plot_widget = pg.PlotWidget(viewBox=self.view_box)
+        self.drawing = PairingDrawing(self.view_box)
         self.plot_item = self.plot_widget.getPlotItem()
         self.plot_item.hideButtons()
         self.plot_item.setMenuEnabled(False)
@@ -362,8 +269,8 @@ class PairingView(QWidget):
             self.selected_pin = None
         if self.selected is not None and self.selected[1] >= len(lay.contours(self.selected[0])):
             self.selected = None
-        sx0, sy0, sx1, sy1 = _box(lay.start)
-        ex0, ey0, ex1, ey1 = _box(lay.end)
+        sx0, sy0, sx1, sy1 = box(lay.start)
+        ex0, ey0, ex1, ey1 = box(lay.end)
         gap = 0.35 * max(sx1 - sx0, sy1 - sy0, ex1 - ex0, ey1 - ey0, 1e-9)
         self.offset = complex(sx1 + gap - ex0, (sy0 + sy1) / 2 - (ey0 + ey1) / 2)
         self.divider = sx1 + gap / 2
@@ -385,108 +292,40 @@ class PairingView(QWidget):
         self.view_box.setRange(xRange=(x0 - pad, x1 + pad), yRange=(y0 - 2 * pad, y1 + 2 * pad),
                                padding=0)
 
-    def _clear(self) -> None:
-        for item in self._items:
-            self.view_box.removeItem(item)
-        self._items = []
-        self.contour_items = {"start": [], "end": []}
-        self.link_items = []
-        self.note_items = []
-        self.place_items = []
-        self.pin_letters = []
-
-    def _add(self, item):
-        self.view_box.addItem(item)
-        self._items.append(item)
-        return item
-
     def _draw(self) -> None:
         lay = self.lay
         if lay is None:
             return
-        self._clear()
-        fg = foreground_color()
-        colour_of: dict[tuple[str, int], QColor] = {}
-        for t, (i, j) in enumerate(lay.pairs):
-            if i is not None:
-                colour_of[("start", i)] = pair_color(t)
-            if j is not None:
-                colour_of[("end", j)] = pair_color(t)
-        for side, shift in (("start", 0j), ("end", self.offset)):
-            contours, holes = lay.contours(side), lay.holes(side)
-            parents = lay.parents(side)
-            for c, z in enumerate(contours):
-                color = colour_of.get((side, c), QColor("#888888"))
-                path = QPainterPath()
-                path.setFillRule(Qt.FillRule.WindingFill)
-                path.addPolygon(_polygon(z, shift))
-                path.closeSubpath()
-                if not holes[c]:  # an outer's fill leaves its holes empty
-                    for h, zh in enumerate(contours):
-                        if holes[h] and parents[h] == c:
-                            path.addPolygon(_polygon(zh, shift))
-                            path.closeSubpath()
-                item = QGraphicsPathItem(path)
-                unmatched = lay.partner(side, c) is None
-                chosen = self.selected == (side, c) or (
-                    self.pending is not None and self.pending[:2] == (side, c))
-                pen = QPen(color, 3.5 if chosen else 2.0)
-                pen.setCosmetic(True)
-                if unmatched:
-                    pen.setStyle(Qt.PenStyle.DashLine)
-                item.setPen(pen)
-                fill = QColor(color)
-                fill.setAlpha(FILL_ALPHA // 2 if unmatched else
-                              (FILL_ALPHA * 2 if chosen else FILL_ALPHA))
-                item.setBrush(QBrush(fill))
-                item.setZValue(1 if holes[c] else 0)
-                self._add(item)
-                self.contour_items[side].append(item)
-        # links between partners (centroid c(0) to centroid), dashed to a matching place
-        for t, (i, j) in enumerate(lay.pairs):
-            color = pair_color(t)
-            if i is not None and j is not None:
-                a, b = lay.start[i].mean(), lay.end[j].mean() + self.offset
-                style = Qt.PenStyle.SolidLine
-            elif i is not None:
-                a = lay.start[i].mean()
-                b = lay.places.get(("start", i), a) + self.offset
-                style = Qt.PenStyle.DashLine
-            else:
-                assert j is not None
-                a = lay.places.get(("end", j), lay.end[j].mean())
-                b = lay.end[j].mean() + self.offset
-                style = Qt.PenStyle.DashLine
-            pen = pg.mkPen(color, width=1.5, style=style)
-            link = self._add(pg.PlotDataItem([a.real, b.real], [a.imag, b.imag], pen=pen))
-            link.setZValue(3)
-            self.link_items.append(link)
-            if i is None or j is None:
-                side, c = ("start", i) if j is None else ("end", j)
-                assert c is not None
-                where = b if side == "start" else a  # the point it goes to / comes from
-                dot = self._add(Marks([where.real], [where.imag], size=8,
-                                                   symbol="o", pen=pg.mkPen(color, width=1.5),
-                                                   brush=pg.mkBrush(background_color())))
-                dot.setZValue(4)
-                self.place_items.append(dot)
-                z = lay.contours(side)[c] + (self.offset if side == "end" else 0j)
-                top = complex(float(z.real.mean()), float(z.imag.max()))
-                bg = background_color()
-                bg.setAlpha(210)
-                note = pg.TextItem(NOTE_SHRINKS if side == "start" else NOTE_GROWS,
-                                   color=color, anchor=(0.5, 1.0), fill=pg.mkBrush(bg))
-                note.setPos(top.real, top.imag)
-                note.setZValue(5)
-                self._add(note)
-                self.note_items.append(note)
-        # key names under each side
-        for key, box, shift in ((lay.start_key, _box(lay.start), 0j),
-                                (lay.end_key, _box(lay.end), self.offset)):
-            label = pg.TextItem(f"Key {key + 1}", color=fg, anchor=(0.5, -0.5))
-            label.setPos((box[0] + box[2]) / 2 + shift.real, box[1] + shift.imag)
-            self._add(label)
-        self._draw_pins()
+        chosen = self.selected
+        pending = None
+        if self.pending is not None:
+            side, c, p = self.pending
+            chosen = (side, c)
+            pending = p + (self.offset if side == "end" else 0j)
+        self.drawing.draw(lay, self.offset, chosen, self._pin_points(), pending,
+                          self.selected_pin)
+        self.delete_pin_button.setEnabled(lay.editable and self.selected_pin is not None)
+
+    # what is drawn (tests read it)
+    @property
+    def contour_items(self):
+        return self.drawing.contour_items
+
+    @property
+    def link_items(self):
+        return self.drawing.link_items
+
+    @property
+    def note_items(self):
+        return self.drawing.note_items
+
+    @property
+    def place_items(self):
+        return self.drawing.place_items
+
+    @property
+    def pin_letters(self):
+        return self.drawing.pin_letters
 
     def _pin_points(self) -> list[tuple[complex, complex]]:
         """Each pin's two points in the plot (the end one moved right), with a pin being
@@ -501,42 +340,6 @@ class PairingView(QWidget):
             else:
                 out[d["pin"]] = (a, d["preview"] + self.offset)
         return out
-
-    def _draw_pins(self) -> None:
-        lay = self.lay
-        assert lay is not None
-        pts = self._pin_points()
-        ink, rim = foreground_color(), background_color()
-        xs, ys, brushes, pens = [], [], [], []
-        for k, (a, b) in enumerate(pts):
-            col = PIN_SELECTED if k == self.selected_pin else ink
-            for p in (a, b):
-                xs.append(p.real)
-                ys.append(p.imag)
-                brushes.append(pg.mkBrush(col))
-                pens.append(pg.mkPen(rim, width=1.5))
-        if self.pending is not None:
-            side, _c, p = self.pending
-            p = p + (self.offset if side == "end" else 0j)
-            xs.append(p.real)
-            ys.append(p.imag)
-            brushes.append(pg.mkBrush(rim))
-            pens.append(pg.mkPen(ink, width=2))
-        self.pin_scatter = self._add(Marks(xs, ys, size=PIN_SIZE, symbol="o",
-                                                        brush=brushes, pen=pens))
-        self.pin_scatter.setZValue(10)
-        for k, (a, b) in enumerate(pts):
-            col = PIN_SELECTED if k == self.selected_pin else ink
-            for p in (a, b):
-                t = pg.TextItem(edits.pin_letter(k), color=col, anchor=(-0.3, 1.1))
-                font = t.textItem.font()
-                font.setBold(True)
-                t.setFont(font)
-                t.setPos(p.real, p.imag)
-                t.setZValue(11)
-                self._add(t)
-                self.pin_letters.append(t)
-        self.delete_pin_button.setEnabled(lay.editable and self.selected_pin is not None)
 
     # -- hit tests ----------------------------------------------------------------------
     def _radius(self) -> float:
@@ -560,12 +363,12 @@ class PairingView(QWidget):
         if dist[best] <= self._radius():
             return best
         inside = [c for c, w in enumerate(contours)
-                  if _polygon(w).containsPoint(QPointF(z.real, z.imag),
+                  if polygon(w).containsPoint(QPointF(z.real, z.imag),
                                                Qt.FillRule.WindingFill)]
         if not inside:
             return None
-        return min(inside, key=lambda c: abs(_polygon(contours[c]).boundingRect().width()
-                                              * _polygon(contours[c]).boundingRect().height()))
+        return min(inside, key=lambda c: abs(polygon(contours[c]).boundingRect().width()
+                                              * polygon(contours[c]).boundingRect().height()))
 
     def outline_at(self, side: str, z: complex) -> tuple[int, complex] | None:
         """The contour whose outline is within a few pixels of ``z``, and its nearest
