@@ -386,3 +386,28 @@ def test_follows_a_key_edited_elsewhere(qtbot, hi):
     hi.end_preview("end")
     qtbot.waitUntil(lambda: not view._dirty, timeout=1000)
     np.testing.assert_allclose(view.lay.end[0], shape.contours[0])
+
+
+def test_either_side_first_and_esc(qtbot, hi):
+    view = _view(qtbot, hi)
+    h = view.lay.end[2]
+    click(view, h[int(np.argmin(h.real))], "end")  # the h first, then the H
+    assert view.selected == ("end", 2)
+    QTest.keyClick(view, Qt.Key.Key_Escape)
+    assert view.selected is None and hi.undo_stack.count() == 0
+    click(view, h[int(np.argmin(h.real))], "end")
+    click(view, view.lay.start[0].mean())
+    assert hi.segment(0).pairs == ((0, 2),)
+    # a pin begun on the right, finished on the left
+    view.set_tool("pin")
+    lay = view.lay
+    click(view, lay.end[2][5], "end")
+    assert view.pending is not None and view.pending[:2] == ("end", 2)
+    click(view, lay.start[1][0])  # not the h's partner now (that is the H): refused
+    assert "partner" in view.message.text() and len(hi.segment(0).pins) == 0
+    click(view, lay.start[0][3])
+    pins = hi.segment(0).pins
+    assert len(pins) == 1 and hi.undo_stack.count() == 2
+    a, b = (complex(*p) for p in pins[0])
+    px = 2 * view._radius() / 8
+    assert abs(a - lay.start[0][3]) < px and abs(b - lay.end[2][5]) < px
