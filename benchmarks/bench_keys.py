@@ -174,11 +174,15 @@ def bench_files(keys: int = 50, n: int = 256) -> list[dict[str, str]]:
 def bench_scrub(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[str, str]]:
     """Scrubbing the animation in the real main window, against a bare repaint.
 
-    One step: ``document.set_frame(q)`` at a random q (every handler: the key chain's
-    frame lookup, the timeline's segment-following, the scrubber, the plots' lines, the
-    onion skin and the curve editor's preview), then ``processEvents`` — Qt paints what
-    the change made dirty. Baseline, interleaved in the same run: a bare pyqtgraph
-    ``PlotWidget`` given frame q (``setData`` + ``processEvents``).
+    One step: ``document.set_frame(q)`` (every handler: the key chain's frame lookup, the
+    timeline's segment-following, the scrubber, the plots' lines, the onion skin and the
+    curve editor's preview), then ``processEvents`` — Qt paints what the change made
+    dirty. Baseline, interleaved in the same run: a bare pyqtgraph ``PlotWidget`` given
+    frame q (``setData`` + ``processEvents``). Steps follow each other faster than
+    ``keys.REST_MS``, as a scrub does, so the segment switch waits for the playhead to
+    rest; the "switching every frame" row makes it at every step (what scrubbing cost
+    before it was coalesced), and the "once the playhead rests" row times that one
+    switch alone.
     """
     import random
     import tempfile as _tempfile
@@ -200,6 +204,8 @@ def bench_scrub(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[s
                      autosave_path=scratch / "autosave.fdstudio")
     win.resize(1400, 900)
     win.show()
+    follower = win.timeline.keys.follower
+    player = win.timeline.player
     store = frame_store(doc)
     store.wait(120)
     all_frames = store.frames()
@@ -211,9 +217,11 @@ def bench_scrub(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[s
     for _ in range(10):
         app.processEvents()
 
-    def scrub(q: int) -> float:
+    def scrub(q: int, switch: bool = False) -> float:
         t0 = time.perf_counter()
         doc.set_frame(q)
+        if switch:
+            follower.flush()  # the switch made at once (uncoalesced)
         app.processEvents()
         return time.perf_counter() - t0
 
@@ -224,30 +232,94 @@ def bench_scrub(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[s
         app.processEvents()
         return time.perf_counter() - t0
 
+    def rest_switch(q: int) -> float:
+        """The playhead rests on q (in another segment): the one switch, and its paint."""
+        doc.set_frame(q)
+        app.processEvents()
+        t0 = time.perf_counter()
+        changed = follower.flush()
+        app.processEvents()
+        assert changed and doc.current_segment == doc.segment_at(q)
+        return time.perf_counter() - t0
+
     rng = random.Random(13)
     for q in (1, 150, 420):  # warm-up
-        scrub(q)
+        scrub(q, True)
         baseline(q)
     steps = 30 if QUICK else 120
+    seg = frames  # every segment is `frames` long
+
+    def random_frames(lo: int, hi: int):
+        return [rng.randrange(lo, hi) for _ in range(steps)]
+
+    def across():  # every step lands in the next segment (the worst case for switching)
+        return [((i + 1) * seg + rng.randrange(0, seg)) % total for i in range(steps)]
+
+    def sweep():  # a drag of the handle: 8 frames a step, through 9 boundaries
+        return [(50 + 8 * i) % total for i in range(steps)]
+
+    cases = (
+        ("anywhere (random frames, most in another segment)", random_frames(0, total), False),
+        ("across segment boundaries (every step in the next segment)", across(), False),
+        ("a sweep of the handle across boundaries (8 frames a step)", sweep(), False),
+        ("across segment boundaries, switching every frame (before: uncoalesced)", across(),
+         True),
+        ("within segment 3 (frames 200-299)", random_frames(2 * frames, 3 * frames), False),
+    )
     rows = []
-    for label, lo, hi in (("anywhere (the segment shown changes)", 0, total),
-                          ("within segment 3 (frames 200-299)", 2 * frames, 3 * frames)):
-        scrub(lo)
-        ours, base = [], []
-        for _ in range(steps):
-            q = rng.randrange(lo, hi)
-            ours.append(scrub(q))
+    for label, qs, switch in cases:
+        scrub(qs[0], True)
+        ours, base, crossed = [], [], 0
+        for q in qs:
+            crossed += doc.segment_at(q) != doc.segment_at(doc.frame)
+            ours.append(scrub(q, switch))
             base.append(baseline(q))
+        follower.flush()
         med, bmed = statistics.median(ours), statistics.median(base)
         p90 = float(np.percentile(ours, 90))
         rows.append(row(f"scrub {keys} keys (a loop) x {frames} frames x {n} vertices in the "
                         f"main window, {label}, vs a bare PlotWidget repaint", ms(med),
                         ms(bmed), f"{med / bmed:.1f}x", "≤ 16 ms a frame",
                         "yes" if med <= 0.016 else "no",
-                        f"median of {steps} random frames of {total}, p90 {ms(p90)}"))
+                        f"median of {len(qs)} steps ({crossed} crossing a boundary) of "
+                        f"{total} frames, p90 {ms(p90)}"))
+    # the one switch once the playhead rests, against a frame of the same scrub
+    rests = [rest_switch(((i % (keys - 1)) + 1) * seg + 50 if i % 2 else 50)
+             for i in range(steps // 3)]
+    med = statistics.median(rests)
+    rows.append(row(f"the segment switch once the playhead rests ({keys} keys x {n} vertices): "
+                    "curve and spectrum editors, settings and their paint, once per rest",
+                    ms(med), "", "", f"after {_rest_ms()} ms at rest", "",
+                    f"median of {len(rests)} switches, p90 {ms(float(np.percentile(rests, 90)))}"))
+    # playback: a boundary crossed while playing switches at once (one frame a segment)
+    doc.set_frame(0)
+    follower.flush()
+    app.processEvents()
+    player.play()
+    ticks, at_crossing = [], []
+    for _ in range(3 * seg + 5):
+        before = doc.current_segment
+        t0 = time.perf_counter()
+        player.step()
+        app.processEvents()
+        dt = time.perf_counter() - t0
+        (at_crossing if doc.current_segment != before else ticks).append(dt)
+    player.pause()
+    rows.append(row(f"play {keys} keys x {frames} frames x {n} vertices: a frame, and the frame "
+                    "crossing a boundary (the segment played becomes current)",
+                    f"{ms(statistics.median(ticks))}; crossing "
+                    f"{ms(statistics.median(at_crossing)) if at_crossing else '-'}", "", "",
+                    "≤ 16 ms a frame", "yes" if statistics.median(ticks) <= 0.016 else "no",
+                    f"{len(ticks)} frames, {len(at_crossing)} crossings (one a segment)"))
     win.close()
     bare.close()
     return rows
+
+
+def _rest_ms() -> int:
+    from fdstudio.ui.timeline.keys import REST_MS
+
+    return REST_MS
 
 
 def run() -> list[dict[str, str]]:

@@ -79,11 +79,18 @@ def test_a_refused_move_says_why_and_changes_nothing(qtbot, pane, three_keys):
     assert "keys keep their order" in pane.controls.message.text()
 
 
+def rest(qtbot, pane) -> None:
+    """Let the playhead rest: the segment under it becomes current (keys.REST_MS)."""
+    qtbot.waitUntil(lambda: not pane.keys.follower.pending(), timeout=2000)
+
+
 def test_settings_follow_the_segment_under_the_playhead(qtbot, pane, three_keys):
     c = pane.controls
     three_keys.set_frame(5)
+    rest(qtbot, pane)
     assert c.segment.text() == "Key 1 → Key 2" and c.segment.isVisible()
     three_keys.set_frame(25)
+    rest(qtbot, pane)
     assert three_keys.current_segment == 1
     assert c.segment.text() == "Key 2 → Key 3"
     # an edit goes to that segment only
@@ -94,6 +101,7 @@ def test_settings_follow_the_segment_under_the_playhead(qtbot, pane, three_keys)
     assert three_keys.segment(1).settings.mode == "linear"
     assert three_keys.segment(0).settings == before
     three_keys.set_frame(5)
+    rest(qtbot, pane)
     assert c.mode.currentData() == three_keys.segment(0).settings.mode
 
 
@@ -107,7 +115,7 @@ def test_two_keys_show_no_markers_or_segment_name(qtbot, document):
     assert document.current_segment == 0 and document.active == "start"
 
 
-def test_key_menu_commands(pane, three_keys):
+def test_key_menu_commands(qtbot, pane, three_keys):
     keys = pane.keys
     m = keys.menu(10)
     assert m.add_key.isEnabled() and m.delete.isEnabled()
@@ -128,6 +136,7 @@ def test_key_menu_commands(pane, three_keys):
     assert keys.menu(5).loop.isChecked()
     # copy segment 1's settings to all
     three_keys.set_frame(1)
+    rest(qtbot, pane)
     pane.controls.mode.setCurrentIndex(pane.controls.mode.findData("polar"))
     pane.controls.mode.activated.emit(pane.controls.mode.currentIndex())
     keys.menu(1).copy.trigger()
@@ -176,6 +185,7 @@ def test_compare_view_compares_the_segment_under_the_playhead(qtbot, pane, three
     view = pane.compare
     qtbot.waitExposed(pane.compare_window)
     three_keys.set_frame(25)  # step 5 of segment 2 (frames 20 … 40)
+    rest(qtbot, pane)
     assert view.local_frame() == 5
     assert view.frame_pair() == (25, 5)
     assert view.other.wait()

@@ -9,14 +9,20 @@ goes to ``message(str)`` for the status bar and the settings' message line.
 
 The playhead chooses the segment whose settings are shown (and edited): when the frame
 moves into another segment, that segment becomes the document's current pair, the end
-being edited staying the same (start or end).
+being edited staying the same (start or end). That switch repaints the curve and spectrum
+editors and the settings (about 12 ms at 1024 vertices, on top of the frame's own 8 ms),
+so it is coalesced (:class:`PlayheadFollower`): while the playhead is scrubbed it is made
+once the playhead rests (:data:`REST_MS` without a frame change, at once when the
+scrubber's handle is released); during playback, which crosses a boundary once a
+segment, it is made as the boundary is crossed, at most once per :data:`REST_MS`.
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 
-from PySide6.QtCore import QObject, QPoint, Signal
+from PySide6.QtCore import QObject, QPoint, QTimer, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QMenu, QWidget
 
@@ -30,9 +36,12 @@ from fdstudio.model.key_commands import (
     SetLoopCommand,
 )
 
-from .player import Scrubber
+from .player import Player, Scrubber
 
-__all__ = ["KeyActions", "follow_playhead"]
+__all__ = ["KeyActions", "PlayheadFollower", "follow_playhead", "REST_MS"]
+
+#: How long (ms) the playhead stays on a frame before the segment under it becomes current.
+REST_MS = 150
 
 
 def follow_playhead(document) -> bool:
@@ -48,21 +57,81 @@ def follow_playhead(document) -> bool:
     return True
 
 
+class PlayheadFollower(QObject):
+    """Makes the segment under the playhead current, coalesced (see the module's note).
+
+    ``pending()`` says whether a switch waits for the playhead to rest; ``flush()`` makes
+    it now (the scrubber's release, a pause).
+    """
+
+    def __init__(self, document, player: Player | None = None,
+                 parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.player = player
+        self._last = float("-inf")  # when the last switch was made (perf_counter)
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.setInterval(REST_MS)
+        self._timer.timeout.connect(self._on_rest)
+        document.frame_changed.connect(self._on_frame_changed)
+        document.document_reset.connect(self._timer.stop)
+        if player is not None:
+            player.playing_changed.connect(lambda playing: playing or self.flush())
+
+    def pending(self) -> bool:
+        return self._timer.isActive()
+
+    def cancel(self) -> None:
+        """Forget a waiting switch (the current key was chosen by hand)."""
+        self._timer.stop()
+
+    def flush(self) -> bool:
+        """Make the segment under the playhead current now; returns whether it changed."""
+        self._timer.stop()
+        changed = follow_playhead(self.document)
+        if changed:
+            self._last = time.perf_counter()
+        return changed
+
+    def _on_rest(self) -> None:
+        if self.document.previewing:
+            self._timer.start()  # a shape is being dragged: never swap it from under the hand
+            return
+        self.flush()
+
+    def _on_frame_changed(self, q: int) -> None:
+        doc = self.document
+        if doc.segment_at(q) == doc.current_segment:
+            self._timer.stop()  # back in the segment shown: nothing to switch
+            return
+        playing = self.player is not None and self.player.is_playing()
+        if playing and (time.perf_counter() - self._last) * 1000 >= REST_MS:
+            self.flush()  # playback: the segment played is the one shown
+        elif playing:
+            if not self._timer.isActive():
+                self._timer.start()  # short segments played fast: one switch per REST_MS
+        else:
+            self._timer.start()  # scrubbing: (re)start, switch once the playhead rests
+
+
 class KeyActions(QObject):
     """Key markers' gestures and the key menu, for one scrubber and one document."""
 
     message = Signal(str)
 
-    def __init__(self, document, scrubber: Scrubber, parent: QObject | None = None) -> None:
+    def __init__(self, document, scrubber: Scrubber, parent: QObject | None = None,
+                 player: Player | None = None) -> None:
         super().__init__(parent)
         self.document = document
         self.scrubber = scrubber
+        self.follower = PlayheadFollower(document, player, self)
+        scrubber.sliderReleased.connect(self.follower.flush)
         scrubber.key_clicked.connect(self.go_to_key)
         scrubber.key_moved.connect(self.move_key)
         scrubber.menu_requested.connect(self._on_menu_requested)
         document.keys_changed.connect(self.refresh)
         document.document_reset.connect(self.refresh)
-        document.frame_changed.connect(lambda _q: follow_playhead(document))
         self.refresh()
 
     # -- model → scrubber ---------------------------------------------------------------
@@ -77,6 +146,7 @@ class KeyActions(QObject):
         """Go to key i's frame; key i becomes the one edited."""
         doc = self.document
         doc.set_frame(doc.key_frames()[i])
+        self.follower.cancel()
         doc.set_current_key(i)
 
     def move_key(self, i: int, frame: int) -> bool:

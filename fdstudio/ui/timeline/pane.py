@@ -95,7 +95,7 @@ class TimelinePane(QWidget):
         self._make_actions()
 
         self.scrubber = Scrubber()
-        self.keys = KeyActions(document, self.scrubber, self)
+        self.keys = KeyActions(document, self.scrubber, self, player=self.player)
         self.keys.message.connect(self.status_message)
         self.keys.message.connect(self.controls.show_message)
         self.suggest = SuggestController(document, self)  # issue 16 §3
