@@ -137,6 +137,56 @@ def bench_edit(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[st
                 f"{sorted(set(full_counts))}")]
 
 
+def bench_history(keys: int = 10, frames: int = 100, n: int = 1024,
+                  edits: int = 45) -> list[dict[str, str]]:
+    """Undo at any depth: what the ChainCache keeps after ``edits`` key edits, and an undo
+    all the way back (each frame set compared with the first time it was seen)."""
+    import hashlib
+
+    from fdstudio.io.qt_offscreen import ensure_gui_app
+    from fdstudio.model import Document
+    from fdstudio.model.commands import SetShapeCommand
+
+    ensure_gui_app()
+    doc = Document()
+    doc.load_state(_state(keys, frames, n, loop=True))
+    rng = np.random.default_rng(5)
+
+    def digest() -> bytes:
+        return hashlib.blake2b(doc.sequence().tobytes(), digest_size=16).digest()
+
+    seen = [digest()]
+    for step in range(edits):
+        doc.set_current_key((3 * step) % keys)
+        z = np.roll(np.array(doc.shape("start")), int(rng.integers(1, n)))
+        z = z + 0.01 * (rng.random(n) - 0.5)
+        doc.undo_stack.push(SetShapeCommand(doc, "start", z, f"edit {step}"))
+        seen.append(digest())
+    stats = doc._chains.stats()
+    times, counts, exact = [], [], True
+    for back in range(edits, 0, -1):
+        t0 = time.perf_counter()
+        doc.undo_stack.undo()
+        chain = doc.key_chain()
+        c0 = chain.computed
+        doc.sequence()
+        times.append(time.perf_counter() - t0)
+        d = digest()
+        counts.append(chain.computed - c0)
+        exact &= d == seen[back - 1]
+    after = doc._chains.stats()
+    frame_mb = frames * n * 16 / 2**20
+    return [row(f"undo {edits} key edits all the way back ({keys} keys x {frames} frames x {n} "
+                "vertices): every state's matching kept, frames of the last "
+                f"{doc._chains.size}", f"{stats['polygon_bytes'] / 2**20:.2f} MB of matchings",
+                f"{frame_mb:.1f} MB a segment's frames", "", "bit-exact at any depth",
+                "yes" if exact else "no",
+                f"{stats['states']} states, {stats['polygons']} distinct key polygons; frames "
+                f"held for {after['with_frames']} states; an undo and its 1001 frames "
+                f"{ms(statistics.median(times))} median, segments recomputed per undo "
+                f"{sorted(set(counts))}")]
+
+
 def bench_files(keys: int = 50, n: int = 256) -> list[dict[str, str]]:
     from fdstudio.io.qt_offscreen import ensure_gui_app
     from fdstudio.model import Document
@@ -323,7 +373,8 @@ def _rest_ms() -> int:
 
 
 def run() -> list[dict[str, str]]:
-    return bench_edit() + bench_scrub() + bench_files(n=256) + bench_files(n=1024)
+    return (bench_edit() + bench_history() + bench_scrub() + bench_files(n=256)
+            + bench_files(n=1024))
 
 
 if __name__ == "__main__":

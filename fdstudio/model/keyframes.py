@@ -8,9 +8,10 @@ not stored: key ``i + 1`` sits ``segments[i].settings.frames`` after key ``i`` (
 :class:`ChainCache` holds the :class:`fdstudio.core.KeyChain` of the current keys: one
 key edited is :meth:`fdstudio.core.KeyChain.replace_key` on a copy (only its two segments
 are recomputed), a segment's settings changed is ``set_segment_settings`` (only that
-segment), and the chains of the last few key states are kept so an undo finds the chain
-it had — the matching is path dependent (a key replaced keeps its neighbours' alignment),
-so recomputing it would not always give back the same bits.
+segment), and every key state's matching is kept so an undo, at any depth, finds the
+chain it had — the matching is path dependent (a key replaced keeps its neighbours'
+alignment), so matching it again would not always give back the same bits. Only the
+frames of old states are dropped (they come back, the same bytes, from the kept matching).
 """
 
 from __future__ import annotations
@@ -224,31 +225,68 @@ class _Entry:
         self.keys = keyframes.keys
         self.signature = keyframes.matching_signature()
 
+    def drop_frames(self) -> None:
+        """Forget the cached frames; the matching stays (frames come back from it)."""
+        n = len(self.chain._cache)
+        self.chain._cache = [None] * n
+        self.chain._chosen = [None] * n
+
 
 class ChainCache:
     """The :class:`fdstudio.core.KeyChain` of a :class:`Keyframes`, updated incrementally.
 
-    ``size`` key states are remembered (each chain shares the frames of segments it did
-    not recompute with the one it came from). An undo further back than that finds its
-    chain matched afresh: the keys and settings are the same bit for bit, but a key next
-    to one that was edited may then be aligned anew, so its frames can differ slightly.
+    The matching is path dependent: one key edited is matched again against its
+    neighbour and the other keys keep their alignment, so a state reached by editing can
+    differ from the same keys matched afresh. So that undo and redo at any depth give
+    back the frames first seen, bit for bit, every key state's matching (its
+    :class:`fdstudio.core.MatchedChain`) is kept, without limit, from the first time the
+    state is seen until :meth:`clear` (a document loaded). That is small: a state derived
+    by one key edit shares every other key's realised polygons with the state it came
+    from (one key's polygons, N complex numbers, per edit), and polygons equal bit for
+    bit are shared between matchings made afresh too (interned by their bytes).
+
+    The frames are the large part (Q + 1 frames of N vertices per segment): only the
+    ``size`` states used last keep theirs (each sharing the segments it did not
+    recompute with the one it came from); an older state revisited recomputes them from
+    its kept matching and settings, deterministically, so they are the same bytes.
     """
 
     def __init__(self, size: int = 32) -> None:
-        self._entries: OrderedDict[tuple, _Entry] = OrderedDict()
+        self._entries: dict[tuple, _Entry] = {}  # every state's matching, no limit
+        self._framed: OrderedDict[tuple, None] = OrderedDict()  # states keeping frames
+        self._polygons: dict[bytes, np.ndarray] = {}  # realised polygons, by their bytes
+        self._interned: set[int] = set()  # ids of the arrays in _polygons (kept alive)
         self._current: _Entry | None = None
-        self._size = size
+        self.size = size
 
     def clear(self) -> None:
         self._entries.clear()
+        self._framed.clear()
+        self._polygons.clear()
+        self._interned.clear()
         self._current = None
+
+    def stats(self) -> dict[str, int]:
+        """How much is kept: ``states`` (matchings), ``with_frames`` (states whose frames
+        are cached), ``polygons`` (distinct realised polygon arrays in all matchings) and
+        their ``polygon_bytes``."""
+        arrays: dict[int, np.ndarray] = {}
+        for e in self._entries.values():
+            for per_key in e.chain.chain._real:
+                for a in per_key:
+                    arrays[id(a)] = a
+        framed = sum(1 for e in self._entries.values()
+                     if any(c is not None for c in e.chain._cache))
+        return {"states": len(self._entries), "with_frames": framed,
+                "polygons": len(arrays),
+                "polygon_bytes": int(sum(a.nbytes for a in arrays.values()))}
 
     def chain(self, kf: Keyframes, transient: bool = False) -> core.KeyChain:
         """The chain of ``kf``, its settings and key frames brought up to date.
 
         ``transient``: a state seen during a drag, not kept among the remembered ones
-        (a drag's hundred moves would push out the states the undo stack goes back to);
-        it is remembered if it is asked for again once the drag is over.
+        (a drag's hundred moves are no undo step); it is remembered if it is asked for
+        again once the drag is over.
         """
         sig = kf.matching_signature()
         entry = self._entries.get(sig)
@@ -260,18 +298,64 @@ class ChainCache:
                 entry = self._derive(kf) or self._fresh(kf)
             if not transient:
                 self._entries[sig] = entry
-                while len(self._entries) > self._size:
-                    self._entries.popitem(last=False)
-        else:
-            self._entries.move_to_end(sig)
+                self._share(entry)
+        if sig in self._entries:
+            self._framed[sig] = None
+            self._framed.move_to_end(sig)
+            while len(self._framed) > self.size:
+                old, _ = self._framed.popitem(last=False)
+                self._entries[old].drop_frames()
         chain = entry.chain
         chain.key_frames = np.array(kf.key_frames(), dtype=np.int64)
         for i, seg in enumerate(kf.segments):
             if entry.settings[i] != seg.settings:
                 chain.set_segment_settings(i, segment_options(seg.settings))
                 entry.settings[i] = seg.settings
+        if self._current is not None and self._current is not entry:
+            self._borrow(entry, self._current)
         self._current = entry
         return chain
+
+    @staticmethod
+    def _borrow(entry: _Entry, donor: _Entry) -> None:
+        """Frames ``entry`` lacks that ``donor`` has for the very same segment: the same
+        polygon arrays at both ends, settings and Q (an undo to a state whose frames were
+        dropped recomputes only the segments the undo changed). The same inputs give the
+        same bytes, so this is what recomputing them would give."""
+        a, b = entry.chain, donor.chain
+        if (len(a._cache) != len(b._cache) or a.chain.members != b.chain.members
+                or a.chain.holes != b.chain.holes):
+            return
+        ra, rb = a.chain._real, b.chain._real
+        count = len(ra)
+        qa, qb = np.diff(a.key_frames), np.diff(b.key_frames)
+        for i in range(len(a._cache)):
+            if a._cache[i] is not None or b._cache[i] is None:
+                continue
+            j = (i + 1) % count
+            if (qa[i] == qb[i] and entry.settings[i] == donor.settings[i]
+                    and all(x is y for x, y in zip(ra[i], rb[i], strict=True))
+                    and all(x is y for x, y in zip(ra[j], rb[j], strict=True))):
+                a._cache[i] = b._cache[i]
+                a._chosen[i] = b._chosen[i]
+
+    def _share(self, entry: _Entry) -> None:
+        """Intern the entry's realised polygons: one array for equal bytes."""
+        real = entry.chain.chain._real
+        for per_key in real:
+            for t, a in enumerate(per_key):
+                if id(a) in self._interned:
+                    continue
+                d = hashlib.blake2b(a.tobytes(), digest_size=16)
+                d.update(str(a.shape).encode())
+                digest = d.digest()
+                kept = self._polygons.get(digest)
+                if kept is None:
+                    a.setflags(write=False)
+                    self._polygons[digest] = a
+                    self._interned.add(id(a))
+                else:
+                    per_key[t] = kept  # the same bytes: the matching is unchanged
 
     def _fresh(self, kf: Keyframes) -> _Entry:
         from fdstudio.io.project import animation_chain
