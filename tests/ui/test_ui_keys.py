@@ -180,15 +180,16 @@ def test_plots_run_over_the_animation_and_mark_the_keys(qtbot, pane, three_keys)
     assert pane.plots.key_frames_marked() == [10.0, 20.0]
 
 
-def test_compare_view_compares_the_segment_under_the_playhead(qtbot, pane, three_keys):
+def test_compare_view_runs_over_the_whole_animation(qtbot, pane, three_keys):
     three_keys.set_view(compare=True)
     view = pane.compare
     qtbot.waitExposed(pane.compare_window)
     three_keys.set_frame(25)  # step 5 of segment 2 (frames 20 … 40)
     rest(qtbot, pane)
     assert view.local_frame() == 5
-    assert view.frame_pair() == (25, 5)
+    assert view.frame_pair() == (25, 25)  # the whole animation on both sides
     assert view.other.wait()
+    assert view.other.frames().shape[0] == 41
     view._redraw()
     x, _ = view.right.curve.getData()
     assert x is not None and len(x) > 0

@@ -8,9 +8,18 @@ progress, ``q' = round(q · Q'/Q)``. The other sequence is computed only while t
 is shown, off the GUI thread when large, and during a drag only once it holds still (as
 the document's own frames, :mod:`fdstudio.model.frames`).
 
-In an animation of more keys both sides compare the segment under the playhead (its
-matched pair, its settings; the other mode over that segment only, not the whole
-animation); frames of several contours are drawn contour by contour.
+In an animation of more keys both sides run over the whole animation (issue 13 §2): the
+left the document's frames, the right every segment in the other mode — each segment
+with its own settings, only the mode (and, if set, Q) changed, on the keys as matched
+along the chain, so both sides pass through the very same key polygons at the key
+frames. With no mode chosen, each segment is compared with its own partner (casting with
+HFS, any other mode with casting), so a sequence of modes is compared with its
+counterpart as a whole; a mode chosen applies to every segment ("what if it were all
+casting?"). With another Q each segment takes Q' steps and the right shows the frame at
+the same progress through the segment under the playhead. A scrubber below runs over
+the whole animation with the keys marked (a click on a marker goes to that key; the
+markers do not move keys here) and a line names the frame, its segment and its key.
+Frames of several contours are drawn contour by contour.
 """
 
 from __future__ import annotations
@@ -22,6 +31,8 @@ from PySide6.QtWidgets import QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidge
 
 from fdstudio.core import SettingsError
 from fdstudio.core.modes import mode_spec
+from fdstudio.io.limits import frame_budget_problem
+from fdstudio.io.project import segment_options
 from fdstudio.model.frames import (
     DRAG_DEBOUNCE_MS,
     DRAG_LIVE_SAMPLES,
@@ -29,11 +40,13 @@ from fdstudio.model.frames import (
     frame_store,
     sequence_samples,
 )
+from fdstudio.model.keyframes import fork
 from fdstudio.model.view_state import MAX_COMPARE_FRAMES
 
 from ..items.contours import closed_contours, is_compound, thinned
 from ..theme import CROSSING_COLOR, frame_color, plot_colors
 from .controls import mode_combo
+from .player import Scrubber
 
 __all__ = ["CompareView", "mapped_frame", "default_compare_mode"]
 
@@ -99,20 +112,24 @@ MIN_SIDE = 300
 
 
 class CompareView(QWidget):
-    """The document's mode and another one, at the same frame (or the same progress)."""
+    """The document's mode and another one, at the same frame (or the same progress), over
+    the whole animation."""
 
     def __init__(self, document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.document = document
         self.store = frame_store(document)
         self.other = SequenceComputer(self)
-        self.mode = mode_combo("The mode shown on the right, on the same shapes and settings")
+        self.mode = mode_combo("The mode shown on the right, on the same shapes and settings "
+                               "(in an animation: in every segment; by default each segment's "
+                               "partner, casting against HFS, anything else against casting)")
         self.frames = QSpinBox()
         self.frames.setRange(0, MAX_COMPARE_FRAMES)
         self.frames.setSpecialValueText("same Q")
         self.frames.setKeyboardTracking(False)
-        self.frames.setToolTip("Q of the right-hand sequence (same Q: frame for frame; "
-                               "otherwise the frame at the same progress q/Q)")
+        self.frames.setToolTip("Q of the right-hand sequence, of each segment in an animation "
+                               "(same Q: frame for frame; otherwise the frame at the same "
+                               "progress q/Q)")
         self.note = QLabel()
         bg, fg = plot_colors()
         # one view for both sides: one scene to paint per frame, not two
@@ -124,26 +141,46 @@ class CompareView(QWidget):
         self.right = _Side(self.view.addPlot(row=0, col=1), fg)
         self.right.plot.setXLink(self.left.plot)
         self.right.plot.setYLink(self.left.plot)
+        # the whole animation, its keys marked: scrub here too, a marker goes to its key
+        self.scrubber = Scrubber()
+        self.scrubber.keys_movable = False
+        self.scrubber.setToolTip("Scrub the whole animation; a diamond is a key (click it to "
+                                 "go there)")
+        self.position = QLabel()
+        # as wide as its longest text, so the scrubber keeps its length as the text changes
+        self.position.setMinimumWidth(self.position.fontMetrics().horizontalAdvance(
+            "frame 00000/00000 · Key 00 → Key 00 · key 00"))
+        self.position.setToolTip("The frame shown, the segment it is in and, at a key, which")
         head = QHBoxLayout()
         head.addWidget(QLabel("compare with"))
         head.addWidget(self.mode)
         head.addWidget(QLabel("Q"))
         head.addWidget(self.frames)
         head.addWidget(self.note, 1)
+        foot = QHBoxLayout()
+        foot.addWidget(self.scrubber, 1)
+        foot.addWidget(self.position)
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.addLayout(head)
         lay.addWidget(self.view, 1)
+        lay.addLayout(foot)
         self.mode.activated.connect(
             lambda _i: document.set_view(compare_mode=self.mode.currentData()))
         self.frames.valueChanged.connect(lambda v: document.set_view(compare_frames=int(v)))
+        self.scrubber.valueChanged.connect(document.set_frame)
+        self.scrubber.key_clicked.connect(
+            lambda i: document.set_frame(document.key_frames()[i]))
         self.store.frames_ready.connect(self._on_own_frames)
-        self.store.quality_ready.connect(self._redraw)
+        self.store.quality_ready.connect(self._on_own_quality)
         self.other.frames_ready.connect(self._on_other_frames)
         self.other.quality_ready.connect(self._redraw)
         self.other.failed.connect(self._on_failed)
-        document.frame_changed.connect(self._redraw)
+        document.frame_changed.connect(self._on_frame_changed)
         document.view_changed.connect(self._on_view_changed)
+        document.keys_changed.connect(self._show_keys)
+        document.settings_changed.connect(self._show_keys)
+        document.document_reset.connect(self._show_keys)
         self._pending = QTimer(self)
         self._pending.setSingleShot(True)
         self._pending.setInterval(DRAG_DEBOUNCE_MS)
@@ -151,33 +188,68 @@ class CompareView(QWidget):
         document.sequence_changed.connect(self._on_sequence_changed)
         document.preview_ended.connect(self._on_preview_ended)
         self._key = None
+        self._segment = -1  # the segment whose mode the combo shows
+        self._show_keys()
         self._on_view_changed()
 
     # -- settings of the right-hand side -----------------------------------------
-    def other_mode(self) -> str:
-        return self.document.view.compare_mode or default_compare_mode(self.document.settings.mode)
+    def _segment_at_playhead(self) -> int:
+        return self.document.segment_at(self.document.frame)
 
-    def other_frames(self) -> int:
-        q = self.document.view.compare_frames
-        return q if q > 0 else self.document.settings.frames
+    def other_mode(self, i: int | None = None) -> str:
+        """The mode on the right for segment i (default: the one under the playhead)."""
+        doc = self.document
+        s = doc.segment(self._segment_at_playhead() if i is None else i).settings
+        return doc.view.compare_mode or default_compare_mode(s.mode)
 
-    def other_settings(self):
-        s = self.document.settings
-        q = self.other_frames()
-        changes = {"mode": self.other_mode(), "frames": q}
+    def other_frames(self, i: int | None = None) -> int:
+        """Q' of segment i on the right (default: the one under the playhead)."""
+        doc = self.document
+        q = doc.view.compare_frames
+        if q > 0:
+            return q
+        return doc.segment(self._segment_at_playhead() if i is None else i).settings.frames
+
+    def other_settings(self, i: int | None = None):
+        """Segment i's settings with the other mode (and Q'): what the right side shows."""
+        doc = self.document
+        s = doc.segment(self._segment_at_playhead() if i is None else i).settings
+        q = self.other_frames(i)
+        changes = {"mode": self.other_mode(i), "frames": q}
         if q != s.frames:
             changes["phases"] = None
         return s.replace(**changes)
 
+    def other_key_frames(self) -> tuple[int, ...]:
+        """Where each key is on the right (and, in a loop, where key 1 returns)."""
+        f = [0]
+        for i in range(self.document.segment_count()):
+            f.append(f[-1] + self.other_frames(i))
+        return tuple(f)
+
     def _on_view_changed(self, _name: str = "") -> None:
-        for w in (self.mode, self.frames):
-            w.blockSignals(True)
-        i = self.mode.findData(self.other_mode())
-        self.mode.setCurrentIndex(max(i, 0))
+        self._show_mode()
+        self.frames.blockSignals(True)
         self.frames.setValue(self.document.view.compare_frames)
-        for w in (self.mode, self.frames):
-            w.blockSignals(False)
+        self.frames.blockSignals(False)
         self._recompute()
+
+    def _show_mode(self) -> None:
+        self._segment = self._segment_at_playhead()
+        self.mode.blockSignals(True)
+        self.mode.setCurrentIndex(max(self.mode.findData(self.other_mode()), 0))
+        self.mode.blockSignals(False)
+
+    def _show_keys(self, *_args) -> None:
+        doc = self.document
+        s = self.scrubber
+        s.blockSignals(True)
+        s.set_last(doc.total_frames())
+        s.setValue(doc.frame)
+        s.blockSignals(False)
+        frames = doc.key_frames()
+        s.set_keys(frames[: doc.key_count()], frames[-1] if doc.loop else None)
+        self._show_position()
 
     def showEvent(self, event) -> None:
         super().showEvent(event)
@@ -199,18 +271,60 @@ class CompareView(QWidget):
         if not self.isVisible():
             self._key = None  # recompute when shown
             return
+        doc = self.document
         try:
-            settings = self.other_settings()
-        except SettingsError as exc:
+            chain = doc.key_chain()
+            if chain is None:
+                self._request_pair()
+            else:
+                self._request_animation(chain)
+        except (SettingsError, ValueError) as exc:
+            self._key = None
             self.other.clear()
             self._on_failed(str(exc))
-            return
+
+    def _request_pair(self) -> None:
+        """Two shapes: the matched pair under the other settings (as FD Studio always has)."""
+        settings = self.other_settings()
         pair = self.document.matched_pair()
         if self._key is not None and self._key[0] is pair and self._key[1] == settings:
             return
         self._key = (pair, settings)
         self.note.setText("")
+        self.other.layout = None
         self.other.request(pair, settings)
+        self._fit()
+        self._redraw()
+
+    def _request_animation(self, chain) -> None:
+        """More keys: a copy of the document's chain (the same matching, so the same key
+        polygons), every segment under its other settings; segments whose settings do
+        not change keep the frames the document computed."""
+        doc = self.document
+        count = doc.segment_count()
+        settings = []
+        for i in range(count):
+            try:
+                settings.append(self.other_settings(i))
+            except SettingsError as exc:
+                raise SettingsError(f"{doc.segment_name(i)}: {exc}") from None
+        key = (chain.chain, tuple(settings))
+        if self._key is not None and self._key[0] is key[0] and self._key[1] == key[1]:
+            return
+        frames = self.other_key_frames()
+        n = int(chain.offsets[-1])
+        problem = frame_budget_problem(frames[-1], n)
+        if problem:
+            raise ValueError(problem)
+        self._key = key
+        copy = fork(chain)
+        copy.key_frames = np.array(frames, dtype=np.int64)
+        for i, s in enumerate(settings):
+            if s != doc.segment(i).settings:
+                copy.set_segment_settings(i, segment_options(s))
+        self.note.setText("")
+        self.other.layout = doc.sequence_layout()
+        self.other.request_work(n * (frames[-1] + 1), copy.frames)
         self._fit()
         self._redraw()
 
@@ -234,28 +348,66 @@ class CompareView(QWidget):
         self._fit()
         self._redraw()
 
+    def _on_own_quality(self) -> None:
+        q = self.store.quality()
+        self.scrubber.set_flags([] if q is None else
+                                [int(i) for i in (q.crossings > 0).nonzero()[0]])
+        self._redraw()
+
     def _on_other_frames(self) -> None:
         self._fit()
         self._redraw()
 
+    def _on_frame_changed(self, q: int) -> None:
+        self.scrubber.blockSignals(True)
+        self.scrubber.setValue(q)
+        self.scrubber.blockSignals(False)
+        if self._segment_at_playhead() != self._segment:
+            self._show_mode()  # the combo names the mode of the segment under the playhead
+        self._show_position()
+        self._redraw()
+
     def local_frame(self) -> int:
-        """The playhead's step inside the current segment (the frame for two keys): both
-        sides compare that segment."""
+        """The playhead's step inside the segment under it (the frame for two keys)."""
         doc = self.document
-        start = doc.key_frames()[doc.current_segment]
-        return int(min(max(doc.frame - start, 0), doc.settings.frames))
+        i = self._segment_at_playhead()
+        start = doc.key_frames()[i]
+        return int(min(max(doc.frame - start, 0), doc.segment(i).settings.frames))
 
     def frame_pair(self) -> tuple[int, int]:
-        """(q, q'): the frames shown left (of the whole animation) and right (of the
-        current segment in the other mode)."""
-        q = self.document.frame
-        return q, mapped_frame(self.local_frame(), self.document.settings.frames,
-                               self.other_frames())
+        """(q, q'): the frames shown left and right, both of the whole animation (q' at the
+        same progress through the segment under the playhead when Q' differs)."""
+        doc = self.document
+        i = self._segment_at_playhead()
+        q2 = self.other_key_frames()[i] + mapped_frame(
+            self.local_frame(), doc.segment(i).settings.frames, self.other_frames(i))
+        return doc.frame, q2
+
+    def key_at_frame(self) -> int | None:
+        """The key shown now (the playhead on a key frame), or None."""
+        doc = self.document
+        frames = doc.key_frames()
+        q = doc.frame
+        if q not in frames:
+            return None
+        return frames.index(q) % doc.key_count()
+
+    def _show_position(self) -> None:
+        doc = self.document
+        text = f"frame {doc.frame}/{doc.total_frames()}"
+        if doc.key_count() > 2 or doc.loop:
+            text += f" · {doc.segment_name(self._segment_at_playhead())}"
+        k = self.key_at_frame()
+        if k is not None:
+            text += f" · key {k + 1}"
+        self.position.setText(text)
 
     def _redraw(self, *_args) -> None:
         if not self.isVisible():
             return
-        s = self.document.settings
+        doc = self.document
+        i = self._segment_at_playhead()
+        s = doc.segment(i).settings
         q, q2 = self.frame_pair()
         own, other = self.store.frames(), self.other.frames()
         qa, qb = self.store.quality(), self.other.quality()
@@ -263,12 +415,16 @@ class CompareView(QWidget):
         z2 = other[q2] if other is not None and q2 < other.shape[0] else None
         c1 = qa is not None and q < qa.crossings.size and qa.crossings[q] > 0
         c2 = qb is not None and q2 < qb.crossings.size and qb.crossings[q2] > 0
-        qq = self.other_frames()
+        qq = self.other_frames(i)
         ql = self.local_frame()
-        offsets = tuple(int(o) for o in self.document.sequence_layout()[0])
+        l2 = q2 - self.other_key_frames()[i]
+        k = self.key_at_frame()
+        at_key = "" if k is None or not (doc.key_count() > 2 or doc.loop) else f" · key {k + 1}"
+        offsets = tuple(int(o) for o in doc.sequence_layout()[0])
         self.left.show_frame(z, ql / max(s.frames, 1),
-                             f"{mode_spec(s.mode).label} · {ql}/{s.frames}", bool(c1), offsets)
+                             f"{mode_spec(s.mode).label} · {ql}/{s.frames}{at_key}", bool(c1),
+                             offsets)
         busy = " (computing…)" if other is None and not self.other.error() else ""
-        self.right.show_frame(z2, q2 / max(qq, 1),
-                              f"{mode_spec(self.other_mode()).label} · {q2}/{qq}{busy}", bool(c2),
-                              offsets)
+        self.right.show_frame(z2, l2 / max(qq, 1),
+                              f"{mode_spec(self.other_mode(i)).label} · {l2}/{qq}{at_key}{busy}",
+                              bool(c2), offsets)

@@ -116,6 +116,7 @@ class Scrubber(QSlider):
     the frame under the pointer and, at release on another frame, emits
     ``key_moved(i, frame)`` once (the pane turns it into one command). A right click
     emits ``menu_requested(frame, key, global_pos)`` (``key`` is -1 off the markers).
+    With ``keys_movable`` False (a viewer's scrubber) a marker only takes clicks.
     """
 
     key_clicked = Signal(int)
@@ -125,6 +126,7 @@ class Scrubber(QSlider):
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(Qt.Orientation.Horizontal, parent)
         self._keys: list[int] = []
+        self.keys_movable = True
         self._loop_end: int | None = None
         self._drag: tuple[int, int] | None = None  # (key index, frame shown now)
         self._flags: list[int] = []
@@ -241,7 +243,8 @@ class Scrubber(QSlider):
 
     def mouseMoveEvent(self, ev) -> None:
         if self._drag is not None:
-            self._drag = (self._drag[0], self.frame_at(ev.position().x()))
+            if self.keys_movable:
+                self._drag = (self._drag[0], self.frame_at(ev.position().x()))
             self.update()
             ev.accept()
             return
@@ -254,7 +257,7 @@ class Scrubber(QSlider):
             self._drag = None
             self.update()
             ev.accept()
-            if q == self._keys[i]:
+            if q == self._keys[i] or not self.keys_movable:
                 self.key_clicked.emit(i)
             else:
                 self.key_moved.emit(i, q)
