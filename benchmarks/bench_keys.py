@@ -36,15 +36,23 @@ How to read these rows:
   same keys loaded into a fresh Document and every segment computed. Both times include
   assembling all 1001 frames (16 MiB). The segment counts come from `KeyChain.computed`.
 - *Scrub*: the same 10-key loop in the real main window (offscreen, 1400 × 900): one
-  step is `document.set_frame(q)` at a random q then `processEvents` (Qt paints what
-  changed: curve editor preview and onion skin, scrubber, plots' lines); *baseline*, in
-  the same run, a bare pyqtgraph `PlotWidget` given frame q (`setData` + paint). Two
-  rows: q anywhere in the 1001 frames (most steps land in another segment, so the
-  segment under the playhead becomes the current pair: the curve editor, the spectrum
-  editor and the settings row show other keys and settings, and about ten plots repaint
-  with their axes — cProfile of 30 such steps: ~36 ms of the ~50 ms in pyqtgraph
-  paintEvents, ~4 ms in `set_current_key`), and q within one segment (only the preview,
-  onion skin, scrubber and plot lines change).
+  step is `document.set_frame(q)` then `processEvents` (Qt paints what changed: curve
+  editor preview and onion skin, scrubber, plots' lines); *baseline*, in the same run, a
+  bare pyqtgraph `PlotWidget` given frame q (`setData` + paint). The segment under the
+  playhead becomes current (curve and spectrum editors, settings row show its keys and
+  settings) once the playhead rests (`keys.REST_MS` = 150 ms without a frame change, or
+  the scrubber's release, or a pause): steps follow each other faster than that, as a
+  scrub does, so they repaint the frame only. Rows: random frames; every step in the next
+  segment; a sweep of 8 frames a step; the same "every step in the next segment" with the
+  switch made at every step (what scrubbing cost before it was coalesced: cProfile shows
+  the switch's cost in pyqtgraph paint events of the spectrum editor's plots and axes and
+  the curve editor, ~12 ms); within one segment; across segments with the compare view
+  shown. *The switch once the playhead rests* times that one switch and its paint.
+  *Play*: the player's steps, and the frames crossing a boundary (during playback the
+  segment played becomes current as the boundary is crossed, at most once per 150 ms).
+- *Undo history*: 45 key edits (keys in turn, start vertex rolled), then undo all the way
+  back, each state's frames compared (blake2b of the bytes) with the first time seen;
+  the matchings kept, and the segments an undo recomputes once old frames were dropped.
 - *Open* is `io.project.load_project` (validation included) + `Document.load_state`;
   *save* is `Document.state()` + `io.project.save_project` (atomic, QSaveFile). 50 keys
   of 256 vertices (about 12 800 vertex lines, 0.6 MB) and of 1024 vertices.
@@ -317,7 +325,22 @@ def bench_scrub(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[s
         ("within segment 3 (frames 200-299)", random_frames(2 * frames, 3 * frames), False),
     )
     rows = []
-    for label, qs, switch in cases:
+
+    def compare_on():
+        doc.set_view(compare=True)
+        view = win.timeline.compare
+        for _ in range(10):
+            app.processEvents()
+        view.other.wait(120)
+        for _ in range(10):
+            app.processEvents()
+
+    cases += (("across segment boundaries with the compare view (the whole animation in the "
+               "other modes) shown", across(), False, compare_on),)
+    for case in cases:
+        label, qs, switch = case[:3]
+        if len(case) > 3:
+            case[3]()
         scrub(qs[0], True)
         ours, base, crossed = [], [], 0
         for q in qs:
@@ -333,37 +356,79 @@ def bench_scrub(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[s
                         "yes" if med <= 0.016 else "no",
                         f"median of {len(qs)} steps ({crossed} crossing a boundary) of "
                         f"{total} frames, p90 {ms(p90)}"))
+    doc.set_view(compare=False)
+    for _ in range(5):
+        app.processEvents()
     # the one switch once the playhead rests, against a frame of the same scrub
-    rests = [rest_switch(((i % (keys - 1)) + 1) * seg + 50 if i % 2 else 50)
-             for i in range(steps // 3)]
+    rests = [rest_switch(((doc.current_segment + 1 + i % (keys - 1)) % keys) * seg + 50)
+             for i in range(steps // 3)]  # each in another segment than the one shown
     med = statistics.median(rests)
     rows.append(row(f"the segment switch once the playhead rests ({keys} keys x {n} vertices): "
                     "curve and spectrum editors, settings and their paint, once per rest",
                     ms(med), "", "", f"after {_rest_ms()} ms at rest", "",
                     f"median of {len(rests)} switches, p90 {ms(float(np.percentile(rests, 90)))}"))
-    # playback: a boundary crossed while playing switches at once (one frame a segment)
-    doc.set_frame(0)
-    follower.flush()
-    app.processEvents()
-    player.play()
-    ticks, at_crossing = [], []
-    for _ in range(3 * seg + 5):
-        before = doc.current_segment
-        t0 = time.perf_counter()
-        player.step()
-        app.processEvents()
-        dt = time.perf_counter() - t0
-        (at_crossing if doc.current_segment != before else ticks).append(dt)
-    player.pause()
-    rows.append(row(f"play {keys} keys x {frames} frames x {n} vertices: a frame, and the frame "
-                    "crossing a boundary (the segment played becomes current)",
-                    f"{ms(statistics.median(ticks))}; crossing "
-                    f"{ms(statistics.median(at_crossing)) if at_crossing else '-'}", "", "",
-                    "≤ 16 ms a frame", "yes" if statistics.median(ticks) <= 0.016 else "no",
-                    f"{len(ticks)} frames, {len(at_crossing)} crossings (one a segment)"))
+    # playback in real time: the frame intervals around each boundary crossed (the
+    # segment played becomes current inside the tick that crosses it)
+    fps = 24.0
+    crossings = 4 if QUICK else 9
+    near, far = [], []
+    for b in range(1, crossings + 1):
+        a, c = _play(app, doc, player, follower, fps, b * seg - 4, 8, seg)
+        near.extend(a)
+        far.extend(c)
+    nominal = 1000 / fps
+    rows.append(row(f"play {keys} keys x {frames} frames x {n} vertices at {fps:g} fps across "
+                    f"{crossings} boundaries (the segment played becomes current as it is "
+                    "crossed): the 3 frame intervals from each crossing",
+                    f"median {np.median(near):.1f} ms, p90 {np.percentile(near, 90):.1f} ms",
+                    f"within a segment: median {np.median(far):.1f}, p90 "
+                    f"{np.percentile(far, 90):.1f} ms", "",
+                    f"frames on time ({nominal:.1f} ms)",
+                    "yes" if np.percentile(near, 90) <= nominal * 1.25 else "no",
+                    f"{len(near)} intervals at crossings, {len(far)} within; the worst "
+                    f"{max(near):.1f} vs {max(far):.1f} ms"))
     win.close()
     bare.close()
     return rows
+
+
+def _play(app, doc, player, follower, fps: float, start: int, span: int, seg: int
+          ) -> tuple[list[float], list[float]]:
+    """Play ``span`` frames from ``start`` at ``fps`` with the player's real QTimer: the
+    intervals (ms) ending at the 3 frames from the first segment boundary on, and the
+    others."""
+    from PySide6.QtCore import QEventLoop, QTimer
+
+    doc.set_view(fps=fps, loop=True, pingpong=False)
+    doc.set_frame(start)
+    follower.flush()
+    for _ in range(5):
+        app.processEvents()
+    stamps: list[tuple[float, int]] = []
+    loop = QEventLoop()
+
+    def seen(q: int) -> None:
+        stamps.append((time.perf_counter(), q))
+        if len(stamps) > span:
+            player.pause()
+            loop.quit()
+
+    doc.frame_changed.connect(seen)
+    guard = QTimer()
+    guard.setSingleShot(True)
+    guard.timeout.connect(loop.quit)
+    guard.start(int(span * 3000 / fps) + 2000)
+    follower._last = float("-inf")
+    player.play()
+    loop.exec()
+    player.pause()
+    doc.frame_changed.disconnect(seen)
+    t = np.array([x[0] for x in stamps])
+    q = [x[1] for x in stamps]
+    first = next(i for i in range(len(q)) if q[i] % seg == 0)
+    at = set(range(max(first, 1), first + 3))
+    gaps = [(i, float(t[i] - t[i - 1]) * 1e3) for i in range(2, len(t))]  # 0 → 1: the start
+    return [g for i, g in gaps if i in at], [g for i, g in gaps if i not in at]
 
 
 def _rest_ms() -> int:

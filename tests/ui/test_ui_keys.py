@@ -153,13 +153,14 @@ def test_delete_disabled_at_two_keys(pane, three_keys):
     assert not pane.keys.menu(0).delete.isEnabled()
 
 
-def test_play_runs_over_every_segment(pane, three_keys):
+def test_play_runs_over_every_segment(qapp, pane, three_keys):
     three_keys.set_view(loop=False, pingpong=False)
     three_keys.set_frame(0)
     pane.player.play()
     seen = set()
     for _ in range(60):
         pane.player.step()
+        qapp.processEvents()  # the player's ticks run in the event loop
         seen.add(three_keys.current_segment)
     assert three_keys.frame == 40 and not pane.player.is_playing()
     assert seen == {0, 1}

@@ -98,17 +98,19 @@ def test_releasing_the_scrubber_switches_at_once(qtbot, pane, five_keys):
     assert shows_segment(pane, five_keys, 3)
 
 
-def test_playback_shows_the_segment_played(pane, five_keys):
+def test_playback_shows_the_segment_played(qapp, pane, five_keys):
     doc = five_keys
     doc.set_view(loop=False, pingpong=False)
     pane.player.play()
     seen = []
     while pane.player.is_playing():
         pane.player.step()
+        # the switch is made once the frame crossing the boundary is painted, before the
+        # next tick; crossings within REST_MS of the last switch wait for REST_MS
+        assert doc.current_segment == doc.segment_at(doc.frame) or pane.keys.follower.pending()
+        qapp.processEvents()
         if not seen or seen[-1] != doc.current_segment:
             seen.append(doc.current_segment)
-        # the first crossing switches at once; the others within REST_MS of it wait
-        assert doc.current_segment == doc.segment_at(doc.frame) or pane.keys.follower.pending()
     assert doc.frame == 52
     # the pause at the end shows the last segment
     assert shows_segment(pane, doc, 3)

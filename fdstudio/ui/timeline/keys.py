@@ -75,7 +75,7 @@ class PlayheadFollower(QObject):
         self._timer.setInterval(REST_MS)
         self._timer.timeout.connect(self._on_rest)
         document.frame_changed.connect(self._on_frame_changed)
-        document.document_reset.connect(self._timer.stop)
+        document.document_reset.connect(self.cancel)
         if player is not None:
             player.playing_changed.connect(lambda playing: playing or self.flush())
 
@@ -88,7 +88,7 @@ class PlayheadFollower(QObject):
 
     def flush(self) -> bool:
         """Make the segment under the playhead current now; returns whether it changed."""
-        self._timer.stop()
+        self.cancel()
         changed = follow_playhead(self.document)
         if changed:
             self._last = time.perf_counter()
@@ -103,11 +103,15 @@ class PlayheadFollower(QObject):
     def _on_frame_changed(self, q: int) -> None:
         doc = self.document
         if doc.segment_at(q) == doc.current_segment:
-            self._timer.stop()  # back in the segment shown: nothing to switch
+            self.cancel()  # back in the segment shown: nothing to switch
             return
         playing = self.player is not None and self.player.is_playing()
         if playing and (time.perf_counter() - self._last) * 1000 >= REST_MS:
-            self.flush()  # playback: the segment played is the one shown
+            # playback: the segment played is the one shown. Made inside the tick, its
+            # repaint joins the frame's own paint pass (measured: a crossing frame ~5 ms
+            # late at 24 fps; made after that paint, a second pass made the next tick
+            # up to 50 ms late)
+            self.flush()
         elif playing:
             if not self._timer.isActive():
                 self._timer.start()  # short segments played fast: one switch per REST_MS
