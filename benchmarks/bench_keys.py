@@ -48,8 +48,12 @@ How to read these rows:
   the switch's cost in pyqtgraph paint events of the spectrum editor's plots and axes and
   the curve editor, ~12 ms); within one segment; across segments with the compare view
   shown. *The switch once the playhead rests* times that one switch and its paint.
-  *Play*: the player's steps, and the frames crossing a boundary (during playback the
-  segment played becomes current as the boundary is crossed, at most once per 150 ms).
+  *Play*: the real player (its QTimer, 24 fps) started 4 frames before each of 9
+  boundaries, 8 frames each: the intervals between frames at the 3 frames from the
+  crossing, against those within a segment. During playback the segment played becomes
+  current inside the tick that crosses the boundary (at most once per 150 ms): its
+  repaint joins the frame's own paint pass; made just after that paint instead, the
+  second paint pass made the next tick up to 50 ms late (measured, not kept).
 - *Undo history*: 45 key edits (keys in turn, start vertex rolled), then undo all the way
   back, each state's frames compared (blake2b of the bytes) with the first time seen;
   the matchings kept, and the segments an undo recomputes once old frames were dropped.
