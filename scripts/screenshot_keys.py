@@ -57,6 +57,7 @@ def main(argv: list[str] | None = None) -> int:
         win.show()
         frame_store(win.document).wait(60)
         win.document.set_frame(frame)
+        win.timeline.keys.follower.flush()  # the playhead at rest: its segment is shown
         frame_store(win.document).wait(60)
         _settle(app)
         return win
@@ -67,6 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     doc_frames = win.document.key_frames()
     q = (doc_frames[1] + doc_frames[2]) // 2
     win.document.set_frame(q)
+    win.timeline.keys.follower.flush()
     frame_store(win.document).wait(60)
     _settle(app)
     win.grab().save(str(out / "keys-window.png"))
