@@ -29,6 +29,7 @@ TITLE = "Curve editor: vertex drag → repaint"
 QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
 REPEATS = 30 if QUICK else 120
 LIMIT_MS = 8.0
+COMPOUND = (50, 200)  # contours, vertices a contour (issue 12 §5)
 
 
 def _app():
@@ -38,7 +39,35 @@ def _app():
     return QApplication.instance() or QApplication([])
 
 
-def _build(n: int):
+def compound_document(contours: int = COMPOUND[0], n: int = COMPOUND[1]):
+    """A two-key document whose keys are ``contours``-contour shapes of ``n`` vertices a
+    contour (smooth star-like blobs on a grid, the end key another such shape), key 0
+    current, nothing on the undo stack."""
+    from fdstudio import core
+    from fdstudio.model import Document
+    from fdstudio.model.keyframes import Key
+
+    def shape(seed: int) -> core.Shape:
+        rng = np.random.default_rng(seed)
+        side = int(np.ceil(np.sqrt(contours)))
+        t = 2 * np.pi * np.arange(n) / n
+        zs = []
+        for k in range(contours):
+            c = 3.0 * (k % side) + 3.0j * (k // side)
+            r = 1.0 + 0.25 * rng.random() * np.cos(int(rng.integers(3, 8)) * t + rng.random())
+            zs.append(c + r * np.exp(1j * t))
+        return core.Shape(zs, [False] * contours)
+
+    doc = Document(core.preset(f"circle@{n}"), core.preset(f"heart@{n}"))
+    doc.apply_key(0, Key.from_shape(shape(1)))
+    doc.apply_key(1, Key.from_shape(shape(2)))
+    doc.undo_stack.clear()
+    assert doc.key(0).compound and len(doc.key(0).holes) == contours
+    assert doc.n() == contours * n
+    return doc
+
+
+def _build(n: int, doc=None):
     import pyqtgraph as pg
     from PySide6.QtTest import QTest
 
@@ -47,7 +76,8 @@ def _build(n: int):
     from fdstudio.ui.curve import CurveEditor
 
     pg.setConfigOptions(mouseRateLimit=0)
-    doc = Document(core.preset(f"circle@{n}"), core.preset(f"heart@{n}"))
+    if doc is None:
+        doc = Document(core.preset(f"circle@{n}"), core.preset(f"heart@{n}"))
     editor = CurveEditor(doc)
     editor.plot_widget.scene().minDragTime = 0.0
     editor.resize(800, 700)
@@ -113,31 +143,40 @@ def _bare(editor, counter: _PaintCounter) -> tuple[float, int]:
     return ms, counter.count - before
 
 
-def measure(n: int = 4096, repeats: int = REPEATS) -> list[dict[str, object]]:
-    """Time drag steps and bare repaints, interleaved; one row each."""
+def measure(n: int = 4096, repeats: int = REPEATS,
+            compound: bool = False) -> list[dict[str, object]]:
+    """Time drag steps and bare repaints, interleaved; one row each. ``compound``: on the
+    :func:`compound_document` (``COMPOUND`` contours × vertices), a vertex of contour 0."""
     import pyqtgraph as pg
 
     rate_limit = pg.getConfigOption("mouseRateLimit")
     try:
-        return _measure(n, repeats)
+        return _measure(n, repeats, compound)
     finally:
         pg.setConfigOptions(mouseRateLimit=rate_limit)
 
 
-def _measure(n: int, repeats: int) -> list[dict[str, object]]:
+def _measure(n: int, repeats: int, compound: bool = False) -> list[dict[str, object]]:
     from PySide6.QtCore import QPoint, QPointF, Qt
     from PySide6.QtTest import QTest
 
-    doc, editor = _build(n)
+    if compound:
+        doc, editor = _build(n, compound_document())
+        label = f"{COMPOUND[0]} contours × {COMPOUND[1]}"
+        i = COMPOUND[1] // 4  # the top of contour 0
+    else:
+        doc, editor = _build(n)
+        label = str(n)
+        i = n // 4  # the top of the circle
     view = editor.plot_widget.viewport()
     z = np.asarray(doc.shape())
-    i = n // 4  # the top of the circle
     scene = editor.view_box.mapViewToScene(QPointF(z[i].real, z[i].imag))
     p0 = editor.plot_widget.mapFromScene(scene)
     left = Qt.MouseButton.LeftButton
     QTest.mousePress(view, left, Qt.KeyboardModifier.NoModifier, p0)
     QTest.mouseMove(view, p0 + QPoint(0, -2))  # starts the gesture
     _repaint(editor)
+    assert doc.previewing, "the press did not start a vertex drag"
 
     counter = _PaintCounter(view)
     mouse, preview, bare, paints = [], [], [], {"mouse": 0, "preview": 0, "bare": 0}
@@ -168,7 +207,7 @@ def _measure(n: int, repeats: int) -> list[dict[str, object]]:
         med = statistics.median(samples)
         timed = key != "bare"
         rows.append({
-            "step": name, "N": n, "repeats": len(samples), "median ms": round(med, 3),
+            "step": name, "N": label, "repeats": len(samples), "median ms": round(med, 3),
             "ratio to baseline": round(med / base, 2),
             "paints per step": round(paints[key] / len(samples), 2),
             "limit ms": LIMIT_MS if timed else "",
@@ -179,7 +218,7 @@ def _measure(n: int, repeats: int) -> list[dict[str, object]]:
 
 def run() -> list[dict[str, object]]:
     _app()
-    rows = measure(4096)
+    rows = measure(4096) + measure(COMPOUND[0] * COMPOUND[1], compound=True)
     for r in rows:
         print(f"{r['step']:<26} N={r['N']}  median {r['median ms']:.3f} ms  "
               f"×{r['ratio to baseline']} of baseline  {r['paints per step']} paint(s)/step  "

@@ -12,8 +12,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from PySide6.QtCore import QPointF, Qt
-from PySide6.QtGui import QPainterPath, QPolygonF
+from pyqtgraph import functions as fn
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QPainterPath
 
 __all__ = ["closed_contours", "compound_path", "thinned", "is_compound"]
 
@@ -27,15 +28,14 @@ def closed_contours(z: np.ndarray, offsets: Sequence[int]) -> tuple[np.ndarray, 
     """Every contour of ``z`` closed (its first vertex again at its end), one after the
     other, and pyqtgraph's ``connect`` array that joins each contour's vertices but not
     one contour to the next."""
-    o = [int(v) for v in offsets]
-    parts, connect = [], []
-    for a, b in zip(o[:-1], o[1:], strict=True):
-        c = z[a:b]
-        parts.append(np.append(c, c[:1]))
-        link = np.ones(b - a + 1, dtype=bool)
-        link[-1] = False
-        connect.append(link)
-    return np.concatenate(parts), np.concatenate(connect)
+    o = np.asarray(offsets, dtype=np.int64)
+    z = np.asarray(z)
+    # contour j's first vertex again before where contour j + 1 starts (at the end for
+    # the last); in the result it lands at o[j + 1] + j, the one vertex not joined onward
+    closed = np.insert(z[: o[-1]], o[1:], z[o[:-1]])
+    connect = np.ones(closed.size, dtype=bool)
+    connect[o[1:] + np.arange(o.size - 1)] = False
+    return closed, connect
 
 
 def thinned(z: np.ndarray, offsets: Sequence[int], most: int
@@ -63,8 +63,14 @@ def compound_path(z: np.ndarray, offsets: Sequence[int]) -> QPainterPath:
     path = QPainterPath()
     path.setFillRule(Qt.FillRule.WindingFill)
     o = [int(v) for v in offsets]
+    z = np.asarray(z)
     for a, b in zip(o[:-1], o[1:], strict=True):
-        c = z[a:b]
-        path.addPolygon(QPolygonF([QPointF(float(v.real), float(v.imag)) for v in c]))
+        # the polygon's points written straight from numpy (a QPointF a vertex in Python
+        # costs ~1 µs each: 8 ms for 10 000 vertices, on every step of a drag)
+        poly = fn.create_qpolygonf(b - a)
+        xy = fn.ndarray_from_qpolygonf(poly)
+        xy[:, 0] = z[a:b].real
+        xy[:, 1] = z[a:b].imag
+        path.addPolygon(poly)
         path.closeSubpath()
     return path
