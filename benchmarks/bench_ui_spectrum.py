@@ -82,7 +82,23 @@ class _PaintCounter:
         viewport.installEventFilter(self._filter)
 
 
-def _measure(n: int, spectrum_range: str, repeats: int, mode: str) -> dict[str, object]:
+def _compound_document():
+    """bench_ui_curve's 50-contour × 200-vertex two-key document (one definition)."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent / "bench_ui_curve.py"
+    spec = importlib.util.spec_from_file_location("bench_ui_curve_for_spectrum", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.compound_document(), module.COMPOUND
+
+
+def _measure(n: int, spectrum_range: str, repeats: int, mode: str,
+             compound: bool = False) -> dict[str, object]:
+    """One row; ``compound``: on bench_ui_curve's 50-contour key (``n`` ignored), c(5) of
+    its contour 0 (the pane's contour picker's first), the other 49 contours unmoved."""
     from PySide6.QtCore import QPointF
     from PySide6.QtWidgets import QApplication, QGraphicsView, QHBoxLayout, QWidget
 
@@ -92,7 +108,11 @@ def _measure(n: int, spectrum_range: str, repeats: int, mode: str) -> dict[str, 
     from fdstudio.ui.spectrum import SpectrumEditor
 
     app = QApplication.instance()
-    doc = Document(core.preset(f"fig1e@{n}"), core.preset(f"heart@{n}"))
+    if compound:
+        doc, (contours, per) = _compound_document()
+        n = contours * per
+    else:
+        doc = Document(core.preset(f"fig1e@{n}"), core.preset(f"heart@{n}"))
     doc.set_view(spectrum_range=spectrum_range)
     doc.set_selected_k(5)
     top = QWidget()
@@ -112,7 +132,12 @@ def _measure(n: int, spectrum_range: str, repeats: int, mode: str) -> dict[str, 
     tips = pane.plots.tips
     x, y = tips.handle_position(5)
     tips.sigHandleDragStarted.emit(5, QPointF(x, y))  # what a press on the c(5) tip starts
-    dy = 0.05 * abs(complex(doc.descriptors()[5]))
+    # the blobs' c(5) can be ~0: move it by a share of the contour's c(1) instead, and
+    # above 0 (an amplitude dragged below 0 stays 0, so the shape would not move)
+    dy = 0.05 * abs(complex(pane.spectrum()[1 if compound else 5]))
+    bias = 1.5 if compound else 0.0
+    assert not compound or (pane.compound() and pane.contour_range() == (0, per))
+    start = np.array(doc.shape())
 
     editor_views = []
     if editor is not None:
@@ -129,10 +154,14 @@ def _measure(n: int, spectrum_range: str, repeats: int, mode: str) -> dict[str, 
 
     def step(i: int) -> None:
         before = [c.count for c in counters]
-        tips.sigHandleDragged.emit(QPointF(x, y + dy * np.sin(0.37 * (i + 1))))
+        tips.sigHandleDragged.emit(QPointF(x, y + dy * (bias + np.sin(0.37 * (i + 1)))))
         app.processEvents()
         painted = [c.count - b for c, b in zip(counters, before, strict=True)]
         assert min(painted) >= 1, f"a view was not repainted: {painted}"
+        if compound:  # contour 0 moved, the other contours did not
+            z = np.asarray(doc.shape())
+            assert not np.array_equal(z[:per], start[:per])
+            assert np.array_equal(z[per:], start[per:])
 
     for i in range(5):  # warm-up (FFT plans, caches, first paint)
         step(i)
@@ -150,12 +179,16 @@ def _measure(n: int, spectrum_range: str, repeats: int, mode: str) -> dict[str, 
     assert doc.undo_stack.count() == 0
     med, base = statistics.median(t_step), statistics.median(t_base)
     limit = LIMITS_MS.get(n) if mode != "none" and spectrum_range != "all" else None
+    if compound:
+        limit = LIMITS_MS[4096] if mode != "none" else None  # issue 12 §5: ≤ 8 ms
     label = "all" if spectrum_range == "all" else "±" + spectrum_range
     stems = pane.plots.shown_keys().size
     top.close()
     del overlay
+    what = (f"contour 1 of {contours} × {per} (N = {n:,} in all)" if compound
+            else f"N = {n:,}")
     return {
-        "benchmark": f"drag c(5), N = {n:,}, k range {label}, with {editor_kind}",
+        "benchmark": f"drag c(5), {what}, k range {label}, with {editor_kind}",
         "ours": f"{med * 1e3:.3g} ms",
         "baseline": f"{base * 1e3:.3g} ms (bare repaint)",
         "ratio": f"{med / base:.2f}×" if base > 0 else "",
@@ -174,6 +207,9 @@ def run() -> list[dict[str, object]]:
             for n in (4096, 65536):
                 rows.append(_measure(n, spectrum_range, repeats, mode))
                 print(rows[-1], flush=True)
+    for mode in ("real", "none"):  # issue 12 §5: a 50-contour key
+        rows.append(_measure(0, "16", repeats, mode, compound=True))
+        print(rows[-1], flush=True)
     return rows
 
 
