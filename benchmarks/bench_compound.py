@@ -42,8 +42,10 @@ How to read these rows:
   200 × 200 cost.
 - *HFS* is the sequence at Q = 200 for a 50-contour shape of 200 vertices a contour
   (10 000 in all; 201 × 10 000 complex128 = 31 MiB of output), linear law r = 3. The
-  *memory floor* is `np.empty` + `fill` of that array, as in bench_core; the two are
-  interleaved. *per pair* calls `core.interpolate` once per contour pair and copies each
+  *memory floor* is `np.empty` + `fill` of that array, as in bench_core: the
+  *tracemalloc peak* row compares the most memory either holds at once (the output
+  itself, the plan's states and bases, the descriptors), the time rows how long each
+  takes (interleaved). *per pair* calls `core.interpolate` once per contour pair and copies each
   result into place: it pays about 0.2 ms of fixed cost per call.
 - *Keyframes*: 10 keys (two contours each) × 100 frames a segment × 1024 vertices, HFS;
   editing one key (same contours) recomputes the two segments that touch it.
@@ -125,6 +127,41 @@ def bench_matching(count: int = 200, holes: bool = False) -> list[dict[str, str]
                 f"{right}/{count} paired back to the shuffled copy")]
 
 
+def peak_bytes(fn) -> int:
+    """tracemalloc's peak of one call of ``fn`` (after a warm-up call), in bytes: what
+    numpy allocates is traced, so the figure is the same on every run (OpenBLAS's and
+    pocketfft's own buffers are not, and are small and fixed)."""
+    import tracemalloc
+
+    fn()
+    gc.collect()
+    tracemalloc.start()
+    try:
+        result = fn()
+        del result
+        return tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+
+
+def hfs_memory(count: int = 50, n: int = 200, frames: int = 200) -> tuple[int, int]:
+    """(peak bytes of the compound HFS sequence, of the memory floor), ``count`` contours
+    × ``n`` vertices at Q = ``frames``, linear law r = 3 (tests/core check the ratio)."""
+    a = Shape(blobs(count, n, 4), [False] * count)
+    b = Shape(blobs(count, n, 5), [False] * count)
+    m = match_shapes(a, b, count * n)
+    total = int(m.offsets[-1])
+
+    def floor():
+        x = np.empty((frames + 1, total), dtype=complex)
+        x.fill(1.0)
+        return x
+
+    ours = peak_bytes(lambda: interpolate_matched(m, frames, "hfs", law="linear",
+                                                  ratio=3.0).frames)
+    return ours, peak_bytes(floor)
+
+
 def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str, str]]:
     a = Shape(blobs(count, n, 4), [False] * count)
     b = Shape(blobs(count, n, 5), [False] * count)
@@ -156,7 +193,12 @@ def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str
     t_ours2, t_pair = timed(ours, per_pair, repeats=_reps(15))
     label = f"HFS {count} contours x {n} vertices, Q={frames}"
     mib = (frames + 1) * total * 16 / 2**20
+    mem_ours, mem_floor = hfs_memory(count, n, frames)
     return [
+        row(f"{label}: compound vs memory floor, tracemalloc peak", f"{mem_ours / 2**20:.1f} MiB",
+            f"{mem_floor / 2**20:.1f} MiB", f"{mem_ours / mem_floor:.2f}x the floor", "<= 3x",
+            "yes" if mem_ours <= 3 * mem_floor else "no",
+            "peak bytes allocated during one call (deterministic)"),
         row(f"{label}: compound vs memory floor (np.empty + fill)", ms(t_ours), ms(t_floor),
             f"{t_ours / t_floor:.2f}x the floor", "<= 3x",
             "yes" if t_ours <= 3 * t_floor else "no", f"{mib:.0f} MiB of output"),

@@ -60,3 +60,31 @@ def test_one_call_equals_its_blocks_bit_for_bit(total):
     np.testing.assert_array_equal(full, again)
     np.testing.assert_array_equal(full[0], m.start)
     np.testing.assert_array_equal(full[-1], m.end)
+
+
+def _peak(fn) -> int:
+    """tracemalloc's peak bytes during one call of ``fn`` (numpy's allocations are traced,
+    so the figure does not depend on timing)."""
+    import gc
+    import tracemalloc
+
+    fn()  # warm-up: caches of orders and ranks
+    gc.collect()
+    tracemalloc.start()
+    try:
+        fn()
+        return tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+
+
+def test_fifty_contours_at_q_200_peak_within_three_times_the_output():
+    """Issue 12 §5: the HFS sequence at Q = 200 of 50 contours × 200 vertices holds at most
+    3× the output array at once (benchmarks/bench_compound.py measures 1.28×)."""
+    count, n, q = 50, 200, 200
+    a = Shape(blobs(1, count, n), [False] * count)
+    b = Shape([1.5 * z[::-1] + 0.5j for z in blobs(2, count, n)], [False] * count)
+    m = match_shapes(a, b, count * n)
+    output = (q + 1) * int(m.offsets[-1]) * 16
+    peak = _peak(lambda: interpolate_matched(m, q, "hfs", law="linear", ratio=3.0))
+    assert output <= peak <= 3 * output
