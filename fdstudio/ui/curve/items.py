@@ -19,12 +19,11 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt
-from PySide6.QtGui import QBrush, QColor, QPen, QTransform
-from PySide6.QtWidgets import QGraphicsPathItem, QGraphicsView
+from PySide6.QtCore import QRectF, Qt
+from PySide6.QtGui import QBrush, QColor, QPainterPath, QPen, QTransform
+from PySide6.QtWidgets import QGraphicsItem, QGraphicsView
 
-from ..items.contours import closed_contours, compound_path
-from ..items.scatter import FEW_SPOTS as _FEW
+from ..items.contours import closed_contours, compound_path, contour_polygon, polygons_path
 from ..items.scatter import LeanScatter
 from ..items.screen import (
     CELL_PX,
@@ -52,6 +51,12 @@ __all__ = ["ShapeGraphics", "Markers", "DirectionArrow", "arrow_angle", "compoun
 
 _ACTIVE_Z = 20
 _GHOST_Z = 5
+#: Pixels around a moved contour that an edit repaints: the start mark (15 px) with its
+#: pen, the outline's pen and antialiasing.
+_PARTIAL_PAD_PX = 16.0
+#: An edit moving at most this share of a compound key's vertices repaints only around
+#: the contours it moved.
+_PARTIAL_SHARE = 0.25
 
 
 def arrow_angle(dx: float, dy: float) -> float:
@@ -61,7 +66,100 @@ def arrow_angle(dx: float, dy: float) -> float:
     return math.degrees(math.atan2(dy, -dx))
 
 
-class Markers(LeanScatter):
+class _Partial:
+    """Mixin for a pyqtgraph item that can repaint just the part of it that moved.
+
+    While :attr:`partial` is a rectangle (item coordinates), a data change repaints only
+    that rectangle. It is set only when the change leaves the item's bounding rectangle
+    as it was (so Qt's geometry bookkeeping, which ``prepareGeometryChange`` would redo,
+    still holds) and everything that moved lies inside it. :meth:`set_grown` widens the
+    bounding rectangle to a given one, so that a drag whose contour pokes out of the
+    shape's rectangle keeps it as it was for the next steps.
+    """
+
+    partial: QRectF | None = None
+    _grown: QRectF | None = None
+
+    def prepareGeometryChange(self) -> None:
+        if self.partial is None:
+            super().prepareGeometryChange()  # type: ignore[misc]
+
+    def update(self, *args) -> None:
+        if self.partial is not None and not args:
+            super().update(self.partial)  # type: ignore[misc]
+        else:
+            super().update(*args)  # type: ignore[misc]
+
+    def set_grown(self, rect: QRectF | None) -> None:
+        """Let the bounding rectangle be at least ``rect`` (None: the item's own)."""
+        if rect != self._grown:
+            super().prepareGeometryChange()  # type: ignore[misc]
+            self._grown = None if rect is None else QRectF(rect)
+
+    def boundingRect(self) -> QRectF:
+        rect = super().boundingRect()  # type: ignore[misc]
+        return rect if self._grown is None else rect.united(self._grown)
+
+
+class Outline(_Partial, pg.PlotCurveItem):
+    """The outline: a PlotCurveItem that can repaint just the part that moved."""
+
+
+class ContourFill(QGraphicsItem):
+    """The fill of a compound shape (non-zero winding: holes stay empty), painted as
+    :class:`QGraphicsPathItem` paints a pen-less path, but with its bounding rectangle
+    given by :meth:`setPath`'s caller, so an edit of one contour that leaves it as it
+    was repaints that contour's rectangle only (``partial``) instead of the whole shape."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._path = QPainterPath()
+        self._rect = QRectF()
+        self._brush = QBrush()
+        self._pen = QPen(Qt.PenStyle.NoPen)
+        self.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
+
+    def setPath(self, path: QPainterPath, rect: QRectF | None = None,
+                partial: QRectF | None = None) -> None:
+        """Show ``path``; ``rect`` its bounding rectangle (default: computed); with
+        ``partial``, and ``rect`` as before, only ``partial`` is repainted."""
+        rect = QRectF(path.controlPointRect()) if rect is None else QRectF(rect)
+        if partial is not None and rect == self._rect:
+            self._path = path
+            self.update(partial)
+            return
+        self.prepareGeometryChange()
+        self._path = path
+        self._rect = rect
+        self.update()
+
+    def path(self) -> QPainterPath:
+        return QPainterPath(self._path)
+
+    def setBrush(self, brush: QBrush) -> None:
+        self._brush = QBrush(brush)
+        self.update()
+
+    def brush(self) -> QBrush:
+        return QBrush(self._brush)
+
+    def setPen(self, pen: QPen) -> None:
+        self._pen = QPen(pen)
+        self.update()
+
+    def boundingRect(self) -> QRectF:
+        return QRectF(self._rect)
+
+    def shape(self) -> QPainterPath:
+        return QPainterPath(self._path)
+
+    def paint(self, painter, option, widget=None) -> None:
+        painter.setPen(self._pen)
+        painter.setBrush(self._brush)
+        painter.drawPath(self._path)
+
+
+class Markers(_Partial, LeanScatter):
     """A scatter that leaves clicks to the editor's ViewBox (pyqtgraph's own one accepts a
     click on a spot, so the editor would never see it); see :class:`LeanScatter` for
     what else it saves."""
@@ -82,8 +180,8 @@ class Markers(LeanScatter):
             if data is None or len(data) or len(x):
                 self.setData(x, y)
             return
-        if len(x) <= _FEW and np.array_equal(data["x"], x) and np.array_equal(data["y"], y):
-            return
+        if np.array_equal(data["x"], x) and np.array_equal(data["y"], y):
+            return  # nothing moved: nothing to repaint
         data["x"] = x
         data["y"] = y
         self._moved_in_place()
@@ -156,9 +254,14 @@ class ShapeGraphics:
         self.holes: tuple[bool, ...] = (False,)
         self.contour = 0  # the selected contour: its vertices have handles
         self._selection = np.zeros(0, dtype=np.int64)
+        # while a drag moves a few contours: the data rectangle the items' bounding
+        # rectangles are widened to (None: their own), and what a step repaints
+        self._grown_data: tuple[float, float, float, float] | None = None
+        self._partial: QRectF | None = None
+        self._polygons: list = []  # the fill's polygon of each contour (QPolygonF)
         self.view_box: pg.ViewBox = plot_item.getViewBox()
         # a compound key is filled, holes left empty, as one path item
-        self.fill = QGraphicsPathItem()
+        self.fill = ContourFill()
         self.fill.setPen(QPen(Qt.PenStyle.NoPen))
         self.fill.setVisible(False)
         plot_item.addItem(self.fill, ignoreBounds=True)
@@ -166,7 +269,7 @@ class ShapeGraphics:
         self.contour_curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
         self.contour_curve.setVisible(False)
         plot_item.addItem(self.contour_curve, ignoreBounds=True)
-        self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
+        self.curve = Outline(skipFiniteCheck=True, antialias=True)
         self.handles = Markers(pxMode=True, symbol="o", size=HANDLE_SIZE, hoverable=False)
         self.selected = Markers(pxMode=True, symbol="o", size=SELECTED_SIZE)
         self.start_mark = Markers(pxMode=True, symbol="o", size=15)
@@ -266,6 +369,7 @@ class ShapeGraphics:
     def set_shape(self, z: np.ndarray, layout: tuple | None = None) -> None:
         """Redraw from the vertices ``z``; ``layout`` is ``(offsets, holes)`` of a compound
         shape (default: one contour)."""
+        old, old_offsets = self.z, self.offsets
         self.z = z
         n = z.size
         if n == 0:
@@ -281,10 +385,36 @@ class ShapeGraphics:
             self.restyle()
         compound = self.compound
         if compound:
+            x, y = z.real, z.imag
+            bounds = (float(x.min()), float(x.max()), float(y.min()), float(y.max()))
+            moved = self._moved(old, z) if self.offsets == old_offsets else None
+            partial = None if moved is None else self._moved_rect(old, z, moved)
+            if partial is None:
+                self._set_grown(None)
+            elif not self._within_grown(bounds):
+                # one whole repaint with room around the shape; the next steps of the
+                # drag fit in it and repaint only around what they move
+                self._set_grown(self._grow(bounds))
+                partial = None
+            self._partial = partial
             starts = np.asarray(self.offsets[:-1])
-            self.start_mark.set_points(z.real[starts], z.imag[starts])
-            self.fill.setPath(compound_path(z, self.offsets))
+            self.start_mark.partial = partial
+            try:
+                self.start_mark.set_points(z.real[starts], z.imag[starts])
+            finally:
+                self.start_mark.partial = None
+            xmin, xmax, ymin, ymax = self._grown_data or bounds
+            o = self.offsets
+            if moved is None or len(self._polygons) != len(o) - 1:
+                self._polygons = [contour_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
+            else:  # only the moved contours' polygons are new
+                for j in moved:
+                    self._polygons[j] = contour_polygon(z[o[j]:o[j + 1]])
+            self.fill.setPath(polygons_path(self._polygons),
+                              QRectF(xmin, ymin, xmax - xmin, ymax - ymin), partial)
         else:
+            self._set_grown(None)
+            self._polygons = []
             self.start_mark.set_points(z.real[:1], z.imag[:1])
         self.fill.setVisible(compound and self._visible)
         # the arrow sits a little way along the (selected) contour, pointing the way it
@@ -298,7 +428,70 @@ class ShapeGraphics:
         tip = 0.5 * (a + b)
         self.arrow.setPos(float(tip.real), float(tip.imag))
         self.arrow.point(d.real, d.imag)
-        self._draw_screen()
+        try:
+            self._draw_screen()
+        finally:
+            self._partial = None
+
+    def _within_grown(self, bounds: tuple[float, float, float, float]) -> bool:
+        g = self._grown_data
+        return (g is not None and g[0] <= bounds[0] and bounds[1] <= g[1]
+                and g[2] <= bounds[2] and bounds[3] <= g[3])
+
+    @staticmethod
+    def _grow(bounds: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+        xmin, xmax, ymin, ymax = bounds
+        m = 0.1 * max(xmax - xmin, ymax - ymin, 1e-12)
+        return (xmin - m, xmax + m, ymin - m, ymax + m)
+
+    def _set_grown(self, data: tuple[float, float, float, float] | None) -> None:
+        """Widen the outline's and start marks' bounding rectangles to the data rectangle
+        ``data`` plus :data:`_PARTIAL_PAD_PX` (None: back to their own)."""
+        if data == self._grown_data:
+            return
+        self._grown_data = data
+        rect = None
+        if data is not None:
+            px, py = self.view_box.viewPixelSize()
+            pad_x, pad_y = _PARTIAL_PAD_PX * px, _PARTIAL_PAD_PX * py
+            rect = QRectF(data[0] - pad_x, data[2] - pad_y, data[1] - data[0] + 2 * pad_x,
+                          data[3] - data[2] + 2 * pad_y)
+        for item in (self.curve, self.start_mark):
+            item.set_grown(rect)
+
+    def _moved(self, old: np.ndarray, z: np.ndarray) -> list[int] | None:
+        """The contours that moved from ``old`` to ``z`` (same layout), or None when none
+        did or a large share of the vertices did (then everything is redone)."""
+        if old.shape != z.shape:
+            return None
+        moved = old != z
+        count = int(np.count_nonzero(moved))
+        if count == 0 or count > _PARTIAL_SHARE * z.size:
+            return None
+        return np.flatnonzero(np.add.reduceat(moved, np.asarray(self.offsets[:-1]))).tolist()
+
+    def _moved_rect(self, old: np.ndarray, z: np.ndarray, moved: list[int]) -> QRectF | None:
+        """The data rectangle around the contours ``moved`` from ``old`` to ``z`` (both
+        positions, padded by :data:`_PARTIAL_PAD_PX`), or None before the view has a size
+        (then everything is repainted)."""
+        if not self.view_box.width() or not self.view_box.height():
+            return None
+        o = self.offsets
+        lo = hi = None
+        for j in moved:
+            for c in (old[o[j]:o[j + 1]], z[o[j]:o[j + 1]]):
+                box = np.array([c.real.min(), c.imag.min(), c.real.max(), c.imag.max()])
+                lo = box[:2] if lo is None else np.minimum(lo, box[:2])
+                hi = box[2:] if hi is None else np.maximum(hi, box[2:])
+        try:
+            px, py = self.view_box.viewPixelSize()
+        except Exception:  # no view yet
+            return None
+        if not (np.isfinite(px) and np.isfinite(py)) or px <= 0 or py <= 0:
+            return None
+        pad_x, pad_y = _PARTIAL_PAD_PX * px, _PARTIAL_PAD_PX * py
+        return QRectF(float(lo[0] - pad_x), float(lo[1] - pad_y),
+                      float(hi[0] - lo[0] + 2 * pad_x), float(hi[1] - lo[1] + 2 * pad_y))
 
     def set_selection(self, indices: np.ndarray) -> None:
         indices = np.asarray(indices, dtype=np.int64)
@@ -333,6 +526,7 @@ class ShapeGraphics:
         return px, py, rect, cell
 
     def _on_view_changed(self, *_args) -> None:
+        self._set_grown(None)  # its padding was in pixels of the view before
         if self.z.size > LARGE_N or self.active:
             self._draw_screen()
 
@@ -347,7 +541,11 @@ class ShapeGraphics:
             # each contour closed on itself, none joined to the next; the selected one
             # drawn again, thicker, for the active shape
             closed, connect = closed_contours(z, self.offsets)
-            self.curve.setData(closed.real, closed.imag, connect=connect)
+            self.curve.partial = self._partial  # the outline's rectangle is as it was
+            try:
+                self.curve.setData(closed.real, closed.imag, connect=connect)
+            finally:
+                self.curve.partial = None
             lo, hi = self.contour_range()
             sel = np.append(z[lo:hi], z[lo])
             self.contour_curve.setData(sel.real, sel.imag)

@@ -14,9 +14,10 @@ from collections.abc import Sequence
 import numpy as np
 from pyqtgraph import functions as fn
 from PySide6.QtCore import Qt
-from PySide6.QtGui import QPainterPath
+from PySide6.QtGui import QPainterPath, QPolygonF
 
-__all__ = ["closed_contours", "compound_path", "thinned", "is_compound"]
+__all__ = ["closed_contours", "compound_path", "contour_polygon", "polygons_path", "thinned",
+           "is_compound"]
 
 
 def is_compound(offsets: Sequence[int] | None) -> bool:
@@ -57,20 +58,30 @@ def thinned(z: np.ndarray, offsets: Sequence[int], most: int
     return np.concatenate(parts), tuple(out)
 
 
-def compound_path(z: np.ndarray, offsets: Sequence[int]) -> QPainterPath:
-    """One :class:`QPainterPath` of every contour, filled by the non-zero winding rule
-    (outers counter-clockwise, holes clockwise: the holes stay empty)."""
+def contour_polygon(c: np.ndarray) -> QPolygonF:
+    """One contour's vertices as a :class:`QPolygonF`, written straight from numpy (a
+    QPointF a vertex in Python costs ~1 µs each: 8 ms for 10 000 vertices, on every step
+    of a drag)."""
+    poly = fn.create_qpolygonf(c.size)
+    xy = fn.ndarray_from_qpolygonf(poly)
+    xy[:, 0] = c.real
+    xy[:, 1] = c.imag
+    return poly
+
+
+def polygons_path(polygons: Sequence[QPolygonF]) -> QPainterPath:
+    """One :class:`QPainterPath` of closed polygons, filled by the non-zero winding rule."""
     path = QPainterPath()
     path.setFillRule(Qt.FillRule.WindingFill)
-    o = [int(v) for v in offsets]
-    z = np.asarray(z)
-    for a, b in zip(o[:-1], o[1:], strict=True):
-        # the polygon's points written straight from numpy (a QPointF a vertex in Python
-        # costs ~1 µs each: 8 ms for 10 000 vertices, on every step of a drag)
-        poly = fn.create_qpolygonf(b - a)
-        xy = fn.ndarray_from_qpolygonf(poly)
-        xy[:, 0] = z[a:b].real
-        xy[:, 1] = z[a:b].imag
+    for poly in polygons:
         path.addPolygon(poly)
         path.closeSubpath()
     return path
+
+
+def compound_path(z: np.ndarray, offsets: Sequence[int]) -> QPainterPath:
+    """One :class:`QPainterPath` of every contour, filled by the non-zero winding rule
+    (outers counter-clockwise, holes clockwise: the holes stay empty)."""
+    o = [int(v) for v in offsets]
+    z = np.asarray(z)
+    return polygons_path([contour_polygon(z[a:b]) for a, b in zip(o[:-1], o[1:], strict=True)])
