@@ -46,6 +46,7 @@ class NeighbourKeys:
         self.document = document
         self.shown = True
         self.keys: tuple[int, ...] = ()
+        self._drawn: tuple | None = None  # (key, digest) of each key drawn
         self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
         self.curve.setZValue(_Z)
         plot_item.addItem(self.curve, ignoreBounds=True)
@@ -70,6 +71,12 @@ class NeighbourKeys:
 
     def refresh(self, *_args) -> None:
         self.keys = neighbour_keys(self.document) if self.shown else ()
+        # what is drawn: a drag of the current key leaves it as it was, and setting the
+        # same data again would repaint the whole curve on every step of the drag
+        drawn = tuple((i, self.document.key(i).digest) for i in self.keys)
+        if drawn == self._drawn and self.curve.xData is not None:
+            return
+        self._drawn = drawn
         if not self.keys:
             self.curve.setData([], [], connect="all")
             self.curve.setVisible(False)

@@ -102,7 +102,25 @@ class _Partial:
 
 
 class Outline(_Partial, pg.PlotCurveItem):
-    """The outline: a PlotCurveItem that can repaint just the part that moved."""
+    """The outline: a PlotCurveItem that can repaint just the part that moved, and whose
+    path, for a compound key, is made of the contours' polygons (:attr:`polygons`, each
+    closed on itself: the same moveTo/lineTo elements pyqtgraph makes from the data and
+    its ``connect`` array), so a drag converts only the moved contours' vertices."""
+
+    polygons: list | None = None
+
+    def getPath(self):
+        if self.polygons is None:
+            return super().getPath()
+        if self.path is None:
+            path = QPainterPath()
+            for poly in self.polygons:
+                path.addPolygon(poly)
+            self.path = path
+            self.fillPath = None
+            self._fillPathList = None
+            self._mouseShape = None
+        return self.path
 
 
 class ContourFill(QGraphicsItem):
@@ -219,6 +237,11 @@ def _cosmetic(color, width: float = 1.0, style=Qt.PenStyle.SolidLine) -> QPen:
     return pen
 
 
+def _closed_polygon(c: np.ndarray):
+    """One contour's outline polygon: its vertices and the first again."""
+    return contour_polygon(np.append(c, c[:1]))
+
+
 def _one_rect_updates(plot_item: pg.PlotItem) -> None:
     """Let the views showing ``plot_item`` repaint one rectangle around what changed.
 
@@ -258,7 +281,9 @@ class ShapeGraphics:
         # rectangles are widened to (None: their own), and what a step repaints
         self._grown_data: tuple[float, float, float, float] | None = None
         self._partial: QRectF | None = None
-        self._polygons: list = []  # the fill's polygon of each contour (QPolygonF)
+        # each contour's QPolygonF: the fill's, and the outline's (closed on itself)
+        self._polygons: list = []
+        self._outlines: list = []
         self.view_box: pg.ViewBox = plot_item.getViewBox()
         # a compound key is filled, holes left empty, as one path item
         self.fill = ContourFill()
@@ -407,14 +432,17 @@ class ShapeGraphics:
             o = self.offsets
             if moved is None or len(self._polygons) != len(o) - 1:
                 self._polygons = [contour_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
+                self._outlines = [_closed_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
             else:  # only the moved contours' polygons are new
                 for j in moved:
                     self._polygons[j] = contour_polygon(z[o[j]:o[j + 1]])
+                    self._outlines[j] = _closed_polygon(z[o[j]:o[j + 1]])
             self.fill.setPath(polygons_path(self._polygons),
                               QRectF(xmin, ymin, xmax - xmin, ymax - ymin), partial)
         else:
             self._set_grown(None)
             self._polygons = []
+            self._outlines = []
             self.start_mark.set_points(z.real[:1], z.imag[:1])
         self.fill.setVisible(compound and self._visible)
         # the arrow sits a little way along the (selected) contour, pointing the way it
@@ -542,18 +570,23 @@ class ShapeGraphics:
             # drawn again, thicker, for the active shape
             closed, connect = closed_contours(z, self.offsets)
             self.curve.partial = self._partial  # the outline's rectangle is as it was
+            self.curve.polygons = self._outlines
             try:
                 self.curve.setData(closed.real, closed.imag, connect=connect)
             finally:
                 self.curve.partial = None
             lo, hi = self.contour_range()
             sel = np.append(z[lo:hi], z[lo])
-            self.contour_curve.setData(sel.real, sel.imag)
+            cx, cy = self.contour_curve.getData()
+            if cx is None or cx.size != sel.size or not (
+                    np.array_equal(cx, sel.real) and np.array_equal(cy, sel.imag)):
+                self.contour_curve.setData(sel.real, sel.imag)  # else: not repainted
             self.contour_curve.setVisible(self.active and self._visible)
             self._draw_handles(pixels)
             self._draw_selection(pixels)
             return
         self.contour_curve.setVisible(False)
+        self.curve.polygons = None
         closed = np.empty(n + 1, dtype=complex)
         closed[:n] = z
         closed[n] = z[0]
