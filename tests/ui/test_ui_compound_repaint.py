@@ -86,15 +86,16 @@ def test_closed_contours_and_the_fill_path_are_each_contour_on_its_own():
     rng = np.random.default_rng(0)
     z = rng.random(30) + 1j * rng.random(30)
     offsets = (0, 7, 10, 22, 30)
+    spans = list(zip(offsets[:-1], offsets[1:], strict=True))
     closed, connect = closed_contours(z, offsets)
-    want = np.concatenate([np.append(z[a:b], z[a]) for a, b in zip(offsets, offsets[1:])])
+    want = np.concatenate([np.append(z[a:b], z[a]) for a, b in spans])
     np.testing.assert_array_equal(closed, want)
-    ends = np.cumsum([b - a + 1 for a, b in zip(offsets, offsets[1:])]) - 1
+    ends = np.cumsum([b - a + 1 for a, b in spans]) - 1
     assert connect.tolist() == [i not in ends for i in range(want.size)]
     path = compound_path(z, offsets)
     ref = QPainterPath()
     ref.setFillRule(Qt.FillRule.WindingFill)
-    for a, b in zip(offsets, offsets[1:]):
+    for a, b in spans:
         ref.addPolygon(QPolygonF([QPointF(v.real, v.imag) for v in z[a:b]]))
         ref.closeSubpath()
     assert path == ref and path.fillRule() == Qt.FillRule.WindingFill
