@@ -109,6 +109,12 @@ class Outline(_Partial, pg.PlotCurveItem):
 
     polygons: list | None = None
 
+    def invalidateBounds(self) -> None:
+        if self.partial is None:
+            super().invalidateBounds()
+        else:  # the rectangle is the widened one, as it was; the data bounds are asked anew
+            self._boundsCache = [None, None]
+
     def getPath(self):
         if self.polygons is None:
             return super().getPath()
