@@ -1,6 +1,8 @@
 """Curve editor: a vertex drag step at N = 4096 → the editor repainted (median ≤ 8 ms).
 
-Issue 3 §6. Rows:
+Issue 3 §6, and issue 12 §5 for a compound key: the same rows on a two-key document
+whose keys are 50-contour shapes of 200 vertices a contour (:func:`compound_document`,
+10 000 vertices; a vertex of contour 0, the selected one, is dragged). Rows:
 
 - *mouse move → repaint*: the whole path of one step of a real drag — a synthetic mouse
   move on the viewport (QTest), pyqtgraph's scene dispatch, the editor's vertex gesture,

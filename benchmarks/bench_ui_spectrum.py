@@ -12,6 +12,9 @@ same run, is a bare repaint of the same views without a change (``update()`` on 
 viewports, then ``processEvents``). The curve editor is the real
 ``fdstudio.ui.curve.CurveEditor`` when it imports, else a plain ``pg.PlotWidget``
 drawing the shape; rows are given with each, so the pane's own share is visible.
+The last two rows (issue 12 §5, ≤ 8 ms) drag c(5) of contour 1 of bench_ui_curve's
+50-contour × 200-vertex key: the pane shows and edits that contour's spectrum, the
+other 49 contours stay put (checked every step).
 Set ``BENCH_QUICK=1`` for fewer repeats.
 """
 

@@ -3,10 +3,12 @@ what is on screen afterwards is what a full repaint draws."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pyqtgraph as pg
 import pytest
-from PySide6.QtCore import QEvent, QObject, QPointF, Qt
+from PySide6.QtCore import QEvent, QObject, QPointF, QSettings, Qt
 from PySide6.QtGui import QGuiApplication, QPainterPath, QPolygonF
 from PySide6.QtTest import QTest
 
@@ -142,6 +144,66 @@ def test_a_drag_that_moves_a_contour_out_of_the_shape_still_repaints_it(qtbot, e
     assert g.fill.boundingRect().contains(g.fill.path().boundingRect())
     assert g.curve.boundingRect().contains(g.fill.path().boundingRect())
     grid_doc.end_preview("start")
+
+
+def test_dashed_lines_across_the_moved_contour_are_repainted_whole(qtbot, document):
+    """A small key's ghost is dashed, and Qt restarts dashes where a clip cuts them: a
+    drag across it repaints everything, so the dashes are where a full repaint puts
+    them."""
+    small = core.Shape(list(grid_shape(1).contours[:4]), [False] * 4)
+    document.apply_key(0, Key.from_shape(small))
+    document.apply_key(1, Key.from_shape(core.Shape(list(grid_shape(2).contours[:4]),
+                                                    [False] * 4)))
+    ed = CurveEditor(document)
+    qtbot.addWidget(ed)
+    ed.resize(640, 600)
+    ed.show()
+    qtbot.waitExposed(ed)
+    ed.fit()
+    QTest.qWait(20)
+    assert ed.shapes["end"].curve.opts["pen"].style() == Qt.PenStyle.DashLine
+    view = ed.plot_widget.viewport()
+    start = np.array(document.shape())
+    document.begin_preview("start")
+    for step in range(1, 6):
+        document.preview_shape("start", moved(start, 1, step))
+        QTest.qWait(5)
+    full = view.grab().toImage()
+    assert on_screen(view).convertToFormat(full.format()) == full
+    document.end_preview("start")
+
+
+def test_in_the_window_with_the_teaching_overlay_the_screen_is_a_full_repaint(
+        qtbot, dialogs, tmp_path):
+    """The teaching overlay's base circle is dashed and crosses the dragged letter: a
+    partial repaint would restart its dashes at the clip's edge (seen on screen)."""
+    from fdstudio.ui.main_window import MainWindow
+
+    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
+    qtbot.addWidget(w)
+    w.resize(1024, 700)
+    w.show()
+    qtbot.waitExposed(w)
+    example = Path(__file__).resolve().parents[2] / "resources/examples/compound-Hi-to-Oh.fdstudio"
+    assert w.open_path(example)
+    QTest.qWait(300)  # the frames computed, the overlays drawn
+    assert w.overlays["teaching"].is_visible()
+    doc, view = w.document, w.curve_editor.plot_widget.viewport()
+    o = doc.key(doc.current_key).offsets
+    start = np.array(doc.shape())
+    doc.begin_preview(doc.active)
+    for step in range(1, 8):  # the last contour, a little further each step
+        z = np.array(start)
+        z[o[-2]:o[-1]] += 0.01 * step * (1 + 1j)
+        doc.preview_shape(doc.active, z)
+        QTest.qWait(10)
+    QTest.qWait(100)
+    full = view.grab().toImage()
+    inside = view.rect().adjusted(4, 4, -4, -4)  # the focus frame is drawn on the edge
+    shown = on_screen(view).convertToFormat(full.format())
+    assert shown.copy(inside) == full.copy(inside)
+    doc.end_preview(doc.active)
 
 
 def test_neighbour_keys_are_not_redrawn_while_the_current_key_is_dragged(qtbot, grid_doc):

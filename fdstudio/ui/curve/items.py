@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
+from pyqtgraph.Qt import OpenGLHelpers
 from PySide6.QtCore import QRectF, Qt
 from PySide6.QtGui import QBrush, QColor, QPainterPath, QPen, QTransform
 from PySide6.QtWidgets import QGraphicsItem, QGraphicsView
@@ -57,6 +58,8 @@ _PARTIAL_PAD_PX = 16.0
 #: An edit moving at most this share of a compound key's vertices repaints only around
 #: the contours it moved.
 _PARTIAL_SHARE = 0.25
+#: Pixels around the exposed rectangle in which a contour is still drawn (pen, AA).
+_CULL_PAD_PX = 4.0
 
 
 def arrow_angle(dx: float, dy: float) -> float:
@@ -108,6 +111,38 @@ class Outline(_Partial, pg.PlotCurveItem):
     its ``connect`` array), so a drag converts only the moved contours' vertices."""
 
     polygons: list | None = None
+    boxes: np.ndarray | None = None  # each polygon's (xmin, ymin, xmax, ymax)
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemUsesExtendedStyleOption)
+
+    def paint(self, p, opt, widget) -> None:
+        """As PlotCurveItem paints, but a repaint of a small rectangle strokes only the
+        contours that reach it (the others leave no pixel there)."""
+        pen = self.opts["pen"]
+        polys, shadow = self.polygons, self.opts["shadowPen"]
+        if (polys is None or self._exportOpts is not False or self.xData is None
+                or not len(self.xData) or self.opts["fillLevel"] is not None
+                or self.opts["compositionMode"] is not None
+                or (shadow is not None and shadow.style() != Qt.PenStyle.NoPen)
+                or pen is None or pen.style() != Qt.PenStyle.SolidLine
+                or self._shouldUseDrawLineSegments(pen)
+                or isinstance(widget, OpenGLHelpers.GraphicsViewGLWidget)):
+            super().paint(p, opt, widget)
+            return
+        keep = _meeting(self.boxes, opt.exposedRect, p)
+        if keep is None:
+            super().paint(p, opt, widget)
+            return
+        if not keep.size:
+            return
+        path = QPainterPath()
+        for j in keep.tolist():
+            path.addPolygon(polys[j])
+        p.setRenderHint(p.RenderHint.Antialiasing, bool(self.opts["antialias"]))
+        p.setPen(pen)
+        p.drawPath(path)
 
     def invalidateBounds(self) -> None:
         if self.partial is None:
@@ -141,12 +176,16 @@ class ContourFill(QGraphicsItem):
         self._rect = QRectF()
         self._brush = QBrush()
         self._pen = QPen(Qt.PenStyle.NoPen)
+        self.polygons: list | None = None  # the path's polygons, one a contour
+        self.boxes: np.ndarray | None = None  # each polygon's (xmin, ymin, xmax, ymax)
         self.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
+        self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemUsesExtendedStyleOption)
 
     def setPath(self, path: QPainterPath, rect: QRectF | None = None,
                 partial: QRectF | None = None) -> None:
         """Show ``path``; ``rect`` its bounding rectangle (default: computed); with
-        ``partial``, and ``rect`` as before, only ``partial`` is repainted."""
+        ``partial``, and ``rect`` as before, only ``partial`` is repainted. Set
+        :attr:`polygons` and :attr:`boxes` (or None) with it."""
         rect = QRectF(path.controlPointRect()) if rect is None else QRectF(rect)
         if partial is not None and rect == self._rect:
             self._path = path
@@ -178,9 +217,19 @@ class ContourFill(QGraphicsItem):
         return QPainterPath(self._path)
 
     def paint(self, painter, option, widget=None) -> None:
+        path = self._path
+        keep = None
+        if self.polygons is not None and self._pen.style() == Qt.PenStyle.NoPen:
+            # a small repaint fills only the contours that reach it: the others add no
+            # winding there (a hole lies inside its outer, so that is drawn too)
+            keep = _meeting(self.boxes, option.exposedRect, painter)
+        if keep is not None:
+            if not keep.size:
+                return
+            path = polygons_path([self.polygons[j] for j in keep.tolist()])
         painter.setPen(self._pen)
         painter.setBrush(self._brush)
-        painter.drawPath(self._path)
+        painter.drawPath(path)
 
 
 class Markers(_Partial, LeanScatter):
@@ -243,6 +292,31 @@ def _cosmetic(color, width: float = 1.0, style=Qt.PenStyle.SolidLine) -> QPen:
     return pen
 
 
+def _meeting(boxes: np.ndarray | None, rect: QRectF, painter) -> np.ndarray | None:
+    """Indices of the contours whose box (rows of xmin, ymin, xmax, ymax) meets ``rect``
+    (item coordinates) grown by a few pixels of ``painter`` (pen, antialiasing), or None
+    when most do (then the whole path is drawn as it is)."""
+    if boxes is None or not len(boxes):
+        return None
+    tr = painter.transform()
+    sx, sy = math.hypot(tr.m11(), tr.m12()), math.hypot(tr.m21(), tr.m22())
+    if not (sx > 0 and sy > 0):
+        return None
+    mx, my = _CULL_PAD_PX / sx, _CULL_PAD_PX / sy
+    keep = np.flatnonzero((boxes[:, 0] <= rect.right() + mx) & (boxes[:, 2] >= rect.left() - mx)
+                          & (boxes[:, 1] <= rect.bottom() + my)
+                          & (boxes[:, 3] >= rect.top() - my))
+    return None if keep.size > len(boxes) // 2 else keep
+
+
+def _boxes(z: np.ndarray, offsets) -> np.ndarray:
+    """Each contour's (xmin, ymin, xmax, ymax)."""
+    o = np.asarray(offsets[:-1])
+    x, y = z.real, z.imag
+    return np.stack([np.minimum.reduceat(x, o), np.minimum.reduceat(y, o),
+                     np.maximum.reduceat(x, o), np.maximum.reduceat(y, o)], axis=1)
+
+
 def _closed_polygon(c: np.ndarray):
     """One contour's outline polygon: its vertices and the first again."""
     return contour_polygon(np.append(c, c[:1]))
@@ -290,6 +364,7 @@ class ShapeGraphics:
         # each contour's QPolygonF: the fill's, and the outline's (closed on itself)
         self._polygons: list = []
         self._outlines: list = []
+        self._boxes = np.zeros((0, 4))  # each contour's (xmin, ymin, xmax, ymax)
         self.view_box: pg.ViewBox = plot_item.getViewBox()
         # a compound key is filled, holes left empty, as one path item
         self.fill = ContourFill()
@@ -439,16 +514,22 @@ class ShapeGraphics:
             if moved is None or len(self._polygons) != len(o) - 1:
                 self._polygons = [contour_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
                 self._outlines = [_closed_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
+                self._boxes = _boxes(z, o)
             else:  # only the moved contours' polygons are new
+                self._boxes = self._boxes.copy()  # the items may be painting the old one
                 for j in moved:
-                    self._polygons[j] = contour_polygon(z[o[j]:o[j + 1]])
-                    self._outlines[j] = _closed_polygon(z[o[j]:o[j + 1]])
+                    c = z[o[j]:o[j + 1]]
+                    self._polygons[j] = contour_polygon(c)
+                    self._outlines[j] = _closed_polygon(c)
+                    self._boxes[j] = (c.real.min(), c.imag.min(), c.real.max(), c.imag.max())
+            self.fill.polygons, self.fill.boxes = self._polygons, self._boxes
             self.fill.setPath(polygons_path(self._polygons),
                               QRectF(xmin, ymin, xmax - xmin, ymax - ymin), partial)
         else:
             self._set_grown(None)
             self._polygons = []
             self._outlines = []
+            self.fill.polygons = self.fill.boxes = None
             self.start_mark.set_points(z.real[:1], z.imag[:1])
         self.fill.setVisible(compound and self._visible)
         # the arrow sits a little way along the (selected) contour, pointing the way it
@@ -493,6 +574,20 @@ class ShapeGraphics:
         for item in (self.curve, self.start_mark):
             item.set_grown(rect)
 
+    def _dashes_cross(self, rect: QRectF) -> bool:
+        """Whether a dashed curve shown in the view (the other shape's outline when small,
+        the neighbour keys, the teaching overlay's base circle …) crosses ``rect`` (data
+        coordinates): Qt restarts a dash pattern where a repaint's clip cuts the line, so
+        repainting ``rect`` alone would shift its dashes there."""
+        for item in self.view_box.addedItems:
+            if isinstance(item, pg.PlotCurveItem) and item.isVisible():
+                pen = item.opts["pen"]
+                if pen is None or pen.style() in (Qt.PenStyle.SolidLine, Qt.PenStyle.NoPen):
+                    continue
+                if item.mapRectToItem(self.curve, item.boundingRect()).intersects(rect):
+                    return True
+        return False
+
     def _moved(self, old: np.ndarray, z: np.ndarray) -> list[int] | None:
         """The contours that moved from ``old`` to ``z`` (same layout), or None when none
         did or a large share of the vertices did (then everything is redone)."""
@@ -507,7 +602,7 @@ class ShapeGraphics:
     def _moved_rect(self, old: np.ndarray, z: np.ndarray, moved: list[int]) -> QRectF | None:
         """The data rectangle around the contours ``moved`` from ``old`` to ``z`` (both
         positions, padded by :data:`_PARTIAL_PAD_PX`), or None before the view has a size
-        (then everything is repainted)."""
+        or when a dashed curve crosses it (then everything is repainted)."""
         if not self.view_box.width() or not self.view_box.height():
             return None
         o = self.offsets
@@ -524,8 +619,9 @@ class ShapeGraphics:
         if not (np.isfinite(px) and np.isfinite(py)) or px <= 0 or py <= 0:
             return None
         pad_x, pad_y = _PARTIAL_PAD_PX * px, _PARTIAL_PAD_PX * py
-        return QRectF(float(lo[0] - pad_x), float(lo[1] - pad_y),
+        rect = QRectF(float(lo[0] - pad_x), float(lo[1] - pad_y),
                       float(hi[0] - lo[0] + 2 * pad_x), float(hi[1] - lo[1] + 2 * pad_y))
+        return None if self._dashes_cross(rect) else rect
 
     def set_selection(self, indices: np.ndarray) -> None:
         indices = np.asarray(indices, dtype=np.int64)
@@ -576,7 +672,7 @@ class ShapeGraphics:
             # drawn again, thicker, for the active shape
             closed, connect = closed_contours(z, self.offsets)
             self.curve.partial = self._partial  # the outline's rectangle is as it was
-            self.curve.polygons = self._outlines
+            self.curve.polygons, self.curve.boxes = self._outlines, self._boxes
             try:
                 self.curve.setData(closed.real, closed.imag, connect=connect)
             finally:
@@ -592,7 +688,7 @@ class ShapeGraphics:
             self._draw_selection(pixels)
             return
         self.contour_curve.setVisible(False)
-        self.curve.polygons = None
+        self.curve.polygons = self.curve.boxes = None
         closed = np.empty(n + 1, dtype=complex)
         closed[:n] = z
         closed[n] = z[0]
