@@ -31,6 +31,15 @@ TITLE = "Curve editor: vertex drag → repaint"
 QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
 REPEATS = 30 if QUICK else 120
 LIMIT_MS = 8.0
+NOTES = """
+On the 50-contour key (issue 12 §5) a step moves one contour, and the editor repaints
+only a rectangle around it (the outline, fill and start marks keep a widened bounding
+rectangle during a drag; the contours outside the rectangle are not stroked or filled),
+so a step costs less than the baseline, which repaints the whole view: a ratio below 1.
+The first step of a drag repaints everything once. Where a dashed curve crosses the
+rectangle (a small key's ghost, the neighbour keys, the teaching overlay's base circle)
+the whole view is repainted, as Qt restarts dashes at a clip's edge.
+"""
 COMPOUND = (50, 200)  # contours, vertices a contour (issue 12 §5)
 
 
