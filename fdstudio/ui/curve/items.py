@@ -574,19 +574,27 @@ class ShapeGraphics:
         for item in (self.curve, self.start_mark):
             item.set_grown(rect)
 
-    def _dashes_cross(self, rect: QRectF) -> bool:
-        """Whether a dashed curve shown in the view (the other shape's outline when small,
-        the neighbour keys, the teaching overlay's base circle …) crosses ``rect`` (data
-        coordinates): Qt restarts a dash pattern where a repaint's clip cuts the line, so
-        repainting ``rect`` alone would shift its dashes there."""
+    def _with_dashes(self, rect: QRectF) -> QRectF:
+        """``rect`` (data coordinates) grown to hold every dashed curve shown in the view
+        that crosses it (the other shape's outline when small, the neighbour keys, the
+        teaching overlay's base circle …) whole: Qt restarts a dash pattern where a
+        repaint's clip cuts the line, so a curve cut by the rectangle would have its
+        dashes shifted there."""
+        dashed = []
         for item in self.view_box.addedItems:
             if isinstance(item, pg.PlotCurveItem) and item.isVisible():
                 pen = item.opts["pen"]
-                if pen is None or pen.style() in (Qt.PenStyle.SolidLine, Qt.PenStyle.NoPen):
-                    continue
-                if item.mapRectToItem(self.curve, item.boundingRect()).intersects(rect):
-                    return True
-        return False
+                if pen is not None and pen.style() not in (Qt.PenStyle.SolidLine,
+                                                           Qt.PenStyle.NoPen):
+                    dashed.append(item.mapRectToItem(self.curve, item.boundingRect()))
+        grown = True
+        while grown:  # holding one may reach another
+            grown = False
+            for box in dashed:
+                if box.intersects(rect) and not rect.contains(box):
+                    rect = rect.united(box)
+                    grown = True
+        return rect
 
     def _moved(self, old: np.ndarray, z: np.ndarray) -> list[int] | None:
         """The contours that moved from ``old`` to ``z`` (same layout), or None when none
@@ -601,8 +609,9 @@ class ShapeGraphics:
 
     def _moved_rect(self, old: np.ndarray, z: np.ndarray, moved: list[int]) -> QRectF | None:
         """The data rectangle around the contours ``moved`` from ``old`` to ``z`` (both
-        positions, padded by :data:`_PARTIAL_PAD_PX`), or None before the view has a size
-        or when a dashed curve crosses it (then everything is repainted)."""
+        positions, padded by :data:`_PARTIAL_PAD_PX`, and holding whole any dashed curve
+        that crosses it), or None before the view has a size (then everything is
+        repainted)."""
         if not self.view_box.width() or not self.view_box.height():
             return None
         o = self.offsets
@@ -621,7 +630,7 @@ class ShapeGraphics:
         pad_x, pad_y = _PARTIAL_PAD_PX * px, _PARTIAL_PAD_PX * py
         rect = QRectF(float(lo[0] - pad_x), float(lo[1] - pad_y),
                       float(hi[0] - lo[0] + 2 * pad_x), float(hi[1] - lo[1] + 2 * pad_y))
-        return None if self._dashes_cross(rect) else rect
+        return self._with_dashes(rect)
 
     def set_selection(self, indices: np.ndarray) -> None:
         indices = np.asarray(indices, dtype=np.int64)
