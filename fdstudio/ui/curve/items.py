@@ -19,12 +19,12 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt
-from PySide6.QtGui import QBrush, QColor, QPen, QTransform
-from PySide6.QtWidgets import QGraphicsPathItem
+from pyqtgraph.Qt import OpenGLHelpers
+from PySide6.QtCore import QRectF, Qt
+from PySide6.QtGui import QBrush, QColor, QPainterPath, QPen, QTransform
+from PySide6.QtWidgets import QGraphicsItem, QGraphicsView
 
-from ..items.contours import closed_contours, compound_path
-from ..items.scatter import FEW_SPOTS as _FEW
+from ..items.contours import closed_contours, compound_path, contour_polygon, polygons_path
 from ..items.scatter import LeanScatter
 from ..items.screen import (
     CELL_PX,
@@ -52,6 +52,14 @@ __all__ = ["ShapeGraphics", "Markers", "DirectionArrow", "arrow_angle", "compoun
 
 _ACTIVE_Z = 20
 _GHOST_Z = 5
+#: Pixels around a moved contour that an edit repaints: the start mark (15 px) with its
+#: pen, the outline's pen and antialiasing.
+_PARTIAL_PAD_PX = 16.0
+#: An edit moving at most this share of a compound key's vertices repaints only around
+#: the contours it moved.
+_PARTIAL_SHARE = 0.25
+#: Pixels around the exposed rectangle in which a contour is still drawn (pen, AA).
+_CULL_PAD_PX = 4.0
 
 
 def arrow_angle(dx: float, dy: float) -> float:
@@ -61,7 +69,170 @@ def arrow_angle(dx: float, dy: float) -> float:
     return math.degrees(math.atan2(dy, -dx))
 
 
-class Markers(LeanScatter):
+class _Partial:
+    """Mixin for a pyqtgraph item that can repaint just the part of it that moved.
+
+    While :attr:`partial` is a rectangle (item coordinates), a data change repaints only
+    that rectangle. It is set only when the change leaves the item's bounding rectangle
+    as it was (so Qt's geometry bookkeeping, which ``prepareGeometryChange`` would redo,
+    still holds) and everything that moved lies inside it. :meth:`set_grown` widens the
+    bounding rectangle to a given one, so that a drag whose contour pokes out of the
+    shape's rectangle keeps it as it was for the next steps.
+    """
+
+    partial: QRectF | None = None
+    _grown: QRectF | None = None
+
+    def prepareGeometryChange(self) -> None:
+        if self.partial is None:
+            super().prepareGeometryChange()  # type: ignore[misc]
+
+    def update(self, *args) -> None:
+        if self.partial is not None and not args:
+            super().update(self.partial)  # type: ignore[misc]
+        else:
+            super().update(*args)  # type: ignore[misc]
+
+    def set_grown(self, rect: QRectF | None) -> None:
+        """Let the bounding rectangle be at least ``rect`` (None: the item's own)."""
+        if rect != self._grown:
+            super().prepareGeometryChange()  # type: ignore[misc]
+            self._grown = None if rect is None else QRectF(rect)
+
+    def boundingRect(self) -> QRectF:
+        rect = super().boundingRect()  # type: ignore[misc]
+        return rect if self._grown is None else rect.united(self._grown)
+
+
+class Outline(_Partial, pg.PlotCurveItem):
+    """The outline: a PlotCurveItem that can repaint just the part that moved, and whose
+    path, for a compound key, is made of the contours' polygons (:attr:`polygons`, each
+    closed on itself: the same moveTo/lineTo elements pyqtgraph makes from the data and
+    its ``connect`` array), so a drag converts only the moved contours' vertices."""
+
+    polygons: list | None = None
+    boxes: np.ndarray | None = None  # each polygon's (xmin, ymin, xmax, ymax)
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemUsesExtendedStyleOption)
+
+    def paint(self, p, opt, widget) -> None:
+        """As PlotCurveItem paints, but a repaint of a small rectangle strokes only the
+        contours that reach it (the others leave no pixel there)."""
+        pen = self.opts["pen"]
+        polys, shadow = self.polygons, self.opts["shadowPen"]
+        if (polys is None or self._exportOpts is not False or self.xData is None
+                or not len(self.xData) or self.opts["fillLevel"] is not None
+                or self.opts["compositionMode"] is not None
+                or (shadow is not None and shadow.style() != Qt.PenStyle.NoPen)
+                or pen is None or pen.style() != Qt.PenStyle.SolidLine
+                or self._shouldUseDrawLineSegments(pen)
+                or isinstance(widget, OpenGLHelpers.GraphicsViewGLWidget)):
+            super().paint(p, opt, widget)
+            return
+        keep = _meeting(self.boxes, opt.exposedRect, p)
+        if keep is None:
+            super().paint(p, opt, widget)
+            return
+        if not keep.size:
+            return
+        path = QPainterPath()
+        for j in keep.tolist():
+            path.addPolygon(polys[j])
+        p.setRenderHint(p.RenderHint.Antialiasing, bool(self.opts["antialias"]))
+        p.setPen(pen)
+        p.drawPath(path)
+
+    def invalidateBounds(self) -> None:
+        if self.partial is None:
+            super().invalidateBounds()
+        else:  # the rectangle is the widened one, as it was; the data bounds are asked anew
+            self._boundsCache = [None, None]
+
+    def getPath(self):
+        if self.polygons is None:
+            return super().getPath()
+        if self.path is None:
+            path = QPainterPath()
+            for poly in self.polygons:
+                path.addPolygon(poly)
+            self.path = path
+            self.fillPath = None
+            self._fillPathList = None
+            self._mouseShape = None
+        return self.path
+
+
+class ContourFill(QGraphicsItem):
+    """The fill of a compound shape (non-zero winding: holes stay empty), painted as
+    :class:`QGraphicsPathItem` paints a pen-less path, but with its bounding rectangle
+    given by :meth:`setPath`'s caller, so an edit of one contour that leaves it as it
+    was repaints that contour's rectangle only (``partial``) instead of the whole shape."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._path = QPainterPath()
+        self._rect = QRectF()
+        self._brush = QBrush()
+        self._pen = QPen(Qt.PenStyle.NoPen)
+        self.polygons: list | None = None  # the path's polygons, one a contour
+        self.boxes: np.ndarray | None = None  # each polygon's (xmin, ymin, xmax, ymax)
+        self.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
+        self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemUsesExtendedStyleOption)
+
+    def setPath(self, path: QPainterPath, rect: QRectF | None = None,
+                partial: QRectF | None = None) -> None:
+        """Show ``path``; ``rect`` its bounding rectangle (default: computed); with
+        ``partial``, and ``rect`` as before, only ``partial`` is repainted. Set
+        :attr:`polygons` and :attr:`boxes` (or None) with it."""
+        rect = QRectF(path.controlPointRect()) if rect is None else QRectF(rect)
+        if partial is not None and rect == self._rect:
+            self._path = path
+            self.update(partial)
+            return
+        self.prepareGeometryChange()
+        self._path = path
+        self._rect = rect
+        self.update()
+
+    def path(self) -> QPainterPath:
+        return QPainterPath(self._path)
+
+    def setBrush(self, brush: QBrush) -> None:
+        self._brush = QBrush(brush)
+        self.update()
+
+    def brush(self) -> QBrush:
+        return QBrush(self._brush)
+
+    def setPen(self, pen: QPen) -> None:
+        self._pen = QPen(pen)
+        self.update()
+
+    def boundingRect(self) -> QRectF:
+        return QRectF(self._rect)
+
+    def shape(self) -> QPainterPath:
+        return QPainterPath(self._path)
+
+    def paint(self, painter, option, widget=None) -> None:
+        path = self._path
+        keep = None
+        if self.polygons is not None and self._pen.style() == Qt.PenStyle.NoPen:
+            # a small repaint fills only the contours that reach it: the others add no
+            # winding there (a hole lies inside its outer, so that is drawn too)
+            keep = _meeting(self.boxes, option.exposedRect, painter)
+        if keep is not None:
+            if not keep.size:
+                return
+            path = polygons_path([self.polygons[j] for j in keep.tolist()])
+        painter.setPen(self._pen)
+        painter.setBrush(self._brush)
+        painter.drawPath(path)
+
+
+class Markers(_Partial, LeanScatter):
     """A scatter that leaves clicks to the editor's ViewBox (pyqtgraph's own one accepts a
     click on a spot, so the editor would never see it); see :class:`LeanScatter` for
     what else it saves."""
@@ -82,8 +253,8 @@ class Markers(LeanScatter):
             if data is None or len(data) or len(x):
                 self.setData(x, y)
             return
-        if len(x) <= _FEW and np.array_equal(data["x"], x) and np.array_equal(data["y"], y):
-            return
+        if np.array_equal(data["x"], x) and np.array_equal(data["y"], y):
+            return  # nothing moved: nothing to repaint
         data["x"] = x
         data["y"] = y
         self._moved_in_place()
@@ -121,6 +292,52 @@ def _cosmetic(color, width: float = 1.0, style=Qt.PenStyle.SolidLine) -> QPen:
     return pen
 
 
+def _meeting(boxes: np.ndarray | None, rect: QRectF, painter) -> np.ndarray | None:
+    """Indices of the contours whose box (rows of xmin, ymin, xmax, ymax) meets ``rect``
+    (item coordinates) grown by a few pixels of ``painter`` (pen, antialiasing), or None
+    when most do (then the whole path is drawn as it is)."""
+    if boxes is None or not len(boxes):
+        return None
+    tr = painter.transform()
+    sx, sy = math.hypot(tr.m11(), tr.m12()), math.hypot(tr.m21(), tr.m22())
+    if not (sx > 0 and sy > 0):
+        return None
+    mx, my = _CULL_PAD_PX / sx, _CULL_PAD_PX / sy
+    keep = np.flatnonzero((boxes[:, 0] <= rect.right() + mx) & (boxes[:, 2] >= rect.left() - mx)
+                          & (boxes[:, 1] <= rect.bottom() + my)
+                          & (boxes[:, 3] >= rect.top() - my))
+    return None if keep.size > len(boxes) // 2 else keep
+
+
+def _boxes(z: np.ndarray, offsets) -> np.ndarray:
+    """Each contour's (xmin, ymin, xmax, ymax)."""
+    o = np.asarray(offsets[:-1])
+    x, y = z.real, z.imag
+    return np.stack([np.minimum.reduceat(x, o), np.minimum.reduceat(y, o),
+                     np.maximum.reduceat(x, o), np.maximum.reduceat(y, o)], axis=1)
+
+
+def _closed_polygon(c: np.ndarray):
+    """One contour's outline polygon: its vertices and the first again."""
+    return contour_polygon(np.append(c, c[:1]))
+
+
+def _one_rect_updates(plot_item: pg.PlotItem) -> None:
+    """Let the views showing ``plot_item`` repaint one rectangle around what changed.
+
+    pyqtgraph's views repaint the exact union of the changed items' rectangles. A drag
+    changes the outline, the fill, the handles and the markers, whose rectangles differ by
+    a few pixels of pen and symbol padding, so the union is a ragged region of several
+    rectangles, and Qt's raster engine clips every stroke and fill to it span by span:
+    on a 50-contour key of 10 000 vertices that cost 2 of a step's 6.4 ms to repaint
+    (benchmarks/bench_ui_curve.py). One bounding rectangle paints a few pixels more and
+    clips by a rectangle.
+    """
+    scene = plot_item.scene()
+    for view in scene.views() if scene is not None else ():
+        view.setViewportUpdateMode(QGraphicsView.ViewportUpdateMode.BoundingRectViewportUpdate)
+
+
 class ShapeGraphics:
     """Everything drawn for one shape ("start" or "end") on ``plot_item``.
 
@@ -140,9 +357,17 @@ class ShapeGraphics:
         self.holes: tuple[bool, ...] = (False,)
         self.contour = 0  # the selected contour: its vertices have handles
         self._selection = np.zeros(0, dtype=np.int64)
+        # while a drag moves a few contours: the data rectangle the items' bounding
+        # rectangles are widened to (None: their own), and what a step repaints
+        self._grown_data: tuple[float, float, float, float] | None = None
+        self._partial: QRectF | None = None
+        # each contour's QPolygonF: the fill's, and the outline's (closed on itself)
+        self._polygons: list = []
+        self._outlines: list = []
+        self._boxes = np.zeros((0, 4))  # each contour's (xmin, ymin, xmax, ymax)
         self.view_box: pg.ViewBox = plot_item.getViewBox()
         # a compound key is filled, holes left empty, as one path item
-        self.fill = QGraphicsPathItem()
+        self.fill = ContourFill()
         self.fill.setPen(QPen(Qt.PenStyle.NoPen))
         self.fill.setVisible(False)
         plot_item.addItem(self.fill, ignoreBounds=True)
@@ -150,7 +375,7 @@ class ShapeGraphics:
         self.contour_curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
         self.contour_curve.setVisible(False)
         plot_item.addItem(self.contour_curve, ignoreBounds=True)
-        self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
+        self.curve = Outline(skipFiniteCheck=True, antialias=True)
         self.handles = Markers(pxMode=True, symbol="o", size=HANDLE_SIZE, hoverable=False)
         self.selected = Markers(pxMode=True, symbol="o", size=SELECTED_SIZE)
         self.start_mark = Markers(pxMode=True, symbol="o", size=15)
@@ -162,6 +387,7 @@ class ShapeGraphics:
         self._items = (*self._items, self.contour_curve)
         self.view_box.sigRangeChanged.connect(self._on_view_changed)
         self.view_box.sigResized.connect(self._on_view_changed)
+        _one_rect_updates(plot_item)
         self.restyle()
 
     # -- style ---------------------------------------------------------------------
@@ -249,6 +475,7 @@ class ShapeGraphics:
     def set_shape(self, z: np.ndarray, layout: tuple | None = None) -> None:
         """Redraw from the vertices ``z``; ``layout`` is ``(offsets, holes)`` of a compound
         shape (default: one contour)."""
+        old, old_offsets = self.z, self.offsets
         self.z = z
         n = z.size
         if n == 0:
@@ -264,10 +491,45 @@ class ShapeGraphics:
             self.restyle()
         compound = self.compound
         if compound:
+            x, y = z.real, z.imag
+            bounds = (float(x.min()), float(x.max()), float(y.min()), float(y.max()))
+            moved = self._moved(old, z) if self.offsets == old_offsets else None
+            partial = None if moved is None else self._moved_rect(old, z, moved)
+            if partial is None:
+                self._set_grown(None)
+            elif not self._within_grown(bounds):
+                # one whole repaint with room around the shape; the next steps of the
+                # drag fit in it and repaint only around what they move
+                self._set_grown(self._grow(bounds))
+                partial = None
+            self._partial = partial
             starts = np.asarray(self.offsets[:-1])
-            self.start_mark.set_points(z.real[starts], z.imag[starts])
-            self.fill.setPath(compound_path(z, self.offsets))
+            self.start_mark.partial = partial
+            try:
+                self.start_mark.set_points(z.real[starts], z.imag[starts])
+            finally:
+                self.start_mark.partial = None
+            xmin, xmax, ymin, ymax = self._grown_data or bounds
+            o = self.offsets
+            if moved is None or len(self._polygons) != len(o) - 1:
+                self._polygons = [contour_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
+                self._outlines = [_closed_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
+                self._boxes = _boxes(z, o)
+            else:  # only the moved contours' polygons are new
+                self._boxes = self._boxes.copy()  # the items may be painting the old one
+                for j in moved:
+                    c = z[o[j]:o[j + 1]]
+                    self._polygons[j] = contour_polygon(c)
+                    self._outlines[j] = _closed_polygon(c)
+                    self._boxes[j] = (c.real.min(), c.imag.min(), c.real.max(), c.imag.max())
+            self.fill.polygons, self.fill.boxes = self._polygons, self._boxes
+            self.fill.setPath(polygons_path(self._polygons),
+                              QRectF(xmin, ymin, xmax - xmin, ymax - ymin), partial)
         else:
+            self._set_grown(None)
+            self._polygons = []
+            self._outlines = []
+            self.fill.polygons = self.fill.boxes = None
             self.start_mark.set_points(z.real[:1], z.imag[:1])
         self.fill.setVisible(compound and self._visible)
         # the arrow sits a little way along the (selected) contour, pointing the way it
@@ -281,7 +543,94 @@ class ShapeGraphics:
         tip = 0.5 * (a + b)
         self.arrow.setPos(float(tip.real), float(tip.imag))
         self.arrow.point(d.real, d.imag)
-        self._draw_screen()
+        try:
+            self._draw_screen()
+        finally:
+            self._partial = None
+
+    def _within_grown(self, bounds: tuple[float, float, float, float]) -> bool:
+        g = self._grown_data
+        return (g is not None and g[0] <= bounds[0] and bounds[1] <= g[1]
+                and g[2] <= bounds[2] and bounds[3] <= g[3])
+
+    @staticmethod
+    def _grow(bounds: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+        xmin, xmax, ymin, ymax = bounds
+        m = 0.1 * max(xmax - xmin, ymax - ymin, 1e-12)
+        return (xmin - m, xmax + m, ymin - m, ymax + m)
+
+    def _set_grown(self, data: tuple[float, float, float, float] | None) -> None:
+        """Widen the outline's and start marks' bounding rectangles to the data rectangle
+        ``data`` plus :data:`_PARTIAL_PAD_PX` (None: back to their own)."""
+        if data == self._grown_data:
+            return
+        self._grown_data = data
+        rect = None
+        if data is not None:
+            px, py = self.view_box.viewPixelSize()
+            pad_x, pad_y = _PARTIAL_PAD_PX * px, _PARTIAL_PAD_PX * py
+            rect = QRectF(data[0] - pad_x, data[2] - pad_y, data[1] - data[0] + 2 * pad_x,
+                          data[3] - data[2] + 2 * pad_y)
+        for item in (self.curve, self.start_mark):
+            item.set_grown(rect)
+
+    def _with_dashes(self, rect: QRectF) -> QRectF:
+        """``rect`` (data coordinates) grown to hold every dashed curve shown in the view
+        that crosses it (the other shape's outline when small, the neighbour keys, the
+        teaching overlay's base circle …) whole: Qt restarts a dash pattern where a
+        repaint's clip cuts the line, so a curve cut by the rectangle would have its
+        dashes shifted there."""
+        dashed = []
+        for item in self.view_box.addedItems:
+            if isinstance(item, pg.PlotCurveItem) and item.isVisible():
+                pen = item.opts["pen"]
+                if pen is not None and pen.style() not in (Qt.PenStyle.SolidLine,
+                                                           Qt.PenStyle.NoPen):
+                    dashed.append(item.mapRectToItem(self.curve, item.boundingRect()))
+        grown = True
+        while grown:  # holding one may reach another
+            grown = False
+            for box in dashed:
+                if box.intersects(rect) and not rect.contains(box):
+                    rect = rect.united(box)
+                    grown = True
+        return rect
+
+    def _moved(self, old: np.ndarray, z: np.ndarray) -> list[int] | None:
+        """The contours that moved from ``old`` to ``z`` (same layout), or None when none
+        did or a large share of the vertices did (then everything is redone)."""
+        if old.shape != z.shape:
+            return None
+        moved = old != z
+        count = int(np.count_nonzero(moved))
+        if count == 0 or count > _PARTIAL_SHARE * z.size:
+            return None
+        return np.flatnonzero(np.add.reduceat(moved, np.asarray(self.offsets[:-1]))).tolist()
+
+    def _moved_rect(self, old: np.ndarray, z: np.ndarray, moved: list[int]) -> QRectF | None:
+        """The data rectangle around the contours ``moved`` from ``old`` to ``z`` (both
+        positions, padded by :data:`_PARTIAL_PAD_PX`, and holding whole any dashed curve
+        that crosses it), or None before the view has a size (then everything is
+        repainted)."""
+        if not self.view_box.width() or not self.view_box.height():
+            return None
+        o = self.offsets
+        lo = hi = None
+        for j in moved:
+            for c in (old[o[j]:o[j + 1]], z[o[j]:o[j + 1]]):
+                box = np.array([c.real.min(), c.imag.min(), c.real.max(), c.imag.max()])
+                lo = box[:2] if lo is None else np.minimum(lo, box[:2])
+                hi = box[2:] if hi is None else np.maximum(hi, box[2:])
+        try:
+            px, py = self.view_box.viewPixelSize()
+        except Exception:  # no view yet
+            return None
+        if not (np.isfinite(px) and np.isfinite(py)) or px <= 0 or py <= 0:
+            return None
+        pad_x, pad_y = _PARTIAL_PAD_PX * px, _PARTIAL_PAD_PX * py
+        rect = QRectF(float(lo[0] - pad_x), float(lo[1] - pad_y),
+                      float(hi[0] - lo[0] + 2 * pad_x), float(hi[1] - lo[1] + 2 * pad_y))
+        return self._with_dashes(rect)
 
     def set_selection(self, indices: np.ndarray) -> None:
         indices = np.asarray(indices, dtype=np.int64)
@@ -316,6 +665,7 @@ class ShapeGraphics:
         return px, py, rect, cell
 
     def _on_view_changed(self, *_args) -> None:
+        self._set_grown(None)  # its padding was in pixels of the view before
         if self.z.size > LARGE_N or self.active:
             self._draw_screen()
 
@@ -330,15 +680,24 @@ class ShapeGraphics:
             # each contour closed on itself, none joined to the next; the selected one
             # drawn again, thicker, for the active shape
             closed, connect = closed_contours(z, self.offsets)
-            self.curve.setData(closed.real, closed.imag, connect=connect)
+            self.curve.partial = self._partial  # the outline's rectangle is as it was
+            self.curve.polygons, self.curve.boxes = self._outlines, self._boxes
+            try:
+                self.curve.setData(closed.real, closed.imag, connect=connect)
+            finally:
+                self.curve.partial = None
             lo, hi = self.contour_range()
             sel = np.append(z[lo:hi], z[lo])
-            self.contour_curve.setData(sel.real, sel.imag)
+            cx, cy = self.contour_curve.getData()
+            if cx is None or cx.size != sel.size or not (
+                    np.array_equal(cx, sel.real) and np.array_equal(cy, sel.imag)):
+                self.contour_curve.setData(sel.real, sel.imag)  # else: not repainted
             self.contour_curve.setVisible(self.active and self._visible)
             self._draw_handles(pixels)
             self._draw_selection(pixels)
             return
         self.contour_curve.setVisible(False)
+        self.curve.polygons = self.curve.boxes = None
         closed = np.empty(n + 1, dtype=complex)
         closed[:n] = z
         closed[n] = z[0]

@@ -12,10 +12,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from PySide6.QtCore import QPointF, Qt
+from pyqtgraph import functions as fn
+from PySide6.QtCore import Qt
 from PySide6.QtGui import QPainterPath, QPolygonF
 
-__all__ = ["closed_contours", "compound_path", "thinned", "is_compound"]
+__all__ = ["closed_contours", "compound_path", "contour_polygon", "polygons_path", "thinned",
+           "is_compound"]
 
 
 def is_compound(offsets: Sequence[int] | None) -> bool:
@@ -27,15 +29,14 @@ def closed_contours(z: np.ndarray, offsets: Sequence[int]) -> tuple[np.ndarray, 
     """Every contour of ``z`` closed (its first vertex again at its end), one after the
     other, and pyqtgraph's ``connect`` array that joins each contour's vertices but not
     one contour to the next."""
-    o = [int(v) for v in offsets]
-    parts, connect = [], []
-    for a, b in zip(o[:-1], o[1:], strict=True):
-        c = z[a:b]
-        parts.append(np.append(c, c[:1]))
-        link = np.ones(b - a + 1, dtype=bool)
-        link[-1] = False
-        connect.append(link)
-    return np.concatenate(parts), np.concatenate(connect)
+    o = np.asarray(offsets, dtype=np.int64)
+    z = np.asarray(z)
+    # contour j's first vertex again before where contour j + 1 starts (at the end for
+    # the last); in the result it lands at o[j + 1] + j, the one vertex not joined onward
+    closed = np.insert(z[: o[-1]], o[1:], z[o[:-1]])
+    connect = np.ones(closed.size, dtype=bool)
+    connect[o[1:] + np.arange(o.size - 1)] = False
+    return closed, connect
 
 
 def thinned(z: np.ndarray, offsets: Sequence[int], most: int
@@ -57,14 +58,30 @@ def thinned(z: np.ndarray, offsets: Sequence[int], most: int
     return np.concatenate(parts), tuple(out)
 
 
+def contour_polygon(c: np.ndarray) -> QPolygonF:
+    """One contour's vertices as a :class:`QPolygonF`, written straight from numpy (a
+    QPointF a vertex in Python costs ~1 µs each: 8 ms for 10 000 vertices, on every step
+    of a drag)."""
+    poly = fn.create_qpolygonf(c.size)
+    xy = fn.ndarray_from_qpolygonf(poly)
+    xy[:, 0] = c.real
+    xy[:, 1] = c.imag
+    return poly
+
+
+def polygons_path(polygons: Sequence[QPolygonF]) -> QPainterPath:
+    """One :class:`QPainterPath` of closed polygons, filled by the non-zero winding rule."""
+    path = QPainterPath()
+    path.setFillRule(Qt.FillRule.WindingFill)
+    for poly in polygons:
+        path.addPolygon(poly)
+        path.closeSubpath()
+    return path
+
+
 def compound_path(z: np.ndarray, offsets: Sequence[int]) -> QPainterPath:
     """One :class:`QPainterPath` of every contour, filled by the non-zero winding rule
     (outers counter-clockwise, holes clockwise: the holes stay empty)."""
-    path = QPainterPath()
-    path.setFillRule(Qt.FillRule.WindingFill)
     o = [int(v) for v in offsets]
-    for a, b in zip(o[:-1], o[1:], strict=True):
-        c = z[a:b]
-        path.addPolygon(QPolygonF([QPointF(float(v.real), float(v.imag)) for v in c]))
-        path.closeSubpath()
-    return path
+    z = np.asarray(z)
+    return polygons_path([contour_polygon(z[a:b]) for a, b in zip(o[:-1], o[1:], strict=True)])
