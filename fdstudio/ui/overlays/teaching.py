@@ -9,6 +9,13 @@ For the selected k of the active shape it draws
   from :func:`fdstudio.core.teaching.radius_extrema` (MATH.md §2),
 - a legend naming each of them (bottom left, apart from the shapes' legend),
 
+thinned on screen: no two drawn push/pull markers have centres closer than
+:data:`MARKER_SPACING_PX` (the diamond's size, so neighbours at most touch). At large |c(k)|
+or large |k| the |k − 1| maxima and minima crowd together (all minima close on c(0) when
+|c(k)| ≈ |c(1)|); then the pushed-out points are kept first, in order round the curve, each
+only if it is that far from every marker kept before it, and the pulled-in points fill the
+gaps the same way (:func:`thin_markers`). Zooming in brings the others back.
+
 and, when the spectrum pane previews a filter through the document's view state
 (``filter_preview_nu`` or ``filter_preview_keep``), the filtered shape as a dashed curve.
 ``set_visible(False)`` (the main window's View menu) hides the teaching items; the filter
@@ -35,10 +42,53 @@ from fdstudio.model import Document
 from fdstudio.ui.items.scatter import Spots, nearly_equal
 from fdstudio.ui.theme import ACCENT, background_color, foreground_color, shape_color
 
-__all__ = ["TeachingOverlay"]
+__all__ = ["TeachingOverlay", "MARKER_SPACING_PX", "thin_markers"]
 
 #: Samples of the drawn three-term curve: enough for |k| bumps, capped for huge k.
 _MIN_SAMPLES, _PER_K, _MAX_SAMPLES = 256, 24, 16384
+#: The pushed-out diamond's size and the pulled-in square's (pixels).
+_PUSHED_PX, _PULLED_PX = 13, 9
+#: Drawn push/pull markers are at least this far apart on screen (pixels, centre to centre).
+MARKER_SPACING_PX = float(_PUSHED_PX)
+
+
+def thin_markers(pushed: np.ndarray, pulled: np.ndarray, pixel: tuple[float, float],
+                 spacing: float = MARKER_SPACING_PX) -> tuple[np.ndarray, np.ndarray]:
+    """Which markers to draw: (mask of ``pushed``, mask of ``pulled``).
+
+    ``pixel`` is the size of a screen pixel in data units (x, y). Greedy, pushed first and
+    then pulled, each in its order: a marker is kept when its centre is at least
+    ``spacing`` pixels from every marker kept so far, so no two kept markers are closer.
+    Without a usable pixel size (a view not laid out yet) every marker is kept.
+    """
+    pts = np.concatenate([np.asarray(pushed, dtype=complex).ravel(),
+                          np.asarray(pulled, dtype=complex).ravel()])
+    n_push = np.asarray(pushed).size
+    keep = np.ones(pts.size, dtype=bool)
+    px, py = (float(abs(v)) for v in pixel)
+    if pts.size < 2 or not (np.isfinite(px) and np.isfinite(py) and px > 0 and py > 0):
+        return keep[:n_push], keep[n_push:]
+    sx, sy = pts.real / px, pts.imag / py  # screen pixels
+    cell: dict[tuple[int, int], list[int]] = {}
+    d2 = spacing * spacing
+    for i in range(pts.size):
+        gx, gy = int(np.floor(sx[i] / spacing)), int(np.floor(sy[i] / spacing))
+        near = False
+        for cx in (gx - 1, gx, gx + 1):
+            for cy in (gy - 1, gy, gy + 1):
+                for j in cell.get((cx, cy), ()):
+                    if (sx[i] - sx[j]) ** 2 + (sy[i] - sy[j]) ** 2 < d2:
+                        near = True
+                        break
+                if near:
+                    break
+            if near:
+                break
+        if near:
+            keep[i] = False
+        else:
+            cell.setdefault((gx, gy), []).append(i)
+    return keep[:n_push], keep[n_push:]
 
 
 class _InertScatter(Spots):
@@ -65,9 +115,9 @@ class TeachingOverlay:
         self.curve = pg.PlotCurveItem(pen=pg.mkPen(accent, width=2))
         # pushed out and pulled in drawn differently, and neither as a circle: the vertex
         # handles and the base circle are circles already
-        self.markers = _InertScatter(size=13, symbol="d", pen=pg.mkPen("w", width=1.2),
+        self.markers = _InertScatter(size=_PUSHED_PX, symbol="d", pen=pg.mkPen("w", width=1.2),
                                      brush=pg.mkBrush(accent))
-        self.pulled = _InertScatter(size=9, symbol="s", pen=pg.mkPen(accent, width=1.8),
+        self.pulled = _InertScatter(size=_PULLED_PX, symbol="s", pen=pg.mkPen(accent, width=1.8),
                                     brush=pg.mkBrush(0, 0, 0, 0))
         self.centre = _InertScatter(size=9, symbol="+", pen=pg.mkPen(accent, width=2))
         self.preview = pg.PlotCurveItem(pen=pg.mkPen(shape_color("start"), width=2,
@@ -83,6 +133,7 @@ class TeachingOverlay:
         self.contour = 0
         self._points = np.zeros(0, dtype=complex)
         self._pulled = np.zeros(0, dtype=complex)
+        self._drawn = (np.zeros(0, dtype=complex), np.zeros(0, dtype=complex))
         self._circle_for: tuple[complex, complex] | None = None
         # on a translucent ground: it may lie over the shape
         ground = background_color()
@@ -92,6 +143,11 @@ class TeachingOverlay:
         self.legend.setParentItem(plot_item.getViewBox())
         self.legend.setLabelTextColor(foreground_color())
         self._legend_k: int | None = None
+
+        # zooming or resizing the view changes which markers crowd together
+        view = plot_item.getViewBox()
+        view.sigRangeChanged.connect(self._draw_markers)
+        view.sigResized.connect(self._draw_markers)
 
         document.shape_changed.connect(self._on_shape_changed)
         document.active_changed.connect(self._redraw)
@@ -126,15 +182,22 @@ class TeachingOverlay:
         return core.descriptors(key.points[key.offsets[j]:key.offsets[j + 1]])
 
     def marker_positions(self) -> np.ndarray:
-        """The push/pull markers now drawn (complex), empty when hidden or k ∈ {0, 1}."""
+        """The pushed-out points taught (complex; the maxima of |z − c(0)|), empty when
+        hidden or k ∈ {0, 1}: all of them, drawn or thinned out (:meth:`drawn_markers`)."""
         return self._points.copy() if self.is_visible() else np.zeros(0, dtype=complex)
 
     def marker_count(self) -> int:
         return int(self.marker_positions().size)
 
     def pulled_positions(self) -> np.ndarray:
-        """The pulled-in markers now drawn (complex; the minima of |z − c(0)|)."""
+        """The pulled-in points taught (complex; the minima of |z − c(0)|), all of them."""
         return self._pulled.copy() if self.is_visible() else np.zeros(0, dtype=complex)
+
+    def drawn_markers(self) -> tuple[np.ndarray, np.ndarray]:
+        """(pushed, pulled) markers drawn now, after thinning (complex; empty when hidden)."""
+        if not self.is_visible():
+            return np.zeros(0, dtype=complex), np.zeros(0, dtype=complex)
+        return self._drawn[0].copy(), self._drawn[1].copy()
 
     def legend_entries(self) -> list[str]:
         """The legend's texts, in order (empty while hidden)."""
@@ -182,8 +245,7 @@ class TeachingOverlay:
                 self.curve.setData([], [])
             self._points = np.zeros(0, dtype=complex)
             self._pulled = np.zeros(0, dtype=complex)
-            self.markers.set_points([], [])
-            self.pulled.set_points([], [])
+            self._draw_markers()
             return
         m = int(np.clip(_PER_K * abs(k - 1), _MIN_SAMPLES, _MAX_SAMPLES))
         z3 = teaching.three_term_curve(c0, c1, ck, k, samples=m)
@@ -192,8 +254,23 @@ class TeachingOverlay:
         ext = teaching.radius_extrema(c0, c1, ck, k)
         self._points = np.asarray(ext.pushed, dtype=complex)
         self._pulled = np.asarray(ext.pulled, dtype=complex)
-        self.markers.set_points(self._points.real, self._points.imag)
-        self.pulled.set_points(self._pulled.real, self._pulled.imag)
+        self._draw_markers()
+
+    def _draw_markers(self, *args) -> None:
+        """Draw the push/pull points, thinned so none crowds another on screen."""
+        try:
+            pixel = self.plot_item.getViewBox().viewPixelSize()
+        except (ZeroDivisionError, ValueError, TypeError):
+            pixel = (0.0, 0.0)  # not laid out yet: draw them all
+        up, down = thin_markers(self._points, self._pulled, pixel)
+        pushed, pulled = self._points[up], self._pulled[down]
+        old = self._drawn
+        if (old[0].size == pushed.size and old[1].size == pulled.size
+                and np.array_equal(old[0], pushed) and np.array_equal(old[1], pulled)):
+            return  # a zoom that keeps the same markers: nothing to repaint
+        self._drawn = (pushed, pulled)
+        self.markers.set_points(pushed.real, pushed.imag)
+        self.pulled.set_points(pulled.real, pulled.imag)
 
     def _set_legend(self, k: int | None) -> None:
         """One entry per drawn item; rebuilt only when k changes (not on every drag step)."""
