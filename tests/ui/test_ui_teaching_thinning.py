@@ -122,3 +122,40 @@ def test_thin_markers_rule_on_values():
     assert up[0] and up.sum() == 20 and 0 < down.sum() < 40
     assert all(m.all() for m in thin_markers(ring, ring, (0.0, 0.0)))
     assert all(m.all() for m in thin_markers(ring, ring, (np.nan, 1.0)))
+
+
+def test_legend_shows_the_symbols_when_a_scatter_is_thinned_to_nothing(shown, qapp):
+    """A tiny base circle (a compound key's hole): the one pulled-in point lies within a
+    marker of the pushed-out one, so it is not drawn; the legend still draws its square
+    (not pyqtgraph's crossed-out eye of a hidden item), and a click on a sample hides
+    nothing."""
+    doc, plot, ov = shown
+    doc.set_selected_k(2)
+    c = doc.descriptors()
+    half = 400 * (abs(c[1]) + abs(c[2]))  # the whole three-term curve within a few pixels
+    frame(plot, doc, qapp, complex(c[0]), half)
+    pushed, pulled = ov.drawn_markers()
+    assert pushed.size == 1 and pulled.size == 0 and not ov.pulled.isVisible()
+    samples = {label.text: sample for sample, label in ov.legend.items}
+    square = samples["pulled in by c(2)"].item
+    assert square.isVisible() and square.opts["symbol"] == ov.pulled.opts["symbol"] == "s"
+    assert samples["pushed out by c(2)"].item.opts["symbol"] == "d"
+
+    class Click:
+        ignored = False
+
+        def button(self):
+            from PySide6.QtCore import Qt
+            return Qt.MouseButton.LeftButton
+
+        def ignore(self):
+            self.ignored = True
+
+        def accept(self):
+            pass
+
+    for sample in samples.values():
+        ev = Click()
+        sample.mouseClickEvent(ev)
+        assert ev.ignored
+    assert ov.curve.isVisible() and ov.markers.isVisible() and ov.circle.isVisible()

@@ -40,7 +40,13 @@ from fdstudio import core
 from fdstudio.core import teaching
 from fdstudio.model import Document
 from fdstudio.ui.items.scatter import Spots, nearly_equal
-from fdstudio.ui.theme import ACCENT, background_color, foreground_color, shape_color
+from fdstudio.ui.theme import (
+    ACCENT,
+    background_color,
+    foreground_color,
+    is_dark,
+    shape_color,
+)
 
 __all__ = ["TeachingOverlay", "MARKER_SPACING_PX", "thin_markers"]
 
@@ -99,6 +105,24 @@ class _InertScatter(Spots):
         ev.ignore()
 
 
+class _Sample(pg.ItemSample):
+    """A legend sample that is only a picture: a click does not hide the item (the View
+    menu does), and it is drawn from a stand-in, so a scatter thinned to nothing still
+    shows its symbol (pyqtgraph draws an eye for a hidden item)."""
+
+    def mouseClickEvent(self, event) -> None:
+        event.ignore()
+
+
+def _stand_in(item):
+    """An item never added to the plot, drawn like ``item``, for the legend."""
+    if isinstance(item, pg.ScatterPlotItem):
+        o = item.opts
+        return pg.ScatterPlotItem(size=o["size"], symbol=o["symbol"], pen=o["pen"],
+                                  brush=o["brush"])
+    return pg.PlotCurveItem(pen=item.opts["pen"])
+
+
 class TeachingOverlay:
     """Items added to the curve editor's ``plot_item``; redrawn from the Document."""
 
@@ -108,7 +132,7 @@ class TeachingOverlay:
         self._visible = True
         accent = pg.mkColor(ACCENT)
         faint = pg.mkColor(ACCENT)
-        faint.setAlpha(120)
+        faint.setAlpha(200 if is_dark() else 120)  # a dashed accent reads less on dark
         # 1 px: Qt strokes 1-px cosmetic lines on a fast path (a 1.5-px dashed circle
         # costs ~0.5 ms in every repaint of the curve editor, 1 px some 15 µs)
         self.circle = pg.PlotCurveItem(pen=pg.mkPen(faint, width=1, style=Qt.PenStyle.DashLine))
@@ -139,7 +163,9 @@ class TeachingOverlay:
         ground = background_color()
         ground.setAlpha(200)
         self.legend = pg.LegendItem(offset=(10, -10), labelTextSize="8pt",
-                                    brush=pg.mkBrush(ground))
+                                    brush=pg.mkBrush(ground), sampleType=_Sample)
+        self._samples = {id(item): _stand_in(item) for item in
+                         (self.circle, self.curve, self.markers, self.pulled)}
         self.legend.setParentItem(plot_item.getViewBox())
         self.legend.setLabelTextColor(foreground_color())
         self._legend_k: int | None = None
@@ -282,11 +308,12 @@ class TeachingOverlay:
         if k is None:
             return
         name = f"c({teaching.format_k(k)})"
-        self.legend.addItem(self.circle, "base circle c(0) + c(1)·e^(is)")
+        sample = self._samples
+        self.legend.addItem(sample[id(self.circle)], "base circle c(0) + c(1)·e^(is)")
         if k not in (0, 1):
-            self.legend.addItem(self.curve, f"curve of c(0), c(1) and {name} alone")
-            self.legend.addItem(self.markers, f"pushed out by {name}")
-            self.legend.addItem(self.pulled, f"pulled in by {name}")
+            self.legend.addItem(sample[id(self.curve)], f"curve of c(0), c(1) and {name} alone")
+            self.legend.addItem(sample[id(self.markers)], f"pushed out by {name}")
+            self.legend.addItem(sample[id(self.pulled)], f"pulled in by {name}")
 
     def _draw_preview(self) -> None:
         preview = self.document.filter_preview
