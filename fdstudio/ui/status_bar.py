@@ -5,12 +5,16 @@ During a drag the shapes change at mouse rate. N, area and orientation are cheap
 and follow at most every :data:`SHAPE_REFRESH_MS`; D needs the matched pair (resampling
 and aligning both shapes, ~8 ms at N = 65 536), so it is recomputed only once the
 shapes have held still for :data:`DISTANCE_DEBOUNCE_MS` — after the drag, not during it.
+
+A message longer than the room left of the labels is drawn elided ("…") rather than cut
+mid-word under them; its tooltip is the whole sentence.
 """
 
 from __future__ import annotations
 
-from PySide6.QtCore import QTimer
-from PySide6.QtWidgets import QLabel, QStatusBar, QWidget
+from PySide6.QtCore import QEvent, QRect, Qt, QTimer
+from PySide6.QtGui import QPainter
+from PySide6.QtWidgets import QLabel, QStatusBar, QStyle, QStyleOption, QToolTip, QWidget
 
 from fdstudio import core
 from fdstudio.model import Document
@@ -45,7 +49,9 @@ class StatusBar(QStatusBar):
         self.keys_label = QLabel()
         self.keys_label.setToolTip("The pane that the keys (←/→, ↑/↓, Space) act on; Tab "
                                    "moves on (curve editor → spectrum → timeline)")
-        for w in (self.keys_label, self.shape_label, self.distance_label, self.cursor_label):
+        self._permanent = (self.keys_label, self.shape_label, self.distance_label,
+                           self.cursor_label)
+        for w in self._permanent:
             self.addPermanentWidget(w)
         # a throttle for the cheap label, a debounce for D (see the module docstring)
         self._timer = QTimer(self)
@@ -65,6 +71,55 @@ class StatusBar(QStatusBar):
         self._drag_message = False
         document.preview_ended.connect(self._on_preview_ended)
         self.refresh()
+
+    # -- the message, elided to its room -------------------------------------------------
+    def message_rect(self) -> QRect:
+        """Where the message is drawn: from the left edge to the first visible label."""
+        left, right = 6, self.width() - 12
+        shown = [w.x() for w in self._permanent if w.isVisible()]
+        if shown:
+            right = min(right, min(shown) - 2)
+        return QRect(left, 0, max(0, right - left), self.height())
+
+    def shown_message(self) -> str:
+        """The message as drawn: elided with "…" when it does not fit its room."""
+        text = self.currentMessage()
+        if not text:
+            return ""
+        return self.fontMetrics().elidedText(text, Qt.TextElideMode.ElideRight,
+                                             self.message_rect().width())
+
+    def paintEvent(self, event) -> None:
+        if not self.currentMessage():
+            super().paintEvent(event)
+            return
+        # as QStatusBar paints a message, but elided (it would run on under the labels)
+        p = QPainter(self)
+        opt = QStyleOption()
+        opt.initFrom(self)
+        self.style().drawPrimitive(QStyle.PrimitiveElement.PE_PanelStatusBar, opt, p, self)
+        for w in self._permanent:
+            if w.isVisible():
+                item = QStyleOption()
+                item.rect = w.geometry().adjusted(-2, -1, 2, 1)
+                item.palette = self.palette()
+                item.state = QStyle.StateFlag.State_None
+                self.style().drawPrimitive(QStyle.PrimitiveElement.PE_FrameStatusBarItem,
+                                           item, p, w)
+        p.setPen(self.palette().windowText().color())
+        p.drawText(self.message_rect(), int(Qt.AlignmentFlag.AlignLeading
+                                            | Qt.AlignmentFlag.AlignVCenter
+                                            | Qt.TextFlag.TextSingleLine),
+                   self.shown_message())
+        p.end()
+
+    def event(self, ev) -> bool:
+        if ev.type() == QEvent.Type.ToolTip:
+            text = self.currentMessage()
+            if text and self.message_rect().contains(ev.pos()) and text != self.shown_message():
+                QToolTip.showText(ev.globalPos(), text, self)
+                return True
+        return super().event(ev)
 
     def _on_preview_ended(self, _which: str) -> None:
         if self._drag_message:
