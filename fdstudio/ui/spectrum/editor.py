@@ -389,7 +389,18 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self._n = 0
         self._sync_filter_preview()  # a preview saved with a project is not shown by itself
         self._apply_view(force=True)
+        # a new or opened document shows its first outer contour (a "B" whose holes come
+        # first opens on its outline, not on a small hole)
+        self.contour = self.first_outer_contour()
         self._refresh_all()
+        self.contour_changed.emit(self.contour)
+
+    def first_outer_contour(self) -> int:
+        """The first contour of the active key that is not a hole (0 when simple)."""
+        key = self._shape_key()
+        if not key.compound:
+            return 0
+        return next((j for j, hole in enumerate(key.holes) if not hole), 0)
 
     def _on_view_changed(self, _name: str = "") -> None:
         self._apply_view()
