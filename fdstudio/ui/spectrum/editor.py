@@ -498,7 +498,9 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         noise = 1e-12 * max(self.plots.top(), abs(v))  # FFT rounding: shown as 0, kept exact
         re, im = (0.0 if abs(x) < noise else x for x in (v.real, v.imag))
         amp = abs(v) if abs(v) >= noise else 0.0
-        theta = float(np.angle(v)) if amp else 0.0  # the phase of rounding noise means nothing
+        # the phase of rounding noise means nothing, nor does a part that is noise: 0.15 +
+        # 2e-17i reads θ = 0, not 1.3e-14°
+        theta = float(np.angle(complex(re, im))) if amp else 0.0
         self.inspector.set_values(k, amp, np.degrees(theta) if deg else theta, re, im,
                                   other(self.document.active), other_v is not None)
         menu.update_texts(self._actions, format_k(k), other(self.document.active))

@@ -1,0 +1,32 @@
+"""A real coefficient whose imaginary part is FFT rounding reads θ = 0 (not 1.3e-14°)."""
+
+from __future__ import annotations
+
+import numpy as np
+from test_ui_spectrum_helpers import settle
+
+from fdstudio import core
+from fdstudio.model import Document, SetCoefficientCommand
+
+
+def test_phase_of_a_real_coefficient_reads_zero(qtbot, qapp):
+    from fdstudio.ui.spectrum import SpectrumEditor
+
+    doc = Document(core.preset("fig1e@64"), core.preset("heart"))
+    w = SpectrumEditor(doc)
+    qtbot.addWidget(w)
+    w.resize(700, 800)
+    w.show()
+    qtbot.waitExposed(w)
+    doc.undo_stack.push(SetCoefficientCommand(doc, "start", 11, 0.15 + 0j))
+    doc.set_selected_k(11)
+    settle()
+    c11 = core.descriptors(doc.shape("start"))[11]
+    assert c11.imag != 0 and abs(c11.imag) < 1e-14  # the vertices carry rounding noise
+    fields = w.inspector.fields
+    assert float(fields["phase"].text()) == 0.0 and float(fields["imag"].text()) == 0.0
+    assert float(fields["amplitude"].text()) == float(f"{abs(c11):.10g}")
+    # a true phase is still shown exactly, in either unit
+    doc.undo_stack.push(SetCoefficientCommand(doc, "start", 11, 0.15 * np.exp(0.5j)))
+    settle()
+    assert abs(float(fields["phase"].text()) - np.degrees(0.5)) < 1e-8
