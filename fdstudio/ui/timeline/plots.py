@@ -8,8 +8,11 @@
 
 A vertical line marks the current frame in each; moving it is all a frame change costs.
 In an animation of more keys the plots run over the whole animation, the key frames
-marked by thin lines in the key colour and the dashed law drawn segment by segment (each
-segment's own s(q), from 0 to 1 between its keys).
+marked by thin lines in the key colour, and progress and step are measured segment by
+segment like the dashed law: ``d(c_a, c_q)/D_i`` and ``d(c_q, c_b)/D_i`` between the
+segment's keys a and b, ``D_i = d(c_a, c_b)``, each from 0 to 1 (a distance from the
+animation's first frame over the first-to-last D means nothing there, and in a loop, whose
+last frame is its first, D is 0).
 """
 
 from __future__ import annotations
@@ -33,7 +36,7 @@ from ..theme import (
     style_plot,
 )
 
-__all__ = ["TimelinePlots", "PLOTS_MIN_HEIGHT"]
+__all__ = ["TimelinePlots", "PLOTS_MIN_HEIGHT", "segment_progress"]
 
 #: the least height of the plots along q, titles and axes included
 PLOTS_MIN_HEIGHT = 135
@@ -43,6 +46,37 @@ def _relative(values: np.ndarray) -> np.ndarray:
     ref = values[0] if values.size and abs(values[0]) > 1e-300 else (
         np.max(np.abs(values)) if values.size else 1.0)
     return values / (ref if ref else 1.0)
+
+
+def segment_progress(frames: np.ndarray, key_frames, layout=None
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Progress measured within each segment: (x, from_start, to_end, step).
+
+    ``x``, ``from_start`` and ``to_end`` run over every segment's frames a … b, a NaN
+    between segments (the key frame ends one and starts the next); ``step`` has one value
+    per frame q = 1 … Q, ``d(c_{q−1}, c_q)`` over the D of the segment it lies in. A
+    compound ``layout`` (offsets, holes) measures as the timeline's quality does.
+    """
+    keys = [int(f) for f in key_frames]
+    xs, d0s, d1s = [], [], []
+    step = np.zeros(max(frames.shape[0] - 1, 0))
+    for i, (a, b) in enumerate(zip(keys[:-1], keys[1:], strict=True)):
+        seg = frames[a:b + 1]
+        if layout is None or len(layout[0]) <= 2:
+            q = core.quality.frame_quality(seg, crossings=False)
+        else:
+            q = core.compound_quality(seg, layout[0], layout[1], crossings=False)
+        total = q.total if q.total > 0 else 1.0
+        xs.append(np.arange(a, b + 1, dtype=float))
+        d0s.append(q.from_start / total)
+        d1s.append(q.to_end / total)
+        step[a:b] = q.step / total
+        if i + 2 < len(keys):
+            for part in (xs, d0s, d1s):
+                part.append(np.array([np.nan]))
+    if not xs:
+        return np.zeros(0), np.zeros(0), np.zeros(0), step
+    return np.concatenate(xs), np.concatenate(d0s), np.concatenate(d1s), step
 
 
 class TimelinePlots(QWidget):
@@ -200,10 +234,18 @@ class TimelinePlots(QWidget):
             self.step_bars.setOpts(x=[0], height=[0])
             self.cross_bars.setOpts(x=[0], height=[0])
         else:
-            total = q.total if q.total > 0 else 1.0
-            self.from_start.setData(x, q.from_start / total)
-            self.to_end.setData(x, q.to_end / total)
-            self.step_bars.setOpts(x=x[1:], height=q.step / total, width=0.8)
+            frames = self.store.frames()
+            keys = self.document.key_frames()
+            if len(keys) > 2 and frames is not None and frames.shape[0] == qmax + 1:
+                xs, d0, d1, step = segment_progress(frames, keys, self.store.layout)
+                self.from_start.setData(xs, d0, connect="finite")
+                self.to_end.setData(xs, d1, connect="finite")
+            else:
+                total = q.total if q.total > 0 else 1.0
+                self.from_start.setData(x, q.from_start / total)
+                self.to_end.setData(x, q.to_end / total)
+                step = q.step / total
+            self.step_bars.setOpts(x=x[1:], height=step, width=0.8)
             self.area.setData(x, _relative(q.area))
             self.perimeter.setData(x, _relative(q.perimeter))
             cross = np.maximum(q.crossings, 0)
