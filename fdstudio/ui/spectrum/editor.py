@@ -252,6 +252,8 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         document.active_changed.connect(self._on_active_changed)
         document.selected_k_changed.connect(self._on_selected_k_changed)
         document.document_reset.connect(self._on_document_reset)
+        # another key edited: its c(k), not the last key's, is said in the status bar
+        document.current_key_changed.connect(self._on_current_key_changed)
         document.view_changed.connect(self._on_view_changed)
         document.filter_preview_changed.connect(self._on_filter_preview_changed)
         self._apply_view(force=True)
@@ -381,6 +383,9 @@ class SpectrumEditor(CoefficientEdits, QWidget):
     def _on_active_changed(self, which: str) -> None:
         self._refresh_all()
 
+    def _on_current_key_changed(self, _i: int) -> None:
+        self._refresh_all()
+
     def _on_selected_k_changed(self, k: int) -> None:
         self._update_selection()
         self.status_message.emit(self._sentence(self.selected_k()))
@@ -495,15 +500,22 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.complex_view.set_values(k, v, self._reference_value(k), other_v if ghost else None,
                                      scale=float(self.plots.top()))
         deg = bool(self._view_value("spectrum_degrees"))
-        noise = 1e-12 * max(self.plots.top(), abs(v))  # FFT rounding: shown as 0, kept exact
-        re, im = (0.0 if abs(x) < noise else x for x in (v.real, v.imag))
-        amp = abs(v) if abs(v) >= noise else 0.0
+        shown = self._shown_value(v)
+        re, im = shown.real, shown.imag
+        amp = abs(v) if shown else 0.0
         # the phase of rounding noise means nothing, nor does a part that is noise: 0.15 +
         # 2e-17i reads θ = 0, not 1.3e-14°
-        theta = float(np.angle(complex(re, im))) if amp else 0.0
+        theta = float(np.angle(shown)) if amp else 0.0
         self.inspector.set_values(k, amp, np.degrees(theta) if deg else theta, re, im,
                                   other(self.document.active), other_v is not None)
         menu.update_texts(self._actions, format_k(k), other(self.document.active))
+
+    def _shown_value(self, v: complex) -> complex:
+        """``v`` as shown: a part below FFT rounding of the shape's scale reads 0 (the
+        document keeps it exact)."""
+        noise = 1e-12 * max(self.plots.top(), abs(v))
+        re, im = (0.0 if abs(x) < noise else x for x in (v.real, v.imag))
+        return complex(re, im)
 
     def _sentence(self, k: int) -> str:
         v = self._value(k)
@@ -512,10 +524,11 @@ class SpectrumEditor(CoefficientEdits, QWidget):
             said = frequency_sentence(k)
         else:  # where c(k) pushes the circle out and where it pulls it in (MATH.md §2)
             said = extrema_sentence(c.size, complex(c[1]), complex(c[k]), k)
-        if abs(v) < 1e-12 * max(self.plots.top(), abs(v)):
+        shown = self._shown_value(v)
+        if not shown:
             return f"{said}  c({format_k(k)}) = 0 (drag its tip up to add it)"
         deg = bool(self._view_value("spectrum_degrees"))
-        th = np.degrees(np.angle(v)) if deg else np.angle(v)
+        th = np.degrees(np.angle(shown)) if deg else np.angle(shown)
         unit = "°" if deg else " rad"
         return f"{said}  |c({format_k(k)})| = {abs(v):.4g}, θ = {th:.4g}{unit}"
 
