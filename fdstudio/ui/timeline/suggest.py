@@ -42,6 +42,7 @@ from fdstudio.core import MorphSettings, auto
 from fdstudio.core import quality as qual
 from fdstudio.core.interpolate import default_phases
 from fdstudio.core.laws import progress
+from fdstudio.core.modes import MODE_TABLE
 from fdstudio.io.frame_render import FrameRenderer, Style, fit_view, polygon_from_points
 from fdstudio.model import SetSettingsCommand
 
@@ -184,13 +185,18 @@ class SuggestDialog(QDialog):
     chosen = Signal(object)
 
     def __init__(self, result: SearchResult, compound: bool,
-                 parent: QWidget | None = None) -> None:
+                 parent: QWidget | None = None, segment: str = "") -> None:
         super().__init__(parent)
-        self.setWindowTitle("Suggested settings")
+        # in an animation of several keys: which segment the suggestions are for
+        self.setWindowTitle(f"Suggested settings for {segment}" if segment
+                            else "Suggested settings")
         self.result = result
         lay = QVBoxLayout(self)
-        head = QLabel(f"Current ({result.current.settings.mode}): "
-                      f"{score_text(result.current)}")
+        mode = result.current.settings.mode
+        label = next((m.label for m in MODE_TABLE if m.name == mode), mode)
+        where = f"{segment} now" if segment else "Now"
+        self.head = head = QLabel(f"{where} ({label}): "
+                                  f"{score_text(result.current)}")
         head.setStyleSheet("font-weight: bold;")
         row = QHBoxLayout()
         if result.current.frames is not None:
@@ -317,7 +323,8 @@ class SuggestController(QObject):
         except ValueError as exc:
             self.message.emit(f"Suggest failed: {exc}")
             return
-        dlg = SuggestDialog(result, self._compound, self._parent)
+        segment = doc.segment_name(self._segment) if doc.segment_count() > 1 else ""
+        dlg = SuggestDialog(result, self._compound, self._parent, segment=segment)
         dlg.chosen.connect(self.apply)
         self.dialog = dlg
         dlg.show()
