@@ -81,7 +81,8 @@ class ExportDialog(QDialog):
         super().__init__(parent)
         self.document = document
         self.setWindowTitle("Export")
-        frames = document.settings.frames
+        # the whole animation: every segment of several keys, not only the current one
+        frames = document.total_frames()
         self.format = QComboBox()
         video = ex.video_available()
         for key, row in FORMATS.items():
