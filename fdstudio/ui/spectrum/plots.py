@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt, Signal
+from PySide6.QtGui import QFontMetrics
 from PySide6.QtWidgets import QGraphicsView
 
 from ..items.handles import DragHandles
@@ -109,6 +110,7 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         # y is fitted here (cheaper than pyqtgraph's auto-range over every item's bounds)
         self.amp_vb.enableAutoRange(enable=False)
         self.phase_vb.enableAutoRange(enable=False)
+        self.phase_vb.sigResized.connect(self._phase_ticks)  # fewer ticks when short
 
         ghost = shape_color("end", GHOST_ALPHA)
         self.ghost_stems = pg.PlotCurveItem(connect="pairs", pen=pg.mkPen(ghost, width=3),
@@ -198,13 +200,31 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         half = 180.0 if self._degrees else np.pi
         self.phase_plot.setLabel("left", "θ(k)", units="°" if self._degrees else "rad")
         self.phase_vb.setYRange(-half * 1.06, half * 1.06, padding=0)
-        ax = self.phase_plot.getAxis("left")
-        if self._degrees:
-            ax.setTicks([[(v, f"{v:g}") for v in (-180, -90, 0, 90, 180)]])
-        else:
-            ax.setTicks([[(-np.pi, "−π"), (-np.pi / 2, "−π/2"), (0.0, "0"),
-                          (np.pi / 2, "π/2"), (np.pi, "π")]])
+        self._phase_ticks()
         self.redraw()
+
+    def _phase_ticks(self, *_args) -> None:
+        """θ's ticks, as many as fit: every quarter turn when the plot is tall enough for
+        their labels not to touch, else ±half and 0, else 0 alone (a small screen)."""
+        quarter = np.pi / 2 if not self._degrees else 90.0
+        labels = ({-180.0: "−180", -90.0: "−90", 0.0: "0", 90.0: "90", 180.0: "180"}
+                  if self._degrees else
+                  {-np.pi: "−π", -np.pi / 2: "−π/2", 0.0: "0", np.pi / 2: "π/2", np.pi: "π"})
+        height = self.phase_vb.height()
+        span = 2 * (2 * quarter) * 1.06  # the y range shown
+        px_per_quarter = height / span * quarter if height > 0 else np.inf
+        ax = self.phase_plot.getAxis("left")
+        need = QFontMetrics(ax.style.get("tickFont") or ax.font()).height() + 2
+        step = 1 if px_per_quarter >= need else (2 if 2 * px_per_quarter >= need else 4)
+        values = [v for i, v in enumerate(sorted(labels)) if (i - 2) % step == 0]
+        ticks = [(v, labels[v]) for v in values]
+        if ticks != getattr(self, "_ticks_shown", None):
+            self._ticks_shown = ticks
+            self.phase_plot.getAxis("left").setTicks([ticks])
+
+    def phase_tick_values(self) -> list[float]:
+        """The θ values labelled on the phase axis now."""
+        return [v for v, _ in getattr(self, "_ticks_shown", [])]
 
     def set_x_range(self, lo: float, hi: float) -> None:
         self.amp_vb.setXRange(lo, hi, padding=0)
