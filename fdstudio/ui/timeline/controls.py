@@ -182,7 +182,7 @@ class SettingsControls(QWidget):
         self.message.setMinimumWidth(40)
         grid = QGridLayout(self)
         grid.setContentsMargins(0, 0, 0, 0)
-        grid.setHorizontalSpacing(10)
+        grid.setHorizontalSpacing(8)
         grid.setVerticalSpacing(2)
         rows = (
             (self.segment, _Field("mode", self.mode), _Field("Q", self.frames),
@@ -192,7 +192,7 @@ class SettingsControls(QWidget):
         )
         for i, widgets in enumerate(rows):
             row = QHBoxLayout()
-            row.setSpacing(10)
+            row.setSpacing(8)  # with a desktop's 10 pt font, several keys' casting fits 1024
             for w in widgets:
                 row.addWidget(w)
             if i == 2:

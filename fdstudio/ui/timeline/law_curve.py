@@ -24,6 +24,9 @@ DEFAULT_POINTS: tuple[tuple[float, float], ...] = ((0.3, 0.15), (0.7, 0.85))
 _PAD = 7.0
 _HIT = 7.0
 _EPS = 0.01
+#: The editor's width (pixels): narrow, so the casting controls of several keys fit a
+#: 1024 px window with a desktop's 10 pt font.
+CURVE_WIDTH = 104
 
 
 class LawCurveEditor(QWidget):
@@ -36,9 +39,9 @@ class LawCurveEditor(QWidget):
         self._points: list[list[float]] = [list(p) for p in DEFAULT_POINTS]
         self._drag: int | None = None
         self._drag_start: list[list[float]] | None = None
-        self.setMinimumSize(110, 64)
+        self.setMinimumSize(96, 64)
         self.setSizePolicy(QSizePolicy.Policy.Fixed, QSizePolicy.Policy.Preferred)
-        self.setFixedWidth(132)
+        self.setFixedWidth(CURVE_WIDTH)
         self.setMouseTracking(True)
         self.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
         self.setToolTip(

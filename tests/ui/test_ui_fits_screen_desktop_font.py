@@ -1,0 +1,48 @@
+"""With a desktop's 10 pt font (GNOME's "Sans 10", where the review ran dark), an animation
+of several keys in casting mode still fits a 1024×700 screen: the segment label, the mode
+parameters and the law curve's column once made the window 1033 px wide."""
+
+from __future__ import annotations
+
+import pytest
+from PySide6.QtCore import QSettings, QSize
+from PySide6.QtGui import QFont
+from PySide6.QtWidgets import QApplication
+from test_ui_fits_screen import _overlaps
+
+from fdstudio.io.project import load_project
+from fdstudio.resources import resource_path
+from fdstudio.ui.main_window import MainWindow
+
+SMALL = QSize(1024, 700)
+
+
+@pytest.fixture
+def desktop_font(qapp):
+    before = QApplication.font()
+    QApplication.setFont(QFont("Sans", 10))
+    yield
+    QApplication.setFont(before)
+
+
+@pytest.mark.parametrize("example", ["letters-S-U-N", "cycle-circle-star-heart"])
+def test_several_keys_in_casting_fit_1024_with_a_10pt_font(desktop_font, qtbot, dialogs,
+                                                           tmp_path, example):
+    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
+    qtbot.addWidget(w)
+    w.document.load_state(load_project(resource_path("examples") / f"{example}.fdstudio"))
+    doc = w.document
+    doc.set_current_key(next(i for i in range(doc.key_count())
+                             if doc.segment(i).settings.mode == "cast"))
+    w.show()
+    qtbot.waitExposed(w)
+    c = w.timeline.controls
+    assert c.segment.isVisible() and c.segment.text().startswith("Key ")
+    assert c.q1.isVisible() and c.phase_laws[0].isVisible()  # casting's three rows
+    hint = w.minimumSizeHint()
+    assert hint.width() <= SMALL.width() and hint.height() <= SMALL.height(), hint
+    w.resize(SMALL)
+    qtbot.wait(20)
+    assert w.size() == SMALL
+    assert _overlaps(w) == []
