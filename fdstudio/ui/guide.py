@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import re
 
-from PySide6.QtCore import QUrl
+from PySide6.QtCore import QEvent, QObject, QSize, QTimer, QUrl
 from PySide6.QtGui import QImageReader, QTextCursor, QTextFormat, QTextImageFormat
-from PySide6.QtWidgets import QDialog, QTextBrowser, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QApplication, QDialog, QTextBrowser, QVBoxLayout, QWidget
 
 from fdstudio.resources import guide_path
 
@@ -68,7 +68,7 @@ class GuideWindow(QDialog):
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setWindowTitle("FD Studio Guide")
-        self.resize(900, 800)
+        self.resize(self.opening_size())
         self.browser = QTextBrowser(self)
         self.browser.setOpenExternalLinks(True)
         layout = QVBoxLayout(self)
@@ -85,7 +85,32 @@ class GuideWindow(QDialog):
         else:
             self.browser.setPlainText(f"The guide was not found at {path}.")
             self._folder = None
+        # the figures follow the viewport's own width: the dialog's resize comes before its
+        # layout has sized the browser (on first show every figure was drawn 120 px wide)
+        self._refit = QTimer(self)
+        self._refit.setSingleShot(True)
+        self._refit.setInterval(0)  # after the resize, not inside it
+        self._refit.timeout.connect(self.fit_images)
+        self.browser.viewport().installEventFilter(self)
         self.fit_images()
+
+    #: the guide's size on a large screen
+    DEFAULT_SIZE = QSize(900, 800)
+
+    def opening_size(self) -> QSize:
+        """900 × 800, or less so that it fits the screen's free area (a 1024 × 700 laptop)."""
+        screen = (self.screen() if self.parent() is None else self.parent().screen()) \
+            or QApplication.primaryScreen()
+        if screen is None:
+            return self.DEFAULT_SIZE
+        free = screen.availableGeometry().size()
+        return self.DEFAULT_SIZE.boundedTo(QSize(max(free.width() - 40, 400),
+                                                 max(free.height() - 40, 300)))
+
+    def eventFilter(self, obj: QObject, event: QEvent) -> bool:
+        if event.type() == QEvent.Type.Resize and obj is self.browser.viewport():
+            self._refit.start()
+        return False
 
     def _natural_width(self, name: str) -> int:
         if name not in self._natural:
@@ -112,7 +137,13 @@ class GuideWindow(QDialog):
         """Draw every figure at its own width, or the window's when that is narrower."""
         if self._folder is None:
             return
-        room = max(self.browser.viewport().width() - self.MARGIN, 120)
+        for _ in range(3):  # a scroll bar that comes or goes with the new sizes: once more
+            room = self.browser.viewport().width()
+            self._fit_to(max(room - self.MARGIN, 120))
+            if self.browser.viewport().width() == room:
+                break
+
+    def _fit_to(self, room: int) -> None:
         doc = self.browser.document()
         block = doc.begin()
         while block.isValid():
@@ -135,6 +166,3 @@ class GuideWindow(QDialog):
                 it += 1
             block = block.next()
 
-    def resizeEvent(self, event) -> None:
-        super().resizeEvent(event)
-        self.fit_images()
