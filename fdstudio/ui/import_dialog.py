@@ -207,6 +207,10 @@ class ImportDialog(QDialog):
         right.addLayout(form)
         self.to_start = QRadioButton("Start shape")
         self.to_end = QRadioButton("End shape")
+        if document.key_count() > 2 or document.loop:
+            # several keys: say which key each choice replaces (the current segment's ends)
+            self.to_start.setText(f"Key {document.key_index('start') + 1} (start)")
+            self.to_end.setText(f"Key {document.key_index('end') + 1} (end)")
         group = QButtonGroup(self)
         group.addButton(self.to_start)
         group.addButton(self.to_end)
