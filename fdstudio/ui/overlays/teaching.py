@@ -17,7 +17,9 @@ only if it is that far from every marker kept before it, and the pulled-in point
 gaps the same way (:func:`thin_markers`). Zooming in brings the others back.
 
 and, when the spectrum pane previews a filter through the document's view state
-(``filter_preview_nu`` or ``filter_preview_keep``), the filtered shape as a dashed curve.
+(``filter_preview_nu`` or ``filter_preview_keep``), the filtered shape as a dashed curve in
+the palette's text colour (black on light, white on dark: in the shape's own hue it was lost
+on the outline it lies on).
 ``set_visible(False)`` (the main window's View menu) hides the teaching items; the filter
 preview follows the view state only (it shows while the spectrum pane's Filters tab is open).
 
@@ -45,7 +47,6 @@ from fdstudio.ui.theme import (
     background_color,
     foreground_color,
     is_dark,
-    shape_color,
 )
 
 __all__ = ["TeachingOverlay", "MARKER_SPACING_PX", "thin_markers"]
@@ -144,8 +145,7 @@ class TeachingOverlay:
         self.pulled = _InertScatter(size=_PULLED_PX, symbol="s", pen=pg.mkPen(accent, width=1.8),
                                     brush=pg.mkBrush(0, 0, 0, 0))
         self.centre = _InertScatter(size=9, symbol="+", pen=pg.mkPen(accent, width=2))
-        self.preview = pg.PlotCurveItem(pen=pg.mkPen(shape_color("start"), width=2,
-                                                     style=Qt.PenStyle.DashLine))
+        self.preview = pg.PlotCurveItem(pen=self.preview_pen())
         self._teaching_items = (self.circle, self.curve, self.centre, self.markers,
                                 self.pulled)
         for z, item in enumerate((self.preview, self.circle, self.curve, self.centre,
@@ -315,6 +315,12 @@ class TeachingOverlay:
             self.legend.addItem(sample[id(self.markers)], f"pushed out by {name}")
             self.legend.addItem(sample[id(self.pulled)], f"pulled in by {name}")
 
+    @staticmethod
+    def preview_pen():
+        """The filter preview's pen: dashed, in the palette's text colour, apart from both
+        shape hues and the accent on a light or a dark background."""
+        return pg.mkPen(foreground_color(), width=2, style=Qt.PenStyle.DashLine)
+
     def _draw_preview(self) -> None:
         preview = self.document.filter_preview
         if preview is None:
@@ -327,7 +333,6 @@ class TeachingOverlay:
         kept = core.lowpass(c, value) if kind == "nu" else core.keep_largest(c, value)
         z = core.synthesize(kept)
         z = np.append(z, z[:1])
-        self.preview.setPen(pg.mkPen(shape_color(self.document.active), width=2,
-                                     style=Qt.PenStyle.DashLine))
+        self.preview.setPen(self.preview_pen())
         self.preview.setData(z.real, z.imag)
         self.preview.show()
