@@ -29,6 +29,18 @@ _EPS = 0.01
 CURVE_WIDTH = 104
 
 
+def _luminance(c: QColor) -> float:
+    def lin(v: float) -> float:
+        return v / 12.92 if v <= 0.04045 else ((v + 0.055) / 1.055) ** 2.4
+    return 0.2126 * lin(c.redF()) + 0.7152 * lin(c.greenF()) + 0.0722 * lin(c.blueF())
+
+
+def contrast(a: QColor, b: QColor) -> float:
+    """The WCAG contrast ratio of two colours (1 … 21)."""
+    la, lb = sorted((_luminance(a), _luminance(b)), reverse=True)
+    return (la + 0.05) / (lb + 0.05)
+
+
 class LawCurveEditor(QWidget):
     """Edits interior points (t, s) in (0, 1) × [0, 1]; (0, 0) and (1, 1) are fixed."""
 
@@ -94,6 +106,19 @@ class LawCurveEditor(QWidget):
         return [t, s]
 
     # -- painting -----------------------------------------------------------------
+    def curve_color(self) -> QColor:
+        """The curve's colour: the palette's highlight, lightened or darkened until it
+        stands 3 : 1 against the background (a dark desktop's highlight is a dark blue)."""
+        pal = self.palette()
+        base = pal.color(QPalette.ColorRole.Base)
+        c = QColor(pal.color(QPalette.ColorRole.Highlight))
+        lighten = base.lightnessF() < 0.5
+        for _ in range(8):
+            if contrast(c, base) >= 3.0:
+                break
+            c = c.lighter(125) if lighten else c.darker(125)
+        return c
+
     def paintEvent(self, event) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
@@ -114,7 +139,7 @@ class LawCurveEditor(QWidget):
         path = QPainterPath(self._to_px(0, 0))
         for j, sv in enumerate(s):
             path.lineTo(self._to_px(j / 64, float(sv)))
-        accent = pal.color(QPalette.ColorRole.Highlight)
+        accent = self.curve_color()
         p.setPen(QPen(accent, 2))
         p.drawPath(path)
         p.setPen(QPen(text, 1))
