@@ -159,3 +159,18 @@ def test_legend_shows_the_symbols_when_a_scatter_is_thinned_to_nothing(shown, qa
         sample.mouseClickEvent(ev)
         assert ev.ignored
     assert ov.curve.isVisible() and ov.markers.isVisible() and ov.circle.isVisible()
+
+
+def test_legend_is_two_rows_and_leaves_the_view_free(shown, qapp):
+    """Two columns: on a small curve editor the legend covers at most a fifth of the
+    view's height (four rows of it hid the pulled-in point of the "Hi" at 1024 × 700)."""
+    doc, plot, ov = shown
+    plot.resize(430, 330)  # the curve editor at 1024 × 700
+    doc.set_selected_k(2)
+    frame(plot, doc, qapp)
+    qapp.processEvents()
+    assert len(ov.legend_entries()) == 4 and ov.legend.rowCount == 2
+    view = plot.getPlotItem().getViewBox().boundingRect()
+    box = ov.legend.boundingRect()
+    assert box.height() <= 0.2 * view.height(), (box.height(), view.height())
+    assert box.width() <= 0.9 * view.width()

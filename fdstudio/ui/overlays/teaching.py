@@ -161,8 +161,10 @@ class TeachingOverlay:
         self._circle_for: tuple[complex, complex] | None = None
         # on a translucent ground: it may lie over the shape
         ground = background_color()
-        ground.setAlpha(200)
-        self.legend = pg.LegendItem(offset=(10, -10), labelTextSize="8pt",
+        ground.setAlpha(170)
+        # two columns (the curves, then the points beside them): half as tall, so on a
+        # 1024 × 700 screen it no longer hides the lower part of the curve it explains
+        self.legend = pg.LegendItem(offset=(10, -10), labelTextSize="8pt", colCount=2,
                                     brush=pg.mkBrush(ground), sampleType=_Sample)
         self._samples = {id(item): _stand_in(item) for item in
                          (self.circle, self.curve, self.markers, self.pulled)}
@@ -310,9 +312,9 @@ class TeachingOverlay:
         name = f"c({teaching.format_k(k)})"
         sample = self._samples
         self.legend.addItem(sample[id(self.circle)], "base circle c(0) + c(1)·e^(is)")
-        if k not in (0, 1):
-            self.legend.addItem(sample[id(self.curve)], f"curve of c(0), c(1) and {name} alone")
+        if k not in (0, 1):  # row by row: circle | pushed out, curve | pulled in
             self.legend.addItem(sample[id(self.markers)], f"pushed out by {name}")
+            self.legend.addItem(sample[id(self.curve)], f"curve of c(0), c(1), {name} alone")
             self.legend.addItem(sample[id(self.pulled)], f"pulled in by {name}")
 
     @staticmethod
