@@ -38,6 +38,8 @@ __all__ = [
     "foreground_color",
     "plot_colors",
     "is_dark",
+    "contrast",
+    "current_color",
     "blend",
     "style_plot",
 ]
@@ -140,6 +142,24 @@ def _palette() -> QPalette:
 def is_dark() -> bool:
     """True when the application palette is a dark theme."""
     return _palette().color(QPalette.ColorRole.Window).lightness() < 128
+
+
+def _luminance(c: QColor) -> float:
+    def lin(v: float) -> float:
+        return v / 12.92 if v <= 0.04045 else ((v + 0.055) / 1.055) ** 2.4
+    return 0.2126 * lin(c.redF()) + 0.7152 * lin(c.greenF()) + 0.0722 * lin(c.blueF())
+
+
+def contrast(a: QColor, b: QColor) -> float:
+    """The WCAG contrast ratio of two colours (1 … 21; 3 is enough for lines and marks)."""
+    la, lb = sorted((_luminance(a), _luminance(b)), reverse=True)
+    return (la + 0.05) / (lb + 0.05)
+
+
+def current_color() -> QColor:
+    """The current frame's marker: :data:`CURRENT_COLOR` on a light background, a light
+    grey on a dark one (the dark grey all but vanished there)."""
+    return QColor(CURRENT_COLOR) if not is_dark() else QColor("#b4b4b4")
 
 
 def background_color() -> QColor:

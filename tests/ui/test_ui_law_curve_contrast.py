@@ -6,7 +6,8 @@ from __future__ import annotations
 import pytest
 from PySide6.QtGui import QColor, QImage, QPalette
 
-from fdstudio.ui.timeline.law_curve import LawCurveEditor, contrast
+from fdstudio.ui.theme import contrast
+from fdstudio.ui.timeline.law_curve import LawCurveEditor
 
 
 @pytest.mark.parametrize("base,highlight", [("#2d2d2d", "#15539e"), ("#ffffff", "#308cc6"),

@@ -16,6 +16,8 @@ from PySide6.QtWidgets import QSizePolicy, QWidget
 
 from fdstudio import core
 
+from ..theme import contrast
+
 __all__ = ["LawCurveEditor", "DEFAULT_POINTS"]
 
 #: Where a new user-drawn law starts: a gentle ease in and out.
@@ -27,18 +29,6 @@ _EPS = 0.01
 #: The editor's width (pixels): narrow, so the casting controls of several keys fit a
 #: 1024 px window with a desktop's 10 pt font.
 CURVE_WIDTH = 104
-
-
-def _luminance(c: QColor) -> float:
-    def lin(v: float) -> float:
-        return v / 12.92 if v <= 0.04045 else ((v + 0.055) / 1.055) ** 2.4
-    return 0.2126 * lin(c.redF()) + 0.7152 * lin(c.greenF()) + 0.0722 * lin(c.blueF())
-
-
-def contrast(a: QColor, b: QColor) -> float:
-    """The WCAG contrast ratio of two colours (1 … 21)."""
-    la, lb = sorted((_luminance(a), _luminance(b)), reverse=True)
-    return (la + 0.05) / (lb + 0.05)
 
 
 class LawCurveEditor(QWidget):

@@ -28,10 +28,10 @@ from fdstudio.model.frames import frame_store
 
 from ..theme import (
     CROSSING_COLOR,
-    CURRENT_COLOR,
     END_COLOR,
     KEY_COLOR,
     START_COLOR,
+    current_color,
     plot_colors,
     style_plot,
 )
@@ -136,7 +136,7 @@ class TimelinePlots(QWidget):
         self.lines = []
         for p in (self.progress, self.step, self.shape, self.crossings):
             line = pg.InfiniteLine(angle=90, movable=False,
-                                   pen=pg.mkPen(CURRENT_COLOR, width=1.5,
+                                   pen=pg.mkPen(current_color(), width=1.5,
                                                 style=Qt.PenStyle.DashLine))
             p.addItem(line, ignoreBounds=True)
             self.lines.append(line)
