@@ -39,6 +39,7 @@ __all__ = [
     "plot_colors",
     "is_dark",
     "contrast",
+    "readable",
     "current_color",
     "blend",
     "style_plot",
@@ -154,6 +155,18 @@ def contrast(a: QColor, b: QColor) -> float:
     """The WCAG contrast ratio of two colours (1 … 21; 3 is enough for lines and marks)."""
     la, lb = sorted((_luminance(a), _luminance(b)), reverse=True)
     return (la + 0.05) / (lb + 0.05)
+
+
+def readable(colour: QColor, base: QColor, ratio: float = 3.0) -> QColor:
+    """``colour``, lightened (on a dark ``base``) or darkened (on a light one) until it
+    stands ``ratio`` : 1 against ``base`` (a dark desktop's highlight is a dark blue)."""
+    c = QColor(colour)
+    lighten = base.lightnessF() < 0.5
+    for _ in range(12):
+        if contrast(c, base) >= ratio:
+            break
+        c = c.lighter(125) if lighten else c.darker(125)
+    return c
 
 
 def current_color() -> QColor:

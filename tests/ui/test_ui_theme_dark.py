@@ -35,3 +35,15 @@ def test_current_frame_line_stands_out(qtbot, palette):
 
 def test_the_old_grey_was_too_dim_on_dark():
     assert theme.contrast(theme.CURRENT_COLOR, QColor("#2d2d2d")) < 3.0
+
+
+def test_contact_sheet_current_outline_stands_out(qtbot, palette):
+    from fdstudio.ui.timeline.contact_sheet import ContactSheet
+
+    sheet = ContactSheet(Document(core.preset("circle"), core.preset("heart")))
+    qtbot.addWidget(sheet)
+    pal = QPalette(sheet.canvas.palette())
+    pal.setColor(QPalette.ColorRole.Highlight, QColor("#15539e"))  # Adwaita dark's
+    sheet.canvas.setPalette(pal)
+    assert theme.contrast(sheet.canvas.current_frame_color(), palette) >= 3.0
+    assert theme.contrast(theme.readable(QColor("#15539e"), palette), palette) >= 3.0

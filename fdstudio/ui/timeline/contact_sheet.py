@@ -26,7 +26,7 @@ from fdstudio.io.frame_render import (
 from fdstudio.model.frames import frame_store
 
 from ..items.contours import is_compound, thinned
-from ..theme import CROSSING_COLOR, KEY_COLOR, frame_color
+from ..theme import CROSSING_COLOR, KEY_COLOR, frame_color, readable
 
 __all__ = ["ContactSheet"]
 
@@ -204,12 +204,18 @@ class _SheetCanvas(QWidget):
                 p.drawText(label, int(Qt.AlignmentFlag.AlignCenter),
                            self.label(q, int(crossings[q]) if crosses else 0))
                 if q == current:
-                    p.setPen(QPen(pal.color(QPalette.ColorRole.Highlight), 2.5))
+                    p.setPen(QPen(self.current_frame_color(), 2.5))
                     p.setBrush(Qt.BrushStyle.NoBrush)
                     p.drawRoundedRect(QRectF(rect).adjusted(1, 1, -1, -1), 4, 4)
         p.end()
         if deferred:
             QTimer.singleShot(0, self.update)
+
+    def current_frame_color(self) -> QColor:
+        """The current thumbnail's outline: the highlight, kept 3 : 1 against the ground."""
+        pal = self.palette()
+        return readable(pal.color(QPalette.ColorRole.Highlight),
+                        pal.color(QPalette.ColorRole.Base))
 
     def label(self, q: int, crossings: int = 0) -> str:
         """The number under thumbnail q ("◆ 24" for a key, "7  ×2" if it crosses)."""

@@ -16,7 +16,7 @@ from PySide6.QtWidgets import QSizePolicy, QWidget
 
 from fdstudio import core
 
-from ..theme import contrast
+from ..theme import readable
 
 __all__ = ["LawCurveEditor", "DEFAULT_POINTS"]
 
@@ -100,14 +100,8 @@ class LawCurveEditor(QWidget):
         """The curve's colour: the palette's highlight, lightened or darkened until it
         stands 3 : 1 against the background (a dark desktop's highlight is a dark blue)."""
         pal = self.palette()
-        base = pal.color(QPalette.ColorRole.Base)
-        c = QColor(pal.color(QPalette.ColorRole.Highlight))
-        lighten = base.lightnessF() < 0.5
-        for _ in range(8):
-            if contrast(c, base) >= 3.0:
-                break
-            c = c.lighter(125) if lighten else c.darker(125)
-        return c
+        return readable(pal.color(QPalette.ColorRole.Highlight),
+                        pal.color(QPalette.ColorRole.Base))
 
     def paintEvent(self, event) -> None:
         p = QPainter(self)
