@@ -10,9 +10,10 @@ from __future__ import annotations
 from PySide6.QtCore import QLocale, Signal
 from PySide6.QtGui import QDoubleValidator
 from PySide6.QtWidgets import (
-    QFormLayout,
+    QGridLayout,
     QGroupBox,
     QHBoxLayout,
+    QLabel,
     QLineEdit,
     QPushButton,
     QVBoxLayout,
@@ -62,9 +63,14 @@ class CoefficientInspector(QGroupBox):
         super().__init__("c(k)", parent)
         self._degrees = True
         self._shown: dict[str, str] = {}
-        form = QFormLayout()
+        # two fields a row (|c| θ, Re Im): on a 1024 × 700 screen the tab shows all four
+        # without scrolling
+        form = QGridLayout()
         form.setContentsMargins(4, 2, 4, 2)
+        form.setHorizontalSpacing(4)
+        form.setVerticalSpacing(2)
         self.fields: dict[str, QLineEdit] = {}
+        self._phase_label: QLabel | None = None
         labels = {"amplitude": "|c|", "phase": "θ (°)", "real": "Re", "imag": "Im"}
         locale = QLocale.c()
         locale.setNumberOptions(QLocale.NumberOption.RejectGroupSeparator)
@@ -81,8 +87,15 @@ class CoefficientInspector(QGroupBox):
             edit.setWhatsThis(what)
             edit.editingFinished.connect(lambda n=name: self._on_edited(n))
             self.fields[name] = edit
-            form.addRow(labels[name], edit)
-        self._phase_label = form.labelForField(self.fields["phase"])
+            i = len(self.fields) - 1
+            label = QLabel(labels[name])
+            label.setBuddy(edit)
+            form.addWidget(label, i // 2, 2 * (i % 2))
+            form.addWidget(edit, i // 2, 2 * (i % 2) + 1)
+            if name == "phase":
+                self._phase_label = label
+        form.setColumnStretch(1, 1)
+        form.setColumnStretch(3, 1)
         self.zero_button = QPushButton("Zero")
         self.restore_button = QPushButton("Restore")
         self.copy_button = QPushButton("Copy from end")
