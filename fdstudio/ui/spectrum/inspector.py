@@ -68,7 +68,7 @@ class CoefficientInspector(QGroupBox):
         form = QGridLayout()
         form.setContentsMargins(4, 2, 4, 2)
         form.setHorizontalSpacing(4)
-        form.setVerticalSpacing(2)
+        form.setVerticalSpacing(1)
         self.fields: dict[str, QLineEdit] = {}
         self._phase_label: QLabel | None = None
         labels = {"amplitude": "|c|", "phase": "θ (°)", "real": "Re", "imag": "Im"}
@@ -76,6 +76,7 @@ class CoefficientInspector(QGroupBox):
         locale.setNumberOptions(QLocale.NumberOption.RejectGroupSeparator)
         for name in FIELDS:
             edit = QLineEdit()
+            edit.setMaximumHeight(edit.fontMetrics().height() + 8)  # compact rows
             validator = QDoubleValidator(edit)
             validator.setLocale(locale)
             validator.setNotation(QDoubleValidator.Notation.ScientificNotation)
@@ -118,7 +119,7 @@ class CoefficientInspector(QGroupBox):
         for b in (self.zero_button, self.restore_button, self.copy_button):
             buttons.addWidget(b)
         outer = QVBoxLayout(self)
-        outer.setContentsMargins(4, 4, 4, 4)
+        outer.setContentsMargins(4, 2, 4, 2)
         outer.addLayout(form)
         outer.addLayout(buttons)
         outer.addStretch(1)
