@@ -328,6 +328,14 @@ def _layout_meta(document) -> dict:
     """How the frames were made, and a compound animation's layout (so every format
     draws the contours with their holes, and the data files keep them)."""
     meta: dict = {"settings": document.settings.to_dict()}
+    if document.key_count() > 2 or document.loop:
+        # several keys: every segment's settings and where each key is (as the CLI writes
+        # them), not only the segment under the playhead
+        count = document.segment_count()
+        meta.update(keys=[int(f) for f in document.key_frames()],
+                    segments=[document.segment(i).settings.to_dict() for i in range(count)],
+                    segment_frames=[document.segment(i).settings.frames for i in range(count)],
+                    loop=bool(document.loop))
     offsets, holes = document.sequence_layout()
     if len(offsets) > 2:
         meta.update(offsets=[int(x) for x in offsets], holes=[bool(h) for h in holes])

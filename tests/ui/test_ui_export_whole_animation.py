@@ -22,3 +22,27 @@ def test_frames_default_to_the_whole_animation(qtbot, tmp_path):
     assert (opts.first, opts.last, opts.step) == (0, 54, 1)
     assert dlg.last.maximum() == 54 and dlg.first.maximum() == 54
     assert ex.frame_indices(55, opts) == list(range(55))
+
+
+def test_data_export_keeps_every_key_and_segment(qtbot, tmp_path):
+    """The .npz of a cycle says where its keys are and how each segment was made."""
+    import json
+
+    import numpy as np
+
+    from fdstudio.io.vertex_data import read_layout
+    from fdstudio.ui.export_dialog import _frames
+
+    doc = Document()
+    doc.load_state(load_project(resource_path("examples") / "cycle-circle-star-heart.fdstudio"))
+    dlg = ExportDialog(doc, fmt="npz")
+    qtbot.addWidget(dlg)
+    path = tmp_path / "cycle.npz"
+    dlg.path.setText(str(path))
+    fmt, out, opts = dlg.request()
+    ex.export_frames(_frames(doc), out, fmt, opts)
+    back = read_layout(path)
+    np.testing.assert_array_equal(back.keys, doc.key_frames())
+    meta = json.loads(str(np.load(path)["meta"]))
+    assert [s["mode"] for s in meta["segments"]] == ["linear", "hfs", "cast"]
+    assert meta["segment_frames"] == [16, 19, 19] and meta["loop"] is True
