@@ -37,3 +37,13 @@ def test_two_keys_name_no_segment(qtbot, document):
     dlg = _run(qtbot, pane)
     assert dlg.windowTitle() == "Suggested settings"
     assert dlg.head.text().startswith("Now (polar): ")
+
+
+def test_compound_keys_say_the_mode_only(qtbot):
+    doc = Document()
+    doc.load_state(load_project(resource_path("examples") / "compound-B-to-8.fdstudio"))
+    pane = TimelinePane(doc)
+    qtbot.addWidget(pane)
+    dlg = _run(qtbot, pane)
+    assert dlg.head.text() == "Now: HFS"
+    assert "scored per contour" in dlg.buttons[0].text()  # the candidate says how it is scored

@@ -195,8 +195,10 @@ class SuggestDialog(QDialog):
         mode = result.current.settings.mode
         label = next((m.label for m in MODE_TABLE if m.name == mode), mode)
         where = f"{segment} now" if segment else "Now"
-        self.head = head = QLabel(f"{where} ({label}): "
-                                  f"{score_text(result.current)}")
+        scored = result.current.crossing_frames is not None
+        # a compound key's current setting is not scored here: its mode only
+        self.head = head = QLabel(f"{where} ({label}): {score_text(result.current)}" if scored
+                                  else f"{where}: {label}")
         head.setStyleSheet("font-weight: bold;")
         row = QHBoxLayout()
         if result.current.frames is not None:
