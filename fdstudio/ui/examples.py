@@ -75,6 +75,9 @@ def add_examples_menu(menu, open_path: Callable[[str], object]) -> list:
     for title, path in entries:
         action = QAction(title, menu)
         action.setToolTip(str(path))
+        # said in the status bar while the item is under the pointer
+        action.setStatusTip(f"Open the example {path.name} as a copy: Save asks where to put "
+                            "your version, the example itself stays as it is")
         action.triggered.connect(lambda _checked=False, p=str(path): open_path(p))
         menu.addAction(action)
         actions.append(action)
