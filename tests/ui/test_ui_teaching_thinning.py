@@ -111,6 +111,19 @@ def test_spread_markers_are_all_drawn_and_zooming_in_brings_back_the_thinned(sho
         MARKER_SPACING_PX - 0.5
 
 
+def test_thousands_of_extrema_thin_to_a_ring_of_markers_apart():
+    """|k − 1| = 30 000 extrema on two rings: what is kept is a few dozen markers, none
+    closer than the spacing (the first of each small screen square is the only one tried)."""
+    n = 30_000
+    s = np.arange(n) * 2 * np.pi / n
+    ring = np.exp(1j * s)
+    up, down = thin_markers(ring, 0.5 * ring, (0.005, 0.005))
+    kept = np.concatenate([ring[up], 0.5 * ring[down]]) / 0.005
+    assert 30 < kept.size < 200
+    d = np.abs(kept[:, None] - kept[None, :])
+    assert d[np.triu_indices(kept.size, 1)].min() >= MARKER_SPACING_PX
+
+
 def test_thin_markers_rule_on_values():
     """Pushed first, then pulled, greedy: kept centres are ≥ spacing apart; an
     unusable pixel size (a view not laid out) keeps all."""
@@ -119,7 +132,8 @@ def test_thin_markers_rule_on_values():
     up, down = thin_markers(ring, 0.5 * ring, (0.02, 0.02), spacing=13.0)  # 7.85 px apart
     kept = np.concatenate([ring[up], 0.5 * ring[down]]) / 0.02
     assert min_gap(kept) >= 13.0
-    assert up[0] and up.sum() == 20 and 0 < down.sum() < 40
+    # the ring is 314 px round: between 314/26 and 314/13 markers fit on it
+    assert up[0] and 12 <= up.sum() <= 24 and 0 < down.sum() < 40
     assert all(m.all() for m in thin_markers(ring, ring, (0.0, 0.0)))
     assert all(m.all() for m in thin_markers(ring, ring, (np.nan, 1.0)))
 

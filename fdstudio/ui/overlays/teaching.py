@@ -66,6 +66,8 @@ def thin_markers(pushed: np.ndarray, pulled: np.ndarray, pixel: tuple[float, flo
     ``pixel`` is the size of a screen pixel in data units (x, y). Greedy, pushed first and
     then pulled, each in its order: a marker is kept when its centre is at least
     ``spacing`` pixels from every marker kept so far, so no two kept markers are closer.
+    Only the first marker in each screen square of side ``spacing/√2`` is tried (any two
+    in one square are closer than ``spacing``).
     Without a usable pixel size (a view not laid out yet) every marker is kept.
     """
     pts = np.concatenate([np.asarray(pushed, dtype=complex).ravel(),
@@ -76,9 +78,16 @@ def thin_markers(pushed: np.ndarray, pulled: np.ndarray, pixel: tuple[float, flo
     if pts.size < 2 or not (np.isfinite(px) and np.isfinite(py) and px > 0 and py > 0):
         return keep[:n_push], keep[n_push:]
     sx, sy = pts.real / px, pts.imag / py  # screen pixels
+    # two markers in one square of side spacing/√2 are closer than spacing, so only the
+    # first of each square is tried (a large |k| has thousands of extrema, most of them on
+    # top of each other: the greedy pass then stays a few hundred steps)
+    side = spacing / np.sqrt(2.0)
+    squares = np.floor(sx / side) + 1j * np.floor(sy / side)  # whole numbers: exact keys
+    _, first = np.unique(squares, return_index=True)
+    keep[:] = False
     cell: dict[tuple[int, int], list[int]] = {}
     d2 = spacing * spacing
-    for i in range(pts.size):
+    for i in np.sort(first):
         gx, gy = int(np.floor(sx[i] / spacing)), int(np.floor(sy[i] / spacing))
         near = False
         for cx in (gx - 1, gx, gx + 1):
@@ -91,9 +100,8 @@ def thin_markers(pushed: np.ndarray, pulled: np.ndarray, pixel: tuple[float, flo
                     break
             if near:
                 break
-        if near:
-            keep[i] = False
-        else:
+        if not near:
+            keep[i] = True
             cell.setdefault((gx, gy), []).append(i)
     return keep[:n_push], keep[n_push:]
 
