@@ -16,6 +16,8 @@ from PySide6.QtWidgets import QSizePolicy, QWidget
 
 from fdstudio import core
 
+from ..theme import readable
+
 __all__ = ["LawCurveEditor", "DEFAULT_POINTS"]
 
 #: Where a new user-drawn law starts: a gentle ease in and out.
@@ -24,6 +26,9 @@ DEFAULT_POINTS: tuple[tuple[float, float], ...] = ((0.3, 0.15), (0.7, 0.85))
 _PAD = 7.0
 _HIT = 7.0
 _EPS = 0.01
+#: The editor's width (pixels): narrow, so the casting controls of several keys fit a
+#: 1024 px window with a desktop's 10 pt font.
+CURVE_WIDTH = 104
 
 
 class LawCurveEditor(QWidget):
@@ -36,9 +41,9 @@ class LawCurveEditor(QWidget):
         self._points: list[list[float]] = [list(p) for p in DEFAULT_POINTS]
         self._drag: int | None = None
         self._drag_start: list[list[float]] | None = None
-        self.setMinimumSize(110, 64)
+        self.setMinimumSize(96, 64)
         self.setSizePolicy(QSizePolicy.Policy.Fixed, QSizePolicy.Policy.Preferred)
-        self.setFixedWidth(132)
+        self.setFixedWidth(CURVE_WIDTH)
         self.setMouseTracking(True)
         self.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
         self.setToolTip(
@@ -91,6 +96,13 @@ class LawCurveEditor(QWidget):
         return [t, s]
 
     # -- painting -----------------------------------------------------------------
+    def curve_color(self) -> QColor:
+        """The curve's colour: the palette's highlight, lightened or darkened until it
+        stands 3 : 1 against the background (a dark desktop's highlight is a dark blue)."""
+        pal = self.palette()
+        return readable(pal.color(QPalette.ColorRole.Highlight),
+                        pal.color(QPalette.ColorRole.Base))
+
     def paintEvent(self, event) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
@@ -111,7 +123,7 @@ class LawCurveEditor(QWidget):
         path = QPainterPath(self._to_px(0, 0))
         for j, sv in enumerate(s):
             path.lineTo(self._to_px(j / 64, float(sv)))
-        accent = pal.color(QPalette.ColorRole.Highlight)
+        accent = self.curve_color()
         p.setPen(QPen(accent, 2))
         p.drawPath(path)
         p.setPen(QPen(text, 1))
