@@ -5,9 +5,9 @@ Run from the repository root::
     .venv/bin/python resources/examples/make_key_examples.py
 
 - ``cycle-circle-star-heart.fdstudio``: circle → star → heart → back to the circle, a
-  loop whose three segments each use another mode (linear, HFS, casting).
+  loop whose three segments each use another mode (HFS, linear, casting).
 - ``letters-S-U-N.fdstudio``: the letters S, U and N (DejaVu Sans glyphs through the
-  studio's glyph importer), casting then HFS.
+  studio's glyph importer), casting then linear.
 
 Compound shapes (several contours, holes; MATH.md §14), two keys each:
 
@@ -73,15 +73,15 @@ def examples() -> dict[str, dict]:
     out: dict[str, dict] = {}
     cycle = [preset("circle", N), preset("star:5", N), preset("heart", N)]
     out["cycle-circle-star-heart.fdstudio"] = _state(cycle, [
-        MorphSettings(mode="linear", frames=16, law="ease"),
-        MorphSettings(mode="hfs", frames=19, law="linear", ratio=3.0),
+        MorphSettings(mode="hfs", frames=16, law="ease"),
+        MorphSettings(mode="linear", frames=19, law="linear"),
         MorphSettings(mode="cast", frames=19, law="uniform", nu=6, phases=(8, 3, 8)),
     ], loop=True)
     family = "DejaVu Sans"
     letters = [load_glyph(c, family, N) for c in "SUN"]
     out["letters-S-U-N.fdstudio"] = _state(letters, [
         MorphSettings(mode="cast", frames=24, law="ease", nu=6),
-        MorphSettings(mode="hfs", frames=24, law="ease"),
+        MorphSettings(mode="linear", frames=24, law="ease"),
     ])
     out.update(compound_examples())
     return out
@@ -107,9 +107,9 @@ def compound_examples() -> dict[str, dict]:
         "compound-ring-to-disc.fdstudio": _state([ring, disc], [
             MorphSettings(mode="linear", frames=16, law="ease")]),
         "compound-Hi-to-Oh.fdstudio": _state([glyphs("Hi"), glyphs("Oh")], [
-            MorphSettings(mode="cast", frames=24, law="ease", nu=6)]),
+            MorphSettings(mode="linear", frames=24, law="ease")]),
         "compound-two-blobs-to-one.fdstudio": _state([blobs, one], [
-            MorphSettings(mode="hfs", frames=20, law="ease")]),
+            MorphSettings(mode="cast", frames=20, law="ease")]),
         "compound-pins-untwist.fdstudio": untwist_example(),
     }
 

@@ -44,5 +44,5 @@ def test_data_export_keeps_every_key_and_segment(qtbot, tmp_path):
     back = read_layout(path)
     np.testing.assert_array_equal(back.keys, doc.key_frames())
     meta = json.loads(str(np.load(path)["meta"]))
-    assert [s["mode"] for s in meta["segments"]] == ["linear", "hfs", "cast"]
+    assert [s["mode"] for s in meta["segments"]] == ["hfs", "linear", "cast"]  # the example's
     assert meta["segment_frames"] == [16, 19, 19] and meta["loop"] is True
