@@ -17,8 +17,11 @@ def _no_display() -> bool:
 def launch_gui(args: list[str]) -> int:
     """Open the main window, on ``args[0]`` if a project file is given.
 
-    An autosave left by a crash is offered first; if it is recovered, the file named on
-    the command line is not opened over it.
+    The window's shell (title, size, a skeleton of the panes) is painted before numpy,
+    scipy and pyqtgraph are imported; the panes are built right after that first paint
+    (``MainWindow(deferred=True)``), and only then is an autosave left by a crash offered,
+    the file named on the command line opened and ``--play`` started. If the autosave is
+    recovered, the file named on the command line is not opened over it.
     """
     if _no_display():
         print(
@@ -38,20 +41,25 @@ def launch_gui(args: list[str]) -> int:
     app.setDesktopFileName(APP_ID)
     app.setWindowIcon(app_icon())
 
+    from fdstudio.ui.file_open import install_file_open_handler
     from fdstudio.ui.main_window import MainWindow
 
-    window = MainWindow()
+    window = MainWindow(deferred=True)
+    # macOS: double-clicked .fdstudio files (opened once the window is built)
+    install_file_open_handler(app, window.open_path)
+    window.when_ready(lambda: after_start(window, args))
     window.show()
-    from fdstudio.ui.file_open import install_file_open_handler
+    return app.exec()
 
-    install_file_open_handler(app, window.open_path)  # macOS: double-clicked .fdstudio files
+
+def after_start(window, args: list[str]) -> None:
+    """Once the window is built: offer an autosave, open the file named, ``--play``."""
     recovered = window.offer_recovery()
     files = [a for a in args if not a.startswith("-")]
     if files and not recovered:
         window.open_path(files[0])
     if "--play" in args:
         start_playing(window)
-    return app.exec()
 
 
 def start_playing(window) -> bool:

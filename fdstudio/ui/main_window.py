@@ -2,19 +2,38 @@
 
 The panes (:mod:`fdstudio.ui.curve`, :mod:`fdstudio.ui.spectrum`,
 :mod:`fdstudio.ui.timeline`), the overlays over the curve editor
-(:mod:`fdstudio.ui.overlays`) and the import/export dialogs are imported directly: a
-broken one fails loudly. File handling lives in :mod:`fdstudio.ui.project_files`, the
-status bar in :mod:`fdstudio.ui.status_bar`.
+(:mod:`fdstudio.ui.overlays`) and the import/export dialogs are imported when the first
+window is built (:func:`_import_panes`), not with this module: the launcher shows the
+window's shell — title, size, a skeleton of the panes saying "Loading…" — before numpy,
+scipy and pyqtgraph are imported (``MainWindow(deferred=True)``, see
+:mod:`fdstudio.launch`). A broken pane still fails loudly: its error reaches whoever
+builds the window. File handling lives in :mod:`fdstudio.ui.project_files`, the status
+bar in :mod:`fdstudio.ui.status_bar`.
 """
 
 from __future__ import annotations
 
+import importlib
 import os
+import sys
+import traceback
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QSettings, QSize, Qt
-from PySide6.QtGui import QActionGroup, QCloseEvent, QDragEnterEvent, QDropEvent, QKeySequence
+from PySide6.QtCore import QCoreApplication, QRect, QSettings, QSize, Qt, QTimer, Signal
+from PySide6.QtGui import (
+    QActionGroup,
+    QCloseEvent,
+    QDragEnterEvent,
+    QDropEvent,
+    QKeyEvent,
+    QKeySequence,
+    QPainter,
+    QPaintEvent,
+)
 from PySide6.QtWidgets import (
+    QApplication,
     QMainWindow,
     QMenu,
     QMessageBox,
@@ -24,24 +43,28 @@ from PySide6.QtWidgets import (
 )
 
 import fdstudio
-from fdstudio.io.project import SUFFIX
-from fdstudio.model import Document
-from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS
 
 from .actions import make_action
-from .curve import CurveEditor
-from .examples import add_examples_menu
-from .export_dialog import run_export
 from .focus_frame import PaneFocusFrame
-from .guide import GuideWindow
 from .icons import icon
-from .import_dialog import run_glyph_import, run_import
-from .overlays.onion import OnionSkinOverlay
-from .overlays.teaching import TeachingOverlay
-from .project_files import ProjectFiles
-from .spectrum import SpectrumEditor
-from .status_bar import StatusBar
-from .timeline import TimelinePane
+from .theme import background_color, foreground_color
+
+if TYPE_CHECKING:  # the panes and dialogs: imported for real by _import_panes
+    from fdstudio.io.project import SUFFIX
+    from fdstudio.model import Document
+    from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS
+
+    from .curve import CurveEditor
+    from .examples import add_examples_menu
+    from .export_dialog import run_export
+    from .guide import GuideWindow
+    from .import_dialog import run_glyph_import, run_import
+    from .overlays.onion import OnionSkinOverlay
+    from .overlays.teaching import TeachingOverlay
+    from .project_files import ProjectFiles
+    from .spectrum import SpectrumEditor
+    from .status_bar import StatusBar
+    from .timeline import TimelinePane
 
 __all__ = ["MainWindow", "PAPER_REFERENCE", "DEFAULT_SIZE", "fitted_size"]
 
@@ -72,6 +95,96 @@ def fitted_size(available: QSize, minimum: QSize, preferred: QSize = DEFAULT_SIZ
     return preferred.boundedTo(room).expandedTo(minimum.boundedTo(available))
 
 
+#: What :func:`_import_panes` puts in this module, and where from (the same names as the
+#: ``TYPE_CHECKING`` block above): the first paint needs none of them.
+_PANES = {
+    "SUFFIX": "fdstudio.io.project",
+    "Document": "fdstudio.model",
+    "AUTOSAVE_INTERVAL_MS": "fdstudio.model.autosave",
+    "CurveEditor": ".curve",
+    "add_examples_menu": ".examples",
+    "run_export": ".export_dialog",
+    "GuideWindow": ".guide",
+    "run_glyph_import": ".import_dialog",
+    "run_import": ".import_dialog",
+    "OnionSkinOverlay": ".overlays.onion",
+    "TeachingOverlay": ".overlays.teaching",
+    "ProjectFiles": ".project_files",
+    "SpectrumEditor": ".spectrum",
+    "StatusBar": ".status_bar",
+    "TimelinePane": ".timeline",
+}
+
+
+def _import_panes() -> None:
+    """Import the panes, overlays and dialogs (numpy, scipy, pyqtgraph …) into this module.
+
+    The first window's :meth:`MainWindow.finish` does it (for the launcher, after the
+    shell has painted). A name already in the module (imported before, or replaced by a
+    test's monkeypatch) is kept; one that cannot be imported raises, every time.
+    """
+    module = globals()
+    for name, where in _PANES.items():
+        if name not in module:
+            module[name] = getattr(importlib.import_module(where, __package__), name)
+
+
+def __getattr__(name: str):
+    """``main_window.SpectrumEditor`` and the like before any window was built."""
+    if name in _PANES:
+        _import_panes()
+        return globals()[name]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+class LoadingSkeleton(QWidget):
+    """What the window shows until its panes are built: their outlines and "Loading…".
+
+    Drawn in the palette's colours (the plots' background and a faint text colour), where
+    the panes will be: the curve editor and the spectrum side by side over the timeline.
+    ``painted`` is emitted after the first paint (the launcher then builds the panes).
+    """
+
+    painted = Signal()
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setObjectName("loading_skeleton")
+        self._painted = False
+
+    def pane_rects(self) -> list[QRect]:
+        """Curve editor, spectrum and timeline, in this widget's coordinates."""
+        r = self.rect().adjusted(6, 6, -6, -6)
+        top_h = round(r.height() * 600 / 900)
+        curve_w = round(r.width() * 700 / 1260)
+        gap = 6
+        return [QRect(r.left(), r.top(), curve_w - gap // 2, top_h - gap // 2),
+                QRect(r.left() + curve_w + gap // 2, r.top(),
+                      r.width() - curve_w - gap // 2, top_h - gap // 2),
+                QRect(r.left(), r.top() + top_h + gap // 2, r.width(),
+                      r.height() - top_h - gap // 2)]
+
+    def paintEvent(self, event: QPaintEvent) -> None:
+        p = QPainter(self)
+        p.setRenderHint(QPainter.RenderHint.Antialiasing)
+        fill = background_color()
+        line = foreground_color(40)
+        p.setPen(line)
+        p.setBrush(fill)
+        rects = self.pane_rects()
+        for rect in rects:
+            p.drawRoundedRect(rect, 4, 4)
+        p.setPen(foreground_color(140))
+        font = p.font()
+        font.setPointSizeF(font.pointSizeF() * 1.2)
+        p.setFont(font)
+        p.drawText(rects[0], Qt.AlignmentFlag.AlignCenter, "Loading…")
+        p.end()
+        if not self._painted:
+            self._painted = True
+            self.painted.emit()
+
+
 class MainWindow(QMainWindow):
     """Curve editor | spectrum editor over the timeline, sharing one Document.
 
@@ -81,16 +194,55 @@ class MainWindow(QMainWindow):
     settings : where geometry, splitter sizes and recent files are kept (default: the
         application's QSettings; tests pass a scratch file).
     autosave_path, autosave_interval_ms : the autosave file and period (30 s).
+    deferred : build only the shell now — title, size, restored geometry and a
+        :class:`LoadingSkeleton` — and the panes, menus, toolbar and status bar
+        (:meth:`finish`) just after the shell's first paint. For the launcher: a window
+        made the normal way is complete when the constructor returns.
+
+    Signals: ``ready()`` once :meth:`finish` has built the window (see :meth:`when_ready`).
+    Until then the window closes at once (nothing can have been edited), keys pressed are
+    replayed to the built window, and a dropped file is opened once it is built.
     """
+
+    ready = Signal()
 
     def __init__(self, document: Document | None = None, parent: QWidget | None = None, *,
                  settings: QSettings | None = None,
                  autosave_path: str | os.PathLike[str] | None = None,
-                 autosave_interval_ms: int = AUTOSAVE_INTERVAL_MS) -> None:
+                 autosave_interval_ms: int | None = None, deferred: bool = False) -> None:
         super().__init__(parent)
+        self.settings = settings if settings is not None else QSettings("fdstudio", "FD Studio")
+        self._build_args = (document, autosave_path, autosave_interval_ms)
+        self._finished = False
+        self._closed = False
+        self._shown = False
+        self._restored = False
+        self._on_ready: list[Callable[[], object]] = []
+        self._early_keys: list[QKeyEvent] = []
+        self.setWindowTitle("FD Studio")
+        self.setAcceptDrops(True)
+        if not deferred:
+            self.finish()
+            return
+        self.skeleton = LoadingSkeleton()
+        self.setCentralWidget(self.skeleton)
+        self._place()
+        # build once the shell is on screen; the timer in case it is never painted
+        # (minimised, or a platform that does not paint hidden windows)
+        self.skeleton.painted.connect(lambda: QTimer.singleShot(0, self._finish_deferred))
+        QTimer.singleShot(3000, self._finish_deferred)
+
+    def finish(self) -> None:
+        """Build the document, panes, menus, toolbar, status bar, autosave and focus frame
+        (at once for a window made the normal way; after the first paint when deferred)."""
+        if self._finished or self._closed:
+            return
+        _import_panes()
+        document, autosave_path, autosave_interval_ms = self._build_args
+        if autosave_interval_ms is None:
+            autosave_interval_ms = AUTOSAVE_INTERVAL_MS
         self.document = document or Document(parent=self)
         self._guide: GuideWindow | None = None
-        self.settings = settings if settings is not None else QSettings("fdstudio", "FD Studio")
         doc = self.document
         self.curve_editor = CurveEditor(doc)
         self.spectrum = SpectrumEditor(doc)
@@ -109,7 +261,7 @@ class MainWindow(QMainWindow):
         self.outer_splitter.addWidget(self.top_splitter)
         self.outer_splitter.addWidget(self.timeline)
         self.outer_splitter.setSizes([600, 300])
-        self.setCentralWidget(self.outer_splitter)
+        self.setCentralWidget(self.outer_splitter)  # deletes the skeleton, if any
 
         self.status = StatusBar(doc, self)
         self.setStatusBar(self.status)
@@ -135,15 +287,40 @@ class MainWindow(QMainWindow):
         self.files.modified_changed.connect(lambda _m: self._update_title())
         doc.active_changed.connect(self._on_active_changed)
         self._on_active_changed(doc.active)
-        self.setAcceptDrops(True)
         for splitter in (self.top_splitter, self.outer_splitter):
             splitter.setChildrenCollapsible(False)  # no pane squashed to nothing
-        self._shown = False
-        self._fitted = fitted_size(self.screen().availableGeometry().size(),
-                                   self.minimumSizeHint())
-        self.resize(self._fitted)
+        self._place()
         self._restore_settings()
         self._update_title()
+        self._finished = True
+        self.ready.emit()
+        keys, self._early_keys = self._early_keys, []
+        for ev in keys:  # typed while the panes were built
+            QApplication.sendEvent(QApplication.focusWidget() or self, ev)
+        callbacks, self._on_ready = self._on_ready, []
+        for callback in callbacks:
+            callback()
+
+    def _finish_deferred(self) -> None:
+        try:
+            self.finish()
+        except Exception:
+            # a pane that cannot be built fails loudly, never a skeleton left on screen
+            traceback.print_exc()
+            sys.stderr.flush()
+            self._closed = True
+            QCoreApplication.exit(1)
+
+    def is_ready(self) -> bool:
+        """Whether :meth:`finish` has built the window."""
+        return self._finished
+
+    def when_ready(self, callback: Callable[[], object]) -> None:
+        """Call ``callback()`` once the window is built (now, if it already is)."""
+        if self._finished:
+            callback()
+        else:
+            self._on_ready.append(callback)
 
     # -- building --------------------------------------------------------------------
     def _fill(self, menu: QMenu, actions: list) -> None:
@@ -306,7 +483,26 @@ class MainWindow(QMainWindow):
 
     def resizeEvent(self, event) -> None:
         super().resizeEvent(event)
-        self._fit_toolbar()
+        if self._finished:
+            self._fit_toolbar()
+
+    def keyPressEvent(self, event: QKeyEvent) -> None:
+        if self._finished:
+            super().keyPressEvent(event)
+        else:  # no pane to take it yet: replayed by finish()
+            self._early_keys.append(QKeyEvent(event.type(), event.key(), event.modifiers(),
+                                              event.text(), event.isAutoRepeat(),
+                                              event.count()))
+            event.accept()
+
+    def keyReleaseEvent(self, event: QKeyEvent) -> None:
+        if self._finished:
+            super().keyReleaseEvent(event)
+        else:
+            self._early_keys.append(QKeyEvent(event.type(), event.key(), event.modifiers(),
+                                              event.text(), event.isAutoRepeat(),
+                                              event.count()))
+            event.accept()
 
     def _on_undo_text(self, text: str) -> None:
         self.toolbar_undo_action.setToolTip(f"Undo {text}" if text else "Undo")
@@ -340,7 +536,14 @@ class MainWindow(QMainWindow):
         self.curve_editor.store_view()  # its zoom is kept only when a file is written
 
     def open_path(self, path: str | os.PathLike[str]) -> bool:
-        """Open a project (``fdstudio FILE``, drops, recent files)."""
+        """Open a project (``fdstudio FILE``, drops, recent files, macOS file events).
+
+        Before :meth:`finish` the path is kept and opened once the window is built
+        (returns False: not opened yet).
+        """
+        if not self._finished:
+            self.when_ready(lambda: self.files.open_path(path))
+            return False
         return self.files.open_path(path)
 
     def offer_recovery(self) -> bool:
@@ -390,7 +593,7 @@ class MainWindow(QMainWindow):
             ev.ignore()
             return
         ev.acceptProposedAction()
-        self.open_dropped(paths[0])
+        self.when_ready(lambda: self.open_dropped(paths[0]))
 
     def open_dropped(self, path: str) -> bool:
         """A dropped project opens; any other file goes to the importer."""
@@ -399,15 +602,31 @@ class MainWindow(QMainWindow):
         return self.run_import(path)
 
     # -- settings and quitting ---------------------------------------------------------
-    def _restore_settings(self) -> None:
-        s = self.settings
-        geometry = s.value("window/geometry")
+    def _place(self) -> None:
+        """Open at a size that fits the screen, or at the last one if it still fits.
+
+        Called by the shell and again by :meth:`finish`, once every pane's minimum size
+        is known: a shown window is then only refitted if the panes need more room.
+        """
+        self._fitted = fitted_size(self.screen().availableGeometry().size(),
+                                   self.minimumSizeHint())
+        if self.isVisible():
+            if not self._restored and self.size() != self._fitted:
+                self.resize(self._fitted)
+            elif not self._fits():
+                self._refit()
+            return
+        self.resize(self._fitted)
+        geometry = self.settings.value("window/geometry")
         if geometry is not None:
-            self._fitted = self.size()
+            self._restored = True
             # the last size only if it still fits (a smaller screen, a projector …): checked
             # again at the first show, once every pane's minimum size is known
             if not self.restoreGeometry(geometry) or not self._fits():
                 self._refit()
+
+    def _restore_settings(self) -> None:
+        s = self.settings
         state = s.value("window/state")
         if state is not None:
             self.restoreState(state)
@@ -445,6 +664,12 @@ class MainWindow(QMainWindow):
         s.sync()
 
     def closeEvent(self, ev: QCloseEvent) -> None:
+        if not self._finished:
+            # closed while loading: nothing was edited, nothing to save; never built
+            self._closed = True
+            self._on_ready.clear()
+            ev.accept()
+            return
         if not self.files.maybe_save():
             ev.ignore()
             return

@@ -99,10 +99,17 @@ def test_a_broken_pane_fails_loudly(qtbot, dialogs, settings, tmp_path, monkeypa
         MainWindow(settings=settings, autosave_path=tmp_path / "a.fdstudio")
 
 
-def test_a_pane_that_cannot_be_imported_fails_loudly():
-    """An import error in a pane stops the window's module from importing."""
+def test_a_pane_that_cannot_be_imported_fails_loudly(tmp_path):
+    """An import error in a pane stops the window from being built (the panes are
+    imported when the first window is built, not with the module: issue 15 §5)."""
     code = ("import sys; sys.modules['fdstudio.ui.timeline'] = None\n"
-            "try:\n    import fdstudio.ui.main_window\n"
+            "from PySide6.QtCore import QSettings\n"
+            "from PySide6.QtWidgets import QApplication\n"
+            "from fdstudio.ui.main_window import MainWindow\n"
+            "app = QApplication([])\n"
+            f"s = QSettings({str(tmp_path / 's.ini')!r}, QSettings.Format.IniFormat)\n"
+            "try:\n"
+            f"    MainWindow(settings=s, autosave_path={str(tmp_path / 'a.fdstudio')!r})\n"
             "except ImportError as exc:\n    print('ImportError', exc)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=120, env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
