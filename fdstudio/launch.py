@@ -45,8 +45,11 @@ def launch_gui(args: list[str]) -> int:
     from fdstudio.ui.main_window import MainWindow
 
     window = MainWindow(deferred=True)
-    # macOS: double-clicked .fdstudio files (opened once the window is built)
-    install_file_open_handler(app, window.open_path)
+    if sys.platform == "darwin":
+        # double-clicked .fdstudio files (opened once the window is built); elsewhere
+        # they come on the command line, and an application-wide Python event filter
+        # would slow every event (the first paint by 20-30 ms)
+        install_file_open_handler(app, window.open_path)
     window.when_ready(lambda: after_start(window, args))
     window.show()
     return app.exec()

@@ -21,9 +21,10 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QCoreApplication, QRect, QSettings, QSize, Qt, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, QPoint, QRect, QSettings, QSize, QTimer, Signal
 from PySide6.QtGui import (
     QActionGroup,
+    QBrush,
     QCloseEvent,
     QDragEnterEvent,
     QDropEvent,
@@ -44,20 +45,22 @@ from PySide6.QtWidgets import (
 
 import fdstudio
 
-from .actions import make_action
-from .focus_frame import PaneFocusFrame
-from .icons import icon
 from .theme import background_color, foreground_color
 
 if TYPE_CHECKING:  # the panes and dialogs: imported for real by _import_panes
+    from PySide6.QtCore import Qt
+
     from fdstudio.io.project import SUFFIX
     from fdstudio.model import Document
     from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS
 
+    from .actions import make_action
     from .curve import CurveEditor
     from .examples import add_examples_menu
     from .export_dialog import run_export
+    from .focus_frame import PaneFocusFrame
     from .guide import GuideWindow
+    from .icons import icon
     from .import_dialog import run_glyph_import, run_import
     from .overlays.onion import OnionSkinOverlay
     from .overlays.teaching import TeachingOverlay
@@ -98,9 +101,14 @@ def fitted_size(available: QSize, minimum: QSize, preferred: QSize = DEFAULT_SIZ
 #: What :func:`_import_panes` puts in this module, and where from (the same names as the
 #: ``TYPE_CHECKING`` block above): the first paint needs none of them.
 _PANES = {
+    # binding Qt's namespace (its hundred enums) alone takes 15-25 ms: the shell does without
+    "Qt": "PySide6.QtCore",
     "SUFFIX": "fdstudio.io.project",
     "Document": "fdstudio.model",
     "AUTOSAVE_INTERVAL_MS": "fdstudio.model.autosave",
+    "make_action": ".actions",
+    "PaneFocusFrame": ".focus_frame",
+    "icon": ".icons",
     "CurveEditor": ".curve",
     "add_examples_menu": ".examples",
     "run_export": ".export_dialog",
@@ -140,8 +148,9 @@ def __getattr__(name: str):
 class LoadingSkeleton(QWidget):
     """What the window shows until its panes are built: their outlines and "Loading…".
 
-    Drawn in the palette's colours (the plots' background and a faint text colour), where
-    the panes will be: the curve editor and the spectrum side by side over the timeline.
+    Drawn in the palette's colours where the built window will have them: a band for the
+    menu bar and the toolbar, the curve editor and the spectrum side by side (plot
+    background) over the timeline (its controls, then its plots), the status bar's band.
     ``painted`` is emitted after the first paint (the launcher then builds the panes).
     """
 
@@ -152,33 +161,42 @@ class LoadingSkeleton(QWidget):
         self.setObjectName("loading_skeleton")
         self._painted = False
 
-    def pane_rects(self) -> list[QRect]:
-        """Curve editor, spectrum and timeline, in this widget's coordinates."""
-        r = self.rect().adjusted(6, 6, -6, -6)
-        top_h = round(r.height() * 600 / 900)
+    def pane_rects(self) -> dict[str, QRect]:
+        """Curve editor, spectrum, timeline and the timeline's plots, in this widget's
+        coordinates (the proportions the window opens with)."""
+        line = self.fontMetrics().height()
+        top = line + 6 + 36  # the menu bar and the toolbar (20 px icons)
+        bottom = line + 8  # the status bar
+        r = self.rect().adjusted(2, top, -2, -bottom)
+        gap = 4
+        top_h = round(r.height() * 0.58)
         curve_w = round(r.width() * 700 / 1260)
-        gap = 6
-        return [QRect(r.left(), r.top(), curve_w - gap // 2, top_h - gap // 2),
-                QRect(r.left() + curve_w + gap // 2, r.top(),
-                      r.width() - curve_w - gap // 2, top_h - gap // 2),
-                QRect(r.left(), r.top() + top_h + gap // 2, r.width(),
-                      r.height() - top_h - gap // 2)]
+        timeline = QRect(r.left(), r.top() + top_h + gap, r.width(), r.height() - top_h - gap)
+        plots_h = round(timeline.height() * 0.55)
+        return {
+            "curve": QRect(r.left(), r.top(), curve_w - gap, top_h),
+            "spectrum": QRect(r.left() + curve_w, r.top(), r.width() - curve_w, top_h),
+            "timeline": timeline,
+            "plots": timeline.adjusted(6, timeline.height() - plots_h, -6, -6),
+        }
 
     def paintEvent(self, event: QPaintEvent) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
-        fill = background_color()
-        line = foreground_color(40)
-        p.setPen(line)
-        p.setBrush(fill)
         rects = self.pane_rects()
-        for rect in rects:
-            p.drawRoundedRect(rect, 4, 4)
-        p.setPen(foreground_color(140))
+        p.setPen(foreground_color(40))
+        p.setBrush(background_color())
+        for name in ("curve", "spectrum", "plots"):
+            p.drawRoundedRect(rects[name], 3, 3)
+        p.setBrush(QBrush())  # none
+        p.drawRoundedRect(rects["timeline"], 3, 3)
+        p.setPen(foreground_color(150))
         font = p.font()
-        font.setPointSizeF(font.pointSizeF() * 1.2)
+        font.setPointSizeF(font.pointSizeF() * 1.25)
         p.setFont(font)
-        p.drawText(rects[0], Qt.AlignmentFlag.AlignCenter, "Loading…")
+        text, fm, curve = "Loading…", p.fontMetrics(), rects["curve"]
+        p.drawText(curve.center() + QPoint(-fm.horizontalAdvance(text) // 2,
+                                           (fm.ascent() - fm.descent()) // 2), text)
         p.end()
         if not self._painted:
             self._painted = True
@@ -226,7 +244,7 @@ class MainWindow(QMainWindow):
             return
         self.skeleton = LoadingSkeleton()
         self.setCentralWidget(self.skeleton)
-        self._place()
+        self._place(shell=True)
         # build once the shell is on screen; the timer in case it is never painted
         # (minimised, or a platform that does not paint hidden windows)
         self.skeleton.painted.connect(lambda: QTimer.singleShot(0, self._finish_deferred))
@@ -602,14 +620,20 @@ class MainWindow(QMainWindow):
         return self.run_import(path)
 
     # -- settings and quitting ---------------------------------------------------------
-    def _place(self) -> None:
+    def _place(self, shell: bool = False) -> None:
         """Open at a size that fits the screen, or at the last one if it still fits.
 
         Called by the shell and again by :meth:`finish`, once every pane's minimum size
-        is known: a shown window is then only refitted if the panes need more room.
+        is known: a shown window is then only refitted if the panes need more room. The
+        shell takes the built window's minimum size from the last session (so it opens
+        at its final size); the very first start may grow once the panes are built.
         """
-        self._fitted = fitted_size(self.screen().availableGeometry().size(),
-                                   self.minimumSizeHint())
+        minimum = self.minimumSizeHint()
+        if shell:  # the built window's minimum, as last time
+            last = self.settings.value("window/minimum_size")
+            if isinstance(last, QSize):
+                minimum = minimum.expandedTo(last)
+        self._fitted = fitted_size(self.screen().availableGeometry().size(), minimum)
         if self.isVisible():
             if not self._restored and self.size() != self._fitted:
                 self.resize(self._fitted)
@@ -636,6 +660,8 @@ class MainWindow(QMainWindow):
                 splitter.restoreState(value)
 
     def _refit(self) -> None:
+        from PySide6.QtCore import Qt  # (not imported with the module: see _PANES)
+
         self.setWindowState(Qt.WindowState.WindowNoState)
         self.resize(self._fitted)
         self.move(self.screen().availableGeometry().topLeft())
@@ -659,6 +685,7 @@ class MainWindow(QMainWindow):
         s = self.settings
         s.setValue("window/geometry", self.saveGeometry())
         s.setValue("window/state", self.saveState())
+        s.setValue("window/minimum_size", self.minimumSizeHint())  # for the next shell
         for splitter in (self.top_splitter, self.outer_splitter):
             s.setValue(f"window/{splitter.objectName()}", splitter.saveState())
         s.sync()
