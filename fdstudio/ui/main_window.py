@@ -231,7 +231,8 @@ class MainWindow(QMainWindow):
         super().__init__(parent)
         self.settings = settings if settings is not None else QSettings("fdstudio", "FD Studio")
         self._build_args = (document, autosave_path, autosave_interval_ms)
-        self._finished = False
+        self._finished = False  # built by finish()
+        self._ready = False  # … and its children shown (see _become_ready)
         self._closed = False
         self._shown = False
         self._restored = False
@@ -307,10 +308,24 @@ class MainWindow(QMainWindow):
         self._on_active_changed(doc.active)
         for splitter in (self.top_splitter, self.outer_splitter):
             splitter.setChildrenCollapsible(False)  # no pane squashed to nothing
+        self.setMinimumSize(0, 0)  # the shell's guess: every pane's minimum is known now
         self._place()
         self._restore_settings()
         self._update_title()
         self._finished = True
+        if self.isVisible():
+            # the new children of a shown window are shown by queued calls: be ready after
+            # them (a shortcut of a hidden menu would not take the keys replayed)
+            QTimer.singleShot(0, self._become_ready)
+        else:
+            self._become_ready()
+
+    def _become_ready(self) -> None:
+        if self._closed or self._ready:
+            return
+        if self.isActiveWindow() and QApplication.focusWidget() is None:
+            self.focusNextChild()  # the pane a window shown complete starts with
+        self._ready = True
         self.ready.emit()
         keys, self._early_keys = self._early_keys, []
         for ev in keys:  # typed while the panes were built
@@ -330,12 +345,13 @@ class MainWindow(QMainWindow):
             QCoreApplication.exit(1)
 
     def is_ready(self) -> bool:
-        """Whether :meth:`finish` has built the window."""
-        return self._finished
+        """Whether :meth:`finish` has built the window (and it is shown, if the shell
+        was)."""
+        return self._ready
 
     def when_ready(self, callback: Callable[[], object]) -> None:
         """Call ``callback()`` once the window is built (now, if it already is)."""
-        if self._finished:
+        if self._ready:
             callback()
         else:
             self._on_ready.append(callback)
@@ -504,23 +520,23 @@ class MainWindow(QMainWindow):
         if self._finished:
             self._fit_toolbar()
 
+    def _keep_key(self, event: QKeyEvent) -> None:
+        """A key typed before the panes are built: replayed to them once they are."""
+        self._early_keys.append(QKeyEvent(event.type(), event.key(), event.modifiers(),
+                                          event.text(), event.isAutoRepeat(), event.count()))
+        event.accept()
+
     def keyPressEvent(self, event: QKeyEvent) -> None:
-        if self._finished:
+        if self._ready:
             super().keyPressEvent(event)
-        else:  # no pane to take it yet: replayed by finish()
-            self._early_keys.append(QKeyEvent(event.type(), event.key(), event.modifiers(),
-                                              event.text(), event.isAutoRepeat(),
-                                              event.count()))
-            event.accept()
+        else:
+            self._keep_key(event)
 
     def keyReleaseEvent(self, event: QKeyEvent) -> None:
-        if self._finished:
+        if self._ready:
             super().keyReleaseEvent(event)
         else:
-            self._early_keys.append(QKeyEvent(event.type(), event.key(), event.modifiers(),
-                                              event.text(), event.isAutoRepeat(),
-                                              event.count()))
-            event.accept()
+            self._keep_key(event)
 
     def _on_undo_text(self, text: str) -> None:
         self.toolbar_undo_action.setToolTip(f"Undo {text}" if text else "Undo")
@@ -559,7 +575,7 @@ class MainWindow(QMainWindow):
         Before :meth:`finish` the path is kept and opened once the window is built
         (returns False: not opened yet).
         """
-        if not self._finished:
+        if not self._ready:
             self.when_ready(lambda: self.files.open_path(path))
             return False
         return self.files.open_path(path)
@@ -628,12 +644,11 @@ class MainWindow(QMainWindow):
         shell takes the built window's minimum size from the last session (so it opens
         at its final size); the very first start may grow once the panes are built.
         """
-        minimum = self.minimumSizeHint()
         if shell:  # the built window's minimum, as last time
             last = self.settings.value("window/minimum_size")
             if isinstance(last, QSize):
-                minimum = minimum.expandedTo(last)
-        self._fitted = fitted_size(self.screen().availableGeometry().size(), minimum)
+                self.setMinimumSize(last)  # finish() lets the panes' minimum rule again
+        self._fitted = fitted_size(self.screen().availableGeometry().size(), self._minimum())
         if self.isVisible():
             if not self._restored and self.size() != self._fitted:
                 self.resize(self._fitted)
@@ -672,13 +687,17 @@ class MainWindow(QMainWindow):
             self._shown = True
             if not self._fits():
                 self._fitted = fitted_size(self.screen().availableGeometry().size(),
-                                           self.minimumSizeHint())
+                                           self._minimum())
                 self._refit()
+
+    def _minimum(self) -> QSize:
+        """The least size the window can have (the shell's: the built window's, last time)."""
+        return self.minimumSizeHint().expandedTo(self.minimumSize())
 
     def _fits(self) -> bool:
         """Whether the window's size fits the available geometry of its screen (or is no
         larger than the window can be made)."""
-        room = self.screen().availableGeometry().size().expandedTo(self.minimumSizeHint())
+        room = self.screen().availableGeometry().size().expandedTo(self._minimum())
         return self.width() <= room.width() and self.height() <= room.height()
 
     def save_settings(self) -> None:
@@ -702,4 +721,5 @@ class MainWindow(QMainWindow):
             return
         self.save_settings()
         self.files.shutdown()
+        self._closed = True  # (closed before _become_ready: no callback runs)
         ev.accept()
