@@ -33,30 +33,45 @@ ROOT = Path(__file__).resolve().parents[1]
 TITLE = "Start-up: time to the first painted window, and to the complete window"
 
 _WAIT = """
+import sys
 from PySide6.QtCore import QEvent, QObject
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QWidget
 
 class _Painted(QObject):
-    # counts the paint events of the watched window and its children
+    # Counts the paint events of the watched window and its children. A wait prints its
+    # line once a paint has ended: at the first other event after it (before e.g. a
+    # timer the paint started runs) or when control is back in the wait, whichever is
+    # first, so work scheduled by a paint is never counted in, nor the paint left out.
     window = None
     count = 0
+    after = None  # waiting for a paint after this count
+    line = ""
     def eventFilter(self, obj, ev):
         if (ev.type() == QEvent.Type.Paint and isinstance(obj, QWidget)
                 and obj.window() is _Painted.window):
             _Painted.count += 1
+        elif _Painted.after is not None and _Painted.count > _Painted.after:
+            _report()
         return False
+
+def _report():
+    print(_Painted.line, flush=True)
+    _Painted.after = None
 
 def watch(window):
     _Painted.window = window
     app = QApplication.instance()
     app.installEventFilter(_Painted(app))
 
-def wait_painted(window, after=0):
+def wait_painted(window, line, after=0):
     app = QApplication.instance()
+    _Painted.line, _Painted.after = line, after
     QTest.qWaitForWindowExposed(window, 20000)
-    while _Painted.count <= after:
+    while _Painted.after is not None:
         app.processEvents()
+        if _Painted.after is not None and _Painted.count > _Painted.after:
+            _report()
 """
 
 BARE = _WAIT + """
@@ -67,8 +82,7 @@ w = QMainWindow()
 w.resize(1024, 700)
 watch(w)
 w.show()
-wait_painted(w)
-print("shown", flush=True)
+wait_painted(w, "shown")
 """
 
 APP = _WAIT + """
@@ -93,14 +107,12 @@ def complete(window):
 def fake_exec(*_args):
     app = QApplication.instance()
     window = show.window
-    wait_painted(window)
-    print("shown", flush=True)
+    wait_painted(window, "shown")
     while not complete(window):
         app.processEvents()
     seen = _Painted.count
     window.update()
-    wait_painted(window, after=seen)
-    print("complete", flush=True)
+    wait_painted(window, "complete", after=seen)
     return 0
 
 QApplication.exec = fake_exec

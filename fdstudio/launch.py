@@ -39,7 +39,7 @@ def launch_gui(args: list[str]) -> int:
     from fdstudio.resources import APP_ID, app_icon
 
     app.setDesktopFileName(APP_ID)
-    app.setWindowIcon(app_icon())
+    app.setWindowIcon(app_icon(largest=64))  # every size once built (see app_icon)
 
     from fdstudio.ui.file_open import install_file_open_handler
     from fdstudio.ui.main_window import MainWindow
@@ -50,6 +50,7 @@ def launch_gui(args: list[str]) -> int:
         # they come on the command line, and an application-wide Python event filter
         # would slow every event (the first paint by 20-30 ms)
         install_file_open_handler(app, window.open_path)
+    window.when_ready(lambda: app.setWindowIcon(app_icon()))
     window.when_ready(lambda: after_start(window, args))
     window.show()
     return app.exec()

@@ -93,17 +93,22 @@ def icon_paths() -> dict[int, Path]:
     return found
 
 
-def app_icon():
-    """The application and window icon as a ``QIcon`` holding every PNG size.
+def app_icon(largest: int | None = None):
+    """The application and window icon as a ``QIcon`` holding every PNG size (up to
+    ``largest`` pixels, if given).
 
     PNGs rather than the SVG, so no SVG icon-engine plugin is needed at run time. A
     missing icon gives a null ``QIcon`` (Qt then shows its default), never an error.
-    Needs a ``QGuiApplication`` (or ``QApplication``) to exist.
+    Needs a ``QGuiApplication`` (or ``QApplication``) to exist. The launcher sets the
+    sizes up to 64 px before the window is first shown and all of them once it is built:
+    on X11 every size is sent to the server when the window is shown, 512 px too
+    (about 10 ms).
     """
     from PySide6.QtCore import QSize
     from PySide6.QtGui import QIcon
 
     icon = QIcon()
     for size, path in icon_paths().items():
-        icon.addFile(str(path), QSize(size, size))
+        if largest is None or size <= largest:
+            icon.addFile(str(path), QSize(size, size))
     return icon

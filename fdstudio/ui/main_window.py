@@ -26,12 +26,14 @@ from PySide6.QtGui import (
     QActionGroup,
     QBrush,
     QCloseEvent,
+    QColor,
     QDragEnterEvent,
     QDropEvent,
     QKeyEvent,
     QKeySequence,
     QPainter,
     QPaintEvent,
+    QPalette,
 )
 from PySide6.QtWidgets import (
     QApplication,
@@ -44,8 +46,6 @@ from PySide6.QtWidgets import (
 )
 
 import fdstudio
-
-from .theme import background_color, foreground_color
 
 if TYPE_CHECKING:  # the panes and dialogs: imported for real by _import_panes
     from PySide6.QtCore import Qt
@@ -180,17 +180,24 @@ class LoadingSkeleton(QWidget):
             "plots": timeline.adjusted(6, timeline.height() - plots_h, -6, -6),
         }
 
+    def _text_color(self, alpha: int) -> QColor:
+        # theme.foreground_color's colour, made without QColor(QColor): resolving that
+        # constructor binds Qt's whole namespace (15-25 ms before the first paint)
+        color = QColor.fromRgba(self.palette().color(QPalette.ColorRole.Text).rgba())
+        color.setAlpha(alpha)
+        return color
+
     def paintEvent(self, event: QPaintEvent) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
         rects = self.pane_rects()
-        p.setPen(foreground_color(40))
-        p.setBrush(background_color())
+        p.setPen(self._text_color(40))
+        p.setBrush(self.palette().color(QPalette.ColorRole.Base))  # theme.background_color
         for name in ("curve", "spectrum", "plots"):
             p.drawRoundedRect(rects[name], 3, 3)
         p.setBrush(QBrush())  # none
         p.drawRoundedRect(rects["timeline"], 3, 3)
-        p.setPen(foreground_color(150))
+        p.setPen(self._text_color(150))
         font = p.font()
         font.setPointSizeF(font.pointSizeF() * 1.25)
         p.setFont(font)
