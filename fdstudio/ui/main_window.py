@@ -21,10 +21,18 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QCoreApplication, QPoint, QRect, QSettings, QSize, QTimer, Signal
+from PySide6.QtCore import (
+    QCoreApplication,
+    QPoint,
+    QRect,
+    QRectF,
+    QSettings,
+    QSize,
+    QTimer,
+    Signal,
+)
 from PySide6.QtGui import (
     QActionGroup,
-    QBrush,
     QCloseEvent,
     QColor,
     QDragEnterEvent,
@@ -32,8 +40,10 @@ from PySide6.QtGui import (
     QKeyEvent,
     QKeySequence,
     QPainter,
+    QPainterPath,
     QPaintEvent,
     QPalette,
+    QPen,
 )
 from PySide6.QtWidgets import (
     QApplication,
@@ -180,24 +190,27 @@ class LoadingSkeleton(QWidget):
             "plots": timeline.adjusted(6, timeline.height() - plots_h, -6, -6),
         }
 
-    def _text_color(self, alpha: int) -> QColor:
-        # theme.foreground_color's colour, made without QColor(QColor): resolving that
-        # constructor binds Qt's whole namespace (15-25 ms before the first paint)
-        color = QColor.fromRgba(self.palette().color(QPalette.ColorRole.Text).rgba())
-        color.setAlpha(alpha)
-        return color
-
     def paintEvent(self, event: QPaintEvent) -> None:
-        p = QPainter(self)
+        # QPainter's setPen/setBrush (and QColor(QColor)) are not called: resolving their
+        # overloads binds Qt's whole namespace, 15-25 ms before the first paint
+        p = QPainter(self)  # its pen: the palette's text colour, its font: the widget's
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
+        palette = self.palette()
+        fill = palette.brush(QPalette.ColorRole.Base)  # theme.background_color
+        line = QPen()
+        line.setColor(QColor.fromRgba(palette.color(QPalette.ColorRole.Text).rgba()))
+        line.setWidthF(1.0)
         rects = self.pane_rects()
-        p.setPen(self._text_color(40))
-        p.setBrush(self.palette().color(QPalette.ColorRole.Base))  # theme.background_color
-        for name in ("curve", "spectrum", "plots"):
-            p.drawRoundedRect(rects[name], 3, 3)
-        p.setBrush(QBrush())  # none
-        p.drawRoundedRect(rects["timeline"], 3, 3)
-        p.setPen(self._text_color(150))
+        p.setOpacity(0.16)
+        for name in ("curve", "spectrum", "plots", "timeline"):
+            path = QPainterPath()
+            path.addRoundedRect(QRectF(rects[name]).adjusted(0.5, 0.5, -0.5, -0.5), 3, 3)
+            if name != "timeline":  # the timeline's controls are on the window's colour
+                p.setOpacity(1.0)
+                p.fillPath(path, fill)
+                p.setOpacity(0.16)
+            p.strokePath(path, line)
+        p.setOpacity(0.6)
         font = p.font()
         font.setPointSizeF(font.pointSizeF() * 1.25)
         p.setFont(font)
