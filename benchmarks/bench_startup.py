@@ -99,7 +99,7 @@ def show(self):
 QMainWindow.show = show
 
 def complete(window):
-    if not window.is_ready():
+    if not getattr(window, "is_ready", lambda: True)():  # (a window built at once)
         return False
     store = window.timeline.store
     return store.frames() is not None and not store.busy()

@@ -71,27 +71,33 @@ def fake_exec(*_args):
     return 0
 
 QApplication.exec = fake_exec
-from fdstudio.launch import launch_gui
-sys.exit(launch_gui(sys.argv[1:]))
+%(entry)s
 """
+#: how the window is started: ``make run`` (fdstudio.launch) and ``fdstudio`` (__main__)
+ENTRIES = {"launch": "from fdstudio.launch import main\nsys.exit(main())",
+           "fdstudio": "from fdstudio.__main__ import main\nsys.exit(main())"}
 
 
-def _launch(tmp_path, *args: str, code: str | None = None) -> subprocess.CompletedProcess:
+def _launch(tmp_path, *args: str, code: str | None = None,
+            entry: str = "launch") -> subprocess.CompletedProcess:
     home = tmp_path / "home"
     home.mkdir(exist_ok=True)
     env = dict(os.environ, HOME=str(home), XDG_CONFIG_HOME=str(home / ".config"),
                XDG_DATA_HOME=str(home / ".local" / "share"),
                XDG_CACHE_HOME=str(home / ".cache"), QT_QPA_PLATFORM="offscreen",
                PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    program = code if code is not None else _LAUNCH % {"heavy": HEAVY}
+    program = code if code is not None else _LAUNCH % {"heavy": HEAVY,
+                                                        "entry": ENTRIES[entry]}
     return subprocess.run([sys.executable, "-c", program, *args], capture_output=True,
                           text=True, timeout=120, env=env, cwd=ROOT)
 
 
-def test_the_launcher_paints_before_the_heavy_imports_then_builds_the_window(tmp_path):
+@pytest.mark.parametrize("entry", sorted(ENTRIES))
+def test_the_launcher_paints_before_the_heavy_imports_then_builds_the_window(tmp_path,
+                                                                            entry):
     project = tmp_path / "mine.fdstudio"
     project.write_bytes(EXAMPLE.read_bytes())
-    out = _launch(tmp_path, str(project), "--play")
+    out = _launch(tmp_path, str(project), "--play", entry=entry)
     assert out.returncode == 0, out.stderr
     report = json.loads(out.stdout.strip().splitlines()[-1])
     first, done = report["first_paint"], report["complete"]
@@ -113,6 +119,17 @@ def test_the_launcher_paints_before_the_heavy_imports_then_builds_the_window(tmp
     fitted = fitted_size(QSize(*first["room"]), QSize(0, 0))
     assert first["size"] == [fitted.width(), fitted.height()]
     assert done["size"][0] >= first["size"][0] and done["size"][1] >= first["size"][1]
+
+
+@pytest.mark.parametrize("args", [[], ["--play"], [f"example:{EXAMPLE.stem}"]])
+def test_fdstudio_opens_the_window_without_importing_the_cli(tmp_path, args):
+    out = _launch(tmp_path, *args, entry="fdstudio")
+    assert out.returncode == 0, out.stderr
+    report = json.loads(out.stdout.strip().splitlines()[-1])
+    assert report["first_paint"]["heavy"] == []
+    assert report["complete"]["central"] == "outer_splitter"
+    if args and args[0].startswith("example:"):  # opened as a copy of the example
+        assert report["complete"]["title"].startswith(f"{EXAMPLE.stem} (example copy)")
 
 
 def test_a_pane_that_cannot_be_built_ends_the_launch_with_an_error(tmp_path):
