@@ -243,6 +243,8 @@ class MainWindow(QMainWindow):
     """
 
     ready = Signal()
+    #: a deferred window not painted by then is built all the same (milliseconds)
+    UNPAINTED_MS = 3000
 
     def __init__(self, document: Document | None = None, parent: QWidget | None = None, *,
                  settings: QSettings | None = None,
@@ -260,6 +262,8 @@ class MainWindow(QMainWindow):
         self._early_keys: list[QKeyEvent] = []
         self.setWindowTitle("FD Studio")
         self.setAcceptDrops(True)
+        #: what the shell shows until the panes are built (None after, or if not deferred)
+        self.skeleton: LoadingSkeleton | None = None
         if not deferred:
             self.finish()
             return
@@ -267,9 +271,12 @@ class MainWindow(QMainWindow):
         self.setCentralWidget(self.skeleton)
         self._place(shell=True)
         # build once the shell is on screen; the timer in case it is never painted
-        # (minimised, or a platform that does not paint hidden windows)
+        # (never shown, minimised, a platform that does not paint)
         self.skeleton.painted.connect(lambda: QTimer.singleShot(0, self._finish_deferred))
-        QTimer.singleShot(3000, self._finish_deferred)
+        self._unpainted = QTimer(self)
+        self._unpainted.setSingleShot(True)
+        self._unpainted.timeout.connect(self._finish_deferred)
+        self._unpainted.start(self.UNPAINTED_MS)
 
     def finish(self) -> None:
         """Build the document, panes, menus, toolbar, status bar, autosave and focus frame
@@ -301,6 +308,7 @@ class MainWindow(QMainWindow):
         self.outer_splitter.addWidget(self.timeline)
         self.outer_splitter.setSizes([600, 300])
         self.setCentralWidget(self.outer_splitter)  # deletes the skeleton, if any
+        self.skeleton = None
 
         self.status = StatusBar(doc, self)
         self.setStatusBar(self.status)
@@ -355,6 +363,7 @@ class MainWindow(QMainWindow):
             callback()
 
     def _finish_deferred(self) -> None:
+        self._unpainted.stop()
         try:
             self.finish()
         except Exception:

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from PySide6.QtCore import QSettings, QSize, Qt
-from PySide6.QtGui import QColor, QImage
+from PySide6.QtGui import QColor, QImage, QPalette
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
 
@@ -177,9 +177,18 @@ def test_the_shell_has_the_title_size_and_skeleton_and_no_panes(shell):
     assert shell.acceptDrops()
 
 
-def test_the_skeleton_paints_the_panes_in_the_palettes_colours(qtbot):
+@pytest.mark.parametrize("dark", [False, True])
+def test_the_skeleton_paints_the_panes_in_the_palettes_colours(qtbot, dark):
     skeleton = LoadingSkeleton()
     qtbot.addWidget(skeleton)
+    if dark:
+        palette = QPalette(skeleton.palette())
+        for role, name in ((QPalette.ColorRole.Window, "#2b2b2b"),
+                           (QPalette.ColorRole.Base, "#1e1e1e"),
+                           (QPalette.ColorRole.Text, "#e0e0e0"),
+                           (QPalette.ColorRole.WindowText, "#e0e0e0")):
+            palette.setColor(role, QColor(name))
+        skeleton.setPalette(palette)
     skeleton.resize(1000, 640)
     image = QImage(skeleton.size(), QImage.Format.Format_ARGB32)
     image.fill(QColor("#123456"))
@@ -200,9 +209,12 @@ def test_the_skeleton_paints_the_panes_in_the_palettes_colours(qtbot):
         assert QColor(image.pixel(point)) == base, name
     # "Loading…" is written in the middle of the curve editor's place: text-coloured pixels
     centre = rects["curve"].center()
-    dark = [image.pixelColor(x, y).lightness() for x in range(centre.x() - 40, centre.x() + 40)
-            for y in range(centre.y() - 8, centre.y() + 8)]
-    assert min(dark) < base.lightness() - 60
+    ink = [image.pixelColor(x, y).lightness() for x in range(centre.x() - 40, centre.x() + 40)
+           for y in range(centre.y() - 8, centre.y() + 8)]
+    if dark:
+        assert max(ink) > base.lightness() + 60
+    else:
+        assert min(ink) < base.lightness() - 60
 
 
 def test_finish_builds_the_window_after_the_first_paint(shell, qtbot):
@@ -217,6 +229,17 @@ def test_finish_builds_the_window_after_the_first_paint(shell, qtbot):
     assert shell.timeline.frames() is not None or shell.timeline.store.busy()
     # the shell's skeleton is gone with the placeholder central widget
     assert shell.findChild(LoadingSkeleton) is None
+
+
+def test_a_shell_never_painted_is_built_all_the_same(qtbot, dialogs, settings, tmp_path,
+                                                    monkeypatch):
+    monkeypatch.setattr(MainWindow, "UNPAINTED_MS", 50)
+    w = MainWindow(settings=settings, autosave_path=tmp_path / "a.fdstudio", deferred=True)
+    qtbot.addWidget(w)
+    assert not w.isVisible() and not w.is_ready()
+    qtbot.waitUntil(w.is_ready, timeout=20000)
+    assert w.centralWidget() is w.outer_splitter
+    w.files.shutdown()
 
 
 def test_finish_twice_builds_once(qtbot, dialogs, settings, tmp_path):
