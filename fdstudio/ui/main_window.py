@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 
 from PySide6.QtCore import (
     QCoreApplication,
+    QEvent,
     QPoint,
     QRect,
     QRectF,
@@ -355,9 +356,7 @@ class MainWindow(QMainWindow):
             self.focusNextChild()  # the pane a window shown complete starts with
         self._ready = True
         self.ready.emit()
-        keys, self._early_keys = self._early_keys, []
-        for ev in keys:  # typed while the panes were built
-            QApplication.sendEvent(QApplication.focusWidget() or self, ev)
+        self._replay_keys()
         callbacks, self._on_ready = self._on_ready, []
         for callback in callbacks:
             callback()
@@ -548,6 +547,20 @@ class MainWindow(QMainWindow):
         super().resizeEvent(event)
         if self._finished:
             self._fit_toolbar()
+
+    def _replay_keys(self) -> None:
+        """Send the keys typed while the panes were built to them (the window's shortcuts
+        take keys only while it is active: if it is not, at its next activation)."""
+        if not self._early_keys or not self.isActiveWindow():
+            return
+        keys, self._early_keys = self._early_keys, []
+        for ev in keys:
+            QApplication.sendEvent(QApplication.focusWidget() or self, ev)
+
+    def changeEvent(self, event: QEvent) -> None:
+        super().changeEvent(event)
+        if getattr(self, "_ready", False) and event.type() == QEvent.Type.ActivationChange:
+            self._replay_keys()
 
     def _keep_key(self, event: QKeyEvent) -> None:
         """A key typed before the panes are built: replayed to them once they are."""

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QSettings, QSize, Qt
-from PySide6.QtGui import QColor, QImage, QPalette
+from PySide6.QtCore import QMimeData, QPointF, QSettings, QSize, Qt, QUrl
+from PySide6.QtGui import QColor, QDropEvent, QImage, QPalette
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
 
@@ -263,13 +263,12 @@ def test_when_ready_runs_after_finish_or_at_once(shell, qtbot):
 
 
 def test_keys_pressed_while_loading_reach_the_built_window(shell, qtbot):
+    # Ctrl+2 (Edit ▸ Select End Shape) typed before any pane or menu exists
+    QTest.keyClick(shell, Qt.Key.Key_2, Qt.KeyboardModifier.ControlModifier)
+    assert not shell.is_ready()
     shell.show()
     shell.activateWindow()
     QTest.qWaitForWindowActive(shell)
-    if not shell.is_ready():
-        QTest.keyClick(shell, Qt.Key.Key_2, Qt.KeyboardModifier.ControlModifier)
-    else:  # pragma: no cover - the panes were built before the window was activated
-        pytest.skip("the window was built before it could be given keys")
     qtbot.waitUntil(shell.is_ready, timeout=20000)
     qtbot.waitUntil(lambda: shell.document.active == "end", timeout=2000)
     assert shell.active_actions["end"].isChecked()
@@ -297,6 +296,21 @@ def test_a_file_opened_while_loading_is_opened_once_built(shell, qtbot, tmp_path
     assert Path(shell.document.path).resolve() == project.resolve()
     assert shell.windowTitle() == "mine.fdstudio — FD Studio"
     np.testing.assert_array_equal(shell.document.shape("start"), load_project(project)["start"])
+
+
+def test_a_file_dropped_while_loading_is_opened_once_built(shell, qtbot, tmp_path):
+    project = tmp_path / "dropped.fdstudio"
+    project.write_bytes(EXAMPLE.read_bytes())
+    mime = QMimeData()
+    mime.setUrls([QUrl.fromLocalFile(str(project))])
+    ev = QDropEvent(QPointF(50, 50), Qt.DropAction.CopyAction, mime,
+                    Qt.MouseButton.NoButton, Qt.KeyboardModifier.NoModifier)
+    shell.dropEvent(ev)
+    assert ev.isAccepted()
+    shell.show()
+    qtbot.waitUntil(shell.is_ready, timeout=20000)
+    assert Path(shell.document.path).resolve() == project.resolve()
+    assert not shell.files.is_modified()
 
 
 def test_the_second_start_opens_the_shell_at_the_final_size(qtbot, dialogs, settings,
