@@ -41,11 +41,12 @@ def launch_gui(args: list[str]) -> int:
     app.setDesktopFileName(APP_ID)
     app.setWindowIcon(app_icon(largest=64))  # every size once built (see app_icon)
 
-    from fdstudio.ui.file_open import install_file_open_handler
     from fdstudio.ui.main_window import MainWindow
 
     window = MainWindow(deferred=True)
     if sys.platform == "darwin":
+        from fdstudio.ui.file_open import install_file_open_handler
+
         # double-clicked .fdstudio files (opened once the window is built); elsewhere
         # they come on the command line, and an application-wide Python event filter
         # would slow every event (the first paint by 20-30 ms)

@@ -152,6 +152,15 @@ def test_importing_the_window_module_imports_no_pane():
     assert out.stdout.split("\n")[:2] == ["[]", "[]"]
 
 
+def test_the_icon_set_before_the_first_show_is_the_small_sizes(qapp):
+    from fdstudio.resources import app_icon, icon_paths
+
+    small = {s.width() for s in app_icon(largest=64).availableSizes()}
+    every = {s.width() for s in app_icon().availableSizes()}
+    assert small == {s for s in icon_paths() if s <= 64} and small
+    assert every == set(icon_paths()) and max(every) > 64
+
+
 # -- MainWindow(deferred=True) in-process ----------------------------------------------
 @pytest.fixture
 def settings(tmp_path):
