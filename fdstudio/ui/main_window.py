@@ -354,6 +354,7 @@ class MainWindow(QMainWindow):
             return
         if self.isActiveWindow() and QApplication.focusWidget() is None:
             self.focusNextChild()  # the pane a window shown complete starts with
+        self._fit_toolbar()  # (a shell already at its final size gets no resize event)
         self._ready = True
         self.ready.emit()
         self._replay_keys()

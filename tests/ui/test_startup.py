@@ -66,7 +66,11 @@ def fake_exec(*_args):
         "menus": [a.text() for a in window.menuBar().actions()],
         "path": window.document.path,
         "playing": window.timeline.player.is_playing(),
-        "frames": len(window.timeline.frames())}
+        "frames": len(window.timeline.frames()),
+        "toolbar": [b.toolButtonStyle().name for b in
+                    (window.toolbar.widgetForAction(a) for a in window.toolbar.actions())
+                    if hasattr(b, "toolButtonStyle")]}
+    report["closed"] = window.close()  # as a user quits: the settings are saved
     print(json.dumps(report), flush=True)
     return 0
 
@@ -78,13 +82,20 @@ ENTRIES = {"launch": "from fdstudio.launch import main\nsys.exit(main())",
            "fdstudio": "from fdstudio.__main__ import main\nsys.exit(main())"}
 
 
-def _launch(tmp_path, *args: str, code: str | None = None,
-            entry: str = "launch") -> subprocess.CompletedProcess:
+def _launch(tmp_path, *args: str, code: str | None = None, entry: str = "launch",
+            screen: tuple[int, int] | None = None) -> subprocess.CompletedProcess:
     home = tmp_path / "home"
     home.mkdir(exist_ok=True)
+    platform = "offscreen"
+    if screen is not None:  # a screen of that size (the offscreen platform's is 800×600)
+        config = tmp_path / "screen.json"
+        config.write_text(json.dumps({"screens": [{
+            "name": "screen", "x": 0, "y": 0, "width": screen[0], "height": screen[1],
+            "logicalDpi": 96, "logicalBaseDpi": 96, "dpr": 1}]}), encoding="utf-8")
+        platform = f"offscreen:configfile={config}"
     env = dict(os.environ, HOME=str(home), XDG_CONFIG_HOME=str(home / ".config"),
                XDG_DATA_HOME=str(home / ".local" / "share"),
-               XDG_CACHE_HOME=str(home / ".cache"), QT_QPA_PLATFORM="offscreen",
+               XDG_CACHE_HOME=str(home / ".cache"), QT_QPA_PLATFORM=platform,
                PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
     program = code if code is not None else _LAUNCH % {"heavy": HEAVY,
                                                         "entry": ENTRIES[entry]}
@@ -119,6 +130,18 @@ def test_the_launcher_paints_before_the_heavy_imports_then_builds_the_window(tmp
     fitted = fitted_size(QSize(*first["room"]), QSize(0, 0))
     assert first["size"] == [fitted.width(), fitted.height()]
     assert done["size"][0] >= first["size"][0] and done["size"][1] >= first["size"][1]
+
+
+@pytest.mark.parametrize("screen", [(1024, 700), (1600, 1000)])
+def test_the_second_start_paints_at_the_final_size_with_the_final_toolbar(tmp_path,
+                                                                          screen):
+    first = json.loads(_launch(tmp_path, screen=screen).stdout.strip().splitlines()[-1])
+    again = json.loads(_launch(tmp_path, screen=screen).stdout.strip().splitlines()[-1])
+    assert first["closed"] and again["closed"]
+    assert again["first_paint"]["size"] == again["complete"]["size"]
+    assert again["complete"]["size"] == first["complete"]["size"]
+    assert again["complete"]["toolbar"] == first["complete"]["toolbar"]
+    assert "ToolButtonTextBesideIcon" in again["complete"]["toolbar"]
 
 
 @pytest.mark.parametrize("args", [[], ["--play"], [f"example:{EXAMPLE.stem}"]])
@@ -322,6 +345,11 @@ def test_a_file_dropped_while_loading_is_opened_once_built(shell, qtbot, tmp_pat
     assert not shell.files.is_modified()
 
 
+def _toolbar_styles(window) -> list:
+    buttons = [window.toolbar.widgetForAction(a) for a in window.toolbar.actions()]
+    return [b.toolButtonStyle() for b in buttons if hasattr(b, "toolButtonStyle")]
+
+
 def test_the_second_start_opens_the_shell_at_the_final_size(qtbot, dialogs, settings,
                                                             tmp_path):
     first = MainWindow(settings=settings, autosave_path=tmp_path / "a.fdstudio")
@@ -329,6 +357,8 @@ def test_the_second_start_opens_the_shell_at_the_final_size(qtbot, dialogs, sett
     first.show()
     QTest.qWaitForWindowExposed(first)
     built = first.size()
+    styles = _toolbar_styles(first)
+    assert Qt.ToolButtonStyle.ToolButtonTextBesideIcon in styles
     assert first.close()
     assert isinstance(settings.value("window/minimum_size"), QSize)
     again = MainWindow(settings=settings, autosave_path=tmp_path / "b.fdstudio",
@@ -338,4 +368,7 @@ def test_the_second_start_opens_the_shell_at_the_final_size(qtbot, dialogs, sett
     again.show()
     qtbot.waitUntil(again.is_ready, timeout=20000)
     assert again.size() == built
+    # with no resize after the panes came, the toolbar still has its text where it fits,
+    # as on the window built at once
+    assert _toolbar_styles(again) == styles
     again.files.shutdown()
