@@ -180,7 +180,8 @@ class LoadingSkeleton(QWidget):
         bottom = line + 8  # the status bar
         r = self.rect().adjusted(2, top, -2, -bottom)
         gap = 4
-        top_h = round(r.height() * 0.58)
+        # the splitter's 600 : 300, but the timeline no lower than about its minimum
+        top_h = r.height() - max(r.height() // 3, min(250, r.height() // 2))
         curve_w = round(r.width() * 700 / 1260)
         timeline = QRect(r.left(), r.top() + top_h + gap, r.width(), r.height() - top_h - gap)
         plots_h = round(timeline.height() * 0.55)
