@@ -75,6 +75,7 @@ if TYPE_CHECKING:  # the panes and dialogs: imported for real by _import_panes
     from .import_dialog import run_glyph_import, run_import
     from .overlays.onion import OnionSkinOverlay
     from .overlays.teaching import TeachingOverlay
+    from .pairing import PAIRING_SHORTCUT, open_pairing_window
     from .project_files import ProjectFiles
     from .spectrum import SpectrumEditor
     from .status_bar import StatusBar
@@ -132,6 +133,8 @@ _PANES = {
     "SpectrumEditor": ".spectrum",
     "StatusBar": ".status_bar",
     "TimelinePane": ".timeline",
+    "open_pairing_window": ".pairing",
+    "PAIRING_SHORTCUT": ".pairing",
 }
 
 
@@ -324,6 +327,11 @@ class MainWindow(QMainWindow):
             pane.status_message.connect(self.status.show_hover)
         # the teaching overlay explains the contour the spectrum shows
         self.spectrum.contour_changed.connect(self.overlays["teaching"].set_contour)
+        # one selected contour for both editors: Tab or a click in the curve editor shows
+        # its c(k); the spectrum's contour picker selects it for the vertex tools
+        self.curve_editor.contour_changed.connect(self.spectrum.set_contour)
+        self.spectrum.contour_changed.connect(self.curve_editor.set_contour)
+        doc.document_reset.connect(lambda: self.curve_editor.set_contour(self.spectrum.contour))
         self.curve_editor.cursor_moved.connect(self.status.show_cursor)
         # the pane that has the keys: outlined, and named in the status bar
         self.focus_frame = PaneFocusFrame(self, {
@@ -462,6 +470,13 @@ class MainWindow(QMainWindow):
                             tip="Draw it over the curve editor")
             a.toggled.connect(overlay.set_visible)
             m.addAction(a)
+        m.addSeparator()
+        m.addAction(make_action(
+            self, "&Pairs and Pins…",
+            lambda: open_pairing_window(self, self.document, self.status.show_hover),
+            shortcut=PAIRING_SHORTCUT,
+            tip="Which contour becomes which in the current segment, and pins (shape hints) "
+                "that say which points correspond"))
         self.view_menu = m
         # the panes' own menus
         m = bar.addMenu("&Shape")

@@ -138,8 +138,11 @@ def test_every_control_the_guide_names_exists_with_that_name(qtbot):
 
     from fdstudio.ui.main_window import MainWindow
 
+    from fdstudio.ui.pairing import open_pairing_window
+
     win = MainWindow()
     qtbot.addWidget(win)
+    open_pairing_window(win, win.document)  # its tools and buttons are named in §19
     names, _ = _window_names(win)
     text = guide_path().read_text(encoding="utf-8")
     text = text[:text.index("## Appendix")]

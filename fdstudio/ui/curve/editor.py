@@ -77,10 +77,13 @@ class CurveEditor(EditorActions, QWidget):
     status_message(str) : a sentence for the status bar (hovered vertex, refusals,
         progress of a drag); "" clears it.
     cursor_moved(x, y) : the pointer's data coordinates.
+    contour_changed(j) : the selected contour of a compound key changed (the main window
+        shows the same contour's c(k) in the spectrum editor).
     """
 
     status_message = Signal(str)
     cursor_moved = Signal(float, float)
+    contour_changed = Signal(int)
 
     def __init__(self, document: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -207,6 +210,7 @@ class CurveEditor(EditorActions, QWidget):
             return
         self.shapes[self.which].set_contour(j)
         self.set_selection(self.selection)  # what was selected elsewhere is dropped
+        self.contour_changed.emit(self.contour)
         kind = "a hole" if holes[j] else "an outer contour"
         self.status_message.emit(
             f"Contour {j + 1} of {len(holes)} ({kind}, {offsets[j + 1] - offsets[j]} "
@@ -549,6 +553,7 @@ class CurveEditor(EditorActions, QWidget):
         self.clear_selection()
         self.shapes[self.which].set_contour(min(j, self.contour_count() - 1))
         self.set_selection([])
+        self.contour_changed.emit(self.contour)
         return True
 
     def reverse_contour(self) -> bool:

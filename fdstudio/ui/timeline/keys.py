@@ -167,18 +167,24 @@ class KeyActions(QObject):
         return True
 
     # -- the key menu -------------------------------------------------------------------
-    def menu(self, frame: int, key: int = -1, parent: QWidget | None = None) -> QMenu:
+    def menu(self, frame: int, key: int = -1, parent: QWidget | None = None,
+             into: QMenu | None = None) -> QMenu:
         """The key menu for a right click at ``frame`` (on key marker ``key``, or -1).
 
         Without a marker under the click, Duplicate and Delete act on the key at or before
-        the frame and Copy on the segment holding it.
+        the frame and Copy on the segment holding it. ``into``: an existing menu to fill
+        (emptied first), as the Timeline ▸ Keys submenu is each time it opens.
         """
         doc = self.document
         frame = int(frame)
         frames = doc.key_frames()
         i = key if key >= 0 else doc.key_at(frame)
         seg = doc.segment_at(frames[i] if key >= 0 else frame)
-        menu = QMenu(parent or self.scrubber)
+        if into is not None:
+            into.clear()
+            menu = into
+        else:
+            menu = QMenu(parent or self.scrubber)
 
         def add(text: str, tip: str, make: Callable[[], object], enabled: bool = True
                 ) -> QAction:
@@ -208,6 +214,15 @@ class KeyActions(QObject):
         menu.loop.setCheckable(True)
         menu.loop.setChecked(doc.loop)
         return menu
+
+    def keys_menu(self, parent: QWidget | None = None) -> QMenu:
+        """The Timeline menu's "Keys" submenu: the key menu at the playhead, made anew each
+        time it opens (its entries name the key and segment there)."""
+        sub = QMenu("&Keys", parent)
+        sub.setToolTipsVisible(True)
+        sub.aboutToShow.connect(lambda: self.menu(self.document.frame, into=sub))
+        self.menu(self.document.frame, into=sub)  # not empty before it is first opened
+        return sub
 
     def _on_menu_requested(self, frame: int, key: int, pos: QPoint) -> None:
         self.menu(frame, key).exec(pos)

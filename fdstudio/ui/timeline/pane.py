@@ -260,14 +260,18 @@ class TimelinePane(QWidget):
         return b
 
     def menu_actions(self) -> list[QAction]:
-        """The Timeline menu: transport, loop and ping-pong, compare, exports."""
+        """The Timeline menu: transport, the keys at the playhead (add, duplicate, delete,
+        copy settings, loop), loop and ping-pong, compare, exports."""
         def sep() -> QAction:
             a = QAction(self)
             a.setSeparator(True)
             return a
 
+        if not hasattr(self, "keys_menu"):
+            self.keys_menu = self.keys.keys_menu(self)
         return [self.play_action, self.first_action, self.prev_action, self.next_action,
-                self.last_action, sep(), self.loop_action, self.pingpong_action, sep(),
+                self.last_action, sep(), self.keys_menu.menuAction(), sep(),
+                self.loop_action, self.pingpong_action, sep(),
                 self.compare_action, sep(), self.export_sheet_action, self.export_action]
 
     def toolbar_actions(self) -> list[QAction]:
