@@ -137,7 +137,6 @@ def test_every_control_the_guide_names_exists_with_that_name(qtbot):
     import re
 
     from fdstudio.ui.main_window import MainWindow
-
     from fdstudio.ui.pairing import open_pairing_window
 
     win = MainWindow()
