@@ -116,6 +116,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self._n = 0
         self._hover_k: int | None = None
         self.contour = 0  # the contour of a compound key whose c(k) is shown
+        self._tracks_cache: tuple | None = None  # see _tracks
         self._spectra: dict[tuple, np.ndarray] = {}
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setWhatsThis(PUSH_PULL_HELP)
@@ -283,19 +284,61 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         """Whether ``which`` (default the active shape) has several contours."""
         return bool(self._shape_key(which).compound)
 
-    def contour_range(self, which: str | None = None) -> tuple[int, int]:
-        """(first, last + 1) vertex of the shown contour of ``which`` (its last contour
-        when it has fewer)."""
+    def shown_contour(self, which: str | None = None) -> int | None:
+        """The contour of ``which`` (default the active shape) shown here: the active
+        shape's selected contour, and for the other shape its partner in the current
+        segment's matching (MATH.md §14) — None when the selected contour has none (it
+        grows from or shrinks to a point)."""
+        doc = self.document
+        active = doc.active
+        which = which or active
         key = self._shape_key(which)
-        j = min(self.contour, len(key.holes) - 1)
+        mine = min(self.contour, len(self._shape_key(active).holes) - 1)
+        if which == active:
+            return mine
+        tracks = self._tracks()
+        if tracks is None:
+            return min(mine, len(key.holes) - 1)
+        ka, kb = doc.key_index(active), doc.key_index(which)
+        for members in tracks:
+            if members[ka] == mine:
+                partner = members[kb]
+                return None if partner is None else int(partner)
+        return None
+
+    def _tracks(self) -> list | None:
+        """The chain's tracks (``members[t][k]``: the contour of key k on track t), None for
+        a two-shape document. Kept while the keys' contour roles, the pairs and the loop
+        stay the same — the only changes that re-pair contours — so a drag does not match
+        the chain again at every step."""
+        doc = self.document
+        kf = doc.keyframes
+        sig = (tuple(k.holes for k in kf.keys), tuple(sg.pairs for sg in kf.segments),
+               kf.loop)
+        if self._tracks_cache is None or self._tracks_cache[0] != sig:
+            chain = doc.key_chain()
+            self._tracks_cache = (sig, None if chain is None else
+                                  [tuple(m) for m in chain.chain.members])
+        return self._tracks_cache[1]
+
+    def contour_range(self, which: str | None = None) -> tuple[int, int]:
+        """(first, last + 1) vertex of the shown contour of ``which`` (for the other shape,
+        the selected contour's partner; an empty range when it has none)."""
+        key = self._shape_key(which)
+        j = self.shown_contour(which)
+        if j is None:
+            return 0, 0
         return int(key.offsets[j]), int(key.offsets[j + 1])
 
     def spectrum(self, which: str | None = None) -> np.ndarray:
-        """c = fft(z)/N of the shown contour of ``which`` (the whole shape when simple)."""
-        if not self.compound(which):
+        """c = fft(z)/N of the shown contour of ``which`` (the whole shape when simple;
+        empty when the other shape has no partner for the selected contour)."""
+        if not self.compound(which) and not (which and self.compound()):
             return self.document.descriptors(which)
         key = self._shape_key(which)
         lo, hi = self.contour_range(which)
+        if hi == lo:
+            return np.zeros(0, dtype=complex)
         tag = (key.digest, lo, hi)
         c = self._spectra.get(tag)
         if c is None:
@@ -489,7 +532,8 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         if not self._view_value("spectrum_ghost"):
             self.plots.set_ghost(None)
             return
-        self.plots.set_ghost(self.spectrum(other(self.document.active)))
+        c = self.spectrum(other(self.document.active))
+        self.plots.set_ghost(c if c.size else None)
 
     def _update_selection(self) -> None:
         k = self.selected_k()

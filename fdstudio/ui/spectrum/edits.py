@@ -51,6 +51,8 @@ class CoefficientEdits:
         exactly what the ghost shows.
         """
         c = self.spectrum(other(self.document.active))
+        if not c.size:  # the selected contour has no partner there
+            return None
         lo, hi = frequency_bounds(c.size)
         return complex(c[k]) if lo <= k <= hi else None
 
