@@ -23,11 +23,12 @@ def test_the_dialog_names_the_segment_and_the_mode(qtbot):
     doc.load_state(load_project(resource_path("examples") / "cycle-circle-star-heart.fdstudio"))
     pane = TimelinePane(doc)
     qtbot.addWidget(pane)
-    doc.set_frame(doc.key_frames()[1] + 3)  # in the second segment: Key 2 → Key 3
-    assert doc.current_segment == 1 and doc.settings.mode == "hfs"
+    doc.set_frame(doc.key_frames()[2] + 3)  # in the third segment: Key 3 → Key 1
+    pane.keys.follower.flush()  # the playhead at rest: its segment is current
+    assert doc.current_segment == 2 and doc.settings.mode == "cast"
     dlg = _run(qtbot, pane)
-    assert dlg.windowTitle() == "Suggested settings for Key 2 → Key 3"
-    assert dlg.head.text().startswith("Key 2 → Key 3 now (HFS): ")
+    assert dlg.windowTitle() == "Suggested settings for Key 3 → Key 1"
+    assert dlg.head.text().startswith("Key 3 → Key 1 now (casting): ")
 
 
 def test_two_keys_name_no_segment(qtbot, document):
