@@ -1,6 +1,7 @@
 """Screenshots of the animation and compound-shape features: docs/screenshots/keys-window.png
 (a three-key loop, the key markers on the scrubber), keys-timeline.png (the timeline pane
-alone) and compound-B-to-8.png (the window on the letters B and 8: the curve editor, holes and all).
+alone), compound-B-to-8.png (the window on the letters B and 8: the curve editor, holes and
+all), pairing-Hi-to-Oh.png and pairing-pins.png (the Pairs and Pins window).
 
 Usage::
 
@@ -81,6 +82,21 @@ def main(argv: list[str] | None = None) -> int:
     win.grab().save(str(out / "compound-B-to-8.png"))  # the curve editor, with its panes
     print("wrote", out / "compound-B-to-8.png")
     win.close()
+
+    # View ▸ Pairs and Pins… on "Hi" → "Oh" (contours appear and vanish) and on the arrow
+    # whose three pins keep its quarter turn whole
+    from fdstudio.ui.pairing import open_pairing_window
+
+    for name, shot in (("compound-Hi-to-Oh", "pairing-Hi-to-Oh.png"),
+                       ("compound-pins-untwist", "pairing-pins.png")):
+        win = window_on(name, 0)
+        pairing = open_pairing_window(win, win.document)
+        pairing.show()
+        _settle(app, 40)
+        pairing.grab().save(str(out / shot))
+        print("wrote", out / shot)
+        pairing.close()
+        win.close()
     return 0
 
 
