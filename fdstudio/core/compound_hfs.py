@@ -45,8 +45,10 @@ def _orders(ns: tuple[int, ...], low_first: bool) -> np.ndarray:
 
 #: Frames written at once by the compound HFS: a block of the output this size stays in
 #: cache while every pair writes its columns, instead of each pair streaming its columns
-#: through every row of a large array (measured 3x slower on 50 contours).
-_BLOCK_BYTES = 1 << 22
+#: through every row of a large array (measured 3x slower on 50 contours). 8 MiB (51 rows
+#: of 10 000 vertices) wrote the 50-contour frames of benchmarks/bench_compound.py in
+#: 3.0 ms against 3.3 ms at 4 MiB (fewer runs cut at block edges) and 3.5 ms at 16 MiB.
+_BLOCK_BYTES = 1 << 23
 
 
 def hfs_frames(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np.ndarray,
