@@ -17,7 +17,7 @@ import numpy as np
 import scipy.fft as sfft
 
 from .descriptors import hfs_order
-from .interpolate import _BLAS_SERIAL_MNK, _snap_tolerance
+from .interpolate import _BLAS_SERIAL_MNK, _SNAP_ULPS
 
 __all__ = ["hfs_frames"]
 
@@ -116,18 +116,22 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     cum = np.cumsum(d, axis=1)
     rows = np.arange(npairs)[:, None]
     budget_q = s[None, :] * cum[rows[:, 0], big - 1][:, None]
+    # interpolate's plan (_hfs_plan) exactly, its operations on (pairs, frames) arrays but
+    # the two searches, one a pair: a budget within rounding of a component boundary
+    # lands on it, so λ is 0 there instead of √ε
+    bounds = np.concatenate((np.zeros((npairs, 1)), cum), axis=1)
+    k = np.empty((npairs, f), dtype=np.int64)
+    for j in range(npairs):
+        k[j] = bounds[j, : big[j] + 1].searchsorted(budget_q[j])
+    k = np.clip(k, 1, big[:, None])
+    lo, hi = bounds[rows, k - 1], bounds[rows, k]
+    near = np.where(budget_q - lo <= hi - budget_q, lo, hi)
+    total = cum[rows, (big - 1)[:, None]]
+    tol = _SNAP_ULPS * np.maximum(big, 1)[:, None] * np.finfo(float).eps * total
+    budget_q = np.where(np.abs(budget_q - near) <= tol, near, budget_q)
     m = np.empty((npairs, f), dtype=np.int64)
     for j in range(npairs):
-        # interpolate's plan (_hfs_plan) exactly: a budget within rounding of a component
-        # boundary lands on it, so λ is 0 there instead of √ε
-        c = cum[j, : big[j]]
-        bq = budget_q[j]
-        bounds = np.concatenate(([0.0], c))
-        k = np.clip(np.searchsorted(bounds, bq), 1, bounds.size - 1)
-        near = np.where(bq - bounds[k - 1] <= bounds[k] - bq, bounds[k - 1], bounds[k])
-        bq = np.where(np.abs(bq - near) <= _snap_tolerance(c[-1], c.size), near, bq)
-        budget_q[j] = bq
-        m[j] = np.searchsorted(c, bq, side="right")
+        m[j] = cum[j, : big[j]].searchsorted(budget_q[j], side="right")
     part = m < big[:, None]
     mm = np.minimum(m, (big - 1)[:, None])
     prev = np.where(m > 0, cum[rows, np.maximum(m - 1, 0)], 0.0)
