@@ -99,12 +99,17 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     npairs, f, total_n = len(ns), s.size, int(o[-1])
     low = order == "low-first"
     # descriptors, one FFT per distinct N; a zero slot at the end for the padded orders
-    c0 = np.zeros(total_n + 1, dtype=complex)
-    cq = np.zeros(total_n + 1, dtype=complex)
+    cc = np.zeros((2, total_n + 1), dtype=complex)  # c_0, c_Q
+    c0, cq = cc[0], cc[1]
     by_n: dict[int, list[int]] = {}
     for j, n in enumerate(ns):
         by_n.setdefault(n, []).append(j)
     for n, js in by_n.items():
+        if len(js) == 1:
+            j = js[0]
+            np.divide(sfft.fft(np.stack((z0s[j], zqs[j])), axis=-1), n,
+                      out=cc[:, o[j] : o[j + 1]])
+            continue
         c = sfft.fft(np.stack([z0s[j] for j in js] + [zqs[j] for j in js]),
                      axis=-1) / n
         for r, j in enumerate(js):
