@@ -36,9 +36,11 @@ from .curves import Alignment, align_candidates
 from .descriptors import frequencies
 from .interpolate import AUTO_OPTIONS, default_phases, interpolate
 from .laws import check_ratio, progress
+from .compound_quality import contour_crossings
 from .quality import crossing_counts, sequence_score
 
-__all__ = ["Candidate", "AUTO_NUS", "VARY_NU_LADDER", "candidate_settings", "choose"]
+__all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "VARY_NU_LADDER", "candidate_settings",
+           "choose", "choose_pairs"]
 
 #: The cut-offs ν casting is tried at (those below N/2; a larger ν keeps every component).
 AUTO_NUS = (2, 4, 6, 10)
@@ -50,6 +52,12 @@ VARY_NU_LADDER = (48.0, 32.0, 24.0, 16.0, 12.0, 8.0, 6.0, 4.0, 3.0, 2.0)
 #: ``vary_nu``: how many of the best candidates it tries to uncross, and refinement rounds.
 _VARY_TRIES = 3
 _VARY_ROUNDS = 3
+#: Compound shapes: rounds of the repair that re-chooses the pairs a crossing involves.
+_REPAIR_ROUNDS = 2
+#: Compound shapes: the most whole-shape sweeps the repair may spend (a score, or the
+#: crossings of the other contours when a pair is re-chosen): about what the uniform
+#: candidates cost.
+_REPAIR_SWEEPS = 16
 
 
 class Candidate(NamedTuple):
@@ -68,6 +76,23 @@ class Candidate(NamedTuple):
         The two measures are rounded to 9 significant digits, so candidates that differ
         only by rounding (linear and polar on some pairs) tie, and the fixed order decides.
         """
+        return (self.crossing_frames, _sig(self.area_deviation), _sig(self.smoothness))
+
+
+class ShapeCandidate(NamedTuple):
+    """One row of the whole-shape table of :func:`choose_pairs` (best first): a setting
+    for every contour pair, scored on the whole shape (crossings within and between
+    contours, the area and the steps of every contour together)."""
+
+    label: str
+    settings: tuple[dict[str, Any], ...]
+    crossing_frames: int
+    crossings: int
+    area_deviation: float
+    smoothness: float
+
+    def key(self) -> tuple[int, float, float]:
+        """The ranking of :meth:`Candidate.key`, on the whole shape."""
         return (self.crossing_frames, _sig(self.area_deviation), _sig(self.smoothness))
 
 
@@ -204,11 +229,25 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     q = int(frames)
     if q < 1:
         raise ValueError("Q (frames) must be at least 1")
+    rows, outs, _ = _search(z0, zq, q, options, keep=False)
+    best = rows[0]
+    return outs[best[1]], dict(best[2].settings), [r[2] for r in rows]
+
+
+def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], keep: bool
+            ) -> tuple[list[tuple[tuple, int, Candidate]], dict[int, np.ndarray],
+                       dict[int, np.ndarray]]:
+    """Every candidate of :func:`choose` scored: rows ``(key, index, Candidate)`` sorted
+    best first; the frames of the best row (``keep=False``) or of every row
+    (``keep=True``), by index; and (``keep=True``) every row's crossings per frame.
+    The ranking and the choice are :func:`choose`'s."""
     law = _law_options(options)
     vary = _flag(options, "vary_nu", False)
     _flag(options, "reindex", True)
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
     best = None
+    outs: dict[int, np.ndarray] = {}
+    per: dict[int, np.ndarray] = {}
     rows: list[tuple[tuple, int, Candidate]] = []
     fixed_options = {k: v for k, v in options.items() if k != "vary_nu"}
     for i, (label, settings) in enumerate(candidate_settings(z0, zq, q, **fixed_options)):
@@ -218,8 +257,10 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
                          sc.area_deviation, sc.smoothness)
         rank = (cand.key(), i)
         rows.append((cand.key(), i, cand))
+        if keep:
+            outs[i], per[i] = out, sc.frame_crossings
         if best is None or rank < best[0]:
-            best = (rank, out, settings)
+            best = (rank, out)
     assert best is not None  # there is always the linear candidate
     rows.sort(key=lambda r: (r[0], r[1]))
     if vary and q >= 2 and rows[0][2].crossing_frames > 0:
@@ -234,11 +275,15 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
             new = Candidate(f"{cand.label}, varying ν", settings, sc.crossing_frames,
                             sc.crossings, sc.area_deviation, sc.smoothness)
             rows.append((new.key(), i, new))
+            if keep:
+                outs[i], per[i] = out, sc.frame_crossings
             if (new.key(), i) < best[0]:
-                best = ((new.key(), i), out, settings)
+                best = ((new.key(), i), out)
             i += 1
         rows.sort(key=lambda r: (r[0], r[1]))
-    return best[1], dict(best[2]), [r[2] for r in rows]
+    if not keep:
+        outs[best[0][1]] = best[1]
+    return rows, outs, per
 
 
 def _smooth(spec: np.ndarray, nus: np.ndarray) -> np.ndarray:
@@ -300,3 +345,171 @@ def _fit_frame_nu(z0, zq, q: int, settings: dict[str, Any]) -> list[float | None
         for f in movable:
             step[f] = step.get(f, -1) + 1
     return nus
+
+
+def choose_pairs(z0s, zqs, offsets, frames: int, **options
+                 ) -> tuple[np.ndarray, tuple[dict[str, Any], ...], tuple[list[Candidate], ...],
+                            list[ShapeCandidate]]:
+    """``auto`` on a compound shape: a setting per contour pair, never worse on the whole
+    shape than one setting for every pair.
+
+    1. Each contour pair ranks its own candidates (:func:`choose` with ``reindex=False``:
+       the matching owns the correspondence), scored on its contour alone.
+    2. Those per-pair choices put together are scored on the whole shape
+       (:func:`~fdstudio.core.quality.sequence_score` with the layout: crossings within
+       and between contours, then area deviation, then smoothness), and so is every
+       uniform candidate — one mode candidate (linear, HFS, each casting, polar) for
+       every pair (a pair too small for a casting ν keeps its own choice). A uniform
+       candidate whose crossings within contours alone already cross more frames than
+       the best so far is not scored (it cannot win). The best whole-shape row wins;
+       ties go to the per-pair choice, then to the fixed order.
+    3. Repair, while the winner still crosses (at most :data:`_REPAIR_ROUNDS` rounds):
+       each contour pair that takes part in a crossing
+       (:func:`~fdstudio.core.compound_quality.contour_crossings`), in order, tries each
+       of its candidates with the other pairs kept, and keeps one that scores strictly
+       better on the whole shape.
+
+    Every step is in a fixed order, so the choice is deterministic; every pair's columns
+    are its candidate's ``interpolate`` frames, so the settings reproduce them exactly.
+    With one contour pair this is :func:`choose` (``reindex=False``) alone.
+
+    Parameters
+    ----------
+    z0s, zqs : per contour pair, its matched start and end polygons (same N each).
+    offsets : C + 1 ints, pair j's columns ``offsets[j]:offsets[j + 1]``.
+    frames : Q.
+    law, ratio, points, translation, vary_nu : as :func:`choose`.
+
+    Returns
+    -------
+    frames : (Q + 1, N_total) complex.
+    settings : per pair, the ``interpolate`` keywords of its columns.
+    tables : per pair, every candidate it tried, best first on its own contour (what a
+        pair chose is ``tables[j][0]`` unless the whole shape overruled it).
+    shape_table : the whole-shape rows scored, best first (the first is the result).
+    """
+    if _flag(options, "reindex", False):
+        raise ValueError("compound shapes keep the matched correspondence: auto cannot "
+                         "re-index their end contours (reindex must be false)")
+    opts = dict(options, reindex=False)
+    o = np.asarray(offsets, dtype=np.int64)
+    c = len(z0s)
+    if c < 1 or o.size != c + 1 or len(zqs) != c:
+        raise ValueError("one start and one end polygon per contour pair, and C + 1 offsets")
+    q = int(frames)
+    law = _law_options(opts)
+    if c == 1:  # one pair: the whole shape is that pair, its choice stands
+        out, settings, table = choose(z0s[0], zqs[0], q, **opts)
+        top = table[0]
+        return out, (settings,), (table,), [ShapeCandidate(
+            "each pair its best", (settings,), top.crossing_frames, top.crossings,
+            top.area_deviation, top.smoothness)]
+    searches = []
+    for j, (z0, zq) in enumerate(zip(z0s, zqs, strict=True)):
+        z0 = np.asarray(z0, dtype=complex)
+        zq = np.asarray(zq, dtype=complex)
+        if z0.shape != zq.shape or z0.ndim != 1 or z0.size < 3 or q < 1:
+            choose(z0, zq, q, **opts)  # raises choose's message
+        if z0.size != o[j + 1] - o[j]:
+            raise ValueError(f"contour pair {j} has {z0.size} vertices but its columns "
+                             f"are {o[j]}:{o[j + 1]}")
+        searches.append(_search(z0, zq, q, opts, keep=True))
+    s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
+    tables = tuple([r[2] for r in rows] for rows, _, _ in searches)
+    cands = [{r[1]: r[2] for r in rows} for rows, _, _ in searches]
+    work = np.empty((q + 1, int(o[-1])), dtype=complex)
+
+    # what bounds a whole-shape score from below without a sweep: each pair's own
+    # crossings per frame, and its signed areas (the shape's area is their sum)
+    areas = [{i: 0.5 * np.imag(np.conj(z) * np.roll(z, -1, axis=1)).sum(axis=1)
+              for i, z in outs.items()} for _, outs, _ in searches]
+    lo = [min(min(z.real.min(), z.imag.min()) for z in outs.values()) for _, outs, _ in searches]
+    hi = [max(max(z.real.max(), z.imag.max()) for z in outs.values()) for _, outs, _ in searches]
+    first_areas = [areas[j][rows[0][1]] for j, (rows, _, _) in enumerate(searches)]
+    a0 = float(sum(a[0] for a in first_areas))
+    aq = float(sum(a[-1] for a in first_areas))
+    # the largest scale any assignment can have (its extent is within every frame's box)
+    scale = max(abs(a0), abs(aq), 1e-9 * (max(hi) - min(lo)) ** 2)
+
+    def hopeless(assign: list[int], best_key: tuple, fixed: np.ndarray | None = None) -> bool:
+        """Whether ``assign`` cannot score below ``best_key``: its in-between frames
+        crossed within contours alone are more, or as many with a larger area deviation
+        (its area deviation is exact but for rounding and the scale, bounded)."""
+        hit = np.zeros(q + 1, dtype=bool) if fixed is None else fixed.copy()
+        for j, i in enumerate(assign):
+            hit |= searches[j][2][i] > 0
+        frames_hit = int(np.count_nonzero(hit[1:-1]))
+        if frames_hit != best_key[0]:
+            return frames_hit > best_key[0]
+        area = sum(areas[j][i] for j, i in enumerate(assign))
+        blend = (1.0 - s) * area[0] + s * area[-1]
+        size = sum(np.abs(areas[j][i]) for j, i in enumerate(assign))
+        dev = float((np.abs(area - blend) - 1e-12 * (size + np.abs(blend))).max()) / scale
+        return dev > best_key[1]
+
+    def score(label: str, assign: list[int]) -> ShapeCandidate:
+        for j, i in enumerate(assign):
+            work[:, o[j] : o[j + 1]] = searches[j][1][i]
+        sc = sequence_score(work, o, s=s)
+        return ShapeCandidate(label, tuple(cands[j][i].settings for j, i in enumerate(assign)),
+                              sc.crossing_frames, sc.crossings, sc.area_deviation, sc.smoothness)
+
+    own = [rows[0][1] for rows, _, _ in searches]
+    scored: list[tuple[tuple, int, ShapeCandidate, list[int]]] = []
+    first = score("each pair its best", own)
+    scored.append((first.key(), 0, first, own))
+    best = scored[0]
+    # the uniform candidates: one mode candidate's label for every pair
+    by_label = [{cd.label: i for i, cd in cand.items()} for cand in cands]
+    labels = [label for label, _ in _mode_candidates(max(int(n) for n in np.diff(o)), q)]
+    for label in labels:
+        assign = [lab.get(label, own[j]) for j, lab in enumerate(by_label)]
+        if assign == own or hopeless(assign, best[0]):
+            continue
+        row = score(f"every pair {label}", assign)
+        scored.append((row.key(), len(scored), row, assign))
+        if (row.key(), scored[-1][1]) < (best[0], best[1]):
+            best = scored[-1]
+    # repair: re-choose, one at a time, the pairs a crossing involves
+    budget = _REPAIR_SWEEPS
+    for _ in range(_REPAIR_ROUNDS):
+        if best[2].crossing_frames == 0:
+            break
+        for j, i in enumerate(best[3]):
+            work[:, o[j] : o[j + 1]] = searches[j][1][i]
+        involved = contour_crossings(work[1:-1], o).any(axis=0)
+        changed = False
+        for j in np.flatnonzero(involved).tolist():
+            if budget <= 0:
+                break
+            # the frames the other contours cross among themselves stay crossed whatever
+            # pair j does: with its own crossings, a bound for each of its candidates
+            for k, i in enumerate(best[3]):
+                work[:, o[k] : o[k + 1]] = searches[k][1][i]
+            others = np.ones(int(o[-1]), dtype=bool)
+            others[o[j] : o[j + 1]] = False
+            rest = crossing_counts(work[:, others],
+                                   np.concatenate(([0], np.cumsum(np.delete(np.diff(o), j))))
+                                   ) > 0
+            budget -= 1
+            for _key, i, cand in searches[j][0]:
+                if budget <= 0:
+                    break
+                if i == best[3][j]:
+                    continue
+                assign = list(best[3])
+                assign[j] = i
+                if hopeless(assign, best[0], rest):
+                    continue
+                budget -= 1
+                row = score(f"{best[2].label}; pair {j} {cand.label}", assign)
+                if row.key() < best[0]:
+                    scored.append((row.key(), len(scored), row, assign))
+                    best = scored[-1]
+                    changed = True
+        if not changed:
+            break
+    for j, i in enumerate(best[3]):
+        work[:, o[j] : o[j + 1]] = searches[j][1][i]
+    scored.sort(key=lambda r: (r[0], r[1]))
+    return work, best[2].settings, tables, [r[2] for r in scored]

@@ -25,7 +25,7 @@ import numpy as np
 import scipy.fft as sfft
 from scipy.optimize import linear_sum_assignment
 
-from .auto import Candidate, choose
+from .auto import Candidate, choose_pairs
 from .compound_hfs import hfs_frames
 from .compound_quality import (
     CompoundQuality,
@@ -712,13 +712,18 @@ def _auto_options(options) -> dict[str, Any]:
 def choose_matched(
     matched: MatchedPair, frames: int, **options
 ) -> tuple[CompoundFrames, tuple[dict[str, Any], ...], tuple[list[Candidate], ...]]:
-    """``auto`` on a matched compound pair: each contour pair chooses its own settings.
+    """``auto`` on a matched compound pair: a setting per contour pair, chosen for the
+    whole shape (:func:`fdstudio.core.auto.choose_pairs`).
 
-    Every contour pair runs :func:`fdstudio.core.auto.choose` on its two polygons with
-    ``reindex=False``: the matching owns the correspondence (its alignment, pins, and a
-    key shared by two segments of a chain), so auto picks among modes and parameters
-    only, and each pair's end frames are its matched contours exactly. Pairs choose
-    independently: crossings between two contours are not part of a pair's score.
+    Every contour pair ranks the candidates of :func:`fdstudio.core.auto.choose` on its
+    two polygons with ``reindex=False``: the matching owns the correspondence (its
+    alignment, pins, and a key shared by two segments of a chain), so auto picks among
+    modes and parameters only, and each pair's end frames are its matched contours
+    exactly. The per-pair choices put together, and each mode candidate used for every
+    pair, are then scored on the whole shape — crossings within and between contours
+    first — and the best wins; a pair taking part in a crossing may then be re-chosen.
+    So auto is never worse on the whole shape than any one of its candidates for every
+    pair (docs/quality.md).
 
     Parameters
     ----------
@@ -729,22 +734,14 @@ def choose_matched(
     Returns
     -------
     frames : :class:`CompoundFrames` with ``settings`` (one dict a pair).
-    settings : per pair, the ``interpolate`` keywords it chose (the same dicts).
-    tables : per pair, every candidate it tried, best first.
+    settings : per pair, the ``interpolate`` keywords it uses (the same dicts).
+    tables : per pair, every candidate it tried, best first on its own contour; the
+        setting a pair uses is one of its rows (the first, unless the whole shape chose
+        another).
     """
     opts = _auto_options(options)
-    o = matched.offsets
-    out: np.ndarray | None = None
-    chosen: list[dict[str, Any]] = []
-    tables: list[list[Candidate]] = []
-    for j, (z0, zq) in enumerate(zip(matched.z0, matched.zq, strict=True)):
-        part, settings, table = choose(z0, zq, frames, **opts)
-        if out is None:
-            out = np.empty((part.shape[0], int(o[-1])), dtype=complex)
-        out[:, o[j] : o[j + 1]] = part
-        chosen.append(settings)
-        tables.append(table)
-    assert out is not None  # a matched pair has at least one contour pair
+    out, chosen, tables, _ = choose_pairs(matched.z0, matched.zq, matched.offsets, frames,
+                                          **opts)
     result = CompoundFrames(out, matched.offsets, matched.holes, tuple(chosen))
     return result, result.settings or (), tuple(tables)
 

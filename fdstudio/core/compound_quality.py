@@ -22,10 +22,9 @@ __all__ = [
     "compound_perimeters",
     "crossings",
     "crossing_counts",
+    "contour_crossings",
     "compound_quality",
 ]
-
-
 
 
 def _next_index(offsets) -> np.ndarray:
@@ -83,6 +82,51 @@ def crossing_counts(frames, offsets, stride: int = 1) -> np.ndarray:
         out[rows] = _sweep_counts(z[rows], np.asarray(offsets, dtype=np.int64))
     else:
         out[rows] = 0
+    return out
+
+
+def contour_crossings(frames, offsets) -> np.ndarray:
+    """Crossings each contour takes part in, per frame, shape (F, C).
+
+    Column j is contour j's crossings with itself plus its crossings with every other
+    contour, so a crossing between two contours counts in both columns (and the row sums
+    exceed :func:`crossing_counts` by the between-contour crossings). Contour j's own
+    crossings are one sweep of its columns; those of two contours are a sweep of the two
+    (minus each one's own), run only on the frames where their bounding boxes meet.
+    ``auto`` on compound shapes uses it to find the contour pairs a crossing involves.
+    """
+    z = _frames2d(frames)
+    o = np.asarray(offsets, dtype=np.int64)
+    if o[-1] != z.shape[1]:
+        raise ValueError(f"offsets end at {o[-1]} but frames have {z.shape[1]} vertices")
+    c = o.size - 1
+    f = z.shape[0]
+    out = np.zeros((f, c), dtype=np.int64)
+    if f == 0:
+        return out
+    for j in range(c):
+        if o[j + 1] - o[j] >= 2:
+            out[:, j] = _sweep_counts(z[:, o[j] : o[j + 1]])
+    own = out.copy()
+    if c < 2:
+        return out
+    starts = o[:-1]
+    x0 = np.minimum.reduceat(z.real, starts, axis=1)
+    x1 = np.maximum.reduceat(z.real, starts, axis=1)
+    y0 = np.minimum.reduceat(z.imag, starts, axis=1)
+    y1 = np.maximum.reduceat(z.imag, starts, axis=1)
+    # meet[f, j, k]: the boxes of contours j and k meet in frame f
+    meet = ((x0[:, :, None] <= x1[:, None, :]) & (x0[:, None, :] <= x1[:, :, None])
+            & (y0[:, :, None] <= y1[:, None, :]) & (y0[:, None, :] <= y1[:, :, None]))
+    jj, kk = np.nonzero(np.triu(meet.any(axis=0), 1))
+    for j, k in zip(jj.tolist(), kk.tolist(), strict=True):
+        rows = np.flatnonzero(meet[:, j, k])
+        nj, nk = int(o[j + 1] - o[j]), int(o[k + 1] - o[k])
+        sub = np.concatenate((z[rows, o[j] : o[j + 1]], z[rows, o[k] : o[k + 1]]), axis=1)
+        both = _sweep_counts(sub, np.array([0, nj, nj + nk], dtype=np.int64))
+        between = both - own[rows, j] - own[rows, k]
+        out[rows, j] += between
+        out[rows, k] += between
     return out
 
 
