@@ -38,7 +38,7 @@ from fdstudio.core.compound import (
     match_shapes,
     pin_resample,
 )
-from fdstudio.core.quality import perimeters, self_intersections
+from fdstudio.core.quality import perimeters, self_intersections, sequence_score
 
 SEEDS = st.integers(0, 2**32 - 1)
 
@@ -465,6 +465,7 @@ def test_all_modes_on_compound_shapes(mode, opts):
         # auto chooses per contour pair, keeping the matched correspondence: each pair's
         # columns are interpolate() with the settings that pair reports, bit for bit
         assert out.settings is not None and len(out.settings) == len(m.z0)
+        own = np.empty_like(f)
         for j, (z0, zq) in enumerate(zip(m.z0, m.zq, strict=True)):
             chosen = out.settings[j]
             assert "shift" not in chosen and "reverse" not in chosen
@@ -472,8 +473,11 @@ def test_all_modes_on_compound_shapes(mode, opts):
                 assert chosen[key] == value
             cols = f[:, out.offsets[j] : out.offsets[j + 1]]
             np.testing.assert_array_equal(cols, interpolate(z0, zq, 12, **chosen))
-            np.testing.assert_array_equal(cols, interpolate(z0, zq, 12, "auto",
-                                                            reindex=False, **opts))
+            own[:, out.offsets[j] : out.offsets[j + 1]] = interpolate(z0, zq, 12, "auto",
+                                                                      reindex=False, **opts)
+        # chosen for the whole shape: no more crossing frames than each pair's own best
+        assert (sequence_score(f, out.offsets).crossing_frames
+                <= sequence_score(own, out.offsets).crossing_frames)
         assert out.holes == m.holes
         return
     assert out.settings is None
@@ -606,8 +610,9 @@ def test_choose_shapes_reports_per_pair_settings_and_tables():
     np.testing.assert_array_equal(out.frames, interpolate_matched(m, 12, "auto",
                                                                   law="ease").frames)
     for j, (kw, table) in enumerate(zip(chosen, tables, strict=True)):
-        # the pair's choice is the best row of its own table, every row on the matched ends
-        assert table[0].settings == kw
+        # the pair's choice is a row of its own table (the best on its contour alone unless
+        # the whole shape chose another), every row on the matched ends
+        assert kw in [c.settings for c in table]
         assert all("shift" not in c.settings and "reverse" not in c.settings for c in table)
         assert all(c.settings["law"] == "ease" for c in table)
         best = min(c.key() for c in table)
