@@ -21,6 +21,7 @@ if __name__ == "__main__":  # run from a checkout without installing
 from fdstudio import core
 from fdstudio.core import quality
 from fdstudio.core.auto import choose
+from fdstudio.core.compound import choose_matched, interpolate_matched, match_shapes
 from fdstudio.core.quality import sequence_score
 
 TITLE = "Auto mode"
@@ -43,6 +44,15 @@ How to read these rows:
 - *vary_nu* goes past the fixed settings: where the best candidates still cross, a soft
   cut-off per frame (interpolate's `frame_nu`) smooths just the crossing frames and
   their neighbours, the end frames untouched.
+- *compound* rows: real compound shapes — the bundled compound examples with several
+  contours (their own Q and law) and glyph pairs (`glyph:B` → `glyph:8`, `Hi` → `Oh`,
+  `%` → `&`, `ab` → `cd` …; every contour, the default budget, Q = 24, law ease),
+  matched by `core.match_shapes`. Crossing frames are counted on the whole shape, within
+  and between contours. *each pair alone* is auto as it was: every contour pair its own
+  best, crossings between contours unseen; *whole shape* is `core.choose_matched` today
+  (the per-pair choice, every candidate for every pair, a bounded repair; the best on the
+  whole shape). Its time is the median per shape, with the median ratio to *each pair
+  alone* timed in the same process, alternating.
 """
 QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
 N = 256
@@ -190,10 +200,100 @@ def run() -> list[dict]:
     rows.append({"setting": "sequence_score alone (21 frames × 256)", "pairs": 1,
                  "crossing-free": "", "mean crossing frames": "",
                  "time per pair (ms)": round(statistics.median(runs) * 1e3, 2)})
+    rows.extend(compound_rows())
     return rows
 
 
-if __name__ == "__main__":
+ROOT = Path(__file__).resolve().parent.parent
+_EXAMPLES = ["compound-B-to-8", "compound-Hi-to-Oh", "compound-ring-to-disc",
+             "compound-two-blobs-to-one"]
+_GLYPH_PAIRS = [("B", "8"), ("Hi", "Oh"), ("%", "&"), ("ab", "cd"), ("ox", "yz"),
+                ("Q", "R"), ("ij", "kl"), ("AB", "CD"), ("g", "e"), ("@", "#"), ("fi", "ol"),
+                ("$", "S"), ("abc", "xyz"), ("mn", "uv"), ("08", "96"), ("ß", "B")]
+
+
+def compound_shapes() -> list[tuple[str, core.MatchedPair, int, str]]:
+    """(name, matched pair, Q, law) of the compound benchmark shapes."""
+    from fdstudio.io.project import read_animation
+    from fdstudio.io.shapes import load_compound
+
+    out = []
+    for name in _EXAMPLES:
+        an = read_animation(ROOT / "resources" / "examples" / f"{name}.fdstudio")
+        seg = an.segments[0]
+        out.append((name, match_shapes(an.keys[0], an.keys[1], seg.common_n), seg.frames,
+                    seg.law))
+    for a, b in _GLYPH_PAIRS[: 6 if QUICK else None]:
+        m = match_shapes(load_compound(f"glyph:{a}"), load_compound(f"glyph:{b}"))
+        out.append((f"glyph {a} → {b}", m, 24, "ease"))
+    return out
+
+
+def _each_pair_alone(m, q: int, law: str) -> np.ndarray:
+    """Auto as it was on compound shapes: every contour pair its own best."""
+    out = np.empty((q + 1, int(m.offsets[-1])), dtype=complex)
+    for j, (z0, zq) in enumerate(zip(m.z0, m.zq, strict=True)):
+        out[:, m.offsets[j] : m.offsets[j + 1]] = choose(z0, zq, q, law=law, reindex=False)[0]
+    return out
+
+
+def _whole_frames(z: np.ndarray, offsets) -> int:
+    return int(np.count_nonzero(core.compound_quality(z, offsets).crossings[1:-1]))
+
+
+def compound_rows() -> list[dict]:
+    """Whole-shape crossing frames of each fixed mode and of auto before/after, and times."""
+    reps = 3 if QUICK else 5
+    fixed: dict[str, list[int]] = {m: [] for m in ("linear", "hfs", "polar", "cast")}
+    alone, whole, t_alone, t_whole, ratio = [], [], [], [], []
+    for _, m, q, law in compound_shapes():
+        o = m.offsets
+        for mode in fixed:
+            fixed[mode].append(_whole_frames(interpolate_matched(m, q, mode, law=law).frames, o))
+        ta, tw = [], []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            before = _each_pair_alone(m, q, law)
+            ta.append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            after = choose_matched(m, q, law=law)[0].frames
+            tw.append(time.perf_counter() - t0)
+        alone.append(_whole_frames(before, o))
+        whole.append(_whole_frames(after, o))
+        t_alone.append(statistics.median(ta))
+        t_whole.append(statistics.median(tw))
+        ratio.append(t_whole[-1] / t_alone[-1])
+    rows = []
+
+    def row(name, frames_list, t=""):
+        arr = np.asarray(frames_list)
+        rows.append({"setting": name, "pairs": len(arr),
+                     "crossing-free": f"{np.mean(arr == 0):.0%}",
+                     "mean crossing frames": round(float(arr.mean()), 2),
+                     "time per pair (ms)": t})
+
+    for mode, vals in fixed.items():
+        row(f"compound: {mode} (every contour pair)", vals)
+    row("compound: best fixed per shape", np.min(np.array(list(fixed.values())), axis=0))
+    row("compound: auto, each pair alone (before)", alone,
+        f"{statistics.median(t_alone) * 1e3:.1f} (max {max(t_alone) * 1e3:.1f})")
+    row("compound: auto, whole shape", whole,
+        f"{statistics.median(t_whole) * 1e3:.1f} (max {max(t_whole) * 1e3:.1f}); "
+        f"×{statistics.median(ratio):.2f} (max ×{max(ratio):.2f}) each pair alone")
+    best = np.min(np.array(list(fixed.values())), axis=0)
+    rows[-1]["setting"] += (" — never worse than the best fixed"
+                            if np.all(np.asarray(whole) <= best) else
+                            " — WORSE than the best fixed on some shape")
+    return rows
+
+
+if __name__ == "__main__" and sys.argv[1:] == ["compound"]:
+    result = compound_rows()
+    cols = list(result[0])
+    print(" | ".join(cols))
+    for r in result:
+        print(" | ".join(str(r[c]) for c in cols))
+elif __name__ == "__main__":
     result = run()
     cols = list(result[0])
     print(" | ".join(cols))

@@ -24,6 +24,13 @@ still cross, a cut-off that varies along the sequence — interpolate's ``frame_
 each crossing frame just enough (the weakest ν of a ladder that uncrosses it), spread
 over its neighbours so the detail fades out and back in, the end frames untouched. The
 result is one more candidate, ranked like the others.
+
+Compound shapes (:func:`choose_pairs`, what ``mode="auto"`` runs on several contour
+pairs): each pair ranks its candidates on its own contour, and then the whole shape
+decides — the per-pair choices put together, each mode candidate used for every pair,
+and a bounded repair of the pairs a crossing involves are scored with crossings within
+and between contours; the best wins. So auto is never worse on the whole shape than any
+one of its candidates for every pair. One contour pair is :func:`choose` alone.
 """
 
 from __future__ import annotations
@@ -32,11 +39,11 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from .compound_quality import contour_crossings
 from .curves import Alignment, align_candidates
 from .descriptors import frequencies
 from .interpolate import AUTO_OPTIONS, default_phases, interpolate
 from .laws import check_ratio, progress
-from .compound_quality import contour_crossings
 from .quality import crossing_counts, sequence_score
 
 __all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "VARY_NU_LADDER", "candidate_settings",
@@ -359,15 +366,18 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
        (:func:`~fdstudio.core.quality.sequence_score` with the layout: crossings within
        and between contours, then area deviation, then smoothness), and so is every
        uniform candidate — one mode candidate (linear, HFS, each casting, polar) for
-       every pair (a pair too small for a casting ν keeps its own choice). A uniform
-       candidate whose crossings within contours alone already cross more frames than
-       the best so far is not scored (it cannot win). The best whole-shape row wins;
-       ties go to the per-pair choice, then to the fixed order.
-    3. Repair, while the winner still crosses (at most :data:`_REPAIR_ROUNDS` rounds):
-       each contour pair that takes part in a crossing
-       (:func:`~fdstudio.core.compound_quality.contour_crossings`), in order, tries each
-       of its candidates with the other pairs kept, and keeps one that scores strictly
-       better on the whole shape.
+       every pair (a pair too small for a casting ν keeps its own choice). The best
+       whole-shape row wins; ties go to the per-pair choice, then to the fixed order.
+    3. Repair, while the winner still crosses (at most :data:`_REPAIR_ROUNDS` rounds and
+       :data:`_REPAIR_SWEEPS` sweeps): each contour pair that takes part in a crossing
+       (:func:`~fdstudio.core.compound_quality.contour_crossings`), in order, tries its
+       candidates (its own ranking's order) with the other pairs kept, and keeps one
+       that scores strictly better on the whole shape.
+
+    A candidate is not scored when it provably cannot win: the frames its contours cross
+    alone (and, in the repair, those the other contours cross among themselves) are
+    more than the best's crossing frames, or as many with a larger area deviation — the
+    shape's area is the sum of its contours', so that needs no sweep.
 
     Every step is in a fixed order, so the choice is deterministic; every pair's columns
     are its candidate's ``interpolate`` frames, so the settings reproduce them exactly.
