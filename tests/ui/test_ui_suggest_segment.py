@@ -47,4 +47,5 @@ def test_compound_keys_say_the_mode_only(qtbot):
     qtbot.addWidget(pane)
     dlg = _run(qtbot, pane)
     assert dlg.head.text() == "Now: HFS"
-    assert "scored per contour" in dlg.buttons[0].text()  # the candidate says how it is scored
+    # the candidate says how it is scored
+    assert "scored on the whole shape" in dlg.buttons[0].text()

@@ -175,7 +175,7 @@ def onion_image(sug: Suggestion, size: int = THUMB) -> QImage:
 
 def score_text(sug: Suggestion) -> str:
     if sug.crossing_frames is None:
-        return "scored per contour when the frames are computed"
+        return "scored on the whole shape (crossings between contours too) once computed"
     return f"{sug.crossing_frames} crossing frames, area dev. {sug.area_deviation:.3g}"
 
 
