@@ -80,7 +80,7 @@ if TYPE_CHECKING:  # the panes and dialogs: imported for real by _import_panes
     from .status_bar import StatusBar
     from .timeline import TimelinePane
 
-__all__ = ["MainWindow", "PAPER_REFERENCE", "DEFAULT_SIZE", "fitted_size"]
+__all__ = ["MainWindow", "PAPER_REFERENCE", "DEFAULT_SIZE", "FRAME_MARGIN", "fitted_size"]
 
 PAPER_REFERENCE = (
     "O. Bertrand, R. Queval and H. Maître, “Shape interpolation using Fourier descriptors "
@@ -92,6 +92,9 @@ _Key = QKeySequence.StandardKey
 
 #: the size the window opens at on a screen with room for it
 DEFAULT_SIZE = QSize(1400, 950)
+#: what a window manager adds around the window (title bar and borders): the window's
+#: minimum size plus this fits a 1024×700 screen in every mode
+FRAME_MARGIN = QSize(16, 40)
 
 
 def fitted_size(available: QSize, minimum: QSize, preferred: QSize = DEFAULT_SIZE) -> QSize:
@@ -104,8 +107,7 @@ def fitted_size(available: QSize, minimum: QSize, preferred: QSize = DEFAULT_SIZ
     minimum : the window's minimum size hint.
     preferred : the size wanted on a large screen.
     """
-    margin = QSize(16, 40)  # title bar and borders, which the window's size excludes
-    room = (available - margin).expandedTo(QSize(1, 1))
+    room = (available - FRAME_MARGIN).expandedTo(QSize(1, 1))
     return preferred.boundedTo(room).expandedTo(minimum.boundedTo(available))
 
 

@@ -17,10 +17,31 @@ from PySide6.QtWidgets import (
 )
 
 from fdstudio.core.modes import MODES
+from fdstudio.io.project import load_project
 from fdstudio.model import SetSettingsCommand
-from fdstudio.ui.main_window import DEFAULT_SIZE, MainWindow, fitted_size
+from fdstudio.resources import resource_path
+from fdstudio.ui.main_window import DEFAULT_SIZE, FRAME_MARGIN, MainWindow, fitted_size
 
 SMALL = QSize(1024, 700)
+
+
+def fits_small_screen(hint: QSize) -> bool:
+    """Whether a window of minimum size ``hint``, with the window manager's title bar and
+    borders around it, fits a 1024×700 screen (at most 1008×660 inside the frame)."""
+    framed = hint + FRAME_MARGIN
+    return framed.width() <= SMALL.width() and framed.height() <= SMALL.height()
+
+
+def readable_at_minimum(window, qtbot) -> None:
+    """At its minimum size the window shows every plot at least 120 px tall, and no two
+    widgets overlap."""
+    window.resize(window.minimumSizeHint())
+    qtbot.wait(20)
+    assert window.size() == window.minimumSizeHint()
+    assert window.spectrum.plots.amp_vb.sceneBoundingRect().height() >= 120
+    assert window.timeline.plots.view.height() >= 120
+    assert window.curve_editor.height() >= 120
+    assert _overlaps(window) == []
 
 
 @pytest.fixture
@@ -81,15 +102,35 @@ def test_every_mode_fits_1024_by_700(window, qtbot, mode):
     _set_mode(window, mode)
     qtbot.wait(10)
     hint = window.minimumSizeHint()
-    assert hint.width() <= SMALL.width() and hint.height() <= SMALL.height(), hint
+    assert fits_small_screen(hint), hint
     window.resize(SMALL)
     qtbot.wait(20)
     assert window.size() == SMALL
     assert _overlaps(window) == []
-    # the plots can be read at that size
+    # the plots can be read at that size, and at the least size the window can have
     assert window.spectrum.plots.amp_vb.sceneBoundingRect().height() >= 120
     assert window.timeline.plots.view.height() >= 120
     assert window.curve_editor.height() >= 120
+    readable_at_minimum(window, qtbot)
+
+
+@pytest.mark.parametrize("example", ["letters-S-U-N", "compound-B-to-8", "fig3-casting"])
+def test_several_and_compound_keys_fit_a_framed_1024_by_700_in_every_mode(window, qtbot,
+                                                                           example):
+    """Several keys (the segment label), compound keys (the contour chooser): in every
+    mode of every segment the window and its frame fit the screen, so the first start on
+    a 1024×700 screen opens at its final size and never grows past the screen."""
+    doc = window.document
+    doc.load_state(load_project(resource_path("examples") / f"{example}.fdstudio"))
+    qtbot.wait(10)
+    for mode in MODES:
+        for i in range(doc.segment_count()):
+            doc.set_current_key(i)
+            _set_mode(window, mode)
+            qtbot.wait(1)
+            hint = window.minimumSizeHint()
+            assert fits_small_screen(hint), (mode, i, hint)
+    readable_at_minimum(window, qtbot)
 
 
 def test_casting_with_a_drawn_law_and_an_error_fits_too(window, qtbot):
@@ -99,10 +140,11 @@ def test_casting_with_a_drawn_law_and_an_error_fits_too(window, qtbot):
     c.message.setText("Q1 + Q2 + Q3 must be Q: a long message that once widened the window")
     qtbot.wait(10)
     hint = window.minimumSizeHint()
-    assert hint.width() <= SMALL.width() and hint.height() <= SMALL.height(), hint
+    assert fits_small_screen(hint), hint
     window.resize(SMALL)
     qtbot.wait(20)
     assert _overlaps(window) == []
+    readable_at_minimum(window, qtbot)
 
 
 def test_timeline_rows_stay_still_when_the_mode_or_law_changes(window, qtbot):
@@ -139,6 +181,8 @@ def test_opens_at_a_size_that_fits_the_screen():
     small = fitted_size(SMALL, QSize(843, 690))
     assert small.width() <= 1024 and small.height() <= 700
     assert small.width() >= 843 and small.height() >= 660 - 40
+    # a window whose minimum fits inside the frame opens at 1008×660: framed, the screen
+    assert fitted_size(SMALL, QSize(941, 650)) == SMALL - FRAME_MARGIN
 
 
 def test_a_saved_size_larger_than_the_screen_is_not_restored(qtbot, dialogs, tmp_path):

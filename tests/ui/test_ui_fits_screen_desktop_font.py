@@ -8,9 +8,10 @@ import pytest
 from PySide6.QtCore import QSettings, QSize
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QApplication
-from test_ui_fits_screen import _overlaps
+from test_ui_fits_screen import _overlaps, fits_small_screen, readable_at_minimum
 
 from fdstudio.io.project import load_project
+from fdstudio.model import SetSettingsCommand
 from fdstudio.resources import resource_path
 from fdstudio.ui.main_window import MainWindow
 
@@ -25,7 +26,8 @@ def desktop_font(qapp):
     QApplication.setFont(before)
 
 
-@pytest.mark.parametrize("example", ["letters-S-U-N", "cycle-circle-star-heart"])
+@pytest.mark.parametrize("example", ["letters-S-U-N", "cycle-circle-star-heart",
+                                     "compound-B-to-8"])
 def test_several_keys_in_casting_fit_1024_with_a_10pt_font(desktop_font, qtbot, dialogs,
                                                            tmp_path, example):
     settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
@@ -33,16 +35,20 @@ def test_several_keys_in_casting_fit_1024_with_a_10pt_font(desktop_font, qtbot, 
     qtbot.addWidget(w)
     w.document.load_state(load_project(resource_path("examples") / f"{example}.fdstudio"))
     doc = w.document
-    doc.set_current_key(next(i for i in range(doc.key_count())
+    if not any(doc.segment(i).settings.mode == "cast" for i in range(doc.segment_count())):
+        doc.undo_stack.push(SetSettingsCommand(doc, doc.settings.replace(mode="cast")))
+    doc.set_current_key(next(i for i in range(doc.segment_count())
                              if doc.segment(i).settings.mode == "cast"))
     w.show()
     qtbot.waitExposed(w)
     c = w.timeline.controls
-    assert c.segment.isVisible() and c.segment.text().startswith("Key ")
+    if doc.key_count() > 2 or doc.loop:
+        assert c.segment.isVisible() and c.segment.text().startswith("Key ")
     assert c.q1.isVisible() and c.phase_laws[0].isVisible()  # casting's three rows
     hint = w.minimumSizeHint()
-    assert hint.width() <= SMALL.width() and hint.height() <= SMALL.height(), hint
+    assert fits_small_screen(hint), hint  # the window and its frame: 1008×660 at most
     w.resize(SMALL)
     qtbot.wait(20)
     assert w.size() == SMALL
     assert _overlaps(w) == []
+    readable_at_minimum(w, qtbot)

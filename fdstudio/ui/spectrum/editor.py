@@ -79,6 +79,8 @@ def _complex_text(v: complex, scale: float) -> str:
 
 #: the lower tabs, in order (each page is a scroll area around the named widget)
 _TABS = ("coefficient", "filters", "epicycles")
+#: a lower tab's least height: two rows of fields, the rest scrolls (a 1024×700 screen)
+SCROLL_MIN_HEIGHT = 48
 
 
 def _scrolled(widget: QWidget) -> QScrollArea:
@@ -86,7 +88,7 @@ def _scrolled(widget: QWidget) -> QScrollArea:
     area.setWidget(widget)
     area.setWidgetResizable(True)
     area.setFrameShape(QFrame.Shape.NoFrame)
-    area.setMinimumHeight(60)
+    area.setMinimumHeight(SCROLL_MIN_HEIGHT)
     return area
 
 

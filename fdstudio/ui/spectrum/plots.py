@@ -19,10 +19,14 @@ from ..items.handles import DragHandles
 from ..items.scatter import Spots, nearly_equal
 from ..theme import ACCENT, GHOST_ALPHA, plot_colors, shape_color
 
-__all__ = ["SpectrumPlots", "LOG_DECADES"]
+__all__ = ["SpectrumPlots", "LOG_DECADES", "SPECTRUM_PLOTS_MIN_HEIGHT"]
 
 #: How far below the largest |c(k)| the log scale reaches (smaller values sit on the floor).
 LOG_DECADES = 12.0
+#: the plots' least height: |c(k)| keeps 120 px of plot, θ(k) about 40 (a small screen)
+SPECTRUM_PLOTS_MIN_HEIGHT = 215
+#: the height of |c(k)|'s k axis, which draws the grid but no numbers
+AMP_K_AXIS_PX = 4
 
 
 def _set_curve(item: pg.PlotCurveItem, x: np.ndarray, y: np.ndarray) -> None:
@@ -62,8 +66,9 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         # (slower per repaint, and much slower when the cores are busy)
         self.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)
         self.setBackground(bg)
-        # |c(k)| gets 3/5 of it: at least 120 px of plot once the axes are drawn
-        self.setMinimumHeight(230)
+        # |c(k)| gets 3/5 of it: at least 120 px of plot once the axes are drawn (k is
+        # labelled once, under θ), θ(k) the rest: short on a 1024×700 screen
+        self.setMinimumHeight(SPECTRUM_PLOTS_MIN_HEIGHT)
         self.ci.setContentsMargins(2, 2, 2, 2)
         self._log = False
         self._degrees = True
@@ -98,6 +103,10 @@ class SpectrumPlots(pg.GraphicsLayoutWidget):
         self.amp_plot.setLabel("left", "|c(k)|")
         self.phase_plot.setLabel("left", "θ(k)", units="°")
         self.phase_plot.setLabel("bottom", "k")
+        # the two plots share k: its numbers under θ(k) only, |c(k)| keeps the grid
+        amp_k = self.amp_plot.getAxis("bottom")
+        amp_k.setStyle(showValues=False)
+        amp_k.setHeight(AMP_K_AXIS_PX)
         self.amp_plot.getAxis("left").setWidth(52)
         self.phase_plot.getAxis("left").setWidth(52)
         # wheel and drag zoom/pan k; |c| is fitted to the visible stems (log scale for small

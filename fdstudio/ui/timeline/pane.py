@@ -159,7 +159,7 @@ class TimelinePane(QWidget):
         self._compare_window: CompareWindow | None = None
 
         lay = QVBoxLayout(self)
-        lay.setContentsMargins(6, 4, 6, 4)
+        lay.setContentsMargins(6, 2, 6, 2)
         lay.setSpacing(4)
         top = QHBoxLayout()
         top.setSpacing(10)

@@ -39,7 +39,7 @@ from ..theme import (
 __all__ = ["TimelinePlots", "PLOTS_MIN_HEIGHT", "segment_progress"]
 
 #: the least height of the plots along q, titles and axes included
-PLOTS_MIN_HEIGHT = 135
+PLOTS_MIN_HEIGHT = 120
 
 
 def _relative(values: np.ndarray) -> np.ndarray:
