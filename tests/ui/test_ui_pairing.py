@@ -337,7 +337,7 @@ def test_ctrl_z_in_the_window_undoes(qtbot, arrow):
     arrow.undo_stack.push(edits.delete_pin(arrow, 0))
     assert len(arrow.segment(0).pins) == 2
     assert QKeySequence(QKeySequence.StandardKey.Undo) in win.undo_action.shortcuts()
-    assert win.undo_action.text() == "Undo " + arrow.undo_stack.undoText()
+    assert win.undo_action.toolTip() == "Undo " + arrow.undo_stack.undoText()
     win.undo_action.trigger()
     assert len(arrow.segment(0).pins) == 3
     assert open_pairing_window(parent, arrow) is win  # one window per parent
@@ -411,3 +411,78 @@ def test_either_side_first_and_esc(qtbot, hi):
     a, b = (complex(*p) for p in pins[0])
     px = 2 * view._radius() / 8
     assert abs(a - lay.start[0][3]) < px and abs(b - lay.end[2][5]) < px
+
+
+# -- second review (issue 15 §6): what a new user met in the window ------------------------
+
+
+def test_window_undo_buttons_keep_their_labels(qtbot, arrow):
+    """The toolbar's Undo/Redo say the command in their tooltip, not on the button (a
+    label "Undo Key 1 → Key 2: delete pin a" pushed Redo and Fit sideways)."""
+    win = PairingWindow(arrow)
+    qtbot.addWidget(win)
+    win.show()
+    assert not win.undo_action.isEnabled() and not win.redo_action.isEnabled()
+    arrow.undo_stack.push(edits.delete_pin(arrow, 0))
+    assert win.undo_action.text() == "Undo" and win.undo_action.isEnabled()
+    assert win.undo_action.toolTip() == "Undo " + arrow.undo_stack.undoText()
+    assert "delete pin a" in win.undo_action.toolTip()
+    win.undo_action.trigger()
+    assert len(arrow.segment(0).pins) == 3
+    assert win.redo_action.text() == "Redo" and win.redo_action.isEnabled()
+    assert QKeySequence("Ctrl+Y") in win.redo_action.shortcuts()
+    win.redo_action.trigger()
+    assert len(arrow.segment(0).pins) == 2
+
+
+def test_message_after_undo_is_not_the_stale_one(qtbot, hi):
+    view = _view(qtbot, hi)
+    click(view, view.lay.start[0].mean())  # the H, then the h
+    h = view.lay.end[2]
+    click(view, h[int(np.argmin(h.real))], "end")
+    assert "Ctrl+Z undoes it" in view.message.text()
+    hi.undo_stack.undo()
+    view.flush()
+    assert view.message.text().startswith("Undone: ")
+    assert "Ctrl+Z undoes it" not in view.message.text()
+    hi.undo_stack.redo()
+    view.flush()
+    assert "Ctrl+Z undoes it" not in view.message.text()
+
+
+def test_pin_deleted_from_its_menu_leaves_no_pin_selected(qtbot, arrow):
+    """Deleting pin a from its menu once left index 0 selected: pin b, now lettered a,
+    showed selected and a Delete took it too."""
+    view = _view(qtbot, arrow)
+    click(view, view.lay.pins[0].a, button=Right)  # selects a, would open its menu
+    QTest.qWait(10)
+    for m in view.findChildren(type(view.pin_menu(0))):
+        m.close()
+    assert view.selected_pin == 0
+    menu = view.pin_menu(0)
+    assert [a.text() for a in menu.actions()] == ["Delete Pin a", "Clear Pins"]
+    menu.actions()[0].trigger()
+    view.flush()
+    assert len(arrow.segment(0).pins) == 2
+    assert view.selected_pin is None and not view.delete_pin_button.isEnabled()
+    QTest.keyClick(view, Qt.Key.Key_Delete)
+    assert len(arrow.segment(0).pins) == 2 and arrow.undo_stack.count() == 1
+
+
+def test_closing_segment_says_so_and_the_pair_tool_picks_nothing(qtbot, document):
+    _open(document, "cycle-circle-star-heart.fdstudio")
+    view = _view(qtbot, document)
+    assert view.message.text().startswith("Pair: click")
+    document.set_current_key(2)  # Key 3 → Key 1, the loop's closing segment
+    view.flush()
+    assert "closing segment" in view.message.text()
+    click(view, view.lay.start[0].mean())
+    assert view.selected is None and "closing segment" in view.message.text()
+    assert document.undo_stack.count() == 0
+
+
+def test_key_names_on_one_line(qtbot, document):
+    _open(document, "compound-B-to-8.fdstudio")  # the 8 is taller than the B
+    view = _view(qtbot, document)
+    a, b = (t.pos() for t in view.drawing.key_labels)
+    assert a.y() == b.y() and a.x() < b.x()

@@ -55,6 +55,7 @@ class PairingDrawing:
         self.place_items: list[Marks] = []
         self.pin_letters: list[pg.TextItem] = []
         self.pin_scatter: Marks | None = None
+        self.key_labels: list[pg.TextItem] = []
 
     def _add(self, item):
         self.view_box.addItem(item)
@@ -71,11 +72,13 @@ class PairingDrawing:
         self._contours(lay, offset, chosen)
         self._links(lay, offset)
         fg = foreground_color()
-        for key, b, shift in ((lay.start_key, box(lay.start), 0j),
-                              (lay.end_key, box(lay.end), offset)):
+        ends = ((lay.start_key, box(lay.start), 0j), (lay.end_key, box(lay.end), offset))
+        bottom = min(b[1] + shift.imag for _k, b, shift in ends)  # both names on one line
+        for key, b, shift in ends:
             label = pg.TextItem(f"Key {key + 1}", color=fg, anchor=(0.5, -0.5))
-            label.setPos((b[0] + b[2]) / 2 + shift.real, b[1] + shift.imag)
+            label.setPos((b[0] + b[2]) / 2 + shift.real, bottom)
             self._add(label)
+            self.key_labels.append(label)
         self._pins(pins, pending, selected_pin)
 
     def _contours(self, lay: SegmentLayout, offset: complex,

@@ -161,6 +161,9 @@ class PairingView(QWidget):
         d.current_key_changed.connect(self._schedule)
         d.document_reset.connect(self._on_reset)
         d.preview_ended.connect(lambda _w: self._dirty and self._timer.start(0))
+        self._pushing = False
+        self._undo_index = d.undo_stack.index()
+        d.undo_stack.indexChanged.connect(self._on_undo_index)
         self.refresh()
         self.fit()
         self._hint()
@@ -226,12 +229,31 @@ class PairingView(QWidget):
         except PairingError as exc:
             self.say(str(exc), error=True)
             return False
-        self.document.undo_stack.push(cmd)
+        self._pushing = True
+        try:
+            self.document.undo_stack.push(cmd)
+        finally:
+            self._pushing = False
         self.selected = None
         self.pending = None
         self.flush()
         self.say(cmd.text().split(": ", 1)[-1] + " — Ctrl+Z undoes it.")
         return True
+
+    def _on_undo_index(self, index: int) -> None:
+        """An undo, a redo or another pane's edit: "… — Ctrl+Z undoes it." would be stale."""
+        before, self._undo_index = self._undo_index, index
+        if self._pushing:
+            return
+        try:
+            stack = self.document.undo_stack
+            undone = stack.command(index).text() if index < before else None
+        except RuntimeError:  # the stack being deleted (the document going) still emits
+            return
+        if undone:
+            self.say(f"Undone: {undone} — Ctrl+Shift+Z redoes it.")
+        else:
+            self._hint()
 
     # -- model → view -------------------------------------------------------------------
     def _on_reset(self) -> None:
@@ -263,8 +285,9 @@ class PairingView(QWidget):
         old = self.lay
         self.lay = edits.layout(self.document)
         lay = self.lay
-        if old is None or old.segment != lay.segment or old.start_key != lay.start_key:
-            self.selected = self.pending = None
+        moved_on = old is None or old.segment != lay.segment or old.start_key != lay.start_key
+        if moved_on:
+            self.selected = self.pending = self.selected_pin = None
         if self.selected_pin is not None and self.selected_pin >= len(lay.pins):
             self.selected_pin = None
         if self.selected is not None and self.selected[1] >= len(lay.contours(self.selected[0])):
@@ -279,6 +302,8 @@ class PairingView(QWidget):
         self.auto_button.setEnabled(lay.editable and bool(lay.fixed))
         self.clear_pins_button.setEnabled(lay.editable and bool(lay.pins))
         self._draw()
+        if moved_on and old is not None:
+            self._hint()  # the closing segment of a loop says it is not edited here
 
     def fit(self) -> None:
         """Show both keys whole."""
@@ -420,6 +445,10 @@ class PairingView(QWidget):
 
     def click_pair(self, side: str, z: complex) -> None:
         """The pair tool at ``z`` of ``side`` (in that key's coordinates)."""
+        assert self.lay is not None
+        if not self.lay.editable:
+            self._hint()
+            return
         c = self.contour_at(side, z)
         if c is None:
             self.selected = None
@@ -489,7 +518,11 @@ class PairingView(QWidget):
         if self.selected_pin is None:
             self.say("Click a pin to select it first.", error=True)
             return
-        k = self.selected_pin
+        self._delete_pin(self.selected_pin)
+
+    def _delete_pin(self, k: int) -> None:
+        """Delete pin ``k``; no pin is selected after it (the next pin takes its letter,
+        and a second Delete would take that one too)."""
         if self._push(lambda: edits.delete_pin(self.document, k)):
             self.selected_pin = None
             self._draw()
@@ -497,13 +530,15 @@ class PairingView(QWidget):
     def pin_menu(self, k: int) -> QMenu:
         """The right-click menu of pin ``k``."""
         menu = QMenu(self)
+        editable = self.lay is not None and self.lay.editable
         act = menu.addAction(f"Delete Pin {edits.pin_letter(k)}")
-        act.triggered.connect(lambda _c=False: self._push(
-            lambda: edits.delete_pin(self.document, k)))
-        act.setEnabled(self.lay is not None and self.lay.editable)
-        clear = menu.addAction("Delete Every Pin")
+        act.triggered.connect(lambda _c=False: self._delete_pin(k))
+        act.setEnabled(editable)
+        clear = menu.addAction("Clear Pins")  # as the button
+        clear.setToolTip(self.clear_pins_button.toolTip())
         clear.triggered.connect(lambda _c=False: self._push(
             lambda: edits.clear_pins(self.document)))
+        clear.setEnabled(editable)
         return menu
 
     # -- dragging a pin -----------------------------------------------------------------

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from PySide6.QtCore import Qt
-from PySide6.QtGui import QKeySequence
+from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QToolBar, QVBoxLayout, QWidget
 
 from .view import PairingView
@@ -31,13 +31,29 @@ class PairingWindow(QWidget):
         bar = QToolBar()
         bar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
         stack = document.undo_stack
-        self.undo_action = stack.createUndoAction(self, "Undo")
+        # fixed labels, the command in the tooltip: "Undo Key 1 → Key 2: pair contour 2
+        # with 1" on the button would push Redo and Fit sideways at every edit
+        self.undo_action = QAction("Undo", self)
+        self.undo_action.triggered.connect(stack.undo)
         self.undo_action.setShortcuts(QKeySequence.keyBindings(QKeySequence.StandardKey.Undo))
-        self.redo_action = stack.createRedoAction(self, "Redo")
+        self.redo_action = QAction("Redo", self)
+        self.redo_action.triggered.connect(stack.redo)
         redo = QKeySequence.keyBindings(QKeySequence.StandardKey.Redo)
-        if QKeySequence("Ctrl+Shift+Z") not in redo:
-            redo.append(QKeySequence("Ctrl+Shift+Z"))
+        for extra in ("Ctrl+Shift+Z", "Ctrl+Y"):  # as the main window's Redo
+            if QKeySequence(extra) not in redo:
+                redo.append(QKeySequence(extra))
         self.redo_action.setShortcuts(redo)
+        # kept from the signals' own arguments (a stack being deleted still emits them,
+        # and can no longer be asked)
+        self._undo = {"Undo": [stack.canUndo(), stack.undoText()],
+                      "Redo": [stack.canRedo(), stack.redoText()]}
+        # bound methods: disconnected when this window goes (lambdas would outlive it)
+        stack.canUndoChanged.connect(self._can_undo)
+        stack.undoTextChanged.connect(self._undo_text)
+        stack.canRedoChanged.connect(self._can_redo)
+        stack.redoTextChanged.connect(self._redo_text)
+        self._update_undo("Undo", 0, stack.canUndo())
+        self._update_undo("Redo", 0, stack.canRedo())
         for a in (self.undo_action, self.redo_action):
             a.setShortcutContext(Qt.ShortcutContext.WindowShortcut)
             self.addAction(a)
@@ -55,6 +71,28 @@ class PairingWindow(QWidget):
         document.keys_changed.connect(self._update_title)
         document.document_reset.connect(self._update_title)
         self._update_title()
+
+    def _can_undo(self, on: bool) -> None:
+        self._update_undo("Undo", 0, on)
+
+    def _undo_text(self, text: str) -> None:
+        self._update_undo("Undo", 1, text)
+
+    def _can_redo(self, on: bool) -> None:
+        self._update_undo("Redo", 0, on)
+
+    def _redo_text(self, text: str) -> None:
+        self._update_undo("Redo", 1, text)
+
+    def _update_undo(self, verb: str, field: int, value) -> None:
+        state = self._undo[verb]
+        state[field] = value
+        can, what = state
+        action = self.undo_action if verb == "Undo" else self.redo_action
+        action.setEnabled(bool(can))
+        tip = f"{verb} {what}" if can and what else verb
+        action.setToolTip(tip)
+        action.setStatusTip(tip)
 
     def _update_title(self, *_args) -> None:
         name = self.document.segment_name(self.document.current_segment)
