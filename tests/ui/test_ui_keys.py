@@ -195,3 +195,24 @@ def test_compare_view_runs_over_the_whole_animation(qtbot, pane, three_keys):
     x, _ = view.right.curve.getData()
     assert x is not None and len(x) > 0
     three_keys.set_view(compare=False)
+
+
+def test_timeline_keys_submenu_acts_at_the_playhead(pane, three_keys):
+    """Timeline ▸ Keys (issue 15 §6): the key menu at the playhead, refilled each time it
+    opens; on a key's frame its items act on that key."""
+    menu = pane.keys.playhead_menu()
+    assert menu.title() == "&Keys"
+    three_keys.set_frame(27)
+    menu.aboutToShow.emit()
+    texts = [a.text() for a in menu.actions() if not a.isSeparator()]
+    assert texts[:3] == ["Add Key Here (frame 27)", "Duplicate Key 2", "Delete Key 2"]
+    menu.add_key.trigger()
+    assert three_keys.key_frames() == (0, 20, 27, 40)
+    assert three_keys.undo_stack.count() == 1
+    three_keys.set_frame(27)  # now on key 3's marker
+    menu.aboutToShow.emit()
+    assert not menu.add_key.isEnabled() and menu.delete.text() == "Delete Key 3"
+    menu.delete.trigger()
+    assert three_keys.key_frames() == (0, 20, 40)
+    three_keys.undo_stack.undo()
+    assert three_keys.key_frames() == (0, 20, 27, 40)

@@ -173,12 +173,33 @@ class KeyActions(QObject):
         Without a marker under the click, Duplicate and Delete act on the key at or before
         the frame and Copy on the segment holding it.
         """
+        menu = QMenu(parent or self.scrubber)
+        self._fill(menu, frame, key)
+        return menu
+
+    def playhead_menu(self, parent: QWidget | None = None) -> QMenu:
+        """Timeline ▸ Keys: the key menu at the playhead, made afresh each time it opens
+        (on a key's frame its items act on that key, as a right click on its marker)."""
+        menu = QMenu("&Keys", parent)
+        menu.setToolTipsVisible(True)
+
+        def fill() -> None:
+            menu.clear()
+            doc = self.document
+            frames = doc.key_frames()[: doc.key_count()]
+            q = doc.frame
+            self._fill(menu, q, frames.index(q) if q in frames else -1)
+
+        menu.aboutToShow.connect(fill)
+        fill()  # its items exist before it is first shown (shortcut hints, tests)
+        return menu
+
+    def _fill(self, menu: QMenu, frame: int, key: int) -> None:
         doc = self.document
         frame = int(frame)
         frames = doc.key_frames()
         i = key if key >= 0 else doc.key_at(frame)
         seg = doc.segment_at(frames[i] if key >= 0 else frame)
-        menu = QMenu(parent or self.scrubber)
 
         def add(text: str, tip: str, make: Callable[[], object], enabled: bool = True
                 ) -> QAction:
@@ -207,7 +228,6 @@ class KeyActions(QObject):
                         lambda: SetLoopCommand(doc, not doc.loop))
         menu.loop.setCheckable(True)
         menu.loop.setChecked(doc.loop)
-        return menu
 
     def _on_menu_requested(self, frame: int, key: int, pos: QPoint) -> None:
         self.menu(frame, key).exec(pos)
