@@ -77,10 +77,15 @@ class CurveEditor(EditorActions, QWidget):
     status_message(str) : a sentence for the status bar (hovered vertex, refusals,
         progress of a drag); "" clears it.
     cursor_moved(x, y) : the pointer's data coordinates.
+    contour_changed(j) : the selected contour of the shape being edited is now j (a click
+        on another contour's vertex, Tab, an added or deleted contour, another shape or
+        document); the spectrum editor's contour picker follows it, and
+        :meth:`set_contour` follows the picker, so the two show one contour.
     """
 
     status_message = Signal(str)
     cursor_moved = Signal(float, float)
+    contour_changed = Signal(int)
 
     def __init__(self, document: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -207,6 +212,8 @@ class CurveEditor(EditorActions, QWidget):
             return
         self.shapes[self.which].set_contour(j)
         self.set_selection(self.selection)  # what was selected elsewhere is dropped
+        self._update_actions()  # Make Hole / Make Outer follow the contour's kind
+        self._emit_contour()
         kind = "a hole" if holes[j] else "an outer contour"
         self.status_message.emit(
             f"Contour {j + 1} of {len(holes)} ({kind}, {offsets[j + 1] - offsets[j]} "
@@ -549,6 +556,8 @@ class CurveEditor(EditorActions, QWidget):
         self.clear_selection()
         self.shapes[self.which].set_contour(min(j, self.contour_count() - 1))
         self.set_selection([])
+        self._update_actions()
+        self._emit_contour()
         return True
 
     def reverse_contour(self) -> bool:
@@ -697,6 +706,7 @@ class CurveEditor(EditorActions, QWidget):
             self._update_actions()  # the contours may be others (added, deleted, a hole)
             if self._hover is not None:
                 self._set_hover(None)
+            self._emit_contour()  # clamped when the key lost contours (undo of an add)
 
     def _on_active_changed(self, which: str) -> None:
         self.gestures.abandon()
@@ -710,6 +720,15 @@ class CurveEditor(EditorActions, QWidget):
         self._update_actions()
         self._update_ghost()
         self._update_legend()
+        self._emit_contour()
+
+    def _emit_contour(self) -> None:
+        """Say the selected contour if it is not the one last said (another shape or key
+        shown, a contour added or deleted)."""
+        j = self.contour
+        if j != getattr(self, "_said_contour", None):
+            self._said_contour = j
+            self.contour_changed.emit(j)
 
     def _on_view_changed(self, _name: str = "") -> None:
         grid = self.grid_shown()
@@ -722,6 +741,11 @@ class CurveEditor(EditorActions, QWidget):
 
     def _on_document_reset(self) -> None:
         self.gestures.abandon()
+        # a new or opened document shows each key's first outer contour, as the spectrum
+        # editor does (a "B" whose holes come first opens on its outline)
+        for w, g in self.shapes.items():
+            _, holes = self.layout(w)
+            g.set_contour(next((j for j, h in enumerate(holes) if not h), 0))
         self._on_active_changed(self.document.active)
         self._on_view_changed()
         self._restore_range()
