@@ -344,3 +344,38 @@ def test_hovering_a_vertex_names_its_contour(qtbot, editor, b_doc, said):
     qtbot.waitUntil(lambda: any(m.startswith("Vertex 7 of ") for m in said), timeout=2000)
     msg = next(m for m in said if m.startswith("Vertex 7 of "))
     assert msg.startswith(f"Vertex 7 of {key.offsets[2] - lo} of contour 2 (a hole)")
+
+
+def test_added_contour_dragged_whole_where_it_lies_on_another(qtbot, editor, b_doc):
+    """Second review (issue 15 §6): the contour Add Contour puts at the centre of the view
+    lies on the B's crossbar; pressing one of its selected vertices there grabbed the
+    hole's vertex beneath (nearer by a pixel) and pulled it into a spike."""
+    from fdstudio.ui.theme import HIT_RADIUS_PX
+
+    assert editor.add_contour()
+    j = editor.contour
+    key = b_doc.key(0)
+    lo, hi = key.offsets[j], key.offsets[j + 1]
+    assert list(editor.selection) == list(range(lo, hi))
+    z = np.asarray(b_doc.shape())
+    px = np.array([[vp(editor, p).x(), vp(editor, p).y()] for p in z], dtype=float)
+    mine, others = np.arange(lo, hi), np.setdiff1d(np.arange(z.size), np.arange(lo, hi))
+    d = np.hypot(*(px[mine][:, None, :] - px[others][None, :, :]).transpose(2, 0, 1))
+    a, b = np.unravel_index(np.argmin(d), d.shape)
+    assert d[a, b] < HIT_RADIUS_PX  # a vertex of the B within reach of the new circle's
+    grab = px[others[b]]  # press right on the B's vertex: the circle's is a pixel away
+    start = QPoint(round(grab[0]), round(grab[1]))
+    q = z[others[b]]
+    assert editor.vertex_at(editor.data_to_local(q.real, q.imag)) in set(mine.tolist())
+    before = z.copy()
+    port = editor.plot_widget.viewport()
+    QTest.mousePress(port, Left, Qt.KeyboardModifier.NoModifier, start)
+    for k in range(1, 6):
+        QTest.mouseMove(port, start + QPoint(0, 12 * k))
+    QTest.mouseRelease(port, Left, Qt.KeyboardModifier.NoModifier, start + QPoint(0, 60))
+    after = np.asarray(b_doc.shape())
+    np.testing.assert_array_equal(after[others], before[others])  # the B untouched
+    moved = after[mine] - before[mine]
+    np.testing.assert_allclose(moved, moved[0], atol=1e-9)  # the circle moved whole
+    assert abs(moved[0]) > 0.05
+    assert editor.contour == j and b_doc.undo_stack.count() == 2

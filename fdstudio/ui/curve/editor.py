@@ -270,9 +270,25 @@ class CurveEditor(EditorActions, QWidget):
 
     # -- hit tests -----------------------------------------------------------------
     def vertex_at(self, pos: QPointF) -> int | None:
-        """The active shape's vertex under ``pos`` (ViewBox pixels), or None."""
-        return nearest_vertex(np.asarray(self.document.shape()),
-                              self.view_box.childTransform(), pos, HIT_RADIUS_PX)
+        """The active shape's vertex under ``pos`` (ViewBox pixels), or None.
+
+        Where contours lie within a few pixels of each other (a contour just added at the
+        centre of the view, on the B's crossbar), a selected vertex under the pointer
+        comes first, then one of the selected contour, then any: a drag of the selection
+        moves it, and does not pull one vertex of the contour beneath."""
+        z = np.asarray(self.document.shape())
+        t = self.view_box.childTransform()
+        sel = self.selection[(self.selection >= 0) & (self.selection < z.size)]
+        if sel.size:
+            i = nearest_vertex(z[sel], t, pos, HIT_RADIUS_PX)
+            if i is not None:
+                return int(sel[i])
+        if self.compound():
+            lo, hi = self.contour_range()
+            i = nearest_vertex(z[lo:hi], t, pos, HIT_RADIUS_PX)
+            if i is not None:
+                return lo + i
+        return nearest_vertex(z, t, pos, HIT_RADIUS_PX)
 
     def data_to_local(self, x: float, y: float) -> QPointF:
         return self.view_box.mapFromView(QPointF(x, y))
