@@ -184,6 +184,7 @@ def test_delete_contour_and_add_contour(editor, b_doc, said):
     assert b_doc.key(0).holes == (True, False)
     assert np.diff(b_doc.key(0).offsets).tolist() == sizes[1:]
     assert b_doc.undo_stack.undoText() == "Delete contour 1"
+    assert said[-1].startswith("Delete contour 1 — Ctrl+Z brings it back")  # said so
     undo_redo_exact(b_doc, before)
     b_doc.undo_stack.undo()
     # a circle at the centre of the view, selected: an outer

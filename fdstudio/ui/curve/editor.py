@@ -574,6 +574,8 @@ class CurveEditor(EditorActions, QWidget):
         self.set_selection([])
         self._update_actions()
         self._emit_contour()
+        self.status_message.emit(f"{text} — Ctrl+Z brings it back; now on "
+                                 f"{self._contour_name()}")
         return True
 
     def reverse_contour(self) -> bool:
