@@ -380,3 +380,41 @@ def test_added_contour_dragged_whole_where_it_lies_on_another(qtbot, editor, b_d
     np.testing.assert_allclose(moved, moved[0], atol=1e-9)  # the circle moved whole
     assert abs(moved[0]) > 0.05
     assert editor.contour == j and b_doc.undo_stack.count() == 2
+
+
+def test_double_click_inserts_where_vertices_are_close(qtbot, editor, b_doc, said):
+    """Second review: in the window at 1024×700 the curve pane is about 420×350 and the
+    B's outline has a vertex every 3 pixels; every point of an edge was within the hit
+    radius of a vertex, and each double-click said "Double-click an edge, between
+    vertices" — nothing could be inserted on the B at all."""
+    editor.resize(420, 350)
+    QTest.qWait(20)
+    editor.fit()
+    QTest.qWait(20)
+    key = b_doc.key(0)
+    lo, hi = key.offsets[2:4]
+    outer = key.contours()[2]
+    px = np.array([[vp(editor, p).x(), vp(editor, p).y()] for p in outer], dtype=float)
+    edge = np.hypot(*(np.roll(px, -1, axis=0) - px).T)
+    assert np.median(edge) < 4  # dense on screen, as in the window
+    k = int(np.argmax(edge < 4))
+    mid = 0.5 * (outer[k] + outer[(k + 1) % outer.size])
+    QTest.mouseDClick(editor.plot_widget.viewport(), Left, Qt.KeyboardModifier.NoModifier,
+                      vp(editor, mid))
+    after = b_doc.key(0)
+    assert after.offsets[3] - after.offsets[2] == hi - lo + 1
+    new = after.points[lo:lo + hi - lo + 1]
+    assert np.min(np.abs(new - mid)) < 2 * max(editor.view_box.viewPixelSize())
+    assert b_doc.undo_stack.undoText() == "Insert vertex"
+    # zoomed in, the edges are long: right on a vertex it says to aim beside it
+    QTest.qWait(10)  # the edit's follow-the-shape look is over
+    v = outer[40]
+    half = 3 * abs(outer[41] - outer[40])
+    editor.view_box.setRange(xRange=(v.real - half, v.real + half),
+                             yRange=(v.imag - half, v.imag + half), padding=0)
+    QTest.qWait(10)
+    v = b_doc.key(0).contours()[2][41 if k < 40 else 40]  # the same vertex
+    QTest.mouseDClick(editor.plot_widget.viewport(), Left, Qt.KeyboardModifier.NoModifier,
+                      vp(editor, v))
+    assert b_doc.undo_stack.count() == 1
+    assert "beside a vertex" in said[-1]

@@ -62,11 +62,16 @@ from .gestures import (
     nearest_contour_edge,
     nearest_edge,
     nearest_vertex,
+    to_pixels,
 )
 from .ghosts import NeighbourKeys
 from .items import Markers, ShapeGraphics
 
 __all__ = ["CurveEditor", "TOOLS"]
+
+
+#: A double-click this near a vertex (pixels) is on it, not on the edge beside it.
+ON_VERTEX_PX = HIT_RADIUS_PX / 2
 
 
 class CurveEditor(EditorActions, QWidget):
@@ -343,8 +348,9 @@ class CurveEditor(EditorActions, QWidget):
         """Insert a vertex on the edge under ``pos`` (ViewBox pixels); True if handled."""
         if self.tool not in ("vertex", "select"):
             return False
-        if self.vertex_at(pos) is not None:
-            self.status_message.emit("Double-click an edge, between vertices, to insert one")
+        if self._on_a_vertex(pos):
+            self.status_message.emit(
+                "Double-click an edge beside a vertex, not the vertex, to insert one")
             return True
         if self.compound():
             return self._insert_in_contour(pos)
@@ -357,6 +363,27 @@ class CurveEditor(EditorActions, QWidget):
         self._push(lambda: InsertVertexCommand(self.document, self.which, i + 1, point))
         self.set_selection([i + 1])
         return True
+
+    def _on_a_vertex(self, pos: QPointF) -> bool:
+        """Whether a double-click at ``pos`` is on a vertex rather than on an edge.
+
+        "On" is its marker (half the hit radius), and only where its edges are long enough
+        on screen to aim beside it: where vertices lie a few pixels apart (the B's 282 at
+        the default zoom, 3 px) every point of an edge is that near a vertex, and a
+        double-click inserts on the nearest edge as drawn."""
+        z = np.asarray(self.document.shape())
+        t = self.view_box.childTransform()
+        v = nearest_vertex(z, t, pos, ON_VERTEX_PX)
+        if v is None:
+            return False
+        offsets, _ = self.layout()
+        j = self.contour_of(v) if self.compound() else 0
+        lo, hi = (int(offsets[j]), int(offsets[j + 1])) if self.compound() else (0, z.size)
+        n = hi - lo
+        ends = z[[lo + (v - lo - 1) % n, v, lo + (v - lo + 1) % n]]
+        px, py = to_pixels(ends, t)
+        edges = np.hypot(np.diff(px), np.diff(py))
+        return bool(edges.min() >= 2 * ON_VERTEX_PX + 2)
 
     def _insert_in_contour(self, pos: QPointF) -> bool:
         """Double-click on a compound key: a vertex on the nearest contour's edge (that
