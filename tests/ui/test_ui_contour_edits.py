@@ -406,6 +406,8 @@ def test_double_click_inserts_where_vertices_are_close(qtbot, editor, b_doc, sai
     new = after.points[lo:lo + hi - lo + 1]
     assert np.min(np.abs(new - mid)) < 2 * max(editor.view_box.viewPixelSize())
     assert b_doc.undo_stack.undoText() == "Insert vertex"
+    assert said[-1] == (f"Vertex inserted: {k + 2} of {hi - lo + 1} of contour 3 — Ctrl+Z "
+                        "removes it")
     # zoomed in, the edges are long: right on a vertex it says to aim beside it
     QTest.qWait(10)  # the edit's follow-the-shape look is over
     v = outer[40]

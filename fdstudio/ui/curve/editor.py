@@ -362,6 +362,8 @@ class CurveEditor(EditorActions, QWidget):
         point = self.snap(complex(z[i] + t * (z[(i + 1) % z.size] - z[i])))
         self._push(lambda: InsertVertexCommand(self.document, self.which, i + 1, point))
         self.set_selection([i + 1])
+        self.status_message.emit(f"Vertex inserted: {i + 2} of {z.size + 1} — Ctrl+Z "
+                                 "removes it")
         return True
 
     def _on_a_vertex(self, pos: QPointF) -> bool:
@@ -400,7 +402,11 @@ class CurveEditor(EditorActions, QWidget):
         if self._push_key(lambda key: cc.contour_inserted(key, j, i + 1, point),
                           "Insert vertex"):
             self.set_contour(j)
-            self.set_selection([self.layout()[0][j] + i + 1])
+            offsets = self.layout()[0]
+            self.set_selection([offsets[j] + i + 1])
+            self.status_message.emit(  # the hover's "Vertex 58 of 282" is out of date
+                f"Vertex inserted: {i + 2} of {offsets[j + 1] - offsets[j]} of "
+                f"{self._contour_name(j)} — Ctrl+Z removes it")
         return True
 
     def cancel_gesture(self) -> bool:
