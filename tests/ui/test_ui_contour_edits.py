@@ -420,3 +420,15 @@ def test_double_click_inserts_where_vertices_are_close(qtbot, editor, b_doc, sai
                       vp(editor, v))
     assert b_doc.undo_stack.count() == 1
     assert "beside a vertex" in said[-1]
+
+
+def test_resample_says_what_it_did(editor, b_doc, said):
+    """Second review: Resample to N… closed without a word (and an unchanged N did nothing
+    silently)."""
+    editor.set_contour(2)
+    assert not editor.resample(282)
+    assert said[-1] == "Not done: contour 3 has 282 vertices already"
+    assert b_doc.undo_stack.count() == 0
+    assert editor.resample(64)
+    assert np.diff(b_doc.key(0).offsets).tolist()[2] == 64
+    assert said[-1] == "Contour 3 resampled to 64 vertices (it had 282) — Ctrl+Z undoes it"

@@ -512,18 +512,20 @@ class CurveEditor(EditorActions, QWidget):
                 return False
             n, method = answer
         method = method or "arclength"
+        what = self._contour_name() if compound else "the shape"
         if n == now:
+            self.status_message.emit(f"Not done: {what} has {n} vertices already")
             return False
         if compound:
             j = self.contour
             text = f"Resample {self._contour_name()} to {n}"
             ok = self._push_key(lambda key: cc.contour_resampled(key, j, n, method), text)
-            if ok:
-                self.clear_selection()
-            return ok
-        ok = self._push(lambda: ResampleCommand(self.document, self.which, n, method))
+        else:
+            ok = self._push(lambda: ResampleCommand(self.document, self.which, n, method))
         if ok:
             self.clear_selection()
+            self.status_message.emit(f"{what[:1].upper()}{what[1:]} resampled to {n} "
+                                     f"vertices (it had {now}) — Ctrl+Z undoes it")
         return ok
 
     def align_to_other(self) -> bool:
