@@ -275,8 +275,11 @@ def test_vertex_tools_act_on_the_selected_contour(editor, b_doc, monkeypatch):
 def test_align_contour_moves_only_its_start_vertex(editor, b_doc):
     key = b_doc.key(0)
     editor.set_contour(2)  # the B's outer: partner the 8's outer
+    told = []
+    editor.status_message.connect(told.append)
     assert editor.align_to_other()
     assert b_doc.undo_stack.undoText() == "Align contour 3 to contour 2 of the end shape"
+    assert told[-1].startswith("Align contour 3 to contour 2 of the end shape: it now starts")
     new = b_doc.key(0)
     assert new.offsets == key.offsets and new.holes == key.holes
     lo, hi = key.offsets[2:4]

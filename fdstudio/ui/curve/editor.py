@@ -555,7 +555,8 @@ class CurveEditor(EditorActions, QWidget):
         if partner is None:
             self.status_message.emit(
                 f"Not done: {self._contour_name()} has no partner on the {other(self.which)} "
-                "shape (it grows from a point), so there is nothing to align it to")
+                f"shape (it {'shrinks to' if self.which == 'start' else 'grows from'} a "
+                "point), so there is nothing to align it to")
             return False
         ref = np.array(theirs.contours()[partner])
         new = cc.contour_aligned(key, j, ref)
@@ -569,6 +570,8 @@ class CurveEditor(EditorActions, QWidget):
         ok = self._push_key(lambda _k: new, text)
         if ok:
             self.clear_selection()
+            self.status_message.emit(f"{text[:1]}{text[1:]}: it now starts where it best "
+                                     "matches its partner — Ctrl+Z undoes it")
         return ok
 
     # -- contours ------------------------------------------------------------------
