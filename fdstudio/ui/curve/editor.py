@@ -570,7 +570,7 @@ class CurveEditor(EditorActions, QWidget):
         ok = self._push_key(lambda _k: new, text)
         if ok:
             self.clear_selection()
-            self.status_message.emit(f"{text[:1]}{text[1:]}: it now starts where it best "
+            self.status_message.emit(f"{text}: it now starts where it best "
                                      "matches its partner — Ctrl+Z undoes it")
         return ok
 
