@@ -158,3 +158,28 @@ def test_settings_a_segment_cannot_take_are_named(view, doc):
     assert view.other.frames() is None
     doc.set_view(compare_frames=0)
     assert view.other.wait() and view.note.text() == ""
+
+
+def test_a_crossing_frame_says_so_in_its_title(qtbot, document):
+    """Second review: a view's title turned red at a self-crossing frame, unexplained."""
+    from pathlib import Path
+
+    from fdstudio.io.project import load_project
+
+    path = Path(__file__).resolve().parents[2] / "resources/examples/compound-Hi-to-Oh.fdstudio"
+    document.load_state(load_project(path), str(path))
+    v = CompareView(document)
+    qtbot.addWidget(v)
+    v.resize(900, 520)
+    v.show()
+    qtbot.waitExposed(v)
+    v.mode.setCurrentIndex(v.mode.findData("polar"))
+    v.mode.activated.emit(v.mode.currentIndex())
+    assert frame_store(document).wait() and v.other.wait()
+    crossings = v.other.quality().crossings
+    assert (crossings > 0).any() and (crossings == 0).any()  # both kinds of frame
+    for q in range(document.total_frames() + 1):
+        document.set_frame(q)
+        title = v.right.plot.titleLabel.text
+        assert ("crosses itself" in title) == bool(crossings[q] > 0), (q, title)
+        assert "crosses itself" not in v.left.plot.titleLabel.text  # linear: no fold

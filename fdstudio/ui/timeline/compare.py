@@ -102,6 +102,8 @@ class _Side:
                 self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2),
                                    connect="all")
         colour = CROSSING_COLOR.name() if crosses else self._fg.name()
+        if crosses:  # red alone says nothing to a new user: say why
+            title += " · crosses itself"
         if (title, colour) != self._title:  # laying out the title text costs; skip repeats
             self._title = (title, colour)
             self.plot.setTitle(title, size="9pt", color=colour)
