@@ -20,6 +20,8 @@ def test_every_titled_example_exists_and_is_listed():
     assert names[:len(TITLES)] == list(TITLES)
     assert {p.name for p in FILES} == {f"{s}.fdstudio" for s in names}
     assert len(FILES) >= 10
+    # every example has a title of its own: the arrow came out as "compound pins untwist"
+    assert {p.stem for p in FILES} == set(TITLES)
 
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)

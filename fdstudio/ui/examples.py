@@ -33,6 +33,7 @@ TITLES = {
     "compound-ring-to-disc": "Compound: a ring into a disc (the hole vanishes)",
     "compound-Hi-to-Oh": "Compound: Hi into Oh (contours appear and pair)",
     "compound-two-blobs-to-one": "Compound: two blobs into one",
+    "compound-pins-untwist": "Compound: pins keep an arrow's quarter turn whole",
 }
 
 _SEPARATE_AFTER = ("fig1e", "fig4-hfs", "fish-to-cat", "letters-S-U-N")
