@@ -486,3 +486,13 @@ def test_key_names_on_one_line(qtbot, document):
     view = _view(qtbot, document)
     a, b = (t.pos() for t in view.drawing.key_labels)
     assert a.y() == b.y() and a.x() < b.x()
+
+
+def test_a_faint_line_divides_the_two_keys(qtbot, hi):
+    view = _view(qtbot, hi)
+    line = view.drawing.divider_item
+    assert line is not None and line.value() == pytest.approx(view.divider)
+    start_right = max(float(c.real.max()) for c in view.lay.start)
+    end_left = min(float((c + view.offset).real.min()) for c in view.lay.end)
+    assert start_right < line.value() < end_left
+    assert line.pen.style() == Qt.PenStyle.DashLine and line.pen.color().alpha() < 128

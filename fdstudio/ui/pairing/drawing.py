@@ -56,6 +56,7 @@ class PairingDrawing:
         self.pin_letters: list[pg.TextItem] = []
         self.pin_scatter: Marks | None = None
         self.key_labels: list[pg.TextItem] = []
+        self.divider_item: pg.InfiniteLine | None = None
 
     def _add(self, item):
         self.view_box.addItem(item)
@@ -64,11 +65,19 @@ class PairingDrawing:
 
     def draw(self, lay: SegmentLayout, offset: complex, chosen: tuple[str, int] | None,
              pins: list[tuple[complex, complex]], pending: complex | None,
-             selected_pin: int | None) -> None:
+             selected_pin: int | None, divider: float | None = None) -> None:
         """Draw ``lay`` with its end key moved by ``offset``; ``chosen`` is the contour
         picked by a tool, ``pins`` each pin's two plot points, ``pending`` the plot point
-        of a half-made pin."""
+        of a half-made pin, ``divider`` the x where the start key's side ends (a faint
+        line: "Hi" and "Oh" side by side otherwise read as one word)."""
         self.clear()
+        if divider is not None:
+            ink = foreground_color()
+            ink.setAlpha(70)
+            self.divider_item = self._add(pg.InfiniteLine(
+                pos=divider, angle=90, movable=False,
+                pen=pg.mkPen(ink, width=1, style=Qt.PenStyle.DashLine)))
+            self.divider_item.setZValue(-1)
         self._contours(lay, offset, chosen)
         self._links(lay, offset)
         fg = foreground_color()

@@ -328,7 +328,7 @@ class PairingView(QWidget):
             chosen = (side, c)
             pending = p + (self.offset if side == "end" else 0j)
         self.drawing.draw(lay, self.offset, chosen, self._pin_points(), pending,
-                          self.selected_pin)
+                          self.selected_pin, self.divider)
         self.delete_pin_button.setEnabled(lay.editable and self.selected_pin is not None)
 
     # what is drawn (tests read it)
