@@ -110,3 +110,16 @@ def test_move_and_delete_pins_values(document):
     document.undo_stack.redo()
     assert len(document.segment(0).pins) == 2
     assert document.undo_stack.undoText() == "Key 1 → Key 2: delete pin b"
+
+
+def test_the_pair_step_names_both_sides(document):
+    """"pair contour 1 with 3" left the user to guess which side each number is on."""
+    from pathlib import Path
+
+    from fdstudio.io.project import load_project
+    from fdstudio.ui.pairing import edits
+
+    path = Path(__file__).resolve().parents[2] / "resources/examples/compound-Hi-to-Oh.fdstudio"
+    document.load_state(load_project(path), str(path))
+    cmd = edits.pair_contours(document, 0, 2)
+    assert cmd.text() == "Key 1 → Key 2: pair start contour 1 with end contour 3"

@@ -257,7 +257,7 @@ def pair_contours(document, i: int, j: int) -> SetSegmentCommand:
         raise PairingError(f"start contour {i + 1} and end contour {j + 1} are partners "
                            "already")
     pairs = tuple(p for p in lay.fixed if p[0] != i and p[1] != j) + ((i, j),)
-    return _with_pairs(document, lay, pairs, f"pair contour {i + 1} with {j + 1}")
+    return _with_pairs(document, lay, pairs, f"pair start contour {i + 1} with end contour {j + 1}")
 
 
 def unpair_contour(document, side: str, c: int) -> SetSegmentCommand:

@@ -31,8 +31,8 @@ class PairingWindow(QWidget):
         bar = QToolBar()
         bar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
         stack = document.undo_stack
-        # fixed labels, the command in the tooltip: "Undo Key 1 → Key 2: pair contour 2
-        # with 1" on the button would push Redo and Fit sideways at every edit
+        # fixed labels, the command in the tooltip: "Undo Key 1 → Key 2: pair start contour 2
+        # with end contour 1" on the button would push Redo and Fit sideways at every edit
         self.undo_action = QAction("Undo", self)
         self.undo_action.triggered.connect(stack.undo)
         self.undo_action.setShortcuts(QKeySequence.keyBindings(QKeySequence.StandardKey.Undo))
