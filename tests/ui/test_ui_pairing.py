@@ -472,7 +472,7 @@ def test_pin_deleted_from_its_menu_leaves_no_pin_selected(qtbot, arrow):
 def test_closing_segment_says_so_and_the_pair_tool_picks_nothing(qtbot, document):
     _open(document, "cycle-circle-star-heart.fdstudio")
     view = _view(qtbot, document)
-    assert view.message.text().startswith("Pair: click")
+    assert "closing segment" not in view.message.text()
     document.set_current_key(2)  # Key 3 → Key 1, the loop's closing segment
     view.flush()
     assert "closing segment" in view.message.text()
@@ -496,3 +496,12 @@ def test_a_faint_line_divides_the_two_keys(qtbot, hi):
     end_left = min(float((c + view.offset).real.min()) for c in view.lay.end)
     assert start_right < line.value() < end_left
     assert line.pen.style() == Qt.PenStyle.DashLine and line.pen.color().alpha() < 128
+
+
+def test_one_contour_each_says_there_is_nothing_to_pair(qtbot, arrow):
+    view = _view(qtbot, arrow)
+    assert "nothing to pair" in view.message.text()
+    view.set_tool("pin")
+    assert view.message.text().startswith("Pin: click")
+    view.set_tool("pair")
+    assert "nothing to pair" in view.message.text()

@@ -214,6 +214,9 @@ class PairingView(QWidget):
         if lay is not None and not lay.editable:
             self.say("The loop's closing segment follows the chain: its pairs and pins are "
                      "those of the other segments (shown, not edited here).")
+        elif self.tool == "pair" and lay is not None and len(lay.start) == len(lay.end) == 1:
+            self.say("Each key has one contour: they are partners, there is nothing to pair. "
+                     "Pin says which point of one becomes which of the other.")
         elif self.tool == "pair":
             self.say("Pair: click a contour on the left, then the one on the right it "
                      "should become. Same colour = partners; dashed = no partner.")
