@@ -216,3 +216,21 @@ def test_timeline_keys_submenu_acts_at_the_playhead(pane, three_keys):
     assert three_keys.key_frames() == (0, 20, 40)
     three_keys.undo_stack.undo()
     assert three_keys.key_frames() == (0, 20, 27, 40)
+
+
+def test_a_duplicated_key_is_shown_under_the_playhead(pane, three_keys):
+    """Second review: Duplicate Key 2 made the copy the key edited (the settings row said
+    Key 3 → Key 4) while the playhead stayed on frame 0, in Key 1 → Key 2."""
+    three_keys.set_frame(0)
+    menu = pane.keys.menu(20, 1)  # right click on key 2's marker
+    menu.duplicate.trigger()
+    doc = three_keys
+    assert doc.key_count() == 4 and doc.undo_stack.count() == 1
+    assert doc.segment_at(doc.frame) == doc.current_segment
+    assert doc.frame == doc.key_frames()[doc.current_key]
+    # Loop (no key changes): the playhead stays where it is
+    doc.set_frame(5)
+    pane.keys.follower.flush()
+    menu = pane.keys.menu(5)
+    menu.loop.trigger()
+    assert doc.loop and doc.frame == 5

@@ -166,6 +166,17 @@ class KeyActions(QObject):
         self.document.undo_stack.push(cmd)
         return True
 
+    def _show_current_key(self) -> bool:
+        """After a key menu step: if the key now edited (the copy a Duplicate made, the key
+        after a deleted one) is not under the playhead, the playhead goes to it — else the
+        settings row showed one segment and the playhead stood in another."""
+        doc = self.document
+        self.follower.cancel()
+        if doc.segment_at(doc.frame) != doc.current_segment:
+            doc.set_frame(doc.key_frames()[doc.current_key])
+            self.follower.cancel()
+        return True
+
     # -- the key menu -------------------------------------------------------------------
     def menu(self, frame: int, key: int = -1, parent: QWidget | None = None) -> QMenu:
         """The key menu for a right click at ``frame`` (on key marker ``key``, or -1).
@@ -207,7 +218,7 @@ class KeyActions(QObject):
             act.setToolTip(tip)
             act.setStatusTip(tip)
             act.setEnabled(enabled)
-            act.triggered.connect(lambda: self._push(make))
+            act.triggered.connect(lambda: self._push(make) and self._show_current_key())
             return act
 
         inside = 0 < frame < doc.total_frames() and frame not in frames
