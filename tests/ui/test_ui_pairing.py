@@ -505,3 +505,15 @@ def test_one_contour_each_says_there_is_nothing_to_pair(qtbot, arrow):
     assert view.message.text().startswith("Pin: click")
     view.set_tool("pair")
     assert "nothing to pair" in view.message.text()
+
+
+def test_opening_another_document_clears_the_stack_quietly(qtbot, hi):
+    view = _view(qtbot, hi)
+    click(view, view.lay.start[0].mean())
+    h = view.lay.end[2]
+    click(view, h[int(np.argmin(h.real))], "end")
+    assert hi.undo_stack.count() == 1
+    _open(hi, "compound-B-to-8.fdstudio")  # the stack is cleared: index 1 → 0, no command
+    view.flush()
+    assert hi.undo_stack.count() == 0
+    assert not view.message.text().startswith("Undone")

@@ -250,7 +250,8 @@ class PairingView(QWidget):
             return
         try:
             stack = self.document.undo_stack
-            undone = stack.command(index).text() if index < before else None
+            cmd = stack.command(index) if index < before else None  # None: cleared
+            undone = cmd.text() if cmd is not None else None
         except RuntimeError:  # the stack being deleted (the document going) still emits
             return
         if undone:
