@@ -75,12 +75,13 @@ if TYPE_CHECKING:  # the panes and dialogs: imported for real by _import_panes
     from .import_dialog import run_glyph_import, run_import
     from .overlays.onion import OnionSkinOverlay
     from .overlays.teaching import TeachingOverlay
+    from .pairing import PAIRING_SHORTCUT, open_pairing_window
     from .project_files import ProjectFiles
     from .spectrum import SpectrumEditor
     from .status_bar import StatusBar
     from .timeline import TimelinePane
 
-__all__ = ["MainWindow", "PAPER_REFERENCE", "DEFAULT_SIZE", "fitted_size"]
+__all__ = ["MainWindow", "PAPER_REFERENCE", "DEFAULT_SIZE", "FRAME_MARGIN", "fitted_size"]
 
 PAPER_REFERENCE = (
     "O. Bertrand, R. Queval and H. Maître, “Shape interpolation using Fourier descriptors "
@@ -92,6 +93,9 @@ _Key = QKeySequence.StandardKey
 
 #: the size the window opens at on a screen with room for it
 DEFAULT_SIZE = QSize(1400, 950)
+#: what a window manager adds around the window (title bar and borders): the window's
+#: minimum size plus this fits a 1024×700 screen in every mode
+FRAME_MARGIN = QSize(16, 40)
 
 
 def fitted_size(available: QSize, minimum: QSize, preferred: QSize = DEFAULT_SIZE) -> QSize:
@@ -104,8 +108,7 @@ def fitted_size(available: QSize, minimum: QSize, preferred: QSize = DEFAULT_SIZ
     minimum : the window's minimum size hint.
     preferred : the size wanted on a large screen.
     """
-    margin = QSize(16, 40)  # title bar and borders, which the window's size excludes
-    room = (available - margin).expandedTo(QSize(1, 1))
+    room = (available - FRAME_MARGIN).expandedTo(QSize(1, 1))
     return preferred.boundedTo(room).expandedTo(minimum.boundedTo(available))
 
 
@@ -132,6 +135,8 @@ _PANES = {
     "SpectrumEditor": ".spectrum",
     "StatusBar": ".status_bar",
     "TimelinePane": ".timeline",
+    "open_pairing_window": ".pairing",
+    "PAIRING_SHORTCUT": ".pairing",
 }
 
 
@@ -324,6 +329,11 @@ class MainWindow(QMainWindow):
             pane.status_message.connect(self.status.show_hover)
         # the teaching overlay explains the contour the spectrum shows
         self.spectrum.contour_changed.connect(self.overlays["teaching"].set_contour)
+        # one selected contour for both editors: Tab or a click in the curve editor shows
+        # its c(k); the spectrum's contour picker selects it for the vertex tools
+        self.curve_editor.contour_changed.connect(self.spectrum.set_contour)
+        self.spectrum.contour_changed.connect(self.curve_editor.set_contour)
+        doc.document_reset.connect(lambda: self.curve_editor.set_contour(self.spectrum.contour))
         self.curve_editor.cursor_moved.connect(self.status.show_cursor)
         # the pane that has the keys: outlined, and named in the status bar
         self.focus_frame = PaneFocusFrame(self, {
@@ -462,6 +472,13 @@ class MainWindow(QMainWindow):
                             tip="Draw it over the curve editor")
             a.toggled.connect(overlay.set_visible)
             m.addAction(a)
+        m.addSeparator()
+        m.addAction(make_action(
+            self, "&Pairs and Pins…",
+            lambda: open_pairing_window(self, self.document, self.status.show_hover),
+            shortcut=PAIRING_SHORTCUT,
+            tip="Which contour becomes which in the current segment, and pins (shape hints) "
+                "that say which points correspond"))
         self.view_menu = m
         # the panes' own menus
         m = bar.addMenu("&Shape")

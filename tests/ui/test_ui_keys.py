@@ -200,7 +200,7 @@ def test_compare_view_runs_over_the_whole_animation(qtbot, pane, three_keys):
 def test_timeline_keys_submenu_acts_at_the_playhead(pane, three_keys):
     """Timeline ▸ Keys (issue 15 §6): the key menu at the playhead, refilled each time it
     opens; on a key's frame its items act on that key."""
-    menu = pane.keys.playhead_menu()
+    menu = pane.keys.keys_menu()
     assert menu.title() == "&Keys"
     three_keys.set_frame(27)
     menu.aboutToShow.emit()

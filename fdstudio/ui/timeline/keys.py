@@ -178,31 +178,20 @@ class KeyActions(QObject):
         return True
 
     # -- the key menu -------------------------------------------------------------------
-    def menu(self, frame: int, key: int = -1, parent: QWidget | None = None) -> QMenu:
+    def menu(self, frame: int, key: int = -1, parent: QWidget | None = None,
+             into: QMenu | None = None) -> QMenu:
         """The key menu for a right click at ``frame`` (on key marker ``key``, or -1).
 
         Without a marker under the click, Duplicate and Delete act on the key at or before
-        the frame and Copy on the segment holding it.
+        the frame and Copy on the segment holding it. ``into``: an existing menu to fill
+        (emptied first), as the Timeline ▸ Keys submenu is each time it opens.
         """
-        menu = QMenu(parent or self.scrubber)
+        if into is not None:
+            into.clear()
+            menu = into
+        else:
+            menu = QMenu(parent or self.scrubber)
         self._fill(menu, frame, key)
-        return menu
-
-    def playhead_menu(self, parent: QWidget | None = None) -> QMenu:
-        """Timeline ▸ Keys: the key menu at the playhead, made afresh each time it opens
-        (on a key's frame its items act on that key, as a right click on its marker)."""
-        menu = QMenu("&Keys", parent)
-        menu.setToolTipsVisible(True)
-
-        def fill() -> None:
-            menu.clear()
-            doc = self.document
-            frames = doc.key_frames()[: doc.key_count()]
-            q = doc.frame
-            self._fill(menu, q, frames.index(q) if q in frames else -1)
-
-        menu.aboutToShow.connect(fill)
-        fill()  # its items exist before it is first shown (shortcut hints, tests)
         return menu
 
     def _fill(self, menu: QMenu, frame: int, key: int) -> None:
@@ -239,6 +228,15 @@ class KeyActions(QObject):
                         lambda: SetLoopCommand(doc, not doc.loop))
         menu.loop.setCheckable(True)
         menu.loop.setChecked(doc.loop)
+
+    def keys_menu(self, parent: QWidget | None = None) -> QMenu:
+        """The Timeline menu's "Keys" submenu: the key menu at the playhead, made anew each
+        time it opens (its entries name the key and segment there)."""
+        sub = QMenu("&Keys", parent)
+        sub.setToolTipsVisible(True)
+        sub.aboutToShow.connect(lambda: self.menu(self.document.frame, into=sub))
+        self.menu(self.document.frame, into=sub)  # not empty before it is first opened
+        return sub
 
     def _on_menu_requested(self, frame: int, key: int, pos: QPoint) -> None:
         self.menu(frame, key).exec(pos)
