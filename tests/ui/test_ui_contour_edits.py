@@ -435,3 +435,33 @@ def test_resample_says_what_it_did(editor, b_doc, said):
     assert editor.resample(64)
     assert np.diff(b_doc.key(0).offsets).tolist()[2] == 64
     assert said[-1] == "Contour 3 resampled to 64 vertices (it had 282) — Ctrl+Z undoes it"
+
+
+def test_sketch_on_a_compound_key_redraws_the_selected_contour(editor, b_doc, said):
+    """Second review: Sketch (D) on the B cut the one stroke at the old contours' lengths —
+    the first 123 stroke points became hole 1, the next 107 hole 2, the rest the outer."""
+    before = b_doc.key(0)
+    editor.set_contour(1)  # the upper hole
+    lo, hi = before.offsets[1:3]
+    c = before.contours()[1].mean()
+    r = 0.6 * float(np.min(np.abs(before.contours()[1] - c)))  # well inside the old hole
+    editor.set_tool("sketch")
+    t = np.linspace(0, 2 * np.pi, 40)[:-2]
+    stroke = [vp(editor, c + r * np.exp(1j * a)) for a in t]
+    port = editor.plot_widget.viewport()
+    QTest.mousePress(port, Left, Qt.KeyboardModifier.NoModifier, stroke[0])
+    for p in stroke[1:]:
+        QTest.mouseMove(port, p)
+    QTest.mouseRelease(port, Left, Qt.KeyboardModifier.NoModifier, stroke[-1])
+    after = b_doc.key(0)
+    assert after.offsets == before.offsets and after.holes == before.holes
+    for j in (0, 2):  # the other contours untouched
+        np.testing.assert_array_equal(after.contours()[j], before.contours()[j])
+    hole = after.contours()[1]
+    pix = max(editor.view_box.viewPixelSize())
+    assert np.abs(np.abs(hole - c) - r).max() < 4 * pix  # the stroke, whole
+    assert signs(b_doc)[1] == -1  # still a hole: clockwise
+    assert b_doc.undo_stack.count() == 1 and b_doc.undo_stack.undoText() == "Sketch contour 2"
+    assert said[-1].startswith("Sketched contour 2: a closed curve of 107 vertices, still a hole")
+    b_doc.undo_stack.undo()
+    assert doc_bytes(b_doc)[0][0][0] == before.points.tobytes()

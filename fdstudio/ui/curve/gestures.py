@@ -29,6 +29,8 @@ from fdstudio.model.curve_commands import (
     SketchShapeCommand,
     moved,
     similarity,
+    sketched,
+    with_contour,
 )
 
 from ..items.screen import to_pixels
@@ -255,6 +257,10 @@ class Sketch(_Gesture):
     def finish(self, p: complex) -> None:
         self.update(p)
         self.stroke.hide()
+        ed = self.editor
+        if ed.compound():
+            self._finish_contour()
+            return
         n = self.start.size
         try:
             cmd = SketchShapeCommand(self.document, self.which, self.points, n=n, old=self.start)
@@ -264,6 +270,25 @@ class Sketch(_Gesture):
         self.document.undo_stack.push(cmd)
         self.editor.set_selection(np.zeros(0, dtype=np.int64))
         self.editor.status_message.emit(f"Sketched a closed curve of {n} vertices")
+
+    def _finish_contour(self) -> None:
+        """On a compound key the stroke becomes the selected contour (as many vertices,
+        its role kept), as every vertex tool acts on that contour: the whole key's
+        vertices cut at its old contours' lengths made three arcs of one stroke."""
+        ed = self.editor
+        j = ed.contour
+        lo, hi = ed.contour_range()
+        name = ed._contour_name()
+        try:
+            z = sketched(self.points, hi - lo)
+        except core.CurveError as exc:
+            ed.status_message.emit(f"Sketch ignored: {exc}")
+            return
+        if ed._push_key(lambda key: with_contour(key, j, z), f"Sketch {name}"):
+            ed.set_selection(np.zeros(0, dtype=np.int64))
+            kind = "a hole" if ed.contour_is_hole() else "an outer"
+            ed.status_message.emit(f"Sketched {name}: a closed curve of {hi - lo} vertices, "
+                                   f"still {kind} — Ctrl+Z undoes it")
 
     def cancel(self) -> None:
         self.stroke.hide()
