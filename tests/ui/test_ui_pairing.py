@@ -517,3 +517,12 @@ def test_opening_another_document_clears_the_stack_quietly(qtbot, hi):
     view.flush()
     assert hi.undo_stack.count() == 0
     assert not view.message.text().startswith("Undone")
+
+
+def test_a_picked_hole_is_called_a_hole(qtbot, document):
+    _open(document, "compound-B-to-8.fdstudio")  # holes 1 and 2, outer 3
+    view = _view(qtbot, document)
+    hole = view.lay.start[1]
+    click(view, hole[int(np.argmin(hole.real))])
+    assert view.selected == ("start", 1)
+    assert view.message.text().startswith("Start hole 2 selected")

@@ -469,7 +469,8 @@ class PairingView(QWidget):
         self.selected = (side, c)
         self._draw()
         other = "right" if side == "start" else "left"
-        self.say(f"{side.title()} contour {c + 1} selected: click its new partner on the "
+        kind = "hole" if self.lay.holes(side)[c] else "outer contour"  # as the picker says
+        self.say(f"{side.title()} {kind} {c + 1} selected: click its new partner on the "
                  f"{other}, or Unpair.")
 
     def click_pin(self, side: str, z: complex) -> None:
