@@ -351,12 +351,21 @@ def test_hovering_a_vertex_names_its_contour(qtbot, editor, b_doc, said):
 
 
 def test_added_contour_dragged_whole_where_it_lies_on_another(qtbot, editor, b_doc):
-    """Second review (issue 15 §6): the contour Add Contour puts at the centre of the view
-    lies on the B's crossbar; pressing one of its selected vertices there grabbed the
+    """Second review (issue 15 §6): the contour Add Contour put at the centre of the view
+    lay on the B's crossbar; pressing one of its selected vertices there grabbed the
     hole's vertex beneath (nearer by a pixel) and pulled it into a spike."""
+    from fdstudio.model import curve_commands as cc
+    from fdstudio.model.key_commands import SetKeyCommand
     from fdstudio.ui.theme import HIT_RADIUS_PX
 
-    assert editor.add_contour()
+    # a circle where Add Contour used to put it: the view's centre, on the crossbar
+    (x0, x1), (y0, y1) = editor.view_box.viewRange()
+    middle = complex((x0 + x1) / 2, (y0 + y1) / 2)
+    circle = cc.circle_contour(middle, min(x1 - x0, y1 - y0) / 16)
+    b_doc.undo_stack.push(SetKeyCommand(b_doc, 0, cc.with_added_contour(b_doc.key(0), circle),
+                                        "Add contour"))
+    editor.set_contour(3)
+    editor.select_all()
     j = editor.contour
     key = b_doc.key(0)
     lo, hi = key.offsets[j], key.offsets[j + 1]
@@ -465,3 +474,27 @@ def test_sketch_on_a_compound_key_redraws_the_selected_contour(editor, b_doc, sa
     assert said[-1].startswith("Sketched contour 2: a closed curve of 107 vertices, still a hole")
     b_doc.undo_stack.undo()
     assert doc_bytes(b_doc)[0][0][0] == before.points.tobytes()
+
+
+def test_add_contour_lands_clear_of_the_outlines(editor, b_doc, said):
+    """Second review: at the default view the circle landed on the B's crossbar, crossing
+    its outline (the animation crossed itself from frame 0); it goes to the nearest place
+    clear of every outline, in view."""
+    (x0, x1), (y0, y1) = editor.view_box.viewRange()
+    middle = complex((x0 + x1) / 2, (y0 + y1) / 2)
+    r = min(x1 - x0, y1 - y0) / 16
+    outlines = np.asarray(b_doc.shape())
+    assert np.min(np.abs(outlines - middle)) < r  # the view's centre is on the B
+    assert editor.add_contour()
+    key = b_doc.key(0)
+    circle = key.contours()[3]
+    c = circle.mean()
+    assert np.min(np.abs(outlines - c)) >= 1.5 * r - 1e-9  # clear of every old vertex
+    assert x0 < circle.real.min() and circle.real.max() < x1
+    assert y0 < circle.imag.min() and circle.imag.max() < y1
+    assert abs(c - middle) < 8 * 1.25 * r * 1.5
+    assert "clear of the other outlines" in said[-1]
+    # the key's contours do not cross one another
+    from fdstudio.core.compound_quality import contour_crossings
+
+    assert int(contour_crossings(np.asarray(b_doc.shape())[None, :], key.offsets).sum()) == 0

@@ -580,18 +580,49 @@ class CurveEditor(EditorActions, QWidget):
         vertices at the centre of the view, an eighth of the view across, as an outer.
         It becomes the selected contour with every vertex selected, so a drag moves it."""
         (x0, x1), (y0, y1) = self.view_box.viewRange()
-        centre = self.snap(complex((x0 + x1) / 2, (y0 + y1) / 2))
+        middle = complex((x0 + x1) / 2, (y0 + y1) / 2)
         radius = min(x1 - x0, y1 - y0) / 16
+        centre = self.snap(self._clear_place(middle, radius))
         j = self.contour_count()
         if not self._push_key(lambda key: cc.with_added_contour(
                 key, cc.circle_contour(centre, radius)), "Add contour"):
             return False
         self.set_contour(j)
         self.select_all()
+        where = ("at the centre of the view" if abs(centre - middle) < radius / 4 else
+                 "near the centre of the view, clear of the other outlines")
         self.status_message.emit(
-            f"Contour {j + 1} added, a circle at the centre of the view: drag one of its "
-            "selected vertices to move it; Make Hole cuts it out of the contour around it")
+            f"Contour {j + 1} added, a circle {where}: drag one of its selected vertices "
+            "to move it; Make Hole cuts it out of the contour around it")
         return True
+
+    def _clear_place(self, middle: complex, radius: float) -> complex:
+        """The point nearest ``middle``, on a grid of about a radius, where a circle of
+        ``radius`` keeps half a radius from every outline of the key and stays in view;
+        ``middle`` itself when none is (second review: on the B the circle landed on the
+        crossbar and the animation crossed itself from frame 0)."""
+        z = np.asarray(self.document.shape())
+        offsets, _ = self.layout()
+        a = z
+        b = np.concatenate([np.roll(z[lo:hi], -1)
+                            for lo, hi in zip(offsets[:-1], offsets[1:], strict=True)])
+        ab = b - a
+        len2 = np.maximum(np.abs(ab) ** 2, 1e-300)
+        (x0, x1), (y0, y1) = self.view_box.viewRange()
+
+        def clearance(p: complex) -> float:
+            t = np.clip(((p - a) * np.conj(ab)).real / len2, 0.0, 1.0)
+            return float(np.min(np.abs(a + t * ab - p)))
+
+        step = 1.25 * radius
+        grid = [middle + step * complex(i, k) for i in range(-8, 9) for k in range(-8, 9)]
+        grid.sort(key=lambda p: abs(p - middle))
+        for p in grid:
+            inside = (x0 + 1.2 * radius < p.real < x1 - 1.2 * radius
+                      and y0 + 1.2 * radius < p.imag < y1 - 1.2 * radius)
+            if inside and clearance(p) >= 1.5 * radius:
+                return p
+        return middle
 
     def delete_contour(self) -> bool:
         """Delete the selected contour and the contours inside it (refused for the last)."""
