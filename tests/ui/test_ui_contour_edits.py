@@ -498,3 +498,18 @@ def test_add_contour_lands_clear_of_the_outlines(editor, b_doc, said):
     from fdstudio.core.compound_quality import contour_crossings
 
     assert int(contour_crossings(np.asarray(b_doc.shape())[None, :], key.offsets).sum()) == 0
+
+
+def test_a_preset_on_a_compound_key_is_one_contour(editor, b_doc):
+    """Second review: Shape ▸ Preset ▸ Circle on the B kept the B's three contours and cut
+    the circle's 512 vertices into them (three arcs, two of them 'holes')."""
+    before = doc_bytes(b_doc)
+    assert editor.apply_preset("circle")
+    key = b_doc.key(0)
+    assert key.holes == (False,) and key.offsets == (0, 512)
+    np.testing.assert_allclose(key.points, core.preset("circle", 512))
+    assert b_doc.undo_stack.undoText() == "New Circle shape"
+    assert b_doc.key(1).holes == before[0][1][2]  # the 8 is as it was
+    assert editor.contour == 0 and not editor.compound()
+    b_doc.undo_stack.undo()
+    assert doc_bytes(b_doc) == before

@@ -708,7 +708,14 @@ class CurveEditor(EditorActions, QWidget):
         n = self.document.n()
         if spec.startswith("fig1") and n < 27:
             n = 64  # the Fig. 1 spectra use c(−13)
-        ok = self._push(lambda: PresetShapeCommand(self.document, self.which, spec, n))
+        if self.compound():
+            # a new shape is one contour: on a compound key the preset's N vertices were
+            # cut at the old contours' lengths (a circle became three arcs, two "holes")
+            label = cc.PRESET_LABELS.get(spec, spec).split(":")[0]
+            ok = self._push_key(lambda _key: Key.single(core.preset(spec, n)),
+                                f"New {label} shape")
+        else:
+            ok = self._push(lambda: PresetShapeCommand(self.document, self.which, spec, n))
         if ok:
             self.clear_selection()
             self.fit()
