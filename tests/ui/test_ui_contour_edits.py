@@ -184,6 +184,7 @@ def test_delete_contour_and_add_contour(editor, b_doc, said):
     assert b_doc.key(0).holes == (True, False)
     assert np.diff(b_doc.key(0).offsets).tolist() == sizes[1:]
     assert b_doc.undo_stack.undoText() == "Delete contour 1"
+    assert said[-1].startswith("Delete contour 1 — Ctrl+Z brings it back")  # said so
     undo_redo_exact(b_doc, before)
     b_doc.undo_stack.undo()
     # a circle at the centre of the view, selected: an outer
@@ -274,8 +275,11 @@ def test_vertex_tools_act_on_the_selected_contour(editor, b_doc, monkeypatch):
 def test_align_contour_moves_only_its_start_vertex(editor, b_doc):
     key = b_doc.key(0)
     editor.set_contour(2)  # the B's outer: partner the 8's outer
+    told = []
+    editor.status_message.connect(told.append)
     assert editor.align_to_other()
     assert b_doc.undo_stack.undoText() == "Align contour 3 to contour 2 of the end shape"
+    assert told[-1].startswith("Align contour 3 to contour 2 of the end shape: it now starts")
     new = b_doc.key(0)
     assert new.offsets == key.offsets and new.holes == key.holes
     lo, hi = key.offsets[2:4]
@@ -344,3 +348,168 @@ def test_hovering_a_vertex_names_its_contour(qtbot, editor, b_doc, said):
     qtbot.waitUntil(lambda: any(m.startswith("Vertex 7 of ") for m in said), timeout=2000)
     msg = next(m for m in said if m.startswith("Vertex 7 of "))
     assert msg.startswith(f"Vertex 7 of {key.offsets[2] - lo} of contour 2 (a hole)")
+
+
+def test_added_contour_dragged_whole_where_it_lies_on_another(qtbot, editor, b_doc):
+    """Second review (issue 15 §6): the contour Add Contour put at the centre of the view
+    lay on the B's crossbar; pressing one of its selected vertices there grabbed the
+    hole's vertex beneath (nearer by a pixel) and pulled it into a spike."""
+    from fdstudio.model import curve_commands as cc
+    from fdstudio.model.key_commands import SetKeyCommand
+    from fdstudio.ui.theme import HIT_RADIUS_PX
+
+    # a circle where Add Contour used to put it: the view's centre, on the crossbar
+    (x0, x1), (y0, y1) = editor.view_box.viewRange()
+    middle = complex((x0 + x1) / 2, (y0 + y1) / 2)
+    circle = cc.circle_contour(middle, min(x1 - x0, y1 - y0) / 16)
+    b_doc.undo_stack.push(SetKeyCommand(b_doc, 0, cc.with_added_contour(b_doc.key(0), circle),
+                                        "Add contour"))
+    editor.set_contour(3)
+    editor.select_all()
+    j = editor.contour
+    key = b_doc.key(0)
+    lo, hi = key.offsets[j], key.offsets[j + 1]
+    assert list(editor.selection) == list(range(lo, hi))
+    z = np.asarray(b_doc.shape())
+    px = np.array([[vp(editor, p).x(), vp(editor, p).y()] for p in z], dtype=float)
+    mine, others = np.arange(lo, hi), np.setdiff1d(np.arange(z.size), np.arange(lo, hi))
+    d = np.hypot(*(px[mine][:, None, :] - px[others][None, :, :]).transpose(2, 0, 1))
+    a, b = np.unravel_index(np.argmin(d), d.shape)
+    assert d[a, b] < HIT_RADIUS_PX  # a vertex of the B within reach of the new circle's
+    grab = px[others[b]]  # press right on the B's vertex: the circle's is a pixel away
+    start = QPoint(round(grab[0]), round(grab[1]))
+    q = z[others[b]]
+    assert editor.vertex_at(editor.data_to_local(q.real, q.imag)) in set(mine.tolist())
+    before = z.copy()
+    port = editor.plot_widget.viewport()
+    QTest.mousePress(port, Left, Qt.KeyboardModifier.NoModifier, start)
+    for k in range(1, 6):
+        QTest.mouseMove(port, start + QPoint(0, 12 * k))
+    QTest.mouseRelease(port, Left, Qt.KeyboardModifier.NoModifier, start + QPoint(0, 60))
+    after = np.asarray(b_doc.shape())
+    np.testing.assert_array_equal(after[others], before[others])  # the B untouched
+    moved = after[mine] - before[mine]
+    np.testing.assert_allclose(moved, moved[0], atol=1e-9)  # the circle moved whole
+    assert abs(moved[0]) > 0.05
+    assert editor.contour == j and b_doc.undo_stack.count() == 2
+
+
+def test_double_click_inserts_where_vertices_are_close(qtbot, editor, b_doc, said):
+    """Second review: in the window at 1024×700 the curve pane is about 420×350 and the
+    B's outline has a vertex every 3 pixels; every point of an edge was within the hit
+    radius of a vertex, and each double-click said "Double-click an edge, between
+    vertices" — nothing could be inserted on the B at all."""
+    editor.resize(420, 350)
+    QTest.qWait(20)
+    editor.fit()
+    QTest.qWait(20)
+    key = b_doc.key(0)
+    lo, hi = key.offsets[2:4]
+    outer = key.contours()[2]
+    px = np.array([[vp(editor, p).x(), vp(editor, p).y()] for p in outer], dtype=float)
+    edge = np.hypot(*(np.roll(px, -1, axis=0) - px).T)
+    assert np.median(edge) < 4  # dense on screen, as in the window
+    k = int(np.argmax(edge < 4))
+    mid = 0.5 * (outer[k] + outer[(k + 1) % outer.size])
+    QTest.mouseDClick(editor.plot_widget.viewport(), Left, Qt.KeyboardModifier.NoModifier,
+                      vp(editor, mid))
+    after = b_doc.key(0)
+    assert after.offsets[3] - after.offsets[2] == hi - lo + 1
+    new = after.points[lo:lo + hi - lo + 1]
+    assert np.min(np.abs(new - mid)) < 2 * max(editor.view_box.viewPixelSize())
+    assert b_doc.undo_stack.undoText() == "Insert vertex"
+    assert said[-1] == (f"Vertex inserted: {k + 2} of {hi - lo + 1} of contour 3 — Ctrl+Z "
+                        "removes it")
+    # zoomed in, the edges are long: right on a vertex it says to aim beside it
+    QTest.qWait(10)  # the edit's follow-the-shape look is over
+    v = outer[40]
+    half = 3 * abs(outer[41] - outer[40])
+    editor.view_box.setRange(xRange=(v.real - half, v.real + half),
+                             yRange=(v.imag - half, v.imag + half), padding=0)
+    QTest.qWait(10)
+    v = b_doc.key(0).contours()[2][41 if k < 40 else 40]  # the same vertex
+    QTest.mouseDClick(editor.plot_widget.viewport(), Left, Qt.KeyboardModifier.NoModifier,
+                      vp(editor, v))
+    assert b_doc.undo_stack.count() == 1
+    assert "beside a vertex" in said[-1]
+
+
+def test_resample_says_what_it_did(editor, b_doc, said):
+    """Second review: Resample to N… closed without a word (and an unchanged N did nothing
+    silently)."""
+    editor.set_contour(2)
+    assert not editor.resample(282)
+    assert said[-1] == "Not done: contour 3 has 282 vertices already"
+    assert b_doc.undo_stack.count() == 0
+    assert editor.resample(64)
+    assert np.diff(b_doc.key(0).offsets).tolist()[2] == 64
+    assert said[-1] == "Contour 3 resampled to 64 vertices (it had 282) — Ctrl+Z undoes it"
+
+
+def test_sketch_on_a_compound_key_redraws_the_selected_contour(editor, b_doc, said):
+    """Second review: Sketch (D) on the B cut the one stroke at the old contours' lengths —
+    the first 123 stroke points became hole 1, the next 107 hole 2, the rest the outer."""
+    before = b_doc.key(0)
+    editor.set_contour(1)  # the upper hole
+    lo, hi = before.offsets[1:3]
+    c = before.contours()[1].mean()
+    r = 0.6 * float(np.min(np.abs(before.contours()[1] - c)))  # well inside the old hole
+    editor.set_tool("sketch")
+    t = np.linspace(0, 2 * np.pi, 40)[:-2]
+    stroke = [vp(editor, c + r * np.exp(1j * a)) for a in t]
+    port = editor.plot_widget.viewport()
+    QTest.mousePress(port, Left, Qt.KeyboardModifier.NoModifier, stroke[0])
+    for p in stroke[1:]:
+        QTest.mouseMove(port, p)
+    QTest.mouseRelease(port, Left, Qt.KeyboardModifier.NoModifier, stroke[-1])
+    after = b_doc.key(0)
+    assert after.offsets == before.offsets and after.holes == before.holes
+    for j in (0, 2):  # the other contours untouched
+        np.testing.assert_array_equal(after.contours()[j], before.contours()[j])
+    hole = after.contours()[1]
+    pix = max(editor.view_box.viewPixelSize())
+    assert np.abs(np.abs(hole - c) - r).max() < 4 * pix  # the stroke, whole
+    assert signs(b_doc)[1] == -1  # still a hole: clockwise
+    assert b_doc.undo_stack.count() == 1 and b_doc.undo_stack.undoText() == "Sketch contour 2"
+    assert said[-1].startswith("Sketched contour 2: a closed curve of 107 vertices, still a hole")
+    b_doc.undo_stack.undo()
+    assert doc_bytes(b_doc)[0][0][0] == before.points.tobytes()
+
+
+def test_add_contour_lands_clear_of_the_outlines(editor, b_doc, said):
+    """Second review: at the default view the circle landed on the B's crossbar, crossing
+    its outline (the animation crossed itself from frame 0); it goes to the nearest place
+    clear of every outline, in view."""
+    (x0, x1), (y0, y1) = editor.view_box.viewRange()
+    middle = complex((x0 + x1) / 2, (y0 + y1) / 2)
+    r = min(x1 - x0, y1 - y0) / 16
+    outlines = np.asarray(b_doc.shape())
+    assert np.min(np.abs(outlines - middle)) < r  # the view's centre is on the B
+    assert editor.add_contour()
+    key = b_doc.key(0)
+    circle = key.contours()[3]
+    c = circle.mean()
+    assert np.min(np.abs(outlines - c)) >= 1.5 * r - 1e-9  # clear of every old vertex
+    assert x0 < circle.real.min() and circle.real.max() < x1
+    assert y0 < circle.imag.min() and circle.imag.max() < y1
+    assert abs(c - middle) < 8 * 1.25 * r * 1.5
+    assert "clear of the other outlines" in said[-1]
+    # the key's contours do not cross one another
+    from fdstudio.core.compound_quality import contour_crossings
+
+    assert int(contour_crossings(np.asarray(b_doc.shape())[None, :], key.offsets).sum()) == 0
+
+
+def test_a_preset_on_a_compound_key_is_one_contour(editor, b_doc):
+    """Second review: Shape ▸ Preset ▸ Circle on the B kept the B's three contours and cut
+    the circle's 512 vertices into them (three arcs, two of them 'holes')."""
+    before = doc_bytes(b_doc)
+    assert editor.apply_preset("circle")
+    key = b_doc.key(0)
+    assert key.holes == (False,) and key.offsets == (0, 512)
+    np.testing.assert_allclose(key.points, core.preset("circle", 512))
+    assert b_doc.undo_stack.undoText() == "New Circle shape"
+    assert b_doc.key(1).holes == before[0][1][2]  # the 8 is as it was
+    assert editor.contour == 0 and not editor.compound()
+    b_doc.undo_stack.undo()
+    assert doc_bytes(b_doc) == before

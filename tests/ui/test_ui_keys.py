@@ -195,3 +195,42 @@ def test_compare_view_runs_over_the_whole_animation(qtbot, pane, three_keys):
     x, _ = view.right.curve.getData()
     assert x is not None and len(x) > 0
     three_keys.set_view(compare=False)
+
+
+def test_timeline_keys_submenu_acts_at_the_playhead(pane, three_keys):
+    """Timeline ▸ Keys (issue 15 §6): the key menu at the playhead, refilled each time it
+    opens; on a key's frame its items act on that key."""
+    menu = pane.keys.keys_menu()
+    assert menu.title() == "&Keys"
+    three_keys.set_frame(27)
+    menu.aboutToShow.emit()
+    texts = [a.text() for a in menu.actions() if not a.isSeparator()]
+    assert texts[:3] == ["Add Key Here (frame 27)", "Duplicate Key 2", "Delete Key 2"]
+    menu.add_key.trigger()
+    assert three_keys.key_frames() == (0, 20, 27, 40)
+    assert three_keys.undo_stack.count() == 1
+    three_keys.set_frame(27)  # now on key 3's marker
+    menu.aboutToShow.emit()
+    assert not menu.add_key.isEnabled() and menu.delete.text() == "Delete Key 3"
+    menu.delete.trigger()
+    assert three_keys.key_frames() == (0, 20, 40)
+    three_keys.undo_stack.undo()
+    assert three_keys.key_frames() == (0, 20, 27, 40)
+
+
+def test_a_duplicated_key_is_shown_under_the_playhead(pane, three_keys):
+    """Second review: Duplicate Key 2 made the copy the key edited (the settings row said
+    Key 3 → Key 4) while the playhead stayed on frame 0, in Key 1 → Key 2."""
+    three_keys.set_frame(0)
+    menu = pane.keys.menu(20, 1)  # right click on key 2's marker
+    menu.duplicate.trigger()
+    doc = three_keys
+    assert doc.key_count() == 4 and doc.undo_stack.count() == 1
+    assert doc.segment_at(doc.frame) == doc.current_segment
+    assert doc.frame == doc.key_frames()[doc.current_key]
+    # Loop (no key changes): the playhead stays where it is
+    doc.set_frame(5)
+    pane.keys.follower.flush()
+    menu = pane.keys.menu(5)
+    menu.loop.trigger()
+    assert doc.loop and doc.frame == 5

@@ -62,11 +62,16 @@ from .gestures import (
     nearest_contour_edge,
     nearest_edge,
     nearest_vertex,
+    to_pixels,
 )
 from .ghosts import NeighbourKeys
 from .items import Markers, ShapeGraphics
 
 __all__ = ["CurveEditor", "TOOLS"]
+
+
+#: A double-click this near a vertex (pixels) is on it, not on the edge beside it.
+ON_VERTEX_PX = HIT_RADIUS_PX / 2
 
 
 class CurveEditor(EditorActions, QWidget):
@@ -77,8 +82,10 @@ class CurveEditor(EditorActions, QWidget):
     status_message(str) : a sentence for the status bar (hovered vertex, refusals,
         progress of a drag); "" clears it.
     cursor_moved(x, y) : the pointer's data coordinates.
-    contour_changed(j) : the selected contour of a compound key changed (the main window
-        shows the same contour's c(k) in the spectrum editor).
+    contour_changed(j) : the selected contour of the shape being edited is now j (a click
+        on another contour's vertex, Tab, an added or deleted contour, another shape or
+        document); the spectrum editor's contour picker follows it, and
+        :meth:`set_contour` follows the picker, so the two show one contour.
     """
 
     status_message = Signal(str)
@@ -210,7 +217,8 @@ class CurveEditor(EditorActions, QWidget):
             return
         self.shapes[self.which].set_contour(j)
         self.set_selection(self.selection)  # what was selected elsewhere is dropped
-        self.contour_changed.emit(self.contour)
+        self._update_actions()  # Make Hole / Make Outer follow the contour's kind
+        self._emit_contour()
         kind = "a hole" if holes[j] else "an outer contour"
         self.status_message.emit(
             f"Contour {j + 1} of {len(holes)} ({kind}, {offsets[j + 1] - offsets[j]} "
@@ -267,9 +275,25 @@ class CurveEditor(EditorActions, QWidget):
 
     # -- hit tests -----------------------------------------------------------------
     def vertex_at(self, pos: QPointF) -> int | None:
-        """The active shape's vertex under ``pos`` (ViewBox pixels), or None."""
-        return nearest_vertex(np.asarray(self.document.shape()),
-                              self.view_box.childTransform(), pos, HIT_RADIUS_PX)
+        """The active shape's vertex under ``pos`` (ViewBox pixels), or None.
+
+        Where contours lie within a few pixels of each other (a contour just added at the
+        centre of the view, on the B's crossbar), a selected vertex under the pointer
+        comes first, then one of the selected contour, then any: a drag of the selection
+        moves it, and does not pull one vertex of the contour beneath."""
+        z = np.asarray(self.document.shape())
+        t = self.view_box.childTransform()
+        sel = self.selection[(self.selection >= 0) & (self.selection < z.size)]
+        if sel.size:
+            i = nearest_vertex(z[sel], t, pos, HIT_RADIUS_PX)
+            if i is not None:
+                return int(sel[i])
+        if self.compound():
+            lo, hi = self.contour_range()
+            i = nearest_vertex(z[lo:hi], t, pos, HIT_RADIUS_PX)
+            if i is not None:
+                return lo + i
+        return nearest_vertex(z, t, pos, HIT_RADIUS_PX)
 
     def data_to_local(self, x: float, y: float) -> QPointF:
         return self.view_box.mapFromView(QPointF(x, y))
@@ -324,8 +348,9 @@ class CurveEditor(EditorActions, QWidget):
         """Insert a vertex on the edge under ``pos`` (ViewBox pixels); True if handled."""
         if self.tool not in ("vertex", "select"):
             return False
-        if self.vertex_at(pos) is not None:
-            self.status_message.emit("Double-click an edge, between vertices, to insert one")
+        if self._on_a_vertex(pos):
+            self.status_message.emit(
+                "Double-click an edge beside a vertex, not the vertex, to insert one")
             return True
         if self.compound():
             return self._insert_in_contour(pos)
@@ -337,7 +362,30 @@ class CurveEditor(EditorActions, QWidget):
         point = self.snap(complex(z[i] + t * (z[(i + 1) % z.size] - z[i])))
         self._push(lambda: InsertVertexCommand(self.document, self.which, i + 1, point))
         self.set_selection([i + 1])
+        self.status_message.emit(f"Vertex inserted: {i + 2} of {z.size + 1} — Ctrl+Z "
+                                 "removes it")
         return True
+
+    def _on_a_vertex(self, pos: QPointF) -> bool:
+        """Whether a double-click at ``pos`` is on a vertex rather than on an edge.
+
+        "On" is its marker (half the hit radius), and only where its edges are long enough
+        on screen to aim beside it: where vertices lie a few pixels apart (the B's 282 at
+        the default zoom, 3 px) every point of an edge is that near a vertex, and a
+        double-click inserts on the nearest edge as drawn."""
+        z = np.asarray(self.document.shape())
+        t = self.view_box.childTransform()
+        v = nearest_vertex(z, t, pos, ON_VERTEX_PX)
+        if v is None:
+            return False
+        offsets, _ = self.layout()
+        j = self.contour_of(v) if self.compound() else 0
+        lo, hi = (int(offsets[j]), int(offsets[j + 1])) if self.compound() else (0, z.size)
+        n = hi - lo
+        ends = z[[lo + (v - lo - 1) % n, v, lo + (v - lo + 1) % n]]
+        px, py = to_pixels(ends, t)
+        edges = np.hypot(np.diff(px), np.diff(py))
+        return bool(edges.min() >= 2 * ON_VERTEX_PX + 2)
 
     def _insert_in_contour(self, pos: QPointF) -> bool:
         """Double-click on a compound key: a vertex on the nearest contour's edge (that
@@ -354,7 +402,11 @@ class CurveEditor(EditorActions, QWidget):
         if self._push_key(lambda key: cc.contour_inserted(key, j, i + 1, point),
                           "Insert vertex"):
             self.set_contour(j)
-            self.set_selection([self.layout()[0][j] + i + 1])
+            offsets = self.layout()[0]
+            self.set_selection([offsets[j] + i + 1])
+            self.status_message.emit(  # the hover's "Vertex 58 of 282" is out of date
+                f"Vertex inserted: {i + 2} of {offsets[j + 1] - offsets[j]} of "
+                f"{self._contour_name(j)} — Ctrl+Z removes it")
         return True
 
     def cancel_gesture(self) -> bool:
@@ -460,18 +512,20 @@ class CurveEditor(EditorActions, QWidget):
                 return False
             n, method = answer
         method = method or "arclength"
+        what = self._contour_name() if compound else "the shape"
         if n == now:
+            self.status_message.emit(f"Not done: {what} has {n} vertices already")
             return False
         if compound:
             j = self.contour
             text = f"Resample {self._contour_name()} to {n}"
             ok = self._push_key(lambda key: cc.contour_resampled(key, j, n, method), text)
-            if ok:
-                self.clear_selection()
-            return ok
-        ok = self._push(lambda: ResampleCommand(self.document, self.which, n, method))
+        else:
+            ok = self._push(lambda: ResampleCommand(self.document, self.which, n, method))
         if ok:
             self.clear_selection()
+            self.status_message.emit(f"{what[:1].upper()}{what[1:]} resampled to {n} "
+                                     f"vertices (it had {now}) — Ctrl+Z undoes it")
         return ok
 
     def align_to_other(self) -> bool:
@@ -501,7 +555,8 @@ class CurveEditor(EditorActions, QWidget):
         if partner is None:
             self.status_message.emit(
                 f"Not done: {self._contour_name()} has no partner on the {other(self.which)} "
-                "shape (it grows from a point), so there is nothing to align it to")
+                f"shape (it {'shrinks to' if self.which == 'start' else 'grows from'} a "
+                "point), so there is nothing to align it to")
             return False
         ref = np.array(theirs.contours()[partner])
         new = cc.contour_aligned(key, j, ref)
@@ -515,6 +570,8 @@ class CurveEditor(EditorActions, QWidget):
         ok = self._push_key(lambda _k: new, text)
         if ok:
             self.clear_selection()
+            self.status_message.emit(f"{text}: it now starts where it best "
+                                     "matches its partner — Ctrl+Z undoes it")
         return ok
 
     # -- contours ------------------------------------------------------------------
@@ -523,18 +580,49 @@ class CurveEditor(EditorActions, QWidget):
         vertices at the centre of the view, an eighth of the view across, as an outer.
         It becomes the selected contour with every vertex selected, so a drag moves it."""
         (x0, x1), (y0, y1) = self.view_box.viewRange()
-        centre = self.snap(complex((x0 + x1) / 2, (y0 + y1) / 2))
+        middle = complex((x0 + x1) / 2, (y0 + y1) / 2)
         radius = min(x1 - x0, y1 - y0) / 16
+        centre = self.snap(self._clear_place(middle, radius))
         j = self.contour_count()
         if not self._push_key(lambda key: cc.with_added_contour(
                 key, cc.circle_contour(centre, radius)), "Add contour"):
             return False
         self.set_contour(j)
         self.select_all()
+        where = ("at the centre of the view" if abs(centre - middle) < radius / 4 else
+                 "near the centre of the view, clear of the other outlines")
         self.status_message.emit(
-            f"Contour {j + 1} added, a circle at the centre of the view: drag one of its "
-            "selected vertices to move it; Make Hole cuts it out of the contour around it")
+            f"Contour {j + 1} added, a circle {where}: drag one of its selected vertices "
+            "to move it; Make Hole cuts it out of the contour around it")
         return True
+
+    def _clear_place(self, middle: complex, radius: float) -> complex:
+        """The point nearest ``middle``, on a grid of about a radius, where a circle of
+        ``radius`` keeps half a radius from every outline of the key and stays in view;
+        ``middle`` itself when none is (second review: on the B the circle landed on the
+        crossbar and the animation crossed itself from frame 0)."""
+        z = np.asarray(self.document.shape())
+        offsets, _ = self.layout()
+        a = z
+        b = np.concatenate([np.roll(z[lo:hi], -1)
+                            for lo, hi in zip(offsets[:-1], offsets[1:], strict=True)])
+        ab = b - a
+        len2 = np.maximum(np.abs(ab) ** 2, 1e-300)
+        (x0, x1), (y0, y1) = self.view_box.viewRange()
+
+        def clearance(p: complex) -> float:
+            t = np.clip(((p - a) * np.conj(ab)).real / len2, 0.0, 1.0)
+            return float(np.min(np.abs(a + t * ab - p)))
+
+        step = 1.25 * radius
+        grid = [middle + step * complex(i, k) for i in range(-8, 9) for k in range(-8, 9)]
+        grid.sort(key=lambda p: abs(p - middle))
+        for p in grid:
+            inside = (x0 + 1.2 * radius < p.real < x1 - 1.2 * radius
+                      and y0 + 1.2 * radius < p.imag < y1 - 1.2 * radius)
+            if inside and clearance(p) >= 1.5 * radius:
+                return p
+        return middle
 
     def delete_contour(self) -> bool:
         """Delete the selected contour and the contours inside it (refused for the last)."""
@@ -553,7 +641,10 @@ class CurveEditor(EditorActions, QWidget):
         self.clear_selection()
         self.shapes[self.which].set_contour(min(j, self.contour_count() - 1))
         self.set_selection([])
-        self.contour_changed.emit(self.contour)
+        self._update_actions()
+        self._emit_contour()
+        self.status_message.emit(f"{text} — Ctrl+Z brings it back; now on "
+                                 f"{self._contour_name()}")
         return True
 
     def reverse_contour(self) -> bool:
@@ -617,7 +708,14 @@ class CurveEditor(EditorActions, QWidget):
         n = self.document.n()
         if spec.startswith("fig1") and n < 27:
             n = 64  # the Fig. 1 spectra use c(−13)
-        ok = self._push(lambda: PresetShapeCommand(self.document, self.which, spec, n))
+        if self.compound():
+            # a new shape is one contour: on a compound key the preset's N vertices were
+            # cut at the old contours' lengths (a circle became three arcs, two "holes")
+            label = cc.PRESET_LABELS.get(spec, spec).split(":")[0]
+            ok = self._push_key(lambda _key: Key.single(core.preset(spec, n)),
+                                f"New {label} shape")
+        else:
+            ok = self._push(lambda: PresetShapeCommand(self.document, self.which, spec, n))
         if ok:
             self.clear_selection()
             self.fit()
@@ -702,6 +800,7 @@ class CurveEditor(EditorActions, QWidget):
             self._update_actions()  # the contours may be others (added, deleted, a hole)
             if self._hover is not None:
                 self._set_hover(None)
+            self._emit_contour()  # clamped when the key lost contours (undo of an add)
 
     def _on_active_changed(self, which: str) -> None:
         self.gestures.abandon()
@@ -715,6 +814,15 @@ class CurveEditor(EditorActions, QWidget):
         self._update_actions()
         self._update_ghost()
         self._update_legend()
+        self._emit_contour()
+
+    def _emit_contour(self) -> None:
+        """Say the selected contour if it is not the one last said (another shape or key
+        shown, a contour added or deleted)."""
+        j = self.contour
+        if j != getattr(self, "_said_contour", None):
+            self._said_contour = j
+            self.contour_changed.emit(j)
 
     def _on_view_changed(self, _name: str = "") -> None:
         grid = self.grid_shown()
@@ -727,6 +835,11 @@ class CurveEditor(EditorActions, QWidget):
 
     def _on_document_reset(self) -> None:
         self.gestures.abandon()
+        # a new or opened document shows each key's first outer contour, as the spectrum
+        # editor does (a "B" whose holes come first opens on its outline)
+        for w, g in self.shapes.items():
+            _, holes = self.layout(w)
+            g.set_contour(next((j for j, h in enumerate(holes) if not h), 0))
         self._on_active_changed(self.document.active)
         self._on_view_changed()
         self._restore_range()

@@ -55,6 +55,8 @@ class PairingDrawing:
         self.place_items: list[Marks] = []
         self.pin_letters: list[pg.TextItem] = []
         self.pin_scatter: Marks | None = None
+        self.key_labels: list[pg.TextItem] = []
+        self.divider_item: pg.InfiniteLine | None = None
 
     def _add(self, item):
         self.view_box.addItem(item)
@@ -63,19 +65,29 @@ class PairingDrawing:
 
     def draw(self, lay: SegmentLayout, offset: complex, chosen: tuple[str, int] | None,
              pins: list[tuple[complex, complex]], pending: complex | None,
-             selected_pin: int | None) -> None:
+             selected_pin: int | None, divider: float | None = None) -> None:
         """Draw ``lay`` with its end key moved by ``offset``; ``chosen`` is the contour
         picked by a tool, ``pins`` each pin's two plot points, ``pending`` the plot point
-        of a half-made pin."""
+        of a half-made pin, ``divider`` the x where the start key's side ends (a faint
+        line: "Hi" and "Oh" side by side otherwise read as one word)."""
         self.clear()
+        if divider is not None:
+            ink = foreground_color()
+            ink.setAlpha(70)
+            self.divider_item = self._add(pg.InfiniteLine(
+                pos=divider, angle=90, movable=False,
+                pen=pg.mkPen(ink, width=1, style=Qt.PenStyle.DashLine)))
+            self.divider_item.setZValue(-1)
         self._contours(lay, offset, chosen)
         self._links(lay, offset)
         fg = foreground_color()
-        for key, b, shift in ((lay.start_key, box(lay.start), 0j),
-                              (lay.end_key, box(lay.end), offset)):
+        ends = ((lay.start_key, box(lay.start), 0j), (lay.end_key, box(lay.end), offset))
+        bottom = min(b[1] + shift.imag for _k, b, shift in ends)  # both names on one line
+        for key, b, shift in ends:
             label = pg.TextItem(f"Key {key + 1}", color=fg, anchor=(0.5, -0.5))
-            label.setPos((b[0] + b[2]) / 2 + shift.real, b[1] + shift.imag)
+            label.setPos((b[0] + b[2]) / 2 + shift.real, bottom)
             self._add(label)
+            self.key_labels.append(label)
         self._pins(pins, pending, selected_pin)
 
     def _contours(self, lay: SegmentLayout, offset: complex,

@@ -166,6 +166,17 @@ class KeyActions(QObject):
         self.document.undo_stack.push(cmd)
         return True
 
+    def _show_current_key(self) -> bool:
+        """After a key menu step: if the key now edited (the copy a Duplicate made, the key
+        after a deleted one) is not under the playhead, the playhead goes to it — else the
+        settings row showed one segment and the playhead stood in another."""
+        doc = self.document
+        self.follower.cancel()
+        if doc.segment_at(doc.frame) != doc.current_segment:
+            doc.set_frame(doc.key_frames()[doc.current_key])
+            self.follower.cancel()
+        return True
+
     # -- the key menu -------------------------------------------------------------------
     def menu(self, frame: int, key: int = -1, parent: QWidget | None = None,
              into: QMenu | None = None) -> QMenu:
@@ -175,16 +186,20 @@ class KeyActions(QObject):
         the frame and Copy on the segment holding it. ``into``: an existing menu to fill
         (emptied first), as the Timeline ▸ Keys submenu is each time it opens.
         """
-        doc = self.document
-        frame = int(frame)
-        frames = doc.key_frames()
-        i = key if key >= 0 else doc.key_at(frame)
-        seg = doc.segment_at(frames[i] if key >= 0 else frame)
         if into is not None:
             into.clear()
             menu = into
         else:
             menu = QMenu(parent or self.scrubber)
+        self._fill(menu, frame, key)
+        return menu
+
+    def _fill(self, menu: QMenu, frame: int, key: int) -> None:
+        doc = self.document
+        frame = int(frame)
+        frames = doc.key_frames()
+        i = key if key >= 0 else doc.key_at(frame)
+        seg = doc.segment_at(frames[i] if key >= 0 else frame)
 
         def add(text: str, tip: str, make: Callable[[], object], enabled: bool = True
                 ) -> QAction:
@@ -192,7 +207,7 @@ class KeyActions(QObject):
             act.setToolTip(tip)
             act.setStatusTip(tip)
             act.setEnabled(enabled)
-            act.triggered.connect(lambda: self._push(make))
+            act.triggered.connect(lambda: self._push(make) and self._show_current_key())
             return act
 
         inside = 0 < frame < doc.total_frames() and frame not in frames
@@ -213,7 +228,6 @@ class KeyActions(QObject):
                         lambda: SetLoopCommand(doc, not doc.loop))
         menu.loop.setCheckable(True)
         menu.loop.setChecked(doc.loop)
-        return menu
 
     def keys_menu(self, parent: QWidget | None = None) -> QMenu:
         """The Timeline menu's "Keys" submenu: the key menu at the playhead, made anew each
