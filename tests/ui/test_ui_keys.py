@@ -47,6 +47,26 @@ def test_click_on_a_marker_goes_to_its_key(qtbot, pane, three_keys):
     assert three_keys.current_key == 1
 
 
+def test_a_click_beside_a_marker_centre_does_not_move_the_key(qtbot, pane, three_keys):
+    """A click a few pixels off the marker's centre goes to the key; it moves nothing (the
+    pointer must travel the drag distance before a key moves)."""
+    from PySide6.QtWidgets import QApplication
+
+    s = pane.scrubber
+    pane.resize(640, 360)  # a few pixels a frame, as on a small screen
+    qtbot.wait(10)
+    off = QApplication.startDragDistance() - 1
+    pos = s.key_point(1) + QPoint(off, 0)
+    assert s.frame_at(pos.x()) != 20  # that pixel belongs to another frame
+    three_keys.set_frame(3)
+    qtbot.mousePress(s, Qt.MouseButton.LeftButton, pos=s.key_point(1))
+    qtbot.mouseMove(s, pos)
+    qtbot.mouseRelease(s, Qt.MouseButton.LeftButton, pos=pos)
+    assert three_keys.key_frames() == (0, 20, 40)
+    assert three_keys.undo_stack.count() == 0
+    assert three_keys.frame == 20 and three_keys.current_key == 1
+
+
 def test_drag_a_marker_moves_the_key_in_one_undo_step(qtbot, pane, three_keys):
     s = pane.scrubber
     start, end = s.key_point(1), QPoint(s.flag_x(30), s.key_point(1).y())

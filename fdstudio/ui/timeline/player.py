@@ -12,7 +12,7 @@ from collections.abc import Iterable
 import numpy as np
 from PySide6.QtCore import QLineF, QObject, QPoint, QPointF, QRect, Qt, QTimer, Signal
 from PySide6.QtGui import QBrush, QPainter, QPen, QPolygonF
-from PySide6.QtWidgets import QSlider, QStyle, QStyleOptionSlider, QWidget
+from PySide6.QtWidgets import QApplication, QSlider, QStyle, QStyleOptionSlider, QWidget
 
 from ..theme import CROSSING_COLOR, KEY_COLOR, KEY_MARKER_PX
 
@@ -129,6 +129,8 @@ class Scrubber(QSlider):
         self.keys_movable = True
         self._loop_end: int | None = None
         self._drag: tuple[int, int] | None = None  # (key index, frame shown now)
+        self._press_x = 0.0  # where a press on a key marker was; a move needs to leave it
+        self._dragging = False  # the pointer has gone past the drag distance since
         self._flags: list[int] = []
         self._flag_key: tuple | None = None
         self._lines: list[QLineF] = []
@@ -228,6 +230,8 @@ class Scrubber(QSlider):
             i = self.key_near(ev.position())
             if i >= 0:
                 self._drag = (i, self._keys[i])
+                self._press_x = ev.position().x()
+                self._dragging = False
                 ev.accept()
                 return
         # a click on the trough jumps to that frame (Qt's default steps one page towards it)
@@ -243,7 +247,10 @@ class Scrubber(QSlider):
 
     def mouseMoveEvent(self, ev) -> None:
         if self._drag is not None:
-            if self.keys_movable:
+            # a click a few pixels off the marker's centre is a click, not a move
+            if abs(ev.position().x() - self._press_x) >= QApplication.startDragDistance():
+                self._dragging = True
+            if self.keys_movable and self._dragging:
                 self._drag = (self._drag[0], self.frame_at(ev.position().x()))
             self.update()
             ev.accept()
@@ -253,8 +260,11 @@ class Scrubber(QSlider):
     def mouseReleaseEvent(self, ev) -> None:
         if self._drag is not None and ev.button() == Qt.MouseButton.LeftButton:
             i, _ = self._drag
-            q = self.frame_at(ev.position().x())
+            moved = (self._dragging or abs(ev.position().x() - self._press_x)
+                     >= QApplication.startDragDistance())
+            q = self.frame_at(ev.position().x()) if moved else self._keys[i]
             self._drag = None
+            self._dragging = False
             self.update()
             ev.accept()
             if q == self._keys[i] or not self.keys_movable:
