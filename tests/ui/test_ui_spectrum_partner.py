@@ -66,3 +66,27 @@ def test_a_contour_without_partner_has_no_ghost(qtbot):
     outer = start.holes.index(False)
     sp.set_contour(outer)
     np.testing.assert_array_equal(sp.spectrum("end"), core.descriptors(doc.key(1).contours()[0]))
+
+
+def test_the_contour_picker_follows_a_resample_and_a_role_change(qtbot):
+    from fdstudio.model.curve_commands import contour_resampled, with_role
+    from fdstudio.model.key_commands import SetKeyCommand
+
+    doc, sp = _editor(qtbot, "compound-B-to-8.fdstudio")
+    i = doc.key_index()
+    outer = doc.key(i).holes.index(False)
+    doc.undo_stack.push(SetKeyCommand(doc, i, contour_resampled(doc.key(i), outer, 40),
+                                      "Resample"))
+    assert sp.contour_box.itemText(outer) == f"{outer + 1}: outer, N 40"
+    key = doc.key(i)
+    hole = key.holes.index(True)
+    doc.undo_stack.push(SetKeyCommand(doc, i, with_role(key, hole, False), "Make outer"))
+    texts = [sp.contour_box.itemText(j) for j in range(sp.contour_box.count())]
+    assert texts == [f"{j + 1}: {'hole' if h else 'outer'}, N "
+                     f"{doc.key(i).offsets[j + 1] - doc.key(i).offsets[j]}"
+                     for j, h in enumerate(doc.key(i).holes)]
+    assert sum(t.count("outer") for t in texts) == 2
+    doc.undo_stack.undo()
+    doc.undo_stack.undo()
+    assert sp.contour_box.itemText(outer).startswith(f"{outer + 1}: outer, N ")
+    assert not sp.contour_box.itemText(outer).endswith("N 40")

@@ -393,6 +393,15 @@ class SpectrumEditor(CoefficientEdits, QWidget):
             self.contour_changed.emit(j)
         self._sync_contour_box()
 
+    def _contour_labels(self) -> list[str]:
+        """The contour picker's entries for the active key ("2: hole, N 64"); none for a
+        simple shape."""
+        key = self._shape_key()
+        if not key.compound:
+            return []
+        return [f"{j + 1}: {'hole' if hole else 'outer'}, N {key.offsets[j + 1] - key.offsets[j]}"
+                for j, hole in enumerate(key.holes)]
+
     def _sync_contour_box(self) -> None:
         key = self._shape_key()
         box = self.contour_box
@@ -401,9 +410,8 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         if key.compound:
             if self.contour >= len(key.holes):
                 self.contour = 0
-            for j, hole in enumerate(key.holes):
-                n = key.offsets[j + 1] - key.offsets[j]
-                box.addItem(f"{j + 1}: {'hole' if hole else 'outer'}, N {n}", j)
+            for j, text in enumerate(self._contour_labels()):
+                box.addItem(text, j)
             box.setCurrentIndex(self.contour)
         else:
             self.contour = 0
@@ -416,9 +424,9 @@ class SpectrumEditor(CoefficientEdits, QWidget):
     # == document → view ================================================================
     def _on_shape_changed(self, which: str) -> None:
         if which == self.document.active:
-            shown = len(self._shape_key().holes) if self.compound() else 0
-            if self.contour_box.count() != shown:
-                self._sync_contour_box()  # the key's contours changed
+            box = self.contour_box
+            if [box.itemText(j) for j in range(box.count())] != self._contour_labels():
+                self._sync_contour_box()  # the key's contours, roles or vertex counts changed
             self._update_spectrum()
         else:
             if self._view_value("spectrum_ghost"):
