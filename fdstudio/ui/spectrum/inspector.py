@@ -45,6 +45,18 @@ def _fmt(v: float) -> str:
     return f"{v:.10g}"
 
 
+def fitted_text(v: float, room: int, width) -> str:
+    """``v`` with as many significant digits (10 down to 3) as fit in ``room`` pixels,
+    ``width(text)`` measuring a text: a field never shows "6.757558711e-0" for 6.758e-05,
+    its exponent cut off."""
+    text = _fmt(v)
+    for digits in (10, 8, 7, 6, 5, 4, 3):
+        text = f"{v:.{digits}g}"
+        if width(text) <= room:
+            return text
+    return text
+
+
 class CoefficientInspector(QGroupBox):
     """Fields and buttons for one coefficient.
 
@@ -63,6 +75,8 @@ class CoefficientInspector(QGroupBox):
         super().__init__("c(k)", parent)
         self._degrees = True
         self._shown: dict[str, str] = {}
+        self._values: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+        self._rest: tuple | None = None  # the rest of the last set_values call
         # two fields a row (|c| θ, Re Im): on a 1024 × 700 screen the tab shows all four
         # without scrolling
         form = QGridLayout()
@@ -134,11 +148,13 @@ class CoefficientInspector(QGroupBox):
                    other_name: str, can_copy: bool) -> None:
         """Show c(k); ``phase`` in the current unit."""
         self.setTitle(f"c({format_k(k)})")
-        for name, v in zip(FIELDS, (amplitude, phase, real, imag), strict=True):
+        self._values = (amplitude, phase, real, imag)
+        for name, v in zip(FIELDS, self._values, strict=True):
             edit = self.fields[name]
             if edit.hasFocus() and edit.isModified():
                 continue  # do not overwrite what the user is typing
-            text = _fmt(v)
+            room = edit.contentsRect().width() - 8  # the line edit's own text margins
+            text = fitted_text(v, room, edit.fontMetrics().horizontalAdvance)
             self._shown[name] = text
             if edit.text() == text and not edit.isModified():
                 continue  # unchanged: no repaint
@@ -149,6 +165,13 @@ class CoefficientInspector(QGroupBox):
             edit.blockSignals(False)
         self.copy_button.setText(f"Copy from {other_name}")
         self.copy_button.setEnabled(can_copy)
+        self._rest = (k, other_name, can_copy)
+
+    def resizeEvent(self, event) -> None:
+        super().resizeEvent(event)
+        if getattr(self, "_rest", None) is not None:  # refit the digits to the new width
+            k, other_name, can_copy = self._rest
+            self.set_values(k, *self._values, other_name, can_copy)
 
     def _on_edited(self, name: str) -> None:
         edit = self.fields[name]
