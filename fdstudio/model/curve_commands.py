@@ -452,7 +452,7 @@ def with_role(key: Key, j: int, hole: bool) -> Key:
         p = parents[j]
         if p is None or holes[p]:
             where = ("it lies inside no other contour" if p is None
-                     else f"the contour around it, {p + 1}, is a hole")
+                     else f"contour {p + 1}, around it, is a hole itself")
             raise KeyCommandError(f"contour {j + 1} cannot be a hole: a hole must lie inside "
                                   f"an outer contour, and {where}")
         inner = _descendants(key, j)

@@ -158,7 +158,7 @@ def test_make_hole_refusals():
         cc.with_role(apart, 1, True)
     nested = Key.from_shape(core.Shape([blob(0, 1.0, 40), blob(0, 0.6, 30), blob(0, 0.2)],
                                        [False, True, False]))
-    with pytest.raises(KeyCommandError, match="the contour around it, 2, is a hole"):
+    with pytest.raises(KeyCommandError, match="contour 2, around it, is a hole itself"):
         cc.with_role(nested, 2, True)
     with pytest.raises(KeyCommandError, match="already a hole"):
         cc.with_role(nested, 1, True)
