@@ -1,8 +1,10 @@
 """The one undoable step an import is: "Import <name>".
 
-It sets the start or the end shape like :class:`SetShapeCommand` and also takes the
+:class:`ImportShapeCommand` sets the start or the end shape to one outline like
+:class:`SetShapeCommand`; :class:`ImportKeyCommand` replaces the key whole by a compound
+shape (every contour, its holes) like :class:`SetKeyCommand`. Both also take the
 imported spectrum as the reference that "restore" goes back to, as opening a file does;
-undo puts back the previous shape *and* the previous reference, bit for bit.
+undo puts back the previous shape or key *and* the previous reference, bit for bit.
 """
 
 from __future__ import annotations
@@ -11,8 +13,10 @@ import numpy as np
 
 from .commands import SetShapeCommand
 from .document import Document
+from .key_commands import SetKeyCommand
+from .keyframes import Key
 
-__all__ = ["ImportShapeCommand"]
+__all__ = ["ImportShapeCommand", "ImportKeyCommand"]
 
 
 class ImportShapeCommand(SetShapeCommand):
@@ -27,6 +31,40 @@ class ImportShapeCommand(SetShapeCommand):
 
     def __init__(self, document: Document, which: str, new: np.ndarray, name: str) -> None:
         super().__init__(document, which, new, f"Import {name}")
+        self.name = name
+        self.old_reference = np.array(document.reference_descriptors(which), dtype=complex)
+
+    def redo(self) -> None:
+        super().redo()
+        self.document.mark_key_reference(self.key_index)
+
+    def undo(self) -> None:
+        super().undo()
+        self.document.apply_key_reference(self.key_index, self.old_reference)
+
+    def mergeWith(self, other_cmd) -> bool:
+        return False
+
+
+class ImportKeyCommand(SetKeyCommand):
+    """Replace the key ``which`` is by an imported compound shape ("Import B").
+
+    Parameters
+    ----------
+    document, which : the key to replace ("start" or "end" of the current pair; the
+        command keeps the key's index, so undo changes that key whatever pair is current).
+    key : the imported key (``Key.from_shape(shape)``: every contour, its hole flags).
+    name : the file or glyph name shown in the Edit menu.
+
+    Raises
+    ------
+    KeyCommandError (a ValueError) when the key would not change or the animation would
+    exceed the frame budget; nothing has changed then.
+    """
+
+    def __init__(self, document: Document, which: str, key: Key, name: str) -> None:
+        i = document.key_index(which)
+        super().__init__(document, i, key, f"Import {name}")
         self.name = name
         self.old_reference = np.array(document.reference_descriptors(which), dtype=complex)
 

@@ -4,10 +4,15 @@ end shape, in one undoable step ("Import <name>").
 :func:`run_import` asks for a file (unless given one, as drag and drop does), reads it
 with the io layer, and shows :class:`ImportDialog`:
 
+- a source of several contours or with a hole (an SVG of several filled shapes, the
+  letter B, a compound points file): "Every contour (holes kept)" (the default: the key
+  becomes the compound shape :func:`fdstudio.io.shapes.load_compound` reads, as the CLI
+  does, N being the total vertex budget over its contours, "Keep the source's units"
+  choosing its coordinates) or "One outline" (the picking below);
 - SVG with several closed outlines: a list with a preview of each, the largest chosen;
 - image: the threshold preview (Otsu's threshold to start, a slider, Invert);
 - always: start or end shape, N, "centre and scale to unit size", and a preview of
-  the result with its start vertex and direction.
+  the result with its start vertex and direction (every contour filled, holes empty).
 
 A file that cannot be read gives one ``QMessageBox.critical`` and leaves the document
 as it was. The widgets only ask :mod:`fdstudio.io` for outlines; no maths here.
@@ -52,11 +57,14 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from fdstudio import core
 from fdstudio.core import MAX_POINTS
+from fdstudio.core.compound import MIN_CONTOUR_POINTS
 from fdstudio.io import importers, limits
 from fdstudio.io.outline import Outline, ShapeImportError, finish
 from fdstudio.model import Document
-from fdstudio.model.import_commands import ImportShapeCommand
+from fdstudio.model.import_commands import ImportKeyCommand, ImportShapeCommand
+from fdstudio.model.keyframes import Key
 
 __all__ = ["ImportDialog", "run_import", "run_glyph_import", "FILE_FILTER", "importable"]
 
@@ -67,6 +75,10 @@ _POINTS = (".csv", ".txt", ".npy", ".json", ".npz")
 _PREVIEW = 220
 _THUMB = 56
 _SLIDER_STEPS = 1000
+KEEP_UNITS_TIP = ("Keep the drawing in its own coordinates (SVG user units, image or glyph "
+                  "pixels, y up), so two drawings of one artboard keep their relative place "
+                  "and size. Off (the default): every contour is centred and scaled to "
+                  "radius 1 as a whole — as the CLI's --keep-units.")
 
 
 def importable(path: str | os.PathLike) -> bool:
@@ -125,6 +137,46 @@ def draw_outline(z: np.ndarray, size: int, marks: bool = True) -> QPixmap:
     return pix
 
 
+def draw_compound(shape: core.Shape | None, size: int) -> QPixmap:
+    """A preview of a compound shape: every contour a subpath of one path, filled by the
+    non-zero winding rule (holes run clockwise: they stay empty), each contour's start
+    vertex marked."""
+    pix = QPixmap(size, size)
+    pix.fill(QColor("white"))
+    if shape is None:
+        return pix
+    pts = np.asarray(shape.points)
+    x, y = pts.real, pts.imag
+    span = max(float(x.max() - x.min()), float(y.max() - y.min()), 1e-12)
+    s = 0.9 * size / span
+    cx, cy = float(x.max() + x.min()) / 2, float(y.max() + y.min()) / 2
+
+    def to_px(p: complex) -> QPointF:
+        return QPointF(size / 2 + (p.real - cx) * s, size / 2 - (p.imag - cy) * s)
+
+    path = QPainterPath()
+    path.setFillRule(Qt.FillRule.WindingFill)
+    for z in shape.contours:
+        step = max(1, z.size // 2000)
+        c = z[::step]
+        path.moveTo(to_px(c[0]))
+        for p in c[1:]:
+            path.lineTo(to_px(p))
+        path.closeSubpath()
+    painter = QPainter(pix)
+    painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+    painter.setPen(QPen(QColor(30, 60, 140), 1.5))
+    painter.setBrush(QColor(120, 150, 220, 90))
+    painter.drawPath(path)
+    if size >= 100:
+        painter.setPen(Qt.PenStyle.NoPen)
+        painter.setBrush(QColor(200, 40, 40))
+        for z in shape.contours:
+            painter.drawEllipse(to_px(z[0]), 3.0, 3.0)
+    painter.end()
+    return pix
+
+
 def _mask_pixmap(mask: np.ndarray, gray: np.ndarray, size: int) -> QPixmap:
     """The image dimmed, with the foreground tinted: what the threshold selects."""
     h, w = gray.shape
@@ -149,15 +201,28 @@ class ImportDialog(QDialog):
     outlines : the candidate outlines (SVG, glyph, points file); or
     image : a :class:`fdstudio.io.raster.GrayImage` for the threshold preview.
     normalize : the initial state of "centre and scale to unit size".
+    spec, compound : the spec :func:`fdstudio.io.shapes.load_compound` reads and the
+        compound shape it gave (at its default budget); when that has several contours
+        or a hole, the dialog offers "Every contour (holes kept)" (chosen) or "One
+        outline", and :meth:`compound_shape` reads ``spec`` at the chosen total N.
+    keep_units_fixed : the source always keeps its coordinates (a points file): "Keep
+        the source's units" is checked and cannot be changed.
     """
 
     def __init__(self, document: Document, name: str, outlines: list[Outline] | None = None,
-                 image=None, normalize: bool = True, parent: QWidget | None = None) -> None:
+                 image=None, normalize: bool = True, parent: QWidget | None = None,
+                 spec: str | None = None, compound: core.Shape | None = None,
+                 keep_units_fixed: bool = False) -> None:
         super().__init__(parent)
         self.document = document
         self.name = name
         self.outlines = list(outlines or [])
         self.image = image
+        self.spec = spec
+        self.compound = compound
+        self._compound_cache: dict[tuple[int, bool], core.Shape | ValueError] = {}
+        self.offers_compound = (spec is not None and compound is not None and image is None
+                                and (len(compound) > 1 or any(compound.holes)))
         self._preview_image = None
         self._traced: Outline | None = None
         self.setWindowTitle(f"Import {name}")
@@ -182,6 +247,21 @@ class ImportDialog(QDialog):
         self.invert = QCheckBox("Invert (the light side is the shape)")
         left = QVBoxLayout()
         body.addLayout(left)
+        self.every_contour = QRadioButton("Every contour (holes kept)")
+        self.one_outline = QRadioButton("One outline")
+        mode = QButtonGroup(self)
+        mode.addButton(self.every_contour)
+        mode.addButton(self.one_outline)
+        if self.offers_compound:
+            n_holes = sum(compound.holes)
+            self.every_contour.setText(
+                f"Every contour (holes kept): {len(compound)} contours, "
+                f"{n_holes} hole{'s' if n_holes != 1 else ''}")
+            self.every_contour.setChecked(True)
+            left.addWidget(self.every_contour)
+            left.addWidget(self.one_outline)
+        else:
+            self.one_outline.setChecked(True)
         if image is not None:
             left.addWidget(self.source_label)
             row = QHBoxLayout()
@@ -221,11 +301,20 @@ class ImportDialog(QDialog):
         form.addRow("Becomes the", target)
         self.n_spin = QSpinBox()
         self.n_spin.setRange(3, MAX_POINTS)
-        self.n_spin.setValue(document.n(document.active))
-        form.addRow("Vertices N", self.n_spin)
+        self.n_label = QLabel("Vertices N")
+        form.addRow(self.n_label, self.n_spin)
         self.normalize = QCheckBox("Centre and scale to unit size")
         self.normalize.setChecked(normalize)
         form.addRow("", self.normalize)
+        self.keep_units = QCheckBox("Keep the source's units")
+        self.keep_units.setToolTip(KEEP_UNITS_TIP)
+        if keep_units_fixed:
+            self.keep_units.setChecked(True)
+            self.keep_units.setEnabled(False)
+            self.keep_units.setToolTip("A points file always keeps its coordinates.")
+        form.addRow("", self.keep_units)
+        self._show_mode()
+        self.n_spin.setValue(self._default_n(document.active))
         layout.addWidget(self._error)
         self.buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok
                                         | QDialogButtonBox.StandardButton.Cancel)
@@ -243,6 +332,8 @@ class ImportDialog(QDialog):
             self._setup_outlines()
         self.n_spin.valueChanged.connect(self._update_result)
         self.normalize.toggled.connect(self._update_result)
+        self.keep_units.toggled.connect(self._update_result)
+        self.every_contour.toggled.connect(self._on_mode)
         self.to_start.toggled.connect(self._on_target)
         self._update_result()
 
@@ -281,6 +372,41 @@ class ImportDialog(QDialog):
     def which(self) -> str:
         return "start" if self.to_start.isChecked() else "end"
 
+    @property
+    def every(self) -> bool:
+        """Whether the import is every contour of the source (a compound key)."""
+        return self.offers_compound and self.every_contour.isChecked()
+
+    def compound_shape(self) -> core.Shape:
+        """The compound shape to import: ``load_compound(spec)`` at the chosen total N
+        and units (read once per choice).
+
+        Raises
+        ------
+        ValueError (InputError) when the source cannot give it (a budget too small …).
+        """
+        if self.spec is None:
+            raise ShapeImportError(f"{self.name}: no compound shape to import")
+        from fdstudio.io.shapes import load_compound
+
+        key = (self.n_spin.value(), self.keep_units.isChecked())
+        got = self._compound_cache.get(key)
+        if got is None:
+            try:
+                got = load_compound(self.spec, total_points=key[0], keep_units=key[1])
+            except ValueError as exc:
+                got = exc
+            self._compound_cache[key] = got
+        if isinstance(got, ValueError):
+            raise got
+        return got
+
+    def _default_n(self, which: str) -> int:
+        n = self.document.n(which)
+        if self.every and self.compound is not None:
+            n = max(n, MIN_CONTOUR_POINTS * len(self.compound))
+        return min(n, MAX_POINTS)
+
     def threshold_value(self) -> float:
         return self.threshold.value() / _SLIDER_STEPS
 
@@ -315,7 +441,21 @@ class ImportDialog(QDialog):
 
     # -- reacting ---------------------------------------------------------------
     def _on_target(self) -> None:
-        self.n_spin.setValue(self.document.n(self.which))
+        self.n_spin.setValue(self._default_n(self.which))
+
+    def _show_mode(self) -> None:
+        every = self.every
+        self.n_label.setText("Total vertices N (all contours)" if every else "Vertices N")
+        self.list.setEnabled(not every)
+        self.normalize.setVisible(not every)
+        self.keep_units.setVisible(every)
+
+    def _on_mode(self, *_args) -> None:
+        self._error.setText("")
+        self._show_mode()
+        self.n_spin.setValue(max(self.n_spin.value(), self._default_n(self.which))
+                             if self.every else self._default_n(self.which))
+        self._update_result()
 
     def _show_threshold(self) -> None:
         t = self.threshold_value()
@@ -354,6 +494,22 @@ class ImportDialog(QDialog):
 
     def _update_result(self, *_args) -> None:
         ok = self.buttons.button(QDialogButtonBox.StandardButton.Ok)
+        if self.every:
+            try:
+                shape = self.compound_shape()
+            except ValueError as exc:
+                self._error.setText(str(exc))
+                self.result_label.setPixmap(draw_compound(None, _PREVIEW))
+                self.info.setText("no shape")
+                ok.setEnabled(False)
+                return
+            self._error.setText("")
+            ok.setEnabled(True)
+            self.result_label.setPixmap(draw_compound(shape, _PREVIEW))
+            n_holes = sum(shape.holes)
+            self.info.setText(f"{len(shape)} contours ({n_holes} hole"
+                              f"{'s' if n_holes != 1 else ''}), {shape.points.size} vertices")
+            return
         outline = self.selected_outline()
         if outline is None:
             self.result_label.setPixmap(draw_outline(None, _PREVIEW))
@@ -381,11 +537,14 @@ def _read(path: str, cancel: threading.Event | None = None) -> tuple[str, dict]:
 
     if path.lower().startswith("glyph:"):
         family, text = glyph.parse_glyph_spec(path)
-        return path, {"outlines": glyph.glyph_outlines(text, family)}
+        return path, _with_compound({"outlines": glyph.glyph_outlines(text, family)}, path)
     name = Path(path).name
     kind = importers.file_kind(path)
     if kind == "svg":
-        return name, {"outlines": svg.read_svg_outlines(path, cancel=cancel)}
+        outlines = svg.read_svg_outlines(path, cancel=cancel)
+        if cancel is not None and cancel.is_set():
+            return name, {"outlines": outlines}
+        return name, _with_compound({"outlines": outlines}, path)
     if kind == "image":
         image = raster.read_gray(path)
         raster.otsu(image)  # a single-colour image is refused here, before any dialog
@@ -394,9 +553,26 @@ def _read(path: str, cancel: threading.Event | None = None) -> tuple[str, dict]:
         from fdstudio.io.shapes import load_shape
 
         z = load_shape(path)
-        return name, {"outlines": [Outline(z, f"{z.size} points")], "normalize": False}
+        kwargs = {"outlines": [Outline(z, f"{z.size} points")], "normalize": False,
+                  "keep_units_fixed": True}
+        return name, _with_compound(kwargs, path)
     raise ShapeImportError(f"{path}: cannot import {Path(path).suffix or 'extension-less'} "
                            "files (SVG, PNG, JPEG, BMP, TIFF, CSV, NPY, JSON)")
+
+
+def _with_compound(kwargs: dict, spec: str) -> dict:
+    """``kwargs`` with the compound shape ``spec`` gives (every contour and hole, as the
+    CLI reads it), when it has several contours or a hole; a source whose compound read
+    fails still imports one outline."""
+    from fdstudio.io.shapes import load_compound
+
+    try:
+        shape = load_compound(spec)
+    except ValueError:
+        return kwargs
+    if len(shape) > 1 or any(shape.holes):
+        kwargs = dict(kwargs, spec=spec, compound=shape)
+    return kwargs
 
 
 #: How long a read may take before its progress dialog appears (ms): quick reads show
@@ -453,7 +629,36 @@ def read_in_background(parent: QWidget | None, path: str) -> tuple[str, dict] | 
     return future.result()
 
 
+def _push_compound(document: Document, dialog: ImportDialog, parent) -> bool:
+    """Every contour: the target key replaced whole, in one step ("Import B")."""
+    try:
+        shape = dialog.compound_shape()
+        key = Key.from_shape(shape)
+    except ValueError as exc:
+        QMessageBox.critical(parent, "Import failed", str(exc))
+        return False
+    other = "end" if dialog.which == "start" else "start"
+    s = document.settings
+    n = s.common_n or max(key.points.size, document.n(other))
+    problem = limits.frame_budget_problem(s.frames, n)
+    if problem:
+        QMessageBox.critical(parent, "Import refused",
+                             f"{dialog.name}: with this shape, {problem}. Choose a smaller "
+                             f"N or fewer frames.")
+        return False
+    try:
+        command = ImportKeyCommand(document, dialog.which, key, dialog.name)
+    except ValueError as exc:  # KeyCommandError: nothing would change, the whole budget
+        QMessageBox.critical(parent, "Import refused", f"{dialog.name}: {exc}")
+        return False
+    document.undo_stack.push(command)
+    document.set_active(dialog.which)
+    return True
+
+
 def _push(document: Document, dialog: ImportDialog, parent) -> bool:
+    if dialog.every:
+        return _push_compound(document, dialog, parent)
     try:
         z = dialog.shape()
     except ValueError as exc:

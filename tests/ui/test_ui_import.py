@@ -63,7 +63,7 @@ def _snapshot(doc):
 
 
 def test_svg_import_is_one_undoable_command(document, answer, errors):
-    shown = answer()
+    shown = answer(lambda d: d.one_outline.setChecked(True))  # (default: every contour)
     before = _snapshot(document)
     assert run_import(None, document, str(VALID / "shapes.svg")) is True
     assert errors == [] and len(shown) == 1
@@ -80,6 +80,7 @@ def test_svg_import_is_one_undoable_command(document, answer, errors):
 
 def test_picking_another_outline_the_end_shape_and_n(document, answer, errors):
     def choose(d):
+        d.one_outline.setChecked(True)  # (default: every contour)
         d.list.setCurrentRow(2)  # the circle
         d.to_end.setChecked(True)
         d.n_spin.setValue(100)
