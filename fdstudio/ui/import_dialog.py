@@ -219,6 +219,7 @@ class ImportDialog(QDialog):
         self.outlines = list(outlines or [])
         self.image = image
         self.spec = spec
+        self._keep_units_fixed = keep_units_fixed
         self.compound = compound
         self._compound_cache: dict[tuple[int, bool], core.Shape | ValueError] = {}
         self.offers_compound = (spec is not None and compound is not None and image is None
@@ -402,9 +403,14 @@ class ImportDialog(QDialog):
         return got
 
     def _default_n(self, which: str) -> int:
+        """The target's N; every contour: the CLI's default total (what ``load_compound``
+        gives without a budget: 256 for a drawing, at least 16 a contour; a points file's
+        own vertices), or the target's N if that is more (a drawing)."""
         n = self.document.n(which)
         if self.every and self.compound is not None:
-            n = max(n, MIN_CONTOUR_POINTS * len(self.compound))
+            own = int(self.compound.points.size)
+            n = own if self._keep_units_fixed else max(n, own, MIN_CONTOUR_POINTS *
+                                                      len(self.compound))
         return min(n, MAX_POINTS)
 
     def threshold_value(self) -> float:

@@ -99,6 +99,19 @@ def test_letter_b_every_contour_is_one_undoable_step(document, answer, errors):
                                   core.descriptors(key.points))
 
 
+def test_every_contour_default_total_is_the_cli_default(document, answer, errors):
+    def choose(d):
+        assert d.n_spin.value() == 256  # load_compound's default for a drawing
+        d.one_outline.setChecked(True)
+        assert d.n_spin.value() == document.n("start")  # one outline: the target's N
+        d.every_contour.setChecked(True)
+
+    answer(choose)
+    assert run_glyph_import(None, document, "B")
+    key = document.key(0)
+    np.testing.assert_array_equal(key.points, load_compound("glyph:B").points)
+
+
 def test_every_contour_into_the_end_key(document, answer, errors):
     def choose(d):
         d.to_end.setChecked(True)
