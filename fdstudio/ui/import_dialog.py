@@ -380,7 +380,7 @@ class ImportDialog(QDialog):
 
     def compound_shape(self) -> core.Shape:
         """The compound shape to import: ``load_compound(spec)`` at the chosen total N
-        and units (read once per choice).
+        and units (read once per choice; a points file at its own N: its vertices).
 
         Raises
         ------
@@ -393,8 +393,12 @@ class ImportDialog(QDialog):
         key = (self.n_spin.value(), self.keep_units.isChecked())
         got = self._compound_cache.get(key)
         if got is None:
+            total: int | None = key[0]
+            if self._keep_units_fixed and self.compound is not None and \
+                    total == self.compound.points.size:
+                total = None  # a points file at its own N keeps its vertices
             try:
-                got = load_compound(self.spec, total_points=key[0], keep_units=key[1])
+                got = load_compound(self.spec, total_points=total, keep_units=key[1])
             except ValueError as exc:
                 got = exc
             self._compound_cache[key] = got
@@ -558,7 +562,18 @@ def _read(path: str, cancel: threading.Event | None = None) -> tuple[str, dict]:
     if Path(path).suffix.lower() in _POINTS:
         from fdstudio.io.shapes import load_shape
 
-        z = load_shape(path)
+        try:
+            z = load_shape(path)
+        except ValueError as exc:  # a file of several contours ({"contours": …}) only
+            kwargs = _with_compound({"normalize": False, "keep_units_fixed": True}, path)
+            shape = kwargs.get("compound")
+            if shape is None:
+                raise exc from None
+            kwargs["outlines"] = [
+                Outline(np.array(c), f"contour {j + 1}{' (hole)' if h else ''}, "
+                                     f"{c.size} points")
+                for j, (c, h) in enumerate(zip(shape.contours, shape.holes, strict=True))]
+            return name, kwargs
         kwargs = {"outlines": [Outline(z, f"{z.size} points")], "normalize": False,
                   "keep_units_fixed": True}
         return name, _with_compound(kwargs, path)

@@ -222,3 +222,33 @@ def test_frame_budget_counts_the_total_n(document, answer, errors):
     assert run_glyph_import(None, document, "B") is False
     assert len(errors) == 1 and f"budget of {limits.MAX_SAMPLES:,}" in errors[0][1]
     assert _state(document) == before
+
+
+def test_compound_points_file_keeps_its_vertices(document, answer, errors, tmp_path):
+    import json
+
+    def sq(a, b):
+        return [[a, a], [b, a], [b, b], [a, b]]
+
+    p = tmp_path / "ring.json"
+    p.write_text(json.dumps({"contours": [sq(0, 10), sq(3, 7)[::-1]],
+                             "holes": [False, True]}))
+
+    def choose(d):
+        assert d.offers_compound and d.keep_units.isChecked() and \
+            not d.keep_units.isEnabled()  # a points file always keeps its coordinates
+        assert d.n_spin.value() == 8  # its own vertices
+
+    answer(choose)
+    assert run_import(None, document, str(p))
+    key = document.key(0)
+    assert key.holes == (False, True)
+    expected = load_compound(str(p))
+    np.testing.assert_array_equal(key.points, expected.points)
+    assert key.shape().filled_area == pytest.approx(100 - 16)
+    # one outline of the same file: the largest, the outer square
+    answer(lambda d: (d.one_outline.setChecked(True), d.n_spin.setValue(40)))
+    assert run_import(None, document, str(p))
+    key = document.key(0)
+    assert key.holes == (False,) and key.points.size == 40
+    assert abs(core.signed_area(key.points)) == pytest.approx(100, rel=1e-9)
