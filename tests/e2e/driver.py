@@ -47,6 +47,8 @@ def main() -> int:
         w = QApplication.activeModalWidget()
         if isinstance(w, QDialog):
             result["import_dialog"] = type(w).__name__
+            if getattr(w, "offers_compound", False):  # the single-outline path is tested here
+                w.one_outline.setChecked(True)
             w.accept()
         else:
             QTimer.singleShot(100, accept_dialog)
