@@ -62,6 +62,7 @@ from fdstudio.core import MAX_POINTS
 from fdstudio.core.compound import MIN_CONTOUR_POINTS
 from fdstudio.io import importers, limits
 from fdstudio.io.outline import Outline, ShapeImportError, finish
+from fdstudio.io.shapes import DEFAULT_COMPOUND_POINTS
 from fdstudio.model import Document
 from fdstudio.model.import_commands import ImportKeyCommand, ImportShapeCommand
 from fdstudio.model.keyframes import Key
@@ -221,8 +222,8 @@ class ImportDialog(QDialog):
         self.spec = spec
         self._keep_units_fixed = keep_units_fixed
         self.compound = compound
-        self._compound_cache: dict[tuple[int, bool], core.Shape | ValueError] = {}
-        self.offers_compound = (spec is not None and compound is not None and image is None
+        self._compound_cache: dict[tuple[str, int, bool], core.Shape | ValueError] = {}
+        self.offers_compound = (spec is not None and compound is not None
                                 and (len(compound) > 1 or any(compound.holes)))
         self._preview_image = None
         self._traced: Outline | None = None
@@ -390,15 +391,19 @@ class ImportDialog(QDialog):
             raise ShapeImportError(f"{self.name}: no compound shape to import")
         from fdstudio.io.shapes import load_compound
 
-        key = (self.n_spin.value(), self.keep_units.isChecked())
+        spec = self.spec
+        if self.image is not None:  # the image at the dialog's threshold and side
+            spec = (f"{spec}#threshold={self.threshold_value()!r},"
+                    f"{'light' if self.invert.isChecked() else 'dark'}")
+        key = (spec, self.n_spin.value(), self.keep_units.isChecked())
         got = self._compound_cache.get(key)
         if got is None:
-            total: int | None = key[0]
+            total: int | None = key[1]
             if self._keep_units_fixed and self.compound is not None and \
                     total == self.compound.points.size:
                 total = None  # a points file at its own N keeps its vertices
             try:
-                got = load_compound(self.spec, total_points=total, keep_units=key[1])
+                got = load_compound(spec, total_points=total, keep_units=key[2])
             except ValueError as exc:
                 got = exc
             self._compound_cache[key] = got
@@ -406,15 +411,34 @@ class ImportDialog(QDialog):
             raise got
         return got
 
+    def _preview_compound(self) -> core.Shape:
+        """What the preview draws: :meth:`compound_shape`; for an image, every component
+        and hole traced on the preview image at the threshold (reading the full image on
+        every slider step would stall the window; OK reads it)."""
+        if self.image is None:
+            return self.compound_shape()
+        from fdstudio.io import raster
+
+        outlines = raster.trace_compound(self._preview_image, self.threshold_value(),
+                                         self.invert.isChecked())
+        shape = core.Shape([o.points for o in outlines], [bool(o.hole) for o in outlines])
+        least = MIN_CONTOUR_POINTS * len(shape)
+        if self.n_spin.value() < least:
+            raise ShapeImportError(f"{self.name}: {self.n_spin.value()} vertices are too few "
+                                   f"for {len(shape)} contours (at least "
+                                   f"{MIN_CONTOUR_POINTS} each: {least})")
+        return shape
+
     def _default_n(self, which: str) -> int:
         """The target's N; every contour: the CLI's default total (what ``load_compound``
         gives without a budget: 256 for a drawing, at least 16 a contour; a points file's
         own vertices), or the target's N if that is more (a drawing)."""
         n = self.document.n(which)
         if self.every and self.compound is not None:
-            own = int(self.compound.points.size)
-            n = own if self._keep_units_fixed else max(n, own, MIN_CONTOUR_POINTS *
-                                                      len(self.compound))
+            if self._keep_units_fixed:
+                n = int(self.compound.points.size)
+            else:
+                n = max(n, DEFAULT_COMPOUND_POINTS, MIN_CONTOUR_POINTS * len(self.compound))
         return min(n, MAX_POINTS)
 
     def threshold_value(self) -> float:
@@ -506,7 +530,7 @@ class ImportDialog(QDialog):
         ok = self.buttons.button(QDialogButtonBox.StandardButton.Ok)
         if self.every:
             try:
-                shape = self.compound_shape()
+                shape = self._preview_compound()
             except ValueError as exc:
                 self._error.setText(str(exc))
                 self.result_label.setPixmap(draw_compound(None, _PREVIEW))
@@ -518,7 +542,9 @@ class ImportDialog(QDialog):
             self.result_label.setPixmap(draw_compound(shape, _PREVIEW))
             n_holes = sum(shape.holes)
             self.info.setText(f"{len(shape)} contours ({n_holes} hole"
-                              f"{'s' if n_holes != 1 else ''}), {shape.points.size} vertices")
+                              f"{'s' if n_holes != 1 else ''}), {self.n_spin.value()} vertices"
+                              + (" (preview of a reduced image)"
+                                 if self._preview_image is not self.image else ""))
             return
         outline = self.selected_outline()
         if outline is None:
@@ -558,7 +584,17 @@ def _read(path: str, cancel: threading.Event | None = None) -> tuple[str, dict]:
     if kind == "image":
         image = raster.read_gray(path)
         raster.otsu(image)  # a single-colour image is refused here, before any dialog
-        return name, {"image": image}
+        kwargs: dict = {"image": image}
+        if cancel is not None and cancel.is_set():
+            return name, kwargs
+        try:  # every component with its holes, at Otsu's threshold (as the CLI reads it)
+            outlines = raster.trace_compound(image)
+            shape = core.Shape([o.points for o in outlines], [bool(o.hole) for o in outlines])
+        except ValueError:
+            return name, kwargs
+        if len(shape) > 1 or any(shape.holes):
+            kwargs.update(spec=path, compound=shape)
+        return name, kwargs
     if Path(path).suffix.lower() in _POINTS:
         from fdstudio.io.shapes import load_shape
 

@@ -98,6 +98,7 @@ def test_picking_another_outline_the_end_shape_and_n(document, answer, errors):
 
 def test_raster_threshold_preview_and_import(document, answer, errors, qtbot):
     def choose(d):
+        d.one_outline.setChecked(True)  # (default: every component and hole)
         assert d.threshold_label.text().endswith("(Otsu)")
         assert d.invert.isChecked() is False
         assert d.source_label.pixmap() is not None and not d.source_label.pixmap().isNull()

@@ -252,3 +252,35 @@ def test_compound_points_file_keeps_its_vertices(document, answer, errors, tmp_p
     key = document.key(0)
     assert key.holes == (False,) and key.points.size == 40
     assert abs(core.signed_area(key.points)) == pytest.approx(100, rel=1e-9)
+
+
+def test_image_every_component_and_hole_at_the_dialogs_threshold(document, answer, errors,
+                                                                  tmp_path):
+    from PIL import Image, ImageDraw
+
+    p = tmp_path / "ring.png"
+    im = Image.new("L", (200, 200), 255)
+    draw = ImageDraw.Draw(im)
+    draw.ellipse((20, 20, 180, 180), fill=0)
+    draw.ellipse((70, 70, 130, 130), fill=255)
+    im.save(p)
+    seen = {}
+
+    def choose(d):
+        assert d.offers_compound and d.every_contour.isChecked()
+        d.set_threshold(0.5)
+        d.n_spin.setValue(200)
+        seen["t"], seen["inv"] = d.threshold_value(), d.invert.isChecked()
+        assert "2 contours (1 hole)" in d.info.text()
+
+    answer(choose)
+    assert run_import(None, document, str(p))
+    assert errors == []
+    key = document.key(0)
+    assert key.holes == (False, True) and key.points.size == 200
+    side = "light" if seen["inv"] else "dark"
+    expected = load_compound(f"{p}#threshold={seen['t']!r},{side}", total_points=200)
+    np.testing.assert_array_equal(key.points, expected.points)
+    # normalised as a whole: the outer circle at radius 1, the hole at 30/80 of it
+    r = np.abs(key.contours()[1] - key.points.mean()).mean()
+    assert r == pytest.approx(30 / 80, rel=0.02)
