@@ -421,13 +421,18 @@ class ImportDialog(QDialog):
 
         outlines = raster.trace_compound(self._preview_image, self.threshold_value(),
                                          self.invert.isChecked())
-        shape = core.Shape([o.points for o in outlines], [bool(o.hole) for o in outlines])
-        least = MIN_CONTOUR_POINTS * len(shape)
-        if self.n_spin.value() < least:
-            raise ShapeImportError(f"{self.name}: {self.n_spin.value()} vertices are too few "
-                                   f"for {len(shape)} contours (at least "
+        contours = [core.clean(o.points) for o in outlines]
+        least = MIN_CONTOUR_POINTS * len(contours)
+        total = self.n_spin.value()
+        if total < least:
+            raise ShapeImportError(f"{self.name}: {total} vertices are too few "
+                                   f"for {len(contours)} contours (at least "
                                    f"{MIN_CONTOUR_POINTS} each: {least})")
-        return shape
+        # the N vertices split over the contours by perimeter, as load_compound does
+        counts = core.budget([core.perimeter(z) for z in contours], total)
+        return core.Shape([core.to_common_n(z, int(k)) for z, k in
+                           zip(contours, counts, strict=True)],
+                          [bool(o.hole) for o in outlines])
 
     def _default_n(self, which: str) -> int:
         """The target's N; every contour: the CLI's default total (what ``load_compound``
@@ -542,7 +547,7 @@ class ImportDialog(QDialog):
             self.result_label.setPixmap(draw_compound(shape, _PREVIEW))
             n_holes = sum(shape.holes)
             self.info.setText(f"{len(shape)} contours ({n_holes} hole"
-                              f"{'s' if n_holes != 1 else ''}), {self.n_spin.value()} vertices"
+                              f"{'s' if n_holes != 1 else ''}), {shape.points.size} vertices"
                               + (" (preview of a reduced image)"
                                  if self._preview_image is not self.image else ""))
             return

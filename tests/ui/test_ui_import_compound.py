@@ -271,7 +271,7 @@ def test_image_every_component_and_hole_at_the_dialogs_threshold(document, answe
         d.set_threshold(0.5)
         d.n_spin.setValue(200)
         seen["t"], seen["inv"] = d.threshold_value(), d.invert.isChecked()
-        assert "2 contours (1 hole)" in d.info.text()
+        assert "2 contours (1 hole), 200 vertices" in d.info.text()
 
     answer(choose)
     assert run_import(None, document, str(p))
