@@ -147,6 +147,14 @@ class StatusBar(QStatusBar):
         z = doc.shape()
         n, n_other = z.size, doc.n(other(which))
         count = f"N {n}" if n == n_other else f"N {n} ({other(which)}: {n_other})"
+        key = doc.key(doc.key_index())
+        if key.compound:  # the orientation and area of all contours end to end mean nothing
+            holes = sum(key.holes)
+            self.shape_label.setText(
+                f"{count} · {which}: {len(key.holes)} contours, {holes} "
+                f"hole{'' if holes == 1 else 's'}, filled area "
+                f"{key.shape().filled_area:.4g}")
+            return
         orient = _ORIENTATION[core.orientation(z)]
         area = abs(float(core.signed_area(z)))
         self.shape_label.setText(f"{count} · {which}: {orient}, area {area:.4g}")

@@ -99,3 +99,11 @@ def test_timeline_keys_menu_acts_at_the_playhead(window):
     entries = {a.text(): a for a in keys.actions() if not a.isSeparator()}
     assert not entries[f"Add Key Here (frame {frames[1]})"].isEnabled()
     assert "Duplicate Key 2" in entries and "Delete Key 2" in entries
+
+
+def test_the_status_bar_counts_contours_and_the_filled_area(window, qtbot):
+    doc = _open(window, "compound-B-to-8.fdstudio")
+    key = doc.key(doc.key_index())
+    want = f"{doc.active}: 3 contours, 2 holes, filled area {key.shape().filled_area:.4g}"
+    qtbot.waitUntil(lambda: want in window.status.shape_label.text(), timeout=2000)
+    assert key.shape().filled_area < float(key.shape().areas[key.holes.index(False)])
