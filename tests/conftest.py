@@ -105,3 +105,33 @@ class MessageBoxes:
 def dialogs(monkeypatch):
     """Patched QMessageBox statics (see :class:`MessageBoxes`); question answers Discard."""
     return MessageBoxes(monkeypatch)
+
+
+@pytest.fixture
+def errors(monkeypatch):
+    """QMessageBox.critical answered (Ok) and recorded as ``(title, text)`` pairs."""
+    from PySide6.QtWidgets import QMessageBox
+
+    seen = []
+
+    def critical(parent, title, text, *args, **kwargs):
+        seen.append((title, text))
+        return QMessageBox.StandardButton.Ok
+
+    monkeypatch.setattr(QMessageBox, "critical", staticmethod(critical))
+    return seen
+
+
+@pytest.fixture
+def main_window(qtbot, dialogs, tmp_path, pg_fast_drags):
+    """A shown MainWindow with throw-away settings and autosave file."""
+    from PySide6.QtCore import QSettings
+
+    from fdstudio.ui.main_window import MainWindow
+
+    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitExposed(w)
+    return w

@@ -19,7 +19,32 @@ from .keyframes import Key
 __all__ = ["ImportShapeCommand", "ImportKeyCommand"]
 
 
-class ImportShapeCommand(SetShapeCommand):
+class _ImportReference:
+    """What both imports add to their command: the imported spectrum becomes the key's
+    reference ("restore" goes back to it); undo puts the old reference back, bit for bit.
+    Mixed in before the command class, whose ``redo``/``undo`` it extends."""
+
+    document: Document
+    key_index: int
+    old_reference: np.ndarray
+
+    def _keep_reference(self, document: Document, which: str, name: str) -> None:
+        self.name = name
+        self.old_reference = np.array(document.reference_descriptors(which), dtype=complex)
+
+    def redo(self) -> None:
+        super().redo()  # type: ignore[misc]
+        self.document.mark_key_reference(self.key_index)
+
+    def undo(self) -> None:
+        super().undo()  # type: ignore[misc]
+        self.document.apply_key_reference(self.key_index, self.old_reference)
+
+    def mergeWith(self, other_cmd) -> bool:
+        return False
+
+
+class ImportShapeCommand(_ImportReference, SetShapeCommand):
     """Replace ``which`` by an imported outline ("Import star.svg").
 
     Parameters
@@ -31,22 +56,10 @@ class ImportShapeCommand(SetShapeCommand):
 
     def __init__(self, document: Document, which: str, new: np.ndarray, name: str) -> None:
         super().__init__(document, which, new, f"Import {name}")
-        self.name = name
-        self.old_reference = np.array(document.reference_descriptors(which), dtype=complex)
-
-    def redo(self) -> None:
-        super().redo()
-        self.document.mark_key_reference(self.key_index)
-
-    def undo(self) -> None:
-        super().undo()
-        self.document.apply_key_reference(self.key_index, self.old_reference)
-
-    def mergeWith(self, other_cmd) -> bool:
-        return False
+        self._keep_reference(document, which, name)
 
 
-class ImportKeyCommand(SetKeyCommand):
+class ImportKeyCommand(_ImportReference, SetKeyCommand):
     """Replace the key ``which`` is by an imported compound shape ("Import B").
 
     Parameters
@@ -63,18 +76,5 @@ class ImportKeyCommand(SetKeyCommand):
     """
 
     def __init__(self, document: Document, which: str, key: Key, name: str) -> None:
-        i = document.key_index(which)
-        super().__init__(document, i, key, f"Import {name}")
-        self.name = name
-        self.old_reference = np.array(document.reference_descriptors(which), dtype=complex)
-
-    def redo(self) -> None:
-        super().redo()
-        self.document.mark_key_reference(self.key_index)
-
-    def undo(self) -> None:
-        super().undo()
-        self.document.apply_key_reference(self.key_index, self.old_reference)
-
-    def mergeWith(self, other_cmd) -> bool:
-        return False
+        super().__init__(document, document.key_index(which), key, f"Import {name}")
+        self._keep_reference(document, which, name)

@@ -691,6 +691,20 @@ def read_in_background(parent: QWidget | None, path: str) -> tuple[str, dict] | 
     return future.result()
 
 
+def _over_budget(document: Document, dialog: ImportDialog, n_new: int, parent) -> bool:
+    """Whether the sequence the document would then hold (``n_new`` vertices in the
+    imported shape) breaks the one frame budget; if so the user is told why."""
+    other = "end" if dialog.which == "start" else "start"
+    s = document.settings
+    n = s.common_n or max(n_new, document.n(other))
+    problem = limits.frame_budget_problem(s.frames, n)
+    if problem:
+        QMessageBox.critical(parent, "Import refused",
+                             f"{dialog.name}: with this shape, {problem}. Choose a smaller "
+                             f"N or fewer frames.")
+    return bool(problem)
+
+
 def _push_compound(document: Document, dialog: ImportDialog, parent) -> bool:
     """Every contour: the target key replaced whole, in one step ("Import B")."""
     try:
@@ -699,14 +713,7 @@ def _push_compound(document: Document, dialog: ImportDialog, parent) -> bool:
     except ValueError as exc:
         QMessageBox.critical(parent, "Import failed", str(exc))
         return False
-    other = "end" if dialog.which == "start" else "start"
-    s = document.settings
-    n = s.common_n or max(key.points.size, document.n(other))
-    problem = limits.frame_budget_problem(s.frames, n)
-    if problem:
-        QMessageBox.critical(parent, "Import refused",
-                             f"{dialog.name}: with this shape, {problem}. Choose a smaller "
-                             f"N or fewer frames.")
+    if _over_budget(document, dialog, key.points.size, parent):
         return False
     try:
         command = ImportKeyCommand(document, dialog.which, key, dialog.name)
@@ -726,15 +733,7 @@ def _push(document: Document, dialog: ImportDialog, parent) -> bool:
     except ValueError as exc:
         QMessageBox.critical(parent, "Import failed", str(exc))
         return False
-    # the sequence the document would then hold must fit the one frame budget
-    other = "end" if dialog.which == "start" else "start"
-    s = document.settings
-    n = s.common_n or max(z.size, document.n(other))
-    problem = limits.frame_budget_problem(s.frames, n)
-    if problem:
-        QMessageBox.critical(parent, "Import refused",
-                             f"{dialog.name}: with this shape, {problem}. Choose a smaller "
-                             f"N or fewer frames.")
+    if _over_budget(document, dialog, z.size, parent):
         return False
     document.undo_stack.push(ImportShapeCommand(document, dialog.which, z, dialog.name))
     document.set_active(dialog.which)

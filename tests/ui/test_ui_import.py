@@ -13,7 +13,6 @@ from PySide6.QtWidgets import (
     QDialog,
     QDialogButtonBox,
     QFileDialog,
-    QMessageBox,
     QProgressDialog,
 )
 
@@ -24,19 +23,6 @@ from fdstudio.ui.import_dialog import ImportDialog, importable, run_glyph_import
 DATA = Path(__file__).resolve().parent.parent / "data"
 VALID = DATA / "valid"
 HOSTILE = DATA / "hostile"
-
-
-@pytest.fixture
-def errors(monkeypatch):
-    """QMessageBox.critical answered and recorded."""
-    seen = []
-
-    def critical(parent, title, text, *args, **kwargs):
-        seen.append((title, text))
-        return QMessageBox.StandardButton.Ok
-
-    monkeypatch.setattr(QMessageBox, "critical", staticmethod(critical))
-    return seen
 
 
 @pytest.fixture

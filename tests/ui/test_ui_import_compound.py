@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from PySide6.QtGui import QColor
-from PySide6.QtWidgets import QDialog, QMessageBox
+from PySide6.QtWidgets import QDialog
 
 from fdstudio import core
 from fdstudio.io.shapes import load_compound
@@ -19,19 +19,6 @@ from fdstudio.ui.import_dialog import ImportDialog, run_glyph_import, run_import
 # a square ring: outer 0..100, hole 25..75 (SVG y down)
 RING = ('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">'
         '<path fill-rule="evenodd" d="M0,0 H100 V100 H0 Z M25,25 H75 V75 H25 Z"/></svg>')
-
-
-@pytest.fixture
-def errors(monkeypatch):
-    """QMessageBox.critical answered and recorded."""
-    seen = []
-
-    def critical(parent, title, text, *args, **kwargs):
-        seen.append((title, text))
-        return QMessageBox.StandardButton.Ok
-
-    monkeypatch.setattr(QMessageBox, "critical", staticmethod(critical))
-    return seen
 
 
 @pytest.fixture

@@ -4,24 +4,18 @@ the curve and spectrum editors, View ▸ Pairs and Pins…, and Timeline ▸ Key
 from __future__ import annotations
 
 import pytest
-from PySide6.QtCore import QSettings, Qt
+from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 
 from fdstudio.io.project import load_project
 from fdstudio.resources import resource_path
-from fdstudio.ui.main_window import MainWindow
 
 EXAMPLES = resource_path("examples")
 
 
 @pytest.fixture
-def window(qtbot, dialogs, tmp_path, pg_fast_drags):
-    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitExposed(w)
-    return w
+def window(main_window):
+    return main_window
 
 
 def _open(window, name):
