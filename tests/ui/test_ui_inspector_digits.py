@@ -30,4 +30,8 @@ def test_a_narrow_field_keeps_the_exponent(qtbot, width):
         text = edit.text()
         assert "e-0" in text and float(text) == pytest.approx(v, rel=1e-2)
         room = edit.contentsRect().width() - 8
-        assert edit.fontMetrics().horizontalAdvance(text) <= room or len(text) <= 9
+        # it fits the field, or it is down to the fewest digits shown (3)
+        fits = edit.fontMetrics().horizontalAdvance(text) <= room
+        assert fits or text == f"{v:.3g}"
+        if width == 600:
+            assert fits and text == f"{v:.10g}"  # room for every digit
