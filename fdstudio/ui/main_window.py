@@ -431,7 +431,7 @@ class MainWindow(QMainWindow):
             self, "&Import…", self.run_import, shortcut="Ctrl+I",
             tip="Import a shape from points, SVG, an image or a glyph"))
         m.addAction(make_action(
-            self, "Import &Letter…", lambda: run_glyph_import(self, self.document),
+            self, "Import &Letter…", self.run_glyph_import,
             tip="Import the outline of a letter or short word in an installed font"))
         m.addAction(make_action(
             self, "&Export…", self.run_export, shortcut="Ctrl+E",
@@ -645,8 +645,19 @@ class MainWindow(QMainWindow):
         return self.files.offer_recovery()
 
     def run_import(self, path: str | None = None) -> bool:
-        return bool(run_import(self, self.document, path) if path else
+        done = bool(run_import(self, self.document, path) if path else
                     run_import(self, self.document))
+        return self._after_import(done)
+
+    def run_glyph_import(self) -> bool:
+        return self._after_import(bool(run_glyph_import(self, self.document)))
+
+    def _after_import(self, done: bool) -> bool:
+        """An imported compound shape is shown on its first outer contour, as an opened
+        one is (a B's holes come first in its list)."""
+        if done:
+            self.spectrum.set_contour(self.spectrum.first_outer_contour())
+        return done
 
     def run_export(self) -> bool:
         return bool(run_export(self, self.document))

@@ -101,3 +101,18 @@ def test_the_status_bar_counts_contours_and_the_filled_area(window, qtbot):
     want = f"{doc.active}: 3 contours, 2 holes, filled area {key.shape().filled_area:.4g}"
     qtbot.waitUntil(lambda: want in window.status.shape_label.text(), timeout=2000)
     assert key.shape().filled_area < float(key.shape().areas[key.holes.index(False)])
+
+
+def test_an_imported_compound_shape_opens_on_its_first_outer(window, monkeypatch):
+    from PySide6.QtWidgets import QDialog, QInputDialog
+
+    from fdstudio.ui.import_dialog import ImportDialog
+
+    monkeypatch.setattr(ImportDialog, "exec", lambda self: QDialog.DialogCode.Accepted)
+    monkeypatch.setattr(QInputDialog, "getText", staticmethod(lambda *a, **k: ("B", True)))
+    assert window.spectrum.contour == 0
+    assert window.run_glyph_import()
+    key = window.document.key(window.document.key_index())
+    assert key.holes == (True, True, False)  # a B: its holes come first
+    assert window.spectrum.contour == 2 == window.curve_editor.contour
+    assert window.overlays["teaching"].contour == 2
