@@ -577,6 +577,15 @@ def _check_view_bounds(view: dict[str, Any]) -> None:
             stack.extend((f"{where}.{k}", x) for k, x in reversed(v.items()))
 
 
+def refuse_unknown_fields(obj: dict[str, Any], fields) -> None:
+    """A project's top level holds only ``fields``; otherwise one line naming (up to five
+    of) the others."""
+    unknown = set(obj) - set(fields)
+    if unknown:
+        names = ", ".join(sorted(str(u)[:30] for u in unknown)[:5])
+        raise ProjectError(f"unknown field(s) in the project: {names}")
+
+
 def state_from_json(data: str | bytes) -> dict[str, Any]:
     """Parse and validate a project; nothing is trusted.
 
@@ -612,10 +621,7 @@ def state_from_json(data: str | bytes) -> dict[str, Any]:
         from .project_v2 import state_v2  # the module imports this one
 
         return state_v2(obj)
-    unknown = set(obj) - _FIELDS
-    if unknown:
-        names = ", ".join(sorted(str(u)[:30] for u in unknown)[:5])
-        raise ProjectError(f"unknown field(s) in the project: {names}")
+    refuse_unknown_fields(obj, _FIELDS)
 
     shapes = obj.get("shapes")
     if not isinstance(shapes, dict):

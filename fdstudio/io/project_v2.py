@@ -34,6 +34,7 @@ from .project import (
     _view_fields,
     header_text,
     pair_of,
+    refuse_unknown_fields,
 )
 
 __all__ = ["json_chunks_v2", "state_v2"]
@@ -257,10 +258,7 @@ def _parse_pins(raw: Any, where: str) -> list:
 
 
 def state_v2(obj: dict[str, Any]) -> dict[str, Any]:
-    unknown = set(obj) - _FIELDS_V2
-    if unknown:
-        names = ", ".join(sorted(str(u)[:30] for u in unknown)[:5])
-        raise ProjectError(f"unknown field(s) in the project: {names}")
+    refuse_unknown_fields(obj, _FIELDS_V2)
     raw_keys = obj.get("keys")
     if not isinstance(raw_keys, list):
         raise ProjectError("the project has no \"keys\" list")

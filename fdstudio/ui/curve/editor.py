@@ -107,6 +107,14 @@ class CurveEditor(EditorActions, QWidget):
         # instead, which Qt's raster engine splits over its thread pool and waits for
         # (slower per repaint, and much slower when the cores are busy)
         self.plot_widget.setCacheMode(QGraphicsView.CacheModeFlag.CacheNone)
+        # one bounding rectangle a repaint: pyqtgraph repaints the exact union of the
+        # changed items' rectangles, which differ by a few pixels of pen and symbol
+        # padding during a drag, and Qt's raster engine clips every stroke and fill to
+        # that ragged region span by span (2 of a 6.4 ms step on a 50-contour key of
+        # 10 000 vertices, benchmarks/bench_ui_curve.py); a rectangle paints a few pixels
+        # more and clips cheaply
+        self.plot_widget.setViewportUpdateMode(
+            QGraphicsView.ViewportUpdateMode.BoundingRectViewportUpdate)
         self.plot_widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.plot_widget.setToolTip("")
         self.plot_item: pg.PlotItem = self.plot_widget.getPlotItem()

@@ -22,7 +22,7 @@ import pyqtgraph as pg
 from pyqtgraph.Qt import OpenGLHelpers
 from PySide6.QtCore import QRectF, Qt
 from PySide6.QtGui import QBrush, QColor, QPainterPath, QPen, QTransform
-from PySide6.QtWidgets import QGraphicsItem, QGraphicsView
+from PySide6.QtWidgets import QGraphicsItem
 
 from ..items.contours import closed_contours, compound_path, contour_polygon, polygons_path
 from ..items.scatter import LeanScatter
@@ -322,22 +322,6 @@ def _closed_polygon(c: np.ndarray):
     return contour_polygon(np.append(c, c[:1]))
 
 
-def _one_rect_updates(plot_item: pg.PlotItem) -> None:
-    """Let the views showing ``plot_item`` repaint one rectangle around what changed.
-
-    pyqtgraph's views repaint the exact union of the changed items' rectangles. A drag
-    changes the outline, the fill, the handles and the markers, whose rectangles differ by
-    a few pixels of pen and symbol padding, so the union is a ragged region of several
-    rectangles, and Qt's raster engine clips every stroke and fill to it span by span:
-    on a 50-contour key of 10 000 vertices that cost 2 of a step's 6.4 ms to repaint
-    (benchmarks/bench_ui_curve.py). One bounding rectangle paints a few pixels more and
-    clips by a rectangle.
-    """
-    scene = plot_item.scene()
-    for view in scene.views() if scene is not None else ():
-        view.setViewportUpdateMode(QGraphicsView.ViewportUpdateMode.BoundingRectViewportUpdate)
-
-
 class ShapeGraphics:
     """Everything drawn for one shape ("start" or "end") on ``plot_item``.
 
@@ -387,7 +371,6 @@ class ShapeGraphics:
         self._items = (*self._items, self.contour_curve)
         self.view_box.sigRangeChanged.connect(self._on_view_changed)
         self.view_box.sigResized.connect(self._on_view_changed)
-        _one_rect_updates(plot_item)
         self.restyle()
 
     # -- style ---------------------------------------------------------------------
