@@ -45,8 +45,15 @@ How to read these rows:
   *memory floor* is `np.empty` + `fill` of that array, as in bench_core: the
   *tracemalloc peak* row compares the most memory either holds at once (the output
   itself, the plan's states and bases, the descriptors), the time rows how long each
-  takes (interleaved). *per pair* calls `core.interpolate` once per contour pair and copies each
-  result into place: it pays about 0.2 ms of fixed cost per call.
+  takes (interleaved). The time rows are measured twice, each in a process of its own
+  with glibc's malloc fixed (`mallopt`): *fresh pages* maps every large block anew, so
+  each call writes onto pages the kernel zeroes as they are touched (a sequence computed
+  for the first time); *reused pages* keeps freed memory, so each call writes onto the
+  pages of the one before (a sequence recomputed). Left to itself glibc moves between
+  the two, and the floor read 1.4 ms or 3.3–4 ms from one run to the next. The page
+  faults of one call of each are in the note. *per pair* calls `core.interpolate` once
+  per contour pair and copies each result into place: it pays about 0.2 ms of fixed
+  cost per call.
 - *Keyframes*: 10 keys (two contours each) × 100 frames a segment × 1024 vertices, HFS;
   editing one key (same contours) recomputes the two segments that touch it.
 """
@@ -162,7 +169,8 @@ def hfs_memory(count: int = 50, n: int = 200, frames: int = 200) -> tuple[int, i
     return ours, peak_bytes(floor)
 
 
-def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str, str]]:
+def _hfs_case(count: int, n: int, frames: int):
+    """The 50-contour HFS case: the matched pair and the functions timed on it."""
     a = Shape(blobs(count, n, 4), [False] * count)
     b = Shape(blobs(count, n, 5), [False] * count)
     m = match_shapes(a, b, count * n)
@@ -188,27 +196,101 @@ def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str
         s = progress(frames, "linear", 3.0)
         return compound_hfs._plan_runs(m.z0, m.zq, m.offsets, s, s)
 
-    err = float(np.abs(ours() - per_pair()).max())
+    return m, ours, per_pair, floor, planning
+
+
+#: glibc's mallopt parameters (malloc.h)
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+
+#: The two memory states a (Q+1)×N output can be written in. glibc otherwise moves
+#: between them on its own (its mmap threshold adapts to the blocks freed), so the floor
+#: measured 1.4 ms or 3.3-4 ms from one run to the next for the same 31 MiB.
+PAGE_REGIMES = {
+    # every block of 1 MiB or more is mapped when allocated and unmapped when freed, so
+    # each call writes onto new pages (the kernel zeroes them as they are touched): a
+    # sequence computed for the first time
+    "fresh": ((_M_MMAP_THRESHOLD, 1 << 20),),
+    # blocks up to 32 MiB come from the heap and freed memory is kept: each call reuses
+    # the pages of the one before, as when the same sequence is recomputed
+    "reused": ((_M_MMAP_THRESHOLD, 32 << 20), (_M_TRIM_THRESHOLD, 1 << 30)),
+}
+
+
+def _minor_faults() -> int:
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+
+
+def hfs_regime(regime: str, count: int = 50, n: int = 200, frames: int = 200) -> dict:
+    """Medians of the compound HFS, the floor and the planning in one page regime, with
+    the page faults of a call of each. Sets glibc's malloc for the rest of the process:
+    :func:`bench_hfs` runs it in a process of its own."""
+    import ctypes
+
+    libc = ctypes.CDLL(None)
+    for param, value in PAGE_REGIMES[regime]:
+        if not libc.mallopt(param, value):
+            raise OSError(f"mallopt({param}, {value}) refused")
+    _, ours, _, floor, planning = _hfs_case(count, n, frames)
     t_ours, t_floor, t_plan = timed(ours, floor, planning, repeats=_reps(31))
+    faults = []
+    for fn in (ours, floor):
+        before = _minor_faults()
+        result = fn()
+        faults.append(_minor_faults() - before)
+        del result
+    return {"ours": t_ours, "floor": t_floor, "plan": t_plan, "faults_ours": faults[0],
+            "faults_floor": faults[1]}
+
+
+def _regime_in_subprocess(regime: str) -> dict | None:
+    """:func:`hfs_regime` in a fresh interpreter (None where malloc is not glibc's)."""
+    import json
+    import platform
+    import subprocess
+
+    if platform.libc_ver()[0] != "glibc":
+        return None
+    done = subprocess.run([sys.executable, __file__, "--hfs-pages", regime],
+                          capture_output=True, text=True, check=True,
+                          env={**os.environ, "PYTHONPATH": str(ROOT)})
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str, str]]:
+    m, ours, per_pair, floor, planning = _hfs_case(count, n, frames)
+    err = float(np.abs(ours() - per_pair()).max())
     t_ours2, t_pair = timed(ours, per_pair, repeats=_reps(15))
     label = f"HFS {count} contours x {n} vertices, Q={frames}"
-    mib = (frames + 1) * total * 16 / 2**20
+    mib = (frames + 1) * int(m.offsets[-1]) * 16 / 2**20
     mem_ours, mem_floor = hfs_memory(count, n, frames)
-    return [
+    rows = [
         row(f"{label}: compound vs memory floor, tracemalloc peak", f"{mem_ours / 2**20:.1f} MiB",
             f"{mem_floor / 2**20:.1f} MiB", f"{mem_ours / mem_floor:.2f}x the floor", "<= 3x",
             "yes" if mem_ours <= 3 * mem_floor else "no",
             "peak bytes allocated during one call (deterministic)"),
-        row(f"{label}: compound vs memory floor (np.empty + fill)", ms(t_ours), ms(t_floor),
-            f"{t_ours / t_floor:.2f}x the floor", "<= 3x",
-            "yes" if t_ours <= 3 * t_floor else "no", f"{mib:.0f} MiB of output"),
-        row(f"{label}: of which planning (states' inverse FFTs, bases) vs memory floor",
-            ms(t_plan), ms(t_floor), f"{t_plan / t_floor:.2f}x the floor", "report", "",
-            f"{len(set(np.diff(m.offsets).tolist()))} distinct N; writing the frames is the "
-            "rest"),
-        row(f"{label}: compound vs core.interpolate per pair + copy", ms(t_ours2), ms(t_pair),
-            f"{t_pair / t_ours2:.1f}x faster", "report", "", f"same frames to {err:.1e}"),
     ]
+    for regime in PAGE_REGIMES:
+        got = _regime_in_subprocess(regime)
+        if got is None:
+            continue
+        ratio = got["ours"] / got["floor"]
+        rows.append(row(
+            f"{label}: compound vs memory floor (np.empty + fill), {regime} pages",
+            ms(got["ours"]), ms(got["floor"]), f"{ratio:.2f}x the floor", "<= 3x",
+            "yes" if ratio <= 3 else "no",
+            f"{mib:.0f} MiB of output; page faults a call: ours {got['faults_ours']}, "
+            f"floor {got['faults_floor']}"))
+        rows.append(row(
+            f"{label}: of which planning (states' inverse FFTs, bases), {regime} pages",
+            ms(got["plan"]), ms(got["floor"]), f"{got['plan'] / got['floor']:.2f}x the floor",
+            "report", "", f"{len(set(np.diff(m.offsets).tolist()))} distinct N; writing the "
+            "frames is the rest"))
+    rows.append(row(f"{label}: compound vs core.interpolate per pair + copy", ms(t_ours2),
+                    ms(t_pair), f"{t_pair / t_ours2:.1f}x faster", "report", "",
+                    f"same frames to {err:.1e}"))
+    return rows
 
 
 def bench_keys(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[str, str]]:
@@ -252,6 +334,11 @@ def run() -> list[dict[str, str]]:
 
 
 if __name__ == "__main__":
+    if sys.argv[1:2] == ["--hfs-pages"]:  # one page regime, for bench_hfs
+        import json
+
+        print(json.dumps(hfs_regime(sys.argv[2])))
+        raise SystemExit(0)
     rows = run()
     cols = list(rows[0])
     print(" | ".join(cols))

@@ -17,7 +17,7 @@ import numpy as np
 import scipy.fft as sfft
 
 from .descriptors import hfs_order
-from .interpolate import _BLAS_SERIAL_MNK, _SNAP_ULPS
+from .interpolate import _BLAS_SERIAL_MNK, _SNAP_ULPS, hfs_basis, hfs_coefficients
 
 __all__ = ["hfs_frames"]
 
@@ -81,18 +81,22 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     """The runs of HFS frames of contour pairs (MATH.md §7, §9), the plans of all at once.
 
     ``z0s[j]``, ``zqs[j]``: pair j's matched contours, laid out by ``offsets``; ``s`` the
-    progress s(q) and ``st`` the translation's. (MATH.md §7, §9), the plans of all pairs at once.
+    progress s(q) and ``st`` the translation's.
 
     Returns what :func:`_write_runs` needs.
 
     The plan is :func:`fdstudio.core.interpolate.interpolate`'s, step for step (budgets
     within rounding of a component boundary snapped onto it, as there): ``m_q``
-    components of the order substituted whole, the next partial with λ, so a frame of a
-    pair is ``B_m + (1 − α)·(B_{m+1} − B_m) + c_q(0)`` with ``B_m`` the shape of its first m
-    substitutions; only the distinct ``B_m`` are transformed, and the frames are written
-    as small real matrix products on the output's (x, y) view. What ``interpolate`` does
-    once per call — distances, budgets, λ, α, translation — is done here on (pairs,
-    frames) arrays, so 50 pairs cost little more than writing their frames.
+    components of the order substituted whole, the next one k partial with λ, so a frame
+    of a pair is ``B_m + γ_q·δ_k·e_k + c_q(0)`` with ``B_m`` the shape of its first m
+    substitutions, ``δ_k = c_Q(k) − c_0(k)``, ``e_k`` that component's wave and
+    ``γ_q = 1 − α_q``. Only the distinct ``B_m`` (one a run of frames) are transformed,
+    ``e_k`` is looked up, and the frames are written as small real matrix products on
+    the output's (x, y) view — the basis and coefficients of
+    :func:`fdstudio.core.interpolate.hfs_basis` and ``hfs_coefficients``, so the frames
+    are ``interpolate``'s bit for bit wherever it takes that path. What ``interpolate``
+    does once per call — distances, budgets, λ, α, translation — is done here on (pairs,
+    frames) arrays.
     """
     o = np.asarray(offsets, dtype=np.int64)
     ns = tuple(int(n) for n in np.diff(o))
@@ -150,86 +154,55 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     gamma = np.where(part, 1.0 - al, 0.0)
     start0, startq = c0[o[:-1]][:, None], cq[o[:-1]][:, None]
     shift = start0 + st[None, :] * (startq - start0)
-    coef = np.empty((npairs, f, 5))
-    coef[..., 0] = 1.0
-    coef[..., 1] = gamma.real
-    coef[..., 2] = gamma.imag
-    coef[..., 3] = shift.real
-    coef[..., 4] = shift.imag
-    # s is non-decreasing, so m is: a pair's distinct states start its runs of frames.
-    # Each run needs B_m and B_{m+1}; B_{m+1} is mostly the next run's own B_m, so only
-    # the states not there are transformed as well (all pairs' bookkeeping at once)
+    # each frame's [1, Re g, Im g, Re c_q(0), Im c_q(0)], g = γ·δ_k with k its partial
+    # component (interpolate's arithmetic)
+    coef = hfs_coefficients(c0, cq, idx[rows, mm], gamma, shift)
+    # s is non-decreasing, so m is: a pair's distinct states start its runs of frames,
+    # and each run needs its B_m and the wave e_k of its partial component
     change = np.ones((npairs, f), dtype=bool)
     change[:, 1:] = m[:, 1:] != m[:, :-1]
     run_row, run_q = np.nonzero(change)
     um = m[run_row, run_q]
-    nxt = np.minimum(um + 1, big[run_row])
-    again = np.zeros(um.size, dtype=bool)
-    again[:-1] = (run_row[1:] == run_row[:-1]) & (nxt[:-1] == um[1:])
     runs = np.bincount(run_row, minlength=npairs)
     rstart = np.concatenate(([0], np.cumsum(runs)))
-    ecum = np.cumsum(~again)
-    ebase = np.concatenate(([0], ecum))[rstart[:-1]]
-    nxt_row = np.where(again, np.arange(um.size) - rstart[run_row] + 1,
-                       runs[run_row] + ecum - 1 - ebase[run_row])
-    # every pair's states in one array, pair by pair: its runs' B_m, then the B_{m+1} left
-    extra = ~again
-    st_pair = np.concatenate((run_row, run_row[extra]))
-    st_all = np.concatenate((um, nxt[extra]))[np.argsort(st_pair, kind="stable")]
-    st_start = np.concatenate(([0], np.cumsum(np.bincount(st_pair, minlength=npairs))))
+    run_slot = idx[run_row, np.minimum(um, big[run_row] - 1)] - o[run_row]
     # N·c with c(0) = 0: the shapes B_m are centred, the translation is in the coefficients
     scale = np.repeat(np.array(ns, dtype=float), ns)
     a0_all, aq_all = c0[:total_n] * scale, cq[:total_n] * scale
     a0_all[o[:-1]] = 0.0
     aq_all[o[:-1]] = 0.0
-    # B_m of every pair, one inverse FFT per distinct N (pocketfft keeps 16 plans: with
-    # more distinct N than that, a plan a call is rebuilt, 0.1-0.4 ms for a prime N; the
-    # groups run in the reverse order of the forward pass so the last plans built are hit)
+    # B_m of every pair's runs, one inverse FFT per distinct N, in the reverse order of
+    # the forward pass (pocketfft keeps the last 16 plans it built: with more distinct N
+    # than that, a plan a call is rebuilt, 0.1-0.4 ms for a prime N)
     basis_of: list[np.ndarray] = [np.empty(0)] * npairs
     run_base = np.zeros(npairs, dtype=np.int64)  # first run of pair j in its group's basis
-    # B_m of every pair, one inverse FFT per distinct N, in the reverse order of the
-    # forward pass (pocketfft keeps the last plans it built)
+    # every group's basis in one buffer: one allocation instead of one a group
+    sizes = {n: 5 * n * int(runs[js].sum()) for n, js in by_n.items()}
+    buffer = np.empty(sum(sizes.values()), dtype=complex)
+    at = 0
     for n in reversed(list(by_n)):
         js = by_n[n]
         rank = _rank(n, low)
-        specs = [np.where(rank[None, :] < st_all[st_start[j] : st_start[j + 1], None],
+        specs = [np.where(rank[None, :] < um[rstart[j] : rstart[j + 1], None],
                           aq_all[None, o[j] : o[j + 1]], a0_all[None, o[j] : o[j + 1]])
                  for j in js]
         shapes = sfft.ifft(specs[0] if len(js) == 1 else np.concatenate(specs), axis=-1,
                            overwrite_x=True)
-        # each run: its B_m (the pair's first u states) and B_{m+1} (nxt_row)
-        if len(js) == 1:
-            j = js[0]
-            u = int(rstart[j + 1] - rstart[j])
-            basis_of[j] = _basis(shapes, slice(0, u), nxt_row[rstart[j] : rstart[j + 1]], u)
-            continue
-        first = [0, *accumulate(int(st_start[j + 1] - st_start[j]) for j in js)]
-        us = [int(rstart[j + 1] - rstart[j]) for j in js]
-        b_idx = np.concatenate([first[t] + np.arange(us[t]) for t in range(len(js))])
-        n_idx = np.concatenate([first[t] + nxt_row[rstart[j] : rstart[j + 1]]
-                                for t, j in enumerate(js)])
-        flat = _basis(shapes, b_idx, n_idx, b_idx.size)
-        for j, ub in zip(js, accumulate(us, initial=0), strict=False):
-            basis_of[j] = flat
+        slots = (run_slot[rstart[js[0]] : rstart[js[0] + 1]] if len(js) == 1 else
+                 np.concatenate([run_slot[rstart[j] : rstart[j + 1]] for j in js]))
+        basis = hfs_basis(shapes, n, slots,
+                          out=buffer[at : at + sizes[n]].reshape(shapes.shape[0], 5, n))
+        at += sizes[n]
+        for j, ub in zip(js, accumulate((int(runs[j]) for j in js), initial=0), strict=False):
+            basis_of[j] = basis
             run_base[j] = ub
     return basis_of, run_base, coef, run_row, run_q, rstart
 
 
-def _basis(shapes: np.ndarray, b_idx, n_idx, u: int) -> np.ndarray:
-    """The (x, y) view of ``[B_m, D_m, iD_m, 1, i]`` of u runs: ``shapes[b_idx]`` and the
-    difference to ``shapes[n_idx]`` (interpolate's basis, the same operations)."""
-    basis = np.empty((u, 5, shapes.shape[1]), dtype=complex)
-    basis[:, 0] = shapes[b_idx]
-    np.subtract(shapes[n_idx], basis[:, 0], out=basis[:, 1])
-    np.multiply(basis[:, 1], 1j, out=basis[:, 2])
-    basis[:, 3] = 1.0
-    basis[:, 4] = 1j
-    return basis.view(float)
-
-
 def _write_runs(out: np.ndarray, cols0: np.ndarray, block: int, basis_of, run_base, coef,
                 run_row, run_q, rstart) -> None:
-    """Write ``coef[rows] @ basis[run]`` of every run into ``out``, by row blocks.
+    """Write ``coef[rows] @ basis[run]`` of every run into ``out``'s (x, y) view, by row
+    blocks (:func:`fdstudio.core.interpolate.hfs_basis`, as ``interpolate`` writes them).
 
     Pair j's columns start at ``cols0[j]``. The output is written a block of rows at a
     time (a block stays in cache while every pair writes its columns, instead of each pair

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import scipy.fft as sfft
@@ -167,47 +168,93 @@ def _hfs_spectra(c0, cq, s, ph: _Phase, scale: float = 1.0) -> np.ndarray:
 _BLAS_SERIAL_MNK = 4 * 65536
 
 
+@lru_cache(maxsize=512)
+def _roots(n: int) -> np.ndarray:
+    """``e^{2πi·j/N}`` for j = 0 … N−1 (read-only): the rows of the inverse DFT by lookup."""
+    w = np.exp(2j * np.pi * np.arange(n) / n)
+    w.flags.writeable = False
+    return w
+
+
+def _wave_rows(n: int, slots: np.ndarray, out: np.ndarray) -> None:
+    """Write ``e^{2πi·k n'/N}`` (n' = 0 … N−1) for each FFT slot k of ``slots`` into the
+    rows of ``out``: the shape that one component of amplitude 1 adds (MATH.md §9)."""
+    # k·n' mod N in place, in int32 where N² fits (about twice as fast as the int64
+    # expression with its temporaries, measured on 535 rows of 200)
+    kind = np.int32 if n < 46341 else np.int64
+    idx = np.multiply.outer(np.asarray(slots, dtype=kind), np.arange(n, dtype=kind))
+    np.remainder(idx, kind(n), out=idx)
+    np.take(_roots(n), idx, out=out)
+
+
+def hfs_basis(shapes: np.ndarray, n: int, slots: np.ndarray,
+              out: np.ndarray | None = None) -> np.ndarray:
+    """The basis ``[B_m, e_k, i·e_k, 1, i]`` of U runs of HFS frames, as the (U, 5, 2N)
+    real (x, y) view.
+
+    ``shapes``: each run's B_m; ``slots``: the FFT slot k of the component partial in it.
+    A frame of the run is ``coef @ basis`` on the output's (x, y) view, with the
+    coefficients of :func:`hfs_coefficients` (see :func:`_hfs_vertices`);
+    :mod:`fdstudio.core.compound_hfs` builds the same rows, into ``out`` (U, 5, N) complex.
+    """
+    basis = np.empty((shapes.shape[0], 5, n), dtype=complex) if out is None else out
+    basis[:, 0] = shapes
+    _wave_rows(n, slots, basis[:, 1])
+    np.multiply(basis[:, 1], 1j, out=basis[:, 2])
+    basis[:, 3] = 1.0
+    basis[:, 4] = 1j
+    return basis.view(float)
+
+
+def hfs_coefficients(c0, cq, slot, gamma, shift) -> np.ndarray:
+    """Each frame's ``[1, Re g, Im g, Re c_q(0), Im c_q(0)]`` (last axis) with
+    ``g = γ_q·(c_Q(k_q) − c_0(k_q))``, for :func:`hfs_basis`: the same arithmetic wherever
+    the frames are written."""
+    g = gamma * (cq[slot] - c0[slot])
+    coef = np.empty((*np.shape(gamma), 5))
+    coef[..., 0] = 1.0
+    coef[..., 1] = g.real
+    coef[..., 2] = g.imag
+    coef[..., 3] = np.real(shift)
+    coef[..., 4] = np.imag(shift)
+    return coef
+
+
 def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     """Batched HFS vertices (Q+1, N), one inverse FFT per *distinct* frame state.
 
     Between two frames only the partial component moves (MATH.md §9), so a frame is
-    ``z_q = B_m + γ_q·(B_{m+1} − B_m) + c_q(0)``, where ``m = m_q`` components of the
-    order are substituted whole, ``B_m`` is that shape with c(0) = 0 and ``γ_q = 1 − α_q``.
-    Only the few distinct ``B_m`` are transformed. The frames are then written once, as
-    small real matrix products on the (x, y) view of the output,
-    ``[1, Re γ, Im γ, Re c(0), Im c(0)] @ [B_m, D_m, iD_m, 1, i]`` with
-    ``D_m = B_{m+1} − B_m`` — close to the cost of writing the frames at all. When most
-    frames have their own ``m``, a spectrum a frame and one batched FFT is cheaper.
+    ``z_q = B_m + γ_q·δ_k·e_k + c_q(0)``, where ``m = m_q`` components of the order are
+    substituted whole, ``B_m`` is that shape with c(0) = 0, k the next component of the
+    order (the partial one), ``δ_k = c_Q(k) − c_0(k)``, ``e_k(n) = e^{2πi·kn/N}`` and
+    ``γ_q = 1 − α_q``. Only the few distinct ``B_m`` are transformed; ``e_k`` is a lookup
+    in a table of roots of unity. The frames are then written once, as small real matrix
+    products on the (x, y) view of the output,
+    ``[1, Re g, Im g, Re c_q(0), Im c_q(0)] @ [B_m, e_k, i·e_k, 1, i]`` with
+    ``g = γ_q·δ_k`` — close to the cost of writing the frames at all. When most frames
+    have their own ``m``, a spectrum a frame and one batched FFT is cheaper.
     """
     n = c0.size
     frames = s.size
     order_idx, m, lam = _hfs_plan(c0, cq, s, ph.order)
     big = order_idx.size
-    m_next = np.minimum(m + 1, big)
-    groups = np.unique(np.concatenate((m, m_next)))
-    if 2 * groups.size > frames:
+    um, ui = np.unique(m, return_inverse=True)
+    ui = ui.reshape(-1)
+    if 2 * um.size > frames:
         spec = _hfs_spectra(c0, cq, s, ph, scale=n)
         return sfft.ifft(spec, axis=-1, overwrite_x=True, workers=fft_workers(spec.size))
     rank = np.full(n, n + 1, dtype=np.int64)
     rank[order_idx] = np.arange(big)
-    spec = np.where(rank[None, :] < groups[:, None], (cq * n)[None, :], (c0 * n)[None, :])
+    spec = np.where(rank[None, :] < um[:, None], (cq * n)[None, :], (c0 * n)[None, :])
     spec[:, 0] = 0.0
-    # B_m for m in groups: a few rows, not worth waking FFT threads for
+    # B_m of each run: a few rows, not worth waking FFT threads for
     workers = -1 if spec.size >= 1 << 18 else 1
     shapes = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=workers)
-    um, ui = np.unique(m, return_inverse=True)
-    ui = ui.reshape(-1)
-    basis = np.empty((um.size, 5, n), dtype=complex)
-    basis[:, 0] = shapes[np.searchsorted(groups, um)]
-    basis[:, 1] = shapes[np.searchsorted(groups, np.minimum(um + 1, big))] - basis[:, 0]
-    basis[:, 2] = 1j * basis[:, 1]
-    basis[:, 3] = 1.0
-    basis[:, 4] = 1j
-    basis = basis.view(float)
+    basis = hfs_basis(shapes, n, order_idx[np.minimum(um, big - 1)])
     gamma = np.where(m < big, 1.0 - _alpha(lam, ph.alpha), 0.0)
     st = _translation_progress(s, ph.translation)
     shift = c0[0] + st * (cq[0] - c0[0])
-    coef = np.stack((np.ones(frames), gamma.real, gamma.imag, shift.real, shift.imag), axis=1)
+    coef = hfs_coefficients(c0, cq, order_idx[np.minimum(m, big - 1)], gamma, shift)
     out = np.empty((frames, n), dtype=complex)
     flat = out.view(float)
     run_end = np.concatenate((np.flatnonzero(np.diff(ui)) + 1, [frames]))[ui]
