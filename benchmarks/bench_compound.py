@@ -232,16 +232,26 @@ def hfs_regime(regime: str, count: int = 50, n: int = 200, frames: int = 200) ->
     for param, value in PAGE_REGIMES[regime]:
         if not libc.mallopt(param, value):
             raise OSError(f"mallopt({param}, {value}) refused")
-    _, ours, _, floor, planning = _hfs_case(count, n, frames)
-    t_ours, t_floor, t_plan = timed(ours, floor, planning, repeats=_reps(31))
+    m, ours, _, floor, planning = _hfs_case(count, n, frames)
+    o = m.offsets
+    first = np.concatenate(m.z0)
+
+    def columns():  # each contour's columns written at all: one broadcast copy a contour
+        x = np.empty((frames + 1, int(o[-1])), dtype=complex)
+        for j in range(len(o) - 1):
+            x[:, o[j] : o[j + 1]] = first[o[j] : o[j + 1]]
+        return x
+
+    t_ours, t_floor, t_plan, t_cols = timed(ours, floor, planning, columns,
+                                            repeats=_reps(31))
     faults = []
     for fn in (ours, floor):
         before = _minor_faults()
         result = fn()
         faults.append(_minor_faults() - before)
         del result
-    return {"ours": t_ours, "floor": t_floor, "plan": t_plan, "faults_ours": faults[0],
-            "faults_floor": faults[1]}
+    return {"ours": t_ours, "floor": t_floor, "plan": t_plan, "columns": t_cols,
+            "faults_ours": faults[0], "faults_floor": faults[1]}
 
 
 def _regime_in_subprocess(regime: str) -> dict | None:
@@ -287,6 +297,12 @@ def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str
             ms(got["plan"]), ms(got["floor"]), f"{got['plan'] / got['floor']:.2f}x the floor",
             "report", "", f"{len(set(np.diff(m.offsets).tolist()))} distinct N; writing the "
             "frames is the rest"))
+        rows.append(row(
+            f"{label}: each contour's columns filled, one copy a contour, {regime} pages",
+            ms(got["columns"]), ms(got["floor"]),
+            f"{got['columns'] / got['floor']:.2f}x the floor", "report", "",
+            "the output written as 50 column strips, no arithmetic: what numpy costs "
+            "before any planning"))
     rows.append(row(f"{label}: compound vs core.interpolate per pair + copy", ms(t_ours2),
                     ms(t_pair), f"{t_pair / t_ours2:.1f}x faster", "report", "",
                     f"same frames to {err:.1e}"))
