@@ -29,6 +29,9 @@ from fdstudio.core.compound import (  # noqa: E402
 )
 from fdstudio.core.keyframes import KeyChain  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import _pages  # noqa: E402
+
 TITLE = "Compound shapes and keyframes"
 NOTES = """
 How to read these rows:
@@ -46,14 +49,15 @@ How to read these rows:
   *tracemalloc peak* row compares the most memory either holds at once (the output
   itself, the plan's states and bases, the descriptors), the time rows how long each
   takes (interleaved). The time rows are measured twice, each in a process of its own
-  with glibc's malloc fixed (`mallopt`): *fresh pages* maps every large block anew, so
-  each call writes onto pages the kernel zeroes as they are touched (a sequence computed
-  for the first time); *reused pages* keeps freed memory, so each call writes onto the
-  pages of the one before (a sequence recomputed). Left to itself glibc moves between
-  the two, and the floor read 1.4 ms or 3.3–4 ms from one run to the next. The page
-  faults of one call of each are in the note. *per pair* calls `core.interpolate` once
-  per contour pair and copies each result into place: it pays about 0.2 ms of fixed
-  cost per call.
+  with glibc's malloc fixed (benchmarks/_pages.py): *fresh pages* maps every large block
+  anew, so each call writes onto pages the kernel zeroes as they are touched (a
+  sequence computed for the first time); *reused pages* keeps freed memory, so each
+  call writes onto the pages of the one before (a sequence recomputed). Left to itself
+  glibc moves between the two, and the floor read 1.4 ms or 3.3–4 ms from one run to
+  the next. The page faults of one call of each are in the note; *columns filled* is
+  the output written as its 50 column strips with no arithmetic at all. *per pair*
+  calls `core.interpolate` once per contour pair and copies each result into place: it
+  pays about 0.2 ms of fixed cost per call.
 - *Keyframes*: 10 keys (two contours each) × 100 frames a segment × 1024 vertices, HFS;
   editing one key (same contours) recomputes the two segments that touch it.
 """
@@ -199,39 +203,10 @@ def _hfs_case(count: int, n: int, frames: int):
     return m, ours, per_pair, floor, planning
 
 
-#: glibc's mallopt parameters (malloc.h)
-_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
-
-#: The two memory states a (Q+1)×N output can be written in. glibc otherwise moves
-#: between them on its own (its mmap threshold adapts to the blocks freed), so the floor
-#: measured 1.4 ms or 3.3-4 ms from one run to the next for the same 31 MiB.
-PAGE_REGIMES = {
-    # every block of 1 MiB or more is mapped when allocated and unmapped when freed, so
-    # each call writes onto new pages (the kernel zeroes them as they are touched): a
-    # sequence computed for the first time
-    "fresh": ((_M_MMAP_THRESHOLD, 1 << 20),),
-    # blocks up to 32 MiB come from the heap and freed memory is kept: each call reuses
-    # the pages of the one before, as when the same sequence is recomputed
-    "reused": ((_M_MMAP_THRESHOLD, 32 << 20), (_M_TRIM_THRESHOLD, 1 << 30)),
-}
-
-
-def _minor_faults() -> int:
-    import resource
-
-    return resource.getrusage(resource.RUSAGE_SELF).ru_minflt
-
-
-def hfs_regime(regime: str, count: int = 50, n: int = 200, frames: int = 200) -> dict:
-    """Medians of the compound HFS, the floor and the planning in one page regime, with
-    the page faults of a call of each. Sets glibc's malloc for the rest of the process:
-    :func:`bench_hfs` runs it in a process of its own."""
-    import ctypes
-
-    libc = ctypes.CDLL(None)
-    for param, value in PAGE_REGIMES[regime]:
-        if not libc.mallopt(param, value):
-            raise OSError(f"mallopt({param}, {value}) refused")
+def hfs_regime(count: int = 50, n: int = 200, frames: int = 200) -> dict:
+    """Medians of the compound HFS, the floor, the planning and the bare column writes,
+    with the page faults of a call of ours and of the floor; run by :func:`bench_hfs` in
+    a process of its own, in a fixed page regime (benchmarks/_pages.py)."""
     m, ours, _, floor, planning = _hfs_case(count, n, frames)
     o = m.offsets
     first = np.concatenate(m.z0)
@@ -244,28 +219,8 @@ def hfs_regime(regime: str, count: int = 50, n: int = 200, frames: int = 200) ->
 
     t_ours, t_floor, t_plan, t_cols = timed(ours, floor, planning, columns,
                                             repeats=_reps(31))
-    faults = []
-    for fn in (ours, floor):
-        before = _minor_faults()
-        result = fn()
-        faults.append(_minor_faults() - before)
-        del result
     return {"ours": t_ours, "floor": t_floor, "plan": t_plan, "columns": t_cols,
-            "faults_ours": faults[0], "faults_floor": faults[1]}
-
-
-def _regime_in_subprocess(regime: str) -> dict | None:
-    """:func:`hfs_regime` in a fresh interpreter (None where malloc is not glibc's)."""
-    import json
-    import platform
-    import subprocess
-
-    if platform.libc_ver()[0] != "glibc":
-        return None
-    done = subprocess.run([sys.executable, __file__, "--hfs-pages", regime],
-                          capture_output=True, text=True, check=True,
-                          env={**os.environ, "PYTHONPATH": str(ROOT)})
-    return json.loads(done.stdout.strip().splitlines()[-1])
+            "faults_ours": _pages.faults_of(ours), "faults_floor": _pages.faults_of(floor)}
 
 
 def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str, str]]:
@@ -281,8 +236,8 @@ def bench_hfs(count: int = 50, n: int = 200, frames: int = 200) -> list[dict[str
             "yes" if mem_ours <= 3 * mem_floor else "no",
             "peak bytes allocated during one call (deterministic)"),
     ]
-    for regime in PAGE_REGIMES:
-        got = _regime_in_subprocess(regime)
+    for regime in _pages.REGIMES:
+        got = _pages.measure(__file__, "hfs", regime)
         if got is None:
             continue
         ratio = got["ours"] / got["floor"]
@@ -350,10 +305,7 @@ def run() -> list[dict[str, str]]:
 
 
 if __name__ == "__main__":
-    if sys.argv[1:2] == ["--hfs-pages"]:  # one page regime, for bench_hfs
-        import json
-
-        print(json.dumps(hfs_regime(sys.argv[2])))
+    if _pages.serve(lambda case: hfs_regime()):  # one page regime, for bench_hfs
         raise SystemExit(0)
     rows = run()
     cols = list(rows[0])

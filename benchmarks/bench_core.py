@@ -12,12 +12,17 @@ import gc
 import math
 import os
 import statistics
+import sys
 import time
 from collections.abc import Callable
+from pathlib import Path
 
 import numpy as np
 
 from fdstudio import core
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import _pages
 
 TITLE = "Core engine"
 NOTES = """
@@ -28,9 +33,14 @@ How to read these rows:
   read literally: for each frame, `core.hfs_frame` walks the substitution order one
   component at a time, then one inverse FFT. The *memory floor* is allocating and filling
   one (Q+1)×N complex128 array — the least any method that returns the frames can cost.
+  The floor row is measured in this process, on whatever pages glibc's malloc hands out;
+  the *fresh pages* and *reused pages* rows each in a process of its own with the page
+  regime fixed (benchmarks/_pages.py: writing onto newly mapped pages costs about twice
+  writing onto reused ones, and glibc moves between the two on its own).
 - The batched path transforms only the distinct frame states (a few dozen B_m: between
-  frames only the partial component moves, the paper's §3.4 observation) and writes every
-  frame once as small real matrix products, each small enough for OpenBLAS to run it on
+  frames only the partial component moves, the paper's §3.4 observation; the partial
+  component's own wave is a lookup in a table of roots of unity) and writes every frame
+  once as small real matrix products, each small enough for OpenBLAS to run it on
   one thread (its spinning worker threads collapse when the cores are busy; splitting the
   calls over plain Python threads measured no faster on this 2-core machine).
 - *incremental* is the paper's §3.4 update z_q = z_{q-1} + Σ changed terms, one frame at
@@ -138,6 +148,7 @@ def bench_hfs(n: int = 1024, frames: int = 1000) -> list[dict[str, str]]:
     assert inc_err < 1e-9, f"incremental and batched HFS disagree by {inc_err}"
 
     t_fast, t_floor = timed(batched, floor(frames, n), repeats=_reps(31))
+    regimes = {r: _pages.measure(__file__, f"hfs:{n}:{frames}", r) for r in _pages.REGIMES}
     (t_loop,) = timed(lambda: hfs_loop(z0, zq, frames, "linear", 3.0), repeats=_reps(5))
     t_b2, t_inc = timed(batched, incremental, repeats=_reps(11))
     label = f"HFS, linear law r=3, N={n}, Q={frames}"
@@ -150,11 +161,31 @@ def bench_hfs(n: int = 1024, frames: int = 1000) -> list[dict[str, str]]:
             f"same frames to {err:.1e}"),
         row(f"{label}: batched vs memory floor (np.empty + fill)", ms(t_fast), ms(t_floor),
             f"{over:.2f}x the floor", "<= 3x", "yes" if over <= 3 else "no",
-            f"{(frames + 1) * n * 16 / 2**20:.0f} MiB of output"),
+            f"{(frames + 1) * n * 16 / 2**20:.0f} MiB of output; pages as glibc leaves them"),
+        *[row(f"{label}: batched vs memory floor, {r} pages", ms(got["ours"]),
+              ms(got["floor"]), f"{got['ours'] / got['floor']:.2f}x the floor", "<= 3x",
+              "yes" if got["ours"] <= 3 * got["floor"] else "no",
+              f"page faults a call: ours {got['faults_ours']}, floor {got['faults_floor']}")
+          for r, got in regimes.items() if got is not None],
         row(f"{label}: incremental (paper §3.4) vs batched", ms(t_inc), ms(t_b2),
             f"{t_inc / t_b2:.2f}x", "report", f"{faster} faster",
             f"same frames to {inc_err:.1e}"),
     ]
+
+
+def hfs_pages(case: str) -> dict:
+    """``hfs:N:Q`` timed against the floor in this process's page regime (for
+    :func:`bench_hfs`, run in a process of its own: benchmarks/_pages.py)."""
+    _, n, frames = case.split(":")
+    n, frames = int(n), int(frames)
+    z0, zq = _pair(n)
+
+    def batched():
+        return core.interpolate(z0, zq, frames, "hfs", law="linear", ratio=3.0)
+
+    t_fast, t_floor = timed(batched, floor(frames, n), repeats=_reps(31))
+    return {"ours": t_fast, "floor": t_floor, "faults_ours": _pages.faults_of(batched),
+            "faults_floor": _pages.faults_of(floor(frames, n))}
 
 
 # -- b. descriptors + reconstruction vs pyefd ----------------------------------------
@@ -267,5 +298,7 @@ def run() -> list[dict[str, str]]:
 
 
 if __name__ == "__main__":
+    if _pages.serve(hfs_pages):  # one page regime, for bench_hfs
+        raise SystemExit(0)
     for r in run():
         print(" | ".join(r.values()))
