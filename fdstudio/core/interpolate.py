@@ -278,7 +278,7 @@ def _hfs_incremental(c0, cq, z0, s, ph: _Phase) -> np.ndarray:
     al = _alpha(lam, ph.alpha)
     st = _translation_progress(s, ph.translation)
     nvec = np.arange(n)
-    w = np.exp(2j * np.pi * nvec / n)
+    w = _roots(n)
     out = np.empty((s.size, n), dtype=complex)
     out[0] = z0
     cur = c0.copy()

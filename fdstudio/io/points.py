@@ -510,14 +510,19 @@ def read_npz_points(
     arrays = _load_npz(path)
     if np.size(arrays.get("offsets", ())) > 2:  # a compound export: its largest contour
         return _largest(path, _npz_compound(path, fragment, None))
+    return _array_points(path, _npz_frame(path, fragment, arrays))
+
+
+def _npz_frame(path: PathLike, fragment: str | None, arrays) -> np.ndarray:
+    """The frame ``fragment`` picks (FILE.npz#FRAME) of an export's (Q+1, N) complex
+    ``frames``."""
     frames = arrays["frames"]
     if frames.ndim != 2 or frames.shape[0] < 1:
         raise _fail(path, f"'frames' must have shape (Q+1, N), got {frames.shape}")
-    q = _frame_index(path, fragment, frames.shape[0])
-    row = frames[q]
+    row = frames[_frame_index(path, fragment, frames.shape[0])]
     if not np.iscomplexobj(row):
         raise _fail(path, "'frames' must be complex")
-    return _array_points(path, row)
+    return row
 
 
 def read_frames(path: PathLike) -> np.ndarray:
@@ -716,13 +721,7 @@ def _json_compound(path: PathLike, fragment: str | None, notes: list[str] | None
 
 def _npz_compound(path: PathLike, fragment: str | None, notes: list[str] | None) -> Contours:
     arrays = _load_npz(path)
-    frames = arrays["frames"]
-    if frames.ndim != 2 or frames.shape[0] < 1:
-        raise _fail(path, f"'frames' must have shape (Q+1, N), got {frames.shape}")
-    q = _frame_index(path, fragment, frames.shape[0])
-    row = frames[q]
-    if not np.iscomplexobj(row):
-        raise _fail(path, "'frames' must be complex")
+    row = _npz_frame(path, fragment, arrays)
     if "offsets" not in arrays:
         return _one_contour(path, _array_points(path, row))
     if row.size > MAX_POINTS:

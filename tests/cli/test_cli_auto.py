@@ -6,16 +6,10 @@ import json
 
 import numpy as np
 import pytest
+from cli_helpers import run
 
 from fdstudio import core
 from fdstudio import io as fio
-from fdstudio.cli import run_cli
-
-
-def run(capsys, *args):
-    code = run_cli([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def matched(start, end):

@@ -6,25 +6,12 @@ import json
 
 import numpy as np
 import pytest
+from cli_helpers import refuse, run
 
 from fdstudio import core
 from fdstudio import io as fio
 from fdstudio.cli import load_compound, run_cli
 from fdstudio.io.vertex_data import read_layout, write_frames_npz
-
-
-def run(capsys, *args):
-    code = run_cli([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def refuse(capsys, args, needle):
-    code, out, err = run(capsys, *args)
-    assert code == 2 and out == "", err
-    lines = err.splitlines()
-    assert len(lines) == 1 and lines[0].startswith("fdstudio: error: "), err
-    assert needle in lines[0], lines[0]
 
 
 def ring() -> core.Shape:

@@ -7,17 +7,12 @@ import os
 
 import numpy as np
 import pytest
+from cli_helpers import run
 
 from fdstudio import core
 from fdstudio import io as fio
 from fdstudio.cli import run_cli
 from fdstudio.io.formats import FORMATS, Format, Option
-
-
-def run(capsys, *args: str) -> tuple[int, str, str]:
-    code = run_cli([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def matched(start: str, end: str, n: int | None = None, align: bool = True, method="arclength"):

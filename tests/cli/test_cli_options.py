@@ -5,18 +5,12 @@ before any work and with no file written; ``--mode`` comes from the mode table."
 from __future__ import annotations
 
 import pytest
+from cli_helpers import run
 
-from fdstudio.cli import run_cli
 from fdstudio.core.modes import MODE_TABLE
 from fdstudio.io.formats import FORMATS
 
 EXPORT = ["export", "--start", "star:5", "--end", "heart", "--mode", "hfs", "--frames", "4"]
-
-
-def run(capsys, *args) -> tuple[int, str, str]:
-    code = run_cli([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 # the cases of the issue, then more of the same class: each (suffix, -O text, option)

@@ -6,26 +6,12 @@ import json
 
 import numpy as np
 import pytest
+from cli_helpers import refuse, run
 
 from fdstudio import core
-from fdstudio.cli import example_names, resolve_project, run_cli
+from fdstudio.cli import example_names, resolve_project
 from fdstudio.core import MorphSettings
 from fdstudio.io.project import read_animation, save_project
-
-
-def run(capsys, *args):
-    code = run_cli([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def refuse(capsys, args, needle):
-    code, out, err = run(capsys, *args)
-    assert code == 2 and out == "", err
-    lines = err.splitlines()
-    assert len(lines) == 1 and lines[0].startswith("fdstudio: error: "), err
-    assert needle in lines[0], lines[0]
-    return lines[0]
 
 
 @pytest.fixture
