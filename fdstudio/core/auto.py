@@ -451,7 +451,8 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
         frames_hit = int(np.count_nonzero(hit[1:-1]))
         if frames_hit != best_key[0]:
             return frames_hit > best_key[0]
-        area = sum(areas[j][i] for j, i in enumerate(assign))
+        # summed from a zero row, not from the int 0: the same values, one type (an array)
+        area = sum((areas[j][i] for j, i in enumerate(assign)), np.zeros(q + 1))
         blend = (1.0 - s) * area[0] + s * area[-1]
         size = sum(np.abs(areas[j][i]) for j, i in enumerate(assign))
         dev = float((np.abs(area - blend) - 1e-12 * (size + np.abs(blend))).max()) / scale
