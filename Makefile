@@ -23,7 +23,7 @@ LOCK_ARGS := pyproject.toml requirements/tools.in --extra test --extra bench --e
 	--extra package --universal --python-version 3.11 --generate-hashes \
 	--no-header --annotation-style line
 
-.PHONY: run test test-fast test-latest bench lint lock screenshots package package-test clean
+.PHONY: venv run test test-fast test-latest bench lint lock screenshots package package-test clean
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV)
@@ -36,6 +36,9 @@ $(STAMP_DEV): $(LOCK) pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install -q --no-deps --no-build-isolation -e .
 	$(BIN)/python -m pip check
 	touch $@
+
+# the environment alone, nothing run
+venv: $(STAMP_DEV)
 
 run: $(STAMP_DEV)
 	$(BIN)/python -m fdstudio.launch --play $(EXAMPLE)

@@ -56,8 +56,11 @@ PAIRS = 20 if QUICK else 200
 #: not lucide-static: Lucide icons are stroked centre lines, so their largest closed
 #: path is mostly the icon's frame (a circle or rounded square) and a quarter of them
 #: have no closed path at all.
-ICON_PACKAGE = "@mdi/svg@7.4.47"
-FLUBBER_PACKAGE = "flubber@0.4.2"
+#: The versions come from benchmarks/npm/package-lock.json (``npm ci``; ``make lock``).
+NPM = HERE / "npm"
+_NPM_DEPS = json.loads((NPM / "package.json").read_text(encoding="utf-8"))["devDependencies"]
+ICON_PACKAGE = f"@mdi/svg@{_NPM_DEPS['@mdi/svg']}"
+FLUBBER_PACKAGE = f"flubber@{_NPM_DEPS['flubber']}"
 CACHE = HERE / ".cache"
 RESULTS_FILE = HERE / "RESULTS-quality.md"
 #: Per pair, each fixed setting is timed this many times (median); auto once.
@@ -121,23 +124,23 @@ class PairResult(NamedTuple):
 # ------------------------------------------------------------------------- the icons
 
 
-def _npm_install(cache: Path, packages: Sequence[str]) -> None:
+def install(cache: Path = CACHE) -> Path:
+    """``node_modules`` of ``cache`` with the icon set and flubber: ``npm ci`` from
+    benchmarks/npm/package-lock.json, run again whenever that lock changes."""
     npm = shutil.which("npm")
+    lock = (NPM / "package-lock.json").read_bytes()
+    modules = cache / "node_modules"
+    installed = cache / "package-lock.json"
+    if (installed.is_file() and installed.read_bytes() == lock
+            and (modules / "flubber" / "package.json").exists()):
+        return modules
     if npm is None:
         raise RuntimeError("npm is not on PATH (apt-get install -y nodejs npm)")
     cache.mkdir(parents=True, exist_ok=True)
-    subprocess.run([npm, "install", "--prefix", str(cache), "--no-audit", "--no-fund",
-                    "--loglevel", "error", *packages], check=True)
-
-
-def install(cache: Path = CACHE) -> Path:
-    """``node_modules`` of ``cache`` with the icon set and flubber, installed if missing."""
-    modules = cache / "node_modules"
-    want = {ICON_PACKAGE: modules / "@mdi" / "svg" / "svg",
-            FLUBBER_PACKAGE: modules / "flubber" / "package.json"}
-    missing = [pkg for pkg, path in want.items() if not path.exists()]
-    if missing:
-        _npm_install(cache, missing)
+    for name in ("package.json", "package-lock.json"):
+        shutil.copyfile(NPM / name, cache / name)
+    subprocess.run([npm, "ci", "--prefix", str(cache), "--no-audit", "--no-fund",
+                    "--loglevel", "error"], check=True)
     return modules
 
 

@@ -24,8 +24,8 @@ ROOT = Path(__file__).resolve().parent.parent
 pytestmark = pytest.mark.slow
 
 #: What the build needs of the checkout (a copy, so the checkout gets no build/ folder).
-SOURCES = ("pyproject.toml", "setup.py", "MANIFEST.in", "README.md", "fdstudio", "resources",
-           "docs")
+SOURCES = ("pyproject.toml", "setup.py", "MANIFEST.in", "README.md", "LICENSE", "fdstudio",
+           "resources", "docs")
 
 GUI_CHECK = r"""
 import sys
@@ -74,6 +74,13 @@ print("GUI OK", len(examples), "examples", len(names), "screenshots")
 """
 
 
+def lock_pins() -> str:
+    """requirements/dev.lock as plain pins (``name==version ; marker``), no hashes."""
+    text = (ROOT / "requirements" / "dev.lock").read_text(encoding="utf-8")
+    return "".join(line.rstrip(" \\") + "\n" for line in text.splitlines()
+                   if line and not line.startswith((" ", "#")))
+
+
 def _run(cmd, cwd, env, timeout=600) -> subprocess.CompletedProcess:
     return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True,
                           timeout=timeout)
@@ -100,8 +107,9 @@ def installed(tmp_path_factory):
         env["PIP_CACHE_DIR"] = str(Path.home() / ".cache" / "pip")  # reuse downloads
     (top / "home").mkdir()
     dist = top / "dist"
-    build = _run([sys.executable, "-m", "pip", "wheel", "-v", "--no-deps", "-w", str(dist),
-                  str(src)], top, env)
+    # built by the locked setuptools of this environment (no isolated, freshly fetched one)
+    build = _run([sys.executable, "-m", "pip", "wheel", "-v", "--no-deps",
+                  "--no-build-isolation", "-w", str(dist), str(src)], top, env)
     if build.returncode != 0:
         if "No matching distribution" in build.stdout + build.stderr:
             pytest.skip("the build backend (setuptools>=77) cannot be fetched from an index")
@@ -114,8 +122,11 @@ def installed(tmp_path_factory):
     made = _run([sys.executable, "-m", "venv", str(venv)], top, env)
     assert made.returncode == 0, made.stderr
     bin_dir = venv / ("Scripts" if os.name == "nt" else "bin")
-    inst = _run([str(bin_dir / "python"), "-m", "pip", "install", "-q", str(wheel)], top, env,
-                timeout=1200)
+    # the wheel's own ranges resolved, at the lock's versions (its pins as constraints)
+    pins = top / "pins.txt"
+    pins.write_text(lock_pins(), encoding="utf-8")
+    inst = _run([str(bin_dir / "python"), "-m", "pip", "install", "-q", "-c", str(pins),
+                 str(wheel)], top, env, timeout=1200)
     if inst.returncode != 0:
         if "No matching distribution" in inst.stderr or "Could not find" in inst.stderr:
             pytest.skip(f"the dependencies cannot be installed: {inst.stderr[-300:]}")
@@ -133,6 +144,7 @@ def test_wheel_carries_the_data(installed):
                  "fdstudio/_data/resources/examples/fig3-casting.fdstudio",
                  "fdstudio/_data/resources/examples/sources/cat.png",
                  "fdstudio/_data/resources/icons/fdstudio-256.png",
+                 "fdstudio/_data/docs/math.md",
                  "fdstudio/py.typed"):
         assert name in names, name
     for shot in (ROOT / "docs" / "screenshots").glob("*.png"):
@@ -144,6 +156,15 @@ def test_wheel_carries_the_data(installed):
     metadata = zipfile.ZipFile(wheel).read(
         f"fdstudio-{fdstudio.__version__}.dist-info/METADATA").decode()
     assert "License-Expression: MIT" in metadata
+    assert "License-File: LICENSE" in metadata
+    licence = zipfile.ZipFile(wheel).read(
+        f"fdstudio-{fdstudio.__version__}.dist-info/licenses/LICENSE").decode()
+    assert licence == (ROOT / "LICENSE").read_text(encoding="utf-8")
+    assert licence.startswith("MIT License")
+    urls = dict(line.split(": ", 1)[1].split(", ", 1) for line in metadata.splitlines()
+                if line.startswith("Project-URL: "))
+    assert {"Homepage", "Documentation", "Mathematics", "Source", "Issues"} <= set(urls)
+    assert urls["Mathematics"].endswith("/docs/math.md")
 
 
 def test_installed_cli_from_another_folder(installed):

@@ -4,8 +4,9 @@ Headless Chromium (Debian's ``chromium``) screenshots
 
 - the animated SVG, inline in a page that pauses its SMIL clock and sets it to a time
   (``svg.pauseAnimations(); svg.setCurrentTime(t)``), at several frames;
-- the Lottie file played by lottie-web (the npm package, installed into a cache folder
-  on first use) and stopped at frame q (``anim.goToAndStop(q, true)``).
+- the Lottie file played by lottie-web (the npm package, ``npm ci`` from
+  tests/npm/package-lock.json into a cache folder on first use) and stopped at frame q
+  (``anim.goToAndStop(q, true)``).
 
 Each screenshot is compared with the PNG export's ``frames_q.png``. Chromium (Skia) and
 Qt antialias edges differently, so pixels are not equal; the comparison is on *filled*
@@ -28,6 +29,7 @@ npm cannot fetch lottie-web.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import shutil
@@ -170,20 +172,27 @@ def test_linear_animated_svg_passes_through_the_frames(frames, pngs, tmp_path):
     check_against_pngs(shots, pngs)
 
 
+NPM = Path(__file__).resolve().parents[1] / "npm"
+
+
 @pytest.fixture(scope="module")
 def lottie_web() -> Path:
-    """lottie-web's player script, npm-installed once into a cache folder."""
+    """lottie-web's player script: ``npm ci`` from tests/npm/package-lock.json, once per
+    version of that lock, into a cache folder named after the lock's hash."""
     npm = shutil.which("npm")
     if npm is None:
         pytest.skip("npm is not installed (Debian packages nodejs npm; .ci/run installs them)")
-    cache = Path(os.environ.get("FDSTUDIO_NPM_CACHE",
-                                Path.home() / ".cache" / "fdstudio-tests" / "npm"))
+    lock = (NPM / "package-lock.json").read_bytes()
+    root = Path(os.environ.get("FDSTUDIO_NPM_CACHE",
+                               Path.home() / ".cache" / "fdstudio-tests" / "npm"))
+    cache = root / hashlib.sha256(lock).hexdigest()[:16]
     script = cache / "node_modules" / "lottie-web" / "build" / "player" / "lottie.min.js"
     if not script.is_file():
         cache.mkdir(parents=True, exist_ok=True)
-        proc = subprocess.run([npm, "install", "--no-audit", "--no-fund", "--prefix",
-                               str(cache), "lottie-web@5"], capture_output=True, text=True,
-                              timeout=300)
+        for name in ("package.json", "package-lock.json"):
+            shutil.copyfile(NPM / name, cache / name)
+        proc = subprocess.run([npm, "ci", "--no-audit", "--no-fund", "--prefix", str(cache)],
+                              capture_output=True, text=True, timeout=300)
         if proc.returncode != 0 or not script.is_file():
             pytest.skip(f"npm could not install lottie-web: {proc.stderr.strip()[-300:]}")
     return script
