@@ -119,9 +119,16 @@ def test_fig_examples_are_what_the_script_makes(qapp):
             assert tuple(a["holes"]) == tuple(b["holes"])
     for name, state in made.items():
         saved = load_project(EXAMPLES / name)
-        if name.startswith("fig"):  # pure maths: bit for bit
-            np.testing.assert_array_equal(saved["start"], state["start"])
-            np.testing.assert_array_equal(saved["end"], state["end"])
+        if name.startswith("fig"):  # pure maths: equal to rounding
+            # Not bit for bit across machines: numpy's vectorised float64 maths (the
+            # heart's trigonometry, hypot, interp) dispatches on the CPU's SIMD features,
+            # and the last bit can differ — fig2's heart came out 9.5e-16 off on an AMD
+            # EPYC machine, with the same numpy, scipy and code that made the file
+            # elsewhere. 1e-12 of the shape's box: the tolerance of the golden frames.
+            for key in ("start", "end"):
+                box = float(np.ptp(np.r_[saved[key].real, saved[key].imag]))
+                np.testing.assert_allclose(saved[key], state[key], rtol=0, atol=1e-12 * box,
+                                           err_msg=f"{name}: {key}")
         else:  # through fonts and image tracing: the same within font-version noise
             assert saved["start"].size == state["start"].size
         assert saved["settings"] == state["settings"]
