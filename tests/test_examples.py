@@ -123,8 +123,9 @@ def test_fig_examples_are_what_the_script_makes(qapp):
             # Not bit for bit across machines: numpy's vectorised float64 maths (the
             # heart's trigonometry, hypot, interp) dispatches on the CPU's SIMD features,
             # and the last bit can differ — fig2's heart came out 9.5e-16 off on an AMD
-            # EPYC machine, with the same numpy, scipy and code that made the file
-            # elsewhere. 1e-12 of the shape's box: the tolerance of the golden frames.
+            # EPYC machine (at edac850 too, with numpy 2.3.5, 2.4.5 and 2.4.6 and scipy
+            # 1.16.3 and 1.17.1), the file having been made on another machine.
+            # 1e-12 of the shape's box: the tolerance of the golden frames.
             for key in ("start", "end"):
                 box = float(np.ptp(np.r_[saved[key].real, saved[key].imag]))
                 np.testing.assert_allclose(saved[key], state[key], rtol=0, atol=1e-12 * box,
