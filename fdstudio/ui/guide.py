@@ -4,6 +4,10 @@ The Markdown source writes formulas in a plain TeX-like notation (``Σ_{i=0}^{N�
 ``e^{−2πi·ik/N}``) that reads well in a text editor; the window shows them in Unicode
 (:func:`readable_formulas`: ``Σ (i = 0 … N−1)``, ``e^(−2πi·ik/N)``, ``Q₁``), and scales
 every figure down to the width of the window so nothing needs scrolling sideways.
+
+The guide links to the maths reference beside it (docs/math.md): a link to another
+Markdown file of the docs opens it in the same window, its formulas made readable the
+same way, and Alt+← goes back to the guide.
 """
 
 from __future__ import annotations
@@ -11,7 +15,13 @@ from __future__ import annotations
 import re
 
 from PySide6.QtCore import QEvent, QObject, QSize, QTimer, QUrl
-from PySide6.QtGui import QImageReader, QTextCursor, QTextFormat, QTextImageFormat
+from PySide6.QtGui import (
+    QImageReader,
+    QTextCursor,
+    QTextDocument,
+    QTextFormat,
+    QTextImageFormat,
+)
 from PySide6.QtWidgets import QApplication, QDialog, QTextBrowser, QVBoxLayout, QWidget
 
 from fdstudio.resources import guide_path
@@ -59,6 +69,22 @@ def readable_formulas(text: str) -> str:
     return re.sub(r"_\{([^{}]*)\}", lambda m: _script(m.group(1), _SUB_OK, _SUB, "_"), text)
 
 
+class _DocsBrowser(QTextBrowser):
+    """A text browser that shows every Markdown file it opens through
+    :func:`readable_formulas`, so a followed link reads like the guide."""
+
+    def loadResource(self, kind, name: QUrl):  # Qt's virtual, called for every resource
+        markdown = QTextDocument.ResourceType.MarkdownResource.value
+        if getattr(kind, "value", kind) == markdown and name.isLocalFile() \
+                and name.path().endswith(".md"):
+            try:
+                with open(name.toLocalFile(), encoding="utf-8") as f:
+                    return readable_formulas(f.read())
+            except OSError:
+                pass  # Qt's own loader then says what it can
+        return super().loadResource(kind, name)
+
+
 class GuideWindow(QDialog):
     """A non-modal window showing the guide, with its screenshots and working links."""
 
@@ -69,7 +95,7 @@ class GuideWindow(QDialog):
         super().__init__(parent)
         self.setWindowTitle("FD Studio Guide")
         self.resize(self.opening_size())
-        self.browser = QTextBrowser(self)
+        self.browser = _DocsBrowser(self)
         self.browser.setOpenExternalLinks(True)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
@@ -77,10 +103,10 @@ class GuideWindow(QDialog):
         self._natural: dict[str, int] = {}
         path = guide_path()
         if path.is_file():
-            # relative image paths (screenshots/…) resolve against the guide's folder
+            # relative image paths (screenshots/…) and links (math.md) resolve against the
+            # guide's folder; opened as a source, so a followed link can come back
             self.browser.setSearchPaths([str(path.parent)])
-            self.browser.document().setBaseUrl(QUrl.fromLocalFile(str(path.parent) + "/"))
-            self.browser.setMarkdown(readable_formulas(path.read_text(encoding="utf-8")))
+            self.browser.setSource(QUrl.fromLocalFile(str(path)))
             self._folder = path.parent
         else:
             self.browser.setPlainText(f"The guide was not found at {path}.")

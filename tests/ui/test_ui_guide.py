@@ -158,3 +158,24 @@ def test_every_control_the_guide_names_exists_with_that_name(qtbot):
             missing.append(term)
     assert missing == [], "; ".join(missing)
     assert "Play" in names  # the guide's ▶ is the Play button
+
+
+# -- the maths reference beside it -----------------------------------------------------------
+def test_the_guide_links_the_maths_reference_and_comes_back(qtbot):
+    """The guide's link to docs/math.md opens it in the same window, formulas readable, and
+    back goes to the guide."""
+    from PySide6.QtCore import QUrl
+
+    assert "(math.md)" in guide_path().read_text(encoding="utf-8")  # the link
+    w = GuideWindow()
+    qtbot.addWidget(w)
+    guide = w.browser.toPlainText()
+    w.browser.setSource(QUrl("math.md"))  # what a click on the link does
+    text = w.browser.toPlainText()
+    assert w.browser.source().fileName() == "math.md"
+    assert "1. Curves" in text and "14. Compound shapes" in text
+    assert "^{" not in text and "_{" not in text
+    assert w.browser.isBackwardAvailable()
+    w.browser.backward()
+    assert w.browser.source().fileName() == "guide.md"
+    assert w.browser.toPlainText() == guide
