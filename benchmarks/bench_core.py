@@ -29,7 +29,7 @@ NOTES = """
 How to read these rows:
 
 - *HFS* uses star:5 → heart at N vertices, matched, Q = 1000 steps (1001 frames), the
-  paper's increasing linear law with r = δ(Q)/δ(1) = 3. The *per-frame loop* is MATH.md §7
+  paper's increasing linear law with r = δ(Q)/δ(1) = 3. The *per-frame loop* is docs/math.md §7
   read literally: for each frame, `core.hfs_frame` walks the substitution order one
   component at a time, then one inverse FFT. The *memory floor* is allocating and filling
   one (Q+1)×N complex128 array — the least any method that returns the frames can cost.
@@ -106,7 +106,8 @@ def _pair(n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def hfs_loop(z0: np.ndarray, zq: np.ndarray, frames: int, law: str, ratio: float) -> np.ndarray:
-    """The plain reading of MATH.md §7: walk the order for every frame, then one inverse FFT."""
+    """The plain reading of docs/math.md §7: walk the order for every frame, then one inverse
+    FFT."""
     c0, cq = core.descriptors(z0), core.descriptors(zq)
     s = core.progress(frames, law, ratio)
     total = core.distance(c0, cq)

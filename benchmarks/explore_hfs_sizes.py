@@ -1,7 +1,7 @@
 """Would other vertex counts bring the 50-contour HFS within 3× the floor? (issue 12)
 
 An experiment, not a benchmark of the product (not run by ``make bench``): the case of
-bench_compound's HFS rows, with each contour's N as MATH.md §14 splits it (``split``, 45
+bench_compound's HFS rows, with each contour's N as docs/math.md §14 splits it (``split``, 45
 distinct N, many with large prime factors), rounded to the nearest 5-smooth size
 (``smooth``, 16 distinct N: a change of §14 this project has not made), or every
 contour at 200 (``equal``, one N, one FFT group), each timed against the memory floor

@@ -7,7 +7,7 @@ engine the studio runs::
     .venv/bin/python docs/figures.py                 # writes docs/screenshots/fig1..4.png
     .venv/bin/python docs/figures.py --out /tmp/figs # somewhere else
 
-What is drawn (Bertrand, Queval & Maître 1981; ../shared/MATH.md §12):
+What is drawn (Bertrand, Queval & Maître 1981; docs/math.md §12):
 
 - fig1.png: the five spectra of Fig. 1, all with c(1) = FIG1_C1 (= 3), each over its
   base circle |z − c(0)| = |c(1)| (dashed) with a dot at every maximum of |z − c(0)|,
@@ -89,7 +89,7 @@ def push_points(z: np.ndarray) -> np.ndarray:
     """Indices of the strict local maxima of ``|z − c(0)|`` around the closed curve.
 
     With ``c(1) = R`` and one more harmonic c(k) there are exactly ``|k − 1|`` of them
-    (MATH.md §2): where c(k) pushes (k >= 2) or pulls (k <= −1) the circle.
+    (docs/math.md §2): where c(k) pushes (k >= 2) or pulls (k <= −1) the circle.
     """
     r = np.abs(z - z.mean())
     return np.flatnonzero((r > np.roll(r, 1)) & (r >= np.roll(r, -1)))

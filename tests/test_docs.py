@@ -1,4 +1,4 @@
-"""The user guide tells the truth: its Python runs, its formulas are MATH.md's, its
+"""The user guide tells the truth: its Python runs, its formulas are docs/math.md's, its
 figures are made by docs/figures.py, its images exist (or are made by `make screenshots`),
 and its command lines run."""
 
@@ -60,10 +60,10 @@ def test_guide_doctests_pass():
     [
         "c = fft(z) / N",
         "z = N · ifft(c)",
-        "e^{−2πik/N}",  # the paper's 1-based count, MATH.md §2
-        "d(c, c') = Σ_{k≠0} |c(k) − c'(k)|²",  # MATH.md §3 as corrected
+        "e^{−2πik/N}",  # the paper's 1-based count, docs/math.md §2
+        "d(c, c') = Σ_{k≠0} |c(k) − c'(k)|²",  # docs/math.md §3 as corrected
         "Σ_i |z[i] − z'[i]|² = N · Σ_k |c(k) − c'(k)|²",
-        "i_p = N·(p + (φ₁ − θ)/2π) / (k − 1)",  # MATH.md §2: the maxima, pushed out
+        "i_p = N·(p + (φ₁ − θ)/2π) / (k − 1)",  # docs/math.md §2: the maxima, pushed out
         "i_p = N·(p + ½ + (φ₁ − θ)/2π) / (k − 1)",  # the minima, pulled in
         "r = δ(Q)/δ(1)",
         "δ(q) ∝ 1 + (r − 1)(q − 1)/(Q − 1)",

@@ -140,7 +140,7 @@ def test_examples_menu(qapp):
 
 
 def test_compound_examples_keep_their_contours_and_holes():
-    """The compound examples are what their names say (MATH.md §14)."""
+    """The compound examples are what their names say (docs/math.md §14)."""
     holes = {name: [sum(k["holes"]) for k in load_project(EXAMPLES / name)["keys"]]
              for name in ("compound-B-to-8.fdstudio", "compound-ring-to-disc.fdstudio",
                           "compound-two-blobs-to-one.fdstudio")}

@@ -2,7 +2,7 @@
 
 docs/notebooks/fourier-descriptors.ipynb is executed with nbclient on the current
 Python (ipykernel), and the numbers its cells print are checked against the laws
-(MATH.md §2-8): push/pull counts, Parseval, the linear and HFS distance laws, the Thales
+(docs/math.md §2-8): push/pull counts, Parseval, the linear and HFS distance laws, the Thales
 sphere, casting's end frames, and the exercises' answers.
 """
 

@@ -7,7 +7,7 @@ Everything a script or notebook needs::
 ``interpolate(z0, zq, Q, "auto")`` picks the best of a fixed set of settings; its sibling
 :func:`choose` (:mod:`fdstudio.core.auto`) also returns the settings it chose and every score.
 
-Compound shapes (several contours, holes; MATH.md §14, §16) and keyframes (§15)::
+Compound shapes (several contours, holes; docs/math.md §14, §16) and keyframes (§15)::
 
     from fdstudio.core import Shape, interpolate_shapes, KeyChain, interpolate_keys
 """

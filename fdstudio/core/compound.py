@@ -1,4 +1,5 @@
-"""Compound shapes: several closed contours with holes, matched and interpolated (MATH.md §14, §16).
+"""Compound shapes: several closed contours with holes, matched and interpolated
+(docs/math.md §14, §16).
 
 A :class:`Shape` is a list of closed contours filled by the non-zero winding rule, kept in a
 normal form: outer contours run counter-clockwise, holes clockwise, and a hole is a contour
@@ -11,7 +12,7 @@ runs per pair. A contour without a partner grows from, or shrinks to, a point.
 Frames of a compound shape are one complex array (F, N_total); contour j of every frame is
 ``frames[:, offsets[j]:offsets[j + 1]]`` and ``holes[j]`` says whether it is a hole.
 
-Siblings: :mod:`.pins` (MATH.md §16), :mod:`.compound_hfs` (HFS for many pairs at once),
+Siblings: :mod:`.pins` (docs/math.md §16), :mod:`.compound_hfs` (HFS for many pairs at once),
 :mod:`.compound_quality` (area with holes, crossings; re-exported here) and
 :mod:`.keyframes` (chains of keys, §15).
 """
@@ -65,7 +66,7 @@ __all__ = [
     "compound_quality",
 ]
 
-#: The fewest vertices a contour gets from the budget (MATH.md §14).
+#: The fewest vertices a contour gets from the budget (docs/math.md §14).
 MIN_CONTOUR_POINTS = 16
 
 #: Vertices of the arc-length resampling used only to compare contours' shapes in matching.
@@ -178,7 +179,7 @@ def _area_centroid(z: np.ndarray) -> complex:
 
 
 class Shape:
-    """One or more closed contours, filled by the non-zero winding rule (MATH.md §14).
+    """One or more closed contours, filled by the non-zero winding rule (docs/math.md §14).
 
     The contours are kept in normal form: each is cleaned (:func:`fdstudio.core.clean`),
     outer contours run counter-clockwise and holes clockwise (a contour running the other
@@ -383,7 +384,7 @@ class Shape:
 
 
 def _cost(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray) -> np.ndarray:
-    """MATH.md §14 cost of pairing contours ``ia`` of A with ``ib`` of B."""
+    """docs/math.md §14 cost of pairing contours ``ia`` of A with ``ib`` of B."""
     ca, aa, fa = a._features()
     cb, ab, fb = b._features()
     ca, aa, fa = ca[ia], aa[ia], fa[ia]
@@ -393,7 +394,7 @@ def _cost(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray) -> np.ndarray:
         logratio = np.abs(np.log(np.maximum(aa, 1e-300))[:, None]
                           - np.log(np.maximum(ab, 1e-300))[None, :])
     # best cyclic shift of each pair at once: Σ|a − b_{·+s}|² = 2M − 2 Re r(s) for unit-RMS
-    # contours, so the shape distance d (k ≠ 0) is 2 − 2 max_s Re r(s) / M (MATH.md §3, §11)
+    # contours, so the shape distance d (k ≠ 0) is 2 − 2 max_s Re r(s) / M (docs/math.md §3, §11)
     m = _MATCH_SAMPLES
     # (single precision: the cost needs a few digits, and the (A, B, M) array is the bulk
     # of matching's time)
@@ -434,7 +435,7 @@ def _check_pairs(a: Shape, b: Shape, pairs) -> list[tuple[int | None, int | None
 def match_contours(
     a: Shape, b: Shape, pairs: Sequence[tuple[int | None, int | None]] | None = None
 ) -> list[tuple[int | None, int | None]]:
-    """Pair the contours of A with those of B (MATH.md §14).
+    """Pair the contours of A with those of B (docs/math.md §14).
 
     The cost of a pair adds the distance of the two centroids (each shape mapped to the
     unit box: its bounding box centred, divided by its larger side), ``|log|`` of the ratio
@@ -500,7 +501,7 @@ def match_contours(
 
 
 def matching_place(src: Shape, i: int, dst: Shape, parent_partner: int | None) -> complex:
-    """Where contour ``i`` of ``src`` grows from or shrinks to in ``dst`` (MATH.md §14).
+    """Where contour ``i`` of ``src`` grows from or shrinks to in ``dst`` (docs/math.md §14).
 
     The matching place is the area centroid of the contour carried from ``src``'s box to
     ``dst``'s box (same relative place); when the contour's parent (the innermost contour
@@ -529,7 +530,7 @@ def pair_weights(a: Shape, b: Shape, pairs) -> np.ndarray:
 
 
 def budget(weights, total: int, minimum: int = MIN_CONTOUR_POINTS) -> np.ndarray:
-    """Split ``total`` vertices over contour pairs in proportion to ``weights`` (MATH.md §14).
+    """Split ``total`` vertices over contour pairs in proportion to ``weights`` (docs/math.md §14).
 
     Each pair gets at least ``minimum``; those whose share would be smaller are set to the
     minimum and the rest is shared again, then rounded by largest remainders so the counts
@@ -670,7 +671,7 @@ def match_shapes(
     align: bool = True,
     method: str = "arclength",
 ) -> MatchedPair:
-    """Match two compound shapes for interpolation (MATH.md §10, §11, §14, §16).
+    """Match two compound shapes for interpolation (docs/math.md §10, §11, §14, §16).
 
     Parameters
     ----------
@@ -748,7 +749,7 @@ def choose_matched(
 
 def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
                         **options) -> CompoundFrames:
-    """Interpolate a matched compound pair, pair by pair (MATH.md §14).
+    """Interpolate a matched compound pair, pair by pair (docs/math.md §14).
 
     Every mode and law applies per pair with the same settings; casting low-passes each
     contour (it is per pair). With one contour pair the frames are exactly those of

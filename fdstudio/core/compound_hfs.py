@@ -1,4 +1,4 @@
-"""Batched HFS for many contour pairs (MATH.md §7, §9, §14): one plan for all of them.
+"""Batched HFS for many contour pairs (docs/math.md §7, §9, §14): one plan for all of them.
 
 Calling :func:`fdstudio.core.interpolate.interpolate` once per contour pair costs a fixed
 ~0.2 ms a call — for 50 contours four times writing the frames at all
@@ -54,7 +54,7 @@ _BLOCK_BYTES = 1 << 23
 def hfs_frames(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np.ndarray,
                s: np.ndarray, st: np.ndarray, order: str = "high-first",
                alpha: str = "complex") -> np.ndarray:
-    """HFS frames of every contour pair (MATH.md §7, §9), the plans of many pairs at once.
+    """HFS frames of every contour pair (docs/math.md §7, §9), the plans of many pairs at once.
 
     ``z0s[j]``, ``zqs[j]``: pair j's matched contours, laid out by ``offsets``; ``s`` the
     progress s(q) and ``st`` the translation's (``s`` itself, or uniform). Returns
@@ -78,7 +78,7 @@ def hfs_frames(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
 def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np.ndarray,
                s: np.ndarray, st: np.ndarray, order: str = "high-first",
                alpha: str = "complex"):
-    """The runs of HFS frames of contour pairs (MATH.md §7, §9), the plans of all at once.
+    """The runs of HFS frames of contour pairs (docs/math.md §7, §9), the plans of all at once.
 
     ``z0s[j]``, ``zqs[j]``: pair j's matched contours, laid out by ``offsets``; ``s`` the
     progress s(q) and ``st`` the translation's.

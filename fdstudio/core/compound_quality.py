@@ -131,7 +131,7 @@ def contour_crossings(frames, offsets) -> np.ndarray:
 
 
 def _contour_distance(dz: np.ndarray, o: np.ndarray) -> np.ndarray:
-    # per contour d (k ≠ 0) = mean |Δz|² − |mean Δz|² (Parseval, MATH.md §3), summed
+    # per contour d (k ≠ 0) = mean |Δz|² − |mean Δz|² (Parseval, docs/math.md §3), summed
     sizes = np.diff(o)
     ms = np.add.reduceat(np.abs(dz) ** 2, o[:-1], axis=1) / sizes
     mean = np.add.reduceat(dz, o[:-1], axis=1) / sizes

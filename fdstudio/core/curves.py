@@ -1,4 +1,5 @@
-"""Closed polygons: validation, resampling, orientation, correspondence (MATH.md §1, §10-11)."""
+"""Closed polygons: validation, resampling, orientation, correspondence
+(docs/math.md §1, §10-11)."""
 
 from __future__ import annotations
 
@@ -198,7 +199,7 @@ def to_common_n(z: np.ndarray, n: int, method: str = "arclength") -> np.ndarray:
 
 
 class Alignment(NamedTuple):
-    """The correspondence that best maps a curve onto a reference (MATH.md §11).
+    """The correspondence that best maps a curve onto a reference (docs/math.md §11).
 
     ``aligned[i] = z'[(i + shift) % N]`` where ``z'`` is ``z`` reversed when
     ``reversed`` is true; ``cost`` is ``Σ |z_ref − aligned|²`` with both centred.
@@ -220,7 +221,7 @@ def _best_shift(a: np.ndarray, b: np.ndarray) -> tuple[int, float]:
 def align(z_ref: np.ndarray, z: np.ndarray, allow_reverse: bool = False) -> Alignment:
     """Best cyclic start shift (and optionally direction) of ``z`` against ``z_ref``.
 
-    Every shift at once by FFT cross-correlation, O(N log N) (MATH.md §11). Both curves
+    Every shift at once by FFT cross-correlation, O(N log N) (docs/math.md §11). Both curves
     are centred first, so position does not bias the match.
 
     Parameters
@@ -249,7 +250,7 @@ def align_candidates(
     """The ``count`` best start shifts of ``z`` against ``z_ref``: peaks of the correlation.
 
     The cost ``Σ_i |z_ref[i] − z[i + s]|²`` (both centred) of every shift s comes from one
-    FFT cross-correlation (MATH.md §11); its cyclic local minima (ties: the first shift)
+    FFT cross-correlation (docs/math.md §11); its cyclic local minima (ties: the first shift)
     are returned cheapest first, so ``align_candidates(a, b, 1)[0]`` is :func:`align`'s
     shift (up to exact ties). With ``reversed_`` the shifts are those of ``z`` run the
     other way (``Alignment.reversed`` true).

@@ -1,4 +1,4 @@
-"""Fourier descriptors of closed polygons (paper eq. 1-2, MATH.md §2-3).
+"""Fourier descriptors of closed polygons (paper eq. 1-2, docs/math.md §2-3).
 
 Conventions: vertices are counted from 0, ``c = fft(z) / N`` is kept in FFT order, so
 ``c[k]`` is c(k) for negative k too (Python indexing).
@@ -65,7 +65,7 @@ def synthesize(c: np.ndarray) -> np.ndarray:
 def frequencies(n: int) -> np.ndarray:
     """The signed frequency k of each FFT-order slot for N vertices.
 
-    Even N: ``-N/2+1 … N/2``; odd N: ``-(N-1)/2 … (N-1)/2`` (MATH.md §2). Returned in
+    Even N: ``-N/2+1 … N/2``; odd N: ``-(N-1)/2 … (N-1)/2`` (docs/math.md §2). Returned in
     FFT order, so ``frequencies(n)[j]`` is the k stored at ``c[j]``.
     """
     n = int(n)
@@ -109,7 +109,7 @@ def keep_largest(c: np.ndarray, count: int, keep_position: bool = True) -> np.nd
 
 
 def distance(a: np.ndarray, b: np.ndarray, include_position: bool = False) -> float | np.ndarray:
-    """The shape distance ``d(c, c') = Σ_{k≠0} |c(k) − c'(k)|²`` of two spectra (MATH.md §3).
+    """The shape distance ``d(c, c') = Σ_{k≠0} |c(k) − c'(k)|²`` of two spectra (docs/math.md §3).
 
     c(0), the position, is left out, as every interpolation budget (D, δ) is; pass
     ``include_position=True`` for the full sum ``Σ_k``. Parseval holds for the full sum,
@@ -124,7 +124,7 @@ def distance(a: np.ndarray, b: np.ndarray, include_position: bool = False) -> fl
 
 
 def hfs_order(n: int, low_first: bool = False) -> np.ndarray:
-    """FFT-order indices of the substitution order for HFS, c(0) excluded (MATH.md §7).
+    """FFT-order indices of the substitution order for HFS, c(0) excluded (docs/math.md §7).
 
     Descending |k| and, at equal |k|, the negative one first:
     ``N/2, −(N/2−1), N/2−1, …, −1, 1`` (odd N starts ``−(N−1)/2, (N−1)/2``).

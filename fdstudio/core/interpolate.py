@@ -1,4 +1,4 @@
-"""Shape interpolation through Fourier descriptors (paper §3, MATH.md §5-9).
+"""Shape interpolation through Fourier descriptors (paper §3, docs/math.md §5-9).
 
 Modes (the rows of :data:`fdstudio.core.modes.MODE_TABLE`): ``"linear"`` (eq. 3-4),
 ``"hfs"`` (high-frequency substitution, §3.2), ``"cast"`` (casting through low-passed
@@ -70,7 +70,7 @@ def _translation_progress(s: np.ndarray, translation: str) -> np.ndarray:
     return np.linspace(0.0, 1.0, s.size)
 
 
-#: A budget B within rounding of a component boundary lands on it (MATH.md §7): λ's
+#: A budget B within rounding of a component boundary lands on it (docs/math.md §7): λ's
 #: √(λ(1 − λ)) would turn an error of ε into √ε (6e-8 relative) on a component that should
 #: be exactly c_Q(k). "Within rounding" is the error bound of a running sum of the N − 1
 #: D_k (one ulp of D a term), times this margin.
@@ -110,7 +110,7 @@ def _hfs_plan(c0: np.ndarray, cq: np.ndarray, s: np.ndarray, order: str):
 
 def _alpha(lam: np.ndarray, kind: str) -> np.ndarray:
     if kind == "complex":
-        # moves c(k) on the semicircle with diameter [c0(k), cQ(k)] (MATH.md §7)
+        # moves c(k) on the semicircle with diameter [c0(k), cQ(k)] (docs/math.md §7)
         return (1.0 - lam) + 1j * np.sqrt(lam * (1.0 - lam))
     return (1.0 - lam).astype(complex)
 
@@ -118,7 +118,7 @@ def _alpha(lam: np.ndarray, kind: str) -> np.ndarray:
 def hfs_frame(
     c0: np.ndarray, cq: np.ndarray, budget: float, order: str = "high-first", alpha: str = "complex"
 ) -> np.ndarray:
-    """One HFS spectrum for a cumulative budget B (MATH.md §7), c(0) kept from ``c0``.
+    """One HFS spectrum for a cumulative budget B (docs/math.md §7), c(0) kept from ``c0``.
 
     Written as the paper states it, one component at a time; the sequence functions
     use a vectorised equivalent and tests check the two agree. A budget within rounding
@@ -178,7 +178,7 @@ def _roots(n: int) -> np.ndarray:
 
 def _wave_rows(n: int, slots: np.ndarray, out: np.ndarray) -> None:
     """Write ``e^{2πi·k n'/N}`` (n' = 0 … N−1) for each FFT slot k of ``slots`` into the
-    rows of ``out``: the shape that one component of amplitude 1 adds (MATH.md §9)."""
+    rows of ``out``: the shape that one component of amplitude 1 adds (docs/math.md §9)."""
     # k·n' mod N in place, in int32 where N² fits (about twice as fast as the int64
     # expression with its temporaries, measured on 535 rows of 200)
     kind = np.int32 if n < 46341 else np.int64
@@ -223,7 +223,7 @@ def hfs_coefficients(c0, cq, slot, gamma, shift) -> np.ndarray:
 def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
     """Batched HFS vertices (Q+1, N), one inverse FFT per *distinct* frame state.
 
-    Between two frames only the partial component moves (MATH.md §9), so a frame is
+    Between two frames only the partial component moves (docs/math.md §9), so a frame is
     ``z_q = B_m + γ_q·δ_k·e_k + c_q(0)``, where ``m = m_q`` components of the order are
     substituted whole, ``B_m`` is that shape with c(0) = 0, k the next component of the
     order (the partial one), ``δ_k = c_Q(k) − c_0(k)``, ``e_k(n) = e^{2πi·kn/N}`` and
@@ -269,7 +269,7 @@ def _hfs_vertices(c0, cq, s, ph: _Phase) -> np.ndarray:
 
 
 def _hfs_incremental(c0, cq, z0, s, ph: _Phase) -> np.ndarray:
-    """HFS vertices by the paper's incremental update (§3.4, MATH.md §9).
+    """HFS vertices by the paper's incremental update (§3.4, docs/math.md §9).
 
     ``z_q = z_{q−1} + Σ_changed (c_q(k) − c_{q−1}(k)) e^{2πi·kn/N}``: O(N·changed) a frame.
     """
@@ -305,7 +305,7 @@ def _hfs_incremental(c0, cq, z0, s, ph: _Phase) -> np.ndarray:
 
 
 #: Polar mode: a component below POLAR_TAU·max_k≠0 |c(k)| at one end has no phase of its
-#: own (MATH.md §13); rounding noise there (1e-17 after translating by 1e-15) would
+#: own (docs/math.md §13); rounding noise there (1e-17 after translating by 1e-15) would
 #: otherwise set the direction it spins in.
 POLAR_TAU = 1e-9
 
@@ -433,7 +433,7 @@ def _reindex(options) -> Alignment | None:
 
 def _check_n(n: int, what: str) -> None:
     if n < 3:
-        raise ValueError(f"{what} need at least 3 vertices (N >= 3, MATH.md §1), got N = {n}")
+        raise ValueError(f"{what} need at least 3 vertices (N >= 3), got N = {n}")
 
 
 def _parse(frames, mode, options):
@@ -547,12 +547,12 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         and start vertex — see :func:`fdstudio.core.match_pair`).
     frames : Q, the number of steps; the result has Q + 1 frames.
     mode : ``"linear"`` (eq. 3-4), ``"hfs"`` (§3.2), ``"cast"`` (§3.3), ``"polar"``
-        (MATH.md §13) or ``"auto"`` (see below); :data:`MODES`.
-    law, ratio, points : the progress law (MATH.md §4; see :func:`progress`).
+        (docs/math.md §13) or ``"auto"`` (see below); :data:`MODES`.
+    law, ratio, points : the progress law (docs/math.md §4; see :func:`progress`).
     order : HFS substitution order, ``"high-first"`` (the paper) or ``"low-first"``.
     alpha : HFS partial-component factor, ``"complex"`` (the paper's semicircle, the
         default, exact distance law) or ``"real"`` (straight line).
-    translation : how c(0) moves: ``"law"`` (with s(q), MATH.md §5) or ``"uniform"``.
+    translation : how c(0) moves: ``"law"`` (with s(q), docs/math.md §5) or ``"uniform"``.
     nu, phases, phase_modes, phase_laws, phase_ratios : casting's cut-off ν, its
         (Q1, Q2, Q3), and each phase's mode and law (default HFS, linear, HFS).
     synthesis : ``"batched"`` (one threaded inverse FFT of all frames, default — it
@@ -620,7 +620,7 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
                 start = 1 if i else 0
                 out[row : row + qn + 1 - start] = part[start:]
                 row += qn + 1 - start
-            # frames Q1 and Q1+Q2 are exactly the cast replications (MATH.md §8)
+            # frames Q1 and Q1+Q2 are exactly the cast replications (docs/math.md §8)
             q1 = phases[0]
             out[q1] = sfft.ifft(ends[1][0] * n)
             out[q1 + phases[1]] = sfft.ifft(ends[1][1] * n)

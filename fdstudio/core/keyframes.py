@@ -1,4 +1,4 @@
-"""Keyframes: an animation through many compound shapes, one setting per segment (MATH.md §15).
+"""Keyframes: an animation through many compound shapes, one setting per segment (docs/math.md §15).
 
 Keys ``K_0 … K_m`` sit at frames ``0 = f_0 < f_1 < … < f_m``; segment i runs from ``K_i``
 to ``K_{i+1}`` over ``Q_i = f_{i+1} − f_i`` steps with its own mode and law. Matching is
@@ -43,7 +43,7 @@ def _map_box(p: complex, src: Shape, dst: Shape) -> complex:
 
 
 class MatchedChain:
-    """Keys matched once along the chain: one polygon per track per key (MATH.md §15).
+    """Keys matched once along the chain: one polygon per track per key (docs/math.md §15).
 
     Attributes
     ----------
@@ -189,7 +189,7 @@ def match_chain(
     align: bool = True,
     method: str = "arclength",
 ) -> MatchedChain:
-    """Match keys once along the chain: ``K_{i+1}`` to the matched ``K_i`` (MATH.md §15).
+    """Match keys once along the chain: ``K_{i+1}`` to the matched ``K_i`` (docs/math.md §15).
 
     Parameters
     ----------
@@ -203,7 +203,7 @@ def match_chain(
         (:func:`fdstudio.core.compound.match_contours`) and the pins
         (:func:`fdstudio.core.compound.match_shapes`). The closing segment of a loop
         takes neither (both of its keys are fixed by the others). Segment 0's pins
-        resample both keys (MATH.md §16); a later segment's resample only its end key,
+        resample both keys (docs/math.md §16); a later segment's resample only its end key,
         its start key being fixed by the segment before.
     align, method : start-vertex alignment and resampling, as in
         :func:`fdstudio.core.match_pair`.
@@ -298,7 +298,7 @@ def _segment_options(settings, i: int) -> tuple[str, dict]:
 
 
 class KeyChain:
-    """An animation through keys, each segment's frames cached (MATH.md §15).
+    """An animation through keys, each segment's frames cached (docs/math.md §15).
 
     Parameters
     ----------
@@ -445,7 +445,7 @@ def interpolate_keys(
     total_points: int | None = None,
     **match_options,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[bool, ...]]:
-    """An animation through keys, each segment with its own settings (MATH.md §15).
+    """An animation through keys, each segment with its own settings (docs/math.md §15).
 
     Parameters
     ----------

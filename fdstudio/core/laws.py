@@ -1,4 +1,4 @@
-"""Progress laws (MATH.md §4): every law reduces to ``s(q)``, ``s(0) = 0``, ``s(Q) = 1``.
+"""Progress laws (docs/math.md §4): every law reduces to ``s(q)``, ``s(0) = 0``, ``s(Q) = 1``.
 
 The paper's distance increments are ``δ(q) = D·(s(q) − s(q−1))``; its Fig. 2 uses the
 increasing linear law ``δ(q) = δ0 + q·δ'``, which we set by ``r = δ(Q)/δ(1)``.
@@ -19,7 +19,7 @@ LAWS = ("uniform", "linear", "ease", "ease-in", "ease-out", "curve")
 def check_ratio(ratio) -> float:
     """The linear law's ratio ``r = δ(Q)/δ(1)`` as a float; ``ValueError`` unless finite, > 0.
 
-    Checked whatever the law, so a stored ratio is always usable (MATH.md §4).
+    Checked whatever the law, so a stored ratio is always usable (docs/math.md §4).
     """
     if isinstance(ratio, bool):
         raise ValueError("the linear law's ratio r = δ(Q)/δ(1) must be a number, not true/false")

@@ -1,4 +1,4 @@
-"""Pins: correspondence hints that land on one vertex index of both contours (MATH.md §16).
+"""Pins: correspondence hints that land on one vertex index of both contours (docs/math.md §16).
 
 A pin pairs a point of one outline with a point of the other (Flash's "shape hints"). Both
 contours are resampled so that the arcs between consecutive pins get the same vertex
@@ -80,7 +80,7 @@ def pin_resample(
     pins: Sequence,
     fixed: str | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Resample a contour pair so each pin lands on the same vertex index (MATH.md §16).
+    """Resample a contour pair so each pin lands on the same vertex index (docs/math.md §16).
 
     Parameters
     ----------
@@ -92,7 +92,7 @@ def pin_resample(
         vertex count on both, in proportion to the arc's mean share of the perimeter, and
         vertices are spread by arc length within each arc); ``"a"`` or ``"b"``: that
         contour already has ``n`` vertices and is kept as it is (a key fixed by its other
-        segment, MATH.md §15) — its pins snap to its nearest vertices and the other contour
+        segment, docs/math.md §15) — its pins snap to its nearest vertices and the other contour
         is resampled to land on them.
 
     Raises

@@ -111,7 +111,7 @@ def self_intersection_counts(frames, stride: int = 1) -> np.ndarray:
 
 
 def _variance_distance(dz: np.ndarray) -> np.ndarray:
-    # d(c, c') over k ≠ 0 = (1/N) Σ|z − z'|² − |c(0) − c'(0)|² (Parseval, MATH.md §3):
+    # d(c, c') over k ≠ 0 = (1/N) Σ|z − z'|² − |c(0) − c'(0)|² (Parseval, docs/math.md §3):
     # the variance of the vertex differences, no FFT needed
     return np.mean(np.abs(dz) ** 2, axis=1) - np.abs(np.mean(dz, axis=1)) ** 2
 
@@ -119,7 +119,7 @@ def _variance_distance(dz: np.ndarray) -> np.ndarray:
 def progress_distances(frames) -> tuple[np.ndarray, np.ndarray, float]:
     """``d(c_0, c_q)``, ``d(c_q, c_Q)`` for every frame, and ``D = d(c_0, c_Q)`` (k ≠ 0).
 
-    For HFS with the complex α these are exactly ``S(q)`` and ``D − S(q)`` (MATH.md §7).
+    For HFS with the complex α these are exactly ``S(q)`` and ``D − S(q)`` (docs/math.md §7).
     """
     z = _frames(frames)
     first, last = z[0], z[-1]

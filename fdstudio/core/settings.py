@@ -20,7 +20,7 @@ class SettingsError(ValueError):
 
 @dataclass(frozen=True)
 class MorphSettings:
-    """Everything that decides the in-between frames (MATH.md §4-8, §10-11).
+    """Everything that decides the in-between frames (docs/math.md §4-8, §10-11).
 
     ``phases`` None means the Fig. 3 proportion (see :func:`default_phases`);
     ``phase_laws`` None means every phase uses ``law``; ``common_n`` None means the

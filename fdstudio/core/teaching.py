@@ -1,6 +1,6 @@
 """What one frequency does to the circle, and epicycles: numpy helpers for the teaching views.
 
-Paper §2, as pinned down by MATH.md §2: a shape made of ``c(0)``, ``c(1) = R·e^{jφ₁}`` and one
+Paper §2, as pinned down by docs/math.md §2: a shape made of ``c(0)``, ``c(1) = R·e^{jφ₁}`` and one
 more ``c(k) = a·e^{jθ}`` is
 
     z(s) = c(0) + c(1)·e^{is} + c(k)·e^{iks},    s ∈ [0, 2π),
@@ -112,7 +112,7 @@ def _extrema_s(c1: complex, ck: complex, k: int, half: float) -> np.ndarray:
 
 
 def push_pull_parameters(c1: complex, ck: complex, k: int) -> np.ndarray:
-    """The parameters s ∈ [0, 2π) where c(k) pushes the circle out (paper §2, MATH.md §2).
+    """The parameters s ∈ [0, 2π) where c(k) pushes the circle out (paper §2, docs/math.md §2).
 
     They are the maxima of ``|z(s) − c(0)|`` for ``z = c(0) + c(1)e^{is} + c(k)e^{iks}``:
     ``s_m = (arg c(1) − θ + 2πm) / (k − 1)``, m = 0 … |k − 1| − 1, θ = arg c(k); for the
@@ -156,7 +156,7 @@ class RadiusExtrema(NamedTuple):
 def radius_extrema(c0: complex, c1: complex, ck: complex, k: int) -> RadiusExtrema:
     """The maxima and minima of ``|z(s) − c(0)|`` for ``c(0) + c(1)e^{is} + c(k)e^{iks}``.
 
-    MATH.md §2, any sign of k, any ``φ₁ = arg c(1)``: maxima at
+    docs/math.md §2, any sign of k, any ``φ₁ = arg c(1)``: maxima at
     ``s = (φ₁ − θ + 2πp)/(k − 1)`` (radius ``|c(1)| + |c(k)|``, the circle pushed out),
     minima at ``s = (φ₁ − θ + 2π(p + ½))/(k − 1)`` (radius ``||c(1)| − |c(k)||``, pulled
     in), p = 0 … |k − 1| − 1, θ = arg c(k). Empty for k = 0 and k = 1.
@@ -176,7 +176,7 @@ def radius_extrema(c0: complex, c1: complex, ck: complex, k: int) -> RadiusExtre
 
 
 def extrema_vertices(n: int, c1: complex, ck: complex, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """(pushed, pulled) positions as 0-based vertex indices in [0, N), sorted (MATH.md §2).
+    """(pushed, pulled) positions as 0-based vertex indices in [0, N), sorted (docs/math.md §2).
 
     ``i = N·(p + (φ₁ − θ)/2π)/(k − 1)`` for the maxima, ``p + ½`` for the minima, mod N.
     They are positions on the continuous curve, so in general not whole numbers; on the

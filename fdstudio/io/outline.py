@@ -1,5 +1,5 @@
 """What the SVG, image and glyph importers share: the outline value, the error base,
-capped file reading and the last step to N vertices (MATH.md §10-11).
+capped file reading and the last step to N vertices (docs/math.md §10-11).
 
 Conventions of every importer:
 

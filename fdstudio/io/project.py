@@ -759,7 +759,7 @@ def animation_chain(keys: Sequence[core.Shape], key_frames: Sequence[int],
 
     The matching options (``common_n`` as the total vertex budget, ``resample_method``,
     ``align``) are the animation's, read from segment 0: matching is done once along the
-    chain (MATH.md §15), so they cannot differ between segments.
+    chain (docs/math.md §15), so they cannot differ between segments.
     """
     s0 = segments[0]
     count = len(segments)

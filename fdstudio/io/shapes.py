@@ -22,7 +22,7 @@ A loader returns anything :func:`fdstudio.core.clean` accepts (complex (N,) or r
 (N, 2)) and raises :class:`~fdstudio.io.points.InputError` with a one-line message for
 the user. :func:`load_shape` cleans the result and brings it to ``n`` vertices.
 
-Compound shapes (issue 12, MATH.md §14)
+Compound shapes (issue 12, docs/math.md §14)
 ---------------------------------------
 :func:`load_compound` reads the same specs as a :class:`fdstudio.core.Shape`: every
 contour with its holes. Sources with a compound reader (registered with
@@ -310,7 +310,7 @@ def load_shape(spec: str, n: int | None = None, method: str = "arclength") -> np
     n : the vertex count wanted. Presets are generated at ``n`` (an explicit ``@N`` in
         the spec is then resampled to ``n``); files keep their own vertices when ``n`` is
         None and are otherwise brought to ``n`` by ``method``.
-    method : ``"arclength"`` (resample, MATH.md §10) or ``"pseudo"`` (insert
+    method : ``"arclength"`` (resample, docs/math.md §10) or ``"pseudo"`` (insert
         pseudo-vertices on the longest edges; reducing falls back to arc length).
 
     Returns
@@ -392,7 +392,7 @@ def _budgeted(contours: list[np.ndarray], total: int, method: str, where: str) -
 
 def load_compound(spec: str, total_points: int | None = None, method: str = "arclength",
                   keep_units: bool = False, notes: list[str] | None = None) -> Any:
-    """The compound shape a spec names: every contour, with its holes (MATH.md §14).
+    """The compound shape a spec names: every contour, with its holes (docs/math.md §14).
 
     Parameters
     ----------

@@ -137,7 +137,7 @@ def sketched(stroke: Iterable[complex], n: int) -> np.ndarray:
 
 def aligned_to(z: np.ndarray, reference: np.ndarray) -> np.ndarray:
     """``z`` re-indexed to run the way ``reference`` runs and start where it best matches
-    it (MATH.md §11): the direction first (sign of the area), then the cyclic start shift
+    it (docs/math.md §11): the direction first (sign of the area), then the cyclic start shift
     by FFT cross-correlation (:func:`fdstudio.core.align`). ``reference`` is brought to
     ``z``'s vertex count by arc length for the comparison only; ``z``'s vertices keep
     their positions."""
@@ -266,7 +266,7 @@ class SetStartVertexCommand(SetShapeCommand):
 
 class ResampleCommand(SetShapeCommand):
     """Bring the shape to ``n`` vertices by arc length or by inserting pseudo-vertices on
-    the longest edges (MATH.md §10) ("Resample to 128")."""
+    the longest edges (docs/math.md §10) ("Resample to 128")."""
 
     def __init__(self, document: Document, which: str, n: int, method: str = "arclength",
                  old: np.ndarray | None = None) -> None:
@@ -312,7 +312,7 @@ class PresetShapeCommand(SetShapeCommand):
 # -- contours of a key (issue 12 §3) ---------------------------------------------------
 # Each helper builds a new :class:`~fdstudio.model.keyframes.Key` from a key and is pushed
 # as one :class:`~fdstudio.model.key_commands.SetKeyCommand`. A compound key is kept in
-# the normal form of :class:`fdstudio.core.Shape` (MATH.md §14): outer contours run
+# the normal form of :class:`fdstudio.core.Shape` (docs/math.md §14): outer contours run
 # counter-clockwise, holes clockwise, so a contour handed in the wrong way round is
 # reversed (keeping its vertex 0). A helper that cannot be done raises KeyCommandError
 # with a message for the user.
@@ -372,7 +372,7 @@ def contour_deleted(key: Key, j: int, indices: Iterable[int]) -> Key:
 
 
 def contour_resampled(key: Key, j: int, n: int, method: str = "arclength") -> Key:
-    """Contour j brought to ``n`` vertices (arc length, or pseudo-vertices; MATH.md §10)."""
+    """Contour j brought to ``n`` vertices (arc length, or pseudo-vertices; docs/math.md §10)."""
     parts, _ = _parts(key, j)
     n = int(n)
     if n < 3:
@@ -469,7 +469,7 @@ def reversed_contour(key: Key, j: int) -> Key:
 
     A single-contour key is reversed as drawn (as :class:`ReverseDirectionCommand`). On
     a compound key a contour's direction is its role — counter-clockwise fills,
-    clockwise cuts a hole (non-zero winding, MATH.md §14) — so reversing contour j turns
+    clockwise cuts a hole (non-zero winding, docs/math.md §14) — so reversing contour j turns
     an outer into a hole and a hole into an outer, with :func:`with_role`'s checks.
     """
     parts, holes = _parts(key, j)

@@ -2,7 +2,7 @@
 
 The Document holds an ordered list of keys (each a shape, compound allowed) and one
 :class:`~fdstudio.model.keyframes.Segment` (settings, contour pairs, pins) per segment
-(MATH.md §15). Two keys is the two-shape document FD Studio always had: the panes read
+(docs/math.md §15). Two keys is the two-shape document FD Studio always had: the panes read
 and edit the *current pair* — keys ``i`` and ``i + 1`` of the current segment — as the
 ``"start"`` and ``"end"`` shapes, with that segment's settings as :attr:`Document.settings`.
 

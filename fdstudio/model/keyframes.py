@@ -2,8 +2,8 @@
 
 A :class:`Keyframes` is frozen: every change builds a new one, so a command keeps the
 value before and after and undo puts back exactly what was there. Key frame numbers are
-not stored: key ``i + 1`` sits ``segments[i].settings.frames`` after key ``i`` (MATH.md
-§15's ``Q_i = f_{i+1} − f_i``), so a key moved in time is two segments' Q changed.
+not stored: key ``i + 1`` sits ``segments[i].settings.frames`` after key ``i``
+(docs/math.md §15's ``Q_i = f_{i+1} − f_i``), so a key moved in time is two segments' Q changed.
 
 :class:`ChainCache` holds the :class:`fdstudio.core.KeyChain` of the current keys: one
 key edited is :meth:`fdstudio.core.KeyChain.replace_key` on a copy (only its two segments

@@ -9,7 +9,7 @@ Run from the repository root::
 - ``letters-S-U-N.fdstudio``: the letters S, U and N (DejaVu Sans glyphs through the
   studio's glyph importer), casting then linear.
 
-Compound shapes (several contours, holes; MATH.md §14), two keys each:
+Compound shapes (several contours, holes; docs/math.md §14), two keys each:
 
 - ``compound-B-to-8.fdstudio``: the letters B and 8, each an outer with two holes.
 - ``compound-ring-to-disc.fdstudio``: a ring icon into a filled disc — the hole has no
@@ -20,7 +20,7 @@ Compound shapes (several contours, holes; MATH.md §14), two keys each:
 - ``compound-pins-untwist.fdstudio``: an arrow pointing right turns to point up. Start
   vertex alignment alone matches the outlines by place, so the tip slides round to a
   side and most in-betweens cross themselves; three pins (the tip and the tail's two
-  corners, MATH.md §16, as Flash's shape hints) say what corresponds, and every vertex
+  corners, docs/math.md §16, as Flash's shape hints) say what corresponds, and every vertex
   then turns the same quarter turn — no frame crosses itself.
 
 Each is saved with :func:`fdstudio.io.project.save_project` as a version-2 project, so

@@ -1,4 +1,5 @@
-"""Compound shapes: normal form, filled area, matching, budget, pins, modes (MATH.md §14, §16)."""
+"""Compound shapes: normal form, filled area, matching, budget, pins, modes
+(docs/math.md §14, §16)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Casting through low-passed replications (paper §3.3, MATH.md §8)."""
+"""Casting through low-passed replications (paper §3.3, docs/math.md §8)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Closed polygons: cleaning, resampling, orientation, correspondence (MATH.md §1, §10-11)."""
+"""Closed polygons: cleaning, resampling, orientation, correspondence (docs/math.md §1, §10-11)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Descriptors, synthesis, frequencies, distance and the paper's §2 rules (MATH.md §2-3, §7)."""
+"""Descriptors, synthesis, frequencies, distance and the paper's §2 rules
+(docs/math.md §2-3, §7)."""
 
 from __future__ import annotations
 
@@ -128,7 +129,7 @@ def test_sampled_circle_has_only_c1_equal_to_r(n, radius):
 
 
 def test_shifting_the_start_vertex_multiplies_ck_by_a_phase():
-    """Counting from 1 (the paper) instead of 0 multiplies c(k) by e^{-2πik/N} (MATH.md §2)."""
+    """Counting from 1 (the paper) instead of 0 multiplies c(k) by e^{-2πik/N} (docs/math.md §2)."""
     n = 32
     z = random_z(3, n)
     c = descriptors(z)

@@ -1,4 +1,4 @@
-"""High-frequency substitution (paper §3.2, MATH.md §7 and §9)."""
+"""High-frequency substitution (paper §3.2, docs/math.md §7 and §9)."""
 
 from __future__ import annotations
 
@@ -78,7 +78,7 @@ def status(frame: np.ndarray, c0: np.ndarray, cq: np.ndarray, order: np.ndarray)
     low_first=st.booleans(),
 )
 def test_distance_law_for_every_law(seed, n, frames, opts, low_first):
-    """d(c0, cq) = S(q) and d(cq, cQ) = D − S(q), every q, every law (MATH.md §7)."""
+    """d(c0, cq) = S(q) and d(cq, cQ) = D − S(q), every q, every law (docs/math.md §7)."""
     c0 = descriptors(random_z(seed, n))
     cq = descriptors(random_z(seed + 1, n))
     order = "low-first" if low_first else "high-first"
@@ -363,7 +363,7 @@ def test_hfs_vertices_for_a_simple_pair_any_q(frames):
     np.testing.assert_allclose(out, synthesize(spec), rtol=0, atol=1e-12)
 
 
-# ------------------------------------------------------- budgets on a boundary (MATH.md §7)
+# ------------------------------------------------------- budgets on a boundary (docs/math.md §7)
 
 
 @settings(max_examples=150, deadline=None)

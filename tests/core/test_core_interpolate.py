@@ -1,4 +1,5 @@
-"""Interpolation in general: exact ends, linear = eq. (4), translation, polar (MATH.md §5-6)."""
+"""Interpolation in general: exact ends, linear = eq. (4), translation, polar
+(docs/math.md §5-6)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Progress laws s(q) and increments δ(q) (MATH.md §4)."""
+"""Progress laws s(q) and increments δ(q) (docs/math.md §4)."""
 
 from __future__ import annotations
 
@@ -193,7 +193,7 @@ def test_increments_scale():
     np.testing.assert_allclose(increments(s), [0.25, 0.25, 0.5])
 
 
-# ------------------------------------------------------------- no overflow (MATH.md §4)
+# ------------------------------------------------------------- no overflow (docs/math.md §4)
 
 
 def _exact_linear(frames: int, ratio: float) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Preset shapes and the spectra of the paper's Fig. 1 (MATH.md §2, §12)."""
+"""Preset shapes and the spectra of the paper's Fig. 1 (docs/math.md §2, §12)."""
 
 from __future__ import annotations
 
@@ -128,7 +128,7 @@ def test_fig1_lobes_for_a_c_d():
 
 
 def test_fig1_b_is_a_turned_copy_of_a():
-    """θ(2) = π/3 turns the pattern of (a) by θ/(1 − k) = −π/3 (MATH.md §2)."""
+    """θ(2) = π/3 turns the pattern of (a) by θ/(1 − k) = −π/3 (docs/math.md §2)."""
     n = 6 * 20
     a, b = fig1("a", n), fig1("b", n)
     shift = -n // 6  # −π/3 is −N/6 vertices

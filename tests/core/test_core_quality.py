@@ -123,7 +123,7 @@ def test_progress_distances_match_descriptor_distance():
     np.testing.assert_allclose(d0, distance(c, c[0]), atol=1e-12)
     np.testing.assert_allclose(d1, distance(c, c[-1]), atol=1e-12)
     assert total == pytest.approx(float(distance(c[0], c[-1])))
-    # HFS with the complex α: progress is exactly the law (MATH.md §7)
+    # HFS with the complex α: progress is exactly the law (docs/math.md §7)
     np.testing.assert_allclose(d0 / total, progress(19, "linear", 3.0), atol=1e-9)
     np.testing.assert_allclose((d0 + d1) / total, 1.0, atol=1e-9)
 

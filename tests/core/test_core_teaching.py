@@ -1,4 +1,4 @@
-"""Push/pull positions, the three-term curve and epicycles (paper §2, MATH.md §2). No Qt."""
+"""Push/pull positions, the three-term curve and epicycles (paper §2, docs/math.md §2). No Qt."""
 
 from __future__ import annotations
 
@@ -151,7 +151,7 @@ def test_three_term_curve_on_vertices_is_the_synthesised_polygon():
     assert np.allclose(np.abs(circ - c[0]), 2.0)
 
 
-# ----------------------------------------------------------- maxima and minima (MATH.md §2)
+# ----------------------------------------------------------- maxima and minima (docs/math.md §2)
 
 NONTRIVIAL_K = st.integers(-40, 40).filter(lambda v: v not in (0, 1))
 

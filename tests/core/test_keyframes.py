@@ -1,4 +1,4 @@
-"""Keyframes: chain matching, exact keys, independent segments, cached edits (MATH.md §15)."""
+"""Keyframes: chain matching, exact keys, independent segments, cached edits (docs/math.md §15)."""
 
 from __future__ import annotations
 

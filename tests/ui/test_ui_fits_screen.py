@@ -224,11 +224,12 @@ def _texts(window):
 
 
 def test_what_users_read_has_no_raw_notation_or_doc_references(window):
-    """Unicode math, not TeX (“e^{jπ/3}”); words, not “MATH.md §10”."""
+    """Unicode math, not TeX (“e^{jπ/3}”); words, not “docs/math.md §10”."""
     bad = []
     for where, texts in _texts(window):
         for t in texts:
-            if any(s in t for s in ("MATH.md", "§", "^{", "_{", "\\frac", "\\sum")):
+            if "math.md" in t.lower() or any(s in t for s in ("§", "^{", "_{", "\\frac",
+                                                                "\\sum")):
                 bad.append((where, t))
     assert bad == []
 

@@ -221,7 +221,7 @@ def test_pin_placed_by_two_clicks_snapped_and_lettered(qtbot, document):
     px = 2 * view._radius() / 8  # two pixels, in data units (the click is a pixel)
     assert abs(pa - snap(a, a[3] + 0.002)) < px and abs(pb - snap(b, b[10] - 0.002)) < px
     assert [t.toPlainText() for t in view.pin_letters] == ["a", "a"]
-    # the matching honours it: the pinned points are one vertex of both (MATH.md §16)
+    # the matching honours it: the pinned points are one vertex of both (docs/math.md §16)
     za, zb = document.matched_pair()
     k = int(np.argmin(np.abs(za - complex(x0, y0))))
     assert abs(za[k] - complex(x0, y0)) < 1e-9 and abs(zb[k] - complex(x1, y1)) < 1e-9

@@ -1,6 +1,6 @@
 """The pairing view's edits on the Document (no widgets): each is one SetSegmentCommand
-whose redo, undo and refusals leave exactly the values expected (issue 12 §3, MATH.md
-§14, §16)."""
+whose redo, undo and refusals leave exactly the values expected (issue 12 §3,
+docs/math.md §14, §16)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """The spectrum's "ghost other" and the other shape's value show the selected contour's
-partner in the matching (MATH.md §14), not the contour at the same place in the list: a B
+partner in the matching (docs/math.md §14), not the contour at the same place in the list: a B
 is hole, hole, outer and an 8 hole, outer, hole."""
 
 from __future__ import annotations

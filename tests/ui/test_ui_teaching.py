@@ -224,7 +224,7 @@ def test_overlay_on_the_real_curve_editor(qtbot, doc):
 
 @pytest.mark.parametrize("k", [2, 5, -4])
 def test_pushed_and_pulled_points_are_drawn_apart_with_a_legend(overlay, doc, k):
-    """Pushed-out points are the maxima of |z − c(0)|, pulled-in the minima (MATH.md §2),
+    """Pushed-out points are the maxima of |z − c(0)|, pulled-in the minima (docs/math.md §2),
     in two differently drawn scatters, each named in the overlay's legend."""
     doc.set_selected_k(k)
     c = doc.descriptors()

@@ -66,7 +66,7 @@ def test_no_two_drawn_markers_overlap_at_large_c(shown, qapp, k, ratio):
     set_large(doc, k, ratio)
     frame(plot, doc, qapp)
     pushed, pulled = ov.drawn_markers()
-    # all extrema are still taught (MATH.md §2) ...
+    # all extrema are still taught (docs/math.md §2) ...
     assert ov.marker_positions().size == ov.pulled_positions().size == abs(k - 1)
     # ... but on screen, pushed and pulled together, none within a marker's size
     drawn = device_points(plot, np.concatenate([pushed, pulled]))

@@ -1,4 +1,4 @@
-"""Casting: each phase's own law from the timeline (MATH.md §8), undoable."""
+"""Casting: each phase's own law from the timeline (docs/math.md §8), undoable."""
 
 from __future__ import annotations
 

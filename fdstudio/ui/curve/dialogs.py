@@ -23,7 +23,7 @@ METHODS = (
 
 
 class ResampleDialog(QDialog):
-    """Choose N and the method that brings the shape to it (MATH.md §10)."""
+    """Choose N and the method that brings the shape to it (docs/math.md §10)."""
 
     def __init__(self, n: int, method: str = "arclength", parent: QWidget | None = None,
                  subject: str = "The shape has") -> None:

@@ -13,7 +13,7 @@ and align change the selected contour only, each one whole-key undo step
 (:class:`~fdstudio.model.key_commands.SetKeyCommand`). The contour actions add a contour
 (a circle at the centre of the view), delete one (with the holes inside it), and make it
 a hole or an outer. A compound key keeps the normal form of :class:`fdstudio.core.Shape`
-(outer contours counter-clockwise, holes clockwise; MATH.md §14), so on a compound key
+(outer contours counter-clockwise, holes clockwise; docs/math.md §14), so on a compound key
 "reverse" runs the selected contour the other way, which is the same as flipping its
 role (an outer becomes a hole, a hole an outer).
 In an animation of more keys, the keys before and after the current pair are ghosted

@@ -15,7 +15,7 @@ the view and thinned on screen like the editor's own outline
 (:func:`fdstudio.ui.items.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
 repaint over 65 536 segments, a few milliseconds over the few thousand that show.
 
-Frames of several contours (compound keys, MATH.md §14) are drawn contour by contour,
+Frames of several contours (compound keys, docs/math.md §14) are drawn contour by contour,
 none joined to the next, ghosts thinned contour by contour.
 """
 

@@ -6,7 +6,7 @@ For the selected k of the active shape it draws
 - the curve made of c(0), c(1) and c(k) alone,
 - filled diamonds at the |k − 1| points where c(k) pushes the circle out (the maxima of
   |z − c(0)| of that three-term curve) and hollow squares where it pulls it in (the minima),
-  from :func:`fdstudio.core.teaching.radius_extrema` (MATH.md §2),
+  from :func:`fdstudio.core.teaching.radius_extrema` (docs/math.md §2),
 - a legend naming each of them (bottom left, apart from the shapes' legend),
 
 thinned on screen: no two drawn push/pull markers have centres closer than

@@ -1,7 +1,7 @@
 """What the pairing view shows of a segment, and its edits as ready-to-push commands.
 
 No widgets here: :func:`layout` reads the Document's current segment (its two keys'
-contours, which contour pairs with which — MATH.md §14 — and its pins, §16), and each
+contours, which contour pairs with which — docs/math.md §14 — and its pins, §16), and each
 edit (:func:`pair_contours`, :func:`unpair_contour`, :func:`reset_pairs`,
 :func:`add_pin`, :func:`move_pin`, :func:`delete_pin`, :func:`clear_pins`) returns one
 :class:`~fdstudio.model.key_commands.SetSegmentCommand` for the undo stack, or raises

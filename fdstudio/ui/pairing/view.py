@@ -5,11 +5,11 @@ right so the two do not overlap, their centres level). Each contour pair has one
 on both sides, and a line joins the two partners' centroids (their c(0)); a contour
 without a partner is drawn dashed with a note — "shrinks to a point" on the left, "grows
 from a point" on the right — and a dashed line to the place it goes to or comes from
-(MATH.md §14).
+(docs/math.md §14).
 
 Two tools: **Pair** — click a contour on one side, then one on the other: they become
 partners (one undoable step); **Pin** — click a point on a left outline, then on its
-partner's right outline: a pin, lettered a, b, c … the same on both (MATH.md §16, Flash's
+partner's right outline: a pin, lettered a, b, c … the same on both (docs/math.md §16, Flash's
 shape hints). In either tool a pin is dragged along its outline (snapped to the nearest
 outline point, one undo step at release; Esc cancels), selected by a click and deleted
 with Delete or from its right-click menu. Every refusal is one sentence under the plot;

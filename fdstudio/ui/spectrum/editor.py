@@ -289,7 +289,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
     def shown_contour(self, which: str | None = None) -> int | None:
         """The contour of ``which`` (default the active shape) shown here: the active
         shape's selected contour, and for the other shape its partner in the current
-        segment's matching (MATH.md §14) — None when the selected contour has none (it
+        segment's matching (docs/math.md §14) — None when the selected contour has none (it
         grows from or shrinks to a point)."""
         doc = self.document
         active = doc.active
@@ -576,7 +576,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         c = self.spectrum()
         if k in (0, 1) or abs(k) >= c.size:
             said = frequency_sentence(k)
-        else:  # where c(k) pushes the circle out and where it pulls it in (MATH.md §2)
+        else:  # where c(k) pushes the circle out and where it pulls it in (docs/math.md §2)
             said = extrema_sentence(c.size, complex(c[1]), complex(c[k]), k)
         shown = self._shown_value(v)
         if not shown:

@@ -6,7 +6,7 @@ Key 3") when the animation has more than two keys. Every change is one
 :class:`~fdstudio.model.SetSettingsCommand` on that segment (spin-box streams merge into
 one undo step; choices from a list do not); the widgets show ``document.settings``
 again on every ``settings_changed`` with their signals blocked, and only the parameters
-of the current mode are shown (MATH.md §4–8).
+of the current mode are shown (docs/math.md §4–8).
 
 The modes, their labels and tooltips, which parameters each one reads and which may run a
 casting phase all come from the table :data:`fdstudio.core.modes.MODE_TABLE`: adding a mode

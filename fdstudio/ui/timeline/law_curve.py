@@ -1,4 +1,4 @@
-"""A small editable curve: the user-drawn progress law s(t) (MATH.md §4, law "curve").
+"""A small editable curve: the user-drawn progress law s(t) (docs/math.md §4, law "curve").
 
 Drag a point to move it, double-click to add one, right-click a point to remove it;
 Esc during a drag puts it back. The curve through the points is the monotone cubic the

@@ -1,7 +1,7 @@
 """Curves along q: progress, per-frame step, area and perimeter, self-crossings.
 
 - progress: ``d(c_0, c_q)/D`` and ``d(c_q, c_Q)/D`` (for HFS exactly ``s(q)`` and
-  ``1 − s(q)``, MATH.md §7), with the law's ``s(q)`` dashed, so the law is visible;
+  ``1 − s(q)``, docs/math.md §7), with the law's ``s(q)`` dashed, so the law is visible;
 - step: ``d(c_{q−1}, c_q)/D`` as bars (the paper's δ(q)/D);
 - shape: area and perimeter relative to frame 0;
 - self-crossings per frame, red where a frame crosses itself.
