@@ -1,8 +1,9 @@
 """Build hook: the app's data files travel in the wheel as package data.
 
-The source of the examples, icons, guide and screenshots stays where people edit them —
-the top-level ``resources/`` and ``docs/`` — and ``build_py`` copies them into the
-built package as ``fdstudio/_data/resources/…`` and ``fdstudio/_data/docs/…``, where
+The source of the examples, icons, guide, screenshots and desktop files stays where people
+edit them — the top-level ``resources/``, ``docs/`` and ``packaging/`` — and ``build_py``
+copies them into the built package as ``fdstudio/_data/resources/…``,
+``fdstudio/_data/docs/…`` and ``fdstudio/_data/packaging/…``, where
 :mod:`fdstudio.resources` looks first. Nothing is copied for an editable install (the
 checkout's own folders are found there) and nothing is written into the source tree.
 Everything else is declared in pyproject.toml.
@@ -25,6 +26,8 @@ DATA = (
     ("docs", ("*.md",)),
     ("docs/screenshots", ("*.png",)),
     ("docs/notebooks", ("*.ipynb",)),
+    # what `fdstudio install-desktop` installs (fdstudio.desktop); no spec, no scripts
+    ("packaging", ("*.desktop", "*.metainfo.xml", "*.mime.xml")),
 )
 
 

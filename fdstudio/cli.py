@@ -5,7 +5,9 @@
 frames; ``fdstudio pair`` writes the two shapes as matched for interpolation (one N, one
 direction, aligned start vertices); ``fdstudio info`` describes one shape or a project;
 ``fdstudio render`` writes a project's animation (a ``.fdstudio`` file or a bundled
-``example:NAME``) with its own settings.
+``example:NAME``) with its own settings. ``fdstudio install-desktop`` (and
+``uninstall-desktop``) adds the menu entry and the ``.fdstudio`` file type on Linux
+(:mod:`fdstudio.desktop`).
 
 Every failure is one line on stderr, ``fdstudio: error: …``, and exit status 2 — no
 traceback, no warning or encoder chatter before it, no half-written output (every file
@@ -74,7 +76,7 @@ __all__ = ["SUBCOMMANDS", "MAX_SAMPLES", "CLI_LAWS", "CliError", "build_parser",
            "example_names", "resolve_project"]
 
 #: The subcommands ``python -m fdstudio`` hands to :func:`run_cli`.
-SUBCOMMANDS = ("export", "pair", "info", "render")
+SUBCOMMANDS = ("export", "pair", "info", "render", "install-desktop", "uninstall-desktop")
 
 #: Most samples (frames × vertices) one export may hold: 2**26, i.e. 1 GiB for each of
 #: the frames and descriptors arrays; beyond it the export is refused before any work.
@@ -451,7 +453,32 @@ def build_parser() -> argparse.ArgumentParser:
     ren.add_argument("project", metavar="PROJECT", help="a .fdstudio file or example:NAME")
     _add_output(ren)
     ren.set_defaults(func=_cmd_render)
+    _add_desktop(sub)
     return parser
+
+
+def _add_desktop(sub: Any) -> None:
+    """``install-desktop`` and ``uninstall-desktop`` (the work is :mod:`fdstudio.desktop`)."""
+    prefix = dict(metavar="DIR", help="write under DIR/share, e.g. /usr/local (default: "
+                  "$XDG_DATA_HOME, else ~/.local/share)")
+    ins = sub.add_parser(
+        "install-desktop", help="add FD Studio to the desktop menu and open .fdstudio "
+        "files with it (Linux)",
+        description="Install the menu entry (Exec= the fdstudio-gui of this install, by its "
+                    "absolute path), the AppStream metainfo, the icons (hicolor theme) and "
+                    "the .fdstudio file type, then refresh the desktop, MIME and icon caches "
+                    "where their tools are installed. Running it again changes nothing.")
+    ins.add_argument("--prefix", **prefix)
+    ins.add_argument("--exec", dest="program", metavar="PROGRAM",
+                     help="the program the menu entry starts (default: the fdstudio-gui "
+                          "beside this Python, else the one on PATH)")
+    ins.set_defaults(func=_cmd_desktop)
+    uni = sub.add_parser(
+        "uninstall-desktop", help="remove what install-desktop installed",
+        description="Remove the files install-desktop writes (folders stay) and refresh the "
+                    "caches.")
+    uni.add_argument("--prefix", **prefix)
+    uni.set_defaults(func=_cmd_desktop)
 
 
 def _examples_epilog() -> str:
@@ -991,6 +1018,32 @@ def _cmd_render(ns: argparse.Namespace) -> int:
         contours = "" if len(holes) == 1 else f" in {len(holes)} contours"
         _say(f"wrote {target.path}: {count} frames of {n} vertices{contours} from "
              f"{ns.project} ({len(anim.keys)} keys)")
+    return 0
+
+
+def _cmd_desktop(ns: argparse.Namespace) -> int:
+    from fdstudio import desktop
+
+    try:
+        if ns.command == "install-desktop":
+            done = desktop.install(ns.prefix, ns.program)
+        else:
+            done = desktop.uninstall(ns.prefix)
+    except desktop.DesktopError as exc:
+        raise CliError(str(exc)) from None
+    for line in done.warnings:
+        sys.stderr.write(f"{_PROG}: warning: {_one_line(line)}\n")
+
+    def files(paths: list[Path]) -> str:
+        return f"{len(paths)} file{'s' * (len(paths) != 1)}"
+
+    if ns.command == "install-desktop":
+        _say(f"installed {desktop.APP_ID} under {done.data_dir}: {files(done.written)} "
+             f"written, {len(done.unchanged)} already up to date (Exec={done.program})")
+    elif done.removed:
+        _say(f"removed {files(done.removed)} of {desktop.APP_ID} from {done.data_dir}")
+    else:
+        _say(f"nothing to remove: {desktop.APP_ID} is not installed under {done.data_dir}")
     return 0
 
 

@@ -1,12 +1,12 @@
-"""Where FD Studio's bundled files are: icons, examples and the user guide.
+"""Where FD Studio's bundled files are: icons, examples, the user guide and the desktop files.
 
-The same call works from an installed wheel (the build copies ``resources/`` and
-``docs/`` into the package as ``fdstudio/_data/``, see ``setup.py``), from a source
-checkout or editable install (``resources/`` and ``docs/`` beside the package) and from
-a PyInstaller bundle, where they are unpacked under ``sys._MEIPASS`` (see
-``packaging/fdstudio.spec``, which puts them at the same relative places).
-``FDSTUDIO_DATA`` names another root holding ``resources/`` and ``docs/``, for installs
-that keep data elsewhere.
+The same call works from an installed wheel (the build copies ``resources/``, ``docs/``
+and the desktop files of ``packaging/`` into the package as ``fdstudio/_data/``, see
+``setup.py``), from a source checkout or editable install (those folders beside the
+package) and from a PyInstaller bundle, where they are unpacked under ``sys._MEIPASS``
+(see ``packaging/fdstudio.spec``, which puts them at the same relative places).
+``FDSTUDIO_DATA`` names another root holding ``resources/``, ``docs/`` and ``packaging/``,
+for installs that keep data elsewhere.
 
 Qt is imported only by :func:`app_icon`, so the path helpers are safe in the CLI.
 """
@@ -24,6 +24,7 @@ __all__ = [
     "data_roots",
     "resource_path",
     "docs_path",
+    "packaging_path",
     "guide_path",
     "icon_paths",
     "app_icon",
@@ -76,6 +77,12 @@ def resource_path(*parts: str) -> Path:
 def docs_path(*parts: str) -> Path:
     """The path of ``docs/<parts…>`` (the guide and its screenshots), like :func:`resource_path`."""
     return _find("docs", parts)
+
+
+def packaging_path(*parts: str) -> Path:
+    """The path of ``packaging/<parts…>`` (the .desktop entry, metainfo and MIME type
+    that :mod:`fdstudio.desktop` installs), like :func:`resource_path`."""
+    return _find("packaging", parts)
 
 
 def guide_path() -> Path:

@@ -182,20 +182,34 @@ def test_spec_and_scripts_are_sound():
 
 
 def test_install_desktop_puts_everything_in_place(tmp_path):
-    proc = subprocess.run(
-        ["bash", str(PKG / "install-desktop.sh"), "--prefix", str(tmp_path),
-         "--exec", "/opt/fd/fdstudio"],
-        capture_output=True, text=True, env={"PATH": "/usr/bin:/bin", "HOME": str(tmp_path)},
-    )
+    """The script runs `fdstudio install-desktop` of the checkout (tests/cli/test_cli_desktop.py
+    checks the command itself), and `--uninstall` takes it all away."""
+    exe = tmp_path / "opt" / "fd" / "fdstudio"
+    exe.parent.mkdir(parents=True)
+    exe.write_text("#!/bin/sh\n")
+    exe.chmod(0o755)
+    env = {"PATH": "/usr/bin:/bin", "HOME": str(tmp_path / "home"), "PYTHON": sys.executable}
+    script = ["bash", str(PKG / "install-desktop.sh"), "--prefix", str(tmp_path)]
+    proc = subprocess.run([*script, "--exec", str(exe)], capture_output=True, text=True,
+                          env=env)
     assert proc.returncode == 0, proc.stderr
     share = tmp_path / "share"
     desktop = (share / "applications" / DESKTOP.name).read_text(encoding="utf-8")
-    assert "Exec=/opt/fd/fdstudio %f" in desktop
+    assert f"Exec={exe} %f" in desktop
     assert (share / "metainfo" / METAINFO.name).is_file()
     assert (share / "mime" / "packages" / f"{APP_ID}.xml").is_file()
     assert (share / "icons" / "hicolor" / "scalable" / "apps" / f"{APP_ID}.svg").is_file()
     for size in resources.ICON_SIZES:
         assert (share / "icons" / "hicolor" / f"{size}x{size}" / "apps" / f"{APP_ID}.png").is_file()
+    proc = subprocess.run([*script, "--uninstall"], capture_output=True, text=True, env=env)
+    assert proc.returncode == 0, proc.stderr
+    from fdstudio import desktop
+
+    assert not any((share / name).exists() for name, _ in desktop.TARGETS)
+    assert (share / "icons" / "hicolor" / "64x64" / "apps").is_dir()  # folders stay
+    bad = subprocess.run([*script, "--exec", str(tmp_path / "none")], capture_output=True,
+                         text=True, env=env)
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1, bad.stderr
 
 
 def test_entry_points_console_and_gui():
@@ -225,6 +239,8 @@ def test_wheel_build_copies_the_data_files():
     assert "docs/guide.md" in files
     assert "resources/examples/fig3-casting.fdstudio" in files
     assert "resources/icons/fdstudio-64.png" in files
+    assert {f"packaging/{APP_ID}.{end}" for end in ("desktop", "metainfo.xml", "mime.xml")
+            } <= files  # what `fdstudio install-desktop` installs
     assert {f"docs/screenshots/{p.name}" for p in (ROOT / "docs" / "screenshots").glob("*.png")
             } <= files
     assert not any(f.endswith(".py") for f in files)  # build scripts stay in the checkout
@@ -274,5 +290,8 @@ def test_desktop_file_declares_the_installed_mime_type():
     declared = root.find("m:mime-type", ns).get("type")
     assert _desktop_entry()["MimeType"] == declared + ";"
     assert "%f" in _desktop_entry()["Exec"]  # the double-clicked file is passed on
-    script = (PKG / "install-desktop.sh").read_text(encoding="utf-8")
-    assert "packaging/$id.mime.xml" in script and "update-mime-database" in script
+    from fdstudio import desktop
+
+    targets = dict(desktop.TARGETS)
+    assert targets[f"mime/packages/{APP_ID}.xml"] == ("packaging", f"{APP_ID}.mime.xml")
+    assert targets[f"applications/{DESKTOP.name}"] == ("packaging", DESKTOP.name)

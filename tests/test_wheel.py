@@ -25,7 +25,8 @@ pytestmark = pytest.mark.slow
 
 #: What the build needs of the checkout (a copy, so the checkout gets no build/ folder).
 SOURCES = ("pyproject.toml", "setup.py", "MANIFEST.in", "README.md", "fdstudio", "resources",
-           "docs")
+           "docs", "packaging")
+APP_ID = "io.github.fdstudio.FDStudio"
 
 GUI_CHECK = r"""
 import sys
@@ -133,10 +134,16 @@ def test_wheel_carries_the_data(installed):
                  "fdstudio/_data/resources/examples/fig3-casting.fdstudio",
                  "fdstudio/_data/resources/examples/sources/cat.png",
                  "fdstudio/_data/resources/icons/fdstudio-256.png",
+                 "fdstudio/_data/resources/icons/fdstudio.svg",
+                 f"fdstudio/_data/packaging/{APP_ID}.desktop",
+                 f"fdstudio/_data/packaging/{APP_ID}.metainfo.xml",
+                 f"fdstudio/_data/packaging/{APP_ID}.mime.xml",
                  "fdstudio/py.typed"):
         assert name in names, name
     for shot in (ROOT / "docs" / "screenshots").glob("*.png"):
         assert f"fdstudio/_data/docs/screenshots/{shot.name}" in names
+    assert not [n for n in names if n.startswith("fdstudio/_data/packaging/")
+                and not n.endswith((".desktop", ".xml"))]  # no spec, no scripts
     entry_points = zipfile.ZipFile(wheel).read(
         f"fdstudio-{fdstudio.__version__}.dist-info/entry_points.txt").decode()
     assert "[gui_scripts]\nfdstudio-gui = fdstudio.launch:main" in entry_points
@@ -168,6 +175,31 @@ def test_installed_cli_from_another_folder(installed):
                     "fig3.gif"], work, env)
         assert ren.returncode == 0, ren.stderr
         assert (work / "fig3.gif").stat().st_size > 1000
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="freedesktop only")
+def test_installed_desktop_integration(installed, tmp_path):
+    """`fdstudio install-desktop` of the wheel: its own data files, Exec= its fdstudio-gui."""
+    _, bin_dir, work, env = installed
+    share = tmp_path / "share"
+    env = dict(env, XDG_DATA_HOME=str(share))
+    inst = _run([str(bin_dir / "fdstudio"), "install-desktop"], work, env)
+    assert inst.returncode == 0, inst.stderr
+    gui = bin_dir / "fdstudio-gui"
+    assert f"(Exec={gui})" in inst.stdout
+    entry = (share / "applications" / f"{APP_ID}.desktop").read_text(encoding="utf-8")
+    assert f"\nExec={gui} %f\n" in entry and f"\nTryExec={gui}\n" in entry
+    ours = [share / "mime" / "packages" / f"{APP_ID}.xml",
+            share / "metainfo" / f"{APP_ID}.metainfo.xml",
+            share / "icons" / "hicolor" / "scalable" / "apps" / f"{APP_ID}.svg",
+            share / "icons" / "hicolor" / "512x512" / "apps" / f"{APP_ID}.png"]
+    assert ours[0].read_bytes() == (ROOT / "packaging" / f"{APP_ID}.mime.xml").read_bytes()
+    assert ours[3].read_bytes() == (ROOT / "resources" / "icons" / "fdstudio-512.png"
+                                    ).read_bytes()
+    assert all(p.is_file() for p in ours)
+    gone = _run([str(bin_dir / "fdstudio"), "uninstall-desktop"], work, env)
+    assert gone.returncode == 0, gone.stderr
+    assert not any(p.exists() for p in [share / "applications" / f"{APP_ID}.desktop", *ours])
 
 
 def test_installed_window_guide_and_examples(installed):
