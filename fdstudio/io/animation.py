@@ -14,10 +14,11 @@ added), as Pillow does, so memory holds the frame being drawn and the one before
 
 MP4
 ---
-H.264 by the ffmpeg that the optional ``imageio-ffmpeg`` bundles, fed raw RGB frames on
-its standard input. Its exit status is checked, its messages are kept out of the
-terminal (the last one is put in the error), and :func:`verify_mp4` counts the frames
-of the finished file, so a full disk or a killed encoder is an error, never a corrupt
+H.264 by the ffmpeg that the optional ``imageio-ffmpeg`` bundles, else the ``ffmpeg`` on
+``PATH`` (:func:`fdstudio.io.ffmpeg.find_ffmpeg`), fed raw RGB frames on its standard
+input. Its exit status is checked, its messages are kept out of the terminal (the last
+one is put in the error), and :func:`verify_mp4` counts the frames of the finished file
+with the same ffmpeg, so a full disk or a killed encoder is an error, never a corrupt
 video with exit status 0.
 """
 
@@ -38,6 +39,7 @@ from typing import BinaryIO
 
 import numpy as np
 
+from . import ffmpeg
 from . import frame_render as render
 
 __all__ = ["write_gif", "verify_gif", "write_mp4", "verify_mp4", "gif_frame_blocks",
@@ -239,9 +241,10 @@ def verify_gif(path: Path, job) -> None:
 
 
 def _ffmpeg() -> str:
-    import imageio_ffmpeg
-
-    return imageio_ffmpeg.get_ffmpeg_exe()
+    exe = ffmpeg.find_ffmpeg()
+    if exe is None:  # it was there when the export was checked, and is gone
+        raise OSError(ffmpeg.NOT_FOUND)
+    return exe
 
 
 def _last_message(log: BinaryIO) -> str:
@@ -290,7 +293,7 @@ def _encoder(path: Path, size: tuple[int, int], fps: float) -> Iterator[subproce
 
 
 def write_mp4(job) -> None:
-    """An H.264 MP4 of the job's frames at ``fps`` (needs the ``video`` extra)."""
+    """An H.264 MP4 of the job's frames at ``fps`` (needs an ffmpeg, see :mod:`.ffmpeg`)."""
     renderer = job.renderer()
     st = renderer.style
     with _encoder(job.paths[0], (st.width, st.height), job.options.fps) as p:
@@ -305,10 +308,8 @@ def write_mp4(job) -> None:
 
 def verify_mp4(path: Path, job) -> None:
     """The finished video has every frame (ffmpeg reads it back)."""
-    import imageio_ffmpeg
-
     try:
-        frames, _ = imageio_ffmpeg.count_frames_and_secs(str(path))
+        frames = ffmpeg.count_frames(_ffmpeg(), path)
     except (RuntimeError, OSError, ValueError) as exc:
         raise OSError(f"the MP4 written cannot be read back ({_one(exc)})") from None
     if frames != len(job.indices):

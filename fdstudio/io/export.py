@@ -265,7 +265,7 @@ def _regroup(z: np.ndarray, options: ExportOptions) -> tuple[np.ndarray, ExportO
 
 
 def video_available() -> bool:
-    """True when MP4 can be written (the optional imageio-ffmpeg is importable)."""
+    """True when MP4 can be written (imageio-ffmpeg is installed or an ffmpeg is on PATH)."""
     return FORMATS["mp4"].available() is None
 
 

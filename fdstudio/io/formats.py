@@ -203,8 +203,10 @@ class Format:
     check: str | Callable[..., None] | None = None
     #: most frames it can hold (None: no limit of its own)
     max_frames: int | None = None
-    #: a module that must be importable, and the sentence to say when it is not
-    needs: tuple[str, str] | None = None
+    #: a module that must be importable, and the sentence to say when it is not; or a
+    #: ``"package.module:function"`` returning None when the format can be written, else
+    #: that sentence
+    needs: tuple[str, str] | str | None = None
     #: only the matched pair (two frames) is written in it (``fdstudio pair``)
     pair: bool = False
     help: str = ""
@@ -222,6 +224,8 @@ class Format:
         """None when the format can be written here, else why not (one sentence)."""
         if self.needs is None:
             return None
+        if isinstance(self.needs, str):
+            return resolve(self.needs)()
         module, why = self.needs
         try:
             importlib.import_module(module)
@@ -273,9 +277,6 @@ DATA_PRECISION = Option("precision", "int", 0, 17, None,
 PNG_LEVEL = Option("compress_level", "int", 0, 9, 1,
                    "zlib level 0-9: 1 is fast and small for drawings, 9 smallest")
 
-_VIDEO = ("imageio_ffmpeg", "MP4 export needs imageio-ffmpeg, which is not installed; "
-          "install the optional extra with `pip install fdstudio[video]` (or export a GIF "
-          "or a PNG sequence)")
 
 def _own(module: str) -> tuple[Option, ...]:
     """A writer module's own options (its ``FORMAT_OPTIONS``) as rows of this table."""
@@ -293,9 +294,9 @@ _ROWS: tuple[Format, ...] = (
            help="OUT_0000.svg … one file a frame"),
     Format("gif", "animated GIF", (".gif",), "file", "fdstudio.io.animation:write_gif",
            (*STYLE, *RANGE, FPS, LOOP), verify="fdstudio.io.animation:verify_gif"),
-    Format("mp4", "MP4 video (needs imageio-ffmpeg)", (".mp4",), "file",
+    Format("mp4", "MP4 video (needs ffmpeg)", (".mp4",), "file",
            "fdstudio.io.animation:write_mp4", (*STYLE, *RANGE, FPS),
-           verify="fdstudio.io.animation:verify_mp4", needs=_VIDEO),
+           verify="fdstudio.io.animation:verify_mp4", needs="fdstudio.io.ffmpeg:missing"),
     Format("sheet-png", "contact sheet, PNG", (".sheet.png",), "file",
            "fdstudio.io.sheet_render:write_png", (*SHEET_STYLE, *RANGE, *SHEET),
            verify="fdstudio.io.sheet_render:verify_png", max_frames=MAX_SHEET_CELLS,

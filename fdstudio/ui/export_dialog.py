@@ -90,8 +90,9 @@ class ExportDialog(QDialog):
             if key == "mp4" and not video:
                 i = self.format.count() - 1
                 self.format.model().item(i).setEnabled(False)
-                self.format.setItemData(i, "Install the optional extra: pip install "
-                                           "fdstudio[video] (imageio-ffmpeg)",
+                self.format.setItemData(i, "Needs ffmpeg: install the optional extra "
+                                           "(pip install fdstudio[video], imageio-ffmpeg) "
+                                           "or an ffmpeg on PATH",
                                         Qt.ItemDataRole.ToolTipRole)
         self.path = QLineEdit()
         self.path.setToolTip("Where to write; a sequence writes NAME_0000.png … next to NAME")

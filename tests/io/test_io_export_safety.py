@@ -326,10 +326,10 @@ def test_mp4_encoder_failure_is_one_line(tmp_path, monkeypatch):
 
 def test_mp4_short_file_is_refused(tmp_path, monkeypatch):
     pytest.importorskip("imageio_ffmpeg")
-    import imageio_ffmpeg
+    from fdstudio.io import ffmpeg
 
     # the encoder "succeeds" but the file lacks frames: the check of its result catches it
-    monkeypatch.setattr(imageio_ffmpeg, "count_frames_and_secs", lambda p: (3, 0.1))
+    monkeypatch.setattr(ffmpeg, "count_frames", lambda exe, path: 3)
     with pytest.raises(OSError, match="has 3 frames instead of 9"):
         ex.export_frames(frames(), tmp_path / "v.mp4", options=opts())
     assert listing(tmp_path) == []
