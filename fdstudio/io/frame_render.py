@@ -9,8 +9,8 @@ Why QPainter: it is antialiased and draws a 4096-vertex filled, stroked polygon 
 
 PNG files are encoded by :func:`png_encode`: each row is stored with PNG's "Up" filter
 (its difference from the row above, computed by numpy) and deflated at level 1 with the
-run-length strategy — by zlib-ng when it is installed (the ``fast`` extra: about 2 ms
-for a 1024² frame), else by the standard zlib (about 6 ms). For drawings — flat colours,
+run-length strategy — by zlib-ng (a dependency of the package: about 2 ms for a 1024²
+frame; where it is missing, the standard zlib: 6 ms). For drawings — flat colours,
 most rows equal to the one above — that is 2–8 times faster than libpng's adaptive
 filters (Qt's writer: about 16 ms) and smaller (37 KB against 48 KB), with the very same
 pixels; numpy and zlib release the GIL, so :mod:`fdstudio.io.image_sequence`
@@ -43,7 +43,7 @@ from PySide6.QtGui import (
 
 try:  # zlib-ng, when installed, deflates drawings several times faster (the same format)
     from zlib_ng import zlib_ng as _deflate
-except ModuleNotFoundError as exc:  # the optional `fast` extra is not installed
+except ModuleNotFoundError as exc:  # a dependency; without it zlib gives the same pixels
     if exc.name not in ("zlib_ng", "zlib_ng.zlib_ng"):
         raise
     _deflate = zlib
