@@ -7,9 +7,9 @@ sequence, alternating so they see the same machine:
 
 - **shipped**: frames drawn by QPainter, encoded by :func:`fdstudio.io.frame_render.png_encode`
   (PNG's "Up" row filter by numpy, deflate level 1 with the run-length strategy, by
-  zlib-ng when installed — the ``fast`` extra) in a pool of threads while the next
-  frames are drawn; "shipped, zlib" is the same with the standard zlib (an install
-  without the extra);
+  zlib-ng, a dependency of the package) in a pool of threads while the next
+  frames are drawn; "shipped, zlib" is the same with the standard zlib (the fallback
+  where zlib-ng cannot be imported);
 - **Qt writer**: the same export with Qt's PNG writer (libpng's adaptive row filters,
   zlib level 1) — what FD Studio shipped before;
 - **matplotlib**: the faster of two loops (one figure reused with fixed limits, or a new

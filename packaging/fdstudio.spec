@@ -37,7 +37,7 @@ def tree(folder, patterns):
 datas = (
     tree("resources/icons", ["*.png", "*.svg"])
     + tree("resources/examples", ["*"])
-    + tree("docs", ["guide.md"])
+    + tree("docs", ["guide.md", "math.md"])
     + tree("docs/screenshots", ["*.png"])
     + tree("packaging", ["*.desktop", "*.metainfo.xml", "*.mime.xml"])
 )
