@@ -171,6 +171,7 @@ def _console_commands() -> list[str]:
     return cmds
 
 
+@pytest.mark.slow  # over 5 s on the 2-core machine (make test-fast skips it)
 def test_guide_command_lines_run(tmp_path):
     pytest.importorskip("fdstudio.cli")
     cmds = _console_commands()

@@ -49,6 +49,7 @@ def call(z0, zq, q, s):
     return interpolate(z0, zq, q, kw.pop("mode"), **kw)
 
 
+@pytest.mark.slow  # over 5 s on the 2-core machine (make test-fast skips it)
 @settings(max_examples=25, deadline=None)
 @given(seed=SEEDS, n=st.integers(8, 96), frames=st.integers(1, 24),
        law=st.sampled_from([{}, {"law": "linear", "ratio": 3.0}, {"law": "ease"},

@@ -69,9 +69,11 @@ def png_reference(path, frames, options) -> None:
     io.write_frames(path, frames, options={k: v for k, v in options.items() if k in DRAWING})
 
 
-pytestmark = pytest.mark.skipif(
-    BROWSER is None, reason="Chromium is not installed (Debian package chromium; .ci/run "
-    "installs it)")
+pytestmark = [
+    pytest.mark.skipif(BROWSER is None, reason="Chromium is not installed (Debian package "
+                       "chromium; .ci/run installs it)"),
+    pytest.mark.slow,  # each over 5 s on the 2-core machine (make test-fast skips them)
+]
 
 
 @pytest.fixture(scope="module")

@@ -102,6 +102,7 @@ def test_svg_random_bytes(data):
     _svg(data)
 
 
+@pytest.mark.slow  # over 5 s on the 2-core machine (make test-fast skips it)
 @budget("svg_mutated")
 @given(st.sampled_from(range(len(SVG_SEEDS))).flatmap(lambda i: mutated(SVG_SEEDS[i])))
 def test_svg_mutated(data):
@@ -160,6 +161,7 @@ def test_image_random_bytes(data):
     _image(data)
 
 
+@pytest.mark.slow  # over 5 s on the 2-core machine (make test-fast skips it)
 @budget("image_mutated")
 @given(st.sampled_from(range(len(IMAGE_SEEDS))).flatmap(lambda i: mutated(IMAGE_SEEDS[i])))
 def test_image_mutated(data):
@@ -222,6 +224,7 @@ def test_points_random_bytes(suffix, data):
     _points(suffix, data)
 
 
+@pytest.mark.slow  # over 5 s on the 2-core machine (make test-fast skips it)
 @budget("points_mutated")
 @given(st.sampled_from(sorted(POINT_SEEDS)).flatmap(
     lambda s: st.tuples(st.just(s), mutated(POINT_SEEDS[s]))))
@@ -256,6 +259,7 @@ def project_seed() -> bytes:
     return PROJECT_SEED.read_bytes()
 
 
+@pytest.mark.slow  # over 5 s on the 2-core machine (make test-fast skips it)
 @budget("project_mutated")
 @given(data=st.data())
 def test_project_mutated(project_seed, data):

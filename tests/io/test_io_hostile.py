@@ -264,6 +264,7 @@ def test_cli_glyph_error_subprocess():
 # -- made at test time: too big to commit ------------------------------------------
 
 
+@pytest.mark.slow  # over 5 s on the 2-core machine (make test-fast skips it)
 def test_million_points_csv_is_refused(tmp_path):
     p = tmp_path / "million.csv"
     t = np.linspace(0, 2 * np.pi, 1_000_000, endpoint=False)

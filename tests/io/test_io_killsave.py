@@ -68,6 +68,7 @@ def _state(seed: int) -> dict:
     return {"start": z, "end": z[::-1] * (2 + seed), "frame": seed, "selected_k": 2}
 
 
+@pytest.mark.slow  # over 5 s on the 2-core machine (make test-fast skips it)
 def test_sigkill_during_save_never_loses_the_previous_file(tmp_path):
     versions = [state_to_json(_state(s)).encode() for s in (0, 1)]
     target = tmp_path / "big.fdstudio"
