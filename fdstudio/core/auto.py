@@ -42,9 +42,11 @@ import numpy as np
 from .compound_quality import contour_crossings
 from .curves import Alignment, align_candidates
 from .descriptors import frequencies
-from .interpolate import AUTO_OPTIONS, default_phases, interpolate
 from .laws import check_ratio, progress
+from .phase import default_phases
 from .quality import crossing_counts, sequence_score
+from .sequences import AUTO_OPTIONS
+from .sequences import fixed_frames as interpolate  # auto picks among the fixed modes
 
 __all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "VARY_NU_LADDER", "candidate_settings",
            "choose", "choose_pairs"]

@@ -17,7 +17,7 @@ import numpy as np
 import scipy.fft as sfft
 
 from .descriptors import hfs_order
-from .interpolate import _BLAS_SERIAL_MNK, _SNAP_ULPS, hfs_basis, hfs_coefficients
+from .hfs import _BLAS_SERIAL_MNK, _SNAP_ULPS, hfs_basis, hfs_coefficients
 
 __all__ = ["hfs_frames"]
 
@@ -68,7 +68,7 @@ def hfs_frames(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     f, total_n = s.size, int(o[-1])
     plan = _plan_runs(z0s, zqs, o, s, st, order, alpha)
     block = max(1, _BLOCK_BYTES // (16 * total_n))
-    # each product stays under OpenBLAS's one-thread size (interpolate._BLAS_SERIAL_MNK)
+    # each product stays under OpenBLAS's one-thread size (hfs._BLAS_SERIAL_MNK)
     block = min(block, max(1, _BLAS_SERIAL_MNK // (10 * int(ns.max()))))
     out = np.empty((f, total_n), dtype=complex)
     _write_runs(out, o[:-1], block, *plan)
@@ -93,7 +93,7 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     ``γ_q = 1 − α_q``. Only the distinct ``B_m`` (one a run of frames) are transformed,
     ``e_k`` is looked up, and the frames are written as small real matrix products on
     the output's (x, y) view — the basis and coefficients of
-    :func:`fdstudio.core.interpolate.hfs_basis` and ``hfs_coefficients``, so the frames
+    :func:`fdstudio.core.hfs.hfs_basis` and ``hfs_coefficients``, so the frames
     are ``interpolate``'s bit for bit wherever it takes that path. What ``interpolate``
     does once per call — distances, budgets, λ, α, translation — is done here on (pairs,
     frames) arrays.
@@ -202,7 +202,7 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
 def _write_runs(out: np.ndarray, cols0: np.ndarray, block: int, basis_of, run_base, coef,
                 run_row, run_q, rstart) -> None:
     """Write ``coef[rows] @ basis[run]`` of every run into ``out``'s (x, y) view, by row
-    blocks (:func:`fdstudio.core.interpolate.hfs_basis`, as ``interpolate`` writes them).
+    blocks (:func:`fdstudio.core.hfs.hfs_basis`, as ``interpolate`` writes them).
 
     Pair j's columns start at ``cols0[j]``. The output is written a block of rows at a
     time (a block stays in cache while every pair writes its columns, instead of each pair

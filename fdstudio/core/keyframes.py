@@ -20,18 +20,11 @@ from typing import Any
 
 import numpy as np
 
-from .compound import (
-    MatchedPair,
-    Shape,
-    _assign_pins,
-    _offsets,
-    budget,
-    interpolate_matched,
-    match_contours,
-    matching_place,
-    pin_resample,
-)
 from .curves import match_pair, to_common_n
+from .matched import interpolate_matched
+from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
+from .pins import pin_resample
+from .shape import Shape
 
 __all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys", "choose_keys"]
 

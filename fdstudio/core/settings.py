@@ -5,9 +5,9 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
-from .interpolate import default_phases
 from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
+from .phase import default_phases
 
 __all__ = ["MorphSettings", "SettingsError"]
 

@@ -11,7 +11,7 @@ from fdstudio.core import MODES, MorphSettings, SettingsError, interpolate, pres
 from fdstudio.core.modes import MODE_TABLE, PHASE_MODES, mode_spec
 
 # the module (fdstudio.core re-exports the function under the same name)
-interp_module = importlib.import_module("fdstudio.core.interpolate")
+interp_module = importlib.import_module("fdstudio.core.sequences")  # the fixed modes
 
 
 def test_modes_are_the_table_rows():

@@ -1,0 +1,123 @@
+"""Frames of a matched compound pair (docs/math.md §14): every mode of
+:func:`fdstudio.core.interpolate.interpolate` run per contour pair (linear and HFS in one
+batch), and ``auto``'s choice per pair or for the whole shape.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .auto import Candidate, choose_pairs
+from .compound_hfs import hfs_frames
+from .interpolate import interpolate
+from .laws import progress
+from .matching import CompoundFrames, MatchedPair
+from .sequences import AUTO_OPTIONS, _parse
+
+#: Options the batched compound paths read; any other option sends every pair through
+#: :func:`interpolate` one by one.
+_BATCHED_OPTIONS = {"law", "ratio", "points", "order", "alpha", "translation"}
+
+
+def _auto_options(options) -> dict[str, Any]:
+    """The options of compound ``auto``: auto's own, without re-indexing the end shape."""
+    extra = set(options) - AUTO_OPTIONS
+    if extra:
+        raise ValueError(f"mode 'auto' chooses {', '.join(sorted(extra))} itself; it takes "
+                         f"only {', '.join(sorted(AUTO_OPTIONS))}")
+    if options.get("reindex", False):
+        raise ValueError("compound shapes and keyframes keep the matched correspondence "
+                         "(alignment, pins, the keys of a chain): auto cannot re-index "
+                         "their end contours (reindex must be false)")
+    return dict(options, reindex=False)
+
+
+def choose_matched(
+    matched: MatchedPair, frames: int, **options
+) -> tuple[CompoundFrames, tuple[dict[str, Any], ...], tuple[list[Candidate], ...]]:
+    """``auto`` on a matched compound pair: a setting per contour pair, chosen for the
+    whole shape (:func:`fdstudio.core.auto.choose_pairs`).
+
+    Every contour pair ranks the candidates of :func:`fdstudio.core.auto.choose` on its
+    two polygons with ``reindex=False``: the matching owns the correspondence (its
+    alignment, pins, and a key shared by two segments of a chain), so auto picks among
+    modes and parameters only, and each pair's end frames are its matched contours
+    exactly. The per-pair choices put together, and each mode candidate used for every
+    pair, are then scored on the whole shape — crossings within and between contours
+    first — and the best wins; a pair taking part in a crossing may then be re-chosen.
+    So auto is never worse on the whole shape than any one of its candidates for every
+    pair (docs/quality.md).
+
+    Parameters
+    ----------
+    matched : from :func:`match_shapes` (or a segment of a chain).
+    frames : Q.
+    law, ratio, points, translation, vary_nu : as :func:`fdstudio.core.auto.choose`.
+
+    Returns
+    -------
+    frames : :class:`CompoundFrames` with ``settings`` (one dict a pair).
+    settings : per pair, the ``interpolate`` keywords it uses (the same dicts).
+    tables : per pair, every candidate it tried, best first on its own contour; the
+        setting a pair uses is one of its rows (the first, unless the whole shape chose
+        another).
+    """
+    opts = _auto_options(options)
+    out, chosen, tables, _ = choose_pairs(matched.z0, matched.zq, matched.offsets, frames,
+                                          **opts)
+    result = CompoundFrames(out, matched.offsets, matched.holes, tuple(chosen))
+    return result, result.settings or (), tuple(tables)
+
+
+def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
+                        **options) -> CompoundFrames:
+    """Interpolate a matched compound pair, pair by pair (docs/math.md §14).
+
+    Every mode and law applies per pair with the same settings; casting low-passes each
+    contour (it is per pair). With one contour pair the frames are exactly those of
+    :func:`fdstudio.core.interpolate` on it. With several, linear (translation by the
+    law) is eq. (4) on every vertex at once — the same arithmetic as ``interpolate``, so
+    the same frames bit for bit — and HFS writes each pair's frames straight into the
+    output from the few distinct states of its plan
+    (:func:`fdstudio.core.compound_hfs.hfs_frames`: ``interpolate``'s plan and arithmetic,
+    so equal to it to rounding, bit for bit where ``interpolate`` takes the same
+    few-states path), since calling ``interpolate`` 50 times costs a fixed ~0.2 ms a call
+    (benchmarks/bench_compound.py). Every other mode and option runs ``interpolate`` per
+    pair.
+
+    ``mode="auto"`` chooses per contour pair (:func:`choose_matched`, the end contours
+    kept as matched); the settings each pair chose are in the result's ``settings``.
+    """
+    if mode == "auto":
+        return choose_matched(matched, frames, **options)[0]
+    if len(matched.z0) == 1:
+        out = interpolate(matched.z0[0], matched.zq[0], frames, mode, **options)
+        return CompoundFrames(out, matched.offsets, matched.holes)
+    o = matched.offsets
+    batched = mode in ("linear", "hfs") and set(options) <= _BATCHED_OPTIONS
+    if batched:
+        frames_, base = _parse(frames, mode, options)  # validates as interpolate does
+        s = progress(frames_, base.law, base.ratio, base.points)
+        if mode == "linear" and base.translation == "law":
+            z0, zq = matched.start, matched.end
+            out = z0[None, :] + s[:, None] * (zq - z0)[None, :]  # eq. (4)
+        elif mode == "hfs":
+            st = s if base.translation == "law" else np.linspace(0.0, 1.0, s.size)
+            out = hfs_frames(matched.z0, matched.zq, o, s, st, base.order, base.alpha)
+        else:
+            batched = False
+        if batched:
+            out[0] = matched.start
+            out[-1] = matched.end
+            return CompoundFrames(out, matched.offsets, matched.holes)
+    first = interpolate(matched.z0[0], matched.zq[0], frames, mode, **options)
+    out = np.empty((first.shape[0], int(o[-1])), dtype=complex)
+    out[:, o[0] : o[1]] = first
+    for j in range(1, len(matched.z0)):
+        out[:, o[j] : o[j + 1]] = interpolate(matched.z0[j], matched.zq[j], frames, mode,
+                                              **options)
+    return CompoundFrames(out, matched.offsets, matched.holes)
+
+

@@ -1,0 +1,331 @@
+"""Compound shapes: one or more closed contours with holes, in normal form (docs/math.md §14).
+
+A :class:`Shape` is a list of closed contours filled by the non-zero winding rule: outer
+contours run counter-clockwise, holes clockwise, and a hole is a contour inside an odd
+number of others. A single outline is a one-contour shape (:meth:`Shape.single`).
+Matching two shapes is :mod:`.matching`; interpolating them, :mod:`.compound`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import scipy.fft as sfft
+
+from .compound_quality import (
+    _next_index,
+    contour_areas,
+)
+from .curves import CurveError, as_complex, clean, reverse, signed_area
+
+#: The fewest vertices a contour gets from the budget (docs/math.md §14).
+MIN_CONTOUR_POINTS = 16
+
+#: Vertices of the arc-length resampling used only to compare contours' shapes in matching.
+_MATCH_SAMPLES = 32
+
+#: Vertices of each contour tested for nesting (the majority decides, so one vertex lying
+#: on another contour's outline cannot flip the answer).
+_NEST_SAMPLES = 7
+
+_FILL_RULES = ("nonzero", "evenodd")
+
+
+# -- geometry helpers ------------------------------------------------------------------
+
+
+def _winding(points: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Winding number of closed polygon ``z`` around each of ``points`` (crossing rule)."""
+    p = np.asarray(points, dtype=complex)[:, None]
+    a = z[None, :]
+    b = np.roll(z, -1)[None, :]
+    left = (b.real - a.real) * (p.imag - a.imag) - (p.real - a.real) * (b.imag - a.imag)
+    up = (a.imag <= p.imag) & (b.imag > p.imag) & (left > 0)
+    down = (b.imag <= p.imag) & (a.imag > p.imag) & (left < 0)
+    return up.sum(axis=1) - down.sum(axis=1)
+
+
+def _bbox(z: np.ndarray) -> tuple[float, float, float, float]:
+    return float(z.real.min()), float(z.imag.min()), float(z.real.max()), float(z.imag.max())
+
+
+def _mode(values: np.ndarray) -> int:
+    vals, counts = np.unique(values, return_counts=True)
+    return int(vals[np.argmax(counts)])
+
+
+def _nesting(contours: Sequence[np.ndarray]) -> tuple[list[list[int]], list[dict[int, int]]]:
+    """For each contour: the others containing it, and their winding numbers around it.
+
+    Contour j contains contour i when most of i's sampled vertices (7, spread along it) lie
+    inside j (winding number ≠ 0); only j whose bounding box holds i's and whose area is
+    larger are tested, and each j is tested against all its candidates at once.
+    """
+    sizes = np.array([z.size for z in contours])
+    o = np.concatenate(([0], np.cumsum(sizes)))
+    pts = np.concatenate(contours)
+    starts = o[:-1]
+    boxes = np.stack([np.minimum.reduceat(pts.real, starts), np.minimum.reduceat(pts.imag, starts),
+                      np.maximum.reduceat(pts.real, starts),
+                      np.maximum.reduceat(pts.imag, starts)], axis=1)
+    area = np.abs(contour_areas(pts, o)[0])
+    # candidates by bounding boxes and areas, all pairs at once: cand[i, j] when j may hold i
+    cand = ((boxes[None, :, 0] <= boxes[:, None, 0]) & (boxes[None, :, 1] <= boxes[:, None, 1])
+            & (boxes[None, :, 2] >= boxes[:, None, 2]) & (boxes[None, :, 3] >= boxes[:, None, 3])
+            & (area[None, :] > area[:, None]))
+    sample = starts[:, None] + (np.arange(_NEST_SAMPLES)[None, :] * sizes[:, None]) // _NEST_SAMPLES
+    inside: list[list[int]] = [[] for _ in contours]
+    winds: list[dict[int, int]] = [{} for _ in contours]
+    holders = np.flatnonzero(cand.any(axis=0))
+    for j in holders:
+        held = np.flatnonzero(cand[:, j])
+        w = _winding(pts[sample[held].ravel()], contours[int(j)]).reshape(held.size, -1)
+        for i, wi in zip(held, w, strict=True):
+            if np.count_nonzero(wi) * 2 > wi.size:
+                inside[int(i)].append(int(j))
+                winds[int(i)][int(j)] = _mode(wi[wi != 0])
+    for lst in inside:
+        lst.sort()
+    return inside, winds
+
+
+def _parents(inside: list[list[int]], areas: np.ndarray) -> tuple[int | None, ...]:
+    area = np.abs(areas)
+    return tuple(min(s, key=lambda j: area[j]) if s else None for s in inside)
+
+
+def _clean_all(contours) -> list[np.ndarray]:
+    out = []
+    for j, z in enumerate(contours):
+        try:
+            out.append(clean(z))
+        except CurveError as exc:
+            raise CurveError(f"contour {j}: {exc}") from None
+    if not out:
+        raise CurveError("a shape needs at least one contour")
+    return out
+
+
+def _oriented(z: np.ndarray, hole: bool) -> np.ndarray:
+    a = float(signed_area(z))
+    if (a < 0) != hole and a != 0:
+        z = reverse(z)
+    return z
+
+
+def _area_centroid(z: np.ndarray) -> complex:
+    zn = np.roll(z, -1)
+    cr = np.imag(np.conj(z) * zn)
+    a = cr.sum()
+    scale = float(np.abs(z - z.mean()).max()) ** 2
+    if abs(a) <= 1e-12 * max(scale, 1e-300):
+        return complex(z.mean())
+    return complex(((z + zn) * cr).sum() / (3.0 * a))
+
+
+# -- the shape ---------------------------------------------------------------------------
+
+
+class Shape:
+    """One or more closed contours, filled by the non-zero winding rule (docs/math.md §14).
+
+    The contours are kept in normal form: each is cleaned (:func:`fdstudio.core.clean`),
+    outer contours run counter-clockwise and holes clockwise (a contour running the other
+    way is reversed, keeping its vertex 0). ``Shape`` is immutable; its arrays are
+    read-only.
+
+    Parameters
+    ----------
+    contours : sequence of closed polygons (complex (N,) or real (N, 2) each).
+    holes : which contours are holes; by default a contour inside an odd number of others
+        (see :meth:`from_contours` with ``fill_rule="evenodd"``).
+    """
+
+    __slots__ = ("_contours", "_holes", "_cache")
+    _contours: tuple[np.ndarray, ...]
+    _holes: tuple[bool, ...]
+    _cache: dict
+
+    def __init__(self, contours: Sequence, holes: Sequence[bool] | None = None) -> None:
+        cleaned = _clean_all(contours)
+        inside = None
+        if holes is None:
+            inside, _ = _nesting(cleaned)
+            holes = [len(s) % 2 == 1 for s in inside]
+        holes = tuple(bool(h) for h in holes)
+        if len(holes) != len(cleaned):
+            raise CurveError(f"{len(cleaned)} contours but {len(holes)} hole flags")
+        if all(holes):
+            raise CurveError("a shape needs at least one outer contour (all are holes)")
+        out = []
+        for z, h in zip(cleaned, holes, strict=True):
+            z = np.array(_oriented(z, h), dtype=complex)
+            z.flags.writeable = False
+            out.append(z)
+        object.__setattr__(self, "_contours", tuple(out))
+        object.__setattr__(self, "_holes", holes)
+        object.__setattr__(self, "_cache", {})
+        if inside is not None:  # nesting does not depend on direction: keep it
+            self._cache["parents"] = _parents(inside, self.areas)
+
+    def __setattr__(self, name, value):
+        raise AttributeError("Shape is immutable")
+
+    @classmethod
+    def single(cls, z) -> Shape:
+        """A shape of one outer contour (a clockwise ``z`` is reversed, keeping vertex 0).
+
+        For a counter-clockwise ``z`` the compound functions give exactly today's
+        single-contour frames: ``interpolate_shapes(Shape.single(a), Shape.single(b), Q,
+        mode)`` is ``interpolate(*match_pair(a, b), Q, mode)`` bit for bit (for a clockwise
+        ``a``, the same with ``reverse(a)``). ``mode="auto"`` keeps the matched
+        correspondence: it is ``interpolate(…, "auto", reindex=False)``.
+        """
+        return cls([z], [False])
+
+    @classmethod
+    def from_contours(cls, contours: Sequence, fill_rule: str = "nonzero") -> Shape:
+        """Normalise contours as drawn, with their fill rule, into a :class:`Shape`.
+
+        ``"evenodd"``: a contour inside an odd number of others is a hole, whatever its
+        direction. ``"nonzero"`` (SVG's default): the winding number ``w`` of the other
+        contours just outside a contour and its own direction ``o = ±1`` decide —
+        ``w = 0`` makes it an outer (its inside is filled), ``w + o = 0`` a hole; a
+        contour with the fill on both sides (say a second counter-clockwise contour
+        inside a counter-clockwise one) bounds nothing and is dropped, as it changes
+        nothing in the fill. Containment is decided by most of a contour's sampled
+        vertices, so a vertex touching another outline does not flip it.
+        """
+        if fill_rule not in _FILL_RULES:
+            raise CurveError(f"unknown fill rule {fill_rule!r}; choose nonzero or evenodd")
+        cleaned = _clean_all(contours)
+        if fill_rule == "evenodd":
+            return cls(cleaned, None)
+        inside, winds = _nesting(cleaned)
+        keep = []
+        for i, z in enumerate(cleaned):
+            o = 1 if float(signed_area(z)) > 0 else -1
+            # one sample point of z: the winding of the contours around it
+            w = sum(winds[i][j] for j in inside[i])
+            if w == 0 or w + o == 0:
+                keep.append(i)
+        if not keep:
+            raise CurveError("no contour bounds a filled region")
+        kept = [cleaned[i] for i in keep]
+        return cls(kept, None)
+
+    @classmethod
+    def from_layout(cls, points, offsets, holes: Sequence[bool] | None = None) -> Shape:
+        """The shape stored as one array with its layout (the ``.npz`` form of issue 12).
+
+        Contour j is ``points[offsets[j]:offsets[j + 1]]``; ``holes`` as in :class:`Shape`.
+        """
+        z = as_complex(points)
+        o = np.asarray(offsets, dtype=np.int64).ravel()
+        if o.size < 2 or o[0] != 0 or o[-1] != z.size or np.any(np.diff(o) < 1):
+            raise CurveError(f"offsets must rise from 0 to {z.size} (the number of points), "
+                             f"got {o.tolist()[:8]}")
+        return cls([z[o[j] : o[j + 1]] for j in range(o.size - 1)], holes)
+
+    # -- properties -----------------------------------------------------------------------
+    @property
+    def contours(self) -> tuple[np.ndarray, ...]:
+        """The contours, each a read-only complex array (N_j,)."""
+        return self._contours
+
+    @property
+    def holes(self) -> tuple[bool, ...]:
+        """Whether each contour is a hole."""
+        return self._holes
+
+    def __len__(self) -> int:
+        return len(self._contours)
+
+    @property
+    def offsets(self) -> np.ndarray:
+        """C + 1 ints: contour j is ``points[offsets[j]:offsets[j + 1]]``."""
+        return np.concatenate(([0], np.cumsum([z.size for z in self._contours]))).astype(np.int64)
+
+    @property
+    def points(self) -> np.ndarray:
+        """Every contour's vertices, one after the other (see :attr:`offsets`)."""
+        return np.concatenate(self._contours)
+
+    @property
+    def areas(self) -> np.ndarray:
+        """Signed area of each contour (positive for outers, negative for holes)."""
+        return contour_areas(self.points, self.offsets)[0]
+
+    @property
+    def filled_area(self) -> float:
+        """The filled area: outers minus holes."""
+        return float(self.areas.sum())
+
+    @property
+    def perimeters(self) -> np.ndarray:
+        """Length of each contour."""
+        pts, o = self.points, self.offsets
+        return np.add.reduceat(np.abs(pts[_next_index(o)] - pts), o[:-1])
+
+    def parents(self) -> tuple[int | None, ...]:
+        """For each contour, the innermost contour containing it (None at the top level)."""
+        if "parents" not in self._cache:
+            if len(self) == 1:
+                return (None,)
+            inside, _ = _nesting(self._contours)
+            self._cache["parents"] = _parents(inside, self.areas)
+        return self._cache["parents"]
+
+    def box(self) -> tuple[complex, float]:
+        """Centre and size (the larger side) of the bounding box of every contour."""
+        pts = self.points
+        x0, y0, x1, y1 = _bbox(pts)
+        size = max(x1 - x0, y1 - y0)
+        return complex((x0 + x1) / 2, (y0 + y1) / 2), (size if size > 0 else 1.0)
+
+    def _features(self):
+        """Centroids and areas in box units, and unit-RMS spectra of each contour.
+
+        Every contour at once: the closed contours are laid end to end on one arc-length
+        axis (a gap of one unit between two, never sampled) and resampled by one
+        ``np.interp``.
+        """
+        if "features" not in self._cache:
+            centre, size = self.box()
+            pts, o = self.points, self.offsets
+            zn = pts[_next_index(o)]
+            cr = np.imag(np.conj(pts) * zn)
+            a2 = np.add.reduceat(cr, o[:-1])
+            mom = np.add.reduceat((pts + zn) * cr, o[:-1])
+            mean = np.add.reduceat(pts, o[:-1]) / np.diff(o)
+            scale = np.maximum.reduceat(np.abs(pts - np.repeat(mean, np.diff(o))), o[:-1]) ** 2
+            flat = np.abs(a2) <= 2e-12 * np.maximum(scale, 1e-300)
+            cen = np.where(flat, mean, mom / np.where(flat, 1.0, 3.0 * a2))
+            area = np.abs(a2) / 2 / size**2
+            m = _MATCH_SAMPLES
+            seg = np.abs(zn - pts)
+            length = np.add.reduceat(seg, o[:-1])
+            cid = np.repeat(np.arange(len(self)), np.diff(o))
+            # vertex i sits at start_j + (arc length before i); contour j closes at
+            # start_j + L_j on a copy of its vertex 0
+            start = np.concatenate(([0.0], np.cumsum(length + 1.0)[:-1]))
+            before = np.cumsum(seg) - seg - np.repeat(np.cumsum(length) - length, np.diff(o))
+            xp = np.concatenate((start[cid] + before, start + length))
+            fp = np.concatenate((pts, pts[o[:-1]]))
+            srt = np.argsort(xp, kind="stable")
+            xp, fp = xp[srt], fp[srt]
+            t = (start[:, None] + np.arange(m)[None, :] * (length / m)[:, None]).ravel()
+            r = (np.interp(t, xp, fp.real) + 1j * np.interp(t, xp, fp.imag)).reshape(-1, m)
+            r -= r.mean(axis=1, keepdims=True)
+            rms = np.sqrt(np.mean(np.abs(r) ** 2, axis=1, keepdims=True))
+            r /= np.where(rms > 0, rms, 1.0)
+            self._cache["features"] = ((cen - centre) / size, area, sfft.fft(r, axis=-1))
+        return self._cache["features"]
+
+    def __repr__(self) -> str:
+        sizes = ", ".join(f"{z.size}{'h' if h else ''}" for z, h in zip(self._contours,
+                                                                       self._holes, strict=True))
+        return f"Shape([{sizes}])"
+
+
