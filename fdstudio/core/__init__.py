@@ -14,6 +14,7 @@ Compound shapes (several contours, holes; docs/math.md §14, §16) and keyframes
 
 # modules reached by name (core.auto.choose, core.quality.areas, core.teaching…)
 from . import auto, quality, teaching
+from .animation import Animation, FrameSet
 from .auto import choose
 from .compound import (
     CompoundFrames,
@@ -72,8 +73,10 @@ __all__ = [
     "MODES",
     "PRESETS",
     "Alignment",
+    "Animation",
     "CompoundFrames",
     "CurveError",
+    "FrameSet",
     "KeyChain",
     "MatchedChain",
     "MatchedPair",

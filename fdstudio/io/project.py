@@ -70,8 +70,7 @@ import itertools
 import json
 import math
 import os
-from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, TypeGuard
 
@@ -80,6 +79,14 @@ from PySide6.QtCore import QIODevice, QSaveFile
 
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
+from fdstudio.core.animation import (  # the animation logic lives in core; named here too
+    Animation,
+    animation_chain,
+    is_two_shapes,
+    pair_of,
+    segment_options,
+    two_shape_frames,
+)
 
 from . import limits
 from .reading import FileSignature, HugeInt, ReadError, find_huge_int, json_int, read_file_signed
@@ -675,15 +682,6 @@ def state_from_json(data: str | bytes) -> dict[str, Any]:
     }
 
 
-def pair_of(current_key: int, active: str, keys: int, loop: bool) -> int | None:
-    """The segment whose ``active`` end is key ``current_key`` (None if there is none)."""
-    segs = keys - 1 + int(loop)
-    seg = current_key if active == "start" else current_key - 1
-    if loop:
-        seg %= keys
-    return seg if 0 <= seg < segs else None
-
-
 def load_project(path: str | os.PathLike[str]) -> dict[str, Any]:
     """Read and validate a project file (see :func:`state_from_json`).
 
@@ -723,103 +721,7 @@ def read_project(path: str | os.PathLike[str]) -> tuple[dict[str, Any], FileSign
         raise ProjectError(f"{p.name}: {exc}") from None
 
 
-# -- animations: keys and segments, without Qt -----------------------------------------
-def segment_options(settings: MorphSettings) -> dict[str, Any]:
-    """A segment's :class:`MorphSettings` as :class:`fdstudio.core.KeyChain` takes them:
-    ``{"mode": …, **settings.interpolation_options()}`` (its Q comes from the key frames)."""
-    return {"mode": settings.mode, **settings.interpolation_options()}
-
-
-def is_two_shapes(contour_counts: Sequence[int], holes: Sequence[Sequence[bool]], loop: bool,
-                  pairs: Sequence, pins: Sequence) -> bool:
-    """Whether an animation is a version-1 document: two single-contour keys, no loop, no
-    pairs or pins. Such an animation is computed exactly as FD Studio always has
-    (``core.match_pair`` then ``core.interpolate``, each shape kept as drawn); any other
-    goes through :class:`fdstudio.core.KeyChain`."""
-    return (len(contour_counts) == 2 and all(c == 1 for c in contour_counts)
-            and not any(h[0] for h in holes) and not loop
-            and not any(pairs) and not any(pins))
-
-
-def two_shape_frames(a: np.ndarray, b: np.ndarray, settings: MorphSettings
-                     ) -> tuple[tuple[np.ndarray, np.ndarray], np.ndarray]:
-    """The matched pair and the Q + 1 frames of a two-shape document (version 1)."""
-    s = settings
-    pair = core.match_pair(a, b, n=s.common_n, method=s.resample_method, align_start=s.align,
-                           match_orientation=s.align)
-    return pair, core.interpolate(pair[0], pair[1], s.frames, s.mode,
-                                  **s.interpolation_options())
-
-
-def animation_chain(keys: Sequence[core.Shape], key_frames: Sequence[int],
-                    segments: Sequence[MorphSettings], loop: bool = False,
-                    pairs: Sequence | None = None, pins: Sequence | None = None
-                    ) -> core.KeyChain:
-    """The :class:`fdstudio.core.KeyChain` of an animation.
-
-    The matching options (``common_n`` as the total vertex budget, ``resample_method``,
-    ``align``) are the animation's, read from segment 0: matching is done once along the
-    chain (docs/math.md §15), so they cannot differ between segments.
-    """
-    s0 = segments[0]
-    count = len(segments)
-    pairs = [list(p) or None for p in pairs] if pairs else [None] * count
-    pins = [list(p) or None for p in pins] if pins else [None] * count
-    return core.KeyChain(list(keys), list(key_frames), [segment_options(s) for s in segments],
-                         total_points=s0.common_n, loop=loop, pairs=pairs, pins=pins,
-                         align=s0.align, method=s0.resample_method)
-
-
-@dataclass(frozen=True)
-class Animation:
-    """A project's animation, as plain values (no Qt): what ``fdstudio render`` plays.
-
-    Attributes
-    ----------
-    keys : the key shapes, in order (compound allowed; a single contour is
-        ``Shape.single``).
-    key_frames : ``0 = f_0 < f_1 < …``, one per key and, with ``loop``, one more: the frame
-        where key 0 returns — what :class:`fdstudio.core.KeyChain` and
-        :func:`fdstudio.core.interpolate_keys` take.
-    segments : one :class:`MorphSettings` per segment (``segments[i].frames`` is
-        ``key_frames[i + 1] − key_frames[i]``).
-    loop : whether the last key runs back into the first.
-    pairs, pins : per segment, the contour pairs and pins the user fixed (empty tuples
-        for none).
-    drawn : the keys' single contours as drawn, when every key is one (``Shape.single``
-        turns a clockwise contour counter-clockwise); :meth:`frames` of a two-shape
-        animation uses them, so it equals the studio's frames bit for bit.
-    """
-
-    keys: tuple[core.Shape, ...]
-    key_frames: tuple[int, ...]
-    segments: tuple[MorphSettings, ...]
-    loop: bool
-    pairs: tuple[tuple, ...] = ()
-    pins: tuple[tuple, ...] = ()
-    drawn: tuple[np.ndarray, ...] | None = field(default=None, compare=False, repr=False)
-
-    def frames(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[bool, ...]]:
-        """Every frame, as the studio computes them.
-
-        Returns
-        -------
-        frames : (f_last + 1, N_total) complex; frame ``key_frames[i]`` is key i as matched.
-        key_indices : the key frames (int array).
-        offsets : C + 1 ints; contour j is ``frames[:, offsets[j]:offsets[j + 1]]``.
-        holes : C bools.
-        """
-        kf = np.array(self.key_frames, dtype=np.int64)
-        if is_two_shapes([len(k) for k in self.keys], [k.holes for k in self.keys],
-                         self.loop, self.pairs, self.pins):
-            a, b = self.drawn or (self.keys[0].contours[0], self.keys[1].contours[0])
-            pair, z = two_shape_frames(a, b, self.segments[0])
-            return z, kf, np.array([0, pair[0].size], dtype=np.int64), (False,)
-        chain = animation_chain(self.keys, self.key_frames, self.segments, self.loop,
-                                self.pairs, self.pins)
-        return chain.frames(), kf, chain.offsets.copy(), chain.holes
-
-
+# -- animations: the state's keys and segments as the engine's one animation type ------
 def animation_from_state(state: dict[str, Any]) -> Animation:
     """The :class:`Animation` of a state read by :func:`load_project` (either version) or
     made by ``Document.state()``.

@@ -23,7 +23,8 @@ from PySide6.QtGui import QUndoStack
 
 from fdstudio import core
 from fdstudio.core import MorphSettings
-from fdstudio.io.project import pair_of, reconcile_pair
+from fdstudio.core.animation import pair_of
+from fdstudio.io.project import reconcile_pair
 
 from .keyframes import ChainCache, Key, Keyframes, Segment, fork
 from .view_state import ViewState

@@ -27,7 +27,7 @@ import numpy as np
 
 from fdstudio import core
 from fdstudio.core import MorphSettings
-from fdstudio.io.project import is_two_shapes, segment_options
+from fdstudio.core.animation import animation_chain, is_two_shapes, segment_options
 
 __all__ = ["Key", "Segment", "Keyframes", "ChainCache", "MATCHING_FIELDS"]
 
@@ -171,7 +171,8 @@ class Keyframes:
         return sum(s.settings.frames for s in self.segments)
 
     def two_shapes(self) -> bool:
-        """Whether this is a version-1 document (see :func:`fdstudio.io.project.is_two_shapes`)."""
+        """Whether this is a version-1 document (see
+        :func:`fdstudio.core.animation.is_two_shapes`)."""
         return is_two_shapes([len(k.holes) for k in self.keys], [k.holes for k in self.keys],
                              self.loop, [s.pairs for s in self.segments],
                              [s.pins for s in self.segments])
@@ -358,8 +359,6 @@ class ChainCache:
                     per_key[t] = kept  # the same bytes: the matching is unchanged
 
     def _fresh(self, kf: Keyframes) -> _Entry:
-        from fdstudio.io.project import animation_chain
-
         chain = animation_chain([k.shape() for k in kf.keys], kf.key_frames(),
                                 [s.settings for s in kf.segments], kf.loop,
                                 [s.pairs for s in kf.segments], [s.pins for s in kf.segments])

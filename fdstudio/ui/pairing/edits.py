@@ -6,7 +6,7 @@ edit (:func:`pair_contours`, :func:`unpair_contour`, :func:`reset_pairs`,
 :func:`add_pin`, :func:`move_pin`, :func:`delete_pin`, :func:`clear_pins`) returns one
 :class:`~fdstudio.model.key_commands.SetSegmentCommand` for the undo stack, or raises
 :class:`PairingError` with one sentence for the user. An edit is checked by matching the
-whole chain as it would be (:func:`fdstudio.io.project.animation_chain`, the Document's
+whole chain as it would be (:func:`fdstudio.core.animation.animation_chain`, the Document's
 own path): what the core refuses (crossed pins, two pins at one point, a pin on a
 contour without a partner) is refused here, before anything changes.
 
@@ -22,8 +22,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from fdstudio import core
+from fdstudio.core.animation import animation_chain
 from fdstudio.core.pins import snap
-from fdstudio.io.project import animation_chain
 from fdstudio.model.key_commands import KeyCommandError, SetSegmentCommand
 from fdstudio.model.keyframes import Segment
 

@@ -30,9 +30,9 @@ from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QSpinBox, QVBoxLayout, QWidget
 
 from fdstudio.core import SettingsError
+from fdstudio.core.animation import segment_options
 from fdstudio.core.modes import mode_spec
 from fdstudio.io.limits import frame_budget_problem
-from fdstudio.io.project import segment_options
 from fdstudio.model.frames import (
     DRAG_DEBOUNCE_MS,
     DRAG_LIVE_SAMPLES,
