@@ -102,21 +102,32 @@ def two_shape_frames(a: np.ndarray, b: np.ndarray, settings: MorphSettings
 
 def animation_chain(keys: Sequence[Shape], key_frames: Sequence[int],
                     segments: Sequence[MorphSettings], loop: bool = False,
-                    pairs: Sequence | None = None, pins: Sequence | None = None
+                    pairs: Sequence | None = None, pins: Sequence | None = None,
+                    as_drawn: bool = False, drawn: Sequence[np.ndarray] | None = None
                     ) -> KeyChain:
     """The :class:`fdstudio.core.KeyChain` of an animation.
 
     The matching options (``common_n`` as the total vertex budget, ``resample_method``,
     ``align``) are the animation's, read from segment 0: matching is done once along the
     chain (docs/math.md §15), so they cannot differ between segments.
+
+    ``as_drawn`` takes the paper's rules for a pair of outlines (``match_pair`` then
+    ``interpolate``, docs/math.md §10-11) instead of the compound ones (§14): the keys
+    as drawn (``drawn``: one polygon per key, each key's single contour, when given),
+    each later key turned to run with the one before only when ``align``, any N ≥ 3
+    (not 16 a contour), and ``auto`` free to re-index the end key.
     """
     s0 = segments[0]
     count = len(segments)
     pairs = [list(p) or None for p in pairs] if pairs else [None] * count
     pins = [list(p) or None for p in pins] if pins else [None] * count
+    rules: dict[str, Any] = {}
+    if as_drawn:
+        rules = {"orient": s0.align, "free_end": True, "minimum": 3,
+                 "drawn": None if drawn is None else [[z] for z in drawn]}
     return KeyChain(list(keys), list(key_frames), [segment_options(s) for s in segments],
-                         total_points=s0.common_n, loop=loop, pairs=pairs, pins=pins,
-                         align=s0.align, method=s0.resample_method)
+                    total_points=s0.common_n, loop=loop, pairs=pairs, pins=pins,
+                    align=s0.align, method=s0.resample_method, **rules)
 
 
 @dataclass(frozen=True)
@@ -136,8 +147,10 @@ class Animation:
     pairs, pins : per segment, the contour pairs and pins the user fixed (empty tuples
         for none).
     drawn : the keys' single contours as drawn, when every key is one (``Shape.single``
-        turns a clockwise contour counter-clockwise); :meth:`frames` of a two-shape
-        animation uses them, so it equals the studio's frames bit for bit.
+        turns a clockwise contour counter-clockwise).
+    as_drawn : the paper's rules for a pair of outlines (see :func:`animation_chain`):
+        what a version-1 document and the studio's two-outline morph use, so its frames
+        are the studio's bit for bit.
     """
 
     keys: tuple[Shape, ...]
@@ -147,6 +160,7 @@ class Animation:
     pairs: tuple[tuple, ...] = ()
     pins: tuple[tuple, ...] = ()
     drawn: tuple[np.ndarray, ...] | None = field(default=None, compare=False, repr=False)
+    as_drawn: bool = False
 
     def frames(self) -> FrameSet:
         """Every frame, as the studio computes them.
@@ -156,11 +170,6 @@ class Animation:
         The :class:`FrameSet`; it unpacks as ``frames, key_indices, offsets, holes``.
         """
         kf = np.array(self.key_frames, dtype=np.int64)
-        if is_two_shapes([len(k) for k in self.keys], [k.holes for k in self.keys],
-                         self.loop, self.pairs, self.pins):
-            a, b = self.drawn or (self.keys[0].contours[0], self.keys[1].contours[0])
-            pair, z = two_shape_frames(a, b, self.segments[0])
-            return FrameSet(z, kf, np.array([0, pair[0].size], dtype=np.int64), (False,))
         chain = animation_chain(self.keys, self.key_frames, self.segments, self.loop,
-                                self.pairs, self.pins)
+                                self.pairs, self.pins, self.as_drawn, self.drawn)
         return FrameSet(chain.frames(), kf, chain.offsets.copy(), chain.holes)

@@ -20,11 +20,11 @@ from typing import Any
 
 import numpy as np
 
-from .curves import match_pair, to_common_n
+from .curves import as_complex, match_pair, to_common_n
 from .matched import interpolate_matched
 from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
 from .pins import pin_resample
-from .shape import Shape
+from .shape import MIN_CONTOUR_POINTS, Shape
 
 __all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys", "choose_keys"]
 
@@ -48,7 +48,8 @@ class MatchedChain:
     loop : whether the last key runs back into the first (one more segment).
     """
 
-    def __init__(self, keys, members, holes, ns, realised, loop, pins, align, method):
+    def __init__(self, keys, members, holes, ns, realised, loop, pins, align, method,
+                 orient=True, drawn=None):
         self.keys: tuple[Shape, ...] = tuple(keys)
         self.members: list[list[int | None]] = members
         self.holes: tuple[bool, ...] = tuple(holes)
@@ -59,6 +60,21 @@ class MatchedChain:
         self._pins = pins
         self._align = align
         self._method = method
+        self._orient = bool(orient)
+        if drawn is not None:
+            drawn = [None if d is None else tuple(as_complex(z) for z in d) for d in drawn]
+            if len(drawn) != len(self.keys) or any(
+                    d is not None and [z.size for z in d] != [z.size for z in key.contours]
+                    for d, key in zip(drawn, self.keys, strict=True)):
+                raise ValueError("drawn takes, per key, its contours as drawn (or None)")
+        self._drawn: list[tuple[np.ndarray, ...] | None] | None = drawn
+
+    def contour(self, k: int, c: int) -> np.ndarray:
+        """Contour c of key k as the chain starts from it: as drawn where given, else in
+        normal form."""
+        if self._drawn is not None and (d := self._drawn[k]) is not None:
+            return d[c]
+        return self.keys[k].contours[c]
 
     @property
     def segments(self) -> int:
@@ -105,7 +121,6 @@ class MatchedChain:
     def _realise_key(self, k: int, reference: int | None, pins_seg: int | None,
                      fixed: str) -> None:
         """Key k's polygons: resampled, and aligned to (or pinned on) key ``reference``."""
-        key = self.keys[k]
         pins = {}
         if pins_seg is not None and self._pins[pins_seg] is not None:
             a_key, b_key = pins_seg, (pins_seg + 1) % len(self.keys)
@@ -115,7 +130,7 @@ class MatchedChain:
             c = m[k]
             if c is None:
                 continue
-            z, n = key.contours[c], int(self.ns[t])
+            z, n = self.contour(k, c), int(self.ns[t])
             ref = None
             if reference is not None and self.members[t][reference] is not None:
                 ref = self._real[reference][t]
@@ -124,7 +139,8 @@ class MatchedChain:
                 out = pin_resample(pa, pb, n, pins[t], fixed=fixed)
                 self._real[k][t] = out[1] if fixed == "a" else out[0]
             elif ref is not None:
-                self._real[k][t] = match_pair(ref, z, n, self._method, align_start=self._align)[1]
+                self._real[k][t] = match_pair(ref, z, n, self._method, align_start=self._align,
+                                              match_orientation=self._orient)[1]
             else:
                 self._real[k][t] = to_common_n(z, n, self._method)
 
@@ -157,7 +173,9 @@ class MatchedChain:
         keys[k] = shape
         real = [list(r) for r in self._real]
         new = MatchedChain(keys, self.members, self.holes, self.ns, real, self.loop,
-                           self._pins, self._align, self._method)
+                           self._pins, self._align, self._method, self._orient,
+                           None if self._drawn is None else
+                           [d if i != k else None for i, d in enumerate(self._drawn)])
         last = len(keys) - 1
         if k > 0:
             ref, seg = k - 1, k - 1
@@ -181,6 +199,9 @@ def match_chain(
     pins: Sequence | None = None,
     align: bool = True,
     method: str = "arclength",
+    drawn: Sequence[Sequence[np.ndarray] | None] | None = None,
+    orient: bool = True,
+    minimum: int = MIN_CONTOUR_POINTS,
 ) -> MatchedChain:
     """Match keys once along the chain: ``K_{i+1}`` to the matched ``K_i`` (docs/math.md §15).
 
@@ -200,6 +221,15 @@ def match_chain(
         its start key being fixed by the segment before.
     align, method : start-vertex alignment and resampling, as in
         :func:`fdstudio.core.match_pair`.
+    drawn : per key, its contours as drawn (the same polygons as the key's, in either
+        direction), or None for a key in normal form: the chain then starts from them as
+        drawn — a track runs the way key 0 drew it, every later key's contour turned to
+        run with it (with ``orient``) — instead of from the normal form
+        (docs/math.md §14). The paper's two-outline morph keeps its shapes as drawn
+        (:func:`match_pair`).
+    orient : turn each later key's contour to run with the one before it; with False it
+        is only aligned (``match_pair``'s ``match_orientation``).
+    minimum : the fewest vertices a track takes from ``total_points`` (:func:`budget`).
     """
     keys = list(keys)
     if len(keys) < 2:
@@ -252,9 +282,10 @@ def match_chain(
             for t, m in enumerate(members):
                 if m[k] is not None:
                     share[t] += per[m[k]]
-        ns = list(budget(share / len(keys), total_points))
+        ns = list(budget(share / len(keys), total_points, minimum))
     real: list[list[np.ndarray]] = [[np.empty(0, complex)] * len(members) for _ in keys]
-    chain = MatchedChain(keys, members, holes, ns, real, loop, pins, align, method)
+    chain = MatchedChain(keys, members, holes, ns, real, loop, pins, align, method, orient,
+                         drawn)
     # key 0, then each key against the one before (segment 0's pins resample both)
     if pins[0] is not None:
         pin_pairs = [(m[0], m[1]) for m in members]
@@ -264,10 +295,10 @@ def match_chain(
     for t, m in enumerate(members):
         if m[0] is None:
             continue
-        z0 = keys[0].contours[m[0]]
+        z0 = chain.contour(0, m[0])
         c1 = m[1]
         if t in pin_map and c1 is not None:
-            real[0][t], real[1][t] = pin_resample(z0, keys[1].contours[c1], int(ns[t]),
+            real[0][t], real[1][t] = pin_resample(z0, chain.contour(1, c1), int(ns[t]),
                                                   pin_map[t])
         else:
             real[0][t] = to_common_n(z0, int(ns[t]), method)
@@ -305,18 +336,27 @@ class KeyChain:
         pair of that segment choose its settings
         (:func:`fdstudio.core.compound.choose_matched`: the keys stay exact); what they
         chose is :meth:`chosen`.
-    total_points, loop, pairs, pins, align, method : as :func:`match_chain`.
+    total_points, loop, pairs, pins, align, method, drawn, orient, minimum : as
+        :func:`match_chain`.
+    free_end : ``auto`` in the last segment may re-index the end key's contours, each
+        pair choosing alone (:func:`fdstudio.core.interpolate` with ``"auto"``); the
+        key frame is then the end as ``auto`` re-indexed it. Ignored for a loop.
 
     ``computed`` counts the segments interpolated so far (a test and a benchmark read it).
     """
 
     def __init__(self, keys, key_frames, segment_settings, total_points=None, loop=False,
-                 pairs=None, pins=None, align=True, method="arclength"):
+                 pairs=None, pins=None, align=True, method="arclength", drawn=None,
+                 orient=True, free_end=False, minimum=MIN_CONTOUR_POINTS):
         self._args = {"total_points": total_points, "loop": loop, "align": align,
-                      "method": method}
+                      "method": method, "drawn": drawn, "orient": orient, "minimum": minimum}
         self._pairs = pairs
         self._pins = pins
-        self.chain = match_chain(keys, total_points, loop, pairs, pins, align, method)
+        self.chain = match_chain(keys, total_points, loop, pairs, pins, align, method,
+                                 drawn, orient, minimum)
+        #: ``auto`` in the last segment of an open chain may re-index its end key's
+        #: contours (no later segment shares that key): the paper's two-outline ``auto``
+        self.free_end = bool(free_end) and not loop
         segs = self.chain.segments
         f = [int(x) for x in key_frames]
         if len(f) != segs + 1:
@@ -357,7 +397,8 @@ class KeyChain:
             mode, opts = self._settings[i]
             q = int(self.key_frames[i + 1] - self.key_frames[i])
             try:
-                fresh = interpolate_matched(pair, q, mode, **opts)
+                free = self.free_end and mode == "auto" and i == self.segments - 1
+                fresh = interpolate_matched(pair, q, mode, reindex_end=free, **opts)
             except (TypeError, ValueError) as exc:
                 raise ValueError(f"segment {i} (key {i} → key "
                                  f"{(i + 1) % len(self.chain.keys)}): {exc}") from None

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from .auto import Candidate, choose_pairs
+from .auto import Candidate, choose, choose_pairs
 from .compound_hfs import hfs_frames
 from .interpolate import interpolate
 from .laws import progress
@@ -71,8 +71,8 @@ def choose_matched(
     return result, result.settings or (), tuple(tables)
 
 
-def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
-                        **options) -> CompoundFrames:
+def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear", *,
+                        reindex_end: bool = False, **options) -> CompoundFrames:
     """Interpolate a matched compound pair, pair by pair (docs/math.md §14).
 
     Every mode and law applies per pair with the same settings; casting low-passes each
@@ -89,7 +89,16 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
 
     ``mode="auto"`` chooses per contour pair (:func:`choose_matched`, the end contours
     kept as matched); the settings each pair chose are in the result's ``settings``.
+    With ``reindex_end`` (an end shape no later segment shares), each pair instead
+    chooses alone with :func:`fdstudio.core.auto.choose`, which may re-index its end
+    contour — for one pair, ``interpolate(z0, zq, Q, "auto")`` exactly.
     """
+    if mode == "auto" and reindex_end:
+        parts = [choose(a, b, frames, **options) for a, b in zip(matched.z0, matched.zq,
+                                                                strict=True)]
+        out = np.concatenate([p[0] for p in parts], axis=1)
+        return CompoundFrames(out, matched.offsets, matched.holes,
+                              tuple(dict(p[1]) for p in parts))
     if mode == "auto":
         return choose_matched(matched, frames, **options)[0]
     if len(matched.z0) == 1:

@@ -753,9 +753,13 @@ def animation_from_state(state: dict[str, Any]) -> Animation:
     drawn = None
     if all(len(k["contours"]) == 1 for k in state["keys"]):
         drawn = tuple(core.as_complex(k["contours"][0]) for k in state["keys"])
-    return Animation(tuple(keys), tuple(frames), tuple(segments), loop,
-                     tuple(tuple(s.get("pairs") or ()) for s in state["segments"]),
-                     tuple(tuple(s.get("pins") or ()) for s in state["segments"]), drawn)
+    pairs = tuple(tuple(s.get("pairs") or ()) for s in state["segments"])
+    pins = tuple(tuple(s.get("pins") or ()) for s in state["segments"])
+    # a version-1 document (two outlines, nothing fixed) keeps the paper's rules for a pair
+    as_drawn = is_two_shapes([len(k) for k in keys], [k.holes for k in keys], loop, pairs,
+                             pins)
+    return Animation(tuple(keys), tuple(frames), tuple(segments), loop, pairs, pins, drawn,
+                     as_drawn)
 
 
 def read_animation(path: str | os.PathLike[str]) -> Animation:
