@@ -89,7 +89,7 @@ def test_export_refusals(tmp_path, capsys, nan_csv, two_points, name, kw, extra,
 
 
 def test_samples_cap_is_checked_after_matching(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr("fdstudio.cli.MAX_SAMPLES", 1000)
+    monkeypatch.setattr("fdstudio.cli.output.MAX_SAMPLES", 1000)
     refuse(capsys, export(tmp_path / "o.npz", frames=20), "21 frames of 64 vertices is 1,344")
     assert MAX_SAMPLES == 2**26
 
@@ -140,7 +140,7 @@ def test_interrupt_is_reported(monkeypatch, tmp_path, capsys):
     def interrupted(*a, **k):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr("fdstudio.cli.interpolate", interrupted)
+    monkeypatch.setattr("fdstudio.cli.export.interpolate", interrupted)
     assert run_cli(export(tmp_path / "o.npz")) == 130
     assert capsys.readouterr().err == "fdstudio: error: interrupted\n"
     assert not (tmp_path / "o.npz").exists()

@@ -113,10 +113,10 @@ def test_a_huge_value_is_not_echoed_whole(tmp_path, capsys, args):
 
 
 def test_existing_numbered_frames_are_refused_before_the_work(tmp_path, capsys, monkeypatch):
-    import fdstudio.cli as cli
+    from fdstudio.cli import export
 
     (tmp_path / "f_0002.png").write_bytes(b"mine")
-    monkeypatch.setattr(cli, "interpolate", lambda *a, **k: pytest.fail("work was done"))
+    monkeypatch.setattr(export, "interpolate", lambda *a, **k: pytest.fail("work was done"))
     code, _, err = run(capsys, *EXPORT, "-o", tmp_path / "f.png")
     assert code == 2 and "already exists" in err and err.count("\n") == 1
     assert (tmp_path / "f_0002.png").read_bytes() == b"mine"

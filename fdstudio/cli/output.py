@@ -1,0 +1,84 @@
+"""The output of a command: checked before any work, written atomically, within budget."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+
+from fdstudio.cli.errors import CliError
+from fdstudio.cli.signals import checkpoint, signals_deferred
+from fdstudio.io import check_output, progress
+from fdstudio.io.formats import Format, detect_format
+
+#: Most samples (frames × vertices) one export may hold: 2**26, i.e. 1 GiB for each of
+#: the frames and descriptors arrays; beyond it the export is refused before any work.
+MAX_SAMPLES = 2**26
+
+
+def check_samples(frames: int, n: int) -> None:
+    """Refuse ``frames + 1`` frames of ``n`` vertices if they exceed :data:`MAX_SAMPLES`."""
+    if (frames + 1) * n > MAX_SAMPLES:
+        too_many(frames, n)
+
+
+def too_many(frames: int, n: int) -> NoReturn:
+    raise CliError(
+        f"{frames + 1:,} frames of {n:,} vertices is {(frames + 1) * n:,} samples, above "
+        f"the limit of {MAX_SAMPLES:,}; use fewer --frames or --points"
+    )
+
+
+@dataclasses.dataclass
+class Output:
+    path: Path
+    format: Format
+    options: Any  # fdstudio.io.export.ExportOptions
+    values: dict[str, Any]  # the -O settings as checked
+
+
+def prepare_output(ns: argparse.Namespace, count: int | None, pair: bool = False) -> Output:
+    """The output checked before any work: its format, its -O options, the frame range.
+
+    ``count`` is the number of frames that will be written (None: not known yet).
+    """
+    from fdstudio.io.export import check_request, check_targets, options_from
+    from fdstudio.io.formats import parse_options
+
+    out = Path(ns.output)
+    row = detect_format(out, pair=pair)
+    if row.pair and not pair:
+        raise CliError(f"{out.name}: a matched-pair file is written by 'fdstudio pair'")
+    if row.kind != "sequence":
+        check_output(out, ns.force)
+    values = parse_options(row, ns.writer_options)
+    options = options_from(row, values, overwrite=bool(ns.force))
+    if count is not None:
+        indices = check_request(row, count, options)
+        check_targets(out, row.key, indices, options.overwrite)  # numbered files too
+    return Output(out, row, options, values)
+
+
+def write(target: Output, frames, descs, meta: dict[str, Any]) -> None:
+    from fdstudio.io.export import export_frames
+
+    options = dataclasses.replace(target.options, meta=meta)
+    label = f"writing {target.path.name}"
+    with progress(int(np.shape(frames)[0]), label) as bar:
+        def tick(done: int, total: int) -> bool:
+            checkpoint()  # a signal noted while the last frame was drawn
+            bar.update(done - bar.done)
+            return True
+
+        try:
+            with signals_deferred():
+                export_frames(frames, target.path, target.format.key, options, tick,
+                              descriptors=descs)
+        except FileExistsError:
+            raise
+        except OSError as exc:
+            raise CliError(f"cannot write {target.path}: {exc.strerror or exc}") from None
+
