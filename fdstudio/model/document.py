@@ -255,11 +255,9 @@ class Document(QObject):
         """"Key 2 → Key 3" (keys counted from 1, as shown to the user)."""
         return f"Key {i + 1} → Key {(i + 1) % self._kf.count + 1}"
 
-    def key_chain(self) -> core.KeyChain | None:
-        """The :class:`fdstudio.core.KeyChain` the frames come from (None for a two-shape
-        document, computed as FD Studio always has)."""
-        if self._kf.two_shapes():
-            return None
+    def key_chain(self) -> core.KeyChain:
+        """The :class:`fdstudio.core.KeyChain` every frame comes from (a pair of outlines
+        under the paper's rules, :func:`fdstudio.core.animation.animation_chain`)."""
         return self._chains.chain(self._kf, transient=self.previewing)
 
     def descriptors(self, which: str | None = None) -> np.ndarray:
@@ -278,39 +276,21 @@ class Document(QObject):
         """Both shapes of the current pair at one N, one direction and matched start
         vertices (§10-11); for an animation of more keys, as matched along the chain."""
         if "pair" not in self._cache:
-            chain = self.key_chain()
-            if chain is None:
-                s = self.settings
-                a, b = core.match_pair(
-                    self.shape("start"), self.shape("end"), n=s.common_n,
-                    method=s.resample_method, align_start=s.align, match_orientation=s.align,
-                )
-            else:
-                pair = chain.chain.pair(self._pair)
-                a, b = pair.start, pair.end
-            self._cache["pair"] = (_frozen(a), _frozen(b))
+            pair = self.key_chain().chain.pair(self._pair)
+            self._cache["pair"] = (_frozen(pair.start), _frozen(pair.end))
         return self._cache["pair"]
 
     def sequence(self) -> np.ndarray:
         """Every frame of the animation (the Q + 1 frames of two keys), cached until a
         change; frame ``key_frames()[i]`` is key i as matched."""
         if "seq" not in self._cache:
-            chain = self.key_chain()
-            if chain is None:
-                a, b = self.matched_pair()
-                s = self.settings
-                z = core.interpolate(a, b, s.frames, s.mode, **s.interpolation_options())
-            else:
-                z = chain.frames()
-            self._cache["seq"] = _frozen(z)
+            self._cache["seq"] = _frozen(self.key_chain().frames())
         return self._cache["seq"]
 
     def sequence_layout(self) -> tuple[np.ndarray, tuple[bool, ...]]:
         """(offsets, holes) of the frames: contour j of every frame is
         ``frames[:, offsets[j]:offsets[j + 1]]``."""
         chain = self.key_chain()
-        if chain is None:
-            return np.array([0, self.matched_pair()[0].size], dtype=np.int64), (False,)
         return chain.offsets.copy(), chain.holes
 
     def cached_sequence(self) -> np.ndarray | None:
@@ -321,16 +301,6 @@ class Document(QObject):
         """The frames to compute in another thread (see :class:`SequenceJob`)."""
         chain = self.key_chain()
         samples = self.sequence_samples()
-        if chain is None:
-            pair, settings = self.matched_pair(), self.settings
-
-            def work() -> np.ndarray:
-                a, b = pair
-                return core.interpolate(a, b, settings.frames, settings.mode,
-                                        **settings.interpolation_options())
-
-            return SequenceJob(samples, work,
-                               lambda z: self.offer_sequence(pair, settings, z))
         copy, generation = fork(chain), self._generation
         return SequenceJob(samples, copy.frames,
                            lambda z: self._offer_chain(generation, chain, copy, z))
@@ -338,10 +308,7 @@ class Document(QObject):
     def sequence_samples(self) -> int:
         """Vertices in all the frames, about N·(F + 1), without matching."""
         s = self._kf.segments[0].settings
-        if self._kf.two_shapes():
-            n = s.common_n or max(self.n("start"), self.n("end"))
-        else:
-            n = s.common_n or max(k.points.size for k in self._kf.keys)
+        n = s.common_n or max(k.points.size for k in self._kf.keys)
         return int(n) * (self.total_frames() + 1)
 
     def _offer_chain(self, generation: int, chain: core.KeyChain, copy: core.KeyChain,
@@ -356,23 +323,6 @@ class Document(QObject):
                 chain._cache[i] = seg
                 chain._chosen[i] = copy._chosen[i]
                 chain.computed += 1
-        z = np.asarray(frames, dtype=complex)
-        z.setflags(write=False)
-        self._cache["seq"] = z
-        return True
-
-    def offer_sequence(self, pair: tuple[np.ndarray, np.ndarray], settings: MorphSettings,
-                       frames: np.ndarray) -> bool:
-        """Cache frames computed elsewhere (the timeline's worker thread) for ``pair`` and
-        ``settings``; kept only if both are still the current ones. Returns whether kept.
-
-        The array is taken over, not copied (a 1000 × 4096 copy can stall the GUI thread
-        for a good part of a second): it is made read-only here and must not be changed.
-        """
-        if "seq" in self._cache or settings != self.settings or not self._kf.two_shapes():
-            return False
-        if self._cache.get("pair") is not pair:
-            return False
         z = np.asarray(frames, dtype=complex)
         z.setflags(write=False)
         self._cache["seq"] = z
@@ -421,13 +371,7 @@ class Document(QObject):
         changed_frames = kf.key_frames() != old_frames or kf.loop != old.loop
         edited = [i for i, (a, b) in enumerate(zip(kf.keys, old.keys, strict=False))
                   if not a.same(b)]
-        matching = (old.segments[0].settings.common_n, old.segments[0].settings.resample_method,
-                    old.segments[0].settings.align) != (
-                    kf.segments[0].settings.common_n, kf.segments[0].settings.resample_method,
-                    kf.segments[0].settings.align)
-        if (kf.count != old.count or edited or matching or not kf.two_shapes()
-                or current_key is not None):
-            self._cache.pop("pair", None)
+        self._cache.pop("pair", None)  # the chain keeps the matching; the pair is a view
         self._cache.pop("seq", None)
         self._generation += 1
         if self._frame > kf.total_frames():

@@ -359,16 +359,19 @@ class ChainCache:
                     per_key[t] = kept  # the same bytes: the matching is unchanged
 
     def _fresh(self, kf: Keyframes) -> _Entry:
+        paper = kf.two_shapes()  # a pair of outlines keeps the paper's rules (as drawn)
         chain = animation_chain([k.shape() for k in kf.keys], kf.key_frames(),
                                 [s.settings for s in kf.segments], kf.loop,
-                                [s.pairs for s in kf.segments], [s.pins for s in kf.segments])
+                                [s.pairs for s in kf.segments], [s.pins for s in kf.segments],
+                                as_drawn=paper,
+                                drawn=[k.points for k in kf.keys] if paper else None)
         return _Entry(chain, kf)
 
     def _derive(self, kf: Keyframes) -> _Entry | None:
         """One key edited since the current chain: replace it in a copy."""
         cur = self._current
-        if cur is None or len(cur.keys) != len(kf.keys):
-            return None
+        if cur is None or len(cur.keys) != len(kf.keys) or kf.two_shapes():
+            return None  # a pair of outlines is matched afresh from the shapes as drawn
         if cur.signature[1:] != kf.matching_signature()[1:]:
             return None  # the loop, pairs, pins or matching settings changed too
         changed = [i for i, (a, b) in enumerate(zip(cur.keys, kf.keys, strict=True))

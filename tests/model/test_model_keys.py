@@ -62,7 +62,8 @@ def assert_same(a, b):
 
 def test_two_keys_is_the_two_shape_document(document):
     assert document.key_count() == 2 and document.segment_count() == 1
-    assert document.key_chain() is None
+    # a pair of outlines: the chain under the paper's rules (no longer a second path)
+    assert document.keyframes.two_shapes() and document.key_chain().free_end
     assert document.key_frames() == (0, document.settings.frames)
     a, b = core.match_pair(document.shape("start"), document.shape("end"))
     s = document.settings
