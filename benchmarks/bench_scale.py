@@ -1,0 +1,548 @@
+"""Scale: a 500-contour key, a 100-key chain and a 65,536-vertex outline (issue 22 §8).
+
+Three large projects, each opened, scrubbed and edited as bench_keys does it for a
+10-key loop: *open* is File ▸ Open in the real main window until the first frame is
+shown, *scrub* is ``document.set_frame(q)`` + ``processEvents`` against a bare
+``PlotWidget`` repaint of the same frame, *edit one key* is one ``SetShapeCommand`` and
+``document.sequence()`` with the segments recomputed counted by ``KeyChain.computed``.
+
+Run on its own (``python benchmarks/bench_scale.py``) it prints a table of medians;
+``benchmarks/run.py`` also finds it (``run()`` returns the rows). ``BENCH_QUICK=1`` runs
+fewer repeats.
+"""
+
+from __future__ import annotations
+
+import gc
+import inspect
+import json
+import os
+import random
+import shutil
+import statistics
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+from fdstudio.core import MorphSettings, preset  # noqa: E402
+from fdstudio.io.project import read_project, save_project  # noqa: E402
+
+TITLE = "Scale: large projects opened, scrubbed and edited (issue 22 §8)"
+_NOTES = """
+How to read these rows:
+
+- The projects. *500 contours*: 4 keys (3 segments), each a compound shape of 500
+  separate outer contours (stars of 3–7 points on a 23 × 22 grid, no holes) of 100
+  vertices, 50 000 vertices a key. *100 keys*: 100 single-contour keys (99 segments) of
+  2000 vertices (star, heart, circle, hexagon … in turn, rescaled). *65 536 vertices*: two
+  single-contour keys (a star and a heart), no loop — a version-1 document, computed as
+  two shapes always are (`core.match_pair` + `core.interpolate`, no `KeyChain`). Every
+  segment HFS, linear law r = 3, Q = 24 a segment; the frames are 73 × 50 000, 2377 × 2000
+  and 25 × 65 536 complex128 (58, 76 and 26 MB). Each project is written once with
+  `io.project.save_project` (its size in the row).
+- *Open*: `ProjectFiles.open_path` — what File ▸ Open does once a file is chosen:
+  `io.project.read_project` (read, parsed, validated) then `Document.load_state`, whose
+  signals redraw every pane — in the real main window (offscreen, 1400 × 900), until the
+  `FrameStore` (the frames every view reads, computed in its worker thread) has frames
+  and the events are processed, so the first frame is painted. Today the store computes
+  the whole animation before any frame is shown, not the current segment first. The note
+  splits the time: *read* (read_project, timed inside the open), *load* (load_state and
+  the panes' handlers: the spectrum editor asks for the current pair, so the key chain is
+  matched here, in the GUI thread) and *frames* (waiting for the worker: every
+  segment's frames). *Baseline*: `json.loads` of the file's bytes in the same run
+  (parsing alone, no validation, no shapes). The store's quality curves (the timeline's
+  plots) come after the first frame: the next row times them once, from the first open;
+  in the later opens they are held back until the frame is painted and given from a memo
+  (the same frames, the same curves), so no open queues behind the one before in the
+  store's one worker thread.
+- *Scrub*: as bench_keys (same method, same baseline): one step is `document.set_frame(q)`
+  then `processEvents` in the window; the baseline, interleaved, a bare pyqtgraph
+  `PlotWidget` given frame q (`setData` of every vertex as one curve + paint). Rows: random
+  frames, and every step in the next segment (no next segment in the two-key project); a
+  row stops after 5 s (at least 10 steps). The segment under the playhead becomes current
+  once it rests (`keys.REST_MS` = 150 ms): a step slower than that would let the rest
+  timer fire inside the next paint (the steps or the baseline's), so each step cancels
+  it; that switch (curve and spectrum editors, settings row, their paint) is timed in a
+  row of its own.
+- *Edit one key*: a Document with the project loaded and every frame computed (no
+  window); one `SetShapeCommand` on a middle key (one vertex moved, a new shape each
+  time) then `document.sequence()`. The segments recomputed are `KeyChain.computed`'s
+  increase; a two-shape document has no chain and one segment, recomputed whole.
+  *Baseline*: the same state loaded into a fresh Document and every frame computed
+  (matching included). Both times include assembling every frame. *Contours changed*: the
+  key given one contour fewer (500 → 499) or one more (a small circle beside the outline),
+  through `SetKeyCommand`: the chain is matched again and every segment recomputed (timed
+  once).
+- Targets (issue 22 §8): scrub ≤ 16 ms a frame (median), open ≤ 1 s, an edit of one key
+  that keeps its contours recomputes only its two segments.
+"""
+
+NOTES = _NOTES  # run() adds how busy the machine was
+QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
+Q = 24
+SETTINGS = MorphSettings(mode="hfs", frames=Q, law="linear", ratio=3.0)
+SCRUB_LIMIT = 0.016
+OPEN_LIMIT = 1.0
+#: A scrub row stops after this long (at least MIN_STEPS steps): a 500-contour frame
+#: takes a good part of a second.
+SCRUB_BUDGET_S = 3.0 if QUICK else 5.0
+MIN_STEPS = 10
+
+
+def _log(what: str, t0: float) -> None:
+    print(f"  {what} ({time.perf_counter() - t0:.1f} s)", file=sys.stderr, flush=True)
+
+
+def ms(seconds: float) -> str:
+    return f"{seconds * 1e3:.3g} ms"
+
+
+def sec(seconds: float) -> str:
+    return f"{seconds:.3g} s"
+
+
+def row(name, ours, baseline, ratio, target="", met="", note="") -> dict[str, str]:
+    return {"benchmark": name, "ours": ours, "baseline": baseline, "ratio": ratio,
+            "target": target, "met": met, "note": note}
+
+
+def timed(*fns, repeats: int) -> list[float]:
+    """Median seconds of each function, the runs interleaved (a, b, a, b, …)."""
+    samples: list[list[float]] = [[] for _ in fns]
+    gc.collect()
+    for _ in range(repeats):
+        for i, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            result = fn()
+            samples[i].append(time.perf_counter() - t0)
+            del result
+    return [statistics.median(s) for s in samples]
+
+
+# -- the projects ----------------------------------------------------------------------
+def blobs(count: int, n: int, seed: int) -> list[np.ndarray]:
+    """``count`` separate star-like contours of ``n`` vertices on a jittered grid."""
+    rng = np.random.default_rng(seed)
+    side = int(np.ceil(np.sqrt(count)))
+    out = []
+    for k in range(count):
+        c = (k % side) * 3.0 + 1j * (k // side) * 3.0 + 0.3 * (rng.random() + 1j * rng.random())
+        z = preset(f"star:{3 + k % 5}:{0.4 + 0.4 * rng.random():.3f}", n)
+        out.append(c + (0.6 + 0.4 * rng.random()) * z * np.exp(1j * rng.random() * 6))
+    return out
+
+
+def _state(keys: list[list[np.ndarray]]) -> dict:
+    return {"keys": [{"contours": cs, "holes": (False,) * len(cs), "frame": Q * k}
+                     for k, cs in enumerate(keys)],
+            "segments": [{"settings": SETTINGS, "pairs": [], "pins": []}] * (len(keys) - 1),
+            "loop": False, "current_key": 0, "active": "start", "frame": 0,
+            "selected_k": 2, "view": {}}
+
+
+def compound_keys() -> list[list[np.ndarray]]:
+    return [blobs(500, 100, seed) for seed in (1, 2, 3, 4)]
+
+
+def chain_keys() -> list[list[np.ndarray]]:
+    specs = ["star:5", "heart", "circle", "polygon:6", "star:7", "fig1c"]
+    rng = np.random.default_rng(13)
+    return [[preset(specs[k % len(specs)], 2000) * (1 + 0.2 * rng.random())]
+            for k in range(100)]
+
+
+def outline_keys() -> list[list[np.ndarray]]:
+    return [[preset("star:5", 65_536)], [preset("heart", 65_536)]]
+
+
+def _fewer_contours(contours: list[np.ndarray]) -> tuple[list[np.ndarray], tuple[bool, ...]]:
+    return contours[:-1], (False,) * (len(contours) - 1)
+
+
+def _one_more_contour(contours: list[np.ndarray]) -> tuple[list[np.ndarray], tuple[bool, ...]]:
+    z = contours[0]
+    far = complex(z.real.max() + 1.0, 0.0)
+    return contours + [far + 0.2 * preset("circle", 64)], (False,) * (len(contours) + 1)
+
+
+@dataclass
+class Case:
+    label: str  # what the rows name
+    keys: Callable[[], list[list[np.ndarray]]]
+    edit_key: int  # the key edited (a middle one where there is one)
+    recontour: Callable  # contours → (contours, holes) with another contour count
+    recontour_label: str
+
+
+CASES = (
+    Case("500 contours x 100 vertices (4 keys)", compound_keys, 1, _fewer_contours,
+         "500 -> 499 contours"),
+    Case("100 keys x 2000 vertices", chain_keys, 50, _one_more_contour,
+         "1 -> 2 contours"),
+    Case("one outline of 65,536 vertices (2 keys)", outline_keys, 1, _one_more_contour,
+         "1 -> 2 contours"),
+)
+
+
+# -- open ------------------------------------------------------------------------------
+class QualityGate:
+    """The FrameStore's quality curves, held back until an open's timing is over.
+
+    The store's worker computes the quality curves right after the frames (the first
+    frame is shown before them); a compound project's take long (tens of seconds for
+    500 contours), and the next open's frames would queue behind them in the store's
+    one worker thread. Installed in place of ``fdstudio.model.frames.sequence_quality``:
+    in the worker it waits for :meth:`release`, then computes the curves of frames not
+    seen before and gives those of frames already seen (the same bytes) from a memo.
+    In the GUI thread (small sequences) it computes at once.
+    """
+
+    def __init__(self, real) -> None:
+        import threading
+
+        self.real = real
+        self._main = threading.main_thread
+        self._current = threading.current_thread
+        self._open = threading.Event()
+        self._memo: dict = {}
+
+    def __call__(self, z, layout=None):
+        if self._current() is self._main():
+            return self.real(z, layout)
+        import hashlib
+
+        self._open.wait()
+        digest = hashlib.blake2b(np.ascontiguousarray(z).view(np.uint8), digest_size=16)
+        if layout is not None:
+            digest.update(np.asarray(layout[0]).tobytes() + repr(layout[1]).encode())
+        key = (z.shape, digest.digest())
+        if key not in self._memo:
+            self._memo[key] = self.real(z, layout)
+        return self._memo[key]
+
+    def hold(self) -> None:
+        self._open.clear()
+
+    def release(self) -> None:
+        self._open.set()
+
+    def clear(self) -> None:
+        self._memo.clear()
+
+
+def _await_frames(app, store) -> None:
+    while store.frames() is None:
+        if store.error():
+            raise RuntimeError(f"the frames failed: {store.error()}")
+        app.processEvents()
+        time.sleep(0.0005)
+    app.processEvents()  # the frame painted
+
+
+def bench_open(app, win, store, gate: QualityGate, case: Case, path: Path,
+               size: int) -> list[dict[str, str]]:
+    import fdstudio.ui.project_files as project_files
+
+    reads: list[float] = []
+    real_read = project_files.read_project
+
+    def read_timed(p):  # what the window's read costs, inside the open
+        t0 = time.perf_counter()
+        try:
+            return real_read(p)
+        finally:
+            reads.append(time.perf_counter() - t0)
+
+    runs = 2 if QUICK else 3
+    totals, loads, waits = [], [], []
+    t_quality = float("nan")
+    gate.clear()
+    project_files.read_project = read_timed
+    try:
+        for run in range(runs):
+            gate.hold()
+            gc.collect()
+            t0 = time.perf_counter()
+            assert win.files.open_path(path, ask=False)
+            t1 = time.perf_counter()
+            _await_frames(app, store)
+            t2 = time.perf_counter()
+            totals.append(t2 - t0)
+            loads.append(t1 - t0 - reads[-1])
+            waits.append(t2 - t1)
+            gate.release()
+            t3 = time.perf_counter()
+            store.wait(600)
+            if run == 0:  # computed for real once; the later runs' come from the memo
+                t_quality = time.perf_counter() - t3
+    finally:
+        project_files.read_project = real_read
+        gate.release()
+    data = path.read_bytes()
+    (t_json,) = timed(lambda: json.loads(data), repeats=runs)
+    med = statistics.median(totals)
+    shape = store.frames().shape
+    return [
+        row(f"open {case.label} ({size / 1e6:.1f} MB file) in the main window until the "
+            "first frame is painted, vs json.loads of the file", sec(med), sec(t_json),
+            f"{med / t_json:.1f}x", "≤ 1 s", "yes" if med <= OPEN_LIMIT else "no",
+            f"median of {runs}: read {sec(statistics.median(reads))}, load "
+            f"{sec(statistics.median(loads))}, frames {sec(statistics.median(waits))} "
+            f"(all {shape[0]} x {shape[1]}, not the current segment first)"),
+        row(f"then the quality curves of {case.label} (the timeline's plots), in the "
+            "store's worker", sec(t_quality), "", "", "report", "",
+            "after the first frame; timed once"),
+    ]
+
+
+# -- scrub -----------------------------------------------------------------------------
+def bench_scrub(app, win, doc, store, bare, bare_curve, case: Case) -> list[dict[str, str]]:
+    follower = win.timeline.keys.follower
+    frames = store.frames()
+    total = frames.shape[0]
+    segs = doc.segment_count()
+
+    def scrub(q: int) -> float:
+        t0 = time.perf_counter()
+        doc.set_frame(q)
+        # a step slower than REST_MS would let the rest timer make the segment switch
+        # inside this paint or the baseline's: held back, it is the row of its own
+        follower.cancel()
+        app.processEvents()
+        return time.perf_counter() - t0
+
+    def baseline(q: int) -> float:
+        z = frames[q]
+        t0 = time.perf_counter()
+        bare_curve.setData(z.real, z.imag)
+        app.processEvents()
+        return time.perf_counter() - t0
+
+    rng = random.Random(22)
+    for q in (1, total // 2, total - 2):  # warm-up
+        scrub(q)
+        baseline(q)
+    follower.flush()
+    steps = 20 if QUICK else 60
+    cases = [("random frames", [rng.randrange(0, total) for _ in range(steps)])]
+    if segs > 1:
+        cases.append(("every step in the next segment",
+                      [((i + 1) * Q + rng.randrange(1, Q)) % (total - 1)
+                       for i in range(steps)]))
+    rows = []
+    for label, qs in cases:
+        scrub(qs[0])
+        follower.flush()
+        ours, base, crossed = [], [], 0
+        t_end = time.perf_counter() + SCRUB_BUDGET_S
+        for i, q in enumerate(qs):
+            if i >= MIN_STEPS and time.perf_counter() > t_end:
+                break  # a slow case: fewer steps, the count in the note
+            crossed += doc.segment_at(q) != doc.segment_at(doc.frame)
+            ours.append(scrub(q))
+            base.append(baseline(q))
+        follower.flush()
+        med, bmed = statistics.median(ours), statistics.median(base)
+        rows.append(row(f"scrub {case.label} in the main window, {label}, vs a bare "
+                        "PlotWidget repaint", ms(med), ms(bmed), f"{med / bmed:.1f}x",
+                        "≤ 16 ms a frame", "yes" if med <= SCRUB_LIMIT else "no",
+                        f"median of {len(ours)} steps ({crossed} crossing a boundary) of "
+                        f"{total} frames, p90 {ms(float(np.percentile(ours, 90)))}"))
+    if segs > 1:
+        rests = []
+        t_end = time.perf_counter() + SCRUB_BUDGET_S
+        for i in range(4 if QUICK else 8):
+            if i >= 3 and time.perf_counter() > t_end:
+                break
+            q = ((doc.current_segment + 1 + i % (segs - 1)) % segs) * Q + Q // 2
+            doc.set_frame(q)
+            follower.cancel()  # however long the paint, the switch waits for flush()
+            app.processEvents()
+            t0 = time.perf_counter()
+            changed = follower.flush()
+            app.processEvents()
+            rests.append(time.perf_counter() - t0)
+            assert changed and doc.current_segment == doc.segment_at(q)
+        rows.append(row(f"the segment switch once the playhead rests ({case.label}): curve "
+                        "and spectrum editors, settings and their paint",
+                        ms(statistics.median(rests)), "", "", "report", "",
+                        f"median of {len(rests)} switches, p90 "
+                        f"{ms(float(np.percentile(rests, 90)))}"))
+    return rows
+
+
+# -- edit one key ----------------------------------------------------------------------
+def bench_edit(case: Case, state: dict) -> list[dict[str, str]]:
+    from fdstudio.model import Document
+    from fdstudio.model.commands import SetShapeCommand
+    from fdstudio.model.key_commands import SetKeyCommand
+    from fdstudio.model.keyframes import Key
+
+    doc = Document()
+    doc.load_state(state)
+    doc.sequence()
+    k = case.edit_key
+    doc.set_current_key(k)
+    which = doc.active  # "end" for the last key of an open animation
+    assert doc.key_index(which) == k
+    segs = doc.segment_count()
+    counts: list[int] = []
+    step = [0]
+
+    def recomputed(before) -> int:
+        chain = doc.key_chain()
+        if chain is None:  # two shapes: one segment, recomputed whole if dropped
+            return int(before is not doc.sequence())
+        return chain.computed - before
+
+    def edit():
+        z = np.array(doc.shape(which))
+        step[0] += 1
+        z[7] += 1e-3 * (1 if step[0] % 2 else -1)  # a new shape each time (no memo hit)
+        z[11] += 1e-4 * step[0]
+        chain = doc.key_chain()
+        before = chain.computed if chain is not None else doc.sequence()
+        doc.undo_stack.push(SetShapeCommand(doc, which, z, "Move vertex"))
+        out = doc.sequence()
+        counts.append(recomputed(before))
+        return out
+
+    full_counts: list[int] = []
+
+    def full():
+        fresh = Document()
+        fresh.load_state(state)
+        out = fresh.sequence()
+        chain = fresh.key_chain()
+        full_counts.append(chain.computed if chain is not None else 1)
+        return out
+
+    reps = 2 if QUICK else 3
+    edit()  # warm-up
+    t_edit, t_full = timed(edit, full, repeats=reps)
+    want = min(2, segs)
+    ok = set(counts) == {want}
+    rows = [row(f"edit one key of {case.label} (key {k}, one vertex moved, contours kept) vs "
+                "full recompute", ms(t_edit), ms(t_full), f"{t_full / t_edit:.1f}x faster",
+                f"{want} segment{'s' * (want > 1)} of {segs}", "yes" if ok else "no",
+                f"segments recomputed per edit: {sorted(set(counts))}, per full: "
+                f"{sorted(set(full_counts))}"
+                + ("; a two-shape document: no KeyChain, its one segment" if segs == 1
+                   else ""))]
+    # another contour count: the chain is matched again, every segment recomputed
+    contours, holes = case.recontour([np.array(c) for c in doc.key(k).contours()])
+    old_chain = doc.key_chain()
+    gc.collect()
+    t0 = time.perf_counter()
+    doc.undo_stack.push(SetKeyCommand(doc, k, Key.from_contours(contours, holes),
+                                      "Change contours"))
+    doc.sequence()
+    t_re = time.perf_counter() - t0
+    chain = doc.key_chain()
+    rematched = chain is not None and chain is not old_chain
+    count = chain.computed if rematched else 0
+    rows.append(row(f"edit one key of {case.label}, its contours changed "
+                    f"({case.recontour_label}): the chain matched again", ms(t_re), ms(t_full),
+                    f"{t_re / t_full:.2f}x the full recompute",
+                    f"all {segs} segments" if segs > 1 else "its 1 segment",
+                    "yes" if rematched and count == segs else "no",
+                    f"timed once; a new KeyChain: {'yes' if rematched else 'no'}, segments "
+                    f"computed {count} of {segs}"))
+    doc.deleteLater()
+    return rows
+
+
+def _load() -> float:
+    try:
+        return os.getloadavg()[0]
+    except (AttributeError, OSError):
+        return float("nan")
+
+
+def _note_load(before: float) -> None:
+    """Say how busy the machine was during this module's run (run.py prints NOTES after
+    ``run()``): these absolute times move with the load, the ratios less."""
+    global NOTES
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    NOTES = inspect.cleandoc(_NOTES) + (
+        f"\n\nThis run: load average (1 min) {before:.2f} at the start, {_load():.2f} at "
+        f"the end, on {cores} cores.")
+
+
+# -- the run ---------------------------------------------------------------------------
+def run() -> list[dict[str, str]]:
+    import pyqtgraph as pg
+    from PySide6.QtCore import QCoreApplication, QEvent, QSettings, QStandardPaths
+
+    import fdstudio.model.frames as frames_module
+    from fdstudio.io.qt_offscreen import ensure_gui_app
+    from fdstudio.model import Document
+    from fdstudio.model.frames import frame_store
+    from fdstudio.ui.main_window import MainWindow
+
+    app = ensure_gui_app()
+    QStandardPaths.setTestModeEnabled(True)
+    scratch = Path(tempfile.mkdtemp(prefix="bench_scale_"))
+    doc = Document()
+    win = MainWindow(doc, settings=QSettings(str(scratch / "s.ini"), QSettings.Format.IniFormat),
+                     autosave_path=scratch / "autosave.fdstudio")
+    win.resize(1400, 900)
+    win.show()
+    gate = QualityGate(frames_module.sequence_quality)
+    gate.release()
+    frames_module.sequence_quality = gate
+    store = frame_store(doc)
+    store.wait(60)
+    bare = pg.PlotWidget()
+    bare.resize(640, 560)
+    bare_curve = bare.plot()
+    bare.show()
+    for _ in range(10):
+        app.processEvents()
+    rows: list[dict[str, str]] = []
+    load_before = _load()
+    t0 = time.perf_counter()
+    try:
+        for case in CASES:
+            state = _state(case.keys())
+            path = scratch / "scale.fdstudio"
+            save_project(path, state)
+            size = path.stat().st_size
+            _log(f"{case.label}: written", t0)
+            rows.extend(bench_open(app, win, store, gate, case, path, size))
+            _log("opened", t0)
+            rows.extend(bench_scrub(app, win, doc, store, bare, bare_curve, case))
+            _log("scrubbed", t0)
+            rows.extend(bench_edit(case, read_project(path)[0]))
+            _log("edited", t0)
+            path.unlink()
+            gc.collect()
+    finally:
+        frames_module.sequence_quality = gate.real
+        _note_load(load_before)
+        win.close()
+        bare.close()
+        for obj in (win, bare, doc):  # the later modules start without them
+            obj.deleteLater()
+        QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+        gc.collect()
+        shutil.rmtree(scratch, ignore_errors=True)
+    return rows
+
+
+if __name__ == "__main__":
+    rows = run()
+    cols = list(rows[0])
+    print(" | ".join(cols))
+    for r in rows:
+        print(" | ".join(str(r[c]) for c in cols))
