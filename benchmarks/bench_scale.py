@@ -45,8 +45,8 @@ How to read these rows:
   separate outer contours (stars of 3–7 points on a 23 × 22 grid, no holes) of 100
   vertices, 50 000 vertices a key. *100 keys*: 100 single-contour keys (99 segments) of
   2000 vertices (star, heart, circle, hexagon … in turn, rescaled). *65 536 vertices*: two
-  single-contour keys (a star and a heart), no loop — a version-1 document, computed as
-  two shapes always are (`core.match_pair` + `core.interpolate`, no `KeyChain`). Every
+  single-contour keys (a star and a heart), no loop — a version-1 document: a two-key
+  `KeyChain` under the paper's rules (`match_pair` + `interpolate` bit for bit). Every
   segment HFS, linear law r = 3, Q = 24 a segment; the frames are 73 × 50 000, 2377 × 2000
   and 25 × 65 536 complex128 (58, 76 and 26 MB). Each project is written once with
   `io.project.save_project` (its size in the row).
@@ -77,7 +77,7 @@ How to read these rows:
 - *Edit one key*: a Document with the project loaded and every frame computed (no
   window); one `SetShapeCommand` on a middle key (one vertex moved, a new shape each
   time) then `document.sequence()`. The segments recomputed are `KeyChain.computed`'s
-  increase; a two-shape document has no chain and one segment, recomputed whole.
+  increase (a pair of outlines is matched afresh: a new chain, its one segment).
   *Baseline*: the same state loaded into a fresh Document and every frame computed
   (matching included). Both times include assembling every frame. *Contours changed*: the
   key given one contour fewer (500 → 499) or one more (a small circle beside the outline),
@@ -400,10 +400,10 @@ def bench_edit(case: Case, state: dict) -> list[dict[str, str]]:
     step = [0]
 
     def recomputed(before) -> int:
+        old, computed = before
         chain = doc.key_chain()
-        if chain is None:  # two shapes: one segment, recomputed whole if dropped
-            return int(before is not doc.sequence())
-        return chain.computed - before
+        # a pair of outlines is matched afresh on an edit: a new chain, counted from zero
+        return chain.computed - (computed if chain is old else 0)
 
     def edit():
         z = np.array(doc.shape(which))
@@ -411,7 +411,7 @@ def bench_edit(case: Case, state: dict) -> list[dict[str, str]]:
         z[7] += 1e-3 * (1 if step[0] % 2 else -1)  # a new shape each time (no memo hit)
         z[11] += 1e-4 * step[0]
         chain = doc.key_chain()
-        before = chain.computed if chain is not None else doc.sequence()
+        before = (chain, chain.computed)
         doc.undo_stack.push(SetShapeCommand(doc, which, z, "Move vertex"))
         out = doc.sequence()
         counts.append(recomputed(before))
@@ -424,7 +424,7 @@ def bench_edit(case: Case, state: dict) -> list[dict[str, str]]:
         fresh.load_state(state)
         out = fresh.sequence()
         chain = fresh.key_chain()
-        full_counts.append(chain.computed if chain is not None else 1)
+        full_counts.append(chain.computed)
         return out
 
     reps = 2 if QUICK else 3
@@ -437,7 +437,7 @@ def bench_edit(case: Case, state: dict) -> list[dict[str, str]]:
                 f"{want} segment{'s' * (want > 1)} of {segs}", "yes" if ok else "no",
                 f"segments recomputed per edit: {sorted(set(counts))}, per full: "
                 f"{sorted(set(full_counts))}"
-                + ("; a two-shape document: no KeyChain, its one segment" if segs == 1
+                + ("; a pair of outlines: matched afresh, its one segment" if segs == 1
                    else ""))]
     # another contour count: the chain is matched again, every segment recomputed
     contours, holes = case.recontour([np.array(c) for c in doc.key(k).contours()])
@@ -449,7 +449,7 @@ def bench_edit(case: Case, state: dict) -> list[dict[str, str]]:
     doc.sequence()
     t_re = time.perf_counter() - t0
     chain = doc.key_chain()
-    rematched = chain is not None and chain is not old_chain
+    rematched = chain is not old_chain
     count = chain.computed if rematched else 0
     rows.append(row(f"edit one key of {case.label}, its contours changed "
                     f"({case.recontour_label}): the chain matched again", ms(t_re), ms(t_full),
