@@ -58,7 +58,7 @@ How to read these rows:
   back, each state's frames compared (blake2b of the bytes) with the first time seen;
   the matchings kept, and the segments an undo recomputes once old frames were dropped.
 - *Open* is `io.project.load_project` (validation included) + `Document.load_state`;
-  *save* is `Document.state()` + `io.project.save_project` (atomic, QSaveFile). 50 keys
+  *save* is `Document.state()` + `io.project.save_project` (atomic: temp file, rename). 50 keys
   of 256 vertices (about 12 800 vertex lines, 0.6 MB) and of 1024 vertices.
 """
 

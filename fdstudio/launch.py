@@ -14,6 +14,31 @@ def _no_display() -> bool:
     return not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
+def _qt_missing() -> str | None:
+    """Why the window cannot start here for want of PySide6 or pyqtgraph (one line), or None.
+
+    The engine alone (README, "Installing") has neither; its commands still work. Told
+    without importing fdstudio.io (numpy, scipy), which the first paint must not wait
+    for, and without importing pyqtgraph (imported after it).
+    """
+    import importlib.util
+
+    headless = "the headless commands work without them (fdstudio export --help)"
+    try:
+        from PySide6 import QtWidgets  # noqa: F401
+    except ImportError as exc:
+        if (isinstance(exc, ModuleNotFoundError)
+                and (exc.name or "").split(".")[0] in ("PySide6", "shiboken6")):
+            return (f"the window needs PySide6 and pyqtgraph; PySide6 is not installed here "
+                    f"(pip install PySide6-Essentials pyqtgraph); {headless}")
+        reason = " ".join(str(exc).split())  # installed, but e.g. a system library is missing
+        return f"the window needs PySide6, which does not load here ({reason}); {headless}"
+    if importlib.util.find_spec("pyqtgraph") is None:
+        return (f"the window needs pyqtgraph, which is not installed here "
+                f"(pip install pyqtgraph); {headless}")
+    return None
+
+
 def launch_gui(args: list[str]) -> int:
     """Open the main window, on ``args[0]`` if a project file is given.
 
@@ -30,6 +55,10 @@ def launch_gui(args: list[str]) -> int:
             "or run under xvfb-run",
             file=sys.stderr,
         )
+        return 2
+    why = _qt_missing()
+    if why is not None:
+        print(f"fdstudio: error: {why}", file=sys.stderr)
         return 2
     from PySide6.QtWidgets import QApplication
 

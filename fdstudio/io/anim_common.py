@@ -10,12 +10,14 @@
   of every format lands on the pixels of ``frames_q.png``);
 - :func:`format_number`: compact numbers for the text formats.
 
-Light to import: numpy only; Qt loads in :func:`prepare` (the notebook helpers use the
-rest without Qt).
+Light to import: numpy only. Nothing here needs Qt — the geometry comes from
+:mod:`fdstudio.io.frame_style` — except :attr:`Prepared.renderer`, which the sprite sheet
+draws with (the notebook helpers, the animated SVG and Lottie work without PySide6).
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -192,13 +194,10 @@ def format_number(value: float, decimals: int) -> str:
 
 
 def render_module():
-    """The frame-drawing module: :mod:`fdstudio.io.render` (named ``frame_render`` on the
-    format-table branch; either is taken, so these writers merge with both)."""
-    try:
-        from . import frame_render as module  # type: ignore[attr-defined]
-    except ImportError:
-        from . import render as module
-    return module
+    """The frame-drawing module, :mod:`fdstudio.io.frame_render` (it imports Qt)."""
+    from . import frame_render
+
+    return frame_render
 
 
 @dataclass(frozen=True)
@@ -206,9 +205,9 @@ class Prepared:
     """One writer call, decided: what to draw, where, and how.
 
     ``frames`` are the exported frames (``indices`` of the input); ``style`` the
-    :class:`~fdstudio.io.render.Style`; ``renderer`` a
-    :class:`~fdstudio.io.render.FrameRenderer` with that style and the export's fixed
-    view (the bounding box of the exported frames, as the PNG export fits them);
+    :class:`~fdstudio.io.frame_style.Style`; ``geometry`` a
+    :class:`~fdstudio.io.frame_style.FrameGeometry` with that style and the export's
+    fixed view (the bounding box of the exported frames, as the PNG export fits them);
     ``fps``, ``loop``, ``columns`` the timing and grid; ``groups`` the contour groups;
     ``decimals`` the precision; ``opts`` the format's own options.
     """
@@ -216,7 +215,7 @@ class Prepared:
     frames: np.ndarray
     indices: list[int]
     style: Any
-    renderer: Any
+    geometry: Any
     fps: float
     loop: bool
     columns: int | None
@@ -227,7 +226,13 @@ class Prepared:
     def pixels(self, k: int) -> np.ndarray:
         """(N, 2) pixel coordinates of exported frame ``k`` (as the PNG export maps it)."""
         z = self.frames[k]
-        return self.renderer.mapping(z).points(z)
+        return self.geometry.mapping(z).points(z)
+
+    @functools.cached_property
+    def renderer(self):
+        """A :class:`~fdstudio.io.frame_render.FrameRenderer` (QPainter) with the same
+        style and view, made on first use: the formats that draw pixels need Qt."""
+        return render_module().FrameRenderer(self.style, self.geometry.view)
 
 
 _STYLE_KEYS = ("width", "height", "margin", "stroke", "stroke_width", "fill", "background",
@@ -263,10 +268,11 @@ def _indices(count: int, first: int, last: int | None, step: int) -> list[int]:
 
 def _finish(z: np.ndarray, indices: list[int], style, view, fps: float, loop: bool,
             columns: int | None, opts: dict[str, Any]) -> Prepared:
-    render = render_module()
+    from .frame_style import FrameGeometry
+
     groups = contour_groups(z.shape[1], opts.get("offsets"), opts.get("holes"), _error)
     decimals = precision_of(opts, _error)
-    return Prepared(z[indices], indices, style, render.FrameRenderer(style, view), fps, loop,
+    return Prepared(z[indices], indices, style, FrameGeometry(style, view), fps, loop,
                     columns, groups, decimals, opts)
 
 
@@ -280,7 +286,8 @@ def prepare(frames: np.ndarray, options: Mapping[str, Any] | None) -> Prepared:
     ------
     ExportError for frames or options that cannot be drawn.
     """
-    render = render_module()
+    from . import frame_style as render
+
     z = _check_frames(frames)
     opts = merged_options(options)
     if "size" in opts:  # a square image

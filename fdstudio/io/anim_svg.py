@@ -11,14 +11,15 @@ option ``calc=linear`` morphs between frames, which is valid SMIL because every 
 ``d`` has the same commands (one ``M``, N − 1 implicit line-tos and ``Z`` per contour).
 The static ``d`` is frame 0, so viewers without SMIL show the first frame.
 
-Geometry and paint are those of the PNG export (:mod:`fdstudio.io.render`): the same
+Geometry and paint are those of the PNG export (:mod:`fdstudio.io.frame_style`): the same
 size, margin, fixed view over the exported frames, fill, stroke (mitred joins, SVG's
 miter limit), background and fill rule, so frame q at t = q/fps looks like
 ``frames_q.png``. Coordinates are pixels with ``precision`` decimals (default 1: exact to
 a tenth of a pixel).
 
-The text builders (:func:`path_data`, :func:`anim_svg_text`) need only numpy: the
-notebook helpers (:mod:`fdstudio.notebook`) build their inline animations with them.
+Nothing here needs Qt. The text builders (:func:`path_data`, :func:`anim_svg_text`) need
+only numpy: the notebook helpers (:mod:`fdstudio.notebook`) build their inline
+animations with them.
 """
 
 from __future__ import annotations
@@ -154,10 +155,9 @@ def _escape(text: str) -> str:
 
 
 def _document(prep) -> str:
-    from .anim_common import render_module
+    from . import frame_style as render
     from .export import ExportError
 
-    render = render_module()
     calc = prep.opts.get("calc", "discrete")
     if calc not in ("discrete", "linear"):
         raise ExportError(f"calc must be discrete or linear, got {calc!r}")

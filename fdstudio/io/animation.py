@@ -40,7 +40,6 @@ from typing import BinaryIO
 import numpy as np
 
 from . import ffmpeg
-from . import frame_render as render
 
 __all__ = ["write_gif", "verify_gif", "write_mp4", "verify_mp4", "gif_frame_blocks",
            "gif_frame_count"]
@@ -294,11 +293,13 @@ def _encoder(path: Path, size: tuple[int, int], fps: float) -> Iterator[subproce
 
 def write_mp4(job) -> None:
     """An H.264 MP4 of the job's frames at ``fps`` (needs an ffmpeg, see :mod:`.ffmpeg`)."""
+    from .frame_render import qimage_to_array
+
     renderer = job.renderer()
     st = renderer.style
     with _encoder(job.paths[0], (st.width, st.height), job.options.fps) as p:
         for q in job.indices:
-            rgb = render.qimage_to_array(renderer.render(job.frames[q]), alpha=False)
+            rgb = qimage_to_array(renderer.render(job.frames[q]), alpha=False)
             try:
                 p.stdin.write(np.ascontiguousarray(rgb).data)
             except BrokenPipeError:

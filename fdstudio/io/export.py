@@ -21,18 +21,21 @@ import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from fdstudio import core
 
-from . import frame_render as render
+from . import frame_style as render
 from .atomic import OutputExists, staged_outputs
 from .formats import FORMATS, Format, format_for, parse_options, resolve
 from .formats import detect_format as _detect
-from .frame_render import FrameRenderer, Style
+from .frame_style import FrameGeometry, Style
 from .points import InputError
+
+if TYPE_CHECKING:  # Qt: imported by the raster writers only (Job.renderer)
+    from .frame_render import FrameRenderer
 
 __all__ = [
     "FORMATS",
@@ -148,13 +151,19 @@ class Job:
         step = idx[1] - idx[0] if len(idx) > 1 else 1
         return render.fit_view(self.frames[idx[0] : idx[-1] + 1 : step])
 
+    def geometry(self, style: Style | None = None) -> FrameGeometry:
+        """The export's style, fixed view and layout without Qt: for the vector writers,
+        which map each frame onto the pixels :meth:`renderer` draws it on."""
+        return FrameGeometry(style or self.options.style, self.view(), self.options.offsets())
+
     def renderer(self, style: Style | None = None) -> FrameRenderer:
-        """A renderer in the export's style and fixed view.
+        """A renderer (QPainter) in the export's style and fixed view.
 
         Makes sure a Qt application exists first, on this thread: Qt takes the thread
         that makes its first object for the main one, and the PNG encoders' buffers,
         made in worker threads, must not be that first object.
         """
+        from .frame_render import FrameRenderer
         from .qt_offscreen import ensure_gui_app
 
         ensure_gui_app()

@@ -141,7 +141,7 @@ class Option:
                 return None
             if not isinstance(value, str):
                 raise self._refuse(value)
-            from .frame_render import parse_colour
+            from .frame_style import parse_colour
 
             try:
                 rgba = parse_colour(value)
@@ -210,6 +210,9 @@ class Format:
     #: only the matched pair (two frames) is written in it (``fdstudio pair``)
     pair: bool = False
     help: str = ""
+    #: drawn with Qt (QPainter): refused with one line where PySide6 is not installed or
+    #: does not load (the engine alone, README "Installing"); checked before ``needs``
+    qt: bool = False
 
     @property
     def suffix(self) -> str:
@@ -222,6 +225,12 @@ class Format:
 
     def available(self) -> str | None:
         """None when the format can be written here, else why not (one sentence)."""
+        if self.qt:
+            from .qt_offscreen import qt_missing
+
+            why = qt_missing(f"export to {self.suffix}", "to draw the frames")
+            if why is not None:
+                return why
         if self.needs is None:
             return None
         if isinstance(self.needs, str):
@@ -288,26 +297,27 @@ def _own(module: str) -> tuple[Option, ...]:
 _ROWS: tuple[Format, ...] = (
     Format("png", "PNG sequence", (".png",), "sequence",
            "fdstudio.io.image_sequence:write_png", (*STYLE, *RANGE, PNG_LEVEL),
-           help="OUT_0000.png … one file a frame"),
+           help="OUT_0000.png … one file a frame", qt=True),
     Format("svg", "SVG sequence", (".svg",), "sequence",
            "fdstudio.io.image_sequence:write_svg", (*STYLE, *RANGE, PRECISION),
            help="OUT_0000.svg … one file a frame"),
     Format("gif", "animated GIF", (".gif",), "file", "fdstudio.io.animation:write_gif",
-           (*STYLE, *RANGE, FPS, LOOP), verify="fdstudio.io.animation:verify_gif"),
+           (*STYLE, *RANGE, FPS, LOOP), verify="fdstudio.io.animation:verify_gif", qt=True),
     Format("mp4", "MP4 video (needs ffmpeg)", (".mp4",), "file",
            "fdstudio.io.animation:write_mp4", (*STYLE, *RANGE, FPS),
-           verify="fdstudio.io.animation:verify_mp4", needs="fdstudio.io.ffmpeg:missing"),
+           verify="fdstudio.io.animation:verify_mp4", needs="fdstudio.io.ffmpeg:missing",
+           qt=True),
     Format("sheet-png", "contact sheet, PNG", (".sheet.png",), "file",
            "fdstudio.io.sheet_render:write_png", (*SHEET_STYLE, *RANGE, *SHEET),
            verify="fdstudio.io.sheet_render:verify_png", max_frames=MAX_SHEET_CELLS,
-           check="fdstudio.io.sheet_render:check"),
+           check="fdstudio.io.sheet_render:check", qt=True),
     Format("sheet-svg", "contact sheet, SVG", (".sheet.svg",), "file",
            "fdstudio.io.sheet_render:write_svg", (*SHEET_STYLE, *RANGE, *SHEET),
            max_frames=MAX_SHEET_CELLS, check="fdstudio.io.sheet_render:check"),
     Format("sheet-pdf", "contact sheet, PDF", (".pdf", ".sheet.pdf"), "file",
            "fdstudio.io.sheet_render:write_pdf", (*SHEET_STYLE, *RANGE, *SHEET),
            verify="fdstudio.io.sheet_render:verify_pdf", max_frames=MAX_SHEET_CELLS,
-           check="fdstudio.io.sheet_render:check"),
+           check="fdstudio.io.sheet_render:check", qt=True),
     Format("anim-svg", "animated SVG (SMIL)", (".anim.svg",), "file",
            "fdstudio.io.anim_svg:write_job", (*STYLE, *RANGE, FPS, *_own("anim_svg")),
            help="one SVG whose path data is animated; plays in a browser with no script"),
@@ -316,7 +326,7 @@ _ROWS: tuple[Format, ...] = (
            help="a Lottie file (lottie-web, After Effects' Bodymovin, Android/iOS players)"),
     Format("sprites", "sprite sheet + atlas", (".sprites.png",), "file",
            "fdstudio.io.sprites:write_job", (*STYLE, *RANGE, FPS, *_own("sprites")),
-           help="OUT.sprites.png and a TexturePacker-style OUT.sprites.json atlas"),
+           help="OUT.sprites.png and a TexturePacker-style OUT.sprites.json atlas", qt=True),
     Format("npz", "vertex data, NumPy .npz", (".npz",), "data",
            "fdstudio.io.vertex_data:write_npz", RANGE,
            help="frames, descriptors, k and how they were made"),

@@ -1,6 +1,11 @@
-"""Drawing frames without widgets: QImage + QPainter (antialiased), SVG text, PNG bytes.
+"""Drawing frames without widgets: QImage + QPainter (antialiased), PNG bytes.
 
-Headless-safe: painting polygons on a QImage needs no application object; only text
+The style, the view, the data → pixel mapping and the SVG text need no Qt and live in
+:mod:`fdstudio.io.frame_style` (re-exported here); this module is the drawing, and the
+only one of the frame writers that imports PySide6 — the raster formats, which refuse
+with one line where it is missing (:func:`fdstudio.io.qt_offscreen.qt_missing`).
+
+Display-safe: painting polygons on a QImage needs no application object; only text
 (contact-sheet labels) needs Qt's font database, for which :func:`ensure_fonts` makes an
 offscreen ``QGuiApplication`` when none exists (the CLI case).
 
@@ -24,8 +29,6 @@ from __future__ import annotations
 import os
 import struct
 import zlib
-from collections.abc import Sequence
-from dataclasses import dataclass, replace
 
 import numpy as np
 import shiboken6
@@ -41,6 +44,25 @@ from PySide6.QtGui import (
     QPolygonF,
 )
 
+# the Qt-free part, re-exported here under the names every caller has used
+from .frame_style import (
+    MITER_LIMIT,
+    RGBA,
+    FrameGeometry,
+    Mapping,
+    Style,
+    View,
+    colour_hex,
+    contour_bounds,
+    fit_view,
+    parse_colour,
+    svg_frame,
+    svg_open,
+    svg_path_data,
+    svg_shape_data,
+    svg_style_attrs,
+)
+
 try:  # zlib-ng, when installed, deflates drawings several times faster (the same format)
     from zlib_ng import zlib_ng as _deflate
 except ModuleNotFoundError as exc:  # a dependency; without it zlib gives the same pixels
@@ -49,8 +71,11 @@ except ModuleNotFoundError as exc:  # a dependency; without it zlib gives the sa
     _deflate = zlib
 
 __all__ = [
+    "RGBA",
+    "MITER_LIMIT",
     "Style",
     "View",
+    "FrameGeometry",
     "parse_colour",
     "colour_hex",
     "fit_view",
@@ -66,153 +91,17 @@ __all__ = [
     "write_png",
     "png_quality",
     "svg_path_data",
+    "svg_style_attrs",
+    "svg_open",
     "svg_shape_data",
     "contour_bounds",
     "svg_frame",
     "ensure_fonts",
 ]
 
-RGBA = tuple[int, int, int, int]
-
-#: Stroke miter limit (in stroke widths), SVG's default: sharper corners are bevelled.
-MITER_LIMIT = 4.0
-
-_NAMED_NONE = ("none", "transparent", "")
-
-
-def parse_colour(value: str | Sequence[int] | None) -> RGBA | None:
-    """A colour as (r, g, b, a) 0-255, or None for "none"/"transparent".
-
-    Accepts ``#rgb``, ``#rrggbb``, ``#rrggbbaa`` (CSS order: alpha last), SVG colour
-    names (``steelblue``) and (r, g, b[, a]) tuples.
-
-    Raises
-    ------
-    ValueError with a message for the user.
-    """
-    if value is None:
-        return None
-    if not isinstance(value, str):
-        v = tuple(int(c) for c in value)
-        if len(v) not in (3, 4) or any(not 0 <= c <= 255 for c in v):
-            raise ValueError(f"a colour needs 3 or 4 values 0-255, got {value!r}")
-        return v + (255,) if len(v) == 3 else v  # type: ignore[return-value]
-    text = value.strip().lower()
-    if text in _NAMED_NONE:
-        return None
-    if text.startswith("#"):
-        h = text[1:]
-        if len(h) in (3, 4):
-            h = "".join(c * 2 for c in h)
-        if len(h) in (6, 8) and all(c in "0123456789abcdef" for c in h):
-            r, g, b = (int(h[i : i + 2], 16) for i in (0, 2, 4))
-            a = int(h[6:8], 16) if len(h) == 8 else 255
-            return (r, g, b, a)
-        raise ValueError(f"bad colour {value!r}: use #rgb, #rrggbb or #rrggbbaa")
-    qc = QColor(text)
-    if not qc.isValid():
-        raise ValueError(f"unknown colour {value!r}")
-    return (qc.red(), qc.green(), qc.blue(), qc.alpha())
-
-
-def colour_hex(rgba: RGBA) -> str:
-    """``#rrggbb`` of a colour (alpha dropped: SVG takes it as an opacity)."""
-    return "#{:02x}{:02x}{:02x}".format(*rgba[:3])
-
 
 def _qcolor(rgba: RGBA) -> QColor:
     return QColor(rgba[0], rgba[1], rgba[2], rgba[3])
-
-
-@dataclass(frozen=True)
-class Style:
-    """How a frame is drawn. Colours are strings (see :func:`parse_colour`) or None.
-
-    ``margin`` is in pixels on every side; ``background`` None is transparent;
-    ``fill_rule`` "nonzero" or "evenodd" decides how self-crossing frames are filled.
-    """
-
-    width: int = 800
-    height: int = 800
-    margin: float = 24.0
-    stroke_width: float = 2.0
-    stroke: str | None = "#1b1b1b"
-    fill: str | None = None
-    background: str | None = "#ffffff"
-    fill_rule: str = "nonzero"
-    antialias: bool = True
-
-    def __post_init__(self) -> None:
-        if not (isinstance(self.width, int) and isinstance(self.height, int)):
-            raise ValueError("width and height must be whole numbers of pixels")
-        if not (1 <= self.width <= 16384 and 1 <= self.height <= 16384):
-            raise ValueError("width and height must be between 1 and 16384 pixels")
-        if self.margin < 0 or 2 * self.margin >= min(self.width, self.height):
-            raise ValueError("the margin must be >= 0 and leave room for the drawing")
-        if self.stroke_width < 0:
-            raise ValueError("the stroke width must be >= 0")
-        if self.fill_rule not in ("nonzero", "evenodd"):
-            raise ValueError("the fill rule must be nonzero or evenodd")
-        for name in ("stroke", "fill", "background"):
-            parse_colour(getattr(self, name))
-
-    def rgba(self, name: str) -> RGBA | None:
-        return parse_colour(getattr(self, name))
-
-    def resized(self, width: int, height: int, margin: float | None = None) -> Style:
-        return replace(self, width=width, height=height,
-                       margin=self.margin if margin is None else margin)
-
-
-@dataclass(frozen=True)
-class View:
-    """A data-space box (y up) shown in every frame, so nothing jumps."""
-
-    x0: float
-    y0: float
-    x1: float
-    y1: float
-
-
-def fit_view(frames: np.ndarray) -> View:
-    """The bounding box of all frames (or one frame), never of zero size."""
-    z = np.asarray(frames, dtype=complex)
-    x0, x1 = float(z.real.min()), float(z.real.max())
-    y0, y1 = float(z.imag.min()), float(z.imag.max())
-    span = max(x1 - x0, y1 - y0, 1e-12)
-    if x1 - x0 < 1e-9 * span:
-        x0, x1 = x0 - span / 2, x1 + span / 2
-    if y1 - y0 < 1e-9 * span:
-        y0, y1 = y0 - span / 2, y1 + span / 2
-    return View(x0, y0, x1, y1)
-
-
-@dataclass(frozen=True)
-class Mapping:
-    """Data → pixel: ``px = ox + s·x``, ``py = oy − s·y`` (equal scale, centred, y up)."""
-
-    scale: float
-    ox: float
-    oy: float
-
-    @classmethod
-    def fit(cls, view: View, left: float, top: float, width: float, height: float,
-            margin: float) -> Mapping:
-        w = max(width - 2 * margin, 1e-9)
-        h = max(height - 2 * margin, 1e-9)
-        s = min(w / (view.x1 - view.x0), h / (view.y1 - view.y0))
-        cx, cy = (view.x0 + view.x1) / 2, (view.y0 + view.y1) / 2
-        return cls(s, left + width / 2 - s * cx, top + height / 2 + s * cy)
-
-    def points(self, z: np.ndarray) -> np.ndarray:
-        """(N, 2) float pixel coordinates of complex vertices."""
-        z = np.asarray(z, dtype=complex)
-        out = np.empty((z.size, 2))
-        np.multiply(z.real, self.scale, out=out[:, 0])
-        out[:, 0] += self.ox
-        np.multiply(z.imag, -self.scale, out=out[:, 1])
-        out[:, 1] += self.oy
-        return out
 
 
 def thin_points(pts: np.ndarray, tol: float = 0.04, passes: int = 4) -> np.ndarray:
@@ -377,8 +266,8 @@ def png_from_qimage_qt(img: QImage, alpha: bool = True, level: int = 1) -> bytes
     return bytes(data.data())
 
 
-class FrameRenderer:
-    """Draws frames with one :class:`Style` and one fixed :class:`View`.
+class FrameRenderer(FrameGeometry):
+    """Draws frames with one :class:`Style` and one fixed :class:`View` (QPainter).
 
     Parameters
     ----------
@@ -388,15 +277,13 @@ class FrameRenderer:
     offsets : a compound shape's layout (C + 1 ints: contour j is ``z[offsets[j]:
         offsets[j + 1]]``); the contours are drawn as the subpaths of one path, filled by
         the style's rule, so holes (clockwise) stay empty. None: one outline.
+
+    The mapping (:meth:`mapping`) is :class:`~fdstudio.io.frame_style.FrameGeometry`'s,
+    the one the SVG writers use without Qt.
     """
 
     def __init__(self, style: Style, view: View | None = None, offsets=None) -> None:
-        self.style = style
-        self.view = view
-        self.offsets = contour_bounds(offsets)
-        self._stroke = style.rgba("stroke")
-        self._fill = style.rgba("fill")
-        self._background = style.rgba("background")
+        super().__init__(style, view, offsets)
         self._poly = QPolygonF()
         if self._stroke is not None and style.stroke_width > 0:
             # mitred joins with SVG's default limit, as the SVG files say: the same look in
@@ -413,20 +300,6 @@ class FrameRenderer:
         self._rule = (
             Qt.FillRule.OddEvenFill if style.fill_rule == "evenodd" else Qt.FillRule.WindingFill
         )
-
-    @property
-    def transparent(self) -> bool:
-        """True when the background is not fully opaque (the output needs alpha)."""
-        return self._background is None or self._background[3] < 255
-
-    def mapping(self, z: np.ndarray, left: float = 0.0, top: float = 0.0,
-                width: float | None = None, height: float | None = None,
-                margin: float | None = None) -> Mapping:
-        st = self.style
-        view = self.view if self.view is not None else fit_view(z)
-        return Mapping.fit(view, left, top, st.width if width is None else width,
-                           st.height if height is None else height,
-                           st.margin if margin is None else margin)
 
     def new_image(self, width: int | None = None, height: int | None = None) -> QImage:
         # the formats QPainter draws fastest into (converted once for writing)
@@ -472,77 +345,6 @@ class FrameRenderer:
     def render_array(self, z: np.ndarray) -> np.ndarray:
         """One frame as RGBA (transparent background) or RGB uint8 pixels."""
         return qimage_to_array(self.render(z), alpha=self.transparent)
-
-
-# -- SVG -------------------------------------------------------------------------
-def svg_path_data(pts: np.ndarray, decimals: int = 2) -> str:
-    """``M x,y L x,y … Z`` of (N, 2) pixel points."""
-    pts = np.round(np.asarray(pts, dtype=float), decimals)
-    pts[pts == 0] = 0.0  # no "-0"
-    body = " ".join(f"{x:g},{y:g}" for x, y in pts.tolist())
-    return f"M{body.replace(' ', ' L', 1)} Z" if len(pts) else ""
-
-
-def _svg_paint(rgba: RGBA | None, what: str) -> str:
-    if rgba is None:
-        return f'{what}="none"'
-    out = f'{what}="{colour_hex(rgba)}"'
-    if rgba[3] < 255:
-        out += f' {what}-opacity="{rgba[3] / 255:.3g}"'
-    return out
-
-
-def svg_style_attrs(style: Style) -> str:
-    """The fill/stroke attributes of a path drawn in ``style``."""
-    stroke = style.rgba("stroke") if style.stroke_width > 0 else None
-    attrs = [_svg_paint(style.rgba("fill"), "fill"), _svg_paint(stroke, "stroke")]
-    if stroke is not None:
-        attrs.append(f'stroke-width="{style.stroke_width:g}" stroke-linejoin="miter" '
-                     f'stroke-miterlimit="{MITER_LIMIT:g}"')
-    attrs.append(f'fill-rule="{style.fill_rule}"')
-    return " ".join(attrs)
-
-
-def svg_open(width: float, height: float, background: RGBA | None) -> list[str]:
-    lines = [
-        '<?xml version="1.0" encoding="UTF-8"?>',
-        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width:g}" height="{height:g}" '
-        f'viewBox="0 0 {width:g} {height:g}">',
-    ]
-    if background is not None:
-        lines.append(f'<rect width="100%" height="100%" {_svg_paint(background, "fill")}/>')
-    return lines
-
-
-def contour_bounds(offsets) -> list[tuple[int, int]] | None:
-    """``[(start, stop), …]`` of each contour of a layout; None for one outline."""
-    if offsets is None or len(offsets) <= 2:
-        return None
-    o = [int(x) for x in offsets]
-    return list(zip(o[:-1], o[1:], strict=True))
-
-
-def svg_shape_data(pts: np.ndarray, bounds: list[tuple[int, int]] | None,
-                   decimals: int = 2) -> str:
-    """Path data of a frame's pixel points: one subpath per contour of ``bounds``."""
-    if bounds is None:
-        return svg_path_data(pts, decimals)
-    return " ".join(svg_path_data(pts[a:b], decimals) for a, b in bounds)
-
-
-def svg_frame(z: np.ndarray, renderer: FrameRenderer, title: str = "",
-              decimals: int = 2) -> str:
-    """One frame as a standalone SVG document, the same geometry as :meth:`render`;
-    pixel coordinates with ``decimals`` digits after the point."""
-    st = renderer.style
-    lines = svg_open(st.width, st.height, st.rgba("background"))
-    if title:
-        lines.append(f"<title>{title}</title>")
-    pts = renderer.mapping(z).points(z)
-    d = svg_shape_data(pts, renderer.offsets, decimals)
-    lines.append(f'<path d="{d}" {svg_style_attrs(st)}/>')
-    lines.append("</svg>")
-    return "\n".join(lines) + "\n"
 
 
 def ensure_fonts() -> None:

@@ -14,6 +14,8 @@ down, FD Studio's up, so the letter stands upright and the direction seen is kep
 QFont needs a QGuiApplication. The studio has one; on the command line we create one
 on the ``offscreen`` platform (``-platform offscreen`` wins over QT_QPA_PLATFORM, so a
 missing display can never abort the process) and keep it for the life of the process.
+Without PySide6 (the engine alone) a glyph is refused with one :class:`GlyphError` line
+naming what to install; the rest of this module (parsing the spec) needs no Qt.
 """
 
 from __future__ import annotations
@@ -33,11 +35,22 @@ class GlyphError(ShapeImportError):
     """Text that cannot be turned into an outline; one line."""
 
 
-def ensure_gui_app():
-    """The running QGuiApplication, or a new offscreen one when there is none."""
-    from .qt_offscreen import NotAGuiApplication
+def ensure_gui_app(where: str = "glyph outlines"):
+    """The running QGuiApplication, or a new offscreen one when there is none.
+
+    Raises
+    ------
+    GlyphError
+        PySide6 is not installed or does not load ("glyph:A needs PySide6 to read fonts;
+        it is not installed here (pip install PySide6-Essentials)"), or a non-GUI Qt
+        application is running.
+    """
+    from .qt_offscreen import NotAGuiApplication, qt_missing
     from .qt_offscreen import ensure_gui_app as _shared
 
+    why = qt_missing(where, "to read fonts")
+    if why is not None:
+        raise GlyphError(why)
     try:
         return _shared()
     except NotAGuiApplication:
@@ -110,7 +123,7 @@ def glyph_outlines(text: str, family: str | None = None) -> list[Outline]:
     """
     where = _where(text, family)
     _check_text(text, where)
-    ensure_gui_app()
+    ensure_gui_app(where)
     from PySide6.QtCore import QPointF
     from PySide6.QtGui import QFont, QFontDatabase, QPainterPath
 

@@ -1,7 +1,7 @@
 """PNG and SVG sequences: one numbered file a frame (the ``png`` and ``svg`` rows of
 :data:`fdstudio.io.formats.FORMATS`).
 
-PNG frames are drawn on the calling thread and encoded
+PNG frames are drawn with QPainter on the calling thread and encoded
 (:func:`fdstudio.io.frame_render.write_png`: numpy and zlib, which release the GIL) in a
 pool of threads, one more than the cores, so encoding overlaps drawing and uses every
 core. The files go into the staging
@@ -15,7 +15,7 @@ from collections import deque
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 
-from . import frame_render as render
+from . import frame_style
 
 __all__ = ["write_png", "write_svg"]
 
@@ -73,16 +73,18 @@ def write_png(job) -> None:
 
 def _write_png(path: Path, img, alpha: bool, level: int) -> None:
     # runs in a worker thread; the encoding (numpy, zlib) and the writing release the GIL
-    render.write_png(img, path, alpha, level)
+    from . import frame_render
+
+    frame_render.write_png(img, path, alpha, level)
 
 
 def write_svg(job) -> None:
-    """One standalone SVG document a frame, the same geometry as the PNG frames."""
-    renderer = job.renderer()
+    """One standalone SVG document a frame, the same geometry as the PNG frames (no Qt)."""
+    geometry = job.geometry()
     decimals = job.options.extra.get("precision")
     decimals = 2 if decimals is None else int(decimals)
     for q, path in zip(job.indices, job.paths, strict=True):
-        text = render.svg_frame(job.frames[q], renderer, f"frame {q}", decimals)
+        text = frame_style.svg_frame(job.frames[q], geometry, f"frame {q}", decimals)
         with open(path, "w", encoding="utf-8") as fh:
             fh.write(text)
         job.tick(1)

@@ -58,9 +58,12 @@ settings through :meth:`MorphSettings.from_dict`, and for version 2 the key coun
 (:data:`MAX_PINS`), contour pairs, and the frame budget of the whole animation.
 Any problem raises :class:`ProjectError` with a one-line message for the user.
 
-Saving goes through :class:`PySide6.QtCore.QSaveFile`: the text is streamed into a
-temporary file that replaces the old one only when all of it is written (``commit``),
-so a crash or a kill mid-save leaves the previous file intact.
+Saving goes through :func:`fdstudio.io.atomic.atomic_write`, as every file FD Studio
+writes: the text is streamed into a temporary file beside the project
+(``.fdstudio-tmp-PID-…``), synced, and renamed over the old one only when all of it is
+written, so a crash or a kill mid-save leaves the previous file intact (the next save
+into that folder removes the leftover). A symbolic link is saved through, as Qt's
+QSaveFile (used until 0.1) did: the file it points to is replaced and the link stays.
 """
 
 from __future__ import annotations
@@ -73,15 +76,15 @@ import os
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, TypeGuard
+from typing import Any, BinaryIO, TypeGuard
 
 import numpy as np
-from PySide6.QtCore import QIODevice, QSaveFile
 
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
 
 from . import limits
+from .atomic import atomic_write
 from .reading import FileSignature, HugeInt, ReadError, find_huge_int, json_int, read_file_signed
 
 __all__ = [
@@ -359,13 +362,19 @@ def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> FileSig
         an existing file is then untouched).
     """
     path = os.fspath(path)
+    name = Path(path).name
     chunks = _chunks(state)
     first = next(chunks)  # validates the state before any file is touched
-    out = QSaveFile(path)
-    if not out.open(QIODevice.OpenModeFlag.WriteOnly):
-        raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+    # a link is saved through (the file it names is replaced, the link stays); a file
+    # the user may not write is refused, not replaced behind its permissions' back
+    target = os.path.realpath(path) if os.path.islink(path) else path
+    if os.path.isdir(target):
+        raise ProjectError(f"cannot write {name}: it is a folder")
+    if os.path.exists(target) and not os.access(target, os.W_OK):
+        raise ProjectError(f"cannot write {name}: the file is read-only")
     digest = hashlib.sha256()
-    try:
+
+    def stream(out: BinaryIO) -> None:
         pending = [first]
         size = len(first)
         for piece in chunks:
@@ -375,23 +384,23 @@ def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> FileSig
                 _write(out, "".join(pending), path, digest)
                 pending, size = [], 0
         _write(out, "".join(pending), path, digest)
-    except BaseException:
-        out.cancelWriting()
-        raise
-    if not out.commit():
-        raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+
     try:
-        st = os.stat(path)
+        atomic_write(target, stream)
     except OSError as exc:
-        raise ProjectError(f"cannot read {Path(path).name} back: {exc.strerror}") from None
+        raise ProjectError(f"cannot write {name}: {exc.strerror or exc}") from None
+    try:
+        st = os.stat(target)
+    except OSError as exc:
+        raise ProjectError(f"cannot read {name} back: {exc.strerror}") from None
     return FileSignature(st.st_size, st.st_mtime_ns, digest.hexdigest())
 
 
-def _write(out: QSaveFile, text: str, path: str, digest: Any) -> None:
+def _write(out: BinaryIO, text: str, path: str, digest: Any) -> None:
     data = text.encode("utf-8")
     digest.update(data)
     if data and out.write(data) != len(data):
-        raise ProjectError(f"cannot write {Path(path).name}: {out.errorString()}")
+        raise ProjectError(f"cannot write {Path(path).name}: the data was not all written")
 
 
 # -- reading ---------------------------------------------------------------------------

@@ -7,6 +7,9 @@ the ``sheet-*`` rows of :data:`fdstudio.io.formats.FORMATS` (at most
 :data:`~fdstudio.io.formats.MAX_SHEET_CELLS` frames, and a page of at most
 :data:`MAX_SHEET_PIXELS`), written by :func:`fdstudio.io.export.export_frames`. (The
 timeline's contact-sheet widget is :mod:`fdstudio.ui.timeline.contact_sheet`.)
+
+The SVG sheet needs no Qt (its numbers are ``<text>``); the PNG and the PDF are drawn
+with QPainter, imported when they are written.
 """
 
 from __future__ import annotations
@@ -14,13 +17,17 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-from PySide6.QtCore import QRectF, Qt
-from PySide6.QtGui import QColor, QPainter
 
-from . import frame_render as render
-from .frame_render import RGBA, FrameRenderer, Style, View
+from . import frame_style as render
+from .frame_style import RGBA, FrameGeometry, Style, View
+
+if TYPE_CHECKING:
+    from PySide6.QtGui import QPainter
+
+    from .frame_render import FrameRenderer
 
 __all__ = ["SheetLayout", "sheet_layout", "draw_sheet", "GAP", "MAX_SHEET_PIXELS", "write_png",
            "write_svg", "write_pdf", "verify_png", "verify_pdf"]
@@ -70,6 +77,9 @@ def sheet_layout(count: int, cell: float, columns: int | None = None, labels: bo
 def draw_sheet(painter: QPainter, frames: np.ndarray, indices: Sequence[int],
                layout: SheetLayout, renderer: FrameRenderer, label_colour: RGBA) -> None:
     """Draw thumbnails (and frame-number labels) with ``painter`` on any paint device."""
+    from PySide6.QtCore import QRectF, Qt
+    from PySide6.QtGui import QColor
+
     margin = renderer.style.margin
     if layout.label_h:
         font = painter.font()
@@ -86,9 +96,10 @@ def draw_sheet(painter: QPainter, frames: np.ndarray, indices: Sequence[int],
                              int(Qt.AlignmentFlag.AlignCenter), str(q))
 
 
-def _sheet(indices: Sequence[int], options, view: View | None
-           ) -> tuple[SheetLayout, FrameRenderer]:
-    """The layout for ``options.style.width`` and a renderer for one cell.
+def _sheet(indices: Sequence[int], options, view: View | None, kind=FrameGeometry
+           ) -> tuple[SheetLayout, FrameGeometry]:
+    """The layout for ``options.style.width`` and the geometry of one cell (a ``kind``:
+    :class:`FrameGeometry` for the SVG, a ``FrameRenderer`` to draw).
 
     Raises
     ------
@@ -109,7 +120,7 @@ def _sheet(indices: Sequence[int], options, view: View | None
     cell_style = Style(width=side, height=side, margin=min(st.margin, cell * 0.08),
                        stroke_width=st.stroke_width, stroke=st.stroke, fill=st.fill,
                        background=None, fill_rule=st.fill_rule, antialias=st.antialias)
-    return layout, FrameRenderer(cell_style, view, options.offsets())
+    return layout, kind(cell_style, view, options.offsets())
 
 
 def check(indices: Sequence[int], options) -> None:
@@ -126,11 +137,16 @@ def _label_colour(style: Style) -> RGBA:
 
 def write_png(job) -> None:
     """The contact sheet as one PNG (transparent where the background is none)."""
+    from PySide6.QtGui import QPainter
+
+    from . import frame_render
+    from .frame_render import FrameRenderer
+
     frames, indices, options, tick = job.frames, job.indices, job.options, job.tick
     view = job.view()
     if options.labels:
-        render.ensure_fonts()
-    layout, renderer = _sheet(indices, options, view)
+        frame_render.ensure_fonts()
+    layout, renderer = _sheet(indices, options, view, FrameRenderer)
     page = FrameRenderer(options.style.resized(layout.width, layout.height, 0))
     img = page.new_image()
     p = QPainter(img)
@@ -142,7 +158,7 @@ def write_png(job) -> None:
     finally:
         p.end()
     tick(len(indices))
-    render.write_png(img, job.paths[0], alpha=page.transparent, level=6)
+    frame_render.write_png(img, job.paths[0], alpha=page.transparent, level=6)
 
 
 def write_svg(job) -> None:
@@ -173,13 +189,16 @@ def write_svg(job) -> None:
 
 def write_pdf(job) -> None:
     """The contact sheet as one vector PDF page (1 layout pixel = 1 point)."""
+    from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QSizeF
+    from PySide6.QtGui import QColor, QPageLayout, QPageSize, QPainter, QPdfWriter
+
+    from . import frame_render
+    from .frame_render import FrameRenderer
+
     frames, indices, options, tick = job.frames, job.indices, job.options, job.tick
     view = job.view()
-    from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QMarginsF, QSizeF
-    from PySide6.QtGui import QPageLayout, QPageSize, QPdfWriter
-
-    render.ensure_fonts()
-    layout, renderer = _sheet(indices, options, view)
+    frame_render.ensure_fonts()
+    layout, renderer = _sheet(indices, options, view, FrameRenderer)
     data = QByteArray()
     buf = QBuffer(data)
     buf.open(QIODevice.OpenModeFlag.WriteOnly)

@@ -104,8 +104,8 @@ def test_sigkill_during_save_never_loses_the_previous_file(tmp_path):
             if phase.exists():  # a kill right after fork comes before the first save
                 mid_write += phase.read_bytes() == b"1"
                 phase.unlink()
-            # Qt may write into an unnamed temporary file (O_TMPFILE): nothing to clean;
-            # where it uses a named one, a kill leaves it beside the project
+            # a kill mid-save leaves the temporary (.fdstudio-tmp-PID-…) beside the
+            # project; the next save there would sweep it, the test removes it itself
             for p in tmp_path.iterdir():
                 if p.name != target.name:
                     p.unlink()

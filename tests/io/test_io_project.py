@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import re
@@ -255,6 +256,84 @@ def test_save_replaces_and_keeps_no_temporary(tmp_path):
     assert os.listdir(tmp_path) == ["p.fdstudio"]
 
 
+def test_save_returns_the_signature_of_the_bytes_written(tmp_path):
+    path = tmp_path / "p.fdstudio"
+    sig = save_project(path, make_state())
+    data = path.read_bytes()
+    assert data == state_to_json(make_state()).encode()
+    st_ = path.stat()
+    assert (sig.size, sig.mtime_ns, sig.sha256) == (
+        len(data), st_.st_mtime_ns, hashlib.sha256(data).hexdigest())
+
+
+def test_save_keeps_the_permissions_of_the_file_it_replaces(tmp_path):
+    path = tmp_path / "p.fdstudio"
+    save_project(path, make_state())
+    os.chmod(path, 0o640)
+    save_project(path, make_state(active="start"))
+    assert path.stat().st_mode & 0o7777 == 0o640
+    os.chmod(path, 0o4750)  # a setuid bit is not carried over to new content
+    save_project(path, make_state())
+    assert path.stat().st_mode & 0o7777 == 0o750
+
+
+def test_a_new_project_gets_the_umask(tmp_path):
+    old = os.umask(0o027)
+    try:
+        save_project(tmp_path / "p.fdstudio", make_state())
+    finally:
+        os.umask(old)
+    assert (tmp_path / "p.fdstudio").stat().st_mode & 0o777 == 0o640
+
+
+def test_save_through_a_symbolic_link_keeps_the_link(tmp_path):
+    # as QSaveFile did: the file the link names is replaced, the link stays a link
+    real = tmp_path / "real.fdstudio"
+    save_project(real, make_state())
+    link = tmp_path / "link.fdstudio"
+    link.symlink_to(real.name)
+    sig = save_project(link, make_state(active="start"))
+    assert link.is_symlink() and load_project(real)["active"] == "start"
+    assert sig.sha256 == hashlib.sha256(real.read_bytes()).hexdigest()
+    assert sorted(os.listdir(tmp_path)) == ["link.fdstudio", "real.fdstudio"]
+
+
+def test_a_read_only_project_is_refused_not_replaced(tmp_path, monkeypatch):
+    path = tmp_path / "p.fdstudio"
+    save_project(path, make_state())
+    before = path.read_bytes()
+    os.chmod(path, 0o444)
+    # root may write anything: ask as a user would be answered
+    monkeypatch.setattr(os, "access", lambda p, mode, **kw: False)
+    with pytest.raises(ProjectError, match="cannot write p.fdstudio: the file is read-only"):
+        save_project(path, make_state(active="start"))
+    assert path.read_bytes() == before
+
+
+def test_saving_over_a_folder_is_refused(tmp_path):
+    (tmp_path / "p.fdstudio").mkdir()
+    with pytest.raises(ProjectError, match="cannot write p.fdstudio: it is a folder"):
+        save_project(tmp_path / "p.fdstudio", make_state())
+    assert os.listdir(tmp_path) == ["p.fdstudio"]
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
+    from fdstudio.io import project
+
+    path = tmp_path / "p.fdstudio"
+    save_project(path, make_state())
+    before = path.read_bytes()
+
+    def full(out, text, where, digest):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(project, "_write", full)
+    with pytest.raises(ProjectError, match="cannot write p.fdstudio: No space left on device"):
+        save_project(path, make_state(active="start"))
+    assert path.read_bytes() == before
+    assert os.listdir(tmp_path) == ["p.fdstudio"]
+
+
 def test_save_accepts_settings_dict(tmp_path):
     path = tmp_path / "p.fdstudio"
     save_project(path, make_state(settings={"mode": "linear", "frames": 4}, frame=2))
@@ -299,7 +378,7 @@ def test_save_killed_midway_leaves_the_old_file(tmp_path):
     assert proc.returncode == -signal.SIGKILL
     assert path.read_bytes() == before
     assert_same(load_project(path), old)
-    # QSaveFile's temporary is unnamed (O_TMPFILE) or a sibling; never the project itself
+    # the temporary is a sibling named .fdstudio-tmp-PID-….tmp, never the project itself
     assert all(p.name == "work.fdstudio" or not p.name.endswith(".fdstudio")
                for p in tmp_path.iterdir())
 
