@@ -9,6 +9,7 @@ Skipped with the reason when the build or the install cannot reach a package ind
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -228,3 +229,59 @@ def test_installed_window_guide_and_examples(installed):
     gui = _run([str(bin_dir / "python"), "-c", GUI_CHECK], work, env, timeout=300)
     assert gui.returncode == 0, gui.stdout + gui.stderr
     assert "GUI OK" in gui.stdout
+
+
+ENGINE_CHECK = r"""
+import importlib.util, json, sys
+from pathlib import Path
+import fdstudio
+from fdstudio import core, notebook
+a, b = core.match_pair(core.preset("star:5"), core.preset("heart"))
+svg = notebook.show(core.interpolate(a, b, 9, "hfs"))._repr_svg_()
+print(json.dumps({
+    "site": "site-packages" in Path(fdstudio.__file__).resolve().parts,
+    "qt": [m for m in ("PySide6", "shiboken6", "pyqtgraph") if importlib.util.find_spec(m)],
+    "notebook": "<animate" in svg,
+}))
+"""
+
+
+def test_the_engine_alone_installs_and_works_without_qt(installed, tmp_path):
+    """README's two commands for the engine alone, in a fresh venv: no PySide6, no
+    pyqtgraph; the vector and data outputs work, the raster ones refuse in one line."""
+    import tomllib
+
+    deps = tomllib.loads((ROOT / "pyproject.toml").read_text("utf-8"))["project"]["dependencies"]
+    engine = [d for d in deps if not d.startswith(("PySide6", "pyqtgraph"))]  # README's six
+    assert len(engine) == 6
+    wheel, _, work, env = installed
+    venv = tmp_path / "engine"
+    assert _run([sys.executable, "-m", "venv", str(venv)], tmp_path, env).returncode == 0
+    bin_dir = venv / ("Scripts" if os.name == "nt" else "bin")
+    pins = tmp_path / "pins.txt"
+    pins.write_text(lock_pins(), encoding="utf-8")
+    pip = [str(bin_dir / "python"), "-m", "pip", "install", "-q"]
+    alone = _run([*pip, "--no-deps", str(wheel)], tmp_path, env)
+    assert alone.returncode == 0, alone.stderr
+    deps = _run([*pip, "-c", str(pins), *engine], tmp_path, env, timeout=1200)
+    if deps.returncode != 0 and ("No matching distribution" in deps.stderr
+                                 or "Could not find" in deps.stderr):
+        pytest.skip(f"the engine's dependencies cannot be installed: {deps.stderr[-300:]}")
+    assert deps.returncode == 0, deps.stderr
+    check = _run([str(bin_dir / "python"), "-c", ENGINE_CHECK], work, env)
+    assert check.returncode == 0, check.stderr
+    assert json.loads(check.stdout) == {"site": True, "qt": [], "notebook": True}
+    fd = str(bin_dir / "fdstudio")
+    export = [fd, "export", "--start", "star:5", "--end", "heart", "--mode", "hfs",
+              "--frames", "5"]
+    for out in ("x.npz", "x.csv", "x.json", "x.svg", "x.anim.svg", "x.lottie.json"):
+        done = _run([*export, "-o", out], work, env)
+        assert done.returncode == 0, done.stderr
+    assert len(list(work.glob("x_*.svg"))) == 6
+    ren = _run([fd, "render", "example:fig3-casting", "-o", "fig3.npz"], work, env)
+    assert ren.returncode == 0 and (work / "fig3.npz").is_file(), ren.stderr
+    png = _run([*export, "-o", "y.png"], work, env)
+    assert (png.returncode, png.stdout) == (2, "")
+    assert png.stderr == ("fdstudio: error: export to .png needs PySide6 to draw the "
+                          "frames; it is not installed here (pip install PySide6-Essentials)\n")
+    assert not list(work.glob("y*"))
