@@ -5,7 +5,7 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-BENCH = Path(__file__).resolve().parents[2] / "benchmarks" / "bench_ui_curve.py"
+BENCH = Path(__file__).resolve().parents[3] / "benchmarks" / "bench_ui_curve.py"
 
 
 def test_bench_ui_curve_measures_one_paint_per_step(qapp):

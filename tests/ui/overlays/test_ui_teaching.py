@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 import pytest
-from test_ui_spectrum_helpers import settle
 
 from fdstudio import core
 from fdstudio.core import teaching
@@ -196,7 +195,7 @@ def test_epicycles_play_and_stop_when_hidden(epi, doc, qtbot):
     assert not epi.is_playing()
 
 
-def test_epicycles_follow_shape_changes_only_when_visible(epi, doc):
+def test_epicycles_follow_shape_changes_only_when_visible(epi, doc, settle):
     epi.hide()
     doc.undo_stack.push(SetCoefficientCommand(doc, "start", 7, 0.5))
     assert epi._dirty

@@ -24,7 +24,7 @@ from PySide6.QtWidgets import QApplication
 from fdstudio.io.project import load_project
 from fdstudio.ui.main_window import LoadingSkeleton, MainWindow, fitted_size
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 EXAMPLE = ROOT / "resources" / "examples" / "compound-B-to-8.fdstudio"
 HEAVY = ("numpy", "scipy", "pyqtgraph", "fdstudio.core", "fdstudio.model", "fdstudio.io")
 

@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
-from test_ui_spectrum_helpers import settle
 
 from fdstudio import core
 from fdstudio.model import Document, SetCoefficientCommand
 
 
-def test_phase_of_a_real_coefficient_reads_zero(qtbot, qapp):
+def test_phase_of_a_real_coefficient_reads_zero(qtbot, qapp, settle):
     from fdstudio.ui.spectrum import SpectrumEditor
 
     doc = Document(core.preset("fig1e@64"), core.preset("heart"))

@@ -4,17 +4,8 @@ plots tall enough to read, the toolbar without an overflow, the timeline rows st
 from __future__ import annotations
 
 import pytest
-from PySide6.QtCore import QRect, QSettings, QSize, Qt
-from PySide6.QtWidgets import (
-    QAbstractButton,
-    QAbstractSpinBox,
-    QComboBox,
-    QGraphicsView,
-    QLabel,
-    QLineEdit,
-    QToolButton,
-    QWidget,
-)
+from PySide6.QtCore import QSettings, QSize, Qt
+from PySide6.QtWidgets import QComboBox, QToolButton, QWidget
 
 from fdstudio.core.modes import MODES
 from fdstudio.io.project import load_project
@@ -23,25 +14,6 @@ from fdstudio.resources import resource_path
 from fdstudio.ui.main_window import DEFAULT_SIZE, FRAME_MARGIN, MainWindow, fitted_size
 
 SMALL = QSize(1024, 700)
-
-
-def fits_small_screen(hint: QSize) -> bool:
-    """Whether a window of minimum size ``hint``, with the window manager's title bar and
-    borders around it, fits a 1024×700 screen (at most 1008×660 inside the frame)."""
-    framed = hint + FRAME_MARGIN
-    return framed.width() <= SMALL.width() and framed.height() <= SMALL.height()
-
-
-def readable_at_minimum(window, qtbot) -> None:
-    """At its minimum size the window shows every plot at least 120 px tall, and no two
-    widgets overlap."""
-    window.resize(window.minimumSizeHint())
-    qtbot.wait(20)
-    assert window.size() == window.minimumSizeHint()
-    assert window.spectrum.plots.amp_vb.sceneBoundingRect().height() >= 120
-    assert window.timeline.plots.view.height() >= 120
-    assert window.curve_editor.height() >= 120
-    assert _overlaps(window) == []
 
 
 @pytest.fixture
@@ -59,46 +31,9 @@ def _set_mode(window, mode: str, **more) -> None:
     doc.undo_stack.push(SetSettingsCommand(doc, doc.settings.replace(mode=mode, **more)))
 
 
-def _visible_rect(w: QWidget, top: QWidget) -> QRect:
-    """``w``'s rectangle in ``top``'s coordinates, clipped by every ancestor (a widget
-    scrolled out of a scroll area's viewport is not seen)."""
-    rect = QRect(w.mapTo(top, w.rect().topLeft()), w.size())
-    p = w.parentWidget()
-    while p is not None and p is not top:
-        rect = rect.intersected(QRect(p.mapTo(top, p.rect().topLeft()), p.size()))
-        p = p.parentWidget()
-    return rect
-
-
-_LEAVES = (QAbstractButton, QComboBox, QAbstractSpinBox, QLabel, QLineEdit, QGraphicsView)
-
-
-def _overlaps(window) -> list[tuple[str, str]]:
-    leaves = [w for w in window.findChildren(QWidget)
-              if isinstance(w, _LEAVES) and w.isVisible() and w.window() is window]
-    rects = []
-    for w in leaves:
-        r = _visible_rect(w, window)
-        if r.width() > 0 and r.height() > 0:
-            rects.append((w, r))
-    bad = []
-    for i, (a, ra) in enumerate(rects):
-        for b, rb in rects[i + 1:]:
-            if a.isAncestorOf(b) or b.isAncestorOf(a):
-                continue  # a spin box and its line edit
-            inter = ra.intersected(rb)
-            if inter.width() > 1 and inter.height() > 1:
-                bad.append((_name(a), _name(b)))
-    return bad
-
-
-def _name(w: QWidget) -> str:
-    text = getattr(w, "text", lambda: "")()
-    return f"{type(w).__name__}({text!r})" if text else type(w).__name__
-
-
 @pytest.mark.parametrize("mode", MODES)
-def test_every_mode_fits_1024_by_700(window, qtbot, mode):
+def test_every_mode_fits_1024_by_700(window, qtbot, mode, fits_small_screen, overlaps,
+                                     readable_at_minimum):
     _set_mode(window, mode)
     qtbot.wait(10)
     hint = window.minimumSizeHint()
@@ -106,7 +41,7 @@ def test_every_mode_fits_1024_by_700(window, qtbot, mode):
     window.resize(SMALL)
     qtbot.wait(20)
     assert window.size() == SMALL
-    assert _overlaps(window) == []
+    assert overlaps(window) == []
     # the plots can be read at that size, and at the least size the window can have
     assert window.spectrum.plots.amp_vb.sceneBoundingRect().height() >= 120
     assert window.timeline.plots.view.height() >= 120
@@ -115,8 +50,9 @@ def test_every_mode_fits_1024_by_700(window, qtbot, mode):
 
 
 @pytest.mark.parametrize("example", ["letters-S-U-N", "compound-B-to-8", "fig3-casting"])
-def test_several_and_compound_keys_fit_a_framed_1024_by_700_in_every_mode(window, qtbot,
-                                                                           example):
+def test_several_and_compound_keys_fit_a_framed_1024_by_700_in_every_mode(window, qtbot, example,
+                                                                          fits_small_screen,
+                                                                          readable_at_minimum):
     """Several keys (the segment label), compound keys (the contour chooser): in every
     mode of every segment the window and its frame fit the screen, so the first start on
     a 1024×700 screen opens at its final size and never grows past the screen."""
@@ -133,7 +69,8 @@ def test_several_and_compound_keys_fit_a_framed_1024_by_700_in_every_mode(window
     readable_at_minimum(window, qtbot)
 
 
-def test_casting_with_a_drawn_law_and_an_error_fits_too(window, qtbot):
+def test_casting_with_a_drawn_law_and_an_error_fits_too(window, qtbot, fits_small_screen, overlaps,
+                                                        readable_at_minimum):
     _set_mode(window, "cast", law="curve", law_points=((0.3, 0.4), (0.7, 0.6)),
               phase_modes=("hfs", "linear", "polar"))
     c = window.timeline.controls
@@ -143,7 +80,7 @@ def test_casting_with_a_drawn_law_and_an_error_fits_too(window, qtbot):
     assert fits_small_screen(hint), hint
     window.resize(SMALL)
     qtbot.wait(20)
-    assert _overlaps(window) == []
+    assert overlaps(window) == []
     readable_at_minimum(window, qtbot)
 
 
@@ -272,8 +209,8 @@ def test_status_bar_is_reset_when_the_drag_ends(window, qtbot):
 
 
 @pytest.mark.parametrize("width, least", [(1024, 180), (1600, 700)])
-def test_the_scrubber_takes_the_free_width(window, qtbot, width, least):
+def test_the_scrubber_takes_the_free_width(window, qtbot, width, least, overlaps):
     window.resize(width, 700)
     qtbot.wait(30)
     assert window.timeline.scrubber.width() >= least
-    assert _overlaps(window) == []
+    assert overlaps(window) == []

@@ -14,7 +14,7 @@ from fdstudio.io.project import load_project
 from fdstudio.ui.pairing import edits
 from fdstudio.ui.pairing.edits import PairingError
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "resources" / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "resources" / "examples"
 
 
 def _open(document, name):
@@ -119,7 +119,7 @@ def test_the_pair_step_names_both_sides(document):
     from fdstudio.io.project import load_project
     from fdstudio.ui.pairing import edits
 
-    path = Path(__file__).resolve().parents[2] / "resources/examples/compound-Hi-to-Oh.fdstudio"
+    path = Path(__file__).resolve().parents[3] / "resources/examples/compound-Hi-to-Oh.fdstudio"
     document.load_state(load_project(path), str(path))
     cmd = edits.pair_contours(document, 0, 2)
     assert cmd.text() == "Key 1 → Key 2: pair start contour 1 with end contour 3"

@@ -4,12 +4,63 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QPoint, Qt
+from PySide6.QtCore import QPoint, QPointF, Qt
 from PySide6.QtTest import QTest
-from test_ui_spectrum_helpers import click, drag, others_unchanged, settle, to_data, to_viewport
 
 from fdstudio import core
 from fdstudio.model import Document, SetShapeCommand
+
+
+# -- real mouse gestures at data coordinates -----------------------------------------------
+def to_viewport(view, vb, x: float, y: float) -> QPoint:
+    """Viewport pixel of the data point (x, y) of ViewBox ``vb`` shown in GraphicsView ``view``."""
+    return view.mapFromScene(vb.mapViewToScene(QPointF(x, y)))
+
+
+def to_data(view, vb, p: QPoint) -> tuple[float, float]:
+    """Data coordinates under viewport pixel ``p`` (what the drag really moved to)."""
+    d = vb.mapSceneToView(view.mapToScene(p))
+    return d.x(), d.y()
+
+
+def others_unchanged(c_before: np.ndarray, c_after: np.ndarray, k: int, tol: float = 1e-12):
+    mask = np.ones(c_before.size, dtype=bool)
+    mask[k] = False
+    return float(np.abs(c_after[mask] - c_before[mask]).max()) <= tol
+
+
+@pytest.fixture
+def drag(settle):
+    """``drag(view, start, end, steps=6, before_release=None)``: press at ``start``, move in
+    steps to ``end``, release (left button)."""
+    def drag(view, start: QPoint, end: QPoint, steps: int = 6, before_release=None) -> None:
+        vp = view.viewport()
+        QTest.mouseMove(vp, start)
+        settle()
+        QTest.mousePress(vp, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+        for i in range(1, steps + 1):
+            t = i / steps
+            p = QPoint(round(start.x() + t * (end.x() - start.x())),
+                       round(start.y() + t * (end.y() - start.y())))
+            QTest.mouseMove(vp, p)
+            settle()
+        if before_release is not None:
+            before_release()
+            settle()
+        QTest.mouseRelease(vp, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, end)
+        settle()
+    return drag
+
+
+@pytest.fixture
+def click(settle):
+    """``click(view, p)``: a left click at viewport pixel ``p``."""
+    def click(view, p: QPoint) -> None:
+        vp = view.viewport()
+        QTest.mouseMove(vp, p)
+        QTest.mouseClick(vp, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, p)
+        settle()
+    return click
 
 
 @pytest.fixture
@@ -20,7 +71,7 @@ def fig1e_doc(qapp):
 
 
 @pytest.fixture
-def pane(qtbot, pg_fast_drags, fig1e_doc):
+def pane(qtbot, pg_fast_drags, fig1e_doc, settle):
     from fdstudio.ui.spectrum import SpectrumEditor
 
     w = SpectrumEditor(fig1e_doc)
@@ -75,7 +126,7 @@ def test_status_message_names_the_selected_k(pane, fig1e_doc, qtbot):
 
 
 # -- drags ---------------------------------------------------------------------------
-def test_drag_amplitude_tip_sets_only_that_amplitude(pane, fig1e_doc):
+def test_drag_amplitude_tip_sets_only_that_amplitude(pane, fig1e_doc, drag):
     doc, plots = fig1e_doc, pane.plots
     z0 = np.array(doc.shape("start"))
     c0 = core.descriptors(z0)
@@ -102,7 +153,7 @@ def test_drag_amplitude_tip_sets_only_that_amplitude(pane, fig1e_doc):
     assert np.allclose(core.descriptors(doc.shape("start")), c1, atol=1e-15)
 
 
-def test_drag_up_a_zero_coefficient_grows_it_at_zero_phase(pane, fig1e_doc):
+def test_drag_up_a_zero_coefficient_grows_it_at_zero_phase(pane, fig1e_doc, drag):
     """c(7) of Fig. 1(e) is rounding noise: pulled up, it starts real and positive."""
     doc, plots = fig1e_doc, pane.plots
     c0 = core.descriptors(doc.shape("start"))
@@ -120,7 +171,7 @@ def test_drag_up_a_zero_coefficient_grows_it_at_zero_phase(pane, fig1e_doc):
     assert 7 in pane.plots.phase_points.handle_keys().tolist()
 
 
-def test_drag_phase_point_sets_only_that_phase(pane, fig1e_doc):
+def test_drag_phase_point_sets_only_that_phase(pane, fig1e_doc, drag):
     doc, plots = fig1e_doc, pane.plots
     z0 = np.array(doc.shape("start"))
     c0 = core.descriptors(z0)
@@ -140,7 +191,7 @@ def test_drag_phase_point_sets_only_that_phase(pane, fig1e_doc):
     assert np.array_equal(doc.shape("start"), z0)
 
 
-def test_drag_complex_point_sets_both(pane, fig1e_doc):
+def test_drag_complex_point_sets_both(pane, fig1e_doc, drag):
     doc, view = fig1e_doc, pane.complex_view
     vb = view.getPlotItem().getViewBox()
     z0 = np.array(doc.shape("start"))
@@ -160,7 +211,7 @@ def test_drag_complex_point_sets_both(pane, fig1e_doc):
     assert np.array_equal(doc.shape("start"), z0)
 
 
-def test_drag_previews_live_and_pushes_once(pane, fig1e_doc, qtbot):
+def test_drag_previews_live_and_pushes_once(pane, fig1e_doc, qtbot, drag):
     doc, plots = fig1e_doc, pane.plots
     seen = []
     doc.shape_changed.connect(lambda w: seen.append(np.array(doc.shape(w))))
@@ -170,7 +221,7 @@ def test_drag_previews_live_and_pushes_once(pane, fig1e_doc, qtbot):
     assert doc.undo_stack.count() == 1
 
 
-def test_drag_on_background_pans_and_edits_nothing(pane, fig1e_doc):
+def test_drag_on_background_pans_and_edits_nothing(pane, fig1e_doc, drag):
     doc, plots = fig1e_doc, pane.plots
     z0 = np.array(doc.shape("start"))
     x_before = plots.amp_vb.viewRange()[0]
@@ -181,7 +232,7 @@ def test_drag_on_background_pans_and_edits_nothing(pane, fig1e_doc):
     assert plots.amp_vb.viewRange()[0][0] != pytest.approx(x_before[0])
 
 
-def test_escape_cancels_a_drag(pane, fig1e_doc):
+def test_escape_cancels_a_drag(pane, fig1e_doc, drag):
     doc, plots = fig1e_doc, pane.plots
     z0 = np.array(doc.shape("start"))
     p0 = amp_pixel(pane, 2)
@@ -198,7 +249,7 @@ def test_escape_cancels_a_drag(pane, fig1e_doc):
     assert not pane.is_dragging()
 
 
-def test_right_button_cancels_a_drag(pane, fig1e_doc):
+def test_right_button_cancels_a_drag(pane, fig1e_doc, drag):
     doc, plots = fig1e_doc, pane.plots
     z0 = np.array(doc.shape("start"))
     p0 = amp_pixel(pane, 2)
@@ -209,7 +260,7 @@ def test_right_button_cancels_a_drag(pane, fig1e_doc):
     assert np.array_equal(doc.shape("start"), z0)
 
 
-def test_drag_in_log_scale_scales_by_decades(pane, fig1e_doc):
+def test_drag_in_log_scale_scales_by_decades(pane, fig1e_doc, settle, drag):
     doc, plots = fig1e_doc, pane.plots
     doc.set_view(spectrum_log=True)
     settle()
@@ -226,7 +277,7 @@ def test_drag_in_log_scale_scales_by_decades(pane, fig1e_doc):
     assert others_unchanged(c0, c1, 11)
 
 
-def test_click_selects_k(pane, fig1e_doc):
+def test_click_selects_k(pane, fig1e_doc, click):
     plots = pane.plots
     click(plots, to_viewport(plots, plots.amp_vb, -4, 0.05))
     assert fig1e_doc.selected_k == -4
@@ -271,15 +322,19 @@ def test_keyboard_selects_and_nudges(pane, fig1e_doc):
 
 
 # -- inspector ----------------------------------------------------------------------------
-def type_into(edit, text):
-    edit.setFocus()
-    edit.selectAll()
-    QTest.keyClicks(edit, text)
-    QTest.keyClick(edit, Qt.Key.Key_Return)
-    settle()
+@pytest.fixture
+def type_into(settle):
+    """``type_into(edit, text)``: replace the field's text by typing, then Return."""
+    def type_into(edit, text):
+        edit.setFocus()
+        edit.selectAll()
+        QTest.keyClicks(edit, text)
+        QTest.keyClick(edit, Qt.Key.Key_Return)
+        settle()
+    return type_into
 
 
-def test_inspector_fields_set_exact_values(pane, fig1e_doc):
+def test_inspector_fields_set_exact_values(pane, fig1e_doc, type_into):
     doc, insp = fig1e_doc, pane.inspector
     c0 = core.descriptors(doc.shape("start"))
     assert insp.title() == "c(5)"
@@ -384,7 +439,7 @@ def test_follows_active_shape_and_reset(pane, fig1e_doc):
 
 
 # -- display choices -------------------------------------------------------------------------
-def test_ranges_log_units_c0_ghost_through_the_view(pane, fig1e_doc):
+def test_ranges_log_units_c0_ghost_through_the_view(pane, fig1e_doc, settle):
     doc, plots = fig1e_doc, pane.plots
     pane.range_box.setCurrentIndex(pane.range_box.findData("4"))
     settle()
@@ -412,7 +467,7 @@ def test_ranges_log_units_c0_ghost_through_the_view(pane, fig1e_doc):
     assert pane.complex_view.other.data.size == 1
 
 
-def test_large_n_draws_no_more_than_the_pixels(qtbot, pg_fast_drags):
+def test_large_n_draws_no_more_than_the_pixels(qtbot, pg_fast_drags, settle):
     from fdstudio.ui.spectrum import SpectrumEditor
 
     doc = Document(core.preset("star:7@65536"), core.preset("heart@64"))

@@ -20,7 +20,7 @@ from fdstudio import core
 from fdstudio.ui import import_dialog
 from fdstudio.ui.import_dialog import ImportDialog, importable, run_glyph_import, run_import
 
-DATA = Path(__file__).resolve().parent.parent / "data"
+DATA = Path(__file__).resolve().parents[2] / "data"
 VALID = DATA / "valid"
 HOSTILE = DATA / "hostile"
 

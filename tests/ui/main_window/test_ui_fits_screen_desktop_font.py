@@ -8,7 +8,6 @@ import pytest
 from PySide6.QtCore import QSettings, QSize
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QApplication
-from test_ui_fits_screen import _overlaps, fits_small_screen, readable_at_minimum
 
 from fdstudio.io.project import load_project
 from fdstudio.model import SetSettingsCommand
@@ -28,8 +27,9 @@ def desktop_font(qapp):
 
 @pytest.mark.parametrize("example", ["letters-S-U-N", "cycle-circle-star-heart",
                                      "compound-B-to-8"])
-def test_several_keys_in_casting_fit_1024_with_a_10pt_font(desktop_font, qtbot, dialogs,
-                                                           tmp_path, example):
+def test_several_keys_in_casting_fit_1024_with_a_10pt_font(desktop_font, qtbot, dialogs, tmp_path,
+                                                           example, fits_small_screen, overlaps,
+                                                           readable_at_minimum):
     settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
     w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
     qtbot.addWidget(w)
@@ -50,5 +50,5 @@ def test_several_keys_in_casting_fit_1024_with_a_10pt_font(desktop_font, qtbot, 
     w.resize(SMALL)
     qtbot.wait(20)
     assert w.size() == SMALL
-    assert _overlaps(w) == []
+    assert overlaps(w) == []
     readable_at_minimum(w, qtbot)

@@ -21,7 +21,7 @@ from fdstudio.ui.pairing import PairingView, PairingWindow, edits, open_pairing_
 from fdstudio.ui.pairing.edits import PairingError
 from fdstudio.ui.pairing.view import NOTE_GROWS, NOTE_SHRINKS
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "resources" / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "resources" / "examples"
 Left = Qt.MouseButton.LeftButton
 Right = Qt.MouseButton.RightButton
 

@@ -185,7 +185,7 @@ def test_in_the_window_with_the_teaching_overlay_the_screen_is_a_full_repaint(
     w.resize(1024, 700)
     w.show()
     qtbot.waitExposed(w)
-    example = Path(__file__).resolve().parents[2] / "resources/examples/compound-Hi-to-Oh.fdstudio"
+    example = Path(__file__).resolve().parents[3] / "resources/examples/compound-Hi-to-Oh.fdstudio"
     assert w.open_path(example)
     QTest.qWait(300)  # the frames computed, the overlays drawn
     assert w.overlays["teaching"].is_visible()

@@ -21,7 +21,7 @@ from fdstudio.model import SwapShapesCommand
 from fdstudio.model.curve_commands import MoveVerticesCommand
 from fdstudio.ui.main_window import MainWindow
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 EXAMPLE = ROOT / "resources" / "examples" / "fig3-casting.fdstudio"
 Btn = QMessageBox.StandardButton
 

@@ -166,7 +166,7 @@ def test_a_crossing_frame_says_so_in_its_title(qtbot, document):
 
     from fdstudio.io.project import load_project
 
-    path = Path(__file__).resolve().parents[2] / "resources/examples/compound-Hi-to-Oh.fdstudio"
+    path = Path(__file__).resolve().parents[3] / "resources/examples/compound-Hi-to-Oh.fdstudio"
     document.load_state(load_project(path), str(path))
     v = CompareView(document)
     qtbot.addWidget(v)

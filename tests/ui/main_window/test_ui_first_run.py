@@ -17,7 +17,7 @@ from PySide6.QtWidgets import (
 from fdstudio.launch import start_playing
 from fdstudio.ui.main_window import MainWindow
 
-EXAMPLE = Path(__file__).resolve().parents[2] / "resources" / "examples" / "fig3-casting.fdstudio"
+EXAMPLE = Path(__file__).resolve().parents[3] / "resources" / "examples" / "fig3-casting.fdstudio"
 
 
 def _window(qtbot):
