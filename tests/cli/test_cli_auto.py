@@ -6,7 +6,6 @@ import json
 
 import numpy as np
 import pytest
-from cli_helpers import run
 
 from fdstudio import core
 from fdstudio import io as fio
@@ -17,7 +16,7 @@ def matched(start, end):
 
 
 @pytest.mark.parametrize("flags", [[], ["--law", "linear", "--ratio", "2"], ["--vary-nu"]])
-def test_auto_settings_reproduce_the_frames(tmp_path, capsys, flags):
+def test_auto_settings_reproduce_the_frames(tmp_path, capsys, flags, run):
     out = tmp_path / "auto.npz"
     code, stdout, err = run(capsys, "export", "--start", "fig1c", "--end", "star:5", "--mode",
                             "auto", "--frames", 12, *flags, "-o", out)
@@ -55,7 +54,7 @@ def _law(flags):
     return out
 
 
-def test_auto_quiet_prints_nothing(tmp_path, capsys):
+def test_auto_quiet_prints_nothing(tmp_path, capsys, run):
     code, stdout, err = run(capsys, "export", "--start", "circle", "--end", "star:5", "--mode",
                             "auto", "--frames", 5, "-q", "-o", tmp_path / "a.npz")
     assert (code, stdout, err) == (0, "", "")
@@ -67,7 +66,7 @@ def test_auto_quiet_prints_nothing(tmp_path, capsys):
     (["--mode", "auto", "--nu", "4"], "--nu only applies to --mode cast"),
     (["--mode", "hfs", "--vary-nu"], "--vary-nu only applies to --mode auto"),
 ])
-def test_auto_refusals(tmp_path, capsys, flags, needle):
+def test_auto_refusals(tmp_path, capsys, flags, needle, run):
     code, out, err = run(capsys, "export", "--start", "circle", "--end", "star:5",
                          "--frames", 5, *flags, "-o", tmp_path / "a.npz")
     assert code == 2 and out == ""

@@ -6,7 +6,6 @@ import json
 
 import numpy as np
 import pytest
-from cli_helpers import refuse, run
 
 from fdstudio import core
 from fdstudio import io as fio
@@ -37,7 +36,7 @@ def test_read_layout_and_load_compound(ring_file):
     np.testing.assert_array_equal(s.points, ring().points)
 
 
-def test_info_compound(capsys, ring_file):
+def test_info_compound(capsys, ring_file, run):
     code, out, err = run(capsys, "info", ring_file)
     assert (code, err) == (0, "")
     lines = out.splitlines()
@@ -58,7 +57,7 @@ def test_info_compound(capsys, ring_file):
     assert [c["hole"] for c in doc["contour_list"]] == [False, True]
 
 
-def test_info_single_outline_has_one_contour(capsys):
+def test_info_single_outline_has_one_contour(capsys, run):
     code, out, _ = run(capsys, "info", "star:5", "--json")
     doc = json.loads(out)
     assert (doc["contours"], doc["holes"]) == (1, 0)
@@ -66,7 +65,7 @@ def test_info_single_outline_has_one_contour(capsys):
 
 
 @pytest.mark.parametrize("mode", ["linear", "hfs", "cast"])
-def test_export_compound_matches_core(tmp_path, capsys, ring_file, mode):
+def test_export_compound_matches_core(tmp_path, capsys, ring_file, mode, run):
     out = tmp_path / "o.npz"
     code, stdout, err = run(capsys, "export", "--start", ring_file, "--end", "circle",
                             "--mode", mode, "-Q", 6, "--points", 128, "-o", out)
@@ -90,7 +89,7 @@ def test_export_compound_matches_core(tmp_path, capsys, ring_file, mode):
         np.testing.assert_array_equal(k[block], core.frequencies(offsets[j + 1] - offsets[j]))
 
 
-def test_compound_round_trip(tmp_path, capsys, ring_file):
+def test_compound_round_trip(tmp_path, capsys, ring_file, run):
     out = tmp_path / "o.npz"
     assert run(capsys, "export", "--start", ring_file, "--end", "star:5", "--mode", "hfs",
                "-Q", 4, "--points", 96, "-o", out)[0] == 0
@@ -109,7 +108,7 @@ def test_compound_round_trip(tmp_path, capsys, ring_file):
         np.testing.assert_array_equal(z["holes"], [False, True])
 
 
-def test_single_exports_keep_their_arrays_with_a_layout(tmp_path, capsys):
+def test_single_exports_keep_their_arrays_with_a_layout(tmp_path, capsys, run):
     out = tmp_path / "s.npz"
     assert run(capsys, "export", "--start", "circle", "--end", "star:5", "--mode", "linear",
                "-Q", 3, "-o", out)[0] == 0
@@ -120,7 +119,7 @@ def test_single_exports_keep_their_arrays_with_a_layout(tmp_path, capsys):
         np.testing.assert_array_equal(z["k"], core.frequencies(64))
 
 
-def test_compound_csv_and_json(tmp_path, capsys, ring_file):
+def test_compound_csv_and_json(tmp_path, capsys, ring_file, run):
     csv, js = tmp_path / "o.csv", tmp_path / "o.json"
     for p in (csv, js):
         assert run(capsys, "export", "--start", ring_file, "--end", "circle", "--mode",
@@ -143,7 +142,7 @@ def test_compound_csv_and_json(tmp_path, capsys, ring_file):
                                                       [int(o[1]), int(o[2])]]
 
 
-def test_compound_animated_svg_has_its_hole(tmp_path, capsys, ring_file):
+def test_compound_animated_svg_has_its_hole(tmp_path, capsys, ring_file, run):
     out = tmp_path / "r.anim.svg"
     code, _, err = run(capsys, "export", "--start", ring_file, "--end", "circle", "--mode",
                        "linear", "-Q", 3, "-o", out)
@@ -154,7 +153,7 @@ def test_compound_animated_svg_has_its_hole(tmp_path, capsys, ring_file):
     assert d.count("M") == 2
 
 
-def test_compound_drawn_with_its_hole_in_image_formats(tmp_path, capsys, ring_file):
+def test_compound_drawn_with_its_hole_in_image_formats(tmp_path, capsys, ring_file, run):
     from PIL import Image
 
     code, _, err = run(capsys, "export", "--start", ring_file, "--end", ring_file, "--mode",
@@ -170,7 +169,7 @@ def test_compound_drawn_with_its_hole_in_image_formats(tmp_path, capsys, ring_fi
 # -- pins -------------------------------------------------------------------------------
 
 
-def test_pins_land_on_one_vertex(tmp_path, capsys):
+def test_pins_land_on_one_vertex(tmp_path, capsys, run):
     out = tmp_path / "p.npz"
     code, _, err = run(capsys, "export", "--start", "circle", "--end", "star:5", "--mode",
                        "linear", "-Q", 4, "--pin", "1,0:0,1", "--pin=-1,0:0,-1", "-o", out)
@@ -197,19 +196,19 @@ def test_pins_land_on_one_vertex(tmp_path, capsys):
     ("1,0:0,1:2,2", "a pin is X0,Y0:X1,Y1"),
     ("nan,0:0,1", "a pin is X0,Y0:X1,Y1"),
 ])
-def test_bad_pin_syntax(tmp_path, capsys, pin, needle):
+def test_bad_pin_syntax(tmp_path, capsys, pin, needle, refuse):
     refuse(capsys, ["export", "--start", "circle", "--end", "star:5", "--mode", "linear",
                     "-Q", 4, f"--pin={pin}", "-o", tmp_path / "p.npz"], needle)
 
 
-def test_crossed_pins_refused(tmp_path, capsys):
+def test_crossed_pins_refused(tmp_path, capsys, refuse):
     refuse(capsys, ["export", "--start", "circle", "--end", "star:5", "--mode", "linear",
                     "-Q", 4, "--pin", "1,0:0,1", "--pin", "0,1:1,0", "--pin=-1,0:0,-1",
                     "-o", tmp_path / "p.npz"], "pins are crossed")
     assert not (tmp_path / "p.npz").exists()
 
 
-def test_pins_need_one_segment(tmp_path, capsys):
+def test_pins_need_one_segment(tmp_path, capsys, refuse):
     refuse(capsys, ["export", "--key", "circle", "--key", "heart", "--key", "star:5",
                     "--mode", "linear", "-Q", 4, "--pin", "1,0:0,1", "-o", tmp_path / "p.npz"],
            "--pin applies to an export of two shapes")
@@ -219,7 +218,7 @@ def test_pins_need_one_segment(tmp_path, capsys):
 
 
 @pytest.mark.parametrize(("frames", "loop"), [("5", False), ("4,7", False), ("3,4,5", True)])
-def test_keys_export(tmp_path, capsys, frames, loop):
+def test_keys_export(tmp_path, capsys, frames, loop, run):
     out = tmp_path / "k.npz"
     specs = ["circle", "star:5", "heart"]
     flags = ["--loop"] if loop else []
@@ -248,7 +247,7 @@ def test_keys_export(tmp_path, capsys, frames, loop):
     assert f"{len(key_frames)} keys" in stdout
 
 
-def test_two_keys_equal_start_end(tmp_path, capsys):
+def test_two_keys_equal_start_end(tmp_path, capsys, run):
     a, b = tmp_path / "a.npz", tmp_path / "b.npz"
     run(capsys, "export", "--key", "fig1c", "--key", "star:5", "--mode", "hfs", "-Q", 9, "-o", a)
     run(capsys, "export", "--start", "fig1c", "--end", "star:5", "--mode", "hfs", "-Q", 9,
@@ -258,7 +257,7 @@ def test_two_keys_equal_start_end(tmp_path, capsys):
         np.testing.assert_array_equal(za["keys"], [0, 9])
 
 
-def test_keys_auto_reports_per_segment(tmp_path, capsys):
+def test_keys_auto_reports_per_segment(tmp_path, capsys, run):
     out = tmp_path / "k.npz"
     code, stdout, err = run(capsys, "export", "--key", "circle", "--key", "star:5", "--key",
                             "heart", "--mode", "auto", "-Q", 6, "-o", out)
@@ -288,14 +287,14 @@ def test_keys_auto_reports_per_segment(tmp_path, capsys):
     (["--key", "circle", "--key", "heart", "-Q", "3,x"], "--frames must be a whole number"),
     (["--key", "circle", "--key", "heart", "-Q", "3,0"], "--frames must be at least 1"),
 ])
-def test_key_refusals(tmp_path, capsys, args, needle):
+def test_key_refusals(tmp_path, capsys, args, needle, refuse):
     if "-Q" not in args:
         args = [*args, "-Q", "4"]
     refuse(capsys, ["export", *args, "--mode", "linear", "-o", tmp_path / "k.npz"], needle)
     assert not (tmp_path / "k.npz").exists()
 
 
-def test_a_contour_shrunk_to_a_point_is_left_out(tmp_path, capsys, ring_file):
+def test_a_contour_shrunk_to_a_point_is_left_out(tmp_path, capsys, ring_file, run, refuse):
     out = tmp_path / "o.npz"
     # the ring's hole has no partner in a disc: it shrinks to a point at the last frame
     assert run(capsys, "export", "--start", ring_file, "--end", "circle", "--mode", "linear",
@@ -306,7 +305,7 @@ def test_a_contour_shrunk_to_a_point_is_left_out(tmp_path, capsys, ring_file):
     refuse(capsys, ["info", f"{out}#x"], "'#x' is not a frame number")
 
 
-def test_info_points_refused_for_compound(capsys, ring_file):
+def test_info_points_refused_for_compound(capsys, ring_file, refuse):
     refuse(capsys, ["info", ring_file, "--points", 64], "--points resamples one outline")
 
 
@@ -324,7 +323,7 @@ def test_help_names_the_new_options(capsys):
     assert "render" in capsys.readouterr().out
 
 
-def test_compound_auto_settings_reproduce_each_pair(tmp_path, capsys, ring_file):
+def test_compound_auto_settings_reproduce_each_pair(tmp_path, capsys, ring_file, run):
     out = tmp_path / "a.npz"
     code, stdout, err = run(capsys, "export", "--start", ring_file, "--end", "star:5",
                             "--mode", "auto", "-Q", 6, "--points", 96, "-o", out)
@@ -342,7 +341,7 @@ def test_compound_auto_settings_reproduce_each_pair(tmp_path, capsys, ring_file)
         np.testing.assert_array_equal(frames[:, offsets[j]:offsets[j + 1]], want)
 
 
-def test_pair_refuses_compound_shapes(tmp_path, capsys, ring_file):
+def test_pair_refuses_compound_shapes(tmp_path, capsys, ring_file, refuse):
     refuse(capsys, ["pair", "--start", ring_file, "--end", "circle", "-o",
                     tmp_path / "p.pair.npz"], "has 2 contours; 'fdstudio pair' writes two")
 
@@ -350,7 +349,7 @@ def test_pair_refuses_compound_shapes(tmp_path, capsys, ring_file):
 # -- real compound inputs (fdstudio.io.shapes.load_compound) -----------------------------
 
 
-def test_glyph_b_info_and_units(capsys):
+def test_glyph_b_info_and_units(capsys, run):
     code, out, _ = run(capsys, "info", "glyph:B", "--json")
     doc = json.loads(out)
     assert (doc["contours"], doc["holes"]) == (3, 2)
@@ -367,7 +366,7 @@ def test_glyph_b_info_and_units(capsys):
     assert ratio.min() > 100 and np.ptp(ratio) < 1e-6 * ratio.mean()
 
 
-def test_glyph_b_to_8_round_trips_and_draws_its_holes(tmp_path, capsys):
+def test_glyph_b_to_8_round_trips_and_draws_its_holes(tmp_path, capsys, run):
     npz, svg = tmp_path / "b8.npz", tmp_path / "b8.anim.svg"
     for out in (npz, svg):
         code, _, err = run(capsys, "export", "--start", "glyph:B", "--end", "glyph:8", "--mode",
@@ -388,7 +387,7 @@ def test_glyph_b_to_8_round_trips_and_draws_its_holes(tmp_path, capsys):
     assert d.count("M") == 3
 
 
-def test_a_pin_goes_to_the_contour_pair_that_holds_it(tmp_path, capsys, ring_file):
+def test_a_pin_goes_to_the_contour_pair_that_holds_it(tmp_path, capsys, ring_file, run):
     out = tmp_path / "p.npz"
     # the ring into itself turned: a pin on the hole (radius 0.8 around 0.1) only
     code, _, err = run(capsys, "export", "--start", ring_file, "--end", ring_file, "--mode",
@@ -405,7 +404,7 @@ def test_a_pin_goes_to_the_contour_pair_that_holds_it(tmp_path, capsys, ring_fil
     assert abs(frames[0, 0] - 2) < 1e-9
 
 
-def test_a_pin_on_a_contour_without_partner_is_refused(tmp_path, capsys, ring_file):
+def test_a_pin_on_a_contour_without_partner_is_refused(tmp_path, capsys, ring_file, refuse):
     refuse(capsys, ["export", "--start", ring_file, "--end", "circle", "--mode", "linear",
                     "-Q", 4, "--pin=-0.7,0:0,0.1", "-o", tmp_path / "p.npz"],
            "which has no partner")

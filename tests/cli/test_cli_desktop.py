@@ -11,7 +11,6 @@ import sys
 from pathlib import Path
 
 import pytest
-from cli_helpers import refuse, run
 
 from fdstudio import desktop, resources
 
@@ -53,7 +52,7 @@ def place(tmp_path, monkeypatch):
     return share, gui
 
 
-def test_install_writes_every_file_and_uninstall_removes_exactly_them(place, capsys):
+def test_install_writes_every_file_and_uninstall_removes_exactly_them(place, capsys, run):
     share, gui = place
     (share / "applications").mkdir()
     (share / "applications" / "other.desktop").write_text("[Desktop Entry]\n")  # not ours
@@ -95,7 +94,7 @@ def test_install_writes_every_file_and_uninstall_removes_exactly_them(place, cap
     assert out == f"nothing to remove: {APP_ID} is not installed under {share}\n"
 
 
-def test_a_changed_file_is_rewritten(place, capsys):
+def test_a_changed_file_is_rewritten(place, capsys, run):
     share, gui = place
     assert run(capsys, "install-desktop")[0] == 0
     (share / NAMES[0]).write_text("[Desktop Entry]\nExec=old\n")
@@ -104,7 +103,7 @@ def test_a_changed_file_is_rewritten(place, capsys):
     assert entry(share)["Exec"] == f"{gui} %f"
 
 
-def test_prefix_and_the_xdg_rules(place, tmp_path, monkeypatch, capsys):
+def test_prefix_and_the_xdg_rules(place, tmp_path, monkeypatch, capsys, run):
     share, _ = place
     assert run(capsys, "install-desktop", "--prefix", tmp_path / "usr")[0] == 0
     assert files(tmp_path / "usr" / "share") == set(NAMES) and files(share) == set()
@@ -119,7 +118,7 @@ def test_prefix_and_the_xdg_rules(place, tmp_path, monkeypatch, capsys):
     assert files(tmp_path / "home" / ".local" / "share") == set()
 
 
-def test_the_program_on_path_and_exec(place, tmp_path, monkeypatch, capsys):
+def test_the_program_on_path_and_exec(place, tmp_path, monkeypatch, capsys, run, refuse):
     share, gui = place
     gui.unlink()
     line = refuse(capsys, ["install-desktop"], "cannot find the fdstudio-gui program")
@@ -162,7 +161,7 @@ echo "${{0##*/}} $*" >> "{log}"
 """
 
 
-def test_the_cache_tools_run_when_present(place, tmp_path, monkeypatch, capsys):
+def test_the_cache_tools_run_when_present(place, tmp_path, monkeypatch, capsys, run):
     share, _ = place
     tools = tmp_path / "tools"
     log = tmp_path / "tools.log"
@@ -192,7 +191,7 @@ UPDATE_MIME = shutil.which("update-mime-database")
 
 @pytest.mark.skipif(UPDATE_MIME is None,
                     reason="update-mime-database (shared-mime-info) is not installed")
-def test_the_real_mime_database_learns_the_type(place, monkeypatch, capsys):
+def test_the_real_mime_database_learns_the_type(place, monkeypatch, capsys, run):
     share, _ = place
     monkeypatch.setenv("PATH", os.path.dirname(UPDATE_MIME))
     assert run(capsys, "install-desktop")[0] == 0
@@ -202,7 +201,7 @@ def test_the_real_mime_database_learns_the_type(place, monkeypatch, capsys):
     assert "fdstudio" not in (share / "mime" / "globs2").read_text()
 
 
-def test_an_unwritable_place_is_one_line(place, tmp_path, capsys):
+def test_an_unwritable_place_is_one_line(place, tmp_path, capsys, refuse):
     blocker = tmp_path / "file"
     blocker.write_text("")
     refuse(capsys, ["install-desktop", "--prefix", blocker], f"cannot write {blocker}/share/")
@@ -219,7 +218,7 @@ def test_an_unwritable_place_is_one_line(place, tmp_path, capsys):
 
 @pytest.mark.parametrize("platform", ["darwin", "win32"])
 @pytest.mark.parametrize("command", ["install-desktop", "uninstall-desktop"])
-def test_other_platforms_are_refused(place, monkeypatch, capsys, platform, command):
+def test_other_platforms_are_refused(place, monkeypatch, capsys, platform, command, refuse):
     share, _ = place
     monkeypatch.setattr(sys, "platform", platform)
     line = refuse(capsys, [command], "freedesktop")

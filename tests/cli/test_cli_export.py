@@ -7,7 +7,6 @@ import os
 
 import numpy as np
 import pytest
-from cli_helpers import run
 
 from fdstudio import core
 from fdstudio import io as fio
@@ -34,7 +33,7 @@ MODES = [
 
 
 @pytest.mark.parametrize(("mode", "opts", "flags"), MODES)
-def test_export_npz_matches_core(tmp_path, capsys, mode, opts, flags):
+def test_export_npz_matches_core(tmp_path, capsys, mode, opts, flags, run):
     out = tmp_path / "run.npz"
     code, stdout, err = run(capsys, "export", "--start", "fig1c", "--end", "star:5", "--mode", mode,
                             "--frames", 19, *flags, "-o", out)
@@ -57,7 +56,7 @@ def test_export_npz_matches_core(tmp_path, capsys, mode, opts, flags):
     assert meta["start"] == "fig1c" and meta["end"] == "star:5" and meta["align"] is True
 
 
-def test_hfs_distance_law_holds_in_the_export(tmp_path, capsys):
+def test_hfs_distance_law_holds_in_the_export(tmp_path, capsys, run):
     out = tmp_path / "hfs.npz"
     code, *_ = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
                    "--frames", 10, "--law", "linear", "--ratio", "2", "-o", out, "-q")
@@ -69,7 +68,7 @@ def test_hfs_distance_law_holds_in_the_export(tmp_path, capsys):
     np.testing.assert_allclose(core.distance(c[0][None, :], c), s * d_total, rtol=1e-9)
 
 
-def test_export_with_points_and_files(tmp_path, capsys):
+def test_export_with_points_and_files(tmp_path, capsys, run):
     src = tmp_path / "tri.csv"
     src.write_text("x,y\n0,0\n4,0\n0,3\n")
     out = tmp_path / "o.npz"
@@ -83,7 +82,7 @@ def test_export_with_points_and_files(tmp_path, capsys):
         np.testing.assert_allclose(z["frames"], core.interpolate(a, b, 5, "hfs"), atol=1e-12)
 
 
-def test_preset_takes_the_files_vertex_count(tmp_path, capsys):
+def test_preset_takes_the_files_vertex_count(tmp_path, capsys, run):
     src = tmp_path / "shape.npy"
     np.save(src, core.preset("heart", 100))
     out = tmp_path / "o.npz"
@@ -98,7 +97,7 @@ def test_preset_takes_the_files_vertex_count(tmp_path, capsys):
     np.testing.assert_allclose(np.abs(end), 1.0, atol=1e-12)
 
 
-def test_no_align_and_pseudo(tmp_path, capsys):
+def test_no_align_and_pseudo(tmp_path, capsys, run):
     out = tmp_path / "o.npz"
     rot = tmp_path / "rot.npy"
     np.save(rot, np.roll(core.reverse(core.preset("star:5", 40)), 7))
@@ -112,7 +111,7 @@ def test_no_align_and_pseudo(tmp_path, capsys):
     np.testing.assert_allclose(b, core.preset("star:5", 40), atol=1e-12)  # undone by --align
 
 
-def test_export_csv_contents(tmp_path, capsys):
+def test_export_csv_contents(tmp_path, capsys, run):
     out = tmp_path / "o.csv"
     code, *_ = run(capsys, "export", "--start", "circle@8", "--end", "polygon:4@8", "--mode",
                    "linear", "--frames", 2, "-o", out)
@@ -129,7 +128,7 @@ def test_export_csv_contents(tmp_path, capsys):
     np.testing.assert_allclose(got, want, atol=1e-14)
 
 
-def test_export_json_contents(tmp_path, capsys):
+def test_export_json_contents(tmp_path, capsys, run):
     out = tmp_path / "o.json"
     code, *_ = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
                    "--frames", 4, "--points", 16, "-o", out, "-O", "first=0", "-O", "step=1")
@@ -145,7 +144,7 @@ def test_export_json_contents(tmp_path, capsys):
     assert doc["options"]["mode"] == "hfs"
 
 
-def test_incremental_synthesis_same_frames(tmp_path, capsys):
+def test_incremental_synthesis_same_frames(tmp_path, capsys, run):
     outs = []
     for synth in ("batched", "incremental"):
         out = tmp_path / f"{synth}.npz"
@@ -157,7 +156,7 @@ def test_incremental_synthesis_same_frames(tmp_path, capsys):
     np.testing.assert_allclose(outs[0], outs[1], atol=1e-10)
 
 
-def test_existing_output_needs_force(tmp_path, capsys):
+def test_existing_output_needs_force(tmp_path, capsys, run):
     out = tmp_path / "o.npz"
     out.write_bytes(b"precious")
     args = ["export", "--start", "circle", "--end", "star:5", "--mode", "hfs", "--frames", 4,
@@ -172,7 +171,7 @@ def test_existing_output_needs_force(tmp_path, capsys):
         assert z["frames"].shape == (5, 64)
 
 
-def test_failed_write_leaves_no_file(tmp_path, capsys, monkeypatch):
+def test_failed_write_leaves_no_file(tmp_path, capsys, monkeypatch, run):
     def failing(job):
         with open(job.paths[0], "wb") as fh:
             fh.write(b"partial data " * 1000)
@@ -191,7 +190,7 @@ def test_failed_write_leaves_no_file(tmp_path, capsys, monkeypatch):
     assert old.read_bytes() == b"old export"
 
 
-def test_a_new_format_row_gets_the_sequence(tmp_path, capsys, monkeypatch):
+def test_a_new_format_row_gets_the_sequence(tmp_path, capsys, monkeypatch, run):
     # adding a format is one writer plus one row: the CLI, its help and -O checks follow
     calls = []
 
@@ -222,7 +221,7 @@ def test_a_new_format_row_gets_the_sequence(tmp_path, capsys, monkeypatch):
     assert code == 0 and ".rec.txt a recorded sheet" in " ".join(out_help.split())
 
 
-def test_pair_npz_and_json(tmp_path, capsys):
+def test_pair_npz_and_json(tmp_path, capsys, run):
     out = tmp_path / "pair.npz"
     code, stdout, _ = run(capsys, "pair", "--start", "star:5", "--end", "heart", "--points", 50,
                           "-o", out)
@@ -243,7 +242,7 @@ def test_pair_npz_and_json(tmp_path, capsys):
     np.testing.assert_array_equal(f[..., 0] + 1j * f[..., 1], np.stack((a, b)))
 
 
-def test_export_silent_on_stderr_when_piped(tmp_path, capsys):
+def test_export_silent_on_stderr_when_piped(tmp_path, capsys, run):
     code, _, err = run(capsys, "export", "--start", "circle", "--end", "heart", "--mode", "hfs",
                        "--frames", 200, "--points", 512, "-o", tmp_path / "o.csv", "-q")
     assert (code, err) == (0, "")

@@ -5,7 +5,6 @@ before any work and with no file written; ``--mode`` comes from the mode table."
 from __future__ import annotations
 
 import pytest
-from cli_helpers import run
 
 from fdstudio.core.modes import MODE_TABLE
 from fdstudio.io.formats import FORMATS
@@ -38,7 +37,7 @@ REFUSED = [
 
 
 @pytest.mark.parametrize("suffix, text, name", REFUSED)
-def test_bad_option_value_is_one_line_naming_its_range(tmp_path, capsys, suffix, text, name):
+def test_bad_option_value_is_one_line_naming_its_range(tmp_path, capsys, suffix, text, name, run):
     row = next(f for f in FORMATS.values() if suffix in f.suffixes)
     opt = row.option(name)
     code, out, err = run(capsys, *EXPORT, "-o", tmp_path / f"x{suffix}", "-O", text)
@@ -53,7 +52,7 @@ def test_bad_option_value_is_one_line_naming_its_range(tmp_path, capsys, suffix,
     (".npz", "width=100"), (".gif", "columns=3"), (".png", "fps=10"), (".csv", "title=x"),
     (".png", "Width=100"),
 ])
-def test_option_of_another_format_is_refused(tmp_path, capsys, suffix, text):
+def test_option_of_another_format_is_refused(tmp_path, capsys, suffix, text, run):
     code, _, err = run(capsys, *EXPORT, "-o", tmp_path / f"x{suffix}", "-O", text)
     assert code == 2 and err.count("\n") == 1
     assert "is not an option of" in err and "its options:" in err
@@ -65,13 +64,13 @@ def test_option_of_another_format_is_refused(tmp_path, capsys, suffix, text):
     (["-O", "first=9"], "outside 0–4"),  # a range beyond the frames, known before the work
     (["-O", "first=3", "-O", "last=1"], "empty"),
 ])
-def test_options_that_clash_are_refused_before_the_work(tmp_path, capsys, args, needle):
+def test_options_that_clash_are_refused_before_the_work(tmp_path, capsys, args, needle, run):
     code, _, err = run(capsys, *EXPORT, "-o", tmp_path / "x.png", *args)
     assert code == 2 and err.count("\n") == 1 and needle in err
     assert list(tmp_path.iterdir()) == []
 
 
-def test_good_values_are_used(tmp_path, capsys):
+def test_good_values_are_used(tmp_path, capsys, run):
     from PIL import Image
 
     code, *_ = run(capsys, *EXPORT, "-o", tmp_path / "a.gif", "-O", "size=64", "-O",
@@ -83,7 +82,7 @@ def test_good_values_are_used(tmp_path, capsys):
     assert img.convert("RGBA").getpixel((0, 0))[3] == 0
 
 
-def test_mode_choices_and_help_come_from_the_mode_table(capsys):
+def test_mode_choices_and_help_come_from_the_mode_table(capsys, run):
     code, out, _ = run(capsys, "export", "--help")
     assert code == 0
     flat = " ".join(out.split())
@@ -103,7 +102,7 @@ def test_mode_choices_and_help_come_from_the_mode_table(capsys):
     ["--frames", "4", "--ratio", "9" * 5000], ["--mode", "x" * 5000],
     ["--frames", "4", "-O", "fps=" + "9" * 5000],
 ])
-def test_a_huge_value_is_not_echoed_whole(tmp_path, capsys, args):
+def test_a_huge_value_is_not_echoed_whole(tmp_path, capsys, args, run):
     base = ["export", "--start", "star:5", "--end", "heart", "-o", str(tmp_path / "a.gif")]
     if "--mode" not in args:
         base += ["--mode", "hfs"]
@@ -112,7 +111,7 @@ def test_a_huge_value_is_not_echoed_whole(tmp_path, capsys, args):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_existing_numbered_frames_are_refused_before_the_work(tmp_path, capsys, monkeypatch):
+def test_existing_numbered_frames_are_refused_before_the_work(tmp_path, capsys, monkeypatch, run):
     from fdstudio.cli import export
 
     (tmp_path / "f_0002.png").write_bytes(b"mine")

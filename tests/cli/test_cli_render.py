@@ -6,7 +6,6 @@ import json
 
 import numpy as np
 import pytest
-from cli_helpers import refuse, run
 
 from fdstudio import core
 from fdstudio.cli import example_names, resolve_project
@@ -37,7 +36,7 @@ def keys_project(tmp_path):
     return path
 
 
-def test_render_example_npz_is_the_projects_frames(tmp_path, capsys):
+def test_render_example_npz_is_the_projects_frames(tmp_path, capsys, run):
     out = tmp_path / "fig3.npz"
     code, stdout, err = run(capsys, "render", "example:fig3-casting", "-o", out)
     assert (code, err) == (0, ""), err
@@ -58,7 +57,7 @@ def test_render_example_npz_is_the_projects_frames(tmp_path, capsys):
     assert meta["segments"][0]["mode"] == "cast"
 
 
-def test_render_example_gif(tmp_path, capsys):
+def test_render_example_gif(tmp_path, capsys, run, refuse):
     from PIL import Image
 
     out = tmp_path / "fig3.gif"
@@ -70,7 +69,7 @@ def test_render_example_gif(tmp_path, capsys):
     assert run(capsys, "render", "example:fig3-casting", "-o", out, "--force", "-q")[:2] == (0, "")
 
 
-def test_render_keys_project(tmp_path, capsys, keys_project):
+def test_render_keys_project(tmp_path, capsys, keys_project, run):
     out = tmp_path / "k.npz"
     code, stdout, err = run(capsys, "render", keys_project, "-o", out)
     assert (code, err) == (0, ""), err
@@ -95,7 +94,7 @@ def test_render_keys_project(tmp_path, capsys, keys_project):
     assert (tmp_path / "k.gif").read_bytes()[:6] == b"GIF89a"
 
 
-def test_info_project(capsys, keys_project):
+def test_info_project(capsys, keys_project, run):
     code, out, err = run(capsys, "info", keys_project)
     assert (code, err) == (0, "")
     lines = out.splitlines()
@@ -114,12 +113,12 @@ def test_info_project(capsys, keys_project):
     assert doc["loop"] is True and doc["keys"][1]["holes"] == 1
 
 
-def test_info_example(capsys):
+def test_info_example(capsys, run):
     code, out, _ = run(capsys, "info", "example:fig2-hfs")
     assert code == 0 and "keys         2" in out and "mode hfs" in out
 
 
-def test_unknown_example_has_a_hint(tmp_path, capsys):
+def test_unknown_example_has_a_hint(tmp_path, capsys, refuse):
     assert "fig3-casting" in example_names()
     refuse(capsys, ["render", "example:fig3-cast", "-o", tmp_path / "x.gif"],
            "no bundled example 'fig3-cast'; did you mean example:fig3-casting?")
