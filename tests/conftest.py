@@ -123,15 +123,50 @@ def errors(monkeypatch):
 
 
 @pytest.fixture
-def main_window(qtbot, dialogs, tmp_path, pg_fast_drags):
-    """A shown MainWindow with throw-away settings and autosave file."""
+def b_doc(qapp):
+    """A Document of the compound-B-to-8 example, its undo stack empty: the B's holes 0 and 1
+    inside its outer 2."""
+    from fdstudio.io.project import load_project
+    from fdstudio.model import Document
+    from fdstudio.resources import resource_path
+
+    doc = Document()
+    doc.load_state(load_project(resource_path("examples") / "compound-B-to-8.fdstudio"))
+    doc.undo_stack.clear()
+    assert doc.key(0).holes == (True, True, False)
+    return doc
+
+
+@pytest.fixture
+def settings(tmp_path):
+    """Throw-away QSettings (``settings.ini`` in tmp_path), the ones a test's MainWindow uses."""
     from PySide6.QtCore import QSettings
 
+    return QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+
+
+@pytest.fixture
+def make_main_window(qtbot, dialogs, settings, tmp_path):
+    """``make_main_window(size=None, show=True, **kwargs)``: a MainWindow over ``settings``
+    (message boxes answered by ``dialogs``), its autosave file ``tmp_path/autosave.fdstudio``
+    unless ``autosave_path`` is given; resized to ``size`` if given, then shown and exposed
+    unless ``show`` is false. ``kwargs`` go to MainWindow."""
     from fdstudio.ui.main_window import MainWindow
 
-    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitExposed(w)
-    return w
+    def make(size: tuple[int, int] | None = None, show: bool = True, **kwargs) -> MainWindow:
+        kwargs.setdefault("autosave_path", tmp_path / "autosave.fdstudio")
+        w = MainWindow(settings=settings, **kwargs)
+        qtbot.addWidget(w)
+        if size is not None:
+            w.resize(*size)
+        if show:
+            w.show()
+            qtbot.waitExposed(w)
+        return w
+    return make
+
+
+@pytest.fixture
+def main_window(make_main_window, pg_fast_drags):
+    """A shown MainWindow with throw-away settings and autosave file (fast synthetic drags)."""
+    return make_main_window()

@@ -200,15 +200,6 @@ def test_presets_and_plain_points_are_one_contour(tmp_path):
 # -- glyphs ---------------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def family(qapp):
-    from PySide6.QtGui import QFontDatabase
-
-    if "DejaVu Sans" not in QFontDatabase.families():
-        pytest.skip("DejaVu Sans is not installed (apt-get install fonts-dejavu-core)")
-    return "DejaVu Sans"
-
-
 def render_text(text: str, family: str, width: int, height: int, origin: complex):
     from PySide6.QtCore import QPointF
     from PySide6.QtGui import QColor, QFont, QImage, QPainter

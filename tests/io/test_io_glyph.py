@@ -17,15 +17,6 @@ from fdstudio.io.points import InputError
 ROOT = Path(__file__).resolve().parents[2]
 
 
-@pytest.fixture(scope="module")
-def family(qapp):
-    from PySide6.QtGui import QFontDatabase
-
-    if "DejaVu Sans" not in QFontDatabase.families():
-        pytest.skip("DejaVu Sans is not installed (apt-get install fonts-dejavu-core)")
-    return "DejaVu Sans"
-
-
 @pytest.mark.parametrize(("spec", "parsed"), [
     ("glyph:A", (None, "A")),
     ('glyph:"DejaVu Sans":g', ("DejaVu Sans", "g")),

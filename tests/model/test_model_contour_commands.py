@@ -8,12 +8,10 @@ import numpy as np
 import pytest
 
 from fdstudio import core
-from fdstudio.io.project import load_project
 from fdstudio.model import Document
 from fdstudio.model import curve_commands as cc
 from fdstudio.model.key_commands import KeyCommandError, SetKeyCommand
 from fdstudio.model.keyframes import Key
-from fdstudio.resources import resource_path
 
 
 def ring(n_out: int = 24, n_in: int = 16) -> core.Shape:
@@ -44,14 +42,6 @@ def ring_doc(document):
     document.apply_key(0, Key.from_shape(ring()))
     document.undo_stack.clear()
     return document
-
-
-@pytest.fixture
-def b_doc(qapp):
-    doc = Document()
-    doc.load_state(load_project(resource_path("examples") / "compound-B-to-8.fdstudio"))
-    doc.undo_stack.clear()
-    return doc
 
 
 def push_and_check(doc: Document, i: int, key: Key, text: str) -> None:

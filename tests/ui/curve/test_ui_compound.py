@@ -33,15 +33,8 @@ def ring_doc(document):
 
 
 @pytest.fixture
-def editor(qtbot, ring_doc, pg_fast_drags):
-    ed = CurveEditor(ring_doc)
-    qtbot.addWidget(ed)
-    ed.resize(600, 600)
-    ed.show()
-    qtbot.waitExposed(ed)
-    ed.fit()
-    QTest.qWait(20)
-    return ed
+def editor(make_editor, ring_doc, pg_fast_drags):
+    return make_editor(ring_doc, size=(600, 600))
 
 
 def vp(editor, z: complex) -> QPoint:

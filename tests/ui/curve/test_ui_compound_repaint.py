@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pyqtgraph as pg
 import pytest
-from PySide6.QtCore import QEvent, QObject, QPointF, QSettings, Qt
+from PySide6.QtCore import QEvent, QObject, QPointF, Qt
 from PySide6.QtGui import QGuiApplication, QPainterPath, QPolygonF
 from PySide6.QtTest import QTest
 
@@ -55,15 +55,8 @@ def grid_doc(document):
 
 
 @pytest.fixture
-def editor(qtbot, grid_doc):
-    ed = CurveEditor(grid_doc)
-    qtbot.addWidget(ed)
-    ed.resize(640, 600)
-    ed.show()
-    qtbot.waitExposed(ed)
-    ed.fit()
-    QTest.qWait(20)
-    return ed
+def editor(make_editor, grid_doc):
+    return make_editor(grid_doc, size=(640, 600))
 
 
 def on_screen(widget):
@@ -174,17 +167,10 @@ def test_dashed_lines_across_the_moved_contour_are_repainted_whole(qtbot, docume
 
 
 def test_in_the_window_with_the_teaching_overlay_the_screen_is_a_full_repaint(
-        qtbot, dialogs, tmp_path):
+        make_main_window):
     """The teaching overlay's base circle is dashed and crosses the dragged letter: a
     partial repaint would restart its dashes at the clip's edge (seen on screen)."""
-    from fdstudio.ui.main_window import MainWindow
-
-    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
-    qtbot.addWidget(w)
-    w.resize(1024, 700)
-    w.show()
-    qtbot.waitExposed(w)
+    w = make_main_window(size=(1024, 700))
     example = Path(__file__).resolve().parents[3] / "resources/examples/compound-Hi-to-Oh.fdstudio"
     assert w.open_path(example)
     QTest.qWait(300)  # the frames computed, the overlays drawn

@@ -12,9 +12,7 @@ from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QMenu
 
 from fdstudio import core
-from fdstudio.io.project import load_project
 from fdstudio.model import Document
-from fdstudio.resources import resource_path
 from fdstudio.ui.curve import CurveEditor
 from fdstudio.ui.curve.dialogs import ResampleDialog
 
@@ -37,25 +35,8 @@ def winding(z: np.ndarray, p: complex) -> int:
 
 
 @pytest.fixture
-def b_doc(qapp):
-    doc = Document()
-    doc.load_state(load_project(resource_path("examples") / "compound-B-to-8.fdstudio"))
-    doc.undo_stack.clear()
-    # the B: holes 0 and 1 inside the outer 2
-    assert doc.key(0).holes == (True, True, False)
-    return doc
-
-
-@pytest.fixture
-def editor(qtbot, b_doc, pg_fast_drags):
-    ed = CurveEditor(b_doc)
-    qtbot.addWidget(ed)
-    ed.resize(700, 700)
-    ed.show()
-    qtbot.waitExposed(ed)
-    ed.fit()
-    QTest.qWait(20)
-    return ed
+def editor(make_editor, b_doc, pg_fast_drags):
+    return make_editor(b_doc, size=(700, 700))
 
 
 @pytest.fixture

@@ -21,18 +21,6 @@ Shift = Qt.KeyboardModifier.ShiftModifier
 Left = Qt.MouseButton.LeftButton
 
 
-@pytest.fixture
-def editor(qtbot, document, pg_fast_drags):
-    ed = CurveEditor(document)
-    qtbot.addWidget(ed)
-    ed.resize(700, 600)
-    ed.show()
-    qtbot.waitExposed(ed)
-    ed.fit()
-    QTest.qWait(20)
-    return ed
-
-
 def vp(editor, z: complex) -> QPoint:
     """Data point → viewport pixel."""
     scene = editor.view_box.mapViewToScene(QPointF(z.real, z.imag))

@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import (
-    QDialog,
     QDialogButtonBox,
     QFileDialog,
     QProgressDialog,
@@ -18,29 +17,11 @@ from PySide6.QtWidgets import (
 
 from fdstudio import core
 from fdstudio.ui import import_dialog
-from fdstudio.ui.import_dialog import ImportDialog, importable, run_glyph_import, run_import
+from fdstudio.ui.import_dialog import importable, run_glyph_import, run_import
 
 DATA = Path(__file__).resolve().parents[2] / "data"
 VALID = DATA / "valid"
 HOSTILE = DATA / "hostile"
-
-
-@pytest.fixture
-def answer(monkeypatch):
-    """Make ImportDialog.exec run ``choose(dialog)`` and return its answer."""
-    shown = []
-
-    def install(choose=None, accept=True):
-        def exec_(self):
-            shown.append(self)
-            if choose is not None:
-                choose(self)
-            return QDialog.DialogCode.Accepted if accept else QDialog.DialogCode.Rejected
-
-        monkeypatch.setattr(ImportDialog, "exec", exec_)
-        return shown
-
-    return install
 
 
 def _snapshot(doc):

@@ -9,34 +9,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from PySide6.QtGui import QColor
-from PySide6.QtWidgets import QDialog
 
 from fdstudio import core
 from fdstudio.io.shapes import load_compound
 from fdstudio.ui import import_dialog
-from fdstudio.ui.import_dialog import ImportDialog, run_glyph_import, run_import
+from fdstudio.ui.import_dialog import run_glyph_import, run_import
 
 # a square ring: outer 0..100, hole 25..75 (SVG y down)
 RING = ('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">'
         '<path fill-rule="evenodd" d="M0,0 H100 V100 H0 Z M25,25 H75 V75 H25 Z"/></svg>')
-
-
-@pytest.fixture
-def answer(monkeypatch):
-    """Make ImportDialog.exec run ``choose(dialog)`` and accept."""
-    shown = []
-
-    def install(choose=None):
-        def exec_(self):
-            shown.append(self)
-            if choose is not None:
-                choose(self)
-            return QDialog.DialogCode.Accepted
-
-        monkeypatch.setattr(ImportDialog, "exec", exec_)
-        return shown
-
-    return install
 
 
 @pytest.fixture

@@ -1,4 +1,4 @@
-"""Fixtures of the main window's tests: what "fits a 1024×700 screen" means."""
+"""Fixtures of the main window's tests: the window, and what "fits a 1024×700 screen" means."""
 
 from __future__ import annotations
 
@@ -17,6 +17,12 @@ from PySide6.QtWidgets import (
 from fdstudio.ui.main_window import FRAME_MARGIN
 
 SMALL = QSize(1024, 700)
+
+
+@pytest.fixture
+def window(main_window):
+    """The shown main window of tests/conftest.py; a module here may build its own instead."""
+    return main_window
 
 
 def _fits_small_screen(hint: QSize) -> bool:

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QMimeData, QPointF, QSettings, QSize, Qt, QUrl
+from PySide6.QtCore import QMimeData, QPointF, QSize, Qt, QUrl
 from PySide6.QtGui import QColor, QDropEvent, QImage, QPalette
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
@@ -186,15 +186,8 @@ def test_the_icon_set_before_the_first_show_is_the_small_sizes(qapp):
 
 # -- MainWindow(deferred=True) in-process ----------------------------------------------
 @pytest.fixture
-def settings(tmp_path):
-    return QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-
-
-@pytest.fixture
-def shell(qtbot, dialogs, settings, tmp_path):
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio",
-                   deferred=True)
-    qtbot.addWidget(w)
+def shell(make_main_window):
+    w = make_main_window(show=False, deferred=True)
     yield w
     if w.is_ready():
         w.files.shutdown()

@@ -4,26 +4,16 @@ plots tall enough to read, the toolbar without an overflow, the timeline rows st
 from __future__ import annotations
 
 import pytest
-from PySide6.QtCore import QSettings, QSize, Qt
+from PySide6.QtCore import QSize, Qt
 from PySide6.QtWidgets import QComboBox, QToolButton, QWidget
 
 from fdstudio.core.modes import MODES
 from fdstudio.io.project import load_project
 from fdstudio.model import SetSettingsCommand
 from fdstudio.resources import resource_path
-from fdstudio.ui.main_window import DEFAULT_SIZE, FRAME_MARGIN, MainWindow, fitted_size
+from fdstudio.ui.main_window import DEFAULT_SIZE, FRAME_MARGIN, fitted_size
 
 SMALL = QSize(1024, 700)
-
-
-@pytest.fixture
-def window(qtbot, dialogs, tmp_path):
-    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitExposed(w)
-    return w
 
 
 def _set_mode(window, mode: str, **more) -> None:
@@ -122,15 +112,12 @@ def test_opens_at_a_size_that_fits_the_screen():
     assert fitted_size(SMALL, QSize(941, 650)) == SMALL - FRAME_MARGIN
 
 
-def test_a_saved_size_larger_than_the_screen_is_not_restored(qtbot, dialogs, tmp_path):
-    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    big = MainWindow(settings=settings, autosave_path=tmp_path / "a.fdstudio")
-    qtbot.addWidget(big)
+def test_a_saved_size_larger_than_the_screen_is_not_restored(make_main_window, tmp_path):
+    big = make_main_window(show=False, autosave_path=tmp_path / "a.fdstudio")
     screen = big.screen().availableGeometry()
     big.resize(screen.width() + 600, screen.height() + 400)
     big.save_settings()
-    again = MainWindow(settings=settings, autosave_path=tmp_path / "b.fdstudio")
-    qtbot.addWidget(again)
+    again = make_main_window(show=False, autosave_path=tmp_path / "b.fdstudio")
     assert again.width() <= max(screen.width(), again.minimumSizeHint().width())
     assert again.height() <= max(screen.height(), again.minimumSizeHint().height())
 

@@ -5,14 +5,13 @@ parameters and the law curve's column once made the window 1033 px wide."""
 from __future__ import annotations
 
 import pytest
-from PySide6.QtCore import QSettings, QSize
+from PySide6.QtCore import QSize
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QApplication
 
 from fdstudio.io.project import load_project
 from fdstudio.model import SetSettingsCommand
 from fdstudio.resources import resource_path
-from fdstudio.ui.main_window import MainWindow
 
 SMALL = QSize(1024, 700)
 
@@ -27,12 +26,10 @@ def desktop_font(qapp):
 
 @pytest.mark.parametrize("example", ["letters-S-U-N", "cycle-circle-star-heart",
                                      "compound-B-to-8"])
-def test_several_keys_in_casting_fit_1024_with_a_10pt_font(desktop_font, qtbot, dialogs, tmp_path,
+def test_several_keys_in_casting_fit_1024_with_a_10pt_font(desktop_font, qtbot, make_main_window,
                                                            example, fits_small_screen, overlaps,
                                                            readable_at_minimum):
-    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
-    qtbot.addWidget(w)
+    w = make_main_window(show=False)
     w.document.load_state(load_project(resource_path("examples") / f"{example}.fdstudio"))
     doc = w.document
     if not any(doc.segment(i).settings.mode == "cast" for i in range(doc.segment_count())):

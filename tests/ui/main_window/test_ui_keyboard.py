@@ -4,22 +4,17 @@ start/end choice, Ctrl+Y redoes, a click on the scrubber's trough jumps there.""
 from __future__ import annotations
 
 import pytest
-from PySide6.QtCore import QPoint, QSettings, Qt
+from PySide6.QtCore import QPoint, Qt
 from PySide6.QtGui import QKeySequence
 from PySide6.QtTest import QTest
 
 from fdstudio.model import SetSettingsCommand
-from fdstudio.ui.main_window import MainWindow
 
 
 @pytest.fixture
-def window(qtbot, dialogs, tmp_path):
-    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
-    qtbot.addWidget(w)
-    w.resize(1100, 700)
-    w.show()
-    qtbot.waitExposed(w)
+def window(make_main_window):
+    """Here the window is 1100×700, and active (for the focus and the keys)."""
+    w = make_main_window(size=(1100, 700))
     w.activateWindow()
     return w
 

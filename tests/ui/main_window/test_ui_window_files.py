@@ -12,14 +12,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QSettings
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from fdstudio import core
 from fdstudio.io.project import load_project, save_project, state_to_json
 from fdstudio.model import SwapShapesCommand
 from fdstudio.model.curve_commands import MoveVerticesCommand
-from fdstudio.ui.main_window import MainWindow
 
 ROOT = Path(__file__).resolve().parents[3]
 EXAMPLE = ROOT / "resources" / "examples" / "fig3-casting.fdstudio"
@@ -27,22 +25,17 @@ Btn = QMessageBox.StandardButton
 
 
 @pytest.fixture
-def settings(tmp_path):
-    return QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-
-
-@pytest.fixture
-def make_window(qtbot, dialogs, settings, tmp_path):
+def make_window(make_main_window, tmp_path):
+    """``make_window(interval_ms=30_000)``: a window not shown, its autosave in ``app/``."""
     def make(interval_ms=30_000):
-        w = MainWindow(settings=settings, autosave_path=tmp_path / "app" / "autosave.fdstudio",
-                       autosave_interval_ms=interval_ms)
-        qtbot.addWidget(w)
-        return w
+        return make_main_window(show=False, autosave_interval_ms=interval_ms,
+                                autosave_path=tmp_path / "app" / "autosave.fdstudio")
     return make
 
 
 @pytest.fixture
 def window(make_window):
+    """Here the window is not shown (main_window/conftest.py's is)."""
     return make_window()
 
 

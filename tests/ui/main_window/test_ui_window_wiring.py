@@ -3,7 +3,6 @@ the curve and spectrum editors, View ▸ Pairs and Pins…, and Timeline ▸ Key
 
 from __future__ import annotations
 
-import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 
@@ -11,11 +10,6 @@ from fdstudio.io.project import load_project
 from fdstudio.resources import resource_path
 
 EXAMPLES = resource_path("examples")
-
-
-@pytest.fixture
-def window(main_window):
-    return main_window
 
 
 def _open(window, name):

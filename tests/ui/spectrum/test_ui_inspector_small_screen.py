@@ -3,17 +3,11 @@
 
 from __future__ import annotations
 
-from PySide6.QtCore import QPoint, QRect, QSettings
-
-from fdstudio.ui.main_window import MainWindow
+from PySide6.QtCore import QPoint, QRect
 
 
-def test_all_four_fields_in_view_at_1024_by_700(qtbot, dialogs, tmp_path):
-    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    w = MainWindow(settings=settings, autosave_path=tmp_path / "autosave.fdstudio")
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitExposed(w)
+def test_all_four_fields_in_view_at_1024_by_700(qtbot, main_window):
+    w = main_window
     w.resize(1024, 700)
     qtbot.wait(30)
     sp = w.spectrum

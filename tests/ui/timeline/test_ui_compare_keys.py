@@ -7,31 +7,21 @@ import numpy as np
 import pytest
 from PySide6.QtCore import QPoint, Qt
 
-from fdstudio import core
-from fdstudio.core import MorphSettings
 from fdstudio.core.compound import interpolate_matched
 from fdstudio.io.project import segment_options
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.timeline.compare import CompareView
 
+#: the mode and Q of each segment of five_keys (conftest.py)
 MODES = ("hfs", "linear", "polar", "cast")
 QS = (10, 12, 14, 16)
 PARTNERS = ("cast", "cast", "cast", "hfs")  # each segment's default partner
 
 
 @pytest.fixture
-def doc(document):
-    """Five keys, four segments of different modes and lengths (frames 0, 10, 22, 36, 52)."""
-    specs = ("star:5", "heart", "circle", "polygon:6", "star:7")
-    document.load_state({
-        "keys": [{"contours": [core.preset(s, 64)], "holes": (False,), "frame": 0}
-                 for s in specs],
-        "segments": [{"settings": MorphSettings(mode=m, frames=q), "pairs": [], "pins": []}
-                     for m, q in zip(MODES, QS, strict=True)],
-        "loop": False, "current_key": 0, "active": "start", "frame": 0,
-    })
-    assert document.key_frames() == (0, 10, 22, 36, 52)
-    return document
+def doc(five_keys):
+    """The tests here call the five keys ``doc``."""
+    return five_keys
 
 
 @pytest.fixture

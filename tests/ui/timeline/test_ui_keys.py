@@ -22,13 +22,8 @@ def three_keys(document):
 
 
 @pytest.fixture
-def pane(qtbot, three_keys):
-    p = TimelinePane(three_keys)
-    qtbot.addWidget(p)
-    p.resize(1200, 360)
-    p.show()
-    qtbot.waitExposed(p)
-    return p
+def pane(make_pane, three_keys):
+    return make_pane(three_keys)
 
 
 def test_scrubber_runs_over_the_whole_animation(pane, three_keys):

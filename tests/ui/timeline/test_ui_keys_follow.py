@@ -7,40 +7,16 @@ from __future__ import annotations
 import pytest
 from PySide6.QtCore import QPoint, Qt
 
-from fdstudio import core
-from fdstudio.core import MorphSettings
-from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline.keys import REST_MS
 
-#: one mode and Q per segment, so the controls tell the segments apart
+#: one mode and Q per segment of five_keys (conftest.py), so the controls tell them apart
 MODES = ("hfs", "linear", "polar", "cast")
 QS = (10, 12, 14, 16)
 
 
 @pytest.fixture
-def five_keys(document):
-    """Five keys, four segments of different modes and lengths (frames 0, 10, 22, 36, 52)."""
-    specs = ("star:5", "heart", "circle", "polygon:6", "star:7")
-    state = {
-        "keys": [{"contours": [core.preset(s, 64)], "holes": (False,), "frame": 0}
-                 for s in specs],
-        "segments": [{"settings": MorphSettings(mode=m, frames=q), "pairs": [], "pins": []}
-                     for m, q in zip(MODES, QS, strict=True)],
-        "loop": False, "current_key": 0, "active": "start", "frame": 0,
-    }
-    document.load_state(state)
-    assert document.key_frames() == (0, 10, 22, 36, 52)
-    return document
-
-
-@pytest.fixture
-def pane(qtbot, five_keys):
-    p = TimelinePane(five_keys)
-    qtbot.addWidget(p)
-    p.resize(1200, 360)
-    p.show()
-    qtbot.waitExposed(p)
-    return p
+def pane(make_pane, five_keys):
+    return make_pane(five_keys)
 
 
 def shows_segment(pane, doc, j: int) -> bool:

@@ -14,18 +14,15 @@ from fdstudio.core import quality as qual
 from fdstudio.core.laws import progress
 from fdstudio.model.frames import frame_store
 from fdstudio.model.keyframes import Key
-from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline import suggest as sg
 
 
 @pytest.fixture
-def pane(qtbot, document):
+def pane(make_pane, document):
     # the default document is star → heart; its default HFS crosses itself on 2 frames
     document.apply_settings(MorphSettings(mode="hfs"))
     document.undo_stack.clear()
-    p = TimelinePane(document)
-    qtbot.addWidget(p)
-    return p
+    return make_pane(document, size=None, show=False)
 
 
 def run(qtbot, pane) -> sg.SuggestDialog:

@@ -15,16 +15,6 @@ from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline.player import next_frame
 
 
-@pytest.fixture
-def pane(qtbot, document):
-    p = TimelinePane(document)
-    qtbot.addWidget(p)
-    p.resize(1200, 360)
-    p.show()
-    qtbot.waitExposed(p)
-    return p
-
-
 def expected(doc: Document) -> np.ndarray:
     a, b = doc.matched_pair()
     s = doc.settings

@@ -8,18 +8,7 @@ from PySide6.QtCore import Qt
 from fdstudio.core import modes
 from fdstudio.core.modes import MODE_TABLE, PHASE_MODES, ModeSpec
 from fdstudio.model import SetSettingsCommand
-from fdstudio.ui.timeline import TimelinePane
 from fdstudio.ui.timeline import controls as ctl
-
-
-@pytest.fixture
-def pane(qtbot, document):
-    p = TimelinePane(document)
-    qtbot.addWidget(p)
-    p.resize(1200, 360)
-    p.show()
-    qtbot.waitExposed(p)
-    return p
 
 
 def _entries(box) -> list[tuple[str, str, str]]:

@@ -10,18 +10,13 @@ from PySide6.QtTest import QTest
 from fdstudio import core
 from fdstudio.core import SettingsError
 from fdstudio.model import SetSettingsCommand
-from fdstudio.ui.timeline import TimelinePane
 
 
 @pytest.fixture
-def pane(qtbot, document):
+def pane(make_pane, document):
     document.undo_stack.push(SetSettingsCommand(document, document.settings.replace(
         mode="cast", frames=19, law="uniform")))
-    w = TimelinePane(document)
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitExposed(w)
-    return w
+    return make_pane(document, size=None)
 
 
 def _choose(box, key):
