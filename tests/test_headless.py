@@ -117,7 +117,7 @@ def test_the_blocker_takes_qt_away(no_qt_env):
 ENGINE_MODULES = [
     "fdstudio.core", "fdstudio.io", "fdstudio.io.points", "fdstudio.io.vertex_data",
     "fdstudio.io.svg", "fdstudio.io.raster", "fdstudio.io.glyph", "fdstudio.io.importers",
-    "fdstudio.io.shapes", "fdstudio.io.project", "fdstudio.io.project_v2",
+    "fdstudio.io.shapes", "fdstudio.io.project", "fdstudio.io.project.version2",
     "fdstudio.io.formats", "fdstudio.io.export", "fdstudio.io.frame_style",
     "fdstudio.io.image_sequence", "fdstudio.io.anim_svg", "fdstudio.io.lottie",
     "fdstudio.io.sprites", "fdstudio.io.sheet_render", "fdstudio.io.animation",

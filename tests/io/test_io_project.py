@@ -318,7 +318,7 @@ def test_saving_over_a_folder_is_refused(tmp_path):
 
 
 def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
-    from fdstudio.io import project
+    from fdstudio.io.project import files  # where save_project writes each piece
 
     path = tmp_path / "p.fdstudio"
     save_project(path, make_state())
@@ -327,7 +327,7 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypat
     def full(out, text, where, digest):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(project, "_write", full)
+    monkeypatch.setattr(files, "_write", full)
     with pytest.raises(ProjectError, match="cannot write p.fdstudio: No space left on device"):
         save_project(path, make_state(active="start"))
     assert path.read_bytes() == before
@@ -344,12 +344,13 @@ KILL_SCRIPT = textwrap.dedent("""
     import sys, time
     import numpy as np
     from fdstudio.io import project
-    original = project._write
+    from fdstudio.io.project import files
+    original = files._write
     def slow_write(out, text, path, digest):
         original(out, text, path, digest)
         print("chunk", flush=True)  # one piece is in the temporary file
         time.sleep(0.05)
-    project._write = slow_write
+    files._write = slow_write
     n = 262_144
     rng = np.random.default_rng(1)
     z = np.exp(2j * np.pi * np.arange(n) / n) * (1 + 0.1 * rng.random(n))

@@ -16,9 +16,10 @@ import numpy as np
 
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
+from fdstudio.core.animation import pair_of
 
-from . import limits
-from .project import (
+from .. import limits
+from .schema import (
     _FIELDS_V2,
     _SHAPES,
     FORMAT,
@@ -33,7 +34,6 @@ from .project import (
     _shape,
     _view_fields,
     header_text,
-    pair_of,
     refuse_unknown_fields,
 )
 
