@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import sys
+from typing import cast
 
 
 def _no_display() -> bool:
@@ -62,7 +63,8 @@ def launch_gui(args: list[str]) -> int:
         return 2
     from PySide6.QtWidgets import QApplication
 
-    app = QApplication.instance() or QApplication(sys.argv[:1])
+    # the Qt applications fdstudio makes are QApplications (here and io.qt_offscreen)
+    app = cast(QApplication, QApplication.instance() or QApplication(sys.argv[:1]))
     app.setApplicationName("FD Studio")
     app.setOrganizationName("fdstudio")
     from fdstudio.resources import APP_ID, app_icon

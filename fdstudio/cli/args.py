@@ -84,7 +84,7 @@ def phase_modes(text: str) -> tuple[str, str, str]:
         raise argparse.ArgumentTypeError(
             f"expected three of {', '.join(allowed)} (e.g. hfs,linear,hfs), got {text!r}"
         )
-    return parts  # type: ignore[return-value]
+    return parts
 
 
 def frame_counts(text: str) -> tuple[int, ...]:

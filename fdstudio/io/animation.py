@@ -35,7 +35,7 @@ import tempfile
 from collections.abc import Iterator
 from fractions import Fraction
 from pathlib import Path
-from typing import BinaryIO
+from typing import IO, BinaryIO, cast
 
 import numpy as np
 
@@ -275,15 +275,16 @@ def _encoder(path: Path, size: tuple[int, int], fps: float) -> Iterator[subproce
         # its own session: a Ctrl-C in the terminal reaches us, and we stop it cleanly
         p = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
                              stderr=log, start_new_session=True)
+        stdin = cast(IO[bytes], p.stdin)  # stdin=PIPE: a pipe, never None
         try:
             yield p
             with contextlib.suppress(BrokenPipeError):
-                p.stdin.close()  # end of input; a stopped encoder's exit status says why
+                stdin.close()  # end of input; a stopped encoder's exit status says why
             code = p.wait()
         except BaseException:
             p.kill()
             with contextlib.suppress(OSError, ValueError):
-                p.stdin.close()
+                stdin.close()
             p.wait()
             raise
         if code != 0:
@@ -298,10 +299,11 @@ def write_mp4(job) -> None:
     renderer = job.renderer()
     st = renderer.style
     with _encoder(job.paths[0], (st.width, st.height), job.options.fps) as p:
+        stdin = cast(IO[bytes], p.stdin)  # _encoder opens it with stdin=PIPE
         for q in job.indices:
             rgb = qimage_to_array(renderer.render(job.frames[q]), alpha=False)
             try:
-                p.stdin.write(np.ascontiguousarray(rgb).data)
+                stdin.write(np.ascontiguousarray(rgb).data)
             except BrokenPipeError:
                 break  # the encoder stopped: its exit status says why
             job.tick(1)

@@ -270,7 +270,8 @@ def _regroup(z: np.ndarray, options: ExportOptions) -> tuple[np.ndarray, ExportO
     sizes = [o[j + 1] - o[j] for j in order]
     new = dict(where, offsets=[0, *np.cumsum(sizes).tolist()],
                holes=[bool(holes[j]) for j in order])
-    return z[:, cols], replace(options, **{field_name: new})
+    changes: dict[str, Any] = {field_name: new}  # "extra" or "meta", both dict[str, Any]
+    return z[:, cols], replace(options, **changes)
 
 
 def video_available() -> bool:

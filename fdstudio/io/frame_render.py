@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import os
 import struct
+import types
 import zlib
 
 import numpy as np
@@ -63,6 +64,7 @@ from .frame_style import (
     svg_style_attrs,
 )
 
+_deflate: types.ModuleType
 try:  # zlib-ng, when installed, deflates drawings several times faster (the same format)
     from zlib_ng import zlib_ng as _deflate
 except ModuleNotFoundError as exc:  # a dependency; without it zlib gives the same pixels
@@ -142,8 +144,8 @@ def polygon_from_points(pts: np.ndarray, poly: QPolygonF | None = None) -> QPoly
         poly = QPolygonF()
     poly.resize(n)
     if n:
-        buf = shiboken6.VoidPtr(poly.data(), n * 16, True)
-        np.frombuffer(buf, np.float64).reshape(n, 2)[:] = pts
+        buf = shiboken6.VoidPtr(poly.data(), n * 16, True)  # type: ignore[call-arg, arg-type]  # shiboken6 stubs lack VoidPtr(obj, size, writable)
+        np.frombuffer(buf, np.float64).reshape(n, 2)[:] = pts  # type: ignore[call-overload]  # shiboken6 stubs lack VoidPtr's buffer protocol
     return poly
 
 
@@ -204,7 +206,7 @@ def png_encode(pixels: np.ndarray, level: int = 1) -> bytes:
     filtered[1:, 0] = 2  # Up: each byte minus the one above, modulo 256
     np.subtract(rows[1:], rows[:-1], out=filtered[1:, 1:])
     deflate = _deflate.compressobj(level, _deflate.DEFLATED, 15, 9, _deflate.Z_RLE)
-    data = deflate.compress(memoryview(filtered).cast("B")) + deflate.flush()
+    data = deflate.compress(filtered.data.cast("B")) + deflate.flush()
 
     def chunk(kind: bytes, body: bytes) -> bytes:
         return (struct.pack(">I", len(body)) + kind + body

@@ -136,9 +136,9 @@ def glyph_outlines(text: str, family: str | None = None) -> list[Outline]:
     path = QPainterPath()
     path.addText(QPointF(0.0, 0.0), font, text)
     path = path.simplified()
-    outlines = []
+    outlines: list[Outline] = []
     for poly in path.toSubpathPolygons():
-        z = np.array([complex(p.x(), -p.y()) for p in poly], dtype=complex)
+        z = np.array([complex(p.x(), -p.y()) for p in poly], dtype=np.complex128)  # type: ignore[attr-defined]  # PySide6 stubs lack QPolygonF.__iter__
         if z.size > 1 and z[-1] == z[0]:
             z = z[:-1]
         if z.size < 3 or not np.all(np.isfinite(z)) or np.unique(z).size < 3:

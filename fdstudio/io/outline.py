@@ -73,7 +73,7 @@ class Outline:
         return {1: "counter-clockwise", -1: "clockwise"}.get(self.orientation, "degenerate")
 
 
-def one_line(text: str) -> str:
+def one_line(text: object) -> str:
     """``text`` on one line (messages from parsers sometimes span several)."""
     return " ".join(str(text).split())
 

@@ -274,7 +274,7 @@ def read_csv_points(
     xcol, ycol = 0, 1
     if table.header is not None:
         if "x" in table.header and "y" in table.header:
-            xcol, ycol = table.column("x"), table.column("y")
+            xcol, ycol = table.header.index("x"), table.header.index("y")
         elif len(table.header) < 2:
             raise _fail(path, "the header names fewer than two columns")
     fcol = table.column("frame")
@@ -291,7 +291,8 @@ def read_csv_points(
     xs: list[float] = []
     ys: list[float] = []
     for lineno, fields in table.rows():
-        if want is not None and int(_field(path, lineno, fields, fcol)) != want:
+        if (want is not None and fcol is not None
+                and int(_field(path, lineno, fields, fcol)) != want):
             continue
         if len(xs) >= MAX_POINTS:
             raise _fail(path, f"too many points: more than {MAX_POINTS:,} (the limit)")
@@ -551,8 +552,9 @@ def read_frames(path: PathLike) -> np.ndarray:
         return a[..., 0] + 1j * a[..., 1]
     if ext == ".csv":
         table = _Table(path)
-        cols = [table.column(c) for c in ("frame", "vertex", "x", "y")]
-        if None in cols:
+        found = [table.column(c) for c in ("frame", "vertex", "x", "y")]
+        cols = [c for c in found if c is not None]
+        if len(cols) != len(found):
             raise _fail(path, "expected the header frame,vertex,x,y")
         ccol = table.column("contour")
         data = [[_field(path, ln, f, c) for c in cols] for ln, f in table.rows()]
@@ -662,7 +664,8 @@ def _csv_compound(path: PathLike, fragment: str | None, notes: list[str] | None)
     groups: dict[int, list[tuple[float, float, float]]] = {}
     count = 0
     for lineno, fields in table.rows():
-        if want is not None and int(_field(path, lineno, fields, fcol)) != want:
+        if (want is not None and fcol is not None
+                and int(_field(path, lineno, fields, fcol)) != want):
             continue
         count += 1
         if count > MAX_POINTS:
@@ -700,9 +703,8 @@ def _json_compound(path: PathLike, fragment: str | None, notes: list[str] | None
         return _split_contours(path, row, o, h, notes)
     _no_fragment(path, fragment)
     items = doc.get("contours") if isinstance(doc, dict) else doc
-    per_contour = (isinstance(items, list) and items and isinstance(items[0], list)
-                   and items[0] and isinstance(items[0][0], list))
-    if not per_contour:
+    if not (isinstance(items, list) and items and isinstance(items[0], list)
+            and items[0] and isinstance(items[0][0], list)):
         return _one_contour(path, read_json_points(path))
     if len(items) > MAX_CONTOURS:
         raise _fail(path, f"too many contours: {len(items):,} (the limit is {MAX_CONTOURS:,})")

@@ -138,7 +138,7 @@ def read_gray(source: str | os.PathLike | bytes, name: str | None = None) -> Gra
         data = read_capped(source, limits.MAX_IMAGE_BYTES, ImageError, "image")
     try:
         with _bomb_guard():
-            img = Image.open(io.BytesIO(data), formats=FORMATS)
+            img: Image.Image = Image.open(io.BytesIO(data), formats=FORMATS)
             w, h = img.size
             if w <= 0 or h <= 0:
                 raise ImageError(f"{where}: the image has no pixels ({w} × {h})")

@@ -17,7 +17,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
 
@@ -31,6 +31,8 @@ if TYPE_CHECKING:
 
 __all__ = ["SheetLayout", "sheet_layout", "draw_sheet", "GAP", "MAX_SHEET_PIXELS", "write_png",
            "write_svg", "write_pdf", "verify_png", "verify_pdf"]
+
+_Geometry = TypeVar("_Geometry", bound=FrameGeometry)  # what _sheet makes for each cell
 
 #: Largest contact-sheet page, in pixels (as the largest single frame, 16384²: 1 GiB).
 MAX_SHEET_PIXELS = 16384 * 16384
@@ -96,8 +98,8 @@ def draw_sheet(painter: QPainter, frames: np.ndarray, indices: Sequence[int],
                              int(Qt.AlignmentFlag.AlignCenter), str(q))
 
 
-def _sheet(indices: Sequence[int], options, view: View | None, kind=FrameGeometry
-           ) -> tuple[SheetLayout, FrameGeometry]:
+def _sheet(indices: Sequence[int], options, view: View | None, kind: type[_Geometry]
+           ) -> tuple[SheetLayout, _Geometry]:
     """The layout for ``options.style.width`` and the geometry of one cell (a ``kind``:
     :class:`FrameGeometry` for the SVG, a ``FrameRenderer`` to draw).
 
@@ -125,7 +127,7 @@ def _sheet(indices: Sequence[int], options, view: View | None, kind=FrameGeometr
 
 def check(indices: Sequence[int], options) -> None:
     """Refuse, before any work, a sheet whose page would be too large (ValueError)."""
-    _sheet(indices, options, None)
+    _sheet(indices, options, None, FrameGeometry)
 
 
 def _label_colour(style: Style) -> RGBA:
@@ -165,7 +167,7 @@ def write_svg(job) -> None:
     """The contact sheet as SVG: one ``<g id="frame-q">`` (path and number) per frame."""
     frames, indices, options, tick = job.frames, job.indices, job.options, job.tick
     view = job.view()
-    layout, renderer = _sheet(indices, options, view)
+    layout, renderer = _sheet(indices, options, view, FrameGeometry)
     st = options.style
     lines = render.svg_open(layout.width, layout.height, st.rgba("background"))
     attrs = render.svg_style_attrs(renderer.style)

@@ -45,6 +45,7 @@ import time
 import xml.etree.ElementTree as ET
 import xml.parsers.expat
 from dataclasses import replace
+from typing import NoReturn
 
 import numpy as np
 
@@ -73,7 +74,7 @@ class _Refused(Exception):
     pass
 
 
-def _refuse(*_args) -> None:
+def _refuse(*_args: object) -> NoReturn:
     raise _Refused("dtd")
 
 
