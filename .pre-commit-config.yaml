@@ -15,9 +15,9 @@ repos:
         types: [python]
         pass_filenames: false
       - id: mypy
-        name: mypy (fdstudio/core, fdstudio/model; mypy.ini)
+        name: mypy (fdstudio outside fdstudio/ui; mypy.ini)
         entry: mypy
         language: system
         types: [python]
-        files: ^fdstudio/(core|model)/
+        files: ^fdstudio/(?!ui/)
         pass_filenames: false
