@@ -18,11 +18,14 @@ a hole or an outer. A compound key keeps the normal form of :class:`fdstudio.cor
 role (an outer becomes a hole, a hole an outer).
 In an animation of more keys, the keys before and after the current pair are ghosted
 too (:class:`~fdstudio.ui.curve.ghosts.NeighbourKeys`).
+
+This module is the view: the selection, the selected contour, the zoom, the redraws and
+where a gesture starts. The edits are :mod:`fdstudio.ui.curve.edits`, the actions
+:mod:`fdstudio.ui.curve.actions`, the drags :mod:`fdstudio.ui.curve.gestures`, the
+graphics of a shape :mod:`fdstudio.ui.curve.graphics`.
 """
 
 from __future__ import annotations
-
-from collections.abc import Callable
 
 import numpy as np
 import pyqtgraph as pg
@@ -30,25 +33,12 @@ from PySide6.QtCore import QEvent, QPointF, Qt, QTimer, Signal
 from PySide6.QtGui import QPen
 from PySide6.QtWidgets import QGraphicsView, QMenu, QVBoxLayout, QWidget
 
-from fdstudio import core
-from fdstudio.model import SHAPES, Document, SetShapeCommand, SwapShapesCommand
-from fdstudio.model import curve_commands as cc
-from fdstudio.model.curve_commands import (
-    AlignToOtherCommand,
-    DeleteVerticesCommand,
-    InsertVertexCommand,
-    PresetShapeCommand,
-    ResampleCommand,
-    ReverseDirectionCommand,
-    SetStartVertexCommand,
-)
+from fdstudio.model import SHAPES, Document
 from fdstudio.model.document import other
-from fdstudio.model.key_commands import KeyCommandError, SetKeyCommand
-from fdstudio.model.keyframes import Key
 
 from ..theme import HIT_RADIUS_PX, background_color, foreground_color
 from .actions import TOOLS, EditorActions
-from .dialogs import ResampleDialog
+from .edits import CurveEdits
 from .events import EditorEventFilter
 from .gestures import (
     BoxSelect,
@@ -59,22 +49,16 @@ from .gestures import (
     VertexDrag,
     make_box_item,
     make_stroke_item,
-    nearest_contour_edge,
-    nearest_edge,
-    nearest_vertex,
-    to_pixels,
 )
 from .ghosts import NeighbourKeys
-from .items import Markers, ShapeGraphics
+from .graphics import ShapeGraphics
+from .hit_tests import nearest_vertex
+from .items import Markers
 
 __all__ = ["CurveEditor", "TOOLS"]
 
 
-#: A double-click this near a vertex (pixels) is on it, not on the edge beside it.
-ON_VERTEX_PX = HIT_RADIUS_PX / 2
-
-
-class CurveEditor(EditorActions, QWidget):
+class CurveEditor(CurveEdits, EditorActions, QWidget):
     """Edit the active shape with the mouse; see the other shape as a ghost.
 
     Signals
@@ -352,348 +336,9 @@ class CurveEditor(EditorActions, QWidget):
         else:
             self.set_selection([i])
 
-    def double_click(self, pos: QPointF) -> bool:
-        """Insert a vertex on the edge under ``pos`` (ViewBox pixels); True if handled."""
-        if self.tool not in ("vertex", "select"):
-            return False
-        if self._on_a_vertex(pos):
-            self.status_message.emit(
-                "Double-click an edge beside a vertex, not the vertex, to insert one")
-            return True
-        if self.compound():
-            return self._insert_in_contour(pos)
-        z = np.asarray(self.document.shape())
-        hit = nearest_edge(z, self.view_box.childTransform(), pos, HIT_RADIUS_PX)
-        if hit is None:
-            return False
-        i, t = hit
-        point = self.snap(complex(z[i] + t * (z[(i + 1) % z.size] - z[i])))
-        self._push(lambda: InsertVertexCommand(self.document, self.which, i + 1, point))
-        self.set_selection([i + 1])
-        self.status_message.emit(f"Vertex inserted: {i + 2} of {z.size + 1} — Ctrl+Z "
-                                 "removes it")
-        return True
-
-    def _on_a_vertex(self, pos: QPointF) -> bool:
-        """Whether a double-click at ``pos`` is on a vertex rather than on an edge.
-
-        "On" is its marker (half the hit radius), and only where its edges are long enough
-        on screen to aim beside it: where vertices lie a few pixels apart (the B's 282 at
-        the default zoom, 3 px) every point of an edge is that near a vertex, and a
-        double-click inserts on the nearest edge as drawn."""
-        z = np.asarray(self.document.shape())
-        t = self.view_box.childTransform()
-        v = nearest_vertex(z, t, pos, ON_VERTEX_PX)
-        if v is None:
-            return False
-        offsets, _ = self.layout()
-        j = self.contour_of(v) if self.compound() else 0
-        lo, hi = (int(offsets[j]), int(offsets[j + 1])) if self.compound() else (0, z.size)
-        n = hi - lo
-        ends = z[[lo + (v - lo - 1) % n, v, lo + (v - lo + 1) % n]]
-        px, py = to_pixels(ends, t)
-        edges = np.hypot(np.diff(px), np.diff(py))
-        return bool(edges.min() >= 2 * ON_VERTEX_PX + 2)
-
-    def _insert_in_contour(self, pos: QPointF) -> bool:
-        """Double-click on a compound key: a vertex on the nearest contour's edge (that
-        contour becomes the selected one)."""
-        z = np.asarray(self.document.shape())
-        offsets, _ = self.layout()
-        hit = nearest_contour_edge(z, offsets, self.view_box.childTransform(), pos,
-                                   HIT_RADIUS_PX)
-        if hit is None:
-            return False
-        j, i, t = hit
-        c = z[offsets[j]:offsets[j + 1]]
-        point = self.snap(complex(c[i] + t * (c[(i + 1) % c.size] - c[i])))
-        if self._push_key(lambda key: cc.contour_inserted(key, j, i + 1, point),
-                          "Insert vertex"):
-            self.set_contour(j)
-            offsets = self.layout()[0]
-            self.set_selection([offsets[j] + i + 1])
-            self.status_message.emit(  # the hover's "Vertex 58 of 282" is out of date
-                f"Vertex inserted: {i + 2} of {offsets[j + 1] - offsets[j]} of "
-                f"{self._contour_name(j)} — Ctrl+Z removes it")
-        return True
-
     def cancel_gesture(self) -> bool:
         """Esc / right-click during a drag: restore and push nothing."""
         return self.gestures.cancel()
-
-    # -- edits ---------------------------------------------------------------------
-    def _push(self, build: Callable[[], object]) -> bool:
-        try:
-            cmd = build()
-        except (core.CurveError, KeyCommandError) as exc:
-            self.status_message.emit(f"Not done: {exc}")
-            return False
-        self.document.undo_stack.push(cmd)
-        return True
-
-    def _push_key(self, build: Callable[[Key], Key], text: str) -> bool:
-        """Push the key being edited, rebuilt by ``build``, as one whole-key step."""
-        doc = self.document
-        i = doc.key_index(self.which)
-        return self._push(lambda: SetKeyCommand(doc, i, build(doc.key(i)), text))
-
-    def delete_selected(self) -> bool:
-        """Delete the selected vertices; refused (with a message) below 3 vertices."""
-        if self.selection.size == 0:
-            self.status_message.emit("Select vertices to delete first")
-            return False
-        sel = self.selection.copy()
-        if self.compound():
-            j = self.contour
-            lo, hi = self.contour_range()
-            if hi - lo - sel.size < 3:
-                self.status_message.emit(
-                    f"Not done: {self._contour_name()} needs at least 3 vertices: deleting "
-                    f"{sel.size} of {hi - lo} would leave {hi - lo - sel.size} (Delete "
-                    "Contour removes it whole)")
-                return False
-            text = f"Delete {'vertex' if sel.size == 1 else f'{sel.size} vertices'}"
-            if self._push_key(lambda key: cc.contour_deleted(key, j, sel - lo), text):
-                self.clear_selection()
-                return True
-            return False
-        if self._push(lambda: DeleteVerticesCommand(self.document, self.which, sel)):
-            self.clear_selection()
-            return True
-        return False
-
-    def reverse_direction(self) -> bool:
-        """Run the shape the other way (on a compound key: the selected contour, which
-        flips its role, see :meth:`reverse_contour`)."""
-        if self.compound():
-            return self.reverse_contour()
-        ok = self._push(lambda: ReverseDirectionCommand(self.document, self.which))
-        n = self.document.n()
-        self.set_selection((n - self.selection) % n)
-        return ok
-
-    def set_start_vertex(self, index: int | None = None) -> bool:
-        """Make ``index`` (default: the one selected vertex) the start vertex."""
-        if index is None:
-            if self.selection.size != 1:
-                self.status_message.emit("Select exactly one vertex to make it the start")
-                return False
-            index = int(self.selection[0])
-        if self.compound():
-            return self._contour_start(int(index))
-        if index % self.document.n() == 0:
-            return False
-        ok = self._push(lambda: SetStartVertexCommand(self.document, self.which, index))
-        if ok:
-            self.set_selection([0])
-        return ok
-
-    def _contour_start(self, index: int) -> bool:
-        """Start vertex on a compound key: the contour holding ``index`` starts there (its
-        vertices rolled inside its own range: the layout and direction are kept)."""
-        j = self.contour_of(index)
-        offsets, _ = self.layout()
-        lo, hi = int(offsets[j]), int(offsets[j + 1])
-        if index == lo:
-            return False
-        z = np.array(self.document.shape(), dtype=complex)
-        z[lo:hi] = np.roll(z[lo:hi], lo - index)
-        ok = self._push(lambda: SetShapeCommand(
-            self.document, self.which, z, f"Contour {j + 1} starts at vertex {index - lo}"))
-        if ok:
-            self.set_contour(j)
-            self.set_selection([lo])
-        return ok
-
-    def resample(self, n: int | None = None, method: str | None = None) -> bool:
-        """Resample to ``n`` vertices by ``method``; asks for both when ``n`` is None."""
-        compound = self.compound()
-        lo, hi = self.contour_range()
-        now = hi - lo if compound else self.document.n()
-        if n is None:
-            subject = (f"{self._contour_name().capitalize()} has" if compound
-                       else "The shape has")
-            answer = ResampleDialog.ask(self, now,
-                                        method or self.document.settings.resample_method,
-                                        subject=subject)
-            if answer is None:
-                return False
-            n, method = answer
-        method = method or "arclength"
-        what = self._contour_name() if compound else "the shape"
-        if n == now:
-            self.status_message.emit(f"Not done: {what} has {n} vertices already")
-            return False
-        if compound:
-            j = self.contour
-            text = f"Resample {self._contour_name()} to {n}"
-            ok = self._push_key(lambda key: cc.contour_resampled(key, j, n, method), text)
-        else:
-            ok = self._push(lambda: ResampleCommand(self.document, self.which, n, method))
-        if ok:
-            self.clear_selection()
-            self.status_message.emit(f"{what[:1].upper()}{what[1:]} resampled to {n} "
-                                     f"vertices (it had {now}) — Ctrl+Z undoes it")
-        return ok
-
-    def align_to_other(self) -> bool:
-        if self.compound():
-            return self._align_contour()
-        ok = self._push(lambda: AlignToOtherCommand(self.document, self.which))
-        if ok:
-            self.clear_selection()
-        return ok
-
-    def _align_contour(self) -> bool:
-        """Align the selected contour to its partner on the other shape (the contour the
-        animation pairs it with): its start vertex moves, its direction is its role's."""
-        doc = self.document
-        j = self.contour
-        key = doc.key(doc.key_index(self.which))
-        theirs = doc.key(doc.key_index(other(self.which)))
-        a, b = (key, theirs) if self.which == "start" else (theirs, key)
-        try:
-            pairs = core.match_contours(a.shape(), b.shape(),
-                                        doc.segment(doc.current_segment).pairs or None)
-        except (core.CurveError, ValueError) as exc:
-            self.status_message.emit(f"Not done: {exc}")
-            return False
-        mine, their = (0, 1) if self.which == "start" else (1, 0)
-        partner = next((p[their] for p in pairs if p[mine] == j), None)
-        if partner is None:
-            self.status_message.emit(
-                f"Not done: {self._contour_name()} has no partner on the {other(self.which)} "
-                f"shape (it {'shrinks to' if self.which == 'start' else 'grows from'} a "
-                "point), so there is nothing to align it to")
-            return False
-        ref = np.array(theirs.contours()[partner])
-        new = cc.contour_aligned(key, j, ref)
-        if new.same(key):
-            self.status_message.emit(
-                f"{self._contour_name().capitalize()} already starts where it best matches "
-                f"its partner, contour {partner + 1} of the {other(self.which)} shape")
-            return False
-        text = (f"Align {self._contour_name()} to contour {partner + 1} of the "
-                f"{other(self.which)} shape")
-        ok = self._push_key(lambda _k: new, text)
-        if ok:
-            self.clear_selection()
-            self.status_message.emit(f"{text}: it now starts where it best "
-                                     "matches its partner — Ctrl+Z undoes it")
-        return ok
-
-    # -- contours ------------------------------------------------------------------
-    def add_contour(self) -> bool:
-        """Add a contour: a circle of :data:`~fdstudio.model.curve_commands.ADDED_CONTOUR_POINTS`
-        vertices at the centre of the view, an eighth of the view across, as an outer.
-        It becomes the selected contour with every vertex selected, so a drag moves it."""
-        (x0, x1), (y0, y1) = self.view_box.viewRange()
-        middle = complex((x0 + x1) / 2, (y0 + y1) / 2)
-        radius = min(x1 - x0, y1 - y0) / 16
-        centre = self.snap(self._clear_place(middle, radius))
-        j = self.contour_count()
-        if not self._push_key(lambda key: cc.with_added_contour(
-                key, cc.circle_contour(centre, radius)), "Add contour"):
-            return False
-        self.set_contour(j)
-        self.select_all()
-        where = ("at the centre of the view" if abs(centre - middle) < radius / 4 else
-                 "near the centre of the view, clear of the other outlines")
-        self.status_message.emit(
-            f"Contour {j + 1} added, a circle {where}: drag one of its selected vertices "
-            "to move it; Make Hole cuts it out of the contour around it")
-        return True
-
-    def _clear_place(self, middle: complex, radius: float) -> complex:
-        """The point nearest ``middle``, on a grid of about a radius, where a circle of
-        ``radius`` keeps half a radius from every outline of the key and stays in view;
-        ``middle`` itself when none is (second review: on the B the circle landed on the
-        crossbar and the animation crossed itself from frame 0)."""
-        z = np.asarray(self.document.shape())
-        offsets, _ = self.layout()
-        a = z
-        b = np.concatenate([np.roll(z[lo:hi], -1)
-                            for lo, hi in zip(offsets[:-1], offsets[1:], strict=True)])
-        ab = b - a
-        len2 = np.maximum(np.abs(ab) ** 2, 1e-300)
-        (x0, x1), (y0, y1) = self.view_box.viewRange()
-
-        def clearance(p: complex) -> float:
-            t = np.clip(((p - a) * np.conj(ab)).real / len2, 0.0, 1.0)
-            return float(np.min(np.abs(a + t * ab - p)))
-
-        step = 1.25 * radius
-        grid = [middle + step * complex(i, k) for i in range(-8, 9) for k in range(-8, 9)]
-        grid.sort(key=lambda p: abs(p - middle))
-        for p in grid:
-            inside = (x0 + 1.2 * radius < p.real < x1 - 1.2 * radius
-                      and y0 + 1.2 * radius < p.imag < y1 - 1.2 * radius)
-            if inside and clearance(p) >= 1.5 * radius:
-                return p
-        return middle
-
-    def delete_contour(self) -> bool:
-        """Delete the selected contour and the contours inside it (refused for the last)."""
-        j = self.contour
-        try:
-            new, gone = cc.without_contour(self.document.key(self.document.key_index()), j)
-        except KeyCommandError as exc:
-            self.status_message.emit(f"Not done: {exc}")
-            return False
-        inner = len(gone) - 1
-        text = f"Delete contour {j + 1}" + (
-            f" and the {inner} inside it" if inner > 1 else
-            " and the one inside it" if inner else "")
-        if not self._push_key(lambda _key: new, text):
-            return False
-        self.clear_selection()
-        self.shapes[self.which].set_contour(min(j, self.contour_count() - 1))
-        self.set_selection([])
-        self._update_actions()
-        self._emit_contour()
-        self.status_message.emit(f"{text} — Ctrl+Z brings it back; now on "
-                                 f"{self._contour_name()}")
-        return True
-
-    def reverse_contour(self) -> bool:
-        """Run the selected contour the other way (vertex 0 kept). On a compound key
-        direction is role — counter-clockwise fills, clockwise is a hole — so an outer
-        becomes a hole (it must lie inside an outer) and a hole an outer."""
-        if not self.compound():
-            return self.reverse_direction()
-        j = self.contour
-        becomes = "an outer" if self.contour_is_hole() else "a hole"
-        lo, hi = self.contour_range()
-        sel = self.selection.copy()
-        if not self._push_key(lambda key: cc.reversed_contour(key, j),
-                              f"Reverse contour {j + 1} (now {becomes})"):
-            return False
-        n = hi - lo
-        self.set_selection(lo + (n - (sel - lo)) % n)
-        self.status_message.emit(f"Contour {j + 1} runs the other way: it is now {becomes}")
-        return True
-
-    def set_contour_hole(self, hole: bool) -> bool:
-        """Make the selected contour a hole (``hole``) or an outer contour."""
-        j = self.contour
-        what = "a hole" if hole else "an outer"
-        lo, hi = self.contour_range()
-        sel = self.selection.copy()
-        if not self._push_key(lambda key: cc.with_role(key, j, hole),
-                              f"Make contour {j + 1} {what}"):
-            return False
-        n = hi - lo  # reversed, vertex 0 kept
-        self.set_selection(lo + (n - (sel - lo)) % n)
-        self.status_message.emit(
-            f"Contour {j + 1} is now {what} (it runs "
-            f"{'clockwise' if hole else 'counter-clockwise'})")
-        return True
-
-    def make_hole(self) -> bool:
-        return self.set_contour_hole(True)
-
-    def make_outer(self) -> bool:
-        return self.set_contour_hole(False)
 
     def context_menu(self, pos: QPointF, screen_pos) -> QMenu:
         """The right-click menu (a right click on a vertex of another contour selects
@@ -708,26 +353,6 @@ class CurveEditor(EditorActions, QWidget):
                 self._menu.addAction(a)
         self._menu.popup(screen_pos)
         return self._menu
-
-    def swap_shapes(self) -> None:
-        self.document.undo_stack.push(SwapShapesCommand(self.document))
-
-    def apply_preset(self, spec: str) -> bool:
-        n = self.document.n()
-        if spec.startswith("fig1") and n < 27:
-            n = 64  # the Fig. 1 spectra use c(−13)
-        if self.compound():
-            # a new shape is one contour: on a compound key the preset's N vertices were
-            # cut at the old contours' lengths (a circle became three arcs, two "holes")
-            label = cc.PRESET_LABELS.get(spec, spec).split(":")[0]
-            ok = self._push_key(lambda _key: Key.single(core.preset(spec, n)),
-                                f"New {label} shape")
-        else:
-            ok = self._push(lambda: PresetShapeCommand(self.document, self.which, spec, n))
-        if ok:
-            self.clear_selection()
-            self.fit()
-        return ok
 
     # -- view ----------------------------------------------------------------------
     def fit(self) -> None:

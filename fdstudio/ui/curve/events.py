@@ -1,22 +1,48 @@
-"""Keyboard and mouse events the curve editor takes before pyqtgraph sees them."""
+"""Keyboard and mouse events the curve editor takes before pyqtgraph sees them.
+
+The filter asks the editor through :class:`FilteredEditor`, a protocol the curve editor
+implements, so this module does not import the editor (which imports it).
+"""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
-from PySide6.QtCore import QEvent, QObject, Qt
+from PySide6.QtCore import QEvent, QObject, QPointF, Qt
 
 if TYPE_CHECKING:
-    from .editor import CurveEditor
+    import numpy as np
+    import pyqtgraph as pg
 
-__all__ = ["EditorEventFilter"]
+    from .gestures import GestureController
+
+__all__ = ["EditorEventFilter", "FilteredEditor"]
+
+
+class FilteredEditor(Protocol):
+    """What :class:`EditorEventFilter` asks of the curve editor (a QObject: the filter's
+    parent)."""
+
+    gestures: GestureController
+    selection: np.ndarray
+    press_modifiers: Qt.KeyboardModifier
+    plot_widget: pg.PlotWidget
+    view_box: pg.ViewBox
+
+    def next_contour(self, step: int = 1) -> bool: ...
+
+    def cancel_gesture(self) -> bool: ...
+
+    def clear_selection(self) -> None: ...
+
+    def double_click(self, pos: QPointF) -> bool: ...
 
 
 class EditorEventFilter(QObject):
     """Esc and right-click cancel a drag; a double-click on an edge inserts a vertex; Tab
     selects the next contour of a compound key."""
 
-    def __init__(self, editor: CurveEditor) -> None:
+    def __init__(self, editor: FilteredEditor) -> None:
         super().__init__(editor)
         self.editor = editor
 

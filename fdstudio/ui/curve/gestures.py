@@ -6,19 +6,24 @@ freehand sketch, a move/rotate/scale of the whole shape — or declines it so th
 pans. A gesture previews through ``Document.preview_shape`` and pushes one command at
 release; :meth:`GestureController.cancel` (Esc, right-click) restores the value at drag
 start and pushes nothing (STYLE.md "A drag is one undo step").
+
+The gestures ask the editor for what they need through :class:`GestureEditor`, a
+protocol the curve editor implements: this module does not import the editor (which
+imports it).
 """
 
 from __future__ import annotations
 
 import cmath
 import math
-from typing import TYPE_CHECKING
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QPen, QTransform
-from PySide6.QtWidgets import QGraphicsRectItem
+from PySide6.QtCore import QPointF, QRectF, Qt, SignalInstance
+from PySide6.QtGui import QPen
+from PySide6.QtWidgets import QGraphicsRectItem, QMenu
 
 from fdstudio import core
 from fdstudio.model.curve_commands import (
@@ -33,71 +38,51 @@ from fdstudio.model.curve_commands import (
     with_contour,
 )
 
-from ..items.screen import to_pixels
 from ..theme import foreground_color, shape_color
 
 if TYPE_CHECKING:
-    from .editor import CurveEditor
+    from fdstudio.model import Document
+    from fdstudio.model.keyframes import Key
 
-__all__ = ["EditorViewBox", "GestureController", "to_pixels", "nearest_vertex", "nearest_edge",
-           "nearest_contour_edge"]
-
-
-# -- hit tests (pure numpy, in the ViewBox's pixel coordinates) ---------------------------
-def nearest_vertex(z: np.ndarray, transform: QTransform, pos: QPointF,
-                   radius: float) -> int | None:
-    """The vertex nearest to ``pos`` within ``radius`` pixels, or None."""
-    if z.size == 0:
-        return None
-    px, py = to_pixels(z, transform)
-    d2 = (px - pos.x()) ** 2 + (py - pos.y()) ** 2
-    i = int(np.argmin(d2))
-    return i if d2[i] <= radius * radius else None
+__all__ = ["EditorViewBox", "GestureController", "GestureEditor", "BoxSelect", "Sketch",
+           "ShapeTransform", "VertexDrag", "make_box_item", "make_stroke_item"]
 
 
-def nearest_edge(z: np.ndarray, transform: QTransform, pos: QPointF,
-                 radius: float) -> tuple[int, float] | None:
-    """The closed polygon's edge nearest to ``pos`` within ``radius`` pixels.
+class GestureEditor(Protocol):
+    """What the gestures, their controller and the ViewBox ask of the curve editor
+    (:class:`fdstudio.ui.curve.editor.CurveEditor` is one)."""
 
-    Returns ``(i, t)``: the edge from vertex i to vertex i + 1 (mod N), and where along
-    it (0 … 1) the nearest point lies; None if no edge is that near.
-    """
-    if z.size < 2:
-        return None
-    px, py = to_pixels(z, transform)
-    ax, ay = px, py
-    bx, by = np.roll(px, -1), np.roll(py, -1)
-    dx, dy = bx - ax, by - ay
-    len2 = dx * dx + dy * dy
-    with np.errstate(invalid="ignore", divide="ignore"):
-        t = ((pos.x() - ax) * dx + (pos.y() - ay) * dy) / len2
-    t = np.clip(np.nan_to_num(t), 0.0, 1.0)
-    d2 = (ax + t * dx - pos.x()) ** 2 + (ay + t * dy - pos.y()) ** 2
-    i = int(np.argmin(d2))
-    return (i, float(t[i])) if d2[i] <= radius * radius else None
+    document: Document
+    selection: np.ndarray
+    press_modifiers: Qt.KeyboardModifier
+    box_item: QGraphicsRectItem
+    stroke_item: pg.PlotCurveItem
+    status_message: SignalInstance
 
+    @property
+    def contour(self) -> int: ...
 
-def nearest_contour_edge(z: np.ndarray, offsets, transform: QTransform, pos: QPointF,
-                         radius: float) -> tuple[int, int, float] | None:
-    """The edge nearest to ``pos`` within ``radius`` pixels among the closed contours
-    ``z[offsets[j]:offsets[j + 1]]`` (none is joined to the next).
+    def snap(self, p: complex) -> complex: ...
 
-    Returns ``(j, i, t)``: contour j's edge from its vertex i (counted inside the contour)
-    to vertex i + 1 (mod N_j), ``t`` along it (0 … 1); None if no edge is that near.
-    """
-    best: tuple[float, int, int, float] | None = None
-    for j in range(len(offsets) - 1):
-        c = z[offsets[j]:offsets[j + 1]]
-        hit = nearest_edge(c, transform, pos, radius)
-        if hit is None:
-            continue
-        i, t = hit
-        px, py = to_pixels(c[[i, (i + 1) % c.size]], transform)
-        d2 = ((px[0] + t * (px[1] - px[0]) - pos.x()) ** 2
-              + (py[0] + t * (py[1] - py[0]) - pos.y()) ** 2)
-        if best is None or d2 < best[0]:
-            best = (float(d2), j, i, t)
-    return None if best is None else best[1:]
+    def snap_delta(self, d: complex) -> complex: ...
+
+    def set_selection(self, indices) -> None: ...
+
+    def compound(self) -> bool: ...
+
+    def contour_range(self) -> tuple[int, int]: ...
+
+    def contour_is_hole(self) -> bool: ...
+
+    def _contour_name(self, j: int | None = None) -> str: ...
+
+    def _push_key(self, build: Callable[[Key], Key], text: str) -> bool: ...
+
+    def begin_gesture(self, pos: QPointF, p: complex, modifiers) -> object | None: ...
+
+    def click(self, pos: QPointF, modifiers) -> None: ...
+
+    def context_menu(self, pos: QPointF, screen_pos) -> QMenu: ...
 
 
 def _c(p: QPointF) -> complex:
@@ -108,7 +93,7 @@ def _c(p: QPointF) -> complex:
 class _Gesture:
     """One drag from press to release (or cancel)."""
 
-    def __init__(self, editor: CurveEditor, p0: complex) -> None:
+    def __init__(self, editor: GestureEditor, p0: complex) -> None:
         self.editor = editor
         self.document = editor.document
         self.which = editor.document.active
@@ -131,7 +116,7 @@ class _Gesture:
 class VertexDrag(_Gesture):
     """Move one vertex, or every selected vertex, by the pointer's offset."""
 
-    def __init__(self, editor: CurveEditor, p0: complex, indices: np.ndarray, grab: int) -> None:
+    def __init__(self, editor: GestureEditor, p0: complex, indices: np.ndarray, grab: int) -> None:
         super().__init__(editor, p0)
         self.indices = indices
         self.grab = grab
@@ -162,7 +147,7 @@ class VertexDrag(_Gesture):
 class ShapeTransform(_Gesture):
     """Move, rotate or scale the whole shape about its centroid c(0)."""
 
-    def __init__(self, editor: CurveEditor, p0: complex, kind: str) -> None:
+    def __init__(self, editor: GestureEditor, p0: complex, kind: str) -> None:
         super().__init__(editor, p0)
         self.kind = kind
         self.pivot = complex(np.mean(self.start))
@@ -209,7 +194,7 @@ class ShapeTransform(_Gesture):
 class BoxSelect(_Gesture):
     """Drag a rectangle; the vertices inside become the selection (added with Shift)."""
 
-    def __init__(self, editor: CurveEditor, p0: complex, add: bool) -> None:
+    def __init__(self, editor: GestureEditor, p0: complex, add: bool) -> None:
         super().__init__(editor, p0)
         self.add = add
         self.box = editor.box_item
@@ -239,7 +224,7 @@ class BoxSelect(_Gesture):
 class Sketch(_Gesture):
     """Freehand: the stroke from press to release becomes the shape (closed, N by arc length)."""
 
-    def __init__(self, editor: CurveEditor, p0: complex) -> None:
+    def __init__(self, editor: GestureEditor, p0: complex) -> None:
         super().__init__(editor, p0)
         self.points = [p0]
         self.stroke = editor.stroke_item
@@ -298,7 +283,7 @@ class Sketch(_Gesture):
 class GestureController:
     """Turns pyqtgraph drag and click events into gestures of the curve editor."""
 
-    def __init__(self, editor: CurveEditor) -> None:
+    def __init__(self, editor: GestureEditor) -> None:
         self.editor = editor
         self.gesture: _Gesture | None = None
         self._swallow = False  # a cancelled drag eats its remaining events
