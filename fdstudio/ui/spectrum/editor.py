@@ -12,12 +12,16 @@ On a compound key (issue 12 §3) a contour picker in the header chooses the cont
 c(k) is shown and edited (each contour has its own spectrum, at its own N); edits
 resynthesise that contour only. The other shape's ghost is its contour at the same place
 (its last when it has fewer).
+
+This module builds the pane and redraws it; the shown contour and its spectrum are
+:mod:`fdstudio.ui.spectrum.contours`, the gestures :mod:`fdstudio.ui.spectrum.gestures`,
+the edits :mod:`fdstudio.ui.spectrum.edits`, the menu :mod:`fdstudio.ui.spectrum.menu`.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QEvent, QObject, Qt, Signal
+from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -32,7 +36,6 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from fdstudio import core
 from fdstudio.core.teaching import (
     extrema_sentence,
     format_k,
@@ -45,10 +48,12 @@ from fdstudio.model.view_state import SPECTRUM_RANGES
 
 from . import menu
 from .complex_view import ComplexPlaneView
+from .contours import ContourSpectra
 from .drag import CoefficientDrag
 from .edits import NUDGE_AMPLITUDE, NUDGE_PHASE_DEG, CoefficientEdits
 from .epicycles import EpicycleView
 from .filters import FilterPanel
+from .gestures import SpectrumGestures
 from .inspector import CoefficientInspector
 from .plots import SpectrumPlots
 
@@ -92,7 +97,7 @@ def _scrolled(widget: QWidget) -> QScrollArea:
     return area
 
 
-class SpectrumEditor(CoefficientEdits, QWidget):
+class SpectrumEditor(SpectrumGestures, ContourSpectra, CoefficientEdits, QWidget):
     """The spectrum pane (menu "Frequency").
 
     Signals
@@ -278,111 +283,7 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         lo, hi = frequency_bounds(self.spectrum_n())
         return int(min(max(self.document.selected_k, lo), hi))
 
-    # == contours of a compound key ========================================================
-    def _shape_key(self, which: str | None = None):
-        return self.document.key(self.document.key_index(which))
-
-    def compound(self, which: str | None = None) -> bool:
-        """Whether ``which`` (default the active shape) has several contours."""
-        return bool(self._shape_key(which).compound)
-
-    def shown_contour(self, which: str | None = None) -> int | None:
-        """The contour of ``which`` (default the active shape) shown here: the active
-        shape's selected contour, and for the other shape its partner in the current
-        segment's matching (docs/math.md §14) — None when the selected contour has none (it
-        grows from or shrinks to a point)."""
-        doc = self.document
-        active = doc.active
-        which = which or active
-        key = self._shape_key(which)
-        mine = min(self.contour, len(self._shape_key(active).holes) - 1)
-        if which == active:
-            return mine
-        tracks = self._tracks()
-        if tracks is None:
-            return min(mine, len(key.holes) - 1)
-        ka, kb = doc.key_index(active), doc.key_index(which)
-        for members in tracks:
-            if members[ka] == mine:
-                partner = members[kb]
-                return None if partner is None else int(partner)
-        return None
-
-    def _tracks(self) -> list | None:
-        """The chain's tracks (``members[t][k]``: the contour of key k on track t), None for
-        a two-shape document. Kept while the keys' contour roles, the pairs and the loop
-        stay the same — the only changes that re-pair contours — so a drag does not match
-        the chain again at every step."""
-        doc = self.document
-        kf = doc.keyframes
-        sig = (tuple(k.holes for k in kf.keys), tuple(sg.pairs for sg in kf.segments),
-               kf.loop)
-        if self._tracks_cache is None or self._tracks_cache[0] != sig:
-            chain = doc.key_chain()
-            self._tracks_cache = (sig, None if chain is None else
-                                  [tuple(m) for m in chain.chain.members])
-        return self._tracks_cache[1]
-
-    def contour_range(self, which: str | None = None) -> tuple[int, int]:
-        """(first, last + 1) vertex of the shown contour of ``which`` (for the other shape,
-        the selected contour's partner; an empty range when it has none)."""
-        key = self._shape_key(which)
-        j = self.shown_contour(which)
-        if j is None:
-            return 0, 0
-        return int(key.offsets[j]), int(key.offsets[j + 1])
-
-    def spectrum(self, which: str | None = None) -> np.ndarray:
-        """c = fft(z)/N of the shown contour of ``which`` (the whole shape when simple;
-        empty when the other shape has no partner for the selected contour)."""
-        if not self.compound(which) and not (which and self.compound()):
-            return self.document.descriptors(which)
-        key = self._shape_key(which)
-        lo, hi = self.contour_range(which)
-        if hi == lo:
-            return np.zeros(0, dtype=complex)
-        tag = (key.digest, lo, hi)
-        c = self._spectra.get(tag)
-        if c is None:
-            if len(self._spectra) > 8:
-                self._spectra.clear()
-            c = core.descriptors(key.points[lo:hi])
-            c.setflags(write=False)
-            self._spectra[tag] = c
-        return c
-
-    def spectrum_n(self) -> int:
-        """Vertices of the shown contour (the shape's N when simple)."""
-        lo, hi = self.contour_range()
-        return hi - lo
-
-    def contour_points(self) -> np.ndarray:
-        """The shown contour's vertices."""
-        lo, hi = self.contour_range()
-        return np.asarray(self.document.shape())[lo:hi]
-
-    def reference_spectrum(self) -> np.ndarray:
-        """What "restore" goes back to: the shown contour as it was loaded (when the key
-        still has that many vertices), else the shape's reference."""
-        ref = self.document.reference_descriptors()
-        if not self.compound():
-            return ref
-        z0 = core.synthesize(np.asarray(ref))
-        lo, hi = self.contour_range()
-        if z0.size != self.document.n():
-            return core.descriptors(self.contour_points())
-        return core.descriptors(z0[lo:hi])
-
-    def spliced(self, contour: np.ndarray) -> np.ndarray:
-        """The active shape with the shown contour replaced by ``contour`` (as many
-        vertices): what an edit of one contour's spectrum writes."""
-        if not self.compound():
-            return np.asarray(contour)
-        z = np.array(self.document.shape(), dtype=complex)
-        lo, hi = self.contour_range()
-        z[lo:hi] = contour
-        return z
-
+    # == the contour picker of a compound key ============================================
     def set_contour(self, j: int) -> None:
         """Show (and edit) contour j of the active shape."""
         key = self._shape_key()
@@ -452,13 +353,6 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         self.contour = self.first_outer_contour()
         self._refresh_all()
         self.contour_changed.emit(self.contour)
-
-    def first_outer_contour(self) -> int:
-        """The first contour of the active key that is not a hole (0 when simple)."""
-        key = self._shape_key()
-        if not key.compound:
-            return 0
-        return next((j for j, hole in enumerate(key.holes) if not hole), 0)
 
     def _on_view_changed(self, _name: str = "") -> None:
         self._apply_view()
@@ -585,125 +479,6 @@ class SpectrumEditor(CoefficientEdits, QWidget):
         th = np.degrees(np.angle(shown)) if deg else np.angle(shown)
         unit = "°" if deg else " rad"
         return f"{said}  |c({format_k(k)})| = {abs(v):.4g}, θ = {th:.4g}{unit}"
-
-    # == gestures: selection, hover =======================================================
-    def _k_at_scene(self, pos) -> int | None:
-        for vb in (self.plots.amp_vb, self.plots.phase_vb):
-            if vb.sceneBoundingRect().contains(pos):
-                x = vb.mapSceneToView(pos).x()
-                lo, hi = frequency_bounds(self.spectrum_n())
-                return int(min(max(round(x), lo), hi))
-        return None
-
-    def _on_plot_clicked(self, ev) -> None:
-        if ev.button() != Qt.MouseButton.LeftButton or self._drag.active:
-            return
-        k = self._k_at_scene(ev.scenePos())
-        if k is not None:
-            self.plots.setFocus(Qt.FocusReason.MouseFocusReason)
-            self.document.set_selected_k(k)
-
-    def _on_plot_hover(self, pos) -> None:
-        if self._drag.active:
-            return
-        k = self._k_at_scene(pos)
-        if k is not None and k != self._hover_k:
-            self._hover_k = k
-            self.status_message.emit(self._sentence(k))
-
-    # == gestures: drags =================================================================
-    def _begin_drag(self, kind: str, k: int, pos) -> None:
-        doc = self.document
-        self._drag_kind = kind
-        self._press = (float(pos.x()), float(pos.y()))
-        self._restore_auto_y = self.plots.freeze_y(True)
-        self.complex_view.freeze(True)
-        doc.set_selected_k(k)
-        self._drag.start(doc.active, k, self.contour_range() if self.compound() else None)
-        v = self._drag.start_value
-        self._start_theta = self._phase_of(v)
-        self._start_y = float(self.plots.amp_to_y(abs(v)))
-
-    def _drag_to(self, pos) -> None:
-        if not self._drag.active or self._drag.cancelled:
-            return
-        v0 = self._drag.start_value
-        dy = float(pos.y()) - self._press[1]
-        if self._drag_kind == "amp":
-            a = float(self.plots.y_to_amp(self._start_y + dy))
-            value = a * np.exp(1j * self._start_theta)
-        elif self._drag_kind == "phase":
-            value = abs(v0) * np.exp(1j * (self._start_theta + float(self.plots.y_to_phase(dy))))
-        else:
-            value = v0 + complex(float(pos.x()) - self._press[0], dy)
-        self._drag.move(value)
-        deg = bool(self._view_value("spectrum_degrees"))
-        amp = abs(value)
-        if amp < 1e-12 * max(self.plots.top(), amp):
-            amp, value = 0.0, 0j  # rounding noise reads 0 (as in the inspector)
-        th = np.degrees(np.angle(value)) if deg else np.angle(value)
-        self.status_message.emit(
-            f"Dragging c({format_k(self._drag.k)}): |c| = {amp:.4g}, θ = {th:.4g}"
-            f"{'°' if deg else ' rad'} — Esc cancels")
-
-    def _end_drag(self) -> None:
-        if not self._drag.active:
-            return
-        cancelled = self._drag.cancelled
-        self._drag.finish()
-        self.plots.set_auto_y(self._restore_auto_y)
-        self.complex_view.freeze(False)
-        self._update_selection()
-        if cancelled:
-            self.status_message.emit("Drag cancelled: nothing changed.")
-        else:  # the sentence of the new value, not the drag's "Esc cancels"
-            self.status_message.emit(self._sentence(self._drag.k))
-
-    def cancel_drag(self) -> None:
-        """Esc or right button during a drag: back to the start shape, nothing pushed."""
-        if self._drag.active:
-            self._drag.cancel()
-
-    def is_dragging(self) -> bool:
-        return self._drag.active
-
-    # == gestures: keyboard ==============================================================
-    def eventFilter(self, obj: QObject, ev: QEvent) -> bool:
-        t = ev.type()
-        if t == QEvent.Type.KeyPress and self._key(ev):
-            return True
-        if (t == QEvent.Type.MouseButtonPress and self._drag.active
-                and ev.button() == Qt.MouseButton.RightButton):
-            self.cancel_drag()
-            return True
-        return super().eventFilter(obj, ev)
-
-    def keyPressEvent(self, ev) -> None:
-        if not self._key(ev):
-            super().keyPressEvent(ev)
-
-    def _key(self, ev) -> bool:
-        key, mods = ev.key(), ev.modifiers()
-        shift = bool(mods & Qt.KeyboardModifier.ShiftModifier)
-        if key == Qt.Key.Key_Escape:
-            if self._drag.active:
-                self.cancel_drag()
-                return True
-            return False
-        if self._drag.active:
-            return False
-        if key in (Qt.Key.Key_Left, Qt.Key.Key_Right) and not shift:
-            self.document.set_selected_k(self.selected_k() + (1 if key == Qt.Key.Key_Right
-                                                              else -1))
-            return True
-        if key in (Qt.Key.Key_Up, Qt.Key.Key_Down):
-            sign = 1.0 if key == Qt.Key.Key_Up else -1.0
-            if shift:
-                self.nudge_phase(sign * NUDGE_PHASE_DEG)
-            else:
-                self.nudge_amplitude(sign)
-            return True
-        return False
 
     # == filters preview, tabs, visibility ==================================================
     def _on_tab_changed(self, *args) -> None:

@@ -2,11 +2,13 @@
 
 Checkable actions change ``document.view`` (as the pane's own check boxes do), so the menu,
 the check boxes and the plots always agree; the other actions call the pane's edits.
+The pane is met through :class:`MenuOwner`, a protocol the spectrum editor implements, so
+this module does not import the editor (which imports it).
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 from PySide6.QtGui import QAction, QActionGroup
 from PySide6.QtWidgets import QInputDialog
@@ -15,9 +17,33 @@ from fdstudio import core
 from fdstudio.model.view_state import SPECTRUM_RANGES
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .editor import SpectrumEditor
+    from fdstudio.model import Document
 
-__all__ = ["build_actions", "sync_actions", "update_texts"]
+    from .filters import FilterPanel
+
+__all__ = ["MenuOwner", "build_actions", "sync_actions", "update_texts"]
+
+
+class MenuOwner(Protocol):
+    """What the Frequency menu asks of the pane (a QWidget: the actions' parent and the
+    input dialogs')."""
+
+    document: Document
+    filters: FilterPanel
+
+    def spectrum_n(self) -> int: ...
+
+    def zero_selected(self) -> None: ...
+
+    def restore_selected(self) -> None: ...
+
+    def copy_selected(self) -> None: ...
+
+    def apply_lowpass(self, nu: int) -> None: ...
+
+    def apply_keep_largest(self, count: int) -> None: ...
+
+    def show_tab(self, name: str) -> None: ...
 
 
 def _action(editor, text: str, tip: str, what: str = "", checkable: bool = False) -> QAction:
@@ -35,7 +61,7 @@ def _separator(editor) -> QAction:
     return a
 
 
-def build_actions(editor: SpectrumEditor) -> dict[str, QAction]:
+def build_actions(editor: MenuOwner) -> dict[str, QAction]:
     """Every Frequency-menu action by name, in menu order."""
 
     doc = editor.document
@@ -108,7 +134,7 @@ def update_texts(acts: dict[str, QAction], k: str, other_name: str) -> None:
     acts["copy"].setText(f"&Copy c({k}) from {other_name}")
 
 
-def ask_lowpass(editor: SpectrumEditor) -> bool:
+def ask_lowpass(editor: MenuOwner) -> bool:
     """Ask ν, then apply the low-pass (True when applied)."""
     kmax = int(abs(core.frequencies(editor.spectrum_n())).max())
     nu, ok = QInputDialog.getInt(editor, "Low-pass", "Keep |k| ≤ ν, ν =",
@@ -118,7 +144,7 @@ def ask_lowpass(editor: SpectrumEditor) -> bool:
     return bool(ok)
 
 
-def ask_keep(editor: SpectrumEditor) -> bool:
+def ask_keep(editor: MenuOwner) -> bool:
     """Ask n, then keep the n largest (True when applied)."""
     n = editor.spectrum_n()
     count, ok = QInputDialog.getInt(editor, "Keep the n largest", "Keep the n largest |c(k)|, "

@@ -1,0 +1,134 @@
+"""Which contour the spectrum pane shows, and its spectrum (issue 12 §3).
+
+A mixin of :class:`fdstudio.ui.spectrum.editor.SpectrumEditor` (as
+:class:`~fdstudio.ui.spectrum.edits.CoefficientEdits` is), reading its ``document`` and
+``contour`` (the selected contour of the active shape). On a compound key every contour
+has its own spectrum, at its own N: the active shape shows its selected contour, the other
+shape (the ghost, the "copy from" value) that contour's partner in the current segment's
+matching (docs/math.md §14). The pane's edits write the active shape back through
+:meth:`ContourSpectra.spliced`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fdstudio import core
+
+__all__ = ["ContourSpectra"]
+
+
+class ContourSpectra:
+    """The shown contour and its c(k) (mixed into the pane; the pane sets ``contour``,
+    ``_tracks_cache`` and ``_spectra`` in its ``__init__``)."""
+
+    def _shape_key(self, which: str | None = None):
+        return self.document.key(self.document.key_index(which))
+
+    def compound(self, which: str | None = None) -> bool:
+        """Whether ``which`` (default the active shape) has several contours."""
+        return bool(self._shape_key(which).compound)
+
+    def shown_contour(self, which: str | None = None) -> int | None:
+        """The contour of ``which`` (default the active shape) shown here: the active
+        shape's selected contour, and for the other shape its partner in the current
+        segment's matching (docs/math.md §14) — None when the selected contour has none (it
+        grows from or shrinks to a point)."""
+        doc = self.document
+        active = doc.active
+        which = which or active
+        key = self._shape_key(which)
+        mine = min(self.contour, len(self._shape_key(active).holes) - 1)
+        if which == active:
+            return mine
+        tracks = self._tracks()
+        if tracks is None:
+            return min(mine, len(key.holes) - 1)
+        ka, kb = doc.key_index(active), doc.key_index(which)
+        for members in tracks:
+            if members[ka] == mine:
+                partner = members[kb]
+                return None if partner is None else int(partner)
+        return None
+
+    def _tracks(self) -> list | None:
+        """The chain's tracks (``members[t][k]``: the contour of key k on track t), None for
+        a two-shape document. Kept while the keys' contour roles, the pairs and the loop
+        stay the same — the only changes that re-pair contours — so a drag does not match
+        the chain again at every step."""
+        doc = self.document
+        kf = doc.keyframes
+        sig = (tuple(k.holes for k in kf.keys), tuple(sg.pairs for sg in kf.segments),
+               kf.loop)
+        if self._tracks_cache is None or self._tracks_cache[0] != sig:
+            chain = doc.key_chain()
+            self._tracks_cache = (sig, None if chain is None else
+                                  [tuple(m) for m in chain.chain.members])
+        return self._tracks_cache[1]
+
+    def contour_range(self, which: str | None = None) -> tuple[int, int]:
+        """(first, last + 1) vertex of the shown contour of ``which`` (for the other shape,
+        the selected contour's partner; an empty range when it has none)."""
+        key = self._shape_key(which)
+        j = self.shown_contour(which)
+        if j is None:
+            return 0, 0
+        return int(key.offsets[j]), int(key.offsets[j + 1])
+
+    def spectrum(self, which: str | None = None) -> np.ndarray:
+        """c = fft(z)/N of the shown contour of ``which`` (the whole shape when simple;
+        empty when the other shape has no partner for the selected contour)."""
+        if not self.compound(which) and not (which and self.compound()):
+            return self.document.descriptors(which)
+        key = self._shape_key(which)
+        lo, hi = self.contour_range(which)
+        if hi == lo:
+            return np.zeros(0, dtype=complex)
+        tag = (key.digest, lo, hi)
+        c = self._spectra.get(tag)
+        if c is None:
+            if len(self._spectra) > 8:
+                self._spectra.clear()
+            c = core.descriptors(key.points[lo:hi])
+            c.setflags(write=False)
+            self._spectra[tag] = c
+        return c
+
+    def spectrum_n(self) -> int:
+        """Vertices of the shown contour (the shape's N when simple)."""
+        lo, hi = self.contour_range()
+        return hi - lo
+
+    def contour_points(self) -> np.ndarray:
+        """The shown contour's vertices."""
+        lo, hi = self.contour_range()
+        return np.asarray(self.document.shape())[lo:hi]
+
+    def reference_spectrum(self) -> np.ndarray:
+        """What "restore" goes back to: the shown contour as it was loaded (when the key
+        still has that many vertices), else the shape's reference."""
+        ref = self.document.reference_descriptors()
+        if not self.compound():
+            return ref
+        z0 = core.synthesize(np.asarray(ref))
+        lo, hi = self.contour_range()
+        if z0.size != self.document.n():
+            return core.descriptors(self.contour_points())
+        return core.descriptors(z0[lo:hi])
+
+    def spliced(self, contour: np.ndarray) -> np.ndarray:
+        """The active shape with the shown contour replaced by ``contour`` (as many
+        vertices): what an edit of one contour's spectrum writes."""
+        if not self.compound():
+            return np.asarray(contour)
+        z = np.array(self.document.shape(), dtype=complex)
+        lo, hi = self.contour_range()
+        z[lo:hi] = contour
+        return z
+
+    def first_outer_contour(self) -> int:
+        """The first contour of the active key that is not a hole (0 when simple)."""
+        key = self._shape_key()
+        if not key.compound:
+            return 0
+        return next((j for j, hole in enumerate(key.holes) if not hole), 0)
