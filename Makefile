@@ -63,7 +63,7 @@ test-latest:
 	$(VENV_LATEST)/bin/ruff check $(LINT_DIRS)
 	$(VENV_LATEST)/bin/lint-imports
 	$(VENV_LATEST)/bin/mypy
-	QT_QPA_PLATFORM=offscreen $(VENV_LATEST)/bin/python -m pytest -q
+	FDSTUDIO_TEST_LATEST=1 QT_QPA_PLATFORM=offscreen $(VENV_LATEST)/bin/python -m pytest -q
 
 # refresh the lock to today's newest releases within pyproject's ranges (then make test,
 # and commit the lock with whatever the new releases needed); the npm locks likewise

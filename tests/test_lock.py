@@ -11,6 +11,7 @@ version package.json asks for, with an integrity hash.
 from __future__ import annotations
 
 import json
+import os
 import re
 import tomllib
 from pathlib import Path
@@ -79,6 +80,8 @@ def test_every_requirement_is_locked_within_its_range(req):
         f"{LOCK.name} pins {name}=={pins[name]}, outside {req}: run make lock")
 
 
+@pytest.mark.skipif(os.environ.get("FDSTUDIO_TEST_LATEST") == "1",
+                    reason="make test-latest runs against the newest releases, not the lock")
 def test_the_lock_pins_the_environment_it_was_tested_in():
     """The installed versions are the lock's (make test installs from it)."""
     from importlib.metadata import PackageNotFoundError, version

@@ -159,19 +159,16 @@ def layout(document) -> SegmentLayout:
     seg = document.segment(seg_i)
     chain = document.key_chain()
     places: dict[tuple[str, int], complex] = {}
-    if chain is None:  # two single contours: they pair with each other
-        pairs: list[Pair] = [(0, 0)]
-    else:
-        pair = chain.chain.pair(seg_i)
-        pairs = []
-        for t, (i, j) in enumerate(pair.pairs):
-            if i is None and j is None:
-                continue  # a track absent from both keys of this segment
-            pairs.append((i, j))
-            if j is None:
-                places[("start", i)] = complex(pair.zq[t][0])
-            elif i is None:
-                places[("end", j)] = complex(pair.z0[t][0])
+    pair = chain.chain.pair(seg_i)
+    pairs: list[Pair] = []
+    for t, (i, j) in enumerate(pair.pairs):
+        if i is None and j is None:
+            continue  # a track absent from both keys of this segment
+        pairs.append((i, j))
+        if j is None:
+            places[("start", i)] = complex(pair.zq[t][0])
+        elif i is None:
+            places[("end", j)] = complex(pair.z0[t][0])
     owners = _pin_owners(sa.contours, pairs, seg.pins)
     pins = tuple(Pin(k, complex(*a), complex(*b), owners[k])
                  for k, (a, b) in enumerate(seg.pins))

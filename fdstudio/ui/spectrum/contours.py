@@ -37,13 +37,10 @@ class ContourSpectra:
         doc = self.document
         active = doc.active
         which = which or active
-        key = self._shape_key(which)
         mine = min(self.contour, len(self._shape_key(active).holes) - 1)
         if which == active:
             return mine
         tracks = self._tracks()
-        if tracks is None:
-            return min(mine, len(key.holes) - 1)
         ka, kb = doc.key_index(active), doc.key_index(which)
         for members in tracks:
             if members[ka] == mine:
@@ -51,19 +48,17 @@ class ContourSpectra:
                 return None if partner is None else int(partner)
         return None
 
-    def _tracks(self) -> list | None:
-        """The chain's tracks (``members[t][k]``: the contour of key k on track t), None for
-        a two-shape document. Kept while the keys' contour roles, the pairs and the loop
-        stay the same — the only changes that re-pair contours — so a drag does not match
-        the chain again at every step."""
+    def _tracks(self) -> list:
+        """The chain's tracks (``members[t][k]``: the contour of key k on track t). Kept
+        while the keys' contour roles, the pairs and the loop stay the same — the only
+        changes that re-pair contours — so a drag does not match the chain again at every
+        step."""
         doc = self.document
         kf = doc.keyframes
         sig = (tuple(k.holes for k in kf.keys), tuple(sg.pairs for sg in kf.segments),
                kf.loop)
         if self._tracks_cache is None or self._tracks_cache[0] != sig:
-            chain = doc.key_chain()
-            self._tracks_cache = (sig, None if chain is None else
-                                  [tuple(m) for m in chain.chain.members])
+            self._tracks_cache = (sig, [tuple(m) for m in doc.key_chain().chain.members])
         return self._tracks_cache[1]
 
     def contour_range(self, which: str | None = None) -> tuple[int, int]:

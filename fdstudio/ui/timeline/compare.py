@@ -275,33 +275,16 @@ class CompareView(QWidget):
             return
         doc = self.document
         try:
-            chain = doc.key_chain()
-            if chain is None:
-                self._request_pair()
-            else:
-                self._request_animation(chain)
+            self._request_animation(doc.key_chain())
         except (SettingsError, ValueError) as exc:
             self._key = None
             self.other.clear()
             self._on_failed(str(exc))
 
-    def _request_pair(self) -> None:
-        """Two shapes: the matched pair under the other settings (as FD Studio always has)."""
-        settings = self.other_settings()
-        pair = self.document.matched_pair()
-        if self._key is not None and self._key[0] is pair and self._key[1] == settings:
-            return
-        self._key = (pair, settings)
-        self.note.setText("")
-        self.other.layout = None
-        self.other.request(pair, settings)
-        self._fit()
-        self._redraw()
-
     def _request_animation(self, chain) -> None:
-        """More keys: a copy of the document's chain (the same matching, so the same key
-        polygons), every segment under its other settings; segments whose settings do
-        not change keep the frames the document computed."""
+        """A copy of the document's chain (the same matching, so the same key polygons),
+        every segment under its other settings; segments whose settings do not change
+        keep the frames the document computed. A pair of outlines is a two-key chain."""
         doc = self.document
         count = doc.segment_count()
         settings = []
