@@ -5,7 +5,7 @@ show that segment's settings; playback switches as it crosses a boundary."""
 from __future__ import annotations
 
 import pytest
-from PySide6.QtCore import QPoint, Qt
+from PySide6.QtCore import QEvent, QPoint, Qt
 
 from fdstudio.ui.timeline.keys import REST_MS
 
@@ -25,8 +25,13 @@ def shows_segment(pane, doc, j: int) -> bool:
             and c.mode.currentData() == MODES[j] and c.frames.value() == QS[j])
 
 
-def test_scrubbing_across_segments_switches_once_the_playhead_rests(qtbot, pane, five_keys):
+def test_scrubbing_across_segments_switches_once_the_playhead_rests(qtbot, qapp, pane,
+                                                                   five_keys):
     doc = five_keys
+    # what earlier tests left to delete is deleted first: in a whole run that took 150 ms
+    # of the 50 ms wait below (the spectrum tests' plots), and the rest timer fired in it
+    qapp.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+    qapp.processEvents()
     assert shows_segment(pane, doc, 0)
     switches = []
     doc.current_key_changed.connect(switches.append)
