@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from fdstudio import core
-from fdstudio.io import points, vertex_data
+from fdstudio.io import points_layout, vertex_data
 from fdstudio.io.points import InputError, read_compound_points, read_frames
 from fdstudio.io.shapes import load_compound, load_shape
 
@@ -138,7 +138,8 @@ def test_bad_layouts_are_refused_in_one_line(tmp_path, arrays, words):
 
 
 def test_contour_cap(tmp_path, monkeypatch):
-    monkeypatch.setattr(points, "MAX_CONTOURS", 3)
+    # the cap is read where it is defined (points re-exports it for reading)
+    monkeypatch.setattr(points_layout, "MAX_CONTOURS", 3)
     p = tmp_path / "many.json"
     p.write_text(json.dumps([[[0, 0], [1, 0], [0, 1]]] * 4))
     with pytest.raises(InputError, match="too many contours: 4 "):

@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 from fdstudio import core
 from fdstudio import io as fio
-from fdstudio.io import atomic, points, shapes
+from fdstudio.io import atomic, points, points_npz, shapes
 from fdstudio.io.points import InputError
 
 SQUARE = np.array([0, 1, 1 + 1j, 1j])
@@ -359,7 +359,8 @@ def test_npz_without_frames_and_zip_bomb_cap(tmp_path, monkeypatch):
         points.read_points(p)
     q = tmp_path / "big.npz"
     np.savez_compressed(q, frames=np.zeros((64, 1024), dtype=complex))
-    monkeypatch.setattr(points, "MAX_NPZ_UNPACKED", 1024 * 1024)
+    # the cap is read where it is defined (points re-exports it for reading)
+    monkeypatch.setattr(points_npz, "MAX_NPZ_UNPACKED", 1024 * 1024)
     with pytest.raises(InputError, match=r"unpacks to 1 MiB; the limit is 1 MiB"):
         points.read_points(q)
 

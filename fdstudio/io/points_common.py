@@ -1,0 +1,79 @@
+"""What every points reader shares: the file cap, the error, reading and the frame number.
+
+The readers of :mod:`fdstudio.io.points` (``points_csv``, ``points_npy``, ``points_json``,
+``points_npz``, the compound layout ``points_layout``) read a file through
+:func:`_read_bytes` / :func:`_read_text` (capped at :data:`MAX_FILE_BYTES`), report every
+problem as one :class:`InputError` naming the file (:func:`_fail`), and clean the points
+they give with :func:`_finish`.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any
+
+import numpy as np
+
+from fdstudio.core import CurveError, clean
+
+__all__ = ["MAX_FILE_BYTES", "InputError", "PathLike"]
+
+#: Largest points or frames file read (bytes): 64 MiB. A CSV of MAX_POINTS vertices
+#: with full-precision coordinates is about 11 MiB.
+MAX_FILE_BYTES = 64 * 1024 * 1024
+
+PathLike = str | os.PathLike[str]
+
+
+class InputError(ValueError):
+    """A file or shape spec that cannot be used; ``str(error)`` is one line for the user."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__(" ".join(str(message).split()))
+
+
+def _fail(path: PathLike, problem: str) -> InputError:
+    return InputError(f"{path}: {problem}")
+
+
+def _read_bytes(path: PathLike, limit: int | None = None) -> bytes:
+    """The file's bytes through the one capped reader (regular files only, see
+    :mod:`fdstudio.io.reading`): a FIFO or a device is refused before it is opened."""
+    from .reading import ReadError, read_file
+
+    try:
+        return read_file(path, MAX_FILE_BYTES if limit is None else limit)
+    except ReadError as exc:
+        raise _fail(path, exc.problem) from None
+
+
+def _read_text(path: PathLike) -> str:
+    data = _read_bytes(path)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise _fail(path, f"is not UTF-8 text (invalid byte at offset {exc.start})") from None
+
+
+def _finish(path: PathLike, points: Any) -> np.ndarray:
+    try:
+        return clean(points)
+    except CurveError as exc:
+        raise _fail(path, str(exc)) from None
+
+
+def _no_fragment(path: PathLike, fragment: str | None) -> None:
+    if fragment is not None:
+        raise _fail(path, f"this kind of file holds one shape; '#{fragment}' is not understood")
+
+
+def _frame_index(path: PathLike, fragment: str | None, count: int) -> int:
+    if fragment is None or fragment == "":
+        return 0
+    try:
+        q = int(fragment)
+    except ValueError:
+        raise _fail(path, f"'#{fragment}' is not a frame number") from None
+    if not -count <= q < count:
+        raise _fail(path, f"frame {q} does not exist (the file has frames 0 to {count - 1})")
+    return q % count
