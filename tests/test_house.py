@@ -1,6 +1,7 @@
 """The house rules of ``fdstudio/ui`` (issue 22, item 5; STYLE.md "Naming, size, comments").
 
-- No module is over :data:`MAX_LINES` lines: one concept per module, split past ~500.
+- No module is over :data:`MAX_LINES` lines: one concept per module, split past ~500 (and
+  no module of the whole package either: core, io, model, cli).
 - No import cycle among the ``fdstudio.ui`` modules. Every import counts, as grimp reads
   them: at module level, inside functions (a lazy import that closes a circle is still
   one) and under ``TYPE_CHECKING``. A module that needs something of the one importing it
@@ -71,6 +72,15 @@ def test_no_ui_module_is_over_600_lines():
     sizes = {str(p.relative_to(UI.parent.parent)): len(p.read_text(encoding="utf-8").splitlines())
              for p in sorted(UI.rglob("*.py"))}
     assert len(sizes) > 20  # the package was found
+    too_long = {p: n for p, n in sizes.items() if n > MAX_LINES}
+    assert not too_long, f"over {MAX_LINES} lines (split them by concept): {too_long}"
+
+
+def test_no_fdstudio_module_is_over_600_lines():
+    package = UI.parent
+    sizes = {str(p.relative_to(package.parent)): len(p.read_text(encoding="utf-8").splitlines())
+             for p in sorted(package.rglob("*.py"))}
+    assert len(sizes) > 100  # the package was found
     too_long = {p: n for p, n in sizes.items() if n > MAX_LINES}
     assert not too_long, f"over {MAX_LINES} lines (split them by concept): {too_long}"
 
