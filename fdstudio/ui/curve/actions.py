@@ -7,6 +7,8 @@ editor's methods, the lists are what the main window puts in its menus and toolb
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import partial
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
@@ -14,6 +16,11 @@ from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from fdstudio.model.curve_commands import PRESET_LABELS
 
 from ..actions import readable
+
+if TYPE_CHECKING:
+    from .host import EditorHost as _Host  # the editor's members, for mypy (see host.py)
+else:
+    _Host = object
 
 __all__ = ["TOOLS", "EditorActions"]
 
@@ -34,7 +41,7 @@ TOOLS = (
 )
 
 
-class EditorActions:
+class EditorActions(_Host):
     """The QActions of the curve editor (built once, in :meth:`_make_actions`)."""
 
     def _action(self, text: str, slot: Callable[[], object], tip: str,
@@ -57,7 +64,7 @@ class EditorActions:
         self.tool_group = QActionGroup(self)
         self.tool_actions: dict[str, QAction] = {}
         for name, text, key, tip in TOOLS:
-            a = self._action(text, lambda name=name: self.set_tool(name), tip, key)
+            a = self._action(text, partial(self.set_tool, name), tip, key)
             a.setCheckable(True)
             a.setData(name)
             self.tool_group.addAction(a)
@@ -113,7 +120,7 @@ class EditorActions:
             "Make the selected hole an outer contour: it runs counter-clockwise and is "
             "filled")
         self.preset_action_list = [
-            act(readable(label), lambda spec=spec: self.apply_preset(spec),
+            act(readable(label), partial(self.apply_preset, spec),
                 f"Replace the shape being edited by: {readable(label)} (undoable)")
             for spec, label in PRESET_LABELS.items()
         ]

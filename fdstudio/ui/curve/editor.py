@@ -27,6 +27,8 @@ graphics of a shape :mod:`fdstudio.ui.curve.graphics`.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QEvent, QPointF, Qt, QTimer, Signal
@@ -54,6 +56,9 @@ from .ghosts import NeighbourKeys
 from .graphics import ShapeGraphics
 from .hit_tests import nearest_vertex
 from .items import Markers
+
+if TYPE_CHECKING:
+    from .gestures import _Gesture
 
 __all__ = ["CurveEditor", "TOOLS"]
 
@@ -134,7 +139,7 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
         document.document_reset.connect(self._on_document_reset)
         document.preview_ended.connect(lambda _w: self._follow.start())
         # after an edit the shape may have left the view: look once the edit is over
-        self._follow = QTimer(self)
+        self._follow: QTimer = QTimer(self)
         self._follow.setSingleShot(True)
         self._follow.setInterval(0)
         self._follow.timeout.connect(self.follow)
@@ -173,7 +178,7 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
         self.set_selection(np.arange(lo, hi))
 
     # -- contours of a compound key ------------------------------------------------
-    def layout(self, which: str | None = None) -> tuple[tuple[int, ...], tuple[bool, ...]]:
+    def layout(self, which: str | None = None) -> tuple[tuple[int, ...], tuple[bool, ...]]:  # type: ignore[override]  # hides QWidget.layout() by design (a public name, kept)
         """(offsets, holes) of ``which`` (default the active shape)."""
         key = self.document.key(self.document.key_index(which))
         return key.offsets, key.holes
@@ -291,7 +296,7 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
         return self.view_box.mapFromView(QPointF(x, y))
 
     # -- gestures (called by the controller and the event filter) -------------------
-    def begin_gesture(self, pos: QPointF, p: complex, modifiers) -> object | None:
+    def begin_gesture(self, pos: QPointF, p: complex, modifiers) -> _Gesture | None:
         """What a left drag starting at ``pos`` does; None lets the view pan."""
         if self.tool == "sketch":
             return Sketch(self, p)
@@ -389,6 +394,9 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
 
     def _restore_range(self) -> None:
         r = self.document.view.curve_range
+        if r is None:  # no range saved
+            self.fit()
+            return
         try:
             (x0, x1), (y0, y1) = r
             if not all(np.isfinite([x0, x1, y0, y1])) or x1 <= x0 or y1 <= y0:

@@ -13,9 +13,11 @@ see :meth:`CurveEdits._push_key`).
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 from PySide6.QtCore import QPointF
+from PySide6.QtGui import QUndoCommand
 
 from fdstudio import core
 from fdstudio.model import SetShapeCommand, SwapShapesCommand
@@ -37,13 +39,18 @@ from ..theme import HIT_RADIUS_PX
 from .dialogs import ResampleDialog
 from .hit_tests import nearest_contour_edge, nearest_edge, nearest_vertex, to_pixels
 
+if TYPE_CHECKING:
+    from .host import EditorHost as _Host  # the editor's members, for mypy (see host.py)
+else:
+    _Host = object
+
 __all__ = ["CurveEdits", "ON_VERTEX_PX"]
 
 #: A double-click this near a vertex (pixels) is on it, not on the edge beside it.
 ON_VERTEX_PX = HIT_RADIUS_PX / 2
 
 
-class CurveEdits:
+class CurveEdits(_Host):
     """The edits of the curve editor (mixed into it; every method pushes at most one
     command, or one whole-key step)."""
 
@@ -114,7 +121,7 @@ class CurveEdits:
         return True
 
     # -- pushing ----------------------------------------------------------------------
-    def _push(self, build: Callable[[], object]) -> bool:
+    def _push(self, build: Callable[[], QUndoCommand]) -> bool:
         try:
             cmd = build()
         except (core.CurveError, KeyCommandError) as exc:

@@ -6,9 +6,10 @@ implements, so this module does not import the editor (which imports it).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Protocol, cast
 
 from PySide6.QtCore import QEvent, QObject, QPointF, Qt
+from PySide6.QtGui import QKeyEvent, QMouseEvent
 
 if TYPE_CHECKING:
     import numpy as np
@@ -43,33 +44,36 @@ class EditorEventFilter(QObject):
     selects the next contour of a compound key."""
 
     def __init__(self, editor: FilteredEditor) -> None:
-        super().__init__(editor)
+        super().__init__(cast(QObject, editor))  # the editor is a QObject (a QWidget)
         self.editor = editor
 
     def eventFilter(self, obj: QObject, ev: QEvent) -> bool:
         t = ev.type()
         editor = self.editor
-        if (t == QEvent.Type.KeyPress and ev.key() in (Qt.Key.Key_Tab, Qt.Key.Key_Backtab)
+        # each is read only under a test of t that says the event is of that class
+        key = cast(QKeyEvent, ev)
+        mouse = cast(QMouseEvent, ev)
+        if (t == QEvent.Type.KeyPress and key.key() in (Qt.Key.Key_Tab, Qt.Key.Key_Backtab)
                 and not editor.gestures.busy):
             # Tab walks the contours of a compound key, then moves the focus on
-            back = (ev.key() == Qt.Key.Key_Backtab
-                    or bool(ev.modifiers() & Qt.KeyboardModifier.ShiftModifier))
+            back = (key.key() == Qt.Key.Key_Backtab
+                    or bool(key.modifiers() & Qt.KeyboardModifier.ShiftModifier))
             return editor.next_contour(-1 if back else 1)
-        if t == QEvent.Type.KeyPress and ev.key() == Qt.Key.Key_Escape:
+        if t == QEvent.Type.KeyPress and key.key() == Qt.Key.Key_Escape:
             if editor.cancel_gesture():
                 return True
             if editor.selection.size:
                 editor.clear_selection()
                 return True
             return False
-        if t == QEvent.Type.MouseButtonPress and ev.button() == Qt.MouseButton.RightButton:
+        if t == QEvent.Type.MouseButtonPress and mouse.button() == Qt.MouseButton.RightButton:
             return editor.cancel_gesture()
-        if t == QEvent.Type.MouseButtonPress and ev.button() == Qt.MouseButton.LeftButton:
+        if t == QEvent.Type.MouseButtonPress and mouse.button() == Qt.MouseButton.LeftButton:
             # a drag is decided by the keys held when the button went down
-            editor.press_modifiers = ev.modifiers()
+            editor.press_modifiers = mouse.modifiers()
             return False
-        if (t == QEvent.Type.MouseButtonDblClick and ev.button() == Qt.MouseButton.LeftButton
+        if (t == QEvent.Type.MouseButtonDblClick and mouse.button() == Qt.MouseButton.LeftButton
                 and not editor.gestures.busy):
-            scene_pos = editor.plot_widget.mapToScene(ev.position().toPoint())
+            scene_pos = editor.plot_widget.mapToScene(mouse.position().toPoint())
             return editor.double_click(editor.view_box.mapFromScene(scene_pos))
         return False

@@ -78,7 +78,7 @@ class GestureEditor(Protocol):
 
     def _push_key(self, build: Callable[[Key], Key], text: str) -> bool: ...
 
-    def begin_gesture(self, pos: QPointF, p: complex, modifiers) -> object | None: ...
+    def begin_gesture(self, pos: QPointF, p: complex, modifiers) -> _Gesture | None: ...
 
     def click(self, pos: QPointF, modifiers) -> None: ...
 
@@ -180,6 +180,7 @@ class ShapeTransform(_Gesture):
         if factor == 1 and offset == 0:
             self.cancel()
             return
+        cmd: MoveShapeCommand | RotateShapeCommand | ScaleShapeCommand
         if self.kind == "move":
             cmd = MoveShapeCommand(doc, which, offset, old=old)
         elif self.kind == "rotate":

@@ -15,10 +15,13 @@ are hidden, so a repaint skips them.
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QRectF, Qt
 from PySide6.QtGui import QBrush, QColor, QPen, QTransform
+from PySide6.QtWidgets import QGraphicsItem
 
 from ..items.contours import closed_contours, contour_polygon, polygons_path
 from ..items.screen import (
@@ -119,7 +122,8 @@ class ShapeGraphics:
         self.start_mark = Markers(pxMode=True, symbol="o", size=15)
         # a slim head with a tail, so which way it points reads at a glance
         self.arrow = DirectionArrow(angle=0, pxMode=True, **DirectionArrow.SHAPE)
-        self._items = (self.curve, self.handles, self.selected, self.start_mark, self.arrow)
+        self._items: tuple[QGraphicsItem, ...] = (
+            self.curve, self.handles, self.selected, self.start_mark, self.arrow)
         for item in self._items:
             plot_item.addItem(item, ignoreBounds=item is not self.curve)
         self._items = (*self._items, self.contour_curve)
@@ -365,6 +369,8 @@ class ShapeGraphics:
         if not (np.isfinite(px) and np.isfinite(py)) or px <= 0 or py <= 0:
             return None
         pad_x, pad_y = _PARTIAL_PAD_PX * px, _PARTIAL_PAD_PX * py
+        # set by the loop: ``moved`` is never empty (_moved gives None when no contour moved)
+        lo, hi = cast(np.ndarray, lo), cast(np.ndarray, hi)
         rect = QRectF(float(lo[0] - pad_x), float(lo[1] - pad_y),
                       float(hi[0] - lo[0] + 2 * pad_x), float(hi[1] - lo[1] + 2 * pad_y))
         return self._with_dashes(rect)

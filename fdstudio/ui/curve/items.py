@@ -9,6 +9,7 @@ repainted. :class:`DirectionArrow` shows which way the shape runs.
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 import pyqtgraph as pg
@@ -191,7 +192,8 @@ class ContourFill(QGraphicsItem):
         if keep is not None:
             if not keep.size:
                 return
-            path = polygons_path([self.polygons[j] for j in keep.tolist()])
+            polygons = cast(list, self.polygons)  # keep is set only when polygons is not None
+            path = polygons_path([polygons[j] for j in keep.tolist()])
         painter.setPen(self._pen)
         painter.setBrush(self._brush)
         painter.drawPath(path)
