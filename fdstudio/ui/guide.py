@@ -13,6 +13,8 @@ same way, and Alt+← goes back to the guide.
 from __future__ import annotations
 
 import re
+from pathlib import Path
+from typing import cast
 
 from PySide6.QtCore import QEvent, QObject, QSize, QTimer, QUrl
 from PySide6.QtGui import (
@@ -73,7 +75,8 @@ class _DocsBrowser(QTextBrowser):
     """A text browser that shows every Markdown file it opens through
     :func:`readable_formulas`, so a followed link reads like the guide."""
 
-    def loadResource(self, kind, name: QUrl):  # Qt's virtual, called for every resource
+    # Qt's virtual, called for every resource
+    def loadResource(self, kind, name: QUrl):  # type: ignore[override]  # Qt passes a QUrl; stubs: QUrl | str
         markdown = QTextDocument.ResourceType.MarkdownResource.value
         if getattr(kind, "value", kind) == markdown and name.isLocalFile() \
                 and name.path().endswith(".md"):
@@ -107,7 +110,7 @@ class GuideWindow(QDialog):
             # guide's folder; opened as a source, so a followed link can come back
             self.browser.setSearchPaths([str(path.parent)])
             self.browser.setSource(QUrl.fromLocalFile(str(path)))
-            self._folder = path.parent
+            self._folder: Path | None = path.parent
         else:
             self.browser.setPlainText(f"The guide was not found at {path}.")
             self._folder = None
@@ -125,7 +128,8 @@ class GuideWindow(QDialog):
 
     def opening_size(self) -> QSize:
         """900 × 800, or less so that it fits the screen's free area (a 1024 × 700 laptop)."""
-        screen = (self.screen() if self.parent() is None else self.parent().screen()) \
+        parent = self.parent()  # a QWidget when set: __init__ takes a QWidget | None
+        screen = (self.screen() if parent is None else cast(QWidget, parent).screen()) \
             or QApplication.primaryScreen()
         if screen is None:
             return self.DEFAULT_SIZE

@@ -11,6 +11,8 @@ Panes import their colours from here and never from another pane.
 
 from __future__ import annotations
 
+from typing import cast
+
 from PySide6.QtGui import QColor, QGuiApplication, QPalette
 
 __all__ = [
@@ -115,8 +117,9 @@ def frame_color(t: float, alpha: int = 255) -> QColor:
     hue at 1, turning round the colour wheel the way that keeps clear of the accent
     (blue → cyan → green → yellow → orange for the default hues)."""
     t = min(max(float(t), 0.0), 1.0)
-    h0, s0, v0, _ = START_COLOR.getHsvF()
-    h1, s1, v1, _ = END_COLOR.getHsvF()
+    # the stubs say getHsvF() -> object; it returns (h, s, v, a), floats
+    h0, s0, v0, _ = cast(tuple[float, float, float, float], START_COLOR.getHsvF())
+    h1, s1, v1, _ = cast(tuple[float, float, float, float], END_COLOR.getHsvF())
     short, long = _arc(h0, h1)
     dh = long if _passes(h0, short, ACCENT_COLOR.hueF()) else short
     h = (h0 + t * dh) % 1.0

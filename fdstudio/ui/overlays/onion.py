@@ -191,11 +191,11 @@ class OnionSkinOverlay(QObject):
             self.ghosts.append(self._curve(_Z))
         for item, d in zip(self.ghosts, offsets + [None] * (len(self.ghosts) - len(offsets)),
                            strict=True):
-            j = None if d is None else q + d
-            if j is None or not 0 <= j <= last:
+            if d is None or not 0 <= q + d <= last:
                 if item.isVisible():
                     item.setVisible(False)
                 continue
+            j = q + d
             fade = 1.0 - abs(d) / (n + 1)
             pen = pg.mkPen(frame_color(j / span, int(40 + 150 * fade)), width=1)
             layout = self.offsets(frames)

@@ -10,21 +10,64 @@ saying why not).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING, TypedDict
+
 import numpy as np
 from PySide6.QtCore import QPointF, Qt
-from PySide6.QtWidgets import QMenu
+from PySide6.QtWidgets import QMenu, QToolButton, QWidget
 
 from fdstudio.core.pins import snap
 from fdstudio.ui.theme import HIT_RADIUS_PX
 
 from . import edits
-from .items import NOTE_GROWS, NOTE_SHRINKS, Right, polygon
+from .items import NOTE_GROWS, NOTE_SHRINKS, PairingViewBox, Right, polygon
+
+if TYPE_CHECKING:
+    from fdstudio.model import Document
+    from fdstudio.model.key_commands import SetSegmentCommand
+
+    _MixinBase = QWidget  # the view it is mixed into: its Qt methods and super() calls
+else:
+    _MixinBase = object
 
 __all__ = ["PairingGestures"]
 
 
-class PairingGestures:
+class PinDrag(TypedDict):
+    """A pin drag under way (``_drag``): the pin, which of its points, the outline it
+    slides on, and where it is previewed (None before the first move)."""
+
+    pin: int
+    side: str
+    contour: np.ndarray
+    preview: complex | None
+
+
+class PairingGestures(_MixinBase):
     """What a click, a drag or a key does in the pairing view (mixed into it)."""
+
+    # the view's state these read and set (PairingView sets it in its __init__)
+    document: Document
+    lay: edits.SegmentLayout | None
+    tool: str
+    selected: tuple[str, int] | None
+    pending: tuple[str, int, complex] | None
+    selected_pin: int | None
+    offset: complex
+    divider: float
+    _drag: PinDrag | None
+    view_box: PairingViewBox
+    clear_pins_button: QToolButton
+
+    if TYPE_CHECKING:  # the view's methods these call
+        def _draw(self) -> None: ...
+
+        def _hint(self) -> None: ...
+
+        def say(self, text: str, error: bool = False) -> None: ...
+
+        def _push(self, build: Callable[[], SetSegmentCommand]) -> bool: ...
 
     def _pin_points(self) -> list[tuple[complex, complex]]:
         """Each pin's two points in the plot (the end one moved right), with a pin being
@@ -32,7 +75,7 @@ class PairingGestures:
         assert self.lay is not None
         out = [(p.a, p.b + self.offset) for p in self.lay.pins]
         d = self._drag
-        if d is not None and d.get("preview") is not None:
+        if d is not None and d["preview"] is not None:  # _drag_start sets every key
             a, b = out[d["pin"]]
             if d["side"] == "start":
                 out[d["pin"]] = (d["preview"], b)

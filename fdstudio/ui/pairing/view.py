@@ -44,7 +44,7 @@ from fdstudio.ui.theme import (
 from . import edits
 from .drawing import PairingDrawing
 from .edits import PairingError, SegmentLayout
-from .gestures import PairingGestures
+from .gestures import PairingGestures, PinDrag
 from .items import NOTE_GROWS, NOTE_SHRINKS, PairingViewBox, box
 
 __all__ = ["PairingView", "NOTE_SHRINKS", "NOTE_GROWS"]
@@ -78,7 +78,7 @@ class PairingView(PairingGestures, QWidget):
         self.lay: SegmentLayout | None = None
         self.offset = 0j
         self.divider = 0.0
-        self._drag: dict | None = None
+        self._drag: PinDrag | None = None
         self._dirty = True
 
         self.header = QLabel()
@@ -96,8 +96,8 @@ class PairingView(PairingGestures, QWidget):
         self.tools.addButton(self.pair_button)
         self.tools.addButton(self.pin_button)
         self.pair_button.setChecked(True)
-        self.pair_button.toggled.connect(lambda on: on and self.set_tool("pair"))
-        self.pin_button.toggled.connect(lambda on: on and self.set_tool("pin"))
+        self.pair_button.toggled.connect(lambda on: self.set_tool("pair") if on else None)
+        self.pin_button.toggled.connect(lambda on: self.set_tool("pin") if on else None)
         self.unpair_button = self._button("Unpair", "Leave the selected contour without "
                                           "a partner: it grows from or shrinks to a point",
                                           self.unpair_selected)

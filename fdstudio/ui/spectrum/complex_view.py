@@ -75,7 +75,7 @@ class ComplexPlaneView(pg.PlotWidget):
         """
         self._scale = float(scale)
         v = complex(value)
-        self.handle.set_handles([v.real], [v.imag], np.array([int(k)]))
+        self.handle.set_handles(np.array([v.real]), np.array([v.imag]), np.array([int(k)]))
         ray = np.array([0.0, v.real]), np.array([0.0, v.imag])
         ox, oy = self.ray.getData()
         if ox is None or not (nearly_equal(ox, ray[0]) and nearly_equal(oy, ray[1])):

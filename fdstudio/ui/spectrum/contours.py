@@ -11,9 +11,14 @@ matching (docs/math.md §14). The pane's edits write the active shape back throu
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from fdstudio import core
+
+if TYPE_CHECKING:
+    from fdstudio.model import Document
 
 __all__ = ["ContourSpectra"]
 
@@ -21,6 +26,12 @@ __all__ = ["ContourSpectra"]
 class ContourSpectra:
     """The shown contour and its c(k) (mixed into the pane; the pane sets ``contour``,
     ``_tracks_cache`` and ``_spectra`` in its ``__init__``)."""
+
+    # the pane's state these read and set
+    document: Document
+    contour: int
+    _tracks_cache: tuple | None
+    _spectra: dict[tuple, np.ndarray]
 
     def _shape_key(self, which: str | None = None):
         return self.document.key(self.document.key_index(which))

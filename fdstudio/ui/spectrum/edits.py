@@ -10,12 +10,17 @@ and every other contour as it was (``spliced()``).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 
 from fdstudio import core
 from fdstudio.core.teaching import format_k, frequency_bounds
 from fdstudio.model import SetCoefficientCommand, SetShapeCommand
 from fdstudio.model.document import other
+
+if TYPE_CHECKING:
+    from fdstudio.model import Document
 
 __all__ = ["CoefficientEdits", "NUDGE_AMPLITUDE", "NUDGE_PHASE_DEG"]
 
@@ -26,6 +31,25 @@ NUDGE_PHASE_DEG = 5.0
 
 class CoefficientEdits:
     """Edits of the selected c(k) and whole-spectrum filters (mixed into the pane)."""
+
+    # the pane's state these read
+    document: Document
+    contour: int
+
+    if TYPE_CHECKING:  # the pane's methods these call (ContourSpectra's and its own)
+        def spectrum(self, which: str | None = None) -> np.ndarray: ...
+
+        def reference_spectrum(self) -> np.ndarray: ...
+
+        def compound(self, which: str | None = None) -> bool: ...
+
+        def spliced(self, contour: np.ndarray) -> np.ndarray: ...
+
+        def selected_k(self) -> int: ...
+
+        def _view_value(self, key: str) -> Any: ...
+
+        def _update_selection(self) -> None: ...
 
     def _value(self, k: int | None = None) -> complex:
         return complex(self.spectrum()[self.selected_k() if k is None else k])

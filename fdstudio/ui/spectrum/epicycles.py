@@ -8,6 +8,7 @@ runs only while it is shown and playing.
 from __future__ import annotations
 
 import time
+from typing import Protocol
 
 import numpy as np
 import pyqtgraph as pg
@@ -36,8 +37,20 @@ _SEG = 48
 _UNIT = np.append(np.exp(2j * np.pi * np.arange(_SEG + 1) / _SEG), np.nan)
 
 
+class SpectrumSource(Protocol):
+    """What the view draws instead of the whole active shape when given one (the spectrum
+    pane: its selected contour)."""
+
+    def spectrum(self, which: str | None = None) -> np.ndarray: ...
+
+    def contour_points(self) -> np.ndarray: ...
+
+
 class EpicycleView(QWidget):
     """Chain of phasors, its trail (the shape drawn by the chosen terms) and the full shape."""
+
+    #: set by the owner, when it has one (read with getattr: it may be unset)
+    source: SpectrumSource | None
 
     def __init__(self, document: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)

@@ -102,9 +102,9 @@ class FilterPanel(QWidget):
                                     "while this tab is open (the shape itself is untouched).")
         self.preview_box.setWhatsThis("The preview is drawn by the teaching overlay from the "
                                       "document's view state; nothing is changed until Apply.")
-        for name, w in (("ν", self.nu_info), ("n", self.keep_info)):
-            w.setToolTip(f"Share of the shape's energy Σ|c(k)|² (k ≠ 0) the filter with this "
-                         f"{name} keeps.")
+        for name, label in (("ν", self.nu_info), ("n", self.keep_info)):
+            label.setToolTip(f"Share of the shape's energy Σ|c(k)|² (k ≠ 0) the filter with "
+                             f"this {name} keeps.")
 
         self.nu_spin.valueChanged.connect(lambda *_: self._touched("nu"))
         self.keep_spin.valueChanged.connect(lambda *_: self._touched("keep"))

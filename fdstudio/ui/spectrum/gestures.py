@@ -9,20 +9,69 @@ Shift+↑/↓ nudge θ(k) (the edits of :class:`~fdstudio.ui.spectrum.edits.Coef
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any, cast
+
 import numpy as np
-from PySide6.QtCore import QEvent, QObject, Qt
+from PySide6.QtCore import QEvent, QObject, Qt, SignalInstance
+from PySide6.QtGui import QMouseEvent
+from PySide6.QtWidgets import QWidget
 
 from fdstudio.core.teaching import format_k, frequency_bounds
 
 from .edits import NUDGE_PHASE_DEG
 
+if TYPE_CHECKING:
+    from fdstudio.model import Document
+
+    from .complex_view import ComplexPlaneView
+    from .drag import CoefficientDrag
+    from .plots import SpectrumPlots
+
+    _MixinBase = QWidget  # the pane it is mixed into: its Qt methods and super() calls
+else:
+    _MixinBase = object
+
 __all__ = ["SpectrumGestures"]
 
 
-class SpectrumGestures:
+class SpectrumGestures(_MixinBase):
     """Mouse and keyboard gestures of the pane (mixed into it; the pane sets the drag's
     state — ``_drag``, ``_drag_kind``, ``_press``, ``_start_theta``, ``_start_y``,
     ``_restore_auto_y``, ``_hover_k`` — in its ``__init__``)."""
+
+    # the pane's state and widgets these read and set
+    document: Document
+    plots: SpectrumPlots
+    complex_view: ComplexPlaneView
+    status_message: SignalInstance
+    _drag: CoefficientDrag
+    _drag_kind: str
+    _press: tuple[float, float]
+    _start_theta: float
+    _start_y: float
+    _restore_auto_y: bool
+    _hover_k: int | None
+
+    if TYPE_CHECKING:  # the pane's methods these call (its own and the other mixins')
+        def spectrum_n(self) -> int: ...
+
+        def compound(self, which: str | None = None) -> bool: ...
+
+        def contour_range(self, which: str | None = None) -> tuple[int, int]: ...
+
+        def selected_k(self) -> int: ...
+
+        def _phase_of(self, v: complex) -> float: ...
+
+        def _sentence(self, k: int) -> str: ...
+
+        def _view_value(self, key: str) -> Any: ...
+
+        def _update_selection(self) -> None: ...
+
+        def nudge_amplitude(self, steps: float = 1.0) -> None: ...
+
+        def nudge_phase(self, degrees: float) -> None: ...
 
     # == selection, hover ===============================================================
     def _k_at_scene(self, pos) -> int | None:
@@ -111,7 +160,8 @@ class SpectrumGestures:
         if t == QEvent.Type.KeyPress and self._key(ev):
             return True
         if (t == QEvent.Type.MouseButtonPress and self._drag.active
-                and ev.button() == Qt.MouseButton.RightButton):
+                # a MouseButtonPress event is a QMouseEvent
+                and cast(QMouseEvent, ev).button() == Qt.MouseButton.RightButton):
             self.cancel_drag()
             return True
         return super().eventFilter(obj, ev)

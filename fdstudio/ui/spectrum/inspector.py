@@ -169,8 +169,9 @@ class CoefficientInspector(QGroupBox):
 
     def resizeEvent(self, event) -> None:
         super().resizeEvent(event)
-        if getattr(self, "_rest", None) is not None:  # refit the digits to the new width
-            k, other_name, can_copy = self._rest
+        rest = getattr(self, "_rest", None)
+        if rest is not None:  # refit the digits to the new width
+            k, other_name, can_copy = rest
             self.set_values(k, *self._values, other_name, can_copy)
 
     def _on_edited(self, name: str) -> None:

@@ -8,10 +8,10 @@ this module does not import the editor (which imports it).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Protocol, cast
 
 from PySide6.QtGui import QAction, QActionGroup
-from PySide6.QtWidgets import QInputDialog
+from PySide6.QtWidgets import QInputDialog, QWidget
 
 from fdstudio import core
 from fdstudio.model.view_state import SPECTRUM_RANGES
@@ -44,6 +44,12 @@ class MenuOwner(Protocol):
     def apply_keep_largest(self, count: int) -> None: ...
 
     def show_tab(self, name: str) -> None: ...
+
+
+def _widget(editor: MenuOwner) -> QWidget:
+    """The pane as the parent of a group or a dialog (the only MenuOwner, SpectrumEditor,
+    is a QWidget; a protocol cannot say so)."""
+    return cast(QWidget, editor)
 
 
 def _action(editor, text: str, tip: str, what: str = "", checkable: bool = False) -> QAction:
@@ -81,7 +87,7 @@ def build_actions(editor: MenuOwner) -> dict[str, QAction]:
                             checkable=True)
     acts["ghost"].toggled.connect(lambda on: doc.set_view(spectrum_ghost=on))
     acts["sep1"] = _separator(editor)
-    group = QActionGroup(editor)
+    group = QActionGroup(_widget(editor))
     group.setExclusive(True)
     for r in SPECTRUM_RANGES:
         label = "Range: all frequencies" if r == "all" else f"Range: k = ±{r}"
@@ -137,7 +143,7 @@ def update_texts(acts: dict[str, QAction], k: str, other_name: str) -> None:
 def ask_lowpass(editor: MenuOwner) -> bool:
     """Ask ν, then apply the low-pass (True when applied)."""
     kmax = int(abs(core.frequencies(editor.spectrum_n())).max())
-    nu, ok = QInputDialog.getInt(editor, "Low-pass", "Keep |k| ≤ ν, ν =",
+    nu, ok = QInputDialog.getInt(_widget(editor), "Low-pass", "Keep |k| ≤ ν, ν =",
                                  min(editor.filters.nu_spin.value(), kmax), 1, max(1, kmax))
     if ok:
         editor.apply_lowpass(nu)
@@ -147,8 +153,9 @@ def ask_lowpass(editor: MenuOwner) -> bool:
 def ask_keep(editor: MenuOwner) -> bool:
     """Ask n, then keep the n largest (True when applied)."""
     n = editor.spectrum_n()
-    count, ok = QInputDialog.getInt(editor, "Keep the n largest", "Keep the n largest |c(k)|, "
-                                    "n =", min(editor.filters.keep_spin.value(), n - 1), 1,
+    count, ok = QInputDialog.getInt(_widget(editor), "Keep the n largest",
+                                    "Keep the n largest |c(k)|, n =",
+                                    min(editor.filters.keep_spin.value(), n - 1), 1,
                                     max(1, n - 1))
     if ok:
         editor.apply_keep_largest(count)
