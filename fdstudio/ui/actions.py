@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Callable
+from typing import Any
 
 from PySide6.QtCore import QObject, QSettings, Signal
 from PySide6.QtGui import QAction, QKeySequence
@@ -63,7 +64,7 @@ class RecentFiles(QObject):
         self.limit = limit
 
     def paths(self) -> list[str]:
-        value = self.settings.value(self.KEY, [])
+        value: Any = self.settings.value(self.KEY, [])  # whatever was stored: a list, a str …
         if isinstance(value, str):  # QSettings returns a lone string for a 1-item list
             value = [value]
         return [str(p) for p in (value or []) if p]

@@ -14,9 +14,10 @@ from __future__ import annotations
 import dataclasses
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING, cast
 
 from PySide6.QtCore import Qt, QUrl
-from PySide6.QtGui import QColor, QDesktopServices
+from PySide6.QtGui import QColor, QDesktopServices, QStandardItemModel
 from PySide6.QtWidgets import (
     QApplication,
     QCheckBox,
@@ -43,6 +44,9 @@ from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
 from fdstudio.io.frame_render import Style
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.folders import default_save_folder, remember_folder
+
+if TYPE_CHECKING:  # pragma: no cover
+    import numpy as np
 
 __all__ = ["ExportDialog", "run_export", "perform_export", "default_folder", "ask_replace",
            "show_written", "written_text", "last_notice", "open_folder"]
@@ -89,7 +93,8 @@ class ExportDialog(QDialog):
             self.format.addItem(f"{row.label} ({row.suffix})", key)
             if key == "mp4" and not video:
                 i = self.format.count() - 1
-                self.format.model().item(i).setEnabled(False)
+                # a QComboBox's own model is a QStandardItemModel
+                cast(QStandardItemModel, self.format.model()).item(i).setEnabled(False)
                 self.format.setItemData(i, "Needs ffmpeg: install the optional extra "
                                            "(pip install fdstudio[video], imageio-ffmpeg) "
                                            "or an ffmpeg on PATH",
@@ -129,10 +134,10 @@ class ExportDialog(QDialog):
 
         form = QFormLayout()
         form.addRow("Format", self.format)
-        row = QHBoxLayout()
-        row.addWidget(self.path, 1)
-        row.addWidget(browse)
-        form.addRow("File", row)
+        file_row = QHBoxLayout()
+        file_row.addWidget(self.path, 1)
+        file_row.addWidget(browse)
+        form.addRow("File", file_row)
         form.addRow("Size", self._row(self.width_, QLabel("×"), self.height_, QLabel("px")))
         form.addRow("Margin", self._row(self.margin, QLabel("px")))
         form.addRow("Outline", self._row(self.stroke_width, QLabel("px"), self.stroke))
@@ -390,7 +395,7 @@ def written_text(paths: list[Path]) -> str:
             f"in {folder}.")
 
 
-def _size(n: int) -> str:
+def _size(n: float) -> str:
     for unit in ("bytes", "kB", "MB", "GB"):
         if n < 1000 or unit == "GB":
             return f"{n:.0f} {unit}" if unit == "bytes" else f"{n:.1f} {unit}"
@@ -438,7 +443,7 @@ def _perform(parent: QWidget | None, document, fmt: str, path: str,
     if not path:
         QMessageBox.warning(parent, "Export", "Choose a file to export to.")
         return FAILED
-    frames = None
+    frames: np.ndarray | None = None
     try:
         if fmt in _PAIRS:
             targets = [Path(path)]
@@ -484,6 +489,7 @@ def _perform(parent: QWidget | None, document, fmt: str, path: str,
             a, b = document.matched_pair()
             ex.export_pair(a, b, path, fmt, overwrite=options.overwrite, meta=options.meta)
         else:
+            assert frames is not None  # (not a pair: read above)
             ex.export_frames(frames, path, fmt, options, progress)
         ok = True
     except ex.ExportCancelled:

@@ -31,6 +31,7 @@ import os
 import threading
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
+from typing import cast
 
 from PySide6.QtCore import QEventLoop, Qt, QTimer
 from PySide6.QtWidgets import (
@@ -200,7 +201,7 @@ def run_import(parent: QWidget | None, document: Document, path: str | None = No
         result = read_in_background(parent, path)
         if result is _CANCELLED:
             return False
-        name, kwargs = result
+        name, kwargs = cast("tuple[str, dict]", result)  # anything but _CANCELLED is _read's
     except ValueError as exc:  # InputError and its subclasses, CurveError, SettingsError
         QMessageBox.critical(parent, "Import failed", str(exc))
         return False

@@ -50,6 +50,10 @@ if TYPE_CHECKING:  # imported for real by _import_shell and _import_panes
     from .window.placement import DEFAULT_SIZE, FRAME_MARGIN, WindowPlacement, fitted_size
     from .window.shell import LoadingSkeleton
 
+if TYPE_CHECKING:  # for the annotations only
+    from PySide6.QtGui import QAction, QActionGroup
+    from PySide6.QtWidgets import QMenu, QToolBar
+
 __all__ = ["MainWindow", "PAPER_REFERENCE", "DEFAULT_SIZE", "FRAME_MARGIN", "fitted_size"]
 
 PAPER_REFERENCE = (
@@ -156,6 +160,20 @@ class MainWindow(QMainWindow):
     #: a deferred window not painted by then is built all the same (milliseconds)
     UNPAINTED_MS = 3000
 
+    # set by build_menus and build_toolbar (fdstudio.ui.window.menus.MenuWindow)
+    recent_menu: QMenu
+    examples_menu: QMenu
+    view_menu: QMenu
+    save_action: QAction
+    undo_action: QAction
+    redo_action: QAction
+    toolbar_undo_action: QAction
+    toolbar_redo_action: QAction
+    active_group: QActionGroup
+    active_actions: dict[str, QAction]
+    toolbar: QToolBar
+    _toolbar_text_order: list[QAction]
+
     def __init__(self, document: Document | None = None, parent: QWidget | None = None, *,
                  settings: QSettings | None = None,
                  autosave_path: str | os.PathLike[str] | None = None,
@@ -206,8 +224,9 @@ class MainWindow(QMainWindow):
         self.spectrum = SpectrumEditor(doc)
         self.timeline = TimelinePane(doc)
         plot_item = self.curve_editor.plot_item
-        self.overlays = {"teaching": TeachingOverlay(doc, plot_item),
-                         "onion": OnionSkinOverlay(doc, plot_item)}
+        teaching = TeachingOverlay(doc, plot_item)
+        self.overlays: dict[str, TeachingOverlay | OnionSkinOverlay] = {
+            "teaching": teaching, "onion": OnionSkinOverlay(doc, plot_item)}
 
         self.top_splitter = QSplitter(Qt.Orientation.Horizontal)
         self.top_splitter.setObjectName("top_splitter")
@@ -233,7 +252,7 @@ class MainWindow(QMainWindow):
         for pane in (self.curve_editor, self.spectrum, self.timeline):
             pane.status_message.connect(self.status.show_hover)
         # the teaching overlay explains the contour the spectrum shows
-        self.spectrum.contour_changed.connect(self.overlays["teaching"].set_contour)
+        self.spectrum.contour_changed.connect(teaching.set_contour)
         # one selected contour for both editors: Tab or a click in the curve editor shows
         # its c(k); the spectrum's contour picker selects it for the vertex tools
         self.curve_editor.contour_changed.connect(self.spectrum.set_contour)

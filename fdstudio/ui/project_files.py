@@ -29,7 +29,7 @@ from datetime import datetime
 from pathlib import Path
 
 from PySide6.QtCore import QObject, QSettings, Signal
-from PySide6.QtWidgets import QFileDialog, QMessageBox, QWidget
+from PySide6.QtWidgets import QAbstractButton, QFileDialog, QMessageBox, QWidget
 
 from fdstudio.io.project import MAX_PROJECT_BYTES, SUFFIX, ProjectError, read_project, save_project
 from fdstudio.io.reading import FileSignature, signature_of
@@ -275,8 +275,9 @@ class ProjectFiles(QObject):
         box.setDefaultButton(elsewhere)
         box.setEscapeButton(cancel)
         box.exec()
-        return {overwrite: "overwrite", elsewhere: "save_as",
-                reload: "reload"}.get(box.clickedButton(), "cancel")
+        answers: dict[QAbstractButton, str] = {overwrite: "overwrite", elsewhere: "save_as",
+                                               reload: "reload"}
+        return answers.get(box.clickedButton(), "cancel")
 
     def write(self, path: str) -> bool:
         """Save to ``path`` atomically; on success the document is clean and named so.

@@ -8,6 +8,8 @@ source's units". It asks :mod:`fdstudio.io` for outlines and does no maths itsel
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from PySide6.QtCore import QPointF, QSize, Qt, QTimer
 from PySide6.QtGui import QColor, QIcon, QPainter, QPen
@@ -37,6 +39,9 @@ from fdstudio.io.shapes import DEFAULT_COMPOUND_POINTS
 from fdstudio.model import Document
 
 from .previews import draw_compound, draw_outline, mask_pixmap
+
+if TYPE_CHECKING:  # pragma: no cover
+    from fdstudio.io.raster import GrayImage
 
 __all__ = ["ImportDialog", "KEEP_UNITS_TIP"]
 
@@ -83,7 +88,7 @@ class ImportDialog(QDialog):
         self._compound_cache: dict[tuple[str, int, bool], core.Shape | ValueError] = {}
         self.offers_compound = (spec is not None and compound is not None
                                 and (len(compound) > 1 or any(compound.holes)))
-        self._preview_image = None
+        self._preview_image: GrayImage | None = None  # the image's, by _setup_image
         self._traced: Outline | None = None
         self.setWindowTitle(f"Import {name}")
         self._error = QLabel()
@@ -112,7 +117,7 @@ class ImportDialog(QDialog):
         mode = QButtonGroup(self)
         mode.addButton(self.every_contour)
         mode.addButton(self.one_outline)
-        if self.offers_compound:
+        if self.offers_compound and compound is not None:  # (offers_compound: it is)
             n_holes = sum(compound.holes)
             self.every_contour.setText(
                 f"Every contour (holes kept): {len(compound)} contours, "
@@ -277,6 +282,7 @@ class ImportDialog(QDialog):
             return self.compound_shape()
         from fdstudio.io import raster
 
+        assert self._preview_image is not None  # an image's dialog: _setup_image set it
         outlines = raster.trace_compound(self._preview_image, self.threshold_value(),
                                          self.invert.isChecked())
         contours = [core.clean(o.points) for o in outlines]
@@ -368,6 +374,7 @@ class ImportDialog(QDialog):
         from fdstudio.io import raster
 
         img = self._preview_image
+        assert img is not None  # (an image's dialog only: _setup_image set it)
         t, inv = self.threshold_value(), self.invert.isChecked()
         pix = mask_pixmap(raster.foreground(img, t, inv), img.gray, _PREVIEW)
         try:

@@ -36,7 +36,7 @@ def _outline_path(z: np.ndarray, rect: QRectF) -> tuple[QPainterPath, Callable[[
     return path, to_px
 
 
-def draw_outline(z: np.ndarray, size: int, marks: bool = True) -> QPixmap:
+def draw_outline(z: np.ndarray | None, size: int, marks: bool = True) -> QPixmap:
     """A preview of a closed outline: filled, with its start vertex and direction."""
     pix = QPixmap(size, size)
     pix.fill(QColor("white"))

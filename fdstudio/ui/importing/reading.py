@@ -62,13 +62,13 @@ def read_source(path: str, cancel: threading.Event | None = None) -> tuple[str, 
             z = load_shape(path)
         except ValueError as exc:  # a file of several contours ({"contours": …}) only
             kwargs = _with_compound({"normalize": False, "keep_units_fixed": True}, path)
-            shape = kwargs.get("compound")
-            if shape is None:
+            compound = kwargs.get("compound")
+            if compound is None:
                 raise exc from None
             kwargs["outlines"] = [
                 Outline(np.array(c), f"contour {j + 1}{' (hole)' if h else ''}, "
                                      f"{c.size} points")
-                for j, (c, h) in enumerate(zip(shape.contours, shape.holes, strict=True))]
+                for j, (c, h) in enumerate(zip(compound.contours, compound.holes, strict=True))]
             return name, kwargs
         kwargs = {"outlines": [Outline(z, f"{z.size} points")], "normalize": False,
                   "keep_units_fixed": True}

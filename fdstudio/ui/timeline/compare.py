@@ -81,7 +81,7 @@ class _Side:
         plot.setMouseEnabled(x=False, y=False)
         self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
         plot.addItem(self.curve)
-        self._title = None
+        self._title: tuple[str, str] | None = None
 
     def show_frame(self, z: np.ndarray | None, t: float, title: str, crosses: bool,
                    offsets: tuple[int, ...] | None = None) -> None:
@@ -189,7 +189,8 @@ class CompareView(QWidget):
         self._pending.timeout.connect(self._recompute)
         document.sequence_changed.connect(self._on_sequence_changed)
         document.preview_ended.connect(self._on_preview_ended)
-        self._key = None
+        # what the right side was computed from: the matching (by identity), the settings
+        self._key: tuple[object, tuple[object, ...]] | None = None
         self._segment = -1  # the segment whose mode the combo shows
         self._show_keys()
         self._on_view_changed()

@@ -19,6 +19,7 @@ from PySide6.QtWidgets import QScrollArea, QSizePolicy, QWidget
 from fdstudio.io.frame_render import (
     FrameRenderer,
     Style,
+    View,
     colour_hex,
     fit_view,
     polygon_from_points,
@@ -48,7 +49,7 @@ class _SheetCanvas(QWidget):
         self.store = sheet.store
         self.cell = 92
         self._cache: dict[int, object] = {}
-        self._view = None
+        self._view: View | None = None
         self._offsets: tuple[int, ...] | None = None
         self.key_frames: set[int] = set()
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Minimum)
@@ -119,11 +120,14 @@ class _SheetCanvas(QWidget):
         img = self._cache.get(q)
         if img is None:
             z = self.store.frames()
+            assert z is not None  # (thumbnails are of the frames there are)
             last = max(z.shape[0] - 1, 1)
             col = frame_color(q / last)
             style = Style(width=self.cell, height=self.cell, margin=5, stroke_width=1.5,
-                          stroke=colour_hex(col.getRgb()),
-                          fill=colour_hex(col.getRgb()) + "32", background=None)
+                          # PySide6's stub has QColor.getRgb() -> object (it is (r, g, b, a))
+                          stroke=colour_hex(col.getRgb()),  # type: ignore[arg-type]  # stub gap
+                          fill=colour_hex(col.getRgb()) + "32",  # type: ignore[arg-type]  # (above)
+                          background=None)
             zq = np.asarray(z[q])
             if self._offsets is not None:
                 img = self._compound(style, col, *thinned(zq, self._offsets, THUMB_POINTS))
@@ -202,7 +206,8 @@ class _SheetCanvas(QWidget):
                 p.setPen(CROSSING_COLOR if crosses else KEY_COLOR if key else text)
                 label = QRectF(rect.left(), rect.top() + self.cell, rect.width(), _LABEL)
                 p.drawText(label, int(Qt.AlignmentFlag.AlignCenter),
-                           self.label(q, int(crossings[q]) if crosses else 0))
+                           self.label(q, int(crossings[q])
+                                      if crosses and crossings is not None else 0))
                 if q == current:
                     p.setPen(QPen(self.current_frame_color(), 2.5))
                     p.setBrush(Qt.BrushStyle.NoBrush)

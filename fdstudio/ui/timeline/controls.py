@@ -223,10 +223,10 @@ class SettingsControls(QWidget):
         for box in (self.q1, self.q2, self.q3):
             box.valueChanged.connect(self._on_phase)
         self.auto_phases.toggled.connect(self._on_auto_phases)
-        for box in self.phase_modes:
-            box.activated.connect(self._on_phase_modes)
-        for box in self.phase_laws:
-            box.activated.connect(self._on_phase_laws)
+        for combo in self.phase_modes:
+            combo.activated.connect(self._on_phase_modes)
+        for combo in self.phase_laws:
+            combo.activated.connect(self._on_phase_laws)
 
         document.settings_changed.connect(self._on_settings_changed)
         document.keys_changed.connect(self._show_segment)

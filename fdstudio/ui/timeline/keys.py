@@ -201,33 +201,36 @@ class KeyActions(QObject):
         i = key if key >= 0 else doc.key_at(frame)
         seg = doc.segment_at(frames[i] if key >= 0 else frame)
 
-        def add(text: str, tip: str, make: Callable[[], object], enabled: bool = True
-                ) -> QAction:
+        def add(name: str, text: str, tip: str, make: Callable[[], object],
+                enabled: bool = True) -> QAction:
             act = menu.addAction(text)
             act.setToolTip(tip)
             act.setStatusTip(tip)
             act.setEnabled(enabled)
             act.triggered.connect(lambda: self._push(make) and self._show_current_key())
+            # the entry is also an attribute of the menu, ``menu.<name>`` (any QMenu: the
+            # Keys submenu is filled too, so no subclass declares them)
+            setattr(menu, name, act)
             return act
 
         inside = 0 < frame < doc.total_frames() and frame not in frames
-        menu.add_key = add(f"Add Key Here (frame {frame})",
-                           "Make the in-between at this frame an editable key; its segment "
-                           "splits in two", lambda: AddKeyCommand(doc, at_frame=frame),
-                           enabled=inside and key < 0)
-        menu.duplicate = add(f"Duplicate Key {i + 1}", "A copy of the key follows it (a hold)",
-                             lambda: DuplicateKeyCommand(doc, i))
-        menu.delete = add(f"Delete Key {i + 1}", "Remove the key; its two segments become one",
-                          lambda: DeleteKeyCommand(doc, i), enabled=doc.key_count() > 2)
+        add("add_key", f"Add Key Here (frame {frame})",
+            "Make the in-between at this frame an editable key; its segment "
+            "splits in two", lambda: AddKeyCommand(doc, at_frame=frame),
+            enabled=inside and key < 0)
+        add("duplicate", f"Duplicate Key {i + 1}", "A copy of the key follows it (a hold)",
+            lambda: DuplicateKeyCommand(doc, i))
+        add("delete", f"Delete Key {i + 1}", "Remove the key; its two segments become one",
+            lambda: DeleteKeyCommand(doc, i), enabled=doc.key_count() > 2)
         menu.addSeparator()
-        menu.copy = add(f"Copy {doc.segment_name(seg)} Settings to All Segments",
-                        "Every segment takes these settings, keeping its own length",
-                        lambda: CopySettingsToAllCommand(doc, seg),
-                        enabled=doc.segment_count() > 1)
-        menu.loop = add("Loop Animation", "The last key runs back into key 1",
-                        lambda: SetLoopCommand(doc, not doc.loop))
-        menu.loop.setCheckable(True)
-        menu.loop.setChecked(doc.loop)
+        add("copy", f"Copy {doc.segment_name(seg)} Settings to All Segments",
+            "Every segment takes these settings, keeping its own length",
+            lambda: CopySettingsToAllCommand(doc, seg),
+            enabled=doc.segment_count() > 1)
+        loop = add("loop", "Loop Animation", "The last key runs back into key 1",
+                   lambda: SetLoopCommand(doc, not doc.loop))
+        loop.setCheckable(True)
+        loop.setChecked(doc.loop)
 
     def keys_menu(self, parent: QWidget | None = None) -> QMenu:
         """The Timeline menu's "Keys" submenu: the key menu at the playhead, made anew each

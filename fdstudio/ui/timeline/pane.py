@@ -57,7 +57,7 @@ class CompareWindow(QWidget):
 
     closed = Signal()
 
-    def __init__(self, view: QWidget, parent: QWidget) -> None:
+    def __init__(self, view: CompareView, parent: QWidget) -> None:
         super().__init__(parent, Qt.WindowType.Window)
         self.view = view
         self.setWindowTitle("FD Studio — Compare Modes")

@@ -17,6 +17,8 @@ last frame is its first, D is 0).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt
@@ -35,6 +37,10 @@ from ..theme import (
     plot_colors,
     style_plot,
 )
+
+if TYPE_CHECKING:  # pragma: no cover
+    from fdstudio.core.compound_quality import CompoundQuality
+    from fdstudio.core.quality import FrameQuality
 
 __all__ = ["TimelinePlots", "PLOTS_MIN_HEIGHT", "segment_progress"]
 
@@ -62,6 +68,7 @@ def segment_progress(frames: np.ndarray, key_frames, layout=None
     step = np.zeros(max(frames.shape[0] - 1, 0))
     for i, (a, b) in enumerate(zip(keys[:-1], keys[1:], strict=True)):
         seg = frames[a:b + 1]
+        q: FrameQuality | CompoundQuality
         if layout is None or len(layout[0]) <= 2:
             q = core.quality.frame_quality(seg, crossings=False)
         else:
