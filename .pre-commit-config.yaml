@@ -15,9 +15,9 @@ repos:
         types: [python]
         pass_filenames: false
       - id: mypy
-        name: mypy (fdstudio outside fdstudio/ui; mypy.ini)
+        name: mypy (the whole of fdstudio/; mypy.ini)
         entry: mypy
         language: system
         types: [python]
-        files: ^fdstudio/(?!ui/)
+        files: ^fdstudio/
         pass_filenames: false

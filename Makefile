@@ -86,7 +86,7 @@ screenshots: $(STAMP_DEV)
 	QT_QPA_PLATFORM=offscreen $(BIN)/python scripts/screenshots.py
 
 # ruff (with RUF100: no unused noqa), the layer contracts (.importlinter), mypy over
-# every module outside fdstudio/ui in basic mode (mypy.ini) — all from the lock
+# the whole of fdstudio/ in basic mode (mypy.ini) — all from the lock
 lint: $(STAMP_DEV)
 	$(BIN)/ruff check $(LINT_DIRS)
 	$(BIN)/lint-imports

@@ -183,6 +183,9 @@ class SuggestDialog(QDialog):
     """The small multiples; ``chosen`` is emitted with the one clicked."""
 
     chosen = Signal(object)
+    # the search shown; it hides QDialog.result(), which nothing here calls (a public
+    # name the tests and the timeline read, kept)
+    result: SearchResult  # type: ignore[assignment]  # hides QDialog.result() by design
 
     def __init__(self, result: SearchResult, compound: bool,
                  parent: QWidget | None = None, segment: str = "") -> None:
