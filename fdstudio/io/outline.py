@@ -25,7 +25,7 @@ import numpy as np
 
 from fdstudio import core
 
-from .points import InputError
+from .points_common import InputError
 
 __all__ = ["ShapeImportError", "Outline", "read_capped", "display_name", "one_line", "finish",
            "pick"]

@@ -177,7 +177,7 @@ def write_frames_npz(
         arrays, and so are ``keys`` (the frame index of each key) and ``settings`` (a JSON
         string) when present.
     """
-    from . import progress
+    from .reporting import progress
 
     f, d = _check_frames(frames, descriptors, options)
     offsets, holes = _layout_meta(options, f.shape[1])
@@ -230,7 +230,7 @@ def write_frames_csv(
     by default) and ``vertex`` counts within it. ``descriptors`` and the other options are
     accepted for the writer interface and not stored.
     """
-    from . import progress
+    from .reporting import progress
 
     f, _ = _check_frames(frames, descriptors, options)
     offsets, _ = _layout_meta(options, f.shape[1])
@@ -263,7 +263,7 @@ def write_frames_json(
     every digit (the shortest text that reads back exactly); an int rounds to that many
     digits after the point, for compact files.
     """
-    from . import progress
+    from .reporting import progress
 
     f, d = _check_frames(frames, descriptors, options)
     if not (np.all(np.isfinite(f)) and np.all(np.isfinite(d))):
