@@ -26,7 +26,7 @@ from . import limits
 from .outline import Outline, ShapeImportError, finish, pick
 
 __all__ = ["GlyphError", "parse_glyph_spec", "parse_glyph_argument", "glyph_outlines",
-           "glyph_contours", "load_glyph", "default_family", "ensure_gui_app"]
+           "glyph_contours", "glyph_shape", "load_glyph", "default_family", "ensure_gui_app"]
 
 PREFIX = "glyph:"
 
@@ -171,10 +171,15 @@ def glyph_contours(text: str, family: str | None = None
     ------
     GlyphError as :func:`glyph_outlines`.
     """
+    where = _where(text, family)
+    return glyph_shape(glyph_outlines(text, family), where)
+
+
+def glyph_shape(outlines: list[Outline], where: str) -> tuple[list[np.ndarray], list[bool]]:
+    """(contours, holes) of a text's outlines (:func:`glyph_outlines`), holes by nesting
+    (see :func:`glyph_contours`)."""
     from fdstudio.core import CurveError, Shape
 
-    where = _where(text, family)
-    outlines = glyph_outlines(text, family)
     try:
         shape = Shape.from_contours([o.points for o in outlines], "evenodd")
     except CurveError as exc:

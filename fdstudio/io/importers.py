@@ -1,6 +1,8 @@
-"""Plug the SVG, image and glyph importers into :mod:`fdstudio.io.shapes`.
+"""The SVG, image and glyph readers of :mod:`fdstudio.io.registry`: one each, one read.
 
-After :func:`register_all`, ``load_shape`` (and so every SHAPE on the CLI) reads:
+Each reads its source once into a :class:`~fdstudio.io.registry.ShapeSource`, whose two
+views are what ``load_shape`` and ``load_compound`` give. ``load_shape`` (and so every
+SHAPE on the CLI) reads:
 
 - ``icon.svg`` — the largest closed outline; ``icon.svg#INDEX`` the outline INDEX
   (0-based, document order);
@@ -12,8 +14,9 @@ After :func:`register_all`, ``load_shape`` (and so every SHAPE on the CLI) reads
 - ``glyph:A``, ``glyph:Hi``, ``glyph:"DejaVu Serif":g`` — a letter or short word.
 
 Every outline is centred, scaled to unit size and resampled to N by arc length
-(``limits.DEFAULT_IMPORT_N`` when no N reaches the loader). Loaders are registered by
-name, so Pillow, scikit-image, svgelements and Qt are imported only when first used.
+(``limits.DEFAULT_IMPORT_N`` when no N reaches the loader). The registry names these
+readers as ``"fdstudio.io.importers:read_svg"`` …, so Pillow, scikit-image, svgelements
+and Qt are imported only when first used.
 
 :func:`fdstudio.io.shapes.load_compound` reads the same specs with every contour (issue
 12): ``icon.svg`` every filled element (``icon.svg#INDEX``: element INDEX), ``scan.png``
@@ -23,17 +26,20 @@ every component above the minimum area with its holes (``#min=0.5%``, ``#min=200
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
-
-import numpy as np
+from typing import Any
 
 from .glyph import GlyphError
-from .raster import ImageError
+from .outline import finish, pick
+from .points_layout import Contours
+from .raster import GrayImage, ImageError
+from .registry import ShapeSource
 from .svg import SvgError
 
-__all__ = ["SVG_EXTENSIONS", "IMAGE_EXTENSIONS", "register_all", "svg_loader", "image_loader",
-           "glyph_scheme", "parse_image_fragment", "parse_image_options", "file_kind",
-           "svg_compound", "image_compound", "glyph_compound"]
+__all__ = ["SVG_EXTENSIONS", "IMAGE_EXTENSIONS", "register_all", "read_svg", "read_image",
+           "read_glyph", "image_source", "parse_image_fragment", "parse_image_options",
+           "file_kind"]
 
 SVG_EXTENSIONS = (".svg",)
 IMAGE_EXTENSIONS = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
@@ -56,14 +62,6 @@ def _index(path: Path, fragment: str | None, error) -> int | None:
     if not text.isdigit():
         raise error(f"{path}: '#{fragment}' is not an outline number (write e.g. {path.name}#0)")
     return int(text)
-
-
-def svg_loader(path: Path, fragment: str | None = None, n: int | None = None) -> np.ndarray:
-    """``shapes`` loader for ``.svg``: ``#INDEX`` picks an outline (default: the largest)."""
-    from .svg import load_svg
-
-    path = Path(path)
-    return load_svg(path, n, _index(path, fragment, SvgError))
 
 
 def parse_image_fragment(path: Path, fragment: str | None) -> tuple[float | None, bool | None]:
@@ -118,73 +116,88 @@ def parse_image_options(path: Path, fragment: str | None) -> dict:
     return {"threshold": threshold, "invert": invert, "largest": largest, "min_area": min_area}
 
 
-def image_loader(path: Path, fragment: str | None = None, n: int | None = None) -> np.ndarray:
-    """``shapes`` loader for raster images (see :func:`parse_image_fragment`)."""
-    from .raster import load_image
+
+
+def read_svg(path: Path, fragment: str | None = None,
+             cancel: threading.Event | None = None) -> ShapeSource:
+    """An SVG read once: its outline (``#INDEX`` the outline INDEX, default the largest,
+    as drawn) and its contours (``#INDEX`` the element INDEX, default every filled one)."""
+    from .svg import _read_outlines, svg_contours
 
     path = Path(path)
-    threshold, invert = parse_image_fragment(path, fragment)
-    return load_image(path, n, threshold, invert)
+    index = _index(path, fragment, SvgError)
+    where = str(path)
+    outlines, open_strokes = _read_outlines(path, None, cancel)
+
+    def outline(n: int | None) -> Any:
+        return finish(pick(outlines, index, where, SvgError).points, n, where, SvgError)
+
+    def contours(notes: list[str]) -> Contours:
+        found, holes = svg_contours(outlines, index, where, notes, open_strokes)
+        return Contours(found, holes, True)
+
+    return ShapeSource(where, outline, contours, outlines=outlines)
 
 
-def glyph_scheme(argument: str, n: int | None = None) -> np.ndarray:
-    """``shapes`` scheme loader for ``glyph:TEXT`` / ``glyph:"Family":TEXT``."""
-    from .glyph import load_glyph, parse_glyph_argument
+def image_source(image: GrayImage, where: str, options: dict) -> ShapeSource:
+    """The views of a decoded image at the options of :func:`parse_image_options`: the
+    silhouette (the outer contour of the largest component) and every component above
+    the minimum area with its holes (``largest``: the silhouette only)."""
+    from .raster import trace, trace_compound
+
+    threshold, invert = options["threshold"], options["invert"]
+
+    def outline(n: int | None) -> Any:
+        return finish(trace(image, threshold, invert).points, n, where, ImageError)
+
+    def contours(notes: list[str]) -> Contours:
+        if options["largest"]:
+            return Contours([trace(image, threshold, invert).points], [False], True)
+        found = trace_compound(image, threshold, invert, options["min_area"], notes=notes)
+        return Contours([o.points for o in found], [bool(o.hole) for o in found], True)
+
+    return ShapeSource(where, outline, contours, image=image)
+
+
+def read_image(path: Path, fragment: str | None = None,
+               cancel: threading.Event | None = None) -> ShapeSource:
+    """A raster image read once (options in the fragment: :func:`parse_image_options`)."""
+    from .raster import read_gray
+
+    path = Path(path)
+    options = parse_image_options(path, fragment)
+    return image_source(read_gray(path), str(path), options)
+
+
+def read_glyph(argument: str) -> ShapeSource:
+    """``glyph:TEXT`` / ``glyph:"Family":TEXT`` read once: its largest outline and
+    every contour with its holes."""
+    from .glyph import _where, glyph_outlines, glyph_shape, parse_glyph_argument
 
     family, text = parse_glyph_argument(argument)
-    return load_glyph(text, family, n)
+    where = _where(text, family)
+    outlines = glyph_outlines(text, family)
 
+    def outline(n: int | None) -> Any:
+        return finish(pick(outlines, None, where, GlyphError).points, n, where, GlyphError)
 
-def svg_compound(path: Path, fragment: str | None = None, notes: list[str] | None = None):
-    """``load_compound`` reader for ``.svg``: every filled element, ``#INDEX`` one."""
-    from .points import Contours
-    from .svg import read_svg_shape
+    def contours(notes: list[str]) -> Contours:
+        found, holes = glyph_shape(outlines, where)
+        return Contours(found, holes, True)
 
-    path = Path(path)
-    contours, holes = read_svg_shape(path, _index(path, fragment, SvgError), notes=notes)
-    return Contours(contours, holes, True)
-
-
-def image_compound(path: Path, fragment: str | None = None, notes: list[str] | None = None):
-    """``load_compound`` reader for images (see :func:`parse_image_options`)."""
-    from .points import Contours
-    from .raster import read_gray, trace, trace_compound
-
-    path = Path(path)
-    opts = parse_image_options(path, fragment)
-    image = read_gray(path)
-    if opts["largest"]:
-        return Contours([trace(image, opts["threshold"], opts["invert"]).points], [False], True)
-    outlines = trace_compound(image, opts["threshold"], opts["invert"], opts["min_area"],
-                              notes=notes)
-    return Contours([o.points for o in outlines], [bool(o.hole) for o in outlines], True)
-
-
-def glyph_compound(argument: str, notes: list[str] | None = None):
-    """``load_compound`` reader for ``glyph:TEXT``: every contour with its holes."""
-    from .glyph import glyph_contours, parse_glyph_argument
-    from .points import Contours
-
-    family, text = parse_glyph_argument(argument)
-    contours, holes = glyph_contours(text, family)
-    return Contours(contours, holes, True)
+    return ShapeSource(where, outline, contours, outlines=outlines)
 
 
 def register_all() -> None:
-    """Register the SVG and image loaders and the ``glyph`` scheme with io.shapes.
-
-    Idempotent; lazy (the heavy libraries load on first use).
-    """
-    from . import shapes
+    """Put the SVG, image and glyph rows in the one registry (they are there from the
+    start; kept for callers that re-register them). Idempotent; lazy."""
+    from . import registry
 
     for ext in SVG_EXTENSIONS:
-        shapes.register_loader(ext, "fdstudio.io.importers:svg_loader")
-        shapes.register_compound_loader(ext, "fdstudio.io.importers:svg_compound")
+        registry.register_reader(ext, "fdstudio.io.importers:read_svg")
     for ext in IMAGE_EXTENSIONS:
-        shapes.register_loader(ext, "fdstudio.io.importers:image_loader")
-        shapes.register_compound_loader(ext, "fdstudio.io.importers:image_compound")
-    shapes.register_scheme("glyph", "fdstudio.io.importers:glyph_scheme")
-    shapes.register_compound_scheme("glyph", "fdstudio.io.importers:glyph_compound")
+        registry.register_reader(ext, "fdstudio.io.importers:read_image")
+    registry.register_scheme_reader("glyph", "fdstudio.io.importers:read_glyph")
 
 
 __all__ += ["GlyphError", "ImageError", "SvgError"]

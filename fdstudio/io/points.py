@@ -44,7 +44,7 @@ from pathlib import Path
 import numpy as np
 
 # the readers, one module per format; their names are re-exported from here
-from .points_common import MAX_FILE_BYTES, InputError, PathLike, _fail
+from .points_common import MAX_FILE_BYTES, InputError, PathLike, _fail, _read_bytes, read_once
 from .points_csv import MAX_LINE_CHARS, _csv_compound, _field, _Table, read_csv_points
 from .points_json import MAX_JSON_ARRAYS, _json_compound, _json_pairs, _load_json, read_json_points
 from .points_layout import MAX_CONTOURS, Contours, _one_contour
@@ -74,6 +74,7 @@ __all__ = [
     "read_npz_points",
     "read_frames",
     "read_compound_points",
+    "read_points_source",
     "Contours",
     "MAX_CONTOURS",
     "write_frames_npz",
@@ -207,3 +208,24 @@ def read_points(
         known = ", ".join(readers)
         raise _fail(path, f"unknown points file type {ext or '(none)'!r}; use {known}")
     return readers[ext](path, fragment)
+
+
+def read_points_source(path: PathLike, fragment: str | None = None, cancel: object = None):
+    """The :mod:`fdstudio.io.registry` reader of points files: the file is read once
+    (every cap and refusal of :func:`read_points`), then its one outline
+    (:func:`read_points`) and, but for ``.npy``, its contours
+    (:func:`read_compound_points`) are parsed from those bytes."""
+    from .registry import ShapeSource
+
+    data = _read_bytes(path)
+
+    def outline(_n: int | None) -> np.ndarray:
+        with read_once(path, data):
+            return read_points(path, fragment)
+
+    def contours(notes: list[str]) -> Contours:
+        with read_once(path, data):
+            return read_compound_points(path, fragment, notes)
+
+    compound = Path(path).suffix.lower() in (".csv", ".txt", ".json", ".npz")
+    return ShapeSource(str(path), outline, contours if compound else None)

@@ -10,6 +10,9 @@ they give with :func:`_finish`.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from typing import Any
 
 import numpy as np
@@ -36,10 +39,30 @@ def _fail(path: PathLike, problem: str) -> InputError:
     return InputError(f"{path}: {problem}")
 
 
+#: The bytes of the file a :class:`~fdstudio.io.registry.ShapeSource` read once, while
+#: one of its views parses them (:func:`read_once`).
+_READ: ContextVar[tuple[str, bytes] | None] = ContextVar("fdstudio_points_read", default=None)
+
+
+@contextmanager
+def read_once(path: PathLike, data: bytes) -> Iterator[None]:
+    """While inside, :func:`_read_bytes` of ``path`` gives ``data`` (read before) instead
+    of reading the file again: a points source's two views parse one read."""
+    token = _READ.set((os.fspath(path), data))
+    try:
+        yield
+    finally:
+        _READ.reset(token)
+
+
 def _read_bytes(path: PathLike, limit: int | None = None) -> bytes:
     """The file's bytes through the one capped reader (regular files only, see
     :mod:`fdstudio.io.reading`): a FIFO or a device is refused before it is opened."""
     from .reading import ReadError, read_file
+
+    held = _READ.get()
+    if held is not None and held[0] == os.fspath(path) and limit is None:
+        return held[1]
 
     try:
         return read_file(path, MAX_FILE_BYTES if limit is None else limit)

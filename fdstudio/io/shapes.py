@@ -10,6 +10,12 @@
   files; an outline index for ``.svg`` once that loader exists);
 - ``scheme:ARGUMENT`` for a registered scheme, e.g. ``glyph:A`` once registered.
 
+Every spec is read once by the one table of readers, :mod:`fdstudio.io.registry`
+(:func:`read_source` → a :class:`~fdstudio.io.registry.ShapeSource`); :func:`load_shape`
+is its one outline (:func:`outline_of`), :func:`load_compound` its every contour
+(:func:`compound_of`). A caller that wants both reads once and asks for both. The
+``register_*`` functions below are facades over that table: each puts one row in it.
+
 Extending it (no change to the CLI or the GUI needed)::
 
     from fdstudio.io.shapes import register_loader, register_scheme
@@ -36,35 +42,29 @@ Contours``.
 
 from __future__ import annotations
 
-import importlib
 import inspect
-import os
-import re
+import threading
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from fdstudio.core import (
-    MAX_COORDINATE,
-    MAX_POINTS,
-    PRESETS,
-    CurveError,
-    clean,
-    preset,
-    to_common_n,
-)
+from fdstudio.core import CurveError, clean, to_common_n
 
-from .points import (
-    Contours,
-    InputError,
-    read_compound_points,
-    read_csv_points,
-    read_json_points,
-    read_npy_points,
-    read_npz_points,
+from . import registry
+from .points_common import InputError
+from .points_layout import Contours
+from .registry import (
+    PRESET_PARAMETERS,
+    ShapeSource,
+    check_preset_spec,
+    read_source,
+    resolve,
+    scheme_names,
+    spec_kind,
 )
+from .registry import check_n as _check_n
 
 __all__ = [
     "Loader",
@@ -76,6 +76,10 @@ __all__ = [
     "spec_kind",
     "load_shape",
     "load_compound",
+    "read_source",
+    "outline_of",
+    "compound_of",
+    "ShapeSource",
     "Contours",
     "CompoundLoader",
     "register_compound_loader",
@@ -92,110 +96,9 @@ __all__ = [
 Loader = Callable[..., Any]
 #: ``fn(argument, n) -> points``; ``n`` is the vertex count asked for, or None.
 SchemeLoader = Callable[[str, "int | None"], Any]
-
-_LOADERS: dict[str, Loader | str] = {}
-_SCHEMES: dict[str, SchemeLoader | str] = {}
-
-_COMPOUND_LOADERS: dict[str, Any] = {}
-_COMPOUND_SCHEMES: dict[str, Any] = {}
-
-_SCHEME_RE = re.compile(r"^([A-Za-z][A-Za-z0-9_+-]*):(.*)$", re.DOTALL)
-_EXT_RE = re.compile(r"\.[A-Za-z][A-Za-z0-9]{0,7}$")
-
-
-def _norm_ext(ext: str) -> str:
-    ext = ext.strip().lower()
-    if not ext:
-        raise ValueError("an extension is needed, e.g. '.svg'")
-    return ext if ext.startswith(".") else "." + ext
-
-
-def register_loader(ext: str, fn: Loader | str) -> None:
-    """Read files ending in ``ext`` with ``fn(path, fragment, n) -> points``.
-
-    Parameters
-    ----------
-    ext : the ending, with or without the dot, any case (``".svg"``); several parts are
-        allowed (``".pair.npz"``) and the longest registered ending of a name wins.
-    fn : the loader, or ``"package.module:function"`` to import it on first use (keeps
-        heavy dependencies such as Pillow out of start-up). A later registration for
-        the same extension replaces the earlier one.
-    """
-    _LOADERS[_norm_ext(ext)] = fn
-
-
-def register_scheme(name: str, fn: SchemeLoader | str) -> None:
-    """Make ``name:ARGUMENT`` specs call ``fn(ARGUMENT, n) -> points``.
-
-    Parameters
-    ----------
-    name : the scheme, letters first (``"glyph"``). It must not be a preset name.
-    fn : the loader, or ``"package.module:function"`` to import it on first use.
-    """
-    key = name.strip().lower()
-    if not _SCHEME_RE.match(key + ":"):
-        raise ValueError(f"bad scheme name {name!r}")
-    if key in PRESETS:
-        raise ValueError(f"{name!r} is a preset name")
-    _SCHEMES[key] = fn
-
-
 #: ``fn(path, fragment, notes) -> Contours`` (a scheme: ``fn(argument, notes)``);
 #: ``notes`` is a list the reader may append one-line remarks to (skipped strokes …).
 CompoundLoader = Callable[..., Contours]
-
-
-def register_compound_loader(ext: str, fn: CompoundLoader | str) -> None:
-    """Read every contour of files ending in ``ext`` with ``fn(path, fragment, notes)``.
-
-    ``fn`` may be ``"package.module:function"``, imported on first use. Files without a
-    compound reader are read by their :func:`register_loader` loader as one contour.
-    """
-    _COMPOUND_LOADERS[_norm_ext(ext)] = fn
-
-
-def register_compound_scheme(name: str, fn: CompoundLoader | str) -> None:
-    """Make :func:`load_compound` read ``name:ARGUMENT`` with ``fn(argument, notes)``.
-
-    The scheme must also be registered with :func:`register_scheme` (for
-    :func:`load_shape` and :func:`spec_kind`).
-    """
-    key = name.strip().lower()
-    if not _SCHEME_RE.match(key + ":"):
-        raise ValueError(f"bad scheme name {name!r}")
-    _COMPOUND_SCHEMES[key] = fn
-
-
-def compound_extensions() -> tuple[str, ...]:
-    """The file extensions :func:`load_compound` reads with every contour."""
-    return tuple(sorted(_COMPOUND_LOADERS))
-
-
-def loader_extensions() -> tuple[str, ...]:
-    """The file extensions :func:`load_shape` can read, e.g. ``('.csv', '.json', …)``."""
-    return tuple(sorted(_LOADERS))
-
-
-def scheme_names() -> tuple[str, ...]:
-    """The registered ``scheme:`` names."""
-    return tuple(sorted(_SCHEMES))
-
-
-def _resolve(fn: Any) -> Callable[..., Any]:
-    if callable(fn):
-        return fn
-    module, _, attr = str(fn).partition(":")
-    try:
-        return getattr(importlib.import_module(module), attr)
-    except (ImportError, AttributeError) as exc:
-        raise InputError(f"the reader {fn} is not available ({exc})") from None
-
-
-def _ending(name: str, table: dict[str, Any]) -> str:
-    """The longest registered ending of ``name`` (case-insensitive), else its suffix."""
-    low = Path(name).name.lower()
-    hits = [e for e in table if low.endswith(e)]
-    return max(hits, key=len) if hits else Path(low).suffix
 
 
 def _call_loader(fn: Callable[..., Any], path: Path, fragment: str | None, n: int | None):
@@ -209,95 +112,132 @@ def _call_loader(fn: Callable[..., Any], path: Path, fragment: str | None, n: in
     return fn(path, fragment)
 
 
-def _split_file(spec: str) -> tuple[str, str | None]:
-    if os.path.exists(spec) or "#" not in spec:
-        return spec, None
-    path, _, fragment = spec.rpartition("#")
-    return path, fragment
+class _Plugin:
+    """The registry row a facade makes: a plug-in's outline loader and/or contour reader
+    (a row registered earlier, kept as ``base``, gives the view not plugged in)."""
+
+    def __init__(self, base: Any = None, scheme: bool = False) -> None:
+        self.base = base
+        self.scheme = scheme
+        self.outline: Any = None
+        self.contours: Any = None
+
+    def _base(self, *args: Any) -> ShapeSource | None:
+        if self.base is None:
+            return None
+        return resolve(self.base)(*args)
+
+    def __call__(self, first: Any, fragment: str | None = None,
+                 cancel: threading.Event | None = None) -> ShapeSource:
+        base = self._base(first) if self.scheme else self._base(first, fragment, cancel)
+        outline, contours = self.outline, self.contours
+        if outline is not None:
+            out: Any = ((lambda n: resolve(outline)(first, n)) if self.scheme else
+                        (lambda n: _call_loader(resolve(outline), first, fragment, n)))
+        else:
+            out = None if base is None else base.outline
+        if contours is not None:
+            every: Any = ((lambda notes: resolve(contours)(first, notes)) if self.scheme else
+                          (lambda notes: resolve(contours)(first, fragment, notes)))
+        else:
+            every = base.contours if base is not None and base.compound else None
+        return ShapeSource(str(first), out, every)
 
 
-def _preset_name(spec: str) -> str:
-    return spec.strip().lower().partition("@")[0].split(":")[0]
+def _plug(key: str, scheme: bool) -> _Plugin:
+    row = registry.reader_for(key)
+    if not isinstance(row, _Plugin):
+        row = _Plugin(row, scheme)
+        if scheme:
+            registry.register_scheme_reader(key[:-1], row)
+        else:
+            registry.register_reader(key, row)
+    return row
 
 
-def spec_kind(spec: str) -> str:
-    """How :func:`load_shape` reads ``spec``: ``"scheme"``, ``"file"`` or ``"preset"``.
+def _ext_key(ext: str) -> str:
+    ext = ext.strip().lower()
+    if not ext:
+        raise ValueError("an extension is needed, e.g. '.svg'")
+    return ext if ext.startswith(".") else "." + ext
 
-    A name that is neither a registered scheme, an existing file, a file with a known
-    extension nor a path-looking name is taken as a preset (and may then be refused).
+
+def _scheme(name: str) -> str:
+    return registry._scheme_key(name)  # refuses a bad or a preset name
+
+
+def register_loader(ext: str, fn: Loader | str) -> None:
+    """Read files ending in ``ext`` with ``fn(path, fragment, n) -> points``.
+
+    A facade over :func:`fdstudio.io.registry.register_reader`: the file's row then gives
+    ``fn``'s outline (its compound shape: that outline, unless the row has contours).
+
+    Parameters
+    ----------
+    ext : the ending, with or without the dot, any case (``".svg"``); several parts are
+        allowed (``".pair.npz"``) and the longest registered ending of a name wins.
+    fn : the loader, or ``"package.module:function"`` to import it on first use (keeps
+        heavy dependencies such as Pillow out of start-up). A later registration for
+        the same extension replaces the earlier one.
     """
-    text = spec.strip()
-    m = _SCHEME_RE.match(text)
-    if m and m.group(1).lower() in _SCHEMES and not os.path.exists(text):
-        return "scheme"
-    path, _ = _split_file(text)
-    if os.path.exists(path):
-        return "file"
-    if _ending(path, _LOADERS) in _LOADERS:
-        return "file"
-    if _preset_name(text) in PRESETS:
-        return "preset"
-    if os.sep in path or "/" in path or _EXT_RE.search(path):
-        return "file"
-    return "preset"
+    _plug(_ext_key(ext), False).outline = fn
 
 
-def _check_n(n: int | None) -> int | None:
-    if n is None:
-        return None
-    n = int(n)
-    if n < 3:
-        raise InputError(f"N = {n} is too small (a closed curve needs at least 3 vertices)")
-    if n > MAX_POINTS:
-        raise InputError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
-    return n
+def register_scheme(name: str, fn: SchemeLoader | str) -> None:
+    """Make ``name:ARGUMENT`` specs call ``fn(ARGUMENT, n) -> points``.
 
-
-#: What each preset parameter may be, checked on the spec's text before anything is
-#: built (``polygon:1e8`` once took 5.4 GB and 21 s): (name, whole number?, lo, hi).
-#: A polygon or star with more corners than the vertex limit could not show them.
-PRESET_PARAMETERS: dict[str, tuple[tuple[str, bool, float, float], ...]] = {
-    "circle": (("radius", False, 1e-12, MAX_COORDINATE),),
-    "polygon": (("sides", True, 3, MAX_POINTS),),
-    "star": (("points", True, 2, MAX_POINTS // 2), ("inner radius", False, 1e-9, 1.0)),
-    "heart": (),
-}
-
-
-def check_preset_spec(text: str) -> None:
-    """Refuse a preset spec whose parameters are out of range, before it is built.
-
-    Raises
-    ------
-    InputError
-        One line naming the spec, the parameter and its range.
+    Parameters
+    ----------
+    name : the scheme, letters first (``"glyph"``). It must not be a preset name.
+    fn : the loader, or ``"package.module:function"`` to import it on first use.
     """
-    body, _, count = text.strip().lower().partition("@")
-    name, *args = body.split(":")
-    if count:
-        try:
-            n = int(count)
-        except ValueError:
-            raise InputError(f"{text}: bad vertex count {count[:20]!r} after '@' (a whole "
-                             f"number from 3 to {MAX_POINTS:,})") from None
-        _check_n(n)
-    table = PRESET_PARAMETERS.get(name)
-    if table is None:
-        if args and name.startswith("fig1"):
-            raise InputError(f"{text}: the Fig. 1 shapes take no parameters")
-        return  # unknown names are core.preset's to refuse
-    if len(args) > len(table):
-        raise InputError(f"{text}: {name} takes at most {len(table)} parameter(s)")
-    for arg, (what, whole, lo, hi) in zip(args, table, strict=False):
-        try:
-            value = float(arg)
-        except ValueError:
-            return  # not a number: core.preset's own message says so
-        if whole and value.is_integer() is False:
-            raise InputError(f"{text}: the {name}'s {what} must be a whole number")
-        if not (lo <= value <= hi):  # NaN fails this too
-            shown = f"{hi:,.0f}" if whole else f"{hi:g}"
-            raise InputError(f"{text}: the {name}'s {what} must be from {lo:g} to {shown}")
+    _plug(_scheme(name), True).outline = fn
+
+
+def register_compound_loader(ext: str, fn: CompoundLoader | str) -> None:
+    """Read every contour of files ending in ``ext`` with ``fn(path, fragment, notes)``.
+
+    ``fn`` may be ``"package.module:function"``, imported on first use. The row's one
+    outline stays its :func:`register_loader` loader's; without one, the largest outer
+    contour.
+    """
+    _plug(_ext_key(ext), False).contours = fn
+
+
+def register_compound_scheme(name: str, fn: CompoundLoader | str) -> None:
+    """Make :func:`load_compound` read ``name:ARGUMENT`` with ``fn(argument, notes)``."""
+    _plug(_scheme(name), True).contours = fn
+
+
+def compound_extensions() -> tuple[str, ...]:
+    """The file extensions whose readers give every contour (not only one outline)."""
+
+    def every(ext: str, row: Any) -> bool:
+        if isinstance(row, _Plugin):
+            return row.contours is not None or (row.base is not None and every(ext, row.base))
+        return not (ext == ".npy" and row == "fdstudio.io.points:read_points_source")
+
+    return tuple(e for e in registry.file_extensions() if every(e, registry.reader_for(e)))
+
+
+def loader_extensions() -> tuple[str, ...]:
+    """The file extensions :func:`load_shape` can read, e.g. ``('.csv', '.json', …)``."""
+    return registry.file_extensions()
+
+
+def outline_of(source: ShapeSource, n: int | None = None, method: str = "arclength"
+               ) -> np.ndarray:
+    """The one outline of a source read once, cleaned and brought to ``n`` vertices (the
+    arguments and the result of :func:`load_shape`)."""
+    n = _check_n(n)
+    raw = source.outline(n)
+    try:
+        z = clean(raw)
+        if n is not None and z.size != n:
+            z = to_common_n(z, n, method)
+    except CurveError as exc:
+        raise InputError(f"{source.where}: {exc}") from None
+    return z
 
 
 def load_shape(spec: str, n: int | None = None, method: str = "arclength") -> np.ndarray:
@@ -324,47 +264,7 @@ def load_shape(spec: str, n: int | None = None, method: str = "arclength") -> np
         a bad shape.
     """
     n = _check_n(n)
-    text = spec.strip()
-    if not text:
-        raise InputError("empty shape name")
-    kind = spec_kind(text)
-    if kind == "scheme":
-        name, _, arg = text.partition(":")
-        raw = _resolve(_SCHEMES[name.lower()])(arg, n)
-        where = text
-    elif kind == "file":
-        path, fragment = _split_file(text)
-        ext = _ending(path, _LOADERS)
-        if ext not in _LOADERS:
-            known = ", ".join(loader_extensions())
-            if not os.path.exists(path):
-                raise InputError(f"{path}: no such file (and {ext or 'no extension'} files "
-                                 f"cannot be read; readable: {known})")
-            raise InputError(f"{path}: cannot read {ext or 'extension-less'} files "
-                             f"(readable: {known})")
-        raw = _call_loader(_resolve(_LOADERS[ext]), Path(path), fragment, n)
-        where = path
-    else:
-        check_preset_spec(text)
-        try:
-            raw = preset(text, n)
-        except CurveError as exc:
-            msg = str(exc)
-            if msg.startswith("unknown shape"):
-                known = ", ".join(loader_extensions())
-                raise InputError(
-                    f"unknown shape {text!r}: not a preset ({', '.join(PRESETS)}) "
-                    f"nor a readable file ({known})"
-                ) from None
-            raise InputError(f"{text}: {msg}") from None
-        where = text
-    try:
-        z = clean(raw)
-        if n is not None and z.size != n:
-            z = to_common_n(z, n, method)
-    except CurveError as exc:
-        raise InputError(f"{where}: {exc}") from None
-    return z
+    return outline_of(read_source(spec), n, method)
 
 
 #: The total vertex budget of an imported drawing (SVG, image, glyph) when none is asked
@@ -428,33 +328,27 @@ def load_compound(spec: str, total_points: int | None = None, method: str = "arc
         One line for the user, as :func:`load_shape` (every reader's caps and refusals
         apply), or a budget too small for the contours.
     """
+    total = _check_n(total_points)
+    return compound_of(read_source(spec), total, method, keep_units, notes)
+
+
+def compound_of(source: ShapeSource, total_points: int | None = None,
+                method: str = "arclength", keep_units: bool = False,
+                notes: list[str] | None = None) -> Any:
+    """Every contour of a source read once, brought to a vertex budget (the arguments
+    after the spec and the result of :func:`load_compound`); a source of one outline is
+    that outline at ``total_points``, as :func:`outline_of` gives it."""
     import logging
 
     from fdstudio.core import Shape
     from fdstudio.core.compound import MIN_CONTOUR_POINTS
 
     total = _check_n(total_points)
-    text = spec.strip()
-    if not text:
-        raise InputError("empty shape name")
-    kind = spec_kind(text)
-    found: list[str] = []
-    got: Contours | None = None
-    where = text
-    if kind == "scheme":
-        name, _, arg = text.partition(":")
-        fn = _COMPOUND_SCHEMES.get(name.lower())
-        if fn is not None:
-            got = _resolve(fn)(arg, found)
-    elif kind == "file":
-        path, fragment = _split_file(text)
-        ext = _ending(path, _COMPOUND_LOADERS)
-        if ext in _COMPOUND_LOADERS:
-            got = _resolve(_COMPOUND_LOADERS[ext])(Path(path), fragment, found)
-            where = path
-    if got is None:
-        z = load_shape(text, total, method)
-        return Shape.single(z)
+    if not source.compound:
+        return Shape.single(outline_of(source, total, method))
+    where = source.where
+    got = source.contours()
+    found = list(source.notes)
     for line in found:
         logging.getLogger(__name__).info("%s", line)
     if notes is not None:
@@ -482,12 +376,3 @@ def load_compound(spec: str, total_points: int | None = None, method: str = "arc
     except CurveError as exc:
         raise InputError(f"{where}: {exc}") from None
 
-
-register_loader(".csv", read_csv_points)
-register_loader(".txt", read_csv_points)
-register_loader(".npy", read_npy_points)
-register_loader(".json", read_json_points)
-register_loader(".npz", read_npz_points)
-
-for _ext in (".csv", ".txt", ".json", ".npz"):
-    register_compound_loader(_ext, read_compound_points)

@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 from fdstudio import core
 from fdstudio import io as fio
-from fdstudio.io import atomic, points, points_npz, shapes
+from fdstudio.io import atomic, points, points_npz, registry, shapes
 from fdstudio.io.points import InputError
 
 SQUARE = np.array([0, 1, 1 + 1j, 1j])
@@ -537,8 +537,7 @@ def test_unknown_file_type_names_readable_ones(tmp_path):
 
 
 def test_register_loader_and_scheme(tmp_path, monkeypatch):
-    monkeypatch.setattr(shapes, "_LOADERS", dict(shapes._LOADERS))
-    monkeypatch.setattr(shapes, "_SCHEMES", dict(shapes._SCHEMES))
+    monkeypatch.setattr(registry, "_READERS", dict(registry._READERS))  # the one table
     seen = {}
 
     def loader(path, fragment, n):
@@ -566,7 +565,7 @@ def test_register_loader_and_scheme(tmp_path, monkeypatch):
 
 
 def test_lazy_loader_by_name(tmp_path, monkeypatch):
-    monkeypatch.setattr(shapes, "_LOADERS", dict(shapes._LOADERS))
+    monkeypatch.setattr(registry, "_READERS", dict(registry._READERS))
     shapes.register_loader(".lazy", "fdstudio.io.points:read_csv_points")
     p = tmp_path / "s.lazy"
     p.write_text("0,0\n1,0\n1,1\n0,1\n")
