@@ -2,7 +2,7 @@
 
 - No module is over :data:`MAX_LINES` lines: one concept per module, split past ~500 (and
   no module of the whole package either: core, io, model, cli).
-- No import cycle among the ``fdstudio.ui`` modules. Every import counts, as grimp reads
+- No import cycle among the ``fdstudio.ui`` modules, nor among the ``fdstudio.io`` ones. Every import counts, as grimp reads
   them: at module level, inside functions (a lazy import that closes a circle is still
   one) and under ``TYPE_CHECKING``. A module that needs something of the one importing it
   takes a callback or a protocol, or the shared piece moves down into a module of its own.
@@ -13,6 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import grimp
+import pytest
 
 import fdstudio
 
@@ -85,12 +86,17 @@ def test_no_fdstudio_module_is_over_600_lines():
     assert not too_long, f"over {MAX_LINES} lines (split them by concept): {too_long}"
 
 
-def test_the_ui_modules_import_one_another_without_a_cycle():
+@pytest.mark.parametrize("package", ["ui", "io"])
+def test_the_modules_of_a_package_import_one_another_without_a_cycle(package):
+    """ui, and io (its readers once formed one knot through two loader registries and
+    the package's own ``__init__``: points ↔ importers ↔ svg/raster/glyph ↔ outline ↔
+    shapes); the package module itself counts, so no io module imports ``fdstudio.io``."""
     graph = grimp.build_graph("fdstudio", cache_dir=None)
-    ui = {m for m in graph.modules if m == "fdstudio.ui" or m.startswith("fdstudio.ui.")}
+    root = f"fdstudio.{package}"
+    inside = {m for m in graph.modules if m == root or m.startswith(root + ".")}
     # the graph is of this checkout's files, every one of them
-    assert ui == {_module_name(p) for p in UI.rglob("*.py")}
-    imports = {m: graph.find_modules_directly_imported_by(m) & ui for m in ui}
+    assert inside == {_module_name(p) for p in (UI.parent / package).rglob("*.py")}
+    imports = {m: graph.find_modules_directly_imported_by(m) & inside for m in inside}
     found = cycles(imports)
     lines = []
     for component in found:
@@ -98,4 +104,4 @@ def test_the_ui_modules_import_one_another_without_a_cycle():
             for b in sorted(imports[a] & set(component)):
                 for d in graph.get_import_details(importer=a, imported=b):
                     lines.append(f"  {a}:{d['line_number']}: {d['line_contents']}")
-    assert not found, "import cycles among the ui modules:\n" + "\n".join(lines)
+    assert not found, f"import cycles among the {package} modules:\n" + "\n".join(lines)
