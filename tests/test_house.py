@@ -2,10 +2,11 @@
 
 - No module is over :data:`MAX_LINES` lines: one concept per module, split past ~500 (and
   no module of the whole package either: core, io, model, cli).
-- No import cycle among the ``fdstudio.ui`` modules, nor among the ``fdstudio.io`` ones. Every import counts, as grimp reads
-  them: at module level, inside functions (a lazy import that closes a circle is still
-  one) and under ``TYPE_CHECKING``. A module that needs something of the one importing it
-  takes a callback or a protocol, or the shared piece moves down into a module of its own.
+- No import cycle among the ``fdstudio.ui`` modules, nor among the ``fdstudio.io`` ones.
+  Every import counts, as grimp reads them: at module level, inside functions (a lazy
+  import that closes a circle is still one) and under ``TYPE_CHECKING``. A module that
+  needs something of the one importing it takes a callback or a protocol, or the shared
+  piece moves down into a module of its own.
 """
 
 from __future__ import annotations

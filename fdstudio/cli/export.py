@@ -31,7 +31,7 @@ from fdstudio.cli.args import (
 )
 from fdstudio.cli.errors import PROG, CliError, one_line, say
 from fdstudio.cli.output import check_samples, prepare_output, write
-from fdstudio.cli.shapes import load_compound, load_pair
+from fdstudio.cli.shapes import Sources, load_compound, load_pair
 from fdstudio.core import KeyChain, auto, descriptors, interpolate, interpolate_descriptors
 from fdstudio.core.modes import MODE_TABLE, MODES
 from fdstudio.io import progress
@@ -199,7 +199,8 @@ def run(ns: argparse.Namespace) -> int:
     target = prepare_output(ns, total + 1)
     ns.output_format = target.format
     notes: list[str] = []
-    shapes = [load_compound(s, keep_units=ns.keep_units, notes=notes) for s in specs]
+    sources = Sources()  # each spec read once: its compound shape and its one outline
+    shapes = [load_compound(sources(s), keep_units=ns.keep_units, notes=notes) for s in specs]
     if not ns.quiet:
         for line in notes:
             sys.stderr.write(f"{PROG}: note: {one_line(line)}\n")
@@ -211,7 +212,7 @@ def run(ns: argparse.Namespace) -> int:
         if simple:
             # two outlines: exactly today's single-contour path (files keep their vertices,
             # presets are generated at the other shape's N)
-            frames, descs, chosen = two_outlines(ns, specs, counts[0], opts, bar)
+            frames, descs, chosen = two_outlines(ns, specs, counts[0], opts, bar, sources)
             n = frames.shape[1]
             offsets, holes = np.array([0, n]), (False,)
             key_frames = np.array([0, counts[0]])
@@ -253,9 +254,10 @@ def run(ns: argparse.Namespace) -> int:
     return 0
 
 
-def two_outlines(ns, specs, q, opts, bar):
-    """Frames, descriptors and auto's choice (or None) of two single outlines."""
-    z0, zq = load_pair(ns, specs)
+def two_outlines(ns, specs, q, opts, bar, sources=None):
+    """Frames, descriptors and auto's choice (or None) of two single outlines
+    (``sources``: the specs as read already)."""
+    z0, zq = load_pair(ns, specs, sources)
     check_samples(q, z0.size)
     if ns.mode == "auto":
         # one search; the descriptors are those of the frames it chose

@@ -11,7 +11,7 @@ import numpy as np
 from fdstudio.cli.args import int_in
 from fdstudio.cli.errors import CliError, say
 from fdstudio.cli.projects import project_spec, read_animation
-from fdstudio.cli.shapes import load_compound
+from fdstudio.cli.shapes import Sources, load_compound
 from fdstudio.core import (
     MAX_POINTS,
     Shape,
@@ -21,7 +21,7 @@ from fdstudio.core import (
     perimeter,
     signed_area,
 )
-from fdstudio.io import load_shape
+from fdstudio.io.shapes import outline_of
 
 
 def add_parser(sub: Any, shapes_help: str) -> None:
@@ -102,14 +102,15 @@ def run(ns: argparse.Namespace) -> int:
     """Run ``fdstudio info``: print a shape's (or a project's) description; 0."""
     if project_spec(ns.shape):
         return info_project(ns)
-    shape = load_compound(ns.shape, keep_units=ns.keep_units)
+    source = Sources()(ns.shape)  # read once: the compound shape and the outline
+    shape = load_compound(source, keep_units=ns.keep_units)
     if len(shape) > 1 and ns.points is not None:
         raise CliError(f"--points resamples one outline; {ns.shape} has {len(shape)} contours")
     layout = compound_info(shape)
     # the descriptors and the single-outline measures are those of the first contour, the
     # whole shape for a single outline (as loaded, its direction kept)
     z = (shape.contours[0] if len(shape) > 1 or ns.keep_units
-         else load_shape(ns.shape, ns.points))
+         else outline_of(source, ns.points))
     info = shape_info(z, ns.top)
     if ns.json:
         say(json.dumps({"shape": ns.shape, **info, **layout}))
