@@ -12,6 +12,7 @@ from fdstudio import core
 from fdstudio import io as fio
 from fdstudio.cli import run_cli
 from fdstudio.io.formats import FORMATS, Format, Option
+from fdstudio.io import reporting
 
 
 def matched(start: str, end: str, n: int | None = None, align: bool = True, method="arclength"):
@@ -268,7 +269,7 @@ def test_progress_bar_on_a_terminal(tmp_path, capsys, monkeypatch):
         def __init__(self, total, label="", stream=None):
             super().__init__(total, label, stream, delay=0.0, interval=0.0)
 
-    monkeypatch.setattr(fio, "TerminalProgress", Eager)
+    monkeypatch.setattr(reporting, "TerminalProgress", Eager)  # where the bars are made
     tty = _FakeTTY()
     monkeypatch.setattr("sys.stderr", tty)
     out = tmp_path / "o.csv"
