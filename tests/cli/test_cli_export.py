@@ -11,8 +11,8 @@ import pytest
 from fdstudio import core
 from fdstudio import io as fio
 from fdstudio.cli import run_cli
-from fdstudio.io.formats import FORMATS, Format, Option
 from fdstudio.io import reporting
+from fdstudio.io.formats import FORMATS, Format, Option
 
 
 def matched(start: str, end: str, n: int | None = None, align: bool = True, method="arclength"):
