@@ -8,6 +8,7 @@ source's units". It asks :mod:`fdstudio.io` for outlines and does no maths itsel
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -35,6 +36,7 @@ from fdstudio import core
 from fdstudio.core import MAX_POINTS
 from fdstudio.core.compound import MIN_CONTOUR_POINTS
 from fdstudio.io.outline import Outline, ShapeImportError, finish
+from fdstudio.io.registry import ShapeSource
 from fdstudio.io.shapes import DEFAULT_COMPOUND_POINTS
 from fdstudio.model import Document
 
@@ -71,18 +73,21 @@ class ImportDialog(QDialog):
         outline", and :meth:`compound_shape` reads ``spec`` at the chosen total N.
     keep_units_fixed : the source always keeps its coordinates (a points file): "Keep
         the source's units" is checked and cannot be changed.
+    source : the one read of ``spec`` (:func:`fdstudio.io.shapes.read_source`); every
+        contour is taken from it at the chosen N, without reading the file again.
     """
 
     def __init__(self, document: Document, name: str, outlines: list[Outline] | None = None,
                  image=None, normalize: bool = True, parent: QWidget | None = None,
                  spec: str | None = None, compound: core.Shape | None = None,
-                 keep_units_fixed: bool = False) -> None:
+                 keep_units_fixed: bool = False, source: ShapeSource | None = None) -> None:
         super().__init__(parent)
         self.document = document
         self.name = name
         self.outlines = list(outlines or [])
         self.image = image
         self.spec = spec
+        self.source = source  # the one read of the source (None: read ``spec`` when asked)
         self._keep_units_fixed = keep_units_fixed
         self.compound = compound
         self._compound_cache: dict[tuple[str, int, bool], core.Shape | ValueError] = {}
@@ -252,13 +257,17 @@ class ImportDialog(QDialog):
         """
         if self.spec is None:
             raise ShapeImportError(f"{self.name}: no compound shape to import")
-        from fdstudio.io.shapes import load_compound
+        from fdstudio.io import importers
+        from fdstudio.io.shapes import compound_of, read_source
 
-        spec = self.spec
+        if self.source is None:
+            self.source = read_source(self.spec)
+        source = self.source
+        side = ""
         if self.image is not None:  # the image at the dialog's threshold and side
-            spec = (f"{spec}#threshold={self.threshold_value()!r},"
+            side = (f"threshold={self.threshold_value()!r},"
                     f"{'light' if self.invert.isChecked() else 'dark'}")
-        key = (spec, self.n_spin.value(), self.keep_units.isChecked())
+        key = (side, self.n_spin.value(), self.keep_units.isChecked())
         got = self._compound_cache.get(key)
         if got is None:
             total: int | None = key[1]
@@ -266,7 +275,11 @@ class ImportDialog(QDialog):
                     total == self.compound.points.size:
                 total = None  # a points file at its own N keeps its vertices
             try:
-                got = load_compound(spec, total_points=total, keep_units=key[2])
+                if side:  # the decoded image traced again, not the file read again
+                    source = importers.image_source(
+                        self.image, source.where,
+                        importers.parse_image_options(Path(source.where), side))
+                got = compound_of(source, total_points=total, keep_units=key[2])
             except ValueError as exc:
                 got = exc
             self._compound_cache[key] = got

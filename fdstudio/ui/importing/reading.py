@@ -17,6 +17,7 @@ import numpy as np
 from fdstudio import core
 from fdstudio.io import importers
 from fdstudio.io.outline import Outline, ShapeImportError
+from fdstudio.io.registry import ShapeSource
 
 __all__ = ["read_source", "POINT_SUFFIXES"]
 
@@ -27,66 +28,72 @@ POINT_SUFFIXES = (".csv", ".txt", ".npy", ".json", ".npz")
 def read_source(path: str, cancel: threading.Event | None = None) -> tuple[str, dict]:
     """(display name, ImportDialog keyword arguments) for a file or glyph spec.
 
-    Runs in a worker thread for files (no Qt object is touched), on the GUI thread for
-    glyphs; ``cancel`` stops an SVG import between shapes."""
-    from fdstudio.io import glyph, raster, svg
+    The source is read once (:func:`fdstudio.io.shapes.read_source`); the outlines to pick
+    from, the image and the shape of every contour all come from that read, and so does
+    what the dialog imports (its ``source``). Runs in a worker thread for files (no Qt
+    object is touched), on the GUI thread for glyphs; ``cancel`` stops an SVG import
+    between shapes."""
+    from fdstudio.io import raster
+    from fdstudio.io.shapes import outline_of
+    from fdstudio.io.shapes import read_source as read
 
     if path.lower().startswith("glyph:"):
-        family, text = glyph.parse_glyph_spec(path)
-        return path, _with_compound({"outlines": glyph.glyph_outlines(text, family)}, path)
+        source = read(path)
+        return path, _with_shape({"outlines": list(source.outlines)}, source)
     name = Path(path).name
     kind = importers.file_kind(path)
     if kind == "svg":
-        outlines = svg.read_svg_outlines(path, cancel=cancel)
+        source = read(path, cancel)
+        outlines = list(source.outlines)
         if cancel is not None and cancel.is_set():
             return name, {"outlines": outlines}
-        return name, _with_compound({"outlines": outlines}, path)
+        return name, _with_shape({"outlines": outlines}, source)
     if kind == "image":
-        image = raster.read_gray(path)
+        source = read(path, cancel)
+        image = source.image
         raster.otsu(image)  # a single-colour image is refused here, before any dialog
         kwargs: dict = {"image": image}
         if cancel is not None and cancel.is_set():
             return name, kwargs
         try:  # every component with its holes, at Otsu's threshold (as the CLI reads it)
-            outlines = raster.trace_compound(image)
-            shape = core.Shape([o.points for o in outlines], [bool(o.hole) for o in outlines])
+            got = source.contours()
+            shape = core.Shape(got.contours, got.holes)
         except ValueError:
             return name, kwargs
         if len(shape) > 1 or any(shape.holes):
-            kwargs.update(spec=path, compound=shape)
+            kwargs.update(spec=path, compound=shape, source=source)
         return name, kwargs
     if Path(path).suffix.lower() in POINT_SUFFIXES:
-        from fdstudio.io.shapes import load_shape
-
+        source = read(path, cancel)
         try:
-            z = load_shape(path)
+            z = outline_of(source)
         except ValueError as exc:  # a file of several contours ({"contours": …}) only
-            kwargs = _with_compound({"normalize": False, "keep_units_fixed": True}, path)
-            compound = kwargs.get("compound")
-            if compound is None:
+            kwargs = _with_shape({"normalize": False, "keep_units_fixed": True}, source)
+            every = kwargs.get("compound")
+            if every is None:
                 raise exc from None
             kwargs["outlines"] = [
                 Outline(np.array(c), f"contour {j + 1}{' (hole)' if h else ''}, "
                                      f"{c.size} points")
-                for j, (c, h) in enumerate(zip(compound.contours, compound.holes, strict=True))]
+                for j, (c, h) in enumerate(zip(every.contours, every.holes, strict=True))]
             return name, kwargs
         kwargs = {"outlines": [Outline(z, f"{z.size} points")], "normalize": False,
                   "keep_units_fixed": True}
-        return name, _with_compound(kwargs, path)
+        return name, _with_shape(kwargs, source)
     raise ShapeImportError(f"{path}: cannot import {Path(path).suffix or 'extension-less'} "
                            "files (SVG, PNG, JPEG, BMP, TIFF, CSV, NPY, JSON)")
 
 
-def _with_compound(kwargs: dict, spec: str) -> dict:
-    """``kwargs`` with the compound shape ``spec`` gives (every contour and hole, as the
-    CLI reads it), when it has several contours or a hole; a source whose compound read
+def _with_shape(kwargs: dict, source: ShapeSource) -> dict:
+    """``kwargs`` with the shape of every contour and hole of ``source`` (as the CLI
+    reads it), when it has several contours or a hole; a source whose every-contour view
     fails still imports one outline."""
-    from fdstudio.io.shapes import load_compound
+    from fdstudio.io.shapes import compound_of
 
     try:
-        shape = load_compound(spec)
+        shape = compound_of(source)
     except ValueError:
         return kwargs
     if len(shape) > 1 or any(shape.holes):
-        kwargs = dict(kwargs, spec=spec, compound=shape)
+        kwargs = dict(kwargs, spec=source.where, compound=shape, source=source)
     return kwargs

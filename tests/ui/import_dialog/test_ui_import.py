@@ -202,7 +202,7 @@ def test_a_slow_read_keeps_the_gui_live_and_cancel_stops_it(document, answer, er
         seen_cancel.append(True)
         raise svg.ImportCancelled(f"{path}: the import was cancelled")
 
-    monkeypatch.setattr(svg, "read_svg_outlines", slow)
+    monkeypatch.setattr(svg, "_read_outlines", slow)  # what every SVG read goes through
     ticks = []
     ticker = QTimer()
     ticker.timeout.connect(lambda: ticks.append(time.perf_counter()))
@@ -235,13 +235,13 @@ def test_svg_read_happens_in_a_worker_thread(document, answer, errors, monkeypat
 
     answer()
     threads = []
-    real = svg.read_svg_outlines
+    real = svg._read_outlines  # what every SVG read goes through
 
     def spy(path, name=None, cancel=None):
         threads.append(threading.current_thread())
-        return real(path, name, cancel=cancel)
+        return real(path, name, cancel)
 
-    monkeypatch.setattr(svg, "read_svg_outlines", spy)
+    monkeypatch.setattr(svg, "_read_outlines", spy)
     assert run_import(None, document, str(VALID / "shapes.svg")) is True
     assert threads and threads[0] is not threading.main_thread()
 
