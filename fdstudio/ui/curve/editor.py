@@ -5,17 +5,18 @@ the document only by pushing commands (:mod:`fdstudio.model.curve_commands`) or 
 previewing during a drag. It never references another pane; overlays add their items
 to :attr:`CurveEditor.plot_item`.
 
-Compound keys (issue 12 §3): every contour is drawn and the key filled with its holes
-empty; one contour is selected (a click on its vertices, Tab / Shift+Tab) and has the
-handles, and the vertex tools act on it: selection, box selection and drags stay inside
-it; "make start vertex" rolls the selected contour only, and insert, delete, resample
-and align change the selected contour only, each one whole-key undo step
-(:class:`~fdstudio.model.key_commands.SetKeyCommand`). The contour actions add a contour
-(a circle at the centre of the view), delete one (with the holes inside it), and make it
-a hole or an outer. A compound key keeps the normal form of :class:`fdstudio.core.Shape`
-(outer contours counter-clockwise, holes clockwise; docs/math.md §14), so on a compound key
-"reverse" runs the selected contour the other way, which is the same as flipping its
-role (an outer becomes a hole, a hole an outer).
+Contours (issue 12 §3; a single outline is contour 1 of 1): every contour is drawn, and a
+key of several filled with its holes empty; one contour is selected (a click on its
+vertices, Tab / Shift+Tab) and has the handles, and the vertex tools act on it:
+selection, box selection and drags stay inside it; "make start vertex" rolls the selected
+contour only, and insert, delete, resample and align change the selected contour only,
+each one undo step (see :meth:`~fdstudio.ui.curve.edits.CurveEdits._push_contour`). The
+contour actions add a contour (a circle at the centre of the view), delete one (with the
+holes inside it), and make it a hole or an outer. A key of several contours keeps the normal form of
+:class:`fdstudio.core.Shape` (outer contours counter-clockwise, holes clockwise;
+docs/math.md §14), so there "reverse" runs the selected contour the other way, which is the
+same as flipping its role (an outer becomes a hole, a hole an outer); a single outline is
+kept as drawn, and "reverse" runs it the other way.
 In an animation of more keys, the keys before and after the current pair are ghosted
 too (:class:`~fdstudio.ui.curve.ghosts.NeighbourKeys`).
 
@@ -165,8 +166,8 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
         self.status_message.emit(action.toolTip())
 
     def set_selection(self, indices) -> None:
-        """Select vertices of the active shape (not an edit: nothing is pushed); on a
-        compound key, only those of the selected contour."""
+        """Select vertices of the active shape (not an edit: nothing is pushed): only those
+        of the selected contour (all of a single outline)."""
         lo, hi = self.contour_range()
         idx = np.unique(np.asarray(indices, dtype=np.int64))
         self.selection = idx[(idx >= lo) & (idx < hi)]
@@ -177,7 +178,7 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
         lo, hi = self.contour_range()
         self.set_selection(np.arange(lo, hi))
 
-    # -- contours of a compound key ------------------------------------------------
+    # -- contours (a single outline: contour 0 of 1) --------------------------------
     def layout(self, which: str | None = None) -> tuple[tuple[int, ...], tuple[bool, ...]]:  # type: ignore[override]  # hides QWidget.layout() by design (a public name, kept)
         """(offsets, holes) of ``which`` (default the active shape)."""
         key = self.document.key(self.document.key_index(which))
@@ -186,13 +187,9 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
     def contour_count(self) -> int:
         return len(self.layout()[1])
 
-    def compound(self) -> bool:
-        """Whether the shape being edited has several contours (or is a hole)."""
-        return self.document.key(self.document.key_index()).compound
-
     @property
     def contour(self) -> int:
-        """The selected contour of the shape being edited (0 for a simple shape)."""
+        """The selected contour of the shape being edited (0 for a single outline)."""
         return self.shapes[self.which].contour
 
     def contour_range(self) -> tuple[int, int]:
@@ -225,7 +222,7 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
         """Tab / Shift+Tab: select the next (previous) contour; False past the last (first)
         one, so Tab then moves the focus on as usual."""
         j = self.contour + (1 if step > 0 else -1)
-        if not self.compound() or not 0 <= j < self.contour_count():
+        if not 0 <= j < self.contour_count():
             return False
         self.set_contour(j)
         return True
@@ -285,8 +282,8 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
             i = nearest_vertex(z[sel], t, pos, HIT_RADIUS_PX)
             if i is not None:
                 return int(sel[i])
-        if self.compound():
-            lo, hi = self.contour_range()
+        lo, hi = self.contour_range()
+        if hi - lo < z.size:  # the selected contour first, then any
             i = nearest_vertex(z[lo:hi], t, pos, HIT_RADIUS_PX)
             if i is not None:
                 return lo + i
@@ -306,7 +303,7 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
                                 | Qt.KeyboardModifier.ControlModifier))
         i = self.vertex_at(pos)
         if i is not None:
-            if self.compound() and self.contour_of(i) != self.contour:
+            if self.contour_of(i) != self.contour:
                 self.set_contour(self.contour_of(i))  # a vertex of another contour
             if i in self.selection:
                 indices = self.selection
@@ -331,7 +328,7 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
             if not toggle:
                 self.clear_selection()
             return
-        if self.compound() and self.contour_of(i) != self.contour:
+        if self.contour_of(i) != self.contour:
             self.set_contour(self.contour_of(i))
             toggle = False
         if toggle:
@@ -349,7 +346,7 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
         """The right-click menu (a right click on a vertex of another contour selects
         that contour first). Returns the menu, shown at ``screen_pos``."""
         i = self.vertex_at(pos)
-        if i is not None and self.compound() and self.contour_of(i) != self.contour:
+        if i is not None and self.contour_of(i) != self.contour:
             self.set_contour(self.contour_of(i))
         if self._menu is None:  # built once: its actions enable themselves as things change
             self._menu = QMenu(self)
@@ -524,17 +521,14 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
             self.status_message.emit("")
             return
         v = self.document.shape()[i]
-        if self.compound():
-            j = self.contour_of(i)
-            offsets, holes = self.layout()
-            k, n = i - offsets[j], offsets[j + 1] - offsets[j]
-            start = " (its start vertex)" if k == 0 else ""
-            kind = "a hole" if holes[j] else "an outer"
-            self.status_message.emit(
-                f"Vertex {k} of {n} of contour {j + 1} ({kind}){start}: x {v.real:.4g}, "
-                f"y {v.imag:.4g} — drag to move, right-click for the contour menu")
-            return
-        start = " (the start vertex)" if i == 0 else ""
+        j = self.contour_of(i)
+        offsets, holes = self.layout()
+        k, n = i - offsets[j], offsets[j + 1] - offsets[j]
+        if len(holes) > 1:  # which contour, and its role, is worth saying
+            where = f" of contour {j + 1} ({'a hole' if holes[j] else 'an outer'})"
+            start, hint = " (its start vertex)", "right-click for the contour menu"
+        else:
+            where, start, hint = "", " (the start vertex)", "Shift-click to add to the selection"
         self.status_message.emit(
-            f"Vertex {i} of {self.document.n()}{start}: x {v.real:.4g}, y {v.imag:.4g} — "
-            f"drag to move, Shift-click to add to the selection")
+            f"Vertex {k} of {n}{where}{start if k == 0 else ''}: x {v.real:.4g}, "
+            f"y {v.imag:.4g} — drag to move, {hint}")

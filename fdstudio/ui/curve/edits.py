@@ -5,9 +5,12 @@ A mixin of :class:`fdstudio.ui.curve.editor.CurveEditor`, as
 its methods read the editor's state — ``document``, ``which``, the vertex ``selection``,
 the selected ``contour`` and its ``contour_range()``, the view's ``snap()`` and
 ``view_box`` — and change the document only by pushing commands, then set the selection
-and say what was done on ``status_message``. On a compound key the vertex edits act on the
-selected contour, each one whole-key step (:class:`~fdstudio.model.key_commands.SetKeyCommand`,
-see :meth:`CurveEdits._push_key`).
+and say what was done on ``status_message``. The vertex edits act on the selected contour
+— a single outline is contour 1 of 1 — and are pushed by :meth:`CurveEdits._push_contour`:
+the vertices of the key when the contour is all of them, else one whole-key step
+(:class:`~fdstudio.model.key_commands.SetKeyCommand`). The texts name the contour when the
+key has several ("Resample contour 2 to 40"), and the shape when it has one ("Resample to
+128").
 """
 
 from __future__ import annotations
@@ -22,22 +25,13 @@ from PySide6.QtGui import QUndoCommand
 from fdstudio import core
 from fdstudio.model import SetShapeCommand, SwapShapesCommand
 from fdstudio.model import curve_commands as cc
-from fdstudio.model.curve_commands import (
-    AlignToOtherCommand,
-    DeleteVerticesCommand,
-    InsertVertexCommand,
-    PresetShapeCommand,
-    ResampleCommand,
-    ReverseDirectionCommand,
-    SetStartVertexCommand,
-)
 from fdstudio.model.document import other
 from fdstudio.model.key_commands import KeyCommandError, SetKeyCommand
 from fdstudio.model.keyframes import Key
 
 from ..theme import HIT_RADIUS_PX
 from .dialogs import ResampleDialog
-from .hit_tests import nearest_contour_edge, nearest_edge, nearest_vertex, to_pixels
+from .hit_tests import nearest_contour_edge, nearest_vertex, to_pixels
 
 if TYPE_CHECKING:
     from .host import EditorHost as _Host  # the editor's members, for mypy (see host.py)
@@ -63,19 +57,7 @@ class CurveEdits(_Host):
             self.status_message.emit(
                 "Double-click an edge beside a vertex, not the vertex, to insert one")
             return True
-        if self.compound():
-            return self._insert_in_contour(pos)
-        z = np.asarray(self.document.shape())
-        hit = nearest_edge(z, self.view_box.childTransform(), pos, HIT_RADIUS_PX)
-        if hit is None:
-            return False
-        i, t = hit
-        point = self.snap(complex(z[i] + t * (z[(i + 1) % z.size] - z[i])))
-        self._push(lambda: InsertVertexCommand(self.document, self.which, i + 1, point))
-        self.set_selection([i + 1])
-        self.status_message.emit(f"Vertex inserted: {i + 2} of {z.size + 1} — Ctrl+Z "
-                                 "removes it")
-        return True
+        return self._insert_in_contour(pos)
 
     def _on_a_vertex(self, pos: QPointF) -> bool:
         """Whether a double-click at ``pos`` is on a vertex rather than on an edge.
@@ -90,8 +72,8 @@ class CurveEdits(_Host):
         if v is None:
             return False
         offsets, _ = self.layout()
-        j = self.contour_of(v) if self.compound() else 0
-        lo, hi = (int(offsets[j]), int(offsets[j + 1])) if self.compound() else (0, z.size)
+        j = self.contour_of(v)
+        lo, hi = int(offsets[j]), int(offsets[j + 1])
         n = hi - lo
         ends = z[[lo + (v - lo - 1) % n, v, lo + (v - lo + 1) % n]]
         px, py = to_pixels(ends, t)
@@ -99,8 +81,7 @@ class CurveEdits(_Host):
         return bool(edges.min() >= 2 * ON_VERTEX_PX + 2)
 
     def _insert_in_contour(self, pos: QPointF) -> bool:
-        """Double-click on a compound key: a vertex on the nearest contour's edge (that
-        contour becomes the selected one)."""
+        """A vertex on the nearest contour's edge (that contour becomes the selected one)."""
         z = np.asarray(self.document.shape())
         offsets, _ = self.layout()
         hit = nearest_contour_edge(z, offsets, self.view_box.childTransform(), pos,
@@ -110,14 +91,14 @@ class CurveEdits(_Host):
         j, i, t = hit
         c = z[offsets[j]:offsets[j + 1]]
         point = self.snap(complex(c[i] + t * (c[(i + 1) % c.size] - c[i])))
-        if self._push_key(lambda key: cc.contour_inserted(key, j, i + 1, point),
-                          "Insert vertex"):
+        if self._push_contour(j, cc.inserted(c, i + 1, point), "Insert vertex"):
             self.set_contour(j)
             offsets = self.layout()[0]
             self.set_selection([offsets[j] + i + 1])
+            label = self._contour_label(j)
             self.status_message.emit(  # the hover's "Vertex 58 of 282" is out of date
-                f"Vertex inserted: {i + 2} of {offsets[j + 1] - offsets[j]} of "
-                f"{self._contour_name(j)} — Ctrl+Z removes it")
+                f"Vertex inserted: {i + 2} of {offsets[j + 1] - offsets[j]}"
+                f"{f' of {label}' if label else ''} — Ctrl+Z removes it")
         return True
 
     # -- pushing ----------------------------------------------------------------------
@@ -136,6 +117,24 @@ class CurveEdits(_Host):
         i = doc.key_index(self.which)
         return self._push(lambda: SetKeyCommand(doc, i, build(doc.key(i)), text))
 
+    def _push_contour(self, j: int, z: np.ndarray, text: str) -> bool:
+        """Push contour j of the key being edited replaced by ``z`` (one undo step).
+
+        A contour that is all of the key's vertices (a single outline) is the key's
+        vertices: pushed as they are (:class:`~fdstudio.model.SetShapeCommand`, the key
+        kept as drawn, as every per-shape command of the model does). Any other contour
+        goes through :func:`~fdstudio.model.curve_commands.with_contour` (its role's
+        direction; the layout follows its vertex count) as one whole-key step."""
+        offsets, _ = self.layout()
+        if (int(offsets[j]), int(offsets[j + 1])) == (0, int(offsets[-1])):
+            return self._push(lambda: SetShapeCommand(self.document, self.which, z, text))
+        return self._push_key(lambda key: cc.with_contour(key, j, z), text)
+
+    def _contour_label(self, j: int | None = None) -> str | None:
+        """"contour 3" when the key has several contours; None when contour j is the
+        whole shape (the texts then speak of the shape, as they always did)."""
+        return self._contour_name(j) if self.contour_count() > 1 else None
+
     # -- the selected vertices, the start vertex, N, the alignment --------------------
     def delete_selected(self) -> bool:
         """Delete the selected vertices; refused (with a message) below 3 vertices."""
@@ -143,34 +142,31 @@ class CurveEdits(_Host):
             self.status_message.emit("Select vertices to delete first")
             return False
         sel = self.selection.copy()
-        if self.compound():
-            j = self.contour
-            lo, hi = self.contour_range()
-            if hi - lo - sel.size < 3:
-                self.status_message.emit(
-                    f"Not done: {self._contour_name()} needs at least 3 vertices: deleting "
-                    f"{sel.size} of {hi - lo} would leave {hi - lo - sel.size} (Delete "
-                    "Contour removes it whole)")
-                return False
-            text = f"Delete {'vertex' if sel.size == 1 else f'{sel.size} vertices'}"
-            if self._push_key(lambda key: cc.contour_deleted(key, j, sel - lo), text):
-                self.clear_selection()
-                return True
+        j = self.contour
+        lo, hi = self.contour_range()
+        if self.contour_count() > 1 and hi - lo - sel.size < 3:
+            # another contour is left, so Delete Contour is the way to remove this one
+            self.status_message.emit(
+                f"Not done: {self._contour_name()} needs at least 3 vertices: deleting "
+                f"{sel.size} of {hi - lo} would leave {hi - lo - sel.size} (Delete "
+                "Contour removes it whole)")
             return False
-        if self._push(lambda: DeleteVerticesCommand(self.document, self.which, sel)):
+        z = np.asarray(self.document.shape())[lo:hi]
+        try:
+            new = cc.deleted(z, sel - lo)
+        except core.CurveError as exc:
+            self.status_message.emit(f"Not done: {exc}")
+            return False
+        text = f"Delete {'vertex' if sel.size == 1 else f'{sel.size} vertices'}"
+        if self._push_contour(j, new, text):
             self.clear_selection()
             return True
         return False
 
     def reverse_direction(self) -> bool:
-        """Run the shape the other way (on a compound key: the selected contour, which
-        flips its role, see :meth:`reverse_contour`)."""
-        if self.compound():
-            return self.reverse_contour()
-        ok = self._push(lambda: ReverseDirectionCommand(self.document, self.which))
-        n = self.document.n()
-        self.set_selection((n - self.selection) % n)
-        return ok
+        """Run the selected contour the other way (a single outline: the shape), see
+        :meth:`reverse_contour`."""
+        return self.reverse_contour()
 
     def set_start_vertex(self, index: int | None = None) -> bool:
         """Make ``index`` (default: the one selected vertex) the start vertex."""
@@ -179,18 +175,11 @@ class CurveEdits(_Host):
                 self.status_message.emit("Select exactly one vertex to make it the start")
                 return False
             index = int(self.selection[0])
-        if self.compound():
-            return self._contour_start(int(index))
-        if index % self.document.n() == 0:
-            return False
-        ok = self._push(lambda: SetStartVertexCommand(self.document, self.which, index))
-        if ok:
-            self.set_selection([0])
-        return ok
+        return self._contour_start(int(index) % self.document.n())
 
     def _contour_start(self, index: int) -> bool:
-        """Start vertex on a compound key: the contour holding ``index`` starts there (its
-        vertices rolled inside its own range: the layout and direction are kept)."""
+        """The contour holding ``index`` starts there (its vertices rolled inside its own
+        range: the layout and direction are kept)."""
         j = self.contour_of(index)
         offsets, _ = self.layout()
         lo, hi = int(offsets[j]), int(offsets[j + 1])
@@ -198,8 +187,9 @@ class CurveEdits(_Host):
             return False
         z = np.array(self.document.shape(), dtype=complex)
         z[lo:hi] = np.roll(z[lo:hi], lo - index)
-        ok = self._push(lambda: SetShapeCommand(
-            self.document, self.which, z, f"Contour {j + 1} starts at vertex {index - lo}"))
+        text = (f"Contour {j + 1} starts at vertex {index - lo}" if self._contour_label(j)
+                else "Set start vertex")
+        ok = self._push(lambda: SetShapeCommand(self.document, self.which, z, text))
         if ok:
             self.set_contour(j)
             self.set_selection([lo])
@@ -207,12 +197,11 @@ class CurveEdits(_Host):
 
     def resample(self, n: int | None = None, method: str | None = None) -> bool:
         """Resample to ``n`` vertices by ``method``; asks for both when ``n`` is None."""
-        compound = self.compound()
         lo, hi = self.contour_range()
-        now = hi - lo if compound else self.document.n()
+        now = hi - lo
+        label = self._contour_label()
         if n is None:
-            subject = (f"{self._contour_name().capitalize()} has" if compound
-                       else "The shape has")
+            subject = f"{(label or 'the shape').capitalize()} has"
             answer = ResampleDialog.ask(self, now,
                                         method or self.document.settings.resample_method,
                                         subject=subject)
@@ -220,16 +209,23 @@ class CurveEdits(_Host):
                 return False
             n, method = answer
         method = method or "arclength"
-        what = self._contour_name() if compound else "the shape"
+        what = label or "the shape"
         if n == now:
             self.status_message.emit(f"Not done: {what} has {n} vertices already")
             return False
-        if compound:
-            j = self.contour
-            text = f"Resample {self._contour_name()} to {n}"
-            ok = self._push_key(lambda key: cc.contour_resampled(key, j, n, method), text)
-        else:
-            ok = self._push(lambda: ResampleCommand(self.document, self.which, n, method))
+        j, z = self.contour, np.asarray(self.document.shape())[lo:hi]
+        try:  # (N ≥ 3 is checked there: "N must be at least 3")
+            new = (core.resample(z, n) if method == "arclength"
+                   else core.to_common_n(z, n, method))
+        except core.CurveError as exc:
+            self.status_message.emit(f"Not done: {exc}")
+            return False
+        if label:
+            text = f"Resample {label} to {n}"
+        else:  # the shape's own text (ResampleCommand's)
+            pseudo = method != "arclength" and n >= now
+            text = f"Resample to {n}" + (" (pseudo-vertices)" if pseudo else "")
+        ok = self._push_contour(j, new, text)
         if ok:
             self.clear_selection()
             self.status_message.emit(f"{what[:1].upper()}{what[1:]} resampled to {n} "
@@ -237,16 +233,10 @@ class CurveEdits(_Host):
         return ok
 
     def align_to_other(self) -> bool:
-        if self.compound():
-            return self._align_contour()
-        ok = self._push(lambda: AlignToOtherCommand(self.document, self.which))
-        if ok:
-            self.clear_selection()
-        return ok
-
-    def _align_contour(self) -> bool:
         """Align the selected contour to its partner on the other shape (the contour the
-        animation pairs it with): its start vertex moves, its direction is its role's."""
+        animation pairs it with; a single outline's partner is the other outline): its
+        start vertex moves, and its direction is its role's (a single outline's: the
+        partner's)."""
         doc = self.document
         j = self.contour
         key = doc.key(doc.key_index(self.which))
@@ -267,15 +257,19 @@ class CurveEdits(_Host):
                 "point), so there is nothing to align it to")
             return False
         ref = np.array(theirs.contours()[partner])
-        new = cc.contour_aligned(key, j, ref)
-        if new.same(key):
+        mine_z = np.array(key.contours()[j])
+        new = cc.contour_aligned(key, j, ref).contours()[j]
+        label = self._contour_label(j)
+        partner_name = (f"contour {partner + 1} of the {other(self.which)} shape"
+                        if len(theirs.holes) > 1 else f"the {other(self.which)} shape")
+        if new.shape == mine_z.shape and np.array_equal(new, mine_z):
             self.status_message.emit(
-                f"{self._contour_name().capitalize()} already starts where it best matches "
-                f"its partner, contour {partner + 1} of the {other(self.which)} shape")
+                f"{(label or 'the shape').capitalize()} already starts where it best "
+                f"matches its partner, {partner_name}")
             return False
-        text = (f"Align {self._contour_name()} to contour {partner + 1} of the "
-                f"{other(self.which)} shape")
-        ok = self._push_key(lambda _k: new, text)
+        text = (f"Align {label} to {partner_name}" if label
+                else f"Align to {other(self.which)} shape")
+        ok = self._push_contour(j, new, text)
         if ok:
             self.clear_selection()
             self.status_message.emit(f"{text}: it now starts where it best "
@@ -356,21 +350,23 @@ class CurveEdits(_Host):
         return True
 
     def reverse_contour(self) -> bool:
-        """Run the selected contour the other way (vertex 0 kept). On a compound key
-        direction is role — counter-clockwise fills, clockwise is a hole — so an outer
-        becomes a hole (it must lie inside an outer) and a hole an outer."""
-        if not self.compound():
-            return self.reverse_direction()
+        """Run the selected contour the other way (vertex 0 kept), by the model's
+        :func:`~fdstudio.model.curve_commands.reversed_contour`: a single outline is kept
+        as drawn, so it just runs the other way ("Reverse direction"); among several
+        contours direction is role — counter-clockwise fills, clockwise is a hole — so an
+        outer becomes a hole (it must lie inside an outer) and a hole an outer."""
         j = self.contour
+        label = self._contour_label(j)
         becomes = "an outer" if self.contour_is_hole() else "a hole"
         lo, hi = self.contour_range()
         sel = self.selection.copy()
-        if not self._push_key(lambda key: cc.reversed_contour(key, j),
-                              f"Reverse contour {j + 1} (now {becomes})"):
+        text = f"Reverse contour {j + 1} (now {becomes})" if label else "Reverse direction"
+        if not self._push_key(lambda key: cc.reversed_contour(key, j), text):
             return False
         n = hi - lo
         self.set_selection(lo + (n - (sel - lo)) % n)
-        self.status_message.emit(f"Contour {j + 1} runs the other way: it is now {becomes}")
+        if label:
+            self.status_message.emit(f"Contour {j + 1} runs the other way: it is now {becomes}")
         return True
 
     def set_contour_hole(self, hole: bool) -> bool:
@@ -403,14 +399,11 @@ class CurveEdits(_Host):
         n = self.document.n()
         if spec.startswith("fig1") and n < 27:
             n = 64  # the Fig. 1 spectra use c(−13)
-        if self.compound():
-            # a new shape is one contour: on a compound key the preset's N vertices were
-            # cut at the old contours' lengths (a circle became three arcs, two "holes")
-            label = cc.PRESET_LABELS.get(spec, spec).split(":")[0]
-            ok = self._push_key(lambda _key: Key.single(core.preset(spec, n)),
-                                f"New {label} shape")
-        else:
-            ok = self._push(lambda: PresetShapeCommand(self.document, self.which, spec, n))
+        # a new shape is one contour, the key whole (the preset's N vertices as the new
+        # vertices of a key of several contours would be cut at the old contours'
+        # lengths: a circle became three arcs, two "holes")
+        label = cc.PRESET_LABELS.get(spec, spec).split(":")[0]
+        ok = self._push_key(lambda _key: Key.single(core.preset(spec, n)), f"New {label} shape")
         if ok:
             self.clear_selection()
             self.fit()

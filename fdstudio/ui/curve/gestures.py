@@ -31,11 +31,9 @@ from fdstudio.model.curve_commands import (
     MoveVerticesCommand,
     RotateShapeCommand,
     ScaleShapeCommand,
-    SketchShapeCommand,
     moved,
     similarity,
     sketched,
-    with_contour,
 )
 
 from ..theme import foreground_color, shape_color
@@ -68,8 +66,6 @@ class GestureEditor(Protocol):
 
     def set_selection(self, indices) -> None: ...
 
-    def compound(self) -> bool: ...
-
     def contour_range(self) -> tuple[int, int]: ...
 
     def contour_is_hole(self) -> bool: ...
@@ -77,6 +73,10 @@ class GestureEditor(Protocol):
     def _contour_name(self, j: int | None = None) -> str: ...
 
     def _push_key(self, build: Callable[[Key], Key], text: str) -> bool: ...
+
+    def _push_contour(self, j: int, z: np.ndarray, text: str) -> bool: ...
+
+    def _contour_label(self, j: int | None = None) -> str | None: ...
 
     def begin_gesture(self, pos: QPointF, p: complex, modifiers) -> _Gesture | None: ...
 
@@ -243,38 +243,30 @@ class Sketch(_Gesture):
     def finish(self, p: complex) -> None:
         self.update(p)
         self.stroke.hide()
-        ed = self.editor
-        if ed.compound():
-            self._finish_contour()
-            return
-        n = self.start.size
-        try:
-            cmd = SketchShapeCommand(self.document, self.which, self.points, n=n, old=self.start)
-        except core.CurveError as exc:
-            self.editor.status_message.emit(f"Sketch ignored: {exc}")
-            return
-        self.document.undo_stack.push(cmd)
-        self.editor.set_selection(np.zeros(0, dtype=np.int64))
-        self.editor.status_message.emit(f"Sketched a closed curve of {n} vertices")
+        self._finish_contour()
 
     def _finish_contour(self) -> None:
-        """On a compound key the stroke becomes the selected contour (as many vertices,
-        its role kept), as every vertex tool acts on that contour: the whole key's
-        vertices cut at its old contours' lengths made three arcs of one stroke."""
+        """The stroke becomes the selected contour (as many vertices, its role kept; a
+        single outline: the shape), as every vertex tool acts on that contour: the whole
+        key's vertices cut at its old contours' lengths made three arcs of one stroke."""
         ed = self.editor
         j = ed.contour
         lo, hi = ed.contour_range()
-        name = ed._contour_name()
+        label = ed._contour_label(j)
         try:
             z = sketched(self.points, hi - lo)
         except core.CurveError as exc:
             ed.status_message.emit(f"Sketch ignored: {exc}")
             return
-        if ed._push_key(lambda key: with_contour(key, j, z), f"Sketch {name}"):
-            ed.set_selection(np.zeros(0, dtype=np.int64))
+        if not ed._push_contour(j, z, f"Sketch {label or 'shape'}"):
+            return
+        ed.set_selection(np.zeros(0, dtype=np.int64))
+        if label:
             kind = "a hole" if ed.contour_is_hole() else "an outer"
-            ed.status_message.emit(f"Sketched {name}: a closed curve of {hi - lo} vertices, "
+            ed.status_message.emit(f"Sketched {label}: a closed curve of {hi - lo} vertices, "
                                    f"still {kind} — Ctrl+Z undoes it")
+        else:
+            ed.status_message.emit(f"Sketched a closed curve of {hi - lo} vertices")
 
     def cancel(self) -> None:
         self.stroke.hide()

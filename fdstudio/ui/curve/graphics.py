@@ -107,12 +107,12 @@ class ShapeGraphics:
         self._outlines: list = []
         self._boxes = np.zeros((0, 4))  # each contour's (xmin, ymin, xmax, ymax)
         self.view_box: pg.ViewBox = plot_item.getViewBox()
-        # a compound key is filled, holes left empty, as one path item
+        # a key of several contours is filled, holes left empty, as one path item
         self.fill = ContourFill()
         self.fill.setPen(QPen(Qt.PenStyle.NoPen))
         self.fill.setVisible(False)
         plot_item.addItem(self.fill, ignoreBounds=True)
-        # the selected contour of a compound key, drawn over the others
+        # the selected contour of several, drawn over the others
         self.contour_curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
         self.contour_curve.setVisible(False)
         plot_item.addItem(self.contour_curve, ignoreBounds=True)
@@ -186,8 +186,8 @@ class ShapeGraphics:
         self._visible = visible
         for item in (self.curve, self.start_mark, self.arrow):
             item.setVisible(visible)
-        self.fill.setVisible(visible and self.compound)
-        self.contour_curve.setVisible(visible and self.compound and self.active)
+        self.fill.setVisible(visible and self.several)
+        self.contour_curve.setVisible(visible and self.several and self.active)
         self._draw_handles()
         self.selected.set_shown(visible and self.active)
 
@@ -197,12 +197,16 @@ class ShapeGraphics:
 
     # -- data ----------------------------------------------------------------------
     @property
-    def compound(self) -> bool:
-        """Whether the shape has more than one contour (or is one hole)."""
-        return len(self.holes) > 1 or bool(self.holes[0])
+    def several(self) -> bool:
+        """Whether the shape has more than one contour: then it is drawn filled (the fill
+        tells which contour lies inside which), contour by contour with the selected one
+        over the others, repainting only around the contours a drag moves. One contour
+        alone is its outline (clipped to the view when large), unfilled, as drawn since
+        0.1 (a contour alone is never a hole: a shape keeps an outer contour)."""
+        return len(self.offsets) > 2
 
     def contour_range(self) -> tuple[int, int]:
-        """(first, last + 1) vertex index of the selected contour (all of a simple shape)."""
+        """(first, last + 1) vertex index of the selected contour (all of a single outline)."""
         j = min(self.contour, len(self.offsets) - 2)
         return int(self.offsets[j]), int(self.offsets[j + 1])
 
@@ -214,8 +218,8 @@ class ShapeGraphics:
             self.set_shape(self.z, (self.offsets, self.holes))
 
     def set_shape(self, z: np.ndarray, layout: tuple | None = None) -> None:
-        """Redraw from the vertices ``z``; ``layout`` is ``(offsets, holes)`` of a compound
-        shape (default: one contour)."""
+        """Redraw from the vertices ``z``; ``layout`` is its ``(offsets, holes)`` (default:
+        one contour)."""
         old, old_offsets = self.z, self.offsets
         self.z = z
         n = z.size
@@ -230,8 +234,8 @@ class ShapeGraphics:
             self.contour = 0
         if self._large() != self._styled_large:
             self.restyle()
-        compound = self.compound
-        if compound:
+        several = self.several
+        if several:
             x, y = z.real, z.imag
             bounds = (float(x.min()), float(x.max()), float(y.min()), float(y.max()))
             moved = self._moved(old, z) if self.offsets == old_offsets else None
@@ -272,7 +276,7 @@ class ShapeGraphics:
             self._outlines = []
             self.fill.polygons = self.fill.boxes = None
             self.start_mark.set_points(z.real[:1], z.imag[:1])
-        self.fill.setVisible(compound and self._visible)
+        self.fill.setVisible(several and self._visible)
         # the arrow sits a little way along the (selected) contour, pointing the way it
         # runs (its tip halfway along an edge, so it hides no handle)
         lo, hi = self.contour_range()
@@ -419,7 +423,7 @@ class ShapeGraphics:
         if n == 0:
             return
         pixels = self._pixels() if (n > LARGE_N or self.active) else None
-        if self.compound:
+        if self.several:
             # each contour closed on itself, none joined to the next; the selected one
             # drawn again, thicker, for the active shape
             closed, connect = closed_contours(z, self.offsets)

@@ -48,7 +48,7 @@ def grab(editor) -> QImage:
 
 def test_contours_drawn_apart_and_filled_with_the_hole_empty(editor, ring_doc):
     g = editor.shapes["start"]
-    assert g.compound and g.offsets == ring_doc.key(0).offsets
+    assert g.several and g.offsets == ring_doc.key(0).offsets
     x, _ = g.curve.getData()
     assert len(x) == ring_doc.n() + 2  # each contour closed on itself, none joined
     assert g.fill.isVisible()
@@ -154,7 +154,7 @@ def test_neighbour_keys_are_ghosted(qtbot, document):
     assert len(x) == document.key(0).points.size + document.key(3).points.size + 2
     # the end of pair 1 is the compound ring: drawn with its two contours
     g = ed.shapes["end"]
-    assert g.compound and g.fill.isVisible() is ed.ghost_shown()
+    assert g.several and g.fill.isVisible() is ed.ghost_shown()
     document.set_current_key(0)
     assert ed.neighbours.keys == (2,)
     document.set_view(ghost=False)

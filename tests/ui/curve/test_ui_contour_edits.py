@@ -303,17 +303,17 @@ def test_single_contour_shape_add_contour_makes_it_compound(qtbot, document, pg_
     ed.resize(500, 500)
     ed.show()
     ed.fit()
-    assert not ed.compound()
+    assert ed.contour_count() == 1
     assert not ed.make_hole_action.isEnabled() and not ed.delete_contour_action.isEnabled()
     assert not ed.make_outer_action.isEnabled()
     n = document.n()
     before = doc_bytes(document)
     ed.add_contour_action.trigger()
-    assert ed.compound() and document.key(0).holes == (False, False)
+    assert ed.contour_count() == 2 and document.key(0).holes == (False, False)
     assert np.diff(document.key(0).offsets).tolist() == [n, 32]
     assert ed.delete_contour_action.isEnabled()
     ed.delete_contour_action.trigger()  # the selected, new contour
-    assert not ed.compound() and document.n() == n
+    assert ed.contour_count() == 1 and document.n() == n
     document.undo_stack.undo()
     document.undo_stack.undo()
     assert doc_bytes(document) == before
@@ -491,6 +491,6 @@ def test_a_preset_on_a_compound_key_is_one_contour(editor, b_doc):
     np.testing.assert_allclose(key.points, core.preset("circle", 512))
     assert b_doc.undo_stack.undoText() == "New Circle shape"
     assert b_doc.key(1).holes == before[0][1][2]  # the 8 is as it was
-    assert editor.contour == 0 and not editor.compound()
+    assert editor.contour == 0 and editor.contour_count() == 1
     b_doc.undo_stack.undo()
     assert doc_bytes(b_doc) == before
