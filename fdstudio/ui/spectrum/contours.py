@@ -2,11 +2,11 @@
 
 A mixin of :class:`fdstudio.ui.spectrum.editor.SpectrumEditor` (as
 :class:`~fdstudio.ui.spectrum.edits.CoefficientEdits` is), reading its ``document`` and
-``contour`` (the selected contour of the active shape). On a compound key every contour
-has its own spectrum, at its own N: the active shape shows its selected contour, the other
-shape (the ghost, the "copy from" value) that contour's partner in the current segment's
-matching (docs/math.md §14). The pane's edits write the active shape back through
-:meth:`ContourSpectra.spliced`.
+``contour`` (the selected contour of the active shape). Every contour has its own
+spectrum, at its own N (a single outline's is the shape's): the active shape shows its
+selected contour, the other shape (the ghost, the "copy from" value) that contour's
+partner in the current segment's matching (docs/math.md §14). The pane's edits write the
+active shape back through :meth:`ContourSpectra.spliced`.
 """
 
 from __future__ import annotations
@@ -36,10 +36,6 @@ class ContourSpectra:
     def _shape_key(self, which: str | None = None):
         return self.document.key(self.document.key_index(which))
 
-    def compound(self, which: str | None = None) -> bool:
-        """Whether ``which`` (default the active shape) has several contours."""
-        return bool(self._shape_key(which).compound)
-
     def shown_contour(self, which: str | None = None) -> int | None:
         """The contour of ``which`` (default the active shape) shown here: the active
         shape's selected contour, and for the other shape its partner in the current
@@ -48,9 +44,12 @@ class ContourSpectra:
         doc = self.document
         active = doc.active
         which = which or active
-        mine = min(self.contour, len(self._shape_key(active).holes) - 1)
+        count = len(self._shape_key(active).holes)
+        mine = min(self.contour, count - 1)
         if which == active:
             return mine
+        if count == len(self._shape_key(which).holes) == 1:
+            return 0  # one contour each: one track, no matching to ask the chain for
         tracks = self._tracks()
         ka, kb = doc.key_index(active), doc.key_index(which)
         for members in tracks:
@@ -82,14 +81,14 @@ class ContourSpectra:
         return int(key.offsets[j]), int(key.offsets[j + 1])
 
     def spectrum(self, which: str | None = None) -> np.ndarray:
-        """c = fft(z)/N of the shown contour of ``which`` (the whole shape when simple;
-        empty when the other shape has no partner for the selected contour)."""
-        if not self.compound(which) and not (which and self.compound()):
-            return self.document.descriptors(which)
+        """c = fft(z)/N of the shown contour of ``which`` (empty when the other shape has
+        no partner for the selected contour)."""
         key = self._shape_key(which)
         lo, hi = self.contour_range(which)
         if hi == lo:
             return np.zeros(0, dtype=complex)
+        if hi - lo == key.points.size:  # all of the shape: its c(k), cached by the document
+            return self.document.descriptors(which)
         tag = (key.digest, lo, hi)
         c = self._spectra.get(tag)
         if c is None:
@@ -101,7 +100,7 @@ class ContourSpectra:
         return c
 
     def spectrum_n(self) -> int:
-        """Vertices of the shown contour (the shape's N when simple)."""
+        """Vertices of the shown contour (a single outline's: the shape's N)."""
         lo, hi = self.contour_range()
         return hi - lo
 
@@ -111,13 +110,14 @@ class ContourSpectra:
         return np.asarray(self.document.shape())[lo:hi]
 
     def reference_spectrum(self) -> np.ndarray:
-        """What "restore" goes back to: the shown contour as it was loaded (when the key
-        still has that many vertices), else the shape's reference."""
+        """What "restore" goes back to: the shape's reference when the shown contour is all
+        of it (a single outline, at whatever N it was loaded), else the shown contour as
+        it was loaded (when the key still has that many vertices), else as it is."""
         ref = self.document.reference_descriptors()
-        if not self.compound():
+        lo, hi = self.contour_range()
+        if hi - lo == self.document.n():
             return ref
         z0 = core.synthesize(np.asarray(ref))
-        lo, hi = self.contour_range()
         if z0.size != self.document.n():
             return core.descriptors(self.contour_points())
         return core.descriptors(z0[lo:hi])
@@ -125,16 +125,12 @@ class ContourSpectra:
     def spliced(self, contour: np.ndarray) -> np.ndarray:
         """The active shape with the shown contour replaced by ``contour`` (as many
         vertices): what an edit of one contour's spectrum writes."""
-        if not self.compound():
-            return np.asarray(contour)
         z = np.array(self.document.shape(), dtype=complex)
         lo, hi = self.contour_range()
         z[lo:hi] = contour
         return z
 
     def first_outer_contour(self) -> int:
-        """The first contour of the active key that is not a hole (0 when simple)."""
+        """The first contour of the active key that is not a hole (0 for a single outline)."""
         key = self._shape_key()
-        if not key.compound:
-            return 0
         return next((j for j, hole in enumerate(key.holes) if not hole), 0)

@@ -8,7 +8,7 @@ never talks to another pane; its display choices live in ``document.view`` (a
 :class:`~fdstudio.model.view_state.ViewState`), its filter preview in
 ``document.filter_preview`` (transient, not saved).
 
-On a compound key (issue 12 §3) a contour picker in the header chooses the contour whose
+On a key of several contours (issue 12 §3) a contour picker in the header chooses the one whose
 c(k) is shown and edited (each contour has its own spectrum, at its own N); edits
 resynthesise that contour only. The other shape's ghost is its contour at the same place
 (its last when it has fewer).
@@ -283,7 +283,7 @@ class SpectrumEditor(SpectrumGestures, ContourSpectra, CoefficientEdits, QWidget
         lo, hi = frequency_bounds(self.spectrum_n())
         return int(min(max(self.document.selected_k, lo), hi))
 
-    # == the contour picker of a compound key ============================================
+    # == the contour picker (shown for a key of several contours) ========================
     def set_contour(self, j: int) -> None:
         """Show (and edit) contour j of the active shape."""
         key = self._shape_key()
@@ -295,10 +295,10 @@ class SpectrumEditor(SpectrumGestures, ContourSpectra, CoefficientEdits, QWidget
         self._sync_contour_box()
 
     def _contour_labels(self) -> list[str]:
-        """The contour picker's entries for the active key ("2: hole, N 64"); none for a
-        simple shape."""
+        """The contour picker's entries for the active key ("2: hole, N 64"); none when it
+        has one contour (there is nothing to pick)."""
         key = self._shape_key()
-        if not key.compound:
+        if len(key.holes) < 2:
             return []
         return [f"{j + 1}: {'hole' if hole else 'outer'}, N {key.offsets[j + 1] - key.offsets[j]}"
                 for j, hole in enumerate(key.holes)]
@@ -308,15 +308,13 @@ class SpectrumEditor(SpectrumGestures, ContourSpectra, CoefficientEdits, QWidget
         box = self.contour_box
         box.blockSignals(True)
         box.clear()
-        if key.compound:
-            if self.contour >= len(key.holes):
-                self.contour = 0
-            for j, text in enumerate(self._contour_labels()):
-                box.addItem(text, j)
-            box.setCurrentIndex(self.contour)
-        else:
+        if self.contour >= len(key.holes):
             self.contour = 0
-        box.setVisible(key.compound)
+        labels = self._contour_labels()
+        for j, text in enumerate(labels):
+            box.addItem(text, j)
+        box.setCurrentIndex(self.contour if labels else -1)
+        box.setVisible(bool(labels))
         box.blockSignals(False)
 
     def _view_value(self, key: str):

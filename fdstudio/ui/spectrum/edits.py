@@ -3,9 +3,9 @@
 A mixin of :class:`~fdstudio.ui.spectrum.editor.SpectrumEditor` (it reads the pane's
 ``document``, ``selected_k()`` and ``_view_value()``): keyboard nudges (a stream on one k
 merges into one undo step), the inspector's exact fields, zero / restore / copy, and the
-filters (low-pass, keep the n largest). On a compound key they act on the selected
-contour's spectrum (``spectrum()``) and write the key back with that contour resynthesised
-and every other contour as it was (``spliced()``).
+filters (low-pass, keep the n largest). They act on the selected contour's spectrum
+(``spectrum()``; a single outline's is the shape's) and write the key back with that
+contour resynthesised and every other contour as it was (``spliced()``).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import numpy as np
 
 from fdstudio import core
 from fdstudio.core.teaching import format_k, frequency_bounds
-from fdstudio.model import SetCoefficientCommand, SetShapeCommand
+from fdstudio.model import SetShapeCommand
 from fdstudio.model.document import other
 
 if TYPE_CHECKING:
@@ -40,8 +40,6 @@ class CoefficientEdits:
         def spectrum(self, which: str | None = None) -> np.ndarray: ...
 
         def reference_spectrum(self) -> np.ndarray: ...
-
-        def compound(self, which: str | None = None) -> bool: ...
 
         def spliced(self, contour: np.ndarray) -> np.ndarray: ...
 
@@ -86,16 +84,13 @@ class CoefficientEdits:
         k = self.selected_k() if k is None else k
         if complex(value) == self._value(k):
             return
-        if self.compound():
-            # one contour's c(k): that contour resynthesised, the others kept exactly
-            c = np.array(self.spectrum(), dtype=complex)
-            c[k] = complex(value)
-            key = f"coeff:{self.contour}:{k}" if merge else ""
-            doc.undo_stack.push(SetShapeCommand(doc, doc.active, self.spliced(
-                core.synthesize(c)), text, merge_key=key))
-            return
-        doc.undo_stack.push(SetCoefficientCommand(doc, doc.active, k, value, text=text,
-                                                  merge=merge))
+        # the shown contour's c(k): that contour resynthesised, the others kept exactly (a
+        # single outline: the shape, as SetCoefficientCommand makes it)
+        c = np.array(self.spectrum(), dtype=complex)
+        c[k] = complex(value)
+        key = f"coeff:{self.contour}:{k}" if merge else ""
+        doc.undo_stack.push(SetShapeCommand(doc, doc.active, self.spliced(
+            core.synthesize(c)), text, merge_key=key))
 
     def nudge_amplitude(self, steps: float = 1.0) -> None:
         """Up/Down: |c(k)| ± NUDGE_AMPLITUDE·max|c| (θ kept); a stream is one undo step."""

@@ -55,8 +55,6 @@ class SpectrumGestures(_MixinBase):
     if TYPE_CHECKING:  # the pane's methods these call (its own and the other mixins')
         def spectrum_n(self) -> int: ...
 
-        def compound(self, which: str | None = None) -> bool: ...
-
         def contour_range(self, which: str | None = None) -> tuple[int, int]: ...
 
         def selected_k(self) -> int: ...
@@ -106,7 +104,7 @@ class SpectrumGestures(_MixinBase):
         self._restore_auto_y = self.plots.freeze_y(True)
         self.complex_view.freeze(True)
         doc.set_selected_k(k)
-        self._drag.start(doc.active, k, self.contour_range() if self.compound() else None)
+        self._drag.start(doc.active, k, self.contour_range())
         v = self._drag.start_value
         self._start_theta = self._phase_of(v)
         self._start_y = float(self.plots.amp_to_y(abs(v)))
