@@ -148,7 +148,7 @@ class StatusBar(QStatusBar):
         n, n_other = z.size, doc.n(other(which))
         count = f"N {n}" if n == n_other else f"N {n} ({other(which)}: {n_other})"
         key = doc.key(doc.key_index())
-        if key.compound:  # the orientation and area of all contours end to end mean nothing
+        if len(key.holes) > 1:  # the orientation and area of all contours end to end mean nothing
             holes = sum(key.holes)
             self.shape_label.setText(
                 f"{count} · {which}: {len(key.holes)} contours, {holes} "

@@ -17,12 +17,15 @@ from PySide6.QtCore import Qt
 from PySide6.QtGui import QPainterPath, QPolygonF
 
 __all__ = ["closed_contours", "compound_path", "contour_polygon", "polygons_path", "thinned",
-           "is_compound"]
+           "contour_layout"]
 
 
-def is_compound(offsets: Sequence[int] | None) -> bool:
-    """Whether ``offsets`` names more than one contour."""
-    return offsets is not None and len(offsets) > 2
+def contour_layout(offsets: Sequence[int] | None, size: int) -> tuple[int, ...]:
+    """``offsets`` when they lay out ``size`` vertices, else one contour ``(0, size)``
+    (a frame without a layout, or one that no longer matches it, is one outline)."""
+    if offsets is not None and len(offsets) >= 2 and int(offsets[-1]) == size:
+        return tuple(int(o) for o in offsets)
+    return (0, int(size))
 
 
 def closed_contours(z: np.ndarray, offsets: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:

@@ -28,7 +28,7 @@ import pyqtgraph as pg
 from PySide6.QtCore import QObject, QTimer
 
 from fdstudio.model.frames import frame_store
-from fdstudio.ui.items.contours import closed_contours, is_compound, thinned
+from fdstudio.ui.items.contours import closed_contours, contour_layout, thinned
 from fdstudio.ui.items.screen import to_pixels, visible_polyline
 from fdstudio.ui.theme import LARGE_N, frame_color
 
@@ -146,9 +146,10 @@ class OnionSkinOverlay(QObject):
         if frames is None:
             return None
         if self._layout_for is not frames:
-            offsets, _holes = self.document.sequence_layout()
-            o = tuple(int(v) for v in offsets)
-            self._offsets = o if is_compound(o) and o[-1] == frames.shape[1] else None
+            o = contour_layout(self.document.sequence_layout()[0], frames.shape[1])
+            # one contour is drawn as a polyline clipped to the view (a 65,536-vertex
+            # outline scrubs); several, contour by contour
+            self._offsets = o if len(o) > 2 else None
             self._layout_for = frames
         return self._offsets
 

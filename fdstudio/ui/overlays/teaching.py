@@ -202,7 +202,7 @@ class TeachingOverlay:
         return self._visible
 
     def set_contour(self, j: int) -> None:
-        """Teach contour j of a compound key (the spectrum pane's choice)."""
+        """Teach contour j of the key (the spectrum pane's choice; 0 of a single outline)."""
         if int(j) != self.contour:
             self.contour = int(j)
             self._circle_for = None
@@ -212,10 +212,11 @@ class TeachingOverlay:
         """The spectrum taught: the active shape's, or its chosen contour's."""
         doc = self.document
         key = doc.key(doc.key_index())
-        if not key.compound:
-            return doc.descriptors()
         j = min(self.contour, len(key.holes) - 1)
-        return core.descriptors(key.points[key.offsets[j]:key.offsets[j + 1]])
+        lo, hi = key.offsets[j], key.offsets[j + 1]
+        if hi - lo == key.points.size:  # all of the shape: its c(k), cached by the document
+            return doc.descriptors()
+        return core.descriptors(key.points[lo:hi])
 
     def marker_positions(self) -> np.ndarray:
         """The pushed-out points taught (complex; the maxima of |z − c(0)|), empty when

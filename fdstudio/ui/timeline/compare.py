@@ -43,7 +43,7 @@ from fdstudio.model.frames import (
 from fdstudio.model.keyframes import fork
 from fdstudio.model.view_state import MAX_COMPARE_FRAMES
 
-from ..items.contours import closed_contours, is_compound, thinned
+from ..items.contours import closed_contours, contour_layout, thinned
 from ..theme import CROSSING_COLOR, frame_color, plot_colors
 from .controls import mode_combo
 from .player import Scrubber
@@ -90,17 +90,12 @@ class _Side:
             self.curve.setData([], [], connect="all")
         else:
             col = frame_color(t)
-            if offsets is not None and is_compound(offsets) and offsets[-1] == z.size:
-                zt, o = thinned(z, offsets, _POINTS)
-                closed, connect = closed_contours(zt, o)
-                self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2),
-                                   connect=connect)
-            else:
-                if z.size > _POINTS:
-                    z = z[:: -(-z.size // _POINTS)]
-                closed = np.concatenate((z, z[:1]))
-                self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2),
-                                   connect="all")
+            # each contour thinned to its share and closed on itself (one outline: the
+            # frame every so many vertices, closed)
+            zt, o = thinned(z, contour_layout(offsets, z.size), _POINTS)
+            closed, connect = closed_contours(zt, o)
+            self.curve.setData(closed.real, closed.imag, pen=pg.mkPen(col, width=2),
+                               connect=connect)
         colour = CROSSING_COLOR.name() if crosses else self._fg.name()
         if crosses:  # red alone says nothing to a new user: say why
             title += " · crosses itself"

@@ -26,7 +26,7 @@ from fdstudio.io.frame_render import (
 )
 from fdstudio.model.frames import frame_store
 
-from ..items.contours import is_compound, thinned
+from ..items.contours import contour_layout, thinned
 from ..theme import CROSSING_COLOR, KEY_COLOR, frame_color, readable
 
 __all__ = ["ContactSheet"]
@@ -104,9 +104,8 @@ class _SheetCanvas(QWidget):
         self._offsets = None
         z = self.store.frames()
         if z is not None:
-            offsets, _holes = self.document.sequence_layout()
-            o = tuple(int(v) for v in offsets)
-            if is_compound(o) and o[-1] == z.shape[1]:
+            o = contour_layout(self.document.sequence_layout()[0], z.shape[1])
+            if len(o) > 2:  # several contours: drawn as one filled path (holes empty)
                 self._offsets = o
         doc = self.document
         self.key_frames = (set(doc.key_frames()) if doc.key_count() > 2 or doc.loop

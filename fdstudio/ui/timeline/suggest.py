@@ -134,7 +134,7 @@ def suggestions(pair: tuple[np.ndarray, np.ndarray], current: MorphSettings,
     return SearchResult(now, out, threading.get_ident())
 
 
-def _compound_result(current: MorphSettings) -> SearchResult:
+def _per_contour_result(current: MorphSettings) -> SearchResult:
     now = Suggestion("current: " + current.mode, current, None, None, None, None)
     cand = Suggestion(COMPOUND_LABEL, current.replace(mode="auto"), None, None, None, None)
     return SearchResult(now, [cand], threading.get_ident())
@@ -187,7 +187,7 @@ class SuggestDialog(QDialog):
     # name the tests and the timeline read, kept)
     result: SearchResult  # type: ignore[assignment]  # hides QDialog.result() by design
 
-    def __init__(self, result: SearchResult, compound: bool,
+    def __init__(self, result: SearchResult, per_contour: bool,
                  parent: QWidget | None = None, segment: str = "") -> None:
         super().__init__(parent)
         # in an animation of several keys: which segment the suggestions are for
@@ -211,7 +211,7 @@ class SuggestDialog(QDialog):
             row.addWidget(self.current_thumb)
         row.addWidget(head, 1)
         lay.addLayout(row)
-        if compound:
+        if per_contour:
             note = QLabel("These keys are compound: one setting per contour pair does not fit "
                           "a segment, so the suggestion is mode \"auto\", which chooses for "
                           "each contour pair itself.")
@@ -261,7 +261,9 @@ class SuggestController(QObject):
         self._timer = QTimer(self)
         self._timer.setInterval(POLL_MS)
         self._timer.timeout.connect(self._poll)
-        self._compound = False
+        # whether a key has several contours: one setting per contour pair does not fit a
+        # segment, and the search gives way to "auto", which chooses for each pair
+        self._per_contour = False
         self.dialog: SuggestDialog | None = None
 
     def running(self) -> bool:
@@ -273,11 +275,11 @@ class SuggestController(QObject):
             return
         doc = self.document
         kf = doc.keyframes
-        self._compound = any(k.compound for k in kf.keys)
+        self._per_contour = any(len(k.holes) > 1 for k in kf.keys)
         settings = doc.settings
         pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="fdstudio-suggest")
-        if self._compound:
-            self._future = pool.submit(_compound_result, settings)
+        if self._per_contour:
+            self._future = pool.submit(_per_contour_result, settings)
         else:
             pair = doc.matched_pair()
             self._future = pool.submit(suggestions, pair, settings)
@@ -329,7 +331,7 @@ class SuggestController(QObject):
             self.message.emit(f"Suggest failed: {exc}")
             return
         segment = doc.segment_name(self._segment) if doc.segment_count() > 1 else ""
-        dlg = SuggestDialog(result, self._compound, self._parent, segment=segment)
+        dlg = SuggestDialog(result, self._per_contour, self._parent, segment=segment)
         dlg.chosen.connect(self.apply)
         self.dialog = dlg
         dlg.show()
