@@ -18,7 +18,7 @@ from .curves import match_pair
 from .interpolate import interpolate
 from .keyframes import KeyChain
 from .settings import MorphSettings
-from .shape import Shape
+from .shape import MIN_CONTOUR_POINTS, Shape
 
 __all__ = ["Animation", "FrameSet", "animation_chain", "is_two_shapes", "pair_of",
            "segment_options", "two_shape_frames"]
@@ -81,10 +81,10 @@ def segment_options(settings: MorphSettings) -> dict[str, Any]:
 
 def is_two_shapes(contour_counts: Sequence[int], holes: Sequence[Sequence[bool]], loop: bool,
                   pairs: Sequence, pins: Sequence) -> bool:
-    """Whether an animation is a version-1 document: two single-contour keys, no loop, no
-    pairs or pins. Such an animation is computed exactly as FD Studio always has
-    (``match_pair`` then ``core.interpolate``, each shape kept as drawn); any other
-    goes through :class:`fdstudio.core.KeyChain`."""
+    """Whether an animation is two single-contour keys, no loop, no pairs or pins: what a
+    project file of version 2 (which does not say) means by the paper's rules — the
+    version-2 reader sets ``as_drawn`` from it, so such a file keeps its frames. Nothing
+    else asks it: from version 3 the rules are saved with the animation."""
     return (len(contour_counts) == 2 and all(c == 1 for c in contour_counts)
             and not any(h[0] for h in holes) and not loop
             and not any(pairs) and not any(pins))
@@ -111,11 +111,13 @@ def animation_chain(keys: Sequence[Shape], key_frames: Sequence[int],
     ``align``) are the animation's, read from segment 0: matching is done once along the
     chain (docs/math.md §15), so they cannot differ between segments.
 
-    ``as_drawn`` takes the paper's rules for a pair of outlines (``match_pair`` then
+    ``as_drawn`` takes the paper's rules for outlines (``match_pair`` then
     ``interpolate``, docs/math.md §10-11) instead of the compound ones (§14): the keys
-    as drawn (``drawn``: one polygon per key, each key's single contour, when given),
-    each later key turned to run with the one before only when ``align``, any N ≥ 3
-    (not 16 a contour), and ``auto`` free to re-index the end key.
+    as drawn (``drawn``: per key, its single contour's polygon as drawn, or None for a
+    key kept in normal form), each later key turned to run with the one before only when
+    ``align``, any N ≥ 3 when every key is one contour (else 16 a contour, §14), and
+    ``auto`` free to re-index the end key. For two single-contour keys the frames are
+    ``match_pair`` then ``interpolate``, bit for bit.
     """
     s0 = segments[0]
     count = len(segments)
@@ -123,8 +125,12 @@ def animation_chain(keys: Sequence[Shape], key_frames: Sequence[int],
     pins = [list(p) or None for p in pins] if pins else [None] * count
     rules: dict[str, Any] = {}
     if as_drawn:
-        rules = {"orient": s0.align, "free_end": True, "minimum": 3,
-                 "drawn": None if drawn is None else [[z] for z in drawn]}
+        # a lone outline takes any N >= 3 (§10); contours sharing a budget 16 each (§14)
+        lone = all(len(k) == 1 for k in keys)
+        rules = {"orient": s0.align, "free_end": True,
+                 "minimum": 3 if lone else MIN_CONTOUR_POINTS,
+                 "drawn": None if drawn is None
+                 else [None if z is None else [z] for z in drawn]}
     return KeyChain(list(keys), list(key_frames), [segment_options(s) for s in segments],
                     total_points=s0.common_n, loop=loop, pairs=pairs, pins=pins,
                     align=s0.align, method=s0.resample_method, **rules)
@@ -146,11 +152,10 @@ class Animation:
     loop : whether the last key runs back into the first.
     pairs, pins : per segment, the contour pairs and pins the user fixed (empty tuples
         for none).
-    drawn : the keys' single contours as drawn, when every key is one (``Shape.single``
-        turns a clockwise contour counter-clockwise).
-    as_drawn : the paper's rules for a pair of outlines (see :func:`animation_chain`):
-        what a version-1 document and the studio's two-outline morph use, so its frames
-        are the studio's bit for bit.
+    drawn : per key, its single contour as drawn, or None for a compound key
+        (``Shape.single`` turns a clockwise contour counter-clockwise).
+    as_drawn : the paper's rules for outlines (see :func:`animation_chain`): saved with
+        the project (File ▸ New and every version-1 file set it).
     """
 
     keys: tuple[Shape, ...]
@@ -159,7 +164,7 @@ class Animation:
     loop: bool
     pairs: tuple[tuple, ...] = ()
     pins: tuple[tuple, ...] = ()
-    drawn: tuple[np.ndarray, ...] | None = field(default=None, compare=False, repr=False)
+    drawn: tuple[np.ndarray | None, ...] | None = field(default=None, compare=False, repr=False)
     as_drawn: bool = False
 
     def frames(self) -> FrameSet:

@@ -15,6 +15,8 @@ two segments that touch it.
 
 from __future__ import annotations
 
+import copy
+import hashlib
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -93,6 +95,30 @@ class MatchedChain:
         pairs = tuple((m[i], m[j]) for m in self.members)
         return MatchedPair(tuple(self._real[i]), tuple(self._real[j]), pairs, self.offsets,
                            self.holes)
+
+    def polygons(self, k: int) -> tuple[np.ndarray, ...]:
+        """Key k as matched, track by track (the arrays themselves: never change them)."""
+        return tuple(self._real[k])
+
+    def intern(self, table: dict[bytes, np.ndarray], known: set[int]) -> None:
+        """Share realised polygons equal bit for bit through ``table`` (digest → array,
+        kept by the caller, with ``known`` the ids of its arrays): where ``table`` holds
+        the same bytes, this chain takes that array; the others are frozen and added.
+        Nothing changes but the arrays' identity."""
+        for per_key in self._real:
+            for t, a in enumerate(per_key):
+                if id(a) in known:
+                    continue
+                d = hashlib.blake2b(a.tobytes(), digest_size=16)
+                d.update(str(a.shape).encode())
+                digest = d.digest()
+                kept = table.get(digest)
+                if kept is None:
+                    a.setflags(write=False)
+                    table[digest] = a
+                    known.add(id(a))
+                else:
+                    per_key[t] = kept
 
     def track_of(self, k: int) -> dict[int, int]:
         """Contour of key k → its track."""
@@ -453,8 +479,12 @@ class KeyChain:
                 pairs[segs - 1] = None
             self._pairs = pairs
             a = self._args
+            drawn = a["drawn"]
+            if drawn is not None:  # the new key's contours are in normal form
+                drawn = [None if j == k else d for j, d in enumerate(drawn)]
             self.chain = match_chain(keys, a["total_points"], a["loop"], pairs, self._pins,
-                                     a["align"], a["method"])
+                                     a["align"], a["method"], drawn, a["orient"],
+                                     a["minimum"])
             stale = list(range(segs))
         else:
             self.chain = new
@@ -463,6 +493,33 @@ class KeyChain:
             self._cache[s] = None
             self._chosen[s] = None
         return stale
+
+    def fork(self) -> KeyChain:
+        """A copy sharing this chain's matching and cached frames (both are only ever
+        replaced, never changed in place), whose changes leave this chain as it was."""
+        new = copy.copy(self)
+        new._cache = list(self._cache)
+        new._chosen = list(self._chosen)
+        new._settings = list(self._settings)
+        new.key_frames = self.key_frames.copy()
+        return new
+
+    def drop_frames(self) -> None:
+        """Forget the cached frames; the matching stays (the frames come back from it,
+        the same bytes)."""
+        self._cache = [None] * len(self._cache)
+        self._chosen = [None] * len(self._chosen)
+
+    def cached(self, i: int) -> bool:
+        """Whether segment i's frames are cached."""
+        return self._cache[i] is not None
+
+    def borrow(self, donor: KeyChain, i: int) -> None:
+        """Take segment i's frames (and what ``auto`` chose) from ``donor``: the caller
+        knows they are the same inputs (the same polygons at both ends, settings and Q),
+        so this is what computing them would give."""
+        self._cache[i] = donor._cache[i]
+        self._chosen[i] = donor._chosen[i]
 
     def set_segment_settings(self, i: int, settings: Mapping) -> None:
         """Change segment i's settings; only that segment is recomputed."""

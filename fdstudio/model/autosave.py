@@ -259,8 +259,7 @@ class Autosaver(QObject):
 
     def write_now(self) -> bool:
         """Write the autosave now; False (and ``failed`` emitted) if it could not be."""
-        state = self.document.state()
-        state["origin"] = self.document.path
+        state = self.document.state().replace(origin=self.document.path)
         try:
             Path(self.path).parent.mkdir(parents=True, exist_ok=True)
             save_project(self.path, state)

@@ -17,6 +17,7 @@ module); here are the signals, the state and every method that changes it.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import replace
 from typing import Any
 
@@ -27,7 +28,7 @@ from PySide6.QtGui import QUndoStack
 from fdstudio import core
 from fdstudio.core import MorphSettings
 from fdstudio.core.animation import pair_of
-from fdstudio.io.project import reconcile_pair
+from fdstudio.io.project import DocumentState
 
 # the read-only accessors and caches; SequenceJob is re-exported from here
 from .document_reading import DocumentReading, SequenceJob, _frozen
@@ -113,8 +114,9 @@ class Document(DocumentReading, QObject):
         self._previews: set[str] = set()
         z0 = core.preset("star:5") if start is None else core.clean(start)
         z1 = core.preset("heart") if end is None else core.clean(end)
+        # File ▸ New: two outlines under the paper's rules (saved with the project)
         self._kf = Keyframes((Key.single(z0), Key.single(z1)),
-                             (Segment(settings or MorphSettings()),))
+                             (Segment(settings or MorphSettings()),), as_drawn=True)
         self._reference: list[np.ndarray] = [_frozen(core.descriptors(k.points))
                                              for k in self._kf.keys]
 
@@ -368,49 +370,22 @@ class Document(DocumentReading, QObject):
         self._reference[self._index(which)] = _frozen(descriptors)
 
     # -- whole-document state (project files, autosave) -------------------------
-    def state(self) -> dict[str, Any]:
-        """A plain snapshot: keys, segments, the current pair, view; what project files
-        store (``start``, ``end`` and ``settings`` are the current pair's)."""
-        return {
-            "start": np.array(self.shape("start")),
-            "end": np.array(self.shape("end")),
-            "active": self._active,
-            "settings": self.settings,
-            "frame": self._frame,
-            "selected_k": self._selected_k,
-            "view": self._view.to_dict(),
-            "current_key": self.current_key,
-            **self._kf.state(),
-        }
+    def state(self) -> DocumentState:
+        """The whole document as one frozen value: what project files and autosave store."""
+        return DocumentState(self._kf, self.current_key, self._active, self._frame,
+                             self._selected_k, self._view.to_dict())
 
-    def load_state(self, state: dict[str, Any], path: str = "") -> None:
+    def load_state(self, state: DocumentState | Mapping[str, Any], path: str = "") -> None:
         """Replace everything (New/Open/recovery); clears undo history.
 
         ``state`` must be valid (io.project validates files before calling this), so a
-        bad file never reaches the open document. A state without ``keys`` (two shapes,
-        ``start``/``end``/``settings``) is two keys.
+        bad file never reaches the open document. A mapping is the state dict of 0.2
+        (:meth:`DocumentState.from_dict`).
         """
-        active = state.get("active", "start") if state.get("active") in SHAPES else "start"
-        if state.get("keys") is not None:
-            state = reconcile_pair({**state, "active": active})
-            keys = tuple(Key.from_contours(k["contours"], k["holes"]) for k in state["keys"])
-            segs = []
-            for seg in state["segments"]:
-                s = seg.get("settings") or MorphSettings()
-                if not isinstance(s, MorphSettings):
-                    s = MorphSettings.from_dict(s)
-                pins = tuple(((float(a[0]), float(a[1])), (float(b[0]), float(b[1])))
-                             for a, b in seg.get("pins") or ())
-                segs.append(Segment(s, tuple(tuple(p) for p in seg.get("pairs") or ()), pins))
-            kf = Keyframes(keys, tuple(segs), bool(state.get("loop", False)))
-            current = int(state.get("current_key", 0))
-        else:
-            settings = state.get("settings") or MorphSettings()
-            if not isinstance(settings, MorphSettings):
-                settings = MorphSettings.from_dict(settings)
-            kf = Keyframes((Key.single(core.clean(state["start"])),
-                            Key.single(core.clean(state["end"]))), (Segment(settings),))
-            current = 0 if active == "start" else 1
+        state = DocumentState.from_dict(state)
+        kf = state.keyframes
+        active = state.active if state.active in SHAPES else "start"
+        current = int(state.current_key)
         pair = pair_of(current, active, kf.count, kf.loop)
         if pair is None:
             active = "start" if active == "end" else "end"
@@ -420,11 +395,11 @@ class Document(DocumentReading, QObject):
         self._active = active
         self._chains.clear()
         self._generation += 1
-        self._frame = int(min(max(int(state.get("frame", 0)), 0), kf.total_frames()))
-        self._selected_k = int(state.get("selected_k", 2))
-        view = state.get("view")
+        self._frame = int(min(max(int(state.frame), 0), kf.total_frames()))
+        self._selected_k = int(state.selected_k)
+        view = state.view
         old_view, had_preview = self._view, self._filter_preview is not None
-        self._view = view if isinstance(view, ViewState) else ViewState.from_dict(view or {})
+        self._view = view if isinstance(view, ViewState) else ViewState.from_dict(dict(view))
         self._filter_preview = None  # transient: a replaced document previews nothing
         for which in sorted(self._previews):  # a drag under way is abandoned
             self.end_preview(which)

@@ -19,7 +19,7 @@ import numpy as np
 from fdstudio import core
 from fdstudio.core import MorphSettings
 
-from .keyframes import ChainCache, Key, Keyframes, Segment, fork
+from .keyframes import ChainCache, Key, Keyframes, Segment
 from .view_state import ViewState
 
 __all__ = ["DocumentReading", "SequenceJob"]
@@ -232,7 +232,7 @@ class DocumentReading:
         """The frames to compute in another thread (see :class:`SequenceJob`)."""
         chain = self.key_chain()
         samples = self.sequence_samples()
-        copy, generation = fork(chain), self._generation
+        copy, generation = chain.fork(), self._generation
         return SequenceJob(samples, copy.frames,
                            lambda z: self._offer_chain(generation, chain, copy, z))
 
@@ -249,10 +249,9 @@ class DocumentReading:
         if self.key_chain() is not chain:
             return False
         # the segments the worker computed are the chain's own from now on
-        for i, seg in enumerate(copy._cache):
-            if chain._cache[i] is None and seg is not None:
-                chain._cache[i] = seg
-                chain._chosen[i] = copy._chosen[i]
+        for i in range(copy.segments):
+            if not chain.cached(i) and copy.cached(i):
+                chain.borrow(copy, i)
                 chain.computed += 1
         z = np.asarray(frames, dtype=complex)
         z.setflags(write=False)

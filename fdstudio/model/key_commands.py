@@ -117,7 +117,7 @@ def _split(kf: Keyframes, i: int, at: int, key: Key) -> Keyframes:
     second = Segment(_with_frames(seg.settings, q - at, f"new key → {_name(i + 1)}"))
     keys = kf.keys[: i + 1] + (key,) + kf.keys[i + 1:]
     segs = kf.segments[:i] + (first, second) + kf.segments[i + 1:]
-    return Keyframes(keys, segs, kf.loop)
+    return replace(kf, keys=tuple(keys), segments=tuple(segs))
 
 
 def _append(kf: Keyframes, key: Key, frames: int | None) -> Keyframes:
@@ -130,7 +130,7 @@ def _append(kf: Keyframes, key: Key, frames: int | None) -> Keyframes:
         segs = kf.segments[:-1] + (seg, Segment(kf.segments[-1].settings))
     else:
         segs = kf.segments + (seg,)
-    return Keyframes(kf.keys + (key,), segs, kf.loop)
+    return replace(kf, keys=kf.keys + (key,), segments=tuple(segs))
 
 
 class AddKeyCommand(_KeyframesCommand):
@@ -243,7 +243,7 @@ class DeleteKeyCommand(_KeyframesCommand):
             q = before.frames + after.frames
             merged = Segment(_with_frames(before, q, f"{_name(i - 1)} → {_name(i + 1)}"))
             segs = segs[: i - 1] + [merged] + segs[i + 1:]
-        new = Keyframes(keys, tuple(segs), kf.loop)
+        new = replace(kf, keys=tuple(keys), segments=tuple(segs))
         super().__init__(document, new, f"Delete key {i + 1}", current_key=max(i - 1, 0))
 
 
@@ -270,7 +270,7 @@ class MoveKeyCommand(_KeyframesCommand):
         if hi is not None:
             segs[i] = replace(segs[i], settings=_with_frames(
                 segs[i].settings, hi - frame, f"{_name(i)} → {_name((i + 1) % kf.count)}"))
-        super().__init__(document, Keyframes(kf.keys, tuple(segs), kf.loop),
+        super().__init__(document, replace(kf, segments=tuple(segs)),
                          f"Move key {i + 1} to frame {frame}")
         self.key_index = i
 
@@ -298,8 +298,8 @@ class ReorderKeysCommand(_KeyframesCommand):
             same = order[i] == i and order[j] == j
             segs.append(seg if same else Segment(seg.settings))
         cur = order.index(document.current_key)
-        super().__init__(document, Keyframes(keys, tuple(segs), kf.loop), "Reorder keys",
-                         current_key=cur)
+        super().__init__(document, replace(kf, keys=tuple(keys), segments=tuple(segs)),
+                         "Reorder keys", current_key=cur)
 
 
 class SetSegmentCommand(_KeyframesCommand):
@@ -359,7 +359,7 @@ class CopySettingsToAllCommand(_KeyframesCommand):
         segs = tuple(replace(s, settings=_with_frames(base, s.settings.frames,
                                                       document.segment_name(j)))
                      for j, s in enumerate(kf.segments))
-        super().__init__(document, Keyframes(kf.keys, segs, kf.loop),
+        super().__init__(document, replace(kf, segments=tuple(segs)),
                          f"Copy {document.segment_name(i)}'s settings to all segments")
 
 
@@ -381,7 +381,7 @@ class SetLoopCommand(_KeyframesCommand):
         else:
             segs = kf.segments[:-1]
             text = "Stop looping"
-        super().__init__(document, Keyframes(kf.keys, segs, loop), text)
+        super().__init__(document, replace(kf, segments=tuple(segs), loop=loop), text)
 
 
 def _touching(kf: Keyframes, i: int) -> list[int]:
@@ -417,7 +417,7 @@ class SetKeyCommand(_KeyframesCommand):
             segs = list(new.segments)
             for s in _touching(kf, i):
                 segs[s] = Segment(segs[s].settings)
-            new = Keyframes(new.keys, tuple(segs), new.loop)
+            new = replace(new, segments=tuple(segs))
         super().__init__(document, new, text)
         self.key_index = i
 

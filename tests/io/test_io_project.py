@@ -47,6 +47,32 @@ def make_state(**changes):
     return state
 
 
+def v1_text(state):
+    """A version-1 project as FD Studio 0.2 wrote it (it writes only the current version
+    now; version 1 is still read, through the upgrade)."""
+    settings = state.get("settings") or MorphSettings()
+    if not isinstance(settings, MorphSettings):
+        settings = MorphSettings.from_dict(settings)
+    header = {"format": FORMAT, "version": 1, "active": state.get("active", "start"),
+              "frame": int(state.get("frame", 0)),
+              "selected_k": int(state.get("selected_k", 2)),
+              "settings": settings.to_dict(), "view": dict(state.get("view") or {})}
+    text = json.dumps(header, indent=2, ensure_ascii=False)
+    parts = [text[:-2] + ',\n  "shapes": {\n']
+    for which in ("start", "end"):
+        z = core.as_complex(state[which])
+        lines = ",\n".join(f"      [{x!r}, {y!r}]" for x, y in zip(z.real.tolist(),
+                                                                    z.imag.tolist()))
+        parts.append(f'    "{which}": [\n{lines}\n    ]' + (",\n" if which == "start" else "\n"))
+    return "".join(parts) + "  }\n}\n"
+
+
+def test_the_v1_writer_here_is_0_2s():
+    """The version-1 text above is byte for byte what 0.2 wrote (kept in tests/data)."""
+    path = ROOT / "tests" / "data" / "projects" / "v1-star-heart.fdstudio"
+    assert v1_text(make_state()) == path.read_text(encoding="utf-8")
+
+
 def assert_same(a, b):
     for w in ("start", "end"):
         assert a[w].dtype == b[w].dtype == complex
@@ -65,12 +91,24 @@ def test_round_trip_is_exact(tmp_path):
 def test_text_is_readable_and_diffable():
     text = state_to_json(make_state())
     obj = json.loads(text)
-    assert obj["format"] == FORMAT and obj["version"] == 1  # a state of two shapes: v1
+    # one writer: two shapes are written in the current version, as every document
+    assert obj["format"] == FORMAT and obj["version"] == VERSION == 3
     assert list(obj)[:2] == ["format", "version"]
-    assert list(obj)[-1] == "shapes"  # settings first, the long vertex lists last
-    vertex_lines = [ln for ln in text.splitlines() if re.match(r"^      \[-?\d", ln)]
+    assert list(obj)[-1] == "keys"  # settings first, the long vertex lists last
+    assert obj["as_drawn"] is True  # two shapes keep the paper's rules, saved
+    vertex_lines = [ln for ln in text.splitlines() if re.match(r"^          \[-?\d", ln)]
     assert len(vertex_lines) == 64 + 80  # one vertex per line
     assert text.endswith("}\n")
+
+
+def test_version_1_is_upgraded_to_the_same_state():
+    path = ROOT / "tests" / "data" / "projects" / "v1-star-heart.fdstudio"
+    old = load_project(path)
+    assert_same(old, make_state())
+    assert old.keyframes.as_drawn and old.keyframes.count == 2 and old.current_key == 1
+    again = state_from_json(state_to_json(old))  # written as version 3, read back
+    assert_same(again, make_state())
+    assert again.keyframes == old.keyframes
 
 
 finite = st.floats(allow_nan=False, allow_infinity=False, width=64)
@@ -100,7 +138,7 @@ def test_bytes_and_bom_accepted():
 
 
 def _obj():
-    return json.loads(state_to_json(make_state()))
+    return json.loads(v1_text(make_state()))
 
 
 def _edit(fn):
@@ -127,7 +165,7 @@ def _delete(path):
     return _edit(fn)
 
 
-GOOD = state_to_json(make_state())
+GOOD = v1_text(make_state())
 
 BAD = {
     "empty": ("", "empty"),
@@ -432,15 +470,15 @@ UNTRUSTED = {
 def _untrusted_text(case):
     if "raw" in case:
         old, new = case["raw"]
-        text = state_to_json(make_state(start=core.preset("star:5@64"), active="start",
-                                        selected_k=2))
+        text = v1_text(make_state(start=core.preset("star:5@64"), active="start",
+                                  selected_k=2))
         assert old in text
         return text.replace(old, new, 1)
     n = case.get("n", 64)
-    obj = json.loads(state_to_json(make_state(start=core.preset(f"star:5@{n}"),
-                                              end=core.preset(f"heart@{n}"), frame=0,
-                                              active="start", selected_k=2,
-                                              settings=MorphSettings())))
+    obj = json.loads(v1_text(make_state(start=core.preset(f"star:5@{n}"),
+                                        end=core.preset(f"heart@{n}"), frame=0,
+                                        active="start", selected_k=2,
+                                        settings=MorphSettings())))
     obj["settings"].update(case.get("settings", {}))
     obj["view"].update(case.get("view", {}))
     return json.dumps(obj)
@@ -469,7 +507,7 @@ def test_the_largest_sequence_that_fits_opens():
     n = 2048
     q = limits.largest_frames(n)
     assert (q + 1) * n <= limits.MAX_SAMPLES < (q + 2) * n
-    obj = json.loads(state_to_json(make_state(frame=0, settings=MorphSettings())))
+    obj = json.loads(v1_text(make_state(frame=0, settings=MorphSettings())))
     obj["settings"].update(frames=q, common_n=n)
     assert state_from_json(json.dumps(obj))["settings"].frames == q
     obj["settings"].update(frames=q + 1)
@@ -542,7 +580,7 @@ def test_v2_round_trip_is_exact(tmp_path):
     state = make_keys_state()
     path = tmp_path / "k.fdstudio"
     save_project(path, state)
-    assert json.loads(path.read_text())["version"] == VERSION == 2
+    assert json.loads(path.read_text())["version"] == VERSION == 3
     back = load_project(path)
     assert len(back["keys"]) == 3 and back["loop"] is True
     for a, b in zip(back["keys"], state["keys"], strict=True):
@@ -600,11 +638,13 @@ def test_every_v1_file_reads_as_two_keys(path):
     want = core.interpolate(a, b, q, state["settings"].mode,
                             **state["settings"].interpolation_options())
     np.testing.assert_array_equal(frames, want)
-    # saved again it is the same version-1 file (two keys are written as FD Studio always
-    # wrote them)
+    # saved again it is the current version, and reads back as the same state: the same
+    # two keys under the paper's rules, so the same frames (one writer, issue 22 §4)
+    again = state_from_json(state_to_json(state))
+    assert json.loads(state_to_json(state))["version"] == VERSION
+    assert again.keyframes == state.keyframes and again.keyframes.as_drawn
     assert state_to_json(state) == state_to_json({k: state[k] for k in (
         "start", "end", "settings", "active", "frame", "selected_k", "view", "origin")})
-    assert json.loads(state_to_json(state))["version"] == 1
 
 
 def test_read_animation_of_keys(tmp_path):

@@ -138,7 +138,7 @@ def test_state_round_trip_and_reset(document, signal_log):
 
 def test_load_state_marks_reference(document):
     state = document.state()
-    state["start"] = core.preset("circle")
+    state = state.with_pair(start=core.preset("circle"))
     document.load_state(state)
     np.testing.assert_allclose(document.reference_descriptors("start"),
                                core.descriptors(core.preset("circle")))

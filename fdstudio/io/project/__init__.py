@@ -45,10 +45,16 @@ with the loop flag and the key being edited::
     }
 
 ``segments[i].settings.frames`` is the distance from key i to key i + 1 (the closing
-segment of a loop: from the last key back to key 0). Every version-1 file reads as two
-keys; a document of two single-contour keys without loop, pairs or pins is still written
-as version 1, so every FD Studio opens it. :func:`read_animation` gives the animation as
-plain values (:class:`Animation`) for the command line.
+segment of a loop: from the last key back to key 0).
+
+Version 3, the one written today, is version 2 with ``"as_drawn": true|false``: whether the
+paper's rules for outlines hold (:func:`fdstudio.core.animation_chain`) — saved, not
+inferred from the kind of shapes. Every document is written as version 3
+(:class:`DocumentState`, one writer). Older files are read into the same state: version 1
+by :func:`upgrade_v1` (two keys at frames 0 and Q, ``as_drawn``), version 2 with
+``as_drawn`` where it is two outlines without loop, pairs or pins — the rule version 2
+computed by — so every old file opens to the frames it had. :func:`read_animation` gives
+the animation as plain values (:class:`Animation`) for the command line.
 
 Reading checks everything before anything reaches a Document: size, encoding, JSON
 syntax, format name, schema version, every field's type, the shapes through
@@ -95,7 +101,8 @@ from .schema import (
     ProjectError,
     refuse_unknown_fields,
 )
-from .text import reconcile_pair, state_from_json, state_to_json
+from .state import DocumentState
+from .text import state_from_json, state_to_json, upgrade_v1
 
 __all__ = [
     "FORMAT",
@@ -121,7 +128,8 @@ __all__ = [
     "is_two_shapes",
     "two_shape_frames",
     "pair_of",
-    "reconcile_pair",
+    "DocumentState",
+    "upgrade_v1",
     "MAX_CONTOURS",
     "refuse_unknown_fields",
 ]

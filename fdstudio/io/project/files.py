@@ -6,16 +6,20 @@ from __future__ import annotations
 
 import hashlib
 import os
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, BinaryIO
 
 from ..atomic import atomic_write
 from ..reading import FileSignature, ReadError, read_file_signed
 from .schema import _CHUNK, MAX_PROJECT_BYTES, ProjectError
-from .text import _chunks, state_from_json
+from .state import DocumentState
+from .text import state_from_json
+from .version2 import json_chunks
 
 
-def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> FileSignature:
+def save_project(path: str | os.PathLike[str],
+                 state: DocumentState | Mapping[str, Any]) -> FileSignature:
     """Write a project atomically: the old file is replaced only once all is written.
 
     Returns
@@ -32,7 +36,7 @@ def save_project(path: str | os.PathLike[str], state: dict[str, Any]) -> FileSig
     """
     path = os.fspath(path)
     name = Path(path).name
-    chunks = _chunks(state)
+    chunks = json_chunks(DocumentState.from_dict(state))
     first = next(chunks)  # validates the state before any file is touched
     # a link is saved through (the file it names is replaced, the link stays); a file
     # the user may not write is refused, not replaced behind its permissions' back
@@ -72,7 +76,7 @@ def _write(out: BinaryIO, text: str, path: str, digest: Any) -> None:
         raise ProjectError(f"cannot write {Path(path).name}: the data was not all written")
 
 
-def load_project(path: str | os.PathLike[str]) -> dict[str, Any]:
+def load_project(path: str | os.PathLike[str]) -> DocumentState:
     """Read and validate a project file (see :func:`state_from_json`).
 
     Raises
@@ -83,7 +87,7 @@ def load_project(path: str | os.PathLike[str]) -> dict[str, Any]:
     return read_project(path)[0]
 
 
-def read_project(path: str | os.PathLike[str]) -> tuple[dict[str, Any], FileSignature]:
+def read_project(path: str | os.PathLike[str]) -> tuple[DocumentState, FileSignature]:
     """:func:`load_project`, with the :class:`~fdstudio.io.reading.FileSignature` of the
     bytes read (the window compares it before saving, to notice a lost update).
 

@@ -19,7 +19,7 @@ from ..reading import HugeInt, find_huge_int, json_int
 FORMAT = "fdstudio"
 #: The newest schema: version 2 holds keys and segments; version 1 (two shapes) is still
 #: read (as two keys) and written for a state without keys.
-VERSION = 2
+VERSION = 3
 #: The most keys a project holds (a 50-key project loads and saves in a few ms).
 MAX_KEYS = 1000
 #: The most pins a segment holds.
@@ -60,6 +60,7 @@ _FIELDS = {"format", "version", "active", "frame", "selected_k", "settings", "vi
            "shapes", "origin"}
 _FIELDS_V2 = {"format", "version", "active", "current_key", "frame", "selected_k", "loop",
               "view", "segments", "keys", "origin"}
+_FIELDS_V3 = _FIELDS_V2 | {"as_drawn"}
 _CHUNK = 1 << 20
 
 

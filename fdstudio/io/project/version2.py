@@ -1,8 +1,9 @@
-"""Version 2 of the project files: keys and segments (issue 13), written and checked.
+"""Versions 2 and 3 of the project files: keys and segments, written and checked.
 
-:mod:`fdstudio.io.project` describes the format and calls these for a file of version 2
-(and a state with keys that is not two plain shapes); the helpers shared by both versions
-(:class:`~fdstudio.io.project.ProjectError`, the vertex and bound checks) live there.
+Version 2 (issue 13) holds keys and segments; version 3, the current one, adds
+``as_drawn`` (the paper's rules, saved instead of inferred). Every document is written as
+version 3 (:func:`json_chunks`); :func:`state_v2` reads both. :mod:`fdstudio.io.project`
+describes the format; the checks shared by every version live in :mod:`.schema`.
 """
 
 from __future__ import annotations
@@ -16,11 +17,13 @@ import numpy as np
 
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
-from fdstudio.core.animation import pair_of
+from fdstudio.core.animation import is_two_shapes, pair_of
+from fdstudio.core.keys import Key, Keyframes, Segment
 
 from .. import limits
 from .schema import (
     _FIELDS_V2,
+    _FIELDS_V3,
     _SHAPES,
     FORMAT,
     MAX_CONTOURS,
@@ -36,40 +39,23 @@ from .schema import (
     header_text,
     refuse_unknown_fields,
 )
+from .state import DocumentState
 
-__all__ = ["json_chunks_v2", "state_v2"]
+__all__ = ["json_chunks", "state_v2"]
 
 
-def _key_contours(key: Any, i: int) -> tuple[list[np.ndarray], tuple[bool, ...], int]:
-    """A key of a state (``{"contours", "holes", "frame"}``) checked for saving."""
-    if not isinstance(key, dict):
-        raise ProjectError(f"key {i} must be a dict of contours, holes and frame")
-    contours = key.get("contours")
-    if isinstance(contours, np.ndarray) and contours.ndim == 1:
-        contours = [contours]
-    if not isinstance(contours, list | tuple) or not contours:
-        raise ProjectError(f"key {i} has no contours")
+def _key_contours(key: Key, i: int) -> list[np.ndarray]:
+    """A key's contours checked for saving."""
+    contours = key.contours()
     if len(contours) > MAX_CONTOURS:
         raise ProjectError(f"key {i} has {len(contours):,} contours (at most {MAX_CONTOURS:,})")
-    out = []
     for j, z in enumerate(contours):
         where = f"key {i} contour {j}"
-        try:
-            z = core.as_complex(z)
-        except (core.CurveError, TypeError, ValueError) as exc:
-            raise ProjectError(f"{where} cannot be saved: {exc}") from None
         if z.ndim != 1 or z.size < 3:
             raise ProjectError(f"{where} needs at least 3 vertices")
         if not np.all(np.isfinite(z)):
             raise ProjectError(f"{where} has coordinates that are not finite")
-        out.append(z)
-    holes = tuple(bool(h) for h in key.get("holes", [False] * len(out)))
-    if len(holes) != len(out):
-        raise ProjectError(f"key {i}: {len(out)} contours but {len(holes)} hole flags")
-    frame = key.get("frame")
-    if not _is_int(frame) and not isinstance(frame, np.integer):
-        raise ProjectError(f"key {i}: its frame must be a whole number")
-    return out, holes, int(frame)
+    return contours
 
 
 def _pairs_json(pairs: Any, where: str) -> list:
@@ -104,58 +90,40 @@ def _contour_lines(z: np.ndarray, indent: str, last: bool) -> Iterator[str]:
     yield f"{indent}]\n" if last else f"{indent}],\n"
 
 
-def json_chunks_v2(state: dict[str, Any]) -> Iterator[str]:
-    """Version 2: keys (compound shapes at frame numbers) and one record per segment."""
-    keys = state["keys"]
-    if not isinstance(keys, list | tuple) or len(keys) < 2:
-        raise ProjectError("an animation needs at least two keys")
-    if len(keys) > MAX_KEYS:
-        raise ProjectError(f"{len(keys):,} keys; a project holds at most {MAX_KEYS:,}")
-    parsed = [_key_contours(k, i) for i, k in enumerate(keys)]
-    frames = [f for _, _, f in parsed]
-    _check_key_frames(frames)
-    loop = bool(state.get("loop", False))
-    segments = state.get("segments")
-    count = len(keys) - 1 + int(loop)
-    if not isinstance(segments, list | tuple) or len(segments) != count:
-        raise ProjectError(f"{len(keys)} keys{' in a loop' if loop else ''} need {count} "
-                           f"segments")
-    seg_json = []
-    for i, seg in enumerate(segments):
-        settings = seg.get("settings") or MorphSettings()
-        if not isinstance(settings, MorphSettings):
-            try:
-                settings = MorphSettings.from_dict(settings)
-            except SettingsError as exc:
-                raise ProjectError(f"segment {i}: settings: {exc}") from None
-        if i < len(keys) - 1 and settings.frames != frames[i + 1] - frames[i]:
-            raise ProjectError(f"segment {i}: Q = {settings.frames} but keys {i} and {i + 1} "
-                               f"are {frames[i + 1] - frames[i]} frames apart")
-        seg_json.append({"settings": settings.to_dict(),
-                         "pairs": _pairs_json(seg.get("pairs"), f"segment {i}"),
-                         "pins": _pins_json(seg.get("pins"), f"segment {i}")})
-    last_settings: dict[str, Any] = seg_json[-1]["settings"]  # type: ignore[assignment]
-    total = frames[-1] + (MorphSettings.from_dict(last_settings).frames if loop else 0)
-    current = int(state.get("current_key", 0))
-    if not 0 <= current < len(keys):
-        raise ProjectError(f"the current key must be from 0 to {len(keys) - 1}")
+def json_chunks(state: DocumentState) -> Iterator[str]:
+    """The current version: keys (compound shapes at frame numbers), one record per
+    segment, the loop and the paper's-rules flag."""
+    kf = state.keyframes
+    if kf.count > MAX_KEYS:
+        raise ProjectError(f"{kf.count:,} keys; a project holds at most {MAX_KEYS:,}")
+    parsed = [_key_contours(k, i) for i, k in enumerate(kf.keys)]
+    frames = kf.key_frames()
+    seg_json = [{"settings": seg.settings.to_dict(),
+                 "pairs": _pairs_json(seg.pairs, f"segment {i}"),
+                 "pins": _pins_json(seg.pins, f"segment {i}")}
+                for i, seg in enumerate(kf.segments)]
+    total = kf.total_frames()
+    current = int(state.current_key)
+    if not 0 <= current < kf.count:
+        raise ProjectError(f"the current key must be from 0 to {kf.count - 1}")
     header: dict[str, Any] = {
         "format": FORMAT,
         "version": VERSION,
         "current_key": current,
-        "active": state.get("active", "start"),
-        "frame": int(state.get("frame", 0)),
-        "selected_k": int(state.get("selected_k", 2)),
-        "loop": loop,
-        "view": dict(state.get("view") or {}),
+        "active": state.active,
+        "frame": int(state.frame),
+        "selected_k": int(state.selected_k),
+        "loop": kf.loop,
+        "as_drawn": kf.as_drawn,
+        "view": dict(state.view),
         "segments": seg_json,
     }
-    text = header_text(header, state, total, str(total),
-                       lambda: sum(z.size for z in parsed[current][0]))
+    text = header_text(header, {"origin": state.origin}, total, str(total),
+                       lambda: sum(z.size for z in parsed[current]))
     yield text[:-2] + ',\n  "keys": [\n'
-    for i, (contours, holes, frame) in enumerate(parsed):
-        yield (f'    {{\n      "frame": {frame},\n      "holes": '
-               f'{json.dumps(list(holes))},\n      "contours": [\n')
+    for i, (contours, key) in enumerate(zip(parsed, kf.keys, strict=True)):
+        yield (f'    {{\n      "frame": {frames[i]},\n      "holes": '
+               f'{json.dumps([bool(h) for h in key.holes])},\n      "contours": [\n')
         for j, z in enumerate(contours):
             yield from _contour_lines(z, "        ", last=j == len(contours) - 1)
         yield "      ]\n    }\n" if i == len(parsed) - 1 else "      ]\n    },\n"
@@ -257,8 +225,16 @@ def _parse_pins(raw: Any, where: str) -> list:
     return out
 
 
-def state_v2(obj: dict[str, Any]) -> dict[str, Any]:
-    refuse_unknown_fields(obj, _FIELDS_V2)
+def state_v2(obj: dict[str, Any]) -> DocumentState:
+    """A file of version 2 or 3, checked, as a :class:`DocumentState`. Version 3 says
+    whether the paper's rules hold (``as_drawn``); a version-2 file has them when it is
+    two outlines without loop, pairs or pins (:func:`fdstudio.core.animation.is_two_shapes`),
+    which is how version 2 computed such a file."""
+    version = obj.get("version")
+    refuse_unknown_fields(obj, _FIELDS_V2 if version == 2 else _FIELDS_V3)
+    as_drawn = obj.get("as_drawn", False)
+    if not isinstance(as_drawn, bool):
+        raise ProjectError("\"as_drawn\" must be true or false")
     raw_keys = obj.get("keys")
     if not isinstance(raw_keys, list):
         raise ProjectError("the project has no \"keys\" list")
@@ -321,18 +297,11 @@ def state_v2(obj: dict[str, Any]) -> dict[str, Any]:
         raise ProjectError(f"key {current} is not the {active} of a segment")
     frame, selected_k, view, origin = _view_fields(
         obj, total, str(total), sum(z.size for z in keys[current]["contours"]))
-    a, b = keys[pair], keys[(pair + 1) % len(keys)]
-    return {
-        "start": np.concatenate(a["contours"]),
-        "end": np.concatenate(b["contours"]),
-        "settings": settings[pair],
-        "active": active,
-        "frame": frame,
-        "selected_k": selected_k,
-        "view": view,
-        "origin": origin,
-        "keys": keys,
-        "segments": segments,
-        "loop": loop,
-        "current_key": current,
-    }
+    built = tuple(Key.from_contours(k["contours"], k["holes"]) for k in keys)
+    segs = tuple(Segment(seg["settings"], tuple(seg["pairs"]), tuple(seg["pins"]))
+                 for seg in segments)
+    if version == 2:
+        as_drawn = is_two_shapes([len(k.holes) for k in built], [k.holes for k in built],
+                                 loop, [s.pairs for s in segs], [s.pins for s in segs])
+    return DocumentState(Keyframes(built, segs, loop, as_drawn), current, active, frame,
+                         selected_k, view, origin)

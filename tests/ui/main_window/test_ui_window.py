@@ -247,7 +247,7 @@ def _drop(window, path):
 def test_dropping_a_project_opens_it(window, tmp_path):
     path = tmp_path / "dropped.fdstudio"
     state = window.document.state()
-    state["start"] = core.preset("circle@40")
+    state = state.with_pair(start=core.preset("circle@40"))
     save_project(path, state)
     _drop(window, path)
     assert window.document.n() == 40

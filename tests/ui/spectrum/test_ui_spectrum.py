@@ -429,9 +429,8 @@ def test_follows_active_shape_and_reset(pane, fig1e_doc):
     assert np.allclose(plots.stems.getData()[1][1::2], np.abs(c[plots.shown_keys()]))
     assert pane.inspector.copy_button.text() == "Copy from start"
     state = doc.state()
-    state["start"] = core.preset("fig1d")
-    state["active"] = "start"
-    state["selected_k"] = -13
+    state = state.with_pair(start=core.preset("fig1d")).replace(active="start", current_key=0,
+                                                                selected_k=-13)
     doc.load_state(state)
     assert pane.inspector.title() == "c(−13)"
     assert np.allclose(plots.stems.getData()[1][1::2],

@@ -328,8 +328,7 @@ def test_menu_actions(pane, document):
 
 def test_settings_from_a_loaded_project(pane, document):
     state = document.state()
-    state["settings"] = MorphSettings(mode="polar", frames=8)
-    state["frame"] = 3
+    state = state.with_pair(settings=MorphSettings(mode="polar", frames=8)).replace(frame=3)
     document.load_state(state)
     assert pane.controls.mode.currentData() == "polar"
     assert pane.scrubber.maximum() == 8 and pane.scrubber.value() == 3
