@@ -77,8 +77,16 @@ class Key:
         return cls.from_shape(Shape(zs, holes))
 
     @property
+    def free_direction(self) -> bool:
+        """Whether the key's direction is free: one outer contour, kept as drawn. Otherwise
+        each contour's direction is its role (the normal form of :class:`Shape`: outers
+        counter-clockwise, holes clockwise)."""
+        return len(self.holes) == 1 and not self.holes[0]
+
+    @property
     def compound(self) -> bool:
-        return len(self.holes) > 1 or self.holes[0]
+        """More than one contour, or a hole (the opposite of :attr:`free_direction`)."""
+        return not self.free_direction
 
     def contours(self) -> list[np.ndarray]:
         o = self.offsets
@@ -87,7 +95,7 @@ class Key:
     def shape(self) -> Shape:
         """The :class:`fdstudio.Shape` of this key (made once)."""
         if not self._shape:
-            if not self.compound:
+            if self.free_direction:
                 self._shape.append(Shape.single(self.points))
             else:
                 self._shape.append(Shape.from_layout(self.points, self.offsets,
@@ -97,14 +105,14 @@ class Key:
     def with_points(self, z: np.ndarray) -> Key:
         """This key's layout with new vertices (as many), or one contour of ``z``."""
         z = np.asarray(z, dtype=complex)
-        if self.compound and z.size == self.points.size:
+        if z.size == self.points.size:
             return Key(z, self.offsets, self.holes)
         return Key.single(z)
 
     def drawn(self) -> np.ndarray | None:
-        """This key's polygon as drawn when it is one outer contour (kept as drawn), else
-        None (a compound key is kept in normal form)."""
-        return None if self.compound else self.points
+        """This key's polygon as drawn when its direction is free (one outer contour),
+        else None (kept in normal form)."""
+        return self.points if self.free_direction else None
 
     def same(self, other: Key) -> bool:
         return self.digest == other.digest

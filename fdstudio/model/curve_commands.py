@@ -346,9 +346,7 @@ def with_contour(key: Key, j: int, z: np.ndarray) -> Key:
     """``key`` with contour j's vertices replaced by ``z`` (its role kept; on a compound
     key ``z`` is oriented as the role says). A single-contour key stays as drawn."""
     parts, holes = _parts(key, j)
-    if not key.compound:
-        return Key.single(_curve(core.clean, z))
-    parts[j] = np.asarray(z, dtype=complex)
+    parts[j] = _curve(core.clean, z)
     return _key(parts, holes)
 
 
@@ -366,7 +364,7 @@ def contour_deleted(key: Key, j: int, indices: Iterable[int]) -> Key:
     try:
         z = deleted(parts[j], indices)
     except core.CurveError as exc:
-        what = f"contour {j + 1}: " if key.compound else ""
+        what = f"contour {j + 1}: " if len(key.holes) > 1 else ""  # name it among several
         raise KeyCommandError(f"{what}{exc}") from None
     return with_contour(key, j, z)
 
@@ -467,12 +465,13 @@ def with_role(key: Key, j: int, hole: bool) -> Key:
 def reversed_contour(key: Key, j: int) -> Key:
     """Run contour j the other way, keeping its vertex 0.
 
-    A single-contour key is reversed as drawn (as :class:`ReverseDirectionCommand`). On
-    a compound key a contour's direction is its role — counter-clockwise fills,
+    A key whose direction is free (:attr:`Key.free_direction`: one outer contour, kept as
+    drawn) is reversed as drawn (as :class:`ReverseDirectionCommand`). Otherwise a
+    contour's direction is its role — counter-clockwise fills,
     clockwise cuts a hole (non-zero winding, docs/math.md §14) — so reversing contour j turns
     an outer into a hole and a hole into an outer, with :func:`with_role`'s checks.
     """
     parts, holes = _parts(key, j)
-    if not key.compound:
+    if key.free_direction:
         return Key.single(core.reverse(parts[0]))
     return with_role(key, j, not holes[j])

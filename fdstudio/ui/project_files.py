@@ -349,7 +349,7 @@ class ProjectFiles(QObject):
                                  f"The autosaved work could not be read: {exc}.")
             orphan.discard()
             return False
-        origin = state.get("origin", "")
+        origin = state.origin
         keep = bool(origin) and Path(origin).parent.is_dir() and not is_in_install(origin)
         self._load(state, origin if keep else "", recovered=True,
                    signature=self._origin_signature(origin, orphan.mtime) if keep else None)

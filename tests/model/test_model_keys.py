@@ -63,7 +63,7 @@ def assert_same(a, b):
 def test_two_keys_is_the_two_shape_document(document):
     assert document.key_count() == 2 and document.segment_count() == 1
     # a pair of outlines: the chain under the paper's rules (no longer a second path)
-    assert document.keyframes.two_shapes() and document.key_chain().free_end
+    assert document.keyframes.as_drawn and document.key_chain().free_end
     assert document.key_frames() == (0, document.settings.frames)
     a, b = core.match_pair(document.shape("start"), document.shape("end"))
     s = document.settings
@@ -439,3 +439,23 @@ def test_undo_changes_the_key_that_was_edited():
     np.testing.assert_array_equal(doc.key(1).points, k1)
     np.testing.assert_array_equal(doc.key(3).points, k3)
     assert doc.current_key == 1
+
+
+@pytest.mark.parametrize("mode", ["linear", "hfs", "cast", "polar"])
+def test_a_third_key_keeps_the_first_segments_frames(mode, qtbot):
+    """The paper's rules are the document's data (``as_drawn``, issue 22 §4), not a test
+    of its kind: adding a key to a pair of outlines drawn clockwise leaves the pair's
+    frames as they were (until 0.2 the chain then put them in normal form and they
+    jumped)."""
+    star = core.preset("star:5@48")[::-1].copy()  # clockwise
+    settings = MorphSettings(mode=mode, frames=8, nu=6, phases=(3, 2, 3))
+    doc = Document(star, core.preset("heart@40"), settings)
+    assert doc.keyframes.as_drawn
+    before = np.array(doc.sequence())
+    a, b = core.match_pair(star, core.preset("heart@40"))
+    np.testing.assert_array_equal(before, core.interpolate(
+        a, b, 8, mode, **settings.interpolation_options()))  # the paper's two outlines
+    doc.undo_stack.push(AddKeyCommand(doc, core.preset("circle@32")))
+    assert doc.key_count() == 3 and doc.keyframes.as_drawn
+    np.testing.assert_array_equal(doc.sequence()[:9], before)
+    assert core.signed_area(doc.sequence()[4]) < 0  # still clockwise, as drawn

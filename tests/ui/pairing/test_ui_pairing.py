@@ -205,7 +205,7 @@ def test_repair_drops_pins_whose_pair_changed(hi):
 
 def test_pin_placed_by_two_clicks_snapped_and_lettered(qtbot, document):
     view = _view(qtbot, document)  # star → heart, a version-1 document
-    assert document.keyframes.two_shapes()
+    assert document.keyframes.as_drawn
     view.pin_button.click()
     assert view.tool == "pin"
     a = document.key(0).points

@@ -23,7 +23,7 @@ def _open(document, name):
 
 
 def test_a_pin_on_a_version_1_document_and_back(document):
-    assert document.keyframes.two_shapes()  # star → heart, as FD Studio always computed it
+    assert document.keyframes.as_drawn  # star → heart, under the paper's rules (File ▸ New)
     before = np.array(document.sequence())
     a, b = document.key(0).points, document.key(1).points
     pa, pb = snap(a, a[7] + 0.01), snap(b, b[30])
@@ -31,11 +31,11 @@ def test_a_pin_on_a_version_1_document_and_back(document):
     assert cmd.text() == "Key 1 → Key 2: add pin a"
     document.undo_stack.push(cmd)
     assert document.segment(0).pins == (((pa.real, pa.imag), (pb.real, pb.imag)),)
-    assert not document.keyframes.two_shapes()
+    assert document.keyframes.as_drawn  # the rules are the document's data: a pin keeps them
     za, zb = document.matched_pair()
     assert abs(za[0] - pa) < 1e-12 and abs(zb[0] - pb) < 1e-12  # one pin: vertex 0 of both
     document.undo_stack.undo()
-    assert document.keyframes.two_shapes()
+    assert document.keyframes.as_drawn
     np.testing.assert_array_equal(document.sequence(), before)
 
 
