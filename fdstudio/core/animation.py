@@ -103,7 +103,7 @@ def two_shape_frames(a: np.ndarray, b: np.ndarray, settings: MorphSettings
 def animation_chain(keys: Sequence[Shape], key_frames: Sequence[int],
                     segments: Sequence[MorphSettings], loop: bool = False,
                     pairs: Sequence | None = None, pins: Sequence | None = None,
-                    as_drawn: bool = False, drawn: Sequence[np.ndarray] | None = None
+                    as_drawn: bool = False, drawn: Sequence[np.ndarray | None] | None = None
                     ) -> KeyChain:
     """The :class:`fdstudio.core.KeyChain` of an animation.
 

@@ -36,7 +36,7 @@ from typing import Any
 
 from PySide6.QtCore import QLockFile, QObject, QStandardPaths, QTimer, Signal
 
-from fdstudio.io.project import ProjectError, read_project, save_project
+from fdstudio.io.project import DocumentState, ProjectError, read_project, save_project
 
 from .document import Document
 
@@ -77,7 +77,7 @@ class Orphan:
     mtime: float
     _lock: QLockFile = field(repr=False)
 
-    def load(self) -> dict[str, Any]:
+    def load(self) -> DocumentState:
         """The state, validated like any project (raises ProjectError)."""
         return read_project(self.path)[0]
 
@@ -281,7 +281,7 @@ class Autosaver(QObject):
             o.release()
         return bool(found)
 
-    def recover(self) -> dict[str, Any]:
+    def recover(self) -> DocumentState:
         """This instance's autosave if written, else the newest orphan's state (validated
         like any project; raises ProjectError). The orphan is left on disk."""
         if Path(self.path).is_file():

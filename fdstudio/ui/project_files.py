@@ -31,7 +31,14 @@ from pathlib import Path
 from PySide6.QtCore import QObject, QSettings, Signal
 from PySide6.QtWidgets import QAbstractButton, QFileDialog, QMessageBox, QWidget
 
-from fdstudio.io.project import MAX_PROJECT_BYTES, SUFFIX, ProjectError, read_project, save_project
+from fdstudio.io.project import (
+    MAX_PROJECT_BYTES,
+    SUFFIX,
+    DocumentState,
+    ProjectError,
+    read_project,
+    save_project,
+)
 from fdstudio.io.reading import FileSignature, signature_of
 from fdstudio.model import Document
 from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS, Autosaver
@@ -138,7 +145,7 @@ class ProjectFiles(QObject):
         return answer == _Btn.Discard
 
     # -- new / open ------------------------------------------------------------------
-    def _load(self, state: dict, path: str, recovered: bool = False,
+    def _load(self, state: DocumentState, path: str, recovered: bool = False,
               signature: FileSignature | None = None, example: str = "") -> None:
         self._recovered = recovered
         self.signature = signature

@@ -62,7 +62,8 @@ def v1_text(state):
     for which in ("start", "end"):
         z = core.as_complex(state[which])
         lines = ",\n".join(f"      [{x!r}, {y!r}]" for x, y in zip(z.real.tolist(),
-                                                                    z.imag.tolist()))
+                                                                    z.imag.tolist(),
+                                                                    strict=True))
         parts.append(f'    "{which}": [\n{lines}\n    ]' + (",\n" if which == "start" else "\n"))
     return "".join(parts) + "  }\n}\n"
 

@@ -27,7 +27,7 @@ from fdstudio.core import MorphSettings, SettingsError
 from fdstudio.core.animation import Animation, is_two_shapes, pair_of
 from fdstudio.core.keys import Key, Keyframes, Segment
 
-from .schema import _SHAPES, ProjectError
+from .schema import ProjectError
 
 __all__ = ["DocumentState"]
 
@@ -144,7 +144,7 @@ class DocumentState:
         return name in self.to_dict()
 
     @classmethod
-    def from_dict(cls, state: Mapping[str, Any]) -> DocumentState:
+    def from_dict(cls, state: DocumentState | Mapping[str, Any]) -> DocumentState:
         """A state from the dict of 0.2: two shapes (``start``, ``end``, ``settings``) or
         keys and segments (whose current pair takes ``start``/``end``/``settings`` where
         they differ). A dict that does not say ``as_drawn`` has the paper's rules when
@@ -158,17 +158,16 @@ class DocumentState:
         if isinstance(state, DocumentState):
             return state
         active = state.get("active", "start")  # the writer and load_state check it
-        common = {"frame": int(state.get("frame", 0)),
-                  "selected_k": int(state.get("selected_k", 2)),
-                  "view": dict(state.get("view") or {}),
-                  "origin": str(state.get("origin") or "")}
+        frame, selected_k = int(state.get("frame", 0)), int(state.get("selected_k", 2))
+        view, origin = dict(state.get("view") or {}), str(state.get("origin") or "")
         try:
             if state.get("keys") is None:
                 settings = _settings(state.get("settings"), "settings")
                 kf = Keyframes((Key.single(_points(state, "start")),
                                 Key.single(_points(state, "end"))), (Segment(settings),),
                                as_drawn=True)
-                return cls(kf, 0 if active == "start" else 1, active, **common)
+                return cls(kf, 0 if active == "start" else 1, active, frame, selected_k, view,
+                           origin)
             keys = tuple(Key.from_contours(k["contours"], k["holes"]) for k in state["keys"])
             segs = []
             for i, seg in enumerate(state.get("segments") or ()):
@@ -184,10 +183,10 @@ class DocumentState:
             kf = Keyframes(keys, tuple(segs), loop, bool(as_drawn))
         except (KeyError, TypeError, ValueError, IndexError, core.CurveError) as exc:
             raise ProjectError(f"the state cannot be read: {exc}") from None
-        out = cls(kf, int(state.get("current_key", 0)), active, **common)
-        settings = state.get("settings")
+        out = cls(kf, int(state.get("current_key", 0)), active, frame, selected_k, view, origin)
+        raw = state.get("settings")
         return out.with_pair(state.get("start"), state.get("end"),
-                             None if settings is None else _settings(settings, "settings"))
+                             None if raw is None else _settings(raw, "settings"))
 
 
 def _settings(raw: Any, where: str) -> MorphSettings:

@@ -285,7 +285,7 @@ def state_v2(obj: dict[str, Any]) -> DocumentState:
         if loop and i == count - 1 and (pairs or pins):
             raise ProjectError(f"segments[{i}]: the closing segment of a loop follows the "
                                f"chain and takes no pairs or pins")
-        segments.append({"settings": settings[i], "pairs": pairs, "pins": pins})
+        segments.append(Segment(settings[i], tuple(pairs), tuple(pins)))
     current = obj.get("current_key", 0)
     if not _is_int(current) or not 0 <= current < len(keys):
         raise ProjectError(f"\"current_key\" must be a whole number from 0 to {len(keys) - 1}")
@@ -298,8 +298,7 @@ def state_v2(obj: dict[str, Any]) -> DocumentState:
     frame, selected_k, view, origin = _view_fields(
         obj, total, str(total), sum(z.size for z in keys[current]["contours"]))
     built = tuple(Key.from_contours(k["contours"], k["holes"]) for k in keys)
-    segs = tuple(Segment(seg["settings"], tuple(seg["pairs"]), tuple(seg["pins"]))
-                 for seg in segments)
+    segs = tuple(segments)
     if version == 2:
         as_drawn = is_two_shapes([len(k.holes) for k in built], [k.holes for k in built],
                                  loop, [s.pairs for s in segs], [s.pins for s in segs])
