@@ -12,6 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .quality import FrameQuality, frame_quality
 from .quality import _frames as _frames2d
 from .quality import crossing_counts as _sweep_counts
 
@@ -168,3 +169,18 @@ def compound_quality(frames, offsets, holes=None, crossings: bool = True,
              else np.full(z.shape[0], -1, dtype=np.int64))
     return CompoundQuality(filled_areas(z, o), compound_perimeters(z, o), cross, d0, d1,
                            float(d0[-1]), step)
+
+
+def sequence_quality(frames, offsets=None, holes=None, crossings: bool = True,
+                     stride: int = 1) -> FrameQuality | CompoundQuality:
+    """The timeline's measures of a sequence of any layout, one call for every caller.
+
+    ``offsets`` (C + 1 ints, or None for one contour) and ``holes`` are the frames'
+    layout. One contour is measured by :func:`fdstudio.core.quality.frame_quality`
+    (its signed area, the paper's distances), several by :func:`compound_quality` (the
+    filled area with holes, every contour's perimeter, crossings between contours too).
+    """
+    o = None if offsets is None else np.asarray(offsets, dtype=np.int64)
+    if o is None or o.size <= 2:
+        return frame_quality(frames, crossings=crossings, stride=stride)
+    return compound_quality(frames, o, holes, crossings=crossings, stride=stride)

@@ -153,16 +153,16 @@ def _bad_files():
     out["truncated"] = text[: len(text) // 3]
     out["non-UTF-8"] = b"\x89PNG\r\n\x1a\n\xff\xff"
     nan = json.loads(text)
-    nan["shapes"]["start"][4] = [0.5, "NaN"]
+    nan["keys"][0]["contours"][0][4] = [0.5, "NaN"]
     out["NaN coordinates"] = json.dumps(nan).replace('"NaN"', "NaN")
     few = json.loads(text)
-    few["shapes"]["end"] = [[0, 0], [1, 1]]
+    few["keys"][1]["contours"][0] = [[0, 0], [1, 1]]
     out["fewer than 3 points"] = json.dumps(few)
     unknown = json.loads(text)
-    unknown["settings"]["warp_speed"] = 9
+    unknown["segments"][0]["settings"]["warp_speed"] = 9
     out["unknown settings"] = json.dumps(unknown)
     types = json.loads(text)
-    types["settings"]["frames"] = "nineteen"
+    types["segments"][0]["settings"]["frames"] = "nineteen"
     out["wrong types"] = json.dumps(types)
     return out
 
