@@ -13,6 +13,7 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QColor, QPen
+from PySide6.QtWidgets import QGraphicsItem
 
 from ..items.contours import closed_contours
 from ..theme import KEY_GHOST_ALPHA, foreground_color
@@ -49,6 +50,10 @@ class NeighbourKeys:
         self._drawn: tuple | None = None  # (key, digest) of each key drawn
         self.curve = pg.PlotCurveItem(skipFiniteCheck=True, antialias=True)
         self.curve.setZValue(_Z)
+        # drawn from a pixmap while its data and the view stay (scrubbing repaints the
+        # whole view under the current frame: a dotted, antialiased stroke of every
+        # contour of two 500-contour keys took ~90 ms a repaint)
+        self.curve.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         plot_item.addItem(self.curve, ignoreBounds=True)
         self.restyle()
         for sig in (document.keys_changed, document.current_key_changed,
