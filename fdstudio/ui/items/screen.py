@@ -55,14 +55,18 @@ def _grow(rect: ScreenRect, margin: float) -> ScreenRect:
 
 
 def visible_polyline(px: np.ndarray, py: np.ndarray, rect: ScreenRect,
-                     cell: float = CELL_PX, margin: float = CLIP_MARGIN_PX) -> np.ndarray:
+                     cell: float = CELL_PX, margin: float = CLIP_MARGIN_PX,
+                     fixed: np.ndarray | None = None) -> np.ndarray:
     """Indices of the vertices of the polyline (px, py) worth drawing in ``rect``.
 
     The first and last vertices are always kept (a closed outline passes its first vertex
     again at the end). Every vertex whose neighbours lie beyond the same edge of ``rect``
     (grown by ``margin``) as itself is dropped, edge by edge, so each chord that replaces
     dropped vertices lies beyond that edge; then of each run of consecutive vertices in
-    one ``cell`` × ``cell`` pixel square only the first and last are kept.
+    one ``cell`` × ``cell`` pixel square only the first and last are kept. ``fixed``
+    (bools, one per vertex) marks vertices always kept besides: where several contours
+    are drawn as one polyline, each contour's first and last vertex, so nothing dropped
+    joins one contour to the next.
 
     Returns
     -------
@@ -80,6 +84,8 @@ def visible_polyline(px: np.ndarray, py: np.ndarray, rect: ScreenRect,
             continue
         keep = np.ones(idx.size, dtype=bool)
         keep[1:-1] = ~(out[:-2] & out[1:-1] & out[2:])
+        if fixed is not None:
+            keep |= fixed[idx]
         idx = idx[keep]
     if idx.size <= 3:
         return idx
@@ -89,6 +95,8 @@ def visible_polyline(px: np.ndarray, py: np.ndarray, rect: ScreenRect,
     same = (qx[1:] == qx[:-1]) & (qy[1:] == qy[:-1])  # vertex j+1 in vertex j's cell
     keep = np.ones(idx.size, dtype=bool)
     keep[1:-1] = ~(same[:-1] & same[1:])  # inside a run: neither its first nor its last
+    if fixed is not None:
+        keep |= fixed[idx]
     return idx[keep]
 
 

@@ -16,7 +16,10 @@ the view and thinned on screen like the editor's own outline
 repaint over 65 536 segments, a few milliseconds over the few thousand that show.
 
 Frames of several contours (compound keys, docs/math.md §14) are drawn contour by contour,
-none joined to the next, ghosts thinned contour by contour.
+none joined to the next, ghosts thinned contour by contour; the current frame is clipped
+and thinned on screen as one outline is, each contour's first and last vertex kept (so no
+chord joins two contours): 500 contours of 100 vertices took ~50 ms a repaint with every
+vertex under the 2.5-px pen.
 """
 
 from __future__ import annotations
@@ -156,21 +159,29 @@ class OnionSkinOverlay(QObject):
         """The current frame, clipped and thinned to what the view shows when large."""
         self._current_z = frame
         offsets = self.offsets()
+        connect: np.ndarray | str = "all"
+        fixed = None
         if offsets is not None:
             z, connect = closed_contours(frame, offsets)
-            self.current.setData(z.real, z.imag, pen=pen, connect=connect)
-            return
-        z = _closed(frame)
+            # each contour's first and last vertex stay: no chord joins two contours
+            fixed = ~connect
+            fixed[np.flatnonzero(fixed)[:-1] + 1] = True
+            fixed[0] = True
+        else:
+            z = _closed(frame)
         if frame.size > LARGE_N:
             vb = self.plot_item.getViewBox()
             w, h = float(vb.width()), float(vb.height())
             tr = vb.childTransform()
             if w >= 2 and h >= 2 and tr.isInvertible():
                 px, py = to_pixels(z, tr)
-                keep = visible_polyline(px, py, (0.0, 0.0, w, h), _CURRENT_CELL_PX)
+                keep = visible_polyline(px, py, (0.0, 0.0, w, h), _CURRENT_CELL_PX,
+                                        fixed=fixed)
                 if keep.size < z.size:
                     z = z[keep]
-        self.current.setData(z.real, z.imag, pen=pen, connect="all")
+                    if not isinstance(connect, str):
+                        connect = connect[keep]
+        self.current.setData(z.real, z.imag, pen=pen, connect=connect)
 
     def _hide_all(self) -> None:
         for item in [self.current, *self.ghosts]:
