@@ -240,8 +240,15 @@ class QualityGate:
         self._memo.clear()
 
 
-def _await_frames(app, store) -> None:
-    while store.frames() is None:
+def _await_frames(app, store, first: bool = False) -> None:
+    """Until every frame is computed (``first``: until the current frame is — the
+    store's worker computes the segment under the playhead first) and painted."""
+    def ready() -> bool:
+        if first:
+            return store.frame(store.document.frame) is not None
+        return store.frames() is not None
+
+    while not ready():
         if store.error():
             raise RuntimeError(f"the frames failed: {store.error()}")
         app.processEvents()
@@ -264,7 +271,7 @@ def bench_open(app, win, store, gate: QualityGate, case: Case, path: Path,
             reads.append(time.perf_counter() - t0)
 
     runs = 2 if QUICK else 3
-    totals, loads, waits = [], [], []
+    totals, loads, waits, alls = [], [], [], []
     t_quality = float("nan")
     gate.clear()
     project_files.read_project = read_timed
@@ -275,8 +282,10 @@ def bench_open(app, win, store, gate: QualityGate, case: Case, path: Path,
             t0 = time.perf_counter()
             assert win.files.open_path(path, ask=False)
             t1 = time.perf_counter()
-            _await_frames(app, store)
+            _await_frames(app, store, first=True)
             t2 = time.perf_counter()
+            _await_frames(app, store)  # and the other segments' frames
+            alls.append(time.perf_counter() - t0)
             totals.append(t2 - t0)
             loads.append(t1 - t0 - reads[-1])
             waits.append(t2 - t1)
@@ -298,11 +307,16 @@ def bench_open(app, win, store, gate: QualityGate, case: Case, path: Path,
             f"{med / t_json:.1f}x", "≤ 1 s", "yes" if med <= OPEN_LIMIT else "no",
             f"median of {runs}: read {sec(statistics.median(reads))}, load "
             f"{sec(statistics.median(loads))}, frames {sec(statistics.median(waits))} "
-            f"(all {shape[0]} x {shape[1]}, not the current segment first)"),
+            f"({'the current segment first' if doc_segments(store) > 1 else 'its one segment'}"
+            f"; all {shape[0]} x {shape[1]} at {sec(statistics.median(alls))})"),
         row(f"then the quality curves of {case.label} (the timeline's plots), in the "
             "store's worker", sec(t_quality), "", "", "report", "",
             "after the first frame; timed once"),
     ]
+
+
+def doc_segments(store) -> int:
+    return int(store.document.segment_count())
 
 
 # -- scrub -----------------------------------------------------------------------------

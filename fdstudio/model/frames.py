@@ -16,6 +16,10 @@ computing again. Its frames are the whole animation — every segment's frames o
 the other, key i at ``key_indices()[i]``; for an animation of more than two keys the
 worker computes a copy of the Document's :class:`fdstudio.core.KeyChain`, and the
 segments it computed become the chain's own, so a later edit of one key recomputes two.
+That worker computes the segment under the playhead first and hands it over
+(``first_frames_ready``; :meth:`SequenceComputer.frame` reads it) before the others: the
+current frame of a large project is shown after one segment's work, not the whole
+animation's (the same bytes: the chain caches the segment, ``frames()`` reuses it).
 
 During a drag (between the Document's ``preview_started`` and ``preview_ended``, while a
 shape changes at mouse rate), a large sequence (more than :data:`DRAG_LIVE_SAMPLES`
@@ -82,6 +86,7 @@ class _Relay(QObject):
     """Lives in the GUI thread; signals emitted from the worker arrive queued."""
 
     frames_done = Signal(int, object)
+    first_done = Signal(int, object)
     quality_done = Signal(int, object)
     failed = Signal(int, str)
 
@@ -98,9 +103,14 @@ def sequence_quality(z: np.ndarray, layout=None):
     return compound_quality(z, offsets, holes)
 
 
+#: What a job computes first, before the whole animation: (first frame, frames).
+FirstWork = Callable[[], tuple[int, np.ndarray]]
+
+
 class _Job(QRunnable):
     def __init__(self, gen: int, work: Callable[[], np.ndarray], frames, relay: _Relay,
-                 current: Callable[[int], bool], layout=None) -> None:
+                 current: Callable[[int], bool], layout=None,
+                 first: FirstWork | None = None) -> None:
         super().__init__()
         self.layout = layout
         self.gen = gen
@@ -108,6 +118,7 @@ class _Job(QRunnable):
         self.frames = frames
         self.relay = relay
         self.current = current
+        self.first = first
 
     def _emit(self, signal, *args) -> None:
         try:
@@ -121,6 +132,10 @@ class _Job(QRunnable):
         z = self.frames
         if z is None:
             try:
+                if self.first is not None:  # the segment under the playhead, shown first
+                    self._emit(self.relay.first_done, self.gen, self.first())
+                    if not self.current(self.gen):
+                        return
                 z = self.work()
             except (ValueError, TypeError) as exc:
                 self._emit(self.relay.failed, self.gen, str(exc))
@@ -134,11 +149,15 @@ class _Job(QRunnable):
 class SequenceComputer(QObject):
     """Frames and quality of one (pair, settings), in the background when large.
 
-    Signals: ``frames_ready()`` (``frames()`` is the current sequence), ``quality_ready()``,
-    ``busy_changed(bool)``, ``failed(str)`` (settings the shapes cannot take).
+    Signals: ``frames_ready()`` (``frames()`` is the current sequence),
+    ``first_frames_ready()`` (in the worker, the segment under the playhead was computed
+    first: :meth:`frame` gives its frames, :meth:`frames` is still None),
+    ``quality_ready()``, ``busy_changed(bool)``, ``failed(str)`` (settings the shapes
+    cannot take).
     """
 
     frames_ready = Signal()
+    first_frames_ready = Signal()
     quality_ready = Signal()
     busy_changed = Signal(bool)
     failed = Signal(str)
@@ -152,6 +171,8 @@ class SequenceComputer(QObject):
         super().__init__(parent)
         self._gen = 0
         self._frames: np.ndarray | None = None
+        #: (first frame, frames): the segment computed first, until every frame is
+        self._first: tuple[int, np.ndarray] | None = None
         self._bounds: tuple[float, float, float, float] | None = None
         self._quality: qual.FrameQuality | None = None
         #: (offsets, holes) of the frames being computed; None: one outline
@@ -163,6 +184,7 @@ class SequenceComputer(QObject):
         self._pool.setMaxThreadCount(1)
         self._relay = _Relay(self)
         self._relay.frames_done.connect(self._on_frames_done)
+        self._relay.first_done.connect(self._on_first_done)
         self._relay.quality_done.connect(self._on_quality_done)
         self._relay.failed.connect(self._on_failed)
 
@@ -174,6 +196,24 @@ class SequenceComputer(QObject):
     def frames(self) -> np.ndarray | None:
         """The current frames (Q+1, N), or None while they are being computed."""
         return self._frames
+
+    def frame(self, q: int) -> np.ndarray | None:
+        """Frame ``q`` of the current frames, or of the segment computed first while the
+        others are computed (``first_frames_ready``); None while neither holds it."""
+        frames = self.frames()
+        if frames is not None:
+            return frames[q] if 0 <= q < frames.shape[0] else None
+        if self._first is not None:
+            a, z = self._first
+            if 0 <= q - a < z.shape[0]:
+                return z[q - a]
+        return None
+
+    def first_frames(self) -> tuple[int, np.ndarray] | None:
+        """(a, z): frames a … a + len(z) − 1 of the animation, the segment under the
+        playhead, computed before the others; None once every frame is ready (or when
+        none is)."""
+        return None if self._frames is not None else self._first
 
     def bounds(self) -> tuple[float, float, float, float] | None:
         """(x0, y0, x1, y1): the bounding box of every frame (None with no frames)."""
@@ -224,13 +264,17 @@ class SequenceComputer(QObject):
     def request_work(self, samples: int, work: Callable[[], np.ndarray],
                      compute: Callable[[], np.ndarray] | None = None,
                      known: np.ndarray | None = None,
-                     accept: Callable[[np.ndarray], object] | None = None) -> None:
+                     accept: Callable[[np.ndarray], object] | None = None,
+                     first: FirstWork | None = None) -> None:
         """Compute frames by ``work()`` — in the worker thread when ``samples`` is large,
         so ``work`` must read only a snapshot; ``compute`` is used instead when done at
         once, ``known`` gives frames already computed, and ``accept(frames)`` hears of
-        frames computed in the worker and accepted."""
+        frames computed in the worker and accepted. ``first()``, run in the worker before
+        ``work()`` (the same snapshot), gives (a, z): frames a … of the animation to show
+        before the others (``first_frames_ready``)."""
         self._gen += 1
         self._frames = None
+        self._first = None
         self._bounds = None
         self._quality = None
         self._error = ""
@@ -240,7 +284,7 @@ class SequenceComputer(QObject):
             if samples > self.sync_samples:
                 self._set_busy(True)
                 self._pool.start(_Job(self._gen, work, None, self._relay, self._is_current,
-                                      self.layout))
+                                      self.layout, first))
                 return
             try:
                 z = compute() if compute is not None else work()
@@ -264,6 +308,7 @@ class SequenceComputer(QObject):
         """Forget the frames (and drop every result still on its way)."""
         self._gen += 1
         self._frames = None
+        self._first = None
         self._bounds = None
         self._quality = None
         self._accept = None
@@ -282,6 +327,12 @@ class SequenceComputer(QObject):
         self._frames = frames
         self._accepted(frames)
         self.frames_ready.emit()
+
+    def _on_first_done(self, gen: int, result) -> None:
+        if gen != self._gen or self._frames is not None:
+            return
+        self._first = result
+        self.first_frames_ready.emit()
 
     def _on_quality_done(self, gen: int, q) -> None:
         if gen != self._gen:
@@ -360,12 +411,34 @@ class FrameStore(SequenceComputer):
         self._keys = doc.key_frames()
         self.layout = doc.sequence_layout()
         self.request_work(job.samples, job.work, compute=doc.sequence,
-                          known=doc.cached_sequence(), accept=job.offer)
+                          known=doc.cached_sequence(), accept=job.offer,
+                          first=_current_segment_first(job.work, doc.frame))
 
     def key_indices(self) -> tuple[int, ...]:
         """The frame of each key in :meth:`frames` (and, in a loop, where key 0 returns)."""
         self._catch_up()
         return self._keys
+
+
+def _current_segment_first(work: Callable[[], np.ndarray], q: int) -> FirstWork | None:
+    """What the worker computes first when ``work`` is a :class:`~fdstudio.core.KeyChain`'s
+    ``frames`` (the snapshot ``Document.sequence_job`` forks): the segment holding frame
+    ``q``, its frames up to the next key's excluded (that one is the next segment's first
+    frame in ``frames()``), all of them for the last segment. The chain caches the
+    segment, so ``frames()`` computes it only once: the same bytes, sooner. None for one
+    segment (nothing to show sooner) or another kind of work."""
+    chain = getattr(work, "__self__", None)
+    if not isinstance(chain, core.KeyChain) or chain.segments < 2:
+        return None
+    keys = [int(f) for f in chain.key_frames]
+    s = min(max(int(np.searchsorted(keys, q, side="right")) - 1, 0), chain.segments - 1)
+    last = s == chain.segments - 1
+
+    def first() -> tuple[int, np.ndarray]:
+        z = chain.segment(s)
+        return keys[s], (z if last else z[:-1])
+
+    return first
 
 
 def frame_store(document: Document) -> FrameStore:

@@ -85,6 +85,8 @@ class OnionSkinOverlay(QObject):
         self._data_timer.setInterval(THROTTLE_MS)
         self._data_timer.timeout.connect(self._redraw_new_frames)
         self.store.frames_ready.connect(self._on_frames_ready)
+        # a large project's current segment, computed before the others: shown at once
+        self.store.first_frames_ready.connect(self.redraw)
         self.store.failed.connect(lambda _m: self.redraw())
         document.frame_changed.connect(self.redraw)
         document.view_changed.connect(self._on_view_changed)
@@ -190,19 +192,25 @@ class OnionSkinOverlay(QObject):
 
     def redraw(self, *_args) -> None:
         frames = self.store.frames()
+        first = 0  # the animation's frame frames[0] is
+        part = self.store.first_frames() if frames is None and self._visible else None
+        if part is not None:  # the current segment, the others to come
+            first, frames = part
+            if not first <= self.document.frame < first + frames.shape[0]:
+                frames = None  # the playhead left it: the whole animation is shown soon
         if not self._visible or frames is None or frames.shape[0] == 0:
             self._hide_all()
             return
-        last = frames.shape[0] - 1
-        q = min(max(self.document.frame, 0), last)
-        span = max(last, 1)
+        last = first + frames.shape[0] - 1
+        q = min(max(self.document.frame, first), last)
+        span = max(self.document.total_frames() if part is not None else last, 1)
         n = self._count
         offsets = [d for d in range(-n, n + 1) if d != 0]
         while len(self.ghosts) < len(offsets):
             self.ghosts.append(self._curve(_Z))
         for item, d in zip(self.ghosts, offsets + [None] * (len(self.ghosts) - len(offsets)),
                            strict=True):
-            if d is None or not 0 <= q + d <= last:
+            if d is None or not first <= q + d <= last:
                 if item.isVisible():
                     item.setVisible(False)
                 continue
@@ -211,13 +219,13 @@ class OnionSkinOverlay(QObject):
             pen = pg.mkPen(frame_color(j / span, int(40 + 150 * fade)), width=1)
             layout = self.offsets(frames)
             if layout is not None:
-                zt, o = thinned(np.asarray(frames[j]), layout, GHOST_POINTS)
+                zt, o = thinned(np.asarray(frames[j - first]), layout, GHOST_POINTS)
                 z, connect = closed_contours(zt, o)
                 item.setData(z.real, z.imag, pen=pen, connect=connect)
             else:
-                z = _closed(frames[j], GHOST_POINTS)
+                z = _closed(frames[j - first], GHOST_POINTS)
                 item.setData(z.real, z.imag, pen=pen, connect="all")
             item.setVisible(True)
-        self._set_current(np.asarray(frames[q]),
+        self._set_current(np.asarray(frames[q - first]),
                           pg.mkPen(frame_color(q / span), width=CURRENT_WIDTH))
         self.current.setVisible(True)
