@@ -23,7 +23,7 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QFont
-from PySide6.QtWidgets import QVBoxLayout, QWidget
+from PySide6.QtWidgets import QGraphicsItem, QVBoxLayout, QWidget
 
 from fdstudio import core
 from fdstudio.model.frames import frame_store
@@ -166,6 +166,9 @@ class TimelinePlots(QWidget):
         p.getAxis("bottom").setHeight(18)
         for ax in ("left", "bottom"):
             p.getAxis(ax).setStyle(tickFont=QFont("", 7))
+            # the left axis draws the grid across the plot: without a cache every move of
+            # the playhead replayed all eight axes' pictures (~6-15 ms a frame)
+            p.getAxis(ax).setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         return p
 
     def _law(self) -> tuple[np.ndarray, np.ndarray]:
