@@ -127,6 +127,14 @@ class ShapeGraphics:
         for item in self._items:
             plot_item.addItem(item, ignoreBounds=item is not self.curve)
         self._items = (*self._items, self.contour_curve)
+        # the outline, fill and markers of a large shape come from a pixmap while the view and
+        # the shape stay: a scrub repaints the whole view under the current frame, and
+        # stroking and filling 50 000 vertices again cost ~10 ms a frame (a drag's partial
+        # update re-renders only that rectangle of the cache)
+        cached: tuple[QGraphicsItem, ...] = (self.curve, self.fill, self.handles,
+                                              self.selected, self.start_mark)
+        for cached_item in cached:
+            cached_item.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self.view_box.sigRangeChanged.connect(self._on_view_changed)
         self.view_box.sigResized.connect(self._on_view_changed)
         self.restyle()
