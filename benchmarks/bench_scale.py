@@ -54,17 +54,19 @@ How to read these rows:
   `io.project.read_project` (read, parsed, validated) then `Document.load_state`, whose
   signals redraw every pane — in the real main window (offscreen, 1400 × 900), until the
   `FrameStore` (the frames every view reads, computed in its worker thread) has frames
-  and the events are processed, so the first frame is painted. Today the store computes
-  the whole animation before any frame is shown, not the current segment first. The note
-  splits the time: *read* (read_project, timed inside the open), *load* (load_state and
-  the panes' handlers: the spectrum editor asks for the current pair, so the key chain is
-  matched here, in the GUI thread) and *frames* (waiting for the worker: every
-  segment's frames). *Baseline*: `json.loads` of the file's bytes in the same run
-  (parsing alone, no validation, no shapes). The store's quality curves (the timeline's
-  plots) come after the first frame: the next row times them once, from the first open;
-  in the later opens they are held back until the frame is painted and given from a memo
-  (the same frames, the same curves), so no open queues behind the one before in the
-  store's one worker thread.
+  and the events are processed, so the first frame is painted. The store's worker
+  computes the segment under the playhead first and the onion skin draws its frame at
+  once (`FrameStore.first_frames_ready`); the other segments follow (the note says when
+  every frame was there). The note splits the time: *read* (read_project, timed inside
+  the open), *load* (load_state and the panes' handlers: the spectrum editor asks for the
+  current pair, so the key chain is matched here, in the GUI thread) and *frames*
+  (waiting for the worker: the current segment's frames, and the first paint of the
+  window, which competes with the worker for the GIL). *Baseline*: `json.loads` of the
+  file's bytes in the same run (parsing alone, no validation, no shapes). The store's
+  quality curves (the timeline's plots) come after the first frame: the next row times
+  them once, from the first open; in the later opens they are held back until the frame
+  is painted and given from a memo (the same frames, the same curves), so no open queues
+  behind the one before in the store's one worker thread.
 - *Scrub*: as bench_keys (same method, same baseline): one step is `document.set_frame(q)`
   then `processEvents` in the window; the baseline, interleaved, a bare pyqtgraph
   `PlotWidget` given frame q (`setData` of every vertex as one curve + paint). Rows: random
@@ -76,8 +78,10 @@ How to read these rows:
   row of its own.
 - *Edit one key*: a Document with the project loaded and every frame computed (no
   window); one `SetShapeCommand` on a middle key (one vertex moved, a new shape each
-  time) then `document.sequence()`. The segments recomputed are `KeyChain.computed`'s
-  increase (a pair of outlines is matched afresh: a new chain, its one segment).
+  time) then `document.sequence()`. The segments recomputed are those whose frames are
+  new arrays after the edit (the edit forks the chain, `KeyChain.computed` carried over,
+  so its increase no longer tells; a pair of outlines is matched afresh: its one
+  segment).
   *Baseline*: the same state loaded into a fresh Document and every frame computed
   (matching included). Both times include assembling every frame. *Contours changed*: the
   key given one contour fewer (500 → 499) or one more (a small circle beside the outline),
@@ -85,6 +89,22 @@ How to read these rows:
   once).
 - Targets (issue 22 §8): scrub ≤ 16 ms a frame (median), open ≤ 1 s, an edit of one key
   that keeps its contours recomputes only its two segments.
+- Where the time went (cProfile and per-item paint timing, before the scale branch). Scrub,
+  500 contours: one paint of the curve editor per step, in which the neighbour keys'
+  ghost (a dotted, antialiased 1.2-px stroke of 2 × 50 000 vertices) took ~90 ms and
+  the current frame (a 2.5-px pen over 50 500 vertices, not thinned for a compound
+  frame) ~50 ms, though neither needs redrawing: the ghost and the pair's outlines,
+  fills and markers now come from a device-coordinate cache, the current frame is
+  clipped and thinned on screen contour by contour (~27 000 of 50 500 vertices kept at
+  1 px). 100 keys: the timeline plots repaint their 4 × 98 key lines near the playhead
+  (one Python `InfiniteLine.paint` each, ~20 ms a step; a cache does not stop it) and
+  replayed all eight axis pictures (the left axis draws the grid across the plot; now
+  cached). 65 536 vertices: the axes again (~6-15 ms), the rest near the baseline. Open,
+  500 contours (3.6 s): read 0.94 s (json 0.37, `_shape` per contour 0.30, `core.Shape`
+  0.20), load 1.6 s (the key chain matched in the GUI thread: `match_chain` 0.79 s, of
+  which `core.clean` 8000 times — every contour cleaned four times between the file and
+  the chain — 0.63 s, and `Shape.from_layout` once more 0.26 s), frames 1.05 s (all
+  three segments before the first frame).
 """
 
 NOTES = _NOTES  # run() adds how busy the machine was
@@ -414,10 +434,12 @@ def bench_edit(case: Case, state: dict) -> list[dict[str, str]]:
     step = [0]
 
     def recomputed(before) -> int:
-        old, computed = before
-        chain = doc.key_chain()
-        # a pair of outlines is matched afresh on an edit: a new chain, counted from zero
-        return chain.computed - (computed if chain is old else 0)
+        # the segments whose frames are not the arrays they were: an edit forks the chain
+        # (its ``computed`` count carried over), a pair of outlines is matched afresh
+        old_frames = before[0]._cache
+        new_frames = doc.key_chain()._cache
+        return sum(1 for i, z in enumerate(new_frames)
+                   if i >= len(old_frames) or z is not old_frames[i])
 
     def edit():
         z = np.array(doc.shape(which))
