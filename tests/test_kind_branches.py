@@ -35,8 +35,7 @@ PACKAGES = [
     pytest.param("fdstudio/ui/importing", (), id="ui-importing", marks=pytest.mark.xfail(
         strict=True, reason="ui/importing: issue 22, being done by the import dialog's owner")),
     pytest.param("fdstudio/ui/import_dialog.py", (), id="ui-import-dialog"),
-    pytest.param("fdstudio/model", (), id="model", marks=pytest.mark.xfail(
-        strict=True, reason="model: issue 22, being done in branch model-state")),
+    pytest.param("fdstudio/model", (), id="model"),
 ]
 
 

@@ -92,15 +92,12 @@ class _Relay(QObject):
 
 
 def sequence_quality(z: np.ndarray, layout=None):
-    """The timeline's quality curves of frames ``z``: one outline, or, with a compound
-    ``layout`` (offsets, holes), the filled area with holes, the perimeter of every
-    contour and the crossings within and between contours."""
-    if layout is None or len(layout[0]) <= 2:
-        return qual.frame_quality(z)
-    from fdstudio.core.compound_quality import compound_quality
+    """The timeline's quality curves of frames ``z`` of ``layout`` (offsets, holes; None
+    for one contour): :func:`fdstudio.core.compound_quality.sequence_quality`."""
+    from fdstudio.core.compound_quality import sequence_quality as measure
 
-    offsets, holes = layout
-    return compound_quality(z, offsets, holes)
+    offsets, holes = (None, None) if layout is None else layout
+    return measure(z, offsets, holes)
 
 
 #: What a job computes first, before the whole animation: (first frame, frames).

@@ -26,6 +26,7 @@ from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QGraphicsItem, QVBoxLayout, QWidget
 
 from fdstudio import core
+from fdstudio.core.compound_quality import sequence_quality
 from fdstudio.model.frames import frame_store
 
 from ..theme import (
@@ -69,10 +70,8 @@ def segment_progress(frames: np.ndarray, key_frames, layout=None
     for i, (a, b) in enumerate(zip(keys[:-1], keys[1:], strict=True)):
         seg = frames[a:b + 1]
         q: FrameQuality | CompoundQuality
-        if layout is None or len(layout[0]) <= 2:
-            q = core.quality.frame_quality(seg, crossings=False)
-        else:
-            q = core.compound_quality(seg, layout[0], layout[1], crossings=False)
+        offsets, holes = layout or (None, None)
+        q = sequence_quality(seg, offsets, holes, crossings=False)
         total = q.total if q.total > 0 else 1.0
         xs.append(np.arange(a, b + 1, dtype=float))
         d0s.append(q.from_start / total)
