@@ -67,6 +67,9 @@ def launch_gui(args: list[str]) -> int:
     app = cast(QApplication, QApplication.instance() or QApplication(sys.argv[:1]))
     app.setApplicationName("FD Studio")
     app.setOrganizationName("fdstudio")
+    from fdstudio.ui.collector import GarbageCollector
+
+    GarbageCollector(app)  # cycles collected from the event loop, never inside a Qt call
     from fdstudio.resources import APP_ID, app_icon
 
     app.setDesktopFileName(APP_ID)

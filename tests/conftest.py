@@ -22,6 +22,24 @@ def _qt_test_paths():
 
 
 @pytest.fixture(autouse=True)
+def _collect_between_tests():
+    """Cycles are collected between tests, never inside a Qt call: CPython's automatic
+    collection can run while Qt holds a signal-slot lock and deadlock in ``~QObject``
+    (fdstudio/ui/collector.py says how; the studio collects from its event loop)."""
+    import gc
+
+    threshold = gc.get_threshold()
+    gc.disable()
+    yield
+    try:
+        from fdstudio.ui.collector import collect_if_due
+    except ImportError:  # pragma: no cover - core tests without Qt
+        gc.collect(0)
+        return
+    collect_if_due(threshold)
+
+
+@pytest.fixture(autouse=True)
 def _no_remembered_folder():
     """Each test starts with no "last folder used" (Save As and Export remember one)."""
     yield
