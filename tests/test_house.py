@@ -87,9 +87,10 @@ def test_no_fdstudio_module_is_over_600_lines():
     assert not too_long, f"over {MAX_LINES} lines (split them by concept): {too_long}"
 
 
-@pytest.mark.parametrize("package", ["ui", "io"])
+@pytest.mark.parametrize("package", ["ui", "io", "core", "model", "cli"])
 def test_the_modules_of_a_package_import_one_another_without_a_cycle(package):
-    """ui, and io (its readers once formed one knot through two loader registries and
+    """Every layer (between layers, .importlinter keeps imports going down). io's readers
+    once formed one knot through two loader registries and
     the package's own ``__init__``: points ↔ importers ↔ svg/raster/glyph ↔ outline ↔
     shapes); the package module itself counts, so no io module imports ``fdstudio.io``."""
     graph = grimp.build_graph("fdstudio", cache_dir=None)
