@@ -90,9 +90,9 @@ def test_no_fdstudio_module_is_over_600_lines():
 @pytest.mark.parametrize("package", ["ui", "io", "core", "model", "cli"])
 def test_the_modules_of_a_package_import_one_another_without_a_cycle(package):
     """Every layer (between layers, .importlinter keeps imports going down). io's readers
-    once formed one knot through two loader registries and
-    the package's own ``__init__``: points ↔ importers ↔ svg/raster/glyph ↔ outline ↔
-    shapes); the package module itself counts, so no io module imports ``fdstudio.io``."""
+    once formed one knot through two loader registries and the package's own
+    ``__init__`` (points ↔ importers ↔ svg/raster/glyph ↔ outline ↔ shapes); the package
+    module itself counts, so no io module imports ``fdstudio.io``."""
     graph = grimp.build_graph("fdstudio", cache_dir=None)
     root = f"fdstudio.{package}"
     inside = {m for m in graph.modules if m == root or m.startswith(root + ".")}
