@@ -156,10 +156,7 @@ def _plug(key: str, scheme: bool) -> _Plugin:
 
 
 def _ext_key(ext: str) -> str:
-    ext = ext.strip().lower()
-    if not ext:
-        raise ValueError("an extension is needed, e.g. '.svg'")
-    return ext if ext.startswith(".") else "." + ext
+    return registry._norm_ext(ext)  # refuses an empty one
 
 
 def _scheme(name: str) -> str:
