@@ -65,8 +65,13 @@ class Key:
 
     @classmethod
     def from_shape(cls, shape: Shape) -> Key:
-        """A key of a compound shape (its normal form); one outer contour stays as drawn."""
-        return cls(shape.points, tuple(int(o) for o in shape.offsets), tuple(shape.holes))
+        """A key of a compound shape (its normal form); one outer contour stays as drawn.
+
+        The key keeps ``shape`` as its :meth:`shape` (the one its vertices were read
+        from: building it again from them would give the same contours)."""
+        key = cls(shape.points, tuple(int(o) for o in shape.offsets), tuple(shape.holes))
+        key._shape.append(shape)
+        return key
 
     @classmethod
     def from_contours(cls, contours: Sequence, holes: Sequence[bool]) -> Key:

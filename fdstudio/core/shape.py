@@ -17,7 +17,15 @@ from .compound_quality import (
     _next_index,
     contour_areas,
 )
-from .curves import CurveError, as_complex, clean, reverse, signed_area
+from .curves import (
+    MAX_COORDINATE,
+    MAX_POINTS,
+    CurveError,
+    as_complex,
+    clean,
+    reverse,
+    signed_area,
+)
 
 #: The fewest vertices a contour gets from the budget (docs/math.md §14).
 MIN_CONTOUR_POINTS = 16
@@ -95,7 +103,39 @@ def _parents(inside: list[list[int]], areas: np.ndarray) -> tuple[int | None, ..
     return tuple(min(s, key=lambda j: area[j]) if s else None for s in inside)
 
 
+def is_clean(contours: Sequence) -> bool:
+    """Whether :func:`~fdstudio.core.clean` would give back every contour unchanged:
+    complex (N,) arrays of 3 to ``MAX_POINTS`` finite vertices within ``MAX_COORDINATE``,
+    no vertex equal to the one before it (nor the last to the first), at least 3
+    distinct. Every contour checked at once, a few array operations in all."""
+    if not contours or not all(isinstance(z, np.ndarray) and z.dtype == np.complex128
+                               and z.ndim == 1 and 3 <= z.size <= MAX_POINTS
+                               for z in contours):
+        return False
+    sizes = np.fromiter((z.size for z in contours), dtype=np.int64, count=len(contours))
+    o = np.concatenate(([0], np.cumsum(sizes)))
+    pts = np.concatenate(contours)
+    if not np.isfinite(pts).all():
+        return False
+    if max(float(np.abs(pts.real).max()), float(np.abs(pts.imag).max())) > MAX_COORDINATE:
+        return False
+    first, second = pts[o[:-1]], pts[o[:-1] + 1]
+    if np.any(pts[o[1:] - 1] == first):
+        return False  # a closing vertex equal to the first
+    step = pts[1:] != pts[:-1]
+    step[o[1:-1] - 1] = True  # from one contour's last vertex to the next one's first
+    if not step.all():
+        return False  # consecutive duplicates
+    # no consecutive duplicates: vertices 0 and 1 differ, so a third distinct one is one
+    # equal to neither
+    other = (pts != np.repeat(first, sizes)) & (pts != np.repeat(second, sizes))
+    return bool(np.logical_or.reduceat(other, o[:-1]).all())
+
+
 def _clean_all(contours) -> list[np.ndarray]:
+    contours = list(contours)
+    if is_clean(contours):
+        return list(contours)
     out = []
     for j, z in enumerate(contours):
         try:
@@ -107,11 +147,26 @@ def _clean_all(contours) -> list[np.ndarray]:
     return out
 
 
-def _oriented(z: np.ndarray, hole: bool) -> np.ndarray:
-    a = float(signed_area(z))
-    if (a < 0) != hole and a != 0:
-        z = reverse(z)
-    return z
+def _signed_areas(contours: Sequence[np.ndarray]) -> list[float]:
+    """:func:`~fdstudio.core.curves.signed_area` of each contour, all at once.
+
+    One summation over every contour (``np.add.reduceat``) adds the same terms in
+    another order than ``signed_area``'s ``sum``; only the sign is used, so a contour
+    whose area is within rounding of zero (relative to its terms) is summed again as
+    ``signed_area`` sums it, and every sign is that of ``signed_area``.
+    """
+    if len(contours) == 1:
+        return [float(signed_area(contours[0]))]
+    sizes = np.fromiter((z.size for z in contours), dtype=np.int64, count=len(contours))
+    o = np.concatenate(([0], np.cumsum(sizes)))
+    pts = np.concatenate(contours)
+    terms = 0.5 * np.imag(np.conj(pts) * pts[_next_index(o)])
+    areas = np.add.reduceat(terms, o[:-1])
+    scale = np.add.reduceat(np.abs(terms), o[:-1])
+    out = areas.tolist()
+    for j in np.flatnonzero(np.abs(areas) <= 1e-6 * scale).tolist():
+        out[j] = float(signed_area(contours[j]))
+    return out
 
 
 def _area_centroid(z: np.ndarray) -> complex:
@@ -148,7 +203,11 @@ class Shape:
     _cache: dict
 
     def __init__(self, contours: Sequence, holes: Sequence[bool] | None = None) -> None:
-        cleaned = _clean_all(contours)
+        self._build(_clean_all(contours), holes)
+
+    def _build(self, cleaned: list[np.ndarray], holes: Sequence[bool] | None) -> None:
+        """Set the contours (each as :func:`~fdstudio.core.clean` returns it) in normal
+        form: a contour running against its role is reversed, keeping its vertex 0."""
         inside = None
         if holes is None:
             inside, _ = _nesting(cleaned)
@@ -159,8 +218,10 @@ class Shape:
         if all(holes):
             raise CurveError("a shape needs at least one outer contour (all are holes)")
         out = []
-        for z, h in zip(cleaned, holes, strict=True):
-            z = np.array(_oriented(z, h), dtype=complex)
+        for z, h, a in zip(cleaned, holes, _signed_areas(cleaned), strict=True):
+            if (a < 0) != h and a != 0:
+                z = reverse(z)
+            z = np.array(z, dtype=complex)
             z.flags.writeable = False
             out.append(z)
         object.__setattr__(self, "_contours", tuple(out))

@@ -13,6 +13,7 @@ from typing import Any, TypeGuard
 import numpy as np
 
 from fdstudio import core
+from fdstudio.core.shape import is_clean
 
 from ..reading import HugeInt, find_huge_int, json_int
 
@@ -155,6 +156,30 @@ def _shape(value: Any, which: str) -> np.ndarray:
         return core.clean(xy)
     except core.CurveError as exc:
         raise ProjectError(f"the {which} shape: {exc}") from None
+
+
+def _shapes(values: list, which: str) -> list[np.ndarray]:
+    """:func:`_shape` of each of ``values`` (``which`` formats with the index), as one
+    array: every vertex of every contour checked at once. Anything unusual — a number
+    that is not a float, a vertex that is not a pair, a contour :func:`fdstudio.core.clean`
+    would change or refuse — goes through :func:`_shape` contour by contour instead, so
+    what is refused is refused with the same message."""
+    def one_by_one() -> list[np.ndarray]:
+        return [_shape(c, which.format(j)) for j, c in enumerate(values)]
+
+    if not values or set(map(type, values)) != {list}:
+        return one_by_one()
+    sizes = list(map(len, values))
+    flat = list(itertools.chain.from_iterable(values))
+    if (not flat or set(map(type, flat)) != {list} or set(map(len, flat)) != {2}
+            or set(map(type, itertools.chain.from_iterable(flat))) != {float}):
+        return one_by_one()  # ints (maybe beyond int64), bools, other types: as before
+    xy = np.array(flat)
+    z = xy[:, 0] + 1j * xy[:, 1]  # what core.clean's as_complex makes of each
+    zs = np.split(z, np.cumsum(sizes)[:-1])
+    if not is_clean(zs):
+        return one_by_one()
+    return zs
 
 
 def _parse(data: str | bytes) -> Any:

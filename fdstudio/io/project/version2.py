@@ -34,7 +34,7 @@ from .schema import (
     _check_finite,
     _check_setting_bounds,
     _is_int,
-    _shape,
+    _shapes,
     _view_fields,
     header_text,
     refuse_unknown_fields,
@@ -175,7 +175,7 @@ def _parse_key(raw: Any, i: int) -> dict[str, Any]:
             or not all(isinstance(h, bool) for h in holes)):
         raise ProjectError(f"{where}.holes must be one true/false per contour "
                            f"({len(contours)})")
-    zs = [_shape(c, f"{where}.contours[{j}]") for j, c in enumerate(contours)]
+    zs = _shapes(contours, f"{where}.contours[{{}}]")
     total = sum(z.size for z in zs)
     if total > core.MAX_POINTS:
         raise ProjectError(f"{where} has {total:,} vertices (the limit is "
@@ -187,8 +187,10 @@ def _parse_key(raw: Any, i: int) -> dict[str, Any]:
             shape = core.Shape(zs, holes)
         except core.CurveError as exc:
             raise ProjectError(f"{where}: {exc}") from None
-        zs = [np.array(z) for z in shape.contours]
-    return {"contours": zs, "holes": tuple(holes), "frame": frame}
+        key = Key.from_shape(shape)  # the shape kept: its contours are not cleaned again
+    else:
+        key = Key.single(zs[0])
+    return {"contours": key.contours(), "holes": tuple(holes), "frame": frame, "key": key}
 
 
 def _parse_pairs(raw: Any, where: str, a: dict[str, Any], b: dict[str, Any]) -> list:
@@ -297,7 +299,7 @@ def state_v2(obj: dict[str, Any]) -> DocumentState:
         raise ProjectError(f"key {current} is not the {active} of a segment")
     frame, selected_k, view, origin = _view_fields(
         obj, total, str(total), sum(z.size for z in keys[current]["contours"]))
-    built = tuple(Key.from_contours(k["contours"], k["holes"]) for k in keys)
+    built = tuple(k["key"] for k in keys)
     segs = tuple(segments)
     if version == 2:
         as_drawn = is_two_shapes([len(k.holes) for k in built], [k.holes for k in built],

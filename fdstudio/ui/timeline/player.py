@@ -11,7 +11,7 @@ from collections.abc import Iterable
 
 import numpy as np
 from PySide6.QtCore import QLineF, QObject, QPoint, QPointF, QRect, Qt, QTimer, Signal
-from PySide6.QtGui import QBrush, QPainter, QPen, QPolygonF
+from PySide6.QtGui import QBrush, QPainter, QPainterPath, QPen, QPolygonF
 from PySide6.QtWidgets import QApplication, QSlider, QStyle, QStyleOptionSlider, QWidget
 
 from ..theme import CROSSING_COLOR, KEY_COLOR, KEY_MARKER_PX
@@ -134,6 +134,8 @@ class Scrubber(QSlider):
         self._flags: list[int] = []
         self._flag_key: tuple | None = None
         self._lines: list[QLineF] = []
+        self._marker_key: tuple | None = None
+        self._markers = QPainterPath()
         self.setTickPosition(QSlider.TickPosition.TicksBelow)
         self.setPageStep(1)
         self.setSingleStep(1)
@@ -317,17 +319,35 @@ class Scrubber(QSlider):
             self._paint_keys(p)
         p.end()
 
+    def _key_markers(self) -> QPainterPath:
+        """Every key's diamond as one path, kept while the size, range, keys and drag
+        stay (the groove's geometry asked once, not once a key: ~15 ms a paint for 100
+        keys)."""
+        key = (self.width(), self.height(), self.minimum(), self.maximum(), tuple(self._keys),
+               self._drag)
+        if key != self._marker_key:
+            x0, span = self._geometry()
+            lo, hi = self.minimum(), self.maximum()
+            y, h = self._marker_y(), KEY_MARKER_PX / 2
+            path = QPainterPath()
+            for i, q in enumerate(self._keys):
+                if self._drag is not None and self._drag[0] == i:
+                    q = self._drag[1]
+                x = x0 + QStyle.sliderPositionFromValue(lo, hi, int(q), span, False)
+                path.addPolygon(QPolygonF([QPointF(x, y - h), QPointF(x + h, y),
+                                           QPointF(x, y + h), QPointF(x - h, y)]))
+                path.closeSubpath()
+            path.setFillRule(Qt.FillRule.WindingFill)
+            self._markers = path
+            self._marker_key = key
+        return self._markers
+
     def _paint_keys(self, p: QPainter) -> None:
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
         y, h = self._marker_y(), KEY_MARKER_PX / 2
         p.setPen(QPen(KEY_COLOR.darker(140), 1))
-        for i, q in enumerate(self._keys):
-            if self._drag is not None and self._drag[0] == i:
-                q = self._drag[1]
-            x = self.flag_x(q)
-            p.setBrush(QBrush(KEY_COLOR))
-            p.drawPolygon(QPolygonF([QPointF(x, y - h), QPointF(x + h, y), QPointF(x, y + h),
-                                     QPointF(x - h, y)]))
+        p.setBrush(QBrush(KEY_COLOR))
+        p.drawPath(self._key_markers())  # one call for every key
         if self._loop_end is not None:
             x = self.flag_x(self._loop_end)
             p.setBrush(Qt.BrushStyle.NoBrush)

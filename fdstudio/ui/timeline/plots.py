@@ -38,6 +38,7 @@ from ..theme import (
     plot_colors,
     style_plot,
 )
+from .key_lines import KeyLines
 
 if TYPE_CHECKING:  # pragma: no cover
     from fdstudio.core.compound_quality import CompoundQuality
@@ -146,7 +147,13 @@ class TimelinePlots(QWidget):
                                                 style=Qt.PenStyle.DashLine))
             p.addItem(line, ignoreBounds=True)
             self.lines.append(line)
-        self.key_lines: list[list[pg.InfiniteLine]] = [[] for _ in range(4)]
+        # every inner key frame marked in each plot, one item a plot (one paint for all)
+        self.key_lines: list[KeyLines] = []
+        for p in (self.progress, self.step, self.shape, self.crossings):
+            marks = KeyLines(pg.mkPen(KEY_COLOR, width=1))
+            marks.setZValue(-5)
+            p.addItem(marks, ignoreBounds=True)
+            self.key_lines.append(marks)
         self.store.frames_ready.connect(self._on_data)
         self.store.quality_ready.connect(self._on_data)
         document.frame_changed.connect(self._on_frame_changed)
@@ -191,23 +198,13 @@ class TimelinePlots(QWidget):
 
     def key_frames_marked(self) -> list[float]:
         """The frames marked as keys in the plots (tests)."""
-        return [line.value() for line in self.key_lines[0]]
+        return self.key_lines[0].frames()
 
     def _mark_keys(self) -> None:
         doc = self.document
         inner = list(doc.key_frames()[1:-1]) if doc.key_count() > 2 or doc.loop else []
-        pen = pg.mkPen(KEY_COLOR, width=1)
-        for p, lines in zip((self.progress, self.step, self.shape, self.crossings),
-                            self.key_lines, strict=True):
-            while len(lines) > len(inner):
-                p.removeItem(lines.pop())
-            while len(lines) < len(inner):
-                line = pg.InfiniteLine(angle=90, movable=False, pen=pen)
-                line.setZValue(-5)
-                p.addItem(line, ignoreBounds=True)
-                lines.append(line)
-            for line, f in zip(lines, inner, strict=True):
-                line.setValue(f)
+        for marks in self.key_lines:
+            marks.set_frames(inner)
 
     def mark_fixed(self, settings, before: np.ndarray | None) -> None:
         """Outline ``before`` (the per-frame crossings of the setting a Suggest replaced)
