@@ -154,6 +154,16 @@ class TimelinePlots(QWidget):
             marks.setZValue(-5)
             p.addItem(marks, ignoreBounds=True)
             self.key_lines.append(marks)
+        # what stays put while the playhead moves is painted once: each move repaints the
+        # strips its dashed lines leave and enter, and every item crossing them painted
+        # all of itself again (2 px curves of a 100-key animation are thousands of line
+        # segments: ~2 ms each of a dozen a step)
+        # (a PlotDataItem paints nothing itself: the cache goes on its curve)
+        curves = [c.curve for c in (self.from_start, self.to_end, self.law, self.area,
+                                    self.perimeter)]
+        for item in (*curves, self.step_bars, self.cross_bars, self.fixed_bars,
+                     *self.key_lines):
+            item.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self.store.frames_ready.connect(self._on_data)
         self.store.quality_ready.connect(self._on_data)
         document.frame_changed.connect(self._on_frame_changed)
