@@ -105,6 +105,24 @@ How to read these rows:
   which `core.clean` 8000 times — every contour cleaned four times between the file and
   the chain — 0.63 s, and `Shape.from_layout` once more 0.26 s), frames 1.05 s (all
   three segments before the first frame).
+- Round 2 (the scale2 branch). Open, 500 contours: every contour is cleaned once —
+  `core.Shape` checks all its contours at once (`core.shape.is_clean`: a few array
+  operations) and skips `core.clean` when it would change nothing, orients them from one
+  summation of their areas, a `Key` keeps the `Shape` it was built from, and a project's
+  key is parsed as one array (`io.project.schema._shapes`, contour by contour only when
+  something is wrong, so every refusal keeps its message): `state_v2` 0.72 → 0.16 s
+  (profiled). What is left: `json.loads` (~0.33 s) and the key chain's matching, still
+  in the GUI thread at load (`match_chain` ~0.6 s: `match_pair` per contour and
+  `match_contours`, in `core.keyframes`/`core.matching`/`core.curves`), asked first by
+  the status bar's D. Scrub, 100 keys: the timeline's 4 × 98 key lines are one item a
+  plot (`ui.timeline.key_lines.KeyLines`, one `drawLines`), the scrubber's 100 key
+  markers one cached path (the groove's geometry was asked once per key, ~15 ms a
+  paint), and the plots' quality curves and bars are cached in device coordinates
+  (the cache set on a `PlotDataItem`'s curve: the 2 px curves of 2377 frames were
+  repainted as thousands of line segments, ~2 ms each, 5 a step). Scrub, 500 contours:
+  what is left is the curve editor's current frame (`ui.overlays.onion`: clipping and
+  thinning 50 500 vertices, `ui.items.contours.thinned`, and one 2.5 px `drawLines`,
+  ~12 ms a step).
 """
 
 NOTES = _NOTES  # run() adds how busy the machine was
