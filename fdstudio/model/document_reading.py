@@ -36,11 +36,14 @@ class SequenceJob(NamedTuple):
 
     ``work()`` is safe to run in another thread (it reads a snapshot); ``offer(frames)``,
     called back in the GUI thread, caches the result if the document has not changed.
+    ``chain`` is that snapshot (``work`` is its ``frames``): the worker may compute one
+    segment of it first.
     """
 
     samples: int
     work: Callable[[], np.ndarray]
     offer: Callable[[np.ndarray], bool]
+    chain: core.KeyChain | None = None
 
 
 class DocumentReading:
@@ -234,7 +237,7 @@ class DocumentReading:
         samples = self.sequence_samples()
         copy, generation = chain.fork(), self._generation
         return SequenceJob(samples, copy.frames,
-                           lambda z: self._offer_chain(generation, chain, copy, z))
+                           lambda z: self._offer_chain(generation, chain, copy, z), copy)
 
     def sequence_samples(self) -> int:
         """Vertices in all the frames, about N·(F + 1), without matching."""

@@ -409,7 +409,7 @@ class FrameStore(SequenceComputer):
         self.layout = doc.sequence_layout()
         self.request_work(job.samples, job.work, compute=doc.sequence,
                           known=doc.cached_sequence(), accept=job.offer,
-                          first=_current_segment_first(job.work, doc.frame))
+                          first=_current_segment_first(job.chain, doc.frame))
 
     def key_indices(self) -> tuple[int, ...]:
         """The frame of each key in :meth:`frames` (and, in a loop, where key 0 returns)."""
@@ -417,15 +417,14 @@ class FrameStore(SequenceComputer):
         return self._keys
 
 
-def _current_segment_first(work: Callable[[], np.ndarray], q: int) -> FirstWork | None:
-    """What the worker computes first when ``work`` is a :class:`~fdstudio.core.KeyChain`'s
-    ``frames`` (the snapshot ``Document.sequence_job`` forks): the segment holding frame
-    ``q``, its frames up to the next key's excluded (that one is the next segment's first
-    frame in ``frames()``), all of them for the last segment. The chain caches the
-    segment, so ``frames()`` computes it only once: the same bytes, sooner. None for one
-    segment (nothing to show sooner) or another kind of work."""
-    chain = getattr(work, "__self__", None)
-    if not isinstance(chain, core.KeyChain) or chain.segments < 2:
+def _current_segment_first(chain: core.KeyChain | None, q: int) -> FirstWork | None:
+    """What the worker computes first of ``chain`` (the snapshot ``Document.sequence_job``
+    forks, :attr:`SequenceJob.chain`): the segment holding frame ``q``, its frames up to
+    the next key's excluded (that one is the next segment's first frame in ``frames()``),
+    all of them for the last segment. The chain caches the segment, so ``frames()``
+    computes it only once: the same bytes, sooner. None for one segment (nothing to show
+    sooner) or no chain."""
+    if chain is None or chain.segments < 2:
         return None
     keys = [int(f) for f in chain.key_frames]
     s = min(max(int(np.searchsorted(keys, q, side="right")) - 1, 0), chain.segments - 1)
