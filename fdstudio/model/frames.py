@@ -104,6 +104,20 @@ def sequence_quality(z: np.ndarray, layout=None):
 FirstWork = Callable[[], tuple[int, np.ndarray]]
 
 
+class _Generation:
+    """A computer's generation counter, shared with its jobs. A worker asks this plain
+    object whether its job is still wanted — never the QObject, which may be gone when a
+    job runs on after the window (or a test) has dropped the computer."""
+
+    __slots__ = ("value",)
+
+    def __init__(self) -> None:
+        self.value = 0
+
+    def current(self, gen: int) -> bool:
+        return gen == self.value
+
+
 class _Job(QRunnable):
     def __init__(self, gen: int, work: Callable[[], np.ndarray], frames, relay: _Relay,
                  current: Callable[[int], bool], layout=None,
@@ -117,9 +131,9 @@ class _Job(QRunnable):
         self.current = current
         self.first = first
 
-    def _emit(self, signal, *args) -> None:
+    def _emit(self, name: str, *args) -> None:
         try:
-            signal.emit(*args)
+            getattr(self.relay, name).emit(*args)
         except RuntimeError:  # the receiver is gone (window closed): nothing to tell
             pass
 
@@ -130,17 +144,17 @@ class _Job(QRunnable):
         if z is None:
             try:
                 if self.first is not None:  # the segment under the playhead, shown first
-                    self._emit(self.relay.first_done, self.gen, self.first())
+                    self._emit("first_done", self.gen, self.first())
                     if not self.current(self.gen):
                         return
                 z = self.work()
             except (ValueError, TypeError) as exc:
-                self._emit(self.relay.failed, self.gen, str(exc))
+                self._emit("failed", self.gen, str(exc))
                 return
-            self._emit(self.relay.frames_done, self.gen, (z, frame_bounds(z)))
+            self._emit("frames_done", self.gen, (z, frame_bounds(z)))
         if not self.current(self.gen):
             return
-        self._emit(self.relay.quality_done, self.gen, sequence_quality(z, self.layout))
+        self._emit("quality_done", self.gen, sequence_quality(z, self.layout))
 
 
 class SequenceComputer(QObject):
@@ -166,7 +180,7 @@ class SequenceComputer(QObject):
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
-        self._gen = 0
+        self._generation = _Generation()
         self._frames: np.ndarray | None = None
         #: (first frame, frames): the segment computed first, until every frame is
         self._first: tuple[int, np.ndarray] | None = None
@@ -238,8 +252,16 @@ class SequenceComputer(QObject):
         return not self._error
 
     # -- computing ----------------------------------------------------------------
+    @property
+    def _gen(self) -> int:
+        return self._generation.value
+
+    @_gen.setter
+    def _gen(self, value: int) -> None:
+        self._generation.value = value
+
     def _is_current(self, gen: int) -> bool:
-        return gen == self._gen
+        return self._generation.current(gen)
 
     def _set_busy(self, busy: bool) -> None:
         if busy != self._busy:
@@ -280,7 +302,7 @@ class SequenceComputer(QObject):
         if z is None:
             if samples > self.sync_samples:
                 self._set_busy(True)
-                self._pool.start(_Job(self._gen, work, None, self._relay, self._is_current,
+                self._pool.start(_Job(self._gen, work, None, self._relay, self._generation.current,
                                       self.layout, first))
                 return
             try:
@@ -298,8 +320,8 @@ class SequenceComputer(QObject):
         else:
             self._set_busy(True)
             self.frames_ready.emit()
-            self._pool.start(_Job(self._gen, work, self._frames, self._relay, self._is_current,
-                                  self.layout))
+            self._pool.start(_Job(self._gen, work, self._frames, self._relay,
+                                  self._generation.current, self.layout))
 
     def clear(self) -> None:
         """Forget the frames (and drop every result still on its way)."""
