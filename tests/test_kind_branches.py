@@ -32,8 +32,7 @@ _UI_OWNED_ELSEWHERE = ("fdstudio/ui/importing", "fdstudio/ui/import_dialog.py")
 #: The packages held to it. Adding one is one line; a pending one carries its mark.
 PACKAGES = [
     pytest.param("fdstudio/ui", _UI_OWNED_ELSEWHERE, id="ui"),
-    pytest.param("fdstudio/ui/importing", (), id="ui-importing", marks=pytest.mark.xfail(
-        strict=True, reason="ui/importing: issue 22, being done by the import dialog's owner")),
+    pytest.param("fdstudio/ui/importing", (), id="ui-importing"),
     pytest.param("fdstudio/ui/import_dialog.py", (), id="ui-import-dialog"),
     pytest.param("fdstudio/model", (), id="model"),
 ]

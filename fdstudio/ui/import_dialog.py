@@ -45,8 +45,7 @@ from PySide6.QtWidgets import (
 
 from fdstudio.io import importers, limits
 from fdstudio.model import Document
-from fdstudio.model.import_commands import ImportKeyCommand, ImportShapeCommand
-from fdstudio.model.keyframes import Key
+from fdstudio.model.import_commands import ImportCommand
 
 from .importing.dialog import KEEP_UNITS_TIP, ImportDialog
 from .importing.previews import draw_compound, draw_outline
@@ -142,37 +141,23 @@ def _over_budget(document: Document, dialog: ImportDialog, n_new: int, parent) -
     return bool(problem)
 
 
-def _push_compound(document: Document, dialog: ImportDialog, parent) -> bool:
-    """Every contour: the target key replaced whole, in one step ("Import B")."""
+def _push(document: Document, dialog: ImportDialog, parent) -> bool:
+    """The chosen shape (every contour, or one outline) becomes the target key, in one
+    undoable step ("Import B"); a shape that cannot be made or would break a budget is
+    one message, and the document stays as it was."""
     try:
-        shape = dialog.compound_shape()
-        key = Key.from_shape(shape)
+        key = dialog.key()
     except ValueError as exc:
         QMessageBox.critical(parent, "Import failed", str(exc))
         return False
     if _over_budget(document, dialog, key.points.size, parent):
         return False
     try:
-        command = ImportKeyCommand(document, dialog.which, key, dialog.name)
-    except ValueError as exc:  # KeyCommandError: nothing would change, the whole budget
+        command = ImportCommand(document, dialog.which, key, dialog.name)
+    except ValueError as exc:  # KeyCommandError: not a valid key, the whole budget
         QMessageBox.critical(parent, "Import refused", f"{dialog.name}: {exc}")
         return False
     document.undo_stack.push(command)
-    document.set_active(dialog.which)
-    return True
-
-
-def _push(document: Document, dialog: ImportDialog, parent) -> bool:
-    if dialog.every:
-        return _push_compound(document, dialog, parent)
-    try:
-        z = dialog.shape()
-    except ValueError as exc:
-        QMessageBox.critical(parent, "Import failed", str(exc))
-        return False
-    if _over_budget(document, dialog, z.size, parent):
-        return False
-    document.undo_stack.push(ImportShapeCommand(document, dialog.which, z, dialog.name))
     document.set_active(dialog.which)
     return True
 

@@ -39,8 +39,10 @@ from fdstudio.io.outline import Outline, ShapeImportError, finish
 from fdstudio.io.registry import ShapeSource
 from fdstudio.io.shapes import DEFAULT_COMPOUND_POINTS
 from fdstudio.model import Document
+from fdstudio.model.keyframes import Key
 
 from .previews import draw_compound, draw_outline, mask_pixmap
+from .reading import several_contours
 
 if TYPE_CHECKING:  # pragma: no cover
     from fdstudio.io.raster import GrayImage
@@ -57,7 +59,8 @@ KEEP_UNITS_TIP = ("Keep the drawing in its own coordinates (SVG user units, imag
 
 
 class ImportDialog(QDialog):
-    """Options for one import; :meth:`shape` gives the vertices to import.
+    """Options for one import; :meth:`key` gives the key to import (every contour, or one
+    outline: :meth:`shape` gives its vertices).
 
     Parameters
     ----------
@@ -67,10 +70,11 @@ class ImportDialog(QDialog):
     outlines : the candidate outlines (SVG, glyph, points file); or
     image : a :class:`fdstudio.io.raster.GrayImage` for the threshold preview.
     normalize : the initial state of "centre and scale to unit size".
-    spec, compound : the spec :func:`fdstudio.io.shapes.load_compound` reads and the
-        compound shape it gave (at its default budget); when that has several contours
-        or a hole, the dialog offers "Every contour (holes kept)" (chosen) or "One
-        outline", and :meth:`compound_shape` reads ``spec`` at the chosen total N.
+    spec, whole : the spec :func:`fdstudio.io.shapes.load_compound` reads and the shape
+        of every contour it gave (at its default budget); when that has several contours
+        or a hole (:attr:`several_contours`), the dialog offers "Every contour (holes
+        kept)" (chosen) or "One outline", and :meth:`every_contour_shape` reads ``spec``
+        at the chosen total N.
     keep_units_fixed : the source always keeps its coordinates (a points file): "Keep
         the source's units" is checked and cannot be changed.
     source : the one read of ``spec`` (:func:`fdstudio.io.shapes.read_source`); every
@@ -79,7 +83,7 @@ class ImportDialog(QDialog):
 
     def __init__(self, document: Document, name: str, outlines: list[Outline] | None = None,
                  image=None, normalize: bool = True, parent: QWidget | None = None,
-                 spec: str | None = None, compound: core.Shape | None = None,
+                 spec: str | None = None, whole: core.Shape | None = None,
                  keep_units_fixed: bool = False, source: ShapeSource | None = None) -> None:
         super().__init__(parent)
         self.document = document
@@ -89,10 +93,12 @@ class ImportDialog(QDialog):
         self.spec = spec
         self.source = source  # the one read of the source (None: read ``spec`` when asked)
         self._keep_units_fixed = keep_units_fixed
-        self.compound = compound
-        self._compound_cache: dict[tuple[str, int, bool], core.Shape | ValueError] = {}
-        self.offers_compound = (spec is not None and compound is not None
-                                and (len(compound) > 1 or any(compound.holes)))
+        self.whole = whole  # every contour at the default budget (None: one outline only)
+        self._whole_cache: dict[tuple[str, int, bool], core.Shape | ValueError] = {}
+        #: whether "Every contour (holes kept)" is offered: the source has several
+        #: contours or a hole, and a spec to read them at the chosen N
+        self.several_contours = (spec is not None and whole is not None
+                                 and several_contours(whole))
         self._preview_image: GrayImage | None = None  # the image's, by _setup_image
         self._traced: Outline | None = None
         self.setWindowTitle(f"Import {name}")
@@ -122,10 +128,11 @@ class ImportDialog(QDialog):
         mode = QButtonGroup(self)
         mode.addButton(self.every_contour)
         mode.addButton(self.one_outline)
-        if self.offers_compound and compound is not None:  # (offers_compound: it is)
-            n_holes = sum(compound.holes)
+        if self.several_contours:
+            assert whole is not None  # (several_contours: there is the whole shape)
+            n_holes = sum(whole.holes)
             self.every_contour.setText(
-                f"Every contour (holes kept): {len(compound)} contours, "
+                f"Every contour (holes kept): {len(whole)} contours, "
                 f"{n_holes} hole{'s' if n_holes != 1 else ''}")
             self.every_contour.setChecked(True)
             left.addWidget(self.every_contour)
@@ -243,13 +250,31 @@ class ImportDialog(QDialog):
         return "start" if self.to_start.isChecked() else "end"
 
     @property
-    def every(self) -> bool:
-        """Whether the import is every contour of the source (a compound key)."""
-        return self.offers_compound and self.every_contour.isChecked()
+    def offers_compound(self) -> bool:
+        """:attr:`several_contours`, under its former name."""
+        return self.several_contours
 
-    def compound_shape(self) -> core.Shape:
-        """The compound shape to import: ``load_compound(spec)`` at the chosen total N
-        and units (read once per choice; a points file at its own N: its vertices).
+    @property
+    def every(self) -> bool:
+        """Whether the user chose every contour of the source (not one outline)."""
+        return self.several_contours and self.every_contour.isChecked()
+
+    def key(self) -> Key:
+        """The key to import, in the mode chosen: every contour with its holes
+        (:meth:`every_contour_shape`), or the one outline picked or traced, kept as drawn
+        (:meth:`shape`).
+
+        Raises
+        ------
+        ValueError (ShapeImportError, InputError) when the chosen options give no shape.
+        """
+        if self.every:
+            return Key.from_shape(self.every_contour_shape())
+        return Key.single(self.shape())
+
+    def every_contour_shape(self) -> core.Shape:
+        """Every contour to import: ``load_compound(spec)`` at the chosen total N and
+        units (read once per choice; a points file at its own N: its vertices).
 
         Raises
         ------
@@ -267,32 +292,32 @@ class ImportDialog(QDialog):
         if self.image is not None:  # the image at the dialog's threshold and side
             side = (f"threshold={self.threshold_value()!r},"
                     f"{'light' if self.invert.isChecked() else 'dark'}")
-        key = (side, self.n_spin.value(), self.keep_units.isChecked())
-        got = self._compound_cache.get(key)
+        choice = (side, self.n_spin.value(), self.keep_units.isChecked())
+        got = self._whole_cache.get(choice)
         if got is None:
-            total: int | None = key[1]
-            if self._keep_units_fixed and self.compound is not None and \
-                    total == self.compound.points.size:
+            total: int | None = choice[1]
+            if self._keep_units_fixed and self.whole is not None and \
+                    total == self.whole.points.size:
                 total = None  # a points file at its own N keeps its vertices
             try:
                 if side:  # the decoded image traced again, not the file read again
                     source = importers.image_source(
                         self.image, source.where,
                         importers.parse_image_options(Path(source.where), side))
-                got = compound_of(source, total_points=total, keep_units=key[2])
+                got = compound_of(source, total_points=total, keep_units=choice[2])
             except ValueError as exc:
                 got = exc
-            self._compound_cache[key] = got
+            self._whole_cache[choice] = got
         if isinstance(got, ValueError):
             raise got
         return got
 
-    def _preview_compound(self) -> core.Shape:
-        """What the preview draws: :meth:`compound_shape`; for an image, every component
+    def _preview_every_contour(self) -> core.Shape:
+        """What the preview draws: :meth:`every_contour_shape`; for an image, every component
         and hole traced on the preview image at the threshold (reading the full image on
         every slider step would stall the window; OK reads it)."""
         if self.image is None:
-            return self.compound_shape()
+            return self.every_contour_shape()
         from fdstudio.io import raster
 
         assert self._preview_image is not None  # an image's dialog: _setup_image set it
@@ -316,11 +341,11 @@ class ImportDialog(QDialog):
         gives without a budget: 256 for a drawing, at least 16 a contour; a points file's
         own vertices), or the target's N if that is more (a drawing)."""
         n = self.document.n(which)
-        if self.every and self.compound is not None:
+        if self.every and self.whole is not None:
             if self._keep_units_fixed:
-                n = int(self.compound.points.size)
+                n = int(self.whole.points.size)
             else:
-                n = max(n, DEFAULT_COMPOUND_POINTS, MIN_CONTOUR_POINTS * len(self.compound))
+                n = max(n, DEFAULT_COMPOUND_POINTS, MIN_CONTOUR_POINTS * len(self.whole))
         return min(n, MAX_POINTS)
 
     def threshold_value(self) -> float:
@@ -413,7 +438,7 @@ class ImportDialog(QDialog):
         ok = self.buttons.button(QDialogButtonBox.StandardButton.Ok)
         if self.every:
             try:
-                shape = self._preview_compound()
+                shape = self._preview_every_contour()
             except ValueError as exc:
                 self._error.setText(str(exc))
                 self.result_label.setPixmap(draw_compound(None, _PREVIEW))

@@ -1,6 +1,6 @@
 """Reading an import source: a file or a ``glyph:`` spec becomes the import dialog's
-keyword arguments (its outlines, or its image, and the compound shape every contour
-gives).
+keyword arguments (its outlines, or its image, and the shape every contour gives when
+there are several, or a hole).
 
 :func:`read_source` touches no Qt object for a file, so it runs in a worker thread
 (:func:`fdstudio.ui.import_dialog.read_in_background`); glyphs are read on the GUI thread
@@ -19,10 +19,16 @@ from fdstudio.io import importers
 from fdstudio.io.outline import Outline, ShapeImportError
 from fdstudio.io.registry import ShapeSource
 
-__all__ = ["read_source", "POINT_SUFFIXES"]
+__all__ = ["read_source", "several_contours", "POINT_SUFFIXES"]
 
 #: The suffixes of points files (read by :func:`fdstudio.io.shapes.load_shape`).
 POINT_SUFFIXES = (".csv", ".txt", ".npy", ".json", ".npz")
+
+
+def several_contours(shape: core.Shape) -> bool:
+    """Whether ``shape`` is more than one outline: several contours, or a hole — what
+    makes "Every contour (holes kept)" a choice of its own."""
+    return len(shape) > 1 or any(shape.holes)
 
 
 def read_source(path: str, cancel: threading.Event | None = None) -> tuple[str, dict]:
@@ -60,8 +66,8 @@ def read_source(path: str, cancel: threading.Event | None = None) -> tuple[str, 
             shape = core.Shape(got.contours, got.holes)
         except ValueError:
             return name, kwargs
-        if len(shape) > 1 or any(shape.holes):
-            kwargs.update(spec=path, compound=shape, source=source)
+        if several_contours(shape):
+            kwargs.update(spec=path, whole=shape, source=source)
         return name, kwargs
     if Path(path).suffix.lower() in POINT_SUFFIXES:
         source = read(path, cancel)
@@ -69,7 +75,7 @@ def read_source(path: str, cancel: threading.Event | None = None) -> tuple[str, 
             z = outline_of(source)
         except ValueError as exc:  # a file of several contours ({"contours": …}) only
             kwargs = _with_shape({"normalize": False, "keep_units_fixed": True}, source)
-            every = kwargs.get("compound")
+            every = kwargs.get("whole")
             if every is None:
                 raise exc from None
             kwargs["outlines"] = [
@@ -94,6 +100,6 @@ def _with_shape(kwargs: dict, source: ShapeSource) -> dict:
         shape = compound_of(source)
     except ValueError:
         return kwargs
-    if len(shape) > 1 or any(shape.holes):
-        kwargs = dict(kwargs, spec=source.where, compound=shape, source=source)
+    if several_contours(shape):
+        kwargs = dict(kwargs, spec=source.where, whole=shape, source=source)
     return kwargs
