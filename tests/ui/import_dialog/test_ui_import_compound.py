@@ -36,7 +36,7 @@ def _state(doc):
 
 def test_letter_b_every_contour_is_one_undoable_step(document, answer, errors):
     def choose(d):
-        assert d.offers_compound and d.every_contour.isChecked()  # the default for B
+        assert d.several_contours and d.every_contour.isChecked()  # the default for B
         assert "Total vertices" in d.n_label.text()
         assert d.keep_units.isChecked() is False  # normalised by default
         d.n_spin.setValue(300)
@@ -160,7 +160,7 @@ def test_one_outline_still_gives_one_contour(document, answer, errors):
 def test_a_single_contour_source_offers_no_choice(document, answer, errors):
     shown = answer()
     assert run_glyph_import(None, document, "S")
-    assert not shown[0].offers_compound and document.key(0).holes == (False,)
+    assert not shown[0].several_contours and document.key(0).holes == (False,)
 
 
 def test_unreadable_file_leaves_the_document_unchanged(document, answer, errors, tmp_path):
@@ -203,7 +203,7 @@ def test_compound_points_file_keeps_its_vertices(document, answer, errors, tmp_p
                              "holes": [False, True]}))
 
     def choose(d):
-        assert d.offers_compound and d.keep_units.isChecked() and \
+        assert d.several_contours and d.keep_units.isChecked() and \
             not d.keep_units.isEnabled()  # a points file always keeps its coordinates
         assert d.n_spin.value() == 8  # its own vertices
 
@@ -235,7 +235,7 @@ def test_image_every_component_and_hole_at_the_dialogs_threshold(document, answe
     seen = {}
 
     def choose(d):
-        assert d.offers_compound and d.every_contour.isChecked()
+        assert d.several_contours and d.every_contour.isChecked()
         d.set_threshold(0.5)
         d.n_spin.setValue(200)
         seen["t"], seen["inv"] = d.threshold_value(), d.invert.isChecked()
@@ -252,3 +252,33 @@ def test_image_every_component_and_hole_at_the_dialogs_threshold(document, answe
     # normalised as a whole: the outer circle at radius 1, the hole at 30/80 of it
     r = np.abs(key.contours()[1] - key.points.mean()).mean()
     assert r == pytest.approx(30 / 80, rel=0.02)
+
+
+def test_former_name_of_the_choice_still_answers(document, answer, errors):
+    """``offers_compound`` (read by the end-to-end driver) is ``several_contours``."""
+    shown = answer(accept=False)
+    run_glyph_import(None, document, "B")
+    run_glyph_import(None, document, "S")
+    assert [(d.several_contours, d.offers_compound) for d in shown] == [(True, True),
+                                                                      (False, False)]
+
+
+def test_one_outline_over_every_contour_undoes_to_the_holes(document, answer, errors):
+    """Both modes are one command: one outline over a key of several contours (even at
+    the same total N) becomes one contour, and undo brings every contour back."""
+    answer(lambda d: d.n_spin.setValue(300))
+    assert run_glyph_import(None, document, "B")
+    with_b = _state(document)
+    b = document.key(0)
+
+    def one(d):
+        d.one_outline.setChecked(True)
+        d.n_spin.setValue(300)  # as many vertices as B's three contours
+
+    answer(one)
+    assert run_glyph_import(None, document, "B")
+    key = document.key(0)
+    assert key.holes == (False,) and key.offsets == (0, 300)
+    assert document.undo_stack.text(1) == "Import glyph:B"
+    document.undo_stack.undo()
+    assert _state(document)[:3] == with_b[:3] and document.key(0).same(b)

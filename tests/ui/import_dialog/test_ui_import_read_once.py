@@ -51,7 +51,7 @@ def test_an_svg_of_several_contours_is_parsed_once(document, answer, errors, rea
     path = DATA / "compound" / "letter_b.svg"
 
     def choose(d):
-        assert d.offers_compound
+        assert d.several_contours
         (d.every_contour if every else d.one_outline).setChecked(True)
         d.n_spin.setValue(200)
         d.n_spin.setValue(240)  # a second N: taken from the same read
@@ -70,7 +70,7 @@ def test_an_image_is_decoded_once_at_any_threshold(document, answer, errors, rea
     path = DATA / "compound" / "two_blobs.png"
 
     def choose(d):
-        assert d.offers_compound and d.every_contour.isChecked()
+        assert d.several_contours and d.every_contour.isChecked()
         d.set_threshold(0.4)
 
     answer(choose)
