@@ -14,8 +14,10 @@ with the io layer, and shows :class:`ImportDialog`:
 - always: start or end shape, N, "centre and scale to unit size", and a preview of
   the result with its start vertex and direction (every contour filled, holes empty).
 
-A file that cannot be read gives one ``QMessageBox.critical`` and leaves the document
-as it was. The widgets only ask :mod:`fdstudio.io` for outlines; no maths here.
+Either choice is one command (:class:`fdstudio.model.import_commands.ImportCommand`: the
+key the dialog gives — every contour, or the one outline kept as drawn — replaces the
+target key). A file that cannot be read gives one ``QMessageBox.critical`` and leaves
+the document as it was. The widgets only ask :mod:`fdstudio.io` for outlines; no maths here.
 
 Reading runs off the GUI thread (a worker thread of :mod:`concurrent.futures`, polled
 by a QTimer) behind a progress dialog with a Cancel button, so a slow SVG never
@@ -48,11 +50,12 @@ from fdstudio.model import Document
 from fdstudio.model.import_commands import ImportCommand
 
 from .importing.dialog import KEEP_UNITS_TIP, ImportDialog
-from .importing.previews import draw_compound, draw_outline
+from .importing.previews import draw_compound, draw_contours, draw_outline
 from .importing.reading import POINT_SUFFIXES, read_source
 
 __all__ = ["ImportDialog", "run_import", "run_glyph_import", "FILE_FILTER", "importable",
-           "KEEP_UNITS_TIP", "draw_outline", "draw_compound", "read_in_background"]
+           "KEEP_UNITS_TIP", "draw_outline", "draw_contours", "draw_compound",
+           "read_in_background"]
 
 FILE_FILTER = ("Shapes (*.svg *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.csv *.txt *.npy *.json);;"
                "SVG (*.svg);;Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff);;"

@@ -41,7 +41,7 @@ from fdstudio.io.shapes import DEFAULT_COMPOUND_POINTS
 from fdstudio.model import Document
 from fdstudio.model.keyframes import Key
 
-from .previews import draw_compound, draw_outline, mask_pixmap
+from .previews import draw_contours, draw_outline, mask_pixmap
 from .reading import several_contours
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -441,13 +441,13 @@ class ImportDialog(QDialog):
                 shape = self._preview_every_contour()
             except ValueError as exc:
                 self._error.setText(str(exc))
-                self.result_label.setPixmap(draw_compound(None, _PREVIEW))
+                self.result_label.setPixmap(draw_contours(None, _PREVIEW))
                 self.info.setText("no shape")
                 ok.setEnabled(False)
                 return
             self._error.setText("")
             ok.setEnabled(True)
-            self.result_label.setPixmap(draw_compound(shape, _PREVIEW))
+            self.result_label.setPixmap(draw_contours(shape, _PREVIEW))
             n_holes = sum(shape.holes)
             self.info.setText(f"{len(shape)} contours ({n_holes} hole"
                               f"{'s' if n_holes != 1 else ''}), {shape.points.size} vertices"

@@ -1,4 +1,5 @@
-"""The import dialog's pictures: an outline, a compound shape, what a threshold selects.
+"""The import dialog's pictures: an outline, every contour of a shape, what a threshold
+selects.
 
 Plain QPixmaps drawn with QPainter, y up, fitted into a square of ``size`` pixels.
 """
@@ -13,7 +14,7 @@ from PySide6.QtGui import QColor, QImage, QPainter, QPainterPath, QPen, QPixmap
 
 from fdstudio import core
 
-__all__ = ["draw_outline", "draw_compound", "mask_pixmap"]
+__all__ = ["draw_outline", "draw_contours", "draw_compound", "mask_pixmap"]
 
 
 def _outline_path(z: np.ndarray, rect: QRectF) -> tuple[QPainterPath, Callable[[complex], QPointF]]:
@@ -65,10 +66,10 @@ def draw_outline(z: np.ndarray | None, size: int, marks: bool = True) -> QPixmap
     return pix
 
 
-def draw_compound(shape: core.Shape | None, size: int) -> QPixmap:
-    """A preview of a compound shape: every contour a subpath of one path, filled by the
-    non-zero winding rule (holes run clockwise: they stay empty), each contour's start
-    vertex marked."""
+def draw_contours(shape: core.Shape | None, size: int) -> QPixmap:
+    """A preview of a shape of one or more contours: every contour a subpath of one path,
+    filled by the non-zero winding rule (holes run clockwise: they stay empty), each
+    contour's start vertex marked."""
     pix = QPixmap(size, size)
     pix.fill(QColor("white"))
     if shape is None:
@@ -103,6 +104,10 @@ def draw_compound(shape: core.Shape | None, size: int) -> QPixmap:
             painter.drawEllipse(to_px(z[0]), 3.0, 3.0)
     painter.end()
     return pix
+
+
+#: The former name of :func:`draw_contours`.
+draw_compound = draw_contours
 
 
 def mask_pixmap(mask: np.ndarray, gray: np.ndarray, size: int) -> QPixmap:
