@@ -14,8 +14,10 @@ with the io layer, and shows :class:`ImportDialog`:
 - always: start or end shape, N, "centre and scale to unit size", and a preview of
   the result with its start vertex and direction (every contour filled, holes empty).
 
-A file that cannot be read gives one ``QMessageBox.critical`` and leaves the document
-as it was. The widgets only ask :mod:`fdstudio.io` for outlines; no maths here.
+Either choice is one command (:class:`fdstudio.model.import_commands.ImportCommand`: the
+key the dialog gives — every contour, or the one outline kept as drawn — replaces the
+target key). A file that cannot be read gives one ``QMessageBox.critical`` and leaves
+the document as it was. The widgets only ask :mod:`fdstudio.io` for outlines; no maths here.
 
 Reading runs off the GUI thread (a worker thread of :mod:`concurrent.futures`, polled
 by a QTimer) behind a progress dialog with a Cancel button, so a slow SVG never
@@ -45,15 +47,15 @@ from PySide6.QtWidgets import (
 
 from fdstudio.io import importers, limits
 from fdstudio.model import Document
-from fdstudio.model.import_commands import ImportKeyCommand, ImportShapeCommand
-from fdstudio.model.keyframes import Key
+from fdstudio.model.import_commands import ImportCommand
 
 from .importing.dialog import KEEP_UNITS_TIP, ImportDialog
-from .importing.previews import draw_compound, draw_outline
+from .importing.previews import draw_compound, draw_contours, draw_outline
 from .importing.reading import POINT_SUFFIXES, read_source
 
 __all__ = ["ImportDialog", "run_import", "run_glyph_import", "FILE_FILTER", "importable",
-           "KEEP_UNITS_TIP", "draw_outline", "draw_compound", "read_in_background"]
+           "KEEP_UNITS_TIP", "draw_outline", "draw_contours", "draw_compound",
+           "read_in_background"]
 
 FILE_FILTER = ("Shapes (*.svg *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.csv *.txt *.npy *.json);;"
                "SVG (*.svg);;Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff);;"
@@ -142,37 +144,23 @@ def _over_budget(document: Document, dialog: ImportDialog, n_new: int, parent) -
     return bool(problem)
 
 
-def _push_compound(document: Document, dialog: ImportDialog, parent) -> bool:
-    """Every contour: the target key replaced whole, in one step ("Import B")."""
+def _push(document: Document, dialog: ImportDialog, parent) -> bool:
+    """The chosen shape (every contour, or one outline) becomes the target key, in one
+    undoable step ("Import B"); a shape that cannot be made or would break a budget is
+    one message, and the document stays as it was."""
     try:
-        shape = dialog.compound_shape()
-        key = Key.from_shape(shape)
+        key = dialog.key()
     except ValueError as exc:
         QMessageBox.critical(parent, "Import failed", str(exc))
         return False
     if _over_budget(document, dialog, key.points.size, parent):
         return False
     try:
-        command = ImportKeyCommand(document, dialog.which, key, dialog.name)
-    except ValueError as exc:  # KeyCommandError: nothing would change, the whole budget
+        command = ImportCommand(document, dialog.which, key, dialog.name)
+    except ValueError as exc:  # KeyCommandError: not a valid key, the whole budget
         QMessageBox.critical(parent, "Import refused", f"{dialog.name}: {exc}")
         return False
     document.undo_stack.push(command)
-    document.set_active(dialog.which)
-    return True
-
-
-def _push(document: Document, dialog: ImportDialog, parent) -> bool:
-    if dialog.every:
-        return _push_compound(document, dialog, parent)
-    try:
-        z = dialog.shape()
-    except ValueError as exc:
-        QMessageBox.critical(parent, "Import failed", str(exc))
-        return False
-    if _over_budget(document, dialog, z.size, parent):
-        return False
-    document.undo_stack.push(ImportShapeCommand(document, dialog.which, z, dialog.name))
     document.set_active(dialog.which)
     return True
 
