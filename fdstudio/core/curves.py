@@ -112,7 +112,10 @@ def signed_area(z: np.ndarray) -> float | np.ndarray:
 
 def orientation(z: np.ndarray) -> int:
     """+1 counter-clockwise, −1 clockwise, 0 degenerate (zero area)."""
-    a = float(signed_area(z))
+    return _orientation(z, float(signed_area(z)))
+
+
+def _orientation(z: np.ndarray, a: float) -> int:
     scale = float(np.abs(z - np.mean(z)).max(initial=0.0)) ** 2
     if abs(a) <= 1e-12 * max(scale, 1e-300):
         return 0
@@ -312,3 +315,64 @@ def match_pair(
     if align_start:
         b = apply_alignment(b, align(a, b))
     return a, b
+
+
+def _rolled(z: np.ndarray, s: int) -> np.ndarray:
+    """``np.roll(z, -s)`` of a 1-D array for ``0 <= s < z.size``: the same values in a new
+    array, without ``np.roll``'s general machinery."""
+    return np.concatenate((z[s:], z[:s]))
+
+
+def _centred_orientation(z: np.ndarray) -> tuple[int, np.ndarray]:
+    """:func:`orientation` of a non-empty 1-D complex array and ``z - z.mean()``: the same
+    arithmetic on the same values (``signed_area``'s ``np.roll(z, -1)`` is
+    :func:`_rolled`; ``np.mean(z)`` is ``z.mean()``; of absolute values, none below
+    +0.0, ``max(initial=0.0)`` is ``max()``)."""
+    centred = z - z.mean()
+    a = float(0.5 * np.imag(np.conj(z) * _rolled(z, 1)).sum(axis=-1))
+    scale = float(np.abs(centred).max()) ** 2
+    if abs(a) <= 1e-12 * max(scale, 1e-300):
+        return 0, centred
+    return (1 if a > 0 else -1), centred
+
+
+def matched_end(
+    z0: np.ndarray,
+    zq: np.ndarray,
+    n: int,
+    method: str = "arclength",
+    align_start: bool = True,
+    match_orientation: bool = True,
+) -> np.ndarray:
+    """``match_pair(z0, zq, n, method, align_start, match_orientation)[1]``, bit for bit.
+
+    A key chain aligns every contour of a key to its partner in the key before
+    (docs/math.md §15): thousands of small curves, where :func:`match_pair`'s cost is
+    its calls rather than its arithmetic. This runs the same operations on the same
+    values — :func:`to_common_n`, :func:`orientation`, :func:`align`'s centring and FFT
+    cross-correlation, :func:`apply_alignment` — but computes each curve's mean and
+    centred copy once (orientation and alignment both take them), skips what only the
+    other results need (the start curve's copy, the alignment's cost) and ``np.roll``'s
+    overhead.
+    """
+    z0 = np.asarray(z0, dtype=complex)
+    zq = np.asarray(zq, dtype=complex)
+    n = int(n)
+    same = z0.size == n and z0.ndim == 1 and z0.flags.c_contiguous
+    a = z0 if same else to_common_n(z0, n, method)  # only read: no copy needed
+    b = to_common_n(zq, n, method)
+    if a.ndim != 1 or b.ndim != 1 or a.size != b.size or not a.size:
+        return match_pair(z0, zq, n, method, align_start, match_orientation)[1]
+    ac = bc = None
+    if match_orientation:
+        (oa, ac), (ob, bc) = _centred_orientation(a), _centred_orientation(b)
+        if oa and ob and oa != ob:
+            b, bc = reverse(b), None
+    if align_start:
+        if ac is None:
+            ac = a - a.mean()
+        if bc is None:
+            bc = b - b.mean()
+        r = sfft.ifft(np.conj(sfft.fft(ac)) * sfft.fft(bc))
+        b = _rolled(b, int(np.argmax(r.real)))
+    return b

@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from .curves import as_complex, match_pair, to_common_n
+from .curves import as_complex, matched_end, to_common_n
 from .matched import interpolate_matched
 from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
 from .pins import pin_resample
@@ -165,8 +165,9 @@ class MatchedChain:
                 out = pin_resample(pa, pb, n, pins[t], fixed=fixed)
                 self._real[k][t] = out[1] if fixed == "a" else out[0]
             elif ref is not None:
-                self._real[k][t] = match_pair(ref, z, n, self._method, align_start=self._align,
-                                              match_orientation=self._orient)[1]
+                self._real[k][t] = matched_end(ref, z, n, self._method,
+                                               align_start=self._align,
+                                               match_orientation=self._orient)
             else:
                 self._real[k][t] = to_common_n(z, n, self._method)
 
