@@ -138,7 +138,8 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
         document.active_changed.connect(self._on_active_changed)
         document.view_changed.connect(self._on_view_changed)
         document.document_reset.connect(self._on_document_reset)
-        document.preview_ended.connect(lambda _w: self._follow.start())
+        document.preview_started.connect(self._on_preview_started)
+        document.preview_ended.connect(self._on_preview_ended)
         # after an edit the shape may have left the view: look once the edit is over
         self._follow: QTimer = QTimer(self)
         self._follow.setSingleShot(True)
@@ -439,6 +440,13 @@ class CurveEditor(CurveEdits, EditorActions, QWidget):
             if self._hover is not None:
                 self._set_hover(None)
             self._emit_contour()  # clamped when the key lost contours (undo of an add)
+
+    def _on_preview_started(self, which: str) -> None:
+        self.shapes[which].set_editing(True)
+
+    def _on_preview_ended(self, which: str) -> None:
+        self.shapes[which].set_editing(False)
+        self._follow.start()
 
     def _on_active_changed(self, which: str) -> None:
         self.gestures.abandon()

@@ -129,15 +129,34 @@ class ShapeGraphics:
         self._items = (*self._items, self.contour_curve)
         # the outline, fill and markers of a large shape come from a pixmap while the view and
         # the shape stay: a scrub repaints the whole view under the current frame, and
-        # stroking and filling 50 000 vertices again cost ~10 ms a frame (a drag's partial
-        # update re-renders only that rectangle of the cache)
-        cached: tuple[QGraphicsItem, ...] = (self.curve, self.fill, self.handles,
-                                              self.selected, self.start_mark)
-        for cached_item in cached:
-            cached_item.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
+        # stroking and filling 50 000 vertices again cost ~10 ms a frame. While the shape is
+        # dragged (set_editing) they are drawn directly: an item that changes at every step
+        # would be re-rendered into its pixmap and then blitted, ~3x a drag step
+        # (benchmarks/bench_ui_curve.py)
+        self._cached: tuple[QGraphicsItem, ...] = (self.curve, self.fill, self.handles,
+                                                   self.selected, self.start_mark)
+        self.editing = False
+        self._set_cache(True)
         self.view_box.sigRangeChanged.connect(self._on_view_changed)
         self.view_box.sigResized.connect(self._on_view_changed)
         self.restyle()
+
+    # -- cache ---------------------------------------------------------------------
+    def _set_cache(self, cached: bool) -> None:
+        mode = (QGraphicsItem.CacheMode.DeviceCoordinateCache if cached
+                else QGraphicsItem.CacheMode.NoCache)
+        for item in self._cached:
+            if item.cacheMode() != mode:
+                item.setCacheMode(mode)
+
+    def set_editing(self, editing: bool) -> None:
+        """A drag of this shape starts (True) or ends (False): while it lasts its items
+        are painted directly, not from their device-coordinate cache (it would be
+        re-rendered at every step); the cache is back once the drag ends."""
+        editing = bool(editing)
+        if editing != self.editing:
+            self.editing = editing
+            self._set_cache(not editing)
 
     # -- style ---------------------------------------------------------------------
     def _large(self) -> bool:

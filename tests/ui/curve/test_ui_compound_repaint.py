@@ -213,3 +213,29 @@ def test_neighbour_keys_are_not_redrawn_while_the_current_key_is_dragged(qtbot, 
     np.testing.assert_array_equal(x[: COUNT * (N + 1)],
                                   closed_contours(grid_doc.key(0).points,
                                                   grid_doc.key(0).offsets)[0].real)
+
+
+def test_a_dragged_shape_is_painted_without_its_cache_and_gets_it_back(editor, grid_doc):
+    """Between preview_started and preview_ended the dragged shape's items are painted
+    directly (a pixmap cache would be re-rendered at every step); the other shape's keep
+    their cache, and the cache is back when the drag ends — also on a cancel."""
+    from PySide6.QtWidgets import QGraphicsItem
+
+    cached = QGraphicsItem.CacheMode.DeviceCoordinateCache
+    dragged, other = editor.shapes["start"], editor.shapes["end"]
+
+    def modes(g):
+        return {it.cacheMode() for it in (g.curve, g.fill, g.handles, g.selected,
+                                          g.start_mark)}
+
+    assert modes(dragged) == modes(other) == {cached}
+    z = np.array(grid_doc.shape("start"))
+    grid_doc.begin_preview("start")
+    assert modes(dragged) == {QGraphicsItem.CacheMode.NoCache}
+    assert modes(other) == {cached}
+    grid_doc.preview_shape("start", moved(z, 1, 1))
+    QTest.qWait(5)
+    grid_doc.preview_shape("start", z)  # cancelled: the start value again
+    grid_doc.end_preview("start")
+    assert modes(dragged) == modes(other) == {cached}
+    assert grid_doc.undo_stack.count() == 0
