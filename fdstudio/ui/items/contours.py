@@ -45,20 +45,25 @@ def closed_contours(z: np.ndarray, offsets: Sequence[int]) -> tuple[np.ndarray, 
 def thinned(z: np.ndarray, offsets: Sequence[int], most: int
             ) -> tuple[np.ndarray, tuple[int, ...]]:
     """At most about ``most`` vertices, each contour keeping its share (at least 4 of
-    its own), and the offsets of the result."""
-    o = [int(v) for v in offsets]
-    n = max(int(z.size), 1)
+    its own), and the offsets of the result.
+
+    Contour j keeps every ``step``-th vertex from its first, ``step = ceil(size / keep)``
+    with ``keep = max(4, most * size // n)`` — in one numpy pass over every contour (a
+    Python loop cost ~3 ms a frame of 500 contours, for each onion-skin ghost)."""
     if z.size <= most:
-        return z, tuple(o)
-    parts, out = [], [0]
-    for a, b in zip(o[:-1], o[1:], strict=True):
-        c = z[a:b]
-        keep = max(4, most * c.size // n)
-        if c.size > keep:
-            c = c[:: -(-c.size // keep)]
-        parts.append(c)
-        out.append(out[-1] + c.size)
-    return np.concatenate(parts), tuple(out)
+        return z, tuple(int(v) for v in offsets)
+    o = np.asarray(offsets, dtype=np.int64)
+    n = max(int(z.size), 1)
+    sizes = np.diff(o)
+    keep = np.maximum(4, most * sizes // n)
+    step = np.where(sizes > keep, -(-sizes // np.maximum(keep, 1)), 1)
+    counts = -(-sizes // step)  # the vertices c[::step] has
+    out = np.zeros(o.size, dtype=np.int64)
+    np.cumsum(counts, out=out[1:])
+    # vertex i of the result: contour j's first + (i - out[j]) * step[j]
+    k = np.arange(int(out[-1]), dtype=np.int64) - np.repeat(out[:-1], counts)
+    idx = np.repeat(o[:-1], counts) + k * np.repeat(step, counts)
+    return z[idx], tuple(int(v) for v in out)
 
 
 def contour_polygon(c: np.ndarray) -> QPolygonF:
