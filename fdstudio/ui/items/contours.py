@@ -63,7 +63,7 @@ def thinned(z: np.ndarray, offsets: Sequence[int], most: int
     # vertex i of the result: contour j's first + (i - out[j]) * step[j]
     k = np.arange(int(out[-1]), dtype=np.int64) - np.repeat(out[:-1], counts)
     idx = np.repeat(o[:-1], counts) + k * np.repeat(step, counts)
-    return z[idx], tuple(int(v) for v in out)
+    return z[idx], tuple(out.tolist())
 
 
 def contour_polygon(c: np.ndarray) -> QPolygonF:

@@ -10,6 +10,9 @@ helpers (pure numpy, no per-point Python loop) pick the vertices to hand to pyqt
   too, so nothing visible changes) and thins what is left to the first and last vertex
   of each run inside one ``cell``-sized square of screen pixels; the drawn line moves
   by less than a cell's diagonal, half a pixel by default;
+- :func:`drop_flat` drops, in a pass or two, the vertices that lie within ``tol`` pixels
+  of the chord between their neighbours (never two neighbours in one pass), so a wide
+  pen strokes a fraction of the segments and the line moves by at most ``passes × tol``;
 - :func:`handle_layout` says whether vertex handles can be told apart at this zoom
   (their spacing on screen) and which of them are inside the view;
 - :func:`thin_markers` keeps one marker per ``cell`` of screen pixels (for large
@@ -27,6 +30,7 @@ __all__ = [
     "ScreenRect",
     "to_pixels",
     "visible_polyline",
+    "drop_flat",
     "handle_layout",
     "thin_markers",
     "CELL_PX",
@@ -98,6 +102,43 @@ def visible_polyline(px: np.ndarray, py: np.ndarray, rect: ScreenRect,
     if fixed is not None:
         keep |= fixed[idx]
     return idx[keep]
+
+
+def drop_flat(px: np.ndarray, py: np.ndarray, idx: np.ndarray, tol: float,
+              passes: int = 2, fixed: np.ndarray | None = None) -> np.ndarray:
+    """The vertices ``idx`` of the polyline (px, py) without those that lie within ``tol``
+    pixels of the segment joining their neighbours.
+
+    Each pass looks at every other vertex of what is left (alternately the even and the
+    odd places), so both neighbours of a dropped vertex stay in that pass and it lies
+    within ``tol`` of the line drawn instead; after ``passes`` passes every dropped
+    vertex lies within ``passes * tol`` of the drawn polyline. The first and last
+    vertices, and those marked in ``fixed`` (bools, one per vertex of px), are kept. A
+    vertex beyond either end of its neighbours' segment (a turn back) is kept.
+
+    Returns
+    -------
+    numpy.ndarray of int, increasing: a subset of ``idx``.
+    """
+    for k in range(passes):
+        if idx.size <= 3:
+            break
+        x, y = px[idx], py[idx]
+        ax, ay = x[:-2], y[:-2]
+        dx, dy = x[2:] - ax, y[2:] - ay
+        cx, cy = x[1:-1] - ax, y[1:-1] - ay
+        l2 = dx * dx + dy * dy
+        dot = cx * dx + cy * dy
+        cross = dx * cy - dy * cx
+        with np.errstate(invalid="ignore"):
+            flat = (l2 > 0) & (dot >= 0) & (dot <= l2) & (cross * cross <= tol * tol * l2)
+        flat[(k % 2)::2] = False  # keep places 1, 3, … (then 2, 4, …): never two neighbours
+        if fixed is not None:
+            flat &= ~fixed[idx[1:-1]]
+        keep = np.ones(idx.size, dtype=bool)
+        keep[1:-1] = ~flat
+        idx = idx[keep]
+    return idx
 
 
 def handle_layout(px: np.ndarray, py: np.ndarray, rect: ScreenRect, min_spacing: float,

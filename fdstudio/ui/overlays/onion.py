@@ -12,8 +12,11 @@ once when none came in the last :data:`THROTTLE_MS`, else once when that time is
 (the latest frames, at most ~8 times a second while the drag lasts). A frame change
 (scrubbing, playing) redraws at once. The current frame of a large shape is clipped to
 the view and thinned on screen like the editor's own outline
-(:func:`fdstudio.ui.items.screen.visible_polyline`): its 2.5-px pen costs ~25 ms a
-repaint over 65 536 segments, a few milliseconds over the few thousand that show.
+(:func:`fdstudio.ui.items.screen.visible_polyline`), and what is left without the
+vertices that lie within a quarter pixel of their neighbours' chord
+(:func:`~fdstudio.ui.items.screen.drop_flat`, the line moved by at most half a pixel):
+its 2.5-px pen costs ~25 ms a repaint over 65 536 segments, a few milliseconds over the
+few thousand that show.
 
 Frames of several contours (compound keys, docs/math.md §14) are drawn contour by contour,
 none joined to the next, ghosts thinned contour by contour; the current frame is clipped
@@ -32,7 +35,7 @@ from PySide6.QtCore import QObject, QTimer
 
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.items.contours import closed_contours, contour_layout, thinned
-from fdstudio.ui.items.screen import to_pixels, visible_polyline
+from fdstudio.ui.items.screen import drop_flat, to_pixels, visible_polyline
 from fdstudio.ui.theme import LARGE_N, frame_color
 
 __all__ = ["OnionSkinOverlay", "THROTTLE_MS"]
@@ -48,6 +51,12 @@ THROTTLE_MS = 120
 #: vertex or two per pixel.
 CURRENT_WIDTH = 2.5
 _CURRENT_CELL_PX = 1.0
+#: Then the vertices within this many pixels of their neighbours' chord are dropped, in
+#: two passes (:func:`~fdstudio.ui.items.screen.drop_flat`): the line moves by at most
+#: 0.5 px under a 2.5-px pen, and strokes a third of the segments (a 500-contour frame:
+#: ~46,000 → ~15,000, ~12 → ~4 ms a repaint).
+_FLAT_TOL_PX = 0.25
+_FLAT_PASSES = 2
 
 
 def _closed(z: np.ndarray, most: int | None = None) -> np.ndarray:
@@ -180,6 +189,7 @@ class OnionSkinOverlay(QObject):
                 px, py = to_pixels(z, tr)
                 keep = visible_polyline(px, py, (0.0, 0.0, w, h), _CURRENT_CELL_PX,
                                         fixed=fixed)
+                keep = drop_flat(px, py, keep, _FLAT_TOL_PX, _FLAT_PASSES, fixed)
                 if keep.size < z.size:
                     z = z[keep]
                     if not isinstance(connect, str):
