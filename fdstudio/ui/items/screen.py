@@ -81,9 +81,17 @@ def visible_polyline(px: np.ndarray, py: np.ndarray, rect: ScreenRect,
     if n <= 3 or not cell > 0:
         return idx
     x0, y0, x1, y1 = _grow(rect, margin)
-    for coord, beyond in ((px, lambda v: v < x0), (px, lambda v: v > x1),
-                          (py, lambda v: v < y0), (py, lambda v: v > y1)):
-        out = beyond(coord[idx])
+    with np.errstate(invalid="ignore"):
+        # an edge nothing lies beyond is skipped without a pass (the whole frame in view)
+        edges = [(px, lambda v: v < x0) if px.min() < x0 else None,
+                 (px, lambda v: v > x1) if px.max() > x1 else None,
+                 (py, lambda v: v < y0) if py.min() < y0 else None,
+                 (py, lambda v: v > y1) if py.max() > y1 else None]
+    for edge in edges:
+        if edge is None:
+            continue
+        coord, beyond = edge
+        out = beyond(coord if idx.size == n else coord[idx])
         if idx.size <= 3 or not out.any():
             continue
         keep = np.ones(idx.size, dtype=bool)

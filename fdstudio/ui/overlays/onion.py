@@ -35,6 +35,7 @@ from PySide6.QtCore import QObject, QTimer
 
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.items.contours import closed_contours, contour_layout, thinned
+from fdstudio.ui.items.memo import FrameMemo, MemoPathCurve
 from fdstudio.ui.items.screen import drop_flat, to_pixels, visible_polyline
 from fdstudio.ui.theme import LARGE_N, frame_color
 
@@ -57,6 +58,18 @@ _CURRENT_CELL_PX = 1.0
 #: ~46,000 → ~15,000, ~12 → ~4 ms a repaint).
 _FLAT_TOL_PX = 0.25
 _FLAT_PASSES = 2
+#: Frames whose drawn data (the current frame's on-screen polyline, a ghost's painter
+#: path) is remembered per frame index while the frames and the view stay: a scrub
+#: revisits frames (a 500-contour current frame: ~2.5 ms of clipping and thinning).
+MEMO_FRAMES = 96
+
+
+def _closed_index(n: int, most: int | None = None) -> np.ndarray:
+    """The vertices :func:`_closed` takes of a frame of ``n`` (its gather indices)."""
+    idx = np.arange(n, dtype=np.int64)
+    if most is not None and n > most:
+        idx = idx[:: -(-n // most)]
+    return np.append(idx, idx[:1])
 
 
 def _closed(z: np.ndarray, most: int | None = None) -> np.ndarray:
@@ -84,10 +97,19 @@ class OnionSkinOverlay(QObject):
         self.store = frame_store(document)
         self._visible = True
         self.current = self._curve(_Z + 1)
-        self.ghosts: list[pg.PlotCurveItem] = []
+        self.ghosts: list[MemoPathCurve] = []
         self._current_z: np.ndarray | None = None  # the frame the current curve shows
+        self._current_key: object = None  # its index in the frames memoised (or None)
         self._layout_for: np.ndarray | None = None  # the frames the layout was read for
         self._offsets: tuple[int, ...] | None = None
+        # per layout: the gather indices (and connect arrays) of what is drawn of a frame
+        self._gather_for: tuple[int, tuple[int, ...] | None] | None = None
+        self._current_gather: tuple[np.ndarray, np.ndarray | str, np.ndarray | None]
+        self._ghost_gather: tuple[np.ndarray, np.ndarray | str]
+        # per frame index: the current frame on screen, the ghosts' painter paths
+        self._current_memo: FrameMemo[tuple[np.ndarray, np.ndarray | str]] = \
+            FrameMemo(MEMO_FRAMES)
+        self._ghost_memo: FrameMemo = FrameMemo(MEMO_FRAMES)
         self._last_data_redraw = -np.inf
         self._data_timer = QTimer(self)
         self._data_timer.setSingleShot(True)
@@ -105,8 +127,8 @@ class OnionSkinOverlay(QObject):
         self._count = self.onion_count()
         self.redraw()
 
-    def _curve(self, z: float) -> pg.PlotCurveItem:
-        item = pg.PlotCurveItem(skipFiniteCheck=True)
+    def _curve(self, z: float) -> MemoPathCurve:
+        item = MemoPathCurve(skipFiniteCheck=True)
         item.setZValue(z)
         self.plot_item.addItem(item, ignoreBounds=True)
         return item
@@ -152,7 +174,7 @@ class OnionSkinOverlay(QObject):
     def _on_range_changed(self, *_args) -> None:
         z = self._current_z
         if z is not None and z.size > LARGE_N and self.current.isVisible():
-            self._set_current(z, self.current.opts["pen"])
+            self._set_current(z, self.current.opts["pen"], self._current_key)
 
     def offsets(self, frames: np.ndarray | None = None) -> tuple[int, ...] | None:
         """Where each contour of the frames starts (None: one contour)."""
@@ -167,34 +189,67 @@ class OnionSkinOverlay(QObject):
             self._layout_for = frames
         return self._offsets
 
-    def _set_current(self, frame: np.ndarray, pen) -> None:
-        """The current frame, clipped and thinned to what the view shows when large."""
-        self._current_z = frame
-        offsets = self.offsets()
-        connect: np.ndarray | str = "all"
+    def _gathers(self, frames: np.ndarray) -> None:
+        """The gather indices of what is drawn of a frame of ``n`` vertices under the
+        current layout: the same for every frame, so computed once (``closed_contours``
+        and ``thinned`` of a 500-contour frame, ~1 ms a step, become one ``take``)."""
+        n = int(frames.shape[1])
+        offsets = self.offsets(frames)
+        if self._gather_for == (n, offsets):
+            return
         fixed = None
         if offsets is not None:
-            z, connect = closed_contours(frame, offsets)
+            ci, connect = closed_contours(np.arange(n, dtype=np.int64), offsets)
             # each contour's first and last vertex stay: no chord joins two contours
             fixed = ~connect
             fixed[np.flatnonzero(fixed)[:-1] + 1] = True
             fixed[0] = True
+            gi, go = thinned(np.arange(n, dtype=np.int64), offsets, GHOST_POINTS)
+            gi, gconnect = closed_contours(gi, go)
+            self._current_gather = (ci, connect, fixed)
+            self._ghost_gather = (gi, gconnect)
         else:
-            z = _closed(frame)
+            self._current_gather = (_closed_index(n), "all", None)
+            self._ghost_gather = (_closed_index(n, GHOST_POINTS), "all")
+        self._gather_for = (n, offsets)
+
+    def _set_current(self, frame: np.ndarray, pen, key: object = None) -> None:
+        """The current frame, clipped and thinned to what the view shows when large.
+
+        ``key`` (the frame's index, None: not memoised): what a large frame leaves on
+        screen is remembered for that key while the frames and the view stay."""
+        self._current_z, self._current_key = frame, key
         if frame.size > LARGE_N:
             vb = self.plot_item.getViewBox()
             w, h = float(vb.width()), float(vb.height())
             tr = vb.childTransform()
             if w >= 2 and h >= 2 and tr.isInvertible():
-                px, py = to_pixels(z, tr)
-                keep = visible_polyline(px, py, (0.0, 0.0, w, h), _CURRENT_CELL_PX,
-                                        fixed=fixed)
-                keep = drop_flat(px, py, keep, _FLAT_TOL_PX, _FLAT_PASSES, fixed)
-                if keep.size < z.size:
-                    z = z[keep]
-                    if not isinstance(connect, str):
-                        connect = connect[keep]
+                view = (w, h, tr.m11(), tr.m12(), tr.m21(), tr.m22(), tr.dx(), tr.dy())
+                self._current_memo.depends_on(self._layout_for, self._gather_for, view)
+                if key is None:
+                    z, connect = self._on_screen(frame, tr, w, h)
+                else:
+                    z, connect = self._current_memo.get(
+                        key, lambda: self._on_screen(frame, tr, w, h))
+                self.current.setData(z.real, z.imag, pen=pen, connect=connect)
+                return
+        ci, connect, _fixed = self._current_gather
+        z = frame[ci]
         self.current.setData(z.real, z.imag, pen=pen, connect=connect)
+
+    def _on_screen(self, frame: np.ndarray, tr, w: float, h: float
+                   ) -> tuple[np.ndarray, np.ndarray | str]:
+        """The frame closed, clipped to the view (w × h px under ``tr``) and thinned."""
+        ci, connect, fixed = self._current_gather
+        z = frame[ci]
+        px, py = to_pixels(z, tr)
+        keep = visible_polyline(px, py, (0.0, 0.0, w, h), _CURRENT_CELL_PX, fixed=fixed)
+        keep = drop_flat(px, py, keep, _FLAT_TOL_PX, _FLAT_PASSES, fixed)
+        if keep.size < z.size:
+            z = z[keep]
+            if not isinstance(connect, str):
+                connect = connect[keep]
+        return z, connect
 
     def _hide_all(self) -> None:
         for item in [self.current, *self.ghosts]:
@@ -216,6 +271,8 @@ class OnionSkinOverlay(QObject):
         q = min(max(self.document.frame, first), last)
         span = max(self.document.total_frames() if part is not None else last, 1)
         n = self._count
+        self._gathers(frames)  # the layout of these frames (a ghost's, the current frame's)
+        self._ghost_memo.depends_on(frames, first, self._gather_for)
         offsets = [d for d in range(-n, n + 1) if d != 0]
         while len(self.ghosts) < len(offsets):
             self.ghosts.append(self._curve(_Z))
@@ -228,15 +285,11 @@ class OnionSkinOverlay(QObject):
             j = q + d
             fade = 1.0 - abs(d) / (n + 1)
             pen = pg.mkPen(frame_color(j / span, int(40 + 150 * fade)), width=1)
-            layout = self.offsets(frames)
-            if layout is not None:
-                zt, o = thinned(np.asarray(frames[j - first]), layout, GHOST_POINTS)
-                z, connect = closed_contours(zt, o)
-                item.setData(z.real, z.imag, pen=pen, connect=connect)
-            else:
-                z = _closed(frames[j - first], GHOST_POINTS)
-                item.setData(z.real, z.imag, pen=pen, connect="all")
+            gi, connect = self._ghost_gather
+            z = frames[j - first][gi]
+            item.set_memo_key(self._ghost_memo, j)
+            item.setData(z.real, z.imag, pen=pen, connect=connect)
             item.setVisible(True)
         self._set_current(np.asarray(frames[q - first]),
-                          pg.mkPen(frame_color(q / span), width=CURRENT_WIDTH))
+                          pg.mkPen(frame_color(q / span), width=CURRENT_WIDTH), q)
         self.current.setVisible(True)
