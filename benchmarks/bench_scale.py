@@ -123,6 +123,18 @@ How to read these rows:
   what is left is the curve editor's current frame (`ui.overlays.onion`: clipping and
   thinning 50 500 vertices, `ui.items.contours.thinned`, and one 2.5 px `drawLines`,
   ~12 ms a step).
+- Round 3 (the scrub branch). Scrub, 500 contours: the onion skin remembers, per frame
+  index, what it drew of a frame (`ui.items.memo.FrameMemo`, at most 96 frames, forgotten
+  on new frames, a new layout or any change of the view's size or transform): the
+  current frame's clipped and thinned on-screen polyline (~2.5 ms of numpy a first
+  visit) and each ghost's painter path (`MemoPathCurve`: `arrayToQPath` ~0.4 ms a ghost);
+  `closed_contours` + `thinned` of every step are one gather by indices computed once per
+  layout, and `visible_polyline` skips the clipping passes for edges nothing lies beyond.
+  Same pixels (the same vertices drawn). Profiled, a revisited step is ~14 ms of which
+  the curve editor's paint is most: the current frame's 2.5 px `drawLines` (~3 ms), the
+  ghosts' `drawPath` (~1 ms), the views' own paint and blits (~3 ms), bounding rects
+  (~1 ms). Interleaved in one process (main's overlay against this one's on the same
+  window, 30 random steps): 14.4 → 12.3 ms and 15.0 → 11.9 ms (bare repaint ~11 ms).
 """
 
 NOTES = _NOTES  # run() adds how busy the machine was

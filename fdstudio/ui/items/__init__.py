@@ -4,5 +4,6 @@
   scatters for markers, stem tips and teaching points;
 - :mod:`.handles` — :class:`~.handles.DragHandles`, draggable points following
   pyqtgraph's drag protocol;
-- :mod:`.screen` — screen-space level of detail for large outlines (clip and thin).
+- :mod:`.screen` — screen-space level of detail for large outlines (clip and thin);
+- :mod:`.memo` — what is drawn of each frame, remembered per frame index.
 """

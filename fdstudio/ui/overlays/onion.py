@@ -23,6 +23,12 @@ none joined to the next, ghosts thinned contour by contour; the current frame is
 and thinned on screen as one outline is, each contour's first and last vertex kept (so no
 chord joins two contours): 500 contours of 100 vertices took ~50 ms a repaint with every
 vertex under the 2.5-px pen.
+
+A scrub revisits frames, which never change: what is drawn of each frame (the current
+frame on screen, a ghost's painter path) is remembered per frame index
+(:class:`~fdstudio.ui.items.memo.FrameMemo`) until the frames, their layout or the view
+change, and the vertices a frame is drawn with are taken by indices computed once per
+layout.
 """
 
 from __future__ import annotations
