@@ -74,6 +74,14 @@ def _boxes(z: np.ndarray, offsets) -> np.ndarray:
                      np.maximum.reduceat(x, o), np.maximum.reduceat(y, o)], axis=1)
 
 
+def _same(old: np.ndarray, z: np.ndarray) -> bool:
+    """Whether ``z`` holds the vertices ``old`` held (an array given again is the same
+    only when read-only: one written in place may have moved)."""
+    if old is z:
+        return not z.flags.writeable
+    return old.shape == z.shape and bool(np.array_equal(old, z))
+
+
 def _closed_polygon(c: np.ndarray):
     """One contour's outline polygon: its vertices and the first again."""
     return contour_polygon(np.append(c, c[:1]))
@@ -106,6 +114,8 @@ class ShapeGraphics:
         self._polygons: list = []
         self._outlines: list = []
         self._boxes = np.zeros((0, 4))  # each contour's (xmin, ymin, xmax, ymax)
+        # the (vertices, offsets) of a compound key's outline as last given to it
+        self._drawn: tuple[np.ndarray, tuple[int, ...]] | None = None
         self.view_box: pg.ViewBox = plot_item.getViewBox()
         # a key of several contours is filled, holes left empty, as one path item
         self.fill = ContourFill()
@@ -262,7 +272,14 @@ class ShapeGraphics:
         if self._large() != self._styled_large:
             self.restyle()
         several = self.several
-        if several:
+        # the same vertices and contours again (a role or contour switch, the handlers of
+        # one load each redrawing): the polygons, fill and start marks stand as they are
+        same = (several and self.offsets == old_offsets
+                and len(self._polygons) == len(self.offsets) - 1 and _same(old, z))
+        if same:
+            self._set_grown(None)
+            self._partial = None
+        elif several:
             x, y = z.real, z.imag
             bounds = (float(x.min()), float(x.max()), float(y.min()), float(y.max()))
             moved = self._moved(old, z) if self.offsets == old_offsets else None
@@ -453,13 +470,16 @@ class ShapeGraphics:
         if self.several:
             # each contour closed on itself, none joined to the next; the selected one
             # drawn again, thicker, for the active shape
-            closed, connect = closed_contours(z, self.offsets)
-            self.curve.partial = self._partial  # the outline's rectangle is as it was
-            self.curve.polygons, self.curve.boxes = self._outlines, self._boxes
-            try:
-                self.curve.setData(closed.real, closed.imag, connect=connect)
-            finally:
-                self.curve.partial = None
+            drawn = (z, self.offsets)
+            if self._drawn is None or self._drawn[1] != drawn[1] or not _same(self._drawn[0], z):
+                closed, connect = closed_contours(z, self.offsets)
+                self.curve.partial = self._partial  # the outline's rectangle is as it was
+                self.curve.polygons, self.curve.boxes = self._outlines, self._boxes
+                try:
+                    self.curve.setData(closed.real, closed.imag, connect=connect)
+                finally:
+                    self.curve.partial = None
+                self._drawn = drawn  # else: the outline is the one drawn, not redone
             lo, hi = self.contour_range()
             sel = np.append(z[lo:hi], z[lo])
             cx, cy = self.contour_curve.getData()
@@ -471,6 +491,7 @@ class ShapeGraphics:
             self._draw_selection(pixels)
             return
         self.contour_curve.setVisible(False)
+        self._drawn = None
         self.curve.polygons = self.curve.boxes = None
         closed = np.empty(n + 1, dtype=complex)
         closed[:n] = z
