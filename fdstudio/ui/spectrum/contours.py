@@ -32,6 +32,8 @@ class ContourSpectra:
     contour: int
     _tracks_cache: tuple | None
     _spectra: dict[tuple, np.ndarray]
+    #: (reference descriptors, (lo, hi, n), the shown contour's reference spectrum)
+    _reference_memo: tuple | None = None
 
     def _shape_key(self, which: str | None = None):
         return self.document.key(self.document.key_index(which))
@@ -115,12 +117,23 @@ class ContourSpectra:
         it was loaded (when the key still has that many vertices), else as it is."""
         ref = self.document.reference_descriptors()
         lo, hi = self.contour_range()
-        if hi - lo == self.document.n():
+        n = self.document.n()
+        if hi - lo == n:
             return ref
-        z0 = core.synthesize(np.asarray(ref))
-        if z0.size != self.document.n():
+        if ref.size != n:  # the synthesised reference would not be the key's size
             return core.descriptors(self.contour_points())
-        return core.descriptors(z0[lo:hi])
+        # kept for this reference (read-only, replaced when the document marks another)
+        # and contour: every refresh asks again, and synthesising a 50 000-vertex key is
+        # ~5 ms
+        tag = (lo, hi, n)
+        memo = self._reference_memo
+        if memo is not None and memo[0] is ref and memo[1] == tag:
+            return memo[2]
+        c = core.descriptors(core.synthesize(np.asarray(ref))[lo:hi])
+        if not ref.flags.writeable:
+            c.setflags(write=False)
+            self._reference_memo = (ref, tag, c)
+        return c
 
     def spliced(self, contour: np.ndarray) -> np.ndarray:
         """The active shape with the shown contour replaced by ``contour`` (as many
