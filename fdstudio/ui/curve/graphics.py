@@ -110,9 +110,9 @@ class ShapeGraphics:
         # rectangles are widened to (None: their own), and what a step repaints
         self._grown_data: tuple[float, float, float, float] | None = None
         self._partial: QRectF | None = None
-        # each contour's QPolygonF: the fill's, and the outline's (closed on itself)
+        # each contour's QPolygonF, closed on itself: the outline's and the fill's (one list)
         self._polygons: list = []
-        self._outlines: list = []
+        self._outlines: list = self._polygons
         self._boxes = np.zeros((0, 4))  # each contour's (xmin, ymin, xmax, ymax)
         # the (vertices, offsets) of a compound key's outline as last given to it
         self._drawn: tuple[np.ndarray, tuple[int, ...]] | None = None
@@ -301,23 +301,26 @@ class ShapeGraphics:
             xmin, xmax, ymin, ymax = self._grown_data or bounds
             o = self.offsets
             if moved is None or len(self._polygons) != len(o) - 1:
-                self._polygons = [contour_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
-                self._outlines = [_closed_polygon(z[o[j]:o[j + 1]]) for j in range(len(o) - 1)]
+                # each contour closed on itself, sliced from every contour closed at once;
+                # the fill shares them (a closed polygon's subpath is the same path)
+                closed, _ = closed_contours(z, o)
+                cut = (np.asarray(o) + np.arange(len(o))).tolist()
+                self._outlines = [contour_polygon(closed[cut[j]:cut[j + 1]])
+                                  for j in range(len(o) - 1)]
+                self._polygons = self._outlines
                 self._boxes = _boxes(z, o)
             else:  # only the moved contours' polygons are new
                 self._boxes = self._boxes.copy()  # the items may be painting the old one
                 for j in moved:
                     c = z[o[j]:o[j + 1]]
-                    self._polygons[j] = contour_polygon(c)
-                    self._outlines[j] = _closed_polygon(c)
+                    self._outlines[j] = _closed_polygon(c)  # the fill's too
                     self._boxes[j] = (c.real.min(), c.imag.min(), c.real.max(), c.imag.max())
             self.fill.polygons, self.fill.boxes = self._polygons, self._boxes
             self.fill.setPath(polygons_path(self._polygons),
                               QRectF(xmin, ymin, xmax - xmin, ymax - ymin), partial)
         else:
             self._set_grown(None)
-            self._polygons = []
-            self._outlines = []
+            self._polygons = self._outlines = []
             self.fill.polygons = self.fill.boxes = None
             self.start_mark.set_points(z.real[:1], z.imag[:1])
         self.fill.setVisible(several and self._visible)
@@ -479,7 +482,9 @@ class ShapeGraphics:
                     self.curve.setData(closed.real, closed.imag, connect=connect)
                 finally:
                     self.curve.partial = None
-                self._drawn = drawn  # else: the outline is the one drawn, not redone
+                self._drawn = drawn
+            else:  # the outline's data is the one given; its cached pixmap is redrawn
+                self.curve.update()
             lo, hi = self.contour_range()
             sel = np.append(z[lo:hi], z[lo])
             cx, cy = self.contour_curve.getData()
