@@ -239,3 +239,28 @@ def test_a_dragged_shape_is_painted_without_its_cache_and_gets_it_back(editor, g
     grid_doc.end_preview("start")
     assert modes(dragged) == modes(other) == {cached}
     assert grid_doc.undo_stack.count() == 0
+
+
+def test_the_same_vertices_given_again_keep_the_drawn_contours(editor, grid_doc):
+    """A role or contour switch, or the handlers of one load, give a shape its vertices
+    again: its polygons (the outline's and the fill's, one list) stand as they are, and
+    the fill is the key's compound path; an array written in place is drawn anew."""
+    g = editor.shapes["start"]
+    z, layout = np.asarray(grid_doc.shape("start")), editor.layout("start")
+    polygons = g._polygons
+    assert g.fill.polygons is g.curve.polygons is polygons and len(polygons) == COUNT
+    assert g.fill.path() == compound_path(z, layout[0])
+    g.set_shape(z, layout)
+    g.set_contour(3)
+    g.set_active(False)
+    g.set_active(True)
+    assert g._polygons is polygons
+    x, y = g.curve.getData()
+    closed, _ = closed_contours(z, layout[0])
+    assert np.array_equal(x, closed.real) and np.array_equal(y, closed.imag)
+    w = np.array(z)
+    g.set_shape(w, layout)
+    w[5] += 1.0  # written in place and given again: drawn from what it holds now
+    g.set_shape(w, layout)
+    x, y = g.curve.getData()
+    assert x[5] == w[5].real and g.fill.path() == compound_path(w, layout[0])
