@@ -139,7 +139,8 @@ def _measure(n: int, spectrum_range: str, repeats: int, mode: str,
     # above 0 (an amplitude dragged below 0 stays 0, so the shape would not move)
     dy = 0.05 * abs(complex(pane.spectrum()[1 if compound else 5]))
     bias = 1.5 if compound else 0.0
-    assert not compound or (pane.compound() and pane.contour_range() == (0, per))
+    assert not compound or (len(doc.key(doc.key_index()).holes) > 1
+                            and pane.contour_range() == (0, per))
     start = np.array(doc.shape())
 
     editor_views = []
