@@ -33,17 +33,22 @@ def many(document):
     return document
 
 
+def shown(qtbot, document):
+    """A shown plot (500 × 400) with the onion skin of ``document`` on it."""
+    plot = pg.PlotWidget()
+    qtbot.addWidget(plot)
+    plot.resize(500, 400)
+    plot.show()
+    return plot, OnionSkinOverlay(document, plot.getPlotItem())
+
+
 def drawn(item) -> tuple[np.ndarray, np.ndarray]:
     x, y = item.getData()
     return x + 1j * y, np.asarray(item.opts["connect"])
 
 
 def test_a_revisited_frame_is_drawn_as_on_its_first_visit(qtbot, many):
-    plot = pg.PlotWidget()
-    qtbot.addWidget(plot)
-    plot.resize(500, 400)
-    plot.show()
-    overlay = OnionSkinOverlay(many, plot.getPlotItem())
+    plot, overlay = shown(qtbot, many)
     many.set_view(onion=2)
     many.set_frame(5)
     first = drawn(overlay.current)
@@ -68,11 +73,7 @@ def test_a_revisited_frame_is_drawn_as_on_its_first_visit(qtbot, many):
 
 
 def test_a_ghost_path_is_made_once_per_frame(qtbot, many, monkeypatch):
-    plot = pg.PlotWidget()
-    qtbot.addWidget(plot)
-    plot.resize(500, 400)
-    plot.show()
-    overlay = OnionSkinOverlay(many, plot.getPlotItem())
+    plot, overlay = shown(qtbot, many)
     many.set_view(onion=1)
     made = []
     real = pg.PlotCurveItem.generatePath
@@ -98,11 +99,7 @@ def test_a_ghost_path_is_made_once_per_frame(qtbot, many, monkeypatch):
 
 
 def test_a_view_change_redraws_the_current_frame_for_the_new_view(qtbot, many):
-    plot = pg.PlotWidget()
-    qtbot.addWidget(plot)
-    plot.resize(500, 400)
-    plot.show()
-    overlay = OnionSkinOverlay(many, plot.getPlotItem())
+    plot, overlay = shown(qtbot, many)
     many.set_frame(4)
     plot.getPlotItem().getViewBox().setRange(xRange=(0, 3), yRange=(0, 3), padding=0)
     qtbot.wait(10)
