@@ -30,6 +30,7 @@ import numpy as np
 from .core import frequencies
 from .io.anim_common import contour_groups
 from .io.anim_svg import anim_svg_text, path_data
+from .io.frame_style import fit_view
 
 __all__ = ["SVGFigure", "SpectrumFigure", "show", "spectrum"]
 
@@ -78,13 +79,8 @@ class SpectrumFigure(SVGFigure):
 def _fit(frames: np.ndarray, width: int, height: int, margin: float):
     """Data → pixels for all frames at once, as the exports fit them: the bounding box
     of every frame, equal scale, centred, y up (:class:`fdstudio.io.render.Mapping`)."""
-    x0, x1 = float(frames.real.min()), float(frames.real.max())
-    y0, y1 = float(frames.imag.min()), float(frames.imag.max())
-    span = max(x1 - x0, y1 - y0, 1e-12)
-    if x1 - x0 < 1e-9 * span:
-        x0, x1 = x0 - span / 2, x1 + span / 2
-    if y1 - y0 < 1e-9 * span:
-        y0, y1 = y0 - span / 2, y1 + span / 2
+    v = fit_view(frames)
+    x0, y0, x1, y1 = v.x0, v.y0, v.x1, v.y1
     s = min((width - 2 * margin) / (x1 - x0), (height - 2 * margin) / (y1 - y0))
     ox = width / 2 - s * (x0 + x1) / 2
     oy = height / 2 + s * (y0 + y1) / 2

@@ -16,8 +16,9 @@ mapping).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -29,7 +30,15 @@ from fdstudio.core.keys import Key, Keyframes, Segment
 
 from .schema import ProjectError
 
-__all__ = ["DocumentState"]
+__all__ = ["DocumentState", "unsaid_rules"]
+
+
+def unsaid_rules(keys: Sequence[Key], segments: Sequence[Segment], loop: bool) -> bool:
+    """``as_drawn`` of an animation whose input does not say (a version-2 file, a 0.2
+    state dict): the paper's rules when it is two outlines without loop, pairs or pins
+    (:func:`fdstudio.core.animation.is_two_shapes`), as version 2 computed such a file."""
+    return is_two_shapes([len(k.holes) for k in keys], [k.holes for k in keys], loop,
+                         [s.pairs for s in segments], [s.pins for s in segments])
 
 
 @dataclass(frozen=True, eq=False)
@@ -54,7 +63,6 @@ class DocumentState:
     selected_k: int = 2
     view: Mapping[str, Any] = field(default_factory=dict)
     origin: str = ""
-    _legacy: list = field(default_factory=list, init=False, repr=False, compare=False)
 
     # -- the current pair --------------------------------------------------------------
     @property
@@ -121,17 +129,18 @@ class DocumentState:
         return replace(self, keyframes=kf) if kf is not self.keyframes else self
 
     # -- the 0.2 dict, both ways ---------------------------------------------------------
-    def to_dict(self) -> dict[str, Any]:
-        """The state as the dict of 0.2 (``start``, ``end`` and ``settings`` the current
-        pair's; ``keys`` as ``{"contours", "holes", "frame"}``), made once."""
-        if not self._legacy:
-            self._legacy.append({
-                "start": np.array(self.start), "end": np.array(self.end),
+    @cached_property
+    def _legacy(self) -> dict[str, Any]:
+        return {"start": np.array(self.start), "end": np.array(self.end),
                 "settings": self.settings, "active": self.active, "frame": self.frame,
                 "selected_k": self.selected_k, "view": dict(self.view),
                 "origin": self.origin, "current_key": self.current_key,
-                "as_drawn": self.keyframes.as_drawn, **self.keyframes.state()})
-        return dict(self._legacy[0])
+                "as_drawn": self.keyframes.as_drawn, **self.keyframes.state()}
+
+    def to_dict(self) -> dict[str, Any]:
+        """The state as the dict of 0.2 (``start``, ``end`` and ``settings`` the current
+        pair's; ``keys`` as ``{"contours", "holes", "frame"}``), made once."""
+        return dict(self._legacy)
 
     def __getitem__(self, name: str) -> Any:
         """A field by its 0.2 dict name (:meth:`to_dict`)."""
@@ -178,8 +187,7 @@ class DocumentState:
             loop = bool(state.get("loop", False))
             as_drawn = state.get("as_drawn")
             if as_drawn is None:
-                as_drawn = is_two_shapes([len(k.holes) for k in keys], [k.holes for k in keys],
-                                         loop, [s.pairs for s in segs], [s.pins for s in segs])
+                as_drawn = unsaid_rules(keys, segs, loop)
             kf = Keyframes(keys, tuple(segs), loop, bool(as_drawn))
         except (KeyError, TypeError, ValueError, IndexError, core.CurveError) as exc:
             raise ProjectError(f"the state cannot be read: {exc}") from None

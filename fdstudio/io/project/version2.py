@@ -17,7 +17,7 @@ import numpy as np
 
 from fdstudio import core
 from fdstudio.core import MorphSettings, SettingsError
-from fdstudio.core.animation import is_two_shapes, pair_of
+from fdstudio.core.animation import pair_of
 from fdstudio.core.keys import Key, Keyframes, Segment
 
 from .. import limits
@@ -39,7 +39,7 @@ from .schema import (
     header_text,
     refuse_unknown_fields,
 )
-from .state import DocumentState
+from .state import DocumentState, unsaid_rules
 
 __all__ = ["json_chunks", "state_v2"]
 
@@ -230,8 +230,8 @@ def _parse_pins(raw: Any, where: str) -> list:
 def state_v2(obj: dict[str, Any]) -> DocumentState:
     """A file of version 2 or 3, checked, as a :class:`DocumentState`. Version 3 says
     whether the paper's rules hold (``as_drawn``); a version-2 file has them when it is
-    two outlines without loop, pairs or pins (:func:`fdstudio.core.animation.is_two_shapes`),
-    which is how version 2 computed such a file."""
+    two outlines without loop, pairs or pins (:func:`.state.unsaid_rules`), which is how
+    version 2 computed such a file."""
     version = obj.get("version")
     refuse_unknown_fields(obj, _FIELDS_V2 if version == 2 else _FIELDS_V3)
     as_drawn = obj.get("as_drawn", False)
@@ -302,7 +302,6 @@ def state_v2(obj: dict[str, Any]) -> DocumentState:
     built = tuple(k["key"] for k in keys)
     segs = tuple(segments)
     if version == 2:
-        as_drawn = is_two_shapes([len(k.holes) for k in built], [k.holes for k in built],
-                                 loop, [s.pairs for s in segs], [s.pins for s in segs])
+        as_drawn = unsaid_rules(built, segs, loop)
     return DocumentState(Keyframes(built, segs, loop, as_drawn), current, active, frame,
                          selected_k, view, origin)
