@@ -320,7 +320,7 @@ def engine_requirements() -> list[str]:
 def test_the_readme_installs_the_engine_with_pyprojects_ranges():
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     engine = engine_requirements()
-    assert len(engine) == 6
+    assert len(engine) == 8
     assert "\npip install --no-deps fdstudio\n" in readme
     assert "\npip install " + " ".join(f'"{d}"' for d in engine) + "\n" in readme
 

@@ -11,6 +11,7 @@ from collections.abc import Callable
 from typing import Any, TypeGuard
 
 import numpy as np
+import orjson
 
 from fdstudio import core
 from fdstudio.core.shape import is_clean
@@ -219,6 +220,9 @@ def _parse(data: str | bytes) -> Any:
             huge.append(value)
         return value
 
+    fast = _fast_loads(text)
+    if fast is not None:
+        return fast[0]
     try:
         obj = json.loads(text, parse_constant=_refuse_constant, parse_int=parse_int)
     except ProjectError:
@@ -238,6 +242,29 @@ def _parse(data: str | bytes) -> Any:
         raise ProjectError(f"{where}: a whole number of {value.digits:,} digits is far too "
                            f"large")
     return obj
+
+
+#: bytes → b"d" for a digit, b"f" for what continues a number as a float, b" " otherwise
+_NUMBER_CLASSES = bytes(
+    ord("d") if chr(i).isdigit() and i < 128 else ord("f") if chr(i) in ".eE+" else ord(" ")
+    for i in range(256))
+#: orjson reads a whole number of 19 or more digits as a float where json reads an int
+_LONG_INT = b" " + b"d" * 19
+
+
+def _fast_loads(text: str) -> tuple[Any] | None:
+    """The parsed JSON from orjson (~4× faster than json for a large project), or None for
+    json to read it as before: where orjson refuses (json then gives every refusal's
+    message: NaN, nesting, truncation …) or where a whole number of 19 or more digits may
+    stand (orjson would read it as a float; json gives an int, or the huge-number refusal).
+    What orjson accepts, json reads the same (strict RFC 8259 against json's superset;
+    tests/io/test_io_project.py compares them)."""
+    if _LONG_INT in text.encode("utf-8", "surrogatepass").translate(_NUMBER_CLASSES):
+        return None
+    try:
+        return (orjson.loads(text),)
+    except orjson.JSONDecodeError:
+        return None
 
 
 def _check_finite(value: Any, where: str) -> None:
