@@ -316,7 +316,7 @@ def prepare(frames: np.ndarray, options: Mapping[str, Any] | None) -> Prepared:
     indices = _indices(z.shape[0], _whole(opts, "first", 0, 0), _whole(opts, "last", None, 0),
                        _whole(opts, "step", 1, 1))
     columns = _whole(opts, "columns", None, 1)
-    view = render.fit_view(z[indices]) if fixed else None
+    view = render.export_view(z, z[indices], fixed)
     return _finish(z, indices, style, view, float(fps), loop, columns, opts)
 
 

@@ -142,14 +142,15 @@ class Job:
     tick: Callable[[int], None]
     descriptors: np.ndarray | None = None
 
-    def view(self) -> render.View | None:
-        """The bounding box of the exported frames (None: each frame fits on its own)."""
-        if not self.options.fixed_view:
-            return None
+    def view(self) -> render.View:
+        """The bounding box of the exported frames, or (``fixed_view`` False) each frame
+        fitted on its own; never below rounding of the animation's box
+        (:func:`~fdstudio.io.frame_style.export_view`)."""
         idx = self.indices
         # the indices are a range: slice it (a view), never copy a long sequence
         step = idx[1] - idx[0] if len(idx) > 1 else 1
-        return render.fit_view(self.frames[idx[0] : idx[-1] + 1 : step])
+        return render.export_view(self.frames, self.frames[idx[0] : idx[-1] + 1 : step],
+                                  self.options.fixed_view)
 
     def geometry(self, style: Style | None = None) -> FrameGeometry:
         """The export's style, fixed view and layout without Qt: for the vector writers,

@@ -26,6 +26,8 @@ __all__ = [
     "parse_colour",
     "colour_hex",
     "fit_view",
+    "export_view",
+    "ROUNDING",
     "Mapping",
     "FrameGeometry",
     "svg_path_data",
@@ -125,36 +127,85 @@ class Style:
                        margin=self.margin if margin is None else margin)
 
 
+#: Below this fraction of the animation's largest extent (or of its coordinates'
+#: magnitude) a frame's size is rounding noise: a frame that small (a circle half way to
+#: itself turned 180°, 1e-16 across) is drawn as the point it is, never magnified to fill
+#: the image. Every format maps frames through :class:`FrameGeometry`, so this is the one
+#: place the rule lives.
+ROUNDING = 1e-9
+
+
 @dataclass(frozen=True)
 class View:
-    """A data-space box (y up) shown in every frame, so nothing jumps."""
+    """A data-space box (y up) shown in every frame, so nothing jumps.
+
+    ``floor`` (data units): a frame (or contour) smaller than this on both sides is
+    rounding noise, drawn as the point it is (see :class:`Mapping`); by default
+    :data:`ROUNDING` of the box's largest extent or of its coordinates' magnitude,
+    whichever is larger. ``each`` True: the box is the whole animation's, and each frame
+    is fitted on its own (``fixed_view=false``), its box never under that floor.
+    """
 
     x0: float
     y0: float
     x1: float
     y1: float
+    each: bool = False
+    floor: float = -1.0  # -1: computed from the box
+
+    def __post_init__(self) -> None:
+        if self.floor < 0:
+            object.__setattr__(self, "floor", ROUNDING * max(
+                self.x1 - self.x0, self.y1 - self.y0, abs(self.x0), abs(self.x1),
+                abs(self.y0), abs(self.y1)))
 
 
-def fit_view(frames: np.ndarray) -> View:
-    """The bounding box of all frames (or one frame), never of zero size."""
+def fit_view(frames: np.ndarray, within: View | None = None, each: bool = False) -> View:
+    """The bounding box of all frames (or one frame), never of zero size.
+
+    A side thinner than :data:`ROUNDING` of the box's extent, or than its
+    :attr:`View.floor` (the larger of the box's own and ``within``'s, the animation's
+    box), is widened by the box's extent (at least that floor): a line gets a square
+    view, and a frame whose size is rounding noise a box in which it is a point.
+    ``each`` marks the view as the animation's, each frame fitted on its own.
+    """
     z = np.asarray(frames, dtype=complex)
     x0, x1 = float(z.real.min()), float(z.real.max())
     y0, y1 = float(z.imag.min()), float(z.imag.max())
-    span = max(x1 - x0, y1 - y0, 1e-12)
-    if x1 - x0 < 1e-9 * span:
+    floor = View(x0, y0, x1, y1).floor
+    if within is not None:
+        floor = max(floor, within.floor)
+    span = max(x1 - x0, y1 - y0, floor) or 1e-12  # 1e-12: a single point at 0
+    thin = max(ROUNDING * span, floor)
+    if x1 - x0 < thin:
         x0, x1 = x0 - span / 2, x1 + span / 2
-    if y1 - y0 < 1e-9 * span:
+    if y1 - y0 < thin:
         y0, y1 = y0 - span / 2, y1 + span / 2
-    return View(x0, y0, x1, y1)
+    return View(x0, y0, x1, y1, each, floor)
+
+
+def export_view(frames: np.ndarray, shown: np.ndarray, fixed: bool) -> View:
+    """The view of an export of ``shown`` (some of an animation's ``frames``): their
+    bounding box (``fixed``), or each frame fitted on its own (``fixed`` False) — in
+    both, never a box under rounding of the whole animation's (:data:`ROUNDING`), so a
+    collapsed frame stays a point, also when it is the only one exported."""
+    whole = fit_view(frames)
+    return fit_view(shown, within=whole) if fixed else replace(whole, each=True)
 
 
 @dataclass(frozen=True)
 class Mapping:
-    """Data → pixel: ``px = ox + s·x``, ``py = oy − s·y`` (equal scale, centred, y up)."""
+    """Data → pixel: ``px = ox + s·x``, ``py = oy − s·y`` (equal scale, centred, y up).
+
+    ``floor`` (data units, 0: none): vertices whose bounding box is smaller on both sides
+    are rounding noise of a point (a collapsed frame) and map to that point, the centre
+    of their box — drawn as nothing, never as a tangle of sub-pixel mitres.
+    """
 
     scale: float
     ox: float
     oy: float
+    floor: float = 0.0
 
     @classmethod
     def fit(cls, view: View, left: float, top: float, width: float, height: float,
@@ -163,18 +214,28 @@ class Mapping:
         h = max(height - 2 * margin, 1e-9)
         s = min(w / (view.x1 - view.x0), h / (view.y1 - view.y0))
         cx, cy = (view.x0 + view.x1) / 2, (view.y0 + view.y1) / 2
-        return cls(s, left + width / 2 - s * cx, top + height / 2 + s * cy)
+        return cls(s, left + width / 2 - s * cx, top + height / 2 + s * cy, view.floor)
 
     def points(self, z: np.ndarray) -> np.ndarray:
         """(N, 2) float pixel coordinates of complex vertices."""
         z = np.asarray(z, dtype=complex)
         out = np.empty((z.size, 2))
+        if self.floor > 0 and z.size and _collapsed(z, self.floor):
+            x0, x1 = z.real.min(), z.real.max()
+            y0, y1 = z.imag.min(), z.imag.max()
+            out[:, 0] = self.ox + self.scale * (x0 + x1) / 2
+            out[:, 1] = self.oy - self.scale * (y0 + y1) / 2
+            return out
         np.multiply(z.real, self.scale, out=out[:, 0])
         out[:, 0] += self.ox
         np.multiply(z.imag, -self.scale, out=out[:, 1])
         out[:, 1] += self.oy
         return out
 
+
+def _collapsed(z: np.ndarray, floor: float) -> bool:
+    """True when the vertices' bounding box is under ``floor`` on both sides."""
+    return bool(np.ptp(z.real) < floor and np.ptp(z.imag) < floor)
 
 
 class FrameGeometry:
@@ -188,7 +249,8 @@ class FrameGeometry:
     ----------
     style : the drawing options.
     view : the data box every frame is fitted into (:func:`fit_view` of all frames
-        for a fixed view); None fits each frame on its own.
+        for a fixed view); a view marked ``each`` (:func:`export_view`) or None fits
+        each frame on its own (never magnifying rounding noise: see :data:`ROUNDING`).
     offsets : a compound shape's layout (C + 1 ints: contour j is ``z[offsets[j]:
         offsets[j + 1]]``); None: one outline.
     """
@@ -210,7 +272,11 @@ class FrameGeometry:
                 width: float | None = None, height: float | None = None,
                 margin: float | None = None) -> Mapping:
         st = self.style
-        view = self.view if self.view is not None else fit_view(z)
+        view = self.view
+        if view is None:
+            view = fit_view(z)
+        elif view.each:
+            view = fit_view(z, within=view)
         return Mapping.fit(view, left, top, st.width if width is None else width,
                            st.height if height is None else height,
                            st.margin if margin is None else margin)
