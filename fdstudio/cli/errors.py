@@ -26,6 +26,13 @@ def one_line(text: object) -> str:
 
 
 def error(message: object) -> None:
+    """Write the one ``fdstudio: error:`` line. A system error that reached the top
+    without words of its own is put in words (:func:`fdstudio.io.reporting.os_message`:
+    "NAME: the file name is 304 bytes long (at most 255 here)", never "[Errno 36]")."""
+    if isinstance(message, OSError) and message.errno is not None:
+        from fdstudio.io.reporting import os_message
+
+        message = os_message(message)
     sys.stderr.write(f"{PROG}: error: {one_line(message)}\n")
     sys.stderr.flush()
 

@@ -79,23 +79,53 @@ def shape_info(z: np.ndarray, top: int = 10) -> dict[str, Any]:
     }
 
 
-def compound_info(shape: Shape) -> dict[str, Any]:
+_ORIENT = {1: "CCW", -1: "CW", 0: "degenerate"}
+
+
+def compound_info(shape: Shape, read: list[np.ndarray] | None = None) -> dict[str, Any]:
     """The contour layout ``fdstudio info`` reports: counts, each contour, the filled area.
+
+    Parameters
+    ----------
+    shape : the shape as FD Studio uses it (outers counter-clockwise, holes clockwise).
+    read : its contours as the file has them (same order), when known: each entry then
+        also says its direction as read.
 
     Returns
     -------
     dict with ``contours`` (C), ``holes`` (how many are holes), ``contour_list`` (per
-    contour ``{"N", "signed_area", "hole"}``; outers counter-clockwise, so positive, holes
-    negative) and ``filled_area`` (the outers' areas minus the holes').
+    contour ``{"N", "signed_area", "hole"}`` as used — outers counter-clockwise, so
+    positive, holes negative — and ``"read"``, the direction as read, "CCW" or "CW", when
+    known) and ``filled_area`` (the outers' areas minus the holes').
     """
     areas = shape.areas
+    rows: list[dict[str, Any]] = [{"N": int(z.size), "signed_area": float(a), "hole": bool(h)}
+            for z, a, h in zip(shape.contours, areas, shape.holes, strict=True)]
+    if read is not None and len(read) == len(rows):
+        for row, z in zip(rows, read, strict=True):
+            row["read"] = _ORIENT[orientation(z)]
     return {
         "contours": len(shape),
         "holes": int(sum(shape.holes)),
-        "contour_list": [{"N": int(z.size), "signed_area": float(a), "hole": bool(h)}
-                         for z, a, h in zip(shape.contours, areas, shape.holes, strict=True)],
+        "contour_list": rows,
         "filled_area": float(shape.filled_area),
     }
+
+
+def _used(row: dict[str, Any]) -> str:
+    """The direction a contour runs in as used (its signed area's sign)."""
+    return "CCW" if row["signed_area"] > 0 else "CW" if row["signed_area"] < 0 else "degenerate"
+
+
+def _read_contours(source, shape: Shape, outline: np.ndarray | None) -> list | None:
+    """The contours of ``source`` as read (for their direction), or None when they are
+    not the shape's one for one."""
+    if outline is not None and len(shape) == 1:
+        return [outline]
+    if not source.compound:
+        return None
+    got = source.contours().contours
+    return list(got) if len(got) == len(shape) else None
 
 
 def run(ns: argparse.Namespace) -> int:
@@ -106,14 +136,17 @@ def run(ns: argparse.Namespace) -> int:
     shape = load_compound(source, keep_units=ns.keep_units)
     if len(shape) > 1 and ns.points is not None:
         raise CliError(f"--points resamples one outline; {ns.shape} has {len(shape)} contours")
-    layout = compound_info(shape)
-    # the descriptors and the single-outline measures are those of the first contour, the
-    # whole shape for a single outline (as loaded, its direction kept)
-    z = (shape.contours[0] if len(shape) > 1 or ns.keep_units
-         else outline_of(source, ns.points))
+    # the descriptors and the single-outline measures are those of the first contour as
+    # used, or of the outline as read (its direction kept: a morph of two outlines keeps
+    # it), and each says which; the contour table is the shape as used, each contour's
+    # direction as read said beside it where it was reversed
+    as_read = not (len(shape) > 1 or ns.keep_units)
+    z = outline_of(source, ns.points) if as_read else shape.contours[0]
+    layout = compound_info(shape, _read_contours(source, shape, z if as_read else None))
     info = shape_info(z, ns.top)
+    measured = "the outline as read" if as_read else "contour 0 as used"
     if ns.json:
-        say(json.dumps({"shape": ns.shape, **info, **layout}))
+        say(json.dumps({"shape": ns.shape, **info, "measured": measured, **layout}))
         return 0
     cx, cy = info["centroid"]
     first = " (contour 0)" if len(shape) > 1 else ""
@@ -124,10 +157,19 @@ def run(ns: argparse.Namespace) -> int:
     ]
     for j, row in enumerate(layout["contour_list"]):
         kind = "hole" if row["hole"] else "outer"
+        read = row.get("read", _used(row))
+        turned = f" (read {read}, reversed)" if read != _used(row) else ""
         lines.append(f"  contour {j:<3d} N {row['N']:<7d} signed area {row['signed_area']:+.6g}"
-                     f"  {kind}")
+                     f"  {kind}{turned}")
+    below = "contour 0 as used"
+    if as_read:
+        below = f"the outline as read ({info['orientation']}"
+        if layout["contour_list"][0].get("read", "") != _used(layout["contour_list"][0]):
+            below += ": a morph of two outlines keeps it; as a contour, above, it is reversed"
+        below += ")"
     lines += [
         f"filled area  {layout['filled_area']:.6g} (outers minus holes)",
+        f"measured     {below}",
         f"N            {info['N']}{first}",
         f"centroid     ({cx:.6g}, {cy:.6g}){first}",
         f"signed area  {info['signed_area']:+.6g}{first}",

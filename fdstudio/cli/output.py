@@ -13,6 +13,7 @@ from fdstudio.cli.errors import CliError
 from fdstudio.cli.signals import checkpoint, signals_deferred
 from fdstudio.io import check_output, progress
 from fdstudio.io.formats import Format, detect_format
+from fdstudio.io.reporting import write_problem
 
 #: Most samples (frames × vertices) one export may hold: 2**26, i.e. 1 GiB for each of
 #: the frames and descriptors arrays; beyond it the export is refused before any work.
@@ -79,6 +80,6 @@ def write(target: Output, frames, descs, meta: dict[str, Any]) -> None:
                               descriptors=descs)
         except FileExistsError:
             raise
-        except OSError as exc:
-            raise CliError(f"cannot write {target.path}: {exc.strerror or exc}") from None
+        except OSError as exc:  # in words, naming the file concerned (a companion, too)
+            raise CliError(write_problem(exc, target.path)) from None
 

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import difflib
+import stat
 from pathlib import Path
 
 from fdstudio.cli.errors import CliError, shown
+from fdstudio.io.reading import file_kind
+from fdstudio.io.reporting import os_problem, shown_path
 
 
 def project_spec(spec: str) -> bool:
@@ -27,7 +30,8 @@ def resolve_project(spec: str) -> Path:
 
     Raises
     ------
-    CliError : an unknown example (with a "did you mean" hint) or a missing file.
+    CliError : an unknown example (with a "did you mean" hint), a missing file, or one
+        that is not a regular file (a FIFO, a folder, a device: said so).
     """
     if spec.lower().startswith("example:"):
         from fdstudio.resources import resource_path
@@ -41,8 +45,16 @@ def resolve_project(spec: str) -> Path:
                            f"{', '.join(names) or 'none found'})")
         return resource_path("examples", name + ".fdstudio")
     path = Path(spec)
-    if not path.is_file():
-        raise CliError(f"{spec}: no such project file")
+    try:
+        mode = path.stat().st_mode
+    except (FileNotFoundError, NotADirectoryError):
+        raise CliError(f"{shown_path(spec)}: no such project file") from None
+    except (OSError, ValueError) as exc:  # a name too long, a link loop, a NUL …
+        why = os_problem(exc) if isinstance(exc, OSError) else "the file name is not valid"
+        raise CliError(f"{shown_path(spec)}: {why}") from None
+    if not stat.S_ISREG(mode):
+        raise CliError(f"{shown_path(spec)}: is {file_kind(mode)}, not a regular file (a "
+                       f"project is a file)")
     return path
 
 

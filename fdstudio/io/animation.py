@@ -172,6 +172,22 @@ class _GifStream:
         self.fh.write(b";")
 
 
+#: The fastest GIF: its frame delays are whole hundredths of a second, and browsers play a
+#: delay under 2 (20 ms: above 50 fps) at 10 (100 ms), five to ten times too slow.
+MAX_GIF_FPS = 50.0
+
+
+def check_gif(indices, options) -> None:
+    """Refuse, before any work, a GIF faster than :data:`MAX_GIF_FPS` (ValueError)."""
+    fps = options.fps
+    if fps > MAX_GIF_FPS:
+        raise ValueError(
+            f"a GIF plays at most {MAX_GIF_FPS:g} frames per second, not {fps:g}: its frame "
+            f"delays are whole hundredths of a second, and browsers show delays under "
+            f"20 ms at 100 ms; use fps={MAX_GIF_FPS:g} or less, or write an MP4 or an "
+            f"animated SVG")
+
+
 def _delay_cs(fps: float) -> int:
     # GIF delays are in hundredths of a second
     return max(1, int(round(100 / fps)))
@@ -242,7 +258,7 @@ def verify_gif(path: Path, job) -> None:
 def _ffmpeg() -> str:
     exe = ffmpeg.find_ffmpeg()
     if exe is None:  # it was there when the export was checked, and is gone
-        raise OSError(ffmpeg.NOT_FOUND)
+        raise OSError(ffmpeg.missing() or ffmpeg.NOT_FOUND)
     return exe
 
 
@@ -267,14 +283,18 @@ def _encoder(path: Path, size: tuple[int, int], fps: float) -> Iterator[subproce
     """
     w, h = size
     rate = str(Fraction(fps).limit_denominator(1001))
-    cmd = [_ffmpeg(), "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
+    exe = _ffmpeg()
+    cmd = [exe, "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
            "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{w}x{h}", "-r", rate, "-i", "-",
            "-an", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "15",
            "-movflags", "+faststart", "-f", "mp4", str(path)]
     with tempfile.TemporaryFile() as log:
         # its own session: a Ctrl-C in the terminal reaches us, and we stop it cleanly
-        p = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
-                             stderr=log, start_new_session=True)
+        try:
+            p = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                                 stderr=log, start_new_session=True)
+        except OSError as exc:  # gone (or no longer executable) since it was found
+            raise OSError(ffmpeg.cannot_run(exe, exc)) from None
         stdin = cast(IO[bytes], p.stdin)  # stdin=PIPE: a pipe, never None
         try:
             yield p

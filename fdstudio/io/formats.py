@@ -268,7 +268,7 @@ RANGE: tuple[Option, ...] = (
     Option("last", "int", 0, _MAXQ, None, "last frame written (default: the last)"),
     Option("step", "int", 1, _MAXQ, 1, "write every step-th frame"),
 )
-FPS = Option("fps", "float", 0.1, 240, 12.0, "frames per second")
+FPS = Option("fps", "float", 0.1, 240, 12.0, "frames per second (a GIF: at most 50)")
 LOOP = Option("loop", "bool", default=True, help="repeat forever")
 #: a contact sheet's height follows from its width, its grid and its frame count
 SHEET_STYLE: tuple[Option, ...] = tuple(o for o in STYLE if o.name != "height")
@@ -302,7 +302,8 @@ _ROWS: tuple[Format, ...] = (
            "fdstudio.io.image_sequence:write_svg", (*STYLE, *RANGE, PRECISION),
            help="OUT_0000.svg … one file a frame"),
     Format("gif", "animated GIF", (".gif",), "file", "fdstudio.io.animation:write_gif",
-           (*STYLE, *RANGE, FPS, LOOP), verify="fdstudio.io.animation:verify_gif", qt=True),
+           (*STYLE, *RANGE, FPS, LOOP), verify="fdstudio.io.animation:verify_gif",
+           check="fdstudio.io.animation:check_gif", qt=True),
     Format("mp4", "MP4 video (needs ffmpeg)", (".mp4",), "file",
            "fdstudio.io.animation:write_mp4", (*STYLE, *RANGE, FPS),
            verify="fdstudio.io.animation:verify_mp4", needs="fdstudio.io.ffmpeg:missing",

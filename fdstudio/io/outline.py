@@ -79,11 +79,14 @@ def one_line(text: object) -> str:
 
 
 def display_name(source: str | os.PathLike | bytes | None, name: str | None = None) -> str:
-    """How a source is named in messages: ``name`` if given, else the path as given."""
+    """How a source is named in messages: ``name`` if given, else the path as given (a
+    part too long to read cut in its middle: :func:`fdstudio.io.reporting.shown_path`)."""
+    from .reporting import shown_path
+
     if name:
-        return str(name)
+        return shown_path(str(name))
     if isinstance(source, str | os.PathLike):
-        return str(source)
+        return shown_path(str(source))
     return "<data>"
 
 
@@ -103,7 +106,7 @@ def read_capped(path: str | os.PathLike, cap: int, error: type[ShapeImportError]
             problem = f"is a folder, not a{'n' if what[0] in 'aeiou' else ''} {what} file"
         elif exc.kind == "too-large":
             problem = f"{problem} for {what} files"
-        raise error(f"{p}: {problem}") from None
+        raise error(f"{display_name(p)}: {problem}") from None
 
 
 def pick(outlines: list[Outline], index: int | None, where: str,

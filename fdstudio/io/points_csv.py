@@ -203,4 +203,5 @@ def _csv_compound(path: PathLike, fragment: str | None, notes: list[str] | None)
         rows = np.asarray(sorted(groups[c], key=lambda r: r[0]))  # vertex order
         contours.append(rows[:, 1] + 1j * rows[:, 2])
     offsets = np.concatenate(([0], np.cumsum([z.size for z in contours])))
-    return _split_contours(path, np.concatenate(contours), offsets, None, notes)
+    return _split_contours(path, np.concatenate(contours), offsets, None, notes,
+                           sorted(groups))

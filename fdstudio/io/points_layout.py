@@ -13,7 +13,9 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .points_common import PathLike, _fail, _finish
+from fdstudio.core import CurveError, clean
+
+from .points_common import InputError, PathLike, _check_extent, _fail, _finish
 
 __all__ = ["MAX_CONTOURS", "Contours"]
 
@@ -60,23 +62,46 @@ def _check_layout(path: PathLike, n: int, offsets: Any, holes: Any
     return o, [bool(x) for x in h]
 
 
+def _too_few(path: PathLike, label: object, z: np.ndarray) -> InputError:
+    """The refusal of a contour of fewer than 3 vertices, in every points reader the same
+    words as a project's (:func:`fdstudio.core.clean`'s, the contour named)."""
+    try:
+        clean(z)
+    except CurveError as exc:
+        return _fail(path, f"contour {label}: {exc}")
+    return _fail(path, f"contour {label}: a closed curve needs at least 3 vertices, "
+                       f"got {z.size}")
+
+
 def _split_contours(path: PathLike, row: np.ndarray, offsets: np.ndarray,
-                    holes: list[bool] | None, notes: list[str] | None) -> Contours:
+                    holes: list[bool] | None, notes: list[str] | None,
+                    labels: list[int] | None = None) -> Contours:
     """Contour j of a frame row; those shrunk to a point (an unmatched contour at the end
-    of a morph) are left out with a note."""
+    of a morph: 3 or more vertices, all at one place) are left out with a note. A contour
+    of fewer than 3 vertices is never a frame's (every writer needs 3): a hand-made file's
+    mistake, refused naming it (``labels``: the contours' numbers in the file, default
+    0, 1, …) before anything is left out."""
+    counts = np.diff(offsets)
+    short = np.flatnonzero(counts < 3)
+    if short.size:
+        j = int(short[0])
+        label = j if labels is None else labels[j]
+        raise _too_few(path, label, np.asarray(row[offsets[j]:offsets[j + 1]], dtype=complex))
     contours, kept = [], []
     for j in range(offsets.size - 1):
         z = np.asarray(row[offsets[j]:offsets[j + 1]], dtype=complex)
+        name = j if labels is None else labels[j]
         if not np.all(np.isfinite(z)):
-            raise _fail(path, f"contour {j} has coordinates that are not finite")
+            raise _fail(path, f"contour {name} has coordinates that are not finite")
         if np.ptp(z.real) == 0 and np.ptp(z.imag) == 0:
             if notes is not None:
-                notes.append(f"{path}: contour {j} is a single point in this frame; left out")
+                notes.append(f"{path}: contour {name} is a single point in this frame; left out")
             continue
         contours.append(z)
         kept.append(j)
     if not contours:
         raise _fail(path, "every contour is a single point in this frame")
+    _check_extent(path, np.concatenate(contours))
     h = None if holes is None else [holes[j] for j in kept]
     if h is not None and all(h):
         raise _fail(path, "this frame has no outer contour (every contour is a hole)")

@@ -52,7 +52,9 @@ def _npy_header(path: PathLike, data: bytes) -> tuple[tuple[int, ...], np.dtype]
     except InputError:
         raise
     except OSError as exc:
-        raise _fail(path, f"cannot read it ({exc.strerror or exc})") from None
+        from .reporting import os_problem
+
+        raise _fail(path, f"cannot read it: {os_problem(exc)}") from None
     except Exception as exc:  # a damaged header: ValueError, SyntaxError, TokenError …
         raise _fail(path, f"is not a valid .npy file ({type(exc).__name__}: {exc})") from None
     return tuple(int(d) for d in shape), np.dtype(dtype)

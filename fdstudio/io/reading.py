@@ -115,8 +115,9 @@ def _os_problem(exc: OSError) -> ReadError:
         return ReadError("no such file (a part of the path is not a folder)", "missing")
     if isinstance(exc, IsADirectoryError):
         return ReadError("is a folder, not a file", "folder")
-    text = " ".join(str(exc.strerror or exc).split())
-    return ReadError(f"cannot read it ({text})", "os")
+    from .reporting import os_problem  # the one errno → words table
+
+    return ReadError(f"cannot read it: {os_problem(exc)}", "os")
 
 
 def read_file_signed(path: str | os.PathLike[str], limit: int, *, allow_empty: bool = True

@@ -37,6 +37,7 @@ from typing import Any
 from PySide6.QtCore import QLockFile, QObject, QStandardPaths, QTimer, Signal
 
 from fdstudio.io.project import DocumentState, ProjectError, read_project, save_project
+from fdstudio.io.reporting import os_problem, shown_path
 
 from .document import Document
 
@@ -260,11 +261,18 @@ class Autosaver(QObject):
     def write_now(self) -> bool:
         """Write the autosave now; False (and ``failed`` emitted) if it could not be."""
         state = self.document.state().replace(origin=self.document.path)
+        folder = Path(self.path).parent
         try:
-            Path(self.path).parent.mkdir(parents=True, exist_ok=True)
-            save_project(self.path, state)
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            self.failed.emit(f"Autosave failed: cannot make the folder {shown_path(folder)}: "
+                             f"{os_problem(exc)}")
+            return False
+        try:
+            save_project(self.path, state)  # the one writer, as Save and the CLI
         except (ProjectError, OSError) as exc:
-            self.failed.emit(f"Autosave failed: {exc}")
+            why = os_problem(exc) if isinstance(exc, OSError) else str(exc)
+            self.failed.emit(f"Autosave failed: {why}")
             return False
         self._written_changes = self._changes
         self.written.emit(self.path)
@@ -305,10 +313,10 @@ class Autosaver(QObject):
         """Remove this instance's autosave (saved document, recovery done, clean quit)."""
         try:
             Path(self.path).unlink()
-        except FileNotFoundError:
+        except (FileNotFoundError, NotADirectoryError):  # there is none to remove
             pass
         except OSError as exc:
-            self.failed.emit(f"Could not remove the autosave: {exc}")
+            self.failed.emit(f"Could not remove the autosave: {os_problem(exc)}")
         self._written_changes = -1
 
     def shutdown(self) -> None:

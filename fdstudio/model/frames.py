@@ -421,13 +421,13 @@ class FrameStore(SequenceComputer):
         whole animation, every segment's frames one after the other."""
         self._pending.stop()
         doc = self.document
+        self._keys = doc.key_frames()  # the document's, also when its frames fail
         try:
             job = doc.sequence_job()
         except ValueError as exc:
             self.clear()
             self._on_failed(self._gen, str(exc))
             return
-        self._keys = doc.key_frames()
         self.layout = doc.sequence_layout()
         self.request_work(job.samples, job.work, compute=doc.sequence,
                           known=doc.cached_sequence(), accept=job.offer,

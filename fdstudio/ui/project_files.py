@@ -13,6 +13,10 @@ Never losing work:
   overwrite it, save elsewhere, or reload it (dropping this window's changes).
 - **Save As** adds ``.fdstudio`` to a name typed without one and then asks before
   replacing an existing ``name.fdstudio`` (the file dialog asked about ``name`` only).
+- **Permissions** are the CLI's: one writer (:func:`~fdstudio.io.project.save_project`,
+  through :mod:`fdstudio.io.atomic`) for Save, Save As, autosave and the API, so a file
+  replaced keeps its permission bits (a ``0444`` project stays ``0444``). A read-only
+  file is replaced only after asking (the window's ``--force``).
 - **Examples** (anything inside the install, see :mod:`fdstudio.ui.folders`) open as
   untitled copies: Save asks where, starting in the user's documents folder, and no
   dialog ever suggests the install.
@@ -39,6 +43,7 @@ from fdstudio.io.project import (
     read_project,
     save_project,
 )
+from fdstudio.io.project.files import read_only
 from fdstudio.io.reading import FileSignature, signature_of
 from fdstudio.model import Document
 from fdstudio.model.autosave import AUTOSAVE_INTERVAL_MS, Autosaver
@@ -243,6 +248,15 @@ class ProjectFiles(QObject):
             _Btn.Yes | _Btn.Cancel, _Btn.Cancel)
         return answer == _Btn.Yes
 
+    def _confirm_read_only(self, path: str) -> bool:
+        """Replace a file marked read-only? The CLI's ``--force``: the same writer then
+        replaces it, keeping its permissions (it stays read-only)."""
+        answer = QMessageBox.question(
+            self.window, "Replace read-only file?",
+            f"“{Path(path).name}” is read-only. Replace it anyway? It keeps its "
+            f"permissions (it stays read-only).", _Btn.Yes | _Btn.Cancel, _Btn.Cancel)
+        return answer == _Btn.Yes
+
     def changed_on_disk(self) -> bool:
         """True when the document's file is not what it was when opened or last saved.
 
@@ -301,6 +315,8 @@ class ProjectFiles(QObject):
                 return self.reload()
             if choice != "overwrite":
                 return False
+        if read_only(path) and not self._confirm_read_only(path):
+            return False
         if self.before_save is not None:
             self.before_save()
         try:

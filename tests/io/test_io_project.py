@@ -337,16 +337,19 @@ def test_save_through_a_symbolic_link_keeps_the_link(tmp_path):
     assert sorted(os.listdir(tmp_path)) == ["link.fdstudio", "real.fdstudio"]
 
 
-def test_a_read_only_project_is_refused_not_replaced(tmp_path, monkeypatch):
+@pytest.mark.parametrize("user", ["root", "a user who may not write the file"])
+def test_a_read_only_project_is_replaced_keeping_its_mode(tmp_path, monkeypatch, user):
+    # as the CLI's writer replaces a 0444 output with --force (issue 24 §7): one writer
+    # (io.atomic), one behaviour; the folder's permission decides, the file keeps 0444
     path = tmp_path / "p.fdstudio"
     save_project(path, make_state())
-    before = path.read_bytes()
     os.chmod(path, 0o444)
-    # root may write anything: ask as a user would be answered
-    monkeypatch.setattr(os, "access", lambda p, mode, **kw: False)
-    with pytest.raises(ProjectError, match="cannot write p.fdstudio: the file is read-only"):
-        save_project(path, make_state(active="start"))
-    assert path.read_bytes() == before
+    if user != "root":  # root may write anything: ask as a user would be answered
+        monkeypatch.setattr(os, "access", lambda p, mode, **kw: False)
+    save_project(path, make_state(active="start"))
+    assert load_project(path)["active"] == "start"
+    assert path.stat().st_mode & 0o7777 == 0o444
+    assert os.listdir(tmp_path) == ["p.fdstudio"]
 
 
 def test_saving_over_a_folder_is_refused(tmp_path):

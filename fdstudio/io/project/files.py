@@ -6,12 +6,17 @@ from __future__ import annotations
 
 import hashlib
 import os
+import stat
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, BinaryIO
 
+import numpy as np
+
 from ..atomic import atomic_write
+from ..points_common import too_small
 from ..reading import FileSignature, ReadError, read_file_signed
+from ..reporting import os_problem, shown_path
 from .schema import _CHUNK, MAX_PROJECT_BYTES, ProjectError
 from .state import DocumentState
 from .text import state_from_json
@@ -28,6 +33,13 @@ def save_project(path: str | os.PathLike[str],
         Size, mtime and SHA-256 of the file just written (to notice, at the next save,
         that someone else wrote it meanwhile).
 
+    The one writer of every output (:func:`fdstudio.io.atomic.atomic_write`, as the
+    CLI's exports), so the same permissions: a file replaced keeps its permission bits —
+    a ``0444`` project stays ``0444`` — but never a setuid, setgid or sticky bit; a new
+    one gets ``0o666 & ~umask``. A read-only file is replaced like any other, as
+    ``fdstudio export --force`` replaces one (what may be replaced is the folder's
+    permission); the window asks first (:func:`read_only`).
+
     Raises
     ------
     ProjectError
@@ -35,16 +47,13 @@ def save_project(path: str | os.PathLike[str],
         an existing file is then untouched).
     """
     path = os.fspath(path)
-    name = Path(path).name
+    name = shown_path(Path(path).name)
     chunks = json_chunks(DocumentState.from_dict(state))
     first = next(chunks)  # validates the state before any file is touched
-    # a link is saved through (the file it names is replaced, the link stays); a file
-    # the user may not write is refused, not replaced behind its permissions' back
+    # a link is saved through (the file it names is replaced, the link stays)
     target = os.path.realpath(path) if os.path.islink(path) else path
     if os.path.isdir(target):
         raise ProjectError(f"cannot write {name}: it is a folder")
-    if os.path.exists(target) and not os.access(target, os.W_OK):
-        raise ProjectError(f"cannot write {name}: the file is read-only")
     digest = hashlib.sha256()
 
     def stream(out: BinaryIO) -> None:
@@ -61,19 +70,31 @@ def save_project(path: str | os.PathLike[str],
     try:
         atomic_write(target, stream)
     except OSError as exc:
-        raise ProjectError(f"cannot write {name}: {exc.strerror or exc}") from None
+        raise ProjectError(f"cannot write {name}: {os_problem(exc, writing=True)}") from None
     try:
         st = os.stat(target)
     except OSError as exc:
-        raise ProjectError(f"cannot read {name} back: {exc.strerror}") from None
+        raise ProjectError(f"cannot read {name} back: {os_problem(exc)}") from None
     return FileSignature(st.st_size, st.st_mtime_ns, digest.hexdigest())
+
+
+def read_only(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` is an existing file marked read-only (no owner write bit) or one
+    this user may not write: what a save would replace against the file's own word (the
+    window asks first; :func:`save_project` replaces it, keeping its permissions)."""
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError):
+        return False
+    return not st.st_mode & stat.S_IWUSR or not os.access(path, os.W_OK)
 
 
 def _write(out: BinaryIO, text: str, path: str, digest: Any) -> None:
     data = text.encode("utf-8")
     digest.update(data)
     if data and out.write(data) != len(data):
-        raise ProjectError(f"cannot write {Path(path).name}: the data was not all written")
+        raise ProjectError(f"cannot write {shown_path(Path(path).name)}: the data was not "
+                           "all written")
 
 
 def load_project(path: str | os.PathLike[str]) -> DocumentState:
@@ -100,16 +121,22 @@ def read_project(path: str | os.PathLike[str]) -> tuple[DocumentState, FileSigna
     ProjectError
     """
     p = Path(path)
+    name = shown_path(p.name)
     try:
         data, signature = read_file_signed(p, MAX_PROJECT_BYTES)
     except ReadError as exc:
         if exc.kind == "folder":
-            raise ProjectError(f"{p.name} is a folder, not a project file") from None
+            raise ProjectError(f"{name} is a folder, not a project file") from None
         if exc.kind == "too-large":
-            raise ProjectError(f"{p.name}: {exc.problem}; projects are at most "
+            raise ProjectError(f"{name}: {exc.problem}; projects are at most "
                                f"{MAX_PROJECT_BYTES // 2**20} MiB") from None
-        raise ProjectError(f"cannot read {p.name}: {exc.problem}") from None
+        raise ProjectError(f"cannot read {name}: {exc.problem}") from None
     try:
-        return state_from_json(data), signature
+        state = state_from_json(data)
     except ProjectError as exc:
-        raise ProjectError(f"{p.name}: {exc}") from None
+        raise ProjectError(f"{name}: {exc}") from None
+    for i, key in enumerate(state.keyframes.keys):
+        why = too_small(np.asarray(key.points))
+        if why is not None:
+            raise ProjectError(f"{name}: key {i}: {why}")
+    return state, signature

@@ -173,6 +173,7 @@ class CompareView(QWidget):
         self.other.frames_ready.connect(self._on_other_frames)
         self.other.quality_ready.connect(self._redraw)
         self.other.failed.connect(self._on_failed)
+        self.store.failed.connect(self._redraw)  # no frames of the document's own: none shown
         document.frame_changed.connect(self._on_frame_changed)
         document.view_changed.connect(self._on_view_changed)
         document.keys_changed.connect(self._show_keys)

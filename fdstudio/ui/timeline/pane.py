@@ -348,6 +348,7 @@ class TimelinePane(QWidget):
         self.busy.setVisible(busy)
 
     def _on_failed(self, message: str) -> None:
+        self._on_quality()  # no frames: no flag of the frames before
         self.busy.setToolTip(message)
         self.busy.setText(message)
         self.busy.setVisible(True)

@@ -166,6 +166,7 @@ class TimelinePlots(QWidget):
             item.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self.store.frames_ready.connect(self._on_data)
         self.store.quality_ready.connect(self._on_data)
+        self.store.failed.connect(self._on_data)  # no frames: no chart of the ones before
         document.frame_changed.connect(self._on_frame_changed)
         self._on_data()
         self._on_frame_changed(document.frame)
