@@ -42,6 +42,7 @@ from PySide6.QtWidgets import (
 from fdstudio.io import export as ex
 from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
 from fdstudio.io.frame_render import Style
+from fdstudio.io.reporting import os_problem, write_problem
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.folders import default_save_folder, remember_folder
 
@@ -467,7 +468,8 @@ def _perform(parent: QWidget | None, document, fmt: str, path: str,
         try:
             folder.mkdir(parents=True)
         except OSError as exc:
-            QMessageBox.warning(parent, "Export", f"Cannot make the folder {folder}: {exc}")
+            QMessageBox.warning(parent, "Export",
+                                f"Cannot make the folder {folder}: {os_problem(exc)}")
             return FAILED
     dialog = QProgressDialog("Exporting…", "Cancel", 0, 100, parent)
     dialog.setWindowTitle("Export")
@@ -495,7 +497,10 @@ def _perform(parent: QWidget | None, document, fmt: str, path: str,
     except ex.ExportCancelled:
         ok = False
     except (ex.ExportError, ValueError, OSError) as exc:
-        QMessageBox.warning(parent, "Export failed", str(exc))
+        # a system error in words, naming the file it is about (the atlas, not the sheet)
+        words = (write_problem(exc, path) if isinstance(exc, OSError) and exc.errno is not None
+                 else str(exc))
+        QMessageBox.warning(parent, "Export failed", words)
     finally:
         dialog.close()
         dialog.deleteLater()
