@@ -117,6 +117,12 @@ def _used(row: dict[str, Any]) -> str:
     return "CCW" if row["signed_area"] > 0 else "CW" if row["signed_area"] < 0 else "degenerate"
 
 
+def _reversed(row: dict[str, Any]) -> bool:
+    """Whether a contour runs the other way as used than as read (both known)."""
+    read, used = row.get("read"), _used(row)
+    return read in ("CW", "CCW") and used in ("CW", "CCW") and read != used
+
+
 def _read_contours(source, shape: Shape, outline: np.ndarray | None) -> list | None:
     """The contours of ``source`` as read (for their direction), or None when they are
     not the shape's one for one."""
@@ -157,14 +163,13 @@ def run(ns: argparse.Namespace) -> int:
     ]
     for j, row in enumerate(layout["contour_list"]):
         kind = "hole" if row["hole"] else "outer"
-        read = row.get("read", _used(row))
-        turned = f" (read {read}, reversed)" if read != _used(row) else ""
+        turned = f" (read {row['read']}, reversed)" if _reversed(row) else ""
         lines.append(f"  contour {j:<3d} N {row['N']:<7d} signed area {row['signed_area']:+.6g}"
                      f"  {kind}{turned}")
     below = "contour 0 as used"
     if as_read:
         below = f"the outline as read ({info['orientation']}"
-        if layout["contour_list"][0].get("read", "") != _used(layout["contour_list"][0]):
+        if _reversed(layout["contour_list"][0]):
             below += ": a morph of two outlines keeps it; as a contour, above, it is reversed"
         below += ")"
     lines += [

@@ -214,6 +214,13 @@ def test_a_name_too_long_is_measured_and_shortened(tmp_path):
     assert os_problem(exc) == f"the path is {len(deep):,} bytes long (at most 4,096)"
 
 
+def test_a_project_name_too_long(tmp_path):
+    with pytest.raises(ProjectError) as info:
+        read_project(tmp_path / ("p" * 300 + ".fdstudio"))
+    assert str(info.value) == (f"cannot read {'p' * 40}…{'p' * 8}.fdstudio: the file name is "
+                               "309 bytes long (at most 255 here)")
+
+
 def test_shown_path_keeps_short_paths_and_cuts_long_parts():
     assert shown_path("/tmp/x/shape.csv") == "/tmp/x/shape.csv"
     long = "/tmp/" + "n" * 81 + "/" + "m" * 100

@@ -130,7 +130,8 @@ def read_project(path: str | os.PathLike[str]) -> tuple[DocumentState, FileSigna
         if exc.kind == "too-large":
             raise ProjectError(f"{name}: {exc.problem}; projects are at most "
                                f"{MAX_PROJECT_BYTES // 2**20} MiB") from None
-        raise ProjectError(f"cannot read {name}: {exc.problem}") from None
+        why = exc.problem.removeprefix("cannot read it: ")  # said once, with the name
+        raise ProjectError(f"cannot read {name}: {why}") from None
     try:
         state = state_from_json(data)
     except ProjectError as exc:
