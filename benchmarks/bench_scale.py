@@ -135,6 +135,20 @@ How to read these rows:
   ghosts' `drawPath` (~1 ms), the views' own paint and blits (~3 ms), bounding rects
   (~1 ms). Interleaved in one process (main's overlay against this one's on the same
   window, 30 random steps): 14.4 → 12.3 ms and 15.0 → 11.9 ms (bare repaint ~11 ms).
+- Round 4. Open, 500 contours: the project's JSON is parsed by orjson where it reads it as
+  json does (`io.project.schema._fast_loads`: json.loads ~0.28 s → ~0.07 s with the
+  collector off), and each key's contours are aligned to their partners together
+  (`core.curves.matched_ends`: the orientation, centring and FFT cross-correlation of
+  every contour of one N on one 2-D array, bit for bit `matched_end`'s; the key chain's
+  alignment 0.25 → ~0.03 s, profiled). The window runs as `fdstudio.launch` runs it:
+  Python's cycle collector switched off and run from the event loop
+  (`ui.collector.GarbageCollector`) — before, the bench's opens paid collections the app
+  does not make inside the open. Scrub: what is left of a first visit is the current
+  frame's clipping and thinning and the ghosts' paths (~3–5 ms a step over the bare
+  repaint); once the playhead rests (`ui.overlays.onion.PREFILL_REST_MS`) the overlay
+  draws the frames nearest it ahead, in slices of a few ms, so a scrub that starts later
+  finds them made: the last scrub row rests 1 s before its steps. Every row starts from
+  no memo (`OnionSkinOverlay.forget`).
 """
 
 NOTES = _NOTES  # run() adds how busy the machine was
@@ -146,6 +160,9 @@ OPEN_LIMIT = 1.0
 #: A scrub row stops after this long (at least MIN_STEPS steps): a 500-contour frame
 #: takes a good part of a second.
 SCRUB_BUDGET_S = 3.0 if QUICK else 5.0
+#: The rest before the last scrub row: what the playhead's rest lets the onion skin draw
+#: ahead (``ui.overlays.onion.PREFILL_REST_MS``, then slices of a few ms).
+REST_S = 1.0
 MIN_STEPS = 10
 
 
@@ -392,21 +409,35 @@ def bench_scrub(app, win, doc, store, bare, bare_curve, case: Case) -> list[dict
         app.processEvents()
         return time.perf_counter() - t0
 
+    onion = win.overlays["onion"]
+
+    def rest(seconds: float) -> None:  # the playhead left alone: the event loop runs
+        t_end = time.perf_counter() + seconds
+        while time.perf_counter() < t_end:
+            app.processEvents()
+            time.sleep(0.002)
+
     rng = random.Random(22)
     for q in (1, total // 2, total - 2):  # warm-up
         scrub(q)
         baseline(q)
     follower.flush()
     steps = 20 if QUICK else 60
-    cases = [("random frames", [rng.randrange(0, total) for _ in range(steps)])]
+    cases = [("random frames", [rng.randrange(0, total) for _ in range(steps)], False)]
     if segs > 1:
         cases.append(("every step in the next segment",
                       [((i + 1) * Q + rng.randrange(1, Q)) % (total - 1)
-                       for i in range(steps)]))
+                       for i in range(steps)], False))
+    cases.append((f"random frames after a rest of {REST_S:g} s",
+                  [rng.randrange(0, total) for _ in range(steps)], True))
     rows = []
-    for label, qs in cases:
+    for label, qs, rested in cases:
+        onion.forget()  # nothing drawn before: each row starts from no memo
         scrub(qs[0])
         follower.flush()
+        if rested:
+            rest(REST_S)
+        remembered = onion.remembered()
         ours, base, crossed = [], [], 0
         t_end = time.perf_counter() + SCRUB_BUDGET_S
         for i, q in enumerate(qs):
@@ -421,7 +452,9 @@ def bench_scrub(app, win, doc, store, bare, bare_curve, case: Case) -> list[dict
                         "PlotWidget repaint", ms(med), ms(bmed), f"{med / bmed:.1f}x",
                         "≤ 16 ms a frame", "yes" if med <= SCRUB_LIMIT else "no",
                         f"median of {len(ours)} steps ({crossed} crossing a boundary) of "
-                        f"{total} frames, p90 {ms(float(np.percentile(ours, 90)))}"))
+                        f"{total} frames, p90 {ms(float(np.percentile(ours, 90)))}"
+                        + (f"; {remembered} frames drawn ahead while it rested"
+                           if rested else "")))
     if segs > 1:
         rests = []
         t_end = time.perf_counter() + SCRUB_BUDGET_S
@@ -557,6 +590,10 @@ def run() -> list[dict[str, str]]:
     from fdstudio.ui.main_window import MainWindow
 
     app = ensure_gui_app()
+    from fdstudio.ui.collector import GarbageCollector
+
+    # as fdstudio.launch runs the window: cycles collected from the event loop
+    collector = GarbageCollector(app)
     QStandardPaths.setTestModeEnabled(True)
     scratch = Path(tempfile.mkdtemp(prefix="bench_scale_"))
     doc = Document()
@@ -595,6 +632,7 @@ def run() -> list[dict[str, str]]:
             gc.collect()
     finally:
         frames_module.sequence_quality = gate.real
+        collector.stop()  # the later modules run with the interpreter's own collection
         _note_load(load_before)
         win.close()
         bare.close()

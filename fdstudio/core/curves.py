@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import heapq
+from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
@@ -376,3 +377,67 @@ def matched_end(
         r = sfft.ifft(np.conj(sfft.fft(ac)) * sfft.fft(bc))
         b = _rolled(b, int(np.argmax(r.real)))
     return b
+
+
+def _centred_orientations(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_centred_orientation` of each row of a 2-D complex array: the same arithmetic
+    row by row (numpy's row reductions along a contiguous last axis sum as its 1-D ones)."""
+    centred = z - z.mean(axis=1, keepdims=True)
+    a = 0.5 * np.imag(np.conj(z) * np.concatenate((z[:, 1:], z[:, :1]), axis=1)).sum(axis=-1)
+    scale = np.abs(centred).max(axis=1) ** 2
+    sign = np.where(a > 0, 1, -1)
+    return np.where(np.abs(a) <= 1e-12 * np.maximum(scale, 1e-300), 0, sign), centred
+
+
+def matched_ends(
+    refs: Sequence[np.ndarray],
+    zs: Sequence[np.ndarray],
+    ns: Sequence[int],
+    method: str = "arclength",
+    align_start: bool = True,
+    match_orientation: bool = True,
+) -> list[np.ndarray]:
+    """``[matched_end(r, z, n, …) for r, z, n in zip(refs, zs, ns)]``, bit for bit.
+
+    The curves of one N are aligned together: their orientations, centring and FFT
+    cross-correlations computed on one 2-D array (a 500-contour key: 500 calls of a few
+    small numpy operations each become a few operations). Each row goes through the same
+    arithmetic as :func:`matched_end`'s 1-D arrays — the row means, sums and pocketfft's
+    row transforms give the same bits (tests/core/test_curves_batch.py checks it); only
+    the resampling (:func:`to_common_n`) stays curve by curve.
+    """
+    out: list[np.ndarray | None] = [None] * len(zs)
+    groups: dict[int, list[tuple[int, np.ndarray, np.ndarray]]] = {}
+    for i, (ref, z, n) in enumerate(zip(refs, zs, ns, strict=True)):
+        ref, z, n = np.asarray(ref, dtype=complex), np.asarray(z, dtype=complex), int(n)
+        same = ref.size == n and ref.ndim == 1 and ref.flags.c_contiguous
+        a = ref if same else to_common_n(ref, n, method)
+        b = to_common_n(z, n, method)
+        if a.ndim != 1 or b.ndim != 1 or a.size != b.size or not a.size:
+            out[i] = matched_end(ref, z, n, method, align_start, match_orientation)
+        else:
+            groups.setdefault(n, []).append((i, a, b))
+    for items in groups.values():
+        a2 = np.stack([a for _, a, _ in items])
+        b2 = np.stack([b for _, _, b in items])
+        ac2 = bc2 = None
+        if match_orientation:
+            (oa, ac2), (ob, bc2) = _centred_orientations(a2), _centred_orientations(b2)
+            flip = (oa != 0) & (ob != 0) & (oa != ob)
+            if flip.any():  # reverse(b) keeping vertex 0, then centred anew (its mean
+                rows = b2[flip]  # sums the values in the reversed order)
+                b2[flip] = np.concatenate((rows[:, :1], rows[:, :0:-1]), axis=1)
+                bc2[flip] = b2[flip] - b2[flip].mean(axis=1, keepdims=True)
+        if align_start:
+            if ac2 is None:
+                ac2 = a2 - a2.mean(axis=1, keepdims=True)
+            if bc2 is None:
+                bc2 = b2 - b2.mean(axis=1, keepdims=True)
+            r = sfft.ifft(np.conj(sfft.fft(ac2, axis=-1)) * sfft.fft(bc2, axis=-1), axis=-1)
+            shifts = np.argmax(r.real, axis=1)
+            for row, (i, _, _) in enumerate(items):
+                out[i] = _rolled(b2[row], int(shifts[row]))
+        else:
+            for row, (i, _, _) in enumerate(items):
+                out[i] = b2[row].copy()
+    return out  # type: ignore[return-value]  # every slot filled above

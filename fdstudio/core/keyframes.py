@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from .curves import as_complex, matched_end, to_common_n
+from .curves import as_complex, matched_ends, to_common_n
 from .matched import interpolate_matched
 from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
 from .pins import pin_resample
@@ -152,6 +152,7 @@ class MatchedChain:
             a_key, b_key = pins_seg, (pins_seg + 1) % len(self.keys)
             pairs = [(m[a_key], m[b_key]) for m in self.members]
             pins = _assign_pins(self.keys[a_key], pairs, self._pins[pins_seg])
+        aligned: list[tuple[int, np.ndarray, np.ndarray, int]] = []  # aligned together
         for t, m in enumerate(self.members):
             c = m[k]
             if c is None:
@@ -165,11 +166,15 @@ class MatchedChain:
                 out = pin_resample(pa, pb, n, pins[t], fixed=fixed)
                 self._real[k][t] = out[1] if fixed == "a" else out[0]
             elif ref is not None:
-                self._real[k][t] = matched_end(ref, z, n, self._method,
-                                               align_start=self._align,
-                                               match_orientation=self._orient)
+                aligned.append((t, ref, z, n))
             else:
                 self._real[k][t] = to_common_n(z, n, self._method)
+        if aligned:
+            ends = matched_ends([r for _, r, _, _ in aligned], [z for _, _, z, _ in aligned],
+                                [n for _, _, _, n in aligned], self._method,
+                                align_start=self._align, match_orientation=self._orient)
+            for (t, _, _, _), end in zip(aligned, ends, strict=True):
+                self._real[k][t] = end
 
     def _realise_absent(self, ks) -> None:
         # forward for contours that vanished, backward for those not yet born: each place

@@ -54,3 +54,8 @@ class GarbageCollector(QObject):
     def check(self) -> int:
         """Collect now if it is due (the timer calls this)."""
         return collect_if_due(self.threshold)
+
+    def stop(self) -> None:
+        """Automatic collection on again, as the interpreter has it (the timer stopped)."""
+        self._timer.stop()
+        gc.enable()

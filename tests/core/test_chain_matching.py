@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from fdstudio.core import Shape, match_pair, preset
-from fdstudio.core.curves import matched_end
+from fdstudio.core.curves import matched_end, matched_ends
 from fdstudio.core.keyframes import match_chain
 
 SEEDS = st.integers(0, 2**32 - 1)
@@ -45,6 +45,37 @@ def test_matched_end_is_match_pairs_end_bit_for_bit(seed, n0, nq, which, method,
     assert got.dtype == want.dtype and got.shape == want.shape
     assert got.tobytes() == want.tobytes()
     assert not np.shares_memory(got, zq) and got.flags.writeable
+
+
+@settings(max_examples=150, deadline=None)
+@given(SEEDS, st.integers(1, 12), st.sampled_from(["arclength", "pseudo"]), st.booleans(),
+       st.booleans())
+def test_matched_ends_is_matched_end_of_each_bit_for_bit(seed, count, method, align_start,
+                                                         orient):
+    # a batch of curves, several of each N (aligned together in one array) and some alone
+    rng = np.random.default_rng(seed)
+    ns = [int(rng.choice([5, 16, 31, 64])) for _ in range(count)]
+    refs = [_curve(rng, n) if rng.random() < 0.8 else _curve(rng, int(rng.integers(3, 70)))
+            for n in ns]
+    zs = [_curve(rng, int(rng.integers(3, 90))) for _ in ns]
+    got = matched_ends(refs, zs, ns, method, align_start=align_start, match_orientation=orient)
+    assert len(got) == count
+    for ref, z, n, g in zip(refs, zs, ns, got, strict=True):
+        want = matched_end(ref, z, n, method, align_start=align_start, match_orientation=orient)
+        assert g.dtype == want.dtype and g.shape == want.shape
+        assert g.tobytes() == want.tobytes()
+        assert not np.shares_memory(g, z) and g.flags.writeable
+
+
+def test_matched_ends_reverses_and_aligns_rows_of_one_n_as_one_by_one():
+    # every row of one N: some run the other way, every start shifted
+    z = preset("heart", 48)
+    zs = [np.roll(z[::(-1) ** k], 7 * k) * (1 + 0.1 * k) for k in range(9)]
+    refs = [z] * 9
+    got = matched_ends(refs, zs, [48] * 9)
+    for k, g in enumerate(got):
+        assert g.tobytes() == matched_end(z, zs[k], 48).tobytes()
+        assert np.allclose(g / (1 + 0.1 * k), z)  # each brought back onto the heart
 
 
 def test_matched_end_takes_what_match_pair_takes():

@@ -40,8 +40,7 @@ class FrameMemo(Generic[T]):
     def depends_on(self, *what: Any) -> None:
         """Forget every value unless ``what`` is what it was (compared by identity for
         arrays and objects, by value for numbers and tuples of them)."""
-        if self._on is None or len(self._on) != len(what) or any(
-                not _same(a, b) for a, b in zip(self._on, what, strict=True)):
+        if not self.depends(*what):
             self._values.clear()
             self._on = what
 
@@ -63,6 +62,15 @@ class FrameMemo(Generic[T]):
 
     def __len__(self) -> int:
         return len(self._values)
+
+    def __contains__(self, key: Hashable) -> bool:
+        return key in self._values
+
+    def depends(self, *what: Any) -> bool:
+        """Whether the values kept are for ``what`` (what :meth:`depends_on` was last
+        given), without forgetting anything."""
+        return self._on is not None and len(self._on) == len(what) and all(
+            _same(a, b) for a, b in zip(self._on, what, strict=True))
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -86,6 +94,11 @@ class MemoPathCurve(pg.PlotCurveItem):
 
     def set_memo_key(self, memo: FrameMemo | None, key: Hashable | None) -> None:
         self._memo, self._memo_key = memo, key
+
+    def remember(self, memo: FrameMemo, key: Hashable, x, y) -> None:
+        """Make and keep in ``memo`` the path of data (x, y) under ``key`` as this item's
+        :meth:`generatePath` would (its options: connect, step mode), unless known."""
+        memo.get(key, lambda: super(MemoPathCurve, self).generatePath(x, y))
 
     def generatePath(self, x, y):
         memo, key = self._memo, self._memo_key

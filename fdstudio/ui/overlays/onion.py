@@ -68,6 +68,12 @@ _FLAT_PASSES = 2
 #: path) is remembered per frame index while the frames and the view stay: a scrub
 #: revisits frames (a 500-contour current frame: ~2.5 ms of clipping and thinning).
 MEMO_FRAMES = 96
+#: Once the playhead has rested this long (ms), the memos are filled for the frames
+#: nearest it, a slice of at most PREFILL_SLICE_MS at a time so that no input waits
+#: behind it (a 500-contour project: 73 frames, ~3 ms each, filled in ~0.3 s of rest);
+#: a scrub that starts later finds them made.
+PREFILL_REST_MS = 250
+PREFILL_SLICE_MS = 4.0
 
 
 def _closed_index(n: int, most: int | None = None) -> np.ndarray:
@@ -121,6 +127,9 @@ class OnionSkinOverlay(QObject):
         self._data_timer.setSingleShot(True)
         self._data_timer.setInterval(THROTTLE_MS)
         self._data_timer.timeout.connect(self._redraw_new_frames)
+        self._prefill = QTimer(self)
+        self._prefill.setSingleShot(True)
+        self._prefill.timeout.connect(self._prefill_step)
         self.store.frames_ready.connect(self._on_frames_ready)
         # a large project's current segment, computed before the others: shown at once
         self.store.first_frames_ready.connect(self.redraw)
@@ -151,10 +160,21 @@ class OnionSkinOverlay(QObject):
     def is_visible(self) -> bool:
         return self._visible
 
+    def forget(self) -> None:
+        """Forget what was drawn of every frame (the next visits make it again)."""
+        self._prefill.stop()
+        self._current_memo.clear()
+        self._ghost_memo.clear()
+
+    def remembered(self) -> int:
+        """How many frames' current-frame polylines are remembered."""
+        return len(self._current_memo)
+
     def detach(self) -> None:
         """Take every item off the plot (the overlay draws nothing more)."""
         self._visible = False
         self._data_timer.stop()
+        self._prefill.stop()
         for item in [self.current, *self.ghosts]:
             self.plot_item.removeItem(item)
         self.ghosts = []
@@ -219,6 +239,51 @@ class OnionSkinOverlay(QObject):
             self._ghost_gather = (_closed_index(n, GHOST_POINTS), "all")
         self._gather_for = (n, offsets)
 
+    def _view(self) -> tuple[float, ...] | None:
+        """The view a large current frame is clipped to: (w, h, transform…), or None."""
+        vb = self.plot_item.getViewBox()
+        if vb is None:
+            return None
+        w, h = float(vb.width()), float(vb.height())
+        tr = vb.childTransform()
+        if w >= 2 and h >= 2 and tr.isInvertible():
+            return (w, h, tr.m11(), tr.m12(), tr.m21(), tr.m22(), tr.dx(), tr.dy())
+        return None
+
+    def _prefill_step(self) -> None:
+        """Fill the memos for the frames nearest the playhead, for one slice of time; go
+        on at the next turn of the event loop while some are missing."""
+        frames, z = self.store.frames(), self._current_z
+        try:
+            view = self._view()
+        except RuntimeError:  # the plot was deleted (the overlay outlived its window)
+            return
+        if (not self._visible or frames is None or z is None or z.size <= LARGE_N
+                or view is None or frames is not self._layout_for
+                or not self._current_memo.depends(self._layout_for, self._gather_for, view)
+                or not self._ghost_memo.depends(frames, 0, self._gather_for)):
+            return  # nothing memoised for these frames and this view (yet)
+        tr = self.plot_item.getViewBox().childTransform()
+        w, h = view[0], view[1]
+        ghost = next((g for g in self.ghosts if g.isVisible()), None)
+        gi, _connect = self._ghost_gather
+        q = min(max(self.document.frame, 0), frames.shape[0] - 1)
+        nearest = sorted(range(frames.shape[0]), key=lambda j: (abs(j - q), j))
+        t_end = time.perf_counter() + PREFILL_SLICE_MS / 1000.0
+        for j in nearest[:MEMO_FRAMES]:
+            made = False
+            if j not in self._current_memo:
+                frame = np.asarray(frames[j])
+                self._current_memo.get(j, lambda f=frame: self._on_screen(f, tr, w, h))
+                made = True
+            if ghost is not None and j not in self._ghost_memo:
+                g = frames[j][gi]
+                ghost.remember(self._ghost_memo, j, g.real, g.imag)
+                made = True
+            if made and time.perf_counter() > t_end:
+                self._prefill.start(0)
+                return
+
     def _set_current(self, frame: np.ndarray, pen, key: object = None) -> None:
         """The current frame, clipped and thinned to what the view shows when large.
 
@@ -226,11 +291,10 @@ class OnionSkinOverlay(QObject):
         screen is remembered for that key while the frames and the view stay."""
         self._current_z, self._current_key = frame, key
         if frame.size > LARGE_N:
-            vb = self.plot_item.getViewBox()
-            w, h = float(vb.width()), float(vb.height())
-            tr = vb.childTransform()
-            if w >= 2 and h >= 2 and tr.isInvertible():
-                view = (w, h, tr.m11(), tr.m12(), tr.m21(), tr.m22(), tr.dx(), tr.dy())
+            view = self._view()
+            if view is not None:
+                tr = self.plot_item.getViewBox().childTransform()
+                w, h = view[0], view[1]
                 self._current_memo.depends_on(self._layout_for, self._gather_for, view)
                 if key is None:
                     z, connect = self._on_screen(frame, tr, w, h)
@@ -299,3 +363,5 @@ class OnionSkinOverlay(QObject):
         self._set_current(np.asarray(frames[q - first]),
                           pg.mkPen(frame_color(q / span), width=CURRENT_WIDTH), q)
         self.current.setVisible(True)
+        if part is None and frames.shape[1] > LARGE_N:
+            self._prefill.start(PREFILL_REST_MS)  # (again): once the playhead rests

@@ -128,3 +128,40 @@ def test_frame_memo_is_bounded_and_forgets_on_change():
     assert len(memo) == 3
     memo.depends_on(b, (1, 2))  # other frames (by identity): forgotten
     assert len(memo) == 0
+
+
+def test_a_resting_playhead_draws_the_nearest_frames_ahead(qtbot, many, monkeypatch):
+    from fdstudio.ui.overlays import onion
+
+    plot, overlay = shown(qtbot, many)
+    many.set_view(onion=1)
+    qtbot.waitExposed(plot)
+    qtbot.wait(60)  # the plot's layout settled: the view stays, and the memo with it
+    many.set_frame(6)
+    total = frame_store(many).frames().shape[0]
+    before = overlay.remembered()  # the frames shown (0, then 6), nothing ahead yet
+    assert before <= 2
+    qtbot.wait(onion.PREFILL_REST_MS // 5)
+    many.set_frame(7)  # the playhead moved: the rest starts again
+    qtbot.wait(onion.PREFILL_REST_MS // 5)
+    assert overlay.remembered() == before + 1
+    qtbot.waitUntil(lambda: overlay.remembered() == min(total, onion.MEMO_FRAMES),
+                    timeout=5000)
+    # a frame drawn ahead is drawn as a fresh overlay draws it, its ghosts' paths made
+    made = []
+    real = pg.PlotCurveItem.generatePath
+    monkeypatch.setattr(pg.PlotCurveItem, "generatePath",
+                        lambda self, x, y: (made.append(1), real(self, x, y))[1])
+    far = total - 2
+    many.set_frame(far)
+    for g in overlay.ghosts:
+        if g.isVisible():
+            g.getPath()
+    assert made == []
+    got = drawn(overlay.current)
+    monkeypatch.undo()
+    fresh = OnionSkinOverlay(many, plot.getPlotItem())
+    np.testing.assert_array_equal(got[0], drawn(fresh.current)[0])
+    np.testing.assert_array_equal(got[1], drawn(fresh.current)[1])
+    overlay.forget()
+    assert overlay.remembered() == 0
