@@ -67,9 +67,11 @@ How to read these rows:
   them once, from the first open; in the later opens they are held back until the frame
   is painted and given from a memo (the same frames, the same curves), so no open queues
   behind the one before in the store's one worker thread.
-- *Scrub*: as bench_keys (same method, same baseline): one step is `document.set_frame(q)`
-  then `processEvents` in the window; the baseline, interleaved, a bare pyqtgraph
-  `PlotWidget` given frame q (`setData` of every vertex as one curve + paint). Rows: random
+- *Scrub*: as bench_keys (same baseline): one step is `document.set_frame(q)`
+  then `processEvents` in the window; the baseline, a bare pyqtgraph `PlotWidget` given
+  frame q (`setData` of every vertex as one curve + paint), in blocks of 10 steps
+  alternating with the window's (`BLOCK`: step by step, each evicted the other's data
+  from the CPU caches, ~3 ms a step on both). Rows: random
   frames, and every step in the next segment (no next segment in the two-key project); a
   row stops after 5 s (at least 10 steps). The segment under the playhead becomes current
   once it rests (`keys.REST_MS` = 150 ms): a step slower than that would let the rest
@@ -164,6 +166,11 @@ SCRUB_BUDGET_S = 3.0 if QUICK else 5.0
 #: ahead (``ui.overlays.onion.PREFILL_REST_MS``, then slices of a few ms).
 REST_S = 1.0
 MIN_STEPS = 10
+#: Scrub steps and baseline repaints alternate in blocks of this many steps (the same
+#: frames): alternating step by step, each window's 50 000-vertex repaint evicted the
+#: other's data from the CPU caches and added ~3 ms to both (measured: 500 contours,
+#: 15.7 ms interleaved against 12.4 ms alone, the same revisited frames).
+BLOCK = 10
 
 
 def _log(what: str, t0: float) -> None:
@@ -440,12 +447,14 @@ def bench_scrub(app, win, doc, store, bare, bare_curve, case: Case) -> list[dict
         remembered = onion.remembered()
         ours, base, crossed = [], [], 0
         t_end = time.perf_counter() + SCRUB_BUDGET_S
-        for i, q in enumerate(qs):
-            if i >= MIN_STEPS and time.perf_counter() > t_end:
+        for b0 in range(0, len(qs), BLOCK):
+            if b0 >= MIN_STEPS and time.perf_counter() > t_end:
                 break  # a slow case: fewer steps, the count in the note
-            crossed += doc.segment_at(q) != doc.segment_at(doc.frame)
-            ours.append(scrub(q))
-            base.append(baseline(q))
+            block = qs[b0:b0 + BLOCK]
+            for q in block:
+                crossed += doc.segment_at(q) != doc.segment_at(doc.frame)
+                ours.append(scrub(q))
+            base.extend(baseline(q) for q in block)
         follower.flush()
         med, bmed = statistics.median(ours), statistics.median(base)
         rows.append(row(f"scrub {case.label} in the main window, {label}, vs a bare "
