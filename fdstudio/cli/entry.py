@@ -55,7 +55,8 @@ def run_cli(args: Sequence[str]) -> int:
         return 2
     except Terminated as exc:
         name = signal.Signals(exc.signum).name
-        error(f"stopped by {name}; nothing was written")
+        error(f"stopped by {name} after {exc.written} was written" if exc.written
+              else f"stopped by {name}; nothing was written")
         return 128 + exc.signum
     except KeyboardInterrupt:
         error("interrupted")

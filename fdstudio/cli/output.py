@@ -1,4 +1,11 @@
-"""The output of a command: checked before any work, written atomically, within budget."""
+"""The output of a command: checked before any work, written atomically, within budget.
+
+The output is every file the export writes (:func:`fdstudio.io.export.planned_outputs`:
+the main file or a sequence's frames, and their companions such as a sprite sheet's
+atlas) and, for a sequence, the earlier frames of its name: without ``--force`` any of
+them that exists is refused with the main file's one line, ``X already exists (use
+--force to overwrite)``, before any work.
+"""
 
 from __future__ import annotations
 
@@ -10,7 +17,7 @@ from typing import Any, NoReturn
 import numpy as np
 
 from fdstudio.cli.errors import CliError
-from fdstudio.cli.signals import checkpoint, signals_deferred
+from fdstudio.cli.signals import Terminated, checkpoint, signals_deferred
 from fdstudio.io import check_output, progress
 from fdstudio.io.formats import Format, detect_format
 
@@ -38,6 +45,7 @@ class Output:
     format: Format
     options: Any  # fdstudio.io.export.ExportOptions
     values: dict[str, Any]  # the -O settings as checked
+    files: list[Path] = dataclasses.field(default_factory=list)  # every file written
 
 
 def prepare_output(ns: argparse.Namespace, count: int | None, pair: bool = False) -> Output:
@@ -56,10 +64,13 @@ def prepare_output(ns: argparse.Namespace, count: int | None, pair: bool = False
         check_output(out, ns.force)
     values = parse_options(row, ns.writer_options)
     options = options_from(row, values, overwrite=bool(ns.force))
+    files = [out]
     if count is not None:
         indices = check_request(row, count, options)
-        check_targets(out, row.key, indices, options.overwrite)  # numbered files too
-    return Output(out, row, options, values)
+        # numbered files, companions and a sequence's earlier frames: the main file's rule
+        files = check_targets(out, row.key, indices, options.overwrite, options,
+                              hint="use --force to overwrite")
+    return Output(out, row, options, values, files)
 
 
 def write(target: Output, frames, descs, meta: dict[str, Any]) -> None:
@@ -73,12 +84,21 @@ def write(target: Output, frames, descs, meta: dict[str, Any]) -> None:
             bar.update(done - bar.done)
             return True
 
+        placed = False
         try:
             with signals_deferred():
                 export_frames(frames, target.path, target.format.key, options, tick,
-                              descriptors=descs)
+                              descriptors=descs, before_commit=checkpoint)
+                placed = True
+        except Terminated as exc:
+            if placed:  # the signal came while the files were put in place: they are
+                exc.written = str(target.path)
+            raise
         except FileExistsError:
             raise
         except OSError as exc:
-            raise CliError(f"cannot write {target.path}: {exc.strerror or exc}") from None
+            # the file concerned: a companion (the atlas) may be the one that failed
+            named = next((f for f in target.files if str(f) == str(exc.filename)),
+                         target.path)
+            raise CliError(f"cannot write {named}: {exc.strerror or exc}") from None
 

@@ -20,6 +20,8 @@ class Terminated(BaseException):
     def __init__(self, signum: int) -> None:
         super().__init__(signum)
         self.signum = signum
+        #: the output, when the signal came once its files were in place (else None)
+        self.written: str | None = None
 
 
 # While frames are drawn and encoded, a signal is only noted and acted on at the next

@@ -13,6 +13,11 @@ and PDF read back), and only then puts them in place.
 Guarantees: nothing is overwritten unless ``overwrite`` is set — checked before any work
 and again, binding, as each file is put in place; a cancel (the progress callback
 returning False), an error or an interrupt leaves no file and no temporary behind.
+
+An output is a set of files (:func:`planned_outputs`: the main file or a sequence's
+frames, then the companions its writer declares, :func:`fdstudio.io.atomic.with_companions`),
+checked and committed whole or not at all; with ``overwrite`` a sequence is the new run
+alone (:func:`old_frames`).
 """
 
 from __future__ import annotations
@@ -28,10 +33,11 @@ import numpy as np
 from fdstudio import core
 
 from . import frame_style as render
-from .atomic import OutputExists, staged_outputs
+from .atomic import OutputExists, check_outputs, companions_of, existing, staged_outputs
 from .formats import FORMATS, Format, format_for, parse_options, resolve
 from .formats import detect_format as _detect
 from .frame_style import FrameGeometry, Style
+from .image_sequence import sequence_leftovers, sequence_paths
 from .points import InputError
 
 if TYPE_CHECKING:  # Qt: imported by the raster writers only (Job.renderer)
@@ -50,6 +56,8 @@ __all__ = [
     "detect_format",
     "frame_indices",
     "planned_outputs",
+    "old_frames",
+    "existing_outputs",
     "options_from",
     "check_request",
     "check_targets",
@@ -128,9 +136,10 @@ class Job:
     """What a format's writer gets (see :mod:`fdstudio.io.formats`).
 
     ``frames`` complex (Q+1, N) — all of them; ``indices`` the frames to write;
-    ``targets`` the final files and ``paths`` where to write them (temporary names the
-    driver puts in place after success); ``tick(n)`` reports n more frames done and
-    raises :class:`ExportCancelled` when the user cancelled.
+    ``targets`` the final files — the main file (or a sequence's frames), then the
+    companions the writer declared — and ``paths`` where to write them (temporary names
+    the driver puts in place after success; :meth:`path_of`); ``tick(n)`` reports n
+    more frames done and raises :class:`ExportCancelled` when the user cancelled.
     """
 
     format: Format
@@ -141,6 +150,10 @@ class Job:
     options: ExportOptions
     tick: Callable[[int], None]
     descriptors: np.ndarray | None = None
+
+    def path_of(self, target: str | os.PathLike[str]) -> Path:
+        """Where to write ``target`` (one of :attr:`targets`, e.g. a companion file)."""
+        return self.paths[self.targets.index(Path(target))]
 
     def view(self) -> render.View | None:
         """The bounding box of the exported frames (None: each frame fits on its own)."""
@@ -337,54 +350,83 @@ def frame_indices(count: int, options: ExportOptions) -> list[int]:
     return list(range(options.first, last + 1, options.step))
 
 
-def _sequence_paths(path: Path, row: Format, indices: Sequence[int]) -> list[Path]:
-    ending = row.suffix
-    if path.is_dir() or str(path).endswith(os.sep):
-        folder, stem = path, "frame"
-    else:
-        folder = path.parent
-        name = path.name
-        stem = next((name[: -len(s)] for s in row.suffixes if name.lower().endswith(s)), name)
-    digits = max(4, len(str(max(indices))))
-    return [folder / f"{stem}_{q:0{digits}d}{ending}" for q in indices]
+def _main_paths(path: Path, row: Format, indices: Sequence[int]) -> list[Path]:
+    return sequence_paths(path, row, indices) if row.kind == "sequence" else [path]
 
 
-def planned_outputs(path: str | os.PathLike[str], fmt: str, indices: Sequence[int]) -> list[Path]:
-    """Every file an export would write (to ask before overwriting)."""
+def _companions(row: Format, path: Path, indices: Sequence[int],
+                options: ExportOptions | None) -> list[Path]:
+    """The files the format's writer declared beside ``path`` (its companions)."""
+    declared = companions_of(resolve(row.writer))
+    if declared is None:
+        return []
+    return [Path(p) for p in declared(path, indices, options or ExportOptions())]
+
+
+def planned_outputs(path: str | os.PathLike[str], fmt: str, indices: Sequence[int],
+                    options: ExportOptions | None = None) -> list[Path]:
+    """Every file an export would write (to ask before overwriting): the main file — or
+    a sequence's numbered frames — then the companions its writer declares."""
     try:
         row = format_for(fmt)
     except InputError as exc:
         raise ExportError(str(exc)) from None
     p = Path(path)
-    return _sequence_paths(p, row, indices) if row.kind == "sequence" else [p]
+    return [*_main_paths(p, row, indices), *_companions(row, p, indices, options)]
 
 
-def _refuse_existing(paths: Sequence[Path], overwrite: bool) -> None:
+def old_frames(path: str | os.PathLike[str], fmt: str, indices: Sequence[int]) -> list[Path]:
+    """A sequence's frames already there that this export would not write.
+
+    The frames of the sequence's name (``STEM_NNNN.png``, four digits or more, of this
+    format's suffix) from an earlier run: without ``overwrite`` they refuse the export
+    like an existing target (the sequence of that name exists); with it they are removed
+    once the new frames are in place, so the sequence is the new run alone. Other files
+    (another suffix, another stem, a folder of that name) are never counted.
+    """
+    try:
+        row = format_for(fmt)
+    except InputError as exc:
+        raise ExportError(str(exc)) from None
+    if row.kind != "sequence":
+        return []
+    p = Path(path)
+    return sequence_leftovers(p, row, sequence_paths(p, row, indices))
+
+
+def existing_outputs(path: str | os.PathLike[str], fmt: str, indices: Sequence[int],
+                     options: ExportOptions | None = None) -> list[Path]:
+    """The files an export would replace or remove: its planned files already there
+    (symlinks too), then a sequence's :func:`old_frames`."""
+    there = [p for p in planned_outputs(path, fmt, indices, options) if existing(p)]
+    return there + old_frames(path, fmt, indices)
+
+
+_HINT = "nothing was overwritten; use --force, or choose Replace"
+
+
+def _refuse_existing(paths: Sequence[Path], overwrite: bool, old: Sequence[Path] = (),
+                     hint: str = _HINT) -> None:
     for folder in {p.parent for p in paths}:
         if not folder.is_dir():
             raise ExportError(f"cannot write there: the folder {folder} does not exist")
-    if overwrite:
-        return
-    existing = [p for p in paths if p.exists() or p.is_symlink()]
-    if existing:
-        what = (f"{existing[0]} and {len(existing) - 1} more files already exist"
-                if len(existing) > 1 else f"{existing[0]} already exists")
-        raise OutputExists(f"{what}; nothing was overwritten (use --force, or choose "
-                           "Replace)", existing[0])
+    check_outputs([*paths, *old], overwrite, hint)
 
 
 def check_targets(path: str | os.PathLike[str], fmt: str, indices: Sequence[int],
-                  overwrite: bool = False) -> list[Path]:
-    """The files an export would write, refused early if one exists (or their folder not).
+                  overwrite: bool = False, options: ExportOptions | None = None,
+                  hint: str = _HINT) -> list[Path]:
+    """The files an export would write, refused early if one exists — a companion file
+    or an earlier frame of the sequence too — or is a folder (or their folder is missing).
 
-    The binding check is made again as each file is put in place.
+    The binding check is made again as the files are put in place.
 
     Raises
     ------
-    OutputExists, ExportError
+    OutputExists, IsADirectoryError, ExportError
     """
-    targets = planned_outputs(path, fmt, indices)
-    _refuse_existing(targets, overwrite)
+    targets = planned_outputs(path, fmt, indices, options)
+    _refuse_existing(targets, overwrite, old_frames(path, fmt, indices), hint)
     return targets
 
 
@@ -437,6 +479,8 @@ def export_frames(
     options: ExportOptions | None = None,
     progress: Progress | None = None,
     descriptors: np.ndarray | None = None,
+    *,
+    before_commit: Callable[[], None] | None = None,
 ) -> list[Path]:
     """Write frames (complex (Q+1, N)) in one of :data:`FORMATS`.
 
@@ -451,14 +495,18 @@ def export_frames(
     progress : called as ``progress(done, total)``; return False to cancel.
     descriptors : complex (Q+1, N) in FFT order, stored by the vertex-data formats
         (default: ``fft(frames)/N``).
+    before_commit : called once every file is written and checked, right before the set
+        is put in place; what it raises stops the export with nothing written (the CLI
+        acts there on a signal that came while the files were written).
 
     Returns
     -------
-    The files written.
+    The files written (:func:`planned_outputs`: the companion files too).
 
     Raises
     ------
-    OutputExists : a file exists and ``options.overwrite`` is false (nothing written).
+    OutputExists : a file of the output — a companion, an earlier frame of a sequence —
+        exists and ``options.overwrite`` is false (nothing written).
     ExportCancelled : ``progress`` returned False (nothing left behind).
     ExportError : anything else the user must fix (range, format, missing encoder).
     OSError : the files cannot be written (disk full, …); nothing is left behind.
@@ -479,17 +527,25 @@ def export_frames(
     check_layout(row, _contours(options))
     if row.key in _GROUPED_FORMATS:
         z, options = _regroup(z, options)
-    targets = planned_outputs(path, row.key, indices)
-    _refuse_existing(targets, options.overwrite)
+    out = Path(path)
+    mains = _main_paths(out, row, indices)
+    targets = [*mains, *_companions(row, out, indices, options)]
+
+    def stale() -> list[Path]:
+        return sequence_leftovers(out, row, mains) if row.kind == "sequence" else []
+
+    _refuse_existing(targets, options.overwrite, stale())
     ticker = _Ticker(progress, len(indices))
     writer = resolve(row.writer)
     verify = resolve(row.verify) if row.verify is not None else None
-    with staged_outputs(targets, overwrite=options.overwrite) as paths:
+    with staged_outputs(targets, overwrite=options.overwrite, stale=stale) as paths:
         job = Job(row, z, indices, list(targets), paths, options, ticker.tick, descriptors)
         writer(job)
         if verify is not None:
-            for p in paths:
+            for p in paths[: len(mains)]:  # the format's own files (not its companions)
                 verify(p, job)
+        if before_commit is not None:
+            before_commit()  # the last moment to stop: nothing of the set is in place yet
     return list(targets)
 
 

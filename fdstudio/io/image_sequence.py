@@ -11,13 +11,55 @@ folder the export driver gives (``job.paths``) and are put in place by it.
 from __future__ import annotations
 
 import os
+import re
 from collections import deque
+from collections.abc import Sequence
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from . import frame_style
 
-__all__ = ["write_png", "write_svg"]
+if TYPE_CHECKING:
+    from .formats import Format
+
+__all__ = ["write_png", "write_svg", "sequence_name", "sequence_paths", "sequence_leftovers"]
+
+
+def sequence_name(path: Path, row: Format) -> tuple[Path, str]:
+    """A sequence's folder and stem: ``out/frame.png`` → (out, "frame"); a folder → frame."""
+    if path.is_dir() or str(path).endswith(os.sep):
+        return path, "frame"
+    name = path.name
+    stem = next((name[: -len(s)] for s in row.suffixes if name.lower().endswith(s)), name)
+    return path.parent, stem
+
+
+def sequence_paths(path: Path, row: Format, indices: Sequence[int]) -> list[Path]:
+    """The numbered files of frames ``indices``: ``STEM_0000.png`` … (four digits or more)."""
+    folder, stem = sequence_name(path, row)
+    digits = max(4, len(str(max(indices))))
+    return [folder / f"{stem}_{q:0{digits}d}{row.suffix}" for q in indices]
+
+
+def sequence_leftovers(path: Path, row: Format, keep: Sequence[Path]) -> list[Path]:
+    """The frames of this sequence's name already in its folder that are not ``keep``.
+
+    A frame of the name is ``STEM_`` then four digits or more then the format's suffix
+    (``f_0007.png``, ``f_12000.png``), as :func:`sequence_paths` writes them, a file or a
+    symlink; another suffix (``f_0007.svg``), another stem (``f_0007_0000.png``), three
+    digits, or a folder are never counted. These are what ``--force`` removes once the new
+    frames are in place (:func:`fdstudio.io.export.old_frames`).
+    """
+    folder, stem = sequence_name(path, row)
+    frame = re.compile(re.escape(stem) + r"_\d{4,}" + re.escape(row.suffix))
+    kept = {p.name for p in keep}
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return []
+    return sorted(Path(e.path) for e in entries if frame.fullmatch(e.name)
+                  and e.name not in kept and not e.is_dir(follow_symlinks=False))
 
 #: Drawn PNG frames held at once (waiting or being encoded), in bytes of pixels: bounds
 #: the memory of big frames (a 1024² frame is 4 MiB).

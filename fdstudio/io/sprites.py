@@ -18,6 +18,11 @@ read::
 Frames are in order (a JSON object keeps its order, and the names sort in it too);
 ``duration`` (ms) is Aseprite's per-frame field; ``animations`` is PixiJS's list of a
 named animation's frames.
+
+The atlas is the sheet's companion file (:func:`companions`, declared on the writer with
+:func:`fdstudio.io.atomic.with_companions`): it is refused without ``--force`` as the
+sheet is, and the two are staged and committed together or not at all, so an atlas
+always describes the sheet beside it.
 """
 
 from __future__ import annotations
@@ -25,16 +30,17 @@ from __future__ import annotations
 import json
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, WriterOption
+from .atomic import staged_outputs, with_companions
 
 __all__ = ["OPTIONS", "FORMAT_OPTIONS", "ENDING", "MAX_SHEET", "sheet_grid", "atlas_path",
-           "build_sheet", "write_sprites", "write_job"]
+           "companions", "build_sheet", "write_sprites", "write_job"]
 
 #: The file name ending this writer is for (the atlas is ``…sprites.json`` beside it).
 ENDING = ".sprites.png"
@@ -69,6 +75,12 @@ def atlas_path(path: str | os.PathLike[str]) -> Path:
     """The atlas written beside the sheet: ``OUT.sprites.png`` → ``OUT.sprites.json``."""
     p = Path(path)
     return p.with_name(_stem(p) + ".sprites.json")
+
+
+def companions(target: str | os.PathLike[str], indices: Sequence[int] = (),
+               options: object = None) -> list[Path]:
+    """The files written beside the sheet ``target``: its atlas."""
+    return [atlas_path(target)]
 
 
 def _stem(path: Path) -> str:
@@ -152,11 +164,13 @@ def _atlas_bytes(atlas: dict[str, Any]) -> bytes:
 
 
 def write_sprites(path: str | os.PathLike[str], frames: np.ndarray, descriptors=None,
-                  options: Mapping[str, Any] | None = None) -> None:
+                  options: Mapping[str, Any] | None = None, *, overwrite: bool = True) -> None:
     """Write ``OUT.sprites.png`` and its atlas ``OUT.sprites.json`` (see the module doc).
 
-    ``descriptors`` is not used. The atlas is written after the image, each file
-    atomically, so an atlas never names a sheet that is not there.
+    ``descriptors`` is not used. The two files are one output: both are staged, then
+    committed together (:func:`fdstudio.io.atomic.staged_outputs`), so an atlas never
+    describes another sheet; with ``overwrite`` false an existing sheet *or* atlas is
+    refused (:class:`~fdstudio.io.atomic.OutputExists`) and nothing is written.
 
     Raises
     ------
@@ -166,27 +180,26 @@ def write_sprites(path: str | os.PathLike[str], frames: np.ndarray, descriptors=
     from PIL import Image
 
     from .anim_common import prepare
-    from .atomic import atomic_write
 
     target = Path(path)
     sheet, atlas = build_sheet(prepare(frames, options), target.name, _stem(target))
     image = Image.fromarray(sheet, "RGBA")
-    atomic_write(target, lambda fh: image.save(fh, format="PNG", compress_level=6))
-    atomic_write(atlas_path(target), _atlas_bytes(atlas))
+    with staged_outputs([target, *companions(target)], overwrite=overwrite) as (png, js):
+        image.save(png, format="PNG", compress_level=6)
+        js.write_bytes(_atlas_bytes(atlas))
 
 
+@with_companions(companions)
 def write_job(job) -> None:
-    """The writer for the format table's export driver: the sheet into ``job.paths[0]``
-    (a staged name the driver puts in place), the atlas beside the final target
-    (``job.targets[0]``), written atomically (the table knows one file a format)."""
+    """The writer for the format table's export driver: the sheet into ``job.paths[0]``,
+    the atlas into its staged name (``job.path_of``); the driver commits both together."""
     from PIL import Image
 
     from .anim_common import prepare_job
-    from .atomic import atomic_write
 
     target = Path(job.targets[0])
     prep = prepare_job(job)
     sheet, atlas = build_sheet(prep, target.name, _stem(target))
     Image.fromarray(sheet, "RGBA").save(job.paths[0], format="PNG", compress_level=6)
-    atomic_write(atlas_path(target), _atlas_bytes(atlas))
+    job.path_of(atlas_path(target)).write_bytes(_atlas_bytes(atlas))
     job.tick(len(prep.indices))

@@ -260,7 +260,7 @@ class ExportDialog(QDialog):
         n = 2
         while True:
             candidate = path.with_name(f"{base}-{n}{suffix}")
-            if not candidate.exists() and not any(candidate.parent.glob(f"{base}-{n}_*")):
+            if not _name_taken(candidate.parent, f"{base}-{n}"):
                 break
             n += 1
         self.path.setText(str(candidate))
@@ -383,6 +383,38 @@ def ask_replace(parent: QWidget | None, what: str, count: int) -> str:
     return RENAME if clicked is rename else CANCEL
 
 
+def _name_taken(folder: Path, stem: str) -> bool:
+    """Whether a file of an output named ``stem`` is there: ``stem.gif``, its companion
+    ``stem.sprites.json``, a frame ``stem_0000.png`` …"""
+    try:
+        return any(e.name.startswith((stem + ".", stem + "_")) for e in os.scandir(folder))
+    except OSError:
+        return False
+
+
+def replace_question(existing: list[Path], old: list[Path]) -> str:
+    """What Replace would replace (every file named, up to four) and remove:
+    "a.sprites.png and a.sprites.json already exist." …"""
+    def names(paths: list[Path]) -> str:
+        shown = [p.name for p in paths]
+        return shown[0] if len(shown) == 1 else ", ".join(shown[:-1]) + " and " + shown[-1]
+
+    parts = []
+    if len(existing) == 1:
+        parts.append(f"{existing[0].name} already exists.")
+    elif 1 < len(existing) <= 4:
+        parts.append(f"{names(existing)} already exist.")
+    elif existing:
+        parts.append(f"{len(existing)} of the files (such as {existing[0].name}) already "
+                     "exist.")
+    if old:
+        which = names(old) if len(old) <= 4 else f"{old[0].name} … {old[-1].name}"
+        frames = "frame" if len(old) == 1 else f"{len(old)} frames"
+        parts.append(f"Replacing also removes the earlier {frames} of this sequence that "
+                     f"this export does not write ({which}).")
+    return " ".join(parts)
+
+
 def written_text(paths: list[Path]) -> str:
     """"Wrote morph.gif (1.2 MB) in /home/me/Documents." or "Wrote 20 files, frame_0000.png
     … frame_0019.png, in …"."""
@@ -446,18 +478,20 @@ def _perform(parent: QWidget | None, document, fmt: str, path: str,
     frames: np.ndarray | None = None
     try:
         if fmt in _PAIRS:
-            targets = [Path(path)]
+            indices = [0, 1]
         else:
             frames = _frames(document)
-            targets = ex.planned_outputs(path, fmt, ex.frame_indices(frames.shape[0], options))
+            indices = ex.frame_indices(frames.shape[0], options)
+        # every file of the output (companions such as a sprite atlas too), and the
+        # earlier frames of a sequence that Replace removes: the same rule as the CLI's
+        targets = ex.planned_outputs(path, fmt, indices, options)
+        old = ex.old_frames(path, fmt, indices)
     except (ex.ExportError, ValueError) as exc:
         QMessageBox.warning(parent, "Export", str(exc))
         return FAILED
-    existing = [p for p in targets if p.exists()]
-    if existing:
-        what = (f"{existing[0].name} already exists." if len(existing) == 1
-                else f"{len(existing)} of the files (such as {existing[0].name}) already exist.")
-        choice = ask_replace(parent, what, len(existing))
+    existing = [p for p in targets if p.is_symlink() or p.exists()]
+    if existing or old:
+        choice = ask_replace(parent, replace_question(existing, old), len(existing) + len(old))
         if choice != REPLACE:
             return choice  # RENAME or CANCEL: back to the export dialog
         options = dataclasses.replace(options, overwrite=True)
