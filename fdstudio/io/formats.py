@@ -23,6 +23,9 @@ Adding a format
    format's own options in ``job.options.extra``) and ``job.tick(n)`` for progress.
    Raise :class:`~fdstudio.io.export.ExportError` for what the user must fix. Optionally
    a ``verify(path, job)`` that checks the finished file (the encoder's result).
+   Files written beside the main one (the sprite atlas) are declared on the writer with
+   :func:`fdstudio.io.atomic.with_companions` and written at ``job.path_of(file)``: they
+   are then refused without ``--force`` and committed with the main file (issue 24).
 2. Add one :class:`Format` row to :data:`FORMATS` below, its writer as the string
    ``"module:function"`` (imported on first use, so start-up stays light).
 

@@ -437,3 +437,57 @@ def test_existing_file_argument_still_opens_the_gui(tmp_path, monkeypatch):
     p.write_text("{}")
     assert entry.main([str(p)]) == 0 and opened == [[str(p)]]
     assert entry.main([]) == 0 and opened[-1] == []
+
+
+# -- issue 24: every file of an output's set, for every format of the table ------------
+
+
+@pytest.mark.parametrize("key", list(ex.FORMATS))
+def test_any_file_of_the_set_appearing_during_the_export_is_kept(tmp_path, key):
+    row = ex.FORMATS[key]
+    if row.available() is not None:
+        pytest.skip(row.available())
+    z = frames(1) if row.pair else frames()
+    out = tmp_path / f"o{row.suffix}"
+    targets = ex.planned_outputs(out, key, range(z.shape[0]))
+    victim = targets[-1]  # a companion (the sprite atlas), the last frame, or the file
+
+    def progress(done, total):
+        if done >= 1 and not victim.exists():
+            victim.write_bytes(b"theirs")
+        return True
+
+    with pytest.raises(ex.OutputExists):
+        ex.export_frames(z, out, key, opts(), progress=progress)
+    assert victim.read_bytes() == b"theirs"
+    assert listing(tmp_path) == [victim.name]
+
+
+@pytest.mark.parametrize("force", [False, True])
+def test_full_disk_keeps_the_sprite_sheet_and_its_atlas(small_disk, force):
+    m = small_disk
+    sheet, atlas = m / "s.sprites.png", m / "s.sprites.json"
+    if force:
+        sheet.write_bytes(b"the good sheet")
+        atlas.write_bytes(b"the good atlas")
+    fill(m, 4096)
+    r = cli(*EXPORT, "--frames", "60", "-O", "size=200", "-o", sheet,
+            *(["--force"] if force else []))
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.splitlines()
+    assert len(lines) == 1 and "No space left on device" in lines[0], r.stderr
+    assert listing(m) == sorted(["filler"] + ([atlas.name, sheet.name] if force else []))
+    if force:
+        assert sheet.read_bytes() == b"the good sheet"
+        assert atlas.read_bytes() == b"the good atlas"
+
+
+def test_replacing_the_atlas_keeps_its_permissions_and_drops_setuid(tmp_path):
+    sheet, atlas = tmp_path / "p.sprites.png", tmp_path / "p.sprites.json"
+    sheet.write_bytes(b"old")
+    atlas.write_bytes(b"old")
+    os.chmod(sheet, 0o640 | stat.S_ISUID)
+    os.chmod(atlas, 0o604 | stat.S_ISGID)
+    ex.export_frames(frames(), sheet, "sprites", opts(overwrite=True))
+    assert stat.S_IMODE(os.stat(sheet).st_mode) == 0o640
+    assert stat.S_IMODE(os.stat(atlas).st_mode) == 0o604

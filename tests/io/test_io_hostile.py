@@ -646,3 +646,49 @@ def test_an_npz_of_many_members_is_refused_before_unzipping(tmp_path):
     with pytest.raises(InputError, match="an archive of 100,000 members"):
         load_shape(str(path), 64)
     assert time.process_time() - t0 < 1.0
+
+
+# -- issue 24: a symlink at a companion file is the main file's case -------------------
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="symlinks need privileges there")
+@pytest.mark.parametrize("pointing_at", ["a file outside", "/dev/null", "a fifo", "nothing"])
+@pytest.mark.parametrize("which", ["sheet", "atlas"])
+def test_a_symlink_at_sheet_or_atlas_is_never_followed(tmp_path, pointing_at, which):
+    from fdstudio import core
+    from fdstudio.io import export as ex
+
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    target = {"a file outside": outside / "precious", "/dev/null": Path("/dev/null"),
+              "a fifo": outside / "fifo", "nothing": outside / "missing"}[pointing_at]
+    if pointing_at == "a file outside":
+        target.write_bytes(b"precious")
+    elif pointing_at == "a fifo":
+        os.mkfifo(target)
+    folder = tmp_path / "out"
+    folder.mkdir()
+    sheet, atlas = folder / "h.sprites.png", folder / "h.sprites.json"
+    link = sheet if which == "sheet" else atlas
+    link.symlink_to(target)
+    a, b = core.match_pair(core.preset("star:5", 64), core.preset("heart", 64))
+    z = core.interpolate(a, b, 4, "hfs")
+    opts = ex.ExportOptions(style=ex.Style(width=32, height=32, margin=2))
+    with pytest.raises(ex.OutputExists, match="already exists"):
+        ex.export_frames(z, sheet, "sprites", opts)
+    assert link.is_symlink() and sorted(p.name for p in folder.iterdir()) == [link.name]
+    ex.export_frames(z, sheet, "sprites", ex.with_overwrite(opts))
+    assert not link.is_symlink() and link.is_file()  # the link itself was replaced
+    assert sorted(p.name for p in folder.iterdir()) == ["h.sprites.json", "h.sprites.png"]
+    if pointing_at == "a file outside":
+        assert target.read_bytes() == b"precious"
+    elif pointing_at == "a fifo":
+        assert stat_is_fifo(target)
+    elif pointing_at == "nothing":
+        assert not target.exists()
+
+
+def stat_is_fifo(path: Path) -> bool:
+    import stat
+
+    return stat.S_ISFIFO(os.stat(path).st_mode)
