@@ -137,7 +137,7 @@ def read_project(path: str | os.PathLike[str]) -> tuple[DocumentState, FileSigna
     except ProjectError as exc:
         raise ProjectError(f"{name}: {exc}") from None
     for i, key in enumerate(state.keyframes.keys):
-        why = too_small(np.asarray(key.points))
-        if why is not None:
-            raise ProjectError(f"{name}: key {i}: {why}")
+        small = too_small(np.asarray(key.points))
+        if small is not None:
+            raise ProjectError(f"{name}: key {i}: {small}")
     return state, signature
