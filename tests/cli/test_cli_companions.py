@@ -141,7 +141,7 @@ def test_a_folder_appearing_at_the_atlas_is_the_atlas_named(tmp_path, capsys, mo
         return real(doc)
     monkeypatch.setattr(sprites, "_atlas_bytes", then_a_folder)
     code = run_cli(command("sprites", out, "--force"))
-    one_line(capsys, code, f"cannot write {atlas}: Is a directory")
+    one_line(capsys, code, f"cannot write {atlas}: it is a folder, not a file")
     assert out.read_bytes() == b"old sheet" and atlas.is_dir()
     assert listing(tmp_path) == [atlas.name, out.name]
 

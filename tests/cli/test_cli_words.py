@@ -148,9 +148,27 @@ def test_a_missing_ffmpeg_is_said_missing(tmp_path, capsys, run, monkeypatch):
 
 
 def test_the_atlas_that_is_a_folder_is_named(tmp_path, capsys, run):
+    # found before any work (the consent rule's check); one that appears while the work
+    # runs is named the same by the commit (test_cli_companions.py)
     (tmp_path / "sd.sprites.json").mkdir()
     line = say(capsys, run, *EXPORT, "-o", tmp_path / "sd.sprites.png", "--force")
-    assert line == f"cannot write {tmp_path}/sd.sprites.json: it is a folder, not a file"
+    assert line == f"{tmp_path}/sd.sprites.json is a folder, not a file"
+    assert sorted(os.listdir(tmp_path)) == ["sd.sprites.json"]
+
+
+def test_a_folder_at_the_atlas_while_writing_is_named(tmp_path, capsys, run, monkeypatch):
+    from fdstudio.io import sprites
+
+    atlas = tmp_path / "sd.sprites.json"
+    real = sprites._atlas_bytes
+
+    def then_a_folder(doc):
+        atlas.mkdir()
+        return real(doc)
+
+    monkeypatch.setattr(sprites, "_atlas_bytes", then_a_folder)
+    line = say(capsys, run, *EXPORT, "-o", tmp_path / "sd.sprites.png")
+    assert line == f"cannot write {atlas}: it is a folder, not a file"
     assert sorted(os.listdir(tmp_path)) == ["sd.sprites.json"]
 
 

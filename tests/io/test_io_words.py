@@ -250,13 +250,22 @@ def test_write_problem_names_the_companion_not_the_main_file(tmp_path):
         f"cannot write {target}: the encoder stopped")
 
 
-def test_the_sprite_atlas_that_is_a_folder_is_named(tmp_path, qapp):
-    (tmp_path / "sd.sprites.json").mkdir()
+def test_the_sprite_atlas_that_is_a_folder_is_named(tmp_path, qapp, monkeypatch):
+    from fdstudio.io import sprites
+
+    atlas = tmp_path / "sd.sprites.json"
+    real = sprites._atlas_bytes
+
+    def then_a_folder(doc):  # after the checks, while the work runs: the commit fails
+        atlas.mkdir()
+        return real(doc)
+
+    monkeypatch.setattr(sprites, "_atlas_bytes", then_a_folder)
     z = np.stack([circle(12)] * 3)
     with pytest.raises(OSError) as info:
         write_frames(tmp_path / "sd.sprites.png", z, overwrite=True)
     assert write_problem(info.value, tmp_path / "sd.sprites.png") == (
-        f"cannot write {tmp_path}/sd.sprites.json: it is a folder, not a file")
+        f"cannot write {atlas}: it is a folder, not a file")
 
 
 def test_a_full_disk_while_saving_a_project(tmp_path, monkeypatch):

@@ -25,8 +25,7 @@ def test_an_atlas_that_is_a_folder_is_named(document, dialogs, tmp_path, monkeyp
     opts = ex.ExportOptions(style=Style(width=64, height=64, margin=2), overwrite=True)
     assert not perform_export(None, document, "sprites", str(tmp_path / "sd.sprites.png"), opts)
     assert dialogs.of("warning") == [("warning", "Export failed",
-                                      f"cannot write {tmp_path}/sd.sprites.json: it is a "
-                                      "folder, not a file")]
+                                      f"{tmp_path}/sd.sprites.json is a folder, not a file")]
     assert (tmp_path / "sd.sprites.png").read_bytes() == b"old sheet"
     assert len(asked) == 1  # replacing was asked about (which files: the consent rule's)
 
