@@ -12,8 +12,9 @@ Compound shapes (several contours, holes; docs/math.md §14, §16) and keyframes
     from fdstudio.core import Shape, interpolate_shapes, KeyChain, interpolate_keys
 """
 
-# modules reached by name (core.auto.choose, core.quality.areas, core.teaching…)
-from . import auto, quality, teaching
+# modules reached by name (core.auto.choose, core.quality.areas, core.teaching…; core.valid:
+# the limits and checks of docs/math.md §19 every public function makes first)
+from . import auto, quality, teaching, valid
 from .animation import Animation, FrameSet
 from .auto import choose
 from .compound import (
@@ -32,6 +33,7 @@ from .compound import (
 from .curves import (
     MAX_COORDINATE,
     MAX_POINTS,
+    MAX_SAMPLES,
     Alignment,
     CurveError,
     align,
@@ -70,6 +72,7 @@ __all__ = [
     "LAWS",
     "MAX_COORDINATE",
     "MAX_POINTS",
+    "MAX_SAMPLES",
     "MODES",
     "PRESETS",
     "Alignment",
@@ -135,4 +138,5 @@ __all__ = [
     "synthesize",
     "teaching",
     "to_common_n",
+    "valid",
 ]

@@ -39,6 +39,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from . import valid
 from .compound_quality import contour_crossings
 from .curves import Alignment, align_candidates
 from .descriptors import frequencies
@@ -182,12 +183,13 @@ def _label(mode_label: str, al: Alignment) -> str:
 
 def candidate_settings(z0, zq, frames: int, **options) -> list[tuple[str, dict[str, Any]]]:
     """Every candidate :func:`choose` tries, as (label, ``interpolate`` keywords), in order."""
-    z0 = np.asarray(z0, dtype=complex)
-    zq = np.asarray(zq, dtype=complex)
+    z0 = valid.coordinates("z0", z0)
+    zq = valid.coordinates("zq", zq)
+    frames = valid.count("frames", frames, 1)
     law = _law_options(options)
     out = []
     for al in _alignments(z0, zq, _flag(options, "reindex", True)):
-        for label, kw in _mode_candidates(z0.size, int(frames)):
+        for label, kw in _mode_candidates(z0.size, frames):
             settings = dict(kw)
             if al.shift or al.reversed:
                 settings["shift"] = al.shift
@@ -227,17 +229,22 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
         exactly: ``interpolate(z0, zq, Q, **settings)``. JSON-friendly.
     table : list of :class:`Candidate`, every candidate tried, best first.
     """
-    z0 = np.asarray(z0, dtype=complex)
-    zq = np.asarray(zq, dtype=complex)
+    z0 = valid.coordinates("z0", z0)
+    zq = valid.coordinates("zq", zq)
     if z0.shape != zq.shape or z0.ndim != 1:
         raise ValueError(
             f"both shapes need the same number of vertices, got {z0.shape} and {zq.shape}"
         )
     if z0.size < 3:
         raise ValueError(f"the shapes need at least 3 vertices (N >= 3), got N = {z0.size}")
-    q = int(frames)
+    q = valid.count("frames", frames)
     if q < 1:
         raise ValueError("Q (frames) must be at least 1")
+    valid.frame_budget("frames", q, z0.size)
+    k = valid.tiny_exponent(z0, zq)
+    if k:  # docs/math.md §19: a tiny shape's squares would underflow; work in its units
+        out, settings, table = choose(valid.scaled(z0, k), valid.scaled(zq, k), q, **options)
+        return valid.scaled(out, -k), settings, table
     rows, outs, _ = _search(z0, zq, q, options, keep=False)
     best = rows[0]
     return outs[best[1]], dict(best[2].settings), [r[2] for r in rows]
@@ -408,7 +415,8 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     c = len(z0s)
     if c < 1 or o.size != c + 1 or len(zqs) != c:
         raise ValueError("one start and one end polygon per contour pair, and C + 1 offsets")
-    q = int(frames)
+    q = valid.count("frames", frames, 1)
+    valid.frame_budget("frames", q, int(o[-1]))
     law = _law_options(opts)
     if c == 1:  # one pair: the whole shape is that pair, its choice stands
         out, settings, table = choose(z0s[0], zqs[0], q, **opts)

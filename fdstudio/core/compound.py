@@ -32,7 +32,7 @@ from .compound_quality import (
     crossings,
     filled_areas,
 )
-from .keyframes import match_chain
+from .keyframes import check_pair_request, match_chain
 from .matched import choose_matched, interpolate_matched
 from .matching import (
     CompoundFrames,
@@ -91,6 +91,7 @@ def match_shapes(
     align : shift each end contour's start vertex to best match its start contour (§11).
     method : ``"arclength"`` or ``"pseudo"`` (§10).
     """
+    check_pair_request(a, b, total_points=total_points, pins=pins)  # docs/math.md §19
     chain = match_chain([a, b], total_points, pairs=[pairs], pins=[pins], align=align,
                         method=method)
     return chain.pair(0)
@@ -118,6 +119,7 @@ def interpolate_shapes(
     :class:`CompoundFrames`: frames (Q + 1, N_total), offsets (C + 1), holes (C), and with
     ``mode="auto"`` the settings each contour pair chose.
     """
+    check_pair_request(a, b, frames, total_points, pins)  # docs/math.md §19, before matching
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
                            method=method)
     return interpolate_matched(matched, frames, mode, **options)
@@ -142,6 +144,7 @@ def choose_shapes(
     frames (with ``settings``), the settings each contour pair chose, and each pair's
     table of candidates (best first).
     """
+    check_pair_request(a, b, frames, total_points, pins)  # docs/math.md §19, before matching
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
                            method=method)
     return choose_matched(matched, frames, **options)

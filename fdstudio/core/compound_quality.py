@@ -12,6 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import valid
 from .quality import FrameQuality, frame_quality
 from .quality import _frames as _frames2d
 from .quality import crossing_counts as _sweep_counts
@@ -38,7 +39,7 @@ def _next_index(offsets) -> np.ndarray:
 def contour_areas(frames, offsets) -> np.ndarray:
     """Signed area of every contour of every frame, (F, C)."""
     z = _frames2d(frames)
-    o = np.asarray(offsets, dtype=np.int64)
+    o = valid.layout("offsets", offsets, z.shape[1])
     cr = 0.5 * np.imag(np.conj(z) * z[:, _next_index(o)])
     return np.add.reduceat(cr, o[:-1], axis=1)
 
@@ -56,6 +57,7 @@ def filled_areas(frames, offsets, holes=None) -> np.ndarray:
 def compound_perimeters(frames, offsets) -> np.ndarray:
     """Total length of every contour of each frame, (F,)."""
     z = _frames2d(frames)
+    offsets = valid.layout("offsets", offsets, z.shape[1])
     return np.abs(z[:, _next_index(offsets)] - z).sum(axis=1)
 
 
@@ -76,6 +78,7 @@ def crossings(z, offsets) -> int:
 def crossing_counts(frames, offsets, stride: int = 1) -> np.ndarray:
     """:func:`crossings` of every ``stride``-th frame (others −1; first and last always)."""
     z = _frames2d(frames)
+    stride = valid.count("stride", stride)
     f = z.shape[0]
     out = np.full(f, -1, dtype=np.int64)
     rows = sorted(set(range(0, f, max(int(stride), 1))) | {f - 1})
@@ -97,7 +100,7 @@ def contour_crossings(frames, offsets) -> np.ndarray:
     ``auto`` on compound shapes uses it to find the contour pairs a crossing involves.
     """
     z = _frames2d(frames)
-    o = np.asarray(offsets, dtype=np.int64)
+    o = valid.offsets("offsets", offsets)
     if o[-1] != z.shape[1]:
         raise ValueError(f"offsets end at {o[-1]} but frames have {z.shape[1]} vertices")
     c = o.size - 1
@@ -159,9 +162,8 @@ def compound_quality(frames, offsets, holes=None, crossings: bool = True,
     c(0) left out), so with HFS they follow the law exactly as for one contour.
     """
     z = _frames2d(frames)
-    o = np.asarray(offsets, dtype=np.int64)
-    if o[-1] != z.shape[1]:
-        raise ValueError(f"offsets end at {o[-1]} but frames have {z.shape[1]} vertices")
+    o = valid.layout("offsets", offsets, z.shape[1])
+    stride = valid.count("stride", stride)
     d0 = _contour_distance(z - z[0][None, :], o)
     d1 = _contour_distance(z - z[-1][None, :], o)
     step = _contour_distance(z[1:] - z[:-1], o) if z.shape[0] > 1 else np.zeros(0)
@@ -180,7 +182,7 @@ def sequence_quality(frames, offsets=None, holes=None, crossings: bool = True,
     (its signed area, the paper's distances), several by :func:`compound_quality` (the
     filled area with holes, every contour's perimeter, crossings between contours too).
     """
-    o = None if offsets is None else np.asarray(offsets, dtype=np.int64)
+    o = None if offsets is None else valid.offsets("offsets", offsets)
     if o is None or o.size <= 2:
         return frame_quality(frames, crossings=crossings, stride=stride)
     return compound_quality(frames, o, holes, crossings=crossings, stride=stride)

@@ -9,9 +9,13 @@ from typing import NamedTuple
 import numpy as np
 import scipy.fft as sfft
 
+from . import valid
+from .valid import MAX_COORDINATE, MAX_POINTS, MAX_SAMPLES, CurveError
+
 __all__ = [
     "MAX_POINTS",
     "MAX_COORDINATE",
+    "MAX_SAMPLES",
     "CurveError",
     "as_complex",
     "clean",
@@ -28,20 +32,6 @@ __all__ = [
     "apply_alignment",
     "match_pair",
 ]
-
-#: The largest vertex count FD Studio accepts (2**18). Spectra, previews and exports are
-#: interactive up to 65 536; beyond the cap a file is refused with a clear message
-#: rather than freezing the window.
-MAX_POINTS = 262_144
-
-#: The largest coordinate magnitude accepted. Squared distances and areas of larger
-#: values overflow float64 (~1.8e308) on the way; 1e15 leaves every sum exact enough.
-MAX_COORDINATE = 1e15
-
-
-class CurveError(ValueError):
-    """A curve that cannot be used; the message is meant for the user."""
-
 
 def as_complex(points) -> np.ndarray:
     """Complex vertices from a complex (N,) array or a real (N, 2) array / list of pairs."""
@@ -75,6 +65,7 @@ def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
     ------
     CurveError with a message for the user.
     """
+    max_points = valid.count("max_points", max_points, 1, error=CurveError)
     try:
         z = as_complex(points)
     except (TypeError, ValueError) as exc:
@@ -105,43 +96,61 @@ def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
 
 def signed_area(z: np.ndarray) -> float | np.ndarray:
     """Signed area (shoelace), positive for counter-clockwise. Works on (..., N)."""
-    z = np.asarray(z, dtype=complex)
+    z = valid.coordinates("z", z)
     zn = np.roll(z, -1, axis=-1)
     return 0.5 * np.imag(np.conj(z) * zn).sum(axis=-1)
 
 
 def orientation(z: np.ndarray) -> int:
     """+1 counter-clockwise, −1 clockwise, 0 degenerate (zero area)."""
+    z = valid.coordinates("z", z)
     return _orientation(z, float(signed_area(z)))
 
 
+#: Below this extent (about 3.5e-136) a curve's squares near float64's underflow
+#: (docs/math.md §19): its orientation is decided on the curve centred and scaled by a
+#: power of two to unit size (exact), the same sign without losing the area to rounding.
+_TINY_EXTENT = 2.0**-450
+
+
 def _orientation(z: np.ndarray, a: float) -> int:
-    scale = float(np.abs(z - np.mean(z)).max(initial=0.0)) ** 2
-    if abs(a) <= 1e-12 * max(scale, 1e-300):
+    extent = float(np.abs(z - np.mean(z)).max(initial=0.0))
+    if 0 < extent < _TINY_EXTENT:
+        return _tiny_orientation(z, extent)
+    if abs(a) <= 1e-12 * max(extent**2, 1e-300):
+        return 0
+    return 1 if a > 0 else -1
+
+
+def _tiny_orientation(z: np.ndarray, extent: float) -> int:
+    """:func:`orientation` of a curve of extent below :data:`_TINY_EXTENT`, in its own
+    units: centred, times 2**k so that its extent is in [0.5, 1)."""
+    c = z - z.mean()
+    k = -int(np.frexp(extent)[1])
+    u = np.ldexp(c.real, k) + 1j * np.ldexp(c.imag, k)  # both parts scaled exactly
+    a = float(0.5 * np.imag(np.conj(u) * np.roll(u, -1)).sum())
+    if abs(a) <= 1e-12:
         return 0
     return 1 if a > 0 else -1
 
 
 def perimeter(z: np.ndarray) -> float | np.ndarray:
     """Length of the closed polygon. Works on (..., N)."""
-    z = np.asarray(z, dtype=complex)
+    z = valid.coordinates("z", z)
     return np.abs(np.roll(z, -1, axis=-1) - z).sum(axis=-1)
 
 
 def reverse(z: np.ndarray) -> np.ndarray:
     """The same polygon run the other way, keeping vertex 0 as the start."""
-    z = np.asarray(z, dtype=complex)
+    z = valid.coordinates("z", z)
     return np.roll(z[::-1], 1)
 
 
 def resample(z: np.ndarray, n: int) -> np.ndarray:
     """``n`` vertices equally spaced by arc length along the closed polygon, from vertex 0."""
-    z = np.asarray(z, dtype=complex)
-    n = int(n)
-    if n < 3:
-        raise CurveError("N must be at least 3")
-    if n > MAX_POINTS:
-        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
+    z = valid.coordinates("z", z)
+    n = _count_n(n)
+    valid.extent("z", z)
     closed = np.append(z, z[0])
     seg = np.abs(np.diff(closed))
     cum = np.concatenate(([0.0], np.cumsum(seg)))
@@ -160,13 +169,12 @@ def insert_pseudo_vertices(z: np.ndarray, n: int) -> np.ndarray:
     Every original vertex is kept, in place and in order; each edge is cut into equal
     parts, the longest pieces first.
     """
-    z = np.asarray(z, dtype=complex)
-    n = int(n)
+    z = valid.coordinates("z", z)
+    n = _count_n(n)
+    valid.extent("z", z)
     m = z.size
     if n < m:
         raise CurveError(f"cannot insert pseudo-vertices to go from {m} down to {n} vertices")
-    if n > MAX_POINTS:
-        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
     if n == m:
         return z.copy()
     edges = np.roll(z, -1) - z
@@ -191,7 +199,9 @@ def to_common_n(z: np.ndarray, n: int, method: str = "arclength") -> np.ndarray:
 
     ``"pseudo"`` can only add vertices; asked to reduce, it resamples by arc length.
     """
-    z = np.asarray(z, dtype=complex)
+    z = valid.coordinates("z", z)
+    n = _count_n(n)
+    valid.extent("z", z)
     if z.size == n:
         return z.copy()
     if method == "arclength":
@@ -232,10 +242,14 @@ def align(z_ref: np.ndarray, z: np.ndarray, allow_reverse: bool = False) -> Alig
     z_ref, z : complex arrays of the same length N.
     allow_reverse : also try ``z`` run the other way and keep the better.
     """
-    a = np.asarray(z_ref, dtype=complex)
-    b = np.asarray(z, dtype=complex)
+    a = valid.coordinates("z_ref", z_ref)
+    b = valid.coordinates("z", z)
     if a.shape != b.shape or a.ndim != 1:
         raise CurveError(f"align needs two curves of the same N, got {a.shape} and {b.shape}")
+    k = valid.tiny_exponent(a, b)
+    if k:  # docs/math.md §19: the correlation's products would underflow; in its units
+        best = align(valid.scaled(a, k), valid.scaled(b, k), allow_reverse)
+        return best._replace(cost=float(np.ldexp(best.cost, -2 * k)))
     a = a - a.mean()
     b = b - b.mean()
     s, cost = _best_shift(a, b)
@@ -258,10 +272,15 @@ def align_candidates(
     shift (up to exact ties). With ``reversed_`` the shifts are those of ``z`` run the
     other way (``Alignment.reversed`` true).
     """
-    a = np.asarray(z_ref, dtype=complex)
-    b = np.asarray(z, dtype=complex)
+    a = valid.coordinates("z_ref", z_ref)
+    b = valid.coordinates("z", z)
+    count = valid.count("count", count, 0, error=CurveError)
     if a.shape != b.shape or a.ndim != 1:
         raise CurveError(f"align needs two curves of the same N, got {a.shape} and {b.shape}")
+    k = valid.tiny_exponent(a, b)
+    if k:  # docs/math.md §19: the correlation's products would underflow; in its units
+        found = align_candidates(valid.scaled(a, k), valid.scaled(b, k), count, reversed_)
+        return [al._replace(cost=float(np.ldexp(al.cost, -2 * k))) for al in found]
     a = a - a.mean()
     b = b - b.mean()
     if reversed_:
@@ -273,16 +292,17 @@ def align_candidates(
     idx = np.flatnonzero(peak)
     if idx.size == 0:  # a flat correlation (e.g. a point): every shift is the same
         idx = np.array([0])
-    idx = idx[np.argsort(-r[idx], kind="stable")][: max(int(count), 0)]
+    idx = idx[np.argsort(-r[idx], kind="stable")][:count]
     return [Alignment(int(i), bool(reversed_), float(cost[i])) for i in idx]
 
 
 def apply_alignment(z: np.ndarray, alignment: Alignment) -> np.ndarray:
     """The curve ``z`` re-indexed as ``alignment`` says."""
-    z = np.asarray(z, dtype=complex)
+    z = valid.coordinates("z", z)
+    shift = valid.count("alignment.shift", alignment.shift, error=CurveError)
     if alignment.reversed:
         z = reverse(z)
-    return np.roll(z, -int(alignment.shift))
+    return np.roll(z, -shift)
 
 
 def match_pair(
@@ -303,9 +323,18 @@ def match_pair(
     align_start : shift the end shape's start vertex to best match the start shape (§11).
     match_orientation : reverse the end shape when it runs the other way (§11).
     """
-    z0 = np.asarray(z0, dtype=complex)
-    zq = np.asarray(zq, dtype=complex)
-    n = int(n) if n is not None else max(z0.size, zq.size)
+    z0 = valid.coordinates("z0", z0)
+    zq = valid.coordinates("zq", zq)
+    for name, z in (("z0", z0), ("zq", zq)):
+        if z.ndim != 1:
+            raise CurveError(f"{name} must be one curve, complex (N,), got shape {z.shape}")
+        valid.extent(name, z)
+    n = _count_n(n) if n is not None else _count_n(max(z0.size, zq.size))
+    k = valid.tiny_exponent(z0, zq)
+    if k:  # docs/math.md §19: a tiny pair's squares would underflow; work in its units
+        a, b = match_pair(valid.scaled(z0, k), valid.scaled(zq, k), n, method, align_start,
+                          match_orientation)
+        return valid.scaled(a, -k), valid.scaled(b, -k)
     a = to_common_n(z0, n, method)
     b = to_common_n(zq, n, method)
     if match_orientation:
@@ -315,6 +344,16 @@ def match_pair(
     if align_start:
         b = apply_alignment(b, align(a, b))
     return a, b
+
+
+def _count_n(n) -> int:
+    """A vertex count N: a whole number from 3 to :data:`MAX_POINTS`."""
+    n = valid.count("N", n, error=CurveError)
+    if n < 3:
+        raise CurveError(f"N must be at least 3, got {n}")
+    if n > MAX_POINTS:
+        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
+    return n
 
 
 def _rolled(z: np.ndarray, s: int) -> np.ndarray:
@@ -330,8 +369,10 @@ def _centred_orientation(z: np.ndarray) -> tuple[int, np.ndarray]:
     +0.0, ``max(initial=0.0)`` is ``max()``)."""
     centred = z - z.mean()
     a = float(0.5 * np.imag(np.conj(z) * _rolled(z, 1)).sum(axis=-1))
-    scale = float(np.abs(centred).max()) ** 2
-    if abs(a) <= 1e-12 * max(scale, 1e-300):
+    extent = float(np.abs(centred).max())
+    if 0 < extent < _TINY_EXTENT:
+        return _tiny_orientation(z, extent), centred
+    if abs(a) <= 1e-12 * max(extent**2, 1e-300):
         return 0, centred
     return (1 if a > 0 else -1), centred
 
@@ -358,6 +399,11 @@ def matched_end(
     z0 = np.asarray(z0, dtype=complex)
     zq = np.asarray(zq, dtype=complex)
     n = int(n)
+    k = valid.tiny_exponent(z0, zq)
+    if k:  # as match_pair does: a tiny pair in its own units, exactly
+        b = matched_end(valid.scaled(z0, k), valid.scaled(zq, k), n, method, align_start,
+                        match_orientation)
+        return valid.scaled(b, -k)
     same = z0.size == n and z0.ndim == 1 and z0.flags.c_contiguous
     a = z0 if same else to_common_n(z0, n, method)  # only read: no copy needed
     b = to_common_n(zq, n, method)

@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.fft as sfft
 
+from . import valid
+
 __all__ = [
     "descriptors",
     "synthesize",
@@ -47,7 +49,7 @@ def descriptors(z: np.ndarray) -> np.ndarray:
     c : complex array, same shape
         ``c(k) = (1/N) Σ_i z[i] e^{-2πi·ik/N}`` in FFT order.
     """
-    z = np.asarray(z, dtype=complex)
+    z = valid.coordinates("z", z)
     n = z.shape[-1]
     return sfft.fft(z, axis=-1, workers=fft_workers(z.size)) / n
 
@@ -57,7 +59,7 @@ def synthesize(c: np.ndarray) -> np.ndarray:
 
     Works on one spectrum (N,) or a batch (..., N).
     """
-    c = np.asarray(c, dtype=complex)
+    c = valid.spectrum("c", c)
     n = c.shape[-1]
     return sfft.ifft(c, axis=-1, workers=fft_workers(c.size)) * n
 
@@ -68,9 +70,7 @@ def frequencies(n: int) -> np.ndarray:
     Even N: ``-N/2+1 … N/2``; odd N: ``-(N-1)/2 … (N-1)/2`` (docs/math.md §2). Returned in
     FFT order, so ``frequencies(n)[j]`` is the k stored at ``c[j]``.
     """
-    n = int(n)
-    if n < 1:
-        raise ValueError("N must be at least 1")
+    n = valid.count("N", n, 1, valid.MAX_SAMPLES)
     k = np.arange(n)
     k[k > n // 2] -= n
     return k
@@ -84,18 +84,18 @@ def lowpass(c: np.ndarray, nu: int) -> np.ndarray:
     c : complex array (..., N)
     nu : int, cut-off frequency, ``nu >= 0``.
     """
-    nu = int(nu)
+    c = valid.spectrum("c", c)
+    nu = valid.count("nu", nu)
     if nu < 0:
-        raise ValueError("the cut-off ν must be >= 0")
-    c = np.asarray(c, dtype=complex)
+        raise ValueError("the cut-off ν (nu) must be >= 0")
     k = frequencies(c.shape[-1])
     return np.where(np.abs(k) <= nu, c, 0)
 
 
 def keep_largest(c: np.ndarray, count: int, keep_position: bool = True) -> np.ndarray:
     """Keep the ``count`` components of largest |c(k)| (c(0) kept apart when asked)."""
-    c = np.asarray(c, dtype=complex)
-    count = max(0, int(count))
+    c = valid.spectrum("c", c)
+    count = max(0, valid.count("count", count))
     out = np.zeros_like(c)
     mag = np.abs(c).copy()
     if keep_position:
@@ -117,7 +117,7 @@ def distance(a: np.ndarray, b: np.ndarray, include_position: bool = False) -> fl
     ``Σ_i |z[i] − z'[i]|²`` only when the two centroids coincide (in general it is that
     sum minus ``N·|c(0) − c'(0)|²``).
     """
-    diff = np.abs(np.asarray(a, dtype=complex) - np.asarray(b, dtype=complex)) ** 2
+    diff = np.abs(valid.spectrum("a", a) - valid.spectrum("b", b)) ** 2
     if not include_position:
         diff = diff[..., 1:]
     return diff.sum(axis=-1)
@@ -130,7 +130,7 @@ def hfs_order(n: int, low_first: bool = False) -> np.ndarray:
     ``N/2, −(N/2−1), N/2−1, …, −1, 1`` (odd N starts ``−(N−1)/2, (N−1)/2``).
     ``low_first`` reverses it (an option beyond the paper).
     """
-    k = frequencies(n)
+    k = frequencies(valid.count("N", n, 1, valid.MAX_SAMPLES))
     idx = np.arange(1, n)
     kk = k[idx]
     # sort by -|k|, then negative before positive

@@ -10,8 +10,9 @@ from functools import lru_cache
 import numpy as np
 import scipy.fft as sfft
 
+from . import valid
 from .descriptors import fft_workers, hfs_order
-from .phase import _Phase, _translation_progress
+from .phase import _ALPHAS, _ORDERS, _check_choice, _Phase, _translation_progress
 
 #: A budget B within rounding of a component boundary lands on it (docs/math.md §7): λ's
 #: √(λ(1 − λ)) would turn an error of ε into √ε (6e-8 relative) on a component that should
@@ -68,8 +69,14 @@ def hfs_frame(
     (N ulps of D) of a component boundary lands on it: that component is exactly
     ``c_Q(k)`` and the next exactly ``c_0(k)``.
     """
-    c = np.array(c0, dtype=complex)
-    left = float(budget)
+    c0 = valid.spectrum("c0", c0)
+    cq = valid.spectrum("cq", cq)
+    if c0.shape != cq.shape or c0.ndim != 1:
+        raise ValueError(f"both spectra need the same N, got {c0.shape} and {cq.shape}")
+    left = valid.number("budget", budget)
+    _check_choice("substitution order", order, _ORDERS)
+    _check_choice("alpha", alpha, _ALPHAS)
+    c = c0.copy()
     order_idx = hfs_order(c.size, low_first=(order == "low-first"))
     d = np.abs(c0[order_idx] - cq[order_idx]) ** 2
     tol = _snap_tolerance(d.sum(), d.size)

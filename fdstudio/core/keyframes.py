@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from . import valid
 from .curves import as_complex, matched_end, to_common_n
 from .matched import interpolate_matched
 from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
@@ -89,6 +90,7 @@ class MatchedChain:
 
     def pair(self, i: int) -> MatchedPair:
         """Segment i's matched pair (key i → key i + 1, or the last key → key 0)."""
+        i = valid.count("i", i)
         if not 0 <= i < self.segments:
             raise ValueError(f"segment {i} does not exist (there are {self.segments})")
         j = (i + 1) % len(self.keys)
@@ -258,12 +260,9 @@ def match_chain(
         is only aligned (``match_pair``'s ``match_orientation``).
     minimum : the fewest vertices a track takes from ``total_points`` (:func:`budget`).
     """
-    keys = list(keys)
-    if len(keys) < 2:
-        raise ValueError("an animation needs at least two keys")
-    for i, shape in enumerate(keys):
-        if not isinstance(shape, Shape):
-            raise ValueError(f"key {i} is not a Shape (use Shape.single(z) for one contour)")
+    keys = check_keys(keys)
+    total_points = check_total_points(total_points)
+    minimum = valid.count("minimum", minimum, 3, valid.MAX_POINTS)
     segs = len(keys) - 1 + int(loop)
     pairs = list(pairs) if pairs is not None else [None] * segs
     pins = list(pins) if pins is not None else [None] * segs
@@ -273,6 +272,8 @@ def match_chain(
         pins += [None] * (segs - len(pins))
     if len(pairs) != segs or len(pins) != segs:
         raise ValueError(f"pairs and pins take one entry per segment ({segs})")
+    for i, p in enumerate(pins):
+        valid.pin_points(f"pins[{i}]", p)
     if loop and (pairs[-1] or pins[-1]):
         raise ValueError("the closing segment of a loop follows the chain: it takes no "
                          "pairs or pins of its own")
@@ -339,6 +340,63 @@ def match_chain(
     return chain
 
 
+def check_keys(keys) -> list[Shape]:
+    """Two or more :class:`Shape` (each validated when it was made, docs/math.md §19)."""
+    try:
+        keys = list(keys)
+    except TypeError:
+        raise ValueError("keys must be a list of Shape") from None
+    if len(keys) < 2:
+        raise ValueError("an animation needs at least two keys")
+    for i, shape in enumerate(keys):
+        if not isinstance(shape, Shape):
+            raise ValueError(f"key {i} is not a Shape (use Shape.single(z) for one contour)")
+    return keys
+
+
+def check_total_points(total_points) -> int | None:
+    """The total vertex budget: None, or a whole number from 3 to ``MAX_POINTS`` (what
+    the CLI's ``--points`` takes)."""
+    if total_points is None:
+        return None
+    return valid.count("total_points", total_points, 3, valid.MAX_POINTS)
+
+
+def least_vertices(keys: Sequence[Shape], total_points: int | None) -> int:
+    """A lower bound of the vertices of every frame of the keys' chain, known before
+    matching: the total budget when given (it is split exactly), else the most vertices
+    of any key (each track takes the largest vertex count of its contours)."""
+    if total_points is not None:
+        return int(total_points)
+    return max(sum(z.size for z in key.contours) for key in keys)
+
+
+def check_request(keys: Sequence[Shape], frames: int, total_points=None, name: str = "frames"
+                  ) -> int:
+    """Q frames of the keys' chain, refused from the numbers before anything is matched or
+    allocated (docs/math.md §19): Q a whole number >= 1 within the sample budget at the
+    fewest vertices the frames can have."""
+    q = valid.count(name, frames)
+    if q < 1:
+        raise ValueError("Q (frames) must be at least 1")
+    valid.frame_budget(name, q, least_vertices(keys, check_total_points(total_points)))
+    return q
+
+
+def check_pair_request(a, b, frames=None, total_points=None, pins=None) -> None:
+    """Two shapes to match (and Q frames to make of them), checked before anything is
+    matched or allocated (docs/math.md §19): ``a`` and ``b`` each a :class:`Shape`, the
+    total budget a whole number within the vertex limit, pins finite within
+    ``MAX_COORDINATE``, and Q a whole number whose frames fit the sample budget at the
+    fewest vertices they can have."""
+    valid.instance("a", a, Shape, "a Shape (use Shape.single(z) for one contour)")
+    valid.instance("b", b, Shape, "a Shape (use Shape.single(z) for one contour)")
+    check_total_points(total_points)
+    valid.pin_points("pins", pins)
+    if frames is not None:
+        check_request([a, b], frames, total_points)
+
+
 def _segment_options(settings, i: int) -> tuple[str, dict]:
     if not isinstance(settings, Mapping):
         raise ValueError(f"segment {i}: settings must be a dict of interpolate options")
@@ -375,6 +433,13 @@ class KeyChain:
     def __init__(self, keys, key_frames, segment_settings, total_points=None, loop=False,
                  pairs=None, pins=None, align=True, method="arclength", drawn=None,
                  orient=True, free_end=False, minimum=MIN_CONTOUR_POINTS):
+        # docs/math.md §19, before any matching: whole key frames, whose frames fit the
+        # sample budget at the fewest vertices they can have (the estimate the window and
+        # the project reader make); exactly, before they are allocated, in frames()
+        keys = check_keys(keys)
+        f = valid.key_frames("key_frames", key_frames)
+        if f:
+            check_request(keys, max(max(f), 1), total_points, "key_frames")
         self._args = {"total_points": total_points, "loop": loop, "align": align,
                       "method": method, "drawn": drawn, "orient": orient, "minimum": minimum}
         self._pairs = pairs
@@ -385,7 +450,6 @@ class KeyChain:
         #: contours (no later segment shares that key): the paper's two-outline ``auto``
         self.free_end = bool(free_end) and not loop
         segs = self.chain.segments
-        f = [int(x) for x in key_frames]
         if len(f) != segs + 1:
             raise ValueError(f"{len(keys)} keys{' in a loop' if loop else ''} need "
                              f"{segs + 1} key frames, got {len(f)}")
@@ -417,8 +481,15 @@ class KeyChain:
     def holes(self) -> tuple[bool, ...]:
         return self.chain.holes
 
+    def _segment_index(self, i) -> int:
+        i = valid.count("i", i)
+        if not 0 <= i < self.segments:
+            raise ValueError(f"segment {i} does not exist (there are {self.segments})")
+        return i
+
     def segment(self, i: int) -> np.ndarray:
         """Segment i's frames (Q_i + 1, N_total): the interpolation of its matched pair."""
+        i = self._segment_index(i)
         if self._cache[i] is None:
             pair = self.chain.pair(i)
             mode, opts = self._settings[i]
@@ -441,8 +512,7 @@ class KeyChain:
         keywords — ``interpolate(pair.z0[j], pair.zq[j], Q_i, **chosen(i)[j])`` is track
         j's columns of the segment bit for bit; None for a segment of a fixed mode.
         Computes the segment if it is not cached."""
-        if not 0 <= i < self.segments:
-            raise ValueError(f"segment {i} does not exist (there are {self.segments})")
+        i = self._segment_index(i)
         self.segment(i)
         return self._chosen[i]
 
@@ -452,6 +522,7 @@ class KeyChain:
 
     def frames(self) -> np.ndarray:
         """Every frame of the animation, (f_last + 1, N_total); frame f_i is key i exactly."""
+        valid.frame_budget("key_frames", int(self.key_frames[-1]), int(self.offsets[-1]))
         out = np.empty((int(self.key_frames[-1]) + 1, int(self.offsets[-1])), dtype=complex)
         for i in range(self.segments):
             out[self.key_frames[i] : self.key_frames[i + 1] + 1] = self.segment(i)
@@ -465,8 +536,11 @@ class KeyChain:
         whole chain is matched again — the user's contour pairs of key k's two segments
         are dropped, as they named the old contours — and every segment is invalidated.
         """
+        k = valid.count("k", k)
         if not 0 <= k < len(self.chain.keys):
             raise ValueError(f"key {k} does not exist")
+        if not isinstance(shape, Shape):
+            raise ValueError("shape is not a Shape (use Shape.single(z) for one contour)")
         new = self.chain.replace_key(k, shape)
         segs = self.segments
         if new is None:
@@ -524,6 +598,7 @@ class KeyChain:
 
     def set_segment_settings(self, i: int, settings: Mapping) -> None:
         """Change segment i's settings; only that segment is recomputed."""
+        i = self._segment_index(i)
         self._settings[i] = _segment_options(settings, i)
         self._cache[i] = None
         self._chosen[i] = None

@@ -10,6 +10,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from . import valid
+
 __all__ = ["LAWS", "progress", "increments", "check_ratio"]
 
 #: Law names accepted everywhere (CLI, project files, timeline).
@@ -25,7 +27,7 @@ def check_ratio(ratio) -> float:
         raise ValueError("the linear law's ratio r = δ(Q)/δ(1) must be a number, not true/false")
     try:
         r = float(ratio)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(
             f"the linear law's ratio r = δ(Q)/δ(1) must be a number, got {ratio!r}"
         ) from None
@@ -79,9 +81,10 @@ def progress(
     -------
     s : float array (Q + 1,), non-decreasing, s[0] = 0, s[Q] = 1.
     """
-    q_total = int(frames)
+    q_total = valid.count("frames", frames)
     if q_total < 1:
         raise ValueError("Q (the number of steps) must be at least 1")
+    valid.frame_budget("frames", q_total, 1)
     r = check_ratio(ratio)
     q = np.arange(q_total + 1, dtype=float)
     t = q / q_total
@@ -108,7 +111,10 @@ def _curve(points, t: np.ndarray) -> np.ndarray:
 
     if points is None:
         raise ValueError("a user-drawn law needs its points [(t, s), …]")
-    p = np.asarray(points, dtype=float)
+    try:
+        p = np.array([[float(t), float(v)] for t, v in points])
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError("a user-drawn law's points must be (t, s) pairs of numbers") from None
     if p.ndim != 2 or p.shape[1] != 2 or len(p) < 2:
         raise ValueError("a user-drawn law needs at least two (t, s) points")
     if not np.all(np.isfinite(p)):
@@ -130,4 +136,11 @@ def _curve(points, t: np.ndarray) -> np.ndarray:
 
 def increments(s: np.ndarray, total: float = 1.0) -> np.ndarray:
     """The per-step distance increments ``δ(1..Q) = total · diff(s)``."""
-    return total * np.diff(np.asarray(s, dtype=float))
+    total = valid.number("total", total)
+    try:
+        s = np.asarray(s, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError("s must be numbers (the progress s(q))") from None
+    if not np.all(np.isfinite(s)):
+        raise ValueError("s must be finite (the progress s(q))")
+    return total * np.diff(s)

@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from . import valid
 from .auto import Candidate, choose, choose_pairs
 from .compound_hfs import hfs_frames
 from .interpolate import interpolate
@@ -32,6 +33,35 @@ def _auto_options(options) -> dict[str, Any]:
                          "(alignment, pins, the keys of a chain): auto cannot re-index "
                          "their end contours (reindex must be false)")
     return dict(options, reindex=False)
+
+
+def check_matched(matched: MatchedPair, frames) -> int:
+    """Q of a matched pair's frames, checked (docs/math.md §19) before anything is
+    allocated: a whole number >= 1 whose Q + 1 frames of every pair's vertices fit the
+    sample budget, and every contour finite and within ``MAX_COORDINATE`` (a contour
+    without a partner is its degenerate point: accepted)."""
+    if not isinstance(matched, MatchedPair):
+        raise ValueError("matched must be a MatchedPair (from match_shapes, or a segment "
+                         "of a chain)")
+    q = valid.count("frames", frames)
+    if q < 1:
+        raise ValueError("Q (frames) must be at least 1")
+    n = int(np.asarray(matched.offsets)[-1])
+    valid.frame_budget("frames", q, n)
+    for side, contours in (("matched.z0", matched.z0), ("matched.zq", matched.zq)):
+        valid.coordinates(side, np.concatenate(contours) if len(contours) else [])
+    return q
+
+
+def _tiny(matched: MatchedPair) -> tuple[int, MatchedPair]:
+    """(k, the pair scaled by 2**k) for a tiny pair (docs/math.md §19: its squares would
+    underflow, so the frames are made in its own units and scaled back); (0, the pair)
+    for any other."""
+    k = valid.tiny_exponent(matched.start, matched.end)
+    if not k:
+        return 0, matched
+    return k, matched._replace(z0=tuple(valid.scaled(z, k) for z in matched.z0),
+                               zq=tuple(valid.scaled(z, k) for z in matched.zq))
 
 
 def choose_matched(
@@ -64,6 +94,11 @@ def choose_matched(
         setting a pair uses is one of its rows (the first, unless the whole shape chose
         another).
     """
+    check_matched(matched, frames)
+    k, matched = _tiny(matched)
+    if k:
+        result, chosen_, tables_ = choose_matched(matched, frames, **options)
+        return result._replace(frames=valid.scaled(result.frames, -k)), chosen_, tables_
     opts = _auto_options(options)
     out, chosen, tables, _ = choose_pairs(matched.z0, matched.zq, matched.offsets, frames,
                                           **opts)
@@ -93,6 +128,11 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
     chooses alone with :func:`fdstudio.core.auto.choose`, which may re-index its end
     contour — for one pair, ``interpolate(z0, zq, Q, "auto")`` exactly.
     """
+    check_matched(matched, frames)
+    k, matched = _tiny(matched)
+    if k:
+        result = interpolate_matched(matched, frames, mode, reindex_end=reindex_end, **options)
+        return result._replace(frames=valid.scaled(result.frames, -k))
     if mode == "auto" and reindex_end:
         parts = [choose(a, b, frames, **options) for a, b in zip(matched.z0, matched.zq,
                                                                 strict=True)]

@@ -13,6 +13,7 @@ import numpy as np
 import scipy.fft as sfft
 from scipy.optimize import linear_sum_assignment
 
+from . import valid
 from .pins import _at, _point, _snap
 from .shape import _MATCH_SAMPLES, MIN_CONTOUR_POINTS, Shape, _area_centroid, _winding
 
@@ -99,6 +100,9 @@ def match_contours(
     (:func:`matching_place`: its area centroid carried through the two boxes, kept inside
     its parent's partner).
     """
+    valid.instance("a", a, Shape, "a Shape")
+    valid.instance("b", b, Shape, "a Shape")
+    valid.index_pairs("pairs", pairs)  # docs/math.md §19: whole numbers (no bools) or None
     fixed = _check_pairs(a, b, pairs or [])
     partner_a: dict[int, int | None] = {}
     partner_b: dict[int, int | None] = {}
@@ -163,6 +167,9 @@ def matching_place(src: Shape, i: int, dst: Shape, parent_partner: int | None) -
 
 def pair_weights(a: Shape, b: Shape, pairs) -> np.ndarray:
     """Each pair's mean share of the two shapes' total perimeters (a missing contour: 0)."""
+    valid.instance("a", a, Shape, "a Shape")
+    valid.instance("b", b, Shape, "a Shape")
+    valid.index_pairs("pairs", pairs, (len(a), len(b)))  # docs/math.md §19
     la, lb = a.perimeters, b.perimeters
     la, lb = la / la.sum(), lb / lb.sum()
     return np.array([((la[i] if i is not None else 0.0) + (lb[j] if j is not None else 0.0)) / 2
@@ -186,6 +193,11 @@ def budget(weights, total: int, minimum: int = MIN_CONTOUR_POINTS) -> np.ndarray
     -------
     int array, one N per pair, summing to ``total``.
     """
+    # docs/math.md §19: finite weights >= 0, scaled exactly (a power of two) so no sum
+    # overflows; whole-number counts within the vertex limit
+    weights = valid.weights("weights", weights)
+    total = valid.count("total", total, hi=valid.MAX_POINTS)
+    minimum = valid.count("minimum", minimum, 3, valid.MAX_POINTS)
     w = np.asarray(weights, dtype=float)
     total = int(total)
     c = w.size

@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import valid
+
 _TRANSLATIONS = ("law", "uniform")
 _ORDERS = ("high-first", "low-first")
 _ALPHAS = ("complex", "real")
@@ -27,7 +29,7 @@ class _Phase:
 
 def default_phases(frames: int) -> tuple[int, int, int]:
     """Phase lengths Q1, Q2, Q3 in the paper's Fig. 3 proportion 8 : 3 : 8."""
-    q = int(frames)
+    q = valid.count("frames", frames)
     if q < 3:
         raise ValueError("casting needs Q >= 3 (three phases of at least one step)")
     q2 = max(1, round(q * 3 / 19))

@@ -7,9 +7,12 @@ count on both, and pin a is vertex 0 of both — alignment then leaves the start
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
+
+from . import valid
 
 __all__ = ["pin_resample", "snap", "point_at"]
 
@@ -41,9 +44,39 @@ def _at(z: np.ndarray, t: np.ndarray) -> np.ndarray:
 def _point(p) -> complex:
     try:
         x, y = p
-        return complex(float(x), float(y))
-    except (TypeError, ValueError):
+        out = complex(float(x), float(y))
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(f"a pin point is (x, y), got {p!r}") from None
+    if not (abs(out.real) <= valid.MAX_COORDINATE and abs(out.imag) <= valid.MAX_COORDINATE):
+        raise ValueError(f"a pin point must be finite and within ±{valid.MAX_COORDINATE:.0e}, "
+                         f"got {p!r}")
+    return out
+
+
+def _scaled_point(p, k: int) -> tuple[float, float]:
+    """Pin point ``p`` times 2**k, exactly (in a tiny pair's units)."""
+    z = _point(p)
+    try:
+        return math.ldexp(z.real, k), math.ldexp(z.imag, k)
+    except OverflowError:
+        raise ValueError(f"a pin point {p!r} is too far from the contours, "
+                         "which are below 1e-120 in size") from None
+
+
+def _pin_pairs(pins) -> list:
+    """The pins as a list of ``(p, q)`` pairs (each point is checked by :func:`_point`)."""
+    try:
+        items = list(pins)
+    except TypeError:
+        raise ValueError(f"pins are a list of ((x0, y0), (x1, y1)), got {pins!r}") from None
+    out = []
+    for pin in items:
+        try:
+            p, q = pin
+        except (TypeError, ValueError):
+            raise ValueError(f"a pin is ((x0, y0), (x1, y1)), got {pin!r}") from None
+        out.append((p, q))
+    return out
 
 
 def _check_cyclic(first: np.ndarray, second: np.ndarray) -> np.ndarray:
@@ -100,12 +133,24 @@ def pin_resample(
     ValueError when the pins are crossed (not in the same cyclic order on both), two
     pins share a point, or there are more pins than vertices.
     """
+    za = valid.coordinates("za", za)
+    zb = valid.coordinates("zb", zb)
+    for name, z in (("za", za), ("zb", zb)):
+        if z.ndim != 1:
+            raise ValueError(f"{name} must be one curve, complex (N,), got shape {z.shape}")
+        valid.extent(name, z)
+    n = valid.count("n", n, 3, valid.MAX_POINTS)
+    valid.pin_points("pins", pins)
+    pins = _pin_pairs(pins)
+    k = valid.tiny_exponent(za, zb)
+    if k:  # docs/math.md §19: a tiny pair's squares would underflow; work in its units
+        a2, b2 = pin_resample(valid.scaled(za, k), valid.scaled(zb, k), n,
+                              [(_scaled_point(p, k), _scaled_point(q, k)) for p, q in pins],
+                              fixed)
+        return valid.scaled(a2, -k), valid.scaled(b2, -k)
     if fixed == "b":
         b2, a2 = pin_resample(zb, za, n, [(q, p) for p, q in pins], fixed="a")
         return a2, b2
-    za = np.asarray(za, dtype=complex)
-    zb = np.asarray(zb, dtype=complex)
-    n = int(n)
     pts = [(_point(p), _point(q)) for p, q in pins]
     if not pts:
         raise ValueError("no pins given")

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .curves import MAX_POINTS, CurveError, resample
+from . import valid
+from .curves import MAX_POINTS, CurveError, _count_n, resample
 from .descriptors import synthesize
 
 __all__ = ["PRESETS", "FIG1_C1", "circle", "polygon", "star", "heart", "fig1", "preset"]
@@ -38,11 +39,25 @@ _FIG1 = {
 
 def circle(n: int = 64, radius: float = 1.0) -> np.ndarray:
     """A circle of radius R sampled uniformly: c(1) = R, every other c(k) = 0 (§2)."""
+    n = _count_n(n)
+    radius = _size("radius", radius)
     return radius * np.exp(2j * np.pi * np.arange(n) / n)
+
+
+def _size(name: str, value) -> float:
+    """A radius or size: finite, not 0 (a point has zero extent), |value| within
+    ``MAX_COORDINATE`` (docs/math.md §19)."""
+    v = valid.number(name, value, -valid.MAX_COORDINATE, valid.MAX_COORDINATE, CurveError)
+    if v == 0:
+        raise CurveError(f"{name} must not be 0 (the shape would be a point)")
+    return v
 
 
 def polygon(sides: int = 6, n: int = 64, radius: float = 1.0) -> np.ndarray:
     """A regular polygon with ``sides`` corners, resampled to N by arc length."""
+    sides = valid.count("sides", sides, hi=MAX_POINTS, error=CurveError)
+    n = _count_n(n)
+    radius = _size("radius", radius)
     if sides < 3:
         raise CurveError("a polygon needs at least 3 sides")
     corners = radius * np.exp(2j * np.pi * np.arange(sides) / sides)
@@ -51,6 +66,10 @@ def polygon(sides: int = 6, n: int = 64, radius: float = 1.0) -> np.ndarray:
 
 def star(points: int = 5, n: int = 64, inner: float = 0.45, radius: float = 1.0) -> np.ndarray:
     """A star with ``points`` tips, inner radius ``inner``·R, resampled by arc length."""
+    points = valid.count("points", points, hi=MAX_POINTS // 2, error=CurveError)
+    n = _count_n(n)
+    radius = _size("radius", radius)
+    inner = valid.number("inner", inner, error=CurveError)
     if points < 2:
         raise CurveError("a star needs at least 2 points")
     if not 0 < inner < 1:
@@ -62,6 +81,8 @@ def star(points: int = 5, n: int = 64, inner: float = 0.45, radius: float = 1.0)
 
 def heart(n: int = 64, size: float = 1.0) -> np.ndarray:
     """The classic parametric heart, resampled by arc length, counter-clockwise."""
+    n = _count_n(n)
+    size = _size("size", size)
     t = np.linspace(0, 2 * np.pi, 2048, endpoint=False)
     x = 16 * np.sin(t) ** 3
     y = 13 * np.cos(t) - 5 * np.cos(2 * t) - 2 * np.cos(3 * t) - np.cos(4 * t)
@@ -72,6 +93,9 @@ def heart(n: int = 64, size: float = 1.0) -> np.ndarray:
 
 def fig1(letter: str, n: int = 64) -> np.ndarray:
     """The shapes of the paper's Fig. 1: c(1) = FIG1_C1 plus the listed harmonics."""
+    n = _count_n(n)
+    if not isinstance(letter, str):
+        raise CurveError(f"letter must be one of a-e, got {letter!r}")
     letter = letter.lower()
     if letter not in _FIG1:
         raise CurveError(f"Fig. 1 has panels a-e, not {letter!r}")
@@ -86,6 +110,8 @@ def fig1(letter: str, n: int = 64) -> np.ndarray:
 
 def preset(spec: str, n: int | None = None) -> np.ndarray:
     """A preset shape from its spec string (see the module docstring)."""
+    if not isinstance(spec, str):
+        raise CurveError(f"spec must be a preset's name (a string), got {spec!r}")
     text = spec.strip().lower()
     if "@" in text:
         text, _, count = text.partition("@")
@@ -93,11 +119,7 @@ def preset(spec: str, n: int | None = None) -> np.ndarray:
             n = int(count)
         except ValueError:
             raise CurveError(f"bad vertex count in {spec!r}") from None
-    n = 64 if n is None else int(n)
-    if n < 3:
-        raise CurveError("N must be at least 3")
-    if n > MAX_POINTS:
-        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
+    n = 64 if n is None else _count_n(n)
     name, *args = text.split(":")
     try:
         nums = [float(a) for a in args]
@@ -108,11 +130,20 @@ def preset(spec: str, n: int | None = None) -> np.ndarray:
     if name == "circle":
         return circle(n, *(nums[:1] or [1.0]))
     if name == "polygon":
-        return polygon(int(nums[0]) if nums else 6, n)
+        return polygon(_whole(spec, "sides", nums[0]) if nums else 6, n)
     if name == "star":
-        return star(int(nums[0]) if nums else 5, n, *(nums[1:2] or [0.45]))
+        return star(_whole(spec, "points", nums[0]) if nums else 5, n, *(nums[1:2] or [0.45]))
     if name == "heart":
         return heart(n)
     if name.startswith("fig1") and len(name) == 5:
         return fig1(name[4], n)
     raise CurveError(f"unknown shape {spec!r}; presets are {', '.join(PRESETS)}")
+
+
+def _whole(spec: str, name: str, value: float) -> int:
+    """A count given in a spec's text (``polygon:6``): 6.5 is not one."""
+    if not float(value).is_integer():
+        raise CurveError(f"{name} must be a whole number in {spec!r}, got {value:g}")
+    if value > MAX_POINTS:
+        raise CurveError(f"{name} must be at most {MAX_POINTS:,} in {spec!r}, got {value:g}")
+    return int(value)

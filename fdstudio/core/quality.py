@@ -18,6 +18,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import valid
+
 __all__ = [
     "FrameQuality",
     "areas",
@@ -41,12 +43,26 @@ _GROUP_EDGES = 4096
 
 
 def _frames(frames) -> np.ndarray:
-    z = np.asarray(frames, dtype=complex)
+    """Frames as a complex (F, N) array, checked once (docs/math.md §19): finite, within
+    ``MAX_FRAME_COORDINATE`` (every frame the engine makes)."""
+    if isinstance(frames, _Checked):
+        return frames.z
+    z = valid.frame_coordinates("frames", frames)
     if z.ndim == 1:
         z = z[None, :]
     if z.ndim != 2:
         raise ValueError(f"frames must be (F, N) complex, got shape {z.shape}")
     return z
+
+
+class _Checked:
+    """Frames :func:`_frames` has already checked, passed on to the measures one call
+    runs (:func:`frame_quality`) so 1 GiB of frames is read once, not once a measure."""
+
+    __slots__ = ("z",)
+
+    def __init__(self, z: np.ndarray) -> None:
+        self.z = z
 
 
 def _by_chunks(z: np.ndarray, fn) -> np.ndarray:
@@ -85,10 +101,10 @@ def self_intersections(z) -> int:
     x (one ``searchsorted``); those are then filtered by y-overlap and tested exactly
     (:func:`crossing_counts` of one frame).
     """
-    z = np.asarray(z, dtype=complex).ravel()
+    z = valid.frame_coordinates("z", z).ravel()
     if z.size < 4:
         return 0
-    return int(crossing_counts(z[None, :])[0])
+    return int(crossing_counts(_Checked(z[None, :]))[0])
 
 
 def self_intersection_counts(frames, stride: int = 1) -> np.ndarray:
@@ -98,15 +114,16 @@ def self_intersection_counts(frames, stride: int = 1) -> np.ndarray:
     always computed.
     """
     z = _frames(frames)
+    stride = valid.count("stride", stride)
     f = z.shape[0]
     out = np.full(f, -1, dtype=np.int64)
     if f == 0:
         return out
-    idx = np.array(sorted(set(range(0, f, max(int(stride), 1))) | {f - 1}))
+    idx = np.array(sorted(set(range(0, f, max(stride, 1))) | {f - 1}))
     if z.shape[1] < 4:
         out[idx] = 0
         return out
-    out[idx] = crossing_counts(z[idx])
+    out[idx] = crossing_counts(_Checked(z[idx]))
     return out
 
 
@@ -156,13 +173,16 @@ class FrameQuality(NamedTuple):
 def frame_quality(frames, crossings: bool = True, stride: int = 1) -> FrameQuality:
     """Everything the timeline plots, in one call (``crossings=False`` leaves them −1)."""
     z = _frames(frames)
-    d0, d1, total = progress_distances(z)
+    stride = valid.count("stride", stride)
+    checked = _Checked(z)
+    d0, d1, total = progress_distances(checked)
     cross = (
-        self_intersection_counts(z, stride)
+        self_intersection_counts(checked, stride)
         if crossings
         else np.full(z.shape[0], -1, dtype=np.int64)
     )
-    return FrameQuality(areas(z), perimeters(z), cross, d0, d1, total, step_distances(z))
+    return FrameQuality(areas(checked), perimeters(checked), cross, d0, d1, total,
+                        step_distances(checked))
 
 
 # --------------------------------------------------------------------- whole sequences
@@ -208,9 +228,10 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
     out = np.zeros(nf, dtype=np.int64)
     if n < 2 or nf == 0:
         return out
-    if not np.all(np.isfinite(z)):
-        raise ValueError("frames must be finite")
     off, nxt, contour, length = _layout(n, offsets)
+    # docs/math.md §19: the exact test multiplies differences of coordinates, which for a
+    # tiny frame would underflow: such frames are tested in their own units (exactly)
+    z = valid.scaled(z, valid.tiny_exponent(z))
     per = max(1, _GROUP_EDGES // n)
     for a in range(0, nf, per):
         out[a : a + per] = _sweep(z[a : a + per], nxt, contour, length, off.size == 2)
@@ -228,7 +249,9 @@ def _sweep(z, nxt, contour, length, single: bool) -> np.ndarray:
     y1 = np.maximum(a.imag, b.imag).ravel()
     lo = x0.min(axis=1, keepdims=True)
     span = float((x1 - lo).max())
-    width = 2.0 * span + 1.0
+    # each frame's slot is 3 spans wide (in the frames' own units: a tiny frame's keys are
+    # not lost to rounding against a unit gap), 1 when every edge is vertical at one x
+    width = 3.0 * span if span > 0 else 1.0
     slot = np.arange(nf, dtype=float)[:, None] * width
     # the sweep keys carry rounding of about ε·F·width; widen each box by far more, so no
     # candidate pair is lost (extra candidates are filtered by the exact test)
@@ -331,17 +354,25 @@ def sequence_score(frames, offsets=None, s=None) -> SequenceScore:
     nf, n = z.shape
     if nf < 2:
         raise ValueError("a sequence needs at least two frames (Q >= 1)")
+    # every measure here is relative: a tiny sequence is scored in its own units, exactly
+    # (docs/math.md §19: its areas and steps would underflow)
+    z = valid.scaled(z, valid.tiny_exponent(z))
     _, nxt, _, _ = _layout(n, offsets)
-    per = crossing_counts(z, offsets)
+    per = crossing_counts(_Checked(z), offsets)
     inner = per[1:-1]
     w = z[:, nxt]
     area = 0.5 * (z.real * w.imag - w.real * z.imag).sum(axis=1)
     if s is None:
         t = np.linspace(0.0, 1.0, nf)
     else:
-        t = np.asarray(s, dtype=float)
+        try:
+            t = np.asarray(s, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError("s must be numbers (the progress s(q))") from None
         if t.shape != (nf,):
             raise ValueError(f"s must have one value a frame ({nf}), got shape {t.shape}")
+        if not np.all(np.isfinite(t)):
+            raise ValueError("s must be finite (the progress s(q))")
     blend = (1.0 - t) * area[0] + t * area[-1]
     extent = max(float(np.ptp(z.real)), float(np.ptp(z.imag)))
     scale = max(abs(area[0]), abs(area[-1]), 1e-9 * extent * extent)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.fft as sfft
 
+from . import valid
 from .curves import Alignment, apply_alignment
 from .descriptors import descriptors, fft_workers, frequencies, lowpass, synthesize
 from .hfs import _hfs_incremental, _hfs_spectra, _hfs_vertices
@@ -87,7 +88,10 @@ def _tuple3(value, name, default):
         return (default,) * 3
     if isinstance(value, str | int | float):
         return (value,) * 3
-    value = tuple(value)
+    try:
+        value = tuple(value)
+    except TypeError:
+        raise ValueError(f"{name} takes three values, one per casting phase") from None
     if len(value) != 3:
         raise ValueError(f"{name} takes three values, one per casting phase")
     return value
@@ -157,6 +161,14 @@ def _check_n(n: int, what: str) -> None:
         raise ValueError(f"{what} need at least 3 vertices (N >= 3), got N = {n}")
 
 
+def _check_frames(frames, n: int) -> None:
+    """Q a whole number >= 1 whose Q + 1 frames of N vertices fit the sample budget."""
+    q = valid.count("frames", frames)
+    if q < 1:
+        raise ValueError("Q (frames) must be at least 1")
+    valid.frame_budget("frames", q, n)
+
+
 def _parse(frames, mode, options):
     unknown = set(options) - _OPTIONS
     if unknown:
@@ -173,14 +185,14 @@ def _parse(frames, mode, options):
                 f"mode 'auto' chooses {', '.join(sorted(chosen))} itself; it takes only "
                 f"{', '.join(sorted(AUTO_OPTIONS))}"
             )
-    frames = int(frames)
+    frames = valid.count("frames", frames)
     if frames < 1:
         raise ValueError("Q (frames) must be at least 1")
     base = _Phase(
         mode=mode,
         law=options.get("law", "uniform"),
         ratio=check_ratio(options.get("ratio", 3.0)),
-        points=tuple(map(tuple, options["points"])) if options.get("points") is not None else None,
+        points=_law_points(options.get("points")),
         translation=options.get("translation", "law"),
         order=options.get("order", "high-first"),
         alpha=options.get("alpha", "complex"),
@@ -200,12 +212,31 @@ def _parse(frames, mode, options):
     return frames, base
 
 
+def _law_points(points) -> tuple | None:
+    """The ``points`` of a user-drawn law as a tuple of pairs (``progress`` checks them)."""
+    if points is None:
+        return None
+    try:
+        return tuple(map(tuple, points))
+    except TypeError:
+        raise ValueError("a user-drawn law's points must be a list of (t, s) pairs") from None
+
+
+def _phases_option(phases, frames: int) -> tuple[int, ...]:
+    if phases is None:
+        return default_phases(frames)
+    try:
+        items = list(phases)
+    except TypeError:
+        raise ValueError("phases must be three whole numbers Q1, Q2, Q3") from None
+    return tuple(valid.count(f"phases[{i}]", p) for i, p in enumerate(items))
+
+
 def _cast_plan(c0, cq, frames, base: _Phase, options):
-    nu = int(options.get("nu", 6))
+    nu = valid.count("nu", options.get("nu", 6))
     if nu < 1:
         raise ValueError("the cut-off ν must be at least 1")
-    phases = options.get("phases")
-    phases = default_phases(frames) if phases is None else tuple(int(p) for p in phases)
+    phases = _phases_option(options.get("phases"), frames)
     if len(phases) != 3 or min(phases) < 1:
         raise ValueError("casting needs three phase lengths Q1, Q2, Q3, each at least 1")
     if sum(phases) != frames:
@@ -226,25 +257,33 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
 
 
 def _prepare_shapes(z0, zq, frames, mode, options):
-    """Both shapes as complex arrays of one N ≥ 3, and the parsed Q and base phase."""
-    z0 = np.asarray(z0, dtype=complex)
-    zq = np.asarray(zq, dtype=complex)
+    """Both shapes as complex arrays of one N ≥ 3, and the parsed Q and base phase.
+
+    Every check of docs/math.md §19 first, before anything the size of the frames is
+    allocated: finite coordinates within ``MAX_COORDINATE``, Q a whole number, and
+    (Q + 1)·N within the sample budget. A shape of zero extent is accepted: it is the
+    point an unpaired contour grows from (§14)."""
+    z0 = valid.coordinates("z0", z0)
+    zq = valid.coordinates("zq", zq)
     if z0.shape != zq.shape or z0.ndim != 1:
         raise ValueError(
             f"both shapes need the same number of vertices, got {z0.shape} and {zq.shape}"
         )
     _check_n(z0.size, "the shapes")
+    _check_frames(frames, z0.size)
     frames, base = _parse(frames, mode, options)
     return z0, zq, frames, base
 
 
 def _prepare_spectra(c0, cq, frames, mode, options):
-    """Both spectra as complex arrays of one N ≥ 3, and the parsed Q and base phase."""
-    c0 = np.asarray(c0, dtype=complex)
-    cq = np.asarray(cq, dtype=complex)
+    """Both spectra as complex arrays of one N ≥ 3, and the parsed Q and base phase (the
+    checks of :func:`_prepare_shapes`, on descriptors)."""
+    c0 = valid.spectrum("c0", c0)
+    cq = valid.spectrum("cq", cq)
     if c0.shape != cq.shape or c0.ndim != 1:
         raise ValueError(f"both spectra need the same N, got {c0.shape} and {cq.shape}")
     _check_n(c0.size, "the spectra")
+    _check_frames(frames, c0.size)
     frames, base = _parse(frames, mode, options)
     return c0, cq, frames, base
 
@@ -255,6 +294,11 @@ def fixed_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> n
     if mode == "auto":
         raise ValueError("auto chooses among the fixed modes: use interpolate_descriptors")
     c0, cq, frames, base = _prepare_spectra(c0, cq, frames, mode, options)
+    k = valid.tiny_exponent(c0, cq)
+    if k:  # docs/math.md §19: a tiny shape's squares would underflow; work in its units
+        out = fixed_descriptors(valid.scaled(c0, k), valid.scaled(cq, k), frames, mode,
+                                **options)
+        return valid.scaled(out, -k)
     align = _reindex(options)
     if align is not None:
         cq = descriptors(apply_alignment(synthesize(cq), align))
@@ -281,6 +325,10 @@ def fixed_frames(z0, zq, frames: int, mode: str = "linear", **options) -> np.nda
     if mode == "auto":
         raise ValueError("auto chooses among the fixed modes: use interpolate")
     z0, zq, frames, base = _prepare_shapes(z0, zq, frames, mode, options)
+    k = valid.tiny_exponent(z0, zq)
+    if k:  # docs/math.md §19: a tiny shape's squares would underflow; work in its units
+        out = fixed_frames(valid.scaled(z0, k), valid.scaled(zq, k), frames, mode, **options)
+        return valid.scaled(out, -k)
     align = _reindex(options)
     if align is not None:
         zq = apply_alignment(zq, align)

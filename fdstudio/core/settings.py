@@ -18,6 +18,11 @@ class SettingsError(ValueError):
     """Settings that cannot be used; the message is meant for the user."""
 
 
+def _whole(value) -> bool:
+    """Whether ``value`` is a whole number: an int, never a bool (docs/math.md §19)."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
 @dataclass(frozen=True)
 class MorphSettings:
     """Everything that decides the in-between frames (docs/math.md §4-8, §10-11).
@@ -78,10 +83,10 @@ class MorphSettings:
             bad(f"unknown alpha {self.alpha!r}")
         if self.translation not in ("law", "uniform"):
             bad(f"unknown translation {self.translation!r}")
-        if not isinstance(self.nu, int) or self.nu < 1:
+        if not _whole(self.nu) or self.nu < 1:
             bad("the cut-off ν must be a whole number >= 1")
         if self.phases is not None:
-            if len(self.phases) != 3 or any(not isinstance(p, int) or p < 1 for p in self.phases):
+            if len(self.phases) != 3 or any(not _whole(p) or p < 1 for p in self.phases):
                 bad("Q1, Q2, Q3 must be three whole numbers >= 1")
             if sum(self.phases) != self.frames:
                 bad(f"Q1 + Q2 + Q3 = {sum(self.phases)} must equal Q = {self.frames}")
@@ -96,7 +101,7 @@ class MorphSettings:
                 progress(2, lw, self.ratio, self.law_points)
             except (TypeError, ValueError) as exc:
                 bad(f"phase law {lw!r}: {exc}")
-        if self.common_n is not None and (not isinstance(self.common_n, int) or self.common_n < 3):
+        if self.common_n is not None and (not _whole(self.common_n) or self.common_n < 3):
             bad("the common N must be a whole number >= 3")
         if self.resample_method not in _RESAMPLE:
             bad(f"unknown resampling method {self.resample_method!r}")

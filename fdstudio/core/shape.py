@@ -13,6 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 import scipy.fft as sfft
 
+from . import valid
 from .compound_quality import (
     _next_index,
     contour_areas,
@@ -203,6 +204,8 @@ class Shape:
     _cache: dict
 
     def __init__(self, contours: Sequence, holes: Sequence[bool] | None = None) -> None:
+        # docs/math.md §19: each contour cleaned (finite, within MAX_COORDINATE, 3 distinct
+        # vertices: never of zero extent), refused naming it ("contour j: …")
         self._build(_clean_all(contours), holes)
 
     def _build(self, cleaned: list[np.ndarray], holes: Sequence[bool] | None) -> None:
@@ -282,8 +285,8 @@ class Shape:
 
         Contour j is ``points[offsets[j]:offsets[j + 1]]``; ``holes`` as in :class:`Shape`.
         """
+        o = valid.offsets("offsets", offsets)  # docs/math.md §19: whole numbers (no 1.5)
         z = as_complex(points)
-        o = np.asarray(offsets, dtype=np.int64).ravel()
         if o.size < 2 or o[0] != 0 or o[-1] != z.size or np.any(np.diff(o) < 1):
             raise CurveError(f"offsets must rise from 0 to {z.size} (the number of points), "
                              f"got {o.tolist()[:8]}")

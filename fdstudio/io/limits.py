@@ -10,7 +10,7 @@ few hundred megabytes.
 
 from __future__ import annotations
 
-from fdstudio.core import MAX_POINTS
+from fdstudio.core import MAX_POINTS, MAX_SAMPLES
 
 __all__ = [
     "MAX_POINTS",
@@ -42,11 +42,11 @@ __all__ = [
     "describe",
 ]
 
-#: Most samples (frames × vertices, Q + 1 times N) any sequence may hold: 2**26, i.e.
-#: 1 GiB for each complex array of frames or descriptors. The CLI's ``MAX_SAMPLES`` is
-#: this value (a test keeps them equal); a project, an autosave or an example asking for
-#: more is refused when it is read, before anything is allocated.
-MAX_SAMPLES = 2**26
+#: ``MAX_SAMPLES``: most samples (frames × vertices, Q + 1 times N) any sequence may
+#: hold, defined once in the engine (``fdstudio.core.valid``, which refuses the same
+#: requests) and imported here: the CLI's ``MAX_SAMPLES`` is this value; a project, an
+#: autosave or an example asking for more is refused when it is read, before anything is
+#: allocated.
 
 #: The vertex count an imported outline gets when the caller names none (the CLI's
 #: ``load_shape`` then brings it to the N asked for).

@@ -1,0 +1,333 @@
+"""Valid input (docs/math.md §19): the limits of the engine and the checks every public
+function of :mod:`fdstudio.core` makes first.
+
+Each check raises a :class:`ValueError` (a :class:`CurveError` for curves) whose message
+starts with the name of the argument it refuses, before any work is done: coordinates,
+descriptors, pins and law parameters that are not finite; coordinates beyond
+:data:`MAX_COORDINATE`; counts that are not whole numbers (a bool is not a count; numpy
+integers are); a contour of zero extent where a contour is to be prepared (the engine's
+own degenerate partner, a point repeated, is accepted where frames are made from it); a
+sequence of more samples than :data:`MAX_SAMPLES`. This module imports numpy only, so
+every other module of the engine can use it.
+"""
+
+from __future__ import annotations
+
+import operator
+from collections.abc import Iterable, Mapping
+
+import numpy as np
+
+__all__ = [
+    "MAX_POINTS",
+    "MAX_COORDINATE",
+    "MAX_SAMPLES",
+    "MAX_DESCRIPTOR",
+    "MAX_FRAME_COORDINATE",
+    "CurveError",
+    "coordinates",
+    "frame_coordinates",
+    "spectrum",
+    "extent",
+    "count",
+    "number",
+    "frame_budget",
+    "weights",
+    "pin_points",
+    "key_frames",
+    "TINY",
+    "tiny_exponent",
+    "scaled",
+    "instance",
+    "index_pairs",
+    "offsets",
+    "layout",
+]
+
+#: The largest vertex count FD Studio accepts (2**18). Spectra, previews and exports are
+#: interactive up to 65 536; beyond the cap a file is refused with a clear message
+#: rather than freezing the window.
+MAX_POINTS = 262_144
+
+#: The largest coordinate magnitude accepted (|x| and |y|). Squared distances and areas of
+#: larger values overflow float64 (~1.8e308) on the way; 1e15 leaves every sum exact enough.
+MAX_COORDINATE = 1e15
+
+#: Most samples (frames × vertices, Q + 1 times N) any sequence may hold: 2**26, i.e.
+#: 1 GiB for each complex array of frames or descriptors. The one definition: the CLI,
+#: the project reader and the window (``fdstudio.io.limits.MAX_SAMPLES``) import it, so
+#: the engine refuses exactly what they refuse.
+MAX_SAMPLES = 2**26
+
+#: The largest |Re c(k)| or |Im c(k)| of a descriptor accepted. A shape within
+#: MAX_COORDINATE has |c(k)| <= √2·MAX_COORDINATE (c(k) is a mean of its vertices times
+#: unit phasors), and every spectrum the engine makes from two such shapes (linear, HFS on
+#: its semicircle, polar, casting, the soft cut-offs) has |c_q(k)| <= |c_0(k)| + |c_Q(k)|,
+#: below 2√2 of it: every one of them passes.
+MAX_DESCRIPTOR = 4 * MAX_COORDINATE
+
+#: The largest coordinate magnitude of frames given to the quality measures. A frame the
+#: engine makes from shapes within MAX_COORDINATE is a sum of its N components, each at
+#: most |c_0(k)| + |c_Q(k)| (above), so |z| <= √N·2√2·MAX_COORDINATE < 1449·MAX_COORDINATE
+#: for N <= MAX_POINTS (Cauchy-Schwarz and Parseval): every frame of the engine passes, and
+#: the squares the measures sum stay far from overflow (below 1e45 over MAX_SAMPLES).
+MAX_FRAME_COORDINATE = 2**11 * MAX_COORDINATE
+
+
+#: Below this magnitude (2**-400, about 3.9e-121) the squares of a shape's coordinates, and
+#: of the rounding noise of its spectrum (1e-32 of them), come near float64's underflow
+#: (2**-1022): the engine then works on the shape scaled by a power of two to unit size —
+#: exactly, so the result, scaled back, is the same up to that exact factor
+#: (docs/math.md §19, "in box units"). Above it every square is a normal number, and the
+#: arithmetic is left as it is, bit for bit.
+TINY = 2.0**-400
+
+
+class CurveError(ValueError):
+    """A curve that cannot be used; the message is meant for the user."""
+
+
+def _within(a: np.ndarray, limit: float) -> bool:
+    """Whether every |x| and |y| of ``a`` is at most ``limit`` (False for any NaN):
+    reductions only, no temporary the size of ``a``."""
+    if a.size == 0:
+        return True
+    parts = (a.real, a.imag) if np.iscomplexobj(a) else (a,)
+    # NaN makes max and min NaN, and every comparison with NaN is False
+    return all(float(p.max()) <= limit and -float(p.min()) <= limit for p in parts)
+
+
+def _bounded(name: str, a: np.ndarray, limit: float, what: str,
+             error: type[ValueError] = ValueError) -> None:
+    if _within(a, limit):
+        return
+    finite = np.isfinite(a)
+    if not finite.all():
+        bad = int(np.count_nonzero(~finite))
+        raise error(f"{name}: {bad:,} {what}(s) are not finite (NaN or infinity)")
+    top = float(max(np.abs(a.real).max(), np.abs(a.imag).max()))
+    raise error(f"{name}: {what}s too large: {top:.3g} (the limit is {limit:.0e})")
+
+
+def coordinates(name: str, z, error: type[ValueError] = CurveError) -> np.ndarray:
+    """``z`` as a complex array, refused (naming ``name``) unless every coordinate is
+    finite and within ±:data:`MAX_COORDINATE`."""
+    try:
+        a = np.asarray(z, dtype=complex)
+    except (TypeError, ValueError):
+        raise error(f"{name}: the vertices must be numbers") from None
+    _bounded(name, a, MAX_COORDINATE, "coordinate", error)
+    return a
+
+
+def frame_coordinates(name: str, frames) -> np.ndarray:
+    """Frames to measure as a complex array: finite, within ±:data:`MAX_FRAME_COORDINATE`
+    (every frame the engine makes from shapes within its limits)."""
+    try:
+        a = np.asarray(frames, dtype=complex)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: the frames must be numbers") from None
+    _bounded(name, a, MAX_FRAME_COORDINATE, "coordinate")
+    return a
+
+
+def spectrum(name: str, c) -> np.ndarray:
+    """Descriptors as a complex array: finite, |Re|, |Im| within :data:`MAX_DESCRIPTOR`."""
+    try:
+        a = np.asarray(c, dtype=complex)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: the descriptors must be numbers") from None
+    _bounded(name, a, MAX_DESCRIPTOR, "descriptor")
+    return a
+
+
+def tiny_exponent(*arrays: np.ndarray) -> int:
+    """0 when the arrays' largest |x|, |y| is at least :data:`TINY` (or every value is 0);
+    else the power of two k for which ``scaled(a, k)`` has its largest in [0.5, 1)."""
+    top = 0.0
+    for a in arrays:
+        for p in ((a.real, a.imag) if np.iscomplexobj(a) else (a,)):
+            if p.size:  # reductions only: no temporary the size of the frames
+                top = max(top, float(p.max()), -float(p.min()))
+    if top == 0.0 or top >= TINY:
+        return 0
+    return -int(np.frexp(top)[1])
+
+
+def scaled(a: np.ndarray, k: int) -> np.ndarray:
+    """``a · 2**k`` computed exactly (``np.ldexp`` on each part; complex or real)."""
+    if k == 0:
+        return a
+    if np.iscomplexobj(a):
+        out = np.empty_like(a)
+        out.real = np.ldexp(a.real, k)
+        out.imag = np.ldexp(a.imag, k)
+        return out
+    return np.ldexp(a, k)
+
+
+def extent(name: str, z: np.ndarray) -> None:
+    """Refuse a contour of zero extent (every vertex the same point, or no vertex)."""
+    if z.size == 0 or bool(np.all(z == z.flat[0])):
+        raise CurveError(f"{name} has zero extent (all its vertices are the same point)")
+
+
+def count(name: str, value, lo: int | None = None, hi: int | None = None,
+          error: type[ValueError] = ValueError) -> int:
+    """``value`` as an int: a whole number (int or numpy integer, never a bool, never a
+    float such as 1.5 or 2.0), within ``lo … hi`` when given."""
+    if isinstance(value, bool | np.bool_):
+        raise error(f"{name} must be a whole number, not {bool(value)}")
+    try:
+        v = operator.index(value)
+    except TypeError:
+        raise error(f"{name} must be a whole number, got {_shown(value)}") from None
+    if lo is not None and v < lo:
+        raise error(f"{name} must be at least {lo:,}, got {v:,}")
+    if hi is not None and v > hi:
+        raise error(f"{name} must be at most {hi:,}, got {v:,}")
+    return int(v)
+
+
+def number(name: str, value, lo: float | None = None, hi: float | None = None,
+           error: type[ValueError] = ValueError) -> float:
+    """``value`` as a finite float (never a bool, never complex), within ``lo … hi``
+    when given."""
+    if isinstance(value, bool | np.bool_):
+        raise error(f"{name} must be a number, not {bool(value)}")
+    try:
+        v = float(value)
+    except (TypeError, ValueError, OverflowError):
+        raise error(f"{name} must be a number, got {_shown(value)}") from None
+    if not np.isfinite(v):
+        raise error(f"{name} must be finite, got {v}")
+    if lo is not None and v < lo:
+        raise error(f"{name} must be at least {lo:g}, got {v:g}")
+    if hi is not None and v > hi:
+        raise error(f"{name} must be at most {hi:g}, got {v:g}")
+    return v
+
+
+def frame_budget(name: str, frames: int, n: int) -> None:
+    """Refuse Q = ``frames`` steps of ``n`` vertices beyond :data:`MAX_SAMPLES` samples,
+    from the numbers alone (before anything is allocated)."""
+    samples = (int(frames) + 1) * max(int(n), 1)
+    if samples > MAX_SAMPLES:
+        fits = max(MAX_SAMPLES // max(int(n), 1) - 1, 0)
+        raise ValueError(f"{name}: Q = {frames:,} frames of N = {n:,} vertices is "
+                         f"{samples:,} samples, above the budget of {MAX_SAMPLES:,} "
+                         f"(frames × vertices); at N = {n:,} at most Q = {fits:,} fits")
+
+
+def weights(name: str, w) -> np.ndarray:
+    """Finite weights >= 0 as floats, scaled by a power of two (exactly) so that the
+    largest is in [0.5, 1): their sum cannot overflow, and every ratio between them is
+    what it was, bit for bit."""
+    try:
+        a = np.asarray(w, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be numbers") from None
+    if a.ndim > 1:
+        raise ValueError(f"{name} must be one number per contour pair, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite (no NaN or infinity)")
+    if np.any(a < 0):
+        raise ValueError(f"{name} must be >= 0")
+    top = float(a.max(initial=0.0))
+    if top > 0:
+        a = np.ldexp(a, -np.frexp(top)[1])
+    return a
+
+
+def pin_points(name: str, pins) -> None:
+    """Refuse pins ``((x0, y0), (x1, y1))`` whose coordinates are not finite or beyond
+    :data:`MAX_COORDINATE`: a list of pins, or a mapping of pair index to such a list
+    (what each pin is made of is its function's to check)."""
+    if pins is None:
+        return
+    groups = ([(f"{name}[{k!r}]", v) for k, v in pins.items()] if isinstance(pins, Mapping)
+              else [(name, pins)])
+    for where, group in groups:
+        try:
+            items = list(group)
+        except TypeError:
+            continue
+        for j, pin in enumerate(items):
+            try:
+                a = np.asarray(pin)
+            except (TypeError, ValueError):
+                continue
+            if a.dtype.kind in "iuf" and not _within(a, MAX_COORDINATE):
+                problem = (f"within ±{MAX_COORDINATE:.0e}" if np.all(np.isfinite(a))
+                           else "finite (no NaN or infinity)")
+                raise ValueError(f"{where}[{j}]: a pin's coordinates must be {problem}")
+
+
+def instance(name: str, value, kind: type, what: str):
+    """``value`` if it is a ``kind``, else a ValueError naming ``name`` and ``what`` it
+    must be."""
+    if not isinstance(value, kind):
+        raise ValueError(f"{name} must be {what}, got {type(value).__name__}")
+    return value
+
+
+def index_pairs(name: str, pairs, sizes: tuple[int, int] | None = None) -> None:
+    """Refuse contour pairs ``(i, j)`` whose indices are neither None nor whole numbers
+    (a bool is not an index), or, with ``sizes``, outside ``0 … size − 1``."""
+    if pairs is None:
+        return
+    try:
+        items = list(pairs)
+    except TypeError:
+        raise ValueError(f"{name} must be a list of contour pairs (i, j)") from None
+    for k, pair in enumerate(items):
+        try:
+            ends = tuple(pair)
+        except TypeError:
+            raise ValueError(f"{name}[{k}]: a contour pair is (i, j), got {pair!r}") from None
+        if len(ends) != 2:
+            raise ValueError(f"{name}[{k}]: a contour pair is (i, j), got {pair!r}")
+        for side, idx in enumerate(ends):
+            if idx is None:
+                continue
+            v = count(f"{name}[{k}][{side}]", idx)
+            if sizes is not None and not 0 <= v < sizes[side]:
+                raise ValueError(f"{name}[{k}][{side}]: contour {v} does not exist (the "
+                                 f"{'start' if side == 0 else 'end'} shape has {sizes[side]})")
+
+
+def offsets(name: str, value) -> np.ndarray:
+    """A layout's offsets as a 1-D int64 array: whole numbers (1.5 and True are not)."""
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be whole numbers") from None
+    if a.size and a.dtype.kind not in "iu":
+        raise ValueError(f"{name} must be whole numbers, got {a.dtype.name} values")
+    return a.astype(np.int64).ravel()
+
+
+def layout(name: str, value, n: int) -> np.ndarray:
+    """Offsets ``[0, …, n]`` of C contours over ``n`` columns, each at least one vertex:
+    :func:`offsets`, then refused unless they rise from 0 to ``n``."""
+    o = offsets(name, value)
+    if o.size and o[-1] != n:
+        raise ValueError(f"{name} end at {o[-1]} but frames have {n} vertices")
+    if o.size < 2 or o[0] != 0 or np.any(np.diff(o) < 1):
+        raise ValueError(f"{name} must rise from 0 to N = {n}, each contour at least one "
+                         f"vertex, got {o.tolist()[:8]}")
+    return o
+
+
+def key_frames(name: str, frames: Iterable) -> list[int]:
+    """Key frames as ints, each a whole number (a key time of 12.5 is refused)."""
+    try:
+        items = list(frames)
+    except TypeError:
+        raise ValueError(f"{name} must be a list of whole numbers") from None
+    return [count(f"{name}[{i}]", f) for i, f in enumerate(items)]
+
+
+def _shown(value, limit: int = 40) -> str:
+    r = repr(value)
+    return r if len(r) <= limit else r[: limit - 1] + "…"
