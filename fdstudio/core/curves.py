@@ -34,7 +34,21 @@ __all__ = [
 ]
 
 def as_complex(points) -> np.ndarray:
-    """Complex vertices from a complex (N,) array or a real (N, 2) array / list of pairs."""
+    """Complex vertices from a complex (N,) array or a real (N, 2) array / list of pairs,
+    refused unless every coordinate is finite and within ``MAX_COORDINATE``."""
+    return valid.coordinates("points", _as_complex(points))
+
+
+def _as_complex(points) -> np.ndarray:
+    try:
+        return _complex_of(points)
+    except (TypeError, ValueError) as exc:
+        if isinstance(exc, CurveError):
+            raise
+        raise CurveError(f"points are not numeric: {exc}") from None
+
+
+def _complex_of(points) -> np.ndarray:
     a = np.asarray(points)
     if a.dtype == object:
         raise CurveError("points must be numbers")
@@ -44,7 +58,8 @@ def as_complex(points) -> np.ndarray:
         return a.astype(complex)
     if a.ndim == 2 and a.shape[1] == 2:
         a = a.astype(float)
-        return a[:, 0] + 1j * a[:, 1]
+        with np.errstate(invalid="ignore"):  # 1j·inf is NaN + inf·j: refused by the caller
+            return a[:, 0] + 1j * a[:, 1]
     if a.ndim == 1 and a.size == 0:
         return a.astype(complex)
     raise CurveError(f"points must be complex (N,) or real (N, 2), got shape {a.shape}")
@@ -66,12 +81,7 @@ def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
     CurveError with a message for the user.
     """
     max_points = valid.count("max_points", max_points, 1, error=CurveError)
-    try:
-        z = as_complex(points)
-    except (TypeError, ValueError) as exc:
-        if isinstance(exc, CurveError):
-            raise
-        raise CurveError(f"points are not numeric: {exc}") from None
+    z = _as_complex(points)
     if z.size > max_points:
         raise CurveError(f"too many vertices: {z.size:,} (the limit is {max_points:,})")
     if not np.all(np.isfinite(z)):

@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from PySide6.QtWidgets import QMessageBox, QWidget
 
 from fdstudio import core
 from fdstudio.core.teaching import format_k, frequency_bounds
@@ -89,8 +90,13 @@ class CoefficientEdits:
         c = np.array(self.spectrum(), dtype=complex)
         c[k] = complex(value)
         key = f"coeff:{self.contour}:{k}" if merge else ""
-        doc.undo_stack.push(SetShapeCommand(doc, doc.active, self.spliced(
-            core.synthesize(c)), text, merge_key=key))
+        try:  # the engine refuses what it cannot use (docs/math.md §19): say so, change nothing
+            new = self.spliced(core.valid.coordinates("the edited shape", core.synthesize(c)))
+        except ValueError as exc:
+            QMessageBox.critical(self if isinstance(self, QWidget) else None,
+                                 f"Cannot set c({format_k(k)})", str(exc))
+            return
+        doc.undo_stack.push(SetShapeCommand(doc, doc.active, new, text, merge_key=key))
 
     def nudge_amplitude(self, steps: float = 1.0) -> None:
         """Up/Down: |c(k)| ± NUDGE_AMPLITUDE·max|c| (θ kept); a stream is one undo step."""
