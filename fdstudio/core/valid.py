@@ -298,13 +298,16 @@ def index_pairs(name: str, pairs, sizes: tuple[int, int] | None = None) -> None:
 
 def offsets(name: str, value) -> np.ndarray:
     """A layout's offsets as a 1-D int64 array: whole numbers (1.5 and True are not)."""
-    try:
-        a = np.asarray(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be whole numbers") from None
-    if a.size and a.dtype.kind not in "iu":
-        raise ValueError(f"{name} must be whole numbers, got {a.dtype.name} values")
-    return a.astype(np.int64).ravel()
+    if not isinstance(value, np.ndarray):
+        try:  # a list: each entry a whole number (numpy would make [0, True, 3] ints)
+            items = list(value)
+        except TypeError:
+            raise ValueError(f"{name} must be whole numbers") from None
+        return np.array([count(f"{name}[{i}]", v) for i, v in enumerate(items)],
+                        dtype=np.int64)
+    if value.size and value.dtype.kind not in "iu":
+        raise ValueError(f"{name} must be whole numbers, got {value.dtype.name} values")
+    return value.astype(np.int64).ravel()
 
 
 def layout(name: str, value, n: int) -> np.ndarray:

@@ -23,6 +23,8 @@ from fdstudio.model.document import other
 if TYPE_CHECKING:
     from fdstudio.model import Document
 
+    from .inspector import CoefficientInspector
+
 __all__ = ["CoefficientEdits", "NUDGE_AMPLITUDE", "NUDGE_PHASE_DEG"]
 
 #: Up/Down add this share of the largest |c(k)| (k ≠ 0); Shift+Up/Down turn θ by degrees.
@@ -36,6 +38,7 @@ class CoefficientEdits:
     # the pane's state these read
     document: Document
     contour: int
+    inspector: CoefficientInspector
 
     if TYPE_CHECKING:  # the pane's methods these call (ContourSpectra's and its own)
         def spectrum(self, which: str | None = None) -> np.ndarray: ...
@@ -95,6 +98,8 @@ class CoefficientEdits:
         except ValueError as exc:
             QMessageBox.critical(self if isinstance(self, QWidget) else None,
                                  f"Cannot set c({format_k(k)})", str(exc))
+            for edit in self.inspector.fields.values():
+                edit.setModified(False)  # so the fields show the value kept, not the typed one
             return
         doc.undo_stack.push(SetShapeCommand(doc, doc.active, new, text, merge_key=key))
 
