@@ -32,7 +32,7 @@ from .compound_quality import (
     crossings,
     filled_areas,
 )
-from .keyframes import check_pair_request, match_chain
+from .keyframes import match_chain
 from .matched import choose_matched, interpolate_matched
 from .matching import (
     CompoundFrames,
@@ -44,6 +44,7 @@ from .matching import (
 from .pins import pin_resample
 from .shape import MIN_CONTOUR_POINTS, Shape
 from .shape import _winding as _winding  # tests reach it here, as before the split
+from .valid_shapes import check_pair_request
 
 __all__ = [
     "MIN_CONTOUR_POINTS",

@@ -106,7 +106,10 @@ def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
 
 def signed_area(z: np.ndarray) -> float | np.ndarray:
     """Signed area (shoelace), positive for counter-clockwise. Works on (..., N)."""
-    z = valid.coordinates("z", z)
+    return _signed_area(valid.coordinates("z", z))
+
+
+def _signed_area(z: np.ndarray) -> float | np.ndarray:
     zn = np.roll(z, -1, axis=-1)
     return 0.5 * np.imag(np.conj(z) * zn).sum(axis=-1)
 
@@ -114,7 +117,7 @@ def signed_area(z: np.ndarray) -> float | np.ndarray:
 def orientation(z: np.ndarray) -> int:
     """+1 counter-clockwise, −1 clockwise, 0 degenerate (zero area)."""
     z = valid.coordinates("z", z)
-    return _orientation(z, float(signed_area(z)))
+    return _orientation(z, float(_signed_area(z)))
 
 
 #: Below this extent (about 3.5e-136) a curve's squares near float64's underflow
@@ -152,15 +155,27 @@ def perimeter(z: np.ndarray) -> float | np.ndarray:
 
 def reverse(z: np.ndarray) -> np.ndarray:
     """The same polygon run the other way, keeping vertex 0 as the start."""
-    z = valid.coordinates("z", z)
+    return _reverse(valid.coordinates("z", z))
+
+
+def _reverse(z: np.ndarray) -> np.ndarray:
     return np.roll(z[::-1], 1)
+
+
+def _curve(z, n) -> tuple[np.ndarray, int]:
+    """A curve to bring to N vertices, and N, checked (docs/math.md §19)."""
+    z = valid.coordinates("z", z)
+    n = _count_n(n)
+    valid.extent("z", z)
+    return z, n
 
 
 def resample(z: np.ndarray, n: int) -> np.ndarray:
     """``n`` vertices equally spaced by arc length along the closed polygon, from vertex 0."""
-    z = valid.coordinates("z", z)
-    n = _count_n(n)
-    valid.extent("z", z)
+    return _resample(*_curve(z, n))
+
+
+def _resample(z: np.ndarray, n: int) -> np.ndarray:
     closed = np.append(z, z[0])
     seg = np.abs(np.diff(closed))
     cum = np.concatenate(([0.0], np.cumsum(seg)))
@@ -179,9 +194,10 @@ def insert_pseudo_vertices(z: np.ndarray, n: int) -> np.ndarray:
     Every original vertex is kept, in place and in order; each edge is cut into equal
     parts, the longest pieces first.
     """
-    z = valid.coordinates("z", z)
-    n = _count_n(n)
-    valid.extent("z", z)
+    return _insert_pseudo_vertices(*_curve(z, n))
+
+
+def _insert_pseudo_vertices(z: np.ndarray, n: int) -> np.ndarray:
     m = z.size
     if n < m:
         raise CurveError(f"cannot insert pseudo-vertices to go from {m} down to {n} vertices")
@@ -209,15 +225,17 @@ def to_common_n(z: np.ndarray, n: int, method: str = "arclength") -> np.ndarray:
 
     ``"pseudo"`` can only add vertices; asked to reduce, it resamples by arc length.
     """
-    z = valid.coordinates("z", z)
-    n = _count_n(n)
-    valid.extent("z", z)
+    z, n = _curve(z, n)
+    return _to_common_n(z, n, method)
+
+
+def _to_common_n(z: np.ndarray, n: int, method: str) -> np.ndarray:
     if z.size == n:
         return z.copy()
     if method == "arclength":
-        return resample(z, n)
+        return _resample(z, n)
     if method == "pseudo":
-        return insert_pseudo_vertices(z, n) if n > z.size else resample(z, n)
+        return _insert_pseudo_vertices(z, n) if n > z.size else _resample(z, n)
     raise CurveError(f"unknown resampling method {method!r} (use 'arclength' or 'pseudo')")
 
 
@@ -256,16 +274,20 @@ def align(z_ref: np.ndarray, z: np.ndarray, allow_reverse: bool = False) -> Alig
     b = valid.coordinates("z", z)
     if a.shape != b.shape or a.ndim != 1:
         raise CurveError(f"align needs two curves of the same N, got {a.shape} and {b.shape}")
+    return _align(a, b, allow_reverse)
+
+
+def _align(a: np.ndarray, b: np.ndarray, allow_reverse: bool = False) -> Alignment:
     k = valid.tiny_exponent(a, b)
     if k:  # docs/math.md §19: the correlation's products would underflow; in its units
-        best = align(valid.scaled(a, k), valid.scaled(b, k), allow_reverse)
+        best = _align(valid.scaled(a, k), valid.scaled(b, k), allow_reverse)
         return best._replace(cost=float(np.ldexp(best.cost, -2 * k)))
     a = a - a.mean()
     b = b - b.mean()
     s, cost = _best_shift(a, b)
     best = Alignment(s, False, cost)
     if allow_reverse:
-        s2, cost2 = _best_shift(a, reverse(b))
+        s2, cost2 = _best_shift(a, _reverse(b))
         if cost2 < cost:
             best = Alignment(s2, True, cost2)
     return best
@@ -294,7 +316,7 @@ def align_candidates(
     a = a - a.mean()
     b = b - b.mean()
     if reversed_:
-        b = reverse(b)
+        b = _reverse(b)
     r = sfft.ifft(np.conj(sfft.fft(a)) * sfft.fft(b)).real
     cost = np.maximum(np.vdot(a, a).real + np.vdot(b, b).real - 2 * r, 0.0)
     # a peak is at least its left neighbour and above its right one (plateaus count once)
@@ -309,10 +331,14 @@ def align_candidates(
 def apply_alignment(z: np.ndarray, alignment: Alignment) -> np.ndarray:
     """The curve ``z`` re-indexed as ``alignment`` says."""
     z = valid.coordinates("z", z)
-    shift = valid.count("alignment.shift", alignment.shift, error=CurveError)
+    valid.count("alignment.shift", alignment.shift, error=CurveError)
+    return _apply_alignment(z, alignment)
+
+
+def _apply_alignment(z: np.ndarray, alignment: Alignment) -> np.ndarray:
     if alignment.reversed:
-        z = reverse(z)
-    return np.roll(z, -shift)
+        z = _reverse(z)
+    return np.roll(z, -int(alignment.shift))
 
 
 def match_pair(
@@ -345,14 +371,17 @@ def match_pair(
         a, b = match_pair(valid.scaled(z0, k), valid.scaled(zq, k), n, method, align_start,
                           match_orientation)
         return valid.scaled(a, -k), valid.scaled(b, -k)
-    a = to_common_n(z0, n, method)
-    b = to_common_n(zq, n, method)
+    if method not in ("arclength", "pseudo"):
+        raise CurveError(f"unknown resampling method {method!r} (use 'arclength' or 'pseudo')")
+    a = _to_common_n(z0, n, method)
+    b = _to_common_n(zq, n, method)
     if match_orientation:
-        oa, ob = orientation(a), orientation(b)
+        oa = _orientation(a, float(_signed_area(a)))
+        ob = _orientation(b, float(_signed_area(b)))
         if oa and ob and oa != ob:
-            b = reverse(b)
+            b = _reverse(b)
     if align_start:
-        b = apply_alignment(b, align(a, b))
+        b = _apply_alignment(b, _align(a, b))
     return a, b
 
 
@@ -415,15 +444,15 @@ def matched_end(
                         match_orientation)
         return valid.scaled(b, -k)
     same = z0.size == n and z0.ndim == 1 and z0.flags.c_contiguous
-    a = z0 if same else to_common_n(z0, n, method)  # only read: no copy needed
-    b = to_common_n(zq, n, method)
+    a = z0 if same else _to_common_n(z0, n, method)  # only read: no copy needed
+    b = _to_common_n(zq, n, method)
     if a.ndim != 1 or b.ndim != 1 or a.size != b.size or not a.size:
         return match_pair(z0, zq, n, method, align_start, match_orientation)[1]
     ac = bc = None
     if match_orientation:
         (oa, ac), (ob, bc) = _centred_orientation(a), _centred_orientation(b)
         if oa and ob and oa != ob:
-            b, bc = reverse(b), None
+            b, bc = _reverse(b), None
     if align_start:
         if ac is None:
             ac = a - a.mean()

@@ -86,7 +86,7 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     ``shift`` / ``reverse`` when given) exactly.
     """
     if mode == "auto":
-        z0, zq, frames, _ = _prepare_shapes(z0, zq, frames, mode, options)
+        z0, zq, frames, _, _ = _prepare_shapes(z0, zq, frames, mode, options)
         return choose(z0, zq, frames, **options)[0]
     return fixed_frames(z0, zq, frames, mode, **options)
 

@@ -263,8 +263,8 @@ def _prepare_shapes(z0, zq, frames, mode, options):
     allocated: finite coordinates within ``MAX_COORDINATE``, Q a whole number, and
     (Q + 1)·N within the sample budget. A shape of zero extent is accepted: it is the
     point an unpaired contour grows from (§14)."""
-    z0 = valid.coordinates("z0", z0)
-    zq = valid.coordinates("zq", zq)
+    z0, top0 = valid.coordinates_top("z0", z0)
+    zq, topq = valid.coordinates_top("zq", zq)
     if z0.shape != zq.shape or z0.ndim != 1:
         raise ValueError(
             f"both shapes need the same number of vertices, got {z0.shape} and {zq.shape}"
@@ -272,7 +272,7 @@ def _prepare_shapes(z0, zq, frames, mode, options):
     _check_n(z0.size, "the shapes")
     _check_frames(frames, z0.size)
     frames, base = _parse(frames, mode, options)
-    return z0, zq, frames, base
+    return z0, zq, frames, base, valid.exponent_of(max(top0, topq))
 
 
 def _prepare_spectra(c0, cq, frames, mode, options):
@@ -324,8 +324,7 @@ def fixed_frames(z0, zq, frames: int, mode: str = "linear", **options) -> np.nda
     chooses among these, :mod:`fdstudio.core.auto`)."""
     if mode == "auto":
         raise ValueError("auto chooses among the fixed modes: use interpolate")
-    z0, zq, frames, base = _prepare_shapes(z0, zq, frames, mode, options)
-    k = valid.tiny_exponent(z0, zq)
+    z0, zq, frames, base, k = _prepare_shapes(z0, zq, frames, mode, options)
     if k:  # docs/math.md §19: a tiny shape's squares would underflow; work in its units
         out = fixed_frames(valid.scaled(z0, k), valid.scaled(zq, k), frames, mode, **options)
         return valid.scaled(out, -k)

@@ -37,6 +37,8 @@ __all__ = [
     "key_frames",
     "TINY",
     "tiny_exponent",
+    "exponent_of",
+    "coordinates_top",
     "scaled",
     "instance",
     "index_pairs",
@@ -87,25 +89,69 @@ class CurveError(ValueError):
     """A curve that cannot be used; the message is meant for the user."""
 
 
-def _within(a: np.ndarray, limit: float) -> bool:
-    """Whether every |x| and |y| of ``a`` is at most ``limit`` (False for any NaN):
-    reductions only, no temporary the size of ``a``."""
+#: Arrays up to this many values are measured by one ``abs`` and one ``max`` (the fewest
+#: numpy calls); larger ones by ``max`` and ``min``, with no temporary of their size.
+_SMALL = 1 << 15
+
+
+def _top(a: np.ndarray) -> float:
+    """A bound of the largest |x| or |y| of ``a`` (complex or real), NaN if any value is
+    NaN: for a small complex array its largest modulus (one ``abs``, one ``max``; at most
+    √2 above), else exactly, by reductions without a temporary of its size."""
     if a.size == 0:
-        return True
-    parts = (a.real, a.imag) if np.iscomplexobj(a) else (a,)
-    # NaN makes max and min NaN, and every comparison with NaN is False
-    return all(float(p.max()) <= limit and -float(p.min()) <= limit for p in parts)
+        return 0.0
+    if a.size <= _SMALL:
+        return float(np.abs(a).max())
+    parts = (a.real, a.imag) if a.dtype.kind == "c" else (a,)
+    top = 0.0
+    for p in parts:
+        hi, lo = float(p.max()), -float(p.min())  # with a NaN both are NaN
+        t = hi if hi >= lo else lo
+        if t != t:
+            return t
+        top = max(top, t)
+    return top
+
+
+def _exact_top(a: np.ndarray) -> float:
+    """The largest |x| or |y| of a finite ``a`` exactly (for a message, or a modulus that
+    passed a limit its parts may not)."""
+    if a.size == 0:
+        return 0.0
+    if a.dtype.kind == "c":
+        return float(max(np.abs(a.real).max(), np.abs(a.imag).max()))
+    return float(np.abs(a).max())
+
+
+def _within(a: np.ndarray, limit: float) -> bool:
+    """Whether every |x| and |y| of ``a`` is at most ``limit`` (False for any NaN)."""
+    return _top(a) <= limit
+
+
+def coordinates_top(name: str, z) -> tuple[np.ndarray, float]:
+    """:func:`coordinates`, and the largest |x| or |y| it measured (for
+    :func:`exponent_of`, without a second pass)."""
+    try:
+        a = np.asarray(z, dtype=complex)
+    except (TypeError, ValueError):
+        raise CurveError(f"{name}: the vertices must be numbers") from None
+    return a, _bounded(name, a, MAX_COORDINATE, "coordinate", CurveError)
 
 
 def _bounded(name: str, a: np.ndarray, limit: float, what: str,
-             error: type[ValueError] = ValueError) -> None:
-    if _within(a, limit):
-        return
+             error: type[ValueError] = ValueError) -> float:
+    """The largest |x| or |y| of ``a``; refused (naming ``name``) unless finite and at
+    most ``limit``."""
+    top = _top(a)
+    if top <= limit:  # False for NaN: one comparison decides the common case
+        return top
     finite = np.isfinite(a)
     if not finite.all():
         bad = int(np.count_nonzero(~finite))
         raise error(f"{name}: {bad:,} {what}(s) are not finite (NaN or infinity)")
-    top = float(max(np.abs(a.real).max(), np.abs(a.imag).max()))
+    top = _exact_top(a)
+    if top <= limit:  # a modulus above the limit, its parts within it
+        return top
     raise error(f"{name}: {what}s too large: {top:.3g} (the limit is {limit:.0e})")
 
 
@@ -144,11 +190,11 @@ def spectrum(name: str, c) -> np.ndarray:
 def tiny_exponent(*arrays: np.ndarray) -> int:
     """0 when the arrays' largest |x|, |y| is at least :data:`TINY` (or every value is 0);
     else the power of two k for which ``scaled(a, k)`` has its largest in [0.5, 1)."""
-    top = 0.0
-    for a in arrays:
-        for p in ((a.real, a.imag) if np.iscomplexobj(a) else (a,)):
-            if p.size:  # reductions only: no temporary the size of the frames
-                top = max(top, float(p.max()), -float(p.min()))
+    return exponent_of(max((_top(a) for a in arrays), default=0.0))
+
+
+def exponent_of(top: float) -> int:
+    """:func:`tiny_exponent` of arrays whose largest |x| or |y| is ``top``."""
     if top == 0.0 or top >= TINY:
         return 0
     return -int(np.frexp(top)[1])
