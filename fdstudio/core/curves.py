@@ -117,6 +117,10 @@ def _signed_area(z: np.ndarray) -> float | np.ndarray:
 def orientation(z: np.ndarray) -> int:
     """+1 counter-clockwise, −1 clockwise, 0 degenerate (zero area)."""
     z = valid.coordinates("z", z)
+    if z.ndim != 1:
+        raise CurveError(f"z must be one curve, complex (N,), got shape {z.shape}")
+    if z.size == 0:
+        return 0
     return _orientation(z, float(_signed_area(z)))
 
 

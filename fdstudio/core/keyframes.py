@@ -28,7 +28,7 @@ from .matched import interpolate_matched
 from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
 from .pins import pin_resample
 from .shape import MIN_CONTOUR_POINTS, Shape
-from .valid_shapes import check_keys, check_request, check_total_points
+from .valid_shapes import check_key_frames, check_keys, check_total_points, segment_list
 
 __all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys", "choose_keys"]
 
@@ -377,13 +377,8 @@ class KeyChain:
     def __init__(self, keys, key_frames, segment_settings, total_points=None, loop=False,
                  pairs=None, pins=None, align=True, method="arclength", drawn=None,
                  orient=True, free_end=False, minimum=MIN_CONTOUR_POINTS):
-        # docs/math.md §19, before any matching: whole key frames, whose frames fit the
-        # sample budget at the fewest vertices they can have (the estimate the window and
-        # the project reader make); exactly, before they are allocated, in frames()
         keys = check_keys(keys)
-        f = valid.key_frames("key_frames", key_frames)
-        if f:
-            check_request(keys, max(max(f), 1), total_points, "key_frames")
+        f = check_key_frames(keys, key_frames, total_points)  # docs/math.md §19
         self._args = {"total_points": total_points, "loop": loop, "align": align,
                       "method": method, "drawn": drawn, "orient": orient, "minimum": minimum}
         self._pairs = pairs
@@ -402,13 +397,8 @@ class KeyChain:
         if any(b <= a for a, b in zip(f, f[1:], strict=False)):
             raise ValueError("key frames must increase: each segment has at least one step")
         self.key_frames = np.array(f, dtype=np.int64)
-        if isinstance(segment_settings, Mapping):
-            segment_settings = [segment_settings] * segs
-        segment_settings = list(segment_settings)
-        if len(segment_settings) != segs:
-            raise ValueError(f"{segs} segments need {segs} settings, got "
-                             f"{len(segment_settings)}")
-        self._settings = [_segment_options(s, i) for i, s in enumerate(segment_settings)]
+        self._settings = [_segment_options(s, i)
+                          for i, s in enumerate(segment_list(segment_settings, segs))]
         self._cache: list[np.ndarray | None] = [None] * segs
         self._chosen: list[tuple[dict[str, Any], ...] | None] = [None] * segs
         self.computed = 0

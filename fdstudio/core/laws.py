@@ -138,9 +138,11 @@ def increments(s: np.ndarray, total: float = 1.0) -> np.ndarray:
     """The per-step distance increments ``δ(1..Q) = total · diff(s)``."""
     total = valid.number("total", total)
     try:
+        if np.iscomplexobj(s):
+            raise TypeError
         s = np.asarray(s, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError("s must be numbers (the progress s(q))") from None
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError("s must be real numbers (the progress s(q))") from None
     if not np.all(np.isfinite(s)):
         raise ValueError("s must be finite (the progress s(q))")
     return total * np.diff(s)

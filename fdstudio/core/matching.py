@@ -169,7 +169,7 @@ def pair_weights(a: Shape, b: Shape, pairs) -> np.ndarray:
     """Each pair's mean share of the two shapes' total perimeters (a missing contour: 0)."""
     valid.instance("a", a, Shape, "a Shape")
     valid.instance("b", b, Shape, "a Shape")
-    valid.index_pairs("pairs", pairs, (len(a), len(b)))  # docs/math.md §19
+    valid.index_pairs("pairs", pairs, (len(a), len(b)), required=True)  # docs/math.md §19
     la, lb = a.perimeters, b.perimeters
     la, lb = la / la.sum(), lb / lb.sum()
     return np.array([((la[i] if i is not None else 0.0) + (lb[j] if j is not None else 0.0)) / 2

@@ -29,7 +29,7 @@ class _Phase:
 
 def default_phases(frames: int) -> tuple[int, int, int]:
     """Phase lengths Q1, Q2, Q3 in the paper's Fig. 3 proportion 8 : 3 : 8."""
-    q = valid.count("frames", frames)
+    q = valid.count("frames", frames, hi=valid.MAX_SAMPLES)
     if q < 3:
         raise ValueError("casting needs Q >= 3 (three phases of at least one step)")
     q2 = max(1, round(q * 3 / 19))

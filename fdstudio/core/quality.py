@@ -366,9 +366,11 @@ def sequence_score(frames, offsets=None, s=None) -> SequenceScore:
         t = np.linspace(0.0, 1.0, nf)
     else:
         try:
+            if np.iscomplexobj(s):
+                raise TypeError
             t = np.asarray(s, dtype=float)
-        except (TypeError, ValueError):
-            raise ValueError("s must be numbers (the progress s(q))") from None
+        except (TypeError, ValueError, OverflowError):
+            raise ValueError("s must be real numbers (the progress s(q))") from None
         if t.shape != (nf,):
             raise ValueError(f"s must have one value a frame ({nf}), got shape {t.shape}")
         if not np.all(np.isfinite(t)):

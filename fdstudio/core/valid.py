@@ -128,13 +128,27 @@ def _within(a: np.ndarray, limit: float) -> bool:
     return _top(a) <= limit
 
 
+def _array(name: str, value, what: str, error: type[ValueError] = ValueError,
+           dtype: type = complex) -> np.ndarray:
+    """``value`` as an array of at least one dimension, refused (naming ``name``) when it
+    is not numbers (a complex value where reals are meant: its imaginary part would be
+    dropped)."""
+    try:
+        if dtype is float and np.iscomplexobj(value):
+            raise TypeError
+        a: np.ndarray = np.asarray(value, dtype=dtype)
+    except (TypeError, ValueError, OverflowError):
+        raise error(f"{name}: the {what} must be {'real ' if dtype is float else ''}"
+                    "numbers") from None
+    if a.ndim == 0:
+        raise error(f"{name}: the {what} must be an array, got one number")
+    return a
+
+
 def coordinates_top(name: str, z) -> tuple[np.ndarray, float]:
     """:func:`coordinates`, and the largest |x| or |y| it measured (for
     :func:`exponent_of`, without a second pass)."""
-    try:
-        a = np.asarray(z, dtype=complex)
-    except (TypeError, ValueError):
-        raise CurveError(f"{name}: the vertices must be numbers") from None
+    a = _array(name, z, "vertices", CurveError)
     return a, _bounded(name, a, MAX_COORDINATE, "coordinate", CurveError)
 
 
@@ -158,10 +172,7 @@ def _bounded(name: str, a: np.ndarray, limit: float, what: str,
 def coordinates(name: str, z, error: type[ValueError] = CurveError) -> np.ndarray:
     """``z`` as a complex array, refused (naming ``name``) unless every coordinate is
     finite and within ±:data:`MAX_COORDINATE`."""
-    try:
-        a = np.asarray(z, dtype=complex)
-    except (TypeError, ValueError):
-        raise error(f"{name}: the vertices must be numbers") from None
+    a = _array(name, z, "vertices", error)
     _bounded(name, a, MAX_COORDINATE, "coordinate", error)
     return a
 
@@ -169,20 +180,14 @@ def coordinates(name: str, z, error: type[ValueError] = CurveError) -> np.ndarra
 def frame_coordinates(name: str, frames) -> np.ndarray:
     """Frames to measure as a complex array: finite, within ±:data:`MAX_FRAME_COORDINATE`
     (every frame the engine makes from shapes within its limits)."""
-    try:
-        a = np.asarray(frames, dtype=complex)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name}: the frames must be numbers") from None
+    a = _array(name, frames, "frames")
     _bounded(name, a, MAX_FRAME_COORDINATE, "coordinate")
     return a
 
 
 def spectrum(name: str, c) -> np.ndarray:
     """Descriptors as a complex array: finite, |Re|, |Im| within :data:`MAX_DESCRIPTOR`."""
-    try:
-        a = np.asarray(c, dtype=complex)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name}: the descriptors must be numbers") from None
+    a = _array(name, c, "descriptors")
     _bounded(name, a, MAX_DESCRIPTOR, "descriptor")
     return a
 
@@ -269,10 +274,7 @@ def weights(name: str, w) -> np.ndarray:
     """Finite weights >= 0 as floats, scaled by a power of two (exactly) so that the
     largest is in [0.5, 1): their sum cannot overflow, and every ratio between them is
     what it was, bit for bit."""
-    try:
-        a = np.asarray(w, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be numbers") from None
+    a = _array(name, w, "weights", dtype=float)
     if a.ndim > 1:
         raise ValueError(f"{name} must be one number per contour pair, got shape {a.shape}")
     if not np.all(np.isfinite(a)):
@@ -291,6 +293,9 @@ def pin_points(name: str, pins) -> None:
     (what each pin is made of is its function's to check)."""
     if pins is None:
         return
+    if not isinstance(pins, Mapping) and not isinstance(pins, Iterable):
+        raise ValueError(f"{name} must be a list of pins ((x0, y0), (x1, y1)), got "
+                         f"{_shown(pins)}")
     groups = ([(f"{name}[{k!r}]", v) for k, v in pins.items()] if isinstance(pins, Mapping)
               else [(name, pins)])
     for where, group in groups:
@@ -317,10 +322,12 @@ def instance(name: str, value, kind: type, what: str):
     return value
 
 
-def index_pairs(name: str, pairs, sizes: tuple[int, int] | None = None) -> None:
+def index_pairs(name: str, pairs, sizes: tuple[int, int] | None = None,
+                required: bool = False) -> None:
     """Refuse contour pairs ``(i, j)`` whose indices are neither None nor whole numbers
-    (a bool is not an index), or, with ``sizes``, outside ``0 … size − 1``."""
-    if pairs is None:
+    (a bool is not an index), or, with ``sizes``, outside ``0 … size − 1`` (None: no
+    pairs, unless ``required``)."""
+    if pairs is None and not required:
         return
     try:
         items = list(pairs)

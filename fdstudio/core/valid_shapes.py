@@ -7,13 +7,13 @@ for within the sample budget at the fewest vertices they can have.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from . import valid
 from .shape import Shape
 
 __all__ = ["check_keys", "check_total_points", "least_vertices", "check_request",
-           "check_pair_request"]
+           "check_pair_request", "check_key_frames", "segment_list"]
 
 
 def check_keys(keys) -> list[Shape]:
@@ -71,3 +71,28 @@ def check_pair_request(a, b, frames=None, total_points=None, pins=None) -> None:
     valid.pin_points("pins", pins)
     if frames is not None:
         check_request([a, b], frames, total_points)
+
+
+def check_key_frames(keys: Sequence[Shape], key_frames, total_points=None) -> list[int]:
+    """Key frames as ints, before any matching: each a whole number (12.5 and True are
+    not), and the frames up to the last within the sample budget at the fewest vertices
+    they can have (the estimate the window and the project reader make; the exact count
+    is checked before the frames are allocated, :meth:`KeyChain.frames`)."""
+    f = valid.key_frames("key_frames", key_frames)
+    if f:
+        check_request(keys, max(max(f), 1), total_points, "key_frames")
+    return f
+
+
+def segment_list(segment_settings, segments: int) -> list:
+    """One settings dict per segment: one dict given is every segment's."""
+    if isinstance(segment_settings, Mapping):
+        return [segment_settings] * segments
+    try:
+        out = list(segment_settings)
+    except TypeError:
+        raise ValueError("segment_settings must be a dict of interpolate options, or one "
+                         "per segment") from None
+    if len(out) != segments:
+        raise ValueError(f"{segments} segments need {segments} settings, got {len(out)}")
+    return out
