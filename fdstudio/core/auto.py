@@ -159,7 +159,7 @@ def _mode_candidates(n: int, frames: int) -> list[tuple[str, dict[str, Any]]]:
 def _flag(options: dict[str, Any], name: str, default: bool) -> bool:
     value = options.get(name, default)
     if not isinstance(value, bool | np.bool_):
-        raise ValueError(f"{name} must be true or false, got {value!r}")
+        raise ValueError(f"{name} must be true or false, got {valid.shown(value)}")
     return bool(value)
 
 

@@ -240,7 +240,8 @@ def _to_common_n(z: np.ndarray, n: int, method: str) -> np.ndarray:
         return _resample(z, n)
     if method == "pseudo":
         return _insert_pseudo_vertices(z, n) if n > z.size else _resample(z, n)
-    raise CurveError(f"unknown resampling method {method!r} (use 'arclength' or 'pseudo')")
+    raise CurveError(f"unknown resampling method {valid.shown(method)} (use 'arclength' or "
+                     "'pseudo')")
 
 
 class Alignment(NamedTuple):
@@ -376,7 +377,8 @@ def match_pair(
                           match_orientation)
         return valid.scaled(a, -k), valid.scaled(b, -k)
     if method not in ("arclength", "pseudo"):
-        raise CurveError(f"unknown resampling method {method!r} (use 'arclength' or 'pseudo')")
+        raise CurveError(f"unknown resampling method {valid.shown(method)} (use 'arclength' or "
+                         "'pseudo')")
     a = _to_common_n(z0, n, method)
     b = _to_common_n(zq, n, method)
     if match_orientation:

@@ -29,11 +29,12 @@ def check_ratio(ratio) -> float:
         r = float(ratio)
     except (TypeError, ValueError, OverflowError):
         raise ValueError(
-            f"the linear law's ratio r = δ(Q)/δ(1) must be a number, got {ratio!r}"
+            f"the linear law's ratio r = δ(Q)/δ(1) must be a number, got {valid.shown(ratio)}"
         ) from None
     if not np.isfinite(r) or r <= 0:
         raise ValueError(
-            f"the linear law's ratio r = δ(Q)/δ(1) must be a finite number > 0, got {ratio!r}"
+            "the linear law's ratio r = δ(Q)/δ(1) must be a finite number > 0, got "
+            f"{valid.shown(ratio)}"
         )
     return r
 
@@ -101,7 +102,7 @@ def progress(
     elif law == "curve":
         s = _curve(points, t)
     else:
-        raise ValueError(f"unknown law {law!r}; choose one of {', '.join(LAWS)}")
+        raise ValueError(f"unknown law {valid.shown(law)}; choose one of {', '.join(LAWS)}")
     s[0], s[-1] = 0.0, 1.0
     return s
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from . import valid
+
 __all__ = ["ModeSpec", "MODE_TABLE", "MODES", "PHASE_MODES", "mode_spec"]
 
 
@@ -78,4 +80,5 @@ def mode_spec(name: str) -> ModeSpec:
     try:
         return _BY_NAME[name]
     except (KeyError, TypeError):
-        raise ValueError(f"unknown mode {name!r}; choose one of {', '.join(MODES)}") from None
+        raise ValueError(f"unknown mode {valid.shown(name)}; choose one of "
+                         f"{', '.join(MODES)}") from None

@@ -46,10 +46,10 @@ def _point(p) -> complex:
         x, y = p
         out = complex(float(x), float(y))
     except (TypeError, ValueError, OverflowError):
-        raise ValueError(f"a pin point is (x, y), got {p!r}") from None
+        raise ValueError(f"a pin point is (x, y), got {valid.shown(p)}") from None
     if not (abs(out.real) <= valid.MAX_COORDINATE and abs(out.imag) <= valid.MAX_COORDINATE):
         raise ValueError(f"a pin point must be finite and within ±{valid.MAX_COORDINATE:.0e}, "
-                         f"got {p!r}")
+                         f"got {valid.shown(p)}")
     return out
 
 
@@ -59,7 +59,7 @@ def _scaled_point(p, k: int) -> tuple[float, float]:
     try:
         return math.ldexp(z.real, k), math.ldexp(z.imag, k)
     except OverflowError:
-        raise ValueError(f"a pin point {p!r} is too far from the contours, "
+        raise ValueError(f"a pin point {valid.shown(p)} is too far from the contours, "
                          "which are below 1e-120 in size") from None
 
 
@@ -68,13 +68,15 @@ def _pin_pairs(pins) -> list:
     try:
         items = list(pins)
     except TypeError:
-        raise ValueError(f"pins are a list of ((x0, y0), (x1, y1)), got {pins!r}") from None
+        raise ValueError(f"pins are a list of ((x0, y0), (x1, y1)), got {valid.shown(pins)}"
+                         ) from None
     out = []
     for pin in items:
         try:
             p, q = pin
         except (TypeError, ValueError):
-            raise ValueError(f"a pin is ((x0, y0), (x1, y1)), got {pin!r}") from None
+            raise ValueError(f"a pin is ((x0, y0), (x1, y1)), got {valid.shown(pin)}"
+                             ) from None
         out.append((p, q))
     return out
 
@@ -173,7 +175,7 @@ def pin_resample(
             out_b[np.mod(ia[k] + np.arange(c), n)] = _at(zb, tb[k] + np.arange(c) * (arc_b / c))
         return za.copy(), out_b
     if fixed is not None:
-        raise ValueError(f"fixed must be None, 'a' or 'b', got {fixed!r}")
+        raise ValueError(f"fixed must be None, 'a' or 'b', got {valid.shown(fixed)}")
     ta = np.array([_snap(za, p) for p, _ in pts])
     la = float(_arc(za)[1][-1])
     order = _check_cyclic(ta, tb)

@@ -95,10 +95,10 @@ def fig1(letter: str, n: int = 64) -> np.ndarray:
     """The shapes of the paper's Fig. 1: c(1) = FIG1_C1 plus the listed harmonics."""
     n = _count_n(n)
     if not isinstance(letter, str):
-        raise CurveError(f"letter must be one of a-e, got {letter!r}")
+        raise CurveError(f"letter must be one of a-e, got {valid.shown(letter)}")
     letter = letter.lower()
     if letter not in _FIG1:
-        raise CurveError(f"Fig. 1 has panels a-e, not {letter!r}")
+        raise CurveError(f"Fig. 1 has panels a-e, not {valid.shown(letter)}")
     if n < 27:
         raise CurveError("Fig. 1 shapes need N >= 27 (they use c(−13))")
     c = np.zeros(n, dtype=complex)
@@ -111,22 +111,22 @@ def fig1(letter: str, n: int = 64) -> np.ndarray:
 def preset(spec: str, n: int | None = None) -> np.ndarray:
     """A preset shape from its spec string (see the module docstring)."""
     if not isinstance(spec, str):
-        raise CurveError(f"spec must be a preset's name (a string), got {spec!r}")
+        raise CurveError(f"spec must be a preset's name (a string), got {valid.shown(spec)}")
     text = spec.strip().lower()
     if "@" in text:
         text, _, count = text.partition("@")
         try:
             n = int(count)
         except ValueError:
-            raise CurveError(f"bad vertex count in {spec!r}") from None
+            raise CurveError(f"bad vertex count in {valid.shown(spec)}") from None
     n = 64 if n is None else _count_n(n)
     name, *args = text.split(":")
     try:
         nums = [float(a) for a in args]
     except ValueError:
-        raise CurveError(f"bad preset parameters in {spec!r}") from None
+        raise CurveError(f"bad preset parameters in {valid.shown(spec)}") from None
     if not all(np.isfinite(nums)) or any(v <= 0 for v in nums):
-        raise CurveError(f"preset parameters must be finite and positive in {spec!r}")
+        raise CurveError(f"preset parameters must be finite and positive in {valid.shown(spec)}")
     if name == "circle":
         return circle(n, *(nums[:1] or [1.0]))
     if name == "polygon":
@@ -137,13 +137,14 @@ def preset(spec: str, n: int | None = None) -> np.ndarray:
         return heart(n)
     if name.startswith("fig1") and len(name) == 5:
         return fig1(name[4], n)
-    raise CurveError(f"unknown shape {spec!r}; presets are {', '.join(PRESETS)}")
+    raise CurveError(f"unknown shape {valid.shown(spec)}; presets are {', '.join(PRESETS)}")
 
 
 def _whole(spec: str, name: str, value: float) -> int:
     """A count given in a spec's text (``polygon:6``): 6.5 is not one."""
     if not float(value).is_integer():
-        raise CurveError(f"{name} must be a whole number in {spec!r}, got {value:g}")
+        raise CurveError(f"{name} must be a whole number in {valid.shown(spec)}, got {value:g}")
     if value > MAX_POINTS:
-        raise CurveError(f"{name} must be at most {MAX_POINTS:,} in {spec!r}, got {value:g}")
+        raise CurveError(f"{name} must be at most {MAX_POINTS:,} in {valid.shown(spec)}, got "
+                         f"{value:g}")
     return int(value)

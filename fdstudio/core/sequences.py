@@ -129,9 +129,9 @@ def _frame_nu(frames: int, options) -> tuple[np.ndarray, np.ndarray] | None:
         if v is None:
             continue
         if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
-            raise ValueError(f"frame_nu[{q}] must be a number > 0 or null, got {v!r}")
+            raise ValueError(f"frame_nu[{q}] must be a number > 0 or null, got {valid.shown(v)}")
         if not np.isfinite(v) or v <= 0:
-            raise ValueError(f"frame_nu[{q}] must be a finite number > 0, got {v!r}")
+            raise ValueError(f"frame_nu[{q}] must be a finite number > 0, got {valid.shown(v)}")
         rows.append(q)
         nus.append(float(v))
     return np.array(rows, dtype=np.int64), np.array(nus)
@@ -148,9 +148,10 @@ def _reindex(options) -> Alignment | None:
     shift = options.get("shift", 0)
     rev = options.get("reverse", False)
     if isinstance(shift, bool) or not isinstance(shift, int | np.integer):
-        raise ValueError(f"shift must be a whole number (a start-vertex shift), got {shift!r}")
+        raise ValueError("shift must be a whole number (a start-vertex shift), got "
+                         f"{valid.shown(shift)}")
     if not isinstance(rev, bool | np.bool_):
-        raise ValueError(f"reverse must be true or false, got {rev!r}")
+        raise ValueError(f"reverse must be true or false, got {valid.shown(rev)}")
     if shift == 0 and not rev:
         return None
     return Alignment(int(shift), bool(rev), 0.0)
@@ -177,7 +178,7 @@ def _parse(frames, mode, options):
     if mode != "auto":
         for name in _AUTO_ONLY:
             if name in options:
-                raise ValueError(f"{name} only applies to mode 'auto', not {mode!r}")
+                raise ValueError(f"{name} only applies to mode 'auto', not {valid.shown(mode)}")
     if mode == "auto":
         chosen = set(options) - AUTO_OPTIONS
         if chosen:
@@ -205,8 +206,8 @@ def _parse(frames, mode, options):
     if synthesis != "batched" and "synthesis" not in mode_spec(mode).params:
         able = [m.name for m in MODE_TABLE if "synthesis" in m.params]
         raise ValueError(
-            f"synthesis={synthesis!r} only applies to mode {' or '.join(map(repr, able))}, "
-            f"not {mode!r}"
+            f"synthesis={valid.shown(synthesis)} only applies to mode "
+            f"{' or '.join(map(repr, able))}, not {valid.shown(mode)}"
         )
     progress(frames, base.law, base.ratio, base.points)  # validate the law early
     return frames, base

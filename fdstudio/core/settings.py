@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
+from . import valid
 from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
 from .phase import default_phases
@@ -62,13 +63,13 @@ class MorphSettings:
             raise SettingsError(msg)
 
         if self.mode not in MODES:
-            bad(f"unknown mode {self.mode!r}; choose one of {', '.join(MODES)}")
+            bad(f"unknown mode {valid.shown(self.mode)}; choose one of {', '.join(MODES)}")
         if not isinstance(self.frames, int) or isinstance(self.frames, bool):
             bad("Q (frames) must be a whole number")
         if not 1 <= self.frames <= 100_000:
             bad("Q (frames) must be between 1 and 100000")
         if self.law not in LAWS:
-            bad(f"unknown law {self.law!r}; choose one of {', '.join(LAWS)}")
+            bad(f"unknown law {valid.shown(self.law)}; choose one of {', '.join(LAWS)}")
         try:
             check_ratio(self.ratio)
         except ValueError as exc:
@@ -78,11 +79,11 @@ class MorphSettings:
         except (TypeError, ValueError) as exc:
             bad(str(exc))
         if self.order not in ("high-first", "low-first"):
-            bad(f"unknown substitution order {self.order!r}")
+            bad(f"unknown substitution order {valid.shown(self.order)}")
         if self.alpha not in ("complex", "real"):
-            bad(f"unknown alpha {self.alpha!r}")
+            bad(f"unknown alpha {valid.shown(self.alpha)}")
         if self.translation not in ("law", "uniform"):
-            bad(f"unknown translation {self.translation!r}")
+            bad(f"unknown translation {valid.shown(self.translation)}")
         if not _whole(self.nu) or self.nu < 1:
             bad("the cut-off ν must be a whole number >= 1")
         if self.phases is not None:
@@ -100,17 +101,17 @@ class MorphSettings:
             try:
                 progress(2, lw, self.ratio, self.law_points)
             except (TypeError, ValueError) as exc:
-                bad(f"phase law {lw!r}: {exc}")
+                bad(f"phase law {valid.shown(lw)}: {exc}")
         if self.common_n is not None and (not _whole(self.common_n) or self.common_n < 3):
             bad("the common N must be a whole number >= 3")
         if self.resample_method not in _RESAMPLE:
-            bad(f"unknown resampling method {self.resample_method!r}")
+            bad(f"unknown resampling method {valid.shown(self.resample_method)}")
         if not isinstance(self.vary_nu, bool):
             bad("vary_nu must be true or false")
         if self.vary_nu and "vary_nu" not in mode_spec(self.mode).params:
             able = " or ".join(repr(m) for m in MODES if "vary_nu" in mode_spec(m).params)
             bad(f"a varying cut-off (vary_nu) is chosen by mode {able}; it does not apply "
-                f"to mode {self.mode!r}")
+                f"to mode {valid.shown(self.mode)}")
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 

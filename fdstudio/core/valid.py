@@ -232,7 +232,7 @@ def count(name: str, value, lo: int | None = None, hi: int | None = None,
     try:
         v = operator.index(value)
     except TypeError:
-        raise error(f"{name} must be a whole number, got {_shown(value)}") from None
+        raise error(f"{name} must be a whole number, got {shown(value)}") from None
     if lo is not None and v < lo:
         raise error(f"{name} must be at least {lo:,}, got {v:,}")
     if hi is not None and v > hi:
@@ -249,7 +249,7 @@ def number(name: str, value, lo: float | None = None, hi: float | None = None,
     try:
         v = float(value)
     except (TypeError, ValueError, OverflowError):
-        raise error(f"{name} must be a number, got {_shown(value)}") from None
+        raise error(f"{name} must be a number, got {shown(value)}") from None
     if not np.isfinite(v):
         raise error(f"{name} must be finite, got {v}")
     if lo is not None and v < lo:
@@ -295,7 +295,7 @@ def pin_points(name: str, pins) -> None:
         return
     if not isinstance(pins, Mapping) and not isinstance(pins, Iterable):
         raise ValueError(f"{name} must be a list of pins ((x0, y0), (x1, y1)), got "
-                         f"{_shown(pins)}")
+                         f"{shown(pins)}")
     groups = ([(f"{name}[{k!r}]", v) for k, v in pins.items()] if isinstance(pins, Mapping)
               else [(name, pins)])
     for where, group in groups:
@@ -337,9 +337,10 @@ def index_pairs(name: str, pairs, sizes: tuple[int, int] | None = None,
         try:
             ends = tuple(pair)
         except TypeError:
-            raise ValueError(f"{name}[{k}]: a contour pair is (i, j), got {pair!r}") from None
+            raise ValueError(f"{name}[{k}]: a contour pair is (i, j), got {shown(pair)}"
+                             ) from None
         if len(ends) != 2:
-            raise ValueError(f"{name}[{k}]: a contour pair is (i, j), got {pair!r}")
+            raise ValueError(f"{name}[{k}]: a contour pair is (i, j), got {shown(pair)}")
         for side, idx in enumerate(ends):
             if idx is None:
                 continue
@@ -384,6 +385,7 @@ def key_frames(name: str, frames: Iterable) -> list[int]:
     return [count(f"{name}[{i}]", f) for i, f in enumerate(items)]
 
 
-def _shown(value, limit: int = 40) -> str:
-    r = repr(value)
+def shown(value, limit: int = 40) -> str:
+    """A value as a message quotes it: its repr on one line, cut to ``limit`` characters."""
+    r = " ".join(repr(value).split())
     return r if len(r) <= limit else r[: limit - 1] + "…"

@@ -579,3 +579,53 @@ def test_tiny_pins_land_where_they_do_at_unit_size():
         sa, sb = pin_resample(_times(za, s), _times(zb, s), 32,
                               [((x0 * s, y0 * s), (x1 * s, y1 * s)) for (x0, y0), (x1, y1) in pins])
     assert np.array_equal(sa, _times(a, s)) and np.array_equal(sb, _times(b, s))
+
+
+# -- odd values anywhere: a ValueError, never another error nor a warning ----------------
+
+ODD = [None, "x", 10**400, -10**400, 1e308, 5e-324, -1, 0, 1j, True, [], [1, 2],
+       np.zeros((2, 2)), np.array([np.nan]), np.full(N, 1e300 + 0j), np.full(N, 0j),
+       float("nan"), object()]
+TAKERS = {
+    "interpolate z0": lambda v: interpolate(v, ZQ, 4),
+    "interpolate frames": lambda v: interpolate(Z0, ZQ, v),
+    "interpolate ratio": lambda v: interpolate(Z0, ZQ, 4, law="linear", ratio=v),
+    "interpolate points": lambda v: interpolate(Z0, ZQ, 4, law="curve", points=v),
+    "interpolate phases": lambda v: interpolate(Z0, ZQ, 6, "cast", phases=v),
+    "interpolate frame_nu": lambda v: interpolate(Z0, ZQ, 2, frame_nu=v),
+    "interpolate_descriptors": lambda v: interpolate_descriptors(v, CQ, 4),
+    "synthesize": lambda v: synthesize(v),
+    "descriptors": lambda v: descriptors(v),
+    "match_pair": lambda v: match_pair(v, ZQ),
+    "match_pair n": lambda v: match_pair(Z0, ZQ, v),
+    "orientation": lambda v: orientation(v),
+    "budget weights": lambda v: budget(v, 64),
+    "budget total": lambda v: budget([1, 2], v),
+    "pin_resample pins": lambda v: pin_resample(Z0, ZQ, N, v),
+    "progress frames": lambda v: progress(v),
+    "default_phases": lambda v: default_phases(v),
+    "circle radius": lambda v: circle(8, v),
+    "preset": lambda v: preset(v),
+    "Shape": lambda v: Shape([v]),
+    "Shape.from_layout offsets": lambda v: Shape.from_layout(np.concatenate([Z0, 0.3 * ZQ]), v),
+    "match_contours pairs": lambda v: match_contours(A, B, v),
+    "pair_weights pairs": lambda v: pair_weights(A, B, v),
+    "match_shapes pins": lambda v: match_shapes(A, B, 96, pins=v),
+    "interpolate_keys key_frames": lambda v: interpolate_keys(KEYS[:2], v, {"mode": "linear"}),
+    "interpolate_keys settings": lambda v: interpolate_keys(KEYS[:2], [0, 4], v),
+    "sequence_score": lambda v: sequence_score(v),
+    "sequence_score s": lambda v: sequence_score(FRAMES, s=v),
+    "increments": lambda v: increments(v),
+    "hfs_frame budget": lambda v: hfs_frame(C0, CQ, v),
+}
+
+
+@pytest.mark.parametrize("take", list(TAKERS.values()), ids=list(TAKERS))
+def test_odd_values_are_a_value_error_and_no_warning(take):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for v in ODD:
+            try:
+                take(v)
+            except ValueError as exc:
+                assert "\n" not in str(exc)
