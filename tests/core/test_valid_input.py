@@ -629,3 +629,22 @@ def test_odd_values_are_a_value_error_and_no_warning(take):
                 take(v)
             except ValueError as exc:
                 assert "\n" not in str(exc)
+
+
+def test_a_chains_batched_alignment_takes_tiny_pairs_as_one_by_one():
+    """``matched_ends`` (a key's contours aligned together) is ``matched_end`` of each, bit
+    for bit, for tiny contours too (those are aligned in their own units)."""
+    from fdstudio.core.curves import matched_end, matched_ends
+
+    rng = np.random.default_rng(7)
+    refs, zs = [], []
+    for i in range(6):
+        s = 2.0**-700 if i % 2 else 1.0
+        refs.append(_times(star(5, 40, 0.5, 1.0 + 0.1 * i) + rng.normal() * 0.1, s))
+        zs.append(_times(np.roll(heart(40, 1.0 + 0.05 * i)[::-1], 7 * i), s))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = matched_ends(refs, zs, [40] * 6)
+    for r, z, g in zip(refs, zs, got, strict=True):
+        assert np.array_equal(g, matched_end(r, z, 40))
+        assert np.array_equal(g, match_pair(r, z, 40)[1])
