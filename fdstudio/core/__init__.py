@@ -13,7 +13,7 @@ Compound shapes (several contours, holes; docs/math.md §14, §16) and keyframes
 """
 
 # modules reached by name (core.auto.choose, core.quality.areas, core.teaching…; core.valid:
-# the limits and checks of docs/math.md §19 every public function makes first)
+# the limits and checks of docs/math.md §1 every public function makes first)
 from . import auto, quality, teaching, valid
 from .animation import Animation, FrameSet
 from .auto import choose

@@ -242,7 +242,7 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
         raise ValueError("Q (frames) must be at least 1")
     valid.frame_budget("frames", q, z0.size)
     k = valid.tiny_exponent(z0, zq)
-    if k:  # docs/math.md §19: a tiny shape's squares would underflow; work in its units
+    if k:  # docs/math.md §1: a tiny shape's squares would underflow; work in its units
         out, settings, table = choose(valid.scaled(z0, k), valid.scaled(zq, k), q, **options)
         return valid.scaled(out, -k), settings, table
     rows, outs, _ = _search(z0, zq, q, options, keep=False)

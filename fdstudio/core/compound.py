@@ -92,7 +92,7 @@ def match_shapes(
     align : shift each end contour's start vertex to best match its start contour (§11).
     method : ``"arclength"`` or ``"pseudo"`` (§10).
     """
-    check_pair_request(a, b, total_points=total_points, pins=pins)  # docs/math.md §19
+    check_pair_request(a, b, total_points=total_points, pins=pins)  # docs/math.md §1
     chain = match_chain([a, b], total_points, pairs=[pairs], pins=[pins], align=align,
                         method=method)
     return chain.pair(0)
@@ -120,7 +120,7 @@ def interpolate_shapes(
     :class:`CompoundFrames`: frames (Q + 1, N_total), offsets (C + 1), holes (C), and with
     ``mode="auto"`` the settings each contour pair chose.
     """
-    check_pair_request(a, b, frames, total_points, pins)  # docs/math.md §19, before matching
+    check_pair_request(a, b, frames, total_points, pins)  # docs/math.md §1, before matching
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
                            method=method)
     return interpolate_matched(matched, frames, mode, **options)
@@ -145,7 +145,7 @@ def choose_shapes(
     frames (with ``settings``), the settings each contour pair chose, and each pair's
     table of candidates (best first).
     """
-    check_pair_request(a, b, frames, total_points, pins)  # docs/math.md §19, before matching
+    check_pair_request(a, b, frames, total_points, pins)  # docs/math.md §1, before matching
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
                            method=method)
     return choose_matched(matched, frames, **options)

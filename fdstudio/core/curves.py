@@ -126,7 +126,7 @@ def orientation(z: np.ndarray) -> int:
 
 
 #: Below this extent (about 3.5e-136) a curve's squares near float64's underflow
-#: (docs/math.md §19): its orientation is decided on the curve centred and scaled by a
+#: (docs/math.md §1): its orientation is decided on the curve centred and scaled by a
 #: power of two to unit size (exact), the same sign without losing the area to rounding.
 _TINY_EXTENT = 2.0**-450
 
@@ -168,7 +168,7 @@ def _reverse(z: np.ndarray) -> np.ndarray:
 
 
 def _curve(z, n) -> tuple[np.ndarray, int]:
-    """A curve to bring to N vertices, and N, checked (docs/math.md §19)."""
+    """A curve to bring to N vertices, and N, checked (docs/math.md §1)."""
     z = valid.coordinates("z", z)
     n = _count_n(n)
     valid.extent("z", z)
@@ -285,7 +285,7 @@ def align(z_ref: np.ndarray, z: np.ndarray, allow_reverse: bool = False) -> Alig
 
 def _align(a: np.ndarray, b: np.ndarray, allow_reverse: bool = False) -> Alignment:
     k = valid.tiny_exponent(a, b)
-    if k:  # docs/math.md §19: the correlation's products would underflow; in its units
+    if k:  # docs/math.md §1: the correlation's products would underflow; in its units
         best = _align(valid.scaled(a, k), valid.scaled(b, k), allow_reverse)
         return best._replace(cost=float(np.ldexp(best.cost, -2 * k)))
     a = a - a.mean()
@@ -316,7 +316,7 @@ def align_candidates(
     if a.shape != b.shape or a.ndim != 1:
         raise CurveError(f"align needs two curves of the same N, got {a.shape} and {b.shape}")
     k = valid.tiny_exponent(a, b)
-    if k:  # docs/math.md §19: the correlation's products would underflow; in its units
+    if k:  # docs/math.md §1: the correlation's products would underflow; in its units
         found = align_candidates(valid.scaled(a, k), valid.scaled(b, k), count, reversed_)
         return [al._replace(cost=float(np.ldexp(al.cost, -2 * k))) for al in found]
     a = a - a.mean()
@@ -373,7 +373,7 @@ def match_pair(
         valid.extent(name, z)
     n = _count_n(n) if n is not None else _count_n(max(z0.size, zq.size))
     k = valid.tiny_exponent(z0, zq)
-    if k:  # docs/math.md §19: a tiny pair's squares would underflow; work in its units
+    if k:  # docs/math.md §1: a tiny pair's squares would underflow; work in its units
         a, b = match_pair(valid.scaled(z0, k), valid.scaled(zq, k), n, method, align_start,
                           match_orientation)
         return valid.scaled(a, -k), valid.scaled(b, -k)

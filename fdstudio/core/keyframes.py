@@ -383,7 +383,7 @@ class KeyChain:
                  pairs=None, pins=None, align=True, method="arclength", drawn=None,
                  orient=True, free_end=False, minimum=MIN_CONTOUR_POINTS):
         keys = check_keys(keys)
-        f = check_key_frames(keys, key_frames, total_points)  # docs/math.md §19
+        f = check_key_frames(keys, key_frames, total_points)  # docs/math.md §1
         self._args = {"total_points": total_points, "loop": loop, "align": align,
                       "method": method, "drawn": drawn, "orient": orient, "minimum": minimum}
         self._pairs = pairs

@@ -36,7 +36,7 @@ def _auto_options(options) -> dict[str, Any]:
 
 
 def check_matched(matched: MatchedPair, frames) -> int:
-    """Q of a matched pair's frames, checked (docs/math.md §19) before anything is
+    """Q of a matched pair's frames, checked (docs/math.md §1) before anything is
     allocated: a whole number >= 1 whose Q + 1 frames of every pair's vertices fit the
     sample budget, and every contour finite and within ``MAX_COORDINATE`` (a contour
     without a partner is its degenerate point: accepted)."""
@@ -54,7 +54,7 @@ def check_matched(matched: MatchedPair, frames) -> int:
 
 
 def _tiny(matched: MatchedPair) -> tuple[int, MatchedPair]:
-    """(k, the pair scaled by 2**k) for a tiny pair (docs/math.md §19: its squares would
+    """(k, the pair scaled by 2**k) for a tiny pair (docs/math.md §1: its squares would
     underflow, so the frames are made in its own units and scaled back); (0, the pair)
     for any other."""
     k = valid.tiny_exponent(matched.start, matched.end)

@@ -102,7 +102,7 @@ def match_contours(
     """
     valid.instance("a", a, Shape, "a Shape")
     valid.instance("b", b, Shape, "a Shape")
-    valid.index_pairs("pairs", pairs)  # docs/math.md §19: whole numbers (no bools) or None
+    valid.index_pairs("pairs", pairs)  # docs/math.md §1: whole numbers (no bools) or None
     fixed = _check_pairs(a, b, pairs or [])
     partner_a: dict[int, int | None] = {}
     partner_b: dict[int, int | None] = {}
@@ -169,7 +169,7 @@ def pair_weights(a: Shape, b: Shape, pairs) -> np.ndarray:
     """Each pair's mean share of the two shapes' total perimeters (a missing contour: 0)."""
     valid.instance("a", a, Shape, "a Shape")
     valid.instance("b", b, Shape, "a Shape")
-    valid.index_pairs("pairs", pairs, (len(a), len(b)), required=True)  # docs/math.md §19
+    valid.index_pairs("pairs", pairs, (len(a), len(b)), required=True)  # docs/math.md §1
     la, lb = a.perimeters, b.perimeters
     la, lb = la / la.sum(), lb / lb.sum()
     return np.array([((la[i] if i is not None else 0.0) + (lb[j] if j is not None else 0.0)) / 2
@@ -193,7 +193,7 @@ def budget(weights, total: int, minimum: int = MIN_CONTOUR_POINTS) -> np.ndarray
     -------
     int array, one N per pair, summing to ``total``.
     """
-    # docs/math.md §19: finite weights >= 0, scaled exactly (a power of two) so no sum
+    # docs/math.md §1: finite weights >= 0, scaled exactly (a power of two) so no sum
     # overflows; whole-number counts within the vertex limit
     weights = valid.weights("weights", weights)
     total = valid.count("total", total, hi=valid.MAX_POINTS)

@@ -145,7 +145,7 @@ def pin_resample(
     valid.pin_points("pins", pins)
     pins = _pin_pairs(pins)
     k = valid.tiny_exponent(za, zb)
-    if k:  # docs/math.md §19: a tiny pair's squares would underflow; work in its units
+    if k:  # docs/math.md §1: a tiny pair's squares would underflow; work in its units
         a2, b2 = pin_resample(valid.scaled(za, k), valid.scaled(zb, k), n,
                               [(_scaled_point(p, k), _scaled_point(q, k)) for p, q in pins],
                               fixed)

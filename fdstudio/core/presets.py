@@ -46,7 +46,7 @@ def circle(n: int = 64, radius: float = 1.0) -> np.ndarray:
 
 def _size(name: str, value) -> float:
     """A radius or size: finite, not 0 (a point has zero extent), |value| within
-    ``MAX_COORDINATE`` (docs/math.md §19)."""
+    ``MAX_COORDINATE`` (docs/math.md §1)."""
     v = valid.number(name, value, -valid.MAX_COORDINATE, valid.MAX_COORDINATE, CurveError)
     if v == 0:
         raise CurveError(f"{name} must not be 0 (the shape would be a point)")

@@ -43,7 +43,7 @@ _GROUP_EDGES = 4096
 
 
 def _frames(frames) -> np.ndarray:
-    """Frames as a complex (F, N) array, checked once (docs/math.md §19): finite, within
+    """Frames as a complex (F, N) array, checked once (docs/math.md §1): finite, within
     ``MAX_FRAME_COORDINATE`` (every frame the engine makes)."""
     if isinstance(frames, _Checked):
         return frames.z
@@ -229,7 +229,7 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
     if n < 2 or nf == 0:
         return out
     off, nxt, contour, length = _layout(n, offsets)
-    # docs/math.md §19: the exact test multiplies differences of coordinates, which for a
+    # docs/math.md §1: the exact test multiplies differences of coordinates, which for a
     # tiny frame would underflow: such frames are tested in their own units (exactly)
     z = valid.scaled(z, valid.tiny_exponent(z))
     per = max(1, _GROUP_EDGES // n)
@@ -355,7 +355,7 @@ def sequence_score(frames, offsets=None, s=None) -> SequenceScore:
     if nf < 2:
         raise ValueError("a sequence needs at least two frames (Q >= 1)")
     # every measure here is relative: a tiny sequence is scored in its own units, exactly
-    # (docs/math.md §19: its areas and steps would underflow)
+    # (docs/math.md §1: its areas and steps would underflow)
     z = valid.scaled(z, valid.tiny_exponent(z))
     _, nxt, _, _ = _layout(n, offsets)
     per = crossing_counts(_Checked(z), offsets)

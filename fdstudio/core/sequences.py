@@ -260,7 +260,7 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
 def _prepare_shapes(z0, zq, frames, mode, options):
     """Both shapes as complex arrays of one N ≥ 3, and the parsed Q and base phase.
 
-    Every check of docs/math.md §19 first, before anything the size of the frames is
+    Every check of docs/math.md §1 first, before anything the size of the frames is
     allocated: finite coordinates within ``MAX_COORDINATE``, Q a whole number, and
     (Q + 1)·N within the sample budget. A shape of zero extent is accepted: it is the
     point an unpaired contour grows from (§14)."""
@@ -296,7 +296,7 @@ def fixed_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> n
         raise ValueError("auto chooses among the fixed modes: use interpolate_descriptors")
     c0, cq, frames, base = _prepare_spectra(c0, cq, frames, mode, options)
     k = valid.tiny_exponent(c0, cq)
-    if k:  # docs/math.md §19: a tiny shape's squares would underflow; work in its units
+    if k:  # docs/math.md §1: a tiny shape's squares would underflow; work in its units
         out = fixed_descriptors(valid.scaled(c0, k), valid.scaled(cq, k), frames, mode,
                                 **options)
         return valid.scaled(out, -k)
@@ -326,7 +326,7 @@ def fixed_frames(z0, zq, frames: int, mode: str = "linear", **options) -> np.nda
     if mode == "auto":
         raise ValueError("auto chooses among the fixed modes: use interpolate")
     z0, zq, frames, base, k = _prepare_shapes(z0, zq, frames, mode, options)
-    if k:  # docs/math.md §19: a tiny shape's squares would underflow; work in its units
+    if k:  # docs/math.md §1: a tiny shape's squares would underflow; work in its units
         out = fixed_frames(valid.scaled(z0, k), valid.scaled(zq, k), frames, mode, **options)
         return valid.scaled(out, -k)
     align = _reindex(options)

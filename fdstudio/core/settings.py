@@ -20,7 +20,7 @@ class SettingsError(ValueError):
 
 
 def _whole(value) -> bool:
-    """Whether ``value`` is a whole number: an int, never a bool (docs/math.md §19)."""
+    """Whether ``value`` is a whole number: an int, never a bool (docs/math.md §1)."""
     return isinstance(value, int) and not isinstance(value, bool)
 
 

@@ -204,7 +204,7 @@ class Shape:
     _cache: dict
 
     def __init__(self, contours: Sequence, holes: Sequence[bool] | None = None) -> None:
-        # docs/math.md §19: each contour cleaned (finite, within MAX_COORDINATE, 3 distinct
+        # docs/math.md §1: each contour cleaned (finite, within MAX_COORDINATE, 3 distinct
         # vertices: never of zero extent), refused naming it ("contour j: …")
         self._build(_clean_all(contours), holes)
 
@@ -285,7 +285,7 @@ class Shape:
 
         Contour j is ``points[offsets[j]:offsets[j + 1]]``; ``holes`` as in :class:`Shape`.
         """
-        o = valid.offsets("offsets", offsets)  # docs/math.md §19: whole numbers (no 1.5)
+        o = valid.offsets("offsets", offsets)  # docs/math.md §1: whole numbers (no 1.5)
         z = as_complex(points)
         if o.size < 2 or o[0] != 0 or o[-1] != z.size or np.any(np.diff(o) < 1):
             raise CurveError(f"offsets must rise from 0 to {z.size} (the number of points), "

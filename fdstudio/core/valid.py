@@ -1,4 +1,4 @@
-"""Valid input (docs/math.md §19): the limits of the engine and the checks every public
+"""Valid input (docs/math.md §1): the limits of the engine and the checks every public
 function of :mod:`fdstudio.core` makes first.
 
 Each check raises a :class:`ValueError` (a :class:`CurveError` for curves) whose message
@@ -80,7 +80,7 @@ MAX_FRAME_COORDINATE = 2**11 * MAX_COORDINATE
 #: of the rounding noise of its spectrum (1e-32 of them), come near float64's underflow
 #: (2**-1022): the engine then works on the shape scaled by a power of two to unit size —
 #: exactly, so the result, scaled back, is the same up to that exact factor
-#: (docs/math.md §19, "in box units"). Above it every square is a normal number, and the
+#: (docs/math.md §1, "in box units"). Above it every square is a normal number, and the
 #: arithmetic is left as it is, bit for bit.
 TINY = 2.0**-400
 

@@ -1,4 +1,4 @@
-"""Valid input for the functions that take shapes (docs/math.md §19): the checks
+"""Valid input for the functions that take shapes (docs/math.md §1): the checks
 :mod:`.keyframes` and :mod:`.compound` make first, before anything is matched or
 allocated — the keys are :class:`Shape` (each validated when it was made), the total
 vertex budget a whole number within the vertex limit, pins finite, and the frames asked
@@ -17,7 +17,7 @@ __all__ = ["check_keys", "check_total_points", "least_vertices", "check_request"
 
 
 def check_keys(keys) -> list[Shape]:
-    """Two or more :class:`Shape` (each validated when it was made, docs/math.md §19)."""
+    """Two or more :class:`Shape` (each validated when it was made, docs/math.md §1)."""
     try:
         keys = list(keys)
     except TypeError:
@@ -50,7 +50,7 @@ def least_vertices(keys: Sequence[Shape], total_points: int | None) -> int:
 def check_request(keys: Sequence[Shape], frames: int, total_points=None, name: str = "frames"
                   ) -> int:
     """Q frames of the keys' chain, refused from the numbers before anything is matched or
-    allocated (docs/math.md §19): Q a whole number >= 1 within the sample budget at the
+    allocated (docs/math.md §1): Q a whole number >= 1 within the sample budget at the
     fewest vertices the frames can have."""
     q = valid.count(name, frames)
     if q < 1:
@@ -61,7 +61,7 @@ def check_request(keys: Sequence[Shape], frames: int, total_points=None, name: s
 
 def check_pair_request(a, b, frames=None, total_points=None, pins=None) -> None:
     """Two shapes to match (and Q frames to make of them), checked before anything is
-    matched or allocated (docs/math.md §19): ``a`` and ``b`` each a :class:`Shape`, the
+    matched or allocated (docs/math.md §1): ``a`` and ``b`` each a :class:`Shape`, the
     total budget a whole number within the vertex limit, pins finite within
     ``MAX_COORDINATE``, and Q a whole number whose frames fit the sample budget at the
     fewest vertices they can have."""

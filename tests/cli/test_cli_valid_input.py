@@ -1,4 +1,4 @@
-"""The engine's refusals (docs/math.md §19) reach the command line as one line.
+"""The engine's refusals (docs/math.md §1) reach the command line as one line.
 
 The engine checks the sample budget with the CLI's own number (one definition, in
 ``fdstudio.core.valid``); were the CLI's check missed, the engine's refusal is what the

@@ -1,4 +1,4 @@
-"""Valid input everywhere in the engine (docs/math.md §19; issue 23 item 4, issue 24 item 4).
+"""Valid input everywhere in the engine (docs/math.md §1; issue 23 item 4, issue 24 item 4).
 
 Every public function of :mod:`fdstudio.core` refuses, with a ``ValueError`` whose message
 names the argument, values that are not finite, coordinates beyond ``MAX_COORDINATE``,

@@ -93,7 +93,7 @@ class CoefficientEdits:
         c = np.array(self.spectrum(), dtype=complex)
         c[k] = complex(value)
         key = f"coeff:{self.contour}:{k}" if merge else ""
-        try:  # the engine refuses what it cannot use (docs/math.md §19): say so, change nothing
+        try:  # the engine refuses what it cannot use (docs/math.md §1): say so, change nothing
             new = self.spliced(core.valid.coordinates("the edited shape", core.synthesize(c)))
         except ValueError as exc:
             QMessageBox.critical(self if isinstance(self, QWidget) else None,

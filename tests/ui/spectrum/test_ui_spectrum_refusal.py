@@ -1,4 +1,4 @@
-"""A value the engine refuses (docs/math.md §19), typed into the spectrum's inspector, is
+"""A value the engine refuses (docs/math.md §1), typed into the spectrum's inspector, is
 one critical dialog with the engine's one line; the document and its undo stack stay as
 they were."""
 
