@@ -24,17 +24,19 @@ import numpy as np
 
 from .curves import as_complex, matched_end, to_common_n
 from .matched import interpolate_matched
-from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
+from .matching import (
+    MatchedPair,
+    _assign_pins,
+    _offsets,
+    budget,
+    carried_place,
+    match_contours,
+    matching_place,
+)
 from .pins import pin_resample
 from .shape import MIN_CONTOUR_POINTS, Shape
 
 __all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys", "choose_keys"]
-
-
-def _map_box(p: complex, src: Shape, dst: Shape) -> complex:
-    ca, sa = src.box()
-    cb, sb = dst.box()
-    return complex((p - ca) / sa * sb + cb)
 
 
 class MatchedChain:
@@ -134,15 +136,16 @@ class MatchedChain:
         if src is None:
             src, step = min(x for x in present if x > k), 1
         near = k + step  # the neighbour on the side the contour comes from
+        key, c = self.keys[src], m[src]
+        assert c is not None
+        parent = key.parents()[c]
+        partner = None
+        if parent is not None:
+            partner = self.members[self.track_of(src)[parent]][k]
         if near == src:
-            key, c = self.keys[src], m[src]
-            assert c is not None
-            parent = key.parents()[c]
-            partner = None
-            if parent is not None:
-                partner = self.members[self.track_of(src)[parent]][k]
             return matching_place(key, c, self.keys[k], partner)
-        return _map_box(complex(self._real[near][t][0]), self.keys[near], self.keys[k])
+        return carried_place(complex(self._real[near][t][0]), self.keys[near], self.keys[k],
+                             partner, key.holes[c])
 
     def _realise_key(self, k: int, reference: int | None, pins_seg: int | None,
                      fixed: str) -> None:

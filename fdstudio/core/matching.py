@@ -2,6 +2,11 @@
 (:func:`match_contours`), where a contour without a partner grows from
 (:func:`matching_place`), the vertex budget (:func:`budget`), and the matched pair's
 types (:class:`MatchedPair`, :class:`CompoundFrames`).
+
+Everything is compared in *box units* (each shape translated and scaled so that its
+bounding box is centred at 0 with its larger side 1): pairs do not change when either
+shape is moved or scaled as a whole, and nothing under- or overflows. The geometry is
+:mod:`.places` (matching places, clear points), the assignment :mod:`.pairing`.
 """
 
 from __future__ import annotations
@@ -10,38 +15,56 @@ from collections.abc import Mapping, Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
-import scipy.fft as sfft
-from scipy.optimize import linear_sum_assignment
 
+from .pairing import assign, form_distance, form_lower
 from .pins import _at, _point, _snap
-from .shape import _MATCH_SAMPLES, MIN_CONTOUR_POINTS, Shape, _area_centroid, _winding
+from .places import clear_point
+from .shape import MIN_CONTOUR_POINTS, Shape
 
-#: Added to a forbidden pairing's cost so the assignment avoids it (a forbidden pair the
-#: assignment still returns is dropped: both contours become unmatched).
-_FORBIDDEN = 1e9
+#: The weights of (place, size, form) in the cost of a pair, for each ``by`` of
+#: :func:`match_contours` (docs/math.md §14: ``place + ¼·size + ¼·form``; the crossing
+#: check also tries place alone and form alone).
+COST_WEIGHTS = {"cost": (1.0, 0.25, 0.25), "place": (1.0, 0.0, 0.0), "form": (0.0, 0.0, 1.0)}
+
+#: An unpaired hole's point lies at least this far inside its outer's partner region
+#: (box units of the shape it grows in, docs/math.md §14).
+HOLE_CLEARANCE = 0.02
+
+_LOG4 = float(np.log(4.0))
 
 # -- matching ----------------------------------------------------------------------------
 
 
-def _cost(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray) -> np.ndarray:
-    """docs/math.md §14 cost of pairing contours ``ia`` of A with ``ib`` of B."""
-    ca, aa, fa = a._features()
-    cb, ab, fb = b._features()
-    ca, aa, fa = ca[ia], aa[ia], fa[ia]
-    cb, ab, fb = cb[ib], ab[ib], fb[ib]
-    centroid = np.abs(ca[:, None] - cb[None, :])
-    with np.errstate(divide="ignore"):
-        logratio = np.abs(np.log(np.maximum(aa, 1e-300))[:, None]
-                          - np.log(np.maximum(ab, 1e-300))[None, :])
-    # best cyclic shift of each pair at once: Σ|a − b_{·+s}|² = 2M − 2 Re r(s) for unit-RMS
-    # contours, so the shape distance d (k ≠ 0) is 2 − 2 max_s Re r(s) / M (docs/math.md §3, §11)
-    m = _MATCH_SAMPLES
-    # (single precision: the cost needs a few digits, and the (A, B, M) array is the bulk
-    # of matching's time)
-    fa32, fb32 = np.conj(fa).astype(np.complex64), fb.astype(np.complex64)
-    r = sfft.ifft(fa32[:, None, :] * fb32[None, :, :], axis=-1, overwrite_x=True)
-    shape = np.maximum(2.0 - 2.0 * r.real.max(axis=-1) / m, 0.0)
-    return centroid + logratio + shape
+def _size_cost(aa: np.ndarray, ab: np.ndarray) -> np.ndarray:
+    """``min(|log(area ratio)|, log 4) / log 4`` of every pair, in [0, 1] (a zero area
+    against a non-zero one: 1; two zero areas: 0)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        d = np.abs(np.log(aa)[:, None] - np.log(ab)[None, :])
+    return np.minimum(np.nan_to_num(d, nan=0.0), _LOG4) / _LOG4
+
+
+def _stage(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray, by: str
+           ) -> list[tuple[int, int]]:
+    """The pairs of contours ``ia`` of A with ``ib`` of B at least total cost (each
+    contour unpaired costing U = 1, :func:`fdstudio.core.pairing.assign`)."""
+    fa, fb = a._features(), b._features()
+    wp, ws, wf = COST_WEIGHTS[by]
+    base = np.zeros((ia.size, ib.size))
+    if wp:
+        base += wp * np.abs(fa.places[ia][:, None] - fb.places[ib][None, :])
+    if ws:
+        base += ws * _size_cost(fa.areas[ia], fb.areas[ib])
+    if wf:
+        forms_a, forms_b = fa.forms[ia], fb.forms[ib]
+        lower = base + wf * form_lower(forms_a, forms_b)
+
+        def exact(r: np.ndarray, c: np.ndarray) -> np.ndarray:
+            return base[r, c] + wf * form_distance(forms_a, forms_b, r, c)
+
+        got = assign(lower, exact)
+    else:
+        got = assign(base, lambda r, c: base[r, c], known=np.ones(base.shape, dtype=bool))
+    return [(int(ia[r]), int(ib[c])) for r, c in got]
 
 
 def _check_pairs(a: Shape, b: Shape, pairs) -> list[tuple[int | None, int | None]]:
@@ -73,32 +96,44 @@ def _check_pairs(a: Shape, b: Shape, pairs) -> list[tuple[int | None, int | None
 
 
 def match_contours(
-    a: Shape, b: Shape, pairs: Sequence[tuple[int | None, int | None]] | None = None
+    a: Shape, b: Shape, pairs: Sequence[tuple[int | None, int | None]] | None = None,
+    by: str = "cost",
 ) -> list[tuple[int | None, int | None]]:
     """Pair the contours of A with those of B (docs/math.md §14).
 
-    The cost of a pair adds the distance of the two centroids (each shape mapped to the
-    unit box: its bounding box centred, divided by its larger side), ``|log|`` of the ratio
-    of their areas (in the same units) and the shape distance of the two contours
-    normalised (32 vertices by arc length, centred, unit RMS radius, best start shift).
-    ``scipy.optimize.linear_sum_assignment`` minimises the total, outers with outers,
-    then holes with holes, a hole of A pairing only with a hole of B whose outer
-    (innermost containing contour) is the partner of its own.
+    In box units, the cost of pairing contour a of A with contour b of B is
+
+        ``place + ¼·size + ¼·form``
+
+    with ``place = |p_a − p_b|`` (their matching places, :func:`matching_place`),
+    ``size = min(|log(area_a / area_b)|, log 4) / log 4`` (in [0, 1]) and ``form`` the
+    shape distance of the two contours normalised (32 vertices by arc length, centred,
+    unit RMS radius, best start shift; in [0, 2]). Leaving a contour unpaired costs
+    U = 1, so a pair is kept only where it costs less than 2. Outers pair with outers
+    first; then, for each pair of outers, the holes of one with the holes of the other
+    (a hole pairs only with a hole whose outer — innermost containing contour — is its
+    own outer's partner; the holes of an unpaired outer stay unpaired). Each stage is
+    one least-cost assignment (:func:`fdstudio.core.pairing.assign`,
+    ``scipy.optimize.linear_sum_assignment``) with the pairs that are not allowed
+    infeasible, so they do not steer the others; the form term is computed only for
+    the pairs the assignment may take.
 
     Parameters
     ----------
     a, b : the two shapes.
     pairs : pairs the user fixed, ``(i, j)``, ``(i, None)`` (contour i of A has no
         partner) or ``(None, j)``; the other contours are matched automatically.
+    by : ``"cost"`` (the cost above), ``"place"`` (``place`` alone) or ``"form"``
+        (``form`` alone): the pairings the crossing check compares.
 
     Returns
     -------
     list of ``(i or None, j or None)``: every contour of A once, in order (with its partner
     or None), then the contours of B left without a partner. A contour without a partner
-    morphs to or from a point, its *matching place* in the other shape
-    (:func:`matching_place`: its area centroid carried through the two boxes, kept inside
-    its parent's partner).
+    morphs to or from a point (:func:`matching_place`).
     """
+    if by not in COST_WEIGHTS:
+        raise ValueError(f"by must be one of {', '.join(COST_WEIGHTS)}, got {by!r}")
     fixed = _check_pairs(a, b, pairs or [])
     partner_a: dict[int, int | None] = {}
     partner_b: dict[int, int | None] = {}
@@ -107,55 +142,74 @@ def match_contours(
             partner_a[i] = j
         if j is not None:
             partner_b[j] = i
-    any_holes = any(a.holes) and any(b.holes)
-    pa = a.parents() if any_holes else ()
-    pb = b.parents() if any_holes else ()
-    for hole in (False, True):
-        ia = np.array([i for i in range(len(a)) if a.holes[i] == hole and i not in partner_a],
-                      dtype=np.int64)
-        ib = np.array([j for j in range(len(b)) if b.holes[j] == hole and j not in partner_b],
-                      dtype=np.int64)
-        if not ia.size or not ib.size:
-            continue
-        cost = _cost(a, b, ia, ib)
-        if hole:
-            # a hole's partner lies in its outer's partner
-            partner_of = np.full(len(a) + 1, -2, dtype=np.int64)  # the last: no parent
-            for i, j in partner_a.items():
-                if j is not None:
-                    partner_of[i] = j
-            par_a = np.array([len(a) if pa[i] is None else pa[i] for i in ia])
-            par_b = np.array([-1 if pb[j] is None else pb[j] for j in ib])
-            allowed = partner_of[par_a][:, None] == par_b[None, :]
-            cost = np.where(allowed, cost, cost + _FORBIDDEN)
-        else:
-            allowed = np.ones(cost.shape, dtype=bool)
-        rows, cols = linear_sum_assignment(cost)
-        for r, c in zip(rows, cols, strict=True):
-            if allowed[r, c]:
-                partner_a[int(ia[r])] = int(ib[c])
-                partner_b[int(ib[c])] = int(ia[r])
+
+    def take(found: list[tuple[int, int]]) -> None:
+        for i, j in found:
+            partner_a[i] = j
+            partner_b[j] = i
+
+    ia = np.array([i for i in range(len(a)) if not a.holes[i] and i not in partner_a],
+                  dtype=np.int64)
+    ib = np.array([j for j in range(len(b)) if not b.holes[j] and j not in partner_b],
+                  dtype=np.int64)
+    if ia.size and ib.size:
+        take(_stage(a, b, ia, ib, by))
+    if any(a.holes) and any(b.holes):
+        pa, pb = a.parents(), b.parents()
+        free_b: dict[int, list[int]] = {}
+        for j in range(len(b)):
+            if b.holes[j] and j not in partner_b and (q := pb[j]) is not None:
+                free_b.setdefault(q, []).append(j)
+        free_a: dict[int, list[int]] = {}
+        for i in range(len(a)):
+            if a.holes[i] and i not in partner_a and (q := pa[i]) is not None:
+                free_a.setdefault(q, []).append(i)
+        for outer_a, holes_a in sorted(free_a.items()):
+            outer_b = partner_a.get(outer_a)
+            if outer_b is not None and outer_b in free_b:
+                take(_stage(a, b, np.array(holes_a, dtype=np.int64),
+                            np.array(free_b[outer_b], dtype=np.int64), by))
     out: list[tuple[int | None, int | None]] = [(i, partner_a.get(i)) for i in range(len(a))]
     out += [(None, j) for j in range(len(b)) if partner_b.get(j) is None]
     return out
 
 
+def _carry(p: complex, dst: Shape, partner: int | None) -> complex:
+    """Point ``p`` (box units) in ``dst``'s plane; with ``partner``, moved into that
+    contour's region of ``dst`` at least :data:`HOLE_CLEARANCE` from every edge (the
+    nearest such point), or to the region's own matching place where none has it."""
+    if partner is not None:
+        u, o = dst._units()
+        q = clear_point(u, o, dst._regions()[partner], p, HOLE_CLEARANCE)
+        p = dst._features().places[partner] if q is None else q
+    centre, size = dst.box()
+    return complex(p * size + centre)
+
+
 def matching_place(src: Shape, i: int, dst: Shape, parent_partner: int | None) -> complex:
     """Where contour ``i`` of ``src`` grows from or shrinks to in ``dst`` (docs/math.md §14).
 
-    The matching place is the area centroid of the contour carried from ``src``'s box to
-    ``dst``'s box (same relative place); when the contour's parent (the innermost contour
-    containing it) has a partner in ``dst`` and that place falls outside the partner, the
-    partner's vertex nearest to it is taken instead, so a hole stays within its outer.
+    The contour's matching place — the pole of inaccessibility of its region (its
+    interior minus its holes) to 1% of the box, among the points within that 1% of the
+    best the one nearest the region's area centroid
+    (:func:`fdstudio.core.places.region_places`) — carried from ``src``'s box to
+    ``dst``'s box (the same place in box units). For a hole whose outer has a partner in
+    ``dst`` (``parent_partner``), the point is kept inside that partner's region (its
+    interior minus its holes) at least 2% of ``dst``'s box from every edge: the nearest
+    such point where the carried one is not, and the region's own matching place where
+    no point has that clearance. An outer (or a hole whose outer has no partner) grows
+    at its carried place.
     """
-    ca, sa = src.box()
-    cb, sb = dst.box()
-    p = (_area_centroid(src.contours[i]) - ca) / sa * sb + cb
-    if parent_partner is not None:
-        z = dst.contours[parent_partner]
-        if _winding(np.array([p]), z)[0] == 0:
-            p = complex(z[int(np.argmin(np.abs(z - p)))])
-    return complex(p)
+    p = complex(src._features().places[i])
+    return _carry(p, dst, parent_partner if src.holes[i] else None)
+
+
+def carried_place(p: complex, src: Shape, dst: Shape, parent_partner: int | None,
+                  hole: bool) -> complex:
+    """Point ``p`` of ``src``'s plane carried into ``dst``'s box as :func:`matching_place`
+    carries a place (a ``hole`` kept inside ``parent_partner``'s region, 2% clear)."""
+    centre, size = src.box()
+    return _carry((p - centre) / size, dst, parent_partner if hole else None)
 
 
 # -- vertex budget -----------------------------------------------------------------------

@@ -9,9 +9,9 @@ Matching two shapes is :mod:`.matching`; interpolating them, :mod:`.compound`.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
-import scipy.fft as sfft
 
 from .compound_quality import (
     _next_index,
@@ -26,16 +26,11 @@ from .curves import (
     reverse,
     signed_area,
 )
+from .pairing import spectra
+from .places import interior_points, region_places
 
 #: The fewest vertices a contour gets from the budget (docs/math.md §14).
 MIN_CONTOUR_POINTS = 16
-
-#: Vertices of the arc-length resampling used only to compare contours' shapes in matching.
-_MATCH_SAMPLES = 32
-
-#: Vertices of each contour tested for nesting (the majority decides, so one vertex lying
-#: on another contour's outline cannot flip the answer).
-_NEST_SAMPLES = 7
 
 _FILL_RULES = ("nonzero", "evenodd")
 
@@ -58,44 +53,61 @@ def _bbox(z: np.ndarray) -> tuple[float, float, float, float]:
     return float(z.real.min()), float(z.imag.min()), float(z.real.max()), float(z.imag.max())
 
 
-def _mode(values: np.ndarray) -> int:
-    vals, counts = np.unique(values, return_counts=True)
-    return int(vals[np.argmax(counts)])
+def _box_of(pts: np.ndarray) -> tuple[complex, float]:
+    x0, y0, x1, y1 = _bbox(pts)
+    size = max(x1 - x0, y1 - y0)
+    return complex((x0 + x1) / 2, (y0 + y1) / 2), (size if size > 0 else 1.0)
 
 
-def _nesting(contours: Sequence[np.ndarray]) -> tuple[list[list[int]], list[dict[int, int]]]:
-    """For each contour: the others containing it, and their winding numbers around it.
-
-    Contour j contains contour i when most of i's sampled vertices (7, spread along it) lie
-    inside j (winding number ≠ 0); only j whose bounding box holds i's and whose area is
-    larger are tested, and each j is tested against all its candidates at once.
-    """
-    sizes = np.array([z.size for z in contours])
+def _box_units(contours: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Every contour's vertices in box units (the bounding box of all of them centred at
+    0, its larger side 1), concatenated, and the offsets (C + 1)."""
+    sizes = np.fromiter((z.size for z in contours), dtype=np.int64, count=len(contours))
     o = np.concatenate(([0], np.cumsum(sizes)))
     pts = np.concatenate(contours)
+    centre, size = _box_of(pts)
+    return (pts - centre) / size, o
+
+
+def _nesting(contours: Sequence[np.ndarray]
+             ) -> tuple[list[list[int]], list[dict[int, int]], np.ndarray]:
+    """For each contour: the others containing it, their winding numbers around it, and
+    its unsigned area in box units.
+
+    Contour j contains contour i when the winding number of j around a point strictly
+    inside i (:func:`fdstudio.core.places.interior_points`: at least 1e-9 of the box from
+    i's edges, never one of i's vertices, which may lie on j's outline) is not 0. Only j
+    whose bounding box holds i's and whose area is larger are tested, each j against all
+    its candidates at once; everything in box units.
+    """
+    u, o = _box_units(contours)
     starts = o[:-1]
-    boxes = np.stack([np.minimum.reduceat(pts.real, starts), np.minimum.reduceat(pts.imag, starts),
-                      np.maximum.reduceat(pts.real, starts),
-                      np.maximum.reduceat(pts.imag, starts)], axis=1)
-    area = np.abs(contour_areas(pts, o)[0])
+    boxes = np.stack([np.minimum.reduceat(u.real, starts), np.minimum.reduceat(u.imag, starts),
+                      np.maximum.reduceat(u.real, starts),
+                      np.maximum.reduceat(u.imag, starts)], axis=1)
+    area = np.abs(contour_areas(u, o)[0])
+    inside: list[list[int]] = [[] for _ in contours]
+    winds: list[dict[int, int]] = [{} for _ in contours]
+    if len(contours) == 1:
+        return inside, winds, area
     # candidates by bounding boxes and areas, all pairs at once: cand[i, j] when j may hold i
     cand = ((boxes[None, :, 0] <= boxes[:, None, 0]) & (boxes[None, :, 1] <= boxes[:, None, 1])
             & (boxes[None, :, 2] >= boxes[:, None, 2]) & (boxes[None, :, 3] >= boxes[:, None, 3])
             & (area[None, :] > area[:, None]))
-    sample = starts[:, None] + (np.arange(_NEST_SAMPLES)[None, :] * sizes[:, None]) // _NEST_SAMPLES
-    inside: list[list[int]] = [[] for _ in contours]
-    winds: list[dict[int, int]] = [{} for _ in contours]
     holders = np.flatnonzero(cand.any(axis=0))
+    if not holders.size:
+        return inside, winds, area
+    point = interior_points(u, o)
     for j in holders:
         held = np.flatnonzero(cand[:, j])
-        w = _winding(pts[sample[held].ravel()], contours[int(j)]).reshape(held.size, -1)
-        for i, wi in zip(held, w, strict=True):
-            if np.count_nonzero(wi) * 2 > wi.size:
-                inside[int(i)].append(int(j))
-                winds[int(i)][int(j)] = _mode(wi[wi != 0])
+        w = _winding(point[held], u[o[j] : o[j + 1]])
+        for i, wi in zip(held.tolist(), w.tolist(), strict=True):
+            if wi != 0:
+                inside[i].append(int(j))
+                winds[i][int(j)] = int(wi)
     for lst in inside:
         lst.sort()
-    return inside, winds
+    return inside, winds, area
 
 
 def _parents(inside: list[list[int]], areas: np.ndarray) -> tuple[int | None, ...]:
@@ -148,38 +160,40 @@ def _clean_all(contours) -> list[np.ndarray]:
 
 
 def _signed_areas(contours: Sequence[np.ndarray]) -> list[float]:
-    """:func:`~fdstudio.core.curves.signed_area` of each contour, all at once.
+    """:func:`~fdstudio.core.curves.signed_area` of each contour in box units, all at once
+    (only the sign is used: box units keep a tiny or huge shape's areas from under- or
+    overflowing).
 
     One summation over every contour (``np.add.reduceat``) adds the same terms in
-    another order than ``signed_area``'s ``sum``; only the sign is used, so a contour
-    whose area is within rounding of zero (relative to its terms) is summed again as
-    ``signed_area`` sums it, and every sign is that of ``signed_area``.
+    another order than ``signed_area``'s ``sum``; a contour whose area is within rounding
+    of zero (relative to its terms) is summed again as ``signed_area`` sums it, and
+    every sign is that of ``signed_area`` on the contour in box units.
     """
+    u, o = _box_units(contours)
     if len(contours) == 1:
-        return [float(signed_area(contours[0]))]
-    sizes = np.fromiter((z.size for z in contours), dtype=np.int64, count=len(contours))
-    o = np.concatenate(([0], np.cumsum(sizes)))
-    pts = np.concatenate(contours)
-    terms = 0.5 * np.imag(np.conj(pts) * pts[_next_index(o)])
+        return [float(signed_area(u))]
+    terms = 0.5 * np.imag(np.conj(u) * u[_next_index(o)])
     areas = np.add.reduceat(terms, o[:-1])
     scale = np.add.reduceat(np.abs(terms), o[:-1])
     out = areas.tolist()
     for j in np.flatnonzero(np.abs(areas) <= 1e-6 * scale).tolist():
-        out[j] = float(signed_area(contours[j]))
+        out[j] = float(signed_area(u[o[j] : o[j + 1]]))
     return out
 
 
-def _area_centroid(z: np.ndarray) -> complex:
-    zn = np.roll(z, -1)
-    cr = np.imag(np.conj(z) * zn)
-    a = cr.sum()
-    scale = float(np.abs(z - z.mean()).max()) ** 2
-    if abs(a) <= 1e-12 * max(scale, 1e-300):
-        return complex(z.mean())
-    return complex(((z + zn) * cr).sum() / (3.0 * a))
-
-
 # -- the shape ---------------------------------------------------------------------------
+
+
+class Features(NamedTuple):
+    """What matching compares of each contour, in its shape's box units (docs/math.md §14).
+
+    ``places``: matching places (complex, C); ``areas``: unsigned areas (C); ``forms``:
+    normalised forms as spectra (C, 32), see :func:`fdstudio.core.pairing.spectra`.
+    """
+
+    places: np.ndarray
+    areas: np.ndarray
+    forms: np.ndarray
 
 
 class Shape:
@@ -210,7 +224,7 @@ class Shape:
         form: a contour running against its role is reversed, keeping its vertex 0."""
         inside = None
         if holes is None:
-            inside, _ = _nesting(cleaned)
+            inside, _, unit_area = _nesting(cleaned)
             holes = [len(s) % 2 == 1 for s in inside]
         holes = tuple(bool(h) for h in holes)
         if len(holes) != len(cleaned):
@@ -228,7 +242,7 @@ class Shape:
         object.__setattr__(self, "_holes", holes)
         object.__setattr__(self, "_cache", {})
         if inside is not None:  # nesting does not depend on direction: keep it
-            self._cache["parents"] = _parents(inside, self.areas)
+            self._cache["parents"] = _parents(inside, unit_area)
 
     def __setattr__(self, name, value):
         raise AttributeError("Shape is immutable")
@@ -263,11 +277,11 @@ class Shape:
         cleaned = _clean_all(contours)
         if fill_rule == "evenodd":
             return cls(cleaned, None)
-        inside, winds = _nesting(cleaned)
+        inside, winds, _ = _nesting(cleaned)
         keep = []
-        for i, z in enumerate(cleaned):
-            o = 1 if float(signed_area(z)) > 0 else -1
-            # one sample point of z: the winding of the contours around it
+        for i, o in enumerate(np.sign(_signed_areas(cleaned)).tolist()):
+            o = 1 if o > 0 else -1
+            # a point strictly inside z: the winding of the contours around it
             w = sum(winds[i][j] for j in inside[i])
             if w == 0 or w + o == 0:
                 keep.append(i)
@@ -334,54 +348,43 @@ class Shape:
         if "parents" not in self._cache:
             if len(self) == 1:
                 return (None,)
-            inside, _ = _nesting(self._contours)
-            self._cache["parents"] = _parents(inside, self.areas)
+            inside, _, unit_area = _nesting(self._contours)
+            self._cache["parents"] = _parents(inside, unit_area)
         return self._cache["parents"]
 
     def box(self) -> tuple[complex, float]:
         """Centre and size (the larger side) of the bounding box of every contour."""
-        pts = self.points
-        x0, y0, x1, y1 = _bbox(pts)
-        size = max(x1 - x0, y1 - y0)
-        return complex((x0 + x1) / 2, (y0 + y1) / 2), (size if size > 0 else 1.0)
+        return _box_of(self.points)
 
-    def _features(self):
-        """Centroids and areas in box units, and unit-RMS spectra of each contour.
+    def _units(self) -> tuple[np.ndarray, np.ndarray]:
+        """Every vertex in box units (:meth:`box` centred at 0, its larger side 1) and
+        the offsets."""
+        if "units" not in self._cache:
+            u, o = _box_units(self._contours)
+            u.flags.writeable = False
+            self._cache["units"] = (u, o)
+        return self._cache["units"]
 
-        Every contour at once: the closed contours are laid end to end on one arc-length
-        axis (a gap of one unit between two, never sampled) and resampled by one
-        ``np.interp``.
-        """
+    def _regions(self) -> list[list[int]]:
+        """Each contour's region for matching (docs/math.md §14): the contour, then the
+        contours directly inside it of the other kind (an outer's holes, a hole's
+        islands), subtracted from it."""
+        if not any(self._holes):
+            return [[j] for j in range(len(self))]
+        out = [[j] for j in range(len(self))]
+        for c, p in enumerate(self.parents()):
+            if p is not None and self._holes[c] != self._holes[p]:
+                out[p].append(c)
+        return out
+
+    def _features(self) -> Features:
+        """Each contour's matching place, area and form, in box units (docs/math.md §14)."""
         if "features" not in self._cache:
-            centre, size = self.box()
-            pts, o = self.points, self.offsets
-            zn = pts[_next_index(o)]
-            cr = np.imag(np.conj(pts) * zn)
-            a2 = np.add.reduceat(cr, o[:-1])
-            mom = np.add.reduceat((pts + zn) * cr, o[:-1])
-            mean = np.add.reduceat(pts, o[:-1]) / np.diff(o)
-            scale = np.maximum.reduceat(np.abs(pts - np.repeat(mean, np.diff(o))), o[:-1]) ** 2
-            flat = np.abs(a2) <= 2e-12 * np.maximum(scale, 1e-300)
-            cen = np.where(flat, mean, mom / np.where(flat, 1.0, 3.0 * a2))
-            area = np.abs(a2) / 2 / size**2
-            m = _MATCH_SAMPLES
-            seg = np.abs(zn - pts)
-            length = np.add.reduceat(seg, o[:-1])
-            cid = np.repeat(np.arange(len(self)), np.diff(o))
-            # vertex i sits at start_j + (arc length before i); contour j closes at
-            # start_j + L_j on a copy of its vertex 0
-            start = np.concatenate(([0.0], np.cumsum(length + 1.0)[:-1]))
-            before = np.cumsum(seg) - seg - np.repeat(np.cumsum(length) - length, np.diff(o))
-            xp = np.concatenate((start[cid] + before, start + length))
-            fp = np.concatenate((pts, pts[o[:-1]]))
-            srt = np.argsort(xp, kind="stable")
-            xp, fp = xp[srt], fp[srt]
-            t = (start[:, None] + np.arange(m)[None, :] * (length / m)[:, None]).ravel()
-            r = (np.interp(t, xp, fp.real) + 1j * np.interp(t, xp, fp.imag)).reshape(-1, m)
-            r -= r.mean(axis=1, keepdims=True)
-            rms = np.sqrt(np.mean(np.abs(r) ** 2, axis=1, keepdims=True))
-            r /= np.where(rms > 0, rms, 1.0)
-            self._cache["features"] = ((cen - centre) / size, area, sfft.fft(r, axis=-1))
+            u, o = self._units()
+            places = region_places(u, o, self._regions())
+            area = np.abs(contour_areas(u, o)[0])
+            form = spectra(u, o)
+            self._cache["features"] = Features(places, area, form)
         return self._cache["features"]
 
     def __repr__(self) -> str:
