@@ -43,19 +43,40 @@ def _size_cost(aa: np.ndarray, ab: np.ndarray) -> np.ndarray:
     return np.minimum(np.nan_to_num(d, nan=0.0), _LOG4) / _LOG4
 
 
-def _stage(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray, by: str
-           ) -> list[tuple[int, int]]:
-    """The pairs of contours ``ia`` of A with ``ib`` of B at least total cost (each
-    contour unpaired costing U = 1, :func:`fdstudio.core.pairing.assign`)."""
+def _base_cost(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray, by: str) -> np.ndarray:
     fa, fb = a._features(), b._features()
-    wp, ws, wf = COST_WEIGHTS[by]
+    wp, ws, _ = COST_WEIGHTS[by]
     base = np.zeros((ia.size, ib.size))
     if wp:
         base += wp * np.abs(fa.places[ia][:, None] - fb.places[ib][None, :])
     if ws:
         base += ws * _size_cost(fa.areas[ia], fb.areas[ib])
+    return base
+
+
+def pair_costs(a: Shape, b: Shape, by: str = "cost") -> np.ndarray:
+    """The cost of pairing each contour of A with each of B, (len(A), len(B)), as
+    :func:`match_contours` weighs it (every pair computed, allowed or not)."""
+    if by not in COST_WEIGHTS:
+        raise ValueError(f"by must be one of {', '.join(COST_WEIGHTS)}, got {by!r}")
+    ia, ib = np.arange(len(a)), np.arange(len(b))
+    out = _base_cost(a, b, ia, ib, by)
+    wf = COST_WEIGHTS[by][2]
     if wf:
-        forms_a, forms_b = fa.forms[ia], fb.forms[ib]
+        r, c = np.divmod(np.arange(ia.size * ib.size), ib.size)
+        out += wf * form_distance(a._features().forms, b._features().forms, r, c
+                                  ).reshape(out.shape)
+    return out
+
+
+def _stage(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray, by: str
+           ) -> list[tuple[int, int]]:
+    """The pairs of contours ``ia`` of A with ``ib`` of B at least total cost (each
+    contour unpaired costing U = 1, :func:`fdstudio.core.pairing.assign`)."""
+    base = _base_cost(a, b, ia, ib, by)
+    wf = COST_WEIGHTS[by][2]
+    if wf:
+        forms_a, forms_b = a._features().forms[ia], b._features().forms[ib]
         lower = base + wf * form_lower(forms_a, forms_b)
 
         def exact(r: np.ndarray, c: np.ndarray) -> np.ndarray:

@@ -16,6 +16,8 @@ import numpy as np
 import scipy.fft as sfft
 from scipy.optimize import linear_sum_assignment
 
+from .hfs import _BLAS_SERIAL_MNK
+
 __all__ = ["FORM_SAMPLES", "UNPAIRED", "spectra", "form_lower", "form_distance", "assign"]
 
 #: Vertices of the arc-length resampling that compares contours' forms.
@@ -29,6 +31,10 @@ _BATCH = 1 << 14
 
 #: Assignments solved with some costs still bounds before every cost is computed.
 _ROUNDS = 6
+
+#: Each row's and column's pairs of least bound whose costs are computed before the
+#: first assignment (most rows take one of their few best).
+_SEEDS = 8
 
 #: Below this many pairs every cost is computed at once (no bounds, one assignment).
 _SMALL = 4096
@@ -75,7 +81,14 @@ def form_lower(fa: np.ndarray, fb: np.ndarray) -> np.ndarray:
     matrix product.
     """
     m = fa.shape[1]
-    return np.clip(2.0 - 2.0 * (np.abs(fa) @ np.abs(fb).T) / (m * m), 0.0, 2.0)
+    ma, mb = np.abs(fa), np.ascontiguousarray(np.abs(fb).T)
+    dot = np.empty((ma.shape[0], mb.shape[1]))
+    # row blocks under OpenBLAS's one-thread size (hfs._BLAS_SERIAL_MNK): its worker
+    # threads collapse when the cores are busy (30 ms for 500 x 500 x 32 instead of 0.5)
+    rows = max(1, _BLAS_SERIAL_MNK // max(1, m * mb.shape[1]))
+    for k in range(0, ma.shape[0], rows):
+        np.matmul(ma[k : k + rows], mb, out=dot[k : k + rows])
+    return np.clip(2.0 - 2.0 * dot / (m * m), 0.0, 2.0)
 
 
 def form_distance(fa: np.ndarray, fb: np.ndarray, rows: np.ndarray, cols: np.ndarray
@@ -144,16 +157,16 @@ def assign(lower: np.ndarray, exact: Callable[[np.ndarray, np.ndarray], np.ndarr
 
     if n * m <= _SMALL:
         fill(*np.nonzero(~done))
-    else:  # each row's and column's best by the bounds
-        masked = np.where(ok, cost, np.inf)
-        r0 = np.arange(n)
-        c0 = masked.argmin(axis=1)
-        c1 = np.arange(m)
-        r1 = masked.argmin(axis=0)
-        rr, cc = np.concatenate((r0, r1)), np.concatenate((c0, c1))
-        need = ~done[rr, cc]
-        pairs = np.unique(np.stack((rr[need], cc[need])), axis=1)
-        fill(pairs[0], pairs[1])
+    else:  # each row's and column's few best by the bounds
+        masked = np.where(done, np.inf, cost)
+        k = min(_SEEDS, m)
+        c0 = np.argpartition(masked, k - 1, axis=1)[:, :k]
+        k = min(_SEEDS, n)
+        r1 = np.argpartition(masked, k - 1, axis=0)[:k, :]
+        seed = np.zeros((n, m), dtype=bool)
+        seed[np.repeat(np.arange(n), c0.shape[1]), c0.ravel()] = True
+        seed[r1.ravel(), np.tile(np.arange(m), r1.shape[0])] = True
+        fill(*np.nonzero(seed & ~done))
     rounds = 0
     while True:
         gain = np.where(ok, np.minimum(cost - split, 0.0), 0.0)
