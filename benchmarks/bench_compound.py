@@ -38,11 +38,16 @@ How to read these rows:
 
 - *Matching* pairs the contours of two 200-contour shapes (star-like blobs of 64 vertices
   on a jittered grid; the end shape a shuffled, moved and rescaled copy), from fresh
-  `Shape` objects, so the per-contour features (area centroids, 32-vertex normalised
-  spectra) are computed inside the timing, and with holes the nesting (which outer holds
+  `Shape` objects, so the per-contour features (matching places, areas, 32-vertex
+  normalised spectra) are computed inside the timing, and with holes the nesting (which outer holds
   each hole) too; building the shapes (cleaning every contour) is not. The baseline is
   `scipy.optimize.linear_sum_assignment` alone on a random
-  200 × 200 cost.
+  200 × 200 cost. *Matching 500 contours* is one segment of bench_scale's 500-contour
+  project (keys 0 → 1: 500 star-like outers of 100 vertices each, different blobs in
+  each key), timed interleaved with `linear_sum_assignment` alone on a random 500 × 500
+  cost: the form term is computed only for the pairs the assignment may use
+  (`core.pairing.assign`), the places need no search where the area centroid is
+  already a pole (`core.places.region_places`).
 - *HFS* is the sequence at Q = 200 for a 50-contour shape of 200 vertices a contour
   (10 000 in all; 201 × 10 000 complex128 = 31 MiB of output), linear law r = 3. The
   *memory floor* is `np.empty` + `fill` of that array, as in bench_core: the
@@ -136,6 +141,32 @@ def bench_matching(count: int = 200, holes: bool = False) -> list[dict[str, str]
                 "linear_sum_assignment alone", ms(t_match), ms(t_lsa),
                 f"{t_match / t_lsa:.1f}x", "<= 50 ms", "yes" if t_match <= 0.05 else "no",
                 f"{right}/{count} paired back to the shuffled copy")]
+
+
+def bench_matching_scale(count: int = 500, n: int = 100) -> list[dict[str, str]]:
+    """Keys 0 → 1 of bench_scale's 500-contour project: one segment's pairing."""
+    from bench_scale import blobs as scale_blobs
+    from scipy.optimize import linear_sum_assignment
+
+    a_contours, b_contours = scale_blobs(count, n, 1), scale_blobs(count, n, 2)
+    flags = [False] * count
+    cost = np.random.default_rng(3).random((count, count))
+    samples: list[list[float]] = [[], []]
+    for _ in range(_reps(11)):  # interleaved with the baseline
+        a, b = Shape(a_contours, flags), Shape(b_contours, flags)  # not timed
+        gc.collect()
+        t0 = time.perf_counter()
+        match_contours(a, b)
+        samples[0].append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        linear_sum_assignment(cost)
+        samples[1].append(time.perf_counter() - t0)
+    t_match, t_lsa = (statistics.median(x) for x in samples)
+    return [row(f"matching {count} contours x {n} vertices (bench_scale's keys 0 -> 1: "
+                "features + places + cost + assignment) vs linear_sum_assignment alone",
+                ms(t_match), ms(t_lsa), f"{t_match / t_lsa:.1f}x", "<= 100 ms",
+                "yes" if t_match <= 0.1 else "no",
+                "a chain's 3 segments within the open <= 1 s row of bench_scale")]
 
 
 def peak_bytes(fn) -> int:
@@ -301,7 +332,8 @@ def bench_keys(keys: int = 10, frames: int = 100, n: int = 1024) -> list[dict[st
 
 
 def run() -> list[dict[str, str]]:
-    return bench_matching() + bench_matching(holes=True) + bench_hfs() + bench_keys()
+    return (bench_matching() + bench_matching(holes=True) + bench_matching_scale()
+            + bench_hfs() + bench_keys())
 
 
 if __name__ == "__main__":

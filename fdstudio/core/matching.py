@@ -69,10 +69,11 @@ def pair_costs(a: Shape, b: Shape, by: str = "cost") -> np.ndarray:
     return out
 
 
-def _stage(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray, by: str
-           ) -> list[tuple[int, int]]:
+def _stage(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray, by: str,
+           allowed: np.ndarray | None = None) -> list[tuple[int, int]]:
     """The pairs of contours ``ia`` of A with ``ib`` of B at least total cost (each
-    contour unpaired costing U = 1, :func:`fdstudio.core.pairing.assign`)."""
+    contour unpaired costing U = 1, the pairs not ``allowed`` infeasible:
+    :func:`fdstudio.core.pairing.assign`)."""
     base = _base_cost(a, b, ia, ib, by)
     wf = COST_WEIGHTS[by][2]
     if wf:
@@ -82,9 +83,10 @@ def _stage(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray, by: str
         def exact(r: np.ndarray, c: np.ndarray) -> np.ndarray:
             return base[r, c] + wf * form_distance(forms_a, forms_b, r, c)
 
-        got = assign(lower, exact)
+        got = assign(lower, exact, allowed)
     else:
-        got = assign(base, lambda r, c: base[r, c], known=np.ones(base.shape, dtype=bool))
+        got = assign(base, lambda r, c: base[r, c], allowed,
+                     known=np.ones(base.shape, dtype=bool))
     return [(int(ia[r]), int(ib[c])) for r, c in got]
 
 
@@ -176,20 +178,22 @@ def match_contours(
     if ia.size and ib.size:
         take(_stage(a, b, ia, ib, by))
     if any(a.holes) and any(b.holes):
+        # a hole pairs only with a hole whose outer is its own outer's partner: one
+        # assignment of every free hole, the other pairs infeasible
         pa, pb = a.parents(), b.parents()
-        free_b: dict[int, list[int]] = {}
-        for j in range(len(b)):
-            if b.holes[j] and j not in partner_b and (q := pb[j]) is not None:
-                free_b.setdefault(q, []).append(j)
-        free_a: dict[int, list[int]] = {}
-        for i in range(len(a)):
-            if a.holes[i] and i not in partner_a and (q := pa[i]) is not None:
-                free_a.setdefault(q, []).append(i)
-        for outer_a, holes_a in sorted(free_a.items()):
-            outer_b = partner_a.get(outer_a)
-            if outer_b is not None and outer_b in free_b:
-                take(_stage(a, b, np.array(holes_a, dtype=np.int64),
-                            np.array(free_b[outer_b], dtype=np.int64), by))
+        ia = np.array([i for i in range(len(a)) if a.holes[i] and i not in partner_a],
+                      dtype=np.int64)
+        ib = np.array([j for j in range(len(b)) if b.holes[j] and j not in partner_b],
+                      dtype=np.int64)
+        if ia.size and ib.size:
+            want = np.array([-2 if (q := pa[i]) is None or partner_a.get(q) is None
+                             else partner_a[q] for i in ia.tolist()], dtype=np.int64)
+            have = np.array([-1 if (q := pb[j]) is None else q for j in ib.tolist()],
+                            dtype=np.int64)
+            allowed = want[:, None] == have[None, :]
+            rows, cols = np.nonzero(allowed.any(axis=1))[0], np.nonzero(allowed.any(axis=0))[0]
+            if rows.size:
+                take(_stage(a, b, ia[rows], ib[cols], by, allowed[np.ix_(rows, cols)]))
     out: list[tuple[int | None, int | None]] = [(i, partner_a.get(i)) for i in range(len(a))]
     out += [(None, j) for j in range(len(b)) if partner_b.get(j) is None]
     return out

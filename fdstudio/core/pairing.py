@@ -34,7 +34,7 @@ _ROUNDS = 6
 
 #: Each row's and column's pairs of least bound whose costs are computed before the
 #: first assignment (most rows take one of their few best).
-_SEEDS = 8
+_SEEDS = 16
 
 #: Below this many pairs every cost is computed at once (no bounds, one assignment).
 _SMALL = 4096
@@ -157,16 +157,14 @@ def assign(lower: np.ndarray, exact: Callable[[np.ndarray, np.ndarray], np.ndarr
 
     if n * m <= _SMALL:
         fill(*np.nonzero(~done))
-    else:  # each row's and column's few best by the bounds
+    else:  # each row's and column's few best by the bounds (np.partition: the k-th
+        # value; argpartition is ten times slower)
         masked = np.where(done, np.inf, cost)
-        k = min(_SEEDS, m)
-        c0 = np.argpartition(masked, k - 1, axis=1)[:, :k]
-        k = min(_SEEDS, n)
-        r1 = np.argpartition(masked, k - 1, axis=0)[:k, :]
-        seed = np.zeros((n, m), dtype=bool)
-        seed[np.repeat(np.arange(n), c0.shape[1]), c0.ravel()] = True
-        seed[r1.ravel(), np.tile(np.arange(m), r1.shape[0])] = True
-        fill(*np.nonzero(seed & ~done))
+        row = np.partition(masked, min(_SEEDS, m) - 1, axis=1)[:, min(_SEEDS, m) - 1]
+        col = np.partition(masked, min(_SEEDS, n) - 1, axis=0)[min(_SEEDS, n) - 1]
+        seed = (masked <= row[:, None]) | (masked <= col[None, :])
+        seed &= ~done
+        fill(*np.nonzero(seed))
     rounds = 0
     while True:
         gain = np.where(ok, np.minimum(cost - split, 0.0), 0.0)

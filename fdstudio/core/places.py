@@ -36,10 +36,9 @@ NEST_CLEARANCE = 1e-9
 #: points whose distance from the edges is within it of the best are all poles.
 PLACE_TOLERANCE = 0.01
 
-#: GEOS's search stops when no cell can beat the best found by more than this (box
-#: units); finer than :data:`PLACE_TOLERANCE`, so the poles' set is taken against a best
-#: within a tenth of it of the true one.
-_MIC_TOLERANCE = PLACE_TOLERANCE / 10
+#: GEOS's search (``maximum_inscribed_circle``) stops when no cell can beat the best
+#: found by more than this: the pole found to the place tolerance.
+_MIC_TOLERANCE = PLACE_TOLERANCE
 
 #: Segments a quarter circle of ``shapely.buffer``: its arcs are chords, whose points lie
 #: closer to the edges than the radius by at most ``1 − cos(π / (4·16))`` of it
@@ -163,24 +162,48 @@ def interior_points(u: np.ndarray, o: np.ndarray) -> np.ndarray:
     return out
 
 
+def _pole_bound(u: np.ndarray, o: np.ndarray, which: np.ndarray, origin: np.ndarray
+                ) -> np.ndarray:
+    """An upper bound of the largest distance from its edges of a point inside each of
+    contours ``which``: a disc of that radius fits in the contour's bounding box, and
+    in its area, which is at most the sum of the unsigned triangles of the fan from
+    ``origin`` (a point of non-zero winding lies in one of them, however the contour
+    crosses itself)."""
+    lo_x = np.minimum.reduceat(u.real, o[:-1])[which]
+    hi_x = np.maximum.reduceat(u.real, o[:-1])[which]
+    lo_y = np.minimum.reduceat(u.imag, o[:-1])[which]
+    hi_y = np.maximum.reduceat(u.imag, o[:-1])[which]
+    sizes = np.diff(o)[which]
+    start = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+    idx = np.repeat(o[:-1][which] - start, sizes) + np.arange(int(sizes.sum()))
+    at = np.repeat(origin, sizes)
+    w, wn = u[idx] - at, u[_next_index(o)[idx]] - at
+    fan = np.add.reduceat(np.abs(w.real * wn.imag - w.imag * wn.real), start) / 2
+    return np.minimum(np.minimum(hi_x - lo_x, hi_y - lo_y) / 2, np.sqrt(fan / np.pi))
+
+
 def region_places(u: np.ndarray, o: np.ndarray, groups: Sequence[Sequence[int]],
                   tolerance: float = PLACE_TOLERANCE) -> np.ndarray:
     """The matching place of each region (docs/math.md §14), in box units.
 
     ``groups[r]`` is region r: a contour, then the contours subtracted from it. Its
-    place is a point of the set P of points whose distance from the region's edges is
-    at least ``max(d − tolerance, d / 2)`` (d the largest distance, the pole's): the one
-    nearest the region's area centroid. So for a convex or symmetric region whose
-    centroid is nearly a pole the place *is* the centroid; for a ring, a C or an L it is
-    the nearest point of P. ``d / 2`` keeps the place off the outline for regions
-    thinner than the tolerance.
+    pole of inaccessibility is found to ``tolerance``: a point at distance d̂ from the
+    region's edges, the largest distance d* being at most d̂ + tolerance. The place is
+    the point of the set P of points at least ``max(d̂ − tolerance, d̂ / 2)`` from the
+    edges (within the tolerance of the best found, so at least d* − 2·tolerance) nearest
+    the region's area centroid. So for a convex or symmetric region whose centroid is
+    nearly a pole the place *is* the centroid; for a ring, a C or an L it is the nearest
+    point of P. ``d̂ / 2`` keeps the place off the outline of regions thinner than the
+    tolerance.
 
-    The centroid is checked first against an upper bound of d (half the smaller side of
-    the contour's bounding box), which settles most regions without a search. The others
-    get d from GEOS's maximum inscribed circle (to a tenth of the tolerance), P as the
+    The centroid is checked first against an upper bound of d* (:func:`_pole_bound`):
+    where its distance is at least ``max(bound − tolerance, bound / 2)`` it is the place
+    whatever d̂ would be, with no search (most contours). The others get d̂ from GEOS's
+    maximum inscribed circle (``shapely.maximum_inscribed_circle`` with the tolerance:
+    its search stops when no cell can beat the best found by more than that), P as the
     region eroded by the threshold (``shapely.buffer``, its arcs' chords kept outside the
-    threshold), and the nearest point of P by ``shapely.shortest_line``; where that
-    fails (an invalid region GEOS cannot erode) the place is the circle's centre.
+    threshold) and the nearest point of P by ``shapely.shortest_line``; where that fails
+    (an invalid region GEOS cannot erode) the place is the circle's centre.
     """
     area, mom = _moments(u, o)
     first = np.array([g[0] for g in groups], dtype=np.int64)
@@ -193,11 +216,7 @@ def region_places(u: np.ndarray, o: np.ndarray, groups: Sequence[Sequence[int]],
                                                               area[first], 1.0),
                        (np.add.reduceat(u, o[:-1]) / np.diff(o))[first])
     cen = np.where(ra * area[first] > 0, rm / np.where(ra != 0, ra, 1.0), own_cen)
-    lo_x = np.minimum.reduceat(u.real, o[:-1])[first]
-    hi_x = np.maximum.reduceat(u.real, o[:-1])[first]
-    lo_y = np.minimum.reduceat(u.imag, o[:-1])[first]
-    hi_y = np.maximum.reduceat(u.imag, o[:-1])[first]
-    bound = np.minimum(hi_x - lo_x, hi_y - lo_y) / 2
+    bound = _pole_bound(u, o, first, own_cen)
     dist, wind = edge_queries(u, o, cen, groups)
     inside = _inside(wind, groups)
     out = cen.copy()

@@ -27,7 +27,7 @@ from .curves import (
     signed_area,
 )
 from .pairing import spectra
-from .places import interior_points, region_places
+from .places import edge_queries, interior_points, region_places
 
 #: The fewest vertices a contour gets from the budget (docs/math.md §14).
 MIN_CONTOUR_POINTS = 16
@@ -77,8 +77,8 @@ def _nesting(contours: Sequence[np.ndarray]
     Contour j contains contour i when the winding number of j around a point strictly
     inside i (:func:`fdstudio.core.places.interior_points`: at least 1e-9 of the box from
     i's edges, never one of i's vertices, which may lie on j's outline) is not 0. Only j
-    whose bounding box holds i's and whose area is larger are tested, each j against all
-    its candidates at once; everything in box units.
+    whose bounding box holds i's and whose area is larger are tested, every candidate
+    pair at once (:func:`fdstudio.core.places.edge_queries`); everything in box units.
     """
     u, o = _box_units(contours)
     starts = o[:-1]
@@ -94,19 +94,15 @@ def _nesting(contours: Sequence[np.ndarray]
     cand = ((boxes[None, :, 0] <= boxes[:, None, 0]) & (boxes[None, :, 1] <= boxes[:, None, 1])
             & (boxes[None, :, 2] >= boxes[:, None, 2]) & (boxes[None, :, 3] >= boxes[:, None, 3])
             & (area[None, :] > area[:, None]))
-    holders = np.flatnonzero(cand.any(axis=0))
-    if not holders.size:
+    if not cand.any():
         return inside, winds, area
     point = interior_points(u, o)
-    for j in holders:
-        held = np.flatnonzero(cand[:, j])
-        w = _winding(point[held], u[o[j] : o[j + 1]])
-        for i, wi in zip(held.tolist(), w.tolist(), strict=True):
-            if wi != 0:
-                inside[i].append(int(j))
-                winds[i][int(j)] = int(wi)
-    for lst in inside:
-        lst.sort()
+    held, holder = np.nonzero(cand)  # every candidate pair at once, i's point against j
+    _, wind = edge_queries(u, o, point[held], holder[:, None].tolist())
+    for i, j, w in zip(held.tolist(), holder.tolist(), wind.tolist(), strict=True):
+        if w != 0:
+            inside[i].append(j)
+            winds[i][j] = w
     return inside, winds, area
 
 

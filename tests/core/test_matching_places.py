@@ -159,13 +159,16 @@ def test_L_place_is_the_pole_nearest_the_centroid(rotation):
     q, d = grid([z], 0.02)
     best = d.max()  # within 0.015 of the true best (half a cell's diagonal)
     assert best == pytest.approx(5 * np.sqrt(2) / (1 + np.sqrt(2)), abs=0.015)
-    assert edge_distance([z], p) >= best - tol
-    # among the points within the tolerance of the best, the one nearest the centroid:
-    # no grid point well within that set is nearer it (to the grid's resolution)
+    # the pole found to the tolerance, the place within the tolerance of it
+    assert edge_distance([z], p) >= best - 2 * tol
+    # among the points within the tolerance of the best found, the one nearest the
+    # centroid: no grid point surely in that set (within tol − 0.02 of the grid's best,
+    # which is within 0.015 of the true best) is nearer it, to the grid's resolution
     cen = (25 / 6 + 25j / 6) * turn + (3 - 2j)  # the L's area centroid
-    rival = np.abs(q[d >= best - tol / 2] - cen).min()
+    rival = np.abs(q[d >= best - tol + 0.02] - cen).min()
     assert abs(p - cen) <= rival + 0.02
-    assert abs(p - cen) == pytest.approx(abs((3 + 3j) - 25 / 6 * (1 + 1j)), abs=0.05)
+    # on the diagonal from the notch's corner, about (3, 3) of the upright L
+    assert abs(p - cen) == pytest.approx(abs((3 + 3j) - 25 / 6 * (1 + 1j)), abs=0.15)
 
 
 def test_ring_place_lies_in_the_ring_not_its_hole():
