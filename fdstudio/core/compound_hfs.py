@@ -4,7 +4,12 @@ Calling :func:`fdstudio.core.interpolate.interpolate` once per contour pair cost
 ~0.2 ms a call — for 50 contours four times writing the frames at all
 (benchmarks/bench_compound.py). Here the plans of every pair are made at once on (pairs,
 frames) arrays, with ``interpolate``'s arithmetic step for step, and the frames written by
-row blocks.
+row blocks. The frames equal ``interpolate``'s pair by pair to rounding, not bit for bit:
+a run of frames cut at a block edge is two BLAS products instead of one, summed in
+another order (measured: at most 1.6e-16 of the shape's box — 3.6e-15 on the 24-unit box
+of bench_compound's 50-contour case, in the frames at block edges, 1-4% of them; with
+neither the block size nor OpenBLAS's one-thread size cutting a run, bit for bit).
+tests/core/test_compound_hfs.py asserts ≤ 1e-12, docs/math.md §14's bound.
 """
 
 from __future__ import annotations
@@ -93,8 +98,9 @@ def _plan_runs(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets: np
     ``γ_q = 1 − α_q``. Only the distinct ``B_m`` (one a run of frames) are transformed,
     ``e_k`` is looked up, and the frames are written as small real matrix products on
     the output's (x, y) view — the basis and coefficients of
-    :func:`fdstudio.core.hfs.hfs_basis` and ``hfs_coefficients``, so the frames
-    are ``interpolate``'s bit for bit wherever it takes that path. What ``interpolate``
+    :func:`fdstudio.core.hfs.hfs_basis` and ``hfs_coefficients``, so the frames equal
+    ``interpolate``'s where it takes that path to rounding (≤ 1e-12 of the box; they
+    differ in the last bits where a run is split at a block edge). What ``interpolate``
     does once per call — distances, budgets, λ, α, translation — is done here on (pairs,
     frames) arrays.
     """

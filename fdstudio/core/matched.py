@@ -82,8 +82,9 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
     the same frames bit for bit — and HFS writes each pair's frames straight into the
     output from the few distinct states of its plan
     (:func:`fdstudio.core.compound_hfs.hfs_frames`: ``interpolate``'s plan and arithmetic,
-    so equal to it to rounding, bit for bit where ``interpolate`` takes the same
-    few-states path), since calling ``interpolate`` 50 times costs a fixed ~0.2 ms a call
+    so equal to it to rounding — ≤ 1e-12 of the box, measured ≤ 1.6e-16 of it where a
+    run of frames is split at a block edge), since calling ``interpolate`` 50 times
+    costs a fixed ~0.2 ms a call
     (benchmarks/bench_compound.py). Every other mode and option runs ``interpolate`` per
     pair.
 
