@@ -276,3 +276,24 @@ def test_nesting_and_orientation_are_scale_free(scale):
         w = (z - z.mean()) / scale
         area = 0.5 * np.imag(np.conj(w) * np.roll(w, -1)).sum()
         assert (area < 0) == h
+
+
+def test_a_hole_absent_from_later_keys_stays_inside_every_partner():
+    from fdstudio.core.keyframes import match_chain
+
+    a = Shape([square(0, 0, 10, 10, 80), ring_of(8, 8, 1.0)], [False, True])
+    l1 = Shape.single(L_SHAPE)
+    # the next key: an L of thinner arms (4 wide), so the point carried from key 1 (2%
+    # inside one of the first L's arms, at x or y = 4.8) falls into its notch
+    l2 = Shape.single(poly((0, 0), (10, 0), (10, 4), (4, 4), (4, 10), (0, 10), n=120))
+    chain = match_chain([a, l1, l2])
+    track = chain.track_of(0)[1]
+    carried = chain.polygons(1)[track][0]
+    assert not filled(l2.contours, (carried - l1.box()[0]) / l1.box()[1] * l2.box()[1]
+                      + l2.box()[0])
+    for k, key in ((1, l1), (2, l2)):
+        z = chain.polygons(k)[track]
+        assert np.all(z == z[0])
+        p = z[0]
+        assert filled(key.contours, p), k
+        assert edge_distance(key.contours, p) >= HOLE_CLEARANCE * key.box()[1], k
