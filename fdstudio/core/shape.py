@@ -34,6 +34,9 @@ MIN_CONTOUR_POINTS = 16
 
 _FILL_RULES = ("nonzero", "evenodd")
 
+#: Edges measured at once when testing nesting (bounds the temporary arrays).
+_NEST_EDGES = 1 << 18
+
 
 # -- geometry helpers ------------------------------------------------------------------
 
@@ -97,8 +100,14 @@ def _nesting(contours: Sequence[np.ndarray]
     if not cand.any():
         return inside, winds, area
     point = interior_points(u, o)
-    held, holder = np.nonzero(cand)  # every candidate pair at once, i's point against j
-    _, wind = edge_queries(u, o, point[held], holder[:, None].tolist())
+    held, holder = np.nonzero(cand)  # the candidate pairs, i's point against j
+    # at most about _NEST_EDGES edges measured at once (deeply nested shapes have ~C²/2
+    # pairs)
+    load = np.cumsum(np.diff(o)[holder])
+    cut = np.searchsorted(load, np.arange(_NEST_EDGES, int(load[-1]), _NEST_EDGES))
+    wind = np.concatenate([
+        edge_queries(u, o, point[h], j[:, None].tolist())[1]
+        for h, j in zip(np.split(held, cut), np.split(holder, cut), strict=True) if h.size])
     for i, j, w in zip(held.tolist(), holder.tolist(), wind.tolist(), strict=True):
         if w != 0:
             inside[i].append(j)
