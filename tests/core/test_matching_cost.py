@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import linear_sum_assignment
 
-from fdstudio.core import circle, preset, resample, reverse
+from fdstudio.core import circle, pairing, preset, resample, reverse
 from fdstudio.core.compound import Shape, crossing_counts, interpolate_shapes, match_contours
 from fdstudio.core.matching import COST_WEIGHTS, pair_costs
 from fdstudio.core.pairing import UNPAIRED, assign, form_distance, form_lower, spectra
@@ -293,6 +293,9 @@ def moved(s: Shape, scale: float, shift: complex) -> Shape:
 
 CASES = {
     "blobs": lambda: (Shape(*blobs(5, 16)), Shape(*blobs(6, 14))),
+    # 90 × 90 outers: more than pairing._SMALL pairs, so the form costs are bounds first
+    "many blobs": lambda: (Shape(*blobs(11, 90, holes=False)),
+                           Shape(*blobs(12, 90, holes=False))),
     "two holes": lambda: (two_holes(1.0, 2.2), two_holes(2.2, 1.0)),
     "B → 8": lambda: (glyph("B"), glyph("8")),
     "ab → cd": lambda: (glyph("ab"), glyph("cd")),
@@ -304,6 +307,8 @@ CASES = {
 @pytest.mark.parametrize("by", ["cost", "place", "form"])
 def test_pairs_do_not_change_when_a_shape_is_moved_or_scaled(name, by):
     a, b = CASES[name]()
+    if name == "many blobs":
+        assert len(a) * len(b) > pairing._SMALL
     want = match_contours(a, b, by=by)
     for scale in (1e-6, 1.0, 1e6):
         for shift in (0, 1e6 + 1e6j):
@@ -321,3 +326,12 @@ def test_no_underflow_or_overflow_at_extreme_scales(scale):
         for f in (sa._features(), sb._features()):
             assert np.all(np.isfinite(f.places)) and np.all(f.areas > 0)
             assert np.all(np.isfinite(f.forms))
+
+
+@pytest.mark.parametrize("by", ["cost", "form"])
+def test_large_pairings_are_optimal_with_bounded_form_costs(by):
+    a, b = CASES["many blobs"]()
+    got = [(i, j) for i, j in match_contours(a, b, by=by) if i is not None and j is not None]
+    cost = pair_costs(a, b, by=by)
+    assert total(cost, got) == pytest.approx(
+        slot_assignment(cost, np.ones(cost.shape, dtype=bool)), abs=1e-9)
