@@ -1,0 +1,539 @@
+"""Crossing frames along a path (docs/math.md §14, "Crossing check").
+
+A *crossing frame* is an in-between in which an edge of some contour properly crosses
+another edge — of itself, or of another contour, unless those two contours already meet
+in a key (overlapping outers that overlap in the keys do not count). *Properly*: the two
+edges cross at one point inside both (each edge has the other's endpoints strictly on
+either side of its line); edges that only touch, or overlap along a line, do not count.
+
+Frames are contours laid end to end, ``offsets`` (C + 1 ints) their layout; a contour of a
+compound path is a *track* (the same slot in every frame). On a linear path every vertex
+moves on a straight line, ``z(s) = z0 + s·(z1 − z0)``, and the test of two edges at ``s``
+is four quadratics in ``s``, so the frames where two edges cross are found exactly for any
+grid of ``s`` without computing the frames (:func:`linear_crossings`):
+
+1. *Star certificate* (a track on its own): every in-between of a track whose vertices
+   keep a strictly increasing angle around the track's moving centroid — each edge's
+   ``cross(z_i − c, z_{i+1} − c)`` a quadratic in ``s``, positive on the grid's span, and
+   the track winding once — is star-shaped, so it cannot cross itself.
+2. *Separation* (two tracks): the moving bounding boxes of two tracks (each side a
+   straight line in ``s``) overlap on one interval of ``s`` only; over it a direction
+   that separates the two tracks at both ends of a window separates them throughout
+   (a vertex moves on a segment, so its projection is between its ends').
+3. *Edges*: what is left — tracks without the certificate, pairs of tracks not separated
+   — goes edge pair by edge pair: pairs of edges whose boxes over the window overlap (an
+   x-sweep), the roots of the four quadratics split the window where the test can
+   change, and the grid points in the pieces where two edges cross are tested exactly.
+
+Frames of any mode go frame by frame through the same code (:func:`frame_crossings`: a
+frame is a path that does not move).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+import shapely
+
+__all__ = [
+    "GRID_FACTOR",
+    "key_contacts",
+    "linear_crossings",
+    "frame_crossings",
+]
+
+#: The crossing check's grid: at least this many times finer than a segment's frames
+#: (a coarser grid misses folds between frames; docs/math.md §14).
+GRID_FACTOR = 8
+
+#: Candidate edge pairs handled at once (bounds memory).
+_CHUNK = 1 << 20
+#: Halvings of a window in the separation test of two tracks.
+_SEPARATION_DEPTH = 3
+#: Relative margin of the star certificate (box units squared).
+_STAR_MARGIN = 1e-12
+
+
+def _cross(a, b):
+    return a.real * b.imag - a.imag * b.real
+
+
+def _layout(offsets, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    o = np.asarray(offsets, dtype=np.int64).ravel()
+    if o.size < 2 or o[0] != 0 or o[-1] != n or np.any(np.diff(o) < 1):
+        raise ValueError(f"offsets must rise from 0 to {n} (the vertices), one or more "
+                         "vertices a contour")
+    cid = np.repeat(np.arange(o.size - 1), np.diff(o))
+    nxt = np.arange(1, n + 1)
+    nxt[o[1:] - 1] = o[:-1]
+    return o, cid, nxt
+
+
+def _exempt_codes(exempt, c: int) -> np.ndarray:
+    if exempt is None:
+        return np.zeros(0, dtype=np.int64)
+    e = np.asarray(exempt, dtype=np.int64).reshape(-1, 2)
+    lo, hi = np.minimum(e[:, 0], e[:, 1]), np.maximum(e[:, 0], e[:, 1])
+    return np.unique(lo * c + hi)
+
+
+def key_contacts(z0, z1, offsets) -> np.ndarray:
+    """Pairs of tracks ``(t, u)``, t < u, whose polygons meet (cross or touch) in either
+    key: ``z0`` (frame 0) or ``z1`` (the last frame). A track of zero extent in a key (the
+    point a contour without a partner grows from) meets nothing there.
+
+    Returns an int array (K, 2), sorted.
+    """
+    out = []
+    for z in (np.asarray(z0, dtype=complex).ravel(), np.asarray(z1, dtype=complex).ravel()):
+        o, cid, _ = _layout(offsets, z.size)
+        c = o.size - 1
+        if c < 2:
+            continue
+        starts = o[:-1]
+        x0 = np.minimum.reduceat(z.real, starts)
+        x1 = np.maximum.reduceat(z.real, starts)
+        y0 = np.minimum.reduceat(z.imag, starts)
+        y1 = np.maximum.reduceat(z.imag, starts)
+        real = ((x1 > x0) | (y1 > y0)) & (np.diff(o) >= 2)
+        # only tracks whose boxes meet can meet: most pairs never reach shapely
+        cand = list(_box_pairs(x0, x1, y0, y1))
+        if not cand:
+            continue
+        ti = np.concatenate([c_[0] for c_ in cand])
+        tj = np.concatenate([c_[1] for c_ in cand])
+        keep = real[ti] & real[tj]
+        ti, tj = ti[keep], tj[keep]
+        if not ti.size:
+            continue
+        used = np.unique(np.concatenate((ti, tj)))
+        # each track closed by its first vertex again: one linestring a track
+        sizes = np.diff(o)[used]
+        idx, _ = _ragged(o[used], sizes + 1)
+        idx = np.where(idx == np.repeat(o[used] + sizes, sizes + 1),
+                       np.repeat(o[used], sizes + 1), idx)  # the last: vertex 0 again
+        ids = np.repeat(np.arange(used.size), sizes + 1)
+        lines = shapely.linestrings(np.stack((z.real[idx], z.imag[idx]), axis=1), indices=ids)
+        at = np.searchsorted(used, ti), np.searchsorted(used, tj)
+        meet = shapely.intersects(lines[at[0]], lines[at[1]])
+        lo, hi = np.minimum(ti, tj)[meet], np.maximum(ti, tj)[meet]
+        out.append(np.stack((lo, hi), axis=1))
+    if not out:
+        return np.zeros((0, 2), dtype=np.int64)
+    return np.unique(np.concatenate(out), axis=0).astype(np.int64)
+
+
+# -- candidate pairs of boxes --------------------------------------------------------------
+
+
+def _box_pairs(x0, x1, y0, y1, group=None) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    """Pairs ``(i, j)``, i ≠ j, each once, of boxes of one group that overlap (edges
+    included), in chunks: an x-sweep, every group in its own slot of the sweep axis."""
+    n = int(x0.size)
+    if n < 2:
+        return
+    g = np.zeros(n) if group is None else np.asarray(group, dtype=float)
+    lo = float(x0.min())
+    span = float((x1 - lo).max())
+    width = 2.0 * span + 1.0
+    # slot keys carry rounding of about ε·groups·width: boxes are widened by far more and
+    # the exact test below drops what the widening let in
+    pad = 1e-12 * (float(g.max()) + 1.0) * width
+    k0 = (x0 - lo) + g * width
+    k1 = (x1 - lo) + g * width + pad
+    order = np.argsort(k0, kind="stable")
+    xs = k0[order]
+    end = np.searchsorted(xs, k1[order], side="right")
+    counts = np.maximum(end - np.arange(1, n + 1), 0)
+    cum = np.cumsum(counts)
+    pos = 0
+    while pos < n:
+        base = int(cum[pos - 1]) if pos else 0
+        stop = int(np.searchsorted(cum, base + _CHUNK, side="right"))
+        stop = min(max(stop, pos + 1), n)
+        c = counts[pos:stop]
+        m = int(c.sum())
+        if m:
+            at = np.repeat(np.arange(pos, stop), c)
+            step = np.arange(m) - np.repeat(np.cumsum(c) - c, c)
+            i = order[at]
+            j = order[at + 1 + step]
+            keep = ((g[i] == g[j]) & (x0[i] <= x1[j]) & (x0[j] <= x1[i])
+                    & (y0[i] <= y1[j]) & (y0[j] <= y1[i]))
+            if keep.any():
+                yield i[keep], j[keep]
+        pos = stop
+
+
+# -- the exact test of two moving edges ----------------------------------------------------
+
+
+def _quadratics(w0, dw, nxt, ei, ej) -> np.ndarray:
+    """Coefficients (M, 4, 3) of the four orientations of edges ``ei`` and ``ej`` as
+    polynomials in s: ``o(s) = c0 + c1·s + c2·s²``."""
+    a, da = w0[ei], dw[ei]
+    a2, da2 = w0[nxt[ei]], dw[nxt[ei]]
+    b, db = w0[ej], dw[ej]
+    b2, db2 = w0[nxt[ej]], dw[nxt[ej]]
+    out = np.empty((ei.size, 4, 3))
+    for k, (u0, du, v0, dv) in enumerate((
+            (a2 - a, da2 - da, b - a, db - da),
+            (a2 - a, da2 - da, b2 - a, db2 - da),
+            (b2 - b, db2 - db, a - b, da - db),
+            (b2 - b, db2 - db, a2 - b, da2 - db))):
+        out[:, k, 0] = _cross(u0, v0)
+        out[:, k, 1] = _cross(u0, dv) + _cross(du, v0)
+        out[:, k, 2] = _cross(du, dv)
+    return out
+
+
+def _proper(o: np.ndarray) -> np.ndarray:
+    """The crossing test on orientations (..., 4): each edge has the other's endpoints
+    strictly on either side of its line."""
+    return (o[..., 0] * o[..., 1] < 0) & (o[..., 2] * o[..., 3] < 0)
+
+
+def _at(coef: np.ndarray, s: np.ndarray) -> np.ndarray:
+    return coef[..., 0] + s[..., None] * (coef[..., 1] + s[..., None] * coef[..., 2])
+
+
+def _roots(coef: np.ndarray) -> np.ndarray:
+    """Real roots (…, 2) of ``c0 + c1·s + c2·s²`` (NaN where there are none)."""
+    c0, c1, c2 = coef[..., 0], coef[..., 1], coef[..., 2]
+    scale = np.maximum(np.maximum(np.abs(c0), np.abs(c1)), np.abs(c2))
+    out = np.full(c0.shape + (2,), np.nan)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        quad = np.abs(c2) > 1e-14 * scale
+        disc = c1 * c1 - 4.0 * c2 * c0
+        sq = np.sqrt(np.where(quad & (disc >= 0), disc, np.nan))
+        q = -0.5 * (c1 + np.where(c1 >= 0, sq, -sq))
+        out[..., 0] = np.where(quad, q / c2, np.where(c1 != 0, -c0 / c1, np.nan))
+        out[..., 1] = np.where(quad, c0 / q, np.nan)
+    return out
+
+
+def _mark(coef: np.ndarray, lo: np.ndarray, hi: np.ndarray, s: np.ndarray,
+          hits: np.ndarray) -> None:
+    """Set ``hits[k]`` for every grid point ``s[k]`` in ``[lo, hi]`` at which a pair of
+    edges (their orientation polynomials ``coef``) properly crosses.
+
+    The roots of the four polynomials split each pair's window into pieces on which the
+    test cannot change; the grid points of the pieces where it holds (and their
+    neighbours, against rounding at a root) are tested exactly."""
+    m = coef.shape[0]
+    if not m:
+        return
+    r = _roots(coef).reshape(m, 8)
+    inside = (r > lo[:, None]) & (r < hi[:, None])
+    r = np.where(inside, r, hi[:, None])
+    bp = np.sort(np.concatenate((lo[:, None], r, hi[:, None]), axis=1), axis=1)
+    mid = 0.5 * (bp[:, :-1] + bp[:, 1:])
+    ok = _proper(_at(coef[:, None, :, :], mid)) & (bp[:, 1:] > bp[:, :-1])
+    ok[:, 0] |= _proper(_at(coef, lo))  # a window's single grid point, or a piece of width 0
+    pi, pk = np.nonzero(ok)
+    if not pi.size:
+        return
+    g_lo = np.searchsorted(s, lo[pi], side="left")
+    g_hi = np.searchsorted(s, hi[pi], side="right")
+    first = np.maximum(np.searchsorted(s, bp[pi, pk], side="left") - 1, g_lo)
+    last = np.minimum(np.searchsorted(s, bp[pi, pk + 1], side="right") + 1, g_hi)
+    count = np.maximum(last - first, 0)
+    total = int(count.sum())
+    if not total:
+        return
+    which = np.repeat(pi, count)
+    k = np.repeat(first - np.cumsum(count) + count, count) + np.arange(total)
+    hit = _proper(_at(coef[which], s[k]))
+    hits[k[hit]] = True
+
+
+# -- tracks -------------------------------------------------------------------------------
+
+
+def _centres(w: np.ndarray, o: np.ndarray, nxt: np.ndarray) -> np.ndarray:
+    """Area centroid of each track (the vertex mean where the area is ~0)."""
+    sizes = np.diff(o)
+    wn = w[nxt]
+    cr = _cross(w, wn)
+    a2 = np.add.reduceat(cr, o[:-1])
+    mom = np.add.reduceat((w + wn) * cr, o[:-1])
+    mean = np.add.reduceat(w, o[:-1]) / sizes
+    spread = np.maximum.reduceat(np.abs(w - np.repeat(mean, sizes)), o[:-1]) ** 2
+    flat = np.abs(a2) <= 1e-9 * np.maximum(spread, 1e-300)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cen = mom / (3.0 * a2)
+    return np.where(flat, mean, cen)
+
+
+def _quad_min(c0, c1, c2, lo, hi):
+    """Least value of ``c0 + c1·s + c2·s²`` on ``[lo, hi]``."""
+    out = np.minimum(c0 + lo * (c1 + lo * c2), c0 + hi * (c1 + hi * c2))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v = -c1 / (2.0 * c2)
+    inner = (c2 > 0) & (v > lo) & (v < hi)
+    vv = np.where(inner, v, lo)
+    return np.where(inner, np.minimum(out, c0 + vv * (c1 + vv * c2)), out)
+
+
+def _star_certified(w0, dw, o, cid, nxt, lo: float, hi: float) -> np.ndarray:
+    """Tracks that are star-shaped about their moving centroid at every s in [lo, hi]
+    (so none of their in-betweens crosses itself), per track."""
+    c = o.size - 1
+    sizes = np.diff(o)
+    c0 = _centres(w0, o, nxt)
+    c1 = _centres(w0 + dw, o, nxt)
+    r0 = w0 - c0[cid]
+    dr = dw - (c1 - c0)[cid]
+    a0, da = r0, dr
+    b0, db = r0[nxt], dr[nxt]
+    q0 = _cross(a0, b0)
+    q1 = _cross(a0, db) + _cross(da, b0)
+    q2 = _cross(da, db)
+    mid = 0.5 * (lo + hi)
+    rm = r0 + mid * dr
+    qm = _cross(rm, rm[nxt])
+    sign = np.sign(np.add.reduceat(qm, o[:-1]))
+    sg = sign[cid]
+    least = _quad_min(sg * q0, sg * q1, sg * q2, lo, hi)
+    reach = np.maximum(np.abs(r0), np.abs(r0 + dr))
+    tol = _STAR_MARGIN * np.repeat(np.maximum.reduceat(reach, o[:-1]) ** 2, sizes)
+    edge_ok = least > tol
+    turn = np.add.reduceat(np.angle(rm[nxt] * np.conj(rm)), o[:-1])
+    once = np.abs(turn - 2.0 * np.pi * sign) < 1.0
+    ok = np.logical_and.reduceat(edge_ok, o[:-1]) & once & (sign != 0)
+    return ok | (sizes <= 3) if c else ok
+
+
+def _ragged(starts: np.ndarray, sizes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Indices ``starts[k] … starts[k] + sizes[k] − 1`` of every k, laid end to end, and
+    where each run begins."""
+    total = int(sizes.sum())
+    first = np.cumsum(sizes) - sizes
+    return np.repeat(starts - first, sizes) + np.arange(total), first
+
+
+def _extent(w0, dw, o, tracks, s, d, sign: float) -> np.ndarray:
+    """``max sign·(z · d)`` over each track's vertices at its own ``s``."""
+    sizes = np.diff(o)[tracks]
+    idx, first = _ragged(o[tracks], sizes)
+    p = (w0[idx] + np.repeat(s, sizes) * dw[idx]) * np.repeat(np.conj(d), sizes)
+    return np.maximum.reduceat(sign * p.real, first)
+
+
+def _apart(w0, dw, o, t, u, a, b) -> np.ndarray:
+    """Whether one direction separates tracks t and u at both s = a and s = b, and so
+    throughout [a, b] (each vertex moves on a segment: its projection lies between its
+    projections at a and b). The direction: between their vertex means at the middle."""
+    if not t.size:
+        return np.zeros(0, dtype=bool)
+    sizes = np.diff(o)
+    m0 = np.add.reduceat(w0, o[:-1]) / sizes
+    md = np.add.reduceat(dw, o[:-1]) / sizes
+    mid = 0.5 * (a + b)
+    d = (m0[u] + mid * md[u]) - (m0[t] + mid * md[t])
+    out = np.abs(d) > 0
+    d = np.where(out, d, 1.0)
+    for s_ in (a, b):
+        out &= _extent(w0, dw, o, t, s_, d, 1.0) < -_extent(w0, dw, o, u, s_, d, -1.0)
+    return out
+
+
+def _pair_windows(w0, dw, o, lo: float, hi: float, exempt: np.ndarray):
+    """Pairs of tracks that may cross each other, each with the windows of s where no
+    direction was found to separate them: ``(t, u, a, b)`` arrays."""
+    c = o.size - 1
+    none = (np.zeros(0, dtype=np.int64),) * 2 + (np.zeros(0),) * 2
+    if c < 2:
+        return none
+    starts = o[:-1]
+    w1 = w0 + dw
+    ends = []  # per side of the box: its value at s = 0 and s = 1 (a line in s between)
+    for fn, part in ((np.minimum, "real"), (np.maximum, "real"),
+                     (np.minimum, "imag"), (np.maximum, "imag")):
+        ends.append((fn.reduceat(getattr(w0, part), starts),
+                     fn.reduceat(getattr(w1, part), starts)))
+
+    def at(k, s):
+        v0, v1 = ends[k]
+        return v0 + s * (v1 - v0)
+
+    swept = [np.minimum(at(k, lo), at(k, hi)) if k % 2 == 0 else
+             np.maximum(at(k, lo), at(k, hi)) for k in range(4)]
+    ts, us = [], []
+    for i, j in _box_pairs(swept[0], swept[1], swept[2], swept[3]):
+        ts.append(np.minimum(i, j))
+        us.append(np.maximum(i, j))
+    if not ts:
+        return none
+    t, u = np.concatenate(ts), np.concatenate(us)
+    if exempt.size:
+        keep = ~np.isin(t * c + u, exempt)
+        t, u = t[keep], u[keep]
+    # where the moving boxes overlap: four inequalities f0 + s·f1 <= 0
+    a = np.full(t.size, lo)
+    b = np.full(t.size, hi)
+    for low, high, p, q in ((0, 1, t, u), (0, 1, u, t), (2, 3, t, u), (2, 3, u, t)):
+        f0 = ends[low][0][p] - ends[high][0][q]
+        f1 = (ends[low][1][p] - ends[high][1][q]) - f0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            root = -f0 / f1
+        b = np.where(f1 > 0, np.minimum(b, root), b)
+        a = np.where(f1 < 0, np.maximum(a, root), a)
+        b = np.where((f1 == 0) & (f0 > 0), -np.inf, b)
+    keep = a <= b
+    t, u, a, b = t[keep], u[keep], a[keep], b[keep]
+    out_t, out_u, out_a, out_b = [], [], [], []
+    for depth in range(_SEPARATION_DEPTH + 1):
+        if not t.size:
+            break
+        near = ~_apart(w0, dw, o, t, u, a, b)
+        t, u, a, b = t[near], u[near], a[near], b[near]
+        if depth == _SEPARATION_DEPTH:
+            out_t.append(t), out_u.append(u), out_a.append(a), out_b.append(b)
+            break
+        m = 0.5 * (a + b)
+        t, u = np.concatenate((t, t)), np.concatenate((u, u))
+        a, b = np.concatenate((a, m)), np.concatenate((m, b))
+    if not out_t:
+        return none
+    return (np.concatenate(out_t), np.concatenate(out_u), np.concatenate(out_a),
+            np.concatenate(out_b))
+
+
+def _edge_boxes(w0, dw, e, nxt, ga, gb):
+    """Boxes of edges ``e`` over their windows [ga, gb] (both ends at both times)."""
+    p0, d0, p1, d1 = w0[e], dw[e], w0[nxt[e]], dw[nxt[e]]
+    pts = np.stack((p0 + ga * d0, p0 + gb * d0, p1 + ga * d1, p1 + gb * d1))
+    return (pts.real.min(axis=0), pts.real.max(axis=0), pts.imag.min(axis=0),
+            pts.imag.max(axis=0))
+
+
+def _edge_items(w0, dw, o, nxt, t, u, a, b, s, hits) -> None:
+    """Edge pairs of the items (track t with itself, or with track u) over their
+    windows [a, b]: candidates by boxes, then the exact test (:func:`_mark`)."""
+    sizes = np.diff(o)
+    alone = t == u
+    e_t, first_t = _ragged(o[t], sizes[t])
+    g_t = np.repeat(np.arange(t.size), sizes[t])
+    bt = _edge_boxes(w0, dw, e_t, nxt, a[g_t], b[g_t])
+    two = np.flatnonzero(~alone)
+    if two.size:
+        e_u, first_u = _ragged(o[u[two]], sizes[u[two]])
+        g_u = np.repeat(two, sizes[u[two]])
+        bu = _edge_boxes(w0, dw, e_u, nxt, a[g_u], b[g_u])
+        # an edge can only cross the other track where it enters that track's box over
+        # the window: the other edges drop out before the sweep
+        box_t = [np.minimum.reduceat(bt[0], first_t), np.maximum.reduceat(bt[1], first_t),
+                 np.minimum.reduceat(bt[2], first_t), np.maximum.reduceat(bt[3], first_t)]
+        box_u = [np.zeros(t.size) for _ in range(4)]
+        box_u[0][two] = np.minimum.reduceat(bu[0], first_u)
+        box_u[1][two] = np.maximum.reduceat(bu[1], first_u)
+        box_u[2][two] = np.minimum.reduceat(bu[2], first_u)
+        box_u[3][two] = np.maximum.reduceat(bu[3], first_u)
+
+        def meets(bx, other, gg):
+            return ((bx[0] <= other[1][gg]) & (other[0][gg] <= bx[1])
+                    & (bx[2] <= other[3][gg]) & (other[2][gg] <= bx[3]))
+
+        keep_t = alone[g_t] | meets(bt, box_u, g_t)
+        keep_u = meets(bu, box_t, g_u)
+        e = np.concatenate((e_t[keep_t], e_u[keep_u]))
+        g = np.concatenate((g_t[keep_t], g_u[keep_u]))
+        side = np.concatenate((np.zeros(int(keep_t.sum()), dtype=bool),
+                               np.ones(int(keep_u.sum()), dtype=bool)))
+        boxes = [np.concatenate((bt[k][keep_t], bu[k][keep_u])) for k in range(4)]
+    else:
+        e, g, side, boxes = e_t, g_t, np.zeros(e_t.size, dtype=bool), list(bt)
+    for i, j in _box_pairs(*boxes, g):
+        ei, ej = e[i], e[j]
+        item = g[i]
+        keep = np.where(alone[item], (ej != nxt[ei]) & (ei != nxt[ej]), side[i] != side[j])
+        ei, ej, item = ei[keep], ej[keep], item[keep]
+        if ei.size:
+            _mark(_quadratics(w0, dw, nxt, ei, ej), a[item], b[item], s, hits)
+
+
+def linear_crossings(z0, z1, offsets, s, exempt=None, stop: int | None = None) -> np.ndarray:
+    """Which frames of the linear path ``z(s) = z0 + s·(z1 − z0)`` have a crossing.
+
+    Parameters
+    ----------
+    z0, z1 : the two ends (N,) complex, contours laid end to end as ``offsets`` says.
+    offsets : C + 1 ints.
+    s : the frames' progress, non-decreasing in [0, 1] (e.g. ``k / (8·Q)``, k = 1 … 8Q − 1,
+        the in-betweens of the grid of the crossing check).
+    exempt : pairs of contours ``(t, u)`` whose crossings do not count (those that meet in
+        a key: :func:`key_contacts`).
+    stop : stop once more than this many frames are known to cross (the result then
+        holds at least ``stop + 1`` of them, not necessarily all).
+
+    Returns
+    -------
+    bool array, one a value of ``s``: that frame has a proper crossing (within a contour,
+    or between two contours not exempt).
+    """
+    z0 = np.asarray(z0, dtype=complex).ravel()
+    z1 = np.asarray(z1, dtype=complex).ravel()
+    if z0.shape != z1.shape:
+        raise ValueError(f"the two ends have {z0.size} and {z1.size} vertices")
+    s = np.asarray(s, dtype=float).ravel()
+    hits = np.zeros(s.size, dtype=bool)
+    if not s.size or z0.size < 2:
+        return hits
+    if not (np.isfinite(s).all() and s[0] >= 0 and s[-1] <= 1 and np.all(np.diff(s) >= 0)):
+        raise ValueError("s must be non-decreasing values in [0, 1]")
+    if not (np.isfinite(z0).all() and np.isfinite(z1).all()):
+        raise ValueError("the path's vertices must be finite")
+    o, cid, nxt = _layout(offsets, z0.size)
+    both = np.concatenate((z0, z1))
+    bx0, bx1 = float(both.real.min()), float(both.real.max())
+    by0, by1 = float(both.imag.min()), float(both.imag.max())
+    size = max(bx1 - bx0, by1 - by0)
+    size = size if size > 0 else 1.0
+    centre = complex(0.5 * (bx0 + bx1), 0.5 * (by0 + by1))
+    w0 = (z0 - centre) / size
+    dw = (z1 - centre) / size - w0
+    lo, hi = float(s[0]), float(s[-1])
+    codes = _exempt_codes(exempt, o.size - 1)
+    alone = np.flatnonzero(~_star_certified(w0, dw, o, cid, nxt, lo, hi))
+    pt, pu, pa, pb = _pair_windows(w0, dw, o, lo, hi, codes)
+    t = np.concatenate((pt, alone))
+    u = np.concatenate((pu, alone))
+    a = np.concatenate((pa, np.full(alone.size, lo)))
+    b = np.concatenate((pb, np.full(alone.size, hi)))
+    limit = np.inf if stop is None else int(stop)
+    load = np.diff(o)[t] + np.where(t == u, 0, np.diff(o)[u])
+    cum = np.cumsum(load)
+    start = 0
+    # small batches first when a few crossing frames are enough (the check's "does it
+    # cross at all"), growing to bound the per-call overhead
+    batch = 1 << (10 if stop is not None else 17)
+    while start < t.size:
+        base = int(cum[start - 1]) if start else 0
+        end = max(int(np.searchsorted(cum, base + batch, side="right")), start + 1)
+        batch = min(batch * 4, 1 << 17)
+        sl = slice(start, end)
+        # items whose every grid point crosses already can add nothing
+        done = np.concatenate(([0], np.cumsum(~hits)))
+        open_ = (done[np.searchsorted(s, b[sl], side="right")]
+                 - done[np.searchsorted(s, a[sl], side="left")]) > 0
+        sel = np.arange(start, end)[open_]
+        if sel.size:
+            _edge_items(w0, dw, o, nxt, t[sel], u[sel], a[sel], b[sel], s, hits)
+        if hits.sum() > limit:
+            break
+        start = end
+    return hits
+
+
+def frame_crossings(frames, offsets, exempt=None) -> np.ndarray:
+    """Which of ``frames`` (F, N) have a crossing (as :func:`linear_crossings`: proper,
+    within a contour or between two contours not ``exempt``), frame by frame."""
+    z = np.asarray(frames, dtype=complex)
+    if z.ndim == 1:
+        z = z[None, :]
+    out = np.zeros(z.shape[0], dtype=bool)
+    for f in range(z.shape[0]):
+        out[f] = linear_crossings(z[f], z[f], offsets, [0.0], exempt)[0]
+    return out
