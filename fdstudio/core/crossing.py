@@ -390,7 +390,10 @@ def _pair_windows(w0, dw, o, lo: float, hi: float, exempt: np.ndarray):
         near = ~_apart(w0, dw, o, t, u, a, b)
         t, u, a, b = t[near], u[near], a[near], b[near]
         if depth == _SEPARATION_DEPTH:
-            out_t.append(t), out_u.append(u), out_a.append(a), out_b.append(b)
+            out_t.append(t)
+            out_u.append(u)
+            out_a.append(a)
+            out_b.append(b)
             break
         m = 0.5 * (a + b)
         t, u = np.concatenate((t, t)), np.concatenate((u, u))
@@ -445,7 +448,7 @@ def _edge_items(w0, dw, o, nxt, t, u, a, b, s, hits) -> None:
         boxes = [np.concatenate((bt[k][keep_t], bu[k][keep_u])) for k in range(4)]
     else:
         e, g, side, boxes = e_t, g_t, np.zeros(e_t.size, dtype=bool), list(bt)
-    for i, j in _box_pairs(*boxes, g):
+    for i, j in _box_pairs(boxes[0], boxes[1], boxes[2], boxes[3], g):
         ei, ej = e[i], e[j]
         item = g[i]
         keep = np.where(alone[item], (ej != nxt[ei]) & (ei != nxt[ej]), side[i] != side[j])
