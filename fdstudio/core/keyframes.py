@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from .crossing_check import MatchRules, check_chain, segment_frames
 from .curves import as_complex, matched_end, to_common_n
 from .matched import interpolate_matched
 from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
@@ -229,6 +230,8 @@ def match_chain(
     drawn: Sequence[Sequence[np.ndarray] | None] | None = None,
     orient: bool = True,
     minimum: int = MIN_CONTOUR_POINTS,
+    frames: Sequence[int] | None = None,
+    check: bool = True,
 ) -> MatchedChain:
     """Match keys once along the chain: ``K_{i+1}`` to the matched ``K_i`` (docs/math.md §15).
 
@@ -257,6 +260,10 @@ def match_chain(
     orient : turn each later key's contour to run with the one before it; with False it
         is only aligned (``match_pair``'s ``match_orientation``).
     minimum : the fewest vertices a track takes from ``total_points`` (:func:`budget`).
+    frames : per segment, its frame count Q, for the crossing check's grid (8·Q; Q = 24
+        where not given).
+    check : the crossing check of each segment's automatic pairing
+        (:mod:`fdstudio.core.crossing_check`, docs/math.md §14).
     """
     keys = list(keys)
     if len(keys) < 2:
@@ -336,6 +343,11 @@ def match_chain(
         for t, z in saved.items():
             real[1][t] = z
     chain._realise_absent(range(len(keys)))
+    if check:
+        chain = check_chain(
+            chain, pairs, pins, frames, MatchRules(total_points, method, align, orient, minimum),
+            lambda new: match_chain(keys, total_points, loop, new, pins, align, method, drawn,
+                                    orient, minimum, frames, check=False))
     return chain
 
 
@@ -380,7 +392,7 @@ class KeyChain:
         self._pairs = pairs
         self._pins = pins
         self.chain = match_chain(keys, total_points, loop, pairs, pins, align, method,
-                                 drawn, orient, minimum)
+                                 drawn, orient, minimum, segment_frames(key_frames))
         #: ``auto`` in the last segment of an open chain may re-index its end key's
         #: contours (no later segment shares that key): the paper's two-outline ``auto``
         self.free_end = bool(free_end) and not loop
@@ -485,7 +497,7 @@ class KeyChain:
                 drawn = [None if j == k else d for j, d in enumerate(drawn)]
             self.chain = match_chain(keys, a["total_points"], a["loop"], pairs, self._pins,
                                      a["align"], a["method"], drawn, a["orient"],
-                                     a["minimum"])
+                                     a["minimum"], segment_frames(self.key_frames))
             stale = list(range(segs))
         else:
             self.chain = new

@@ -1,0 +1,261 @@
+"""The crossing check of matching (docs/math.md §14, "Crossing check").
+
+Every automatic pairing of a segment is checked on its *linear* path: if the pairing the
+cost chose (:func:`fdstudio.core.matching.match_contours`) has crossing frames on the
+check's grid — ``GRID_FACTOR`` (8) times finer than the segment's frames — the pairings
+by place alone and by form alone are tried too, and the one with the fewest crossing
+frames is kept (ties: the lower cost; the pairing the cost chose wins its ties, being the
+cheapest). Pairs fixed by hand, and the pairs that carry pins, never change.
+
+The comparison is made on each candidate's two-key path: ``K_i → K_{i+1}`` matched as a
+pair of shapes on their own (:func:`realise`, which is :func:`fdstudio.core.match_chain`
+of those two keys, bit for bit, reusing the polygons of the tracks that do not change).
+For a two-key animation that is the segment's path itself; in a longer chain a key's
+start vertices follow the key before, so the segment's path differs from it by that
+alignment only. Whether the chosen pairing crosses at all is decided on the chain's own
+segment, which is already matched: the check costs one run of
+:func:`fdstudio.core.crossing.linear_crossings` a segment when nothing crosses.
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from .crossing import GRID_FACTOR, key_contacts, linear_crossings
+from .curves import matched_end, to_common_n
+from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
+from .pins import pin_resample
+from .shape import Shape
+
+__all__ = ["CHECK_FRAMES", "MatchRules", "check_grid", "segment_frames", "crossing_frames",
+           "realise", "check_chain"]
+
+#: The frames of a segment whose frame count the caller does not give (the check's grid
+#: is then 8 × 24 = 192 steps).
+CHECK_FRAMES = 24
+
+Pair = tuple[int | None, int | None]
+
+
+class MatchRules(NamedTuple):
+    """How a chain matches its keys (the options of :func:`fdstudio.core.match_chain`)."""
+
+    total_points: int | None
+    method: str
+    align: bool
+    orient: bool
+    minimum: int
+
+
+def check_grid(frames: int | None = None) -> np.ndarray:
+    """The check's in-betweens ``s = k / (8·Q)``, k = 1 … 8Q − 1 (Q = ``frames``, or
+    :data:`CHECK_FRAMES` when not given)."""
+    q = CHECK_FRAMES if frames is None else max(int(frames), 1)
+    g = GRID_FACTOR * q
+    return np.arange(1, g) / g
+
+
+def segment_frames(key_frames) -> list[int] | None:
+    """Each segment's frame count from key frames ``f_0 < f_1 < …`` (None where they are
+    not whole numbers that increase: the caller refuses them)."""
+    try:
+        f = [int(x) for x in key_frames]
+    except (TypeError, ValueError):
+        return None
+    q = [b - a for a, b in zip(f, f[1:], strict=False)]
+    return q if all(x >= 1 for x in q) else None
+
+
+def crossing_frames(pair: MatchedPair, frames: int | None = None,
+                    stop: int | None = None) -> int:
+    """Crossing frames of the linear path of a matched pair on the check's grid
+    (:func:`check_grid`); contours that meet in a key do not count as crossing each
+    other. With ``stop``, counting ends once more than ``stop`` are found."""
+    return _count(pair, check_grid(frames), stop)
+
+
+def _count(pair: MatchedPair, s: np.ndarray, stop: int | None = None) -> int:
+    z0, z1 = pair.start, pair.end
+    exempt = key_contacts(z0, z1, pair.offsets)
+    return int(linear_crossings(z0, z1, pair.offsets, s, exempt, stop).sum())
+
+
+def _canonical(pairs) -> list[Pair]:
+    """A pairing in the order :func:`match_contours` gives it (and a chain's tracks
+    follow): the start contours in order, then the end contours without a partner."""
+    pairs = [(a, b) for a, b in pairs if a is not None or b is not None]
+    firsts = sorted((p for p in pairs if p[0] is not None), key=lambda p: p[0])
+    rest = sorted((p for p in pairs if p[0] is None), key=lambda p: p[1])
+    return firsts + rest
+
+
+def realise(a: Shape, b: Shape, pairs: Sequence[Pair], rules: MatchRules,
+            contour_a: Callable[[int], np.ndarray] | None = None,
+            contour_b: Callable[[int], np.ndarray] | None = None,
+            pins: Sequence | None = None,
+            reference: MatchedPair | None = None) -> MatchedPair:
+    """The matched pair of two keys with the given pairing, as
+    ``match_chain([a, b], pairs=[pairs], pins=[pins], …).pair(0)`` gives it.
+
+    ``contour_a`` / ``contour_b`` give contour c of each key as the chain starts from it
+    (as drawn, or in normal form: the default). A track of ``reference`` (a realisation
+    of the same two keys) with the same two contours and vertex count is taken from it.
+    """
+    pairs = _canonical(pairs)
+    ca = contour_a or (lambda c: a.contours[c])
+    cb = contour_b or (lambda c: b.contours[c])
+    if rules.total_points is None:
+        ns = [max(a.contours[i].size if i is not None else 0,
+                  b.contours[j].size if j is not None else 0) for i, j in pairs]
+    else:
+        pa, pb = a.perimeters, b.perimeters
+        pa, pb = pa / pa.sum(), pb / pb.sum()
+        share = np.array([(pa[i] if i is not None else 0.0) + (pb[j] if j is not None else 0.0)
+                          for i, j in pairs])
+        ns = [int(n) for n in budget(share / 2, rules.total_points, rules.minimum)]
+    known: dict[tuple[Pair, int], tuple[np.ndarray, np.ndarray]] = {}
+    if reference is not None:
+        for (i, j), z0, zq in zip(reference.pairs, reference.z0, reference.zq, strict=True):
+            if i is not None and j is not None:
+                known[((i, j), z0.size)] = (z0, zq)
+    pin_map = _assign_pins(a, pairs, pins) if pins else {}
+    partner_a = {i: j for i, j in pairs if i is not None}
+    partner_b = {j: i for i, j in pairs if j is not None}
+    pa_par, pb_par = a.parents(), b.parents()
+    z0s: list[np.ndarray] = []
+    zqs: list[np.ndarray] = []
+    for t, ((i, j), n) in enumerate(zip(pairs, ns, strict=True)):
+        if i is not None and j is not None:
+            hit = known.get(((i, j), n))
+            if hit is not None:
+                z0, zq = hit
+            elif t in pin_map:
+                z0, zq = pin_resample(ca(i), cb(j), n, pin_map[t])
+            else:
+                z0 = to_common_n(ca(i), n, rules.method)
+                zq = matched_end(z0, cb(j), n, rules.method, align_start=rules.align,
+                                 match_orientation=rules.orient)
+        elif j is None:
+            assert i is not None
+            z0 = to_common_n(ca(i), n, rules.method)
+            parent = pa_par[i]
+            place = matching_place(a, i, b, None if parent is None else partner_a.get(parent))
+            zq = np.full(n, place)
+        else:
+            zq = to_common_n(cb(j), n, rules.method)
+            parent = pb_par[j]
+            place = matching_place(b, j, a, None if parent is None else partner_b.get(parent))
+            z0 = np.full(n, place)
+        z0s.append(z0)
+        zqs.append(zq)
+    holes = tuple(a.holes[i] if i is not None else b.holes[j] for i, j in pairs)  # type: ignore[index]
+    return MatchedPair(tuple(z0s), tuple(zqs), tuple(pairs), _offsets(ns), holes)
+
+
+def _pairing_cost(a: Shape, b: Shape, pairs: Sequence[Pair]) -> float:
+    """The total cost of a pairing (docs/math.md §14): its pairs' costs plus U = 1 for
+    every contour left without a partner."""
+    from . import matching
+
+    both = [(i, j) for i, j in pairs if i is not None and j is not None]
+    single = sum(1 for i, j in pairs if i is None or j is None)
+    if not both:
+        return float(single)
+    ia = np.array([i for i, _ in both], dtype=np.int64)
+    ib = np.array([j for _, j in both], dtype=np.int64)
+    cost = matching._cost(a, b, ia, ib)
+    return float(cost[np.arange(ia.size), np.arange(ib.size)].sum()) + single
+
+
+def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair, fixed: list[Pair],
+          s: np.ndarray, rules: MatchRules, contour_a, contour_b, pins) -> list[Pair] | None:
+    """Among the chosen pairing (whose path ``reference`` crosses) and the pairings by
+    place alone and by form alone, the one with the fewest crossing frames (ties: the
+    lower cost); None when that is the chosen one."""
+    chosen = _canonical(chosen)
+    cands: list[list[Pair]] = [chosen]
+    if "by" not in inspect.signature(match_contours).parameters:
+        return None  # until matching pairs by place or form alone (branch match)
+    for by in ("place", "form"):
+        alt = _canonical(match_contours(a, b, fixed or None, by=by))  # type: ignore[call-arg]
+        if all(alt != c for c in cands):
+            cands.append(alt)
+    if len(cands) == 1:
+        return None
+    bound = s.size  # no candidate has more crossing frames than the grid has frames
+    scores: list[tuple[int, float, int]] = []
+    # the alternatives first: a clean one bounds the rest, which then stop early
+    for k in list(range(1, len(cands))) + [0]:
+        pair = reference if k == 0 else realise(a, b, cands[k], rules, contour_a, contour_b,
+                                                pins, reference)
+        n = _count(pair, s, stop=bound)
+        if n > bound:
+            continue
+        bound = n
+        scores.append((n, 0.0 if k == 0 else np.inf, k))
+    least = min(n for n, _, _ in scores)
+    tied = [k for n, _, k in scores if n == least]
+    if 0 in tied:
+        return None
+    if len(tied) > 1:
+        costs = {k: _pairing_cost(a, b, cands[k]) for k in tied}
+        return cands[min(tied, key=lambda k: (costs[k], k))]
+    return cands[tied[0]]
+
+
+def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[int] | None,
+                rules: MatchRules, rebuild: Callable[[list], Any]) -> Any:
+    """The crossing check of every segment of a matched chain (its loop's closing
+    segment excepted: its pairing follows the chain).
+
+    Parameters
+    ----------
+    chain : the :class:`fdstudio.core.MatchedChain` matched by cost.
+    pairs, pins : per segment, the pairs fixed by hand and the pins (a segment whose
+        pins are given per pair index, a mapping, is not checked: the indices name the
+        pairs as matched).
+    frames : per segment, its frame count Q (the grid is 8·Q), or None (Q = 24).
+    rules : the chain's matching options.
+    rebuild : ``rebuild(pairs)`` matches the chain again with these pairs per segment.
+
+    Returns the chain, matched again where a segment's pairing changed.
+    """
+    keys = chain.keys
+    for i in range(len(keys) - 1):
+        seg_pins = pins[i] if i < len(pins) else None
+        if isinstance(seg_pins, Mapping):
+            continue
+        s = check_grid(None if frames is None else frames[i])
+        current = chain.pair(i)
+        if _count(current, s, stop=0) == 0:
+            continue
+        a, b = keys[i], keys[i + 1]
+        chosen = _canonical(current.pairs)
+
+        def contour_a(c, k=i, ch=chain):
+            return ch.contour(k, c)
+
+        def contour_b(c, k=i + 1, ch=chain):
+            return ch.contour(k, c)
+
+        if len(keys) == 2:
+            reference = current
+        else:
+            reference = realise(a, b, chosen, rules, contour_a, contour_b, seg_pins)
+        fixed = [tuple(p) for p in (pairs[i] or [])]
+        if seg_pins:
+            pinned = _assign_pins(a, chosen, seg_pins)
+            fixed += [chosen[t] for t in sorted(pinned) if chosen[t] not in fixed]
+        winner = _best(a, b, chosen, reference, fixed, s, rules, contour_a, contour_b,
+                       seg_pins)
+        if winner is None:
+            continue
+        new = list(pairs)
+        new[i] = winner
+        pairs = new
+        chain = rebuild(new)
+    return chain
