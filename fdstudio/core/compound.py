@@ -15,7 +15,9 @@ The pieces, each its own module (re-exported here, so ``fdstudio.core.compound``
 names): :mod:`.shape` (:class:`Shape`, nesting, the normal form), :mod:`.matching`
 (which contour becomes which, the budget, :class:`MatchedPair`), :mod:`.matched` (the
 frames of a matched pair, ``auto``'s choice), :mod:`.pins` (§16), :mod:`.compound_hfs`
-(HFS for many pairs at once) and :mod:`.compound_quality` (area with holes, crossings).
+(HFS for many pairs at once), :mod:`.compound_quality` (filled area, crossings),
+:mod:`.crossing` (crossing frames of a path, exactly in ``s`` for a linear one) and
+:mod:`.crossing_check` (the crossing check of matching, §14).
 """
 from __future__ import annotations
 
@@ -23,6 +25,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from .auto import Candidate
+from .crossing_check import path_crossing_frames
 from .compound_quality import (
     CompoundQuality,
     compound_perimeters,
@@ -65,6 +68,7 @@ __all__ = [
     "compound_perimeters",
     "crossings",
     "crossing_counts",
+    "path_crossing_frames",
     "compound_quality",
 ]
 
@@ -76,6 +80,7 @@ def match_shapes(
     pairs: Sequence[tuple[int | None, int | None]] | None = None,
     align: bool = True,
     method: str = "arclength",
+    frames: int | None = None,
 ) -> MatchedPair:
     """Match two compound shapes for interpolation (docs/math.md §10, §11, §14, §16).
 
@@ -90,9 +95,12 @@ def match_shapes(
     pairs : contour pairs fixed by the user (see :func:`match_contours`).
     align : shift each end contour's start vertex to best match its start contour (§11).
     method : ``"arclength"`` or ``"pseudo"`` (§10).
+    frames : the frame count Q the pair is interpolated with: the crossing check of the
+        automatic pairing runs on a grid 8·Q steps (Q = 24 when not given; §14,
+        :mod:`fdstudio.core.crossing_check`).
     """
     chain = match_chain([a, b], total_points, pairs=[pairs], pins=[pins], align=align,
-                        method=method)
+                        method=method, frames=None if frames is None else [frames])
     return chain.pair(0)
 
 
@@ -119,7 +127,7 @@ def interpolate_shapes(
     ``mode="auto"`` the settings each contour pair chose.
     """
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
-                           method=method)
+                           method=method, frames=frames)
     return interpolate_matched(matched, frames, mode, **options)
 
 
@@ -143,5 +151,5 @@ def choose_shapes(
     table of candidates (best first).
     """
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
-                           method=method)
+                           method=method, frames=frames)
     return choose_matched(matched, frames, **options)

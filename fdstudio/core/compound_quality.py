@@ -11,7 +11,11 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
+import shapely
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 
+from .crossing import _box_pairs
 from .quality import FrameQuality, frame_quality
 from .quality import _frames as _frames2d
 from .quality import crossing_counts as _sweep_counts
@@ -44,13 +48,123 @@ def contour_areas(frames, offsets) -> np.ndarray:
 
 
 def filled_areas(frames, offsets, holes=None) -> np.ndarray:
-    """Filled area of each frame, (F,): outers minus holes.
+    """Filled area of each frame, (F,): the area of the filled region, outers minus holes,
+    an overlap of two outers counted once (docs/math.md §14).
 
-    The sum of the contours' signed areas — the integral of the winding number — which
-    is outers minus holes while outers run counter-clockwise and holes clockwise.
-    ``holes`` is accepted for symmetry and not needed.
+    Where no two outers (nor two holes) overlap — the common case, decided on boxes
+    first — that is the sum of the contours' signed areas (the integral of the winding
+    number: outers run counter-clockwise, holes clockwise). Where two do, the contours
+    whose boxes reach them (directly or through others) are measured as a region by
+    shapely — the union, over those outers, of each outer minus its holes (a hole's
+    outer: the smallest outer around it) — and the others are summed as before.
+
+    ``holes`` says which contours are holes (by default those of negative area in the
+    first frame).
     """
-    return contour_areas(frames, offsets).sum(axis=1)
+    z = _frames2d(frames)
+    o = np.asarray(offsets, dtype=np.int64)
+    signed = contour_areas(z, o)
+    out = signed.sum(axis=1)
+    if o.size < 3 or z.shape[0] == 0:
+        return out
+    hole = (np.asarray(holes, dtype=bool) if holes is not None else signed[0] < 0)
+    for f, group in _overlap_groups(z, o, hole):
+        out[f] += _region_area(z[f], o, hole, group) - signed[f, group].sum()
+    return out
+
+
+def _overlap_groups(z: np.ndarray, o: np.ndarray, hole: np.ndarray):
+    """Per frame in which two outers, or two holes, overlap (or one holds the other):
+    the contours whose boxes reach those (directly or through others), whose filled
+    region is then apart from the rest's. Yields ``(frame, contours)``."""
+    starts = o[:-1]
+    c = starts.size
+    box = [np.minimum.reduceat(z.real, starts, axis=1), np.maximum.reduceat(z.real, starts, axis=1),
+           np.minimum.reduceat(z.imag, starts, axis=1), np.maximum.reduceat(z.imag, starts, axis=1)]
+    swept = [box[0].min(axis=0), box[1].max(axis=0), box[2].min(axis=0), box[3].max(axis=0)]
+    found = list(_box_pairs(*swept))
+    if not found:
+        return
+    big = np.diff(o) >= 3  # fewer vertices bound no area
+    ci = np.concatenate([p[0] for p in found])
+    cj = np.concatenate([p[1] for p in found])
+    keep = big[ci] & big[cj]
+    ci, cj = ci[keep], cj[keep]
+    # (frame, pair) where the two boxes meet in that frame
+    meet = ((box[0][:, ci] <= box[1][:, cj]) & (box[0][:, cj] <= box[1][:, ci])
+            & (box[2][:, ci] <= box[3][:, cj]) & (box[2][:, cj] <= box[3][:, ci]))
+    same = hole[ci] == hole[cj]
+    rows, k = np.nonzero(meet & same[None, :])
+    if not rows.size:
+        return
+    hit = _regions_meet(z, o, rows, ci[k], cj[k])
+    rows, k = rows[hit], k[hit]
+    seed_rows = np.unique(rows)
+    # in those frames, every pair of contours whose regions meet links the two (a hole
+    # inside an outer, two overlapping outers …); the rest add their own areas
+    sub = meet[seed_rows]
+    fr, kk = np.nonzero(sub)
+    linked = _regions_meet(z, o, seed_rows[fr], ci[kk], cj[kk])
+    fr, kk = fr[linked], kk[linked]
+    for n, f in enumerate(seed_rows.tolist()):
+        seeds = np.unique(np.concatenate((ci[k[rows == f]], cj[k[rows == f]])))
+        edges = kk[fr == n]
+        graph = coo_matrix((np.ones(edges.size), (ci[edges], cj[edges])), shape=(c, c))
+        _, label = connected_components(graph, directed=False)
+        yield f, np.flatnonzero(np.isin(label, label[seeds]))
+
+
+def _ring_points(z: np.ndarray, o: np.ndarray, rows: np.ndarray, cs: np.ndarray):
+    """Coordinates and ids of contours ``cs`` of frames ``rows``, one ring each."""
+    sizes = np.diff(o)[cs]
+    first = np.cumsum(sizes) - sizes
+    col = np.repeat(o[cs] - first, sizes) + np.arange(int(sizes.sum()))
+    pts = z[np.repeat(rows, sizes), col]
+    return np.stack((pts.real, pts.imag), axis=1), np.repeat(np.arange(cs.size), sizes)
+
+
+def _regions_meet(z, o, rows, ci, cj) -> np.ndarray:
+    """Whether contours ci and cj of each frame (rows) enclose a common point: their
+    outlines meet, or a vertex of one lies inside the other."""
+    xy_i, id_i = _ring_points(z, o, rows, ci)
+    xy_j, id_j = _ring_points(z, o, rows, cj)
+    li = shapely.linearrings(xy_i, indices=id_i)
+    lj = shapely.linearrings(xy_j, indices=id_j)
+    meet = shapely.intersects(li, lj)
+    rest = np.flatnonzero(~meet)
+    if rest.size:
+        pi = shapely.polygons(li[rest])
+        pj = shapely.polygons(lj[rest])
+        vi = z[rows[rest], o[ci[rest]]]
+        vj = z[rows[rest], o[cj[rest]]]
+        inside = (shapely.contains_xy(pj, vi.real, vi.imag)
+                  | shapely.contains_xy(pi, vj.real, vj.imag))
+        meet[rest] = inside
+    return meet
+
+
+def _region_area(zf: np.ndarray, o: np.ndarray, hole: np.ndarray, cs: np.ndarray) -> float:
+    """Area of the filled region of contours ``cs`` of one frame: the union of each outer
+    minus its holes."""
+    xy, ids = _ring_points(zf[None, :], o, np.zeros(cs.size, dtype=np.int64), cs)
+    polys = shapely.make_valid(shapely.polygons(shapely.linearrings(xy, indices=ids)))
+    is_hole = hole[cs]
+    outers = np.flatnonzero(~is_hole)
+    parts = list(polys[outers])
+    area = shapely.area(polys[outers])
+    for h in np.flatnonzero(is_hole):
+        # its outer: the smallest around it (in an in-between where it sticks out of
+        # every outer, the one it overlaps most)
+        around = np.flatnonzero(shapely.covers(polys[outers], polys[h]))
+        if around.size:
+            k = int(around[np.argmin(area[around])])
+        else:
+            common = shapely.area(shapely.intersection(polys[outers], polys[h]))
+            if not common.size or common.max() <= 0:
+                continue
+            k = int(np.argmax(common))
+        parts[k] = shapely.difference(parts[k], polys[h])
+    return float(shapely.area(shapely.union_all(parts))) if parts else 0.0
 
 
 def compound_perimeters(frames, offsets) -> np.ndarray:

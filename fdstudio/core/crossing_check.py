@@ -25,14 +25,19 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .crossing import GRID_FACTOR, key_contacts, linear_crossings
+from .crossing import GRID_FACTOR, frame_crossings, key_contacts, linear_crossings
 from .curves import matched_end, to_common_n
+from .interpolate import interpolate
+from .laws import progress
+from .matched import choose_matched, interpolate_matched
 from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
+from .modes import mode_spec
+from .phase import default_phases
 from .pins import pin_resample
 from .shape import Shape
 
 __all__ = ["CHECK_FRAMES", "MatchRules", "check_grid", "segment_frames", "crossing_frames",
-           "realise", "check_chain"]
+           "path_crossing_frames", "realise", "check_chain"]
 
 #: The frames of a segment whose frame count the caller does not give (the check's grid
 #: is then 8 × 24 = 192 steps).
@@ -76,6 +81,63 @@ def crossing_frames(pair: MatchedPair, frames: int | None = None,
     (:func:`check_grid`); contours that meet in a key do not count as crossing each
     other. With ``stop``, counting ends once more than ``stop`` are found."""
     return _count(pair, check_grid(frames), stop)
+
+
+def _finer(options: dict, mode: str, frames: int, factor: int) -> dict:
+    """A mode's options on a grid ``factor`` times finer: its casting phases scaled."""
+    out = dict(options)
+    if "frame_nu" in out:
+        raise ValueError("frame_nu sets ν frame by frame: a finer grid has no such frames")
+    if "phases" in mode_spec(mode).params:
+        phases = out.get("phases") or default_phases(frames)
+        out["phases"] = tuple(factor * int(p) for p in phases)
+    return out
+
+
+def path_crossing_frames(matched: MatchedPair, frames: int, mode: str = "linear",
+                         factor: int = GRID_FACTOR, **options) -> np.ndarray:
+    """Crossing frames of a segment's path on a grid ``factor`` times finer than its
+    frames (docs/math.md §14): the path recomputed at ``factor·Q`` steps with the same
+    mode and law (casting's phases scaled with it; ``auto``: the settings each pair
+    chose at Q), each in-between tested as :func:`fdstudio.core.crossing.frame_crossings`
+    does, contours that meet in a key not counting as crossing each other. A linear
+    path (translation by the law) is not computed: its crossings are found in ``s``
+    (:func:`fdstudio.core.crossing.linear_crossings`).
+
+    Returns
+    -------
+    bool array (factor·Q + 1,): the fine frames that cross (the two keys: False).
+    ``.sum()`` is the number of crossing frames.
+    """
+    q = int(frames)
+    if q < 1:
+        raise ValueError("Q (frames) must be at least 1")
+    factor = int(factor)
+    if factor < 1:
+        raise ValueError("the grid factor must be a whole number >= 1")
+    g = factor * q
+    out = np.zeros(g + 1, dtype=bool)
+    exempt = key_contacts(matched.start, matched.end, matched.offsets)
+    if g < 2:
+        return out
+    linear_opts = {"law", "ratio", "points", "translation"}
+    if mode == "linear" and set(options) <= linear_opts and \
+            options.get("translation", "law") == "law":
+        interpolate_matched(matched, q, mode, **options)  # the same refusals as the frames
+        s = progress(g, options.get("law", "uniform"), options.get("ratio", 3.0),
+                     options.get("points"))
+        out[1:-1] = linear_crossings(matched.start, matched.end, matched.offsets, s[1:-1],
+                                     exempt)
+        return out
+    if mode == "auto":
+        chosen = choose_matched(matched, q, **options)[1]
+        fine = np.concatenate(
+            [interpolate(a, b, g, **_finer(dict(c), str(c["mode"]), q, factor))
+             for a, b, c in zip(matched.z0, matched.zq, chosen, strict=True)], axis=1)
+    else:
+        fine = interpolate_matched(matched, g, mode, **_finer(options, mode, q, factor)).frames
+    out[1:-1] = frame_crossings(fine[1:-1], matched.offsets, exempt)
+    return out
 
 
 def _count(pair: MatchedPair, s: np.ndarray, stop: int | None = None) -> int:
