@@ -25,7 +25,6 @@ from collections.abc import Sequence
 from typing import Any
 
 from .auto import Candidate
-from .crossing_check import path_crossing_frames
 from .compound_quality import (
     CompoundQuality,
     compound_perimeters,
@@ -35,6 +34,7 @@ from .compound_quality import (
     crossings,
     filled_areas,
 )
+from .crossing_check import path_crossing_frames
 from .keyframes import match_chain
 from .matched import choose_matched, interpolate_matched
 from .matching import (
