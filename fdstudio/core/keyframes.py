@@ -23,19 +23,21 @@ from typing import Any
 import numpy as np
 
 from .crossing_check import MatchRules, check_chain, segment_frames
-from .curves import as_complex, matched_end, to_common_n
+from .curves import as_complex, matched_ends, to_common_n
 from .matched import interpolate_matched
-from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
+from .matching import (
+    MatchedPair,
+    _assign_pins,
+    _offsets,
+    budget,
+    carried_place,
+    match_contours,
+    matching_place,
+)
 from .pins import pin_resample
 from .shape import MIN_CONTOUR_POINTS, Shape
 
 __all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys", "choose_keys"]
-
-
-def _map_box(p: complex, src: Shape, dst: Shape) -> complex:
-    ca, sa = src.box()
-    cb, sb = dst.box()
-    return complex((p - ca) / sa * sb + cb)
 
 
 class MatchedChain:
@@ -135,15 +137,16 @@ class MatchedChain:
         if src is None:
             src, step = min(x for x in present if x > k), 1
         near = k + step  # the neighbour on the side the contour comes from
+        key, c = self.keys[src], m[src]
+        assert c is not None
+        parent = key.parents()[c]
+        partner = None
+        if parent is not None:
+            partner = self.members[self.track_of(src)[parent]][k]
         if near == src:
-            key, c = self.keys[src], m[src]
-            assert c is not None
-            parent = key.parents()[c]
-            partner = None
-            if parent is not None:
-                partner = self.members[self.track_of(src)[parent]][k]
             return matching_place(key, c, self.keys[k], partner)
-        return _map_box(complex(self._real[near][t][0]), self.keys[near], self.keys[k])
+        return carried_place(complex(self._real[near][t][0]), self.keys[near], self.keys[k],
+                             partner, key.holes[c])
 
     def _realise_key(self, k: int, reference: int | None, pins_seg: int | None,
                      fixed: str) -> None:
@@ -153,6 +156,7 @@ class MatchedChain:
             a_key, b_key = pins_seg, (pins_seg + 1) % len(self.keys)
             pairs = [(m[a_key], m[b_key]) for m in self.members]
             pins = _assign_pins(self.keys[a_key], pairs, self._pins[pins_seg])
+        aligned: list[tuple[int, np.ndarray, np.ndarray, int]] = []  # aligned together
         for t, m in enumerate(self.members):
             c = m[k]
             if c is None:
@@ -166,11 +170,15 @@ class MatchedChain:
                 out = pin_resample(pa, pb, n, pins[t], fixed=fixed)
                 self._real[k][t] = out[1] if fixed == "a" else out[0]
             elif ref is not None:
-                self._real[k][t] = matched_end(ref, z, n, self._method,
-                                               align_start=self._align,
-                                               match_orientation=self._orient)
+                aligned.append((t, ref, z, n))
             else:
                 self._real[k][t] = to_common_n(z, n, self._method)
+        if aligned:
+            ends = matched_ends([r for _, r, _, _ in aligned], [z for _, _, z, _ in aligned],
+                                [n for _, _, _, n in aligned], self._method,
+                                align_start=self._align, match_orientation=self._orient)
+            for (t, _, _, _), end in zip(aligned, ends, strict=True):
+                self._real[k][t] = end
 
     def _realise_absent(self, ks) -> None:
         # forward for contours that vanished, backward for those not yet born: each place
