@@ -19,19 +19,27 @@ segment, which is already matched: the check costs one run of
 
 from __future__ import annotations
 
-import inspect
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from .crossing import GRID_FACTOR, frame_crossings, key_contacts, linear_crossings
-from .curves import matched_end, to_common_n
+from .curves import matched_ends, to_common_n
 from .interpolate import interpolate
 from .laws import progress
 from .matched import choose_matched, interpolate_matched
-from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
+from .matching import (
+    COST_WEIGHTS,
+    MatchedPair,
+    _assign_pins,
+    _offsets,
+    budget,
+    match_contours,
+    matching_place,
+)
 from .modes import mode_spec
+from .pairing import UNPAIRED, form_distance
 from .phase import default_phases
 from .pins import pin_resample
 from .shape import Shape
@@ -188,49 +196,59 @@ def realise(a: Shape, b: Shape, pairs: Sequence[Pair], rules: MatchRules,
     partner_a = {i: j for i, j in pairs if i is not None}
     partner_b = {j: i for i, j in pairs if j is not None}
     pa_par, pb_par = a.parents(), b.parents()
-    z0s: list[np.ndarray] = []
-    zqs: list[np.ndarray] = []
+    z0s: list[np.ndarray | None] = [None] * len(pairs)
+    zqs: list[np.ndarray | None] = [None] * len(pairs)
+    aligned: list[tuple[int, np.ndarray, np.ndarray]] = []  # (track, start, end contour)
     for t, ((i, j), n) in enumerate(zip(pairs, ns, strict=True)):
         if i is not None and j is not None:
             hit = known.get(((i, j), n))
             if hit is not None:
-                z0, zq = hit
+                z0s[t], zqs[t] = hit
             elif t in pin_map:
-                z0, zq = pin_resample(ca(i), cb(j), n, pin_map[t])
+                z0s[t], zqs[t] = pin_resample(ca(i), cb(j), n, pin_map[t])
             else:
-                z0 = to_common_n(ca(i), n, rules.method)
-                zq = matched_end(z0, cb(j), n, rules.method, align_start=rules.align,
-                                 match_orientation=rules.orient)
+                z0s[t] = start = to_common_n(ca(i), n, rules.method)
+                aligned.append((t, start, cb(j)))
         elif j is None:
             assert i is not None
-            z0 = to_common_n(ca(i), n, rules.method)
+            z0s[t] = to_common_n(ca(i), n, rules.method)
             parent = pa_par[i]
             place = matching_place(a, i, b, None if parent is None else partner_a.get(parent))
-            zq = np.full(n, place)
+            zqs[t] = np.full(n, place)
         else:
-            zq = to_common_n(cb(j), n, rules.method)
+            zqs[t] = to_common_n(cb(j), n, rules.method)
             parent = pb_par[j]
             place = matching_place(b, j, a, None if parent is None else partner_b.get(parent))
-            z0 = np.full(n, place)
-        z0s.append(z0)
-        zqs.append(zq)
+            z0s[t] = np.full(n, place)
+    if aligned:
+        ends = matched_ends([r for _, r, _ in aligned], [z for _, _, z in aligned],
+                            [ns[t] for t, _, _ in aligned], rules.method,
+                            align_start=rules.align, match_orientation=rules.orient)
+        for (t, _, _), end in zip(aligned, ends, strict=True):
+            zqs[t] = end
     holes = tuple(a.holes[i] if i is not None else b.holes[j] for i, j in pairs)  # type: ignore[index]
-    return MatchedPair(tuple(z0s), tuple(zqs), tuple(pairs), _offsets(ns), holes)
+    return MatchedPair(tuple(z0s), tuple(zqs), tuple(pairs), _offsets(ns),  # type: ignore[arg-type]
+                       holes)
 
 
 def _pairing_cost(a: Shape, b: Shape, pairs: Sequence[Pair]) -> float:
-    """The total cost of a pairing (docs/math.md §14): its pairs' costs plus U = 1 for
-    every contour left without a partner."""
-    from . import matching
-
+    """The total cost of a pairing (docs/math.md §14): its pairs' costs plus U for every
+    contour left without a partner."""
     both = [(i, j) for i, j in pairs if i is not None and j is not None]
     single = sum(1 for i, j in pairs if i is None or j is None)
-    if not both:
-        return float(single)
-    ia = np.array([i for i, _ in both], dtype=np.int64)
-    ib = np.array([j for _, j in both], dtype=np.int64)
-    cost = matching._cost(a, b, ia, ib)
-    return float(cost[np.arange(ia.size), np.arange(ib.size)].sum()) + single
+    total = UNPAIRED * single
+    if both:
+        ia = np.array([i for i, _ in both], dtype=np.int64)
+        ib = np.array([j for _, j in both], dtype=np.int64)
+        fa, fb = a._features(), b._features()
+        wp, ws, wf = COST_WEIGHTS["cost"]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.abs(np.log(fa.areas[ia]) - np.log(fb.areas[ib]))
+        size = np.minimum(np.nan_to_num(ratio, nan=0.0), np.log(4.0)) / np.log(4.0)
+        cost = (wp * np.abs(fa.places[ia] - fb.places[ib]) + ws * size
+                + wf * form_distance(fa.forms, fb.forms, ia, ib))
+        total += float(cost.sum())
+    return total
 
 
 def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair, fixed: list[Pair],
@@ -240,10 +258,8 @@ def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair, fixed:
     lower cost); None when that is the chosen one."""
     chosen = _canonical(chosen)
     cands: list[list[Pair]] = [chosen]
-    if "by" not in inspect.signature(match_contours).parameters:
-        return None  # until matching pairs by place or form alone (branch match)
     for by in ("place", "form"):
-        alt = _canonical(match_contours(a, b, fixed or None, by=by))  # type: ignore[call-arg]
+        alt = _canonical(match_contours(a, b, fixed or None, by=by))
         if all(alt != c for c in cands):
             cands.append(alt)
     if len(cands) == 1:
