@@ -83,12 +83,17 @@ def segment_frames(key_frames) -> list[int] | None:
     return q if all(x >= 1 for x in q) else None
 
 
-def crossing_frames(pair: MatchedPair, frames: int | None = None,
-                    stop: int | None = None) -> int:
+def crossing_frames(pair: MatchedPair, frames: int | None = None, stop: int | None = None,
+                    shapes: tuple[Shape, Shape] | None = None) -> int:
     """Crossing frames of the linear path of a matched pair on the check's grid
     (:func:`check_grid`); contours that meet in a key do not count as crossing each
-    other. With ``stop``, counting ends once more than ``stop`` are found."""
-    return _count(pair, check_grid(frames), stop)
+    other. With ``shapes`` (the pair's two keys), the path is that of the two ends in
+    *box units* — each end carried by the similarity that takes its key's bounding box
+    to the one centred at 0 with its larger side 1 — as the crossing check measures it:
+    the same for either key translated or scaled. With ``stop``, counting ends once
+    more than ``stop`` are found.
+    """
+    return _count(pair, check_grid(frames), stop, shapes)
 
 
 def _finer(options: dict, mode: str, frames: int, factor: int) -> dict:
@@ -148,8 +153,12 @@ def path_crossing_frames(matched: MatchedPair, frames: int, mode: str = "linear"
     return out
 
 
-def _count(pair: MatchedPair, s: np.ndarray, stop: int | None = None) -> int:
+def _count(pair: MatchedPair, s: np.ndarray, stop: int | None = None,
+           shapes: tuple[Shape, Shape] | None = None) -> int:
     z0, z1 = pair.start, pair.end
+    if shapes is not None:
+        (ca, sa), (cb, sb) = shapes[0].box(), shapes[1].box()
+        z0, z1 = (z0 - ca) / sa, (z1 - cb) / sb
     exempt = key_contacts(z0, z1, pair.offsets)
     return int(linear_crossings(z0, z1, pair.offsets, s, exempt, stop).sum())
 
@@ -270,7 +279,7 @@ def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair, fixed:
     for k in list(range(1, len(cands))) + [0]:
         pair = reference if k == 0 else realise(a, b, cands[k], rules, contour_a, contour_b,
                                                 pins, reference)
-        n = _count(pair, s, stop=bound)
+        n = _count(pair, s, bound, (a, b))
         if n > bound:
             continue
         bound = n
@@ -309,9 +318,9 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
             continue
         s = check_grid(None if frames is None else frames[i])
         current = chain.pair(i)
-        if _count(current, s, stop=0) == 0:
-            continue
         a, b = keys[i], keys[i + 1]
+        if _count(current, s, 0, (a, b)) == 0:
+            continue
         chosen = _canonical(current.pairs)
 
         def contour_a(c, k=i, ch=chain):
