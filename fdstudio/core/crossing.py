@@ -339,9 +339,10 @@ def _apart(w0, dw, o, t, u, a, b) -> np.ndarray:
     return out
 
 
-def _pair_windows(w0, dw, o, lo: float, hi: float, exempt: np.ndarray):
-    """Pairs of tracks that may cross each other, each with the windows of s where no
-    direction was found to separate them: ``(t, u, a, b)`` arrays."""
+def _pair_candidates(w0, dw, o, lo: float, hi: float, exempt: np.ndarray):
+    """Pairs of tracks that may cross each other, each with the interval [a, b] of s in
+    which their moving boxes overlap (each side a line in s): ``(t, u, a, b)`` arrays,
+    the pairs whose boxes overlap most first."""
     c = o.size - 1
     none = (np.zeros(0, dtype=np.int64),) * 2 + (np.zeros(0),) * 2
     if c < 2:
@@ -383,6 +384,23 @@ def _pair_windows(w0, dw, o, lo: float, hi: float, exempt: np.ndarray):
         b = np.where((f1 == 0) & (f0 > 0), -np.inf, b)
     keep = a <= b
     t, u, a, b = t[keep], u[keep], a[keep], b[keep]
+    # how deep the two moving boxes overlap halfway through their interval (the share of
+    # the smaller box): the deepest first, where a crossing is likeliest
+    m = 0.5 * (a + b)
+    bt = [ends[k][0][t] + m * (ends[k][1][t] - ends[k][0][t]) for k in range(4)]
+    bu = [ends[k][0][u] + m * (ends[k][1][u] - ends[k][0][u]) for k in range(4)]
+    w = np.maximum(np.minimum(bt[1], bu[1]) - np.maximum(bt[0], bu[0]), 0.0)
+    h = np.maximum(np.minimum(bt[3], bu[3]) - np.maximum(bt[2], bu[2]), 0.0)
+    small = np.minimum((bt[1] - bt[0]) * (bt[3] - bt[2]), (bu[1] - bu[0]) * (bu[3] - bu[2]))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        depth = np.where(small > 0, w * h / small, 0.0)
+    order = np.argsort(-depth, kind="stable")
+    return t[order], u[order], a[order], b[order]
+
+
+def _separate(w0, dw, o, t, u, a, b):
+    """The windows of [a, b] (halved up to :data:`_SEPARATION_DEPTH` times) in which no
+    direction was found to separate tracks t and u: ``(t, u, a, b)`` arrays."""
     out_t, out_u, out_a, out_b = [], [], [], []
     for depth in range(_SEPARATION_DEPTH + 1):
         if not t.size:
@@ -399,7 +417,7 @@ def _pair_windows(w0, dw, o, lo: float, hi: float, exempt: np.ndarray):
         t, u = np.concatenate((t, t)), np.concatenate((u, u))
         a, b = np.concatenate((a, m)), np.concatenate((m, b))
     if not out_t:
-        return none
+        return (np.zeros(0, dtype=np.int64),) * 2 + (np.zeros(0),) * 2
     return (np.concatenate(out_t), np.concatenate(out_u), np.concatenate(out_a),
             np.concatenate(out_b))
 
@@ -500,33 +518,42 @@ def linear_crossings(z0, z1, offsets, s, exempt=None, stop: int | None = None) -
     lo, hi = float(s[0]), float(s[-1])
     codes = _exempt_codes(exempt, o.size - 1)
     alone = np.flatnonzero(~_star_certified(w0, dw, o, cid, nxt, lo, hi))
-    pt, pu, pa, pb = _pair_windows(w0, dw, o, lo, hi, codes)
-    t = np.concatenate((pt, alone))
-    u = np.concatenate((pu, alone))
-    a = np.concatenate((pa, np.full(alone.size, lo)))
-    b = np.concatenate((pb, np.full(alone.size, hi)))
+    pt, pu, pa, pb = _pair_candidates(w0, dw, o, lo, hi, codes)
     limit = np.inf if stop is None else int(stop)
-    load = np.diff(o)[t] + np.where(t == u, 0, np.diff(o)[u])
-    cum = np.cumsum(load)
-    start = 0
-    # small batches first when a few crossing frames are enough (the check's "does it
-    # cross at all"), growing to bound the per-call overhead
-    batch = 1 << (10 if stop is not None else 17)
-    while start < t.size:
-        base = int(cum[start - 1]) if start else 0
-        end = max(int(np.searchsorted(cum, base + batch, side="right")), start + 1)
-        batch = min(batch * 4, 1 << 17)
-        sl = slice(start, end)
-        # items whose every grid point crosses already can add nothing
-        done = np.concatenate(([0], np.cumsum(~hits)))
-        open_ = (done[np.searchsorted(s, b[sl], side="right")]
-                 - done[np.searchsorted(s, a[sl], side="left")]) > 0
-        sel = np.arange(start, end)[open_]
-        if sel.size:
-            _edge_items(w0, dw, o, nxt, t[sel], u[sel], a[sel], b[sel], s, hits)
-        if hits.sum() > limit:
-            break
-        start = end
+    sizes = np.diff(o)
+
+    def run(t, u, a, b, batch: int) -> bool:
+        """Edge pairs of these items, a batch at a time; True once past ``limit``."""
+        cum = np.cumsum(sizes[t] + np.where(t == u, 0, sizes[u]))
+        start = 0
+        while start < t.size:
+            base = int(cum[start - 1]) if start else 0
+            end = max(int(np.searchsorted(cum, base + batch, side="right")), start + 1)
+            batch = min(batch * 4, 1 << 17)
+            # items whose every grid point crosses already can add nothing
+            done = np.concatenate(([0], np.cumsum(~hits)))
+            sel = np.arange(start, end)
+            sel = sel[(done[np.searchsorted(s, b[sel], side="right")]
+                       - done[np.searchsorted(s, a[sel], side="left")]) > 0]
+            if sel.size:
+                _edge_items(w0, dw, o, nxt, t[sel], u[sel], a[sel], b[sel], s, hits)
+            if hits.sum() > limit:
+                return True
+            start = end
+        return False
+
+    # when a few crossing frames are enough (the check's "does it cross at all"), small
+    # batches first, the likeliest pairs first; growing to bound the per-call overhead
+    first = 1 << (10 if stop is not None else 17)
+    pos, chunk = 0, (16 if stop is not None else max(int(pt.size), 1))
+    while pos < pt.size:
+        sl = slice(pos, pos + chunk)
+        pos += chunk
+        chunk *= 4
+        wt, wu, wa, wb = _separate(w0, dw, o, pt[sl], pu[sl], pa[sl], pb[sl])
+        if run(wt, wu, wa, wb, first):
+            return hits
+    run(alone, alone, np.full(alone.size, lo), np.full(alone.size, hi), first)
     return hits
 
 
