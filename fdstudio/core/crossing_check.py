@@ -264,30 +264,36 @@ def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair, fixed:
           s: np.ndarray, rules: MatchRules, contour_a, contour_b, pins) -> list[Pair] | None:
     """Among the chosen pairing (whose path ``reference`` crosses) and the pairings by
     place alone and by form alone, the one with the fewest crossing frames (ties: the
-    lower cost); None when that is the chosen one."""
+    lower cost); None when that is the chosen one.
+
+    Place alone is tried first; when it leaves no crossing frame, nothing can have
+    fewer and form alone is not tried (it could only tie, winning at a lower cost: the
+    form-only assignment is the costly one on large shapes, so it is left out then).
+    """
     chosen = _canonical(chosen)
     cands: list[list[Pair]] = [chosen]
+    counts: list[int | None] = [None]  # None: more than the bound at the time
+    bound = s.size  # no candidate has more crossing frames than the grid has frames
     for by in ("place", "form"):
+        if by == "form" and 0 in counts:
+            break
         alt = _canonical(match_contours(a, b, fixed or None, by=by))
-        if all(alt != c for c in cands):
-            cands.append(alt)
+        if any(alt == c for c in cands):
+            continue
+        n = _count(realise(a, b, alt, rules, contour_a, contour_b, pins, reference), s,
+                   bound, (a, b))
+        cands.append(alt)
+        counts.append(n if n <= bound else None)
+        bound = min(bound, n)
     if len(cands) == 1:
         return None
-    bound = s.size  # no candidate has more crossing frames than the grid has frames
-    scores: list[tuple[int, float, int]] = []
-    # the alternatives first: a clean one bounds the rest, which then stop early
-    for k in list(range(1, len(cands))) + [0]:
-        pair = reference if k == 0 else realise(a, b, cands[k], rules, contour_a, contour_b,
-                                                pins, reference)
-        n = _count(pair, s, bound, (a, b))
-        if n > bound:
-            continue
-        bound = n
-        scores.append((n, 0.0 if k == 0 else np.inf, k))
-    least = min(n for n, _, _ in scores)
-    tied = [k for n, _, k in scores if n == least]
+    if bound > 0:  # the chosen one crosses: with no frame at all it is beaten already
+        n = _count(reference, s, bound, (a, b))
+        counts[0] = n if n <= bound else None
+        bound = min(bound, n)
+    tied = [k for k, n in enumerate(counts) if n == bound]
     if 0 in tied:
-        return None
+        return None  # the cheapest of all wins its ties
     if len(tied) > 1:
         costs = {k: _pairing_cost(a, b, cands[k]) for k in tied}
         return cands[min(tied, key=lambda k: (costs[k], k))]
@@ -309,9 +315,13 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
     rules : the chain's matching options.
     rebuild : ``rebuild(pairs)`` matches the chain again with these pairs per segment.
 
-    Returns the chain, matched again where a segment's pairing changed.
+    Returns the chain, matched again (once) where a segment's pairing changed. Each
+    segment is decided on the chain as the cost matched it: a change in one segment
+    does not feed the check of the next (their two-key paths do not depend on each
+    other; only whether the chosen pairing crosses at all is read on the chain).
     """
     keys = chain.keys
+    new = list(pairs)
     for i in range(len(keys) - 1):
         seg_pins = pins[i] if i < len(pins) else None
         if isinstance(seg_pins, Mapping):
@@ -339,10 +349,13 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
             fixed += [chosen[t] for t in sorted(pinned) if chosen[t] not in fixed]
         winner = _best(a, b, chosen, reference, fixed, s, rules, contour_a, contour_b,
                        seg_pins)
-        if winner is None:
-            continue
-        new = list(pairs)
-        new[i] = winner
-        pairs = new
-        chain = rebuild(new)
-    return chain
+        if winner is not None:
+            new[i] = winner
+    if new == list(pairs):
+        return chain
+    # every segment decided on the chain as matched by cost, then matched again once,
+    # each segment's pairing given (those the cost chose too: nothing is matched twice)
+    for i in range(len(keys) - 1):
+        if new[i] is pairs[i]:
+            new[i] = [p for p in _canonical(chain.pair(i).pairs)]
+    return rebuild(new)
