@@ -241,10 +241,8 @@ class CurveEdits(_Host):
         j = self.contour
         key = doc.key(doc.key_index(self.which))
         theirs = doc.key(doc.key_index(other(self.which)))
-        a, b = (key, theirs) if self.which == "start" else (theirs, key)
-        try:
-            pairs = core.match_contours(a.shape(), b.shape(),
-                                        doc.segment(doc.current_segment).pairs or None)
+        try:  # the pairs the animation uses (the crossing check included)
+            pairs = doc.key_chain().chain.pair(doc.current_segment).pairs
         except (core.CurveError, ValueError) as exc:
             self.status_message.emit(f"Not done: {exc}")
             return False
