@@ -251,58 +251,74 @@ def _mark(coef: np.ndarray, lo: np.ndarray, hi: np.ndarray, s: np.ndarray,
 # -- tracks -------------------------------------------------------------------------------
 
 
-def _centres(w: np.ndarray, o: np.ndarray, nxt: np.ndarray) -> np.ndarray:
-    """Area centroid of each track (the vertex mean where the area is ~0)."""
+def _centres(x: np.ndarray, y: np.ndarray, o: np.ndarray, nxt: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray]:
+    """Area centroid of each track (the vertex mean where the area is ~0), as x and y."""
     sizes = np.diff(o)
-    wn = w[nxt]
-    cr = _cross(w, wn)
-    a2 = np.add.reduceat(cr, o[:-1])
-    mom = np.add.reduceat((w + wn) * cr, o[:-1])
-    mean = np.add.reduceat(w, o[:-1]) / sizes
-    spread = np.maximum.reduceat(np.abs(w - np.repeat(mean, sizes)), o[:-1]) ** 2
+    starts = o[:-1]
+    xn, yn = x[nxt], y[nxt]
+    cr = x * yn - xn * y
+    a2 = np.add.reduceat(cr, starts)
+    mx = np.add.reduceat((x + xn) * cr, starts)
+    my = np.add.reduceat((y + yn) * cr, starts)
+    ex, ey = np.add.reduceat(x, starts) / sizes, np.add.reduceat(y, starts) / sizes
+    spread = (np.maximum.reduceat(np.abs(x - np.repeat(ex, sizes)), starts)
+              + np.maximum.reduceat(np.abs(y - np.repeat(ey, sizes)), starts)) ** 2
     flat = np.abs(a2) <= 1e-9 * np.maximum(spread, 1e-300)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cen = mom / (3.0 * a2)
-    return np.where(flat, mean, cen)
+    den = np.where(flat, 1.0, 3.0 * a2)
+    return np.where(flat, ex, mx / den), np.where(flat, ey, my / den)
 
 
 def _quad_min(c0, c1, c2, lo, hi):
     """Least value of ``c0 + c1·s + c2·s²`` on ``[lo, hi]``."""
     out = np.minimum(c0 + lo * (c1 + lo * c2), c0 + hi * (c1 + hi * c2))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        v = -c1 / (2.0 * c2)
-    inner = (c2 > 0) & (v > lo) & (v < hi)
-    vv = np.where(inner, v, lo)
-    return np.where(inner, np.minimum(out, c0 + vv * (c1 + vv * c2)), out)
+    inner = c2 > 0
+    if inner.any():
+        v = np.where(inner, -c1 / np.where(inner, 2.0 * c2, 1.0), lo)
+        inner &= (v > lo) & (v < hi)
+        out = np.where(inner, np.minimum(out, c0 + v * (c1 + v * c2)), out)
+    return out
 
 
 def _star_certified(w0, dw, o, cid, nxt, lo: float, hi: float) -> np.ndarray:
     """Tracks that are star-shaped about their moving centroid at every s in [lo, hi]
-    (so none of their in-betweens crosses itself), per track."""
-    c = o.size - 1
+    (so none of their in-betweens crosses itself), per track.
+
+    With ``r_i(s) = z_i(s) − c(s)`` (both moving on lines), ``cross(r_i, r_{i+1})`` is a
+    quadratic in s; where every edge's is of the track's sign throughout and the track
+    winds once around c (one edge crosses the ray from c along +x, at s = lo), each edge
+    keeps its own sector of angles around c: no two edges meet."""
     sizes = np.diff(o)
-    c0 = _centres(w0, o, nxt)
-    c1 = _centres(w0 + dw, o, nxt)
-    r0 = w0 - c0[cid]
-    dr = dw - (c1 - c0)[cid]
-    a0, da = r0, dr
-    b0, db = r0[nxt], dr[nxt]
-    q0 = _cross(a0, b0)
-    q1 = _cross(a0, db) + _cross(da, b0)
-    q2 = _cross(da, db)
-    mid = 0.5 * (lo + hi)
-    rm = r0 + mid * dr
-    qm = _cross(rm, rm[nxt])
-    sign = np.sign(np.add.reduceat(qm, o[:-1]))
+    starts = o[:-1]
+    x0, y0 = w0.real.copy(), w0.imag.copy()
+    dx, dy = dw.real.copy(), dw.imag.copy()
+    cx0, cy0 = _centres(x0, y0, o, nxt)
+    cx1, cy1 = _centres(x0 + dx, y0 + dy, o, nxt)
+    ax, ay = x0 - cx0[cid], y0 - cy0[cid]
+    dax, day = dx - (cx1 - cx0)[cid], dy - (cy1 - cy0)[cid]
+    bx, by, dbx, dby = ax[nxt], ay[nxt], dax[nxt], day[nxt]
+    q0 = ax * by - ay * bx
+    q1 = ax * dby - ay * dbx + dax * by - day * bx
+    q2 = dax * dby - day * dbx
+    # the sign of each track: that of its area around c at s = lo
+    at = q0 + lo * (q1 + lo * q2)
+    sign = np.sign(np.add.reduceat(at, starts))
     sg = sign[cid]
     least = _quad_min(sg * q0, sg * q1, sg * q2, lo, hi)
-    reach = np.maximum(np.abs(r0), np.abs(r0 + dr))
-    tol = _STAR_MARGIN * np.repeat(np.maximum.reduceat(reach, o[:-1]) ** 2, sizes)
+    reach = np.maximum(np.abs(ax) + np.abs(ay), np.abs(ax + dax) + np.abs(ay + day))
+    tol = _STAR_MARGIN * np.repeat(np.maximum.reduceat(reach, starts) ** 2, sizes)
     edge_ok = least > tol
-    turn = np.add.reduceat(np.angle(rm[nxt] * np.conj(rm)), o[:-1])
-    once = np.abs(turn - 2.0 * np.pi * sign) < 1.0
-    ok = np.logical_and.reduceat(edge_ok, o[:-1]) & once & (sign != 0)
-    return ok | (sizes <= 3) if c else ok
+    # winding once: of the edges (each turning the track's way), one crosses the ray
+    rx, ry = ax + lo * dax, ay + lo * day
+    rnx, rny = rx[nxt], ry[nxt]
+    up = (ry < 0) & (rny >= 0)
+    down = (ry >= 0) & (rny < 0)
+    on_ray = np.where(up | down, rx * (rny - ry) - ry * (rnx - rx), 0.0)
+    # the edge meets y = 0 at x = rx − ry·(rnx − rx)/(rny − ry) > 0, i.e. on_ray·dir > 0
+    hits = ((up & (on_ray > 0)) | (down & (on_ray < 0))).astype(np.int64)
+    once = np.add.reduceat(hits, starts) == 1
+    ok = np.logical_and.reduceat(edge_ok, starts) & once & (sign != 0)
+    return ok | (sizes <= 3)
 
 
 def _ragged(starts: np.ndarray, sizes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -84,16 +84,16 @@ def segment_frames(key_frames) -> list[int] | None:
 
 
 def crossing_frames(pair: MatchedPair, frames: int | None = None, stop: int | None = None,
-                    shapes: tuple[Shape, Shape] | None = None) -> int:
+                    unit: bool = True) -> int:
     """Crossing frames of the linear path of a matched pair on the check's grid
     (:func:`check_grid`); contours that meet in a key do not count as crossing each
-    other. With ``shapes`` (the pair's two keys), the path is that of the two ends in
-    *box units* — each end carried by the similarity that takes its key's bounding box
-    to the one centred at 0 with its larger side 1 — as the crossing check measures it:
-    the same for either key translated or scaled. With ``stop``, counting ends once
-    more than ``stop`` are found.
+    other. With ``unit`` (the default), the path is that of the two ends in *box units*
+    — each end carried by the similarity that takes its bounding box to the one centred
+    at 0 with its larger side 1 — as the crossing check measures it: the same for either
+    key translated or scaled; without, the ends as they are. With ``stop``, counting ends
+    once more than ``stop`` are found.
     """
-    return _count(pair, check_grid(frames), stop, shapes)
+    return _count(pair, check_grid(frames), stop, unit)
 
 
 def _finer(options: dict, mode: str, frames: int, factor: int) -> dict:
@@ -153,12 +153,19 @@ def path_crossing_frames(matched: MatchedPair, frames: int, mode: str = "linear"
     return out
 
 
+def _unit(z: np.ndarray) -> np.ndarray:
+    """``z`` in the units of its own bounding box (centred at 0, larger side 1)."""
+    x0, x1 = float(z.real.min()), float(z.real.max())
+    y0, y1 = float(z.imag.min()), float(z.imag.max())
+    size = max(x1 - x0, y1 - y0)
+    return (z - complex(0.5 * (x0 + x1), 0.5 * (y0 + y1))) / (size if size > 0 else 1.0)
+
+
 def _count(pair: MatchedPair, s: np.ndarray, stop: int | None = None,
-           shapes: tuple[Shape, Shape] | None = None) -> int:
+           unit: bool = False) -> int:
     z0, z1 = pair.start, pair.end
-    if shapes is not None:
-        (ca, sa), (cb, sb) = shapes[0].box(), shapes[1].box()
-        z0, z1 = (z0 - ca) / sa, (z1 - cb) / sb
+    if unit:
+        z0, z1 = _unit(z0), _unit(z1)
     exempt = key_contacts(z0, z1, pair.offsets)
     return int(linear_crossings(z0, z1, pair.offsets, s, exempt, stop).sum())
 
@@ -281,14 +288,14 @@ def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair, fixed:
         if any(alt == c for c in cands):
             continue
         n = _count(realise(a, b, alt, rules, contour_a, contour_b, pins, reference), s,
-                   bound, (a, b))
+                   bound, True)
         cands.append(alt)
         counts.append(n if n <= bound else None)
         bound = min(bound, n)
     if len(cands) == 1:
         return None
     if bound > 0:  # the chosen one crosses: with no frame at all it is beaten already
-        n = _count(reference, s, bound, (a, b))
+        n = _count(reference, s, bound, True)
         counts[0] = n if n <= bound else None
         bound = min(bound, n)
     tied = [k for k, n in enumerate(counts) if n == bound]
@@ -329,7 +336,7 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         s = check_grid(None if frames is None else frames[i])
         current = chain.pair(i)
         a, b = keys[i], keys[i + 1]
-        if _count(current, s, 0, (a, b)) == 0:
+        if _count(current, s, 0, True) == 0:
             continue
         chosen = _canonical(current.pairs)
 

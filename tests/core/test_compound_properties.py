@@ -200,7 +200,7 @@ def test_no_nan_for_finite_input_within_the_limits(seed, exp_a, exp_b, shift, mo
     q = compound_quality(out.frames, out.offsets, out.holes, crossings=False)
     assert np.isfinite(q.perimeter).all() and np.isfinite(q.from_start).all()
     m = match_shapes(a2, b2, frames=Q)
-    assert 0 <= crossing_frames(m, Q, shapes=(a2, b2)) <= 8 * Q - 1
+    assert 0 <= crossing_frames(m, Q) <= 8 * Q - 1
 
 
 # -- the check never does worse than place alone ---------------------------------------------
@@ -212,8 +212,8 @@ def test_the_pairing_never_crosses_more_than_the_pairing_by_place(seed):
     a, b = pair_for(seed)
     m = match_shapes(a, b, frames=Q)
     by_place = match_shapes(a, b, pairs=match_contours(a, b, by="place"), frames=Q)
-    assert (crossing_frames(m, Q, shapes=(a, b))
-            <= crossing_frames(by_place, Q, shapes=(a, b)))
+    assert (crossing_frames(m, Q)
+            <= crossing_frames(by_place, Q))
 
 
 @pytest.mark.slow
@@ -223,8 +223,8 @@ def test_the_pairing_never_crosses_more_than_the_pairing_by_place_long(seed):
     a, b = pair_for(seed)
     m = match_shapes(a, b, frames=Q)
     by_place = match_shapes(a, b, pairs=match_contours(a, b, by="place"), frames=Q)
-    assert (crossing_frames(m, Q, shapes=(a, b))
-            <= crossing_frames(by_place, Q, shapes=(a, b)))
+    assert (crossing_frames(m, Q)
+            <= crossing_frames(by_place, Q))
 
 
 def test_the_crossing_property_examples_exercise_the_check():
@@ -236,8 +236,8 @@ def test_the_crossing_property_examples_exercise_the_check():
     for seed in range(60):
         a, b = pair_for(seed)
         by_cost = match_chain([a, b], frames=[Q], check=False).pair(0)
-        before = crossing_frames(by_cost, Q, shapes=(a, b))
-        after = crossing_frames(match_shapes(a, b, frames=Q), Q, shapes=(a, b))
+        before = crossing_frames(by_cost, Q)
+        after = crossing_frames(match_shapes(a, b, frames=Q), Q)
         assert after <= before
         crossing += before > 0
         improved += after < before

@@ -102,7 +102,8 @@ def test_two_squares_sliding_through_each_other():
     fine = path_crossing_frames(m, 10)
     assert fine.shape == (81,) and not fine[0] and not fine[-1]
     assert set(np.flatnonzero(fine).tolist()) == want
-    assert crossing_frames(m, 10) == 20
+    assert crossing_frames(m, 10, unit=False) == 20
+    assert crossing_frames(m, 10) == 20  # each end in its box: here a shift per frame
     # with a law the grid is s(q) of that law on 80 steps: the same path, other frames
     eased = path_crossing_frames(m, 10, law="ease")
     f_eased = interpolate_matched(m, 80, "linear", law="ease").frames
@@ -123,7 +124,7 @@ def test_a_fold_between_two_frames_is_found_only_on_the_finer_grid():
     fine_frames = z0[None, :] + check_grid(q)[:, None] * (z1 - z0)[None, :]
     assert [brute_cross(f, o) for f in fine_frames] == fine.tolist()
     m = pair_of([z0], [z1])
-    assert crossing_frames(m, q) == 4
+    assert crossing_frames(m, q, unit=False) == 4
     assert path_crossing_frames(m, q, "linear").sum() == 4
 
 
@@ -231,10 +232,10 @@ def test_the_check_pairs_close_holes_by_place_when_the_cost_swaps_them():
     assert by_cost == [(0, 0), (1, 2), (2, 1)]
     assert match_contours(a, b, by="place") == [(0, 0), (1, 1), (2, 2)]
     swapped = match_shapes(a, b, pairs=by_cost, frames=10)
-    assert crossing_frames(swapped, 10, shapes=(a, b)) > 30
+    assert crossing_frames(swapped, 10) > 30
     m = match_shapes(a, b, frames=10)
     assert m.pairs == ((0, 0), (1, 1), (2, 2))
-    assert crossing_frames(m, 10, shapes=(a, b)) == 0
+    assert crossing_frames(m, 10) == 0
     assert path_crossing_frames(m, 10, "linear").sum() == 0
     # the chain of keys checks every segment the same way
     chain = KeyChain([a, b, a], [0, 10, 20], {"mode": "linear"})
@@ -256,11 +257,11 @@ def test_the_check_never_changes_pairs_fixed_by_hand_or_pinned():
 def test_the_check_is_the_same_for_a_key_scaled_or_moved():
     a, b = trading_holes()
     m = match_shapes(a, b, pairs=match_contours(a, b), frames=10)
-    n = crossing_frames(m, 10, shapes=(a, b))
+    n = crossing_frames(m, 10)
     for k, shift in ((1e-6, 0), (1e6, 0), (1.0, 1e6 + 1e6j)):
         b2 = Shape([z * k + shift for z in b.contours])
         m2 = match_shapes(a, b2, pairs=match_contours(a, b), frames=10)
-        assert crossing_frames(m2, 10, shapes=(a, b2)) == n
+        assert crossing_frames(m2, 10) == n
         assert match_shapes(a, b2, frames=10).pairs == ((0, 0), (1, 1), (2, 2))
 
 
@@ -304,9 +305,8 @@ def test_a_chain_matched_with_the_check_crosses_less():
     with_check = match_chain([a, b, a], frames=[10, 10])
     without = match_chain([a, b, a], frames=[10, 10], check=False)
     for i in range(2):
-        keys = (with_check.keys[i], with_check.keys[i + 1])
-        assert (crossing_frames(with_check.pair(i), 10, shapes=keys)
-                < crossing_frames(without.pair(i), 10, shapes=keys))
+        assert (crossing_frames(with_check.pair(i), 10)
+                < crossing_frames(without.pair(i), 10))
 
 
 # -- filled areas --------------------------------------------------------------------------
