@@ -267,11 +267,13 @@ def _pairing_cost(a: Shape, b: Shape, pairs: Sequence[Pair]) -> float:
     return total
 
 
-def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair, fixed: list[Pair],
-          s: np.ndarray, rules: MatchRules, contour_a, contour_b, pins) -> list[Pair] | None:
-    """Among the chosen pairing (whose path ``reference`` crosses) and the pairings by
-    place alone and by form alone, the one with the fewest crossing frames (ties: the
-    lower cost); None when that is the chosen one.
+def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair | None,
+          fixed: list[Pair], s: np.ndarray, rules: MatchRules, contour_a, contour_b,
+          pins) -> list[Pair] | None:
+    """Among the chosen pairing (whose path crosses) and the pairings by place alone and
+    by form alone, the one with the fewest crossing frames (ties: the lower cost); None
+    when that is the chosen one. ``reference``: the chosen pairing's two-key path where
+    it is at hand (realised here only if its count is needed).
 
     Place alone is tried first; when it leaves no crossing frame, nothing can have
     fewer and form alone is not tried (it could only tie, winning at a lower cost: the
@@ -287,14 +289,17 @@ def _best(a: Shape, b: Shape, chosen: list[Pair], reference: MatchedPair, fixed:
         alt = _canonical(match_contours(a, b, fixed or None, by=by))
         if any(alt == c for c in cands):
             continue
-        n = _count(realise(a, b, alt, rules, contour_a, contour_b, pins, reference), s,
-                   bound, True)
+        path = realise(a, b, alt, rules, contour_a, contour_b, pins, reference)
+        reference = reference or path  # its tracks serve the next realisation too
+        n = _count(path, s, bound, True)
         cands.append(alt)
         counts.append(n if n <= bound else None)
         bound = min(bound, n)
     if len(cands) == 1:
         return None
     if bound > 0:  # the chosen one crosses: with no frame at all it is beaten already
+        if reference is None or reference.pairs != tuple(chosen):
+            reference = realise(a, b, chosen, rules, contour_a, contour_b, pins, reference)
         n = _count(reference, s, bound, True)
         counts[0] = n if n <= bound else None
         bound = min(bound, n)
@@ -346,10 +351,9 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         def contour_b(c, k=i + 1, ch=chain):
             return ch.contour(k, c)
 
-        if len(keys) == 2:
-            reference = current
-        else:
-            reference = realise(a, b, chosen, rules, contour_a, contour_b, seg_pins)
+        # a two-key chain's segment is its two-key path; a longer chain's is realised
+        # only if needed
+        reference = current if len(keys) == 2 else None
         fixed = [tuple(p) for p in (pairs[i] or [])]
         if seg_pins:
             pinned = _assign_pins(a, chosen, seg_pins)
