@@ -268,10 +268,8 @@ def match_chain(
     orient : turn each later key's contour to run with the one before it; with False it
         is only aligned (``match_pair``'s ``match_orientation``).
     minimum : the fewest vertices a track takes from ``total_points`` (:func:`budget`).
-    frames : per segment, its frame count Q, for the crossing check's grid (8·Q; Q = 24
-        where not given).
-    check : the crossing check of each segment's automatic pairing
-        (:mod:`fdstudio.core.crossing_check`, docs/math.md §14).
+    frames, check : per segment, its frame count Q (the crossing check's grid is 8·Q, Q =
+        24 when not given); whether to run that check (:mod:`.crossing_check`, §14).
     """
     keys = list(keys)
     if len(keys) < 2:
