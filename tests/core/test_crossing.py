@@ -358,3 +358,22 @@ def test_filled_area_of_frames_whose_outers_merge():
     lens = 2 * np.arccos(0.4) - 0.4 * np.sqrt(4 - 0.64)
     assert area[-1] == pytest.approx(2 * np.pi - lens, rel=5e-3)  # 64-gons, not circles
     assert isinstance(interpolate_matched(m, 8, "linear"), CompoundFrames)
+
+
+def test_a_pairings_cost_is_its_pairs_costs_and_one_a_contour_unpaired():
+    # the tie-break of the check: the cost match_contours minimises (docs/math.md §14)
+    from fdstudio.core.crossing_check import _pairing_cost
+    from fdstudio.core.matching import pair_costs
+
+    a, b = trading_holes()
+    c = Shape([b.contours[0], b.contours[1]])  # one hole fewer
+    table = pair_costs(a, b)
+    for pairs in ([(0, 0), (1, 2), (2, 1)], [(0, 0), (1, 1), (2, 2)]):
+        assert _pairing_cost(a, b, pairs) == pytest.approx(
+            sum(table[i, j] for i, j in pairs), rel=1e-12)
+    pairs = match_contours(a, c)
+    unpaired = sum(1 for i, j in pairs if i is None or j is None)
+    assert unpaired == 1
+    assert _pairing_cost(a, c, pairs) == pytest.approx(
+        sum(pair_costs(a, c)[i, j] for i, j in pairs if i is not None and j is not None)
+        + unpaired, rel=1e-12)
