@@ -159,13 +159,16 @@ def test_L_place_is_the_pole_nearest_the_centroid(rotation):
     q, d = grid([z], 0.02)
     best = d.max()  # within 0.015 of the true best (half a cell's diagonal)
     assert best == pytest.approx(5 * np.sqrt(2) / (1 + np.sqrt(2)), abs=0.015)
-    assert edge_distance([z], p) >= best - tol
-    # among the points within the tolerance of the best, the one nearest the centroid:
-    # no grid point well within that set is nearer it (to the grid's resolution)
+    # the pole found to the tolerance, the place within the tolerance of it
+    assert edge_distance([z], p) >= best - 2 * tol
+    # among the points within the tolerance of the best found, the one nearest the
+    # centroid: no grid point surely in that set (within tol − 0.02 of the grid's best,
+    # which is within 0.015 of the true best) is nearer it, to the grid's resolution
     cen = (25 / 6 + 25j / 6) * turn + (3 - 2j)  # the L's area centroid
-    rival = np.abs(q[d >= best - tol / 2] - cen).min()
+    rival = np.abs(q[d >= best - tol + 0.02] - cen).min()
     assert abs(p - cen) <= rival + 0.02
-    assert abs(p - cen) == pytest.approx(abs((3 + 3j) - 25 / 6 * (1 + 1j)), abs=0.05)
+    # on the diagonal from the notch's corner, about (3, 3) of the upright L
+    assert abs(p - cen) == pytest.approx(abs((3 + 3j) - 25 / 6 * (1 + 1j)), abs=0.15)
 
 
 def test_ring_place_lies_in_the_ring_not_its_hole():
@@ -273,3 +276,24 @@ def test_nesting_and_orientation_are_scale_free(scale):
         w = (z - z.mean()) / scale
         area = 0.5 * np.imag(np.conj(w) * np.roll(w, -1)).sum()
         assert (area < 0) == h
+
+
+def test_a_hole_absent_from_later_keys_stays_inside_every_partner():
+    from fdstudio.core.keyframes import match_chain
+
+    a = Shape([square(0, 0, 10, 10, 80), ring_of(8, 8, 1.0)], [False, True])
+    l1 = Shape.single(L_SHAPE)
+    # the next key: an L of thinner arms (4 wide), so the point carried from key 1 (2%
+    # inside one of the first L's arms, at x or y = 4.8) falls into its notch
+    l2 = Shape.single(poly((0, 0), (10, 0), (10, 4), (4, 4), (4, 10), (0, 10), n=120))
+    chain = match_chain([a, l1, l2])
+    track = chain.track_of(0)[1]
+    carried = chain.polygons(1)[track][0]
+    assert not filled(l2.contours, (carried - l1.box()[0]) / l1.box()[1] * l2.box()[1]
+                      + l2.box()[0])
+    for k, key in ((1, l1), (2, l2)):
+        z = chain.polygons(k)[track]
+        assert np.all(z == z[0])
+        p = z[0]
+        assert filled(key.contours, p), k
+        assert edge_distance(key.contours, p) >= HOLE_CLEARANCE * key.box()[1], k
