@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from . import valid
+from .crossing_check import MatchRules, check_chain, segment_frames
 from .curves import as_complex, matched_ends, to_common_n
 from .matched import interpolate_matched
 from .matching import (
@@ -240,6 +241,8 @@ def match_chain(
     drawn: Sequence[Sequence[np.ndarray] | None] | None = None,
     orient: bool = True,
     minimum: int = MIN_CONTOUR_POINTS,
+    frames: Sequence[int] | None = None,
+    check: bool = True,
 ) -> MatchedChain:
     """Match keys once along the chain: ``K_{i+1}`` to the matched ``K_i`` (docs/math.md §15).
 
@@ -268,6 +271,8 @@ def match_chain(
     orient : turn each later key's contour to run with the one before it; with False it
         is only aligned (``match_pair``'s ``match_orientation``).
     minimum : the fewest vertices a track takes from ``total_points`` (:func:`budget`).
+    frames, check : per segment, its frame count Q (the crossing check's grid is 8·Q, Q =
+        24 when not given); whether to run that check (:mod:`.crossing_check`, §14).
     """
     keys = check_keys(keys)
     total_points = check_total_points(total_points)
@@ -346,6 +351,11 @@ def match_chain(
         for t, z in saved.items():
             real[1][t] = z
     chain._realise_absent(range(len(keys)))
+    if check:
+        chain = check_chain(
+            chain, pairs, pins, frames, MatchRules(total_points, method, align, orient, minimum),
+            lambda new: match_chain(keys, total_points, loop, new, pins, align, method, drawn,
+                                    orient, minimum, frames, check=False))
     return chain
 
 
@@ -392,7 +402,7 @@ class KeyChain:
         self._pairs = pairs
         self._pins = pins
         self.chain = match_chain(keys, total_points, loop, pairs, pins, align, method,
-                                 drawn, orient, minimum)
+                                 drawn, orient, minimum, segment_frames(key_frames))
         #: ``auto`` in the last segment of an open chain may re-index its end key's
         #: contours (no later segment shares that key): the paper's two-outline ``auto``
         self.free_end = bool(free_end) and not loop
@@ -501,7 +511,7 @@ class KeyChain:
                 drawn = [None if j == k else d for j, d in enumerate(drawn)]
             self.chain = match_chain(keys, a["total_points"], a["loop"], pairs, self._pins,
                                      a["align"], a["method"], drawn, a["orient"],
-                                     a["minimum"])
+                                     a["minimum"], segment_frames(self.key_frames))
             stale = list(range(segs))
         else:
             self.chain = new
