@@ -63,7 +63,7 @@ def filled_areas(frames, offsets, holes=None) -> np.ndarray:
     first frame).
     """
     z = _frames2d(frames)
-    o = np.asarray(offsets, dtype=np.int64)
+    o = valid.layout("offsets", offsets, z.shape[1])
     signed = contour_areas(z, o)
     out = signed.sum(axis=1)
     if o.size < 3 or z.shape[0] == 0:

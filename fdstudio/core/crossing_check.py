@@ -338,7 +338,7 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         seg_pins = pins[i] if i < len(pins) else None
         if isinstance(seg_pins, Mapping):
             continue
-        s = check_grid(None if frames is None else frames[i])
+        s = check_grid(None if frames is None or i >= len(frames) else frames[i])
         current = chain.pair(i)
         a, b = keys[i], keys[i + 1]
         if _count(current, s, 0, True) == 0:

@@ -402,7 +402,7 @@ class KeyChain:
         self._pairs = pairs
         self._pins = pins
         self.chain = match_chain(keys, total_points, loop, pairs, pins, align, method,
-                                 drawn, orient, minimum, segment_frames(key_frames))
+                                 drawn, orient, minimum, segment_frames(f))
         #: ``auto`` in the last segment of an open chain may re-index its end key's
         #: contours (no later segment shares that key): the paper's two-outline ``auto``
         self.free_end = bool(free_end) and not loop
@@ -570,21 +570,14 @@ def interpolate_keys(
     ----------
     keys, key_frames, segment_settings, loop, total_points : see :class:`KeyChain`.
     match_options : ``pairs``, ``pins``, ``align``, ``method`` of :func:`match_chain`.
-
-    Returns
-    -------
-    frames : (f_last + 1, N_total) complex; frame ``f_i`` is key i as matched, exactly.
-    key_indices : the key frames.
-    offsets : C + 1 ints, contour j is ``frames[:, offsets[j]:offsets[j + 1]]``.
-    holes : C bools.
-
-    A segment of mode ``"auto"`` chooses per contour pair; :func:`choose_keys` (or
-    :meth:`KeyChain.chosen`) also returns what it chose.
+    Returns ``(frames, key_indices, offsets, holes)``: (f_last + 1, N_total) complex frames
+    (frame ``f_i`` is key i as matched, exactly), the key frames, C + 1 offsets (contour j
+    is ``frames[:, offsets[j]:offsets[j + 1]]``) and C hole flags. An ``"auto"`` segment
+    chooses per contour pair; :func:`choose_keys` (or :meth:`KeyChain.chosen`) says what.
     """
     chain = KeyChain(keys, key_frames, segment_settings, total_points=total_points, loop=loop,
                      **match_options)
     return chain.frames(), chain.key_frames.copy(), chain.offsets.copy(), chain.holes
-
 
 
 def choose_keys(
@@ -603,6 +596,5 @@ def choose_keys(
     """
     chain = KeyChain(keys, key_frames, segment_settings, total_points=total_points, loop=loop,
                      **match_options)
-    frames = chain.frames()
-    return (frames, chain.key_frames.copy(), chain.offsets.copy(), chain.holes,
+    return (chain.frames(), chain.key_frames.copy(), chain.offsets.copy(), chain.holes,
             chain.chosen_settings())
