@@ -32,10 +32,19 @@ def test_the_budget_is_the_clis_with_the_same_numbers():
             core.valid.frame_budget("frames", q + 1, n)
 
 
-def test_an_engine_refusal_is_one_cli_line_with_status_2(tmp_path, capsys, monkeypatch):
-    """Were the CLI's own budget check missed (here: set past the engine's), the engine's
-    refusal is what the user sees: one ``fdstudio: error:`` line, status 2, no file."""
+def _past_the_engine(monkeypatch) -> None:
+    """The CLI's and the readers' own views of the budget raised far past the engine's
+    (the names they read it by), so the engine's check is the one that refuses."""
+    assert 81_924_096 > MAX_SAMPLES  # the requests below are over the engine's budget
     monkeypatch.setattr("fdstudio.cli.output.MAX_SAMPLES", 2**40)
+    monkeypatch.setattr("fdstudio.io.limits.MAX_SAMPLES", 2**40)
+
+
+def test_an_engine_refusal_is_one_cli_line_with_status_2(tmp_path, capsys, monkeypatch):
+    """Were the CLI's own budget check missed (here: its copies set past the engine's),
+    the engine's refusal is what the user sees: one ``fdstudio: error:`` line, status 2,
+    no file."""
+    _past_the_engine(monkeypatch)
     out = tmp_path / "o.npz"
     tracemalloc.start()
     try:
@@ -50,13 +59,13 @@ def test_an_engine_refusal_is_one_cli_line_with_status_2(tmp_path, capsys, monke
     assert len(lines) == 1 and stderr.endswith("\n"), stderr
     assert lines[0].startswith("fdstudio: error: frames: Q = 20,000 frames of N = 4,096 "
                                "vertices is 81,924,096 samples, above the budget of "
-                               "67,108,864"), lines[0]
+                               f"{MAX_SAMPLES:,}"), lines[0]
     assert not out.exists()
     assert peak < 50_000_000  # the two shapes and the CLI's own checks; the frames: 1.3 GB
 
 
 def test_an_engine_refusal_of_key_frames_is_one_cli_line(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr("fdstudio.cli.output.MAX_SAMPLES", 2**40)
+    _past_the_engine(monkeypatch)
     out = tmp_path / "o.npz"
     code = run_cli(["export", "--key", "circle", "--key", "star:5", "--key", "heart",
                     "--mode", "linear", "--frames", "6,20000", "--points", "4096",

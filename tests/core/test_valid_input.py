@@ -460,8 +460,9 @@ def _peak(call) -> tuple[str, int]:
 ])
 def test_the_frame_budget_is_refused_before_allocating(call):
     message, peak = _peak(call)
-    assert "above the budget of 67,108,864" in message, message
+    assert f"above the budget of {core.MAX_SAMPLES:,}" in message, message
     # 10**7 frames of 64 vertices would be 10 GB; the refusal costs what the inputs cost
+    # (the budget by name: a lower one refuses these all the same)
     assert peak < 4_000_000, peak
 
 
