@@ -54,7 +54,17 @@ def _next_index(o: np.ndarray) -> np.ndarray:
 
 def edge_queries(u: np.ndarray, o: np.ndarray, points: np.ndarray,
                  groups: Sequence[Sequence[int]]) -> tuple[np.ndarray, np.ndarray]:
-    """Distances and winding numbers of query points against groups of contours.
+    """Distances and winding numbers of query points against groups of contours
+    (:func:`edge_nearest`'s first two)."""
+    dist, wind, _ = edge_nearest(u, o, points, groups)
+    return dist, wind
+
+
+def edge_nearest(u: np.ndarray, o: np.ndarray, points: np.ndarray,
+                 groups: Sequence[Sequence[int]]
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Distances, winding numbers and nearest edge points of query points against
+    groups of contours.
 
     Parameters
     ----------
@@ -64,9 +74,10 @@ def edge_queries(u: np.ndarray, o: np.ndarray, points: np.ndarray,
 
     Returns
     -------
-    ``dist`` (per query: the least distance from its point to an edge of its contours)
-    and ``wind`` (per query and contour of its group, in that order flattened: the
-    winding number of the contour around the point, by the crossing rule).
+    ``dist`` (per query: the least distance from its point to an edge of its contours),
+    ``wind`` (per query and contour of its group, in that order flattened: the winding
+    number of the contour around the point, by the crossing rule) and ``nearest`` (per
+    query: the point of its contours' edges at that least distance, the first one).
     """
     sizes = np.diff(o)
     qk = np.repeat(np.arange(len(groups)), [len(g) for g in groups])
@@ -82,14 +93,22 @@ def edge_queries(u: np.ndarray, o: np.ndarray, points: np.ndarray,
     len2 = ab.real * ab.real + ab.imag * ab.imag
     t = np.clip((ap.real * ab.real + ap.imag * ab.imag) / np.where(len2 > 0, len2, 1.0),
                 0.0, 1.0)
-    d = np.abs(ap - t * ab)
+    foot = a + t * ab
+    d = np.abs(p - foot)
     left = ab.real * ap.imag - ap.real * ab.imag
     up = (a.imag <= p.imag) & (b.imag > p.imag) & (left > 0)
     down = (b.imag <= p.imag) & (a.imag > p.imag) & (left < 0)
     wind = np.add.reduceat(up.astype(np.int64) - down, gstart)
     dmin = np.minimum.reduceat(d, gstart)
     kstart = np.concatenate(([0], np.cumsum([len(g) for g in groups])[:-1]))
-    return np.minimum.reduceat(dmin, kstart), wind
+    dist = np.minimum.reduceat(dmin, kstart)
+    # each query's segments are contiguous: its first segment at the least distance
+    # (none for a NaN point: its nearest point is NaN)
+    total = d.size
+    key = np.where(d == dist[np.repeat(qk, n)], np.arange(total), total)
+    first = np.minimum.reduceat(key, gstart[kstart])
+    nearest = np.where(first < total, foot[np.minimum(first, total - 1)], np.nan + 0j)
+    return dist, wind, nearest
 
 
 def _moments(u: np.ndarray, o: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -234,17 +253,48 @@ def region_places(u: np.ndarray, o: np.ndarray, groups: Sequence[Sequence[int]],
     out[hard] = np.where(near, cen[hard], pole)
     far = np.flatnonzero(~near)
     if far.size:
-        nearest = _nearest_clear(polys[far], threshold[far], cen[hard][far])
-        got, wf = edge_queries(u, o, nearest, [sub[int(k)] for k in far])
-        ok = _inside(wf, [sub[int(k)] for k in far]) & (got >= threshold[far] * (1 - 1e-9))
-        out[hard[far]] = np.where(ok, nearest, pole[far])
+        at = _nearest_clear(u, o, [sub[int(k)] for k in far], polys[far], threshold[far],
+                            cen[hard][far])
+        out[hard[far]] = np.where(np.isfinite(at), at, pole[far])
     return out
 
 
-def _nearest_clear(polys: np.ndarray, clearance: np.ndarray, points: np.ndarray
+def _nearest_clear(u: np.ndarray, o: np.ndarray, groups: Sequence[Sequence[int]],
+                   polys: np.ndarray, clearance: np.ndarray, points: np.ndarray
                    ) -> np.ndarray:
+    """For each region, its point nearest ``points`` with at least ``clearance`` to its
+    edges (NaN where there is none, or GEOS fails).
+
+    First the point straight across the nearest edge point b, at ``r + clearance`` from
+    a point outside the region (r its distance to the edges) or ``clearance − r`` from
+    one inside too near them: no point of the set is nearer (a path from outside crosses
+    an edge at least r away and is then at least the clearance long; inside, the
+    distance to the edges changes no faster than the position), so where it has the
+    clearance it is the answer. Elsewhere, the nearest point of the region eroded by
+    the clearance (``shapely.buffer`` and ``shortest_line``).
+    """
+    dist, wind, b = edge_nearest(u, o, points, groups)
+    inside = _inside(wind, groups)
+    want = clearance * (1 + 1e-9)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        step = np.where(inside, want - dist, dist + want) / np.where(dist > 0, dist, 1.0)
+    q = points + np.where(inside, points - b, b - points) * step
+    got, wq, _ = edge_nearest(u, o, q, groups)
+    ok = (dist > 0) & _inside(wq, groups) & (got >= clearance)
+    out = np.where(ok, q, np.nan + 0j)
+    rest = np.flatnonzero(~ok)
+    if rest.size:
+        out[rest] = _eroded_nearest(polys[rest], clearance[rest], points[rest])
+        got, wr, _ = edge_nearest(u, o, out[rest], [groups[int(k)] for k in rest])
+        bad = ~(_inside(wr, [groups[int(k)] for k in rest]) & (got >= clearance[rest]))
+        out[rest[bad]] = np.nan
+    return out
+
+
+def _eroded_nearest(polys: np.ndarray, clearance: np.ndarray, points: np.ndarray
+                    ) -> np.ndarray:
     """For each polygon, its point nearest ``points`` with at least ``clearance`` to its
-    edges (NaN where there is none, or GEOS fails)."""
+    edges by GEOS (NaN where there is none, or GEOS fails)."""
     out = np.full(len(polys), np.nan + 0j)
     try:
         eroded = shapely.buffer(polys, -clearance * _CHORD, quad_segs=_QUAD_SEGS)
@@ -264,15 +314,11 @@ def clear_point(u: np.ndarray, o: np.ndarray, group: Sequence[int], p: complex,
                 clearance: float) -> complex | None:
     """The point of region ``group`` (a contour, then those subtracted from it) nearest
     ``p`` that lies inside it at least ``clearance`` from every edge: ``p`` itself where
-    it does, else the nearest point of the region eroded by ``clearance``; None where
-    the region has no such point."""
+    it does, else the nearest point of the region eroded by ``clearance``
+    (:func:`_nearest_clear`); None where the region has no such point."""
     dist, wind = edge_queries(u, o, np.array([p]), [group])
     if _inside(wind, [group])[0] and dist[0] >= clearance:
         return complex(p)
-    q = _nearest_clear(_polygons(u, o, [group]), np.array([clearance]), np.array([p]))[0]
-    if not np.isfinite(q):
-        return None
-    got, w2 = edge_queries(u, o, np.array([q]), [group])
-    if not (_inside(w2, [group])[0] and got[0] >= clearance * (1 - 1e-9)):
-        return None
-    return complex(q)
+    q = _nearest_clear(u, o, [group], _polygons(u, o, [group]), np.array([clearance]),
+                       np.array([p], dtype=complex))[0]
+    return complex(q) if np.isfinite(q) else None

@@ -53,13 +53,13 @@ def inner_crossing_frames(frames, offsets) -> int:
 # of each pair's own choice put together (auto before it looked at the whole shape),
 # and of the best fixed mode (linear, hfs, polar, cast at the studio's defaults). The
 # glyph rows with an unpaired contour were measured again when matching places became
-# poles of inaccessibility (issue 23): $ → S 13 → 11 own, ox → yz 7 → 1 auto, 12 → 9
-# own, 10 → 1 fixed, ab → cd 12 → 11 own, fi → ol 4 → 5 fixed (same pairs).
+# poles of inaccessibility (issue 23): $ → S 13 → 11 own, 9 → 4 fixed, ox → yz 7 → 1
+# auto, 12 → 9 own, 10 → 5 fixed, ab → cd 12 → 11 own, fi → ol 4 → 5 fixed (same pairs).
 CASES = {
     "Hi→Oh (example)": (lambda: example("compound-Hi-to-Oh"), 0, 10, 0),
     "two blobs → one (example)": (lambda: example("compound-two-blobs-to-one"), 0, 5, 1),
-    "glyph $ → S": (lambda: (glyph("$"), glyph("S"), Q, LAW), 0, 11, 9),
-    "glyph ox → yz": (lambda: (glyph("ox"), glyph("yz"), Q, LAW), 1, 9, 1),
+    "glyph $ → S": (lambda: (glyph("$"), glyph("S"), Q, LAW), 0, 11, 4),
+    "glyph ox → yz": (lambda: (glyph("ox"), glyph("yz"), Q, LAW), 1, 9, 5),
     "glyph ab → cd": (lambda: (glyph("ab"), glyph("cd"), Q, LAW), 1, 11, 1),
     "glyph fi → ol": (lambda: (glyph("fi"), glyph("ol"), Q, LAW), 0, 13, 5),
     "glyph B → 8": (lambda: (glyph("B"), glyph("8"), Q, LAW), 0, 0, 0),

@@ -176,7 +176,8 @@ def test_ring_place_lies_in_the_ring_not_its_hole():
     centre, size = s.box()
     p = s._features().places[0] * size + centre
     assert 2.0 < abs(p) < 3.0
-    assert edge_distance(s.contours, p) >= 0.5 - PLACE_TOLERANCE * size
+    # the pole (d* = 0.5) found to the tolerance, the place within it of the best found
+    assert edge_distance(s.contours, p) >= 0.5 - 2 * PLACE_TOLERANCE * size
     # the hole's own place is its middle
     assert s._features().places[1] * size + centre == pytest.approx(0, abs=1e-9)
 
