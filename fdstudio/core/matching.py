@@ -16,6 +16,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from . import valid
 from .pairing import assign, form_distance, form_lower
 from .pins import _at, _point, _snap
 from .places import clear_point
@@ -155,6 +156,9 @@ def match_contours(
     or None), then the contours of B left without a partner. A contour without a partner
     morphs to or from a point (:func:`matching_place`).
     """
+    valid.instance("a", a, Shape, "a Shape")
+    valid.instance("b", b, Shape, "a Shape")
+    valid.index_pairs("pairs", pairs)  # docs/math.md §1: whole numbers (no bools) or None
     if by not in COST_WEIGHTS:
         raise ValueError(f"by must be one of {', '.join(COST_WEIGHTS)}, got {by!r}")
     fixed = _check_pairs(a, b, pairs or [])
@@ -242,6 +246,9 @@ def carried_place(p: complex, src: Shape, dst: Shape, parent_partner: int | None
 
 def pair_weights(a: Shape, b: Shape, pairs) -> np.ndarray:
     """Each pair's mean share of the two shapes' total perimeters (a missing contour: 0)."""
+    valid.instance("a", a, Shape, "a Shape")
+    valid.instance("b", b, Shape, "a Shape")
+    valid.index_pairs("pairs", pairs, (len(a), len(b)), required=True)  # docs/math.md §1
     la, lb = a.perimeters, b.perimeters
     la, lb = la / la.sum(), lb / lb.sum()
     return np.array([((la[i] if i is not None else 0.0) + (lb[j] if j is not None else 0.0)) / 2
@@ -265,6 +272,11 @@ def budget(weights, total: int, minimum: int = MIN_CONTOUR_POINTS) -> np.ndarray
     -------
     int array, one N per pair, summing to ``total``.
     """
+    # docs/math.md §1: finite weights >= 0, scaled exactly (a power of two) so no sum
+    # overflows; whole-number counts within the vertex limit
+    weights = valid.weights("weights", weights)
+    total = valid.count("total", total, hi=valid.MAX_POINTS)
+    minimum = valid.count("minimum", minimum, 3, valid.MAX_POINTS)
     w = np.asarray(weights, dtype=float)
     total = int(total)
     c = w.size

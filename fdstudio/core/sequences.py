@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.fft as sfft
 
+from . import valid
 from .curves import Alignment, apply_alignment
 from .descriptors import descriptors, fft_workers, frequencies, lowpass, synthesize
 from .hfs import _hfs_incremental, _hfs_spectra, _hfs_vertices
@@ -87,7 +88,10 @@ def _tuple3(value, name, default):
         return (default,) * 3
     if isinstance(value, str | int | float):
         return (value,) * 3
-    value = tuple(value)
+    try:
+        value = tuple(value)
+    except TypeError:
+        raise ValueError(f"{name} takes three values, one per casting phase") from None
     if len(value) != 3:
         raise ValueError(f"{name} takes three values, one per casting phase")
     return value
@@ -125,9 +129,9 @@ def _frame_nu(frames: int, options) -> tuple[np.ndarray, np.ndarray] | None:
         if v is None:
             continue
         if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
-            raise ValueError(f"frame_nu[{q}] must be a number > 0 or null, got {v!r}")
+            raise ValueError(f"frame_nu[{q}] must be a number > 0 or null, got {valid.shown(v)}")
         if not np.isfinite(v) or v <= 0:
-            raise ValueError(f"frame_nu[{q}] must be a finite number > 0, got {v!r}")
+            raise ValueError(f"frame_nu[{q}] must be a finite number > 0, got {valid.shown(v)}")
         rows.append(q)
         nus.append(float(v))
     return np.array(rows, dtype=np.int64), np.array(nus)
@@ -144,9 +148,10 @@ def _reindex(options) -> Alignment | None:
     shift = options.get("shift", 0)
     rev = options.get("reverse", False)
     if isinstance(shift, bool) or not isinstance(shift, int | np.integer):
-        raise ValueError(f"shift must be a whole number (a start-vertex shift), got {shift!r}")
+        raise ValueError("shift must be a whole number (a start-vertex shift), got "
+                         f"{valid.shown(shift)}")
     if not isinstance(rev, bool | np.bool_):
-        raise ValueError(f"reverse must be true or false, got {rev!r}")
+        raise ValueError(f"reverse must be true or false, got {valid.shown(rev)}")
     if shift == 0 and not rev:
         return None
     return Alignment(int(shift), bool(rev), 0.0)
@@ -157,6 +162,14 @@ def _check_n(n: int, what: str) -> None:
         raise ValueError(f"{what} need at least 3 vertices (N >= 3), got N = {n}")
 
 
+def _check_frames(frames, n: int) -> None:
+    """Q a whole number >= 1 whose Q + 1 frames of N vertices fit the sample budget."""
+    q = valid.count("frames", frames)
+    if q < 1:
+        raise ValueError("Q (frames) must be at least 1")
+    valid.frame_budget("frames", q, n)
+
+
 def _parse(frames, mode, options):
     unknown = set(options) - _OPTIONS
     if unknown:
@@ -165,7 +178,7 @@ def _parse(frames, mode, options):
     if mode != "auto":
         for name in _AUTO_ONLY:
             if name in options:
-                raise ValueError(f"{name} only applies to mode 'auto', not {mode!r}")
+                raise ValueError(f"{name} only applies to mode 'auto', not {valid.shown(mode)}")
     if mode == "auto":
         chosen = set(options) - AUTO_OPTIONS
         if chosen:
@@ -173,14 +186,14 @@ def _parse(frames, mode, options):
                 f"mode 'auto' chooses {', '.join(sorted(chosen))} itself; it takes only "
                 f"{', '.join(sorted(AUTO_OPTIONS))}"
             )
-    frames = int(frames)
+    frames = valid.count("frames", frames)
     if frames < 1:
         raise ValueError("Q (frames) must be at least 1")
     base = _Phase(
         mode=mode,
         law=options.get("law", "uniform"),
         ratio=check_ratio(options.get("ratio", 3.0)),
-        points=tuple(map(tuple, options["points"])) if options.get("points") is not None else None,
+        points=_law_points(options.get("points")),
         translation=options.get("translation", "law"),
         order=options.get("order", "high-first"),
         alpha=options.get("alpha", "complex"),
@@ -193,19 +206,38 @@ def _parse(frames, mode, options):
     if synthesis != "batched" and "synthesis" not in mode_spec(mode).params:
         able = [m.name for m in MODE_TABLE if "synthesis" in m.params]
         raise ValueError(
-            f"synthesis={synthesis!r} only applies to mode {' or '.join(map(repr, able))}, "
-            f"not {mode!r}"
+            f"synthesis={valid.shown(synthesis)} only applies to mode "
+            f"{' or '.join(map(repr, able))}, not {valid.shown(mode)}"
         )
     progress(frames, base.law, base.ratio, base.points)  # validate the law early
     return frames, base
 
 
+def _law_points(points) -> tuple | None:
+    """The ``points`` of a user-drawn law as a tuple of pairs (``progress`` checks them)."""
+    if points is None:
+        return None
+    try:
+        return tuple(map(tuple, points))
+    except TypeError:
+        raise ValueError("a user-drawn law's points must be a list of (t, s) pairs") from None
+
+
+def _phases_option(phases, frames: int) -> tuple[int, ...]:
+    if phases is None:
+        return default_phases(frames)
+    try:
+        items = list(phases)
+    except TypeError:
+        raise ValueError("phases must be three whole numbers Q1, Q2, Q3") from None
+    return tuple(valid.count(f"phases[{i}]", p) for i, p in enumerate(items))
+
+
 def _cast_plan(c0, cq, frames, base: _Phase, options):
-    nu = int(options.get("nu", 6))
+    nu = valid.count("nu", options.get("nu", 6))
     if nu < 1:
         raise ValueError("the cut-off ν must be at least 1")
-    phases = options.get("phases")
-    phases = default_phases(frames) if phases is None else tuple(int(p) for p in phases)
+    phases = _phases_option(options.get("phases"), frames)
     if len(phases) != 3 or min(phases) < 1:
         raise ValueError("casting needs three phase lengths Q1, Q2, Q3, each at least 1")
     if sum(phases) != frames:
@@ -226,25 +258,33 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
 
 
 def _prepare_shapes(z0, zq, frames, mode, options):
-    """Both shapes as complex arrays of one N ≥ 3, and the parsed Q and base phase."""
-    z0 = np.asarray(z0, dtype=complex)
-    zq = np.asarray(zq, dtype=complex)
+    """Both shapes as complex arrays of one N ≥ 3, and the parsed Q and base phase.
+
+    Every check of docs/math.md §1 first, before anything the size of the frames is
+    allocated: finite coordinates within ``MAX_COORDINATE``, Q a whole number, and
+    (Q + 1)·N within the sample budget. A shape of zero extent is accepted: it is the
+    point an unpaired contour grows from (§14)."""
+    z0, top0 = valid.coordinates_top("z0", z0)
+    zq, topq = valid.coordinates_top("zq", zq)
     if z0.shape != zq.shape or z0.ndim != 1:
         raise ValueError(
             f"both shapes need the same number of vertices, got {z0.shape} and {zq.shape}"
         )
     _check_n(z0.size, "the shapes")
+    _check_frames(frames, z0.size)
     frames, base = _parse(frames, mode, options)
-    return z0, zq, frames, base
+    return z0, zq, frames, base, valid.exponent_of(max(top0, topq))
 
 
 def _prepare_spectra(c0, cq, frames, mode, options):
-    """Both spectra as complex arrays of one N ≥ 3, and the parsed Q and base phase."""
-    c0 = np.asarray(c0, dtype=complex)
-    cq = np.asarray(cq, dtype=complex)
+    """Both spectra as complex arrays of one N ≥ 3, and the parsed Q and base phase (the
+    checks of :func:`_prepare_shapes`, on descriptors)."""
+    c0 = valid.spectrum("c0", c0)
+    cq = valid.spectrum("cq", cq)
     if c0.shape != cq.shape or c0.ndim != 1:
         raise ValueError(f"both spectra need the same N, got {c0.shape} and {cq.shape}")
     _check_n(c0.size, "the spectra")
+    _check_frames(frames, c0.size)
     frames, base = _parse(frames, mode, options)
     return c0, cq, frames, base
 
@@ -255,6 +295,11 @@ def fixed_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> n
     if mode == "auto":
         raise ValueError("auto chooses among the fixed modes: use interpolate_descriptors")
     c0, cq, frames, base = _prepare_spectra(c0, cq, frames, mode, options)
+    k = valid.tiny_exponent(c0, cq)
+    if k:  # docs/math.md §1: a tiny shape's squares would underflow; work in its units
+        out = fixed_descriptors(valid.scaled(c0, k), valid.scaled(cq, k), frames, mode,
+                                **options)
+        return valid.scaled(out, -k)
     align = _reindex(options)
     if align is not None:
         cq = descriptors(apply_alignment(synthesize(cq), align))
@@ -280,7 +325,10 @@ def fixed_frames(z0, zq, frames: int, mode: str = "linear", **options) -> np.nda
     chooses among these, :mod:`fdstudio.core.auto`)."""
     if mode == "auto":
         raise ValueError("auto chooses among the fixed modes: use interpolate")
-    z0, zq, frames, base = _prepare_shapes(z0, zq, frames, mode, options)
+    z0, zq, frames, base, k = _prepare_shapes(z0, zq, frames, mode, options)
+    if k:  # docs/math.md §1: a tiny shape's squares would underflow; work in its units
+        out = fixed_frames(valid.scaled(z0, k), valid.scaled(zq, k), frames, mode, **options)
+        return valid.scaled(out, -k)
     align = _reindex(options)
     if align is not None:
         zq = apply_alignment(zq, align)
