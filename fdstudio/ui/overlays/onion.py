@@ -274,7 +274,11 @@ class OnionSkinOverlay(QObject):
             made = False
             if j not in self._current_memo:
                 frame = np.asarray(frames[j])
-                self._current_memo.get(j, lambda f=frame: self._on_screen(f, tr, w, h))
+
+                def make(f: np.ndarray = frame) -> tuple[np.ndarray, np.ndarray | str]:
+                    return self._on_screen(f, tr, w, h)
+
+                self._current_memo.get(j, make)
                 made = True
             if ghost is not None and j not in self._ghost_memo:
                 g = frames[j][gi]
