@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .quality import FrameQuality, frame_quality
+from .quality import FrameQuality, frame_quality, largest_share, measure_visual
 from .quality import _frames as _frames2d
 from .quality import crossing_counts as _sweep_counts
 
@@ -140,7 +140,8 @@ def _contour_distance(dz: np.ndarray, o: np.ndarray) -> np.ndarray:
 
 
 class CompoundQuality(NamedTuple):
-    """Per-frame measures of a compound sequence (F each, ``step`` F − 1)."""
+    """Per-frame measures of a compound sequence (F each, ``step`` F − 1); ``visual_step``
+    and :meth:`largest_share` as :class:`fdstudio.core.quality.FrameQuality`'s."""
 
     area: np.ndarray
     perimeter: np.ndarray
@@ -149,10 +150,14 @@ class CompoundQuality(NamedTuple):
     to_end: np.ndarray
     total: float
     step: np.ndarray
+    visual_step: np.ndarray | None = None
+
+    def largest_share(self) -> float | None:
+        return largest_share(self.visual_step)
 
 
 def compound_quality(frames, offsets, holes=None, crossings: bool = True,
-                     stride: int = 1) -> CompoundQuality:
+                     stride: int = 1, visual: bool = False) -> CompoundQuality:
     """Filled area, perimeter, crossings and progress of a compound sequence.
 
     The distances are the sums over contour pairs of each pair's ``d`` (k ≠ 0, its own
@@ -167,12 +172,13 @@ def compound_quality(frames, offsets, holes=None, crossings: bool = True,
     step = _contour_distance(z[1:] - z[:-1], o) if z.shape[0] > 1 else np.zeros(0)
     cross = (crossing_counts(z, o, stride) if crossings
              else np.full(z.shape[0], -1, dtype=np.int64))
+    seen = measure_visual(z, o, holes) if visual else None
     return CompoundQuality(filled_areas(z, o), compound_perimeters(z, o), cross, d0, d1,
-                           float(d0[-1]), step)
+                           float(d0[-1]), step, seen)
 
 
 def sequence_quality(frames, offsets=None, holes=None, crossings: bool = True,
-                     stride: int = 1) -> FrameQuality | CompoundQuality:
+                     stride: int = 1, visual: bool = False) -> FrameQuality | CompoundQuality:
     """The timeline's measures of a sequence of any layout, one call for every caller.
 
     ``offsets`` (C + 1 ints, or None for one contour) and ``holes`` are the frames'
@@ -182,5 +188,5 @@ def sequence_quality(frames, offsets=None, holes=None, crossings: bool = True,
     """
     o = None if offsets is None else np.asarray(offsets, dtype=np.int64)
     if o is None or o.size <= 2:
-        return frame_quality(frames, crossings=crossings, stride=stride)
-    return compound_quality(frames, o, holes, crossings=crossings, stride=stride)
+        return frame_quality(frames, crossings=crossings, stride=stride, visual=visual)
+    return compound_quality(frames, o, holes, crossings=crossings, stride=stride, visual=visual)

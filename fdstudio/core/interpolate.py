@@ -14,9 +14,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from .auto import choose
-from .descriptors import synthesize
+from .descriptors import descriptors, synthesize
 from .hfs import hfs_frame
 from .modes import MODES
+from .pacing import pace, pop_pacing
 from .phase import default_phases
 from .sequences import (
     _prepare_shapes,
@@ -36,6 +37,14 @@ __all__ = [
 
 def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> np.ndarray:
     """Descriptor sequence ``c_q``, q = 0 … Q, shape (Q + 1, N); see :func:`interpolate`."""
+    if pop_pacing(options) == "visual":
+        # the visual clock times polygons: the descriptors of the paced frames, the ends
+        # kept exactly
+        c0, cq, frames, _ = _prepare_spectra(c0, cq, frames, mode, options)
+        out = descriptors(interpolate(synthesize(c0), synthesize(cq), frames, mode,
+                                      pacing="visual", **options))
+        out[0], out[-1] = c0, cq
+        return out
     if mode == "auto":
         # auto scores polygons: choose on the synthesised shapes, then run its choice here
         c0, cq, frames, _ = _prepare_spectra(c0, cq, frames, mode, options)
@@ -74,6 +83,11 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         start vertex moved by ``shift``): the same polygon with another correspondence.
         Default 0 and False, the shapes as given. ``auto`` chooses among these.
 
+    pacing : the clock the law runs on (docs/math.md §20): ``"descriptor"`` (the paper's,
+        default) or ``"visual"`` — the same path re-timed so each step changes the filled
+        area by ``s(q) − s(q−1)`` of the whole (:func:`fdstudio.core.pacing.pace`); the
+        end frames stay exact. Any mode, ``auto`` too (its choice is then paced).
+
     ``mode="auto"`` (:func:`fdstudio.core.auto.choose`) takes only ``law``, ``ratio``,
     ``points``, ``translation``, ``vary_nu`` and ``reindex``, tries a small fixed set of
     modes, parameters and start shifts (none with ``reindex=False``: the end shape kept as
@@ -85,10 +99,19 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` (re-indexed by
     ``shift`` / ``reverse`` when given) exactly.
     """
+    pacing = pop_pacing(options)
     if mode == "auto":
         z0, zq, frames, _ = _prepare_shapes(z0, zq, frames, mode, options)
-        return choose(z0, zq, frames, **options)[0]
-    return fixed_frames(z0, zq, frames, mode, **options)
+        out, chosen, _ = choose(z0, zq, frames, **options)
+        settings = chosen
+    else:
+        out = fixed_frames(z0, zq, frames, mode, **options)
+        settings = {"mode": mode, **options}
+    if pacing == "visual":
+        z0, zq = np.asarray(z0, dtype=complex), np.asarray(zq, dtype=complex)
+        out = pace([z0], [zq], (0, z0.size), (False,), int(frames), settings, out,
+                   law=options).frames
+    return out
 
 
 def phase_bounds(frames: int, phases: Sequence[int] | None) -> tuple[int, int]:

@@ -14,6 +14,7 @@ from .compound_hfs import hfs_frames
 from .interpolate import interpolate
 from .laws import progress
 from .matching import CompoundFrames, MatchedPair
+from .pacing import pace, pop_pacing
 from .sequences import AUTO_OPTIONS, _parse
 
 #: Options the batched compound paths read; any other option sends every pair through
@@ -92,7 +93,24 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
     With ``reindex_end`` (an end shape no later segment shares), each pair instead
     chooses alone with :func:`fdstudio.core.auto.choose`, which may re-index its end
     contour — for one pair, ``interpolate(z0, zq, Q, "auto")`` exactly.
+
+    ``pacing="visual"`` re-times the frames on the visual clock of the whole shape — its
+    filled region, every contour together (docs/math.md §20,
+    :func:`fdstudio.core.pacing.pace`): the same code for one contour pair or many.
     """
+    pacing = pop_pacing(options)
+    out = _descriptor_paced(matched, frames, mode, reindex_end, options)
+    if pacing == "visual":
+        per = out.settings if out.settings is not None else {"mode": mode, **options}
+        paced = pace(matched.z0, matched.zq, matched.offsets, matched.holes, frames, per,
+                     out.frames, law=options)
+        out = CompoundFrames(paced.frames, matched.offsets, matched.holes, out.settings)
+    return out
+
+
+def _descriptor_paced(matched: MatchedPair, frames: int, mode: str, reindex_end: bool,
+                      options: dict[str, Any]) -> CompoundFrames:
+    """:func:`interpolate_matched` on the paper's clock (pacing ``"descriptor"``)."""
     if mode == "auto" and reindex_end:
         parts = [choose(a, b, frames, **options) for a, b in zip(matched.z0, matched.zq,
                                                                 strict=True)]

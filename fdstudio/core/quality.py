@@ -18,6 +18,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .pacing import step_share, visual_steps
+
 __all__ = [
     "FrameQuality",
     "areas",
@@ -27,6 +29,8 @@ __all__ = [
     "progress_distances",
     "step_distances",
     "frame_quality",
+    "largest_share",
+    "measure_visual",
     "SequenceScore",
     "crossing_counts",
     "sequence_score",
@@ -142,7 +146,13 @@ def step_distances(frames) -> np.ndarray:
 
 
 class FrameQuality(NamedTuple):
-    """Per-frame measures of a sequence (all arrays of length F, ``step`` of F − 1)."""
+    """Per-frame measures of a sequence (all arrays of length F, ``step`` of F − 1).
+
+    ``visual_step`` (F − 1, or None when not measured) is the visual change of each step,
+    the area of the symmetric difference of the filled regions in box units
+    (:func:`fdstudio.core.pacing.visual_steps`, docs/math.md §20); :meth:`largest_share`
+    the largest of them as a share of the whole change.
+    """
 
     area: np.ndarray
     perimeter: np.ndarray
@@ -151,10 +161,39 @@ class FrameQuality(NamedTuple):
     to_end: np.ndarray
     total: float
     step: np.ndarray
+    visual_step: np.ndarray | None = None
+
+    def largest_share(self) -> float | None:
+        """The largest visual step over the whole change (1/Q: even; None: not measured)."""
+        return largest_share(self.visual_step)
 
 
-def frame_quality(frames, crossings: bool = True, stride: int = 1) -> FrameQuality:
-    """Everything the timeline plots, in one call (``crossings=False`` leaves them −1)."""
+def largest_share(visual_step: np.ndarray | None) -> float | None:
+    """The quality figure of docs/math.md §20: the largest of the visual steps as a share
+    of their sum (:func:`fdstudio.core.pacing.step_share`); None when they were not
+    measured (or there is no step)."""
+    if visual_step is None or np.size(visual_step) == 0:
+        return None
+    return step_share(visual_step)
+
+
+def measure_visual(frames, offsets=None, holes=None) -> np.ndarray:
+    """The visual step of every frame (:func:`fdstudio.core.pacing.visual_steps`) — what
+    the quality figures of both layouts take as ``visual_step``. Without ``holes``, a
+    contour of several is a hole where it runs clockwise in frame 0 (the normal form of
+    docs/math.md §14); one contour is an outer whichever way it runs."""
+    z = _frames(frames)
+    if holes is None and offsets is not None and np.size(offsets) > 2:
+        o = np.asarray(offsets, dtype=np.int64)
+        first = z[0]
+        holes = tuple(bool(areas(first[o[j]:o[j + 1]])[0] < 0) for j in range(o.size - 1))
+    return visual_steps(z, offsets, holes)
+
+
+def frame_quality(frames, crossings: bool = True, stride: int = 1,
+                  visual: bool = False) -> FrameQuality:
+    """Everything the timeline plots, in one call (``crossings=False`` leaves them −1;
+    ``visual=True`` measures the visual steps too, :func:`measure_visual`)."""
     z = _frames(frames)
     d0, d1, total = progress_distances(z)
     cross = (
@@ -162,7 +201,9 @@ def frame_quality(frames, crossings: bool = True, stride: int = 1) -> FrameQuali
         if crossings
         else np.full(z.shape[0], -1, dtype=np.int64)
     )
-    return FrameQuality(areas(z), perimeters(z), cross, d0, d1, total, step_distances(z))
+    seen = measure_visual(z) if visual and z.shape[1] >= 3 else None
+    return FrameQuality(areas(z), perimeters(z), cross, d0, d1, total, step_distances(z),
+                        seen)
 
 
 # --------------------------------------------------------------------- whole sequences

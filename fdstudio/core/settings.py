@@ -7,6 +7,7 @@ from typing import Any
 
 from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
+from .pacing import PACINGS
 from .phase import default_phases
 
 __all__ = ["MorphSettings", "SettingsError"]
@@ -27,7 +28,9 @@ class MorphSettings:
     larger vertex count of the two shapes. ``vary_nu`` (mode ``"auto"`` only) lets auto
     go past its fixed candidates with a cut-off varying along the sequence
     (:func:`fdstudio.core.auto.choose`); a file without it (written before it existed)
-    reads as False.
+    reads as False. ``pacing`` is the clock the law runs on (docs/math.md §20):
+    ``"descriptor"`` (the paper's, the default, and what a file without it reads as) or
+    ``"visual"`` (even: the same path re-timed by the area it changes).
     """
 
     mode: str = "hfs"
@@ -46,6 +49,7 @@ class MorphSettings:
     resample_method: str = "arclength"
     align: bool = True
     vary_nu: bool = False
+    pacing: str = "descriptor"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -106,6 +110,8 @@ class MorphSettings:
             able = " or ".join(repr(m) for m in MODES if "vary_nu" in mode_spec(m).params)
             bad(f"a varying cut-off (vary_nu) is chosen by mode {able}; it does not apply "
                 f"to mode {self.mode!r}")
+        if not isinstance(self.pacing, str) or self.pacing not in PACINGS:
+            bad(f"unknown pacing {self.pacing!r}; choose one of {', '.join(PACINGS)}")
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 
@@ -139,6 +145,8 @@ class MorphSettings:
             opts["phase_laws"] = self.phase_laws
         if "vary_nu" in params:
             opts["vary_nu"] = self.vary_nu
+        if self.pacing != "descriptor":  # the paper's clock is interpolate's default
+            opts["pacing"] = self.pacing
         return opts
 
     def replace(self, **changes) -> MorphSettings:

@@ -91,13 +91,14 @@ class _Relay(QObject):
     failed = Signal(int, str)
 
 
-def sequence_quality(z: np.ndarray, layout=None):
+def sequence_quality(z: np.ndarray, layout=None, visual: bool = False):
     """The timeline's quality curves of frames ``z`` of ``layout`` (offsets, holes; None
-    for one contour): :func:`fdstudio.core.compound_quality.sequence_quality`."""
+    for one contour): :func:`fdstudio.core.compound_quality.sequence_quality` (with
+    ``visual``, the visual steps too: docs/math.md §20)."""
     from fdstudio.core.compound_quality import sequence_quality as measure
 
     offsets, holes = (None, None) if layout is None else layout
-    return measure(z, offsets, holes)
+    return measure(z, offsets, holes, visual=visual)
 
 
 #: What a job computes first, before the whole animation: (first frame, frames).
@@ -121,9 +122,10 @@ class _Generation:
 class _Job(QRunnable):
     def __init__(self, gen: int, work: Callable[[], np.ndarray], frames, relay: _Relay,
                  current: Callable[[int], bool], layout=None,
-                 first: FirstWork | None = None) -> None:
+                 first: FirstWork | None = None, visual: bool = False) -> None:
         super().__init__()
         self.layout = layout
+        self.visual = visual
         self.gen = gen
         self.work = work
         self.frames = frames
@@ -154,7 +156,7 @@ class _Job(QRunnable):
             self._emit("frames_done", self.gen, (z, frame_bounds(z)))
         if not self.current(self.gen):
             return
-        self._emit("quality_done", self.gen, sequence_quality(z, self.layout))
+        self._emit("quality_done", self.gen, sequence_quality(z, self.layout, self.visual))
 
 
 class SequenceComputer(QObject):
@@ -177,6 +179,9 @@ class SequenceComputer(QObject):
     sync_samples = 200_000
     #: Largest N·(Q+1) whose quality curves are computed at once.
     sync_quality_samples = 20_000
+    #: Whether the quality measures the visual steps (shapely, ~2 µs a vertex a frame):
+    #: the FrameStore leaves them out while a drag is under way.
+    measure_visual = True
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
@@ -303,7 +308,7 @@ class SequenceComputer(QObject):
             if samples > self.sync_samples:
                 self._set_busy(True)
                 self._pool.start(_Job(self._gen, work, None, self._relay, self._generation.current,
-                                      self.layout, first))
+                                      self.layout, first, self.measure_visual))
                 return
             try:
                 z = compute() if compute is not None else work()
@@ -313,7 +318,7 @@ class SequenceComputer(QObject):
         self._frames = np.asarray(z)
         self._bounds = frame_bounds(self._frames)
         if self._frames.size <= self.sync_quality_samples:
-            self._quality = sequence_quality(self._frames, self.layout)
+            self._quality = sequence_quality(self._frames, self.layout, self.measure_visual)
             self._set_busy(False)
             self.frames_ready.emit()
             self.quality_ready.emit()
@@ -321,7 +326,8 @@ class SequenceComputer(QObject):
             self._set_busy(True)
             self.frames_ready.emit()
             self._pool.start(_Job(self._gen, work, self._frames, self._relay,
-                                  self._generation.current, self.layout))
+                                  self._generation.current, self.layout,
+                                  visual=self.measure_visual))
 
     def clear(self) -> None:
         """Forget the frames (and drop every result still on its way)."""
@@ -391,6 +397,12 @@ class FrameStore(SequenceComputer):
 
     def _on_preview_ended(self, _which: str) -> None:
         self._catch_up()  # the drag is over: its last position is shown at once
+        if not self.measure_visual:  # the visual steps, unless the drag's command does it
+            QTimer.singleShot(0, self._measure_visual_after_drag)
+
+    def _measure_visual_after_drag(self) -> None:
+        if not self.measure_visual and not self.document.previewing:
+            self.refresh()
 
     def pending(self) -> bool:
         """Whether a recompute waits for a drag to hold still."""
@@ -429,6 +441,7 @@ class FrameStore(SequenceComputer):
             return
         self._keys = doc.key_frames()
         self.layout = doc.sequence_layout()
+        self.measure_visual = not doc.previewing
         self.request_work(job.samples, job.work, compute=doc.sequence,
                           known=doc.cached_sequence(), accept=job.offer,
                           first=_current_segment_first(job.chain, doc.frame))

@@ -35,11 +35,28 @@ from fdstudio.model import SetSettingsCommand
 
 from .law_curve import DEFAULT_POINTS, LawCurveEditor
 
-__all__ = ["SettingsControls", "LAW_LABELS", "mode_combo", "mode_tooltip", "shown_params"]
+__all__ = ["SettingsControls", "LAW_LABELS", "PACING_LABELS", "PACING_TIP", "mode_combo",
+           "mode_tooltip", "shown_params"]
 
 LAW_LABELS = {
     "uniform": "uniform", "linear": "linear (ratio r)", "ease": "ease in-out",
     "ease-in": "ease in", "ease-out": "ease out", "curve": "drawn curve",
+}
+#: Short names for the casting phases' law combos (their popups' tooltips say the rest).
+PHASE_LAW_LABELS = {"linear": "linear", "ease": "ease", "curve": "curve"}
+#: The clocks the law runs on (docs/math.md §20), as the pacing combo shows them.
+PACING_LABELS = {"descriptor": "Descriptor", "visual": "Even"}
+PACING_TIP = (
+    "Pacing: the clock the law runs on. Descriptor (the paper's clock): the law spends "
+    "descriptor distance, so a path may hold for several frames and then change almost "
+    "all at once. Even: the same path re-timed so that each step changes the filled area "
+    "by its share of the law — with the uniform law every step changes it equally. The "
+    "first and last frames stay the keys."
+)
+PACING_ITEM_TIPS = {
+    "descriptor": "The law spends descriptor distance (the paper's clock)",
+    "visual": "The law spends the visual change, the area of the symmetric difference "
+              "between frames: the uniform law makes every step change the area equally",
 }
 
 
@@ -115,7 +132,8 @@ class _Field(QWidget):
 
 
 class SettingsControls(QWidget):
-    """Mode, Q, law (r or a drawn curve), translation, HFS order and α, casting ν, phases."""
+    """Mode, Q, law (r or a drawn curve), translation, pacing, HFS order and α, casting ν,
+    phases."""
 
     def __init__(self, document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -134,6 +152,9 @@ class SettingsControls(QWidget):
         self.curve = LawCurveEditor()
         self.translation = _combo({"law": "with the law", "uniform": "uniform"},
                                   "How the centroid c(0) moves: with s(q), or uniformly q/Q")
+        self.pacing = _combo(PACING_LABELS, PACING_TIP)
+        for i, key in enumerate(PACING_LABELS):
+            self.pacing.setItemData(i, PACING_ITEM_TIPS[key], Qt.ItemDataRole.ToolTipRole)
         self.order = _combo({"high-first": "high |k| first", "low-first": "low |k| first"},
                             "HFS substitution order: the paper's descending |k|, or reversed")
         self.alpha = _combo({"complex": "complex α", "real": "real α"},
@@ -146,12 +167,18 @@ class SettingsControls(QWidget):
         self.auto_phases = QCheckBox("auto")
         self.auto_phases.setToolTip("Q1 : Q2 : Q3 in the paper's Fig. 3 proportion 8 : 3 : 8")
         self.phase_modes = [mode_combo(f"Mode of phase {i + 1}", PHASE_MODES) for i in range(3)]
-        same = {"": "= law", **LAW_LABELS}
+        # the phase laws' short names (the ratio r is the main law's), so the pacing combo
+        # fits beside them in a 1024 px window with a desktop's 10 pt font
+        same = {"": "= law", **LAW_LABELS, **PHASE_LAW_LABELS}
         self.phase_laws = [
             _combo(same, f"Progress law of phase {i + 1}: each phase may spend its distance "
                          "its own way; '= law' follows the main law")
             for i in range(3)
         ]
+        for law_box in self.phase_laws:  # the full name of each short one
+            for i in range(1, law_box.count()):
+                law_box.setItemData(i, LAW_LABELS[law_box.itemData(i)],
+                                    Qt.ItemDataRole.ToolTipRole)
         self.segment = QLabel()
         self.segment.setToolTip("The segment whose settings these are: the one under the "
                                 "playhead")
@@ -188,7 +215,7 @@ class SettingsControls(QWidget):
             (self.segment, _Field("mode", self.mode), _Field("Q", self.frames),
              _Field("law", self.law), self._f_ratio, _Field("translation", self.translation)),
             (self._f_order, self._f_alpha, self._f_nu, self._f_phases),
-            (self._f_phase_modes, self._f_phase_laws),
+            (self._f_phase_modes, self._f_phase_laws, _Field("pacing", self.pacing)),
         )
         for i, widgets in enumerate(rows):
             row = QHBoxLayout()
@@ -213,6 +240,9 @@ class SettingsControls(QWidget):
         self.translation.activated.connect(
             lambda _i: self._push(f"Translation: {self.translation.currentText()}", merge=False,
                                   translation=self.translation.currentData()))
+        self.pacing.activated.connect(
+            lambda _i: self._push(f"Pacing: {self.pacing.currentText()}", merge=False,
+                                  pacing=self.pacing.currentData()))
         self.order.activated.connect(
             lambda _i: self._push(f"Order: {self.order.currentText()}", merge=False,
                                   order=self.order.currentData()))
@@ -314,8 +344,8 @@ class SettingsControls(QWidget):
     # -- model → widgets ----------------------------------------------------------
     def _widgets(self) -> list[QWidget]:
         return [self.mode, self.frames, self.law, self.ratio, self.curve, self.translation,
-                self.order, self.alpha, self.nu, self.q1, self.q2, self.q3, self.auto_phases,
-                *self.phase_modes, *self.phase_laws]
+                self.pacing, self.order, self.alpha, self.nu, self.q1, self.q2, self.q3,
+                self.auto_phases, *self.phase_modes, *self.phase_laws]
 
     def _on_settings_changed(self, keep_message: bool = False) -> None:
         s = self.document.settings
@@ -332,6 +362,7 @@ class SettingsControls(QWidget):
             self.ratio.setValue(s.ratio)
             self.curve.set_points(s.law_points)
             _set_combo(self.translation, s.translation)
+            _set_combo(self.pacing, s.pacing)
             _set_combo(self.order, s.order)
             _set_combo(self.alpha, s.alpha)
             self.nu.setValue(s.nu)

@@ -100,8 +100,9 @@ class TimelinePlots(QWidget):
         self.view.setMinimumHeight(PLOTS_MIN_HEIGHT)
         self.view.setToolTip(
             "Along the frames: progress d(c0,cq)/D and d(cq,cQ)/D (dashed: the law s(q)), "
-            "the step d(c(q−1),cq)/D, area and perimeter relative to frame 0, and "
-            "self-crossings per frame"
+            "the step d(c(q−1),cq)/D (and the largest visual step: the area changed "
+            "between two frames, as a share of the whole change), area and perimeter "
+            "relative to frame 0, and self-crossings per frame"
         )
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
@@ -111,8 +112,9 @@ class TimelinePlots(QWidget):
             f'<span style="color:{s0}">d(c<sub>0</sub>,c<sub>q</sub>)/D</span> · '
             f'<span style="color:{s1}">d(c<sub>q</sub>,c<sub>Q</sub>)/D</span> · '
             "s(q) dashed", 0)
-        self.step = self._plot(
-            f'<span style="color:{s0}">step d(c<sub>q−1</sub>,c<sub>q</sub>)/D</span>', 1)
+        self._step_title = (f'<span style="color:{s0}">step d(c<sub>q−1</sub>,c<sub>q</sub>)'
+                            '/D</span>')
+        self.step = self._plot(self._step_title, 1)
         self.shape = self._plot(f'<span style="color:{s0}">area</span> · '
                                 f'<span style="color:{s1}">perimeter</span> (÷ frame 0)', 2)
         self.crossings = self._plot(f'<span style="color:{CROSSING_COLOR.name()}">'
@@ -249,6 +251,7 @@ class TimelinePlots(QWidget):
                 item.setData([], [])
             self.step_bars.setOpts(x=[0], height=[0])
             self.cross_bars.setOpts(x=[0], height=[0])
+            self._show_largest(None)
         else:
             frames = self.store.frames()
             keys = self.document.key_frames()
@@ -262,6 +265,7 @@ class TimelinePlots(QWidget):
                 self.to_end.setData(x, q.to_end / total)
                 step = q.step / total
             self.step_bars.setOpts(x=x[1:], height=step, width=0.8)
+            self._show_largest(q.largest_share())
             self.area.setData(x, _relative(q.area))
             self.perimeter.setData(x, _relative(q.perimeter))
             cross = np.maximum(q.crossings, 0)
@@ -273,6 +277,18 @@ class TimelinePlots(QWidget):
         for p in (self.progress, self.step, self.shape, self.crossings):
             p.setXRange(-0.5, qmax + 0.5, padding=0)
         self.progress.setYRange(0, 1, padding=0.05)
+
+    def _show_largest(self, share: float | None) -> None:
+        """The largest visual step as a share of the whole change (docs/math.md §20) in
+        the step plot's title, while it is measured."""
+        text = self._step_title
+        if share is not None:
+            text += f" · largest {100 * share:.0f} %"
+        self.step.setTitle(text, size="8pt", color=self._fg.name())
+
+    def largest_shown(self) -> str:
+        """The step plot's title as shown (tests)."""
+        return self.step.titleLabel.text
 
     def _on_frame_changed(self, q: int) -> None:
         for line in self.lines:
