@@ -34,6 +34,7 @@ from fdstudio.cli.output import check_samples, prepare_output, write
 from fdstudio.cli.shapes import Sources, load_compound, load_pair
 from fdstudio.core import KeyChain, auto, descriptors, interpolate, interpolate_descriptors
 from fdstudio.core.modes import MODE_TABLE, MODES
+from fdstudio.core.pacing import PACINGS, pace
 from fdstudio.io import progress
 
 #: Progress laws the command line offers (a user-drawn curve needs the GUI).
@@ -78,6 +79,11 @@ def add_parser(sub: Any, shapes_help: str) -> None:
                      help="linear law: last step / first step, delta(Q)/delta(1) (default: 3)")
     law.add_argument("--translation", choices=("law", "uniform"), default="law",
                      help="how the centroid c(0) moves: with the law (default) or uniformly")
+    law.add_argument("--pacing", choices=PACINGS, default="descriptor",
+                     help="the clock the law runs on: descriptor (the paper's: the law "
+                          "spends descriptor distance; default) or visual (even: the same "
+                          "path re-timed so each step changes the filled area by its share "
+                          "of the law; the end frames stay exact)")
     hfs = ex.add_argument_group("high-frequency substitution")
     hfs.add_argument("--order", choices=("high-first", "low-first"), default=None,
                      help="substitution order (default: high-first, as in the paper)")
@@ -115,6 +121,8 @@ def add_parser(sub: Any, shapes_help: str) -> None:
 
 def interp_options(ns: argparse.Namespace) -> dict[str, Any]:
     opts: dict[str, Any] = {"law": ns.law, "ratio": ns.ratio, "translation": ns.translation}
+    if ns.pacing != "descriptor":  # the paper's clock is the engine's default
+        opts["pacing"] = ns.pacing
     if ns.mode == "auto":
         # auto takes the law only and chooses the rest itself
         if ns.vary_nu:
@@ -261,12 +269,18 @@ def two_outlines(ns, specs, q, opts, bar, sources=None):
     check_samples(q, z0.size)
     if ns.mode == "auto":
         # one search; the descriptors are those of the frames it chose
-        frames, chosen, _ = auto.choose(z0, zq, q, **opts)
+        law = {k: v for k, v in opts.items() if k != "pacing"}
+        frames, chosen, _ = auto.choose(z0, zq, q, **law)
+        if "pacing" in opts:  # its choice on the visual clock (docs/math.md §20)
+            frames = pace([z0], [zq], (0, z0.size), (False,), q, chosen, frames,
+                          law=law).frames
         bar.update()
         return frames, descriptors(frames), chosen
     synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
     frames = interpolate(z0, zq, q, ns.mode, **opts, **synth)
     bar.update()
+    if "pacing" in opts:  # paced frames: their own descriptors
+        return frames, descriptors(frames), None
     descs = interpolate_descriptors(descriptors(z0), descriptors(zq), q, ns.mode, **opts)
     return frames, descs, None
 

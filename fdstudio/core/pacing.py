@@ -298,7 +298,9 @@ def pace_path(fine: np.ndarray, s: np.ndarray, offsets=None, holes=None,
     out = z[j] + f[:, None] * (z[j + 1] - z[j])
     out[0] = ends[0]
     out[-1] = ends[-1]
-    return PacedFrames(out, False, total, float(d.max()) / total, j + f)
+    at = j + f
+    at[0], at[-1] = 0.0, float(m)  # the keys themselves
+    return PacedFrames(out, False, total, float(d.max()) / total, at)
 
 
 def _per_pair(settings: Mapping[str, Any] | Sequence[Mapping[str, Any]], pairs: int

@@ -13,6 +13,11 @@ correspondence belongs to the matching), and Q and the progress law stay as they
 A compound key's contours would need a setting each, which one segment cannot hold; for
 them the one suggestion is mode "auto", which chooses per contour pair when the frames
 are computed.
+
+Each suggestion is offered on both clocks (docs/math.md §20): the dialog's "Even pacing"
+box shows — and a click then applies — the same candidates with the other pacing, their
+frames and scores computed by the worker too (auto's own scoring does not yet weigh
+pacing).
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ import numpy as np
 from PySide6.QtCore import QObject, QPointF, Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QIcon, QImage, QPainter, QPen, QPixmap
 from PySide6.QtWidgets import (
+    QCheckBox,
     QDialog,
     QGridLayout,
     QHBoxLayout,
@@ -80,6 +86,8 @@ class SearchResult:
     current: Suggestion
     candidates: list[Suggestion]
     thread_id: int  # the worker thread (tests check it is not the GUI's)
+    #: the same candidates with the other pacing (docs/math.md §20), in the same order
+    other_pacing: tuple[Suggestion, ...] = ()
 
 
 def settings_of(current: MorphSettings, candidate: dict[str, Any]) -> MorphSettings:
@@ -125,19 +133,39 @@ def suggestions(pair: tuple[np.ndarray, np.ndarray], current: MorphSettings,
     now = Suggestion("current: " + current.mode, current, sc.crossing_frames,
                      float(sc.area_deviation), z, np.asarray(sc.frame_crossings))
     out: list[Suggestion] = []
+    other: list[Suggestion] = []
     for cand in table[:shown]:
         settings = settings_of(current, cand.settings)
         frames = core.interpolate(a, b, q, settings.mode, **settings.interpolation_options())
-        out.append(Suggestion(cand.label, settings, cand.crossing_frames,
-                              float(cand.area_deviation), frames,
-                              qual.crossing_counts(frames)))
-    return SearchResult(now, out, threading.get_ident())
+        if settings.pacing == "descriptor":  # auto's table scored these very frames
+            out.append(Suggestion(cand.label, settings, cand.crossing_frames,
+                                  float(cand.area_deviation), frames,
+                                  qual.crossing_counts(frames)))
+        else:
+            out.append(_scored(cand.label, settings, frames, s))
+        paced = settings.replace(pacing=_OTHER[settings.pacing])
+        other.append(_scored(cand.label, paced, core.interpolate(
+            a, b, q, paced.mode, **paced.interpolation_options()), s))
+    return SearchResult(now, out, threading.get_ident(), tuple(other))
+
+
+#: The other clock of each pacing (what the dialog's "Even pacing" box swaps to).
+_OTHER = {"descriptor": "visual", "visual": "descriptor"}
+
+
+def _scored(label: str, settings: MorphSettings, frames: np.ndarray, s) -> Suggestion:
+    sc = qual.sequence_score(frames, s=s)
+    return Suggestion(label, settings, sc.crossing_frames, float(sc.area_deviation), frames,
+                      np.asarray(sc.frame_crossings))
 
 
 def _per_contour_result(current: MorphSettings) -> SearchResult:
     now = Suggestion("current: " + current.mode, current, None, None, None, None)
-    cand = Suggestion(COMPOUND_LABEL, current.replace(mode="auto"), None, None, None, None)
-    return SearchResult(now, [cand], threading.get_ident())
+    chosen = current.replace(mode="auto")
+    cand = Suggestion(COMPOUND_LABEL, chosen, None, None, None, None)
+    other = Suggestion(COMPOUND_LABEL, chosen.replace(pacing=_OTHER[chosen.pacing]), None,
+                       None, None, None)
+    return SearchResult(now, [cand], threading.get_ident(), (other,))
 
 
 def onion_image(sug: Suggestion, size: int = THUMB) -> QImage:
@@ -217,21 +245,45 @@ class SuggestDialog(QDialog):
                           "each contour pair itself.")
             note.setWordWrap(True)
             lay.addWidget(note)
+        #: "Even pacing": the candidates on the visual clock (docs/math.md §20)
+        self.even = QCheckBox("Even pacing")
+        self.even.setToolTip(
+            "Show and apply the candidates re-timed so that each step changes the filled "
+            "area by its share of the law (the uniform law: every step equally) instead of "
+            "spending descriptor distance; the same paths, the end frames the keys")
+        self.even.setChecked(result.current.settings.pacing == "visual")
+        self.even.setEnabled(len(result.other_pacing) == len(result.candidates))
+        self.even.toggled.connect(self._show_candidates)
+        lay.addWidget(self.even)
         grid = QGridLayout()
         lay.addLayout(grid)
         self.buttons: list[QToolButton] = []
-        for i, sug in enumerate(result.candidates):
+        for i in range(len(result.candidates)):
             btn = QToolButton()
             btn.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextUnderIcon)
+            btn.clicked.connect(lambda _=False, i=i: self._choose(self.shown()[i]))
+            grid.addWidget(btn, i // 3, i % 3)
+            self.buttons.append(btn)
+        self._show_candidates()
+
+    def shown(self) -> list[Suggestion]:
+        """The candidates the buttons show now: with the current pacing, or the other one
+        when "Even pacing" says otherwise."""
+        res = self.result
+        want = "visual" if self.even.isChecked() else "descriptor"
+        if res.candidates and res.candidates[0].settings.pacing != want and res.other_pacing:
+            return list(res.other_pacing)
+        return list(res.candidates)
+
+    def _show_candidates(self, *_args) -> None:
+        for btn, sug in zip(self.buttons, self.shown(), strict=True):
             if sug.frames is not None:
                 pix = QPixmap.fromImage(onion_image(sug))
                 btn.setIcon(QIcon(pix))
                 btn.setIconSize(pix.size())
-            btn.setText(f"{sug.label}\n{score_text(sug)}")
-            btn.setToolTip(f"Apply {sug.label} to this segment (one undo step)")
-            btn.clicked.connect(lambda _=False, s=sug: self._choose(s))
-            grid.addWidget(btn, i // 3, i % 3)
-            self.buttons.append(btn)
+            even = ", even pacing" if sug.settings.pacing == "visual" else ""
+            btn.setText(f"{sug.label}{even}\n{score_text(sug)}")
+            btn.setToolTip(f"Apply {sug.label}{even} to this segment (one undo step)")
 
     def _choose(self, sug: Suggestion) -> None:
         self.chosen.emit(sug)
