@@ -33,7 +33,7 @@ from .laws import progress
 from .phase import default_phases
 from .sequences import _frame_nu, _frame_nu_weights, fixed_frames
 
-__all__ = ["PACINGS", "FINE", "STILL_AREA", "PacedFrames", "check_pacing", "pop_pacing",
+__all__ = ["PACINGS", "FINE", "STILL_AREA", "VISUAL_COST", "PacedFrames", "check_pacing", "pop_pacing",
            "fine_options", "regions", "visual_steps", "step_share", "largest_step_share",
            "pace_path", "pace"]
 
@@ -45,6 +45,10 @@ FINE = 8
 #: A path whose whole visual change is at most this (box units², the larger side of the
 #: frames' box = 1) has no visual clock: a still (§17).
 STILL_AREA = 1e-12
+#: What a segment on the visual clock costs, in descriptor-paced frames of the same
+#: segment (benchmarks/bench_pacing.py: 15–600× at N = 256, Q = 20; the overlays dominate):
+#: what the Document counts so such a segment is computed off the GUI thread.
+VISUAL_COST = 64
 #: A step that can change at most this much (box units², from how far its vertices move)
 #: is rounding: measured as 0 (:func:`visual_steps`).
 _NOISE = 1e-14

@@ -18,6 +18,7 @@ import numpy as np
 
 from fdstudio import core
 from fdstudio.core import MorphSettings
+from fdstudio.core.pacing import VISUAL_COST
 
 from .keyframes import ChainCache, Key, Keyframes, Segment
 from .view_state import ViewState
@@ -240,10 +241,15 @@ class DocumentReading:
                            lambda z: self._offer_chain(generation, chain, copy, z), copy)
 
     def sequence_samples(self) -> int:
-        """Vertices in all the frames, about N·(F + 1), without matching."""
+        """Vertices in all the frames, about N·(F + 1), without matching — what the work
+        costs: a segment on the visual clock counts its frames
+        :data:`~fdstudio.core.pacing.VISUAL_COST` times (its fine path and the overlays
+        that measure it, docs/math.md §20)."""
         s = self._kf.segments[0].settings
         n = s.common_n or max(k.points.size for k in self._kf.keys)
-        return int(n) * (self.total_frames() + 1)
+        paced = sum(g.settings.frames for g in self._kf.segments
+                    if g.settings.pacing == "visual")
+        return int(n) * (self.total_frames() + 1 + (VISUAL_COST - 1) * paced)
 
     def _offer_chain(self, generation: int, chain: core.KeyChain, copy: core.KeyChain,
                      frames: np.ndarray) -> bool:

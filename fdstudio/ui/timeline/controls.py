@@ -1,4 +1,6 @@
-"""The interpolation settings of the timeline: mode and each mode's parameters.
+"""The interpolation settings of the timeline: mode and each mode's parameters, and the
+pacing (the clock the law runs on: descriptor distance or the visual change, docs/math.md
+§20).
 
 They are the settings of the document's current segment (``document.settings``: the
 segment under the playhead, which the timeline makes current), named in a label ("Key 2 →
