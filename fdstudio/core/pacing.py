@@ -34,8 +34,8 @@ from .phase import default_phases
 from .sequences import _frame_nu, _frame_nu_weights, fixed_frames
 
 __all__ = ["PACINGS", "FINE", "STILL_AREA", "VISUAL_COST", "PacedFrames", "check_pacing",
-           "pop_pacing", "fine_options", "regions", "visual_steps", "step_share", "largest_step_share",
-           "pace_path", "pace"]
+           "pop_pacing", "fine_options", "regions", "visual_steps", "step_share",
+           "largest_step_share", "pace_path", "pace"]
 
 #: The clocks a segment's law may run on: the paper's (descriptor distance) or the eye's.
 PACINGS = ("descriptor", "visual")
