@@ -163,8 +163,8 @@ def regions(frames, offsets=None, holes=None, box: tuple[complex, float] | None 
     z = np.asarray(frames, dtype=complex)
     if z.ndim == 1:
         z = z[None, :]
-    if z.ndim != 2 or z.shape[1] < 3:
-        raise ValueError(f"frames must be (F, N) complex with N >= 3, got shape {z.shape}")
+    if z.ndim != 2 or z.shape[1] < 1:
+        raise ValueError(f"frames must be (F, N) complex, got shape {z.shape}")
     if not np.all(np.isfinite(z)):
         raise ValueError("frames must be finite")
     o, h = _layout(z.shape[1], offsets, holes)
@@ -174,6 +174,9 @@ def regions(frames, offsets=None, holes=None, box: tuple[complex, float] | None 
     inner: list[np.ndarray] = []
     for j in range(o.size - 1):
         ring = u[:, o[j]:o[j + 1]]
+        if ring.shape[1] < 3:  # a point or a line: no area
+            (inner if h[j] else outers).append(np.array([shapely.Polygon()] * z.shape[0]))
+            continue
         polys = shapely.polygons(np.stack((ring.real, ring.imag), axis=-1))
         bad = ~shapely.is_valid(polys)
         if bad.any():

@@ -201,7 +201,7 @@ def frame_quality(frames, crossings: bool = True, stride: int = 1,
         if crossings
         else np.full(z.shape[0], -1, dtype=np.int64)
     )
-    seen = measure_visual(z) if visual and z.shape[1] >= 3 else None
+    seen = measure_visual(z) if visual else None
     return FrameQuality(areas(z), perimeters(z), cross, d0, d1, total, step_distances(z),
                         seen)
 

@@ -270,3 +270,12 @@ def test_settings_keep_pacing_through_replace_and_files():
     old = s.to_dict()
     del old["pacing"]  # a file written before pacing existed
     assert MorphSettings.from_dict(old).pacing == "descriptor"
+
+
+def test_a_contour_of_fewer_than_three_vertices_has_no_area():
+    t = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+    z = np.concatenate([np.exp(1j * t), [0.1, 0.2]])
+    r = pacing.regions(z[None, :], [0, 16, 18], (False, False), box=(0j, 1.0))
+    assert shapely.area(r[0]) == pytest.approx(0.5 * 16 * np.sin(2 * np.pi / 16))
+    assert qual.frame_quality(np.stack([[0, 1, 1j], [0, 1, 1j]]), visual=True) \
+        .largest_share() == pytest.approx(1.0)  # nothing changes: even
