@@ -39,11 +39,14 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
     """Descriptor sequence ``c_q``, q = 0 … Q, shape (Q + 1, N); see :func:`interpolate`."""
     if pop_pacing(options) == "visual":
         # the visual clock times polygons: the descriptors of the paced frames, the ends
-        # kept exactly
+        # kept exactly (the end as given unless a shift or auto re-indexed it)
         c0, cq, frames, _ = _prepare_spectra(c0, cq, frames, mode, options)
-        out = descriptors(interpolate(synthesize(c0), synthesize(cq), frames, mode,
-                                      pacing="visual", **options))
-        out[0], out[-1] = c0, cq
+        zq = synthesize(cq)
+        z = interpolate(synthesize(c0), zq, frames, mode, pacing="visual", **options)
+        out = descriptors(z)
+        out[0] = c0
+        if z[-1].tobytes() == zq.tobytes():
+            out[-1] = cq
         return out
     if mode == "auto":
         # auto scores polygons: choose on the synthesised shapes, then run its choice here

@@ -279,3 +279,14 @@ def test_a_contour_of_fewer_than_three_vertices_has_no_area():
     assert shapely.area(r[0]) == pytest.approx(0.5 * 16 * np.sin(2 * np.pi / 16))
     assert qual.frame_quality(np.stack([[0, 1, 1j], [0, 1, 1j]]), visual=True) \
         .largest_share() == pytest.approx(1.0)  # nothing changes: even
+
+
+def test_paced_descriptors_of_a_reindexed_end_end_on_it(hold_then_snap):
+    za, zb, _ = hold_then_snap
+    c0, cq = core.descriptors(za), core.descriptors(zb)
+    got = core.interpolate_descriptors(c0, cq, Q, "linear", shift=5, pacing="visual")
+    frames = core.interpolate(core.synthesize(c0), core.synthesize(cq), Q, "linear", shift=5,
+                              pacing="visual")
+    np.testing.assert_allclose(got[-1], core.descriptors(np.roll(core.synthesize(cq), -5)),
+                               atol=1e-12)
+    np.testing.assert_allclose(got, core.descriptors(frames), atol=1e-12)
