@@ -17,7 +17,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from . import valid
-from .pairing import assign, form_distance, form_lower
+from .pairing import assign, form_distance, form_lower, form_matrix
 from .pins import _at, _point, _snap
 from .places import clear_point
 from .shape import MIN_CONTOUR_POINTS, Shape
@@ -64,9 +64,7 @@ def pair_costs(a: Shape, b: Shape, by: str = "cost") -> np.ndarray:
     out = _base_cost(a, b, ia, ib, by)
     wf = COST_WEIGHTS[by][2]
     if wf:
-        r, c = np.divmod(np.arange(ia.size * ib.size), ib.size)
-        out += wf * form_distance(a._features().forms, b._features().forms, r, c
-                                  ).reshape(out.shape)
+        out += wf * form_matrix(a._features().forms, b._features().forms)
     return out
 
 
@@ -84,7 +82,8 @@ def _stage(a: Shape, b: Shape, ia: np.ndarray, ib: np.ndarray, by: str,
         def exact(r: np.ndarray, c: np.ndarray) -> np.ndarray:
             return base[r, c] + wf * form_distance(forms_a, forms_b, r, c)
 
-        got = assign(lower, exact, allowed)
+        got = assign(lower, exact, allowed,
+                     every=lambda: base + wf * form_matrix(forms_a, forms_b))
     else:
         got = assign(base, lambda r, c: base[r, c], allowed,
                      known=np.ones(base.shape, dtype=bool))

@@ -18,7 +18,8 @@ from scipy.optimize import linear_sum_assignment
 
 from .hfs import _BLAS_SERIAL_MNK
 
-__all__ = ["FORM_SAMPLES", "UNPAIRED", "spectra", "form_lower", "form_distance", "assign"]
+__all__ = ["FORM_SAMPLES", "UNPAIRED", "spectra", "form_lower", "form_distance", "form_matrix",
+           "assign"]
 
 #: Vertices of the arc-length resampling that compares contours' forms.
 FORM_SAMPLES = 32
@@ -108,9 +109,24 @@ def form_distance(fa: np.ndarray, fb: np.ndarray, rows: np.ndarray, cols: np.nda
     return np.clip(out, 0.0, 2.0)
 
 
+def form_matrix(fa: np.ndarray, fb: np.ndarray) -> np.ndarray:
+    """:func:`form_distance` of every pair, (A, B): the same arithmetic by blocks of rows
+    (each row's products with every column at once, no gather of pairs)."""
+    m = fa.shape[1]
+    out = np.empty((fa.shape[0], fb.shape[0]))
+    conj = np.conj(fa)
+    rows = max(1, _BATCH // max(1, fb.shape[0]))
+    for k in range(0, fa.shape[0], rows):
+        corr = sfft.ifft(conj[k : k + rows, None, :] * fb[None, :, :], axis=-1,
+                         overwrite_x=True)
+        out[k : k + rows] = 2.0 - 2.0 * corr.real.max(axis=-1) / m
+    return np.clip(out, 0.0, 2.0)
+
+
 def assign(lower: np.ndarray, exact: Callable[[np.ndarray, np.ndarray], np.ndarray],
            allowed: np.ndarray | None = None, unpaired: float = UNPAIRED,
-           known: np.ndarray | None = None) -> list[tuple[int, int]]:
+           known: np.ndarray | None = None,
+           every: Callable[[], np.ndarray] | None = None) -> list[tuple[int, int]]:
     """The pairs of rows and columns of least total cost, each row and column paired at
     most once, one left unpaired costing ``unpaired`` (docs/math.md §14).
 
@@ -130,6 +146,8 @@ def assign(lower: np.ndarray, exact: Callable[[np.ndarray, np.ndarray], np.ndarr
     allowed : (A, B) bools, the feasible pairs (all by default).
     unpaired : U.
     known : (A, B) bools, where ``lower`` is already the cost.
+    every : ``every()``, all the costs at once (A, B), where that is faster than
+        ``exact`` on every pair; used when every cost is needed.
 
     Returns
     -------
@@ -138,8 +156,10 @@ def assign(lower: np.ndarray, exact: Callable[[np.ndarray, np.ndarray], np.ndarr
     The bounds are used thus: solved with the bounds where costs are not known, a
     solution whose gaining pairs all have known costs is optimal (every other assignment
     costs at least its value under the bounds); otherwise those pairs' costs are computed
-    and it is solved again, and after a few rounds every cost still unknown is computed.
-    Small problems compute every cost at once.
+    and it is solved again. After a few rounds, or a round that asks for more than a
+    quarter as many costs as there are rows or columns (bounds too loose to settle
+    soon), every cost still unknown is computed. Small problems compute every cost at
+    once.
     """
     cost = np.array(lower, dtype=float)
     n, m = cost.shape
@@ -155,8 +175,15 @@ def assign(lower: np.ndarray, exact: Callable[[np.ndarray, np.ndarray], np.ndarr
             cost[r, c] = exact(r, c)
             done[r, c] = True
 
+    def fill_all() -> None:
+        if every is not None and np.count_nonzero(~done) > n * m // 4:
+            cost[~done] = every()[~done]
+            done[:] = True
+        else:
+            fill(*np.nonzero(~done))
+
     if n * m <= _SMALL:
-        fill(*np.nonzero(~done))
+        fill_all()
     else:  # each row's and column's few best by the bounds (np.partition: the k-th
         # value; argpartition is ten times slower)
         masked = np.where(done, np.inf, cost)
@@ -175,8 +202,8 @@ def assign(lower: np.ndarray, exact: Callable[[np.ndarray, np.ndarray], np.ndarr
         if not todo.any():
             break
         rounds += 1
-        if rounds > _ROUNDS:
-            fill(*np.nonzero(~done))
+        if rounds > _ROUNDS or np.count_nonzero(todo) > max(n, m) // 4:
+            fill_all()
         else:
             fill(rows[todo], cols[todo])
     return [(int(r), int(c)) for r, c in zip(rows, cols, strict=True)]

@@ -138,6 +138,7 @@ def test_form_lower_bounds_the_form_distance():
     exact = form_distance(f, f, r, c).reshape(30, 30)
     lower = form_lower(f, f)
     assert np.all(lower <= exact + 1e-12)
+    np.testing.assert_array_equal(pairing.form_matrix(f, f), exact)  # bit for bit
     np.testing.assert_allclose(np.diag(exact), 0, atol=1e-12)
     assert np.all((exact >= 0) & (exact <= 2))
 
