@@ -38,6 +38,7 @@ import time
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QObject, QTimer
+from shiboken6 import isValid
 
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.items.contours import closed_contours, contour_layout, thinned
@@ -127,7 +128,9 @@ class OnionSkinOverlay(QObject):
         self._data_timer.setSingleShot(True)
         self._data_timer.setInterval(THROTTLE_MS)
         self._data_timer.timeout.connect(self._redraw_new_frames)
-        self._prefill = QTimer(self)
+        # a child of the plot's view box: it dies with the plot, so no step runs for a
+        # window that is gone (the overlay's Python object may outlive it)
+        self._prefill = QTimer(plot_item.getViewBox())
         self._prefill.setSingleShot(True)
         self._prefill.timeout.connect(self._prefill_step)
         self.store.frames_ready.connect(self._on_frames_ready)
@@ -162,7 +165,7 @@ class OnionSkinOverlay(QObject):
 
     def forget(self) -> None:
         """Forget what was drawn of every frame (the next visits make it again)."""
-        self._prefill.stop()
+        self._stop_prefill()
         self._current_memo.clear()
         self._ghost_memo.clear()
 
@@ -174,7 +177,7 @@ class OnionSkinOverlay(QObject):
         """Take every item off the plot (the overlay draws nothing more)."""
         self._visible = False
         self._data_timer.stop()
-        self._prefill.stop()
+        self._stop_prefill()
         for item in [self.current, *self.ghosts]:
             self.plot_item.removeItem(item)
         self.ghosts = []
@@ -250,13 +253,17 @@ class OnionSkinOverlay(QObject):
             return (w, h, tr.m11(), tr.m12(), tr.m21(), tr.m22(), tr.dx(), tr.dy())
         return None
 
+    def _stop_prefill(self) -> None:
+        if isValid(self._prefill):
+            self._prefill.stop()
+
     def _prefill_step(self) -> None:
         """Fill the memos for the frames nearest the playhead, for one slice of time; go
         on at the next turn of the event loop while some are missing."""
-        frames, z = self.store.frames(), self._current_z
         try:
+            frames, z = self.store.frames(), self._current_z
             view = self._view()
-        except RuntimeError:  # the plot was deleted (the overlay outlived its window)
+        except RuntimeError:  # the document's store or the plot is gone
             return
         if (not self._visible or frames is None or z is None or z.size <= LARGE_N
                 or view is None or frames is not self._layout_for
@@ -368,4 +375,5 @@ class OnionSkinOverlay(QObject):
                           pg.mkPen(frame_color(q / span), width=CURRENT_WIDTH), q)
         self.current.setVisible(True)
         if part is None and frames.shape[1] > LARGE_N:
-            self._prefill.start(PREFILL_REST_MS)  # (again): once the playhead rests
+            if isValid(self._prefill):
+                self._prefill.start(PREFILL_REST_MS)  # (again): once the playhead rests
