@@ -19,7 +19,7 @@ import numpy as np
 
 from fdstudio.core import CurveError, clean
 
-__all__ = ["MAX_FILE_BYTES", "MIN_EXTENT", "InputError", "PathLike"]
+__all__ = ["MAX_FILE_BYTES", "InputError", "PathLike"]
 
 #: Largest points or frames file read (bytes): 64 MiB. A CSV of MAX_POINTS vertices
 #: with full-precision coordinates is about 11 MiB.
@@ -80,37 +80,11 @@ def _read_text(path: PathLike) -> str:
         raise _fail(path, f"is not UTF-8 text (invalid byte at offset {exc.start})") from None
 
 
-#: The smallest extent (the larger side of the bounding box, in the file's units) of a
-#: shape read from a points file: below it the squares the engine forms (areas, squared
-#: distances) underflow to 0, and the morph fails deep inside with words of no use
-#: ("matrix contains invalid numeric entries").
-MIN_EXTENT = 1e-150
-
-
-def too_small(z: np.ndarray) -> str | None:
-    """Why the vertices ``z`` are too small to compute with (:data:`MIN_EXTENT`), or
-    None: the words every reader (points files, projects) gives."""
-    extent = max(float(np.ptp(z.real)), float(np.ptp(z.imag))) if z.size else 0.0
-    if extent >= MIN_EXTENT:
-        return None
-    return (f"the shape is {extent:.3g} across, too small to compute with (its area "
-            f"underflows to 0); scale it to at least {MIN_EXTENT:g} across")
-
-
-def _check_extent(path: PathLike, z: np.ndarray) -> None:
-    """Refuse a shape too small to compute with (:func:`too_small`), naming the file."""
-    why = too_small(z)
-    if why is not None:
-        raise _fail(path, why)
-
-
 def _finish(path: PathLike, points: Any) -> np.ndarray:
     try:
-        z = clean(points)
+        return clean(points)
     except CurveError as exc:
         raise _fail(path, str(exc)) from None
-    _check_extent(path, z)
-    return z
 
 
 def _no_fragment(path: PathLike, fragment: str | None) -> None:

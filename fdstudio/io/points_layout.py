@@ -15,7 +15,7 @@ import numpy as np
 
 from fdstudio.core import CurveError, clean
 
-from .points_common import InputError, PathLike, _check_extent, _fail, _finish
+from .points_common import InputError, PathLike, _fail, _finish
 
 __all__ = ["MAX_CONTOURS", "Contours"]
 
@@ -101,7 +101,6 @@ def _split_contours(path: PathLike, row: np.ndarray, offsets: np.ndarray,
         kept.append(j)
     if not contours:
         raise _fail(path, "every contour is a single point in this frame")
-    _check_extent(path, np.concatenate(contours))
     h = None if holes is None else [holes[j] for j in kept]
     if h is not None and all(h):
         raise _fail(path, "this frame has no outer contour (every contour is a hole)")

@@ -99,18 +99,27 @@ def test_export_from_an_npz_of_one_vertex_contours(tmp_path, capsys, run):
     assert sorted(os.listdir(tmp_path)) == ["one.npz"]
 
 
-# -- §9: a shape too small to compute with --------------------------------------------------
+# -- §9: a shape of 1e-300 ("matrix contains invalid numeric entries") --------------------
 
 
-def test_a_tiny_shape_names_file_and_cause(tmp_path, capsys, run):
+def test_a_tiny_shape_morphs_in_every_command(tmp_path, capsys, run):
+    # what failed deep inside the pairing with words naming neither file nor cause
     p = tmp_path / "tiny.csv"
     z = 1e-300 * core.preset("circle", 20)
     p.write_text("".join(f"{float(v.real)!r},{float(v.imag)!r}\n" for v in z))
-    want = (f"{p}: the shape is 2e-300 across, too small to compute with (its area "
-            "underflows to 0); scale it to at least 1e-150 across")
-    assert say(capsys, run, "export", "--key", p, "--key", "heart", "--key", "circle",
-               "--mode", "linear", "--frames", 3, "-o", tmp_path / "t.npz") == want
-    assert say(capsys, run, "info", p) == want
+    out = tmp_path / "t.npz"
+    code, _, err = run(capsys, "export", "--key", p, "--key", "heart", "--key", "circle",
+                       "--mode", "linear", "--frames", 3, "-o", out, "--quiet")
+    assert (code, err) == (0, "")
+    frames = np.load(out)["frames"]
+    assert frames.shape == (7, 64) and np.isfinite(frames).all()
+    doc = json.loads((EXAMPLES / "fig1a.fdstudio").read_text())
+    doc["shapes"]["end"] = [[x * 1e-300, y * 1e-300] for x, y in doc["shapes"]["end"]]
+    project = tmp_path / "tiny.fdstudio"
+    project.write_text(json.dumps(doc))
+    code, _, err = run(capsys, "render", project, "-o", tmp_path / "r.npz", "--quiet")
+    assert (code, err) == (0, "")
+    assert np.isfinite(np.load(tmp_path / "r.npz")["frames"]).all()
 
 
 # -- §9: GIF speed -----------------------------------------------------------------------------

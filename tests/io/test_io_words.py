@@ -125,45 +125,27 @@ def test_project_contour_of_one_vertex(tmp_path):
     assert str(info.value) == f"bad.fdstudio: the keys[0].contours[1] shape: {SHORT} 1"
 
 
-# -- §9: a shape too small to compute with ------------------------------------------------
+# -- §9: a shape of 1e-300 ("matrix contains invalid numeric entries") --------------------
+# the engine now works such a shape in its own units (docs/math.md §1, §14): the readers
+# keep its coordinates and the morph is finite, at its own scale
 
-TINY = "across, too small to compute with (its area underflows to 0); scale it to at " \
-       "least 1e-150 across"
 
-
-def test_tiny_points_files_are_refused_naming_file_and_cause(tmp_path):
+def test_tiny_points_files_load_as_written_and_morph(tmp_path):
     z = 1e-300 * circle(20)
     csv = tmp_path / "t.csv"
     csv.write_text("".join(f"{float(v.real)!r},{float(v.imag)!r}\n" for v in z))
     npy = tmp_path / "t.npy"
     np.save(npy, z)
+    for p in (csv, npy):
+        np.testing.assert_array_equal(load_shape(str(p)), z)
     js = tmp_path / "t.json"
     js.write_text(json.dumps({"contours": [[[float(v.real), float(v.imag)] for v in z],
-                                           [[float(v.real), float(v.imag)] for v in 0.5 * z]]}))
-    for p, load in ((csv, load_shape), (npy, load_shape), (js, load_compound)):
-        with pytest.raises(InputError) as info:
-            load(str(p))
-        assert str(info.value) == f"{p}: the shape is 2e-300 {TINY}"
-
-
-def test_small_but_computable_shapes_still_load(tmp_path):
-    p = tmp_path / "s.npy"
-    z = 1e-140 * circle(20)
-    np.save(p, z)
-    np.testing.assert_array_equal(load_shape(str(p)), z)
-    a, b = core.match_pair(load_shape(str(p)), 1e-140 * core.preset("heart", 20))
-    assert np.isfinite(core.interpolate(a, b, 4, "hfs")).all()
-
-
-def test_tiny_project_is_refused_naming_the_key(tmp_path):
-    doc = json.loads((EXAMPLES / "fig1a.fdstudio").read_text())
-    doc["shapes"]["end"] = [[x * 1e-300, y * 1e-300] for x, y in doc["shapes"]["end"]]
-    p = tmp_path / "tiny.fdstudio"
-    p.write_text(json.dumps(doc))
-    with pytest.raises(ProjectError) as info:
-        read_project(p)
-    assert str(info.value).startswith("tiny.fdstudio: key 1: the shape is ")
-    assert str(info.value).endswith(TINY)
+                                           [[float(v.real), float(v.imag)] for v in z / 4]]}))
+    s = load_compound(str(js))
+    assert len(s) == 2 and s.holes == (False, True)
+    a, b = core.match_pair(load_shape(str(npy)), 1e-300 * core.preset("heart", 20))
+    frames = core.interpolate(a, b, 4, "hfs")
+    assert np.isfinite(frames).all() and 0 < np.abs(frames).max() < 1e-299
 
 
 # -- §9: system errors in words -------------------------------------------------------------

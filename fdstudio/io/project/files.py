@@ -11,10 +11,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, BinaryIO
 
-import numpy as np
-
 from ..atomic import atomic_write
-from ..points_common import too_small
 from ..reading import FileSignature, ReadError, read_file_signed
 from ..reporting import os_problem, shown_path
 from .schema import _CHUNK, MAX_PROJECT_BYTES, ProjectError
@@ -133,11 +130,6 @@ def read_project(path: str | os.PathLike[str]) -> tuple[DocumentState, FileSigna
         why = exc.problem.removeprefix("cannot read it: ")  # said once, with the name
         raise ProjectError(f"cannot read {name}: {why}") from None
     try:
-        state = state_from_json(data)
+        return state_from_json(data), signature
     except ProjectError as exc:
         raise ProjectError(f"{name}: {exc}") from None
-    for i, key in enumerate(state.keyframes.keys):
-        small = too_small(np.asarray(key.points))
-        if small is not None:
-            raise ProjectError(f"{name}: key {i}: {small}")
-    return state, signature
