@@ -234,7 +234,15 @@ class Mapping:
 
 
 def _collapsed(z: np.ndarray, floor: float) -> bool:
-    """True when the vertices' bounding box is under ``floor`` on both sides."""
+    """True when the vertices' bounding box is under ``floor`` on both sides. Four
+    vertices spread along the frame settle it for any frame that is not collapsed (two of
+    them farther apart than the floor): the whole frame is measured only when they are
+    not, so drawing a frame costs no extra pass over its vertices."""
+    n = z.size
+    probe = [complex(z[i]) for i in (0, n // 3, (2 * n) // 3, n - 1)]  # scalars: ~1 µs
+    xs, ys = [p.real for p in probe], [p.imag for p in probe]
+    if max(xs) - min(xs) >= floor or max(ys) - min(ys) >= floor:
+        return False
     return bool(np.ptp(z.real) < floor and np.ptp(z.imag) < floor)
 
 
