@@ -250,3 +250,13 @@ def test_export_view_marks_each_frame_fitted_on_its_own():
     assert np.array_equal(g.mapping(z[1]).points(z[1]), np.full((N, 2), 32.0))
     big = g.mapping(z[0]).points(z[0])
     assert big.min() == pytest.approx(2.0) and big.max() == pytest.approx(62.0)
+
+
+def test_a_frame_whose_sampled_vertices_coincide_is_still_measured_whole():
+    # vertices 0, n/3, 2n/3 and n-1 at one place, the others far: not collapsed
+    n = 12
+    z = np.exp(2j * np.pi * np.arange(n) / n)
+    z[[0, n // 3, 2 * n // 3, n - 1]] = 0.5 + 0.5j
+    m = Mapping(10.0, 0.0, 0.0, floor=1e-9)
+    assert np.array_equal(m.points(z)[:, 0], 10.0 * z.real)
+    assert np.array_equal(m.points(z)[:, 1], -10.0 * z.imag)
