@@ -1,21 +1,35 @@
-"""Quality of the in-betweens on real icon outlines: FD Studio's modes, ``auto`` and flubber.
+"""Quality of the in-betweens on real icons: FD Studio against flubber and GSAP MorphSVG.
 
 Run on its own::
 
-    python benchmarks/bench_quality.py [--pairs 200] [--no-write]
+    python benchmarks/bench_quality.py [--single 60] [--compound 40] [--pairs 200] [--no-write]
 
-or through ``benchmarks/run.py quality`` (``run()`` returns the rows). It installs a
-public icon set and flubber from npm into ``benchmarks/.cache/`` (git-ignored) on the
-first run, so it needs ``node`` and ``npm``. ``BENCH_QUICK=1`` runs 20 pairs and
-writes no results file.
+or through ``benchmarks/run.py quality`` (``run()`` returns the judged table's rows). It
+installs the icon sets, flubber and GSAP from npm into ``benchmarks/.cache/``
+(git-ignored, ``npm ci`` from benchmarks/npm/package-lock.json) on the first run, so it
+needs ``node`` and ``npm``; GSAP runs in headless Chromium (``chromium``). ``BENCH_QUICK=1``
+runs a few pairs and writes no results file.
 
-The pipeline, per icon: FD Studio's own SVG reader (:func:`fdstudio.io.svg.read_svg_outlines`,
-the largest closed outline), :func:`fdstudio.core.resample` to N = 256 vertices by arc
-length, centred, scaled to unit RMS radius. Per pair: :func:`fdstudio.core.match_pair`,
+Two tables:
+
+1. **The judged table** (issue 25): single outlines and compound shapes (holes, several
+   contours) from two filled icon sets, flubber, GSAP MorphSVG and FD Studio's linear,
+   ``auto`` and ``auto --vary-nu``, every sequence judged by one judge
+   (benchmarks/quality_judge.py): crossings at the frames and along the whole path (a
+   grid 8× finer than the frames), the evenness of the steps and the area's deviation
+   from a linear ramp. The pieces: quality_icons.py (the pairs), quality_fd.py (FD
+   Studio's frames and fine grid), quality_peers.py (flubber in node, GSAP in Chromium),
+   quality_table.py (the run and its table).
+2. **The fixed settings** (as before): the largest outline of Material Design Icons,
+   centred and scaled, every fixed setting of FD Studio, ``auto`` and flubber, scored by
+   :func:`fdstudio.core.quality.sequence_score` at the frames.
+
+The pipeline of table 2, per icon: FD Studio's own SVG reader
+(:func:`fdstudio.io.svg.read_svg_outlines`, the largest closed outline),
+:func:`fdstudio.core.resample` to N = 256 vertices by arc length, centred, scaled to
+unit RMS radius. Per pair: :func:`fdstudio.core.match_pair`,
 then every fixed setting, ``auto`` and flubber, Q = 20 (Q + 1 frames), the uniform law
-(flubber's ``t = q/Q``). Every sequence is scored by
-:func:`fdstudio.core.quality.sequence_score`. The table goes to stdout and to
-``benchmarks/RESULTS-quality.md``.
+(flubber's ``t = q/Q``). Both tables go to stdout and to ``benchmarks/RESULTS-quality.md``.
 """
 
 from __future__ import annotations
@@ -38,20 +52,26 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
+for _p in (ROOT, HERE):  # the engine, and the quality_* modules beside this file
+    if str(_p) not in sys.path:
+        sys.path.insert(0, str(_p))
+
+import quality_table  # noqa: E402
 
 from fdstudio import core  # noqa: E402
 from fdstudio.core.auto import choose  # noqa: E402
 from fdstudio.core.quality import self_intersections, sequence_score  # noqa: E402
 
-TITLE = "Quality of the in-betweens: icon pairs, FD Studio against flubber"
+TITLE = "Quality of the in-betweens: icon pairs, FD Studio against flubber and GSAP"
 QUICK = os.environ.get("BENCH_QUICK", "") not in ("", "0")
 
 N = 256
 Q = 20
 SEED = 2026
 PAIRS = 20 if QUICK else 200
+#: The judged table's pairs: single outlines and compound shapes, split over the sets.
+SINGLES = 4 if QUICK else 60
+COMPOUNDS = 4 if QUICK else 40
 #: Pinned so the numbers are reproducible. Filled icons (the outline of what is drawn),
 #: not lucide-static: Lucide icons are stroked centre lines, so their largest closed
 #: path is mostly the icon's frame (a circle or rounded square) and a quarter of them
@@ -132,7 +152,7 @@ def install(cache: Path = CACHE) -> Path:
     modules = cache / "node_modules"
     installed = cache / "package-lock.json"
     if (installed.is_file() and installed.read_bytes() == lock
-            and (modules / "flubber" / "package.json").exists()):
+            and all((modules / name / "package.json").exists() for name in _NPM_DEPS)):
         return modules
     if npm is None:
         raise RuntimeError("npm is not on PATH (apt-get install -y nodejs npm)")
@@ -429,49 +449,98 @@ def _facts_text(facts: dict[str, Any]) -> str:
     return text
 
 
-def write_results(table: str, facts: dict[str, Any], path: Path = RESULTS_FILE) -> None:
-    """``RESULTS-quality.md``: the table, how to read it, and the machine."""
+def measure_judged(singles: int = SINGLES, compounds: int = COMPOUNDS, peers: bool = True,
+                   log=print) -> tuple[list[dict[str, Any]], list, dict[str, Any]]:
+    """Run the judged table: its summary rows, every result, and facts about the run."""
+    modules = install()
+    log(f"judged table: {singles} single and {compounds} compound pairs")
+    results, facts = quality_table.measure_judged(modules, singles, compounds, Q, SEED,
+                                                  peers=peers, log=log)
+    return quality_table.summarise_judged(results), results, facts
+
+
+def _versions(facts: dict[str, Any]) -> dict[str, str]:
+    return {name: info["version"] for name, info in facts["peers"].items()
+            if "version" in info}
+
+
+def judged_markdown(rows, results, facts) -> str:
+    """The judged section: table, how it is made, the run's facts, one line a pair."""
+    table = markdown(quality_table.judged_display(rows, _versions(facts)))
+    return (table + "\n\n" + quality_table.JUDGED_NOTES.strip() + "\n\n"
+            + quality_table.judged_facts_text(facts, rows) + "\n\n<details><summary>Every "
+            "pair (✓ crossing-free along the whole path; fold: crossing only between "
+            "frames; ✗ crossing at a frame)</summary>\n\n"
+            + quality_table.pair_details(results) + "\n\n</details>")
+
+
+def _machine() -> str:
     load = ""
     try:
         load = " / ".join(f"{v:.2f}" for v in os.getloadavg())
     except (AttributeError, OSError):
         pass
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else "?"
+    return f"{cores} cores, load average {load or '?'}"
+
+
+def write_results(judged: str, judged_facts: dict[str, Any], table: str,
+                  facts: dict[str, Any], path: Path = RESULTS_FILE) -> None:
+    """``RESULTS-quality.md``: both tables, how to read them, and the machine."""
     stamp = _dt.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
     text = (
         f"# {TITLE}\n\n"
-        f"Produced by `python benchmarks/bench_quality.py --pairs {facts['pairs']}` on "
-        f"{stamp} ({len(os.sched_getaffinity(0)) if hasattr(os, 'sched_getaffinity') else '?'}"
-        f" cores, load average {load or '?'}); {facts['total_seconds']:.0f} s in all.\n\n"
-        + table + "\n\n" + _NOTES.strip() + "\n\n" + _facts_text(facts) + "\n"
+        f"Produced by `python benchmarks/bench_quality.py --single {judged_facts['singles']} "
+        f"--compound {judged_facts['compounds']} --pairs {facts['pairs']}` on {stamp} "
+        f"({_machine()}); {judged_facts['total_seconds'] + facts['total_seconds']:.0f} s "
+        "in all.\n\n"
+        "## Judged at the frames and along the whole path (issue 25)\n\n"
+        + judged + "\n\n"
+        "## The fixed settings, `auto` and flubber: largest outlines, scored at the frames"
+        "\n\n" + table + "\n\n" + _NOTES.strip() + "\n\n" + _facts_text(facts) + "\n"
     )
     path.write_text(text, encoding="utf-8")
 
 
-def run(pairs: int = PAIRS, write: bool = True) -> list[dict[str, str]]:
-    """What ``benchmarks/run.py`` calls: the rows as text, RESULTS-quality.md refreshed.
+def run(pairs: int = PAIRS, write: bool = True, singles: int = SINGLES,
+        compounds: int = COMPOUNDS) -> list[dict[str, str]]:
+    """What ``benchmarks/run.py`` calls: the judged table's rows as text (the fixed
+    settings' table in NOTES), RESULTS-quality.md refreshed.
 
-    A ``BENCH_QUICK`` smoke run leaves RESULTS-quality.md alone (its 20 pairs would
-    replace the published 200).
+    A ``BENCH_QUICK`` smoke run leaves RESULTS-quality.md alone (its few pairs would
+    replace the published ones).
     """
+    jrows, jresults, jfacts = measure_judged(singles, compounds)
+    judged = judged_markdown(jrows, jresults, jfacts)
     rows, facts = measure(pairs)
-    table_rows = display_rows(rows)
+    table = markdown(display_rows(rows))
     if write and not QUICK:
-        write_results(markdown(table_rows), facts)
+        write_results(judged, jfacts, table, facts)
     global NOTES
-    NOTES = _NOTES.rstrip() + "\n\n" + _facts_text(facts) + "\n"
-    return table_rows
+    NOTES = (quality_table.JUDGED_NOTES.strip() + "\n\n"
+             + quality_table.judged_facts_text(jfacts, jrows)
+             + f"\n\nThe fixed settings on {facts['pairs']} pairs of largest outlines:\n\n"
+             + table + "\n\n" + _NOTES.strip() + "\n\n" + _facts_text(facts) + "\n")
+    return quality_table.judged_display(jrows, _versions(jfacts))
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--pairs", type=int, default=PAIRS, help="icon pairs (default 200)")
+    parser.add_argument("--single", type=int, default=SINGLES,
+                        help=f"single-outline pairs of the judged table (default {SINGLES})")
+    parser.add_argument("--compound", type=int, default=COMPOUNDS,
+                        help=f"compound pairs of the judged table (default {COMPOUNDS})")
+    parser.add_argument("--pairs", type=int, default=PAIRS,
+                        help=f"pairs of the fixed settings' table (default {PAIRS})")
     parser.add_argument("--no-write", action="store_true",
                         help=f"print only, do not write {RESULTS_FILE.name}")
     ns = parser.parse_args(argv)
     if ns.pairs < 1:
         parser.error("--pairs must be at least 1")
+    if ns.single < 0 or ns.compound < 0 or ns.single + ns.compound < 1:
+        parser.error("--single and --compound must be at least 0, together at least 1")
     try:
-        rows = run(ns.pairs, write=not ns.no_write)
+        rows = run(ns.pairs, write=not ns.no_write, singles=ns.single, compounds=ns.compound)
     except (RuntimeError, subprocess.CalledProcessError) as exc:  # no npm/node, no network
         print(f"bench_quality: {exc}", file=sys.stderr)
         return 2

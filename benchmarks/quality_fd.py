@@ -1,0 +1,153 @@
+"""FD Studio's sequences for the quality benchmark's judged table, at the frames and on
+the fine grid (benchmarks/bench_quality.py, issue 25 item 5).
+
+Single outlines: :func:`fdstudio.core.match_pair`, then ``interpolate(…, "linear")`` or
+:func:`fdstudio.core.auto.choose` (``vary_nu`` off, then on). Compound shapes:
+:func:`fdstudio.core.match_shapes` (pairing, budget, alignment), then
+:func:`fdstudio.core.interpolate_matched` (linear) or
+:func:`fdstudio.core.compound.choose_matched` (``auto``: the whole-shape choice of
+:func:`fdstudio.core.auto.choose_pairs`). The time of a row is the match plus the frames.
+
+The whole path: the settings each sequence used (auto's own report) recomputed at
+FINE·Q steps — :func:`fine_settings` scales what counts frames (casting's ``phases``;
+``frame_nu``, the strength 1/ν² of each frame's soft cut-off, interpolated linearly
+between the frames), so frame FINE·q of the fine grid is frame q (checked: the largest
+difference is reported).
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+from typing import Any, NamedTuple
+
+import numpy as np
+from quality_icons import Icon  # a sibling module (bench_quality puts benchmarks/ on the path)
+from quality_judge import FINE
+
+from fdstudio import core
+from fdstudio.core.auto import choose
+from fdstudio.core.compound import choose_matched, interpolate_matched, match_shapes
+
+__all__ = ["ROWS", "Sequence", "fine_settings", "single_sequences", "compound_sequences"]
+
+#: The FD Studio rows of the table: label -> auto's options (None: linear).
+ROWS: list[tuple[str, dict[str, Any] | None]] = [
+    ("FD linear", None),
+    ("FD auto", {}),
+    ("FD auto --vary-nu", {"vary_nu": True}),
+]
+#: Keywords that do not depend on Q (passed through unchanged).
+_AS_IS = {"mode", "order", "alpha", "nu", "phase_modes", "shift", "reverse", "law", "ratio",
+          "points", "translation", "synthesis", "phase_laws", "phase_ratios"}
+
+
+class Sequence(NamedTuple):
+    """One tool's morph of one pair: frames (Q + 1, N), fine grid (FINE·Q + 1, N), the
+    layout, seconds per pair, what it chose, and |fine[FINE·q] − frames[q]| at most."""
+
+    frames: np.ndarray
+    fine: np.ndarray
+    offsets: np.ndarray
+    seconds: float
+    label: str
+    mismatch: float
+
+
+def fine_settings(settings: dict[str, Any], k: int = FINE) -> dict[str, Any]:
+    """``interpolate`` keywords for k·Q steps giving, at every k-th frame, the frames of
+    ``settings`` at Q steps, and in between the same path."""
+    unknown = set(settings) - _AS_IS - {"phases", "frame_nu"}
+    if unknown:
+        raise ValueError(f"no fine-grid rule for {', '.join(sorted(unknown))}")
+    out = {key: v for key, v in settings.items() if key in _AS_IS}
+    if "phases" in settings:
+        out["phases"] = [int(p) * k for p in settings["phases"]]
+    if settings.get("frame_nu") is not None:
+        nus = settings["frame_nu"]
+        beta = np.array([0.0 if v is None else 1.0 / float(v) ** 2 for v in nus])
+        fine = np.interp(np.arange(k * (len(nus) - 1) + 1) / k, np.arange(len(nus)), beta)
+        out["frame_nu"] = [None if b <= 0 else float(1.0 / np.sqrt(b)) for b in fine]
+        out["frame_nu"][0] = out["frame_nu"][-1] = None
+    return out
+
+
+def _call(z0, zq, frames: int, settings: dict[str, Any]) -> np.ndarray:
+    kw = dict(settings)
+    return core.interpolate(z0, zq, frames, kw.pop("mode"), **kw)
+
+
+def _timed(fn: Callable[[], Any], repeats: int) -> tuple[Any, float]:
+    runs, out = [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        runs.append(time.perf_counter() - t0)
+    return out, statistics.median(runs)
+
+
+def _mismatch(frames: np.ndarray, fine: np.ndarray, k: int) -> float:
+    return float(np.abs(fine[::k] - frames).max())
+
+
+def _describe(settings: dict[str, Any]) -> str:
+    text = settings["mode"]
+    if "nu" in settings:
+        text += f" ν={settings['nu']}"
+    if "phases" in settings:
+        text += " " + ":".join(map(str, settings["phases"]))
+    if settings.get("frame_nu") is not None:
+        text += ", varying ν"
+    if settings.get("shift") or settings.get("reverse"):
+        text += (", reversed" if settings.get("reverse") else "") + \
+            f", start {settings.get('shift', 0):+d}"
+    return text
+
+
+def single_sequences(a: np.ndarray, b: np.ndarray, frames: int, repeats: int = 3,
+                     k: int = FINE, rows=ROWS) -> dict[str, Sequence]:
+    """FD Studio's ``rows`` for one single-outline pair (prepared rings of one N)."""
+    (am, bm), t_match = _timed(lambda: core.match_pair(a, b, n=a.size), repeats)
+    off = np.array([0, a.size], dtype=np.int64)
+    out = {}
+    for label, opts in rows:
+        if opts is None:
+            settings = {"mode": "linear"}
+            z, t = _timed(lambda s=settings: _call(am, bm, frames, s), repeats)
+        else:
+            (z, settings, _), t = _timed(lambda opts=opts: choose(am, bm, frames, **opts), 1)
+        fine = _call(am, bm, k * frames, fine_settings(settings, k))
+        out[label] = Sequence(z, fine, off, t + t_match, _describe(settings),
+                              _mismatch(z, fine, k))
+    return out
+
+
+def _shape(icon: Icon) -> core.Shape:
+    return core.Shape(list(icon.contours), list(icon.holes))
+
+
+def compound_sequences(a: Icon, b: Icon, frames: int, repeats: int = 3,
+                       k: int = FINE, rows=ROWS) -> dict[str, Sequence]:
+    """FD Studio's ``rows`` for one compound pair."""
+    sa, sb = _shape(a), _shape(b)
+    matched, t_match = _timed(lambda: match_shapes(sa, sb), repeats)
+    o = np.asarray(matched.offsets, dtype=np.int64)
+    out = {}
+    for label, opts in rows:
+        if opts is None:
+            cf, t = _timed(lambda: interpolate_matched(matched, frames, "linear"), repeats)
+            z = cf.frames
+            fine = interpolate_matched(matched, k * frames, "linear").frames
+            text = "linear"
+        else:
+            (cf, settings, _), t = _timed(
+                lambda opts=opts: choose_matched(matched, frames, **opts), 1)
+            z = cf.frames
+            fine = np.empty((k * frames + 1, int(o[-1])), dtype=complex)
+            for j, s in enumerate(settings):
+                fine[:, o[j]:o[j + 1]] = _call(matched.z0[j], matched.zq[j], k * frames,
+                                               fine_settings(s, k))
+            text = "; ".join(_describe(s) for s in settings)
+        out[label] = Sequence(z, fine, o, t + t_match, text, _mismatch(z, fine, k))
+    return out
