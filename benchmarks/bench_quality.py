@@ -468,7 +468,7 @@ def judged_markdown(rows, results, facts) -> str:
     """The judged section: table, how it is made, the run's facts, one line a pair."""
     table = markdown(quality_table.judged_display(rows, _versions(facts)))
     return (table + "\n\n" + quality_table.JUDGED_NOTES.strip() + "\n\n"
-            + quality_table.judged_facts_text(facts, rows) + "\n\n<details><summary>Every "
+            + quality_table.judged_facts_text(facts, rows, results) + "\n\n<details><summary>Every "
             "pair (✓ crossing-free along the whole path; fold: crossing only between "
             "frames; ✗ crossing at a frame)</summary>\n\n"
             + quality_table.pair_details(results) + "\n\n</details>")
@@ -518,7 +518,7 @@ def run(pairs: int = PAIRS, write: bool = True, singles: int = SINGLES,
         write_results(judged, jfacts, table, facts)
     global NOTES
     NOTES = (quality_table.JUDGED_NOTES.strip() + "\n\n"
-             + quality_table.judged_facts_text(jfacts, jrows)
+             + quality_table.judged_facts_text(jfacts, jrows, jresults)
              + f"\n\nThe fixed settings on {facts['pairs']} pairs of largest outlines:\n\n"
              + table + "\n\n" + _NOTES.strip() + "\n\n" + _facts_text(facts) + "\n")
     return quality_table.judged_display(jrows, _versions(jfacts))

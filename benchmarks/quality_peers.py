@@ -306,12 +306,15 @@ def browser() -> str | None:
 
 def gsap_morphs(pairs: Sequence[tuple[Sequence[np.ndarray], Sequence[np.ndarray]]],
                 modules: Path, frames: int, times: Sequence[float], repeats: int = 5,
-                timeout: float = 600.0) -> tuple[list[tuple[list[list[np.ndarray]], float]],
+                timeout: float | None = None) -> tuple[list[tuple[list[list[np.ndarray]], float]],
                                                  str, dict[str, Any]]:
     """MorphSVG's frames of each pair at ``times`` in headless Chromium: per pair (frames,
     each a list of contours in box units; seconds for the Q + 1 frames), GSAP's version,
     and checks (the largest control-point bend and closing gap, box units; the largest
-    distance of FD Studio's reading of the middle frame from the parsed one)."""
+    distance of FD Studio's reading of the middle frame from the parsed one). ``timeout``
+    (seconds, default 2 minutes and 30 s a pair) ends a run that hangs."""
+    if timeout is None:
+        timeout = 120.0 + 30.0 * len(pairs)
     chromium = browser()
     if chromium is None:
         raise RuntimeError("chromium is not on PATH (apt-get install -y chromium)")

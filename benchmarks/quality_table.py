@@ -159,7 +159,9 @@ def summarise_judged(results: Sequence[Result]) -> list[dict[str, Any]]:
 
 
 def _ms(v: float) -> str:
-    return "—" if not np.isfinite(v) else f"{v:.3g}"
+    if not np.isfinite(v):
+        return "—"
+    return f"{v:.3g}" if v < 1000 else f"{v:,.0f}"
 
 
 def judged_display(rows: Sequence[dict[str, Any]], versions: dict[str, str] | None = None
@@ -180,6 +182,8 @@ def judged_display(rows: Sequence[dict[str, Any]], versions: dict[str, str] | No
                 f"{r['compound_path_between']} between)",
             "largest step / mean step, median (single · compound)":
                 f"{r['evenness_single']:.2f} · {r['evenness_compound']:.2f}",
+            "largest step ≤ 2 × mean step (single · compound)":
+                f"{r['even_2x_single']}/{s} · {r['even_2x_compound']}/{c}",
             "pairs where one step carries > 25 %":
                 f"{r['snaps_single']} of {s} single, {r['snaps_compound']} of {c} compound",
             "area deviation p95 (single · compound)":
@@ -236,7 +240,7 @@ How the judged table is made:
   crossing-free when no such frame has a crossing.
 - *Steps* (shapely 2): the area of the symmetric difference of two consecutive frames'
   filled regions (even-odd rule over all contours), box units. *Largest step / mean
-  step*: per pair, median over pairs; "≤ 2×" counts are in the notes below. *One step
+  step*: per pair, median over pairs, and the pairs where it is at most 2. *One step
   carries > 25 %*: the largest step over the sum of the 20 steps. *Area deviation*: the
   largest |A(q) − ((1 − q/Q)·A(0) + q/Q·A(Q))| over the in-between frames, over the larger
   key area (A: the region's area), 95th percentile over pairs.
@@ -263,8 +267,32 @@ How the judged table is made:
 """
 
 
-def judged_facts_text(facts: dict[str, Any], rows: Sequence[dict[str, Any]]) -> str:
-    """What a run found beside the table: skipped icons, checks, the ≤ 2× counts, times."""
+def _modes(results: Sequence[Result]) -> str:
+    counts: dict[str, int] = {}
+    for r in results:
+        mode = r.label.split(",")[0].split(" ")[0]
+        counts[mode] = counts.get(mode, 0) + 1
+    return ", ".join(f"{m} {n}" for m, n in sorted(counts.items(), key=lambda x: -x[1]))
+
+
+def auto_choices(results: Sequence[Result]) -> str:
+    """What FD auto chose on the single pairs, and on those it folds between frames."""
+    parts = []
+    for tool in TOOLS[3:]:
+        s = [r for r in results if r.tool == tool and not r.compound]
+        if not s:
+            continue
+        hidden = [r for r in s if r.judged.frames_free and not r.judged.path_free]
+        parts.append(f"{tool} chose, on the {len(s)} single pairs: {_modes(s)}; on the "
+                     f"{len(hidden)} crossing-free at the frames but not along the path: "
+                     f"{_modes(hidden) or 'none'}")
+    return "; ".join(parts) + "." if parts else ""
+
+
+def judged_facts_text(facts: dict[str, Any], rows: Sequence[dict[str, Any]],
+                      results: Sequence[Result] = ()) -> str:
+    """What a run found beside the table: skipped icons, checks, versions, times, and
+    what auto chose."""
     parts = []
     sk = facts["skipped"]
     parts.append("Icons skipped: " + "; ".join(
@@ -275,9 +303,6 @@ def judged_facts_text(facts: dict[str, Any], rows: Sequence[dict[str, Any]]) -> 
                  f"icons read in {facts['load_seconds']:.0f} s; FD Studio's rows "
                  f"{facts['fd_seconds']:.0f} s (serial); FD Studio's fine grid equals its "
                  f"frames at every 8th step to {facts['fd_fine_mismatch']:.1e}.")
-    even = ", ".join(f"{r['tool']} {r['even_2x_single']}/{r['singles']} single, "
-                     f"{r['even_2x_compound']}/{r['compounds']} compound" for r in rows)
-    parts.append(f"Largest step ≤ 2 × mean step: {even}.")
     slow = ", ".join(f"{r['tool']} {_ms(r['ms_max'])} ms" for r in rows)
     parts.append(f"Slowest pair: {slow}.")
     for name, info in facts["peers"].items():
@@ -292,4 +317,7 @@ def judged_facts_text(facts: dict[str, Any], rows: Sequence[dict[str, Any]]) -> 
                      f"the middle frame's outline within {ch['reader']:.1e} box of the "
                      "parsed anchors")
         parts.append(text + ".")
+    choices = auto_choices(results)
+    if choices:
+        parts.append(choices)
     return "\n\n".join(parts)
