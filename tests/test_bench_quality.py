@@ -420,3 +420,12 @@ def test_gsap_morphs_in_chromium():
     reg = qj.regions(z[[0, -1]], o)
     assert reg[0].area == pytest.approx(np.pi * (0.16 - 0.04), rel=1e-3)
     assert reg[1].area == pytest.approx(np.pi * 0.09, rel=1e-3)
+
+
+@pytest.mark.parametrize("argv", [["--single", "-1"], ["--compound", "-2"],
+                                  ["--single", "0", "--compound", "0"], ["--pairs", "0"]])
+def test_command_line_refuses_bad_counts(argv, capsys):
+    with pytest.raises(SystemExit) as exc:
+        bq.main(argv)
+    assert exc.value.code == 2
+    assert "must be at least" in capsys.readouterr().err
