@@ -15,7 +15,9 @@ The pieces, each its own module (re-exported here, so ``fdstudio.core.compound``
 names): :mod:`.shape` (:class:`Shape`, nesting, the normal form), :mod:`.matching`
 (which contour becomes which, the budget, :class:`MatchedPair`), :mod:`.matched` (the
 frames of a matched pair, ``auto``'s choice), :mod:`.pins` (§16), :mod:`.compound_hfs`
-(HFS for many pairs at once) and :mod:`.compound_quality` (area with holes, crossings).
+(HFS for many pairs at once), :mod:`.compound_quality` (filled area, crossings),
+:mod:`.crossing` (crossing frames of a path, exactly in ``s`` for a linear one) and
+:mod:`.crossing_check` (the crossing check of matching, §14).
 """
 from __future__ import annotations
 
@@ -32,6 +34,7 @@ from .compound_quality import (
     crossings,
     filled_areas,
 )
+from .crossing_check import path_crossing_frames
 from .keyframes import match_chain
 from .matched import choose_matched, interpolate_matched
 from .matching import (
@@ -44,6 +47,7 @@ from .matching import (
 from .pins import pin_resample
 from .shape import MIN_CONTOUR_POINTS, Shape
 from .shape import _winding as _winding  # tests reach it here, as before the split
+from .valid_shapes import check_pair_request
 
 __all__ = [
     "MIN_CONTOUR_POINTS",
@@ -65,6 +69,7 @@ __all__ = [
     "compound_perimeters",
     "crossings",
     "crossing_counts",
+    "path_crossing_frames",
     "compound_quality",
 ]
 
@@ -76,6 +81,7 @@ def match_shapes(
     pairs: Sequence[tuple[int | None, int | None]] | None = None,
     align: bool = True,
     method: str = "arclength",
+    frames: int | None = None,
 ) -> MatchedPair:
     """Match two compound shapes for interpolation (docs/math.md §10, §11, §14, §16).
 
@@ -90,9 +96,13 @@ def match_shapes(
     pairs : contour pairs fixed by the user (see :func:`match_contours`).
     align : shift each end contour's start vertex to best match its start contour (§11).
     method : ``"arclength"`` or ``"pseudo"`` (§10).
+    frames : the frame count Q the pair is interpolated with: the crossing check of the
+        automatic pairing runs on a grid 8·Q steps (Q = 24 when not given; §14,
+        :mod:`fdstudio.core.crossing_check`).
     """
+    check_pair_request(a, b, total_points=total_points, pins=pins)  # docs/math.md §1
     chain = match_chain([a, b], total_points, pairs=[pairs], pins=[pins], align=align,
-                        method=method)
+                        method=method, frames=None if frames is None else [frames])
     return chain.pair(0)
 
 
@@ -118,8 +128,9 @@ def interpolate_shapes(
     :class:`CompoundFrames`: frames (Q + 1, N_total), offsets (C + 1), holes (C), and with
     ``mode="auto"`` the settings each contour pair chose.
     """
+    check_pair_request(a, b, frames, total_points, pins)  # docs/math.md §1, before matching
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
-                           method=method)
+                           method=method, frames=frames)
     return interpolate_matched(matched, frames, mode, **options)
 
 
@@ -142,6 +153,7 @@ def choose_shapes(
     frames (with ``settings``), the settings each contour pair chose, and each pair's
     table of candidates (best first).
     """
+    check_pair_request(a, b, frames, total_points, pins)  # docs/math.md §1, before matching
     matched = match_shapes(a, b, total_points, pins=pins, pairs=pairs, align=align,
-                           method=method)
+                           method=method, frames=frames)
     return choose_matched(matched, frames, **options)

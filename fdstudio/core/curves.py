@@ -10,9 +10,13 @@ from typing import NamedTuple
 import numpy as np
 import scipy.fft as sfft
 
+from . import valid
+from .valid import MAX_COORDINATE, MAX_POINTS, MAX_SAMPLES, CurveError
+
 __all__ = [
     "MAX_POINTS",
     "MAX_COORDINATE",
+    "MAX_SAMPLES",
     "CurveError",
     "as_complex",
     "clean",
@@ -30,22 +34,22 @@ __all__ = [
     "match_pair",
 ]
 
-#: The largest vertex count FD Studio accepts (2**18). Spectra, previews and exports are
-#: interactive up to 65 536; beyond the cap a file is refused with a clear message
-#: rather than freezing the window.
-MAX_POINTS = 262_144
-
-#: The largest coordinate magnitude accepted. Squared distances and areas of larger
-#: values overflow float64 (~1.8e308) on the way; 1e15 leaves every sum exact enough.
-MAX_COORDINATE = 1e15
-
-
-class CurveError(ValueError):
-    """A curve that cannot be used; the message is meant for the user."""
-
-
 def as_complex(points) -> np.ndarray:
-    """Complex vertices from a complex (N,) array or a real (N, 2) array / list of pairs."""
+    """Complex vertices from a complex (N,) array or a real (N, 2) array / list of pairs,
+    refused unless every coordinate is finite and within ``MAX_COORDINATE``."""
+    return valid.coordinates("points", _as_complex(points))
+
+
+def _as_complex(points) -> np.ndarray:
+    try:
+        return _complex_of(points)
+    except (TypeError, ValueError) as exc:
+        if isinstance(exc, CurveError):
+            raise
+        raise CurveError(f"points are not numeric: {exc}") from None
+
+
+def _complex_of(points) -> np.ndarray:
     a = np.asarray(points)
     if a.dtype == object:
         raise CurveError("points must be numbers")
@@ -55,7 +59,8 @@ def as_complex(points) -> np.ndarray:
         return a.astype(complex)
     if a.ndim == 2 and a.shape[1] == 2:
         a = a.astype(float)
-        return a[:, 0] + 1j * a[:, 1]
+        with np.errstate(invalid="ignore"):  # 1j·inf is NaN + inf·j: refused by the caller
+            return a[:, 0] + 1j * a[:, 1]
     if a.ndim == 1 and a.size == 0:
         return a.astype(complex)
     raise CurveError(f"points must be complex (N,) or real (N, 2), got shape {a.shape}")
@@ -76,12 +81,8 @@ def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
     ------
     CurveError with a message for the user.
     """
-    try:
-        z = as_complex(points)
-    except (TypeError, ValueError) as exc:
-        if isinstance(exc, CurveError):
-            raise
-        raise CurveError(f"points are not numeric: {exc}") from None
+    max_points = valid.count("max_points", max_points, 1, error=CurveError)
+    z = _as_complex(points)
     if z.size > max_points:
         raise CurveError(f"too many vertices: {z.size:,} (the limit is {max_points:,})")
     if not np.all(np.isfinite(z)):
@@ -106,43 +107,80 @@ def clean(points, max_points: int = MAX_POINTS) -> np.ndarray:
 
 def signed_area(z: np.ndarray) -> float | np.ndarray:
     """Signed area (shoelace), positive for counter-clockwise. Works on (..., N)."""
-    z = np.asarray(z, dtype=complex)
+    return _signed_area(valid.coordinates("z", z))
+
+
+def _signed_area(z: np.ndarray) -> float | np.ndarray:
     zn = np.roll(z, -1, axis=-1)
     return 0.5 * np.imag(np.conj(z) * zn).sum(axis=-1)
 
 
 def orientation(z: np.ndarray) -> int:
     """+1 counter-clockwise, −1 clockwise, 0 degenerate (zero area)."""
-    return _orientation(z, float(signed_area(z)))
+    z = valid.coordinates("z", z)
+    if z.ndim != 1:
+        raise CurveError(f"z must be one curve, complex (N,), got shape {z.shape}")
+    if z.size == 0:
+        return 0
+    return _orientation(z, float(_signed_area(z)))
+
+
+#: Below this extent (about 3.5e-136) a curve's squares near float64's underflow
+#: (docs/math.md §1): its orientation is decided on the curve centred and scaled by a
+#: power of two to unit size (exact), the same sign without losing the area to rounding.
+_TINY_EXTENT = 2.0**-450
 
 
 def _orientation(z: np.ndarray, a: float) -> int:
-    scale = float(np.abs(z - np.mean(z)).max(initial=0.0)) ** 2
-    if abs(a) <= 1e-12 * max(scale, 1e-300):
+    extent = float(np.abs(z - np.mean(z)).max(initial=0.0))
+    if 0 < extent < _TINY_EXTENT:
+        return _tiny_orientation(z, extent)
+    if abs(a) <= 1e-12 * max(extent**2, 1e-300):
+        return 0
+    return 1 if a > 0 else -1
+
+
+def _tiny_orientation(z: np.ndarray, extent: float) -> int:
+    """:func:`orientation` of a curve of extent below :data:`_TINY_EXTENT`, in its own
+    units: centred, times 2**k so that its extent is in [0.5, 1)."""
+    c = z - z.mean()
+    k = -int(np.frexp(extent)[1])
+    u = np.ldexp(c.real, k) + 1j * np.ldexp(c.imag, k)  # both parts scaled exactly
+    a = float(0.5 * np.imag(np.conj(u) * np.roll(u, -1)).sum())
+    if abs(a) <= 1e-12:
         return 0
     return 1 if a > 0 else -1
 
 
 def perimeter(z: np.ndarray) -> float | np.ndarray:
     """Length of the closed polygon. Works on (..., N)."""
-    z = np.asarray(z, dtype=complex)
+    z = valid.coordinates("z", z)
     return np.abs(np.roll(z, -1, axis=-1) - z).sum(axis=-1)
 
 
 def reverse(z: np.ndarray) -> np.ndarray:
     """The same polygon run the other way, keeping vertex 0 as the start."""
-    z = np.asarray(z, dtype=complex)
+    return _reverse(valid.coordinates("z", z))
+
+
+def _reverse(z: np.ndarray) -> np.ndarray:
     return np.roll(z[::-1], 1)
+
+
+def _curve(z, n) -> tuple[np.ndarray, int]:
+    """A curve to bring to N vertices, and N, checked (docs/math.md §1)."""
+    z = valid.coordinates("z", z)
+    n = _count_n(n)
+    valid.extent("z", z)
+    return z, n
 
 
 def resample(z: np.ndarray, n: int) -> np.ndarray:
     """``n`` vertices equally spaced by arc length along the closed polygon, from vertex 0."""
-    z = np.asarray(z, dtype=complex)
-    n = int(n)
-    if n < 3:
-        raise CurveError("N must be at least 3")
-    if n > MAX_POINTS:
-        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
+    return _resample(*_curve(z, n))
+
+
+def _resample(z: np.ndarray, n: int) -> np.ndarray:
     closed = np.append(z, z[0])
     seg = np.abs(np.diff(closed))
     cum = np.concatenate(([0.0], np.cumsum(seg)))
@@ -161,13 +199,13 @@ def insert_pseudo_vertices(z: np.ndarray, n: int) -> np.ndarray:
     Every original vertex is kept, in place and in order; each edge is cut into equal
     parts, the longest pieces first.
     """
-    z = np.asarray(z, dtype=complex)
-    n = int(n)
+    return _insert_pseudo_vertices(*_curve(z, n))
+
+
+def _insert_pseudo_vertices(z: np.ndarray, n: int) -> np.ndarray:
     m = z.size
     if n < m:
         raise CurveError(f"cannot insert pseudo-vertices to go from {m} down to {n} vertices")
-    if n > MAX_POINTS:
-        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
     if n == m:
         return z.copy()
     edges = np.roll(z, -1) - z
@@ -192,14 +230,19 @@ def to_common_n(z: np.ndarray, n: int, method: str = "arclength") -> np.ndarray:
 
     ``"pseudo"`` can only add vertices; asked to reduce, it resamples by arc length.
     """
-    z = np.asarray(z, dtype=complex)
+    z, n = _curve(z, n)
+    return _to_common_n(z, n, method)
+
+
+def _to_common_n(z: np.ndarray, n: int, method: str) -> np.ndarray:
     if z.size == n:
         return z.copy()
     if method == "arclength":
-        return resample(z, n)
+        return _resample(z, n)
     if method == "pseudo":
-        return insert_pseudo_vertices(z, n) if n > z.size else resample(z, n)
-    raise CurveError(f"unknown resampling method {method!r} (use 'arclength' or 'pseudo')")
+        return _insert_pseudo_vertices(z, n) if n > z.size else _resample(z, n)
+    raise CurveError(f"unknown resampling method {valid.shown(method)} (use 'arclength' or "
+                     "'pseudo')")
 
 
 class Alignment(NamedTuple):
@@ -233,16 +276,24 @@ def align(z_ref: np.ndarray, z: np.ndarray, allow_reverse: bool = False) -> Alig
     z_ref, z : complex arrays of the same length N.
     allow_reverse : also try ``z`` run the other way and keep the better.
     """
-    a = np.asarray(z_ref, dtype=complex)
-    b = np.asarray(z, dtype=complex)
+    a = valid.coordinates("z_ref", z_ref)
+    b = valid.coordinates("z", z)
     if a.shape != b.shape or a.ndim != 1:
         raise CurveError(f"align needs two curves of the same N, got {a.shape} and {b.shape}")
+    return _align(a, b, allow_reverse)
+
+
+def _align(a: np.ndarray, b: np.ndarray, allow_reverse: bool = False) -> Alignment:
+    k = valid.tiny_exponent(a, b)
+    if k:  # docs/math.md §1: the correlation's products would underflow; in its units
+        best = _align(valid.scaled(a, k), valid.scaled(b, k), allow_reverse)
+        return best._replace(cost=float(np.ldexp(best.cost, -2 * k)))
     a = a - a.mean()
     b = b - b.mean()
     s, cost = _best_shift(a, b)
     best = Alignment(s, False, cost)
     if allow_reverse:
-        s2, cost2 = _best_shift(a, reverse(b))
+        s2, cost2 = _best_shift(a, _reverse(b))
         if cost2 < cost:
             best = Alignment(s2, True, cost2)
     return best
@@ -259,14 +310,19 @@ def align_candidates(
     shift (up to exact ties). With ``reversed_`` the shifts are those of ``z`` run the
     other way (``Alignment.reversed`` true).
     """
-    a = np.asarray(z_ref, dtype=complex)
-    b = np.asarray(z, dtype=complex)
+    a = valid.coordinates("z_ref", z_ref)
+    b = valid.coordinates("z", z)
+    count = valid.count("count", count, 0, error=CurveError)
     if a.shape != b.shape or a.ndim != 1:
         raise CurveError(f"align needs two curves of the same N, got {a.shape} and {b.shape}")
+    k = valid.tiny_exponent(a, b)
+    if k:  # docs/math.md §1: the correlation's products would underflow; in its units
+        found = align_candidates(valid.scaled(a, k), valid.scaled(b, k), count, reversed_)
+        return [al._replace(cost=float(np.ldexp(al.cost, -2 * k))) for al in found]
     a = a - a.mean()
     b = b - b.mean()
     if reversed_:
-        b = reverse(b)
+        b = _reverse(b)
     r = sfft.ifft(np.conj(sfft.fft(a)) * sfft.fft(b)).real
     cost = np.maximum(np.vdot(a, a).real + np.vdot(b, b).real - 2 * r, 0.0)
     # a peak is at least its left neighbour and above its right one (plateaus count once)
@@ -274,15 +330,20 @@ def align_candidates(
     idx = np.flatnonzero(peak)
     if idx.size == 0:  # a flat correlation (e.g. a point): every shift is the same
         idx = np.array([0])
-    idx = idx[np.argsort(-r[idx], kind="stable")][: max(int(count), 0)]
+    idx = idx[np.argsort(-r[idx], kind="stable")][:count]
     return [Alignment(int(i), bool(reversed_), float(cost[i])) for i in idx]
 
 
 def apply_alignment(z: np.ndarray, alignment: Alignment) -> np.ndarray:
     """The curve ``z`` re-indexed as ``alignment`` says."""
-    z = np.asarray(z, dtype=complex)
+    z = valid.coordinates("z", z)
+    valid.count("alignment.shift", alignment.shift, error=CurveError)
+    return _apply_alignment(z, alignment)
+
+
+def _apply_alignment(z: np.ndarray, alignment: Alignment) -> np.ndarray:
     if alignment.reversed:
-        z = reverse(z)
+        z = _reverse(z)
     return np.roll(z, -int(alignment.shift))
 
 
@@ -304,18 +365,41 @@ def match_pair(
     align_start : shift the end shape's start vertex to best match the start shape (§11).
     match_orientation : reverse the end shape when it runs the other way (§11).
     """
-    z0 = np.asarray(z0, dtype=complex)
-    zq = np.asarray(zq, dtype=complex)
-    n = int(n) if n is not None else max(z0.size, zq.size)
-    a = to_common_n(z0, n, method)
-    b = to_common_n(zq, n, method)
+    z0 = valid.coordinates("z0", z0)
+    zq = valid.coordinates("zq", zq)
+    for name, z in (("z0", z0), ("zq", zq)):
+        if z.ndim != 1:
+            raise CurveError(f"{name} must be one curve, complex (N,), got shape {z.shape}")
+        valid.extent(name, z)
+    n = _count_n(n) if n is not None else _count_n(max(z0.size, zq.size))
+    k = valid.tiny_exponent(z0, zq)
+    if k:  # docs/math.md §1: a tiny pair's squares would underflow; work in its units
+        a, b = match_pair(valid.scaled(z0, k), valid.scaled(zq, k), n, method, align_start,
+                          match_orientation)
+        return valid.scaled(a, -k), valid.scaled(b, -k)
+    if method not in ("arclength", "pseudo"):
+        raise CurveError(f"unknown resampling method {valid.shown(method)} (use 'arclength' or "
+                         "'pseudo')")
+    a = _to_common_n(z0, n, method)
+    b = _to_common_n(zq, n, method)
     if match_orientation:
-        oa, ob = orientation(a), orientation(b)
+        oa = _orientation(a, float(_signed_area(a)))
+        ob = _orientation(b, float(_signed_area(b)))
         if oa and ob and oa != ob:
-            b = reverse(b)
+            b = _reverse(b)
     if align_start:
-        b = apply_alignment(b, align(a, b))
+        b = _apply_alignment(b, _align(a, b))
     return a, b
+
+
+def _count_n(n) -> int:
+    """A vertex count N: a whole number from 3 to :data:`MAX_POINTS`."""
+    n = valid.count("N", n, error=CurveError)
+    if n < 3:
+        raise CurveError(f"N must be at least 3, got {n}")
+    if n > MAX_POINTS:
+        raise CurveError(f"N = {n:,} is above the limit of {MAX_POINTS:,}")
+    return n
 
 
 def _rolled(z: np.ndarray, s: int) -> np.ndarray:
@@ -331,8 +415,10 @@ def _centred_orientation(z: np.ndarray) -> tuple[int, np.ndarray]:
     +0.0, ``max(initial=0.0)`` is ``max()``)."""
     centred = z - z.mean()
     a = float(0.5 * np.imag(np.conj(z) * _rolled(z, 1)).sum(axis=-1))
-    scale = float(np.abs(centred).max()) ** 2
-    if abs(a) <= 1e-12 * max(scale, 1e-300):
+    extent = float(np.abs(centred).max())
+    if 0 < extent < _TINY_EXTENT:
+        return _tiny_orientation(z, extent), centred
+    if abs(a) <= 1e-12 * max(extent**2, 1e-300):
         return 0, centred
     return (1 if a > 0 else -1), centred
 
@@ -359,16 +445,21 @@ def matched_end(
     z0 = np.asarray(z0, dtype=complex)
     zq = np.asarray(zq, dtype=complex)
     n = int(n)
+    k = valid.tiny_exponent(z0, zq)
+    if k:  # as match_pair does: a tiny pair in its own units, exactly
+        b = matched_end(valid.scaled(z0, k), valid.scaled(zq, k), n, method, align_start,
+                        match_orientation)
+        return valid.scaled(b, -k)
     same = z0.size == n and z0.ndim == 1 and z0.flags.c_contiguous
-    a = z0 if same else to_common_n(z0, n, method)  # only read: no copy needed
-    b = to_common_n(zq, n, method)
+    a = z0 if same else _to_common_n(z0, n, method)  # only read: no copy needed
+    b = _to_common_n(zq, n, method)
     if a.ndim != 1 or b.ndim != 1 or a.size != b.size or not a.size:
         return match_pair(z0, zq, n, method, align_start, match_orientation)[1]
     ac = bc = None
     if match_orientation:
         (oa, ac), (ob, bc) = _centred_orientation(a), _centred_orientation(b)
         if oa and ob and oa != ob:
-            b, bc = reverse(b), None
+            b, bc = _reverse(b), None
     if align_start:
         if ac is None:
             ac = a - a.mean()
@@ -384,9 +475,12 @@ def _centred_orientations(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     row by row (numpy's row reductions along a contiguous last axis sum as its 1-D ones)."""
     centred = z - z.mean(axis=1, keepdims=True)
     a = 0.5 * np.imag(np.conj(z) * np.concatenate((z[:, 1:], z[:, :1]), axis=1)).sum(axis=-1)
-    scale = np.abs(centred).max(axis=1) ** 2
+    extent = np.abs(centred).max(axis=1)
     sign = np.where(a > 0, 1, -1)
-    return np.where(np.abs(a) <= 1e-12 * np.maximum(scale, 1e-300), 0, sign), centred
+    out = np.where(np.abs(a) <= 1e-12 * np.maximum(extent**2, 1e-300), 0, sign)
+    for row in np.flatnonzero((extent > 0) & (extent < _TINY_EXTENT)).tolist():
+        out[row] = _tiny_orientation(z[row], float(extent[row]))  # as _centred_orientation
+    return out, centred
 
 
 def matched_ends(
@@ -410,6 +504,9 @@ def matched_ends(
     groups: dict[int, list[tuple[int, np.ndarray, np.ndarray]]] = {}
     for i, (ref, z, n) in enumerate(zip(refs, zs, ns, strict=True)):
         ref, z, n = np.asarray(ref, dtype=complex), np.asarray(z, dtype=complex), int(n)
+        if valid.tiny_exponent(ref, z):  # a tiny pair, in its own units as matched_end does
+            out[i] = matched_end(ref, z, n, method, align_start, match_orientation)
+            continue
         same = ref.size == n and ref.ndim == 1 and ref.flags.c_contiguous
         a = ref if same else to_common_n(ref, n, method)
         b = to_common_n(z, n, method)

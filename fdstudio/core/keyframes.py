@@ -22,19 +22,24 @@ from typing import Any
 
 import numpy as np
 
+from . import valid
+from .crossing_check import MatchRules, check_chain, segment_frames
 from .curves import as_complex, matched_ends, to_common_n
 from .matched import interpolate_matched
-from .matching import MatchedPair, _assign_pins, _offsets, budget, match_contours, matching_place
+from .matching import (
+    MatchedPair,
+    _assign_pins,
+    _offsets,
+    budget,
+    carried_place,
+    match_contours,
+    matching_place,
+)
 from .pins import pin_resample
 from .shape import MIN_CONTOUR_POINTS, Shape
+from .valid_shapes import check_key_frames, check_keys, check_total_points, segment_list
 
 __all__ = ["MatchedChain", "match_chain", "KeyChain", "interpolate_keys", "choose_keys"]
-
-
-def _map_box(p: complex, src: Shape, dst: Shape) -> complex:
-    ca, sa = src.box()
-    cb, sb = dst.box()
-    return complex((p - ca) / sa * sb + cb)
 
 
 class MatchedChain:
@@ -89,6 +94,7 @@ class MatchedChain:
 
     def pair(self, i: int) -> MatchedPair:
         """Segment i's matched pair (key i → key i + 1, or the last key → key 0)."""
+        i = valid.count("i", i)
         if not 0 <= i < self.segments:
             raise ValueError(f"segment {i} does not exist (there are {self.segments})")
         j = (i + 1) % len(self.keys)
@@ -134,15 +140,16 @@ class MatchedChain:
         if src is None:
             src, step = min(x for x in present if x > k), 1
         near = k + step  # the neighbour on the side the contour comes from
+        key, c = self.keys[src], m[src]
+        assert c is not None
+        parent = key.parents()[c]
+        partner = None
+        if parent is not None:
+            partner = self.members[self.track_of(src)[parent]][k]
         if near == src:
-            key, c = self.keys[src], m[src]
-            assert c is not None
-            parent = key.parents()[c]
-            partner = None
-            if parent is not None:
-                partner = self.members[self.track_of(src)[parent]][k]
             return matching_place(key, c, self.keys[k], partner)
-        return _map_box(complex(self._real[near][t][0]), self.keys[near], self.keys[k])
+        return carried_place(complex(self._real[near][t][0]), self.keys[near], self.keys[k],
+                             partner, key.holes[c])
 
     def _realise_key(self, k: int, reference: int | None, pins_seg: int | None,
                      fixed: str) -> None:
@@ -234,6 +241,8 @@ def match_chain(
     drawn: Sequence[Sequence[np.ndarray] | None] | None = None,
     orient: bool = True,
     minimum: int = MIN_CONTOUR_POINTS,
+    frames: Sequence[int] | None = None,
+    check: bool = True,
 ) -> MatchedChain:
     """Match keys once along the chain: ``K_{i+1}`` to the matched ``K_i`` (docs/math.md §15).
 
@@ -262,13 +271,12 @@ def match_chain(
     orient : turn each later key's contour to run with the one before it; with False it
         is only aligned (``match_pair``'s ``match_orientation``).
     minimum : the fewest vertices a track takes from ``total_points`` (:func:`budget`).
+    frames, check : per segment, its frame count Q (the crossing check's grid is 8·Q, Q =
+        24 when not given); whether to run that check (:mod:`.crossing_check`, §14).
     """
-    keys = list(keys)
-    if len(keys) < 2:
-        raise ValueError("an animation needs at least two keys")
-    for i, shape in enumerate(keys):
-        if not isinstance(shape, Shape):
-            raise ValueError(f"key {i} is not a Shape (use Shape.single(z) for one contour)")
+    keys = check_keys(keys)
+    total_points = check_total_points(total_points)
+    minimum = valid.count("minimum", minimum, 3, valid.MAX_POINTS)
     segs = len(keys) - 1 + int(loop)
     pairs = list(pairs) if pairs is not None else [None] * segs
     pins = list(pins) if pins is not None else [None] * segs
@@ -278,6 +286,8 @@ def match_chain(
         pins += [None] * (segs - len(pins))
     if len(pairs) != segs or len(pins) != segs:
         raise ValueError(f"pairs and pins take one entry per segment ({segs})")
+    for i, p in enumerate(pins):
+        valid.pin_points(f"pins[{i}]", p)
     if loop and (pairs[-1] or pins[-1]):
         raise ValueError("the closing segment of a loop follows the chain: it takes no "
                          "pairs or pins of its own")
@@ -341,6 +351,11 @@ def match_chain(
         for t, z in saved.items():
             real[1][t] = z
     chain._realise_absent(range(len(keys)))
+    if check:
+        chain = check_chain(
+            chain, pairs, pins, frames, MatchRules(total_points, method, align, orient, minimum),
+            lambda new: match_chain(keys, total_points, loop, new, pins, align, method, drawn,
+                                    orient, minimum, frames, check=False))
     return chain
 
 
@@ -380,17 +395,18 @@ class KeyChain:
     def __init__(self, keys, key_frames, segment_settings, total_points=None, loop=False,
                  pairs=None, pins=None, align=True, method="arclength", drawn=None,
                  orient=True, free_end=False, minimum=MIN_CONTOUR_POINTS):
+        keys = check_keys(keys)
+        f = check_key_frames(keys, key_frames, total_points)  # docs/math.md §1
         self._args = {"total_points": total_points, "loop": loop, "align": align,
                       "method": method, "drawn": drawn, "orient": orient, "minimum": minimum}
         self._pairs = pairs
         self._pins = pins
         self.chain = match_chain(keys, total_points, loop, pairs, pins, align, method,
-                                 drawn, orient, minimum)
+                                 drawn, orient, minimum, segment_frames(key_frames))
         #: ``auto`` in the last segment of an open chain may re-index its end key's
         #: contours (no later segment shares that key): the paper's two-outline ``auto``
         self.free_end = bool(free_end) and not loop
         segs = self.chain.segments
-        f = [int(x) for x in key_frames]
         if len(f) != segs + 1:
             raise ValueError(f"{len(keys)} keys{' in a loop' if loop else ''} need "
                              f"{segs + 1} key frames, got {len(f)}")
@@ -399,13 +415,8 @@ class KeyChain:
         if any(b <= a for a, b in zip(f, f[1:], strict=False)):
             raise ValueError("key frames must increase: each segment has at least one step")
         self.key_frames = np.array(f, dtype=np.int64)
-        if isinstance(segment_settings, Mapping):
-            segment_settings = [segment_settings] * segs
-        segment_settings = list(segment_settings)
-        if len(segment_settings) != segs:
-            raise ValueError(f"{segs} segments need {segs} settings, got "
-                             f"{len(segment_settings)}")
-        self._settings = [_segment_options(s, i) for i, s in enumerate(segment_settings)]
+        self._settings = [_segment_options(s, i)
+                          for i, s in enumerate(segment_list(segment_settings, segs))]
         self._cache: list[np.ndarray | None] = [None] * segs
         self._chosen: list[tuple[dict[str, Any], ...] | None] = [None] * segs
         self.computed = 0
@@ -422,8 +433,15 @@ class KeyChain:
     def holes(self) -> tuple[bool, ...]:
         return self.chain.holes
 
+    def _segment_index(self, i) -> int:
+        i = valid.count("i", i)
+        if not 0 <= i < self.segments:
+            raise ValueError(f"segment {i} does not exist (there are {self.segments})")
+        return i
+
     def segment(self, i: int) -> np.ndarray:
         """Segment i's frames (Q_i + 1, N_total): the interpolation of its matched pair."""
+        i = self._segment_index(i)
         if self._cache[i] is None:
             pair = self.chain.pair(i)
             mode, opts = self._settings[i]
@@ -446,8 +464,7 @@ class KeyChain:
         keywords — ``interpolate(pair.z0[j], pair.zq[j], Q_i, **chosen(i)[j])`` is track
         j's columns of the segment bit for bit; None for a segment of a fixed mode.
         Computes the segment if it is not cached."""
-        if not 0 <= i < self.segments:
-            raise ValueError(f"segment {i} does not exist (there are {self.segments})")
+        i = self._segment_index(i)
         self.segment(i)
         return self._chosen[i]
 
@@ -457,6 +474,7 @@ class KeyChain:
 
     def frames(self) -> np.ndarray:
         """Every frame of the animation, (f_last + 1, N_total); frame f_i is key i exactly."""
+        valid.frame_budget("key_frames", int(self.key_frames[-1]), int(self.offsets[-1]))
         out = np.empty((int(self.key_frames[-1]) + 1, int(self.offsets[-1])), dtype=complex)
         for i in range(self.segments):
             out[self.key_frames[i] : self.key_frames[i + 1] + 1] = self.segment(i)
@@ -470,8 +488,11 @@ class KeyChain:
         whole chain is matched again — the user's contour pairs of key k's two segments
         are dropped, as they named the old contours — and every segment is invalidated.
         """
+        k = valid.count("k", k)
         if not 0 <= k < len(self.chain.keys):
             raise ValueError(f"key {k} does not exist")
+        if not isinstance(shape, Shape):
+            raise ValueError("shape is not a Shape (use Shape.single(z) for one contour)")
         new = self.chain.replace_key(k, shape)
         segs = self.segments
         if new is None:
@@ -490,7 +511,7 @@ class KeyChain:
                 drawn = [None if j == k else d for j, d in enumerate(drawn)]
             self.chain = match_chain(keys, a["total_points"], a["loop"], pairs, self._pins,
                                      a["align"], a["method"], drawn, a["orient"],
-                                     a["minimum"])
+                                     a["minimum"], segment_frames(self.key_frames))
             stale = list(range(segs))
         else:
             self.chain = new
@@ -529,6 +550,7 @@ class KeyChain:
 
     def set_segment_settings(self, i: int, settings: Mapping) -> None:
         """Change segment i's settings; only that segment is recomputed."""
+        i = self._segment_index(i)
         self._settings[i] = _segment_options(settings, i)
         self._cache[i] = None
         self._chosen[i] = None

@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from PySide6.QtWidgets import QMessageBox, QWidget
 
 from fdstudio import core
 from fdstudio.core.teaching import format_k, frequency_bounds
@@ -21,6 +22,8 @@ from fdstudio.model.document import other
 
 if TYPE_CHECKING:
     from fdstudio.model import Document
+
+    from .inspector import CoefficientInspector
 
 __all__ = ["CoefficientEdits", "NUDGE_AMPLITUDE", "NUDGE_PHASE_DEG"]
 
@@ -35,6 +38,7 @@ class CoefficientEdits:
     # the pane's state these read
     document: Document
     contour: int
+    inspector: CoefficientInspector
 
     if TYPE_CHECKING:  # the pane's methods these call (ContourSpectra's and its own)
         def spectrum(self, which: str | None = None) -> np.ndarray: ...
@@ -89,8 +93,15 @@ class CoefficientEdits:
         c = np.array(self.spectrum(), dtype=complex)
         c[k] = complex(value)
         key = f"coeff:{self.contour}:{k}" if merge else ""
-        doc.undo_stack.push(SetShapeCommand(doc, doc.active, self.spliced(
-            core.synthesize(c)), text, merge_key=key))
+        try:  # the engine refuses what it cannot use (docs/math.md §1): say so, change nothing
+            new = self.spliced(core.valid.coordinates("the edited shape", core.synthesize(c)))
+        except ValueError as exc:
+            QMessageBox.critical(self if isinstance(self, QWidget) else None,
+                                 f"Cannot set c({format_k(k)})", str(exc))
+            for edit in self.inspector.fields.values():
+                edit.setModified(False)  # so the fields show the value kept, not the typed one
+            return
+        doc.undo_stack.push(SetShapeCommand(doc, doc.active, new, text, merge_key=key))
 
     def nudge_amplitude(self, steps: float = 1.0) -> None:
         """Up/Down: |c(k)| ± NUDGE_AMPLITUDE·max|c| (θ kept); a stream is one undo step."""
