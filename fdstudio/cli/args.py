@@ -15,6 +15,7 @@ from typing import Any, NoReturn
 from fdstudio.cli.errors import error, shown
 from fdstudio.core import MAX_POINTS
 from fdstudio.core.modes import MODE_TABLE, PHASE_MODES
+from fdstudio.io import limits
 from fdstudio.io.formats import FORMATS, Option
 
 
@@ -89,7 +90,11 @@ def phase_modes(text: str) -> tuple[str, str, str]:
 
 def frame_counts(text: str) -> tuple[int, ...]:
     parts = [p.strip() for p in text.split(",")]
-    parse = int_in(1, None, "--frames")
+    if len(parts) > limits.MAX_KEYS:  # one count a segment: before a list of them is made
+        raise argparse.ArgumentTypeError(
+            f"--frames gives {len(parts):,} counts; an animation has at most "
+            f"{limits.MAX_KEYS:,} segments")
+    parse = int_in(1, limits.MAX_FRAMES, "--frames")
     return tuple(parse(p) for p in parts)
 
 
@@ -141,6 +146,9 @@ def formats_epilog(pair: bool = False) -> str:
         ends = " ".join(f.suffixes)
         what = f.label + (f" — {f.help}" if f.help else "")
         rows.append(f"  {ends:<18} {what}")
+        caps = limits.output_limits(f.key)
+        if caps:
+            rows.append(wrap(caps, 21))
         if f.options:
             rows.append(wrap("-O " + ", ".join(o.name for o in f.options), 21))
         options.update({o.name: o for o in f.options})
@@ -153,6 +161,23 @@ def formats_epilog(pair: bool = False) -> str:
         default = str(o.default).lower() if isinstance(o.default, bool) else o.default
         rows.append(wrap(o.describe() + (f"; default {default}" if o.default is not None
                                          else ""), 18))
+    return "\n".join(rows)
+
+
+def limits_epilog() -> str:
+    """The budgets every export is checked against before any work (io.limits)."""
+    rows = ["limits (checked before any work; each keeps the export under 2 GiB of memory):"]
+    for text in (
+        f"--frames: each Q from 1 to {limits.MAX_FRAMES:,}; --key: at most "
+        f"{limits.MAX_KEYS:,} shapes; --points: 3 to {MAX_POINTS:,}",
+        f"frames × vertices ((Q + 1) × N): at most {limits.MAX_SAMPLES:,} "
+        f"({limits.AUTO_MAX_SAMPLES:,} for --mode auto, which tries many settings)",
+        f"contours of a shape: at most {limits.MAX_CONTOURS:,}; frames one export writes: "
+        f"at most {limits.MAX_EXPORT_FRAMES:,} (use -O step or first/last)",
+        f"images: width and height 1 to {limits.MAX_SIDE:,} pixels; the formats' own "
+        "limits are listed with them above",
+    ):
+        rows.append(wrap(text, 2))
     return "\n".join(rows)
 
 

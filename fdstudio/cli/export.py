@@ -22,6 +22,7 @@ from fdstudio.cli.args import (
     formats_epilog,
     frame_counts,
     int_in,
+    limits_epilog,
     modes_epilog,
     phase_modes,
     phases,
@@ -34,7 +35,8 @@ from fdstudio.cli.output import check_samples, prepare_output, write
 from fdstudio.cli.shapes import Sources, load_compound, load_pair
 from fdstudio.core import KeyChain, auto, descriptors, interpolate, interpolate_descriptors
 from fdstudio.core.modes import MODE_TABLE, MODES
-from fdstudio.io import progress
+from fdstudio.io import limits, progress
+from fdstudio.io.export import frame_indices
 
 #: Progress laws the command line offers (a user-drawn curve needs the GUI).
 CLI_LAWS = ("uniform", "linear", "ease", "ease-in", "ease-out")
@@ -51,7 +53,7 @@ def add_parser(sub: Any, shapes_help: str) -> None:
             "contours, holes) morph contour by contour; the .npz gains offsets, holes and "
             "keys (and settings with --mode auto, whose choice is printed unless --quiet).",
             0),
-        epilog=modes_epilog() + "\n\n" + formats_epilog(),
+        epilog=modes_epilog() + "\n\n" + formats_epilog() + "\n\n" + limits_epilog(),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     ex.add_argument("--start", metavar="SHAPE", help="start shape: " + shapes_help + "; an "
@@ -70,7 +72,8 @@ def add_parser(sub: Any, shapes_help: str) -> None:
                         for m in MODE_TABLE) + " (see 'modes' below)")
     ex.add_argument("--frames", "-Q", required=True, type=frame_counts, metavar="Q",
                     help="number of steps of every segment (Q + 1 frames for two shapes), or "
-                         "Q1,Q2,… one per segment of a --key animation")
+                         f"Q1,Q2,… one per segment of a --key animation (each 1 to "
+                         f"{limits.MAX_FRAMES:,}; see 'limits' below)")
     law = ex.add_argument_group("progress law")
     law.add_argument("--law", choices=CLI_LAWS, default="uniform",
                      help="how progress s(q) advances (default: uniform)")
@@ -138,6 +141,9 @@ def key_specs(ns: argparse.Namespace) -> list[str]:
             raise CliError("give either --start and --end, or --key for every shape, not both")
         if len(ns.key) < 2:
             raise CliError("--key needs two or more shapes (repeat --key), got one")
+        if len(ns.key) > limits.MAX_KEYS:  # before any of them is read
+            raise CliError(f"--key: {len(ns.key):,} keys; an animation takes at most "
+                           f"{limits.MAX_KEYS:,}")
         return list(ns.key)
     if ns.start is None or ns.end is None:
         missing = "--end" if ns.start is not None else "--start"
@@ -184,6 +190,26 @@ def check_export_args(ns: argparse.Namespace, counts: Sequence[int]) -> None:
     total = sum(counts)
     if ns.points is not None:
         check_samples(total, ns.points)
+    # from the numbers alone, before a shape is read or a frame index made: at the
+    # fewest vertices a shape can have when --points is not given
+    problem = limits.request_problem(total, ns.points, auto=ns.mode == "auto")
+    if problem:
+        raise CliError(f"--frames: {problem}; use fewer --frames or --points")
+
+
+def check_known(ns: argparse.Namespace, target: Any, total: int, n: int) -> None:
+    """Once N is known, before the interpolation: the sample budget (auto's, for --mode
+    auto) and the output format's own budget (frames written, pixels, document size)."""
+    check_samples(total, n)
+    if ns.mode == "auto":
+        problem = limits.frame_budget_problem(total, n, auto=True)
+        if problem:
+            raise CliError(f"--mode auto: {problem}; use fewer --frames or --points")
+    style = target.options.style
+    written = len(frame_indices(total + 1, target.options))
+    problem = limits.output_problem(target.format.key, written, n, style.width, style.height)
+    if problem:
+        raise CliError(f"{target.path.name}: {problem}")
 
 
 def run(ns: argparse.Namespace) -> int:
@@ -198,9 +224,14 @@ def run(ns: argparse.Namespace) -> int:
     total = sum(counts)
     target = prepare_output(ns, total + 1)
     ns.output_format = target.format
+    ns.output_target = target
     notes: list[str] = []
     sources = Sources()  # each spec read once: its compound shape and its one outline
     shapes = [load_compound(sources(s), keep_units=ns.keep_units, notes=notes) for s in specs]
+    contours = max(len(s) for s in shapes)
+    if contours > limits.MAX_CONTOURS:  # before matching compares every pair of contours
+        which = next(sp for sp, s in zip(specs, shapes, strict=True) if len(s) == contours)
+        raise CliError(f"{which}: {limits.request_problem(0, contours=contours)}")
     if not ns.quiet:
         for line in notes:
             sys.stderr.write(f"{PROG}: note: {one_line(line)}\n")
@@ -220,9 +251,11 @@ def run(ns: argparse.Namespace) -> int:
             frames, key_frames, offsets, holes, chosen = animation(ns, shapes, counts, opts,
                                                                    bar)
             n = frames.shape[1]
-            from fdstudio.io.vertex_data import layout_descriptors
+            descs = None
+            if target.format.kind == "data":  # only vertex data stores them
+                from fdstudio.io.vertex_data import layout_descriptors
 
-            descs = layout_descriptors(frames, offsets)
+                descs = layout_descriptors(frames, offsets)
         bar.update()
     meta: dict[str, Any] = {"fdstudio": __version__, "kind": "frames"}
     if ns.key:
@@ -258,15 +291,18 @@ def two_outlines(ns, specs, q, opts, bar, sources=None):
     """Frames, descriptors and auto's choice (or None) of two single outlines
     (``sources``: the specs as read already)."""
     z0, zq = load_pair(ns, specs, sources)
-    check_samples(q, z0.size)
+    check_known(ns, ns.output_target, q, z0.size)
     if ns.mode == "auto":
         # one search; the descriptors are those of the frames it chose
         frames, chosen, _ = auto.choose(z0, zq, q, **opts)
         bar.update()
-        return frames, descriptors(frames), chosen
+        data = ns.output_target.format.kind == "data"  # only vertex data stores them
+        return frames, descriptors(frames) if data else None, chosen
     synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
     frames = interpolate(z0, zq, q, ns.mode, **opts, **synth)
     bar.update()
+    if ns.output_target.format.kind != "data":  # only vertex data stores descriptors
+        return frames, None, None
     descs = interpolate_descriptors(descriptors(z0), descriptors(zq), q, ns.mode, **opts)
     return frames, descs, None
 
@@ -288,7 +324,7 @@ def animation(ns, shapes, counts, opts, bar):
 
     check_layout(ns.output_format, len(chain.holes))  # before the work
     n = int(chain.offsets[-1])
-    check_samples(int(key_frames[-1]), n)
+    check_known(ns, ns.output_target, int(key_frames[-1]), n)
     frames = chain.frames()
     bar.update()
     chosen = None

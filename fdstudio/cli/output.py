@@ -13,10 +13,7 @@ from fdstudio.cli.errors import CliError
 from fdstudio.cli.signals import checkpoint, signals_deferred
 from fdstudio.io import check_output, progress
 from fdstudio.io.formats import Format, detect_format
-
-#: Most samples (frames × vertices) one export may hold: 2**26, i.e. 1 GiB for each of
-#: the frames and descriptors arrays; beyond it the export is refused before any work.
-MAX_SAMPLES = 2**26
+from fdstudio.io.limits import MAX_SAMPLES  # the one budget (2**24: 256 MiB an array)
 
 
 def check_samples(frames: int, n: int) -> None:

@@ -24,6 +24,8 @@ from typing import Any
 
 import numpy as np
 
+from . import limits
+
 __all__ = [
     "WriterOption",
     "DRAWING_OPTIONS",
@@ -73,7 +75,7 @@ class WriterOption:
         return f"{lo}-{hi}" if lo or hi else "any"
 
 
-_SIDE = 16384
+_SIDE = limits.MAX_SIDE
 
 #: The drawing options every image format shares with the PNG export.
 DRAWING_OPTIONS: tuple[WriterOption, ...] = (

@@ -28,6 +28,7 @@ import numpy as np
 from fdstudio import core
 
 from . import frame_style as render
+from . import limits
 from .atomic import OutputExists, staged_outputs
 from .formats import FORMATS, Format, format_for, parse_options, resolve
 from .formats import detect_format as _detect
@@ -135,7 +136,7 @@ class Job:
 
     format: Format
     frames: np.ndarray
-    indices: list[int]
+    indices: Sequence[int]
     targets: list[Path]
     paths: list[Path]
     options: ExportOptions
@@ -327,14 +328,15 @@ def options_from(fmt: str | Format, values: Mapping[str, Any] | None = None, *,
     return ExportOptions(style=style, overwrite=overwrite, meta=meta, extra=opts, **kw)
 
 
-def frame_indices(count: int, options: ExportOptions) -> list[int]:
-    """The frames q to export, from ``first`` to ``last`` inclusive by ``step``."""
+def frame_indices(count: int, options: ExportOptions) -> range:
+    """The frames q to export, from ``first`` to ``last`` inclusive by ``step`` (a range:
+    its length is known without building a list of a billion frames)."""
     last = count - 1 if options.last is None else options.last
     if not (0 <= options.first < count and 0 <= last < count):
         raise ExportError(f"frame range {options.first}–{last} is outside 0–{count - 1}")
     if last < options.first:
         raise ExportError(f"the frame range {options.first}–{last} is empty")
-    return list(range(options.first, last + 1, options.step))
+    return range(options.first, last + 1, options.step)
 
 
 def _sequence_paths(path: Path, row: Format, indices: Sequence[int]) -> list[Path]:
@@ -388,7 +390,8 @@ def check_targets(path: str | os.PathLike[str], fmt: str, indices: Sequence[int]
     return targets
 
 
-def check_request(row: Format, count: int, options: ExportOptions) -> list[int]:
+def check_request(row: Format, count: int, options: ExportOptions, n: int | None = None
+                  ) -> range:
     """Everything about an export that can be refused before any work: returns the indices.
 
     The frame range against ``count`` frames, the format's availability and its frame
@@ -407,6 +410,10 @@ def check_request(row: Format, count: int, options: ExportOptions) -> list[int]:
             f"this format ({row.label}) holds at most {row.max_frames:,} frames, and this "
             f"export has "
             f"{len(indices):,}; export fewer (a larger step, or first/last)")
+    problem = limits.output_problem(row.key, len(indices), n, options.style.width,
+                                    options.style.height)  # memory and time budgets
+    if problem:
+        raise ExportError(problem)
     if row.key == "mp4" and (options.style.width % 2 or options.style.height % 2):
         raise ExportError("MP4 (H.264) needs an even width and height")
     if row.check is not None:
@@ -475,7 +482,7 @@ def export_frames(
         raise ExportError("the frames hold NaN or infinite coordinates")
     if row.pair and z.shape[0] != 2:
         raise ExportError("the matched pair is written by export_pair (it needs both shapes)")
-    indices = check_request(row, z.shape[0], options)
+    indices = check_request(row, z.shape[0], options, z.shape[1])
     check_layout(row, _contours(options))
     if row.key in _GROUPED_FORMATS:
         z, options = _regroup(z, options)

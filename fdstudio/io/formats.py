@@ -41,6 +41,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
+from .limits import MAX_SIDE
 from .points import InputError
 
 __all__ = [
@@ -245,7 +246,7 @@ class Format:
 
 # -- the options ---------------------------------------------------------------------
 
-_SIDE = 16384
+_SIDE = MAX_SIDE  # fdstudio.io.limits: one definition (the export dialog's spin boxes too)
 STYLE: tuple[Option, ...] = (
     Option("width", "int", 1, _SIDE, 800, "image width in pixels (a sheet's whole width)"),
     Option("height", "int", 1, _SIDE, 800, "image height in pixels"),

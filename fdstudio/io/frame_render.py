@@ -182,50 +182,108 @@ def png_quality(level: int) -> int:
     return 100 - (91 * level + 8) // 9
 
 
+#: Pixel bytes of the rows a PNG is filtered and deflated in at once (a band): a big frame
+#: is encoded without a converted or filtered copy of the whole image (a 16384² frame is
+#: 1 GiB of pixels; whole copies took 2.75 GB at its peak, bands 1.2 GB).
+_BAND_BYTES = 16 << 20
+#: Deflated bytes gathered into one IDAT chunk (a frame of less has exactly one).
+_IDAT_BYTES = 1 << 20
+
+
+def _chunk(kind: bytes, body: bytes) -> bytes:
+    return (struct.pack(">I", len(body)) + kind + body
+            + struct.pack(">I", zlib.crc32(body, zlib.crc32(kind))))
+
+
+def _png_pieces(rows_of, h: int, w: int, c: int, level: int):
+    """The bytes of a PNG file, piece by piece: ``rows_of(a, b)`` gives rows ``a:b`` as
+    uint8 (b - a, w * c) pixels (and what owns them), one band of about
+    :data:`_BAND_BYTES` at a time."""
+    yield b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8,
+                                                              6 if c == 4 else 2, 0, 0, 0))
+    deflate = _deflate.compressobj(level, _deflate.DEFLATED, 15, 9, _deflate.Z_RLE)
+    band = max(1, _BAND_BYTES // (w * c))
+    previous = None
+    out: list[bytes] = []
+    size = 0
+    for a in range(0, h, band):
+        b = min(h, a + band)
+        rows, _owner = rows_of(a, b)
+        filtered = np.empty((b - a, w * c + 1), np.uint8)
+        if previous is None:
+            filtered[0, 0] = 0
+            filtered[0, 1:] = rows[0]
+        else:
+            filtered[0, 0] = 2
+            np.subtract(rows[0], previous, out=filtered[0, 1:])
+        filtered[1:, 0] = 2  # Up: each byte minus the one above, modulo 256
+        np.subtract(rows[1:], rows[:-1], out=filtered[1:, 1:])
+        previous = rows[-1].copy()
+        del rows, _owner
+        data = deflate.compress(filtered.data.cast("B"))
+        del filtered
+        if data:
+            out.append(data)
+            size += len(data)
+        if size >= _IDAT_BYTES:
+            yield _chunk(b"IDAT", b"".join(out))
+            out, size = [], 0
+    out.append(deflate.flush())
+    yield _chunk(b"IDAT", b"".join(out)) + _chunk(b"IEND", b"")
+
+
+def _check_level(level: int) -> None:
+    if not (isinstance(level, int) and 0 <= level <= 9):
+        raise ValueError(f"the PNG compression level must be 0-9, got {level!r}")
+
+
 def png_encode(pixels: np.ndarray, level: int = 1) -> bytes:
     """PNG bytes of (H, W, 3) RGB or (H, W, 4) straight-alpha RGBA uint8 pixels, lossless.
 
     Rows use the "Up" filter (row 0: none) and zlib's run-length strategy at ``level``
-    (0: stored, 9: smallest); see the module docstring for why.
+    (0: stored, 9: smallest); see the module docstring for why. They are filtered and
+    deflated in bands (:data:`_BAND_BYTES`), one deflate stream.
 
     Raises
     ------
     ValueError
         Pixels of another shape or type, or a level outside 0-9.
     """
-    if not (isinstance(level, int) and 0 <= level <= 9):
-        raise ValueError(f"the PNG compression level must be 0-9, got {level!r}")
+    _check_level(level)
     a = np.asarray(pixels)
     if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] not in (3, 4) or 0 in a.shape:
         raise ValueError(f"PNG pixels must be uint8 (H, W, 3 or 4), got {a.dtype} {a.shape}")
     h, w, c = a.shape
     rows = a.reshape(h, w * c)
-    filtered = np.empty((h, w * c + 1), np.uint8)
-    filtered[0, 0] = 0
-    filtered[0, 1:] = rows[0]
-    filtered[1:, 0] = 2  # Up: each byte minus the one above, modulo 256
-    np.subtract(rows[1:], rows[:-1], out=filtered[1:, 1:])
-    deflate = _deflate.compressobj(level, _deflate.DEFLATED, 15, 9, _deflate.Z_RLE)
-    data = deflate.compress(filtered.data.cast("B")) + deflate.flush()
+    return b"".join(_png_pieces(lambda y0, y1: (rows[y0:y1], None), h, w, c, level))
 
-    def chunk(kind: bytes, body: bytes) -> bytes:
-        return (struct.pack(">I", len(body)) + kind + body
-                + struct.pack(">I", zlib.crc32(body, zlib.crc32(kind))))
 
-    header = struct.pack(">IIBBBBB", w, h, 8, 6 if c == 4 else 2, 0, 0, 0)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", data)
-            + chunk(b"IEND", b""))
+def _qimage_pieces(img: QImage, alpha: bool, level: int):
+    """:func:`_png_pieces` of a QImage: each band copied and converted on its own (the
+    same per-pixel conversion as the whole image's), never the whole image at once."""
+    _check_level(level)
+    h, w = img.height(), img.width()
+    c = 4 if alpha else 3
+
+    def rows_of(y0: int, y1: int) -> tuple[np.ndarray, QImage]:
+        part = img if (y0, y1) == (0, h) else img.copy(0, y0, w, y1 - y0)
+        view, owner = qimage_pixels(part, alpha)
+        return view.reshape(y1 - y0, w * c), owner
+
+    return _png_pieces(rows_of, h, w, c, level)
 
 
 def write_png(img: QImage, target: str | os.PathLike[str] | QIODevice, alpha: bool = True,
               level: int = 1) -> None:
     """Write a QImage as a PNG file (8-bit RGBA if ``alpha``, else RGB).
 
-    ``target`` is a file name (encoded by :func:`png_encode`) or an open QIODevice (Qt's
-    writer). ``level`` is zlib's (0-9): 1 is fast and small for flat-coloured drawings
-    (about 40 KB for a 1024² frame). Safe in worker threads: the encoding and the writing
-    release the GIL. The whole file is encoded in memory first, so a write error never
-    leaves libpng messages on the terminal.
+    ``target`` is a file name (encoded by :func:`png_encode`'s encoder) or an open
+    QIODevice (Qt's writer). ``level`` is zlib's (0-9): 1 is fast and small for
+    flat-coloured drawings (about 40 KB for a 1024² frame). Safe in worker threads: the
+    encoding and the writing release the GIL. A frame of up to :data:`_BAND_BYTES` of
+    pixels is encoded in memory, then written; a bigger one is written band by band as it
+    is encoded, so its memory is the QImage and one band (the export driver writes into a
+    staged name and removes it on an error, so no half-written file is left).
 
     Raises
     ------
@@ -234,9 +292,15 @@ def write_png(img: QImage, target: str | os.PathLike[str] | QIODevice, alpha: bo
     if isinstance(target, QIODevice):
         _encode_png(img, target, alpha, level)
         return
-    data = png_from_qimage(img, alpha, level)
+    if img.height() * img.width() * (4 if alpha else 3) <= _BAND_BYTES:
+        data = png_from_qimage(img, alpha, level)
+        with open(target, "wb") as fh:
+            fh.write(data)
+        return
+    pieces = _qimage_pieces(img, alpha, level)
     with open(target, "wb") as fh:
-        fh.write(data)
+        for piece in pieces:
+            fh.write(piece)
 
 
 def _encode_png(img: QImage, device: QIODevice, alpha: bool, level: int) -> None:
@@ -251,9 +315,9 @@ def _encode_png(img: QImage, device: QIODevice, alpha: bool, level: int) -> None
 
 
 def png_from_qimage(img: QImage, alpha: bool = True, level: int = 1) -> bytes:
-    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB): :func:`png_encode` of its pixels."""
-    view, _owner = qimage_pixels(img, alpha)
-    return png_encode(view, level)
+    """PNG bytes of a QImage (RGBA if ``alpha``, else RGB): :func:`png_encode` of its
+    pixels, converted band by band."""
+    return b"".join(_qimage_pieces(img, alpha, level))
 
 
 def png_from_qimage_qt(img: QImage, alpha: bool = True, level: int = 1) -> bytes:

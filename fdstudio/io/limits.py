@@ -1,4 +1,5 @@
-"""The size caps every importer enforces, in one place (docs/robustness.md lists them).
+"""The size caps every importer enforces, and the budgets of every sequence and export,
+in one place (docs/robustness.md lists them).
 
 A file past a cap is refused with a one-line message naming the cap, before the work
 that the cap protects is done: bytes are counted before parsing, image dimensions are
@@ -6,6 +7,12 @@ read from the header before any pixel is decoded, and SVG ``<use>`` expansion is
 before svgelements walks the tree. The caps are generous for real icons, logos, scans
 and letters, and small enough that a hostile file costs at most a second or two and a
 few hundred megabytes.
+
+The output budgets (issue 24) are refused from the numbers of a request — frames,
+vertices, contours, keys, pixels — before anything is allocated, and were chosen by
+measuring: every request they accept peaks under 2 GiB of memory (the figures are in
+docs/robustness.md, "Output budgets"). The CLI, the Python export driver and the GUI's
+widgets all import them from here.
 """
 
 from __future__ import annotations
@@ -15,8 +22,21 @@ from fdstudio.core import MAX_POINTS
 __all__ = [
     "MAX_POINTS",
     "MAX_SAMPLES",
+    "MAX_FRAMES",
+    "MAX_KEYS",
+    "MAX_EXPORT_FRAMES",
+    "MAX_CONTOURS",
+    "AUTO_MAX_SAMPLES",
+    "DOCUMENT_MAX_SAMPLES",
+    "DOCUMENT_FORMATS",
+    "MAX_SIDE",
+    "MAX_PAGE_PIXELS",
+    "FRAME_PIXELS",
     "frame_budget_problem",
     "largest_frames",
+    "request_problem",
+    "output_problem",
+    "output_limits",
     "DEFAULT_IMPORT_N",
     "MAX_SVG_BYTES",
     "MAX_SVG_ELEMENTS",
@@ -42,11 +62,46 @@ __all__ = [
     "describe",
 ]
 
-#: Most samples (frames × vertices, Q + 1 times N) any sequence may hold: 2**26, i.e.
-#: 1 GiB for each complex array of frames or descriptors. The CLI's ``MAX_SAMPLES`` is
-#: this value (a test keeps them equal); a project, an autosave or an example asking for
-#: more is refused when it is read, before anything is allocated.
-MAX_SAMPLES = 2**26
+# -- sequences and exports (issue 24) -----------------------------------------------
+#: Most samples (frames × vertices, Q + 1 times N) any sequence may hold: 2**24, i.e.
+#: 256 MiB for each complex array of frames or descriptors. Interpolating holds up to
+#: three such arrays at once and an ``.npz`` export writes frames and descriptors, so
+#: the largest sequence peaks at about 1.2 GB (2**26, the budget before issue 24, took
+#: 4.3 GB). The CLI's ``MAX_SAMPLES`` is this value; a project, an autosave or an
+#: example asking for more is refused when it is read, before anything is allocated.
+MAX_SAMPLES = 2**24
+#: Most steps Q of one segment: the CLI's ``--frames`` (each count), the timeline's Q
+#: spin box and a project's ``frames``.
+MAX_FRAMES = 100_000
+#: Most keys of one animation: the CLI's ``--key`` shapes and a project's keys.
+MAX_KEYS = 1000
+#: Most frames one export writes (any format: a sequence is that many files): Q + 1 of
+#: the longest segment; a longer animation is exported with a step or a range.
+MAX_EXPORT_FRAMES = MAX_FRAMES + 1
+#: Most contours of one shape in an interpolation: matching costs (contours of A) ×
+#: (contours of B) × 32 complex samples (2,000 against 2,000 took 1.3 GB).
+MAX_CONTOURS = 1000
+#: Most samples ``auto`` searches over: it interpolates and scores up to 60 candidates
+#: (12 a contour pair, every one kept for compound shapes), so its budget is smaller
+#: than :data:`MAX_SAMPLES`: 2**18 samples take at most about 25 s (1,000 contours).
+AUTO_MAX_SAMPLES = 2**18
+#: Most samples of the formats written as one document built whole in memory, every
+#: frame's vertices as text (Lottie, animated SVG, contact sheets as SVG or PDF): about
+#: 230 bytes a sample for Lottie's JSON tree.
+DOCUMENT_MAX_SAMPLES = 2**22
+#: The formats :data:`DOCUMENT_MAX_SAMPLES` applies to.
+DOCUMENT_FORMATS = frozenset({"lottie", "anim-svg", "sheet-svg", "sheet-pdf"})
+#: Largest image width and height, in pixels (the ``width``, ``height`` and ``size``
+#: options, the export dialog's spin boxes). PNG frames are encoded in bands of rows, so
+#: a 16384² frame costs its QImage (1 GiB) and little more.
+MAX_SIDE = 16384
+#: Largest page of a contact sheet or a sprite sheet, in pixels (16384²: 1 GiB of RGBA).
+MAX_PAGE_PIXELS = MAX_SIDE * MAX_SIDE
+#: Largest frame (width × height) of the formats whose encoder holds several copies of a
+#: frame: Pillow's GIF quantisation about 11 bytes a pixel besides the drawing (4096²:
+#: 0.3 GB), ffmpeg's H.264 encoder (libx264, its lookahead) about 180 bytes a pixel
+#: (2048²: 1.0 GB, 4096²: 3.3 GB).
+FRAME_PIXELS: dict[str, int] = {"gif": 8192 * 8192, "mp4": 2048 * 2048}
 
 #: The vertex count an imported outline gets when the caller names none (the CLI's
 #: ``load_shape`` then brings it to the N asked for).
@@ -124,20 +179,93 @@ MAX_GLYPH_CHARS = 32
 GLYPH_PIXEL_SIZE = 400
 
 
-def largest_frames(n: int) -> int:
-    """The largest Q such that (Q + 1) frames of ``n`` vertices fit in :data:`MAX_SAMPLES`."""
-    return max(MAX_SAMPLES // max(int(n), 1) - 1, 0)
+def largest_frames(n: int, auto: bool = False) -> int:
+    """The largest Q such that (Q + 1) frames of ``n`` vertices fit in :data:`MAX_SAMPLES`
+    (``auto``: in :data:`AUTO_MAX_SAMPLES`)."""
+    budget = AUTO_MAX_SAMPLES if auto else MAX_SAMPLES
+    return max(budget // max(int(n), 1) - 1, 0)
 
 
-def frame_budget_problem(frames: int, n: int) -> str | None:
-    """None if Q = ``frames`` steps of ``n`` vertices fit in the budget, else one line
-    saying by how much and what would fit (for dialogs, the CLI and project errors)."""
+def frame_budget_problem(frames: int, n: int, auto: bool = False) -> str | None:
+    """None if Q = ``frames`` steps of ``n`` vertices fit in the budget (``auto``: auto's
+    smaller one), else one line saying by how much and what would fit (for dialogs, the
+    CLI and project errors)."""
+    budget = AUTO_MAX_SAMPLES if auto else MAX_SAMPLES
     samples = (int(frames) + 1) * int(n)
-    if samples <= MAX_SAMPLES:
+    if samples <= budget:
         return None
-    return (f"Q = {frames:,} frames of N = {n:,} vertices is {samples:,} samples, above the "
-            f"budget of {MAX_SAMPLES:,} (frames × vertices); at N = {n:,} at most "
-            f"Q = {largest_frames(n):,} fits")
+    what = "auto's budget" if auto else "the budget"
+    return (f"Q = {frames:,} frames of N = {n:,} vertices is {samples:,} samples, above "
+            f"{what} of {budget:,} (frames × vertices); at N = {n:,} at most "
+            f"Q = {largest_frames(n, auto):,} fits")
+
+
+def _sides(pixels: int) -> str:
+    side = int(pixels ** 0.5)
+    return f"{pixels:,} pixels ({side} × {side})" if side * side == pixels \
+        else f"{pixels:,} pixels"
+
+
+def request_problem(frames: int, n: int | None = None, *, keys: int = 2,
+                    contours: int = 1, auto: bool = False) -> str | None:
+    """None if a sequence of Q = ``frames`` steps in all fits every budget, else one line.
+
+    Checked from the numbers alone, before anything is loaded or allocated: ``n`` None
+    (the vertex count not known yet) takes the fewest vertices a shape can have (3), so
+    a request that cannot fit at any N is refused at once. ``keys`` and ``contours``
+    (the most of any key) are checked against :data:`MAX_KEYS` and
+    :data:`MAX_CONTOURS`; ``auto`` against :data:`AUTO_MAX_SAMPLES`.
+    """
+    if keys > MAX_KEYS:
+        return f"{keys:,} keys; an animation holds at most {MAX_KEYS:,}"
+    if contours > MAX_CONTOURS:
+        return (f"a shape of {contours:,} contours; an interpolation takes at most "
+                f"{MAX_CONTOURS:,} (matching compares every contour with every other)")
+    if n is not None:
+        return frame_budget_problem(frames, n, auto)
+    budget = AUTO_MAX_SAMPLES if auto else MAX_SAMPLES
+    if (int(frames) + 1) * 3 <= budget:
+        return None
+    what = "auto's budget" if auto else "the budget"
+    return (f"Q = {frames:,} frames is more than any shape fits: at the fewest vertices "
+            f"(N = 3) at most Q = {largest_frames(3, auto):,} fit {what} of {budget:,} "
+            f"samples (frames × vertices)")
+
+
+def output_problem(fmt: str, frames: int, n: int | None = None,
+                   width: int | None = None, height: int | None = None) -> str | None:
+    """None if writing ``frames`` frames of ``n`` vertices at ``width`` × ``height`` in
+    format ``fmt`` (a key of :data:`fdstudio.io.formats.FORMATS`) fits its budget, else
+    one line saying which limit and what fits. ``n`` or the size None: not checked."""
+    if frames > MAX_EXPORT_FRAMES:
+        return (f"this export writes {frames:,} frames; one export writes at most "
+                f"{MAX_EXPORT_FRAMES:,} (export fewer: a larger step, or first/last)")
+    for side, name in ((width, "width"), (height, "height")):
+        if side is not None and not 1 <= side <= MAX_SIDE:
+            return f"the image {name} must be from 1 to {MAX_SIDE:,} pixels, got {side:,}"
+    cap = FRAME_PIXELS.get(fmt)
+    if cap is not None and width is not None and height is not None and width * height > cap:
+        return (f"a {fmt.upper()} frame of {width:,} × {height:,} is {width * height:,} "
+                f"pixels, above the {_sides(cap)} its encoder is given (its memory grows "
+                f"with the frame); use a smaller size")
+    if fmt in DOCUMENT_FORMATS and n is not None and frames * n > DOCUMENT_MAX_SAMPLES:
+        return (f"{frames:,} frames of {n:,} vertices is {frames * n:,} samples, above the "
+                f"{DOCUMENT_MAX_SAMPLES:,} this format holds (it is one document built in "
+                f"memory); write fewer frames (a step) or vertices (--points)")
+    return None
+
+
+def output_limits(fmt: str) -> str:
+    """The budgets of format ``fmt`` in words, for ``--help`` and tooltips ("" if none)."""
+    rows = []
+    cap = FRAME_PIXELS.get(fmt)
+    if cap is not None:
+        rows.append(f"frames of at most {_sides(cap)}")
+    if fmt in ("sheet-png", "sheet-pdf", "sheet-svg", "sprites"):
+        rows.append(f"a page of at most {_sides(MAX_PAGE_PIXELS)}")
+    if fmt in DOCUMENT_FORMATS:
+        rows.append(f"at most {DOCUMENT_MAX_SAMPLES:,} samples (frames × vertices)")
+    return "; ".join(rows)
 
 
 def describe() -> list[tuple[str, str]]:
@@ -146,6 +274,16 @@ def describe() -> list[tuple[str, str]]:
     return [
         ("vertices per shape", f"{MAX_POINTS:,}"),
         ("samples per sequence ((Q + 1) × N)", f"{MAX_SAMPLES:,}"),
+        ("steps Q of one segment", f"{MAX_FRAMES:,}"),
+        ("keys of one animation", f"{MAX_KEYS:,}"),
+        ("frames one export writes", f"{MAX_EXPORT_FRAMES:,}"),
+        ("contours of one shape (interpolated)", f"{MAX_CONTOURS:,}"),
+        ("samples auto searches over", f"{AUTO_MAX_SAMPLES:,}"),
+        ("samples of one-document formats (Lottie, animated SVG, SVG/PDF sheets)",
+         f"{DOCUMENT_MAX_SAMPLES:,}"),
+        ("image width and height", f"{MAX_SIDE:,} pixels"),
+        ("contact-sheet and sprite-sheet page", _sides(MAX_PAGE_PIXELS)),
+        *((f"{key.upper()} frame", _sides(px)) for key, px in FRAME_PIXELS.items()),
         ("SVG file size", f"{MAX_SVG_BYTES // mib} MiB"),
         ("SVG elements after <use> expansion", f"{MAX_SVG_ELEMENTS:,}"),
         ("SVG nesting depth", f"{MAX_SVG_DEPTH}"),

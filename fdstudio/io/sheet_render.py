@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, TypeVar
 import numpy as np
 
 from . import frame_style as render
+from . import limits
 from .frame_style import RGBA, FrameGeometry, Style, View
 
 if TYPE_CHECKING:
@@ -34,8 +35,9 @@ __all__ = ["SheetLayout", "sheet_layout", "draw_sheet", "GAP", "MAX_SHEET_PIXELS
 
 _Geometry = TypeVar("_Geometry", bound=FrameGeometry)  # what _sheet makes for each cell
 
-#: Largest contact-sheet page, in pixels (as the largest single frame, 16384²: 1 GiB).
-MAX_SHEET_PIXELS = 16384 * 16384
+#: Largest contact-sheet page, in pixels (:data:`fdstudio.io.limits.MAX_PAGE_PIXELS`, as
+#: the largest single frame, 16384²: 1 GiB; its PNG is encoded in bands of rows).
+MAX_SHEET_PIXELS = limits.MAX_PAGE_PIXELS
 
 #: Pixels between cells and around the grid.
 GAP = 8
@@ -114,7 +116,7 @@ def _sheet(indices: Sequence[int], options, view: View | None, kind: type[_Geome
     cols = min(max(cols, 1), count)
     cell = max((st.width - GAP * (cols + 1)) / cols, 16.0)
     layout = sheet_layout(count, cell, cols, options.labels, GAP)
-    if layout.width * layout.height > MAX_SHEET_PIXELS or layout.height > 4 * 16384:
+    if layout.width * layout.height > MAX_SHEET_PIXELS or layout.height > 4 * limits.MAX_SIDE:
         raise ValueError(f"the contact sheet would be {layout.width:,} × {layout.height:,} "
                          "pixels, too large; use fewer frames, more columns or a smaller "
                          "width")

@@ -42,6 +42,7 @@ from PySide6.QtWidgets import (
 from fdstudio.io import export as ex
 from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
 from fdstudio.io.frame_render import Style
+from fdstudio.io.limits import MAX_SIDE
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.folders import default_save_folder, remember_folder
 
@@ -103,9 +104,9 @@ class ExportDialog(QDialog):
         self.path.setToolTip("Where to write; a sequence writes NAME_0000.png … next to NAME")
         browse = QPushButton("Browse…")
         browse.clicked.connect(self._browse)
-        self.width_ = self._spin(16, 16384, 800, "Image width in pixels (a contact sheet's "
+        self.width_ = self._spin(16, MAX_SIDE, 800, "Image width in pixels (a contact sheet's "
                                  "whole width)")
-        self.height_ = self._spin(16, 16384, 800, "Image height in pixels")
+        self.height_ = self._spin(16, MAX_SIDE, 800, "Image height in pixels")
         self.margin = self._spin(0, 2000, 24, "Empty border around the drawing, pixels")
         self.stroke_width = QDoubleSpinBox()
         self.stroke_width.setRange(0, 100)

@@ -16,18 +16,21 @@ import orjson
 from fdstudio import core
 from fdstudio.core.shape import is_clean
 
+from .. import limits
 from ..reading import HugeInt, find_huge_int, json_int
 
 FORMAT = "fdstudio"
 #: The newest schema: version 2 holds keys and segments; version 1 (two shapes) is still
 #: read (as two keys) and written for a state without keys.
 VERSION = 3
-#: The most keys a project holds (a 50-key project loads and saves in a few ms).
-MAX_KEYS = 1000
+#: The most keys a project holds (a 50-key project loads and saves in a few ms): the
+#: one budget of every animation, :data:`fdstudio.io.limits.MAX_KEYS`.
+MAX_KEYS = limits.MAX_KEYS
 #: The most pins a segment holds.
 MAX_PINS = 1000
-#: The most contours a key holds.
-MAX_CONTOURS = 10_000
+#: The most contours a key holds: what an interpolation takes,
+#: :data:`fdstudio.io.limits.MAX_CONTOURS` (matching compares every pair of contours).
+MAX_CONTOURS = limits.MAX_CONTOURS
 SUFFIX = ".fdstudio"
 #: The largest project file read. Two shapes at the vertex limit (2 × 262 144 points,
 #: about 45 bytes each) take about 24 MiB.
@@ -41,7 +44,7 @@ MAX_PROJECT_ARRAYS = 2 * core.MAX_POINTS + 10_000
 #: overflows the widget (``nu = 1e30``: OverflowError) or breaks a plot (``ratio =
 #: 1e308``: "Cannot set range [nan, nan]"), so it is refused when the project is read.
 SETTING_BOUNDS: dict[str, tuple[float, float]] = {
-    "frames": (1, 100_000),
+    "frames": (1, limits.MAX_FRAMES),
     "ratio": (0.05, 100.0),
     "nu": (1, 100_000),
     "phases": (1, 100_000),

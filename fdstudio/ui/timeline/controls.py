@@ -30,7 +30,7 @@ from PySide6.QtWidgets import (
 
 from fdstudio.core import SettingsError
 from fdstudio.core.modes import MODE_TABLE, PHASE_MODES, mode_spec
-from fdstudio.io.limits import frame_budget_problem
+from fdstudio.io.limits import MAX_FRAMES, frame_budget_problem
 from fdstudio.model import SetSettingsCommand
 
 from .law_curve import DEFAULT_POINTS, LawCurveEditor
@@ -121,7 +121,7 @@ class SettingsControls(QWidget):
         super().__init__(parent)
         self.document = document
         self.mode = mode_combo("Interpolation mode")
-        self.frames = _spin(1, 100_000, "Q: the number of steps; the sequence has Q + 1 frames")
+        self.frames = _spin(1, MAX_FRAMES, "Q: the number of steps; the sequence has Q + 1 frames")
         self.law = _combo(LAW_LABELS, "Progress law s(q): how the distance budget is spent "
                                       "along the frames")
         self.ratio = QDoubleSpinBox()
