@@ -27,8 +27,8 @@ __all__ = [
     "MAX_EXPORT_FRAMES",
     "MAX_CONTOURS",
     "AUTO_MAX_SAMPLES",
-    "DOCUMENT_MAX_SAMPLES",
-    "DOCUMENT_FORMATS",
+    "TEXT_MAX_SAMPLES",
+    "TEXT_FORMATS",
     "MAX_SIDE",
     "MAX_PAGE_PIXELS",
     "FRAME_PIXELS",
@@ -85,12 +85,14 @@ MAX_CONTOURS = 1000
 #: (12 a contour pair, every one kept for compound shapes), so its budget is smaller
 #: than :data:`MAX_SAMPLES`: 2**18 samples take at most about 25 s (1,000 contours).
 AUTO_MAX_SAMPLES = 2**18
-#: Most samples of the formats written as one document built whole in memory, every
-#: frame's vertices as text (Lottie, animated SVG, contact sheets as SVG or PDF): about
-#: 230 bytes a sample for Lottie's JSON tree.
-DOCUMENT_MAX_SAMPLES = 2**22
-#: The formats :data:`DOCUMENT_MAX_SAMPLES` applies to.
-DOCUMENT_FORMATS = frozenset({"lottie", "anim-svg", "sheet-svg", "sheet-pdf"})
+#: Most samples (frames written × vertices) of the formats that spell out every vertex:
+#: those built whole in memory as one document (Lottie: about 230 bytes a sample for its
+#: JSON tree; animated SVG; contact sheets as SVG or PDF), and the vertex data written as
+#: text, streamed but slow (JSON: 112 s of CPU for 2**24 samples, 1.6 GB; CSV about a
+#: third of that).
+TEXT_MAX_SAMPLES = 2**22
+#: The formats :data:`TEXT_MAX_SAMPLES` applies to.
+TEXT_FORMATS = frozenset({"lottie", "anim-svg", "sheet-svg", "sheet-pdf", "json", "csv"})
 #: Largest image width and height, in pixels (the ``width``, ``height`` and ``size``
 #: options, the export dialog's spin boxes). PNG frames are encoded in bands of rows, so
 #: a 16384² frame costs its QImage (1 GiB) and little more.
@@ -245,13 +247,13 @@ def output_problem(fmt: str, frames: int, n: int | None = None,
             return f"the image {name} must be from 1 to {MAX_SIDE:,} pixels, got {side:,}"
     cap = FRAME_PIXELS.get(fmt)
     if cap is not None and width is not None and height is not None and width * height > cap:
-        return (f"a {fmt.upper()} frame of {width:,} × {height:,} is {width * height:,} "
-                f"pixels, above the {_sides(cap)} its encoder is given (its memory grows "
-                f"with the frame); use a smaller size")
-    if fmt in DOCUMENT_FORMATS and n is not None and frames * n > DOCUMENT_MAX_SAMPLES:
+        return (f"{fmt.upper()} frames are at most {_sides(cap)} (the encoder's memory "
+                f"grows with the frame), and {width:,} × {height:,} is {width * height:,}; "
+                f"use a smaller size")
+    if fmt in TEXT_FORMATS and n is not None and frames * n > TEXT_MAX_SAMPLES:
         return (f"{frames:,} frames of {n:,} vertices is {frames * n:,} samples, above the "
-                f"{DOCUMENT_MAX_SAMPLES:,} this format holds (it is one document built in "
-                f"memory); write fewer frames (a step) or vertices (--points)")
+                f"{TEXT_MAX_SAMPLES:,} this format writes (every vertex as text); write "
+                f"fewer frames (a step) or vertices (--points), or .npz")
     return None
 
 
@@ -263,8 +265,8 @@ def output_limits(fmt: str) -> str:
         rows.append(f"frames of at most {_sides(cap)}")
     if fmt in ("sheet-png", "sheet-pdf", "sheet-svg", "sprites"):
         rows.append(f"a page of at most {_sides(MAX_PAGE_PIXELS)}")
-    if fmt in DOCUMENT_FORMATS:
-        rows.append(f"at most {DOCUMENT_MAX_SAMPLES:,} samples (frames × vertices)")
+    if fmt in TEXT_FORMATS:
+        rows.append(f"at most {TEXT_MAX_SAMPLES:,} samples (frames × vertices)")
     return "; ".join(rows)
 
 
@@ -279,8 +281,9 @@ def describe() -> list[tuple[str, str]]:
         ("frames one export writes", f"{MAX_EXPORT_FRAMES:,}"),
         ("contours of one shape (interpolated)", f"{MAX_CONTOURS:,}"),
         ("samples auto searches over", f"{AUTO_MAX_SAMPLES:,}"),
-        ("samples of one-document formats (Lottie, animated SVG, SVG/PDF sheets)",
-         f"{DOCUMENT_MAX_SAMPLES:,}"),
+        ("samples of the formats spelling out every vertex (Lottie, animated SVG, SVG/PDF "
+         "sheets, JSON, CSV)",
+         f"{TEXT_MAX_SAMPLES:,}"),
         ("image width and height", f"{MAX_SIDE:,} pixels"),
         ("contact-sheet and sprite-sheet page", _sides(MAX_PAGE_PIXELS)),
         *((f"{key.upper()} frame", _sides(px)) for key, px in FRAME_PIXELS.items()),

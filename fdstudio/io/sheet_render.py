@@ -116,7 +116,9 @@ def _sheet(indices: Sequence[int], options, view: View | None, kind: type[_Geome
     cols = min(max(cols, 1), count)
     cell = max((st.width - GAP * (cols + 1)) / cols, 16.0)
     layout = sheet_layout(count, cell, cols, options.labels, GAP)
-    if layout.width * layout.height > MAX_SHEET_PIXELS or layout.height > 4 * limits.MAX_SIDE:
+    # a page of at most MAX_SIDE a side (the PNG page is an image of that style) and
+    # MAX_SHEET_PIXELS in all
+    if layout.width * layout.height > MAX_SHEET_PIXELS or layout.height > limits.MAX_SIDE:
         raise ValueError(f"the contact sheet would be {layout.width:,} × {layout.height:,} "
                          "pixels, too large; use fewer frames, more columns or a smaller "
                          "width")

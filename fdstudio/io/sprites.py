@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from . import limits
 from .anim_common import DRAWING_OPTIONS, LAYOUT_OPTIONS, WriterOption
 
 __all__ = ["OPTIONS", "FORMAT_OPTIONS", "ENDING", "MAX_SHEET", "sheet_grid", "atlas_path",
@@ -39,8 +40,9 @@ __all__ = ["OPTIONS", "FORMAT_OPTIONS", "ENDING", "MAX_SHEET", "sheet_grid", "at
 #: The file name ending this writer is for (the atlas is ``…sprites.json`` beside it).
 ENDING = ".sprites.png"
 
-#: The largest sheet side written (GPU texture limits are 8192-16384 px).
-MAX_SHEET = 16384
+#: The largest sheet side written (GPU texture limits are 8192-16384 px): the one image
+#: side, :data:`fdstudio.io.limits.MAX_SIDE` (a 16384² sheet peaks at 1.3 GB).
+MAX_SHEET = limits.MAX_SIDE
 
 #: This format's own options (beyond the drawing options and the layout).
 FORMAT_OPTIONS: tuple[WriterOption, ...] = (

@@ -63,9 +63,11 @@ CASES = [
     ("nu zero", dict(mode="cast"), ["--nu", "0"], "--nu must be at least 1"),
     ("cast short", dict(mode="cast", frames=2), [], "--mode cast needs --frames of at least 3"),
     ("phase modes", dict(mode="cast"), ["--phase-modes", "hfs,cast,hfs"], "expected three of"),
-    ("frames zero", dict(frames=0), [], "--frames must be at least 1, got 0"),
+    ("frames zero", dict(frames=0), [], "--frames must be at least 1 and at most 100,000, got 0"),
     ("frames word", dict(frames="many"), [],
-     "--frames must be a whole number of at least 1, got 'many'"),
+     "--frames must be a whole number from 1 to 100,000, got 'many'"),
+    ("frames over", dict(frames=100_001), [],
+     "--frames must be at least 1 and at most 100,000, got 100001"),
     ("points", {}, ["--points", "2"], "--points must be at least 3 and at most 262,144"),
     ("ratio", {}, ["--law", "linear", "--ratio", "-1"], "must be a finite number > 0"),
     ("ratio nan", {}, ["--ratio", "nan"], "must be a finite number > 0"),
@@ -75,7 +77,7 @@ CASES = [
      "--synthesis only applies to --mode hfs"),
     ("writer option", {}, ["-O", "novalue"], "expected KEY=VALUE"),
     ("unknown flag", {}, ["--colour", "red"], "unrecognized arguments: --colour red"),
-    ("too big", dict(frames=300_000), ["--points", "1024"], "above the limit of 67,108,864"),
+    ("too big", dict(frames=20_000), ["--points", "1024"], "above the limit of 16,777,216"),
 ]
 
 
@@ -91,7 +93,7 @@ def test_export_refusals(tmp_path, capsys, nan_csv, two_points, name, kw, extra,
 def test_samples_cap_is_checked_after_matching(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr("fdstudio.cli.output.MAX_SAMPLES", 1000)
     refuse(capsys, export(tmp_path / "o.npz", frames=20), "21 frames of 64 vertices is 1,344")
-    assert MAX_SAMPLES == 2**26
+    assert MAX_SAMPLES == 2**24
 
 
 def test_output_refusals(tmp_path, capsys):

@@ -208,7 +208,7 @@ def test_a_new_format_row_gets_the_sequence(tmp_path, capsys, monkeypatch, run):
     assert code == 0 and out.read_bytes() == b"made"
     (job,) = calls
     a, b = matched("circle", "heart")
-    assert job.targets == [out] and job.indices == list(range(7))
+    assert job.targets == [out] and list(job.indices) == list(range(7))
     np.testing.assert_allclose(job.frames, core.interpolate(a, b, 6, "hfs"), atol=1e-12)
     np.testing.assert_allclose(job.descriptors, core.descriptors(job.frames), atol=1e-12)
     assert job.options.extra == {"cols": 4}

@@ -395,10 +395,12 @@ def test_contact_sheet_page_is_capped_before_work(tmp_path):
 
 def test_cli_million_frame_sheet_is_refused_at_once(tmp_path):
     t0 = time.perf_counter()
-    r = cli(*EXPORT, "--frames", "1000000", "-o", tmp_path / "x.sheet.svg")
+    # --frames past 100,000 (limits.MAX_FRAMES, issue 24) is refused by the parser; the
+    # sheet's own cap still comes before the interpolation
+    r = cli(*EXPORT, "--frames", "100000", "-o", tmp_path / "x.sheet.svg")
     assert time.perf_counter() - t0 < 30
     assert r.returncode == 2 and r.stderr.count("\n") == 1
-    assert "at most 1,024 frames" in r.stderr and "1,000,001" in r.stderr
+    assert "at most 1,024 frames" in r.stderr and "100,001" in r.stderr
     assert listing(tmp_path) == []
 
 

@@ -129,7 +129,7 @@ EXPECTED: dict[str, tuple[type[Exception], str]] = {
     "csv_long_line.csv": (InputError, "line 4 is 100,000 characters long"),
     "project_frames_budget.fdstudio": (
         ProjectError, "settings: frames and common_n: Q = 100,000 frames of N = 262,144"),
-    "project_frames_budget_shapes.fdstudio": (ProjectError, "at most Q = 32,767 fits"),
+    "project_frames_budget_shapes.fdstudio": (ProjectError, "at most Q = 8,191 fits"),
     "project_common_n_huge.fdstudio": (ProjectError,
                                        "settings: common_n = 1,000,000,000 is out of range"),
     "project_nu_1e30.fdstudio": (ProjectError, "settings: nu = 1,000,000,000,000"),

@@ -435,7 +435,7 @@ UNTRUSTED = {
         "settings: frames and common_n: Q = 100,000 frames of N = 262,144"),
     "frames 100000, common_n 2048": (
         {"settings": {"mode": "hfs", "frames": 100_000, "common_n": 2048}},
-        "at most Q = 32,767 fits"),
+        "at most Q = 8,191 fits"),
     "frames 100000 with large shapes": (
         {"settings": {"mode": "linear", "frames": 100_000}, "n": 4096},
         "settings: frames (and the shapes' N)"),

@@ -21,7 +21,7 @@ def test_frames_default_to_the_whole_animation(qtbot, tmp_path):
     _, _, opts = dlg.request()
     assert (opts.first, opts.last, opts.step) == (0, 54, 1)
     assert dlg.last.maximum() == 54 and dlg.first.maximum() == 54
-    assert ex.frame_indices(55, opts) == list(range(55))
+    assert list(ex.frame_indices(55, opts)) == list(range(55))
 
 
 def test_data_export_keeps_every_key_and_segment(qtbot, tmp_path):

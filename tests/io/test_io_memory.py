@@ -1,0 +1,119 @@
+"""Issue 24 §3: the largest request each budget accepts peaks under 2 GiB (slow).
+
+Each case runs ``python -m fdstudio export …`` in a child process, one at a time, and
+measures its peak resident memory: ``ru_maxrss`` of that child alone (``os.wait4``), and
+for MP4, whose encoder is a second process alive at the same time, the sum of the
+process tree's resident sizes sampled every 20 ms (psutil). The budgets are
+:mod:`fdstudio.io.limits`; docs/robustness.md ("Output budgets") has the figures.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from fdstudio.io import limits
+from fdstudio.io.formats import FORMATS
+
+ROOT = Path(__file__).resolve().parents[2]
+#: The target of issue 24: any accepted request peaks under this.
+CEILING = 2 * 1024**3
+
+
+def peak_of(args, tree: bool = False) -> tuple[int, str]:
+    """(peak bytes, stderr) of ``fdstudio ARGS`` in a child process; asserts exit 0."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT), QT_QPA_PLATFORM="offscreen")
+    proc = subprocess.Popen([sys.executable, "-m", "fdstudio", *map(str, args)], cwd=ROOT,
+                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    sampled = 0
+    if tree:
+        import psutil
+
+        root = psutil.Process(proc.pid)
+        while proc.poll() is None:
+            total = 0
+            try:
+                for p in [root, *root.children(recursive=True)]:
+                    try:
+                        total += p.memory_info().rss
+                    except psutil.Error:
+                        pass
+            except psutil.Error:
+                pass
+            sampled = max(sampled, total)
+            time.sleep(0.02)
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    err = proc.stderr.read().decode() if proc.stderr else ""
+    assert proc.returncode == 0, err
+    return max(usage.ru_maxrss * 1024, sampled), err
+
+
+def export(out, frames, *extra, mode="linear"):
+    return ["export", "--start", "circle", "--end", "star:5", "--mode", mode, "--frames",
+            frames, "-o", out, "--quiet", *extra]
+
+
+SIDE = limits.MAX_SIDE
+GIF_SIDE = int(limits.FRAME_PIXELS["gif"] ** 0.5)
+MP4_SIDE = int(limits.FRAME_PIXELS["mp4"] ** 0.5)
+N_MAX = limits.MAX_SAMPLES // 64  # Q = 63 at this N fills the sample budget exactly
+
+CASES = {
+    # images: the largest frame, the largest contact-sheet page, the largest sprite sheet
+    "image: a 16384² PNG frame": ("f.png", export("{out}", "1", "-O", f"size={SIDE}",
+                                                  "-O", "last=0")),
+    "image: a 16384-wide contact sheet": ("s.sheet.png", export(
+        "{out}", "99", "-O", f"width={SIDE}", "-O", "columns=12")),
+    "image: a 16384² sprite sheet": ("s.sprites.png", export(
+        "{out}", "15", "-O", f"size={(SIDE - 2) // 4 - 2}")),
+    # animations: the largest GIF frame, streamed; Lottie at its budget
+    "animation: GIF frames at 8192²": ("a.gif", export("{out}", "2", "-O", f"size={GIF_SIDE}")),
+    "animation: Lottie at its budget": ("a.lottie.json", export(
+        "{out}", "63", "--points", str(limits.TEXT_MAX_SAMPLES // 64))),
+    # vertex data: frames and descriptors at the sample budget, the costliest modes
+    "vertex data: polar at N = 262,144": ("v.npz", export("{out}", "63", "--points",
+                                                         str(N_MAX), mode="polar")),
+    "vertex data: cast at N = 262,144": ("v.npz", export("{out}", "63", "--points",
+                                                        str(N_MAX), mode="cast")),
+    "vertex data: 100,001 frames": ("v.npz", export(
+        "{out}", "100000", "--points", str(limits.MAX_SAMPLES // 100_001), mode="polar")),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", list(CASES))
+def test_largest_accepted_request_peaks_under_2_gib(tmp_path, case):
+    name, args = CASES[case]
+    out = tmp_path / name
+    peak, err = peak_of([str(out) if a == "{out}" else a for a in args])
+    assert err == ""
+    written = sorted(p.name for p in tmp_path.iterdir())
+    assert written and not any(n.startswith(".fdstudio") for n in written), written
+    assert peak < CEILING, f"{case}: peak {peak / 2**20:,.0f} MiB"
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(FORMATS["mp4"].available() is not None, reason="no ffmpeg here")
+def test_largest_mp4_peaks_under_2_gib_with_its_encoder(tmp_path):
+    """Python and ffmpeg together (libx264's lookahead holds dozens of frames)."""
+    out = tmp_path / "v.mp4"
+    peak, err = peak_of(export(out, "59", "-O", f"size={MP4_SIDE}"), tree=True)
+    assert err == "" and out.stat().st_size > 0
+    assert peak < CEILING, f"peak {peak / 2**20:,.0f} MiB"
+
+
+@pytest.mark.slow
+def test_auto_at_its_budget_peaks_under_2_gib(tmp_path):
+    """auto scores up to 60 candidates: at its own budget (2**18 samples)."""
+    out = tmp_path / "a.npz"
+    n = 4096
+    peak, err = peak_of(export(out, str(limits.AUTO_MAX_SAMPLES // n - 1), "--points", str(n),
+                               mode="auto"))
+    assert out.is_file()
+    assert peak < CEILING, f"peak {peak / 2**20:,.0f} MiB"
