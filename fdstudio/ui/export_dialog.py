@@ -450,6 +450,8 @@ def _perform(parent: QWidget | None, document, fmt: str, path: str,
             targets = [Path(path)]
         else:
             frames = _frames(document)
+            # every budget (io.limits) before a file name is made: a sequence is one a frame
+            ex.check_request(FORMATS[fmt], frames.shape[0], options, frames.shape[1])
             targets = ex.planned_outputs(path, fmt, ex.frame_indices(frames.shape[0], options))
     except (ex.ExportError, ValueError) as exc:
         QMessageBox.warning(parent, "Export", str(exc))

@@ -260,7 +260,8 @@ class SettingsControls(QWidget):
         n = new.common_n or max(doc.n("start"), doc.n("end"))
         # the whole animation's frames count: this segment's new Q and every other one's
         total = doc.total_frames() - doc.settings.frames + new.frames
-        problem = frame_budget_problem(total, n)
+        problem = frame_budget_problem(total, n) or (  # auto's own, smaller budget
+            frame_budget_problem(new.frames, n, auto=True) if new.mode == "auto" else None)
         if problem:
             self.message.setText(problem)
             self.message.setToolTip(problem)
