@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -28,28 +29,35 @@ CEILING = 2 * 1024**3
 def peak_of(args, tree: bool = False) -> tuple[int, str]:
     """(peak bytes, stderr) of ``fdstudio ARGS`` in a child process; asserts exit 0."""
     env = dict(os.environ, PYTHONPATH=str(ROOT), QT_QPA_PLATFORM="offscreen")
+    log = tempfile.TemporaryFile()  # not a pipe: a child that says much never blocks
     proc = subprocess.Popen([sys.executable, "-m", "fdstudio", *map(str, args)], cwd=ROOT,
-                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                            env=env, stdout=subprocess.DEVNULL, stderr=log)
     sampled = 0
+    root = None
     if tree:
         import psutil
 
         root = psutil.Process(proc.pid)
-        while proc.poll() is None:
-            total = 0
-            try:
-                for p in [root, *root.children(recursive=True)]:
-                    try:
-                        total += p.memory_info().rss
-                    except psutil.Error:
-                        pass
-            except psutil.Error:
-                pass
-            sampled = max(sampled, total)
-            time.sleep(0.02)
-    _, status, usage = os.wait4(proc.pid, 0)
+    while True:
+        # os.wait4 (not Popen.poll, which would reap the child without its usage)
+        pid, status, usage = os.wait4(proc.pid, os.WNOHANG if tree else 0)
+        if pid:
+            break
+        total = 0
+        try:
+            for p in [root, *root.children(recursive=True)]:
+                try:
+                    total += p.memory_info().rss
+                except psutil.Error:
+                    pass
+        except psutil.Error:
+            pass
+        sampled = max(sampled, total)
+        time.sleep(0.02)
     proc.returncode = os.waitstatus_to_exitcode(status)
-    err = proc.stderr.read().decode() if proc.stderr else ""
+    log.seek(0)
+    err = log.read().decode()
+    log.close()
     assert proc.returncode == 0, err
     return max(usage.ru_maxrss * 1024, sampled), err
 
