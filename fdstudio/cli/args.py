@@ -130,6 +130,19 @@ def key_value(text: str) -> tuple[str, str]:
     return key, value
 
 
+# -- what two subcommands share -------------------------------------------------------
+
+
+def wants_descriptors(fmt: Any) -> bool:
+    """Whether an export in format ``fmt`` (a row of the format table) is given the
+    descriptors: vertex data stores them, and so may any writer that is not one of FD
+    Studio's own drawing formats (a row added later gets them, as the table promises).
+    The built-in image and animation writers draw the frames only, so at the sample
+    budget they are spared an array of 256 MiB."""
+    own = isinstance(fmt.writer, str) and fmt.writer.startswith("fdstudio.io.")
+    return fmt.kind == "data" or not own
+
+
 # -- help text and the options two subcommands share ---------------------------------
 
 

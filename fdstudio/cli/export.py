@@ -28,6 +28,7 @@ from fdstudio.cli.args import (
     phases,
     pin,
     positive_float,
+    wants_descriptors,
     wrap,
 )
 from fdstudio.cli.errors import PROG, CliError, one_line, say
@@ -252,7 +253,7 @@ def run(ns: argparse.Namespace) -> int:
                                                                    bar)
             n = frames.shape[1]
             descs = None
-            if target.format.kind == "data":  # only vertex data stores them
+            if wants_descriptors(target.format):
                 from fdstudio.io.vertex_data import layout_descriptors
 
                 descs = layout_descriptors(frames, offsets)
@@ -296,12 +297,12 @@ def two_outlines(ns, specs, q, opts, bar, sources=None):
         # one search; the descriptors are those of the frames it chose
         frames, chosen, _ = auto.choose(z0, zq, q, **opts)
         bar.update()
-        data = ns.output_target.format.kind == "data"  # only vertex data stores them
-        return frames, descriptors(frames) if data else None, chosen
+        wanted = wants_descriptors(ns.output_target.format)
+        return frames, descriptors(frames) if wanted else None, chosen
     synth = {"synthesis": ns.synthesis} if ns.mode == "hfs" else {}
     frames = interpolate(z0, zq, q, ns.mode, **opts, **synth)
     bar.update()
-    if ns.output_target.format.kind != "data":  # only vertex data stores descriptors
+    if not wants_descriptors(ns.output_target.format):
         return frames, None, None
     descs = interpolate_descriptors(descriptors(z0), descriptors(zq), q, ns.mode, **opts)
     return frames, descs, None

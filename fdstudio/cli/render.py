@@ -6,7 +6,7 @@ import argparse
 from typing import Any
 
 from fdstudio import __version__
-from fdstudio.cli.args import add_output, formats_epilog, limits_epilog, wrap
+from fdstudio.cli.args import add_output, formats_epilog, limits_epilog, wants_descriptors, wrap
 from fdstudio.cli.errors import CliError, say
 from fdstudio.cli.output import check_samples, prepare_output, write
 from fdstudio.cli.projects import example_names, read_animation
@@ -71,7 +71,7 @@ def run(ns: argparse.Namespace) -> int:
         bar.update()
     n = frames.shape[1]
     check_samples(frames.shape[0] - 1, n)
-    descs = layout_descriptors(frames, offsets) if target.format.kind == "data" else None
+    descs = layout_descriptors(frames, offsets) if wants_descriptors(target.format) else None
     meta = {
         "fdstudio": __version__, "kind": "frames", "project": ns.project,
         "Q": count - 1, "N": n, "loop": anim.loop,
