@@ -125,3 +125,38 @@ def test_auto_at_its_budget_peaks_under_2_gib(tmp_path):
                                mode="auto"))
     assert out.is_file()
     assert peak < CEILING, f"peak {peak / 2**20:,.0f} MiB"
+
+
+# -- the PNG encoder in bands (what keeps a 16384² frame at its QImage) ---------------------
+
+
+@pytest.mark.parametrize("band", [1, 7 * 300 * 4, 64 * 300 * 4])
+@pytest.mark.parametrize("background", ["#ffffff", None])
+def test_png_bands_give_the_pixels_of_qts_writer(tmp_path, monkeypatch, band, background):
+    """Bands of 1, 7 and 64 rows (and a file written band by band, as a frame past
+    ``_BAND_BYTES`` is): the very pixels of Qt's own PNG writer, opaque and transparent."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    from fdstudio import core
+    from fdstudio.io import frame_render as render
+
+    monkeypatch.setattr(render, "_BAND_BYTES", band)
+    monkeypatch.setattr(render, "_IDAT_BYTES", 4096)  # several IDAT chunks too
+    z = core.interpolate(*core.match_pair(core.preset("star:5@512"), core.preset("heart")),
+                         2, "hfs")
+    st = render.Style(width=300, height=221, margin=8, background=background, fill="#ff8800")
+    renderer = render.FrameRenderer(st, render.fit_view(z))
+    img = renderer.render(z[1])
+    path = tmp_path / "f.png"
+    render.write_png(img, path, renderer.transparent)  # 300 × 221 is past the tiny band
+    qts = np.asarray(Image.open(io.BytesIO(render.png_from_qimage_qt(img, renderer.transparent))))
+    for data in (path.read_bytes(), render.png_from_qimage(img, renderer.transparent)):
+        ours = Image.open(io.BytesIO(data))
+        assert ours.size == (300, 221) and ours.mode == ("RGBA" if background is None else "RGB")
+        np.testing.assert_array_equal(np.asarray(ours), qts)
+    pixels = np.random.default_rng(7).integers(0, 256, (53, 41, 4), dtype=np.uint8)
+    back = np.asarray(Image.open(io.BytesIO(render.png_encode(pixels, 6))))
+    np.testing.assert_array_equal(back, pixels)
