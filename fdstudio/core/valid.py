@@ -55,11 +55,12 @@ MAX_POINTS = 262_144
 #: larger values overflow float64 (~1.8e308) on the way; 1e15 leaves every sum exact enough.
 MAX_COORDINATE = 1e15
 
-#: Most samples (frames × vertices, Q + 1 times N) any sequence may hold: 2**26, i.e.
-#: 1 GiB for each complex array of frames or descriptors. The one definition: the CLI,
+#: Most samples (frames × vertices, Q + 1 times N) any sequence may hold: 2**24, i.e.
+#: 256 MiB for each complex array of frames or descriptors (issue 24: 2**26 peaked at
+#: 4.3 GB; fdstudio.io.limits says what it costs now). The one definition: the CLI,
 #: the project reader and the window (``fdstudio.io.limits.MAX_SAMPLES``) import it, so
 #: the engine refuses exactly what they refuse.
-MAX_SAMPLES = 2**26
+MAX_SAMPLES = 2**24
 
 #: The largest |Re c(k)| or |Im c(k)| of a descriptor accepted. A shape within
 #: MAX_COORDINATE has |c(k)| <= √2·MAX_COORDINATE (c(k) is a mean of its vertices times

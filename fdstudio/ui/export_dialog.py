@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
 
@@ -42,6 +43,7 @@ from PySide6.QtWidgets import (
 from fdstudio.io import export as ex
 from fdstudio.io.formats import FORMATS, InputError, detect_format, suffixes
 from fdstudio.io.frame_render import Style
+from fdstudio.io.limits import MAX_SIDE
 from fdstudio.io.reporting import os_problem, write_problem
 from fdstudio.model.frames import frame_store
 from fdstudio.ui.folders import default_save_folder, remember_folder
@@ -104,9 +106,9 @@ class ExportDialog(QDialog):
         self.path.setToolTip("Where to write; a sequence writes NAME_0000.png … next to NAME")
         browse = QPushButton("Browse…")
         browse.clicked.connect(self._browse)
-        self.width_ = self._spin(16, 16384, 800, "Image width in pixels (a contact sheet's "
+        self.width_ = self._spin(16, MAX_SIDE, 800, "Image width in pixels (a contact sheet's "
                                  "whole width)")
-        self.height_ = self._spin(16, 16384, 800, "Image height in pixels")
+        self.height_ = self._spin(16, MAX_SIDE, 800, "Image height in pixels")
         self.margin = self._spin(0, 2000, 24, "Empty border around the drawing, pixels")
         self.stroke_width = QDoubleSpinBox()
         self.stroke_width.setRange(0, 100)
@@ -479,10 +481,12 @@ def _perform(parent: QWidget | None, document, fmt: str, path: str,
     frames: np.ndarray | None = None
     try:
         if fmt in _PAIRS:
-            indices = [0, 1]
+            indices: Sequence[int] = [0, 1]
         else:
             frames = _frames(document)
             indices = ex.frame_indices(frames.shape[0], options)
+            # every budget (io.limits) before a file name is made: a sequence is one a frame
+            ex.check_request(FORMATS[fmt], frames.shape[0], options, frames.shape[1])
         # every file of the output (companions such as a sprite atlas too), and the
         # earlier frames of a sequence that Replace removes: the same rule as the CLI's
         targets = ex.planned_outputs(path, fmt, indices, options)

@@ -32,7 +32,7 @@ from PySide6.QtWidgets import (
 
 from fdstudio.core import SettingsError
 from fdstudio.core.modes import MODE_TABLE, PHASE_MODES, mode_spec
-from fdstudio.io.limits import frame_budget_problem
+from fdstudio.io.limits import MAX_FRAMES, frame_budget_problem
 from fdstudio.model import SetSettingsCommand
 
 from .law_curve import DEFAULT_POINTS, LawCurveEditor
@@ -141,7 +141,7 @@ class SettingsControls(QWidget):
         super().__init__(parent)
         self.document = document
         self.mode = mode_combo("Interpolation mode")
-        self.frames = _spin(1, 100_000, "Q: the number of steps; the sequence has Q + 1 frames")
+        self.frames = _spin(1, MAX_FRAMES, "Q: the number of steps; the sequence has Q + 1 frames")
         self.law = _combo(LAW_LABELS, "Progress law s(q): how the distance budget is spent "
                                       "along the frames")
         self.ratio = QDoubleSpinBox()
@@ -292,7 +292,8 @@ class SettingsControls(QWidget):
         n = new.common_n or max(doc.n("start"), doc.n("end"))
         # the whole animation's frames count: this segment's new Q and every other one's
         total = doc.total_frames() - doc.settings.frames + new.frames
-        problem = frame_budget_problem(total, n)
+        problem = frame_budget_problem(total, n) or (  # auto's own, smaller budget
+            frame_budget_problem(new.frames, n, auto=True) if new.mode == "auto" else None)
         if problem:
             self.message.setText(problem)
             self.message.setToolTip(problem)
