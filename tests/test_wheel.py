@@ -252,8 +252,8 @@ def test_the_engine_alone_installs_and_works_without_qt(installed, tmp_path):
     import tomllib
 
     deps = tomllib.loads((ROOT / "pyproject.toml").read_text("utf-8"))["project"]["dependencies"]
-    engine = [d for d in deps if not d.startswith(("PySide6", "pyqtgraph"))]  # README's six
-    assert len(engine) == 6
+    engine = [d for d in deps if not d.startswith(("PySide6", "pyqtgraph"))]  # README's eight
+    assert len(engine) == 8
     wheel, _, work, env = installed
     venv = tmp_path / "engine"
     assert _run([sys.executable, "-m", "venv", str(venv)], tmp_path, env).returncode == 0

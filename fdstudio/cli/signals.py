@@ -11,7 +11,7 @@ from __future__ import annotations
 import contextlib
 import signal
 from collections.abc import Iterator
-from typing import NoReturn
+from typing import Any, NoReturn
 
 
 class Terminated(BaseException):
@@ -39,9 +39,33 @@ def _raise_for(signum: int) -> NoReturn:
     raise Terminated(signum)
 
 
-def _on_signal(signum: int, frame: object) -> None:
+#: A signal that came inside PySide's lazy set-up is sent again after this long.
+_RETRY_S = 0.05
+
+
+def _in_qt_bootstrap(frame: Any) -> bool:
+    """Whether the interrupted code is PySide's lazy signature set-up: an exception
+    raised inside it is a fatal error of the interpreter ("libshiboken/signature: could
+    not initialize"), not an unwind."""
+    while frame is not None:
+        name = frame.f_code.co_filename
+        if "signature_bootstrap" in name or "shibokensupport" in name:
+            return True
+        frame = frame.f_back
+    return False
+
+
+def _on_signal(signum: int, frame: Any) -> None:
     if _deferring:
         _pending.append(signum)
+        return
+    if _in_qt_bootstrap(frame):  # acted on once that set-up is over: sent again soon
+        import os
+        import threading
+
+        retry = threading.Timer(_RETRY_S, os.kill, (os.getpid(), signum))
+        retry.daemon = True
+        retry.start()
         return
     _raise_for(signum)
 

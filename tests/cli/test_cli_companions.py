@@ -228,8 +228,12 @@ def test_sighup_at_any_moment_never_lies_about_the_atlas(tmp_path, export_second
         if proc.poll() is None:
             proc.kill()
     assert listing(tmp_path) == [atlas.name, out.name]  # no temporaries either
-    if proc.returncode == -signal.SIGHUP:  # hung up before Python set its handlers
-        assert out.read_bytes() == b"old sheet" and atlas.read_bytes() == b"old atlas"
+    if proc.returncode == -signal.SIGHUP:  # before Python set its handlers or after the
+        # command put them back (it said nothing): the old pair, or the new matching pair
+        if out.read_bytes() != b"old sheet":
+            assert atlas_matches_sheet(out, atlas) == (160, 81)
+        else:
+            assert atlas.read_bytes() == b"old atlas"
     elif err == "fdstudio: error: stopped by SIGHUP; nothing was written\n":
         assert proc.returncode == 129
         assert out.read_bytes() == b"old sheet" and atlas.read_bytes() == b"old atlas"

@@ -541,7 +541,10 @@ def test_any_scale_within_the_limits_is_finite_and_scale_free(scale):
             f = interpolate(a, b, 12, mode)
             assert np.all(np.isfinite(f))
             q = core.quality.frame_quality(f)
-            assert all(np.all(np.isfinite(np.asarray(v, dtype=float))) for v in q)
+            # every figure measured is finite (visual_step: None, not asked for here)
+            assert q.visual_step is None
+            assert all(np.all(np.isfinite(np.asarray(v, dtype=float)))
+                       for v in q if v is not None)
             score = sequence_score(f)
             assert np.isfinite(score.area_deviation) and np.isfinite(score.smoothness)
             if mode in ("linear", "hfs", "cast"):
