@@ -290,18 +290,18 @@ class QualityGate:
         self._open = threading.Event()
         self._memo: dict = {}
 
-    def __call__(self, z, layout=None):
+    def __call__(self, z, layout=None, *more):
         if self._current() is self._main():
-            return self.real(z, layout)
+            return self.real(z, layout, *more)
         import hashlib
 
         self._open.wait()
         digest = hashlib.blake2b(np.ascontiguousarray(z).view(np.uint8), digest_size=16)
         if layout is not None:
             digest.update(np.asarray(layout[0]).tobytes() + repr(layout[1]).encode())
-        key = (z.shape, digest.digest())
+        key = (z.shape, digest.digest(), more)
         if key not in self._memo:
-            self._memo[key] = self.real(z, layout)
+            self._memo[key] = self.real(z, layout, *more)
         return self._memo[key]
 
     def hold(self) -> None:
