@@ -44,12 +44,15 @@ _RETRY_S = 0.05
 
 
 def _in_qt_bootstrap(frame: Any) -> bool:
-    """Whether the interrupted code is PySide's lazy signature set-up: an exception
-    raised inside it is a fatal error of the interpreter ("libshiboken/signature: could
-    not initialize"), not an unwind."""
+    """Whether the interrupted code is an import or PySide's lazy signature set-up: an
+    exception raised inside the latter is a fatal error of the interpreter
+    ("libshiboken/signature: could not initialize"), and inside PySide's import it
+    becomes "could not import module 'PySide6.QtCore'" (an import is short: the signal
+    waits for it)."""
     while frame is not None:
         name = frame.f_code.co_filename
-        if "signature_bootstrap" in name or "shibokensupport" in name:
+        if ("signature_bootstrap" in name or "shibokensupport" in name
+                or name.startswith("<frozen importlib")):
             return True
         frame = frame.f_back
     return False
