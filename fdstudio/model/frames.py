@@ -101,6 +101,20 @@ def sequence_quality(z: np.ndarray, layout=None, visual: bool = False):
     return measure(z, offsets, holes, visual=visual)
 
 
+#: The most samples (vertices × frames) whose visual steps the quality curves measure:
+#: shapely's symmetric differences cost ~2 µs a vertex a frame for one outline but grow
+#: with the number of contours (500 separate contours × 100 vertices × 73 frames took
+#: minutes of the worker, benchmarks/bench_scale.py); beyond this the step plot shows
+#: the descriptor steps alone, as during a drag.
+VISUAL_QUALITY_SAMPLES = 1_000_000
+
+
+def measures_visual(wanted: bool, z: np.ndarray) -> bool:
+    """Whether the quality of frames ``z`` measures the visual steps: ``wanted`` (not
+    during a drag) and ``z`` within :data:`VISUAL_QUALITY_SAMPLES`."""
+    return wanted and np.asarray(z).size <= VISUAL_QUALITY_SAMPLES
+
+
 #: What a job computes first, before the whole animation: (first frame, frames).
 FirstWork = Callable[[], tuple[int, np.ndarray]]
 
@@ -156,7 +170,8 @@ class _Job(QRunnable):
             self._emit("frames_done", self.gen, (z, frame_bounds(z)))
         if not self.current(self.gen):
             return
-        self._emit("quality_done", self.gen, sequence_quality(z, self.layout, self.visual))
+        self._emit("quality_done", self.gen,
+                   sequence_quality(z, self.layout, measures_visual(self.visual, z)))
 
 
 class SequenceComputer(QObject):
@@ -318,7 +333,8 @@ class SequenceComputer(QObject):
         self._frames = np.asarray(z)
         self._bounds = frame_bounds(self._frames)
         if self._frames.size <= self.sync_quality_samples:
-            self._quality = sequence_quality(self._frames, self.layout, self.measure_visual)
+            self._quality = sequence_quality(self._frames, self.layout,
+                                             measures_visual(self.measure_visual, self._frames))
             self._set_busy(False)
             self.frames_ready.emit()
             self.quality_ready.emit()

@@ -44,3 +44,32 @@ def test_a_stale_job_computes_nothing(qapp):
     computer.clear()  # a newer request or a clear makes the job stale
     job.run()
     assert calls == []
+
+
+def test_the_visual_steps_are_measured_only_within_their_sample_budget(qapp, monkeypatch):
+    """The quality curves measure the visual steps (shapely) of frames within
+    ``VISUAL_QUALITY_SAMPLES``; beyond it they are left out (None), as during a drag, so a
+    500-contour project does not keep the worker busy for minutes. Both paths: at once in
+    the GUI thread and in the worker's job."""
+    import fdstudio.model.frames as frames_module
+
+    z = core.interpolate(core.preset("circle@64"), core.preset("star:5@64"), 10, "linear")
+    computer = SequenceComputer()
+    got = []
+    computer.quality_ready.connect(lambda: got.append(computer.quality()))
+    for cap, measured in ((z.size, True), (z.size - 1, False)):
+        monkeypatch.setattr(frames_module, "VISUAL_QUALITY_SAMPLES", cap)
+        computer.request_work(z.size, lambda: z, known=z)  # the GUI thread's path
+        q = computer.quality()
+        assert (q.visual_step is not None) is measured
+        if measured:
+            assert q.largest_share() > 0.05  # linear circle → star: a measured share
+        # the worker's path: the job decides on the frames it computed
+        results = []
+        job = _Job(computer.generation, lambda: z, z, computer._relay,
+                   lambda gen: True, visual=True)
+        job._emit = lambda name, *args, out=results: out.append((name, args))
+        job.run()
+        (name, (_gen, quality)), = results
+        assert name == "quality_done"
+        assert (quality.visual_step is not None) is measured
