@@ -338,9 +338,11 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         seg_pins = pins[i] if i < len(pins) else None
         if isinstance(seg_pins, Mapping):
             continue
+        a, b = keys[i], keys[i + 1]
+        if len(a) == 1 and len(b) == 1:
+            continue  # one contour each: there is no other pairing to try (nor to count)
         s = check_grid(None if frames is None or i >= len(frames) else frames[i])
         current = chain.pair(i)
-        a, b = keys[i], keys[i + 1]
         if _count(current, s, 0, True) == 0:
             continue
         chosen = _canonical(current.pairs)

@@ -309,6 +309,26 @@ def test_a_chain_matched_with_the_check_crosses_less():
                 < crossing_frames(without.pair(i), 10))
 
 
+def test_a_segment_of_one_contour_each_is_not_counted(monkeypatch):
+    # one contour in each key: there is no other pairing, so the check counts nothing
+    # (on a 65,536-vertex outline its count took minutes); the chain is the unchecked one
+    import fdstudio.core.crossing_check as cc
+    from fdstudio import core
+
+    def no_count(*args, **kwargs):
+        raise AssertionError("a segment with one contour each was counted")
+
+    keys = [Shape([core.preset(p)]) for p in ("star:5@64", "fig1c@64", "heart@64")]
+    without = match_chain(keys, frames=[10, 10], check=False)
+    monkeypatch.setattr(cc, "_count", no_count)
+    checked = match_chain(keys, frames=[10, 10])
+    for i in range(2):
+        assert checked.pair(i).pairs == without.pair(i).pairs
+        for x, y in zip(checked.pair(i).z0 + checked.pair(i).zq,
+                        without.pair(i).z0 + without.pair(i).zq, strict=True):
+            assert x.tobytes() == y.tobytes()
+
+
 # -- filled areas --------------------------------------------------------------------------
 
 
