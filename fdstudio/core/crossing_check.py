@@ -50,6 +50,11 @@ __all__ = ["CHECK_FRAMES", "MatchRules", "check_grid", "segment_frames", "crossi
 #: The frames of a segment whose frame count the caller does not give (the check's grid
 #: is then 8 × 24 = 192 steps).
 CHECK_FRAMES = 24
+#: Keys of at most this many contours each: the other pairings (by place, by form) are
+#: found before the path is counted, and a segment where both are the chosen one is not
+#: counted at all (its count costs minutes on a 65,536-vertex outline; those assignments
+#: cost microseconds).
+FEW_CONTOURS = 8
 
 Pair = tuple[int | None, int | None]
 
@@ -341,11 +346,19 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         a, b = keys[i], keys[i + 1]
         if len(a) == 1 and len(b) == 1:
             continue  # one contour each: there is no other pairing to try (nor to count)
-        s = check_grid(None if frames is None or i >= len(frames) else frames[i])
         current = chain.pair(i)
+        chosen = _canonical(current.pairs)
+        fixed = [tuple(p) for p in (pairs[i] or [])]
+        if seg_pins:
+            pinned = _assign_pins(a, chosen, seg_pins)
+            fixed += [chosen[t] for t in sorted(pinned) if chosen[t] not in fixed]
+        if max(len(a), len(b)) <= FEW_CONTOURS and all(
+                _canonical(match_contours(a, b, fixed or None, by=by)) == chosen
+                for by in ("place", "form")):
+            continue  # no other pairing to try: nothing to count (cheap to know here)
+        s = check_grid(None if frames is None or i >= len(frames) else frames[i])
         if _count(current, s, 0, True) == 0:
             continue
-        chosen = _canonical(current.pairs)
 
         def contour_a(c, k=i, ch=chain):
             return ch.contour(k, c)
@@ -356,10 +369,6 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         # a two-key chain's segment is its two-key path; a longer chain's is realised
         # only if needed
         reference = current if len(keys) == 2 else None
-        fixed = [tuple(p) for p in (pairs[i] or [])]
-        if seg_pins:
-            pinned = _assign_pins(a, chosen, seg_pins)
-            fixed += [chosen[t] for t in sorted(pinned) if chosen[t] not in fixed]
         winner = _best(a, b, chosen, reference, fixed, s, rules, contour_a, contour_b,
                        seg_pins)
         if winner is not None:

@@ -309,9 +309,10 @@ def test_a_chain_matched_with_the_check_crosses_less():
                 < crossing_frames(without.pair(i), 10))
 
 
-def test_a_segment_of_one_contour_each_is_not_counted(monkeypatch):
-    # one contour in each key: there is no other pairing, so the check counts nothing
-    # (on a 65,536-vertex outline its count took minutes); the chain is the unchecked one
+def test_a_segment_with_no_other_pairing_is_not_counted(monkeypatch):
+    # one contour in each key, or few contours whose pairings by place and by form are
+    # the cost's: there is no other pairing, so the check counts nothing (on a
+    # 65,536-vertex outline its count took minutes); the chain is the unchecked one
     import fdstudio.core.crossing_check as cc
     from fdstudio import core
 
@@ -319,10 +320,12 @@ def test_a_segment_of_one_contour_each_is_not_counted(monkeypatch):
         raise AssertionError("a segment with one contour each was counted")
 
     keys = [Shape([core.preset(p)]) for p in ("star:5@64", "fig1c@64", "heart@64")]
-    without = match_chain(keys, frames=[10, 10], check=False)
+    # and a key of two contours whose pairings by place and by form are the cost's
+    keys.append(Shape([core.preset("circle@64"), 0.2 * core.preset("star:5@32") + 3.0]))
+    without = match_chain(keys, frames=[10, 10, 10], check=False)
     monkeypatch.setattr(cc, "_count", no_count)
-    checked = match_chain(keys, frames=[10, 10])
-    for i in range(2):
+    checked = match_chain(keys, frames=[10, 10, 10])
+    for i in range(3):
         assert checked.pair(i).pairs == without.pair(i).pairs
         for x, y in zip(checked.pair(i).z0 + checked.pair(i).zq,
                         without.pair(i).z0 + without.pair(i).zq, strict=True):
