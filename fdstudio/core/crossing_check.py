@@ -55,6 +55,10 @@ CHECK_FRAMES = 24
 #: counted at all (its count costs minutes on a 65,536-vertex outline; those assignments
 #: cost microseconds).
 FEW_CONTOURS = 8
+#: A segment with a contour of more vertices is not checked (docs/math.md §14): the swept
+#: edges of a huge outline can make the count quadratic (minutes for a 65,536-vertex
+#: outline with one vertex dragged out); the cost's pairing stands.
+CHECK_MAX_VERTICES = 16_384
 
 Pair = tuple[int | None, int | None]
 
@@ -346,6 +350,8 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         a, b = keys[i], keys[i + 1]
         if len(a) == 1 and len(b) == 1:
             continue  # one contour each: there is no other pairing to try (nor to count)
+        if max(max(len(z) for z in k.contours) for k in (a, b)) > CHECK_MAX_VERTICES:
+            continue  # too large to count in time: the cost's pairing stands
         current = chain.pair(i)
         chosen = _canonical(current.pairs)
         fixed = [tuple(p) for p in (pairs[i] or [])]

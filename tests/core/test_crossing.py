@@ -332,6 +332,27 @@ def test_a_segment_with_no_other_pairing_is_not_counted(monkeypatch):
             assert x.tobytes() == y.tobytes()
 
 
+def test_a_segment_with_a_contour_too_large_to_count_is_not_checked(monkeypatch):
+    # past CHECK_MAX_VERTICES the cost's pairing stands uncounted; at the limit it is
+    # counted (the pairing by form differs here: the heart with the small circle)
+    import fdstudio.core.crossing_check as cc
+    from fdstudio import core
+
+    calls = []
+    real = cc._count
+    monkeypatch.setattr(cc, "_count", lambda *a, **k: calls.append(1) or real(*a, **k))
+    n = 128
+    keys = [Shape([core.preset(f"heart@{n}")]),
+            Shape([core.preset(f"circle@{n}"), 0.2 * core.preset("circle@32") + 3.0])]
+    match_chain(keys, frames=[10])
+    assert calls  # within the limit: counted
+    calls.clear()
+    monkeypatch.setattr(cc, "CHECK_MAX_VERTICES", n - 1)
+    assert (match_chain(keys, frames=[10]).pair(0).pairs
+            == match_chain(keys, frames=[10], check=False).pair(0).pairs)
+    assert not calls
+
+
 # -- filled areas --------------------------------------------------------------------------
 
 
