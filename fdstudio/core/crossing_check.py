@@ -25,7 +25,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .crossing import GRID_FACTOR, frame_crossings, key_contacts, linear_crossings
-from .curves import matched_ends, to_common_n
+from .curves import _to_common_n, matched_ends
 from .interpolate import interpolate
 from .laws import progress
 from .matched import choose_matched, interpolate_matched
@@ -232,16 +232,16 @@ def realise(a: Shape, b: Shape, pairs: Sequence[Pair], rules: MatchRules,
             elif t in pin_map:
                 z0s[t], zqs[t] = pin_resample(ca(i), cb(j), n, pin_map[t])
             else:
-                z0s[t] = start = to_common_n(ca(i), n, rules.method)
+                z0s[t] = start = _to_common_n(ca(i), n, rules.method)
                 aligned.append((t, start, cb(j)))
         elif j is None:
             assert i is not None
-            z0s[t] = to_common_n(ca(i), n, rules.method)
+            z0s[t] = _to_common_n(ca(i), n, rules.method)
             parent = pa_par[i]
             place = matching_place(a, i, b, None if parent is None else partner_a.get(parent))
             zqs[t] = np.full(n, place)
         else:
-            zqs[t] = to_common_n(cb(j), n, rules.method)
+            zqs[t] = _to_common_n(cb(j), n, rules.method)
             parent = pb_par[j]
             place = matching_place(b, j, a, None if parent is None else partner_b.get(parent))
             z0s[t] = np.full(n, place)

@@ -24,7 +24,7 @@ import numpy as np
 
 from . import valid
 from .crossing_check import MatchRules, check_chain, segment_frames
-from .curves import as_complex, matched_ends, to_common_n
+from .curves import _to_common_n, as_complex, matched_ends
 from .matched import interpolate_matched
 from .matching import (
     MatchedPair,
@@ -175,7 +175,7 @@ class MatchedChain:
             elif ref is not None:
                 aligned.append((t, ref, z, n))
             else:
-                self._real[k][t] = to_common_n(z, n, self._method)
+                self._real[k][t] = _to_common_n(z, n, self._method)  # a Shape's: checked
         if aligned:
             ends = matched_ends([r for _, r, _, _ in aligned], [z for _, _, z, _ in aligned],
                                 [n for _, _, _, n in aligned], self._method,
@@ -343,7 +343,7 @@ def match_chain(
             real[0][t], real[1][t] = pin_resample(z0, chain.contour(1, c1), int(ns[t]),
                                                   pin_map[t])
         else:
-            real[0][t] = to_common_n(z0, int(ns[t]), method)
+            real[0][t] = _to_common_n(z0, int(ns[t]), method)  # a Shape's: checked
     pinned0 = set(pin_map)
     for i in range(len(keys) - 1):
         saved = {t: real[1][t] for t in pinned0} if i == 0 else {}
