@@ -25,6 +25,7 @@ from .phase import (
     _translation_progress,
     default_phases,
 )
+from .soft_cast import check_cutoff, side_spectra, soft_weights
 
 #: Polar mode: a component below POLAR_TAU·max_k≠0 |c(k)| at one end has no phase of its
 #: own (docs/math.md §13); rounding noise there (1e-17 after translating by 1e-15) would
@@ -100,7 +101,7 @@ def _tuple3(value, name, default):
 _OPTIONS = {
     "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
     "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse", "frame_nu",
-    "vary_nu", "reindex",
+    "vary_nu", "reindex", "cutoff",
 }
 #: What ``mode="auto"`` takes: the law, how c(0) moves, whether it may go past its fixed
 #: candidates (``vary_nu``) and whether it may re-index the end shape (``reindex``); it
@@ -179,6 +180,8 @@ def _parse(frames, mode, options):
         for name in _AUTO_ONLY:
             if name in options:
                 raise ValueError(f"{name} only applies to mode 'auto', not {valid.shown(mode)}")
+    if "cutoff" in options and mode != "cast":
+        raise ValueError(f"cutoff only applies to mode 'cast', not {valid.shown(mode)}")
     if mode == "auto":
         chosen = set(options) - AUTO_OPTIONS
         if chosen:
@@ -234,9 +237,17 @@ def _phases_option(phases, frames: int) -> tuple[int, ...]:
 
 
 def _cast_plan(c0, cq, frames, base: _Phase, options):
+    """Casting's three phases (docs/math.md §8): their lengths, a function per phase
+    giving its (Qn + 1, N) spectra times ``scale``, and the two cast replications.
+
+    ``cutoff="sharp"`` (the paper's) truncates to |k| <= ν and runs each phase in its
+    ``phase_modes`` entry; ``cutoff="soft"`` weights by the Gaussian g_ν and runs the
+    side phases as the heat flow of the key shape, ``phase_modes[1]`` (polar when the
+    modes are not given) in the middle (:mod:`fdstudio.core.soft_cast`)."""
     nu = valid.count("nu", options.get("nu", 6))
     if nu < 1:
         raise ValueError("the cut-off ν must be at least 1")
+    cutoff = check_cutoff(options.get("cutoff", "sharp"))
     phases = _phases_option(options.get("phases"), frames)
     if len(phases) != 3 or min(phases) < 1:
         raise ValueError("casting needs three phase lengths Q1, Q2, Q3, each at least 1")
@@ -244,7 +255,7 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
         raise ValueError(f"Q1 + Q2 + Q3 = {sum(phases)} must equal Q = {frames}")
     modes = _tuple3(options.get("phase_modes"), "phase_modes", None)
     if modes == (None,) * 3:
-        modes = ("hfs", "linear", "hfs")
+        modes = ("hfs", "linear", "hfs") if cutoff == "sharp" else ("hfs", "polar", "hfs")
     laws = _tuple3(options.get("phase_laws"), "phase_laws", base.law)
     ratios = _tuple3(options.get("phase_ratios"), "phase_ratios", base.ratio)
     phs = []
@@ -252,9 +263,22 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
         _check_choice("phase mode", md, PHASE_MODES)
         ph = _Phase(md, lw, check_ratio(r), base.points, base.translation, base.order, base.alpha)
         phs.append(ph)
-    c0c, cqc = lowpass(c0, nu), lowpass(cq, nu)
-    ends = [(c0, c0c), (c0c, cqc), (cqc, cq)]
-    return phases, phs, ends
+    if cutoff == "sharp":
+        c0c, cqc = lowpass(c0, nu), lowpass(cq, nu)
+        ends = [(c0, c0c), (c0c, cqc), (cqc, cq)]
+        funcs = [
+            (lambda qn, scale, a=a, b=b, ph=ph: _phase_spectra(a, b, qn, ph, scale))
+            for (a, b), ph in zip(ends, phs, strict=True)
+        ]
+    else:
+        w = soft_weights(c0.size, nu)
+        c0c, cqc = w * c0, w * cq
+        funcs = [
+            lambda qn, scale: side_spectra(c0, nu, qn, phs[0], False, scale),
+            lambda qn, scale: _phase_spectra(c0c, cqc, qn, phs[1], scale),
+            lambda qn, scale: side_spectra(cq, nu, qn, phs[2], True, scale),
+        ]
+    return phases, funcs, (c0c, cqc)
 
 
 def _prepare_shapes(z0, zq, frames, mode, options):
@@ -306,10 +330,10 @@ def fixed_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> n
     if mode != "cast":
         out = _phase_spectra(c0, cq, frames, base)
     else:
-        phases, phs, ends = _cast_plan(c0, cq, frames, base, options)
+        phases, funcs, _ = _cast_plan(c0, cq, frames, base, options)
         parts = [
-            _phase_spectra(a, b, qn, ph)[(1 if i else 0):]
-            for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True))
+            fn(qn, 1.0)[(1 if i else 0):]
+            for i, (qn, fn) in enumerate(zip(phases, funcs, strict=True))
         ]
         out = np.concatenate(parts)
     soft = _frame_nu(frames, options)
@@ -348,11 +372,11 @@ def fixed_frames(z0, zq, frames: int, mode: str = "linear", **options) -> np.nda
             spec = _phase_spectra(c0, cq, frames, base, scale=n)
             out = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=fft_workers(spec.size))
         else:
-            phases, phs, ends = _cast_plan(c0, cq, frames, base, options)
+            phases, funcs, cast = _cast_plan(c0, cq, frames, base, options)
             out = np.empty((frames + 1, n), dtype=complex)
             row = 0
-            for i, (qn, ph, (a, b)) in enumerate(zip(phases, phs, ends, strict=True)):
-                spec = _phase_spectra(a, b, qn, ph, scale=n)
+            for i, (qn, fn) in enumerate(zip(phases, funcs, strict=True)):
+                spec = fn(qn, n)
                 part = sfft.ifft(spec, axis=-1, overwrite_x=True,
                                  workers=fft_workers(spec.size))
                 start = 1 if i else 0
@@ -360,8 +384,8 @@ def fixed_frames(z0, zq, frames: int, mode: str = "linear", **options) -> np.nda
                 row += qn + 1 - start
             # frames Q1 and Q1+Q2 are exactly the cast replications (docs/math.md §8)
             q1 = phases[0]
-            out[q1] = sfft.ifft(ends[1][0] * n)
-            out[q1 + phases[1]] = sfft.ifft(ends[1][1] * n)
+            out[q1] = sfft.ifft(cast[0] * n)
+            out[q1 + phases[1]] = sfft.ifft(cast[1] * n)
     soft = _frame_nu(frames, options)
     if soft is not None and soft[0].size:
         rows = soft[0]
