@@ -37,6 +37,7 @@ from fdstudio.cli.shapes import Sources, load_compound, load_pair
 from fdstudio.core import KeyChain, auto, descriptors, interpolate, interpolate_descriptors
 from fdstudio.core.modes import MODE_TABLE, MODES
 from fdstudio.core.pacing import PACINGS, pace
+from fdstudio.core.soft_cast import CUTOFFS
 from fdstudio.io import limits, progress
 from fdstudio.io.export import frame_indices
 
@@ -97,12 +98,19 @@ def add_parser(sub: Any, shapes_help: str) -> None:
                      help="how HFS frames are synthesised (same result; batched is faster)")
     cast = ex.add_argument_group("casting (--mode cast)")
     cast.add_argument("--nu", type=int_in(1, None, "--nu"), metavar="NU",
-                      help="cut-off frequency nu of the cast shapes (default: 6)")
+                      help="cut-off frequency nu of the cast shapes (default: 6); with "
+                           "--cutoff soft the width of the Gaussian")
+    cast.add_argument("--cutoff", choices=CUTOFFS, default=None,
+                      help="sharp (the paper's: keep |k| <= nu, default) or soft (a Gaussian "
+                           "cut-off; the first and last phases smooth the key shape "
+                           "continuously, so thin shapes do not loop; --phase-modes then "
+                           "picks the middle phase only, default polar)")
     cast.add_argument("--phases", type=phases, metavar="Q1,Q2,Q3",
                       help="frames of the three phases, adding up to Q (default: 8:3:8 "
                            "proportions)")
     cast.add_argument("--phase-modes", type=phase_modes, metavar="M1,M2,M3",
-                      help="mode of each phase (default: hfs,linear,hfs)")
+                      help="mode of each phase (default: hfs,linear,hfs; with --cutoff "
+                           "soft only the middle one is used, default polar)")
     auto = ex.add_argument_group("auto (--mode auto)")
     auto.add_argument("--vary-nu", action="store_true", dest="vary_nu",
                       help="where every fixed setting still crosses, also try a cut-off nu "
@@ -136,6 +144,8 @@ def interp_options(ns: argparse.Namespace) -> dict[str, Any]:
     opts["alpha"] = "complex" if ns.alpha is None else ns.alpha
     if ns.mode == "cast":
         opts["nu"] = 6 if ns.nu is None else ns.nu
+        if ns.cutoff is not None:
+            opts["cutoff"] = ns.cutoff
         if ns.phases is not None:
             opts["phases"] = ns.phases
         if ns.phase_modes is not None:
@@ -180,7 +190,7 @@ def check_export_args(ns: argparse.Namespace, counts: Sequence[int]) -> None:
         raise CliError(f"--vary-nu only applies to --mode auto (the mode is {ns.mode})")
     if ns.mode != "cast":
         for flag, value in (("--nu", ns.nu), ("--phases", ns.phases),
-                            ("--phase-modes", ns.phase_modes)):
+                            ("--phase-modes", ns.phase_modes), ("--cutoff", ns.cutoff)):
             if value is not None:
                 what = " (auto chooses it)" if ns.mode == "auto" else ""
                 raise CliError(f"{flag} only applies to --mode cast (the mode is "

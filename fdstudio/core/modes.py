@@ -25,7 +25,8 @@ class ModeSpec:
         the user never sees).
     params : the names of the ``MorphSettings`` fields that this mode reads beyond the
         law (``"order"``, ``"alpha"``, ``"nu"``, ``"phases"``, ``"phase_modes"``,
-        ``"phase_laws"``, ``"synthesis"``, ``"vary_nu"``); the GUI enables only these.
+        ``"phase_laws"``, ``"synthesis"``, ``"vary_nu"``, ``"cutoff"``); the GUI enables only
+        these.
     casting_phase : whether the mode may run one phase of casting.
     """
 
@@ -53,7 +54,7 @@ MODE_TABLE: tuple[ModeSpec, ...] = (
         "cast", "casting",
         "Casting: low-pass the start to ν, morph the two smoothed shapes, then restore the "
         "end's detail — three phases Q1, Q2, Q3, each with its own mode and law.",
-        ("nu", "phases", "phase_modes", "phase_laws", "order", "alpha"), False,
+        ("nu", "cutoff", "phases", "phase_modes", "phase_laws", "order", "alpha"), False,
     ),
     ModeSpec(
         "polar", "polar",

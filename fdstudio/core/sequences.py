@@ -6,6 +6,8 @@ parsing of their options. ``auto`` (:mod:`fdstudio.core.auto`) chooses among the
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import scipy.fft as sfft
 
@@ -236,6 +238,11 @@ def _phases_option(phases, frames: int) -> tuple[int, ...]:
     return tuple(valid.count(f"phases[{i}]", p) for i, p in enumerate(items))
 
 
+def _morph_phase(a, b, ph: _Phase) -> Callable[[int, float], np.ndarray]:
+    """The spectra of one phase from a to b in its mode: (Qn, scale) → (Qn + 1, N)."""
+    return lambda qn, scale: _phase_spectra(a, b, qn, ph, scale)
+
+
 def _cast_plan(c0, cq, frames, base: _Phase, options):
     """Casting's three phases (docs/math.md §8): their lengths, a function per phase
     giving its (Qn + 1, N) spectra times ``scale``, and the two cast replications.
@@ -263,19 +270,17 @@ def _cast_plan(c0, cq, frames, base: _Phase, options):
         _check_choice("phase mode", md, PHASE_MODES)
         ph = _Phase(md, lw, check_ratio(r), base.points, base.translation, base.order, base.alpha)
         phs.append(ph)
+    funcs: list[Callable[[int, float], np.ndarray]]
     if cutoff == "sharp":
         c0c, cqc = lowpass(c0, nu), lowpass(cq, nu)
         ends = [(c0, c0c), (c0c, cqc), (cqc, cq)]
-        funcs = [
-            (lambda qn, scale, a=a, b=b, ph=ph: _phase_spectra(a, b, qn, ph, scale))
-            for (a, b), ph in zip(ends, phs, strict=True)
-        ]
+        funcs = [_morph_phase(a, b, ph) for (a, b), ph in zip(ends, phs, strict=True)]
     else:
         w = soft_weights(c0.size, nu)
         c0c, cqc = w * c0, w * cq
         funcs = [
             lambda qn, scale: side_spectra(c0, nu, qn, phs[0], False, scale),
-            lambda qn, scale: _phase_spectra(c0c, cqc, qn, phs[1], scale),
+            _morph_phase(c0c, cqc, phs[1]),
             lambda qn, scale: side_spectra(cq, nu, qn, phs[2], True, scale),
         ]
     return phases, funcs, (c0c, cqc)

@@ -10,6 +10,7 @@ from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
 from .pacing import PACINGS
 from .phase import default_phases
+from .soft_cast import CUTOFFS
 
 __all__ = ["MorphSettings", "SettingsError"]
 
@@ -36,7 +37,10 @@ class MorphSettings:
     (:func:`fdstudio.core.auto.choose`); a file without it (written before it existed)
     reads as False. ``pacing`` is the clock the law runs on (docs/math.md §20):
     ``"descriptor"`` (the paper's, the default, and what a file without it reads as) or
-    ``"visual"`` (even: the same path re-timed by the area it changes).
+    ``"visual"`` (even: the same path re-timed by the area it changes). ``cutoff`` (read
+    by mode ``"cast"`` only) is casting's cut-off: ``"sharp"`` (the paper's truncation, the
+    default, and what a file without it reads as) or ``"soft"`` (a Gaussian of width ν, the
+    side phases the heat flow of the keys: :mod:`fdstudio.core.soft_cast`).
     """
 
     mode: str = "hfs"
@@ -56,6 +60,7 @@ class MorphSettings:
     align: bool = True
     vary_nu: bool = False
     pacing: str = "descriptor"
+    cutoff: str = "sharp"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -119,6 +124,9 @@ class MorphSettings:
         if not isinstance(self.pacing, str) or self.pacing not in PACINGS:
             bad(f"unknown pacing {valid.shown(self.pacing)}; choose one of "
                 f"{', '.join(PACINGS)}")
+        if not isinstance(self.cutoff, str) or self.cutoff not in CUTOFFS:
+            bad(f"unknown cutoff {valid.shown(self.cutoff)}; choose one of "
+                f"{', '.join(CUTOFFS)}")
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 
@@ -152,6 +160,8 @@ class MorphSettings:
             opts["phase_laws"] = self.phase_laws
         if "vary_nu" in params:
             opts["vary_nu"] = self.vary_nu
+        if "cutoff" in params and self.cutoff != "sharp":  # sharp is interpolate's default
+            opts["cutoff"] = self.cutoff
         if self.pacing != "descriptor":  # the paper's clock is interpolate's default
             opts["pacing"] = self.pacing
         return opts

@@ -37,8 +37,8 @@ from fdstudio.model import SetSettingsCommand
 
 from .law_curve import DEFAULT_POINTS, LawCurveEditor
 
-__all__ = ["SettingsControls", "LAW_LABELS", "PACING_LABELS", "PACING_TIP", "mode_combo",
-           "mode_tooltip", "shown_params"]
+__all__ = ["SettingsControls", "LAW_LABELS", "PACING_LABELS", "PACING_TIP", "CUTOFF_LABELS",
+           "CUTOFF_TIP", "mode_combo", "mode_tooltip", "shown_params"]
 
 LAW_LABELS = {
     "uniform": "uniform", "linear": "linear (ratio r)", "ease": "ease in-out",
@@ -61,6 +61,18 @@ PACING_ITEM_TIPS = {
               "between frames: the uniform law makes every step change the area equally",
 }
 
+#: Casting's cut-offs (docs/math.md §8, soft casting), as the undo steps name them. The
+#: timeline shows them as one "soft" box beside ν (unchecked: sharp): casting's second row
+#: has no room for a combo at 1024 px with a desktop's 10 pt font.
+CUTOFF_LABELS = {"sharp": "Sharp", "soft": "Soft (Gaussian)"}
+CUTOFF_TIP = (
+    "Cut-off: how casting smooths the two shapes. Sharp (unchecked, the paper's): keep the "
+    "components up to ν and drop the rest at once, which can leave ripples that loop on "
+    "thin shapes. Soft (Gaussian, checked): fade the components out gradually with a width "
+    "of ν; the first and last phases then smooth the key shape continuously instead of "
+    "substituting, and only the middle phase's mode is used. A small ν (1 or 2) morphs two "
+    "near-ellipses, which rarely fold."
+)
 
 def mode_tooltip(name: str) -> str:
     """The tooltip of mode ``name`` from the table (its label when the row has none)."""
@@ -135,7 +147,7 @@ class _Field(QWidget):
 
 class SettingsControls(QWidget):
     """Mode, Q, law (r or a drawn curve), translation, pacing, HFS order and α, casting ν,
-    phases."""
+    cut-off, phases."""
 
     def __init__(self, document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -162,7 +174,10 @@ class SettingsControls(QWidget):
         self.alpha = _combo({"complex": "complex α", "real": "real α"},
                             "Partial component: on the semicircle (complex α, exact distance "
                             "law) or on the straight line (real α)")
-        self.nu = _spin(1, 100_000, "ν: the cut-off; the cast shapes keep |k| ≤ ν")
+        self.nu = _spin(1, 100_000, "ν: the cut-off; the cast shapes keep |k| ≤ ν (sharp) or "
+                                    "fade out past it (soft)")
+        self.cutoff = QCheckBox("soft")
+        self.cutoff.setToolTip(CUTOFF_TIP)
         self.q1 = _spin(1, 100_000, "Q1: frames from the start to its cast z'0")
         self.q2 = _spin(1, 100_000, "Q2: frames from cast to cast, z'0 → z'Q")
         self.q3 = _spin(1, 100_000, "Q3: frames from the end's cast z'Q to the end")
@@ -193,7 +208,7 @@ class SettingsControls(QWidget):
         self._f_curve = _Field("", self.curve)
         self._f_order = _Field("order", self.order)
         self._f_alpha = _Field("", self.alpha)
-        self._f_nu = _Field("ν", self.nu)
+        self._f_nu = _Field("ν", self.nu, self.cutoff)
         self._f_phases = _Field("Q1/Q2/Q3", self.q1, self.q2, self.q3, self.auto_phases)
         self._f_phase_modes = _Field("phases", *self.phase_modes)
         self._f_phase_laws = _Field("laws", *self.phase_laws)
@@ -252,6 +267,7 @@ class SettingsControls(QWidget):
             lambda _i: self._push(f"Use {self.alpha.currentText()}", merge=False,
                                   alpha=self.alpha.currentData()))
         self.nu.valueChanged.connect(lambda v: self._push(None, nu=int(v)))
+        self.cutoff.toggled.connect(self._on_cutoff)
         for box in (self.q1, self.q2, self.q3):
             box.valueChanged.connect(self._on_phase)
         self.auto_phases.toggled.connect(self._on_auto_phases)
@@ -333,6 +349,10 @@ class SettingsControls(QWidget):
         self._push("Phases: Fig. 3 proportion" if auto else "Phases: set by hand", merge=False,
                    phases=None if auto else s.effective_phases())
 
+    def _on_cutoff(self, soft: bool) -> None:
+        cutoff = "soft" if soft else "sharp"
+        self._push(f"Cut-off: {CUTOFF_LABELS[cutoff]}", merge=False, cutoff=cutoff)
+
     def _on_phase_modes(self, _index: int) -> None:
         modes = tuple(box.currentData() for box in self.phase_modes)
         self._push(f"Phase modes: {'/'.join(modes)}", merge=False, phase_modes=modes)
@@ -347,8 +367,8 @@ class SettingsControls(QWidget):
     # -- model → widgets ----------------------------------------------------------
     def _widgets(self) -> list[QWidget]:
         return [self.mode, self.frames, self.law, self.ratio, self.curve, self.translation,
-                self.pacing, self.order, self.alpha, self.nu, self.q1, self.q2, self.q3,
-                self.auto_phases, *self.phase_modes, *self.phase_laws]
+                self.pacing, self.order, self.alpha, self.nu, self.cutoff, self.q1, self.q2,
+                self.q3, self.auto_phases, *self.phase_modes, *self.phase_laws]
 
     def _on_settings_changed(self, keep_message: bool = False) -> None:
         s = self.document.settings
@@ -369,6 +389,7 @@ class SettingsControls(QWidget):
             _set_combo(self.order, s.order)
             _set_combo(self.alpha, s.alpha)
             self.nu.setValue(s.nu)
+            self.cutoff.setChecked(s.cutoff == "soft")
             try:
                 q1, q2, q3 = s.effective_phases()
             except ValueError:
@@ -390,6 +411,7 @@ class SettingsControls(QWidget):
         self._f_order.setVisible("order" in shown)
         self._f_alpha.setVisible("alpha" in shown)
         self._f_nu.setVisible("nu" in shown)
+        self.cutoff.setVisible("cutoff" in shown)
         self._f_phases.setVisible("phases" in shown)
         self._f_phase_modes.setVisible("phase_modes" in shown)
         self._f_phase_laws.setVisible("phase_laws" in shown)
