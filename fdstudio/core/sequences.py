@@ -335,12 +335,15 @@ def fixed_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> n
     if mode != "cast":
         out = _phase_spectra(c0, cq, frames, base)
     else:
-        phases, funcs, _ = _cast_plan(c0, cq, frames, base, options)
+        phases, funcs, cast = _cast_plan(c0, cq, frames, base, options)
         parts = [
             fn(qn, 1.0)[(1 if i else 0):]
             for i, (qn, fn) in enumerate(zip(phases, funcs, strict=True))
         ]
         out = np.concatenate(parts)
+        if options.get("cutoff") == "soft":  # the casts exactly, whatever the middle mode
+            out[phases[0]] = cast[0]
+            out[phases[0] + phases[1]] = cast[1]
     soft = _frame_nu(frames, options)
     if soft is not None:
         out[soft[0]] *= _frame_nu_weights(out.shape[1], soft[1])
