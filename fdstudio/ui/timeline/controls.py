@@ -68,7 +68,7 @@ CUTOFF_LABELS = {"sharp": "Sharp", "soft": "Soft (Gaussian)"}
 CUTOFF_TIP = (
     "Cut-off: how casting smooths the two shapes. Sharp (unchecked, the paper's): keep the "
     "components up to ν and drop the rest at once, which can leave ripples that loop on "
-    "thin shapes. Soft (Gaussian, checked): fade the components out gradually with a width "
+    "thin shapes. Soft (Gaussian), checked: fade the components out gradually with a width "
     "of ν; the first and last phases then smooth the key shape continuously instead of "
     "substituting, and only the middle phase's mode is used. A small ν (1 or 2) morphs two "
     "near-ellipses, which rarely fold."
