@@ -73,6 +73,10 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     translation : how c(0) moves: ``"law"`` (with s(q), docs/math.md §5) or ``"uniform"``.
     nu, phases, phase_modes, phase_laws, phase_ratios : casting's cut-off ν, its
         (Q1, Q2, Q3), and each phase's mode and law (default HFS, linear, HFS).
+    cutoff : casting's cut-off (mode ``"cast"`` only): ``"sharp"`` (the paper's, keep
+        ``|k| <= ν``, default) or ``"soft"`` — a Gaussian of width ν whose side phases are
+        the heat flow of the keys and whose middle phase is ``phase_modes[1]`` (default
+        polar), docs/math.md §8 (:mod:`fdstudio.core.soft_cast`).
     synthesis : ``"batched"`` (one threaded inverse FFT of all frames, default — it
         measures faster, see benchmarks) or ``"incremental"`` (the paper's §3.4
         update, HFS only).

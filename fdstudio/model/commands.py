@@ -137,6 +137,7 @@ _LABELS = {
     "mode": "mode", "frames": "Q", "law": "law", "ratio": "ratio r", "law_points": "law curve",
     "order": "substitution order", "alpha": "α", "translation": "translation", "nu": "ν",
     "phases": "Q1/Q2/Q3", "phase_modes": "phase modes", "phase_laws": "phase laws",
+    "cutoff": "cut-off",
     "common_n": "common N", "resample_method": "resampling", "align": "alignment",
 }
 

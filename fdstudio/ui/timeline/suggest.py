@@ -105,6 +105,8 @@ def settings_of(current: MorphSettings, candidate: dict[str, Any]) -> MorphSetti
         changes["phases"] = None if ph == default_phases(current.frames) else ph
     if "phase_modes" in candidate:
         changes["phase_modes"] = tuple(candidate["phase_modes"])
+    if mode == "cast":  # a candidate without a cut-off is the paper's casting
+        changes["cutoff"] = candidate.get("cutoff", "sharp")
     if "shift" in candidate or "reverse" in candidate or "frame_nu" in candidate:
         raise ValueError(f"candidate {candidate!r} is not plain settings (reindex must be off)")
     new = current.replace(**changes)

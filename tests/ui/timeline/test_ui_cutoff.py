@@ -71,3 +71,26 @@ def test_soft_changes_the_frames_and_undo_restores_them(pane, document):
     pane.controls.cutoff.click()
     assert document.undo_stack.undoText() == "Cut-off: Sharp"
     assert _frames(document).tobytes() == before.tobytes()
+
+
+def test_a_soft_candidate_becomes_settings_with_the_same_frames(document):
+    """The Suggest dialog applies auto's candidates as settings: a soft casting candidate
+    (:func:`fdstudio.core.soft_cast.soft_candidates`) keeps its cut-off and its frames, and
+    a sharp casting candidate turns a soft segment back to sharp."""
+    from fdstudio.core import soft_cast
+    from fdstudio.ui.timeline import suggest as sg
+
+    a, b = core.match_pair(core.preset("star"), core.preset("heart"))
+    current = MorphSettings(mode="hfs", frames=20, law="uniform")
+    for _, cand in soft_cast.soft_candidates(a.size, 20):
+        s = sg.settings_of(current, cand)
+        assert s.cutoff == "soft" and s.nu == cand["nu"]
+        kw = dict(cand)
+        want = core.interpolate(a, b, 20, kw.pop("mode"), law="uniform", **kw)
+        got = core.interpolate(a, b, 20, s.mode, **s.interpolation_options())
+        assert got.tobytes() == want.tobytes()
+    soft = current.replace(mode="cast", cutoff="soft")
+    sharp = sg.settings_of(soft, {"mode": "cast", "nu": 4, "phases": [5, 10, 5],
+                                  "phase_modes": ["hfs", "linear", "hfs"]})
+    assert sharp.cutoff == "sharp"
+    assert sg.settings_of(soft, {"mode": "polar"}).cutoff == "soft"  # not read by polar
