@@ -6,7 +6,10 @@ For each of the 60 single-outline pairs (N = 256, Q = 20) every candidate's fine
 in-between fine frames that cross are counted (``quality.crossing_counts``). The table
 gives, per family of candidates, the pairs with at least one crossing-free candidate:
 today's ``auto`` candidates alone, soft casting variants alone (with every correspondence
-auto tries), and today's plus each soft family.
+auto tries, and with the end shape as given), and today's plus each soft family; beside
+them the median area deviation (``quality.sequence_score`` at the Q frames, the end shape
+as given) and the median time of one ``fixed_frames`` call at Q over sharp casting's
+(ν = 6, the default phases), in the same process.
 
 Run: ``PYTHONPATH=. python benchmarks/explore_soft_cast.py [pairs.npz]`` — the pairs as
 saved by the benchmark scratch (keys ``s{i}_a``, ``s{i}_b``, already matched, N = 256;
@@ -16,6 +19,7 @@ default /tmp/proto/single.npz), or loaded from the icon sets when that file is a
 
 from __future__ import annotations
 
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -58,6 +62,26 @@ def fine_crossings(a, b, settings) -> int:
     return int((quality.crossing_counts(fine)[1:-1] > 0).sum())
 
 
+def _call(a, b, settings):
+    kw = dict(settings)
+    return fixed_frames(a, b, Q, kw.pop("mode"), **kw)
+
+
+def _area(a, b, settings) -> float:
+    """Area deviation of the Q frames (auto's measure)."""
+    return float(quality.sequence_score(_call(a, b, settings)).area_deviation)
+
+
+def _timed(a, b, settings, repeat: int = 5) -> float:
+    """The best of ``repeat`` times of one call at Q (seconds)."""
+    best = float("inf")
+    for _ in range(repeat):
+        t = time.perf_counter()
+        _call(a, b, settings)
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
 def _phases(weights):
     return soft_cast._proportion(Q, weights)
 
@@ -84,7 +108,12 @@ def main() -> None:
     fam_ok = {f[0]: np.zeros(len(pairs), bool) for f in FAMILIES}
     fam_ok_given = {f[0]: np.zeros(len(pairs), bool) for f in FAMILIES}
     cand_ok = np.zeros(len(pairs), bool)  # soft_candidates(), every correspondence
+    area = {f[0]: [] for f in FAMILIES}
+    area_today: list[float] = []  # sharp casting ν = 6, default phases, as given
+    ratio = {f[0]: [] for f in FAMILIES}
     for i, (_name, a, b) in enumerate(pairs):
+        t_sharp = _timed(a, b, {"mode": "cast", "nu": 6})
+        area_today.append(_area(a, b, {"mode": "cast", "nu": 6}))
         cands = auto.candidate_settings(a, b, Q)
         today_ok[i] = any(fine_crossings(a, b, s) == 0 for _, s in cands)
         # the correspondences auto tries: the shifts of its candidates (first of each)
@@ -94,6 +123,8 @@ def main() -> None:
             if key not in shifts:
                 shifts.append(key)
         for name, nu, w, mid in FAMILIES:
+            area[name].append(_area(a, b, soft_settings(nu, w, mid)))
+            ratio[name].append(_timed(a, b, soft_settings(nu, w, mid)) / t_sharp)
             for k, (sh, rev) in enumerate(shifts):
                 st = soft_settings(nu, w, mid)
                 if sh or rev:
@@ -117,15 +148,19 @@ def main() -> None:
     print(f"{n} single pairs, Q = {Q}, fine grid {pacing.FINE}·Q; "
           f"{time.perf_counter() - t0:.0f} s")
     print("pairs with a whole-path crossing-free candidate:")
-    print(f"  {'family':34s} {'alone':>6s} {'as given':>9s} {'+today':>7s}")
+    print(f"  {'family':34s} {'alone':>6s} {'as given':>9s} {'+today':>7s} "
+          f"{'area dev.':>9s} {'time':>5s}")
     print(f"  {'today (auto.candidate_settings)':34s} {today_ok.sum():>6d} {'':>9s} "
           f"{today_ok.sum():>7d}")
+    print(f"  {'  (sharp casting ν=6, as given)':34s} {'':>6s} {'':>9s} {'':>7s} "
+          f"{statistics.median(area_today):>9.3f} {1.0:>5.2f}")
     any_soft = np.zeros(n, bool)
     for name, *_ in FAMILIES:
         ok = fam_ok[name]
         any_soft |= ok
         print(f"  {name:34s} {ok.sum():>6d} {fam_ok_given[name].sum():>9d} "
-              f"{(ok | today_ok).sum():>7d}")
+              f"{(ok | today_ok).sum():>7d} {statistics.median(area[name]):>9.3f} "
+              f"{statistics.median(ratio[name]):>5.2f}")
     print(f"  {'every soft family':34s} {any_soft.sum():>6d} {'':>9s} "
           f"{(any_soft | today_ok).sum():>7d}")
     print(f"  {'SOFT_CANDIDATES':34s} {cand_ok.sum():>6d} {'':>9s} "
