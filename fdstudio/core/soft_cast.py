@@ -44,7 +44,11 @@ CUTOFFS = ("sharp", "soft")
 
 #: The soft casting candidates for ``auto`` (label, interpolate keywords, the phase
 #: proportion as three weights scaled to Q by :func:`soft_candidates`), in a fixed order.
-#: Measured on the 60 single icon pairs (benchmarks/explore_soft_cast.py).
+#: Measured on the 60 single icon pairs of the quality benchmark (N = 256, Q = 20, the
+#: whole path on the 8·Q grid; benchmarks/explore_soft_cast.py): today's candidates
+#: together are crossing-free on 33 pairs, the first of these alone on 60. Median area
+#: deviation 0.233, 0.209, 0.186 (sharp casting ν = 6: 0.232); one call 0.55–0.8× as long
+#: as sharp casting's.
 SOFT_CANDIDATES: tuple[tuple[str, dict[str, Any], tuple[int, int, int]], ...] = (
     # 60 of 60 pairs crossing-free along the whole path, the end shape as given
     ("soft casting ν=1, phases 1:2:1",
