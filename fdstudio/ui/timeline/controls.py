@@ -412,6 +412,8 @@ class SettingsControls(QWidget):
         self._f_alpha.setVisible("alpha" in shown)
         self._f_nu.setVisible("nu" in shown)
         self.cutoff.setVisible("cutoff" in shown)
+        for i in (0, 2):  # soft casting's side phases are the heat flow, whatever their mode
+            self.phase_modes[i].setEnabled(s.cutoff != "soft")
         self._f_phases.setVisible("phases" in shown)
         self._f_phase_modes.setVisible("phase_modes" in shown)
         self._f_phase_laws.setVisible("phase_laws" in shown)

@@ -52,6 +52,8 @@ def test_soft_changes_the_frames_and_undo_restores_them(pane, document):
     assert document.settings.cutoff == "soft"
     assert document.undo_stack.count() == 1
     assert document.undo_stack.undoText() == "Cut-off: Soft (Gaussian)"
+    # the side phases' modes are not read under soft casting: only the middle one is set
+    assert [box.isEnabled() for box in pane.controls.phase_modes] == [False, True, False]
     after = _frames(document)
     assert after[0].tobytes() == before[0].tobytes()
     assert after[-1].tobytes() == before[-1].tobytes()
@@ -64,6 +66,7 @@ def test_soft_changes_the_frames_and_undo_restores_them(pane, document):
     document.undo_stack.undo()
     assert document.settings.cutoff == "sharp"
     assert not pane.controls.cutoff.isChecked()
+    assert all(box.isEnabled() for box in pane.controls.phase_modes)
     assert _frames(document).tobytes() == before.tobytes()
     document.undo_stack.redo()
     assert pane.controls.cutoff.isChecked()
