@@ -35,6 +35,8 @@ from fdstudio.cli.errors import PROG, CliError, one_line, say
 from fdstudio.cli.output import check_samples, prepare_output, write
 from fdstudio.cli.shapes import Sources, load_compound, load_pair
 from fdstudio.core import KeyChain, auto, descriptors, interpolate, interpolate_descriptors
+from fdstudio.core.area_ramp import AREAS, ramp_areas
+from fdstudio.core.laws import progress as law_progress
 from fdstudio.core.modes import MODE_TABLE, MODES
 from fdstudio.core.pacing import PACINGS, pace
 from fdstudio.io import limits, progress
@@ -88,6 +90,12 @@ def add_parser(sub: Any, shapes_help: str) -> None:
                           "spends descriptor distance; default) or visual (even: the same "
                           "path re-timed so each step changes the filled area by its share "
                           "of the law; the end frames stay exact)")
+    law.add_argument("--area", choices=AREAS, default="path",
+                     help="what the in-betweens' filled area follows: path (whatever the "
+                          "path gives; default) or ramp (each in-between scaled about its "
+                          "centre onto the straight line from the start's area to the "
+                          "end's, along the law; no frame starts or stops crossing; the "
+                          "end frames stay exact)")
     hfs = ex.add_argument_group("high-frequency substitution")
     hfs.add_argument("--order", choices=("high-first", "low-first"), default=None,
                      help="substitution order (default: high-first, as in the paper)")
@@ -127,6 +135,8 @@ def interp_options(ns: argparse.Namespace) -> dict[str, Any]:
     opts: dict[str, Any] = {"law": ns.law, "ratio": ns.ratio, "translation": ns.translation}
     if ns.pacing != "descriptor":  # the paper's clock is the engine's default
         opts["pacing"] = ns.pacing
+    if ns.area != "path":  # the path's own area is the engine's default
+        opts["area"] = ns.area
     if ns.mode == "auto":
         # auto takes the law only and chooses the rest itself
         if ns.vary_nu:
@@ -303,11 +313,14 @@ def two_outlines(ns, specs, q, opts, bar, sources=None):
     check_known(ns, ns.output_target, q, z0.size)
     if ns.mode == "auto":
         # one search; the descriptors are those of the frames it chose
-        law = {k: v for k, v in opts.items() if k != "pacing"}
+        law = {k: v for k, v in opts.items() if k not in ("pacing", "area")}
         frames, chosen, _ = auto.choose(z0, zq, q, **law)
         if "pacing" in opts:  # its choice on the visual clock (docs/math.md §20)
             frames = pace([z0], [zq], (0, z0.size), (False,), q, chosen, frames,
                           law=law).frames
+        if "area" in opts:  # its frames on the area ramp (docs/math.md §22)
+            frames = ramp_areas(frames, law_progress(q, law["law"], law["ratio"],
+                                                     law.get("points")))
         bar.update()
         wanted = wants_descriptors(ns.output_target.format)
         return frames, descriptors(frames) if wanted else None, chosen
@@ -316,7 +329,7 @@ def two_outlines(ns, specs, q, opts, bar, sources=None):
     bar.update()
     if not wants_descriptors(ns.output_target.format):
         return frames, None, None
-    if "pacing" in opts:  # paced frames: their own descriptors
+    if "pacing" in opts or "area" in opts:  # paced or scaled frames: their own descriptors
         return frames, descriptors(frames), None
     descs = interpolate_descriptors(descriptors(z0), descriptors(zq), q, ns.mode, **opts)
     return frames, descs, None

@@ -13,9 +13,11 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from .area_ramp import pop_area, ramp_areas
 from .auto import choose
 from .descriptors import descriptors, synthesize
 from .hfs import hfs_frame
+from .laws import progress
 from .modes import MODES
 from .pacing import pace, pop_pacing
 from .phase import default_phases
@@ -37,12 +39,15 @@ __all__ = [
 
 def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> np.ndarray:
     """Descriptor sequence ``c_q``, q = 0 … Q, shape (Q + 1, N); see :func:`interpolate`."""
-    if pop_pacing(options) == "visual":
-        # the visual clock times polygons: the descriptors of the paced frames, the ends
-        # kept exactly (the end as given unless a shift or auto re-indexed it)
+    pacing, area = pop_pacing(options), pop_area(options)
+    if pacing == "visual" or area == "ramp":
+        # the visual clock and the area ramp work on polygons: the descriptors of those
+        # frames, the ends kept exactly (the end as given unless a shift or auto
+        # re-indexed it)
         c0, cq, frames, _ = _prepare_spectra(c0, cq, frames, mode, options)
         zq = synthesize(cq)
-        z = interpolate(synthesize(c0), zq, frames, mode, pacing="visual", **options)
+        z = interpolate(synthesize(c0), zq, frames, mode, pacing=pacing, area=area,
+                        **options)
         out = descriptors(z)
         out[0] = c0
         if z[-1].tobytes() == zq.tobytes():
@@ -90,6 +95,11 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         default) or ``"visual"`` — the same path re-timed so each step changes the filled
         area by ``s(q) − s(q−1)`` of the whole (:func:`fdstudio.core.pacing.pace`); the
         end frames stay exact. Any mode, ``auto`` too (its choice is then paced).
+    area : what the in-betweens' filled area follows (docs/math.md §22): ``"path"`` (the
+        path's own, default) or ``"ramp"`` — each in-between, after pacing, scaled about
+        its area centroid onto the linear ramp ``(1 − s(q))·A(0) + s(q)·A(Q)``
+        (:func:`fdstudio.core.area_ramp.ramp_areas`): a similarity, so no frame starts or
+        stops crossing; the end frames stay exact. Any mode, ``auto`` too.
 
     ``mode="auto"`` (:func:`fdstudio.core.auto.choose`) takes only ``law``, ``ratio``,
     ``points``, ``translation``, ``vary_nu`` and ``reindex``, tries a small fixed set of
@@ -102,7 +112,7 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     z : complex array (Q + 1, N); frame 0 is ``z0`` and frame Q is ``zq`` (re-indexed by
     ``shift`` / ``reverse`` when given) exactly.
     """
-    pacing = pop_pacing(options)
+    pacing, area = pop_pacing(options), pop_area(options)
     if mode == "auto":
         z0, zq, frames, _, _ = _prepare_shapes(z0, zq, frames, mode, options)
         out, chosen, _ = choose(z0, zq, frames, **options)
@@ -114,6 +124,10 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
         z0, zq = np.asarray(z0, dtype=complex), np.asarray(zq, dtype=complex)
         out = pace([z0], [zq], (0, z0.size), (False,), int(frames), settings, out,
                    law=options).frames
+    if area == "ramp":
+        s = progress(int(frames), options.get("law", "uniform"), options.get("ratio", 3.0),
+                     options.get("points"))
+        out = ramp_areas(out, s)
     return out
 
 

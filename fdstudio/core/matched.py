@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from . import valid
+from .area_ramp import pop_area, ramp_areas
 from .auto import Candidate, choose, choose_pairs
 from .compound_hfs import hfs_frames
 from .interpolate import interpolate
@@ -133,19 +134,25 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
     ``pacing="visual"`` re-times the frames on the visual clock of the whole shape — its
     filled region, every contour together (docs/math.md §20,
     :func:`fdstudio.core.pacing.pace`): the same code for one contour pair or many.
+    ``area="ramp"`` then scales each in-between of the whole shape onto the area ramp
+    (docs/math.md §22, :func:`fdstudio.core.area_ramp.ramp_areas`).
     """
     check_matched(matched, frames)
     k, matched = _tiny(matched)
     if k:
         result = interpolate_matched(matched, frames, mode, reindex_end=reindex_end, **options)
         return result._replace(frames=valid.scaled(result.frames, -k))
-    pacing = pop_pacing(options)
+    pacing, area = pop_pacing(options), pop_area(options)
     out = _descriptor_paced(matched, frames, mode, reindex_end, options)
     if pacing == "visual":
         per = out.settings if out.settings is not None else {"mode": mode, **options}
         paced = pace(matched.z0, matched.zq, matched.offsets, matched.holes, frames, per,
                      out.frames, law=options)
         out = CompoundFrames(paced.frames, matched.offsets, matched.holes, out.settings)
+    if area == "ramp":  # docs/math.md §22: the whole shape scaled onto the area ramp
+        s = progress(int(frames), options.get("law", "uniform"), options.get("ratio", 3.0),
+                     options.get("points"))
+        out = out._replace(frames=ramp_areas(out.frames, s, matched.offsets, matched.holes))
     return out
 
 

@@ -6,6 +6,7 @@ from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
 from . import valid
+from .area_ramp import AREAS
 from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
 from .pacing import PACINGS
@@ -36,7 +37,10 @@ class MorphSettings:
     (:func:`fdstudio.core.auto.choose`); a file without it (written before it existed)
     reads as False. ``pacing`` is the clock the law runs on (docs/math.md §20):
     ``"descriptor"`` (the paper's, the default, and what a file without it reads as) or
-    ``"visual"`` (even: the same path re-timed by the area it changes).
+    ``"visual"`` (even: the same path re-timed by the area it changes). ``area`` is what
+    the in-betweens' filled area follows (docs/math.md §22): ``"path"`` (the path's own,
+    the default, and what a file without it reads as) or ``"ramp"`` (each in-between
+    scaled onto the linear ramp of the keys' areas).
     """
 
     mode: str = "hfs"
@@ -56,6 +60,7 @@ class MorphSettings:
     align: bool = True
     vary_nu: bool = False
     pacing: str = "descriptor"
+    area: str = "path"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -119,6 +124,8 @@ class MorphSettings:
         if not isinstance(self.pacing, str) or self.pacing not in PACINGS:
             bad(f"unknown pacing {valid.shown(self.pacing)}; choose one of "
                 f"{', '.join(PACINGS)}")
+        if not isinstance(self.area, str) or self.area not in AREAS:
+            bad(f"unknown area {valid.shown(self.area)}; choose one of {', '.join(AREAS)}")
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 
@@ -154,6 +161,8 @@ class MorphSettings:
             opts["vary_nu"] = self.vary_nu
         if self.pacing != "descriptor":  # the paper's clock is interpolate's default
             opts["pacing"] = self.pacing
+        if self.area != "path":  # the path's own area is interpolate's default
+            opts["area"] = self.area
         return opts
 
     def replace(self, **changes) -> MorphSettings:

@@ -1,6 +1,6 @@
-"""The interpolation settings of the timeline: mode and each mode's parameters, and the
+"""The interpolation settings of the timeline: mode and each mode's parameters, the
 pacing (the clock the law runs on: descriptor distance or the visual change, docs/math.md
-§20).
+§20) and the area (the path's own, or kept true on the ramp of the keys' areas, §22).
 
 They are the settings of the document's current segment (``document.settings``: the
 segment under the playhead, which the timeline makes current), named in a label ("Key 2 →
@@ -37,8 +37,8 @@ from fdstudio.model import SetSettingsCommand
 
 from .law_curve import DEFAULT_POINTS, LawCurveEditor
 
-__all__ = ["SettingsControls", "LAW_LABELS", "PACING_LABELS", "PACING_TIP", "mode_combo",
-           "mode_tooltip", "shown_params"]
+__all__ = ["SettingsControls", "LAW_LABELS", "PACING_LABELS", "PACING_TIP", "AREA_LABELS",
+           "AREA_TIP", "mode_combo", "mode_tooltip", "shown_params"]
 
 LAW_LABELS = {
     "uniform": "uniform", "linear": "linear (ratio r)", "ease": "ease in-out",
@@ -59,6 +59,20 @@ PACING_ITEM_TIPS = {
     "descriptor": "The law spends descriptor distance (the paper's clock)",
     "visual": "The law spends the visual change, the area of the symmetric difference "
               "between frames: the uniform law makes every step change the area equally",
+}
+#: What the in-betweens' filled area follows (docs/math.md §22), as the area combo shows it.
+AREA_LABELS = {"path": "As the path", "ramp": "Keep true"}
+AREA_TIP = (
+    "Area: how much of the picture each in-between fills. As the path: whatever the mode's "
+    "path gives, so a shape may thin to a sliver half way. Keep true: each in-between is "
+    "enlarged or shrunk about its centre, without changing its outline's shape, so its "
+    "filled area goes steadily from the start's to the end's along the law. No frame "
+    "starts or stops folding over itself; the first and last frames stay the keys."
+)
+AREA_ITEM_TIPS = {
+    "path": "Each in-between fills what its path gives",
+    "ramp": "Each in-between scaled about its centre so its filled area is on the straight "
+            "line from the start's area to the end's",
 }
 
 
@@ -134,8 +148,8 @@ class _Field(QWidget):
 
 
 class SettingsControls(QWidget):
-    """Mode, Q, law (r or a drawn curve), translation, pacing, HFS order and α, casting ν,
-    phases."""
+    """Mode, Q, law (r or a drawn curve), translation, pacing, area, HFS order and α,
+    casting ν, phases."""
 
     def __init__(self, document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -157,6 +171,9 @@ class SettingsControls(QWidget):
         self.pacing = _combo(PACING_LABELS, PACING_TIP)
         for i, key in enumerate(PACING_LABELS):
             self.pacing.setItemData(i, PACING_ITEM_TIPS[key], Qt.ItemDataRole.ToolTipRole)
+        self.area = _combo(AREA_LABELS, AREA_TIP)
+        for i, key in enumerate(AREA_LABELS):
+            self.area.setItemData(i, AREA_ITEM_TIPS[key], Qt.ItemDataRole.ToolTipRole)
         self.order = _combo({"high-first": "high |k| first", "low-first": "low |k| first"},
                             "HFS substitution order: the paper's descending |k|, or reversed")
         self.alpha = _combo({"complex": "complex α", "real": "real α"},
@@ -245,6 +262,9 @@ class SettingsControls(QWidget):
         self.pacing.activated.connect(
             lambda _i: self._push(f"Pacing: {self.pacing.currentText()}", merge=False,
                                   pacing=self.pacing.currentData()))
+        self.area.activated.connect(
+            lambda _i: self._push(f"Area: {self.area.currentText()}", merge=False,
+                                  area=self.area.currentData()))
         self.order.activated.connect(
             lambda _i: self._push(f"Order: {self.order.currentText()}", merge=False,
                                   order=self.order.currentData()))
@@ -347,7 +367,7 @@ class SettingsControls(QWidget):
     # -- model → widgets ----------------------------------------------------------
     def _widgets(self) -> list[QWidget]:
         return [self.mode, self.frames, self.law, self.ratio, self.curve, self.translation,
-                self.pacing, self.order, self.alpha, self.nu, self.q1, self.q2, self.q3,
+                self.pacing, self.area, self.order, self.alpha, self.nu, self.q1, self.q2, self.q3,
                 self.auto_phases, *self.phase_modes, *self.phase_laws]
 
     def _on_settings_changed(self, keep_message: bool = False) -> None:
@@ -366,6 +386,7 @@ class SettingsControls(QWidget):
             self.curve.set_points(s.law_points)
             _set_combo(self.translation, s.translation)
             _set_combo(self.pacing, s.pacing)
+            _set_combo(self.area, s.area)
             _set_combo(self.order, s.order)
             _set_combo(self.alpha, s.alpha)
             self.nu.setValue(s.nu)

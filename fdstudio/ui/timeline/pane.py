@@ -137,6 +137,9 @@ class TimelinePane(QWidget):
         playback.setSpacing(2)
         playback.addWidget(self.fps)
         playback.addWidget(self.onion)
+        # the area combo (docs/math.md §22) in this column's third row, level with Pacing:
+        # the controls' three rows are full with casting's parameters at 1024 px
+        playback.addWidget(self.controls.area)
         playback.addStretch(1)
 
         self.plots = TimelinePlots(document)
