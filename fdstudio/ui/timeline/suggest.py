@@ -17,7 +17,9 @@ are computed.
 Each suggestion is offered on both clocks (docs/math.md §20): the dialog's "Even pacing"
 box shows — and a click then applies — the same candidates with the other pacing, their
 frames and scores computed by the worker too (auto's own scoring does not yet weigh
-pacing).
+pacing). Likewise with the area (docs/math.md §22): the "Keep area true" box shows them
+with the other area setting, each in-between scaled onto the ramp of the keys' areas (or
+not), on either clock.
 """
 
 from __future__ import annotations
@@ -46,6 +48,7 @@ from PySide6.QtWidgets import (
 from fdstudio import core
 from fdstudio.core import MorphSettings, auto
 from fdstudio.core import quality as qual
+from fdstudio.core.area_ramp import ramp_areas
 from fdstudio.core.interpolate import default_phases
 from fdstudio.core.laws import progress
 from fdstudio.core.modes import MODE_TABLE
@@ -88,6 +91,10 @@ class SearchResult:
     thread_id: int  # the worker thread (tests check it is not the GUI's)
     #: the same candidates with the other pacing (docs/math.md §20), in the same order
     other_pacing: tuple[Suggestion, ...] = ()
+    #: … with the other area setting (docs/math.md §22), and with both the other pacing
+    #: and the other area
+    other_area: tuple[Suggestion, ...] = ()
+    other_both: tuple[Suggestion, ...] = ()
 
 
 def settings_of(current: MorphSettings, candidate: dict[str, Any]) -> MorphSettings:
@@ -134,23 +141,36 @@ def suggestions(pair: tuple[np.ndarray, np.ndarray], current: MorphSettings,
                      float(sc.area_deviation), z, np.asarray(sc.frame_crossings))
     out: list[Suggestion] = []
     other: list[Suggestion] = []
+    other_area: list[Suggestion] = []
+    other_both: list[Suggestion] = []
     for cand in table[:shown]:
         settings = settings_of(current, cand.settings)
-        frames = core.interpolate(a, b, q, settings.mode, **settings.interpolation_options())
-        if settings.pacing == "descriptor":  # auto's table scored these very frames
-            out.append(Suggestion(cand.label, settings, cand.crossing_frames,
-                                  float(cand.area_deviation), frames,
-                                  qual.crossing_counts(frames)))
-        else:
-            out.append(_scored(cand.label, settings, frames, s))
-        paced = settings.replace(pacing=_OTHER[settings.pacing])
-        other.append(_scored(cand.label, paced, core.interpolate(
-            a, b, q, paced.mode, **paced.interpolation_options()), s))
-    return SearchResult(now, out, threading.get_ident(), tuple(other))
+        # each clock's frames on the path's own area; the area ramp scales those
+        # (interpolate(area="ramp") is ramp_areas of them, bit for bit)
+        as_path = settings.replace(area="path")
+        frames = core.interpolate(a, b, q, as_path.mode, **as_path.interpolation_options())
+        paced = as_path.replace(pacing=_OTHER[settings.pacing])
+        paced_frames = core.interpolate(a, b, q, paced.mode, **paced.interpolation_options())
+        for clock, base, mine, flipped in ((settings, frames, out, other_area),
+                                           (paced, paced_frames, other, other_both)):
+            for area, into in ((settings.area, mine), (_OTHER_AREA[settings.area], flipped)):
+                chosen = clock.replace(area=area)
+                z = ramp_areas(base, s) if area == "ramp" else base
+                if chosen.pacing == "descriptor" and area == "path":
+                    # auto's table scored these very frames
+                    into.append(Suggestion(cand.label, chosen, cand.crossing_frames,
+                                           float(cand.area_deviation), z,
+                                           qual.crossing_counts(z)))
+                else:
+                    into.append(_scored(cand.label, chosen, z, s))
+    return SearchResult(now, out, threading.get_ident(), tuple(other), tuple(other_area),
+                        tuple(other_both))
 
 
 #: The other clock of each pacing (what the dialog's "Even pacing" box swaps to).
 _OTHER = {"descriptor": "visual", "visual": "descriptor"}
+#: The other area setting (what the dialog's "Keep area true" box swaps to).
+_OTHER_AREA = {"path": "ramp", "ramp": "path"}
 
 
 def _scored(label: str, settings: MorphSettings, frames: np.ndarray, s) -> Suggestion:
@@ -163,9 +183,12 @@ def _per_contour_result(current: MorphSettings) -> SearchResult:
     now = Suggestion("current: " + current.mode, current, None, None, None, None)
     chosen = current.replace(mode="auto")
     cand = Suggestion(COMPOUND_LABEL, chosen, None, None, None, None)
-    other = Suggestion(COMPOUND_LABEL, chosen.replace(pacing=_OTHER[chosen.pacing]), None,
-                       None, None, None)
-    return SearchResult(now, [cand], threading.get_ident(), (other,))
+    flips = [chosen.replace(pacing=_OTHER[chosen.pacing]),
+             chosen.replace(area=_OTHER_AREA[chosen.area]),
+             chosen.replace(pacing=_OTHER[chosen.pacing], area=_OTHER_AREA[chosen.area])]
+    other, other_area, other_both = (
+        (Suggestion(COMPOUND_LABEL, f, None, None, None, None),) for f in flips)
+    return SearchResult(now, [cand], threading.get_ident(), other, other_area, other_both)
 
 
 def onion_image(sug: Suggestion, size: int = THUMB) -> QImage:
@@ -254,7 +277,22 @@ class SuggestDialog(QDialog):
         self.even.setChecked(result.current.settings.pacing == "visual")
         self.even.setEnabled(len(result.other_pacing) == len(result.candidates))
         self.even.toggled.connect(self._show_candidates)
-        lay.addWidget(self.even)
+        #: "Keep area true": the candidates on the area ramp (docs/math.md §22)
+        self.area = QCheckBox("Keep area true")
+        self.area.setToolTip(
+            "Show and apply the candidates with each in-between enlarged or shrunk about "
+            "its centre so its filled area goes steadily from the start's to the end's "
+            "along the law; the same outlines otherwise, no frame starts or stops "
+            "crossing, the end frames the keys")
+        self.area.setChecked(result.current.settings.area == "ramp")
+        self.area.setEnabled(len(result.other_area) == len(result.candidates)
+                             == len(result.other_both))
+        self.area.toggled.connect(self._show_candidates)
+        boxes = QHBoxLayout()
+        boxes.addWidget(self.even)
+        boxes.addWidget(self.area)
+        boxes.addStretch(1)
+        lay.addLayout(boxes)
         grid = QGridLayout()
         lay.addLayout(grid)
         self.buttons: list[QToolButton] = []
@@ -267,13 +305,17 @@ class SuggestDialog(QDialog):
         self._show_candidates()
 
     def shown(self) -> list[Suggestion]:
-        """The candidates the buttons show now: with the current pacing, or the other one
-        when "Even pacing" says otherwise."""
+        """The candidates the buttons show now: with the current pacing and area, or the
+        other ones where "Even pacing" and "Keep area true" say otherwise."""
         res = self.result
-        want = "visual" if self.even.isChecked() else "descriptor"
-        if res.candidates and res.candidates[0].settings.pacing != want and res.other_pacing:
-            return list(res.other_pacing)
-        return list(res.candidates)
+        if not res.candidates:
+            return []
+        now = res.candidates[0].settings
+        pacing = ("visual" if self.even.isChecked() else "descriptor") != now.pacing
+        area = ("ramp" if self.area.isChecked() else "path") != now.area
+        pick = {(False, False): res.candidates, (True, False): res.other_pacing,
+                (False, True): res.other_area, (True, True): res.other_both}[(pacing, area)]
+        return list(pick) if pick else list(res.candidates)
 
     def _show_candidates(self, *_args) -> None:
         for btn, sug in zip(self.buttons, self.shown(), strict=True):
@@ -282,6 +324,7 @@ class SuggestDialog(QDialog):
                 btn.setIcon(QIcon(pix))
                 btn.setIconSize(pix.size())
             even = ", even pacing" if sug.settings.pacing == "visual" else ""
+            even += ", area kept true" if sug.settings.area == "ramp" else ""
             btn.setText(f"{sug.label}{even}\n{score_text(sug)}")
             btn.setToolTip(f"Apply {sug.label}{even} to this segment (one undo step)")
 
