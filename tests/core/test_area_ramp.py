@@ -279,3 +279,14 @@ def test_ramp_areas_refuses_a_law_or_layout_that_does_not_fit():
         ramp_areas(z, [0.0, 0.5, 1.0], [0, 32, 60])
     with pytest.raises(ValueError, match=r"holes takes one flag a contour \(2\), got 1"):
         ramp_areas(z, [0.0, 0.5, 1.0], [0, 32, 64], [True])
+
+
+def test_the_setting_round_trips_and_an_old_dict_reads_path():
+    s = MorphSettings(mode="hfs", area="ramp")
+    assert s.to_dict()["area"] == "ramp"
+    assert MorphSettings.from_dict(s.to_dict()) == s
+    old = MorphSettings(mode="hfs").to_dict()
+    del old["area"]  # written before the field existed
+    assert MorphSettings.from_dict(old).area == "path"
+    with pytest.raises(SettingsError, match=r"^unknown area 'keep'; choose one of path, ramp$"):
+        MorphSettings.from_dict(dict(old, area="keep"))
