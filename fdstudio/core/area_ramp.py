@@ -10,13 +10,15 @@ frame keeps every crossing status — within a contour and between contours — 
 starts or stops crossing; frames 0 and Q are not touched (bit for bit).
 
 A(q) is the frame's filled area measured in numpy alone: the sum over its contours of
-each contour's signed shoelace area taken in that contour's own orientation (the sign its
-keys' areas have), outers added and holes taken away. That is the filled area — the
+each contour's shoelace area taken in the way that contour runs in that frame (|a_j|: a
+contour that does not cross itself fills that much whichever way it runs, and auto may
+reverse the end shape), outers added and holes taken away. That is the filled area — the
 quality code's :func:`fdstudio.core.compound_quality.filled_areas` — wherever no contour
-crosses itself or another (the frames this option is for); in a crossing frame it is the
-integral of the winding number, not the filled area. A frame whose A(q) or A*(q) is at
-most :data:`AREA_FLOOR` of the larger key area — collapsed, wound the wrong way, or a
-crossing frame whose signed area has cancelled — is left as it is.
+crosses itself or another and no outer lies over another (the frames this option is for);
+in a crossing frame it is the integral of the winding number over the lobes, not the
+filled area. A frame whose A(q) or A*(q) is at most :data:`AREA_FLOOR` of the larger key
+area — a sliver, a collapse, a contour turning inside out through a flat frame, or a
+crossing frame whose lobes cancel — is left as it is.
 """
 
 from __future__ import annotations
