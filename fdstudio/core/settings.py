@@ -6,6 +6,7 @@ from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
 from . import valid
+from .area_ramp import AREAS
 from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
 from .pacing import PACINGS
@@ -40,7 +41,10 @@ class MorphSettings:
     ``"visual"`` (even: the same path re-timed by the area it changes). ``cutoff`` (read
     by mode ``"cast"`` only) is casting's cut-off: ``"sharp"`` (the paper's truncation, the
     default, and what a file without it reads as) or ``"soft"`` (a Gaussian of width ν, the
-    side phases the heat flow of the keys: :mod:`fdstudio.core.soft_cast`).
+    side phases the heat flow of the keys: :mod:`fdstudio.core.soft_cast`). ``area`` is
+    what the in-betweens' filled area follows (docs/math.md §22): ``"path"`` (the path's
+    own, the default, and what a file without it reads as) or ``"ramp"`` (each in-between
+    scaled onto the linear ramp of the keys' areas).
     """
 
     mode: str = "hfs"
@@ -61,6 +65,7 @@ class MorphSettings:
     vary_nu: bool = False
     pacing: str = "descriptor"
     cutoff: str = "sharp"
+    area: str = "path"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -127,6 +132,8 @@ class MorphSettings:
         if not isinstance(self.cutoff, str) or self.cutoff not in CUTOFFS:
             bad(f"unknown cutoff {valid.shown(self.cutoff)}; choose one of "
                 f"{', '.join(CUTOFFS)}")
+        if not isinstance(self.area, str) or self.area not in AREAS:
+            bad(f"unknown area {valid.shown(self.area)}; choose one of {', '.join(AREAS)}")
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 
@@ -164,6 +171,8 @@ class MorphSettings:
             opts["cutoff"] = self.cutoff
         if self.pacing != "descriptor":  # the paper's clock is interpolate's default
             opts["pacing"] = self.pacing
+        if self.area != "path":  # the path's own area is interpolate's default
+            opts["area"] = self.area
         return opts
 
     def replace(self, **changes) -> MorphSettings:
