@@ -62,10 +62,10 @@ PACING_ITEM_TIPS = {
               "between frames: the uniform law makes every step change the area equally",
 }
 #: What the in-betweens' filled area follows (docs/math.md §22), as the area combo shows it.
-AREA_LABELS = {"path": "As the path", "ramp": "Keep true"}
+AREA_LABELS = {"path": "Free area", "ramp": "True area"}
 AREA_TIP = (
-    "Area: how much of the picture each in-between fills. As the path: whatever the mode's "
-    "path gives, so a shape may thin to a sliver half way. Keep true: each in-between is "
+    "Area: how much of the picture each in-between fills. Free area: whatever the mode's "
+    "path gives, so a shape may thin to a sliver half way. True area: each in-between is "
     "enlarged or shrunk about its centre, without changing its outline's shape, so its "
     "filled area goes steadily from the start's to the end's along the law. No frame "
     "starts or stops folding over itself; the first and last frames stay the keys."

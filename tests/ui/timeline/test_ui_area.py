@@ -1,4 +1,4 @@
-"""The timeline's Area combo (docs/math.md §22): As the path / Keep true, one undo step
+"""The timeline's Area combo (docs/math.md §22): Free area / True area, one undo step
 that scales the in-betweens onto the area ramp and whose undo restores them bit for bit;
 the Suggest dialog's "Keep area true"."""
 
@@ -39,7 +39,7 @@ def _frames(document) -> np.ndarray:
 def test_the_combo_offers_both_in_words(pane):
     box = pane.controls.area
     assert [(box.itemData(i), box.itemText(i)) for i in range(box.count())] == \
-        [("path", "As the path"), ("ramp", "Keep true")]
+        [("path", "Free area"), ("ramp", "True area")]
     tip = box.toolTip()
     for words in ("Area", "filled area", "sliver", "centre", "steadily",
                   "starts or stops folding", "stay the keys"):
@@ -57,7 +57,7 @@ def test_keep_true_scales_the_frames_and_undo_restores_them(pane, document):
     _choose(pane.controls.area, "ramp")
     assert document.settings.area == "ramp"
     assert document.undo_stack.count() == 1
-    assert document.undo_stack.undoText() == "Area: Keep true"
+    assert document.undo_stack.undoText() == "Area: True area"
     after = _frames(document)
     assert after[0].tobytes() == before[0].tobytes()
     assert after[-1].tobytes() == before[-1].tobytes()
