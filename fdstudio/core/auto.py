@@ -39,17 +39,17 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import valid
+from . import auto_path, valid
+from .auto_vary import VARY_NU_LADDER, fit_frame_nu, fit_path_frame_nu
 from .compound_quality import contour_crossings
 from .curves import Alignment, align_candidates
-from .descriptors import frequencies
 from .laws import check_ratio, progress
 from .phase import default_phases
 from .quality import crossing_counts, sequence_score
 from .sequences import AUTO_OPTIONS
 from .sequences import fixed_frames as interpolate  # auto picks among the fixed modes
 
-__all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "VARY_NU_LADDER", "candidate_settings",
+__all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "SCORINGS", "VARY_NU_LADDER", "candidate_settings",
            "choose", "choose_pairs"]
 
 #: The cut-offs ν casting is tried at (those below N/2; a larger ν keeps every component).
@@ -57,11 +57,8 @@ AUTO_NUS = (2, 4, 6, 10)
 #: Start shifts tried: the shape as given plus the next best peaks, and reversed ones.
 _FORWARD_PEAKS = 3
 _REVERSED_PEAKS = 2
-#: ``vary_nu``: the soft cut-offs tried on a crossing frame, weakest first.
-VARY_NU_LADDER = (48.0, 32.0, 24.0, 16.0, 12.0, 8.0, 6.0, 4.0, 3.0, 2.0)
-#: ``vary_nu``: how many of the best candidates it tries to uncross, and refinement rounds.
+#: ``vary_nu``: how many of the best candidates it tries to uncross.
 _VARY_TRIES = 3
-_VARY_ROUNDS = 3
 #: Compound shapes: rounds of the repair that re-chooses the pairs a crossing involves.
 _REPAIR_ROUNDS = 2
 #: Compound shapes: the most whole-shape sweeps the repair may spend (a score, or the
@@ -79,14 +76,28 @@ class Candidate(NamedTuple):
     crossings: int
     area_deviation: float
     smoothness: float
+    #: ``scoring="path"`` only (docs/math.md §21), None where the search did not need it
+    #: (the candidate could not win): crossing points of the whole path, ``E``, ``D``
+    #: (filled area) and the penalty.
+    path_crossings: int | None = None
+    evenness: float | None = None
+    filled_deviation: float | None = None
+    penalty: float | None = None
+    scoring: str = "frames"
 
-    def key(self) -> tuple[int, float, float]:
-        """The ranking: crossing frames, then area deviation, then smoothness.
+    def key(self) -> tuple[float, float, float]:
+        """The ranking. ``scoring="frames"`` (v0.2): crossing frames, then area
+        deviation, then smoothness. ``"path"``: path crossings, then the penalty, then
+        smoothness (what was not measured ranks last).
 
-        The two measures are rounded to 9 significant digits, so candidates that differ
+        The measures are rounded to 9 significant digits, so candidates that differ
         only by rounding (linear and polar on some pairs) tie, and the fixed order decides.
         """
-        return (self.crossing_frames, _sig(self.area_deviation), _sig(self.smoothness))
+        if self.scoring == "frames":
+            return (self.crossing_frames, _sig(self.area_deviation), _sig(self.smoothness))
+        inf = float("inf")
+        return (inf if self.path_crossings is None else self.path_crossings,
+                inf if self.penalty is None else _sig(self.penalty), _sig(self.smoothness))
 
 
 class ShapeCandidate(NamedTuple):
@@ -113,7 +124,7 @@ def _sig(x: float) -> float:
 def _law_options(options: dict[str, Any]) -> dict[str, Any]:
     """The law options, validated and made JSON-friendly (lists, floats, str)."""
     extra = set(options) - AUTO_OPTIONS
-    options = {k: v for k, v in options.items() if k not in ("vary_nu", "reindex")}
+    options = {k: v for k, v in options.items() if k not in ("vary_nu", "reindex", "scoring")}
     if extra:
         raise ValueError(
             f"mode 'auto' chooses {', '.join(sorted(extra))} itself; it takes only "
@@ -154,6 +165,20 @@ def _mode_candidates(n: int, frames: int) -> list[tuple[str, dict[str, Any]]]:
                              "phase_modes": ["hfs", "linear", "hfs"]}))
     out.append(("polar", {"mode": "polar"}))
     return out
+
+
+#: How auto ranks (docs/math.md §21): ``"path"`` (what a designer sees: crossings along
+#: the whole path, then evenness and area; the default) or ``"frames"`` (v0.2's ranking,
+#: crossings at the frames, then area: what a project file written before it reads).
+SCORINGS = ("path", "frames")
+
+
+def _scoring(options: dict[str, Any]) -> str:
+    value = options.get("scoring", "path")
+    if not isinstance(value, str) or value not in SCORINGS:
+        raise ValueError(f"unknown scoring {valid.shown(value)}; choose one of "
+                         f"{', '.join(SCORINGS)}")
+    return value
 
 
 def _flag(options: dict[str, Any], name: str, default: bool) -> bool:
@@ -250,22 +275,31 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     return outs[best[1]], dict(best[2].settings), [r[2] for r in rows]
 
 
-def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], keep: bool
-            ) -> tuple[list[tuple[tuple, int, Candidate]], dict[int, np.ndarray],
+def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], keep: bool,
+            variants: bool = True) -> tuple[list[tuple[tuple, int, Candidate]], dict[int, np.ndarray],
                        dict[int, np.ndarray]]:
     """Every candidate of :func:`choose` scored: rows ``(key, index, Candidate)`` sorted
     best first; the frames of the best row (``keep=False``) or of every row
     (``keep=True``), by index; and (``keep=True``) every row's crossings per frame.
     The ranking and the choice are :func:`choose`'s."""
     law = _law_options(options)
-    vary = _flag(options, "vary_nu", False)
+    vary = _flag(options, "vary_nu", True)
     _flag(options, "reindex", True)
+    scoring = _scoring(options)
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
+    fixed_options = {k: v for k, v in options.items() if k not in ("vary_nu", "scoring")}
+    if scoring == "path":
+        labelled = candidate_settings(z0, zq, q, **fixed_options)
+        fit = None
+        if vary:
+            def fit(a, b, q_, st, rows):
+                return fit_path_frame_nu(a, b, q_, st, rows, _call)
+        return auto_path.search(z0, zq, q, labelled, s, _call, fit, Candidate, keep,
+                                variants=variants)
     best = None
     outs: dict[int, np.ndarray] = {}
     per: dict[int, np.ndarray] = {}
     rows: list[tuple[tuple, int, Candidate]] = []
-    fixed_options = {k: v for k, v in options.items() if k != "vary_nu"}
     for i, (label, settings) in enumerate(candidate_settings(z0, zq, q, **fixed_options)):
         out = _call(z0, zq, q, settings)
         sc = sequence_score(out, s=s)
@@ -282,7 +316,7 @@ def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], kee
     if vary and q >= 2 and rows[0][2].crossing_frames > 0:
         i = len(rows)
         for _, _, cand in [r for r in rows if r[2].crossing_frames > 0][:_VARY_TRIES]:
-            nus = _fit_frame_nu(z0, zq, q, cand.settings)
+            nus = fit_frame_nu(z0, zq, q, cand.settings, _call)
             if nus is None:
                 continue
             settings = dict(cand.settings, frame_nu=nus)
@@ -300,67 +334,6 @@ def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], kee
     if not keep:
         outs[best[0][1]] = best[1]
     return rows, outs, per
-
-
-def _smooth(spec: np.ndarray, nus: np.ndarray) -> np.ndarray:
-    """Vertices of spectra ``spec`` (rows, N) smoothed as interpolate's ``frame_nu`` does."""
-    k2 = frequencies(spec.shape[1]).astype(float) ** 2
-    w = np.exp(-np.maximum(k2 - 1.0, 0.0)[None, :] / (2.0 * nus[:, None] ** 2))
-    return np.fft.ifft(spec * w, axis=-1)
-
-
-def _fit_frame_nu(z0, zq, q: int, settings: dict[str, Any]) -> list[float | None] | None:
-    """A ``frame_nu`` list that uncrosses the frames of ``settings``, or None if none helps.
-
-    Each crossing in-between frame gets the weakest ν of :data:`VARY_NU_LADDER` that leaves
-    it crossing-free (the strongest if none does); the strength 1/ν² is then spread over
-    the neighbouring frames, falling linearly to 0 over ``max(1, Q // 6)`` frames, so the
-    detail fades out and back in; the end frames stay untouched. Frames that still cross
-    are pushed one step down the ladder, for a few rounds.
-    """
-    base = _call(z0, zq, q, settings)
-    per = crossing_counts(base)
-    bad = [int(f) for f in np.flatnonzero(per[1:-1]) + 1]
-    if not bad:
-        return None
-    spec = np.fft.fft(base, axis=-1)
-    ladder = np.asarray(VARY_NU_LADDER)
-    step = {}
-    remaining = list(bad)
-    for j, nu in enumerate(ladder):
-        if not remaining:
-            break
-        trial = _smooth(spec[remaining], np.full(len(remaining), nu))
-        ok = crossing_counts(trial) == 0
-        for f, good in zip(list(remaining), ok, strict=True):
-            if good:
-                step[f] = j
-                remaining.remove(f)
-    for f in remaining:
-        step[f] = ladder.size - 1
-    width = max(1, q // 6)
-    frames_idx = np.arange(q + 1)
-
-    def spread() -> np.ndarray:
-        beta = np.zeros(q + 1)
-        for f, j in step.items():
-            bump = np.maximum(0.0, 1.0 - np.abs(frames_idx - f) / (width + 1))
-            beta = np.maximum(beta, bump / ladder[j] ** 2)
-        beta[0] = beta[-1] = 0.0
-        return beta
-
-    nus: list[float | None] = []
-    for _ in range(_VARY_ROUNDS):
-        beta = spread()
-        nus = [None if b == 0 else float(1.0 / np.sqrt(b)) for b in beta]
-        out = _call(z0, zq, q, dict(settings, frame_nu=nus))
-        still = np.flatnonzero(crossing_counts(out)[1:-1]) + 1
-        movable = [int(f) for f in still if step.get(int(f), -1) < ladder.size - 1]
-        if not movable:
-            break
-        for f in movable:
-            step[f] = step.get(f, -1) + 1
-    return nus
 
 
 def choose_pairs(z0s, zqs, offsets, frames: int, **options
