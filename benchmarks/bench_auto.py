@@ -1,6 +1,9 @@
 """``auto``: time per pair at N = 256, Q = 20, and crossing-free pairs against fixed modes.
 
-Run on its own (``python benchmarks/bench_auto.py``) or through ``benchmarks/run.py auto``.
+Run on its own (``python benchmarks/bench_auto.py``) or through ``benchmarks/run.py auto``;
+``python benchmarks/bench_auto.py icons [PAIRS]`` times and judges auto on the quality
+benchmark's icon pairs (issue 25: whole-path crossings, evenness, area, time against a
+baseline in the same process), ``icons-compound [PAIRS]`` on its compound pairs.
 Every time is the median of several runs timed with :func:`time.perf_counter`. Set
 ``BENCH_QUICK=1`` for a smoke run with fewer pairs and repeats.
 """
@@ -287,7 +290,122 @@ def compound_rows() -> list[dict]:
     return rows
 
 
-if __name__ == "__main__" and sys.argv[1:] == ["compound"]:
+#: The quality benchmark's icon pairs, matched, N = 256 (keys s{i}_a, s{i}_b; written by a
+#: run of bench_quality's loader), and its compound pairs (the same run's Icon list).
+ICON_SINGLES = Path(os.environ.get("BENCH_ICON_SINGLES", "/tmp/proto/single.npz"))
+ICON_COMPOUND = Path(os.environ.get("BENCH_ICON_COMPOUND", "/tmp/proto/compound.pkl"))
+#: auto's settings compared on the icon pairs: today's default and v0.2's.
+ICON_SETTINGS = [("auto (path score, vary_nu)", {}),
+                 ("auto, v0.2 score", {"scoring": "frames", "vary_nu": False})]
+
+
+def _icon_judged(a, b, settings: dict) -> tuple[bool, float, float]:
+    """(crossing-free along the whole path, E, D) of ``settings``' frames by the
+    benchmark's judge (benchmarks/quality_judge.py)."""
+    import quality_judge
+
+    from fdstudio.core.auto_score import fine_settings
+    kw = dict(settings)
+    z = core.interpolate(a, b, Q, kw.pop("mode"), **kw)
+    fs = fine_settings(settings, Q)
+    fine = core.interpolate(a, b, quality_judge.FINE * Q, fs.pop("mode"), **fs)
+    j = quality_judge.judge(z, fine)
+    return j.path_free, j.evenness, j.area_deviation
+
+
+def icon_rows(pairs: int = 60, reps: int = 3) -> list[dict]:
+    """On the icon pairs: each setting's whole-path crossing-free pairs, pairs with E ≤ 2,
+    area deviation p95 (the judge's), and the median time per pair against a baseline
+    timed in the same process, alternating (linear interpolate + one crossing_counts)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    data = np.load(ICON_SINGLES)
+    rows = []
+    base_t: list[float] = []
+    out: dict[str, dict[str, list]] = {name: {"free": [], "E": [], "D": [], "t": [], "r": []}
+                                       for name, _ in ICON_SETTINGS}
+    for i in range(pairs):
+        a, b = data[f"s{i}_a"], data[f"s{i}_b"]
+        tb = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            quality.crossing_counts(core.interpolate(a, b, Q, "linear"))
+            tb.append(time.perf_counter() - t0)
+        base_t.append(statistics.median(tb))
+        for name, opts in ICON_SETTINGS:
+            ts = []
+            for _ in range(reps):
+                t0 = time.perf_counter()
+                _, settings, _ = choose(a, b, Q, **opts)
+                ts.append(time.perf_counter() - t0)
+            free, e, d = _icon_judged(a, b, settings)
+            rec = out[name]
+            rec["free"].append(free)
+            rec["E"].append(e)
+            rec["D"].append(d)
+            rec["t"].append(statistics.median(ts))
+            rec["r"].append(rec["t"][-1] / base_t[-1])
+    for name, rec in out.items():
+        rows.append({"setting": name, "pairs": pairs,
+                     "whole-path crossing-free": int(np.sum(rec["free"])),
+                     "E <= 2": int(np.sum(np.asarray(rec["E"]) <= 2.0)),
+                     "area deviation p95": f"{np.percentile(rec['D'], 95):.1%}",
+                     "time per pair (ms, median)": round(statistics.median(rec["t"]) * 1e3, 1),
+                     "max (ms)": round(max(rec["t"]) * 1e3, 1),
+                     "× baseline (median)": round(statistics.median(rec["r"]), 1)})
+    rows.append({"setting": "baseline: linear interpolate + crossing_counts", "pairs": pairs,
+                 "time per pair (ms, median)": round(statistics.median(base_t) * 1e3, 2)})
+    return rows
+
+
+def icon_compound_rows(pairs: int = 6, reps: int = 1) -> list[dict]:
+    """choose_matched on the first compound icon pairs: median seconds, crossing-free
+    along the whole path (within and between contours, the judge's count)."""
+    import pickle  # the benchmark's own scratch file of Icon tuples
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import quality_judge
+    from quality_fd import _shape
+
+    from fdstudio.core.auto_score import fine_settings
+    icons = pickle.loads(ICON_COMPOUND.read_bytes())[:pairs]
+    rows = []
+    for name, opts in ICON_SETTINGS:
+        ts, free = [], []
+        for p in icons:
+            m = match_shapes(_shape(p.a), _shape(p.b))
+            tt = []
+            for _ in range(reps):
+                t0 = time.perf_counter()
+                cf, settings, _ = choose_matched(m, Q, **opts)
+                tt.append(time.perf_counter() - t0)
+            ts.append(statistics.median(tt))
+            o = np.asarray(m.offsets)
+            fine = np.empty((quality_judge.FINE * Q + 1, int(o[-1])), dtype=complex)
+            for j, s in enumerate(settings):
+                fs = fine_settings(s, Q)
+                fine[:, o[j]:o[j + 1]] = core.interpolate(m.z0[j], m.zq[j],
+                                                          quality_judge.FINE * Q,
+                                                          fs.pop("mode"), **fs)
+            free.append(quality_judge.judge(cf.frames, fine, o).path_free)
+        rows.append({"setting": "compound " + name, "pairs": len(icons),
+                     "whole-path crossing-free": int(np.sum(free)),
+                     "time per pair (ms, median)": round(statistics.median(ts) * 1e3, 1),
+                     "max (ms)": round(max(ts) * 1e3, 1)})
+    return rows
+
+
+def _print(result: list[dict]) -> None:
+    cols = list(dict.fromkeys(c for r in result for c in r))
+    print(" | ".join(cols))
+    for r in result:
+        print(" | ".join(str(r.get(c, "")) for c in cols))
+
+
+if __name__ == "__main__" and sys.argv[1:2] == ["icons"]:
+    _print(icon_rows(int(sys.argv[2]) if len(sys.argv) > 2 else 60))
+elif __name__ == "__main__" and sys.argv[1:2] == ["icons-compound"]:
+    _print(icon_compound_rows(int(sys.argv[2]) if len(sys.argv) > 2 else 6))
+elif __name__ == "__main__" and sys.argv[1:] == ["compound"]:
     result = compound_rows()
     cols = list(result[0])
     print(" | ".join(cols))

@@ -2,7 +2,8 @@
 the fine grid (benchmarks/bench_quality.py, issue 25 item 5).
 
 Single outlines: :func:`fdstudio.core.match_pair`, then ``interpolate(…, "linear")`` or
-:func:`fdstudio.core.auto.choose` (``vary_nu`` off, then on). Compound shapes:
+:func:`fdstudio.core.auto.choose` (default settings: the path score of docs/math.md §21,
+``vary_nu`` on; then v0.2's score, ``scoring="frames"``, ``vary_nu`` off). Compound shapes:
 :func:`fdstudio.core.match_shapes` (pairing, budget, alignment), then
 :func:`fdstudio.core.interpolate_matched` (linear) or
 :func:`fdstudio.core.compound.choose_matched` (``auto``: the whole-shape choice of
@@ -12,7 +13,8 @@ The whole path: the settings each sequence used (auto's own report) recomputed a
 FINE·Q steps — :func:`fine_settings` scales what counts frames (casting's ``phases``;
 ``frame_nu``, the strength 1/ν² of each frame's soft cut-off, interpolated linearly
 between the frames), so frame FINE·q of the fine grid is frame q (checked: the largest
-difference is reported).
+difference is reported); an evenly paced sequence (``pacing="visual"``) has the same
+path, its frames between fine points (checked against the nearest chord).
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from quality_judge import FINE
 
 from fdstudio import core
 from fdstudio.core.auto import choose
+from fdstudio.core.auto_score import fine_settings as auto_fine_settings
 from fdstudio.core.compound import choose_matched, interpolate_matched, match_shapes
 
 __all__ = ["ROWS", "Sequence", "fine_settings", "single_sequences", "compound_sequences"]
@@ -36,11 +39,8 @@ __all__ = ["ROWS", "Sequence", "fine_settings", "single_sequences", "compound_se
 ROWS: list[tuple[str, dict[str, Any] | None]] = [
     ("FD linear", None),
     ("FD auto", {}),
-    ("FD auto --vary-nu", {"vary_nu": True}),
+    ("FD auto, v0.2 score", {"scoring": "frames", "vary_nu": False}),
 ]
-#: Keywords that do not depend on Q (passed through unchanged).
-_AS_IS = {"mode", "order", "alpha", "nu", "phase_modes", "shift", "reverse", "law", "ratio",
-          "points", "translation", "synthesis", "phase_laws", "phase_ratios"}
 
 
 class Sequence(NamedTuple):
@@ -57,20 +57,13 @@ class Sequence(NamedTuple):
 
 def fine_settings(settings: dict[str, Any], k: int = FINE) -> dict[str, Any]:
     """``interpolate`` keywords for k·Q steps giving, at every k-th frame, the frames of
-    ``settings`` at Q steps, and in between the same path."""
-    unknown = set(settings) - _AS_IS - {"phases", "frame_nu"}
-    if unknown:
-        raise ValueError(f"no fine-grid rule for {', '.join(sorted(unknown))}")
-    out = {key: v for key, v in settings.items() if key in _AS_IS}
-    if "phases" in settings:
-        out["phases"] = [int(p) * k for p in settings["phases"]]
-    if settings.get("frame_nu") is not None:
-        nus = settings["frame_nu"]
-        beta = np.array([0.0 if v is None else 1.0 / float(v) ** 2 for v in nus])
-        fine = np.interp(np.arange(k * (len(nus) - 1) + 1) / k, np.arange(len(nus)), beta)
-        out["frame_nu"] = [None if b <= 0 else float(1.0 / np.sqrt(b)) for b in fine]
-        out["frame_nu"][0] = out["frame_nu"][-1] = None
-    return out
+    ``settings`` at Q steps, and in between the same path: the engine's own
+    :func:`fdstudio.core.auto_score.fine_settings` (what ``auto`` scores), the clock left
+    out (even pacing re-times the path, it does not change it)."""
+    q = len(settings["frame_nu"]) - 1 if settings.get("frame_nu") is not None else None
+    if q is None:
+        q = sum(settings["phases"]) if "phases" in settings else 1
+    return auto_fine_settings(settings, q, k)
 
 
 def _call(z0, zq, frames: int, settings: dict[str, Any]) -> np.ndarray:
@@ -87,8 +80,21 @@ def _timed(fn: Callable[[], Any], repeats: int) -> tuple[Any, float]:
     return out, statistics.median(runs)
 
 
-def _mismatch(frames: np.ndarray, fine: np.ndarray, k: int) -> float:
-    return float(np.abs(fine[::k] - frames).max())
+def _mismatch(frames: np.ndarray, fine: np.ndarray, k: int, paced: bool = False) -> float:
+    """How far the frames are from the fine path: frame q against fine point k·q on the
+    paper's clock; on the visual clock (``paced``: the frames sit between fine points,
+    docs/math.md §20) each frame against the nearest chord of two neighbouring fine
+    points, the largest vertex distance."""
+    if not paced:
+        return float(np.abs(fine[::k] - frames).max())
+    a, d = fine[:-1], np.diff(fine, axis=0)
+    worst = 0.0
+    for z in frames:
+        x = z[None, :] - a
+        dd = np.maximum(np.sum(np.abs(d) ** 2, axis=1), 1e-300)
+        f = np.clip(np.sum((np.conj(d) * x).real, axis=1) / dd, 0.0, 1.0)
+        worst = max(worst, float(np.abs(x - f[:, None] * d).max(axis=1).min()))
+    return worst
 
 
 def _describe(settings: dict[str, Any]) -> str:
@@ -99,6 +105,8 @@ def _describe(settings: dict[str, Any]) -> str:
         text += " " + ":".join(map(str, settings["phases"]))
     if settings.get("frame_nu") is not None:
         text += ", varying ν"
+    if settings.get("pacing") == "visual":
+        text += ", even pacing"
     if settings.get("shift") or settings.get("reverse"):
         text += (", reversed" if settings.get("reverse") else "") + \
             f", start {settings.get('shift', 0):+d}"
@@ -119,7 +127,7 @@ def single_sequences(a: np.ndarray, b: np.ndarray, frames: int, repeats: int = 3
             (z, settings, _), t = _timed(lambda opts=opts: choose(am, bm, frames, **opts), 1)
         fine = _call(am, bm, k * frames, fine_settings(settings, k))
         out[label] = Sequence(z, fine, off, t + t_match, _describe(settings),
-                              _mismatch(z, fine, k))
+                              _mismatch(z, fine, k, settings.get("pacing") == "visual"))
     return out
 
 
@@ -149,5 +157,6 @@ def compound_sequences(a: Icon, b: Icon, frames: int, repeats: int = 3,
                 fine[:, o[j]:o[j + 1]] = _call(matched.z0[j], matched.zq[j], k * frames,
                                                fine_settings(s, k))
             text = "; ".join(_describe(s) for s in settings)
-        out[label] = Sequence(z, fine, o, t + t_match, text, _mismatch(z, fine, k))
+        paced = opts is not None and any(s.get("pacing") == "visual" for s in settings)
+        out[label] = Sequence(z, fine, o, t + t_match, text, _mismatch(z, fine, k, paced))
     return out

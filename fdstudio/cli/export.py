@@ -104,9 +104,11 @@ def add_parser(sub: Any, shapes_help: str) -> None:
     cast.add_argument("--phase-modes", type=phase_modes, metavar="M1,M2,M3",
                       help="mode of each phase (default: hfs,linear,hfs)")
     auto = ex.add_argument_group("auto (--mode auto)")
-    auto.add_argument("--vary-nu", action="store_true", dest="vary_nu",
+    auto.add_argument("--vary-nu", action="store_const", const=True, dest="vary_nu",
                       help="where every fixed setting still crosses, also try a cut-off nu "
-                           "varying along the sequence (the end frames stay exact)")
+                           "varying along the sequence, the end frames exact (the default)")
+    auto.add_argument("--no-vary-nu", action="store_const", const=False, dest="vary_nu",
+                      help="auto keeps to its fixed settings (no varying cut-off)")
     g = add_matching(ex)
     g.add_argument(
         "--keep-units", action="store_true",
@@ -129,8 +131,8 @@ def interp_options(ns: argparse.Namespace) -> dict[str, Any]:
         opts["pacing"] = ns.pacing
     if ns.mode == "auto":
         # auto takes the law only and chooses the rest itself
-        if ns.vary_nu:
-            opts["vary_nu"] = True
+        if ns.vary_nu is not None:  # on by default
+            opts["vary_nu"] = ns.vary_nu
         return opts
     opts["order"] = "high-first" if ns.order is None else ns.order
     opts["alpha"] = "complex" if ns.alpha is None else ns.alpha
@@ -176,8 +178,9 @@ def check_export_args(ns: argparse.Namespace, counts: Sequence[int]) -> None:
         for flag, value in (("--order", ns.order), ("--alpha", ns.alpha)):
             if value is not None:
                 raise CliError(f"{flag} does not apply to --mode auto (auto chooses it)")
-    elif ns.vary_nu:
-        raise CliError(f"--vary-nu only applies to --mode auto (the mode is {ns.mode})")
+    elif ns.vary_nu is not None:
+        flag = "--vary-nu" if ns.vary_nu else "--no-vary-nu"
+        raise CliError(f"{flag} only applies to --mode auto (the mode is {ns.mode})")
     if ns.mode != "cast":
         for flag, value in (("--nu", ns.nu), ("--phases", ns.phases),
                             ("--phase-modes", ns.phase_modes)):

@@ -49,8 +49,8 @@ from .quality import crossing_counts, sequence_score
 from .sequences import AUTO_OPTIONS
 from .sequences import fixed_frames as interpolate  # auto picks among the fixed modes
 
-__all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "SCORINGS", "VARY_NU_LADDER", "candidate_settings",
-           "choose", "choose_pairs"]
+__all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "SCORINGS", "VARY_NU_LADDER",
+           "candidate_settings", "choose", "choose_pairs"]
 
 #: The cut-offs ν casting is tried at (those below N/2; a larger ν keeps every component).
 AUTO_NUS = (2, 4, 6, 10)
@@ -276,7 +276,8 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
 
 
 def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], keep: bool,
-            variants: bool = True) -> tuple[list[tuple[tuple, int, Candidate]], dict[int, np.ndarray],
+            variants: bool = True
+            ) -> tuple[list[tuple[Any, int, Candidate]], dict[int, np.ndarray],
                        dict[int, np.ndarray]]:
     """Every candidate of :func:`choose` scored: rows ``(key, index, Candidate)`` sorted
     best first; the frames of the best row (``keep=False``) or of every row

@@ -40,7 +40,7 @@ VARIANTS: tuple[tuple[str, dict[str, Any]], ...] = (
     ("even pacing", {"pacing": "visual"}),
 )
 #: How many of the best candidates on the paper's clock are also paced evenly.
-VISUAL_TRIES = 3
+VISUAL_TRIES = 2
 
 Call = Callable[[np.ndarray, np.ndarray, int, dict[str, Any]], np.ndarray]
 
@@ -85,9 +85,10 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
         d = sc.area_deviation(sc.filled(outs[i]), s) if b.crossing_frames == 0 else 0.0
         bound.append((b.crossing_frames, sc.W_AREA * d))
     order = sorted(range(n), key=lambda i: (bound[i], i))
-    rows: dict[int, tuple[tuple, Any]] = {}
+    rows: dict[int, tuple[Any, Any]] = {}
     fine_rows: dict[int, np.ndarray] = {}
     best: tuple | None = None
+    best_i = -1
 
     def beaten(lo: tuple[int, float]) -> bool:
         if best is None:
@@ -97,13 +98,16 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
         return lo[1] > best[1] * (1 + 1e-9) + 1e-12
 
     def scored(i: int, label: str, settings: dict[str, Any], frames: np.ndarray,
-               ps: sc.PathScore, b) -> tuple[tuple, Any]:
+               ps: sc.PathScore, b) -> tuple[tuple | None, Any]:
+        whole = not np.isnan(ps.penalty)
         cand = make(label=label, settings=settings, crossing_frames=b.crossing_frames,
                     crossings=b.crossings, area_deviation=b.area_deviation,
                     smoothness=b.smoothness, path_crossings=ps.path_crossings,
-                    evenness=ps.evenness, filled_deviation=ps.area_deviation,
-                    penalty=ps.penalty, scoring="path")
-        return cand.key(), cand
+                    evenness=ps.evenness if whole else None,
+                    filled_deviation=ps.area_deviation,
+                    penalty=ps.penalty if whole else None, scoring="path")
+        return (cand.key() if whole else None), cand
+
 
     for i in order:
         label, settings = labelled[i]
@@ -115,34 +119,36 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
                                   scoring="path"))
             continue
         fine = call(z0, zq, FINE * q, sc.fine_settings(settings, q))
-        fr = sc.crossing_rows(fine)
-        fine_rows[i] = fr
+        fr, whole = sc.bounded_rows(fine, None if best is None else int(best[0]))
         path = int(np.count_nonzero(fr[1:-1]))
-        if beaten((path, 0.0)):
+        if whole:
+            fine_rows[i] = fr
+        if not whole or beaten((path, 0.0)):
             rows[i] = (None, make(label=label, settings=settings,
                                   crossing_frames=b.crossing_frames, crossings=b.crossings,
                                   area_deviation=b.area_deviation, smoothness=b.smoothness,
                                   path_crossings=path, scoring="path"))
             continue
-        ps = sc.path_score(outs[i], fine, s, fine_rows=fr)
+        ps = sc.path_score(outs[i], fine, s, fine_rows=fr, limit=None if best is None else best[:2])
         rows[i] = scored(i, label, settings, outs[i], ps, b)
         key = rows[i][0]
-        if best is None or (key, i) < (best, best_i):
+        if key is not None and (best is None or (key, i) < (best, best_i)):
             best, best_i = key, i
     # the other variants, for the best few on the paper's clock
     assert best is not None
     top = sorted((r[0], i) for i, r in rows.items() if r[0] is not None and r[0][0] == best[0])
-    extra_rows: list[tuple[tuple, Any, np.ndarray]] = []
+    extra_rows: list[tuple[Any, Any, np.ndarray]] = []
     for _, i in top[:VISUAL_TRIES if variants else 0]:
         label, settings = labelled[i]
         for vlabel, extra in VARIANTS[1:]:
             frames, on_grid = _variant(z0, zq, q, settings, extra, outs[i])
             ps = sc.path_score(frames, np.zeros((0, z0.size), dtype=complex), s,
-                               on_grid=on_grid, fine_rows=fine_rows[i])
+                               on_grid=on_grid, fine_rows=fine_rows[i],
+                               limit=_limit_of(extra_rows, best))
             b = sequence_score(frames, s=s)
             key, cand = scored(i, f"{label}, {vlabel}", dict(settings, **extra), frames, ps, b)
             extra_rows.append((key, cand, frames))
-    table: list[tuple[tuple, int, Any]] = []
+    table: list[tuple[Any, int, Any]] = []
     frames_of: dict[int, np.ndarray] = {}
     for i in range(n):
         key, cand = rows[i]
@@ -159,13 +165,13 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
             if seen >= 3 or "pacing" in cand.settings:
                 continue
             seen += 1
-            nus = fit(z0, zq, q, cand.settings, fine_rows.get(i))
-            if nus is None:
+            fitted = fit(z0, zq, q, cand.settings, fine_rows.get(i))
+            if fitted is None:
                 continue
-            settings = dict(cand.settings, frame_nu=nus)
+            settings = dict(cand.settings, frame_nu=fitted[0])
             frames = call(z0, zq, q, settings)
-            fine = call(z0, zq, FINE * q, sc.fine_settings(settings, q))
-            ps = sc.path_score(frames, fine, s)
+            ps = sc.path_score(frames, np.zeros((0, z0.size), dtype=complex), s,
+                               fine_rows=fitted[1], limit=_limit_of(table, None))
             b = sequence_score(frames, s=s)
             key, new = scored(len(table), f"{cand.label}, varying ν", settings, frames, ps, b)
             frames_of[len(table)] = frames
@@ -177,6 +183,15 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
         return ordered, frames_of, per
     top_i = ordered[0][1]
     return ordered, {top_i: frames_of[top_i]}, per
+
+
+def _limit_of(rows, best: tuple | None) -> tuple[float, float] | None:
+    """The best (path crossings, penalty) among ``rows`` (and ``best``)."""
+    keys = [r[0] for r in rows if r[0] is not None] + ([best] if best is not None else [])
+    if not keys:
+        return None
+    top = min(keys)
+    return (top[0], top[1])
 
 
 def _scored_rows(table):

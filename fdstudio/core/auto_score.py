@@ -27,7 +27,7 @@ from .phase import default_phases
 from .quality import crossing_counts
 
 __all__ = ["W_EVEN", "W_AREA", "PathScore", "fine_settings", "meeting_pairs",
-           "crossing_rows", "area_deviation", "evenness", "penalty", "path_score"]
+           "crossing_rows", "bounded_rows", "area_deviation", "evenness", "penalty", "path_score"]
 
 #: The penalty's weight on unevenness ``max(E − 1, 0)`` (docs/math.md §21).
 W_EVEN = 1.0
@@ -86,6 +86,29 @@ def meeting_pairs(keys: np.ndarray, offsets) -> list[tuple[int, int]]:
     if not total.any():
         return []
     return [(j, k) for j in range(c) for k in range(j + 1, c) if _pair_between(z, o, j, k).any()]
+
+
+#: Rows of a fine path checked at a time while a bound may stop the check.
+_BLOCK = 16
+
+
+def bounded_rows(frames: np.ndarray, limit: int | None, offsets=None,
+                 exempt: list[tuple[int, int]] | None = None) -> tuple[np.ndarray, bool]:
+    """:func:`crossing_rows` of a sequence, block by block, stopping once more than
+    ``limit`` in-between rows cross (None: no limit). Returns the rows (those past the
+    stop read False) and whether every row was checked."""
+    z = np.asarray(frames, dtype=complex)
+    if limit is None:
+        return crossing_rows(z, offsets, exempt), True
+    out = np.zeros(z.shape[0], dtype=bool)
+    # the middle first: where a path most often folds (and the check can stop soonest)
+    starts = sorted(range(0, z.shape[0], _BLOCK),
+                    key=lambda a: (abs(2 * a + _BLOCK - z.shape[0]), a))
+    for n, a in enumerate(starts):
+        out[a:a + _BLOCK] = crossing_rows(z[a:a + _BLOCK], offsets, exempt)
+        if np.count_nonzero(out[1:-1]) > limit and n + 1 < len(starts):
+            return out, False
+    return out, True
 
 
 def crossing_rows(frames: np.ndarray, offsets=None,
@@ -160,16 +183,23 @@ def penalty(even: float, deviation: float) -> float:
 
 def path_score(frames: np.ndarray, fine: np.ndarray, s: np.ndarray, offsets=None,
                exempt: list[tuple[int, int]] | None = None, on_grid: bool = True,
-               fine_rows: np.ndarray | None = None) -> PathScore:
+               fine_rows: np.ndarray | None = None,
+               limit: tuple[float, float] | None = None) -> PathScore:
     """The whole score of one candidate: ``frames`` (Q + 1, N) as shown, ``fine`` its
     path at ``FINE·Q`` steps. ``on_grid``: the frames are points of the fine grid (the
     paper's clock); otherwise (the visual clock) their own crossings count as well.
-    ``fine_rows``: the fine path's crossing rows when already known."""
+    ``fine_rows``: the fine path's crossing rows when already known. ``limit``: the best
+    (path crossings, penalty) found so far; a candidate with more path crossings, or as
+    many and ``W_AREA·D`` alone above that penalty, cannot win, and its ``E`` (shapely on
+    every step) is not measured: evenness and penalty are then NaN."""
     rows = crossing_rows(fine, offsets, exempt) if fine_rows is None else fine_rows
     path = int(np.count_nonzero(rows[1:-1]))
     own = crossing_rows(frames, offsets, exempt)
     if not on_grid:
         path += int(np.count_nonzero(own[1:-1]))
     dev = area_deviation(filled(frames, offsets, own), s)
+    if limit is not None and (path > limit[0] or (
+            path == limit[0] and W_AREA * dev > limit[1] * (1 + 1e-9) + 1e-12)):
+        return PathScore(path, float("nan"), dev, float("nan"))
     even = evenness(frames, offsets)
     return PathScore(path, even, dev, penalty(even, dev))

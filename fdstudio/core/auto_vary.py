@@ -117,9 +117,11 @@ def _near(points: np.ndarray, q: int, k: int) -> set[int]:
 
 
 def fit_path_frame_nu(z0, zq, q: int, settings: dict[str, Any], fine_rows: np.ndarray | None,
-                      call: Call, k: int = FINE) -> list[float | None] | None:
-    """A ``frame_nu`` list under which fewer points of the whole path cross, or None when
-    none of it crosses (``fine_rows``: its crossing points, when known)."""
+                      call: Call, k: int = FINE
+                      ) -> tuple[list[float | None], np.ndarray] | None:
+    """A ``frame_nu`` list under which fewer points of the whole path cross, and the
+    crossing points of the path under it; None when none of the path crosses
+    (``fine_rows``: its crossing points, when known)."""
     fine = call(z0, zq, k * q, fine_settings(settings, q, k))
     rows = crossing_rows(fine) if fine_rows is None else fine_rows
     bad = np.flatnonzero(rows[1:-1]) + 1
@@ -140,11 +142,21 @@ def fit_path_frame_nu(z0, zq, q: int, settings: dict[str, Any], fine_rows: np.nd
     for j, n in zip(bad.tolist(), need.tolist(), strict=True):
         for f in _near(np.array([j]), q, k):
             step[f] = max(step.get(f, 0), int(n))
+    base = rows.copy()
+
+    def check(nus: list[float | None]) -> np.ndarray:
+        # only the points a cut-off touches can change: the rest keep the base's rows
+        fs = fine_settings(dict(settings, frame_nu=nus), q, k)
+        live = np.flatnonzero([v is not None for v in fs["frame_nu"]])
+        out = base.copy()
+        if live.size:
+            out[live] = crossing_rows(call(z0, zq, k * q, fs)[live])
+        return out
+
     nus = _spread(step, q)
+    rows = check(nus)
     for _ in range(_PATH_ROUNDS):
-        trial = dict(settings, frame_nu=nus)
-        still = np.flatnonzero(crossing_rows(call(z0, zq, k * q, fine_settings(trial, q, k)))
-                               [1:-1]) + 1
+        still = np.flatnonzero(rows[1:-1]) + 1
         moved = False
         for f in _near(still, q, k):
             if step.get(f, -1) < ladder.size - 1:
@@ -153,4 +165,5 @@ def fit_path_frame_nu(z0, zq, q: int, settings: dict[str, Any], fine_rows: np.nd
         if not moved:
             break
         nus = _spread(step, q)
-    return nus
+        rows = check(nus)
+    return nus, rows

@@ -100,14 +100,15 @@ def _tuple3(value, name, default):
 _OPTIONS = {
     "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
     "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse", "frame_nu",
-    "vary_nu", "reindex",
+    "vary_nu", "reindex", "scoring",
 }
 #: What ``mode="auto"`` takes: the law, how c(0) moves, whether it may go past its fixed
 #: candidates (``vary_nu``) and whether it may re-index the end shape (``reindex``); it
 #: chooses everything else.
-AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation", "vary_nu", "reindex"})
+AUTO_OPTIONS = frozenset({"law", "ratio", "points", "translation", "vary_nu", "reindex",
+                          "scoring"})
 #: The options only ``mode="auto"`` reads.
-_AUTO_ONLY = ("vary_nu", "reindex")
+_AUTO_ONLY = ("vary_nu", "reindex", "scoring")
 
 
 def _frame_nu(frames: int, options) -> tuple[np.ndarray, np.ndarray] | None:

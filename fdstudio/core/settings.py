@@ -14,6 +14,8 @@ from .phase import default_phases
 __all__ = ["MorphSettings", "SettingsError"]
 
 _RESAMPLE = ("arclength", "pseudo")
+#: auto's rankings (fdstudio.core.auto.SCORINGS; core.auto imports more than settings may)
+_SCORINGS = ("path", "frames")
 
 
 class SettingsError(ValueError):
@@ -36,7 +38,11 @@ class MorphSettings:
     (:func:`fdstudio.core.auto.choose`); a file without it (written before it existed)
     reads as False. ``pacing`` is the clock the law runs on (docs/math.md §20):
     ``"descriptor"`` (the paper's, the default, and what a file without it reads as) or
-    ``"visual"`` (even: the same path re-timed by the area it changes).
+    ``"visual"`` (even: the same path re-timed by the area it changes). ``scoring``
+    (read by auto only, docs/math.md §21) is how auto ranks: ``"path"`` (new settings)
+    or ``"frames"`` (v0.2's ranking: what a file without it reads as, so a saved file
+    keeps its frames). Switching to auto from another mode turns ``vary_nu`` on and
+    takes the path score, unless the change sets them.
     """
 
     mode: str = "hfs"
@@ -56,6 +62,7 @@ class MorphSettings:
     align: bool = True
     vary_nu: bool = False
     pacing: str = "descriptor"
+    scoring: str = "path"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -116,6 +123,9 @@ class MorphSettings:
             able = " or ".join(repr(m) for m in MODES if "vary_nu" in mode_spec(m).params)
             bad(f"a varying cut-off (vary_nu) is chosen by mode {able}; it does not apply "
                 f"to mode {valid.shown(self.mode)}")
+        if not isinstance(self.scoring, str) or self.scoring not in _SCORINGS:
+            bad(f"unknown scoring {valid.shown(self.scoring)}; choose one of "
+                f"{', '.join(_SCORINGS)}")
         if not isinstance(self.pacing, str) or self.pacing not in PACINGS:
             bad(f"unknown pacing {valid.shown(self.pacing)}; choose one of "
                 f"{', '.join(PACINGS)}")
@@ -152,6 +162,7 @@ class MorphSettings:
             opts["phase_laws"] = self.phase_laws
         if "vary_nu" in params:
             opts["vary_nu"] = self.vary_nu
+            opts["scoring"] = self.scoring
         if self.pacing != "descriptor":  # the paper's clock is interpolate's default
             opts["pacing"] = self.pacing
         return opts
@@ -161,9 +172,13 @@ class MorphSettings:
 
         Changing ``mode`` to one that does not read ``vary_nu`` turns it off unless
         ``changes`` sets it: leaving auto (a combo in the GUI) must not fail on a field
-        that only auto reads.
+        that only auto reads. Changing it to ``"auto"`` from another mode turns
+        ``vary_nu`` on and ``scoring`` to ``"path"`` unless ``changes`` sets them.
         """
         mode = changes.get("mode", self.mode)
+        if mode == "auto" and self.mode != "auto":  # into auto: today's auto
+            changes.setdefault("vary_nu", True)
+            changes.setdefault("scoring", "path")
         if "vary_nu" not in changes and mode in MODES and "vary_nu" not in mode_spec(mode).params:
             changes["vary_nu"] = False
         return replace(self, **changes)
@@ -185,7 +200,8 @@ class MorphSettings:
         unknown = set(data) - names
         if unknown:
             raise SettingsError(f"unknown setting(s): {', '.join(sorted(unknown))}")
-        kw: dict[str, Any] = {}
+        # a file written before auto's path score keeps v0.2's ranking, so its frames
+        kw: dict[str, Any] = {} if "scoring" in data else {"scoring": "frames"}
         for key, value in data.items():
             if key in ("phases", "phase_modes", "phase_laws") and value is not None:
                 if not isinstance(value, list | tuple):
