@@ -176,7 +176,8 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
             key, new = scored(len(table), f"{cand.label}, varying ν", settings, frames, ps, b)
             frames_of[len(table)] = frames
             table.append((key, len(table), new))
-    ordered = sorted(_scored_rows(table)) + [r for r in table if r[0] is None]
+    # every row by its key (what was not measured ranks after what was), then the order
+    ordered = sorted(((r[2].key(), r[1], r[2]) for r in table), key=lambda r: (r[0], r[1]))
     per = {}
     if keep:
         per = {i: sc.crossing_rows(z).astype(np.int64) for i, z in frames_of.items()}

@@ -28,6 +28,9 @@ from fdstudio.core.auto import candidate_settings, choose
 from fdstudio.core.quality import sequence_score
 
 SEEDS = st.integers(0, 2**32 - 1)
+#: v0.2's auto (crossing frames, then area; no varying cut-off): what these tests assert
+#: (the path score of docs/math.md §21 is tests/core/test_auto_path.py's)
+V02 = {"scoring": "frames", "vary_nu": False}
 
 
 def blob(seed: int, n: int, wobble: float = 0.35) -> np.ndarray:
@@ -56,7 +59,7 @@ def call(z0, zq, q, s):
                             {"law": "curve", "points": [[0.3, 0.1], [0.7, 0.8]]}]))
 def test_auto_properties(seed, n, frames, law):
     z0, zq = match_pair(blob(seed, n), preset("star:5@64") * 1.3, n=n)
-    out, chosen, table = choose(z0, zq, frames, **law)
+    out, chosen, table = choose(z0, zq, frames, **V02, **law)
     assert out.shape == (frames + 1, n)
     # never worse than the best of its own candidates: the chosen one is the first row
     keys = [c.key() for c in table]
@@ -78,9 +81,9 @@ def test_auto_properties(seed, n, frames, law):
     # the settings reproduce the frames exactly, also through JSON and mode="auto"
     assert np.array_equal(call(z0, zq, frames, chosen), out)
     assert np.array_equal(call(z0, zq, frames, json.loads(json.dumps(chosen))), out)
-    assert np.array_equal(interpolate(z0, zq, frames, "auto", **law), out)
+    assert np.array_equal(interpolate(z0, zq, frames, "auto", **V02, **law), out)
     # deterministic
-    again, chosen2, table2 = choose(z0, zq, frames, **law)
+    again, chosen2, table2 = choose(z0, zq, frames, **V02, **law)
     assert np.array_equal(again, out) and chosen2 == chosen
     assert [c.label for c in table2] == [c.label for c in table]
 
@@ -117,7 +120,7 @@ def test_auto_beats_a_crossing_fixed_setting():
     z0, zq = match_pair(preset("star:5@256"), preset("heart@256"))
     hfs = sequence_score(interpolate(z0, zq, 20, "hfs"))
     assert hfs.crossing_frames > 0
-    out, chosen, table = choose(z0, zq, 20)
+    out, chosen, table = choose(z0, zq, 20, **V02)
     assert sequence_score(out).crossing_frames == 0
     assert table[0].crossing_frames == 0 and table[-1].crossing_frames > 0
 
@@ -276,9 +279,9 @@ def test_bad_frame_nu_is_refused(value, match):
 
 def test_vary_nu_uncrosses_where_no_fixed_setting_does():
     a, b = match_pair(hard_blob(7), hard_blob(18))
-    out, chosen, table = choose(a, b, 12)
+    out, chosen, table = choose(a, b, 12, **V02)
     assert table[0].crossing_frames > 0  # the oracle over the fixed candidates crosses
-    out2, chosen2, table2 = choose(a, b, 12, vary_nu=True)
+    out2, chosen2, table2 = choose(a, b, 12, scoring="frames", vary_nu=True)
     assert table2[0].crossing_frames == 0 and "frame_nu" in chosen2
     assert sequence_score(out2).crossing_frames == 0
     # end frames exact, every frame that is not smoothed is the fixed candidate's own
@@ -292,16 +295,16 @@ def test_vary_nu_uncrosses_where_no_fixed_setting_does():
     assert np.array_equal(out2[0], a) and np.array_equal(out2[-1], plain[-1])
     # reproducible, through JSON and mode="auto"
     assert np.array_equal(call(a, b, 12, json.loads(json.dumps(chosen2))), out2)
-    assert np.array_equal(interpolate(a, b, 12, "auto", vary_nu=True), out2)
+    assert np.array_equal(interpolate(a, b, 12, "auto", scoring="frames", vary_nu=True), out2)
     # and never worse than the fixed candidates
     assert table2[0].key() <= min(c.key() for c in table)
 
 
 def test_vary_nu_changes_nothing_when_a_fixed_setting_is_clean():
     z0, zq = match_pair(preset("star:5@128"), preset("heart@128"))
-    out, chosen, table = choose(z0, zq, 12)
+    out, chosen, table = choose(z0, zq, 12, **V02)
     assert table[0].crossing_frames == 0
-    out2, chosen2, table2 = choose(z0, zq, 12, vary_nu=True)
+    out2, chosen2, table2 = choose(z0, zq, 12, scoring="frames", vary_nu=True)
     assert np.array_equal(out, out2) and chosen == chosen2 and len(table) == len(table2)
 
 
@@ -321,11 +324,17 @@ def test_reindex_false_keeps_the_end_shape_as_given(seed, n, q):
     given_only = candidate_settings(a, b, q, reindex=False)
     # the candidates without a shift or reversal, in the same order
     assert given_only == [c for c in every if "shift" not in c[1] and "reverse" not in c[1]]
-    out, chosen, table = choose(a, b, q, reindex=False)
+    out, chosen, table = choose(a, b, q, reindex=False, **V02)
     assert len(table) == len(given_only)
     np.testing.assert_array_equal(out[-1], b)
     np.testing.assert_array_equal(out[0], a)
-    np.testing.assert_array_equal(interpolate(a, b, q, "auto", reindex=False), out)
+    np.testing.assert_array_equal(interpolate(a, b, q, "auto", reindex=False, **V02), out)
+    np.testing.assert_array_equal(interpolate(a, b, q, **chosen), out)
+    # the path score (the default) keeps the end shape as given too
+    out, chosen, table = choose(a, b, q, reindex=False)
+    assert all("shift" not in c.settings and "reverse" not in c.settings for c in table)
+    np.testing.assert_array_equal(out[-1], b)
+    np.testing.assert_array_equal(out[0], a)
     np.testing.assert_array_equal(interpolate(a, b, q, **chosen), out)
 
 
