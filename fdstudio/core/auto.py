@@ -35,11 +35,12 @@ one of its candidates for every pair. One contour pair is :func:`choose` alone.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import auto_path, valid
+from . import auto_pairs, auto_path, valid
 from .auto_vary import VARY_NU_LADDER, fit_frame_nu, fit_path_frame_nu
 from .compound_quality import contour_crossings
 from .curves import Alignment, align_candidates
@@ -111,10 +112,15 @@ class ShapeCandidate(NamedTuple):
     crossings: int
     area_deviation: float
     smoothness: float
+    path_crossings: int | None = None
+    evenness: float | None = None
+    filled_deviation: float | None = None
+    penalty: float | None = None
+    scoring: str = "frames"
 
-    def key(self) -> tuple[int, float, float]:
+    def key(self) -> tuple[float, float, float]:
         """The ranking of :meth:`Candidate.key`, on the whole shape."""
-        return (self.crossing_frames, _sig(self.area_deviation), _sig(self.smoothness))
+        return Candidate.key(self)  # type: ignore[arg-type]  # the same fields
 
 
 def _sig(x: float) -> float:
@@ -337,7 +343,8 @@ def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], kee
     return rows, outs, per
 
 
-def choose_pairs(z0s, zqs, offsets, frames: int, **options
+def choose_pairs(z0s, zqs, offsets, frames: int,
+                 place: Callable[[np.ndarray], np.ndarray] | None = None, **options
                  ) -> tuple[np.ndarray, tuple[dict[str, Any], ...], tuple[list[Candidate], ...],
                             list[ShapeCandidate]]:
     """``auto`` on a compound shape: a setting per contour pair, never worse on the whole
@@ -392,7 +399,12 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     q = valid.count("frames", frames, 1)
     valid.frame_budget("frames", q, int(o[-1]))
     law = _law_options(opts)
-    if c == 1:  # one pair: the whole shape is that pair, its choice stands
+    scoring = _scoring(opts)
+    # each pair ranks its candidates on its own contour by the frames (cheap); under the
+    # path score the whole shape then decides by the path score
+    opts["scoring"] = "frames"
+    if c == 1 and scoring == "frames" and place is None:
+        # one pair: the whole shape is that pair, its choice stands
         out, settings, table = choose(z0s[0], zqs[0], q, **opts)
         top = table[0]
         return out, (settings,), (table,), [ShapeCandidate(
@@ -410,6 +422,13 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
         searches.append(_search(z0, zq, q, opts, keep=True))
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
     tables = tuple([r[2] for r in rows] for rows, _, _ in searches)
+    labels = [label for label, _ in _mode_candidates(max(int(n) for n in np.diff(o)), q)]
+    if scoring == "path":
+        out, top, shape_table = auto_pairs.choose_path(
+            [np.asarray(z, dtype=complex) for z in z0s],
+            [np.asarray(z, dtype=complex) for z in zqs], o, q, s, searches, labels, _call,
+            ShapeCandidate, place)
+        return out, top.settings, tables, shape_table
     cands = [{r[1]: r[2] for r in rows} for rows, _, _ in searches]
     work = np.empty((q + 1, int(o[-1])), dtype=complex)
 
@@ -429,6 +448,8 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
         """Whether ``assign`` cannot score below ``best_key``: its in-between frames
         crossed within contours alone are more, or as many with a larger area deviation
         (its area deviation is exact but for rounding and the scale, bounded)."""
+        if place is not None:  # placed contours may cross where their own did not
+            return False
         hit = np.zeros(q + 1, dtype=bool) if fixed is None else fixed.copy()
         for j, i in enumerate(assign):
             hit |= searches[j][2][i] > 0
@@ -445,7 +466,7 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     def score(label: str, assign: list[int]) -> ShapeCandidate:
         for j, i in enumerate(assign):
             work[:, o[j] : o[j + 1]] = searches[j][1][i]
-        sc = sequence_score(work, o, s=s)
+        sc = sequence_score(work if place is None else place(work), o, s=s)
         return ShapeCandidate(label, tuple(cands[j][i].settings for j, i in enumerate(assign)),
                               sc.crossing_frames, sc.crossings, sc.area_deviation, sc.smoothness)
 
@@ -456,7 +477,6 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     best = scored[0]
     # the uniform candidates: one mode candidate's label for every pair
     by_label = [{cd.label: i for i, cd in cand.items()} for cand in cands]
-    labels = [label for label, _ in _mode_candidates(max(int(n) for n in np.diff(o)), q)]
     for label in labels:
         assign = [lab.get(label, own[j]) for j, lab in enumerate(by_label)]
         if assign == own or hopeless(assign, best[0]):
@@ -507,4 +527,5 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     for j, i in enumerate(best[3]):
         work[:, o[j] : o[j + 1]] = searches[j][1][i]
     scored.sort(key=lambda r: (r[0], r[1]))
-    return work, best[2].settings, tables, [r[2] for r in scored]
+    return (work if place is None else place(work)), best[2].settings, tables, [
+        r[2] for r in scored]

@@ -52,7 +52,7 @@ def interpolate_descriptors(c0, cq, frames: int, mode: str = "linear", **options
         # auto scores polygons: choose on the synthesised shapes, then run its choice here
         c0, cq, frames, _ = _prepare_spectra(c0, cq, frames, mode, options)
         chosen = dict(choose(synthesize(c0), synthesize(cq), frames, **options)[1])
-        return fixed_descriptors(c0, cq, frames, **chosen)
+        return interpolate_descriptors(c0, cq, frames, **chosen)  # its clock too
     return fixed_descriptors(c0, cq, frames, mode, **options)
 
 
