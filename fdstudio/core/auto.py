@@ -13,13 +13,17 @@ fixed setting avoids that depends on the pair, so :func:`choose` searches:
   its alignment and pins, and a key must stay the same polygon from one segment to the
   next);
 
-and ranks every candidate by :meth:`Candidate.key`: the number of in-between frames that
-cross themselves, then the area deviation, then the smoothness (to 9 digits); ties go to
-the earlier candidate of the fixed order above, so the choice is deterministic.
+and ranks every candidate by :meth:`Candidate.key`. Under ``scoring="path"`` (the default,
+docs/math.md §21; :mod:`fdstudio.core.auto_path`): the points of its whole path on a
+grid 8× finer than the frames that cross, then a penalty on unevenness and area deviation,
+then smoothness — every candidate also on the visual clock (``pacing="visual"``).
+Under ``scoring="frames"`` (v0.2, what old project files read): the number of in-between
+frames that cross themselves, then the area deviation, then the smoothness (to 9 digits).
+Ties go to the earlier candidate of the fixed order above, so the choice is deterministic.
 The settings returned are plain ``interpolate`` keywords: passed back to
 :func:`~fdstudio.core.interpolate` they give the same frames exactly.
 
-Past the fixed settings (``vary_nu=True``, off by default): where even the best candidates
+Past the fixed settings (``vary_nu=True``, the default): where even the best candidates
 still cross, a cut-off that varies along the sequence — interpolate's ``frame_nu`` — smooths
 each crossing frame just enough (the weakest ν of a ladder that uncrosses it), spread
 over its neighbours so the detail fades out and back in, the end frames untouched. The
@@ -245,9 +249,13 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     frames : Q, the number of steps.
     law, ratio, points, translation : the progress law every candidate uses (see
         :func:`~fdstudio.core.interpolate`); nothing else — auto chooses the rest.
-    vary_nu : bool, default False. Past the fixed settings: when the best candidates
+    vary_nu : bool, default True. Past the fixed settings: when the best candidates
         still cross, also try each with a soft cut-off per frame (``frame_nu``) fitted to
         uncross it; those are extra rows, labelled "…, varying ν", ranked like the others.
+    scoring : ``"path"`` (default; docs/math.md §21: crossing points of the whole fine
+        path, then ``W_EVEN·max(E − 1, 0) + W_AREA·D``, then smoothness; every candidate
+        on both clocks, ``settings["pacing"]`` saying which) or ``"frames"`` (v0.2's
+        ranking exactly: crossing frames, then area deviation, then smoothness).
     reindex : bool, default True. Whether to try other start vertices and the reversed
         end shape (``shift`` / ``reverse``); False keeps the end shape's vertices as
         given, so frame Q is ``zq`` exactly.
@@ -378,7 +386,15 @@ def choose_pairs(z0s, zqs, offsets, frames: int,
     z0s, zqs : per contour pair, its matched start and end polygons (same N each).
     offsets : C + 1 ints, pair j's columns ``offsets[j]:offsets[j + 1]``.
     frames : Q.
-    law, ratio, points, translation, vary_nu : as :func:`choose`.
+    place : optional function of whole-shape frames (F, N_total) -> (F, N_total), applied
+        to the frames (and, under the path score, the fine path) before every whole-shape
+        score and to the result (e.g. one that moves holes with their outers); None
+        changes nothing.
+    law, ratio, points, translation, vary_nu, scoring : as :func:`choose`. Under
+        ``scoring="path"`` each pair still ranks its own candidates by the frames (v0.2's
+        score: cheap), and the whole shape decides by the path score of docs/math.md §21
+        (core/auto_pairs.py), on the paper's clock; one contour pair is then that search
+        on its contour, not :func:`choose` (which also tries the visual clock).
 
     Returns
     -------

@@ -41,6 +41,8 @@ VARIANTS: tuple[tuple[str, dict[str, Any]], ...] = (
 )
 #: How many of the best candidates on the paper's clock are also paced evenly.
 VISUAL_TRIES = 2
+#: ``vary_nu``: how many candidates get a varying cut-off fitted to their path.
+VARY_TRIES = 3
 
 Call = Callable[[np.ndarray, np.ndarray, int, dict[str, Any]], np.ndarray]
 
@@ -159,12 +161,15 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
         table.append((key, len(table), cand))
     # vary_nu: a varying cut-off fitted along the path, for the best that still cross
     if fit is not None and q >= 2 and _best(table)[0][0] > 0:
-        tries = [r for r in sorted(_scored_rows(table)) if r[0][0] > 0]
-        seen = 0
-        for _key, i, cand in tries:
-            if seen >= 3 or "pacing" in cand.settings:
-                continue
-            seen += 1
+        # the best two that cross, and the first candidate (linear on the shape as
+        # given: even and area-true where a fit uncrosses it)
+        crossing = [r for r in sorted(_scored_rows(table))
+                    if r[0][0] > 0 and "pacing" not in r[2].settings][:VARY_TRIES - 1]
+        first = table[0]
+        if first[1] not in [r[1] for r in crossing] and (
+                first[2].path_crossings is None or first[2].path_crossings > 0):
+            crossing.append(first)
+        for _key, i, cand in crossing:
             fitted = fit(z0, zq, q, cand.settings, fine_rows.get(i))
             if fitted is None:
                 continue

@@ -15,7 +15,8 @@ def matched(start, end):
     return core.match_pair(fio.load_shape(start), fio.load_shape(end))
 
 
-@pytest.mark.parametrize("flags", [[], ["--law", "linear", "--ratio", "2"], ["--vary-nu"]])
+@pytest.mark.parametrize("flags", [[], ["--law", "linear", "--ratio", "2"], ["--vary-nu"],
+                                   ["--no-vary-nu"]])
 def test_auto_settings_reproduce_the_frames(tmp_path, capsys, flags, run):
     out = tmp_path / "auto.npz"
     code, stdout, err = run(capsys, "export", "--start", "fig1c", "--end", "star:5", "--mode",
@@ -51,7 +52,25 @@ def _law(flags):
         out.update(law="linear", ratio=2.0)
     if "--vary-nu" in flags:
         out["vary_nu"] = True
+    if "--no-vary-nu" in flags:
+        out["vary_nu"] = False
     return out
+
+
+def test_vary_nu_is_on_by_default(tmp_path, capsys, run):
+    """The CLI's auto is the engine's default (vary_nu on); --no-vary-nu is the engine's
+    vary_nu=False, whose settings never hold a varying cut-off."""
+    printed = {}
+    for flags in ([], ["--no-vary-nu"]):
+        out = tmp_path / f"a{len(flags)}.npz"
+        code, stdout, err = run(capsys, "export", "--start", "fig1c", "--end", "star:5",
+                                "--mode", "auto", "--frames", 12, *flags, "-o", out)
+        assert (code, err) == (0, ""), err
+        printed[len(flags)] = json.loads(stdout.splitlines()[0][len("auto chose "):])
+    a, b = matched("fig1c", "star:5")
+    assert printed[0] == core.auto.choose(a, b, 12, **_law([]))[1]
+    assert printed[1] == core.auto.choose(a, b, 12, **_law(["--no-vary-nu"]))[1]
+    assert "frame_nu" not in printed[1]
 
 
 def test_auto_quiet_prints_nothing(tmp_path, capsys, run):
@@ -65,6 +84,7 @@ def test_auto_quiet_prints_nothing(tmp_path, capsys, run):
     (["--mode", "auto", "--alpha", "real"], "--alpha does not apply to --mode auto"),
     (["--mode", "auto", "--nu", "4"], "--nu only applies to --mode cast"),
     (["--mode", "hfs", "--vary-nu"], "--vary-nu only applies to --mode auto"),
+    (["--mode", "hfs", "--no-vary-nu"], "--no-vary-nu only applies to --mode auto"),
 ])
 def test_auto_refusals(tmp_path, capsys, flags, needle, run):
     code, out, err = run(capsys, "export", "--start", "circle", "--end", "star:5",

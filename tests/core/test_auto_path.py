@@ -17,7 +17,6 @@ from fdstudio.core.quality import crossing_counts, sequence_score
 from fdstudio.core.settings import SettingsError
 
 
-
 def blob(seed: int, n: int) -> np.ndarray:
     """A random star-shaped outline with a decaying spectrum."""
     rng = np.random.default_rng(seed)
@@ -202,3 +201,69 @@ def test_fine_settings_hold_the_frames():
     for _, s in candidate_settings(z0, zq, 10)[:12]:
         fine = call(z0, zq, FINE * 10, fine_settings(s, 10))
         np.testing.assert_allclose(fine[::FINE], call(z0, zq, 10, s), atol=1e-12)
+
+
+# ------------------------------------------------------------------ compound shapes
+
+
+def _two_contours():
+    from fdstudio.core import Shape
+    from fdstudio.core.compound import match_shapes
+
+    a = Shape([preset("star:5@64"), preset("circle@48") * 0.3 + 2.5], [False, False])
+    b = Shape([preset("heart@64"), preset("polygon:4@48") * 0.3 + 2.2], [False, False])
+    return match_shapes(a, b)
+
+
+def test_compound_path_score_is_the_whole_shapes():
+    from fdstudio.core.auto import choose_pairs
+    from fdstudio.core.compound import choose_matched
+
+    m = _two_contours()
+    q = 10
+    out, chosen, tables, shape_table = choose_pairs(m.z0, m.zq, m.offsets, q)
+    o = np.asarray(m.offsets)
+    top = shape_table[0]
+    assert top.settings == chosen and top.scoring == "path"
+    assert [r.key() for r in shape_table] == sorted(r.key() for r in shape_table)
+    fine = np.empty((FINE * q + 1, int(o[-1])), dtype=complex)
+    for j, kw in enumerate(chosen):
+        assert "pacing" not in kw  # the whole shape is on the paper's clock
+        np.testing.assert_array_equal(out[:, o[j]:o[j + 1]], interpolate(m.z0[j], m.zq[j], q,
+                                                                          **kw))
+        fine[:, o[j]:o[j + 1]] = fine_path(m.z0[j], m.zq[j], q, kw)
+    # the keys do not touch: every crossing within or between contours counts
+    assert not crossing_counts(out[[0, -1]], o).any()
+    assert top.path_crossings == np.count_nonzero(crossing_counts(fine, o)[1:-1])
+    via = choose_matched(m, q)
+    np.testing.assert_array_equal(via[0].frames, out)
+
+
+def test_place_is_applied_before_every_score_and_to_the_result():
+    from fdstudio.core.auto import choose_pairs
+
+    m = _two_contours()
+    q = 10
+    o = np.asarray(m.offsets)
+    plain = choose_pairs(m.z0, m.zq, m.offsets, q)
+    same = choose_pairs(m.z0, m.zq, m.offsets, q, place=lambda z: z.copy())
+    np.testing.assert_array_equal(same[0], plain[0])
+    assert same[1] == plain[1]
+    calls = []
+
+    def place(z):  # the second contour moved onto the first in the in-betweens
+        calls.append(z.shape[0])
+        out = z.copy()
+        t = np.linspace(0.0, 1.0, z.shape[0])
+        bump = np.sin(np.pi * t)[:, None]
+        out[:, o[1]:] -= 2.4 * bump
+        return out
+
+    out, chosen, _, table = choose_pairs(m.z0, m.zq, m.offsets, q, place=place)
+    assert FINE * q + 1 in calls and q + 1 in calls
+    frames = np.empty_like(out)
+    for j, kw in enumerate(chosen):
+        frames[:, o[j]:o[j + 1]] = interpolate(m.z0[j], m.zq[j], q, **kw)
+    np.testing.assert_array_equal(out, place(frames))
+    # the placed contours run over each other: the score sees it
+    assert table[0].path_crossings > 0

@@ -23,6 +23,9 @@ from fdstudio.core.quality import crossing_counts as sweep_counts
 from fdstudio.core.quality import self_intersections, sequence_score
 from fdstudio.io.project import read_animation
 
+#: v0.2's auto, what these tests assert (the path score: tests/core/test_auto_path.py)
+V02 = {"scoring": "frames", "vary_nu": False}
+
 ROOT = Path(__file__).resolve().parents[2]
 GLYPHS = np.load(Path(__file__).with_name("data") / "auto_glyph_pairs.npz")
 Q = 24
@@ -71,7 +74,7 @@ def case(request):
     make, want_auto, want_own, want_fixed = CASES[request.param]
     a, b, q, law = make()
     m = match_shapes(a, b)
-    out, chosen, tables, shape_table = choose_pairs(m.z0, m.zq, m.offsets, q, law=law)
+    out, chosen, tables, shape_table = choose_pairs(m.z0, m.zq, m.offsets, q, law=law, **V02)
     return {"m": m, "q": q, "law": law, "out": out, "chosen": chosen, "tables": tables,
             "shape_table": shape_table, "want": (want_auto, want_own, want_fixed)}
 
@@ -86,7 +89,8 @@ def test_auto_is_never_worse_than_a_candidate_for_every_pair(case):
     # ν a pair is too small for: that pair's own choice, as auto does)
     own = np.empty_like(out)
     for j in range(len(m.z0)):
-        own[:, o[j] : o[j + 1]] = choose(m.z0[j], m.zq[j], q, law=law, reindex=False)[0]
+        own[:, o[j] : o[j + 1]] = choose(m.z0[j], m.zq[j], q, law=law, reindex=False,
+                                            **V02)[0]
     assert inner_crossing_frames(own, o) == want_own
     assert got <= whole_key(own, o, q, law)
     tried = 0
@@ -126,24 +130,24 @@ def test_settings_reproduce_the_frames_and_ends_are_exact(case):
 
 def test_deterministic_and_the_same_through_every_path(case):
     m, q, law = case["m"], case["q"], case["law"]
-    again = choose_pairs(m.z0, m.zq, m.offsets, q, law=law)
+    again = choose_pairs(m.z0, m.zq, m.offsets, q, law=law, **V02)
     np.testing.assert_array_equal(again[0], case["out"])
     assert again[1] == case["chosen"]
     assert [r.key() for r in again[3]] == [r.key() for r in case["shape_table"]]
-    via = choose_matched(m, q, law=law)
+    via = choose_matched(m, q, law=law, **V02)
     np.testing.assert_array_equal(via[0].frames, case["out"])
     assert via[1] == case["chosen"] == via[0].settings
-    fr = interpolate_matched(m, q, "auto", law=law)
+    fr = interpolate_matched(m, q, "auto", law=law, **V02)
     np.testing.assert_array_equal(fr.frames, case["out"])
 
 
 def test_key_chain_reports_the_whole_shape_choice():
     a, b, q, law = example("compound-Hi-to-Oh")
-    kc = KeyChain([a, b], [0, q], {"mode": "auto", "law": law})
+    kc = KeyChain([a, b], [0, q], {"mode": "auto", "law": law, **V02})
     frames = kc.frames()
     chosen = kc.chosen(0)
     pair = kc.chain.pair(0)
-    want = choose_matched(pair, q, law=law)[0]
+    want = choose_matched(pair, q, law=law, **V02)[0]
     np.testing.assert_array_equal(frames, want.frames)
     assert chosen == want.settings
     assert inner_crossing_frames(frames, kc.offsets) == 0
@@ -155,7 +159,7 @@ def test_key_chain_reports_the_whole_shape_choice():
 def test_one_contour_pair_is_single_contour_auto_bit_for_bit():
     z0 = preset("star:5", 96)
     zq = preset("heart", 96)
-    for opts in ({}, {"law": "ease"}, {"vary_nu": True}):
+    for opts in (V02, {"law": "ease", **V02}, {"scoring": "frames", "vary_nu": True}):
         out, chosen, tables, shape_table = choose_pairs([z0], [zq], [0, 96], 12, **opts)
         f, s, t = choose(z0, zq, 12, reindex=False, **opts)
         np.testing.assert_array_equal(out, f)

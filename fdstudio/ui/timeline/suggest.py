@@ -105,6 +105,8 @@ def settings_of(current: MorphSettings, candidate: dict[str, Any]) -> MorphSetti
         changes["phases"] = None if ph == default_phases(current.frames) else ph
     if "phase_modes" in candidate:
         changes["phase_modes"] = tuple(candidate["phase_modes"])
+    if "pacing" in candidate:  # auto's path score chose the clock too (docs/math.md §21)
+        changes["pacing"] = candidate["pacing"]
     if "shift" in candidate or "reverse" in candidate or "frame_nu" in candidate:
         raise ValueError(f"candidate {candidate!r} is not plain settings (reindex must be off)")
     new = current.replace(**changes)
@@ -127,7 +129,8 @@ def suggestions(pair: tuple[np.ndarray, np.ndarray], current: MorphSettings,
     q = current.frames
     law = _law_options(current)
     s = progress(q, current.law, current.ratio, current.law_points)
-    _, _, table = auto.choose(a, b, q, reindex=False, **law)
+    # plain settings only: no varying cut-off (a frame_nu list is not a segment setting)
+    _, _, table = auto.choose(a, b, q, reindex=False, vary_nu=False, **law)
     z = core.interpolate(a, b, q, current.mode, **current.interpolation_options())
     sc = qual.sequence_score(z, s=s)
     now = Suggestion("current: " + current.mode, current, sc.crossing_frames,
