@@ -129,8 +129,9 @@ def suggestions(pair: tuple[np.ndarray, np.ndarray], current: MorphSettings,
     q = current.frames
     law = _law_options(current)
     s = progress(q, current.law, current.ratio, current.law_points)
-    # plain settings only: no varying cut-off (a frame_nu list is not a segment setting)
-    _, _, table = auto.choose(a, b, q, reindex=False, vary_nu=False, **law)
+    # plain settings only: no varying cut-off (a frame_nu list is not a segment setting);
+    # ranked as the buttons show them, by crossing frames and area (v0.2's score)
+    _, _, table = auto.choose(a, b, q, reindex=False, vary_nu=False, scoring="frames", **law)
     z = core.interpolate(a, b, q, current.mode, **current.interpolation_options())
     sc = qual.sequence_score(z, s=s)
     now = Suggestion("current: " + current.mode, current, sc.crossing_frames,

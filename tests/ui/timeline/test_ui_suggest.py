@@ -72,7 +72,8 @@ def test_candidates_are_auto_best_in_rank_order(qtbot, pane, document):
     a, b = document.matched_pair()
     s = document.settings
     _, _, table = auto.choose(a, b, s.frames, law=s.law, ratio=s.ratio,
-                              translation=s.translation, reindex=False)
+                              translation=s.translation, reindex=False, vary_nu=False,
+                              scoring="frames")
     assert [c.label for c in shown] == [c.label for c in table[: sg.SHOWN]]
     # what is shown is what the settings give: re-score each candidate's own frames
     for c in shown:
