@@ -194,7 +194,11 @@ def path_score(frames: np.ndarray, fine: np.ndarray, s: np.ndarray, offsets=None
     every step) is not measured: evenness and penalty are then NaN."""
     rows = crossing_rows(fine, offsets, exempt) if fine_rows is None else fine_rows
     path = int(np.count_nonzero(rows[1:-1]))
-    own = crossing_rows(frames, offsets, exempt)
+    f = np.asarray(frames).shape[0]
+    if on_grid and rows.size == FINE * (f - 1) + 1:
+        own = rows[::FINE]  # the frames are those fine points (to rounding)
+    else:
+        own = crossing_rows(frames, offsets, exempt)
     if not on_grid:
         path += int(np.count_nonzero(own[1:-1]))
     dev = area_deviation(filled(frames, offsets, own), s)

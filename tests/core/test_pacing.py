@@ -135,11 +135,16 @@ def test_paced_descriptors_are_those_of_the_paced_frames(hold_then_snap):
 
 def test_auto_paces_its_choice():
     za, zb = core.match_pair(core.preset("star:5", 64), core.preset("heart", 64))
-    z, chosen, _ = core.auto.choose(za, zb, 12)
-    paced = core.interpolate(za, zb, 12, "auto", pacing="visual")
+    z, chosen, _ = core.auto.choose(za, zb, 12, scoring="frames")  # v0.2's choice
+    paced = core.interpolate(za, zb, 12, "auto", pacing="visual", scoring="frames")
     again = core.interpolate(za, zb, 12, pacing="visual", **chosen)
     assert paced.tobytes() == again.tobytes()
     assert paced[0].tobytes() == z[0].tobytes() and paced[-1].tobytes() == z[-1].tobytes()
+    # the path score chooses the clock itself; pacing="visual" puts its path on the eye's
+    z, chosen, _ = core.auto.choose(za, zb, 12)
+    paced = core.interpolate(za, zb, 12, "auto", pacing="visual")
+    again = core.interpolate(za, zb, 12, **{**chosen, "pacing": "visual"})
+    assert paced.tobytes() == again.tobytes()
 
 
 def test_a_path_with_no_visual_change_is_a_still():
