@@ -43,6 +43,11 @@ ROWS: list[tuple[str, dict[str, Any] | None]] = [
 ]
 
 
+#: Keywords that do not depend on Q (passed through unchanged).
+_AS_IS = {"mode", "order", "alpha", "nu", "phase_modes", "shift", "reverse", "law", "ratio",
+          "points", "translation", "synthesis", "phase_laws", "phase_ratios"}
+
+
 class Sequence(NamedTuple):
     """One tool's morph of one pair: frames (Q + 1, N), fine grid (FINE·Q + 1, N), the
     layout, seconds per pair, what it chose, and |fine[FINE·q] − frames[q]| at most."""
@@ -60,6 +65,9 @@ def fine_settings(settings: dict[str, Any], k: int = FINE) -> dict[str, Any]:
     ``settings`` at Q steps, and in between the same path: the engine's own
     :func:`fdstudio.core.auto_score.fine_settings` (what ``auto`` scores), the clock left
     out (even pacing re-times the path, it does not change it)."""
+    unknown = set(settings) - _AS_IS - {"phases", "frame_nu", "pacing"}
+    if unknown:
+        raise ValueError(f"no fine-grid rule for {', '.join(sorted(unknown))}")
     q = len(settings["frame_nu"]) - 1 if settings.get("frame_nu") is not None else None
     if q is None:
         q = sum(settings["phases"]) if "phases" in settings else 1
