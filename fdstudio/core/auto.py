@@ -393,8 +393,8 @@ def choose_pairs(z0s, zqs, offsets, frames: int,
     law, ratio, points, translation, vary_nu, scoring : as :func:`choose`. Under
         ``scoring="path"`` each pair still ranks its own candidates by the frames (v0.2's
         score: cheap), and the whole shape decides by the path score of docs/math.md §21
-        (core/auto_pairs.py), on the paper's clock; one contour pair is then that search
-        on its contour, not :func:`choose` (which also tries the visual clock).
+        (core/auto_pairs.py), on the paper's clock; one contour pair (without ``place``)
+        is :func:`choose` alone, both clocks tried.
 
     Returns
     -------
@@ -418,14 +418,14 @@ def choose_pairs(z0s, zqs, offsets, frames: int,
     scoring = _scoring(opts)
     # each pair ranks its candidates on its own contour by the frames (cheap); under the
     # path score the whole shape then decides by the path score
-    opts["scoring"] = "frames"
-    if c == 1 and scoring == "frames" and place is None:
+    if c == 1 and place is None:
         # one pair: the whole shape is that pair, its choice stands
-        out, settings, table = choose(z0s[0], zqs[0], q, **opts)
+        out, settings, table = choose(z0s[0], zqs[0], q, **dict(opts, scoring=scoring))
         top = table[0]
         return out, (settings,), (table,), [ShapeCandidate(
             "each pair its best", (settings,), top.crossing_frames, top.crossings,
             top.area_deviation, top.smoothness)]
+    opts["scoring"] = "frames"
     searches = []
     for j, (z0, zq) in enumerate(zip(z0s, zqs, strict=True)):
         z0 = np.asarray(z0, dtype=complex)
