@@ -14,7 +14,7 @@ Two tables:
 
 1. **The judged table** (issue 25): single outlines and compound shapes (holes, several
    contours) from two filled icon sets, flubber, GSAP MorphSVG and FD Studio's linear,
-   ``auto`` and ``auto --vary-nu``, every sequence judged by one judge
+   ``auto`` (default settings) and ``auto`` with v0.2's score, every sequence judged by one judge
    (benchmarks/quality_judge.py): crossings at the frames and along the whole path (a
    grid 8× finer than the frames), the evenness of the steps and the area's deviation
    from a linear ramp. The pieces: quality_icons.py (the pairs), quality_fd.py (FD

@@ -258,7 +258,8 @@ How the judged table is made:
   as the polygons of their anchors; one frame a pair is read again by FD Studio's SVG
   reader and compared.
 - **FD Studio**: single outlines `match_pair`, then `interpolate(…, "linear")` or
-  `auto.choose` (`vary_nu` off / on); compound `match_shapes`, then
+  `auto.choose` (default settings — the path score of docs/math.md §21, `vary_nu` on —
+  then v0.2's score, `scoring="frames"`, `vary_nu` off); compound `match_shapes`, then
   `interpolate_matched(…, "linear")` or `compound.choose_matched` (the whole-shape
   choice of `auto.choose_pairs`).
 - *Time per pair*: the morph's set-up and its 21 frames in the tool's own runtime (FD
