@@ -40,8 +40,8 @@ class MorphSettings:
     ``"descriptor"`` (the paper's, the default, and what a file without it reads as) or
     ``"visual"`` (even: the same path re-timed by the area it changes). ``scoring``
     (read by auto only, docs/math.md §21) is how auto ranks: ``"path"`` (new settings)
-    or ``"frames"`` (v0.2's ranking: what a file without it reads as, so a saved file
-    keeps its frames). Switching to auto from another mode turns ``vary_nu`` on and
+    or ``"frames"`` (v0.2's ranking: what an auto segment of a file without it reads as,
+    so a saved file keeps its frames). Switching to auto from another mode turns ``vary_nu`` on and
     takes the path score, unless the change sets them.
     """
 
@@ -200,8 +200,10 @@ class MorphSettings:
         unknown = set(data) - names
         if unknown:
             raise SettingsError(f"unknown setting(s): {', '.join(sorted(unknown))}")
-        # a file written before auto's path score keeps v0.2's ranking, so its frames
-        kw: dict[str, Any] = {} if "scoring" in data else {"scoring": "frames"}
+        # an auto segment of a file written before auto's path score keeps v0.2's
+        # ranking, so its frames (no other mode reads the field)
+        kw: dict[str, Any] = ({"scoring": "frames"} if data.get("mode") == "auto"
+                              and "scoring" not in data else {})
         for key, value in data.items():
             if key in ("phases", "phase_modes", "phase_laws") and value is not None:
                 if not isinstance(value, list | tuple):
