@@ -13,13 +13,17 @@ fixed setting avoids that depends on the pair, so :func:`choose` searches:
   its alignment and pins, and a key must stay the same polygon from one segment to the
   next);
 
-and ranks every candidate by :meth:`Candidate.key`: the number of in-between frames that
-cross themselves, then the area deviation, then the smoothness (to 9 digits); ties go to
-the earlier candidate of the fixed order above, so the choice is deterministic.
+and ranks every candidate by :meth:`Candidate.key`. Under ``scoring="path"`` (the default,
+docs/math.md §21; :mod:`fdstudio.core.auto_path`): the points of its whole path on a
+grid 8× finer than the frames that cross, then a penalty on unevenness and area deviation,
+then smoothness — every candidate also on the visual clock (``pacing="visual"``).
+Under ``scoring="frames"`` (v0.2, what old project files read): the number of in-between
+frames that cross themselves, then the area deviation, then the smoothness (to 9 digits).
+Ties go to the earlier candidate of the fixed order above, so the choice is deterministic.
 The settings returned are plain ``interpolate`` keywords: passed back to
 :func:`~fdstudio.core.interpolate` they give the same frames exactly.
 
-Past the fixed settings (``vary_nu=True``, off by default): where even the best candidates
+Past the fixed settings (``vary_nu=True``, the default): where even the best candidates
 still cross, a cut-off that varies along the sequence — interpolate's ``frame_nu`` — smooths
 each crossing frame just enough (the weakest ν of a ladder that uncrosses it), spread
 over its neighbours so the detail fades out and back in, the end frames untouched. The
@@ -35,33 +39,31 @@ one of its candidates for every pair. One contour pair is :func:`choose` alone.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import valid
+from . import auto_pairs, auto_path, valid
+from .auto_vary import VARY_NU_LADDER, fit_frame_nu, fit_path_frame_nu
 from .compound_quality import contour_crossings
 from .curves import Alignment, align_candidates
-from .descriptors import frequencies
 from .laws import check_ratio, progress
 from .phase import default_phases
 from .quality import crossing_counts, sequence_score
 from .sequences import AUTO_OPTIONS
 from .sequences import fixed_frames as interpolate  # auto picks among the fixed modes
 
-__all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "VARY_NU_LADDER", "candidate_settings",
-           "choose", "choose_pairs"]
+__all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "SCORINGS", "VARY_NU_LADDER",
+           "candidate_settings", "choose", "choose_pairs"]
 
 #: The cut-offs ν casting is tried at (those below N/2; a larger ν keeps every component).
 AUTO_NUS = (2, 4, 6, 10)
 #: Start shifts tried: the shape as given plus the next best peaks, and reversed ones.
 _FORWARD_PEAKS = 3
 _REVERSED_PEAKS = 2
-#: ``vary_nu``: the soft cut-offs tried on a crossing frame, weakest first.
-VARY_NU_LADDER = (48.0, 32.0, 24.0, 16.0, 12.0, 8.0, 6.0, 4.0, 3.0, 2.0)
-#: ``vary_nu``: how many of the best candidates it tries to uncross, and refinement rounds.
+#: ``vary_nu``: how many of the best candidates it tries to uncross.
 _VARY_TRIES = 3
-_VARY_ROUNDS = 3
 #: Compound shapes: rounds of the repair that re-chooses the pairs a crossing involves.
 _REPAIR_ROUNDS = 2
 #: Compound shapes: the most whole-shape sweeps the repair may spend (a score, or the
@@ -79,14 +81,28 @@ class Candidate(NamedTuple):
     crossings: int
     area_deviation: float
     smoothness: float
+    #: ``scoring="path"`` only (docs/math.md §21), None where the search did not need it
+    #: (the candidate could not win): crossing points of the whole path, ``E``, ``D``
+    #: (filled area) and the penalty.
+    path_crossings: int | None = None
+    evenness: float | None = None
+    filled_deviation: float | None = None
+    penalty: float | None = None
+    scoring: str = "frames"
 
-    def key(self) -> tuple[int, float, float]:
-        """The ranking: crossing frames, then area deviation, then smoothness.
+    def key(self) -> tuple[float, float, float]:
+        """The ranking. ``scoring="frames"`` (v0.2): crossing frames, then area
+        deviation, then smoothness. ``"path"``: path crossings, then the penalty, then
+        smoothness (what was not measured ranks last).
 
-        The two measures are rounded to 9 significant digits, so candidates that differ
+        The measures are rounded to 9 significant digits, so candidates that differ
         only by rounding (linear and polar on some pairs) tie, and the fixed order decides.
         """
-        return (self.crossing_frames, _sig(self.area_deviation), _sig(self.smoothness))
+        if self.scoring == "frames":
+            return (self.crossing_frames, _sig(self.area_deviation), _sig(self.smoothness))
+        inf = float("inf")
+        return (inf if self.path_crossings is None else self.path_crossings,
+                inf if self.penalty is None else _sig(self.penalty), _sig(self.smoothness))
 
 
 class ShapeCandidate(NamedTuple):
@@ -100,10 +116,15 @@ class ShapeCandidate(NamedTuple):
     crossings: int
     area_deviation: float
     smoothness: float
+    path_crossings: int | None = None
+    evenness: float | None = None
+    filled_deviation: float | None = None
+    penalty: float | None = None
+    scoring: str = "frames"
 
-    def key(self) -> tuple[int, float, float]:
+    def key(self) -> tuple[float, float, float]:
         """The ranking of :meth:`Candidate.key`, on the whole shape."""
-        return (self.crossing_frames, _sig(self.area_deviation), _sig(self.smoothness))
+        return Candidate.key(self)  # type: ignore[arg-type]  # the same fields
 
 
 def _sig(x: float) -> float:
@@ -113,7 +134,7 @@ def _sig(x: float) -> float:
 def _law_options(options: dict[str, Any]) -> dict[str, Any]:
     """The law options, validated and made JSON-friendly (lists, floats, str)."""
     extra = set(options) - AUTO_OPTIONS
-    options = {k: v for k, v in options.items() if k not in ("vary_nu", "reindex")}
+    options = {k: v for k, v in options.items() if k not in ("vary_nu", "reindex", "scoring")}
     if extra:
         raise ValueError(
             f"mode 'auto' chooses {', '.join(sorted(extra))} itself; it takes only "
@@ -154,6 +175,20 @@ def _mode_candidates(n: int, frames: int) -> list[tuple[str, dict[str, Any]]]:
                              "phase_modes": ["hfs", "linear", "hfs"]}))
     out.append(("polar", {"mode": "polar"}))
     return out
+
+
+#: How auto ranks (docs/math.md §21): ``"path"`` (what a designer sees: crossings along
+#: the whole path, then evenness and area; the default) or ``"frames"`` (v0.2's ranking,
+#: crossings at the frames, then area: what a project file written before it reads).
+SCORINGS = ("path", "frames")
+
+
+def _scoring(options: dict[str, Any]) -> str:
+    value = options.get("scoring", "path")
+    if not isinstance(value, str) or value not in SCORINGS:
+        raise ValueError(f"unknown scoring {valid.shown(value)}; choose one of "
+                         f"{', '.join(SCORINGS)}")
+    return value
 
 
 def _flag(options: dict[str, Any], name: str, default: bool) -> bool:
@@ -214,9 +249,13 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     frames : Q, the number of steps.
     law, ratio, points, translation : the progress law every candidate uses (see
         :func:`~fdstudio.core.interpolate`); nothing else — auto chooses the rest.
-    vary_nu : bool, default False. Past the fixed settings: when the best candidates
+    vary_nu : bool, default True. Past the fixed settings: when the best candidates
         still cross, also try each with a soft cut-off per frame (``frame_nu``) fitted to
         uncross it; those are extra rows, labelled "…, varying ν", ranked like the others.
+    scoring : ``"path"`` (default; docs/math.md §21: crossing points of the whole fine
+        path, then ``W_EVEN·max(E − 1, 0) + W_AREA·D``, then smoothness; every candidate
+        on both clocks, ``settings["pacing"]`` saying which) or ``"frames"`` (v0.2's
+        ranking exactly: crossing frames, then area deviation, then smoothness).
     reindex : bool, default True. Whether to try other start vertices and the reversed
         end shape (``shift`` / ``reverse``); False keeps the end shape's vertices as
         given, so frame Q is ``zq`` exactly.
@@ -250,22 +289,32 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
     return outs[best[1]], dict(best[2].settings), [r[2] for r in rows]
 
 
-def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], keep: bool
-            ) -> tuple[list[tuple[tuple, int, Candidate]], dict[int, np.ndarray],
+def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], keep: bool,
+            variants: bool = True
+            ) -> tuple[list[tuple[Any, int, Candidate]], dict[int, np.ndarray],
                        dict[int, np.ndarray]]:
     """Every candidate of :func:`choose` scored: rows ``(key, index, Candidate)`` sorted
     best first; the frames of the best row (``keep=False``) or of every row
     (``keep=True``), by index; and (``keep=True``) every row's crossings per frame.
     The ranking and the choice are :func:`choose`'s."""
     law = _law_options(options)
-    vary = _flag(options, "vary_nu", False)
+    vary = _flag(options, "vary_nu", True)
     _flag(options, "reindex", True)
+    scoring = _scoring(options)
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
+    fixed_options = {k: v for k, v in options.items() if k not in ("vary_nu", "scoring")}
+    if scoring == "path":
+        labelled = candidate_settings(z0, zq, q, **fixed_options)
+        fit = None
+        if vary:
+            def fit(a, b, q_, st, rows):
+                return fit_path_frame_nu(a, b, q_, st, rows, _call)
+        return auto_path.search(z0, zq, q, labelled, s, _call, fit, Candidate, keep,
+                                variants=variants)
     best = None
     outs: dict[int, np.ndarray] = {}
     per: dict[int, np.ndarray] = {}
     rows: list[tuple[tuple, int, Candidate]] = []
-    fixed_options = {k: v for k, v in options.items() if k != "vary_nu"}
     for i, (label, settings) in enumerate(candidate_settings(z0, zq, q, **fixed_options)):
         out = _call(z0, zq, q, settings)
         sc = sequence_score(out, s=s)
@@ -282,7 +331,7 @@ def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], kee
     if vary and q >= 2 and rows[0][2].crossing_frames > 0:
         i = len(rows)
         for _, _, cand in [r for r in rows if r[2].crossing_frames > 0][:_VARY_TRIES]:
-            nus = _fit_frame_nu(z0, zq, q, cand.settings)
+            nus = fit_frame_nu(z0, zq, q, cand.settings, _call)
             if nus is None:
                 continue
             settings = dict(cand.settings, frame_nu=nus)
@@ -302,68 +351,8 @@ def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], kee
     return rows, outs, per
 
 
-def _smooth(spec: np.ndarray, nus: np.ndarray) -> np.ndarray:
-    """Vertices of spectra ``spec`` (rows, N) smoothed as interpolate's ``frame_nu`` does."""
-    k2 = frequencies(spec.shape[1]).astype(float) ** 2
-    w = np.exp(-np.maximum(k2 - 1.0, 0.0)[None, :] / (2.0 * nus[:, None] ** 2))
-    return np.fft.ifft(spec * w, axis=-1)
-
-
-def _fit_frame_nu(z0, zq, q: int, settings: dict[str, Any]) -> list[float | None] | None:
-    """A ``frame_nu`` list that uncrosses the frames of ``settings``, or None if none helps.
-
-    Each crossing in-between frame gets the weakest ν of :data:`VARY_NU_LADDER` that leaves
-    it crossing-free (the strongest if none does); the strength 1/ν² is then spread over
-    the neighbouring frames, falling linearly to 0 over ``max(1, Q // 6)`` frames, so the
-    detail fades out and back in; the end frames stay untouched. Frames that still cross
-    are pushed one step down the ladder, for a few rounds.
-    """
-    base = _call(z0, zq, q, settings)
-    per = crossing_counts(base)
-    bad = [int(f) for f in np.flatnonzero(per[1:-1]) + 1]
-    if not bad:
-        return None
-    spec = np.fft.fft(base, axis=-1)
-    ladder = np.asarray(VARY_NU_LADDER)
-    step = {}
-    remaining = list(bad)
-    for j, nu in enumerate(ladder):
-        if not remaining:
-            break
-        trial = _smooth(spec[remaining], np.full(len(remaining), nu))
-        ok = crossing_counts(trial) == 0
-        for f, good in zip(list(remaining), ok, strict=True):
-            if good:
-                step[f] = j
-                remaining.remove(f)
-    for f in remaining:
-        step[f] = ladder.size - 1
-    width = max(1, q // 6)
-    frames_idx = np.arange(q + 1)
-
-    def spread() -> np.ndarray:
-        beta = np.zeros(q + 1)
-        for f, j in step.items():
-            bump = np.maximum(0.0, 1.0 - np.abs(frames_idx - f) / (width + 1))
-            beta = np.maximum(beta, bump / ladder[j] ** 2)
-        beta[0] = beta[-1] = 0.0
-        return beta
-
-    nus: list[float | None] = []
-    for _ in range(_VARY_ROUNDS):
-        beta = spread()
-        nus = [None if b == 0 else float(1.0 / np.sqrt(b)) for b in beta]
-        out = _call(z0, zq, q, dict(settings, frame_nu=nus))
-        still = np.flatnonzero(crossing_counts(out)[1:-1]) + 1
-        movable = [int(f) for f in still if step.get(int(f), -1) < ladder.size - 1]
-        if not movable:
-            break
-        for f in movable:
-            step[f] = step.get(f, -1) + 1
-    return nus
-
-
-def choose_pairs(z0s, zqs, offsets, frames: int, **options
+def choose_pairs(z0s, zqs, offsets, frames: int,
+                 place: Callable[[np.ndarray], np.ndarray] | None = None, **options
                  ) -> tuple[np.ndarray, tuple[dict[str, Any], ...], tuple[list[Candidate], ...],
                             list[ShapeCandidate]]:
     """``auto`` on a compound shape: a setting per contour pair, never worse on the whole
@@ -397,7 +386,15 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     z0s, zqs : per contour pair, its matched start and end polygons (same N each).
     offsets : C + 1 ints, pair j's columns ``offsets[j]:offsets[j + 1]``.
     frames : Q.
-    law, ratio, points, translation, vary_nu : as :func:`choose`.
+    place : optional function of whole-shape frames (F, N_total) -> (F, N_total), applied
+        to the frames (and, under the path score, the fine path) before every whole-shape
+        score and to the result (e.g. one that moves holes with their outers); None
+        changes nothing.
+    law, ratio, points, translation, vary_nu, scoring : as :func:`choose`. Under
+        ``scoring="path"`` each pair still ranks its own candidates by the frames (v0.2's
+        score: cheap), and the whole shape decides by the path score of docs/math.md §21
+        (core/auto_pairs.py), on the paper's clock; one contour pair (without ``place``)
+        is :func:`choose` alone, both clocks tried.
 
     Returns
     -------
@@ -418,12 +415,17 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     q = valid.count("frames", frames, 1)
     valid.frame_budget("frames", q, int(o[-1]))
     law = _law_options(opts)
-    if c == 1:  # one pair: the whole shape is that pair, its choice stands
-        out, settings, table = choose(z0s[0], zqs[0], q, **opts)
+    scoring = _scoring(opts)
+    # each pair ranks its candidates on its own contour by the frames (cheap); under the
+    # path score the whole shape then decides by the path score
+    if c == 1 and place is None:
+        # one pair: the whole shape is that pair, its choice stands
+        out, settings, table = choose(z0s[0], zqs[0], q, **dict(opts, scoring=scoring))
         top = table[0]
         return out, (settings,), (table,), [ShapeCandidate(
             "each pair its best", (settings,), top.crossing_frames, top.crossings,
             top.area_deviation, top.smoothness)]
+    opts["scoring"] = "frames"
     searches = []
     for j, (z0, zq) in enumerate(zip(z0s, zqs, strict=True)):
         z0 = np.asarray(z0, dtype=complex)
@@ -436,6 +438,13 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
         searches.append(_search(z0, zq, q, opts, keep=True))
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
     tables = tuple([r[2] for r in rows] for rows, _, _ in searches)
+    labels = [label for label, _ in _mode_candidates(max(int(n) for n in np.diff(o)), q)]
+    if scoring == "path":
+        out, top, shape_table = auto_pairs.choose_path(
+            [np.asarray(z, dtype=complex) for z in z0s],
+            [np.asarray(z, dtype=complex) for z in zqs], o, q, s, searches, labels, _call,
+            ShapeCandidate, place)
+        return out, top.settings, tables, shape_table
     cands = [{r[1]: r[2] for r in rows} for rows, _, _ in searches]
     work = np.empty((q + 1, int(o[-1])), dtype=complex)
 
@@ -455,6 +464,8 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
         """Whether ``assign`` cannot score below ``best_key``: its in-between frames
         crossed within contours alone are more, or as many with a larger area deviation
         (its area deviation is exact but for rounding and the scale, bounded)."""
+        if place is not None:  # placed contours may cross where their own did not
+            return False
         hit = np.zeros(q + 1, dtype=bool) if fixed is None else fixed.copy()
         for j, i in enumerate(assign):
             hit |= searches[j][2][i] > 0
@@ -471,7 +482,7 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     def score(label: str, assign: list[int]) -> ShapeCandidate:
         for j, i in enumerate(assign):
             work[:, o[j] : o[j + 1]] = searches[j][1][i]
-        sc = sequence_score(work, o, s=s)
+        sc = sequence_score(work if place is None else place(work), o, s=s)
         return ShapeCandidate(label, tuple(cands[j][i].settings for j, i in enumerate(assign)),
                               sc.crossing_frames, sc.crossings, sc.area_deviation, sc.smoothness)
 
@@ -482,7 +493,6 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     best = scored[0]
     # the uniform candidates: one mode candidate's label for every pair
     by_label = [{cd.label: i for i, cd in cand.items()} for cand in cands]
-    labels = [label for label, _ in _mode_candidates(max(int(n) for n in np.diff(o)), q)]
     for label in labels:
         assign = [lab.get(label, own[j]) for j, lab in enumerate(by_label)]
         if assign == own or hopeless(assign, best[0]):
@@ -533,4 +543,5 @@ def choose_pairs(z0s, zqs, offsets, frames: int, **options
     for j, i in enumerate(best[3]):
         work[:, o[j] : o[j + 1]] = searches[j][1][i]
     scored.sort(key=lambda r: (r[0], r[1]))
-    return work, best[2].settings, tables, [r[2] for r in scored]
+    return (work if place is None else place(work)), best[2].settings, tables, [
+        r[2] for r in scored]

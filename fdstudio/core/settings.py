@@ -16,6 +16,8 @@ from .soft_cast import CUTOFFS
 __all__ = ["MorphSettings", "SettingsError"]
 
 _RESAMPLE = ("arclength", "pseudo")
+#: auto's rankings (fdstudio.core.auto.SCORINGS; core.auto imports more than settings may)
+_SCORINGS = ("path", "frames")
 
 
 class SettingsError(ValueError):
@@ -44,7 +46,11 @@ class MorphSettings:
     side phases the heat flow of the keys: :mod:`fdstudio.core.soft_cast`). ``area`` is
     what the in-betweens' filled area follows (docs/math.md §22): ``"path"`` (the path's
     own, the default, and what a file without it reads as) or ``"ramp"`` (each in-between
-    scaled onto the linear ramp of the keys' areas).
+    scaled onto the linear ramp of the keys' areas). ``scoring`` (read by auto only,
+    docs/math.md §21) is how auto ranks: ``"path"`` (new settings) or ``"frames"`` (v0.2's
+    ranking: what an auto segment of a file without it reads as, so a saved file keeps its
+    frames). Switching to auto from another mode turns ``vary_nu`` on and takes the path
+    score, unless the change sets them.
     """
 
     mode: str = "hfs"
@@ -66,6 +72,7 @@ class MorphSettings:
     pacing: str = "descriptor"
     cutoff: str = "sharp"
     area: str = "path"
+    scoring: str = "path"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -126,6 +133,9 @@ class MorphSettings:
             able = " or ".join(repr(m) for m in MODES if "vary_nu" in mode_spec(m).params)
             bad(f"a varying cut-off (vary_nu) is chosen by mode {able}; it does not apply "
                 f"to mode {valid.shown(self.mode)}")
+        if not isinstance(self.scoring, str) or self.scoring not in _SCORINGS:
+            bad(f"unknown scoring {valid.shown(self.scoring)}; choose one of "
+                f"{', '.join(_SCORINGS)}")
         if not isinstance(self.pacing, str) or self.pacing not in PACINGS:
             bad(f"unknown pacing {valid.shown(self.pacing)}; choose one of "
                 f"{', '.join(PACINGS)}")
@@ -167,6 +177,7 @@ class MorphSettings:
             opts["phase_laws"] = self.phase_laws
         if "vary_nu" in params:
             opts["vary_nu"] = self.vary_nu
+            opts["scoring"] = self.scoring
         if "cutoff" in params and self.cutoff != "sharp":  # sharp is interpolate's default
             opts["cutoff"] = self.cutoff
         if self.pacing != "descriptor":  # the paper's clock is interpolate's default
@@ -180,9 +191,13 @@ class MorphSettings:
 
         Changing ``mode`` to one that does not read ``vary_nu`` turns it off unless
         ``changes`` sets it: leaving auto (a combo in the GUI) must not fail on a field
-        that only auto reads.
+        that only auto reads. Changing it to ``"auto"`` from another mode turns
+        ``vary_nu`` on and ``scoring`` to ``"path"`` unless ``changes`` sets them.
         """
         mode = changes.get("mode", self.mode)
+        if mode == "auto" and self.mode != "auto":  # into auto: today's auto
+            changes.setdefault("vary_nu", True)
+            changes.setdefault("scoring", "path")
         if "vary_nu" not in changes and mode in MODES and "vary_nu" not in mode_spec(mode).params:
             changes["vary_nu"] = False
         return replace(self, **changes)
@@ -204,7 +219,10 @@ class MorphSettings:
         unknown = set(data) - names
         if unknown:
             raise SettingsError(f"unknown setting(s): {', '.join(sorted(unknown))}")
-        kw: dict[str, Any] = {}
+        # an auto segment of a file written before auto's path score keeps v0.2's
+        # ranking, so its frames (no other mode reads the field)
+        kw: dict[str, Any] = ({"scoring": "frames"} if data.get("mode") == "auto"
+                              and "scoring" not in data else {})
         for key, value in data.items():
             if key in ("phases", "phase_modes", "phase_laws") and value is not None:
                 if not isinstance(value, list | tuple):
