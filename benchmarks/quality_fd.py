@@ -45,7 +45,7 @@ ROWS: list[tuple[str, dict[str, Any] | None]] = [
 
 #: Keywords that do not depend on Q (passed through unchanged).
 _AS_IS = {"mode", "order", "alpha", "nu", "phase_modes", "shift", "reverse", "law", "ratio",
-          "points", "translation", "synthesis", "phase_laws", "phase_ratios"}
+          "points", "translation", "synthesis", "phase_laws", "phase_ratios", "cutoff"}
 
 
 class Sequence(NamedTuple):
@@ -64,8 +64,9 @@ def fine_settings(settings: dict[str, Any], k: int = FINE) -> dict[str, Any]:
     """``interpolate`` keywords for k·Q steps giving, at every k-th frame, the frames of
     ``settings`` at Q steps, and in between the same path: the engine's own
     :func:`fdstudio.core.auto_score.fine_settings` (what ``auto`` scores), the clock left
-    out (even pacing re-times the path, it does not change it)."""
-    unknown = set(settings) - _AS_IS - {"phases", "frame_nu", "pacing"}
+    out (even pacing re-times the path, it does not change it), and so is the area ramp
+    (a similarity of each frame, docs/math.md §22: the same crossings)."""
+    unknown = set(settings) - _AS_IS - {"phases", "frame_nu", "pacing", "area"}
     if unknown:
         raise ValueError(f"no fine-grid rule for {', '.join(sorted(unknown))}")
     q = len(settings["frame_nu"]) - 1 if settings.get("frame_nu") is not None else None
@@ -115,6 +116,10 @@ def _describe(settings: dict[str, Any]) -> str:
         text += ", varying ν"
     if settings.get("pacing") == "visual":
         text += ", even pacing"
+    if settings.get("area") == "ramp":
+        text += ", true area"
+    if settings.get("cutoff") == "soft":
+        text += ", soft"
     if settings.get("shift") or settings.get("reverse"):
         text += (", reversed" if settings.get("reverse") else "") + \
             f", start {settings.get('shift', 0):+d}"
@@ -134,8 +139,12 @@ def single_sequences(a: np.ndarray, b: np.ndarray, frames: int, repeats: int = 3
         else:
             (z, settings, _), t = _timed(lambda opts=opts: choose(am, bm, frames, **opts), 1)
         fine = _call(am, bm, k * frames, fine_settings(settings, k))
+        # the path's own frames (the area ramp rescales each about its centre: the
+        # fine path is the unscaled path, whose points cross where the frames do)
+        own = z if "area" not in settings else _call(
+            am, bm, frames, {key: v for key, v in settings.items() if key != "area"})
         out[label] = Sequence(z, fine, off, t + t_match, _describe(settings),
-                              _mismatch(z, fine, k, settings.get("pacing") == "visual"))
+                              _mismatch(own, fine, k, settings.get("pacing") == "visual"))
     return out
 
 

@@ -35,10 +35,10 @@ from fdstudio.cli.errors import PROG, CliError, one_line, say
 from fdstudio.cli.output import check_samples, prepare_output, write
 from fdstudio.cli.shapes import Sources, load_compound, load_pair
 from fdstudio.core import KeyChain, auto, descriptors, interpolate, interpolate_descriptors
-from fdstudio.core.area_ramp import AREAS, ramp_areas
-from fdstudio.core.laws import progress as law_progress
+from fdstudio.core.area_ramp import AREAS
+from fdstudio.core.interpolate import settle_auto
 from fdstudio.core.modes import MODE_TABLE, MODES
-from fdstudio.core.pacing import PACINGS, pace
+from fdstudio.core.pacing import PACINGS
 from fdstudio.core.soft_cast import CUTOFFS
 from fdstudio.io import limits, progress
 from fdstudio.io.export import frame_indices
@@ -328,12 +328,9 @@ def two_outlines(ns, specs, q, opts, bar, sources=None):
         # one search; the descriptors are those of the frames it chose
         law = {k: v for k, v in opts.items() if k not in ("pacing", "area")}
         frames, chosen, _ = auto.choose(z0, zq, q, **law)
-        if "pacing" in opts:  # its choice on the visual clock (docs/math.md §20)
-            frames = pace([z0], [zq], (0, z0.size), (False,), q, chosen, frames,
-                          law=law).frames
-        if "area" in opts:  # its frames on the area ramp (docs/math.md §22)
-            frames = ramp_areas(frames, law_progress(q, law["law"], law["ratio"],
-                                                     law.get("points")))
+        # a clock or an area asked on top of auto's own (docs/math.md §20-22)
+        frames = settle_auto(z0, zq, q, frames, chosen, opts.get("pacing", "descriptor"),
+                             opts.get("area", "path"), law)
         bar.update()
         wanted = wants_descriptors(ns.output_target.format)
         return frames, descriptors(frames) if wanted else None, chosen

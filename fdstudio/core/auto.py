@@ -53,6 +53,7 @@ from .phase import default_phases
 from .quality import crossing_counts, sequence_score
 from .sequences import AUTO_OPTIONS
 from .sequences import fixed_frames as interpolate  # auto picks among the fixed modes
+from .soft_cast import soft_candidates
 
 __all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "SCORINGS", "VARY_NU_LADDER",
            "candidate_settings", "choose", "choose_pairs"]
@@ -152,8 +153,13 @@ def _law_options(options: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _mode_candidates(n: int, frames: int) -> list[tuple[str, dict[str, Any]]]:
-    """(label, interpolate keywords) of every mode candidate, in the fixed order."""
+def _mode_candidates(n: int, frames: int, scoring: str = "frames"
+                     ) -> list[tuple[str, dict[str, Any]]]:
+    """(label, interpolate keywords) of every mode candidate, in the fixed order; under
+    the path score (docs/math.md §21) soft casting's candidates come last (docs/math.md
+    §8, :func:`fdstudio.core.soft_cast.soft_candidates`): the heat flow of each key down
+    to its ellipse, which folds where today's candidates all do. v0.2's ranking keeps
+    v0.2's candidates, so a saved file keeps its frames."""
     out: list[tuple[str, dict[str, Any]]] = [
         ("linear", {"mode": "linear"}),
         ("HFS high-first", {"mode": "hfs", "order": "high-first"}),
@@ -174,6 +180,8 @@ def _mode_candidates(n: int, frames: int) -> list[tuple[str, dict[str, Any]]]:
                             {"mode": "cast", "nu": nu, "phases": [int(p) for p in ph],
                              "phase_modes": ["hfs", "linear", "hfs"]}))
     out.append(("polar", {"mode": "polar"}))
+    if scoring == "path":
+        out.extend(soft_candidates(n, frames))
     return out
 
 
@@ -224,7 +232,7 @@ def candidate_settings(z0, zq, frames: int, **options) -> list[tuple[str, dict[s
     law = _law_options(options)
     out = []
     for al in _alignments(z0, zq, _flag(options, "reindex", True)):
-        for label, kw in _mode_candidates(z0.size, frames):
+        for label, kw in _mode_candidates(z0.size, frames, _scoring(options)):
             settings = dict(kw)
             if al.shift or al.reversed:
                 settings["shift"] = al.shift
@@ -302,7 +310,9 @@ def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], kee
     _flag(options, "reindex", True)
     scoring = _scoring(options)
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
-    fixed_options = {k: v for k, v in options.items() if k not in ("vary_nu", "scoring")}
+    # the candidates of this ranking (v0.2's keeps v0.2's: no soft casting)
+    fixed_options = {k: v for k, v in options.items() if k != "vary_nu"}
+    fixed_options["scoring"] = scoring
     if scoring == "path":
         labelled = candidate_settings(z0, zq, q, **fixed_options)
         fit = None
@@ -438,7 +448,8 @@ def choose_pairs(z0s, zqs, offsets, frames: int,
         searches.append(_search(z0, zq, q, opts, keep=True))
     s = progress(q, law.get("law", "uniform"), law.get("ratio", 3.0), law.get("points"))
     tables = tuple([r[2] for r in rows] for rows, _, _ in searches)
-    labels = [label for label, _ in _mode_candidates(max(int(n) for n in np.diff(o)), q)]
+    labels = [label for label, _ in _mode_candidates(max(int(n) for n in np.diff(o)), q,
+                                                     scoring)]
     if scoring == "path":
         out, top, shape_table = auto_pairs.choose_path(
             [np.asarray(z, dtype=complex) for z in z0s],

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from . import auto_score as sc
+from .area_ramp import ramp_areas
 from .pacing import FINE, pace
 from .quality import sequence_score
 
@@ -38,6 +39,8 @@ __all__ = ["VARIANTS", "VISUAL_TRIES", "search"]
 VARIANTS: tuple[tuple[str, dict[str, Any]], ...] = (
     ("", {}),
     ("even pacing", {"pacing": "visual"}),
+    ("true area", {"area": "ramp"}),
+    ("even pacing, true area", {"pacing": "visual", "area": "ramp"}),
 )
 #: How many of the best candidates on the paper's clock are also paced evenly.
 VISUAL_TRIES = 2
@@ -52,15 +55,20 @@ def _sig(x: float) -> float:
 
 
 def _variant(z0: np.ndarray, zq: np.ndarray, q: int, settings: dict[str, Any],
-             extra: dict[str, Any], frames: np.ndarray) -> tuple[np.ndarray, bool]:
+             extra: dict[str, Any], frames: np.ndarray, s: np.ndarray
+             ) -> tuple[np.ndarray, bool]:
     """The frames of ``settings`` under variant ``extra`` (from its paper-clock frames),
-    exactly as ``interpolate(z0, zq, q, **settings, **extra)`` computes them, and whether
-    they are points of the fine grid."""
+    exactly as ``interpolate(z0, zq, q, **settings, **extra)`` computes them (pacing, then
+    the area ramp on the law ``s``, docs/math.md §22: a similarity of each frame, so its
+    crossings are the path's), and whether they are points of the fine grid."""
+    out, on_grid = frames, True
     if extra.get("pacing") == "visual":
         out = pace([z0], [zq], (0, z0.size), (False,), q, settings, frames,
                    law=settings).frames
-        return out, False
-    return frames, True
+        on_grid = False
+    if extra.get("area") == "ramp":
+        out, on_grid = ramp_areas(out, s), False
+    return out, on_grid
 
 
 def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dict[str, Any]]],
@@ -143,7 +151,7 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
     for _, i in top[:VISUAL_TRIES if variants else 0]:
         label, settings = labelled[i]
         for vlabel, extra in VARIANTS[1:]:
-            frames, on_grid = _variant(z0, zq, q, settings, extra, outs[i])
+            frames, on_grid = _variant(z0, zq, q, settings, extra, outs[i], s)
             ps = sc.path_score(frames, np.zeros((0, z0.size), dtype=complex), s,
                                on_grid=on_grid, fine_rows=fine_rows[i],
                                limit=_limit_of(extra_rows, best))
@@ -164,7 +172,8 @@ def search(z0: np.ndarray, zq: np.ndarray, q: int, labelled: list[tuple[str, dic
         # the best two that cross, and the first candidate (linear on the shape as
         # given: even and area-true where a fit uncrosses it)
         crossing = [r for r in sorted(_scored_rows(table))
-                    if r[0][0] > 0 and "pacing" not in r[2].settings][:VARY_TRIES - 1]
+                    if r[0][0] > 0 and "pacing" not in r[2].settings
+                    and "area" not in r[2].settings][:VARY_TRIES - 1]
         first = table[0]
         if first[1] not in [r[1] for r in crossing] and (
                 first[2].path_crossings is None or first[2].path_crossings > 0):

@@ -49,9 +49,11 @@ def fine_settings(settings: Mapping[str, Any], frames: int, k: int = FINE) -> di
     """``interpolate`` keywords for ``k·Q`` steps giving, at every k-th point, the frames
     of ``settings`` at Q steps (to rounding) and in between the same path: casting's
     phases scaled by k; ``frame_nu``'s strength 1/ν² interpolated linearly between the
-    frames (the ends untouched); the clock (``pacing``) left out — it re-times the path,
-    it does not change it."""
-    out = {key: v for key, v in settings.items() if key not in ("phases", "frame_nu", "pacing")}
+    frames (the ends untouched); the clock (``pacing``) and the area ramp (``area``, a
+    similarity of each frame: docs/math.md §22) left out — they re-time and rescale the
+    path's points, they do not change which of them cross."""
+    out = {key: v for key, v in settings.items()
+           if key not in ("phases", "frame_nu", "pacing", "area")}
     if out.get("mode") == "cast":
         phases = settings.get("phases")
         phases = default_phases(frames) if phases is None else phases

@@ -120,19 +120,42 @@ def interpolate(z0, zq, frames: int, mode: str = "linear", **options) -> np.ndar
     if mode == "auto":
         z0, zq, frames, _, _ = _prepare_shapes(z0, zq, frames, mode, options)
         out, chosen, _ = choose(z0, zq, frames, **options)
-        settings = chosen
-    else:
-        out = fixed_frames(z0, zq, frames, mode, **options)
-        settings = {"mode": mode, **options}
+        return settle_auto(z0, zq, int(frames), out, chosen, pacing, area, options)
+    out = fixed_frames(z0, zq, frames, mode, **options)
+    return _retimed(z0, zq, int(frames), out, {"mode": mode, **options}, pacing, area, options)
+
+
+def _retimed(z0, zq, frames: int, out: np.ndarray, settings, pacing: str, area: str,
+             law) -> np.ndarray:
+    """``out`` (the frames of ``settings``) on the clock ``pacing``, then on the area
+    ``area`` (docs/math.md §20, §22), the law read from ``law``."""
     if pacing == "visual":
         z0, zq = np.asarray(z0, dtype=complex), np.asarray(zq, dtype=complex)
-        out = pace([z0], [zq], (0, z0.size), (False,), int(frames), settings, out,
-                   law=options).frames
+        out = pace([z0], [zq], (0, z0.size), (False,), frames, settings, out,
+                   law=law).frames
     if area == "ramp":
-        s = progress(int(frames), options.get("law", "uniform"), options.get("ratio", 3.0),
-                     options.get("points"))
+        s = progress(frames, law.get("law", "uniform"), law.get("ratio", 3.0),
+                     law.get("points"))
         out = ramp_areas(out, s)
     return out
+
+
+def settle_auto(z0, zq, frames: int, out: np.ndarray, chosen, pacing: str = "descriptor",
+                area: str = "path", law=None) -> np.ndarray:
+    """Auto's frames ``out`` (of its ``chosen`` settings) with a clock and an area asked
+    on top (what ``interpolate(…, "auto", pacing=…, area=…)`` returns; the CLI too).
+
+    Auto's choice holds its own clock and area (docs/math.md §21): nothing is applied
+    twice. A visual clock asked where auto chose the paper's re-times its path (and
+    auto's area ramp, if it chose one, is applied again after); a ramp asked where auto
+    chose none scales its frames."""
+    law = {} if law is None else law
+    ramped = chosen.get("area", "path") == "ramp"
+    if pacing == "visual" and chosen.get("pacing", "descriptor") == "visual":
+        pacing = "descriptor"
+    if ramped:
+        area = "ramp" if pacing == "visual" else "path"
+    return _retimed(z0, zq, frames, out, chosen, pacing, area, law)
 
 
 def phase_bounds(frames: int, phases: Sequence[int] | None) -> tuple[int, int]:

@@ -53,9 +53,11 @@ VISUAL_COST = 64
 #: is rounding: measured as 0 (:func:`visual_steps`).
 _NOISE = 1e-14
 #: Options of a fixed mode that the fine path leaves out: the law (uniform on the fine
-#: grid), casting's per-phase laws, and auto's varying cut-off (re-applied to the paced
-#: frames by frame number, as under descriptor pacing).
-_DROPPED = ("law", "ratio", "points", "phase_laws", "phase_ratios", "frame_nu", "pacing")
+#: grid), casting's per-phase laws, auto's varying cut-off (re-applied to the paced
+#: frames by frame number, as under descriptor pacing), and the area ramp (a similarity
+#: of each frame applied after pacing, docs/math.md §22).
+_DROPPED = ("law", "ratio", "points", "phase_laws", "phase_ratios", "frame_nu", "pacing",
+            "area")
 
 
 class PacedFrames(NamedTuple):

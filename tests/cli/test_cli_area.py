@@ -62,6 +62,9 @@ def test_auto_ramps_what_it_chose(tmp_path, capsys, run, pacing):
     chosen = json.loads(stdout.splitlines()[0][len("auto chose "):])
     a, b = core.match_pair(fio.load_shape("fig1c"), fio.load_shape("star:5"))
     mode = chosen.pop("mode")
+    chosen.pop("area", None)  # asked here anyway: on the ramp once
+    if pacing:
+        chosen.pop("pacing", None)
     extra = {"pacing": "visual"} if pacing else {}
     np.testing.assert_array_equal(frames, core.interpolate(a, b, 12, mode, area="ramp",
                                                            **extra, **chosen))

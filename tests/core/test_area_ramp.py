@@ -85,10 +85,13 @@ def test_auto_and_pacing_then_the_ramp(star_heart):
     kw = dict(chosen)
     mode = kw.pop("mode")
     s = progress(Q)
-    np.testing.assert_array_equal(core.interpolate(a, b, Q, "auto", area="ramp"),
-                                  ramp_areas(frames, s))
-    np.testing.assert_array_equal(core.interpolate(a, b, Q, mode, area="ramp", **kw),
-                                  ramp_areas(frames, s))
+    # auto's frames on the ramp once: scaled here unless auto chose the ramp itself
+    want = frames if kw.pop("area", "path") == "ramp" else ramp_areas(frames, s)
+    np.testing.assert_array_equal(core.interpolate(a, b, Q, "auto", area="ramp"), want)
+    np.testing.assert_array_equal(core.interpolate(a, b, Q, mode, area="ramp", **kw), want)
+    v02, _, _ = core.choose(a, b, Q, scoring="frames")  # v0.2's choice has no ramp
+    np.testing.assert_array_equal(core.interpolate(a, b, Q, "auto", area="ramp",
+                                                   scoring="frames"), ramp_areas(v02, s))
     # after visual pacing (docs/math.md §20): the paced frames, scaled
     paced = core.interpolate(a, b, Q, "cast", nu=3, pacing="visual")
     np.testing.assert_array_equal(

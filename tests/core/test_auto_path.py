@@ -116,8 +116,12 @@ def test_path_crossings_see_folds_between_frames():
             fine = fine_path(a, b, 10, c.settings)
             assert c.path_crossings >= (c.crossing_frames if "pacing" not in c.settings else 0)
             if c.crossing_frames == 0 and c.path_crossings > 0:
-                assert np.count_nonzero(crossing_counts(fine)[1:-1]) == c.path_crossings
-                found = True
+                direct = np.count_nonzero(crossing_counts(fine)[1:-1])
+                if c.penalty is not None:  # scored in full: its exact count
+                    assert direct == c.path_crossings
+                    found = True
+                else:  # stopped once past the best: a lower bound, already beaten
+                    assert direct >= c.path_crossings > table[0].path_crossings
     assert found
 
 
@@ -128,7 +132,10 @@ def test_even_pacing_is_chosen_where_a_path_holds_then_snaps():
     out, chosen, table = choose(z0, zq, 20, vary_nu=False)
     clocks = {c.settings.get("pacing", "descriptor") for c in table if c.penalty is not None}
     assert clocks == {"descriptor", "visual"}
-    paced = [c for c in table if c.settings.get("pacing") == "visual" and c.penalty is not None]
+    # (rows on the area ramp too are rescaled after pacing, docs/math.md §22: left out)
+    paced = [c for c in table if c.settings.get("pacing") == "visual" and c.penalty is not None
+             and "area" not in c.settings]
+    assert paced
     for c in paced:  # the visual row of a candidate is more even than its own frames
         plain = {k: v for k, v in c.settings.items() if k != "pacing"}
         own = next(r for r in table if r.settings == plain)

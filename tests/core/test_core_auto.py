@@ -90,7 +90,11 @@ def test_auto_properties(seed, n, frames, law):
 
 def test_candidate_space():
     z0, zq = match_pair(preset("star:5@256"), preset("heart@256"))
-    cands = candidate_settings(z0, zq, 20)
+    # the path score's space is v0.2's and soft casting's (docs/math.md §8, §21)
+    soft = [s for _, s in candidate_settings(z0, zq, 20) if s.get("cutoff") == "soft"]
+    assert {s["nu"] for s in soft} == {1, 2, 3}
+    cands = candidate_settings(z0, zq, 20, scoring="frames")  # v0.2's
+    assert not any(s.get("cutoff") for _, s in cands)
     labels = [lab for lab, _ in cands]
     modes = {(s["mode"], s.get("order"), s.get("nu")) for _, s in cands}
     assert {("linear", None, None), ("hfs", "high-first", None), ("hfs", "low-first", None),
@@ -112,7 +116,7 @@ def test_candidate_space():
     # Q < 3: no casting; a small N: no ν at or above N/2
     assert all(s["mode"] != "cast" for _, s in candidate_settings(z0, zq, 2))
     small = candidate_settings(z0[::32], zq[::32], 10)
-    assert {s["nu"] for _, s in small if s["mode"] == "cast"} == {2}
+    assert {s["nu"] for _, s in small if s["mode"] == "cast" and "cutoff" not in s} == {2}
 
 
 def test_auto_beats_a_crossing_fixed_setting():
@@ -320,8 +324,8 @@ def test_vary_nu_is_auto_only():
 @settings(max_examples=15, deadline=None)
 def test_reindex_false_keeps_the_end_shape_as_given(seed, n, q):
     a, b = blob(seed, n), blob(seed + 1, n)
-    every = candidate_settings(a, b, q)
-    given_only = candidate_settings(a, b, q, reindex=False)
+    every = candidate_settings(a, b, q, scoring="frames")
+    given_only = candidate_settings(a, b, q, reindex=False, scoring="frames")
     # the candidates without a shift or reversal, in the same order
     assert given_only == [c for c in every if "shift" not in c[1] and "reverse" not in c[1]]
     out, chosen, table = choose(a, b, q, reindex=False, **V02)
