@@ -290,10 +290,21 @@ def compound_rows() -> list[dict]:
     return rows
 
 
-#: The quality benchmark's icon pairs, matched, N = 256 (keys s{i}_a, s{i}_b; written by a
-#: run of bench_quality's loader), and its compound pairs (the same run's Icon list).
-ICON_SINGLES = Path(os.environ.get("BENCH_ICON_SINGLES", "/tmp/proto/single.npz"))
-ICON_COMPOUND = Path(os.environ.get("BENCH_ICON_COMPOUND", "/tmp/proto/compound.pkl"))
+def _icon_pairs(singles: int, compounds: int):
+    """The quality benchmark's icon pairs (benchmarks/bench_quality.py: npm icon sets,
+    its seed): ``singles`` single-outline pairs matched by ``core.match_pair`` (N = 256)
+    and ``compounds`` compound pairs (Icon tuples)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import bench_quality
+    import quality_table
+
+    single, compound, _ = quality_table.load_pairs(bench_quality.install(), singles,
+                                                   compounds, bench_quality.SEED,
+                                                   log=lambda *a: None)
+    matched = [core.match_pair(p.a.contours[0], p.b.contours[0], n=256) for p in single]
+    return matched, compound
+
+
 #: auto's settings compared on the icon pairs: today's default and v0.2's.
 ICON_SETTINGS = [("auto (path score, vary_nu)", {}),
                  ("auto, v0.2 score", {"scoring": "frames", "vary_nu": False})]
@@ -317,14 +328,12 @@ def icon_rows(pairs: int = 60, reps: int = 3) -> list[dict]:
     """On the icon pairs: each setting's whole-path crossing-free pairs, pairs with E ≤ 2,
     area deviation p95 (the judge's), and the median time per pair against a baseline
     timed in the same process, alternating (linear interpolate + one crossing_counts)."""
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    data = np.load(ICON_SINGLES)
+    matched, _ = _icon_pairs(pairs, 0)
     rows = []
     base_t: list[float] = []
     out: dict[str, dict[str, list]] = {name: {"free": [], "E": [], "D": [], "t": [], "r": []}
                                        for name, _ in ICON_SETTINGS}
-    for i in range(pairs):
-        a, b = data[f"s{i}_a"], data[f"s{i}_b"]
+    for a, b in matched:
         tb = []
         for _ in range(reps):
             t0 = time.perf_counter()
@@ -360,14 +369,11 @@ def icon_rows(pairs: int = 60, reps: int = 3) -> list[dict]:
 def icon_compound_rows(pairs: int = 6, reps: int = 1) -> list[dict]:
     """choose_matched on the first compound icon pairs: median seconds, crossing-free
     along the whole path (within and between contours, the judge's count)."""
-    import pickle  # the benchmark's own scratch file of Icon tuples
-
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    _, icons = _icon_pairs(0, pairs)
     import quality_judge
     from quality_fd import _shape
 
     from fdstudio.core.auto_score import fine_settings
-    icons = pickle.loads(ICON_COMPOUND.read_bytes())[:pairs]
     rows = []
     for name, opts in ICON_SETTINGS:
         ts, free = [], []
