@@ -75,8 +75,13 @@ def pair_of(current_key: int, active: str, keys: int, loop: bool) -> int | None:
 
 def segment_options(settings: MorphSettings) -> dict[str, Any]:
     """A segment's :class:`MorphSettings` as :class:`fdstudio.core.KeyChain` takes them:
-    ``{"mode": …, **settings.interpolation_options()}`` (its Q comes from the key frames)."""
-    return {"mode": settings.mode, **settings.interpolation_options()}
+    ``{"mode": …, **settings.interpolation_options()}`` (its Q comes from the key frames),
+    with ``holes`` where they ride with their outer (compound shapes only: a lone
+    outline has none, so ``interpolate`` never sees it)."""
+    out = {"mode": settings.mode, **settings.interpolation_options()}
+    if settings.holes != "page":  # the page's frame is interpolate_matched's default
+        out["holes"] = settings.holes
+    return out
 
 
 def is_two_shapes(contour_counts: Sequence[int], holes: Sequence[Sequence[bool]], loop: bool,

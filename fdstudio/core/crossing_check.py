@@ -26,9 +26,8 @@ import numpy as np
 
 from .crossing import GRID_FACTOR, frame_crossings, key_contacts, linear_crossings
 from .curves import matched_ends, to_common_n
-from .interpolate import interpolate
 from .laws import progress
-from .matched import choose_matched, interpolate_matched
+from .matched import choose_matched, interpolate_matched, settings_frames
 from .matching import (
     COST_WEIGHTS,
     MatchedPair,
@@ -144,9 +143,9 @@ def path_crossing_frames(matched: MatchedPair, frames: int, mode: str = "linear"
         return out
     if mode == "auto":
         chosen = choose_matched(matched, q, **options)[1]
-        fine = np.concatenate(
-            [interpolate(a, b, g, **_finer(dict(c), str(c["mode"]), q, factor))
-             for a, b, c in zip(matched.z0, matched.zq, chosen, strict=True)], axis=1)
+        # its settings' own path (holes riding with their outer where auto chose that)
+        fine = settings_frames(matched, g, [_finer(dict(c), str(c["mode"]), q, factor)
+                                            for c in chosen])
     else:
         fine = interpolate_matched(matched, g, mode, **_finer(options, mode, q, factor)).frames
     out[1:-1] = frame_crossings(fine[1:-1], matched.offsets, exempt)

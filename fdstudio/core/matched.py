@@ -5,18 +5,26 @@ batch), and ``auto``'s choice per pair or for the whole shape.
 
 from __future__ import annotations
 
+import inspect
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 from . import valid
-from .auto import Candidate, choose, choose_pairs
+from .auto import Candidate, _sig, choose, choose_pairs
 from .compound_hfs import hfs_frames
 from .interpolate import interpolate
 from .laws import progress
 from .matching import CompoundFrames, MatchedPair
 from .pacing import pace, pop_pacing
-from .sequences import AUTO_OPTIONS, _parse
+from .quality import sequence_score
+from .relative_holes import local_pairs, outers, place, pop_holes, riding, split_holes
+from .sequences import AUTO_OPTIONS, _parse, fixed_frames
+
+#: Whether :func:`fdstudio.core.auto.choose_pairs` scores whole-shape frames through a
+#: ``place`` callable (then auto's two hole choices are compared on its own ranking).
+_CHOOSE_PLACES = "place" in inspect.signature(choose_pairs).parameters
 
 #: Options the batched compound paths read; any other option sends every pair through
 #: :func:`interpolate` one by one.
@@ -86,11 +94,21 @@ def choose_matched(
     matched : from :func:`match_shapes` (or a segment of a chain).
     frames : Q.
     law, ratio, points, translation, vary_nu : as :func:`fdstudio.core.auto.choose`.
+    holes : ``"page"`` (the default: auto decides) or ``"relative"`` (paired holes ride
+        with their outer, docs/math.md §14: auto chooses on the local pairs only).
+
+    Holes riding with their outer (:mod:`fdstudio.core.relative_holes`): where the
+    shape has a hole that can ride and the page-fixed choice still has crossing frames,
+    auto also chooses on the local pairs, every whole-shape frame placed in the outers'
+    frames, and keeps the better whole-shape result (ties: the page). A choice with
+    riding holes says so in every pair's settings (``"holes": "relative"``);
+    :func:`settings_frames` reproduces the frames from them.
 
     Returns
     -------
     frames : :class:`CompoundFrames` with ``settings`` (one dict a pair).
-    settings : per pair, the ``interpolate`` keywords it uses (the same dicts).
+    settings : per pair, the ``interpolate`` keywords it uses (the same dicts), with
+        ``holes`` where the holes ride.
     tables : per pair, every candidate it tried, best first on its own contour; the
         setting a pair uses is one of its rows (the first, unless the whole shape chose
         another).
@@ -100,11 +118,86 @@ def choose_matched(
     if k:
         result, chosen_, tables_ = choose_matched(matched, frames, **options)
         return result._replace(frames=valid.scaled(result.frames, -k)), chosen_, tables_
+    options = dict(options)
+    holes = pop_holes(options)
     opts = _auto_options(options)
-    out, chosen, tables, _ = choose_pairs(matched.z0, matched.zq, matched.offsets, frames,
-                                          **opts)
+    ride = outers(matched)
+    page = None
+    if holes == "page" or not riding(matched, ride):
+        page = choose_pairs(matched.z0, matched.zq, matched.offsets, frames, **opts)
+        if page[3][0].crossing_frames == 0 or not riding(matched, ride):
+            return _auto_result(matched, page[0], page[1], page[2])
+    rel = _choose_relative(matched, frames, opts, ride)
+    if page is not None and not _better(rel, page, matched, frames, opts):
+        return _auto_result(matched, page[0], page[1], page[2])
+    chosen = tuple(dict(c, holes="relative") for c in rel[1])
+    return _auto_result(matched, rel[0], chosen, rel[2])
+
+
+_Auto = tuple[CompoundFrames, tuple[dict[str, Any], ...], tuple[list[Candidate], ...]]
+
+
+def _auto_result(matched: MatchedPair, out: np.ndarray, chosen, tables) -> _Auto:
     result = CompoundFrames(out, matched.offsets, matched.holes, tuple(chosen))
     return result, result.settings or (), tuple(tables)
+
+
+def _choose_relative(matched: MatchedPair, frames: int, opts: dict[str, Any],
+                     ride: Sequence[int | None]):
+    """:func:`fdstudio.core.auto.choose_pairs` on the local pairs, its frames placed
+    (the riding holes' columns remade from their settings, so they are placed once
+    whether or not ``choose_pairs`` placed its result)."""
+    z0l, zql = local_pairs(matched, ride)
+
+    def put(z: np.ndarray) -> np.ndarray:
+        return place(z, matched, ride)
+
+    extra: dict[str, Any] = {"place": put} if _CHOOSE_PLACES else {}
+    out, chosen, tables, table = choose_pairs(z0l, zql, matched.offsets, frames,
+                                              **opts, **extra)
+    out = np.array(out, dtype=complex, copy=True)
+    o = matched.offsets
+    for t, u in enumerate(ride):
+        if u is not None:
+            kw = dict(chosen[t])
+            out[:, o[t]:o[t + 1]] = fixed_frames(z0l[t], zql[t], frames, kw.pop("mode"), **kw)
+    return put(out), chosen, tables, table
+
+
+def _better(rel, page, matched: MatchedPair, frames: int, opts: dict[str, Any]) -> bool:
+    """Whether auto's choice with riding holes scores strictly better on the whole
+    shape than its page-fixed one: by ``choose_pairs``' own ranking where it scores
+    placed frames, else both finished results by
+    :func:`fdstudio.core.quality.sequence_score` with the layout."""
+    if _CHOOSE_PLACES:
+        return rel[3][0].key() < page[3][0].key()
+    s = progress(frames, opts.get("law", "uniform"), opts.get("ratio", 3.0), opts.get("points"))
+
+    def key(z: np.ndarray) -> tuple[int, float, float]:
+        sc = sequence_score(z, matched.offsets, s=s)
+        return (sc.crossing_frames, _sig(sc.area_deviation), _sig(sc.smoothness))
+
+    return key(rel[0]) < key(page[0])
+
+
+def settings_frames(matched: MatchedPair, frames: int,
+                    settings: Sequence[dict[str, Any]]) -> np.ndarray:
+    """The frames of per-pair settings (what ``auto`` chose, :func:`choose_matched`):
+    pair j's columns ``interpolate(z0[j], zq[j], Q, **settings[j])``, and where the
+    settings say ``"holes": "relative"`` the riding holes on their local pairs, placed
+    (:mod:`fdstudio.core.relative_holes`). Reproduces auto's frames exactly."""
+    if len(settings) != len(matched.z0):
+        raise ValueError(f"one setting a contour pair ({len(matched.z0)}), got {len(settings)}")
+    split = [split_holes(dict(c)) for c in settings]
+    rel = any(h == "relative" for h, _ in split)
+    ride = outers(matched) if rel else (None,) * len(matched.z0)
+    z0s, zqs = local_pairs(matched, ride) if rel else (matched.z0, matched.zq)
+    o = matched.offsets
+    out = np.empty((int(frames) + 1, int(o[-1])), dtype=complex)
+    for j, (_, kw) in enumerate(split):
+        out[:, o[j]:o[j + 1]] = fixed_frames(z0s[j], zqs[j], frames, kw.pop("mode", "linear"),
+                                             **kw)
+    return place(out, matched, ride) if rel else out
 
 
 def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear", *,
@@ -133,18 +226,52 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
     ``pacing="visual"`` re-times the frames on the visual clock of the whole shape — its
     filled region, every contour together (docs/math.md §20,
     :func:`fdstudio.core.pacing.pace`): the same code for one contour pair or many.
+
+    ``holes="relative"`` (default ``"page"``: the frames above, bit for bit) lets every
+    paired hole whose outer is paired ride with its outer (docs/math.md §14,
+    :mod:`fdstudio.core.relative_holes`): the hole's local pair is interpolated with the
+    same mode and settings, then each frame is placed in its outer's frame — under
+    visual pacing the fine path too, before it is paced. The keys stay exact. With
+    ``mode="auto"`` auto decides (it tries riding holes where the page-fixed path
+    crosses, :func:`choose_matched`), and ``"relative"`` makes it choose on riding
+    holes only; ``reindex_end``'s pairs choose alone, in the page's frame.
     """
     check_matched(matched, frames)
     k, matched = _tiny(matched)
     if k:
         result = interpolate_matched(matched, frames, mode, reindex_end=reindex_end, **options)
         return result._replace(frames=valid.scaled(result.frames, -k))
+    holes = pop_holes(options)
     pacing = pop_pacing(options)
-    out = _descriptor_paced(matched, frames, mode, reindex_end, options)
+    ride: Sequence[int | None] = (None,) * len(matched.z0)
+    if mode == "auto":
+        if not reindex_end:
+            options["holes"] = holes  # auto decides, and says so in its settings
+        out = _descriptor_paced(matched, frames, mode, reindex_end, options)
+        options.pop("holes", None)
+        if any(c.get("holes") == "relative" for c in out.settings or ()):
+            ride = outers(matched)
+    elif holes == "relative" and riding(matched, ride := outers(matched)):
+        local = matched._replace(zq=local_pairs(matched, ride)[1])
+        out = _descriptor_paced(local, frames, mode, reindex_end, options)
+        out = out._replace(frames=place(out.frames, matched, ride))
+    else:
+        ride = (None,) * len(matched.z0)
+        out = _descriptor_paced(matched, frames, mode, reindex_end, options)
     if pacing == "visual":
-        per = out.settings if out.settings is not None else {"mode": mode, **options}
-        paced = pace(matched.z0, matched.zq, matched.offsets, matched.holes, frames, per,
-                     out.frames, law=options)
+        per: dict[str, Any] | list[dict[str, Any]] = (
+            {"mode": mode, **options} if out.settings is None
+            else [split_holes(c)[1] for c in out.settings])  # pace runs the plain modes
+        z0s, zqs = matched.z0, matched.zq
+        put = None
+        if riding(matched, ride):
+            z0s, zqs = local_pairs(matched, ride)
+
+            def put(z: np.ndarray) -> np.ndarray:
+                return place(z, matched, ride)
+
+        paced = pace(z0s, zqs, matched.offsets, matched.holes, frames, per, out.frames,
+                     law=options, place=put)
         out = CompoundFrames(paced.frames, matched.offsets, matched.holes, out.settings)
     return out
 

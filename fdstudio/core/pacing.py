@@ -24,7 +24,7 @@ document that never paces or measures pays nothing for it.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -322,7 +322,8 @@ def _per_pair(settings: Mapping[str, Any] | Sequence[Mapping[str, Any]], pairs: 
 
 def pace(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets, holes, frames: int,
          settings: Mapping[str, Any] | Sequence[Mapping[str, Any]], descriptor: np.ndarray,
-         law: Mapping[str, Any] | None = None, factor: int = FINE) -> PacedFrames:
+         law: Mapping[str, Any] | None = None, factor: int = FINE,
+         place: Callable[[np.ndarray], np.ndarray] | None = None) -> PacedFrames:
     """A segment's frames on the visual clock (docs/math.md §20): one code path for one
     contour pair or many.
 
@@ -338,6 +339,9 @@ def pace(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets, holes, f
     law : where the segment's law is read (``law``, ``ratio``, ``points``; default the
         first pair's settings); it runs on the visual clock.
     factor : fine points per frame (at least :data:`FINE`).
+    place : applied to the whole fine path before it is paced: holes riding with their
+        outer (:func:`fdstudio.core.relative_holes.place`, with ``z0s, zqs`` the local
+        pairs), so the frames are chords of the path the shape really takes.
 
     Auto's varying cut-off (``frame_nu``) smooths frames, it is not a path: the path is
     paced without it, then frame q of a pair that has one is smoothed by its ν_q.
@@ -352,6 +356,8 @@ def pace(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], offsets, holes, f
         opts = fine_options(per[j], frames, int(factor))
         mode = opts.pop("mode", "linear")
         fine[:, o[j]:o[j + 1]] = fixed_frames(a, b, m, mode, **opts)
+    if place is not None:
+        fine = place(fine)
     src = per[0] if law is None else law
     s = progress(frames, src.get("law", "uniform"), src.get("ratio", 3.0), src.get("points"))
     paced = pace_path(fine, s, o, holes, np.asarray(descriptor))

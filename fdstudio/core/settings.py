@@ -10,6 +10,7 @@ from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
 from .pacing import PACINGS
 from .phase import default_phases
+from .relative_holes import HOLES
 
 __all__ = ["MorphSettings", "SettingsError"]
 
@@ -37,6 +38,9 @@ class MorphSettings:
     reads as False. ``pacing`` is the clock the law runs on (docs/math.md §20):
     ``"descriptor"`` (the paper's, the default, and what a file without it reads as) or
     ``"visual"`` (even: the same path re-timed by the area it changes).
+    ``holes`` (docs/math.md §14): ``"page"`` (every contour in the page's coordinates,
+    the default and what a file without it reads as) or ``"relative"`` (a paired hole
+    rides with its outer); a shape without holes has the same frames either way.
     """
 
     mode: str = "hfs"
@@ -56,6 +60,7 @@ class MorphSettings:
     align: bool = True
     vary_nu: bool = False
     pacing: str = "descriptor"
+    holes: str = "page"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -119,6 +124,9 @@ class MorphSettings:
         if not isinstance(self.pacing, str) or self.pacing not in PACINGS:
             bad(f"unknown pacing {valid.shown(self.pacing)}; choose one of "
                 f"{', '.join(PACINGS)}")
+        if not isinstance(self.holes, str) or self.holes not in HOLES:
+            bad(f"unknown holes {valid.shown(self.holes)}; choose one of {', '.join(HOLES)} "
+                "(holes fixed on the page, or riding with their outer)")
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 
