@@ -379,7 +379,9 @@ class CompoundFrames(NamedTuple):
 
     ``settings`` is None for a fixed mode; for ``mode="auto"`` it holds, per contour pair,
     the :func:`fdstudio.core.interpolate` keywords (``mode`` included) that pair chose:
-    ``interpolate(z0[j], zq[j], Q, **settings[j])`` is its columns bit for bit.
+    ``interpolate(z0[j], zq[j], Q, **settings[j])`` is its columns bit for bit — except
+    where they say ``"holes": "relative"`` (holes riding with their outer, docs/math.md
+    §14): :func:`fdstudio.core.matched.settings_frames` reproduces those.
     """
 
     frames: np.ndarray

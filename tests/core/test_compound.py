@@ -39,7 +39,9 @@ from fdstudio.core.compound import (
     match_shapes,
     pin_resample,
 )
+from fdstudio.core.matched import settings_frames
 from fdstudio.core.quality import perimeters, self_intersections, sequence_score
+from fdstudio.core.relative_holes import outers
 
 SEEDS = st.integers(0, 2**32 - 1)
 
@@ -668,8 +670,14 @@ def test_compound_auto_exact_ends_and_reproducible(shapes, q, law):
     again = interpolate_matched(m, q, "auto", **law)
     np.testing.assert_array_equal(again.frames, out.frames)  # deterministic
     assert again.settings == chosen
+    # the settings reproduce the frames; a pair whose hole rides with its outer (auto
+    # chose holes="relative", docs/math.md §14) is its local pair's frames, placed
+    np.testing.assert_array_equal(settings_frames(m, q, chosen), out.frames)
+    rides = outers(m) if any("holes" in kw for kw in chosen) else (None,) * len(chosen)
     for j, kw in enumerate(chosen):
         cols = out.frames[:, m.offsets[j] : m.offsets[j + 1]]
-        np.testing.assert_array_equal(cols, interpolate(m.z0[j], m.zq[j], q, **kw))
+        kw = {k: v for k, v in kw.items() if k != "holes"}
+        if rides[j] is None:
+            np.testing.assert_array_equal(cols, interpolate(m.z0[j], m.zq[j], q, **kw))
         # never worse than any of its own candidates
         assert tables[j][0].key() == min(c.key() for c in tables[j])
