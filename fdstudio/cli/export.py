@@ -37,6 +37,7 @@ from fdstudio.cli.shapes import Sources, load_compound, load_pair
 from fdstudio.core import KeyChain, auto, descriptors, interpolate, interpolate_descriptors
 from fdstudio.core.modes import MODE_TABLE, MODES
 from fdstudio.core.pacing import PACINGS, pace
+from fdstudio.core.relative_holes import HOLES
 from fdstudio.io import limits, progress
 from fdstudio.io.export import frame_indices
 
@@ -88,6 +89,12 @@ def add_parser(sub: Any, shapes_help: str) -> None:
                           "spends descriptor distance; default) or visual (even: the same "
                           "path re-timed so each step changes the filled area by its share "
                           "of the law; the end frames stay exact)")
+    law.add_argument("--holes", choices=HOLES, default="page",
+                     help="compound shapes: page (every contour in the page's coordinates; "
+                          "default) or relative (a paired hole rides with its outer, moved "
+                          "and scaled with its outline's box, so it stays inside; the end "
+                          "frames stay exact). --mode auto tries relative by itself where "
+                          "the page-fixed path crosses")
     hfs = ex.add_argument_group("high-frequency substitution")
     hfs.add_argument("--order", choices=("high-first", "low-first"), default=None,
                      help="substitution order (default: high-first, as in the paper)")
@@ -127,6 +134,8 @@ def interp_options(ns: argparse.Namespace) -> dict[str, Any]:
     opts: dict[str, Any] = {"law": ns.law, "ratio": ns.ratio, "translation": ns.translation}
     if ns.pacing != "descriptor":  # the paper's clock is the engine's default
         opts["pacing"] = ns.pacing
+    if ns.holes != "page":  # holes fixed on the page: the engine's default
+        opts["holes"] = ns.holes
     if ns.mode == "auto":
         # auto takes the law only and chooses the rest itself
         if ns.vary_nu:
@@ -273,13 +282,16 @@ def run(ns: argparse.Namespace) -> int:
         meta.update(start=ns.start, end=ns.end)
     meta.update({
         "mode": ns.mode, "Q": total, "N": n, "resample": ns.resample, "align": ns.align,
-        **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()},
+        **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()
+           if k != "holes"},  # "holes" is the layout's hole flags; the option is below
         "writer_options": target.values,
         "offsets": [int(x) for x in offsets], "holes": [bool(h) for h in holes],
         "keys": [int(x) for x in key_frames],
     })
     if segments > 1 or ns.loop:
         meta.update(segment_frames=counts, loop=bool(ns.loop))
+    if "holes" in opts:
+        meta["hole_frame"] = opts["holes"]
     if ns.pin:
         meta["pins"] = [[list(p), list(q)] for p, q in ns.pin]
     if chosen is not None:
@@ -301,6 +313,7 @@ def two_outlines(ns, specs, q, opts, bar, sources=None):
     (``sources``: the specs as read already)."""
     z0, zq = load_pair(ns, specs, sources)
     check_known(ns, ns.output_target, q, z0.size)
+    opts = {k: v for k, v in opts.items() if k != "holes"}  # a lone outline has none
     if ns.mode == "auto":
         # one search; the descriptors are those of the frames it chose
         law = {k: v for k, v in opts.items() if k != "pacing"}
