@@ -37,8 +37,8 @@ from fdstudio.model import SetSettingsCommand
 
 from .law_curve import DEFAULT_POINTS, LawCurveEditor
 
-__all__ = ["SettingsControls", "LAW_LABELS", "PACING_LABELS", "PACING_TIP", "mode_combo",
-           "mode_tooltip", "shown_params"]
+__all__ = ["SettingsControls", "LAW_LABELS", "PACING_LABELS", "PACING_TIP", "HOLES_LABELS",
+           "HOLES_TIP", "mode_combo", "mode_tooltip", "shown_params"]
 
 LAW_LABELS = {
     "uniform": "uniform", "linear": "linear (ratio r)", "ease": "ease in-out",
@@ -54,6 +54,18 @@ PACING_TIP = (
     "all at once. Even: the same path re-timed so that each step changes the filled area "
     "by its share of the law — with the uniform law every step changes it equally. The "
     "first and last frames stay the keys."
+)
+#: Where a paired hole moves (docs/math.md §14), as the holes combo shows it.
+#: (a check box of two states, :attr:`SettingsControls.holes`: the three rows have no
+#: room left for it with a desktop's font, so the timeline pane puts it in the free third
+#: place of its playback column, below the onion skin)
+HOLES_LABELS = {"page": "Fixed on the page", "relative": "Ride with outer"}
+HOLES_TIP = (
+    "Holes ride with their outer. Off (fixed on the page): every contour is interpolated "
+    "in the page's coordinates, so a hole may slide out through its outline when the "
+    "outline moves and shrinks. On (ride with outer): a paired hole is moved and scaled "
+    "with its outer's bounding box, so it stays inside it. The first and last frames stay "
+    "the keys; a shape without holes is the same either way."
 )
 PACING_ITEM_TIPS = {
     "descriptor": "The law spends descriptor distance (the paper's clock)",
@@ -134,7 +146,7 @@ class _Field(QWidget):
 
 
 class SettingsControls(QWidget):
-    """Mode, Q, law (r or a drawn curve), translation, pacing, HFS order and α, casting ν,
+    """Mode, Q, law (r or a drawn curve), translation, pacing, holes, HFS order and α, casting ν,
     phases."""
 
     def __init__(self, document, parent: QWidget | None = None) -> None:
@@ -157,6 +169,8 @@ class SettingsControls(QWidget):
         self.pacing = _combo(PACING_LABELS, PACING_TIP)
         for i, key in enumerate(PACING_LABELS):
             self.pacing.setItemData(i, PACING_ITEM_TIPS[key], Qt.ItemDataRole.ToolTipRole)
+        self.holes = QCheckBox("holes ride")
+        self.holes.setToolTip(HOLES_TIP)
         self.order = _combo({"high-first": "high |k| first", "low-first": "low |k| first"},
                             "HFS substitution order: the paper's descending |k|, or reversed")
         self.alpha = _combo({"complex": "complex α", "real": "real α"},
@@ -245,6 +259,7 @@ class SettingsControls(QWidget):
         self.pacing.activated.connect(
             lambda _i: self._push(f"Pacing: {self.pacing.currentText()}", merge=False,
                                   pacing=self.pacing.currentData()))
+        self.holes.toggled.connect(self._on_holes)
         self.order.activated.connect(
             lambda _i: self._push(f"Order: {self.order.currentText()}", merge=False,
                                   order=self.order.currentData()))
@@ -323,6 +338,10 @@ class SettingsControls(QWidget):
             changes["law_points"] = DEFAULT_POINTS
         self._push(f"Law: {LAW_LABELS[law]}", merge=False, **changes)
 
+    def _on_holes(self, ride: bool) -> None:
+        holes = "relative" if ride else "page"
+        self._push(f"Holes: {HOLES_LABELS[holes]}", merge=False, holes=holes)
+
     def _on_phase(self, _value: int) -> None:
         phases = (self.q1.value(), self.q2.value(), self.q3.value())
         self._push(f"Set Q1/Q2/Q3 to {phases[0]}/{phases[1]}/{phases[2]}", phases=phases,
@@ -347,7 +366,7 @@ class SettingsControls(QWidget):
     # -- model → widgets ----------------------------------------------------------
     def _widgets(self) -> list[QWidget]:
         return [self.mode, self.frames, self.law, self.ratio, self.curve, self.translation,
-                self.pacing, self.order, self.alpha, self.nu, self.q1, self.q2, self.q3,
+                self.pacing, self.holes, self.order, self.alpha, self.nu, self.q1, self.q2, self.q3,
                 self.auto_phases, *self.phase_modes, *self.phase_laws]
 
     def _on_settings_changed(self, keep_message: bool = False) -> None:
@@ -366,6 +385,7 @@ class SettingsControls(QWidget):
             self.curve.set_points(s.law_points)
             _set_combo(self.translation, s.translation)
             _set_combo(self.pacing, s.pacing)
+            self.holes.setChecked(s.holes == "relative")
             _set_combo(self.order, s.order)
             _set_combo(self.alpha, s.alpha)
             self.nu.setValue(s.nu)

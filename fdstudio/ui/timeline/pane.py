@@ -137,6 +137,7 @@ class TimelinePane(QWidget):
         playback.setSpacing(2)
         playback.addWidget(self.fps)
         playback.addWidget(self.onion)
+        playback.addWidget(self.controls.holes)  # a setting; the rows have no room left
         playback.addStretch(1)
 
         self.plots = TimelinePlots(document)
