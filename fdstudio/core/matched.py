@@ -121,12 +121,16 @@ def choose_matched(
     options = dict(options)
     holes = pop_holes(options)
     opts = _auto_options(options)
-    ride = outers(matched)
     page = None
-    if holes == "page" or not riding(matched, ride):
+    if holes == "page":
         page = choose_pairs(matched.z0, matched.zq, matched.offsets, frames, **opts)
-        if page[3][0].crossing_frames == 0 or not riding(matched, ride):
+        if page[3][0].crossing_frames == 0:
             return _auto_result(matched, page[0], page[1], page[2])
+    ride = outers(matched)  # the nesting, only where a hole may ride
+    if not riding(matched, ride):
+        if page is None:
+            page = choose_pairs(matched.z0, matched.zq, matched.offsets, frames, **opts)
+        return _auto_result(matched, page[0], page[1], page[2])
     rel = _choose_relative(matched, frames, opts, ride)
     if page is not None and not _better(rel, page, matched, frames, opts):
         return _auto_result(matched, page[0], page[1], page[2])
