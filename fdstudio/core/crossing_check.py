@@ -25,7 +25,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .crossing import GRID_FACTOR, frame_crossings, key_contacts, linear_crossings
-from .curves import matched_ends, to_common_n
+from .curves import _to_common_n, matched_ends
 from .laws import progress
 from .matched import choose_matched, interpolate_matched, settings_frames
 from .matching import (
@@ -49,6 +49,15 @@ __all__ = ["CHECK_FRAMES", "MatchRules", "check_grid", "segment_frames", "crossi
 #: The frames of a segment whose frame count the caller does not give (the check's grid
 #: is then 8 × 24 = 192 steps).
 CHECK_FRAMES = 24
+#: Keys of at most this many contours each: the other pairings (by place, by form) are
+#: found before the path is counted, and a segment where both are the chosen one is not
+#: counted at all (its count costs minutes on a 65,536-vertex outline; those assignments
+#: cost microseconds).
+FEW_CONTOURS = 8
+#: A segment with a contour of more vertices is not checked (docs/math.md §14): the swept
+#: edges of a huge outline can make the count quadratic (minutes for a 65,536-vertex
+#: outline with one vertex dragged out); the cost's pairing stands.
+CHECK_MAX_VERTICES = 16_384
 
 Pair = tuple[int | None, int | None]
 
@@ -222,16 +231,16 @@ def realise(a: Shape, b: Shape, pairs: Sequence[Pair], rules: MatchRules,
             elif t in pin_map:
                 z0s[t], zqs[t] = pin_resample(ca(i), cb(j), n, pin_map[t])
             else:
-                z0s[t] = start = to_common_n(ca(i), n, rules.method)
+                z0s[t] = start = _to_common_n(ca(i), n, rules.method)
                 aligned.append((t, start, cb(j)))
         elif j is None:
             assert i is not None
-            z0s[t] = to_common_n(ca(i), n, rules.method)
+            z0s[t] = _to_common_n(ca(i), n, rules.method)
             parent = pa_par[i]
             place = matching_place(a, i, b, None if parent is None else partner_a.get(parent))
             zqs[t] = np.full(n, place)
         else:
-            zqs[t] = to_common_n(cb(j), n, rules.method)
+            zqs[t] = _to_common_n(cb(j), n, rules.method)
             parent = pb_par[j]
             place = matching_place(b, j, a, None if parent is None else partner_b.get(parent))
             z0s[t] = np.full(n, place)
@@ -337,12 +346,24 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         seg_pins = pins[i] if i < len(pins) else None
         if isinstance(seg_pins, Mapping):
             continue
-        s = check_grid(None if frames is None or i >= len(frames) else frames[i])
-        current = chain.pair(i)
         a, b = keys[i], keys[i + 1]
+        if len(a) == 1 and len(b) == 1:
+            continue  # one contour each: there is no other pairing to try (nor to count)
+        if max(max(len(z) for z in k.contours) for k in (a, b)) > CHECK_MAX_VERTICES:
+            continue  # too large to count in time: the cost's pairing stands
+        current = chain.pair(i)
+        chosen = _canonical(current.pairs)
+        fixed = [tuple(p) for p in (pairs[i] or [])]
+        if seg_pins:
+            pinned = _assign_pins(a, chosen, seg_pins)
+            fixed += [chosen[t] for t in sorted(pinned) if chosen[t] not in fixed]
+        if max(len(a), len(b)) <= FEW_CONTOURS and all(
+                _canonical(match_contours(a, b, fixed or None, by=by)) == chosen
+                for by in ("place", "form")):
+            continue  # no other pairing to try: nothing to count (cheap to know here)
+        s = check_grid(None if frames is None or i >= len(frames) else frames[i])
         if _count(current, s, 0, True) == 0:
             continue
-        chosen = _canonical(current.pairs)
 
         def contour_a(c, k=i, ch=chain):
             return ch.contour(k, c)
@@ -353,10 +374,6 @@ def check_chain(chain: Any, pairs: Sequence, pins: Sequence, frames: Sequence[in
         # a two-key chain's segment is its two-key path; a longer chain's is realised
         # only if needed
         reference = current if len(keys) == 2 else None
-        fixed = [tuple(p) for p in (pairs[i] or [])]
-        if seg_pins:
-            pinned = _assign_pins(a, chosen, seg_pins)
-            fixed += [chosen[t] for t in sorted(pinned) if chosen[t] not in fixed]
         winner = _best(a, b, chosen, reference, fixed, s, rules, contour_a, contour_b,
                        seg_pins)
         if winner is not None:

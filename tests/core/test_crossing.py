@@ -309,6 +309,50 @@ def test_a_chain_matched_with_the_check_crosses_less():
                 < crossing_frames(without.pair(i), 10))
 
 
+def test_a_segment_with_no_other_pairing_is_not_counted(monkeypatch):
+    # one contour in each key, or few contours whose pairings by place and by form are
+    # the cost's: there is no other pairing, so the check counts nothing (on a
+    # 65,536-vertex outline its count took minutes); the chain is the unchecked one
+    import fdstudio.core.crossing_check as cc
+    from fdstudio import core
+
+    def no_count(*args, **kwargs):
+        raise AssertionError("a segment with one contour each was counted")
+
+    keys = [Shape([core.preset(p)]) for p in ("star:5@64", "fig1c@64", "heart@64")]
+    # and a key of two contours whose pairings by place and by form are the cost's
+    keys.append(Shape([core.preset("circle@64"), 0.2 * core.preset("star:5@32") + 3.0]))
+    without = match_chain(keys, frames=[10, 10, 10], check=False)
+    monkeypatch.setattr(cc, "_count", no_count)
+    checked = match_chain(keys, frames=[10, 10, 10])
+    for i in range(3):
+        assert checked.pair(i).pairs == without.pair(i).pairs
+        for x, y in zip(checked.pair(i).z0 + checked.pair(i).zq,
+                        without.pair(i).z0 + without.pair(i).zq, strict=True):
+            assert x.tobytes() == y.tobytes()
+
+
+def test_a_segment_with_a_contour_too_large_to_count_is_not_checked(monkeypatch):
+    # past CHECK_MAX_VERTICES the cost's pairing stands uncounted; at the limit it is
+    # counted (the pairing by form differs here: the heart with the small circle)
+    import fdstudio.core.crossing_check as cc
+    from fdstudio import core
+
+    calls = []
+    real = cc._count
+    monkeypatch.setattr(cc, "_count", lambda *a, **k: calls.append(1) or real(*a, **k))
+    n = 128
+    keys = [Shape([core.preset(f"heart@{n}")]),
+            Shape([core.preset(f"circle@{n}"), 0.2 * core.preset("circle@32") + 3.0])]
+    match_chain(keys, frames=[10])
+    assert calls  # within the limit: counted
+    calls.clear()
+    monkeypatch.setattr(cc, "CHECK_MAX_VERTICES", n - 1)
+    assert (match_chain(keys, frames=[10]).pair(0).pairs
+            == match_chain(keys, frames=[10], check=False).pair(0).pairs)
+    assert not calls
+
+
 # -- filled areas --------------------------------------------------------------------------
 
 
