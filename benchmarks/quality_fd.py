@@ -29,6 +29,7 @@ from quality_judge import FINE
 from fdstudio import core
 from fdstudio.core.auto import choose
 from fdstudio.core.compound import choose_matched, interpolate_matched, match_shapes
+from fdstudio.core.matched import settings_frames
 
 __all__ = ["ROWS", "Sequence", "fine_settings", "single_sequences", "compound_sequences"]
 
@@ -40,7 +41,7 @@ ROWS: list[tuple[str, dict[str, Any] | None]] = [
 ]
 #: Keywords that do not depend on Q (passed through unchanged).
 _AS_IS = {"mode", "order", "alpha", "nu", "phase_modes", "shift", "reverse", "law", "ratio",
-          "points", "translation", "synthesis", "phase_laws", "phase_ratios"}
+          "points", "translation", "synthesis", "phase_laws", "phase_ratios", "holes"}
 
 
 class Sequence(NamedTuple):
@@ -144,10 +145,9 @@ def compound_sequences(a: Icon, b: Icon, frames: int, repeats: int = 3,
             (cf, settings, _), t = _timed(
                 lambda opts=opts: choose_matched(matched, frames, **opts), 1)
             z = cf.frames
-            fine = np.empty((k * frames + 1, int(o[-1])), dtype=complex)
-            for j, s in enumerate(settings):
-                fine[:, o[j]:o[j + 1]] = _call(matched.z0[j], matched.zq[j], k * frames,
-                                               fine_settings(s, k))
+            # every pair's settings on the fine grid; holes riding with their outer where
+            # auto chose that (settings_frames places them, docs/math.md §14)
+            fine = settings_frames(matched, k * frames, [fine_settings(s, k) for s in settings])
             text = "; ".join(_describe(s) for s in settings)
         out[label] = Sequence(z, fine, o, t + t_match, text, _mismatch(z, fine, k))
     return out

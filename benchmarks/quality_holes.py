@@ -30,15 +30,7 @@ Q, K = 20, quality_judge.FINE
 
 def fine_of(m, settings):
     """The 8·Q path of per-pair settings (riding holes placed where they say so)."""
-    out = []
-    for s in settings:
-        s = dict(s)
-        h = s.pop("holes", None)
-        f = fine_settings(s, K)
-        if h:
-            f["holes"] = h
-        out.append(f)
-    return M.settings_frames(m, K * Q, out)
+    return M.settings_frames(m, K * Q, [fine_settings(s, K) for s in settings])
 
 
 def main(argv: list[str]) -> None:
