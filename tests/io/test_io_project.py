@@ -56,8 +56,10 @@ def v1_text(state):
     header = {"format": FORMAT, "version": 1, "active": state.get("active", "start"),
               "frame": int(state.get("frame", 0)),
               "selected_k": int(state.get("selected_k", 2)),
-              # 0.2 had no pacing (docs/math.md §20): no version-1 file holds it
-              "settings": {k: v for k, v in settings.to_dict().items() if k != "pacing"},
+              # 0.2 had no pacing (docs/math.md §20) and no holes riding with their outer
+              # (§14): no version-1 file holds them
+              "settings": {k: v for k, v in settings.to_dict().items()
+                           if k not in ("pacing", "holes")},
               "view": dict(state.get("view") or {})}
     text = json.dumps(header, indent=2, ensure_ascii=False)
     parts = [text[:-2] + ',\n  "shapes": {\n']
