@@ -39,6 +39,7 @@ from fdstudio.core.area_ramp import AREAS
 from fdstudio.core.interpolate import settle_auto
 from fdstudio.core.modes import MODE_TABLE, MODES
 from fdstudio.core.pacing import PACINGS
+from fdstudio.core.relative_holes import HOLES
 from fdstudio.core.soft_cast import CUTOFFS
 from fdstudio.io import limits, progress
 from fdstudio.io.export import frame_indices
@@ -97,6 +98,12 @@ def add_parser(sub: Any, shapes_help: str) -> None:
                           "centre onto the straight line from the start's area to the "
                           "end's, along the law; no frame starts or stops crossing; the "
                           "end frames stay exact)")
+    law.add_argument("--holes", choices=HOLES, default="page",
+                     help="compound shapes: page (every contour in the page's coordinates; "
+                          "default) or relative (a paired hole rides with its outer, moved "
+                          "and scaled with its outline's box, so it stays inside; the end "
+                          "frames stay exact). --mode auto tries relative by itself where "
+                          "the page-fixed path crosses")
     hfs = ex.add_argument_group("high-frequency substitution")
     hfs.add_argument("--order", choices=("high-first", "low-first"), default=None,
                      help="substitution order (default: high-first, as in the paper)")
@@ -147,6 +154,8 @@ def interp_options(ns: argparse.Namespace) -> dict[str, Any]:
         opts["pacing"] = ns.pacing
     if ns.area != "path":  # the path's own area is the engine's default
         opts["area"] = ns.area
+    if ns.holes != "page":  # holes fixed on the page: the engine's default
+        opts["holes"] = ns.holes
     if ns.mode == "auto":
         # auto takes the law only and chooses the rest itself
         if ns.vary_nu is not None:  # on by default
@@ -296,13 +305,16 @@ def run(ns: argparse.Namespace) -> int:
         meta.update(start=ns.start, end=ns.end)
     meta.update({
         "mode": ns.mode, "Q": total, "N": n, "resample": ns.resample, "align": ns.align,
-        **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()},
+        **{k: list(v) if isinstance(v, tuple) else v for k, v in opts.items()
+           if k != "holes"},  # "holes" is the layout's hole flags; the option is below
         "writer_options": target.values,
         "offsets": [int(x) for x in offsets], "holes": [bool(h) for h in holes],
         "keys": [int(x) for x in key_frames],
     })
     if segments > 1 or ns.loop:
         meta.update(segment_frames=counts, loop=bool(ns.loop))
+    if "holes" in opts:
+        meta["hole_frame"] = opts["holes"]
     if ns.pin:
         meta["pins"] = [[list(p), list(q)] for p, q in ns.pin]
     if chosen is not None:
@@ -324,6 +336,7 @@ def two_outlines(ns, specs, q, opts, bar, sources=None):
     (``sources``: the specs as read already)."""
     z0, zq = load_pair(ns, specs, sources)
     check_known(ns, ns.output_target, q, z0.size)
+    opts = {k: v for k, v in opts.items() if k != "holes"}  # a lone outline has none
     if ns.mode == "auto":
         # one search; the descriptors are those of the frames it chose
         law = {k: v for k, v in opts.items() if k not in ("pacing", "area")}

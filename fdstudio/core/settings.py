@@ -11,6 +11,7 @@ from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
 from .pacing import PACINGS
 from .phase import default_phases
+from .relative_holes import HOLES
 from .soft_cast import CUTOFFS
 
 __all__ = ["MorphSettings", "SettingsError"]
@@ -50,7 +51,10 @@ class MorphSettings:
     docs/math.md §21) is how auto ranks: ``"path"`` (new settings) or ``"frames"`` (v0.2's
     ranking: what an auto segment of a file without it reads as, so a saved file keeps its
     frames). Switching to auto from another mode turns ``vary_nu`` on and takes the path
-    score, unless the change sets them.
+    score, unless the change sets them. ``holes`` (docs/math.md §14): ``"page"`` (every
+    contour in the page's coordinates, the default and what a file without it reads as)
+    or ``"relative"`` (a paired hole rides with its outer); a shape without holes has the
+    same frames either way.
     """
 
     mode: str = "hfs"
@@ -73,6 +77,7 @@ class MorphSettings:
     cutoff: str = "sharp"
     area: str = "path"
     scoring: str = "path"
+    holes: str = "page"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -144,6 +149,9 @@ class MorphSettings:
                 f"{', '.join(CUTOFFS)}")
         if not isinstance(self.area, str) or self.area not in AREAS:
             bad(f"unknown area {valid.shown(self.area)}; choose one of {', '.join(AREAS)}")
+        if not isinstance(self.holes, str) or self.holes not in HOLES:
+            bad(f"unknown holes {valid.shown(self.holes)}; choose one of {', '.join(HOLES)} "
+                "(holes fixed on the page, or riding with their outer)")
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 

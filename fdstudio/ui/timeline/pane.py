@@ -129,6 +129,9 @@ class TimelinePane(QWidget):
         transport.addWidget(self.scrubber, 1)
         transport.addWidget(self.frame_label)
         transport.addWidget(self.busy)
+        # the holes box: a setting, here where the scrubber yields room (the settings rows
+        # and the column beside them are full at 1024 px)
+        transport.addWidget(self.controls.holes)
         transport.addWidget(self._button(self.compare_action))
         transport.addWidget(self.suggest.button)
         # playback speed and onion skin beside the parameters, where there is room; the
