@@ -56,8 +56,8 @@ def test_auto_paces_what_it_chose(tmp_path, capsys, run):
     chosen = json.loads(stdout.splitlines()[0][len("auto chose "):])
     a, b = core.match_pair(fio.load_shape("fig1c"), fio.load_shape("star:5"))
     mode = chosen.pop("mode")
-    np.testing.assert_array_equal(frames, core.interpolate(a, b, 12, mode, pacing="visual",
-                                                           **chosen))
+    chosen["pacing"] = "visual"  # auto's own clock may be it already: paced once
+    np.testing.assert_array_equal(frames, core.interpolate(a, b, 12, mode, **chosen))
 
 
 def test_keys_and_compound_shapes_are_paced_on_the_chain(tmp_path, capsys, run):
