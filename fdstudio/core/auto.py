@@ -55,7 +55,7 @@ from .sequences import AUTO_OPTIONS
 from .sequences import fixed_frames as interpolate  # auto picks among the fixed modes
 from .soft_cast import soft_candidates
 
-__all__ = ["Candidate", "ShapeCandidate", "AUTO_NUS", "SCORINGS", "VARY_NU_LADDER",
+__all__ = ["Candidate", "ShapeCandidate", "AUTO_COST", "AUTO_NUS", "SCORINGS", "VARY_NU_LADDER",
            "candidate_settings", "choose", "choose_pairs"]
 
 #: The cut-offs ν casting is tried at (those below N/2; a larger ν keeps every component).
@@ -184,6 +184,12 @@ def _mode_candidates(n: int, frames: int, scoring: str = "frames"
         out.extend(soft_candidates(n, frames))
     return out
 
+
+#: What an auto segment costs, in frames of a fixed mode of the same segment: its ~90
+#: candidates, their fine paths and the shapely steps of the finalists (benchmarks/
+#: bench_auto.py: ~270× a linear interpolate and one crossing count at N = 256, Q = 20).
+#: The Document counts it so such a segment is computed off the GUI thread.
+AUTO_COST = 256
 
 #: How auto ranks (docs/math.md §21): ``"path"`` (what a designer sees: crossings along
 #: the whole path, then evenness and area; the default) or ``"frames"`` (v0.2's ranking,

@@ -18,6 +18,7 @@ import numpy as np
 
 from fdstudio import core
 from fdstudio.core import MorphSettings
+from fdstudio.core.auto import AUTO_COST
 from fdstudio.core.pacing import VISUAL_COST
 
 from .keyframes import ChainCache, Key, Keyframes, Segment
@@ -244,12 +245,16 @@ class DocumentReading:
         """Vertices in all the frames, about N·(F + 1), without matching — what the work
         costs: a segment on the visual clock counts its frames
         :data:`~fdstudio.core.pacing.VISUAL_COST` times (its fine path and the overlays
-        that measure it, docs/math.md §20)."""
+        that measure it, docs/math.md §20), and one that ``auto`` chooses
+        :data:`~fdstudio.core.auto.AUTO_COST` times (its candidates and their fine paths,
+        docs/math.md §21): computed in the worker, never on the GUI thread."""
         s = self._kf.segments[0].settings
         n = s.common_n or max(k.points.size for k in self._kf.keys)
         paced = sum(g.settings.frames for g in self._kf.segments
                     if g.settings.pacing == "visual")
-        return int(n) * (self.total_frames() + 1 + (VISUAL_COST - 1) * paced)
+        chosen = sum(g.settings.frames for g in self._kf.segments if g.settings.mode == "auto")
+        return int(n) * (self.total_frames() + 1 + (VISUAL_COST - 1) * paced
+                         + (AUTO_COST - 1) * chosen)
 
     def _offer_chain(self, generation: int, chain: core.KeyChain, copy: core.KeyChain,
                      frames: np.ndarray) -> bool:

@@ -73,3 +73,20 @@ def test_the_visual_steps_are_measured_only_within_their_sample_budget(qapp, mon
         (name, (_gen, quality)), = results
         assert name == "quality_done"
         assert (quality.visual_step is not None) is measured
+
+
+def test_an_auto_segment_counts_its_search_and_runs_in_the_worker(qapp):
+    """auto tries ~90 candidates and their fine paths (docs/math.md §21): the Document
+    counts its frames AUTO_COST times, so at N = 256, Q = 20 it is computed in the
+    worker (a fixed mode of that size is computed at once in the GUI thread)."""
+    from fdstudio.core import MorphSettings
+    from fdstudio.core.auto import AUTO_COST
+    from fdstudio.model import Document
+    from fdstudio.model.frames import SequenceComputer, sequence_samples
+
+    doc = Document(core.preset("star:5@256"), core.preset("heart@256"))
+    doc.apply_settings(MorphSettings(mode="linear", frames=20))
+    assert sequence_samples(doc) == 256 * 21 <= SequenceComputer.sync_samples
+    doc.apply_settings(doc.settings.replace(mode="auto"))
+    assert sequence_samples(doc) == 256 * (21 + (AUTO_COST - 1) * 20)
+    assert sequence_samples(doc) > SequenceComputer.sync_samples
