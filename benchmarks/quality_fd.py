@@ -47,7 +47,7 @@ ROWS: list[tuple[str, dict[str, Any] | None]] = [
 #: Keywords that do not depend on Q (passed through unchanged).
 _AS_IS = {"mode", "order", "alpha", "nu", "phase_modes", "shift", "reverse", "law", "ratio",
           "points", "translation", "synthesis", "phase_laws", "phase_ratios", "cutoff",
-          "holes"}
+          "holes", "window"}
 
 
 class Sequence(NamedTuple):
@@ -122,6 +122,8 @@ def _describe(settings: dict[str, Any]) -> str:
         text += ", true area"
     if settings.get("cutoff") == "soft":
         text += ", soft"
+    if settings.get("window") is not None:
+        text += f", moving in {settings['window'][0]:g}–{settings['window'][1]:g}"
     if settings.get("shift") or settings.get("reverse"):
         text += (", reversed" if settings.get("reverse") else "") + \
             f", start {settings.get('shift', 0):+d}"
@@ -176,5 +178,9 @@ def compound_sequences(a: Icon, b: Icon, frames: int, repeats: int = 3,
             fine = settings_frames(matched, k * frames, [fine_settings(s, k) for s in settings])
             text = "; ".join(_describe(s) for s in settings)
         paced = opts is not None and any(s.get("pacing") == "visual" for s in settings)
-        out[label] = Sequence(z, fine, o, t + t_match, text, _mismatch(z, fine, k, paced))
+        # the path's own frames: the area ramp scales each whole frame about its centre
+        own = z if opts is None or not any("area" in s for s in settings) else \
+            settings_frames(matched, frames, [{key: v for key, v in s.items() if key != "area"}
+                                              for s in settings])
+        out[label] = Sequence(z, fine, o, t + t_match, text, _mismatch(own, fine, k, paced))
     return out

@@ -368,7 +368,8 @@ def _search(z0: np.ndarray, zq: np.ndarray, q: int, options: dict[str, Any], kee
 
 
 def choose_pairs(z0s, zqs, offsets, frames: int,
-                 place: Callable[[np.ndarray], np.ndarray] | None = None, **options
+                 place: Callable[[np.ndarray], np.ndarray] | None = None,
+                 holes: tuple[bool, ...] | None = None, **options
                  ) -> tuple[np.ndarray, tuple[dict[str, Any], ...], tuple[list[Candidate], ...],
                             list[ShapeCandidate]]:
     """``auto`` on a compound shape: a setting per contour pair, never worse on the whole
@@ -409,8 +410,15 @@ def choose_pairs(z0s, zqs, offsets, frames: int,
     law, ratio, points, translation, vary_nu, scoring : as :func:`choose`. Under
         ``scoring="path"`` each pair still ranks its own candidates by the frames (v0.2's
         score: cheap), and the whole shape decides by the path score of docs/math.md §21
-        (core/auto_pairs.py), on the paper's clock; one contour pair (without ``place``)
-        is :func:`choose` alone, both clocks tried.
+        (core/auto_pairs.py), on the paper's clock, contours taking part in a crossing
+        then tried in time windows (``window``, docs/math.md §14); one contour pair
+        (without ``place``) is :func:`choose` alone, both clocks tried.
+    holes : the layout's hole flags (``MatchedPair.holes``). Under the path score the
+        whole-shape winner is then also tried on the visual clock and the area ramp of
+        the whole shape (docs/math.md §20, §22), every pair's settings saying so
+        (``"pacing": "visual"``, ``"area": "ramp"``: whole-shape keywords here, which
+        :func:`fdstudio.core.matched.settings_frames` applies to the whole shape);
+        None: the paper's clock only.
 
     Returns
     -------
@@ -460,7 +468,7 @@ def choose_pairs(z0s, zqs, offsets, frames: int,
         out, top, shape_table = auto_pairs.choose_path(
             [np.asarray(z, dtype=complex) for z in z0s],
             [np.asarray(z, dtype=complex) for z in zqs], o, q, s, searches, labels, _call,
-            ShapeCandidate, place)
+            ShapeCandidate, place, holes)
         return out, top.settings, tables, shape_table
     cands = [{r[1]: r[2] for r in rows} for rows, _, _ in searches]
     work = np.empty((q + 1, int(o[-1])), dtype=complex)

@@ -18,28 +18,96 @@ the result.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from . import auto_score as sc
+from .area_ramp import ramp_areas
+from .auto_path import VARIANTS
 from .compound_quality import contour_crossings
-from .pacing import FINE
+from .pacing import FINE, pace
 from .quality import sequence_score
 
-__all__ = ["REPAIR_SCORES", "choose_path"]
+__all__ = ["REPAIR_SCORES", "STAGGER_SCORES", "WINDOWS", "choose_path"]
 
 #: The most whole-shape path scores the repair may spend.
 REPAIR_SCORES = 8
 #: Rounds of the repair.
 _ROUNDS = 2
+#: The time windows a contour pair taking part in a crossing may move in (docs/math.md
+#: §14, staggered contours), by kind: a contour that shrinks to its point leaves early,
+#: one that grows from its point arrives late, a paired contour goes first or second.
+WINDOWS: dict[str, tuple[tuple[float, float], ...]] = {
+    "shrink": ((0.0, 0.5), (0.0, 0.25)),
+    "grow": ((0.5, 1.0), (0.75, 1.0)),
+    "pair": ((0.0, 0.6), (0.4, 1.0), (0.0, 0.75), (0.25, 1.0)),
+}
+#: The most whole-shape path scores the stagger may spend, and its rounds.
+STAGGER_SCORES = 24
+_STAGGER_ROUNDS = 3
+#: The modes a window applies to (the others take it on linear).
+_WINDOW_MODES = ("linear", "hfs", "polar")
+#: A pair's law keywords, kept when it moves in a window.
+_LAW_KEYS = ("law", "ratio", "points", "translation")
 
-Place = Callable[[np.ndarray], np.ndarray]
+
+class _Windowed(NamedTuple):
+    """A contour pair's setting moved into a time window (an extra candidate)."""
+
+    label: str
+    settings: dict[str, Any]
+
+
+def _kind(z0: np.ndarray, zq: np.ndarray) -> str:
+    """Which windows a contour pair may take: ``shrink`` (its end is a point), ``grow``
+    (its start is a point) or ``pair``."""
+    if np.all(zq == zq[0]):
+        return "shrink"
+    if np.all(z0 == z0[0]):
+        return "grow"
+    return "pair"
+
+
+def _in_window(settings: dict[str, Any], window: tuple[float, float]) -> dict[str, Any] | None:
+    """``settings`` moving in ``window``: its own mode where a window applies to it, else
+    linear with its law; None where the law's c(0) does not follow the law."""
+    if settings.get("translation", "law") != "law":
+        return None
+    if settings.get("mode") in _WINDOW_MODES and "frame_nu" not in settings:
+        out = {k: v for k, v in settings.items() if k != "window"}
+    else:
+        out = {"mode": "linear", **{k: settings[k] for k in _LAW_KEYS if k in settings}}
+    out["window"] = [float(window[0]), float(window[1])]
+    return out
+
+
+def _cast_orders(settings: dict[str, Any], q: int) -> list[tuple[str, dict[str, Any]]]:
+    """A casting pair going first or second: its middle phase (where it moves most,
+    docs/math.md §8) early or late, ``Q/10 : Q/5 : rest`` and back (Q >= 10)."""
+    if settings.get("mode") != "cast" or q < 10 or "frame_nu" in settings:
+        return []
+    side, mid = q // 10, q // 5
+    return [(f"going {name}", dict(settings, phases=list(ph)))
+            for name, ph in (("first", (side, mid, q - side - mid)),
+                             ("second", (q - side - mid, mid, side)))]
+
+
+def _staggered(settings: dict[str, Any], kind: str, q: int) -> list[tuple[str, dict[str, Any]]]:
+    """(label, settings) of every staggered alternative of a pair's setting: its time
+    windows (:data:`WINDOWS`), and a casting pair's early and late middle phase."""
+    out = _cast_orders(settings, q) if kind == "pair" else []
+    for window in WINDOWS[kind]:
+        new = _in_window(settings, window)
+        if new is not None and new.get("window") != settings.get("window"):
+            out.append((f"moving in {window[0]:g}–{window[1]:g}", new))
+    return out
 
 
 def choose_path(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], o: np.ndarray, q: int,
                 s: np.ndarray, searches: list, labels: list[str], call: Callable[..., Any],
-                make: Callable[..., Any], place: Place | None):
+                make: Callable[..., Any], place: Place | None,
+                holes: Sequence[bool] | None = None):
     """(frames, the winner's row, every whole-shape row scored best first).
 
     ``searches``: per pair, :func:`fdstudio.core.auto._search`'s rows, frames and
@@ -134,7 +202,79 @@ def choose_path(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], o: np.ndar
                 changed |= best[0] is not before
         if not changed:
             break
+    budget = STAGGER_SCORES
+    for _ in range(_STAGGER_ROUNDS):
+        top = best[0]
+        if top[0][0] == 0 or budget <= 0:
+            break
+        fine = fine_of(top[3])
+        crossing = np.flatnonzero(top[4])
+        involved = contour_crossings(fine[crossing], o).any(axis=0) if crossing.size else \
+            np.zeros(c, dtype=bool)
+        changed = False
+        for j in np.flatnonzero(involved).tolist():
+            now = cands[j][best[0][3][j]]
+            for how, settings in _staggered(now.settings, _kind(z0s[j], zqs[j]), q):
+                if budget <= 0:
+                    break
+                i = max(cands[j]) + 1
+                frames_j = call(z0s[j], zqs[j], q, settings)
+                label = f"{now.label}, {how}"
+                cands[j][i] = _Windowed(label, settings)
+                searches[j][1][i] = frames_j
+                searches[j][2][i] = sc.crossing_rows(frames_j).astype(np.int64)
+                assign = list(best[0][3])
+                assign[j] = i
+                before = best[0]
+                budget -= 1
+                score(f"{best[0][2].label}; pair {j} {label}", assign)
+                changed |= best[0] is not before
+        if not changed:
+            break
     winner = best[0]
     frames = frames_of(winner[3])
+    if holes is not None:
+        frames = _clocks(frames, fine_of(winner[3]), winner, scored, z0s, zqs, o, holes, q,
+                         s, exempt, make, place)
+        winner = min(scored, key=lambda r: (r[0], r[1]))
     scored.sort(key=lambda r: (r[0], r[1]))
     return frames, winner[2], [r[2] for r in scored]
+
+
+def _clocks(frames: np.ndarray, fine: np.ndarray, winner, scored: list, z0s, zqs,
+            o: np.ndarray, holes: Sequence[bool], q: int, s: np.ndarray, exempt, make,
+            place: Place | None) -> np.ndarray:
+    """The winner on every clock and area of :data:`fdstudio.core.auto_path.VARIANTS`,
+    for the whole shape at once (docs/math.md §20, §22): its path re-timed by the whole
+    shape's filled area (:func:`fdstudio.core.pacing.pace`) and each in-between scaled
+    onto the area ramp. The path is the winner's, so are its path crossings: each
+    variant ranks by them, then by its own penalty (its frames are not fine points) and
+    smoothness; it is appended to ``scored``; returns the frames of the best (ties: the
+    paper's clock)."""
+    row = winner[2]
+    per = [dict(st) for st in row.settings]
+    best = (winner[0], winner[1], frames)
+    paced = None
+    for vlabel, extra in VARIANTS[1:]:
+        out = frames
+        if extra.get("pacing") == "visual":
+            if paced is None:
+                paced = pace(z0s, zqs, o, holes, q, per, frames, law=per[0], place=place).frames
+            out = paced
+        if extra.get("area") == "ramp":
+            out = ramp_areas(out, s, o, holes)
+        ps = sc.path_score(out, fine, s, o, exempt, on_grid=False, fine_rows=winner[4])
+        if np.isnan(ps.penalty):
+            continue
+        base = sequence_score(out, o, s=s)
+        settings = tuple(dict(st, **extra) for st in per)
+        # the winner's path, so its path crossings: a clock that shows more of a crossing
+        # the path already has is not a new one, and evenness may still win
+        new = make(f"{row.label}, {vlabel}", settings, base.crossing_frames, base.crossings,
+                   base.area_deviation, base.smoothness, row.path_crossings, ps.evenness,
+                   ps.area_deviation, ps.penalty, "path")
+        entry = (new.key(), len(scored), new, winner[3], winner[4])
+        scored.append(entry)
+        if entry[:2] < best[:2]:
+            best = (entry[0], entry[1], out)
+    return best[2]

@@ -152,9 +152,11 @@ def path_crossing_frames(matched: MatchedPair, frames: int, mode: str = "linear"
         return out
     if mode == "auto":
         chosen = choose_matched(matched, q, **options)[1]
-        # its settings' own path (holes riding with their outer where auto chose that)
-        fine = settings_frames(matched, g, [_finer(dict(c), str(c["mode"]), q, factor)
-                                            for c in chosen])
+        # its settings' own path (holes riding with their outer where auto chose that),
+        # without the clock and the area ramp, which re-time and rescale it (§20, §22)
+        fine = settings_frames(matched, g, [
+            _finer({k: v for k, v in c.items() if k not in ("pacing", "area")},
+                   str(c["mode"]), q, factor) for c in chosen])
     else:
         fine = interpolate_matched(matched, g, mode, **_finer(options, mode, q, factor)).frames
     out[1:-1] = frame_crossings(fine[1:-1], matched.offsets, exempt)

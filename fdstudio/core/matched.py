@@ -88,7 +88,10 @@ def choose_matched(
     pair, are then scored on the whole shape — crossings within and between contours
     first — and the best wins; a pair taking part in a crossing may then be re-chosen.
     So auto is never worse on the whole shape than any one of its candidates for every
-    pair (docs/quality.md).
+    pair (docs/quality.md). Under the path score, pairs still taking part in a crossing
+    then try time windows (staggered contours, docs/math.md §14), and the winner is tried
+    on the whole shape's visual clock and area ramp (§20, §22), which its settings then
+    name (:func:`split_clock`).
 
     Parameters
     ----------
@@ -124,14 +127,16 @@ def choose_matched(
     opts = _auto_options(options)
     page = None
     if holes == "page":
-        page = choose_pairs(matched.z0, matched.zq, matched.offsets, frames, **opts)
+        page = choose_pairs(matched.z0, matched.zq, matched.offsets, frames,
+                            holes=matched.holes, **opts)
         top = page[3][0]  # crossing along the whole path under the path score (§21)
         if (top.path_crossings if top.scoring == "path" else top.crossing_frames) == 0:
             return _auto_result(matched, page[0], page[1], page[2])
     ride = outers(matched)  # the nesting, only where a hole may ride
     if not riding(matched, ride):
         if page is None:
-            page = choose_pairs(matched.z0, matched.zq, matched.offsets, frames, **opts)
+            page = choose_pairs(matched.z0, matched.zq, matched.offsets, frames,
+                                holes=matched.holes, **opts)
         return _auto_result(matched, page[0], page[1], page[2])
     rel = _choose_relative(matched, frames, opts, ride)
     if page is not None and not _better(rel, page, matched, frames, opts):
@@ -159,15 +164,12 @@ def _choose_relative(matched: MatchedPair, frames: int, opts: dict[str, Any],
         return place(z, matched, ride)
 
     extra: dict[str, Any] = {"place": put} if _CHOOSE_PLACES else {}
-    out, chosen, tables, table = choose_pairs(z0l, zql, matched.offsets, frames,
-                                              **opts, **extra)
-    out = np.array(out, dtype=complex, copy=True)
-    o = matched.offsets
-    for t, u in enumerate(ride):
-        if u is not None:
-            kw = dict(chosen[t])
-            out[:, o[t]:o[t + 1]] = interpolate(z0l[t], zql[t], frames, kw.pop("mode"), **kw)
-    return put(out), chosen, tables, table
+    _, chosen, tables, table = choose_pairs(z0l, zql, matched.offsets, frames,
+                                            holes=matched.holes, **opts, **extra)
+    # the frames of the settings, riding holes placed once (and the whole shape's clock
+    # and area ramp, where auto chose them, applied to the placed path)
+    out = settings_frames(matched, frames, [dict(c, holes="relative") for c in chosen])
+    return out, chosen, tables, table
 
 
 def _better(rel, page, matched: MatchedPair, frames: int, opts: dict[str, Any]) -> bool:
@@ -199,12 +201,48 @@ def settings_frames(matched: MatchedPair, frames: int,
     ride = outers(matched) if rel else (None,) * len(matched.z0)
     z0s, zqs = local_pairs(matched, ride) if rel else (matched.z0, matched.zq)
     o = matched.offsets
+    # several pairs: a clock and an area in their settings are the whole shape's
+    # (docs/math.md §20, §22, auto.choose_pairs); a lone pair's interpolate applies its own
+    whole = {"pacing": "descriptor", "area": "path"}
+    per = [kw for _, kw in split]
+    if len(split) > 1:
+        per, whole = split_clock(per)
     out = np.empty((int(frames) + 1, int(o[-1])), dtype=complex)
-    for j, (_, kw) in enumerate(split):
+    for j, kw in enumerate(per):
         # interpolate: a lone pair's choice may hold a clock and an area (docs/math.md §21)
-        out[:, o[j]:o[j + 1]] = interpolate(z0s[j], zqs[j], frames, kw.pop("mode", "linear"),
-                                            **kw)
-    return place(out, matched, ride) if rel else out
+        out[:, o[j]:o[j + 1]] = interpolate(z0s[j], zqs[j], frames, kw.get("mode", "linear"),
+                                            **{k: v for k, v in kw.items() if k != "mode"})
+    if rel:
+        out = place(out, matched, ride)
+
+    def put(z: np.ndarray) -> np.ndarray:
+        return place(z, matched, ride)
+
+    if whole["pacing"] == "visual":
+        out = pace(z0s, zqs, o, matched.holes, frames, per, out, law=per[0],
+                   place=put if rel else None).frames
+    if whole["area"] == "ramp":
+        s = progress(int(frames), per[0].get("law", "uniform"), per[0].get("ratio", 3.0),
+                     per[0].get("points"))
+        out = ramp_areas(out, s, o, matched.holes)
+    return out
+
+
+def split_clock(settings: Sequence[dict[str, Any]]
+                ) -> tuple[list[dict[str, Any]], dict[str, str]]:
+    """(every pair's settings without the whole shape's keywords, those keywords):
+    ``pacing`` and ``area`` in the per-pair settings of a compound ``auto`` choice are
+    the whole shape's clock and area (docs/math.md §21, :func:`settings_frames`), one for
+    every pair. The rest is each pair's paper-clock path: pair j's columns of
+    ``settings_frames(matched, Q, per)`` are ``interpolate(z0[j], zq[j], Q, **per[j])``."""
+    pacing = {str(c.get("pacing", "descriptor")) for c in settings}
+    area = {str(c.get("area", "path")) for c in settings}
+    if len(pacing) > 1 or len(area) > 1:
+        raise ValueError("a compound shape's pairs run on one clock and one area: their "
+                         "settings' pacing and area must agree")
+    per = [{k: v for k, v in c.items() if k not in ("pacing", "area")} for c in settings]
+    return per, {"pacing": pacing.pop() if pacing else "descriptor",
+                 "area": area.pop() if area else "path"}
 
 
 def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear", *,
@@ -282,6 +320,11 @@ def interpolate_matched(matched: MatchedPair, frames: int, mode: str = "linear",
         paced = pace(z0s, zqs, matched.offsets, matched.holes, frames, per, out.frames,
                      law=options, place=put)
         out = CompoundFrames(paced.frames, matched.offsets, matched.holes, out.settings)
+    # auto's choice holds its own clock and area (docs/math.md §21): a ramp it chose is
+    # kept where the frames were re-timed above, and never applied twice
+    ramped = mode == "auto" and any(c.get("area") == "ramp" for c in out.settings or ())
+    if ramped:
+        area = "ramp" if pacing == "visual" else "path"
     if area == "ramp":  # docs/math.md §22: the whole shape scaled onto the area ramp
         s = progress(int(frames), options.get("law", "uniform"), options.get("ratio", 3.0),
                      options.get("points"))

@@ -378,10 +378,13 @@ class CompoundFrames(NamedTuple):
     """Frames (F, N_total) of a compound morph; contour j is ``frames[:, o[j]:o[j+1]]``.
 
     ``settings`` is None for a fixed mode; for ``mode="auto"`` it holds, per contour pair,
-    the :func:`fdstudio.core.interpolate` keywords (``mode`` included) that pair chose:
-    ``interpolate(z0[j], zq[j], Q, **settings[j])`` is its columns bit for bit — except
-    where they say ``"holes": "relative"`` (holes riding with their outer, docs/math.md
-    §14): :func:`fdstudio.core.matched.settings_frames` reproduces those.
+    the :func:`fdstudio.core.interpolate` keywords (``mode`` included) that pair chose;
+    :func:`fdstudio.core.matched.settings_frames` reproduces the frames from them bit for
+    bit. On the paper's clock ``interpolate(z0[j], zq[j], Q, **settings[j])`` is pair j's
+    columns, except where they say ``"holes": "relative"`` (holes riding with their
+    outer, docs/math.md §14); with several pairs, ``pacing`` and ``area`` in them are the
+    whole shape's clock and area ramp (docs/math.md §21,
+    :func:`fdstudio.core.matched.split_clock`).
     """
 
     frames: np.ndarray

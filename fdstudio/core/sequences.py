@@ -81,9 +81,39 @@ _PHASE_SPECTRA = {
 }
 
 
-def _phase_spectra(c0, cq, frames, ph: _Phase, scale=1.0) -> np.ndarray:
-    s = progress(frames, ph.law, ph.ratio, ph.points)
+def _phase_spectra(c0, cq, frames, ph: _Phase, scale=1.0, s=None) -> np.ndarray:
+    if s is None:
+        s = progress(frames, ph.law, ph.ratio, ph.points)
     return _PHASE_SPECTRA[ph.mode](c0, cq, s, ph, scale)
+
+
+def check_window(window) -> tuple[float, float]:
+    """A contour pair's time window ``(a, b)`` (docs/math.md §14, staggered contours):
+    two finite numbers with 0 <= a < b <= 1, or ``ValueError``."""
+    try:
+        a, b = (float(v) for v in window)
+    except (TypeError, ValueError):
+        raise ValueError("window must be two numbers (a, b) with 0 <= a < b <= 1, got "
+                         f"{valid.shown(window)}") from None
+    if any(isinstance(v, bool) for v in window) or not (0.0 <= a < b <= 1.0):
+        raise ValueError("window must be two numbers (a, b) with 0 <= a < b <= 1, got "
+                         f"{valid.shown(window)}")
+    return a, b
+
+
+def _windowed(s: np.ndarray, options) -> np.ndarray:
+    """The law's progress ``s`` through the pair's ``window`` (a, b): it holds its start
+    until s = a, runs as ``(s − a)/(b − a)`` and holds its end from s = b (docs/math.md
+    §14). No window: ``s`` itself."""
+    window = options.get("window")
+    if window is None:
+        return s
+    a, b = check_window(window)
+    if a == 0.0 and b == 1.0:
+        return s
+    w = np.clip((s - a) / (b - a), 0.0, 1.0)
+    w[0], w[-1] = 0.0, 1.0
+    return w
 
 
 def _tuple3(value, name, default):
@@ -103,7 +133,7 @@ def _tuple3(value, name, default):
 _OPTIONS = {
     "law", "ratio", "points", "order", "alpha", "translation", "nu", "phases",
     "phase_modes", "phase_laws", "phase_ratios", "synthesis", "shift", "reverse", "frame_nu",
-    "vary_nu", "reindex", "cutoff", "scoring",
+    "vary_nu", "reindex", "cutoff", "scoring", "window",
 }
 #: What ``mode="auto"`` takes: the law, how c(0) moves, whether it may go past its fixed
 #: candidates (``vary_nu``) and whether it may re-index the end shape (``reindex``); it
@@ -185,6 +215,14 @@ def _parse(frames, mode, options):
                 raise ValueError(f"{name} only applies to mode 'auto', not {valid.shown(mode)}")
     if "cutoff" in options and mode != "cast":
         raise ValueError(f"cutoff only applies to mode 'cast', not {valid.shown(mode)}")
+    if options.get("window") is not None and mode != "auto":  # auto chooses windows
+        check_window(options["window"])
+        if mode == "cast":
+            raise ValueError("window re-times one contour pair's progress: it applies to "
+                             f"modes 'linear', 'hfs' and 'polar', not {valid.shown(mode)}")
+        if options.get("translation", "law") != "law":
+            raise ValueError("window re-times the law's progress, c(0) with it: it takes "
+                             "translation 'law'")
     if mode == "auto":
         chosen = set(options) - AUTO_OPTIONS
         if chosen:
@@ -334,7 +372,8 @@ def fixed_descriptors(c0, cq, frames: int, mode: str = "linear", **options) -> n
     if align is not None:
         cq = descriptors(apply_alignment(synthesize(cq), align))
     if mode != "cast":
-        out = _phase_spectra(c0, cq, frames, base)
+        out = _phase_spectra(c0, cq, frames, base, s=_windowed(
+            progress(frames, base.law, base.ratio, base.points), options))
     else:
         phases, funcs, cast = _cast_plan(c0, cq, frames, base, options)
         parts = [
@@ -367,18 +406,19 @@ def fixed_frames(z0, zq, frames: int, mode: str = "linear", **options) -> np.nda
         zq = apply_alignment(zq, align)
     n = z0.size
     if mode == "linear" and base.translation == "law":
-        s = progress(frames, base.law, base.ratio, base.points)
+        s = _windowed(progress(frames, base.law, base.ratio, base.points), options)
         out = z0[None, :] + s[:, None] * (zq - z0)[None, :]  # eq. (4)
     elif mode == "hfs" and options.get("synthesis") == "incremental":
-        s = progress(frames, base.law, base.ratio, base.points)
+        s = _windowed(progress(frames, base.law, base.ratio, base.points), options)
         out = _hfs_incremental(descriptors(z0), descriptors(zq), z0, s, base)
     else:
         c0, cq = descriptors(z0), descriptors(zq)
         if mode == "hfs":
-            s = progress(frames, base.law, base.ratio, base.points)
+            s = _windowed(progress(frames, base.law, base.ratio, base.points), options)
             out = _hfs_vertices(c0, cq, s, base)
         elif mode != "cast":
-            spec = _phase_spectra(c0, cq, frames, base, scale=n)
+            spec = _phase_spectra(c0, cq, frames, base, scale=n, s=_windowed(
+                progress(frames, base.law, base.ratio, base.points), options))
             out = sfft.ifft(spec, axis=-1, overwrite_x=True, workers=fft_workers(spec.size))
         else:
             phases, funcs, cast = _cast_plan(c0, cq, frames, base, options)

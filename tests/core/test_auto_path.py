@@ -235,15 +235,19 @@ def test_compound_path_score_is_the_whole_shapes():
     assert [r.key() for r in shape_table] == sorted(r.key() for r in shape_table)
     fine = np.empty((FINE * q + 1, int(o[-1])), dtype=complex)
     for j, kw in enumerate(chosen):
-        assert "pacing" not in kw  # the whole shape is on the paper's clock
+        assert "pacing" not in kw  # without the layout's holes: the paper's clock only
         np.testing.assert_array_equal(out[:, o[j]:o[j + 1]], interpolate(m.z0[j], m.zq[j], q,
                                                                           **kw))
         fine[:, o[j]:o[j + 1]] = fine_path(m.z0[j], m.zq[j], q, kw)
     # the keys do not touch: every crossing within or between contours counts
     assert not crossing_counts(out[[0, -1]], o).any()
     assert top.path_crossings == np.count_nonzero(crossing_counts(fine, o)[1:-1])
+    # with the holes, the same path, then the whole shape's clock and area on top
+    # (tests/core/test_stagger.py): the paper-clock settings are the chosen ones
     via = choose_matched(m, q)
-    np.testing.assert_array_equal(via[0].frames, out)
+    assert [{k: v for k, v in c.items() if k not in ("pacing", "area")} for c in via[1]] \
+        == list(chosen)
+    assert choose_pairs(m.z0, m.zq, m.offsets, q, holes=m.holes)[1] == via[1]
 
 
 def test_place_is_applied_before_every_score_and_to_the_result():

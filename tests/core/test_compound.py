@@ -39,7 +39,8 @@ from fdstudio.core.compound import (
     match_shapes,
     pin_resample,
 )
-from fdstudio.core.matched import settings_frames
+from fdstudio.core.auto_pairs import WINDOWS, _staggered
+from fdstudio.core.matched import settings_frames, split_clock
 from fdstudio.core.quality import perimeters, self_intersections, sequence_score
 from fdstudio.core.relative_holes import outers
 
@@ -465,21 +466,25 @@ def test_all_modes_on_compound_shapes(mode, opts):
     np.testing.assert_array_equal(f[0], m.start)
     np.testing.assert_array_equal(f[-1], m.end)
     if mode == "auto":
-        # auto chooses per contour pair, keeping the matched correspondence: each pair's
-        # columns are interpolate() with the settings that pair reports, bit for bit
+        # auto chooses per contour pair, keeping the matched correspondence: the settings
+        # reproduce the frames, and on the paper's clock (the whole shape's clock and area
+        # split off) each pair's columns are interpolate() with its settings, bit for bit
         assert out.settings is not None and len(out.settings) == len(m.z0)
+        np.testing.assert_array_equal(f, settings_frames(m, 12, out.settings))
+        per = split_clock(out.settings)[0]
+        paper = settings_frames(m, 12, per)
         own = np.empty_like(f)
         for j, (z0, zq) in enumerate(zip(m.z0, m.zq, strict=True)):
-            chosen = out.settings[j]
+            chosen = per[j]
             assert "shift" not in chosen and "reverse" not in chosen
             for key, value in opts.items():
                 assert chosen[key] == value
-            cols = f[:, out.offsets[j] : out.offsets[j + 1]]
+            cols = paper[:, out.offsets[j] : out.offsets[j + 1]]
             np.testing.assert_array_equal(cols, interpolate(z0, zq, 12, **chosen))
             own[:, out.offsets[j] : out.offsets[j + 1]] = interpolate(z0, zq, 12, "auto",
                                                                       reindex=False, **opts)
         # chosen for the whole shape: no more crossing frames than each pair's own best
-        assert (sequence_score(f, out.offsets).crossing_frames
+        assert (sequence_score(paper, out.offsets).crossing_frames
                 <= sequence_score(own, out.offsets).crossing_frames)
         assert out.holes == m.holes
         return
@@ -612,16 +617,22 @@ def test_choose_shapes_reports_per_pair_settings_and_tables():
     assert out.settings == chosen and len(chosen) == len(tables) == len(m.z0)
     np.testing.assert_array_equal(out.frames, interpolate_matched(m, 12, "auto",
                                                                   law="ease").frames)
-    for j, (kw, table) in enumerate(zip(chosen, tables, strict=True)):
+    np.testing.assert_array_equal(out.frames, settings_frames(m, 12, chosen))
+    per = split_clock(chosen)[0]
+    paper = settings_frames(m, 12, per)
+    for j, (kw, table) in enumerate(zip(per, tables, strict=True)):
         # the pair's choice is a row of its own table (the best on its contour alone unless
-        # the whole shape chose another), every row on the matched ends
-        assert kw in [c.settings for c in table]
+        # the whole shape chose another, or staggered it: docs/math.md §14), every row on
+        # the matched ends
+        rows = [c.settings for c in table]
+        assert kw in rows or kw in [st for r in rows for kind in WINDOWS
+                                    for _, st in _staggered(r, kind, 12)]
         assert all("shift" not in c.settings and "reverse" not in c.settings for c in table)
         assert all(c.settings["law"] == "ease" for c in table)
         best = min(c.key() for c in table)
         assert table[0].key() == best
         z0, zq = m.z0[j], m.zq[j]
-        np.testing.assert_array_equal(out.frames[:, m.offsets[j] : m.offsets[j + 1]],
+        np.testing.assert_array_equal(paper[:, m.offsets[j] : m.offsets[j + 1]],
                                       interpolate(z0, zq, 12, **kw))
 
 
@@ -674,8 +685,10 @@ def test_compound_auto_exact_ends_and_reproducible(shapes, q, law):
     # chose holes="relative", docs/math.md §14) is its local pair's frames, placed
     np.testing.assert_array_equal(settings_frames(m, q, chosen), out.frames)
     rides = outers(m) if any("holes" in kw for kw in chosen) else (None,) * len(chosen)
-    for j, kw in enumerate(chosen):
-        cols = out.frames[:, m.offsets[j] : m.offsets[j + 1]]
+    per = split_clock(chosen)[0] if len(chosen) > 1 else chosen
+    paper = settings_frames(m, q, per)
+    for j, kw in enumerate(per):
+        cols = paper[:, m.offsets[j] : m.offsets[j + 1]]
         kw = {k: v for k, v in kw.items() if k != "holes"}
         if rides[j] is None:
             np.testing.assert_array_equal(cols, interpolate(m.z0[j], m.zq[j], q, **kw))

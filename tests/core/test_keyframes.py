@@ -14,6 +14,7 @@ from fdstudio.core.compound import (
     interpolate_shapes,
 )
 from fdstudio.core.keyframes import KeyChain, choose_keys, interpolate_keys, match_chain
+from fdstudio.core.matched import settings_frames, split_clock
 from fdstudio.core.pins import snap
 
 SETTINGS = [
@@ -269,11 +270,16 @@ def test_auto_per_segment_and_pair_reports_what_it_chose():
         opts = {k: v for k, v in sets[i].items() if k != "mode"}
         np.testing.assert_array_equal(seg, interpolate_matched(pair, q, "auto", **opts).frames)
         assert chosen[i] is not None and len(chosen[i]) == len(pair.z0)
-        for j, kw in enumerate(chosen[i]):
+        # the settings reproduce the segment; on the paper's clock (the whole shape's clock
+        # and area split off, docs/math.md §21) each pair's columns are interpolate()'s
+        np.testing.assert_array_equal(seg, settings_frames(pair, q, chosen[i]))
+        per = split_clock(chosen[i])[0]
+        paper = settings_frames(pair, q, per)
+        for j, kw in enumerate(per):
             assert "shift" not in kw and "reverse" not in kw
             if "law" in opts:
                 assert kw["law"] == opts["law"]
-            cols = seg[:, pair.offsets[j] : pair.offsets[j + 1]]
+            cols = paper[:, pair.offsets[j] : pair.offsets[j + 1]]
             np.testing.assert_array_equal(cols, interpolate(pair.z0[j], pair.zq[j], q, **kw))
     # choose_keys returns the same
     f2, idx, offsets, holes, chosen2 = choose_keys(ks, kf, sets, total_points=320, loop=True)
@@ -323,6 +329,10 @@ def test_random_auto_chains_keep_keys_exact_and_reproduce(count, seed):
         if per_pair is None:
             continue
         pair, q = chain.pair(i), int(kf[i + 1] - kf[i])
-        for j, kw in enumerate(per_pair):
-            cols = frames[kf[i] : kf[i + 1] + 1, offsets[j] : offsets[j + 1]]
+        np.testing.assert_array_equal(frames[kf[i] : kf[i + 1] + 1],
+                                      settings_frames(pair, q, per_pair))
+        per = split_clock(per_pair)[0] if len(per_pair) > 1 else per_pair
+        paper = settings_frames(pair, q, per)
+        for j, kw in enumerate(per):
+            cols = paper[:, offsets[j] : offsets[j + 1]]
             np.testing.assert_array_equal(cols, interpolate(pair.z0[j], pair.zq[j], q, **kw))

@@ -228,7 +228,7 @@ def test_auto_tries_riding_holes_where_the_page_fixed_choice_crosses(monkeypatch
 
 def test_auto_keeps_the_page_where_it_does_not_cross():
     m = sliding_arrow()
-    page = choose_pairs(m.z0, m.zq, m.offsets, Q, reindex=False, **AHEAD)
+    page = choose_pairs(m.z0, m.zq, m.offsets, Q, reindex=False, holes=m.holes, **AHEAD)
     assert page[3][0].crossing_frames == 0
     cf, chosen, _ = choose_matched(m, Q, **AHEAD)
     assert cf.frames.tobytes() == page[0].tobytes()
