@@ -7,7 +7,8 @@ A candidate (a setting and a clock) is ranked by
    one of its points) that cross — within a contour, or between two contours that do
    not already meet in a key (:func:`meeting_pairs`) — plus, on the visual clock,
    the in-between frames that cross (those are not points of the fine grid);
-2. then its penalty ``W_EVEN·max(E − 1, 0) + W_AREA·D`` (:func:`penalty`): ``E`` is Q ×
+2. then its penalty ``W_EVEN·max(E − 1, 0) + W_SNAP·max(E − 2, 0) + W_AREA·D``
+   (:func:`penalty`): ``E`` is Q ×
    the largest step's share of the whole visual change (1: perfectly even), ``D`` the
    largest distance of a frame's filled area from the straight blend of the keys' areas,
    over the larger key area;
@@ -26,11 +27,14 @@ from .pacing import FINE, largest_step_share, regions
 from .phase import default_phases
 from .quality import crossing_counts
 
-__all__ = ["W_EVEN", "W_AREA", "PathScore", "fine_settings", "meeting_pairs",
+__all__ = ["W_EVEN", "W_SNAP", "W_AREA", "PathScore", "fine_settings", "meeting_pairs",
            "crossing_rows", "bounded_rows", "area_deviation", "evenness", "penalty", "path_score"]
 
 #: The penalty's weight on unevenness ``max(E − 1, 0)`` (docs/math.md §21).
 W_EVEN = 1.0
+#: The penalty's weight on unevenness past the target, ``max(E − 2, 0)`` (docs/math.md
+#: §21): a largest step more than twice the mean reads as a snap.
+W_SNAP = 4.0
 #: The penalty's weight on the area deviation ``D`` (docs/math.md §21): a 25 % deviation
 #: costs as much as a largest step twice the mean (E = 2).
 W_AREA = 4.0
@@ -179,8 +183,9 @@ def evenness(frames: np.ndarray, offsets=None) -> float:
 
 
 def penalty(even: float, deviation: float) -> float:
-    """``W_EVEN·max(E − 1, 0) + W_AREA·D`` (docs/math.md §21)."""
-    return W_EVEN * max(even - 1.0, 0.0) + W_AREA * deviation
+    """``W_EVEN·max(E − 1, 0) + W_SNAP·max(E − 2, 0) + W_AREA·D`` (docs/math.md §21)."""
+    return (W_EVEN * max(even - 1.0, 0.0) + W_SNAP * max(even - 2.0, 0.0)
+            + W_AREA * deviation)
 
 
 def path_score(frames: np.ndarray, fine: np.ndarray, s: np.ndarray, offsets=None,

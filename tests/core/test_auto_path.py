@@ -1,5 +1,5 @@
 """``auto``'s path score (docs/math.md §21): crossings along the whole fine path, then
-W_EVEN·max(E − 1, 0) + W_AREA·D, then smoothness; both clocks; reproducible settings."""
+W_EVEN·max(E − 1, 0) + W_SNAP·max(E − 2, 0) + W_AREA·D, then smoothness; both clocks; reproducible settings."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import shapely
 
 from fdstudio.core import MorphSettings, interpolate, match_pair, preset, progress, synthesize
 from fdstudio.core.auto import SCORINGS, candidate_settings, choose
-from fdstudio.core.auto_score import W_AREA, W_EVEN, fine_settings
+from fdstudio.core.auto_score import W_AREA, W_EVEN, W_SNAP, fine_settings
 from fdstudio.core.pacing import FINE, largest_step_share, regions
 from fdstudio.core.quality import crossing_counts, sequence_score
 from fdstudio.core.settings import SettingsError
@@ -94,12 +94,13 @@ def test_the_choice_is_the_best_score_and_reproduces_exactly(pair):
     assert top.path_crossings == path
     assert top.evenness == pytest.approx(e, rel=1e-9)
     assert top.filled_deviation == pytest.approx(d, rel=1e-6, abs=1e-12)
-    assert top.penalty == pytest.approx(W_EVEN * max(e - 1, 0) + W_AREA * d, rel=1e-6)
+    assert top.penalty == pytest.approx(W_EVEN * max(e - 1, 0) + W_SNAP * max(e - 2, 0)
+                                        + W_AREA * d, rel=1e-6)
     # no candidate on the paper's clock scores better, the ones it skipped included
     for label, s in candidate_settings(z0, zq, q):
         frames = call(z0, zq, q, s)
         p, e2, d2 = full_score(z0, zq, q, s, frames)
-        pen = W_EVEN * max(e2 - 1, 0) + W_AREA * d2
+        pen = W_EVEN * max(e2 - 1, 0) + W_SNAP * max(e2 - 2, 0) + W_AREA * d2
         assert (p, pen) >= (top.path_crossings, top.penalty * (1 - 1e-7)), label
 
 
