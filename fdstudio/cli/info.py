@@ -190,6 +190,8 @@ def run(ns: argparse.Namespace) -> int:
 
 def settings_text(settings) -> str:
     opts = settings.interpolation_options()
+    if settings.holes != "page":  # the compound layer's option (docs/math.md §14)
+        opts["holes"] = settings.holes
     parts = [f"{k}={','.join(map(str, v)) if isinstance(v, list | tuple) else v}"
              for k, v in opts.items()]
     return " ".join(parts)

@@ -42,9 +42,7 @@ AREA_FLOOR = 0.05
 
 def check_area(value: Any) -> str:
     """``value`` if it is one of :data:`AREAS`; ``ValueError`` naming it otherwise."""
-    if not isinstance(value, str) or value not in AREAS:
-        raise ValueError(f"unknown area {valid.shown(value)}; choose one of {', '.join(AREAS)}")
-    return value
+    return valid.choice("area", value, AREAS)
 
 
 def pop_area(options: dict[str, Any]) -> str:

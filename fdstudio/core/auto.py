@@ -267,7 +267,7 @@ def choose(z0, zq, frames: int, **options) -> tuple[np.ndarray, dict[str, Any], 
         still cross, also try each with a soft cut-off per frame (``frame_nu``) fitted to
         uncross it; those are extra rows, labelled "…, varying ν", ranked like the others.
     scoring : ``"path"`` (default; docs/math.md §21: crossing points of the whole fine
-        path, then the penalty of docs/math.md §21 (evenness and area), then smoothness; every candidate
+        path, then the penalty (evenness and area), then smoothness; every candidate
         on both clocks, ``settings["pacing"]`` saying which) or ``"frames"`` (v0.2's
         ranking exactly: crossing frames, then area deviation, then smoothness).
     reindex : bool, default True. Whether to try other start vertices and the reversed

@@ -51,6 +51,8 @@ _WINDOW_MODES = ("linear", "hfs", "polar")
 #: A pair's law keywords, kept when it moves in a window.
 _LAW_KEYS = ("law", "ratio", "points", "translation")
 
+Place = Callable[[np.ndarray], np.ndarray]
+
 
 class _Windowed(NamedTuple):
     """A contour pair's setting moved into a time window (an extra candidate)."""

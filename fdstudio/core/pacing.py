@@ -29,6 +29,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from . import valid
 from .laws import progress
 from .phase import default_phases
 from .sequences import _frame_nu, _frame_nu_weights, fixed_frames
@@ -82,9 +83,7 @@ class PacedFrames(NamedTuple):
 
 def check_pacing(value: Any) -> str:
     """``value`` if it is one of :data:`PACINGS`; ``ValueError`` naming it otherwise."""
-    if not isinstance(value, str) or value not in PACINGS:
-        raise ValueError(f"unknown pacing {value!r}; choose one of {', '.join(PACINGS)}")
-    return value
+    return valid.choice("pacing", value, PACINGS)
 
 
 def pop_pacing(options: dict[str, Any]) -> str:

@@ -41,8 +41,7 @@ def default_phases(frames: int) -> tuple[int, int, int]:
 
 
 def _check_choice(name: str, value, allowed) -> None:
-    if value not in allowed:
-        raise ValueError(f"unknown {name} {valid.shown(value)}; choose one of {', '.join(allowed)}")
+    valid.choice(name, value, allowed)
 
 
 def _translation_progress(s: np.ndarray, translation: str) -> np.ndarray:

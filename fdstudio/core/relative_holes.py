@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from . import valid
 from .matching import MatchedPair
 from .shape import _nesting, _parents
 
@@ -42,10 +43,8 @@ HOLES = ("page", "relative")
 
 def check_holes(value: Any) -> str:
     """``value`` if it is one of :data:`HOLES`; ``ValueError`` naming it otherwise."""
-    if not isinstance(value, str) or value not in HOLES:
-        raise ValueError(f"unknown holes {value!r}; choose one of {', '.join(HOLES)} "
-                         "(holes fixed on the page, or riding with their outer)")
-    return value
+    return valid.choice("holes", value, HOLES,
+                        " (holes fixed on the page, or riding with their outer)")
 
 
 def pop_holes(options: dict[str, Any]) -> str:

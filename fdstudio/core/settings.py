@@ -6,13 +6,13 @@ from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
 from . import valid
-from .area_ramp import AREAS
+from .area_ramp import check_area
 from .laws import LAWS, check_ratio, progress
 from .modes import MODES, PHASE_MODES, mode_spec
-from .pacing import PACINGS
+from .pacing import check_pacing
 from .phase import default_phases
-from .relative_holes import HOLES
-from .soft_cast import CUTOFFS
+from .relative_holes import check_holes
+from .soft_cast import check_cutoff
 
 __all__ = ["MorphSettings", "SettingsError"]
 
@@ -138,20 +138,13 @@ class MorphSettings:
             able = " or ".join(repr(m) for m in MODES if "vary_nu" in mode_spec(m).params)
             bad(f"a varying cut-off (vary_nu) is chosen by mode {able}; it does not apply "
                 f"to mode {valid.shown(self.mode)}")
-        if not isinstance(self.scoring, str) or self.scoring not in _SCORINGS:
-            bad(f"unknown scoring {valid.shown(self.scoring)}; choose one of "
-                f"{', '.join(_SCORINGS)}")
-        if not isinstance(self.pacing, str) or self.pacing not in PACINGS:
-            bad(f"unknown pacing {valid.shown(self.pacing)}; choose one of "
-                f"{', '.join(PACINGS)}")
-        if not isinstance(self.cutoff, str) or self.cutoff not in CUTOFFS:
-            bad(f"unknown cutoff {valid.shown(self.cutoff)}; choose one of "
-                f"{', '.join(CUTOFFS)}")
-        if not isinstance(self.area, str) or self.area not in AREAS:
-            bad(f"unknown area {valid.shown(self.area)}; choose one of {', '.join(AREAS)}")
-        if not isinstance(self.holes, str) or self.holes not in HOLES:
-            bad(f"unknown holes {valid.shown(self.holes)}; choose one of {', '.join(HOLES)} "
-                "(holes fixed on the page, or riding with their outer)")
+        for check, value in ((lambda v: valid.choice("scoring", v, _SCORINGS), self.scoring),
+                             (check_pacing, self.pacing), (check_cutoff, self.cutoff),
+                             (check_area, self.area), (check_holes, self.holes)):
+            try:
+                check(value)
+            except ValueError as exc:  # the option's own message, everywhere
+                bad(str(exc))
         if "phases" in mode_spec(self.mode).params and self.phases is None and self.frames < 3:
             bad(f"{mode_spec(self.mode).label} needs Q >= 3 (three phases of at least one step)")
 

@@ -33,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from . import valid
 from .descriptors import frequencies
 from .laws import progress
 
@@ -67,9 +68,7 @@ SOFT_CANDIDATES: tuple[tuple[str, dict[str, Any], tuple[int, int, int]], ...] = 
 
 def check_cutoff(value: Any) -> str:
     """``value`` if it is one of :data:`CUTOFFS`; ``ValueError`` naming it otherwise."""
-    if not isinstance(value, str) or value not in CUTOFFS:
-        raise ValueError(f"unknown cutoff {value!r}; choose one of {', '.join(CUTOFFS)}")
-    return value
+    return valid.choice("cutoff", value, CUTOFFS)
 
 
 def soft_exponents(n: int, nu: float) -> np.ndarray:

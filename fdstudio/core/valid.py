@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import operator
 from collections.abc import Iterable, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -384,6 +385,16 @@ def key_frames(name: str, frames: Iterable) -> list[int]:
     except TypeError:
         raise ValueError(f"{name} must be a list of whole numbers") from None
     return [count(f"{name}[{i}]", f) for i, f in enumerate(items)]
+
+
+def choice(name: str, value: Any, allowed, note: str = "") -> str:
+    """``value`` if it is one of the strings ``allowed``; otherwise ``ValueError``
+    "unknown {name} {value}; choose one of …" (and ``note``) — one message for every
+    named option (pacing, area, cutoff, holes, modes, laws …)."""
+    if not isinstance(value, str) or value not in allowed:
+        raise ValueError(f"unknown {name} {shown(value)}; choose one of "
+                         f"{', '.join(allowed)}{note}")
+    return value
 
 
 def shown(value, limit: int = 40) -> str:

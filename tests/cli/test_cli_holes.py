@@ -3,13 +3,16 @@ written as the engine makes them, the choice stored, a bad value refused."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
 import pytest
 
 from fdstudio import core
+from fdstudio.io.project import load_project, save_project
 from fdstudio.io.vertex_data import write_frames_npz
+from fdstudio.resources import resource_path
 
 
 def square(centre: complex, side: float, n: int = 32) -> np.ndarray:
@@ -72,3 +75,18 @@ def test_lone_outlines_take_it_and_are_unchanged(tmp_path, capsys, run):
 def test_a_bad_value_is_refused(capsys, refuse):
     refuse(capsys, ["export", "--start", "circle", "--end", "star:5", "--mode", "linear",
                     "-Q", "4", "--holes", "sideways", "-o", "x.npz"], "--holes")
+
+
+def test_info_lists_riding_holes(tmp_path, capsys, run):
+    state = load_project(resource_path("examples") / "letters-S-U-N.fdstudio")
+    kf = state.keyframes
+    segs = [dataclasses.replace(s, settings=s.settings.replace(holes="relative"))
+            for s in kf.segments]
+    segs[1] = kf.segments[1]  # one segment keeps its holes on the page
+    state = dataclasses.replace(state, keyframes=dataclasses.replace(kf, segments=tuple(segs)))
+    path = tmp_path / "sun.fdstudio"
+    save_project(path, state)
+    code, stdout, err = run(capsys, "info", path)
+    assert (code, err) == (0, "")
+    lines = [ln for ln in stdout.splitlines() if ln.strip().startswith("segment ")]
+    assert ["holes=relative" in ln for ln in lines] == [True, False]

@@ -1,5 +1,6 @@
 """``auto``'s path score (docs/math.md §21): crossings along the whole fine path, then
-W_EVEN·max(E − 1, 0) + W_SNAP·max(E − 2, 0) + W_AREA·D, then smoothness; both clocks; reproducible settings."""
+W_EVEN·max(E − 1, 0) + W_SNAP·max(E − 2, 0) + W_AREA·D, then smoothness; both clocks;
+reproducible settings."""
 
 from __future__ import annotations
 

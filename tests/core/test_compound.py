@@ -22,6 +22,7 @@ from fdstudio.core import (
     reverse,
     signed_area,
 )
+from fdstudio.core.auto_pairs import WINDOWS, _staggered
 from fdstudio.core.compound import (
     Shape,
     _winding,
@@ -39,7 +40,6 @@ from fdstudio.core.compound import (
     match_shapes,
     pin_resample,
 )
-from fdstudio.core.auto_pairs import WINDOWS, _staggered
 from fdstudio.core.matched import settings_frames, split_clock
 from fdstudio.core.quality import perimeters, self_intersections, sequence_score
 from fdstudio.core.relative_holes import outers
