@@ -315,6 +315,9 @@ class SettingsControls(QWidget):
         document.settings_changed.connect(self._on_settings_changed)
         document.keys_changed.connect(self._show_segment)
         document.current_key_changed.connect(self._show_segment)
+        for signal in (document.keys_changed, document.key_shape_changed,
+                       document.document_reset):
+            signal.connect(self._show_holes)
         self._on_settings_changed()
 
     def show_message(self, text: str) -> None:
@@ -327,6 +330,14 @@ class SettingsControls(QWidget):
         many = doc.key_count() > 2 or doc.loop
         self.segment.setVisible(many)
         self.segment.setText(doc.segment_name(doc.current_segment) if many else "")
+
+    def _show_holes(self, *_args) -> None:
+        """The "holes ride" box is enabled where some key has a hole (without one it
+        changes nothing, docs/math.md §14); its setting is kept either way."""
+        has = any(any(k.holes) for k in self.document.keyframes.keys)
+        self.holes.setEnabled(has)
+        self.holes.setToolTip(HOLES_TIP if has else HOLES_TIP + " (No key of this "
+                              "animation has a hole.)")
 
     # -- commands -----------------------------------------------------------------
     def _push(self, text: str | None, merge: bool = True, **changes) -> bool:
@@ -414,6 +425,7 @@ class SettingsControls(QWidget):
     def _on_settings_changed(self, keep_message: bool = False) -> None:
         s = self.document.settings
         self._show_segment()
+        self._show_holes()
         if not keep_message:
             self.message.clear()
             self.message.setToolTip("")

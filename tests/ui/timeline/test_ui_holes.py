@@ -27,13 +27,22 @@ def b_to_8(document):
     return document
 
 
-def test_the_check_box_says_what_it_does(make_pane, document):
-    pane = make_pane(document)
+def test_the_check_box_says_what_it_does(make_pane, b_to_8):
+    pane = make_pane(b_to_8)
     box = pane.controls.holes
     assert box.text() == "holes ride" and not box.isChecked()
-    assert box.isVisibleTo(pane)
+    assert box.isVisibleTo(pane) and box.isEnabled()
     for words in ("fixed on the page", "ride with outer", "stays inside", "stay the keys"):
         assert words in box.toolTip(), words
+    assert "No key" not in box.toolTip()
+
+
+def test_the_check_box_is_enabled_only_where_a_key_has_a_hole(make_pane, document):
+    pane = make_pane(document)  # two outlines: no hole
+    box = pane.controls.holes
+    assert not box.isEnabled() and "No key of this animation has a hole" in box.toolTip()
+    document.load_state(load_project(resource_path("examples") / "compound-B-to-8.fdstudio"))
+    assert box.isEnabled() and "No key" not in box.toolTip()
 
 
 def test_riding_holes_change_the_frames_and_undo_restores_them(make_pane, b_to_8):
