@@ -10,6 +10,7 @@ import pytest
 from fdstudio import core
 from fdstudio import io as fio
 from fdstudio.cli import load_compound, run_cli
+from fdstudio.core.matched import settings_frames, split_clock
 from fdstudio.io.vertex_data import read_layout, write_frames_npz
 
 
@@ -334,11 +335,16 @@ def test_compound_auto_settings_reproduce_each_pair(tmp_path, capsys, ring_file,
     assert chosen == json.loads(stdout.splitlines()[0][len("auto chose "):])
     assert len(chosen) == 1 and len(chosen[0]) == offsets.size - 1  # one segment, per pair
     matched = core.match_shapes(ring(), core.Shape.single(fio.load_shape("star:5")), 96)
-    for j, settings in enumerate(chosen[0]):
+    # the settings give the frames (a compound choice's clock and area are the whole
+    # shape's, docs/math.md §21), and on the paper's clock each pair is interpolate()'s
+    np.testing.assert_array_equal(frames, settings_frames(matched, 6, chosen[0]))
+    per = split_clock(chosen[0])[0]
+    paper = settings_frames(matched, 6, per)
+    for j, settings in enumerate(per):
         settings = dict(settings)
         mode = settings.pop("mode")
         want = core.interpolate(matched.z0[j], matched.zq[j], 6, mode, **settings)
-        np.testing.assert_array_equal(frames[:, offsets[j]:offsets[j + 1]], want)
+        np.testing.assert_array_equal(paper[:, offsets[j]:offsets[j + 1]], want)
 
 
 def test_pair_refuses_compound_shapes(tmp_path, capsys, ring_file, refuse):
