@@ -460,13 +460,9 @@ class KeyChain:
         return out
 
     def chosen(self, i: int) -> tuple[dict[str, Any], ...] | None:
-        """What segment i's ``auto`` chose: per contour pair (track), its ``interpolate``
-        keywords — :func:`fdstudio.core.matched.settings_frames` of them on the segment's
-        pair is the segment bit for bit (the whole shape's clock, area ramp and riding
-        holes included, docs/math.md §14, §21) — unless the segment's own pacing or area,
-        asked on top of auto's, re-timed or rescaled it: the settings then give the path
-        auto chose. None for a segment of a fixed mode. Computes the segment if it is not
-        cached."""
+        """What segment i's ``auto`` chose, per contour pair: ``settings_frames`` of them
+        (core.matched) is the segment bit for bit, unless a pacing or area asked on top
+        re-timed it (docs/math.md §21). None for a fixed mode. Computes the segment."""
         i = self._segment_index(i)
         self.segment(i)
         return self._chosen[i]

@@ -17,6 +17,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
+import shapely
 
 from . import valid
 from .pacing import step_share, visual_steps
@@ -247,6 +248,30 @@ def _layout(n: int, offsets) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
     return off, nxt, contour, sizes[contour]
 
 
+#: Contours of fewer vertices skip the GEOS prefilter (:func:`_suspect_rows`).
+_RING_MIN = 3
+
+
+def _suspect_rows(z: np.ndarray, off: np.ndarray) -> np.ndarray | None:
+    """The frames that may hold a crossing, (F,) bools: GEOS (shapely, in C) finds a
+    contour that is not simple or two contours whose rings meet. A proper crossing of
+    two edges is a self-intersection of their contour, or a meeting of their two
+    contours, so every frame the exact sweep counts a crossing in is among these (they
+    also hold touching and overlapping edges, which the sweep then does not count). None
+    where a contour has fewer than three vertices."""
+    if np.diff(off).min() < _RING_MIN or z.shape[0] == 0:
+        return None
+    rings = [shapely.linearrings(np.stack((z[:, a:b].real, z[:, a:b].imag), axis=-1))
+             for a, b in zip(off[:-1].tolist(), off[1:].tolist(), strict=True)]
+    out = np.zeros(z.shape[0], dtype=bool)
+    for ring in rings:
+        out |= ~shapely.is_simple(ring)
+    for j in range(len(rings)):
+        for k in range(j + 1, len(rings)):
+            out |= shapely.intersects(rings[j], rings[k])
+    return out
+
+
 def crossing_counts(frames, offsets=None) -> np.ndarray:
     """Proper crossings of every frame, shape (F,), several frames a sweep.
 
@@ -261,6 +286,9 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
     exact test uses the vertices themselves), so a group costs one pass of numpy calls.
     Groups hold about :data:`_GROUP_EDGES` edges: small frames share a sweep (per-call
     overhead dominates them), large ones go alone (their arrays then stay in cache).
+    Only the frames GEOS cannot clear are swept (:func:`_suspect_rows`: every frame with
+    a crossing is among them), so a frame without one costs a GEOS check, not a sweep;
+    the counts are the sweep's, exactly.
     """
     z = _frames(frames)
     nf, n = z.shape
@@ -271,9 +299,13 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
     # docs/math.md §1: the exact test multiplies differences of coordinates, which for a
     # tiny frame would underflow: such frames are tested in their own units (exactly)
     z = valid.scaled(z, valid.tiny_exponent(z))
+    suspects = _suspect_rows(z, off)
+    # only the frames that may cross are swept (every frame where the prefilter is off)
+    rows = np.arange(nf) if suspects is None else np.flatnonzero(suspects)
     per = max(1, _GROUP_EDGES // n)
-    for a in range(0, nf, per):
-        out[a : a + per] = _sweep(z[a : a + per], nxt, contour, length, off.size == 2)
+    for a in range(0, rows.size, per):
+        at = rows[a : a + per]
+        out[at] = _sweep(z[at], nxt, contour, length, off.size == 2)
     return out
 
 
