@@ -252,13 +252,14 @@ def _layout(n: int, offsets) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
 _RING_MIN = 3
 
 
-def _suspect_rows(z: np.ndarray, off: np.ndarray) -> np.ndarray | None:
+def _suspect_rows(z: np.ndarray, off: np.ndarray,
+                  skip: frozenset[tuple[int, int]] = frozenset()) -> np.ndarray | None:
     """The frames that may hold a crossing, (F,) bools: GEOS (shapely, in C) finds a
-    contour that is not simple or two contours whose rings meet. A proper crossing of
-    two edges is a self-intersection of their contour, or a meeting of their two
-    contours, so every frame the exact sweep counts a crossing in is among these (they
-    also hold touching and overlapping edges, which the sweep then does not count). None
-    where a contour has fewer than three vertices."""
+    contour that is not simple or two contours whose rings meet (pairs ``(j, k)``, j < k,
+    in ``skip`` left out). A proper crossing of two edges is a self-intersection of their
+    contour, or a meeting of their two contours, so every frame the exact sweep counts a
+    crossing in is among these (they also hold touching and overlapping edges, which the
+    sweep then does not count). None where a contour has fewer than three vertices."""
     if np.diff(off).min() < _RING_MIN or z.shape[0] == 0:
         return None
     rings = [shapely.linearrings(np.stack((z[:, a:b].real, z[:, a:b].imag), axis=-1))
@@ -268,8 +269,19 @@ def _suspect_rows(z: np.ndarray, off: np.ndarray) -> np.ndarray | None:
         out |= ~shapely.is_simple(ring)
     for j in range(len(rings)):
         for k in range(j + 1, len(rings)):
-            out |= shapely.intersects(rings[j], rings[k])
+            if (j, k) not in skip:
+                out |= shapely.intersects(rings[j], rings[k])
     return out
+
+
+def suspect_rows(frames, offsets, skip=()) -> np.ndarray:
+    """:func:`_suspect_rows` of checked frames (every frame where it does not apply):
+    the frames that may cross within a contour or between two contours not in ``skip``."""
+    z = _frames(frames)
+    off = _layout(z.shape[1], offsets)[0]
+    z = valid.scaled(z, valid.tiny_exponent(z))
+    out = _suspect_rows(z, off, frozenset((min(a, b), max(a, b)) for a, b in skip))
+    return np.ones(z.shape[0], dtype=bool) if out is None else out
 
 
 def crossing_counts(frames, offsets=None) -> np.ndarray:

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from fdstudio.core import preset, quality
+from fdstudio.core import auto_score, preset, quality
 from fdstudio.core.quality import crossing_counts
 
 
@@ -84,3 +84,21 @@ def test_a_frame_without_a_crossing_is_not_swept(monkeypatch):
     monkeypatch.setattr(quality, "_sweep", counted)
     assert not crossing_counts(z).any()
     assert calls == []
+
+
+@given(st.integers(0, 2**32 - 1), st.lists(st.integers(3, 10), min_size=2, max_size=4),
+       st.booleans())
+@settings(max_examples=60, deadline=None)
+def test_crossing_rows_with_exempt_pairs_are_the_sweeps(seed, sizes, grid):
+    rng = np.random.default_rng(seed)
+    z = frames_of(rng, 8, sizes, grid)
+    o = np.concatenate(([0], np.cumsum(sizes)))
+    c = len(sizes)
+    exempt = [(j, k) for j in range(c) for k in range(j + 1, c) if rng.random() < 0.5]
+    want = sweep_only(z, o)
+    for j, k in exempt:
+        a, b = z[:, o[j]:o[j + 1]], z[:, o[k]:o[k + 1]]
+        both = sweep_only(np.concatenate((a, b), axis=1),
+                          np.array([0, a.shape[1], a.shape[1] + b.shape[1]]))
+        want = want - (both - sweep_only(a) - sweep_only(b))
+    np.testing.assert_array_equal(auto_score.crossing_rows(z, o, exempt), want > 0)
