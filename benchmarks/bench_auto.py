@@ -366,37 +366,52 @@ def icon_rows(pairs: int = 60, reps: int = 3) -> list[dict]:
     return rows
 
 
-def icon_compound_rows(pairs: int = 6, reps: int = 1) -> list[dict]:
-    """choose_matched on the first compound icon pairs: median seconds, crossing-free
-    along the whole path (within and between contours, the judge's count)."""
+def icon_compound_rows(pairs: int = 40, reps: int = 1) -> list[dict]:
+    """choose_matched on the compound icon pairs: crossing-free along the whole path
+    (within and between contours, the judge's count on the settings' own fine path,
+    ``settings_frames``: riding holes and the whole shape's clock included), and the
+    median time per pair (the match included, as the quality benchmark times it) against
+    a baseline timed in the same process, alternating: the match, linear frames and one
+    crossing count of them."""
     _, icons = _icon_pairs(0, pairs)
     import quality_judge
     from quality_fd import _shape
 
     from fdstudio.core.auto_score import fine_settings
+    from fdstudio.core.matched import settings_frames
     rows = []
-    for name, opts in ICON_SETTINGS:
-        ts, free = [], []
-        for p in icons:
-            m = match_shapes(_shape(p.a), _shape(p.b))
+    out: dict[str, dict[str, list]] = {name: {"free": [], "t": [], "r": []}
+                                       for name, _ in ICON_SETTINGS}
+    base_t: list[float] = []
+    for p in icons:
+        a, b = _shape(p.a), _shape(p.b)
+        t0 = time.perf_counter()
+        m = match_shapes(a, b)
+        quality.crossing_counts(interpolate_matched(m, Q, "linear").frames, m.offsets)
+        base_t.append(time.perf_counter() - t0)
+        o = np.asarray(m.offsets)
+        for name, opts in ICON_SETTINGS:
             tt = []
             for _ in range(reps):
                 t0 = time.perf_counter()
+                m = match_shapes(a, b)
                 cf, settings, _ = choose_matched(m, Q, **opts)
                 tt.append(time.perf_counter() - t0)
-            ts.append(statistics.median(tt))
-            o = np.asarray(m.offsets)
-            fine = np.empty((quality_judge.FINE * Q + 1, int(o[-1])), dtype=complex)
-            for j, s in enumerate(settings):
-                fs = fine_settings(s, Q)
-                fine[:, o[j]:o[j + 1]] = core.interpolate(m.z0[j], m.zq[j],
-                                                          quality_judge.FINE * Q,
-                                                          fs.pop("mode"), **fs)
-            free.append(quality_judge.judge(cf.frames, fine, o).path_free)
+            rec = out[name]
+            rec["t"].append(statistics.median(tt))
+            rec["r"].append(rec["t"][-1] / base_t[-1])
+            fine = settings_frames(m, quality_judge.FINE * Q,
+                                   [fine_settings(s, Q) for s in settings])
+            rec["free"].append(quality_judge.judge(cf.frames, fine, o).path_free)
+    for name, rec in out.items():
         rows.append({"setting": "compound " + name, "pairs": len(icons),
-                     "whole-path crossing-free": int(np.sum(free)),
-                     "time per pair (ms, median)": round(statistics.median(ts) * 1e3, 1),
-                     "max (ms)": round(max(ts) * 1e3, 1)})
+                     "whole-path crossing-free": int(np.sum(rec["free"])),
+                     "time per pair (ms, median)": round(statistics.median(rec["t"]) * 1e3, 1),
+                     "max (ms)": round(max(rec["t"]) * 1e3, 1),
+                     "× baseline (median)": round(statistics.median(rec["r"]), 1)})
+    rows.append({"setting": "baseline: match_shapes, linear frames + crossing_counts",
+                 "pairs": len(icons),
+                 "time per pair (ms, median)": round(statistics.median(base_t) * 1e3, 2)})
     return rows
 
 
@@ -410,7 +425,7 @@ def _print(result: list[dict]) -> None:
 if __name__ == "__main__" and sys.argv[1:2] == ["icons"]:
     _print(icon_rows(int(sys.argv[2]) if len(sys.argv) > 2 else 60))
 elif __name__ == "__main__" and sys.argv[1:2] == ["icons-compound"]:
-    _print(icon_compound_rows(int(sys.argv[2]) if len(sys.argv) > 2 else 6))
+    _print(icon_compound_rows(int(sys.argv[2]) if len(sys.argv) > 2 else 40))
 elif __name__ == "__main__" and sys.argv[1:] == ["compound"]:
     result = compound_rows()
     cols = list(result[0])

@@ -25,7 +25,8 @@ import numpy as np
 from .compound_quality import filled_areas
 from .pacing import FINE, largest_step_share, regions
 from .phase import default_phases
-from .quality import crossing_counts, suspect_rows
+from .quality import crossing_counts
+from .quality import crossing_rows as quality_rows
 
 __all__ = ["W_EVEN", "W_SNAP", "W_AREA", "PathScore", "fine_settings", "meeting_pairs",
            "crossing_rows", "bounded_rows", "area_deviation", "evenness", "penalty", "path_score"]
@@ -125,17 +126,12 @@ def crossing_rows(frames: np.ndarray, offsets=None,
     if offsets is None or len(offsets) < 3:
         return crossing_counts(z) > 0
     o = np.asarray(offsets, dtype=np.int64)
-    out = np.zeros(z.shape[0], dtype=bool)
-    # only the frames GEOS cannot clear of a crossing that counts (two contours that meet
-    # in a key meet in every frame: the counter's own prefilter would sweep them all)
-    rows = np.flatnonzero(suspect_rows(z, o, exempt)) if exempt else np.arange(z.shape[0])
-    if rows.size:
-        sub = z[rows]
-        total = crossing_counts(sub, o)
-        for j, k in exempt or ():
-            total = total - _pair_between(sub, o, j, k)
-        out[rows] = total > 0
-    return out
+    if np.diff(o).min() >= 3:  # each part swept only where GEOS cannot clear it
+        return quality_rows(z, o, exempt or ())
+    total = crossing_counts(z, o)
+    for j, k in exempt or ():
+        total = total - _pair_between(z, o, j, k)
+    return total > 0
 
 
 def _holes(z: np.ndarray, o: np.ndarray | None) -> np.ndarray | None:

@@ -252,36 +252,67 @@ def _layout(n: int, offsets) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
 _RING_MIN = 3
 
 
-def _suspect_rows(z: np.ndarray, off: np.ndarray,
-                  skip: frozenset[tuple[int, int]] = frozenset()) -> np.ndarray | None:
-    """The frames that may hold a crossing, (F,) bools: GEOS (shapely, in C) finds a
-    contour that is not simple or two contours whose rings meet (pairs ``(j, k)``, j < k,
-    in ``skip`` left out). A proper crossing of two edges is a self-intersection of their
-    contour, or a meeting of their two contours, so every frame the exact sweep counts a
-    crossing in is among these (they also hold touching and overlapping edges, which the
-    sweep then does not count). None where a contour has fewer than three vertices."""
+def _suspect_parts(z: np.ndarray, off: np.ndarray,
+                   skip: frozenset[tuple[int, int]] = frozenset()):
+    """Where a crossing may be, part by part: (per contour, the frames GEOS finds it not
+    simple; per pair of contours ``(j, k)``, j < k, not in ``skip``, the frames their rings
+    meet), (F,) bools each — GEOS (shapely, in C). A proper crossing of two edges is a
+    self-intersection of their contour, or a meeting of their two contours, so every
+    crossing the exact sweep counts is in one of these parts (they also hold touching and
+    overlapping edges, which the sweep then does not count). None where a contour has
+    fewer than three vertices."""
     if np.diff(off).min() < _RING_MIN or z.shape[0] == 0:
         return None
     rings = [shapely.linearrings(np.stack((z[:, a:b].real, z[:, a:b].imag), axis=-1))
              for a, b in zip(off[:-1].tolist(), off[1:].tolist(), strict=True)]
+    own = [~shapely.is_simple(ring) for ring in rings]
+    pairs = [((j, k), shapely.intersects(rings[j], rings[k]))
+             for j in range(len(rings)) for k in range(j + 1, len(rings))
+             if (j, k) not in skip]
+    return own, pairs
+
+
+def _suspect_rows(z: np.ndarray, off: np.ndarray) -> np.ndarray | None:
+    """The frames that may hold a crossing (:func:`_suspect_parts`, every part), (F,)
+    bools; None where it does not apply."""
+    parts = _suspect_parts(z, off)
+    if parts is None:
+        return None
     out = np.zeros(z.shape[0], dtype=bool)
-    for ring in rings:
-        out |= ~shapely.is_simple(ring)
-    for j in range(len(rings)):
-        for k in range(j + 1, len(rings)):
-            if (j, k) not in skip:
-                out |= shapely.intersects(rings[j], rings[k])
+    for rows in parts[0]:
+        out |= rows
+    for _, rows in parts[1]:
+        out |= rows
     return out
 
 
-def suspect_rows(frames, offsets, skip=()) -> np.ndarray:
-    """:func:`_suspect_rows` of checked frames (every frame where it does not apply):
-    the frames that may cross within a contour or between two contours not in ``skip``."""
+def crossing_rows(frames, offsets, skip=()) -> np.ndarray:
+    """Whether each frame has a proper crossing (:func:`crossing_counts`' sense) within a
+    contour or between two contours not in ``skip``, (F,) bools — exactly the sweep's,
+    each part swept only where GEOS cannot clear it (:func:`_suspect_parts`) and the frame
+    is not already known to cross: a contour alone, two contours together."""
     z = _frames(frames)
     off = _layout(z.shape[1], offsets)[0]
     z = valid.scaled(z, valid.tiny_exponent(z))
-    out = _suspect_rows(z, off, frozenset((min(a, b), max(a, b)) for a, b in skip))
-    return np.ones(z.shape[0], dtype=bool) if out is None else out
+    nf = z.shape[0]
+    parts = _suspect_parts(z, off, frozenset((min(a, b), max(a, b)) for a, b in skip))
+    if parts is None:
+        raise ValueError("crossing_rows needs contours of at least three vertices")
+    out = np.zeros(nf, dtype=bool)
+    for j, maybe in enumerate(parts[0]):
+        rows = np.flatnonzero(maybe & ~out)
+        if rows.size:
+            out[rows] = crossing_counts(_Checked(z[rows, off[j]:off[j + 1]])) > 0
+    for (j, k), maybe in parts[1]:
+        rows = np.flatnonzero(maybe & ~out)
+        if rows.size:
+            # neither contour crosses itself in these frames: every crossing counted is
+            # one between the two
+            nj, nk = int(off[j + 1] - off[j]), int(off[k + 1] - off[k])
+            both = np.concatenate((z[rows, off[j]:off[j + 1]], z[rows, off[k]:off[k + 1]]),
+                                  axis=1)
+            out[rows] = crossing_counts(_Checked(both), np.array([0, nj, nj + nk])) > 0
+    return out
 
 
 def crossing_counts(frames, offsets=None) -> np.ndarray:
