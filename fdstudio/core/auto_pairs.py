@@ -115,7 +115,6 @@ def choose_path(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], o: np.ndar
     ``searches``: per pair, :func:`fdstudio.core.auto._search`'s rows, frames and
     crossings; ``labels``: the mode candidates' labels (the uniform assignments);
     ``call``: a fixed mode's frames; ``make``: builds a ShapeCandidate."""
-    c = len(searches)
     cands = [{r[1]: r[2] for r in rows} for rows, _, _ in searches]
     own = [rows[0][1] for rows, _, _ in searches]
     fines: dict[tuple[int, int], np.ndarray] = {}
@@ -180,59 +179,59 @@ def choose_path(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], o: np.ndar
         assign = [lab.get(label, own[j]) for j, lab in enumerate(by_label)]
         if assign != own:
             score(f"every pair {label}", assign)
-    budget = REPAIR_SCORES
-    for _ in range(_ROUNDS):
-        top = best[0]
-        if top[0][0] == 0 or budget <= 0:
-            break
-        fine = fine_of(top[3])
-        crossing = np.flatnonzero(top[4])
-        involved = contour_crossings(fine[crossing], o).any(axis=0) if crossing.size else \
-            np.zeros(c, dtype=bool)
-        changed = False
-        for j in np.flatnonzero(involved).tolist():
-            for _key, i, cand in searches[j][0]:
-                if budget <= 0:
-                    break
-                if i == best[0][3][j]:
-                    continue
-                assign = list(best[0][3])
-                assign[j] = i
-                before = best[0]
-                budget -= 1
-                score(f"{best[0][2].label}; pair {j} {cand.label}", assign)
-                changed |= best[0] is not before
-        if not changed:
-            break
-    budget = STAGGER_SCORES
-    for _ in range(_STAGGER_ROUNDS):
-        top = best[0]
-        if top[0][0] == 0 or budget <= 0:
-            break
-        fine = fine_of(top[3])
-        crossing = np.flatnonzero(top[4])
-        involved = contour_crossings(fine[crossing], o).any(axis=0) if crossing.size else \
-            np.zeros(c, dtype=bool)
-        changed = False
-        for j in np.flatnonzero(involved).tolist():
-            now = cands[j][best[0][3][j]]
-            for how, settings in _staggered(now.settings, _kind(z0s[j], zqs[j]), q):
-                if budget <= 0:
-                    break
-                i = max(cands[j]) + 1
-                frames_j = call(z0s[j], zqs[j], q, settings)
-                label = f"{now.label}, {how}"
-                cands[j][i] = _Windowed(label, settings)
-                searches[j][1][i] = frames_j
-                searches[j][2][i] = sc.crossing_rows(frames_j).astype(np.int64)
-                assign = list(best[0][3])
-                assign[j] = i
-                before = best[0]
-                budget -= 1
-                score(f"{best[0][2].label}; pair {j} {label}", assign)
-                changed |= best[0] is not before
-        if not changed:
-            break
+    def involved() -> list[int]:
+        """The contour pairs taking part in a crossing of the best's fine path."""
+        crossing = np.flatnonzero(best[0][4])
+        if not crossing.size:
+            return []
+        fine = fine_of(best[0][3])[crossing]
+        return np.flatnonzero(contour_crossings(fine, o).any(axis=0)).tolist()
+
+    def improve(budget: int, rounds: int, alternatives) -> None:
+        """While the best crosses: each pair a crossing involves tries its
+        ``alternatives(j)`` ((label, the candidate's index, made when tried)), the other
+        pairs kept; a strictly better whole-shape score is kept."""
+        for _ in range(rounds):
+            if best[0][0][0] == 0 or budget <= 0:
+                break
+            changed = False
+            for j in involved():
+                for label, index in alternatives(j):
+                    if budget <= 0:
+                        break
+                    assign = list(best[0][3])
+                    assign[j] = index()
+                    before = best[0]
+                    budget -= 1
+                    score(f"{best[0][2].label}; pair {j} {label}", assign)
+                    changed |= best[0] is not before
+            if not changed:
+                break
+
+    def repairs(j: int):
+        """Pair j's own ranked candidates (the repair)."""
+        for _key, i, cand in searches[j][0]:
+            if i != best[0][3][j]:
+                yield cand.label, (lambda i=i: i)
+
+    def staggers(j: int):
+        """Pair j's setting staggered in time (docs/math.md §14), each a new candidate."""
+        now = cands[j][best[0][3][j]]
+
+        def add(settings: dict[str, Any], label: str) -> int:
+            i = max(cands[j]) + 1
+            frames_j = call(z0s[j], zqs[j], q, settings)
+            cands[j][i] = _Windowed(label, settings)
+            searches[j][1][i] = frames_j
+            searches[j][2][i] = sc.crossing_rows(frames_j).astype(np.int64)
+            return i
+
+        for how, settings in _staggered(now.settings, _kind(z0s[j], zqs[j]), q):
+            label = f"{now.label}, {how}"
+            yield label, (lambda settings=settings, label=label: add(settings, label))
+
+    improve(REPAIR_SCORES, _ROUNDS, repairs)
+    improve(STAGGER_SCORES, _STAGGER_ROUNDS, staggers)
     winner = best[0]
     frames = frames_of(winner[3])
     if holes is not None:
