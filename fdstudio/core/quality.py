@@ -302,7 +302,7 @@ def crossing_rows(frames, offsets, skip=()) -> np.ndarray:
     for j, maybe in enumerate(parts[0]):
         rows = np.flatnonzero(maybe & ~out)
         if rows.size:
-            out[rows] = crossing_counts(_Checked(z[rows, off[j]:off[j + 1]])) > 0
+            out[rows] = _counts(z[rows, off[j]:off[j + 1]], None, False) > 0
     for (j, k), maybe in parts[1]:
         rows = np.flatnonzero(maybe & ~out)
         if rows.size:
@@ -311,7 +311,7 @@ def crossing_rows(frames, offsets, skip=()) -> np.ndarray:
             nj, nk = int(off[j + 1] - off[j]), int(off[k + 1] - off[k])
             both = np.concatenate((z[rows, off[j]:off[j + 1]], z[rows, off[k]:off[k + 1]]),
                                   axis=1)
-            out[rows] = crossing_counts(_Checked(both), np.array([0, nj, nj + nk])) > 0
+            out[rows] = _counts(both, np.array([0, nj, nj + nk]), False) > 0
     return out
 
 
@@ -333,7 +333,12 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
     a crossing is among them), so a frame without one costs a GEOS check, not a sweep;
     the counts are the sweep's, exactly.
     """
-    z = _frames(frames)
+    return _counts(_frames(frames), offsets, True)
+
+
+def _counts(z: np.ndarray, offsets, prefilter: bool) -> np.ndarray:
+    """:func:`crossing_counts` of checked frames; ``prefilter`` False: every frame swept
+    (frames GEOS has already flagged)."""
     nf, n = z.shape
     out = np.zeros(nf, dtype=np.int64)
     if n < 2 or nf == 0:
@@ -342,7 +347,7 @@ def crossing_counts(frames, offsets=None) -> np.ndarray:
     # docs/math.md §1: the exact test multiplies differences of coordinates, which for a
     # tiny frame would underflow: such frames are tested in their own units (exactly)
     z = valid.scaled(z, valid.tiny_exponent(z))
-    suspects = _suspect_rows(z, off)
+    suspects = _suspect_rows(z, off) if prefilter else None
     # only the frames that may cross are swept (every frame where the prefilter is off)
     rows = np.arange(nf) if suspects is None else np.flatnonzero(suspects)
     per = max(1, _GROUP_EDGES // n)
