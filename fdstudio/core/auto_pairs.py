@@ -24,6 +24,7 @@ import numpy as np
 
 from . import auto_score as sc
 from .area_ramp import ramp_areas
+from .auto_cross import PartCrossings
 from .auto_path import VARIANTS
 from .compound_quality import contour_crossings
 from .pacing import FINE, pace
@@ -126,16 +127,26 @@ def choose_path(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], o: np.ndar
             out[:, o[j]:o[j + 1]] = searches[j][1][i]
         return out if place is None else place(out)
 
+    def part(grid: str, j: int, i: int) -> np.ndarray:
+        if grid == "frames":
+            return searches[j][1][i]
+        if (j, i) not in fines:
+            fines[(j, i)] = call(z0s[j], zqs[j], FINE * q,
+                                 sc.fine_settings(cands[j][i].settings, q))
+        return fines[(j, i)]
+
     def fine_of(assign: list[int]) -> np.ndarray:
         out = np.empty((FINE * q + 1, nt), dtype=complex)
         for j, i in enumerate(assign):
-            if (j, i) not in fines:
-                fines[(j, i)] = call(z0s[j], zqs[j], FINE * q,
-                                     sc.fine_settings(cands[j][i].settings, q))
-            out[:, o[j]:o[j + 1]] = fines[(j, i)]
+            out[:, o[j]:o[j + 1]] = part("fine", j, i)
         return out if place is None else place(out)
 
     exempt = sc.meeting_pairs(frames_of(own)[[0, -1]], o)
+
+    # each pair's crossings, alone and with each other pair, computed once (a placed
+    # shape's contours move with others: there the whole shape is checked every time)
+    parts = (PartCrossings(o, exempt, part)
+             if place is None and o.size > 2 and np.diff(o).min() >= 3 else None)
     scored: list[tuple[tuple, int, Any, list[int], np.ndarray | None]] = []
     best: list[Any] = [None]  # (key, index, row, assign, fine crossing rows)
 
@@ -155,16 +166,21 @@ def choose_path(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], o: np.ndar
         limit = None if top is None else top[0]
         if limit is not None and bound(assign) > limit[0]:
             return
-        fine = fine_of(assign)
-        rows, whole = sc.bounded_rows(fine, None if limit is None else int(limit[0]), o, exempt)
+        most = None if limit is None else int(limit[0])
+        if parts is None:
+            fine = fine_of(assign)
+            rows, whole = sc.bounded_rows(fine, most, o, exempt)
+        else:
+            rows, whole = parts.rows(assign, most)
         if not whole:
             return
         frames = frames_of(assign)
-        ps = sc.path_score(frames, fine, s, o, exempt, fine_rows=rows,
+        ps = sc.path_score(frames, None, s, o, exempt, fine_rows=rows,
                            limit=None if limit is None else limit[:2])
         if np.isnan(ps.penalty):
             return
-        base = sequence_score(frames, o, s=s)
+        base = sequence_score(frames, o, s=s,
+                              crossings=None if parts is None else parts.counts(assign))
         row = make(label, tuple(cands[j][i].settings for j, i in enumerate(assign)),
                    base.crossing_frames, base.crossings, base.area_deviation, base.smoothness,
                    ps.path_crossings, ps.evenness, ps.area_deviation, ps.penalty, "path")

@@ -22,6 +22,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from .auto_cross import _BLOCK, block_order
 from .compound_quality import filled_areas
 from .pacing import FINE, largest_step_share, regions
 from .phase import default_phases
@@ -95,10 +96,6 @@ def meeting_pairs(keys: np.ndarray, offsets) -> list[tuple[int, int]]:
     return [(j, k) for j in range(c) for k in range(j + 1, c) if _pair_between(z, o, j, k).any()]
 
 
-#: Rows of a fine path checked at a time while a bound may stop the check.
-_BLOCK = 16
-
-
 def bounded_rows(frames: np.ndarray, limit: int | None, offsets=None,
                  exempt: list[tuple[int, int]] | None = None) -> tuple[np.ndarray, bool]:
     """:func:`crossing_rows` of a sequence, block by block, stopping once more than
@@ -108,9 +105,7 @@ def bounded_rows(frames: np.ndarray, limit: int | None, offsets=None,
     if limit is None:
         return crossing_rows(z, offsets, exempt), True
     out = np.zeros(z.shape[0], dtype=bool)
-    # the middle first: where a path most often folds (and the check can stop soonest)
-    starts = sorted(range(0, z.shape[0], _BLOCK),
-                    key=lambda a: (abs(2 * a + _BLOCK - z.shape[0]), a))
+    starts = block_order(z.shape[0])
     for n, a in enumerate(starts):
         out[a:a + _BLOCK] = crossing_rows(z[a:a + _BLOCK], offsets, exempt)
         if np.count_nonzero(out[1:-1]) > limit and n + 1 < len(starts):
@@ -191,14 +186,15 @@ def penalty(even: float, deviation: float) -> float:
             + W_AREA * deviation)
 
 
-def path_score(frames: np.ndarray, fine: np.ndarray, s: np.ndarray, offsets=None,
+def path_score(frames: np.ndarray, fine: np.ndarray | None, s: np.ndarray, offsets=None,
                exempt: list[tuple[int, int]] | None = None, on_grid: bool = True,
                fine_rows: np.ndarray | None = None,
                limit: tuple[float, float] | None = None) -> PathScore:
     """The whole score of one candidate: ``frames`` (Q + 1, N) as shown, ``fine`` its
     path at ``FINE·Q`` steps. ``on_grid``: the frames are points of the fine grid (the
     paper's clock); otherwise (the visual clock) their own crossings count as well.
-    ``fine_rows``: the fine path's crossing rows when already known. ``limit``: the best
+    ``fine_rows``: the fine path's crossing rows when already known (``fine`` may then
+    be None). ``limit``: the best
     (path crossings, penalty) found so far; a candidate with more path crossings, or as
     many and ``W_AREA·D`` alone above that penalty, cannot win, and its ``E`` (shapely on
     every step) is not measured: evenness and penalty are then NaN."""

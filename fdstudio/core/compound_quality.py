@@ -12,8 +12,6 @@ from typing import NamedTuple
 
 import numpy as np
 import shapely
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 
 from . import valid
 from .crossing import _box_pairs
@@ -110,9 +108,26 @@ def _overlap_groups(z: np.ndarray, o: np.ndarray, hole: np.ndarray):
     for n, f in enumerate(seed_rows.tolist()):
         seeds = np.unique(np.concatenate((ci[k[rows == f]], cj[k[rows == f]])))
         edges = kk[fr == n]
-        graph = coo_matrix((np.ones(edges.size), (ci[edges], cj[edges])), shape=(c, c))
-        _, label = connected_components(graph, directed=False)
-        yield f, np.flatnonzero(np.isin(label, label[seeds]))
+        yield f, _reached(c, ci[edges], cj[edges], seeds)
+
+
+def _reached(c: int, ci: np.ndarray, cj: np.ndarray, seeds: np.ndarray) -> np.ndarray:
+    """The nodes 0 … c − 1 linked to ``seeds`` through the edges (ci, cj), ascending (a
+    union–find: a shape has a few contours, where scipy's graph set-up costs ~0.4 ms)."""
+    root = list(range(c))
+
+    def find(x: int) -> int:
+        while root[x] != x:
+            root[x] = root[root[x]]
+            x = root[x]
+        return x
+
+    for a, b in zip(ci.tolist(), cj.tolist(), strict=True):
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            root[ra] = rb
+    tops = {find(x) for x in seeds.tolist()}
+    return np.array([x for x in range(c) if find(x) in tops], dtype=np.int64)
 
 
 def _ring_points(z: np.ndarray, o: np.ndarray, rows: np.ndarray, cs: np.ndarray):

@@ -454,7 +454,7 @@ class SequenceScore(NamedTuple):
         return (self.crossing_frames, self.area_deviation, self.smoothness)
 
 
-def sequence_score(frames, offsets=None, s=None) -> SequenceScore:
+def sequence_score(frames, offsets=None, s=None, crossings=None) -> SequenceScore:
     """Score a sequence of frames (Q + 1, N): crossings, area deviation, smoothness.
 
     Parameters
@@ -464,6 +464,8 @@ def sequence_score(frames, offsets=None, s=None) -> SequenceScore:
         ``offsets[j]:offsets[j + 1]`` (a compound shape, every frame the same layout).
         None is one contour. Crossings between contours count as crossings.
     s : optional progress ``s(q)`` (Q + 1,) for the blend of the end areas; q/Q if None.
+    crossings : optional, the frames' :func:`crossing_counts` (Q + 1,) when already known
+        (compound ``auto`` puts them together from its parts, :mod:`fdstudio.core.auto_cross`).
 
     Returns
     -------
@@ -477,7 +479,13 @@ def sequence_score(frames, offsets=None, s=None) -> SequenceScore:
     # (docs/math.md §1: its areas and steps would underflow)
     z = valid.scaled(z, valid.tiny_exponent(z))
     _, nxt, _, _ = _layout(n, offsets)
-    per = crossing_counts(_Checked(z), offsets)
+    if crossings is None:
+        per = crossing_counts(_Checked(z), offsets)
+    else:
+        per = np.asarray(crossings, dtype=np.int64)
+        if per.shape != (nf,):
+            raise ValueError(f"crossings must have one count a frame ({nf}), got shape "
+                             f"{per.shape}")
     inner = per[1:-1]
     w = z[:, nxt]
     area = 0.5 * (z.real * w.imag - w.real * z.imag).sum(axis=1)

@@ -1,0 +1,153 @@
+"""Crossings of whole-shape frames put together from per-pair candidates, each part once.
+
+Compound ``auto`` (:mod:`fdstudio.core.auto_pairs`) scores many assignments — a candidate
+per contour pair — that differ in one pair at a time, while the frames and fine path of a
+pair's candidate never change. A proper crossing is within one contour or between two
+(:func:`fdstudio.core.quality.crossing_rows`), so the crossings of an assignment are put
+together from its parts: each contour's own crossings (per pair and candidate) and each
+two contours' crossings (per two pairs and their candidates), every part found as
+:func:`~fdstudio.core.quality.crossing_rows` finds it — GEOS (shapely) clears the frames
+where a ring is simple and two rings do not meet, the exact sweep counts the rest — and
+kept, so a part shared by many assignments is computed once. The rows and counts are the
+whole-shape sweep's exactly (``tests/core/test_auto_cross.py``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+import shapely
+
+from .quality import _counts
+
+#: Rows of a fine path checked at a time while a bound may stop the check.
+_BLOCK = 16
+
+__all__ = ["PartCrossings", "block_order"]
+
+#: A part's frames: ``part(grid, j, i)`` is pair j's columns under its candidate i on
+#: ``grid`` ("fine": the fine path; "frames": the frames shown).
+Part = Callable[[str, int, int], np.ndarray]
+
+
+class PartCrossings:
+    """Crossings of assignments, part by part, each part computed once, block by block.
+
+    Parameters
+    ----------
+    offsets : the layout (C + 1 ints), every contour at least three vertices.
+    exempt : the contour pairs whose crossings :meth:`rows` leaves out (they meet in a
+        key, :func:`fdstudio.core.auto_score.meeting_pairs`).
+    part : ``part(grid, j, i)``, pair j's columns (F, N_j) under candidate i on ``grid``;
+        the same array every call for one (grid, j, i).
+    """
+
+    def __init__(self, offsets, exempt: Sequence[tuple[int, int]], part: Part) -> None:
+        self.o = np.asarray(offsets, dtype=np.int64)
+        if self.o.size < 3 or np.diff(self.o).min() < 3:
+            raise ValueError("PartCrossings needs two contours or more, of three vertices "
+                             "or more each")
+        self.exempt = frozenset((min(a, b), max(a, b)) for a, b in exempt)
+        self.part = part
+        # per (grid, rows' first, pair, candidate …): the part's rings, own crossings, and
+        # crossings between two, for one block of rows
+        self._rings: dict[tuple, np.ndarray] = {}
+        self._own: dict[tuple, np.ndarray] = {}
+        self._between: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+
+    def _z(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
+        z = self.part(grid, j, i)
+        return z if grid == "frames" else z[a:a + _BLOCK]
+
+    def _ring(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
+        key = (grid, a, j, i)
+        ring = self._rings.get(key)
+        if ring is None:
+            z = self._z(grid, a, j, i)
+            ring = self._rings[key] = shapely.linearrings(np.stack((z.real, z.imag), axis=-1))
+        return ring
+
+    def own(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
+        """Contour j's crossings with itself under candidate i, per row of the block
+        starting at row ``a`` (the frames: every row, ``a`` = 0)."""
+        key = (grid, a, j, i)
+        out = self._own.get(key)
+        if out is None:
+            z = self._z(grid, a, j, i)
+            out = np.zeros(z.shape[0], dtype=np.int64)
+            rows = np.flatnonzero(~shapely.is_simple(self._ring(grid, a, j, i)))
+            if rows.size:
+                out[rows] = _counts(z[rows], None, False)
+            self._own[key] = out
+        return out
+
+    def between(self, grid: str, a: int, j: int, ij: int, k: int, ik: int,
+                need: np.ndarray | None = None) -> np.ndarray:
+        """Crossings between contours j < k under candidates ij, ik, per row of a block,
+        on the rows ``need`` (None: every row; the others may read 0).
+
+        On the fine grid, only where neither contour crosses itself (elsewhere 0: the
+        row crosses whatever they do, and :meth:`rows` asks no more); on the frames,
+        every row (:meth:`counts`)."""
+        key = (grid, a, j, ij, k, ik)
+        entry = self._between.get(key)
+        oj, ok = self.own(grid, a, j, ij), self.own(grid, a, k, ik)
+        if entry is None:
+            # the rows GEOS cannot clear, swept when first needed
+            todo = shapely.intersects(self._ring(grid, a, j, ij), self._ring(grid, a, k, ik))
+            if grid == "fine":
+                todo &= (oj == 0) & (ok == 0)
+            entry = self._between[key] = (np.zeros(oj.size, dtype=np.int64), todo)
+        out, todo = entry
+        rows = np.flatnonzero(todo if need is None else todo & need)
+        if rows.size:
+            zj, zk = self._z(grid, a, j, ij), self._z(grid, a, k, ik)
+            nj, nk = zj.shape[1], zk.shape[1]
+            both = np.concatenate((zj[rows], zk[rows]), axis=1)
+            out[rows] = (_counts(both, np.array([0, nj, nj + nk]), False)
+                         - oj[rows] - ok[rows])
+            todo[rows] = False
+        return out
+
+    def rows(self, assign: Sequence[int], limit: int | None = None
+             ) -> tuple[np.ndarray, bool]:
+        """Whether each point of the fine path of ``assign`` crosses — within a contour,
+        or between two contours not exempt — and whether at most ``limit`` in-between
+        points do (None: no limit). Blocks of rows are checked from the middle out
+        (:func:`fdstudio.core.auto_score.bounded_rows`' order) and the check stops past
+        the limit (the rows not checked then read False)."""
+        n = self.part("fine", 0, assign[0]).shape[0]
+        out = np.zeros(n, dtype=bool)
+        c = len(assign)
+        pairs = [(j, k) for j in range(c) for k in range(j + 1, c) if (j, k) not in self.exempt]
+        for a in block_order(n):
+            block = out[a:a + _BLOCK]
+            for j, i in enumerate(assign):
+                block |= self.own("fine", a, j, i) > 0
+            # the pairs met before first: a row already crossing needs no more sweeps
+            known = [("fine", a, j, assign[j], k, assign[k]) in self._between
+                     for j, k in pairs]
+            for _, (j, k) in sorted(zip(known, pairs, strict=True), key=lambda t: not t[0]):
+                block |= self.between("fine", a, j, assign[j], k, assign[k], ~block) > 0
+            if limit is not None and np.count_nonzero(out[1:-1]) > limit:
+                return out, False
+        return out, True
+
+    def counts(self, assign: Sequence[int]) -> np.ndarray:
+        """The crossings of every frame of ``assign``, within and between all contours
+        (:func:`fdstudio.core.quality.crossing_counts` of the whole shape's frames)."""
+        per = np.zeros(self.part("frames", 0, assign[0]).shape[0], dtype=np.int64)
+        for j, i in enumerate(assign):
+            per += self.own("frames", 0, j, i)
+        c = len(assign)
+        for j in range(c):
+            for k in range(j + 1, c):
+                per += self.between("frames", 0, j, assign[j], k, assign[k])
+        return per
+
+
+def block_order(n: int) -> list[int]:
+    """The first rows of the blocks of ``n`` rows, the middle first: where a path most
+    often folds (and a bounded check can stop soonest)."""
+    return sorted(range(0, n, _BLOCK), key=lambda a: (abs(2 * a + _BLOCK - n), a))
