@@ -20,6 +20,7 @@ import numpy as np
 import shapely
 
 from .quality import _counts
+from .two_cores import halves
 
 #: Rows of a fine path checked at a time while a bound may stop the check.
 _BLOCK = 16
@@ -115,24 +116,40 @@ class PartCrossings:
         """Whether each point of the fine path of ``assign`` crosses — within a contour,
         or between two contours not exempt — and whether at most ``limit`` in-between
         points do (None: no limit). Blocks of rows are checked from the middle out
-        (:func:`fdstudio.core.auto_score.bounded_rows`' order) and the check stops past
-        the limit (the rows not checked then read False)."""
+        (:func:`fdstudio.core.auto_score.bounded_rows`' order), two at a time on two
+        cores (:func:`fdstudio.core.two_cores.halves`), and the check stops past the
+        limit (the rows not checked then read False)."""
         n = self.part("fine", 0, assign[0]).shape[0]
+        for j, i in enumerate(assign):  # each part made once, before the threads ask
+            self.part("fine", j, i)
         out = np.zeros(n, dtype=bool)
         c = len(assign)
         pairs = [(j, k) for j in range(c) for k in range(j + 1, c) if (j, k) not in self.exempt]
-        for a in block_order(n):
-            block = out[a:a + _BLOCK]
-            for j, i in enumerate(assign):
-                block |= self.own("fine", a, j, i) > 0
-            # the pairs met before first: a row already crossing needs no more sweeps
-            known = [("fine", a, j, assign[j], k, assign[k]) in self._between
-                     for j, k in pairs]
-            for _, (j, k) in sorted(zip(known, pairs, strict=True), key=lambda t: not t[0]):
-                block |= self.between("fine", a, j, assign[j], k, assign[k], ~block) > 0
+        order = block_order(n)
+        for t in range(0, len(order), 2):
+            two = order[t:t + 2]
+
+            def blocks(a: int, b: int, two: list[int] = two) -> list[np.ndarray]:
+                return [self._block(x, assign, pairs) for x in two[a:b]]
+
+            done = halves(blocks, len(two), least=2)
+            for x, block in zip(two, [blk for part in done for blk in part], strict=True):
+                out[x:x + _BLOCK] = block
             if limit is not None and np.count_nonzero(out[1:-1]) > limit:
                 return out, False
         return out, True
+
+    def _block(self, a: int, assign: Sequence[int], pairs: list[tuple[int, int]]
+               ) -> np.ndarray:
+        """The crossing rows of the block of the fine path starting at row ``a``."""
+        block = self.own("fine", a, 0, assign[0]) > 0
+        for j, i in enumerate(assign[1:], start=1):
+            block |= self.own("fine", a, j, i) > 0
+        # the pairs met before first: a row already crossing needs no more sweeps
+        known = [("fine", a, j, assign[j], k, assign[k]) in self._between for j, k in pairs]
+        for _, (j, k) in sorted(zip(known, pairs, strict=True), key=lambda t: not t[0]):
+            block |= self.between("fine", a, j, assign[j], k, assign[k], ~block) > 0
+        return block
 
     def counts(self, assign: Sequence[int]) -> np.ndarray:
         """The crossings of every frame of ``assign``, within and between all contours

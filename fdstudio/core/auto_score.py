@@ -194,9 +194,10 @@ def path_score(frames: np.ndarray, fine: np.ndarray | None, s: np.ndarray, offse
     path at ``FINE·Q`` steps. ``on_grid``: the frames are points of the fine grid (the
     paper's clock); otherwise (the visual clock) their own crossings count as well.
     ``fine_rows``: the fine path's crossing rows when already known (``fine`` may then
-    be None). ``limit``: the best (path crossings, penalty) found so far; a candidate with more path crossings, or as
-    many and ``W_AREA·D`` alone above that penalty, cannot win, and its ``E`` (shapely on
-    every step) is not measured: evenness and penalty are then NaN."""
+    be None). ``limit``: the best (path crossings, penalty) found so far; a candidate
+    with more path crossings, or as many and ``W_AREA·D`` alone above that penalty,
+    cannot win, and its ``E`` (shapely on every step) is not measured: evenness and
+    penalty are then NaN."""
     if fine_rows is None:
         if fine is None:
             raise ValueError("path_score needs the fine path or its crossing rows")

@@ -33,6 +33,7 @@ from . import valid
 from .laws import progress
 from .phase import default_phases
 from .sequences import _frame_nu, _frame_nu_weights, fixed_frames
+from .two_cores import halves
 
 __all__ = ["PACINGS", "FINE", "STILL_AREA", "VISUAL_COST", "PacedFrames", "check_pacing",
            "pop_pacing", "fine_options", "regions", "visual_steps", "step_share",
@@ -222,7 +223,8 @@ def visual_steps(frames, offsets=None, holes=None,
     if z.ndim == 1:
         z = z[None, :]
     box = _box(z) if box is None and z.size else box
-    r = regions(z, offsets, holes, box)
+    # frame by frame, in two halves on two cores (fdstudio.core.two_cores)
+    r = np.concatenate(halves(lambda a, b: regions(z[a:b], offsets, holes, box), z.shape[0]))
     if r.size < 2:
         return np.zeros(0)
     assert box is not None
@@ -234,9 +236,10 @@ def visual_steps(frames, offsets=None, holes=None,
     perim = np.abs(z[:, nxt] - z).sum(axis=1) / side
     bound = 2.0 * move * np.maximum(perim[:-1], perim[1:]) + np.pi * move * move
     out = np.zeros(r.size - 1)
-    live = bound > _NOISE
-    if live.any():
-        out[live] = _symmetric_areas(r[:-1][live], r[1:][live])
+    live = np.flatnonzero(bound > _NOISE)
+    if live.size:
+        out[live] = np.concatenate(halves(
+            lambda a, b: _symmetric_areas(r[live[a:b]], r[live[a:b] + 1]), live.size))
     return out
 
 
