@@ -48,6 +48,14 @@ ScreenRect = tuple[float, float, float, float]  # x0, y0, x1, y1 (pixels, x0 < x
 def to_pixels(z: np.ndarray, transform: QTransform) -> tuple[np.ndarray, np.ndarray]:
     """Data points → the ViewBox's local (pixel) coordinates under ``transform``."""
     x, y = z.real, z.imag
+    if transform.m21() == 0.0 and transform.m12() == 0.0:
+        # a view that does not rotate (every plot's): half the products, the same values
+        # for finite coordinates (m21 * y only adds a signed zero)
+        px = np.multiply(x, transform.m11())
+        px += transform.dx()
+        py = np.multiply(y, transform.m22())
+        py += transform.dy()
+        return px, py
     px = transform.m11() * x + transform.m21() * y + transform.dx()
     py = transform.m12() * x + transform.m22() * y + transform.dy()
     return px, py
@@ -87,29 +95,37 @@ def visible_polyline(px: np.ndarray, py: np.ndarray, rect: ScreenRect,
                  (px, lambda v: v > x1) if px.max() > x1 else None,
                  (py, lambda v: v < y0) if py.min() < y0 else None,
                  (py, lambda v: v > y1) if py.max() > y1 else None]
+    clipped = False  # idx is still every vertex: px, py and fixed are used as they are
     for edge in edges:
         if edge is None:
             continue
         coord, beyond = edge
-        out = beyond(coord if idx.size == n else coord[idx])
+        out = beyond(coord[idx] if clipped else coord)
         if idx.size <= 3 or not out.any():
             continue
         keep = np.ones(idx.size, dtype=bool)
         keep[1:-1] = ~(out[:-2] & out[1:-1] & out[2:])
         if fixed is not None:
-            keep |= fixed[idx]
-        idx = idx[keep]
+            keep |= fixed[idx] if clipped else fixed
+        idx = np.compress(keep, idx)  # (a boolean index into idx is ~3x slower)
+        clipped = True
     if idx.size <= 3:
         return idx
+    x, y = (px[idx], py[idx]) if clipped else (px, py)
     with np.errstate(invalid="ignore"):
-        qx = np.floor(px[idx] / cell)
-        qy = np.floor(py[idx] / cell)
-    same = (qx[1:] == qx[:-1]) & (qy[1:] == qy[:-1])  # vertex j+1 in vertex j's cell
+        if cell != 1.0:
+            x, y = x / cell, y / cell
+        qx = np.floor(x)
+        qy = np.floor(y)
+    same = qx[1:] == qx[:-1]  # vertex j+1 in vertex j's cell
+    same &= qy[1:] == qy[:-1]
     keep = np.ones(idx.size, dtype=bool)
-    keep[1:-1] = ~(same[:-1] & same[1:])  # inside a run: neither its first nor its last
+    inner = keep[1:-1]
+    np.logical_and(same[:-1], same[1:], out=inner)  # inside a run: neither its first
+    np.logical_not(inner, out=inner)  # nor its last vertex
     if fixed is not None:
-        keep |= fixed[idx]
-    return idx[keep]
+        keep |= fixed[idx] if clipped else fixed
+    return np.compress(keep, idx) if clipped else np.flatnonzero(keep)
 
 
 def drop_flat(px: np.ndarray, py: np.ndarray, idx: np.ndarray, tol: float,
@@ -128,24 +144,38 @@ def drop_flat(px: np.ndarray, py: np.ndarray, idx: np.ndarray, tol: float,
     -------
     numpy.ndarray of int, increasing: a subset of ``idx``.
     """
+    tt = tol * tol
     for k in range(passes):
-        if idx.size <= 3:
+        m = idx.size
+        if m <= 3:
             break
         x, y = px[idx], py[idx]
-        ax, ay = x[:-2], y[:-2]
-        dx, dy = x[2:] - ax, y[2:] - ay
-        cx, cy = x[1:-1] - ax, y[1:-1] - ay
-        l2 = dx * dx + dy * dy
-        dot = cx * dx + cy * dy
-        cross = dx * cy - dy * cx
+        # the places looked at this pass, every other one of the m - 2 inner places
+        # (1, 3, … then 2, 4, …): only those are computed, each from its two neighbours
+        s = 1 if k % 2 == 0 else 0
+        mid = slice(s + 1, m - 1, 2)
+        ax, ay = x[s:m - 2:2], y[s:m - 2:2]
+        dx = x[s + 2::2] - ax
+        dy = y[s + 2::2] - ay
+        cx = x[mid] - ax
+        cy = y[mid] - ay
+        l2 = dx * dx
+        l2 += dy * dy
+        dot = cx * dx
+        dot += cy * dy
+        cross = dx * cy
+        cross -= dy * cx
         with np.errstate(invalid="ignore"):
-            flat = (l2 > 0) & (dot >= 0) & (dot <= l2) & (cross * cross <= tol * tol * l2)
-        flat[(k % 2)::2] = False  # keep places 1, 3, … (then 2, 4, …): never two neighbours
+            flat = l2 > 0
+            flat &= dot >= 0
+            flat &= dot <= l2
+            cross *= cross
+            flat &= cross <= tt * l2
         if fixed is not None:
-            flat &= ~fixed[idx[1:-1]]
-        keep = np.ones(idx.size, dtype=bool)
-        keep[1:-1] = ~flat
-        idx = idx[keep]
+            flat &= ~fixed[idx[mid]]
+        keep = np.ones(m, dtype=bool)
+        keep[mid] = ~flat
+        idx = np.compress(keep, idx)
     return idx
 
 

@@ -48,6 +48,43 @@ class _Stretchy(QWidget):
         return QSize(max(hint.width(), self.want), hint.height())
 
 
+class _FrameLabel(QLabel):
+    """The "frame q/Q" label, its size fixed to fit the widest q for the current Q.
+
+    A label whose size can change asks its layout to be set up again on every new text,
+    and in the tab row's corner that repaints the whole tab widget — the transport's
+    buttons, the tab bar, every timeline plot — at each step of a scrub (~1.4 ms, issue 22
+    §8). With its minimum and maximum size equal, Qt asks nothing of the layout and
+    repaints the label alone.
+    """
+
+    MIN_WIDTH = 92
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._total = 0
+        self.setMinimumWidth(self.MIN_WIDTH)
+
+    def fit(self, total: int) -> None:
+        """Fix the size to what the widest "frame q/total" needs (q of total's digits)."""
+        self._total = int(total)
+        fm = self.fontMetrics()
+        widest = max("0123456789", key=fm.horizontalAdvance)
+        digits = len(str(abs(self._total)))
+        text = self.text()
+        self.setMinimumSize(0, 0)
+        self.setMaximumSize(16777215, 16777215)
+        self.setText(f"frame {widest * digits}/{self._total}")
+        hint = self.sizeHint()
+        self.setText(text)
+        self.setFixedSize(max(self.MIN_WIDTH, hint.width()), hint.height())
+
+    def changeEvent(self, event: QEvent) -> None:
+        super().changeEvent(event)
+        if event.type() in (QEvent.Type.FontChange, QEvent.Type.StyleChange):
+            self.fit(self._total)
+
+
 class CompareWindow(QWidget):
     """Compare Modes in a window of its own, big enough for both sequences side by side.
 
@@ -100,8 +137,7 @@ class TimelinePane(QWidget):
         self.keys.message.connect(self.controls.show_message)
         self.suggest = SuggestController(document, self)  # issue 16 §3
         self.suggest.message.connect(self.status_message)
-        self.frame_label = QLabel()
-        self.frame_label.setMinimumWidth(92)
+        self.frame_label = _FrameLabel()
         self.frame_label.setToolTip("The frame shown in the curve editor, of Q")
         self.fps = QDoubleSpinBox()
         self.fps.setRange(*FPS_RANGE)
@@ -315,6 +351,7 @@ class TimelinePane(QWidget):
         self.scrubber.blockSignals(True)
         self.scrubber.set_last(self.document.total_frames())
         self.scrubber.blockSignals(False)
+        self.frame_label.fit(self.document.total_frames())
         self._on_frame_changed(self.document.frame)
 
     def _on_view_changed(self, _name: str = "") -> None:

@@ -190,6 +190,30 @@ def test_drawn_law_curve_drag_is_one_command(pane, document, qtbot):
 
 
 # -- scrubbing and playing ----------------------------------------------------------------
+def test_the_frame_label_fits_every_frame_at_one_size(pane, document):
+    # a size that cannot change (minimum = maximum): a new frame's text asks nothing of
+    # the transport row's layout, so a scrub step repaints the label, not the tab widget
+    label = pane.frame_label
+    for frames in (19, 240, 2000):
+        document.undo_stack.push(
+            SetSettingsCommand(document, document.settings.replace(frames=frames)))
+        total = document.total_frames()
+        assert label.minimumSize() == label.maximumSize() == label.size()
+        assert label.width() >= 92
+        room = label.contentsRect().width()
+        widths = {label.fontMetrics().horizontalAdvance(f"frame {q}/{total}")
+                  for q in range(total + 1)}
+        assert max(widths) <= room
+        document.set_frame(total)
+        assert label.text() == f"frame {total}/{total}"
+        assert label.size() == label.minimumSize()
+    font = label.font()  # a bigger font: the label grows to fit it
+    font.setPointSizeF(font.pointSizeF() * 2)
+    label.setFont(font)
+    assert label.minimumSize() == label.maximumSize()
+    assert label.fontMetrics().horizontalAdvance(label.text()) <= label.contentsRect().width()
+
+
 def test_scrubber_sets_the_frame_and_follows_it(pane, document):
     pane.scrubber.setValue(5)
     assert document.frame == 5
