@@ -151,6 +151,22 @@ How to read these rows:
   draws the frames nearest it ahead, in slices of a few ms, so a scrub that starts later
   finds them made: the last scrub row rests 1 s before its steps. Every row starts from
   no memo (`OnionSkinOverlay.forget`).
+- Round 5 (scrub, 500 contours). Each step's "frame q/Q" label asked the transport row's
+  layout to be set up again (`QLabel.setText` → `updateGeometry`), and the tab widget
+  that holds the row in its corner then repainted all of itself: 8 tool buttons, the tab
+  bar, the check box, every timeline plot (~1.4 ms a step, every row). The label's size
+  is now fixed to fit the widest q of the current Q (`ui.timeline.pane._FrameLabel`), so
+  only the label repaints. A first visit's clipping and thinning picks the same vertices
+  with less work (`ui.items.screen`: no gathers while nothing is clipped, only the
+  places a `drop_flat` pass looks at computed, `np.compress` for masks, `to_pixels`
+  without the zero products of a view that does not rotate): ~1.9 → ~0.9 ms (warm
+  caches). What is left of a first visit: that thinning (~1.5 ms with cold caches) and
+  ~0.4 ms for each new ghost path (`QDataStream >> QPainterPath` in `arrayToQPath`).
+  Three runs of the 500-contour case, ours/bare (ms): random 14.0/10.7, 15.7/11.7,
+  12.4/8.88 → 10.0/8.70, 10.5/9.08, 11.0/9.75; next segment 14.2/10.3, 15.6/11.4,
+  14.3/10.4 → 10.9/9.27, 11.0/9.12, 11.7/9.80; after a rest 9.40/8.64, 12.4/11.6,
+  11.5/9.65 → 9.48/9.39, 9.17/9.13, 9.75/9.55 (median ratios 1.34, 1.38, 1.09 →
+  1.15, 1.19, 1.01).
 """
 
 NOTES = _NOTES  # run() adds how busy the machine was
