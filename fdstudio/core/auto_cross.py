@@ -54,6 +54,7 @@ class PartCrossings:
         # per (grid, rows' first, pair, candidate …): the part's rings, own crossings, and
         # crossings between two, for one block of rows
         self._rings: dict[tuple, np.ndarray] = {}
+        self._boxes: dict[tuple, np.ndarray] = {}
         self._own: dict[tuple, np.ndarray] = {}
         self._between: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
 
@@ -68,6 +69,16 @@ class PartCrossings:
             z = self._z(grid, a, j, i)
             ring = self._rings[key] = shapely.linearrings(np.stack((z.real, z.imag), axis=-1))
         return ring
+
+    def _box(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
+        """Each row's bounding box of the part, (4, F): x0, x1, y0, y1."""
+        key = (grid, a, j, i)
+        box = self._boxes.get(key)
+        if box is None:
+            z = self._z(grid, a, j, i)
+            box = self._boxes[key] = np.stack((z.real.min(axis=1), z.real.max(axis=1),
+                                               z.imag.min(axis=1), z.imag.max(axis=1)))
+        return box
 
     def own(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
         """Contour j's crossings with itself under candidate i, per row of the block
@@ -95,8 +106,13 @@ class PartCrossings:
         entry = self._between.get(key)
         oj, ok = self.own(grid, a, j, ij), self.own(grid, a, k, ik)
         if entry is None:
-            # the rows GEOS cannot clear, swept when first needed
-            todo = shapely.intersects(self._ring(grid, a, j, ij), self._ring(grid, a, k, ik))
+            # the rows GEOS cannot clear, swept when first needed (rings whose boxes do
+            # not meet do not meet: GEOS is not asked)
+            bj, bk = self._box(grid, a, j, ij), self._box(grid, a, k, ik)
+            todo = (bj[0] <= bk[1]) & (bk[0] <= bj[1]) & (bj[2] <= bk[3]) & (bk[2] <= bj[3])
+            if todo.any():
+                todo[todo] = shapely.intersects(self._ring(grid, a, j, ij)[todo],
+                                                self._ring(grid, a, k, ik)[todo])
             if grid == "fine":
                 todo &= (oj == 0) & (ok == 0)
             entry = self._between[key] = (np.zeros(oj.size, dtype=np.int64), todo)
