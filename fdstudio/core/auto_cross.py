@@ -51,10 +51,12 @@ class PartCrossings:
                              "or more each")
         self.exempt = frozenset((min(a, b), max(a, b)) for a, b in exempt)
         self.part = part
-        # per (grid, rows' first, pair, candidate …): the part's rings, own crossings, and
-        # crossings between two, for one block of rows
+        # per (grid, rows' first, pair, candidate …), for one block of rows: the part's
+        # rings, boxes, GEOS's flags, own crossings and crossings between two
         self._rings: dict[tuple, np.ndarray] = {}
         self._boxes: dict[tuple, np.ndarray] = {}
+        self._simples: dict[tuple, np.ndarray] = {}
+        self._meets: dict[tuple, np.ndarray] = {}
         self._own: dict[tuple, np.ndarray] = {}
         self._between: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
 
@@ -80,15 +82,37 @@ class PartCrossings:
                                                z.imag.min(axis=1), z.imag.max(axis=1)))
         return box
 
+    def _simple(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
+        """Per row of a block, whether GEOS finds the part's ring simple."""
+        key = (grid, a, j, i)
+        out = self._simples.get(key)
+        if out is None:
+            out = self._simples[key] = shapely.is_simple(self._ring(grid, a, j, i))
+        return out
+
+    def _meet(self, grid: str, a: int, j: int, ij: int, k: int, ik: int) -> np.ndarray:
+        """Per row of a block, whether GEOS finds two parts' rings meet (rings whose
+        boxes do not meet do not meet: GEOS is not asked)."""
+        key = (grid, a, j, ij, k, ik)
+        out = self._meets.get(key)
+        if out is None:
+            bj, bk = self._box(grid, a, j, ij), self._box(grid, a, k, ik)
+            out = (bj[0] <= bk[1]) & (bk[0] <= bj[1]) & (bj[2] <= bk[3]) & (bk[2] <= bj[3])
+            if out.any():
+                out[out] = shapely.intersects(self._ring(grid, a, j, ij)[out],
+                                              self._ring(grid, a, k, ik)[out])
+            self._meets[key] = out
+        return out
+
     def own(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
         """Contour j's crossings with itself under candidate i, per row of the block
-        starting at row ``a`` (the frames: every row, ``a`` = 0)."""
+        starting at row ``a``: swept where GEOS finds its ring not simple."""
         key = (grid, a, j, i)
         out = self._own.get(key)
         if out is None:
             z = self._z(grid, a, j, i)
             out = np.zeros(z.shape[0], dtype=np.int64)
-            rows = np.flatnonzero(~shapely.is_simple(self._ring(grid, a, j, i)))
+            rows = np.flatnonzero(~self._simple(grid, a, j, i))
             if rows.size:
                 out[rows] = _counts(z[rows], None, False)
             self._own[key] = out
@@ -97,24 +121,14 @@ class PartCrossings:
     def between(self, grid: str, a: int, j: int, ij: int, k: int, ik: int,
                 need: np.ndarray | None = None) -> np.ndarray:
         """Crossings between contours j < k under candidates ij, ik, per row of a block,
-        on the rows ``need`` (None: every row; the others may read 0).
-
-        On the fine grid, only where neither contour crosses itself (elsewhere 0: the
-        row crosses whatever they do, and :meth:`rows` asks no more); on the frames,
-        every row (:meth:`counts`)."""
+        on the rows ``need`` (None: every row; the others may read 0): swept, when first
+        needed, where GEOS finds their rings meet and neither crosses itself (elsewhere
+        0: such a row crosses whatever they do, and :meth:`rows` asks no more)."""
         key = (grid, a, j, ij, k, ik)
         entry = self._between.get(key)
         oj, ok = self.own(grid, a, j, ij), self.own(grid, a, k, ik)
         if entry is None:
-            # the rows GEOS cannot clear, swept when first needed (rings whose boxes do
-            # not meet do not meet: GEOS is not asked)
-            bj, bk = self._box(grid, a, j, ij), self._box(grid, a, k, ik)
-            todo = (bj[0] <= bk[1]) & (bk[0] <= bj[1]) & (bj[2] <= bk[3]) & (bk[2] <= bj[3])
-            if todo.any():
-                todo[todo] = shapely.intersects(self._ring(grid, a, j, ij)[todo],
-                                                self._ring(grid, a, k, ik)[todo])
-            if grid == "fine":
-                todo &= (oj == 0) & (ok == 0)
+            todo = self._meet(grid, a, j, ij, k, ik) & (oj == 0) & (ok == 0)
             entry = self._between[key] = (np.zeros(oj.size, dtype=np.int64), todo)
         out, todo = entry
         rows = np.flatnonzero(todo if need is None else todo & need)
@@ -122,8 +136,7 @@ class PartCrossings:
             zj, zk = self._z(grid, a, j, ij), self._z(grid, a, k, ik)
             nj, nk = zj.shape[1], zk.shape[1]
             both = np.concatenate((zj[rows], zk[rows]), axis=1)
-            out[rows] = (_counts(both, np.array([0, nj, nj + nk]), False)
-                         - oj[rows] - ok[rows])
+            out[rows] = _counts(both, np.array([0, nj, nj + nk]), False)
             todo[rows] = False
         return out
 
@@ -167,16 +180,22 @@ class PartCrossings:
             block |= self.between("fine", a, j, assign[j], k, assign[k], ~block) > 0
         return block
 
-    def counts(self, assign: Sequence[int]) -> np.ndarray:
-        """The crossings of every frame of ``assign``, within and between all contours
-        (:func:`fdstudio.core.quality.crossing_counts` of the whole shape's frames)."""
-        per = np.zeros(self.part("frames", 0, assign[0]).shape[0], dtype=np.int64)
-        for j, i in enumerate(assign):
-            per += self.own("frames", 0, j, i)
+    def counts(self, assign: Sequence[int], frames: np.ndarray) -> np.ndarray:
+        """:func:`fdstudio.core.quality.crossing_counts` of ``frames``, the whole-shape
+        frames of ``assign`` (within and between all contours), exactly: the frames where
+        GEOS finds some part's ring not simple or some two parts' rings meet are swept
+        whole, as ``crossing_counts`` sweeps them, the flags taken from the parts."""
+        flag = ~self._simple("frames", 0, 0, assign[0])
+        for j, i in enumerate(assign[1:], start=1):
+            flag |= ~self._simple("frames", 0, j, i)
         c = len(assign)
         for j in range(c):
             for k in range(j + 1, c):
-                per += self.between("frames", 0, j, assign[j], k, assign[k])
+                flag |= self._meet("frames", 0, j, assign[j], k, assign[k])
+        per = np.zeros(flag.size, dtype=np.int64)
+        rows = np.flatnonzero(flag)
+        if rows.size:
+            per[rows] = _counts(np.asarray(frames)[rows], self.o, False)
         return per
 
 

@@ -179,8 +179,8 @@ def choose_path(z0s: Sequence[np.ndarray], zqs: Sequence[np.ndarray], o: np.ndar
                            limit=None if limit is None else limit[:2])
         if np.isnan(ps.penalty):
             return
-        base = sequence_score(frames, o, s=s,
-                              crossings=None if parts is None else parts.counts(assign))
+        base = sequence_score(frames, o, s=s, crossings=None if parts is None
+                              else parts.counts(assign, frames))
         row = make(label, tuple(cands[j][i].settings for j, i in enumerate(assign)),
                    base.crossing_frames, base.crossings, base.area_deviation, base.smoothness,
                    ps.path_crossings, ps.evenness, ps.area_deviation, ps.penalty, "path")

@@ -58,8 +58,8 @@ def test_rows_and_counts_are_the_whole_shapes(seed, sizes, grid, f):
         got, whole = pc.rows(assign)
         assert whole
         np.testing.assert_array_equal(got, want)
-        np.testing.assert_array_equal(pc.counts(assign),
-                                      crossing_counts(assembled(frames, assign, o), o))
+        shown = assembled(frames, assign, o)
+        np.testing.assert_array_equal(pc.counts(assign, shown), crossing_counts(shown, o))
         # a bound: past it the check stops (and says so); within it, the same rows
         n_in = int(np.count_nonzero(want[1:-1]))
         for limit in {0, n_in - 1, n_in, n_in + 3} - {-1}:
@@ -125,3 +125,45 @@ def test_reached_is_scipys_connected_components(seed, c, m):
     _, label = connected_components(graph, directed=False)
     np.testing.assert_array_equal(_reached(c, ci, cj, seeds),
                                   np.flatnonzero(np.isin(label, label[seeds])))
+
+
+def _pairwise(shown, o):
+    """The whole shape's crossings as the sum of its parts': each contour alone and each
+    two contours together, less their own."""
+    parts = [shown[:, o[j]:o[j + 1]] for j in range(o.size - 1)]
+    own = [crossing_counts(p) for p in parts]
+    total = sum(own)
+    for j in range(len(parts)):
+        for k in range(j + 1, len(parts)):
+            nj, nk = parts[j].shape[1], parts[k].shape[1]
+            both = crossing_counts(np.concatenate((parts[j], parts[k]), axis=1),
+                                   np.array([0, nj, nj + nk]))
+            total = total + both - own[j] - own[k]
+    return total
+
+
+def test_a_touch_geos_does_not_flag_counts_as_the_whole_shape_counts_it():
+    # a square whose corner lies on a diamond's edge (to rounding): GEOS finds the two
+    # rings apart, and two contours swept together do not count the touch; the whole
+    # shape, swept because contour 0 crosses itself, does (its sweep's boxes are padded
+    # by its own width). The counts are the whole shape's.
+    z0 = np.array([-0.7571312995306162 - 0.06158968797964874j,
+                   0.8631522733254882 - 0.4148374053179072j,
+                   0.5734427158299401 + 1.355705798160102j,
+                   -0.0944562302578779 + 0.5422486928133731j,
+                   0.7469035515345511 - 0.5493815678226727j,
+                   0.6666704446066029 - 1.205642823383693j,
+                   2.2766358485819578 - 0.5420900124837907j,
+                   0.4197111286256393 - 0.7954877426892676j,
+                   -0.0352529648365324 - 1.5759593676830819j])
+    square = np.array([0.6499999999999999 - 0.35j, 0.6499999999999999 + 0.35j,
+                       -0.04999999999999999 + 0.35000000000000003j,
+                       -0.05000000000000004 - 0.3499999999999999j])
+    diamond = 0.6 + np.exp(0.5j * np.pi * np.arange(4))
+    frames = [[z0[None]], [square[None]], [diamond[None]]]
+    o = np.array([0, 9, 13, 17])
+    shown = np.concatenate((z0, square, diamond))[None]
+    whole = crossing_counts(shown, o)
+    assert whole[0] != _pairwise(shown, o)[0]  # the case: parts and whole differ
+    pc = PartCrossings(o, [], lambda g, j, i: frames[j][i])
+    np.testing.assert_array_equal(pc.counts([0, 0, 0], shown), whole)
