@@ -19,7 +19,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 import shapely
 
-from .quality import _counts
+from .quality import _counts, between_counts
 from .two_cores import halves
 
 #: Rows of a fine path checked at a time while a bound may stop the check.
@@ -134,9 +134,8 @@ class PartCrossings:
         rows = np.flatnonzero(todo if need is None else todo & need)
         if rows.size:
             zj, zk = self._z(grid, a, j, ij), self._z(grid, a, k, ik)
-            nj, nk = zj.shape[1], zk.shape[1]
-            both = np.concatenate((zj[rows], zk[rows]), axis=1)
-            out[rows] = _counts(both, np.array([0, nj, nj + nk]), False)
+            out[rows] = between_counts(np.concatenate((zj[rows], zk[rows]), axis=1),
+                                       zj.shape[1])
             todo[rows] = False
         return out
 

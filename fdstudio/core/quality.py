@@ -306,12 +306,9 @@ def crossing_rows(frames, offsets, skip=()) -> np.ndarray:
     for (j, k), maybe in parts[1]:
         rows = np.flatnonzero(maybe & ~out)
         if rows.size:
-            # neither contour crosses itself in these frames: every crossing counted is
-            # one between the two
-            nj, nk = int(off[j + 1] - off[j]), int(off[k + 1] - off[k])
             both = np.concatenate((z[rows, off[j]:off[j + 1]], z[rows, off[k]:off[k + 1]]),
                                   axis=1)
-            out[rows] = _counts(both, np.array([0, nj, nj + nk]), False) > 0
+            out[rows] = between_counts(both, int(off[j + 1] - off[j])) > 0
     return out
 
 
@@ -425,6 +422,80 @@ def _sweep(z, nxt, contour, length, single: bool) -> np.ndarray:
                 else:
                     out += np.bincount(gi[hit] // n, minlength=nf)
         pos = stop
+    return out
+
+
+def between_counts(z: np.ndarray, nj: int) -> np.ndarray:
+    """The crossings between two contours of every frame, (F,): ``z`` (F, N) holds the
+    first in columns ``:nj`` and the second in ``nj:``. The same count, frame by frame,
+    as :func:`crossing_counts` of the two together less each one's own, but only edge
+    pairs of the two contours are tested: frames are grouped and keyed as that sweep
+    groups and keys them (so the same pairs meet its padded boxes), and each edge of one
+    contour looks along the sorted edges of the other (a pair whose boxes start at the
+    same x, from the first contour's side only)."""
+    z = np.asarray(z, dtype=complex)
+    nf, n = z.shape
+    out = np.zeros(nf, dtype=np.int64)
+    if nf == 0 or not 0 < nj < n:
+        return out
+    z = valid.scaled(z, valid.tiny_exponent(z))
+    nxt = _layout(n, np.array([0, nj, n]))[1]
+    per = max(1, _GROUP_EDGES // n)
+    for a in range(0, nf, per):
+        out[a:a + per] = _sweep_between(z[a:a + per], nxt, nj)
+    return out
+
+
+def _sweep_between(z: np.ndarray, nxt: np.ndarray, nj: int) -> np.ndarray:
+    nf, n = z.shape
+    out = np.zeros(nf, dtype=np.int64)
+    a = z
+    b = z[:, nxt]
+    x0 = np.minimum(a.real, b.real)
+    x1 = np.maximum(a.real, b.real)
+    y0 = np.minimum(a.imag, b.imag).ravel()
+    y1 = np.maximum(a.imag, b.imag).ravel()
+    # the keys of _sweep, exactly (its lo, span, slots and pad)
+    lo = x0.min(axis=1, keepdims=True)
+    span = float((x1 - lo).max())
+    width = 3.0 * span if span > 0 else 1.0
+    slot = np.arange(nf, dtype=float)[:, None] * width
+    pad = 1e-12 * nf * width
+    k0 = (x0 - lo) + slot
+    k1 = ((x1 - lo) + slot) + pad
+    rows = (np.arange(nf) * n)[:, None]
+    # each contour's edges in key order (global indices f·n + column), one sorted run
+    sides = []
+    for cols in (slice(0, nj), slice(nj, n)):
+        o = (np.argsort(x0[:, cols], axis=1, kind="stable") + rows + cols.start).ravel()
+        sides.append((o, k0.ravel()[o]))
+    (oj, xj), (ok, xk) = sides
+    k0f, k1f = k0.ravel(), k1.ravel()
+    af = a.ravel()
+    bf = b.ravel()
+    # an edge of the first contour meets the second's that start at or after it (up to
+    # its end); one of the second, the first's that start after it
+    for mine, theirs, xs, first in ((oj, ok, xk, True), (ok, oj, xj, False)):
+        start = np.searchsorted(xs, k0f[mine], side="left" if first else "right")
+        counts = np.maximum(np.searchsorted(xs, k1f[mine], side="right") - start, 0)
+        m = int(counts.sum())
+        if not m:
+            continue
+        gi = np.repeat(mine, counts)
+        gj = theirs[np.repeat(start, counts) + (np.arange(m) - np.repeat(np.cumsum(counts)
+                                                                          - counts, counts))]
+        keep = (y0[gi] <= y1[gj]) & (y0[gj] <= y1[gi])
+        gi, gj = gi[keep], gj[keep]
+        if gi.size:
+            p, r = af[gi], bf[gi] - af[gi]
+            q, sv = af[gj], bf[gj] - af[gj]
+            den = _cross(r, sv)
+            qp = q - p
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t = _cross(qp, sv) / den
+                u = _cross(qp, r) / den
+            hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
+            out += np.bincount(gi[hit] // n, minlength=nf)
     return out
 
 

@@ -102,3 +102,21 @@ def test_crossing_rows_with_exempt_pairs_are_the_sweeps(seed, sizes, grid):
                           np.array([0, a.shape[1], a.shape[1] + b.shape[1]]))
         want = want - (both - sweep_only(a) - sweep_only(b))
     np.testing.assert_array_equal(auto_score.crossing_rows(z, o, exempt), want > 0)
+
+
+@given(st.integers(0, 2**32 - 1), st.integers(3, 12), st.integers(3, 12), st.integers(1, 9),
+       st.booleans(), st.sampled_from([1.0, 1e-300, 1e15]))
+@settings(max_examples=200, deadline=None)
+def test_between_counts_are_the_two_together_less_their_own(seed, nj, nk, f, grid, scale):
+    rng = np.random.default_rng(seed)
+    z = frames_of(rng, f, [nj, nk], grid) * scale
+    together = sweep_only(z, np.array([0, nj, nj + nk]))
+    own = sweep_only(z[:, :nj]) + sweep_only(z[:, nj:])
+    np.testing.assert_array_equal(quality.between_counts(z, nj), together - own)
+
+
+def test_between_counts_of_two_overlapping_rings():
+    s = np.exp(2j * np.pi * np.arange(64) / 64)
+    z = np.concatenate((s[None], (0.5 + 0.8 * s)[None]), axis=1)
+    assert quality.between_counts(z, 64).tolist() == [2]  # two circles meet twice
+    assert quality.between_counts(z[:, :64], 64).tolist() == [0]  # one contour: none
