@@ -8,9 +8,11 @@ of the whole shape's fine path that cross (within a contour, or between two cont
 do not already meet in a key), then the penalty, then smoothness, then the order tried.
 
 Each pair's fine path is computed once per candidate and put together per assignment;
-the whole shape's crossing check stops once it has found more crossing points than the
-best (:func:`fdstudio.core.auto_score.bounded_rows`), and E (shapely) is measured only
-where the area deviation alone does not already lose. ``place`` (a function of whole-
+its crossings are put together from parts — each contour alone, each two contours —
+each part swept once for every assignment that shares it
+(:class:`fdstudio.core.auto_cross.PartCrossings`), and the check stops once it has found
+more crossing points than the best; E (shapely) is measured only where the area
+deviation alone does not already lose. ``place`` (a function of whole-
 shape frames) is applied to the frames and to the fine path before every score and to
 the result.
 """
