@@ -354,9 +354,11 @@ def _counts(z: np.ndarray, offsets, prefilter: bool) -> np.ndarray:
     return out
 
 
-def _sweep(z, nxt, contour, length, single: bool) -> np.ndarray:
-    nf, n = z.shape
-    out = np.zeros(nf, dtype=np.int64)
+def _edge_keys(z: np.ndarray, nxt: np.ndarray):
+    """The edges of frames (F, N) for the sweep: their starts and ends (flat), the
+    smallest x of each (F, N), the y range of each (flat), and the sweep keys of their x
+    ranges (flat): each frame's boxes moved to a slot of its own."""
+    nf = z.shape[0]
     a = z
     b = z[:, nxt]
     x0 = np.minimum(a.real, b.real)
@@ -374,6 +376,26 @@ def _sweep(z, nxt, contour, length, single: bool) -> np.ndarray:
     pad = 1e-12 * nf * width
     k0 = ((x0 - lo) + slot).ravel()
     k1 = ((x1 - lo) + slot).ravel() + pad
+    return a.ravel(), b.ravel(), x0, y0, y1, k0, k1
+
+
+def _hits(af: np.ndarray, bf: np.ndarray, gi: np.ndarray, gj: np.ndarray) -> np.ndarray:
+    """The exact test: whether edges gi and gj (flat indices) properly cross, half-open
+    (the same answer with the two swapped)."""
+    p, r = af[gi], bf[gi] - af[gi]
+    q, sv = af[gj], bf[gj] - af[gj]
+    den = _cross(r, sv)
+    qp = q - p
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = _cross(qp, sv) / den
+        u = _cross(qp, r) / den
+    return (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
+
+
+def _sweep(z, nxt, contour, length, single: bool) -> np.ndarray:
+    nf, n = z.shape
+    out = np.zeros(nf, dtype=np.int64)
+    af, bf, x0, y0, y1, k0, k1 = _edge_keys(z, nxt)
     total = nf * n
     # each frame sorted on its own; with the slots the rows in order are one sorted run
     order = (np.argsort(x0, axis=1, kind="stable") + (np.arange(nf) * n)[:, None]).ravel()
@@ -382,8 +404,6 @@ def _sweep(z, nxt, contour, length, single: bool) -> np.ndarray:
     counts = np.maximum(end - np.arange(1, total + 1), 0)
     if not counts.any():
         return out
-    af = a.ravel()
-    bf = b.ravel()
     cum = np.cumsum(counts)
     pos = 0
     while pos < total:
@@ -409,14 +429,7 @@ def _sweep(z, nxt, contour, length, single: bool) -> np.ndarray:
                 keep &= ~((contour[ei] == contour[ej]) & ((d == 1) | (d == length[ei] - 1)))
             gi, gj = gi[keep], gj[keep]
             if gi.size:
-                p, r = af[gi], bf[gi] - af[gi]
-                q, sv = af[gj], bf[gj] - af[gj]
-                den = _cross(r, sv)
-                qp = q - p
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    t = _cross(qp, sv) / den
-                    u = _cross(qp, r) / den
-                hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
+                hit = _hits(af, bf, gi, gj)
                 if nf == 1:
                     out[0] += int(np.count_nonzero(hit))
                 else:
@@ -449,35 +462,19 @@ def between_counts(z: np.ndarray, nj: int) -> np.ndarray:
 def _sweep_between(z: np.ndarray, nxt: np.ndarray, nj: int) -> np.ndarray:
     nf, n = z.shape
     out = np.zeros(nf, dtype=np.int64)
-    a = z
-    b = z[:, nxt]
-    x0 = np.minimum(a.real, b.real)
-    x1 = np.maximum(a.real, b.real)
-    y0 = np.minimum(a.imag, b.imag).ravel()
-    y1 = np.maximum(a.imag, b.imag).ravel()
-    # the keys of _sweep, exactly (its lo, span, slots and pad)
-    lo = x0.min(axis=1, keepdims=True)
-    span = float((x1 - lo).max())
-    width = 3.0 * span if span > 0 else 1.0
-    slot = np.arange(nf, dtype=float)[:, None] * width
-    pad = 1e-12 * nf * width
-    k0 = (x0 - lo) + slot
-    k1 = ((x1 - lo) + slot) + pad
+    af, bf, x0, y0, y1, k0, k1 = _edge_keys(z, nxt)  # _sweep's keys, exactly
     rows = (np.arange(nf) * n)[:, None]
     # each contour's edges in key order (global indices f·n + column), one sorted run
     sides = []
     for cols in (slice(0, nj), slice(nj, n)):
         o = (np.argsort(x0[:, cols], axis=1, kind="stable") + rows + cols.start).ravel()
-        sides.append((o, k0.ravel()[o]))
+        sides.append((o, k0[o]))
     (oj, xj), (ok, xk) = sides
-    k0f, k1f = k0.ravel(), k1.ravel()
-    af = a.ravel()
-    bf = b.ravel()
     # an edge of the first contour meets the second's that start at or after it (up to
     # its end); one of the second, the first's that start after it
     for mine, theirs, xs, first in ((oj, ok, xk, True), (ok, oj, xj, False)):
-        start = np.searchsorted(xs, k0f[mine], side="left" if first else "right")
-        counts = np.maximum(np.searchsorted(xs, k1f[mine], side="right") - start, 0)
+        start = np.searchsorted(xs, k0[mine], side="left" if first else "right")
+        counts = np.maximum(np.searchsorted(xs, k1[mine], side="right") - start, 0)
         m = int(counts.sum())
         if not m:
             continue
@@ -487,15 +484,7 @@ def _sweep_between(z: np.ndarray, nxt: np.ndarray, nj: int) -> np.ndarray:
         keep = (y0[gi] <= y1[gj]) & (y0[gj] <= y1[gi])
         gi, gj = gi[keep], gj[keep]
         if gi.size:
-            p, r = af[gi], bf[gi] - af[gi]
-            q, sv = af[gj], bf[gj] - af[gj]
-            den = _cross(r, sv)
-            qp = q - p
-            with np.errstate(divide="ignore", invalid="ignore"):
-                t = _cross(qp, sv) / den
-                u = _cross(qp, r) / den
-            hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
-            out += np.bincount(gi[hit] // n, minlength=nf)
+            out += np.bincount(gi[_hits(af, bf, gi, gj)] // n, minlength=nf)
     return out
 
 
