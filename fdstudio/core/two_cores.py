@@ -53,7 +53,10 @@ def halves(fn: Callable[[int, int], T], n: int, least: int = MIN_SPLIT) -> list[
     if pool is None or threading.current_thread().name.startswith("fdstudio-geos"):
         return [fn(0, n)]
     h = n // 2
-    second = pool.submit(fn, h, n)
+    try:
+        second = pool.submit(fn, h, n)
+    except RuntimeError:  # the interpreter is exiting (a worker still at work): one thread
+        return [fn(0, n)]
     try:
         first = fn(0, h)
     finally:

@@ -49,6 +49,18 @@ def test_a_call_from_the_worker_runs_whole(one_core):
     assert inner[0] == [(0, 10), (10, 20)]
 
 
+def test_a_pool_that_is_shut_down_runs_the_work_whole(one_core, monkeypatch):
+    # at the interpreter's exit concurrent.futures takes no new work, while a worker
+    # thread (the studio's frame store) may still be computing
+    from concurrent.futures import ThreadPoolExecutor
+
+    one_core(2)
+    gone = ThreadPoolExecutor(max_workers=1)
+    gone.shutdown()
+    monkeypatch.setattr(two_cores, "_pool", gone)
+    assert two_cores.halves(lambda a, b: (a, b), 20) == [(0, 20)]
+
+
 def test_an_error_in_either_half_is_raised(one_core):
     one_core(2)
 
