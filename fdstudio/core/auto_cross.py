@@ -15,6 +15,7 @@ whole-shape sweep's exactly (``tests/core/test_auto_cross.py``).
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 import shapely
@@ -51,72 +52,63 @@ class PartCrossings:
                              "or more each")
         self.exempt = frozenset((min(a, b), max(a, b)) for a, b in exempt)
         self.part = part
-        # per (grid, rows' first, pair, candidate …), for one block of rows: the part's
-        # rings, boxes, GEOS's flags, own crossings and crossings between two
-        self._rings: dict[tuple, np.ndarray] = {}
-        self._boxes: dict[tuple, np.ndarray] = {}
-        self._simples: dict[tuple, np.ndarray] = {}
-        self._meets: dict[tuple, np.ndarray] = {}
-        self._own: dict[tuple, np.ndarray] = {}
-        self._between: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+        # per (what, grid, rows' first, pair, candidate …), for one block of rows: the
+        # part's rings, boxes, GEOS's flags, own crossings and crossings between two
+        self._kept: dict[tuple, Any] = {}
+
+    def _keep(self, key: tuple, make: Callable[[], Any]) -> Any:
+        """What ``make()`` gives, made once per ``key``."""
+        out = self._kept.get(key)
+        if out is None:
+            out = self._kept[key] = make()
+        return out
 
     def _z(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
         z = self.part(grid, j, i)
         return z if grid == "frames" else z[a:a + _BLOCK]
 
     def _ring(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
-        key = (grid, a, j, i)
-        ring = self._rings.get(key)
-        if ring is None:
+        def make() -> np.ndarray:
             z = self._z(grid, a, j, i)
-            ring = self._rings[key] = shapely.linearrings(np.stack((z.real, z.imag), axis=-1))
-        return ring
+            return shapely.linearrings(np.stack((z.real, z.imag), axis=-1))
+        return self._keep(("ring", grid, a, j, i), make)
 
     def _box(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
         """Each row's bounding box of the part, (4, F): x0, x1, y0, y1."""
-        key = (grid, a, j, i)
-        box = self._boxes.get(key)
-        if box is None:
+        def make() -> np.ndarray:
             z = self._z(grid, a, j, i)
-            box = self._boxes[key] = np.stack((z.real.min(axis=1), z.real.max(axis=1),
-                                               z.imag.min(axis=1), z.imag.max(axis=1)))
-        return box
+            return np.stack((z.real.min(axis=1), z.real.max(axis=1),
+                             z.imag.min(axis=1), z.imag.max(axis=1)))
+        return self._keep(("box", grid, a, j, i), make)
 
     def _simple(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
         """Per row of a block, whether GEOS finds the part's ring simple."""
-        key = (grid, a, j, i)
-        out = self._simples.get(key)
-        if out is None:
-            out = self._simples[key] = shapely.is_simple(self._ring(grid, a, j, i))
-        return out
+        return self._keep(("simple", grid, a, j, i),
+                          lambda: shapely.is_simple(self._ring(grid, a, j, i)))
 
     def _meet(self, grid: str, a: int, j: int, ij: int, k: int, ik: int) -> np.ndarray:
         """Per row of a block, whether GEOS finds two parts' rings meet (rings whose
         boxes do not meet do not meet: GEOS is not asked)."""
-        key = (grid, a, j, ij, k, ik)
-        out = self._meets.get(key)
-        if out is None:
+        def make() -> np.ndarray:
             bj, bk = self._box(grid, a, j, ij), self._box(grid, a, k, ik)
             out = (bj[0] <= bk[1]) & (bk[0] <= bj[1]) & (bj[2] <= bk[3]) & (bk[2] <= bj[3])
             if out.any():
                 out[out] = shapely.intersects(self._ring(grid, a, j, ij)[out],
                                               self._ring(grid, a, k, ik)[out])
-            self._meets[key] = out
-        return out
+            return out
+        return self._keep(("meet", grid, a, j, ij, k, ik), make)
 
     def own(self, grid: str, a: int, j: int, i: int) -> np.ndarray:
         """Contour j's crossings with itself under candidate i, per row of the block
         starting at row ``a``: swept where GEOS finds its ring not simple."""
-        key = (grid, a, j, i)
-        out = self._own.get(key)
-        if out is None:
+        def make() -> np.ndarray:
             z = self._z(grid, a, j, i)
             out = np.zeros(z.shape[0], dtype=np.int64)
             rows = np.flatnonzero(~self._simple(grid, a, j, i))
             if rows.size:
                 out[rows] = _counts(z[rows], None, False)
-            self._own[key] = out
-        return out
+            return out
+        return self._keep(("own", grid, a, j, i), make)
 
     def between(self, grid: str, a: int, j: int, ij: int, k: int, ik: int,
                 need: np.ndarray | None = None) -> np.ndarray:
@@ -124,13 +116,11 @@ class PartCrossings:
         on the rows ``need`` (None: every row; the others may read 0): swept, when first
         needed, where GEOS finds their rings meet and neither crosses itself (elsewhere
         0: such a row crosses whatever they do, and :meth:`rows` asks no more)."""
-        key = (grid, a, j, ij, k, ik)
-        entry = self._between.get(key)
         oj, ok = self.own(grid, a, j, ij), self.own(grid, a, k, ik)
-        if entry is None:
-            todo = self._meet(grid, a, j, ij, k, ik) & (oj == 0) & (ok == 0)
-            entry = self._between[key] = (np.zeros(oj.size, dtype=np.int64), todo)
-        out, todo = entry
+        # the counts so far, and the rows still to sweep
+        out, todo = self._keep(("between", grid, a, j, ij, k, ik), lambda: (
+            np.zeros(oj.size, dtype=np.int64),
+            self._meet(grid, a, j, ij, k, ik) & (oj == 0) & (ok == 0)))
         rows = np.flatnonzero(todo if need is None else todo & need)
         if rows.size:
             zj, zk = self._z(grid, a, j, ij), self._z(grid, a, k, ik)
@@ -174,7 +164,8 @@ class PartCrossings:
         for j, i in enumerate(assign[1:], start=1):
             block |= self.own("fine", a, j, i) > 0
         # the pairs met before first: a row already crossing needs no more sweeps
-        known = [("fine", a, j, assign[j], k, assign[k]) in self._between for j, k in pairs]
+        known = [("between", "fine", a, j, assign[j], k, assign[k]) in self._kept
+                 for j, k in pairs]
         for _, (j, k) in sorted(zip(known, pairs, strict=True), key=lambda t: not t[0]):
             block |= self.between("fine", a, j, assign[j], k, assign[k], ~block) > 0
         return block
